@@ -53,3 +53,15 @@ test: $(TEST_BINS)
 
 clean:
 	rm -rf $(BUILD)
+
+# ---- examples and demo (make demo) ----
+
+# ---- end of examples and demo ----
+
+# ---- benchmarks (make bench) ----
+
+# ---- end of benchmarks ----
+
+# ---- hardening (make fuzz, make valgrind) ----
+
+# ---- end of hardening ----
