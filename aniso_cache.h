@@ -260,6 +260,41 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
 
 /* ==== CHOOSING A METHOD: declarations (benchmarks section) ==== */
 
+/* How aniso_choose_method decides. */
+typedef enum aniso_choose {
+  ANISO_CHOOSE_ESTIMATE,  /* from a fixed cost model; runs nothing, allocates nothing */
+  ANISO_CHOOSE_MEASURE    /* times the candidates on this machine for a bounded time */
+} aniso_choose;
+
+/* The longest MEASURE may run, in milliseconds of the clock below (default 4). */
+#ifndef ANISO_CHOOSE_MEASURE_MS
+#define ANISO_CHOOSE_MEASURE_MS 4
+#endif
+
+/* The fastest method whose aniso_cache_bytes(method, precision, w, h) is at most
+   memory_budget bytes: never one over budget, and with a budget of 0 one of the two
+   methods that keep no memory (ANISO_CLASSIC, ANISO_ACCELERATED). "Fastest" means the
+   cost of the span queries of a built cache (the cache is built once and queried
+   every frame); with a map that changes every frame, the build counts too (see
+   THE METHODS).
+   ESTIMATE ranks the methods by a fixed model of their per-pixel cost, measured on
+   a 64-bit desktop core for the library's portable build (see the benchmarks in the
+   README): the arithmetic of each method plus what it reads per pixel, and for the
+   per-pixel caches (methods 1 and 3) whether that exceeds a typical cache.
+   MEASURE builds each candidate for a small strip of the screen (at most 1024 x 4
+   pixels, a few hundred KB at most, freed before returning), then queries the
+   candidates in turn, 64 pixels at a time, for at most ANISO_CHOOSE_MEASURE_MS of
+   processor time by C's clock(); it falls back to ESTIMATE when that clock is
+   missing or too coarse (coarser than 1/64 of the bound), when a strip cannot be
+   allocated, or for an invalid size or precision. clock() counts the processor time
+   of the whole process: call MEASURE while the program's other threads are idle
+   (at start-up, say), or their work both shortens the bound and blurs the timing.
+   A strip is hot in the processor's caches, so MEASURE sees the arithmetic, not
+   the memory traffic of a full-screen method 1 or 3 cache; ESTIMATE models that
+   traffic. Thread-safe; no global state. */
+ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
+                                          aniso_choose how);
+
 /* ==== end of choosing declarations ==== */
 
 #endif /* ANISO_CACHE_H */
@@ -305,6 +340,158 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
 /* ==== end of filters implementation ==== */
 
 /* ==== CHOOSING A METHOD: implementation (benchmarks section) ==== */
+
+#include <time.h>
+
+/* The fixed model of ESTIMATE: nanoseconds per pixel of a span query on a built
+   cache, for float and double, with the cache (if any) in the processor's caches;
+   then the bytes each method reads per pixel, which cost more once the per-pixel
+   array is larger than ANISO__CHOOSE_HOT_BYTES. Figures from `make bench`, portable
+   -O2 build (README); only their order matters much. */
+static const float aniso__choose_ns[ANISO_METHOD_COUNT][2] = {
+  {4.0f, 4.4f},   /* ANISO_CLASSIC */
+  {3.2f, 3.6f},   /* ANISO_ACCELERATED */
+  {0.6f, 1.0f},   /* ANISO_CACHE_ELLIPSE */
+  {2.8f, 3.2f},   /* ANISO_CACHE_NUMERATORS */
+  {2.3f, 2.7f},   /* ANISO_CACHE_NUMERATORS_DENOMINATORS */
+  {2.0f, 2.4f}    /* ANISO_CACHE_SEPARABLE */
+};
+static const float aniso__choose_pixel_bytes[ANISO_METHOD_COUNT] = {0, 0, 16, 0, 4, 0}; /* float; x2 double */
+#define ANISO__CHOOSE_HOT_BYTES (1024.0f * 1024.0f) /* a typical L2 cache */
+#define ANISO__CHOOSE_COLD_NS_PER_BYTE 0.08f       /* streaming from memory, about 12 GB/s */
+
+/* Whether `method` fits the budget; the two methods without a cache always do. A
+   cached method whose size is invalid or overflows (aniso_cache_bytes 0) does not. */
+ANISO__PRIVATE int aniso__choose_fits(aniso_method method, aniso_precision precision, int w, int h,
+                                      size_t budget) {
+  size_t bytes;
+  if (method == ANISO_CLASSIC || method == ANISO_ACCELERATED) return 1;
+  bytes = aniso_cache_bytes(method, precision, w, h);
+  return bytes != 0 && bytes <= budget;
+}
+
+ANISO__PRIVATE float aniso__choose_model_ns(aniso_method method, aniso_precision precision, int w, int h) {
+  int d = precision == ANISO_DOUBLE;
+  float ns = aniso__choose_ns[method][d];
+  float per_pixel = aniso__choose_pixel_bytes[method] * (d ? 2.0f : 1.0f);
+  if (per_pixel * (float)w * (float)h > ANISO__CHOOSE_HOT_BYTES) ns += per_pixel * ANISO__CHOOSE_COLD_NS_PER_BYTE;
+  return ns;
+}
+
+ANISO__PRIVATE aniso_method aniso__choose_estimate(const aniso_method *cand, int n, aniso_precision precision,
+                                                   int w, int h) {
+  int k, best = 0;
+  float best_ns = aniso__choose_model_ns(cand[0], precision, w, h);
+  for (k = 1; k < n; k++) {
+    float ns = aniso__choose_model_ns(cand[k], precision, w, h);
+    if (ns < best_ns) {
+      best = k;
+      best_ns = ns;
+    }
+  }
+  return cand[best];
+}
+
+/* Processor seconds by C's clock(); negative where the clock is unavailable. */
+ANISO__PRIVATE double aniso__choose_seconds(void) {
+  clock_t t = clock();
+  if (t == (clock_t)-1) return -1.0;
+  return (double)t / (double)CLOCKS_PER_SEC;
+}
+
+/* The clock's step in seconds (waits for two changes, at most a bounded number of
+   reads); negative where it does not move. */
+ANISO__PRIVATE double aniso__choose_clock_step(void) {
+  double t0 = aniso__choose_seconds(), t1 = t0, t2;
+  long k;
+  if (t0 < 0.0) return -1.0;
+  for (k = 0; k < 20000 && t1 == t0; k++) t1 = aniso__choose_seconds();
+  t2 = t1;
+  for (k = 0; k < 20000 && t2 == t1; k++) t2 = aniso__choose_seconds();
+  return t2 > t1 ? t2 - t1 : -1.0;
+}
+
+/* One pass over the strip as a rasterizer does it, 64 pixels at a time; returns a
+   value of the results so the work cannot be optimized away. */
+ANISO__PRIVATE float aniso__choose_pass(const aniso_cache *c, aniso_precision precision, int y0, int w, int h) {
+  aniso_ellipse buf[64];
+  aniso_ellipse_d bufd[64];
+  float sink = 0.0f;
+  int y, x, n;
+  for (y = y0; y < y0 + h; y++) {
+    for (x = 0; x < w; x += 64) {
+      n = w - x < 64 ? w - x : 64;
+      if (precision == ANISO_DOUBLE) {
+        aniso_cache_ellipse_span_d(c, y, x, n, bufd);
+        sink += (float)bufd[(x + y) & (n - 1)].A;
+      } else {
+        aniso_cache_ellipse_span(c, y, x, n, buf);
+        sink += buf[(x + y) & (n - 1)].A;
+      }
+    }
+  }
+  return sink;
+}
+
+ANISO__PRIVATE aniso_method aniso__choose_measure(const aniso_method *cand, int n, aniso_precision precision,
+                                                  int w, int h) {
+  aniso_cache caches[ANISO_METHOD_COUNT];
+  aniso_method built[ANISO_METHOD_COUNT];
+  double spent[ANISO_METHOD_COUNT];
+  double bound = (double)ANISO_CHOOSE_MEASURE_MS / 1000.0, step, start, t0, t1, total = 0.0;
+  volatile float sink = 0.0f;
+  aniso_map map;
+  int k, m = 0, best = 0, sw = w < 1024 ? w : 1024, sh = h < 4 ? h : 4, sy = h / 2 - sh / 2;
+  step = aniso__choose_clock_step();
+  if (step <= 0.0 || step > bound / 64.0) return aniso__choose_estimate(cand, n, precision, w, h);
+  start = aniso__choose_seconds();
+  /* A ground plane seen by a camera tilted down, horizon a little above the screen,
+     the texture turned against the screen: every pixel valid, no ellipse axis-aligned. */
+  map.a = 0.8; map.b = 0.3; map.c = 0.1 * w;  map.d = -0.3; map.e = 0.8; map.f = 0.2 * h;
+  map.g = 0.0; map.h = 1.0 / h; map.i = 0.25;
+  for (k = 0; k < n; k++) {
+    if (aniso_cache_init_rect(&caches[m], cand[k], precision, &map, 0, sy, sw, sh) == ANISO_OK) {
+      sink = sink + aniso__choose_pass(&caches[m], precision, sy, sw, sh); /* warm-up */
+      built[m] = cand[k];
+      spent[m++] = 0.0;
+    }
+  }
+  if (m == 0) return aniso__choose_estimate(cand, n, precision, w, h);
+  /* Rounds of one pass per candidate in turn, so that a change of machine load hits
+     them all alike, until the bound. */
+  while (aniso__choose_seconds() - start < bound) {
+    for (k = 0; k < m; k++) {
+      t0 = aniso__choose_seconds();
+      sink = sink + aniso__choose_pass(&caches[k], precision, sy, sw, sh);
+      t1 = aniso__choose_seconds();
+      spent[k] += t1 - t0;
+      total += t1 - t0;
+    }
+  }
+  for (k = 1; k < m; k++)
+    if (spent[k] < spent[best]) best = k;
+  for (k = 0; k < m; k++) aniso_cache_free(&caches[k]);
+  (void)sink;
+  /* Too few clock steps to tell the candidates apart: use the model. */
+  if (total < 32.0 * step) return aniso__choose_estimate(cand, n, precision, w, h);
+  return built[best];
+}
+
+ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
+                                          aniso_choose how) {
+  static const aniso_method all[ANISO_METHOD_COUNT] = {
+    ANISO_CLASSIC, ANISO_ACCELERATED, ANISO_CACHE_ELLIPSE, ANISO_CACHE_NUMERATORS,
+    ANISO_CACHE_NUMERATORS_DENOMINATORS, ANISO_CACHE_SEPARABLE};
+  aniso_method cand[ANISO_METHOD_COUNT];
+  int k, n = 0;
+  int valid = w > 0 && h > 0 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION &&
+              (precision == ANISO_FLOAT || precision == ANISO_DOUBLE);
+  if (!valid) return ANISO_ACCELERATED; /* keeps no memory, and the faster of the two */
+  for (k = 0; k < ANISO_METHOD_COUNT; k++)
+    if (aniso__choose_fits(all[k], precision, w, h, memory_budget)) cand[n++] = all[k];
+  if (how == ANISO_CHOOSE_MEASURE) return aniso__choose_measure(cand, n, precision, w, h);
+  return aniso__choose_estimate(cand, n, precision, w, h);
+}
 
 /* ==== end of choosing implementation ==== */
 
