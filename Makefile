@@ -59,7 +59,38 @@ clean:
 # ---- end of examples and demo ----
 
 # ---- benchmarks (make bench) ----
+# The coefficient bench is built three ways (no vectorization, as on a small core;
+# the portable -O2; native -O3 -march=native) and each is run; the pipeline bench
+# runs native; the report compares the builds, judges the targets and draws the
+# SVG charts. Everything lands in build/bench/. A few minutes on two cores.
+BENCH_DIR      = $(BUILD)/bench
+BENCH_CC       = gcc
+BENCH_FLAGS    = -std=c99 -g $(WARN) -I.
+BENCH_BUILDS   = scalar portable native
+BENCH_scalar   = -O2 -fno-tree-vectorize -fno-tree-slp-vectorize -fno-tree-loop-distribute-patterns
+BENCH_portable = -O2
+BENCH_native   = -O3 -march=native
+BENCH_DEPS     = aniso_cache.h bench/bench.h
+BENCH_BINS     = $(addprefix $(BENCH_DIR)/coeffs-,$(BENCH_BUILDS)) $(BENCH_DIR)/pipeline $(BENCH_DIR)/report
 
+$(BENCH_DIR)/coeffs-%: bench/bench_coeffs.c $(BENCH_DEPS)
+	@mkdir -p $(BENCH_DIR)
+	$(BENCH_CC) $(BENCH_FLAGS) $(BENCH_$*) -o $@ $< -lm
+$(BENCH_DIR)/pipeline: bench/bench_pipeline.c $(BENCH_DEPS)
+	@mkdir -p $(BENCH_DIR)
+	$(BENCH_CC) $(BENCH_FLAGS) $(BENCH_native) -pthread -o $@ $< -lm
+$(BENCH_DIR)/report: bench/bench_report.c $(BENCH_DEPS)
+	@mkdir -p $(BENCH_DIR)
+	$(BENCH_CC) $(BENCH_FLAGS) -O2 -o $@ $< -lm
+
+bench: $(BENCH_BINS)
+	@echo "date:     $$(date -u '+%Y-%m-%d %H:%M UTC')"; \
+	 echo "compiler: $$($(BENCH_CC) --version | head -n 1)"; \
+	 echo "cpu:      $$(grep -m 1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'), $$(nproc 2>/dev/null) cores"; \
+	 echo "load:     $$(cat /proc/loadavg 2>/dev/null)"
+	@for b in $(BENCH_BUILDS); do $(BENCH_DIR)/coeffs-$$b $$b $(BENCH_DIR) || exit 1; done
+	@$(BENCH_DIR)/pipeline $(BENCH_DIR)
+	@$(BENCH_DIR)/report $(BENCH_DIR) $(BENCH_BUILDS)
 # ---- end of benchmarks ----
 
 # ---- hardening (make fuzz, make valgrind) ----

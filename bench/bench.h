@@ -1,0 +1,141 @@
+/* What the bench programs share: the library built with a counting allocator, a
+   monotonic clock, medians, the ground-plane camera, CSV output, and the paper's
+   figures. Each bench program is one translation unit that includes this first. */
+#ifndef ANISO_BENCH_H
+#define ANISO_BENCH_H
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, pthreads */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+/* ---- the library, with every allocation counted ----------------------------- */
+
+/* Bytes the library holds right now through ANISO_MALLOC. Each block carries its size
+   in a header (16 bytes, so the block keeps malloc's alignment). */
+static size_t bench_live_bytes;
+typedef union bench_block { size_t size; double align_d; void *align_p; long double align_ld; } bench_block;
+
+static void *bench_malloc(size_t n) {
+  bench_block *b = (bench_block *)malloc(sizeof(bench_block) + n);
+  if (!b) return NULL;
+  b->size = n;
+  bench_live_bytes += n;
+  return b + 1;
+}
+static void bench_free(void *p) {
+  bench_block *b;
+  if (!p) return;
+  b = (bench_block *)p - 1;
+  bench_live_bytes -= b->size;
+  free(b);
+}
+#define ANISO_MALLOC(n) bench_malloc(n)
+#define ANISO_FREE(p) bench_free(p)
+#define ANISO_CACHE_IMPLEMENTATION
+#include "aniso_cache.h"
+
+/* ---- time ------------------------------------------------------------------- */
+
+static inline double bench_now_ms(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+/* Median and quartiles of n samples (sorts them). */
+typedef struct bench_stats { double median, p25, p75, min; int runs; } bench_stats;
+
+static inline int bench_cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+static inline double bench_quantile(const double *sorted, int n, double q) {
+  double pos = q * (double)(n - 1);
+  int k = (int)pos;
+  if (k >= n - 1) return sorted[n - 1];
+  return sorted[k] + (pos - (double)k) * (sorted[k + 1] - sorted[k]);
+}
+static inline bench_stats bench_summarize(double *samples, int n) {
+  bench_stats s;
+  qsort(samples, (size_t)n, sizeof *samples, bench_cmp_double);
+  s.median = bench_quantile(samples, n, 0.5);
+  s.p25 = bench_quantile(samples, n, 0.25);
+  s.p75 = bench_quantile(samples, n, 0.75);
+  s.min = samples[0];
+  s.runs = n;
+  return s;
+}
+
+/* ---- the scene: a camera over a textured ground plane ------------------------- */
+
+/* The map of a camera 1 unit above the ground plane, 60 degrees of horizontal field
+   of view, pitched down so that the horizon lies at row horizon_row (negative: above
+   the screen, every pixel sees the ground), looking at a texture that repeats every
+   `repeat` units of ground and is turned by `angle` radians against the screen.
+   Dn = (y - horizon_row) cos(pitch): positive below the horizon. */
+static inline void bench_ground_map(aniso_map *m, int w, int h, double horizon_row, double repeat, double angle) {
+  double f = 0.5 * (double)w / tan(3.14159265358979 / 6.0), cy = 0.5 * (double)h, cx = 0.5 * (double)w;
+  double pitch = atan((cy - horizon_row) / f), sp = sin(pitch), cp = cos(pitch);
+  double ca = cos(angle) / repeat, sa = sin(angle) / repeat;
+  /* ground X = (x - cx) / Dn, ground Z = ((cy - y) sp + f cp) / Dn */
+  double xa = 1.0, xc = -cx;                      /* X numerator: xa x + xc */
+  double zb = -sp, zc = cy * sp + f * cp;         /* Z numerator: zb y + zc */
+  m->a = ca * xa;  m->b = -sa * zb; m->c = ca * xc - sa * zc;
+  m->d = sa * xa;  m->e = ca * zb;  m->f = sa * xc + ca * zc;
+  m->g = 0.0;      m->h = cp;       m->i = f * sp - cy * cp;
+}
+
+/* The four screen sizes of the paper's tables. */
+static const int bench_sizes[4][2] = {{640, 480}, {1024, 768}, {1280, 720}, {1920, 1080}};
+
+static const char *const bench_method_names[ANISO_METHOD_COUNT] = {
+  "classic", "accelerated", "1 ellipse", "2 numerators", "3 num+denom", "separable"};
+static const char *const bench_method_short[ANISO_METHOD_COUNT] = {"classic", "accel", "m1", "m2", "m3", "sep"};
+
+/* ---- the paper's figures (double precision, Intel i5-4590) ----------------------- */
+
+/* Seconds per screen, by size (rows as bench_sizes) and method (-1: not in the paper). */
+static const double bench_paper_s[4][ANISO_METHOD_COUNT] = {
+  {0.0073, 0.0059, 0.0018, 0.0051, 0.0044, -1},
+  {0.0191, 0.0151, 0.0035, 0.0130, 0.0110, -1},
+  {0.0225, 0.0175, 0.0056, 0.0152, 0.0128, -1},
+  {0.0496, 0.0396, 0.0114, 0.0337, 0.0284, -1}};
+/* The gains the paper printed, percent, over classic and over accelerated (-1: none). */
+static const double bench_paper_gain_classic[4][ANISO_METHOD_COUNT] = {
+  {-1, -1, 75.6, 30.7, 40.43, -1}, {-1, -1, 81.73, 31.74, 42.2, -1},
+  {-1, -1, 75.0, 32.5, 43.13, -1}, {-1, -1, 77.11, 31.96, 42.7, -1}};
+static const double bench_paper_gain_accel[4][ANISO_METHOD_COUNT] = {
+  {-1, -1, -1, 13.97, 26.05, -1}, {-1, -1, -1, 13.49, 26.75, -1},
+  {-1, -1, -1, 13.5, 27.12, -1}, {-1, -1, -1, 14.87, 28.31, -1}};
+/* Extra memory in KB the paper printed (double). */
+static const double bench_paper_kb[4][ANISO_METHOD_COUNT] = {
+  {0, 0, 9600, 17.5, 2417.5, -1}, {0, 0, 24576, 28, 6172, -1},
+  {0, 0, 28800, 31.25, 7231.25, -1}, {0, 0, 64800, 46.88, 16246.88, -1}};
+
+/* ---- output ------------------------------------------------------------------- */
+
+/* Opens dir/name for writing, or exits with a message. */
+static inline FILE *bench_open(const char *dir, const char *name, const char *mode) {
+  char path[1024];
+  FILE *f;
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  f = fopen(path, mode);
+  if (!f) {
+    fprintf(stderr, "cannot open %s\n", path);
+    exit(1);
+  }
+  return f;
+}
+
+/* A fatal error in a bench: say what and stop. */
+static inline void bench_check(aniso_result r, const char *what) {
+  if (r != ANISO_OK) {
+    fprintf(stderr, "%s: %s\n", what, aniso_result_string(r));
+    exit(1);
+  }
+}
+
+#endif

@@ -1,0 +1,226 @@
+/* The whole filtering pipeline: frames of a receding textured ground plane (1024x1024
+   RGBA texture, horizon in frame) shaded span by span with every filter, on one and
+   two threads (alternate rows), at 1280x720 and 1920x1080; and, per coefficient
+   method, how much of a frame the ellipse coefficients take.
+
+   usage: bench_pipeline OUT_DIR [FRAMES]
+   prints the tables, writes OUT_DIR/pipeline.csv and OUT_DIR/pipeline_ewa_1280x720.ppm */
+#include "bench.h"
+#include <pthread.h>
+
+#define TEX 1024
+#define MAX_THREADS 2
+
+static const char *const filter_names[] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
+static const aniso_filter filters[] = {ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_TRILINEAR,
+                                       ANISO_FILTER_ANISOTROPIC, ANISO_FILTER_EWA};
+#define FILTER_COUNT 5
+
+/* A texture with detail at every scale: a checkerboard of 64-texel squares, each
+   holding a finer 8-texel checker and a thin grid line, in a few colours. */
+static void make_texture(aniso_texture *t) {
+  unsigned char *px = (unsigned char *)malloc((size_t)TEX * TEX * 4);
+  int x, y;
+  if (!px) exit(1);
+  for (y = 0; y < TEX; y++)
+    for (x = 0; x < TEX; x++) {
+      unsigned char *p = px + ((size_t)y * TEX + (size_t)x) * 4;
+      int coarse = ((x >> 6) + (y >> 6)) & 1, fine = ((x >> 3) + (y >> 3)) & 1, line = (x & 63) == 0 || (y & 63) == 0;
+      p[0] = (unsigned char)(line ? 20 : coarse ? 200 + 40 * fine : 60 + 30 * fine);
+      p[1] = (unsigned char)(line ? 20 : coarse ? 150 + 40 * fine : 90 + 30 * fine);
+      p[2] = (unsigned char)(line ? 20 : coarse ? 90 + 20 * fine : 160 + 40 * fine);
+      p[3] = 255;
+    }
+  bench_check(aniso_texture_init_rgba8(t, px, TEX, TEX, 0, 1), "aniso_texture_init_rgba8");
+  free(px);
+}
+
+/* One thread's share of a frame: rows first, first + step, ... */
+typedef struct job {
+  const aniso_cache *cache;
+  const aniso_texture *tex;
+  const aniso_sampler *sampler;
+  float *frame;
+  int w, h, first, step;
+} job;
+
+static void *shade_rows(void *arg) {
+  const job *j = (const job *)arg;
+  int y;
+  for (y = j->first; y < j->h; y += j->step)
+    aniso_shade_span(j->cache, j->tex, j->sampler, y, 0, j->w, j->frame + (size_t)y * (size_t)j->w * 4);
+  return NULL;
+}
+
+/* Shades one frame on `threads` threads, rows split between them; returns ms. */
+static double render(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, float *frame, int w, int h,
+                     int threads) {
+  pthread_t tid[MAX_THREADS];
+  job jobs[MAX_THREADS];
+  double t0 = bench_now_ms();
+  int k;
+  for (k = 0; k < threads; k++) {
+    jobs[k].cache = c;
+    jobs[k].tex = t;
+    jobs[k].sampler = s;
+    jobs[k].frame = frame;
+    jobs[k].w = w;
+    jobs[k].h = h;
+    jobs[k].first = k;
+    jobs[k].step = threads;
+  }
+  for (k = 1; k < threads; k++)
+    if (pthread_create(&tid[k], NULL, shade_rows, &jobs[k]) != 0) exit(1);
+  shade_rows(&jobs[0]);
+  for (k = 1; k < threads; k++) pthread_join(tid[k], NULL);
+  return bench_now_ms() - t0;
+}
+
+static volatile float sink; /* where checksums go, so no pass is optimized away */
+
+/* The coefficients alone, as the span shader would get them: ms per frame. */
+static double coefficients_only(const aniso_cache *c, int w, int h) {
+  aniso_ellipse buf[64];
+  double t0 = bench_now_ms();
+  float acc = 0;
+  int x, y, n;
+  for (y = 0; y < h; y++)
+    for (x = 0; x < w; x += n) {
+      n = w - x < 64 ? w - x : 64;
+      aniso_cache_ellipse_span(c, y, x, n, buf);
+      acc += buf[(x + y) & (n - 1)].A;
+    }
+  sink += acc;
+  return bench_now_ms() - t0;
+}
+
+/* Median ms of `frames` frames after one warm-up frame. */
+static bench_stats time_frames(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, float *frame,
+                               int w, int h, int threads, int frames) {
+  double ms[64];
+  int k;
+  if (frames > 64) frames = 64;
+  render(c, t, s, frame, w, h, threads);
+  for (k = 0; k < frames; k++) ms[k] = render(c, t, s, frame, w, h, threads);
+  return bench_summarize(ms, frames);
+}
+
+/* The frame as a binary PPM, sRGB-encoded, so one can see what was timed. */
+static void write_ppm(const char *dir, const char *name, const float *frame, int w, int h) {
+  FILE *f = bench_open(dir, name, "wb");
+  size_t k;
+  fprintf(f, "P6\n%d %d\n255\n", w, h);
+  for (k = 0; k < (size_t)w * (size_t)h * 4; k++) {
+    double v = frame[k] < 0 ? 0 : frame[k] > 1 ? 1 : frame[k];
+    if (k % 4 == 3) continue;
+    v = v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1 / 2.4) - 0.055;
+    fputc((int)(v * 255.0 + 0.5), f);
+  }
+  fclose(f);
+}
+
+/* The scene of one screen size: its map, a frame buffer, how many pixels see ground. */
+typedef struct scene { int w, h; aniso_map map; float *frame; size_t shaded; } scene;
+
+static void scene_init(scene *sc, int w, int h) {
+  double horizon = 0.3 * h;
+  sc->w = w;
+  sc->h = h;
+  sc->shaded = (size_t)w * (size_t)(h - (int)ceil(horizon));
+  sc->frame = (float *)calloc((size_t)w * (size_t)h * 4, sizeof(float));
+  if (!sc->frame) exit(1);
+  bench_ground_map(&sc->map, w, h, horizon, 2.0, 0.5);
+}
+
+static FILE *csv;
+
+static void csv_row(const scene *sc, int filter, int threads, aniso_method m, bench_stats t, double coeff_ms) {
+  fprintf(csv, "%d,%d,%s,%d,%d,float,%d,%.3f,%.3f,%.3f,%.2f,%.3f,%.4f\n", sc->w, sc->h, filter_names[filter], threads,
+          (int)m, t.runs, t.median, t.p25, t.p75, t.median * 1e6 / (double)sc->shaded, coeff_ms, coeff_ms / t.median);
+}
+
+/* Every filter on one and two threads, with one cache method. */
+static void filters_table(const char *dir, scene *sc, const aniso_texture *tex, aniso_method method, int frames) {
+  aniso_sampler sampler;
+  aniso_cache cache;
+  double coeff;
+  int f;
+  aniso_sampler_default(&sampler);
+  sampler.max_anisotropy = 8;
+  bench_check(aniso_cache_init(&cache, method, ANISO_FLOAT, &sc->map, sc->w, sc->h), "aniso_cache_init");
+  coefficients_only(&cache, sc->w, sc->h);
+  coeff = coefficients_only(&cache, sc->w, sc->h);
+  for (f = 0; f < FILTER_COUNT; f++) {
+    bench_stats t1, t2;
+    sampler.filter = filters[f];
+    t1 = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 1, frames);
+    if (filters[f] == ANISO_FILTER_EWA && sc->w == 1280) write_ppm(dir, "pipeline_ewa_1280x720.ppm", sc->frame, sc->w, sc->h);
+    t2 = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 2, frames);
+    printf("%4dx%-5d %-12s %9.2f %15s %9.1f %9.2f %15s %9.1f %8.2fx %7.1f%%\n", sc->w, sc->h, filter_names[f],
+           t1.median, "", t1.median * 1e6 / (double)sc->shaded, t2.median, "", t2.median * 1e6 / (double)sc->shaded,
+           t1.median / t2.median, 100.0 * coeff / t1.median);
+    csv_row(sc, f, 1, method, t1, coeff);
+    csv_row(sc, f, 2, method, t2, coeff);
+  }
+  aniso_cache_free(&cache);
+}
+
+/* Per coefficient method, single thread: the frame with trilinear and EWA, and the
+   share of it the coefficients alone take. */
+static void methods_table(scene *sc, const aniso_texture *tex, int frames) {
+  static const int which[] = {2, 4}; /* trilinear, ewa */
+  aniso_sampler sampler;
+  int m, k;
+  aniso_sampler_default(&sampler);
+  sampler.max_anisotropy = 8;
+  printf("\nPer coefficient method, %dx%d, one thread: coefficients alone (64-pixel spans) and their share of the frame\n",
+         sc->w, sc->h);
+  printf("%-13s %14s %14s %8s %14s %8s\n", "method", "coeffs ms", "trilinear ms", "share", "ewa ms", "share");
+  for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+    aniso_cache cache;
+    double coeff;
+    bench_stats t[2];
+    bench_check(aniso_cache_init(&cache, (aniso_method)m, ANISO_FLOAT, &sc->map, sc->w, sc->h), "aniso_cache_init");
+    coefficients_only(&cache, sc->w, sc->h);
+    coeff = coefficients_only(&cache, sc->w, sc->h);
+    for (k = 0; k < 2; k++) {
+      sampler.filter = filters[which[k]];
+      t[k] = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 1, frames);
+      csv_row(sc, which[k], 1, (aniso_method)m, t[k], coeff);
+    }
+    printf("%-13s %14.3f %14.2f %7.1f%% %14.2f %7.1f%%\n", bench_method_names[m], coeff, t[0].median,
+           100.0 * coeff / t[0].median, t[1].median, 100.0 * coeff / t[1].median);
+    aniso_cache_free(&cache);
+  }
+}
+
+int main(int argc, char **argv) {
+  const char *dir = argc > 1 ? argv[1] : ".";
+  int frames = argc > 2 ? atoi(argv[2]) : 5;
+  const aniso_method method = ANISO_CACHE_SEPARABLE; /* for the filters table */
+  aniso_texture tex;
+  scene sc[2];
+  double t0 = bench_now_ms();
+  make_texture(&tex);
+  scene_init(&sc[0], 1280, 720);
+  scene_init(&sc[1], 1920, 1080);
+  csv = bench_open(dir, "pipeline.csv", "w");
+  fprintf(csv, "width,height,filter,threads,method,precision,frames,median_ms,p25_ms,p75_ms,ns_per_pixel,"
+               "coeff_ms,coeff_share\n");
+  printf("\n==== the whole pipeline: ground plane, horizon at 30%% of the height, %dx%d RGBA8 sRGB texture, "
+         "max anisotropy 8 ====\n", TEX, TEX);
+  printf("(cache: %s, float; median of %d frames after one warm-up; ns per pixel of those below the horizon;\n"
+         " coeffs: share of the one-thread frame spent on the ellipse coefficients alone)\n",
+         bench_method_names[method], frames);
+  printf("%-10s %-12s %9s %15s %9s %9s %15s %9s %9s %8s\n", "screen", "filter", "1 thr ms", "", "ns/px", "2 thr ms",
+         "", "ns/px", "speed-up", "coeffs");
+  filters_table(dir, &sc[0], &tex, method, frames);
+  filters_table(dir, &sc[1], &tex, method, frames);
+  methods_table(&sc[0], &tex, frames);
+  fclose(csv);
+  free(sc[0].frame);
+  free(sc[1].frame);
+  aniso_texture_free(&tex);
+  printf("(pipeline took %.1f s)\n", (bench_now_ms() - t0) / 1e3);
+  return 0;
+}

@@ -1,0 +1,379 @@
+/* Reads what the bench programs wrote, compares the builds, says which targets are
+   met, and draws the charts as SVG (no dependencies).
+
+   usage: bench_report OUT_DIR BUILD...      (the builds as named to bench_coeffs)
+   reads OUT_DIR/coeffs-BUILD.csv and, if present, OUT_DIR/pipeline.csv;
+   writes OUT_DIR/fig3_memory.svg, coeffs_time_at_once.svg, coeffs_time_written.svg,
+   pipeline_frame.svg and targets.txt */
+#include "bench.h"
+#include <stdarg.h>
+
+/* ---- CSV ------------------------------------------------------------------------ */
+
+#define MAX_COLS 32
+typedef struct table { int ncols, nrows; char *names[MAX_COLS]; char **cells; } table;
+
+/* Splits line in place at commas into at most MAX_COLS fields; returns how many. */
+static int split(char *line, char **fields) {
+  int n = 0;
+  line[strcspn(line, "\r\n")] = 0;
+  while (n < MAX_COLS) {
+    fields[n++] = line;
+    line = strchr(line, ',');
+    if (!line) break;
+    *line++ = 0;
+  }
+  return n;
+}
+
+static char *copy(const char *s) {
+  char *c = (char *)malloc(strlen(s) + 1);
+  if (!c) exit(1);
+  return strcpy(c, s);
+}
+
+/* Loads a CSV with a header line; 0 if the file is missing. */
+static int table_load(table *t, const char *dir, const char *name) {
+  char path[1024], line[2048], *f[MAX_COLS];
+  FILE *in;
+  int k, n, cap = 256;
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  in = fopen(path, "r");
+  memset(t, 0, sizeof *t);
+  if (!in) return 0;
+  if (fgets(line, sizeof line, in)) {
+    t->ncols = split(line, f);
+    for (k = 0; k < t->ncols; k++) t->names[k] = copy(f[k]);
+  }
+  t->cells = (char **)malloc(sizeof(char *) * (size_t)(cap * t->ncols));
+  while (t->cells && fgets(line, sizeof line, in)) {
+    if ((n = split(line, f)) != t->ncols) continue;
+    if (t->nrows == cap) {
+      cap *= 2;
+      t->cells = (char **)realloc(t->cells, sizeof(char *) * (size_t)(cap * t->ncols));
+      if (!t->cells) exit(1);
+    }
+    for (k = 0; k < n; k++) t->cells[t->nrows * t->ncols + k] = copy(f[k]);
+    t->nrows++;
+  }
+  fclose(in);
+  return 1;
+}
+
+static const char *table_get(const table *t, int row, const char *col) {
+  int k;
+  for (k = 0; k < t->ncols; k++)
+    if (strcmp(t->names[k], col) == 0) return t->cells[row * t->ncols + k];
+  fprintf(stderr, "no column %s\n", col);
+  exit(1);
+}
+
+/* The first row whose columns equal the given values: pairs of column name and
+   value, then NULL. -1 if none. */
+static int table_find(const table *t, ...) {
+  int row;
+  for (row = 0; row < t->nrows; row++) {
+    va_list ap;
+    const char *col;
+    int ok = 1;
+    va_start(ap, t);
+    while (ok && (col = va_arg(ap, const char *)) != NULL) ok = strcmp(table_get(t, row, col), va_arg(ap, const char *)) == 0;
+    va_end(ap);
+    if (ok) return row;
+  }
+  return -1;
+}
+
+/* A number from a row found by table_find; NAN when the row is missing. */
+static double table_num(const table *t, int row, const char *col) {
+  return row < 0 ? (double)NAN : atof(table_get(t, row, col));
+}
+
+/* ---- SVG charts ------------------------------------------------------------------- */
+
+static const char *const colors[] = {"#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#76b7b2", "#b07aa1", "#9c755f"};
+#define SVG_W 800
+#define SVG_H 420
+#define PLOT_L 80.0
+#define PLOT_R 600.0
+#define PLOT_T 50.0
+#define PLOT_B 360.0
+
+static FILE *svg_begin(const char *dir, const char *name, const char *title) {
+  FILE *f = bench_open(dir, name, "w");
+  fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" font-family=\"sans-serif\" "
+             "font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n", SVG_W, SVG_H);
+  fprintf(f, "<text x=\"%d\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">%s</text>\n", SVG_W / 2, title);
+  return f;
+}
+
+static void svg_legend(FILE *f, int n, const char *const *names) {
+  int k;
+  for (k = 0; k < n; k++) {
+    double y = PLOT_T + 18.0 * k;
+    fprintf(f, "<rect x=\"615\" y=\"%.0f\" width=\"12\" height=\"12\" fill=\"%s\"/>\n", y, colors[k % 7]);
+    fprintf(f, "<text x=\"633\" y=\"%.0f\">%s</text>\n", y + 10, names[k]);
+  }
+}
+
+/* The y axis: linear from 0 to a round top above ymax, or log10 over whole decades
+   spanning [ymin, ymax]. Returns the scale's top (linear) or top decade (log). */
+typedef struct axis { int log; double lo, hi; } axis;
+
+static double axis_y(const axis *a, double v) {
+  double t = a->log ? (log10(v) - a->lo) / (a->hi - a->lo) : (v - a->lo) / (a->hi - a->lo);
+  return PLOT_B - t * (PLOT_B - PLOT_T);
+}
+
+static axis svg_axis(FILE *f, int log_scale, double ymin, double ymax, const char *ylabel) {
+  axis a;
+  double v, step;
+  a.log = log_scale;
+  if (log_scale) {
+    a.lo = floor(log10(ymin));
+    a.hi = ceil(log10(ymax));
+    if (a.hi <= a.lo) a.hi = a.lo + 1;
+    for (v = a.lo; v <= a.hi + 1e-9; v += 1) {
+      double y = axis_y(&a, pow(10.0, v));
+      fprintf(f, "<line x1=\"%.0f\" x2=\"%.0f\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>\n", PLOT_L, PLOT_R, y, y);
+      fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">%g</text>\n", PLOT_L - 6, y + 4, pow(10.0, v));
+    }
+  } else {
+    step = pow(10.0, floor(log10(ymax / 5.0)));
+    if (ymax / step > 25) step *= 5;
+    else if (ymax / step > 10) step *= 2;
+    a.lo = 0;
+    a.hi = ceil(ymax / step) * step;
+    for (v = 0; v <= a.hi + 1e-9 * step; v += step) {
+      double y = axis_y(&a, v);
+      fprintf(f, "<line x1=\"%.0f\" x2=\"%.0f\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>\n", PLOT_L, PLOT_R, y, y);
+      fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">%g</text>\n", PLOT_L - 6, y + 4, v);
+    }
+  }
+  fprintf(f, "<line x1=\"%.0f\" x2=\"%.0f\" y1=\"%.0f\" y2=\"%.0f\" stroke=\"black\"/>\n", PLOT_L, PLOT_R, PLOT_B, PLOT_B);
+  fprintf(f, "<text transform=\"translate(18,%.0f) rotate(-90)\" text-anchor=\"middle\">%s</text>\n",
+          (PLOT_T + PLOT_B) / 2, ylabel);
+  return a;
+}
+
+/* Grouped bars: values[g * nseries + s]; NAN draws nothing. A dashed line at
+   `mark` (if > 0) labelled mark_label. */
+static void svg_bars(const char *dir, const char *name, const char *title, const char *ylabel, int ngroups,
+                     const char *const *groups, int nseries, const char *const *series, const double *values,
+                     double mark, const char *mark_label) {
+  FILE *f = svg_begin(dir, name, title);
+  double ymax = mark, gw = (PLOT_R - PLOT_L) / ngroups, bw = gw * 0.8 / nseries;
+  int g, s;
+  axis a;
+  for (g = 0; g < ngroups * nseries; g++)
+    if (values[g] > ymax) ymax = values[g];
+  a = svg_axis(f, 0, 0, ymax > 0 ? ymax : 1, ylabel);
+  for (g = 0; g < ngroups; g++) {
+    double x = PLOT_L + gw * g + gw * 0.1;
+    for (s = 0; s < nseries; s++) {
+      double v = values[g * nseries + s];
+      if (v != v) continue;
+      fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"%s\"><title>%s %s: %.3g</title></rect>\n",
+              x + bw * s, axis_y(&a, v), bw - 1, PLOT_B - axis_y(&a, v), colors[s % 7], groups[g], series[s], v);
+    }
+    fprintf(f, "<text x=\"%.1f\" y=\"%.0f\" text-anchor=\"middle\">%s</text>\n", PLOT_L + gw * (g + 0.5), PLOT_B + 18,
+            groups[g]);
+  }
+  if (mark > 0) {
+    fprintf(f, "<line x1=\"%.0f\" x2=\"%.0f\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"black\" stroke-dasharray=\"6,4\"/>\n",
+            PLOT_L, PLOT_R, axis_y(&a, mark), axis_y(&a, mark));
+    fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">%s</text>\n", PLOT_R, axis_y(&a, mark) - 4, mark_label);
+  }
+  svg_legend(f, nseries, series);
+  fprintf(f, "</svg>\n");
+  fclose(f);
+}
+
+/* The paper's Figure 3: extra memory against screen size, one line per method,
+   log scale so the perimeter-sized caches show beside the area-sized ones. */
+static void fig3_memory(const char *dir) {
+  static const char *const names[] = {"method 1 (ellipse)", "method 2 (numerators)", "method 3 (num+denom)",
+                                      "separable (ours)"};
+  static const aniso_method methods[] = {ANISO_CACHE_ELLIPSE, ANISO_CACHE_NUMERATORS,
+                                         ANISO_CACHE_NUMERATORS_DENOMINATORS, ANISO_CACHE_SEPARABLE};
+  FILE *f = svg_begin(dir, "fig3_memory.svg", "Extra memory against screen size, double precision (paper's Figure 3)");
+  double step = (PLOT_R - PLOT_L) / 4;
+  int m, s;
+  axis a = svg_axis(f, 1, 10, 1e5, "extra memory, KB (log scale)");
+  for (s = 0; s < 4; s++)
+    fprintf(f, "<text x=\"%.1f\" y=\"%.0f\" text-anchor=\"middle\">%dx%d</text>\n", PLOT_L + step * (s + 0.5),
+            PLOT_B + 18, bench_sizes[s][0], bench_sizes[s][1]);
+  for (m = 0; m < 4; m++) {
+    fprintf(f, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"2\" points=\"", colors[m]);
+    for (s = 0; s < 4; s++)
+      fprintf(f, "%.1f,%.1f ", PLOT_L + step * (s + 0.5),
+              axis_y(&a, (double)aniso_cache_bytes(methods[m], ANISO_DOUBLE, bench_sizes[s][0], bench_sizes[s][1]) / 1024.0));
+    fprintf(f, "\"/>\n");
+    for (s = 0; s < 4; s++) {
+      double kb = (double)aniso_cache_bytes(methods[m], ANISO_DOUBLE, bench_sizes[s][0], bench_sizes[s][1]) / 1024.0;
+      fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"%s\"><title>%s %dx%d: %.2f KB</title></circle>\n",
+              PLOT_L + step * (s + 0.5), axis_y(&a, kb), colors[m], names[m], bench_sizes[s][0], bench_sizes[s][1], kb);
+    }
+  }
+  svg_legend(f, 4, names);
+  fprintf(f, "</svg>\n");
+  fclose(f);
+}
+
+/* ---- targets -------------------------------------------------------------------- */
+
+static FILE *targets_out;
+static int targets_met, targets_missed;
+
+/* Prints (and writes to targets.txt) one target's verdict. */
+static void target(int met, const char *fmt, ...) {
+  char line[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(line, sizeof line, fmt, ap);
+  va_end(ap);
+  printf("  %-7s %s\n", met ? "MET" : "MISSED", line);
+  if (targets_out) fprintf(targets_out, "%s %s\n", met ? "MET" : "MISSED", line);
+  if (met) targets_met++;
+  else targets_missed++;
+}
+
+/* ---- main ----------------------------------------------------------------------- */
+
+#define MAX_BUILDS 4
+static const char *const filter_names[] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
+
+int main(int argc, char **argv) {
+  const char *dir = argc > 1 ? argv[1] : ".";
+  const char *const *builds = (const char *const *)(argv + 2);
+  int nb = argc - 2 > MAX_BUILDS ? MAX_BUILDS : argc - 2, b, m, p, c, s;
+  table coeffs[MAX_BUILDS], pipe;
+  static const char *const consumers[] = {"at_once", "written"};
+  char name[256];
+  if (nb < 1) {
+    fprintf(stderr, "usage: bench_report OUT_DIR BUILD...\n");
+    return 2;
+  }
+  for (b = 0; b < nb; b++) {
+    snprintf(name, sizeof name, "coeffs-%s.csv", builds[b]);
+    if (!table_load(&coeffs[b], dir, name)) {
+      fprintf(stderr, "missing %s/%s\n", dir, name);
+      return 1;
+    }
+  }
+  targets_out = bench_open(dir, "targets.txt", "w");
+
+  /* The builds side by side: 1920x1080, every method, both consumers and precisions. */
+  printf("\n==== the builds compared: ms per 1920x1080 screen (median), and as a multiple of the memory limit ====\n");
+  for (p = 0; p < 2; p++)
+    for (c = 0; c < 2; c++) {
+      const char *prec = p ? "double" : "float";
+      printf("\n%s, %s %-13s", prec, consumers[c], "");
+      for (b = 0; b < nb; b++) printf(" %22s", builds[b]);
+      printf("\n");
+      for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+        char ms[16];
+        snprintf(ms, sizeof ms, "%d", m);
+        printf("  %-26s", bench_method_names[m]);
+        for (b = 0; b < nb; b++) {
+          int row = table_find(&coeffs[b], "precision", prec, "width", "1920", "method", ms, "consumer", consumers[c],
+                               (const char *)NULL);
+          printf("   %8.3f ms (%5.2fx)", table_num(&coeffs[b], row, "median_ms"),
+                 table_num(&coeffs[b], row, "median_ms") / table_num(&coeffs[b], row, "limit_ms"));
+        }
+        printf("\n");
+      }
+      printf("  %-26s", c == 0 ? "limit: read of the output" : "limit: memset of the output");
+      for (b = 0; b < nb; b++) {
+        int row = table_find(&coeffs[b], "precision", prec, "width", "1920", "consumer", consumers[c], (const char *)NULL);
+        printf("   %8.3f ms         ", table_num(&coeffs[b], row, "limit_ms"));
+      }
+      printf("\n");
+    }
+
+  /* Charts of the coefficient times: float, 1920x1080, every method and build. */
+  for (c = 0; c < 2; c++) {
+    double v[ANISO_METHOD_COUNT * MAX_BUILDS], limit = 0;
+    char title[160];
+    for (m = 0; m < ANISO_METHOD_COUNT; m++)
+      for (b = 0; b < nb; b++) {
+        char ms[16];
+        int row;
+        snprintf(ms, sizeof ms, "%d", m);
+        row = table_find(&coeffs[b], "precision", "float", "width", "1920", "method", ms, "consumer", consumers[c],
+                         (const char *)NULL);
+        v[m * nb + b] = table_num(&coeffs[b], row, "median_ms");
+        if (b == nb - 1) limit = table_num(&coeffs[b], row, "limit_ms");
+      }
+    snprintf(title, sizeof title, "Ellipse coefficients of a 1920x1080 screen, float, %s",
+             c == 0 ? "used at once (64-pixel chunks)" : "written to a frame-sized array");
+    snprintf(name, sizeof name, "coeffs_time_%s.svg", consumers[c]);
+    svg_bars(dir, name, title, "ms per screen (median)", ANISO_METHOD_COUNT, bench_method_short, nb, builds, v, limit,
+             c == 0 ? "read of the same bytes (last build)" : "memset of the same bytes (last build)");
+  }
+  fig3_memory(dir);
+
+  /* The targets, from the last build named (the native one). */
+  printf("\n==== targets (build \"%s\", single thread unless said) ====\n", builds[nb - 1]);
+  for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+    char ms[16];
+    int row;
+    double t;
+    snprintf(ms, sizeof ms, "%d", m);
+    row = table_find(&coeffs[nb - 1], "precision", "float", "width", "1920", "method", ms, "consumer", "at_once",
+                     (const char *)NULL);
+    t = table_num(&coeffs[nb - 1], row, "median_ms");
+    if (m == ANISO_CACHE_ELLIPSE)
+      printf("  (info)  float 1920x1080 used at once, %-12s %.3f ms (reads its stored ellipses; computes nothing live)\n",
+             bench_method_names[m], t);
+    else
+      target(t <= 1.0, "float 1920x1080 coefficients used at once, %-12s <= 1.0 ms: %.3f ms", bench_method_names[m], t);
+  }
+  for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+    char ms[16];
+    int row;
+    double t, limit;
+    snprintf(ms, sizeof ms, "%d", m);
+    row = table_find(&coeffs[nb - 1], "precision", "float", "width", "1920", "method", ms, "consumer", "written",
+                     (const char *)NULL);
+    t = table_num(&coeffs[nb - 1], row, "median_ms");
+    limit = table_num(&coeffs[nb - 1], row, "limit_ms");
+    target(t <= 1.5 * limit, "float 1920x1080 written to a frame array, %-12s <= 1.5 x memset (%.3f ms): %.3f ms = %.2fx",
+           bench_method_names[m], limit, t, t / limit);
+  }
+
+  /* The pipeline, if it ran. */
+  if (table_load(&pipe, dir, "pipeline.csv") && pipe.nrows > 0) {
+    static const double budget_ms[] = {-1, -1, 10.0, 25.0, 50.0};
+    double v[5 * 4];
+    static const char *const series[] = {"1280x720, 1 thread", "1280x720, 2 threads", "1920x1080, 1 thread",
+                                         "1920x1080, 2 threads"};
+    const char *method = table_get(&pipe, 0, "method"), *prec = table_get(&pipe, 0, "precision");
+    for (c = 0; c < 5; c++) {
+      int r1 = table_find(&pipe, "width", "1280", "filter", filter_names[c], "threads", "1", "method", method,
+                          "precision", prec, (const char *)NULL);
+      int r2 = table_find(&pipe, "width", "1280", "filter", filter_names[c], "threads", "2", "method", method,
+                          "precision", prec, (const char *)NULL);
+      double t1 = table_num(&pipe, r1, "median_ms"), t2 = table_num(&pipe, r2, "median_ms");
+      if (budget_ms[c] > 0)
+        target(t1 <= budget_ms[c], "pipeline 1280x720 %-11s <= %.0f ms per frame: %.1f ms", filter_names[c],
+               budget_ms[c], t1);
+      if (c >= 2) target(t1 / t2 >= 1.8, "pipeline 1280x720 %-11s two threads >= 1.8x one: %.2fx (%.1f -> %.1f ms)",
+                         filter_names[c], t1 / t2, t1, t2);
+      for (s = 0; s < 4; s++) {
+        int row = table_find(&pipe, "width", s < 2 ? "1280" : "1920", "filter", filter_names[c], "threads",
+                             s % 2 ? "2" : "1", "method", method, "precision", prec, (const char *)NULL);
+        v[c * 4 + s] = table_num(&pipe, row, "median_ms");
+      }
+    }
+    svg_bars(dir, "pipeline_frame.svg", "Frame time per filter: receding ground plane, 1024x1024 RGBA texture",
+             "ms per frame (median)", 5, filter_names, 4, series, v, 0, "");
+  } else {
+    printf("  (pipeline.csv missing: the pipeline bench did not run, its targets are not judged)\n");
+  }
+  printf("\n%d targets met, %d missed (written to %s/targets.txt)\n", targets_met, targets_missed, dir);
+  printf("charts: %s/fig3_memory.svg coeffs_time_at_once.svg coeffs_time_written.svg%s\n", dir,
+         pipe.nrows > 0 ? " pipeline_frame.svg" : "");
+  fclose(targets_out);
+  return 0;
+}
