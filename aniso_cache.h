@@ -122,7 +122,9 @@
 #endif
 
 #ifndef ANISODEF
-#ifdef ANISO_CACHE_STATIC
+#if defined(ANISO_CACHE_STATIC) && (defined(__GNUC__) || defined(__clang__))
+#define ANISODEF static __attribute__((unused)) /* no warning for what a file does not call */
+#elif defined(ANISO_CACHE_STATIC)
 #define ANISODEF static
 #elif defined(__cplusplus)
 #define ANISODEF extern "C"
@@ -288,6 +290,7 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
 #include <float.h>
 #include <limits.h>
 #include <string.h>
+#include <stdint.h>
 
 /* Private helpers are static; in ANISO_CACHE_STATIC builds some may go unused. */
 #if defined(__GNUC__) || defined(__clang__)
@@ -297,6 +300,568 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
 #endif
 
 /* ==== CORE IMPLEMENTATION ==== */
+
+/* ---- results ---------------------------------------------------------------- */
+
+ANISODEF const char *aniso_result_string(aniso_result r) {
+  switch (r) {
+    case ANISO_OK: return "ok";
+    case ANISO_ERROR_NULL_POINTER: return "a required pointer is NULL";
+    case ANISO_ERROR_BAD_SIZE: return "size out of range (w, h in 1..ANISO_MAX_DIMENSION, rectangle within int)";
+    case ANISO_ERROR_NOT_FINITE: return "a map coefficient is not finite";
+    case ANISO_ERROR_SINGULAR_MAP: return "the map is singular (determinant zero or not finite)";
+    case ANISO_ERROR_DEGENERATE_QUAD: return "degenerate quad (equal or collinear points, or non-finite coordinates)";
+    case ANISO_ERROR_OUT_OF_MEMORY: return "out of memory";
+    case ANISO_ERROR_BAD_ENUM: return "an enum argument is out of range";
+    case ANISO_ERROR_NOT_INITIALIZED: return "the cache is not initialized (never built, or freed)";
+    case ANISO_ERROR_BAD_STRIDE: return "bad stride (smaller than a row, or overflowing)";
+  }
+  return "unknown aniso_result";
+}
+
+/* ---- the projective map ------------------------------------------------------- */
+
+ANISO__PRIVATE int aniso__map_is_finite(const aniso_map *m) {
+  const double *k = &m->a;
+  int n;
+  for (n = 0; n < 9; n++)
+    if (!isfinite(k[n])) return 0;
+  return 1;
+}
+
+ANISO__PRIVATE double aniso__map_det(const aniso_map *m) {
+  return m->a * (m->e * m->i - m->f * m->h) - m->b * (m->d * m->i - m->f * m->g) + m->c * (m->d * m->h - m->e * m->g);
+}
+
+/* The contract's checks on a map: finite coefficients first, then a determinant
+   that is neither zero nor infinite. */
+ANISO__PRIVATE aniso_result aniso__map_check(const aniso_map *m) {
+  double det;
+  if (!aniso__map_is_finite(m)) return ANISO_ERROR_NOT_FINITE;
+  det = aniso__map_det(m);
+  if (det == 0.0 || !isfinite(det)) return ANISO_ERROR_SINGULAR_MAP;
+  return ANISO_OK;
+}
+
+/* Heckbert's square-to-quad map: the unit square's corners (0,0), (1,0), (1,1), (0,1)
+   go to the quad's points 0..3. Column-vector convention: [X Y W] = M [s t 1]. */
+ANISO__PRIVATE void aniso__square_to_quad(const double *p, double M[9]) {
+  double dx1 = p[2] - p[4], dx2 = p[6] - p[4], dx3 = p[0] - p[2] + p[4] - p[6];
+  double dy1 = p[3] - p[5], dy2 = p[7] - p[5], dy3 = p[1] - p[3] + p[5] - p[7];
+  double g = 0.0, h = 0.0;
+  if (dx3 != 0.0 || dy3 != 0.0) { /* projective; an affine quad (a parallelogram) has g = h = 0 */
+    double den = dx1 * dy2 - dx2 * dy1;
+    g = (dx3 * dy2 - dx2 * dy3) / den;
+    h = (dx1 * dy3 - dx3 * dy1) / den;
+  }
+  M[0] = p[2] - p[0] + g * p[2]; M[1] = p[6] - p[0] + h * p[6]; M[2] = p[0];
+  M[3] = p[3] - p[1] + g * p[3]; M[4] = p[7] - p[1] + h * p[7]; M[5] = p[1];
+  M[6] = g;                      M[7] = h;                      M[8] = 1.0;
+}
+
+/* Two equal points, three collinear ones (within rounding) or a non-finite coordinate. */
+ANISO__PRIVATE int aniso__quad_is_degenerate(const double *p) {
+  int k;
+  for (k = 0; k < 8; k++)
+    if (!isfinite(p[k])) return 1;
+  for (k = 0; k < 4; k++) {
+    const double *o = p + 2 * k, *q = p + 2 * ((k + 1) % 4), *r = p + 2 * ((k + 2) % 4);
+    double ux = q[0] - o[0], uy = q[1] - o[1], vx = r[0] - o[0], vy = r[1] - o[1];
+    double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
+    if (!(fabs(cross) > 64.0 * DBL_EPSILON * scale)) return 1;
+  }
+  return 0;
+}
+
+ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy[8], const double tex_uv[8]) {
+  double S[9], T[9], adj[9], M[9], cx = 0.0, cy = 0.0;
+  aniso_map m;
+  int r, k;
+  aniso_result res;
+  if (!map || !screen_xy || !tex_uv) return ANISO_ERROR_NULL_POINTER;
+  if (aniso__quad_is_degenerate(screen_xy) || aniso__quad_is_degenerate(tex_uv)) return ANISO_ERROR_DEGENERATE_QUAD;
+  aniso__square_to_quad(screen_xy, S);
+  aniso__square_to_quad(tex_uv, T);
+  /* screen -> square is S's inverse; its adjugate serves, the scale cancels out */
+  adj[0] = S[4] * S[8] - S[5] * S[7]; adj[1] = S[2] * S[7] - S[1] * S[8]; adj[2] = S[1] * S[5] - S[2] * S[4];
+  adj[3] = S[5] * S[6] - S[3] * S[8]; adj[4] = S[0] * S[8] - S[2] * S[6]; adj[5] = S[2] * S[3] - S[0] * S[5];
+  adj[6] = S[3] * S[7] - S[4] * S[6]; adj[7] = S[1] * S[6] - S[0] * S[7]; adj[8] = S[0] * S[4] - S[1] * S[3];
+  for (r = 0; r < 3; r++)
+    for (k = 0; k < 3; k++) M[3 * r + k] = T[3 * r] * adj[k] + T[3 * r + 1] * adj[3 + k] + T[3 * r + 2] * adj[6 + k];
+  m.a = M[0]; m.b = M[1]; m.c = M[2]; m.d = M[3]; m.e = M[4]; m.f = M[5]; m.g = M[6]; m.h = M[7]; m.i = M[8];
+  for (k = 0; k < 4; k++) { cx += 0.25 * screen_xy[2 * k]; cy += 0.25 * screen_xy[2 * k + 1]; }
+  if (m.g * cx + m.h * cy + m.i < 0.0) {
+    double *c = &m.a;
+    for (k = 0; k < 9; k++) c[k] = -c[k];
+  }
+  res = aniso__map_check(&m);
+  if (res != ANISO_OK) return res == ANISO_ERROR_NOT_FINITE ? ANISO_ERROR_DEGENERATE_QUAD : res;
+  *map = m;
+  return ANISO_OK;
+}
+
+ANISODEF int aniso_map_uv(const aniso_map *map, double x, double y, double *u, double *v) {
+  double dn, uu, vv;
+  if (!map || !u || !v) return 0;
+  dn = map->g * x + map->h * y + map->i;
+  if (!(dn > 0.0)) return 0; /* also rejects NaN */
+  uu = (map->a * x + map->b * y + map->c) / dn;
+  vv = (map->d * x + map->e * y + map->f) / dn;
+  if (!isfinite(uu) || !isfinite(vv)) return 0;
+  *u = uu;
+  *v = vv;
+  return 1;
+}
+
+ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv) {
+  if (!map) return;
+  map->a += du * map->g; map->b += du * map->h; map->c += du * map->i;
+  map->d += dv * map->g; map->e += dv * map->h; map->f += dv * map->i;
+}
+
+/* ---- derivative constants ------------------------------------------------------- */
+
+/* The map is homogeneous: scaling all nine coefficients changes nothing. Scale by a
+   power of two (exact) so that max(|g|, |h|, |i|) is in [0.5, 1): equal maps up to
+   such a scale, and scrolled maps (same g, h, i), give identical denominators. */
+ANISO__PRIVATE void aniso__terms_from_map(aniso__terms *k, const aniso_map *m) {
+  double big = fmax(fabs(m->g), fmax(fabs(m->h), fabs(m->i))), s;
+  double a, b, c, d, e, f, g, h, i;
+  int exponent = 0;
+  if (big > 0.0) frexp(big, &exponent);
+  s = ldexp(1.0, -exponent);
+  a = m->a * s; b = m->b * s; c = m->c * s; d = m->d * s; e = m->e * s; f = m->f * s;
+  g = m->g * s; h = m->h * s; i = m->i * s;
+  k->n1_0 = a * i - c * g; k->n1_y = a * h - b * g;
+  k->n2_0 = d * i - f * g; k->n2_y = d * h - e * g;
+  k->n3_0 = b * i - c * h; k->n3_x = b * g - a * h;
+  k->n4_0 = e * i - f * h; k->n4_x = e * g - d * h;
+  k->g = g; k->h = h; k->i = i;
+  k->a = a; k->b = b; k->c = c; k->d = d; k->e = e; k->f = f;
+  k->det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
+}
+
+ANISO__PRIVATE int aniso__terms_are_finite(const aniso__terms *k) {
+  const double *v = &k->n1_0;
+  size_t n;
+  for (n = 0; n < sizeof(*k) / sizeof(double); n++)
+    if (!isfinite(v[n])) return 0;
+  return k->det != 0.0;
+}
+
+/* Numerators agree over the rectangle when they agree at its first and last row
+   (or column): they are linear. Tolerance: far below float rounding, and below the
+   double accuracy bound, relative to the largest numerator in the rectangle. */
+#define ANISO__SAME_TERMS_TOLERANCE 1e-11
+
+ANISO__PRIVATE double aniso__max4(double p, double q, double r, double s) {
+  return fmax(fmax(fabs(p), fabs(q)), fmax(fabs(r), fabs(s)));
+}
+
+ANISO__PRIVATE double aniso__numerator_scale(const aniso__terms *k, double y0, double y1, double x0, double x1) {
+  return fmax(fmax(aniso__max4(k->n1_0 + k->n1_y * y0, k->n1_0 + k->n1_y * y1, k->n2_0 + k->n2_y * y0, k->n2_0 + k->n2_y * y1),
+                   aniso__max4(k->n3_0 + k->n3_x * x0, k->n3_0 + k->n3_x * x1, k->n4_0 + k->n4_x * x0, k->n4_0 + k->n4_x * x1)),
+              DBL_MIN);
+}
+
+/* Do two linear functions p0 + p1 t and q0 + q1 t agree at t = t0 and t = t1? */
+ANISO__PRIVATE int aniso__linear_same(double p0, double p1, double q0, double q1, double t0, double t1, double tol) {
+  return fabs((p0 + p1 * t0) - (q0 + q1 * t0)) <= tol && fabs((p0 + p1 * t1) - (q0 + q1 * t1)) <= tol;
+}
+
+/* ---- what each method keeps --------------------------------------------------------- */
+
+/* Row terms (h values each), column terms (w values each), values per pixel. The
+   memory formulas, the allocation and the layout all come from this one table. */
+static const unsigned char aniso__kept[ANISO_METHOD_COUNT][3] = {
+  {0, 0, 0}, /* ANISO_CLASSIC */
+  {0, 0, 0}, /* ANISO_ACCELERATED */
+  {0, 0, 4}, /* ANISO_CACHE_ELLIPSE: A, B, C, F */
+  {2, 2, 0}, /* ANISO_CACHE_NUMERATORS: n1, n2 per row; n3, n4 per column */
+  {2, 2, 1}, /* ANISO_CACHE_NUMERATORS_DENOMINATORS: the same and Dn per pixel */
+  {3, 3, 0}  /* ANISO_CACHE_SEPARABLE: n2^2, -2 n1 n2, n1^2 per row; n4^2, -2 n3 n4, n3^2 per column */
+};
+
+ANISO__PRIVATE int aniso__method_ok(aniso_method m) { return (int)m >= 0 && (int)m < ANISO_METHOD_COUNT; }
+ANISO__PRIVATE int aniso__precision_ok(aniso_precision p) { return p == ANISO_FLOAT || p == ANISO_DOUBLE; }
+ANISO__PRIVATE int aniso__size_ok(int w, int h) { return w >= 1 && h >= 1 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION; }
+
+ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h) {
+  size_t sw, sh, per_pixel, per_row, per_column, values, size;
+  if (!aniso__method_ok(method) || !aniso__precision_ok(precision) || !aniso__size_ok(w, h)) return 0;
+  sw = (size_t)w; sh = (size_t)h;
+  per_row = aniso__kept[method][0]; per_column = aniso__kept[method][1]; per_pixel = aniso__kept[method][2];
+  size = precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
+  if (per_pixel && sw > SIZE_MAX / sh / per_pixel) return 0;
+  values = per_pixel * sw * sh;
+  if (per_row * sh > SIZE_MAX - values) return 0;
+  values += per_row * sh;
+  if (per_column * sw > SIZE_MAX - values) return 0;
+  values += per_column * sw;
+  if (values > SIZE_MAX / size) return 0;
+  return values * size;
+}
+
+/* ---- per-pixel kernels, written once for float and once for double -------------------- */
+
+/* Converting a double beyond float's range to float is undefined in C: saturate to
+   infinity, which the validity test below then rejects. */
+ANISO__PRIVATE float aniso__to_float(double v) {
+  return v > (double)FLT_MAX ? HUGE_VALF : v < -(double)FLT_MAX ? -HUGE_VALF : (float)v;
+}
+ANISO__PRIVATE double aniso__to_double(double v) { return v; }
+
+/* The kernels for one precision T: every cached and uncached method, one row segment
+   of n pixels starting at column col of row row (both relative to the cache's
+   rectangle). Dn is evaluated in double (its terms cancel near the horizon), the
+   rest in T. Each kernel ends in store, which writes the invalid ellipse where the
+   footprint is not finite and positive. */
+#define ANISO__DEFINE_KERNELS(T, E, SUF, TMAX, TO_T)                                                    \
+  ANISO__PRIVATE void aniso__store_##SUF(E *o, T dn, T A, T B, T C, T F) {                              \
+    int ok = dn > 0 && F > 0 && A + C + F <= TMAX;                                                      \
+    o->A = ok ? A : (T)0; o->B = ok ? B : (T)0; o->C = ok ? C : (T)0; o->F = ok ? F : (T)0;             \
+  }                                                                                                     \
+  /* q = det / Dn^3, so that F = q^2 = (Ux Vy - Uy Vx)^2 without cancellation */                       \
+  ANISO__PRIVATE void aniso__from_derivatives_##SUF(E *o, T dn, T ux, T vx, T uy, T vy, T q) {          \
+    aniso__store_##SUF(o, dn, vx * vx + vy * vy, (T)-2 * (ux * vx + uy * vy), ux * ux + uy * uy, q * q);\
+  }                                                                                                     \
+  ANISO__PRIVATE void aniso__from_numerators_##SUF(E *o, T dn, T n1, T n2, T n3, T n4, T det) {         \
+    T t = (T)1 / dn, t2 = t * t;                                                                        \
+    aniso__from_derivatives_##SUF(o, dn, n1 * t2, n2 * t2, n3 * t2, n4 * t2, det * t2 * t);            \
+  }                                                                                                     \
+  static void aniso__span_classic_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {        \
+    const aniso__terms *k = &c->terms;                                                                  \
+    double xc = c->x0 + col + 0.5, yc = c->y0 + row + 0.5;                                              \
+    double nu0 = k->a * xc + k->b * yc + k->c, nv0 = k->d * xc + k->e * yc + k->f;                      \
+    double dn0 = k->g * xc + k->h * yc + k->i;                                                          \
+    T a = TO_T(k->a), b = TO_T(k->b), d = TO_T(k->d), e = TO_T(k->e), g = TO_T(k->g), h = TO_T(k->h);   \
+    T det = TO_T(k->det);                                                                               \
+    int j;                                                                                              \
+    for (j = 0; j < n; j++) { /* formula (1) and the quotient rule, per pixel */                        \
+      T dn = TO_T(dn0 + k->g * j), nu = TO_T(nu0 + k->a * j), nv = TO_T(nv0 + k->d * j);                \
+      T u = nu / dn, v = nv / dn;                                                                       \
+      aniso__from_derivatives_##SUF(out + j, dn, (a - g * u) / dn, (d - g * v) / dn, (b - h * u) / dn,  \
+                                    (e - h * v) / dn, det / (dn * dn * dn));                            \
+    }                                                                                                   \
+  }                                                                                                     \
+  static void aniso__span_accelerated_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {    \
+    const aniso__terms *k = &c->terms;                                                                  \
+    double xc = c->x0 + col + 0.5, yc = c->y0 + row + 0.5, dn0 = k->g * xc + k->h * yc + k->i;          \
+    T n1 = TO_T(k->n1_0 + k->n1_y * yc), n2 = TO_T(k->n2_0 + k->n2_y * yc);                             \
+    T n3_0 = TO_T(k->n3_0 + k->n3_x * xc), n4_0 = TO_T(k->n4_0 + k->n4_x * xc);                         \
+    T n3_x = TO_T(k->n3_x), n4_x = TO_T(k->n4_x), det = TO_T(k->det);                                   \
+    int j;                                                                                              \
+    for (j = 0; j < n; j++) /* row numerators once; column numerators one multiply-add */              \
+      aniso__from_numerators_##SUF(out + j, TO_T(dn0 + k->g * j), n1, n2, n3_0 + n3_x * (T)j,           \
+                                   n4_0 + n4_x * (T)j, det);                                            \
+  }                                                                                                     \
+  static void aniso__span_ellipse_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {        \
+    memcpy(out, (const T *)c->memory + 4 * ((size_t)row * (size_t)c->w + (size_t)col), (size_t)n * sizeof(E)); \
+  }                                                                                                     \
+  static void aniso__span_numerators_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {     \
+    const T *rows = (const T *)c->memory, *cols = rows + 2 * c->h;                                      \
+    const T *n3 = cols + col, *n4 = cols + c->w + col;                                                  \
+    const aniso__terms *k = &c->terms;                                                                  \
+    double dn0 = k->g * (c->x0 + col + 0.5) + k->h * (c->y0 + row + 0.5) + k->i;                        \
+    T n1 = rows[row], n2 = rows[c->h + row], det = TO_T(k->det);                                        \
+    int j;                                                                                              \
+    if (aniso__kept[c->method][2]) { /* method 3: Dn cached per pixel */                                \
+      const T *dn = cols + 2 * c->w + (size_t)row * (size_t)c->w + col;                                 \
+      for (j = 0; j < n; j++) aniso__from_numerators_##SUF(out + j, dn[j], n1, n2, n3[j], n4[j], det);  \
+    } else {                                                                                            \
+      for (j = 0; j < n; j++)                                                                           \
+        aniso__from_numerators_##SUF(out + j, TO_T(dn0 + k->g * j), n1, n2, n3[j], n4[j], det);         \
+    }                                                                                                   \
+  }                                                                                                     \
+  static void aniso__span_separable_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {      \
+    const T *rows = (const T *)c->memory, *cols = rows + 3 * c->h;                                      \
+    const T *cA = cols + col, *cB = cols + c->w + col, *cC = cols + 2 * c->w + col;                     \
+    const aniso__terms *k = &c->terms;                                                                  \
+    double dn0 = k->g * (c->x0 + col + 0.5) + k->h * (c->y0 + row + 0.5) + k->i;                        \
+    T rA = rows[row], rB = rows[c->h + row], rC = rows[2 * c->h + row], det = TO_T(k->det);             \
+    int j;                                                                                              \
+    for (j = 0; j < n; j++) { /* A Dn^4 = row term + column term; likewise B, C */                     \
+      T dn = TO_T(dn0 + k->g * j), t = (T)1 / dn, t2 = t * t, t4 = t2 * t2, q = det * t2 * t;           \
+      aniso__store_##SUF(out + j, dn, (rA + cA[j]) * t4, (rB + cB[j]) * t4, (rC + cC[j]) * t4, q * q);  \
+    }                                                                                                   \
+  }                                                                                                     \
+  static void aniso__span_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {                \
+    switch (c->method) {                                                                                \
+      case ANISO_CLASSIC: aniso__span_classic_##SUF(c, row, col, n, out); break;                        \
+      case ANISO_ACCELERATED: aniso__span_accelerated_##SUF(c, row, col, n, out); break;                \
+      case ANISO_CACHE_ELLIPSE: aniso__span_ellipse_##SUF(c, row, col, n, out); break;                  \
+      case ANISO_CACHE_NUMERATORS:                                                                      \
+      case ANISO_CACHE_NUMERATORS_DENOMINATORS: aniso__span_numerators_##SUF(c, row, col, n, out); break; \
+      case ANISO_CACHE_SEPARABLE: aniso__span_separable_##SUF(c, row, col, n, out); break;              \
+    }                                                                                                   \
+  }
+
+ANISO__DEFINE_KERNELS(float, aniso_ellipse, f, FLT_MAX, aniso__to_float)
+ANISO__DEFINE_KERNELS(double, aniso_ellipse_d, d, DBL_MAX, aniso__to_double)
+
+/* ---- building the cached terms (in double, stored in the cache's precision) ----------- */
+
+ANISO__PRIVATE void aniso__put(const aniso_cache *c, size_t index, double v) {
+  if (c->precision == ANISO_FLOAT) ((float *)c->memory)[index] = aniso__to_float(v);
+  else ((double *)c->memory)[index] = v;
+}
+
+ANISO__PRIVATE void aniso__build_rows(const aniso_cache *c, int from, int to) {
+  const aniso__terms *k = &c->terms;
+  size_t h = (size_t)c->h, r;
+  for (r = (size_t)from; r < (size_t)to; r++) {
+    double yc = c->y0 + (double)r + 0.5, n1 = k->n1_0 + k->n1_y * yc, n2 = k->n2_0 + k->n2_y * yc;
+    if (c->method == ANISO_CACHE_SEPARABLE) {
+      aniso__put(c, r, n2 * n2); aniso__put(c, h + r, -2.0 * n1 * n2); aniso__put(c, 2 * h + r, n1 * n1);
+    } else {
+      aniso__put(c, r, n1); aniso__put(c, h + r, n2);
+    }
+  }
+}
+
+ANISO__PRIVATE void aniso__build_columns(const aniso_cache *c, int from, int to) {
+  const aniso__terms *k = &c->terms;
+  size_t w = (size_t)c->w, at = (size_t)aniso__kept[c->method][0] * (size_t)c->h, x;
+  for (x = (size_t)from; x < (size_t)to; x++) {
+    double xc = c->x0 + (double)x + 0.5, n3 = k->n3_0 + k->n3_x * xc, n4 = k->n4_0 + k->n4_x * xc;
+    if (c->method == ANISO_CACHE_SEPARABLE) {
+      aniso__put(c, at + x, n4 * n4); aniso__put(c, at + w + x, -2.0 * n3 * n4); aniso__put(c, at + 2 * w + x, n3 * n3);
+    } else {
+      aniso__put(c, at + x, n3); aniso__put(c, at + w + x, n4);
+    }
+  }
+}
+
+/* Per-pixel values of rows [r0, r1) x columns [x0, x1): the ellipse (method 1, from
+   the double accelerated kernel) or Dn (method 3). */
+ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, int x0, int x1) {
+  const aniso__terms *k = &c->terms;
+  size_t w = (size_t)c->w, at = ((size_t)aniso__kept[c->method][0] * (size_t)c->h + (size_t)aniso__kept[c->method][1] * w);
+  int r, x, j;
+  for (r = r0; r < r1; r++) {
+    size_t base = at + (size_t)r * w * aniso__kept[c->method][2];
+    if (c->method == ANISO_CACHE_NUMERATORS_DENOMINATORS) {
+      double yc = c->y0 + r + 0.5;
+      for (x = x0; x < x1; x++) aniso__put(c, base + (size_t)x, k->g * (c->x0 + x + 0.5) + k->h * yc + k->i);
+      continue;
+    }
+    for (x = x0; x < x1; x += 64) {
+      aniso_ellipse_d e[64];
+      int n = x1 - x < 64 ? x1 - x : 64;
+      aniso__span_accelerated_d(c, r, x, n, e);
+      if (c->precision == ANISO_DOUBLE) {
+        memcpy((double *)c->memory + base + 4 * (size_t)x, e, (size_t)n * sizeof(e[0]));
+      } else {
+        aniso_ellipse *o = (aniso_ellipse *)((float *)c->memory + base) + x;
+        for (j = 0; j < n; j++)
+          aniso__store_f(o + j, 1.0f, aniso__to_float(e[j].A), aniso__to_float(e[j].B), aniso__to_float(e[j].C),
+                         aniso__to_float(e[j].F));
+      }
+    }
+  }
+}
+
+/* ---- the cache: init, update, free ------------------------------------------------------ */
+
+/* Sizes and the map, in the order of the contract's error list. */
+ANISO__PRIVATE aniso_result aniso__check(const aniso_map *map, int x0, int y0, int w, int h, aniso__terms *terms) {
+  aniso_result r;
+  if (!aniso__size_ok(w, h) || (long long)x0 + w > INT_MAX || (long long)y0 + h > INT_MAX) return ANISO_ERROR_BAD_SIZE;
+  r = aniso__map_check(map);
+  if (r != ANISO_OK) return r;
+  aniso__terms_from_map(terms, map);
+  return aniso__terms_are_finite(terms) ? ANISO_OK : ANISO_ERROR_SINGULAR_MAP;
+}
+
+ANISO__PRIVATE size_t aniso__value_size(const aniso_cache *c) {
+  return c->precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
+}
+
+/* Makes *c describe map k over w x h, computing only what *old (NULL for a new
+   cache) does not already hold for it. Nothing is changed unless it succeeds. */
+ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *old, const aniso__terms *k,
+                                           const aniso_map *map, int w, int h) {
+  aniso_cache next;
+  const unsigned char *kept;
+  double ylo, yhi, xlo, xhi, tol;
+  int keep_rows = 0, keep_columns = 0, keep_dn = 0, keep_pixels, same_size, kh = 0, kw = 0, t;
+  size_t vs;
+  next = old ? *old : *c;
+  kept = aniso__kept[next.method];
+  next.w = w; next.h = h; next.map = *map;
+  ylo = next.y0 + 0.5; yhi = next.y0 + h - 0.5; xlo = next.x0 + 0.5; xhi = next.x0 + w - 0.5;
+  if (old) {
+    const aniso__terms *p = &old->terms;
+    tol = ANISO__SAME_TERMS_TOLERANCE * aniso__numerator_scale(p, ylo, yhi, xlo, xhi);
+    keep_rows = aniso__linear_same(p->n1_0, p->n1_y, k->n1_0, k->n1_y, ylo, yhi, tol) &&
+                aniso__linear_same(p->n2_0, p->n2_y, k->n2_0, k->n2_y, ylo, yhi, tol);
+    keep_columns = aniso__linear_same(p->n3_0, p->n3_x, k->n3_0, k->n3_x, xlo, xhi, tol) &&
+                   aniso__linear_same(p->n4_0, p->n4_x, k->n4_0, k->n4_x, xlo, xhi, tol);
+    keep_dn = p->g == k->g && p->h == k->h && p->i == k->i;
+  }
+  keep_pixels = keep_dn && (next.method != ANISO_CACHE_ELLIPSE || (keep_rows && keep_columns));
+  same_size = old && w == old->w && h == old->h;
+  next.rebuilt = keep_rows && keep_columns && keep_dn ? 0u : ANISO_REBUILT_CONSTANTS;
+  next.rebuilt_rows = next.rebuilt_columns = 0;
+  next.rebuilt_pixels = 0;
+  /* Each group keeps the constants its stored terms were built from; the live ones
+     (the rest of the map and the determinant) always follow the new map. */
+  if (!keep_rows) { next.terms.n1_0 = k->n1_0; next.terms.n1_y = k->n1_y; next.terms.n2_0 = k->n2_0; next.terms.n2_y = k->n2_y; }
+  if (!keep_columns) { next.terms.n3_0 = k->n3_0; next.terms.n3_x = k->n3_x; next.terms.n4_0 = k->n4_0; next.terms.n4_x = k->n4_x; }
+  if (!keep_dn) { next.terms.g = k->g; next.terms.h = k->h; next.terms.i = k->i; }
+  next.terms.a = k->a; next.terms.b = k->b; next.terms.c = k->c;
+  next.terms.d = k->d; next.terms.e = k->e; next.terms.f = k->f; next.terms.det = k->det;
+  if (!same_size) {
+    next.bytes = aniso_cache_bytes(next.method, next.precision, w, h);
+    next.memory = NULL;
+    if (next.bytes) {
+      next.memory = ANISO_MALLOC(next.bytes);
+      if (!next.memory) return ANISO_ERROR_OUT_OF_MEMORY;
+      next.rebuilt |= ANISO_REBUILT_RESIZED;
+    }
+  }
+  vs = aniso__value_size(&next);
+  /* What the old memory still holds for the new map: rows [0, kh), columns [0, kw). */
+  if (old) { kh = h < old->h ? h : old->h; kw = w < old->w ? w : old->w; }
+  if (!keep_rows) kh = 0;
+  if (!keep_columns) kw = 0;
+  if (!same_size && old && old->memory) { /* carry what stays valid into the new block */
+    for (t = 0; t < kept[0]; t++)
+      memcpy((char *)next.memory + vs * (size_t)t * (size_t)h, (const char *)old->memory + vs * (size_t)t * (size_t)old->h, vs * (size_t)kh);
+    for (t = 0; t < kept[1]; t++)
+      memcpy((char *)next.memory + vs * ((size_t)kept[0] * (size_t)h + (size_t)t * (size_t)w),
+             (const char *)old->memory + vs * ((size_t)kept[0] * (size_t)old->h + (size_t)t * (size_t)old->w), vs * (size_t)kw);
+  }
+  if (kept[0] && kh < h) { aniso__build_rows(&next, kh, h); next.rebuilt_rows = h - kh; }
+  if (kept[1] && kw < w) { aniso__build_columns(&next, kw, w); next.rebuilt_columns = w - kw; }
+  if (kept[2]) {
+    int ph = 0, pw = 0, r;
+    if (old && keep_pixels) { ph = h < old->h ? h : old->h; pw = w < old->w ? w : old->w; }
+    if (!same_size && ph > 0) {
+      size_t nv = kept[2], from = (size_t)kept[0] * (size_t)old->h + (size_t)kept[1] * (size_t)old->w;
+      size_t to = (size_t)kept[0] * (size_t)h + (size_t)kept[1] * (size_t)w;
+      for (r = 0; r < ph; r++)
+        memcpy((char *)next.memory + vs * (to + nv * (size_t)r * (size_t)w),
+               (const char *)old->memory + vs * (from + nv * (size_t)r * (size_t)old->w), vs * nv * (size_t)pw);
+    }
+    aniso__build_pixels(&next, 0, ph, pw, w);  /* the strip right of what was kept */
+    aniso__build_pixels(&next, ph, h, 0, w);   /* and every row below it */
+    next.rebuilt_pixels = (size_t)w * (size_t)h - (size_t)pw * (size_t)ph;
+  }
+  if (next.rebuilt_rows) next.rebuilt |= ANISO_REBUILT_ROWS;
+  if (next.rebuilt_columns) next.rebuilt |= ANISO_REBUILT_COLUMNS;
+  if (next.rebuilt_pixels) next.rebuilt |= ANISO_REBUILT_PIXELS;
+  if (!same_size && old && old->memory) ANISO_FREE(old->memory);
+  next.initialized = 1;
+  *c = next;
+  return ANISO_OK;
+}
+
+ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int x0, int y0, int w, int h) {
+  aniso_cache fresh;
+  aniso__terms k;
+  aniso_result r;
+  if (!cache || !map) return ANISO_ERROR_NULL_POINTER;
+  if (!aniso__method_ok(method) || !aniso__precision_ok(precision)) return ANISO_ERROR_BAD_ENUM;
+  r = aniso__check(map, x0, y0, w, h, &k);
+  if (r != ANISO_OK) return r;
+  memset(&fresh, 0, sizeof(fresh));
+  fresh.method = method; fresh.precision = precision; fresh.x0 = x0; fresh.y0 = y0;
+  r = aniso__rebuild(&fresh, NULL, &k, map, w, h);
+  if (r == ANISO_OK) *cache = fresh;
+  return r;
+}
+
+ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                       const aniso_map *map, int w, int h) {
+  return aniso_cache_init_rect(cache, method, precision, map, 0, 0, w, h);
+}
+
+ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *map, int w, int h) {
+  aniso__terms k;
+  aniso_result r;
+  if (!cache || !map) return ANISO_ERROR_NULL_POINTER;
+  if (cache->initialized != 1) return ANISO_ERROR_NOT_INITIALIZED;
+  r = aniso__check(map, cache->x0, cache->y0, w, h, &k);
+  if (r != ANISO_OK) return r;
+  return aniso__rebuild(cache, cache, &k, map, w, h);
+}
+
+ANISODEF void aniso_cache_free(aniso_cache *cache) {
+  if (!cache) return;
+  if (cache->initialized == 1 && cache->memory) ANISO_FREE(cache->memory);
+  memset(cache, 0, sizeof(*cache));
+}
+
+ANISODEF unsigned aniso_cache_last_rebuild(const aniso_cache *cache) {
+  return cache && cache->initialized == 1 ? cache->rebuilt : 0u;
+}
+
+ANISODEF void aniso_cache_last_rebuild_counts(const aniso_cache *cache, int *rows, int *columns, size_t *pixels) {
+  int ok = cache && cache->initialized == 1;
+  if (rows) *rows = ok ? cache->rebuilt_rows : 0;
+  if (columns) *columns = ok ? cache->rebuilt_columns : 0;
+  if (pixels) *pixels = ok ? cache->rebuilt_pixels : 0;
+}
+
+/* ---- queries ------------------------------------------------------------------------------ */
+
+/* Splits [x0, x0 + count) of row y into the part inside the cache's rectangle,
+   [*in0, *in1) in screen columns, and what lies outside; 64-bit so that no sum
+   overflows. Returns 0 when nothing is inside. */
+ANISO__PRIVATE int aniso__clip_span(const aniso_cache *c, int y, int x0, int count, long long *in0, long long *in1) {
+  long long b = x0, e = (long long)x0 + count;
+  if (!c || c->initialized != 1 || y < c->y0 || (long long)y >= (long long)c->y0 + c->h) return 0;
+  *in0 = b > c->x0 ? b : c->x0;
+  *in1 = e < (long long)c->x0 + c->w ? e : (long long)c->x0 + c->w;
+  return *in0 < *in1;
+}
+
+ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse *out) {
+  long long in0 = 0, in1 = 0, x;
+  if (!out || count <= 0) return;
+  if (!aniso__clip_span(cache, y, x0, count, &in0, &in1)) { memset(out, 0, (size_t)count * sizeof(*out)); return; }
+  memset(out, 0, (size_t)(in0 - x0) * sizeof(*out));
+  memset(out + (in1 - x0), 0, (size_t)((long long)x0 + count - in1) * sizeof(*out));
+  if (cache->precision == ANISO_FLOAT) {
+    aniso__span_f(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
+    return;
+  }
+  for (x = in0; x < in1; x += 64) { /* a double cache, rounded to float and checked again */
+    aniso_ellipse_d e[64];
+    int n = in1 - x < 64 ? (int)(in1 - x) : 64, j;
+    aniso__span_d(cache, y - cache->y0, (int)(x - cache->x0), n, e);
+    for (j = 0; j < n; j++)
+      aniso__store_f(out + (x - x0) + j, 1.0f, aniso__to_float(e[j].A), aniso__to_float(e[j].B),
+                     aniso__to_float(e[j].C), aniso__to_float(e[j].F));
+  }
+}
+
+ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse_d *out) {
+  long long in0 = 0, in1 = 0, x;
+  if (!out || count <= 0) return;
+  if (!aniso__clip_span(cache, y, x0, count, &in0, &in1)) { memset(out, 0, (size_t)count * sizeof(*out)); return; }
+  memset(out, 0, (size_t)(in0 - x0) * sizeof(*out));
+  memset(out + (in1 - x0), 0, (size_t)((long long)x0 + count - in1) * sizeof(*out));
+  if (cache->precision == ANISO_DOUBLE) {
+    aniso__span_d(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
+    return;
+  }
+  for (x = in0; x < in1; x += 64) { /* a float cache: its values, widened exactly */
+    aniso_ellipse e[64];
+    int n = in1 - x < 64 ? (int)(in1 - x) : 64, j;
+    aniso__span_f(cache, y - cache->y0, (int)(x - cache->x0), n, e);
+    for (j = 0; j < n; j++) {
+      aniso_ellipse_d *o = out + (x - x0) + j;
+      o->A = (double)e[j].A; o->B = (double)e[j].B; o->C = (double)e[j].C; o->F = (double)e[j].F;
+    }
+  }
+}
+
+ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_ellipse *out) {
+  aniso_cache_ellipse_span(cache, y, x, 1, out);
+}
 
 /* ==== end of core implementation ==== */
 
