@@ -514,8 +514,10 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
 /* The kernels for one precision T: every cached and uncached method, one row segment
    of n pixels starting at column col of row row (both relative to the cache's
    rectangle). Dn is evaluated in double (its terms cancel near the horizon), the
-   rest in T. Each kernel ends in store, which writes the invalid ellipse where the
-   footprint is not finite and positive. */
+   rest in T. Every value is a function of the pixel's place in the rectangle alone,
+   so results never depend on how a row is split into spans. Each kernel ends in
+   store, which writes the invalid ellipse where the footprint is not finite and
+   positive. */
 #define ANISO__DEFINE_KERNELS(T, E, SUF, TMAX, TO_T)                                                    \
   ANISO__PRIVATE void aniso__store_##SUF(E *o, T dn, T A, T B, T C, T F) {                              \
     int ok = dn > 0 && F > 0 && A + C + F <= TMAX;                                                      \
@@ -531,28 +533,28 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
   }                                                                                                     \
   static void aniso__span_classic_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {        \
     const aniso__terms *k = &c->terms;                                                                  \
-    double xc = c->x0 + col + 0.5, yc = c->y0 + row + 0.5;                                              \
-    double nu0 = k->a * xc + k->b * yc + k->c, nv0 = k->d * xc + k->e * yc + k->f;                      \
-    double dn0 = k->g * xc + k->h * yc + k->i;                                                          \
+    double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5;                                                    \
+    double nu0 = k->a * x0 + k->b * yc + k->c, nv0 = k->d * x0 + k->e * yc + k->f;                      \
+    double dn0 = k->g * x0 + k->h * yc + k->i;                                                          \
     T a = TO_T(k->a), b = TO_T(k->b), d = TO_T(k->d), e = TO_T(k->e), g = TO_T(k->g), h = TO_T(k->h);   \
     T det = TO_T(k->det);                                                                               \
     int j;                                                                                              \
-    for (j = 0; j < n; j++) { /* formula (1) and the quotient rule, per pixel */                        \
+    for (j = col; j < col + n; j++) { /* formula (1) and the quotient rule, per pixel */                \
       T dn = TO_T(dn0 + k->g * j), nu = TO_T(nu0 + k->a * j), nv = TO_T(nv0 + k->d * j);                \
       T u = nu / dn, v = nv / dn;                                                                       \
-      aniso__from_derivatives_##SUF(out + j, dn, (a - g * u) / dn, (d - g * v) / dn, (b - h * u) / dn,  \
-                                    (e - h * v) / dn, det / (dn * dn * dn));                            \
+      aniso__from_derivatives_##SUF(out + j - col, dn, (a - g * u) / dn, (d - g * v) / dn,              \
+                                    (b - h * u) / dn, (e - h * v) / dn, det / (dn * dn * dn));          \
     }                                                                                                   \
   }                                                                                                     \
   static void aniso__span_accelerated_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {    \
     const aniso__terms *k = &c->terms;                                                                  \
-    double xc = c->x0 + col + 0.5, yc = c->y0 + row + 0.5, dn0 = k->g * xc + k->h * yc + k->i;          \
+    double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5, dn0 = k->g * x0 + k->h * yc + k->i;                \
     T n1 = TO_T(k->n1_0 + k->n1_y * yc), n2 = TO_T(k->n2_0 + k->n2_y * yc);                             \
-    T n3_0 = TO_T(k->n3_0 + k->n3_x * xc), n4_0 = TO_T(k->n4_0 + k->n4_x * xc);                         \
+    T n3_0 = TO_T(k->n3_0 + k->n3_x * x0), n4_0 = TO_T(k->n4_0 + k->n4_x * x0);                         \
     T n3_x = TO_T(k->n3_x), n4_x = TO_T(k->n4_x), det = TO_T(k->det);                                   \
     int j;                                                                                              \
-    for (j = 0; j < n; j++) /* row numerators once; column numerators one multiply-add */              \
-      aniso__from_numerators_##SUF(out + j, TO_T(dn0 + k->g * j), n1, n2, n3_0 + n3_x * (T)j,           \
+    for (j = col; j < col + n; j++) /* row numerators once; column numerators one multiply-add */      \
+      aniso__from_numerators_##SUF(out + j - col, TO_T(dn0 + k->g * j), n1, n2, n3_0 + n3_x * (T)j,     \
                                    n4_0 + n4_x * (T)j, det);                                            \
   }                                                                                                     \
   static void aniso__span_ellipse_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {        \
@@ -562,7 +564,7 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
     const T *rows = (const T *)c->memory, *cols = rows + 2 * c->h;                                      \
     const T *n3 = cols + col, *n4 = cols + c->w + col;                                                  \
     const aniso__terms *k = &c->terms;                                                                  \
-    double dn0 = k->g * (c->x0 + col + 0.5) + k->h * (c->y0 + row + 0.5) + k->i;                        \
+    double dn0 = k->g * (c->x0 + 0.5) + k->h * (c->y0 + row + 0.5) + k->i;                              \
     T n1 = rows[row], n2 = rows[c->h + row], det = TO_T(k->det);                                        \
     int j;                                                                                              \
     if (aniso__kept[c->method][2]) { /* method 3: Dn cached per pixel */                                \
@@ -570,18 +572,18 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
       for (j = 0; j < n; j++) aniso__from_numerators_##SUF(out + j, dn[j], n1, n2, n3[j], n4[j], det);  \
     } else {                                                                                            \
       for (j = 0; j < n; j++)                                                                           \
-        aniso__from_numerators_##SUF(out + j, TO_T(dn0 + k->g * j), n1, n2, n3[j], n4[j], det);         \
+        aniso__from_numerators_##SUF(out + j, TO_T(dn0 + k->g * (col + j)), n1, n2, n3[j], n4[j], det); \
     }                                                                                                   \
   }                                                                                                     \
   static void aniso__span_separable_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {      \
     const T *rows = (const T *)c->memory, *cols = rows + 3 * c->h;                                      \
     const T *cA = cols + col, *cB = cols + c->w + col, *cC = cols + 2 * c->w + col;                     \
     const aniso__terms *k = &c->terms;                                                                  \
-    double dn0 = k->g * (c->x0 + col + 0.5) + k->h * (c->y0 + row + 0.5) + k->i;                        \
+    double dn0 = k->g * (c->x0 + 0.5) + k->h * (c->y0 + row + 0.5) + k->i;                              \
     T rA = rows[row], rB = rows[c->h + row], rC = rows[2 * c->h + row], det = TO_T(k->det);             \
     int j;                                                                                              \
     for (j = 0; j < n; j++) { /* A Dn^4 = row term + column term; likewise B, C */                     \
-      T dn = TO_T(dn0 + k->g * j), t = (T)1 / dn, t2 = t * t, t4 = t2 * t2, q = det * t2 * t;           \
+      T dn = TO_T(dn0 + k->g * (col + j)), t = (T)1 / dn, t2 = t * t, t4 = t2 * t2, q = det * t2 * t;   \
       aniso__store_##SUF(out + j, dn, (rA + cA[j]) * t4, (rB + cB[j]) * t4, (rC + cC[j]) * t4, q * q);  \
     }                                                                                                   \
   }                                                                                                     \
