@@ -258,6 +258,120 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
 
 /* ==== TEXTURE, PYRAMID, FILTERS, SPANS: declarations (filters section) ==== */
 
+/* TEXTURES AND FILTERS (this section)
+   aniso_texture_init_rgba8 / _rgba32f copy an RGBA image and build its whole mip
+   pyramid in linear light (sRGB colour decoded first on request; alpha is always
+   linear). aniso_sample filters one pixel from its (u, v) and ellipse;
+   aniso_shade_span and aniso_shade_span_rgba8 filter a scanline straight from a
+   cache, which is what a software rasterizer calls per row:
+       aniso_texture tex;
+       aniso_sampler smp;
+       aniso_texture_init_rgba8(&tex, pixels, tw, th, 0, 1);   // 1: sRGB bytes
+       aniso_sampler_default(&smp);                             // EWA, repeat, 16
+       aniso_shade_span_rgba8(&cache, &tex, &smp, y, x0, n, row_pixels, 1);
+       aniso_texture_free(&tex);
+   The filters, from cheapest to best: NEAREST and BILINEAR read level 0 only;
+   TRILINEAR blends two levels picked by the ellipse's major radius (isotropic, so
+   blurry on oblique surfaces); ANISOTROPIC is the rule of GPUs
+   (EXT_texture_filter_anisotropic): up to max_anisotropy trilinear probes along the
+   major axis; EWA is Heckbert's elliptical weighted average, a Gaussian over the
+   ellipse, the one to use with a Gaussian pixel filter. Channels are filtered
+   independently: premultiply alpha before init if it should weigh colour.
+   Memory: aniso_texture_bytes(w, h), one allocation per texture (16 bytes per texel
+   over all levels, about 21.4 w h, plus 2 KB of tables). A built texture is read
+   only: any number of threads may sample it at once, with one cache or many. */
+
+/* Anisotropy beyond this acts as this: it bounds the texels an EWA pixel reads
+   (about 40 * max_anisotropy at most) and the probes of ANISO_FILTER_ANISOTROPIC. */
+#define ANISO_MAX_ANISOTROPY 64
+
+/* Per axis. MIRROR is mirrored repeat (GL_MIRRORED_REPEAT): 0..1 forwards,
+   1..2 backwards, and so on. CLAMP repeats the edge texels outwards. */
+typedef enum aniso_wrap { ANISO_WRAP_REPEAT, ANISO_WRAP_CLAMP, ANISO_WRAP_MIRROR } aniso_wrap;
+
+typedef enum aniso_filter {
+  ANISO_FILTER_NEAREST,     /* the texel under (u, v), level 0 */
+  ANISO_FILTER_BILINEAR,    /* the four nearest texels, level 0 */
+  ANISO_FILTER_TRILINEAR,   /* bilinear on the two levels of log2(major radius), blended */
+  ANISO_FILTER_ANISOTROPIC, /* N = min(ceil(major/minor), max_anisotropy) trilinear probes
+                               along the major axis, level log2(major / N) */
+  ANISO_FILTER_EWA          /* Heckbert's EWA, Gaussian weights, two levels blended */
+} aniso_filter;
+
+/* One level of the pyramid (private). */
+typedef struct aniso__level { int w, h; float *texels; } aniso__level;
+#define ANISO__MAX_LEVELS 32
+
+/* Public so that it can live on the stack or inside another struct; every field
+   is private: use the functions. A zeroed struct is an empty texture. */
+typedef struct aniso_texture {
+  int w, h, levels;                    /* level 0's size; levels down to 1 x 1 */
+  aniso__level level[ANISO__MAX_LEVELS];
+  const float *ewa_weight;             /* the Gaussian of Q, ANISO__EWA_TABLE + 1 entries */
+  const float *srgb_threshold;         /* 256 linear values where sRGB bytes change */
+  void *memory;                        /* texels of every level and the tables: one block */
+  size_t bytes;
+} aniso_texture;
+
+/* Bytes a w x h texture allocates: 16 bytes (RGBA float, linear) per texel of every
+   level, the levels halving each side (rounded down, odd sizes included) down to
+   1 x 1, plus 2052 bytes of tables. 0 for a size out of range or that overflows. */
+ANISODEF size_t aniso_texture_bytes(int w, int h);
+
+/* Copies the pixels (4 channels, any width and height from 1 to ANISO_MAX_DIMENSION,
+   rows stride_bytes / stride_floats apart, 0 = tightly packed) and builds the whole
+   mip pyramid: each level is the exact area average of the one above (2 x 2 boxes
+   for even sizes, three weighted texels per axis for odd ones), so every level's
+   mean is level 0's. srgb != 0: the colour bytes are sRGB-encoded and decoded to
+   linear light first; alpha is always linear. Float texels that are not finite are
+   stored as 0. Errors: ANISO_ERROR_NULL_POINTER (t or pixels NULL),
+   ANISO_ERROR_BAD_SIZE (w or h out of range, or a byte count that overflows),
+   ANISO_ERROR_BAD_STRIDE (negative, smaller than a row, or overflowing),
+   ANISO_ERROR_OUT_OF_MEMORY. On failure *t is left as it was. The texture must be
+   new or freed. Cost: about 1.4 w h texel writes. */
+ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                               int stride_bytes, int srgb);
+ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
+                                                 int stride_floats);
+/* Frees the texture's memory and zeroes it; NULL or a freed texture is fine. */
+ANISODEF void aniso_texture_free(aniso_texture *t);
+
+/* How to filter. A field out of range never gives NaN: an unknown filter acts as
+   ANISO_FILTER_EWA, an unknown wrap as ANISO_WRAP_REPEAT, max_anisotropy below 1 or
+   NaN as 1, above ANISO_MAX_ANISOTROPY (infinity included) as ANISO_MAX_ANISOTROPY. */
+typedef struct aniso_sampler {
+  aniso_filter filter;
+  aniso_wrap wrap_u, wrap_v;
+  float max_anisotropy;   /* the eccentricity EWA keeps, the probes ANISOTROPIC takes */
+} aniso_sampler;
+
+/* EWA, repeat both ways, max anisotropy 16; sets every field. */
+ANISODEF void aniso_sampler_default(aniso_sampler *s);
+
+/* One pixel: (u, v) its texture coordinates, e its ellipse (from any cache), in
+   normalized texture units. out: linear RGBA, inside the range of the texels. An
+   invalid ellipse (F <= 0, A or C negative), non-finite input, or a NULL t, s or e
+   (or a texture not initialized) writes transparent black (0, 0, 0, 0); a NULL out
+   writes nothing. Cost: NEAREST 1 texel, BILINEAR 4, TRILINEAR 8, ANISOTROPIC 8 per
+   probe, EWA about 3 * max(1, ratio of the axes clamped to max_anisotropy) * 2.5
+   texels (Gaussian weights, exact row extents). */
+ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
+                           const aniso_ellipse *e, float out[4]);
+
+/* count pixels of row y from x0: (u, v) from the cache's map at the pixel centres,
+   in double and wrapped before they are scaled to texels (no precision is lost near
+   the horizon), ellipses from the cache, filtered. out_rgba: count * 4 floats,
+   linear RGBA; pixels with no footprint, or outside the cache's rectangle, are left
+   untouched; a NULL argument or count <= 0 writes nothing. Thread-safe: no state
+   but the arguments, works on 64 pixels at a time on the stack. */
+ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
+                               int y, int x0, int count, float *out_rgba);
+/* The same into count * 4 bytes of RGBA8 (a game's or display's frame buffer): each
+   channel rounded to the nearest byte, colour sRGB-encoded when srgb != 0 (exactly
+   rounded, by a search in a table), alpha always linear. */
+ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
+                                     int y, int x0, int count, unsigned char *out_rgba8, int srgb);
+
 /* ==== end of filters declarations ==== */
 
 /* ==== CHOOSING A METHOD: declarations (benchmarks section) ==== */
@@ -866,6 +980,634 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 /* ==== end of core implementation ==== */
 
 /* ==== TEXTURE AND PYRAMID, FILTERS, SPANS: implementation (filters section) ==== */
+
+/* ---- texture and pyramid ------------------------------------------------------------- */
+
+#define ANISO__EWA_TABLE 256     /* Gaussian weights over Q in [0, 1), one more (0) beyond */
+#define ANISO__EWA_ALPHA 2.0     /* weight exp(-alpha r^2), r = 1 at the ellipse's edge */
+#define ANISO__TABLE_FLOATS (ANISO__EWA_TABLE + 1 + 256)
+
+/* Each side halves, rounded down, and stops at 1. */
+ANISO__PRIVATE int aniso__half(int n) { return n > 1 ? n / 2 : 1; }
+
+/* Texels over every level of a w x h pyramid, and how many levels; 0 when out of range. */
+ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h, int *levels) {
+  size_t total = 0;
+  int n = 0;
+  if (!aniso__size_ok(w, h)) return 0;
+  for (;;) {
+    total += (size_t)w * (size_t)h;
+    n++;
+    if (w == 1 && h == 1) break;
+    w = aniso__half(w);
+    h = aniso__half(h);
+  }
+  if (levels) *levels = n;
+  return total;
+}
+
+ANISODEF size_t aniso_texture_bytes(int w, int h) {
+  size_t texels = aniso__pyramid_texels(w, h, NULL), tables = sizeof(float) * ANISO__TABLE_FLOATS;
+  if (texels == 0 || texels > (((size_t)-1) - tables) / (4 * sizeof(float))) return 0;
+  return texels * 4 * sizeof(float) + tables;
+}
+
+ANISO__PRIVATE double aniso__srgb_decode(double c) {
+  return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+
+/* The Gaussian, offset and scaled so that it is 1 at the centre and reaches 0 at the
+   edge (Q = 1) continuously, sampled at the middle of each bin of Q; and the linear
+   values halfway between consecutive sRGB bytes, where rounding changes. */
+ANISO__PRIVATE void aniso__build_tables(float *ewa, float *srgb) {
+  double edge = exp(-ANISO__EWA_ALPHA);
+  int k;
+  for (k = 0; k < ANISO__EWA_TABLE; k++) {
+    double q = (k + 0.5) / ANISO__EWA_TABLE;
+    ewa[k] = (float)((exp(-ANISO__EWA_ALPHA * q) - edge) / (1.0 - edge));
+  }
+  ewa[ANISO__EWA_TABLE] = 0.0f;
+  for (k = 0; k < 255; k++) srgb[k] = (float)aniso__srgb_decode((k + 0.5) / 255.0);
+  srgb[255] = FLT_MAX;
+}
+
+/* Output texel i of m covers input texels [i n/m, (i+1) n/m) of n: their weights by
+   area (0.5, 0.5 for n = 2m; three for an odd n). Returns how many, from *first. */
+ANISO__PRIVATE int aniso__box_taps(int i, int n, int m, int *first, double weight[3]) {
+  long long lo = (long long)i * n, hi = lo + n; /* in units of 1/m input texel */
+  int k = (int)(lo / m), count = 0;
+  *first = k;
+  for (; (long long)k * m < hi && count < 3; k++) {
+    long long a = (long long)k * m > lo ? (long long)k * m : lo;
+    long long b = (long long)(k + 1) * m < hi ? (long long)(k + 1) * m : hi;
+    weight[count++] = (double)(b - a) / (double)n;
+  }
+  return count;
+}
+
+/* The exact area average of src onto dst's size: every level keeps level 0's mean. */
+ANISO__PRIVATE void aniso__downsample(const aniso__level *src, const aniso__level *dst) {
+  int x, y, i, j, c;
+  for (y = 0; y < dst->h; y++) {
+    double wy[3];
+    int y0, ny = aniso__box_taps(y, src->h, dst->h, &y0, wy);
+    for (x = 0; x < dst->w; x++) {
+      double wx[3], sum[4] = {0.0, 0.0, 0.0, 0.0};
+      int x0, nx = aniso__box_taps(x, src->w, dst->w, &x0, wx);
+      float *o = dst->texels + ((size_t)y * (size_t)dst->w + (size_t)x) * 4;
+      for (j = 0; j < ny; j++)
+        for (i = 0; i < nx; i++) {
+          const float *p = src->texels + ((size_t)(y0 + j) * (size_t)src->w + (size_t)(x0 + i)) * 4;
+          for (c = 0; c < 4; c++) sum[c] += wy[j] * wx[i] * (double)p[c];
+        }
+      for (c = 0; c < 4; c++) o[c] = (float)sum[c];
+    }
+  }
+}
+
+/* Arguments of both init functions; stride and row in elements (bytes or floats). */
+ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const void *pixels, int w, int h,
+                                                 int stride, size_t *row) {
+  size_t packed;
+  if (!t || !pixels) return ANISO_ERROR_NULL_POINTER;
+  if (aniso_texture_bytes(w, h) == 0) return ANISO_ERROR_BAD_SIZE;
+  packed = (size_t)w * 4;
+  if (stride < 0 || (stride > 0 && (size_t)stride < packed)) return ANISO_ERROR_BAD_STRIDE;
+  *row = stride > 0 ? (size_t)stride : packed;
+  if ((size_t)(h - 1) > (((size_t)-1) - packed) / *row) return ANISO_ERROR_BAD_STRIDE;
+  return ANISO_OK;
+}
+
+/* One block: the levels one after the other, then the tables. */
+ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h) {
+  size_t bytes = aniso_texture_bytes(w, h), offset = 0;
+  float *mem = (float *)ANISO_MALLOC(bytes);
+  int l = 0;
+  if (!mem) return ANISO_ERROR_OUT_OF_MEMORY;
+  memset(n, 0, sizeof(*n));
+  n->w = w;
+  n->h = h;
+  n->memory = mem;
+  n->bytes = bytes;
+  for (;; l++) {
+    n->level[l].w = w;
+    n->level[l].h = h;
+    n->level[l].texels = mem + offset;
+    offset += (size_t)w * (size_t)h * 4;
+    if (w == 1 && h == 1) break;
+    w = aniso__half(w);
+    h = aniso__half(h);
+  }
+  n->levels = l + 1;
+  aniso__build_tables(mem + offset, mem + offset + ANISO__EWA_TABLE + 1);
+  n->ewa_weight = mem + offset;
+  n->srgb_threshold = mem + offset + ANISO__EWA_TABLE + 1;
+  return ANISO_OK;
+}
+
+ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n) {
+  int l;
+  for (l = 1; l < n->levels; l++) aniso__downsample(&n->level[l - 1], &n->level[l]);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                               int stride_bytes, int srgb) {
+  aniso_texture n;
+  float colour[256], alpha[256];
+  size_t row = 0, x, y;
+  int k;
+  aniso_result r = aniso__texture_check(t, pixels, w, h, stride_bytes, &row);
+  if (r == ANISO_OK) r = aniso__texture_alloc(&n, w, h);
+  if (r != ANISO_OK) return r;
+  for (k = 0; k < 256; k++) {
+    alpha[k] = (float)(k / 255.0);
+    colour[k] = srgb ? (float)aniso__srgb_decode(k / 255.0) : alpha[k];
+  }
+  for (y = 0; y < (size_t)h; y++) {
+    const unsigned char *p = pixels + y * row;
+    float *o = n.level[0].texels + y * (size_t)w * 4;
+    for (x = 0; x < (size_t)w * 4; x += 4) {
+      o[x] = colour[p[x]];
+      o[x + 1] = colour[p[x + 1]];
+      o[x + 2] = colour[p[x + 2]];
+      o[x + 3] = alpha[p[x + 3]];
+    }
+  }
+  aniso__build_pyramid(&n);
+  *t = n;
+  return ANISO_OK;
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
+                                                 int stride_floats) {
+  aniso_texture n;
+  size_t row = 0, x, y;
+  aniso_result r = aniso__texture_check(t, pixels, w, h, stride_floats, &row);
+  if (r == ANISO_OK) r = aniso__texture_alloc(&n, w, h);
+  if (r != ANISO_OK) return r;
+  for (y = 0; y < (size_t)h; y++) {
+    const float *p = pixels + y * row;
+    float *o = n.level[0].texels + y * (size_t)w * 4;
+    for (x = 0; x < (size_t)w * 4; x++) o[x] = isfinite(p[x]) ? p[x] : 0.0f;
+  }
+  aniso__build_pyramid(&n);
+  *t = n;
+  return ANISO_OK;
+}
+
+ANISODEF void aniso_texture_free(aniso_texture *t) {
+  if (!t) return;
+  if (t->memory) ANISO_FREE(t->memory);
+  memset(t, 0, sizeof(*t));
+}
+
+ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
+  return t && t->memory && t->levels >= 1 && t->levels <= ANISO__MAX_LEVELS;
+}
+
+/* ---- texel access and wrapping ------------------------------------------------------- */
+
+ANISO__PRIVATE int aniso__mod(int i, int n) {
+  int k = i % n;
+  return k < 0 ? k + n : k;
+}
+
+/* Texels i..last of a row or column of n, wrapped, as one run of consecutive memory:
+   returns its length, its first texel in *first and its step (1; 0 beyond a clamped
+   edge; -1 in a mirrored copy). Every wrapped access goes through here. */
+ANISO__PRIVATE int aniso__wrap_run(int i, int last, int n, aniso_wrap mode, int *first, int *step) {
+  int left = last - i + 1, len;
+  *step = 1;
+  if (i >= 0 && i < n) {
+    *first = i;
+    len = n - i;
+  } else if (mode == ANISO_WRAP_CLAMP) {
+    *step = 0;
+    *first = i < 0 ? 0 : n - 1;
+    len = i < 0 ? -i : left;
+  } else if (mode == ANISO_WRAP_MIRROR) {
+    int k = aniso__mod(i, 2 * n);
+    if (k < n) {
+      *first = k;
+      len = n - k;
+    } else {
+      *first = 2 * n - 1 - k;
+      *step = -1;
+      len = *first + 1;
+    }
+  } else {
+    *first = aniso__mod(i, n);
+    len = n - *first;
+  }
+  return len < left ? len : left;
+}
+
+ANISO__PRIVATE int aniso__wrap_index(int i, int n, aniso_wrap mode) {
+  int first, step;
+  aniso__wrap_run(i, i, n, mode, &first, &step);
+  return first;
+}
+
+ANISO__PRIVATE const float *aniso__texel(const aniso__level *L, int i, int j) {
+  return L->texels + ((size_t)j * (size_t)L->w + (size_t)i) * 4;
+}
+
+/* Where u falls along an axis of n texels, in texels (texel k's centre at k). Repeat
+   and mirror reduce u to its period first, in double, so that a huge coordinate keeps
+   its fraction and every index fits an int. Clamp moves a far centre by whole texels
+   to just beyond the edge: the filter, reading up to reach texels away, then sees the
+   same edge texels with the same weights. */
+ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
+  const double exact = 4503599627370496.0; /* 2^52: beyond, a double has no fraction */
+  double s, lo, hi;
+  if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * floor(0.5 * u);
+  else if (mode != ANISO_WRAP_CLAMP) u -= floor(u);
+  s = u * n - 0.5;
+  if (mode != ANISO_WRAP_CLAMP) return s;
+  lo = -reach - 1.0;
+  hi = n + reach;
+  if (s < lo) s = s > -exact ? s + ceil(lo - s) : floor(lo);
+  if (s > hi) s = s < exact ? s - ceil(s - hi) : ceil(hi);
+  return s;
+}
+
+ANISO__PRIVATE void aniso__copy4(const float *p, float out[4]) {
+  out[0] = p[0];
+  out[1] = p[1];
+  out[2] = p[2];
+  out[3] = p[3];
+}
+
+/* ---- the footprint and the level ----------------------------------------------------- */
+
+/* The sampler with every field made safe. */
+typedef struct aniso__params {
+  int filter;
+  aniso_wrap wrap_u, wrap_v;
+  double anisotropy; /* 1 .. ANISO_MAX_ANISOTROPY */
+} aniso__params;
+
+ANISODEF void aniso_sampler_default(aniso_sampler *s) {
+  if (!s) return;
+  s->filter = ANISO_FILTER_EWA;
+  s->wrap_u = ANISO_WRAP_REPEAT;
+  s->wrap_v = ANISO_WRAP_REPEAT;
+  s->max_anisotropy = 16.0f;
+}
+
+ANISO__PRIVATE aniso_wrap aniso__wrap_ok(int w) {
+  return w == (int)ANISO_WRAP_CLAMP || w == (int)ANISO_WRAP_MIRROR ? (aniso_wrap)w : ANISO_WRAP_REPEAT;
+}
+
+ANISO__PRIVATE void aniso__params_from(const aniso_sampler *s, aniso__params *p) {
+  int f = (int)s->filter;
+  double a = (double)s->max_anisotropy;
+  p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA ? f : (int)ANISO_FILTER_EWA;
+  p->wrap_u = aniso__wrap_ok((int)s->wrap_u);
+  p->wrap_v = aniso__wrap_ok((int)s->wrap_v);
+  p->anisotropy = !(a >= 1.0) ? 1.0 : a > ANISO_MAX_ANISOTROPY ? (double)ANISO_MAX_ANISOTROPY : a;
+}
+
+/* The ellipse's true semi-axes in level-0 texels (the singular values of the pixel's
+   Jacobian for the library's ellipses) and its major direction. */
+typedef struct aniso__footprint {
+  double major, minor;
+  double dir_s, dir_t; /* unit vector along the major axis, in level-0 texel space */
+  int unbounded;       /* degenerate or longer than any texture: covers the whole texture */
+} aniso__footprint;
+
+/* 0 for what is no ellipse. The eigenvalues of [A B/2; B/2 C] in texel units, without
+   cancellation: the larger from the trace, the smaller as det / larger. */
+ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, double A, double B, double C, double F,
+                                       aniso__footprint *fp) {
+  double w = (double)t->w, h = (double)t->h;
+  double at = A / (w * w), bt = B / (w * h), ct = C / (h * h);
+  double det = (A * C - 0.25 * B * B) / (w * w * h * h);
+  double half = 0.5 * (at - ct), rad = sqrt(half * half + 0.25 * bt * bt);
+  double lmax = 0.5 * (at + ct) + rad, lmin, vs, vt, ws, wt, n;
+  if (!(F > 0.0) || !(A >= 0.0) || !(C >= 0.0) || !(lmax > 0.0) || !isfinite(lmax)) return 0;
+  lmin = det / lmax;
+  fp->minor = sqrt(F / lmax);
+  fp->unbounded = !(lmin > 0.0) || !(F < 1e30 * lmin); /* major over 1e15 texels */
+  fp->major = fp->unbounded ? fp->minor : sqrt(F / lmin);
+  vs = 0.5 * bt; /* two forms of the eigenvector of lmin: take the better conditioned */
+  vt = lmin - at;
+  ws = lmin - ct;
+  wt = 0.5 * bt;
+  if (ws * ws + wt * wt > vs * vs + vt * vt) {
+    vs = ws;
+    vt = wt;
+  }
+  n = sqrt(vs * vs + vt * vt);
+  fp->dir_s = n > 0.0 ? vs / n : 1.0;
+  fp->dir_t = n > 0.0 ? vt / n : 0.0;
+  return 1;
+}
+
+/* The one place a level is chosen: log2 of a radius in level-0 texels, clamped to the
+   pyramid; *frac is the weight of the next coarser level. */
+ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius, float *frac) {
+  double lod;
+  int l;
+  *frac = 0.0f;
+  if (!(radius > 1.0)) return 0;
+  lod = log2(radius);
+  if (lod >= (double)(t->levels - 1)) return t->levels - 1;
+  l = (int)lod;
+  *frac = (float)(lod - l);
+  return l;
+}
+
+/* ---- the filters ------------------------------------------------------------------------ */
+
+ANISO__PRIVATE void aniso__filter_nearest(const aniso_texture *t, const aniso__params *p, double u, double v,
+                                          float out[4]) {
+  const aniso__level *L = &t->level[0];
+  int i = (int)floor(aniso__texel_centre(u, L->w, p->wrap_u, 0.0) + 0.5);
+  int j = (int)floor(aniso__texel_centre(v, L->h, p->wrap_v, 0.0) + 0.5);
+  aniso__copy4(aniso__texel(L, aniso__wrap_index(i, L->w, p->wrap_u), aniso__wrap_index(j, L->h, p->wrap_v)),
+               out);
+}
+
+ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
+                                    float out[4]) {
+  double s = aniso__texel_centre(u, L->w, p->wrap_u, 1.0), r = aniso__texel_centre(v, L->h, p->wrap_v, 1.0);
+  double fs = floor(s), fr = floor(r);
+  int i = (int)fs, j = (int)fr, c;
+  int i0 = aniso__wrap_index(i, L->w, p->wrap_u), i1 = aniso__wrap_index(i + 1, L->w, p->wrap_u);
+  int j0 = aniso__wrap_index(j, L->h, p->wrap_v), j1 = aniso__wrap_index(j + 1, L->h, p->wrap_v);
+  float a = (float)(s - fs), b = (float)(r - fr);
+  const float *p00 = aniso__texel(L, i0, j0), *p10 = aniso__texel(L, i1, j0);
+  const float *p01 = aniso__texel(L, i0, j1), *p11 = aniso__texel(L, i1, j1);
+  for (c = 0; c < 4; c++)
+    out[c] = (1.0f - b) * ((1.0f - a) * p00[c] + a * p10[c]) + b * ((1.0f - a) * p01[c] + a * p11[c]);
+}
+
+ANISO__PRIVATE void aniso__blend(float out[4], const float other[4], float frac) {
+  int c;
+  for (c = 0; c < 4; c++) out[c] = (1.0f - frac) * out[c] + frac * other[c];
+}
+
+/* Bilinear on level l and, with weight frac, on level l + 1. */
+ANISO__PRIVATE void aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, double u,
+                                     double v, float out[4]) {
+  aniso__bilinear(&t->level[l], p, u, v, out);
+  if (frac > 0.0f) {
+    float next[4];
+    aniso__bilinear(&t->level[l + 1], p, u, v, next);
+    aniso__blend(out, next, frac);
+  }
+}
+
+ANISO__PRIVATE void aniso__filter_trilinear(const aniso_texture *t, const aniso__params *p,
+                                            const aniso__footprint *fp, double u, double v, float out[4]) {
+  float frac;
+  int l = fp->unbounded ? t->levels - 1 : aniso__pick_level(t, fp->major, &frac);
+  if (fp->unbounded) frac = 0.0f;
+  aniso__trilinear(t, p, l, frac, u, v, out);
+}
+
+/* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
+   M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N. */
+ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
+                                              const aniso__footprint *fp, double u, double v, float out[4]) {
+  double most = floor(p->anisotropy), ratio = fp->major / fp->minor, mu, mv;
+  float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4], frac;
+  int n, i, c, l;
+  if (fp->unbounded) {
+    aniso__filter_trilinear(t, p, fp, u, v, out);
+    return;
+  }
+  n = ratio < most ? (int)ceil(ratio) : (int)most;
+  if (n < 1) n = 1;
+  l = aniso__pick_level(t, fp->major / n, &frac);
+  mu = fp->major * fp->dir_s / t->w;
+  mv = fp->major * fp->dir_t / t->h;
+  for (i = 1; i <= n; i++) {
+    double o = (double)i / (n + 1) - 0.5;
+    aniso__trilinear(t, p, l, frac, u + o * mu, v + o * mv, probe);
+    for (c = 0; c < 4; c++) sum[c] += probe[c];
+  }
+  for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
+}
+
+/* EWA: the level's Gaussian over Q(ds, dt) = A ds^2 + B ds dt + C dt^2 <= 1. */
+typedef struct aniso__ewa_shape {
+  double A, B, C;      /* the quadratic form, 1 at the edge, in the level's texels */
+  double a, b, c, det; /* its inverse [a b; b c]: half extents sqrt(a), sqrt(c) */
+} aniso__ewa_shape;
+
+/* Level 0 texels: above this an EWA level gives way to the next coarser. It never acts
+   on a square texture (at most about 20 * ANISO_MAX_ANISOTROPY texels there); it bounds
+   the strongly non-square levels of odd-sized textures. */
+#define ANISO__EWA_MAX_TEXELS 2048.0
+/* How many times wider than one texel of its level the kept minor axis may be. */
+#define ANISO__EWA_MINOR_TEXELS 1.0
+
+/* The footprint with its minor radius widened to `minor`, in texels of level l, plus
+   Heckbert's reconstruction term: a unit circle, 1 on both diagonal entries. */
+ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__footprint *fp, double minor, int l,
+                                        aniso__ewa_shape *e) {
+  double sx = (double)t->level[l].w / t->w, sy = (double)t->level[l].h / t->h;
+  double big = fp->major * fp->major, small = minor * minor, cs = fp->dir_s, ct = fp->dir_t;
+  e->a = (big * cs * cs + small * ct * ct) * sx * sx + 1.0;
+  e->b = (big - small) * cs * ct * sx * sy;
+  e->c = (big * ct * ct + small * cs * cs) * sy * sy + 1.0;
+  e->det = e->a * e->c - e->b * e->b;
+  e->A = e->c / e->det;
+  e->B = -2.0 * e->b / e->det;
+  e->C = e->a / e->det;
+}
+
+/* Texels i0 .. of one run: Q stepped incrementally (Q += dQ, dQ += 2A: Heckbert 1989,
+   as in Mesa's softpipe), its weight read from the table. */
+ANISO__PRIVATE void aniso__ewa_run(const float *row, int first, int step, int n, float *q, float *dq, float ddq,
+                                   const float *table, float acc[5]) {
+  float Q = *q, dQ = *dq, r = acc[0], g = acc[1], b = acc[2], a = acc[3], sum = acc[4];
+  int at = first * 4, k;
+  for (k = 0; k < n; k++, at += step * 4) {
+    const float *px = row + at;
+    int bin = (int)(Q * (float)ANISO__EWA_TABLE);
+    float wgt = table[bin < 0 ? 0 : bin > ANISO__EWA_TABLE ? ANISO__EWA_TABLE : bin];
+    r += wgt * px[0];
+    g += wgt * px[1];
+    b += wgt * px[2];
+    a += wgt * px[3];
+    sum += wgt;
+    Q += dQ;
+    dQ += ddq;
+  }
+  *q = Q;
+  *dq = dQ;
+  acc[0] = r;
+  acc[1] = g;
+  acc[2] = b;
+  acc[3] = a;
+  acc[4] = sum;
+}
+
+/* One level: each row's exact extent, mid +- sqrt((c - dt^2) det) / c, rows summed in
+   float, the rows in double. */
+ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
+                                     const aniso__ewa_shape *e, double u, double v, float out[4]) {
+  const aniso__level *L = &t->level[l];
+  double rs = sqrt(e->a), rt = sqrt(e->c), total[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  double s = aniso__texel_centre(u, L->w, p->wrap_u, rs), r = aniso__texel_centre(v, L->h, p->wrap_v, rt);
+  float A = (float)e->A, B = (float)e->B, C = (float)e->C;
+  int j, j1 = (int)floor(r + rt), c;
+  if (L->w == 1 && L->h == 1) { /* the last level: the mean, whatever the ellipse */
+    aniso__copy4(L->texels, out);
+    return;
+  }
+  for (j = (int)ceil(r - rt); j <= j1; j++) {
+    double dt = j - r, room = e->c - dt * dt, half, mid;
+    float acc[5] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f}, ds, fdt = (float)dt, Q, dQ;
+    const float *row;
+    int i, i1;
+    if (room < 0.0) continue;
+    half = sqrt(room * e->det) / e->c;
+    mid = s + e->b / e->c * dt;
+    i = (int)ceil(mid - half);
+    i1 = (int)floor(mid + half);
+    row = aniso__texel(L, 0, aniso__wrap_index(j, L->h, p->wrap_v));
+    ds = (float)(i - s);
+    Q = (A * ds + B * fdt) * ds + C * fdt * fdt;
+    dQ = A * (2.0f * ds + 1.0f) + B * fdt;
+    while (i <= i1) {
+      int first, step, n = aniso__wrap_run(i, i1, L->w, p->wrap_u, &first, &step);
+      aniso__ewa_run(row, first, step, n, &Q, &dQ, 2.0f * A, t->ewa_weight, acc);
+      i += n;
+    }
+    for (c = 0; c < 5; c++) total[c] += (double)acc[c];
+  }
+  if (!(total[4] > 0.0)) { /* cannot happen: the unit term puts a texel centre inside */
+    aniso__bilinear(L, p, u, v, out);
+    return;
+  }
+  for (c = 0; c < 4; c++) out[c] = (float)(total[c] / total[4]);
+}
+
+/* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
+   major / max_anisotropy), the level picked by that minor radius, two levels blended.
+   Magnified footprints need nothing special: the unit reconstruction term makes them a
+   one-texel Gaussian, as sharp as bilinear, by the same formula, so no seam. */
+ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
+                                      double u, double v, float out[4]) {
+  double minor = fp->minor;
+  aniso__ewa_shape e;
+  float frac;
+  int l;
+  if (fp->unbounded) {
+    aniso__copy4(t->level[t->levels - 1].texels, out);
+    return;
+  }
+  if (fp->major > p->anisotropy * minor) minor = fp->major / p->anisotropy;
+  l = aniso__pick_level(t, minor / ANISO__EWA_MINOR_TEXELS, &frac);
+  aniso__ewa_shape_at(t, fp, minor, l, &e);
+  while (l < t->levels - 1 && 3.14159265 * sqrt(e.det) + 2.0 * sqrt(e.c) > ANISO__EWA_MAX_TEXELS)
+    aniso__ewa_shape_at(t, fp, minor, ++l, &e);
+  aniso__ewa_level(t, p, l, &e, u, v, out);
+  if (frac > 0.0f && l < t->levels - 1) {
+    float next[4];
+    aniso__ewa_shape_at(t, fp, minor, l + 1, &e);
+    aniso__ewa_level(t, p, l + 1, &e, u, v, next);
+    aniso__blend(out, next, frac);
+  }
+}
+
+/* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
+ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, double u, double v, double A,
+                                   double B, double C, double F, float out[4]) {
+  aniso__footprint fp;
+  if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
+  if (!aniso__footprint_of(t, A, B, C, F, &fp)) return 0;
+  switch (p->filter) {
+  case ANISO_FILTER_NEAREST: aniso__filter_nearest(t, p, u, v, out); break;
+  case ANISO_FILTER_BILINEAR: aniso__bilinear(&t->level[0], p, u, v, out); break;
+  case ANISO_FILTER_TRILINEAR: aniso__filter_trilinear(t, p, &fp, u, v, out); break;
+  case ANISO_FILTER_ANISOTROPIC: aniso__filter_anisotropic(t, p, &fp, u, v, out); break;
+  default: aniso__filter_ewa(t, p, &fp, u, v, out); break;
+  }
+  return 1;
+}
+
+ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
+                           const aniso_ellipse *e, float out[4]) {
+  aniso__params p;
+  if (!out) return;
+  if (s && e && aniso__texture_ok(t)) {
+    aniso__params_from(s, &p);
+    if (aniso__sample_d(t, &p, (double)u, (double)v, (double)e->A, (double)e->B, (double)e->C, (double)e->F, out))
+      return;
+  }
+  out[0] = out[1] = out[2] = out[3] = 0.0f;
+}
+
+/* ---- spans ----------------------------------------------------------------------------- */
+
+#define ANISO__CHUNK 64
+
+/* n <= ANISO__CHUNK pixels of row y from x inside the cache: the ones with a footprint
+   written to out and marked in done. */
+ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p, int y,
+                                       int x, int n, float *out, unsigned char *done) {
+  aniso_ellipse e[ANISO__CHUNK];
+  double u, v;
+  int k;
+  aniso_cache_ellipse_span(c, y, x, n, e);
+  for (k = 0; k < n; k++)
+    done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u, &v) &&
+                              aniso__sample_d(t, p, u, v, (double)e[k].A, (double)e[k].B, (double)e[k].C,
+                                              (double)e[k].F, out + 4 * k));
+}
+
+ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                               int x0, int count, float *out_rgba) {
+  unsigned char done[ANISO__CHUNK];
+  long long in0 = 0, in1 = 0, x;
+  aniso__params p;
+  if (!s || !out_rgba || count <= 0 || !aniso__texture_ok(t) || !aniso__clip_span(c, y, x0, count, &in0, &in1))
+    return;
+  aniso__params_from(s, &p);
+  for (x = in0; x < in1; x += ANISO__CHUNK) {
+    int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
+    aniso__shade_chunk(c, t, &p, y, (int)x, n, out_rgba + (x - x0) * 4, done);
+  }
+}
+
+/* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */
+ANISO__PRIVATE unsigned char aniso__to_byte(float x, const float *threshold) {
+  int k = 0, step;
+  if (!threshold) return (unsigned char)(x >= 1.0f ? 255 : x > 0.0f ? (int)(x * 255.0f + 0.5f) : 0);
+  for (step = 128; step > 0; step >>= 1)
+    if (threshold[k + step - 1] <= x) k += step;
+  return (unsigned char)k;
+}
+
+ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                     int x0, int count, unsigned char *out_rgba8, int srgb) {
+  float rgba[ANISO__CHUNK * 4];
+  unsigned char done[ANISO__CHUNK];
+  long long in0 = 0, in1 = 0, x;
+  aniso__params p;
+  int k;
+  if (!s || !out_rgba8 || count <= 0 || !aniso__texture_ok(t) || !aniso__clip_span(c, y, x0, count, &in0, &in1))
+    return;
+  aniso__params_from(s, &p);
+  for (x = in0; x < in1; x += ANISO__CHUNK) {
+    int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
+    unsigned char *o = out_rgba8 + (x - x0) * 4;
+    aniso__shade_chunk(c, t, &p, y, (int)x, n, rgba, done);
+    for (k = 0; k < n; k++) {
+      if (!done[k]) continue;
+      o[4 * k] = aniso__to_byte(rgba[4 * k], srgb ? t->srgb_threshold : NULL);
+      o[4 * k + 1] = aniso__to_byte(rgba[4 * k + 1], srgb ? t->srgb_threshold : NULL);
+      o[4 * k + 2] = aniso__to_byte(rgba[4 * k + 2], srgb ? t->srgb_threshold : NULL);
+      o[4 * k + 3] = aniso__to_byte(rgba[4 * k + 3], NULL);
+    }
+  }
+}
+
 
 /* ==== end of filters implementation ==== */
 
