@@ -390,24 +390,23 @@ typedef enum aniso_choose {
 /* The fastest method whose aniso_cache_bytes(method, precision, w, h) is at most
    memory_budget bytes: never one over budget, and with a budget of 0 one of the two
    methods that keep no memory (ANISO_CLASSIC, ANISO_ACCELERATED). "Fastest" means the
-   cost of the span queries of a built cache (the cache is built once and queried
-   every frame); with a map that changes every frame, the build counts too (see
-   THE METHODS).
-   ESTIMATE ranks the methods by a fixed model of their per-pixel cost, measured on
-   a 64-bit desktop core for the library's portable build (see the benchmarks in the
-   README): the arithmetic of each method plus what it reads per pixel, and for the
-   per-pixel caches (methods 1 and 3) whether that exceeds a typical cache.
-   MEASURE builds each candidate for a small strip of the screen (at most 1024 x 4
-   pixels, a few hundred KB at most, freed before returning), then queries the
-   candidates in turn, 64 pixels at a time, for at most ANISO_CHOOSE_MEASURE_MS of
-   processor time by C's clock(); it falls back to ESTIMATE when that clock is
-   missing or too coarse (coarser than 1/64 of the bound), when a strip cannot be
-   allocated, or for an invalid size or precision. clock() counts the processor time
-   of the whole process: call MEASURE while the program's other threads are idle
-   (at start-up, say), or their work both shortens the bound and blurs the timing.
-   A strip is hot in the processor's caches, so MEASURE sees the arithmetic, not
-   the memory traffic of a full-screen method 1 or 3 cache; ESTIMATE models that
-   traffic. Thread-safe; no global state. */
+   span queries of a built cache (built once, queried every frame); where the map
+   changes every frame the build counts too, and methods 1 and 3 lose (see the
+   README's benchmarks).
+   ESTIMATE ranks the methods by a fixed model of their cost per pixel, measured for
+   the portable -O2 build on a 64-bit desktop core: the arithmetic of each method,
+   plus the memory traffic of methods 1 and 3 (16 / 4 bytes per pixel in float, twice
+   that in double) once their per-pixel array is larger than a typical L2 cache. It
+   runs nothing and allocates nothing.
+   MEASURE builds each candidate for a strip of the screen (at most 1024 x 4 pixels,
+   under 200 KB each, freed before it returns), queries them in turn, 64 pixels at a
+   time, for at most ANISO_CHOOSE_MEASURE_MS of processor time by C's clock(), and
+   adds the model's memory traffic (the strip is hot in the processor's caches, so it
+   cannot show that). It falls back to ESTIMATE where clock() is missing or coarser
+   than 1/64 of the bound, where no strip can be allocated, and for an invalid size
+   or precision. clock() counts the processor time of the whole process: call it
+   while the program's other threads are idle (at start-up, say), or their work both
+   shortens the bound and blurs the timing. Thread-safe; no global state. */
 ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
                                           aniso_choose how);
 
@@ -1653,21 +1652,29 @@ ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *
 #include <time.h>
 
 /* The fixed model of ESTIMATE: nanoseconds per pixel of a span query on a built
-   cache, for float and double, with the cache (if any) in the processor's caches;
-   then the bytes each method reads per pixel, which cost more once the per-pixel
-   array is larger than ANISO__CHOOSE_HOT_BYTES. Figures from `make bench`, portable
-   -O2 build (README); only their order matters much. */
+   cache, float and double, with what the method keeps hot in the processor's caches
+   (aniso__choose_hot_ns); then, for the per-pixel caches of methods 1 and 3, the
+   bytes they read per pixel, which cost more once the whole per-pixel array is
+   larger than a typical L2 cache (aniso__choose_traffic_ns). MEASURE times the first
+   part on this machine and adds the second. Figures from `make bench` (portable -O2
+   build, gcc 12, a 2-core AMD EPYC, README); only their order matters much. */
 static const float aniso__choose_ns[ANISO_METHOD_COUNT][2] = {
-  {4.0f, 4.4f},   /* ANISO_CLASSIC */
-  {3.2f, 3.6f},   /* ANISO_ACCELERATED */
-  {0.6f, 1.0f},   /* ANISO_CACHE_ELLIPSE */
-  {2.8f, 3.2f},   /* ANISO_CACHE_NUMERATORS */
-  {2.3f, 2.7f},   /* ANISO_CACHE_NUMERATORS_DENOMINATORS */
-  {2.0f, 2.4f}    /* ANISO_CACHE_SEPARABLE */
+  {7.9f, 11.0f},  /* ANISO_CLASSIC */
+  {5.7f, 7.0f},   /* ANISO_ACCELERATED */
+  {0.2f, 0.4f},   /* ANISO_CACHE_ELLIPSE: a copy */
+  {5.5f, 6.8f},   /* ANISO_CACHE_NUMERATORS */
+  {3.9f, 6.0f},   /* ANISO_CACHE_NUMERATORS_DENOMINATORS */
+  {3.8f, 5.0f}    /* ANISO_CACHE_SEPARABLE */
 };
 static const float aniso__choose_pixel_bytes[ANISO_METHOD_COUNT] = {0, 0, 16, 0, 4, 0}; /* float; x2 double */
 #define ANISO__CHOOSE_HOT_BYTES (1024.0f * 1024.0f) /* a typical L2 cache */
-#define ANISO__CHOOSE_COLD_NS_PER_BYTE 0.08f       /* streaming from memory, about 12 GB/s */
+#define ANISO__CHOOSE_COLD_NS_PER_BYTE 0.06f       /* streaming from memory, about 16 GB/s */
+
+/* What reading a per-pixel cache from memory adds per pixel, in ns. */
+ANISO__PRIVATE float aniso__choose_traffic_ns(aniso_method method, aniso_precision precision, int w, int h) {
+  float per_pixel = aniso__choose_pixel_bytes[method] * (precision == ANISO_DOUBLE ? 2.0f : 1.0f);
+  return per_pixel * (float)w * (float)h > ANISO__CHOOSE_HOT_BYTES ? per_pixel * ANISO__CHOOSE_COLD_NS_PER_BYTE : 0.0f;
+}
 
 /* Whether `method` fits the budget; the two methods without a cache always do. A
    cached method whose size is invalid or overflows (aniso_cache_bytes 0) does not. */
@@ -1680,11 +1687,7 @@ ANISO__PRIVATE int aniso__choose_fits(aniso_method method, aniso_precision preci
 }
 
 ANISO__PRIVATE float aniso__choose_model_ns(aniso_method method, aniso_precision precision, int w, int h) {
-  int d = precision == ANISO_DOUBLE;
-  float ns = aniso__choose_ns[method][d];
-  float per_pixel = aniso__choose_pixel_bytes[method] * (d ? 2.0f : 1.0f);
-  if (per_pixel * (float)w * (float)h > ANISO__CHOOSE_HOT_BYTES) ns += per_pixel * ANISO__CHOOSE_COLD_NS_PER_BYTE;
-  return ns;
+  return aniso__choose_ns[method][precision == ANISO_DOUBLE] + aniso__choose_traffic_ns(method, precision, w, h);
 }
 
 ANISO__PRIVATE aniso_method aniso__choose_estimate(const aniso_method *cand, int n, aniso_precision precision,
@@ -1750,7 +1753,7 @@ ANISO__PRIVATE aniso_method aniso__choose_measure(const aniso_method *cand, int 
   double bound = (double)ANISO_CHOOSE_MEASURE_MS / 1000.0, step, start, t0, t1, total = 0.0;
   volatile float sink = 0.0f;
   aniso_map map;
-  int k, m = 0, best = 0, sw = w < 1024 ? w : 1024, sh = h < 4 ? h : 4, sy = h / 2 - sh / 2;
+  int k, m = 0, best = 0, rounds = 0, sw = w < 1024 ? w : 1024, sh = h < 4 ? h : 4, sy = h / 2 - sh / 2;
   step = aniso__choose_clock_step();
   if (step <= 0.0 || step > bound / 64.0) return aniso__choose_estimate(cand, n, precision, w, h);
   start = aniso__choose_seconds();
@@ -1776,7 +1779,12 @@ ANISO__PRIVATE aniso_method aniso__choose_measure(const aniso_method *cand, int 
       spent[k] += t1 - t0;
       total += t1 - t0;
     }
+    rounds++;
   }
+  /* Per pixel: the time measured on the hot strip, plus the memory traffic of a
+     full-size per-pixel cache, which the strip cannot show. */
+  for (k = 0; k < m && rounds > 0; k++)
+    spent[k] = spent[k] / ((double)rounds * sw * sh) + 1e-9 * (double)aniso__choose_traffic_ns(built[k], precision, w, h);
   for (k = 1; k < m; k++)
     if (spent[k] < spent[best]) best = k;
   for (k = 0; k < m; k++) aniso_cache_free(&caches[k]);

@@ -10,6 +10,7 @@
 
 #define TEX 1024
 #define MAX_THREADS 2
+#define MAX_ANISO 8
 
 static const char *const filter_names[] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
 static const aniso_filter filters[] = {ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_TRILINEAR,
@@ -94,15 +95,32 @@ static double coefficients_only(const aniso_cache *c, int w, int h) {
   return bench_now_ms() - t0;
 }
 
-/* Median ms of `frames` frames after one warm-up frame. */
-static bench_stats time_frames(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, float *frame,
-                               int w, int h, int threads, int frames) {
-  double ms[64];
-  int k;
+/* Frame times: the median of up to `frames` frames after a warm-up one, stopping
+   after ms_budget once 2 are timed; and how many cores the process got meanwhile
+   (processor time over wall time: 2 threads on a machine others use may get fewer). */
+typedef struct frame_stats { bench_stats t; double cores; } frame_stats;
+
+static double cpu_ms(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+static frame_stats time_frames(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, float *frame,
+                               int w, int h, int threads, int frames, double ms_budget) {
+  double ms[64], wall = 0, cpu0;
+  frame_stats r;
+  int k = 0;
   if (frames > 64) frames = 64;
   render(c, t, s, frame, w, h, threads);
-  for (k = 0; k < frames; k++) ms[k] = render(c, t, s, frame, w, h, threads);
-  return bench_summarize(ms, frames);
+  cpu0 = cpu_ms();
+  while (k < frames && (k < 2 || wall < ms_budget)) {
+    ms[k] = render(c, t, s, frame, w, h, threads);
+    wall += ms[k++];
+  }
+  r.cores = (cpu_ms() - cpu0) / wall;
+  r.t = bench_summarize(ms, k);
+  return r;
 }
 
 /* The frame as a binary PPM, sRGB-encoded, so one can see what was timed. */
@@ -119,46 +137,94 @@ static void write_ppm(const char *dir, const char *name, const float *frame, int
   fclose(f);
 }
 
-/* The scene of one screen size: its map, a frame buffer, how many pixels see ground. */
-typedef struct scene { int w, h; aniso_map map; float *frame; size_t shaded; } scene;
+/* Texels each filter reads per pixel, estimated from the pixel's ellipse by the rules
+   the header states for each filter (the filters expose no counter): nearest 1,
+   bilinear 4, trilinear 8 (4 on level 0 alone), anisotropic that per probe times the
+   probes, EWA the texel centres inside the clamped ellipse plus the reconstruction
+   term on its level, and on the next one when two are blended. */
+static void estimate_texels(double A, double B, double C, double F, double max_aniso, double texels[FILTER_COUNT]) {
+  double at = A / (TEX * TEX), bt = B / (TEX * TEX), ct = C / (TEX * TEX), det = at * ct - 0.25 * bt * bt;
+  double half = 0.5 * (at - ct), lmax = 0.5 * (at + ct) + sqrt(half * half + 0.25 * bt * bt);
+  double major = sqrt(F / (det / lmax)), minor = sqrt(F / lmax), top = log2((double)TEX), kept, lod, n, scale;
+  int k;
+  texels[0] = 1;
+  texels[1] = 4;
+  texels[2] = major > 1 && log2(major) < top ? 8 : 4;
+  n = ceil(major / minor) < floor(max_aniso) ? ceil(major / minor) : floor(max_aniso);
+  texels[3] = n * (major / n > 1 && log2(major / n) < top ? 8 : 4);
+  kept = major > max_aniso * minor ? major / max_aniso : minor;
+  lod = kept > 1 ? log2(kept) : 0;
+  texels[4] = 0;
+  for (k = 0; k < 2; k++) { /* level floor(lod), and the next if blended */
+    if (k == 1 && (lod == floor(lod) || lod >= top)) break;
+    scale = pow(2.0, -(floor(lod) + k));
+    texels[4] += 3.14159265 * sqrt(major * major * scale * scale + 1) * sqrt(kept * kept * scale * scale + 1);
+  }
+}
 
-static void scene_init(scene *sc, int w, int h) {
-  double horizon = 0.3 * h;
+/* The scene of one screen size: its map, a frame buffer, how many pixels see ground,
+   and the estimated texels per such pixel for each filter. */
+typedef struct scene {
+  int w, h;
+  aniso_map map;
+  float *frame;
+  size_t shaded;
+  double texels[FILTER_COUNT];
+} scene;
+
+static void scene_init(scene *sc, int w, int h, double max_aniso) {
+  aniso_cache cache;
+  aniso_ellipse e;
+  double sum[FILTER_COUNT] = {0, 0, 0, 0, 0}, one[FILTER_COUNT];
+  int x, y, f;
   sc->w = w;
   sc->h = h;
-  sc->shaded = (size_t)w * (size_t)(h - (int)ceil(horizon));
+  sc->shaded = 0;
   sc->frame = (float *)calloc((size_t)w * (size_t)h * 4, sizeof(float));
   if (!sc->frame) exit(1);
-  bench_ground_map(&sc->map, w, h, horizon, 2.0, 0.5);
+  bench_ground_map(&sc->map, w, h, 0.3 * h, 2.0, 0.5);
+  bench_check(aniso_cache_init(&cache, ANISO_CLASSIC, ANISO_DOUBLE, &sc->map, w, h), "aniso_cache_init");
+  for (y = 0; y < h; y++)
+    for (x = 0; x < w; x++) {
+      aniso_cache_ellipse(&cache, x, y, &e);
+      if (!(e.F > 0)) continue;
+      sc->shaded++;
+      estimate_texels(e.A, e.B, e.C, e.F, max_aniso, one);
+      for (f = 0; f < FILTER_COUNT; f++) sum[f] += one[f];
+    }
+  for (f = 0; f < FILTER_COUNT; f++) sc->texels[f] = sum[f] / (double)sc->shaded;
+  aniso_cache_free(&cache);
 }
 
 static FILE *csv;
 
-static void csv_row(const scene *sc, int filter, int threads, aniso_method m, bench_stats t, double coeff_ms) {
-  fprintf(csv, "%d,%d,%s,%d,%d,float,%d,%.3f,%.3f,%.3f,%.2f,%.3f,%.4f\n", sc->w, sc->h, filter_names[filter], threads,
-          (int)m, t.runs, t.median, t.p25, t.p75, t.median * 1e6 / (double)sc->shaded, coeff_ms, coeff_ms / t.median);
+static void csv_row(const scene *sc, int filter, int threads, aniso_method m, frame_stats t, double coeff_ms) {
+  fprintf(csv, "%d,%d,%s,%d,%d,float,%d,%.3f,%.3f,%.3f,%.2f,%.1f,%.2f,%.3f,%.4f\n", sc->w, sc->h, filter_names[filter],
+          threads, (int)m, t.t.runs, t.t.median, t.t.p25, t.t.p75, t.t.median * 1e6 / (double)sc->shaded,
+          sc->texels[filter], t.cores, coeff_ms, coeff_ms / t.t.median);
 }
 
 /* Every filter on one and two threads, with one cache method. */
-static void filters_table(const char *dir, scene *sc, const aniso_texture *tex, aniso_method method, int frames) {
+static void filters_table(const char *dir, scene *sc, const aniso_texture *tex, aniso_method method, int frames,
+                          double ms_budget) {
   aniso_sampler sampler;
   aniso_cache cache;
   double coeff;
   int f;
   aniso_sampler_default(&sampler);
-  sampler.max_anisotropy = 8;
+  sampler.max_anisotropy = MAX_ANISO;
   bench_check(aniso_cache_init(&cache, method, ANISO_FLOAT, &sc->map, sc->w, sc->h), "aniso_cache_init");
   coefficients_only(&cache, sc->w, sc->h);
   coeff = coefficients_only(&cache, sc->w, sc->h);
   for (f = 0; f < FILTER_COUNT; f++) {
-    bench_stats t1, t2;
+    frame_stats t1, t2;
     sampler.filter = filters[f];
-    t1 = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 1, frames);
+    t1 = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 1, frames, ms_budget);
     if (filters[f] == ANISO_FILTER_EWA && sc->w == 1280) write_ppm(dir, "pipeline_ewa_1280x720.ppm", sc->frame, sc->w, sc->h);
-    t2 = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 2, frames);
-    printf("%4dx%-5d %-12s %9.2f %15s %9.1f %9.2f %15s %9.1f %8.2fx %7.1f%%\n", sc->w, sc->h, filter_names[f],
-           t1.median, "", t1.median * 1e6 / (double)sc->shaded, t2.median, "", t2.median * 1e6 / (double)sc->shaded,
-           t1.median / t2.median, 100.0 * coeff / t1.median);
+    t2 = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 2, frames, ms_budget);
+    printf("%4dx%-5d %-12s %9.2f %7.1f %9.2f %7.1f %6.2fx %6.2f %7.1f %6.1f%%\n", sc->w, sc->h, filter_names[f],
+           t1.t.median, t1.t.median * 1e6 / (double)sc->shaded, t2.t.median, t2.t.median * 1e6 / (double)sc->shaded,
+           t1.t.median / t2.t.median, t2.cores, sc->texels[f], 100.0 * coeff / t1.t.median);
     csv_row(sc, f, 1, method, t1, coeff);
     csv_row(sc, f, 2, method, t2, coeff);
   }
@@ -167,29 +233,29 @@ static void filters_table(const char *dir, scene *sc, const aniso_texture *tex, 
 
 /* Per coefficient method, single thread: the frame with trilinear and EWA, and the
    share of it the coefficients alone take. */
-static void methods_table(scene *sc, const aniso_texture *tex, int frames) {
+static void methods_table(scene *sc, const aniso_texture *tex, int frames, double ms_budget) {
   static const int which[] = {2, 4}; /* trilinear, ewa */
   aniso_sampler sampler;
   int m, k;
   aniso_sampler_default(&sampler);
-  sampler.max_anisotropy = 8;
-  printf("\nPer coefficient method, %dx%d, one thread: coefficients alone (64-pixel spans) and their share of the frame\n",
-         sc->w, sc->h);
-  printf("%-13s %14s %14s %8s %14s %8s\n", "method", "coeffs ms", "trilinear ms", "share", "ewa ms", "share");
+  sampler.max_anisotropy = MAX_ANISO;
+  printf("\nPer coefficient method, %dx%d, one thread: the coefficients alone (64-pixel spans) and their share of "
+         "the frame\n", sc->w, sc->h);
+  printf("%-13s %10s %13s %7s %13s %7s\n", "method", "coeffs ms", "trilinear ms", "share", "ewa ms", "share");
   for (m = 0; m < ANISO_METHOD_COUNT; m++) {
     aniso_cache cache;
     double coeff;
-    bench_stats t[2];
+    frame_stats t[2];
     bench_check(aniso_cache_init(&cache, (aniso_method)m, ANISO_FLOAT, &sc->map, sc->w, sc->h), "aniso_cache_init");
     coefficients_only(&cache, sc->w, sc->h);
     coeff = coefficients_only(&cache, sc->w, sc->h);
     for (k = 0; k < 2; k++) {
       sampler.filter = filters[which[k]];
-      t[k] = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 1, frames);
+      t[k] = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 1, frames, ms_budget);
       csv_row(sc, which[k], 1, (aniso_method)m, t[k], coeff);
     }
-    printf("%-13s %14.3f %14.2f %7.1f%% %14.2f %7.1f%%\n", bench_method_names[m], coeff, t[0].median,
-           100.0 * coeff / t[0].median, t[1].median, 100.0 * coeff / t[1].median);
+    printf("%-13s %10.3f %13.2f %6.1f%% %13.2f %6.1f%%\n", bench_method_names[m], coeff, t[0].t.median,
+           100.0 * coeff / t[0].t.median, t[1].t.median, 100.0 * coeff / t[1].t.median);
     aniso_cache_free(&cache);
   }
 }
@@ -197,26 +263,29 @@ static void methods_table(scene *sc, const aniso_texture *tex, int frames) {
 int main(int argc, char **argv) {
   const char *dir = argc > 1 ? argv[1] : ".";
   int frames = argc > 2 ? atoi(argv[2]) : 5;
+  double ms_budget = argc > 3 ? atof(argv[3]) : 600.0;
   const aniso_method method = ANISO_CACHE_SEPARABLE; /* for the filters table */
   aniso_texture tex;
   scene sc[2];
   double t0 = bench_now_ms();
   make_texture(&tex);
-  scene_init(&sc[0], 1280, 720);
-  scene_init(&sc[1], 1920, 1080);
+  scene_init(&sc[0], 1280, 720, MAX_ANISO);
+  scene_init(&sc[1], 1920, 1080, MAX_ANISO);
   csv = bench_open(dir, "pipeline.csv", "w");
   fprintf(csv, "width,height,filter,threads,method,precision,frames,median_ms,p25_ms,p75_ms,ns_per_pixel,"
-               "coeff_ms,coeff_share\n");
+               "texels_per_pixel_est,cores_used,coeff_ms,coeff_share\n");
   printf("\n==== the whole pipeline: ground plane, horizon at 30%% of the height, %dx%d RGBA8 sRGB texture, "
-         "max anisotropy 8 ====\n", TEX, TEX);
-  printf("(cache: %s, float; median of %d frames after one warm-up; ns per pixel of those below the horizon;\n"
-         " coeffs: share of the one-thread frame spent on the ellipse coefficients alone)\n",
-         bench_method_names[method], frames);
-  printf("%-10s %-12s %9s %15s %9s %9s %15s %9s %9s %8s\n", "screen", "filter", "1 thr ms", "", "ns/px", "2 thr ms",
-         "", "ns/px", "speed-up", "coeffs");
-  filters_table(dir, &sc[0], &tex, method, frames);
-  filters_table(dir, &sc[1], &tex, method, frames);
-  methods_table(&sc[0], &tex, frames);
+         "max anisotropy %d ====\n", TEX, TEX, MAX_ANISO);
+  printf("cache: %s, float. ms: median of up to %d frames after a warm-up one (at least 2, about %.0f ms each\n"
+         "config). ns/px: per pixel below the horizon. cores: processor time over wall time of the 2-thread frames\n"
+         "(under 2 when others use the machine). texels: per pixel, ESTIMATED from the ellipses by the filters'\n"
+         "stated rules (no counter exposed). coeffs: share of the 1-thread frame the coefficients alone take.\n",
+         bench_method_names[method], frames, ms_budget);
+  printf("%-10s %-12s %9s %7s %9s %7s %7s %6s %7s %7s\n", "screen", "filter", "1 thr ms", "ns/px", "2 thr ms",
+         "ns/px", "speedup", "cores", "texels", "coeffs");
+  filters_table(dir, &sc[0], &tex, method, frames, ms_budget);
+  filters_table(dir, &sc[1], &tex, method, frames, ms_budget);
+  methods_table(&sc[0], &tex, frames, ms_budget);
   fclose(csv);
   free(sc[0].frame);
   free(sc[1].frame);

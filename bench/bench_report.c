@@ -358,8 +358,9 @@ int main(int argc, char **argv) {
       if (budget_ms[c] > 0)
         target(t1 <= budget_ms[c], "pipeline 1280x720 %-11s <= %.0f ms per frame: %.1f ms", filter_names[c],
                budget_ms[c], t1);
-      if (c >= 2) target(t1 / t2 >= 1.8, "pipeline 1280x720 %-11s two threads >= 1.8x one: %.2fx (%.1f -> %.1f ms)",
-                         filter_names[c], t1 / t2, t1, t2);
+      if (c >= 2)
+        target(t1 / t2 >= 1.8, "pipeline 1280x720 %-11s two threads >= 1.8x one: %.2fx (%.1f -> %.1f ms; %.2f cores got)",
+               filter_names[c], t1 / t2, t1, t2, table_num(&pipe, r2, "cores_used"));
       for (s = 0; s < 4; s++) {
         int row = table_find(&pipe, "width", s < 2 ? "1280" : "1920", "filter", filter_names[c], "threads",
                              s % 2 ? "2" : "1", "method", method, "precision", prec, (const char *)NULL);
