@@ -205,8 +205,8 @@ typedef struct aniso__terms {
   double n1_0, n1_y, n2_0, n2_y;  /* row numerators n(y) = n_0 + n_y * (y + 0.5) */
   double n3_0, n3_x, n4_0, n4_x;  /* column numerators n(x) = n_0 + n_x * (x + 0.5) */
   double g, h, i;                 /* denominator Dn = g (x + 0.5) + h (y + 0.5) + i */
-  double a, b, c, d, e, f;        /* the rest of the normalized map (ANISO_CLASSIC) */
   double det;                     /* determinant of the normalized map */
+  double classic[9], classic_det; /* ANISO_CLASSIC's own copy of the map, every |coefficient| < 1 */
 } aniso__terms;
 
 /* Public so that it can live on the stack or inside another struct; every field
@@ -329,8 +329,9 @@ ANISO__PRIVATE int aniso__map_is_finite(const aniso_map *m) {
   return 1;
 }
 
-ANISO__PRIVATE double aniso__map_det(const aniso_map *m) {
-  return m->a * (m->e * m->i - m->f * m->h) - m->b * (m->d * m->i - m->f * m->g) + m->c * (m->d * m->h - m->e * m->g);
+/* The determinant of the nine coefficients k[0..8] (a..i). */
+ANISO__PRIVATE double aniso__det9(const double *k) {
+  return k[0] * (k[4] * k[8] - k[5] * k[7]) - k[1] * (k[3] * k[8] - k[5] * k[6]) + k[2] * (k[3] * k[7] - k[4] * k[6]);
 }
 
 /* The contract's checks on a map: finite coefficients first, then a determinant
@@ -338,7 +339,7 @@ ANISO__PRIVATE double aniso__map_det(const aniso_map *m) {
 ANISO__PRIVATE aniso_result aniso__map_check(const aniso_map *m) {
   double det;
   if (!aniso__map_is_finite(m)) return ANISO_ERROR_NOT_FINITE;
-  det = aniso__map_det(m);
+  det = aniso__det9(&m->a);
   if (det == 0.0 || !isfinite(det)) return ANISO_ERROR_SINGULAR_MAP;
   return ANISO_OK;
 }
@@ -421,24 +422,34 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv) {
 
 /* ---- derivative constants ------------------------------------------------------- */
 
-/* The map is homogeneous: scaling all nine coefficients changes nothing. Scale by a
-   power of two (exact) so that max(|g|, |h|, |i|) is in [0.5, 1): equal maps up to
-   such a scale, and scrolled maps (same g, h, i), give identical denominators. */
-ANISO__PRIVATE void aniso__terms_from_map(aniso__terms *k, const aniso_map *m) {
-  double big = fmax(fabs(m->g), fmax(fabs(m->h), fabs(m->i))), s;
-  double a, b, c, d, e, f, g, h, i;
+/* 2^-e with e the exponent of big: big times it is in [0.5, 1). */
+ANISO__PRIVATE double aniso__power_of_two_below(double big) {
   int exponent = 0;
   if (big > 0.0) frexp(big, &exponent);
-  s = ldexp(1.0, -exponent);
-  a = m->a * s; b = m->b * s; c = m->c * s; d = m->d * s; e = m->e * s; f = m->f * s;
-  g = m->g * s; h = m->h * s; i = m->i * s;
-  k->n1_0 = a * i - c * g; k->n1_y = a * h - b * g;
-  k->n2_0 = d * i - f * g; k->n2_y = d * h - e * g;
-  k->n3_0 = b * i - c * h; k->n3_x = b * g - a * h;
-  k->n4_0 = e * i - f * h; k->n4_x = e * g - d * h;
-  k->g = g; k->h = h; k->i = i;
-  k->a = a; k->b = b; k->c = c; k->d = d; k->e = e; k->f = f;
-  k->det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
+  return ldexp(1.0, -exponent);
+}
+
+/* The map is homogeneous: scaling all nine coefficients changes nothing. Scale by a
+   power of two (exact) so that max(|g|, |h|, |i|) is in [0.5, 1): equal maps up to
+   such a scale, and scrolled maps (same g, h, i), give identical denominators.
+   ANISO_CLASSIC, which evaluates u and v themselves, gets a copy scaled so that all
+   nine are below 1: then no per-pixel value can leave float's range. */
+ANISO__PRIVATE void aniso__terms_from_map(aniso__terms *k, const aniso_map *m) {
+  const double *raw = &m->a;
+  double big = 0.0, n[9], s;
+  int j;
+  s = aniso__power_of_two_below(fmax(fabs(m->g), fmax(fabs(m->h), fabs(m->i))));
+  for (j = 0; j < 9; j++) { n[j] = raw[j] * s; big = fmax(big, fabs(raw[j])); }
+  /* n = a b c / d e f / g h i, normalized */
+  k->n1_0 = n[0] * n[8] - n[2] * n[6]; k->n1_y = n[0] * n[7] - n[1] * n[6];
+  k->n2_0 = n[3] * n[8] - n[5] * n[6]; k->n2_y = n[3] * n[7] - n[4] * n[6];
+  k->n3_0 = n[1] * n[8] - n[2] * n[7]; k->n3_x = n[1] * n[6] - n[0] * n[7];
+  k->n4_0 = n[4] * n[8] - n[5] * n[7]; k->n4_x = n[4] * n[6] - n[3] * n[7];
+  k->g = n[6]; k->h = n[7]; k->i = n[8];
+  k->det = aniso__det9(n);
+  s = aniso__power_of_two_below(big);
+  for (j = 0; j < 9; j++) k->classic[j] = raw[j] * s;
+  k->classic_det = aniso__det9(k->classic);
 }
 
 ANISO__PRIVATE int aniso__terms_are_finite(const aniso__terms *k) {
@@ -446,7 +457,7 @@ ANISO__PRIVATE int aniso__terms_are_finite(const aniso__terms *k) {
   size_t n;
   for (n = 0; n < sizeof(*k) / sizeof(double); n++)
     if (!isfinite(v[n])) return 0;
-  return k->det != 0.0;
+  return k->det != 0.0 && k->classic_det != 0.0;
 }
 
 /* Numerators agree over the rectangle when they agree at its first and last row
@@ -504,23 +515,28 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 
 /* ---- per-pixel kernels, written once for float and once for double -------------------- */
 
-/* Converting a double beyond float's range to float is undefined in C: saturate to
-   infinity, which the validity test below then rejects. */
+/* Converting a double beyond float's range to float is undefined in C: clamp to
+   +-FLT_MAX first (NaN becomes a bound too). The validity test below treats a
+   coefficient sum that reaches FLT_MAX as not finite, so a clamped value never
+   passes for a real one. Written as selects so that loops stay vectorizable. */
 ANISO__PRIVATE float aniso__to_float(double v) {
-  return v > (double)FLT_MAX ? HUGE_VALF : v < -(double)FLT_MAX ? -HUGE_VALF : (float)v;
+  double up = v < (double)FLT_MAX ? v : (double)FLT_MAX;
+  return (float)(up > -(double)FLT_MAX ? up : -(double)FLT_MAX);
 }
 ANISO__PRIVATE double aniso__to_double(double v) { return v; }
 
 /* The kernels for one precision T: every cached and uncached method, one row segment
    of n pixels starting at column col of row row (both relative to the cache's
    rectangle). Dn is evaluated in double (its terms cancel near the horizon), the
-   rest in T. Every value is a function of the pixel's place in the rectangle alone,
+   rest in T; it needs no saturation on the way to float, as the normalized map has
+   |g|, |h|, |i| < 1 and |x|, |y| <= 2^31. Every value is a function of the pixel's
+   place in the rectangle alone,
    so results never depend on how a row is split into spans. Each kernel ends in
    store, which writes the invalid ellipse where the footprint is not finite and
    positive. */
 #define ANISO__DEFINE_KERNELS(T, E, SUF, TMAX, TO_T)                                                    \
   ANISO__PRIVATE void aniso__store_##SUF(E *o, T dn, T A, T B, T C, T F) {                              \
-    int ok = dn > 0 && F > 0 && A + C + F <= TMAX;                                                      \
+    int ok = (dn > 0) & (F > 0) & (A + C + F < TMAX); /* no branches: loops stay vectorizable */   \
     o->A = ok ? A : (T)0; o->B = ok ? B : (T)0; o->C = ok ? C : (T)0; o->F = ok ? F : (T)0;             \
   }                                                                                                     \
   /* q = det / Dn^3, so that F = q^2 = (Ux Vy - Uy Vx)^2 without cancellation */                       \
@@ -532,15 +548,15 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
     aniso__from_derivatives_##SUF(o, dn, n1 * t2, n2 * t2, n3 * t2, n4 * t2, det * t2 * t);            \
   }                                                                                                     \
   static void aniso__span_classic_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {        \
-    const aniso__terms *k = &c->terms;                                                                  \
+    const double *m = c->terms.classic, du = m[0], dv = m[3], ddn = m[6]; /* locals: out may alias */    \
     double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5;                                                    \
-    double nu0 = k->a * x0 + k->b * yc + k->c, nv0 = k->d * x0 + k->e * yc + k->f;                      \
-    double dn0 = k->g * x0 + k->h * yc + k->i;                                                          \
-    T a = TO_T(k->a), b = TO_T(k->b), d = TO_T(k->d), e = TO_T(k->e), g = TO_T(k->g), h = TO_T(k->h);   \
-    T det = TO_T(k->det);                                                                               \
+    double nu0 = m[0] * x0 + m[1] * yc + m[2], nv0 = m[3] * x0 + m[4] * yc + m[5];                      \
+    double dn0 = m[6] * x0 + m[7] * yc + m[8];                                                          \
+    T a = (T)m[0], b = (T)m[1], d = (T)m[3], e = (T)m[4], g = (T)m[6], h = (T)m[7];                     \
+    T det = (T)c->terms.classic_det;                                                                    \
     int j;                                                                                              \
     for (j = col; j < col + n; j++) { /* formula (1) and the quotient rule, per pixel */                \
-      T dn = TO_T(dn0 + k->g * j), nu = TO_T(nu0 + k->a * j), nv = TO_T(nv0 + k->d * j);                \
+      T dn = (T)(dn0 + ddn * j), nu = (T)(nu0 + du * j), nv = (T)(nv0 + dv * j);                        \
       T u = nu / dn, v = nv / dn;                                                                       \
       aniso__from_derivatives_##SUF(out + j - col, dn, (a - g * u) / dn, (d - g * v) / dn,              \
                                     (b - h * u) / dn, (e - h * v) / dn, det / (dn * dn * dn));          \
@@ -548,13 +564,13 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
   }                                                                                                     \
   static void aniso__span_accelerated_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {    \
     const aniso__terms *k = &c->terms;                                                                  \
-    double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5, dn0 = k->g * x0 + k->h * yc + k->i;                \
+    double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5, dn0 = k->g * x0 + k->h * yc + k->i, ddn = k->g;    \
     T n1 = TO_T(k->n1_0 + k->n1_y * yc), n2 = TO_T(k->n2_0 + k->n2_y * yc);                             \
     T n3_0 = TO_T(k->n3_0 + k->n3_x * x0), n4_0 = TO_T(k->n4_0 + k->n4_x * x0);                         \
     T n3_x = TO_T(k->n3_x), n4_x = TO_T(k->n4_x), det = TO_T(k->det);                                   \
     int j;                                                                                              \
     for (j = col; j < col + n; j++) /* row numerators once; column numerators one multiply-add */      \
-      aniso__from_numerators_##SUF(out + j - col, TO_T(dn0 + k->g * j), n1, n2, n3_0 + n3_x * (T)j,     \
+      aniso__from_numerators_##SUF(out + j - col, (T)(dn0 + ddn * j), n1, n2, n3_0 + n3_x * (T)j,         \
                                    n4_0 + n4_x * (T)j, det);                                            \
   }                                                                                                     \
   static void aniso__span_ellipse_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {        \
@@ -564,7 +580,7 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
     const T *rows = (const T *)c->memory, *cols = rows + 2 * c->h;                                      \
     const T *n3 = cols + col, *n4 = cols + c->w + col;                                                  \
     const aniso__terms *k = &c->terms;                                                                  \
-    double dn0 = k->g * (c->x0 + 0.5) + k->h * (c->y0 + row + 0.5) + k->i;                              \
+    double dn0 = k->g * (c->x0 + 0.5) + k->h * (c->y0 + row + 0.5) + k->i, ddn = k->g;                  \
     T n1 = rows[row], n2 = rows[c->h + row], det = TO_T(k->det);                                        \
     int j;                                                                                              \
     if (aniso__kept[c->method][2]) { /* method 3: Dn cached per pixel */                                \
@@ -572,18 +588,18 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
       for (j = 0; j < n; j++) aniso__from_numerators_##SUF(out + j, dn[j], n1, n2, n3[j], n4[j], det);  \
     } else {                                                                                            \
       for (j = 0; j < n; j++)                                                                           \
-        aniso__from_numerators_##SUF(out + j, TO_T(dn0 + k->g * (col + j)), n1, n2, n3[j], n4[j], det); \
+        aniso__from_numerators_##SUF(out + j, (T)(dn0 + ddn * (col + j)), n1, n2, n3[j], n4[j], det);     \
     }                                                                                                   \
   }                                                                                                     \
   static void aniso__span_separable_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {      \
     const T *rows = (const T *)c->memory, *cols = rows + 3 * c->h;                                      \
     const T *cA = cols + col, *cB = cols + c->w + col, *cC = cols + 2 * c->w + col;                     \
     const aniso__terms *k = &c->terms;                                                                  \
-    double dn0 = k->g * (c->x0 + 0.5) + k->h * (c->y0 + row + 0.5) + k->i;                              \
+    double dn0 = k->g * (c->x0 + 0.5) + k->h * (c->y0 + row + 0.5) + k->i, ddn = k->g;                  \
     T rA = rows[row], rB = rows[c->h + row], rC = rows[2 * c->h + row], det = TO_T(k->det);             \
     int j;                                                                                              \
     for (j = 0; j < n; j++) { /* A Dn^4 = row term + column term; likewise B, C */                     \
-      T dn = TO_T(dn0 + k->g * (col + j)), t = (T)1 / dn, t2 = t * t, t4 = t2 * t2, q = det * t2 * t;   \
+      T dn = (T)(dn0 + ddn * (col + j)), t = (T)1 / dn, t2 = t * t, t4 = t2 * t2, q = det * t2 * t;   \
       aniso__store_##SUF(out + j, dn, (rA + cA[j]) * t4, (rB + cB[j]) * t4, (rC + cC[j]) * t4, q * q);  \
     }                                                                                                   \
   }                                                                                                     \
@@ -707,12 +723,13 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   next.rebuilt_rows = next.rebuilt_columns = 0;
   next.rebuilt_pixels = 0;
   /* Each group keeps the constants its stored terms were built from; the live ones
-     (the rest of the map and the determinant) always follow the new map. */
+     (the determinant, ANISO_CLASSIC's map) always follow the new map. */
   if (!keep_rows) { next.terms.n1_0 = k->n1_0; next.terms.n1_y = k->n1_y; next.terms.n2_0 = k->n2_0; next.terms.n2_y = k->n2_y; }
   if (!keep_columns) { next.terms.n3_0 = k->n3_0; next.terms.n3_x = k->n3_x; next.terms.n4_0 = k->n4_0; next.terms.n4_x = k->n4_x; }
   if (!keep_dn) { next.terms.g = k->g; next.terms.h = k->h; next.terms.i = k->i; }
-  next.terms.a = k->a; next.terms.b = k->b; next.terms.c = k->c;
-  next.terms.d = k->d; next.terms.e = k->e; next.terms.f = k->f; next.terms.det = k->det;
+  next.terms.det = k->det;
+  memcpy(next.terms.classic, k->classic, sizeof(k->classic));
+  next.terms.classic_det = k->classic_det;
   if (!same_size) {
     next.bytes = aniso_cache_bytes(next.method, next.precision, w, h);
     next.memory = NULL;
