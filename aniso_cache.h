@@ -81,12 +81,16 @@
    ACCURACY
    Error measure: |dA|, |dB|, |dC| over (|A| + |C|), |dF| over ((|A| + |C|)/2)^2,
    against exact arithmetic. At every pixel whose centre lies at least 2 pixels in
-   front of the horizon, at most 1e-4 for float and 1e-9 for double. Dn is the one
-   ill-conditioned quantity (it vanishes at the horizon while its terms do not), so
-   every method evaluates it in double, also for float caches; the remaining error
-   grows like (|g x| + |h y| + |i|) / |Dn| times the precision's epsilon only in
-   double. Closer to the horizon every value is finite and either valid (F > 0) or
-   the invalid ellipse.
+   front of the horizon: at most 1e-4 for float and 1e-9 for double. Dn is the one
+   ill-conditioned quantity: it vanishes at the horizon while its terms g x, h y, i
+   do not. Every method evaluates it in double, float caches too, so its relative
+   error is about k * 1.1e-16 with k = (|g x| + |h y| + |i|) / |Dn|, and A, B, C, F
+   inherit at most 6 k of it. 2 pixels from the horizon k is about the distance to
+   the screen origin in pixels: the double bound holds while k < 1e6, i.e. for any
+   rectangle within a few hundred thousand pixels of the origin; beyond, the error
+   grows in proportion to k. Closer to the horizon every value is finite and either
+   valid (F > 0) or the invalid ellipse. Results do not depend on how a row is split
+   into spans: each pixel's value is a function of its position alone.
 
    DYNAMIC CACHING
    aniso_cache_update() compares the new map with what the cache was built from,
