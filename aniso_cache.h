@@ -608,6 +608,7 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
     }                                                                                                   \
   }                                                                                                     \
   static void aniso__span_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {                \
+    ANISO_ASSERT(row >= 0 && row < c->h && col >= 0 && n >= 0 && col <= c->w - n);                      \
     switch (c->method) {                                                                                \
       case ANISO_CLASSIC: aniso__span_classic_##SUF(c, row, col, n, out); break;                        \
       case ANISO_ACCELERATED: aniso__span_accelerated_##SUF(c, row, col, n, out); break;                \
