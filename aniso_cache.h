@@ -1208,6 +1208,24 @@ ANISO__PRIVATE int aniso__wrap_index(int i, int n, aniso_wrap mode) {
   return first;
 }
 
+/* floor without a libm call (the hot loops call it per row and per probe); beyond
+   2^52 every double is an integer already. */
+ANISO__PRIVATE double aniso__floor(double x) {
+  if (x > -4503599627370496.0 && x < 4503599627370496.0) {
+    double t = (double)(long long)x;
+    return t > x ? t - 1.0 : t;
+  }
+  return x;
+}
+ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: per row, unpredictable */
+  int i = (int)x;
+  return i - ((float)i > x);
+}
+ANISO__PRIVATE int aniso__iceilf(float x) {
+  int i = (int)x;
+  return i + ((float)i < x);
+}
+
 ANISO__PRIVATE const float *aniso__texel(const aniso__level *L, int i, int j) {
   return L->texels + ((size_t)j * (size_t)L->w + (size_t)i) * 4;
 }
@@ -1220,8 +1238,8 @@ ANISO__PRIVATE const float *aniso__texel(const aniso__level *L, int i, int j) {
 ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
   const double exact = 4503599627370496.0; /* 2^52: beyond, a double has no fraction */
   double s, lo, hi;
-  if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * floor(0.5 * u);
-  else if (mode != ANISO_WRAP_CLAMP) u -= floor(u);
+  if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * aniso__floor(0.5 * u);
+  else if (mode != ANISO_WRAP_CLAMP) u -= aniso__floor(u);
   s = u * n - 0.5;
   if (mode != ANISO_WRAP_CLAMP) return s;
   lo = -reach - 1.0;
@@ -1323,8 +1341,8 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius, floa
 ANISO__PRIVATE void aniso__filter_nearest(const aniso_texture *t, const aniso__params *p, double u, double v,
                                           float out[4]) {
   const aniso__level *L = &t->level[0];
-  int i = (int)floor(aniso__texel_centre(u, L->w, p->wrap_u, 0.0) + 0.5);
-  int j = (int)floor(aniso__texel_centre(v, L->h, p->wrap_v, 0.0) + 0.5);
+  int i = (int)aniso__floor(aniso__texel_centre(u, L->w, p->wrap_u, 0.0) + 0.5);
+  int j = (int)aniso__floor(aniso__texel_centre(v, L->h, p->wrap_v, 0.0) + 0.5);
   aniso__copy4(aniso__texel(L, aniso__wrap_index(i, L->w, p->wrap_u), aniso__wrap_index(j, L->h, p->wrap_v)),
                out);
 }
@@ -1332,11 +1350,17 @@ ANISO__PRIVATE void aniso__filter_nearest(const aniso_texture *t, const aniso__p
 ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
                                     float out[4]) {
   double s = aniso__texel_centre(u, L->w, p->wrap_u, 1.0), r = aniso__texel_centre(v, L->h, p->wrap_v, 1.0);
-  double fs = floor(s), fr = floor(r);
-  int i = (int)fs, j = (int)fr, c;
-  int i0 = aniso__wrap_index(i, L->w, p->wrap_u), i1 = aniso__wrap_index(i + 1, L->w, p->wrap_u);
-  int j0 = aniso__wrap_index(j, L->h, p->wrap_v), j1 = aniso__wrap_index(j + 1, L->h, p->wrap_v);
+  double fs = aniso__floor(s), fr = aniso__floor(r);
+  int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1, c;
   float a = (float)(s - fs), b = (float)(r - fr);
+  if (i0 < 0 || i1 >= L->w) {
+    i0 = aniso__wrap_index(i0, L->w, p->wrap_u);
+    i1 = aniso__wrap_index(i1, L->w, p->wrap_u);
+  }
+  if (j0 < 0 || j1 >= L->h) {
+    j0 = aniso__wrap_index(j0, L->h, p->wrap_v);
+    j1 = aniso__wrap_index(j1, L->h, p->wrap_v);
+  }
   const float *p00 = aniso__texel(L, i0, j0), *p10 = aniso__texel(L, i1, j0);
   const float *p01 = aniso__texel(L, i0, j1), *p11 = aniso__texel(L, i1, j1);
   for (c = 0; c < 4; c++)
@@ -1391,10 +1415,16 @@ ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const anis
   for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
 }
 
-/* EWA: the level's Gaussian over Q(ds, dt) = A ds^2 + B ds dt + C dt^2 <= 1. */
+/* EWA: the level's Gaussian over Q(ds, dt) = ds^2 A - 2 ds dt b/det + dt^2 a/det <= 1
+   (ds, dt in the level's texels from the centre), the inverse of the covariance
+   [a b; b c]. Along a row Q is a parabola, Q = A (ds - slope dt)^2 + dt^2 / c, which
+   gives each row's exact extent and a Q that never cancels. */
 typedef struct aniso__ewa_shape {
-  double A, B, C;      /* the quadratic form, 1 at the edge, in the level's texels */
-  double a, b, c, det; /* its inverse [a b; b c]: half extents sqrt(a), sqrt(c) */
+  double a, b, c, det; /* the covariance, reconstruction included; half extents sqrt(a), sqrt(c) */
+  float A;             /* c / det */
+  float slope;         /* b / c: how far the row's middle moves per row */
+  float width;         /* sqrt(det) / c: the row's half width over sqrt(c - dt^2) */
+  float inv_c;         /* 1 / c */
 } aniso__ewa_shape;
 
 /* Level 0 texels: above this an EWA level gives way to the next coarser. It never acts
@@ -1414,25 +1444,28 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__foo
   e->b = (big - small) * cs * ct * sx * sy;
   e->c = (big * ct * ct + small * cs * cs) * sy * sy + 1.0;
   e->det = e->a * e->c - e->b * e->b;
-  e->A = e->c / e->det;
-  e->B = -2.0 * e->b / e->det;
-  e->C = e->a / e->det;
+  e->A = (float)(e->c / e->det);
+  e->slope = (float)(e->b / e->c);
+  e->width = (float)(sqrt(e->det) / e->c);
+  e->inv_c = (float)(1.0 / e->c);
 }
 
-/* Texels i0 .. of one run: Q stepped incrementally (Q += dQ, dQ += 2A: Heckbert 1989,
-   as in Mesa's softpipe), its weight read from the table. */
+/* n texels of a row from texel `first`, `step` apart: Q stepped incrementally
+   (Q += dQ, dQ += 2A: Heckbert 1989, as in Mesa's softpipe), each weight read from the
+   table. Q stays within [0, 1] up to rounding; the index is clamped all the same. */
 ANISO__PRIVATE void aniso__ewa_run(const float *row, int first, int step, int n, float *q, float *dq, float ddq,
                                    const float *table, float acc[5]) {
   float Q = *q, dQ = *dq, r = acc[0], g = acc[1], b = acc[2], a = acc[3], sum = acc[4];
-  int at = first * 4, k;
-  for (k = 0; k < n; k++, at += step * 4) {
-    const float *px = row + at;
+  const float *px = row + 4 * first;
+  int k;
+  for (k = 0; k < n; k++) {
     int bin = (int)(Q * (float)ANISO__EWA_TABLE);
-    float wgt = table[bin < 0 ? 0 : bin > ANISO__EWA_TABLE ? ANISO__EWA_TABLE : bin];
-    r += wgt * px[0];
-    g += wgt * px[1];
-    b += wgt * px[2];
-    a += wgt * px[3];
+    float wgt = table[(unsigned)bin > ANISO__EWA_TABLE ? ANISO__EWA_TABLE : bin];
+    const float *p = px + 4 * step * k;
+    r += wgt * p[0];
+    g += wgt * p[1];
+    b += wgt * p[2];
+    a += wgt * p[3];
     sum += wgt;
     Q += dQ;
     dQ += ddq;
@@ -1446,45 +1479,58 @@ ANISO__PRIVATE void aniso__ewa_run(const float *row, int first, int step, int n,
   acc[4] = sum;
 }
 
-/* One level: each row's exact extent, mid +- sqrt((c - dt^2) det) / c, rows summed in
-   float, the rows in double. */
+/* One level, row by row over each row's exact extent. Positions are kept relative to
+   the texel (si, ri) that holds the centre, so the per-row work is small floats; rows
+   are summed in float, the level in double. */
 ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
                                      const aniso__ewa_shape *e, double u, double v, float out[4]) {
   const aniso__level *L = &t->level[l];
-  double rs = sqrt(e->a), rt = sqrt(e->c), total[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  double rs = sqrt(e->a), rt = sqrt(e->c), sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
   double s = aniso__texel_centre(u, L->w, p->wrap_u, rs), r = aniso__texel_centre(v, L->h, p->wrap_v, rt);
-  float A = (float)e->A, B = (float)e->B, C = (float)e->C;
-  int j, j1 = (int)floor(r + rt), c;
+  double fs = aniso__floor(s), fr = aniso__floor(r);
+  int si = (int)fs, ri = (int)fr, jr, jr1;
+  float sf = (float)(s - fs), rf = (float)(r - fr), c = (float)e->c, A = e->A;
   if (L->w == 1 && L->h == 1) { /* the last level: the mean, whatever the ellipse */
     aniso__copy4(L->texels, out);
     return;
   }
-  for (j = (int)ceil(r - rt); j <= j1; j++) {
-    double dt = j - r, room = e->c - dt * dt, half, mid;
-    float acc[5] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f}, ds, fdt = (float)dt, Q, dQ;
+  jr1 = aniso__ifloorf(rf + (float)rt);
+  for (jr = aniso__iceilf(rf - (float)rt); jr <= jr1; jr++) {
+    float dt = (float)jr - rf, room = c - dt * dt, mid, half, x, Q, dQ;
+    float acc[5] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
     const float *row;
-    int i, i1;
-    if (room < 0.0) continue;
-    half = sqrt(room * e->det) / e->c;
-    mid = s + e->b / e->c * dt;
-    i = (int)ceil(mid - half);
-    i1 = (int)floor(mid + half);
-    row = aniso__texel(L, 0, aniso__wrap_index(j, L->h, p->wrap_v));
-    ds = (float)(i - s);
-    Q = (A * ds + B * fdt) * ds + C * fdt * fdt;
-    dQ = A * (2.0f * ds + 1.0f) + B * fdt;
-    while (i <= i1) {
-      int first, step, n = aniso__wrap_run(i, i1, L->w, p->wrap_u, &first, &step);
+    int i, i1, j = ri + jr;
+    if (room < 0.0f) continue;
+    mid = sf + e->slope * dt;
+    half = e->width * sqrtf(room);
+    i = aniso__iceilf(mid - half);
+    i1 = aniso__ifloorf(mid + half);
+    x = (float)i - mid;
+    Q = A * x * x + dt * dt * e->inv_c;
+    dQ = A * (2.0f * x + 1.0f);
+    row = aniso__texel(L, 0, j >= 0 && j < L->h ? j : aniso__wrap_index(j, L->h, p->wrap_v));
+    i += si;
+    i1 += si;
+    while (i <= i1) { /* one run inside the texture, or one per edge the row crosses */
+      int first = i, step = 1, n = i1 - i + 1;
+      if (i < 0 || i1 >= L->w) n = aniso__wrap_run(i, i1, L->w, p->wrap_u, &first, &step);
       aniso__ewa_run(row, first, step, n, &Q, &dQ, 2.0f * A, t->ewa_weight, acc);
       i += n;
     }
-    for (c = 0; c < 5; c++) total[c] += (double)acc[c];
+    sr += (double)acc[0];
+    sg += (double)acc[1];
+    sb += (double)acc[2];
+    sa += (double)acc[3];
+    sw += (double)acc[4];
   }
-  if (!(total[4] > 0.0)) { /* cannot happen: the unit term puts a texel centre inside */
+  if (!(sw > 0.0)) { /* cannot happen: the unit term puts a texel centre inside */
     aniso__bilinear(L, p, u, v, out);
     return;
   }
-  for (c = 0; c < 4; c++) out[c] = (float)(total[c] / total[4]);
+  out[0] = (float)(sr / sw);
+  out[1] = (float)(sg / sw);
+  out[2] = (float)(sb / sw);
+  out[3] = (float)(sa / sw);
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
