@@ -25,8 +25,7 @@ typedef struct result {
   size_t bytes_formula[ANISO_METHOD_COUNT], bytes_allocated[ANISO_METHOD_COUNT];
 } result;
 
-/* XOR of n 64-bit words: what the consumers fold their values into, and the read
-   half of the memory limit. */
+/* XOR of n 64-bit words: the read half of the memory limit. */
 static uint64_t fold(const uint64_t *words, size_t n) {
   uint64_t acc = 0;
   size_t k;
@@ -38,19 +37,24 @@ static size_t ellipse_size(aniso_precision p) {
   return p == ANISO_FLOAT ? sizeof(aniso_ellipse) : sizeof(aniso_ellipse_d);
 }
 
+/* The queries, called through volatile pointers as from another file: the compiler
+   can neither inline them into the consumers nor drop any of their work. */
+static void (*volatile span_f)(const aniso_cache *, int, int, int, aniso_ellipse *) = aniso_cache_ellipse_span;
+static void (*volatile span_d)(const aniso_cache *, int, int, int, aniso_ellipse_d *) = aniso_cache_ellipse_span_d;
+
 /* One screen of coefficients written to a frame-sized array, row by row. */
 static void pass_written(const aniso_cache *c, int w, int h, aniso_precision p, void *frame) {
   int y;
   for (y = 0; y < h; y++) {
     if (p == ANISO_FLOAT)
-      aniso_cache_ellipse_span(c, y, 0, w, (aniso_ellipse *)frame + (size_t)y * (size_t)w);
+      span_f(c, y, 0, w, (aniso_ellipse *)frame + (size_t)y * (size_t)w);
     else
-      aniso_cache_ellipse_span_d(c, y, 0, w, (aniso_ellipse_d *)frame + (size_t)y * (size_t)w);
+      span_d(c, y, 0, w, (aniso_ellipse_d *)frame + (size_t)y * (size_t)w);
   }
 }
 
-/* One screen used at once, as a rasterizer does: 64 pixels into a small buffer, every
-   bit of it folded into the checksum so the compiler cannot drop the work. */
+/* One screen used at once, as a rasterizer does: 64 pixels into a small buffer, one
+   word of which goes into the checksum. */
 static uint64_t pass_at_once(const aniso_cache *c, int w, int h, aniso_precision p) {
   union { aniso_ellipse f[CHUNK]; aniso_ellipse_d d[CHUNK]; uint64_t bits[CHUNK * 4]; } buf;
   uint64_t sum = 0;
@@ -59,10 +63,10 @@ static uint64_t pass_at_once(const aniso_cache *c, int w, int h, aniso_precision
     for (x = 0; x < w; x += n) {
       n = w - x < CHUNK ? w - x : CHUNK;
       if (p == ANISO_FLOAT)
-        aniso_cache_ellipse_span(c, y, x, n, buf.f);
+        span_f(c, y, x, n, buf.f);
       else
-        aniso_cache_ellipse_span_d(c, y, x, n, buf.d);
-      sum ^= fold(buf.bits, (size_t)n * ellipse_size(p) / 8);
+        span_d(c, y, x, n, buf.d);
+      sum ^= buf.bits[(x + y) % n];
     }
   }
   return sum;
