@@ -45,6 +45,13 @@ static inline double bench_now_ms(void) {
   return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
 }
 
+/* Processor time of the whole process: over wall time, how many cores it got. */
+static inline double bench_cpu_ms(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
 /* Median and quartiles of n samples (sorts them). */
 typedef struct bench_stats { double median, p25, p75, min; int runs; } bench_stats;
 

@@ -22,6 +22,7 @@ typedef struct result {
   bench_stats t[ANISO_METHOD_COUNT][CONSUMERS];
   bench_stats memset_ms, read_ms; /* the memory limit for the same bytes as the output */
   double build_ms[ANISO_METHOD_COUNT];
+  double cores;                   /* processor time over wall time of the rounds: under 1 when others ran */
   size_t bytes_formula[ANISO_METHOD_COUNT], bytes_allocated[ANISO_METHOD_COUNT];
 } result;
 
@@ -82,7 +83,7 @@ static void measure(int w, int h, aniso_precision p, double ms_per_config, resul
   aniso_map map;
   size_t frame_bytes = (size_t)w * (size_t)h * ellipse_size(p);
   void *frame = malloc(frame_bytes);
-  double start, t0;
+  double start, t0, cpu0;
   int m, round, runs = 0;
   if (!frame) {
     fprintf(stderr, "out of memory\n");
@@ -101,6 +102,7 @@ static void measure(int w, int h, aniso_precision p, double ms_per_config, resul
   }
   memset(frame, 1, frame_bytes); /* first touch of every page, before timing */
   start = bench_now_ms();
+  cpu0 = bench_cpu_ms();
   for (round = 0; round < WARMUP + MAX_RUNS; round++) {
     int k = round - WARMUP, keep = k >= 0;
     t0 = bench_now_ms();
@@ -121,6 +123,7 @@ static void measure(int w, int h, aniso_precision p, double ms_per_config, resul
     if (keep) runs = k + 1;
     if (runs >= MIN_RUNS && bench_now_ms() - start > ms_per_config) break;
   }
+  r->cores = (bench_cpu_ms() - cpu0) / (bench_now_ms() - start);
   for (m = 0; m < ANISO_METHOD_COUNT; m++) {
     r->t[m][WRITTEN] = bench_summarize(samples[m][WRITTEN], runs);
     r->t[m][AT_ONCE] = bench_summarize(samples[m][AT_ONCE], runs);
@@ -165,10 +168,10 @@ static void print_times(result r[4][2], aniso_precision p, int consumer) {
              gain(accel, t->median), dbl ? paper_cell(b3, sizeof b3, bench_paper_gain_accel[s][m], 1, "%.1f") : "",
              t->median / limit);
     }
-    printf("%4dx%-5d %-13s %8.3f   (%s of %.1f MB, %.1f GB/s)\n", bench_sizes[s][0], bench_sizes[s][1], "limit",
-           limit, consumer == WRITTEN ? "memset" : "read",
+    printf("%4dx%-5d %-13s %8.3f   (%s of %.1f MB, %.1f GB/s; the bench got %.2f of a core)\n", bench_sizes[s][0],
+           bench_sizes[s][1], "limit", limit, consumer == WRITTEN ? "memset" : "read",
            (double)bench_sizes[s][0] * bench_sizes[s][1] * (double)ellipse_size(p) / 1e6,
-           (double)bench_sizes[s][0] * bench_sizes[s][1] * (double)ellipse_size(p) / 1e6 / limit);
+           (double)bench_sizes[s][0] * bench_sizes[s][1] * (double)ellipse_size(p) / 1e6 / limit, q->cores);
   }
 }
 
@@ -242,18 +245,18 @@ int main(int argc, char **argv) {
   snprintf(name, sizeof name, "coeffs-%s.csv", build);
   csv = bench_open(dir, name, "w");
   fprintf(csv, "build,precision,width,height,method,consumer,median_ms,p25_ms,p75_ms,min_ms,runs,limit_ms,"
-               "bytes_formula,bytes_allocated,build_ms\n");
+               "bytes_formula,bytes_allocated,build_ms,cores\n");
   for (s = 0; s < 4; s++)
     for (p = 0; p < 2; p++)
       for (m = 0; m < ANISO_METHOD_COUNT; m++)
         for (c = 0; c < CONSUMERS; c++) {
           const bench_stats *t = &r[s][p].t[m][c];
-          fprintf(csv, "%s,%s,%d,%d,%d,%s,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%lu,%lu,%.3f\n", build,
+          fprintf(csv, "%s,%s,%d,%d,%d,%s,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%lu,%lu,%.3f,%.2f\n", build,
                   p ? "double" : "float", bench_sizes[s][0], bench_sizes[s][1], m, consumer_names[c], t->median,
                   t->p25, t->p75, t->min, t->runs,
                   c == WRITTEN ? r[s][p].memset_ms.median : r[s][p].read_ms.median,
                   (unsigned long)r[s][p].bytes_formula[m], (unsigned long)r[s][p].bytes_allocated[m],
-                  r[s][p].build_ms[m]);
+                  r[s][p].build_ms[m], r[s][p].cores);
         }
   fclose(csv);
   printf("\n(build \"%s\" took %.1f s; checksum %lu)\n", build, (bench_now_ms() - t0) / 1e3,

@@ -100,12 +100,6 @@ static double coefficients_only(const aniso_cache *c, int w, int h) {
    (processor time over wall time: 2 threads on a machine others use may get fewer). */
 typedef struct frame_stats { bench_stats t; double cores; } frame_stats;
 
-static double cpu_ms(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
-}
-
 static frame_stats time_frames(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, float *frame,
                                int w, int h, int threads, int frames, double ms_budget) {
   double ms[64], wall = 0, cpu0;
@@ -113,12 +107,12 @@ static frame_stats time_frames(const aniso_cache *c, const aniso_texture *t, con
   int k = 0;
   if (frames > 64) frames = 64;
   render(c, t, s, frame, w, h, threads);
-  cpu0 = cpu_ms();
+  cpu0 = bench_cpu_ms();
   while (k < frames && (k < 2 || wall < ms_budget)) {
     ms[k] = render(c, t, s, frame, w, h, threads);
     wall += ms[k++];
   }
-  r.cores = (cpu_ms() - cpu0) / wall;
+  r.cores = (bench_cpu_ms() - cpu0) / wall;
   r.t = bench_summarize(ms, k);
   return r;
 }

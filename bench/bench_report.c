@@ -8,6 +8,9 @@
 #include "bench.h"
 #include <stdarg.h>
 
+#define MAX_BUILDS 4
+static const char *const filter_names[] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
+
 /* ---- CSV ------------------------------------------------------------------------ */
 
 #define MAX_COLS 32
@@ -238,10 +241,127 @@ static void target(int met, const char *fmt, ...) {
   else targets_missed++;
 }
 
+/* ---- the README's tables, as Markdown ------------------------------------------------ */
+
+/* The median ms of one coefficient measurement; NAN if missing. */
+static double coeff_ms(const table *t, const char *prec, int w, int method, const char *consumer, const char *col) {
+  char ws[16], ms[16];
+  snprintf(ws, sizeof ws, "%d", w);
+  snprintf(ms, sizeof ms, "%d", method);
+  return table_num(t, table_find(t, "precision", prec, "width", ws, "method", ms, "consumer", consumer,
+                                 (const char *)NULL), col);
+}
+
+/* summary.md: the paper's tables beside this machine's (double, every size, the last
+   build), the builds compared (float, 1920x1080), and the pipeline. */
+static void write_summary(const char *dir, const table *coeffs, const char *const *builds, int nb, const table *pipe) {
+  FILE *f = bench_open(dir, "summary.md", "w");
+  const table *native = &coeffs[nb - 1];
+  int s, m, b, c;
+  static const char *const consumers[] = {"at_once", "written"};
+  fprintf(f, "Double precision, ms per screen (median), paper (i5-4590) / this machine (build `%s`, used at once 64 "
+             "pixels at a time | written to a frame array):\n\n", builds[nb - 1]);
+  fprintf(f, "| screen |");
+  for (m = 0; m < ANISO_METHOD_COUNT; m++) fprintf(f, " %s |", bench_method_names[m]);
+  fprintf(f, "\n|---|");
+  for (m = 0; m < ANISO_METHOD_COUNT; m++) fprintf(f, "---|");
+  fprintf(f, "\n");
+  for (s = 0; s < 4; s++) {
+    int w = bench_sizes[s][0];
+    fprintf(f, "| %dx%d |", w, bench_sizes[s][1]);
+    for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+      if (bench_paper_s[s][m] > 0) fprintf(f, " %.1f / ", bench_paper_s[s][m] * 1e3);
+      else fprintf(f, " - / ");
+      fprintf(f, "%.2f \\| %.2f |", coeff_ms(native, "double", w, m, "at_once", "median_ms"),
+              coeff_ms(native, "double", w, m, "written", "median_ms"));
+    }
+    fprintf(f, "\n");
+  }
+  fprintf(f, "\nGains in percent, (t_base - t) / t_base, double, used at once: paper / this machine:\n\n");
+  fprintf(f, "| screen | m1 over classic | m2 over classic | m3 over classic | m2 over accelerated | m3 over accelerated "
+             "| separable over classic | separable over accelerated |\n|---|---|---|---|---|---|---|---|\n");
+  for (s = 0; s < 4; s++) {
+    int w = bench_sizes[s][0];
+    double cl = coeff_ms(native, "double", w, 0, "at_once", "median_ms");
+    double ac = coeff_ms(native, "double", w, 1, "at_once", "median_ms");
+    fprintf(f, "| %dx%d |", w, bench_sizes[s][1]);
+    for (m = 2; m <= 4; m++)
+      fprintf(f, " %.1f / %.1f |", bench_paper_gain_classic[s][m],
+              100.0 * (cl - coeff_ms(native, "double", w, m, "at_once", "median_ms")) / cl);
+    for (m = 3; m <= 4; m++)
+      fprintf(f, " %.1f / %.1f |", bench_paper_gain_accel[s][m],
+              100.0 * (ac - coeff_ms(native, "double", w, m, "at_once", "median_ms")) / ac);
+    fprintf(f, " - / %.1f | - / %.1f |\n", 100.0 * (cl - coeff_ms(native, "double", w, 5, "at_once", "median_ms")) / cl,
+            100.0 * (ac - coeff_ms(native, "double", w, 5, "at_once", "median_ms")) / ac);
+  }
+  fprintf(f, "\nExtra memory in KB, paper / aniso_cache_bytes / counted through ANISO_MALLOC (double):\n\n");
+  fprintf(f, "| screen | m1 | m2 | m3 | separable |\n|---|---|---|---|---|\n");
+  for (s = 0; s < 4; s++) {
+    int w = bench_sizes[s][0];
+    fprintf(f, "| %dx%d |", w, bench_sizes[s][1]);
+    for (m = 2; m < ANISO_METHOD_COUNT; m++) {
+      if (bench_paper_kb[s][m] >= 0) fprintf(f, " %.2f /", bench_paper_kb[s][m]);
+      else fprintf(f, " - /");
+      fprintf(f, " %.2f / %.2f |", coeff_ms(native, "double", w, m, "at_once", "bytes_formula") / 1024.0,
+              coeff_ms(native, "double", w, m, "at_once", "bytes_allocated") / 1024.0);
+    }
+    fprintf(f, "\n");
+  }
+  for (c = 0; c < 2; c++) {
+    fprintf(f, "\nFloat, 1920x1080, %s: ms per screen (median) and, in brackets, as a multiple of the %s of the "
+               "same bytes measured in the same run:\n\n| method |", c == 0 ? "used at once" : "written to a frame array",
+            c == 0 ? "read" : "memset");
+    for (b = 0; b < nb; b++) fprintf(f, " %s |", builds[b]);
+    fprintf(f, "\n|---|");
+    for (b = 0; b < nb; b++) fprintf(f, "---|");
+    fprintf(f, "\n");
+    for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+      fprintf(f, "| %s |", bench_method_names[m]);
+      for (b = 0; b < nb; b++)
+        fprintf(f, " %.2f (%.2fx) |", coeff_ms(&coeffs[b], "float", 1920, m, consumers[c], "median_ms"),
+                coeff_ms(&coeffs[b], "float", 1920, m, consumers[c], "median_ms") /
+                    coeff_ms(&coeffs[b], "float", 1920, m, consumers[c], "limit_ms"));
+      fprintf(f, "\n");
+    }
+    fprintf(f, "| limit (%s) |", c == 0 ? "read" : "memset");
+    for (b = 0; b < nb; b++) fprintf(f, " %.2f |", coeff_ms(&coeffs[b], "float", 1920, 0, consumers[c], "limit_ms"));
+    fprintf(f, "\n");
+  }
+  if (pipe->nrows > 0) {
+    const char *method = table_get(pipe, 0, "method");
+    fprintf(f, "\nWhole pipeline, ms per frame (median), cache `%s` float, max anisotropy 8; texels per pixel "
+               "estimated; cores: what the 2-thread run got:\n\n", bench_method_names[atoi(method)]);
+    fprintf(f, "| screen | filter | 1 thread ms | ns/pixel | 2 threads ms | speed-up | cores | texels/pixel |\n"
+               "|---|---|---|---|---|---|---|---|\n");
+    for (s = 0; s < 2; s++)
+      for (c = 0; c < 5; c++) {
+        int r1 = table_find(pipe, "width", s ? "1920" : "1280", "filter", filter_names[c], "threads", "1", "method",
+                            method, (const char *)NULL);
+        int r2 = table_find(pipe, "width", s ? "1920" : "1280", "filter", filter_names[c], "threads", "2", "method",
+                            method, (const char *)NULL);
+        fprintf(f, "| %s | %s | %.1f | %.0f | %.1f | %.2fx | %.2f | %.1f |\n", s ? "1920x1080" : "1280x720",
+                filter_names[c], table_num(pipe, r1, "median_ms"), table_num(pipe, r1, "ns_per_pixel"),
+                table_num(pipe, r2, "median_ms"), table_num(pipe, r1, "median_ms") / table_num(pipe, r2, "median_ms"),
+                table_num(pipe, r2, "cores_used"), table_num(pipe, r1, "texels_per_pixel_est"));
+      }
+    fprintf(f, "\nShare of a 1280x720 one-thread frame spent on the coefficients alone, per method:\n\n"
+               "| method | coefficients ms | trilinear ms | share | EWA ms | share |\n|---|---|---|---|---|---|\n");
+    for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+      char ms[16];
+      int rt, re;
+      snprintf(ms, sizeof ms, "%d", m);
+      rt = table_find(pipe, "width", "1280", "filter", "trilinear", "threads", "1", "method", ms, (const char *)NULL);
+      re = table_find(pipe, "width", "1280", "filter", "ewa", "threads", "1", "method", ms, (const char *)NULL);
+      fprintf(f, "| %s | %.2f | %.1f | %.1f%% | %.1f | %.1f%% |\n", bench_method_names[m], table_num(pipe, rt, "coeff_ms"),
+              table_num(pipe, rt, "median_ms"), 100 * table_num(pipe, rt, "coeff_share"), table_num(pipe, re, "median_ms"),
+              100 * table_num(pipe, re, "coeff_share"));
+    }
+  }
+  fclose(f);
+}
+
 /* ---- main ----------------------------------------------------------------------- */
 
-#define MAX_BUILDS 4
-static const char *const filter_names[] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
 
 int main(int argc, char **argv) {
   const char *dir = argc > 1 ? argv[1] : ".";
@@ -327,7 +447,8 @@ int main(int argc, char **argv) {
       printf("  (info)  float 1920x1080 used at once, %-12s %.3f ms (reads its stored ellipses; computes nothing live)\n",
              bench_method_names[m], t);
     else
-      target(t <= 1.0, "float 1920x1080 coefficients used at once, %-12s <= 1.0 ms: %.3f ms", bench_method_names[m], t);
+      target(t <= 1.0, "float 1920x1080 coefficients used at once, %-12s <= 1.0 ms: %.3f ms (best run %.3f; %.2f of a core)",
+             bench_method_names[m], t, table_num(&coeffs[nb - 1], row, "min_ms"), table_num(&coeffs[nb - 1], row, "cores"));
   }
   for (m = 0; m < ANISO_METHOD_COUNT; m++) {
     char ms[16];
@@ -340,6 +461,8 @@ int main(int argc, char **argv) {
     limit = table_num(&coeffs[nb - 1], row, "limit_ms");
     target(t <= 1.5 * limit, "float 1920x1080 written to a frame array, %-12s <= 1.5 x memset (%.3f ms): %.3f ms = %.2fx",
            bench_method_names[m], limit, t, t / limit);
+    if (m == ANISO_METHOD_COUNT - 1)
+      printf("          (the coefficient bench got %.2f of a core for this size)\n", table_num(&coeffs[nb - 1], row, "cores"));
   }
 
   /* The pipeline, if it ran. */
@@ -372,7 +495,9 @@ int main(int argc, char **argv) {
   } else {
     printf("  (pipeline.csv missing: the pipeline bench did not run, its targets are not judged)\n");
   }
-  printf("\n%d targets met, %d missed (written to %s/targets.txt)\n", targets_met, targets_missed, dir);
+  write_summary(dir, coeffs, builds, nb, &pipe);
+  printf("\n%d targets met, %d missed (written to %s/targets.txt; tables for the README in summary.md)\n", targets_met,
+         targets_missed, dir);
   printf("charts: %s/fig3_memory.svg coeffs_time_at_once.svg coeffs_time_written.svg%s\n", dir,
          pipe.nrows > 0 ? " pipeline_frame.svg" : "");
   fclose(targets_out);
