@@ -37,6 +37,32 @@ static void bench_free(void *p) {
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 
+/* ---- querying ---------------------------------------------------------------- */
+
+/* The queries, called through volatile pointers as from another file: the compiler
+   can neither inline them into the consumers nor drop any of their work. */
+static void (*volatile bench_span_f)(const aniso_cache *, int, int, int, aniso_ellipse *) = aniso_cache_ellipse_span;
+static void (*volatile bench_span_d)(const aniso_cache *, int, int, int, aniso_ellipse_d *) = aniso_cache_ellipse_span_d;
+
+/* One screen used at once, as a rasterizer does: 64 pixels into a small buffer, one
+   word of which goes into the checksum. */
+static inline uint64_t bench_pass_at_once(const aniso_cache *c, int w, int h, aniso_precision p) {
+  union { aniso_ellipse f[64]; aniso_ellipse_d d[64]; uint64_t bits[64 * 4]; } buf;
+  uint64_t sum = 0;
+  int x, y, n;
+  for (y = 0; y < h; y++) {
+    for (x = 0; x < w; x += n) {
+      n = w - x < 64 ? w - x : 64;
+      if (p == ANISO_FLOAT)
+        bench_span_f(c, y, x, n, buf.f);
+      else
+        bench_span_d(c, y, x, n, buf.d);
+      sum ^= buf.bits[(x + y) % n];
+    }
+  }
+  return sum;
+}
+
 /* ---- time ------------------------------------------------------------------- */
 
 static inline double bench_now_ms(void) {

@@ -10,7 +10,6 @@
 #define WARMUP 2      /* rounds run and thrown away first */
 #define MIN_RUNS 9    /* timed rounds at least ... */
 #define MAX_RUNS 41   /* ... and at most, stopping once the time per config is spent */
-#define CHUNK 64      /* pixels per query when the coefficients are used at once */
 
 enum { WRITTEN, AT_ONCE, CONSUMERS };
 static const char *const consumer_names[CONSUMERS] = {"written", "at_once"};
@@ -38,39 +37,15 @@ static size_t ellipse_size(aniso_precision p) {
   return p == ANISO_FLOAT ? sizeof(aniso_ellipse) : sizeof(aniso_ellipse_d);
 }
 
-/* The queries, called through volatile pointers as from another file: the compiler
-   can neither inline them into the consumers nor drop any of their work. */
-static void (*volatile span_f)(const aniso_cache *, int, int, int, aniso_ellipse *) = aniso_cache_ellipse_span;
-static void (*volatile span_d)(const aniso_cache *, int, int, int, aniso_ellipse_d *) = aniso_cache_ellipse_span_d;
-
 /* One screen of coefficients written to a frame-sized array, row by row. */
 static void pass_written(const aniso_cache *c, int w, int h, aniso_precision p, void *frame) {
   int y;
   for (y = 0; y < h; y++) {
     if (p == ANISO_FLOAT)
-      span_f(c, y, 0, w, (aniso_ellipse *)frame + (size_t)y * (size_t)w);
+      bench_span_f(c, y, 0, w, (aniso_ellipse *)frame + (size_t)y * (size_t)w);
     else
-      span_d(c, y, 0, w, (aniso_ellipse_d *)frame + (size_t)y * (size_t)w);
+      bench_span_d(c, y, 0, w, (aniso_ellipse_d *)frame + (size_t)y * (size_t)w);
   }
-}
-
-/* One screen used at once, as a rasterizer does: 64 pixels into a small buffer, one
-   word of which goes into the checksum. */
-static uint64_t pass_at_once(const aniso_cache *c, int w, int h, aniso_precision p) {
-  union { aniso_ellipse f[CHUNK]; aniso_ellipse_d d[CHUNK]; uint64_t bits[CHUNK * 4]; } buf;
-  uint64_t sum = 0;
-  int x, y, n;
-  for (y = 0; y < h; y++) {
-    for (x = 0; x < w; x += n) {
-      n = w - x < CHUNK ? w - x : CHUNK;
-      if (p == ANISO_FLOAT)
-        span_f(c, y, x, n, buf.f);
-      else
-        span_d(c, y, x, n, buf.d);
-      sum ^= buf.bits[(x + y) % n];
-    }
-  }
-  return sum;
 }
 
 static volatile uint64_t sink; /* where checksums go, so no pass is optimized away */
@@ -117,7 +92,7 @@ static void measure(int w, int h, aniso_precision p, double ms_per_config, resul
       if (keep) samples[m][WRITTEN][k] = bench_now_ms() - t0;
       sink ^= ((const uint64_t *)frame)[(size_t)round % (frame_bytes / 8)];
       t0 = bench_now_ms();
-      sink ^= pass_at_once(&caches[m], w, h, p);
+      sink ^= bench_pass_at_once(&caches[m], w, h, p);
       if (keep) samples[m][AT_ONCE][k] = bench_now_ms() - t0;
     }
     if (keep) runs = k + 1;

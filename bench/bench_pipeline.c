@@ -77,21 +77,11 @@ static double render(const aniso_cache *c, const aniso_texture *t, const aniso_s
   return bench_now_ms() - t0;
 }
 
-static volatile float sink; /* where checksums go, so no pass is optimized away */
-
-/* The coefficients alone, as the span shader would get them: ms per frame. */
+/* The coefficients alone, as the span shader gets them (64 pixels at a time): ms. */
 static double coefficients_only(const aniso_cache *c, int w, int h) {
-  aniso_ellipse buf[64];
+  static volatile uint64_t sink;
   double t0 = bench_now_ms();
-  float acc = 0;
-  int x, y, n;
-  for (y = 0; y < h; y++)
-    for (x = 0; x < w; x += n) {
-      n = w - x < 64 ? w - x : 64;
-      aniso_cache_ellipse_span(c, y, x, n, buf);
-      acc += buf[(x + y) & (n - 1)].A;
-    }
-  sink += acc;
+  sink ^= bench_pass_at_once(c, w, h, ANISO_FLOAT);
   return bench_now_ms() - t0;
 }
 
