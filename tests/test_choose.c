@@ -72,6 +72,27 @@ int main(void) {
     }
 #endif
   }
+  /* "The fastest that fits": a larger budget only adds candidates, so when the method
+     chosen with the larger budget also fits the smaller one, the smaller gives it too. */
+  for (s = 0; s < SIZE_COUNT; s++)
+    for (p = 0; p < 2; p++) {
+      int w = sizes[s][0], h = sizes[s][1], a, b;
+      size_t budgets[ANISO_METHOD_COUNT + 1];
+      for (a = 0; a < ANISO_METHOD_COUNT; a++) budgets[a] = aniso_cache_bytes((aniso_method)a, (aniso_precision)p, w, h);
+      budgets[ANISO_METHOD_COUNT] = (size_t)-1;
+      for (a = 0; a <= ANISO_METHOD_COUNT; a++)
+        for (b = 0; b <= ANISO_METHOD_COUNT; b++) {
+          aniso_method big, small;
+          if (budgets[a] > budgets[b]) continue;
+          small = aniso_choose_method(w, h, (aniso_precision)p, budgets[a], ANISO_CHOOSE_ESTIMATE);
+          big = aniso_choose_method(w, h, (aniso_precision)p, budgets[b], ANISO_CHOOSE_ESTIMATE);
+          if (aniso_cache_bytes(big, (aniso_precision)p, w, h) <= budgets[a])
+            CHECK_MSG(small == big, "%dx%d: budget %lu gave %d but %lu gave %d, which fits both", w, h,
+                      (unsigned long)budgets[a], (int)small, (unsigned long)budgets[b], (int)big);
+        }
+    }
+  /* The model knows the accelerated derivatives beat the classic formula. */
+  for (p = 0; p < 2; p++) CHECK(aniso_choose_method(1280, 720, (aniso_precision)p, 0, ANISO_CHOOSE_ESTIMATE) == ANISO_ACCELERATED);
   /* ESTIMATE runs nothing: the same answer every time. */
   for (s = 0; s < SIZE_COUNT; s++) {
     aniso_method m0 = aniso_choose_method(sizes[s][0], sizes[s][1], ANISO_FLOAT, (size_t)-1, ANISO_CHOOSE_ESTIMATE);
