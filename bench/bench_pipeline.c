@@ -86,24 +86,28 @@ static double coefficients_only(const aniso_cache *c, int w, int h) {
 }
 
 /* Frame times: the median of up to `frames` frames after a warm-up one, stopping
-   after ms_budget once 2 are timed; and how many cores the process got meanwhile
-   (processor time over wall time: 2 threads on a machine others use may get fewer). */
-typedef struct frame_stats { bench_stats t; double cores; } frame_stats;
+   after ms_budget once 2 are timed; the processor time per frame (for one thread,
+   about what the frame takes on a core nobody else uses); and how many cores the
+   process got (processor time over wall time: fewer when others use the machine). */
+typedef struct frame_stats { bench_stats t, cpu; double cores; } frame_stats;
 
 static frame_stats time_frames(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, float *frame,
                                int w, int h, int threads, int frames, double ms_budget) {
-  double ms[64], wall = 0, cpu0;
+  double ms[64], cpu[64], wall = 0, cpu_sum = 0;
   frame_stats r;
   int k = 0;
   if (frames > 64) frames = 64;
   render(c, t, s, frame, w, h, threads);
-  cpu0 = bench_cpu_ms();
   while (k < frames && (k < 2 || wall < ms_budget)) {
+    double c0 = bench_cpu_ms();
     ms[k] = render(c, t, s, frame, w, h, threads);
-    wall += ms[k++];
+    cpu[k] = bench_cpu_ms() - c0;
+    wall += ms[k];
+    cpu_sum += cpu[k++];
   }
-  r.cores = (bench_cpu_ms() - cpu0) / wall;
+  r.cores = cpu_sum / wall;
   r.t = bench_summarize(ms, k);
+  r.cpu = bench_summarize(cpu, k);
   return r;
 }
 
@@ -183,9 +187,9 @@ static void scene_init(scene *sc, int w, int h, double max_aniso) {
 static FILE *csv;
 
 static void csv_row(const scene *sc, int filter, int threads, aniso_method m, frame_stats t, double coeff_ms) {
-  fprintf(csv, "%d,%d,%s,%d,%d,float,%d,%.3f,%.3f,%.3f,%.2f,%.1f,%.2f,%.3f,%.4f\n", sc->w, sc->h, filter_names[filter],
-          threads, (int)m, t.t.runs, t.t.median, t.t.p25, t.t.p75, t.t.median * 1e6 / (double)sc->shaded,
-          sc->texels[filter], t.cores, coeff_ms, coeff_ms / t.t.median);
+  fprintf(csv, "%d,%d,%s,%d,%d,float,%d,%.3f,%.3f,%.3f,%.3f,%.2f,%.1f,%.2f,%.3f,%.4f\n", sc->w, sc->h,
+          filter_names[filter], threads, (int)m, t.t.runs, t.t.median, t.t.p25, t.t.p75, t.cpu.median,
+          t.t.median * 1e6 / (double)sc->shaded, sc->texels[filter], t.cores, coeff_ms, coeff_ms / t.t.median);
 }
 
 /* Every filter on one and two threads, with one cache method. */
@@ -206,9 +210,10 @@ static void filters_table(const char *dir, scene *sc, const aniso_texture *tex, 
     t1 = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 1, frames, ms_budget);
     if (filters[f] == ANISO_FILTER_EWA && sc->w == 1280) write_ppm(dir, "pipeline_ewa_1280x720.ppm", sc->frame, sc->w, sc->h);
     t2 = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 2, frames, ms_budget);
-    printf("%4dx%-5d %-12s %9.2f %7.1f %9.2f %7.1f %6.2fx %6.2f %7.1f %6.1f%%\n", sc->w, sc->h, filter_names[f],
-           t1.t.median, t1.t.median * 1e6 / (double)sc->shaded, t2.t.median, t2.t.median * 1e6 / (double)sc->shaded,
-           t1.t.median / t2.t.median, t2.cores, sc->texels[f], 100.0 * coeff / t1.t.median);
+    printf("%4dx%-5d %-12s %9.2f %9.2f %5.2f %7.1f %9.2f %5.2f %7.1f %6.2fx %7.1f %6.1f%%\n", sc->w, sc->h,
+           filter_names[f], t1.t.median, t1.cpu.median, t1.cores, t1.t.median * 1e6 / (double)sc->shaded, t2.t.median,
+           t2.cores, t2.t.median * 1e6 / (double)sc->shaded, t1.t.median / t2.t.median, sc->texels[f],
+           100.0 * coeff / t1.t.median);
     csv_row(sc, f, 1, method, t1, coeff);
     csv_row(sc, f, 2, method, t2, coeff);
   }
@@ -256,17 +261,18 @@ int main(int argc, char **argv) {
   scene_init(&sc[0], 1280, 720, MAX_ANISO);
   scene_init(&sc[1], 1920, 1080, MAX_ANISO);
   csv = bench_open(dir, "pipeline.csv", "w");
-  fprintf(csv, "width,height,filter,threads,method,precision,frames,median_ms,p25_ms,p75_ms,ns_per_pixel,"
+  fprintf(csv, "width,height,filter,threads,method,precision,frames,median_ms,p25_ms,p75_ms,cpu_ms,ns_per_pixel,"
                "texels_per_pixel_est,cores_used,coeff_ms,coeff_share\n");
   printf("\n==== the whole pipeline: ground plane, horizon at 30%% of the height, %dx%d RGBA8 sRGB texture, "
          "max anisotropy %d ====\n", TEX, TEX, MAX_ANISO);
-  printf("cache: %s, float. ms: median of up to %d frames after a warm-up one (at least 2, about %.0f ms each\n"
-         "config). ns/px: per pixel below the horizon. cores: processor time over wall time of the 2-thread frames\n"
-         "(under 2 when others use the machine). texels: per pixel, ESTIMATED from the ellipses by the filters'\n"
-         "stated rules (no counter exposed). coeffs: share of the 1-thread frame the coefficients alone take.\n",
+  printf("cache: %s, float. ms: wall time, median of up to %d frames after a warm-up one (at least 2, about\n"
+         "%.0f ms a config). cpu ms: processor time of the one-thread frame (what it takes on a core nobody else\n"
+         "uses). cores: processor over wall time (1 or 2 on an idle machine, less when others use it). ns/px: per\n"
+         "pixel below the horizon. texels: per pixel, ESTIMATED from the ellipses by the filters' stated rules (no\n"
+         "counter exposed). coeffs: share of the one-thread frame the coefficients alone take.\n",
          bench_method_names[method], frames, ms_budget);
-  printf("%-10s %-12s %9s %7s %9s %7s %7s %6s %7s %7s\n", "screen", "filter", "1 thr ms", "ns/px", "2 thr ms",
-         "ns/px", "speedup", "cores", "texels", "coeffs");
+  printf("%-10s %-12s %9s %9s %5s %7s %9s %5s %7s %7s %7s %7s\n", "screen", "filter", "1 thr ms", "cpu ms", "cores",
+         "ns/px", "2 thr ms", "cores", "ns/px", "speedup", "texels", "coeffs");
   filters_table(dir, &sc[0], &tex, method, frames, ms_budget);
   filters_table(dir, &sc[1], &tex, method, frames, ms_budget);
   methods_table(&sc[0], &tex, frames, ms_budget);

@@ -331,16 +331,17 @@ static void write_summary(const char *dir, const table *coeffs, const char *cons
     const char *method = table_get(pipe, 0, "method");
     fprintf(f, "\nWhole pipeline, ms per frame (median), cache `%s` float, max anisotropy 8; texels per pixel "
                "estimated; cores: what the 2-thread run got:\n\n", bench_method_names[atoi(method)]);
-    fprintf(f, "| screen | filter | 1 thread ms | ns/pixel | 2 threads ms | speed-up | cores | texels/pixel |\n"
-               "|---|---|---|---|---|---|---|---|\n");
+    fprintf(f, "| screen | filter | 1 thread ms | processor ms | ns/pixel | 2 threads ms | speed-up | cores | "
+               "texels/pixel |\n|---|---|---|---|---|---|---|---|---|\n");
     for (s = 0; s < 2; s++)
       for (c = 0; c < 5; c++) {
         int r1 = table_find(pipe, "width", s ? "1920" : "1280", "filter", filter_names[c], "threads", "1", "method",
                             method, (const char *)NULL);
         int r2 = table_find(pipe, "width", s ? "1920" : "1280", "filter", filter_names[c], "threads", "2", "method",
                             method, (const char *)NULL);
-        fprintf(f, "| %s | %s | %.1f | %.0f | %.1f | %.2fx | %.2f | %.1f |\n", s ? "1920x1080" : "1280x720",
-                filter_names[c], table_num(pipe, r1, "median_ms"), table_num(pipe, r1, "ns_per_pixel"),
+        fprintf(f, "| %s | %s | %.1f | %.1f | %.0f | %.1f | %.2fx | %.2f | %.1f |\n", s ? "1920x1080" : "1280x720",
+                filter_names[c], table_num(pipe, r1, "median_ms"), table_num(pipe, r1, "cpu_ms"),
+                table_num(pipe, r1, "ns_per_pixel"),
                 table_num(pipe, r2, "median_ms"), table_num(pipe, r1, "median_ms") / table_num(pipe, r2, "median_ms"),
                 table_num(pipe, r2, "cores_used"), table_num(pipe, r1, "texels_per_pixel_est"));
       }
@@ -479,8 +480,8 @@ int main(int argc, char **argv) {
                           "precision", prec, (const char *)NULL);
       double t1 = table_num(&pipe, r1, "median_ms"), t2 = table_num(&pipe, r2, "median_ms");
       if (budget_ms[c] > 0)
-        target(t1 <= budget_ms[c], "pipeline 1280x720 %-11s <= %.0f ms per frame: %.1f ms", filter_names[c],
-               budget_ms[c], t1);
+        target(t1 <= budget_ms[c], "pipeline 1280x720 %-11s <= %.0f ms per frame: %.1f ms (processor time %.1f ms; %.2f of a core)",
+               filter_names[c], budget_ms[c], t1, table_num(&pipe, r1, "cpu_ms"), table_num(&pipe, r1, "cores_used"));
       if (c >= 2)
         target(t1 / t2 >= 1.8, "pipeline 1280x720 %-11s two threads >= 1.8x one: %.2fx (%.1f -> %.1f ms; %.2f cores got)",
                filter_names[c], t1 / t2, t1, t2, table_num(&pipe, r2, "cores_used"));
