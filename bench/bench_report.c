@@ -185,7 +185,7 @@ static void svg_bars(const char *dir, const char *name, const char *title, const
   if (mark > 0) {
     fprintf(f, "<line x1=\"%.0f\" x2=\"%.0f\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"black\" stroke-dasharray=\"6,4\"/>\n",
             PLOT_L, PLOT_R, axis_y(&a, mark), axis_y(&a, mark));
-    fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">%s</text>\n", PLOT_R, axis_y(&a, mark) - 4, mark_label);
+    fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" font-size=\"11\">%s</text>\n", PLOT_R + 8, axis_y(&a, mark) + 4, mark_label);
   }
   svg_legend(f, nseries, series);
   fprintf(f, "</svg>\n");
@@ -430,7 +430,7 @@ int main(int argc, char **argv) {
              c == 0 ? "used at once (64-pixel chunks)" : "written to a frame-sized array");
     snprintf(name, sizeof name, "coeffs_time_%s.svg", consumers[c]);
     svg_bars(dir, name, title, "ms per screen (median)", ANISO_METHOD_COUNT, bench_method_short, nb, builds, v, limit,
-             c == 0 ? "read of the same bytes (last build)" : "memset of the same bytes (last build)");
+             c == 0 ? "- - read of the output's bytes" : "- - memset of the output's bytes");
   }
   fig3_memory(dir);
 
