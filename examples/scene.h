@@ -15,6 +15,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include "aniso_cache.h"
 
 #if defined(__GNUC__) || defined(__clang__)
@@ -224,6 +225,53 @@ SCENE__API void scene_shade_rows(const aniso_cache *cache, const aniso_texture *
   int y;
   for (y = first; y < h; y += step)
     aniso_shade_span_rgba8(cache, tex, sampler, y, 0, w, rgba + (size_t)y * (size_t)w * 4u, 1);
+}
+
+/* ---- names on the command line, timing ---- */
+
+/* "nearest", "bilinear", ... for the filters; NULL past the last one. */
+SCENE__API const char *scene_filter_name(int filter) {
+  switch (filter) {
+    case ANISO_FILTER_NEAREST: return "nearest";
+    case ANISO_FILTER_BILINEAR: return "bilinear";
+    case ANISO_FILTER_TRILINEAR: return "trilinear";
+    case ANISO_FILTER_ANISOTROPIC: return "anisotropic";
+    case ANISO_FILTER_EWA: return "ewa";
+    default: return NULL;
+  }
+}
+
+/* "classic", ..., "separable" for the coefficient methods; NULL past the last one. */
+SCENE__API const char *scene_method_name(int method) {
+  switch (method) {
+    case ANISO_CLASSIC: return "classic";
+    case ANISO_ACCELERATED: return "accelerated";
+    case ANISO_CACHE_ELLIPSE: return "ellipse";
+    case ANISO_CACHE_NUMERATORS: return "numerators";
+    case ANISO_CACHE_NUMERATORS_DENOMINATORS: return "numerators-denominators";
+    case ANISO_CACHE_SEPARABLE: return "separable";
+    default: return NULL;
+  }
+}
+
+/* The index whose name (by one of the two functions above) is s, or -1. */
+SCENE__API int scene_lookup(const char *(*name)(int), const char *s) {
+  int k;
+  for (k = 0; name(k); k++)
+    if (strcmp(name(k), s) == 0) return k;
+  return -1;
+}
+
+/* Wall-clock seconds from an arbitrary origin (CPU seconds where the build lacks POSIX
+   clocks: define _POSIX_C_SOURCE before the first #include to get the wall clock). */
+SCENE__API double scene_seconds(void) {
+#if defined(CLOCK_MONOTONIC)
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+#else
+  return (double)clock() / CLOCKS_PER_SEC;
+#endif
 }
 
 #endif /* ANISO_EXAMPLES_SCENE_H */
