@@ -1,0 +1,168 @@
+/* corridor.c - several planes: a corridor's floor, ceiling and two walls, each cut into
+   segments (convex polygons) and drawn by a small span rasterizer.
+
+   The paper's caches assume that every polygon shares one projective map. That holds
+   per plane with one continuous texture mapping, not per scene: here each of the four
+   planes has its own map, hence its own cache, and that one cache serves every polygon
+   of its plane, whichever screen rows and columns they cover. The rasterizer's
+   top-left rule gives every pixel along a shared edge (between two segments, or
+   between a wall and the floor) to exactly one polygon; the program counts coverage
+   and reports it.
+   Usage: corridor [output.ppm (default corridor.ppm)] */
+#define ANISO_CACHE_IMPLEMENTATION
+#include "aniso_cache.h"
+#include <stdio.h>
+#include <stdlib.h>
+#include "ppm.h"
+#include "raster.h"
+#include "scene.h"
+
+#define W 640
+#define H 360
+#define PLANES 4
+#define SEGMENTS 11      /* polygons per plane, along the corridor */
+#define SEGMENT_LENGTH 4.0
+#define HALF_WIDTH 2.0
+#define HEIGHT 3.0
+#define NEAR_Z 0.05
+
+/* What the rasterizer's callback needs to shade one run of pixels. */
+typedef struct target {
+  const aniso_cache *cache;
+  const aniso_texture *tex;
+  const aniso_sampler *sampler;
+  unsigned char *rgba;
+  unsigned char *coverage; /* how many polygons covered each pixel */
+  long pixels;             /* shaded through this plane's cache */
+} target;
+
+static void shade_run(void *user, int y, int x0, int count) {
+  target *t = (target *)user;
+  size_t first = (size_t)y * W + (size_t)x0;
+  int k;
+  aniso_shade_span_rgba8(t->cache, t->tex, t->sampler, y, x0, count, t->rgba + 4 * first, 1);
+  for (k = 0; k < count; k++) t->coverage[first + (size_t)k]++;
+  t->pixels += count;
+}
+
+/* Corner k (0..3) of segment s of plane p, in world coordinates. The four planes meet
+   in the corridor's four long edges, so neighbouring polygons share corners exactly. */
+static void corner(int p, int s, int k, double out[3]) {
+  double y = -1.0 + SEGMENT_LENGTH * (s + (k == 1 || k == 2)); /* k = 0, 3 near; 1, 2 far */
+  double side = (k == 2 || k == 3) ? 1.0 : -1.0;               /* across the plane */
+  out[1] = y;
+  switch (p) {
+    case 0: out[0] = side * HALF_WIDTH; out[2] = 0.0; break;             /* floor */
+    case 1: out[0] = side * HALF_WIDTH; out[2] = HEIGHT; break;          /* ceiling */
+    case 2: out[0] = -HALF_WIDTH; out[2] = side > 0 ? HEIGHT : 0.0; break; /* left wall */
+    default: out[0] = HALF_WIDTH; out[2] = side > 0 ? HEIGHT : 0.0; break; /* right wall */
+  }
+}
+
+/* Each plane's texture mapping: where (u, v) = (0, 0) and the world steps of u and v. */
+static void plane_mapping(int p, scene_plane *pl) {
+  static const double planes[PLANES][9] = {
+      {0, 0, 0, 2, 0, 0, 0, 2, 0},                     /* floor: checkerboard, 2 units a texture */
+      {0, 0, HEIGHT, 4, 0, 0, 0, 4, 0},                /* ceiling: grid, 4 units */
+      {-HALF_WIDTH, 0, HEIGHT, 0, HEIGHT, 0, 0, 0, -HEIGHT}, /* walls: grid, upright */
+      {HALF_WIDTH, 0, HEIGHT, 0, -HEIGHT, 0, 0, 0, -HEIGHT}};
+  int k;
+  for (k = 0; k < 3; k++) {
+    pl->origin[k] = planes[p][k];
+    pl->axis_u[k] = planes[p][3 + k];
+    pl->axis_v[k] = planes[p][6 + k];
+  }
+}
+
+static int make_texture(aniso_texture *tex, int checker) {
+  unsigned char *texels = (unsigned char *)malloc(256u * 256u * 4u);
+  aniso_result r;
+  if (!texels) return 0;
+  if (checker) scene_checker(texels, 256, 8);
+  else scene_grid(texels, 256, 4);
+  r = aniso_texture_init_rgba8(tex, texels, 256, 256, 0, 1);
+  free(texels);
+  if (r != ANISO_OK) fprintf(stderr, "corridor: texture: %s\n", aniso_result_string(r));
+  return r == ANISO_OK;
+}
+
+int main(int argc, char **argv) {
+  static const char *const names[PLANES] = {"floor", "ceiling", "left wall", "right wall"};
+  const char *output = argc > 1 ? argv[1] : "corridor.ppm";
+  scene_camera cam;
+  aniso_cache caches[PLANES];
+  aniso_texture checker, grid;
+  aniso_sampler sampler;
+  target targets[PLANES];
+  unsigned char *rgba = (unsigned char *)malloc((size_t)W * H * 4);
+  unsigned char *coverage = (unsigned char *)calloc((size_t)W * H, 1);
+  long twice = 0, empty = 0;
+  size_t k;
+  int p, s, status = 0;
+
+  if (!rgba || !coverage || !make_texture(&checker, 1) || !make_texture(&grid, 0)) {
+    fprintf(stderr, "corridor: cannot set up (out of memory?)\n");
+    return 1;
+  }
+  scene_camera_init(&cam, W, H, 1.3);
+  cam.pos[0] = 0.6;
+  cam.pos[1] = 0.0;
+  cam.pos[2] = 1.4;
+  cam.yaw = 0.15;
+  cam.pitch = 0.06;
+  aniso_sampler_default(&sampler); /* EWA */
+  scene_fill(rgba, W, H, 8, 8, 16);  /* the far end of the corridor stays open */
+
+  for (p = 0; p < PLANES; p++) {
+    scene_plane pl;
+    aniso_map map;
+    aniso_result r;
+    plane_mapping(p, &pl);
+    scene_plane_map(&cam, &pl, &map);
+    /* One cache per plane, covering the whole screen: its polygons land anywhere. */
+    r = aniso_cache_init(&caches[p], ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, W, H);
+    if (r != ANISO_OK) {
+      fprintf(stderr, "corridor: %s cache: %s\n", names[p], aniso_result_string(r));
+      return 1;
+    }
+    targets[p].cache = &caches[p];
+    targets[p].tex = p == 0 ? &checker : &grid;
+    targets[p].sampler = &sampler;
+    targets[p].rgba = rgba;
+    targets[p].coverage = coverage;
+    targets[p].pixels = 0;
+  }
+
+  /* Draw every polygon of every plane, each through its own plane's cache. */
+  for (p = 0; p < PLANES; p++)
+    for (s = 0; s < SEGMENTS; s++) {
+      double world[4 * 3], screen[5 * 2];
+      int c, n;
+      for (c = 0; c < 4; c++) corner(p, s, c, world + 3 * c);
+      n = scene_clip_project(&cam, world, 4, NEAR_Z, screen);
+      raster_convex(screen, n, W, H, shade_run, &targets[p]);
+    }
+
+  for (k = 0; k < (size_t)W * H; k++) {
+    twice += coverage[k] > 1;
+    empty += coverage[k] == 0;
+  }
+  printf("corridor: %dx%d, %d planes x %d polygons, EWA, one separable float cache per plane\n", W, H, PLANES, SEGMENTS);
+  for (p = 0; p < PLANES; p++)
+    printf("  %-10s  one cache (%lu bytes) shaded %6ld pixels of %d polygons\n", names[p],
+           (unsigned long)aniso_cache_bytes(ANISO_CACHE_SEPARABLE, ANISO_FLOAT, W, H), targets[p].pixels, SEGMENTS);
+  printf("  pixels covered twice: %ld; not covered (the open far end): %ld\n", twice, empty);
+  if (twice != 0) status = 1;
+  if (ppm_write_file(output, W, H, rgba, 4, 0) != PPM_OK) {
+    fprintf(stderr, "corridor: cannot write %s\n", output);
+    status = 1;
+  } else {
+    printf("  -> %s\n", output);
+  }
+  for (p = 0; p < PLANES; p++) aniso_cache_free(&caches[p]);
+  aniso_texture_free(&checker);
+  aniso_texture_free(&grid);
+  free(rgba);
+  free(coverage);
+  return status;
+}
