@@ -55,7 +55,32 @@ clean:
 	rm -rf $(BUILD)
 
 # ---- examples and demo (make demo) ----
+# The examples build with the suite's warnings; plane uses pthreads.
+EXAMPLES     = minimal plane corridor animate demo
+EXAMPLE_BINS = $(addprefix $(BUILD)/examples/,$(EXAMPLES))
+DEMO_OUT     = $(BUILD)/demo
 
+$(BUILD)/examples/%: examples/%.c $(HEADERS)
+	@mkdir -p $(BUILD)/examples
+	$(CC) $(CSTD) $(OPT) $(WARN) -I. -o $@ $< $(LIBS) -lpthread
+
+examples: $(EXAMPLE_BINS)
+
+# Renders every example into $(DEMO_OUT) and says where.
+demo: $(EXAMPLE_BINS)
+	@mkdir -p $(DEMO_OUT)/animate
+	@$(BUILD)/examples/demo $(DEMO_OUT)
+	@echo
+	@$(BUILD)/examples/minimal $(DEMO_OUT)/minimal.ppm && echo "minimal: -> $(DEMO_OUT)/minimal.ppm"
+	@$(BUILD)/examples/plane -o $(DEMO_OUT)/plane.ppm -j 2
+	@echo
+	@$(BUILD)/examples/corridor $(DEMO_OUT)/corridor.ppm
+	@echo
+	@$(BUILD)/examples/animate $(DEMO_OUT)/animate 4
+	@echo
+	@echo "demo: the images are in $(DEMO_OUT)/ (comparison.ppm side by side; one PPM per filter)"
+
+.PHONY: examples
 # ---- end of examples and demo ----
 
 # ---- benchmarks (make bench) ----

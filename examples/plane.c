@@ -131,8 +131,7 @@ static int parse_args(int argc, char **argv, options *o) {
       if (!*value) return bad(name, value, "empty texture name");
       o->texture = value;
     } else if (IS("-s", "--size")) {
-      if (!parse_size(value, &o->w, &o->h)) return bad(name, value, "expected WxH, each 1.." "16384 at most");
-      if (o->w > ANISO_MAX_DIMENSION || o->h > ANISO_MAX_DIMENSION) return bad(name, value, "too large");
+      if (!parse_size(value, &o->w, &o->h)) return bad(name, value, "expected WxH, each side from 1 to 16384");
     } else if (IS("-f", "--filter")) {
       if ((i = scene_lookup(scene_filter_name, value)) < 0) return bad(name, value, "unknown filter");
       o->filter = (aniso_filter)i;
