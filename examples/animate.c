@@ -38,7 +38,7 @@ int main(int argc, char **argv) {
   aniso_cache cache;
   aniso_texture tex;
   aniso_sampler sampler;
-  unsigned char *rgba = (unsigned char *)malloc((size_t)W * H * 4), *texels = (unsigned char *)malloc(512u * 512u * 4u);
+  unsigned char *rgba = (unsigned char *)malloc((size_t)W * H * 4);
   double x = 0.0, y = 0.0;
   int frame, frames, scroll_rebuilds = 0;
   aniso_result r;
@@ -47,13 +47,11 @@ int main(int argc, char **argv) {
     fprintf(stderr, "animate: frames per phase must be 1..1000\n");
     return 2;
   }
-  if (!rgba || !texels) {
+  if (!rgba) {
     fprintf(stderr, "animate: out of memory\n");
     return 1;
   }
-  scene_checker(texels, 512, 8);
-  r = aniso_texture_init_rgba8(&tex, texels, 512, 512, 0, 1);
-  free(texels);
+  r = scene_texture(&tex, "checker", 512, 8);
   if (r != ANISO_OK) {
     fprintf(stderr, "animate: texture: %s\n", aniso_result_string(r));
     return 1;

@@ -74,18 +74,6 @@ static void plane_mapping(int p, scene_plane *pl) {
   }
 }
 
-static int make_texture(aniso_texture *tex, int checker) {
-  unsigned char *texels = (unsigned char *)malloc(256u * 256u * 4u);
-  aniso_result r;
-  if (!texels) return 0;
-  if (checker) scene_checker(texels, 256, 8);
-  else scene_grid(texels, 256, 4);
-  r = aniso_texture_init_rgba8(tex, texels, 256, 256, 0, 1);
-  free(texels);
-  if (r != ANISO_OK) fprintf(stderr, "corridor: texture: %s\n", aniso_result_string(r));
-  return r == ANISO_OK;
-}
-
 int main(int argc, char **argv) {
   static const char *const names[PLANES] = {"floor", "ceiling", "left wall", "right wall"};
   const char *output = argc > 1 ? argv[1] : "corridor.ppm";
@@ -100,7 +88,8 @@ int main(int argc, char **argv) {
   size_t k;
   int p, s, status = 0;
 
-  if (!rgba || !coverage || !make_texture(&checker, 1) || !make_texture(&grid, 0)) {
+  if (!rgba || !coverage || scene_texture(&checker, "checker", 256, 8) != ANISO_OK ||
+      scene_texture(&grid, "grid", 256, 4) != ANISO_OK) {
     fprintf(stderr, "corridor: cannot set up (out of memory?)\n");
     return 1;
   }

@@ -135,22 +135,19 @@ int main(int argc, char **argv) {
   aniso_texture tex;
   aniso_sampler sampler;
   aniso_result r;
-  unsigned char *renders[FILTERS], *texels, *comparison;
+  unsigned char *renders[FILTERS], *comparison;
   char path[1024];
   int f, m, cx, cy, failed = 0;
 
   /* The scene: a 512 x 512 checkerboard of 8 x 8 squares, turned against the screen. */
-  texels = (unsigned char *)malloc(512u * 512u * 4u);
   comparison = (unsigned char *)malloc((size_t)CW * CH * 3);
   for (f = 0; f < FILTERS; f++) renders[f] = (unsigned char *)malloc((size_t)W * H * 4);
   for (f = 0; f < FILTERS; f++) failed |= !renders[f];
-  if (!texels || !comparison || failed) {
+  if (!comparison || failed) {
     fprintf(stderr, "demo: out of memory\n");
     return 1;
   }
-  scene_checker(texels, 512, 8);
-  r = aniso_texture_init_rgba8(&tex, texels, 512, 512, 0, 1);
-  free(texels);
+  r = scene_texture(&tex, "checker", 512, 8);
   scene_ground_view(&cam, &ground, W, H);
   scene_plane_map(&cam, &ground, &map);
   if (r == ANISO_OK) r = aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, W, H);

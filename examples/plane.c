@@ -160,23 +160,16 @@ static int load_texture(const char *name, aniso_texture *tex) {
   ppm_image img;
   aniso_result r;
   if (!strcmp(name, "checker") || !strcmp(name, "grid")) {
-    img.w = img.h = 512;
-    img.rgba = (unsigned char *)malloc(512u * 512u * 4u);
-    if (!img.rgba) {
-      fprintf(stderr, "plane: out of memory\n");
-      return 0;
-    }
-    if (name[0] == 'c') scene_checker(img.rgba, 512, 8);
-    else scene_grid(img.rgba, 512, 8);
+    r = scene_texture(tex, name, 512, 8);
   } else {
     ppm_result pr = ppm_read_file(name, &img);
     if (pr != PPM_OK) {
       fprintf(stderr, "plane: texture '%s': %s\n", name, ppm_result_string(pr));
       return 0;
     }
+    r = aniso_texture_init_rgba8(tex, img.rgba, img.w, img.h, 0, 1);
+    ppm_free(&img);
   }
-  r = aniso_texture_init_rgba8(tex, img.rgba, img.w, img.h, 0, 1);
-  free(img.rgba);
   if (r != ANISO_OK) {
     fprintf(stderr, "plane: texture '%s': %s\n", name, aniso_result_string(r));
     return 0;
@@ -271,7 +264,7 @@ int main(int argc, char **argv) {
   pr = ppm_write_file(o.output, o.w, o.h, rgba, 4, 0);
   if (pr == PPM_OK)
     printf("plane: %dx%d, %s filter, %s method (%s, %lu bytes of cache), %d thread%s: %.1f ms -> %s\n", o.w, o.h,
-           scene_filter_name(o.filter), scene_method_name(o.method), o.precision == ANISO_FLOAT ? "float" : "double",
+           scene_filter_name((int)o.filter), scene_method_name((int)o.method), o.precision == ANISO_FLOAT ? "float" : "double",
            (unsigned long)aniso_cache_bytes(o.method, o.precision, o.w, o.h), o.threads, o.threads > 1 ? "s" : "",
            1000.0 * (t1 - t0), o.output);
   else

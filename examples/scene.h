@@ -205,6 +205,23 @@ SCENE__API void scene_grid(unsigned char *rgba, int size, int cells) {
   }
 }
 
+/* A texture of the named pattern ("checker" or "grid"), size x size texels in
+   cells x cells tiles, as sRGB bytes (what aniso_texture_init_rgba8 returns, or
+   ANISO_ERROR_BAD_ENUM for another name). */
+SCENE__API aniso_result scene_texture(aniso_texture *tex, const char *pattern, int size, int cells) {
+  unsigned char *texels;
+  aniso_result r;
+  int checker = strcmp(pattern, "checker") == 0;
+  if (!checker && strcmp(pattern, "grid") != 0) return ANISO_ERROR_BAD_ENUM;
+  texels = (unsigned char *)malloc((size_t)size * (size_t)size * 4u);
+  if (!texels) return ANISO_ERROR_OUT_OF_MEMORY;
+  if (checker) scene_checker(texels, size, cells);
+  else scene_grid(texels, size, cells);
+  r = aniso_texture_init_rgba8(tex, texels, size, size, 0, 1);
+  free(texels);
+  return r;
+}
+
 /* Fills a w x h RGBA8 frame with one colour (the sky: the library leaves pixels with
    no footprint untouched). */
 SCENE__API void scene_fill(unsigned char *rgba, int w, int h, unsigned char r, unsigned char g, unsigned char b) {
