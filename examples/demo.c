@@ -180,7 +180,9 @@ int main(int argc, char **argv) {
     }
   }
 
-  printf("\n  extra memory of each coefficient method, bytes (aniso_cache_bytes)\n");
+  printf("\n  the texture with its pyramid: %lu bytes (aniso_texture_bytes)\n",
+         (unsigned long)aniso_texture_bytes(512, 512));
+  printf("  extra memory of each coefficient method, bytes (aniso_cache_bytes)\n");
   printf("  %-25s %12s %12s %12s %12s\n", "method", "640x360 f", "640x360 d", "1920x1080 f", "1920x1080 d");
   for (m = 0; scene_method_name(m); m++)
     printf("  %-25s %12lu %12lu %12lu %12lu\n", scene_method_name(m),
