@@ -6,8 +6,9 @@
    planes has its own map, hence its own cache, and that one cache serves every polygon
    of its plane, whichever screen rows and columns they cover. The rasterizer's
    top-left rule gives every pixel along a shared edge (between two segments, or
-   between a wall and the floor) to exactly one polygon; the program counts coverage
-   and reports it.
+   between a wall and the floor) to exactly one polygon. With the corridor's far end
+   closed by a plain dark polygon, the polygons tile the whole screen: the program
+   counts how often each pixel was drawn and fails unless it is exactly once.
    Usage: corridor [output.ppm (default corridor.ppm)] */
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
@@ -28,7 +29,7 @@
 
 /* What the rasterizer's callback needs to shade one run of pixels. */
 typedef struct target {
-  const aniso_cache *cache;
+  const aniso_cache *cache;  /* NULL: a plain dark polygon (the far end) */
   const aniso_texture *tex;
   const aniso_sampler *sampler;
   unsigned char *rgba;
@@ -40,8 +41,12 @@ static void shade_run(void *user, int y, int x0, int count) {
   target *t = (target *)user;
   size_t first = (size_t)y * W + (size_t)x0;
   int k;
-  aniso_shade_span_rgba8(t->cache, t->tex, t->sampler, y, x0, count, t->rgba + 4 * first, 1);
-  for (k = 0; k < count; k++) t->coverage[first + (size_t)k]++;
+  if (t->cache) aniso_shade_span_rgba8(t->cache, t->tex, t->sampler, y, x0, count, t->rgba + 4 * first, 1);
+  for (k = 0; k < count; k++) {
+    unsigned char *px = t->rgba + 4 * (first + (size_t)k);
+    if (!t->cache) px[0] = px[1] = px[2] = 20;
+    t->coverage[first + (size_t)k]++;
+  }
   t->pixels += count;
 }
 
@@ -81,10 +86,10 @@ int main(int argc, char **argv) {
   aniso_cache caches[PLANES];
   aniso_texture checker, grid;
   aniso_sampler sampler;
-  target targets[PLANES];
+  target targets[PLANES], far_end;
   unsigned char *rgba = (unsigned char *)malloc((size_t)W * H * 4);
   unsigned char *coverage = (unsigned char *)calloc((size_t)W * H, 1);
-  long twice = 0, empty = 0;
+  long wrong = 0;
   size_t k;
   int p, s, status = 0;
 
@@ -100,7 +105,7 @@ int main(int argc, char **argv) {
   cam.yaw = 0.15;
   cam.pitch = 0.06;
   aniso_sampler_default(&sampler); /* EWA */
-  scene_fill(rgba, W, H, 8, 8, 16);  /* the far end of the corridor stays open */
+  scene_fill(rgba, W, H, 255, 0, 255); /* any pixel left undrawn would show magenta */
 
   for (p = 0; p < PLANES; p++) {
     scene_plane pl;
@@ -131,17 +136,29 @@ int main(int argc, char **argv) {
       n = scene_clip_project(&cam, world, 4, NEAR_Z, screen);
       raster_convex(screen, n, W, H, shade_run, &targets[p]);
     }
-
-  for (k = 0; k < (size_t)W * H; k++) {
-    twice += coverage[k] > 1;
-    empty += coverage[k] == 0;
+  {
+    /* The far end: the last floor and ceiling segments' far corners. */
+    double world[4 * 3], screen[5 * 2];
+    int n;
+    corner(0, SEGMENTS - 1, 1, world);
+    corner(0, SEGMENTS - 1, 2, world + 3);
+    corner(1, SEGMENTS - 1, 2, world + 6);
+    corner(1, SEGMENTS - 1, 1, world + 9);
+    far_end = targets[0];
+    far_end.cache = NULL;
+    far_end.pixels = 0;
+    n = scene_clip_project(&cam, world, 4, NEAR_Z, screen);
+    raster_convex(screen, n, W, H, shade_run, &far_end);
   }
+
+  for (k = 0; k < (size_t)W * H; k++) wrong += coverage[k] != 1;
   printf("corridor: %dx%d, %d planes x %d polygons, EWA, one separable float cache per plane\n", W, H, PLANES, SEGMENTS);
   for (p = 0; p < PLANES; p++)
     printf("  %-10s  one cache (%lu bytes) shaded %6ld pixels of %d polygons\n", names[p],
            (unsigned long)aniso_cache_bytes(ANISO_CACHE_SEPARABLE, ANISO_FLOAT, W, H), targets[p].pixels, SEGMENTS);
-  printf("  pixels covered twice: %ld; not covered (the open far end): %ld\n", twice, empty);
-  if (twice != 0) status = 1;
+  printf("  far end     a plain polygon covering %ld pixels\n", far_end.pixels);
+  printf("  pixels not drawn exactly once: %ld of %d\n", wrong, W * H);
+  if (wrong != 0) status = 1;
   if (ppm_write_file(output, W, H, rgba, 4, 0) != PPM_OK) {
     fprintf(stderr, "corridor: cannot write %s\n", output);
     status = 1;
