@@ -306,6 +306,7 @@ typedef struct aniso__level { int w, h; float *texels; } aniso__level;
    is private: use the functions. A zeroed struct is an empty texture. */
 typedef struct aniso_texture {
   int w, h, levels;                    /* level 0's size; levels down to 1 x 1 */
+  double inv_w, inv_h;                 /* 1 / w, 1 / h */
   aniso__level level[ANISO__MAX_LEVELS];
   const float *ewa_weight;             /* the Gaussian of Q, ANISO__EWA_TABLE + 1 entries */
   const float *srgb_threshold;         /* 256 linear values where sRGB bytes change */
@@ -1087,6 +1088,8 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h)
   memset(n, 0, sizeof(*n));
   n->w = w;
   n->h = h;
+  n->inv_w = 1.0 / w;
+  n->inv_h = 1.0 / h;
   n->memory = mem;
   n->bytes = bytes;
   for (;; l++) {
@@ -1287,49 +1290,53 @@ ANISO__PRIVATE void aniso__params_from(const aniso_sampler *s, aniso__params *p)
 }
 
 /* The ellipse's true semi-axes in level-0 texels (the singular values of the pixel's
-   Jacobian for the library's ellipses) and its major direction. */
+   Jacobian for the library's ellipses), squared: the filters need the squares, and
+   square roots only where they use a length. */
 typedef struct aniso__footprint {
-  double major, minor;
-  double dir_s, dir_t; /* unit vector along the major axis, in level-0 texel space */
-  int unbounded;       /* degenerate or longer than any texture: covers the whole texture */
+  double major2, minor2;
+  double at, bt, ct, lmin; /* [A B/2; B/2 C] in texel units and its smaller eigenvalue */
+  int unbounded;           /* degenerate or longer than any texture: covers the whole texture */
 } aniso__footprint;
 
 /* 0 for what is no ellipse. The eigenvalues of [A B/2; B/2 C] in texel units, without
    cancellation: the larger from the trace, the smaller as det / larger. */
 ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, double A, double B, double C, double F,
                                        aniso__footprint *fp) {
-  double w = (double)t->w, h = (double)t->h;
-  double at = A / (w * w), bt = B / (w * h), ct = C / (h * h);
-  double det = (A * C - 0.25 * B * B) / (w * w * h * h);
-  double half = 0.5 * (at - ct), rad = sqrt(half * half + 0.25 * bt * bt);
-  double lmax = 0.5 * (at + ct) + rad, lmin, vs, vt, ws, wt, n;
+  double at = A * t->inv_w * t->inv_w, bt = B * t->inv_w * t->inv_h, ct = C * t->inv_h * t->inv_h;
+  double det = (A * C - 0.25 * B * B) * (t->inv_w * t->inv_w) * (t->inv_h * t->inv_h);
+  double half = 0.5 * (at - ct), lmax = 0.5 * (at + ct) + sqrt(half * half + 0.25 * bt * bt);
   if (!(F > 0.0) || !(A >= 0.0) || !(C >= 0.0) || !(lmax > 0.0) || !isfinite(lmax)) return 0;
-  lmin = det / lmax;
-  fp->minor = sqrt(F / lmax);
-  fp->unbounded = !(lmin > 0.0) || !(F < 1e30 * lmin); /* major over 1e15 texels */
-  fp->major = fp->unbounded ? fp->minor : sqrt(F / lmin);
-  vs = 0.5 * bt; /* two forms of the eigenvector of lmin: take the better conditioned */
-  vt = lmin - at;
-  ws = lmin - ct;
-  wt = 0.5 * bt;
+  fp->at = at;
+  fp->bt = bt;
+  fp->ct = ct;
+  fp->lmin = det / lmax;
+  fp->minor2 = F / lmax;
+  fp->major2 = F * lmax / det;
+  fp->unbounded = !(det > 0.0) || !(fp->major2 < 1e30); /* major over 1e15 texels */
+  return 1;
+}
+
+/* The unit vector along the major axis (level-0 texel space): of the two forms of the
+   eigenvector of the smaller eigenvalue, the better conditioned. */
+ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, double *ds, double *dt) {
+  double vs = 0.5 * fp->bt, vt = fp->lmin - fp->at, ws = fp->lmin - fp->ct, wt = 0.5 * fp->bt, n;
   if (ws * ws + wt * wt > vs * vs + vt * vt) {
     vs = ws;
     vt = wt;
   }
   n = sqrt(vs * vs + vt * vt);
-  fp->dir_s = n > 0.0 ? vs / n : 1.0;
-  fp->dir_t = n > 0.0 ? vt / n : 0.0;
-  return 1;
+  *ds = n > 0.0 ? vs / n : 1.0;
+  *dt = n > 0.0 ? vt / n : 0.0;
 }
 
-/* The one place a level is chosen: log2 of a radius in level-0 texels, clamped to the
-   pyramid; *frac is the weight of the next coarser level. */
-ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius, float *frac) {
+/* The one place a level is chosen: log2 of a radius in level-0 texels (given squared),
+   clamped to the pyramid; *frac is the weight of the next coarser level. */
+ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius2, float *frac) {
   double lod;
   int l;
   *frac = 0.0f;
-  if (!(radius > 1.0)) return 0;
-  lod = log2(radius);
+  if (!(radius2 > 1.0)) return 0;
+  lod = 0.5 * log2(radius2);
   if (lod >= (double)(t->levels - 1)) return t->levels - 1;
   l = (int)lod;
   *frac = (float)(lod - l);
@@ -1386,7 +1393,7 @@ ANISO__PRIVATE void aniso__trilinear(const aniso_texture *t, const aniso__params
 ANISO__PRIVATE void aniso__filter_trilinear(const aniso_texture *t, const aniso__params *p,
                                             const aniso__footprint *fp, double u, double v, float out[4]) {
   float frac;
-  int l = fp->unbounded ? t->levels - 1 : aniso__pick_level(t, fp->major, &frac);
+  int l = fp->unbounded ? t->levels - 1 : aniso__pick_level(t, fp->major2, &frac);
   if (fp->unbounded) frac = 0.0f;
   aniso__trilinear(t, p, l, frac, u, v, out);
 }
@@ -1395,7 +1402,8 @@ ANISO__PRIVATE void aniso__filter_trilinear(const aniso_texture *t, const aniso_
    M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N. */
 ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
                                               const aniso__footprint *fp, double u, double v, float out[4]) {
-  double most = floor(p->anisotropy), ratio = fp->major / fp->minor, mu, mv;
+  double most = floor(p->anisotropy), ratio = sqrt(fp->major2 / fp->minor2), major = sqrt(fp->major2), ds, dt;
+  double mu, mv;
   float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4], frac;
   int n, i, c, l;
   if (fp->unbounded) {
@@ -1404,9 +1412,10 @@ ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const anis
   }
   n = ratio < most ? (int)ceil(ratio) : (int)most;
   if (n < 1) n = 1;
-  l = aniso__pick_level(t, fp->major / n, &frac);
-  mu = fp->major * fp->dir_s / t->w;
-  mv = fp->major * fp->dir_t / t->h;
+  l = aniso__pick_level(t, fp->major2 / ((double)n * n), &frac);
+  aniso__major_direction(fp, &ds, &dt);
+  mu = major * ds * t->inv_w;
+  mv = major * dt * t->inv_h;
   for (i = 1; i <= n; i++) {
     double o = (double)i / (n + 1) - 0.5;
     aniso__trilinear(t, p, l, frac, u + o * mu, v + o * mv, probe);
@@ -1415,16 +1424,20 @@ ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const anis
   for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
 }
 
-/* EWA: the level's Gaussian over Q(ds, dt) = ds^2 A - 2 ds dt b/det + dt^2 a/det <= 1
+/* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
    (ds, dt in the level's texels from the centre), the inverse of the covariance
-   [a b; b c]. Along a row Q is a parabola, Q = A (ds - slope dt)^2 + dt^2 / c, which
-   gives each row's exact extent and a Q that never cancels. */
+   [a b; b c]. It is walked in lines (rows, or columns where the ellipse is taller than
+   wide, so that there are fewer lines). Along a row Q is a parabola,
+   Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
+   a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
 typedef struct aniso__ewa_shape {
   double a, b, c, det; /* the covariance, reconstruction included; half extents sqrt(a), sqrt(c) */
-  float A;             /* c / det */
-  float slope;         /* b / c: how far the row's middle moves per row */
-  float width;         /* sqrt(det) / c: the row's half width over sqrt(c - dt^2) */
-  float inv_c;         /* 1 / c */
+  int by_column;       /* walk columns */
+  float across;        /* the variance across the lines: c for rows, a for columns */
+  float A;             /* across / det */
+  float slope;         /* b / across: how far a line's middle moves per line */
+  float width;         /* sqrt(det) / across: a line's half width over sqrt(across - d^2) */
+  float inv_across;    /* 1 / across */
 } aniso__ewa_shape;
 
 /* Level 0 texels: above this an EWA level gives way to the next coarser. It never acts
@@ -1434,34 +1447,39 @@ typedef struct aniso__ewa_shape {
 /* How many times wider than one texel of its level the kept minor axis may be. */
 #define ANISO__EWA_MINOR_TEXELS 1.0
 
-/* The footprint with its minor radius widened to `minor`, in texels of level l, plus
-   Heckbert's reconstruction term: a unit circle, 1 on both diagonal entries. */
-ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__footprint *fp, double minor, int l,
+/* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
+typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
+
+/* The kept ellipse in texels of level l, plus Heckbert's reconstruction term: a unit
+   circle, 1 on both diagonal entries of the covariance. */
+ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa_axes *k, int l,
                                         aniso__ewa_shape *e) {
-  double sx = (double)t->level[l].w / t->w, sy = (double)t->level[l].h / t->h;
-  double big = fp->major * fp->major, small = minor * minor, cs = fp->dir_s, ct = fp->dir_t;
+  double sx = (double)t->level[l].w * t->inv_w, sy = (double)t->level[l].h * t->inv_h;
+  double big = k->major2, small = k->minor2, cs = k->cs, ct = k->ct, across;
   e->a = (big * cs * cs + small * ct * ct) * sx * sx + 1.0;
   e->b = (big - small) * cs * ct * sx * sy;
   e->c = (big * ct * ct + small * cs * cs) * sy * sy + 1.0;
   e->det = e->a * e->c - e->b * e->b;
-  e->A = (float)(e->c / e->det);
-  e->slope = (float)(e->b / e->c);
-  e->width = (float)(sqrt(e->det) / e->c);
-  e->inv_c = (float)(1.0 / e->c);
+  e->by_column = e->a < e->c;
+  across = e->by_column ? e->a : e->c;
+  e->across = (float)across;
+  e->A = (float)(across / e->det);
+  e->slope = (float)(e->b / across);
+  e->width = (float)(sqrt(e->det) / across);
+  e->inv_across = (float)(1.0 / across);
 }
 
-/* n texels of a row from texel `first`, `step` apart: Q stepped incrementally
-   (Q += dQ, dQ += 2A: Heckbert 1989, as in Mesa's softpipe), each weight read from the
-   table. Q stays within [0, 1] up to rounding; the index is clamped all the same. */
-ANISO__PRIVATE void aniso__ewa_run(const float *row, int first, int step, int n, float *q, float *dq, float ddq,
+/* n texels from px, stride floats apart: Q stepped incrementally (Q += dQ, dQ += 2A:
+   Heckbert 1989, as in Mesa's softpipe), each weight read from the table. Q stays
+   within [0, 1] up to rounding; the index is clamped all the same. */
+ANISO__PRIVATE void aniso__ewa_run(const float *px, ptrdiff_t stride, int n, float *q, float *dq, float ddq,
                                    const float *table, float acc[5]) {
   float Q = *q, dQ = *dq, r = acc[0], g = acc[1], b = acc[2], a = acc[3], sum = acc[4];
-  const float *px = row + 4 * first;
   int k;
   for (k = 0; k < n; k++) {
     int bin = (int)(Q * (float)ANISO__EWA_TABLE);
     float wgt = table[(unsigned)bin > ANISO__EWA_TABLE ? ANISO__EWA_TABLE : bin];
-    const float *p = px + 4 * step * k;
+    const float *p = px + stride * k;
     r += wgt * p[0];
     g += wgt * p[1];
     b += wgt * p[2];
@@ -1479,42 +1497,46 @@ ANISO__PRIVATE void aniso__ewa_run(const float *row, int first, int step, int n,
   acc[4] = sum;
 }
 
-/* One level, row by row over each row's exact extent. Positions are kept relative to
-   the texel (si, ri) that holds the centre, so the per-row work is small floats; rows
+/* One level, line by line over each line's exact extent. Positions are kept relative
+   to the texel that holds the centre, so the per-line work is in small floats; lines
    are summed in float, the level in double. */
 ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
                                      const aniso__ewa_shape *e, double u, double v, float out[4]) {
   const aniso__level *L = &t->level[l];
   double rs = sqrt(e->a), rt = sqrt(e->c), sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
   double s = aniso__texel_centre(u, L->w, p->wrap_u, rs), r = aniso__texel_centre(v, L->h, p->wrap_v, rt);
-  double fs = aniso__floor(s), fr = aniso__floor(r);
-  int si = (int)fs, ri = (int)fr, jr, jr1;
-  float sf = (float)(s - fs), rf = (float)(r - fr), c = (float)e->c, A = e->A;
+  /* the walk: lines across axis o, each a run along axis n */
+  int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
+  aniso_wrap wo = col ? p->wrap_u : p->wrap_v, wn = col ? p->wrap_v : p->wrap_u;
+  ptrdiff_t so = col ? 4 : 4 * (ptrdiff_t)L->w, sn = col ? 4 * (ptrdiff_t)L->w : 4;
+  double co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
+  int io = (int)fo, in = (int)fn, k, k1;
+  float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), A = e->A;
   if (L->w == 1 && L->h == 1) { /* the last level: the mean, whatever the ellipse */
     aniso__copy4(L->texels, out);
     return;
   }
-  jr1 = aniso__ifloorf(rf + (float)rt);
-  for (jr = aniso__iceilf(rf - (float)rt); jr <= jr1; jr++) {
-    float dt = (float)jr - rf, room = c - dt * dt, mid, half, x, Q, dQ;
+  k1 = aniso__ifloorf(of + reach);
+  for (k = aniso__iceilf(of - reach); k <= k1; k++) {
+    float d = (float)k - of, room = e->across - d * d, mid, half, x, Q, dQ;
     float acc[5] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-    const float *row;
-    int i, i1, j = ri + jr;
+    const float *line;
+    int i, i1, j = io + k;
     if (room < 0.0f) continue;
-    mid = sf + e->slope * dt;
+    mid = nf + e->slope * d;
     half = e->width * sqrtf(room);
     i = aniso__iceilf(mid - half);
     i1 = aniso__ifloorf(mid + half);
     x = (float)i - mid;
-    Q = A * x * x + dt * dt * e->inv_c;
+    Q = A * x * x + d * d * e->inv_across;
     dQ = A * (2.0f * x + 1.0f);
-    row = aniso__texel(L, 0, j >= 0 && j < L->h ? j : aniso__wrap_index(j, L->h, p->wrap_v));
-    i += si;
-    i1 += si;
-    while (i <= i1) { /* one run inside the texture, or one per edge the row crosses */
+    line = L->texels + so * (j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo));
+    i += in;
+    i1 += in;
+    while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
       int first = i, step = 1, n = i1 - i + 1;
-      if (i < 0 || i1 >= L->w) n = aniso__wrap_run(i, i1, L->w, p->wrap_u, &first, &step);
-      aniso__ewa_run(row, first, step, n, &Q, &dQ, 2.0f * A, t->ewa_weight, acc);
+      if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
+      aniso__ewa_run(line + sn * first, sn * step, n, &Q, &dQ, 2.0f * A, t->ewa_weight, acc);
       i += n;
     }
     sr += (double)acc[0];
@@ -1539,7 +1561,7 @@ ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params
    one-texel Gaussian, as sharp as bilinear, by the same formula, so no seam. */
 ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                       double u, double v, float out[4]) {
-  double minor = fp->minor;
+  aniso__ewa_axes k;
   aniso__ewa_shape e;
   float frac;
   int l;
@@ -1547,15 +1569,18 @@ ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__param
     aniso__copy4(t->level[t->levels - 1].texels, out);
     return;
   }
-  if (fp->major > p->anisotropy * minor) minor = fp->major / p->anisotropy;
-  l = aniso__pick_level(t, minor / ANISO__EWA_MINOR_TEXELS, &frac);
-  aniso__ewa_shape_at(t, fp, minor, l, &e);
+  k.major2 = fp->major2;
+  k.minor2 = fp->minor2;
+  if (k.major2 > p->anisotropy * p->anisotropy * k.minor2) k.minor2 = k.major2 / (p->anisotropy * p->anisotropy);
+  aniso__major_direction(fp, &k.cs, &k.ct);
+  l = aniso__pick_level(t, k.minor2 / (ANISO__EWA_MINOR_TEXELS * ANISO__EWA_MINOR_TEXELS), &frac);
+  aniso__ewa_shape_at(t, &k, l, &e);
   while (l < t->levels - 1 && 3.14159265 * sqrt(e.det) + 2.0 * sqrt(e.c) > ANISO__EWA_MAX_TEXELS)
-    aniso__ewa_shape_at(t, fp, minor, ++l, &e);
+    aniso__ewa_shape_at(t, &k, ++l, &e);
   aniso__ewa_level(t, p, l, &e, u, v, out);
   if (frac > 0.0f && l < t->levels - 1) {
     float next[4];
-    aniso__ewa_shape_at(t, fp, minor, l + 1, &e);
+    aniso__ewa_shape_at(t, &k, l + 1, &e);
     aniso__ewa_level(t, p, l + 1, &e, u, v, next);
     aniso__blend(out, next, frac);
   }
