@@ -1745,19 +1745,19 @@ ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *
 #include <time.h>
 
 /* The fixed model of ESTIMATE: nanoseconds per pixel of a span query on a built
-   cache, float and double, with what the method keeps hot in the processor's caches
-   (aniso__choose_hot_ns); then, for the per-pixel caches of methods 1 and 3, the
-   bytes they read per pixel, which cost more once the whole per-pixel array is
-   larger than a typical L2 cache (aniso__choose_traffic_ns). MEASURE times the first
-   part on this machine and adds the second. Figures from `make bench` (portable -O2
-   build, gcc 12, a 2-core AMD EPYC, README); only their order matters much. */
+   cache (float, double) with what the method keeps hot in the processor's caches;
+   then aniso__choose_traffic_ns: what reading the per-pixel array of methods 1 and 3
+   adds once the whole array is larger than a typical L2 cache. MEASURE times the
+   first part on the machine it runs on and adds the second. The figures are the
+   portable -O2 build of `make bench` (gcc 12 on a 2-core AMD EPYC, 1920x1080, used
+   64 pixels at a time; README); only their order matters much. */
 static const float aniso__choose_ns[ANISO_METHOD_COUNT][2] = {
-  {7.9f, 11.0f},  /* ANISO_CLASSIC */
-  {5.7f, 7.0f},   /* ANISO_ACCELERATED */
-  {0.2f, 0.4f},   /* ANISO_CACHE_ELLIPSE: a copy */
-  {5.5f, 6.8f},   /* ANISO_CACHE_NUMERATORS */
-  {3.9f, 6.0f},   /* ANISO_CACHE_NUMERATORS_DENOMINATORS */
-  {3.8f, 5.0f}    /* ANISO_CACHE_SEPARABLE */
+  {7.2f, 8.4f},   /* ANISO_CLASSIC */
+  {5.4f, 5.0f},   /* ANISO_ACCELERATED */
+  {0.2f, 0.2f},   /* ANISO_CACHE_ELLIPSE: a copy, when hot */
+  {4.9f, 4.7f},   /* ANISO_CACHE_NUMERATORS */
+  {3.5f, 3.4f},   /* ANISO_CACHE_NUMERATORS_DENOMINATORS, when hot */
+  {3.2f, 3.0f}    /* ANISO_CACHE_SEPARABLE */
 };
 static const float aniso__choose_pixel_bytes[ANISO_METHOD_COUNT] = {0, 0, 16, 0, 4, 0}; /* float; x2 double */
 #define ANISO__CHOOSE_HOT_BYTES (1024.0f * 1024.0f) /* a typical L2 cache */
