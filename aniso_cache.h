@@ -408,10 +408,11 @@ typedef enum aniso_choose {
    time, for at most ANISO_CHOOSE_MEASURE_MS of processor time by C's clock(), and
    adds the model's memory traffic (the strip is hot in the processor's caches, so it
    cannot show that). It falls back to ESTIMATE where clock() is missing or coarser
-   than 1/64 of the bound, where no strip can be allocated, and for an invalid size
-   or precision. clock() counts the processor time of the whole process: call it
+   than 1/64 of the bound (it waits for two ticks to find out) and where no strip can
+   be allocated. clock() counts the processor time of the whole process: call it
    while the program's other threads are idle (at start-up, say), or their work both
-   shortens the bound and blurs the timing. Thread-safe; no global state. */
+   shortens the bound and blurs the timing.
+   An invalid size or precision gives ANISO_ACCELERATED. Thread-safe; no global state. */
 ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
                                           aniso_choose how);
 
