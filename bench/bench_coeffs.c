@@ -21,6 +21,7 @@ typedef struct result {
   bench_stats t[ANISO_METHOD_COUNT][CONSUMERS];
   bench_stats memset_ms, read_ms; /* the memory limit for the same bytes as the output */
   double build_ms[ANISO_METHOD_COUNT];
+  double update_ms[ANISO_METHOD_COUNT]; /* aniso_cache_update after the camera turned: an animated frame */
   double cores;                   /* processor time over wall time of the rounds: under 1 when others ran */
   size_t bytes_formula[ANISO_METHOD_COUNT], bytes_allocated[ANISO_METHOD_COUNT];
 } result;
@@ -55,7 +56,7 @@ static volatile uint64_t sink; /* where checksums go, so no pass is optimized aw
 static void measure(int w, int h, aniso_precision p, double ms_per_config, result *r) {
   static double samples[ANISO_METHOD_COUNT][CONSUMERS][MAX_RUNS], set_s[MAX_RUNS], read_s[MAX_RUNS];
   aniso_cache caches[ANISO_METHOD_COUNT];
-  aniso_map map;
+  aniso_map map, turned;
   size_t frame_bytes = (size_t)w * (size_t)h * ellipse_size(p);
   void *frame = malloc(frame_bytes);
   double start, t0, cpu0;
@@ -67,6 +68,7 @@ static void measure(int w, int h, aniso_precision p, double ms_per_config, resul
   /* Horizon a tenth of the screen above its top: every pixel sees the ground, as in
      the paper's whole-screen figures. */
   bench_ground_map(&map, w, h, -0.1 * h, 4.0, 0.5);
+  bench_ground_map(&turned, w, h, -0.12 * h, 4.0, 0.51); /* pitched and turned: every term changes */
   for (m = 0; m < ANISO_METHOD_COUNT; m++) {
     size_t before = bench_live_bytes;
     t0 = bench_now_ms();
@@ -74,6 +76,10 @@ static void measure(int w, int h, aniso_precision p, double ms_per_config, resul
     r->build_ms[m] = bench_now_ms() - t0;
     r->bytes_allocated[m] = bench_live_bytes - before;
     r->bytes_formula[m] = aniso_cache_bytes((aniso_method)m, p, w, h);
+    bench_check(aniso_cache_update(&caches[m], &turned, w, h), "aniso_cache_update");
+    t0 = bench_now_ms(); /* the second update, into memory already touched */
+    bench_check(aniso_cache_update(&caches[m], &map, w, h), "aniso_cache_update");
+    r->update_ms[m] = bench_now_ms() - t0;
   }
   memset(frame, 1, frame_bytes); /* first touch of every page, before timing */
   start = bench_now_ms();
@@ -153,9 +159,11 @@ static void print_times(result r[4][2], aniso_precision p, int consumer) {
 static void print_memory(result r[4][2]) {
   int s, m;
   char b[32];
-  printf("\nExtra memory in KB (1 KB = 1024 bytes): aniso_cache_bytes / counted through ANISO_MALLOC / paper\n");
-  printf("%-10s %-13s %24s %24s %10s %10s\n", "screen", "method", "float formula/allocated",
-         "double formula/allocated", "paper KB", "build ms");
+  printf("\nExtra memory in KB (1 KB = 1024 bytes): aniso_cache_bytes / counted through ANISO_MALLOC / paper;\n"
+         "ms of aniso_cache_init (page faults of new memory included) and of aniso_cache_update after the camera\n"
+         "pitched and turned (what an animated frame pays), double precision\n");
+  printf("%-10s %-13s %24s %24s %10s %9s %9s\n", "screen", "method", "float formula/allocated",
+         "double formula/allocated", "paper KB", "init ms", "update ms");
   for (s = 0; s < 4; s++)
     for (m = 0; m < ANISO_METHOD_COUNT; m++) {
       char f[40], d[40];
@@ -163,9 +171,9 @@ static void print_memory(result r[4][2]) {
                (double)r[s][0].bytes_allocated[m] / 1024.0);
       snprintf(d, sizeof d, "%.2f / %.2f", (double)r[s][1].bytes_formula[m] / 1024.0,
                (double)r[s][1].bytes_allocated[m] / 1024.0);
-      printf("%4dx%-5d %-13s %24s %24s %10s %10.2f\n", bench_sizes[s][0], bench_sizes[s][1],
+      printf("%4dx%-5d %-13s %24s %24s %10s %9.2f %9.3f\n", bench_sizes[s][0], bench_sizes[s][1],
              bench_method_names[m], f, d, paper_cell(b, sizeof b, bench_paper_kb[s][m], 1, "%.2f"),
-             r[s][1].build_ms[m]);
+             r[s][1].build_ms[m], r[s][1].update_ms[m]);
     }
 }
 
@@ -220,18 +228,18 @@ int main(int argc, char **argv) {
   snprintf(name, sizeof name, "coeffs-%s.csv", build);
   csv = bench_open(dir, name, "w");
   fprintf(csv, "build,precision,width,height,method,consumer,median_ms,p25_ms,p75_ms,min_ms,runs,limit_ms,"
-               "bytes_formula,bytes_allocated,build_ms,cores\n");
+               "bytes_formula,bytes_allocated,build_ms,update_ms,cores\n");
   for (s = 0; s < 4; s++)
     for (p = 0; p < 2; p++)
       for (m = 0; m < ANISO_METHOD_COUNT; m++)
         for (c = 0; c < CONSUMERS; c++) {
           const bench_stats *t = &r[s][p].t[m][c];
-          fprintf(csv, "%s,%s,%d,%d,%d,%s,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%lu,%lu,%.3f,%.2f\n", build,
+          fprintf(csv, "%s,%s,%d,%d,%d,%s,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%lu,%lu,%.3f,%.4f,%.2f\n", build,
                   p ? "double" : "float", bench_sizes[s][0], bench_sizes[s][1], m, consumer_names[c], t->median,
                   t->p25, t->p75, t->min, t->runs,
                   c == WRITTEN ? r[s][p].memset_ms.median : r[s][p].read_ms.median,
                   (unsigned long)r[s][p].bytes_formula[m], (unsigned long)r[s][p].bytes_allocated[m],
-                  r[s][p].build_ms[m], r[s][p].cores);
+                  r[s][p].build_ms[m], r[s][p].update_ms[m], r[s][p].cores);
         }
   fclose(csv);
   printf("\n(build \"%s\" took %.1f s; checksum %lu)\n", build, (bench_now_ms() - t0) / 1e3,

@@ -307,6 +307,15 @@ static void write_summary(const char *dir, const table *coeffs, const char *cons
     }
     fprintf(f, "\n");
   }
+  fprintf(f, "\nRebuilding a cache when the camera moves (aniso_cache_update after a pitch and a turn: what an "
+             "animated frame pays before its queries), ms, double, build `%s`:\n\n| screen | m1 | m2 | m3 | separable |\n"
+             "|---|---|---|---|---|\n", builds[nb - 1]);
+  for (s = 0; s < 4; s++) {
+    int w = bench_sizes[s][0];
+    fprintf(f, "| %dx%d |", w, bench_sizes[s][1]);
+    for (m = 2; m < ANISO_METHOD_COUNT; m++) fprintf(f, " %.3f |", coeff_ms(native, "double", w, m, "at_once", "update_ms"));
+    fprintf(f, "\n");
+  }
   for (c = 0; c < 2; c++) {
     fprintf(f, "\nFloat, 1920x1080, %s: ms per screen (median) and, in brackets, as a multiple of the %s of the "
                "same bytes measured in the same run:\n\n| method |", c == 0 ? "used at once" : "written to a frame array",
