@@ -21,7 +21,7 @@ typedef struct result {
   bench_stats t[ANISO_METHOD_COUNT][CONSUMERS];
   bench_stats memset_ms, read_ms; /* the memory limit for the same bytes as the output */
   double build_ms[ANISO_METHOD_COUNT];
-  double update_ms[ANISO_METHOD_COUNT]; /* aniso_cache_update after the camera turned: an animated frame */
+  double update_ms[ANISO_METHOD_COUNT]; /* aniso_cache_update after a camera move: an animated frame */
   double cores;                   /* processor time over wall time of the rounds: under 1 when others ran */
   size_t bytes_formula[ANISO_METHOD_COUNT], bytes_allocated[ANISO_METHOD_COUNT];
 } result;
