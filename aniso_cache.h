@@ -401,8 +401,8 @@ typedef enum aniso_choose {
    ESTIMATE ranks the methods by a fixed model of their cost per pixel, measured for
    the portable -O2 build on a 64-bit desktop core: the arithmetic of each method,
    plus the memory traffic of methods 1 and 3 (16 / 4 bytes per pixel in float, twice
-   that in double) once their per-pixel array is larger than a typical L2 cache. It
-   runs nothing and allocates nothing.
+   that in double) once their per-pixel array is larger than a desktop's last-level
+   cache (8 MB). It runs nothing and allocates nothing.
    MEASURE builds each candidate for a strip of the screen (at most 1024 x 4 pixels,
    under 200 KB each, freed before it returns), queries them in turn, 64 pixels at a
    time, for at most ANISO_CHOOSE_MEASURE_MS of processor time by C's clock(), and
@@ -1748,7 +1748,8 @@ ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *
 /* The fixed model of ESTIMATE: nanoseconds per pixel of a span query on a built
    cache (float, double) with what the method keeps hot in the processor's caches;
    then aniso__choose_traffic_ns: what reading the per-pixel array of methods 1 and 3
-   adds once the whole array is larger than a typical L2 cache. MEASURE times the
+   adds once the whole array is larger than a desktop's last-level cache (8 MB; on a
+   small core without one the model picks method 1 anyway). MEASURE times the
    first part on the machine it runs on and adds the second. The figures are the
    portable -O2 build of `make bench` (gcc 12 on a 2-core AMD EPYC, 1920x1080, used
    64 pixels at a time; README); only their order matters much. */
@@ -1761,7 +1762,7 @@ static const float aniso__choose_ns[ANISO_METHOD_COUNT][2] = {
   {3.2f, 3.0f}    /* ANISO_CACHE_SEPARABLE */
 };
 static const float aniso__choose_pixel_bytes[ANISO_METHOD_COUNT] = {0, 0, 16, 0, 4, 0}; /* float; x2 double */
-#define ANISO__CHOOSE_HOT_BYTES (1024.0f * 1024.0f) /* a typical L2 cache */
+#define ANISO__CHOOSE_HOT_BYTES (8.0f * 1024.0f * 1024.0f) /* a desktop's last-level cache */
 #define ANISO__CHOOSE_COLD_NS_PER_BYTE 0.06f       /* streaming from memory, about 16 GB/s */
 
 /* What reading a per-pixel cache from memory adds per pixel, in ns. */

@@ -181,6 +181,7 @@ static void print_memory(result r[4][2]) {
 static void print_choices(result r[4][2]) {
   static const size_t budgets[] = {0, 64 * 1024, 4u << 20, (size_t)-1};
   static const char *const budget_names[] = {"0", "64 KB", "4 MB", "unlimited"};
+  double worst[2] = {1.0, 1.0}; /* ESTIMATE's and MEASURE's time over the fastest's */
   int s, p, b, m;
   printf("\naniso_choose_method, by memory budget: ESTIMATE / MEASURE / the fastest measured above (used at once)\n");
   printf("%-10s %-7s", "screen", "prec");
@@ -202,9 +203,13 @@ static void print_choices(result r[4][2]) {
         snprintf(cell, sizeof cell, "%s / %s / %s", bench_method_short[e], bench_method_short[x],
                  bench_method_short[best]);
         printf(" | %-20s", cell);
+        worst[0] = fmax(worst[0], r[s][p].t[e][AT_ONCE].median / r[s][p].t[best][AT_ONCE].median);
+        worst[1] = fmax(worst[1], r[s][p].t[x][AT_ONCE].median / r[s][p].t[best][AT_ONCE].median);
       }
       printf("\n");
     }
+  printf("At worst, ESTIMATE's choice took %.0f%% longer than the fastest that fits, MEASURE's %.0f%%.\n",
+         100.0 * (worst[0] - 1.0), 100.0 * (worst[1] - 1.0));
 }
 
 int main(int argc, char **argv) {
