@@ -48,8 +48,8 @@ TEST_BINS = $(foreach c,$(CONFIGS),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter-out static,$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
-test: $(TEST_BINS)
-	@ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $(TEST_BINS)
+test: $(TEST_BINS) $(BUILD)/examples/plane
+	@PLANE=$(BUILD)/examples/plane ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $(TEST_BINS) tests/plane_args.sh tests/readme_code.sh
 
 clean:
 	rm -rf $(BUILD)
