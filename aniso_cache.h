@@ -174,6 +174,17 @@ ANISODEF int aniso_map_uv(const aniso_map *map, double x, double y, double *u, d
    derivatives stay exactly the same, so aniso_cache_update rebuilds nothing. */
 ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv);
 
+/* The map of a textured plane seen by a 3D camera: the plane's points are
+   origin + s axis_u + t axis_v for texture coordinates (u, v) = (s, t); clip_from_world
+   is projection times view (clip = M p for column vectors, element [4 row + column]:
+   transpose a column-major OpenGL array), drawn into a viewport of w x h pixels (clip
+   x = -1 at the left edge, y = +1 at the top). Dn is then 1 / clip w, positive in front
+   of the camera. Errors: ANISO_ERROR_NULL_POINTER, ANISO_ERROR_BAD_SIZE (w, h not in
+   1..ANISO_MAX_DIMENSION), ANISO_ERROR_NOT_FINITE, ANISO_ERROR_SINGULAR_MAP (the plane
+   seen edge-on, or parallel axes); *map is unchanged on failure. */
+ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
+                                           const double origin[3], const double axis_u[3], const double axis_v[3]);
+
 /* ---- ellipse coefficients and their caches -------------------------------- */
 
 typedef enum aniso_method {
@@ -439,6 +450,10 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
 
 /* ---- the projective map ------------------------------------------------------- */
 
+/* A screen, viewport or texture size the library accepts. */
+ANISO__PRIVATE int aniso__size_ok(int w, int h) { return w >= 1 && h >= 1 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION; }
+
+
 ANISO__PRIVATE int aniso__map_is_finite(const aniso_map *m) {
   const double *k = &m->a;
   int n;
@@ -460,6 +475,13 @@ ANISO__PRIVATE aniso_result aniso__map_check(const aniso_map *m) {
   det = aniso__det9(&m->a);
   if (det == 0.0 || !isfinite(det)) return ANISO_ERROR_SINGULAR_MAP;
   return ANISO_OK;
+}
+
+/* The adjugate of a 3x3 matrix (row-major): its inverse times its determinant. */
+ANISO__PRIVATE void aniso__adjugate(const double *S, double *adj) {
+  adj[0] = S[4] * S[8] - S[5] * S[7]; adj[1] = S[2] * S[7] - S[1] * S[8]; adj[2] = S[1] * S[5] - S[2] * S[4];
+  adj[3] = S[5] * S[6] - S[3] * S[8]; adj[4] = S[0] * S[8] - S[2] * S[6]; adj[5] = S[2] * S[3] - S[0] * S[5];
+  adj[6] = S[3] * S[7] - S[4] * S[6]; adj[7] = S[1] * S[6] - S[0] * S[7]; adj[8] = S[0] * S[4] - S[1] * S[3];
 }
 
 /* Heckbert's square-to-quad map: the unit square's corners (0,0), (1,0), (1,1), (0,1)
@@ -501,10 +523,7 @@ ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy
   if (aniso__quad_is_degenerate(screen_xy) || aniso__quad_is_degenerate(tex_uv)) return ANISO_ERROR_DEGENERATE_QUAD;
   aniso__square_to_quad(screen_xy, S);
   aniso__square_to_quad(tex_uv, T);
-  /* screen -> square is S's inverse; its adjugate serves, the scale cancels out */
-  adj[0] = S[4] * S[8] - S[5] * S[7]; adj[1] = S[2] * S[7] - S[1] * S[8]; adj[2] = S[1] * S[5] - S[2] * S[4];
-  adj[3] = S[5] * S[6] - S[3] * S[8]; adj[4] = S[0] * S[8] - S[2] * S[6]; adj[5] = S[2] * S[3] - S[0] * S[5];
-  adj[6] = S[3] * S[7] - S[4] * S[6]; adj[7] = S[1] * S[6] - S[0] * S[7]; adj[8] = S[0] * S[4] - S[1] * S[3];
+  aniso__adjugate(S, adj); /* screen -> square is S's inverse; the adjugate serves, the scale cancels */
   for (r = 0; r < 3; r++)
     for (k = 0; k < 3; k++) M[3 * r + k] = T[3 * r] * adj[k] + T[3 * r + 1] * adj[3 + k] + T[3 * r + 2] * adj[6 + k];
   m.a = M[0]; m.b = M[1]; m.c = M[2]; m.d = M[3]; m.e = M[4]; m.f = M[5]; m.g = M[6]; m.h = M[7]; m.i = M[8];
@@ -536,6 +555,46 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv) {
   if (!map) return;
   map->a += du * map->g; map->b += du * map->h; map->c += du * map->i;
   map->d += dv * map->g; map->e += dv * map->h; map->f += dv * map->i;
+}
+
+ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
+                                           const double origin[3], const double axis_u[3], const double axis_v[3]) {
+  const double *M = clip_from_world;
+  double K[12], H[9], adj[9], det, sign;
+  aniso_map m;
+  int r, k;
+  aniso_result res;
+  if (!map || !M || !origin || !axis_u || !axis_v) return ANISO_ERROR_NULL_POINTER;
+  if (!aniso__size_ok(w, h)) return ANISO_ERROR_BAD_SIZE;
+  for (k = 0; k < 16; k++)
+    if (!isfinite(M[k])) return ANISO_ERROR_NOT_FINITE;
+  for (k = 0; k < 3; k++)
+    if (!isfinite(origin[k]) || !isfinite(axis_u[k]) || !isfinite(axis_v[k])) return ANISO_ERROR_NOT_FINITE;
+  /* clip = K (s, t, 1): the plane's parametrization through the camera */
+  for (r = 0; r < 4; r++) {
+    const double *row = M + 4 * r;
+    K[3 * r + 0] = row[0] * axis_u[0] + row[1] * axis_u[1] + row[2] * axis_u[2];
+    K[3 * r + 1] = row[0] * axis_v[0] + row[1] * axis_v[1] + row[2] * axis_v[2];
+    K[3 * r + 2] = row[0] * origin[0] + row[1] * origin[1] + row[2] * origin[2] + row[3];
+  }
+  /* to homogeneous pixels: X = (x + w) W / 2, Y = (W - y) H / 2, W = clip w */
+  for (k = 0; k < 3; k++) {
+    H[k] = 0.5 * w * (K[k] + K[9 + k]);
+    H[3 + k] = 0.5 * h * (K[9 + k] - K[3 + k]);
+    H[6 + k] = K[9 + k];
+  }
+  /* pixels -> (s, t) is H's inverse: its adjugate with det's sign keeps Dn = 1 / W > 0 */
+  aniso__adjugate(H, adj);
+  det = aniso__det9(H);
+  if (det == 0.0 || !isfinite(det)) return ANISO_ERROR_SINGULAR_MAP;
+  sign = det > 0.0 ? 1.0 : -1.0;
+  m.a = sign * adj[0]; m.b = sign * adj[1]; m.c = sign * adj[2];
+  m.d = sign * adj[3]; m.e = sign * adj[4]; m.f = sign * adj[5];
+  m.g = sign * adj[6]; m.h = sign * adj[7]; m.i = sign * adj[8];
+  res = aniso__map_check(&m);
+  if (res != ANISO_OK) return ANISO_ERROR_SINGULAR_MAP;
+  *map = m;
+  return ANISO_OK;
 }
 
 /* ---- derivative constants ------------------------------------------------------- */
@@ -613,7 +672,6 @@ static const unsigned char aniso__kept[ANISO_METHOD_COUNT][3] = {
 
 ANISO__PRIVATE int aniso__method_ok(aniso_method m) { return (int)m >= 0 && (int)m < ANISO_METHOD_COUNT; }
 ANISO__PRIVATE int aniso__precision_ok(aniso_precision p) { return p == ANISO_FLOAT || p == ANISO_DOUBLE; }
-ANISO__PRIVATE int aniso__size_ok(int w, int h) { return w >= 1 && h >= 1 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION; }
 
 ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h) {
   size_t sw, sh, per_pixel, per_row, per_column, values, size;

@@ -257,6 +257,65 @@ static void test_map_from_quad(void) {
   CHECK_MSG(bad == 0, "%d of 200 random quads not mapped corner to corner with Dn > 0 inside", bad);
 }
 
+/* A 3D camera (perspective times look-at) and a plane: points of the plane projected
+   by the matrix come back to their (s, t) through aniso_map_from_plane's map. */
+static void test_map_from_plane(void) {
+  int trial, bad = 0, k;
+  for (trial = 0; trial < 100; trial++) {
+    double eye[3], f[3], r[3], up[3], n, M[16], V[16], P[16], O[3], U[3], W[3];
+    double fov = rnd(0.5, 1.5), aspect = 16.0 / 9.0, zn = 0.1, zf = 100, t = 1 / tan(fov / 2);
+    aniso_map m;
+    int i, j, w = 640, h = 360;
+    eye[0] = rnd(-5, 5); eye[1] = rnd(-5, 5); eye[2] = rnd(0.5, 4);
+    f[0] = rnd(-1, 1); f[1] = rnd(-1, 1); f[2] = rnd(-0.8, -0.1); /* looking somewhat down */
+    n = sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]); for (k = 0; k < 3; k++) f[k] /= n;
+    r[0] = f[1]; r[1] = -f[0]; r[2] = 0; /* f x (0, 0, 1) */
+    n = sqrt(r[0] * r[0] + r[1] * r[1]); r[0] /= n; r[1] /= n;
+    up[0] = r[1] * f[2] - r[2] * f[1]; up[1] = r[2] * f[0] - r[0] * f[2]; up[2] = r[0] * f[1] - r[1] * f[0];
+    memset(V, 0, sizeof(V)); memset(P, 0, sizeof(P));
+    for (k = 0; k < 3; k++) { V[k] = r[k]; V[4 + k] = up[k]; V[8 + k] = -f[k]; }
+    V[3] = -(r[0] * eye[0] + r[1] * eye[1] + r[2] * eye[2]);
+    V[7] = -(up[0] * eye[0] + up[1] * eye[1] + up[2] * eye[2]);
+    V[11] = f[0] * eye[0] + f[1] * eye[1] + f[2] * eye[2];
+    V[15] = 1;
+    P[0] = t / aspect; P[5] = t; P[10] = (zf + zn) / (zn - zf); P[11] = 2 * zf * zn / (zn - zf); P[14] = -1;
+    for (i = 0; i < 4; i++)
+      for (j = 0; j < 4; j++) M[4 * i + j] = P[4 * i] * V[j] + P[4 * i + 1] * V[4 + j] + P[4 * i + 2] * V[8 + j] + P[4 * i + 3] * V[12 + j];
+    O[0] = rnd(-1, 1); O[1] = rnd(-1, 1); O[2] = 0;
+    U[0] = rnd(0.5, 2); U[1] = rnd(-0.5, 0.5); U[2] = 0;
+    W[0] = rnd(-0.5, 0.5); W[1] = rnd(0.5, 2); W[2] = 0;
+    if (aniso_map_from_plane(&m, M, w, h, O, U, W) != ANISO_OK) { bad++; continue; }
+    for (k = 0; k < 20; k++) {
+      double s = rnd(-10, 10), tt = rnd(-10, 10), p[4], clip[4], x, y, u, v;
+      for (i = 0; i < 3; i++) p[i] = O[i] + s * U[i] + tt * W[i];
+      p[3] = 1;
+      for (i = 0; i < 4; i++) clip[i] = M[4 * i] * p[0] + M[4 * i + 1] * p[1] + M[4 * i + 2] * p[2] + M[4 * i + 3];
+      x = (clip[0] / clip[3] + 1) * w / 2;
+      y = (1 - clip[1] / clip[3]) * h / 2;
+      if (clip[3] > 0) { /* in front of the camera: maps back */
+        if (!aniso_map_uv(&m, x, y, &u, &v) || fabs(u - s) > 1e-7 * (1 + fabs(s)) || fabs(v - tt) > 1e-7 * (1 + fabs(tt))) bad++;
+      } else if (aniso_map_uv(&m, x, y, &u, &v)) { /* behind it: no footprint */
+        bad++;
+      }
+    }
+  }
+  CHECK_MSG(bad == 0, "%d plane points not mapped back through aniso_map_from_plane", bad);
+  {
+    double M[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0}, O[3] = {0, 0, 0}, U[3] = {1, 0, 0}, W[3] = {0, 1, 0};
+    double E[3] = {1, 0, 0}, Z[3] = {0, 0, 1};
+    aniso_map m, before;
+    memset(&before, 0x3C, sizeof(before));
+    m = before;
+    CHECK(aniso_map_from_plane(&m, M, 640, 360, O, U, U) == ANISO_ERROR_SINGULAR_MAP); /* parallel axes */
+    CHECK(aniso_map_from_plane(&m, M, 640, 360, O, E, Z) == ANISO_ERROR_SINGULAR_MAP); /* seen edge-on */
+    CHECK(aniso_map_from_plane(&m, M, 0, 360, O, U, W) == ANISO_ERROR_BAD_SIZE);
+    CHECK(aniso_map_from_plane(&m, NULL, 640, 360, O, U, W) == ANISO_ERROR_NULL_POINTER);
+    O[1] = (double)NAN;
+    CHECK(aniso_map_from_plane(&m, M, 640, 360, O, U, W) == ANISO_ERROR_NOT_FINITE);
+    CHECK(memcmp(&m, &before, sizeof(m)) == 0);
+  }
+}
+
 static void test_map_uv(void) {
   aniso_map m;
   double u = 7, v = 7;
@@ -574,6 +633,7 @@ static void test_bad_input(void) {
 
 int main(void) {
   test_map_from_quad();
+  test_map_from_plane();
   test_map_uv();
   test_cache_bytes();
   test_methods_against_reference();
