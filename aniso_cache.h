@@ -278,11 +278,15 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
    ellipse, the one to use with a Gaussian pixel filter. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
    Memory: aniso_texture_bytes(w, h), one allocation per texture (16 bytes per texel
-   over all levels, about 21.4 w h, plus 2 KB of tables). A built texture is read
-   only: any number of threads may sample it at once, with one cache or many. */
+   over all levels, about 21.3 w h, plus 2 KB of tables). A built texture is read
+   only: any number of threads may sample it at once, with one cache or many.
+   Quality and speed on a receding ground plane (tests/test_quality.c; PSNR against
+   a supersampled Gaussian-pixel truth, 256x192): nearest 19 dB, bilinear 22,
+   trilinear 30, anisotropic 32, EWA 45. */
 
 /* Anisotropy beyond this acts as this: it bounds the texels an EWA pixel reads
-   (about 40 * max_anisotropy at most) and the probes of ANISO_FILTER_ANISOTROPIC. */
+   (about 20 * max_anisotropy at most, never over 4200) and the probes of
+   ANISO_FILTER_ANISOTROPIC. */
 #define ANISO_MAX_ANISOTROPY 64
 
 /* Per axis. MIRROR is mirrored repeat (GL_MIRRORED_REPEAT): 0..1 forwards,
@@ -321,7 +325,7 @@ ANISODEF size_t aniso_texture_bytes(int w, int h);
 
 /* Copies the pixels (4 channels, any width and height from 1 to ANISO_MAX_DIMENSION,
    rows stride_bytes / stride_floats apart, 0 = tightly packed) and builds the whole
-   mip pyramid: each level is the exact area average of the one above (2 x 2 boxes
+   mip pyramid: each level is the exact area average of the finer one (2 x 2 boxes
    for even sizes, three weighted texels per axis for odd ones), so every level's
    mean is level 0's. srgb != 0: the colour bytes are sRGB-encoded and decoded to
    linear light first; alpha is always linear. Float texels that are not finite are
@@ -353,9 +357,9 @@ ANISODEF void aniso_sampler_default(aniso_sampler *s);
    normalized texture units. out: linear RGBA, inside the range of the texels. An
    invalid ellipse (F <= 0, A or C negative), non-finite input, or a NULL t, s or e
    (or a texture not initialized) writes transparent black (0, 0, 0, 0); a NULL out
-   writes nothing. Cost: NEAREST 1 texel, BILINEAR 4, TRILINEAR 8, ANISOTROPIC 8 per
-   probe, EWA about 3 * max(1, ratio of the axes clamped to max_anisotropy) * 2.5
-   texels (Gaussian weights, exact row extents). */
+   writes nothing. Cost in texels read: NEAREST 1, BILINEAR 4, TRILINEAR 8,
+   ANISOTROPIC 8 per probe, EWA about 5 + 10 * (the ratio of the axes, clamped to
+   max_anisotropy) over its two levels, each line of texels over its exact extent. */
 ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
                            const aniso_ellipse *e, float out[4]);
 
@@ -1444,8 +1448,6 @@ typedef struct aniso__ewa_shape {
    on a square texture (at most about 20 * ANISO_MAX_ANISOTROPY texels there); it bounds
    the strongly non-square levels of odd-sized textures. */
 #define ANISO__EWA_MAX_TEXELS 2048.0
-/* How many times wider than one texel of its level the kept minor axis may be. */
-#define ANISO__EWA_MINOR_TEXELS 1.0
 
 /* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
 typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
@@ -1573,7 +1575,7 @@ ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__param
   k.minor2 = fp->minor2;
   if (k.major2 > p->anisotropy * p->anisotropy * k.minor2) k.minor2 = k.major2 / (p->anisotropy * p->anisotropy);
   aniso__major_direction(fp, &k.cs, &k.ct);
-  l = aniso__pick_level(t, k.minor2 / (ANISO__EWA_MINOR_TEXELS * ANISO__EWA_MINOR_TEXELS), &frac);
+  l = aniso__pick_level(t, k.minor2, &frac); /* the kept minor is 1 to 2 texels there */
   aniso__ewa_shape_at(t, &k, l, &e);
   while (l < t->levels - 1 && 3.14159265 * sqrt(e.det) + 2.0 * sqrt(e.c) > ANISO__EWA_MAX_TEXELS)
     aniso__ewa_shape_at(t, &k, ++l, &e);
