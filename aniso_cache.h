@@ -285,7 +285,7 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
    trilinear 30, anisotropic 32, EWA 45. */
 
 /* Anisotropy beyond this acts as this: it bounds the texels an EWA pixel reads
-   (about 20 * max_anisotropy at most, never over 4200) and the probes of
+   (about 20 * max_anisotropy at most on a square texture, never over about 4200) and the probes of
    ANISO_FILTER_ANISOTROPIC. */
 #define ANISO_MAX_ANISOTROPY 64
 
@@ -995,24 +995,21 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 /* Each side halves, rounded down, and stops at 1. */
 ANISO__PRIVATE int aniso__half(int n) { return n > 1 ? n / 2 : 1; }
 
-/* Texels over every level of a w x h pyramid, and how many levels; 0 when out of range. */
-ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h, int *levels) {
+/* Texels over every level of a w x h pyramid; 0 when the size is out of range. */
+ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h) {
   size_t total = 0;
-  int n = 0;
   if (!aniso__size_ok(w, h)) return 0;
   for (;;) {
     total += (size_t)w * (size_t)h;
-    n++;
     if (w == 1 && h == 1) break;
     w = aniso__half(w);
     h = aniso__half(h);
   }
-  if (levels) *levels = n;
   return total;
 }
 
 ANISODEF size_t aniso_texture_bytes(int w, int h) {
-  size_t texels = aniso__pyramid_texels(w, h, NULL), tables = sizeof(float) * ANISO__TABLE_FLOATS;
+  size_t texels = aniso__pyramid_texels(w, h), tables = sizeof(float) * ANISO__TABLE_FLOATS;
   if (texels == 0 || texels > (((size_t)-1) - tables) / (4 * sizeof(float))) return 0;
   return texels * 4 * sizeof(float) + tables;
 }
@@ -1215,10 +1212,11 @@ ANISO__PRIVATE int aniso__wrap_index(int i, int n, aniso_wrap mode) {
   return first;
 }
 
-/* floor without a libm call (the hot loops call it per row and per probe); beyond
-   2^52 every double is an integer already. */
+#define ANISO__EXACT 4503599627370496.0 /* 2^52: from here on a double has no fraction */
+
+/* floor without a libm call (the filters call it per probe and per level). */
 ANISO__PRIVATE double aniso__floor(double x) {
-  if (x > -4503599627370496.0 && x < 4503599627370496.0) {
+  if (x > -ANISO__EXACT && x < ANISO__EXACT) {
     double t = (double)(long long)x;
     return t > x ? t - 1.0 : t;
   }
@@ -1243,7 +1241,6 @@ ANISO__PRIVATE const float *aniso__texel(const aniso__level *L, int i, int j) {
    to just beyond the edge: the filter, reading up to reach texels away, then sees the
    same edge texels with the same weights. */
 ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
-  const double exact = 4503599627370496.0; /* 2^52: beyond, a double has no fraction */
   double s, lo, hi;
   if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * aniso__floor(0.5 * u);
   else if (mode != ANISO_WRAP_CLAMP) u -= aniso__floor(u);
@@ -1251,8 +1248,8 @@ ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, doub
   if (mode != ANISO_WRAP_CLAMP) return s;
   lo = -reach - 1.0;
   hi = n + reach;
-  if (s < lo) s = s > -exact ? s + ceil(lo - s) : floor(lo);
-  if (s > hi) s = s < exact ? s - ceil(s - hi) : ceil(hi);
+  if (s < lo) s = s > -ANISO__EXACT ? s + ceil(lo - s) : floor(lo);
+  if (s > hi) s = s < ANISO__EXACT ? s - ceil(s - hi) : ceil(hi);
   return s;
 }
 
@@ -1364,6 +1361,7 @@ ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *
   double fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1, c;
   float a = (float)(s - fs), b = (float)(r - fr);
+  const float *p00, *p10, *p01, *p11;
   if (i0 < 0 || i1 >= L->w) {
     i0 = aniso__wrap_index(i0, L->w, p->wrap_u);
     i1 = aniso__wrap_index(i1, L->w, p->wrap_u);
@@ -1372,8 +1370,10 @@ ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *
     j0 = aniso__wrap_index(j0, L->h, p->wrap_v);
     j1 = aniso__wrap_index(j1, L->h, p->wrap_v);
   }
-  const float *p00 = aniso__texel(L, i0, j0), *p10 = aniso__texel(L, i1, j0);
-  const float *p01 = aniso__texel(L, i0, j1), *p11 = aniso__texel(L, i1, j1);
+  p00 = aniso__texel(L, i0, j0);
+  p10 = aniso__texel(L, i1, j0);
+  p01 = aniso__texel(L, i0, j1);
+  p11 = aniso__texel(L, i1, j1);
   for (c = 0; c < 4; c++)
     out[c] = (1.0f - b) * ((1.0f - a) * p00[c] + a * p10[c]) + b * ((1.0f - a) * p01[c] + a * p11[c]);
 }
@@ -1396,9 +1396,8 @@ ANISO__PRIVATE void aniso__trilinear(const aniso_texture *t, const aniso__params
 
 ANISO__PRIVATE void aniso__filter_trilinear(const aniso_texture *t, const aniso__params *p,
                                             const aniso__footprint *fp, double u, double v, float out[4]) {
-  float frac;
+  float frac = 0.0f;
   int l = fp->unbounded ? t->levels - 1 : aniso__pick_level(t, fp->major2, &frac);
-  if (fp->unbounded) frac = 0.0f;
   aniso__trilinear(t, p, l, frac, u, v, out);
 }
 
@@ -1406,14 +1405,15 @@ ANISO__PRIVATE void aniso__filter_trilinear(const aniso_texture *t, const aniso_
    M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N. */
 ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
                                               const aniso__footprint *fp, double u, double v, float out[4]) {
-  double most = floor(p->anisotropy), ratio = sqrt(fp->major2 / fp->minor2), major = sqrt(fp->major2), ds, dt;
-  double mu, mv;
+  double most = floor(p->anisotropy), ratio, major, ds, dt, mu, mv;
   float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4], frac;
   int n, i, c, l;
   if (fp->unbounded) {
     aniso__filter_trilinear(t, p, fp, u, v, out);
     return;
   }
+  ratio = sqrt(fp->major2 / fp->minor2);
+  major = sqrt(fp->major2);
   n = ratio < most ? (int)ceil(ratio) : (int)most;
   if (n < 1) n = 1;
   l = aniso__pick_level(t, fp->major2 / ((double)n * n), &frac);
@@ -1634,20 +1634,6 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
                                               (double)e[k].F, out + 4 * k));
 }
 
-ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                               int x0, int count, float *out_rgba) {
-  unsigned char done[ANISO__CHUNK];
-  long long in0 = 0, in1 = 0, x;
-  aniso__params p;
-  if (!s || !out_rgba || count <= 0 || !aniso__texture_ok(t) || !aniso__clip_span(c, y, x0, count, &in0, &in1))
-    return;
-  aniso__params_from(s, &p);
-  for (x = in0; x < in1; x += ANISO__CHUNK) {
-    int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    aniso__shade_chunk(c, t, &p, y, (int)x, n, out_rgba + (x - x0) * 4, done);
-  }
-}
-
 /* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */
 ANISO__PRIVATE unsigned char aniso__to_byte(float x, const float *threshold) {
   int k = 0, step;
@@ -1657,30 +1643,42 @@ ANISO__PRIVATE unsigned char aniso__to_byte(float x, const float *threshold) {
   return (unsigned char)k;
 }
 
-ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                                     int x0, int count, unsigned char *out_rgba8, int srgb) {
+/* Both span functions: the part of the row inside the cache, a chunk at a time, into
+   floats (straight into out_f) or bytes (through a float chunk on the stack). */
+ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                      int x0, int count, float *out_f, unsigned char *out_8, int srgb) {
   float rgba[ANISO__CHUNK * 4];
   unsigned char done[ANISO__CHUNK];
+  const float *threshold = srgb ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
   int k;
-  if (!s || !out_rgba8 || count <= 0 || !aniso__texture_ok(t) || !aniso__clip_span(c, y, x0, count, &in0, &in1))
-    return;
+  if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(s, &p);
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    unsigned char *o = out_rgba8 + (x - x0) * 4;
-    aniso__shade_chunk(c, t, &p, y, (int)x, n, rgba, done);
-    for (k = 0; k < n; k++) {
+    aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba, done);
+    for (k = 0; out_8 && k < n; k++) {
+      unsigned char *o = out_8 + (x - x0 + k) * 4;
       if (!done[k]) continue;
-      o[4 * k] = aniso__to_byte(rgba[4 * k], srgb ? t->srgb_threshold : NULL);
-      o[4 * k + 1] = aniso__to_byte(rgba[4 * k + 1], srgb ? t->srgb_threshold : NULL);
-      o[4 * k + 2] = aniso__to_byte(rgba[4 * k + 2], srgb ? t->srgb_threshold : NULL);
-      o[4 * k + 3] = aniso__to_byte(rgba[4 * k + 3], NULL);
+      o[0] = aniso__to_byte(rgba[4 * k], threshold);
+      o[1] = aniso__to_byte(rgba[4 * k + 1], threshold);
+      o[2] = aniso__to_byte(rgba[4 * k + 2], threshold);
+      o[3] = aniso__to_byte(rgba[4 * k + 3], NULL);
     }
   }
 }
 
+ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                               int x0, int count, float *out_rgba) {
+  if (s && out_rgba && count > 0 && aniso__texture_ok(t)) aniso__shade_span(c, t, s, y, x0, count, out_rgba, NULL, 0);
+}
+
+ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                     int x0, int count, unsigned char *out_rgba8, int srgb) {
+  if (s && out_rgba8 && count > 0 && aniso__texture_ok(t))
+    aniso__shade_span(c, t, s, y, x0, count, NULL, out_rgba8, srgb);
+}
 
 /* ==== end of filters implementation ==== */
 
