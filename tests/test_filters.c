@@ -457,6 +457,47 @@ static void test_ewa_direct(void) {
   free(px);
 }
 
+/* Minified EWA reads the level of the true minor radius: with the minor exactly 2^k
+   texels, it is the direct evaluation on level k of the ellipse scaled to that level's
+   texels plus the unit circle. */
+static void test_ewa_level(void) {
+  const int w = 64, h = 64;
+  float *px = random_pixels(w, h, 0.0, 1.0);
+  aniso_texture t;
+  aniso_sampler s;
+  int k, n, c, i, j;
+  CHECK(aniso_texture_init_rgba32f(&t, px, w, h, 0) == ANISO_OK);
+  sampler(&s, ANISO_FILTER_EWA, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 16.0f);
+  for (k = 1; k <= 2; k++)
+    for (n = 0; n < 10; n++) {
+      const aniso__level *L = &t.level[k];
+      double minor = pow(2.0, k), major = minor * (1.5 + 2 * rnd()), theta = rnd() * 6.3, scale = pow(2.0, -k);
+      double cs = cos(theta), sn = sin(theta), sum[4] = {0, 0, 0, 0}, wsum = 0;
+      double M = major * scale, m = minor * scale; /* in texels of level k */
+      double a = M * M * cs * cs + m * m * sn * sn + 1, b = (M * M - m * m) * cs * sn;
+      double cc = M * M * sn * sn + m * m * cs * cs + 1, det = a * cc - b * b;
+      double u = rnd(), v = rnd(), s0 = u * L->w - 0.5, t0 = v * L->h - 0.5;
+      aniso_ellipse e = oriented(major, minor, theta, w, h);
+      float out[4];
+      for (j = -L->h; j < 2 * L->h; j++)
+        for (i = -L->w; i < 2 * L->w; i++) {
+          double ds = i - s0, dt = j - t0, q = (cc * ds * ds - 2 * b * ds * dt + a * dt * dt) / det, wt;
+          const float *p;
+          if (q >= 1) continue;
+          wt = exp(-2 * q) - exp(-2.0);
+          p = L->texels + (((j + L->h) % L->h) * L->w + (i + L->w) % L->w) * 4;
+          for (c = 0; c < 4; c++) sum[c] += wt * (double)p[c];
+          wsum += wt;
+        }
+      aniso_sample(&t, &s, (float)u, (float)v, &e, out);
+      for (c = 0; c < 4; c++)
+        CHECK_MSG(fabs((double)out[c] - sum[c] / wsum) < 4e-3, "EWA level %d: %f, want %f", k, (double)out[c],
+                  sum[c] / wsum);
+    }
+  aniso_texture_free(&t);
+  free(px);
+}
+
 /* Magnified EWA is as sharp as bilinear: across a step edge its 10%-90% rise is no
    wider; and from magnified to minified nothing jumps (no seam between regimes). */
 static void test_ewa_magnification(void) {
@@ -705,6 +746,31 @@ static void test_spans(void) {
   free(px);
 }
 
+/* sRGB bytes decoded at init and encoded by the 8-bit span come back exactly: one
+   screen pixel per texel centre, nearest and bilinear. */
+static void test_srgb_round_trip(void) {
+  unsigned char px[16 * 16 * 4], row[16 * 4];
+  aniso_texture t;
+  aniso_sampler s;
+  aniso_cache cache;
+  aniso_map map = {1.0 / 16, 0, 0, 0, 1.0 / 16, 0, 0, 0, 1};
+  int k, y, f, bad = 0;
+  for (k = 0; k < 16 * 16 * 4; k++) px[k] = (unsigned char)((k * 37 + k / 4) & 255);
+  for (k = 0; k < 256; k++) px[k * 4 + (k & 3)] = (unsigned char)k; /* every byte value */
+  CHECK(aniso_texture_init_rgba8(&t, px, 16, 16, 0, 1) == ANISO_OK);
+  CHECK(aniso_cache_init(&cache, ANISO_CACHE_NUMERATORS, ANISO_DOUBLE, &map, 16, 16) == ANISO_OK);
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_BILINEAR; f++) {
+    sampler(&s, (aniso_filter)f, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 1.0f);
+    for (y = 0; y < 16; y++) {
+      aniso_shade_span_rgba8(&cache, &t, &s, y, 0, 16, row, 1);
+      for (k = 0; k < 16 * 4; k++) bad += row[k] != px[y * 16 * 4 + k];
+    }
+  }
+  CHECK_MSG(bad == 0, "%d bytes changed in the sRGB round trip", bad);
+  aniso_cache_free(&cache);
+  aniso_texture_free(&t);
+}
+
 /* Near the horizon the span's coordinates are large: wrapped in double before they are
    scaled, a scroll by a million texture widths changes nothing. */
 static void test_span_far_scroll(void) {
@@ -751,7 +817,9 @@ int main(void) {
   test_trilinear_levels();
   test_anisotropic_rule();
   test_ewa_direct();
+  test_ewa_level();
   test_ewa_magnification();
+  test_srgb_round_trip();
   test_huge_coordinates();
   test_bad_input();
   test_spans();
