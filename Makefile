@@ -48,14 +48,39 @@ TEST_BINS = $(foreach c,$(CONFIGS),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter-out static,$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
-test: $(TEST_BINS)
-	@ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $(TEST_BINS)
+test: $(TEST_BINS) $(BUILD)/examples/plane
+	@PLANE=$(BUILD)/examples/plane ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $(TEST_BINS) tests/plane_args.sh tests/readme_code.sh
 
 clean:
 	rm -rf $(BUILD)
 
 # ---- examples and demo (make demo) ----
+# The examples build with the suite's warnings; plane uses pthreads.
+EXAMPLES     = minimal plane corridor animate demo
+EXAMPLE_BINS = $(addprefix $(BUILD)/examples/,$(EXAMPLES))
+DEMO_OUT     = $(BUILD)/demo
 
+$(BUILD)/examples/%: examples/%.c $(HEADERS)
+	@mkdir -p $(BUILD)/examples
+	$(CC) $(CSTD) $(OPT) $(WARN) -I. -o $@ $< $(LIBS) -lpthread
+
+examples: $(EXAMPLE_BINS)
+
+# Renders every example into $(DEMO_OUT) and says where.
+demo: $(EXAMPLE_BINS)
+	@mkdir -p $(DEMO_OUT)/animate
+	@$(BUILD)/examples/demo $(DEMO_OUT)
+	@echo
+	@$(BUILD)/examples/minimal $(DEMO_OUT)/minimal.ppm && echo "minimal: -> $(DEMO_OUT)/minimal.ppm"
+	@$(BUILD)/examples/plane -o $(DEMO_OUT)/plane.ppm -j 2
+	@echo
+	@$(BUILD)/examples/corridor $(DEMO_OUT)/corridor.ppm
+	@echo
+	@$(BUILD)/examples/animate $(DEMO_OUT)/animate 4
+	@echo
+	@echo "demo: the images are in $(DEMO_OUT)/ (comparison.ppm side by side; one PPM per filter)"
+
+.PHONY: examples
 # ---- end of examples and demo ----
 
 # ---- benchmarks (make bench) ----
