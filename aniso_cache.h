@@ -1379,9 +1379,9 @@ ANISO__PRIVATE void aniso__filter_nearest(const aniso_texture *t, const aniso__p
                out);
 }
 
-ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
-                                    float out[4]) {
-  double s = aniso__texel_centre(u, L->w, p->wrap_u, 1.0), r = aniso__texel_centre(v, L->h, p->wrap_v, 1.0);
+/* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). */
+ANISO__PRIVATE void aniso__bilinear_at(const aniso__level *L, const aniso__params *p, double s, double r,
+                                       float out[4]) {
   double fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1, c;
   float a = (float)(s - fs), b = (float)(r - fr);
@@ -1400,6 +1400,12 @@ ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *
   p11 = aniso__texel(L, i1, j1);
   for (c = 0; c < 4; c++)
     out[c] = (1.0f - b) * ((1.0f - a) * p00[c] + a * p10[c]) + b * ((1.0f - a) * p01[c] + a * p11[c]);
+}
+
+ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
+                                    float out[4]) {
+  aniso__bilinear_at(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 1.0), aniso__texel_centre(v, L->h, p->wrap_v, 1.0),
+                     out);
 }
 
 ANISO__PRIVATE void aniso__blend(float out[4], const float other[4], float frac) {
@@ -1425,13 +1431,37 @@ ANISO__PRIVATE void aniso__filter_trilinear(const aniso_texture *t, const aniso_
   aniso__trilinear(t, p, l, frac, u, v, out);
 }
 
+/* The mean of n bilinear probes on level l, spread evenly over the vector (mu, mv)
+   (normalized units) about (u, v): the probe positions in the level's texels are
+   found once and stepped, as they stay within a few hundred texels of the centre. */
+ANISO__PRIVATE void aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, double u,
+                                      double v, double mu, double mv, float out[4]) {
+  const aniso__level *L = &t->level[l];
+  double ms = mu * L->w, mt = mv * L->h;
+  double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+  double r = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+  float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4];
+  int i, c;
+  if (L->w == 1 && L->h == 1) { /* the last level: its one texel, however long the line */
+    aniso__copy4(L->texels, out);
+    return;
+  }
+  for (i = 1; i <= n; i++) {
+    double o = (double)i / (n + 1) - 0.5;
+    aniso__bilinear_at(L, p, s + o * ms, r + o * mt, probe);
+    for (c = 0; c < 4; c++) sum[c] += probe[c];
+  }
+  for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
+}
+
 /* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
-   M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N. */
+   M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N.
+   Their mean is the blend of each level's mean. */
 ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
                                               const aniso__footprint *fp, double u, double v, float out[4]) {
   double most = floor(p->anisotropy), ratio, major, ds, dt, mu, mv;
-  float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4], frac;
-  int n, i, c, l;
+  float frac;
+  int n, l;
   if (fp->unbounded) {
     aniso__filter_trilinear(t, p, fp, u, v, out);
     return;
@@ -1444,12 +1474,12 @@ ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const anis
   aniso__major_direction(fp, &ds, &dt);
   mu = major * ds * t->inv_w;
   mv = major * dt * t->inv_h;
-  for (i = 1; i <= n; i++) {
-    double o = (double)i / (n + 1) - 0.5;
-    aniso__trilinear(t, p, l, frac, u + o * mu, v + o * mv, probe);
-    for (c = 0; c < 4; c++) sum[c] += probe[c];
+  aniso__probe_line(t, p, l, n, u, v, mu, mv, out);
+  if (frac > 0.0f) {
+    float next[4];
+    aniso__probe_line(t, p, l + 1, n, u, v, mu, mv, next);
+    aniso__blend(out, next, frac);
   }
-  for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
 }
 
 /* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
