@@ -1489,7 +1489,8 @@ ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const anis
    Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
    a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
 typedef struct aniso__ewa_shape {
-  double a, b, c, det; /* the covariance, reconstruction included; half extents sqrt(a), sqrt(c) */
+  double a, b, c, det; /* the covariance, reconstruction included */
+  double rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
   int by_column;       /* walk columns */
   float across;        /* the variance across the lines: c for rows, a for columns */
   float A;             /* across / det */
@@ -1511,18 +1512,22 @@ typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axe
 ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa_axes *k, int l,
                                         aniso__ewa_shape *e) {
   double sx = (double)t->level[l].w * t->inv_w, sy = (double)t->level[l].h * t->inv_h;
-  double big = k->major2, small = k->minor2, cs = k->cs, ct = k->ct, across;
+  double big = k->major2, small = k->minor2, cs = k->cs, ct = k->ct, across, inv;
   e->a = (big * cs * cs + small * ct * ct) * sx * sx + 1.0;
   e->b = (big - small) * cs * ct * sx * sy;
   e->c = (big * ct * ct + small * cs * cs) * sy * sy + 1.0;
   e->det = e->a * e->c - e->b * e->b;
+  e->rs = sqrt(e->a);
+  e->rt = sqrt(e->c);
+  e->root = sqrt(e->det);
   e->by_column = e->a < e->c;
   across = e->by_column ? e->a : e->c;
+  inv = 1.0 / across;
   e->across = (float)across;
   e->A = (float)(across / e->det);
-  e->slope = (float)(e->b / across);
-  e->width = (float)(sqrt(e->det) / across);
-  e->inv_across = (float)(1.0 / across);
+  e->slope = (float)(e->b * inv);
+  e->width = (float)(e->root * inv);
+  e->inv_across = (float)inv;
 }
 
 /* n texels from px, stride floats apart: Q stepped incrementally (Q += dQ, dQ += 2A:
@@ -1559,7 +1564,7 @@ ANISO__PRIVATE void aniso__ewa_run(const float *px, ptrdiff_t stride, int n, flo
 ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
                                      const aniso__ewa_shape *e, double u, double v, float out[4]) {
   const aniso__level *L = &t->level[l];
-  double rs = sqrt(e->a), rt = sqrt(e->c), sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
+  double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
   double s = aniso__texel_centre(u, L->w, p->wrap_u, rs), r = aniso__texel_centre(v, L->h, p->wrap_v, rt);
   /* the walk: lines across axis o, each a run along axis n */
   int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
@@ -1605,10 +1610,11 @@ ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params
     aniso__bilinear(L, p, u, v, out);
     return;
   }
-  out[0] = (float)(sr / sw);
-  out[1] = (float)(sg / sw);
-  out[2] = (float)(sb / sw);
-  out[3] = (float)(sa / sw);
+  sw = 1.0 / sw;
+  out[0] = (float)(sr * sw);
+  out[1] = (float)(sg * sw);
+  out[2] = (float)(sb * sw);
+  out[3] = (float)(sa * sw);
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
@@ -1631,7 +1637,7 @@ ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__param
   aniso__major_direction(fp, &k.cs, &k.ct);
   l = aniso__pick_level(t, k.minor2, &frac); /* the kept minor is 1 to 2 texels there */
   aniso__ewa_shape_at(t, &k, l, &e);
-  while (l < t->levels - 1 && 3.14159265 * sqrt(e.det) + 2.0 * sqrt(e.c) > ANISO__EWA_MAX_TEXELS)
+  while (l < t->levels - 1 && 3.14159265 * e.root + 2.0 * e.rt > ANISO__EWA_MAX_TEXELS)
     aniso__ewa_shape_at(t, &k, ++l, &e);
   aniso__ewa_level(t, p, l, &e, u, v, out);
   if (frac > 0.0f && l < t->levels - 1) {
