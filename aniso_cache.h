@@ -293,11 +293,15 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
    ellipse, the one to use with a Gaussian pixel filter. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
    Memory: aniso_texture_bytes(w, h), one allocation per texture (16 bytes per texel
-   over all levels, about 21.4 w h, plus 2 KB of tables). A built texture is read
-   only: any number of threads may sample it at once, with one cache or many. */
+   over all levels, about 21.3 w h, plus 2 KB of tables). A built texture is read
+   only: any number of threads may sample it at once, with one cache or many.
+   Quality and speed on a receding ground plane (tests/test_quality.c; PSNR against
+   a supersampled Gaussian-pixel truth, 256x192): nearest 19 dB, bilinear 22,
+   trilinear 30, anisotropic 32, EWA 45. */
 
 /* Anisotropy beyond this acts as this: it bounds the texels an EWA pixel reads
-   (about 40 * max_anisotropy at most) and the probes of ANISO_FILTER_ANISOTROPIC. */
+   (about 20 * max_anisotropy at most on a square texture, never over about 4200) and the probes of
+   ANISO_FILTER_ANISOTROPIC. */
 #define ANISO_MAX_ANISOTROPY 64
 
 /* Per axis. MIRROR is mirrored repeat (GL_MIRRORED_REPEAT): 0..1 forwards,
@@ -336,7 +340,7 @@ ANISODEF size_t aniso_texture_bytes(int w, int h);
 
 /* Copies the pixels (4 channels, any width and height from 1 to ANISO_MAX_DIMENSION,
    rows stride_bytes / stride_floats apart, 0 = tightly packed) and builds the whole
-   mip pyramid: each level is the exact area average of the one above (2 x 2 boxes
+   mip pyramid: each level is the exact area average of the finer one (2 x 2 boxes
    for even sizes, three weighted texels per axis for odd ones), so every level's
    mean is level 0's. srgb != 0: the colour bytes are sRGB-encoded and decoded to
    linear light first; alpha is always linear. Float texels that are not finite are
@@ -368,9 +372,9 @@ ANISODEF void aniso_sampler_default(aniso_sampler *s);
    normalized texture units. out: linear RGBA, inside the range of the texels. An
    invalid ellipse (F <= 0, A or C negative), non-finite input, or a NULL t, s or e
    (or a texture not initialized) writes transparent black (0, 0, 0, 0); a NULL out
-   writes nothing. Cost: NEAREST 1 texel, BILINEAR 4, TRILINEAR 8, ANISOTROPIC 8 per
-   probe, EWA about 3 * max(1, ratio of the axes clamped to max_anisotropy) * 2.5
-   texels (Gaussian weights, exact row extents). */
+   writes nothing. Cost in texels read: NEAREST 1, BILINEAR 4, TRILINEAR 8,
+   ANISOTROPIC 8 per probe, EWA about 5 + 10 * (the ratio of the axes, clamped to
+   max_anisotropy) over its two levels, each line of texels over its exact extent. */
 ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
                            const aniso_ellipse *e, float out[4]);
 
@@ -1108,24 +1112,21 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 /* Each side halves, rounded down, and stops at 1. */
 ANISO__PRIVATE int aniso__half(int n) { return n > 1 ? n / 2 : 1; }
 
-/* Texels over every level of a w x h pyramid, and how many levels; 0 when out of range. */
-ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h, int *levels) {
+/* Texels over every level of a w x h pyramid; 0 when the size is out of range. */
+ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h) {
   size_t total = 0;
-  int n = 0;
   if (!aniso__size_ok(w, h)) return 0;
   for (;;) {
     total += (size_t)w * (size_t)h;
-    n++;
     if (w == 1 && h == 1) break;
     w = aniso__half(w);
     h = aniso__half(h);
   }
-  if (levels) *levels = n;
   return total;
 }
 
 ANISODEF size_t aniso_texture_bytes(int w, int h) {
-  size_t texels = aniso__pyramid_texels(w, h, NULL), tables = sizeof(float) * ANISO__TABLE_FLOATS;
+  size_t texels = aniso__pyramid_texels(w, h), tables = sizeof(float) * ANISO__TABLE_FLOATS;
   if (texels == 0 || texels > (((size_t)-1) - tables) / (4 * sizeof(float))) return 0;
   return texels * 4 * sizeof(float) + tables;
 }
@@ -1328,10 +1329,11 @@ ANISO__PRIVATE int aniso__wrap_index(int i, int n, aniso_wrap mode) {
   return first;
 }
 
-/* floor without a libm call (the hot loops call it per row and per probe); beyond
-   2^52 every double is an integer already. */
+#define ANISO__EXACT 4503599627370496.0 /* 2^52: from here on a double has no fraction */
+
+/* floor without a libm call (the filters call it per probe and per level). */
 ANISO__PRIVATE double aniso__floor(double x) {
-  if (x > -4503599627370496.0 && x < 4503599627370496.0) {
+  if (x > -ANISO__EXACT && x < ANISO__EXACT) {
     double t = (double)(long long)x;
     return t > x ? t - 1.0 : t;
   }
@@ -1356,7 +1358,6 @@ ANISO__PRIVATE const float *aniso__texel(const aniso__level *L, int i, int j) {
    to just beyond the edge: the filter, reading up to reach texels away, then sees the
    same edge texels with the same weights. */
 ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
-  const double exact = 4503599627370496.0; /* 2^52: beyond, a double has no fraction */
   double s, lo, hi;
   if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * aniso__floor(0.5 * u);
   else if (mode != ANISO_WRAP_CLAMP) u -= aniso__floor(u);
@@ -1364,8 +1365,8 @@ ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, doub
   if (mode != ANISO_WRAP_CLAMP) return s;
   lo = -reach - 1.0;
   hi = n + reach;
-  if (s < lo) s = s > -exact ? s + ceil(lo - s) : floor(lo);
-  if (s > hi) s = s < exact ? s - ceil(s - hi) : ceil(hi);
+  if (s < lo) s = s > -ANISO__EXACT ? s + ceil(lo - s) : floor(lo);
+  if (s > hi) s = s < ANISO__EXACT ? s - ceil(s - hi) : ceil(hi);
   return s;
 }
 
@@ -1471,12 +1472,13 @@ ANISO__PRIVATE void aniso__filter_nearest(const aniso_texture *t, const aniso__p
                out);
 }
 
-ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
-                                    float out[4]) {
-  double s = aniso__texel_centre(u, L->w, p->wrap_u, 1.0), r = aniso__texel_centre(v, L->h, p->wrap_v, 1.0);
+/* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). */
+ANISO__PRIVATE void aniso__bilinear_at(const aniso__level *L, const aniso__params *p, double s, double r,
+                                       float out[4]) {
   double fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1, c;
   float a = (float)(s - fs), b = (float)(r - fr);
+  const float *p00, *p10, *p01, *p11;
   if (i0 < 0 || i1 >= L->w) {
     i0 = aniso__wrap_index(i0, L->w, p->wrap_u);
     i1 = aniso__wrap_index(i1, L->w, p->wrap_u);
@@ -1485,10 +1487,18 @@ ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *
     j0 = aniso__wrap_index(j0, L->h, p->wrap_v);
     j1 = aniso__wrap_index(j1, L->h, p->wrap_v);
   }
-  const float *p00 = aniso__texel(L, i0, j0), *p10 = aniso__texel(L, i1, j0);
-  const float *p01 = aniso__texel(L, i0, j1), *p11 = aniso__texel(L, i1, j1);
+  p00 = aniso__texel(L, i0, j0);
+  p10 = aniso__texel(L, i1, j0);
+  p01 = aniso__texel(L, i0, j1);
+  p11 = aniso__texel(L, i1, j1);
   for (c = 0; c < 4; c++)
     out[c] = (1.0f - b) * ((1.0f - a) * p00[c] + a * p10[c]) + b * ((1.0f - a) * p01[c] + a * p11[c]);
+}
+
+ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
+                                    float out[4]) {
+  aniso__bilinear_at(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 1.0), aniso__texel_centre(v, L->h, p->wrap_v, 1.0),
+                     out);
 }
 
 ANISO__PRIVATE void aniso__blend(float out[4], const float other[4], float frac) {
@@ -1509,36 +1519,60 @@ ANISO__PRIVATE void aniso__trilinear(const aniso_texture *t, const aniso__params
 
 ANISO__PRIVATE void aniso__filter_trilinear(const aniso_texture *t, const aniso__params *p,
                                             const aniso__footprint *fp, double u, double v, float out[4]) {
-  float frac;
+  float frac = 0.0f;
   int l = fp->unbounded ? t->levels - 1 : aniso__pick_level(t, fp->major2, &frac);
-  if (fp->unbounded) frac = 0.0f;
   aniso__trilinear(t, p, l, frac, u, v, out);
 }
 
+/* The mean of n bilinear probes on level l, spread evenly over the vector (mu, mv)
+   (normalized units) about (u, v): the probe positions in the level's texels are
+   found once and stepped, as they stay within a few hundred texels of the centre. */
+ANISO__PRIVATE void aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, double u,
+                                      double v, double mu, double mv, float out[4]) {
+  const aniso__level *L = &t->level[l];
+  double ms = mu * L->w, mt = mv * L->h;
+  double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+  double r = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+  float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4];
+  int i, c;
+  if (L->w == 1 && L->h == 1) { /* the last level: its one texel, however long the line */
+    aniso__copy4(L->texels, out);
+    return;
+  }
+  for (i = 1; i <= n; i++) {
+    double o = (double)i / (n + 1) - 0.5;
+    aniso__bilinear_at(L, p, s + o * ms, r + o * mt, probe);
+    for (c = 0; c < 4; c++) sum[c] += probe[c];
+  }
+  for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
+}
+
 /* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
-   M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N. */
+   M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N.
+   Their mean is the blend of each level's mean. */
 ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
                                               const aniso__footprint *fp, double u, double v, float out[4]) {
-  double most = floor(p->anisotropy), ratio = sqrt(fp->major2 / fp->minor2), major = sqrt(fp->major2), ds, dt;
-  double mu, mv;
-  float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4], frac;
-  int n, i, c, l;
+  double most = floor(p->anisotropy), ratio, major, ds, dt, mu, mv;
+  float frac;
+  int n, l;
   if (fp->unbounded) {
     aniso__filter_trilinear(t, p, fp, u, v, out);
     return;
   }
+  ratio = sqrt(fp->major2 / fp->minor2);
+  major = sqrt(fp->major2);
   n = ratio < most ? (int)ceil(ratio) : (int)most;
   if (n < 1) n = 1;
   l = aniso__pick_level(t, fp->major2 / ((double)n * n), &frac);
   aniso__major_direction(fp, &ds, &dt);
   mu = major * ds * t->inv_w;
   mv = major * dt * t->inv_h;
-  for (i = 1; i <= n; i++) {
-    double o = (double)i / (n + 1) - 0.5;
-    aniso__trilinear(t, p, l, frac, u + o * mu, v + o * mv, probe);
-    for (c = 0; c < 4; c++) sum[c] += probe[c];
+  aniso__probe_line(t, p, l, n, u, v, mu, mv, out);
+  if (frac > 0.0f) {
+    float next[4];
+    aniso__probe_line(t, p, l + 1, n, u, v, mu, mv, next);
+    aniso__blend(out, next, frac);
   }
-  for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
 }
 
 /* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
@@ -1548,7 +1582,8 @@ ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const anis
    Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
    a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
 typedef struct aniso__ewa_shape {
-  double a, b, c, det; /* the covariance, reconstruction included; half extents sqrt(a), sqrt(c) */
+  double a, b, c, det; /* the covariance, reconstruction included */
+  double rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
   int by_column;       /* walk columns */
   float across;        /* the variance across the lines: c for rows, a for columns */
   float A;             /* across / det */
@@ -1561,8 +1596,6 @@ typedef struct aniso__ewa_shape {
    on a square texture (at most about 20 * ANISO_MAX_ANISOTROPY texels there); it bounds
    the strongly non-square levels of odd-sized textures. */
 #define ANISO__EWA_MAX_TEXELS 2048.0
-/* How many times wider than one texel of its level the kept minor axis may be. */
-#define ANISO__EWA_MINOR_TEXELS 1.0
 
 /* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
 typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
@@ -1572,18 +1605,22 @@ typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axe
 ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa_axes *k, int l,
                                         aniso__ewa_shape *e) {
   double sx = (double)t->level[l].w * t->inv_w, sy = (double)t->level[l].h * t->inv_h;
-  double big = k->major2, small = k->minor2, cs = k->cs, ct = k->ct, across;
+  double big = k->major2, small = k->minor2, cs = k->cs, ct = k->ct, across, inv;
   e->a = (big * cs * cs + small * ct * ct) * sx * sx + 1.0;
   e->b = (big - small) * cs * ct * sx * sy;
   e->c = (big * ct * ct + small * cs * cs) * sy * sy + 1.0;
   e->det = e->a * e->c - e->b * e->b;
+  e->rs = sqrt(e->a);
+  e->rt = sqrt(e->c);
+  e->root = sqrt(e->det);
   e->by_column = e->a < e->c;
   across = e->by_column ? e->a : e->c;
+  inv = 1.0 / across;
   e->across = (float)across;
   e->A = (float)(across / e->det);
-  e->slope = (float)(e->b / across);
-  e->width = (float)(sqrt(e->det) / across);
-  e->inv_across = (float)(1.0 / across);
+  e->slope = (float)(e->b * inv);
+  e->width = (float)(e->root * inv);
+  e->inv_across = (float)inv;
 }
 
 /* n texels from px, stride floats apart: Q stepped incrementally (Q += dQ, dQ += 2A:
@@ -1620,7 +1657,7 @@ ANISO__PRIVATE void aniso__ewa_run(const float *px, ptrdiff_t stride, int n, flo
 ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
                                      const aniso__ewa_shape *e, double u, double v, float out[4]) {
   const aniso__level *L = &t->level[l];
-  double rs = sqrt(e->a), rt = sqrt(e->c), sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
+  double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
   double s = aniso__texel_centre(u, L->w, p->wrap_u, rs), r = aniso__texel_centre(v, L->h, p->wrap_v, rt);
   /* the walk: lines across axis o, each a run along axis n */
   int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
@@ -1666,10 +1703,11 @@ ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params
     aniso__bilinear(L, p, u, v, out);
     return;
   }
-  out[0] = (float)(sr / sw);
-  out[1] = (float)(sg / sw);
-  out[2] = (float)(sb / sw);
-  out[3] = (float)(sa / sw);
+  sw = 1.0 / sw;
+  out[0] = (float)(sr * sw);
+  out[1] = (float)(sg * sw);
+  out[2] = (float)(sb * sw);
+  out[3] = (float)(sa * sw);
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
@@ -1690,9 +1728,9 @@ ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__param
   k.minor2 = fp->minor2;
   if (k.major2 > p->anisotropy * p->anisotropy * k.minor2) k.minor2 = k.major2 / (p->anisotropy * p->anisotropy);
   aniso__major_direction(fp, &k.cs, &k.ct);
-  l = aniso__pick_level(t, k.minor2 / (ANISO__EWA_MINOR_TEXELS * ANISO__EWA_MINOR_TEXELS), &frac);
+  l = aniso__pick_level(t, k.minor2, &frac); /* the kept minor is 1 to 2 texels there */
   aniso__ewa_shape_at(t, &k, l, &e);
-  while (l < t->levels - 1 && 3.14159265 * sqrt(e.det) + 2.0 * sqrt(e.c) > ANISO__EWA_MAX_TEXELS)
+  while (l < t->levels - 1 && 3.14159265 * e.root + 2.0 * e.rt > ANISO__EWA_MAX_TEXELS)
     aniso__ewa_shape_at(t, &k, ++l, &e);
   aniso__ewa_level(t, p, l, &e, u, v, out);
   if (frac > 0.0f && l < t->levels - 1) {
@@ -1749,20 +1787,6 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
                                               (double)e[k].F, out + 4 * k));
 }
 
-ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                               int x0, int count, float *out_rgba) {
-  unsigned char done[ANISO__CHUNK];
-  long long in0 = 0, in1 = 0, x;
-  aniso__params p;
-  if (!s || !out_rgba || count <= 0 || !aniso__texture_ok(t) || !aniso__clip_span(c, y, x0, count, &in0, &in1))
-    return;
-  aniso__params_from(s, &p);
-  for (x = in0; x < in1; x += ANISO__CHUNK) {
-    int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    aniso__shade_chunk(c, t, &p, y, (int)x, n, out_rgba + (x - x0) * 4, done);
-  }
-}
-
 /* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */
 ANISO__PRIVATE unsigned char aniso__to_byte(float x, const float *threshold) {
   int k = 0, step;
@@ -1772,30 +1796,42 @@ ANISO__PRIVATE unsigned char aniso__to_byte(float x, const float *threshold) {
   return (unsigned char)k;
 }
 
-ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                                     int x0, int count, unsigned char *out_rgba8, int srgb) {
+/* Both span functions: the part of the row inside the cache, a chunk at a time, into
+   floats (straight into out_f) or bytes (through a float chunk on the stack). */
+ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                      int x0, int count, float *out_f, unsigned char *out_8, int srgb) {
   float rgba[ANISO__CHUNK * 4];
   unsigned char done[ANISO__CHUNK];
+  const float *threshold = srgb ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
   int k;
-  if (!s || !out_rgba8 || count <= 0 || !aniso__texture_ok(t) || !aniso__clip_span(c, y, x0, count, &in0, &in1))
-    return;
+  if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(s, &p);
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    unsigned char *o = out_rgba8 + (x - x0) * 4;
-    aniso__shade_chunk(c, t, &p, y, (int)x, n, rgba, done);
-    for (k = 0; k < n; k++) {
+    aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba, done);
+    for (k = 0; out_8 && k < n; k++) {
+      unsigned char *o = out_8 + (x - x0 + k) * 4;
       if (!done[k]) continue;
-      o[4 * k] = aniso__to_byte(rgba[4 * k], srgb ? t->srgb_threshold : NULL);
-      o[4 * k + 1] = aniso__to_byte(rgba[4 * k + 1], srgb ? t->srgb_threshold : NULL);
-      o[4 * k + 2] = aniso__to_byte(rgba[4 * k + 2], srgb ? t->srgb_threshold : NULL);
-      o[4 * k + 3] = aniso__to_byte(rgba[4 * k + 3], NULL);
+      o[0] = aniso__to_byte(rgba[4 * k], threshold);
+      o[1] = aniso__to_byte(rgba[4 * k + 1], threshold);
+      o[2] = aniso__to_byte(rgba[4 * k + 2], threshold);
+      o[3] = aniso__to_byte(rgba[4 * k + 3], NULL);
     }
   }
 }
 
+ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                               int x0, int count, float *out_rgba) {
+  if (s && out_rgba && count > 0 && aniso__texture_ok(t)) aniso__shade_span(c, t, s, y, x0, count, out_rgba, NULL, 0);
+}
+
+ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                     int x0, int count, unsigned char *out_rgba8, int srgb) {
+  if (s && out_rgba8 && count > 0 && aniso__texture_ok(t))
+    aniso__shade_span(c, t, s, y, x0, count, NULL, out_rgba8, srgb);
+}
 
 /* ==== end of filters implementation ==== */
 
