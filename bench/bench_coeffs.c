@@ -216,7 +216,7 @@ int main(int argc, char **argv) {
   static result r[4][2];
   const char *build = argc > 1 ? argv[1] : "unnamed";
   const char *dir = argc > 2 ? argv[2] : ".";
-  double ms_per_config = argc > 3 ? atof(argv[3]) : 300.0;
+  double ms_per_config = argc > 3 ? atof(argv[3]) : 500.0;
   char name[256];
   FILE *csv;
   int s, p, m, c;

@@ -3,7 +3,7 @@
 
    usage: bench_report OUT_DIR BUILD...      (the builds as named to bench_coeffs)
    reads OUT_DIR/coeffs-BUILD.csv and, if present, OUT_DIR/pipeline.csv;
-   writes OUT_DIR/fig3_memory.svg, coeffs_time_at_once.svg, coeffs_time_written.svg,
+   writes OUT_DIR/fig3_memory.svg, coeffs_time_vs_paper.svg, coeffs_time_at_once.svg, coeffs_time_written.svg,
    pipeline_frame.svg and targets.txt */
 #include "bench.h"
 #include <stdarg.h>
@@ -441,6 +441,19 @@ int main(int argc, char **argv) {
     svg_bars(dir, name, title, "ms per screen (median)", ANISO_METHOD_COUNT, bench_method_short, nb, builds, v, limit,
              c == 0 ? "- - read of the output's bytes" : "- - memset of the output's bytes");
   }
+  /* The paper beside every build: double, 1920x1080, used at once. */
+  {
+    double v[ANISO_METHOD_COUNT * (MAX_BUILDS + 1)];
+    const char *series[MAX_BUILDS + 1];
+    series[0] = "paper (i5-4590)";
+    for (b = 0; b < nb; b++) series[b + 1] = builds[b];
+    for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+      v[m * (nb + 1)] = bench_paper_s[3][m] > 0 ? bench_paper_s[3][m] * 1e3 : (double)NAN;
+      for (b = 0; b < nb; b++) v[m * (nb + 1) + b + 1] = coeff_ms(&coeffs[b], "double", 1920, m, "at_once", "median_ms");
+    }
+    svg_bars(dir, "coeffs_time_vs_paper.svg", "Ellipse coefficients of a 1920x1080 screen, double: the paper and this machine",
+             "ms per screen (median)", ANISO_METHOD_COUNT, bench_method_short, nb + 1, series, v, 0, "");
+  }
   fig3_memory(dir);
 
   /* The targets, from the last build named (the native one). */
@@ -508,7 +521,7 @@ int main(int argc, char **argv) {
   write_summary(dir, coeffs, builds, nb, &pipe);
   printf("\n%d targets met, %d missed (written to %s/targets.txt; tables for the README in summary.md)\n", targets_met,
          targets_missed, dir);
-  printf("charts: %s/fig3_memory.svg coeffs_time_at_once.svg coeffs_time_written.svg%s\n", dir,
+  printf("charts: %s/fig3_memory.svg coeffs_time_vs_paper.svg coeffs_time_at_once.svg coeffs_time_written.svg%s\n", dir,
          pipe.nrows > 0 ? " pipeline_frame.svg" : "");
   fclose(targets_out);
   return 0;
