@@ -10,6 +10,7 @@
 
 #define MAX_BUILDS 4
 static const char *const filter_names[] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
+static const char *const consumers[] = {"at_once", "written"}; /* as in the coefficient CSV */
 
 /* ---- CSV ------------------------------------------------------------------------ */
 
@@ -243,13 +244,20 @@ static void target(int met, const char *fmt, ...) {
 
 /* ---- the README's tables, as Markdown ------------------------------------------------ */
 
-/* The median ms of one coefficient measurement; NAN if missing. */
-static double coeff_ms(const table *t, const char *prec, int w, int method, const char *consumer, const char *col) {
+/* The row of one coefficient measurement (-1 if missing), and one of its numbers. */
+static int coeff_row(const table *t, const char *prec, int w, int method, const char *consumer) {
   char ws[16], ms[16];
   snprintf(ws, sizeof ws, "%d", w);
   snprintf(ms, sizeof ms, "%d", method);
-  return table_num(t, table_find(t, "precision", prec, "width", ws, "method", ms, "consumer", consumer,
-                                 (const char *)NULL), col);
+  return table_find(t, "precision", prec, "width", ws, "method", ms, "consumer", consumer, (const char *)NULL);
+}
+static double coeff_ms(const table *t, const char *prec, int w, int method, const char *consumer, const char *col) {
+  return table_num(t, coeff_row(t, prec, w, method, consumer), col);
+}
+
+/* The row of one pipeline measurement (-1 if missing). */
+static int pipe_row(const table *t, const char *width, const char *filter, const char *threads, const char *method) {
+  return table_find(t, "width", width, "filter", filter, "threads", threads, "method", method, (const char *)NULL);
 }
 
 /* summary.md: the paper's tables beside this machine's (double, every size, the last
@@ -258,7 +266,6 @@ static void write_summary(const char *dir, const table *coeffs, const char *cons
   FILE *f = bench_open(dir, "summary.md", "w");
   const table *native = &coeffs[nb - 1];
   int s, m, b, c;
-  static const char *const consumers[] = {"at_once", "written"};
   fprintf(f, "Double precision, ms per screen (median), paper (i5-4590) / this machine (build `%s`, used at once 64 "
              "pixels at a time | written to a frame array):\n\n", builds[nb - 1]);
   fprintf(f, "| screen |");
@@ -344,10 +351,8 @@ static void write_summary(const char *dir, const table *coeffs, const char *cons
                "texels/pixel |\n|---|---|---|---|---|---|---|---|---|\n");
     for (s = 0; s < 2; s++)
       for (c = 0; c < 5; c++) {
-        int r1 = table_find(pipe, "width", s ? "1920" : "1280", "filter", filter_names[c], "threads", "1", "method",
-                            method, (const char *)NULL);
-        int r2 = table_find(pipe, "width", s ? "1920" : "1280", "filter", filter_names[c], "threads", "2", "method",
-                            method, (const char *)NULL);
+        int r1 = pipe_row(pipe, s ? "1920" : "1280", filter_names[c], "1", method);
+        int r2 = pipe_row(pipe, s ? "1920" : "1280", filter_names[c], "2", method);
         fprintf(f, "| %s | %s | %.1f | %.1f | %.0f | %.1f | %.2fx | %.2f | %.1f |\n", s ? "1920x1080" : "1280x720",
                 filter_names[c], table_num(pipe, r1, "median_ms"), table_num(pipe, r1, "cpu_ms"),
                 table_num(pipe, r1, "ns_per_pixel"),
@@ -360,8 +365,8 @@ static void write_summary(const char *dir, const table *coeffs, const char *cons
       char ms[16];
       int rt, re;
       snprintf(ms, sizeof ms, "%d", m);
-      rt = table_find(pipe, "width", "1280", "filter", "trilinear", "threads", "1", "method", ms, (const char *)NULL);
-      re = table_find(pipe, "width", "1280", "filter", "ewa", "threads", "1", "method", ms, (const char *)NULL);
+      rt = pipe_row(pipe, "1280", "trilinear", "1", ms);
+      re = pipe_row(pipe, "1280", "ewa", "1", ms);
       fprintf(f, "| %s | %.2f | %.1f | %.1f%% | %.1f | %.1f%% |\n", bench_method_names[m], table_num(pipe, rt, "coeff_ms"),
               table_num(pipe, rt, "median_ms"), 100 * table_num(pipe, rt, "coeff_share"), table_num(pipe, re, "median_ms"),
               100 * table_num(pipe, re, "coeff_share"));
@@ -370,15 +375,113 @@ static void write_summary(const char *dir, const table *coeffs, const char *cons
   fclose(f);
 }
 
-/* ---- main ----------------------------------------------------------------------- */
+/* ---- the sections of the report --------------------------------------------------- */
 
+/* The builds side by side: 1920x1080, every method, both consumers and precisions. */
+static void compare_builds(const table *coeffs, const char *const *builds, int nb) {
+  int p, c, m, b;
+  printf("\n==== the builds compared: ms per 1920x1080 screen (median), and as a multiple of the memory limit ====\n");
+  for (p = 0; p < 2; p++)
+    for (c = 0; c < 2; c++) {
+      const char *prec = p ? "double" : "float";
+      printf("\n%s, %s %-13s", prec, consumers[c], "");
+      for (b = 0; b < nb; b++) printf(" %22s", builds[b]);
+      printf("\n");
+      for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+        printf("  %-26s", bench_method_names[m]);
+        for (b = 0; b < nb; b++)
+          printf("   %8.3f ms (%5.2fx)", coeff_ms(&coeffs[b], prec, 1920, m, consumers[c], "median_ms"),
+                 coeff_ms(&coeffs[b], prec, 1920, m, consumers[c], "median_ms") /
+                     coeff_ms(&coeffs[b], prec, 1920, m, consumers[c], "limit_ms"));
+        printf("\n");
+      }
+      printf("  %-26s", c == 0 ? "limit: read of the output" : "limit: memset of the output");
+      for (b = 0; b < nb; b++) printf("   %8.3f ms         ", coeff_ms(&coeffs[b], prec, 1920, 0, consumers[c], "limit_ms"));
+      printf("\n");
+    }
+}
+
+/* The coefficient charts: float per build (both consumers), double beside the paper. */
+static void coeff_charts(const char *dir, const table *coeffs, const char *const *builds, int nb) {
+  double v[ANISO_METHOD_COUNT * (MAX_BUILDS + 1)];
+  const char *series[MAX_BUILDS + 1];
+  char title[160], name[64];
+  int c, m, b;
+  for (c = 0; c < 2; c++) {
+    for (m = 0; m < ANISO_METHOD_COUNT; m++)
+      for (b = 0; b < nb; b++) v[m * nb + b] = coeff_ms(&coeffs[b], "float", 1920, m, consumers[c], "median_ms");
+    snprintf(title, sizeof title, "Ellipse coefficients of a 1920x1080 screen, float, %s",
+             c == 0 ? "used at once (64-pixel chunks)" : "written to a frame-sized array");
+    snprintf(name, sizeof name, "coeffs_time_%s.svg", consumers[c]);
+    svg_bars(dir, name, title, "ms per screen (median)", ANISO_METHOD_COUNT, bench_method_short, nb, builds, v,
+             coeff_ms(&coeffs[nb - 1], "float", 1920, 0, consumers[c], "limit_ms"),
+             c == 0 ? "- - read of the output's bytes" : "- - memset of the output's bytes");
+  }
+  series[0] = "paper (i5-4590)";
+  for (b = 0; b < nb; b++) series[b + 1] = builds[b];
+  for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+    v[m * (nb + 1)] = bench_paper_s[3][m] > 0 ? bench_paper_s[3][m] * 1e3 : (double)NAN;
+    for (b = 0; b < nb; b++) v[m * (nb + 1) + b + 1] = coeff_ms(&coeffs[b], "double", 1920, m, "at_once", "median_ms");
+  }
+  svg_bars(dir, "coeffs_time_vs_paper.svg", "Ellipse coefficients of a 1920x1080 screen, double: the paper and this machine",
+           "ms per screen (median)", ANISO_METHOD_COUNT, bench_method_short, nb + 1, series, v, 0, "");
+}
+
+/* The coefficient targets, judged on one build (the native one). */
+static void coeff_targets(const table *t) {
+  int m;
+  for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+    int row = coeff_row(t, "float", 1920, m, "at_once");
+    double ms = table_num(t, row, "median_ms");
+    if (m == ANISO_CACHE_ELLIPSE)
+      printf("  (info)  float 1920x1080 used at once, %-12s %.3f ms (reads its stored ellipses; computes nothing live)\n",
+             bench_method_names[m], ms);
+    else
+      target(ms <= 1.0, "float 1920x1080 coefficients used at once, %-12s <= 1.0 ms: %.3f ms (best run %.3f; %.2f of a core)",
+             bench_method_names[m], ms, table_num(t, row, "min_ms"), table_num(t, row, "cores"));
+  }
+  for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+    int row = coeff_row(t, "float", 1920, m, "written");
+    double ms = table_num(t, row, "median_ms"), limit = table_num(t, row, "limit_ms");
+    target(ms <= 1.5 * limit, "float 1920x1080 written to a frame array, %-12s <= 1.5 x memset (%.3f ms): %.3f ms = %.2fx",
+           bench_method_names[m], limit, ms, ms / limit);
+  }
+  printf("          (the coefficient bench got %.2f of a core for this size)\n",
+         coeff_ms(t, "float", 1920, 0, "written", "cores"));
+}
+
+/* The pipeline's targets (1280x720, the cache method of its filters table) and its chart. */
+static void pipeline_section(const char *dir, const table *pipe) {
+  static const double budget_ms[] = {-1, -1, 10.0, 25.0, 50.0}; /* per filter; -1: no target */
+  static const char *const series[] = {"1280x720, 1 thread", "1280x720, 2 threads", "1920x1080, 1 thread",
+                                       "1920x1080, 2 threads"};
+  const char *method = table_get(pipe, 0, "method");
+  double v[5 * 4];
+  int f, s;
+  for (f = 0; f < 5; f++) {
+    int r1 = pipe_row(pipe, "1280", filter_names[f], "1", method), r2 = pipe_row(pipe, "1280", filter_names[f], "2", method);
+    double t1 = table_num(pipe, r1, "median_ms"), t2 = table_num(pipe, r2, "median_ms");
+    if (budget_ms[f] > 0)
+      target(t1 <= budget_ms[f], "pipeline 1280x720 %-11s <= %.0f ms per frame: %.1f ms (processor time %.1f ms; %.2f of a core)",
+             filter_names[f], budget_ms[f], t1, table_num(pipe, r1, "cpu_ms"), table_num(pipe, r1, "cores_used"));
+    if (budget_ms[f] > 0)
+      target(t1 / t2 >= 1.8, "pipeline 1280x720 %-11s two threads >= 1.8x one: %.2fx (%.1f -> %.1f ms; %.2f cores got)",
+             filter_names[f], t1 / t2, t1, t2, table_num(pipe, r2, "cores_used"));
+    for (s = 0; s < 4; s++)
+      v[f * 4 + s] = table_num(pipe, pipe_row(pipe, s < 2 ? "1280" : "1920", filter_names[f], s % 2 ? "2" : "1", method),
+                               "median_ms");
+  }
+  svg_bars(dir, "pipeline_frame.svg", "Frame time per filter: receding ground plane, 1024x1024 RGBA texture",
+           "ms per frame (median)", 5, filter_names, 4, series, v, 0, "");
+}
+
+/* ---- main ----------------------------------------------------------------------- */
 
 int main(int argc, char **argv) {
   const char *dir = argc > 1 ? argv[1] : ".";
   const char *const *builds = (const char *const *)(argv + 2);
-  int nb = argc - 2 > MAX_BUILDS ? MAX_BUILDS : argc - 2, b, m, p, c, s;
+  int nb = argc - 2 > MAX_BUILDS ? MAX_BUILDS : argc - 2, b, have_pipe;
   table coeffs[MAX_BUILDS], pipe;
-  static const char *const consumers[] = {"at_once", "written"};
   char name[256];
   if (nb < 1) {
     fprintf(stderr, "usage: bench_report OUT_DIR BUILD...\n");
@@ -391,138 +494,22 @@ int main(int argc, char **argv) {
       return 1;
     }
   }
+  have_pipe = table_load(&pipe, dir, "pipeline.csv") && pipe.nrows > 0;
   targets_out = bench_open(dir, "targets.txt", "w");
-
-  /* The builds side by side: 1920x1080, every method, both consumers and precisions. */
-  printf("\n==== the builds compared: ms per 1920x1080 screen (median), and as a multiple of the memory limit ====\n");
-  for (p = 0; p < 2; p++)
-    for (c = 0; c < 2; c++) {
-      const char *prec = p ? "double" : "float";
-      printf("\n%s, %s %-13s", prec, consumers[c], "");
-      for (b = 0; b < nb; b++) printf(" %22s", builds[b]);
-      printf("\n");
-      for (m = 0; m < ANISO_METHOD_COUNT; m++) {
-        char ms[16];
-        snprintf(ms, sizeof ms, "%d", m);
-        printf("  %-26s", bench_method_names[m]);
-        for (b = 0; b < nb; b++) {
-          int row = table_find(&coeffs[b], "precision", prec, "width", "1920", "method", ms, "consumer", consumers[c],
-                               (const char *)NULL);
-          printf("   %8.3f ms (%5.2fx)", table_num(&coeffs[b], row, "median_ms"),
-                 table_num(&coeffs[b], row, "median_ms") / table_num(&coeffs[b], row, "limit_ms"));
-        }
-        printf("\n");
-      }
-      printf("  %-26s", c == 0 ? "limit: read of the output" : "limit: memset of the output");
-      for (b = 0; b < nb; b++) {
-        int row = table_find(&coeffs[b], "precision", prec, "width", "1920", "consumer", consumers[c], (const char *)NULL);
-        printf("   %8.3f ms         ", table_num(&coeffs[b], row, "limit_ms"));
-      }
-      printf("\n");
-    }
-
-  /* Charts of the coefficient times: float, 1920x1080, every method and build. */
-  for (c = 0; c < 2; c++) {
-    double v[ANISO_METHOD_COUNT * MAX_BUILDS], limit = 0;
-    char title[160];
-    for (m = 0; m < ANISO_METHOD_COUNT; m++)
-      for (b = 0; b < nb; b++) {
-        char ms[16];
-        int row;
-        snprintf(ms, sizeof ms, "%d", m);
-        row = table_find(&coeffs[b], "precision", "float", "width", "1920", "method", ms, "consumer", consumers[c],
-                         (const char *)NULL);
-        v[m * nb + b] = table_num(&coeffs[b], row, "median_ms");
-        if (b == nb - 1) limit = table_num(&coeffs[b], row, "limit_ms");
-      }
-    snprintf(title, sizeof title, "Ellipse coefficients of a 1920x1080 screen, float, %s",
-             c == 0 ? "used at once (64-pixel chunks)" : "written to a frame-sized array");
-    snprintf(name, sizeof name, "coeffs_time_%s.svg", consumers[c]);
-    svg_bars(dir, name, title, "ms per screen (median)", ANISO_METHOD_COUNT, bench_method_short, nb, builds, v, limit,
-             c == 0 ? "- - read of the output's bytes" : "- - memset of the output's bytes");
-  }
-  /* The paper beside every build: double, 1920x1080, used at once. */
-  {
-    double v[ANISO_METHOD_COUNT * (MAX_BUILDS + 1)];
-    const char *series[MAX_BUILDS + 1];
-    series[0] = "paper (i5-4590)";
-    for (b = 0; b < nb; b++) series[b + 1] = builds[b];
-    for (m = 0; m < ANISO_METHOD_COUNT; m++) {
-      v[m * (nb + 1)] = bench_paper_s[3][m] > 0 ? bench_paper_s[3][m] * 1e3 : (double)NAN;
-      for (b = 0; b < nb; b++) v[m * (nb + 1) + b + 1] = coeff_ms(&coeffs[b], "double", 1920, m, "at_once", "median_ms");
-    }
-    svg_bars(dir, "coeffs_time_vs_paper.svg", "Ellipse coefficients of a 1920x1080 screen, double: the paper and this machine",
-             "ms per screen (median)", ANISO_METHOD_COUNT, bench_method_short, nb + 1, series, v, 0, "");
-  }
+  compare_builds(coeffs, builds, nb);
+  coeff_charts(dir, coeffs, builds, nb);
   fig3_memory(dir);
-
-  /* The targets, from the last build named (the native one). */
   printf("\n==== targets (build \"%s\", single thread unless said) ====\n", builds[nb - 1]);
-  for (m = 0; m < ANISO_METHOD_COUNT; m++) {
-    char ms[16];
-    int row;
-    double t;
-    snprintf(ms, sizeof ms, "%d", m);
-    row = table_find(&coeffs[nb - 1], "precision", "float", "width", "1920", "method", ms, "consumer", "at_once",
-                     (const char *)NULL);
-    t = table_num(&coeffs[nb - 1], row, "median_ms");
-    if (m == ANISO_CACHE_ELLIPSE)
-      printf("  (info)  float 1920x1080 used at once, %-12s %.3f ms (reads its stored ellipses; computes nothing live)\n",
-             bench_method_names[m], t);
-    else
-      target(t <= 1.0, "float 1920x1080 coefficients used at once, %-12s <= 1.0 ms: %.3f ms (best run %.3f; %.2f of a core)",
-             bench_method_names[m], t, table_num(&coeffs[nb - 1], row, "min_ms"), table_num(&coeffs[nb - 1], row, "cores"));
-  }
-  for (m = 0; m < ANISO_METHOD_COUNT; m++) {
-    char ms[16];
-    int row;
-    double t, limit;
-    snprintf(ms, sizeof ms, "%d", m);
-    row = table_find(&coeffs[nb - 1], "precision", "float", "width", "1920", "method", ms, "consumer", "written",
-                     (const char *)NULL);
-    t = table_num(&coeffs[nb - 1], row, "median_ms");
-    limit = table_num(&coeffs[nb - 1], row, "limit_ms");
-    target(t <= 1.5 * limit, "float 1920x1080 written to a frame array, %-12s <= 1.5 x memset (%.3f ms): %.3f ms = %.2fx",
-           bench_method_names[m], limit, t, t / limit);
-    if (m == ANISO_METHOD_COUNT - 1)
-      printf("          (the coefficient bench got %.2f of a core for this size)\n", table_num(&coeffs[nb - 1], row, "cores"));
-  }
-
-  /* The pipeline, if it ran. */
-  if (table_load(&pipe, dir, "pipeline.csv") && pipe.nrows > 0) {
-    static const double budget_ms[] = {-1, -1, 10.0, 25.0, 50.0};
-    double v[5 * 4];
-    static const char *const series[] = {"1280x720, 1 thread", "1280x720, 2 threads", "1920x1080, 1 thread",
-                                         "1920x1080, 2 threads"};
-    const char *method = table_get(&pipe, 0, "method"), *prec = table_get(&pipe, 0, "precision");
-    for (c = 0; c < 5; c++) {
-      int r1 = table_find(&pipe, "width", "1280", "filter", filter_names[c], "threads", "1", "method", method,
-                          "precision", prec, (const char *)NULL);
-      int r2 = table_find(&pipe, "width", "1280", "filter", filter_names[c], "threads", "2", "method", method,
-                          "precision", prec, (const char *)NULL);
-      double t1 = table_num(&pipe, r1, "median_ms"), t2 = table_num(&pipe, r2, "median_ms");
-      if (budget_ms[c] > 0)
-        target(t1 <= budget_ms[c], "pipeline 1280x720 %-11s <= %.0f ms per frame: %.1f ms (processor time %.1f ms; %.2f of a core)",
-               filter_names[c], budget_ms[c], t1, table_num(&pipe, r1, "cpu_ms"), table_num(&pipe, r1, "cores_used"));
-      if (c >= 2)
-        target(t1 / t2 >= 1.8, "pipeline 1280x720 %-11s two threads >= 1.8x one: %.2fx (%.1f -> %.1f ms; %.2f cores got)",
-               filter_names[c], t1 / t2, t1, t2, table_num(&pipe, r2, "cores_used"));
-      for (s = 0; s < 4; s++) {
-        int row = table_find(&pipe, "width", s < 2 ? "1280" : "1920", "filter", filter_names[c], "threads",
-                             s % 2 ? "2" : "1", "method", method, "precision", prec, (const char *)NULL);
-        v[c * 4 + s] = table_num(&pipe, row, "median_ms");
-      }
-    }
-    svg_bars(dir, "pipeline_frame.svg", "Frame time per filter: receding ground plane, 1024x1024 RGBA texture",
-             "ms per frame (median)", 5, filter_names, 4, series, v, 0, "");
-  } else {
+  coeff_targets(&coeffs[nb - 1]);
+  if (have_pipe)
+    pipeline_section(dir, &pipe);
+  else
     printf("  (pipeline.csv missing: the pipeline bench did not run, its targets are not judged)\n");
-  }
   write_summary(dir, coeffs, builds, nb, &pipe);
+  fclose(targets_out);
   printf("\n%d targets met, %d missed (written to %s/targets.txt; tables for the README in summary.md)\n", targets_met,
          targets_missed, dir);
   printf("charts: %s/fig3_memory.svg coeffs_time_vs_paper.svg coeffs_time_at_once.svg coeffs_time_written.svg%s\n", dir,
-         pipe.nrows > 0 ? " pipeline_frame.svg" : "");
-  fclose(targets_out);
+         have_pipe ? " pipeline_frame.svg" : "");
   return 0;
 }
