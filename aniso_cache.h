@@ -295,13 +295,13 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
    Memory: aniso_texture_bytes(w, h), one allocation per texture (16 bytes per texel
    over all levels, about 21.3 w h, plus 2 KB of tables). A built texture is read
    only: any number of threads may sample it at once, with one cache or many.
-   Quality and speed on a receding ground plane (tests/test_quality.c; PSNR against
-   a supersampled Gaussian-pixel truth, 256x192): nearest 19 dB, bilinear 22,
-   trilinear 30, anisotropic 32, EWA 45. */
+   Quality on a receding ground plane (tests/test_quality.c, 256x192, PSNR against a
+   supersampled truth with the Gaussian pixel filter): nearest 19 dB, bilinear 22,
+   trilinear 30, anisotropic 32, EWA 45; with a box pixel filter anisotropic 37.5. */
 
-/* Anisotropy beyond this acts as this: it bounds the texels an EWA pixel reads
-   (about 20 * max_anisotropy at most on a square texture, never over about 4200) and the probes of
-   ANISO_FILTER_ANISOTROPIC. */
+/* Anisotropy beyond this acts as this. It bounds the texels an EWA pixel reads (about
+   20 * max_anisotropy at most on a square texture, never over about 4200 on any) and
+   the probes of ANISO_FILTER_ANISOTROPIC. */
 #define ANISO_MAX_ANISOTROPY 64
 
 /* Per axis. MIRROR is mirrored repeat (GL_MIRRORED_REPEAT): 0..1 forwards,
