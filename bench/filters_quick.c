@@ -1,13 +1,16 @@
 /* Quick timing of the filters: a 1280x720 receding ground plane (horizon in frame, the
    texture turned 0.5 rad), a 1024x1024 RGBA texture, one thread, aniso_shade_span per
-   row. Prints the best of a few frames per filter, in ms.
-   Build: cc -std=c99 -O2 -I. bench/filters_quick.c -o filters_quick -lm */
+   row. Prints the best of a few frames per filter, in ms; then EWA on two threads
+   shading alternate rows (wall time).
+   Build: cc -std=c99 -O2 -I. bench/filters_quick.c -o filters_quick -lm -pthread
+   Run:   ./filters_quick [max_anisotropy (8)] */
 #define _POSIX_C_SOURCE 200809L
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
+#include <pthread.h>
 
 #define W 1280
 #define H 720
@@ -26,6 +29,27 @@ static void ground_map(aniso_map *m) {
   m->a = ca * xa / scale; m->b = -sa * zb / scale; m->c = (ca * xc - sa * zc) / scale;
   m->d = sa * xa / scale; m->e = ca * zb / scale; m->f = (sa * xc + ca * zc) / scale;
   m->g = 0.0; m->h = cp; m->i = f * sp - cy * cp;
+}
+
+typedef struct job {
+  const aniso_cache *cache;
+  const aniso_texture *tex;
+  const aniso_sampler *s;
+  int first;
+  float out[W * 4];
+} job;
+
+static void *shade_rows(void *arg) { /* every other row from job->first */
+  job *j = (job *)arg;
+  int y;
+  for (y = j->first; y < H; y += 2) aniso_shade_span(j->cache, j->tex, j->s, y, 0, W, j->out);
+  return NULL;
+}
+
+static double wall_ms(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
 int main(int argc, char **argv) {
@@ -62,6 +86,35 @@ int main(int argc, char **argv) {
       if (t1 < best) best = t1;
     }
     printf("  %-12s %7.1f ms\n", names[k], best);
+  }
+  { /* EWA, one thread against two threads on alternate rows, wall time */
+    static job jobs[2];
+    aniso_sampler s;
+    double one = 1e30, two = 1e30;
+    aniso_sampler_default(&s);
+    s.max_anisotropy = aniso;
+    for (k = 0; k < 2; k++) {
+      jobs[k].cache = &cache;
+      jobs[k].tex = &tex;
+      jobs[k].s = &s;
+      jobs[k].first = k;
+    }
+    for (rep = 0; rep < 3; rep++) {
+      pthread_t th;
+      double t0 = wall_ms(), t1;
+      shade_rows(&jobs[0]);
+      shade_rows(&jobs[1]);
+      t1 = wall_ms() - t0;
+      if (t1 < one) one = t1;
+      t0 = wall_ms();
+      pthread_create(&th, NULL, shade_rows, &jobs[1]);
+      shade_rows(&jobs[0]);
+      pthread_join(th, NULL);
+      t1 = wall_ms() - t0;
+      if (t1 < two) two = t1;
+    }
+    printf("  ewa, wall time: one thread %.1f ms, two threads (alternate rows) %.1f ms: %.2fx\n", one, two,
+           one / two);
   }
   aniso_cache_free(&cache);
   aniso_texture_free(&tex);
