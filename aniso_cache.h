@@ -1566,7 +1566,9 @@ typedef struct aniso__ewa_shape {
 typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
 
 /* The kept ellipse in texels of level l, plus Heckbert's reconstruction term: a unit
-   circle, 1 on both diagonal entries of the covariance. */
+   circle, 1 on both diagonal entries of the covariance. For the library's ellipses
+   (F = AC - B^2/4) the covariance is [C -B/2; -B/2 A]: this is Heckbert's 1 added to A
+   and C with F recomputed as AC - B^2/4. */
 ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa_axes *k, int l,
                                         aniso__ewa_shape *e) {
   double sx = (double)t->level[l].w * t->inv_w, sy = (double)t->level[l].h * t->inv_h;

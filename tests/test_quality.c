@@ -214,6 +214,8 @@ int main(void) {
     good += ok_all[k];
   }
   CHECK_MSG(good > W * H / 2, "only %d pixels have a ground truth", good);
+  printf("%dx%d ground plane, %dx%d texture turned 0.5 rad, sampler default (max anisotropy 16); "
+         "%d pixels with a ground truth\n", W, H, TW, TH, good);
   write_ppm("quality_truth_gaussian", gauss);
   write_ppm("quality_truth_box", box);
   for (k = 0; k < 5; k++) {
