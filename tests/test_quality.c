@@ -195,10 +195,10 @@ int main(void) {
   static float texels[TW * TH * 4];
   static double texd[TW * TH * 4];
   float *gauss = (float *)malloc(sizeof(float) * W * H * 4), *box = (float *)malloc(sizeof(float) * W * H * 4);
-  float *img[5], *tri_frames[FRAMES], *ewa_frames[FRAMES], *truth_frames[FRAMES];
+  float *img[5], *frames[5][FRAMES], *truth_frames[FRAMES];
   unsigned char *ok_g = (unsigned char *)malloc(W * H), *ok_b = (unsigned char *)malloc(W * H);
   unsigned char *ok_all = (unsigned char *)malloc(W * H);
-  double p_gauss[5], p_box[5], fl_tri, fl_ewa;
+  double p_gauss[5], p_box[5], fl[5];
   aniso_texture tex;
   scene sc;
   int k, fr, good = 0;
@@ -232,23 +232,31 @@ int main(void) {
             p_gauss[2]);
   CHECK_MSG(p_box[3] >= p_box[2] + 5.0, "anisotropic %.2f dB, trilinear %.2f dB (box truth)", p_box[3], p_box[2]);
 
-  /* a slowly moving camera: the frame-to-frame change against the truth's */
+  /* a slowly moving camera: the frame-to-frame change against the truth's; frame 0
+     is the still above */
   for (fr = 0; fr < FRAMES; fr++) {
-    scene_map(&sc, 0.013 * fr);
-    tri_frames[fr] = (float *)malloc(sizeof(float) * W * H * 4);
-    ewa_frames[fr] = (float *)malloc(sizeof(float) * W * H * 4);
-    truth_frames[fr] = (float *)malloc(sizeof(float) * W * H * 4);
-    ground_truth(&sc.map, texd, 1, truth_frames[fr], ok_g);
-    for (k = 0; k < W * H; k++) ok_all[k] = (unsigned char)(ok_all[k] && ok_g[k]);
-    render(&sc.map, &tex, ANISO_FILTER_TRILINEAR, tri_frames[fr]);
-    render(&sc.map, &tex, ANISO_FILTER_EWA, ewa_frames[fr]);
+    truth_frames[fr] = fr ? (float *)malloc(sizeof(float) * W * H * 4) : gauss;
+    if (fr) {
+      scene_map(&sc, 0.013 * fr);
+      ground_truth(&sc.map, texd, 1, truth_frames[fr], ok_g);
+      for (k = 0; k < W * H; k++) ok_all[k] = (unsigned char)(ok_all[k] && ok_g[k]);
+    }
+    for (k = 0; k < 5; k++) {
+      frames[k][fr] = fr ? (float *)malloc(sizeof(float) * W * H * 4) : img[k];
+      if (fr) render(&sc.map, &tex, (aniso_filter)k, frames[k][fr]);
+    }
   }
-  fl_tri = flicker(tri_frames, truth_frames, ok_all);
-  fl_ewa = flicker(ewa_frames, truth_frames, ok_all);
-  printf("flicker (RMS of the frame-to-frame change less the truth's): trilinear %.5f, EWA %.5f\n", fl_tri, fl_ewa);
-  CHECK_MSG(fl_ewa <= 0.5 * fl_tri, "EWA flicker %.5f, trilinear %.5f", fl_ewa, fl_tri);
+  printf("flicker (RMS of the frame-to-frame change less the truth's, %d frames):", FRAMES);
+  for (k = 0; k < 5; k++) {
+    fl[k] = flicker(frames[k], truth_frames, ok_all);
+    printf(" %s %.5f%s", filter_name[k], fl[k], k < 4 ? "," : "\n");
+  }
+  CHECK_MSG(fl[4] <= 0.5 * fl[2], "EWA flicker %.5f, trilinear %.5f", fl[4], fl[2]);
 
-  for (fr = 0; fr < FRAMES; fr++) { free(tri_frames[fr]); free(ewa_frames[fr]); free(truth_frames[fr]); }
+  for (fr = 1; fr < FRAMES; fr++) {
+    free(truth_frames[fr]);
+    for (k = 0; k < 5; k++) free(frames[k][fr]);
+  }
   for (k = 0; k < 5; k++) free(img[k]);
   free(gauss); free(box); free(ok_g); free(ok_b); free(ok_all);
   aniso_texture_free(&tex);
