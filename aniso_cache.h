@@ -1304,7 +1304,7 @@ ANISO__PRIVATE double aniso__floor(double x) {
   }
   return x;
 }
-ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: per row, unpredictable */
+ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: called per line, unpredictable */
   int i = (int)x;
   return i - ((float)i > x);
 }
