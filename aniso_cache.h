@@ -639,7 +639,8 @@ ANISO__PRIVATE int aniso__terms_are_finite(const aniso__terms *k) {
 
 /* Numerators agree over the rectangle when they agree at its first and last row
    (or column): they are linear. Tolerance: far below float rounding, and below the
-   double accuracy bound, relative to the largest numerator in the rectangle. */
+   double accuracy bound, relative to the new map's largest numerator in the
+   rectangle (so a repeated update with the same map decides the same way). */
 #define ANISO__SAME_TERMS_TOLERANCE 1e-11
 
 ANISO__PRIVATE double aniso__max4(double p, double q, double r, double s) {
@@ -887,7 +888,7 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   ylo = next.y0 + 0.5; yhi = next.y0 + h - 0.5; xlo = next.x0 + 0.5; xhi = next.x0 + w - 0.5;
   if (old) {
     const aniso__terms *p = &old->terms;
-    tol = ANISO__SAME_TERMS_TOLERANCE * aniso__numerator_scale(p, ylo, yhi, xlo, xhi);
+    tol = ANISO__SAME_TERMS_TOLERANCE * aniso__numerator_scale(k, ylo, yhi, xlo, xhi); /* the new map decides */
     keep_rows = aniso__linear_same(p->n1_0, p->n1_y, k->n1_0, k->n1_y, ylo, yhi, tol) &&
                 aniso__linear_same(p->n2_0, p->n2_y, k->n2_0, k->n2_y, ylo, yhi, tol);
     keep_columns = aniso__linear_same(p->n3_0, p->n3_x, k->n3_0, k->n3_x, xlo, xhi, tol) &&
