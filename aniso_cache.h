@@ -1395,7 +1395,7 @@ ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, double A, double 
   fp->ct = ct;
   fp->lmin = det / lmax;
   fp->minor2 = F / lmax;
-  fp->major2 = F * lmax / det;
+  fp->major2 = det > 0.0 ? F * lmax / det : fp->minor2;
   fp->unbounded = !(det > 0.0) || !(fp->major2 < 1e30); /* major over 1e15 texels */
   return 1;
 }

@@ -615,6 +615,18 @@ static void test_bad_input(void) {
   out[0] = 9.0f;
   aniso_sample(&t, NULL, 0.5f, 0.5f, &good, out);
   CHECK(is_black(out));
+  /* a degenerate ellipse (B^2 = 4AC: an endless strip) covers the whole texture: the
+     last level's mean, for the filters that use the footprint */
+  for (f = ANISO_FILTER_TRILINEAR; f <= ANISO_FILTER_EWA; f++) {
+    aniso_ellipse strip;
+    strip.A = 1.0f;
+    strip.B = 2.0f;
+    strip.C = 1.0f;
+    strip.F = 1.0f;
+    sampler(&s, (aniso_filter)f, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 8.0f);
+    aniso_sample(&t, &s, 0.3f, 0.6f, &strip, out);
+    for (c = 0; c < 4; c++) CHECK_MSG(out[c] == t.level[t.levels - 1].texels[c], "filter %d, strip", f);
+  }
   /* max_anisotropy: NaN and below 1 act as 1; above the maximum as the maximum */
   for (f = ANISO_FILTER_ANISOTROPIC; f <= ANISO_FILTER_EWA; f++) {
     aniso_ellipse thin = oriented(300.0, 0.5, 0.3, w, h);
