@@ -1619,11 +1619,11 @@ ANISO__PRIVATE void aniso__ewa_run(const float *px, ptrdiff_t stride, int n, flo
   acc[4] = sum;
 }
 
-/* One level, line by line over each line's exact extent. Positions are kept relative
-   to the texel that holds the centre, so the per-line work is in small floats; lines
-   are summed in float, the level in double. */
-ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
-                                     const aniso__ewa_shape *e, double u, double v, float out[4]) {
+/* One level (not 1 x 1), line by line over each line's exact extent. Positions are
+   kept relative to the texel that holds the centre, so the per-line work is in small
+   floats; lines are summed in float, the level in double. */
+ANISO__PRIVATE void aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
+                                    const aniso__ewa_shape *e, double u, double v, float out[4]) {
   const aniso__level *L = &t->level[l];
   double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
   double s = aniso__texel_centre(u, L->w, p->wrap_u, rs), r = aniso__texel_centre(v, L->h, p->wrap_v, rt);
@@ -1634,10 +1634,6 @@ ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params
   double co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
   int io = (int)fo, in = (int)fn, k, k1;
   float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), A = e->A;
-  if (L->w == 1 && L->h == 1) { /* the last level: the mean, whatever the ellipse */
-    aniso__copy4(L->texels, out);
-    return;
-  }
   k1 = aniso__ifloorf(of + reach);
   for (k = aniso__iceilf(of - reach); k <= k1; k++) {
     float d = (float)k - of, room = e->across - d * d, mid, half, x, Q, dQ;
@@ -1676,6 +1672,14 @@ ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params
   out[1] = (float)(sg * sw);
   out[2] = (float)(sb * sw);
   out[3] = (float)(sa * sw);
+}
+
+/* The last level is the mean whatever the ellipse; the walk must not even start there,
+   as the reach of a huge footprint (kept only by the level bound) overflows an int. */
+ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
+                                     const aniso__ewa_shape *e, double u, double v, float out[4]) {
+  if (t->level[l].w == 1 && t->level[l].h == 1) aniso__copy4(t->level[l].texels, out);
+  else aniso__ewa_walk(t, p, l, e, u, v, out);
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
