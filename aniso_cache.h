@@ -295,13 +295,13 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
    Memory: aniso_texture_bytes(w, h), one allocation per texture (16 bytes per texel
    over all levels, about 21.3 w h, plus 2 KB of tables). A built texture is read
    only: any number of threads may sample it at once, with one cache or many.
-   Quality and speed on a receding ground plane (tests/test_quality.c; PSNR against
-   a supersampled Gaussian-pixel truth, 256x192): nearest 19 dB, bilinear 22,
-   trilinear 30, anisotropic 32, EWA 45. */
+   Quality on a receding ground plane (tests/test_quality.c, 256x192, PSNR against a
+   supersampled truth with the Gaussian pixel filter): nearest 19 dB, bilinear 22,
+   trilinear 30, anisotropic 32, EWA 45; with a box pixel filter anisotropic 37.5. */
 
-/* Anisotropy beyond this acts as this: it bounds the texels an EWA pixel reads
-   (about 20 * max_anisotropy at most on a square texture, never over about 4200) and the probes of
-   ANISO_FILTER_ANISOTROPIC. */
+/* Anisotropy beyond this acts as this. It bounds the texels an EWA pixel reads (about
+   20 * max_anisotropy at most on a square texture, never over about 4200 on any) and
+   the probes of ANISO_FILTER_ANISOTROPIC. */
 #define ANISO_MAX_ANISOTROPY 64
 
 /* Per axis. MIRROR is mirrored repeat (GL_MIRRORED_REPEAT): 0..1 forwards,
@@ -679,7 +679,8 @@ ANISO__PRIVATE int aniso__terms_are_finite(const aniso__terms *k) {
 
 /* Numerators agree over the rectangle when they agree at its first and last row
    (or column): they are linear. Tolerance: far below float rounding, and below the
-   double accuracy bound, relative to the largest numerator in the rectangle. */
+   double accuracy bound, relative to the new map's largest numerator in the
+   rectangle (so a repeated update with the same map decides the same way). */
 #define ANISO__SAME_TERMS_TOLERANCE 1e-11
 
 ANISO__PRIVATE double aniso__max4(double p, double q, double r, double s) {
@@ -927,7 +928,7 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   ylo = next.y0 + 0.5; yhi = next.y0 + h - 0.5; xlo = next.x0 + 0.5; xhi = next.x0 + w - 0.5;
   if (old) {
     const aniso__terms *p = &old->terms;
-    tol = ANISO__SAME_TERMS_TOLERANCE * aniso__numerator_scale(p, ylo, yhi, xlo, xhi);
+    tol = ANISO__SAME_TERMS_TOLERANCE * aniso__numerator_scale(k, ylo, yhi, xlo, xhi); /* the new map decides */
     keep_rows = aniso__linear_same(p->n1_0, p->n1_y, k->n1_0, k->n1_y, ylo, yhi, tol) &&
                 aniso__linear_same(p->n2_0, p->n2_y, k->n2_0, k->n2_y, ylo, yhi, tol);
     keep_columns = aniso__linear_same(p->n3_0, p->n3_x, k->n3_0, k->n3_x, xlo, xhi, tol) &&
@@ -1339,7 +1340,7 @@ ANISO__PRIVATE double aniso__floor(double x) {
   }
   return x;
 }
-ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: per row, unpredictable */
+ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: called per line, unpredictable */
   int i = (int)x;
   return i - ((float)i > x);
 }
@@ -1429,7 +1430,7 @@ ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, double A, double 
   fp->ct = ct;
   fp->lmin = det / lmax;
   fp->minor2 = F / lmax;
-  fp->major2 = F * lmax / det;
+  fp->major2 = det > 0.0 ? F * lmax / det : fp->minor2;
   fp->unbounded = !(det > 0.0) || !(fp->major2 < 1e30); /* major over 1e15 texels */
   return 1;
 }
@@ -1601,7 +1602,9 @@ typedef struct aniso__ewa_shape {
 typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
 
 /* The kept ellipse in texels of level l, plus Heckbert's reconstruction term: a unit
-   circle, 1 on both diagonal entries of the covariance. */
+   circle, 1 on both diagonal entries of the covariance. For the library's ellipses
+   (F = AC - B^2/4) the covariance is [C -B/2; -B/2 A]: this is Heckbert's 1 added to A
+   and C with F recomputed as AC - B^2/4. */
 ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa_axes *k, int l,
                                         aniso__ewa_shape *e) {
   double sx = (double)t->level[l].w * t->inv_w, sy = (double)t->level[l].h * t->inv_h;
@@ -1651,11 +1654,11 @@ ANISO__PRIVATE void aniso__ewa_run(const float *px, ptrdiff_t stride, int n, flo
   acc[4] = sum;
 }
 
-/* One level, line by line over each line's exact extent. Positions are kept relative
-   to the texel that holds the centre, so the per-line work is in small floats; lines
-   are summed in float, the level in double. */
-ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
-                                     const aniso__ewa_shape *e, double u, double v, float out[4]) {
+/* One level (not 1 x 1), line by line over each line's exact extent. Positions are
+   kept relative to the texel that holds the centre, so the per-line work is in small
+   floats; lines are summed in float, the level in double. */
+ANISO__PRIVATE void aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
+                                    const aniso__ewa_shape *e, double u, double v, float out[4]) {
   const aniso__level *L = &t->level[l];
   double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
   double s = aniso__texel_centre(u, L->w, p->wrap_u, rs), r = aniso__texel_centre(v, L->h, p->wrap_v, rt);
@@ -1666,10 +1669,6 @@ ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params
   double co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
   int io = (int)fo, in = (int)fn, k, k1;
   float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), A = e->A;
-  if (L->w == 1 && L->h == 1) { /* the last level: the mean, whatever the ellipse */
-    aniso__copy4(L->texels, out);
-    return;
-  }
   k1 = aniso__ifloorf(of + reach);
   for (k = aniso__iceilf(of - reach); k <= k1; k++) {
     float d = (float)k - of, room = e->across - d * d, mid, half, x, Q, dQ;
@@ -1708,6 +1707,14 @@ ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params
   out[1] = (float)(sg * sw);
   out[2] = (float)(sb * sw);
   out[3] = (float)(sa * sw);
+}
+
+/* The last level is the mean whatever the ellipse; the walk must not even start there,
+   as the reach of a huge footprint (kept only by the level bound) overflows an int. */
+ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
+                                     const aniso__ewa_shape *e, double u, double v, float out[4]) {
+  if (t->level[l].w == 1 && t->level[l].h == 1) aniso__copy4(t->level[l].texels, out);
+  else aniso__ewa_walk(t, p, l, e, u, v, out);
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
