@@ -1020,12 +1020,23 @@ ANISO__PRIVATE int aniso__clip_span(const aniso_cache *c, int y, int x0, int cou
   return *in0 < *in1;
 }
 
+/* Writes the invalid ellipse (all zeros) wherever [x0, x0 + count) of row y lies
+   outside the cache, elements of size bytes; 0 when nothing is inside. */
+ANISO__PRIVATE int aniso__clear_outside(const aniso_cache *c, int y, int x0, int count, void *out, size_t size,
+                                        long long *in0, long long *in1) {
+  char *o = (char *)out;
+  if (!aniso__clip_span(c, y, x0, count, in0, in1)) {
+    memset(o, 0, (size_t)count * size);
+    return 0;
+  }
+  memset(o, 0, (size_t)(*in0 - x0) * size);
+  memset(o + (size_t)(*in1 - x0) * size, 0, (size_t)((long long)x0 + count - *in1) * size);
+  return 1;
+}
+
 ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse *out) {
   long long in0 = 0, in1 = 0, x;
-  if (!out || count <= 0) return;
-  if (!aniso__clip_span(cache, y, x0, count, &in0, &in1)) { memset(out, 0, (size_t)count * sizeof(*out)); return; }
-  memset(out, 0, (size_t)(in0 - x0) * sizeof(*out));
-  memset(out + (in1 - x0), 0, (size_t)((long long)x0 + count - in1) * sizeof(*out));
+  if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
   if (cache->precision == ANISO_FLOAT) {
     aniso__span_f(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
@@ -1042,10 +1053,7 @@ ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, 
 
 ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse_d *out) {
   long long in0 = 0, in1 = 0, x;
-  if (!out || count <= 0) return;
-  if (!aniso__clip_span(cache, y, x0, count, &in0, &in1)) { memset(out, 0, (size_t)count * sizeof(*out)); return; }
-  memset(out, 0, (size_t)(in0 - x0) * sizeof(*out));
-  memset(out + (in1 - x0), 0, (size_t)((long long)x0 + count - in1) * sizeof(*out));
+  if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
   if (cache->precision == ANISO_DOUBLE) {
     aniso__span_d(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
