@@ -1413,6 +1413,27 @@ ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, double *d
   *dt = n > 0.0 ? vt / n : 0.0;
 }
 
+/* log2 of a positive normal x, to about 1e-10: the exponent from the bits, the
+   mantissa m (in [sqrt(1/2), sqrt(2))) by the series log m = 2 atanh((m - 1) / (m + 1)),
+   |z| <= 0.172 so six terms are plenty. libm's log2 took a tenth of trilinear's time. */
+ANISO__PRIVATE double aniso__log2(double x) {
+  uint64_t bits;
+  double m, z, z2;
+  int e;
+  memcpy(&bits, &x, sizeof bits);
+  e = (int)((bits >> 52) & 0x7ff) - 1023;
+  bits = (bits & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
+  memcpy(&m, &bits, sizeof m);
+  if (m > 1.4142135623730951) {
+    m *= 0.5;
+    e++;
+  }
+  z = (m - 1.0) / (m + 1.0);
+  z2 = z * z;
+  return (double)e + 2.8853900817779268 * z *
+                         (1.0 + z2 * (1.0 / 3 + z2 * (1.0 / 5 + z2 * (1.0 / 7 + z2 * (1.0 / 9 + z2 * (1.0 / 11))))));
+}
+
 /* The one place a level is chosen: log2 of a radius in level-0 texels (given squared),
    clamped to the pyramid; *frac is the weight of the next coarser level. */
 ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius2, float *frac) {
@@ -1420,7 +1441,8 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius2, flo
   int l;
   *frac = 0.0f;
   if (!(radius2 > 1.0)) return 0;
-  lod = 0.5 * log2(radius2);
+  if (!(radius2 < 1e300)) return t->levels - 1; /* infinity included; the levels are at most 32 */
+  lod = 0.5 * aniso__log2(radius2);
   if (lod >= (double)(t->levels - 1)) return t->levels - 1;
   l = (int)lod;
   *frac = (float)(lod - l);
@@ -1443,7 +1465,7 @@ ANISO__PRIVATE void aniso__bilinear_at(const aniso__level *L, const aniso__param
                                        float out[4]) {
   double fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1, c;
-  float a = (float)(s - fs), b = (float)(r - fr);
+  float a = (float)(s - fs), b = (float)(r - fr), mix[4];
   const float *p00, *p10, *p01, *p11;
   if (i0 < 0 || i1 >= L->w) {
     i0 = aniso__wrap_index(i0, L->w, p->wrap_u);
@@ -1457,8 +1479,11 @@ ANISO__PRIVATE void aniso__bilinear_at(const aniso__level *L, const aniso__param
   p10 = aniso__texel(L, i1, j0);
   p01 = aniso__texel(L, i0, j1);
   p11 = aniso__texel(L, i1, j1);
+  /* into a local first: out may alias nothing here, and then the four channels are one
+     vector operation (no run-time alias check stops the vectorizer) */
   for (c = 0; c < 4; c++)
-    out[c] = (1.0f - b) * ((1.0f - a) * p00[c] + a * p10[c]) + b * ((1.0f - a) * p01[c] + a * p11[c]);
+    mix[c] = (1.0f - b) * ((1.0f - a) * p00[c] + a * p10[c]) + b * ((1.0f - a) * p01[c] + a * p11[c]);
+  aniso__copy4(mix, out);
 }
 
 ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
@@ -1713,19 +1738,31 @@ ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__param
   }
 }
 
+/* The footprint of a pixel, or 0 for no footprint (non-finite input, no ellipse). */
+ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, double u, double v, double A, double B, double C, double F,
+                                  aniso__footprint *fp) {
+  if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
+  return aniso__footprint_of(t, A, B, C, F, fp);
+}
+
+/* The filter on a prepared footprint. */
+ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
+                                  double u, double v, float out[4]) {
+  switch (p->filter) {
+  case ANISO_FILTER_NEAREST: aniso__filter_nearest(t, p, u, v, out); break;
+  case ANISO_FILTER_BILINEAR: aniso__bilinear(&t->level[0], p, u, v, out); break;
+  case ANISO_FILTER_TRILINEAR: aniso__filter_trilinear(t, p, fp, u, v, out); break;
+  case ANISO_FILTER_ANISOTROPIC: aniso__filter_anisotropic(t, p, fp, u, v, out); break;
+  default: aniso__filter_ewa(t, p, fp, u, v, out); break;
+  }
+}
+
 /* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
 ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, double u, double v, double A,
                                    double B, double C, double F, float out[4]) {
   aniso__footprint fp;
-  if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
-  if (!aniso__footprint_of(t, A, B, C, F, &fp)) return 0;
-  switch (p->filter) {
-  case ANISO_FILTER_NEAREST: aniso__filter_nearest(t, p, u, v, out); break;
-  case ANISO_FILTER_BILINEAR: aniso__bilinear(&t->level[0], p, u, v, out); break;
-  case ANISO_FILTER_TRILINEAR: aniso__filter_trilinear(t, p, &fp, u, v, out); break;
-  case ANISO_FILTER_ANISOTROPIC: aniso__filter_anisotropic(t, p, &fp, u, v, out); break;
-  default: aniso__filter_ewa(t, p, &fp, u, v, out); break;
-  }
+  if (!aniso__prepare(t, u, v, A, B, C, F, &fp)) return 0;
+  aniso__filter(t, p, &fp, u, v, out);
   return 1;
 }
 
@@ -1746,17 +1783,24 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 #define ANISO__CHUNK 64
 
 /* n <= ANISO__CHUNK pixels of row y from x inside the cache: the ones with a footprint
-   written to out and marked in done. */
+   written to out and marked in done. In passes over the chunk (the coordinates and
+   footprints of all its pixels, then the filtering), not pixel by pixel: each pass is a
+   short loop of independent iterations whose divisions and square roots overlap, where
+   one pixel's whole chain was too long for the processor to overlap two pixels. */
 ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p, int y,
                                        int x, int n, float *out, unsigned char *done) {
   aniso_ellipse e[ANISO__CHUNK];
-  double u, v;
+  aniso__footprint fp[ANISO__CHUNK];
+  double u[ANISO__CHUNK], v[ANISO__CHUNK];
   int k;
   aniso_cache_ellipse_span(c, y, x, n, e);
   for (k = 0; k < n; k++)
-    done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u, &v) &&
-                              aniso__sample_d(t, p, u, v, (double)e[k].A, (double)e[k].B, (double)e[k].C,
-                                              (double)e[k].F, out + 4 * k));
+    done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u[k], &v[k]));
+  for (k = 0; k < n; k++)
+    done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
+                                                        (double)e[k].C, (double)e[k].F, &fp[k]));
+  for (k = 0; k < n; k++)
+    if (done[k]) aniso__filter(t, p, &fp[k], u[k], v[k], out + 4 * k);
 }
 
 /* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */
