@@ -1644,6 +1644,40 @@ ANISO__PRIVATE void aniso__ewa_run(const float *px, ptrdiff_t stride, int n, flo
   acc[4] = sum;
 }
 
+/* The lines of a walk, set up a batch at a time before any texel is read: the texel
+   loop's exit mispredicts at the end of almost every line, and the next line's set-up
+   (a square root, roundings) then waits in memory rather than starting from scratch. */
+#define ANISO__EWA_BATCH 32
+typedef struct aniso__ewa_lines {
+  int count;
+  int j[ANISO__EWA_BATCH], i[ANISO__EWA_BATCH], i1[ANISO__EWA_BATCH]; /* the line, its first and last texel */
+  float q[ANISO__EWA_BATCH], dq[ANISO__EWA_BATCH];                     /* Q and its step at the first */
+} aniso__ewa_lines;
+
+/* Lines k0..k1 (k0 + ANISO__EWA_BATCH - 1 at most) of the walk: lines across axis o at
+   offsets d = k - of from the centre, which lies at nf along them. */
+ANISO__PRIVATE void aniso__ewa_setup(const aniso__ewa_shape *e, int k0, int k1, float of, float nf, int io, int in,
+                                     aniso__ewa_lines *b) {
+  float A = e->A;
+  int k, m = 0;
+  for (k = k0; k <= k1; k++) {
+    float d = (float)k - of, room = e->across - d * d, mid, half, x;
+    int i;
+    if (room < 0.0f) continue;
+    mid = nf + e->slope * d;
+    half = e->width * sqrtf(room);
+    i = aniso__iceilf(mid - half);
+    x = (float)i - mid;
+    b->j[m] = io + k;
+    b->i[m] = i + in;
+    b->i1[m] = aniso__ifloorf(mid + half) + in;
+    b->q[m] = A * x * x + d * d * e->inv_across;
+    b->dq[m] = A * (2.0f * x + 1.0f);
+    m++;
+  }
+  b->count = m;
+}
+
 /* One level (not 1 x 1), line by line over each line's exact extent. Positions are
    kept relative to the texel that holds the centre, so the per-line work is in small
    floats; lines are summed in float, the level in double. */
@@ -1657,36 +1691,28 @@ ANISO__PRIVATE void aniso__ewa_walk(const aniso_texture *t, const aniso__params 
   aniso_wrap wo = col ? p->wrap_u : p->wrap_v, wn = col ? p->wrap_v : p->wrap_u;
   ptrdiff_t so = col ? 4 : 4 * (ptrdiff_t)L->w, sn = col ? 4 * (ptrdiff_t)L->w : 4;
   double co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
-  int io = (int)fo, in = (int)fn, k, k1;
-  float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), A = e->A;
+  int io = (int)fo, in = (int)fn, k, k1, m;
+  float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
+  aniso__ewa_lines b;
   k1 = aniso__ifloorf(of + reach);
-  for (k = aniso__iceilf(of - reach); k <= k1; k++) {
-    float d = (float)k - of, room = e->across - d * d, mid, half, x, Q, dQ;
-    float acc[5] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-    const float *line;
-    int i, i1, j = io + k;
-    if (room < 0.0f) continue;
-    mid = nf + e->slope * d;
-    half = e->width * sqrtf(room);
-    i = aniso__iceilf(mid - half);
-    i1 = aniso__ifloorf(mid + half);
-    x = (float)i - mid;
-    Q = A * x * x + d * d * e->inv_across;
-    dQ = A * (2.0f * x + 1.0f);
-    line = L->texels + so * (j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo));
-    i += in;
-    i1 += in;
-    while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
-      int first = i, step = 1, n = i1 - i + 1;
-      if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
-      aniso__ewa_run(line + sn * first, sn * step, n, &Q, &dQ, 2.0f * A, t->ewa_weight, acc);
-      i += n;
+  for (k = aniso__iceilf(of - reach); k <= k1; k += ANISO__EWA_BATCH) {
+    aniso__ewa_setup(e, k, k1 - k < ANISO__EWA_BATCH ? k1 : k + ANISO__EWA_BATCH - 1, of, nf, io, in, &b);
+    for (m = 0; m < b.count; m++) {
+      float acc[5] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f}, Q = b.q[m], dQ = b.dq[m];
+      int i = b.i[m], i1 = b.i1[m], j = b.j[m];
+      const float *line = L->texels + so * (j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo));
+      while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
+        int first = i, step = 1, n = i1 - i + 1;
+        if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
+        aniso__ewa_run(line + sn * first, sn * step, n, &Q, &dQ, ddq, t->ewa_weight, acc);
+        i += n;
+      }
+      sr += (double)acc[0];
+      sg += (double)acc[1];
+      sb += (double)acc[2];
+      sa += (double)acc[3];
+      sw += (double)acc[4];
     }
-    sr += (double)acc[0];
-    sg += (double)acc[1];
-    sb += (double)acc[2];
-    sa += (double)acc[3];
-    sw += (double)acc[4];
   }
   if (!(sw > 0.0)) { /* cannot happen: the unit term puts a texel centre inside */
     aniso__bilinear(L, p, u, v, out);
