@@ -1525,13 +1525,15 @@ ANISO__PRIVATE void aniso__probe_line(const aniso_texture *t, const aniso__param
   double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
   double r = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
   float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4];
+  double step;
   int i, c;
   if (L->w == 1 && L->h == 1) { /* the last level: its one texel, however long the line */
     aniso__copy4(L->texels, out);
     return;
   }
+  step = 1.0 / (n + 1); /* a multiply per probe, not a division */
   for (i = 1; i <= n; i++) {
-    double o = (double)i / (n + 1) - 0.5;
+    double o = (double)i * step - 0.5;
     aniso__bilinear_at(L, p, s + o * ms, r + o * mt, probe);
     for (c = 0; c < 4; c++) sum[c] += probe[c];
   }
