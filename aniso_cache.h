@@ -1413,25 +1413,34 @@ ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, double *d
   *dt = n > 0.0 ? vt / n : 0.0;
 }
 
-/* log2 of a positive normal x, to about 1e-10: the exponent from the bits, the
-   mantissa m (in [sqrt(1/2), sqrt(2))) by the series log m = 2 atanh((m - 1) / (m + 1)),
-   |z| <= 0.172 so six terms are plenty. libm's log2 took a tenth of trilinear's time. */
+/* log2 of a positive normal x, to about 1e-10, without libm (whose log2 took a tenth of
+   trilinear's time) and without a division: x = 2^e m with m in [1, 2), and
+   m = (1 + r) / inv with inv picked by m's top four bits (|r| < 1/32), so
+   log2 x = e - log2(inv) + log2(1 + r), the last from five terms of its series. */
 ANISO__PRIVATE double aniso__log2(double x) {
+  static const double step[16][2] = { /* inv = 1 / (1 + (i + 1/2) / 16), -log2(inv) */
+      {0.9696969696969697, 0.044394119358453395}, {0.9142857142857143, 0.12928301694496649},
+      {0.8648648648648649, 0.2094533656289497},   {0.8205128205128205, 0.28540221886224837},
+      {0.7804878048780488, 0.35755200461808362},  {0.7441860465116279, 0.42626475470209796},
+      {0.7111111111111111, 0.49185309632967467},  {0.6808510638297872, 0.55458885167763738},
+      {0.6530612244897959, 0.61470984411520835},  {0.6274509803921569, 0.67242534197149562},
+      {0.6037735849056604, 0.7279204545631992},   {0.5818181818181818, 0.78135971352465972},
+      {0.5614035087719298, 0.83289001416474173},  {0.5423728813559322, 0.88264304936184124},
+      {0.5245901639344263, 0.93073733756288624},  {0.5079365079365079, 0.97727992349991655}};
   uint64_t bits;
-  double m, z, z2;
+  double m, r, r2, ln;
+  const double *k;
   int e;
   memcpy(&bits, &x, sizeof bits);
   e = (int)((bits >> 52) & 0x7ff) - 1023;
+  k = step[(bits >> 48) & 15];
   bits = (bits & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
   memcpy(&m, &bits, sizeof m);
-  if (m > 1.4142135623730951) {
-    m *= 0.5;
-    e++;
-  }
-  z = (m - 1.0) / (m + 1.0);
-  z2 = z * z;
-  return (double)e + 2.8853900817779268 * z *
-                         (1.0 + z2 * (1.0 / 3 + z2 * (1.0 / 5 + z2 * (1.0 / 7 + z2 * (1.0 / 9 + z2 * (1.0 / 11))))));
+  r = m * k[0] - 1.0;
+  r2 = r * r;
+  /* ln(1 + r) = r - r^2/2 + r^3/3 - r^4/4 + r^5/5, grouped so that the terms overlap */
+  ln = (r - 0.5 * r2) + r2 * r * ((1.0 / 3) - 0.25 * r + 0.2 * r2);
+  return (double)e + k[1] + 1.4426950408889634 * ln;
 }
 
 /* The one place a level is chosen: log2 of a radius in level-0 texels (given squared),
