@@ -1254,6 +1254,13 @@ ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
 
 /* ---- texel access and wrapping ------------------------------------------------------- */
 
+/* For a helper that must be inlined where it is called in a loop. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO__INLINE static __inline__ __attribute__((unused, always_inline))
+#else
+#define ANISO__INLINE ANISO__PRIVATE
+#endif
+
 ANISO__PRIVATE int aniso__mod(int i, int n) {
   int k = i % n;
   return k < 0 ? k + n : k;
@@ -1323,7 +1330,7 @@ ANISO__PRIVATE const float *aniso__texel(const aniso__level *L, int i, int j) {
    its fraction and every index fits an int. Clamp moves a far centre by whole texels
    to just beyond the edge: the filter, reading up to reach texels away, then sees the
    same edge texels with the same weights. */
-ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
+ANISO__INLINE double aniso__texel_centre_inline(double u, int n, aniso_wrap mode, double reach) {
   double s, lo, hi;
   if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * aniso__floor(0.5 * u);
   else if (mode != ANISO_WRAP_CLAMP) u -= aniso__floor(u);
@@ -1334,6 +1341,10 @@ ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, doub
   if (s < lo) s = s > -ANISO__EXACT ? s + ceil(lo - s) : floor(lo);
   if (s > hi) s = s < ANISO__EXACT ? s - ceil(s - hi) : ceil(hi);
   return s;
+}
+
+ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
+  return aniso__texel_centre_inline(u, n, mode, reach);
 }
 
 ANISO__PRIVATE void aniso__copy4(const float *p, float out[4]) {
@@ -1469,8 +1480,10 @@ ANISO__PRIVATE void aniso__filter_nearest(const aniso_texture *t, const aniso__p
                out);
 }
 
-/* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). */
-ANISO__PRIVATE void aniso__bilinear_at(const aniso__level *L, const aniso__params *p, double s, double r,
+/* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). Inlined
+   into the anisotropic filter's probe loop and into trilinear; a call elsewhere (inlined
+   there it only crowds the registers of the EWA walk). */
+ANISO__INLINE void aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r,
                                        float out[4]) {
   double fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1, c;
@@ -1495,10 +1508,16 @@ ANISO__PRIVATE void aniso__bilinear_at(const aniso__level *L, const aniso__param
   aniso__copy4(mix, out);
 }
 
+/* Bilinear at (u, v); inlined into trilinear, so that its two levels overlap. */
+ANISO__INLINE void aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, double u, double v,
+                                      float out[4]) {
+  aniso__bilinear_inline(L, p, aniso__texel_centre_inline(u, L->w, p->wrap_u, 1.0),
+                         aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0), out);
+}
+
 ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
                                     float out[4]) {
-  aniso__bilinear_at(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 1.0), aniso__texel_centre(v, L->h, p->wrap_v, 1.0),
-                     out);
+  aniso__bilinear_uv(L, p, u, v, out);
 }
 
 ANISO__PRIVATE void aniso__blend(float out[4], const float other[4], float frac) {
@@ -1509,10 +1528,10 @@ ANISO__PRIVATE void aniso__blend(float out[4], const float other[4], float frac)
 /* Bilinear on level l and, with weight frac, on level l + 1. */
 ANISO__PRIVATE void aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, double u,
                                      double v, float out[4]) {
-  aniso__bilinear(&t->level[l], p, u, v, out);
+  aniso__bilinear_uv(&t->level[l], p, u, v, out);
   if (frac > 0.0f) {
     float next[4];
-    aniso__bilinear(&t->level[l + 1], p, u, v, next);
+    aniso__bilinear_uv(&t->level[l + 1], p, u, v, next);
     aniso__blend(out, next, frac);
   }
 }
@@ -1543,7 +1562,7 @@ ANISO__PRIVATE void aniso__probe_line(const aniso_texture *t, const aniso__param
   step = 1.0 / (n + 1); /* a multiply per probe, not a division */
   for (i = 1; i <= n; i++) {
     double o = (double)i * step - 0.5;
-    aniso__bilinear_at(L, p, s + o * ms, r + o * mt, probe);
+    aniso__bilinear_inline(L, p, s + o * ms, r + o * mt, probe);
     for (c = 0; c < 4; c++) sum[c] += probe[c];
   }
   for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
