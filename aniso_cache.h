@@ -1715,7 +1715,7 @@ ANISO__PRIVATE void aniso__ewa_walk(const aniso_texture *t, const aniso__params 
                                     const aniso__ewa_shape *e, double u, double v, float out[4]) {
   const aniso__level *L = &t->level[l];
   double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
-  double s = aniso__texel_centre(u, L->w, p->wrap_u, rs), r = aniso__texel_centre(v, L->h, p->wrap_v, rt);
+  double s = aniso__texel_centre_inline(u, L->w, p->wrap_u, rs), r = aniso__texel_centre_inline(v, L->h, p->wrap_v, rt);
   /* the walk: lines across axis o, each a run along axis n */
   int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
   aniso_wrap wo = col ? p->wrap_u : p->wrap_v, wn = col ? p->wrap_v : p->wrap_u;
