@@ -1254,7 +1254,9 @@ ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
 
 /* ---- texel access and wrapping ------------------------------------------------------- */
 
-/* For a helper that must be inlined where it is called in a loop. */
+/* For the few helpers that must be inlined in the filters' hot paths (measured: the
+   compiler's own choice left them as calls). Elsewhere they are reached through a
+   plain function, so that they do not bloat every caller. */
 #if defined(__GNUC__) || defined(__clang__)
 #define ANISO__INLINE static __inline__ __attribute__((unused, always_inline))
 #else
@@ -1481,8 +1483,8 @@ ANISO__PRIVATE void aniso__filter_nearest(const aniso_texture *t, const aniso__p
 }
 
 /* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). Inlined
-   into the anisotropic filter's probe loop and into trilinear; a call elsewhere (inlined
-   there it only crowds the registers of the EWA walk). */
+   into the anisotropic filter's probe loop (a call per probe cost it a tenth of its
+   time) and into trilinear (so that its two levels overlap). */
 ANISO__INLINE void aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r,
                                        float out[4]) {
   double fs = aniso__floor(s), fr = aniso__floor(r);
@@ -1715,7 +1717,8 @@ ANISO__PRIVATE void aniso__ewa_walk(const aniso_texture *t, const aniso__params 
                                     const aniso__ewa_shape *e, double u, double v, float out[4]) {
   const aniso__level *L = &t->level[l];
   double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
-  double s = aniso__texel_centre_inline(u, L->w, p->wrap_u, rs), r = aniso__texel_centre_inline(v, L->h, p->wrap_v, rt);
+  double s = aniso__texel_centre_inline(u, L->w, p->wrap_u, rs);
+  double r = aniso__texel_centre_inline(v, L->h, p->wrap_v, rt);
   /* the walk: lines across axis o, each a run along axis n */
   int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
   aniso_wrap wo = col ? p->wrap_u : p->wrap_v, wn = col ? p->wrap_v : p->wrap_u;
