@@ -1262,6 +1262,15 @@ ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
 
 /* ---- texel access and wrapping ------------------------------------------------------- */
 
+/* For the few helpers that must be inlined in the filters' hot paths (measured: the
+   compiler's own choice left them as calls). Elsewhere they are reached through a
+   plain function, so that they do not bloat every caller. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO__INLINE static __inline__ __attribute__((unused, always_inline))
+#else
+#define ANISO__INLINE ANISO__PRIVATE
+#endif
+
 ANISO__PRIVATE int aniso__mod(int i, int n) {
   int k = i % n;
   return k < 0 ? k + n : k;
@@ -1331,7 +1340,7 @@ ANISO__PRIVATE const float *aniso__texel(const aniso__level *L, int i, int j) {
    its fraction and every index fits an int. Clamp moves a far centre by whole texels
    to just beyond the edge: the filter, reading up to reach texels away, then sees the
    same edge texels with the same weights. */
-ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
+ANISO__INLINE double aniso__texel_centre_inline(double u, int n, aniso_wrap mode, double reach) {
   double s, lo, hi;
   if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * aniso__floor(0.5 * u);
   else if (mode != ANISO_WRAP_CLAMP) u -= aniso__floor(u);
@@ -1342,6 +1351,10 @@ ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, doub
   if (s < lo) s = s > -ANISO__EXACT ? s + ceil(lo - s) : floor(lo);
   if (s > hi) s = s < ANISO__EXACT ? s - ceil(s - hi) : ceil(hi);
   return s;
+}
+
+ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
+  return aniso__texel_centre_inline(u, n, mode, reach);
 }
 
 ANISO__PRIVATE void aniso__copy4(const float *p, float out[4]) {
@@ -1421,6 +1434,36 @@ ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, double *d
   *dt = n > 0.0 ? vt / n : 0.0;
 }
 
+/* log2 of a positive normal x, to about 1e-10, without libm (whose log2 took a tenth of
+   trilinear's time) and without a division: x = 2^e m with m in [1, 2), and
+   m = (1 + r) / inv with inv picked by m's top four bits (|r| < 1/32), so
+   log2 x = e - log2(inv) + log2(1 + r), the last from five terms of its series. */
+ANISO__PRIVATE double aniso__log2(double x) {
+  static const double step[16][2] = { /* inv = 1 / (1 + (i + 1/2) / 16), -log2(inv) */
+      {0.9696969696969697, 0.044394119358453395}, {0.9142857142857143, 0.12928301694496649},
+      {0.8648648648648649, 0.2094533656289497},   {0.8205128205128205, 0.28540221886224837},
+      {0.7804878048780488, 0.35755200461808362},  {0.7441860465116279, 0.42626475470209796},
+      {0.7111111111111111, 0.49185309632967467},  {0.6808510638297872, 0.55458885167763738},
+      {0.6530612244897959, 0.61470984411520835},  {0.6274509803921569, 0.67242534197149562},
+      {0.6037735849056604, 0.7279204545631992},   {0.5818181818181818, 0.78135971352465972},
+      {0.5614035087719298, 0.83289001416474173},  {0.5423728813559322, 0.88264304936184124},
+      {0.5245901639344263, 0.93073733756288624},  {0.5079365079365079, 0.97727992349991655}};
+  uint64_t bits;
+  double m, r, r2, ln;
+  const double *k;
+  int e;
+  memcpy(&bits, &x, sizeof bits);
+  e = (int)((bits >> 52) & 0x7ff) - 1023;
+  k = step[(bits >> 48) & 15];
+  bits = (bits & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
+  memcpy(&m, &bits, sizeof m);
+  r = m * k[0] - 1.0;
+  r2 = r * r;
+  /* ln(1 + r) = r - r^2/2 + r^3/3 - r^4/4 + r^5/5, grouped so that the terms overlap */
+  ln = (r - 0.5 * r2) + r2 * r * ((1.0 / 3) - 0.25 * r + 0.2 * r2);
+  return (double)e + k[1] + 1.4426950408889634 * ln;
+}
+
 /* The one place a level is chosen: log2 of a radius in level-0 texels (given squared),
    clamped to the pyramid; *frac is the weight of the next coarser level. */
 ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius2, float *frac) {
@@ -1428,7 +1471,8 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius2, flo
   int l;
   *frac = 0.0f;
   if (!(radius2 > 1.0)) return 0;
-  lod = 0.5 * log2(radius2);
+  if (!(radius2 < 1e300)) return t->levels - 1; /* infinity included; the levels are at most 32 */
+  lod = 0.5 * aniso__log2(radius2);
   if (lod >= (double)(t->levels - 1)) return t->levels - 1;
   l = (int)lod;
   *frac = (float)(lod - l);
@@ -1446,12 +1490,14 @@ ANISO__PRIVATE void aniso__filter_nearest(const aniso_texture *t, const aniso__p
                out);
 }
 
-/* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). */
-ANISO__PRIVATE void aniso__bilinear_at(const aniso__level *L, const aniso__params *p, double s, double r,
+/* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). Inlined
+   into the anisotropic filter's probe loop (a call per probe cost it a tenth of its
+   time) and into trilinear (so that its two levels overlap). */
+ANISO__INLINE void aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r,
                                        float out[4]) {
   double fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1, c;
-  float a = (float)(s - fs), b = (float)(r - fr);
+  float a = (float)(s - fs), b = (float)(r - fr), mix[4];
   const float *p00, *p10, *p01, *p11;
   if (i0 < 0 || i1 >= L->w) {
     i0 = aniso__wrap_index(i0, L->w, p->wrap_u);
@@ -1465,14 +1511,23 @@ ANISO__PRIVATE void aniso__bilinear_at(const aniso__level *L, const aniso__param
   p10 = aniso__texel(L, i1, j0);
   p01 = aniso__texel(L, i0, j1);
   p11 = aniso__texel(L, i1, j1);
+  /* into a local first: out may alias nothing here, and then the four channels are one
+     vector operation (no run-time alias check stops the vectorizer) */
   for (c = 0; c < 4; c++)
-    out[c] = (1.0f - b) * ((1.0f - a) * p00[c] + a * p10[c]) + b * ((1.0f - a) * p01[c] + a * p11[c]);
+    mix[c] = (1.0f - b) * ((1.0f - a) * p00[c] + a * p10[c]) + b * ((1.0f - a) * p01[c] + a * p11[c]);
+  aniso__copy4(mix, out);
+}
+
+/* Bilinear at (u, v); inlined into trilinear, so that its two levels overlap. */
+ANISO__INLINE void aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, double u, double v,
+                                      float out[4]) {
+  aniso__bilinear_inline(L, p, aniso__texel_centre_inline(u, L->w, p->wrap_u, 1.0),
+                         aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0), out);
 }
 
 ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
                                     float out[4]) {
-  aniso__bilinear_at(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 1.0), aniso__texel_centre(v, L->h, p->wrap_v, 1.0),
-                     out);
+  aniso__bilinear_uv(L, p, u, v, out);
 }
 
 ANISO__PRIVATE void aniso__blend(float out[4], const float other[4], float frac) {
@@ -1483,10 +1538,10 @@ ANISO__PRIVATE void aniso__blend(float out[4], const float other[4], float frac)
 /* Bilinear on level l and, with weight frac, on level l + 1. */
 ANISO__PRIVATE void aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, double u,
                                      double v, float out[4]) {
-  aniso__bilinear(&t->level[l], p, u, v, out);
+  aniso__bilinear_uv(&t->level[l], p, u, v, out);
   if (frac > 0.0f) {
     float next[4];
-    aniso__bilinear(&t->level[l + 1], p, u, v, next);
+    aniso__bilinear_uv(&t->level[l + 1], p, u, v, next);
     aniso__blend(out, next, frac);
   }
 }
@@ -1508,14 +1563,16 @@ ANISO__PRIVATE void aniso__probe_line(const aniso_texture *t, const aniso__param
   double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
   double r = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
   float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4];
+  double step;
   int i, c;
   if (L->w == 1 && L->h == 1) { /* the last level: its one texel, however long the line */
     aniso__copy4(L->texels, out);
     return;
   }
+  step = 1.0 / (n + 1); /* a multiply per probe, not a division */
   for (i = 1; i <= n; i++) {
-    double o = (double)i / (n + 1) - 0.5;
-    aniso__bilinear_at(L, p, s + o * ms, r + o * mt, probe);
+    double o = (double)i * step - 0.5;
+    aniso__bilinear_inline(L, p, s + o * ms, r + o * mt, probe);
     for (c = 0; c < 4; c++) sum[c] += probe[c];
   }
   for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
@@ -1627,6 +1684,40 @@ ANISO__PRIVATE void aniso__ewa_run(const float *px, ptrdiff_t stride, int n, flo
   acc[4] = sum;
 }
 
+/* The lines of a walk, set up a batch at a time before any texel is read: the texel
+   loop's exit mispredicts at the end of almost every line, and the next line's set-up
+   (a square root, roundings) then waits in memory rather than starting from scratch. */
+#define ANISO__EWA_BATCH 32
+typedef struct aniso__ewa_lines {
+  int count;
+  int j[ANISO__EWA_BATCH], i[ANISO__EWA_BATCH], i1[ANISO__EWA_BATCH]; /* the line, its first and last texel */
+  float q[ANISO__EWA_BATCH], dq[ANISO__EWA_BATCH];                     /* Q and its step at the first */
+} aniso__ewa_lines;
+
+/* Lines k0..k1 (k0 + ANISO__EWA_BATCH - 1 at most) of the walk: lines across axis o at
+   offsets d = k - of from the centre, which lies at nf along them. */
+ANISO__PRIVATE void aniso__ewa_setup(const aniso__ewa_shape *e, int k0, int k1, float of, float nf, int io, int in,
+                                     aniso__ewa_lines *b) {
+  float A = e->A;
+  int k, m = 0;
+  for (k = k0; k <= k1; k++) {
+    float d = (float)k - of, room = e->across - d * d, mid, half, x;
+    int i;
+    if (room < 0.0f) continue;
+    mid = nf + e->slope * d;
+    half = e->width * sqrtf(room);
+    i = aniso__iceilf(mid - half);
+    x = (float)i - mid;
+    b->j[m] = io + k;
+    b->i[m] = i + in;
+    b->i1[m] = aniso__ifloorf(mid + half) + in;
+    b->q[m] = A * x * x + d * d * e->inv_across;
+    b->dq[m] = A * (2.0f * x + 1.0f);
+    m++;
+  }
+  b->count = m;
+}
+
 /* One level (not 1 x 1), line by line over each line's exact extent. Positions are
    kept relative to the texel that holds the centre, so the per-line work is in small
    floats; lines are summed in float, the level in double. */
@@ -1634,42 +1725,35 @@ ANISO__PRIVATE void aniso__ewa_walk(const aniso_texture *t, const aniso__params 
                                     const aniso__ewa_shape *e, double u, double v, float out[4]) {
   const aniso__level *L = &t->level[l];
   double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
-  double s = aniso__texel_centre(u, L->w, p->wrap_u, rs), r = aniso__texel_centre(v, L->h, p->wrap_v, rt);
+  double s = aniso__texel_centre_inline(u, L->w, p->wrap_u, rs);
+  double r = aniso__texel_centre_inline(v, L->h, p->wrap_v, rt);
   /* the walk: lines across axis o, each a run along axis n */
   int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
   aniso_wrap wo = col ? p->wrap_u : p->wrap_v, wn = col ? p->wrap_v : p->wrap_u;
   ptrdiff_t so = col ? 4 : 4 * (ptrdiff_t)L->w, sn = col ? 4 * (ptrdiff_t)L->w : 4;
   double co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
-  int io = (int)fo, in = (int)fn, k, k1;
-  float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), A = e->A;
+  int io = (int)fo, in = (int)fn, k, k1, m;
+  float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
+  aniso__ewa_lines b;
   k1 = aniso__ifloorf(of + reach);
-  for (k = aniso__iceilf(of - reach); k <= k1; k++) {
-    float d = (float)k - of, room = e->across - d * d, mid, half, x, Q, dQ;
-    float acc[5] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-    const float *line;
-    int i, i1, j = io + k;
-    if (room < 0.0f) continue;
-    mid = nf + e->slope * d;
-    half = e->width * sqrtf(room);
-    i = aniso__iceilf(mid - half);
-    i1 = aniso__ifloorf(mid + half);
-    x = (float)i - mid;
-    Q = A * x * x + d * d * e->inv_across;
-    dQ = A * (2.0f * x + 1.0f);
-    line = L->texels + so * (j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo));
-    i += in;
-    i1 += in;
-    while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
-      int first = i, step = 1, n = i1 - i + 1;
-      if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
-      aniso__ewa_run(line + sn * first, sn * step, n, &Q, &dQ, 2.0f * A, t->ewa_weight, acc);
-      i += n;
+  for (k = aniso__iceilf(of - reach); k <= k1; k += ANISO__EWA_BATCH) {
+    aniso__ewa_setup(e, k, k1 - k < ANISO__EWA_BATCH ? k1 : k + ANISO__EWA_BATCH - 1, of, nf, io, in, &b);
+    for (m = 0; m < b.count; m++) {
+      float acc[5] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f}, Q = b.q[m], dQ = b.dq[m];
+      int i = b.i[m], i1 = b.i1[m], j = b.j[m];
+      const float *line = L->texels + so * (j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo));
+      while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
+        int first = i, step = 1, n = i1 - i + 1;
+        if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
+        aniso__ewa_run(line + sn * first, sn * step, n, &Q, &dQ, ddq, t->ewa_weight, acc);
+        i += n;
+      }
+      sr += (double)acc[0];
+      sg += (double)acc[1];
+      sb += (double)acc[2];
+      sa += (double)acc[3];
+      sw += (double)acc[4];
     }
-    sr += (double)acc[0];
-    sg += (double)acc[1];
-    sb += (double)acc[2];
-    sa += (double)acc[3];
-    sw += (double)acc[4];
   }
   if (!(sw > 0.0)) { /* cannot happen: the unit term puts a texel centre inside */
     aniso__bilinear(L, p, u, v, out);
@@ -1721,19 +1805,31 @@ ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__param
   }
 }
 
+/* The footprint of a pixel, or 0 for no footprint (non-finite input, no ellipse). */
+ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, double u, double v, double A, double B, double C, double F,
+                                  aniso__footprint *fp) {
+  if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
+  return aniso__footprint_of(t, A, B, C, F, fp);
+}
+
+/* The filter on a prepared footprint. */
+ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
+                                  double u, double v, float out[4]) {
+  switch (p->filter) {
+  case ANISO_FILTER_NEAREST: aniso__filter_nearest(t, p, u, v, out); break;
+  case ANISO_FILTER_BILINEAR: aniso__bilinear(&t->level[0], p, u, v, out); break;
+  case ANISO_FILTER_TRILINEAR: aniso__filter_trilinear(t, p, fp, u, v, out); break;
+  case ANISO_FILTER_ANISOTROPIC: aniso__filter_anisotropic(t, p, fp, u, v, out); break;
+  default: aniso__filter_ewa(t, p, fp, u, v, out); break;
+  }
+}
+
 /* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
 ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, double u, double v, double A,
                                    double B, double C, double F, float out[4]) {
   aniso__footprint fp;
-  if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
-  if (!aniso__footprint_of(t, A, B, C, F, &fp)) return 0;
-  switch (p->filter) {
-  case ANISO_FILTER_NEAREST: aniso__filter_nearest(t, p, u, v, out); break;
-  case ANISO_FILTER_BILINEAR: aniso__bilinear(&t->level[0], p, u, v, out); break;
-  case ANISO_FILTER_TRILINEAR: aniso__filter_trilinear(t, p, &fp, u, v, out); break;
-  case ANISO_FILTER_ANISOTROPIC: aniso__filter_anisotropic(t, p, &fp, u, v, out); break;
-  default: aniso__filter_ewa(t, p, &fp, u, v, out); break;
-  }
+  if (!aniso__prepare(t, u, v, A, B, C, F, &fp)) return 0;
+  aniso__filter(t, p, &fp, u, v, out);
   return 1;
 }
 
@@ -1754,17 +1850,24 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 #define ANISO__CHUNK 64
 
 /* n <= ANISO__CHUNK pixels of row y from x inside the cache: the ones with a footprint
-   written to out and marked in done. */
+   written to out and marked in done. In passes over the chunk (the coordinates and
+   footprints of all its pixels, then the filtering), not pixel by pixel: each pass is a
+   short loop of independent iterations whose divisions and square roots overlap, where
+   one pixel's whole chain was too long for the processor to overlap two pixels. */
 ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p, int y,
                                        int x, int n, float *out, unsigned char *done) {
   aniso_ellipse e[ANISO__CHUNK];
-  double u, v;
+  aniso__footprint fp[ANISO__CHUNK];
+  double u[ANISO__CHUNK], v[ANISO__CHUNK];
   int k;
   aniso_cache_ellipse_span(c, y, x, n, e);
   for (k = 0; k < n; k++)
-    done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u, &v) &&
-                              aniso__sample_d(t, p, u, v, (double)e[k].A, (double)e[k].B, (double)e[k].C,
-                                              (double)e[k].F, out + 4 * k));
+    done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u[k], &v[k]));
+  for (k = 0; k < n; k++)
+    done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
+                                                        (double)e[k].C, (double)e[k].F, &fp[k]));
+  for (k = 0; k < n; k++)
+    if (done[k]) aniso__filter(t, p, &fp[k], u[k], v[k], out + 4 * k);
 }
 
 /* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */
