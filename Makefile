@@ -64,4 +64,65 @@ clean:
 
 # ---- hardening (make fuzz, make valgrind) ----
 
+# make fuzz: each libFuzzer target (tests/fuzz/fuzz_*.c, bodies in fuzz_targets.h) runs
+# FUZZ_SECONDS on the corpus tests/fuzz/corpus/<target>/ (read only; what it grows goes
+# to $(BUILD)/fuzz/work/<target>). A crash is saved in tests/fuzz/crashes/<target>/ and
+# make fuzz fails: turn it into a regression input in the corpus once fixed. Needs
+# clang's libFuzzer runtime (Debian: apt-get install clang libclang-rt-14-dev).
+# make fuzz-merge: minimizes each corpus with what the runs found (libFuzzer -merge=1).
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS  = fuzz_map_cache fuzz_texture fuzz_sample fuzz_ppm
+FUZZ_CMD      = $(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -I.
+FUZZ_BINS     = $(addprefix $(BUILD)/fuzz/,$(FUZZ_TARGETS))
+
+.PHONY: fuzz-check fuzz-merge fuzz-pending
+fuzz-check:
+	@mkdir -p $(BUILD)
+	@printf 'int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { (void)d; (void)n; return 0; }\n' >$(BUILD)/fuzz-probe.c
+	@$(FUZZ_CMD) -Wno-missing-prototypes -o $(BUILD)/fuzz-probe $(BUILD)/fuzz-probe.c 2>/dev/null || { \
+	  echo "make fuzz: '$(CLANG) -fsanitize=fuzzer' does not link: install clang and its libFuzzer"; \
+	  echo "runtime (Debian 12: apt-get install clang libclang-rt-14-dev), or set CLANG=clang-NN."; exit 1; }
+
+$(BUILD)/fuzz/%: tests/fuzz/%.c tests/fuzz/fuzz_targets.h $(HEADERS) | fuzz-check
+	@mkdir -p $(BUILD)/fuzz
+	$(FUZZ_CMD) -o $@ $< $(LIBS)
+
+fuzz: $(FUZZ_BINS)
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(BUILD)/fuzz/work/$$t tests/fuzz/crashes/$$t; \
+	  echo "== $$t: $(FUZZ_SECONDS) s"; \
+	  $(BUILD)/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=1024 -timeout=10 -print_final_stats=1 \
+	    -artifact_prefix=tests/fuzz/crashes/$$t/ $(BUILD)/fuzz/work/$$t tests/fuzz/corpus/$$t \
+	    2>$(BUILD)/fuzz/$$t.log; rc=$$?; \
+	  grep -E '^(stat::number_of_executed_units|stat::average_exec_per_sec|stat::new_units_added)' $(BUILD)/fuzz/$$t.log; \
+	  if [ $$rc -ne 0 ]; then tail -n 40 $(BUILD)/fuzz/$$t.log; echo "$$t: FOUND A CRASH (tests/fuzz/crashes/$$t/)"; exit 1; fi; \
+	done; echo "make fuzz: no crash"
+
+fuzz-merge: $(FUZZ_BINS)
+	@for t in $(FUZZ_TARGETS); do \
+	  rm -rf $(BUILD)/fuzz/merged/$$t; mkdir -p $(BUILD)/fuzz/merged/$$t $(BUILD)/fuzz/work/$$t; \
+	  $(BUILD)/fuzz/$$t -merge=1 $(BUILD)/fuzz/merged/$$t tests/fuzz/corpus/$$t $(BUILD)/fuzz/work/$$t 2>/dev/null || exit 1; \
+	  rm -f tests/fuzz/corpus/$$t/*; cp $(BUILD)/fuzz/merged/$$t/* tests/fuzz/corpus/$$t/; \
+	  echo "$$t: $$(ls tests/fuzz/corpus/$$t | wc -l) inputs"; \
+	done
+
+# make fuzz-pending: replays tests/fuzz/pending/ (inputs of reported, unfixed bugs)
+# with their checks on; fails until every fix has landed (see its README).
+fuzz-pending: tests/test_fuzz_replay.c tests/fuzz/fuzz_targets.h $(HEADERS)
+	@mkdir -p $(BUILD)/fuzz
+	$(CLANG) $(CSTD) -O1 -g $(WARN) $(SAN) -DFUZZ_PENDING=1 -I. -o $(BUILD)/fuzz/replay_pending tests/test_fuzz_replay.c $(LIBS)
+	ANISO_FUZZ_CORPUS=tests/fuzz/pending $(BUILD)/fuzz/replay_pending
+
+# make valgrind: the gcc configuration of the suite under memcheck, zero errors and
+# zero leaks. ANISO_TEST_QUICK=1 asks the tests that read it for a smaller workload.
+VALGRIND = valgrind -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect
+# run.sh takes programs: one small script per test binary runs it under valgrind.
+$(BUILD)/valgrind/%: $(BUILD)/gcc/%
+	@mkdir -p $(BUILD)/valgrind
+	@printf '#!/bin/sh\nexec $(VALGRIND) %s "$$@"\n' $< >$@ && chmod +x $@
+
+valgrind: $(addprefix $(BUILD)/valgrind/,$(TESTS) link_two_units)
+	@command -v valgrind >/dev/null || { echo "make valgrind: valgrind is not installed (apt-get install valgrind)"; exit 1; }
+	@ANISO_TEST_QUICK=1 ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $^
+
 # ---- end of hardening ----
