@@ -1,0 +1,344 @@
+/* Extremes, each against what the header documents: pixels a fraction of a pixel from
+   the horizon, maps scaled towards the limits of double (the map is homogeneous),
+   coefficients near float's and double's limits, 1 x 1 and maximum-size caches and
+   textures (ANISO_MAX_DIMENSION: the byte counts at the maximum, and a full-width row
+   and a full-height column built for real), max_anisotropy at, below and beyond its
+   range (NaN and infinity included). */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#define ANISO_CACHE_IMPLEMENTATION
+#include "aniso_cache.h"
+#include "test.h"
+
+#define MAXD ANISO_MAX_DIMENSION
+
+static int ellipse_ok(double A, double B, double C, double F) {
+  if (!isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
+  if (F > 0.0) return A >= 0.0 && C >= 0.0;
+  return A == 0.0 && B == 0.0 && C == 0.0 && F == 0.0;
+}
+
+/* Every pixel of a span, both precisions: finite, and valid or the invalid ellipse.
+   Returns how many were valid, -1 if one was neither. */
+static int span_valid(const aniso_cache *c, int y, int x0, int n) {
+  aniso_ellipse f[64];
+  aniso_ellipse_d d[64];
+  int k, valid = 0, ok = 1;
+  for (; n > 0; x0 += 64, n -= 64) {
+    int m = n < 64 ? n : 64;
+    aniso_cache_ellipse_span(c, y, x0, m, f);
+    aniso_cache_ellipse_span_d(c, y, x0, m, d);
+    for (k = 0; k < m; k++) {
+      ok &= ellipse_ok((double)f[k].A, (double)f[k].B, (double)f[k].C, (double)f[k].F);
+      ok &= ellipse_ok(d[k].A, d[k].B, d[k].C, d[k].F);
+      valid += d[k].F > 0.0;
+    }
+  }
+  return ok ? valid : -1;
+}
+
+static int span_ok(const aniso_cache *c, int y, int x0, int n, const char *what) {
+  int valid = span_valid(c, y, x0, n);
+  CHECK_MSG(valid >= 0, "%s: a non-finite value, or neither valid nor the invalid ellipse (row %d)", what, y);
+  return valid;
+}
+
+/* A constant texture: every filter must give the constant, whatever the footprint. */
+static const float grey[4] = {0.25f, 0.5f, 0.75f, 1.0f};
+static aniso_texture constant_texture(int w, int h) {
+  aniso_texture t;
+  float *px = (float *)malloc(sizeof(float) * 4 * (size_t)w * (size_t)h);
+  size_t k;
+  memset(&t, 0, sizeof(t));
+  if (!px) return t;
+  for (k = 0; k < 4 * (size_t)w * (size_t)h; k++) px[k] = grey[k % 4];
+  CHECK(aniso_texture_init_rgba32f(&t, px, w, h, 0) == ANISO_OK);
+  free(px);
+  return t;
+}
+
+static int is_grey(const float *px) {
+  int k;
+  for (k = 0; k < 4; k++)
+    if (!(fabsf(px[k] - grey[k]) <= 1e-5f * grey[k])) return 0;
+  return 1;
+}
+
+/* ---- the horizon ---- */
+
+/* The horizon is the row y = yh: Dn = 0.01 (y - yh), tilted a little so that it is
+   not a row boundary everywhere; u, v grow without bound towards it. */
+static aniso_map horizon_map(double yh, double tilt) {
+  aniso_map m;
+  m.a = 1.0; m.b = 0.3; m.c = 0.0;
+  m.d = 0.2; m.e = 1.0; m.f = 0.0;
+  m.g = 0.01 * tilt; m.h = 0.01; m.i = -0.01 * yh;
+  return m;
+}
+
+static void test_horizon(void) {
+  static const double gaps[] = {1.5, 0.5, 1e-1, 1e-3, 1e-6, 1e-9, 1e-12, 1e-15, 0.0};
+  aniso_texture t = constant_texture(64, 32);
+  aniso_sampler s;
+  int g, method, precision, f;
+  aniso_sampler_default(&s);
+  for (g = 0; g < (int)(sizeof(gaps) / sizeof(gaps[0])); g++) {
+    /* row 20's centres lie gaps[g] pixels in front of the horizon, row 19's beyond it */
+    aniso_map m = horizon_map(20.5 - gaps[g], 0.0), tilted = horizon_map(20.5 - gaps[g], 1e-4);
+    for (method = 0; method < ANISO_METHOD_COUNT; method++)
+      for (precision = 0; precision < 2; precision++) {
+        aniso_cache c;
+        aniso_ellipse e;
+        int valid;
+        if (aniso_cache_init(&c, (aniso_method)method, (aniso_precision)precision, &m, 128, 40) != ANISO_OK) {
+          CHECK_MSG(0, "init at gap %g failed", gaps[g]);
+          continue;
+        }
+        valid = span_ok(&c, 20, 0, 128, "horizon row");
+        span_ok(&c, 19, 0, 128, "beyond the horizon");
+        span_ok(&c, 21, 0, 128, "next to the horizon");
+        aniso_cache_ellipse(&c, 64, 19, &e);
+        if (gaps[g] < 1.0) CHECK_MSG(e.F == 0.0f, "a pixel beyond the horizon has a footprint (gap %g)", gaps[g]);
+        aniso_cache_ellipse(&c, 64, 22, &e);
+        CHECK_MSG(e.F > 0.0f, "method %d: a pixel 1.5 rows in front has no footprint (gap %g)", method, gaps[g]);
+        if (gaps[g] >= 1e-3) /* at a tenth of a pixel and more, even float keeps a footprint */
+          CHECK_MSG(valid == 128 || (precision == ANISO_FLOAT && gaps[g] < 0.5), "method %d: %d of 128 valid at gap %g",
+                    method, valid, gaps[g]);
+        if (gaps[g] == 0.0) CHECK_MSG(valid == 0, "on the horizon itself: %d valid", valid);
+        /* shading the rows around the horizon: the constant, or untouched */
+        for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++) {
+          float rgba[128 * 4];
+          int k, y, ok = 1;
+          s.filter = (aniso_filter)f;
+          for (y = 19; y <= 21; y++) {
+            for (k = 0; k < 128 * 4; k++) rgba[k] = -7.0f;
+            aniso_shade_span(&c, &t, &s, y, 0, 128, rgba);
+            for (k = 0; k < 128; k++) ok &= rgba[4 * k] == -7.0f || is_grey(rgba + 4 * k);
+          }
+          CHECK_MSG(ok, "filter %d near the horizon (gap %g, method %d): not the constant", f, gaps[g], method);
+        }
+        aniso_cache_free(&c);
+        if (aniso_cache_init(&c, (aniso_method)method, (aniso_precision)precision, &tilted, 128, 40) == ANISO_OK) {
+          span_ok(&c, 20, 0, 128, "tilted horizon");
+          aniso_cache_free(&c);
+        }
+      }
+  }
+  aniso_texture_free(&t);
+}
+
+/* ---- maps near the limits ---- */
+
+static aniso_map scaled(const aniso_map *m, int exponent) {
+  aniso_map s = *m;
+  double *k = &s.a;
+  int n;
+  for (n = 0; n < 9; n++) k[n] = ldexp(k[n], exponent);
+  return s;
+}
+
+/* The map is homogeneous: scaled by a power of two it gives the same bits, as long
+   as its determinant stays finite and non-zero; beyond, ANISO_ERROR_SINGULAR_MAP
+   (the contract: a determinant zero or not finite). */
+static void test_scaled_maps(void) {
+  aniso_map m = horizon_map(-30.0, 0.2);
+  int exponent, method, precision;
+  for (method = 0; method < ANISO_METHOD_COUNT; method++)
+    for (precision = 0; precision < 2; precision++) {
+      aniso_cache base;
+      aniso_ellipse_d want[64];
+      CHECK(aniso_cache_init(&base, (aniso_method)method, (aniso_precision)precision, &m, 64, 8) == ANISO_OK);
+      aniso_cache_ellipse_span_d(&base, 5, 0, 64, want);
+      for (exponent = -1070; exponent <= 1020; exponent += 10) {
+        aniso_map s = scaled(&m, exponent);
+        aniso_cache c;
+        aniso_result r = aniso_cache_init(&c, (aniso_method)method, (aniso_precision)precision, &s, 64, 8);
+        if (exponent >= -300 && exponent <= 300)
+          CHECK_MSG(r == ANISO_OK, "map scaled by 2^%d: %s", exponent, aniso_result_string(r));
+        else
+          CHECK_MSG(r == ANISO_OK || r == ANISO_ERROR_SINGULAR_MAP, "map scaled by 2^%d: %s", exponent,
+                    aniso_result_string(r));
+        if (r == ANISO_OK) {
+          aniso_ellipse_d got[64];
+          aniso_cache_ellipse_span_d(&c, 5, 0, 64, got);
+          CHECK_MSG(memcmp(got, want, sizeof(got)) == 0, "method %d: map scaled by 2^%d gives other values", method,
+                    exponent);
+          aniso_cache_free(&c);
+        }
+      }
+      aniso_cache_free(&base);
+    }
+}
+
+/* Single coefficients near float's and double's limits: never a non-finite value;
+   where the float cache keeps a footprint, it is the double one rounded. */
+static void test_limit_coefficients(void) {
+  static const double big[] = {1e300, -1e300, DBL_MAX / 4, 1e-300, (double)FLT_MAX, (double)FLT_MAX * 4,
+                               (double)FLT_MIN, 1e-40, 1e20, 1e38};
+  aniso_map base = horizon_map(-30.0, 0.2);
+  int b, n, method;
+  for (b = 0; b < (int)(sizeof(big) / sizeof(big[0])); b++)
+    for (n = 0; n < 9; n++)
+      for (method = 0; method < ANISO_METHOD_COUNT; method++) {
+        aniso_map m = base;
+        aniso_cache cf, cd;
+        aniso_result rf, rd;
+        (&m.a)[n] = big[b];
+        rf = aniso_cache_init(&cf, (aniso_method)method, ANISO_FLOAT, &m, 48, 6);
+        rd = aniso_cache_init(&cd, (aniso_method)method, ANISO_DOUBLE, &m, 48, 6);
+        CHECK_MSG(rf == rd, "float and double caches disagree on the map (%s, %s)", aniso_result_string(rf),
+                  aniso_result_string(rd));
+        CHECK(rd == ANISO_OK || rd == ANISO_ERROR_SINGULAR_MAP);
+        if (rf == ANISO_OK && rd == ANISO_OK) {
+          aniso_ellipse f[48];
+          aniso_ellipse_d d[48];
+          int y, k, close = 1;
+          for (y = 0; y < 6; y++) {
+            span_ok(&cf, y, 0, 48, "float cache, limit coefficient");
+            span_ok(&cd, y, 0, 48, "double cache, limit coefficient");
+            aniso_cache_ellipse_span(&cf, y, 0, 48, f);
+            aniso_cache_ellipse_span_d(&cd, y, 0, 48, d);
+            for (k = 0; k < 48; k++) {
+              double scale = d[k].A + d[k].C;
+              if (!(f[k].F > 0.0f) || !(d[k].F > 0.0)) continue;
+              close &= fabs((double)f[k].A - d[k].A) <= 1e-3 * scale && fabs((double)f[k].C - d[k].C) <= 1e-3 * scale;
+            }
+          }
+          CHECK_MSG(close, "coefficient %d = %g, method %d: float and double footprints far apart", n, big[b], method);
+        }
+        if (rf == ANISO_OK) aniso_cache_free(&cf);
+        if (rd == ANISO_OK) aniso_cache_free(&cd);
+      }
+}
+
+/* ---- sizes: 1 x 1 and the maximum ---- */
+
+static void test_sizes(void) {
+  aniso_map m = horizon_map(-300.0, 0.1);
+  int method, precision;
+  /* The byte counts at the maximum: exact, no overflow (method 1 in double is 8 GiB);
+     one beyond: 0. */
+  {
+    size_t wh = (size_t)MAXD * MAXD, wph = 2 * (size_t)MAXD;
+    CHECK(aniso_cache_bytes(ANISO_CACHE_ELLIPSE, ANISO_FLOAT, MAXD, MAXD) == 16 * wh);
+    CHECK(aniso_cache_bytes(ANISO_CACHE_ELLIPSE, ANISO_DOUBLE, MAXD, MAXD) == 32 * wh);
+    CHECK(aniso_cache_bytes(ANISO_CACHE_NUMERATORS, ANISO_FLOAT, MAXD, MAXD) == 8 * wph);
+    CHECK(aniso_cache_bytes(ANISO_CACHE_NUMERATORS_DENOMINATORS, ANISO_DOUBLE, MAXD, MAXD) == 16 * wph + 8 * wh);
+    CHECK(aniso_cache_bytes(ANISO_CACHE_SEPARABLE, ANISO_DOUBLE, MAXD, MAXD) == 24 * wph);
+    CHECK(aniso_cache_bytes(ANISO_CACHE_ELLIPSE, ANISO_FLOAT, MAXD + 1, 1) == 0);
+    CHECK(aniso_cache_bytes(ANISO_CACHE_ELLIPSE, ANISO_FLOAT, 1, MAXD + 1) == 0);
+    CHECK(aniso_texture_bytes(MAXD, MAXD) > 16 * wh && aniso_texture_bytes(MAXD + 1, 1) == 0);
+  }
+  for (method = 0; method < ANISO_METHOD_COUNT; method++)
+    for (precision = 0; precision < 2; precision++) {
+      aniso_method me = (aniso_method)method;
+      aniso_precision pr = (aniso_precision)precision;
+      aniso_cache c;
+      aniso_ellipse e;
+      /* 1 x 1, also at the far corner of int */
+      CHECK(aniso_cache_init(&c, me, pr, &m, 1, 1) == ANISO_OK);
+      CHECK(span_ok(&c, 0, -3, 7, "1 x 1") == 1);
+      aniso_cache_free(&c);
+      CHECK(aniso_cache_init_rect(&c, me, pr, &m, INT_MAX - 1, INT_MAX - 1, 1, 1) == ANISO_OK);
+      aniso_cache_ellipse(&c, INT_MAX - 1, INT_MAX - 1, &e);
+      CHECK(ellipse_ok((double)e.A, (double)e.B, (double)e.C, (double)e.F));
+      aniso_cache_ellipse(&c, INT_MAX, INT_MAX - 1, &e);
+      CHECK(e.F == 0.0f);
+      aniso_cache_free(&c);
+      CHECK(aniso_cache_init_rect(&c, me, pr, &m, INT_MAX, 0, 1, 1) == ANISO_ERROR_BAD_SIZE);
+      /* a full-width row and a full-height column; one more is a bad size */
+      CHECK(aniso_cache_init(&c, me, pr, &m, MAXD, 1) == ANISO_OK);
+      CHECK_MSG(span_ok(&c, 0, -1, MAXD + 2, "maximum width") == MAXD, "method %d: maximum-width row", method);
+      CHECK(aniso_cache_update(&c, &m, MAXD + 1, 1) == ANISO_ERROR_BAD_SIZE);
+      CHECK(aniso_cache_update(&c, &m, 1, MAXD) == ANISO_OK);
+      {
+        int y, valid = 0;
+        for (y = 0; y < MAXD; y++) valid += span_valid(&c, y, 0, 1) == 1;
+        CHECK_MSG(valid == MAXD, "method %d: maximum-height column has %d valid pixels", method, valid);
+      }
+      aniso_cache_free(&c);
+      CHECK(aniso_cache_init(&c, me, pr, &m, 1, MAXD + 1) == ANISO_ERROR_BAD_SIZE);
+    }
+  /* Textures: 1 x 1, a full-width row and a full-height column, every filter. */
+  {
+    static const int dims[][2] = {{1, 1}, {MAXD, 1}, {1, MAXD}};
+    int d, f;
+    for (d = 0; d < 3; d++) {
+      aniso_texture t = constant_texture(dims[d][0], dims[d][1]);
+      aniso_sampler s;
+      aniso_ellipse e = {4e6f, 1e6f, 3e6f, 1e3f};
+      aniso_sampler_default(&s);
+      CHECK(aniso_texture_bytes(dims[d][0], dims[d][1]) > 0);
+      for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++) {
+        float out[4];
+        s.filter = (aniso_filter)f;
+        aniso_sample(&t, &s, 0.3f, 0.8f, &e, out);
+        CHECK_MSG(is_grey(out), "texture %dx%d, filter %d: not the constant", dims[d][0], dims[d][1], f);
+        aniso_sample(&t, &s, -1e30f, 1e30f, &e, out);
+        CHECK_MSG(is_grey(out), "texture %dx%d, filter %d, huge coordinates", dims[d][0], dims[d][1], f);
+      }
+      aniso_texture_free(&t);
+    }
+  }
+}
+
+/* ---- max_anisotropy ---- */
+
+/* Below 1 or NaN acts as 1; above ANISO_MAX_ANISOTROPY, infinity included, as the
+   maximum: the same bits. And 1 and the maximum do differ on an eccentric footprint
+   over a varying texture (else these checks could not fail). */
+static void test_anisotropy(void) {
+  static const float as_one[] = {1.0f, 0.5f, 0.0f, -3.0f, -HUGE_VALF};
+  static const float as_max[] = {(float)ANISO_MAX_ANISOTROPY, 1000.0f, 1e30f, HUGE_VALF};
+  unsigned char px[64 * 64 * 4];
+  aniso_texture t;
+  aniso_sampler s;
+  /* an ellipse 400 times longer than wide, turned 30 degrees */
+  double major = 0.2, minor = major / 400.0, cs = cos(0.52), sn = sin(0.52);
+  double ia = 1.0 / (major * major), ib = 1.0 / (minor * minor);
+  aniso_ellipse e;
+  int k, f;
+  e.A = (float)(ia * cs * cs + ib * sn * sn);
+  e.B = (float)(2.0 * (ia - ib) * cs * sn);
+  e.C = (float)(ia * sn * sn + ib * cs * cs);
+  e.F = 1.0f;
+  for (k = 0; k < 64 * 64 * 4; k++) px[k] = (unsigned char)((k / 4 % 64) * 4 ^ (k / 256) * 4);
+  CHECK(aniso_texture_init_rgba8(&t, px, 64, 64, 0, 0) == ANISO_OK);
+  aniso_sampler_default(&s);
+  for (f = ANISO_FILTER_ANISOTROPIC; f <= ANISO_FILTER_EWA; f++) {
+    float one[4], most[4], out[4];
+    s.filter = (aniso_filter)f;
+    s.max_anisotropy = 1.0f;
+    aniso_sample(&t, &s, 0.4f, 0.6f, &e, one);
+    s.max_anisotropy = (float)ANISO_MAX_ANISOTROPY;
+    aniso_sample(&t, &s, 0.4f, 0.6f, &e, most);
+    CHECK_MSG(memcmp(one, most, sizeof(one)) != 0, "filter %d: anisotropy 1 and the maximum agree", f);
+    for (k = 0; k < (int)(sizeof(as_one) / sizeof(as_one[0])); k++) {
+      s.max_anisotropy = as_one[k];
+      aniso_sample(&t, &s, 0.4f, 0.6f, &e, out);
+      CHECK_MSG(memcmp(out, one, sizeof(out)) == 0, "filter %d: anisotropy %g does not act as 1", f,
+                (double)as_one[k]);
+    }
+    s.max_anisotropy = nanf("");
+    aniso_sample(&t, &s, 0.4f, 0.6f, &e, out);
+    CHECK_MSG(memcmp(out, one, sizeof(out)) == 0, "filter %d: anisotropy NaN does not act as 1", f);
+    for (k = 0; k < (int)(sizeof(as_max) / sizeof(as_max[0])); k++) {
+      s.max_anisotropy = as_max[k];
+      aniso_sample(&t, &s, 0.4f, 0.6f, &e, out);
+      CHECK_MSG(memcmp(out, most, sizeof(out)) == 0, "filter %d: anisotropy %g does not act as the maximum", f,
+                (double)as_max[k]);
+    }
+  }
+  aniso_texture_free(&t);
+}
+
+int main(void) {
+  test_horizon();
+  test_scaled_maps();
+  test_limit_coefficients();
+  test_sizes();
+  test_anisotropy();
+  return test_summary("extremes");
+}
