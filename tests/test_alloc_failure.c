@@ -208,8 +208,30 @@ static void test_textures(void) {
     }
 }
 
+/* aniso_choose_method's MEASURE (the benchmarks section, where present) builds
+   caches to time them: with any of its allocations failing it still answers within
+   the budget and leaks nothing (it falls back to its cost model). */
+static void test_choose(void) {
+#ifdef ANISO_CHOOSE_MEASURE_MS
+  static const size_t budgets[] = {0, 4096, 1u << 20, (size_t)-1};
+  int k, b;
+  for (b = 0; b < 4; b++)
+    for (k = 1;; k++) {
+      aniso_method m;
+      alloc_calls = 0;
+      alloc_fail_at = k;
+      m = aniso_choose_method(1280, 720, ANISO_FLOAT, budgets[b], ANISO_CHOOSE_MEASURE);
+      alloc_fail_at = 0;
+      CHECK_MSG(aniso_cache_bytes(m, ANISO_FLOAT, 1280, 720) <= budgets[b], "choose, allocation %d failing: over budget", k);
+      CHECK_MSG(alloc_live == 0, "choose, allocation %d failing: %d blocks leaked", k, alloc_live);
+      if (alloc_calls < k) break;
+    }
+#endif
+}
+
 int main(void) {
   test_caches();
   test_textures();
+  test_choose();
   return test_summary("alloc_failure");
 }

@@ -249,6 +249,26 @@ static void fuzz_check_bytes(aniso_method method, aniso_precision precision, int
   else FUZZ_CHECK(bytes == fuzz_expected_bytes(method, precision, w, h));
 }
 
+/* aniso_choose_method (the benchmarks section, where present), by its cost model:
+   never a method over the budget, one that keeps nothing for a budget of 0, and
+   ANISO_ACCELERATED for an invalid size. */
+static void fuzz_check_choose(fuzz_bytes *b, aniso_precision precision, int w, int h) {
+#ifdef ANISO_CHOOSE_MEASURE_MS
+  unsigned how = fuzz_u8(b);
+  size_t budget = how & 1 ? 0 : how & 2 ? (size_t)fuzz_u32(b) << (fuzz_u8(b) % 32) : (size_t)fuzz_u16(b);
+  aniso_method m = aniso_choose_method(w, h, precision, budget, ANISO_CHOOSE_ESTIMATE);
+  FUZZ_CHECK((int)m >= 0 && (int)m < ANISO_METHOD_COUNT);
+  if (!fuzz_size_ok(w, h)) FUZZ_CHECK(m == ANISO_ACCELERATED);
+  else FUZZ_CHECK(aniso_cache_bytes(m, precision, w, h) <= budget);
+  if (budget == 0) FUZZ_CHECK(m == ANISO_CLASSIC || m == ANISO_ACCELERATED);
+#else
+  (void)b;
+  (void)precision;
+  (void)w;
+  (void)h;
+#endif
+}
+
 static int fuzz_map_cache(const uint8_t *data, size_t size) {
   fuzz_bytes b = {data, size, 0};
   aniso_method method = (aniso_method)(fuzz_u8(&b) % 8); /* 6 and 7 are no method */
@@ -273,6 +293,7 @@ static int fuzz_map_cache(const uint8_t *data, size_t size) {
   fuzz_check_bytes(method, precision, x0, y0); /* raw sizes: no allocation */
   x0 = fuzz_u8(&b) & 1 ? fuzz_int(&b) : fuzz_small_int(&b);
   y0 = fuzz_u8(&b) & 1 ? fuzz_int(&b) : fuzz_small_int(&b);
+  fuzz_check_choose(&b, precision, w, h);
 
   memset(&cache, 0xa5, sizeof(cache));
   before = cache;
