@@ -94,7 +94,8 @@ demo: $(EXAMPLE_BINS)
 # to $(BUILD)/fuzz/work/<target>). A crash is saved in tests/fuzz/crashes/<target>/ and
 # make fuzz fails: turn it into a regression input in the corpus once fixed. Needs
 # clang's libFuzzer runtime (Debian: apt-get install clang libclang-rt-14-dev).
-# make fuzz-merge: minimizes each corpus with what the runs found (libFuzzer -merge=1).
+# make fuzz-merge: minimizes each corpus with what the runs found (libFuzzer -merge=1 on
+# edge coverage alone, -use_counters=0, which keeps a few dozen inputs per target).
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS  = fuzz_map_cache fuzz_texture fuzz_sample fuzz_ppm
 FUZZ_CMD      = $(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -I.
@@ -126,7 +127,7 @@ fuzz: $(FUZZ_BINS)
 fuzz-merge: $(FUZZ_BINS)
 	@for t in $(FUZZ_TARGETS); do \
 	  rm -rf $(BUILD)/fuzz/merged/$$t; mkdir -p $(BUILD)/fuzz/merged/$$t $(BUILD)/fuzz/work/$$t; \
-	  $(BUILD)/fuzz/$$t -merge=1 $(BUILD)/fuzz/merged/$$t tests/fuzz/corpus/$$t $(BUILD)/fuzz/work/$$t 2>/dev/null || exit 1; \
+	  $(BUILD)/fuzz/$$t -merge=1 -use_counters=0 $(BUILD)/fuzz/merged/$$t tests/fuzz/corpus/$$t $(BUILD)/fuzz/work/$$t 2>/dev/null || exit 1; \
 	  rm -f tests/fuzz/corpus/$$t/*; cp $(BUILD)/fuzz/merged/$$t/* tests/fuzz/corpus/$$t/; \
 	  echo "$$t: $$(ls tests/fuzz/corpus/$$t | wc -l) inputs"; \
 	done
