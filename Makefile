@@ -139,6 +139,18 @@ fuzz-pending: tests/test_fuzz_replay.c tests/fuzz/fuzz_targets.h $(HEADERS)
 	$(CLANG) $(CSTD) -O1 -g $(WARN) $(SAN) -DFUZZ_PENDING=1 -I. -o $(BUILD)/fuzz/replay_pending tests/test_fuzz_replay.c $(LIBS)
 	ANISO_FUZZ_CORPUS=tests/fuzz/pending $(BUILD)/fuzz/replay_pending
 
+# make determinism-builds: tests/test_determinism.c built unoptimized, vectorized for
+# this machine (AVX2, and FMA where the compiler contracts a*b+c: clang, gcc's gnu
+# modes), each run comparing its values with the first build's.
+DETERMINISM_BUILDS = "gcc $(CSTD) -O0" "gcc $(CSTD) -O3 -march=native" "$(CLANG) $(CSTD) -O3 -march=native" \
+                     "gcc -std=gnu99 -O3 -march=native"
+.PHONY: determinism-builds
+determinism-builds:
+	@rm -rf $(BUILD)/determinism && mkdir -p $(BUILD)/determinism
+	@n=0; for cc in $(DETERMINISM_BUILDS); do n=$$((n + 1)); echo "== $$cc"; \
+	  $$cc -I. -o $(BUILD)/determinism/build$$n tests/test_determinism.c $(LIBS) -lpthread || exit 1; \
+	  ANISO_TEST_OUT=$(BUILD)/determinism $(BUILD)/determinism/build$$n || exit 1; done
+
 # make valgrind: the gcc configuration of the suite under memcheck, zero errors and
 # zero leaks. ANISO_TEST_QUICK=1 asks the tests that read it for a smaller workload.
 VALGRIND = valgrind -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect

@@ -158,6 +158,77 @@ static void test_splits(aniso_method m, aniso_precision p, const aniso_map *map)
   aniso_cache_free(&c);
 }
 
+/* ---- shading: the filters read the texture and the cache only ---- */
+
+static float shaded[H][ROW * 4], shaded2[H][ROW * 4];
+
+static void shade_rows(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int first, int step,
+                       float (*out)[ROW * 4]) {
+  int y;
+  for (y = first; y < H; y += step) aniso_shade_span(c, t, s, y, -PAD, ROW, out[y]);
+}
+
+#if HAVE_THREADS
+typedef struct shader { const aniso_cache *c; const aniso_texture *t; const aniso_sampler *s; int first; } shader;
+static void *shade_work(void *arg) {
+  shader *w = (shader *)arg;
+  shade_rows(w->c, w->t, w->s, w->first, 2, shaded2);
+  return NULL;
+}
+#endif
+
+/* Every filter, a whole frame: whole rows, rows in random pieces, and (with threads)
+   alternate rows on two threads give the same bits. */
+static void test_shading(void) {
+  static unsigned char texels[64 * 64 * 4];
+  aniso_map map = plane_map(0.7);
+  aniso_texture t;
+  aniso_sampler s;
+  aniso_cache c;
+  int k, f, y;
+  for (k = 0; k < 64 * 64 * 4; k++) texels[k] = (unsigned char)((k * 7 + (k >> 8) * 13) ^ (k >> 5));
+  CHECK(aniso_texture_init_rgba8(&t, texels, 64, 64, 0, 1) == ANISO_OK);
+  CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, W, H) == ANISO_OK);
+  aniso_sampler_default(&s);
+  s.wrap_v = ANISO_WRAP_MIRROR;
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++) {
+    s.filter = (aniso_filter)f;
+    memset(shaded, 0, sizeof(shaded));
+    shade_rows(&c, &t, &s, 0, 1, shaded);
+    for (y = 0, k = 0; y < H * ROW; y++) k += shaded[y / ROW][4 * (y % ROW) + 3] != 0.0f;
+    CHECK_MSG(k > W * H / 3, "filter %d shaded only %d pixels", f, k);
+    memset(shaded2, 0, sizeof(shaded2));
+    for (y = 0; y < H; y++) {
+      int x = 0;
+      while (x < ROW) {
+        int n = 1 + (int)rnd(90u);
+        if (n > ROW - x) n = ROW - x;
+        aniso_shade_span(&c, &t, &s, y, x - PAD, n, shaded2[y] + 4 * x);
+        x += n;
+      }
+    }
+    CHECK_MSG(memcmp(shaded, shaded2, sizeof(shaded)) == 0, "filter %d: rows shaded in pieces differ", f);
+#if HAVE_THREADS
+    {
+      pthread_t th;
+      shader a, b;
+      memset(shaded2, 0, sizeof(shaded2));
+      a.c = b.c = &c;
+      a.t = b.t = &t;
+      a.s = b.s = &s;
+      a.first = 0;
+      b.first = 1;
+      CHECK(pthread_create(&th, NULL, shade_work, &b) == 0);
+      shade_work(&a);
+      pthread_join(th, NULL);
+      CHECK_MSG(memcmp(shaded, shaded2, sizeof(shaded)) == 0, "filter %d: rows shaded by two threads differ", f);
+    }
+#endif
+  }
+  aniso_cache_free(&c);
+  aniso_texture_free(&t);
+}
+
 /* ---- built at once, or reached by updates ---- */
 
 static void test_updates(aniso_method m, aniso_precision p, const aniso_map *map, const aniso_map *unrelated) {
@@ -273,6 +344,7 @@ int main(void) {
       test_splits((aniso_method)m, (aniso_precision)p, &map);
       test_updates((aniso_method)m, (aniso_precision)p, &map, &unrelated);
     }
+  test_shading();
   test_across_builds(&map);
   return test_summary("determinism");
 }
