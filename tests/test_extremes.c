@@ -112,6 +112,8 @@ static void test_horizon(void) {
           float rgba[128 * 4];
           int k, y, ok = 1;
           s.filter = (aniso_filter)f;
+          s.wrap_u = (aniso_wrap)((f + method) % 3); /* every wrap mode meets every filter */
+          s.wrap_v = (aniso_wrap)((f + method + precision) % 3);
           for (y = 19; y <= 21; y++) {
             for (k = 0; k < 128 * 4; k++) rgba[k] = -7.0f;
             aniso_shade_span(&c, &t, &s, y, 0, 128, rgba);
