@@ -293,11 +293,15 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
    ellipse, the one to use with a Gaussian pixel filter. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
    Memory: aniso_texture_bytes(w, h), one allocation per texture (16 bytes per texel
-   over all levels, about 21.4 w h, plus 2 KB of tables). A built texture is read
-   only: any number of threads may sample it at once, with one cache or many. */
+   over all levels, about 21.3 w h, plus 2 KB of tables). A built texture is read
+   only: any number of threads may sample it at once, with one cache or many.
+   Quality on a receding ground plane (tests/test_quality.c, 256x192, PSNR against a
+   supersampled truth with the Gaussian pixel filter): nearest 19 dB, bilinear 22,
+   trilinear 30, anisotropic 32, EWA 45; with a box pixel filter anisotropic 37.5. */
 
-/* Anisotropy beyond this acts as this: it bounds the texels an EWA pixel reads
-   (about 40 * max_anisotropy at most) and the probes of ANISO_FILTER_ANISOTROPIC. */
+/* Anisotropy beyond this acts as this. It bounds the texels an EWA pixel reads (about
+   20 * max_anisotropy at most on a square texture, never over about 4200 on any) and
+   the probes of ANISO_FILTER_ANISOTROPIC. */
 #define ANISO_MAX_ANISOTROPY 64
 
 /* Per axis. MIRROR is mirrored repeat (GL_MIRRORED_REPEAT): 0..1 forwards,
@@ -321,6 +325,7 @@ typedef struct aniso__level { int w, h; float *texels; } aniso__level;
    is private: use the functions. A zeroed struct is an empty texture. */
 typedef struct aniso_texture {
   int w, h, levels;                    /* level 0's size; levels down to 1 x 1 */
+  double inv_w, inv_h;                 /* 1 / w, 1 / h */
   aniso__level level[ANISO__MAX_LEVELS];
   const float *ewa_weight;             /* the Gaussian of Q, ANISO__EWA_TABLE + 1 entries */
   const float *srgb_threshold;         /* 256 linear values where sRGB bytes change */
@@ -335,7 +340,7 @@ ANISODEF size_t aniso_texture_bytes(int w, int h);
 
 /* Copies the pixels (4 channels, any width and height from 1 to ANISO_MAX_DIMENSION,
    rows stride_bytes / stride_floats apart, 0 = tightly packed) and builds the whole
-   mip pyramid: each level is the exact area average of the one above (2 x 2 boxes
+   mip pyramid: each level is the exact area average of the finer one (2 x 2 boxes
    for even sizes, three weighted texels per axis for odd ones), so every level's
    mean is level 0's. srgb != 0: the colour bytes are sRGB-encoded and decoded to
    linear light first; alpha is always linear. Float texels that are not finite are
@@ -367,9 +372,9 @@ ANISODEF void aniso_sampler_default(aniso_sampler *s);
    normalized texture units. out: linear RGBA, inside the range of the texels. An
    invalid ellipse (F <= 0, A or C negative), non-finite input, or a NULL t, s or e
    (or a texture not initialized) writes transparent black (0, 0, 0, 0); a NULL out
-   writes nothing. Cost: NEAREST 1 texel, BILINEAR 4, TRILINEAR 8, ANISOTROPIC 8 per
-   probe, EWA about 3 * max(1, ratio of the axes clamped to max_anisotropy) * 2.5
-   texels (Gaussian weights, exact row extents). */
+   writes nothing. Cost in texels read: NEAREST 1, BILINEAR 4, TRILINEAR 8,
+   ANISOTROPIC 8 per probe, EWA about 5 + 10 * (the ratio of the axes, clamped to
+   max_anisotropy) over its two levels, each line of texels over its exact extent. */
 ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
                            const aniso_ellipse *e, float out[4]);
 
@@ -1073,24 +1078,21 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 /* Each side halves, rounded down, and stops at 1. */
 ANISO__PRIVATE int aniso__half(int n) { return n > 1 ? n / 2 : 1; }
 
-/* Texels over every level of a w x h pyramid, and how many levels; 0 when out of range. */
-ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h, int *levels) {
+/* Texels over every level of a w x h pyramid; 0 when the size is out of range. */
+ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h) {
   size_t total = 0;
-  int n = 0;
   if (!aniso__size_ok(w, h)) return 0;
   for (;;) {
     total += (size_t)w * (size_t)h;
-    n++;
     if (w == 1 && h == 1) break;
     w = aniso__half(w);
     h = aniso__half(h);
   }
-  if (levels) *levels = n;
   return total;
 }
 
 ANISODEF size_t aniso_texture_bytes(int w, int h) {
-  size_t texels = aniso__pyramid_texels(w, h, NULL), tables = sizeof(float) * ANISO__TABLE_FLOATS;
+  size_t texels = aniso__pyramid_texels(w, h), tables = sizeof(float) * ANISO__TABLE_FLOATS;
   if (texels == 0 || texels > (((size_t)-1) - tables) / (4 * sizeof(float))) return 0;
   return texels * 4 * sizeof(float) + tables;
 }
@@ -1170,6 +1172,8 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h)
   memset(n, 0, sizeof(*n));
   n->w = w;
   n->h = h;
+  n->inv_w = 1.0 / w;
+  n->inv_h = 1.0 / h;
   n->memory = mem;
   n->bytes = bytes;
   for (;; l++) {
@@ -1291,16 +1295,17 @@ ANISO__PRIVATE int aniso__wrap_index(int i, int n, aniso_wrap mode) {
   return first;
 }
 
-/* floor without a libm call (the hot loops call it per row and per probe); beyond
-   2^52 every double is an integer already. */
+#define ANISO__EXACT 4503599627370496.0 /* 2^52: from here on a double has no fraction */
+
+/* floor without a libm call (the filters call it per probe and per level). */
 ANISO__PRIVATE double aniso__floor(double x) {
-  if (x > -4503599627370496.0 && x < 4503599627370496.0) {
+  if (x > -ANISO__EXACT && x < ANISO__EXACT) {
     double t = (double)(long long)x;
     return t > x ? t - 1.0 : t;
   }
   return x;
 }
-ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: per row, unpredictable */
+ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: called per line, unpredictable */
   int i = (int)x;
   return i - ((float)i > x);
 }
@@ -1319,7 +1324,6 @@ ANISO__PRIVATE const float *aniso__texel(const aniso__level *L, int i, int j) {
    to just beyond the edge: the filter, reading up to reach texels away, then sees the
    same edge texels with the same weights. */
 ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
-  const double exact = 4503599627370496.0; /* 2^52: beyond, a double has no fraction */
   double s, lo, hi;
   if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * aniso__floor(0.5 * u);
   else if (mode != ANISO_WRAP_CLAMP) u -= aniso__floor(u);
@@ -1327,8 +1331,8 @@ ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, doub
   if (mode != ANISO_WRAP_CLAMP) return s;
   lo = -reach - 1.0;
   hi = n + reach;
-  if (s < lo) s = s > -exact ? s + ceil(lo - s) : floor(lo);
-  if (s > hi) s = s < exact ? s - ceil(s - hi) : ceil(hi);
+  if (s < lo) s = s > -ANISO__EXACT ? s + ceil(lo - s) : floor(lo);
+  if (s > hi) s = s < ANISO__EXACT ? s - ceil(s - hi) : ceil(hi);
   return s;
 }
 
@@ -1370,49 +1374,53 @@ ANISO__PRIVATE void aniso__params_from(const aniso_sampler *s, aniso__params *p)
 }
 
 /* The ellipse's true semi-axes in level-0 texels (the singular values of the pixel's
-   Jacobian for the library's ellipses) and its major direction. */
+   Jacobian for the library's ellipses), squared: the filters need the squares, and
+   square roots only where they use a length. */
 typedef struct aniso__footprint {
-  double major, minor;
-  double dir_s, dir_t; /* unit vector along the major axis, in level-0 texel space */
-  int unbounded;       /* degenerate or longer than any texture: covers the whole texture */
+  double major2, minor2;
+  double at, bt, ct, lmin; /* [A B/2; B/2 C] in texel units and its smaller eigenvalue */
+  int unbounded;           /* degenerate or longer than any texture: covers the whole texture */
 } aniso__footprint;
 
 /* 0 for what is no ellipse. The eigenvalues of [A B/2; B/2 C] in texel units, without
    cancellation: the larger from the trace, the smaller as det / larger. */
 ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, double A, double B, double C, double F,
                                        aniso__footprint *fp) {
-  double w = (double)t->w, h = (double)t->h;
-  double at = A / (w * w), bt = B / (w * h), ct = C / (h * h);
-  double det = (A * C - 0.25 * B * B) / (w * w * h * h);
-  double half = 0.5 * (at - ct), rad = sqrt(half * half + 0.25 * bt * bt);
-  double lmax = 0.5 * (at + ct) + rad, lmin, vs, vt, ws, wt, n;
+  double at = A * t->inv_w * t->inv_w, bt = B * t->inv_w * t->inv_h, ct = C * t->inv_h * t->inv_h;
+  double det = (A * C - 0.25 * B * B) * (t->inv_w * t->inv_w) * (t->inv_h * t->inv_h);
+  double half = 0.5 * (at - ct), lmax = 0.5 * (at + ct) + sqrt(half * half + 0.25 * bt * bt);
   if (!(F > 0.0) || !(A >= 0.0) || !(C >= 0.0) || !(lmax > 0.0) || !isfinite(lmax)) return 0;
-  lmin = det / lmax;
-  fp->minor = sqrt(F / lmax);
-  fp->unbounded = !(lmin > 0.0) || !(F < 1e30 * lmin); /* major over 1e15 texels */
-  fp->major = fp->unbounded ? fp->minor : sqrt(F / lmin);
-  vs = 0.5 * bt; /* two forms of the eigenvector of lmin: take the better conditioned */
-  vt = lmin - at;
-  ws = lmin - ct;
-  wt = 0.5 * bt;
+  fp->at = at;
+  fp->bt = bt;
+  fp->ct = ct;
+  fp->lmin = det / lmax;
+  fp->minor2 = F / lmax;
+  fp->major2 = det > 0.0 ? F * lmax / det : fp->minor2;
+  fp->unbounded = !(det > 0.0) || !(fp->major2 < 1e30); /* major over 1e15 texels */
+  return 1;
+}
+
+/* The unit vector along the major axis (level-0 texel space): of the two forms of the
+   eigenvector of the smaller eigenvalue, the better conditioned. */
+ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, double *ds, double *dt) {
+  double vs = 0.5 * fp->bt, vt = fp->lmin - fp->at, ws = fp->lmin - fp->ct, wt = 0.5 * fp->bt, n;
   if (ws * ws + wt * wt > vs * vs + vt * vt) {
     vs = ws;
     vt = wt;
   }
   n = sqrt(vs * vs + vt * vt);
-  fp->dir_s = n > 0.0 ? vs / n : 1.0;
-  fp->dir_t = n > 0.0 ? vt / n : 0.0;
-  return 1;
+  *ds = n > 0.0 ? vs / n : 1.0;
+  *dt = n > 0.0 ? vt / n : 0.0;
 }
 
-/* The one place a level is chosen: log2 of a radius in level-0 texels, clamped to the
-   pyramid; *frac is the weight of the next coarser level. */
-ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius, float *frac) {
+/* The one place a level is chosen: log2 of a radius in level-0 texels (given squared),
+   clamped to the pyramid; *frac is the weight of the next coarser level. */
+ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius2, float *frac) {
   double lod;
   int l;
   *frac = 0.0f;
-  if (!(radius > 1.0)) return 0;
-  lod = log2(radius);
+  if (!(radius2 > 1.0)) return 0;
+  lod = 0.5 * log2(radius2);
   if (lod >= (double)(t->levels - 1)) return t->levels - 1;
   l = (int)lod;
   *frac = (float)(lod - l);
@@ -1430,12 +1438,13 @@ ANISO__PRIVATE void aniso__filter_nearest(const aniso_texture *t, const aniso__p
                out);
 }
 
-ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
-                                    float out[4]) {
-  double s = aniso__texel_centre(u, L->w, p->wrap_u, 1.0), r = aniso__texel_centre(v, L->h, p->wrap_v, 1.0);
+/* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). */
+ANISO__PRIVATE void aniso__bilinear_at(const aniso__level *L, const aniso__params *p, double s, double r,
+                                       float out[4]) {
   double fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1, c;
   float a = (float)(s - fs), b = (float)(r - fr);
+  const float *p00, *p10, *p01, *p11;
   if (i0 < 0 || i1 >= L->w) {
     i0 = aniso__wrap_index(i0, L->w, p->wrap_u);
     i1 = aniso__wrap_index(i1, L->w, p->wrap_u);
@@ -1444,10 +1453,18 @@ ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *
     j0 = aniso__wrap_index(j0, L->h, p->wrap_v);
     j1 = aniso__wrap_index(j1, L->h, p->wrap_v);
   }
-  const float *p00 = aniso__texel(L, i0, j0), *p10 = aniso__texel(L, i1, j0);
-  const float *p01 = aniso__texel(L, i0, j1), *p11 = aniso__texel(L, i1, j1);
+  p00 = aniso__texel(L, i0, j0);
+  p10 = aniso__texel(L, i1, j0);
+  p01 = aniso__texel(L, i0, j1);
+  p11 = aniso__texel(L, i1, j1);
   for (c = 0; c < 4; c++)
     out[c] = (1.0f - b) * ((1.0f - a) * p00[c] + a * p10[c]) + b * ((1.0f - a) * p01[c] + a * p11[c]);
+}
+
+ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
+                                    float out[4]) {
+  aniso__bilinear_at(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 1.0), aniso__texel_centre(v, L->h, p->wrap_v, 1.0),
+                     out);
 }
 
 ANISO__PRIVATE void aniso__blend(float out[4], const float other[4], float frac) {
@@ -1468,83 +1485,123 @@ ANISO__PRIVATE void aniso__trilinear(const aniso_texture *t, const aniso__params
 
 ANISO__PRIVATE void aniso__filter_trilinear(const aniso_texture *t, const aniso__params *p,
                                             const aniso__footprint *fp, double u, double v, float out[4]) {
-  float frac;
-  int l = fp->unbounded ? t->levels - 1 : aniso__pick_level(t, fp->major, &frac);
-  if (fp->unbounded) frac = 0.0f;
+  float frac = 0.0f;
+  int l = fp->unbounded ? t->levels - 1 : aniso__pick_level(t, fp->major2, &frac);
   aniso__trilinear(t, p, l, frac, u, v, out);
 }
 
-/* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
-   M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N. */
-ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
-                                              const aniso__footprint *fp, double u, double v, float out[4]) {
-  double most = floor(p->anisotropy), ratio = fp->major / fp->minor, mu, mv;
-  float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4], frac;
-  int n, i, c, l;
-  if (fp->unbounded) {
-    aniso__filter_trilinear(t, p, fp, u, v, out);
+/* The mean of n bilinear probes on level l, spread evenly over the vector (mu, mv)
+   (normalized units) about (u, v): the probe positions in the level's texels are
+   found once and stepped, as they stay within a few hundred texels of the centre. */
+ANISO__PRIVATE void aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, double u,
+                                      double v, double mu, double mv, float out[4]) {
+  const aniso__level *L = &t->level[l];
+  double ms = mu * L->w, mt = mv * L->h;
+  double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+  double r = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+  float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4];
+  int i, c;
+  if (L->w == 1 && L->h == 1) { /* the last level: its one texel, however long the line */
+    aniso__copy4(L->texels, out);
     return;
   }
-  n = ratio < most ? (int)ceil(ratio) : (int)most;
-  if (n < 1) n = 1;
-  l = aniso__pick_level(t, fp->major / n, &frac);
-  mu = fp->major * fp->dir_s / t->w;
-  mv = fp->major * fp->dir_t / t->h;
   for (i = 1; i <= n; i++) {
     double o = (double)i / (n + 1) - 0.5;
-    aniso__trilinear(t, p, l, frac, u + o * mu, v + o * mv, probe);
+    aniso__bilinear_at(L, p, s + o * ms, r + o * mt, probe);
     for (c = 0; c < 4; c++) sum[c] += probe[c];
   }
   for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
 }
 
-/* EWA: the level's Gaussian over Q(ds, dt) = ds^2 A - 2 ds dt b/det + dt^2 a/det <= 1
+/* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
+   M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N.
+   Their mean is the blend of each level's mean. */
+ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
+                                              const aniso__footprint *fp, double u, double v, float out[4]) {
+  double most = floor(p->anisotropy), ratio, major, ds, dt, mu, mv;
+  float frac;
+  int n, l;
+  if (fp->unbounded) {
+    aniso__filter_trilinear(t, p, fp, u, v, out);
+    return;
+  }
+  ratio = sqrt(fp->major2 / fp->minor2);
+  major = sqrt(fp->major2);
+  n = ratio < most ? (int)ceil(ratio) : (int)most;
+  if (n < 1) n = 1;
+  l = aniso__pick_level(t, fp->major2 / ((double)n * n), &frac);
+  aniso__major_direction(fp, &ds, &dt);
+  mu = major * ds * t->inv_w;
+  mv = major * dt * t->inv_h;
+  aniso__probe_line(t, p, l, n, u, v, mu, mv, out);
+  if (frac > 0.0f) {
+    float next[4];
+    aniso__probe_line(t, p, l + 1, n, u, v, mu, mv, next);
+    aniso__blend(out, next, frac);
+  }
+}
+
+/* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
    (ds, dt in the level's texels from the centre), the inverse of the covariance
-   [a b; b c]. Along a row Q is a parabola, Q = A (ds - slope dt)^2 + dt^2 / c, which
-   gives each row's exact extent and a Q that never cancels. */
+   [a b; b c]. It is walked in lines (rows, or columns where the ellipse is taller than
+   wide, so that there are fewer lines). Along a row Q is a parabola,
+   Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
+   a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
 typedef struct aniso__ewa_shape {
-  double a, b, c, det; /* the covariance, reconstruction included; half extents sqrt(a), sqrt(c) */
-  float A;             /* c / det */
-  float slope;         /* b / c: how far the row's middle moves per row */
-  float width;         /* sqrt(det) / c: the row's half width over sqrt(c - dt^2) */
-  float inv_c;         /* 1 / c */
+  double a, b, c, det; /* the covariance, reconstruction included */
+  double rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
+  int by_column;       /* walk columns */
+  float across;        /* the variance across the lines: c for rows, a for columns */
+  float A;             /* across / det */
+  float slope;         /* b / across: how far a line's middle moves per line */
+  float width;         /* sqrt(det) / across: a line's half width over sqrt(across - d^2) */
+  float inv_across;    /* 1 / across */
 } aniso__ewa_shape;
 
 /* Level 0 texels: above this an EWA level gives way to the next coarser. It never acts
    on a square texture (at most about 20 * ANISO_MAX_ANISOTROPY texels there); it bounds
    the strongly non-square levels of odd-sized textures. */
 #define ANISO__EWA_MAX_TEXELS 2048.0
-/* How many times wider than one texel of its level the kept minor axis may be. */
-#define ANISO__EWA_MINOR_TEXELS 1.0
 
-/* The footprint with its minor radius widened to `minor`, in texels of level l, plus
-   Heckbert's reconstruction term: a unit circle, 1 on both diagonal entries. */
-ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__footprint *fp, double minor, int l,
+/* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
+typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
+
+/* The kept ellipse in texels of level l, plus Heckbert's reconstruction term: a unit
+   circle, 1 on both diagonal entries of the covariance. For the library's ellipses
+   (F = AC - B^2/4) the covariance is [C -B/2; -B/2 A]: this is Heckbert's 1 added to A
+   and C with F recomputed as AC - B^2/4. */
+ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa_axes *k, int l,
                                         aniso__ewa_shape *e) {
-  double sx = (double)t->level[l].w / t->w, sy = (double)t->level[l].h / t->h;
-  double big = fp->major * fp->major, small = minor * minor, cs = fp->dir_s, ct = fp->dir_t;
+  double sx = (double)t->level[l].w * t->inv_w, sy = (double)t->level[l].h * t->inv_h;
+  double big = k->major2, small = k->minor2, cs = k->cs, ct = k->ct, across, inv;
   e->a = (big * cs * cs + small * ct * ct) * sx * sx + 1.0;
   e->b = (big - small) * cs * ct * sx * sy;
   e->c = (big * ct * ct + small * cs * cs) * sy * sy + 1.0;
   e->det = e->a * e->c - e->b * e->b;
-  e->A = (float)(e->c / e->det);
-  e->slope = (float)(e->b / e->c);
-  e->width = (float)(sqrt(e->det) / e->c);
-  e->inv_c = (float)(1.0 / e->c);
+  e->rs = sqrt(e->a);
+  e->rt = sqrt(e->c);
+  e->root = sqrt(e->det);
+  e->by_column = e->a < e->c;
+  across = e->by_column ? e->a : e->c;
+  inv = 1.0 / across;
+  e->across = (float)across;
+  e->A = (float)(across / e->det);
+  e->slope = (float)(e->b * inv);
+  e->width = (float)(e->root * inv);
+  e->inv_across = (float)inv;
 }
 
-/* n texels of a row from texel `first`, `step` apart: Q stepped incrementally
-   (Q += dQ, dQ += 2A: Heckbert 1989, as in Mesa's softpipe), each weight read from the
-   table. Q stays within [0, 1] up to rounding; the index is clamped all the same. */
-ANISO__PRIVATE void aniso__ewa_run(const float *row, int first, int step, int n, float *q, float *dq, float ddq,
+/* n texels from px, stride floats apart: Q stepped incrementally (Q += dQ, dQ += 2A:
+   Heckbert 1989, as in Mesa's softpipe), each weight read from the table. Q stays
+   within [0, 1] up to rounding; the index is clamped all the same. */
+ANISO__PRIVATE void aniso__ewa_run(const float *px, ptrdiff_t stride, int n, float *q, float *dq, float ddq,
                                    const float *table, float acc[5]) {
   float Q = *q, dQ = *dq, r = acc[0], g = acc[1], b = acc[2], a = acc[3], sum = acc[4];
-  const float *px = row + 4 * first;
   int k;
   for (k = 0; k < n; k++) {
     int bin = (int)(Q * (float)ANISO__EWA_TABLE);
     float wgt = table[(unsigned)bin > ANISO__EWA_TABLE ? ANISO__EWA_TABLE : bin];
-    const float *p = px + 4 * step * k;
+    const float *p = px + stride * k;
     r += wgt * p[0];
     g += wgt * p[1];
     b += wgt * p[2];
@@ -1562,42 +1619,46 @@ ANISO__PRIVATE void aniso__ewa_run(const float *row, int first, int step, int n,
   acc[4] = sum;
 }
 
-/* One level, row by row over each row's exact extent. Positions are kept relative to
-   the texel (si, ri) that holds the centre, so the per-row work is small floats; rows
+/* One level, line by line over each line's exact extent. Positions are kept relative
+   to the texel that holds the centre, so the per-line work is in small floats; lines
    are summed in float, the level in double. */
 ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
                                      const aniso__ewa_shape *e, double u, double v, float out[4]) {
   const aniso__level *L = &t->level[l];
-  double rs = sqrt(e->a), rt = sqrt(e->c), sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
+  double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
   double s = aniso__texel_centre(u, L->w, p->wrap_u, rs), r = aniso__texel_centre(v, L->h, p->wrap_v, rt);
-  double fs = aniso__floor(s), fr = aniso__floor(r);
-  int si = (int)fs, ri = (int)fr, jr, jr1;
-  float sf = (float)(s - fs), rf = (float)(r - fr), c = (float)e->c, A = e->A;
+  /* the walk: lines across axis o, each a run along axis n */
+  int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
+  aniso_wrap wo = col ? p->wrap_u : p->wrap_v, wn = col ? p->wrap_v : p->wrap_u;
+  ptrdiff_t so = col ? 4 : 4 * (ptrdiff_t)L->w, sn = col ? 4 * (ptrdiff_t)L->w : 4;
+  double co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
+  int io = (int)fo, in = (int)fn, k, k1;
+  float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), A = e->A;
   if (L->w == 1 && L->h == 1) { /* the last level: the mean, whatever the ellipse */
     aniso__copy4(L->texels, out);
     return;
   }
-  jr1 = aniso__ifloorf(rf + (float)rt);
-  for (jr = aniso__iceilf(rf - (float)rt); jr <= jr1; jr++) {
-    float dt = (float)jr - rf, room = c - dt * dt, mid, half, x, Q, dQ;
+  k1 = aniso__ifloorf(of + reach);
+  for (k = aniso__iceilf(of - reach); k <= k1; k++) {
+    float d = (float)k - of, room = e->across - d * d, mid, half, x, Q, dQ;
     float acc[5] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-    const float *row;
-    int i, i1, j = ri + jr;
+    const float *line;
+    int i, i1, j = io + k;
     if (room < 0.0f) continue;
-    mid = sf + e->slope * dt;
+    mid = nf + e->slope * d;
     half = e->width * sqrtf(room);
     i = aniso__iceilf(mid - half);
     i1 = aniso__ifloorf(mid + half);
     x = (float)i - mid;
-    Q = A * x * x + dt * dt * e->inv_c;
+    Q = A * x * x + d * d * e->inv_across;
     dQ = A * (2.0f * x + 1.0f);
-    row = aniso__texel(L, 0, j >= 0 && j < L->h ? j : aniso__wrap_index(j, L->h, p->wrap_v));
-    i += si;
-    i1 += si;
-    while (i <= i1) { /* one run inside the texture, or one per edge the row crosses */
+    line = L->texels + so * (j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo));
+    i += in;
+    i1 += in;
+    while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
       int first = i, step = 1, n = i1 - i + 1;
-      if (i < 0 || i1 >= L->w) n = aniso__wrap_run(i, i1, L->w, p->wrap_u, &first, &step);
-      aniso__ewa_run(row, first, step, n, &Q, &dQ, 2.0f * A, t->ewa_weight, acc);
+      if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
+      aniso__ewa_run(line + sn * first, sn * step, n, &Q, &dQ, 2.0f * A, t->ewa_weight, acc);
       i += n;
     }
     sr += (double)acc[0];
@@ -1610,10 +1671,11 @@ ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params
     aniso__bilinear(L, p, u, v, out);
     return;
   }
-  out[0] = (float)(sr / sw);
-  out[1] = (float)(sg / sw);
-  out[2] = (float)(sb / sw);
-  out[3] = (float)(sa / sw);
+  sw = 1.0 / sw;
+  out[0] = (float)(sr * sw);
+  out[1] = (float)(sg * sw);
+  out[2] = (float)(sb * sw);
+  out[3] = (float)(sa * sw);
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
@@ -1622,7 +1684,7 @@ ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params
    one-texel Gaussian, as sharp as bilinear, by the same formula, so no seam. */
 ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                       double u, double v, float out[4]) {
-  double minor = fp->minor;
+  aniso__ewa_axes k;
   aniso__ewa_shape e;
   float frac;
   int l;
@@ -1630,15 +1692,18 @@ ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__param
     aniso__copy4(t->level[t->levels - 1].texels, out);
     return;
   }
-  if (fp->major > p->anisotropy * minor) minor = fp->major / p->anisotropy;
-  l = aniso__pick_level(t, minor / ANISO__EWA_MINOR_TEXELS, &frac);
-  aniso__ewa_shape_at(t, fp, minor, l, &e);
-  while (l < t->levels - 1 && 3.14159265 * sqrt(e.det) + 2.0 * sqrt(e.c) > ANISO__EWA_MAX_TEXELS)
-    aniso__ewa_shape_at(t, fp, minor, ++l, &e);
+  k.major2 = fp->major2;
+  k.minor2 = fp->minor2;
+  if (k.major2 > p->anisotropy * p->anisotropy * k.minor2) k.minor2 = k.major2 / (p->anisotropy * p->anisotropy);
+  aniso__major_direction(fp, &k.cs, &k.ct);
+  l = aniso__pick_level(t, k.minor2, &frac); /* the kept minor is 1 to 2 texels there */
+  aniso__ewa_shape_at(t, &k, l, &e);
+  while (l < t->levels - 1 && 3.14159265 * e.root + 2.0 * e.rt > ANISO__EWA_MAX_TEXELS)
+    aniso__ewa_shape_at(t, &k, ++l, &e);
   aniso__ewa_level(t, p, l, &e, u, v, out);
   if (frac > 0.0f && l < t->levels - 1) {
     float next[4];
-    aniso__ewa_shape_at(t, fp, minor, l + 1, &e);
+    aniso__ewa_shape_at(t, &k, l + 1, &e);
     aniso__ewa_level(t, p, l + 1, &e, u, v, next);
     aniso__blend(out, next, frac);
   }
@@ -1690,20 +1755,6 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
                                               (double)e[k].F, out + 4 * k));
 }
 
-ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                               int x0, int count, float *out_rgba) {
-  unsigned char done[ANISO__CHUNK];
-  long long in0 = 0, in1 = 0, x;
-  aniso__params p;
-  if (!s || !out_rgba || count <= 0 || !aniso__texture_ok(t) || !aniso__clip_span(c, y, x0, count, &in0, &in1))
-    return;
-  aniso__params_from(s, &p);
-  for (x = in0; x < in1; x += ANISO__CHUNK) {
-    int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    aniso__shade_chunk(c, t, &p, y, (int)x, n, out_rgba + (x - x0) * 4, done);
-  }
-}
-
 /* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */
 ANISO__PRIVATE unsigned char aniso__to_byte(float x, const float *threshold) {
   int k = 0, step;
@@ -1713,30 +1764,42 @@ ANISO__PRIVATE unsigned char aniso__to_byte(float x, const float *threshold) {
   return (unsigned char)k;
 }
 
-ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                                     int x0, int count, unsigned char *out_rgba8, int srgb) {
+/* Both span functions: the part of the row inside the cache, a chunk at a time, into
+   floats (straight into out_f) or bytes (through a float chunk on the stack). */
+ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                      int x0, int count, float *out_f, unsigned char *out_8, int srgb) {
   float rgba[ANISO__CHUNK * 4];
   unsigned char done[ANISO__CHUNK];
+  const float *threshold = srgb ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
   int k;
-  if (!s || !out_rgba8 || count <= 0 || !aniso__texture_ok(t) || !aniso__clip_span(c, y, x0, count, &in0, &in1))
-    return;
+  if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(s, &p);
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    unsigned char *o = out_rgba8 + (x - x0) * 4;
-    aniso__shade_chunk(c, t, &p, y, (int)x, n, rgba, done);
-    for (k = 0; k < n; k++) {
+    aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba, done);
+    for (k = 0; out_8 && k < n; k++) {
+      unsigned char *o = out_8 + (x - x0 + k) * 4;
       if (!done[k]) continue;
-      o[4 * k] = aniso__to_byte(rgba[4 * k], srgb ? t->srgb_threshold : NULL);
-      o[4 * k + 1] = aniso__to_byte(rgba[4 * k + 1], srgb ? t->srgb_threshold : NULL);
-      o[4 * k + 2] = aniso__to_byte(rgba[4 * k + 2], srgb ? t->srgb_threshold : NULL);
-      o[4 * k + 3] = aniso__to_byte(rgba[4 * k + 3], NULL);
+      o[0] = aniso__to_byte(rgba[4 * k], threshold);
+      o[1] = aniso__to_byte(rgba[4 * k + 1], threshold);
+      o[2] = aniso__to_byte(rgba[4 * k + 2], threshold);
+      o[3] = aniso__to_byte(rgba[4 * k + 3], NULL);
     }
   }
 }
 
+ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                               int x0, int count, float *out_rgba) {
+  if (s && out_rgba && count > 0 && aniso__texture_ok(t)) aniso__shade_span(c, t, s, y, x0, count, out_rgba, NULL, 0);
+}
+
+ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                     int x0, int count, unsigned char *out_rgba8, int srgb) {
+  if (s && out_rgba8 && count > 0 && aniso__texture_ok(t))
+    aniso__shade_span(c, t, s, y, x0, count, NULL, out_rgba8, srgb);
+}
 
 /* ==== end of filters implementation ==== */
 
