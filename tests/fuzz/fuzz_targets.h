@@ -31,18 +31,13 @@
 /* Checks of bugs reported to the lead and not yet fixed in aniso_cache.h: off by
    default, so that make fuzz looks for new findings and make test stays green. make
    fuzz-pending replays tests/fuzz/pending/ with them on: each input there fails until
-   its fix lands, then moves to the corpus and its check loses this guard.
-   Pending (see tests/fuzz/pending/README): the same map and size again must rebuild
-   nothing (aniso__rebuild takes its tolerance from the old terms); EWA on a footprint
-   of more than about 2^31 texels of the last level converts it to int (UB) before it
-   returns the 1 x 1 level (aniso__ewa_level). */
+   its fix lands, then moves to the corpus and its check loses its FUZZ_PENDING guard.
+   Pending (see tests/fuzz/pending/README): EWA on a footprint of more than about 2^31
+   texels of the last level converts it to int (UB) before it returns the 1 x 1 level
+   (aniso__ewa_level). */
 #ifndef FUZZ_PENDING
 #define FUZZ_PENDING 0
 #endif
-#define FUZZ_CHECK_PENDING(cond) \
-  do {                            \
-    if (FUZZ_PENDING) FUZZ_CHECK(cond); \
-  } while (0)
 
 /* Nothing an input may allocate beyond this (bytes of a cache or a texture). */
 #define FUZZ_MAX_BYTES (4u << 20)
@@ -330,10 +325,9 @@ static int fuzz_map_cache(const uint8_t *data, size_t size) {
     aniso_cache_ellipse_span(&cache, y, cache.x0, 8, first);
     next = cache.map;
     r = aniso_cache_update(&cache, &next, cache.w, cache.h);
-    FUZZ_CHECK(r == ANISO_OK);
-    FUZZ_CHECK_PENDING(aniso_cache_last_rebuild(&cache) == 0);
+    FUZZ_CHECK(r == ANISO_OK && aniso_cache_last_rebuild(&cache) == 0);
     aniso_cache_ellipse_span(&cache, y, cache.x0, 8, second);
-    FUZZ_CHECK_PENDING(memcmp(first, second, sizeof(first)) == 0);
+    FUZZ_CHECK(memcmp(first, second, sizeof(first)) == 0);
   }
   aniso_cache_free(&cache);
   aniso_cache_free(&cache); /* a freed cache may be freed again */
