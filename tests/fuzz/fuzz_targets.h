@@ -32,9 +32,7 @@
    default, so that make fuzz looks for new findings and make test stays green. make
    fuzz-pending replays tests/fuzz/pending/ with them on: each input there fails until
    its fix lands, then moves to the corpus and its check loses its FUZZ_PENDING guard.
-   Pending (see tests/fuzz/pending/README): EWA on a footprint of more than about 2^31
-   texels of the last level converts it to int (UB) before it returns the 1 x 1 level
-   (aniso__ewa_level). */
+   None is pending at present (tests/fuzz/pending/README lists the fixed ones). */
 #ifndef FUZZ_PENDING
 #define FUZZ_PENDING 0
 #endif
@@ -505,17 +503,6 @@ static void fuzz_ellipse(fuzz_bytes *b, aniso_ellipse *e) {
   }
 }
 
-/* Pending: could EWA reach the last level with a footprint beyond int (a major radius
-   over 1e6 texels, far below what the bug needs)? Then fuzz_sample avoids EWA. */
-static int fuzz_ewa_pending(const aniso_texture *t, const aniso_sampler *s, const aniso_ellipse *e) {
-  double w = (double)t->w, h = (double)t->h, A = (double)e->A, B = (double)e->B, C = (double)e->C;
-  double at = A / (w * w), bt = B / (w * h), ct = C / (h * h), det = (A * C - 0.25 * B * B) / (w * w * h * h);
-  double lmax = 0.5 * (at + ct) + sqrt(0.25 * (at - ct) * (at - ct) + 0.25 * bt * bt), lmin = det / lmax;
-  int f = (int)s->filter;
-  if (FUZZ_PENDING || (f >= ANISO_FILTER_NEAREST && f < ANISO_FILTER_EWA) || !(e->F > 0.0f)) return 0;
-  return !(lmin > 0.0) || !((double)e->F < 1e12 * lmin);
-}
-
 static int fuzz_sample(const uint8_t *data, size_t size) {
   fuzz_bytes b = {data, size, 0};
   aniso_texture t;
@@ -534,7 +521,6 @@ static int fuzz_sample(const uint8_t *data, size_t size) {
     u = fuzz_float(&b);
     v = fuzz_float(&b);
     fuzz_ellipse(&b, &e);
-    if (fuzz_ewa_pending(&t, &s, &e)) s.filter = ANISO_FILTER_ANISOTROPIC;
     aniso_sample(&t, &s, u, v, &e, out);
     if (out[0] == 0.0f && out[1] == 0.0f && out[2] == 0.0f && out[3] == 0.0f) continue; /* transparent black */
     FUZZ_CHECK(isfinite(u) && isfinite(v) && e.F > 0.0f);
@@ -558,11 +544,9 @@ static int fuzz_sample(const uint8_t *data, size_t size) {
     count = (int)(fuzz_u8(&b) % 81);
     for (k = 0; k < 4 * 80; k++) rgba[k] = -1e30f;
     memset(bytes, 0x33, sizeof(bytes));
-    aniso_cache_ellipse_span(&c, y, x0, 80, e);
-    for (k = 0; k < 80; k++)
-      if (fuzz_ewa_pending(&t, &s, &e[k])) s.filter = ANISO_FILTER_ANISOTROPIC;
     aniso_shade_span(&c, &t, &s, y, x0, count, rgba);
     aniso_shade_span_rgba8(&c, &t, &s, y, x0, count, bytes, (int)(fuzz_u8(&b) & 1));
+    aniso_cache_ellipse_span(&c, y, x0, 80, e);
     for (k = 0; k < 80; k++) {
       int touched = rgba[4 * k] != -1e30f;
       if (k >= count || !(e[k].F > 0.0f)) { /* no footprint, or beyond the span: untouched */
