@@ -95,7 +95,8 @@ demo: $(EXAMPLE_BINS)
 # make fuzz fails: turn it into a regression input in the corpus once fixed. Needs
 # clang's libFuzzer runtime (Debian: apt-get install clang libclang-rt-14-dev).
 # make fuzz-merge: minimizes each corpus with what the runs found (libFuzzer -merge=1 on
-# edge coverage alone, -use_counters=0, which keeps a few dozen inputs per target).
+# edge coverage alone, -use_counters=0, which keeps a few dozen inputs per target);
+# regression inputs, the files with a name of words rather than a hash, always stay.
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS  = fuzz_map_cache fuzz_texture fuzz_sample fuzz_ppm
 FUZZ_CMD      = $(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -I.
@@ -128,6 +129,7 @@ fuzz-merge: $(FUZZ_BINS)
 	@for t in $(FUZZ_TARGETS); do \
 	  rm -rf $(BUILD)/fuzz/merged/$$t; mkdir -p $(BUILD)/fuzz/merged/$$t $(BUILD)/fuzz/work/$$t; \
 	  $(BUILD)/fuzz/$$t -merge=1 -use_counters=0 $(BUILD)/fuzz/merged/$$t tests/fuzz/corpus/$$t $(BUILD)/fuzz/work/$$t 2>/dev/null || exit 1; \
+	  find tests/fuzz/corpus/$$t -type f ! -regex '.*/[0-9a-f]*' -exec cp {} $(BUILD)/fuzz/merged/$$t/ \; ; \
 	  rm -f tests/fuzz/corpus/$$t/*; cp $(BUILD)/fuzz/merged/$$t/* tests/fuzz/corpus/$$t/; \
 	  echo "$$t: $$(ls tests/fuzz/corpus/$$t | wc -l) inputs"; \
 	done
