@@ -9,10 +9,10 @@ CSTD    = -std=c99
 CXXSTD  = -x c++ -std=c++11
 OPT     = -O2 -g
 LIBS    = -lm
-SAN     = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+SAN     = -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 TESTS   = $(patsubst tests/%.c,%,$(wildcard tests/test_*.c))
-HEADERS = aniso_cache.h tests/test.h $(wildcard examples/*.h)
+HEADERS = aniso_cache.h $(wildcard tests/*.h) $(wildcard tests/fuzz/*.h) $(wildcard examples/*.h)
 
 # One folder per configuration of the suite; each builds every tests/test_*.c.
 CONFIGS = gcc gxx static asan

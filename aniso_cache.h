@@ -90,7 +90,11 @@
    rectangle within a few hundred thousand pixels of the origin; beyond, the error
    grows in proportion to k. Closer to the horizon every value is finite and either
    valid (F > 0) or the invalid ellipse. Results do not depend on how a row is split
-   into spans: each pixel's value is a function of its position alone.
+   into spans: each pixel's value is a function of its position alone, and repeated
+   runs give the same bits. Builds that contract a * b + c into one FMA (gcc's default
+   in GNU modes, clang with -march=native) round differently from builds that do not:
+   their values differ in the last bits, within the bounds above. -ffast-math voids
+   these promises (spans cut differently may then differ).
 
    DYNAMIC CACHING
    aniso_cache_update() compares the new map with what the cache was built from,

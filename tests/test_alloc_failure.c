@@ -5,21 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The allocator: counts calls and live blocks; fails call number fail_at (0: none). */
-static int alloc_calls, alloc_live, alloc_fail_at;
-static void *test_malloc(size_t size) {
-  void *p;
-  if (++alloc_calls == alloc_fail_at) return NULL;
-  p = malloc(size);
-  if (p) alloc_live++;
-  return p;
-}
-static void test_free(void *p) {
-  if (p) alloc_live--;
-  free(p);
-}
-#define ANISO_MALLOC(size) test_malloc(size)
-#define ANISO_FREE(ptr) test_free(ptr)
+#include "alloc_hook.h"
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"

@@ -6,23 +6,9 @@
 #include <math.h>
 #include <limits.h>
 
-/* Count allocations, and fail them on request, to check the memory formulas
-   against what is really allocated and the out-of-memory path. */
-static size_t alloc_last_size;
-static int alloc_live, alloc_calls, alloc_fail;
-static void *test_malloc(size_t size) {
-  alloc_calls++;
-  if (alloc_fail) return NULL;
-  alloc_live++;
-  alloc_last_size = size;
-  return malloc(size);
-}
-static void test_free(void *p) {
-  if (p) alloc_live--;
-  free(p);
-}
-#define ANISO_MALLOC(size) test_malloc(size)
-#define ANISO_FREE(ptr) test_free(ptr)
+/* Allocations counted (and failed on request) to check the memory formulas
+   against what is really allocated, and the out-of-memory path. */
+#include "alloc_hook.h"
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
@@ -477,9 +463,9 @@ static void test_update(void) {
         CHECK(aniso_cache_update(&c, &bad, 100, 180) == ANISO_ERROR_SINGULAR_MAP);
         CHECK(aniso_cache_update(&c, &m, 0, 180) == ANISO_ERROR_BAD_SIZE);
         CHECK(aniso_cache_update(&c, NULL, 100, 180) == ANISO_ERROR_NULL_POINTER);
-        alloc_fail = 1;
+        alloc_fail_all = 1;
         CHECK(aniso_cache_update(&c, &m, 300, 200) == (aniso_cache_bytes(me, pr, 300, 200) ? ANISO_ERROR_OUT_OF_MEMORY : ANISO_OK));
-        alloc_fail = 0;
+        alloc_fail_all = 0;
         if (aniso_cache_bytes(me, pr, 300, 200)) {
           CHECK_MSG(memcmp(&snapshot, &c, sizeof(c)) == 0, "%s: a failed update changed the cache", name);
           check_cache_against_reference(&c, &moved, 0, 0, 100, 180, "after failed updates");
@@ -556,9 +542,9 @@ static void test_bad_input(void) {
   codes[4] = aniso_map_from_quad(&saved, good_s, good_t); /* fine: sets saved */
   memcpy(q, good_s, sizeof(q)); q[2] = q[0]; q[3] = q[1];   /* two equal points */
   codes[4] = aniso_map_from_quad(&saved, q, good_t);
-  alloc_fail = 1;
+  alloc_fail_all = 1;
   codes[5] = aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &m, 64, 48);
-  alloc_fail = 0;
+  alloc_fail_all = 0;
   codes[6] = aniso_cache_init(&c, (aniso_method)out_of_range, ANISO_FLOAT, &m, 64, 48);
   codes[7] = aniso_cache_update(&c, &m, 64, 48); /* c holds garbage, not a cache */
   CHECK(codes[0] == ANISO_ERROR_NULL_POINTER);

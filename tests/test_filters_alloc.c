@@ -3,23 +3,7 @@
    ANISO_ERROR_OUT_OF_MEMORY and leaves the texture as it was. */
 #include <stdlib.h>
 #include <string.h>
-static int alloc_calls, free_calls, fail_next;
-static size_t last_size;
-static void *test_malloc(size_t n) {
-  alloc_calls++;
-  last_size = n;
-  if (fail_next) {
-    fail_next = 0;
-    return NULL;
-  }
-  return malloc(n);
-}
-static void test_free(void *p) {
-  free_calls++;
-  free(p);
-}
-#define ANISO_MALLOC(n) test_malloc(n)
-#define ANISO_FREE(p) test_free(p)
+#include "alloc_hook.h"
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
@@ -31,16 +15,16 @@ int main(void) {
   for (k = 0; k < 37 * 23 * 4; k++) px[k] = (unsigned char)k;
   memset(&t, 0x33, sizeof t);
   before = t;
-  fail_next = 1;
+  alloc_fail_at = 1;
   CHECK(aniso_texture_init_rgba8(&t, px, 37, 23, 0, 1) == ANISO_ERROR_OUT_OF_MEMORY);
-  CHECK(alloc_calls == 1 && free_calls == 0);
+  CHECK(alloc_calls == 1 && alloc_live == 0);
   CHECK_MSG(memcmp(&t, &before, sizeof t) == 0, "a failed allocation changed the texture");
   CHECK(aniso_texture_init_rgba8(&t, px, 37, 23, 0, 1) == ANISO_OK);
-  CHECK(alloc_calls == 2 && last_size == aniso_texture_bytes(37, 23) && t.bytes == last_size);
+  CHECK(alloc_calls == 2 && alloc_live == 1 && alloc_last_size == aniso_texture_bytes(37, 23) && t.bytes == alloc_last_size);
   aniso_texture_free(&t);
   aniso_texture_free(&t);
-  CHECK(free_calls == 1);
-  fail_next = 1;
+  CHECK(alloc_live == 0);
+  alloc_fail_at = alloc_calls + 1;
   CHECK(aniso_texture_init_rgba32f(&t, (const float *)(const void *)px, 5, 5, 0) == ANISO_ERROR_OUT_OF_MEMORY);
   CHECK(t.memory == NULL && t.levels == 0);
   return test_summary("test_filters_alloc");

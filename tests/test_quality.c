@@ -194,7 +194,8 @@ static const char *filter_name[5] = {"nearest", "bilinear", "trilinear", "anisot
 int main(void) {
   static float texels[TW * TH * 4];
   static double texd[TW * TH * 4];
-  float *gauss = (float *)malloc(sizeof(float) * W * H * 4), *box = (float *)malloc(sizeof(float) * W * H * 4);
+  /* zeroed: pixels too near the horizon for a ground truth are skipped, but still written out */
+  float *gauss = (float *)calloc(W * H * 4, sizeof(float)), *box = (float *)calloc(W * H * 4, sizeof(float));
   float *img[5], *frames[5][FRAMES], *truth_frames[FRAMES];
   unsigned char *ok_g = (unsigned char *)malloc(W * H), *ok_b = (unsigned char *)malloc(W * H);
   unsigned char *ok_all = (unsigned char *)malloc(W * H);
