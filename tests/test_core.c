@@ -194,8 +194,8 @@ static void check_all_methods(const aniso_map *m, int w, int h, const char *what
 
 static void test_methods_against_reference(void) {
   static const int sizes[4][2] = {{640, 480}, {1024, 768}, {1280, 720}, {1920, 1080}};
-  int s, k;
-  for (s = 0; s < 4; s++) {
+  int s, k, quick = getenv("ANISO_TEST_QUICK") != NULL; /* make valgrind: the smallest size only */
+  for (s = 0; s < (quick ? 1 : 4); s++) {
     int w = sizes[s][0], h = sizes[s][1];
     char what[64];
     for (k = 0; k < 3; k++) {
