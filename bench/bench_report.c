@@ -266,9 +266,8 @@ static void write_summary(const char *dir, const table *coeffs, const char *cons
   FILE *f = bench_open(dir, "summary.md", "w");
   const table *native = &coeffs[nb - 1];
   int s, m, b, c;
-  fprintf(f, "Double precision, ms per screen (median), paper (i5-4590) / this machine (build `%s`, used at once 64 "
-             "pixels at a time | written to a frame array):\n\n", builds[nb - 1]);
-  fprintf(f, "| screen |");
+  fprintf(f, "Double precision, used at once (64 pixels at a time), ms per screen (median): the paper (i5-4590) / "
+             "this machine's `%s` build / `%s` build:\n\n| screen |", builds[0], builds[nb - 1]);
   for (m = 0; m < ANISO_METHOD_COUNT; m++) fprintf(f, " %s |", bench_method_names[m]);
   fprintf(f, "\n|---|");
   for (m = 0; m < ANISO_METHOD_COUNT; m++) fprintf(f, "---|");
@@ -279,27 +278,31 @@ static void write_summary(const char *dir, const table *coeffs, const char *cons
     for (m = 0; m < ANISO_METHOD_COUNT; m++) {
       if (bench_paper_s[s][m] > 0) fprintf(f, " %.1f / ", bench_paper_s[s][m] * 1e3);
       else fprintf(f, " - / ");
-      fprintf(f, "%.2f \\| %.2f |", coeff_ms(native, "double", w, m, "at_once", "median_ms"),
-              coeff_ms(native, "double", w, m, "written", "median_ms"));
+      fprintf(f, "%.2f / %.2f |", coeff_ms(&coeffs[0], "double", w, m, "at_once", "median_ms"),
+              coeff_ms(native, "double", w, m, "at_once", "median_ms"));
     }
     fprintf(f, "\n");
   }
-  fprintf(f, "\nGains in percent, (t_base - t) / t_base, double, used at once: paper / this machine:\n\n");
+  fprintf(f, "\nGains in percent, (t_base - t) / t_base, double, used at once: paper / `%s` / `%s`:\n\n", builds[0],
+          builds[nb - 1]);
   fprintf(f, "| screen | m1 over classic | m2 over classic | m3 over classic | m2 over accelerated | m3 over accelerated "
              "| separable over classic | separable over accelerated |\n|---|---|---|---|---|---|---|---|\n");
   for (s = 0; s < 4; s++) {
-    int w = bench_sizes[s][0];
-    double cl = coeff_ms(native, "double", w, 0, "at_once", "median_ms");
-    double ac = coeff_ms(native, "double", w, 1, "at_once", "median_ms");
+    int w = bench_sizes[s][0], k;
+    double g[2][ANISO_METHOD_COUNT][2]; /* build, method, over classic / over accelerated */
+    for (k = 0; k < 2; k++) {
+      const table *t = k ? native : &coeffs[0];
+      double cl = coeff_ms(t, "double", w, 0, "at_once", "median_ms"), ac = coeff_ms(t, "double", w, 1, "at_once", "median_ms");
+      for (m = 0; m < ANISO_METHOD_COUNT; m++) {
+        double ms = coeff_ms(t, "double", w, m, "at_once", "median_ms");
+        g[k][m][0] = 100.0 * (cl - ms) / cl;
+        g[k][m][1] = 100.0 * (ac - ms) / ac;
+      }
+    }
     fprintf(f, "| %dx%d |", w, bench_sizes[s][1]);
-    for (m = 2; m <= 4; m++)
-      fprintf(f, " %.1f / %.1f |", bench_paper_gain_classic[s][m],
-              100.0 * (cl - coeff_ms(native, "double", w, m, "at_once", "median_ms")) / cl);
-    for (m = 3; m <= 4; m++)
-      fprintf(f, " %.1f / %.1f |", bench_paper_gain_accel[s][m],
-              100.0 * (ac - coeff_ms(native, "double", w, m, "at_once", "median_ms")) / ac);
-    fprintf(f, " - / %.1f | - / %.1f |\n", 100.0 * (cl - coeff_ms(native, "double", w, 5, "at_once", "median_ms")) / cl,
-            100.0 * (ac - coeff_ms(native, "double", w, 5, "at_once", "median_ms")) / ac);
+    for (m = 2; m <= 4; m++) fprintf(f, " %.1f / %.1f / %.1f |", bench_paper_gain_classic[s][m], g[0][m][0], g[1][m][0]);
+    for (m = 3; m <= 4; m++) fprintf(f, " %.1f / %.1f / %.1f |", bench_paper_gain_accel[s][m], g[0][m][1], g[1][m][1]);
+    fprintf(f, " - / %.1f / %.1f | - / %.1f / %.1f |\n", g[0][5][0], g[1][5][0], g[0][5][1], g[1][5][1]);
   }
   fprintf(f, "\nExtra memory in KB, paper / aniso_cache_bytes / counted through ANISO_MALLOC (double):\n\n");
   fprintf(f, "| screen | m1 | m2 | m3 | separable |\n|---|---|---|---|---|\n");
