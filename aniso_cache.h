@@ -471,6 +471,13 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
 #else
 #define ANISO__PRIVATE static
 #endif
+/* The few helpers of the hot loops (the per-pixel kernels, texel access) are forced
+   inline: measured, the compilers' own choice at -O2 left them as calls. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO__INLINE static __inline__ __attribute__((unused, always_inline))
+#else
+#define ANISO__INLINE ANISO__PRIVATE
+#endif
 
 /* ==== CORE IMPLEMENTATION ==== */
 
@@ -756,15 +763,15 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
    store, which writes the invalid ellipse where the footprint is not finite and
    positive. */
 #define ANISO__DEFINE_KERNELS(T, E, SUF, TMAX, TO_T)                                                    \
-  ANISO__PRIVATE void aniso__store_##SUF(E *o, T dn, T A, T B, T C, T F) {                              \
+  ANISO__INLINE void aniso__store_##SUF(E *o, T dn, T A, T B, T C, T F) {                              \
     int ok = (dn > 0) & (F > 0) & (A + C + F < TMAX); /* no branches: loops stay vectorizable */   \
     o->A = ok ? A : (T)0; o->B = ok ? B : (T)0; o->C = ok ? C : (T)0; o->F = ok ? F : (T)0;             \
   }                                                                                                     \
   /* q = det / Dn^3, so that F = q^2 = (Ux Vy - Uy Vx)^2 without cancellation */                       \
-  ANISO__PRIVATE void aniso__from_derivatives_##SUF(E *o, T dn, T ux, T vx, T uy, T vy, T q) {          \
+  ANISO__INLINE void aniso__from_derivatives_##SUF(E *o, T dn, T ux, T vx, T uy, T vy, T q) {          \
     aniso__store_##SUF(o, dn, vx * vx + vy * vy, (T)-2 * (ux * vx + uy * vy), ux * ux + uy * uy, q * q);\
   }                                                                                                     \
-  ANISO__PRIVATE void aniso__from_numerators_##SUF(E *o, T dn, T n1, T n2, T n3, T n4, T det) {         \
+  ANISO__INLINE void aniso__from_numerators_##SUF(E *o, T dn, T n1, T n2, T n3, T n4, T det) {         \
     T t = (T)1 / dn, t2 = t * t;                                                                        \
     aniso__from_derivatives_##SUF(o, dn, n1 * t2, n2 * t2, n3 * t2, n4 * t2, det * t2 * t);            \
   }                                                                                                     \
@@ -1300,15 +1307,6 @@ ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
 }
 
 /* ---- texel access and wrapping ------------------------------------------------------- */
-
-/* For the few helpers that must be inlined in the filters' hot paths (measured: the
-   compiler's own choice left them as calls). Elsewhere they are reached through a
-   plain function, so that they do not bloat every caller. */
-#if defined(__GNUC__) || defined(__clang__)
-#define ANISO__INLINE static __inline__ __attribute__((unused, always_inline))
-#else
-#define ANISO__INLINE ANISO__PRIVATE
-#endif
 
 ANISO__PRIVATE int aniso__mod(int i, int n) {
   int k = i % n;
