@@ -36,6 +36,18 @@
        aniso_cache_update(&cache, &next_map, width, height);  // next frame: rebuilds only
        aniso_cache_free(&cache);                               // what changed
 
+   WHAT IS WHERE (the header reads in the order the data flows)
+     the map             aniso_map_from_quad, aniso_map_from_plane (a 3D camera),
+                         aniso_map_uv, aniso_map_scroll
+     coefficients        aniso_cache_init / _init_rect / _update / _free, the
+                         ellipse queries, aniso_cache_bytes
+     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, aniso_texture_free
+     filters             aniso_sampler_default, aniso_sample
+     spans               aniso_shade_span, aniso_shade_span_rgba8 (what a rasterizer
+                         calls per scanline: coordinates, ellipses and filtering)
+     choosing a method   aniso_choose_method (last: it plans over the rest)
+   Each section's declarations carry their own documentation.
+
    CONVENTIONS
    - Screen: x to the right, y down, row 0 at the top. Pixel (x, y) covers
      [x, x+1) x [y, y+1); its values are those at its centre (x + 0.5, y + 0.5).
