@@ -30,11 +30,18 @@
        aniso_map_from_quad(&map, screen_xy, tex_uv);
        aniso_cache cache;                   // may live on the stack
        aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, width, height);
-       aniso_ellipse row[64];
-       aniso_cache_ellipse_span(&cache, y, x, 64, row);   // per scanline, any thread
+       aniso_texture tex;                   // copies the pixels, builds the pyramid
+       aniso_texture_init_rgba8(&tex, pixels, tex_w, tex_h, 0, 1);   // 1: sRGB bytes
+       aniso_sampler sampler;
+       aniso_sampler_default(&sampler);     // EWA, repeat, max anisotropy 16
+       for (y = 0; y < height; y++)         // per scanline, from any thread
+         aniso_shade_span_rgba8(&cache, &tex, &sampler, y, 0, width, frame + 4 * width * y, 1);
+       // next frame: rebuilds only what the new map changed (nothing for a scroll)
+       aniso_cache_update(&cache, &next_map, width, height);
        ...
-       aniso_cache_update(&cache, &next_map, width, height);  // next frame: rebuilds only
-       aniso_cache_free(&cache);                               // what changed
+       aniso_texture_free(&tex);
+       aniso_cache_free(&cache);
+   The ellipses alone: aniso_cache_ellipse_span(&cache, y, x0, count, ellipses).
 
    WHAT IS WHERE (the header reads in the order the data flows)
      the map             aniso_map_from_quad, aniso_map_from_plane (a 3D camera),
