@@ -865,6 +865,11 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
 ANISO__DEFINE_KERNELS(float, aniso_ellipse, f, FLT_MAX, aniso__to_float)
 ANISO__DEFINE_KERNELS(double, aniso_ellipse_d, d, DBL_MAX, aniso__to_double)
 
+/* A double ellipse rounded to float, checked again: it may not be finite there. */
+ANISO__PRIVATE void aniso__narrow(aniso_ellipse *o, const aniso_ellipse_d *e) {
+  aniso__store_f(o, 1.0f, aniso__to_float(e->A), aniso__to_float(e->B), aniso__to_float(e->C), aniso__to_float(e->F));
+}
+
 /* ---- building the cached terms (in double, stored in the cache's precision) ----------- */
 
 ANISO__PRIVATE void aniso__put(const aniso_cache *c, size_t index, double v) {
@@ -919,9 +924,7 @@ ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, in
         memcpy((double *)c->memory + base + 4 * (size_t)x, e, (size_t)n * sizeof(e[0]));
       } else {
         aniso_ellipse *o = (aniso_ellipse *)((float *)c->memory + base) + x;
-        for (j = 0; j < n; j++)
-          aniso__store_f(o + j, 1.0f, aniso__to_float(e[j].A), aniso__to_float(e[j].B), aniso__to_float(e[j].C),
-                         aniso__to_float(e[j].F));
+        for (j = 0; j < n; j++) aniso__narrow(o + j, &e[j]);
       }
     }
   }
@@ -1110,9 +1113,7 @@ ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, 
     aniso_ellipse_d e[64];
     int n = in1 - x < 64 ? (int)(in1 - x) : 64, j;
     aniso__span_d(cache, y - cache->y0, (int)(x - cache->x0), n, e);
-    for (j = 0; j < n; j++)
-      aniso__store_f(out + (x - x0) + j, 1.0f, aniso__to_float(e[j].A), aniso__to_float(e[j].B),
-                     aniso__to_float(e[j].C), aniso__to_float(e[j].F));
+    for (j = 0; j < n; j++) aniso__narrow(out + (x - x0) + j, &e[j]);
   }
 }
 
