@@ -14,11 +14,23 @@ SAN     = -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover
 TESTS   = $(patsubst tests/%.c,%,$(wildcard tests/test_*.c))
 HEADERS = aniso_cache.h $(wildcard tests/*.h) $(wildcard tests/fuzz/*.h) $(wildcard examples/*.h)
 
-# One folder per configuration of the suite; each builds every tests/test_*.c.
-CONFIGS = gcc gxx static asan
+# One folder per configuration of the suite; each builds every tests/test_*.c. The
+# x86-64 builds use SSE2 (the header's SIMD gates follow the compiler's flags); scalar
+# is the portable reference (ANISO_NO_SIMD); avx2 and avx512 run where this processor
+# has them. tests/test_simd.c checks each build against the scalar code in-process.
+CONFIGS = gcc gxx static asan scalar
 HAVE_CLANG := $(shell command -v $(CLANG) >/dev/null 2>&1 && echo yes)
 ifeq ($(HAVE_CLANG),yes)
 CONFIGS += clang clangxx
+endif
+CPU_FLAGS := $(shell grep -m 1 '^flags' /proc/cpuinfo 2>/dev/null)
+ifneq ($(filter avx2,$(CPU_FLAGS)),)
+ifneq ($(filter fma,$(CPU_FLAGS)),)
+CONFIGS += avx2
+endif
+endif
+ifneq ($(filter avx512f,$(CPU_FLAGS)),)
+CONFIGS += avx512
 endif
 
 CMD_gcc     = gcc $(CSTD) $(OPT) $(WARN)
@@ -27,6 +39,9 @@ CMD_static  = gcc $(CSTD) $(OPT) $(WARN) -DANISO_CACHE_STATIC
 CMD_asan    = gcc $(CSTD) -O1 -g $(WARN) $(SAN)
 CMD_clang   = $(CLANG) $(CSTD) $(OPT) $(WARN)
 CMD_clangxx = $(CLANG) $(CXXSTD) $(OPT) $(WARN)
+CMD_scalar  = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
+CMD_avx2    = gcc $(CSTD) $(OPT) $(WARN) -mavx2 -mfma
+CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
 
 .PHONY: all test demo bench fuzz valgrind clean
 all: test
@@ -40,6 +55,11 @@ $(BUILD)/$(1)/link_two_units: tests/link_two_units_a.c tests/link_two_units_b.c 
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/link_a.o tests/link_two_units_a.c
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/link_b.o tests/link_two_units_b.c
 	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(BUILD)/$(1)/link_a.o $(BUILD)/$(1)/link_b.o $(LIBS)
+$(BUILD)/$(1)/test_simd: tests/test_simd.c tests/simd_scalar.c tests/simd_render.h $(HEADERS)
+	@mkdir -p $(BUILD)/$(1)
+	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/simd_scalar.o tests/simd_scalar.c
+	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/test_simd.o tests/test_simd.c
+	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(BUILD)/$(1)/test_simd.o $(BUILD)/$(1)/simd_scalar.o $(LIBS)
 endef
 $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 

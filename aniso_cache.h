@@ -340,8 +340,14 @@ typedef enum aniso_filter {
   ANISO_FILTER_EWA          /* Heckbert's EWA, Gaussian weights, two levels blended */
 } aniso_filter;
 
-/* One level of the pyramid (private). */
-typedef struct aniso__level { int w, h; float *texels; } aniso__level;
+/* How a texture keeps its texels (aniso_texture_storage_bytes gives the memory). */
+typedef enum aniso_storage {
+  ANISO_STORAGE_RGBA32F, /* 16 bytes a texel: float, any finite range (HDR); aniso_texture_init_rgba32f */
+  ANISO_STORAGE_RGBA16   /* 8 bytes a texel: 16 bits a channel, linear light; aniso_texture_init_rgba8 */
+} aniso_storage;
+
+/* One level of the pyramid (private): texels or texels16 is set, as the storage says. */
+typedef struct aniso__level { int w, h; float *texels; unsigned short *texels16; } aniso__level;
 #define ANISO__MAX_LEVELS 32
 
 /* Public so that it can live on the stack or inside another struct; every field
@@ -349,6 +355,8 @@ typedef struct aniso__level { int w, h; float *texels; } aniso__level;
 typedef struct aniso_texture {
   int w, h, levels;                    /* level 0's size; levels down to 1 x 1 */
   double inv_w, inv_h;                 /* 1 / w, 1 / h */
+  aniso_storage storage;
+  float unit;                          /* the linear value of a stored 1: 1, or 1 / 65535 */
   aniso__level level[ANISO__MAX_LEVELS];
   const float *ewa_weight;             /* the Gaussian of Q, ANISO__EWA_TABLE + 1 entries */
   const float *srgb_threshold;         /* 256 linear values where sRGB bytes change */
@@ -356,9 +364,13 @@ typedef struct aniso_texture {
   size_t bytes;
 } aniso_texture;
 
-/* Bytes a w x h texture allocates: 16 bytes (RGBA float, linear) per texel of every
-   level, the levels halving each side (rounded down, odd sizes included) down to
-   1 x 1, plus 2052 bytes of tables. 0 for a size out of range or that overflows. */
+/* Bytes a w x h texture allocates with the given storage: 16 bytes (RGBA32F) or 8
+   bytes (RGBA16) per texel of every level, the levels halving each side (rounded down,
+   odd sizes included) down to 1 x 1, plus 2052 bytes of tables; one allocation. A
+   1024 x 1024 texture: 22,371,668 bytes as RGBA32F, 11,186,860 as RGBA16. 0 for a bad
+   storage, a size out of range or one that overflows. */
+ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h);
+/* The same for ANISO_STORAGE_RGBA32F (what aniso_texture_init_rgba32f allocates). */
 ANISODEF size_t aniso_texture_bytes(int w, int h);
 
 /* Copies the pixels (4 channels, any width and height from 1 to ANISO_MAX_DIMENSION,
@@ -366,8 +378,11 @@ ANISODEF size_t aniso_texture_bytes(int w, int h);
    mip pyramid: each level is the exact area average of the finer one (2 x 2 boxes
    for even sizes, three weighted texels per axis for odd ones), so every level's
    mean is level 0's. srgb != 0: the colour bytes are sRGB-encoded and decoded to
-   linear light first; alpha is always linear. Float texels that are not finite are
-   stored as 0. Errors: ANISO_ERROR_NULL_POINTER (t or pixels NULL),
+   linear light first; alpha is always linear. Storage: an 8-bit source is kept as
+   ANISO_STORAGE_RGBA16, 16 bits a channel in linear light (each value rounded to the
+   nearest 1/65535, every level too: within 7.7e-6 of float storage per level, and
+   half the memory and bandwidth); a float source as ANISO_STORAGE_RGBA32F, with its
+   range. Float texels that are not finite are stored as 0. Errors: ANISO_ERROR_NULL_POINTER (t or pixels NULL),
    ANISO_ERROR_BAD_SIZE (w or h out of range, or a byte count that overflows),
    ANISO_ERROR_BAD_STRIDE (negative, smaller than a row, or overflowing),
    ANISO_ERROR_OUT_OF_MEMORY. On failure *t is left as it was. The texture must be
@@ -400,6 +415,10 @@ ANISODEF void aniso_sampler_default(aniso_sampler *s);
    max_anisotropy) over its two levels, each line of texels over its exact extent. */
 ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
                            const aniso_ellipse *e, float out[4]);
+
+/* The instruction set this file's implementation was compiled for: "avx512", "avx2",
+   "sse2", "neon", or "scalar" (ANISO_NO_SIMD, or none of those). */
+ANISODEF const char *aniso_simd_name(void);
 
 /* count pixels of row y from x0: (u, v) from the cache's map at the pixel centres,
    in double and wrapped before they are scaled to texels (no precision is lost near
@@ -1143,11 +1162,215 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 
 /* ==== TEXTURE AND PYRAMID, FILTERS, SPANS: implementation (filters section) ==== */
 
+/* ---- SIMD: the instruction set, chosen at compile time, and the vector helpers ------- */
+
+/* The gates are the compiler's own macros (gcc, clang and MSVC define them for the
+   target they build for): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every
+   x86-64 build, NEON on AArch64; ANISO_NO_SIMD keeps the portable scalar code, the
+   reference every SIMD build is tested against. Two kinds of vector, each a thin set of
+   helpers, so that the code using them is written once:
+   - aniso__v4: the four channels of one texel (SSE2 or NEON; four floats in a struct
+     in the scalar build). All texel arithmetic of the filters goes through it.
+   - aniso__vd: as many doubles as the widest register holds (8, 4 or 2), for the
+     span's coordinate and footprint phase; SIMD builds only. */
+#if !defined(ANISO_NO_SIMD)
+#if defined(__AVX512F__)
+#define ANISO__AVX512 1
+#elif defined(__AVX2__)
+#define ANISO__AVX2 1
+#endif
+#if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+#define ANISO__SSE2 1
+#include <emmintrin.h>
+#if defined(ANISO__AVX512) || defined(ANISO__AVX2)
+#include <immintrin.h>
+#endif
+#elif (defined(__ARM_NEON) || defined(_M_ARM64)) && (defined(__aarch64__) || defined(_M_ARM64))
+#define ANISO__NEON 1
+#include <arm_neon.h>
+#endif
+#endif
+#if defined(ANISO__SSE2) || defined(ANISO__NEON)
+#define ANISO__SIMD 1
+#endif
+/* a * b + c in one rounding where the instruction set has it */
+#if defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__))
+#define ANISO__FMA 1
+#endif
+
+ANISODEF const char *aniso_simd_name(void) {
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+  return "avx512";
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+  return "avx2";
+#elif defined(ANISO__SSE2)
+  return "sse2";
+#elif defined(ANISO__NEON)
+  return "neon";
+#else
+  return "scalar";
+#endif
+}
+
+#if defined(ANISO__SSE2)
+typedef __m128 aniso__v4;
+ANISO__INLINE aniso__v4 aniso__v4_set1(float x) { return _mm_set1_ps(x); }
+ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) { return _mm_loadu_ps(p); }
+ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { /* 4 x 16 bits, widened, to float */
+  return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_loadl_epi64((const __m128i *)(const void *)p), _mm_setzero_si128()));
+}
+ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { _mm_storeu_ps(o, a); }
+ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return _mm_add_ps(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return _mm_mul_ps(a, b); }
+#if defined(ANISO__FMA)
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return _mm_fmadd_ps(a, b, c); }
+#else
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return _mm_add_ps(_mm_mul_ps(a, b), c); }
+#endif
+#elif defined(ANISO__NEON)
+typedef float32x4_t aniso__v4;
+ANISO__INLINE aniso__v4 aniso__v4_set1(float x) { return vdupq_n_f32(x); }
+ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) { return vld1q_f32(p); }
+ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { return vcvtq_f32_u32(vmovl_u16(vld1_u16(p))); }
+ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { vst1q_f32(o, a); }
+ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return vaddq_f32(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return vmulq_f32(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vfmaq_f32(c, a, b); }
+#else
+typedef struct aniso__v4 { float c[4]; } aniso__v4;
+ANISO__INLINE aniso__v4 aniso__v4_set1(float x) {
+  aniso__v4 r;
+  r.c[0] = r.c[1] = r.c[2] = r.c[3] = x;
+  return r;
+}
+ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) {
+  aniso__v4 r;
+  memcpy(r.c, p, sizeof(r.c));
+  return r;
+}
+ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) {
+  aniso__v4 r;
+  int k;
+  for (k = 0; k < 4; k++) r.c[k] = (float)p[k];
+  return r;
+}
+ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { memcpy(o, a.c, sizeof(a.c)); }
+ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) {
+  int k;
+  for (k = 0; k < 4; k++) a.c[k] += b.c[k];
+  return a;
+}
+ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) {
+  int k;
+  for (k = 0; k < 4; k++) a.c[k] *= b.c[k];
+  return a;
+}
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) {
+  int k;
+  for (k = 0; k < 4; k++) c.c[k] += a.c[k] * b.c[k];
+  return c;
+}
+#endif
+/* A hint that *p will be read soon (the texel phase asks for a chunk's texels first). */
+#if defined(ANISO__SSE2)
+ANISO__INLINE void aniso__prefetch(const void *p) { _mm_prefetch((const char *)p, _MM_HINT_T0); }
+#elif defined(__GNUC__) || defined(__clang__)
+ANISO__INLINE void aniso__prefetch(const void *p) { __builtin_prefetch(p); }
+#else
+ANISO__INLINE void aniso__prefetch(const void *p) { (void)p; }
+#endif
+/* (1 - f) a + f b */
+ANISO__INLINE aniso__v4 aniso__v4_lerp(aniso__v4 a, aniso__v4 b, float f) {
+  return aniso__v4_madd(b, aniso__v4_set1(f), aniso__v4_mul(a, aniso__v4_set1(1.0f - f)));
+}
+
+/* aniso__vd: doubles, ANISO__VD lanes; aniso__md: a mask of lanes. */
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+#define ANISO__VD 8
+typedef __m512d aniso__vd;
+typedef __mmask8 aniso__md;
+ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm512_set1_pd(x); }
+ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm512_loadu_pd(p); }
+ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return _mm512_cvtps_pd(_mm256_loadu_ps(p)); }
+ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm512_storeu_pd(o, a); }
+ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return _mm512_add_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return _mm512_sub_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return _mm512_mul_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return _mm512_div_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm512_sqrt_pd(a); }
+ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
+ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return (aniso__md)(a & b); }
+ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm512_mask_blend_pd(m, b, a); }
+ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+#define ANISO__VD 4
+typedef __m256d aniso__vd;
+typedef __m256d aniso__md;
+ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm256_set1_pd(x); }
+ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm256_loadu_pd(p); }
+ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return _mm256_cvtps_pd(_mm_loadu_ps(p)); }
+ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm256_storeu_pd(o, a); }
+ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return _mm256_add_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return _mm256_sub_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return _mm256_mul_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return _mm256_div_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm256_sqrt_pd(a); }
+ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
+ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm256_and_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm256_blendv_pd(b, a, m); }
+ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
+#elif defined(ANISO__SSE2)
+#define ANISO__VD 2
+typedef __m128d aniso__vd;
+typedef __m128d aniso__md;
+ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm_set1_pd(x); }
+ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm_loadu_pd(p); }
+ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) {
+  return _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)(const void *)p)));
+}
+ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm_storeu_pd(o, a); }
+ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return _mm_add_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return _mm_sub_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return _mm_mul_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return _mm_div_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm_sqrt_pd(a); }
+ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm_cmpgt_pd(a, b); }
+ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm_cmpge_pd(a, b); }
+ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm_and_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
+  return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
+}
+ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm_movemask_pd(m); }
+#elif defined(ANISO__NEON)
+#define ANISO__VD 2
+typedef float64x2_t aniso__vd;
+typedef uint64x2_t aniso__md;
+ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return vdupq_n_f64(x); }
+ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return vld1q_f64(p); }
+ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return vcvt_f64_f32(vld1_f32(p)); }
+ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { vst1q_f64(o, a); }
+ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return vaddq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return vsubq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return vmulq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return vdivq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return vsqrtq_f64(a); }
+ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return vcgtq_f64(a, b); }
+ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return vcgeq_f64(a, b); }
+ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return vandq_u64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return vbslq_f64(m, a, b); }
+ANISO__INLINE int aniso__md_bits(aniso__md m) {
+  return (int)(vgetq_lane_u64(m, 0) & 1u) | (int)((vgetq_lane_u64(m, 1) & 1u) << 1);
+}
+#endif
+
 /* ---- texture and pyramid ------------------------------------------------------------- */
 
 #define ANISO__EWA_TABLE 256     /* Gaussian weights over Q in [0, 1), one more (0) beyond */
 #define ANISO__EWA_ALPHA 2.0     /* weight exp(-alpha r^2), r = 1 at the ellipse's edge */
 #define ANISO__TABLE_FLOATS (ANISO__EWA_TABLE + 1 + 256)
+#define ANISO__UNORM16 65535.0   /* a 16-bit stored value v means v / 65535 */
 
 /* Each side halves, rounded down, and stops at 1. */
 ANISO__PRIVATE int aniso__half(int n) { return n > 1 ? n / 2 : 1; }
@@ -1165,11 +1388,19 @@ ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h) {
   return total;
 }
 
-ANISODEF size_t aniso_texture_bytes(int w, int h) {
-  size_t texels = aniso__pyramid_texels(w, h), tables = sizeof(float) * ANISO__TABLE_FLOATS;
-  if (texels == 0 || texels > (((size_t)-1) - tables) / (4 * sizeof(float))) return 0;
-  return texels * 4 * sizeof(float) + tables;
+ANISO__PRIVATE size_t aniso__texel_bytes(aniso_storage storage) {
+  return storage == ANISO_STORAGE_RGBA16 ? 4 * sizeof(unsigned short) : 4 * sizeof(float);
 }
+
+ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h) {
+  size_t texels = aniso__pyramid_texels(w, h), tables = sizeof(float) * ANISO__TABLE_FLOATS, each;
+  if (storage != ANISO_STORAGE_RGBA32F && storage != ANISO_STORAGE_RGBA16) return 0;
+  each = aniso__texel_bytes(storage);
+  if (texels == 0 || texels > (((size_t)-1) - tables) / each) return 0;
+  return texels * each + tables;
+}
+
+ANISODEF size_t aniso_texture_bytes(int w, int h) { return aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, w, h); }
 
 ANISO__PRIVATE double aniso__srgb_decode(double c) {
   return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
@@ -1204,7 +1435,18 @@ ANISO__PRIVATE int aniso__box_taps(int i, int n, int m, int *first, double weigh
   return count;
 }
 
-/* The exact area average of src onto dst's size: every level keeps level 0's mean. */
+/* Channel k of a level's texels (k = 4 * texel + channel) in stored units, and its
+   write, rounded to the nearest 16-bit value where the level stores 16 bits. */
+ANISO__PRIVATE double aniso__stored(const aniso__level *L, size_t k) {
+  return L->texels ? (double)L->texels[k] : (double)L->texels16[k];
+}
+ANISO__PRIVATE void aniso__store(const aniso__level *L, size_t k, double v) {
+  if (L->texels) L->texels[k] = (float)v;
+  else L->texels16[k] = (unsigned short)(v + 0.5); /* v is an average of values in 0..65535 */
+}
+
+/* The exact area average of src onto dst's size: every level keeps level 0's mean (to
+   the 16-bit rounding of each level, where the texture stores 16 bits). */
 ANISO__PRIVATE void aniso__downsample(const aniso__level *src, const aniso__level *dst) {
   int x, y, i, j, c;
   for (y = 0; y < dst->h; y++) {
@@ -1213,13 +1455,13 @@ ANISO__PRIVATE void aniso__downsample(const aniso__level *src, const aniso__leve
     for (x = 0; x < dst->w; x++) {
       double wx[3], sum[4] = {0.0, 0.0, 0.0, 0.0};
       int x0, nx = aniso__box_taps(x, src->w, dst->w, &x0, wx);
-      float *o = dst->texels + ((size_t)y * (size_t)dst->w + (size_t)x) * 4;
+      size_t o = ((size_t)y * (size_t)dst->w + (size_t)x) * 4;
       for (j = 0; j < ny; j++)
         for (i = 0; i < nx; i++) {
-          const float *p = src->texels + ((size_t)(y0 + j) * (size_t)src->w + (size_t)(x0 + i)) * 4;
-          for (c = 0; c < 4; c++) sum[c] += wy[j] * wx[i] * (double)p[c];
+          size_t p = ((size_t)(y0 + j) * (size_t)src->w + (size_t)(x0 + i)) * 4;
+          for (c = 0; c < 4; c++) sum[c] += wy[j] * wx[i] * aniso__stored(src, p + (size_t)c);
         }
-      for (c = 0; c < 4; c++) o[c] = (float)sum[c];
+      for (c = 0; c < 4; c++) aniso__store(dst, o + (size_t)c, sum[c]);
     }
   }
 }
@@ -1237,9 +1479,9 @@ ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const v
   return ANISO_OK;
 }
 
-/* One block: the levels one after the other, then the tables. */
-ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h) {
-  size_t bytes = aniso_texture_bytes(w, h), offset = 0;
+/* One block: the tables, then the levels one after the other. */
+ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage) {
+  size_t bytes = aniso_texture_storage_bytes(storage, w, h), offset = 0;
   float *mem = (float *)ANISO_MALLOC(bytes);
   int l = 0;
   if (!mem) return ANISO_ERROR_OUT_OF_MEMORY;
@@ -1248,21 +1490,24 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h)
   n->h = h;
   n->inv_w = 1.0 / w;
   n->inv_h = 1.0 / h;
+  n->storage = storage;
+  n->unit = storage == ANISO_STORAGE_RGBA16 ? (float)(1.0 / ANISO__UNORM16) : 1.0f;
   n->memory = mem;
   n->bytes = bytes;
-  for (;; l++) {
+  aniso__build_tables(mem, mem + ANISO__EWA_TABLE + 1);
+  n->ewa_weight = mem;
+  n->srgb_threshold = mem + ANISO__EWA_TABLE + 1;
+  for (;; l++) { /* offset in texels after the tables */
     n->level[l].w = w;
     n->level[l].h = h;
-    n->level[l].texels = mem + offset;
+    if (storage == ANISO_STORAGE_RGBA16) n->level[l].texels16 = (unsigned short *)(void *)(mem + ANISO__TABLE_FLOATS) + offset;
+    else n->level[l].texels = mem + ANISO__TABLE_FLOATS + offset;
     offset += (size_t)w * (size_t)h * 4;
     if (w == 1 && h == 1) break;
     w = aniso__half(w);
     h = aniso__half(h);
   }
   n->levels = l + 1;
-  aniso__build_tables(mem + offset, mem + offset + ANISO__EWA_TABLE + 1);
-  n->ewa_weight = mem + offset;
-  n->srgb_threshold = mem + offset + ANISO__EWA_TABLE + 1;
   return ANISO_OK;
 }
 
@@ -1274,19 +1519,20 @@ ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n) {
 ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
                                                int stride_bytes, int srgb) {
   aniso_texture n;
-  float colour[256], alpha[256];
+  unsigned short colour[256], alpha[256];
   size_t row = 0, x, y;
   int k;
   aniso_result r = aniso__texture_check(t, pixels, w, h, stride_bytes, &row);
-  if (r == ANISO_OK) r = aniso__texture_alloc(&n, w, h);
+  if (r == ANISO_OK) r = aniso__texture_alloc(&n, w, h, ANISO_STORAGE_RGBA16);
   if (r != ANISO_OK) return r;
-  for (k = 0; k < 256; k++) {
-    alpha[k] = (float)(k / 255.0);
-    colour[k] = srgb ? (float)aniso__srgb_decode(k / 255.0) : alpha[k];
+  for (k = 0; k < 256; k++) { /* byte k means k / 255, which is 257 k / 65535 */
+    double linear = srgb ? aniso__srgb_decode(k / 255.0) : k / 255.0;
+    alpha[k] = (unsigned short)(257 * k);
+    colour[k] = (unsigned short)(linear * ANISO__UNORM16 + 0.5);
   }
   for (y = 0; y < (size_t)h; y++) {
     const unsigned char *p = pixels + y * row;
-    float *o = n.level[0].texels + y * (size_t)w * 4;
+    unsigned short *o = n.level[0].texels16 + y * (size_t)w * 4;
     for (x = 0; x < (size_t)w * 4; x += 4) {
       o[x] = colour[p[x]];
       o[x + 1] = colour[p[x + 1]];
@@ -1304,7 +1550,7 @@ ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *
   aniso_texture n;
   size_t row = 0, x, y;
   aniso_result r = aniso__texture_check(t, pixels, w, h, stride_floats, &row);
-  if (r == ANISO_OK) r = aniso__texture_alloc(&n, w, h);
+  if (r == ANISO_OK) r = aniso__texture_alloc(&n, w, h, ANISO_STORAGE_RGBA32F);
   if (r != ANISO_OK) return r;
   for (y = 0; y < (size_t)h; y++) {
     const float *p = pixels + y * row;
@@ -1325,7 +1571,6 @@ ANISODEF void aniso_texture_free(aniso_texture *t) {
 ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
   return t && t->memory && t->levels >= 1 && t->levels <= ANISO__MAX_LEVELS;
 }
-
 /* ---- texel access and wrapping ------------------------------------------------------- */
 
 ANISO__PRIVATE int aniso__mod(int i, int n) {
@@ -1388,8 +1633,11 @@ ANISO__PRIVATE int aniso__iceilf(float x) {
   return i + ((float)i < x);
 }
 
-ANISO__PRIVATE const float *aniso__texel(const aniso__level *L, int i, int j) {
-  return L->texels + ((size_t)j * (size_t)L->w + (size_t)i) * 4;
+/* Texel (i, j) of a level, in stored units (a 16-bit level's 0..65535): the filters
+   work in stored units and scale by the texture's unit once, at the end. */
+ANISO__INLINE aniso__v4 aniso__texel(const aniso__level *L, int i, int j) {
+  size_t k = ((size_t)j * (size_t)L->w + (size_t)i) * 4;
+  return L->texels ? aniso__v4_load(L->texels + k) : aniso__v4_load16(L->texels16 + k);
 }
 
 /* Where u falls along an axis of n texels, in texels (texel k's centre at k). Repeat
@@ -1414,12 +1662,6 @@ ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, doub
   return aniso__texel_centre_inline(u, n, mode, reach);
 }
 
-ANISO__PRIVATE void aniso__copy4(const float *p, float out[4]) {
-  out[0] = p[0];
-  out[1] = p[1];
-  out[2] = p[2];
-  out[3] = p[3];
-}
 
 /* ---- the footprint and the level ----------------------------------------------------- */
 
@@ -1538,24 +1780,20 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius2, flo
 
 /* ---- the filters ------------------------------------------------------------------------ */
 
-ANISO__PRIVATE void aniso__filter_nearest(const aniso_texture *t, const aniso__params *p, double u, double v,
-                                          float out[4]) {
+ANISO__PRIVATE aniso__v4 aniso__filter_nearest(const aniso_texture *t, const aniso__params *p, double u, double v) {
   const aniso__level *L = &t->level[0];
   int i = (int)aniso__floor(aniso__texel_centre(u, L->w, p->wrap_u, 0.0) + 0.5);
   int j = (int)aniso__floor(aniso__texel_centre(v, L->h, p->wrap_v, 0.0) + 0.5);
-  aniso__copy4(aniso__texel(L, aniso__wrap_index(i, L->w, p->wrap_u), aniso__wrap_index(j, L->h, p->wrap_v)),
-               out);
+  return aniso__texel(L, aniso__wrap_index(i, L->w, p->wrap_u), aniso__wrap_index(j, L->h, p->wrap_v));
 }
 
 /* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). Inlined
    into the anisotropic filter's probe loop (a call per probe cost it a tenth of its
    time) and into trilinear (so that its two levels overlap). */
-ANISO__INLINE void aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r,
-                                       float out[4]) {
+ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r) {
   double fs = aniso__floor(s), fr = aniso__floor(r);
-  int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1, c;
-  float a = (float)(s - fs), b = (float)(r - fr), mix[4];
-  const float *p00, *p10, *p01, *p11;
+  int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1;
+  float a = (float)(s - fs), b = (float)(r - fr);
   if (i0 < 0 || i1 >= L->w) {
     i0 = aniso__wrap_index(i0, L->w, p->wrap_u);
     i1 = aniso__wrap_index(i1, L->w, p->wrap_u);
@@ -1564,103 +1802,99 @@ ANISO__INLINE void aniso__bilinear_inline(const aniso__level *L, const aniso__pa
     j0 = aniso__wrap_index(j0, L->h, p->wrap_v);
     j1 = aniso__wrap_index(j1, L->h, p->wrap_v);
   }
-  p00 = aniso__texel(L, i0, j0);
-  p10 = aniso__texel(L, i1, j0);
-  p01 = aniso__texel(L, i0, j1);
-  p11 = aniso__texel(L, i1, j1);
-  /* into a local first: out may alias nothing here, and then the four channels are one
-     vector operation (no run-time alias check stops the vectorizer) */
-  for (c = 0; c < 4; c++)
-    mix[c] = (1.0f - b) * ((1.0f - a) * p00[c] + a * p10[c]) + b * ((1.0f - a) * p01[c] + a * p11[c]);
-  aniso__copy4(mix, out);
+  return aniso__v4_lerp(aniso__v4_lerp(aniso__texel(L, i0, j0), aniso__texel(L, i1, j0), a),
+                        aniso__v4_lerp(aniso__texel(L, i0, j1), aniso__texel(L, i1, j1), a), b);
 }
 
 /* Bilinear at (u, v); inlined into trilinear, so that its two levels overlap. */
-ANISO__INLINE void aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, double u, double v,
-                                      float out[4]) {
-  aniso__bilinear_inline(L, p, aniso__texel_centre_inline(u, L->w, p->wrap_u, 1.0),
-                         aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0), out);
+ANISO__INLINE aniso__v4 aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, double u, double v) {
+  return aniso__bilinear_inline(L, p, aniso__texel_centre_inline(u, L->w, p->wrap_u, 1.0),
+                                aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0));
 }
 
-ANISO__PRIVATE void aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v,
-                                    float out[4]) {
-  aniso__bilinear_uv(L, p, u, v, out);
-}
-
-ANISO__PRIVATE void aniso__blend(float out[4], const float other[4], float frac) {
-  int c;
-  for (c = 0; c < 4; c++) out[c] = (1.0f - frac) * out[c] + frac * other[c];
+ANISO__PRIVATE aniso__v4 aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v) {
+  return aniso__bilinear_uv(L, p, u, v);
 }
 
 /* Bilinear on level l and, with weight frac, on level l + 1. */
-ANISO__PRIVATE void aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, double u,
-                                     double v, float out[4]) {
-  aniso__bilinear_uv(&t->level[l], p, u, v, out);
-  if (frac > 0.0f) {
-    float next[4];
-    aniso__bilinear_uv(&t->level[l + 1], p, u, v, next);
-    aniso__blend(out, next, frac);
-  }
+ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, double u,
+                                          double v) {
+  aniso__v4 out = aniso__bilinear_uv(&t->level[l], p, u, v);
+  if (frac > 0.0f) out = aniso__v4_lerp(out, aniso__bilinear_uv(&t->level[l + 1], p, u, v), frac);
+  return out;
 }
 
-ANISO__PRIVATE void aniso__filter_trilinear(const aniso_texture *t, const aniso__params *p,
-                                            const aniso__footprint *fp, double u, double v, float out[4]) {
-  float frac = 0.0f;
-  int l = fp->unbounded ? t->levels - 1 : aniso__pick_level(t, fp->major2, &frac);
-  aniso__trilinear(t, p, l, frac, u, v, out);
+/* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
+typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
+
+/* A pixel's filtering, decided before any texel is read: which levels, and what is read
+   there. A span plans all pixels of a chunk, prefetches their texels, then reads them. */
+typedef struct aniso__plan {
+  int level;             /* the finer level */
+  float frac;            /* the weight of level + 1 (0: level alone) */
+  int probes;            /* ANISOTROPIC: how many along (mu, mv); 0: one trilinear probe */
+  double mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
+  aniso__ewa_axes axes;  /* EWA: the kept ellipse */
+} aniso__plan;
+
+/* Trilinear: the levels of the major radius. */
+ANISO__PRIVATE void aniso__plan_trilinear(const aniso_texture *t, const aniso__footprint *fp, aniso__plan *pl) {
+  pl->frac = 0.0f;
+  pl->probes = 0;
+  pl->level = fp->unbounded ? t->levels - 1 : aniso__pick_level(t, fp->major2, &pl->frac);
 }
 
 /* The mean of n bilinear probes on level l, spread evenly over the vector (mu, mv)
    (normalized units) about (u, v): the probe positions in the level's texels are
    found once and stepped, as they stay within a few hundred texels of the centre. */
-ANISO__PRIVATE void aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, double u,
-                                      double v, double mu, double mv, float out[4]) {
+ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, double u,
+                                           double v, double mu, double mv) {
   const aniso__level *L = &t->level[l];
   double ms = mu * L->w, mt = mv * L->h;
   double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
   double r = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
-  float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f}, probe[4];
+  aniso__v4 sum = aniso__v4_set1(0.0f);
   double step;
-  int i, c;
-  if (L->w == 1 && L->h == 1) { /* the last level: its one texel, however long the line */
-    aniso__copy4(L->texels, out);
-    return;
-  }
+  int i;
+  if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel, however long the line */
   step = 1.0 / (n + 1); /* a multiply per probe, not a division */
   for (i = 1; i <= n; i++) {
     double o = (double)i * step - 0.5;
-    aniso__bilinear_inline(L, p, s + o * ms, r + o * mt, probe);
-    for (c = 0; c < 4; c++) sum[c] += probe[c];
+    sum = aniso__v4_add(sum, aniso__bilinear_inline(L, p, s + o * ms, r + o * mt));
   }
-  for (c = 0; c < 4; c++) out[c] = sum[c] / (float)n;
+  return aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
 }
 
 /* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
    M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N.
    Their mean is the blend of each level's mean. */
-ANISO__PRIVATE void aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
-                                              const aniso__footprint *fp, double u, double v, float out[4]) {
-  double most = floor(p->anisotropy), ratio, major, ds, dt, mu, mv;
-  float frac;
-  int n, l;
+ANISO__PRIVATE void aniso__plan_anisotropic(const aniso_texture *t, const aniso__params *p,
+                                            const aniso__footprint *fp, aniso__plan *pl) {
+  double most = floor(p->anisotropy), ratio, major, ds, dt;
+  int n;
   if (fp->unbounded) {
-    aniso__filter_trilinear(t, p, fp, u, v, out);
+    aniso__plan_trilinear(t, fp, pl);
     return;
   }
   ratio = sqrt(fp->major2 / fp->minor2);
   major = sqrt(fp->major2);
   n = ratio < most ? (int)ceil(ratio) : (int)most;
   if (n < 1) n = 1;
-  l = aniso__pick_level(t, fp->major2 / ((double)n * n), &frac);
+  pl->probes = n;
+  pl->level = aniso__pick_level(t, fp->major2 / ((double)n * n), &pl->frac);
   aniso__major_direction(fp, &ds, &dt);
-  mu = major * ds * t->inv_w;
-  mv = major * dt * t->inv_h;
-  aniso__probe_line(t, p, l, n, u, v, mu, mv, out);
-  if (frac > 0.0f) {
-    float next[4];
-    aniso__probe_line(t, p, l + 1, n, u, v, mu, mv, next);
-    aniso__blend(out, next, frac);
-  }
+  pl->mu = major * ds * t->inv_w;
+  pl->mv = major * dt * t->inv_h;
+}
+
+ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
+                                                   const aniso__plan *pl, double u, double v) {
+  int l = pl->level, n = pl->probes;
+  aniso__v4 out;
+  if (n == 0) return aniso__trilinear(t, p, l, pl->frac, u, v);
+  out = aniso__probe_line(t, p, l, n, u, v, pl->mu, pl->mv);
+  if (pl->frac > 0.0f) out = aniso__v4_lerp(out, aniso__probe_line(t, p, l + 1, n, u, v, pl->mu, pl->mv), pl->frac);
+  return out;
 }
 
 /* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
@@ -1684,9 +1918,6 @@ typedef struct aniso__ewa_shape {
    on a square texture (at most about 20 * ANISO_MAX_ANISOTROPY texels there); it bounds
    the strongly non-square levels of odd-sized textures. */
 #define ANISO__EWA_MAX_TEXELS 2048.0
-
-/* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
-typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
 
 /* The kept ellipse in texels of level l, plus Heckbert's reconstruction term: a unit
    circle, 1 on both diagonal entries of the covariance. For the library's ellipses
@@ -1713,33 +1944,32 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
   e->inv_across = (float)inv;
 }
 
-/* n texels from px, stride floats apart: Q stepped incrementally (Q += dQ, dQ += 2A:
+/* n texels of level L from element first, stride elements apart, added into acc with
+   their weights, the weights into sum: Q stepped incrementally (Q += dQ, dQ += 2A:
    Heckbert 1989, as in Mesa's softpipe), each weight read from the table. Q stays
    within [0, 1] up to rounding; the index is clamped all the same. */
-ANISO__PRIVATE void aniso__ewa_run(const float *px, ptrdiff_t stride, int n, float *q, float *dq, float ddq,
-                                   const float *table, float acc[5]) {
-  float Q = *q, dQ = *dq, r = acc[0], g = acc[1], b = acc[2], a = acc[3], sum = acc[4];
-  int k;
-  for (k = 0; k < n; k++) {
-    int bin = (int)(Q * (float)ANISO__EWA_TABLE);
-    float wgt = table[(unsigned)bin > ANISO__EWA_TABLE ? ANISO__EWA_TABLE : bin];
-    const float *p = px + stride * k;
-    r += wgt * p[0];
-    g += wgt * p[1];
-    b += wgt * p[2];
-    a += wgt * p[3];
-    sum += wgt;
-    Q += dQ;
-    dQ += ddq;
+#define ANISO__EWA_RUN(texels, load)                                                            \
+  for (k = 0; k < n; k++) {                                                                     \
+    int bin = (int)(Q * (float)ANISO__EWA_TABLE);                                               \
+    float wgt = table[(unsigned)bin > ANISO__EWA_TABLE ? ANISO__EWA_TABLE : bin];               \
+    a = aniso__v4_madd(load(texels + first + stride * k), aniso__v4_set1(wgt), a);              \
+    w += wgt;                                                                                   \
+    Q += dQ;                                                                                    \
+    dQ += ddq;                                                                                  \
   }
+ANISO__PRIVATE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n, float *q,
+                                   float *dq, float ddq, const float *table, aniso__v4 *acc, float *sum) {
+  float Q = *q, dQ = *dq, w = *sum;
+  aniso__v4 a = *acc;
+  int k;
+  if (L->texels) ANISO__EWA_RUN(L->texels, aniso__v4_load)
+  else ANISO__EWA_RUN(L->texels16, aniso__v4_load16)
   *q = Q;
   *dq = dQ;
-  acc[0] = r;
-  acc[1] = g;
-  acc[2] = b;
-  acc[3] = a;
-  acc[4] = sum;
+  *acc = a;
+  *sum = w;
 }
+#undef ANISO__EWA_RUN
 
 /* The lines of a walk, set up a batch at a time before any texel is read: the texel
    loop's exit mispredicts at the end of almost every line, and the next line's set-up
@@ -1778,8 +2008,8 @@ ANISO__PRIVATE void aniso__ewa_setup(const aniso__ewa_shape *e, int k0, int k1, 
 /* One level (not 1 x 1), line by line over each line's exact extent. Positions are
    kept relative to the texel that holds the centre, so the per-line work is in small
    floats; lines are summed in float, the level in double. */
-ANISO__PRIVATE void aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
-                                    const aniso__ewa_shape *e, double u, double v, float out[4]) {
+ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
+                                         const aniso__ewa_shape *e, double u, double v) {
   const aniso__level *L = &t->level[l];
   double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
   double s = aniso__texel_centre_inline(u, L->w, p->wrap_u, rs);
@@ -1791,75 +2021,88 @@ ANISO__PRIVATE void aniso__ewa_walk(const aniso_texture *t, const aniso__params 
   double co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
   int io = (int)fo, in = (int)fn, k, k1, m;
   float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
+  float line_sum[4];
   aniso__ewa_lines b;
   k1 = aniso__ifloorf(of + reach);
   for (k = aniso__iceilf(of - reach); k <= k1; k += ANISO__EWA_BATCH) {
     aniso__ewa_setup(e, k, k1 - k < ANISO__EWA_BATCH ? k1 : k + ANISO__EWA_BATCH - 1, of, nf, io, in, &b);
     for (m = 0; m < b.count; m++) {
-      float acc[5] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f}, Q = b.q[m], dQ = b.dq[m];
+      aniso__v4 acc = aniso__v4_set1(0.0f);
+      float Q = b.q[m], dQ = b.dq[m], weights = 0.0f;
       int i = b.i[m], i1 = b.i1[m], j = b.j[m];
-      const float *line = L->texels + so * (j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo));
+      ptrdiff_t line = so * (j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo));
       while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
         int first = i, step = 1, n = i1 - i + 1;
         if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
-        aniso__ewa_run(line + sn * first, sn * step, n, &Q, &dQ, ddq, t->ewa_weight, acc);
+        aniso__ewa_run(L, line + sn * first, sn * step, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
         i += n;
       }
-      sr += (double)acc[0];
-      sg += (double)acc[1];
-      sb += (double)acc[2];
-      sa += (double)acc[3];
-      sw += (double)acc[4];
+      aniso__v4_store(line_sum, acc);
+      sr += (double)line_sum[0];
+      sg += (double)line_sum[1];
+      sb += (double)line_sum[2];
+      sa += (double)line_sum[3];
+      sw += (double)weights;
     }
   }
-  if (!(sw > 0.0)) { /* cannot happen: the unit term puts a texel centre inside */
-    aniso__bilinear(L, p, u, v, out);
-    return;
-  }
+  if (!(sw > 0.0)) return aniso__bilinear(L, p, u, v); /* cannot happen: the unit term puts a texel centre inside */
   sw = 1.0 / sw;
-  out[0] = (float)(sr * sw);
-  out[1] = (float)(sg * sw);
-  out[2] = (float)(sb * sw);
-  out[3] = (float)(sa * sw);
+  line_sum[0] = (float)(sr * sw);
+  line_sum[1] = (float)(sg * sw);
+  line_sum[2] = (float)(sb * sw);
+  line_sum[3] = (float)(sa * sw);
+  return aniso__v4_load(line_sum);
 }
 
 /* The last level is the mean whatever the ellipse; the walk must not even start there,
    as the reach of a huge footprint (kept only by the level bound) overflows an int. */
-ANISO__PRIVATE void aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
-                                     const aniso__ewa_shape *e, double u, double v, float out[4]) {
-  if (t->level[l].w == 1 && t->level[l].h == 1) aniso__copy4(t->level[l].texels, out);
-  else aniso__ewa_walk(t, p, l, e, u, v, out);
+ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
+                                          const aniso__ewa_shape *e, double u, double v) {
+  if (t->level[l].w == 1 && t->level[l].h == 1) return aniso__texel(&t->level[l], 0, 0);
+  return aniso__ewa_walk(t, p, l, e, u, v);
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
    major / max_anisotropy), the level picked by that minor radius, two levels blended.
    Magnified footprints need nothing special: the unit reconstruction term makes them a
    one-texel Gaussian, as sharp as bilinear, by the same formula, so no seam. */
-ANISO__PRIVATE void aniso__filter_ewa(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
-                                      double u, double v, float out[4]) {
-  aniso__ewa_axes k;
+ANISO__PRIVATE void aniso__plan_ewa(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
+                                    aniso__plan *pl) {
+  aniso__ewa_axes *k = &pl->axes;
   aniso__ewa_shape e;
-  float frac;
   int l;
-  if (fp->unbounded) {
-    aniso__copy4(t->level[t->levels - 1].texels, out);
+  pl->probes = 0;
+  pl->frac = 0.0f;
+  if (fp->unbounded) { /* the last level (1 x 1): its texel */
+    pl->level = t->levels - 1;
+    k->major2 = k->minor2 = k->ct = 0.0;
+    k->cs = 1.0;
     return;
   }
-  k.major2 = fp->major2;
-  k.minor2 = fp->minor2;
-  if (k.major2 > p->anisotropy * p->anisotropy * k.minor2) k.minor2 = k.major2 / (p->anisotropy * p->anisotropy);
-  aniso__major_direction(fp, &k.cs, &k.ct);
-  l = aniso__pick_level(t, k.minor2, &frac); /* the kept minor is 1 to 2 texels there */
-  aniso__ewa_shape_at(t, &k, l, &e);
+  k->major2 = fp->major2;
+  k->minor2 = fp->minor2;
+  if (k->major2 > p->anisotropy * p->anisotropy * k->minor2) k->minor2 = k->major2 / (p->anisotropy * p->anisotropy);
+  aniso__major_direction(fp, &k->cs, &k->ct);
+  l = aniso__pick_level(t, k->minor2, &pl->frac); /* the kept minor is 1 to 2 texels there */
+  aniso__ewa_shape_at(t, k, l, &e);
   while (l < t->levels - 1 && 3.14159265 * e.root + 2.0 * e.rt > ANISO__EWA_MAX_TEXELS)
-    aniso__ewa_shape_at(t, &k, ++l, &e);
-  aniso__ewa_level(t, p, l, &e, u, v, out);
-  if (frac > 0.0f && l < t->levels - 1) {
-    float next[4];
-    aniso__ewa_shape_at(t, &k, l + 1, &e);
-    aniso__ewa_level(t, p, l + 1, &e, u, v, next);
-    aniso__blend(out, next, frac);
+    aniso__ewa_shape_at(t, k, ++l, &e);
+  if (l == t->levels - 1) pl->frac = 0.0f;
+  pl->level = l;
+}
+
+ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
+                                           double u, double v) {
+  aniso__ewa_shape e;
+  aniso__v4 out;
+  int l = pl->level;
+  aniso__ewa_shape_at(t, &pl->axes, l, &e);
+  out = aniso__ewa_level(t, p, l, &e, u, v);
+  if (pl->frac > 0.0f) {
+    aniso__ewa_shape_at(t, &pl->axes, l + 1, &e);
+    out = aniso__v4_lerp(out, aniso__ewa_level(t, p, l + 1, &e, u, v), pl->frac);
   }
+  return out;
 }
 
 /* The footprint of a pixel, or 0 for no footprint (non-finite input, no ellipse). */
@@ -1869,16 +2112,52 @@ ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, double u, double v, do
   return aniso__footprint_of(t, A, B, C, F, fp);
 }
 
-/* The filter on a prepared footprint. */
-ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
-                                  double u, double v, float out[4]) {
+/* The plan of a prepared footprint (NEAREST and BILINEAR: level 0). */
+ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
+                                   aniso__plan *pl) {
   switch (p->filter) {
-  case ANISO_FILTER_NEAREST: aniso__filter_nearest(t, p, u, v, out); break;
-  case ANISO_FILTER_BILINEAR: aniso__bilinear(&t->level[0], p, u, v, out); break;
-  case ANISO_FILTER_TRILINEAR: aniso__filter_trilinear(t, p, fp, u, v, out); break;
-  case ANISO_FILTER_ANISOTROPIC: aniso__filter_anisotropic(t, p, fp, u, v, out); break;
-  default: aniso__filter_ewa(t, p, fp, u, v, out); break;
+  case ANISO_FILTER_TRILINEAR: aniso__plan_trilinear(t, fp, pl); break;
+  case ANISO_FILTER_ANISOTROPIC: aniso__plan_anisotropic(t, p, fp, pl); break;
+  case ANISO_FILTER_EWA: aniso__plan_ewa(t, p, fp, pl); break;
+  default: pl->level = pl->probes = 0; pl->frac = 0.0f; break;
   }
+}
+
+/* Asks for the cache lines of the texels about (u, v) on the plan's levels (two rows:
+   what bilinear reads, and the middle of what EWA and the probes read). */
+ANISO__PRIVATE void aniso__prefetch_plan(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
+                                         double u, double v) {
+  int l, last = pl->frac > 0.0f ? pl->level + 1 : pl->level;
+  for (l = pl->level; l <= last; l++) {
+    const aniso__level *L = &t->level[l];
+    int i = (int)aniso__texel_centre(u, L->w, p->wrap_u, 0.0), j = (int)aniso__texel_centre(v, L->h, p->wrap_v, 0.0);
+    size_t k;
+    i = i < 0 ? 0 : i >= L->w ? L->w - 1 : i;
+    j = j < 0 ? 0 : j >= L->h - 1 ? L->h - 1 : j;
+    k = ((size_t)j * (size_t)L->w + (size_t)i) * 4;
+    if (L->texels) {
+      aniso__prefetch(L->texels + k);
+      if (j + 1 < L->h) aniso__prefetch(L->texels + k + 4 * (size_t)L->w);
+    } else {
+      aniso__prefetch(L->texels16 + k);
+      if (j + 1 < L->h) aniso__prefetch(L->texels16 + k + 4 * (size_t)L->w);
+    }
+  }
+}
+
+/* The filter on a plan: out in linear units (the stored ones times the texture's unit,
+   the one multiply of the 16-bit storage). */
+ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, double u,
+                                  double v, float out[4]) {
+  aniso__v4 r;
+  switch (p->filter) {
+  case ANISO_FILTER_NEAREST: r = aniso__filter_nearest(t, p, u, v); break;
+  case ANISO_FILTER_BILINEAR: r = aniso__bilinear(&t->level[0], p, u, v); break;
+  case ANISO_FILTER_TRILINEAR: r = aniso__trilinear(t, p, pl->level, pl->frac, u, v); break;
+  case ANISO_FILTER_ANISOTROPIC: r = aniso__filter_anisotropic(t, p, pl, u, v); break;
+  default: r = aniso__filter_ewa(t, p, pl, u, v); break;
+  }
+  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
 }
 
 /* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
@@ -1886,7 +2165,9 @@ ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *
                                    double B, double C, double F, float out[4]) {
   aniso__footprint fp;
   if (!aniso__prepare(t, u, v, A, B, C, F, &fp)) return 0;
-  aniso__filter(t, p, &fp, u, v, out);
+  aniso__plan pl;
+  aniso__plan_of(t, p, &fp, &pl);
+  aniso__filter(t, p, &pl, u, v, out);
   return 1;
 }
 
@@ -1904,7 +2185,86 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 
 /* ---- spans ----------------------------------------------------------------------------- */
 
-#define ANISO__CHUNK 64
+#define ANISO__CHUNK 64 /* a multiple of every ANISO__VD */
+
+#if defined(ANISO__SIMD)
+/* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
+   the operations of aniso_map_uv and aniso__prepare in the same order, so the same
+   values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
+   modes). Every lane runs the same code; the lanes past n see the invalid ellipse
+   and are not used. */
+ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_texture *t, int y, int x, int n,
+                                           const aniso_ellipse *e, double *u, double *v, aniso__footprint *fp,
+                                           unsigned char *done) {
+  float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
+  double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd quarter = aniso__vd_set1(0.25), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
+  const aniso__vd yc = aniso__vd_set1(y + 0.5), huge = aniso__vd_set1(1e30);
+  const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
+  const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
+  const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
+  int k, j, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  for (k = 0; k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
+    int in = k < n;
+    fA[k] = in ? e[k].A : 0.0f;
+    fB[k] = in ? e[k].B : 0.0f;
+    fC[k] = in ? e[k].C : 0.0f;
+    fF[k] = in ? e[k].F : 0.0f;
+    xs[k] = (double)x + k + 0.5;
+  }
+  for (k = 0; k < lanes; k += ANISO__VD) {
+    double out[8][ANISO__VD];
+    aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), B = aniso__vd_load_float(fB + k);
+    aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
+    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi);
+    aniso__vd uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
+    aniso__vd vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
+    aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(B, iw), ih);
+    aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
+    aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, B), B));
+    aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax, major2, minor2;
+    aniso__md ok, bounded;
+    int bits, wide;
+    det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
+    lmax = aniso__vd_add(aniso__vd_mul(half, aniso__vd_add(at, ct)),
+                         aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
+    minor2 = aniso__vd_div(F, lmax);
+    major2 = aniso__vd_select(aniso__vd_gt(det, zero), aniso__vd_div(aniso__vd_mul(F, lmax), det), minor2);
+    /* finite: x - x is 0, not NaN */
+    ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(B, B))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
+    bounded = aniso__md_and(aniso__vd_gt(det, zero), aniso__vd_gt(huge, major2));
+    bits = aniso__md_bits(ok);
+    wide = aniso__md_bits(bounded);
+    aniso__vd_store(out[0], uu);
+    aniso__vd_store(out[1], vv);
+    aniso__vd_store(out[2], at);
+    aniso__vd_store(out[3], bt);
+    aniso__vd_store(out[4], ct);
+    aniso__vd_store(out[5], aniso__vd_div(det, lmax));
+    aniso__vd_store(out[6], major2);
+    aniso__vd_store(out[7], minor2);
+    for (j = 0; j < ANISO__VD && k + j < n; j++) {
+      aniso__footprint *f = &fp[k + j];
+      done[k + j] = (unsigned char)((bits >> j) & 1);
+      u[k + j] = out[0][j];
+      v[k + j] = out[1][j];
+      f->at = out[2][j];
+      f->bt = out[3][j];
+      f->ct = out[4][j];
+      f->lmin = out[5][j];
+      f->major2 = out[6][j];
+      f->minor2 = out[7][j];
+      f->unbounded = !((wide >> j) & 1);
+    }
+  }
+}
+#endif
 
 /* n <= ANISO__CHUNK pixels of row y from x inside the cache: the ones with a footprint
    written to out and marked in done. In passes over the chunk (the coordinates and
@@ -1915,16 +2275,26 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
                                        int x, int n, float *out, unsigned char *done) {
   aniso_ellipse e[ANISO__CHUNK];
   aniso__footprint fp[ANISO__CHUNK];
+  aniso__plan plan[ANISO__CHUNK];
   double u[ANISO__CHUNK], v[ANISO__CHUNK];
   int k;
   aniso_cache_ellipse_span(c, y, x, n, e);
+#if defined(ANISO__SIMD)
+  aniso__footprints_simd(&c->map, t, y, x, n, e, u, v, fp, done);
+#else
   for (k = 0; k < n; k++)
     done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u[k], &v[k]));
   for (k = 0; k < n; k++)
     done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
                                                         (double)e[k].C, (double)e[k].F, &fp[k]));
+#endif
   for (k = 0; k < n; k++)
-    if (done[k]) aniso__filter(t, p, &fp[k], u[k], v[k], out + 4 * k);
+    if (done[k]) {
+      aniso__plan_of(t, p, &fp[k], &plan[k]);
+      aniso__prefetch_plan(t, p, &plan[k], u[k], v[k]);
+    }
+  for (k = 0; k < n; k++)
+    if (done[k]) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
 }
 
 /* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */

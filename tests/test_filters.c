@@ -49,10 +49,26 @@ static void sampler(aniso_sampler *s, aniso_filter f, aniso_wrap wu, aniso_wrap 
   s->max_anisotropy = aniso;
 }
 
+/* Channel k (4 * texel + channel) of level l, in linear units, whatever the storage. */
+static double texel_value(const aniso_texture *t, int l, size_t k) {
+  if (t->storage == ANISO_STORAGE_RGBA16) return t->level[l].texels16[k] / 65535.0;
+  return (double)t->level[l].texels[k];
+}
+
+static size_t texels_of(int w, int h) { /* over every level */
+  size_t n = 0;
+  for (;;) {
+    n += (size_t)w * (size_t)h;
+    if (w == 1 && h == 1) return n;
+    w = w > 1 ? w / 2 : 1;
+    h = h > 1 ? h / 2 : 1;
+  }
+}
+
 static double level_mean(const aniso_texture *t, int l, int c) {
   double sum = 0;
   size_t k, n = (size_t)t->level[l].w * (size_t)t->level[l].h;
-  for (k = 0; k < n; k++) sum += (double)t->level[l].texels[4 * k + (size_t)c];
+  for (k = 0; k < n; k++) sum += texel_value(t, l, 4 * k + (size_t)c);
   return sum / (double)n;
 }
 
@@ -61,6 +77,7 @@ static double level_mean(const aniso_texture *t, int l, int c) {
 static void test_init_errors(void) {
   unsigned char px[64 * 4];
   aniso_texture t, before;
+  int k;
   memset(px, 7, sizeof px);
   memset(&t, 0x5a, sizeof t);
   before = t;
@@ -79,20 +96,42 @@ static void test_init_errors(void) {
   CHECK_MSG(memcmp(&t, &before, sizeof t) == 0, "a failed init changed the texture");
   CHECK(aniso_texture_bytes(0, 5) == 0);
   CHECK(aniso_texture_bytes(5, ANISO_MAX_DIMENSION + 1) == 0);
+  CHECK(aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, 0, 5) == 0);
+  for (k = -1; k <= 2; k += 3) CHECK(aniso_texture_storage_bytes((aniso_storage)k, 5, 5) == 0); /* -1 and 2 */
   CHECK(strcmp(aniso_result_string(ANISO_ERROR_BAD_STRIDE), aniso_result_string(ANISO_OK)) != 0);
   aniso_texture_free(NULL);
 }
 
-/* The byte count the header states: 16 per texel of each level (sides halved, rounded
-   down, to 1 x 1) plus 2052, and that it is what the texture holds. */
+/* The byte count the header states: 16 (float) or 8 (16-bit) per texel of each level
+   (sides halved, rounded down, to 1 x 1) plus 2052, and that it is what the texture
+   holds; every level's mean is level 0's, to the storage's rounding. */
 static void test_bytes_and_levels(void) {
   static const int sizes[][2] = {{1, 1}, {1, 9}, {5, 3}, {7, 9}, {64, 64}, {33, 17}, {100, 1}, {640, 480}};
   size_t k;
+  /* the figures the header gives for 1024 x 1024 (the bound: 11.6 MB for RGBA16) */
+  CHECK(aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, 1024, 1024) == 22371668u);
+  CHECK(aniso_texture_bytes(1024, 1024) == 22371668u);
+  CHECK(aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, 1024, 1024) == 11186860u);
   for (k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
-    int w = sizes[k][0], h = sizes[k][1], lw = w, lh = h, levels = 0, l;
+    int w = sizes[k][0], h = sizes[k][1], lw = w, lh = h, levels = 0, l, i;
     size_t texels = 0;
     float *px = random_pixels(w, h, 0.0, 1.0);
+    unsigned char *bytes = (unsigned char *)malloc((size_t)w * (size_t)h * 4);
     aniso_texture t;
+    for (i = 0; i < w * h * 4; i++) bytes[i] = (unsigned char)(255.0f * px[i] + 0.5f);
+    CHECK_MSG(aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, w, h) == 8 * texels_of(w, h) + 2052, "%dx%d", w, h);
+    CHECK(aniso_texture_init_rgba8(&t, bytes, w, h, 0, 1) == ANISO_OK);
+    CHECK(t.storage == ANISO_STORAGE_RGBA16 && t.bytes == aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, w, h));
+    for (l = 1; l < t.levels; l++) {
+      int c;
+      for (c = 0; c < 4; c++) { /* each level rounds to the nearest 1/65535 once more */
+        double m0 = level_mean(&t, 0, c), ml = level_mean(&t, l, c);
+        CHECK_MSG(fabs(ml - m0) <= l * 0.5 / 65535.0 + 1e-9, "16-bit %dx%d level %d channel %d: mean %.9f, level 0 %.9f",
+                  w, h, l, c, ml, m0);
+      }
+    }
+    aniso_texture_free(&t);
+    free(bytes);
     for (;;) {
       texels += (size_t)lw * (size_t)lh;
       levels++;
@@ -103,7 +142,7 @@ static void test_bytes_and_levels(void) {
     CHECK_MSG(aniso_texture_bytes(w, h) == 16 * texels + 2052, "%dx%d: %lu bytes", w, h,
               (unsigned long)aniso_texture_bytes(w, h));
     CHECK(aniso_texture_init_rgba32f(&t, px, w, h, 0) == ANISO_OK);
-    CHECK(t.bytes == aniso_texture_bytes(w, h) && t.levels == levels);
+    CHECK(t.storage == ANISO_STORAGE_RGBA32F && t.bytes == aniso_texture_bytes(w, h) && t.levels == levels);
     CHECK(t.level[levels - 1].w == 1 && t.level[levels - 1].h == 1);
     /* every level's mean is level 0's, to float rounding */
     for (l = 1; l < t.levels; l++) {
@@ -153,13 +192,13 @@ static void test_strides_and_decoding(void) {
   for (k = 0; k < 24; k++) {
     double c = packed[k] / 255.0;
     double want = (k % 4 == 3) ? c : c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
-    CHECK_MSG(fabs((double)a.level[0].texels[k] - want) < 1e-6, "byte %d: %f, want %f", packed[k],
-              (double)a.level[0].texels[k], want);
+    CHECK_MSG(fabs(texel_value(&a, 0, (size_t)k) - want) <= 0.5 / 65535.0, "byte %d: %f, want %f", packed[k],
+              texel_value(&a, 0, (size_t)k), want);
   }
   aniso_texture_free(&a);
   aniso_texture_free(&b);
   CHECK(aniso_texture_init_rgba8(&a, packed, 3, 2, 12, 0) == ANISO_OK);
-  for (k = 0; k < 24; k++) CHECK(fabs((double)a.level[0].texels[k] - packed[k] / 255.0) < 1e-7);
+  for (k = 0; k < 24; k++) CHECK(a.level[0].texels16[k] == 257 * packed[k]); /* k / 255 exactly */
   aniso_texture_free(&a);
   /* float: strides in floats, non-finite texels stored as 0 */
   for (k = 0; k < 24; k++) fpacked[k] = (float)k * 0.25f;

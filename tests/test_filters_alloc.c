@@ -20,7 +20,7 @@ int main(void) {
   CHECK(alloc_calls == 1 && alloc_live == 0);
   CHECK_MSG(memcmp(&t, &before, sizeof t) == 0, "a failed allocation changed the texture");
   CHECK(aniso_texture_init_rgba8(&t, px, 37, 23, 0, 1) == ANISO_OK);
-  CHECK(alloc_calls == 2 && alloc_live == 1 && alloc_last_size == aniso_texture_bytes(37, 23) && t.bytes == alloc_last_size);
+  CHECK(alloc_calls == 2 && alloc_live == 1 && alloc_last_size == aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, 37, 23) && t.bytes == alloc_last_size);
   aniso_texture_free(&t);
   aniso_texture_free(&t);
   CHECK(alloc_live == 0);

@@ -233,6 +233,39 @@ int main(void) {
             p_gauss[2]);
   CHECK_MSG(p_box[3] >= p_box[2] + 5.0, "anisotropic %.2f dB, trilinear %.2f dB (box truth)", p_box[3], p_box[2]);
 
+  /* The same scene from an 8-bit source (linear bytes, stored at 16 bits): against the
+     truth of the quantized texels, each filter within 0.2 dB of the float texture's
+     score, and EWA still 12 dB over trilinear. */
+  {
+    static unsigned char bytes[TW * TH * 4];
+    static double texq[TW * TH * 4];
+    float *gauss8 = (float *)calloc(W * H * 4, sizeof(float)), *img8 = (float *)malloc(sizeof(float) * W * H * 4);
+    unsigned char *ok8 = (unsigned char *)malloc(W * H);
+    aniso_texture tex8;
+    double p8[5];
+    for (k = 0; k < TW * TH * 4; k++) {
+      bytes[k] = (unsigned char)(texels[k] * 255.0f + 0.5f);
+      texq[k] = bytes[k] / 255.0;
+    }
+    CHECK(aniso_texture_init_rgba8(&tex8, bytes, TW, TH, 0, 0) == ANISO_OK);
+    CHECK(tex8.storage == ANISO_STORAGE_RGBA16);
+    ground_truth(&sc.map, texq, 1, gauss8, ok8);
+    for (k = 0; k < W * H; k++) ok8[k] = (unsigned char)(ok8[k] && ok_all[k]);
+    for (k = 0; k < 5; k++) {
+      render(&sc.map, &tex8, (aniso_filter)k, img8);
+      p8[k] = psnr(img8, gauss8, ok8);
+      printf("%-12s 8-bit source: PSNR vs Gaussian truth %6.2f dB (float source %6.2f)\n", filter_name[k], p8[k],
+             p_gauss[k]);
+      CHECK_MSG(fabs(p8[k] - p_gauss[k]) <= 0.2, "%s: 8-bit source %.2f dB, float %.2f dB", filter_name[k], p8[k],
+                p_gauss[k]);
+    }
+    CHECK_MSG(p8[4] >= p8[2] + 12.0, "8-bit source: EWA %.2f dB, trilinear %.2f dB", p8[4], p8[2]);
+    aniso_texture_free(&tex8);
+    free(gauss8);
+    free(img8);
+    free(ok8);
+  }
+
   /* a slowly moving camera: the frame-to-frame change against the truth's; frame 0
      is the still above */
   for (fr = 0; fr < FRAMES; fr++) {

@@ -338,7 +338,7 @@ static int fuzz_map_cache(const uint8_t *data, size_t size) {
 #ifdef ANISO_MAX_ANISOTROPY /* the filters section is present */
 
 /* Every level of a w x h pyramid: sides halve, rounded down, down to 1 x 1. */
-static size_t fuzz_expected_texture_bytes(int w, int h) {
+static size_t fuzz_expected_texture_bytes(int w, int h, size_t texel_bytes) {
   size_t texels = 0;
   for (;;) {
     texels += (size_t)w * (size_t)h;
@@ -346,7 +346,7 @@ static size_t fuzz_expected_texture_bytes(int w, int h) {
     w = w > 1 ? w / 2 : 1;
     h = h > 1 ? h / 2 : 1;
   }
-  return texels * 16u + 4u * (256u + 1u + 256u);
+  return texels * texel_bytes + 4u * (256u + 1u + 256u);
 }
 
 /* The pixels an init reads: rows stride apart, filled from the input bytes. */
@@ -385,8 +385,12 @@ static int fuzz_texture(const uint8_t *data, size_t size) {
     h = 1 + (int)(fuzz_u8(&b) % 96);
     stride = how & 8 ? 0 : 4 * w + (int)(fuzz_u8(&b) % 16) - 4;
   }
-  if (fuzz_size_ok(w, h)) FUZZ_CHECK(aniso_texture_bytes(w, h) == fuzz_expected_texture_bytes(w, h));
-  else FUZZ_CHECK(aniso_texture_bytes(w, h) == 0);
+  if (fuzz_size_ok(w, h)) {
+    FUZZ_CHECK(aniso_texture_bytes(w, h) == fuzz_expected_texture_bytes(w, h, 16u));
+    FUZZ_CHECK(aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, w, h) == fuzz_expected_texture_bytes(w, h, 8u));
+  } else {
+    FUZZ_CHECK(aniso_texture_bytes(w, h) == 0 && aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, w, h) == 0);
+  }
   /* Keep what a valid input reads small: fold a large size, then a large stride. */
   if (fuzz_size_ok(w, h) && (long long)w * h > 256 * 256) {
     w = 1 + w % 256;
@@ -426,9 +430,11 @@ static int fuzz_texture(const uint8_t *data, size_t size) {
         want = srgb && k < 3 ? got[k] : (float)(q / 255.0); /* sRGB decoding: test_filters' job */
         if (srgb && k < 3) FUZZ_CHECK(got[k] >= 0.0f && got[k] <= 1.0f);
       }
-      FUZZ_CHECK(got[k] == want);
+      /* 8-bit sources are stored at 16 bits: q / 255 is 257 q / 65535, within float rounding */
+      FUZZ_CHECK(is_float ? got[k] == want : fabsf(got[k] - want) <= 2e-7f);
     }
   }
+  FUZZ_CHECK(t.storage == (is_float ? ANISO_STORAGE_RGBA32F : ANISO_STORAGE_RGBA16));
   aniso_texture_free(&t);
   aniso_texture_free(&t);
   free(pixels);

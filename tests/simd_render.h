@@ -1,0 +1,47 @@
+/* One image of one case, shaded span by span with the library as the including file
+   compiled it: tests/test_simd.c (this build's SIMD, if any) and tests/simd_scalar.c
+   (ANISO_NO_SIMD) both include this after the library, so the test can compare the two
+   in one process. Define SIMD_RENDER to the function's name first. */
+#ifndef SIMD_CASE_DEFINED
+#define SIMD_CASE_DEFINED
+typedef struct simd_case {
+  double map[9];          /* a..i */
+  int method, precision;  /* of the cache */
+  int tex_w, tex_h;
+  const unsigned char *bytes; /* an 8-bit source (srgb says how), or NULL: */
+  const float *floats;        /* a float source */
+  int srgb;
+  int filter, wrap_u, wrap_v;
+  float max_anisotropy;
+  int w, h;               /* the screen */
+} simd_case;
+#endif
+
+/* Shades every row into out (w * h * 4 floats, left as they were where nothing is
+   drawn); returns the library's aniso_simd_name(), or NULL if a set-up failed. */
+const char *SIMD_RENDER(const simd_case *sc, float *out);
+const char *SIMD_RENDER(const simd_case *sc, float *out) {
+  aniso_map m;
+  aniso_cache c;
+  aniso_texture t;
+  aniso_sampler s;
+  aniso_result r;
+  int y;
+  memcpy(&m, sc->map, sizeof m);
+  r = sc->bytes ? aniso_texture_init_rgba8(&t, sc->bytes, sc->tex_w, sc->tex_h, 0, sc->srgb)
+                : aniso_texture_init_rgba32f(&t, sc->floats, sc->tex_w, sc->tex_h, 0);
+  if (r != ANISO_OK) return NULL;
+  if (aniso_cache_init(&c, (aniso_method)sc->method, (aniso_precision)sc->precision, &m, sc->w, sc->h) != ANISO_OK) {
+    aniso_texture_free(&t);
+    return NULL;
+  }
+  aniso_sampler_default(&s);
+  s.filter = (aniso_filter)sc->filter;
+  s.wrap_u = (aniso_wrap)sc->wrap_u;
+  s.wrap_v = (aniso_wrap)sc->wrap_v;
+  s.max_anisotropy = sc->max_anisotropy;
+  for (y = 0; y < sc->h; y++) aniso_shade_span(&c, &t, &s, y, 0, sc->w, out + (size_t)y * (size_t)sc->w * 4);
+  aniso_cache_free(&c);
+  aniso_texture_free(&t);
+  return aniso_simd_name();
+}

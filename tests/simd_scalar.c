@@ -1,0 +1,13 @@
+/* The scalar reference for tests/test_simd.c: the library built with ANISO_NO_SIMD,
+   private to this file, linked beside the SIMD build of the test. */
+#include <string.h>
+#ifndef ANISO_NO_SIMD
+#define ANISO_NO_SIMD
+#endif
+#ifndef ANISO_CACHE_STATIC
+#define ANISO_CACHE_STATIC
+#endif
+#define ANISO_CACHE_IMPLEMENTATION
+#include "aniso_cache.h"
+#define SIMD_RENDER render_scalar
+#include "simd_render.h"

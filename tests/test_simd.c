@@ -1,0 +1,158 @@
+/* Every SIMD build against the scalar reference, in one process: this file is built
+   with the build's own instruction set, tests/simd_scalar.c with ANISO_NO_SIMD (both
+   keep the library private with ANISO_CACHE_STATIC), and every case is shaded by both.
+   The images must agree within a tolerance relative to the texels' range (the largest
+   difference measured is printed per filter), and draw exactly the same pixels. The
+   build must also be the one its compiler flags ask for (aniso_simd_name). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#ifndef ANISO_CACHE_STATIC
+#define ANISO_CACHE_STATIC
+#endif
+#define ANISO_CACHE_IMPLEMENTATION
+#include "aniso_cache.h"
+#include "test.h"
+#define SIMD_RENDER render_simd
+#include "simd_render.h"
+
+const char *render_scalar(const simd_case *sc, float *out);
+
+#define W 160
+#define H 120
+#define UNDRAWN -1234.5f /* what the outputs hold before shading */
+
+/* Largest |SIMD - scalar| over the texels' range, per filter, that the suite accepts:
+   about 10x what was measured on x86-64 (FMA builds differ in the last bits of the
+   texel arithmetic; the coordinates and footprints agree bit for bit). */
+static const double tolerance[5] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-4};
+static const char *const filter_names[5] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
+
+static const char *expected_build(void) {
+#if defined(ANISO_NO_SIMD)
+  return "scalar";
+#elif defined(__AVX512F__)
+  return "avx512";
+#elif defined(__AVX2__)
+  return "avx2";
+#elif defined(__SSE2__) || defined(_M_X64)
+  return "sse2";
+#elif defined(__aarch64__) || defined(_M_ARM64)
+  return "neon";
+#else
+  return "scalar";
+#endif
+}
+
+static unsigned rng = 20261216u;
+static double rnd(void) {
+  rng = rng * 1664525u + 1013904223u;
+  return (double)(rng >> 8) / 16777216.0;
+}
+
+/* Detail at every scale: checkers of 32 and 4 texels, lines, noise; values in [0, 1]
+   (8-bit) or [0, 3] (float: HDR). */
+static void pattern(int w, int h, unsigned char *bytes, float *floats) {
+  int i, j, c;
+  for (j = 0; j < h; j++)
+    for (i = 0; i < w; i++)
+      for (c = 0; c < 4; c++) {
+        double big = ((i / 32) + (j / 32)) & 1, small = ((i / 4) + (j / 4)) & 1, line = i % 16 == 0 || j % 16 == 0;
+        double v = c == 3 ? 0.5 + 0.5 * small : 0.1 + 0.4 * big + 0.2 * small * (c + 1) / 3.0 + 0.2 * line + 0.1 * rnd();
+        size_t k = ((size_t)j * (size_t)w + (size_t)i) * 4 + (size_t)c;
+        if (bytes) bytes[k] = (unsigned char)(v * 255.0 + 0.5);
+        if (floats) floats[k] = (float)(v * 3.0);
+      }
+}
+
+/* A camera over a ground plane, horizon at 30 % of the height, the texture turned. */
+static void ground(double m[9]) {
+  double f = 0.5 * W / tan(3.14159265358979 / 6.0), cy = 0.5 * H, cx = 0.5 * W;
+  double pitch = atan((cy - 0.3 * H) / f), sp = sin(pitch), cp = cos(pitch), ca = cos(0.5) / 2.0, sa = sin(0.5) / 2.0;
+  double zb = -sp, zc = cy * sp + f * cp;
+  m[0] = ca; m[1] = -sa * zb; m[2] = -ca * cx - sa * zc;
+  m[3] = sa; m[4] = ca * zb;  m[5] = -sa * cx + ca * zc;
+  m[6] = 0.0; m[7] = cp;      m[8] = f * sp - cy * cp;
+}
+
+static void from_quad(double m[9], const double tex[8]) {
+  static const double screen[8] = {-20, -10, W + 30, 5, W + 10, H + 20, -5, H - 5};
+  aniso_map map;
+  CHECK(aniso_map_from_quad(&map, screen, tex) == ANISO_OK);
+  memcpy(m, &map, sizeof map);
+}
+
+int main(void) {
+  static unsigned char bytes[256 * 256 * 4], odd_bytes[97 * 61 * 4];
+  static float floats[256 * 256 * 4];
+  static const double magnified[8] = {0.1, 0.1, 0.3, 0.12, 0.32, 0.3, 0.08, 0.28}; /* texels larger than pixels */
+  static const double across[8] = {-1.3, -0.7, 2.7, -1.1, 1.9, 2.4, -0.9, 1.6};   /* crosses every edge */
+  static const int wraps[3][2] = {{ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT}, {ANISO_WRAP_CLAMP, ANISO_WRAP_MIRROR},
+                                  {ANISO_WRAP_MIRROR, ANISO_WRAP_CLAMP}};
+  float *a = (float *)malloc(sizeof(float) * W * H * 4), *b = (float *)malloc(sizeof(float) * W * H * 4);
+  double worst[5] = {0, 0, 0, 0, 0}, maps[3][9];
+  int quick = getenv("ANISO_TEST_QUICK") != NULL, m, tx, f, wr, cases = 0, drawn_total = 0;
+  const char *name = aniso_simd_name();
+  CHECK_MSG(strcmp(name, expected_build()) == 0, "aniso_simd_name() is %s, the compiler's macros say %s", name,
+            expected_build());
+  pattern(256, 256, bytes, floats);
+  pattern(97, 61, odd_bytes, NULL);
+  ground(maps[0]);
+  from_quad(maps[1], magnified);
+  from_quad(maps[2], across);
+  for (m = 0; m < 3; m++)
+    for (tx = 0; tx < 3; tx++)
+      for (f = 0; f < 5; f++)
+        for (wr = 0; wr < (quick ? 1 : 3); wr++) {
+          simd_case sc;
+          const char *got_a, *got_b;
+          double lo = 0.0, range = tx == 1 ? 3.0 : 1.0, diff = 0.0;
+          int k, drawn = 0, same_set = 1;
+          memset(&sc, 0, sizeof sc);
+          memcpy(sc.map, maps[m], sizeof sc.map);
+          /* three ways to the ellipses: the paper's caches would change nothing here */
+          sc.method = m == 0 ? (f % 3 == 0 ? ANISO_CLASSIC : f % 3 == 1 ? ANISO_CACHE_ELLIPSE : ANISO_CACHE_SEPARABLE)
+                             : ANISO_CACHE_SEPARABLE;
+          sc.precision = f % 2 ? ANISO_DOUBLE : ANISO_FLOAT;
+          sc.tex_w = tx == 2 ? 97 : 256;
+          sc.tex_h = tx == 2 ? 61 : 256;
+          sc.bytes = tx == 0 ? bytes : tx == 2 ? odd_bytes : NULL;
+          sc.floats = tx == 1 ? floats : NULL;
+          sc.srgb = tx == 0;
+          sc.filter = f;
+          sc.wrap_u = wraps[wr][0];
+          sc.wrap_v = wraps[wr][1];
+          sc.max_anisotropy = m == 0 ? 8.0f : wr == 2 ? 1.0f : 16.0f;
+          sc.w = W;
+          sc.h = H;
+          for (k = 0; k < W * H * 4; k++) a[k] = b[k] = UNDRAWN;
+          got_a = render_simd(&sc, a);
+          got_b = render_scalar(&sc, b);
+          CHECK(got_a != NULL && got_b != NULL && strcmp(got_b, "scalar") == 0);
+          for (k = 0; k < W * H * 4; k++) {
+            double x, d;
+            if ((a[k] == UNDRAWN) != (b[k] == UNDRAWN)) same_set = 0;
+            if (a[k] == UNDRAWN || b[k] == UNDRAWN) continue;
+            drawn += k % 4 == 0;
+            x = (double)a[k];
+            d = fabs(x - (double)b[k]) / range;
+            if (d > diff) diff = d;
+            if (!(x >= lo - 1e-6 && x <= lo + range + 1e-6)) same_set = 0; /* within the texels' range */
+          }
+          CHECK_MSG(same_set, "case %d (map %d texture %d %s wrap %d): drawn pixels or range differ", cases, m, tx,
+                    filter_names[f], wr);
+          CHECK_MSG(diff <= tolerance[f], "case %d (map %d texture %d %s wrap %d): SIMD differs by %.3g of the range",
+                    cases, m, tx, filter_names[f], wr, diff);
+          CHECK_MSG(drawn > W * H / 4, "case %d: only %d pixels drawn", cases, drawn);
+          if (diff > worst[f]) worst[f] = diff;
+          drawn_total += drawn;
+          cases++;
+        }
+  printf("%s build against the scalar reference, %d cases, %d pixels: largest difference over the texels' range:\n",
+         name, cases, drawn_total);
+  for (f = 0; f < 5; f++) printf("  %-12s %.3g (allowed %.0e)\n", filter_names[f], worst[f], tolerance[f]);
+  free(a);
+  free(b);
+  return test_summary("test_simd");
+}
