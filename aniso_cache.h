@@ -1303,6 +1303,8 @@ ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm512_c
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return (aniso__md)(a & b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm512_mask_blend_pd(m, b, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
+ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm256_storeu_si256((__m256i *)(void *)o, _mm512_cvttpd_epi32(a)); }
 #elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
 #define ANISO__VD 4
 typedef __m256d aniso__vd;
@@ -1321,6 +1323,8 @@ ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm256_c
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm256_and_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm256_blendv_pd(b, a, m); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
+ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm256_floor_pd(a); }
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm_storeu_si128((__m128i *)(void *)o, _mm256_cvttpd_epi32(a)); }
 #elif defined(ANISO__SSE2)
 #define ANISO__VD 2
 typedef __m128d aniso__vd;
@@ -1343,6 +1347,11 @@ ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) 
   return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
 }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm_movemask_pd(m); }
+ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { /* exact where |a| < 2^31, the only lanes used */
+  aniso__vd t = _mm_cvtepi32_pd(_mm_cvttpd_epi32(a));
+  return _mm_sub_pd(t, _mm_and_pd(_mm_cmpgt_pd(t, a), _mm_set1_pd(1.0)));
+}
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm_storel_epi64((__m128i *)(void *)o, _mm_cvttpd_epi32(a)); }
 #elif defined(ANISO__NEON)
 #define ANISO__VD 2
 typedef float64x2_t aniso__vd;
@@ -1363,6 +1372,8 @@ ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) 
 ANISO__INLINE int aniso__md_bits(aniso__md m) {
   return (int)(vgetq_lane_u64(m, 0) & 1u) | (int)((vgetq_lane_u64(m, 1) & 1u) << 1);
 }
+ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return vrndmq_f64(a); }
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { vst1_s32(o, vmovn_s64(vcvtq_s64_f64(a))); }
 #endif
 
 /* ---- texture and pyramid ------------------------------------------------------------- */
@@ -1635,9 +1646,11 @@ ANISO__PRIVATE int aniso__iceilf(float x) {
 
 /* Texel (i, j) of a level, in stored units (a 16-bit level's 0..65535): the filters
    work in stored units and scale by the texture's unit once, at the end. */
-ANISO__INLINE aniso__v4 aniso__texel(const aniso__level *L, int i, int j) {
-  size_t k = ((size_t)j * (size_t)L->w + (size_t)i) * 4;
+ANISO__INLINE aniso__v4 aniso__texel_at(const aniso__level *L, size_t k) { /* k: 4 * (j w + i) */
   return L->texels ? aniso__v4_load(L->texels + k) : aniso__v4_load16(L->texels16 + k);
+}
+ANISO__INLINE aniso__v4 aniso__texel(const aniso__level *L, int i, int j) {
+  return aniso__texel_at(L, ((size_t)j * (size_t)L->w + (size_t)i) * 4);
 }
 
 /* Where u falls along an axis of n texels, in texels (texel k's centre at k). Repeat
@@ -1790,10 +1803,17 @@ ANISO__PRIVATE aniso__v4 aniso__filter_nearest(const aniso_texture *t, const ani
 /* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). Inlined
    into the anisotropic filter's probe loop (a call per probe cost it a tenth of its
    time) and into trilinear (so that its two levels overlap). */
-ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r) {
+/* What bilinear reads: four texels (offsets as aniso__texel_at's: i0 j0, i1 j0, i0 j1,
+   i1 j1) and the weights of the second column and row. */
+typedef struct aniso__taps { size_t at[4]; float a, b; } aniso__taps;
+
+ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__params *p, double s, double r,
+                                        aniso__taps *k) {
   double fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1;
-  float a = (float)(s - fs), b = (float)(r - fr);
+  size_t w = (size_t)L->w;
+  k->a = (float)(s - fs);
+  k->b = (float)(r - fr);
   if (i0 < 0 || i1 >= L->w) {
     i0 = aniso__wrap_index(i0, L->w, p->wrap_u);
     i1 = aniso__wrap_index(i1, L->w, p->wrap_u);
@@ -1802,8 +1822,21 @@ ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const anis
     j0 = aniso__wrap_index(j0, L->h, p->wrap_v);
     j1 = aniso__wrap_index(j1, L->h, p->wrap_v);
   }
-  return aniso__v4_lerp(aniso__v4_lerp(aniso__texel(L, i0, j0), aniso__texel(L, i1, j0), a),
-                        aniso__v4_lerp(aniso__texel(L, i0, j1), aniso__texel(L, i1, j1), a), b);
+  k->at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
+  k->at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
+  k->at[2] = ((size_t)j1 * w + (size_t)i0) * 4;
+  k->at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
+}
+
+ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__taps *k) {
+  return aniso__v4_lerp(aniso__v4_lerp(aniso__texel_at(L, k->at[0]), aniso__texel_at(L, k->at[1]), k->a),
+                        aniso__v4_lerp(aniso__texel_at(L, k->at[2]), aniso__texel_at(L, k->at[3]), k->a), k->b);
+}
+
+ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r) {
+  aniso__taps k;
+  aniso__bilinear_taps(L, p, s, r, &k);
+  return aniso__bilinear_value(L, &k);
 }
 
 /* Bilinear at (u, v); inlined into trilinear, so that its two levels overlap. */
@@ -2264,6 +2297,249 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_textu
     }
   }
 }
+
+/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: each pixel's levels are picked as
+   aniso__plan_trilinear picks them, then where it reads on them is found ANISO__VD
+   pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
+   operations, so the same values); a pixel whose reads cross an edge (a wrap) takes
+   their scalar code. Then the texels are read, pixel after pixel. */
+ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const double *u,
+                                           const double *v, const aniso__footprint *fp, const unsigned char *done,
+                                           int n, float *out) {
+  aniso__taps taps[2][ANISO__CHUNK];
+  const aniso__level *level[2][ANISO__CHUNK];
+  double size[2][2][ANISO__CHUNK], uu[ANISO__CHUNK], vv[ANISO__CHUNK];
+  float frac[ANISO__CHUNK];
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  int nearest = p->filter == ANISO_FILTER_NEAREST, levels = 1, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  double reach = nearest ? 0.0 : 1.0;
+  for (k = 0; k < pad; k++) { /* the levels (level 0 but for trilinear); the tail reads level 0 at (0, 0) */
+    int l = 0;
+    frac[k] = 0.0f;
+    if (k < n && done[k] && p->filter == ANISO_FILTER_TRILINEAR)
+      l = fp[k].unbounded ? t->levels - 1 : aniso__pick_level(t, fp[k].major2, &frac[k]);
+    if (frac[k] > 0.0f) levels = 2;
+    level[0][k] = &t->level[l];
+    level[1][k] = &t->level[frac[k] > 0.0f ? l + 1 : l];
+    for (m = 0; m < 2; m++) {
+      size[m][0][k] = level[m][k]->w;
+      size[m][1][k] = level[m][k]->h;
+    }
+    uu[k] = k < n ? u[k] : 0.0;
+    vv[k] = k < n ? v[k] : 0.0;
+  }
+  for (m = 0; m < levels; m++)
+    for (k = 0; k < n; k += ANISO__VD) {
+      int i0[ANISO__VD], j0[ANISO__VD], fast;
+      double a[ANISO__VD], b[ANISO__VD];
+      aniso__vd s = aniso__vd_load(uu + k), r = aniso__vd_load(vv + k), w = aniso__vd_load(size[m][0] + k);
+      aniso__vd h = aniso__vd_load(size[m][1] + k), fs, fr;
+      aniso__md in;
+      /* aniso__texel_centre: repeat and mirror reduce to the period (clamp moves nothing
+         that lies inside, the only lanes kept) */
+      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(aniso__vd_set1(2.0), aniso__vd_floor(aniso__vd_mul(half, s))));
+      else if (p->wrap_u != ANISO_WRAP_CLAMP) s = aniso__vd_sub(s, aniso__vd_floor(s));
+      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(aniso__vd_set1(2.0), aniso__vd_floor(aniso__vd_mul(half, r))));
+      else if (p->wrap_v != ANISO_WRAP_CLAMP) r = aniso__vd_sub(r, aniso__vd_floor(r));
+      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
+      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
+      if (nearest) { /* the texel floor(s + 1/2); else floor(s) and the next */
+        s = aniso__vd_add(s, half);
+        r = aniso__vd_add(r, half);
+      } else {
+        w = aniso__vd_sub(w, one);
+        h = aniso__vd_sub(h, one);
+      }
+      fs = aniso__vd_floor(s);
+      fr = aniso__vd_floor(r);
+      in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(w, s)),
+                         aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(h, r)));
+      fast = aniso__md_bits(in);
+      aniso__vd_store_int(i0, fs);
+      aniso__vd_store_int(j0, fr);
+      aniso__vd_store(a, aniso__vd_sub(s, fs));
+      aniso__vd_store(b, aniso__vd_sub(r, fr));
+      for (j = 0; j < ANISO__VD && k + j < n; j++) {
+        const aniso__level *L = level[m][k + j];
+        aniso__taps *tp = &taps[m][k + j];
+        size_t lw = (size_t)L->w;
+        if (!done[k + j]) continue;
+        if ((fast >> j) & 1) {
+          size_t at = ((size_t)j0[j] * lw + (size_t)i0[j]) * 4;
+          tp->at[0] = at;
+          tp->at[1] = at + 4;
+          tp->at[2] = at + 4 * lw;
+          tp->at[3] = at + 4 * lw + 4;
+          tp->a = (float)a[j];
+          tp->b = (float)b[j];
+        } else if (nearest) {
+          int i = (int)aniso__floor(aniso__texel_centre(u[k + j], L->w, p->wrap_u, 0.0) + 0.5);
+          int jj = (int)aniso__floor(aniso__texel_centre(v[k + j], L->h, p->wrap_v, 0.0) + 0.5);
+          tp->at[0] = ((size_t)aniso__wrap_index(jj, L->h, p->wrap_v) * lw + (size_t)aniso__wrap_index(i, L->w, p->wrap_u)) * 4;
+        } else {
+          aniso__bilinear_taps(L, p, aniso__texel_centre(u[k + j], L->w, p->wrap_u, reach),
+                               aniso__texel_centre(v[k + j], L->h, p->wrap_v, reach), tp);
+        }
+      }
+    }
+  for (k = 0; k < n; k++) {
+    aniso__v4 value;
+    if (!done[k]) continue;
+    if (nearest) value = aniso__texel_at(level[0][k], taps[0][k].at[0]);
+    else value = aniso__bilinear_value(level[0][k], &taps[0][k]);
+    if (frac[k] > 0.0f) value = aniso__v4_lerp(value, aniso__bilinear_value(level[1][k], &taps[1][k]), frac[k]);
+    aniso__v4_store(out + 4 * k, aniso__v4_mul(value, aniso__v4_set1(t->unit)));
+  }
+}
+
+/* The texel phase of the probe filters (NEAREST to ANISOTROPIC) in SIMD builds: every
+   bilinear read of a run of pixels is listed first (its position in the level's
+   texels, exactly as aniso__trilinear and aniso__probe_line find it), their texel
+   offsets and weights are then found ANISO__VD at a time, and only then are texels
+   read, in a short loop of independent loads. The reads and the arithmetic on them are
+   those of the scalar filters, in the same order. A probe lying across an edge, which
+   needs the wrap, takes the scalar path of aniso__bilinear_taps. */
+#define ANISO__PROBES 256 /* at least 2 * ANISO_MAX_ANISOTROPY: one pixel's probes */
+typedef struct aniso__probes {
+  int count;
+  double s[ANISO__PROBES], r[ANISO__PROBES];         /* in the level's texels */
+  double s_end[ANISO__PROBES], r_end[ANISO__PROBES]; /* no wrap where 0 <= s < s_end, 0 <= r < r_end */
+  const aniso__level *level[ANISO__PROBES];
+  unsigned char single[ANISO__PROBES];               /* the one texel (0, 0): NEAREST, a 1 x 1 level */
+  aniso__taps taps[ANISO__PROBES];
+} aniso__probes;
+
+/* How many probes the plan reads on level l (the probe filters). */
+ANISO__PRIVATE int aniso__level_probes(const aniso_texture *t, const aniso__plan *pl, int l) {
+  return pl->probes == 0 || (t->level[l].w == 1 && t->level[l].h == 1) ? 1 : pl->probes;
+}
+
+ANISO__PRIVATE void aniso__add_probe(aniso__probes *P, const aniso__level *L, double s, double r, int nearest) {
+  int q = P->count++;
+  P->s[q] = s;
+  P->r[q] = r;
+  P->s_end[q] = nearest ? L->w : L->w - 1; /* NEAREST reads texel floor(s), bilinear floor(s) + 1 too */
+  P->r_end[q] = nearest ? L->h : L->h - 1;
+  P->level[q] = L;
+  P->single[q] = 0;
+}
+
+/* A pixel's probes, level by level, in the order its filter reads them. */
+ANISO__PRIVATE void aniso__add_probes(aniso__probes *P, const aniso_texture *t, const aniso__params *p,
+                                      const aniso__plan *pl, double u, double v) {
+  int l, i, last = pl->frac > 0.0f ? pl->level + 1 : pl->level;
+  for (l = pl->level; l <= last; l++) {
+    const aniso__level *L = &t->level[l];
+    if (p->filter == ANISO_FILTER_NEAREST) {
+      aniso__add_probe(P, L, aniso__texel_centre(u, L->w, p->wrap_u, 0.0) + 0.5,
+                       aniso__texel_centre(v, L->h, p->wrap_v, 0.0) + 0.5, 1);
+    } else if (pl->probes == 0) {
+      aniso__add_probe(P, L, aniso__texel_centre(u, L->w, p->wrap_u, 1.0), aniso__texel_centre(v, L->h, p->wrap_v, 1.0), 0);
+    } else if (L->w == 1 && L->h == 1) {
+      aniso__add_probe(P, L, 0.0, 0.0, 1);
+      P->single[P->count - 1] = 1;
+    } else { /* aniso__probe_line's positions */
+      double ms = pl->mu * L->w, mt = pl->mv * L->h, step = 1.0 / (pl->probes + 1);
+      double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+      double r = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+      for (i = 1; i <= pl->probes; i++) {
+        double o = (double)i * step - 0.5;
+        aniso__add_probe(P, L, s + o * ms, r + o * mt, 0);
+      }
+    }
+  }
+}
+
+/* Every listed probe's taps: ANISO__VD at a time where no wrap is needed. */
+ANISO__PRIVATE void aniso__probe_taps(aniso__probes *P, const aniso__params *p) {
+  const aniso__vd zero = aniso__vd_set1(0.0);
+  int q, j, n = P->count;
+  for (q = n; q < (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD; q++) P->s[q] = P->r[q] = P->s_end[q] = P->r_end[q] = 0.0;
+  for (q = 0; q < n; q += ANISO__VD) {
+    int i0[ANISO__VD], j0[ANISO__VD], fast;
+    double a[ANISO__VD], b[ANISO__VD];
+    aniso__vd s = aniso__vd_load(P->s + q), r = aniso__vd_load(P->r + q), fs = aniso__vd_floor(s), fr = aniso__vd_floor(r);
+    aniso__md inside = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(aniso__vd_load(P->s_end + q), s)),
+                                     aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(aniso__vd_load(P->r_end + q), r)));
+    fast = aniso__md_bits(inside);
+    aniso__vd_store_int(i0, fs);
+    aniso__vd_store_int(j0, fr);
+    aniso__vd_store(a, aniso__vd_sub(s, fs));
+    aniso__vd_store(b, aniso__vd_sub(r, fr));
+    for (j = 0; j < ANISO__VD && q + j < n; j++) {
+      const aniso__level *L = P->level[q + j];
+      aniso__taps *k = &P->taps[q + j];
+      size_t w = (size_t)L->w, at;
+      if (P->single[q + j]) {
+        k->at[0] = k->at[1] = k->at[2] = k->at[3] = 0;
+        k->a = k->b = 0.0f;
+      } else if (P->s_end[q + j] == (double)L->w) { /* NEAREST: one texel */
+        if ((fast >> j) & 1) at = ((size_t)j0[j] * w + (size_t)i0[j]) * 4;
+        else at = ((size_t)aniso__wrap_index((int)aniso__floor(P->r[q + j]), L->h, p->wrap_v) * w +
+                   (size_t)aniso__wrap_index((int)aniso__floor(P->s[q + j]), L->w, p->wrap_u)) * 4;
+        k->at[0] = k->at[1] = k->at[2] = k->at[3] = at;
+        k->a = k->b = 0.0f;
+      } else if ((fast >> j) & 1) {
+        at = ((size_t)j0[j] * w + (size_t)i0[j]) * 4;
+        k->at[0] = at;
+        k->at[1] = at + 4;
+        k->at[2] = at + 4 * w;
+        k->at[3] = at + 4 * w + 4;
+        k->a = (float)a[j];
+        k->b = (float)b[j];
+      } else {
+        aniso__bilinear_taps(L, p, P->s[q + j], P->r[q + j], k);
+      }
+    }
+  }
+}
+
+/* The pixels' values from their probes: each level's probes summed and divided by
+   their count (aniso__probe_line; one probe is its own value), two levels blended. */
+ANISO__PRIVATE void aniso__probe_values(const aniso__probes *P, const aniso_texture *t, const aniso__params *p,
+                                        const aniso__plan *plan, const unsigned char *done, int k0, int k1, float *out) {
+  int k, l, i, q = 0;
+  for (k = k0; k < k1; k++) {
+    aniso__v4 value[2];
+    const aniso__plan *pl = &plan[k];
+    if (!done[k]) continue;
+    for (l = 0; l < (pl->frac > 0.0f ? 2 : 1); l++) {
+      int n = aniso__level_probes(t, pl, pl->level + l);
+      aniso__v4 sum = aniso__v4_set1(0.0f);
+      if (p->filter == ANISO_FILTER_NEAREST) {
+        value[l] = aniso__texel_at(P->level[q], P->taps[q].at[0]);
+        q++;
+        continue;
+      }
+      for (i = 0; i < n; i++, q++) sum = aniso__v4_add(sum, aniso__bilinear_value(P->level[q], &P->taps[q]));
+      value[l] = aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
+    }
+    if (pl->frac > 0.0f) value[0] = aniso__v4_lerp(value[0], value[1], pl->frac);
+    aniso__v4_store(out + 4 * k, aniso__v4_mul(value[0], aniso__v4_set1(t->unit)));
+  }
+}
+
+/* The texel phase of a chunk for the probe filters: as many pixels at a time as fill
+   the probe list. */
+ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
+                                       const double *u, const double *v, const unsigned char *done, int n, float *out) {
+  aniso__probes P;
+  int k = 0;
+  while (k < n) {
+    int k0 = k;
+    P.count = 0;
+    for (; k < n; k++) {
+      const aniso__plan *pl = &plan[k];
+      int need;
+      if (!done[k]) continue;
+      need = aniso__level_probes(t, pl, pl->level) + (pl->frac > 0.0f ? aniso__level_probes(t, pl, pl->level + 1) : 0);
+      if (P.count + need > ANISO__PROBES - ANISO__VD) break;
+      aniso__add_probes(&P, t, p, pl, u[k], v[k]);
+    }
+    aniso__probe_taps(&P, p);
+    aniso__probe_values(&P, t, p, plan, done, k0, k, out);
+  }
+}
 #endif
 
 /* n <= ANISO__CHUNK pixels of row y from x inside the cache: the ones with a footprint
@@ -2288,11 +2564,23 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
     done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
                                                         (double)e[k].C, (double)e[k].F, &fp[k]));
 #endif
+#if defined(ANISO__SIMD)
+  if (p->filter <= ANISO_FILTER_TRILINEAR) {
+    aniso__isotropic_chunk(t, p, u, v, fp, done, n, out);
+    return;
+  }
+#endif
   for (k = 0; k < n; k++)
     if (done[k]) {
       aniso__plan_of(t, p, &fp[k], &plan[k]);
       aniso__prefetch_plan(t, p, &plan[k], u[k], v[k]);
     }
+#if defined(ANISO__SIMD)
+  if (p->filter != ANISO_FILTER_EWA) {
+    aniso__probe_chunk(t, p, plan, u, v, done, n, out);
+    return;
+  }
+#endif
   for (k = 0; k < n; k++)
     if (done[k]) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
 }
