@@ -116,7 +116,14 @@ BENCH_scalar   = -O2 -fno-tree-vectorize -fno-tree-slp-vectorize -fno-tree-loop-
 BENCH_portable = -O2
 BENCH_native   = -O3 -march=native
 BENCH_DEPS     = aniso_cache.h bench/bench.h
-BENCH_BINS     = $(addprefix $(BENCH_DIR)/coeffs-,$(BENCH_BUILDS)) $(BENCH_DIR)/pipeline $(BENCH_DIR)/report
+BENCH_BINS     = $(addprefix $(BENCH_DIR)/coeffs-,$(BENCH_BUILDS)) $(BENCH_DIR)/pipeline $(BENCH_DIR)/report \
+                 $(BENCH_DIR)/builds
+# The pipeline in four builds in one process (bench_builds.c): one object per build.
+BENCH_UNITS    = scalar portable avx2 native
+UNIT_scalar    = -O2 -DANISO_NO_SIMD
+UNIT_portable  = -O2
+UNIT_avx2      = -O2 -mavx2 -mfma
+UNIT_native    = -O3 -march=native
 
 $(BENCH_DIR)/coeffs-%: bench/bench_coeffs.c $(BENCH_DEPS)
 	@mkdir -p $(BENCH_DIR)
@@ -124,6 +131,11 @@ $(BENCH_DIR)/coeffs-%: bench/bench_coeffs.c $(BENCH_DEPS)
 $(BENCH_DIR)/pipeline: bench/bench_pipeline.c $(BENCH_DEPS)
 	@mkdir -p $(BENCH_DIR)
 	$(BENCH_CC) $(BENCH_FLAGS) $(BENCH_native) -pthread -o $@ $< -lm
+$(BENCH_DIR)/unit-%.o: bench/bench_build_unit.c bench/bench_units.h aniso_cache.h
+	@mkdir -p $(BENCH_DIR)
+	$(BENCH_CC) $(BENCH_FLAGS) $(UNIT_$*) -DBUILD=$* -c -o $@ $<
+$(BENCH_DIR)/builds: bench/bench_builds.c $(BENCH_DEPS) bench/bench_units.h $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(BENCH_UNITS)))
+	$(BENCH_CC) $(BENCH_FLAGS) -O2 -pthread -o $@ $< $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(BENCH_UNITS))) -lm
 $(BENCH_DIR)/report: bench/bench_report.c $(BENCH_DEPS)
 	@mkdir -p $(BENCH_DIR)
 	$(BENCH_CC) $(BENCH_FLAGS) -O2 -o $@ $< -lm
@@ -135,6 +147,7 @@ bench: $(BENCH_BINS)
 	 echo "load:     $$(cat /proc/loadavg 2>/dev/null)"
 	@for b in $(BENCH_BUILDS); do $(BENCH_DIR)/coeffs-$$b $$b $(BENCH_DIR) || exit 1; done
 	@$(BENCH_DIR)/pipeline $(BENCH_DIR)
+	@$(BENCH_DIR)/builds $(BENCH_DIR)
 	@$(BENCH_DIR)/report $(BENCH_DIR) $(BENCH_BUILDS)
 # ---- end of benchmarks ----
 

@@ -1305,6 +1305,7 @@ ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) 
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm256_storeu_si256((__m256i *)(void *)o, _mm512_cvttpd_epi32(a)); }
+ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm256_storeu_ps(o, _mm512_cvtpd_ps(a)); }
 #elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
 #define ANISO__VD 4
 typedef __m256d aniso__vd;
@@ -1325,6 +1326,7 @@ ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) 
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm256_floor_pd(a); }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm_storeu_si128((__m128i *)(void *)o, _mm256_cvttpd_epi32(a)); }
+ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm_storeu_ps(o, _mm256_cvtpd_ps(a)); }
 #elif defined(ANISO__SSE2)
 #define ANISO__VD 2
 typedef __m128d aniso__vd;
@@ -1352,6 +1354,7 @@ ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { /* exact where |a| < 2^31
   return _mm_sub_pd(t, _mm_and_pd(_mm_cmpgt_pd(t, a), _mm_set1_pd(1.0)));
 }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm_storel_epi64((__m128i *)(void *)o, _mm_cvttpd_epi32(a)); }
+ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm_storel_pi((__m64 *)(void *)o, _mm_cvtpd_ps(a)); }
 #elif defined(ANISO__NEON)
 #define ANISO__VD 2
 typedef float64x2_t aniso__vd;
@@ -1374,6 +1377,7 @@ ANISO__INLINE int aniso__md_bits(aniso__md m) {
 }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return vrndmq_f64(a); }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { vst1_s32(o, vmovn_s64(vcvtq_s64_f64(a))); }
+ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { vst1_f32(o, vcvt_f32_f64(a)); }
 #endif
 
 /* ---- texture and pyramid ------------------------------------------------------------- */
@@ -1833,6 +1837,20 @@ ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso
                         aniso__v4_lerp(aniso__texel_at(L, k->at[2]), aniso__texel_at(L, k->at[3]), k->a), k->b);
 }
 
+/* The same where no wrap is needed: texel (i0, j0) at offset at, the others beside it. */
+ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, float a, float b) {
+  size_t row = 4 * (size_t)L->w;
+  if (L->texels16) {
+    const unsigned short *q = L->texels16 + at;
+    return aniso__v4_lerp(aniso__v4_lerp(aniso__v4_load16(q), aniso__v4_load16(q + 4), a),
+                          aniso__v4_lerp(aniso__v4_load16(q + row), aniso__v4_load16(q + row + 4), a), b);
+  } else {
+    const float *q = L->texels + at;
+    return aniso__v4_lerp(aniso__v4_lerp(aniso__v4_load(q), aniso__v4_load(q + 4), a),
+                          aniso__v4_lerp(aniso__v4_load(q + row), aniso__v4_load(q + row + 4), a), b);
+  }
+}
+
 ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r) {
   aniso__taps k;
   aniso__bilinear_taps(L, p, s, r, &k);
@@ -2221,14 +2239,32 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 #define ANISO__CHUNK 64 /* a multiple of every ANISO__VD */
 
 #if defined(ANISO__SIMD)
+/* A chunk between the phases of a SIMD build, one array per quantity (what the vector
+   kernels load and store): the coordinates, and the footprint as aniso__footprint. */
+typedef struct aniso__block {
+  double u[ANISO__CHUNK], v[ANISO__CHUNK];
+  double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
+  double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
+  unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
+} aniso__block;
+
+ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__footprint *f) {
+  f->at = B->at[k];
+  f->bt = B->bt[k];
+  f->ct = B->ct[k];
+  f->lmin = B->lmin[k];
+  f->major2 = B->major2[k];
+  f->minor2 = B->minor2[k];
+  f->unbounded = (int)((B->unbounded >> k) & 1u);
+}
+
 /* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
    the operations of aniso_map_uv and aniso__prepare in the same order, so the same
    values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
    modes). Every lane runs the same code; the lanes past n see the invalid ellipse
    and are not used. */
 ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_texture *t, int y, int x, int n,
-                                           const aniso_ellipse *e, double *u, double *v, aniso__footprint *fp,
-                                           unsigned char *done) {
+                                           const aniso_ellipse *e, aniso__block *B) {
   float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
   double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
@@ -2237,7 +2273,8 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_textu
   const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
   const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
   const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
-  int k, j, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  B->done = B->unbounded = 0u;
   for (k = 0; k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
     int in = k < n;
     fA[k] = in ? e[k].A : 0.0f;
@@ -2247,15 +2284,14 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_textu
     xs[k] = (double)x + k + 0.5;
   }
   for (k = 0; k < lanes; k += ANISO__VD) {
-    double out[8][ANISO__VD];
-    aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), B = aniso__vd_load_float(fB + k);
+    aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), Bc = aniso__vd_load_float(fB + k);
     aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
     aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi);
     aniso__vd uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
     aniso__vd vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
-    aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(B, iw), ih);
+    aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
     aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
-    aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, B), B));
+    aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
     aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax, major2, minor2;
     aniso__md ok, bounded;
     int bits, wide;
@@ -2267,35 +2303,25 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_textu
     /* finite: x - x is 0, not NaN */
     ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(B, B))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
     bounded = aniso__md_and(aniso__vd_gt(det, zero), aniso__vd_gt(huge, major2));
     bits = aniso__md_bits(ok);
     wide = aniso__md_bits(bounded);
-    aniso__vd_store(out[0], uu);
-    aniso__vd_store(out[1], vv);
-    aniso__vd_store(out[2], at);
-    aniso__vd_store(out[3], bt);
-    aniso__vd_store(out[4], ct);
-    aniso__vd_store(out[5], aniso__vd_div(det, lmax));
-    aniso__vd_store(out[6], major2);
-    aniso__vd_store(out[7], minor2);
-    for (j = 0; j < ANISO__VD && k + j < n; j++) {
-      aniso__footprint *f = &fp[k + j];
-      done[k + j] = (unsigned char)((bits >> j) & 1);
-      u[k + j] = out[0][j];
-      v[k + j] = out[1][j];
-      f->at = out[2][j];
-      f->bt = out[3][j];
-      f->ct = out[4][j];
-      f->lmin = out[5][j];
-      f->major2 = out[6][j];
-      f->minor2 = out[7][j];
-      f->unbounded = !((wide >> j) & 1);
-    }
+    aniso__vd_store(B->u + k, uu);
+    aniso__vd_store(B->v + k, vv);
+    aniso__vd_store(B->at + k, at);
+    aniso__vd_store(B->bt + k, bt);
+    aniso__vd_store(B->ct + k, ct);
+    aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
+    aniso__vd_store(B->major2 + k, major2);
+    aniso__vd_store(B->minor2 + k, minor2);
+    B->done |= (unsigned long long)bits << k;
+    B->unbounded |= (unsigned long long)(~wide & ((1 << ANISO__VD) - 1)) << k;
   }
+  if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
 }
 
 /* NEAREST, BILINEAR and TRILINEAR in SIMD builds: each pixel's levels are picked as
@@ -2303,91 +2329,95 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_textu
    pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
    operations, so the same values); a pixel whose reads cross an edge (a wrap) takes
    their scalar code. Then the texels are read, pixel after pixel. */
-ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const double *u,
-                                           const double *v, const aniso__footprint *fp, const unsigned char *done,
+ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
                                            int n, float *out) {
-  aniso__taps taps[2][ANISO__CHUNK];
-  const aniso__level *level[2][ANISO__CHUNK];
-  double size[2][2][ANISO__CHUNK], uu[ANISO__CHUNK], vv[ANISO__CHUNK];
-  float frac[ANISO__CHUNK];
+  aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads wrap */
+  int at[2][ANISO__CHUNK], level[2][ANISO__CHUNK];
+  float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
+  double size[2][2][ANISO__CHUNK], lw[ANISO__MAX_LEVELS], lh[ANISO__MAX_LEVELS];
+  unsigned long long wrapped[2] = {0u, 0u}, blended = 0u;
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
-  int nearest = p->filter == ANISO_FILTER_NEAREST, levels = 1, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  const aniso__vd two = aniso__vd_set1(2.0), four = aniso__vd_set1(4.0);
+  int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   double reach = nearest ? 0.0 : 1.0;
-  for (k = 0; k < pad; k++) { /* the levels (level 0 but for trilinear); the tail reads level 0 at (0, 0) */
-    int l = 0;
-    frac[k] = 0.0f;
-    if (k < n && done[k] && p->filter == ANISO_FILTER_TRILINEAR)
-      l = fp[k].unbounded ? t->levels - 1 : aniso__pick_level(t, fp[k].major2, &frac[k]);
-    if (frac[k] > 0.0f) levels = 2;
-    level[0][k] = &t->level[l];
-    level[1][k] = &t->level[frac[k] > 0.0f ? l + 1 : l];
-    for (m = 0; m < 2; m++) {
-      size[m][0][k] = level[m][k]->w;
-      size[m][1][k] = level[m][k]->h;
-    }
-    uu[k] = k < n ? u[k] : 0.0;
-    vv[k] = k < n ? v[k] : 0.0;
+  for (k = 0; k < t->levels; k++) {
+    lw[k] = t->level[k].w;
+    lh[k] = t->level[k].h;
   }
-  for (m = 0; m < levels; m++)
+  for (k = 0; k < pad; k++) { /* the levels: level 0 but for trilinear, and for the tail */
+    int l = 0, l1;
+    frac[k] = 0.0f;
+    if (((B->done >> k) & 1u) && p->filter == ANISO_FILTER_TRILINEAR)
+      l = (B->unbounded >> k) & 1u ? t->levels - 1 : aniso__pick_level(t, B->major2[k], &frac[k]);
+    l1 = frac[k] > 0.0f ? l + 1 : l;
+    blended |= (unsigned long long)(l1 != l) << k;
+    level[0][k] = l;
+    level[1][k] = l1;
+    size[0][0][k] = lw[l];
+    size[0][1][k] = lh[l];
+    size[1][0][k] = lw[l1];
+    size[1][1][k] = lh[l1];
+  }
+  for (m = 0; m < (blended ? 2 : 1); m++)
     for (k = 0; k < n; k += ANISO__VD) {
-      int i0[ANISO__VD], j0[ANISO__VD], fast;
-      double a[ANISO__VD], b[ANISO__VD];
-      aniso__vd s = aniso__vd_load(uu + k), r = aniso__vd_load(vv + k), w = aniso__vd_load(size[m][0] + k);
+      int fast, slow;
+      aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), w = aniso__vd_load(size[m][0] + k);
       aniso__vd h = aniso__vd_load(size[m][1] + k), fs, fr;
       aniso__md in;
       /* aniso__texel_centre: repeat and mirror reduce to the period (clamp moves nothing
          that lies inside, the only lanes kept) */
-      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(aniso__vd_set1(2.0), aniso__vd_floor(aniso__vd_mul(half, s))));
+      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
       else if (p->wrap_u != ANISO_WRAP_CLAMP) s = aniso__vd_sub(s, aniso__vd_floor(s));
-      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(aniso__vd_set1(2.0), aniso__vd_floor(aniso__vd_mul(half, r))));
+      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
       else if (p->wrap_v != ANISO_WRAP_CLAMP) r = aniso__vd_sub(r, aniso__vd_floor(r));
       s = aniso__vd_sub(aniso__vd_mul(s, w), half);
       r = aniso__vd_sub(aniso__vd_mul(r, h), half);
       if (nearest) { /* the texel floor(s + 1/2); else floor(s) and the next */
         s = aniso__vd_add(s, half);
         r = aniso__vd_add(r, half);
+        in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(w, s)),
+                           aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(h, r)));
       } else {
-        w = aniso__vd_sub(w, one);
-        h = aniso__vd_sub(h, one);
+        in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(aniso__vd_sub(w, one), s)),
+                           aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(aniso__vd_sub(h, one), r)));
       }
       fs = aniso__vd_floor(s);
       fr = aniso__vd_floor(r);
-      in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(w, s)),
-                         aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(h, r)));
       fast = aniso__md_bits(in);
-      aniso__vd_store_int(i0, fs);
-      aniso__vd_store_int(j0, fr);
-      aniso__vd_store(a, aniso__vd_sub(s, fs));
-      aniso__vd_store(b, aniso__vd_sub(r, fr));
-      for (j = 0; j < ANISO__VD && k + j < n; j++) {
-        const aniso__level *L = level[m][k + j];
+      /* texel (fs, fr): 4 (fr w + fs), exact in double, at most 2^30 */
+      aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_mul(four, aniso__vd_add(aniso__vd_mul(fr, w), fs)), zero));
+      aniso__vd_store_float(a[m] + k, aniso__vd_sub(s, fs));
+      aniso__vd_store_float(b[m] + k, aniso__vd_sub(r, fr));
+      slow = (int)((B->done >> k) & ((1u << ANISO__VD) - 1)) & ~fast;
+      wrapped[m] |= (unsigned long long)slow << k;
+      for (j = 0; slow && j < ANISO__VD; j++) {
+        const aniso__level *L = &t->level[level[m][k + j]];
         aniso__taps *tp = &taps[m][k + j];
-        size_t lw = (size_t)L->w;
-        if (!done[k + j]) continue;
-        if ((fast >> j) & 1) {
-          size_t at = ((size_t)j0[j] * lw + (size_t)i0[j]) * 4;
-          tp->at[0] = at;
-          tp->at[1] = at + 4;
-          tp->at[2] = at + 4 * lw;
-          tp->at[3] = at + 4 * lw + 4;
-          tp->a = (float)a[j];
-          tp->b = (float)b[j];
-        } else if (nearest) {
-          int i = (int)aniso__floor(aniso__texel_centre(u[k + j], L->w, p->wrap_u, 0.0) + 0.5);
-          int jj = (int)aniso__floor(aniso__texel_centre(v[k + j], L->h, p->wrap_v, 0.0) + 0.5);
-          tp->at[0] = ((size_t)aniso__wrap_index(jj, L->h, p->wrap_v) * lw + (size_t)aniso__wrap_index(i, L->w, p->wrap_u)) * 4;
+        if (!((slow >> j) & 1)) continue;
+        if (nearest) {
+          int i = (int)aniso__floor(aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, 0.0) + 0.5);
+          int jj = (int)aniso__floor(aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, 0.0) + 0.5);
+          tp->at[0] = ((size_t)aniso__wrap_index(jj, L->h, p->wrap_v) * (size_t)L->w +
+                       (size_t)aniso__wrap_index(i, L->w, p->wrap_u)) * 4;
         } else {
-          aniso__bilinear_taps(L, p, aniso__texel_centre(u[k + j], L->w, p->wrap_u, reach),
-                               aniso__texel_centre(v[k + j], L->h, p->wrap_v, reach), tp);
+          aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
+                               aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
         }
       }
     }
   for (k = 0; k < n; k++) {
     aniso__v4 value;
-    if (!done[k]) continue;
-    if (nearest) value = aniso__texel_at(level[0][k], taps[0][k].at[0]);
-    else value = aniso__bilinear_value(level[0][k], &taps[0][k]);
-    if (frac[k] > 0.0f) value = aniso__v4_lerp(value, aniso__bilinear_value(level[1][k], &taps[1][k]), frac[k]);
+    const aniso__level *L = &t->level[level[0][k]];
+    if (!((B->done >> k) & 1u)) continue;
+    if ((wrapped[0] >> k) & 1u) value = nearest ? aniso__texel_at(L, taps[0][k].at[0]) : aniso__bilinear_value(L, &taps[0][k]);
+    else if (nearest) value = aniso__texel_at(L, (size_t)at[0][k]);
+    else value = aniso__bilinear_at(L, (size_t)at[0][k], a[0][k], b[0][k]);
+    if ((blended >> k) & 1u) {
+      const aniso__level *L1 = L + 1;
+      aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
+                                               : aniso__bilinear_at(L1, (size_t)at[1][k], a[1][k], b[1][k]);
+      value = aniso__v4_lerp(value, next, frac[k]);
+    }
     aniso__v4_store(out + 4 * k, aniso__v4_mul(value, aniso__v4_set1(t->unit)));
   }
 }
@@ -2550,36 +2580,43 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
 ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p, int y,
                                        int x, int n, float *out, unsigned char *done) {
   aniso_ellipse e[ANISO__CHUNK];
-  aniso__footprint fp[ANISO__CHUNK];
   aniso__plan plan[ANISO__CHUNK];
-  double u[ANISO__CHUNK], v[ANISO__CHUNK];
   int k;
-  aniso_cache_ellipse_span(c, y, x, n, e);
 #if defined(ANISO__SIMD)
-  aniso__footprints_simd(&c->map, t, y, x, n, e, u, v, fp, done);
+  aniso__block B;
+  const double *u = B.u, *v = B.v;
+  aniso_cache_ellipse_span(c, y, x, n, e);
+  aniso__footprints_simd(&c->map, t, y, x, n, e, &B);
+  for (k = 0; k < n; k++) done[k] = (unsigned char)((B.done >> k) & 1u);
+  if (p->filter <= ANISO_FILTER_TRILINEAR) {
+    aniso__isotropic_chunk(t, p, &B, n, out);
+    return;
+  }
+  for (k = 0; k < n; k++)
+    if (done[k]) {
+      aniso__footprint fp;
+      aniso__block_footprint(&B, k, &fp);
+      aniso__plan_of(t, p, &fp, &plan[k]);
+      aniso__prefetch_plan(t, p, &plan[k], u[k], v[k]);
+    }
+  if (p->filter == ANISO_FILTER_ANISOTROPIC) {
+    aniso__probe_chunk(t, p, plan, u, v, done, n, out);
+    return;
+  }
 #else
+  aniso__footprint fp[ANISO__CHUNK];
+  double u[ANISO__CHUNK], v[ANISO__CHUNK];
+  aniso_cache_ellipse_span(c, y, x, n, e);
   for (k = 0; k < n; k++)
     done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u[k], &v[k]));
   for (k = 0; k < n; k++)
     done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
                                                         (double)e[k].C, (double)e[k].F, &fp[k]));
-#endif
-#if defined(ANISO__SIMD)
-  if (p->filter <= ANISO_FILTER_TRILINEAR) {
-    aniso__isotropic_chunk(t, p, u, v, fp, done, n, out);
-    return;
-  }
-#endif
   for (k = 0; k < n; k++)
     if (done[k]) {
       aniso__plan_of(t, p, &fp[k], &plan[k]);
       aniso__prefetch_plan(t, p, &plan[k], u[k], v[k]);
     }
-#if defined(ANISO__SIMD)
-  if (p->filter != ANISO_FILTER_EWA) {
-    aniso__probe_chunk(t, p, plan, u, v, done, n, out);
-    return;
-  }
 #endif
   for (k = 0; k < n; k++)
     if (done[k]) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);

@@ -121,6 +121,54 @@ static inline void bench_ground_map(aniso_map *m, int w, int h, double horizon_r
   m->g = 0.0;      m->h = cp;       m->i = f * sp - cy * cp;
 }
 
+/* The pipeline benches' texture side and filters. */
+#define BENCH_TEX 1024
+#define BENCH_FILTERS 5
+static const char *const bench_filter_names[BENCH_FILTERS] = {"nearest", "bilinear", "trilinear", "anisotropic",
+                                                              "ewa"};
+
+/* The pipeline benches' texture (BENCH_TEX x BENCH_TEX RGBA8, sRGB), with detail at
+   every scale: a checkerboard of 64-texel squares, each holding a finer 8-texel checker
+   and a thin grid line, in a few colours. */
+static inline void bench_texture_pixels(unsigned char *px) {
+  int x, y;
+  for (y = 0; y < BENCH_TEX; y++)
+    for (x = 0; x < BENCH_TEX; x++) {
+      unsigned char *p = px + ((size_t)y * BENCH_TEX + (size_t)x) * 4;
+      int coarse = ((x >> 6) + (y >> 6)) & 1, fine = ((x >> 3) + (y >> 3)) & 1, line = (x & 63) == 0 || (y & 63) == 0;
+      p[0] = (unsigned char)(line ? 20 : coarse ? 200 + 40 * fine : 60 + 30 * fine);
+      p[1] = (unsigned char)(line ? 20 : coarse ? 150 + 40 * fine : 90 + 30 * fine);
+      p[2] = (unsigned char)(line ? 20 : coarse ? 90 + 20 * fine : 160 + 40 * fine);
+      p[3] = 255;
+    }
+}
+
+/* Texels each filter reads per pixel, estimated from the pixel's ellipse by the rules
+   the header states for each filter (the filters expose no counter): nearest 1,
+   bilinear 4, trilinear 8 (4 on level 0 alone), anisotropic that per probe times the
+   probes, EWA the texel centres inside the clamped ellipse plus the reconstruction
+   term on its level, and on the next one when two are blended. */
+static inline void bench_estimate_texels(double A, double B, double C, double F, double max_aniso,
+                                         double texels[BENCH_FILTERS]) {
+  double at = A / (BENCH_TEX * BENCH_TEX), bt = B / (BENCH_TEX * BENCH_TEX), ct = C / (BENCH_TEX * BENCH_TEX), det = at * ct - 0.25 * bt * bt;
+  double half = 0.5 * (at - ct), lmax = 0.5 * (at + ct) + sqrt(half * half + 0.25 * bt * bt);
+  double major = sqrt(F / (det / lmax)), minor = sqrt(F / lmax), top = log2((double)BENCH_TEX), kept, lod, n, scale;
+  int k;
+  texels[0] = 1;
+  texels[1] = 4;
+  texels[2] = major > 1 && log2(major) < top ? 8 : 4;
+  n = ceil(major / minor) < floor(max_aniso) ? ceil(major / minor) : floor(max_aniso);
+  texels[3] = n * (major / n > 1 && log2(major / n) < top ? 8 : 4);
+  kept = major > max_aniso * minor ? major / max_aniso : minor;
+  lod = kept > 1 ? log2(kept) : 0;
+  texels[4] = 0;
+  for (k = 0; k < 2; k++) { /* level floor(lod), and the next if blended */
+    if (k == 1 && (lod == floor(lod) || lod >= top)) break;
+    scale = pow(2.0, -(floor(lod) + k));
+    texels[4] += 3.14159265 * sqrt(major * major * scale * scale + 1) * sqrt(kept * kept * scale * scale + 1);
+  }
+}
+
 /* The four screen sizes of the paper's tables. */
 static const int bench_sizes[4][2] = {{640, 480}, {1024, 768}, {1280, 720}, {1920, 1080}};
 
@@ -169,6 +217,29 @@ static inline void bench_check(aniso_result r, const char *what) {
     fprintf(stderr, "%s: %s\n", what, aniso_result_string(r));
     exit(1);
   }
+}
+
+/* The pixels of a w x h screen that see the plane, and the texels each filter reads per
+   such pixel on average (estimated as above). */
+static inline size_t bench_texels_per_pixel(const aniso_map *map, int w, int h, double max_aniso,
+                                            double texels[BENCH_FILTERS]) {
+  aniso_cache cache;
+  aniso_ellipse e;
+  double sum[BENCH_FILTERS] = {0, 0, 0, 0, 0}, one[BENCH_FILTERS];
+  size_t shaded = 0;
+  int x, y, f;
+  bench_check(aniso_cache_init(&cache, ANISO_CLASSIC, ANISO_DOUBLE, map, w, h), "aniso_cache_init");
+  for (y = 0; y < h; y++)
+    for (x = 0; x < w; x++) {
+      aniso_cache_ellipse(&cache, x, y, &e);
+      if (!(e.F > 0)) continue;
+      shaded++;
+      bench_estimate_texels(e.A, e.B, e.C, e.F, max_aniso, one);
+      for (f = 0; f < BENCH_FILTERS; f++) sum[f] += one[f];
+    }
+  for (f = 0; f < BENCH_FILTERS; f++) texels[f] = sum[f] / (double)shaded;
+  aniso_cache_free(&cache);
+  return shaded;
 }
 
 #endif

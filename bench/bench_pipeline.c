@@ -8,31 +8,18 @@
 #include "bench.h"
 #include <pthread.h>
 
-#define TEX 1024
 #define MAX_THREADS 2
 #define MAX_ANISO 8
 
-static const char *const filter_names[] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
 static const aniso_filter filters[] = {ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_TRILINEAR,
                                        ANISO_FILTER_ANISOTROPIC, ANISO_FILTER_EWA};
-#define FILTER_COUNT 5
 
-/* A texture with detail at every scale: a checkerboard of 64-texel squares, each
-   holding a finer 8-texel checker and a thin grid line, in a few colours. */
+/* The bench texture (bench.h), sRGB bytes kept at 16 bits a channel. */
 static void make_texture(aniso_texture *t) {
-  unsigned char *px = (unsigned char *)malloc((size_t)TEX * TEX * 4);
-  int x, y;
+  unsigned char *px = (unsigned char *)malloc((size_t)BENCH_TEX * BENCH_TEX * 4);
   if (!px) exit(1);
-  for (y = 0; y < TEX; y++)
-    for (x = 0; x < TEX; x++) {
-      unsigned char *p = px + ((size_t)y * TEX + (size_t)x) * 4;
-      int coarse = ((x >> 6) + (y >> 6)) & 1, fine = ((x >> 3) + (y >> 3)) & 1, line = (x & 63) == 0 || (y & 63) == 0;
-      p[0] = (unsigned char)(line ? 20 : coarse ? 200 + 40 * fine : 60 + 30 * fine);
-      p[1] = (unsigned char)(line ? 20 : coarse ? 150 + 40 * fine : 90 + 30 * fine);
-      p[2] = (unsigned char)(line ? 20 : coarse ? 90 + 20 * fine : 160 + 40 * fine);
-      p[3] = 255;
-    }
-  bench_check(aniso_texture_init_rgba8(t, px, TEX, TEX, 0, 1), "aniso_texture_init_rgba8");
+  bench_texture_pixels(px);
+  bench_check(aniso_texture_init_rgba8(t, px, BENCH_TEX, BENCH_TEX, 0, 1), "aniso_texture_init_rgba8");
   free(px);
 }
 
@@ -125,31 +112,6 @@ static void write_ppm(const char *dir, const char *name, const float *frame, int
   fclose(f);
 }
 
-/* Texels each filter reads per pixel, estimated from the pixel's ellipse by the rules
-   the header states for each filter (the filters expose no counter): nearest 1,
-   bilinear 4, trilinear 8 (4 on level 0 alone), anisotropic that per probe times the
-   probes, EWA the texel centres inside the clamped ellipse plus the reconstruction
-   term on its level, and on the next one when two are blended. */
-static void estimate_texels(double A, double B, double C, double F, double max_aniso, double texels[FILTER_COUNT]) {
-  double at = A / (TEX * TEX), bt = B / (TEX * TEX), ct = C / (TEX * TEX), det = at * ct - 0.25 * bt * bt;
-  double half = 0.5 * (at - ct), lmax = 0.5 * (at + ct) + sqrt(half * half + 0.25 * bt * bt);
-  double major = sqrt(F / (det / lmax)), minor = sqrt(F / lmax), top = log2((double)TEX), kept, lod, n, scale;
-  int k;
-  texels[0] = 1;
-  texels[1] = 4;
-  texels[2] = major > 1 && log2(major) < top ? 8 : 4;
-  n = ceil(major / minor) < floor(max_aniso) ? ceil(major / minor) : floor(max_aniso);
-  texels[3] = n * (major / n > 1 && log2(major / n) < top ? 8 : 4);
-  kept = major > max_aniso * minor ? major / max_aniso : minor;
-  lod = kept > 1 ? log2(kept) : 0;
-  texels[4] = 0;
-  for (k = 0; k < 2; k++) { /* level floor(lod), and the next if blended */
-    if (k == 1 && (lod == floor(lod) || lod >= top)) break;
-    scale = pow(2.0, -(floor(lod) + k));
-    texels[4] += 3.14159265 * sqrt(major * major * scale * scale + 1) * sqrt(kept * kept * scale * scale + 1);
-  }
-}
-
 /* The scene of one screen size: its map, a frame buffer, how many pixels see ground,
    and the estimated texels per such pixel for each filter. */
 typedef struct scene {
@@ -157,38 +119,23 @@ typedef struct scene {
   aniso_map map;
   float *frame;
   size_t shaded;
-  double texels[FILTER_COUNT];
+  double texels[BENCH_FILTERS];
 } scene;
 
 static void scene_init(scene *sc, int w, int h, double max_aniso) {
-  aniso_cache cache;
-  aniso_ellipse e;
-  double sum[FILTER_COUNT] = {0, 0, 0, 0, 0}, one[FILTER_COUNT];
-  int x, y, f;
   sc->w = w;
   sc->h = h;
-  sc->shaded = 0;
   sc->frame = (float *)calloc((size_t)w * (size_t)h * 4, sizeof(float));
   if (!sc->frame) exit(1);
   bench_ground_map(&sc->map, w, h, 0.3 * h, 2.0, 0.5);
-  bench_check(aniso_cache_init(&cache, ANISO_CLASSIC, ANISO_DOUBLE, &sc->map, w, h), "aniso_cache_init");
-  for (y = 0; y < h; y++)
-    for (x = 0; x < w; x++) {
-      aniso_cache_ellipse(&cache, x, y, &e);
-      if (!(e.F > 0)) continue;
-      sc->shaded++;
-      estimate_texels(e.A, e.B, e.C, e.F, max_aniso, one);
-      for (f = 0; f < FILTER_COUNT; f++) sum[f] += one[f];
-    }
-  for (f = 0; f < FILTER_COUNT; f++) sc->texels[f] = sum[f] / (double)sc->shaded;
-  aniso_cache_free(&cache);
+  sc->shaded = bench_texels_per_pixel(&sc->map, w, h, max_aniso, sc->texels);
 }
 
 static FILE *csv;
 
 static void csv_row(const scene *sc, int filter, int threads, aniso_method m, frame_stats t, double coeff_ms) {
   fprintf(csv, "%d,%d,%s,%d,%d,float,%d,%.3f,%.3f,%.3f,%.3f,%.2f,%.1f,%.2f,%.3f,%.4f\n", sc->w, sc->h,
-          filter_names[filter], threads, (int)m, t.t.runs, t.t.median, t.t.p25, t.t.p75, t.cpu.median,
+          bench_filter_names[filter], threads, (int)m, t.t.runs, t.t.median, t.t.p25, t.t.p75, t.cpu.median,
           t.t.median * 1e6 / (double)sc->shaded, sc->texels[filter], t.cores, coeff_ms, coeff_ms / t.t.median);
 }
 
@@ -204,14 +151,14 @@ static void filters_table(const char *dir, scene *sc, const aniso_texture *tex, 
   bench_check(aniso_cache_init(&cache, method, ANISO_FLOAT, &sc->map, sc->w, sc->h), "aniso_cache_init");
   coefficients_only(&cache, sc->w, sc->h);
   coeff = coefficients_only(&cache, sc->w, sc->h);
-  for (f = 0; f < FILTER_COUNT; f++) {
+  for (f = 0; f < BENCH_FILTERS; f++) {
     frame_stats t1, t2;
     sampler.filter = filters[f];
     t1 = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 1, frames, ms_budget);
     if (filters[f] == ANISO_FILTER_EWA && sc->w == 1280) write_ppm(dir, "pipeline_ewa_1280x720.ppm", sc->frame, sc->w, sc->h);
     t2 = time_frames(&cache, tex, &sampler, sc->frame, sc->w, sc->h, 2, frames, ms_budget);
     printf("%4dx%-5d %-12s %9.2f %9.2f %5.2f %7.1f %9.2f %5.2f %7.1f %6.2fx %7.1f %6.1f%%\n", sc->w, sc->h,
-           filter_names[f], t1.t.median, t1.cpu.median, t1.cores, t1.t.median * 1e6 / (double)sc->shaded, t2.t.median,
+           bench_filter_names[f], t1.t.median, t1.cpu.median, t1.cores, t1.t.median * 1e6 / (double)sc->shaded, t2.t.median,
            t2.cores, t2.t.median * 1e6 / (double)sc->shaded, t1.t.median / t2.t.median, sc->texels[f],
            100.0 * coeff / t1.t.median);
     csv_row(sc, f, 1, method, t1, coeff);
@@ -264,7 +211,7 @@ int main(int argc, char **argv) {
   fprintf(csv, "width,height,filter,threads,method,precision,frames,median_ms,p25_ms,p75_ms,cpu_ms,ns_per_pixel,"
                "texels_per_pixel_est,cores_used,coeff_ms,coeff_share\n");
   printf("\n==== the whole pipeline: ground plane, horizon at 30%% of the height, %dx%d RGBA8 sRGB texture, "
-         "max anisotropy %d ====\n", TEX, TEX, MAX_ANISO);
+         "max anisotropy %d ====\n", BENCH_TEX, BENCH_TEX, MAX_ANISO);
   printf("cache: %s, float. ms: wall time, median of up to %d frames after a warm-up one (at least 2, about\n"
          "%.0f ms a config). cpu ms: processor time of the one-thread frame (what it takes on a core nobody else\n"
          "uses). cores: processor over wall time (1 or 2 on an idle machine, less when others use it). ns/px: per\n"

@@ -1,0 +1,50 @@
+/* One build of the library for bench_builds.c (see bench_units.h). */
+#include <stdlib.h>
+#include <string.h>
+#define ANISO_CACHE_STATIC
+#define ANISO_CACHE_IMPLEMENTATION
+#include "aniso_cache.h"
+#include "bench_units.h"
+
+#define UNIT_CAT2(a, b) a##b
+#define UNIT_CAT(a, b) UNIT_CAT2(a, b)
+#define UNIT_NAME2(b) #b
+#define UNIT_NAME(b) UNIT_NAME2(b)
+
+static aniso_texture unit_texture;
+static aniso_cache unit_cache;
+static float *unit_pixels;
+static int unit_w, unit_h;
+
+static void unit_setup(const unsigned char *pixels, int side, const aniso_map *map, int w, int h) {
+  unit_w = w;
+  unit_h = h;
+  unit_pixels = (float *)calloc((size_t)w * (size_t)h * 4, sizeof(float));
+  if (!unit_pixels || aniso_texture_init_rgba8(&unit_texture, pixels, side, side, 0, 1) != ANISO_OK ||
+      aniso_cache_init(&unit_cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, map, w, h) != ANISO_OK)
+    exit(1);
+}
+
+static void unit_rows(int filter, float max_anisotropy, int first, int step) {
+  aniso_sampler s;
+  int y;
+  aniso_sampler_default(&s);
+  s.filter = (aniso_filter)filter;
+  s.max_anisotropy = max_anisotropy;
+  for (y = first; y < unit_h; y += step)
+    aniso_shade_span(&unit_cache, &unit_texture, &s, y, 0, unit_w, unit_pixels + (size_t)y * (size_t)unit_w * 4);
+}
+
+static const float *unit_frame(void) { return unit_pixels; }
+static size_t unit_texture_bytes(void) { return unit_texture.bytes; }
+static const char *unit_simd(void) { return aniso_simd_name(); }
+
+static void unit_release(void) {
+  aniso_texture_free(&unit_texture);
+  aniso_cache_free(&unit_cache);
+  free(unit_pixels);
+  unit_pixels = NULL;
+}
+
+const bench_unit UNIT_CAT(bench_unit_, BUILD) = {UNIT_NAME(BUILD), unit_setup, unit_rows, unit_frame,
+                                                 unit_texture_bytes, unit_simd, unit_release};

@@ -1,0 +1,143 @@
+/* The filtering pipeline built four ways, side by side in one process: scalar
+   (-O2 -DANISO_NO_SIMD), portable (-O2: SSE2 on x86-64), AVX2 (-O2 -mavx2 -mfma) and
+   native (-O3 -march=native), each unit a private copy of the library (bench_units.h).
+   The bench scene (ground plane, horizon at 30 % of the height, the 1024 x 1024 RGBA8
+   texture stored at 16 bits a channel, max anisotropy 8, float separable cache) at
+   1280x720 and 1920x1080, every filter, on one and two threads (alternate rows). Each
+   round times one frame of every build in turn, so that the machine's changes of speed
+   fall on all of them alike; the medians are compared as ratios to the scalar build.
+
+   usage: bench_builds OUT_DIR [ROUNDS (5)]
+   prints the table; writes OUT_DIR/builds.csv and OUT_DIR/builds.md (the README's table) */
+#include "bench.h"
+#include "bench_units.h"
+#include <pthread.h>
+
+#define MAX_ANISO 8.0f
+#define BUILDS 4
+#define MAX_ROUNDS 32
+
+static const bench_unit *const units[BUILDS] = {&bench_unit_scalar, &bench_unit_portable, &bench_unit_avx2,
+                                                &bench_unit_native};
+
+/* Whether this processor runs the unit (avx2 needs AVX2 and FMA). */
+static int runs_here(const bench_unit *u) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  if (strcmp(u->name, "avx2") == 0) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#endif
+  (void)u;
+  return 1;
+}
+
+typedef struct job { const bench_unit *u; int filter, first, step; } job;
+
+static void *run_rows(void *arg) {
+  const job *j = (const job *)arg;
+  j->u->rows(j->filter, MAX_ANISO, j->first, j->step);
+  return NULL;
+}
+
+/* One frame of the unit on `threads` threads (1 or 2): wall ms. */
+static double frame_ms(const bench_unit *u, int filter, int threads) {
+  job other = {u, filter, 1, 2};
+  pthread_t tid;
+  double t0 = bench_now_ms();
+  if (threads == 2 && pthread_create(&tid, NULL, run_rows, &other) != 0) exit(1);
+  u->rows(filter, MAX_ANISO, 0, threads);
+  if (threads == 2) pthread_join(tid, NULL);
+  return bench_now_ms() - t0;
+}
+
+/* The largest difference of a build's frame from the scalar build's (the same filter). */
+static double max_difference(const float *a, const float *b, int w, int h) {
+  double worst = 0;
+  size_t k;
+  for (k = 0; k < (size_t)w * (size_t)h * 4; k++) {
+    double d = fabs((double)a[k] - (double)b[k]);
+    if (d > worst) worst = d;
+  }
+  return worst;
+}
+
+int main(int argc, char **argv) {
+  static const int sizes[2][2] = {{1280, 720}, {1920, 1080}};
+  const char *dir = argc > 1 ? argv[1] : ".";
+  int rounds = argc > 2 ? atoi(argv[2]) : 5, s, f, th, r, b;
+  unsigned char *px = (unsigned char *)malloc((size_t)BENCH_TEX * BENCH_TEX * 4);
+  FILE *csv = bench_open(dir, "builds.csv", "w"), *md = bench_open(dir, "builds.md", "w");
+  double t0 = bench_now_ms();
+  if (!px) return 1;
+  if (rounds < 1) rounds = 1;
+  if (rounds > MAX_ROUNDS) rounds = MAX_ROUNDS;
+  bench_texture_pixels(px);
+  fprintf(csv, "width,height,filter,threads,build,simd,rounds,median_ms,p25_ms,p75_ms,ratio_to_scalar,"
+               "texels_per_pixel_est,texture_bytes_per_texel,max_diff_from_scalar\n");
+  printf("\n==== the pipeline in four builds (gcc), one process, %d interleaved rounds ====\n", rounds);
+  printf("ms: median frame (p25-p75); x: the scalar build's median over this build's (same round set).\n");
+  fprintf(md, "| screen | filter | texels/px | threads | scalar ms | portable (SSE2) ms | AVX2 ms | native ms | "
+              "native vs scalar | 2 threads vs 1 (native) |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  for (s = 0; s < 2; s++) {
+    int w = sizes[s][0], h = sizes[s][1];
+    double texels[BENCH_FILTERS], bytes_per_texel;
+    aniso_map map;
+    size_t pyramid = 0, shaded;
+    int lw = BENCH_TEX, lh = BENCH_TEX;
+    bench_ground_map(&map, w, h, 0.3 * h, 2.0, 0.5);
+    shaded = bench_texels_per_pixel(&map, w, h, MAX_ANISO, texels);
+    for (;;) {
+      pyramid += (size_t)lw * (size_t)lh;
+      if (lw == 1 && lh == 1) break;
+      lw = lw > 1 ? lw / 2 : 1;
+      lh = lh > 1 ? lh / 2 : 1;
+    }
+    for (b = 0; b < BUILDS; b++)
+      if (runs_here(units[b])) units[b]->setup(px, BENCH_TEX, &map, w, h);
+    bytes_per_texel = (double)units[0]->texture_bytes() / (double)pyramid;
+    printf("\n%dx%d: %lu pixels see the ground; texture %lu bytes, %.2f bytes per texel over the pyramid\n", w, h,
+           (unsigned long)shaded, (unsigned long)units[0]->texture_bytes(), bytes_per_texel);
+    printf("%-12s %6s %3s", "filter", "tex/px", "thr");
+    for (b = 0; b < BUILDS; b++) printf(" %22s", units[b]->name);
+    printf("\n");
+    for (f = 0; f < BENCH_FILTERS; f++) {
+      double one_native = 0;
+      for (th = 1; th <= 2; th++) {
+        double ms[BUILDS][MAX_ROUNDS];
+        bench_stats st[BUILDS];
+        for (b = 0; b < BUILDS; b++) /* a warm-up frame each */
+          if (runs_here(units[b])) frame_ms(units[b], f, th);
+        for (r = 0; r < rounds; r++)
+          for (b = 0; b < BUILDS; b++) ms[b][r] = runs_here(units[b]) ? frame_ms(units[b], f, th) : 0.0;
+        printf("%-12s %6.1f %3d", bench_filter_names[f], texels[f], th);
+        for (b = 0; b < BUILDS; b++) {
+          double diff = b && runs_here(units[b]) ? max_difference(units[b]->frame(), units[0]->frame(), w, h) : 0.0;
+          st[b] = bench_summarize(ms[b], rounds);
+          if (!runs_here(units[b])) {
+            printf(" %22s", "(not on this CPU)");
+            continue;
+          }
+          printf(" %6.2f (%5.2f-%5.2f) %4.1fx", st[b].median, st[b].p25, st[b].p75, st[0].median / st[b].median);
+          fprintf(csv, "%d,%d,%s,%d,%s,%s,%d,%.3f,%.3f,%.3f,%.3f,%.1f,%.2f,%.3g\n", w, h, bench_filter_names[f], th,
+                  units[b]->name, units[b]->simd(), rounds, st[b].median, st[b].p25, st[b].p75,
+                  st[0].median / st[b].median, texels[f], bytes_per_texel, diff);
+        }
+        printf("\n");
+        if (th == 1) one_native = st[BUILDS - 1].median;
+        fprintf(md, "| %dx%d | %s | %.1f | %d | %.1f | %.1f | %.1f | %.1f | %.1fx | ", w, h, bench_filter_names[f],
+                texels[f], th, st[0].median, st[1].median, st[2].median, st[3].median, st[0].median / st[3].median);
+        if (th == 2) {
+          fprintf(md, "%.2fx |\n", one_native / st[BUILDS - 1].median);
+          printf("%-23s 2 threads over 1 (native): %.2fx\n", "", one_native / st[BUILDS - 1].median);
+        } else {
+          fprintf(md, "- |\n");
+        }
+      }
+    }
+    for (b = 0; b < BUILDS; b++)
+      if (runs_here(units[b])) units[b]->release();
+  }
+  fclose(csv);
+  fclose(md);
+  free(px);
+  printf("(builds bench took %.1f s)\n", (bench_now_ms() - t0) / 1e3);
+  return 0;
+}
