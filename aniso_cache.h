@@ -1271,14 +1271,6 @@ ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) {
   return c;
 }
 #endif
-/* A hint that *p will be read soon (the texel phase asks for a chunk's texels first). */
-#if defined(ANISO__SSE2)
-ANISO__INLINE void aniso__prefetch(const void *p) { _mm_prefetch((const char *)p, _MM_HINT_T0); }
-#elif defined(__GNUC__) || defined(__clang__)
-ANISO__INLINE void aniso__prefetch(const void *p) { __builtin_prefetch(p); }
-#else
-ANISO__INLINE void aniso__prefetch(const void *p) { (void)p; }
-#endif
 /* (1 - f) a + f b */
 ANISO__INLINE aniso__v4 aniso__v4_lerp(aniso__v4 a, aniso__v4 b, float f) {
   return aniso__v4_madd(b, aniso__v4_set1(f), aniso__v4_mul(a, aniso__v4_set1(1.0f - f)));
@@ -1832,9 +1824,17 @@ ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__para
   k->at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
 }
 
+/* Bilinear of four texels: the lerp along the row, then across; each weight broadcast
+   once. */
+ANISO__INLINE aniso__v4 aniso__bilinear4(aniso__v4 p00, aniso__v4 p10, aniso__v4 p01, aniso__v4 p11, float a, float b) {
+  aniso__v4 fa = aniso__v4_set1(a), ga = aniso__v4_set1(1.0f - a);
+  aniso__v4 top = aniso__v4_madd(p10, fa, aniso__v4_mul(p00, ga)), bottom = aniso__v4_madd(p11, fa, aniso__v4_mul(p01, ga));
+  return aniso__v4_madd(bottom, aniso__v4_set1(b), aniso__v4_mul(top, aniso__v4_set1(1.0f - b)));
+}
+
 ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__taps *k) {
-  return aniso__v4_lerp(aniso__v4_lerp(aniso__texel_at(L, k->at[0]), aniso__texel_at(L, k->at[1]), k->a),
-                        aniso__v4_lerp(aniso__texel_at(L, k->at[2]), aniso__texel_at(L, k->at[3]), k->a), k->b);
+  return aniso__bilinear4(aniso__texel_at(L, k->at[0]), aniso__texel_at(L, k->at[1]), aniso__texel_at(L, k->at[2]),
+                          aniso__texel_at(L, k->at[3]), k->a, k->b);
 }
 
 /* The same where no wrap is needed: texel (i0, j0) at offset at, the others beside it. */
@@ -1842,12 +1842,12 @@ ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, flo
   size_t row = 4 * (size_t)L->w;
   if (L->texels16) {
     const unsigned short *q = L->texels16 + at;
-    return aniso__v4_lerp(aniso__v4_lerp(aniso__v4_load16(q), aniso__v4_load16(q + 4), a),
-                          aniso__v4_lerp(aniso__v4_load16(q + row), aniso__v4_load16(q + row + 4), a), b);
+    return aniso__bilinear4(aniso__v4_load16(q), aniso__v4_load16(q + 4), aniso__v4_load16(q + row),
+                            aniso__v4_load16(q + row + 4), a, b);
   } else {
     const float *q = L->texels + at;
-    return aniso__v4_lerp(aniso__v4_lerp(aniso__v4_load(q), aniso__v4_load(q + 4), a),
-                          aniso__v4_lerp(aniso__v4_load(q + row), aniso__v4_load(q + row + 4), a), b);
+    return aniso__bilinear4(aniso__v4_load(q), aniso__v4_load(q + 4), aniso__v4_load(q + row), aniso__v4_load(q + row + 4),
+                            a, b);
   }
 }
 
@@ -1879,7 +1879,7 @@ ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__p
 typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
 
 /* A pixel's filtering, decided before any texel is read: which levels, and what is read
-   there. A span plans all pixels of a chunk, prefetches their texels, then reads them. */
+   there. A span plans all pixels of a chunk before it reads any texel. */
 typedef struct aniso__plan {
   int level;             /* the finer level */
   float frac;            /* the weight of level + 1 (0: level alone) */
@@ -2174,28 +2174,6 @@ ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *
   }
 }
 
-/* Asks for the cache lines of the texels about (u, v) on the plan's levels (two rows:
-   what bilinear reads, and the middle of what EWA and the probes read). */
-ANISO__PRIVATE void aniso__prefetch_plan(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
-                                         double u, double v) {
-  int l, last = pl->frac > 0.0f ? pl->level + 1 : pl->level;
-  for (l = pl->level; l <= last; l++) {
-    const aniso__level *L = &t->level[l];
-    int i = (int)aniso__texel_centre(u, L->w, p->wrap_u, 0.0), j = (int)aniso__texel_centre(v, L->h, p->wrap_v, 0.0);
-    size_t k;
-    i = i < 0 ? 0 : i >= L->w ? L->w - 1 : i;
-    j = j < 0 ? 0 : j >= L->h - 1 ? L->h - 1 : j;
-    k = ((size_t)j * (size_t)L->w + (size_t)i) * 4;
-    if (L->texels) {
-      aniso__prefetch(L->texels + k);
-      if (j + 1 < L->h) aniso__prefetch(L->texels + k + 4 * (size_t)L->w);
-    } else {
-      aniso__prefetch(L->texels16 + k);
-      if (j + 1 < L->h) aniso__prefetch(L->texels16 + k + 4 * (size_t)L->w);
-    }
-  }
-}
-
 /* The filter on a plan: out in linear units (the stored ones times the texture's unit,
    the one multiply of the 16-bit storage). */
 ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, double u,
@@ -2422,126 +2400,88 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   }
 }
 
-/* The texel phase of the probe filters (NEAREST to ANISOTROPIC) in SIMD builds: every
-   bilinear read of a run of pixels is listed first (its position in the level's
-   texels, exactly as aniso__trilinear and aniso__probe_line find it), their texel
-   offsets and weights are then found ANISO__VD at a time, and only then are texels
-   read, in a short loop of independent loads. The reads and the arithmetic on them are
-   those of the scalar filters, in the same order. A probe lying across an edge, which
-   needs the wrap, takes the scalar path of aniso__bilinear_taps. */
-#define ANISO__PROBES 256 /* at least 2 * ANISO_MAX_ANISOTROPY: one pixel's probes */
+/* ANISOTROPIC's texel phase in SIMD builds: every probe of a run of pixels is listed
+   first (its position in the level's texels, as aniso__probe_line finds it), their
+   taps are then found ANISO__VD at a time as in aniso__isotropic_chunk, and only then
+   are texels read. The same values as aniso__filter_anisotropic. */
+#define ANISO__PROBES 256 /* a multiple of 64, at least 2 * ANISO_MAX_ANISOTROPY + ANISO__VD */
 typedef struct aniso__probes {
   int count;
-  double s[ANISO__PROBES], r[ANISO__PROBES];         /* in the level's texels */
-  double s_end[ANISO__PROBES], r_end[ANISO__PROBES]; /* no wrap where 0 <= s < s_end, 0 <= r < r_end */
-  const aniso__level *level[ANISO__PROBES];
-  unsigned char single[ANISO__PROBES];               /* the one texel (0, 0): NEAREST, a 1 x 1 level */
+  double s[ANISO__PROBES], r[ANISO__PROBES];  /* in the level's texels */
+  double w[ANISO__PROBES], h[ANISO__PROBES];  /* the level's size */
+  int level[ANISO__PROBES], at[ANISO__PROBES];
+  float a[ANISO__PROBES], b[ANISO__PROBES];
+  unsigned long long slow[ANISO__PROBES / 64]; /* the probes that wrap: their taps below */
   aniso__taps taps[ANISO__PROBES];
 } aniso__probes;
 
-/* How many probes the plan reads on level l (the probe filters). */
+/* How many probes the plan reads on level l: one on a 1 x 1 level (its texel). */
 ANISO__PRIVATE int aniso__level_probes(const aniso_texture *t, const aniso__plan *pl, int l) {
-  return pl->probes == 0 || (t->level[l].w == 1 && t->level[l].h == 1) ? 1 : pl->probes;
+  return t->level[l].w == 1 && t->level[l].h == 1 ? 1 : pl->probes;
 }
 
-ANISO__PRIVATE void aniso__add_probe(aniso__probes *P, const aniso__level *L, double s, double r, int nearest) {
-  int q = P->count++;
-  P->s[q] = s;
-  P->r[q] = r;
-  P->s_end[q] = nearest ? L->w : L->w - 1; /* NEAREST reads texel floor(s), bilinear floor(s) + 1 too */
-  P->r_end[q] = nearest ? L->h : L->h - 1;
-  P->level[q] = L;
-  P->single[q] = 0;
-}
-
-/* A pixel's probes, level by level, in the order its filter reads them. */
 ANISO__PRIVATE void aniso__add_probes(aniso__probes *P, const aniso_texture *t, const aniso__params *p,
                                       const aniso__plan *pl, double u, double v) {
   int l, i, last = pl->frac > 0.0f ? pl->level + 1 : pl->level;
   for (l = pl->level; l <= last; l++) {
     const aniso__level *L = &t->level[l];
-    if (p->filter == ANISO_FILTER_NEAREST) {
-      aniso__add_probe(P, L, aniso__texel_centre(u, L->w, p->wrap_u, 0.0) + 0.5,
-                       aniso__texel_centre(v, L->h, p->wrap_v, 0.0) + 0.5, 1);
-    } else if (pl->probes == 0) {
-      aniso__add_probe(P, L, aniso__texel_centre(u, L->w, p->wrap_u, 1.0), aniso__texel_centre(v, L->h, p->wrap_v, 1.0), 0);
-    } else if (L->w == 1 && L->h == 1) {
-      aniso__add_probe(P, L, 0.0, 0.0, 1);
-      P->single[P->count - 1] = 1;
-    } else { /* aniso__probe_line's positions */
-      double ms = pl->mu * L->w, mt = pl->mv * L->h, step = 1.0 / (pl->probes + 1);
-      double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
-      double r = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
-      for (i = 1; i <= pl->probes; i++) {
-        double o = (double)i * step - 0.5;
-        aniso__add_probe(P, L, s + o * ms, r + o * mt, 0);
-      }
+    double ms = pl->mu * L->w, mt = pl->mv * L->h, step = 1.0 / (pl->probes + 1), s0 = 0.0, r0 = 0.0;
+    int n = aniso__level_probes(t, pl, l), single = L->w == 1 && L->h == 1;
+    if (single) { /* a 1 x 1 level: (0, 0) wraps to its texel, with weights 0 */
+      ms = mt = 0.0;
+    } else {
+      s0 = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+      r0 = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+    }
+    for (i = 1; i <= n; i++) {
+      double o = single ? 0.0 : (double)i * step - 0.5;
+      int q = P->count++;
+      P->s[q] = s0 + o * ms;
+      P->r[q] = r0 + o * mt;
+      P->w[q] = L->w;
+      P->h[q] = L->h;
+      P->level[q] = l;
     }
   }
 }
 
-/* Every listed probe's taps: ANISO__VD at a time where no wrap is needed. */
-ANISO__PRIVATE void aniso__probe_taps(aniso__probes *P, const aniso__params *p) {
-  const aniso__vd zero = aniso__vd_set1(0.0);
+ANISO__PRIVATE void aniso__probe_taps(aniso__probes *P, const aniso_texture *t, const aniso__params *p) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), four = aniso__vd_set1(4.0);
   int q, j, n = P->count;
-  for (q = n; q < (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD; q++) P->s[q] = P->r[q] = P->s_end[q] = P->r_end[q] = 0.0;
+  for (q = n; q % ANISO__VD; q++) P->s[q] = P->r[q] = P->w[q] = P->h[q] = 0.0;
+  for (q = 0; q < ANISO__PROBES / 64; q++) P->slow[q] = 0u;
   for (q = 0; q < n; q += ANISO__VD) {
-    int i0[ANISO__VD], j0[ANISO__VD], fast;
-    double a[ANISO__VD], b[ANISO__VD];
-    aniso__vd s = aniso__vd_load(P->s + q), r = aniso__vd_load(P->r + q), fs = aniso__vd_floor(s), fr = aniso__vd_floor(r);
-    aniso__md inside = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(aniso__vd_load(P->s_end + q), s)),
-                                     aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(aniso__vd_load(P->r_end + q), r)));
-    fast = aniso__md_bits(inside);
-    aniso__vd_store_int(i0, fs);
-    aniso__vd_store_int(j0, fr);
-    aniso__vd_store(a, aniso__vd_sub(s, fs));
-    aniso__vd_store(b, aniso__vd_sub(r, fr));
-    for (j = 0; j < ANISO__VD && q + j < n; j++) {
-      const aniso__level *L = P->level[q + j];
-      aniso__taps *k = &P->taps[q + j];
-      size_t w = (size_t)L->w, at;
-      if (P->single[q + j]) {
-        k->at[0] = k->at[1] = k->at[2] = k->at[3] = 0;
-        k->a = k->b = 0.0f;
-      } else if (P->s_end[q + j] == (double)L->w) { /* NEAREST: one texel */
-        if ((fast >> j) & 1) at = ((size_t)j0[j] * w + (size_t)i0[j]) * 4;
-        else at = ((size_t)aniso__wrap_index((int)aniso__floor(P->r[q + j]), L->h, p->wrap_v) * w +
-                   (size_t)aniso__wrap_index((int)aniso__floor(P->s[q + j]), L->w, p->wrap_u)) * 4;
-        k->at[0] = k->at[1] = k->at[2] = k->at[3] = at;
-        k->a = k->b = 0.0f;
-      } else if ((fast >> j) & 1) {
-        at = ((size_t)j0[j] * w + (size_t)i0[j]) * 4;
-        k->at[0] = at;
-        k->at[1] = at + 4;
-        k->at[2] = at + 4 * w;
-        k->at[3] = at + 4 * w + 4;
-        k->a = (float)a[j];
-        k->b = (float)b[j];
-      } else {
-        aniso__bilinear_taps(L, p, P->s[q + j], P->r[q + j], k);
-      }
-    }
+    aniso__vd s = aniso__vd_load(P->s + q), r = aniso__vd_load(P->r + q), w = aniso__vd_load(P->w + q);
+    aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r);
+    aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(aniso__vd_sub(w, one), s)),
+                                 aniso__md_and(aniso__vd_ge(r, zero),
+                                               aniso__vd_gt(aniso__vd_sub(aniso__vd_load(P->h + q), one), r)));
+    int slow = ~aniso__md_bits(in) & ((1 << ANISO__VD) - 1);
+    aniso__vd_store_int(P->at + q, aniso__vd_select(in, aniso__vd_mul(four, aniso__vd_add(aniso__vd_mul(fr, w), fs)), zero));
+    aniso__vd_store_float(P->a + q, aniso__vd_sub(s, fs));
+    aniso__vd_store_float(P->b + q, aniso__vd_sub(r, fr));
+    P->slow[q / 64] |= (unsigned long long)slow << (q % 64);
+    for (j = 0; slow && j < ANISO__VD && q + j < n; j++)
+      if ((slow >> j) & 1) aniso__bilinear_taps(&t->level[P->level[q + j]], p, P->s[q + j], P->r[q + j], &P->taps[q + j]);
   }
 }
 
 /* The pixels' values from their probes: each level's probes summed and divided by
-   their count (aniso__probe_line; one probe is its own value), two levels blended. */
-ANISO__PRIVATE void aniso__probe_values(const aniso__probes *P, const aniso_texture *t, const aniso__params *p,
-                                        const aniso__plan *plan, const unsigned char *done, int k0, int k1, float *out) {
+   their count, two levels blended (aniso__filter_anisotropic). */
+ANISO__PRIVATE void aniso__probe_values(const aniso__probes *P, const aniso_texture *t, const aniso__plan *plan,
+                                        const unsigned char *done, int k0, int k1, float *out) {
   int k, l, i, q = 0;
   for (k = k0; k < k1; k++) {
     aniso__v4 value[2];
     const aniso__plan *pl = &plan[k];
-    if (!done[k]) continue;
+    if (!done[k] || pl->probes == 0) continue; /* no footprint; done in aniso__probe_chunk */
     for (l = 0; l < (pl->frac > 0.0f ? 2 : 1); l++) {
+      const aniso__level *L = &t->level[pl->level + l];
       int n = aniso__level_probes(t, pl, pl->level + l);
       aniso__v4 sum = aniso__v4_set1(0.0f);
-      if (p->filter == ANISO_FILTER_NEAREST) {
-        value[l] = aniso__texel_at(P->level[q], P->taps[q].at[0]);
-        q++;
-        continue;
-      }
-      for (i = 0; i < n; i++, q++) sum = aniso__v4_add(sum, aniso__bilinear_value(P->level[q], &P->taps[q]));
+      for (i = 0; i < n; i++, q++)
+        sum = aniso__v4_add(sum, (P->slow[q / 64] >> (q % 64)) & 1u ? aniso__bilinear_value(L, &P->taps[q])
+                                                                    : aniso__bilinear_at(L, (size_t)P->at[q], P->a[q], P->b[q]));
       value[l] = aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
     }
     if (pl->frac > 0.0f) value[0] = aniso__v4_lerp(value[0], value[1], pl->frac);
@@ -2549,8 +2489,7 @@ ANISO__PRIVATE void aniso__probe_values(const aniso__probes *P, const aniso_text
   }
 }
 
-/* The texel phase of a chunk for the probe filters: as many pixels at a time as fill
-   the probe list. */
+/* As many pixels at a time as fill the list. */
 ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
                                        const double *u, const double *v, const unsigned char *done, int n, float *out) {
   aniso__probes P;
@@ -2562,12 +2501,17 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
       const aniso__plan *pl = &plan[k];
       int need;
       if (!done[k]) continue;
+      if (pl->probes == 0) { /* an unbounded footprint: one trilinear probe */
+        aniso__v4 r = aniso__trilinear(t, p, pl->level, pl->frac, u[k], v[k]);
+        aniso__v4_store(out + 4 * k, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+        continue;
+      }
       need = aniso__level_probes(t, pl, pl->level) + (pl->frac > 0.0f ? aniso__level_probes(t, pl, pl->level + 1) : 0);
       if (P.count + need > ANISO__PROBES - ANISO__VD) break;
       aniso__add_probes(&P, t, p, pl, u[k], v[k]);
     }
-    aniso__probe_taps(&P, p);
-    aniso__probe_values(&P, t, p, plan, done, k0, k, out);
+    aniso__probe_taps(&P, t, p);
+    aniso__probe_values(&P, t, plan, done, k0, k, out);
   }
 }
 #endif
@@ -2597,7 +2541,6 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
       aniso__footprint fp;
       aniso__block_footprint(&B, k, &fp);
       aniso__plan_of(t, p, &fp, &plan[k]);
-      aniso__prefetch_plan(t, p, &plan[k], u[k], v[k]);
     }
   if (p->filter == ANISO_FILTER_ANISOTROPIC) {
     aniso__probe_chunk(t, p, plan, u, v, done, n, out);
@@ -2613,10 +2556,7 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
     done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
                                                         (double)e[k].C, (double)e[k].F, &fp[k]));
   for (k = 0; k < n; k++)
-    if (done[k]) {
-      aniso__plan_of(t, p, &fp[k], &plan[k]);
-      aniso__prefetch_plan(t, p, &plan[k], u[k], v[k]);
-    }
+    if (done[k]) aniso__plan_of(t, p, &fp[k], &plan[k]);
 #endif
   for (k = 0; k < n; k++)
     if (done[k]) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
