@@ -64,8 +64,13 @@ endef
 $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 
 # The two-unit link test needs extern linkage, so the static configuration skips it.
-TEST_BINS = $(foreach c,$(CONFIGS),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
-            $(foreach c,$(filter-out static,$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
+# The instruction-set configurations (scalar, avx2, avx512) build the tests that run the
+# filters and spans (the rest is the same code in every build), to keep make test short.
+SIMD_CONFIGS = scalar avx2 avx512
+SIMD_TESTS   = test_simd test_filters test_determinism test_quality test_extremes test_fuzz_replay
+TEST_BINS = $(foreach c,$(filter-out $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
+            $(foreach c,$(filter $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(SIMD_TESTS))) \
+            $(foreach c,$(filter-out static $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 test: $(TEST_BINS) $(BUILD)/examples/plane
@@ -216,6 +221,23 @@ determinism-builds:
 	@n=0; for cc in $(DETERMINISM_BUILDS); do n=$$((n + 1)); echo "== $$cc"; \
 	  $$cc -I. -o $(BUILD)/determinism/build$$n tests/test_determinism.c $(LIBS) -lpthread || exit 1; \
 	  ANISO_TEST_OUT=$(BUILD)/determinism $(BUILD)/determinism/build$$n || exit 1; done
+
+# make neon: the suite built for AArch64 (NEON) and run under qemu, for correctness only
+# (Debian: apt-get install gcc-aarch64-linux-gnu qemu-user). A few minutes.
+NEON_CC   ?= aarch64-linux-gnu-gcc
+NEON_RUN  ?= qemu-aarch64
+NEON_CMD   = $(NEON_CC) $(CSTD) $(OPT) $(WARN) -static
+.PHONY: neon
+neon:
+	@command -v $(NEON_CC) >/dev/null && command -v $(NEON_RUN) >/dev/null || { \
+	  echo "make neon: needs $(NEON_CC) and $(NEON_RUN) (apt-get install gcc-aarch64-linux-gnu qemu-user)"; exit 1; }
+	@mkdir -p $(BUILD)/neon
+	@for t in $(filter-out test_simd,$(TESTS)); do $(NEON_CMD) -I. -o $(BUILD)/neon/$$t tests/$$t.c $(LIBS) || exit 1; done
+	@$(NEON_CMD) -I. -c -o $(BUILD)/neon/simd_scalar.o tests/simd_scalar.c
+	@$(NEON_CMD) -I. -o $(BUILD)/neon/test_simd tests/test_simd.c $(BUILD)/neon/simd_scalar.o $(LIBS)
+	@for t in $(TESTS); do printf '#!/bin/sh\nexec $(NEON_RUN) %s "$$@"\n' $(BUILD)/neon/$$t >$(BUILD)/neon/run-$$t; \
+	  chmod +x $(BUILD)/neon/run-$$t; done
+	@ANISO_TEST_QUICK=1 ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $(addprefix $(BUILD)/neon/run-,$(TESTS))
 
 # make valgrind: the gcc configuration of the suite under memcheck, zero errors and
 # zero leaks. ANISO_TEST_QUICK=1 asks the tests that read it for a smaller workload.

@@ -24,6 +24,7 @@
        ANISO_FREE(ptr)
        ANISO_ASSERT(x)         internal consistency checks (default: assert from <assert.h>)
        ANISO_MAX_DIMENSION     largest width or height accepted (default 16384)
+       ANISO_NO_SIMD           the portable scalar code only (see SIMD below)
 
    USAGE
        aniso_map map;                       // screen (x, y) -> texture (u, v)
@@ -51,7 +52,8 @@
      texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, aniso_texture_free
      filters             aniso_sampler_default, aniso_sample
      spans               aniso_shade_span, aniso_shade_span_rgba8 (what a rasterizer
-                         calls per scanline: coordinates, ellipses and filtering)
+                         calls per scanline: coordinates, ellipses and filtering),
+                         aniso_simd_name; the SIMD helpers open the filters' section
      choosing a method   aniso_choose_method (last: it plans over the rest)
    Each section's declarations carry their own documentation.
 
@@ -109,11 +111,11 @@
    rectangle within a few hundred thousand pixels of the origin; beyond, the error
    grows in proportion to k. Closer to the horizon every value is finite and either
    valid (F > 0) or the invalid ellipse. Results do not depend on how a row is split
-   into spans: each pixel's value is a function of its position alone, and repeated
-   runs give the same bits. Builds that contract a * b + c into one FMA (gcc's default
-   in GNU modes, clang with -march=native) round differently from builds that do not:
-   their values differ in the last bits, within the bounds above. -ffast-math voids
-   these promises (spans cut differently may then differ).
+   into spans (see DETERMINISM). Builds that contract a * b + c into one FMA (gcc's
+   default in GNU modes, clang with -march=native) round differently from builds that
+   do not: their values differ in the last bits, within the bounds above. -ffast-math
+   voids these promises (spans cut differently may then differ; the SIMD code's
+   finiteness tests may be removed).
 
    DYNAMIC CACHING
    aniso_cache_update() compares the new map with what the cache was built from,
@@ -129,6 +131,39 @@
    memory behind a cache and frees it in aniso_cache_free(). A built cache is read
    only for queries: any number of threads may query one cache at once. init, update
    and free need exclusive access. There is no global state.
+
+   SIMD
+   The span functions run in phases over chunks of 64 pixels (coordinates and
+   footprints, then levels and where each texel read falls, then the texel reads), and
+   the phases before the reads run in SIMD, chosen at compile time from the compiler's
+   own macros (no run-time dispatch): AVX-512 where __AVX512F__ (8 doubles a vector),
+   AVX2 where __AVX2__ (4), SSE2 on every x86-64 build (2), NEON on AArch64 (2).
+   ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is the
+   reference every SIMD build is tested against (tests/test_simd.c), and what
+   aniso_simd_name() reports as "scalar". The texel arithmetic (four channels, one
+   texel at a time) uses SSE2 or NEON vectors in SIMD builds and four floats in the
+   scalar one: the same operations either way. Those phases compute in double, as the
+   scalar code does, and with the same operations in the same order: the coordinates,
+   footprints, levels and texel positions of a SIMD build are the scalar build's, bit
+   for bit; the SIMD build of a double cache's span rounds its ellipses to float first,
+   as the scalar one does. Only the blends of texels differ where the instruction set
+   fuses a * b + c (FMA: the AVX2 and AVX-512 builds), by at most 2.4e-7 of the texels'
+   range as measured (the suite allows 1e-5, EWA 1e-4). EWA has no SIMD phase beyond the
+   coordinates and footprints: its levels, lines and texel loop are the scalar code's
+   (with the four-channel vectors) in every build. A span call keeps its chunk on the stack: about
+   37 KB in SIMD builds, 11 KB in the scalar one (gcc's -fstack-usage).
+
+   STORAGE
+   aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
+   (ANISO_STORAGE_RGBA16: 8 bytes a texel, about 10.7 w h bytes with the pyramid);
+   aniso_texture_init_rgba32f keeps floats (ANISO_STORAGE_RGBA32F: 16 bytes a texel,
+   about 21.3 w h). aniso_texture_storage_bytes gives the exact figure of either.
+
+   DETERMINISM
+   One build gives the same bits run after run, however a row is split into spans,
+   whichever thread shades it: each pixel's value is a function of its position alone,
+   and a span's tail runs through the same kernels as its middle. Builds differ in the
+   last bits only (FMA above; the ACCURACY bounds hold for every build).
 
    ERRORS
    Functions that can fail return aniso_result; aniso_result_string() names it. On
@@ -315,8 +350,9 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
    major axis; EWA is Heckbert's elliptical weighted average, a Gaussian over the
    ellipse, the one to use with a Gaussian pixel filter. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
-   Memory: aniso_texture_bytes(w, h), one allocation per texture (16 bytes per texel
-   over all levels, about 21.3 w h, plus 2 KB of tables). A built texture is read
+   Memory: aniso_texture_storage_bytes(storage, w, h), one allocation per texture (8
+   bytes per texel over all levels for 8-bit sources, 16 for float ones, plus 2 KB of
+   tables; see STORAGE above). A built texture is read
    only: any number of threads may sample it at once, with one cache or many.
    Quality on a receding ground plane (tests/test_quality.c, 256x192, PSNR against a
    supersampled truth with the Gaussian pixel filter): nearest 19 dB, bilinear 22,
