@@ -2436,118 +2436,69 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   }
 }
 
-/* ANISOTROPIC's texel phase in SIMD builds: every probe of a run of pixels is listed
-   first (its position in the level's texels, as aniso__probe_line finds it), their
-   taps are then found ANISO__VD at a time as in aniso__isotropic_chunk, and only then
-   are texels read. The same values as aniso__filter_anisotropic. */
-#define ANISO__PROBES 256 /* a multiple of 64, at least 2 * ANISO_MAX_ANISOTROPY + ANISO__VD */
-typedef struct aniso__probes {
-  int count;
-  double s[ANISO__PROBES], r[ANISO__PROBES];  /* in the level's texels */
-  double w[ANISO__PROBES], h[ANISO__PROBES];  /* the level's size */
-  int level[ANISO__PROBES], at[ANISO__PROBES];
-  float a[ANISO__PROBES], b[ANISO__PROBES];
-  unsigned long long slow[ANISO__PROBES / 64]; /* the probes that wrap: their taps below */
-  aniso__taps taps[ANISO__PROBES];
-} aniso__probes;
-
-/* How many probes the plan reads on level l: one on a 1 x 1 level (its texel). */
-ANISO__PRIVATE int aniso__level_probes(const aniso_texture *t, const aniso__plan *pl, int l) {
-  return t->level[l].w == 1 && t->level[l].h == 1 ? 1 : pl->probes;
-}
-
-ANISO__PRIVATE void aniso__add_probes(aniso__probes *P, const aniso_texture *t, const aniso__params *p,
-                                      const aniso__plan *pl, double u, double v) {
-  int l, i, last = pl->frac > 0.0f ? pl->level + 1 : pl->level;
-  for (l = pl->level; l <= last; l++) {
-    const aniso__level *L = &t->level[l];
-    double ms = pl->mu * L->w, mt = pl->mv * L->h, step = 1.0 / (pl->probes + 1), s0 = 0.0, r0 = 0.0;
-    int n = aniso__level_probes(t, pl, l), single = L->w == 1 && L->h == 1;
-    if (single) { /* a 1 x 1 level: (0, 0) wraps to its texel, with weights 0 */
-      ms = mt = 0.0;
-    } else {
-      s0 = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
-      r0 = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
-    }
-    for (i = 1; i <= n; i++) {
-      double o = single ? 0.0 : (double)i * step - 0.5;
-      int q = P->count++;
-      P->s[q] = s0 + o * ms;
-      P->r[q] = r0 + o * mt;
-      P->w[q] = L->w;
-      P->h[q] = L->h;
-      P->level[q] = l;
-    }
-  }
-}
-
-ANISO__PRIVATE void aniso__probe_taps(aniso__probes *P, const aniso_texture *t, const aniso__params *p) {
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), four = aniso__vd_set1(4.0);
-  int q, j, n = P->count;
-  for (q = n; q % ANISO__VD; q++) P->s[q] = P->r[q] = P->w[q] = P->h[q] = 0.0;
-  for (q = 0; q < ANISO__PROBES / 64; q++) P->slow[q] = 0u;
-  for (q = 0; q < n; q += ANISO__VD) {
-    aniso__vd s = aniso__vd_load(P->s + q), r = aniso__vd_load(P->r + q), w = aniso__vd_load(P->w + q);
+/* ANISOTROPIC's probes on one level, in SIMD builds: their positions and taps
+   ANISO__VD at a time (aniso__probe_line's positions, aniso__bilinear_taps' taps, by the
+   same operations), the probes that wrap through the scalar taps, then the reads. */
+ANISO__PRIVATE aniso__v4 aniso__probe_level(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
+                                            int l, double u, double v) {
+  static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  const aniso__level *L = &t->level[l];
+  double ms = pl->mu * L->w, mt = pl->mv * L->h;
+  aniso__taps taps[ANISO_MAX_ANISOTROPY];
+  int at[ANISO_MAX_ANISOTROPY + ANISO__VD], n = pl->probes, i, j;
+  float a[ANISO_MAX_ANISOTROPY + ANISO__VD], b[ANISO_MAX_ANISOTROPY + ANISO__VD];
+  unsigned long long slow = 0u;
+  aniso__vd step, s0, r0, vms, vmt, lw1, lh1, wd, zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
+  aniso__v4 sum = aniso__v4_set1(0.0f);
+  if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel */
+  step = aniso__vd_set1(1.0 / (n + 1));
+  s0 = aniso__vd_set1(aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0));
+  r0 = aniso__vd_set1(aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0));
+  vms = aniso__vd_set1(ms);
+  vmt = aniso__vd_set1(mt);
+  wd = aniso__vd_set1(L->w);
+  lw1 = aniso__vd_set1(L->w - 1.0);
+  lh1 = aniso__vd_set1(L->h - 1.0);
+  for (i = 0; i < n; i += ANISO__VD) {
+    aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), step), half);
+    aniso__vd s = aniso__vd_add(s0, aniso__vd_mul(o, vms)), r = aniso__vd_add(r0, aniso__vd_mul(o, vmt));
     aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r);
-    aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(aniso__vd_sub(w, one), s)),
-                                 aniso__md_and(aniso__vd_ge(r, zero),
-                                               aniso__vd_gt(aniso__vd_sub(aniso__vd_load(P->h + q), one), r)));
-    int slow = ~aniso__md_bits(in) & ((1 << ANISO__VD) - 1);
-    aniso__vd_store_int(P->at + q, aniso__vd_select(in, aniso__vd_mul(four, aniso__vd_add(aniso__vd_mul(fr, w), fs)), zero));
-    aniso__vd_store_float(P->a + q, aniso__vd_sub(s, fs));
-    aniso__vd_store_float(P->b + q, aniso__vd_sub(r, fr));
-    P->slow[q / 64] |= (unsigned long long)slow << (q % 64);
-    for (j = 0; slow && j < ANISO__VD && q + j < n; j++)
-      if ((slow >> j) & 1) aniso__bilinear_taps(&t->level[P->level[q + j]], p, P->s[q + j], P->r[q + j], &P->taps[q + j]);
+    aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(lw1, s)),
+                                 aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(lh1, r)));
+    int out = ~aniso__md_bits(in) & ((1 << ANISO__VD) - 1);
+    aniso__vd_store_int(at + i, aniso__vd_select(in, aniso__vd_mul(aniso__vd_set1(4.0), aniso__vd_add(aniso__vd_mul(fr, wd), fs)), zero));
+    aniso__vd_store_float(a + i, aniso__vd_sub(s, fs));
+    aniso__vd_store_float(b + i, aniso__vd_sub(r, fr));
+    slow |= (unsigned long long)out << i;
   }
+  if (n < 64) slow &= (1ull << n) - 1u;
+  for (j = 0; slow && j < n; j++) /* the probes across an edge, in aniso__probe_line's arithmetic */
+    if ((slow >> j) & 1u) {
+      double o = (double)(j + 1) * (1.0 / (n + 1)) - 0.5;
+      aniso__bilinear_taps(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0) + o * ms,
+                           aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0) + o * mt, &taps[j]);
+    }
+  for (i = 0; i < n; i++)
+    sum = aniso__v4_add(sum, (slow >> i) & 1u ? aniso__bilinear_value(L, &taps[i]) : aniso__bilinear_at(L, (size_t)at[i], a[i], b[i]));
+  return aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
 }
 
-/* The pixels' values from their probes: each level's probes summed and divided by
-   their count, two levels blended (aniso__filter_anisotropic). */
-ANISO__PRIVATE void aniso__probe_values(const aniso__probes *P, const aniso_texture *t, const aniso__plan *plan,
-                                        const unsigned char *done, int k0, int k1, float *out) {
-  int k, l, i, q = 0;
-  for (k = k0; k < k1; k++) {
-    aniso__v4 value[2];
+/* ANISOTROPIC's texel phase of a chunk (aniso__filter_anisotropic, level by level). */
+ANISO__PRIVATE void aniso__anisotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
+                                             const double *u, const double *v, const unsigned char *done, int n,
+                                             float *out) {
+  int k;
+  for (k = 0; k < n; k++) {
     const aniso__plan *pl = &plan[k];
-    if (!done[k] || pl->probes == 0) continue; /* no footprint; done in aniso__probe_chunk */
-    for (l = 0; l < (pl->frac > 0.0f ? 2 : 1); l++) {
-      const aniso__level *L = &t->level[pl->level + l];
-      int n = aniso__level_probes(t, pl, pl->level + l);
-      aniso__v4 sum = aniso__v4_set1(0.0f);
-      for (i = 0; i < n; i++, q++)
-        sum = aniso__v4_add(sum, (P->slow[q / 64] >> (q % 64)) & 1u ? aniso__bilinear_value(L, &P->taps[q])
-                                                                    : aniso__bilinear_at(L, (size_t)P->at[q], P->a[q], P->b[q]));
-      value[l] = aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
+    aniso__v4 r;
+    if (!done[k]) continue;
+    if (pl->probes == 0) { /* an unbounded footprint: one trilinear probe */
+      r = aniso__trilinear(t, p, pl->level, pl->frac, u[k], v[k]);
+    } else {
+      r = aniso__probe_level(t, p, pl, pl->level, u[k], v[k]);
+      if (pl->frac > 0.0f) r = aniso__v4_lerp(r, aniso__probe_level(t, p, pl, pl->level + 1, u[k], v[k]), pl->frac);
     }
-    if (pl->frac > 0.0f) value[0] = aniso__v4_lerp(value[0], value[1], pl->frac);
-    aniso__v4_store(out + 4 * k, aniso__v4_mul(value[0], aniso__v4_set1(t->unit)));
-  }
-}
-
-/* As many pixels at a time as fill the list. */
-ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
-                                       const double *u, const double *v, const unsigned char *done, int n, float *out) {
-  aniso__probes P;
-  int k = 0;
-  while (k < n) {
-    int k0 = k;
-    P.count = 0;
-    for (; k < n; k++) {
-      const aniso__plan *pl = &plan[k];
-      int need;
-      if (!done[k]) continue;
-      if (pl->probes == 0) { /* an unbounded footprint: one trilinear probe */
-        aniso__v4 r = aniso__trilinear(t, p, pl->level, pl->frac, u[k], v[k]);
-        aniso__v4_store(out + 4 * k, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
-        continue;
-      }
-      need = aniso__level_probes(t, pl, pl->level) + (pl->frac > 0.0f ? aniso__level_probes(t, pl, pl->level + 1) : 0);
-      if (P.count + need > ANISO__PROBES - ANISO__VD) break;
-      aniso__add_probes(&P, t, p, pl, u[k], v[k]);
-    }
-    aniso__probe_taps(&P, t, p);
-    aniso__probe_values(&P, t, plan, done, k0, k, out);
+    aniso__v4_store(out + 4 * k, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
   }
 }
 #endif
@@ -2579,7 +2530,7 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
       aniso__plan_of(t, p, &fp, &plan[k]);
     }
   if (p->filter == ANISO_FILTER_ANISOTROPIC) {
-    aniso__probe_chunk(t, p, plan, u, v, done, n, out);
+    aniso__anisotropic_chunk(t, p, plan, u, v, done, n, out);
     return;
   }
 #else
