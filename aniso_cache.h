@@ -1869,8 +1869,15 @@ ANISO__INLINE aniso__v4 aniso__bilinear4(aniso__v4 p00, aniso__v4 p10, aniso__v4
 }
 
 ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__taps *k) {
-  return aniso__bilinear4(aniso__texel_at(L, k->at[0]), aniso__texel_at(L, k->at[1]), aniso__texel_at(L, k->at[2]),
-                          aniso__texel_at(L, k->at[3]), k->a, k->b);
+  if (L->texels16) {
+    const unsigned short *q = L->texels16;
+    return aniso__bilinear4(aniso__v4_load16(q + k->at[0]), aniso__v4_load16(q + k->at[1]), aniso__v4_load16(q + k->at[2]),
+                            aniso__v4_load16(q + k->at[3]), k->a, k->b);
+  } else {
+    const float *q = L->texels;
+    return aniso__bilinear4(aniso__v4_load(q + k->at[0]), aniso__v4_load(q + k->at[1]), aniso__v4_load(q + k->at[2]),
+                            aniso__v4_load(q + k->at[3]), k->a, k->b);
+  }
 }
 
 /* The same where no wrap is needed: texel (i0, j0) at offset at, the others beside it. */
