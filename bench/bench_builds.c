@@ -20,6 +20,13 @@
 static const bench_unit *const units[BUILDS] = {&bench_unit_scalar, &bench_unit_portable, &bench_unit_avx2,
                                                 &bench_unit_native};
 
+/* The fast-path issue's targets at 1280x720, one thread, ms (0: none): by build (as
+   units), filter (nearest, bilinear, trilinear, anisotropic, ewa). The scalar build's
+   target (no slower than 0.1.0) needs 0.1.0 beside it: not judged here. */
+static const double target_ms[BUILDS][BENCH_FILTERS] = {
+    {0, 0, 0, 0, 0}, {0, 0, 15, 50, 150}, {10, 0, 12, 40, 130}, {6, 0, 7, 30, 90}};
+#define TARGET_TEXTURE_BYTES 11.6e6 /* 1024 x 1024 RGBA8 with its pyramid */
+
 /* Whether this processor runs the unit (avx2 needs AVX2 and FMA). */
 static int runs_here(const bench_unit *u) {
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
@@ -62,7 +69,9 @@ static double max_difference(const float *a, const float *b, int w, int h) {
 int main(int argc, char **argv) {
   static const int sizes[2][2] = {{1280, 720}, {1920, 1080}};
   const char *dir = argc > 1 ? argv[1] : ".";
-  int rounds = argc > 2 ? atoi(argv[2]) : 5, s, f, th, r, b;
+  int rounds = argc > 2 ? atoi(argv[2]) : 5, s, f, th, r, b, met = 0, missed = 0;
+  double one_thread[BUILDS][BENCH_FILTERS], speedup[BENCH_FILTERS];
+  size_t texture_bytes = 0;
   unsigned char *px = (unsigned char *)malloc((size_t)BENCH_TEX * BENCH_TEX * 4);
   FILE *csv = bench_open(dir, "builds.csv", "w"), *md = bench_open(dir, "builds.md", "w");
   double t0 = bench_now_ms();
@@ -122,6 +131,9 @@ int main(int argc, char **argv) {
         }
         printf("\n");
         if (th == 1) one_native = st[BUILDS - 1].median;
+        if (s == 0 && th == 1)
+          for (b = 0; b < BUILDS; b++) one_thread[b][f] = runs_here(units[b]) ? st[b].median : 0.0;
+        if (s == 0 && th == 2) speedup[f] = one_native / st[BUILDS - 1].median;
         fprintf(md, "| %dx%d | %s | %.1f | %d | %.1f | %.1f | %.1f | %.1f | %.1fx | ", w, h, bench_filter_names[f],
                 texels[f], th, st[0].median, st[1].median, st[2].median, st[3].median, st[0].median / st[3].median);
         if (th == 2) {
@@ -132,9 +144,30 @@ int main(int argc, char **argv) {
         }
       }
     }
+    texture_bytes = units[0]->texture_bytes();
     for (b = 0; b < BUILDS; b++)
       if (runs_here(units[b])) units[b]->release();
   }
+  printf("\nTargets (1280x720, one thread, this run's medians):\n");
+  for (b = 0; b < BUILDS; b++)
+    for (f = 0; f < BENCH_FILTERS; f++) {
+      int ok;
+      if (target_ms[b][f] <= 0 || !runs_here(units[b])) continue;
+      ok = one_thread[b][f] <= target_ms[b][f];
+      ok ? met++ : missed++;
+      printf("  %-6s  %-8s %-12s <= %5.1f ms: %6.1f ms (%.1fx over)\n", ok ? "MET" : "MISSED", units[b]->name,
+             bench_filter_names[f], target_ms[b][f], one_thread[b][f], one_thread[b][f] / target_ms[b][f]);
+    }
+  for (f = 0; f < BENCH_FILTERS; f++) {
+    int ok = speedup[f] >= 1.8;
+    ok ? met++ : missed++;
+    printf("  %-6s  native   %-12s two threads >= 1.8x one: %.2fx\n", ok ? "MET" : "MISSED", bench_filter_names[f],
+           speedup[f]);
+  }
+  printf("  %-6s  texture 1024x1024 RGBA8 <= 11.6 MB: %lu bytes\n", (double)texture_bytes <= TARGET_TEXTURE_BYTES ? "MET" : "MISSED",
+         (unsigned long)texture_bytes);
+  (double)texture_bytes <= TARGET_TEXTURE_BYTES ? met++ : missed++;
+  printf("%d met, %d missed\n", met, missed);
   fclose(csv);
   fclose(md);
   free(px);
