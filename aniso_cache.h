@@ -1918,6 +1918,23 @@ ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__p
   return out;
 }
 
+/* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
+   (ds, dt in the level's texels from the centre), the inverse of the covariance
+   [a b; b c]. It is walked in lines (rows, or columns where the ellipse is taller than
+   wide, so that there are fewer lines). Along a row Q is a parabola,
+   Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
+   a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
+typedef struct aniso__ewa_shape {
+  double a, b, c, det; /* the covariance, reconstruction included */
+  double rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
+  int by_column;       /* walk columns */
+  float across;        /* the variance across the lines: c for rows, a for columns */
+  float A;             /* across / det */
+  float slope;         /* b / across: how far a line's middle moves per line */
+  float width;         /* sqrt(det) / across: a line's half width over sqrt(across - d^2) */
+  float inv_across;    /* 1 / across */
+} aniso__ewa_shape;
+
 /* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
 typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
 
@@ -1929,6 +1946,7 @@ typedef struct aniso__plan {
   int probes;            /* ANISOTROPIC: how many along (mu, mv); 0: one trilinear probe */
   double mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
   aniso__ewa_axes axes;  /* EWA: the kept ellipse */
+  aniso__ewa_shape shape; /* EWA: it on the finer level */
 } aniso__plan;
 
 /* Trilinear: the levels of the major radius. */
@@ -1991,22 +2009,6 @@ ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const
   return out;
 }
 
-/* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
-   (ds, dt in the level's texels from the centre), the inverse of the covariance
-   [a b; b c]. It is walked in lines (rows, or columns where the ellipse is taller than
-   wide, so that there are fewer lines). Along a row Q is a parabola,
-   Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
-   a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
-typedef struct aniso__ewa_shape {
-  double a, b, c, det; /* the covariance, reconstruction included */
-  double rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
-  int by_column;       /* walk columns */
-  float across;        /* the variance across the lines: c for rows, a for columns */
-  float A;             /* across / det */
-  float slope;         /* b / across: how far a line's middle moves per line */
-  float width;         /* sqrt(det) / across: a line's half width over sqrt(across - d^2) */
-  float inv_across;    /* 1 / across */
-} aniso__ewa_shape;
 
 /* Level 0 texels: above this an EWA level gives way to the next coarser. It never acts
    on a square texture (at most about 20 * ANISO_MAX_ANISOTROPY texels there); it bounds
@@ -2163,7 +2165,7 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__p
 ANISO__PRIVATE void aniso__plan_ewa(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                     aniso__plan *pl) {
   aniso__ewa_axes *k = &pl->axes;
-  aniso__ewa_shape e;
+  aniso__ewa_shape *e = &pl->shape;
   int l;
   pl->probes = 0;
   pl->frac = 0.0f;
@@ -2171,6 +2173,7 @@ ANISO__PRIVATE void aniso__plan_ewa(const aniso_texture *t, const aniso__params 
     pl->level = t->levels - 1;
     k->major2 = k->minor2 = k->ct = 0.0;
     k->cs = 1.0;
+    aniso__ewa_shape_at(t, k, pl->level, e);
     return;
   }
   k->major2 = fp->major2;
@@ -2178,9 +2181,9 @@ ANISO__PRIVATE void aniso__plan_ewa(const aniso_texture *t, const aniso__params 
   if (k->major2 > p->anisotropy * p->anisotropy * k->minor2) k->minor2 = k->major2 / (p->anisotropy * p->anisotropy);
   aniso__major_direction(fp, &k->cs, &k->ct);
   l = aniso__pick_level(t, k->minor2, &pl->frac); /* the kept minor is 1 to 2 texels there */
-  aniso__ewa_shape_at(t, k, l, &e);
-  while (l < t->levels - 1 && 3.14159265 * e.root + 2.0 * e.rt > ANISO__EWA_MAX_TEXELS)
-    aniso__ewa_shape_at(t, k, ++l, &e);
+  aniso__ewa_shape_at(t, k, l, e);
+  while (l < t->levels - 1 && 3.14159265 * e->root + 2.0 * e->rt > ANISO__EWA_MAX_TEXELS)
+    aniso__ewa_shape_at(t, k, ++l, e);
   if (l == t->levels - 1) pl->frac = 0.0f;
   pl->level = l;
 }
@@ -2190,8 +2193,7 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__
   aniso__ewa_shape e;
   aniso__v4 out;
   int l = pl->level;
-  aniso__ewa_shape_at(t, &pl->axes, l, &e);
-  out = aniso__ewa_level(t, p, l, &e, u, v);
+  out = aniso__ewa_level(t, p, l, &pl->shape, u, v);
   if (pl->frac > 0.0f) {
     aniso__ewa_shape_at(t, &pl->axes, l + 1, &e);
     out = aniso__v4_lerp(out, aniso__ewa_level(t, p, l + 1, &e, u, v), pl->frac);
