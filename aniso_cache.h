@@ -133,24 +133,24 @@
    and free need exclusive access. There is no global state.
 
    SIMD
-   The span functions run in phases over chunks of 64 pixels (coordinates and
-   footprints, then levels and where each texel read falls, then the texel reads), and
-   the phases before the reads run in SIMD, chosen at compile time from the compiler's
-   own macros (no run-time dispatch): AVX-512 where __AVX512F__ (8 doubles a vector),
-   AVX2 where __AVX2__ (4), SSE2 on every x86-64 build (2), NEON on AArch64 (2).
+   The span functions run in phases over chunks of 64 pixels: the ellipses (the
+   cache's kernel), the coordinates and footprints, each pixel's levels, where its
+   texel reads fall, then the reads. Chosen at compile time from the compiler's own
+   macros (no run-time dispatch): AVX-512 where __AVX512F__ (8 doubles a vector), AVX2
+   where __AVX2__ (4), SSE2 on every x86-64 build (2), NEON on AArch64 (2).
    ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is the
    reference every SIMD build is tested against (tests/test_simd.c), and what
-   aniso_simd_name() reports as "scalar". The texel arithmetic (four channels, one
-   texel at a time) uses SSE2 or NEON vectors in SIMD builds and four floats in the
-   scalar one: the same operations either way. Those phases compute in double, as the
-   scalar code does, and with the same operations in the same order: the coordinates,
-   footprints, levels and texel positions of a SIMD build are the scalar build's, bit
-   for bit; the SIMD build of a double cache's span rounds its ellipses to float first,
-   as the scalar one does. Only the blends of texels differ where the instruction set
-   fuses a * b + c (FMA: the AVX2 and AVX-512 builds), by at most 2.4e-7 of the texels'
-   range as measured (the suite allows 1e-5, EWA 1e-4). EWA has no SIMD phase beyond the
-   coordinates and footprints: its levels, lines and texel loop are the scalar code's
-   (with the four-channel vectors) in every build. A span call keeps its chunk on the stack: about
+   aniso_simd_name() reports as "scalar". In SIMD builds the coordinates and footprints
+   of every filter, and the texel positions of NEAREST to ANISOTROPIC, are computed a
+   vector of pixels (or probes) at a time; the level choice and EWA's lines stay the
+   scalar code; the texel arithmetic (four channels, one texel at a time) uses SSE2 or
+   NEON vectors, and four floats in the scalar build. The vector phases compute in
+   double, as the scalar code does, with the same operations in the same order, so a
+   SIMD build's coordinates, footprints and texel positions are the scalar build's bit
+   for bit. A double cache's span rounds its ellipses to float before the footprints,
+   in every build. Only the blends of texels differ, where the instruction set fuses
+   a * b + c (the AVX2, AVX-512 and NEON builds): by at most 2.4e-7 of the texels' range
+   as measured (the suite allows 2e-6). A span call keeps its chunk on the stack: about
    37 KB in SIMD builds, 11 KB in the scalar one (gcc's -fstack-usage).
 
    STORAGE

@@ -24,9 +24,10 @@ const char *render_scalar(const simd_case *sc, float *out);
 #define UNDRAWN -1234.5f /* what the outputs hold before shading */
 
 /* Largest |SIMD - scalar| over the texels' range, per filter, that the suite accepts:
-   about 10x what was measured on x86-64 (FMA builds differ in the last bits of the
-   texel arithmetic; the coordinates and footprints agree bit for bit). */
-static const double tolerance[5] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-4};
+   about 8x the most measured (2.4e-7, AVX2, AVX-512 and NEON: FMA builds differ in the
+   last bits of the texel blends; SSE2 gives 0: coordinates, levels and texel positions
+   agree bit for bit). */
+static const double tolerance[5] = {2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
 static const char *const filter_names[5] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
 
 static const char *expected_build(void) {
