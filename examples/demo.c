@@ -180,8 +180,8 @@ int main(int argc, char **argv) {
     }
   }
 
-  printf("\n  the texture with its pyramid: %lu bytes (aniso_texture_bytes)\n",
-         (unsigned long)aniso_texture_bytes(512, 512));
+  printf("\n  the texture with its pyramid: %lu bytes (8-bit source, kept at 16 bits a channel: "
+         "aniso_texture_storage_bytes)\n", (unsigned long)aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, 512, 512));
   printf("  extra memory of each coefficient method, bytes (aniso_cache_bytes)\n");
   printf("  %-25s %12s %12s %12s %12s\n", "method", "640x360 f", "640x360 d", "1920x1080 f", "1920x1080 d");
   for (m = 0; scene_method_name(m); m++)
