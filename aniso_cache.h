@@ -147,11 +147,17 @@
    NEON vectors, and four floats in the scalar build. The vector phases compute in
    double, as the scalar code does, with the same operations in the same order, so a
    SIMD build's coordinates, footprints and texel positions are the scalar build's bit
-   for bit. A double cache's span rounds its ellipses to float before the footprints,
-   in every build. Only the blends of texels differ, where the instruction set fuses
-   a * b + c (the AVX2, AVX-512 and NEON builds): by at most 2.4e-7 of the texels' range
-   as measured (the suite allows 2e-6). A span call keeps its chunk on the stack: about
-   37 KB in SIMD builds, 11 KB in the scalar one (gcc's -fstack-usage).
+   for bit, unless the compiler contracts the scalar code's a * b + c into FMAs (gcc in
+   GNU modes, clang by default where the target has FMA: -march=native, AArch64) or
+   computes it in x87 registers (32-bit x86 without -mfpmath=sse). A double cache's
+   span rounds its ellipses to float before the footprints, in every build. The blends
+   of texels differ where the helpers fuse a * b + c (builds with FMA: -mfma, AVX-512,
+   NEON): by up to 2.4e-7 of the texels' range on the suite's scenes, 1.6e-6 for
+   ANISOTROPIC's long sums on random textures (the suite allows 1e-5). The vector
+   lanes of pixels with no footprint may raise floating-point exception flags
+   (invalid, division by zero) that the scalar code would not: do not shade with
+   floating-point traps enabled. A span call keeps its chunk on the stack: about 25 KB
+   in SIMD builds, 16 KB in the scalar one (gcc 12 -O2, -fstack-usage).
 
    STORAGE
    aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
@@ -416,7 +422,8 @@ ANISODEF size_t aniso_texture_bytes(int w, int h);
    mean is level 0's. srgb != 0: the colour bytes are sRGB-encoded and decoded to
    linear light first; alpha is always linear. Storage: an 8-bit source is kept as
    ANISO_STORAGE_RGBA16, 16 bits a channel in linear light (each value rounded to the
-   nearest 1/65535, every level too: within 7.7e-6 of float storage per level, and
+   nearest 1/65535, every level too, each from the rounded one above it: level l
+   within about (l + 1) 7.7e-6 of float storage, 1.5e-5 measured at most, and
    half the memory and bandwidth); a float source as ANISO_STORAGE_RGBA32F, with its
    range. Float texels that are not finite are stored as 0. Errors: ANISO_ERROR_NULL_POINTER (t or pixels NULL),
    ANISO_ERROR_BAD_SIZE (w or h out of range, or a byte count that overflows),
@@ -1230,8 +1237,11 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #define ANISO__SIMD 1
 #endif
 /* a * b + c in one rounding where the instruction set has it */
-#if defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__))
+#if defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))
 #define ANISO__FMA 1
+#if !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
+#include <immintrin.h>
+#endif
 #endif
 
 ANISODEF const char *aniso_simd_name(void) {
@@ -2238,8 +2248,8 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
 ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, double u, double v, double A,
                                    double B, double C, double F, float out[4]) {
   aniso__footprint fp;
-  if (!aniso__prepare(t, u, v, A, B, C, F, &fp)) return 0;
   aniso__plan pl;
+  if (!aniso__prepare(t, u, v, A, B, C, F, &fp)) return 0;
   aniso__plan_of(t, p, &fp, &pl);
   aniso__filter(t, p, &pl, u, v, out);
   return 1;
@@ -2360,7 +2370,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   double size[2][2][ANISO__CHUNK], lw[ANISO__MAX_LEVELS], lh[ANISO__MAX_LEVELS];
   unsigned long long wrapped[2] = {0u, 0u}, blended = 0u;
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
-  const aniso__vd two = aniso__vd_set1(2.0), four = aniso__vd_set1(4.0);
+  const aniso__vd two = aniso__vd_set1(2.0), most = aniso__vd_set1((double)INT_MAX);
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   double reach = nearest ? 0.0 : 1.0;
   for (k = 0; k < t->levels; k++) {
@@ -2406,9 +2416,10 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
       }
       fs = aniso__vd_floor(s);
       fr = aniso__vd_floor(r);
+      in = aniso__md_and(in, aniso__vd_gt(most, aniso__vd_mul(w, h))); /* texel numbers fit an int */
       fast = aniso__md_bits(in);
-      /* texel (fs, fr): 4 (fr w + fs), exact in double, at most 2^30 */
-      aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_mul(four, aniso__vd_add(aniso__vd_mul(fr, w), fs)), zero));
+      /* texel (fs, fr) is number fr w + fs of its level: exact in double */
+      aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
       aniso__vd_store_float(a[m] + k, aniso__vd_sub(s, fs));
       aniso__vd_store_float(b[m] + k, aniso__vd_sub(r, fr));
       slow = (int)((B->done >> k) & ((1u << ANISO__VD) - 1)) & ~fast;
@@ -2433,12 +2444,12 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
     const aniso__level *L = &t->level[level[0][k]];
     if (!((B->done >> k) & 1u)) continue;
     if ((wrapped[0] >> k) & 1u) value = nearest ? aniso__texel_at(L, taps[0][k].at[0]) : aniso__bilinear_value(L, &taps[0][k]);
-    else if (nearest) value = aniso__texel_at(L, (size_t)at[0][k]);
-    else value = aniso__bilinear_at(L, (size_t)at[0][k], a[0][k], b[0][k]);
+    else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
+    else value = aniso__bilinear_at(L, 4 * (size_t)at[0][k], a[0][k], b[0][k]);
     if ((blended >> k) & 1u) {
       const aniso__level *L1 = L + 1;
       aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
-                                               : aniso__bilinear_at(L1, (size_t)at[1][k], a[1][k], b[1][k]);
+                                               : aniso__bilinear_at(L1, 4 * (size_t)at[1][k], a[1][k], b[1][k]);
       value = aniso__v4_lerp(value, next, frac[k]);
     }
     aniso__v4_store(out + 4 * k, aniso__v4_mul(value, aniso__v4_set1(t->unit)));
@@ -2474,8 +2485,9 @@ ANISO__PRIVATE aniso__v4 aniso__probe_level(const aniso_texture *t, const aniso_
     aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r);
     aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(lw1, s)),
                                  aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(lh1, r)));
+    in = aniso__md_and(in, aniso__vd_gt(aniso__vd_set1((double)INT_MAX), aniso__vd_mul(wd, aniso__vd_set1(L->h))));
     int out = ~aniso__md_bits(in) & ((1 << ANISO__VD) - 1);
-    aniso__vd_store_int(at + i, aniso__vd_select(in, aniso__vd_mul(aniso__vd_set1(4.0), aniso__vd_add(aniso__vd_mul(fr, wd), fs)), zero));
+    aniso__vd_store_int(at + i, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, wd), fs), zero)); /* the texel's number */
     aniso__vd_store_float(a + i, aniso__vd_sub(s, fs));
     aniso__vd_store_float(b + i, aniso__vd_sub(r, fr));
     slow |= (unsigned long long)out << i;
@@ -2488,7 +2500,7 @@ ANISO__PRIVATE aniso__v4 aniso__probe_level(const aniso_texture *t, const aniso_
                            aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0) + o * mt, &taps[j]);
     }
   for (i = 0; i < n; i++)
-    sum = aniso__v4_add(sum, (slow >> i) & 1u ? aniso__bilinear_value(L, &taps[i]) : aniso__bilinear_at(L, (size_t)at[i], a[i], b[i]));
+    sum = aniso__v4_add(sum, (slow >> i) & 1u ? aniso__bilinear_value(L, &taps[i]) : aniso__bilinear_at(L, 4 * (size_t)at[i], a[i], b[i]));
   return aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
 }
 
@@ -2551,7 +2563,7 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
   for (k = 0; k < n; k++)
     done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
                                                         (double)e[k].C, (double)e[k].F, &fp[k]));
-  for (k = 0; k < n; k++)
+  for (k = 0; k < n; k++) /* the levels of every pixel, then the texel reads */
     if (done[k]) aniso__plan_of(t, p, &fp[k], &plan[k]);
 #endif
   for (k = 0; k < n; k++)
