@@ -16,8 +16,9 @@ HEADERS = aniso_cache.h $(wildcard tests/*.h) $(wildcard tests/fuzz/*.h) $(wildc
 
 # One folder per configuration of the suite; each builds every tests/test_*.c. The
 # x86-64 builds use SSE2 (the header's SIMD gates follow the compiler's flags); scalar
-# is the portable reference (ANISO_NO_SIMD); avx2 and avx512 run where this processor
-# has them. tests/test_simd.c checks each build against the scalar code in-process.
+# is the portable reference (ANISO_NO_SIMD); avx2, avx512 and fma (SSE2 with FMA) run
+# where this processor has them. tests/test_simd.c checks each build against the scalar
+# code in-process.
 CONFIGS = gcc gxx static asan scalar
 HAVE_CLANG := $(shell command -v $(CLANG) >/dev/null 2>&1 && echo yes)
 ifeq ($(HAVE_CLANG),yes)
@@ -32,6 +33,9 @@ endif
 ifneq ($(filter avx512f,$(CPU_FLAGS)),)
 CONFIGS += avx512
 endif
+ifneq ($(filter fma,$(CPU_FLAGS)),)
+CONFIGS += fma
+endif
 
 CMD_gcc     = gcc $(CSTD) $(OPT) $(WARN)
 CMD_gxx     = g++ $(CXXSTD) $(OPT) $(WARN)
@@ -42,6 +46,7 @@ CMD_clangxx = $(CLANG) $(CXXSTD) $(OPT) $(WARN)
 CMD_scalar  = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
 CMD_avx2    = gcc $(CSTD) $(OPT) $(WARN) -mavx2 -mfma
 CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
+CMD_fma     = gcc $(CSTD) $(OPT) $(WARN) -mavx -mfma
 
 .PHONY: all test demo bench fuzz valgrind clean
 all: test
@@ -66,10 +71,12 @@ $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 # The two-unit link test needs extern linkage, so the static configuration skips it.
 # The instruction-set configurations (scalar, avx2, avx512) build the tests that run the
 # filters and spans (the rest is the same code in every build), to keep make test short.
-SIMD_CONFIGS = scalar avx2 avx512
+# fma (SSE2 kernels with FMA, no AVX2) builds test_simd only.
+SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_determinism test_quality test_extremes test_fuzz_replay
+TESTS_fma    = test_simd
 TEST_BINS = $(foreach c,$(filter-out $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
-            $(foreach c,$(filter $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(SIMD_TESTS))) \
+            $(foreach c,$(filter $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
             $(foreach c,$(filter-out static $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
