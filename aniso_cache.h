@@ -425,7 +425,8 @@ ANISODEF size_t aniso_texture_bytes(int w, int h);
    nearest 1/65535, every level too, each from the rounded one above it: level l
    within about (l + 1) 7.7e-6 of float storage, 1.5e-5 measured at most, and
    half the memory and bandwidth); a float source as ANISO_STORAGE_RGBA32F, with its
-   range. Float texels that are not finite are stored as 0. Errors: ANISO_ERROR_NULL_POINTER (t or pixels NULL),
+   range. Float texels that are not finite are stored as 0.
+   Errors: ANISO_ERROR_NULL_POINTER (t or pixels NULL),
    ANISO_ERROR_BAD_SIZE (w or h out of range, or a byte count that overflows),
    ANISO_ERROR_BAD_STRIDE (negative, smaller than a row, or overflowing),
    ANISO_ERROR_OUT_OF_MEMORY. On failure *t is left as it was. The texture must be
@@ -1835,18 +1836,20 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius2, flo
 
 /* ---- the filters ------------------------------------------------------------------------ */
 
-ANISO__PRIVATE aniso__v4 aniso__filter_nearest(const aniso_texture *t, const aniso__params *p, double u, double v) {
-  const aniso__level *L = &t->level[0];
+/* The offset (as aniso__texel_at's) of the texel nearest (u, v) on level L, wrapped. */
+ANISO__PRIVATE size_t aniso__nearest_at(const aniso__level *L, const aniso__params *p, double u, double v) {
   int i = (int)aniso__floor(aniso__texel_centre(u, L->w, p->wrap_u, 0.0) + 0.5);
   int j = (int)aniso__floor(aniso__texel_centre(v, L->h, p->wrap_v, 0.0) + 0.5);
-  return aniso__texel(L, aniso__wrap_index(i, L->w, p->wrap_u), aniso__wrap_index(j, L->h, p->wrap_v));
+  return ((size_t)aniso__wrap_index(j, L->h, p->wrap_v) * (size_t)L->w + (size_t)aniso__wrap_index(i, L->w, p->wrap_u)) * 4;
 }
 
-/* Bilinear at (s, r) in the level's texels (texel (i, j)'s centre at (i, j)). Inlined
-   into the anisotropic filter's probe loop (a call per probe cost it a tenth of its
-   time) and into trilinear (so that its two levels overlap). */
-/* What bilinear reads: four texels (offsets as aniso__texel_at's: i0 j0, i1 j0, i0 j1,
-   i1 j1) and the weights of the second column and row. */
+ANISO__PRIVATE aniso__v4 aniso__filter_nearest(const aniso_texture *t, const aniso__params *p, double u, double v) {
+  return aniso__texel_at(&t->level[0], aniso__nearest_at(&t->level[0], p, u, v));
+}
+
+/* What bilinear at (s, r) reads (in the level's texels, texel (i, j)'s centre at
+   (i, j)): four texels (offsets as aniso__texel_at's: i0 j0, i1 j0, i0 j1, i1 j1) and
+   the weights of the second column and row. */
 typedef struct aniso__taps { size_t at[4]; float a, b; } aniso__taps;
 
 ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__params *p, double s, double r,
@@ -1870,14 +1873,15 @@ ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__para
   k->at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
 }
 
-/* Bilinear of four texels: the lerp along the row, then across; each weight broadcast
-   once. */
+/* Bilinear of four texels: the lerp along the row, then across (aniso__v4_lerp's
+   arithmetic), each weight broadcast once: the scalar build measured faster so. */
 ANISO__INLINE aniso__v4 aniso__bilinear4(aniso__v4 p00, aniso__v4 p10, aniso__v4 p01, aniso__v4 p11, float a, float b) {
   aniso__v4 fa = aniso__v4_set1(a), ga = aniso__v4_set1(1.0f - a);
   aniso__v4 top = aniso__v4_madd(p10, fa, aniso__v4_mul(p00, ga)), bottom = aniso__v4_madd(p11, fa, aniso__v4_mul(p01, ga));
   return aniso__v4_madd(bottom, aniso__v4_set1(b), aniso__v4_mul(top, aniso__v4_set1(1.0f - b)));
 }
 
+/* The taps' value; the storage is tested once for the four texels. */
 ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__taps *k) {
   if (L->texels16) {
     const unsigned short *q = L->texels16;
@@ -1892,16 +1896,14 @@ ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso
 
 /* The same where no wrap is needed: texel (i0, j0) at offset at, the others beside it. */
 ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, float a, float b) {
-  size_t row = 4 * (size_t)L->w;
-  if (L->texels16) {
-    const unsigned short *q = L->texels16 + at;
-    return aniso__bilinear4(aniso__v4_load16(q), aniso__v4_load16(q + 4), aniso__v4_load16(q + row),
-                            aniso__v4_load16(q + row + 4), a, b);
-  } else {
-    const float *q = L->texels + at;
-    return aniso__bilinear4(aniso__v4_load(q), aniso__v4_load(q + 4), aniso__v4_load(q + row), aniso__v4_load(q + row + 4),
-                            a, b);
-  }
+  aniso__taps k;
+  k.at[0] = at;
+  k.at[1] = at + 4;
+  k.at[2] = at + 4 * (size_t)L->w;
+  k.at[3] = k.at[2] + 4;
+  k.a = a;
+  k.b = b;
+  return aniso__bilinear_value(L, &k);
 }
 
 ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r) {
@@ -1987,6 +1989,54 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
   return aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
 }
 
+#if defined(ANISO__SIMD)
+/* The same in SIMD builds: the probes' positions and taps ANISO__VD at a time (the
+   operations above and aniso__bilinear_taps', so the same values), the probes that
+   wrap through the scalar taps, then the reads. */
+ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const aniso__params *p, int l, int n,
+                                                double u, double v, double mu, double mv) {
+  static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  const aniso__level *L = &t->level[l];
+  double ms = mu * L->w, mt = mv * L->h, step = 1.0 / (n + 1);
+  double s0 = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+  double r0 = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(step);
+  const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms), vmt = aniso__vd_set1(mt);
+  const aniso__vd wd = aniso__vd_set1(L->w), lw1 = aniso__vd_set1(L->w - 1.0), lh1 = aniso__vd_set1(L->h - 1.0);
+  aniso__taps taps[ANISO_MAX_ANISOTROPY];
+  int at[ANISO_MAX_ANISOTROPY + ANISO__VD], numbered = (double)t->w * t->h < INT_MAX, i;
+  float a[ANISO_MAX_ANISOTROPY + ANISO__VD], b[ANISO_MAX_ANISOTROPY + ANISO__VD];
+  unsigned long long slow = 0u;
+  aniso__v4 sum = aniso__v4_set1(0.0f);
+  if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel */
+  for (i = 0; i < n; i += ANISO__VD) {
+    aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
+    aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
+    aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r);
+    aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(lw1, s)),
+                                 aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(lh1, r)));
+    int fast = numbered ? aniso__md_bits(in) : 0;
+    aniso__vd_store_int(at + i, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, wd), fs), zero)); /* texel number */
+    aniso__vd_store_float(a + i, aniso__vd_sub(s, fs));
+    aniso__vd_store_float(b + i, aniso__vd_sub(r, fr));
+    slow |= (unsigned long long)(~fast & ((1 << ANISO__VD) - 1)) << i;
+  }
+  if (n < 64) slow &= (1ull << n) - 1u;
+  for (i = 0; slow && i < n; i++) /* the probes across an edge */
+    if ((slow >> i) & 1u) {
+      double o = (double)(i + 1) * step - 0.5;
+      aniso__bilinear_taps(L, p, s0 + o * ms, r0 + o * mt, &taps[i]);
+    }
+  for (i = 0; i < n; i++)
+    sum = aniso__v4_add(sum, (slow >> i) & 1u ? aniso__bilinear_value(L, &taps[i])
+                                              : aniso__bilinear_at(L, 4 * (size_t)at[i], a[i], b[i]));
+  return aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
+}
+#define ANISO__PROBE_LINE aniso__probe_line_simd
+#else
+#define ANISO__PROBE_LINE aniso__probe_line
+#endif
+
 /* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
    M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N.
    Their mean is the blend of each level's mean. */
@@ -2014,8 +2064,8 @@ ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const
   int l = pl->level, n = pl->probes;
   aniso__v4 out;
   if (n == 0) return aniso__trilinear(t, p, l, pl->frac, u, v);
-  out = aniso__probe_line(t, p, l, n, u, v, pl->mu, pl->mv);
-  if (pl->frac > 0.0f) out = aniso__v4_lerp(out, aniso__probe_line(t, p, l + 1, n, u, v, pl->mu, pl->mv), pl->frac);
+  out = ANISO__PROBE_LINE(t, p, l, n, u, v, pl->mu, pl->mv);
+  if (pl->frac > 0.0f) out = aniso__v4_lerp(out, ANISO__PROBE_LINE(t, p, l + 1, n, u, v, pl->mu, pl->mv), pl->frac);
   return out;
 }
 
@@ -2370,8 +2420,9 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   double size[2][2][ANISO__CHUNK], lw[ANISO__MAX_LEVELS], lh[ANISO__MAX_LEVELS];
   unsigned long long wrapped[2] = {0u, 0u}, blended = 0u;
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
-  const aniso__vd two = aniso__vd_set1(2.0), most = aniso__vd_set1((double)INT_MAX);
+  const aniso__vd two = aniso__vd_set1(2.0);
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
   double reach = nearest ? 0.0 : 1.0;
   for (k = 0; k < t->levels; k++) {
     lw[k] = t->level[k].w;
@@ -2416,9 +2467,8 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
       }
       fs = aniso__vd_floor(s);
       fr = aniso__vd_floor(r);
-      in = aniso__md_and(in, aniso__vd_gt(most, aniso__vd_mul(w, h))); /* texel numbers fit an int */
-      fast = aniso__md_bits(in);
-      /* texel (fs, fr) is number fr w + fs of its level: exact in double */
+      fast = numbered ? aniso__md_bits(in) : 0;
+      /* texel (fs, fr) is number fr w + fs of its level (exact in double; used where fast) */
       aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
       aniso__vd_store_float(a[m] + k, aniso__vd_sub(s, fs));
       aniso__vd_store_float(b[m] + k, aniso__vd_sub(r, fr));
@@ -2429,10 +2479,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
         aniso__taps *tp = &taps[m][k + j];
         if (!((slow >> j) & 1)) continue;
         if (nearest) {
-          int i = (int)aniso__floor(aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, 0.0) + 0.5);
-          int jj = (int)aniso__floor(aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, 0.0) + 0.5);
-          tp->at[0] = ((size_t)aniso__wrap_index(jj, L->h, p->wrap_v) * (size_t)L->w +
-                       (size_t)aniso__wrap_index(i, L->w, p->wrap_u)) * 4;
+          tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
         } else {
           aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
                                aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
@@ -2456,72 +2503,6 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   }
 }
 
-/* ANISOTROPIC's probes on one level, in SIMD builds: their positions and taps
-   ANISO__VD at a time (aniso__probe_line's positions, aniso__bilinear_taps' taps, by the
-   same operations), the probes that wrap through the scalar taps, then the reads. */
-ANISO__PRIVATE aniso__v4 aniso__probe_level(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
-                                            int l, double u, double v) {
-  static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
-  const aniso__level *L = &t->level[l];
-  double ms = pl->mu * L->w, mt = pl->mv * L->h;
-  aniso__taps taps[ANISO_MAX_ANISOTROPY];
-  int at[ANISO_MAX_ANISOTROPY + ANISO__VD], n = pl->probes, i, j;
-  float a[ANISO_MAX_ANISOTROPY + ANISO__VD], b[ANISO_MAX_ANISOTROPY + ANISO__VD];
-  unsigned long long slow = 0u;
-  aniso__vd step, s0, r0, vms, vmt, lw1, lh1, wd, zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
-  aniso__v4 sum = aniso__v4_set1(0.0f);
-  if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel */
-  step = aniso__vd_set1(1.0 / (n + 1));
-  s0 = aniso__vd_set1(aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0));
-  r0 = aniso__vd_set1(aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0));
-  vms = aniso__vd_set1(ms);
-  vmt = aniso__vd_set1(mt);
-  wd = aniso__vd_set1(L->w);
-  lw1 = aniso__vd_set1(L->w - 1.0);
-  lh1 = aniso__vd_set1(L->h - 1.0);
-  for (i = 0; i < n; i += ANISO__VD) {
-    aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), step), half);
-    aniso__vd s = aniso__vd_add(s0, aniso__vd_mul(o, vms)), r = aniso__vd_add(r0, aniso__vd_mul(o, vmt));
-    aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r);
-    aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(lw1, s)),
-                                 aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(lh1, r)));
-    in = aniso__md_and(in, aniso__vd_gt(aniso__vd_set1((double)INT_MAX), aniso__vd_mul(wd, aniso__vd_set1(L->h))));
-    int out = ~aniso__md_bits(in) & ((1 << ANISO__VD) - 1);
-    aniso__vd_store_int(at + i, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, wd), fs), zero)); /* the texel's number */
-    aniso__vd_store_float(a + i, aniso__vd_sub(s, fs));
-    aniso__vd_store_float(b + i, aniso__vd_sub(r, fr));
-    slow |= (unsigned long long)out << i;
-  }
-  if (n < 64) slow &= (1ull << n) - 1u;
-  for (j = 0; slow && j < n; j++) /* the probes across an edge, in aniso__probe_line's arithmetic */
-    if ((slow >> j) & 1u) {
-      double o = (double)(j + 1) * (1.0 / (n + 1)) - 0.5;
-      aniso__bilinear_taps(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0) + o * ms,
-                           aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0) + o * mt, &taps[j]);
-    }
-  for (i = 0; i < n; i++)
-    sum = aniso__v4_add(sum, (slow >> i) & 1u ? aniso__bilinear_value(L, &taps[i]) : aniso__bilinear_at(L, 4 * (size_t)at[i], a[i], b[i]));
-  return aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
-}
-
-/* ANISOTROPIC's texel phase of a chunk (aniso__filter_anisotropic, level by level). */
-ANISO__PRIVATE void aniso__anisotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
-                                             const double *u, const double *v, const unsigned char *done, int n,
-                                             float *out) {
-  int k;
-  for (k = 0; k < n; k++) {
-    const aniso__plan *pl = &plan[k];
-    aniso__v4 r;
-    if (!done[k]) continue;
-    if (pl->probes == 0) { /* an unbounded footprint: one trilinear probe */
-      r = aniso__trilinear(t, p, pl->level, pl->frac, u[k], v[k]);
-    } else {
-      r = aniso__probe_level(t, p, pl, pl->level, u[k], v[k]);
-      if (pl->frac > 0.0f) r = aniso__v4_lerp(r, aniso__probe_level(t, p, pl, pl->level + 1, u[k], v[k]), pl->frac);
-    }
-    aniso__v4_store(out + 4 * k, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
-  }
-}
 #endif
 
 /* n <= ANISO__CHUNK pixels of row y from x inside the cache: the ones with a footprint
@@ -2544,16 +2525,12 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
     aniso__isotropic_chunk(t, p, &B, n, out);
     return;
   }
-  for (k = 0; k < n; k++)
+  for (k = 0; k < n; k++) /* the levels of every pixel, then the texel reads */
     if (done[k]) {
       aniso__footprint fp;
       aniso__block_footprint(&B, k, &fp);
       aniso__plan_of(t, p, &fp, &plan[k]);
     }
-  if (p->filter == ANISO_FILTER_ANISOTROPIC) {
-    aniso__anisotropic_chunk(t, p, plan, u, v, done, n, out);
-    return;
-  }
 #else
   aniso__footprint fp[ANISO__CHUNK];
   double u[ANISO__CHUNK], v[ANISO__CHUNK];
