@@ -370,8 +370,14 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
 #define ANISO_MAX_ANISOTROPY 64
 
 /* Per axis. MIRROR is mirrored repeat (GL_MIRRORED_REPEAT): 0..1 forwards,
-   1..2 backwards, and so on. CLAMP repeats the edge texels outwards. */
-typedef enum aniso_wrap { ANISO_WRAP_REPEAT, ANISO_WRAP_CLAMP, ANISO_WRAP_MIRROR } aniso_wrap;
+   1..2 backwards, and so on. CLAMP repeats the edge texels outwards. BORDER reads
+   the sampler's border colour beyond the edge (on every level). */
+typedef enum aniso_wrap {
+  ANISO_WRAP_REPEAT,
+  ANISO_WRAP_CLAMP,
+  ANISO_WRAP_MIRROR,
+  ANISO_WRAP_BORDER /* texels outside [0, 1) read as the sampler's border colour (GL_CLAMP_TO_BORDER) */
+} aniso_wrap;
 
 typedef enum aniso_filter {
   ANISO_FILTER_NEAREST,     /* the texel under (u, v), level 0 */
@@ -379,7 +385,11 @@ typedef enum aniso_filter {
   ANISO_FILTER_TRILINEAR,   /* bilinear on the two levels of log2(major radius), blended */
   ANISO_FILTER_ANISOTROPIC, /* N = min(ceil(major/minor), max_anisotropy) trilinear probes
                                along the major axis, level log2(major / N) */
-  ANISO_FILTER_EWA          /* Heckbert's EWA, Gaussian weights, two levels blended */
+  ANISO_FILTER_EWA,         /* Heckbert's EWA, Gaussian weights, on the level where the kept
+                               minor radius is 1.19 to 2.38 texels, blended with the next
+                               coarser over the top quarter of that range */
+  ANISO_FILTER_EWA_FAST     /* Gaussian-weighted trilinear probes along the major axis, about
+                               one per minor diameter: EWA's look at the GPU rule's cost */
 } aniso_filter;
 
 /* How a texture keeps its texels (aniso_texture_storage_bytes gives the memory). */
@@ -438,16 +448,30 @@ ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *
 /* Frees the texture's memory and zeroes it; NULL or a freed texture is fine. */
 ANISODEF void aniso_texture_free(aniso_texture *t);
 
-/* How to filter. A field out of range never gives NaN: an unknown filter acts as
-   ANISO_FILTER_EWA, an unknown wrap as ANISO_WRAP_REPEAT, max_anisotropy below 1 or
-   NaN as 1, above ANISO_MAX_ANISOTROPY (infinity included) as ANISO_MAX_ANISOTROPY. */
+/* How to filter: start from aniso_sampler_default (since 0.2.0 a zero max_lod means
+   level 0, as Vulkan's maxLod), then change what differs. A field out of range never
+   gives NaN: an unknown filter acts as ANISO_FILTER_EWA, an unknown wrap as
+   ANISO_WRAP_REPEAT, max_anisotropy below 1 or NaN as 1, above ANISO_MAX_ANISOTROPY
+   (infinity included) as ANISO_MAX_ANISOTROPY; a NaN lod field as its default, a
+   min_lod above max_lod as max_lod, a border channel that is not finite as 0.
+   The level of detail of TRILINEAR, ANISOTROPIC, EWA_FAST and EWA is
+   clamp(log2(radius) + lod_bias, min_lod, max_lod), then clamped to the pyramid, with
+   radius in level-0 texels: TRILINEAR's the major radius, ANISOTROPIC's the major
+   radius over its probe count, EWA_FAST's and EWA's the kept minor radius (EWA's over
+   2^(1/4): see the filter). NEAREST and BILINEAR read level 0 whatever these say (as
+   GL's filters without mipmaps). EWA's bound on the texels a pixel reads (see
+   ANISO_MAX_ANISOTROPY) still moves it to a coarser level than max_lod allows. */
 typedef struct aniso_sampler {
   aniso_filter filter;
   aniso_wrap wrap_u, wrap_v;
-  float max_anisotropy;   /* the eccentricity EWA keeps, the probes ANISOTROPIC takes */
+  float max_anisotropy;   /* the eccentricity EWA and EWA_FAST keep, the probes ANISOTROPIC takes */
+  float lod_bias;         /* added to the level of detail (default 0): + 1 reads a level coarser */
+  float min_lod, max_lod; /* its bounds (defaults 0 and 1000), fractional levels allowed */
+  float border[4];        /* ANISO_WRAP_BORDER's colour, linear RGBA as given (default 0, 0, 0, 0) */
 } aniso_sampler;
 
-/* EWA, repeat both ways, max anisotropy 16; sets every field. */
+/* EWA, repeat both ways, max anisotropy 16, no bias, lod in [0, 1000], a transparent
+   black border; sets every field. */
 ANISODEF void aniso_sampler_default(aniso_sampler *s);
 
 /* One pixel: (u, v) its texture coordinates, e its ellipse (from any cache), in
@@ -1634,16 +1658,17 @@ ANISO__PRIVATE int aniso__mod(int i, int n) {
 
 /* Texels i..last of a row or column of n, wrapped, as one run of consecutive memory:
    returns its length, its first texel in *first and its step (1; 0 beyond a clamped
-   edge; -1 in a mirrored copy). Every wrapped access goes through here. */
+   edge; -1 in a mirrored copy). Beyond a border edge *first is -1: the run is the
+   border colour. Every wrapped access goes through here. */
 ANISO__PRIVATE int aniso__wrap_run(int i, int last, int n, aniso_wrap mode, int *first, int *step) {
   int left = last - i + 1, len;
   *step = 1;
   if (i >= 0 && i < n) {
     *first = i;
     len = n - i;
-  } else if (mode == ANISO_WRAP_CLAMP) {
+  } else if (mode == ANISO_WRAP_CLAMP || mode == ANISO_WRAP_BORDER) {
     *step = 0;
-    *first = i < 0 ? 0 : n - 1;
+    *first = mode == ANISO_WRAP_BORDER ? -1 : i < 0 ? 0 : n - 1;
     len = i < 0 ? -i : left;
   } else if (mode == ANISO_WRAP_MIRROR) {
     int k = aniso__mod(i, 2 * n);
@@ -1662,6 +1687,7 @@ ANISO__PRIVATE int aniso__wrap_run(int i, int last, int n, aniso_wrap mode, int 
   return len < left ? len : left;
 }
 
+/* Texel i's place along an axis of n, wrapped; -1 beyond a border edge. */
 ANISO__PRIVATE int aniso__wrap_index(int i, int n, aniso_wrap mode) {
   int first, step;
   aniso__wrap_run(i, i, n, mode, &first, &step);
@@ -1698,15 +1724,15 @@ ANISO__INLINE aniso__v4 aniso__texel(const aniso__level *L, int i, int j) {
 
 /* Where u falls along an axis of n texels, in texels (texel k's centre at k). Repeat
    and mirror reduce u to its period first, in double, so that a huge coordinate keeps
-   its fraction and every index fits an int. Clamp moves a far centre by whole texels
-   to just beyond the edge: the filter, reading up to reach texels away, then sees the
-   same edge texels with the same weights. */
+   its fraction and every index fits an int. Clamp and border move a far centre by
+   whole texels to just beyond the edge: the filter, reading up to reach texels away,
+   then sees the same edge texels (or border) with the same weights. */
 ANISO__INLINE double aniso__texel_centre_inline(double u, int n, aniso_wrap mode, double reach) {
   double s, lo, hi;
   if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * aniso__floor(0.5 * u);
-  else if (mode != ANISO_WRAP_CLAMP) u -= aniso__floor(u);
+  else if (mode == ANISO_WRAP_REPEAT) u -= aniso__floor(u);
   s = u * n - 0.5;
-  if (mode != ANISO_WRAP_CLAMP) return s;
+  if (mode != ANISO_WRAP_CLAMP && mode != ANISO_WRAP_BORDER) return s;
   lo = -reach - 1.0;
   hi = n + reach;
   if (s < lo) s = s > -ANISO__EXACT ? s + ceil(lo - s) : floor(lo);
@@ -1725,7 +1751,10 @@ ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, doub
 typedef struct aniso__params {
   int filter;
   aniso_wrap wrap_u, wrap_v;
-  double anisotropy; /* 1 .. ANISO_MAX_ANISOTROPY */
+  double anisotropy;                /* 1 .. ANISO_MAX_ANISOTROPY */
+  double lod_bias, min_lod, max_lod; /* not NaN; min_lod <= max_lod */
+  float border[4];                  /* finite, linear */
+  float border_stored[4];           /* the same in the texture's stored units */
 } aniso__params;
 
 ANISODEF void aniso_sampler_default(aniso_sampler *s) {
@@ -1734,19 +1763,33 @@ ANISODEF void aniso_sampler_default(aniso_sampler *s) {
   s->wrap_u = ANISO_WRAP_REPEAT;
   s->wrap_v = ANISO_WRAP_REPEAT;
   s->max_anisotropy = 16.0f;
+  s->lod_bias = 0.0f;
+  s->min_lod = 0.0f;
+  s->max_lod = 1000.0f;
+  s->border[0] = s->border[1] = s->border[2] = s->border[3] = 0.0f;
 }
 
 ANISO__PRIVATE aniso_wrap aniso__wrap_ok(int w) {
-  return w == (int)ANISO_WRAP_CLAMP || w == (int)ANISO_WRAP_MIRROR ? (aniso_wrap)w : ANISO_WRAP_REPEAT;
+  return w >= (int)ANISO_WRAP_REPEAT && w <= (int)ANISO_WRAP_BORDER ? (aniso_wrap)w : ANISO_WRAP_REPEAT;
 }
 
-ANISO__PRIVATE void aniso__params_from(const aniso_sampler *s, aniso__params *p) {
-  int f = (int)s->filter;
+ANISO__PRIVATE double aniso__or(float x, double otherwise) { return x == x ? (double)x : otherwise; }
+
+ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampler *s, aniso__params *p) {
+  int f = (int)s->filter, c;
   double a = (double)s->max_anisotropy;
-  p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA ? f : (int)ANISO_FILTER_EWA;
+  p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA_FAST ? f : (int)ANISO_FILTER_EWA;
   p->wrap_u = aniso__wrap_ok((int)s->wrap_u);
   p->wrap_v = aniso__wrap_ok((int)s->wrap_v);
   p->anisotropy = !(a >= 1.0) ? 1.0 : a > ANISO_MAX_ANISOTROPY ? (double)ANISO_MAX_ANISOTROPY : a;
+  p->lod_bias = aniso__or(s->lod_bias, 0.0);
+  p->max_lod = aniso__or(s->max_lod, 1000.0);
+  p->min_lod = aniso__or(s->min_lod, 0.0);
+  if (p->min_lod > p->max_lod) p->min_lod = p->max_lod;
+  for (c = 0; c < 4; c++) {
+    p->border[c] = isfinite(s->border[c]) ? s->border[c] : 0.0f;
+    p->border_stored[c] = p->border[c] / t->unit;
+  }
 }
 
 /* The ellipse's true semi-axes in level-0 texels (the singular values of the pixel's
@@ -1819,15 +1862,19 @@ ANISO__PRIVATE double aniso__log2(double x) {
   return (double)e + k[1] + 1.4426950408889634 * ln;
 }
 
-/* The one place a level is chosen: log2 of a radius in level-0 texels (given squared),
-   clamped to the pyramid; *frac is the weight of the next coarser level. */
-ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius2, float *frac) {
+/* The one place a level is chosen: log2 of a radius in level-0 texels (given squared)
+   plus the sampler's bias, clamped to its bounds, then to the pyramid; *frac is the
+   weight of the next coarser level. A radius of 1e150 or more (infinity included)
+   has the largest level of detail. */
+ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params *p, double radius2, float *frac) {
   double lod;
   int l;
   *frac = 0.0f;
-  if (!(radius2 > 1.0)) return 0;
-  if (!(radius2 < 1e300)) return t->levels - 1; /* infinity included; the levels are at most 32 */
-  lod = 0.5 * aniso__log2(radius2);
+  if (!(radius2 > 1.0) && p->lod_bias <= 0.0 && p->min_lod <= 0.0) return 0; /* magnified: level 0 */
+  lod = radius2 >= 1e300 ? 1e9 : radius2 > 1e-300 ? 0.5 * aniso__log2(radius2) : -1e9; /* NaN: -1e9 */
+  lod += p->lod_bias;
+  lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
+  if (!(lod > 0.0)) return 0;
   if (lod >= (double)(t->levels - 1)) return t->levels - 1;
   l = (int)lod;
   *frac = (float)(lod - l);
@@ -1836,21 +1883,33 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, double radius2, flo
 
 /* ---- the filters ------------------------------------------------------------------------ */
 
-/* The offset (as aniso__texel_at's) of the texel nearest (u, v) on level L, wrapped. */
+/* The offset (as aniso__texel_at's) of the texel nearest (u, v) on level L, wrapped;
+   ANISO__BORDER where it lies beyond a border edge. */
+#define ANISO__BORDER ((size_t)-1)
 ANISO__PRIVATE size_t aniso__nearest_at(const aniso__level *L, const aniso__params *p, double u, double v) {
   int i = (int)aniso__floor(aniso__texel_centre(u, L->w, p->wrap_u, 0.0) + 0.5);
   int j = (int)aniso__floor(aniso__texel_centre(v, L->h, p->wrap_v, 0.0) + 0.5);
-  return ((size_t)aniso__wrap_index(j, L->h, p->wrap_v) * (size_t)L->w + (size_t)aniso__wrap_index(i, L->w, p->wrap_u)) * 4;
+  int wi = aniso__wrap_index(i, L->w, p->wrap_u), wj = aniso__wrap_index(j, L->h, p->wrap_v);
+  return wi < 0 || wj < 0 ? ANISO__BORDER : ((size_t)wj * (size_t)L->w + (size_t)wi) * 4;
 }
 
-ANISO__PRIVATE aniso__v4 aniso__filter_nearest(const aniso_texture *t, const aniso__params *p, double u, double v) {
-  return aniso__texel_at(&t->level[0], aniso__nearest_at(&t->level[0], p, u, v));
+/* Writes the texel at offset k of level 0 in linear units; the border colour exactly
+   as given, not through the stored units. */
+ANISO__PRIVATE void aniso__nearest_out(const aniso_texture *t, const aniso__params *p, size_t k, float out[4]) {
+  if (k == ANISO__BORDER) memcpy(out, p->border, sizeof p->border);
+  else aniso__v4_store(out, aniso__v4_mul(aniso__texel_at(&t->level[0], k), aniso__v4_set1(t->unit)));
 }
 
 /* What bilinear at (s, r) reads (in the level's texels, texel (i, j)'s centre at
    (i, j)): four texels (offsets as aniso__texel_at's: i0 j0, i1 j0, i0 j1, i1 j1) and
-   the weights of the second column and row. */
-typedef struct aniso__taps { size_t at[4]; float a, b; } aniso__taps;
+   the weights of the second column and row; border: bit k set where tap k lies beyond
+   a border edge and reads fill (the border colour in stored units) instead. */
+typedef struct aniso__taps {
+  size_t at[4];
+  float a, b;
+  unsigned border;
+  const float *fill;
+} aniso__taps;
 
 ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__params *p, double s, double r,
                                         aniso__taps *k) {
@@ -1859,6 +1918,7 @@ ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__para
   size_t w = (size_t)L->w;
   k->a = (float)(s - fs);
   k->b = (float)(r - fr);
+  k->border = 0u;
   if (i0 < 0 || i1 >= L->w) {
     i0 = aniso__wrap_index(i0, L->w, p->wrap_u);
     i1 = aniso__wrap_index(i1, L->w, p->wrap_u);
@@ -1866,6 +1926,14 @@ ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__para
   if (j0 < 0 || j1 >= L->h) {
     j0 = aniso__wrap_index(j0, L->h, p->wrap_v);
     j1 = aniso__wrap_index(j1, L->h, p->wrap_v);
+  }
+  if ((i0 | i1 | j0 | j1) < 0) { /* a border edge: those taps read the border colour */
+    k->border = (unsigned)((i0 < 0 || j0 < 0) | (i1 < 0 || j0 < 0) << 1 | (i0 < 0 || j1 < 0) << 2 | (i1 < 0 || j1 < 0) << 3);
+    k->fill = p->border_stored;
+    i0 = i0 < 0 ? 0 : i0;
+    i1 = i1 < 0 ? 0 : i1;
+    j0 = j0 < 0 ? 0 : j0;
+    j1 = j1 < 0 ? 0 : j1;
   }
   k->at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
   k->at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
@@ -1881,8 +1949,15 @@ ANISO__INLINE aniso__v4 aniso__bilinear4(aniso__v4 p00, aniso__v4 p10, aniso__v4
   return aniso__v4_madd(bottom, aniso__v4_set1(b), aniso__v4_mul(top, aniso__v4_set1(1.0f - b)));
 }
 
+/* Tap k's texel, or the border colour. */
+ANISO__PRIVATE aniso__v4 aniso__tap(const aniso__level *L, const aniso__taps *k, int n) {
+  return (k->border >> n) & 1u ? aniso__v4_load(k->fill) : aniso__texel_at(L, k->at[n]);
+}
+
 /* The taps' value; the storage is tested once for the four texels. */
 ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__taps *k) {
+  if (k->border)
+    return aniso__bilinear4(aniso__tap(L, k, 0), aniso__tap(L, k, 1), aniso__tap(L, k, 2), aniso__tap(L, k, 3), k->a, k->b);
   if (L->texels16) {
     const unsigned short *q = L->texels16;
     return aniso__bilinear4(aniso__v4_load16(q + k->at[0]), aniso__v4_load16(q + k->at[1]), aniso__v4_load16(q + k->at[2]),
@@ -1903,6 +1978,7 @@ ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, flo
   k.at[3] = k.at[2] + 4;
   k.a = a;
   k.b = b;
+  k.border = 0u;
   return aniso__bilinear_value(L, &k);
 }
 
@@ -1957,22 +2033,25 @@ typedef struct aniso__plan {
   float frac;            /* the weight of level + 1 (0: level alone) */
   int probes;            /* ANISOTROPIC: how many along (mu, mv); 0: one trilinear probe */
   double mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
+  float step2;           /* EWA_FAST: (probe spacing / major radius)^2 */
   aniso__ewa_axes axes;  /* EWA: the kept ellipse */
   aniso__ewa_shape shape; /* EWA: it on the finer level */
 } aniso__plan;
 
 /* Trilinear: the levels of the major radius. */
-ANISO__PRIVATE void aniso__plan_trilinear(const aniso_texture *t, const aniso__footprint *fp, aniso__plan *pl) {
+ANISO__PRIVATE void aniso__plan_trilinear(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
+                                          aniso__plan *pl) {
   pl->frac = 0.0f;
   pl->probes = 0;
-  pl->level = fp->unbounded ? t->levels - 1 : aniso__pick_level(t, fp->major2, &pl->frac);
+  pl->level = aniso__pick_level(t, p, fp->unbounded ? 1e300 : fp->major2, &pl->frac);
 }
 
-/* The mean of n bilinear probes on level l, spread evenly over the vector (mu, mv)
-   (normalized units) about (u, v): the probe positions in the level's texels are
-   found once and stepped, as they stay within a few hundred texels of the centre. */
+/* n bilinear probes on level l, spread evenly over the vector (mu, mv) (normalized
+   units) about (u, v), probe i at (i / (n + 1) - 1/2) (mu, mv), summed with the
+   weights and scaled: the probe positions in the level's texels are found once and
+   stepped, as they stay within a few hundred texels of the centre. */
 ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, double u,
-                                           double v, double mu, double mv) {
+                                           double v, double mu, double mv, const float *weight, float scale) {
   const aniso__level *L = &t->level[l];
   double ms = mu * L->w, mt = mv * L->h;
   double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
@@ -1984,9 +2063,9 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
   step = 1.0 / (n + 1); /* a multiply per probe, not a division */
   for (i = 1; i <= n; i++) {
     double o = (double)i * step - 0.5;
-    sum = aniso__v4_add(sum, aniso__bilinear_inline(L, p, s + o * ms, r + o * mt));
+    sum = aniso__v4_madd(aniso__bilinear_inline(L, p, s + o * ms, r + o * mt), aniso__v4_set1(weight[i - 1]), sum);
   }
-  return aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
+  return aniso__v4_mul(sum, aniso__v4_set1(scale));
 }
 
 #if defined(ANISO__SIMD)
@@ -1994,7 +2073,8 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
    operations above and aniso__bilinear_taps', so the same values), the probes that
    wrap through the scalar taps, then the reads. */
 ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const aniso__params *p, int l, int n,
-                                                double u, double v, double mu, double mv) {
+                                                double u, double v, double mu, double mv, const float *weight,
+                                                float scale) {
   static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
   const aniso__level *L = &t->level[l];
   double ms = mu * L->w, mt = mv * L->h, step = 1.0 / (n + 1);
@@ -2028,9 +2108,10 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const an
       aniso__bilinear_taps(L, p, s0 + o * ms, r0 + o * mt, &taps[i]);
     }
   for (i = 0; i < n; i++)
-    sum = aniso__v4_add(sum, (slow >> i) & 1u ? aniso__bilinear_value(L, &taps[i])
-                                              : aniso__bilinear_at(L, 4 * (size_t)at[i], a[i], b[i]));
-  return aniso__v4_mul(sum, aniso__v4_set1(1.0f / (float)n));
+    sum = aniso__v4_madd((slow >> i) & 1u ? aniso__bilinear_value(L, &taps[i])
+                                          : aniso__bilinear_at(L, 4 * (size_t)at[i], a[i], b[i]),
+                         aniso__v4_set1(weight[i]), sum);
+  return aniso__v4_mul(sum, aniso__v4_set1(scale));
 }
 #define ANISO__PROBE_LINE aniso__probe_line_simd
 #else
@@ -2045,7 +2126,7 @@ ANISO__PRIVATE void aniso__plan_anisotropic(const aniso_texture *t, const aniso_
   double most = floor(p->anisotropy), ratio, major, ds, dt;
   int n;
   if (fp->unbounded) {
-    aniso__plan_trilinear(t, fp, pl);
+    aniso__plan_trilinear(t, p, fp, pl);
     return;
   }
   ratio = sqrt(fp->major2 / fp->minor2);
@@ -2053,20 +2134,84 @@ ANISO__PRIVATE void aniso__plan_anisotropic(const aniso_texture *t, const aniso_
   n = ratio < most ? (int)ceil(ratio) : (int)most;
   if (n < 1) n = 1;
   pl->probes = n;
-  pl->level = aniso__pick_level(t, fp->major2 / ((double)n * n), &pl->frac);
+  pl->level = aniso__pick_level(t, p, fp->major2 / ((double)n * n), &pl->frac);
   aniso__major_direction(fp, &ds, &dt);
   pl->mu = major * ds * t->inv_w;
   pl->mv = major * dt * t->inv_h;
 }
 
-ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
-                                                   const aniso__plan *pl, double u, double v) {
+/* The probes of a plan on its two levels, with the given weights. Weights of 1 and a
+   scale of 1 / n give the GPU rule's mean, exactly as a sum and a division would. */
+ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, double u,
+                                       double v, const float *weight, float scale) {
   int l = pl->level, n = pl->probes;
   aniso__v4 out;
   if (n == 0) return aniso__trilinear(t, p, l, pl->frac, u, v);
-  out = ANISO__PROBE_LINE(t, p, l, n, u, v, pl->mu, pl->mv);
-  if (pl->frac > 0.0f) out = aniso__v4_lerp(out, ANISO__PROBE_LINE(t, p, l + 1, n, u, v, pl->mu, pl->mv), pl->frac);
+  out = ANISO__PROBE_LINE(t, p, l, n, u, v, pl->mu, pl->mv, weight, scale);
+  if (pl->frac > 0.0f)
+    out = aniso__v4_lerp(out, ANISO__PROBE_LINE(t, p, l + 1, n, u, v, pl->mu, pl->mv, weight, scale), pl->frac);
   return out;
+}
+
+ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
+                                                   const aniso__plan *pl, double u, double v) {
+  static const float ones[ANISO_MAX_ANISOTROPY] = {
+      1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+      1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+  return aniso__probes(t, p, pl, u, v, ones, pl->probes > 0 ? 1.0f / (float)pl->probes : 1.0f);
+}
+
+/* EWA_FAST: trilinear probes one kept minor radius m apart along the major axis, at
+   k m for |k m| < the major radius R, weighted by EWA's Gaussian of Q = (k m / R)^2,
+   on the level of log2(1.22 m). A probe enters at the edge with weight 0, so the
+   filter is continuous as the ellipse turns or stretches. Measured on
+   tests/test_quality.c's scene against EWA (dB from the Gaussian truth, 2 m apart
+   costing what ANISOTROPIC costs): 2 m apart on log2(m) 34.9; 1.4 m on log2(1.22 m)
+   42.1; m apart on log2(m) 43.2, on log2(1.22 m) 43.9 (chosen), on log2(1.41 m) 43.5;
+   0.9 m apart 44.1; EWA itself 46.1. A single trilinear probe is no Gaussian: the
+   pixels of low anisotropy need the three probes that m apart gives them. */
+#define ANISO__FAST_LEVEL 1.5 /* the probes' radius^2 over m^2: 0.29 of a level coarser */
+ANISO__PRIVATE void aniso__plan_ewa_fast(const aniso_texture *t, const aniso__params *p,
+                                         const aniso__footprint *fp, aniso__plan *pl) {
+  double minor2 = fp->minor2, spacing, reach, ds, dt;
+  int half;
+  if (fp->unbounded) {
+    aniso__plan_trilinear(t, p, fp, pl);
+    return;
+  }
+  if (fp->major2 > p->anisotropy * p->anisotropy * minor2) minor2 = fp->major2 / (p->anisotropy * p->anisotropy);
+  spacing = sqrt(minor2);
+  reach = sqrt(fp->major2) / spacing; /* the major radius in probe steps */
+  if (reach > ANISO_MAX_ANISOTROPY / 2) { /* 63 probes at most: wider steps beyond anisotropy 32 */
+    spacing *= reach / (ANISO_MAX_ANISOTROPY / 2);
+    reach = ANISO_MAX_ANISOTROPY / 2;
+  }
+  half = (int)reach;
+  if (half == reach && half > 0) half--; /* a probe on the edge would weigh 0 */
+  pl->probes = 2 * half + 1;
+  pl->step2 = (float)(1.0 / (reach * reach));
+  pl->level = aniso__pick_level(t, p, minor2 * ANISO__FAST_LEVEL, &pl->frac);
+  aniso__major_direction(fp, &ds, &dt);
+  pl->mu = (2 * half + 2) * spacing * ds * t->inv_w; /* probe i of n at (i / (n + 1) - 1/2) of this */
+  pl->mv = (2 * half + 2) * spacing * dt * t->inv_h;
+}
+
+/* EWA's weight (exp(-2 Q) - exp(-2)) / (1 - exp(-2)) as a cubic times (1 - Q): within
+   3.7e-4 of it over [0, 1], 1 at 0 and 0 at 1, smooth (the table's bins would step). */
+ANISO__PRIVATE float aniso__gaussian_weight(float q) {
+  return (1.0f - q) * (1.0f + q * (-1.3018601f + q * (0.9046840f - 0.2985690f * q)));
+}
+
+ANISO__PRIVATE aniso__v4 aniso__filter_ewa_fast(const aniso_texture *t, const aniso__params *p,
+                                                const aniso__plan *pl, double u, double v) {
+  float weight[ANISO_MAX_ANISOTROPY], sum = 0.0f;
+  int half = (pl->probes - 1) / 2, k;
+  for (k = -half; k <= half; k++) {
+    float w = aniso__gaussian_weight((float)(k * k) * pl->step2);
+    weight[k + half] = w;
+    sum += w;
+  }
+  return aniso__probes(t, p, pl, u, v, weight, 1.0f / sum);
 }
 
 
@@ -2177,20 +2322,24 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   double co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
   int io = (int)fo, in = (int)fn, k, k1, m;
   float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
-  float line_sum[4];
+  float line_sum[4], fill[4];
+  aniso__level border = {1, 1, NULL, NULL}; /* a level of one texel, the border colour */
   aniso__ewa_lines b;
+  memcpy(fill, p->border_stored, sizeof fill);
+  border.texels = fill;
   k1 = aniso__ifloorf(of + reach);
   for (k = aniso__iceilf(of - reach); k <= k1; k += ANISO__EWA_BATCH) {
     aniso__ewa_setup(e, k, k1 - k < ANISO__EWA_BATCH ? k1 : k + ANISO__EWA_BATCH - 1, of, nf, io, in, &b);
     for (m = 0; m < b.count; m++) {
       aniso__v4 acc = aniso__v4_set1(0.0f);
       float Q = b.q[m], dQ = b.dq[m], weights = 0.0f;
-      int i = b.i[m], i1 = b.i1[m], j = b.j[m];
-      ptrdiff_t line = so * (j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo));
+      int i = b.i[m], i1 = b.i1[m], j = b.j[m], at = j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo);
+      ptrdiff_t line = so * at;
       while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
         int first = i, step = 1, n = i1 - i + 1;
         if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
-        aniso__ewa_run(L, line + sn * first, sn * step, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
+        if (at < 0 || first < 0) aniso__ewa_run(&border, 0, 0, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
+        else aniso__ewa_run(L, line + sn * first, sn * step, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
         i += n;
       }
       aniso__v4_store(line_sum, acc);
@@ -2219,9 +2368,15 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__p
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
-   major / max_anisotropy), the level picked by that minor radius, two levels blended.
-   Magnified footprints need nothing special: the unit reconstruction term makes them a
-   one-texel Gaussian, as sharp as bilinear, by the same formula, so no seam. */
+   major / max_anisotropy), on level l where that minor radius is 2^(1/4) to 2^(5/4)
+   texels, blended with level l + 1 only over the top quarter of that range. Heckbert's
+   unit reconstruction term, added on whichever level is read, widens a one-texel minor
+   axis to sqrt(2): the usual pair (minor 1 to 2 texels, then 0.5 to 1 on the coarser,
+   blended all the way) was 1.3 dB blurrier than EWA on level 0 on tests/test_quality.c's
+   scene; this pair is within 0.2 dB of it, as sharp as level l alone, for as many
+   texels as before, and still continuous. Magnified footprints need nothing special:
+   the unit term makes them a one-texel Gaussian, as sharp as bilinear, so no seam. */
+#define ANISO__EWA_FINER 0.70710678118654752 /* radius^2 times this: a quarter of a level finer */
 ANISO__PRIVATE void aniso__plan_ewa(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                     aniso__plan *pl) {
   aniso__ewa_axes *k = &pl->axes;
@@ -2240,7 +2395,8 @@ ANISO__PRIVATE void aniso__plan_ewa(const aniso_texture *t, const aniso__params 
   k->minor2 = fp->minor2;
   if (k->major2 > p->anisotropy * p->anisotropy * k->minor2) k->minor2 = k->major2 / (p->anisotropy * p->anisotropy);
   aniso__major_direction(fp, &k->cs, &k->ct);
-  l = aniso__pick_level(t, k->minor2, &pl->frac); /* the kept minor is 1 to 2 texels there */
+  l = aniso__pick_level(t, p, k->minor2 * ANISO__EWA_FINER, &pl->frac);
+  pl->frac = pl->frac > 0.75f ? 4.0f * (pl->frac - 0.75f) : 0.0f; /* exact in float */
   aniso__ewa_shape_at(t, k, l, e);
   while (l < t->levels - 1 && 3.14159265 * e->root + 2.0 * e->rt > ANISO__EWA_MAX_TEXELS)
     aniso__ewa_shape_at(t, k, ++l, e);
@@ -2272,9 +2428,10 @@ ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, double u, double v, do
 ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                    aniso__plan *pl) {
   switch (p->filter) {
-  case ANISO_FILTER_TRILINEAR: aniso__plan_trilinear(t, fp, pl); break;
+  case ANISO_FILTER_TRILINEAR: aniso__plan_trilinear(t, p, fp, pl); break;
   case ANISO_FILTER_ANISOTROPIC: aniso__plan_anisotropic(t, p, fp, pl); break;
   case ANISO_FILTER_EWA: aniso__plan_ewa(t, p, fp, pl); break;
+  case ANISO_FILTER_EWA_FAST: aniso__plan_ewa_fast(t, p, fp, pl); break;
   default: pl->level = pl->probes = 0; pl->frac = 0.0f; break;
   }
 }
@@ -2285,10 +2442,11 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
                                   double v, float out[4]) {
   aniso__v4 r;
   switch (p->filter) {
-  case ANISO_FILTER_NEAREST: r = aniso__filter_nearest(t, p, u, v); break;
+  case ANISO_FILTER_NEAREST: aniso__nearest_out(t, p, aniso__nearest_at(&t->level[0], p, u, v), out); return;
   case ANISO_FILTER_BILINEAR: r = aniso__bilinear(&t->level[0], p, u, v); break;
   case ANISO_FILTER_TRILINEAR: r = aniso__trilinear(t, p, pl->level, pl->frac, u, v); break;
   case ANISO_FILTER_ANISOTROPIC: r = aniso__filter_anisotropic(t, p, pl, u, v); break;
+  case ANISO_FILTER_EWA_FAST: r = aniso__filter_ewa_fast(t, p, pl, u, v); break;
   default: r = aniso__filter_ewa(t, p, pl, u, v); break;
   }
   aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
@@ -2310,7 +2468,7 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
   aniso__params p;
   if (!out) return;
   if (s && e && aniso__texture_ok(t)) {
-    aniso__params_from(s, &p);
+    aniso__params_from(t, s, &p);
     if (aniso__sample_d(t, &p, (double)u, (double)v, (double)e->A, (double)e->B, (double)e->C, (double)e->F, out))
       return;
   }
@@ -2432,7 +2590,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
     int l = 0, l1;
     frac[k] = 0.0f;
     if (((B->done >> k) & 1u) && p->filter == ANISO_FILTER_TRILINEAR)
-      l = (B->unbounded >> k) & 1u ? t->levels - 1 : aniso__pick_level(t, B->major2[k], &frac[k]);
+      l = aniso__pick_level(t, p, (B->unbounded >> k) & 1u ? 1e300 : B->major2[k], &frac[k]);
     l1 = frac[k] > 0.0f ? l + 1 : l;
     blended |= (unsigned long long)(l1 != l) << k;
     level[0][k] = l;
@@ -2448,12 +2606,12 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
       aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), w = aniso__vd_load(size[m][0] + k);
       aniso__vd h = aniso__vd_load(size[m][1] + k), fs, fr;
       aniso__md in;
-      /* aniso__texel_centre: repeat and mirror reduce to the period (clamp moves nothing
-         that lies inside, the only lanes kept) */
+      /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
+         move nothing that lies inside, the only lanes kept) */
       if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
-      else if (p->wrap_u != ANISO_WRAP_CLAMP) s = aniso__vd_sub(s, aniso__vd_floor(s));
+      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
       if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
-      else if (p->wrap_v != ANISO_WRAP_CLAMP) r = aniso__vd_sub(r, aniso__vd_floor(r));
+      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
       s = aniso__vd_sub(aniso__vd_mul(s, w), half);
       r = aniso__vd_sub(aniso__vd_mul(r, h), half);
       if (nearest) { /* the texel floor(s + 1/2); else floor(s) and the next */
@@ -2490,7 +2648,11 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
     aniso__v4 value;
     const aniso__level *L = &t->level[level[0][k]];
     if (!((B->done >> k) & 1u)) continue;
-    if ((wrapped[0] >> k) & 1u) value = nearest ? aniso__texel_at(L, taps[0][k].at[0]) : aniso__bilinear_value(L, &taps[0][k]);
+    if (nearest && ((wrapped[0] >> k) & 1u)) {
+      aniso__nearest_out(t, p, taps[0][k].at[0], out + 4 * k);
+      continue;
+    }
+    if ((wrapped[0] >> k) & 1u) value = aniso__bilinear_value(L, &taps[0][k]);
     else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
     else value = aniso__bilinear_at(L, 4 * (size_t)at[0][k], a[0][k], b[0][k]);
     if ((blended >> k) & 1u) {
@@ -2567,7 +2729,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__params p;
   int k;
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
-  aniso__params_from(s, &p);
+  aniso__params_from(t, s, &p);
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba, done);

@@ -496,9 +496,9 @@ static void test_ewa_direct(void) {
   free(px);
 }
 
-/* Minified EWA reads the level of the true minor radius: with the minor exactly 2^k
-   texels, it is the direct evaluation on level k of the ellipse scaled to that level's
-   texels plus the unit circle. */
+/* Minified EWA reads level k alone where the true minor radius is 2^(k + 1/4) to
+   2^(k + 1) texels: with the minor 2^(k + 1/2), it is the direct evaluation on level k
+   of the ellipse scaled to that level's texels plus the unit circle. */
 static void test_ewa_level(void) {
   const int w = 64, h = 64;
   float *px = random_pixels(w, h, 0.0, 1.0);
@@ -510,7 +510,7 @@ static void test_ewa_level(void) {
   for (k = 1; k <= 2; k++)
     for (n = 0; n < 10; n++) {
       const aniso__level *L = &t.level[k];
-      double minor = pow(2.0, k), major = minor * (1.5 + 2 * rnd()), theta = rnd() * 6.3, scale = pow(2.0, -k);
+      double minor = pow(2.0, k + 0.5), major = minor * (1.5 + 2 * rnd()), theta = rnd() * 6.3, scale = pow(2.0, -k);
       double cs = cos(theta), sn = sin(theta), sum[4] = {0, 0, 0, 0}, wsum = 0;
       double M = major * scale, m = minor * scale; /* in texels of level k */
       double a = M * M * cs * cs + m * m * sn * sn + 1, b = (M * M - m * m) * cs * sn;
