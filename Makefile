@@ -73,7 +73,7 @@ $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 # filters and spans (the rest is the same code in every build), to keep make test short.
 # fma (SSE2 kernels with FMA, no AVX2) builds test_simd only.
 SIMD_CONFIGS = scalar avx2 avx512 fma
-SIMD_TESTS   = test_simd test_filters test_determinism test_quality test_extremes test_fuzz_replay
+SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay
 TESTS_fma    = test_simd
 TEST_BINS = $(foreach c,$(filter-out $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \

@@ -141,9 +141,10 @@
    ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is the
    reference every SIMD build is tested against (tests/test_simd.c), and what
    aniso_simd_name() reports as "scalar". In SIMD builds the coordinates and footprints
-   of every filter, and the texel positions of NEAREST to ANISOTROPIC, are computed a
-   vector of pixels (or probes) at a time; the level choice and EWA's lines stay the
-   scalar code; the texel arithmetic (four channels, one texel at a time) uses SSE2 or
+   of every filter, and the texel positions of NEAREST to ANISOTROPIC and EWA_FAST,
+   are computed a vector of pixels (or probes) at a time; the level choice and EWA's
+   lines stay the scalar code; the texel arithmetic (four channels, one texel at a
+   time) uses SSE2 or
    NEON vectors, and four floats in the scalar build. The vector phases compute in
    double, as the scalar code does, with the same operations in the same order, so a
    SIMD build's coordinates, footprints and texel positions are the scalar build's bit
@@ -174,6 +175,15 @@
    ERRORS
    Functions that can fail return aniso_result; aniso_result_string() names it. On
    failure nothing is allocated and the object passed in is left exactly as it was.
+
+   CHANGES
+   0.2.0  16-bit storage for 8-bit sources (aniso_texture_storage_bytes); SIMD spans;
+          EWA reads a quarter of a level finer and blends levels over a quarter of
+          the range only (sharper: images differ from 0.1.0's); ANISO_FILTER_EWA_FAST;
+          aniso_sampler gains lod_bias, min_lod, max_lod and border (with
+          ANISO_WRAP_BORDER): a sampler filled by hand must start from
+          aniso_sampler_default, or its max_lod of 0 reads level 0 only.
+   0.1.0  the first release.
 */
 #ifndef ANISO_CACHE_H
 #define ANISO_CACHE_H
@@ -181,9 +191,9 @@
 #include <stddef.h>
 
 #define ANISO_CACHE_VERSION_MAJOR 0
-#define ANISO_CACHE_VERSION_MINOR 1
+#define ANISO_CACHE_VERSION_MINOR 2
 #define ANISO_CACHE_VERSION_PATCH 0
-#define ANISO_CACHE_VERSION_STRING "0.1.0"
+#define ANISO_CACHE_VERSION_STRING "0.2.0"
 
 #ifndef ANISO_MAX_DIMENSION
 #define ANISO_MAX_DIMENSION 16384
@@ -353,8 +363,11 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
    TRILINEAR blends two levels picked by the ellipse's major radius (isotropic, so
    blurry on oblique surfaces); ANISOTROPIC is the rule of GPUs
    (EXT_texture_filter_anisotropic): up to max_anisotropy trilinear probes along the
-   major axis; EWA is Heckbert's elliptical weighted average, a Gaussian over the
-   ellipse, the one to use with a Gaussian pixel filter. Channels are filtered
+   major axis, equally weighted (the sharpest against a box pixel filter, but it
+   flickers); EWA_FAST weighs about twice as many probes by EWA's Gaussian (smooth,
+   no flicker, 2 dB under EWA; 1.3x ANISOTROPIC's time at max anisotropy 8, 2.3x at
+   16); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
+   the one to use with a Gaussian pixel filter. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
    Memory: aniso_texture_storage_bytes(storage, w, h), one allocation per texture (8
    bytes per texel over all levels for 8-bit sources, 16 for float ones, plus 2 KB of
@@ -362,11 +375,12 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
    only: any number of threads may sample it at once, with one cache or many.
    Quality on a receding ground plane (tests/test_quality.c, 256x192, PSNR against a
    supersampled truth with the Gaussian pixel filter): nearest 19 dB, bilinear 22,
-   trilinear 30, anisotropic 32, EWA 45; with a box pixel filter anisotropic 37.5. */
+   trilinear 30, anisotropic 32, EWA_FAST 44, EWA 46 (exact EWA on level 0: 46.3);
+   with a box pixel filter anisotropic 37.5. */
 
 /* Anisotropy beyond this acts as this. It bounds the texels an EWA pixel reads (about
-   20 * max_anisotropy at most on a square texture, never over about 4200 on any) and
-   the probes of ANISO_FILTER_ANISOTROPIC. */
+   30 * max_anisotropy at most on a square texture, never over about 4200 on any) and
+   the probes of ANISO_FILTER_ANISOTROPIC and ANISO_FILTER_EWA_FAST (63 at most). */
 #define ANISO_MAX_ANISOTROPY 64
 
 /* Per axis. MIRROR is mirrored repeat (GL_MIRRORED_REPEAT): 0..1 forwards,
@@ -479,8 +493,9 @@ ANISODEF void aniso_sampler_default(aniso_sampler *s);
    invalid ellipse (F <= 0, A or C negative), non-finite input, or a NULL t, s or e
    (or a texture not initialized) writes transparent black (0, 0, 0, 0); a NULL out
    writes nothing. Cost in texels read: NEAREST 1, BILINEAR 4, TRILINEAR 8,
-   ANISOTROPIC 8 per probe, EWA about 5 + 10 * (the ratio of the axes, clamped to
-   max_anisotropy) over its two levels, each line of texels over its exact extent. */
+   ANISOTROPIC 8 per probe, EWA_FAST 8 per probe (2 ratio + 1 probes, the ratio of
+   the axes clamped to max_anisotropy), EWA about 5 + 10 * that ratio, each line of
+   texels over its exact extent (a second level over a quarter of the range). */
 ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
                            const aniso_ellipse *e, float out[4]);
 
@@ -1733,8 +1748,8 @@ ANISO__INLINE double aniso__texel_centre_inline(double u, int n, aniso_wrap mode
   else if (mode == ANISO_WRAP_REPEAT) u -= aniso__floor(u);
   s = u * n - 0.5;
   if (mode != ANISO_WRAP_CLAMP && mode != ANISO_WRAP_BORDER) return s;
-  lo = -reach - 1.0;
-  hi = n + reach;
+  lo = -reach - 2.0; /* beyond: every read, to reach away and nearest's rounding, is outside */
+  hi = n + reach + 1.0;
   if (s < lo) s = s > -ANISO__EXACT ? s + ceil(lo - s) : floor(lo);
   if (s > hi) s = s < ANISO__EXACT ? s - ceil(s - hi) : ceil(hi);
   return s;

@@ -123,9 +123,9 @@ static inline void bench_ground_map(aniso_map *m, int w, int h, double horizon_r
 
 /* The pipeline benches' texture side and filters. */
 #define BENCH_TEX 1024
-#define BENCH_FILTERS 5
+#define BENCH_FILTERS 6
 static const char *const bench_filter_names[BENCH_FILTERS] = {"nearest", "bilinear", "trilinear", "anisotropic",
-                                                              "ewa"};
+                                                              "ewa", "ewa-fast"};
 
 /* The pipeline benches' texture (BENCH_TEX x BENCH_TEX RGBA8, sRGB), with detail at
    every scale: a checkerboard of 64-texel squares, each holding a finer 8-texel checker
@@ -160,13 +160,19 @@ static inline void bench_estimate_texels(double A, double B, double C, double F,
   n = ceil(major / minor) < floor(max_aniso) ? ceil(major / minor) : floor(max_aniso);
   texels[3] = n * (major / n > 1 && log2(major / n) < top ? 8 : 4);
   kept = major > max_aniso * minor ? major / max_aniso : minor;
-  lod = kept > 1 ? log2(kept) : 0;
+  lod = kept > 1 ? log2(kept) - 0.25 : 0; /* EWA: a quarter of a level finer, blended over the top quarter */
+  if (lod < 0) lod = 0;
   texels[4] = 0;
   for (k = 0; k < 2; k++) { /* level floor(lod), and the next if blended */
-    if (k == 1 && (lod == floor(lod) || lod >= top)) break;
+    if (k == 1 && (lod - floor(lod) <= 0.75 || lod >= top)) break;
     scale = pow(2.0, -(floor(lod) + k));
     texels[4] += 3.14159265 * sqrt(major * major * scale * scale + 1) * sqrt(kept * kept * scale * scale + 1);
   }
+  /* EWA_FAST: probes one kept minor apart within the major radius, on log2(1.22 kept) */
+  n = 2 * floor(major / kept) + 1;
+  if (n > 63) n = 63;
+  lod = log2(kept * sqrt(1.5));
+  texels[5] = n * (lod > 0 && lod < top && lod != floor(lod) ? 8 : 4);
 }
 
 /* The four screen sizes of the paper's tables. */

@@ -21,10 +21,11 @@ static const bench_unit *const units[BUILDS] = {&bench_unit_scalar, &bench_unit_
                                                 &bench_unit_native};
 
 /* The fast-path issue's targets at 1280x720, one thread, ms (0: none): by build (as
-   units), filter (nearest, bilinear, trilinear, anisotropic, ewa). The scalar build's
-   target (no slower than 0.1.0) needs 0.1.0 beside it: not judged here. */
+   units), filter (nearest, bilinear, trilinear, anisotropic, ewa, ewa-fast: its target
+   is 1.3x anisotropic's time, judged below). The scalar build's target (no slower
+   than 0.1.0) needs 0.1.0 beside it: not judged here. */
 static const double target_ms[BUILDS][BENCH_FILTERS] = {
-    {0, 0, 0, 0, 0}, {0, 0, 15, 50, 150}, {10, 0, 12, 40, 130}, {6, 0, 7, 30, 90}};
+    {0, 0, 0, 0, 0, 0}, {0, 0, 15, 50, 150, 0}, {10, 0, 12, 40, 130, 0}, {6, 0, 7, 30, 90, 0}};
 #define TARGET_TEXTURE_BYTES 11.6e6 /* 1024 x 1024 RGBA8 with its pyramid */
 
 /* Whether this processor runs the unit (avx2 needs AVX2 and FMA). */
@@ -163,6 +164,11 @@ int main(int argc, char **argv) {
     ok ? met++ : missed++;
     printf("  %-6s  native   %-12s two threads >= 1.8x one: %.2fx\n", ok ? "MET" : "MISSED", bench_filter_names[f],
            speedup[f]);
+  }
+  { /* EWA_FAST's time against ANISOTROPIC's, native build (units[BUILDS - 1]) */
+    double ratio = one_thread[BUILDS - 1][5] / one_thread[BUILDS - 1][3];
+    ratio <= 1.3 ? met++ : missed++;
+    printf("  %-6s  native   ewa-fast     <= 1.3x anisotropic: %.2fx\n", ratio <= 1.3 ? "MET" : "MISSED", ratio);
   }
   printf("  %-6s  texture 1024x1024 RGBA8 <= 11.6 MB: %lu bytes\n", (double)texture_bytes <= TARGET_TEXTURE_BYTES ? "MET" : "MISSED",
          (unsigned long)texture_bytes);

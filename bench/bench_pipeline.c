@@ -12,7 +12,7 @@
 #define MAX_ANISO 8
 
 static const aniso_filter filters[] = {ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_TRILINEAR,
-                                       ANISO_FILTER_ANISOTROPIC, ANISO_FILTER_EWA};
+                                       ANISO_FILTER_ANISOTROPIC, ANISO_FILTER_EWA, ANISO_FILTER_EWA_FAST};
 
 /* The bench texture (bench.h), sRGB bytes kept at 16 bits a channel. */
 static void make_texture(aniso_texture *t) {

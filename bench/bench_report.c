@@ -9,7 +9,8 @@
 #include <stdarg.h>
 
 #define MAX_BUILDS 4
-static const char *const filter_names[] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
+#define FILTERS 6
+static const char *const filter_names[FILTERS] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa", "ewa-fast"};
 static const char *const consumers[] = {"at_once", "written"}; /* as in the coefficient CSV */
 
 /* ---- CSV ------------------------------------------------------------------------ */
@@ -353,7 +354,7 @@ static void write_summary(const char *dir, const table *coeffs, const char *cons
     fprintf(f, "| screen | filter | 1 thread ms | processor ms | ns/pixel | 2 threads ms | speed-up | cores | "
                "texels/pixel |\n|---|---|---|---|---|---|---|---|---|\n");
     for (s = 0; s < 2; s++)
-      for (c = 0; c < 5; c++) {
+      for (c = 0; c < FILTERS; c++) {
         int r1 = pipe_row(pipe, s ? "1920" : "1280", filter_names[c], "1", method);
         int r2 = pipe_row(pipe, s ? "1920" : "1280", filter_names[c], "2", method);
         fprintf(f, "| %s | %s | %.1f | %.1f | %.0f | %.1f | %.2fx | %.2f | %.1f |\n", s ? "1920x1080" : "1280x720",
@@ -455,13 +456,13 @@ static void coeff_targets(const table *t) {
 
 /* The pipeline's targets (1280x720, the cache method of its filters table) and its chart. */
 static void pipeline_section(const char *dir, const table *pipe) {
-  static const double budget_ms[] = {-1, -1, 10.0, 25.0, 50.0}; /* per filter; -1: no target */
+  static const double budget_ms[FILTERS] = {-1, -1, 10.0, 25.0, 50.0, -1}; /* per filter; -1: no target */
   static const char *const series[] = {"1280x720, 1 thread", "1280x720, 2 threads", "1920x1080, 1 thread",
                                        "1920x1080, 2 threads"};
   const char *method = table_get(pipe, 0, "method");
-  double v[5 * 4];
+  double v[FILTERS * 4];
   int f, s;
-  for (f = 0; f < 5; f++) {
+  for (f = 0; f < FILTERS; f++) {
     int r1 = pipe_row(pipe, "1280", filter_names[f], "1", method), r2 = pipe_row(pipe, "1280", filter_names[f], "2", method);
     double t1 = table_num(pipe, r1, "median_ms"), t2 = table_num(pipe, r2, "median_ms");
     if (budget_ms[f] > 0)
@@ -475,7 +476,7 @@ static void pipeline_section(const char *dir, const table *pipe) {
                                "median_ms");
   }
   svg_bars(dir, "pipeline_frame.svg", "Frame time per filter: receding ground plane, 1024x1024 RGBA texture",
-           "ms per frame (median)", 5, filter_names, 4, series, v, 0, "");
+           "ms per frame (median)", FILTERS, filter_names, 4, series, v, 0, "");
 }
 
 /* ---- main ----------------------------------------------------------------------- */

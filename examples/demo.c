@@ -15,7 +15,7 @@
 
 #define W 640             /* each render */
 #define H 360
-#define FILTERS 5
+#define FILTERS 6
 #define CROP 80           /* the crop, in render pixels, shown ZOOM times larger */
 #define ZOOM 4
 #define GAP 4             /* between panels of the comparison */

@@ -31,7 +31,7 @@ static void usage(FILE *f) {
           "  -o, --output FILE       output image (default plane.ppm)\n"
           "  -t, --texture NAME      checker, grid, or a PPM/PGM file (default checker)\n"
           "  -s, --size WxH          output size in pixels (default 800x450)\n"
-          "  -f, --filter NAME       nearest, bilinear, trilinear, anisotropic, ewa (default ewa)\n"
+          "  -f, --filter NAME       nearest, bilinear, trilinear, anisotropic, ewa, ewa-fast\n                          (default ewa)\n"
           "  -m, --method NAME       classic, accelerated, ellipse, numerators,\n"
           "                          numerators-denominators, separable (default separable)\n"
           "  -p, --precision NAME    float or double (default float)\n"

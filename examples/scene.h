@@ -254,6 +254,7 @@ SCENE__API const char *scene_filter_name(int filter) {
     case ANISO_FILTER_TRILINEAR: return "trilinear";
     case ANISO_FILTER_ANISOTROPIC: return "anisotropic";
     case ANISO_FILTER_EWA: return "ewa";
+    case ANISO_FILTER_EWA_FAST: return "ewa-fast";
     default: return NULL;
   }
 }

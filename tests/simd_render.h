@@ -13,6 +13,7 @@ typedef struct simd_case {
   int srgb;
   int filter, wrap_u, wrap_v;
   float max_anisotropy;
+  float lod_bias, min_lod, max_lod, border[4]; /* as aniso_sampler's */
   int w, h;               /* the screen */
 } simd_case;
 #endif
@@ -40,6 +41,10 @@ const char *SIMD_RENDER(const simd_case *sc, float *out) {
   s.wrap_u = (aniso_wrap)sc->wrap_u;
   s.wrap_v = (aniso_wrap)sc->wrap_v;
   s.max_anisotropy = sc->max_anisotropy;
+  s.lod_bias = sc->lod_bias;
+  s.min_lod = sc->min_lod;
+  s.max_lod = sc->max_lod;
+  memcpy(s.border, sc->border, sizeof s.border);
   for (y = 0; y < sc->h; y++) aniso_shade_span(&c, &t, &s, y, 0, sc->w, out + (size_t)y * (size_t)sc->w * 4);
   aniso_cache_free(&c);
   aniso_texture_free(&t);

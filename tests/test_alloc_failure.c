@@ -60,7 +60,7 @@ static size_t texture_answers(const aniso_texture *t, unsigned char *out) {
   float *px = (float *)out;
   int f, k;
   aniso_sampler_default(&s);
-  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++)
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++)
     for (k = 0; k < 4; k++) {
       s.filter = (aniso_filter)f;
       aniso_sample(t, &s, 0.1f + 0.23f * (float)k, 0.7f - 0.11f * (float)k, &e, px);

@@ -191,7 +191,7 @@ static void test_shading(void) {
   CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, W, H) == ANISO_OK);
   aniso_sampler_default(&s);
   s.wrap_v = ANISO_WRAP_MIRROR;
-  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++) {
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++) {
     s.filter = (aniso_filter)f;
     memset(shaded, 0, sizeof(shaded));
     shade_rows(&c, &t, &s, 0, 1, shaded);

@@ -108,7 +108,7 @@ static void test_horizon(void) {
                     method, valid, gaps[g]);
         if (gaps[g] == 0.0) CHECK_MSG(valid == 0, "on the horizon itself: %d valid", valid);
         /* shading the rows around the horizon: the constant, or untouched */
-        for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++) {
+        for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++) {
           float rgba[128 * 4];
           int k, y, ok = 1;
           s.filter = (aniso_filter)f;
@@ -273,7 +273,7 @@ static void test_sizes(void) {
       aniso_ellipse e = {4e6f, 1e6f, 3e6f, 1e3f};
       aniso_sampler_default(&s);
       CHECK(aniso_texture_bytes(dims[d][0], dims[d][1]) > 0);
-      for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++) {
+      for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++) {
         float out[4];
         s.filter = (aniso_filter)f;
         aniso_sample(&t, &s, 0.3f, 0.8f, &e, out);
@@ -309,7 +309,7 @@ static void test_anisotropy(void) {
   for (k = 0; k < 64 * 64 * 4; k++) px[k] = (unsigned char)((k / 4 % 64) * 4 ^ (k / 256) * 4);
   CHECK(aniso_texture_init_rgba8(&t, px, 64, 64, 0, 0) == ANISO_OK);
   aniso_sampler_default(&s);
-  for (f = ANISO_FILTER_ANISOTROPIC; f <= ANISO_FILTER_EWA; f++) {
+  for (f = ANISO_FILTER_ANISOTROPIC; f <= ANISO_FILTER_EWA_FAST; f++) {
     float one[4], most[4], out[4];
     s.filter = (aniso_filter)f;
     s.max_anisotropy = 1.0f;

@@ -269,7 +269,7 @@ static void test_wrap_filters(void) {
   aniso_ellipse e = oriented(6.0, 1.5, 0.7, w, h), m = e;
   m.B = -e.B;
   CHECK(aniso_texture_init_rgba32f(&t, px, w, h, 0) == ANISO_OK);
-  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++)
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++)
     for (k = 0; k < 20; k++) {
       float a[4], b[4];
       float u = (float)(rnd() * 2 - 0.5), v = (float)(rnd() * 2 - 0.5);
@@ -292,7 +292,7 @@ static void test_wrap_filters(void) {
       for (c = 0; c < 4; c++) px[(i * w + j) * 4 + c] = (float)(2 + c);
   aniso_texture_free(&t);
   CHECK(aniso_texture_init_rgba32f(&t, px, w, h, 0) == ANISO_OK);
-  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++) {
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++) {
     float out[4];
     aniso_ellipse small = oriented(3.0, 1.0, 0.3, w, h);
     float far[3] = {2.5f, 40.25f, 3.0e6f};
@@ -324,7 +324,7 @@ static void test_constant(void) {
     double major = pow(10.0, rnd() * 8 - 3), ratio = pow(10.0, rnd() * 6 * rnd());
     aniso_ellipse e = oriented(major, major / ratio, rnd() * 6.3, w, h);
     float u = (float)((rnd() - 0.5) * (k % 4 == 0 ? 2e6 : 4)), v = (float)((rnd() - 0.5) * 4);
-    for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++)
+    for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++)
       for (wrap = 0; wrap < 3; wrap++) {
         float out[4];
         sampler(&s, (aniso_filter)f, (aniso_wrap)wrap, (aniso_wrap)((wrap + k) % 3), (float)(1 + k % 64));
@@ -588,7 +588,7 @@ static void test_huge_coordinates(void) {
   aniso_ellipse e = oriented(5.0, 1.0, 0.4, w, h);
   int f, c;
   CHECK(aniso_texture_init_rgba32f(&t, px, w, h, 0) == ANISO_OK);
-  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++) {
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++) {
     float a[4], b[4], m[4], mb[4];
     sampler(&s, (aniso_filter)f, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 16.0f);
     aniso_sample(&t, &s, 0.25f, 0.625f, &e, a);
@@ -627,7 +627,7 @@ static void test_bad_input(void) {
   bad[4].B = (float)INFINITY;
   bad[5].A = -1.0f;
   bad[6].A = bad[6].B = bad[6].C = 0.0f;
-  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++) {
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++) {
     sampler(&s, (aniso_filter)f, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 8.0f);
     for (k = 0; k < 7; k++) {
       out[0] = out[1] = out[2] = out[3] = 9.0f;
@@ -656,7 +656,7 @@ static void test_bad_input(void) {
   CHECK(is_black(out));
   /* a degenerate ellipse (B^2 = 4AC: an endless strip) covers the whole texture: the
      last level's mean, for the filters that use the footprint */
-  for (f = ANISO_FILTER_TRILINEAR; f <= ANISO_FILTER_EWA; f++) {
+  for (f = ANISO_FILTER_TRILINEAR; f <= ANISO_FILTER_EWA_FAST; f++) {
     aniso_ellipse strip;
     strip.A = 1.0f;
     strip.B = 2.0f;
@@ -667,7 +667,7 @@ static void test_bad_input(void) {
     for (c = 0; c < 4; c++) CHECK_MSG(out[c] == t.level[t.levels - 1].texels[c], "filter %d, strip", f);
   }
   /* max_anisotropy: NaN and below 1 act as 1; above the maximum as the maximum */
-  for (f = ANISO_FILTER_ANISOTROPIC; f <= ANISO_FILTER_EWA; f++) {
+  for (f = ANISO_FILTER_ANISOTROPIC; f <= ANISO_FILTER_EWA_FAST; f++) {
     aniso_ellipse thin = oriented(300.0, 0.5, 0.3, w, h);
     float odd[4][2] = {{(float)NAN, 1.0f}, {-5.0f, 1.0f}, {(float)INFINITY, (float)ANISO_MAX_ANISOTROPY},
                        {1e30f, (float)ANISO_MAX_ANISOTROPY}};
@@ -725,7 +725,7 @@ static void test_spans(void) {
   CHECK(aniso_map_from_quad(&map, quad_xy, quad_uv) == ANISO_OK);
   map.g = map.g * 1.6; /* push the horizon into the frame */
   CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_DOUBLE, &map, SW, SH) == ANISO_OK);
-  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++) {
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++) {
     sampler(&s, (aniso_filter)f, ANISO_WRAP_REPEAT, ANISO_WRAP_MIRROR, 8.0f);
     for (y = 0; y < SH; y++) {
       for (x = 0; x < SW * 4; x++) row[x] = -7.0f;

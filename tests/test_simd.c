@@ -28,8 +28,9 @@ const char *render_scalar(const simd_case *sc, float *out);
    blends: up to 2.4e-7 measured here, 1.6e-6 for ANISOTROPIC's sums of up to 64 probes
    on random textures; SSE2 gives 0 (coordinates, levels and texel positions agree bit
    for bit). About 6x the most measured. */
-static const double tolerance[5] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
-static const char *const filter_names[5] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa"};
+#define FILTERS 6
+static const double tolerance[FILTERS] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
+static const char *const filter_names[FILTERS] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa", "ewa-fast"};
 
 static const char *expected_build(void) {
 #if defined(ANISO_NO_SIMD)
@@ -90,10 +91,11 @@ int main(void) {
   static float floats[256 * 256 * 4];
   static const double magnified[8] = {0.1, 0.1, 0.3, 0.12, 0.32, 0.3, 0.08, 0.28}; /* texels larger than pixels */
   static const double across[8] = {-1.3, -0.7, 2.7, -1.1, 1.9, 2.4, -0.9, 1.6};   /* crosses every edge */
-  static const int wraps[3][2] = {{ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT}, {ANISO_WRAP_CLAMP, ANISO_WRAP_MIRROR},
-                                  {ANISO_WRAP_MIRROR, ANISO_WRAP_CLAMP}};
+  /* the last pair also biases the level of detail and bounds it */
+  static const int wraps[4][2] = {{ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT}, {ANISO_WRAP_CLAMP, ANISO_WRAP_MIRROR},
+                                  {ANISO_WRAP_MIRROR, ANISO_WRAP_CLAMP}, {ANISO_WRAP_BORDER, ANISO_WRAP_REPEAT}};
   float *a = (float *)malloc(sizeof(float) * W * H * 4), *b = (float *)malloc(sizeof(float) * W * H * 4);
-  double worst[5] = {0, 0, 0, 0, 0}, maps[3][9];
+  double worst[FILTERS] = {0, 0, 0, 0, 0, 0}, maps[3][9];
   int quick = getenv("ANISO_TEST_QUICK") != NULL, m, tx, f, wr, cases = 0, drawn_total = 0;
   const char *name = aniso_simd_name();
   CHECK_MSG(strcmp(name, expected_build()) == 0, "aniso_simd_name() is %s, the compiler's macros say %s", name,
@@ -105,8 +107,8 @@ int main(void) {
   from_quad(maps[2], across);
   for (m = 0; m < 3; m++)
     for (tx = 0; tx < 3; tx++)
-      for (f = 0; f < 5; f++)
-        for (wr = 0; wr < (quick ? 1 : 3); wr++) {
+      for (f = 0; f < FILTERS; f++)
+        for (wr = 0; wr < (quick ? 1 : 4); wr++) {
           simd_case sc;
           const char *got_a, *got_b;
           double lo = 0.0, range = tx == 1 ? 3.0 : 1.0, diff = 0.0;
@@ -126,6 +128,10 @@ int main(void) {
           sc.wrap_u = wraps[wr][0];
           sc.wrap_v = wraps[wr][1];
           sc.max_anisotropy = m == 0 ? 8.0f : wr == 2 ? 1.0f : 16.0f;
+          sc.lod_bias = wr == 3 ? 0.6f : 0.0f;
+          sc.min_lod = wr == 3 ? 0.5f : 0.0f;
+          sc.max_lod = wr == 3 ? 3.25f : 1000.0f;
+          for (k = 0; k < 4; k++) sc.border[k] = (float)((0.2 + 0.2 * k) * range); /* inside the texels' range */
           sc.w = W;
           sc.h = H;
           for (k = 0; k < W * H * 4; k++) a[k] = b[k] = UNDRAWN;
@@ -153,7 +159,7 @@ int main(void) {
         }
   printf("%s build against the scalar reference, %d cases, %d pixels: largest difference over the texels' range:\n",
          name, cases, drawn_total);
-  for (f = 0; f < 5; f++) printf("  %-12s %.3g (allowed %.0e)\n", filter_names[f], worst[f], tolerance[f]);
+  for (f = 0; f < FILTERS; f++) printf("  %-12s %.3g (allowed %.0e)\n", filter_names[f], worst[f], tolerance[f]);
   free(a);
   free(b);
   return test_summary("test_simd");
