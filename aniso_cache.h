@@ -46,7 +46,8 @@
 
    WHAT IS WHERE (the header reads in the order the data flows)
      the map             aniso_map_from_quad, aniso_map_from_plane (a 3D camera),
-                         aniso_map_uv, aniso_map_scroll
+                         aniso_map_from_triangle (a mesh's triangle), aniso_map_uv,
+                         aniso_map_scroll
      coefficients        aniso_cache_init / _init_rect / _update / _free, the
                          ellipse queries, aniso_cache_bytes
      texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, aniso_texture_free
@@ -213,7 +214,8 @@ typedef enum aniso_result {
   ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC returned NULL */
   ANISO_ERROR_BAD_ENUM,         /* a method, precision or other enum argument out of range */
   ANISO_ERROR_NOT_INITIALIZED,  /* a cache that was never initialized, or was freed */
-  ANISO_ERROR_BAD_STRIDE        /* a stride other than 0 smaller than one row, or overflowing */
+  ANISO_ERROR_BAD_STRIDE,       /* a stride other than 0 smaller than one row, or overflowing */
+  ANISO_ERROR_BEHIND_CAMERA     /* a triangle vertex with inv_w <= 0 (at or behind the eye): clip first */
 } aniso_result;
 
 /* A short English description of r ("ok", "out of memory", ...); never NULL. */
@@ -229,6 +231,20 @@ typedef struct aniso_map { double a, b, c, d, e, f, g, h, i; } aniso_map;
    composed with its inverse). Its sign is chosen so that g x + h y + i > 0 inside
    the quad. The points go round the quad in order (either direction). */
 ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy[8], const double tex_uv[8]);
+
+/* The projective map of a triangle drawn with perspective-correct interpolation: vertex k at screen
+   (screen_xy[2k], screen_xy[2k+1]) with inv_w[k] = 1 / (its clip w) and texture coordinates
+   (tex_uv[2k], tex_uv[2k+1]). All inv_w equal gives the affine map. Errors: ANISO_ERROR_NULL_POINTER,
+   ANISO_ERROR_NOT_FINITE, ANISO_ERROR_DEGENERATE_QUAD (a zero-area triangle on screen or in the texture),
+   and for inv_w <= 0 (a vertex at or behind the eye: clip first) ANISO_ERROR_BEHIND_CAMERA, appended to
+   aniso_result; *map unchanged on failure. A triangle whose three vertices share one uv has no footprint:
+   the README says how to draw it (one aniso_sample at that uv with a tiny ellipse).
+   u q, v q and q = 1/w are affine in screen space, so the map is their quotient: g x + h y + i is the
+   interpolated inv_w (positive over the triangle, 1 / clip w as for aniso_map_from_plane). Screen
+   coordinates are continuous, as everywhere (pixel (x, y)'s centre is (x + 0.5, y + 0.5)); with
+   aniso_map_from_plane's viewport, x = (clip x / w + 1) width / 2, y = (1 - clip y / w) height / 2. */
+ANISODEF aniso_result aniso_map_from_triangle(aniso_map *map, const double screen_xy[6], const double inv_w[3],
+                                              const double tex_uv[6]);
 
 /* 1 and (u, v) where g x + h y + i > 0 and both results are finite; 0 (nothing
    written) at or beyond the horizon, for a NULL argument or non-finite input. */
@@ -577,6 +593,7 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BAD_ENUM: return "an enum argument is out of range";
     case ANISO_ERROR_NOT_INITIALIZED: return "the cache is not initialized (never built, or freed)";
     case ANISO_ERROR_BAD_STRIDE: return "bad stride (smaller than a row, or overflowing)";
+    case ANISO_ERROR_BEHIND_CAMERA: return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
   }
   return "unknown aniso_result";
 }
@@ -667,6 +684,48 @@ ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy
   }
   res = aniso__map_check(&m);
   if (res != ANISO_OK) return res == ANISO_ERROR_NOT_FINITE ? ANISO_ERROR_DEGENERATE_QUAD : res;
+  *map = m;
+  return ANISO_OK;
+}
+
+/* Twice the signed area of triangle p[0..5], and whether it is clearly non-zero (beyond the
+   rounding of its two edge vectors, as aniso__quad_is_degenerate judges three points). */
+ANISO__PRIVATE double aniso__triangle_cross(const double *p, int *flat) {
+  double ux = p[2] - p[0], uy = p[3] - p[1], vx = p[4] - p[0], vy = p[5] - p[1];
+  double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
+  *flat = !(fabs(cross) > 64.0 * DBL_EPSILON * scale);
+  return cross;
+}
+
+/* The affine function (coefficients of x, y, 1) through value[k] at screen vertex k,
+   relative to vertex 0 (better conditioned far from the origin); cross from above. */
+ANISO__PRIVATE void aniso__affine_through(const double *p, double cross, const double value[3], double *k) {
+  double d1 = value[1] - value[0], d2 = value[2] - value[0];
+  k[0] = (d1 * (p[5] - p[1]) - d2 * (p[3] - p[1])) / cross;
+  k[1] = (d2 * (p[2] - p[0]) - d1 * (p[4] - p[0])) / cross;
+  k[2] = value[0] - k[0] * p[0] - k[1] * p[1];
+}
+
+ANISODEF aniso_result aniso_map_from_triangle(aniso_map *map, const double screen_xy[6], const double inv_w[3],
+                                              const double tex_uv[6]) {
+  double cross, uq[3], vq[3];
+  aniso_map m;
+  int k, flat_screen, flat_texture;
+  aniso_result res;
+  if (!map || !screen_xy || !inv_w || !tex_uv) return ANISO_ERROR_NULL_POINTER;
+  for (k = 0; k < 6; k++)
+    if (!isfinite(screen_xy[k]) || !isfinite(tex_uv[k]) || !isfinite(inv_w[k / 2])) return ANISO_ERROR_NOT_FINITE;
+  for (k = 0; k < 3; k++)
+    if (!(inv_w[k] > 0.0)) return ANISO_ERROR_BEHIND_CAMERA;
+  cross = aniso__triangle_cross(screen_xy, &flat_screen);
+  (void)aniso__triangle_cross(tex_uv, &flat_texture);
+  if (flat_screen || flat_texture) return ANISO_ERROR_DEGENERATE_QUAD;
+  for (k = 0; k < 3; k++) { uq[k] = tex_uv[2 * k] * inv_w[k]; vq[k] = tex_uv[2 * k + 1] * inv_w[k]; }
+  aniso__affine_through(screen_xy, cross, uq, &m.a);
+  aniso__affine_through(screen_xy, cross, vq, &m.d);
+  aniso__affine_through(screen_xy, cross, inv_w, &m.g);
+  res = aniso__map_check(&m);
+  if (res != ANISO_OK) return res == ANISO_ERROR_NOT_FINITE ? res : ANISO_ERROR_DEGENERATE_QUAD;
   *map = m;
   return ANISO_OK;
 }

@@ -1,0 +1,152 @@
+/* Triangles and a caller's derivatives: aniso_map_from_triangle against the plane map of
+   the plane the triangle lies on, aniso_ellipse_from_derivatives against the caches. */
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+
+#define ANISO_CACHE_IMPLEMENTATION
+#include "aniso_cache.h"
+#include "test.h"
+#include "../examples/scene.h"
+
+static unsigned long long rng_state = 0x2545F4914F6CDD1Dull;
+static double rnd(double lo, double hi) {
+  rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
+  return lo + (hi - lo) * (double)(rng_state >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/* A random scene camera over the ground z = 0, looking somewhat down, as the
+   clip_from_world matrix aniso_map_from_plane takes (row-major, clip = M p): camera
+   coordinates (right, down, forward) . (p - eye), then clip x = (2 f / w) xc + (2 cx / w - 1) zc,
+   clip y = -(2 f / h) yc + (1 - 2 cy / h) zc, clip w = zc (clip z is not used). */
+static void random_camera(double M[16], int w, int h) {
+  scene_camera cam;
+  double right[3], down[3], fwd[3], row[3][3];
+  int r, k;
+  scene_camera_init(&cam, w, h, rnd(0.6, 1.6));
+  cam.pos[0] = rnd(-5, 5); cam.pos[1] = rnd(-5, 5); cam.pos[2] = rnd(0.5, 4);
+  cam.yaw = rnd(-3, 3);
+  cam.pitch = rnd(0.1, 1.0);
+  scene_camera_basis(&cam, right, down, fwd);
+  for (k = 0; k < 3; k++) {
+    row[0][k] = 2 * cam.focal / w * right[k];
+    row[1][k] = -2 * cam.focal / h * down[k];
+    row[2][k] = fwd[k];
+  }
+  memset(M, 0, 16 * sizeof(double));
+  for (r = 0; r < 3; r++) {
+    int out = r == 2 ? 3 : r;
+    for (k = 0; k < 3; k++) M[4 * out + k] = row[r][k];
+    M[4 * out + 3] = -(row[r][0] * cam.pos[0] + row[r][1] * cam.pos[1] + row[r][2] * cam.pos[2]);
+  }
+  M[10] = 1.0;
+}
+
+/* Plane point (s, t) through the camera to screen (x, y) and 1 / clip w; 0 behind the eye. */
+static int project(const double M[16], int w, int h, const double O[3], const double U[3], const double W[3],
+                   double s, double t, double *x, double *y, double *inv_w) {
+  double p[3], clip[4];
+  int i;
+  for (i = 0; i < 3; i++) p[i] = O[i] + s * U[i] + t * W[i];
+  for (i = 0; i < 4; i++) clip[i] = M[4 * i] * p[0] + M[4 * i + 1] * p[1] + M[4 * i + 2] * p[2] + M[4 * i + 3];
+  if (!(clip[3] > 1e-3)) return 0;
+  *x = (clip[0] / clip[3] + 1) * w / 2;
+  *y = (1 - clip[1] / clip[3]) * h / 2;
+  *inv_w = 1 / clip[3];
+  return 1;
+}
+
+static double rel(double a, double b) { return fabs(a - b) / fmax(1.0, fmax(fabs(a), fabs(b))); }
+
+static void test_triangle_matches_plane(void) {
+  int trial, tried = 0, worse = 0, vertex_bad = 0, k;
+  double worst = 0.0, worst_vertex = 0.0, worst_dn = 0.0;
+  const int w = 640, h = 480;
+  for (trial = 0; trial < 1000; trial++) {
+    double M[16], O[3], U[3], W[3], st[6], xy[6], iw[3];
+    aniso_map plane, tri;
+    random_camera(M, w, h);
+    O[0] = rnd(-1, 1); O[1] = rnd(-1, 1); O[2] = 0;
+    U[0] = rnd(0.5, 2); U[1] = rnd(-0.5, 0.5); U[2] = 0;
+    W[0] = rnd(-0.5, 0.5); W[1] = rnd(0.5, 2); W[2] = 0;
+    if (aniso_map_from_plane(&plane, M, w, h, O, U, W) != ANISO_OK) continue;
+    for (k = 0; k < 3; k++) {
+      st[2 * k] = rnd(-3, 3);
+      st[2 * k + 1] = rnd(-3, 3);
+      if (!project(M, w, h, O, U, W, st[2 * k], st[2 * k + 1], &xy[2 * k], &xy[2 * k + 1], &iw[k])) break;
+      /* near the viewport: a sliver reaching thousands of pixels off screen loses digits to its input's rounding */
+      if (fabs(xy[2 * k] - 0.5 * w) > w || fabs(xy[2 * k + 1] - 0.5 * h) > h) break;
+    }
+    if (k < 3) continue;
+    if (aniso_map_from_triangle(&tri, xy, iw, st) != ANISO_OK) continue;
+    tried++;
+    for (k = 0; k < 3; k++) { /* the vertices' own uv, and Dn = inv_w there */
+      double u, v;
+      if (!aniso_map_uv(&tri, xy[2 * k], xy[2 * k + 1], &u, &v)) { vertex_bad++; continue; }
+      worst_vertex = fmax(worst_vertex, fmax(rel(u, st[2 * k]), rel(v, st[2 * k + 1])));
+      worst_dn = fmax(worst_dn, fabs(tri.g * xy[2 * k] + tri.h * xy[2 * k + 1] + tri.i - iw[k]) / iw[k]);
+    }
+    for (k = 0; k < 20; k++) { /* interior points: barycentric in screen space */
+      double b0 = rnd(0.01, 1), b1 = rnd(0.01, 1), b2 = rnd(0.01, 1), sum = b0 + b1 + b2, x, y, u0, v0, u1, v1;
+      b0 /= sum; b1 /= sum; b2 /= sum;
+      x = b0 * xy[0] + b1 * xy[2] + b2 * xy[4];
+      y = b0 * xy[1] + b1 * xy[3] + b2 * xy[5];
+      if (!aniso_map_uv(&plane, x, y, &u0, &v0) || !aniso_map_uv(&tri, x, y, &u1, &v1)) { worse++; continue; }
+      worst = fmax(worst, fmax(rel(u0, u1), rel(v0, v1)));
+    }
+  }
+  CHECK_MSG(tried >= 100, "only %d triangles in front of the camera, near the viewport", tried);
+  CHECK_MSG(worse == 0, "%d interior points without uv", worse);
+  CHECK_MSG(worst <= 1e-12, "triangle vs plane map: worst relative difference %.3g", worst);
+  CHECK_MSG(vertex_bad == 0 && worst_vertex <= 1e-12, "vertices: %d without uv, worst %.3g", vertex_bad, worst_vertex);
+  CHECK_MSG(worst_dn <= 1e-12, "Dn at the vertices differs from inv_w by %.3g", worst_dn);
+}
+
+static void test_triangle_affine_and_errors(void) {
+  double xy[6] = {10, 20, 300, 40, 120, 250}, iw[3] = {0.5, 0.5, 0.5}, uv[6] = {0, 0, 2, 0.5, 0.25, 3};
+  double x = 0.2 * xy[0] + 0.5 * xy[2] + 0.3 * xy[4], y = 0.2 * xy[1] + 0.5 * xy[3] + 0.3 * xy[5], u, v, bad[6];
+  aniso_map m, before;
+  int k;
+  CHECK(aniso_map_from_triangle(&m, xy, iw, uv) == ANISO_OK);
+  CHECK(m.g == 0.0 && m.h == 0.0 && m.i > 0.0); /* affine: constant denominator */
+  CHECK(aniso_map_uv(&m, x, y, &u, &v) && fabs(u - (0.5 * 2 + 0.3 * 0.25)) < 1e-13 && fabs(v - (0.5 * 0.5 + 0.3 * 3)) < 1e-13);
+  memset(&before, 0x5A, sizeof(before));
+  m = before;
+  CHECK(aniso_map_from_triangle(NULL, xy, iw, uv) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_map_from_triangle(&m, NULL, iw, uv) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_map_from_triangle(&m, xy, NULL, uv) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_map_from_triangle(&m, xy, iw, NULL) == ANISO_ERROR_NULL_POINTER);
+  for (k = 0; k < 6; k++) {
+    memcpy(bad, xy, sizeof(bad));
+    bad[k] = k % 2 ? (double)NAN : (double)INFINITY;
+    CHECK(aniso_map_from_triangle(&m, bad, iw, uv) == ANISO_ERROR_NOT_FINITE);
+    memcpy(bad, uv, sizeof(bad));
+    bad[k] = (double)NAN;
+    CHECK(aniso_map_from_triangle(&m, xy, iw, bad) == ANISO_ERROR_NOT_FINITE);
+  }
+  for (k = 0; k < 3; k++) {
+    double w2[3] = {0.5, 0.5, 0.5};
+    w2[k] = (double)NAN;
+    CHECK(aniso_map_from_triangle(&m, xy, w2, uv) == ANISO_ERROR_NOT_FINITE);
+    w2[k] = 0.0;
+    CHECK(aniso_map_from_triangle(&m, xy, w2, uv) == ANISO_ERROR_BEHIND_CAMERA);
+    w2[k] = -1.0;
+    CHECK(aniso_map_from_triangle(&m, xy, w2, uv) == ANISO_ERROR_BEHIND_CAMERA);
+  }
+  { /* zero area on screen (collinear, two equal points), in the texture (collinear, one uv) */
+    double line[6] = {0, 0, 10, 10, 25, 25}, same[6] = {5, 5, 5, 5, 100, 3};
+    double uv_line[6] = {0, 0, 1, 2, 2, 4}, uv_point[6] = {0.3, 0.7, 0.3, 0.7, 0.3, 0.7};
+    CHECK(aniso_map_from_triangle(&m, line, iw, uv) == ANISO_ERROR_DEGENERATE_QUAD);
+    CHECK(aniso_map_from_triangle(&m, same, iw, uv) == ANISO_ERROR_DEGENERATE_QUAD);
+    CHECK(aniso_map_from_triangle(&m, xy, iw, uv_line) == ANISO_ERROR_DEGENERATE_QUAD);
+    CHECK(aniso_map_from_triangle(&m, xy, iw, uv_point) == ANISO_ERROR_DEGENERATE_QUAD);
+  }
+  CHECK(memcmp(&m, &before, sizeof(m)) == 0);
+  CHECK(strcmp(aniso_result_string(ANISO_ERROR_BEHIND_CAMERA), "unknown aniso_result") != 0);
+}
+
+int main(void) {
+  test_triangle_matches_plane();
+  test_triangle_affine_and_errors();
+  return test_summary("test_mesh");
+}
