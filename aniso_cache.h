@@ -49,7 +49,8 @@
                          aniso_map_from_triangle (a mesh's triangle), aniso_map_uv,
                          aniso_map_scroll
      coefficients        aniso_cache_init / _init_rect / _update / _free, the
-                         ellipse queries, aniso_cache_bytes
+                         ellipse queries, aniso_cache_bytes,
+                         aniso_ellipse_from_derivatives (a caller's own Jacobian)
      texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, aniso_texture_free
      filters             aniso_sampler_default, aniso_sample
      spans               aniso_shade_span, aniso_shade_span_rgba8 (what a rasterizer
@@ -350,6 +351,13 @@ ANISODEF void aniso_cache_last_rebuild_counts(const aniso_cache *cache, int *row
 ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_ellipse *out);
 ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse *out);
 ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse_d *out);
+
+/* The ellipse of a pixel from its screen derivatives in normalized texture units (du/dx, dv/dx, du/dy,
+   dv/dy): the same A, B, C, F as the caches give for the same Jacobian; the invalid ellipse for a zero
+   determinant or non-finite input. For a rasterizer that has its own derivatives (per 2x2 quad, as
+   GPUs take them): computed in double and rounded to float, as a double cache's float span. A NULL
+   out writes nothing. */
+ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy, float dvdy, aniso_ellipse *out);
 
 /* ==== TEXTURE, PYRAMID, FILTERS, SPANS: declarations (filters section) ==== */
 
@@ -990,6 +998,15 @@ ANISO__DEFINE_KERNELS(double, aniso_ellipse_d, d, DBL_MAX, aniso__to_double)
 /* A double ellipse rounded to float, checked again: it may not be finite there. */
 ANISO__PRIVATE void aniso__narrow(aniso_ellipse *o, const aniso_ellipse_d *e) {
   aniso__store_f(o, 1.0f, aniso__to_float(e->A), aniso__to_float(e->B), aniso__to_float(e->C), aniso__to_float(e->F));
+}
+
+ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy, float dvdy, aniso_ellipse *out) {
+  double ux = (double)dudx, vx = (double)dvdx, uy = (double)dudy, vy = (double)dvdy;
+  aniso_ellipse_d e;
+  if (!out) return;
+  /* the caches' own kernel, with Dn = 1 and q the Jacobian's determinant */
+  aniso__from_derivatives_d(&e, 1.0, ux, vx, uy, vy, ux * vy - uy * vx);
+  aniso__narrow(out, &e);
 }
 
 /* ---- building the cached terms (in double, stored in the cache's precision) ----------- */

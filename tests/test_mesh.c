@@ -145,8 +145,81 @@ static void test_triangle_affine_and_errors(void) {
   CHECK(strcmp(aniso_result_string(ANISO_ERROR_BEHIND_CAMERA), "unknown aniso_result") != 0);
 }
 
+/* The contract's error measure (test_core's): differences over the ellipse's scale. */
+static double ellipse_error(const aniso_ellipse *r, const aniso_ellipse *e) {
+  double sc = fabs((double)r->A) + fabs((double)r->C);
+  double d = fmax(fmax(fabs((double)(e->A - r->A)), fabs((double)(e->B - r->B))), fabs((double)(e->C - r->C))) / sc;
+  return fmax(d, fabs((double)(e->F - r->F)) / (sc * sc / 4));
+}
+
+/* For random camera maps and pixels, the exact Jacobian at the pixel centre fed to
+   aniso_ellipse_from_derivatives gives the caches' ellipse (float tolerance 1e-4). */
+static void test_ellipse_from_derivatives(void) {
+  const int w = 320, h = 240;
+  int trial, compared = 0, k, invalid_mismatch = 0;
+  double worst = 0.0;
+  for (trial = 0; trial < 40; trial++) {
+    double M[16], O[3] = {0.3, -0.2, 0}, U[3], W[3];
+    aniso_map m;
+    aniso_cache caches[2];
+    random_camera(M, w, h);
+    U[0] = rnd(0.5, 2); U[1] = rnd(-0.5, 0.5); U[2] = 0;
+    W[0] = rnd(-0.5, 0.5); W[1] = rnd(0.5, 2); W[2] = 0;
+    if (aniso_map_from_plane(&m, M, w, h, O, U, W) != ANISO_OK) continue;
+    if (aniso_cache_init(&caches[0], ANISO_CLASSIC, ANISO_FLOAT, &m, w, h) != ANISO_OK) continue;
+    if (aniso_cache_init(&caches[1], ANISO_CACHE_SEPARABLE, ANISO_DOUBLE, &m, w, h) != ANISO_OK) {
+      aniso_cache_free(&caches[0]);
+      continue;
+    }
+    for (k = 0; k < 200; k++) {
+      int x = (int)rnd(0, w), y = (int)rnd(0, h), c;
+      double xc = x + 0.5, yc = y + 0.5, dn = m.g * xc + m.h * yc + m.i;
+      double nu = m.a * xc + m.b * yc + m.c, nv = m.d * xc + m.e * yc + m.f, dn2 = dn * dn;
+      double ux = (m.a * dn - m.g * nu) / dn2, vx = (m.d * dn - m.g * nv) / dn2;
+      double uy = (m.b * dn - m.h * nu) / dn2, vy = (m.e * dn - m.h * nv) / dn2;
+      aniso_ellipse mine, theirs;
+      aniso_ellipse_from_derivatives((float)ux, (float)vx, (float)uy, (float)vy, &mine);
+      for (c = 0; c < 2; c++) {
+        aniso_cache_ellipse(&caches[c], x, y, &theirs);
+        if (dn < 2 * sqrt(m.g * m.g + m.h * m.h)) continue; /* within 2 pixels of the horizon */
+        if (theirs.F > 0.0f && mine.F > 0.0f) {
+          worst = fmax(worst, ellipse_error(&theirs, &mine));
+          compared++;
+        } else if ((theirs.F > 0.0f) != (mine.F > 0.0f)) {
+          invalid_mismatch++;
+        }
+      }
+    }
+    aniso_cache_free(&caches[0]);
+    aniso_cache_free(&caches[1]);
+  }
+  CHECK_MSG(compared > 4000, "only %d pixels compared", compared);
+  CHECK_MSG(worst <= 1e-4, "ellipse from derivatives vs caches: worst error %.3g", worst);
+  CHECK_MSG(invalid_mismatch == 0, "%d pixels valid on one side only", invalid_mismatch);
+  { /* invalid: zero determinant, non-finite; valid: a circle of radius 1/8 */
+    aniso_ellipse e, before;
+    float inf = (float)INFINITY, nan = (float)NAN;
+    aniso_ellipse_from_derivatives(0.125f, 0.0f, 0.0f, 0.125f, &e);
+    CHECK(e.A == 0.015625f && e.B == 0.0f && e.C == 0.015625f && e.F == 0.015625f * 0.015625f);
+    aniso_ellipse_from_derivatives(0.1f, 0.2f, 0.2f, 0.4f, &e); /* parallel: zero determinant */
+    CHECK(e.A == 0.0f && e.B == 0.0f && e.C == 0.0f && e.F == 0.0f);
+    aniso_ellipse_from_derivatives(0.0f, 0.0f, 0.0f, 0.0f, &e);
+    CHECK(e.A == 0.0f && e.F == 0.0f);
+    aniso_ellipse_from_derivatives(nan, 0.0f, 0.0f, 1.0f, &e);
+    CHECK(e.A == 0.0f && e.B == 0.0f && e.C == 0.0f && e.F == 0.0f);
+    aniso_ellipse_from_derivatives(1.0f, 0.0f, 0.0f, inf, &e);
+    CHECK(e.A == 0.0f && e.B == 0.0f && e.C == 0.0f && e.F == 0.0f);
+    aniso_ellipse_from_derivatives(3e19f, 0.0f, 0.0f, 3e19f, &e); /* F beyond float's range */
+    CHECK(e.A == 0.0f && e.F == 0.0f);
+    before = e;
+    aniso_ellipse_from_derivatives(1.0f, 0.0f, 0.0f, 1.0f, NULL);
+    CHECK(memcmp(&e, &before, sizeof(e)) == 0);
+  }
+}
+
 int main(void) {
   test_triangle_matches_plane();
   test_triangle_affine_and_errors();
+  test_ellipse_from_derivatives();
   return test_summary("test_mesh");
 }
