@@ -55,6 +55,7 @@
      filters             aniso_sampler_default, aniso_sample
      spans               aniso_shade_span, aniso_shade_span_rgba8 (what a rasterizer
                          calls per scanline: coordinates, ellipses and filtering),
+                         aniso_sample_n (the caller's coordinates and ellipses),
                          aniso_simd_name; the SIMD helpers open the filters' section
      choosing a method   aniso_choose_method (last: it plans over the rest)
    Each section's declarations carry their own documentation.
@@ -501,6 +502,14 @@ ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, con
    rounded, by a search in a table), alpha always linear. */
 ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
                                      int y, int x0, int count, unsigned char *out_rgba8, int srgb);
+
+/* n pixels given by their own (u, v) and ellipses, filtered into out (4 floats each), through the same
+   SIMD path as the spans (from the ellipse, as the spans of method 1 do); pixels with an invalid ellipse
+   are left untouched (aniso_sample writes zeros there: the one difference). For a rasterizer with its
+   own coordinates and derivatives (aniso_ellipse_from_derivatives). A NULL argument or n <= 0 writes
+   nothing. Thread-safe, 64 pixels at a time on the stack, as the spans. */
+ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
+                             const aniso_ellipse *e, float *out_rgba);
 
 /* ==== end of filters declarations ==== */
 
@@ -2397,6 +2406,14 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 
 #define ANISO__CHUNK 64 /* a multiple of every ANISO__VD */
 
+/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
+   from x (the spans), or with map NULL the caller's u[k], v[k] (aniso_sample_n). */
+typedef struct aniso__coords {
+  const aniso_map *map;
+  int y, x;
+  const float *u, *v;
+} aniso__coords;
+
 #if defined(ANISO__SIMD)
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
    kernels load and store): the coordinates, and the footprint as aniso__footprint. */
@@ -2421,9 +2438,13 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
    the operations of aniso_map_uv and aniso__prepare in the same order, so the same
    values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
    modes). Every lane runs the same code; the lanes past n see the invalid ellipse
-   and are not used. */
-ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_texture *t, int y, int x, int n,
+   and are not used. The coordinates come from the map at the centres of row y from x,
+   or with no map from the caller's arrays (aniso_sample_n). */
+ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
                                            const aniso_ellipse *e, aniso__block *B) {
+  static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
+  const aniso_map *m = src->map ? src->map : &none;
+  int y = src->y, x = src->x;
   float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
   double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
@@ -2441,13 +2462,22 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_textu
     fC[k] = in ? e[k].C : 0.0f;
     fF[k] = in ? e[k].F : 0.0f;
     xs[k] = (double)x + k + 0.5;
+    if (!src->map) {
+      B->u[k] = in ? (double)src->u[k] : 0.0;
+      B->v[k] = in ? (double)src->v[k] : 0.0;
+    }
   }
   for (k = 0; k < lanes; k += ANISO__VD) {
     aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), Bc = aniso__vd_load_float(fB + k);
     aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
-    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi);
-    aniso__vd uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
-    aniso__vd vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
+    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi), uu, vv;
+    if (src->map) {
+      uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
+      vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
+    } else {
+      uu = aniso__vd_load(B->u + k);
+      vv = aniso__vd_load(B->v + k);
+    }
     aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
     aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
     aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
@@ -2581,21 +2611,20 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
 
 #endif
 
-/* n <= ANISO__CHUNK pixels of row y from x inside the cache: the ones with a footprint
-   written to out and marked in done. In passes over the chunk (the coordinates and
-   footprints of all its pixels, then the filtering), not pixel by pixel: each pass is a
-   short loop of independent iterations whose divisions and square roots overlap, where
-   one pixel's whole chain was too long for the processor to overlap two pixels. */
-ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p, int y,
-                                       int x, int n, float *out, unsigned char *done) {
-  aniso_ellipse e[ANISO__CHUNK];
+/* n <= ANISO__CHUNK pixels with ellipses e and coordinates from src: the ones with a
+   footprint written to out and marked in done. In passes over the chunk (the
+   coordinates and footprints of all its pixels, then the filtering), not pixel by
+   pixel: each pass is a short loop of independent iterations whose divisions and
+   square roots overlap, where one pixel's whole chain was too long for the processor
+   to overlap two pixels. */
+ANISO__PRIVATE void aniso__filter_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                        int n, const aniso_ellipse *e, float *out, unsigned char *done) {
   aniso__plan plan[ANISO__CHUNK];
   int k;
 #if defined(ANISO__SIMD)
   aniso__block B;
   const double *u = B.u, *v = B.v;
-  aniso_cache_ellipse_span(c, y, x, n, e);
-  aniso__footprints_simd(&c->map, t, y, x, n, e, &B);
+  aniso__footprints_simd(src, t, n, e, &B);
   for (k = 0; k < n; k++) done[k] = (unsigned char)((B.done >> k) & 1u);
   if (p->filter <= ANISO_FILTER_TRILINEAR) {
     aniso__isotropic_chunk(t, p, &B, n, out);
@@ -2610,9 +2639,15 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
 #else
   aniso__footprint fp[ANISO__CHUNK];
   double u[ANISO__CHUNK], v[ANISO__CHUNK];
-  aniso_cache_ellipse_span(c, y, x, n, e);
-  for (k = 0; k < n; k++)
-    done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u[k], &v[k]));
+  for (k = 0; k < n; k++) {
+    if (src->map) {
+      done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(src->map, (double)src->x + k + 0.5, src->y + 0.5, &u[k], &v[k]));
+    } else {
+      done[k] = 1;
+      u[k] = (double)src->u[k];
+      v[k] = (double)src->v[k];
+    }
+  }
   for (k = 0; k < n; k++)
     done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
                                                         (double)e[k].C, (double)e[k].F, &fp[k]));
@@ -2621,6 +2656,20 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
 #endif
   for (k = 0; k < n; k++)
     if (done[k]) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
+}
+
+/* n <= ANISO__CHUNK pixels of row y from x inside the cache: their ellipses from the
+   cache, their coordinates from its map. */
+ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p, int y,
+                                       int x, int n, float *out, unsigned char *done) {
+  aniso_ellipse e[ANISO__CHUNK];
+  aniso__coords src;
+  src.map = &c->map;
+  src.y = y;
+  src.x = x;
+  src.u = src.v = NULL;
+  aniso_cache_ellipse_span(c, y, x, n, e);
+  aniso__filter_chunk(t, p, &src, n, e, out, done);
 }
 
 /* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */
@@ -2667,6 +2716,23 @@ ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *
                                      int x0, int count, unsigned char *out_rgba8, int srgb) {
   if (s && out_rgba8 && count > 0 && aniso__texture_ok(t))
     aniso__shade_span(c, t, s, y, x0, count, NULL, out_rgba8, srgb);
+}
+
+ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
+                             const aniso_ellipse *e, float *out_rgba) {
+  unsigned char done[ANISO__CHUNK];
+  aniso__coords src;
+  aniso__params p;
+  int k;
+  if (!s || n <= 0 || !u || !v || !e || !out_rgba || !aniso__texture_ok(t)) return;
+  aniso__params_from(s, &p);
+  src.map = NULL;
+  src.y = src.x = 0;
+  for (k = 0; k < n; k += ANISO__CHUNK) {
+    src.u = u + k;
+    src.v = v + k;
+    aniso__filter_chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k, done);
+  }
 }
 
 /* ==== end of filters implementation ==== */

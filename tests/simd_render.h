@@ -18,7 +18,9 @@ typedef struct simd_case {
 #endif
 
 /* Shades every row into out (w * h * 4 floats, left as they were where nothing is
-   drawn); returns the library's aniso_simd_name(), or NULL if a set-up failed. */
+   drawn): even rows by aniso_shade_span, odd rows by aniso_sample_n from the map's
+   (u, v) rounded to float (NaN where it has none) and the cache's ellipses; returns
+   the library's aniso_simd_name(), or NULL if a set-up failed. */
 const char *SIMD_RENDER(const simd_case *sc, float *out);
 const char *SIMD_RENDER(const simd_case *sc, float *out) {
   aniso_map m;
@@ -26,13 +28,22 @@ const char *SIMD_RENDER(const simd_case *sc, float *out) {
   aniso_texture t;
   aniso_sampler s;
   aniso_result r;
-  int y;
+  aniso_ellipse *e = (aniso_ellipse *)malloc((size_t)sc->w * sizeof(*e));
+  float *u = (float *)malloc((size_t)sc->w * sizeof(float)), *v = (float *)malloc((size_t)sc->w * sizeof(float));
+  int y, x, ok = e && u && v;
   memcpy(&m, sc->map, sizeof m);
   r = sc->bytes ? aniso_texture_init_rgba8(&t, sc->bytes, sc->tex_w, sc->tex_h, 0, sc->srgb)
                 : aniso_texture_init_rgba32f(&t, sc->floats, sc->tex_w, sc->tex_h, 0);
-  if (r != ANISO_OK) return NULL;
-  if (aniso_cache_init(&c, (aniso_method)sc->method, (aniso_precision)sc->precision, &m, sc->w, sc->h) != ANISO_OK) {
+  if (r == ANISO_OK && aniso_cache_init(&c, (aniso_method)sc->method, (aniso_precision)sc->precision, &m, sc->w, sc->h) != ANISO_OK) {
     aniso_texture_free(&t);
+    r = ANISO_ERROR_NOT_INITIALIZED;
+  }
+  if (r != ANISO_OK || !ok) {
+    if (r == ANISO_OK) {
+      aniso_cache_free(&c);
+      aniso_texture_free(&t);
+    }
+    free(e); free(u); free(v);
     return NULL;
   }
   aniso_sampler_default(&s);
@@ -40,8 +51,23 @@ const char *SIMD_RENDER(const simd_case *sc, float *out) {
   s.wrap_u = (aniso_wrap)sc->wrap_u;
   s.wrap_v = (aniso_wrap)sc->wrap_v;
   s.max_anisotropy = sc->max_anisotropy;
-  for (y = 0; y < sc->h; y++) aniso_shade_span(&c, &t, &s, y, 0, sc->w, out + (size_t)y * (size_t)sc->w * 4);
+  for (y = 0; y < sc->h; y++) {
+    float *row = out + (size_t)y * (size_t)sc->w * 4;
+    if (y % 2 == 0) {
+      aniso_shade_span(&c, &t, &s, y, 0, sc->w, row);
+      continue;
+    }
+    aniso_cache_ellipse_span(&c, y, 0, sc->w, e);
+    for (x = 0; x < sc->w; x++) {
+      double du, dv;
+      int in = aniso_map_uv(&m, x + 0.5, y + 0.5, &du, &dv);
+      u[x] = in ? (float)du : (float)NAN;
+      v[x] = in ? (float)dv : (float)NAN;
+    }
+    aniso_sample_n(&t, &s, sc->w, u, v, e, row);
+  }
   aniso_cache_free(&c);
   aniso_texture_free(&t);
+  free(e); free(u); free(v);
   return aniso_simd_name();
 }

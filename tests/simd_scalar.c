@@ -1,5 +1,7 @@
 /* The scalar reference for tests/test_simd.c: the library built with ANISO_NO_SIMD,
    private to this file, linked beside the SIMD build of the test. */
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #ifndef ANISO_NO_SIMD
 #define ANISO_NO_SIMD

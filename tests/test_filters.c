@@ -855,6 +855,84 @@ static void test_span_far_scroll(void) {
   free(px);
 }
 
+/* aniso_sample_n against aniso_sample pixel by pixel, every filter and wrap, on 8-bit
+   and float textures, with invalid ellipses and non-finite coordinates mixed in (left
+   untouched there), n across chunk boundaries; bit-identical in the scalar build, within
+   test_simd's tolerance (1e-5 of the texels' range) in the SIMD ones. Bad arguments write nothing. */
+static void test_sample_n(void) {
+  enum { N = 200 };
+  const int w = 37, h = 24;
+  const float sentinel = -7.0f;
+  float *px = random_pixels(w, h, 0.0, 2.0), u[N], v[N], out[4 * N], ref[4];
+  unsigned char *bytes = (unsigned char *)malloc(4 * (size_t)w * (size_t)h);
+  aniso_ellipse e[N];
+  aniso_texture tex[2];
+  aniso_sampler s;
+  int k, f, wr, tx, drawn = 0, mismatched = 0, touched = 0;
+  double worst = 0.0, range = 2.0, allowed;
+#if defined(ANISO_NO_SIMD)
+  allowed = 0.0;
+#else
+  allowed = 1e-5;
+#endif
+  for (k = 0; k < 4 * w * h; k++) bytes[k] = (unsigned char)(rnd() * 256.0);
+  CHECK(aniso_texture_init_rgba32f(&tex[0], px, w, h, 0) == ANISO_OK);
+  CHECK(aniso_texture_init_rgba8(&tex[1], bytes, w, h, 0, 1) == ANISO_OK);
+  for (k = 0; k < N; k++) {
+    u[k] = (float)(rnd() * 6.0 - 3.0);
+    v[k] = (float)(rnd() * 6.0 - 3.0);
+    e[k] = oriented(0.3 + 40.0 * rnd() * rnd(), 0.2 + 2.0 * rnd(), 6.3 * rnd(), w, h);
+    switch (k % 23) { /* the bad inputs among the good */
+      case 5: e[k].F = 0.0f; break;
+      case 9: e[k].A = -1.0f; break;
+      case 11: u[k] = (float)NAN; break;
+      case 13: v[k] = (float)INFINITY; break;
+      case 17: e[k].B = (float)NAN; break;
+      default: break;
+    }
+  }
+  for (tx = 0; tx < 2; tx++)
+    for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++)
+      for (wr = 0; wr < 3; wr++) {
+        sampler(&s, (aniso_filter)f, (aniso_wrap)wr, (aniso_wrap)((wr + 1) % 3), 8.0f);
+        for (k = 0; k < 4 * N; k++) out[k] = sentinel;
+        aniso_sample_n(&tex[tx], &s, N, u, v, e, out);
+        for (k = 0; k < N; k++) {
+          int c, invalid;
+          aniso_sample(&tex[tx], &s, u[k], v[k], &e[k], ref);
+          invalid = k % 23 == 5 || k % 23 == 9 || k % 23 == 11 || k % 23 == 13 || k % 23 == 17;
+          if (invalid) {
+            touched += out[4 * k] != sentinel || out[4 * k + 3] != sentinel || !is_black(ref);
+            continue;
+          }
+          drawn++;
+          for (c = 0; c < 4; c++) {
+            double d = fabs((double)out[4 * k + c] - (double)ref[c]) / (tx == 0 ? range : 1.0);
+            if (d > worst) worst = d;
+            mismatched += !(d <= allowed);
+          }
+        }
+      }
+  CHECK_MSG(drawn == 2 * 5 * 3 * (N - 44), "%d pixels compared", drawn); /* 44 of the 200 are bad */
+  CHECK_MSG(mismatched == 0, "aniso_sample_n vs aniso_sample: %d channels differ, worst %.3g of the range", mismatched, worst);
+  CHECK_MSG(touched == 0, "%d pixels with no footprint written (or not black by aniso_sample)", touched);
+  for (k = 0; k < 4 * N; k++) out[k] = sentinel;
+  aniso_sample_n(NULL, &s, N, u, v, e, out);
+  aniso_sample_n(&tex[0], NULL, N, u, v, e, out);
+  aniso_sample_n(&tex[0], &s, N, NULL, v, e, out);
+  aniso_sample_n(&tex[0], &s, N, u, NULL, e, out);
+  aniso_sample_n(&tex[0], &s, N, u, v, NULL, out);
+  aniso_sample_n(&tex[0], &s, 0, u, v, e, out);
+  aniso_sample_n(&tex[0], &s, -5, u, v, e, out);
+  aniso_sample_n(&tex[0], &s, N, u, v, e, NULL);
+  for (k = 0; k < 4 * N && out[k] == sentinel; k++) {}
+  CHECK_MSG(k == 4 * N, "a bad call wrote element %d", k);
+  aniso_texture_free(&tex[0]);
+  aniso_texture_free(&tex[1]);
+  free(px);
+  free(bytes);
+}
+
 int main(void) {
   test_init_errors();
   test_bytes_and_levels();
@@ -875,5 +953,6 @@ int main(void) {
   test_bad_input();
   test_spans();
   test_span_far_scroll();
+  test_sample_n();
   return test_summary("test_filters");
 }
