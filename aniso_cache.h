@@ -51,7 +51,8 @@
      coefficients        aniso_cache_init / _init_rect / _update / _free, the
                          ellipse queries, aniso_cache_bytes,
                          aniso_ellipse_from_derivatives (a caller's own Jacobian)
-     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, aniso_texture_free
+     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, the caller's own mip
+                         chain (_rgba8_mips / _rgba32f_mips), aniso_texture_free
      filters             aniso_sampler_default, aniso_sample
      spans               aniso_shade_span, aniso_shade_span_rgba8 (what a rasterizer
                          calls per scanline: coordinates, ellipses and filtering),
@@ -460,6 +461,24 @@ ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned 
                                                int stride_bytes, int srgb);
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
                                                  int stride_floats);
+
+/* A caller's own mip chain (from an asset pipeline, or a better downsampling filter
+   than the box): level l of the pyramid is levels[l], each half the size of the one
+   before (rounded down, odd sizes included) to 1 x 1, level_count of them (the full
+   chain: 11 for 1024 x 1024, 1 for 1 x 1), copied as the inits above copy level 0
+   (same storage, sRGB decoding, non-finite floats as 0). pixels is RGBA8 bytes for
+   _rgba8_mips, RGBA32F floats for _rgba32f_mips; stride as above, per level. Errors:
+   those of the inits above, per level, and ANISO_ERROR_BAD_SIZE for a chain of the
+   wrong sizes or length. Cost: the copy of every level. */
+typedef struct aniso_mip_level {
+  const void *pixels;
+  int w, h;
+  int stride;   /* bytes (rgba8) or floats (rgba32f) between rows; 0 = tightly packed */
+} aniso_mip_level;
+ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                    int level_count, int srgb);
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                      int level_count);
 /* Frees the texture's memory and zeroes it; NULL or a freed texture is fine. */
 ANISODEF void aniso_texture_free(aniso_texture *t);
 
@@ -1650,55 +1669,94 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
   return ANISO_OK;
 }
 
-ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n) {
-  int l;
-  for (l = 1; l < n->levels; l++) aniso__downsample(&n->level[l - 1], &n->level[l]);
+/* Copies level L from the caller's pixels, rows row elements apart: 8-bit sources
+   through the tables colour and alpha (byte -> 16-bit linear), floats with non-finite
+   values as 0. */
+ANISO__PRIVATE void aniso__copy_level(const aniso__level *L, const void *pixels, size_t row,
+                                      const unsigned short *colour, const unsigned short *alpha) {
+  size_t x, y, n = (size_t)L->w * 4;
+  for (y = 0; y < (size_t)L->h; y++) {
+    if (L->texels16) {
+      const unsigned char *p = (const unsigned char *)pixels + y * row;
+      unsigned short *o = L->texels16 + y * n;
+      for (x = 0; x < n; x += 4) {
+        o[x] = colour[p[x]];
+        o[x + 1] = colour[p[x + 1]];
+        o[x + 2] = colour[p[x + 2]];
+        o[x + 3] = alpha[p[x + 3]];
+      }
+    } else {
+      const float *p = (const float *)pixels + y * row;
+      float *o = L->texels + y * n;
+      for (x = 0; x < n; x++) o[x] = isfinite(p[x]) ? p[x] : 0.0f;
+    }
+  }
 }
 
-ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
-                                               int stride_bytes, int srgb) {
+/* Every init: the caller's levels [0, count) copied, the rest built by area averages.
+   whole_chain: the levels must be the full pyramid (each half the one before, rounded
+   down, to 1 x 1); otherwise count is 1 and the library builds the rest. */
+ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mip_level *levels, int count,
+                                                int whole_chain, aniso_storage storage, int srgb) {
   aniso_texture n;
   unsigned short colour[256], alpha[256];
-  size_t row = 0, x, y;
-  int k;
-  aniso_result r = aniso__texture_check(t, pixels, w, h, stride_bytes, &row);
-  if (r == ANISO_OK) r = aniso__texture_alloc(&n, w, h, ANISO_STORAGE_RGBA16);
+  size_t row[ANISO__MAX_LEVELS];
+  int k, l;
+  aniso_result r;
+  if (!t || !levels) return ANISO_ERROR_NULL_POINTER;
+  if (count < 1 || count > ANISO__MAX_LEVELS) return ANISO_ERROR_BAD_SIZE;
+  for (l = 0; l < count; l++) {
+    const aniso_mip_level *L = &levels[l];
+    r = aniso__texture_check(t, L->pixels, L->w, L->h, L->stride, &row[l]);
+    if (r != ANISO_OK) return r;
+    if (l > 0 && (L->w != aniso__half(levels[l - 1].w) || L->h != aniso__half(levels[l - 1].h) ||
+                  (levels[l - 1].w == 1 && levels[l - 1].h == 1)))
+      return ANISO_ERROR_BAD_SIZE;
+  }
+  if (whole_chain && (levels[count - 1].w != 1 || levels[count - 1].h != 1)) return ANISO_ERROR_BAD_SIZE;
+  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, storage);
   if (r != ANISO_OK) return r;
   for (k = 0; k < 256; k++) { /* byte k means k / 255, which is 257 k / 65535 */
     double linear = srgb ? aniso__srgb_decode(k / 255.0) : k / 255.0;
     alpha[k] = (unsigned short)(257 * k);
     colour[k] = (unsigned short)(linear * ANISO__UNORM16 + 0.5);
   }
-  for (y = 0; y < (size_t)h; y++) {
-    const unsigned char *p = pixels + y * row;
-    unsigned short *o = n.level[0].texels16 + y * (size_t)w * 4;
-    for (x = 0; x < (size_t)w * 4; x += 4) {
-      o[x] = colour[p[x]];
-      o[x + 1] = colour[p[x + 1]];
-      o[x + 2] = colour[p[x + 2]];
-      o[x + 3] = alpha[p[x + 3]];
-    }
-  }
-  aniso__build_pyramid(&n);
+  for (l = 0; l < count; l++) aniso__copy_level(&n.level[l], levels[l].pixels, row[l], colour, alpha);
+  for (l = count; l < n.levels; l++) aniso__downsample(&n.level[l - 1], &n.level[l]);
   *t = n;
   return ANISO_OK;
 }
 
+/* Level 0 alone, as the caller's chain of one. */
+ANISO__PRIVATE aniso_mip_level aniso__only_level(const void *pixels, int w, int h, int stride) {
+  aniso_mip_level L;
+  L.pixels = pixels;
+  L.w = w;
+  L.h = h;
+  L.stride = stride;
+  return L;
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                               int stride_bytes, int srgb) {
+  aniso_mip_level L = aniso__only_level(pixels, w, h, stride_bytes);
+  return aniso__texture_init(t, &L, 1, 0, ANISO_STORAGE_RGBA16, srgb);
+}
+
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
                                                  int stride_floats) {
-  aniso_texture n;
-  size_t row = 0, x, y;
-  aniso_result r = aniso__texture_check(t, pixels, w, h, stride_floats, &row);
-  if (r == ANISO_OK) r = aniso__texture_alloc(&n, w, h, ANISO_STORAGE_RGBA32F);
-  if (r != ANISO_OK) return r;
-  for (y = 0; y < (size_t)h; y++) {
-    const float *p = pixels + y * row;
-    float *o = n.level[0].texels + y * (size_t)w * 4;
-    for (x = 0; x < (size_t)w * 4; x++) o[x] = isfinite(p[x]) ? p[x] : 0.0f;
-  }
-  aniso__build_pyramid(&n);
-  *t = n;
-  return ANISO_OK;
+  aniso_mip_level L = aniso__only_level(pixels, w, h, stride_floats);
+  return aniso__texture_init(t, &L, 1, 0, ANISO_STORAGE_RGBA32F, 0);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                    int level_count, int srgb) {
+  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA16, srgb);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                      int level_count) {
+  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA32F, 0);
 }
 
 ANISODEF void aniso_texture_free(aniso_texture *t) {

@@ -20,7 +20,7 @@ typedef struct op {
   aniso_precision precision;
   const aniso_map *map;
   int x0, y0, w, h;        /* init_rect's rectangle, update's new size, the texture's size */
-  int srgb, as_float;
+  int srgb, as_float, mips; /* mips: the caller's chain (every level read from the same texels) */
 } op;
 
 static aniso_result run_init(op *o) {
@@ -34,6 +34,21 @@ static aniso_result run_update(op *o) { return aniso_cache_update(o->cache, o->m
 static unsigned char texels[64 * 64 * 4];
 static float texels_f[64 * 64 * 4];
 static aniso_result run_texture(op *o) {
+  if (o->mips) {
+    aniso_mip_level chain[16];
+    int n = 0, w = o->w, h = o->h;
+    for (;; n++) {
+      chain[n].pixels = o->as_float ? (const void *)texels_f : (const void *)texels;
+      chain[n].w = w;
+      chain[n].h = h;
+      chain[n].stride = 0;
+      if (w == 1 && h == 1) break;
+      w = w > 1 ? w / 2 : 1;
+      h = h > 1 ? h / 2 : 1;
+    }
+    if (o->as_float) return aniso_texture_init_rgba32f_mips(o->texture, chain, n + 1);
+    return aniso_texture_init_rgba8_mips(o->texture, chain, n + 1, o->srgb);
+  }
   if (o->as_float) return aniso_texture_init_rgba32f(o->texture, texels_f, o->w, o->h, 0);
   return aniso_texture_init_rgba8(o->texture, texels, o->w, o->h, 0, o->srgb);
 }
@@ -174,19 +189,21 @@ static void test_textures(void) {
     texels_f[k] = (float)texels[k] / 255.0f;
   }
   for (s = 0; s < 4; s++)
-    for (kind = 0; kind < 3; kind++) {
+    for (kind = 0; kind < 5; kind++) { /* rgba8 linear, sRGB, rgba32f; the caller's chain of both */
       aniso_texture t;
       op o;
       int made;
       memset(&o, 0, sizeof(o));
       memset(&t, 0xa5, sizeof(t));
-      o.name = kind == 2 ? "texture_init_rgba32f" : "texture_init_rgba8";
+      o.name = kind == 4 ? "texture_init_rgba32f_mips" : kind == 3 ? "texture_init_rgba8_mips"
+             : kind == 2 ? "texture_init_rgba32f" : "texture_init_rgba8";
       o.texture = &t;
       o.run = run_texture;
       o.w = sizes[s][0];
       o.h = sizes[s][1];
-      o.srgb = kind == 1;
-      o.as_float = kind == 2;
+      o.srgb = kind == 1 || kind == 3;
+      o.as_float = kind == 2 || kind == 4;
+      o.mips = kind >= 3;
       made = inject(&o);
       CHECK_MSG(made == 1, "%s %dx%d made %d allocations", o.name, o.w, o.h, made);
       aniso_texture_free(&t);

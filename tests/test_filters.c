@@ -855,6 +855,86 @@ static void test_span_far_scroll(void) {
   free(px);
 }
 
+static aniso_result mips_init_and_free(const aniso_mip_level *chain, int count) {
+  aniso_texture t;
+  aniso_result r = aniso_texture_init_rgba32f_mips(&t, chain, count);
+  if (r == ANISO_OK) aniso_texture_free(&t);
+  return r;
+}
+
+/* A caller's mip chain of constant levels (level l all value (l + 1) / 16, unlike the
+   box average of level 0) is used as given: TRILINEAR with a circle of radius 2^l
+   texels (lod l) returns level l's value. Bad chains are refused, *t untouched. */
+static void test_mip_chain(void) {
+  enum { W = 40, H = 24, LEVELS = 6 }; /* 40x24, 20x12, 10x6, 5x3, 2x1, 1x1 */
+  float *fl[LEVELS];
+  unsigned char *by[LEVELS];
+  aniso_mip_level chain[LEVELS + 1], bad[LEVELS + 1];
+  aniso_texture t, before;
+  aniso_sampler s;
+  int l, k, w = W, h = H, storage;
+  for (l = 0; l < LEVELS; l++) {
+    fl[l] = (float *)malloc(sizeof(float) * 4 * (size_t)w * (size_t)h);
+    by[l] = (unsigned char *)malloc(4 * (size_t)w * (size_t)h);
+    for (k = 0; k < 4 * w * h; k++) {
+      fl[l][k] = (float)(l + 1) / 16.0f;
+      by[l][k] = (unsigned char)(40 * l + 15);
+    }
+    chain[l].w = w;
+    chain[l].h = h;
+    chain[l].stride = 0;
+    w = w > 1 ? w / 2 : 1;
+    h = h > 1 ? h / 2 : 1;
+  }
+  chain[LEVELS] = chain[LEVELS - 1];
+  sampler(&s, ANISO_FILTER_TRILINEAR, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 1.0f);
+  for (storage = 0; storage < 2; storage++) {
+    aniso_result r;
+    for (l = 0; l < LEVELS; l++) chain[l].pixels = storage ? (const void *)by[l] : (const void *)fl[l];
+    r = storage ? aniso_texture_init_rgba8_mips(&t, chain, LEVELS, 0) : aniso_texture_init_rgba32f_mips(&t, chain, LEVELS);
+    CHECK_MSG(r == ANISO_OK, "init mips (%s): %s", storage ? "rgba8" : "rgba32f", aniso_result_string(r));
+    if (r != ANISO_OK) continue;
+    CHECK(t.levels == LEVELS);
+    for (l = 0; l < LEVELS; l++) {
+      aniso_ellipse e = circle(ldexp(1.0, l), W, H);
+      float out[4];
+      double want = storage ? (40 * l + 15) / 255.0 : (l + 1) / 16.0;
+      aniso_sample(&t, &s, 0.3f, 0.6f, &e, out);
+      CHECK_MSG(fabs((double)out[0] - want) < 1e-6 && fabs((double)out[3] - want) < 1e-6,
+                "level %d (%s): %g, want %g", l, storage ? "rgba8" : "rgba32f", (double)out[0], want);
+    }
+    aniso_texture_free(&t);
+  }
+  /* bad chains: too short, too long, a wrong size, a NULL level, a bad stride, not to 1 x 1 */
+  memset(&before, 0x6B, sizeof before);
+  t = before;
+  for (l = 0; l < LEVELS; l++) chain[l].pixels = fl[l];
+  chain[LEVELS].pixels = fl[LEVELS - 1];
+  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, LEVELS - 1) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, LEVELS + 1) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, 0) == ANISO_ERROR_BAD_SIZE);
+  CHECK(mips_init_and_free(chain + 1, LEVELS - 1) == ANISO_OK); /* the chain of a 20 x 12 texture */
+  memcpy(bad, chain, sizeof bad);
+  bad[2].w++;
+  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS) == ANISO_ERROR_BAD_SIZE);
+  memcpy(bad, chain, sizeof bad);
+  bad[0].h = 26; /* level 1 must be 13 high */
+  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS) == ANISO_ERROR_BAD_SIZE);
+  memcpy(bad, chain, sizeof bad);
+  bad[3].pixels = NULL;
+  CHECK(aniso_texture_init_rgba8_mips(&t, bad, LEVELS, 1) == ANISO_ERROR_NULL_POINTER);
+  memcpy(bad, chain, sizeof bad);
+  bad[1].stride = 3;
+  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS) == ANISO_ERROR_BAD_STRIDE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, NULL, LEVELS) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_init_rgba32f_mips(NULL, chain, LEVELS) == ANISO_ERROR_NULL_POINTER);
+  CHECK(memcmp(&t, &before, sizeof t) == 0);
+  for (l = 0; l < LEVELS; l++) {
+    free(fl[l]);
+    free(by[l]);
+  }
+}
+
 /* aniso_sample_n against aniso_sample pixel by pixel, every filter and wrap, on 8-bit
    and float textures, with invalid ellipses and non-finite coordinates mixed in (left
    untouched there), n across chunk boundaries; bit-identical in the scalar build, within
@@ -954,5 +1034,6 @@ int main(void) {
   test_spans();
   test_span_far_scroll();
   test_sample_n();
+  test_mip_chain();
   return test_summary("test_filters");
 }
