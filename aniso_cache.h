@@ -21,7 +21,8 @@
    CONFIGURATION (define before the #include that has ANISO_CACHE_IMPLEMENTATION)
        ANISO_CACHE_STATIC      every function static (private to that file)
        ANISO_MALLOC(size)      allocator; define ANISO_FREE(ptr) with it (both or neither)
-       ANISO_FREE(ptr)
+       ANISO_FREE(ptr)         (per object, a caller's allocator with a user pointer: the
+                               _with inits, see MEMORY AND THREADS)
        ANISO_ASSERT(x)         internal consistency checks (default: assert from <assert.h>)
        ANISO_MAX_DIMENSION     largest width or height accepted (default 16384)
        ANISO_NO_SIMD           the portable scalar code only (see SIMD below)
@@ -132,8 +133,13 @@
 
    MEMORY AND THREADS
    The caller owns every struct (they may live on the stack); the library owns the
-   memory behind a cache and frees it in aniso_cache_free(). A built cache is read
-   only for queries: any number of threads may query one cache at once. init, update
+   memory behind a cache and frees it in aniso_cache_free(). Memory with a context:
+   aniso_cache_init_rect_with, aniso_texture_init_rgba8_with / _rgba32f_with and the
+   _mips inits take a const aniso_allocator * (alloc(size, user), free(ptr, user),
+   user; NULL: ANISO_MALLOC / ANISO_FREE), which the object keeps and uses for every
+   allocation and free it makes (a cache's updates too), e.g. one arena per frame for
+   per-triangle rectangle caches (aniso_choose_method's MEASURE uses ANISO_MALLOC).
+   A built cache is read only for queries: any number of threads may query one cache at once. init, update
    and free need exclusive access. There is no global state.
 
    SIMD
@@ -214,7 +220,7 @@ typedef enum aniso_result {
   ANISO_ERROR_NOT_FINITE,       /* a map coefficient is NaN or infinite */
   ANISO_ERROR_SINGULAR_MAP,     /* the map's determinant is zero or not finite */
   ANISO_ERROR_DEGENERATE_QUAD,  /* two equal or three collinear points, or a non-finite coordinate */
-  ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC returned NULL */
+  ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC (or the caller's allocator) returned NULL */
   ANISO_ERROR_BAD_ENUM,         /* a method, precision or other enum argument out of range */
   ANISO_ERROR_NOT_INITIALIZED,  /* a cache that was never initialized, or was freed */
   ANISO_ERROR_BAD_STRIDE,       /* a stride other than 0 smaller than one row, or overflowing */
@@ -223,6 +229,18 @@ typedef enum aniso_result {
 
 /* A short English description of r ("ok", "out of memory", ...); never NULL. */
 ANISODEF const char *aniso_result_string(aniso_result r);
+
+/* ---- memory with a context ------------------------------------------------ */
+
+/* The caller's allocator for one object (a cache or a texture), with its user pointer:
+   given to an init's _with variant (NULL: ANISO_MALLOC / ANISO_FREE), kept in the
+   object, used for every allocation and free of it (init, update's reallocations,
+   free). alloc returns NULL for failure; both functions must be set. */
+typedef struct aniso_allocator {
+  void *(*alloc)(size_t size, void *user);
+  void (*free)(void *ptr, void *user);
+  void *user;
+} aniso_allocator;
 
 /* ---- the projective map --------------------------------------------------- */
 
@@ -321,6 +339,7 @@ typedef struct aniso_cache {
   int rebuilt_rows, rebuilt_columns;
   size_t rebuilt_pixels;
   int initialized;
+  aniso_allocator allocator; /* the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE */
 } aniso_cache;
 
 /* Builds a cache for the screen rectangle [0, w) x [0, h). The cache struct must be
@@ -332,6 +351,11 @@ ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, 
    memory follows the rectangle. x0, y0 may be negative. */
 ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                             const aniso_map *map, int x0, int y0, int w, int h);
+/* init_rect with the caller's allocator (NULL: ANISO_MALLOC), kept for the cache's
+   updates and its free; an allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                                 const aniso_map *map, int x0, int y0, int w, int h,
+                                                 const aniso_allocator *allocator);
 /* The paper's dynamic caching: rebuilds only what the new map or size invalidates
    (nothing for the same map and size or a texture scroll). Keeps the origin. On
    failure the cache keeps its previous, valid state. */
@@ -430,6 +454,7 @@ typedef struct aniso_texture {
   const float *srgb_threshold;         /* 256 linear values where sRGB bytes change */
   void *memory;                        /* texels of every level and the tables: one block */
   size_t bytes;
+  aniso_allocator allocator;           /* the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE */
 } aniso_texture;
 
 /* Bytes a w x h texture allocates with the given storage: 16 bytes (RGBA32F) or 8
@@ -461,6 +486,12 @@ ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned 
                                                int stride_bytes, int srgb);
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
                                                  int stride_floats);
+/* The same with the caller's allocator (NULL: ANISO_MALLOC), kept for aniso_texture_free;
+   an allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+ANISODEF aniso_result aniso_texture_init_rgba8_with(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                                    int stride_bytes, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba32f_with(aniso_texture *t, const float *pixels, int w, int h,
+                                                      int stride_floats, const aniso_allocator *allocator);
 
 /* A caller's own mip chain (from an asset pipeline, or a better downsampling filter
    than the box): level l of the pyramid is levels[l], each half the size of the one
@@ -469,16 +500,17 @@ ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *
    (same storage, sRGB decoding, non-finite floats as 0). pixels is RGBA8 bytes for
    _rgba8_mips, RGBA32F floats for _rgba32f_mips; stride as above, per level. Errors:
    those of the inits above, per level, and ANISO_ERROR_BAD_SIZE for a chain of the
-   wrong sizes or length. Cost: the copy of every level. */
+   wrong sizes or length. allocator: as for the _with inits (NULL: ANISO_MALLOC).
+   Cost: the copy of every level. */
 typedef struct aniso_mip_level {
   const void *pixels;
   int w, h;
   int stride;   /* bytes (rgba8) or floats (rgba32f) between rows; 0 = tightly packed */
 } aniso_mip_level;
 ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                    int level_count, int srgb);
+                                                    int level_count, int srgb, const aniso_allocator *allocator);
 ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                      int level_count);
+                                                      int level_count, const aniso_allocator *allocator);
 /* Frees the texture's memory and zeroes it; NULL or a freed texture is fine. */
 ANISODEF void aniso_texture_free(aniso_texture *t);
 
@@ -632,6 +664,26 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BEHIND_CAMERA: return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
   }
   return "unknown aniso_result";
+}
+
+/* ---- memory with a context --------------------------------------------------------- */
+
+/* The allocator an object keeps: the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE.
+   0 for one with a function missing. */
+ANISO__PRIVATE int aniso__allocator_from(const aniso_allocator *given, aniso_allocator *kept) {
+  memset(kept, 0, sizeof(*kept));
+  if (!given) return 1;
+  if (!given->alloc || !given->free) return 0;
+  *kept = *given;
+  return 1;
+}
+ANISO__PRIVATE void *aniso__alloc(const aniso_allocator *a, size_t size) {
+  return a->alloc ? a->alloc(size, a->user) : ANISO_MALLOC(size);
+}
+ANISO__PRIVATE void aniso__free(const aniso_allocator *a, void *ptr) {
+  if (!ptr) return;
+  if (a->alloc) a->free(ptr, a->user);
+  else ANISO_FREE(ptr);
 }
 
 /* ---- the projective map ------------------------------------------------------- */
@@ -1152,7 +1204,7 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
     next.bytes = aniso_cache_bytes(next.method, next.precision, w, h);
     next.memory = NULL;
     if (next.bytes) {
-      next.memory = ANISO_MALLOC(next.bytes);
+      next.memory = aniso__alloc(&next.allocator, next.bytes);
       if (!next.memory) return ANISO_ERROR_OUT_OF_MEMORY;
       next.rebuilt |= ANISO_REBUILT_RESIZED;
     }
@@ -1188,26 +1240,32 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   if (next.rebuilt_rows) next.rebuilt |= ANISO_REBUILT_ROWS;
   if (next.rebuilt_columns) next.rebuilt |= ANISO_REBUILT_COLUMNS;
   if (next.rebuilt_pixels) next.rebuilt |= ANISO_REBUILT_PIXELS;
-  if (!same_size && old && old->memory) ANISO_FREE(old->memory);
+  if (!same_size && old) aniso__free(&old->allocator, old->memory);
   next.initialized = 1;
   *c = next;
   return ANISO_OK;
 }
 
-ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
-                                            const aniso_map *map, int x0, int y0, int w, int h) {
+ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                                 const aniso_map *map, int x0, int y0, int w, int h,
+                                                 const aniso_allocator *allocator) {
   aniso_cache fresh;
   aniso__terms k;
   aniso_result r;
-  if (!cache || !map) return ANISO_ERROR_NULL_POINTER;
+  memset(&fresh, 0, sizeof(fresh));
+  if (!cache || !map || !aniso__allocator_from(allocator, &fresh.allocator)) return ANISO_ERROR_NULL_POINTER;
   if (!aniso__method_ok(method) || !aniso__precision_ok(precision)) return ANISO_ERROR_BAD_ENUM;
   r = aniso__check(map, x0, y0, w, h, &k);
   if (r != ANISO_OK) return r;
-  memset(&fresh, 0, sizeof(fresh));
   fresh.method = method; fresh.precision = precision; fresh.x0 = x0; fresh.y0 = y0;
   r = aniso__rebuild(&fresh, NULL, &k, map, w, h);
   if (r == ANISO_OK) *cache = fresh;
   return r;
+}
+
+ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int x0, int y0, int w, int h) {
+  return aniso_cache_init_rect_with(cache, method, precision, map, x0, y0, w, h, NULL);
 }
 
 ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
@@ -1227,7 +1285,7 @@ ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *ma
 
 ANISODEF void aniso_cache_free(aniso_cache *cache) {
   if (!cache) return;
-  if (cache->initialized == 1 && cache->memory) ANISO_FREE(cache->memory);
+  if (cache->initialized == 1) aniso__free(&cache->allocator, cache->memory);
   memset(cache, 0, sizeof(*cache));
 }
 
@@ -1638,12 +1696,14 @@ ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const v
 }
 
 /* One block: the tables, then the levels one after the other. */
-ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage) {
+ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage,
+                                                 const aniso_allocator *allocator) {
   size_t bytes = aniso_texture_storage_bytes(storage, w, h), offset = 0;
-  float *mem = (float *)ANISO_MALLOC(bytes);
+  float *mem = (float *)aniso__alloc(allocator, bytes);
   int l = 0;
   if (!mem) return ANISO_ERROR_OUT_OF_MEMORY;
   memset(n, 0, sizeof(*n));
+  n->allocator = *allocator;
   n->w = w;
   n->h = h;
   n->inv_w = 1.0 / w;
@@ -1697,13 +1757,15 @@ ANISO__PRIVATE void aniso__copy_level(const aniso__level *L, const void *pixels,
    whole_chain: the levels must be the full pyramid (each half the one before, rounded
    down, to 1 x 1); otherwise count is 1 and the library builds the rest. */
 ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mip_level *levels, int count,
-                                                int whole_chain, aniso_storage storage, int srgb) {
+                                                int whole_chain, aniso_storage storage, int srgb,
+                                                const aniso_allocator *allocator) {
+  aniso_allocator kept;
   aniso_texture n;
   unsigned short colour[256], alpha[256];
   size_t row[ANISO__MAX_LEVELS];
   int k, l;
   aniso_result r;
-  if (!t || !levels) return ANISO_ERROR_NULL_POINTER;
+  if (!t || !levels || !aniso__allocator_from(allocator, &kept)) return ANISO_ERROR_NULL_POINTER;
   if (count < 1 || count > ANISO__MAX_LEVELS) return ANISO_ERROR_BAD_SIZE;
   for (l = 0; l < count; l++) {
     const aniso_mip_level *L = &levels[l];
@@ -1714,7 +1776,7 @@ ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mi
       return ANISO_ERROR_BAD_SIZE;
   }
   if (whole_chain && (levels[count - 1].w != 1 || levels[count - 1].h != 1)) return ANISO_ERROR_BAD_SIZE;
-  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, storage);
+  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, storage, &kept);
   if (r != ANISO_OK) return r;
   for (k = 0; k < 256; k++) { /* byte k means k / 255, which is 257 k / 65535 */
     double linear = srgb ? aniso__srgb_decode(k / 255.0) : k / 255.0;
@@ -1737,31 +1799,41 @@ ANISO__PRIVATE aniso_mip_level aniso__only_level(const void *pixels, int w, int 
   return L;
 }
 
+ANISODEF aniso_result aniso_texture_init_rgba8_with(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                                    int stride_bytes, int srgb, const aniso_allocator *allocator) {
+  aniso_mip_level L = aniso__only_level(pixels, w, h, stride_bytes);
+  return aniso__texture_init(t, &L, 1, 0, ANISO_STORAGE_RGBA16, srgb, allocator);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba32f_with(aniso_texture *t, const float *pixels, int w, int h,
+                                                      int stride_floats, const aniso_allocator *allocator) {
+  aniso_mip_level L = aniso__only_level(pixels, w, h, stride_floats);
+  return aniso__texture_init(t, &L, 1, 0, ANISO_STORAGE_RGBA32F, 0, allocator);
+}
+
 ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
                                                int stride_bytes, int srgb) {
-  aniso_mip_level L = aniso__only_level(pixels, w, h, stride_bytes);
-  return aniso__texture_init(t, &L, 1, 0, ANISO_STORAGE_RGBA16, srgb);
+  return aniso_texture_init_rgba8_with(t, pixels, w, h, stride_bytes, srgb, NULL);
 }
 
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
                                                  int stride_floats) {
-  aniso_mip_level L = aniso__only_level(pixels, w, h, stride_floats);
-  return aniso__texture_init(t, &L, 1, 0, ANISO_STORAGE_RGBA32F, 0);
+  return aniso_texture_init_rgba32f_with(t, pixels, w, h, stride_floats, NULL);
 }
 
 ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                    int level_count, int srgb) {
-  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA16, srgb);
+                                                    int level_count, int srgb, const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA16, srgb, allocator);
 }
 
 ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                      int level_count) {
-  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA32F, 0);
+                                                      int level_count, const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA32F, 0, allocator);
 }
 
 ANISODEF void aniso_texture_free(aniso_texture *t) {
   if (!t) return;
-  if (t->memory) ANISO_FREE(t->memory);
+  aniso__free(&t->allocator, t->memory);
   memset(t, 0, sizeof(*t));
 }
 

@@ -46,8 +46,8 @@ static aniso_result run_texture(op *o) {
       w = w > 1 ? w / 2 : 1;
       h = h > 1 ? h / 2 : 1;
     }
-    if (o->as_float) return aniso_texture_init_rgba32f_mips(o->texture, chain, n + 1);
-    return aniso_texture_init_rgba8_mips(o->texture, chain, n + 1, o->srgb);
+    if (o->as_float) return aniso_texture_init_rgba32f_mips(o->texture, chain, n + 1, NULL);
+    return aniso_texture_init_rgba8_mips(o->texture, chain, n + 1, o->srgb, NULL);
   }
   if (o->as_float) return aniso_texture_init_rgba32f(o->texture, texels_f, o->w, o->h, 0);
   return aniso_texture_init_rgba8(o->texture, texels, o->w, o->h, 0, o->srgb);

@@ -857,7 +857,7 @@ static void test_span_far_scroll(void) {
 
 static aniso_result mips_init_and_free(const aniso_mip_level *chain, int count) {
   aniso_texture t;
-  aniso_result r = aniso_texture_init_rgba32f_mips(&t, chain, count);
+  aniso_result r = aniso_texture_init_rgba32f_mips(&t, chain, count, NULL);
   if (r == ANISO_OK) aniso_texture_free(&t);
   return r;
 }
@@ -891,7 +891,7 @@ static void test_mip_chain(void) {
   for (storage = 0; storage < 2; storage++) {
     aniso_result r;
     for (l = 0; l < LEVELS; l++) chain[l].pixels = storage ? (const void *)by[l] : (const void *)fl[l];
-    r = storage ? aniso_texture_init_rgba8_mips(&t, chain, LEVELS, 0) : aniso_texture_init_rgba32f_mips(&t, chain, LEVELS);
+    r = storage ? aniso_texture_init_rgba8_mips(&t, chain, LEVELS, 0, NULL) : aniso_texture_init_rgba32f_mips(&t, chain, LEVELS, NULL);
     CHECK_MSG(r == ANISO_OK, "init mips (%s): %s", storage ? "rgba8" : "rgba32f", aniso_result_string(r));
     if (r != ANISO_OK) continue;
     CHECK(t.levels == LEVELS);
@@ -910,24 +910,24 @@ static void test_mip_chain(void) {
   t = before;
   for (l = 0; l < LEVELS; l++) chain[l].pixels = fl[l];
   chain[LEVELS].pixels = fl[LEVELS - 1];
-  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, LEVELS - 1) == ANISO_ERROR_BAD_SIZE);
-  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, LEVELS + 1) == ANISO_ERROR_BAD_SIZE);
-  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, 0) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, LEVELS - 1, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, LEVELS + 1, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, 0, NULL) == ANISO_ERROR_BAD_SIZE);
   CHECK(mips_init_and_free(chain + 1, LEVELS - 1) == ANISO_OK); /* the chain of a 20 x 12 texture */
   memcpy(bad, chain, sizeof bad);
   bad[2].w++;
-  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_SIZE);
   memcpy(bad, chain, sizeof bad);
   bad[0].h = 26; /* level 1 must be 13 high */
-  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_SIZE);
   memcpy(bad, chain, sizeof bad);
   bad[3].pixels = NULL;
-  CHECK(aniso_texture_init_rgba8_mips(&t, bad, LEVELS, 1) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_init_rgba8_mips(&t, bad, LEVELS, 1, NULL) == ANISO_ERROR_NULL_POINTER);
   memcpy(bad, chain, sizeof bad);
   bad[1].stride = 3;
-  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS) == ANISO_ERROR_BAD_STRIDE);
-  CHECK(aniso_texture_init_rgba32f_mips(&t, NULL, LEVELS) == ANISO_ERROR_NULL_POINTER);
-  CHECK(aniso_texture_init_rgba32f_mips(NULL, chain, LEVELS) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_STRIDE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, NULL, LEVELS, NULL) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_init_rgba32f_mips(NULL, chain, LEVELS, NULL) == ANISO_ERROR_NULL_POINTER);
   CHECK(memcmp(&t, &before, sizeof t) == 0);
   for (l = 0; l < LEVELS; l++) {
     free(fl[l]);
