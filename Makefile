@@ -19,7 +19,7 @@ HEADERS = aniso_cache.h $(wildcard tests/*.h) $(wildcard tests/fuzz/*.h) $(wildc
 # is the portable reference (ANISO_NO_SIMD); avx2, avx512 and fma (SSE2 with FMA) run
 # where this processor has them. tests/test_simd.c checks each build against the scalar
 # code in-process.
-CONFIGS = gcc gxx static asan scalar
+CONFIGS = gcc gxx static asan scalar noclock
 HAVE_CLANG := $(shell command -v $(CLANG) >/dev/null 2>&1 && echo yes)
 ifeq ($(HAVE_CLANG),yes)
 CONFIGS += clang clangxx
@@ -47,6 +47,7 @@ CMD_scalar  = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
 CMD_avx2    = gcc $(CSTD) $(OPT) $(WARN) -mavx2 -mfma
 CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
 CMD_fma     = gcc $(CSTD) $(OPT) $(WARN) -mavx -mfma
+CMD_noclock = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
 
 .PHONY: all test demo bench fuzz valgrind clean
 all: test
@@ -72,12 +73,15 @@ $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 # The instruction-set configurations (scalar, avx2, avx512) build the tests that run the
 # filters and spans (the rest is the same code in every build), to keep make test short.
 # fma (SSE2 kernels with FMA, no AVX2) builds test_simd only.
+# noclock (ANISO_NO_CLOCK: no <time.h>, MEASURE acts as ESTIMATE) builds test_choose only.
 SIMD_CONFIGS = scalar avx2 avx512 fma
-SIMD_TESTS   = test_simd test_filters test_determinism test_quality test_extremes test_fuzz_replay
+SIMD_TESTS   = test_simd test_filters test_determinism test_quality test_extremes test_fuzz_replay test_mesh
 TESTS_fma    = test_simd
-TEST_BINS = $(foreach c,$(filter-out $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
-            $(foreach c,$(filter $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
-            $(foreach c,$(filter-out static $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
+TESTS_noclock = test_choose
+LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock
+TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
+            $(foreach c,$(filter $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
+            $(foreach c,$(filter-out static $(LIMITED_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 test: $(TEST_BINS) $(BUILD)/examples/plane

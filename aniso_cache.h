@@ -26,6 +26,8 @@
        ANISO_ASSERT(x)         internal consistency checks (default: assert from <assert.h>)
        ANISO_MAX_DIMENSION     largest width or height accepted (default 16384)
        ANISO_NO_SIMD           the portable scalar code only (see SIMD below)
+       ANISO_NO_CLOCK          no <time.h>: aniso_choose_method's MEASURE acts as
+                               ESTIMATE (embedded builds without a clock)
 
    USAGE
        aniso_map map;                       // screen (x, y) -> texture (u, v)
@@ -596,7 +598,7 @@ typedef enum aniso_choose {
    than 1/64 of the bound (it waits for two ticks to find out) and where no strip can
    be allocated. clock() counts the processor time of the whole process: call it
    while the program's other threads are idle (at start-up, say), or their work both
-   shortens the bound and blurs the timing.
+   shortens the bound and blurs the timing. Under ANISO_NO_CLOCK, MEASURE is ESTIMATE.
    An invalid size or precision gives ANISO_ACCELERATED. Thread-safe; no global state. */
 ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
                                           aniso_choose how);
@@ -2869,7 +2871,9 @@ ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int
 
 /* ==== CHOOSING A METHOD: implementation (benchmarks section) ==== */
 
+#if !defined(ANISO_NO_CLOCK)
 #include <time.h>
+#endif
 
 /* The fixed model of ESTIMATE: nanoseconds per pixel of a span query on a built
    cache (float, double) with what the method keeps hot in the processor's caches;
@@ -2925,6 +2929,7 @@ ANISO__PRIVATE aniso_method aniso__choose_estimate(const aniso_method *cand, int
   return cand[best];
 }
 
+#if !defined(ANISO_NO_CLOCK) /* MEASURE: timing on this machine */
 /* Processor seconds by C's clock(); negative where the clock is unavailable. */
 ANISO__PRIVATE double aniso__choose_seconds(void) {
   clock_t t = clock();
@@ -3014,6 +3019,7 @@ ANISO__PRIVATE aniso_method aniso__choose_measure(const aniso_method *cand, int 
   if (total < 32.0 * step) return aniso__choose_estimate(cand, n, precision, w, h);
   return built[best];
 }
+#endif
 
 ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
                                           aniso_choose how) {
@@ -3027,7 +3033,11 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
   if (!valid) return ANISO_ACCELERATED; /* keeps no memory, and the faster of the two */
   for (k = 0; k < ANISO_METHOD_COUNT; k++)
     if (aniso__choose_fits(all[k], precision, w, h, memory_budget)) cand[n++] = all[k];
+#if !defined(ANISO_NO_CLOCK)
   if (how == ANISO_CHOOSE_MEASURE) return aniso__choose_measure(cand, n, precision, w, h);
+#else
+  (void)how; /* no clock: MEASURE acts as ESTIMATE */
+#endif
   return aniso__choose_estimate(cand, n, precision, w, h);
 }
 

@@ -4,6 +4,9 @@
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
+#if defined(ANISO_NO_CLOCK) && defined(CLOCKS_PER_SEC)
+#error "ANISO_NO_CLOCK: the header included <time.h>"
+#endif
 #include <time.h>
 
 static const int sizes[][2] = {{1, 1}, {3, 2}, {64, 64}, {640, 480}, {1024, 768}, {1280, 720},
@@ -111,5 +114,20 @@ int main(void) {
     CHECK_MSG(t < 50.0 * ANISO_CHOOSE_MEASURE_MS / 1000.0, "MEASURE took %.1f ms a call (bound %d ms)", t * 1000.0,
               ANISO_CHOOSE_MEASURE_MS);
   }
+#if defined(ANISO_NO_CLOCK)
+  /* Without a clock MEASURE is ESTIMATE, for every size, precision and budget. */
+  for (s = 0; s < SIZE_COUNT; s++)
+    for (p = 0; p < 2; p++) {
+      int k;
+      for (k = 0; k <= ANISO_METHOD_COUNT; k++) {
+        size_t budget = k < ANISO_METHOD_COUNT ? aniso_cache_bytes((aniso_method)k, (aniso_precision)p, sizes[s][0], sizes[s][1])
+                                               : (size_t)-1;
+        aniso_method e = aniso_choose_method(sizes[s][0], sizes[s][1], (aniso_precision)p, budget, ANISO_CHOOSE_ESTIMATE);
+        aniso_method m = aniso_choose_method(sizes[s][0], sizes[s][1], (aniso_precision)p, budget, ANISO_CHOOSE_MEASURE);
+        CHECK_MSG(e == m, "no clock, %dx%d budget %lu: MEASURE %d, ESTIMATE %d", sizes[s][0], sizes[s][1],
+                  (unsigned long)budget, (int)m, (int)e);
+      }
+    }
+#endif
   return test_summary("test_choose");
 }
