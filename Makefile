@@ -92,7 +92,7 @@ clean:
 
 # ---- examples and demo (make demo) ----
 # The examples build with the suite's warnings; plane uses pthreads.
-EXAMPLES     = minimal plane corridor animate demo
+EXAMPLES     = minimal plane corridor animate demo mesh
 EXAMPLE_BINS = $(addprefix $(BUILD)/examples/,$(EXAMPLES))
 DEMO_OUT     = $(BUILD)/demo
 
@@ -113,6 +113,8 @@ demo: $(EXAMPLE_BINS)
 	@$(BUILD)/examples/corridor $(DEMO_OUT)/corridor.ppm
 	@echo
 	@$(BUILD)/examples/animate $(DEMO_OUT)/animate 4
+	@echo
+	@$(BUILD)/examples/mesh $(DEMO_OUT)/mesh.ppm
 	@echo
 	@echo "demo: the images are in $(DEMO_OUT)/ (comparison.ppm side by side; one PPM per filter)"
 

@@ -7,7 +7,9 @@
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
+#include "../examples/raster.h"
 #include "../examples/scene.h"
+#include "../examples/mesh.h"
 
 static unsigned long long rng_state = 0x2545F4914F6CDD1Dull;
 static double rnd(double lo, double hi) {
@@ -217,9 +219,71 @@ static void test_ellipse_from_derivatives(void) {
   }
 }
 
+/* examples/mesh.h at a small size: every drawn pixel equals a per-pixel reference, its
+   triangle's map at the pixel centre (u, v rounded to float), a classic ellipse there and
+   aniso_sample, within 2e-3 (the float coordinates move a sharp checker edge a little);
+   both kinds of triangles (rectangle cache, live) are drawn; the near ones are clipped. */
+static void test_mesh_render(void) {
+  const int w = 200, h = 112;
+  mesh_terrain terrain;
+  mesh_frame frame;
+  scene_camera cam;
+  aniso_texture tex;
+  aniso_sampler s;
+  int filter, x, y;
+  CHECK(mesh_terrain_init(&terrain, 20, 10, 40.0, -6.0, 60.0) && mesh_frame_init(&frame, w, h, terrain.triangles));
+  CHECK(scene_texture(&tex, "checker", 64, 4) == ANISO_OK);
+  mesh_view(&cam, w, h);
+  for (filter = ANISO_FILTER_TRILINEAR; filter <= ANISO_FILTER_EWA; filter++) {
+    double worst = 0.0, sum = 0.0;
+    long drawn = 0, missing = 0;
+    aniso_sampler_default(&s);
+    s.filter = (aniso_filter)filter;
+    CHECK(mesh_render(&terrain, &cam, &tex, &s, 40.0, &frame));
+    CHECK_MSG(frame.cached_triangles > 20 && frame.live_triangles > 20, "%ld cached, %ld live triangles",
+              frame.cached_triangles, frame.live_triangles);
+    for (y = 0; y < h; y++)
+      for (x = 0; x < w; x++) {
+        size_t at = (size_t)y * (size_t)w + (size_t)x;
+        int t = frame.owner[at], c;
+        double u, v;
+        aniso_cache one;
+        aniso_ellipse e;
+        float ref[4];
+        if (t < 0) continue;
+        if (!aniso_map_uv(&frame.maps[t], x + 0.5, y + 0.5, &u, &v) ||
+            aniso_cache_init_rect(&one, ANISO_CLASSIC, ANISO_FLOAT, &frame.maps[t], x, y, 1, 1) != ANISO_OK) {
+          missing++;
+          continue;
+        }
+        aniso_cache_ellipse(&one, x, y, &e);
+        aniso_sample(&tex, &s, (float)u, (float)v, &e, ref);
+        for (c = 0; c < 4; c++) {
+          double d = fabs((double)frame.rgba[4 * at + (size_t)c] - (double)ref[c]);
+          worst = fmax(worst, d);
+          sum += d;
+        }
+        drawn++;
+      }
+    CHECK_MSG(drawn > w * h / 3 && missing == 0, "%ld pixels drawn, %ld without a reference", drawn, missing);
+    CHECK_MSG(worst <= 2e-3 && sum / (4.0 * (double)drawn) < 1e-5, "%s: mesh vs per-pixel reference: worst %.3g, mean %.3g",
+              scene_filter_name(filter), worst, sum / (4.0 * (double)drawn));
+  }
+  { /* a triangle crossing the near plane is clipped, not refused: the nearest row of
+       squares reaches behind the eye, and its pixels at the bottom of the screen are drawn */
+    int bottom = 0;
+    for (x = 0; x < w; x++) bottom += frame.owner[(size_t)(h - 1) * (size_t)w + (size_t)x] >= 0;
+    CHECK_MSG(bottom == w, "%d of the bottom row's %d pixels drawn", bottom, w);
+  }
+  aniso_texture_free(&tex);
+  mesh_frame_free(&frame);
+  mesh_terrain_free(&terrain);
+}
+
 int main(void) {
   test_triangle_matches_plane();
   test_triangle_affine_and_errors();
   test_ellipse_from_derivatives();
+  test_mesh_render();
   return test_summary("test_mesh");
 }
