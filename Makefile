@@ -180,7 +180,7 @@ bench: $(BENCH_BINS)
 # edge coverage alone, -use_counters=0, which keeps a few dozen inputs per target);
 # regression inputs, the files with a name of words rather than a hash, always stay.
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS  = fuzz_map_cache fuzz_texture fuzz_sample fuzz_ppm
+FUZZ_TARGETS  = fuzz_map_cache fuzz_texture fuzz_sample fuzz_ppm fuzz_mesh
 FUZZ_CMD      = $(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -I.
 FUZZ_BINS     = $(addprefix $(BUILD)/fuzz/,$(FUZZ_TARGETS))
 

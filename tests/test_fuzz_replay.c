@@ -78,5 +78,6 @@ int main(void) {
   CHECK_MSG(replay(root, "fuzz_texture", fuzz_texture) >= least, "fuzz_texture: empty corpus");
   CHECK_MSG(replay(root, "fuzz_sample", fuzz_sample) >= least, "fuzz_sample: empty corpus");
   CHECK_MSG(replay(root, "fuzz_ppm", fuzz_ppm) >= least, "fuzz_ppm: empty corpus");
+  CHECK_MSG(replay(root, "fuzz_mesh", fuzz_mesh) >= least, "fuzz_mesh: empty corpus");
   return test_summary("fuzz_replay");
 }

@@ -567,6 +567,139 @@ static int fuzz_sample(const uint8_t *data, size_t size) {
   return 0;
 }
 
+/* ---- a mesh's entry points: triangle maps, a caller's derivatives, sample_n, mip chains ---- */
+
+static void fuzz_check_triangle(fuzz_bytes *b) {
+  double xy[6], iw[3], uv[6], u, v;
+  aniso_map m, before;
+  aniso_result r;
+  int k, finite = 1, behind = 0;
+  for (k = 0; k < 6; k++) xy[k] = fuzz_double(b);
+  for (k = 0; k < 3; k++) iw[k] = fuzz_double(b);
+  for (k = 0; k < 6; k++) uv[k] = fuzz_double(b);
+  for (k = 0; k < 6; k++) finite &= isfinite(xy[k]) && isfinite(uv[k]) && isfinite(iw[k / 2]);
+  for (k = 0; k < 3; k++) behind |= !(iw[k] > 0.0);
+  memset(&m, 0x5a, sizeof(m));
+  before = m;
+  r = aniso_map_from_triangle(&m, xy, iw, uv);
+  if (!finite) FUZZ_CHECK(r == ANISO_ERROR_NOT_FINITE);
+  else if (behind) FUZZ_CHECK(r == ANISO_ERROR_BEHIND_CAMERA);
+  else FUZZ_CHECK(r == ANISO_OK || r == ANISO_ERROR_DEGENERATE_QUAD || r == ANISO_ERROR_NOT_FINITE);
+  if (r != ANISO_OK) {
+    FUZZ_CHECK(memcmp(&m, &before, sizeof(m)) == 0);
+    return;
+  }
+  for (k = 0; k < 9; k++) FUZZ_CHECK(isfinite((&m.a)[k]));
+  if (aniso_map_uv(&m, (xy[0] + xy[2] + xy[4]) / 3.0, (xy[1] + xy[3] + xy[5]) / 3.0, &u, &v))
+    FUZZ_CHECK(isfinite(u) && isfinite(v));
+}
+
+/* aniso_ellipse_from_derivatives of four fuzzed floats (read one per statement). */
+static void fuzz_derivatives_ellipse(fuzz_bytes *b, aniso_ellipse *e) {
+  float d[4];
+  int k;
+  for (k = 0; k < 4; k++) d[k] = fuzz_float(b);
+  aniso_ellipse_from_derivatives(d[0], d[1], d[2], d[3], e);
+}
+
+/* n pixels through aniso_sample_n and one by one through aniso_sample: drawn pixels
+   in range, the others (and those past n) untouched where aniso_sample gives black. */
+static void fuzz_check_sample_n(fuzz_bytes *b, const aniso_texture *t, const fuzz_range *g) {
+  float u[80], v[80], out[4 * 81], ref[4];
+  aniso_ellipse e[80];
+  aniso_sampler s;
+  int n = (int)(fuzz_u8(b) % 81), k;
+  fuzz_sampler(b, &s);
+  for (k = 0; k < n; k++) {
+    u[k] = fuzz_u8(b) & 1 ? fuzz_float(b) : (float)(fuzz_small_int(b) / 4096.0);
+    v[k] = fuzz_u8(b) & 1 ? fuzz_float(b) : (float)(fuzz_small_int(b) / 4096.0);
+    if (fuzz_u8(b) & 1) fuzz_ellipse(b, &e[k]);
+    else fuzz_derivatives_ellipse(b, &e[k]);
+  }
+  for (k = 0; k < 4 * 81; k++) out[k] = -1e30f;
+  aniso_sample_n(t, &s, n, u, v, e, out);
+  for (k = 0; k < 81; k++) {
+    int touched = out[4 * k] != -1e30f || out[4 * k + 3] != -1e30f;
+    if (k >= n) {
+      FUZZ_CHECK(!touched);
+      continue;
+    }
+    aniso_sample(t, &s, u[k], v[k], &e[k], ref);
+    if (touched) FUZZ_CHECK(fuzz_in_range(g, out + 4 * k));
+    else FUZZ_CHECK(ref[0] == 0.0f && ref[1] == 0.0f && ref[2] == 0.0f && ref[3] == 0.0f);
+  }
+}
+
+/* A caller's chain of float levels, sizes and length steered (mostly right): the
+   expected result, unchanged on failure, each level's texel (0, 0) as given. */
+static void fuzz_check_mips(fuzz_bytes *b) {
+  aniso_mip_level chain[12];
+  float *px[12];
+  aniso_texture t, before;
+  aniso_result r;
+  int w = 1 + (int)(fuzz_u8(b) % 40), h = 1 + (int)(fuzz_u8(b) % 40), n = 0, count, k, ok = 1, breaks;
+  unsigned bend = fuzz_u8(b);
+  for (;; n++) { /* the right chain, then one size or the length bent on request */
+    chain[n].w = w;
+    chain[n].h = h;
+    chain[n].stride = 0;
+    if (w == 1 && h == 1) break;
+    w = w > 1 ? w / 2 : 1;
+    h = h > 1 ? h / 2 : 1;
+  }
+  count = n + 1;
+  breaks = (int)(bend % 4);
+  if (breaks == 1) count += (int)(fuzz_u8(b) % 3) - 1;         /* one short, right, one long */
+  if (count > 12) count = 12;
+  if (breaks == 2) chain[fuzz_u8(b) % (unsigned)(n + 1)].w += 1; /* one wrong width */
+  for (k = n + 1; k < count; k++) chain[k] = chain[n];
+  for (k = 0; k < count; k++) {
+    size_t texels = 4 * (size_t)chain[k].w * (size_t)chain[k].h, j;
+    px[k] = (float *)malloc(sizeof(float) * texels);
+    if (!px[k]) ok = 0;
+    for (j = 0; px[k] && j < texels; j++) px[k][j] = (float)fuzz_small_int(b) / 256.0f;
+    chain[k].pixels = px[k];
+  }
+  if (ok) {
+    int right = count >= 1 && chain[count - 1].w == 1 && chain[count - 1].h == 1; /* each level half the last */
+    for (k = 1; k < count && right; k++)
+      right = chain[k].w == (chain[k - 1].w > 1 ? chain[k - 1].w / 2 : 1) &&
+              chain[k].h == (chain[k - 1].h > 1 ? chain[k - 1].h / 2 : 1) && (chain[k - 1].w > 1 || chain[k - 1].h > 1);
+    memset(&t, 0xa5, sizeof(t));
+    before = t;
+    r = fuzz_u8(b) & 1 ? aniso_texture_init_rgba32f_mips(&t, chain, count, NULL)
+                       : aniso_texture_init_rgba8_mips(&t, chain, count, (int)(fuzz_u8(b) & 1), NULL);
+    FUZZ_CHECK(right ? r == ANISO_OK : r == ANISO_ERROR_BAD_SIZE);
+    if (r == ANISO_OK) {
+      FUZZ_CHECK(t.levels == count);
+      for (k = 0; k < count && t.storage == ANISO_STORAGE_RGBA32F; k++) FUZZ_CHECK(t.level[k].texels[0] == px[k][0]);
+      aniso_texture_free(&t);
+    } else {
+      FUZZ_CHECK(memcmp(&t, &before, sizeof(t)) == 0);
+    }
+  }
+  for (k = 0; k < count; k++) free(px[k]);
+}
+
+static int fuzz_mesh(const uint8_t *data, size_t size) {
+  fuzz_bytes b = {data, size, 0};
+  aniso_texture t;
+  fuzz_range g;
+  aniso_ellipse e;
+  int k;
+  for (k = 0; k < 3; k++) fuzz_check_triangle(&b);
+  for (k = 0; k < 4; k++) {
+    fuzz_derivatives_ellipse(&b, &e);
+    FUZZ_CHECK(fuzz_ellipse_ok((double)e.A, (double)e.B, (double)e.C, (double)e.F));
+  }
+  if (fuzz_small_texture(&b, &t, &g)) {
+    fuzz_check_sample_n(&b, &t, &g);
+    aniso_texture_free(&t);
+  }
+  fuzz_check_mips(&b);
+  return 0;
+}
+
 #endif /* ANISO_MAX_ANISOTROPY */
 
 /* ---- the examples' PPM reader ---- */
