@@ -9,6 +9,7 @@
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
+#include "mip_chain.h"
 
 /* One operation under test, on the object it may change. */
 typedef struct op {
@@ -36,18 +37,9 @@ static float texels_f[64 * 64 * 4];
 static aniso_result run_texture(op *o) {
   if (o->mips) {
     aniso_mip_level chain[16];
-    int n = 0, w = o->w, h = o->h;
-    for (;; n++) {
-      chain[n].pixels = o->as_float ? (const void *)texels_f : (const void *)texels;
-      chain[n].w = w;
-      chain[n].h = h;
-      chain[n].stride = 0;
-      if (w == 1 && h == 1) break;
-      w = w > 1 ? w / 2 : 1;
-      h = h > 1 ? h / 2 : 1;
-    }
-    if (o->as_float) return aniso_texture_init_rgba32f_mips(o->texture, chain, n + 1, NULL);
-    return aniso_texture_init_rgba8_mips(o->texture, chain, n + 1, o->srgb, NULL);
+    int n = test_mip_chain_sizes(chain, 16, o->w, o->h, o->as_float ? (const void *)texels_f : (const void *)texels);
+    if (o->as_float) return aniso_texture_init_rgba32f_mips(o->texture, chain, n, NULL);
+    return aniso_texture_init_rgba8_mips(o->texture, chain, n, o->srgb, NULL);
   }
   if (o->as_float) return aniso_texture_init_rgba32f(o->texture, texels_f, o->w, o->h, 0);
   return aniso_texture_init_rgba8(o->texture, texels, o->w, o->h, 0, o->srgb);

@@ -9,6 +9,7 @@
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
+#include "mip_chain.h"
 
 typedef struct arena {
   int allocs, frees, live, fail_at; /* fail_at: the allocation (1, 2, ...) that fails; 0 none */
@@ -93,16 +94,8 @@ static void test_cache_counts(void) {
 static unsigned char bytes[13 * 6 * 4];
 static float floats[13 * 6 * 4];
 static aniso_result texture_init(int kind, aniso_texture *t, const aniso_allocator *al) {
-  aniso_mip_level chain[4];
-  int l, w = 13, h = 6;
-  for (l = 0; l < 4; l++) { /* 13x6, 6x3, 3x1, 1x1 */
-    chain[l].pixels = kind == 3 ? (const void *)floats : (const void *)bytes;
-    chain[l].w = w;
-    chain[l].h = h;
-    chain[l].stride = 0;
-    w = w > 1 ? w / 2 : 1;
-    h = h > 1 ? h / 2 : 1;
-  }
+  aniso_mip_level chain[4]; /* 13x6, 6x3, 3x1, 1x1 */
+  test_mip_chain_sizes(chain, 4, 13, 6, kind == 3 ? (const void *)floats : (const void *)bytes);
   switch (kind) {
     case 0: return aniso_texture_init_rgba8_with(t, bytes, 13, 6, 0, 1, al);
     case 1: return aniso_texture_init_rgba32f_with(t, floats, 13, 6, 0, al);

@@ -3,6 +3,7 @@
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
+#include "mip_chain.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -872,19 +873,16 @@ static void test_mip_chain(void) {
   aniso_mip_level chain[LEVELS + 1], bad[LEVELS + 1];
   aniso_texture t, before;
   aniso_sampler s;
-  int l, k, w = W, h = H, storage;
+  int l, k, storage;
+  CHECK(test_mip_chain_sizes(chain, LEVELS + 1, W, H, NULL) == LEVELS);
   for (l = 0; l < LEVELS; l++) {
-    fl[l] = (float *)malloc(sizeof(float) * 4 * (size_t)w * (size_t)h);
-    by[l] = (unsigned char *)malloc(4 * (size_t)w * (size_t)h);
-    for (k = 0; k < 4 * w * h; k++) {
+    int texels = 4 * chain[l].w * chain[l].h;
+    fl[l] = (float *)malloc(sizeof(float) * (size_t)texels);
+    by[l] = (unsigned char *)malloc((size_t)texels);
+    for (k = 0; k < texels; k++) {
       fl[l][k] = (float)(l + 1) / 16.0f;
       by[l][k] = (unsigned char)(40 * l + 15);
     }
-    chain[l].w = w;
-    chain[l].h = h;
-    chain[l].stride = 0;
-    w = w > 1 ? w / 2 : 1;
-    h = h > 1 ? h / 2 : 1;
   }
   chain[LEVELS] = chain[LEVELS - 1];
   sampler(&s, ANISO_FILTER_TRILINEAR, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 1.0f);

@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "examples/ppm.h"
+#include "tests/mip_chain.h"
 
 #ifndef FUZZ_FAIL
 #define FUZZ_FAIL(text) (fprintf(stderr, "%s:%d: fuzz check failed: %s\n", __FILE__, __LINE__, text), abort())
@@ -637,17 +638,10 @@ static void fuzz_check_mips(fuzz_bytes *b) {
   float *px[12];
   aniso_texture t, before;
   aniso_result r;
-  int w = 1 + (int)(fuzz_u8(b) % 40), h = 1 + (int)(fuzz_u8(b) % 40), n = 0, count, k, ok = 1, breaks;
+  int w = 1 + (int)(fuzz_u8(b) % 40), h = 1 + (int)(fuzz_u8(b) % 40), n, count, k, ok = 1, breaks;
   unsigned bend = fuzz_u8(b);
-  for (;; n++) { /* the right chain, then one size or the length bent on request */
-    chain[n].w = w;
-    chain[n].h = h;
-    chain[n].stride = 0;
-    if (w == 1 && h == 1) break;
-    w = w > 1 ? w / 2 : 1;
-    h = h > 1 ? h / 2 : 1;
-  }
-  count = n + 1;
+  count = test_mip_chain_sizes(chain, 12, w, h, NULL); /* the right chain, then one size or the length bent on request */
+  n = count - 1;
   breaks = (int)(bend % 4);
   if (breaks == 1) count += (int)(fuzz_u8(b) % 3) - 1;         /* one short, right, one long */
   if (count > 12) count = 12;
