@@ -46,6 +46,12 @@
        aniso_texture_free(&tex);
        aniso_cache_free(&cache);
    The ellipses alone: aniso_cache_ellipse_span(&cache, y, x0, count, ellipses).
+   A triangle mesh: each triangle drawn with perspective-correct interpolation has its
+   own projective map, aniso_map_from_triangle(&map, screen_xy, inv_w, tex_uv); shade
+   its spans through a cache over its bounding box (aniso_cache_init_rect): a live
+   method (ANISO_ACCELERATED, nothing built) for small triangles, ANISO_CACHE_SEPARABLE
+   for large ones (examples/mesh.c measures where they break even). A rasterizer with
+   its own (u, v) and derivatives: aniso_ellipse_from_derivatives, then aniso_sample_n.
 
    WHAT IS WHERE (the header reads in the order the data flows)
      the map             aniso_map_from_quad, aniso_map_from_plane (a 3D camera),
