@@ -219,6 +219,19 @@ static void test_ellipse_from_derivatives(void) {
   }
 }
 
+/* The z-buffer's promise: no triangle covering a pixel is nearer (a larger 1/z at the
+   pixel centre) than the one that drew it. */
+typedef struct depth_check { const mesh_frame *f; const aniso_map *map; long nearer, covered; } depth_check;
+static void depth_run(void *user, int y, int x0, int count) {
+  depth_check *d = (depth_check *)user;
+  int x;
+  for (x = x0; x < x0 + count; x++) {
+    float z = (float)(d->map->g * (x + 0.5) + d->map->h * (y + 0.5) + d->map->i);
+    d->nearer += z > d->f->depth[(size_t)y * (size_t)d->f->w + (size_t)x];
+    d->covered++;
+  }
+}
+
 /* examples/mesh.h at a small size: every drawn pixel equals a per-pixel reference, its
    triangle's map at the pixel centre (u, v rounded to float), a classic ellipse there and
    aniso_sample, within 2e-3 (the float coordinates move a sharp checker edge a little);
@@ -268,6 +281,21 @@ static void test_mesh_render(void) {
     CHECK_MSG(drawn > w * h / 3 && missing == 0, "%ld pixels drawn, %ld without a reference", drawn, missing);
     CHECK_MSG(worst <= 2e-3 && sum / (4.0 * (double)drawn) < 1e-5, "%s: mesh vs per-pixel reference: worst %.3g, mean %.3g",
               scene_filter_name(filter), worst, sum / (4.0 * (double)drawn));
+  }
+  { /* every triangle again, each covered pixel against the z-buffer */
+    depth_check d;
+    int t;
+    d.f = &frame;
+    d.nearer = d.covered = 0;
+    for (t = 0; t < terrain.triangles; t++) {
+      mesh__polygon p;
+      mesh__clip_project(&terrain, t, &cam, &p);
+      if (p.n < 3 || aniso_map_from_triangle(&frame.maps[t], p.xy, p.inv_z, p.uv) != ANISO_OK) continue;
+      d.map = &frame.maps[t];
+      raster_convex(p.xy, p.n, w, h, depth_run, &d);
+    }
+    CHECK_MSG(d.nearer == 0 && d.covered > w * h / 2, "%ld of %ld covered pixels nearer than what was drawn", d.nearer,
+              d.covered);
   }
   { /* a triangle crossing the near plane is clipped, not refused: the nearest row of
        squares reaches behind the eye, and its pixels at the bottom of the screen are drawn */
