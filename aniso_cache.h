@@ -21,10 +21,13 @@
    CONFIGURATION (define before the #include that has ANISO_CACHE_IMPLEMENTATION)
        ANISO_CACHE_STATIC      every function static (private to that file)
        ANISO_MALLOC(size)      allocator; define ANISO_FREE(ptr) with it (both or neither)
-       ANISO_FREE(ptr)
+       ANISO_FREE(ptr)         (per object, a caller's allocator with a user pointer: the
+                               _with inits, see MEMORY AND THREADS)
        ANISO_ASSERT(x)         internal consistency checks (default: assert from <assert.h>)
        ANISO_MAX_DIMENSION     largest width or height accepted (default 16384)
        ANISO_NO_SIMD           the portable scalar code only (see SIMD below)
+       ANISO_NO_CLOCK          no <time.h>: aniso_choose_method's MEASURE acts as
+                               ESTIMATE (embedded builds without a clock)
 
    USAGE
        aniso_map map;                       // screen (x, y) -> texture (u, v)
@@ -43,16 +46,26 @@
        aniso_texture_free(&tex);
        aniso_cache_free(&cache);
    The ellipses alone: aniso_cache_ellipse_span(&cache, y, x0, count, ellipses).
+   A triangle mesh: each triangle drawn with perspective-correct interpolation has its
+   own projective map, aniso_map_from_triangle(&map, screen_xy, inv_w, tex_uv); shade
+   its spans through a cache over its bounding box (aniso_cache_init_rect): a live
+   method (ANISO_ACCELERATED, nothing built) for small triangles, ANISO_CACHE_SEPARABLE
+   for large ones (examples/mesh.c measures where they break even). A rasterizer with
+   its own (u, v) and derivatives: aniso_ellipse_from_derivatives, then aniso_sample_n.
 
    WHAT IS WHERE (the header reads in the order the data flows)
      the map             aniso_map_from_quad, aniso_map_from_plane (a 3D camera),
-                         aniso_map_uv, aniso_map_scroll
+                         aniso_map_from_triangle (a mesh's triangle), aniso_map_uv,
+                         aniso_map_scroll
      coefficients        aniso_cache_init / _init_rect / _update / _free, the
-                         ellipse queries, aniso_cache_bytes
-     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, aniso_texture_free
+                         ellipse queries, aniso_cache_bytes,
+                         aniso_ellipse_from_derivatives (a caller's own Jacobian)
+     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, the caller's own mip
+                         chain (_rgba8_mips / _rgba32f_mips), aniso_texture_free
      filters             aniso_sampler_default, aniso_sample
      spans               aniso_shade_span, aniso_shade_span_rgba8 (what a rasterizer
                          calls per scanline: coordinates, ellipses and filtering),
+                         aniso_sample_n (the caller's coordinates and ellipses),
                          aniso_simd_name; the SIMD helpers open the filters' section
      choosing a method   aniso_choose_method (last: it plans over the rest)
    Each section's declarations carry their own documentation.
@@ -128,8 +141,13 @@
 
    MEMORY AND THREADS
    The caller owns every struct (they may live on the stack); the library owns the
-   memory behind a cache and frees it in aniso_cache_free(). A built cache is read
-   only for queries: any number of threads may query one cache at once. init, update
+   memory behind a cache and frees it in aniso_cache_free(). Memory with a context:
+   aniso_cache_init_rect_with, aniso_texture_init_rgba8_with / _rgba32f_with and the
+   _mips inits take a const aniso_allocator * (alloc(size, user), free(ptr, user),
+   user; NULL: ANISO_MALLOC / ANISO_FREE), which the object keeps and uses for every
+   allocation and free it makes (a cache's updates too), e.g. one arena per frame for
+   per-triangle rectangle caches (aniso_choose_method's MEASURE uses ANISO_MALLOC).
+   A built cache is read only for queries: any number of threads may query one cache at once. init, update
    and free need exclusive access. There is no global state.
 
    SIMD
@@ -220,14 +238,27 @@ typedef enum aniso_result {
   ANISO_ERROR_NOT_FINITE,       /* a map coefficient is NaN or infinite */
   ANISO_ERROR_SINGULAR_MAP,     /* the map's determinant is zero or not finite */
   ANISO_ERROR_DEGENERATE_QUAD,  /* two equal or three collinear points, or a non-finite coordinate */
-  ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC returned NULL */
+  ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC (or the caller's allocator) returned NULL */
   ANISO_ERROR_BAD_ENUM,         /* a method, precision or other enum argument out of range */
   ANISO_ERROR_NOT_INITIALIZED,  /* a cache that was never initialized, or was freed */
-  ANISO_ERROR_BAD_STRIDE        /* a stride other than 0 smaller than one row, or overflowing */
+  ANISO_ERROR_BAD_STRIDE,       /* a stride other than 0 smaller than one row, or overflowing */
+  ANISO_ERROR_BEHIND_CAMERA     /* a triangle vertex with inv_w <= 0 (at or behind the eye): clip first */
 } aniso_result;
 
 /* A short English description of r ("ok", "out of memory", ...); never NULL. */
 ANISODEF const char *aniso_result_string(aniso_result r);
+
+/* ---- memory with a context ------------------------------------------------ */
+
+/* The caller's allocator for one object (a cache or a texture), with its user pointer:
+   given to an init's _with variant (NULL: ANISO_MALLOC / ANISO_FREE), kept in the
+   object, used for every allocation and free of it (init, update's reallocations,
+   free). alloc returns NULL for failure; both functions must be set. */
+typedef struct aniso_allocator {
+  void *(*alloc)(size_t size, void *user);
+  void (*free)(void *ptr, void *user);
+  void *user;
+} aniso_allocator;
 
 /* ---- the projective map --------------------------------------------------- */
 
@@ -239,6 +270,20 @@ typedef struct aniso_map { double a, b, c, d, e, f, g, h, i; } aniso_map;
    composed with its inverse). Its sign is chosen so that g x + h y + i > 0 inside
    the quad. The points go round the quad in order (either direction). */
 ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy[8], const double tex_uv[8]);
+
+/* The projective map of a triangle drawn with perspective-correct interpolation: vertex k at screen
+   (screen_xy[2k], screen_xy[2k+1]) with inv_w[k] = 1 / (its clip w) and texture coordinates
+   (tex_uv[2k], tex_uv[2k+1]). All inv_w equal gives the affine map. Errors: ANISO_ERROR_NULL_POINTER,
+   ANISO_ERROR_NOT_FINITE, ANISO_ERROR_DEGENERATE_QUAD (a zero-area triangle on screen or in the texture),
+   and for inv_w <= 0 (a vertex at or behind the eye: clip first) ANISO_ERROR_BEHIND_CAMERA, appended to
+   aniso_result; *map unchanged on failure. A triangle whose three vertices share one uv has no footprint:
+   the README says how to draw it (one aniso_sample at that uv with a tiny ellipse).
+   u q, v q and q = 1/w are affine in screen space, so the map is their quotient: g x + h y + i is the
+   interpolated inv_w (positive over the triangle, 1 / clip w as for aniso_map_from_plane). Screen
+   coordinates are continuous, as everywhere (pixel (x, y)'s centre is (x + 0.5, y + 0.5)); with
+   aniso_map_from_plane's viewport, x = (clip x / w + 1) width / 2, y = (1 - clip y / w) height / 2. */
+ANISODEF aniso_result aniso_map_from_triangle(aniso_map *map, const double screen_xy[6], const double inv_w[3],
+                                              const double tex_uv[6]);
 
 /* 1 and (u, v) where g x + h y + i > 0 and both results are finite; 0 (nothing
    written) at or beyond the horizon, for a NULL argument or non-finite input. */
@@ -312,6 +357,7 @@ typedef struct aniso_cache {
   int rebuilt_rows, rebuilt_columns;
   size_t rebuilt_pixels;
   int initialized;
+  aniso_allocator allocator; /* the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE */
 } aniso_cache;
 
 /* Builds a cache for the screen rectangle [0, w) x [0, h). The cache struct must be
@@ -323,6 +369,11 @@ ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, 
    memory follows the rectangle. x0, y0 may be negative. */
 ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                             const aniso_map *map, int x0, int y0, int w, int h);
+/* init_rect with the caller's allocator (NULL: ANISO_MALLOC), kept for the cache's
+   updates and its free; an allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                                 const aniso_map *map, int x0, int y0, int w, int h,
+                                                 const aniso_allocator *allocator);
 /* The paper's dynamic caching: rebuilds only what the new map or size invalidates
    (nothing for the same map and size or a texture scroll). Keeps the origin. On
    failure the cache keeps its previous, valid state. */
@@ -344,6 +395,13 @@ ANISODEF void aniso_cache_last_rebuild_counts(const aniso_cache *cache, int *row
 ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_ellipse *out);
 ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse *out);
 ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse_d *out);
+
+/* The ellipse of a pixel from its screen derivatives in normalized texture units (du/dx, dv/dx, du/dy,
+   dv/dy): the same A, B, C, F as the caches give for the same Jacobian; the invalid ellipse for a zero
+   determinant or non-finite input. For a rasterizer that has its own derivatives (per 2x2 quad, as
+   GPUs take them): computed in double and rounded to float, as a double cache's float span. A NULL
+   out writes nothing. */
+ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy, float dvdy, aniso_ellipse *out);
 
 /* ==== TEXTURE, PYRAMID, FILTERS, SPANS: declarations (filters section) ==== */
 
@@ -428,6 +486,7 @@ typedef struct aniso_texture {
   const float *srgb_threshold;         /* 256 linear values where sRGB bytes change */
   void *memory;                        /* texels of every level and the tables: one block */
   size_t bytes;
+  aniso_allocator allocator;           /* the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE */
 } aniso_texture;
 
 /* Bytes a w x h texture allocates with the given storage: 16 bytes (RGBA32F) or 8
@@ -459,6 +518,31 @@ ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned 
                                                int stride_bytes, int srgb);
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
                                                  int stride_floats);
+/* The same with the caller's allocator (NULL: ANISO_MALLOC), kept for aniso_texture_free;
+   an allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+ANISODEF aniso_result aniso_texture_init_rgba8_with(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                                    int stride_bytes, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba32f_with(aniso_texture *t, const float *pixels, int w, int h,
+                                                      int stride_floats, const aniso_allocator *allocator);
+
+/* A caller's own mip chain (from an asset pipeline, or a better downsampling filter
+   than the box): level l of the pyramid is levels[l], each half the size of the one
+   before (rounded down, odd sizes included) to 1 x 1, level_count of them (the full
+   chain: 11 for 1024 x 1024, 1 for 1 x 1), copied as the inits above copy level 0
+   (same storage, sRGB decoding, non-finite floats as 0). pixels is RGBA8 bytes for
+   _rgba8_mips, RGBA32F floats for _rgba32f_mips; stride as above, per level. Errors:
+   those of the inits above, per level, and ANISO_ERROR_BAD_SIZE for a chain of the
+   wrong sizes or length. allocator: as for the _with inits (NULL: ANISO_MALLOC).
+   Cost: the copy of every level. */
+typedef struct aniso_mip_level {
+  const void *pixels;
+  int w, h;
+  int stride;   /* bytes (rgba8) or floats (rgba32f) between rows; 0 = tightly packed */
+} aniso_mip_level;
+ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                    int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                      int level_count, const aniso_allocator *allocator);
 /* Frees the texture's memory and zeroes it; NULL or a freed texture is fine. */
 ANISODEF void aniso_texture_free(aniso_texture *t);
 
@@ -517,6 +601,14 @@ ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, con
 ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
                                      int y, int x0, int count, unsigned char *out_rgba8, int srgb);
 
+/* n pixels given by their own (u, v) and ellipses, filtered into out (4 floats each), through the same
+   SIMD path as the spans (from the ellipse, as the spans of method 1 do); pixels with an invalid ellipse
+   are left untouched (aniso_sample writes zeros there: the one difference). For a rasterizer with its
+   own coordinates and derivatives (aniso_ellipse_from_derivatives). A NULL argument or n <= 0 writes
+   nothing. Thread-safe, 64 pixels at a time on the stack, as the spans. */
+ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
+                             const aniso_ellipse *e, float *out_rgba);
+
 /* ==== end of filters declarations ==== */
 
 /* ==== CHOOSING A METHOD: declarations (benchmarks section) ==== */
@@ -551,7 +643,7 @@ typedef enum aniso_choose {
    than 1/64 of the bound (it waits for two ticks to find out) and where no strip can
    be allocated. clock() counts the processor time of the whole process: call it
    while the program's other threads are idle (at start-up, say), or their work both
-   shortens the bound and blurs the timing.
+   shortens the bound and blurs the timing. Under ANISO_NO_CLOCK, MEASURE is ESTIMATE.
    An invalid size or precision gives ANISO_ACCELERATED. Thread-safe; no global state. */
 ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
                                           aniso_choose how);
@@ -616,8 +708,29 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BAD_ENUM: return "an enum argument is out of range";
     case ANISO_ERROR_NOT_INITIALIZED: return "the cache is not initialized (never built, or freed)";
     case ANISO_ERROR_BAD_STRIDE: return "bad stride (smaller than a row, or overflowing)";
+    case ANISO_ERROR_BEHIND_CAMERA: return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
   }
   return "unknown aniso_result";
+}
+
+/* ---- memory with a context --------------------------------------------------------- */
+
+/* The allocator an object keeps: the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE.
+   0 for one with a function missing. */
+ANISO__PRIVATE int aniso__allocator_from(const aniso_allocator *given, aniso_allocator *kept) {
+  memset(kept, 0, sizeof(*kept));
+  if (!given) return 1;
+  if (!given->alloc || !given->free) return 0;
+  *kept = *given;
+  return 1;
+}
+ANISO__PRIVATE void *aniso__alloc(const aniso_allocator *a, size_t size) {
+  return a->alloc ? a->alloc(size, a->user) : ANISO_MALLOC(size);
+}
+ANISO__PRIVATE void aniso__free(const aniso_allocator *a, void *ptr) {
+  if (!ptr) return;
+  if (a->alloc) a->free(ptr, a->user);
+  else ANISO_FREE(ptr);
 }
 
 /* ---- the projective map ------------------------------------------------------- */
@@ -706,6 +819,48 @@ ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy
   }
   res = aniso__map_check(&m);
   if (res != ANISO_OK) return res == ANISO_ERROR_NOT_FINITE ? ANISO_ERROR_DEGENERATE_QUAD : res;
+  *map = m;
+  return ANISO_OK;
+}
+
+/* Twice the signed area of triangle p[0..5], and whether it is clearly non-zero (beyond the
+   rounding of its two edge vectors, as aniso__quad_is_degenerate judges three points). */
+ANISO__PRIVATE double aniso__triangle_cross(const double *p, int *flat) {
+  double ux = p[2] - p[0], uy = p[3] - p[1], vx = p[4] - p[0], vy = p[5] - p[1];
+  double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
+  *flat = !(fabs(cross) > 64.0 * DBL_EPSILON * scale);
+  return cross;
+}
+
+/* The affine function (coefficients of x, y, 1) through value[k] at screen vertex k,
+   relative to vertex 0 (better conditioned far from the origin); cross from above. */
+ANISO__PRIVATE void aniso__affine_through(const double *p, double cross, const double value[3], double *k) {
+  double d1 = value[1] - value[0], d2 = value[2] - value[0];
+  k[0] = (d1 * (p[5] - p[1]) - d2 * (p[3] - p[1])) / cross;
+  k[1] = (d2 * (p[2] - p[0]) - d1 * (p[4] - p[0])) / cross;
+  k[2] = value[0] - k[0] * p[0] - k[1] * p[1];
+}
+
+ANISODEF aniso_result aniso_map_from_triangle(aniso_map *map, const double screen_xy[6], const double inv_w[3],
+                                              const double tex_uv[6]) {
+  double cross, uq[3], vq[3];
+  aniso_map m;
+  int k, flat_screen, flat_texture;
+  aniso_result res;
+  if (!map || !screen_xy || !inv_w || !tex_uv) return ANISO_ERROR_NULL_POINTER;
+  for (k = 0; k < 6; k++)
+    if (!isfinite(screen_xy[k]) || !isfinite(tex_uv[k]) || !isfinite(inv_w[k / 2])) return ANISO_ERROR_NOT_FINITE;
+  for (k = 0; k < 3; k++)
+    if (!(inv_w[k] > 0.0)) return ANISO_ERROR_BEHIND_CAMERA;
+  cross = aniso__triangle_cross(screen_xy, &flat_screen);
+  (void)aniso__triangle_cross(tex_uv, &flat_texture);
+  if (flat_screen || flat_texture) return ANISO_ERROR_DEGENERATE_QUAD;
+  for (k = 0; k < 3; k++) { uq[k] = tex_uv[2 * k] * inv_w[k]; vq[k] = tex_uv[2 * k + 1] * inv_w[k]; }
+  aniso__affine_through(screen_xy, cross, uq, &m.a);
+  aniso__affine_through(screen_xy, cross, vq, &m.d);
+  aniso__affine_through(screen_xy, cross, inv_w, &m.g);
+  res = aniso__map_check(&m);
+  if (res != ANISO_OK) return res == ANISO_ERROR_NOT_FINITE ? res : ANISO_ERROR_DEGENERATE_QUAD;
   *map = m;
   return ANISO_OK;
 }
@@ -972,6 +1127,15 @@ ANISO__PRIVATE void aniso__narrow(aniso_ellipse *o, const aniso_ellipse_d *e) {
   aniso__store_f(o, 1.0f, aniso__to_float(e->A), aniso__to_float(e->B), aniso__to_float(e->C), aniso__to_float(e->F));
 }
 
+ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy, float dvdy, aniso_ellipse *out) {
+  double ux = (double)dudx, vx = (double)dvdx, uy = (double)dudy, vy = (double)dvdy;
+  aniso_ellipse_d e;
+  if (!out) return;
+  /* the caches' own kernel, with Dn = 1 and q the Jacobian's determinant */
+  aniso__from_derivatives_d(&e, 1.0, ux, vx, uy, vy, ux * vy - uy * vx);
+  aniso__narrow(out, &e);
+}
+
 /* ---- building the cached terms (in double, stored in the cache's precision) ----------- */
 
 ANISO__PRIVATE void aniso__put(const aniso_cache *c, size_t index, double v) {
@@ -1087,7 +1251,7 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
     next.bytes = aniso_cache_bytes(next.method, next.precision, w, h);
     next.memory = NULL;
     if (next.bytes) {
-      next.memory = ANISO_MALLOC(next.bytes);
+      next.memory = aniso__alloc(&next.allocator, next.bytes);
       if (!next.memory) return ANISO_ERROR_OUT_OF_MEMORY;
       next.rebuilt |= ANISO_REBUILT_RESIZED;
     }
@@ -1123,26 +1287,32 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   if (next.rebuilt_rows) next.rebuilt |= ANISO_REBUILT_ROWS;
   if (next.rebuilt_columns) next.rebuilt |= ANISO_REBUILT_COLUMNS;
   if (next.rebuilt_pixels) next.rebuilt |= ANISO_REBUILT_PIXELS;
-  if (!same_size && old && old->memory) ANISO_FREE(old->memory);
+  if (!same_size && old) aniso__free(&old->allocator, old->memory);
   next.initialized = 1;
   *c = next;
   return ANISO_OK;
 }
 
-ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
-                                            const aniso_map *map, int x0, int y0, int w, int h) {
+ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                                 const aniso_map *map, int x0, int y0, int w, int h,
+                                                 const aniso_allocator *allocator) {
   aniso_cache fresh;
   aniso__terms k;
   aniso_result r;
-  if (!cache || !map) return ANISO_ERROR_NULL_POINTER;
+  memset(&fresh, 0, sizeof(fresh));
+  if (!cache || !map || !aniso__allocator_from(allocator, &fresh.allocator)) return ANISO_ERROR_NULL_POINTER;
   if (!aniso__method_ok(method) || !aniso__precision_ok(precision)) return ANISO_ERROR_BAD_ENUM;
   r = aniso__check(map, x0, y0, w, h, &k);
   if (r != ANISO_OK) return r;
-  memset(&fresh, 0, sizeof(fresh));
   fresh.method = method; fresh.precision = precision; fresh.x0 = x0; fresh.y0 = y0;
   r = aniso__rebuild(&fresh, NULL, &k, map, w, h);
   if (r == ANISO_OK) *cache = fresh;
   return r;
+}
+
+ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int x0, int y0, int w, int h) {
+  return aniso_cache_init_rect_with(cache, method, precision, map, x0, y0, w, h, NULL);
 }
 
 ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
@@ -1162,7 +1332,7 @@ ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *ma
 
 ANISODEF void aniso_cache_free(aniso_cache *cache) {
   if (!cache) return;
-  if (cache->initialized == 1 && cache->memory) ANISO_FREE(cache->memory);
+  if (cache->initialized == 1) aniso__free(&cache->allocator, cache->memory);
   memset(cache, 0, sizeof(*cache));
 }
 
@@ -1573,12 +1743,14 @@ ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const v
 }
 
 /* One block: the tables, then the levels one after the other. */
-ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage) {
+ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage,
+                                                 const aniso_allocator *allocator) {
   size_t bytes = aniso_texture_storage_bytes(storage, w, h), offset = 0;
-  float *mem = (float *)ANISO_MALLOC(bytes);
+  float *mem = (float *)aniso__alloc(allocator, bytes);
   int l = 0;
   if (!mem) return ANISO_ERROR_OUT_OF_MEMORY;
   memset(n, 0, sizeof(*n));
+  n->allocator = *allocator;
   n->w = w;
   n->h = h;
   n->inv_w = 1.0 / w;
@@ -1604,60 +1776,111 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
   return ANISO_OK;
 }
 
-ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n) {
-  int l;
-  for (l = 1; l < n->levels; l++) aniso__downsample(&n->level[l - 1], &n->level[l]);
+/* Copies level L from the caller's pixels, rows row elements apart: 8-bit sources
+   through the tables colour and alpha (byte -> 16-bit linear), floats with non-finite
+   values as 0. */
+ANISO__PRIVATE void aniso__copy_level(const aniso__level *L, const void *pixels, size_t row,
+                                      const unsigned short *colour, const unsigned short *alpha) {
+  size_t x, y, n = (size_t)L->w * 4;
+  for (y = 0; y < (size_t)L->h; y++) {
+    if (L->texels16) {
+      const unsigned char *p = (const unsigned char *)pixels + y * row;
+      unsigned short *o = L->texels16 + y * n;
+      for (x = 0; x < n; x += 4) {
+        o[x] = colour[p[x]];
+        o[x + 1] = colour[p[x + 1]];
+        o[x + 2] = colour[p[x + 2]];
+        o[x + 3] = alpha[p[x + 3]];
+      }
+    } else {
+      const float *p = (const float *)pixels + y * row;
+      float *o = L->texels + y * n;
+      for (x = 0; x < n; x++) o[x] = isfinite(p[x]) ? p[x] : 0.0f;
+    }
+  }
 }
 
-ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
-                                               int stride_bytes, int srgb) {
+/* Every init: the caller's levels [0, count) copied, the rest built by area averages.
+   whole_chain: the levels must be the full pyramid (each half the one before, rounded
+   down, to 1 x 1); otherwise count is 1 and the library builds the rest. */
+ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mip_level *levels, int count,
+                                                int whole_chain, aniso_storage storage, int srgb,
+                                                const aniso_allocator *allocator) {
+  aniso_allocator kept;
   aniso_texture n;
   unsigned short colour[256], alpha[256];
-  size_t row = 0, x, y;
-  int k;
-  aniso_result r = aniso__texture_check(t, pixels, w, h, stride_bytes, &row);
-  if (r == ANISO_OK) r = aniso__texture_alloc(&n, w, h, ANISO_STORAGE_RGBA16);
+  size_t row[ANISO__MAX_LEVELS];
+  int k, l;
+  aniso_result r;
+  if (!t || !levels || !aniso__allocator_from(allocator, &kept)) return ANISO_ERROR_NULL_POINTER;
+  if (count < 1 || count > ANISO__MAX_LEVELS) return ANISO_ERROR_BAD_SIZE;
+  for (l = 0; l < count; l++) {
+    const aniso_mip_level *L = &levels[l];
+    r = aniso__texture_check(t, L->pixels, L->w, L->h, L->stride, &row[l]);
+    if (r != ANISO_OK) return r;
+    if (l > 0 && (L->w != aniso__half(levels[l - 1].w) || L->h != aniso__half(levels[l - 1].h) ||
+                  (levels[l - 1].w == 1 && levels[l - 1].h == 1)))
+      return ANISO_ERROR_BAD_SIZE;
+  }
+  if (whole_chain && (levels[count - 1].w != 1 || levels[count - 1].h != 1)) return ANISO_ERROR_BAD_SIZE;
+  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, storage, &kept);
   if (r != ANISO_OK) return r;
   for (k = 0; k < 256; k++) { /* byte k means k / 255, which is 257 k / 65535 */
     double linear = srgb ? aniso__srgb_decode(k / 255.0) : k / 255.0;
     alpha[k] = (unsigned short)(257 * k);
     colour[k] = (unsigned short)(linear * ANISO__UNORM16 + 0.5);
   }
-  for (y = 0; y < (size_t)h; y++) {
-    const unsigned char *p = pixels + y * row;
-    unsigned short *o = n.level[0].texels16 + y * (size_t)w * 4;
-    for (x = 0; x < (size_t)w * 4; x += 4) {
-      o[x] = colour[p[x]];
-      o[x + 1] = colour[p[x + 1]];
-      o[x + 2] = colour[p[x + 2]];
-      o[x + 3] = alpha[p[x + 3]];
-    }
-  }
-  aniso__build_pyramid(&n);
+  for (l = 0; l < count; l++) aniso__copy_level(&n.level[l], levels[l].pixels, row[l], colour, alpha);
+  for (l = count; l < n.levels; l++) aniso__downsample(&n.level[l - 1], &n.level[l]);
   *t = n;
   return ANISO_OK;
+}
+
+/* Level 0 alone, as the caller's chain of one. */
+ANISO__PRIVATE aniso_mip_level aniso__only_level(const void *pixels, int w, int h, int stride) {
+  aniso_mip_level L;
+  L.pixels = pixels;
+  L.w = w;
+  L.h = h;
+  L.stride = stride;
+  return L;
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba8_with(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                                    int stride_bytes, int srgb, const aniso_allocator *allocator) {
+  aniso_mip_level L = aniso__only_level(pixels, w, h, stride_bytes);
+  return aniso__texture_init(t, &L, 1, 0, ANISO_STORAGE_RGBA16, srgb, allocator);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba32f_with(aniso_texture *t, const float *pixels, int w, int h,
+                                                      int stride_floats, const aniso_allocator *allocator) {
+  aniso_mip_level L = aniso__only_level(pixels, w, h, stride_floats);
+  return aniso__texture_init(t, &L, 1, 0, ANISO_STORAGE_RGBA32F, 0, allocator);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                               int stride_bytes, int srgb) {
+  return aniso_texture_init_rgba8_with(t, pixels, w, h, stride_bytes, srgb, NULL);
 }
 
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
                                                  int stride_floats) {
-  aniso_texture n;
-  size_t row = 0, x, y;
-  aniso_result r = aniso__texture_check(t, pixels, w, h, stride_floats, &row);
-  if (r == ANISO_OK) r = aniso__texture_alloc(&n, w, h, ANISO_STORAGE_RGBA32F);
-  if (r != ANISO_OK) return r;
-  for (y = 0; y < (size_t)h; y++) {
-    const float *p = pixels + y * row;
-    float *o = n.level[0].texels + y * (size_t)w * 4;
-    for (x = 0; x < (size_t)w * 4; x++) o[x] = isfinite(p[x]) ? p[x] : 0.0f;
-  }
-  aniso__build_pyramid(&n);
-  *t = n;
-  return ANISO_OK;
+  return aniso_texture_init_rgba32f_with(t, pixels, w, h, stride_floats, NULL);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                    int level_count, int srgb, const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA16, srgb, allocator);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                      int level_count, const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA32F, 0, allocator);
 }
 
 ANISODEF void aniso_texture_free(aniso_texture *t) {
   if (!t) return;
-  if (t->memory) ANISO_FREE(t->memory);
+  aniso__free(&t->allocator, t->memory);
   memset(t, 0, sizeof(*t));
 }
 
@@ -2494,6 +2717,14 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 
 #define ANISO__CHUNK 64 /* a multiple of every ANISO__VD */
 
+/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
+   from x (the spans), or with map NULL the caller's u[k], v[k] (aniso_sample_n). */
+typedef struct aniso__coords {
+  const aniso_map *map;
+  int y, x;
+  const float *u, *v;
+} aniso__coords;
+
 #if defined(ANISO__SIMD)
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
    kernels load and store): the coordinates, and the footprint as aniso__footprint. */
@@ -2518,9 +2749,13 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
    the operations of aniso_map_uv and aniso__prepare in the same order, so the same
    values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
    modes). Every lane runs the same code; the lanes past n see the invalid ellipse
-   and are not used. */
-ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_texture *t, int y, int x, int n,
+   and are not used. The coordinates come from the map at the centres of row y from x,
+   or with no map from the caller's arrays (aniso_sample_n). */
+ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
                                            const aniso_ellipse *e, aniso__block *B) {
+  static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
+  const aniso_map *m = src->map ? src->map : &none;
+  int y = src->y, x = src->x;
   float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
   double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
@@ -2538,13 +2773,22 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso_map *m, const aniso_textu
     fC[k] = in ? e[k].C : 0.0f;
     fF[k] = in ? e[k].F : 0.0f;
     xs[k] = (double)x + k + 0.5;
+    if (!src->map) {
+      B->u[k] = in ? (double)src->u[k] : 0.0;
+      B->v[k] = in ? (double)src->v[k] : 0.0;
+    }
   }
   for (k = 0; k < lanes; k += ANISO__VD) {
     aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), Bc = aniso__vd_load_float(fB + k);
     aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
-    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi);
-    aniso__vd uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
-    aniso__vd vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
+    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi), uu, vv;
+    if (src->map) {
+      uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
+      vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
+    } else {
+      uu = aniso__vd_load(B->u + k);
+      vv = aniso__vd_load(B->v + k);
+    }
     aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
     aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
     aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
@@ -2682,21 +2926,20 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
 
 #endif
 
-/* n <= ANISO__CHUNK pixels of row y from x inside the cache: the ones with a footprint
-   written to out and marked in done. In passes over the chunk (the coordinates and
-   footprints of all its pixels, then the filtering), not pixel by pixel: each pass is a
-   short loop of independent iterations whose divisions and square roots overlap, where
-   one pixel's whole chain was too long for the processor to overlap two pixels. */
-ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p, int y,
-                                       int x, int n, float *out, unsigned char *done) {
-  aniso_ellipse e[ANISO__CHUNK];
+/* n <= ANISO__CHUNK pixels with ellipses e and coordinates from src: the ones with a
+   footprint written to out and marked in done. In passes over the chunk (the
+   coordinates and footprints of all its pixels, then the filtering), not pixel by
+   pixel: each pass is a short loop of independent iterations whose divisions and
+   square roots overlap, where one pixel's whole chain was too long for the processor
+   to overlap two pixels. */
+ANISO__PRIVATE void aniso__filter_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                        int n, const aniso_ellipse *e, float *out, unsigned char *done) {
   aniso__plan plan[ANISO__CHUNK];
   int k;
 #if defined(ANISO__SIMD)
   aniso__block B;
   const double *u = B.u, *v = B.v;
-  aniso_cache_ellipse_span(c, y, x, n, e);
-  aniso__footprints_simd(&c->map, t, y, x, n, e, &B);
+  aniso__footprints_simd(src, t, n, e, &B);
   for (k = 0; k < n; k++) done[k] = (unsigned char)((B.done >> k) & 1u);
   if (p->filter <= ANISO_FILTER_TRILINEAR) {
     aniso__isotropic_chunk(t, p, &B, n, out);
@@ -2711,9 +2954,15 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
 #else
   aniso__footprint fp[ANISO__CHUNK];
   double u[ANISO__CHUNK], v[ANISO__CHUNK];
-  aniso_cache_ellipse_span(c, y, x, n, e);
-  for (k = 0; k < n; k++)
-    done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u[k], &v[k]));
+  for (k = 0; k < n; k++) {
+    if (src->map) {
+      done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(src->map, (double)src->x + k + 0.5, src->y + 0.5, &u[k], &v[k]));
+    } else {
+      done[k] = 1;
+      u[k] = (double)src->u[k];
+      v[k] = (double)src->v[k];
+    }
+  }
   for (k = 0; k < n; k++)
     done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
                                                         (double)e[k].C, (double)e[k].F, &fp[k]));
@@ -2722,6 +2971,20 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
 #endif
   for (k = 0; k < n; k++)
     if (done[k]) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
+}
+
+/* n <= ANISO__CHUNK pixels of row y from x inside the cache: their ellipses from the
+   cache, their coordinates from its map. */
+ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p, int y,
+                                       int x, int n, float *out, unsigned char *done) {
+  aniso_ellipse e[ANISO__CHUNK];
+  aniso__coords src;
+  src.map = &c->map;
+  src.y = y;
+  src.x = x;
+  src.u = src.v = NULL;
+  aniso_cache_ellipse_span(c, y, x, n, e);
+  aniso__filter_chunk(t, p, &src, n, e, out, done);
 }
 
 /* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */
@@ -2770,11 +3033,30 @@ ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *
     aniso__shade_span(c, t, s, y, x0, count, NULL, out_rgba8, srgb);
 }
 
+ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
+                             const aniso_ellipse *e, float *out_rgba) {
+  unsigned char done[ANISO__CHUNK];
+  aniso__coords src;
+  aniso__params p;
+  int k;
+  if (!s || n <= 0 || !u || !v || !e || !out_rgba || !aniso__texture_ok(t)) return;
+  aniso__params_from(t, s, &p);
+  src.map = NULL;
+  src.y = src.x = 0;
+  for (k = 0; k < n; k += ANISO__CHUNK) {
+    src.u = u + k;
+    src.v = v + k;
+    aniso__filter_chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k, done);
+  }
+}
+
 /* ==== end of filters implementation ==== */
 
 /* ==== CHOOSING A METHOD: implementation (benchmarks section) ==== */
 
+#if !defined(ANISO_NO_CLOCK)
 #include <time.h>
+#endif
 
 /* The fixed model of ESTIMATE: nanoseconds per pixel of a span query on a built
    cache (float, double) with what the method keeps hot in the processor's caches;
@@ -2830,6 +3112,7 @@ ANISO__PRIVATE aniso_method aniso__choose_estimate(const aniso_method *cand, int
   return cand[best];
 }
 
+#if !defined(ANISO_NO_CLOCK) /* MEASURE: timing on this machine */
 /* Processor seconds by C's clock(); negative where the clock is unavailable. */
 ANISO__PRIVATE double aniso__choose_seconds(void) {
   clock_t t = clock();
@@ -2919,6 +3202,7 @@ ANISO__PRIVATE aniso_method aniso__choose_measure(const aniso_method *cand, int 
   if (total < 32.0 * step) return aniso__choose_estimate(cand, n, precision, w, h);
   return built[best];
 }
+#endif
 
 ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
                                           aniso_choose how) {
@@ -2932,7 +3216,11 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
   if (!valid) return ANISO_ACCELERATED; /* keeps no memory, and the faster of the two */
   for (k = 0; k < ANISO_METHOD_COUNT; k++)
     if (aniso__choose_fits(all[k], precision, w, h, memory_budget)) cand[n++] = all[k];
+#if !defined(ANISO_NO_CLOCK)
   if (how == ANISO_CHOOSE_MEASURE) return aniso__choose_measure(cand, n, precision, w, h);
+#else
+  (void)how; /* no clock: MEASURE acts as ESTIMATE */
+#endif
   return aniso__choose_estimate(cand, n, precision, w, h);
 }
 

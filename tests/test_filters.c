@@ -3,6 +3,7 @@
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
+#include "mip_chain.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -855,6 +856,161 @@ static void test_span_far_scroll(void) {
   free(px);
 }
 
+static aniso_result mips_init_and_free(const aniso_mip_level *chain, int count) {
+  aniso_texture t;
+  aniso_result r = aniso_texture_init_rgba32f_mips(&t, chain, count, NULL);
+  if (r == ANISO_OK) aniso_texture_free(&t);
+  return r;
+}
+
+/* A caller's mip chain of constant levels (level l all value (l + 1) / 16, unlike the
+   box average of level 0) is used as given: TRILINEAR with a circle of radius 2^l
+   texels (lod l) returns level l's value. Bad chains are refused, *t untouched. */
+static void test_mip_chain(void) {
+  enum { W = 40, H = 24, LEVELS = 6 }; /* 40x24, 20x12, 10x6, 5x3, 2x1, 1x1 */
+  float *fl[LEVELS];
+  unsigned char *by[LEVELS];
+  aniso_mip_level chain[LEVELS + 1], bad[LEVELS + 1];
+  aniso_texture t, before;
+  aniso_sampler s;
+  int l, k, storage;
+  CHECK(test_mip_chain_sizes(chain, LEVELS + 1, W, H, NULL) == LEVELS);
+  for (l = 0; l < LEVELS; l++) {
+    int texels = 4 * chain[l].w * chain[l].h;
+    fl[l] = (float *)malloc(sizeof(float) * (size_t)texels);
+    by[l] = (unsigned char *)malloc((size_t)texels);
+    for (k = 0; k < texels; k++) {
+      fl[l][k] = (float)(l + 1) / 16.0f;
+      by[l][k] = (unsigned char)(40 * l + 15);
+    }
+  }
+  chain[LEVELS] = chain[LEVELS - 1];
+  sampler(&s, ANISO_FILTER_TRILINEAR, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 1.0f);
+  for (storage = 0; storage < 2; storage++) {
+    aniso_result r;
+    for (l = 0; l < LEVELS; l++) chain[l].pixels = storage ? (const void *)by[l] : (const void *)fl[l];
+    r = storage ? aniso_texture_init_rgba8_mips(&t, chain, LEVELS, 0, NULL) : aniso_texture_init_rgba32f_mips(&t, chain, LEVELS, NULL);
+    CHECK_MSG(r == ANISO_OK, "init mips (%s): %s", storage ? "rgba8" : "rgba32f", aniso_result_string(r));
+    if (r != ANISO_OK) continue;
+    CHECK(t.levels == LEVELS);
+    for (l = 0; l < LEVELS; l++) {
+      aniso_ellipse e = circle(ldexp(1.0, l), W, H);
+      float out[4];
+      double want = storage ? (40 * l + 15) / 255.0 : (l + 1) / 16.0;
+      aniso_sample(&t, &s, 0.3f, 0.6f, &e, out);
+      CHECK_MSG(fabs((double)out[0] - want) < 1e-6 && fabs((double)out[3] - want) < 1e-6,
+                "level %d (%s): %g, want %g", l, storage ? "rgba8" : "rgba32f", (double)out[0], want);
+    }
+    aniso_texture_free(&t);
+  }
+  /* bad chains: too short, too long, a wrong size, a NULL level, a bad stride, not to 1 x 1 */
+  memset(&before, 0x6B, sizeof before);
+  t = before;
+  for (l = 0; l < LEVELS; l++) chain[l].pixels = fl[l];
+  chain[LEVELS].pixels = fl[LEVELS - 1];
+  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, LEVELS - 1, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, LEVELS + 1, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, 0, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(mips_init_and_free(chain + 1, LEVELS - 1) == ANISO_OK); /* the chain of a 20 x 12 texture */
+  memcpy(bad, chain, sizeof bad);
+  bad[2].w++;
+  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_SIZE);
+  memcpy(bad, chain, sizeof bad);
+  bad[0].h = 26; /* level 1 must be 13 high */
+  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_SIZE);
+  memcpy(bad, chain, sizeof bad);
+  bad[3].pixels = NULL;
+  CHECK(aniso_texture_init_rgba8_mips(&t, bad, LEVELS, 1, NULL) == ANISO_ERROR_NULL_POINTER);
+  memcpy(bad, chain, sizeof bad);
+  bad[1].stride = 3;
+  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_STRIDE);
+  CHECK(aniso_texture_init_rgba32f_mips(&t, NULL, LEVELS, NULL) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_init_rgba32f_mips(NULL, chain, LEVELS, NULL) == ANISO_ERROR_NULL_POINTER);
+  CHECK(memcmp(&t, &before, sizeof t) == 0);
+  for (l = 0; l < LEVELS; l++) {
+    free(fl[l]);
+    free(by[l]);
+  }
+}
+
+/* aniso_sample_n against aniso_sample pixel by pixel, every filter and wrap, on 8-bit
+   and float textures, with invalid ellipses and non-finite coordinates mixed in (left
+   untouched there), n across chunk boundaries; bit-identical in the scalar build, within
+   test_simd's tolerance (1e-5 of the texels' range) in the SIMD ones. Bad arguments write nothing. */
+static void test_sample_n(void) {
+  enum { N = 200 };
+  const int w = 37, h = 24;
+  const float sentinel = -7.0f;
+  float *px = random_pixels(w, h, 0.0, 2.0), u[N], v[N], out[4 * N], ref[4];
+  unsigned char *bytes = (unsigned char *)malloc(4 * (size_t)w * (size_t)h);
+  aniso_ellipse e[N];
+  aniso_texture tex[2];
+  aniso_sampler s;
+  int k, f, wr, tx, drawn = 0, mismatched = 0, touched = 0;
+  double worst = 0.0, range = 2.0, allowed;
+#if defined(ANISO_NO_SIMD)
+  allowed = 0.0;
+#else
+  allowed = 1e-5;
+#endif
+  for (k = 0; k < 4 * w * h; k++) bytes[k] = (unsigned char)(rnd() * 256.0);
+  CHECK(aniso_texture_init_rgba32f(&tex[0], px, w, h, 0) == ANISO_OK);
+  CHECK(aniso_texture_init_rgba8(&tex[1], bytes, w, h, 0, 1) == ANISO_OK);
+  for (k = 0; k < N; k++) {
+    u[k] = (float)(rnd() * 6.0 - 3.0);
+    v[k] = (float)(rnd() * 6.0 - 3.0);
+    e[k] = oriented(0.3 + 40.0 * rnd() * rnd(), 0.2 + 2.0 * rnd(), 6.3 * rnd(), w, h);
+    switch (k % 23) { /* the bad inputs among the good */
+      case 5: e[k].F = 0.0f; break;
+      case 9: e[k].A = -1.0f; break;
+      case 11: u[k] = (float)NAN; break;
+      case 13: v[k] = (float)INFINITY; break;
+      case 17: e[k].B = (float)NAN; break;
+      default: break;
+    }
+  }
+  for (tx = 0; tx < 2; tx++)
+    for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++)
+      for (wr = 0; wr < 3; wr++) {
+        sampler(&s, (aniso_filter)f, (aniso_wrap)wr, (aniso_wrap)((wr + 1) % 3), 8.0f);
+        for (k = 0; k < 4 * N; k++) out[k] = sentinel;
+        aniso_sample_n(&tex[tx], &s, N, u, v, e, out);
+        for (k = 0; k < N; k++) {
+          int c, invalid;
+          aniso_sample(&tex[tx], &s, u[k], v[k], &e[k], ref);
+          invalid = k % 23 == 5 || k % 23 == 9 || k % 23 == 11 || k % 23 == 13 || k % 23 == 17;
+          if (invalid) {
+            touched += out[4 * k] != sentinel || out[4 * k + 3] != sentinel || !is_black(ref);
+            continue;
+          }
+          drawn++;
+          for (c = 0; c < 4; c++) {
+            double d = fabs((double)out[4 * k + c] - (double)ref[c]) / (tx == 0 ? range : 1.0);
+            if (d > worst) worst = d;
+            mismatched += !(d <= allowed);
+          }
+        }
+      }
+  CHECK_MSG(drawn == 2 * 6 * 3 * (N - 44), "%d pixels compared", drawn); /* 44 of the 200 are bad */
+  CHECK_MSG(mismatched == 0, "aniso_sample_n vs aniso_sample: %d channels differ, worst %.3g of the range", mismatched, worst);
+  CHECK_MSG(touched == 0, "%d pixels with no footprint written (or not black by aniso_sample)", touched);
+  for (k = 0; k < 4 * N; k++) out[k] = sentinel;
+  aniso_sample_n(NULL, &s, N, u, v, e, out);
+  aniso_sample_n(&tex[0], NULL, N, u, v, e, out);
+  aniso_sample_n(&tex[0], &s, N, NULL, v, e, out);
+  aniso_sample_n(&tex[0], &s, N, u, NULL, e, out);
+  aniso_sample_n(&tex[0], &s, N, u, v, NULL, out);
+  aniso_sample_n(&tex[0], &s, 0, u, v, e, out);
+  aniso_sample_n(&tex[0], &s, -5, u, v, e, out);
+  aniso_sample_n(&tex[0], &s, N, u, v, e, NULL);
+  for (k = 0; k < 4 * N && out[k] == sentinel; k++) {}
+  CHECK_MSG(k == 4 * N, "a bad call wrote element %d", k);
+  aniso_texture_free(&tex[0]);
+  aniso_texture_free(&tex[1]);
+  free(px);
+  free(bytes);
+}
+
 int main(void) {
   test_init_errors();
   test_bytes_and_levels();
@@ -875,5 +1031,7 @@ int main(void) {
   test_bad_input();
   test_spans();
   test_span_far_scroll();
+  test_sample_n();
+  test_mip_chain();
   return test_summary("test_filters");
 }
