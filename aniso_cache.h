@@ -209,7 +209,7 @@ typedef enum aniso_result {
   ANISO_ERROR_BAD_SIZE,         /* w or h <= 0 or > ANISO_MAX_DIMENSION, or the rectangle overflows int */
   ANISO_ERROR_NOT_FINITE,       /* a map coefficient is NaN or infinite */
   ANISO_ERROR_SINGULAR_MAP,     /* the map's determinant is zero or not finite */
-  ANISO_ERROR_DEGENERATE_QUAD,  /* two equal or three collinear points, or a non-finite coordinate */
+  ANISO_ERROR_DEGENERATE_QUAD,  /* two equal or three collinear points, a non-convex quad, or a non-finite coordinate */
   ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC returned NULL */
   ANISO_ERROR_BAD_ENUM,         /* a method, precision or other enum argument out of range */
   ANISO_ERROR_NOT_INITIALIZED,  /* a cache that was never initialized, or was freed */
@@ -227,7 +227,8 @@ typedef struct aniso_map { double a, b, c, d, e, f, g, h, i; } aniso_map;
 /* The map that sends screen point k = (screen_xy[2k], screen_xy[2k+1]) to
    (tex_uv[2k], tex_uv[2k+1]), k = 0..3 (Heckbert's square-to-quad construction,
    composed with its inverse). Its sign is chosen so that g x + h y + i > 0 inside
-   the quad. The points go round the quad in order (either direction). */
+   the quad. The points go round the quad in order (either direction); both quads
+   must be convex (a bow-tie, a dart or an arrowhead is ANISO_ERROR_DEGENERATE_QUAD). */
 ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy[8], const double tex_uv[8]);
 
 /* 1 and (u, v) where g x + h y + i > 0 and both results are finite; 0 (nothing
@@ -572,7 +573,7 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BAD_SIZE: return "size out of range (w, h in 1..ANISO_MAX_DIMENSION, rectangle within int)";
     case ANISO_ERROR_NOT_FINITE: return "a map coefficient is not finite";
     case ANISO_ERROR_SINGULAR_MAP: return "the map is singular (determinant zero or not finite)";
-    case ANISO_ERROR_DEGENERATE_QUAD: return "degenerate quad (equal or collinear points, or non-finite coordinates)";
+    case ANISO_ERROR_DEGENERATE_QUAD: return "degenerate quad (equal or collinear points, not convex, or non-finite coordinates)";
     case ANISO_ERROR_OUT_OF_MEMORY: return "out of memory";
     case ANISO_ERROR_BAD_ENUM: return "an enum argument is out of range";
     case ANISO_ERROR_NOT_INITIALIZED: return "the cache is not initialized (never built, or freed)";
@@ -633,9 +634,12 @@ ANISO__PRIVATE void aniso__square_to_quad(const double *p, double M[9]) {
   M[6] = g;                      M[7] = h;                      M[8] = 1.0;
 }
 
-/* Two equal points, three collinear ones (within rounding) or a non-finite coordinate. */
+/* Two equal points, three collinear ones (within rounding), a non-finite coordinate,
+   or a quad that is not convex: the turns at its four corners (consecutive cross
+   products) must all have one sign, whichever it is. No projective map sends a convex
+   quad to a non-convex one, and Dn would not be positive at all four corners. */
 ANISO__PRIVATE int aniso__quad_is_degenerate(const double *p) {
-  int k;
+  int k, left = 0;
   for (k = 0; k < 8; k++)
     if (!isfinite(p[k])) return 1;
   for (k = 0; k < 4; k++) {
@@ -643,8 +647,9 @@ ANISO__PRIVATE int aniso__quad_is_degenerate(const double *p) {
     double ux = q[0] - o[0], uy = q[1] - o[1], vx = r[0] - o[0], vy = r[1] - o[1];
     double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
     if (!(fabs(cross) > 64.0 * DBL_EPSILON * scale)) return 1;
+    left += cross > 0.0;
   }
-  return 0;
+  return left != 0 && left != 4;
 }
 
 ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy[8], const double tex_uv[8]) {

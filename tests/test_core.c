@@ -243,6 +243,36 @@ static void test_map_from_quad(void) {
   CHECK_MSG(bad == 0, "%d of 200 random quads not mapped corner to corner with Dn > 0 inside", bad);
 }
 
+/* Non-convex quads, on either side, are refused (no projective map sends a convex quad
+   to one): a bow-tie, a dart (one reflex corner) and an arrowhead, each in both
+   orientations; the convex quad with the same points in another order is accepted. */
+static void test_map_from_quad_not_convex(void) {
+  static const double square[8] = {0, 0, 100, 0, 100, 100, 0, 100};
+  static const double bad[3][8] = {
+      {0, 0, 100, 0, 0, 100, 100, 100}, /* bow-tie: edges 1-2 and 3-0 cross */
+      {0, 0, 100, 0, 30, 30, 0, 100},   /* dart: the corner at (30, 30) is reflex */
+      {0, 0, 50, 80, 100, 0, 50, 100},  /* arrowhead pointing up, its tip (50, 80) reflex */
+  };
+  aniso_map m, before;
+  int k, j, reversed;
+  CHECK(aniso_map_from_quad(&m, square, square) == ANISO_OK);
+  before = m;
+  for (k = 0; k < 3; k++)
+    for (reversed = 0; reversed < 2; reversed++) {
+      double q[8];
+      for (j = 0; j < 4; j++) { /* reversed: the same corners the other way round */
+        int from = reversed ? (4 - j) % 4 : j;
+        q[2 * j] = bad[k][2 * from];
+        q[2 * j + 1] = bad[k][2 * from + 1];
+      }
+      CHECK_MSG(aniso_map_from_quad(&m, q, square) == ANISO_ERROR_DEGENERATE_QUAD, "non-convex screen quad %d (%d)", k,
+                reversed);
+      CHECK_MSG(aniso_map_from_quad(&m, square, q) == ANISO_ERROR_DEGENERATE_QUAD, "non-convex texture quad %d (%d)", k,
+                reversed);
+    }
+  CHECK(memcmp(&m, &before, sizeof(m)) == 0);
+}
+
 /* A 3D camera (perspective times look-at) and a plane: points of the plane projected
    by the matrix come back to their (s, t) through aniso_map_from_plane's map. */
 static void test_map_from_plane(void) {
@@ -619,6 +649,7 @@ static void test_bad_input(void) {
 
 int main(void) {
   test_map_from_quad();
+  test_map_from_quad_not_convex();
   test_map_from_plane();
   test_map_uv();
   test_cache_bytes();
