@@ -208,7 +208,7 @@ typedef enum aniso_result {
   ANISO_ERROR_NULL_POINTER,     /* a required pointer argument is NULL */
   ANISO_ERROR_BAD_SIZE,         /* w or h <= 0 or > ANISO_MAX_DIMENSION, or the rectangle overflows int */
   ANISO_ERROR_NOT_FINITE,       /* a map coefficient is NaN or infinite */
-  ANISO_ERROR_SINGULAR_MAP,     /* the map's determinant is zero or not finite */
+  ANISO_ERROR_SINGULAR_MAP,     /* the map's determinant is zero (any common scale of the nine is accepted) */
   ANISO_ERROR_DEGENERATE_QUAD,  /* two equal or three collinear points, a non-convex quad, or a non-finite coordinate */
   ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC returned NULL */
   ANISO_ERROR_BAD_ENUM,         /* a method, precision or other enum argument out of range */
@@ -243,8 +243,8 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv);
    origin + s axis_u + t axis_v for texture coordinates (u, v) = (s, t); clip_from_world
    is projection times view (clip = M p for column vectors, element [4 row + column]:
    transpose a column-major OpenGL array), drawn into a viewport of w x h pixels (clip
-   x = -1 at the left edge, y = +1 at the top). Dn is then 1 / clip w, positive in front
-   of the camera. Errors: ANISO_ERROR_NULL_POINTER, ANISO_ERROR_BAD_SIZE (w, h not in
+   x = -1 at the left edge, y = +1 at the top). Dn is then a positive multiple of
+   1 / clip w, positive in front of the camera. Errors: ANISO_ERROR_NULL_POINTER, ANISO_ERROR_BAD_SIZE (w, h not in
    1..ANISO_MAX_DIMENSION), ANISO_ERROR_NOT_FINITE, ANISO_ERROR_SINGULAR_MAP (the plane
    seen edge-on, or parallel axes); *map is unchanged on failure. */
 ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
@@ -295,7 +295,7 @@ typedef struct aniso_cache {
   aniso_method method;
   aniso_precision precision;
   int x0, y0, w, h;        /* the screen rectangle covered */
-  aniso_map map;           /* the current map, as given (texture coordinates) */
+  aniso_map map;           /* the current map (texture coordinates), normalized (aniso__normalize9) */
   aniso__terms terms;      /* what the stored terms were built from (normalized map) */
   void *memory;            /* row terms, column terms, per-pixel values: one block */
   size_t bytes;
@@ -601,13 +601,30 @@ ANISO__PRIVATE double aniso__det9(const double *k) {
   return k[0] * (k[4] * k[8] - k[5] * k[7]) - k[1] * (k[3] * k[8] - k[5] * k[6]) + k[2] * (k[3] * k[7] - k[4] * k[6]);
 }
 
+/* The nine coefficients k[0..8] scaled by a power of two (exact while none becomes a
+   denormal) so that the largest |coefficient| is in [0.5, 1). The map is homogeneous:
+   the same map, whose determinant and products neither overflow nor underflow
+   whatever the caller's scale (1e-300 or 1e300 times another map). Returns 0, out
+   a copy of k, when the nine are all zero or one is not finite; out may be k. */
+ANISO__PRIVATE int aniso__normalize9(const double *k, double *out) {
+  double big = 0.0;
+  int n, exponent = 0;
+  for (n = 0; n < 9; n++) big = isfinite(k[n]) ? fmax(big, fabs(k[n])) : (double)INFINITY;
+  if (!(big > 0.0 && big <= DBL_MAX)) {
+    for (n = 0; n < 9; n++) out[n] = k[n];
+    return 0;
+  }
+  frexp(big, &exponent);
+  for (n = 0; n < 9; n++) out[n] = ldexp(k[n], -exponent);
+  return 1;
+}
+
 /* The contract's checks on a map: finite coefficients first, then a determinant
-   that is neither zero nor infinite. */
+   that is not zero, once normalized (so that no scale of the map is refused). */
 ANISO__PRIVATE aniso_result aniso__map_check(const aniso_map *m) {
-  double det;
+  double n[9];
   if (!aniso__map_is_finite(m)) return ANISO_ERROR_NOT_FINITE;
-  det = aniso__det9(&m->a);
-  if (det == 0.0 || !isfinite(det)) return ANISO_ERROR_SINGULAR_MAP;
+  if (!aniso__normalize9(&m->a, n) || aniso__det9(n) == 0.0) return ANISO_ERROR_SINGULAR_MAP;
   return ANISO_OK;
 }
 
@@ -676,9 +693,9 @@ ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy
   return ANISO_OK;
 }
 
-ANISODEF int aniso_map_uv(const aniso_map *map, double x, double y, double *u, double *v) {
+/* aniso_map_uv on a normalized map (the cache's): no product can overflow there. */
+ANISO__PRIVATE int aniso__map_uv(const aniso_map *map, double x, double y, double *u, double *v) {
   double dn, uu, vv;
-  if (!map || !u || !v) return 0;
   dn = map->g * x + map->h * y + map->i;
   if (!(dn > 0.0)) return 0; /* also rejects NaN */
   uu = (map->a * x + map->b * y + map->c) / dn;
@@ -687,6 +704,12 @@ ANISODEF int aniso_map_uv(const aniso_map *map, double x, double y, double *u, d
   *u = uu;
   *v = vv;
   return 1;
+}
+
+ANISODEF int aniso_map_uv(const aniso_map *map, double x, double y, double *u, double *v) {
+  aniso_map n;
+  if (!map || !u || !v || !aniso__normalize9(&map->a, &n.a)) return 0;
+  return aniso__map_uv(&n, x, y, u, v);
 }
 
 ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv) {
@@ -721,10 +744,12 @@ ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_fro
     H[3 + k] = 0.5 * h * (K[9 + k] - K[3 + k]);
     H[6 + k] = K[9 + k];
   }
-  /* pixels -> (s, t) is H's inverse: its adjugate with det's sign keeps Dn = 1 / W > 0 */
+  /* pixels -> (s, t) is H's inverse: its adjugate with det's sign keeps Dn, a positive
+     multiple of 1 / W, positive; H normalized first, so that no scale of M is refused */
+  if (!aniso__normalize9(H, H)) return ANISO_ERROR_SINGULAR_MAP;
   aniso__adjugate(H, adj);
   det = aniso__det9(H);
-  if (det == 0.0 || !isfinite(det)) return ANISO_ERROR_SINGULAR_MAP;
+  if (det == 0.0) return ANISO_ERROR_SINGULAR_MAP;
   sign = det > 0.0 ? 1.0 : -1.0;
   m.a = sign * adj[0]; m.b = sign * adj[1]; m.c = sign * adj[2];
   m.d = sign * adj[3]; m.e = sign * adj[4]; m.f = sign * adj[5];
@@ -750,10 +775,10 @@ ANISO__PRIVATE double aniso__power_of_two_below(double big) {
    ANISO_CLASSIC, which evaluates u and v themselves, gets a copy scaled so that all
    nine are below 1: then no per-pixel value can leave float's range. */
 ANISO__PRIVATE void aniso__terms_from_map(aniso__terms *k, const aniso_map *m) {
-  const double *raw = &m->a;
-  double big = 0.0, n[9], s;
+  double raw[9], big = 0.0, n[9], s;
   int j;
-  s = aniso__power_of_two_below(fmax(fabs(m->g), fmax(fabs(m->h), fabs(m->i))));
+  aniso__normalize9(&m->a, raw); /* first, so that no scale of the map overflows below */
+  s = aniso__power_of_two_below(fmax(fabs(raw[6]), fmax(fabs(raw[7]), fabs(raw[8]))));
   for (j = 0; j < 9; j++) { n[j] = raw[j] * s; big = fmax(big, fabs(raw[j])); }
   /* n = a b c / d e f / g h i, normalized */
   k->n1_0 = n[0] * n[8] - n[2] * n[6]; k->n1_y = n[0] * n[7] - n[1] * n[6];
@@ -1025,7 +1050,8 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   size_t vs;
   next = old ? *old : *c;
   kept = aniso__kept[next.method];
-  next.w = w; next.h = h; next.map = *map;
+  next.w = w; next.h = h;
+  aniso__normalize9(&map->a, &next.map.a); /* the same (u, v), and no overflow in the span's */
   ylo = next.y0 + 0.5; yhi = next.y0 + h - 0.5; xlo = next.x0 + 0.5; xhi = next.x0 + w - 0.5;
   if (old) {
     const aniso__terms *p = &old->terms;
@@ -2541,7 +2567,7 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
   double u[ANISO__CHUNK], v[ANISO__CHUNK];
   aniso_cache_ellipse_span(c, y, x, n, e);
   for (k = 0; k < n; k++)
-    done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u[k], &v[k]));
+    done[k] = (unsigned char)(e[k].F > 0.0f && aniso__map_uv(&c->map, (double)x + k + 0.5, y + 0.5, &u[k], &v[k]));
   for (k = 0; k < n; k++)
     done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
                                                         (double)e[k].C, (double)e[k].F, &fp[k]));

@@ -559,7 +559,7 @@ static void test_bad_input(void) {
   memset(&singular, 0, sizeof(singular));
   singular.a = 1; singular.b = 2; singular.d = 2; singular.e = 4; singular.i = 1; /* rank 2 */
   huge = m;
-  { double *p = &huge.a; for (k = 0; k < 9; k++) p[k] *= 1e110; } /* determinant overflows */
+  { double *p = &huge.a; for (k = 0; k < 9; k++) p[k] *= 1e110; } /* the same map: its raw determinant overflows */
 
   memset(&c, 0xAB, sizeof(c));
   untouched = c;
@@ -590,7 +590,9 @@ static void test_bad_input(void) {
       if (codes[k] == codes[j] || strcmp(aniso_result_string(codes[k]), aniso_result_string(codes[j])) == 0) distinct = 0;
   CHECK_MSG(distinct, "error results or their strings are not distinct");
   CHECK(memcmp(&c, &untouched, sizeof(c)) == 0);
-  CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &huge, 64, 48) == ANISO_ERROR_SINGULAR_MAP);
+  CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &huge, 64, 48) == ANISO_OK);
+  aniso_cache_free(&c);
+  untouched = c;
   CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, NULL, 64, 48) == ANISO_ERROR_NULL_POINTER);
   CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &m, 64, ANISO_MAX_DIMENSION + 1) == ANISO_ERROR_BAD_SIZE);
   CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &m, -5, 48) == ANISO_ERROR_BAD_SIZE);

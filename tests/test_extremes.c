@@ -141,37 +141,125 @@ static aniso_map scaled(const aniso_map *m, int exponent) {
   return s;
 }
 
-/* The map is homogeneous: scaled by a power of two it gives the same bits, as long
-   as its determinant stays finite and non-zero; beyond, ANISO_ERROR_SINGULAR_MAP
-   (the contract: a determinant zero or not finite). */
+/* Does every non-zero coefficient of m stay a normal double once scaled by 2^exponent? */
+static int stays_normal(const aniso_map *m, int exponent) {
+  const double *k = &m->a;
+  int n, e;
+  for (n = 0; n < 9; n++) {
+    if (k[n] == 0.0) continue;
+    frexp(k[n], &e);
+    if (e + exponent > DBL_MAX_EXP || e + exponent - 1 < DBL_MIN_EXP - 1) return 0;
+  }
+  return 1;
+}
+
+/* A texture that is not constant, so that shading shows where (u, v) fall. */
+static aniso_texture ramp_texture(int w, int h) {
+  aniso_texture t;
+  float px[4 * 16 * 16];
+  int k;
+  memset(&t, 0, sizeof(t));
+  for (k = 0; k < 4 * w * h && k < 4 * 16 * 16; k++) px[k] = (float)((k * 37) % 101) / 100.0f;
+  CHECK(aniso_texture_init_rgba32f(&t, px, w, h, 0) == ANISO_OK);
+  return t;
+}
+
+/* The map is homogeneous: scaled by any power of two that keeps its coefficients
+   normal doubles, it gives the same bits (ellipses of every method and precision,
+   aniso_map_uv's (u, v), shaded spans); its raw determinant may underflow or overflow
+   on the way (2^-1000 or 2^1023 times the map's). Scaled further (coefficients that
+   round to denormals or zero), still a valid result or ANISO_ERROR_SINGULAR_MAP. */
 static void test_scaled_maps(void) {
   aniso_map m = horizon_map(-30.0, 0.2);
+  aniso_texture t = ramp_texture(16, 16);
+  aniso_sampler smp;
   int exponent, method, precision;
+  aniso_sampler_default(&smp);
   for (method = 0; method < ANISO_METHOD_COUNT; method++)
     for (precision = 0; precision < 2; precision++) {
       aniso_cache base;
       aniso_ellipse_d want[64];
+      float shaded[64 * 4];
       CHECK(aniso_cache_init(&base, (aniso_method)method, (aniso_precision)precision, &m, 64, 8) == ANISO_OK);
       aniso_cache_ellipse_span_d(&base, 5, 0, 64, want);
-      for (exponent = -1070; exponent <= 1020; exponent += 10) {
+      memset(shaded, 0, sizeof(shaded));
+      aniso_shade_span(&base, &t, &smp, 5, 0, 64, shaded);
+      for (exponent = -1070; exponent <= 1023; exponent += exponent < 1020 ? 10 : 1) {
         aniso_map s = scaled(&m, exponent);
         aniso_cache c;
         aniso_result r = aniso_cache_init(&c, (aniso_method)method, (aniso_precision)precision, &s, 64, 8);
-        if (exponent >= -300 && exponent <= 300)
+        int same = stays_normal(&m, exponent);
+        if (same)
           CHECK_MSG(r == ANISO_OK, "map scaled by 2^%d: %s", exponent, aniso_result_string(r));
         else
           CHECK_MSG(r == ANISO_OK || r == ANISO_ERROR_SINGULAR_MAP, "map scaled by 2^%d: %s", exponent,
                     aniso_result_string(r));
         if (r == ANISO_OK) {
           aniso_ellipse_d got[64];
+          float rgba[64 * 4];
           aniso_cache_ellipse_span_d(&c, 5, 0, 64, got);
-          CHECK_MSG(memcmp(got, want, sizeof(got)) == 0, "method %d: map scaled by 2^%d gives other values", method,
-                    exponent);
+          memset(rgba, 0, sizeof(rgba));
+          aniso_shade_span(&c, &t, &smp, 5, 0, 64, rgba);
+          if (same) {
+            CHECK_MSG(memcmp(got, want, sizeof(got)) == 0, "method %d: map scaled by 2^%d gives other ellipses", method,
+                      exponent);
+            CHECK_MSG(memcmp(rgba, shaded, sizeof(rgba)) == 0, "method %d: map scaled by 2^%d shades otherwise",
+                      method, exponent);
+          }
+          span_ok(&c, 5, 0, 64, "scaled map");
           aniso_cache_free(&c);
         }
       }
       aniso_cache_free(&base);
     }
+  for (exponent = -1012; exponent <= 1023; exponent++) { /* (u, v): the same bits wherever the map's are finite */
+    aniso_map s = scaled(&m, exponent);
+    double x, u0, v0, u1, v1;
+    int same = 1;
+    for (x = 0.5; x < 20000.0; x *= 3.0) {
+      int ok0 = aniso_map_uv(&m, x, 0.75 * x, &u0, &v0), ok1 = aniso_map_uv(&s, x, 0.75 * x, &u1, &v1);
+      same &= ok0 == ok1 && (!ok0 || (u0 == u1 && v0 == v1));
+    }
+    CHECK_MSG(same, "aniso_map_uv: the map scaled by 2^%d gives another (u, v)", exponent);
+  }
+  aniso_texture_free(&t);
+}
+
+/* Scales that are not powers of two (1e-300 to 1e300): the same map up to the rounding
+   of its scaled coefficients, so the same ellipses and (u, v) to a few ulps. */
+static void test_decimal_scales(void) {
+  static const double scales[] = {1e-300, 1e-110, 1e-20, 1e20, 1e110, 1e300};
+  aniso_map m = horizon_map(-30.0, 0.2);
+  int k, n, method, precision;
+  for (k = 0; k < (int)(sizeof(scales) / sizeof(scales[0])); k++) {
+    aniso_map s = m;
+    double u0, v0, u1, v1;
+    for (n = 0; n < 9; n++) (&s.a)[n] *= scales[k];
+    CHECK(aniso_map_uv(&m, 40.5, 3.5, &u0, &v0) && aniso_map_uv(&s, 40.5, 3.5, &u1, &v1));
+    CHECK_MSG(fabs(u1 - u0) <= 1e-14 * fabs(u0) && fabs(v1 - v0) <= 1e-14 * fabs(v0), "aniso_map_uv at scale %g", scales[k]);
+    for (method = 0; method < ANISO_METHOD_COUNT; method++)
+      for (precision = 0; precision < 2; precision++) {
+        aniso_cache base, c;
+        aniso_ellipse_d want[64], got[64];
+        aniso_result r;
+        int j, close = 1;
+        double tol = precision == ANISO_FLOAT ? 1e-6 : 1e-12;
+        CHECK(aniso_cache_init(&base, (aniso_method)method, (aniso_precision)precision, &m, 64, 8) == ANISO_OK);
+        r = aniso_cache_init(&c, (aniso_method)method, (aniso_precision)precision, &s, 64, 8);
+        CHECK_MSG(r == ANISO_OK, "method %d: map scaled by %g: %s", method, scales[k], aniso_result_string(r));
+        if (r != ANISO_OK) { aniso_cache_free(&base); continue; }
+        aniso_cache_ellipse_span_d(&base, 5, 0, 64, want);
+        aniso_cache_ellipse_span_d(&c, 5, 0, 64, got);
+        for (j = 0; j < 64; j++) {
+          double size = want[j].A + want[j].C;
+          close &= fabs(got[j].A - want[j].A) <= tol * size && fabs(got[j].B - want[j].B) <= tol * size &&
+                   fabs(got[j].C - want[j].C) <= tol * size && fabs(got[j].F - want[j].F) <= tol * want[j].F;
+        }
+        CHECK_MSG(close, "method %d, precision %d: map scaled by %g gives other ellipses", method, precision, scales[k]);
+        aniso_cache_free(&c);
+        aniso_cache_free(&base);
+      }
+  }
 }
 
 /* Single coefficients near float's and double's limits: never a non-finite value;
@@ -339,6 +427,7 @@ static void test_anisotropy(void) {
 int main(void) {
   test_horizon();
   test_scaled_maps();
+  test_decimal_scales();
   test_limit_coefficients();
   test_sizes();
   test_anisotropy();
