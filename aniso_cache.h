@@ -128,9 +128,18 @@
 
    MEMORY AND THREADS
    The caller owns every struct (they may live on the stack); the library owns the
-   memory behind a cache and frees it in aniso_cache_free(). A built cache is read
-   only for queries: any number of threads may query one cache at once. init, update
-   and free need exclusive access. There is no global state.
+   memory behind a cache or texture (one block each) and frees it in aniso_cache_free()
+   and aniso_texture_free(). The rules of that block:
+   - init does not read what the struct held: init over a live cache or texture leaks
+     its block (free it first); init into garbage is fine.
+   - a failed init leaves the struct exactly as it was (garbage stays garbage).
+   - a by-value copy shares the block: free one of the two, once, and use neither after.
+   - free is safe on a zeroed (= {0}), freed or successfully initialized struct only;
+     free zeroes it, so a second free does nothing. (Given a never-initialized struct,
+     free and the queries see no cache or texture unless its garbage happens to hold
+     1 in the private initialized field: do not rely on it.)
+   A built cache is read only for queries: any number of threads may query one cache
+   at once. init, update and free need exclusive access. There is no global state.
 
    SIMD
    The span functions run in phases over chunks of 64 pixels: the ellipses (the
@@ -318,7 +327,8 @@ ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method met
    (nothing for the same map and size or a texture scroll). Keeps the origin. On
    failure the cache keeps its previous, valid state. */
 ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *map, int w, int h);
-/* Frees the cache's memory and marks it uninitialized; NULL or a freed cache is fine. */
+/* Frees the cache's memory and marks it uninitialized; NULL, a zeroed or a freed cache
+   is fine, and so is one never initialized (its garbage is not passed to ANISO_FREE). */
 ANISODEF void aniso_cache_free(aniso_cache *cache);
 
 /* 0 when the last init or update rebuilt nothing; otherwise ANISO_REBUILT_* bits. */
@@ -405,6 +415,7 @@ typedef struct aniso_texture {
   const float *srgb_threshold;         /* 256 linear values where sRGB bytes change */
   void *memory;                        /* texels of every level and the tables: one block */
   size_t bytes;
+  int initialized;                     /* 1 once built: only then is memory ours to read or free */
 } aniso_texture;
 
 /* Bytes a w x h texture allocates with the given storage: 16 bytes (RGBA32F) or 8
@@ -436,7 +447,8 @@ ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned 
                                                int stride_bytes, int srgb);
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
                                                  int stride_floats);
-/* Frees the texture's memory and zeroes it; NULL or a freed texture is fine. */
+/* Frees the texture's memory and zeroes it; NULL, a zeroed or a freed texture is fine,
+   and so is one never initialized (its garbage is not passed to ANISO_FREE). */
 ANISODEF void aniso_texture_free(aniso_texture *t);
 
 /* How to filter. A field out of range never gives NaN: an unknown filter acts as
@@ -1579,6 +1591,7 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
   n->unit = storage == ANISO_STORAGE_RGBA16 ? (float)(1.0 / ANISO__UNORM16) : 1.0f;
   n->memory = mem;
   n->bytes = bytes;
+  n->initialized = 1;
   aniso__build_tables(mem, mem + ANISO__EWA_TABLE + 1);
   n->ewa_weight = mem;
   n->srgb_threshold = mem + ANISO__EWA_TABLE + 1;
@@ -1649,12 +1662,12 @@ ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *
 
 ANISODEF void aniso_texture_free(aniso_texture *t) {
   if (!t) return;
-  if (t->memory) ANISO_FREE(t->memory);
+  if (t->initialized == 1 && t->memory) ANISO_FREE(t->memory);
   memset(t, 0, sizeof(*t));
 }
 
 ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
-  return t && t->memory && t->levels >= 1 && t->levels <= ANISO__MAX_LEVELS;
+  return t && t->initialized == 1 && t->memory && t->levels >= 1 && t->levels <= ANISO__MAX_LEVELS;
 }
 /* ---- texel access and wrapping ------------------------------------------------------- */
 

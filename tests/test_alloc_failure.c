@@ -194,6 +194,57 @@ static void test_textures(void) {
     }
 }
 
+/* Structs that were never initialized (filled with garbage, as the stack leaves them):
+   the free functions must not hand their pointer to ANISO_FREE, and the filters treat
+   such a texture as no texture (transparent black; a span writes nothing), even one
+   whose garbage looks like a texture. The same structs then initialize normally. */
+static void test_garbage_structs(void) {
+  static const unsigned char fills[] = {0xa5, 0x5a, 0x01, 0xff};
+  aniso_map m = test_map(0.0);
+  int k, n;
+  srand(12);
+  for (k = 0; k < 5; k++) {
+    aniso_texture t;
+    aniso_cache c;
+    aniso_sampler s;
+    aniso_ellipse e = {900.0f, 300.0f, 400.0f, 2.0f};
+    float px[4] = {7, 7, 7, 7}, span[4 * 4];
+    unsigned char *bytes = (unsigned char *)&t;
+    if (k < 4) {
+      memset(&t, fills[k], sizeof(t));
+      memset(&c, fills[k], sizeof(c));
+    } else { /* random bytes */
+      for (n = 0; n < (int)sizeof(t); n++) bytes[n] = (unsigned char)(rand() >> 7);
+      for (n = 0; n < (int)sizeof(c); n++) ((unsigned char *)&c)[n] = (unsigned char)(rand() >> 7);
+    }
+    t.levels = 1; /* the garbage looks like a texture to a check of its pointer and levels */
+    t.w = t.h = t.level[0].w = t.level[0].h = 1;
+    aniso_sampler_default(&s);
+    aniso_sample(&t, &s, 0.5f, 0.5f, &e, px);
+    CHECK_MSG(px[0] == 0.0f && px[1] == 0.0f && px[2] == 0.0f && px[3] == 0.0f, "fill %d: a garbage texture sampled", k);
+    CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &m, 4, 4) == ANISO_OK);
+    for (n = 0; n < 16; n++) span[n] = -3.0f;
+    aniso_shade_span(&c, &t, &s, 1, 0, 4, span);
+    for (n = 0; n < 16; n++) CHECK_MSG(span[n] == -3.0f, "fill %d: a span shaded from a garbage texture", k);
+    aniso_cache_free(&c);
+    memset(&c, fills[k % 4], sizeof(c));
+    alloc_free_calls = 0;
+    alloc_free_dry = 1;
+    aniso_texture_free(&t);
+    aniso_cache_free(&c);
+    alloc_free_dry = 0;
+    CHECK_MSG(alloc_free_calls == 0, "fill %d: garbage passed to ANISO_FREE %d times", k, alloc_free_calls);
+    memset(&t, fills[k % 4], sizeof(t));
+    CHECK(aniso_texture_init_rgba8(&t, texels, 8, 8, 0, 1) == ANISO_OK);
+    alloc_free_calls = 0;
+    aniso_texture_free(&t);
+    CHECK_MSG(alloc_free_calls == 1 && alloc_live == 0, "fill %d: a texture freed with %d calls, %d live", k,
+              alloc_free_calls, alloc_live);
+    aniso_texture_free(&t); /* freed twice: the second is nothing */
+    CHECK(alloc_free_calls == 1);
+  }
+}
+
 /* aniso_choose_method's MEASURE (the benchmarks section, where present) builds
    caches to time them: with any of its allocations failing it still answers within
    the budget and leaks nothing (it falls back to its cost model). */
@@ -218,6 +269,7 @@ static void test_choose(void) {
 int main(void) {
   test_caches();
   test_textures();
+  test_garbage_structs();
   test_choose();
   return test_summary("alloc_failure");
 }
