@@ -409,7 +409,8 @@ typedef struct aniso_texture {
   int w, h, levels;                    /* level 0's size; levels down to 1 x 1 */
   double inv_w, inv_h;                 /* 1 / w, 1 / h */
   aniso_storage storage;
-  float unit;                          /* the linear value of a stored 1: 1, or 1 / 65535 */
+  float unit;                          /* the linear value of a stored 1: 1, 2^k for huge floats, or 1 / 65535 */
+  float least[4], most[4];             /* each channel's range over the texels, stored units */
   aniso__level level[ANISO__MAX_LEVELS];
   const float *ewa_weight;             /* the Gaussian of Q, ANISO__EWA_TABLE + 1 entries */
   const float *srgb_threshold;         /* 256 linear values where sRGB bytes change */
@@ -437,7 +438,10 @@ ANISODEF size_t aniso_texture_bytes(int w, int h);
    nearest 1/65535, every level too, each from the rounded one above it: level l
    within about (l + 1) 7.7e-6 of float storage, 1.5e-5 measured at most, and
    half the memory and bandwidth); a float source as ANISO_STORAGE_RGBA32F, with its
-   range. Float texels that are not finite are stored as 0.
+   range. Float texels that are not finite are stored as 0. A float texture with a
+   texel beyond 2^100 in magnitude (up to FLT_MAX) is kept times a power of two, so
+   that no filter's sum overflows: exact, except that its values below 2^-126 of that
+   power (below about 3e-30 for FLT_MAX texels) lose precision as denormals.
    Errors: ANISO_ERROR_NULL_POINTER (t or pixels NULL),
    ANISO_ERROR_BAD_SIZE (w or h out of range, or a byte count that overflows),
    ANISO_ERROR_BAD_STRIDE (negative, smaller than a row, or overflowing),
@@ -464,7 +468,8 @@ typedef struct aniso_sampler {
 ANISODEF void aniso_sampler_default(aniso_sampler *s);
 
 /* One pixel: (u, v) its texture coordinates, e its ellipse (from any cache), in
-   normalized texture units. out: linear RGBA, inside the range of the texels. An
+   normalized texture units. out: linear RGBA, each channel within that channel's range
+   over the texels (clamped: rounding never crosses it, nor overflows). An
    invalid ellipse (F <= 0, A or C negative), non-finite input, or a NULL t, s or e
    (or a texture not initialized) writes transparent black (0, 0, 0, 0); a NULL out
    writes nothing. Cost in texels read: NEAREST 1, BILINEAR 4, TRILINEAR 8,
@@ -1312,6 +1317,8 @@ ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { /* 4 x 16 bi
 ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { _mm_storeu_ps(o, a); }
 ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return _mm_add_ps(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return _mm_mul_ps(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return _mm_min_ps(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return _mm_max_ps(a, b); }
 #if defined(ANISO__FMA)
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return _mm_fmadd_ps(a, b, c); }
 #else
@@ -1325,6 +1332,8 @@ ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { return vcvtq
 ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { vst1q_f32(o, a); }
 ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return vaddq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return vmulq_f32(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return vminq_f32(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vfmaq_f32(c, a, b); }
 #else
 typedef struct aniso__v4 { float c[4]; } aniso__v4;
@@ -1353,6 +1362,16 @@ ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) {
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) {
   int k;
   for (k = 0; k < 4; k++) a.c[k] *= b.c[k];
+  return a;
+}
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { /* as SSE's: b where either is NaN */
+  int k;
+  for (k = 0; k < 4; k++) a.c[k] = a.c[k] < b.c[k] ? a.c[k] : b.c[k];
+  return a;
+}
+ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) {
+  int k;
+  for (k = 0; k < 4; k++) a.c[k] = a.c[k] > b.c[k] ? a.c[k] : b.c[k];
   return a;
 }
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) {
@@ -1609,9 +1628,40 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
   return ANISO_OK;
 }
 
+/* Level 0's range, each channel's least and greatest stored value; then the pyramid
+   (averages, within that range). */
 ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n) {
-  int l;
+  const aniso__level *L = &n->level[0];
+  size_t k, count = (size_t)L->w * (size_t)L->h * 4;
+  int l, c;
+  for (c = 0; c < 4; c++) n->least[c] = n->most[c] = (float)aniso__stored(L, (size_t)c);
+  for (k = 4; k < count; k++) {
+    float x = (float)aniso__stored(L, k);
+    c = (int)(k % 4);
+    n->least[c] = x < n->least[c] ? x : n->least[c];
+    n->most[c] = x > n->most[c] ? x : n->most[c];
+  }
   for (l = 1; l < n->levels; l++) aniso__downsample(&n->level[l - 1], &n->level[l]);
+}
+
+/* Float texels up to this magnitude are stored as given: a filter's float sums of up to
+   about 4200 weighted texels stay far from overflow. 2^100. */
+#define ANISO__LARGEST_STORED 1.2676506002282294e30
+
+/* A float level 0 with larger texels is stored times 2^-k, the unit becoming 2^k: exact
+   (but for values below 2^-126 of 2^k, which become denormals, and are negligible
+   beside the texture's large ones), so the results, scaled back once, are the same. */
+ANISO__PRIVATE void aniso__scale_huge_texels(aniso_texture *n) {
+  float *texel = n->level[0].texels, big = 0.0f, scale;
+  size_t k, count = (size_t)n->w * (size_t)n->h * 4;
+  int exponent = 0;
+  for (k = 0; k < count; k++) big = fmaxf(big, fabsf(texel[k]));
+  if (!((double)big > ANISO__LARGEST_STORED)) return;
+  frexpf(big, &exponent);
+  exponent -= 100;
+  scale = ldexpf(1.0f, -exponent);
+  for (k = 0; k < count; k++) texel[k] *= scale;
+  n->unit = ldexpf(1.0f, exponent);
 }
 
 ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
@@ -1655,6 +1705,7 @@ ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *
     float *o = n.level[0].texels + y * (size_t)w * 4;
     for (x = 0; x < (size_t)w * 4; x++) o[x] = isfinite(p[x]) ? p[x] : 0.0f;
   }
+  aniso__scale_huge_texels(&n);
   aniso__build_pyramid(&n);
   *t = n;
   return ANISO_OK;
@@ -2323,8 +2374,15 @@ ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *
   }
 }
 
-/* The filter on a plan: out in linear units (the stored ones times the texture's unit,
-   the one multiply of the 16-bit storage). */
+/* A filter's result in stored units to linear out: clamped to the texels' range (the
+   rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
+   then times the texture's unit (the one multiply of the 16-bit storage). */
+ANISO__INLINE void aniso__store_linear(const aniso_texture *t, aniso__v4 r, float *out) {
+  r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(t->most)), aniso__v4_load(t->least));
+  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+}
+
+/* The filter on a plan: out in linear units. */
 ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, double u,
                                   double v, float out[4]) {
   aniso__v4 r;
@@ -2335,7 +2393,7 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
   case ANISO_FILTER_ANISOTROPIC: r = aniso__filter_anisotropic(t, p, pl, u, v); break;
   default: r = aniso__filter_ewa(t, p, pl, u, v); break;
   }
-  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+  aniso__store_linear(t, r, out);
 }
 
 /* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
@@ -2543,7 +2601,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
                                                : aniso__bilinear_at(L1, 4 * (size_t)at[1][k], a[1][k], b[1][k]);
       value = aniso__v4_lerp(value, next, frac[k]);
     }
-    aniso__v4_store(out + 4 * k, aniso__v4_mul(value, aniso__v4_set1(t->unit)));
+    aniso__store_linear(t, value, out + 4 * k);
   }
 }
 

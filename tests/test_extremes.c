@@ -233,7 +233,7 @@ static void test_decimal_scales(void) {
   int k, n, method, precision;
   for (k = 0; k < (int)(sizeof(scales) / sizeof(scales[0])); k++) {
     aniso_map s = m;
-    double u0, v0, u1, v1;
+    double u0 = 0.0, v0 = 0.0, u1 = 1.0, v1 = 1.0;
     for (n = 0; n < 9; n++) (&s.a)[n] *= scales[k];
     CHECK(aniso_map_uv(&m, 40.5, 3.5, &u0, &v0) && aniso_map_uv(&s, 40.5, 3.5, &u1, &v1));
     CHECK_MSG(fabs(u1 - u0) <= 1e-14 * fabs(u0) && fabs(v1 - v0) <= 1e-14 * fabs(v0), "aniso_map_uv at scale %g", scales[k]);
@@ -374,6 +374,90 @@ static void test_sizes(void) {
   }
 }
 
+/* ---- texels near float's limits ---- */
+
+/* Is every channel of px finite and within [lo, hi] of its channel? */
+static int in_range(const float *px, const float *lo, const float *hi) {
+  int c;
+  for (c = 0; c < 4; c++)
+    if (!(px[c] >= lo[c] && px[c] <= hi[c])) return 0; /* also refuses NaN; lo, hi finite */
+  return 1;
+}
+
+/* Float textures whose texels reach float's largest values (every texel 1e38, FLT_MAX,
+   -FLT_MAX, or a random mix of +-FLT_MAX): every filter with every wrap, through
+   aniso_sample, aniso_shade_span and aniso_shade_span_rgba8, over minified and
+   magnified footprints, gives finite values within each channel's range of the
+   texels. Sums of such texels overflow float unless the texture is scaled. */
+static void test_huge_texels(void) {
+  static const float values[] = {1e38f, FLT_MAX, -FLT_MAX, 0.0f /* random +-FLT_MAX */};
+  enum { TW = 13, TH = 6, SW = 96, SH = 12 };
+  aniso_map maps[2];
+  int v, f, wrap, m, k, y;
+  maps[0] = horizon_map(-30.0, 0.2);           /* minified, a receding plane */
+  maps[1] = horizon_map(-30.0, 0.2);
+  for (k = 0; k < 6; k++) (&maps[1].a)[k] *= 1e-3; /* magnified, still projective */
+  srand(38);
+  for (v = 0; v < 4; v++) {
+    float px[TW * TH * 4], lo[4], hi[4];
+    unsigned char bytes[SW * 4], want_byte[4];
+    aniso_texture t;
+    for (k = 0; k < 4; k++) { lo[k] = FLT_MAX; hi[k] = -FLT_MAX; }
+    for (k = 0; k < TW * TH * 4; k++) {
+      px[k] = v < 3 ? values[v] : (rand() & 1 ? FLT_MAX : -FLT_MAX);
+      lo[k % 4] = fminf(lo[k % 4], px[k]);
+      hi[k % 4] = fmaxf(hi[k % 4], px[k]);
+    }
+    for (k = 0; k < 4; k++) want_byte[k] = (unsigned char)(lo[k] > 0.0f ? 255 : hi[k] < 0.0f ? 0 : 1);
+    CHECK(aniso_texture_init_rgba32f(&t, px, TW, TH, 0) == ANISO_OK);
+    for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA; f++)
+      for (wrap = 0; wrap < 3; wrap++) {
+        aniso_sampler s;
+        int bad = 0, bad_bytes = 0, shaded = 0;
+        aniso_sampler_default(&s);
+        s.filter = (aniso_filter)f;
+        s.wrap_u = (aniso_wrap)wrap;
+        s.wrap_v = (aniso_wrap)((wrap + 1) % 3);
+        for (k = 0; k < 40; k++) { /* footprints from magnified to long and thin */
+          float out[4];
+          double major = 0.002 * pow(1.25, k), minor = major / (1.0 + (k % 7) * 5.0), turn = 0.3 * k;
+          double ia = 1.0 / (major * major), ib = 1.0 / (minor * minor), cs = cos(turn), sn = sin(turn);
+          aniso_ellipse e;
+          e.A = (float)(ia * cs * cs + ib * sn * sn);
+          e.B = (float)(2.0 * (ia - ib) * cs * sn);
+          e.C = (float)(ia * sn * sn + ib * cs * cs);
+          e.F = 1.0f;
+          aniso_sample(&t, &s, 0.37f * (float)k - 3.0f, 0.11f * (float)k - 1.0f, &e, out);
+          bad += !in_range(out, lo, hi);
+        }
+        for (m = 0; m < 2; m++) {
+          aniso_cache c;
+          CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &maps[m], SW, SH) == ANISO_OK);
+          for (y = 0; y < SH; y++) {
+            float rgba[SW * 4];
+            for (k = 0; k < SW * 4; k++) rgba[k] = nanf("");
+            aniso_shade_span(&c, &t, &s, y, 0, SW, rgba);
+            memset(bytes, 1, sizeof(bytes));
+            aniso_shade_span_rgba8(&c, &t, &s, y, 0, SW, bytes, 1);
+            for (k = 0; k < SW; k++) {
+              if (isnan(rgba[4 * k])) continue; /* no footprint: untouched */
+              shaded++;
+              bad += !in_range(rgba + 4 * k, lo, hi);
+              if (v < 3) bad_bytes += memcmp(bytes + 4 * k, want_byte, 4) != 0;
+            }
+          }
+          aniso_cache_free(&c);
+        }
+        CHECK_MSG(shaded > SW * SH, "texels %g, filter %d: only %d pixels shaded", (double)values[v], f, shaded);
+        CHECK_MSG(bad == 0, "texels %g, filter %d, wrap %d: %d results not finite or outside the texels' range",
+                  (double)values[v], f, wrap, bad);
+        CHECK_MSG(bad_bytes == 0, "texels %g, filter %d, wrap %d: %d bytes wrong", (double)values[v], f, wrap,
+                  bad_bytes);
+      }
+    aniso_texture_free(&t);
+  }
+}
+
 /* ---- max_anisotropy ---- */
 
 /* Below 1 or NaN acts as 1; above ANISO_MAX_ANISOTROPY, infinity included, as the
@@ -431,5 +515,6 @@ int main(void) {
   test_limit_coefficients();
   test_sizes();
   test_anisotropy();
+  test_huge_texels();
   return test_summary("extremes");
 }

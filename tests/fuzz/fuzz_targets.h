@@ -430,8 +430,11 @@ static int fuzz_texture(const uint8_t *data, size_t size) {
         want = srgb && k < 3 ? got[k] : (float)(q / 255.0); /* sRGB decoding: test_filters' job */
         if (srgb && k < 3) FUZZ_CHECK(got[k] >= 0.0f && got[k] <= 1.0f);
       }
-      /* 8-bit sources are stored at 16 bits: q / 255 is 257 q / 65535, within float rounding */
-      FUZZ_CHECK(is_float ? got[k] == want : fabsf(got[k] - want) <= 2e-7f);
+      /* 8-bit sources are stored at 16 bits: q / 255 is 257 q / 65535, within float rounding;
+         a float texture with huge texels is kept times 2^-k (unit 2^k), exact but for the
+         values that become denormals there: within their quantum, 2^-149 times the unit */
+      FUZZ_CHECK(is_float ? got[k] == want || fabsf(got[k] - want) <= ldexpf(1.0f, -149) * t.unit
+                          : fabsf(got[k] - want) <= 2e-7f);
     }
   }
   FUZZ_CHECK(t.storage == (is_float ? ANISO_STORAGE_RGBA32F : ANISO_STORAGE_RGBA16));
