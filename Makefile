@@ -80,8 +80,8 @@ TEST_BINS = $(foreach c,$(filter-out $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(B
             $(foreach c,$(filter-out static $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
-test: $(TEST_BINS) $(BUILD)/examples/plane
-	@PLANE=$(BUILD)/examples/plane ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $(TEST_BINS) tests/plane_args.sh tests/readme_code.sh
+test: $(TEST_BINS) $(BUILD)/examples/plane $(BUILD)/examples/animate
+	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $(TEST_BINS) tests/plane_args.sh tests/readme_code.sh
 
 clean:
 	rm -rf $(BUILD)

@@ -10,11 +10,15 @@
      numerators are rebuilt, but not the per-pixel denominators: the denominator is
      the ray's vertical component, which neither the heading nor the height changes;
    - the camera tilts (looks further down): now the denominators change too.
-   Usage: animate [output folder (must exist; default .) [frames per phase (default 6)]] */
+   Run `animate --help`. */
+#define _POSIX_C_SOURCE 200809L /* mkdir under -std=c99 */
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
 #include "ppm.h"
 #include "scene.h"
 
@@ -30,9 +34,37 @@ static void ground_coords(const scene_plane *g, double x, double y, double *du, 
   *dv = (x * g->axis_v[0] + y * g->axis_v[1]) / vv;
 }
 
+static void usage(FILE *f) {
+  fprintf(f, "usage: animate [FOLDER [FRAMES]]\n"
+             "Flies a camera over the ground plane, one cache kept across frames with\n"
+             "aniso_cache_update, and writes FOLDER/frame_000.ppm, ... (%dx%d, 4 phases of FRAMES\n"
+             "frames: glide, turn, climb, tilt), saying per frame what the update rebuilt.\n"
+             "  FOLDER      where the frames go (default build/animate; made if missing)\n"
+             "  FRAMES      frames per phase, 1..1000 (default 6)\n"
+             "  -h, --help  this text\n",
+          W, H);
+}
+
+/* mkdir -p: each folder of path in turn; one that exists is fine. 0 and errno if not. */
+static int make_folders(const char *path) {
+  char part[1024];
+  size_t n = strlen(path), k;
+  if (n == 0 || n >= sizeof part) {
+    errno = ENAMETOOLONG;
+    return 0;
+  }
+  for (k = 1; k <= n; k++)
+    if (k == n || path[k] == '/') {
+      memcpy(part, path, k);
+      part[k] = '\0';
+      if (mkdir(part, 0777) != 0 && errno != EEXIST) return 0;
+    }
+  return 1;
+}
+
 int main(int argc, char **argv) {
-  const char *dir = argc > 1 ? argv[1] : ".";
-  int per_phase = argc > 2 ? atoi(argv[2]) : 6;
+  const char *dir = "build/animate";
+  int per_phase = 6;
   scene_camera cam;
   scene_plane ground;
   aniso_cache cache;
@@ -43,9 +75,31 @@ int main(int argc, char **argv) {
   int frame, frames, scroll_rebuilds = 0;
   aniso_result r;
 
-  if (per_phase < 1 || per_phase > 1000) {
-    fprintf(stderr, "animate: frames per phase must be 1..1000\n");
+  if (argc > 1 && (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help"))) {
+    usage(stdout);
+    free(rgba);
+    return 0;
+  }
+  if (argc > 3 || (argc > 1 && argv[1][0] == '-')) {
+    fprintf(stderr, "animate: expected at most a folder and a number of frames (see animate --help)\n");
+    free(rgba);
     return 2;
+  }
+  if (argc > 1) dir = argv[1];
+  if (argc > 2) {
+    char *end = argv[2];
+    long n = argv[2][0] >= '0' && argv[2][0] <= '9' ? strtol(argv[2], &end, 10) : 0;
+    if (n < 1 || n > 1000 || *end != '\0') {
+      fprintf(stderr, "animate: frames per phase '%s': expected a whole number from 1 to 1000\n", argv[2]);
+      free(rgba);
+      return 2;
+    }
+    per_phase = (int)n;
+  }
+  if (!make_folders(dir)) {
+    fprintf(stderr, "animate: folder '%s': %s\n", dir, strerror(errno));
+    free(rgba);
+    return 1;
   }
   if (!rgba) {
     fprintf(stderr, "animate: out of memory\n");

@@ -31,7 +31,8 @@ static void usage(FILE *f) {
           "  -o, --output FILE       output image (default plane.ppm)\n"
           "  -t, --texture NAME      checker, grid, or a PPM/PGM file (default checker)\n"
           "  -s, --size WxH          output size in pixels (default 800x450)\n"
-          "  -f, --filter NAME       nearest, bilinear, trilinear, anisotropic, ewa (default ewa)\n"
+          "  -f, --filter NAME       nearest, bilinear, trilinear, anisotropic, ewa (default ewa;\n"
+          "                          names in any case)\n"
           "  -m, --method NAME       classic, accelerated, ellipse, numerators,\n"
           "                          numerators-denominators, separable (default separable)\n"
           "  -p, --precision NAME    float or double (default float)\n"
@@ -67,7 +68,9 @@ static int parse_double(const char *s, double lo, double hi, double *out) {
   if (*s == '\0' || *s == ' ') return 0;
   errno = 0;
   v = strtod(s, &end);
-  if (errno != 0 || *end != '\0' || !(v >= lo && v <= hi)) return 0; /* also refuses NaN */
+  /* ERANGE also flags an underflow (1e-320, a denormal or 0: a number); an overflow is
+     infinite, which the range refuses, as it refuses NaN */
+  if ((errno != 0 && errno != ERANGE) || *end != '\0' || !(v >= lo && v <= hi)) return 0;
   *out = v;
   return 1;
 }
@@ -139,8 +142,8 @@ static int parse_args(int argc, char **argv, options *o) {
       if ((i = scene_lookup(scene_method_name, value)) < 0) return bad(name, value, "unknown method");
       o->method = (aniso_method)i;
     } else if (IS("-p", "--precision")) {
-      if (!strcmp(value, "float")) o->precision = ANISO_FLOAT;
-      else if (!strcmp(value, "double")) o->precision = ANISO_DOUBLE;
+      if (scene_same_name(value, "float")) o->precision = ANISO_FLOAT;
+      else if (scene_same_name(value, "double")) o->precision = ANISO_DOUBLE;
       else return bad(name, value, "expected float or double");
     } else if (IS("-a", "--max-aniso")) {
       if (!parse_double(value, 1.0, 64.0, &o->max_anisotropy)) return bad(name, value, "expected a number from 1 to 64");
@@ -163,8 +166,15 @@ static int load_texture(const char *name, aniso_texture *tex) {
     r = scene_texture(tex, name, 512, 8);
   } else {
     ppm_result pr = ppm_read_file(name, &img);
+    int why = errno; /* the system's reason, where opening or reading failed */
+    if (pr == PPM_ERROR_OPEN || pr == PPM_ERROR_READ) {
+      fprintf(stderr, "plane: texture '%s': %s: %s\n", name, ppm_result_string(pr), strerror(why));
+      return 0;
+    }
     if (pr != PPM_OK) {
-      fprintf(stderr, "plane: texture '%s': %s\n", name, ppm_result_string(pr));
+      fprintf(stderr, "plane: texture '%s': %s", name, ppm_result_string(pr));
+      if (pr == PPM_ERROR_PIXELS) fprintf(stderr, " (%lu)", (unsigned long)PPM_MAX_PIXELS);
+      fputc('\n', stderr);
       return 0;
     }
     r = aniso_texture_init_rgba8(tex, img.rgba, img.w, img.h, 0, 1);

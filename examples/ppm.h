@@ -11,6 +11,9 @@
    ppm_result (never a crash, never a read past the buffer), nothing stays allocated on
    failure, and what it allocates is bounded by the input's size (the raster must be
    present before the pixels are allocated) and by PPM_MAX_DIMENSION / PPM_MAX_PIXELS.
+   ppm_read_file reads no further than the header's declared raster (binary formats),
+   and judges the header as soon as it is in: a device of endless zeros fails at once.
+   Where it returns PPM_ERROR_OPEN or PPM_ERROR_READ, errno says why.
 
        ppm_image img;
        ppm_result r = ppm_read_file("in.ppm", &img);       // or ppm_parse(bytes, size, &img)
@@ -23,6 +26,7 @@
 #ifndef ANISO_EXAMPLES_PPM_H
 #define ANISO_EXAMPLES_PPM_H
 
+#include <errno.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -50,13 +54,15 @@ typedef enum ppm_result {
   PPM_ERROR_READ,           /* reading the file failed, or it is larger than PPM_MAX_FILE_BYTES */
   PPM_ERROR_MAGIC,          /* the data does not start with P2, P3, P5 or P6 */
   PPM_ERROR_HEADER,         /* a malformed or missing number in the header */
-  PPM_ERROR_SIZE,           /* width or height zero, or above PPM_MAX_DIMENSION / PPM_MAX_PIXELS */
+  PPM_ERROR_SIZE,           /* width or height zero, or above PPM_MAX_DIMENSION */
   PPM_ERROR_MAXVAL,         /* maxval outside 1..65535 */
-  PPM_ERROR_TRUNCATED,      /* the raster ends before every sample was read */
+  PPM_ERROR_TRUNCATED,      /* the raster ends before every sample was read (see also the header's) */
   PPM_ERROR_SAMPLE,         /* a sample above maxval, or a malformed number in a plain (P2/P3) raster */
   PPM_ERROR_OUT_OF_MEMORY,
   PPM_ERROR_WRITE,          /* writing the output file failed */
-  PPM_ERROR_ARGUMENT        /* ppm_write_file: channels other than 3 or 4 */
+  PPM_ERROR_ARGUMENT,       /* ppm_write_file: channels other than 3 or 4 */
+  PPM_ERROR_TRUNCATED_HEADER, /* the data ends inside the header (before the raster starts) */
+  PPM_ERROR_PIXELS          /* width times height above PPM_MAX_PIXELS */
 } ppm_result;
 
 typedef struct ppm_image {
@@ -74,13 +80,15 @@ PPM__API const char *ppm_result_string(ppm_result r) {
     case PPM_ERROR_READ: return "cannot read the file (or it is too large)";
     case PPM_ERROR_MAGIC: return "not a PPM or PGM file (expected P2, P3, P5 or P6)";
     case PPM_ERROR_HEADER: return "malformed header";
-    case PPM_ERROR_SIZE: return "width or height is zero or too large";
+    case PPM_ERROR_SIZE: return "width or height is zero or above PPM_MAX_DIMENSION";
     case PPM_ERROR_MAXVAL: return "maxval is outside 1..65535";
     case PPM_ERROR_TRUNCATED: return "the pixel data is truncated";
     case PPM_ERROR_SAMPLE: return "a sample is malformed or above maxval";
     case PPM_ERROR_OUT_OF_MEMORY: return "out of memory";
     case PPM_ERROR_WRITE: return "cannot write the file";
     case PPM_ERROR_ARGUMENT: return "bad argument";
+    case PPM_ERROR_TRUNCATED_HEADER: return "truncated header (the data ends before the raster)";
+    case PPM_ERROR_PIXELS: return "more pixels (width times height) than the reader's limit, PPM_MAX_PIXELS";
   }
   return "unknown error";
 }
@@ -122,12 +130,13 @@ static int ppm__number(ppm__reader *r, unsigned long limit, unsigned long *value
   return r->pos > start;
 }
 
-/* One header number: separated from what came before by whitespace or a comment. */
+/* One header number: separated from what came before by whitespace or a comment, and
+   from what follows (data that ends with its digits may hold more of them). */
 static ppm_result ppm__header_number(ppm__reader *r, unsigned long limit, unsigned long *value) {
-  if (ppm__skip_space(r) == 0) return r->pos >= r->size ? PPM_ERROR_TRUNCATED : PPM_ERROR_HEADER;
-  if (r->pos >= r->size) return PPM_ERROR_TRUNCATED;
+  if (ppm__skip_space(r) == 0) return r->pos >= r->size ? PPM_ERROR_TRUNCATED_HEADER : PPM_ERROR_HEADER;
+  if (r->pos >= r->size) return PPM_ERROR_TRUNCATED_HEADER;
   if (!ppm__number(r, limit, value)) return PPM_ERROR_HEADER;
-  return PPM_OK;
+  return r->pos >= r->size ? PPM_ERROR_TRUNCATED_HEADER : PPM_OK;
 }
 
 /* Rescales 0..maxval to 0..255 with rounding (v <= maxval <= 65535: no overflow). */
@@ -135,11 +144,44 @@ static unsigned char ppm__to8(unsigned long v, unsigned long maxval) {
   return (unsigned char)((v * 255u + maxval / 2u) / maxval);
 }
 
+/* What a header says; raster_end is where a binary raster ends (0 for a plain one). */
+typedef struct ppm__header { unsigned long w, h, maxval; int channels, binary; size_t raster_end; } ppm__header;
+
+/* Reads the header, through the one whitespace byte after a binary maxval: PPM_OK with
+   r->pos at the raster, or the first thing wrong with it. */
+static ppm_result ppm__read_header(ppm__reader *r, ppm__header *hd) {
+  ppm_result res;
+  hd->w = hd->h = hd->maxval = 0;
+  hd->raster_end = 0;
+  if (r->size < 2 || r->p[0] != 'P') return PPM_ERROR_MAGIC;
+  switch (r->p[1]) {
+    case '2': hd->channels = 1; hd->binary = 0; break;
+    case '3': hd->channels = 3; hd->binary = 0; break;
+    case '5': hd->channels = 1; hd->binary = 1; break;
+    case '6': hd->channels = 3; hd->binary = 1; break;
+    default: return PPM_ERROR_MAGIC;
+  }
+  r->pos = 2;
+  if ((res = ppm__header_number(r, PPM_MAX_DIMENSION, &hd->w)) != PPM_OK) return res;
+  if ((res = ppm__header_number(r, PPM_MAX_DIMENSION, &hd->h)) != PPM_OK) return res;
+  if ((res = ppm__header_number(r, 65535u, &hd->maxval)) != PPM_OK) return res;
+  if (hd->w == 0 || hd->h == 0 || hd->w > PPM_MAX_DIMENSION || hd->h > PPM_MAX_DIMENSION) return PPM_ERROR_SIZE;
+  if ((size_t)hd->w * (size_t)hd->h > PPM_MAX_PIXELS) return PPM_ERROR_PIXELS; /* at most 2^28: no overflow */
+  if (hd->maxval == 0 || hd->maxval > 65535u) return PPM_ERROR_MAXVAL;
+  if (hd->binary) { /* exactly one whitespace byte separates maxval from the raster */
+    if (!ppm__is_space(r->p[r->pos])) return PPM_ERROR_HEADER; /* pos < size: the number above says so */
+    r->pos++;
+    hd->raster_end = r->pos + (size_t)hd->w * (size_t)hd->h * (size_t)hd->channels * (hd->maxval > 255u ? 2u : 1u);
+  }
+  return PPM_OK;
+}
+
 /* Parses a whole image from memory. On success *out owns a new RGBA buffer; on
    failure *out is zeroed and nothing is allocated. */
 PPM__API ppm_result ppm_parse(const unsigned char *data, size_t size, ppm_image *out) {
   ppm__reader r;
-  unsigned long w = 0, h = 0, maxval = 0;
+  ppm__header hd;
+  unsigned long maxval;
   int channels, binary;
   size_t pixels, samples, i;
   unsigned char *rgba;
@@ -149,32 +191,16 @@ PPM__API ppm_result ppm_parse(const unsigned char *data, size_t size, ppm_image 
   out->w = out->h = out->channels = out->maxval = 0;
   out->rgba = NULL;
   if (!data && size > 0) return PPM_ERROR_NULL_POINTER;
-  if (size < 2 || data[0] != 'P') return PPM_ERROR_MAGIC;
-  switch (data[1]) {
-    case '2': channels = 1; binary = 0; break;
-    case '3': channels = 3; binary = 0; break;
-    case '5': channels = 1; binary = 1; break;
-    case '6': channels = 3; binary = 1; break;
-    default: return PPM_ERROR_MAGIC;
-  }
-  r.p = data; r.size = size; r.pos = 2;
-
-  if ((res = ppm__header_number(&r, PPM_MAX_DIMENSION, &w)) != PPM_OK) return res;
-  if ((res = ppm__header_number(&r, PPM_MAX_DIMENSION, &h)) != PPM_OK) return res;
-  if ((res = ppm__header_number(&r, 65535u, &maxval)) != PPM_OK) return res;
-  if (w == 0 || h == 0 || w > PPM_MAX_DIMENSION || h > PPM_MAX_DIMENSION) return PPM_ERROR_SIZE;
-  pixels = (size_t)w * (size_t)h;  /* at most 2^28: no overflow */
-  if (pixels > PPM_MAX_PIXELS) return PPM_ERROR_SIZE;
-  if (maxval == 0 || maxval > 65535u) return PPM_ERROR_MAXVAL;
+  r.p = data; r.size = size; r.pos = 0;
+  if ((res = ppm__read_header(&r, &hd)) != PPM_OK) return res;
+  channels = hd.channels;
+  binary = hd.binary;
+  maxval = hd.maxval;
+  pixels = (size_t)hd.w * (size_t)hd.h;
   samples = pixels * (size_t)channels;
 
   if (binary) {
-    /* Exactly one whitespace byte separates maxval from the raster. */
-    size_t bytes = samples * (maxval > 255u ? 2u : 1u);
-    if (r.pos >= r.size) return PPM_ERROR_TRUNCATED;
-    if (!ppm__is_space(r.p[r.pos])) return PPM_ERROR_HEADER;
-    r.pos++;
-    if (r.size - r.pos < bytes) return PPM_ERROR_TRUNCATED;
+    if (r.size < hd.raster_end) return PPM_ERROR_TRUNCATED;
   } else {
     /* Each plain sample takes a digit and, but for the last, a separator: refuse to
        allocate for a raster that cannot be there. */
@@ -214,19 +240,21 @@ PPM__API ppm_result ppm_parse(const unsigned char *data, size_t size, ppm_image 
     }
     rgba[px * 4u + 3u] = 255;
   }
-  out->w = (int)w;
-  out->h = (int)h;
+  out->w = (int)hd.w;
+  out->h = (int)hd.h;
   out->channels = channels;
   out->maxval = (int)maxval;
   out->rgba = rgba;
   return PPM_OK;
 }
 
-/* Reads a whole file (at most PPM_MAX_FILE_BYTES) and parses it. */
+/* Reads a file (at most PPM_MAX_FILE_BYTES; a binary one up to its raster's end) and
+   parses it. The header is judged as soon as it has arrived: a bad one fails at once. */
 PPM__API ppm_result ppm_read_file(const char *path, ppm_image *out) {
   FILE *f;
   unsigned char *buf = NULL;
-  size_t size = 0, cap = 0;
+  size_t size = 0, cap = 0, end = 0; /* end: where the raster ends, once known */
+  int judged = 0, saved_errno;
   ppm_result res;
 
   if (!out) return PPM_ERROR_NULL_POINTER;
@@ -236,21 +264,33 @@ PPM__API ppm_result ppm_read_file(const char *path, ppm_image *out) {
   f = fopen(path, "rb");
   if (!f) return PPM_ERROR_OPEN;
   for (;;) {
-    size_t got;
+    size_t got, room;
     if (size == cap) {
       /* Grow by doubling; a reader of pipes and devices cannot trust a file size. */
       size_t next = cap ? cap * 2u : 65536u;
       unsigned char *grown;
-      if (cap >= PPM_MAX_FILE_BYTES) { res = PPM_ERROR_READ; goto fail; }
+      if (cap >= PPM_MAX_FILE_BYTES) { errno = EFBIG; res = PPM_ERROR_READ; goto fail; }
       if (next > PPM_MAX_FILE_BYTES) next = PPM_MAX_FILE_BYTES;
       grown = (unsigned char *)realloc(buf, next);
       if (!grown) { res = PPM_ERROR_OUT_OF_MEMORY; goto fail; }
       buf = grown;
       cap = next;
     }
-    got = fread(buf + size, 1, cap - size, f);
+    room = end && end - size < cap - size ? end - size : cap - size;
+    got = fread(buf + size, 1, room, f);
     size += got;
-    if (got == 0) break;
+    if (got == 0 || (end && size >= end)) break;
+    if (!judged) {
+      ppm__reader r;
+      ppm__header hd;
+      r.p = buf; r.size = size; r.pos = 0;
+      res = ppm__read_header(&r, &hd);
+      if (res == PPM_ERROR_TRUNCATED_HEADER) continue; /* more of it to come */
+      if (res != PPM_OK) goto fail;
+      judged = 1;
+      end = hd.raster_end;
+      if (end && size >= end) break;
+    }
   }
   if (ferror(f)) { res = PPM_ERROR_READ; goto fail; }
   fclose(f);
@@ -258,8 +298,10 @@ PPM__API ppm_result ppm_read_file(const char *path, ppm_image *out) {
   free(buf);
   return res;
 fail:
+  saved_errno = errno;
   fclose(f);
   free(buf);
+  errno = saved_errno;
   return res;
 }
 

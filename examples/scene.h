@@ -12,6 +12,7 @@
 #ifndef ANISO_EXAMPLES_SCENE_H
 #define ANISO_EXAMPLES_SCENE_H
 
+#include <ctype.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -272,10 +273,16 @@ SCENE__API const char *scene_method_name(int method) {
 }
 
 /* The index whose name (by one of the two functions above) is s, or -1. */
+/* Names on a command line match whatever their case ("EWA" is "ewa"). */
+SCENE__API int scene_same_name(const char *a, const char *b) {
+  for (; *a && tolower((unsigned char)*a) == tolower((unsigned char)*b); a++, b++) {}
+  return tolower((unsigned char)*a) == tolower((unsigned char)*b);
+}
+
 SCENE__API int scene_lookup(const char *(*name)(int), const char *s) {
   int k;
   for (k = 0; name(k); k++)
-    if (strcmp(name(k), s) == 0) return k;
+    if (scene_same_name(name(k), s)) return k;
   return -1;
 }
 

@@ -1,9 +1,11 @@
 /* The examples' PPM reader and writer (examples/ppm.h): round trips, every format it
    accepts, and every kind of bad input it must refuse without a crash or a leak (the
    sanitizer configuration of make test checks the latter). */
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include "tests/test.h"
+#define PPM_MAX_FILE_BYTES ((size_t)1 << 18) /* small, so that reading past the raster would show */
 #include "examples/ppm.h"
 
 /* Parses a C string (its length without the final NUL) and frees what came back. */
@@ -65,9 +67,13 @@ static void test_bad_inputs(void) {
   CHECK(parse_text("P1 1 1\n0") == PPM_ERROR_MAGIC);
   CHECK(parse_text("GIF89a") == PPM_ERROR_MAGIC);
   CHECK(parse_text("p6 1 1 255\n") == PPM_ERROR_MAGIC);
-  CHECK(parse_text("P6") == PPM_ERROR_TRUNCATED);
-  CHECK(parse_text("P6 1 1") == PPM_ERROR_TRUNCATED);
-  CHECK(parse_text("P6 1 1 255") == PPM_ERROR_TRUNCATED);
+  CHECK(parse_text("P6") == PPM_ERROR_TRUNCATED_HEADER);
+  CHECK(parse_text("P6 1") == PPM_ERROR_TRUNCATED_HEADER);
+  CHECK(parse_text("P6 1 1") == PPM_ERROR_TRUNCATED_HEADER);
+  CHECK(parse_text("P6 1 1 ") == PPM_ERROR_TRUNCATED_HEADER);
+  CHECK(parse_text("P6 1 1 255") == PPM_ERROR_TRUNCATED_HEADER);
+  CHECK(parse_text("P3 1 1 25") == PPM_ERROR_TRUNCATED_HEADER);
+  CHECK(parse_text("P6 1 1 # a comment") == PPM_ERROR_TRUNCATED_HEADER);
   CHECK(parse_text("P6 1 1 255\n") == PPM_ERROR_TRUNCATED);
   CHECK(parse_text("P6 1 1 255\n\x01\x02") == PPM_ERROR_TRUNCATED);
   CHECK(parse_text("P6 2 2 65535\n\x01\x02\x03\x04\x05\x06\x07\x08\x09\x0a\x0b\x0c") == PPM_ERROR_TRUNCATED);
@@ -81,7 +87,9 @@ static void test_bad_inputs(void) {
   CHECK(parse_text("P6 1 0 255\n") == PPM_ERROR_SIZE);
   CHECK(parse_text("P6 16385 1 255\n") == PPM_ERROR_SIZE);
   CHECK(parse_text("P6 99999999999999999999999999 1 255\n") == PPM_ERROR_SIZE);
-  CHECK(parse_text("P6 16384 16384 255\n") == PPM_ERROR_SIZE); /* over PPM_MAX_PIXELS */
+  CHECK(parse_text("P6 16384 16384 255\n") == PPM_ERROR_PIXELS); /* each side fine, over PPM_MAX_PIXELS */
+  CHECK(strstr(ppm_result_string(PPM_ERROR_PIXELS), "PPM_MAX_PIXELS") != NULL);
+  CHECK(strstr(ppm_result_string(PPM_ERROR_TRUNCATED_HEADER), "truncated header") != NULL);
   /* Huge but allowed dimensions with no raster: refused before any allocation. */
   CHECK(parse_text("P6 8192 8192 255\n") == PPM_ERROR_TRUNCATED);
   CHECK(parse_text("P3 8192 8192 255\n1 2 3") == PPM_ERROR_TRUNCATED);
@@ -92,8 +100,14 @@ static void test_bad_inputs(void) {
   CHECK(parse_text("P3 1 1 255 1 2 256") == PPM_ERROR_SAMPLE);
   CHECK(parse_text("P3 2 1 255 1 2 3 x 5 6") == PPM_ERROR_SAMPLE);
   CHECK(parse_text("P3 2 1 255 1 2 3,4 5 6") == PPM_ERROR_SAMPLE);
+  errno = 0;
   CHECK(ppm_read_file("this/file/does/not/exist.ppm", &img) == PPM_ERROR_OPEN && img.rgba == NULL);
+  CHECK_MSG(errno == ENOENT, "a missing file: errno %d, not ENOENT", errno);
+  errno = 0;
   CHECK(ppm_read_file(".", &img) == PPM_ERROR_READ && img.rgba == NULL); /* a directory */
+  CHECK_MSG(errno == EISDIR, "a directory: errno %d, not EISDIR", errno);
+  /* endless zeros: judged by the first bytes, not read to PPM_MAX_FILE_BYTES */
+  CHECK(ppm_read_file("/dev/zero", &img) == PPM_ERROR_MAGIC && img.rgba == NULL);
   CHECK(ppm_read_file(NULL, &img) == PPM_ERROR_NULL_POINTER);
   CHECK(ppm_read_file("x.ppm", NULL) == PPM_ERROR_NULL_POINTER);
   ppm_free(NULL);
@@ -171,6 +185,19 @@ static void test_round_trip(void) {
   CHECK(ppm_write_file(path, W, -1, rgba, 4, 0) == PPM_ERROR_SIZE);
   CHECK(ppm_write_file(path, W, H, rgba, 2, 0) == PPM_ERROR_ARGUMENT);
   CHECK(ppm_write_file("no/such/dir/x.ppm", W, H, rgba, 4, 0) == PPM_ERROR_OPEN);
+
+  /* Reading stops at the declared raster: an image followed by more than
+     PPM_MAX_FILE_BYTES of other bytes reads (they are never read). */
+  CHECK(ppm_write_file(path, W, H, rgba, 4, 0) == PPM_OK);
+  f = fopen(path, "ab");
+  CHECK(f != NULL);
+  if (f) {
+    static unsigned char tail[4096];
+    for (n = 0; n < 2 * PPM_MAX_FILE_BYTES / sizeof tail; n++) fwrite(tail, 1, sizeof tail, f);
+    fclose(f);
+    CHECK(ppm_read_file(path, &img) == PPM_OK && img.w == W && img.h == H);
+    ppm_free(&img);
+  }
   remove(path);
 }
 
@@ -179,6 +206,6 @@ int main(void) {
   test_good_inputs();
   test_bad_inputs();
   test_round_trip();
-  for (r = PPM_OK; r <= PPM_ERROR_ARGUMENT; r++) CHECK(ppm_result_string((ppm_result)r)[0] != 0);
+  for (r = PPM_OK; r <= PPM_ERROR_PIXELS; r++) CHECK(strcmp(ppm_result_string((ppm_result)r), "unknown error") != 0);
   return test_summary("test_ppm");
 }
