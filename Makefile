@@ -1,5 +1,6 @@
-# aniso_cache: make test (the whole suite), make demo, make bench, make fuzz, make valgrind.
-# Nothing here needs more than a C compiler and make; clang builds run where clang exists.
+# aniso_cache: make test (the whole suite), make demo, make bench, make fuzz, make valgrind;
+# make help lists every target. Nothing here needs more than a C compiler and make; clang
+# builds run where clang exists.
 
 CC     ?= cc
 CLANG  ?= clang
@@ -48,8 +49,35 @@ CMD_avx2    = gcc $(CSTD) $(OPT) $(WARN) -mavx2 -mfma
 CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
 CMD_fma     = gcc $(CSTD) $(OPT) $(WARN) -mavx -mfma
 
-.PHONY: all test demo bench fuzz valgrind clean
+.PHONY: all test demo bench fuzz valgrind clean help
 all: test
+
+# make help: every target, what it does, and about how long it takes from a clean tree on
+# the 2-core machine of the measurements (builds included).
+help:
+	@echo "make all                  the same as make test (the default)"
+	@echo "make test                 the whole suite in every configuration (gcc, g++, static, asan, scalar,"
+	@echo "                          clang, clang++, and avx2/avx512/fma where the CPU has them), plane's and"
+	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
+	@echo "                          About 4 min with -j2, 6 min serial"
+	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core): seconds"
+	@echo "make examples             builds examples/ (minimal, plane, corridor, animate, demo) into build/examples: 12 s"
+	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
+	@echo "make bench                the benchmarks: three builds of the coefficient bench, the pipeline in four"
+	@echo "                          builds, the report and SVG charts into build/bench: about 100 s"
+	@echo "make fuzz                 each libFuzzer target for FUZZ_SECONDS (default 60) on its corpus; needs clang's"
+	@echo "                          libFuzzer: 1 min of builds, then 4 x FUZZ_SECONDS (5 min)"
+	@echo "make fuzz-check           whether clang's libFuzzer links (make fuzz's first step): 1 s"
+	@echo "make fuzz-merge           minimizes tests/fuzz/corpus with what make fuzz found (rewrites it): 4 s once"
+	@echo "                          the fuzz targets are built (1 min)"
+	@echo "make fuzz-pending         replays tests/fuzz/pending (reported, unfixed bugs) with checks on: 5 s"
+	@echo "make determinism-builds   test_determinism in four builds (-O0, -O3 native gcc and clang, gnu99),"
+	@echo "                          each compared with the first: 9 s"
+	@echo "make valgrind             the gcc configuration's tests under memcheck (quick workloads): 8 min"
+	@echo "make neon                 the suite cross-built for AArch64 and run under qemu (needs"
+	@echo "                          gcc-aarch64-linux-gnu and qemu-user): a few minutes (not measured)"
+	@echo "make clean                removes build/: instant"
+	@echo "make help                 this text"
 
 define config_rules
 $(BUILD)/$(1)/%: tests/%.c $(HEADERS)
@@ -81,7 +109,8 @@ TEST_BINS = $(foreach c,$(filter-out $(SIMD_CONFIGS),$(CONFIGS)),$(addprefix $(B
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 test: $(TEST_BINS) $(BUILD)/examples/plane $(BUILD)/examples/animate
-	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $(TEST_BINS) tests/plane_args.sh tests/readme_code.sh
+	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images MAKE="$(MAKE)" \
+	  sh tests/run.sh $(TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh
 
 clean:
 	rm -rf $(BUILD)

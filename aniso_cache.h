@@ -253,9 +253,10 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv);
    is projection times view (clip = M p for column vectors, element [4 row + column]:
    transpose a column-major OpenGL array), drawn into a viewport of w x h pixels (clip
    x = -1 at the left edge, y = +1 at the top). Dn is then a positive multiple of
-   1 / clip w, positive in front of the camera. Errors: ANISO_ERROR_NULL_POINTER, ANISO_ERROR_BAD_SIZE (w, h not in
-   1..ANISO_MAX_DIMENSION), ANISO_ERROR_NOT_FINITE, ANISO_ERROR_SINGULAR_MAP (the plane
-   seen edge-on, or parallel axes); *map is unchanged on failure. */
+   1 / clip w, positive in front of the camera. Errors: ANISO_ERROR_NULL_POINTER,
+   ANISO_ERROR_BAD_SIZE (w, h not in 1..ANISO_MAX_DIMENSION), ANISO_ERROR_NOT_FINITE,
+   ANISO_ERROR_SINGULAR_MAP (the plane seen edge-on, or parallel axes); *map is
+   unchanged on failure. */
 ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
                                            const double origin[3], const double axis_u[3], const double axis_v[3]);
 
@@ -328,7 +329,7 @@ ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method met
    failure the cache keeps its previous, valid state. */
 ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *map, int w, int h);
 /* Frees the cache's memory and marks it uninitialized; NULL, a zeroed or a freed cache
-   is fine, and so is one never initialized (its garbage is not passed to ANISO_FREE). */
+   is fine (a never-initialized one: see MEMORY AND THREADS at the top). */
 ANISODEF void aniso_cache_free(aniso_cache *cache);
 
 /* 0 when the last init or update rebuilt nothing; otherwise ANISO_REBUILT_* bits. */
@@ -451,8 +452,8 @@ ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned 
                                                int stride_bytes, int srgb);
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
                                                  int stride_floats);
-/* Frees the texture's memory and zeroes it; NULL, a zeroed or a freed texture is fine,
-   and so is one never initialized (its garbage is not passed to ANISO_FREE). */
+/* Frees the texture's memory and zeroes it; NULL, a zeroed or a freed texture is fine
+   (a never-initialized one: see MEMORY AND THREADS at the top). */
 ANISODEF void aniso_texture_free(aniso_texture *t);
 
 /* How to filter. A field out of range never gives NaN: an unknown filter acts as
@@ -590,7 +591,7 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BAD_SIZE: return "size out of range (w, h in 1..ANISO_MAX_DIMENSION, rectangle within int)";
     case ANISO_ERROR_NOT_FINITE: return "a map coefficient is not finite";
     case ANISO_ERROR_SINGULAR_MAP: return "the map is singular (determinant zero or not finite)";
-    case ANISO_ERROR_DEGENERATE_QUAD: return "degenerate quad (equal or collinear points, not convex, or non-finite coordinates)";
+    case ANISO_ERROR_DEGENERATE_QUAD: return "degenerate quad (equal or collinear points, non-convex, non-finite)";
     case ANISO_ERROR_OUT_OF_MEMORY: return "out of memory";
     case ANISO_ERROR_BAD_ENUM: return "an enum argument is out of range";
     case ANISO_ERROR_NOT_INITIALIZED: return "the cache is not initialized (never built, or freed)";
