@@ -141,14 +141,24 @@
 
    MEMORY AND THREADS
    The caller owns every struct (they may live on the stack); the library owns the
-   memory behind a cache and frees it in aniso_cache_free(). Memory with a context:
-   aniso_cache_init_rect_with, aniso_texture_init_rgba8_with / _rgba32f_with and the
-   _mips inits take a const aniso_allocator * (alloc(size, user), free(ptr, user),
-   user; NULL: ANISO_MALLOC / ANISO_FREE), which the object keeps and uses for every
-   allocation and free it makes (a cache's updates too), e.g. one arena per frame for
-   per-triangle rectangle caches (aniso_choose_method's MEASURE uses ANISO_MALLOC).
-   A built cache is read only for queries: any number of threads may query one cache at once. init, update
-   and free need exclusive access. There is no global state.
+   memory behind a cache or texture (one block each) and frees it in aniso_cache_free()
+   and aniso_texture_free(). The rules of that block:
+   - init does not read what the struct held: init over a live cache or texture leaks
+     its block (free it first); init into garbage is fine.
+   - a failed init leaves the struct exactly as it was (garbage stays garbage).
+   - a by-value copy shares the block: free one of the two, once, and use neither after.
+   - free is safe on a zeroed (= {0}), freed or successfully initialized struct only;
+     free zeroes it, so a second free does nothing. (Given a never-initialized struct,
+     free and the queries see no cache or texture unless its garbage happens to hold
+     1 in the private initialized field: do not rely on it.)
+   Memory with a context: aniso_cache_init_rect_with, aniso_texture_init_rgba8_with /
+   _rgba32f_with and the _mips inits take a const aniso_allocator * (alloc(size,
+   user), free(ptr, user), user; NULL: ANISO_MALLOC / ANISO_FREE), which the object
+   keeps and uses for every allocation and free it makes (a cache's updates too), e.g.
+   one arena per frame for per-triangle rectangle caches (aniso_choose_method's
+   MEASURE uses ANISO_MALLOC).
+   A built cache is read only for queries: any number of threads may query one cache
+   at once. init, update and free need exclusive access. There is no global state.
 
    SIMD
    The span functions run in phases over chunks of 64 pixels: the ellipses (the
@@ -236,8 +246,8 @@ typedef enum aniso_result {
   ANISO_ERROR_NULL_POINTER,     /* a required pointer argument is NULL */
   ANISO_ERROR_BAD_SIZE,         /* w or h <= 0 or > ANISO_MAX_DIMENSION, or the rectangle overflows int */
   ANISO_ERROR_NOT_FINITE,       /* a map coefficient is NaN or infinite */
-  ANISO_ERROR_SINGULAR_MAP,     /* the map's determinant is zero or not finite */
-  ANISO_ERROR_DEGENERATE_QUAD,  /* two equal or three collinear points, or a non-finite coordinate */
+  ANISO_ERROR_SINGULAR_MAP,     /* the map's determinant is zero (any common scale of the nine is accepted) */
+  ANISO_ERROR_DEGENERATE_QUAD,  /* two equal or three collinear points, a non-convex quad, or a non-finite coordinate */
   ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC (or the caller's allocator) returned NULL */
   ANISO_ERROR_BAD_ENUM,         /* a method, precision or other enum argument out of range */
   ANISO_ERROR_NOT_INITIALIZED,  /* a cache that was never initialized, or was freed */
@@ -268,7 +278,8 @@ typedef struct aniso_map { double a, b, c, d, e, f, g, h, i; } aniso_map;
 /* The map that sends screen point k = (screen_xy[2k], screen_xy[2k+1]) to
    (tex_uv[2k], tex_uv[2k+1]), k = 0..3 (Heckbert's square-to-quad construction,
    composed with its inverse). Its sign is chosen so that g x + h y + i > 0 inside
-   the quad. The points go round the quad in order (either direction). */
+   the quad. The points go round the quad in order (either direction); both quads
+   must be convex (a bow-tie, a dart or an arrowhead is ANISO_ERROR_DEGENERATE_QUAD). */
 ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy[8], const double tex_uv[8]);
 
 /* The projective map of a triangle drawn with perspective-correct interpolation: vertex k at screen
@@ -297,10 +308,11 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv);
    origin + s axis_u + t axis_v for texture coordinates (u, v) = (s, t); clip_from_world
    is projection times view (clip = M p for column vectors, element [4 row + column]:
    transpose a column-major OpenGL array), drawn into a viewport of w x h pixels (clip
-   x = -1 at the left edge, y = +1 at the top). Dn is then 1 / clip w, positive in front
-   of the camera. Errors: ANISO_ERROR_NULL_POINTER, ANISO_ERROR_BAD_SIZE (w, h not in
-   1..ANISO_MAX_DIMENSION), ANISO_ERROR_NOT_FINITE, ANISO_ERROR_SINGULAR_MAP (the plane
-   seen edge-on, or parallel axes); *map is unchanged on failure. */
+   x = -1 at the left edge, y = +1 at the top). Dn is then a positive multiple of
+   1 / clip w, positive in front of the camera. Errors: ANISO_ERROR_NULL_POINTER,
+   ANISO_ERROR_BAD_SIZE (w, h not in 1..ANISO_MAX_DIMENSION), ANISO_ERROR_NOT_FINITE,
+   ANISO_ERROR_SINGULAR_MAP (the plane seen edge-on, or parallel axes); *map is
+   unchanged on failure. */
 ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
                                            const double origin[3], const double axis_u[3], const double axis_v[3]);
 
@@ -349,7 +361,7 @@ typedef struct aniso_cache {
   aniso_method method;
   aniso_precision precision;
   int x0, y0, w, h;        /* the screen rectangle covered */
-  aniso_map map;           /* the current map, as given (texture coordinates) */
+  aniso_map map;           /* the current map (texture coordinates), normalized (aniso__normalize9) */
   aniso__terms terms;      /* what the stored terms were built from (normalized map) */
   void *memory;            /* row terms, column terms, per-pixel values: one block */
   size_t bytes;
@@ -378,7 +390,8 @@ ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_metho
    (nothing for the same map and size or a texture scroll). Keeps the origin. On
    failure the cache keeps its previous, valid state. */
 ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *map, int w, int h);
-/* Frees the cache's memory and marks it uninitialized; NULL or a freed cache is fine. */
+/* Frees the cache's memory and marks it uninitialized; NULL, a zeroed or a freed cache
+   is fine (a never-initialized one: see MEMORY AND THREADS at the top). */
 ANISODEF void aniso_cache_free(aniso_cache *cache);
 
 /* 0 when the last init or update rebuilt nothing; otherwise ANISO_REBUILT_* bits. */
@@ -480,13 +493,15 @@ typedef struct aniso_texture {
   int w, h, levels;                    /* level 0's size; levels down to 1 x 1 */
   double inv_w, inv_h;                 /* 1 / w, 1 / h */
   aniso_storage storage;
-  float unit;                          /* the linear value of a stored 1: 1, or 1 / 65535 */
+  float unit;                          /* the linear value of a stored 1: 1, 2^k for huge floats, or 1 / 65535 */
+  float least[4], most[4];             /* each channel's range over the texels, stored units */
   aniso__level level[ANISO__MAX_LEVELS];
   const float *ewa_weight;             /* the Gaussian of Q, ANISO__EWA_TABLE + 1 entries */
   const float *srgb_threshold;         /* 256 linear values where sRGB bytes change */
   void *memory;                        /* texels of every level and the tables: one block */
   size_t bytes;
   aniso_allocator allocator;           /* the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE */
+  int initialized;                     /* 1 once built: only then is memory ours to read or free */
 } aniso_texture;
 
 /* Bytes a w x h texture allocates with the given storage: 16 bytes (RGBA32F) or 8
@@ -508,7 +523,10 @@ ANISODEF size_t aniso_texture_bytes(int w, int h);
    nearest 1/65535, every level too, each from the rounded one above it: level l
    within about (l + 1) 7.7e-6 of float storage, 1.5e-5 measured at most, and
    half the memory and bandwidth); a float source as ANISO_STORAGE_RGBA32F, with its
-   range. Float texels that are not finite are stored as 0.
+   range. Float texels that are not finite are stored as 0. A float texture with a
+   texel beyond 2^100 in magnitude (up to FLT_MAX) is kept times a power of two, so
+   that no filter's sum overflows: exact, except that its values below 2^-126 of that
+   power (below about 3e-30 for FLT_MAX texels) lose precision as denormals.
    Errors: ANISO_ERROR_NULL_POINTER (t or pixels NULL),
    ANISO_ERROR_BAD_SIZE (w or h out of range, or a byte count that overflows),
    ANISO_ERROR_BAD_STRIDE (negative, smaller than a row, or overflowing),
@@ -543,7 +561,8 @@ ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const anis
                                                     int level_count, int srgb, const aniso_allocator *allocator);
 ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
                                                       int level_count, const aniso_allocator *allocator);
-/* Frees the texture's memory and zeroes it; NULL or a freed texture is fine. */
+/* Frees the texture's memory and zeroes it; NULL, a zeroed or a freed texture is fine
+   (a never-initialized one: see MEMORY AND THREADS at the top). */
 ANISODEF void aniso_texture_free(aniso_texture *t);
 
 /* How to filter: start from aniso_sampler_default (since 0.2.0 a zero max_lod means
@@ -573,7 +592,8 @@ typedef struct aniso_sampler {
 ANISODEF void aniso_sampler_default(aniso_sampler *s);
 
 /* One pixel: (u, v) its texture coordinates, e its ellipse (from any cache), in
-   normalized texture units. out: linear RGBA, inside the range of the texels. An
+   normalized texture units. out: linear RGBA, each channel within that channel's range
+   over the texels (clamped: rounding never crosses it, nor overflows). An
    invalid ellipse (F <= 0, A or C negative), non-finite input, or a NULL t, s or e
    (or a texture not initialized) writes transparent black (0, 0, 0, 0); a NULL out
    writes nothing. Cost in texels read: NEAREST 1, BILINEAR 4, TRILINEAR 8,
@@ -703,7 +723,7 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BAD_SIZE: return "size out of range (w, h in 1..ANISO_MAX_DIMENSION, rectangle within int)";
     case ANISO_ERROR_NOT_FINITE: return "a map coefficient is not finite";
     case ANISO_ERROR_SINGULAR_MAP: return "the map is singular (determinant zero or not finite)";
-    case ANISO_ERROR_DEGENERATE_QUAD: return "degenerate quad (equal or collinear points, or non-finite coordinates)";
+    case ANISO_ERROR_DEGENERATE_QUAD: return "degenerate quad (equal or collinear points, non-convex, non-finite)";
     case ANISO_ERROR_OUT_OF_MEMORY: return "out of memory";
     case ANISO_ERROR_BAD_ENUM: return "an enum argument is out of range";
     case ANISO_ERROR_NOT_INITIALIZED: return "the cache is not initialized (never built, or freed)";
@@ -752,13 +772,30 @@ ANISO__PRIVATE double aniso__det9(const double *k) {
   return k[0] * (k[4] * k[8] - k[5] * k[7]) - k[1] * (k[3] * k[8] - k[5] * k[6]) + k[2] * (k[3] * k[7] - k[4] * k[6]);
 }
 
+/* The nine coefficients k[0..8] scaled by a power of two (exact while none becomes a
+   denormal) so that the largest |coefficient| is in [0.5, 1). The map is homogeneous:
+   the same map, whose determinant and products neither overflow nor underflow
+   whatever the caller's scale (1e-300 or 1e300 times another map). Returns 0, out
+   a copy of k, when the nine are all zero or one is not finite; out may be k. */
+ANISO__PRIVATE int aniso__normalize9(const double *k, double *out) {
+  double big = 0.0;
+  int n, exponent = 0;
+  for (n = 0; n < 9; n++) big = isfinite(k[n]) ? fmax(big, fabs(k[n])) : (double)INFINITY;
+  if (!(big > 0.0 && big <= DBL_MAX)) {
+    for (n = 0; n < 9; n++) out[n] = k[n];
+    return 0;
+  }
+  frexp(big, &exponent);
+  for (n = 0; n < 9; n++) out[n] = ldexp(k[n], -exponent);
+  return 1;
+}
+
 /* The contract's checks on a map: finite coefficients first, then a determinant
-   that is neither zero nor infinite. */
+   that is not zero, once normalized (so that no scale of the map is refused). */
 ANISO__PRIVATE aniso_result aniso__map_check(const aniso_map *m) {
-  double det;
+  double n[9];
   if (!aniso__map_is_finite(m)) return ANISO_ERROR_NOT_FINITE;
-  det = aniso__det9(&m->a);
-  if (det == 0.0 || !isfinite(det)) return ANISO_ERROR_SINGULAR_MAP;
+  if (!aniso__normalize9(&m->a, n) || aniso__det9(n) == 0.0) return ANISO_ERROR_SINGULAR_MAP;
   return ANISO_OK;
 }
 
@@ -785,9 +822,12 @@ ANISO__PRIVATE void aniso__square_to_quad(const double *p, double M[9]) {
   M[6] = g;                      M[7] = h;                      M[8] = 1.0;
 }
 
-/* Two equal points, three collinear ones (within rounding) or a non-finite coordinate. */
+/* Two equal points, three collinear ones (within rounding), a non-finite coordinate,
+   or a quad that is not convex: the turns at its four corners (consecutive cross
+   products) must all have one sign, whichever it is. No projective map sends a convex
+   quad to a non-convex one, and Dn would not be positive at all four corners. */
 ANISO__PRIVATE int aniso__quad_is_degenerate(const double *p) {
-  int k;
+  int k, left = 0;
   for (k = 0; k < 8; k++)
     if (!isfinite(p[k])) return 1;
   for (k = 0; k < 4; k++) {
@@ -795,8 +835,9 @@ ANISO__PRIVATE int aniso__quad_is_degenerate(const double *p) {
     double ux = q[0] - o[0], uy = q[1] - o[1], vx = r[0] - o[0], vy = r[1] - o[1];
     double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
     if (!(fabs(cross) > 64.0 * DBL_EPSILON * scale)) return 1;
+    left += cross > 0.0;
   }
-  return 0;
+  return left != 0 && left != 4;
 }
 
 ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy[8], const double tex_uv[8]) {
@@ -865,9 +906,9 @@ ANISODEF aniso_result aniso_map_from_triangle(aniso_map *map, const double scree
   return ANISO_OK;
 }
 
-ANISODEF int aniso_map_uv(const aniso_map *map, double x, double y, double *u, double *v) {
+/* aniso_map_uv on a normalized map (the cache's): no product can overflow there. */
+ANISO__PRIVATE int aniso__map_uv(const aniso_map *map, double x, double y, double *u, double *v) {
   double dn, uu, vv;
-  if (!map || !u || !v) return 0;
   dn = map->g * x + map->h * y + map->i;
   if (!(dn > 0.0)) return 0; /* also rejects NaN */
   uu = (map->a * x + map->b * y + map->c) / dn;
@@ -876,6 +917,12 @@ ANISODEF int aniso_map_uv(const aniso_map *map, double x, double y, double *u, d
   *u = uu;
   *v = vv;
   return 1;
+}
+
+ANISODEF int aniso_map_uv(const aniso_map *map, double x, double y, double *u, double *v) {
+  aniso_map n;
+  if (!map || !u || !v || !aniso__normalize9(&map->a, &n.a)) return 0;
+  return aniso__map_uv(&n, x, y, u, v);
 }
 
 ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv) {
@@ -910,10 +957,12 @@ ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_fro
     H[3 + k] = 0.5 * h * (K[9 + k] - K[3 + k]);
     H[6 + k] = K[9 + k];
   }
-  /* pixels -> (s, t) is H's inverse: its adjugate with det's sign keeps Dn = 1 / W > 0 */
+  /* pixels -> (s, t) is H's inverse: its adjugate with det's sign keeps Dn, a positive
+     multiple of 1 / W, positive; H normalized first, so that no scale of M is refused */
+  if (!aniso__normalize9(H, H)) return ANISO_ERROR_SINGULAR_MAP;
   aniso__adjugate(H, adj);
   det = aniso__det9(H);
-  if (det == 0.0 || !isfinite(det)) return ANISO_ERROR_SINGULAR_MAP;
+  if (det == 0.0) return ANISO_ERROR_SINGULAR_MAP;
   sign = det > 0.0 ? 1.0 : -1.0;
   m.a = sign * adj[0]; m.b = sign * adj[1]; m.c = sign * adj[2];
   m.d = sign * adj[3]; m.e = sign * adj[4]; m.f = sign * adj[5];
@@ -939,10 +988,10 @@ ANISO__PRIVATE double aniso__power_of_two_below(double big) {
    ANISO_CLASSIC, which evaluates u and v themselves, gets a copy scaled so that all
    nine are below 1: then no per-pixel value can leave float's range. */
 ANISO__PRIVATE void aniso__terms_from_map(aniso__terms *k, const aniso_map *m) {
-  const double *raw = &m->a;
-  double big = 0.0, n[9], s;
+  double raw[9], big = 0.0, n[9], s;
   int j;
-  s = aniso__power_of_two_below(fmax(fabs(m->g), fmax(fabs(m->h), fabs(m->i))));
+  aniso__normalize9(&m->a, raw); /* first, so that no scale of the map overflows below */
+  s = aniso__power_of_two_below(fmax(fabs(raw[6]), fmax(fabs(raw[7]), fabs(raw[8]))));
   for (j = 0; j < 9; j++) { n[j] = raw[j] * s; big = fmax(big, fabs(raw[j])); }
   /* n = a b c / d e f / g h i, normalized */
   k->n1_0 = n[0] * n[8] - n[2] * n[6]; k->n1_y = n[0] * n[7] - n[1] * n[6];
@@ -1223,7 +1272,8 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   size_t vs;
   next = old ? *old : *c;
   kept = aniso__kept[next.method];
-  next.w = w; next.h = h; next.map = *map;
+  next.w = w; next.h = h;
+  aniso__normalize9(&map->a, &next.map.a); /* the same (u, v), and no overflow in the span's */
   ylo = next.y0 + 0.5; yhi = next.y0 + h - 0.5; xlo = next.x0 + 0.5; xhi = next.x0 + w - 0.5;
   if (old) {
     const aniso__terms *p = &old->terms;
@@ -1478,6 +1528,8 @@ ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { /* 4 x 16 bi
 ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { _mm_storeu_ps(o, a); }
 ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return _mm_add_ps(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return _mm_mul_ps(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return _mm_min_ps(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return _mm_max_ps(a, b); }
 #if defined(ANISO__FMA)
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return _mm_fmadd_ps(a, b, c); }
 #else
@@ -1491,6 +1543,8 @@ ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { return vcvtq
 ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { vst1q_f32(o, a); }
 ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return vaddq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return vmulq_f32(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return vminq_f32(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vfmaq_f32(c, a, b); }
 #else
 typedef struct aniso__v4 { float c[4]; } aniso__v4;
@@ -1519,6 +1573,16 @@ ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) {
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) {
   int k;
   for (k = 0; k < 4; k++) a.c[k] *= b.c[k];
+  return a;
+}
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { /* as SSE's: b where either is NaN */
+  int k;
+  for (k = 0; k < 4; k++) a.c[k] = a.c[k] < b.c[k] ? a.c[k] : b.c[k];
+  return a;
+}
+ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) {
+  int k;
+  for (k = 0; k < 4; k++) a.c[k] = a.c[k] > b.c[k] ? a.c[k] : b.c[k];
   return a;
 }
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) {
@@ -1759,6 +1823,7 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
   n->unit = storage == ANISO_STORAGE_RGBA16 ? (float)(1.0 / ANISO__UNORM16) : 1.0f;
   n->memory = mem;
   n->bytes = bytes;
+  n->initialized = 1;
   aniso__build_tables(mem, mem + ANISO__EWA_TABLE + 1);
   n->ewa_weight = mem;
   n->srgb_threshold = mem + ANISO__EWA_TABLE + 1;
@@ -1774,6 +1839,46 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
   }
   n->levels = l + 1;
   return ANISO_OK;
+}
+
+/* Each channel's least and greatest stored value over the given levels [0, count);
+   then the rest of the pyramid (averages, within that range). */
+ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n, int count) {
+  int l, c;
+  size_t k;
+  for (c = 0; c < 4; c++) n->least[c] = n->most[c] = (float)aniso__stored(&n->level[0], (size_t)c);
+  for (l = 0; l < count; l++)
+    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++) {
+      float x = (float)aniso__stored(&n->level[l], k);
+      c = (int)(k % 4);
+      n->least[c] = x < n->least[c] ? x : n->least[c];
+      n->most[c] = x > n->most[c] ? x : n->most[c];
+    }
+  for (l = count; l < n->levels; l++) aniso__downsample(&n->level[l - 1], &n->level[l]);
+}
+
+/* Float texels up to this magnitude are stored as given: a filter's float sums of up to
+   about 4200 weighted texels stay far from overflow. 2^100. */
+#define ANISO__LARGEST_STORED 1.2676506002282294e30
+
+/* Float levels [0, count) with larger texels are stored times 2^-k, the unit becoming
+   2^k: exact (but for values below 2^-126 of 2^k, which become denormals, and are
+   negligible beside the texture's large ones), so the results, scaled back once, are
+   the same. */
+ANISO__PRIVATE void aniso__scale_huge_texels(aniso_texture *n, int count) {
+  float big = 0.0f, scale;
+  size_t k;
+  int exponent = 0, l;
+  if (!n->level[0].texels) return;
+  for (l = 0; l < count; l++)
+    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++) big = fmaxf(big, fabsf(n->level[l].texels[k]));
+  if (!((double)big > ANISO__LARGEST_STORED)) return;
+  frexpf(big, &exponent);
+  exponent -= 100;
+  scale = ldexpf(1.0f, -exponent);
+  for (l = 0; l < count; l++)
+    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++) n->level[l].texels[k] *= scale;
+  n->unit = ldexpf(1.0f, exponent);
 }
 
 /* Copies level L from the caller's pixels, rows row elements apart: 8-bit sources
@@ -1831,7 +1936,8 @@ ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mi
     colour[k] = (unsigned short)(linear * ANISO__UNORM16 + 0.5);
   }
   for (l = 0; l < count; l++) aniso__copy_level(&n.level[l], levels[l].pixels, row[l], colour, alpha);
-  for (l = count; l < n.levels; l++) aniso__downsample(&n.level[l - 1], &n.level[l]);
+  aniso__scale_huge_texels(&n, count);
+  aniso__build_pyramid(&n, count);
   *t = n;
   return ANISO_OK;
 }
@@ -1880,12 +1986,12 @@ ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const an
 
 ANISODEF void aniso_texture_free(aniso_texture *t) {
   if (!t) return;
-  aniso__free(&t->allocator, t->memory);
+  if (t->initialized == 1 && t->memory) aniso__free(&t->allocator, t->memory);
   memset(t, 0, sizeof(*t));
 }
 
 ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
-  return t && t->memory && t->levels >= 1 && t->levels <= ANISO__MAX_LEVELS;
+  return t && t->initialized == 1 && t->memory && t->levels >= 1 && t->levels <= ANISO__MAX_LEVELS;
 }
 /* ---- texel access and wrapping ------------------------------------------------------- */
 
@@ -1993,6 +2099,7 @@ typedef struct aniso__params {
   double lod_bias, min_lod, max_lod; /* not NaN; min_lod <= max_lod */
   float border[4];                  /* finite, linear */
   float border_stored[4];           /* the same in the texture's stored units */
+  float least[4], most[4];          /* the results' range, stored units: the texels', and the border's if read */
 } aniso__params;
 
 ANISODEF void aniso_sampler_default(aniso_sampler *s) {
@@ -2027,6 +2134,12 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
   for (c = 0; c < 4; c++) {
     p->border[c] = isfinite(s->border[c]) ? s->border[c] : 0.0f;
     p->border_stored[c] = p->border[c] / t->unit;
+    p->least[c] = t->least[c];
+    p->most[c] = t->most[c];
+    if (p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER) {
+      p->least[c] = p->border_stored[c] < p->least[c] ? p->border_stored[c] : p->least[c];
+      p->most[c] = p->border_stored[c] > p->most[c] ? p->border_stored[c] : p->most[c];
+    }
   }
 }
 
@@ -2674,8 +2787,15 @@ ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *
   }
 }
 
-/* The filter on a plan: out in linear units (the stored ones times the texture's unit,
-   the one multiply of the 16-bit storage). */
+/* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
+   rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
+   then times the texture's unit (the one multiply of the 16-bit storage). */
+ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
+  r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
+  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+}
+
+/* The filter on a plan: out in linear units. */
 ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, double u,
                                   double v, float out[4]) {
   aniso__v4 r;
@@ -2687,7 +2807,7 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
   case ANISO_FILTER_EWA_FAST: r = aniso__filter_ewa_fast(t, p, pl, u, v); break;
   default: r = aniso__filter_ewa(t, p, pl, u, v); break;
   }
-  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+  aniso__store_linear(t, p, r, out);
 }
 
 /* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
@@ -2920,7 +3040,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
                                                : aniso__bilinear_at(L1, 4 * (size_t)at[1][k], a[1][k], b[1][k]);
       value = aniso__v4_lerp(value, next, frac[k]);
     }
-    aniso__v4_store(out + 4 * k, aniso__v4_mul(value, aniso__v4_set1(t->unit)));
+    aniso__store_linear(t, p, value, out + 4 * k);
   }
 }
 
@@ -2956,7 +3076,7 @@ ANISO__PRIVATE void aniso__filter_chunk(const aniso_texture *t, const aniso__par
   double u[ANISO__CHUNK], v[ANISO__CHUNK];
   for (k = 0; k < n; k++) {
     if (src->map) {
-      done[k] = (unsigned char)(e[k].F > 0.0f && aniso_map_uv(src->map, (double)src->x + k + 0.5, src->y + 0.5, &u[k], &v[k]));
+      done[k] = (unsigned char)(e[k].F > 0.0f && aniso__map_uv(src->map, (double)src->x + k + 0.5, src->y + 0.5, &u[k], &v[k]));
     } else {
       done[k] = 1;
       u[k] = (double)src->u[k];

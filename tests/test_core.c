@@ -243,6 +243,36 @@ static void test_map_from_quad(void) {
   CHECK_MSG(bad == 0, "%d of 200 random quads not mapped corner to corner with Dn > 0 inside", bad);
 }
 
+/* Non-convex quads, on either side, are refused (no projective map sends a convex quad
+   to one): a bow-tie, a dart (one reflex corner) and an arrowhead, each in both
+   orientations; the convex quad with the same points in another order is accepted. */
+static void test_map_from_quad_not_convex(void) {
+  static const double square[8] = {0, 0, 100, 0, 100, 100, 0, 100};
+  static const double bad[3][8] = {
+      {0, 0, 100, 0, 0, 100, 100, 100}, /* bow-tie: edges 1-2 and 3-0 cross */
+      {0, 0, 100, 0, 30, 30, 0, 100},   /* dart: the corner at (30, 30) is reflex */
+      {0, 0, 50, 80, 100, 0, 50, 100},  /* arrowhead pointing up, its tip (50, 80) reflex */
+  };
+  aniso_map m, before;
+  int k, j, reversed;
+  CHECK(aniso_map_from_quad(&m, square, square) == ANISO_OK);
+  before = m;
+  for (k = 0; k < 3; k++)
+    for (reversed = 0; reversed < 2; reversed++) {
+      double q[8];
+      for (j = 0; j < 4; j++) { /* reversed: the same corners the other way round */
+        int from = reversed ? (4 - j) % 4 : j;
+        q[2 * j] = bad[k][2 * from];
+        q[2 * j + 1] = bad[k][2 * from + 1];
+      }
+      CHECK_MSG(aniso_map_from_quad(&m, q, square) == ANISO_ERROR_DEGENERATE_QUAD, "non-convex screen quad %d (%d)", k,
+                reversed);
+      CHECK_MSG(aniso_map_from_quad(&m, square, q) == ANISO_ERROR_DEGENERATE_QUAD, "non-convex texture quad %d (%d)", k,
+                reversed);
+    }
+  CHECK(memcmp(&m, &before, sizeof(m)) == 0);
+}
+
 /* A 3D camera (perspective times look-at) and a plane: points of the plane projected
    by the matrix come back to their (s, t) through aniso_map_from_plane's map. */
 static void test_map_from_plane(void) {
@@ -529,7 +559,7 @@ static void test_bad_input(void) {
   memset(&singular, 0, sizeof(singular));
   singular.a = 1; singular.b = 2; singular.d = 2; singular.e = 4; singular.i = 1; /* rank 2 */
   huge = m;
-  { double *p = &huge.a; for (k = 0; k < 9; k++) p[k] *= 1e110; } /* determinant overflows */
+  { double *p = &huge.a; for (k = 0; k < 9; k++) p[k] *= 1e110; } /* the same map: its raw determinant overflows */
 
   memset(&c, 0xAB, sizeof(c));
   untouched = c;
@@ -560,7 +590,9 @@ static void test_bad_input(void) {
       if (codes[k] == codes[j] || strcmp(aniso_result_string(codes[k]), aniso_result_string(codes[j])) == 0) distinct = 0;
   CHECK_MSG(distinct, "error results or their strings are not distinct");
   CHECK(memcmp(&c, &untouched, sizeof(c)) == 0);
-  CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &huge, 64, 48) == ANISO_ERROR_SINGULAR_MAP);
+  CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &huge, 64, 48) == ANISO_OK);
+  aniso_cache_free(&c);
+  untouched = c;
   CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, NULL, 64, 48) == ANISO_ERROR_NULL_POINTER);
   CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &m, 64, ANISO_MAX_DIMENSION + 1) == ANISO_ERROR_BAD_SIZE);
   CHECK(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &m, -5, 48) == ANISO_ERROR_BAD_SIZE);
@@ -619,6 +651,7 @@ static void test_bad_input(void) {
 
 int main(void) {
   test_map_from_quad();
+  test_map_from_quad_not_convex();
   test_map_from_plane();
   test_map_uv();
   test_cache_bytes();
