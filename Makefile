@@ -196,6 +196,7 @@ bench: $(BENCH_BINS)
 	@$(BENCH_DIR)/pipeline $(BENCH_DIR)
 	@$(BENCH_DIR)/builds $(BENCH_DIR)
 	@$(BENCH_DIR)/report $(BENCH_DIR) $(BENCH_BUILDS)
+	@CC=$(BENCH_CC) sh bench/benchmarks_md.sh $(BENCH_DIR) > docs/BENCHMARKS.md && echo "bench: docs/BENCHMARKS.md written"
 # ---- end of benchmarks ----
 
 # ---- hardening (make fuzz, make valgrind) ----
