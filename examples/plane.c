@@ -31,10 +31,8 @@ static void usage(FILE *f) {
           "  -o, --output FILE       output image (default plane.ppm)\n"
           "  -t, --texture NAME      checker, grid, or a PPM/PGM file (default checker)\n"
           "  -s, --size WxH          output size in pixels (default 800x450)\n"
-          "  -f, --filter NAME       nearest, bilinear, trilinear, anisotropic, ewa, ewa-fast
-"
-          "                          (default ewa; names in any case)
-"
+          "  -f, --filter NAME       nearest, bilinear, trilinear, anisotropic, ewa, ewa-fast\n"
+          "                          (default ewa; names in any case)\n"
           "  -m, --method NAME       classic, accelerated, ellipse, numerators,\n"
           "                          numerators-denominators, separable (default separable)\n"
           "  -p, --precision NAME    float or double (default float)\n"
