@@ -2469,6 +2469,17 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const an
 #define ANISO__PROBE_LINE aniso__probe_line
 #endif
 
+/* A line of probes longer than this many texels of its finer level (a long footprint
+   held on a fine level by max_lod or a negative lod_bias) moves to coarser levels,
+   as EWA's texel bound does: probe positions then stay far inside an int. */
+#define ANISO__PROBE_REACH 65536.0
+ANISO__PRIVATE void aniso__bound_probe_line(const aniso_texture *t, aniso__plan *pl) {
+  while (pl->level < t->levels - 1 &&
+         fabs(pl->mu) * t->level[pl->level].w + fabs(pl->mv) * t->level[pl->level].h > ANISO__PROBE_REACH)
+    pl->level++;
+  if (pl->level == t->levels - 1) pl->frac = 0.0f;
+}
+
 /* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
    M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N.
    Their mean is the blend of each level's mean. */
@@ -2489,6 +2500,7 @@ ANISO__PRIVATE void aniso__plan_anisotropic(const aniso_texture *t, const aniso_
   aniso__major_direction(fp, &ds, &dt);
   pl->mu = major * ds * t->inv_w;
   pl->mv = major * dt * t->inv_h;
+  aniso__bound_probe_line(t, pl);
 }
 
 /* The probes of a plan on its two levels, with the given weights. Weights of 1 and a
@@ -2545,6 +2557,7 @@ ANISO__PRIVATE void aniso__plan_ewa_fast(const aniso_texture *t, const aniso__pa
   aniso__major_direction(fp, &ds, &dt);
   pl->mu = (2 * half + 2) * spacing * ds * t->inv_w; /* probe i of n at (i / (n + 1) - 1/2) of this */
   pl->mv = (2 * half + 2) * spacing * dt * t->inv_h;
+  aniso__bound_probe_line(t, pl);
 }
 
 /* EWA's weight (exp(-2 Q) - exp(-2)) / (1 - exp(-2)) as a cubic times (1 - Q): within

@@ -148,6 +148,21 @@ static void test_lod_bounds(void) {
       aniso_sample(&t, &b, u, v, &e, y);
       CHECK(memcmp(x, y, sizeof x) != 0);
     }
+  /* a footprint a million texels long held on level 0 by max_lod: the probe filters move
+     their line to a level where it fits (no int overflow: the asan build checks casts),
+     and stay within the texels' range */
+  for (f = ANISO_FILTER_ANISOTROPIC; f <= ANISO_FILTER_EWA_FAST; f++)
+    for (k = 0; k < 4; k++) {
+      aniso_sampler a;
+      aniso_ellipse e = oriented(1e6 * (k + 1), 1e6 / 16 * (k + 1), 0.3 * k, w, h);
+      float x[4];
+      if (f == ANISO_FILTER_EWA) continue;
+      sampler(&a, (aniso_filter)f, k % 2 ? ANISO_WRAP_BORDER : ANISO_WRAP_CLAMP);
+      a.max_lod = 0.0f;
+      a.lod_bias = -20.0f;
+      aniso_sample(&t, &a, 0.25f, 0.5f, &e, x);
+      for (c = 0; c < 4; c++) CHECK_MSG(x[c] >= 0.0f && x[c] <= 1.0f, "filter %d: %g", f, (double)x[c]);
+    }
   /* NEAREST and BILINEAR read level 0 whatever the bounds */
   for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_BILINEAR; f++) {
     aniso_sampler a, b;

@@ -480,15 +480,24 @@ static int fuzz_small_texture(fuzz_bytes *b, aniso_texture *t, fuzz_range *g) {
 }
 
 /* Sampler fields as raw bytes: any filter, wrap and anisotropy, garbage included. */
-static void fuzz_sampler(fuzz_bytes *b, aniso_sampler *s) {
-  int filter = fuzz_u8(b) & 1 ? fuzz_int(b) : (int)(fuzz_u8(b) % 5);
-  int wu = fuzz_u8(b) & 1 ? fuzz_int(b) : (int)(fuzz_u8(b) % 3);
-  int wv = fuzz_u8(b) & 1 ? fuzz_int(b) : (int)(fuzz_u8(b) % 3);
+/* Any enums, lod fields and anisotropy; a border colour within the texels' range g
+   (each channel its least or greatest), so that every result stays checkable. */
+static void fuzz_sampler(fuzz_bytes *b, aniso_sampler *s, const fuzz_range *g) {
+  int filter = fuzz_u8(b) & 1 ? fuzz_int(b) : (int)(fuzz_u8(b) % 6);
+  int wu = fuzz_u8(b) & 1 ? fuzz_int(b) : (int)(fuzz_u8(b) % 4);
+  int wv = fuzz_u8(b) & 1 ? fuzz_int(b) : (int)(fuzz_u8(b) % 4);
+  int c;
   aniso_sampler_default(s);
   memcpy(&s->filter, &filter, sizeof(filter) < sizeof(s->filter) ? sizeof(filter) : sizeof(s->filter));
   memcpy(&s->wrap_u, &wu, sizeof(wu) < sizeof(s->wrap_u) ? sizeof(wu) : sizeof(s->wrap_u));
   memcpy(&s->wrap_v, &wv, sizeof(wv) < sizeof(s->wrap_v) ? sizeof(wv) : sizeof(s->wrap_v));
   s->max_anisotropy = fuzz_float(b);
+  if (fuzz_u8(b) & 1) {
+    s->lod_bias = fuzz_float(b);
+    s->min_lod = fuzz_float(b);
+    s->max_lod = fuzz_float(b);
+  }
+  for (c = 0; c < 4; c++) s->border[c] = fuzz_u8(b) & 1 ? g->hi[c] : g->lo[c];
 }
 
 /* An ellipse as raw floats, or from a Jacobian (the kind a cache gives). */
@@ -527,7 +536,7 @@ static int fuzz_sample(const uint8_t *data, size_t size) {
   for (n = 0; n < 4; n++) {
     aniso_ellipse e;
     float u, v, out[4];
-    fuzz_sampler(&b, &s);
+    fuzz_sampler(&b, &s, &g);
     u = fuzz_float(&b);
     v = fuzz_float(&b);
     fuzz_ellipse(&b, &e);
@@ -538,7 +547,7 @@ static int fuzz_sample(const uint8_t *data, size_t size) {
   }
   /* A span straight from a cache over a small rectangle, in float and in bytes. */
   fuzz_any_map(&b, &map);
-  fuzz_sampler(&b, &s);
+  fuzz_sampler(&b, &s, &g);
   method = (aniso_method)(fuzz_u8(&b) % ANISO_METHOD_COUNT);
   precision = (aniso_precision)(fuzz_u8(&b) & 1);
   x0 = fuzz_small_int(&b);
@@ -613,7 +622,7 @@ static void fuzz_check_sample_n(fuzz_bytes *b, const aniso_texture *t, const fuz
   aniso_ellipse e[80];
   aniso_sampler s;
   int n = (int)(fuzz_u8(b) % 81), k;
-  fuzz_sampler(b, &s);
+  fuzz_sampler(b, &s, g);
   for (k = 0; k < n; k++) {
     u[k] = fuzz_u8(b) & 1 ? fuzz_float(b) : (float)(fuzz_small_int(b) / 4096.0);
     v[k] = fuzz_u8(b) & 1 ? fuzz_float(b) : (float)(fuzz_small_int(b) / 4096.0);
