@@ -574,10 +574,13 @@ ANISODEF void aniso_texture_free(aniso_texture *t);
    The level of detail of TRILINEAR, ANISOTROPIC, EWA_FAST and EWA is
    clamp(log2(radius) + lod_bias, min_lod, max_lod), then clamped to the pyramid, with
    radius in level-0 texels: TRILINEAR's the major radius, ANISOTROPIC's the major
-   radius over its probe count, EWA_FAST's and EWA's the kept minor radius (EWA's over
-   2^(1/4): see the filter). NEAREST and BILINEAR read level 0 whatever these say (as
-   GL's filters without mipmaps). EWA's bound on the texels a pixel reads (see
-   ANISO_MAX_ANISOTROPY) still moves it to a coarser level than max_lod allows. */
+   radius over its probe count, EWA_FAST's 1.22 times the kept minor radius, EWA's the
+   kept minor radius over 2^(1/4) (see the filters). NEAREST and BILINEAR read level 0
+   whatever these say (as GL's filters without mipmaps). EWA's bound on the texels a
+   pixel reads (see ANISO_MAX_ANISOTROPY), and the probe filters' bound of 65536
+   texels on their line of probes, still move them to a coarser level than max_lod
+   allows. With ANISO_WRAP_BORDER the last level (1 x 1) is the texture's mean
+   everywhere: a footprint that covers the whole texture does not see the border. */
 typedef struct aniso_sampler {
   aniso_filter filter;
   aniso_wrap wrap_u, wrap_v;
