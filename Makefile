@@ -60,7 +60,7 @@ help:
 	@echo "make test                 the whole suite in every configuration (gcc, g++, static, asan, scalar,"
 	@echo "                          clang, clang++, and avx2/avx512/fma where the CPU has them), plane's and"
 	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
-	@echo "                          About 4-6 min with -j2 (6 min measured on the shared 2 cores), more serial"
+	@echo "                          About 4-6 min with -j2, 8 min 22 s serial (sh .ci/run on a clean clone, measured)"
 	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core): seconds"
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo) into build/examples: 12 s"
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
