@@ -436,8 +436,8 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
    (EXT_texture_filter_anisotropic): up to max_anisotropy trilinear probes along the
    major axis, equally weighted (the sharpest against a box pixel filter, but it
    flickers); EWA_FAST weighs about twice as many probes by EWA's Gaussian (smooth,
-   no flicker, 2 dB under EWA; 1.3x ANISOTROPIC's time at max anisotropy 8, 2.3x at
-   16); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
+   no flicker, 2 dB under EWA; 1.3 to 1.4x ANISOTROPIC's time at max anisotropy 8,
+   1.5x at 16, on the bench scene, native build); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
    the one to use with a Gaussian pixel filter. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
    Memory: aniso_texture_storage_bytes(storage, w, h), one allocation per texture (8
@@ -2531,8 +2531,8 @@ ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const
    k m for |k m| < the major radius R, weighted by EWA's Gaussian of Q = (k m / R)^2,
    on the level of log2(1.22 m). A probe enters at the edge with weight 0, so the
    filter is continuous as the ellipse turns or stretches. Measured on
-   tests/test_quality.c's scene against EWA (dB from the Gaussian truth, 2 m apart
-   costing what ANISOTROPIC costs): 2 m apart on log2(m) 34.9; 1.4 m on log2(1.22 m)
+   tests/test_quality.c's scene against EWA (dB from the Gaussian truth; 2 m apart
+   takes about ANISOTROPIC's probe count): 2 m apart on log2(m) 34.9; 1.4 m on log2(1.22 m)
    42.1; m apart on log2(m) 43.2, on log2(1.22 m) 43.9 (chosen), on log2(1.41 m) 43.5;
    0.9 m apart 44.1; EWA itself 46.1. A single trilinear probe is no Gaussian: the
    pixels of low anisotropy need the three probes that m apart gives them. */
