@@ -270,7 +270,8 @@ static void test_border(void) {
 /* Continuity: at a fixed (u, v), the ellipse's scale swept from 1.5 to 64 texels in
    3000 geometric steps over a random texture. The largest change between neighbouring
    steps stays within 20 times the 90th percentile of the changes (a blend of levels
-   gives about 3 to 5, a level switched without a blend 150 to 230, measured). */
+   gives about 3 to 5; a level switched without a blend gave 150 to 230 in a harness
+   that dropped the blend). */
 static int by_value(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return x < y ? -1 : x > y;
