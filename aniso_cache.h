@@ -2065,6 +2065,18 @@ ANISO__PRIVATE int aniso__iceilf(float x) {
 ANISO__INLINE aniso__v4 aniso__texel_at(const aniso__level *L, size_t k) { /* k: 4 * (j w + i) */
   return L->texels ? aniso__v4_load(L->texels + k) : aniso__v4_load16(L->texels16 + k);
 }
+/* A hint to bring texel k's line into the cache: the SIMD phases find where a whole
+   chunk reads before reading, so its cache misses overlap instead of queueing. */
+ANISO__INLINE void aniso__prefetch_texel(const aniso__level *L, size_t k) {
+  const char *at = L->texels ? (const char *)(const void *)(L->texels + k) : (const char *)(const void *)(L->texels16 + k);
+#if defined(ANISO__SSE2)
+  _mm_prefetch(at, _MM_HINT_T0);
+#elif defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(at);
+#else
+  (void)at;
+#endif
+}
 ANISO__INLINE aniso__v4 aniso__texel(const aniso__level *L, int i, int j) {
   return aniso__texel_at(L, ((size_t)j * (size_t)L->w + (size_t)i) * 4);
 }
@@ -2336,6 +2348,80 @@ ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, flo
   return aniso__bilinear_value(L, &k);
 }
 
+#if defined(ANISO__SIMD)
+/* Integer-valued lanes x (|x| < 2^30) and x + 1 onto 0..n-1 as aniso__wrap_index puts
+   them, for REPEAT, MIRROR and CLAMP (inv: 1 / n); BORDER lanes come back as they are,
+   for the caller to test. */
+ANISO__INLINE void aniso__vd_wrap2(aniso__vd x, aniso__vd n, aniso__vd inv, aniso_wrap mode, aniso__vd *x0,
+                                   aniso__vd *x1) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0);
+  aniso__vd next = aniso__vd_add(x, one);
+  if (mode == ANISO_WRAP_CLAMP) {
+    aniso__vd last = aniso__vd_sub(n, one);
+    *x0 = aniso__vd_select(aniso__vd_gt(x, last), last, aniso__vd_select(aniso__vd_gt(zero, x), zero, x));
+    *x1 = aniso__vd_select(aniso__vd_gt(next, last), last, aniso__vd_select(aniso__vd_gt(zero, next), zero, next));
+  } else if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    int mirror = mode == ANISO_WRAP_MIRROR;
+    aniso__vd period = mirror ? aniso__vd_add(n, n) : n, last = aniso__vd_sub(period, one);
+    aniso__vd q = aniso__vd_floor(aniso__vd_mul(x, mirror ? aniso__vd_mul(inv, aniso__vd_set1(0.5)) : inv));
+    aniso__vd m = aniso__vd_sub(x, aniso__vd_mul(q, period)), m1; /* exact: integers */
+    m = aniso__vd_select(aniso__vd_gt(zero, m), aniso__vd_add(m, period), m); /* the quotient's rounding undone */
+    m = aniso__vd_select(aniso__vd_ge(m, period), aniso__vd_sub(m, period), m);
+    m1 = aniso__vd_select(aniso__vd_ge(m, last), zero, aniso__vd_add(m, one));
+    if (mirror) { /* the second half of the period runs back */
+      m = aniso__vd_select(aniso__vd_ge(m, n), aniso__vd_sub(last, m), m);
+      m1 = aniso__vd_select(aniso__vd_ge(m1, n), aniso__vd_sub(last, m1), m1);
+    }
+    *x0 = m;
+    *x1 = m1;
+  } else {
+    *x0 = x;
+    *x1 = next;
+  }
+}
+
+/* Where bilinear reads at (s, r) (ANISO__VD lanes, in texels of levels w x h; iw, ih:
+   1 / w, 1 / h) take their four taps, as aniso__bilinear_taps finds them: the texel
+   numbers of (i0, j0), (i1, j0), (i0, j1) and (i1, j1), wrapped, at at, at + stride,
+   at + 2 stride and at + 3 stride, and the fractions at a and b. Returns the lanes left
+   to the scalar taps: a tap across a border edge, a position 2^30 texels out, all where
+   texel numbers may pass an int. */
+ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r, aniso__vd w, aniso__vd h,
+                                   aniso__vd iw, aniso__vd ih, int numbered, int *at, int stride, float *a, float *b) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
+  const aniso__vd near = aniso__vd_set1(-1073741824.0);
+  aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
+  aniso__md ok = aniso__md_and(aniso__md_and(aniso__vd_gt(far, s), aniso__vd_gt(s, near)),
+                               aniso__md_and(aniso__vd_gt(far, r), aniso__vd_gt(r, near))); /* and not NaN */
+  if (p->wrap_u == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
+  if (p->wrap_v == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
+  aniso__vd_wrap2(fs, w, iw, p->wrap_u, &i0, &i1);
+  aniso__vd_wrap2(fr, h, ih, p->wrap_v, &j0, &j1);
+  j0 = aniso__vd_mul(j0, w);
+  j1 = aniso__vd_mul(j1, w);
+  aniso__vd_store_int(at, aniso__vd_add(j0, i0));
+  aniso__vd_store_int(at + stride, aniso__vd_add(j0, i1));
+  aniso__vd_store_int(at + 2 * stride, aniso__vd_add(j1, i0));
+  aniso__vd_store_int(at + 3 * stride, aniso__vd_add(j1, i1));
+  aniso__vd_store_float(a, aniso__vd_sub(s, fs));
+  aniso__vd_store_float(b, aniso__vd_sub(r, fr));
+  return (numbered ? ~aniso__md_bits(ok) : ~0) & ((1 << ANISO__VD) - 1);
+}
+
+/* Bilinear of the taps that aniso__taps_simd numbered (tap k at at[k * stride]). */
+ANISO__INLINE aniso__v4 aniso__bilinear_numbered(const aniso__level *L, const int *at, int stride, float a, float b) {
+  aniso__taps k;
+  k.at[0] = 4 * (size_t)at[0];
+  k.at[1] = 4 * (size_t)at[stride];
+  k.at[2] = 4 * (size_t)at[2 * stride];
+  k.at[3] = 4 * (size_t)at[3 * stride];
+  k.a = a;
+  k.b = b;
+  k.border = 0u;
+  return aniso__bilinear_value(L, &k);
+}
+#endif
+
 ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r) {
   aniso__taps k;
   aniso__bilinear_taps(L, p, s, r, &k);
@@ -2424,46 +2510,41 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
 
 #if defined(ANISO__SIMD)
 /* The same in SIMD builds: the probes' positions and taps ANISO__VD at a time (the
-   operations above and aniso__bilinear_taps', so the same values), the probes that
-   wrap through the scalar taps, then the reads. */
+   operations above and aniso__bilinear_taps', so the same values), the probes across a
+   border edge through the scalar taps, then the reads. */
 ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const aniso__params *p, int l, int n,
                                                 double u, double v, double mu, double mv, const float *weight,
                                                 float scale) {
+  enum { most = ANISO_MAX_ANISOTROPY + ANISO__VD };
   static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
   const aniso__level *L = &t->level[l];
   double ms = mu * L->w, mt = mv * L->h, step = 1.0 / (n + 1);
   double s0 = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
   double r0 = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
-  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(step);
+  const aniso__vd half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(step);
   const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms), vmt = aniso__vd_set1(mt);
-  const aniso__vd wd = aniso__vd_set1(L->w), lw1 = aniso__vd_set1(L->w - 1.0), lh1 = aniso__vd_set1(L->h - 1.0);
+  const aniso__vd wd = aniso__vd_set1(L->w), hd = aniso__vd_set1(L->h);
+  const aniso__vd iw = aniso__vd_set1(1.0 / L->w), ih = aniso__vd_set1(1.0 / L->h);
   aniso__taps taps[ANISO_MAX_ANISOTROPY];
-  int at[ANISO_MAX_ANISOTROPY + ANISO__VD], numbered = (double)t->w * t->h < INT_MAX, i;
-  float a[ANISO_MAX_ANISOTROPY + ANISO__VD], b[ANISO_MAX_ANISOTROPY + ANISO__VD];
+  int at[4 * most], numbered = (double)t->w * t->h < INT_MAX, i;
+  float a[most], b[most];
   unsigned long long slow = 0u;
   aniso__v4 sum = aniso__v4_set1(0.0f);
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel */
   for (i = 0; i < n; i += ANISO__VD) {
     aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
     aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
-    aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r);
-    aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(lw1, s)),
-                                 aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(lh1, r)));
-    int fast = numbered ? aniso__md_bits(in) : 0;
-    aniso__vd_store_int(at + i, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, wd), fs), zero)); /* texel number */
-    aniso__vd_store_float(a + i, aniso__vd_sub(s, fs));
-    aniso__vd_store_float(b + i, aniso__vd_sub(r, fr));
-    slow |= (unsigned long long)(~fast & ((1 << ANISO__VD) - 1)) << i;
+    slow |= (unsigned long long)aniso__taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, most, a + i, b + i) << i;
   }
   if (n < 64) slow &= (1ull << n) - 1u;
-  for (i = 0; slow && i < n; i++) /* the probes across an edge */
+  for (i = 0; slow && i < n; i++) /* the probes across a border edge */
     if ((slow >> i) & 1u) {
       double o = (double)(i + 1) * step - 0.5;
       aniso__bilinear_taps(L, p, s0 + o * ms, r0 + o * mt, &taps[i]);
     }
   for (i = 0; i < n; i++)
     sum = aniso__v4_madd((slow >> i) & 1u ? aniso__bilinear_value(L, &taps[i])
-                                          : aniso__bilinear_at(L, 4 * (size_t)at[i], a[i], b[i]),
+                                          : aniso__bilinear_numbered(L, at + i, most, a[i], b[i]),
                          aniso__v4_set1(weight[i]), sum);
   return aniso__v4_mul(sum, aniso__v4_set1(scale));
 }
@@ -2967,15 +3048,18 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso
    their scalar code. Then the texels are read, pixel after pixel. */
 ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
                                            int n, float *out) {
-  aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads wrap */
-  int at[2][ANISO__CHUNK], level[2][ANISO__CHUNK];
+  aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
+  int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
-  double size[2][2][ANISO__CHUNK], lw[ANISO__MAX_LEVELS], lh[ANISO__MAX_LEVELS];
+  double size[2][4][ANISO__CHUNK], lw[ANISO__MAX_LEVELS], lh[ANISO__MAX_LEVELS];
   unsigned long long wrapped[2] = {0u, 0u}, blended = 0u;
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
-  const aniso__vd two = aniso__vd_set1(2.0);
+  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
+  /* level 0 under a minified footprint: neighbours read texels far apart, so the
+     reads are announced as soon as they are known (0.77x the time for NEAREST on the
+     bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
+  int sparse = p->filter != ANISO_FILTER_TRILINEAR;
   double reach = nearest ? 0.0 : 1.0;
   for (k = 0; k < t->levels; k++) {
     lw[k] = t->level[k].w;
@@ -2995,37 +3079,37 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
     size[1][0][k] = lw[l1];
     size[1][1][k] = lh[l1];
   }
-  for (m = 0; m < (blended ? 2 : 1); m++)
+  for (m = 0; m < (blended ? 2 : 1); m++) {
+    if (!nearest)
+      for (k = 0; k < pad; k++) { /* the reciprocals, for aniso__taps_simd's wraps */
+        size[m][2][k] = 1.0 / size[m][0][k];
+        size[m][3][k] = 1.0 / size[m][1][k];
+      }
     for (k = 0; k < n; k += ANISO__VD) {
-      int fast, slow;
+      int slow;
       aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), w = aniso__vd_load(size[m][0] + k);
-      aniso__vd h = aniso__vd_load(size[m][1] + k), fs, fr;
-      aniso__md in;
+      aniso__vd h = aniso__vd_load(size[m][1] + k);
       /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
-         move nothing that lies inside, the only lanes kept) */
+         move nothing that lies inside, and the lanes far outside are the scalar code's) */
       if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
       else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
       if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
       else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
       s = aniso__vd_sub(aniso__vd_mul(s, w), half);
       r = aniso__vd_sub(aniso__vd_mul(r, h), half);
-      if (nearest) { /* the texel floor(s + 1/2); else floor(s) and the next */
-        s = aniso__vd_add(s, half);
-        r = aniso__vd_add(r, half);
-        in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(w, s)),
-                           aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(h, r)));
+      if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
+        aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
+        aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
+                                     aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(h, fr)));
+        /* texel (fs, fr) is number fr w + fs of its level (exact in double) */
+        aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
+        slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
       } else {
-        in = aniso__md_and(aniso__md_and(aniso__vd_ge(s, zero), aniso__vd_gt(aniso__vd_sub(w, one), s)),
-                           aniso__md_and(aniso__vd_ge(r, zero), aniso__vd_gt(aniso__vd_sub(h, one), r)));
+        slow = aniso__taps_simd(p, s, r, w, h, aniso__vd_load(size[m][2] + k), aniso__vd_load(size[m][3] + k), numbered,
+                                at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k);
       }
-      fs = aniso__vd_floor(s);
-      fr = aniso__vd_floor(r);
-      fast = numbered ? aniso__md_bits(in) : 0;
-      /* texel (fs, fr) is number fr w + fs of its level (exact in double; used where fast) */
-      aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
-      aniso__vd_store_float(a[m] + k, aniso__vd_sub(s, fs));
-      aniso__vd_store_float(b[m] + k, aniso__vd_sub(r, fr));
-      slow = (int)((B->done >> k) & ((1u << ANISO__VD) - 1)) & ~fast;
+      for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
+      slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
       wrapped[m] |= (unsigned long long)slow << k;
       for (j = 0; slow && j < ANISO__VD; j++) {
         const aniso__level *L = &t->level[level[m][k + j]];
@@ -3039,6 +3123,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
         }
       }
     }
+  }
   for (k = 0; k < n; k++) {
     aniso__v4 value;
     const aniso__level *L = &t->level[level[0][k]];
@@ -3049,11 +3134,11 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
     }
     if ((wrapped[0] >> k) & 1u) value = aniso__bilinear_value(L, &taps[0][k]);
     else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
-    else value = aniso__bilinear_at(L, 4 * (size_t)at[0][k], a[0][k], b[0][k]);
+    else value = aniso__bilinear_numbered(L, at[0] + k, ANISO__CHUNK, a[0][k], b[0][k]);
     if ((blended >> k) & 1u) {
       const aniso__level *L1 = L + 1;
       aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
-                                               : aniso__bilinear_at(L1, 4 * (size_t)at[1][k], a[1][k], b[1][k]);
+                                               : aniso__bilinear_numbered(L1, at[1] + k, ANISO__CHUNK, a[1][k], b[1][k]);
       value = aniso__v4_lerp(value, next, frac[k]);
     }
     aniso__store_linear(t, p, value, out + 4 * k);
