@@ -2509,43 +2509,73 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
 }
 
 #if defined(ANISO__SIMD)
-/* The same in SIMD builds: the probes' positions and taps ANISO__VD at a time (the
-   operations above and aniso__bilinear_taps', so the same values), the probes across a
-   border edge through the scalar taps, then the reads. */
+/* The same in SIMD builds, in two steps that a chunk can also take for all its pixels
+   at once (aniso__probe_chunk). First the taps of the n probes of level l, ANISO__VD at a
+   time (the operations above and aniso__bilinear_taps', so the same values): tap q of
+   probe i at at[q * stride + i]; returns the probes left to the scalar taps (those
+   across a border edge), a bit each. */
+ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, const aniso__params *p, int l, int n,
+                                                    double u, double v, double mu, double mv, int *at, int stride,
+                                                    float *a, float *b) {
+  static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  const aniso__level *L = &t->level[l];
+  double ms = mu * L->w, mt = mv * L->h;
+  double s0 = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+  double r0 = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+  const aniso__vd half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(1.0 / (n + 1));
+  const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms), vmt = aniso__vd_set1(mt);
+  const aniso__vd wd = aniso__vd_set1(L->w), hd = aniso__vd_set1(L->h);
+  const aniso__vd iw = aniso__vd_set1(1.0 / L->w), ih = aniso__vd_set1(1.0 / L->h);
+  int numbered = (double)t->w * t->h < INT_MAX, i;
+  unsigned long long slow = 0u;
+  for (i = 0; i < n; i += ANISO__VD) {
+    aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
+    aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
+    slow |= (unsigned long long)aniso__taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i, b + i) << i;
+  }
+  return n < 64 ? slow & ((1ull << n) - 1u) : slow;
+}
+
+/* Then the reads: the weighted sum of n probes whose taps are all numbered. */
+ANISO__INLINE aniso__v4 aniso__probe_sum(const aniso__level *L, int n, const int *at, int stride, const float *a,
+                                         const float *b, const float *weight) {
+  aniso__v4 sum = aniso__v4_set1(0.0f);
+  int i;
+  for (i = 0; i < n; i++)
+    sum = aniso__v4_madd(aniso__bilinear_numbered(L, at + i, stride, a[i], b[i]), aniso__v4_set1(weight[i]), sum);
+  return sum;
+}
+
 ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const aniso__params *p, int l, int n,
                                                 double u, double v, double mu, double mv, const float *weight,
                                                 float scale) {
   enum { most = ANISO_MAX_ANISOTROPY + ANISO__VD };
-  static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
   const aniso__level *L = &t->level[l];
-  double ms = mu * L->w, mt = mv * L->h, step = 1.0 / (n + 1);
-  double s0 = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
-  double r0 = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
-  const aniso__vd half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(step);
-  const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms), vmt = aniso__vd_set1(mt);
-  const aniso__vd wd = aniso__vd_set1(L->w), hd = aniso__vd_set1(L->h);
-  const aniso__vd iw = aniso__vd_set1(1.0 / L->w), ih = aniso__vd_set1(1.0 / L->h);
-  aniso__taps taps[ANISO_MAX_ANISOTROPY];
-  int at[4 * most], numbered = (double)t->w * t->h < INT_MAX, i;
+  int at[4 * most], i;
   float a[most], b[most];
-  unsigned long long slow = 0u;
-  aniso__v4 sum = aniso__v4_set1(0.0f);
+  unsigned long long slow;
+  aniso__v4 sum;
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel */
-  for (i = 0; i < n; i += ANISO__VD) {
-    aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
-    aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
-    slow |= (unsigned long long)aniso__taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, most, a + i, b + i) << i;
-  }
-  if (n < 64) slow &= (1ull << n) - 1u;
-  for (i = 0; slow && i < n; i++) /* the probes across a border edge */
+  slow = aniso__probe_taps(t, p, l, n, u, v, mu, mv, at, most, a, b);
+  if (!slow) return aniso__v4_mul(aniso__probe_sum(L, n, at, most, a, b, weight), aniso__v4_set1(scale));
+  sum = aniso__v4_set1(0.0f);
+  for (i = 0; i < n; i++) { /* some across a border edge */
+    aniso__taps taps;
     if ((slow >> i) & 1u) {
-      double o = (double)(i + 1) * step - 0.5;
-      aniso__bilinear_taps(L, p, s0 + o * ms, r0 + o * mt, &taps[i]);
+      double o = (double)(i + 1) * (1.0 / (n + 1)) - 0.5, ms = mu * L->w, mt = mv * L->h;
+      aniso__bilinear_taps(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0) + o * ms,
+                           aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0) + o * mt, &taps);
+    } else {
+      taps.border = 0u;
+      taps.a = a[i];
+      taps.b = b[i];
+      taps.at[0] = 4 * (size_t)at[i];
+      taps.at[1] = 4 * (size_t)at[most + i];
+      taps.at[2] = 4 * (size_t)at[2 * most + i];
+      taps.at[3] = 4 * (size_t)at[3 * most + i];
     }
-  for (i = 0; i < n; i++)
-    sum = aniso__v4_madd((slow >> i) & 1u ? aniso__bilinear_value(L, &taps[i])
-                                          : aniso__bilinear_numbered(L, at + i, most, a[i], b[i]),
-                         aniso__v4_set1(weight[i]), sum);
+    sum = aniso__v4_madd(aniso__bilinear_value(L, &taps), aniso__v4_set1(weight[i]), sum);
+  }
   return aniso__v4_mul(sum, aniso__v4_set1(scale));
 }
 #define ANISO__PROBE_LINE aniso__probe_line_simd
@@ -3145,6 +3175,73 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   }
 }
 
+/* ANISOTROPIC and EWA_FAST in SIMD builds, over a chunk's planned pixels in batches:
+   the taps of every probe of a batch of pixels first, then all their reads. A pixel's
+   chain (its levels, its probes' positions, their taps, the reads) was too long for
+   the processor to overlap the next pixel's; in phases every read is ready at once.
+   The values are aniso__filter's: a pixel whose probes cross a border edge, or that
+   has a trilinear probe or a 1 x 1 level, takes aniso__filter itself. */
+#define ANISO__PROBE_BATCH 512 /* at least 2 ANISO_MAX_ANISOTROPY */
+ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
+                                       const double *u, const double *v, const unsigned char *done, int n,
+                                       float *out) {
+  enum { stride = ANISO__PROBE_BATCH + ANISO__VD };
+  static const float ones[ANISO_MAX_ANISOTROPY] = {
+      1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+      1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+  int at[4 * stride], start[ANISO__CHUNK], first = 0, k;
+  float a[stride], b[stride];
+  unsigned long long direct = 0u; /* the pixels left to aniso__filter */
+  while (first < n) {
+    int used = 0;
+    for (k = first; k < n; k++) { /* the taps of a batch */
+      const aniso__plan *pl = &plan[k];
+      int levels = pl->frac > 0.0f ? 2 : 1, m;
+      if (!done[k]) continue;
+      if (pl->probes == 0 || t->level[pl->level + levels - 1].w * t->level[pl->level + levels - 1].h == 1) {
+        direct |= 1ull << k;
+        continue;
+      }
+      if (used + levels * (pl->probes + ANISO__VD) > ANISO__PROBE_BATCH) break;
+      start[k] = used;
+      for (m = 0; m < levels; m++) {
+        if (aniso__probe_taps(t, p, pl->level + m, pl->probes, u[k], v[k], pl->mu, pl->mv, at + used, stride, a + used, b + used))
+          direct |= 1ull << k;
+        used += pl->probes + ANISO__VD;
+      }
+    }
+    for (; first < k; first++) { /* then the reads */
+      const aniso__plan *pl = &plan[first];
+      const float *weight = ones;
+      float gauss[ANISO_MAX_ANISOTROPY], scale = 1.0f / (float)pl->probes;
+      int i = start[first], q, half = (pl->probes - 1) / 2;
+      aniso__v4 r;
+      if (!done[first]) continue;
+      if ((direct >> first) & 1u) {
+        aniso__filter(t, p, pl, u[first], v[first], out + 4 * first);
+        continue;
+      }
+      if (p->filter == ANISO_FILTER_EWA_FAST) { /* aniso__filter_ewa_fast's weights */
+        float sum = 0.0f;
+        for (q = -half; q <= half; q++) {
+          gauss[q + half] = aniso__gaussian_weight((float)(q * q) * pl->step2);
+          sum += gauss[q + half];
+        }
+        weight = gauss;
+        scale = 1.0f / sum;
+      }
+      r = aniso__v4_mul(aniso__probe_sum(&t->level[pl->level], pl->probes, at + i, stride, a + i, b + i, weight),
+                        aniso__v4_set1(scale));
+      if (pl->frac > 0.0f) {
+        i += pl->probes + ANISO__VD;
+        r = aniso__v4_lerp(r, aniso__v4_mul(aniso__probe_sum(&t->level[pl->level + 1], pl->probes, at + i, stride, a + i,
+                                                             b + i, weight), aniso__v4_set1(scale)), pl->frac);
+      }
+      aniso__store_linear(t, p, r, out + 4 * first);
+    }
+  }
+}
+
 #endif
 
 /* n <= ANISO__CHUNK pixels with ellipses e and coordinates from src: the ones with a
@@ -3172,6 +3269,10 @@ ANISO__PRIVATE void aniso__filter_chunk(const aniso_texture *t, const aniso__par
       aniso__block_footprint(&B, k, &fp);
       aniso__plan_of(t, p, &fp, &plan[k]);
     }
+  if (p->filter == ANISO_FILTER_ANISOTROPIC || p->filter == ANISO_FILTER_EWA_FAST) {
+    aniso__probe_chunk(t, p, plan, u, v, done, n, out);
+    return;
+  }
 #else
   aniso__footprint fp[ANISO__CHUNK];
   double u[ANISO__CHUNK], v[ANISO__CHUNK];

@@ -127,7 +127,8 @@ int main(void) {
           sc.filter = f;
           sc.wrap_u = wraps[wr][0];
           sc.wrap_v = wraps[wr][1];
-          sc.max_anisotropy = m == 0 ? 8.0f : wr == 2 ? 1.0f : 16.0f;
+          /* 64: probe lines long enough to fill the SIMD builds' probe batches in a few pixels */
+          sc.max_anisotropy = m == 0 ? 8.0f : wr == 2 ? 1.0f : wr == 1 ? 64.0f : 16.0f;
           sc.lod_bias = wr == 3 ? 0.6f : 0.0f;
           sc.min_lod = wr == 3 ? 0.5f : 0.0f;
           sc.max_lod = wr == 3 ? 3.25f : 1000.0f;
