@@ -205,6 +205,9 @@
    failure nothing is allocated and the object passed in is left exactly as it was.
 
    CHANGES
+   0.2.1  faster SIMD spans, the same images: wraps (repeat, mirror, clamp) computed in
+          vector lanes, ANISOTROPIC and EWA_FAST read in phases over a chunk, NEAREST
+          and BILINEAR prefetch their level-0 texels.
    0.2.0  16-bit storage for 8-bit sources (aniso_texture_storage_bytes); SIMD spans;
           EWA reads a quarter of a level finer and blends levels over a quarter of
           the range only (sharper: images differ from 0.1.0's); ANISO_FILTER_EWA_FAST;
@@ -220,8 +223,8 @@
 
 #define ANISO_CACHE_VERSION_MAJOR 0
 #define ANISO_CACHE_VERSION_MINOR 2
-#define ANISO_CACHE_VERSION_PATCH 0
-#define ANISO_CACHE_VERSION_STRING "0.2.0"
+#define ANISO_CACHE_VERSION_PATCH 1
+#define ANISO_CACHE_VERSION_STRING "0.2.1"
 
 #ifndef ANISO_MAX_DIMENSION
 #define ANISO_MAX_DIMENSION 16384
@@ -2383,16 +2386,28 @@ ANISO__INLINE void aniso__vd_wrap2(aniso__vd x, aniso__vd n, aniso__vd inv, anis
 /* Where bilinear reads at (s, r) (ANISO__VD lanes, in texels of levels w x h; iw, ih:
    1 / w, 1 / h) take their four taps, as aniso__bilinear_taps finds them: the texel
    numbers of (i0, j0), (i1, j0), (i0, j1) and (i1, j1), wrapped, at at, at + stride,
-   at + 2 stride and at + 3 stride, and the fractions at a and b. Returns the lanes left
-   to the scalar taps: a tap across a border edge, a position 2^30 texels out, all where
-   texel numbers may pass an int. */
+   at + 2 stride and at + 3 stride, and the fractions at a and b; where no lane wraps,
+   only the first (the others are beside it: aniso__bilinear_at), and *spread is 0, else
+   a bit per lane. Returns the lanes left to the scalar taps: a tap across a border
+   edge, a position 2^30 texels out, all where texel numbers may pass an int. */
 ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r, aniso__vd w, aniso__vd h,
-                                   aniso__vd iw, aniso__vd ih, int numbered, int *at, int stride, float *a, float *b) {
+                                   aniso__vd iw, aniso__vd ih, int numbered, int *at, int stride, float *a, float *b,
+                                   int *spread) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
   const aniso__vd near = aniso__vd_set1(-1073741824.0);
   aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
   aniso__md ok = aniso__md_and(aniso__md_and(aniso__vd_gt(far, s), aniso__vd_gt(s, near)),
                                aniso__md_and(aniso__vd_gt(far, r), aniso__vd_gt(r, near))); /* and not NaN */
+  aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)),
+                               aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
+  int all = (1 << ANISO__VD) - 1;
+  aniso__vd_store_float(a, aniso__vd_sub(s, fs));
+  aniso__vd_store_float(b, aniso__vd_sub(r, fr));
+  if (aniso__md_bits(in) == all) { /* no wrap, the usual case: one texel number a lane */
+    aniso__vd_store_int(at, aniso__vd_add(aniso__vd_mul(fr, w), fs));
+    *spread = 0;
+    return numbered ? 0 : all;
+  }
   if (p->wrap_u == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
   if (p->wrap_v == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
   aniso__vd_wrap2(fs, w, iw, p->wrap_u, &i0, &i1);
@@ -2403,14 +2418,16 @@ ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__v
   aniso__vd_store_int(at + stride, aniso__vd_add(j0, i1));
   aniso__vd_store_int(at + 2 * stride, aniso__vd_add(j1, i0));
   aniso__vd_store_int(at + 3 * stride, aniso__vd_add(j1, i1));
-  aniso__vd_store_float(a, aniso__vd_sub(s, fs));
-  aniso__vd_store_float(b, aniso__vd_sub(r, fr));
-  return (numbered ? ~aniso__md_bits(ok) : ~0) & ((1 << ANISO__VD) - 1);
+  *spread = all;
+  return (numbered ? ~aniso__md_bits(ok) : ~0) & all;
 }
 
-/* Bilinear of the taps that aniso__taps_simd numbered (tap k at at[k * stride]). */
-ANISO__INLINE aniso__v4 aniso__bilinear_numbered(const aniso__level *L, const int *at, int stride, float a, float b) {
+/* Bilinear of the taps that aniso__taps_simd numbered (tap k at at[k * stride], or the
+   others beside the first where spread is 0). */
+ANISO__INLINE aniso__v4 aniso__bilinear_numbered(const aniso__level *L, const int *at, int stride, float a, float b,
+                                                 int spread) {
   aniso__taps k;
+  if (!spread) return aniso__bilinear_at(L, 4 * (size_t)at[0], a, b);
   k.at[0] = 4 * (size_t)at[0];
   k.at[1] = 4 * (size_t)at[stride];
   k.at[2] = 4 * (size_t)at[2 * stride];
@@ -2512,11 +2529,11 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
 /* The same in SIMD builds, in two steps that a chunk can also take for all its pixels
    at once (aniso__probe_chunk). First the taps of the n probes of level l, ANISO__VD at a
    time (the operations above and aniso__bilinear_taps', so the same values): tap q of
-   probe i at at[q * stride + i]; returns the probes left to the scalar taps (those
-   across a border edge), a bit each. */
+   probe i at at[q * stride + i] (as aniso__taps_simd says in *spread, a bit a probe);
+   returns the probes left to the scalar taps (those across a border edge), a bit each. */
 ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, const aniso__params *p, int l, int n,
                                                     double u, double v, double mu, double mv, int *at, int stride,
-                                                    float *a, float *b) {
+                                                    float *a, float *b, unsigned long long *spread) {
   static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
   const aniso__level *L = &t->level[l];
   double ms = mu * L->w, mt = mv * L->h;
@@ -2528,21 +2545,25 @@ ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, cons
   const aniso__vd iw = aniso__vd_set1(1.0 / L->w), ih = aniso__vd_set1(1.0 / L->h);
   int numbered = (double)t->w * t->h < INT_MAX, i;
   unsigned long long slow = 0u;
+  *spread = 0u;
   for (i = 0; i < n; i += ANISO__VD) {
     aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
     aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
-    slow |= (unsigned long long)aniso__taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i, b + i) << i;
+    int apart;
+    slow |= (unsigned long long)aniso__taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i, b + i, &apart) << i;
+    *spread |= (unsigned long long)apart << i;
   }
   return n < 64 ? slow & ((1ull << n) - 1u) : slow;
 }
 
 /* Then the reads: the weighted sum of n probes whose taps are all numbered. */
 ANISO__INLINE aniso__v4 aniso__probe_sum(const aniso__level *L, int n, const int *at, int stride, const float *a,
-                                         const float *b, const float *weight) {
+                                         const float *b, unsigned long long spread, const float *weight) {
   aniso__v4 sum = aniso__v4_set1(0.0f);
   int i;
   for (i = 0; i < n; i++)
-    sum = aniso__v4_madd(aniso__bilinear_numbered(L, at + i, stride, a[i], b[i]), aniso__v4_set1(weight[i]), sum);
+    sum = aniso__v4_madd(aniso__bilinear_numbered(L, at + i, stride, a[i], b[i], (int)((spread >> i) & 1u)),
+                         aniso__v4_set1(weight[i]), sum);
   return sum;
 }
 
@@ -2553,28 +2574,24 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const an
   const aniso__level *L = &t->level[l];
   int at[4 * most], i;
   float a[most], b[most];
-  unsigned long long slow;
+  unsigned long long slow, spread;
   aniso__v4 sum;
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel */
-  slow = aniso__probe_taps(t, p, l, n, u, v, mu, mv, at, most, a, b);
-  if (!slow) return aniso__v4_mul(aniso__probe_sum(L, n, at, most, a, b, weight), aniso__v4_set1(scale));
+  slow = aniso__probe_taps(t, p, l, n, u, v, mu, mv, at, most, a, b, &spread);
+  if (!slow) return aniso__v4_mul(aniso__probe_sum(L, n, at, most, a, b, spread, weight), aniso__v4_set1(scale));
   sum = aniso__v4_set1(0.0f);
   for (i = 0; i < n; i++) { /* some across a border edge */
-    aniso__taps taps;
+    aniso__v4 value;
     if ((slow >> i) & 1u) {
       double o = (double)(i + 1) * (1.0 / (n + 1)) - 0.5, ms = mu * L->w, mt = mv * L->h;
+      aniso__taps taps;
       aniso__bilinear_taps(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0) + o * ms,
                            aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0) + o * mt, &taps);
+      value = aniso__bilinear_value(L, &taps);
     } else {
-      taps.border = 0u;
-      taps.a = a[i];
-      taps.b = b[i];
-      taps.at[0] = 4 * (size_t)at[i];
-      taps.at[1] = 4 * (size_t)at[most + i];
-      taps.at[2] = 4 * (size_t)at[2 * most + i];
-      taps.at[3] = 4 * (size_t)at[3 * most + i];
+      value = aniso__bilinear_numbered(L, at + i, most, a[i], b[i], (int)((spread >> i) & 1u));
     }
-    sum = aniso__v4_madd(aniso__bilinear_value(L, &taps), aniso__v4_set1(weight[i]), sum);
+    sum = aniso__v4_madd(value, aniso__v4_set1(weight[i]), sum);
   }
   return aniso__v4_mul(sum, aniso__v4_set1(scale));
 }
@@ -3082,7 +3099,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
   double size[2][4][ANISO__CHUNK], lw[ANISO__MAX_LEVELS], lh[ANISO__MAX_LEVELS];
-  unsigned long long wrapped[2] = {0u, 0u}, blended = 0u;
+  unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
@@ -3135,8 +3152,10 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
         aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
         slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
       } else {
+        int apart;
         slow = aniso__taps_simd(p, s, r, w, h, aniso__vd_load(size[m][2] + k), aniso__vd_load(size[m][3] + k), numbered,
-                                at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k);
+                                at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k, &apart);
+        spread[m] |= (unsigned long long)apart << k;
       }
       for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
       slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
@@ -3164,11 +3183,12 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
     }
     if ((wrapped[0] >> k) & 1u) value = aniso__bilinear_value(L, &taps[0][k]);
     else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
-    else value = aniso__bilinear_numbered(L, at[0] + k, ANISO__CHUNK, a[0][k], b[0][k]);
+    else value = aniso__bilinear_numbered(L, at[0] + k, ANISO__CHUNK, a[0][k], b[0][k], (int)((spread[0] >> k) & 1u));
     if ((blended >> k) & 1u) {
       const aniso__level *L1 = L + 1;
       aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
-                                               : aniso__bilinear_numbered(L1, at[1] + k, ANISO__CHUNK, a[1][k], b[1][k]);
+                                               : aniso__bilinear_numbered(L1, at[1] + k, ANISO__CHUNK, a[1][k], b[1][k],
+                                                                          (int)((spread[1] >> k) & 1u));
       value = aniso__v4_lerp(value, next, frac[k]);
     }
     aniso__store_linear(t, p, value, out + 4 * k);
@@ -3191,6 +3211,7 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
       1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
   int at[4 * stride], start[ANISO__CHUNK], first = 0, k;
   float a[stride], b[stride];
+  unsigned long long spread[2][ANISO__CHUNK]; /* aniso__probe_taps' */
   unsigned long long direct = 0u; /* the pixels left to aniso__filter */
   while (first < n) {
     int used = 0;
@@ -3205,7 +3226,8 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
       if (used + levels * (pl->probes + ANISO__VD) > ANISO__PROBE_BATCH) break;
       start[k] = used;
       for (m = 0; m < levels; m++) {
-        if (aniso__probe_taps(t, p, pl->level + m, pl->probes, u[k], v[k], pl->mu, pl->mv, at + used, stride, a + used, b + used))
+        if (aniso__probe_taps(t, p, pl->level + m, pl->probes, u[k], v[k], pl->mu, pl->mv, at + used, stride, a + used,
+                              b + used, &spread[m][k]))
           direct |= 1ull << k;
         used += pl->probes + ANISO__VD;
       }
@@ -3230,12 +3252,12 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
         weight = gauss;
         scale = 1.0f / sum;
       }
-      r = aniso__v4_mul(aniso__probe_sum(&t->level[pl->level], pl->probes, at + i, stride, a + i, b + i, weight),
-                        aniso__v4_set1(scale));
+      r = aniso__v4_mul(aniso__probe_sum(&t->level[pl->level], pl->probes, at + i, stride, a + i, b + i,
+                                         spread[0][first], weight), aniso__v4_set1(scale));
       if (pl->frac > 0.0f) {
         i += pl->probes + ANISO__VD;
         r = aniso__v4_lerp(r, aniso__v4_mul(aniso__probe_sum(&t->level[pl->level + 1], pl->probes, at + i, stride, a + i,
-                                                             b + i, weight), aniso__v4_set1(scale)), pl->frac);
+                                                             b + i, spread[1][first], weight), aniso__v4_set1(scale)), pl->frac);
       }
       aniso__store_linear(t, p, r, out + 4 * first);
     }
