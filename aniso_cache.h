@@ -2412,8 +2412,10 @@ ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__v
   if (p->wrap_v == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
   aniso__vd_wrap2(fs, w, iw, p->wrap_u, &i0, &i1);
   aniso__vd_wrap2(fr, h, ih, p->wrap_v, &j0, &j1);
-  j0 = aniso__vd_mul(j0, w);
-  j1 = aniso__vd_mul(j1, w);
+  j0 = aniso__vd_select(ok, aniso__vd_mul(j0, w), zero); /* the scalar taps' lanes: texel 0, a real texel */
+  j1 = aniso__vd_select(ok, aniso__vd_mul(j1, w), zero);
+  i0 = aniso__vd_select(ok, i0, zero);
+  i1 = aniso__vd_select(ok, i1, zero);
   aniso__vd_store_int(at, aniso__vd_add(j0, i0));
   aniso__vd_store_int(at + stride, aniso__vd_add(j0, i1));
   aniso__vd_store_int(at + 2 * stride, aniso__vd_add(j1, i0));
@@ -2647,12 +2649,14 @@ ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__para
   return out;
 }
 
+/* The GPU rule's probe weights (all probes alike). */
+static const float aniso__ones[ANISO_MAX_ANISOTROPY] = {
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+
 ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
                                                    const aniso__plan *pl, double u, double v) {
-  static const float ones[ANISO_MAX_ANISOTROPY] = {
-      1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
-      1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
-  return aniso__probes(t, p, pl, u, v, ones, pl->probes > 0 ? 1.0f / (float)pl->probes : 1.0f);
+  return aniso__probes(t, p, pl, u, v, aniso__ones, pl->probes > 0 ? 1.0f / (float)pl->probes : 1.0f);
 }
 
 /* EWA_FAST: trilinear probes one kept minor radius m apart along the major axis, at
@@ -3107,7 +3111,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   /* level 0 under a minified footprint: neighbours read texels far apart, so the
      reads are announced as soon as they are known (0.77x the time for NEAREST on the
      bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
-  int sparse = p->filter != ANISO_FILTER_TRILINEAR;
+  int sparse = p->filter != ANISO_FILTER_TRILINEAR && numbered;
   double reach = nearest ? 0.0 : 1.0;
   for (k = 0; k < t->levels; k++) {
     lw[k] = t->level[k].w;
@@ -3207,9 +3211,6 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
                                        const double *u, const double *v, const unsigned char *done, int n,
                                        float *out) {
   enum { stride = ANISO__PROBE_BATCH + ANISO__VD };
-  static const float ones[ANISO_MAX_ANISOTROPY] = {
-      1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
-      1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
   int at[4 * stride], start[ANISO__CHUNK], first = 0, k;
   float a[stride], b[stride];
   unsigned long long spread[2][ANISO__CHUNK]; /* aniso__probe_taps' */
@@ -3235,7 +3236,7 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
     }
     for (; first < k; first++) { /* then the reads */
       const aniso__plan *pl = &plan[first];
-      const float *weight = ones;
+      const float *weight = aniso__ones;
       float gauss[ANISO_MAX_ANISOTROPY], scale = 1.0f / (float)pl->probes;
       int i = start[first], q, half = (pl->probes - 1) / 2;
       aniso__v4 r;
