@@ -60,12 +60,14 @@ help:
 	@echo "make test                 the whole suite in every configuration (gcc, g++, static, asan, scalar,"
 	@echo "                          clang, clang++, and avx2/avx512/fma where the CPU has them), plane's and"
 	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
-	@echo "                          About 4-6 min with -j2, 8 min 22 s serial (sh .ci/run on a clean clone, measured)"
+	@echo "                          About 5-7 min with -j2, 8.5-10 min serial (sh .ci/run on a clean clone, measured)"
 	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core): seconds"
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo) into build/examples: 12 s"
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
 	@echo "make bench                the benchmarks: three builds of the coefficient bench, the pipeline in four"
-	@echo "                          builds, the report, SVG charts, docs/BENCHMARKS.md: 107 s measured"
+	@echo "                          builds, the report, SVG charts, docs/BENCHMARKS.md: 95 to 155 s measured"
+	@echo "make bench-ab REF=commit  this tree's filters against that commit's header in one process, rounds"
+	@echo "                          alternating (AB_FLAGS, default -O3 -march=native; AB_ROUNDS, 7): 15 s"
 	@echo "make fuzz                 each libFuzzer target for FUZZ_SECONDS (default 60) on its corpus; needs clang's"
 	@echo "                          libFuzzer: 1 min of builds, then 4 x FUZZ_SECONDS (5 min)"
 	@echo "make fuzz-check           whether clang's libFuzzer links (make fuzz's first step): 1 s"
@@ -197,6 +199,21 @@ bench: $(BENCH_BINS)
 	@$(BENCH_DIR)/builds $(BENCH_DIR)
 	@$(BENCH_DIR)/report $(BENCH_DIR) $(BENCH_BUILDS)
 	@CC=$(BENCH_CC) sh bench/benchmarks_md.sh $(BENCH_DIR) > docs/BENCHMARKS.md && echo "bench: docs/BENCHMARKS.md written"
+
+# make bench-ab REF=<commit>: this tree's pipeline against that commit's header (0.2.0 or
+# later) in one process (bench/bench_ab.c), both with AB_FLAGS; the ref's header is put
+# first on the include path, so its unit sees it instead of ours.
+AB_FLAGS  ?= -O3 -march=native
+AB_ROUNDS ?= 7
+bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_units.h
+	@test -n "$(REF)" || { echo "make bench-ab: name the commit to compare with, REF=<commit>"; exit 1; }
+	@mkdir -p $(BENCH_DIR)/ref
+	git show $(REF):aniso_cache.h > $(BENCH_DIR)/ref/aniso_cache.h
+	$(BENCH_CC) -I$(BENCH_DIR)/ref $(BENCH_FLAGS) $(AB_FLAGS) -DBUILD=ref -c -o $(BENCH_DIR)/ab-ref.o bench/bench_build_unit.c
+	$(BENCH_CC) $(BENCH_FLAGS) $(AB_FLAGS) -DBUILD=now -c -o $(BENCH_DIR)/ab-now.o bench/bench_build_unit.c
+	$(BENCH_CC) $(BENCH_FLAGS) -O2 -o $(BENCH_DIR)/ab bench/bench_ab.c $(BENCH_DIR)/ab-ref.o $(BENCH_DIR)/ab-now.o -lm
+	@if command -v taskset >/dev/null; then taskset -c 1 $(BENCH_DIR)/ab $(AB_ROUNDS); else $(BENCH_DIR)/ab $(AB_ROUNDS); fi
+.PHONY: bench-ab
 # ---- end of benchmarks ----
 
 # ---- hardening (make fuzz, make valgrind) ----

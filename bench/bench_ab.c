@@ -1,0 +1,62 @@
+/* This tree's library against another commit's, side by side in one process: both
+   built with the same flags from bench_build_unit.c (the other commit's header put in
+   build/bench/ref/ by `make bench-ab`), the bench scene at 1280x720 (bench.h: the
+   ground plane, the 1024 x 1024 RGBA8 texture, max anisotropy 8, float separable
+   cache), every filter on one thread. The rounds alternate (ref, now, ref, now, ...),
+   so that the machine's changes of speed fall on both alike; the answer is the ratio
+   of the medians, with each side's range, and the largest difference of the frames.
+
+   make bench-ab REF=<commit> [AB_FLAGS="-O2 -mavx2 -mfma"] [AB_ROUNDS=7]
+   (it runs under taskset -c 1 where taskset exists) */
+#include "bench.h"
+#include "bench_units.h"
+
+BENCH_UNIT_DECLARE(ref)
+BENCH_UNIT_DECLARE(now)
+
+#define MAX_ROUNDS 64
+
+static double frame_ms(const bench_unit *u, int filter) {
+  double t0 = bench_now_ms();
+  u->rows(filter, 8.0f, 0, 1);
+  return bench_now_ms() - t0;
+}
+
+int main(int argc, char **argv) {
+  const int w = 1280, h = 720;
+  int rounds = argc > 1 ? atoi(argv[1]) : 7, f, r;
+  unsigned char *px = (unsigned char *)malloc((size_t)BENCH_TEX * BENCH_TEX * 4);
+  aniso_map map;
+  if (!px) return 1;
+  if (rounds < 1) rounds = 1;
+  if (rounds > MAX_ROUNDS) rounds = MAX_ROUNDS;
+  bench_texture_pixels(px);
+  bench_ground_map(&map, w, h, 0.3 * h, 2.0, 0.5);
+  bench_unit_ref.setup(px, BENCH_TEX, &map, w, h);
+  bench_unit_now.setup(px, BENCH_TEX, &map, w, h);
+  printf("%dx%d, %d rounds a side, alternating; ms: median [fastest-slowest]\n", w, h, rounds);
+  printf("%-12s %24s %24s %8s %10s\n", "filter", "ref", "now", "now/ref", "max diff");
+  for (f = 0; f < BENCH_FILTERS; f++) {
+    double ms[2][MAX_ROUNDS], worst = 0.0;
+    bench_stats a, b;
+    size_t k;
+    frame_ms(&bench_unit_ref, f); /* a warm-up frame each */
+    frame_ms(&bench_unit_now, f);
+    for (r = 0; r < rounds; r++) {
+      ms[0][r] = frame_ms(&bench_unit_ref, f);
+      ms[1][r] = frame_ms(&bench_unit_now, f);
+    }
+    for (k = 0; k < (size_t)w * (size_t)h * 4; k++) {
+      double d = fabs((double)bench_unit_ref.frame()[k] - (double)bench_unit_now.frame()[k]);
+      if (d > worst) worst = d;
+    }
+    a = bench_summarize(ms[0], rounds);
+    b = bench_summarize(ms[1], rounds);
+    printf("%-12s %8.1f [%6.1f-%6.1f] %8.1f [%6.1f-%6.1f] %8.3f %10.3g\n", bench_filter_names[f], a.median, ms[0][0],
+           ms[0][rounds - 1], b.median, ms[1][0], ms[1][rounds - 1], b.median / a.median, worst);
+  }
+  bench_unit_ref.release();
+  bench_unit_now.release();
+  free(px);
+  return 0;
+}
