@@ -57,8 +57,8 @@ all: test
 # the 2-core machine of the measurements (builds included).
 help:
 	@echo "make all                  the same as make test (the default)"
-	@echo "make test                 the whole suite in every configuration (gcc, g++, static, asan, scalar,"
-	@echo "                          clang, clang++, and avx2/avx512/fma where the CPU has them), plane's and"
+	@echo "make test                 the suite in every configuration (all of it in gcc, asan, clang; a part in"
+	@echo "                          g++, clang++, static, scalar, and avx2/avx512/fma where the CPU has them), plane's and"
 	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
 	@echo "                          About 5-7 min with -j2, 8.5-10 min serial (sh .ci/run on a clean clone, measured)"
 	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core): seconds"
@@ -99,19 +99,29 @@ $(BUILD)/$(1)/test_simd: tests/test_simd.c tests/simd_scalar.c tests/simd_render
 endef
 $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 
-# The two-unit link test needs extern linkage, so the static configuration skips it.
-# The instruction-set configurations (scalar, avx2, avx512) build the tests that run the
-# filters and spans (the rest is the same code in every build), to keep make test short.
-# fma (SSE2 kernels with FMA, no AVX2) builds test_simd only.
-# noclock (ANISO_NO_CLOCK: no <time.h>, MEASURE acts as ESTIMATE) builds test_choose only.
+# gcc, asan and clang build every test; the others a part, to keep make test short (a
+# serial run is mostly compiling the header, once per test and configuration):
+# - the instruction-set configurations (scalar, avx2, avx512) the tests that run the
+#   filters and spans (the rest is the same code in every build); fma (SSE2 kernels
+#   with FMA, no AVX2) test_simd only;
+# - g++ and clang++ the tests that reach every function and every header the examples
+#   share (the header's C++ warnings show in any one of them);
+# - static (every function static, marked unused) three, for its linkage;
+# - noclock (ANISO_NO_CLOCK: no <time.h>, MEASURE acts as ESTIMATE) test_choose only.
+# The two-unit link test needs extern linkage, so static skips it.
 SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh
+CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
+               test_ppm
 TESTS_fma    = test_simd
 TESTS_noclock = test_choose
-LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock
+TESTS_static = test_core test_filters test_mesh
+TESTS_gxx    = $(CXX_TESTS)
+TESTS_clangxx = $(CXX_TESTS)
+LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock static gxx clangxx
 TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
-            $(foreach c,$(filter-out static $(LIMITED_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
+            $(foreach c,$(filter-out static noclock $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 test: $(TEST_BINS) $(BUILD)/examples/plane $(BUILD)/examples/animate

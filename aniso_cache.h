@@ -3219,9 +3219,12 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
     int used = 0;
     for (k = first; k < n; k++) { /* the taps of a batch */
       const aniso__plan *pl = &plan[k];
-      int levels = pl->frac > 0.0f ? 2 : 1, m;
-      if (!done[k]) continue;
-      if (pl->probes == 0 || t->level[pl->level + levels - 1].w * t->level[pl->level + levels - 1].h == 1) {
+      const aniso__level *last;
+      int levels, m;
+      if (!done[k]) continue; /* a pixel's plan exists where it has a footprint */
+      levels = pl->frac > 0.0f ? 2 : 1;
+      last = &t->level[pl->level + levels - 1];
+      if (pl->probes == 0 || (last->w == 1 && last->h == 1)) {
         direct |= 1ull << k;
         continue;
       }
@@ -3237,14 +3240,17 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
     for (; first < k; first++) { /* then the reads */
       const aniso__plan *pl = &plan[first];
       const float *weight = aniso__ones;
-      float gauss[ANISO_MAX_ANISOTROPY], scale = 1.0f / (float)pl->probes;
-      int i = start[first], q, half = (pl->probes - 1) / 2;
+      float gauss[ANISO_MAX_ANISOTROPY], scale;
+      int i, q, half;
       aniso__v4 r;
       if (!done[first]) continue;
       if ((direct >> first) & 1u) {
         aniso__filter(t, p, pl, u[first], v[first], out + 4 * first);
         continue;
       }
+      i = start[first];
+      scale = 1.0f / (float)pl->probes;
+      half = (pl->probes - 1) / 2;
       if (p->filter == ANISO_FILTER_EWA_FAST) { /* aniso__filter_ewa_fast's weights */
         float sum = 0.0f;
         for (q = -half; q <= half; q++) {
