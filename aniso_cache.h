@@ -169,11 +169,12 @@
    ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is the
    reference every SIMD build is tested against (tests/test_simd.c), and what
    aniso_simd_name() reports as "scalar". In SIMD builds the coordinates and footprints
-   of every filter, and the texel positions of NEAREST to ANISOTROPIC and EWA_FAST,
-   are computed a vector of pixels (or probes) at a time; the level choice and EWA's
-   lines stay the scalar code; the texel arithmetic (four channels, one texel at a
-   time) uses SSE2 or
-   NEON vectors, and four floats in the scalar build. The vector phases compute in
+   of every filter, and the texel positions of NEAREST to ANISOTROPIC and EWA_FAST
+   (wraps included), are computed a vector of pixels (or probes) at a time, and
+   ANISOTROPIC and EWA_FAST find every probe's taps for a batch of pixels before the
+   first read; the level choice and EWA's lines stay the scalar code; the texel
+   arithmetic (four channels, one texel at a time) uses SSE2 or NEON vectors, and four
+   floats in the scalar build. The vector phases compute in
    double, as the scalar code does, with the same operations in the same order, so a
    SIMD build's coordinates, footprints and texel positions are the scalar build's bit
    for bit, unless the compiler contracts the scalar code's a * b + c into FMAs (gcc in
@@ -185,8 +186,9 @@
    ANISOTROPIC's long sums on random textures (the suite allows 1e-5). The vector
    lanes of pixels with no footprint may raise floating-point exception flags
    (invalid, division by zero) that the scalar code would not: do not shade with
-   floating-point traps enabled. A span call keeps its chunk on the stack: about 25 KB
-   in SIMD builds, 16 KB in the scalar one (gcc 12 -O2, -fstack-usage).
+   floating-point traps enabled. A span call keeps its chunk on the stack: about 29 KB
+   in SIMD builds (25 KB before 0.2.1: the probe batch), 17 KB in the scalar one (gcc 12
+   -O2, -fstack-usage).
 
    STORAGE
    aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
@@ -207,7 +209,8 @@
    CHANGES
    0.2.1  faster SIMD spans, the same images: wraps (repeat, mirror, clamp) computed in
           vector lanes, ANISOTROPIC and EWA_FAST read in phases over a chunk, NEAREST
-          and BILINEAR prefetch their level-0 texels.
+          and BILINEAR prefetch their level-0 texels; a SIMD span call's stack grows
+          from about 25 KB to 29 KB.
    0.2.0  16-bit storage for 8-bit sources (aniso_texture_storage_bytes); SIMD spans;
           EWA reads a quarter of a level finer and blends levels over a quarter of
           the range only (sharper: images differ from 0.1.0's); ANISO_FILTER_EWA_FAST;
@@ -3096,8 +3099,9 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso
 /* NEAREST, BILINEAR and TRILINEAR in SIMD builds: each pixel's levels are picked as
    aniso__plan_trilinear picks them, then where it reads on them is found ANISO__VD
    pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
-   operations, so the same values); a pixel whose reads cross an edge (a wrap) takes
-   their scalar code. Then the texels are read, pixel after pixel. */
+   operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
+   reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
+   Then the texels are read, pixel after pixel. */
 ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
                                            int n, float *out) {
   aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
@@ -3206,7 +3210,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
    the processor to overlap the next pixel's; in phases every read is ready at once.
    The values are aniso__filter's: a pixel whose probes cross a border edge, or that
    has a trilinear probe or a 1 x 1 level, takes aniso__filter itself. */
-#define ANISO__PROBE_BATCH 512 /* at least 2 ANISO_MAX_ANISOTROPY */
+#define ANISO__PROBE_BATCH 256 /* at least 2 (ANISO_MAX_ANISOTROPY + ANISO__VD); as fast as 512 here */
 ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
                                        const double *u, const double *v, const unsigned char *done, int n,
                                        float *out) {
