@@ -7,20 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static unsigned rng_state = 2463534242u;
-static double rnd(void) { /* uniform [0, 1) */
-  rng_state ^= rng_state << 13;
-  rng_state ^= rng_state >> 17;
-  rng_state ^= rng_state << 5;
-  return (double)(rng_state >> 8) / 16777216.0;
-}
-
-static float *random_pixels(int w, int h, double lo, double hi) {
-  float *p = (float *)malloc(sizeof(float) * 4 * (size_t)w * (size_t)h);
-  size_t k;
-  for (k = 0; k < 4 * (size_t)w * (size_t)h; k++) p[k] = (float)(lo + (hi - lo) * rnd());
-  return p;
-}
+#define TEST_RANDOM_SEED 2463534242u
+#include "test_random.h"
 
 /* The ellipse of the Jacobian [ux uy; vx vy] (normalized units): the core's formula. */
 static aniso_ellipse ellipse_of(double ux, double uy, double vx, double vy) {

@@ -7,20 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static unsigned rng_state = 88172645u;
-static double rnd(void) { /* uniform [0, 1) */
-  rng_state ^= rng_state << 13;
-  rng_state ^= rng_state >> 17;
-  rng_state ^= rng_state << 5;
-  return (double)(rng_state >> 8) / 16777216.0;
-}
-
-static float *random_pixels(int w, int h, double lo, double hi) {
-  float *p = (float *)malloc(sizeof(float) * 4 * (size_t)w * (size_t)h);
-  size_t k;
-  for (k = 0; k < 4 * (size_t)w * (size_t)h; k++) p[k] = (float)(lo + (hi - lo) * rnd());
-  return p;
-}
+#define TEST_RANDOM_SEED 88172645u
+#include "test_random.h"
 
 /* The ellipse of semi-axes major, minor (texels of a w x h texture) along theta, from
    its Jacobian as the caches build it: A = vx^2 + vy^2, B = -2 (ux vx + uy vy),
