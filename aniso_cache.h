@@ -2751,7 +2751,8 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
    their weights, the weights into sum: Q stepped incrementally (Q += dQ, dQ += 2A:
    Heckbert 1989, as in Mesa's softpipe), each weight read from the table. Q stays
    within [0, 1] up to rounding; the index is clamped all the same. Inlined, so that the
-   sums stay in registers from one run to the next (0.93x EWA's time on the bench scene). */
+   sums stay in registers from one run to the next (EWA 0.93x the time of the called run
+   on the bench scene, native and SSE2 builds, 7 interleaved rounds). */
 #define ANISO__EWA_RUN(texels, load)                                                            \
   for (k = 0; k < n; k++) {                                                                     \
     int bin = (int)(Q * (float)ANISO__EWA_TABLE);                                               \
