@@ -1627,6 +1627,14 @@ ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm256_storeu_si256((__m256i *)(void *)o, _mm512_cvttpd_epi32(a)); }
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm256_storeu_ps(o, _mm512_cvtpd_ps(a)); }
+ANISO__INLINE aniso__vd aniso__vd_split(aniso__vd a, aniso__vd *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  *e = _mm512_getexp_pd(a);
+  return _mm512_getmant_pd(a, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
+}
+ANISO__INLINE aniso__vd aniso__vd_lookup16(const double *table, aniso__vd a) { /* table[a's mantissa bits 51-48] */
+  return _mm512_permutex2var_pd(_mm512_loadu_pd(table), _mm512_srli_epi64(_mm512_castpd_si512(a), 48),
+                                _mm512_loadu_pd(table + 8));
+}
 #elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
 #define ANISO__VD 4
 typedef __m256d aniso__vd;
@@ -1648,6 +1656,25 @@ ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm256_floor_pd(a); }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm_storeu_si128((__m128i *)(void *)o, _mm256_cvttpd_epi32(a)); }
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm_storeu_ps(o, _mm256_cvtpd_ps(a)); }
+ANISO__INLINE aniso__vd aniso__vd_split(aniso__vd a, aniso__vd *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  __m256i bits = _mm256_castpd_si256(a);
+  /* the biased exponent as the low bits of 2^52's double, then 2^52 + 1023 off */
+  *e = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(0x4330000000000000))),
+                     _mm256_set1_pd(4503599627371519.0));
+  return _mm256_castsi256_pd(_mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi64x(0x000fffffffffffff)),
+                                             _mm256_set1_epi64x(0x3ff0000000000000)));
+}
+ANISO__INLINE aniso__vd aniso__vd_lookup16(const double *table, aniso__vd a) { /* table[a's mantissa bits 51-48] */
+  double lane[4]; /* four loads: as fast as a gather here */
+  uint64_t bits;
+  int j;
+  _mm256_storeu_pd(lane, a);
+  for (j = 0; j < 4; j++) {
+    memcpy(&bits, &lane[j], sizeof bits);
+    lane[j] = table[(bits >> 48) & 15];
+  }
+  return _mm256_loadu_pd(lane);
+}
 #elif defined(ANISO__SSE2)
 #define ANISO__VD 2
 typedef __m128d aniso__vd;
@@ -2208,30 +2235,30 @@ ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, double *d
    trilinear's time) and without a division: x = 2^e m with m in [1, 2), and
    m = (1 + r) / inv with inv picked by m's top four bits (|r| < 1/32), so
    log2 x = e - log2(inv) + log2(1 + r), the last from five terms of its series. */
+static const double aniso__log2_inv[16] = { /* 1 / (1 + (i + 1/2) / 16) */
+    0.9696969696969697, 0.9142857142857143, 0.8648648648648649, 0.8205128205128205,
+    0.7804878048780488, 0.7441860465116279, 0.7111111111111111, 0.6808510638297872,
+    0.6530612244897959, 0.6274509803921569, 0.6037735849056604, 0.5818181818181818,
+    0.5614035087719298, 0.5423728813559322, 0.5245901639344263, 0.5079365079365079};
+static const double aniso__log2_step[16] = { /* -log2 of the above */
+    0.044394119358453395, 0.12928301694496649, 0.2094533656289497,  0.28540221886224837,
+    0.35755200461808362,  0.42626475470209796, 0.49185309632967467, 0.55458885167763738,
+    0.61470984411520835,  0.67242534197149562, 0.7279204545631992,  0.78135971352465972,
+    0.83289001416474173,  0.88264304936184124, 0.93073733756288624, 0.97727992349991655};
 ANISO__PRIVATE double aniso__log2(double x) {
-  static const double step[16][2] = { /* inv = 1 / (1 + (i + 1/2) / 16), -log2(inv) */
-      {0.9696969696969697, 0.044394119358453395}, {0.9142857142857143, 0.12928301694496649},
-      {0.8648648648648649, 0.2094533656289497},   {0.8205128205128205, 0.28540221886224837},
-      {0.7804878048780488, 0.35755200461808362},  {0.7441860465116279, 0.42626475470209796},
-      {0.7111111111111111, 0.49185309632967467},  {0.6808510638297872, 0.55458885167763738},
-      {0.6530612244897959, 0.61470984411520835},  {0.6274509803921569, 0.67242534197149562},
-      {0.6037735849056604, 0.7279204545631992},   {0.5818181818181818, 0.78135971352465972},
-      {0.5614035087719298, 0.83289001416474173},  {0.5423728813559322, 0.88264304936184124},
-      {0.5245901639344263, 0.93073733756288624},  {0.5079365079365079, 0.97727992349991655}};
   uint64_t bits;
   double m, r, r2, ln;
-  const double *k;
-  int e;
+  int e, i;
   memcpy(&bits, &x, sizeof bits);
   e = (int)((bits >> 52) & 0x7ff) - 1023;
-  k = step[(bits >> 48) & 15];
+  i = (int)((bits >> 48) & 15);
   bits = (bits & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
   memcpy(&m, &bits, sizeof m);
-  r = m * k[0] - 1.0;
+  r = m * aniso__log2_inv[i] - 1.0;
   r2 = r * r;
   /* ln(1 + r) = r - r^2/2 + r^3/3 - r^4/4 + r^5/5, grouped so that the terms overlap */
   ln = (r - 0.5 * r2) + r2 * r * ((1.0 / 3) - 0.25 * r + 0.2 * r2);
-  return (double)e + k[1] + 1.4426950408889634 * ln;
+  return (double)e + aniso__log2_step[i] + 1.4426950408889634 * ln;
 }
 
 /* The one place a level is chosen: log2 of a radius in level-0 texels (given squared)
@@ -2252,6 +2279,53 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params
   *frac = (float)(lod - l);
   return l;
 }
+
+#if defined(ANISO__SIMD)
+/* aniso__pick_level for n pixels (a multiple of ANISO__VD), ANISO__VD at a time where
+   there are 4 lanes or more: the same operations, aniso__log2's included, so the same
+   levels and weights. The lanes the scalar code keeps from aniso__log2 (too large, too
+   small, NaN) take log2(1). At 2 lanes the scalar loop is faster (trilinear 0.93x). */
+ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__params *p, const double *radius2, int n,
+                                       int *level, float *frac) {
+#if ANISO__VD == 2
+  int k;
+  for (k = 0; k < n; k++) level[k] = aniso__pick_level(t, p, radius2[k], &frac[k]);
+#else
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd huge = aniso__vd_set1(1e300), tiny = aniso__vd_set1(1e-300), top = aniso__vd_set1(t->levels - 1.0);
+  const aniso__vd least = aniso__vd_set1(p->min_lod), most = aniso__vd_set1(p->max_lod);
+  int magnified = p->lod_bias <= 0.0 && p->min_lod <= 0.0, k;
+  for (k = 0; k + ANISO__VD <= n; k += ANISO__VD) {
+    aniso__vd x = aniso__vd_load(radius2 + k), e, m, r, r2, ln, lod, l, f;
+    aniso__md big = aniso__vd_ge(x, huge), normal = aniso__vd_gt(x, tiny), inside, last;
+    if (magnified && !aniso__md_bits(aniso__vd_gt(x, one))) { /* the shortcut, for all lanes */
+      aniso__vd_store_int(level + k, zero);
+      aniso__vd_store_float(frac + k, zero);
+      continue;
+    }
+    m = aniso__vd_split(aniso__vd_select(normal, aniso__vd_select(big, one, x), one), &e);
+    r = aniso__vd_sub(aniso__vd_mul(m, aniso__vd_lookup16(aniso__log2_inv, m)), one);
+    r2 = aniso__vd_mul(r, r);
+    ln = aniso__vd_add(aniso__vd_sub(r, aniso__vd_mul(half, r2)),
+                       aniso__vd_mul(aniso__vd_mul(r2, r),
+                                     aniso__vd_add(aniso__vd_sub(aniso__vd_set1(1.0 / 3), aniso__vd_mul(aniso__vd_set1(0.25), r)),
+                                                   aniso__vd_mul(aniso__vd_set1(0.2), r2))));
+    lod = aniso__vd_add(aniso__vd_add(e, aniso__vd_lookup16(aniso__log2_step, m)),
+                        aniso__vd_mul(aniso__vd_set1(1.4426950408889634), ln));
+    lod = aniso__vd_select(big, aniso__vd_set1(1e9), aniso__vd_select(normal, aniso__vd_mul(half, lod), aniso__vd_set1(-1e9)));
+    lod = aniso__vd_add(lod, aniso__vd_set1(p->lod_bias));
+    lod = aniso__vd_select(aniso__vd_gt(least, lod), least, aniso__vd_select(aniso__vd_gt(lod, most), most, lod));
+    inside = aniso__vd_gt(lod, zero); /* !(lod > 0): level 0 */
+    if (magnified) inside = aniso__md_and(inside, aniso__vd_gt(x, one));
+    last = aniso__vd_ge(lod, top);
+    l = aniso__vd_floor(lod);
+    f = aniso__vd_select(inside, aniso__vd_select(last, zero, aniso__vd_sub(lod, l)), zero);
+    aniso__vd_store_int(level + k, aniso__vd_select(inside, aniso__vd_select(last, top, l), zero));
+    aniso__vd_store_float(frac + k, f);
+  }
+#endif
+}
+#endif
 
 /* ---- the filters ------------------------------------------------------------------------ */
 
@@ -2489,23 +2563,25 @@ typedef struct aniso__ewa_shape {
 typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
 
 /* A pixel's filtering, decided before any texel is read: which levels, and what is read
-   there. A span plans all pixels of a chunk before it reads any texel. */
+   there. A span plans all pixels of a chunk before it reads any texel. A plan is made
+   in two halves about its level choice (aniso__plan_start, aniso__plan_finish), so that
+   a span can pick the levels of a chunk's pixels together. */
 typedef struct aniso__plan {
   int level;             /* the finer level */
   float frac;            /* the weight of level + 1 (0: level alone) */
   int probes;            /* ANISOTROPIC: how many along (mu, mv); 0: one trilinear probe */
+  int unbounded;         /* EWA: the footprint covers the texture: the last level's texel */
   double mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
   float step2;           /* EWA_FAST: (probe spacing / major radius)^2 */
   aniso__ewa_axes axes;  /* EWA: the kept ellipse */
   aniso__ewa_shape shape; /* EWA: it on the finer level */
 } aniso__plan;
 
-/* Trilinear: the levels of the major radius. */
-ANISO__PRIVATE void aniso__plan_trilinear(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
-                                          aniso__plan *pl) {
-  pl->frac = 0.0f;
+/* Each filter's plan up to its level choice: the squared radius whose level it reads.
+   Trilinear: the levels of the major radius. */
+ANISO__PRIVATE double aniso__plan_trilinear(const aniso__footprint *fp, aniso__plan *pl) {
   pl->probes = 0;
-  pl->level = aniso__pick_level(t, p, fp->unbounded ? 1e300 : fp->major2, &pl->frac);
+  return fp->unbounded ? 1e300 : fp->major2;
 }
 
 /* n bilinear probes on level l, spread evenly over the vector (mu, mv) (normalized
@@ -2619,24 +2695,20 @@ ANISO__PRIVATE void aniso__bound_probe_line(const aniso_texture *t, aniso__plan 
 /* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
    M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N.
    Their mean is the blend of each level's mean. */
-ANISO__PRIVATE void aniso__plan_anisotropic(const aniso_texture *t, const aniso__params *p,
-                                            const aniso__footprint *fp, aniso__plan *pl) {
+ANISO__PRIVATE double aniso__plan_anisotropic(const aniso_texture *t, const aniso__params *p,
+                                              const aniso__footprint *fp, aniso__plan *pl) {
   double most = floor(p->anisotropy), ratio, major, ds, dt;
   int n;
-  if (fp->unbounded) {
-    aniso__plan_trilinear(t, p, fp, pl);
-    return;
-  }
+  if (fp->unbounded) return aniso__plan_trilinear(fp, pl);
   ratio = sqrt(fp->major2 / fp->minor2);
   major = sqrt(fp->major2);
   n = ratio < most ? (int)ceil(ratio) : (int)most;
   if (n < 1) n = 1;
   pl->probes = n;
-  pl->level = aniso__pick_level(t, p, fp->major2 / ((double)n * n), &pl->frac);
   aniso__major_direction(fp, &ds, &dt);
   pl->mu = major * ds * t->inv_w;
   pl->mv = major * dt * t->inv_h;
-  aniso__bound_probe_line(t, pl);
+  return fp->major2 / ((double)n * n);
 }
 
 /* The probes of a plan on its two levels, with the given weights. Weights of 1 and a
@@ -2672,14 +2744,11 @@ ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const
    0.9 m apart 44.1; EWA itself 46.1. A single trilinear probe is no Gaussian: the
    pixels of low anisotropy need the three probes that m apart gives them. */
 #define ANISO__FAST_LEVEL 1.5 /* the probes' radius^2 over m^2: 0.29 of a level coarser */
-ANISO__PRIVATE void aniso__plan_ewa_fast(const aniso_texture *t, const aniso__params *p,
-                                         const aniso__footprint *fp, aniso__plan *pl) {
+ANISO__PRIVATE double aniso__plan_ewa_fast(const aniso_texture *t, const aniso__params *p,
+                                           const aniso__footprint *fp, aniso__plan *pl) {
   double minor2 = fp->minor2, spacing, reach, ds, dt;
   int half;
-  if (fp->unbounded) {
-    aniso__plan_trilinear(t, p, fp, pl);
-    return;
-  }
+  if (fp->unbounded) return aniso__plan_trilinear(fp, pl);
   if (fp->major2 > p->anisotropy * p->anisotropy * minor2) minor2 = fp->major2 / (p->anisotropy * p->anisotropy);
   spacing = sqrt(minor2);
   reach = sqrt(fp->major2) / spacing; /* the major radius in probe steps */
@@ -2691,11 +2760,10 @@ ANISO__PRIVATE void aniso__plan_ewa_fast(const aniso_texture *t, const aniso__pa
   if (half == reach && half > 0) half--; /* a probe on the edge would weigh 0 */
   pl->probes = 2 * half + 1;
   pl->step2 = (float)(1.0 / (reach * reach));
-  pl->level = aniso__pick_level(t, p, minor2 * ANISO__FAST_LEVEL, &pl->frac);
   aniso__major_direction(fp, &ds, &dt);
   pl->mu = (2 * half + 2) * spacing * ds * t->inv_w; /* probe i of n at (i / (n + 1) - 1/2) of this */
   pl->mv = (2 * half + 2) * spacing * dt * t->inv_h;
-  aniso__bound_probe_line(t, pl);
+  return minor2 * ANISO__FAST_LEVEL;
 }
 
 /* EWA's weight (exp(-2 Q) - exp(-2)) / (1 - exp(-2)) as a cubic times (1 - Q): within
@@ -2881,29 +2949,31 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__p
    texels as before, and still continuous. Magnified footprints need nothing special:
    the unit term makes them a one-texel Gaussian, as sharp as bilinear, so no seam. */
 #define ANISO__EWA_FINER 0.70710678118654752 /* radius^2 times this: a quarter of a level finer */
-ANISO__PRIVATE void aniso__plan_ewa(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
-                                    aniso__plan *pl) {
+ANISO__PRIVATE double aniso__plan_ewa(const aniso__params *p, const aniso__footprint *fp, aniso__plan *pl) {
   aniso__ewa_axes *k = &pl->axes;
-  aniso__ewa_shape *e = &pl->shape;
-  int l;
   pl->probes = 0;
-  pl->frac = 0.0f;
+  pl->unbounded = fp->unbounded;
   if (fp->unbounded) { /* the last level (1 x 1): its texel */
-    pl->level = t->levels - 1;
     k->major2 = k->minor2 = k->ct = 0.0;
     k->cs = 1.0;
-    aniso__ewa_shape_at(t, k, pl->level, e);
-    return;
+    return 1e300;
   }
   k->major2 = fp->major2;
   k->minor2 = fp->minor2;
   if (k->major2 > p->anisotropy * p->anisotropy * k->minor2) k->minor2 = k->major2 / (p->anisotropy * p->anisotropy);
   aniso__major_direction(fp, &k->cs, &k->ct);
-  l = aniso__pick_level(t, p, k->minor2 * ANISO__EWA_FINER, &pl->frac);
+  return k->minor2 * ANISO__EWA_FINER;
+}
+
+/* EWA's plan on its picked levels: the blend over the top quarter only, then as many
+   levels coarser as its texel bound asks. */
+ANISO__PRIVATE void aniso__plan_ewa_levels(const aniso_texture *t, aniso__plan *pl) {
+  aniso__ewa_shape *e = &pl->shape;
+  int l = pl->unbounded ? t->levels - 1 : pl->level;
   pl->frac = pl->frac > 0.75f ? 4.0f * (pl->frac - 0.75f) : 0.0f; /* exact in float */
-  aniso__ewa_shape_at(t, k, l, e);
+  aniso__ewa_shape_at(t, &pl->axes, l, e);
   while (l < t->levels - 1 && 3.14159265 * e->root + 2.0 * e->rt > ANISO__EWA_MAX_TEXELS)
-    aniso__ewa_shape_at(t, k, ++l, e);
+    aniso__ewa_shape_at(t, &pl->axes, ++l, e);
   if (l == t->levels - 1) pl->frac = 0.0f;
   pl->level = l;
 }
@@ -2928,16 +2998,33 @@ ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, double u, double v, do
   return aniso__footprint_of(t, A, B, C, F, fp);
 }
 
-/* The plan of a prepared footprint (NEAREST and BILINEAR: level 0). */
+/* A prepared footprint's plan up to its level choice: the squared radius to pick its
+   levels from (aniso__pick_level), then aniso__plan_finish. */
+ANISO__PRIVATE double aniso__plan_start(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
+                                        aniso__plan *pl) {
+  switch (p->filter) {
+  case ANISO_FILTER_TRILINEAR: return aniso__plan_trilinear(fp, pl);
+  case ANISO_FILTER_ANISOTROPIC: return aniso__plan_anisotropic(t, p, fp, pl);
+  case ANISO_FILTER_EWA: return aniso__plan_ewa(p, fp, pl);
+  case ANISO_FILTER_EWA_FAST: return aniso__plan_ewa_fast(t, p, fp, pl);
+  default: pl->probes = 0; return 0.0;
+  }
+}
+
+/* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). */
+ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__params *p, aniso__plan *pl, int level,
+                                       float frac) {
+  pl->level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : level;
+  pl->frac = p->filter <= ANISO_FILTER_BILINEAR ? 0.0f : frac;
+  if (p->filter == ANISO_FILTER_EWA) aniso__plan_ewa_levels(t, pl);
+  else if (pl->probes > 0) aniso__bound_probe_line(t, pl);
+}
+
 ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                    aniso__plan *pl) {
-  switch (p->filter) {
-  case ANISO_FILTER_TRILINEAR: aniso__plan_trilinear(t, p, fp, pl); break;
-  case ANISO_FILTER_ANISOTROPIC: aniso__plan_anisotropic(t, p, fp, pl); break;
-  case ANISO_FILTER_EWA: aniso__plan_ewa(t, p, fp, pl); break;
-  case ANISO_FILTER_EWA_FAST: aniso__plan_ewa_fast(t, p, fp, pl); break;
-  default: pl->level = pl->probes = 0; pl->frac = 0.0f; break;
-  }
+  float frac;
+  int level = aniso__pick_level(t, p, aniso__plan_start(t, p, fp, pl), &frac);
+  aniso__plan_finish(t, p, pl, level, frac);
 }
 
 /* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
@@ -3108,44 +3195,54 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
-  double size[2][4][ANISO__CHUNK], lw[ANISO__MAX_LEVELS], lh[ANISO__MAX_LEVELS];
+  double size[2][4][ANISO__CHUNK]; /* trilinear: each pixel's levels' sides and their reciprocals */
   unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
+  const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
+  const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
   int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
   /* level 0 under a minified footprint: neighbours read texels far apart, so the
      reads are announced as soon as they are known (0.77x the time for NEAREST on the
      bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
-  int sparse = p->filter != ANISO_FILTER_TRILINEAR && numbered;
+  int sparse = !trilinear && numbered;
   double reach = nearest ? 0.0 : 1.0;
-  for (k = 0; k < t->levels; k++) {
-    lw[k] = t->level[k].w;
-    lh[k] = t->level[k].h;
-  }
-  for (k = 0; k < pad; k++) { /* the levels: level 0 but for trilinear, and for the tail */
-    int l = 0, l1;
-    frac[k] = 0.0f;
-    if (((B->done >> k) & 1u) && p->filter == ANISO_FILTER_TRILINEAR)
-      l = aniso__pick_level(t, p, (B->unbounded >> k) & 1u ? 1e300 : B->major2[k], &frac[k]);
-    l1 = frac[k] > 0.0f ? l + 1 : l;
-    blended |= (unsigned long long)(l1 != l) << k;
-    level[0][k] = l;
-    level[1][k] = l1;
-    size[0][0][k] = lw[l];
-    size[0][1][k] = lh[l];
-    size[1][0][k] = lw[l1];
-    size[1][1][k] = lh[l1];
+  if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0) */
+    double dims[4][ANISO__MAX_LEVELS], radius2[ANISO__CHUNK];
+    for (k = 0; k < t->levels; k++) {
+      dims[0][k] = t->level[k].w;
+      dims[1][k] = t->level[k].h;
+      dims[2][k] = 1.0 / dims[0][k];
+      dims[3][k] = 1.0 / dims[1][k];
+    }
+    for (k = 0; k < ANISO__CHUNK; k++) /* all of it, or gcc 12 warns that it may be unset */
+      radius2[k] = k >= pad ? 0.0 : (B->unbounded >> k) & 1u ? 1e300 : B->major2[k];
+    aniso__pick_levels(t, p, radius2, pad, level[0], frac);
+    for (k = 0; k < pad; k++) {
+      int l = (B->done >> k) & 1u ? level[0][k] : 0, l1;
+      if (!((B->done >> k) & 1u)) frac[k] = 0.0f;
+      l1 = frac[k] > 0.0f ? l + 1 : l;
+      blended |= (unsigned long long)(l1 != l) << k;
+      level[0][k] = l;
+      level[1][k] = l1;
+      size[0][0][k] = dims[0][l];
+      size[0][1][k] = dims[1][l];
+      size[0][2][k] = dims[2][l];
+      size[0][3][k] = dims[3][l];
+      size[1][0][k] = dims[0][l1];
+      size[1][1][k] = dims[1][l1];
+      size[1][2][k] = dims[2][l1];
+      size[1][3][k] = dims[3][l1];
+    }
+  } else {
+    memset(level[0], 0, sizeof level[0]);
   }
   for (m = 0; m < (blended ? 2 : 1); m++) {
-    if (!nearest)
-      for (k = 0; k < pad; k++) { /* the reciprocals, for aniso__taps_simd's wraps */
-        size[m][2][k] = 1.0 / size[m][0][k];
-        size[m][3][k] = 1.0 / size[m][1][k];
-      }
     for (k = 0; k < n; k += ANISO__VD) {
       int slow;
-      aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), w = aniso__vd_load(size[m][0] + k);
-      aniso__vd h = aniso__vd_load(size[m][1] + k);
+      aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
+      aniso__vd w = trilinear ? aniso__vd_load(size[m][0] + k) : w0, h = trilinear ? aniso__vd_load(size[m][1] + k) : h0;
       /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
          move nothing that lies inside, and the lanes far outside are the scalar code's) */
       if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
@@ -3163,7 +3260,8 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
         slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
       } else {
         int apart;
-        slow = aniso__taps_simd(p, s, r, w, h, aniso__vd_load(size[m][2] + k), aniso__vd_load(size[m][3] + k), numbered,
+        slow = aniso__taps_simd(p, s, r, w, h, trilinear ? aniso__vd_load(size[m][2] + k) : iw0,
+                                trilinear ? aniso__vd_load(size[m][3] + k) : ih0, numbered,
                                 at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k, &apart);
         spread[m] |= (unsigned long long)apart << k;
       }
@@ -3298,12 +3396,21 @@ ANISO__PRIVATE void aniso__filter_chunk(const aniso_texture *t, const aniso__par
     aniso__isotropic_chunk(t, p, &B, n, out);
     return;
   }
-  for (k = 0; k < n; k++) /* the levels of every pixel, then the texel reads */
-    if (done[k]) {
+  { /* the plans of every pixel, their levels picked together, then the texel reads */
+    double radius2[ANISO__CHUNK];
+    float frac[ANISO__CHUNK];
+    int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+    for (k = 0; k < pad; k++) {
       aniso__footprint fp;
+      radius2[k] = 0.0;
+      if (k >= n || !done[k]) continue;
       aniso__block_footprint(&B, k, &fp);
-      aniso__plan_of(t, p, &fp, &plan[k]);
+      radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
     }
+    aniso__pick_levels(t, p, radius2, pad, level, frac);
+    for (k = 0; k < n; k++)
+      if (done[k]) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
+  }
   if (p->filter == ANISO_FILTER_ANISOTROPIC || p->filter == ANISO_FILTER_EWA_FAST) {
     aniso__probe_chunk(t, p, plan, u, v, done, n, out);
     return;
