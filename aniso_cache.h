@@ -3184,6 +3184,72 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso
   if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
 }
 
+/* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
+   a time (the same operations, so the same plans), with aniso__major_direction in
+   lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
+ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
+                                            int pad, aniso__plan *plan, double *radius2) {
+  double probes[ANISO__CHUNK], mu[ANISO__CHUNK], mv[ANISO__CHUNK], r2[ANISO__CHUNK];
+  float step2[ANISO__CHUNK];
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
+  const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
+  const aniso__vd cap = aniso__vd_set1(ANISO_MAX_ANISOTROPY / 2);
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, k;
+  for (k = 0; k < pad; k += ANISO__VD) {
+    aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k);
+    aniso__vd lmin = aniso__vd_load(B->lmin + k), hb = aniso__vd_mul(half, aniso__vd_load(B->bt + k));
+    aniso__vd vt = aniso__vd_sub(lmin, aniso__vd_load(B->at + k)), ws = aniso__vd_sub(lmin, aniso__vd_load(B->ct + k));
+    aniso__vd vs, len, ds, dt;
+    aniso__md swap = aniso__vd_gt(aniso__vd_add(aniso__vd_mul(ws, ws), aniso__vd_mul(hb, hb)),
+                                  aniso__vd_add(aniso__vd_mul(hb, hb), aniso__vd_mul(vt, vt)));
+    vs = aniso__vd_select(swap, ws, hb);
+    vt = aniso__vd_select(swap, hb, vt);
+    len = aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
+    ds = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vs, len), one);
+    dt = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vt, len), zero);
+    if (!fast) {
+      aniso__vd ratio = aniso__vd_sqrt(aniso__vd_div(major2, minor2)), major = aniso__vd_sqrt(major2), count;
+      count = aniso__vd_sub(zero, aniso__vd_floor(aniso__vd_sub(zero, ratio))); /* ceil */
+      count = aniso__vd_select(aniso__vd_gt(most, ratio), count, most);
+      count = aniso__vd_select(aniso__vd_gt(one, count), one, count);
+      aniso__vd_store(probes + k, count);
+      aniso__vd_store(mu + k, aniso__vd_mul(aniso__vd_mul(major, ds), iw));
+      aniso__vd_store(mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
+      aniso__vd_store(r2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
+    } else {
+      aniso__vd kept = aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
+      aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
+      aniso__md far = aniso__vd_gt(reach, cap);
+      spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
+      reach = aniso__vd_select(far, cap, reach);
+      h = aniso__vd_floor(reach);
+      h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
+      wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
+      aniso__vd_store(probes + k, aniso__vd_add(aniso__vd_mul(two, h), one));
+      aniso__vd_store_float(step2 + k, aniso__vd_div(one, aniso__vd_mul(reach, reach)));
+      aniso__vd_store(mu + k, aniso__vd_mul(aniso__vd_mul(wide, ds), iw));
+      aniso__vd_store(mv + k, aniso__vd_mul(aniso__vd_mul(wide, dt), ih));
+      aniso__vd_store(r2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
+    }
+  }
+  for (k = 0; k < pad; k++) {
+    aniso__plan *pl = &plan[k];
+    radius2[k] = 0.0;
+    if (!((B->done >> k) & 1u)) continue;
+    if ((B->unbounded >> k) & 1u) { /* aniso__plan_trilinear's */
+      pl->probes = 0;
+      radius2[k] = 1e300;
+      continue;
+    }
+    pl->probes = (int)probes[k];
+    pl->mu = mu[k];
+    pl->mv = mv[k];
+    pl->step2 = step2[k];
+    radius2[k] = r2[k];
+  }
+}
+
 /* NEAREST, BILINEAR and TRILINEAR in SIMD builds: each pixel's levels are picked as
    aniso__plan_trilinear picks them, then where it reads on them is found ANISO__VD
    pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
@@ -3400,12 +3466,16 @@ ANISO__PRIVATE void aniso__filter_chunk(const aniso_texture *t, const aniso__par
     double radius2[ANISO__CHUNK];
     float frac[ANISO__CHUNK];
     int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-    for (k = 0; k < pad; k++) {
-      aniso__footprint fp;
-      radius2[k] = 0.0;
-      if (k >= n || !done[k]) continue;
-      aniso__block_footprint(&B, k, &fp);
-      radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
+    if (p->filter == ANISO_FILTER_EWA) {
+      for (k = 0; k < pad; k++) {
+        aniso__footprint fp;
+        radius2[k] = 0.0;
+        if (k >= n || !done[k]) continue;
+        aniso__block_footprint(&B, k, &fp);
+        radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
+      }
+    } else {
+      aniso__plan_probes_simd(t, p, &B, pad, plan, radius2);
     }
     aniso__pick_levels(t, p, radius2, pad, level, frac);
     for (k = 0; k < n; k++)
