@@ -2766,22 +2766,38 @@ ANISO__PRIVATE double aniso__plan_ewa_fast(const aniso_texture *t, const aniso__
   return minor2 * ANISO__FAST_LEVEL;
 }
 
-/* EWA's weight (exp(-2 Q) - exp(-2)) / (1 - exp(-2)) as a cubic times (1 - Q): within
-   3.7e-4 of it over [0, 1], 1 at 0 and 0 at 1, smooth (the table's bins would step). */
-ANISO__PRIVATE float aniso__gaussian_weight(float q) {
-  return (1.0f - q) * (1.0f + q * (-1.3018601f + q * (0.9046840f - 0.2985690f * q)));
+/* EWA_FAST's probe weights, weight[i] for probe i of a plan: EWA's weight of Q = (i -
+   half)^2 step2, (exp(-2 Q) - exp(-2)) / (1 - exp(-2)), as a cubic times (1 - Q): within
+   3.7e-4 of it over [0, 1], 1 at 0 and 0 at 1, smooth (the table's bins would step).
+   Four at a time, in aniso__v4 in every build, so that SIMD and scalar spans sum them
+   alike; returns 1 / their sum. weight holds ANISO_MAX_ANISOTROPY floats. */
+ANISO__PRIVATE float aniso__ewa_fast_weights(const aniso__plan *pl, float *weight) {
+  static const float in[8] = {1, 1, 1, 1, 0, 0, 0, 0}; /* from 4 - (probes left): the lanes in use */
+  static const float lane[4] = {0, 1, 2, 3};
+  const aniso__v4 one = aniso__v4_set1(1.0f), minus = aniso__v4_set1(-1.0f), step2 = aniso__v4_set1(pl->step2);
+  aniso__v4 sum = aniso__v4_set1(0.0f);
+  float part[4];
+  int half = (pl->probes - 1) / 2, k;
+  for (k = 0; k < pl->probes; k += 4) { /* (1 - Q) (1 + Q (-1.3018601 + Q (0.9046840 - 0.2985690 Q))) */
+    aniso__v4 d = aniso__v4_add(aniso__v4_load(lane), aniso__v4_set1((float)(k - half))), q, w;
+    q = aniso__v4_mul(aniso__v4_mul(d, d), step2);
+    w = aniso__v4_madd(q, aniso__v4_set1(-0.2985690f), aniso__v4_set1(0.9046840f));
+    w = aniso__v4_madd(q, w, aniso__v4_set1(-1.3018601f));
+    w = aniso__v4_madd(q, w, one);
+    w = aniso__v4_mul(aniso__v4_madd(q, minus, one), w);
+    w = aniso__v4_mul(w, aniso__v4_load(in + (pl->probes - k < 4 ? 4 - (pl->probes - k) : 0)));
+    aniso__v4_store(weight + k, w);
+    sum = aniso__v4_add(sum, w);
+  }
+  aniso__v4_store(part, sum);
+  return 1.0f / ((part[0] + part[1]) + (part[2] + part[3]));
 }
 
 ANISO__PRIVATE aniso__v4 aniso__filter_ewa_fast(const aniso_texture *t, const aniso__params *p,
                                                 const aniso__plan *pl, double u, double v) {
-  float weight[ANISO_MAX_ANISOTROPY], sum = 0.0f;
-  int half = (pl->probes - 1) / 2, k;
-  for (k = -half; k <= half; k++) {
-    float w = aniso__gaussian_weight((float)(k * k) * pl->step2);
-    weight[k + half] = w;
-    sum += w;
-  }
-  return aniso__probes(t, p, pl, u, v, weight, 1.0f / sum);
+  float weight[ANISO_MAX_ANISOTROPY];
+  float scale = aniso__ewa_fast_weights(pl, weight);
+  return aniso__probes(t, p, pl, u, v, weight, scale);
 }
 
 
@@ -3410,7 +3426,7 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
       const aniso__plan *pl = &plan[first];
       const float *weight = aniso__ones;
       float gauss[ANISO_MAX_ANISOTROPY], scale;
-      int i, q, half;
+      int i;
       aniso__v4 r;
       if (!done[first]) continue;
       if ((direct >> first) & 1u) {
@@ -3419,15 +3435,9 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
       }
       i = start[first];
       scale = 1.0f / (float)pl->probes;
-      half = (pl->probes - 1) / 2;
       if (p->filter == ANISO_FILTER_EWA_FAST) { /* aniso__filter_ewa_fast's weights */
-        float sum = 0.0f;
-        for (q = -half; q <= half; q++) {
-          gauss[q + half] = aniso__gaussian_weight((float)(q * q) * pl->step2);
-          sum += gauss[q + half];
-        }
+        scale = aniso__ewa_fast_weights(pl, gauss);
         weight = gauss;
-        scale = 1.0f / sum;
       }
       r = aniso__v4_mul(aniso__probe_sum(&t->level[pl->level], pl->probes, at + i, stride, a + i, b + i,
                                          spread[0][first], weight), aniso__v4_set1(scale));
