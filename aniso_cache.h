@@ -172,7 +172,9 @@
    of every filter, and the texel positions of NEAREST to ANISOTROPIC and EWA_FAST
    (wraps included), are computed a vector of pixels (or probes) at a time, and
    ANISOTROPIC and EWA_FAST find every probe's taps for a batch of pixels before the
-   first read; the level choice and EWA's lines stay the scalar code; the texel
+   first read; their plans (probe counts, spacing, major axis) are found in lanes too,
+   and so are every filter's levels with AVX2 and AVX-512 (at 2 lanes the scalar
+   choice is faster); EWA's plans and lines stay the scalar code; the texel
    arithmetic (four channels, one texel at a time) uses SSE2 or NEON vectors, and four
    floats in the scalar build. The vector phases compute in
    double, as the scalar code does, with the same operations in the same order, so a
@@ -207,6 +209,10 @@
    failure nothing is allocated and the object passed in is left exactly as it was.
 
    CHANGES
+   0.2.2  faster SIMD spans: levels picked for a chunk's pixels at once (in lanes where
+          there are 4 or more), ANISOTROPIC's and EWA_FAST's plans in lanes, EWA_FAST's
+          probe weights four at a time; frames as 0.2.1's but for EWA_FAST, whose
+          weights now sum in a fixed order of four (up to 3e-7 of the range).
    0.2.1  faster SIMD spans, the same images: wraps (repeat, mirror, clamp) computed in
           vector lanes, ANISOTROPIC and EWA_FAST read in phases over a chunk, NEAREST
           and BILINEAR prefetch their level-0 texels; a SIMD span call's stack grows
@@ -226,8 +232,8 @@
 
 #define ANISO_CACHE_VERSION_MAJOR 0
 #define ANISO_CACHE_VERSION_MINOR 2
-#define ANISO_CACHE_VERSION_PATCH 1
-#define ANISO_CACHE_VERSION_STRING "0.2.1"
+#define ANISO_CACHE_VERSION_PATCH 2
+#define ANISO_CACHE_VERSION_STRING "0.2.2"
 
 #ifndef ANISO_MAX_DIMENSION
 #define ANISO_MAX_DIMENSION 16384

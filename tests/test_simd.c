@@ -86,6 +86,111 @@ static void from_quad(double m[9], const double tex[8]) {
   memcpy(m, &map, sizeof map);
 }
 
+#if defined(ANISO__SIMD)
+/* The vector kernels of the plan phase against the scalar functions they stand for,
+   value by value, bit for bit (this suite's builds do not contract the scalar code's
+   a * b + c: gcc in ISO C mode, clang without FMA), on inputs the scenes rarely reach:
+   the level choice (aniso__pick_levels / aniso__pick_level) at NaN, 0, denormals,
+   exactly 1, level boundaries, 1e300 and infinity, under biases and bounds; the probe
+   plans (aniso__plan_probes_simd / aniso__plan_start) of random, degenerate and
+   unbounded footprints. */
+static void check_plan_kernels(void) {
+  static unsigned char texels[256 * 64 * 4];
+  static const float biases[5][3] = {{0, 0, 1000}, {0.6f, 0.5f, 3.25f}, {-1.5f, 0, 1000}, {0, 2.5f, 2.5f}, {40, 0, 1000}};
+  double radius2[ANISO__CHUNK];
+  int level[ANISO__CHUNK], k, s, f, round, bad = 0;
+  float frac[ANISO__CHUNK];
+  aniso_texture t;
+  aniso_sampler smp;
+  aniso__params p;
+  memset(texels, 90, sizeof texels);
+  CHECK(aniso_texture_init_rgba8(&t, texels, 256, 64, 0, 1) == ANISO_OK);
+  for (s = 0; s < 5; s++) {
+    aniso_sampler_default(&smp);
+    smp.lod_bias = biases[s][0];
+    smp.min_lod = biases[s][1];
+    smp.max_lod = biases[s][2];
+    aniso__params_from(&t, &smp, &p);
+    for (round = 0; round < 40; round++) {
+      for (k = 0; k < ANISO__CHUNK; k++) {
+        static const double edge[16] = {0.0, 1e-320, 1e-300, 0.25, 1.0, 1.0000000000000002, 4.0, 3.9999999999999996,
+                                        16.0, 1e30, 1e299, 1e300, 1e301, -1.0, 2.0, 65536.0};
+        double r = round == 0 ? (k < 16 ? edge[k] : k == 16 ? HUGE_VAL : k == 17 ? -HUGE_VAL : k == 18 ? (double)NAN : k * 0.37)
+                              : pow(10.0, 14.0 * rnd() - 4.0);
+        radius2[k] = r;
+      }
+      aniso__pick_levels(&t, &p, radius2, ANISO__CHUNK, level, frac);
+      for (k = 0; k < ANISO__CHUNK; k++) {
+        float want_frac;
+        int want = aniso__pick_level(&t, &p, radius2[k], &want_frac);
+        if (level[k] != want || memcmp(&frac[k], &want_frac, sizeof want_frac) != 0) {
+          if (bad++ < 5)
+            fprintf(stderr, "pick_levels(%.17g, sampler %d): level %d frac %.9g, scalar %d %.9g\n", radius2[k], s,
+                    level[k], (double)frac[k], want, (double)want_frac);
+        }
+      }
+    }
+  }
+  CHECK_MSG(bad == 0, "aniso__pick_levels differs from aniso__pick_level at %d values", bad);
+  bad = 0;
+  aniso_sampler_default(&smp);
+  for (f = 0; f < 2; f++)
+    for (round = 0; round < 100; round++) {
+      aniso__block B;
+      aniso__plan plan[ANISO__CHUNK];
+      smp.filter = f ? ANISO_FILTER_EWA_FAST : ANISO_FILTER_ANISOTROPIC;
+      smp.max_anisotropy = round % 3 == 0 ? 64.0f : round % 3 == 1 ? 8.0f : 2.5f;
+      aniso__params_from(&t, &smp, &p);
+      B.done = B.unbounded = 0u;
+      for (k = 0; k < ANISO__CHUNK; k++) { /* ellipses of every eccentricity and angle, some degenerate */
+        double angle = 6.283185307179586 * rnd(), big = pow(10.0, 6.0 * rnd() - 3.0), small = big * pow(rnd(), 3.0);
+        double c = cos(angle), sn = sin(angle), A, Bc, C;
+        aniso__footprint fp;
+        if (k % 16 == 5) small = 0.0; /* a line: det 0 */
+        A = big * c * c + small * sn * sn;
+        Bc = 2.0 * (big - small) * c * sn;
+        C = big * sn * sn + small * c * c;
+        if (k % 16 == 11) { /* a circle in texels: no major direction */
+          A = big * 256.0 * 256.0;
+          Bc = 0.0;
+          C = big * 64.0 * 64.0;
+        }
+        if (!aniso__footprint_of(&t, A, Bc, C, k % 16 == 9 ? 1e-30 : 1.0, &fp)) continue;
+        B.at[k] = fp.at;
+        B.bt[k] = fp.bt;
+        B.ct[k] = fp.ct;
+        B.lmin[k] = fp.lmin;
+        B.major2[k] = fp.major2;
+        B.minor2[k] = fp.minor2;
+        B.done |= 1ull << k;
+        if (fp.unbounded) B.unbounded |= 1ull << k;
+      }
+      aniso__plan_probes_simd(&t, &p, &B, ANISO__CHUNK, plan, radius2);
+      for (k = 0; k < ANISO__CHUNK; k++) {
+        aniso__footprint fp;
+        aniso__plan want;
+        double want_r2;
+        if (!((B.done >> k) & 1u)) {
+          if (radius2[k] != 0.0) bad++;
+          continue;
+        }
+        aniso__block_footprint(&B, k, &fp);
+        want_r2 = aniso__plan_start(&t, &p, &fp, &want);
+        if (memcmp(&want_r2, &radius2[k], sizeof want_r2) != 0 || want.probes != plan[k].probes ||
+            (want.probes > 0 && (memcmp(&want.mu, &plan[k].mu, sizeof want.mu) != 0 ||
+                                 memcmp(&want.mv, &plan[k].mv, sizeof want.mv) != 0 ||
+                                 (f && memcmp(&want.step2, &plan[k].step2, sizeof want.step2) != 0)))) {
+          if (bad++ < 5)
+            fprintf(stderr, "plan_probes_simd (%s, pixel %d): probes %d r2 %.17g, scalar %d %.17g\n",
+                    f ? "ewa-fast" : "anisotropic", k, plan[k].probes, radius2[k], want.probes, want_r2);
+        }
+      }
+    }
+  CHECK_MSG(bad == 0, "aniso__plan_probes_simd differs from aniso__plan_start at %d pixels", bad);
+  aniso_texture_free(&t);
+}
+#endif
+
 int main(void) {
   static unsigned char bytes[256 * 256 * 4], odd_bytes[97 * 61 * 4];
   static float floats[256 * 256 * 4];
@@ -100,6 +205,9 @@ int main(void) {
   const char *name = aniso_simd_name();
   CHECK_MSG(strcmp(name, expected_build()) == 0, "aniso_simd_name() is %s, the compiler's macros say %s", name,
             expected_build());
+#if defined(ANISO__SIMD)
+  check_plan_kernels();
+#endif
   pattern(256, 256, bytes, floats);
   pattern(97, 61, odd_bytes, NULL);
   ground(maps[0]);
