@@ -3044,8 +3044,9 @@ ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__para
 
 ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                    aniso__plan *pl) {
-  float frac;
-  int level = aniso__pick_level(t, p, aniso__plan_start(t, p, fp, pl), &frac);
+  double radius2 = aniso__plan_start(t, p, fp, pl);
+  float frac = 0.0f;
+  int level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : aniso__pick_level(t, p, radius2, &frac);
   aniso__plan_finish(t, p, pl, level, frac);
 }
 
