@@ -31,8 +31,9 @@ static void unit_rows(int filter, float max_anisotropy, int first, int step) {
   aniso_sampler_default(&s);
   s.filter = (aniso_filter)filter;
   s.max_anisotropy = max_anisotropy;
-  for (y = first; y < unit_h; y += step)
-    aniso_shade_span(&unit_cache, &unit_texture, &s, y, 0, unit_w, unit_pixels + (size_t)y * (size_t)unit_w * 4);
+  for (y = 0; y < unit_h; y++)
+    if (bench_row_is_mine(y, first, step))
+      aniso_shade_span(&unit_cache, &unit_texture, &s, y, 0, unit_w, unit_pixels + (size_t)y * (size_t)unit_w * 4);
 }
 
 static const float *unit_frame(void) { return unit_pixels; }

@@ -3,7 +3,7 @@
    native (-O3 -march=native), each unit a private copy of the library (bench_units.h).
    The bench scene (ground plane, horizon at 30 % of the height, the 1024 x 1024 RGBA8
    texture stored at 16 bits a channel, max anisotropy 8, float separable cache) at
-   1280x720 and 1920x1080, every filter, on one and two threads (alternate rows). Each
+   1280x720 and 1920x1080, every filter, on one and two threads (blocks of 8 rows in turn). Each
    round times one frame of every build in turn, so that the machine's changes of speed
    fall on all of them alike; the medians are compared as ratios to the scalar build.
 

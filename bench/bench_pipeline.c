@@ -1,11 +1,12 @@
 /* The whole filtering pipeline: frames of a receding textured ground plane (1024x1024
    RGBA texture, horizon in frame) shaded span by span with every filter, on one and
-   two threads (alternate rows), at 1280x720 and 1920x1080; and, per coefficient
+   two threads (blocks of 8 rows in turn), at 1280x720 and 1920x1080; and, per coefficient
    method, how much of a frame the ellipse coefficients take.
 
    usage: bench_pipeline OUT_DIR [FRAMES]
    prints the tables, writes OUT_DIR/pipeline.csv and OUT_DIR/pipeline_ewa_1280x720.ppm */
 #include "bench.h"
+#include "bench_units.h"
 #include <pthread.h>
 
 #define MAX_THREADS 2
@@ -23,7 +24,7 @@ static void make_texture(aniso_texture *t) {
   free(px);
 }
 
-/* One thread's share of a frame: rows first, first + step, ... */
+/* One thread's share of a frame: row blocks first, first + step, ... (bench_row_is_mine) */
 typedef struct job {
   const aniso_cache *cache;
   const aniso_texture *tex;
@@ -35,8 +36,9 @@ typedef struct job {
 static void *shade_rows(void *arg) {
   const job *j = (const job *)arg;
   int y;
-  for (y = j->first; y < j->h; y += j->step)
-    aniso_shade_span(j->cache, j->tex, j->sampler, y, 0, j->w, j->frame + (size_t)y * (size_t)j->w * 4);
+  for (y = 0; y < j->h; y++)
+    if (bench_row_is_mine(y, j->first, j->step))
+      aniso_shade_span(j->cache, j->tex, j->sampler, y, 0, j->w, j->frame + (size_t)y * (size_t)j->w * 4);
   return NULL;
 }
 

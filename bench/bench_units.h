@@ -5,11 +5,20 @@
 #define ANISO_BENCH_UNITS_H
 #include "aniso_cache.h"
 
+/* Two threads share a frame in blocks of this many rows, in turn: thread k of n takes
+   the rows y with (y / BENCH_ROW_BLOCK) % n == k. Neighbouring rows read the same
+   texels, so a block stays in one core's caches: make bench's anisotropic frame on two
+   threads was 1.47x and 1.64x the one-thread speed with alternate rows (two runs), 1.92x
+   with blocks of 8. */
+#define BENCH_ROW_BLOCK 8
+static inline int bench_row_is_mine(int y, int first, int step) { return (y / BENCH_ROW_BLOCK) % step == first; }
+
 typedef struct bench_unit {
   const char *name;
   /* the texture (RGBA8 sRGB, side x side) and a float separable cache for the map */
   void (*setup)(const unsigned char *pixels, int side, const aniso_map *map, int w, int h);
-  /* shades rows first, first + step, ... with the filter into the unit's frame */
+  /* shades the rows of blocks first, first + step, ... (bench_row_is_mine) with the
+     filter into the unit's frame */
   void (*rows)(int filter, float max_anisotropy, int first, int step);
   const float *(*frame)(void);
   size_t (*texture_bytes)(void);

@@ -187,7 +187,7 @@ static int load_texture(const char *name, aniso_texture *tex) {
   return 1;
 }
 
-/* One thread's share of the frame: rows first, first + step, ... */
+/* One thread's share of the frame: row blocks first, first + step, ... (scene_shade_rows) */
 typedef struct job {
   const aniso_cache *cache;
   const aniso_texture *tex;
@@ -202,8 +202,8 @@ static void *run_job(void *arg) {
   return NULL;
 }
 
-/* Interleaved rows balance the work: rows near the horizon cost more than rows near
-   the eye. A thread that cannot be started leaves its share to this one. */
+/* Interleaved blocks of rows balance the work: rows near the horizon cost more than
+   rows near the eye. A thread that cannot be started leaves its share to this one. */
 static void render(const job *base, int threads) {
   pthread_t tid[MAX_THREADS];
   job jobs[MAX_THREADS];

@@ -235,14 +235,19 @@ SCENE__API void scene_fill(unsigned char *rgba, int w, int h, unsigned char r, u
   }
 }
 
-/* Shades rows first, first + step, first + 2 step, ... of a w x h RGBA8 frame through
-   one cache: one aniso_shade_span_rgba8 call per row. Several threads may run this at
-   once on one cache and texture with different 'first' (the cache is read-only). */
+/* Shades the row blocks first, first + step, first + 2 step, ... (SCENE_ROW_BLOCK rows
+   each) of a w x h RGBA8 frame through one cache: one aniso_shade_span_rgba8 call per
+   row. Several threads may run this at once on one cache and texture with different
+   'first' (the cache is read-only). Blocks rather than alternate rows: neighbouring
+   rows read the same texels, so a block stays in one core's caches (make bench, two
+   threads, anisotropic: 1.47x to 1.64x with alternate rows, 1.92x with blocks of 8). */
+#define SCENE_ROW_BLOCK 8
 SCENE__API void scene_shade_rows(const aniso_cache *cache, const aniso_texture *tex, const aniso_sampler *sampler,
                                  int w, int h, int first, int step, unsigned char *rgba) {
   int y;
-  for (y = first; y < h; y += step)
-    aniso_shade_span_rgba8(cache, tex, sampler, y, 0, w, rgba + (size_t)y * (size_t)w * 4u, 1);
+  for (y = 0; y < h; y++)
+    if ((y / SCENE_ROW_BLOCK) % step == first)
+      aniso_shade_span_rgba8(cache, tex, sampler, y, 0, w, rgba + (size_t)y * (size_t)w * 4u, 1);
 }
 
 /* ---- names on the command line, timing ---- */
