@@ -173,8 +173,9 @@
    (wraps included), are computed a vector of pixels (or probes) at a time, and
    ANISOTROPIC and EWA_FAST find every probe's taps for a batch of pixels before the
    first read; their plans (probe counts, spacing, major axis) are found in lanes too,
-   and so are every filter's levels with AVX2 and AVX-512 (at 2 lanes the scalar
-   choice is faster); EWA's plans and lines stay the scalar code; the texel
+   and so are the levels of TRILINEAR and the three filters after it with AVX2 and
+   AVX-512 (at 2 lanes the scalar choice is faster); EWA's plans and lines stay the
+   scalar code; the texel
    arithmetic (four channels, one texel at a time) uses SSE2 or NEON vectors, and four
    floats in the scalar build. The vector phases compute in
    double, as the scalar code does, with the same operations in the same order, so a
@@ -212,7 +213,7 @@
    0.2.2  faster SIMD spans: levels picked for a chunk's pixels at once (in lanes where
           there are 4 or more), ANISOTROPIC's and EWA_FAST's plans in lanes, EWA_FAST's
           probe weights four at a time; frames as 0.2.1's but for EWA_FAST, whose
-          weights now sum in a fixed order of four (up to 3e-7 of the range).
+          weights now sum in a fixed order of four (up to 5e-7 of the range).
    0.2.1  faster SIMD spans, the same images: wraps (repeat, mirror, clamp) computed in
           vector lanes, ANISOTROPIC and EWA_FAST read in phases over a chunk, NEAREST
           and BILINEAR prefetch their level-0 texels; a SIMD span call's stack grows
@@ -2267,7 +2268,7 @@ ANISO__PRIVATE double aniso__log2(double x) {
   return (double)e + aniso__log2_step[i] + 1.4426950408889634 * ln;
 }
 
-/* The one place a level is chosen: log2 of a radius in level-0 texels (given squared)
+/* The level choice (aniso__pick_levels does it for many pixels): log2 of a radius in level-0 texels (given squared)
    plus the sampler's bias, clamped to its bounds, then to the pyramid; *frac is the
    weight of the next coarser level. A radius of 1e150 or more (infinity included)
    has the largest level of detail. */
@@ -2784,6 +2785,7 @@ ANISO__PRIVATE float aniso__ewa_fast_weights(const aniso__plan *pl, float *weigh
   aniso__v4 sum = aniso__v4_set1(0.0f);
   float part[4];
   int half = (pl->probes - 1) / 2, k;
+  if (pl->probes <= 0) return 1.0f; /* one trilinear probe, unweighted (step2 unset) */
   for (k = 0; k < pl->probes; k += 4) { /* (1 - Q) (1 + Q (-1.3018601 + Q (0.9046840 - 0.2985690 Q))) */
     aniso__v4 d = aniso__v4_add(aniso__v4_load(lane), aniso__v4_set1((float)(k - half))), q, w;
     q = aniso__v4_mul(aniso__v4_mul(d, d), step2);
@@ -3268,13 +3270,14 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
     pl->probes = (int)probes[k];
     pl->mu = mu[k];
     pl->mv = mv[k];
-    pl->step2 = step2[k];
+    if (fast) pl->step2 = step2[k];
     radius2[k] = r2[k];
   }
 }
 
-/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: each pixel's levels are picked as
-   aniso__plan_trilinear picks them, then where it reads on them is found ANISO__VD
+/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: TRILINEAR's levels are those of
+   the major radius (aniso__plan_trilinear's, picked by aniso__pick_levels), the
+   others read level 0; then where each pixel reads on them is found ANISO__VD
    pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
    operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
    reads cross a border edge, or NEAREST's across any edge, takes their scalar code.

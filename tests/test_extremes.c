@@ -3,7 +3,10 @@
    coefficients near float's and double's limits, 1 x 1 and maximum-size caches and
    textures (ANISO_MAX_DIMENSION: the byte counts at the maximum, and a full-width row
    and a full-height column built for real), max_anisotropy at, below and beyond its
-   range (NaN and infinity included). */
+   range (NaN and infinity included); and, in the scalar build, no floating-point
+   exception flag but inexact from any filter (the header's SIMD section: only the
+   vector lanes of SIMD builds may raise them). */
+#include <fenv.h>
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -508,7 +511,41 @@ static void test_anisotropy(void) {
   aniso_texture_free(&t);
 }
 
+/* The scalar build raises no division by zero, invalid operation or overflow for
+   valid input: aniso_sample with every filter on ordinary, huge, tiny, very eccentric
+   and degenerate (unbounded) ellipses, every wrap. (SIMD builds may raise flags in the
+   unused lanes, as the header says.) */
+static void test_exception_flags(void) {
+#if defined(ANISO_NO_SIMD)
+  static unsigned char texels[64 * 32 * 4];
+  static const aniso_ellipse e[6] = {{1, 2, 1, 1},     {1e4f, 0, 1e4f, 1}, {1e-4f, 0, 1e-4f, 1},
+                                     {100, 50, 30, 1}, {1e6f, 0, 1, 1},    {1e-30f, 0, 1e-30f, 1e-30f}};
+  aniso_texture t;
+  aniso_sampler s;
+  float out[4];
+  int f, k, w, raised = 0;
+  for (k = 0; k < (int)sizeof texels; k++) texels[k] = (unsigned char)(k * 7);
+  CHECK(aniso_texture_init_rgba8(&t, texels, 64, 32, 0, 1) == ANISO_OK);
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++)
+    for (w = ANISO_WRAP_REPEAT; w <= ANISO_WRAP_BORDER; w++)
+      for (k = 0; k < 6; k++) {
+        aniso_sampler_default(&s);
+        s.filter = (aniso_filter)f;
+        s.wrap_u = s.wrap_v = (aniso_wrap)w;
+        s.max_anisotropy = 16.0f;
+        feclearexcept(FE_ALL_EXCEPT);
+        aniso_sample(&t, &s, 0.3f, 0.7f, &e[k], out);
+        if (fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW)) {
+          if (raised++ < 5) fprintf(stderr, "filter %d wrap %d ellipse %d raised a flag\n", f, w, k);
+        }
+      }
+  CHECK_MSG(raised == 0, "%d samples raised division by zero, invalid or overflow", raised);
+  aniso_texture_free(&t);
+#endif
+}
+
 int main(void) {
+  test_exception_flags();
   test_horizon();
   test_scaled_maps();
   test_decimal_scales();

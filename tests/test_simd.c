@@ -141,7 +141,7 @@ static void check_plan_kernels(void) {
       smp.filter = f ? ANISO_FILTER_EWA_FAST : ANISO_FILTER_ANISOTROPIC;
       smp.max_anisotropy = round % 3 == 0 ? 64.0f : round % 3 == 1 ? 8.0f : 2.5f;
       aniso__params_from(&t, &smp, &p);
-      B.done = B.unbounded = 0u;
+      memset(&B, 0, sizeof B); /* the lanes of pixels without a footprint: zeros */
       for (k = 0; k < ANISO__CHUNK; k++) { /* ellipses of every eccentricity and angle, some degenerate */
         double angle = 6.283185307179586 * rnd(), big = pow(10.0, 6.0 * rnd() - 3.0), small = big * pow(rnd(), 3.0);
         double c = cos(angle), sn = sin(angle), A, Bc, C;
