@@ -3046,9 +3046,14 @@ ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__para
 
 ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                    aniso__plan *pl) {
-  double radius2 = aniso__plan_start(t, p, fp, pl);
-  float frac = 0.0f;
-  int level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : aniso__pick_level(t, p, radius2, &frac);
+  float frac;
+  int level;
+  if (p->filter <= ANISO_FILTER_BILINEAR) { /* level 0, nothing to pick */
+    pl->level = pl->probes = 0;
+    pl->frac = 0.0f;
+    return;
+  }
+  level = aniso__pick_level(t, p, aniso__plan_start(t, p, fp, pl), &frac);
   aniso__plan_finish(t, p, pl, level, frac);
 }
 
