@@ -449,7 +449,7 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
    (EXT_texture_filter_anisotropic): up to max_anisotropy trilinear probes along the
    major axis, equally weighted (the sharpest against a box pixel filter, but it
    flickers); EWA_FAST weighs about twice as many probes by EWA's Gaussian (smooth,
-   no flicker, 2 dB under EWA; 1.3 to 1.4x ANISOTROPIC's time at max anisotropy 8,
+   no flicker, 2 dB under EWA; 1.3x ANISOTROPIC's time at max anisotropy 8,
    1.5x at 16, on the bench scene, native build); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
    the one to use with a Gaussian pixel filter. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
