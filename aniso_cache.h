@@ -173,11 +173,10 @@
    (wraps included), are computed a vector of pixels (or probes) at a time, and
    ANISOTROPIC and EWA_FAST find every probe's taps for a batch of pixels before the
    first read; their plans (probe counts, spacing, major axis) are found in lanes too,
-   and so are the levels of TRILINEAR and the three filters after it with AVX2 and
-   AVX-512 (at 2 lanes the scalar choice is faster); EWA's plans and lines stay the
-   scalar code; the texel
-   arithmetic (four channels, one texel at a time) uses SSE2 or NEON vectors, and four
-   floats in the scalar build. The vector phases compute in
+   and with AVX2 and AVX-512 so are the levels of every filter but NEAREST and BILINEAR
+   (at 2 lanes the scalar choice is faster); EWA's plans and lines stay the scalar
+   code; the texel arithmetic (four channels, one texel at a time) uses SSE2 or NEON
+   vectors, and four floats in the scalar build. The vector phases compute in
    double, as the scalar code does, with the same operations in the same order, so a
    SIMD build's coordinates, footprints and texel positions are the scalar build's bit
    for bit, unless the compiler contracts the scalar code's a * b + c into FMAs (gcc in
@@ -2268,9 +2267,9 @@ ANISO__PRIVATE double aniso__log2(double x) {
   return (double)e + aniso__log2_step[i] + 1.4426950408889634 * ln;
 }
 
-/* The level choice (aniso__pick_levels does it for many pixels): log2 of a radius in level-0 texels (given squared)
-   plus the sampler's bias, clamped to its bounds, then to the pyramid; *frac is the
-   weight of the next coarser level. A radius of 1e150 or more (infinity included)
+/* The level choice (aniso__pick_levels makes it for many pixels): log2 of a radius in
+   level-0 texels (given squared) plus the sampler's bias, clamped to its bounds, then
+   to the pyramid; *frac is the weight of the next coarser level. A radius of 1e150 or more (infinity included)
    has the largest level of detail. */
 ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params *p, double radius2, float *frac) {
   double lod;
@@ -2781,11 +2780,12 @@ ANISO__PRIVATE double aniso__plan_ewa_fast(const aniso_texture *t, const aniso__
 ANISO__PRIVATE float aniso__ewa_fast_weights(const aniso__plan *pl, float *weight) {
   static const float in[8] = {1, 1, 1, 1, 0, 0, 0, 0}; /* from 4 - (probes left): the lanes in use */
   static const float lane[4] = {0, 1, 2, 3};
-  const aniso__v4 one = aniso__v4_set1(1.0f), minus = aniso__v4_set1(-1.0f), step2 = aniso__v4_set1(pl->step2);
-  aniso__v4 sum = aniso__v4_set1(0.0f);
+  const aniso__v4 one = aniso__v4_set1(1.0f), minus = aniso__v4_set1(-1.0f);
+  aniso__v4 sum = aniso__v4_set1(0.0f), step2;
   float part[4];
   int half = (pl->probes - 1) / 2, k;
   if (pl->probes <= 0) return 1.0f; /* one trilinear probe, unweighted (step2 unset) */
+  step2 = aniso__v4_set1(pl->step2);
   for (k = 0; k < pl->probes; k += 4) { /* (1 - Q) (1 + Q (-1.3018601 + Q (0.9046840 - 0.2985690 Q))) */
     aniso__v4 d = aniso__v4_add(aniso__v4_load(lane), aniso__v4_set1((float)(k - half))), q, w;
     q = aniso__v4_mul(aniso__v4_mul(d, d), step2);
@@ -3023,7 +3023,8 @@ ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, double u, double v, do
 }
 
 /* A prepared footprint's plan up to its level choice: the squared radius to pick its
-   levels from (aniso__pick_level), then aniso__plan_finish. */
+   levels from (aniso__pick_level), then aniso__plan_finish; the plan of every pixel,
+   NEAREST and BILINEAR level 0 without either, is aniso__plan_of. */
 ANISO__PRIVATE double aniso__plan_start(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                         aniso__plan *pl) {
   switch (p->filter) {
@@ -3035,7 +3036,9 @@ ANISO__PRIVATE double aniso__plan_start(const aniso_texture *t, const aniso__par
   }
 }
 
-/* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). */
+/* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). Only
+   TRILINEAR and the filters after it come here, but without the test gcc -O3 laid out
+   the SIMD spans so that NEAREST to TRILINEAR took 3 % longer (make bench-ab). */
 ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__params *p, aniso__plan *pl, int level,
                                        float frac) {
   pl->level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : level;
