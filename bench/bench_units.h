@@ -8,8 +8,8 @@
 /* Two threads share a frame in blocks of this many rows, in turn: thread k of n takes
    the rows y with (y / BENCH_ROW_BLOCK) % n == k. Neighbouring rows read the same
    texels, so a block stays in one core's caches: make bench's anisotropic frame on two
-   threads was 1.47x and 1.64x the one-thread speed with alternate rows (two runs), 1.92x
-   with blocks of 8. */
+   threads was 1.47x and 1.64x the one-thread speed with alternate rows (two runs), 1.73x
+   to 1.92x with blocks of 8 (three runs). */
 #define BENCH_ROW_BLOCK 8
 static inline int bench_row_is_mine(int y, int first, int step) { return (y / BENCH_ROW_BLOCK) % step == first; }
 

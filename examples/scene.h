@@ -240,7 +240,8 @@ SCENE__API void scene_fill(unsigned char *rgba, int w, int h, unsigned char r, u
    row. Several threads may run this at once on one cache and texture with different
    'first' (the cache is read-only). Blocks rather than alternate rows: neighbouring
    rows read the same texels, so a block stays in one core's caches (make bench, two
-   threads, anisotropic: 1.47x to 1.64x with alternate rows, 1.92x with blocks of 8). */
+   threads, anisotropic: 1.47x to 1.64x with alternate rows, 1.73x to 1.92x with
+   blocks of 8). */
 #define SCENE_ROW_BLOCK 8
 SCENE__API void scene_shade_rows(const aniso_cache *cache, const aniso_texture *tex, const aniso_sampler *sampler,
                                  int w, int h, int first, int step, unsigned char *rgba) {
