@@ -516,7 +516,7 @@ static void test_anisotropy(void) {
    and degenerate (unbounded) ellipses, every wrap. (SIMD builds may raise flags in the
    unused lanes, as the header says.) */
 static void test_exception_flags(void) {
-#if defined(ANISO_NO_SIMD)
+#if defined(ANISO_NO_SIMD) && defined(FE_DIVBYZERO) && defined(FE_INVALID) && defined(FE_OVERFLOW)
   static unsigned char texels[64 * 32 * 4];
   static const aniso_ellipse e[6] = {{1, 2, 1, 1},     {1e4f, 0, 1e4f, 1}, {1e-4f, 0, 1e-4f, 1},
                                      {100, 50, 30, 1}, {1e6f, 0, 1, 1},    {1e-30f, 0, 1e-30f, 1e-30f}};
