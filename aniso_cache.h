@@ -448,8 +448,8 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
    (EXT_texture_filter_anisotropic): up to max_anisotropy trilinear probes along the
    major axis, equally weighted (the sharpest against a box pixel filter, but it
    flickers); EWA_FAST weighs about twice as many probes by EWA's Gaussian (smooth,
-   no flicker, 2 dB under EWA; 1.3x ANISOTROPIC's time at max anisotropy 8,
-   1.5x at 16, on the bench scene, native build); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
+   no flicker, 2 dB under EWA; 1.3x ANISOTROPIC's time at max anisotropy 8 on the
+   bench scene, native build; 1.5x at 16 in 0.2.0); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
    the one to use with a Gaussian pixel filter. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
    Memory: aniso_texture_storage_bytes(storage, w, h), one allocation per texture (8
@@ -3270,9 +3270,10 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
     aniso__plan *pl = &plan[k];
     radius2[k] = 0.0;
     if (!((B->done >> k) & 1u)) continue;
-    if ((B->unbounded >> k) & 1u) { /* aniso__plan_trilinear's */
-      pl->probes = 0;
-      radius2[k] = 1e300;
+    if ((B->unbounded >> k) & 1u) { /* one trilinear probe, as the scalar plans */
+      aniso__footprint fp;
+      aniso__block_footprint(B, k, &fp);
+      radius2[k] = aniso__plan_trilinear(&fp, pl);
       continue;
     }
     pl->probes = (int)probes[k];
