@@ -50,7 +50,7 @@ CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
 CMD_fma     = gcc $(CSTD) $(OPT) $(WARN) -mavx -mfma
 CMD_noclock = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
 
-.PHONY: all test demo bench fuzz valgrind clean help
+.PHONY: all test test-binaries demo bench fuzz valgrind clean help
 all: test
 
 # make help: every target, what it does, and about how long it takes from a clean tree on
@@ -124,7 +124,12 @@ TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix 
             $(foreach c,$(filter-out static noclock $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
-test: $(TEST_BINS) $(BUILD)/examples/plane $(BUILD)/examples/animate
+# The binaries build on every core (a serial make test is mostly compiling the header),
+# unless the caller chose with -j; then the tests run one after another, undisturbed.
+NPROC := $(shell nproc 2>/dev/null || getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
+test-binaries: $(TEST_BINS) $(BUILD)/examples/plane $(BUILD)/examples/animate
+test:
+	@$(MAKE) --no-print-directory $(if $(filter -j%,$(MAKEFLAGS)),,-j$(NPROC)) test-binaries
 	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images MAKE="$(MAKE)" \
 	  sh tests/run.sh $(TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh
 
