@@ -3143,11 +3143,11 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
    values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
    modes). Every lane runs the same code; the lanes past n see the invalid ellipse
    and are not used. The coordinates come from the map at the centres of row y from x,
-   or with no map from the caller's arrays (aniso_sample_n). With isotropic set (NEAREST
-   to TRILINEAR) lmin and minor2 are left unset: those filters read neither, and they
-   cost two of the five divisions. */
+   or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
+   is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
+   TRILINEAR major2 and unbounded too, the others all. */
 ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
-                                           const aniso_ellipse *e, int isotropic, aniso__block *B) {
+                                           const aniso_ellipse *e, int filter, aniso__block *B) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
   const aniso_map *m = src->map ? src->map : &none;
   int y = src->y, x = src->x;
@@ -3187,14 +3187,11 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso
     aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
     aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
     aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
-    aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax, major2;
-    aniso__md ok, bounded, wide;
-    int bits;
+    aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax;
+    aniso__md ok;
     det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
     lmax = aniso__vd_add(aniso__vd_mul(half, aniso__vd_add(at, ct)),
                          aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
-    wide = aniso__vd_gt(det, zero); /* major2 is F lmax / det, or F / lmax where det is not positive */
-    major2 = aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
     /* finite: x - x is 0, not NaN */
     ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
@@ -3202,20 +3199,23 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
-    bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
-    bits = aniso__md_bits(ok);
     aniso__vd_store(B->u + k, uu);
     aniso__vd_store(B->v + k, vv);
     aniso__vd_store(B->at + k, at);
     aniso__vd_store(B->bt + k, bt);
     aniso__vd_store(B->ct + k, ct);
-    aniso__vd_store(B->major2 + k, major2);
-    if (!isotropic) {
+    B->done |= (unsigned long long)aniso__md_bits(ok) << k;
+    if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
+      aniso__md wide = aniso__vd_gt(det, zero);
+      aniso__vd major2 = aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
+      aniso__md bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
+      aniso__vd_store(B->major2 + k, major2);
+      B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
+    }
+    if (filter > ANISO_FILTER_TRILINEAR) {
       aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
       aniso__vd_store(B->minor2 + k, aniso__vd_div(F, lmax));
     }
-    B->done |= (unsigned long long)bits << k;
-    B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
   }
   if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
 }
@@ -3488,7 +3488,7 @@ ANISO__PRIVATE void aniso__filter_chunk(const aniso_texture *t, const aniso__par
 #if defined(ANISO__SIMD)
   aniso__block B;
   const double *u = B.u, *v = B.v;
-  aniso__footprints_simd(src, t, n, e, p->filter <= ANISO_FILTER_TRILINEAR, &B);
+  aniso__footprints_simd(src, t, n, e, p->filter, &B);
   for (k = 0; k < n; k++) done[k] = (unsigned char)((B.done >> k) & 1u);
   if (p->filter <= ANISO_FILTER_TRILINEAR) {
     aniso__isotropic_chunk(t, p, &B, n, out);
