@@ -496,7 +496,12 @@ typedef enum aniso_storage {
 } aniso_storage;
 
 /* One level of the pyramid (private): texels or texels16 is set, as the storage says. */
-typedef struct aniso__level { int w, h; float *texels; unsigned short *texels16; } aniso__level;
+typedef struct aniso__level {
+  int w, h;
+  double inv_w, inv_h; /* 1 / w, 1 / h */
+  float *texels;
+  unsigned short *texels16;
+} aniso__level;
 #define ANISO__MAX_LEVELS 32
 
 /* Public so that it can live on the stack or inside another struct; every field
@@ -1872,6 +1877,8 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
   for (;; l++) { /* offset in texels after the tables */
     n->level[l].w = w;
     n->level[l].h = h;
+    n->level[l].inv_w = 1.0 / w;
+    n->level[l].inv_h = 1.0 / h;
     if (storage == ANISO_STORAGE_RGBA16) n->level[l].texels16 = (unsigned short *)(void *)(mem + ANISO__TABLE_FLOATS) + offset;
     else n->level[l].texels = mem + ANISO__TABLE_FLOATS + offset;
     offset += (size_t)w * (size_t)h * 4;
@@ -2629,7 +2636,7 @@ ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, cons
   const aniso__vd half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(1.0 / (n + 1));
   const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms), vmt = aniso__vd_set1(mt);
   const aniso__vd wd = aniso__vd_set1(L->w), hd = aniso__vd_set1(L->h);
-  const aniso__vd iw = aniso__vd_set1(1.0 / L->w), ih = aniso__vd_set1(1.0 / L->h);
+  const aniso__vd iw = aniso__vd_set1(L->inv_w), ih = aniso__vd_set1(L->inv_h);
   int numbered = (double)t->w * t->h < INT_MAX, i;
   unsigned long long slow = 0u;
   *spread = 0u;
@@ -2919,7 +2926,7 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   int io = (int)fo, in = (int)fn, k, k1, m;
   float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
   float line_sum[4], fill[4];
-  aniso__level border = {1, 1, NULL, NULL}; /* a level of one texel, the border colour */
+  aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL}; /* a level of one texel, the border colour */
   aniso__ewa_lines b;
   memcpy(fill, p->border_stored, sizeof fill);
   border.texels = fill;
@@ -3125,6 +3132,7 @@ typedef struct aniso__block {
   double u[ANISO__CHUNK], v[ANISO__CHUNK];
   double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
   double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
+  double radius2[ANISO__CHUNK]; /* TRILINEAR: aniso__plan_trilinear's, which picks the levels */
   unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
 } aniso__block;
 
@@ -3145,7 +3153,7 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
    and are not used. The coordinates come from the map at the centres of row y from x,
    or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
    is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
-   TRILINEAR major2 and unbounded too, the others all. */
+   TRILINEAR radius2 too, the others all but radius2. */
 ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
                                            const aniso_ellipse *e, int filter, aniso__block *B) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
@@ -3211,6 +3219,7 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso
       aniso__md bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
       aniso__vd_store(B->major2 + k, major2);
       B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
+      if (filter == ANISO_FILTER_TRILINEAR) aniso__vd_store(B->radius2 + k, aniso__vd_select(bounded, major2, aniso__vd_set1(1e300)));
     }
     if (filter > ANISO_FILTER_TRILINEAR) {
       aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
@@ -3287,6 +3296,34 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
   }
 }
 
+/* The sides of the levels of ANISO__VD pixels, and their reciprocals, in lanes.
+   Neighbouring pixels mostly share a level, and then they are one broadcast. */
+ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__vd *w, aniso__vd *h,
+                                      aniso__vd *iw, aniso__vd *ih) {
+  double side[4][ANISO__VD];
+  int j, same = 1;
+  for (j = 1; j < ANISO__VD; j++) same &= level[j] == level[0];
+  if (same) {
+    const aniso__level *L = &t->level[level[0]];
+    *w = aniso__vd_set1(L->w);
+    *h = aniso__vd_set1(L->h);
+    *iw = aniso__vd_set1(L->inv_w);
+    *ih = aniso__vd_set1(L->inv_h);
+    return;
+  }
+  for (j = 0; j < ANISO__VD; j++) {
+    const aniso__level *L = &t->level[level[j]];
+    side[0][j] = L->w;
+    side[1][j] = L->h;
+    side[2][j] = L->inv_w;
+    side[3][j] = L->inv_h;
+  }
+  *w = aniso__vd_load(side[0]);
+  *h = aniso__vd_load(side[1]);
+  *iw = aniso__vd_load(side[2]);
+  *ih = aniso__vd_load(side[3]);
+}
+
 /* NEAREST, BILINEAR and TRILINEAR in SIMD builds: TRILINEAR's levels are those of
    the major radius (aniso__plan_trilinear's, picked by aniso__pick_levels), the
    others read level 0; then where each pixel reads on them is found ANISO__VD
@@ -3299,7 +3336,6 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
-  double size[2][4][ANISO__CHUNK]; /* trilinear: each pixel's levels' sides and their reciprocals */
   unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
   const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
@@ -3312,33 +3348,10 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
      bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
   int sparse = !trilinear && numbered;
   double reach = nearest ? 0.0 : 1.0;
-  if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0) */
-    double dims[4][ANISO__MAX_LEVELS], radius2[ANISO__CHUNK];
-    for (k = 0; k < t->levels; k++) {
-      dims[0][k] = t->level[k].w;
-      dims[1][k] = t->level[k].h;
-      dims[2][k] = 1.0 / dims[0][k];
-      dims[3][k] = 1.0 / dims[1][k];
-    }
-    for (k = 0; k < ANISO__CHUNK; k++) /* all of it, or gcc 12 warns that it may be unset */
-      radius2[k] = k >= pad ? 0.0 : (B->unbounded >> k) & 1u ? 1e300 : B->major2[k];
-    aniso__pick_levels(t, p, radius2, pad, level[0], frac);
-    for (k = 0; k < pad; k++) {
-      int l = (B->done >> k) & 1u ? level[0][k] : 0, l1;
-      if (!((B->done >> k) & 1u)) frac[k] = 0.0f;
-      l1 = frac[k] > 0.0f ? l + 1 : l;
-      blended |= (unsigned long long)(l1 != l) << k;
-      level[0][k] = l;
-      level[1][k] = l1;
-      size[0][0][k] = dims[0][l];
-      size[0][1][k] = dims[1][l];
-      size[0][2][k] = dims[2][l];
-      size[0][3][k] = dims[3][l];
-      size[1][0][k] = dims[0][l1];
-      size[1][1][k] = dims[1][l1];
-      size[1][2][k] = dims[2][l1];
-      size[1][3][k] = dims[3][l1];
-    }
+  if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0); those of pixels without a footprint are unused */
+    aniso__pick_levels(t, p, B->radius2, pad, level[0], frac);
+    for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
+    for (k = 0; k < pad; k++) blended |= (unsigned long long)(frac[k] > 0.0f) << k;
   } else {
     memset(level[0], 0, sizeof level[0]);
   }
@@ -3346,7 +3359,8 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
     for (k = 0; k < n; k += ANISO__VD) {
       int slow;
       aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
-      aniso__vd w = trilinear ? aniso__vd_load(size[m][0] + k) : w0, h = trilinear ? aniso__vd_load(size[m][1] + k) : h0;
+      aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
+      if (trilinear) aniso__level_sides(t, level[m] + k, &w, &h, &iw, &ih);
       /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
          move nothing that lies inside, and the lanes far outside are the scalar code's) */
       if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
@@ -3364,8 +3378,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
         slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
       } else {
         int apart;
-        slow = aniso__taps_simd(p, s, r, w, h, trilinear ? aniso__vd_load(size[m][2] + k) : iw0,
-                                trilinear ? aniso__vd_load(size[m][3] + k) : ih0, numbered,
+        slow = aniso__taps_simd(p, s, r, w, h, iw, ih, numbered,
                                 at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k, &apart);
         spread[m] |= (unsigned long long)apart << k;
       }
