@@ -3351,7 +3351,8 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0); those of pixels without a footprint are unused */
     aniso__pick_levels(t, p, B->radius2, pad, level[0], frac);
     for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
-    for (k = 0; k < pad; k++) blended |= (unsigned long long)(frac[k] > 0.0f) << k;
+    for (k = 0; k < pad; k += ANISO__VD)
+      blended |= (unsigned long long)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
   } else {
     memset(level[0], 0, sizeof level[0]);
   }
@@ -3428,7 +3429,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
    has a trilinear probe or a 1 x 1 level, takes aniso__filter itself. */
 #define ANISO__PROBE_BATCH 256 /* at least 2 (ANISO_MAX_ANISOTROPY + ANISO__VD); as fast as 512 here */
 ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
-                                       const double *u, const double *v, const unsigned char *done, int n,
+                                       const double *u, const double *v, unsigned long long done, int n,
                                        float *out) {
   enum { stride = ANISO__PROBE_BATCH + ANISO__VD };
   int at[4 * stride], start[ANISO__CHUNK], first = 0, k;
@@ -3441,7 +3442,7 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
       const aniso__plan *pl = &plan[k];
       const aniso__level *last;
       int levels, m;
-      if (!done[k]) continue; /* a pixel's plan exists where it has a footprint */
+      if (!((done >> k) & 1u)) continue; /* a pixel's plan exists where it has a footprint */
       levels = pl->frac > 0.0f ? 2 : 1;
       last = &t->level[pl->level + levels - 1];
       if (pl->probes == 0 || (last->w == 1 && last->h == 1)) {
@@ -3463,7 +3464,7 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
       float gauss[ANISO_MAX_ANISOTROPY], scale;
       int i;
       aniso__v4 r;
-      if (!done[first]) continue;
+      if (!((done >> first) & 1u)) continue;
       if ((direct >> first) & 1u) {
         aniso__filter(t, p, pl, u[first], v[first], out + 4 * first);
         continue;
@@ -3489,33 +3490,33 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
 #endif
 
 /* n <= ANISO__CHUNK pixels with ellipses e and coordinates from src: the ones with a
-   footprint written to out and marked in done. In passes over the chunk (the
+   footprint written to out; returns which, bit k for pixel k. In passes over the chunk (the
    coordinates and footprints of all its pixels, then the filtering), not pixel by
    pixel: each pass is a short loop of independent iterations whose divisions and
    square roots overlap, where one pixel's whole chain was too long for the processor
    to overlap two pixels. */
-ANISO__PRIVATE void aniso__filter_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                        int n, const aniso_ellipse *e, float *out, unsigned char *done) {
+ANISO__PRIVATE unsigned long long aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
+                                                      const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
   aniso__plan plan[ANISO__CHUNK];
+  unsigned long long done = 0u;
   int k;
 #if defined(ANISO__SIMD)
   aniso__block B;
   const double *u = B.u, *v = B.v;
   aniso__footprints_simd(src, t, n, e, p->filter, &B);
-  for (k = 0; k < n; k++) done[k] = (unsigned char)((B.done >> k) & 1u);
+  done = B.done;
   if (p->filter <= ANISO_FILTER_TRILINEAR) {
     aniso__isotropic_chunk(t, p, &B, n, out);
-    return;
+    return done;
   }
   { /* the plans of every pixel, their levels picked together, then the texel reads */
-    double radius2[ANISO__CHUNK];
+    double radius2[ANISO__CHUNK] = {0.0}; /* all of it, or gcc 12 warns that pick_levels may read it unset */
     float frac[ANISO__CHUNK];
     int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
     if (p->filter == ANISO_FILTER_EWA) {
       for (k = 0; k < pad; k++) {
         aniso__footprint fp;
-        radius2[k] = 0.0;
-        if (k >= n || !done[k]) continue;
+        if (!((done >> k) & 1u)) continue;
         aniso__block_footprint(&B, k, &fp);
         radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
       }
@@ -3524,38 +3525,41 @@ ANISO__PRIVATE void aniso__filter_chunk(const aniso_texture *t, const aniso__par
     }
     aniso__pick_levels(t, p, radius2, pad, level, frac);
     for (k = 0; k < n; k++)
-      if (done[k]) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
+      if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
   }
   if (p->filter == ANISO_FILTER_ANISOTROPIC || p->filter == ANISO_FILTER_EWA_FAST) {
     aniso__probe_chunk(t, p, plan, u, v, done, n, out);
-    return;
+    return done;
   }
 #else
   aniso__footprint fp[ANISO__CHUNK];
   double u[ANISO__CHUNK], v[ANISO__CHUNK];
   for (k = 0; k < n; k++) {
+    int mapped = 1;
     if (src->map) {
-      done[k] = (unsigned char)(e[k].F > 0.0f && aniso__map_uv(src->map, (double)src->x + k + 0.5, src->y + 0.5, &u[k], &v[k]));
+      mapped = e[k].F > 0.0f && aniso__map_uv(src->map, (double)src->x + k + 0.5, src->y + 0.5, &u[k], &v[k]);
     } else {
-      done[k] = 1;
       u[k] = (double)src->u[k];
       v[k] = (double)src->v[k];
     }
+    done |= (unsigned long long)mapped << k;
   }
   for (k = 0; k < n; k++)
-    done[k] = (unsigned char)(done[k] && aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B,
-                                                        (double)e[k].C, (double)e[k].F, &fp[k]));
+    if ((done >> k) & 1u && !aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B, (double)e[k].C,
+                                            (double)e[k].F, &fp[k]))
+      done &= ~(1ull << k);
   for (k = 0; k < n; k++) /* the levels of every pixel, then the texel reads */
-    if (done[k]) aniso__plan_of(t, p, &fp[k], &plan[k]);
+    if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
 #endif
   for (k = 0; k < n; k++)
-    if (done[k]) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
+    if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
+  return done;
 }
 
 /* n <= ANISO__CHUNK pixels of row y from x inside the cache: their ellipses from the
-   cache, their coordinates from its map. */
-ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p, int y,
-                                       int x, int n, float *out, unsigned char *done) {
+   cache, their coordinates from its map; returns aniso__filter_chunk's bits. */
+ANISO__PRIVATE unsigned long long aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p,
+                                                     int y, int x, int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
   aniso__coords src;
   src.map = &c->map;
@@ -3563,7 +3567,7 @@ ANISO__PRIVATE void aniso__shade_chunk(const aniso_cache *c, const aniso_texture
   src.x = x;
   src.u = src.v = NULL;
   aniso_cache_ellipse_span(c, y, x, n, e);
-  aniso__filter_chunk(t, p, &src, n, e, out, done);
+  return aniso__filter_chunk(t, p, &src, n, e, out);
 }
 
 /* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */
@@ -3580,7 +3584,6 @@ ANISO__PRIVATE unsigned char aniso__to_byte(float x, const float *threshold) {
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                       int x0, int count, float *out_f, unsigned char *out_8, int srgb) {
   float rgba[ANISO__CHUNK * 4];
-  unsigned char done[ANISO__CHUNK];
   const float *threshold = srgb ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
@@ -3589,10 +3592,10 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__params_from(t, s, &p);
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba, done);
+    unsigned long long done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
     for (k = 0; out_8 && k < n; k++) {
       unsigned char *o = out_8 + (x - x0 + k) * 4;
-      if (!done[k]) continue;
+      if (!((done >> k) & 1u)) continue;
       o[0] = aniso__to_byte(rgba[4 * k], threshold);
       o[1] = aniso__to_byte(rgba[4 * k + 1], threshold);
       o[2] = aniso__to_byte(rgba[4 * k + 2], threshold);
@@ -3614,7 +3617,6 @@ ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *
 
 ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
                              const aniso_ellipse *e, float *out_rgba) {
-  unsigned char done[ANISO__CHUNK];
   aniso__coords src;
   aniso__params p;
   int k;
@@ -3625,7 +3627,7 @@ ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int
   for (k = 0; k < n; k += ANISO__CHUNK) {
     src.u = u + k;
     src.v = v + k;
-    aniso__filter_chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k, done);
+    aniso__filter_chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k);
   }
 }
 
