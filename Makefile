@@ -68,8 +68,8 @@ help:
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
 	@echo "make bench                the benchmarks: three builds of the coefficient bench, the pipeline in four"
 	@echo "                          builds, the report, SVG charts, docs/BENCHMARKS.md: 95 to 155 s measured"
-	@echo "make bench-ab REF=commit  this tree's filters against that commit's header in one process, rounds"
-	@echo "                          alternating (AB_FLAGS, default -O3 -march=native; AB_ROUNDS, 7): 15 s"
+	@echo "make bench-ab REF=commit  this tree's filters against that commit's header, rounds alternating, each"
+	@echo "                          frame in a fresh process (AB_FLAGS, default -O3 -march=native; AB_ROUNDS, 7): 27 s"
 	@echo "make fuzz                 each libFuzzer target for FUZZ_SECONDS (default 60) on its corpus; needs clang's"
 	@echo "                          libFuzzer: 1 min of builds, then 4 x FUZZ_SECONDS (5 min)"
 	@echo "make fuzz-check           whether clang's libFuzzer links (make fuzz's first step): 1 s"
@@ -218,8 +218,9 @@ bench: $(BENCH_BINS)
 	@CC=$(BENCH_CC) sh bench/benchmarks_md.sh $(BENCH_DIR) > docs/BENCHMARKS.md && echo "bench: docs/BENCHMARKS.md written"
 
 # make bench-ab REF=<commit>: this tree's pipeline against that commit's header (0.2.0 or
-# later) in one process (bench/bench_ab.c), both with AB_FLAGS; the ref's header is put
-# first on the include path, so its unit sees it instead of ours.
+# later), both with AB_FLAGS, in one program (bench/bench_ab.c) that times each frame in
+# a child process; the ref's header is put first on the include path, so its unit sees
+# it instead of ours.
 AB_FLAGS  ?= -O3 -march=native
 AB_ROUNDS ?= 7
 bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_units.h

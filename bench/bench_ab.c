@@ -1,15 +1,21 @@
-/* This tree's library against another commit's, side by side in one process: both
-   built with the same flags from bench_build_unit.c (the other commit's header put in
-   build/bench/ref/ by `make bench-ab`), the bench scene at 1280x720 (bench.h: the
-   ground plane, the 1024 x 1024 RGBA8 texture, max anisotropy 8, float separable
-   cache), every filter on one thread. The rounds alternate (ref, now, ref, now, ...),
-   so that the machine's changes of speed fall on both alike; the answer is the ratio
-   of the medians, with each side's range, and the largest difference of the frames.
+/* This tree's library against another commit's: both built with the same flags from
+   bench_build_unit.c (the other commit's header put in build/bench/ref/ by `make
+   bench-ab`), the bench scene at 1280x720 (bench.h: the ground plane, the 1024 x 1024
+   RGBA8 texture, max anisotropy 8, float separable cache), every filter on one thread.
+   The rounds alternate (ref, now, now, ref, ...), so that the machine's changes of
+   speed fall on both alike; the answer is the ratio of the medians, with each side's
+   range, and the largest difference of the frames.
+   Each timed frame runs in a process of its own (after a warm-up frame there): with
+   both sides in one process, where their textures happened to land favoured one side
+   by up to 7 % for EWA, the same header against itself included. The frames are
+   compared in this process. POSIX (fork).
 
    make bench-ab REF=<commit> [AB_FLAGS="-O2 -mavx2 -mfma"] [AB_ROUNDS=7]
    (it runs under taskset -c 1 where taskset exists) */
 #include "bench.h"
 #include "bench_units.h"
+#include <sys/wait.h>
+#include <unistd.h>
 
 BENCH_UNIT_DECLARE(ref)
 BENCH_UNIT_DECLARE(now)
@@ -20,6 +26,31 @@ static double frame_ms(const bench_unit *u, int filter) {
   double t0 = bench_now_ms();
   u->rows(filter, 8.0f, 0, 1);
   return bench_now_ms() - t0;
+}
+
+/* The time of one frame of unit u in a child process that sets it up anew; -1 if the
+   child could not run. */
+static double fresh_frame_ms(const bench_unit *u, const unsigned char *px, const aniso_map *map, int w, int h,
+                             int filter) {
+  double ms = -1.0;
+  int fd[2];
+  pid_t pid;
+  if (pipe(fd) != 0) return -1.0;
+  pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    u->setup(px, BENCH_TEX, map, w, h);
+    frame_ms(u, filter); /* warm-up */
+    ms = frame_ms(u, filter);
+    _exit(write(fd[1], &ms, sizeof ms) == (ssize_t)sizeof ms ? 0 : 1);
+  }
+  close(fd[1]);
+  if (pid > 0) {
+    if (read(fd[0], &ms, sizeof ms) != (ssize_t)sizeof ms) ms = -1.0;
+    waitpid(pid, NULL, 0);
+  }
+  close(fd[0]);
+  return ms;
 }
 
 int main(int argc, char **argv) {
@@ -34,18 +65,23 @@ int main(int argc, char **argv) {
   bench_ground_map(&map, w, h, 0.3 * h, 2.0, 0.5);
   bench_unit_ref.setup(px, BENCH_TEX, &map, w, h);
   bench_unit_now.setup(px, BENCH_TEX, &map, w, h);
-  printf("%dx%d, %d rounds a side, alternating; ms: median [fastest-slowest]\n", w, h, rounds);
+  printf("%dx%d, %d rounds a side, alternating, a process a frame; ms: median [fastest-slowest]\n", w, h, rounds);
   printf("%-12s %24s %24s %8s %10s\n", "filter", "ref", "now", "now/ref", "max diff");
   for (f = 0; f < BENCH_FILTERS; f++) {
     double ms[2][MAX_ROUNDS], worst = 0.0;
     bench_stats a, b;
     size_t k;
-    frame_ms(&bench_unit_ref, f); /* a warm-up frame each */
-    frame_ms(&bench_unit_now, f);
     for (r = 0; r < rounds; r++) {
-      ms[0][r] = frame_ms(&bench_unit_ref, f);
-      ms[1][r] = frame_ms(&bench_unit_now, f);
+      int first = r % 2; /* ref first, then now first */
+      ms[first][r] = fresh_frame_ms(first ? &bench_unit_now : &bench_unit_ref, px, &map, w, h, f);
+      ms[!first][r] = fresh_frame_ms(first ? &bench_unit_ref : &bench_unit_now, px, &map, w, h, f);
+      if (ms[0][r] < 0.0 || ms[1][r] < 0.0) {
+        fprintf(stderr, "bench_ab: a child process failed\n");
+        return 1;
+      }
     }
+    bench_unit_ref.rows(f, 8.0f, 0, 1); /* the frames, here */
+    bench_unit_now.rows(f, 8.0f, 0, 1);
     for (k = 0; k < (size_t)w * (size_t)h * 4; k++) {
       double d = fabs((double)bench_unit_ref.frame()[k] - (double)bench_unit_now.frame()[k]);
       if (d > worst) worst = d;
