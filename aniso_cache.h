@@ -3570,20 +3570,57 @@ ANISO__PRIVATE unsigned long long aniso__shade_chunk(const aniso_cache *c, const
   return aniso__filter_chunk(t, p, &src, n, e, out);
 }
 
-/* Nearest byte; colour exactly rounded sRGB: how many thresholds lie at or below x. */
-ANISO__PRIVATE unsigned char aniso__to_byte(float x, const float *threshold) {
-  int k = 0, step;
-  if (!threshold) return (unsigned char)(x >= 1.0f ? 255 : x > 0.0f ? (int)(x * 255.0f + 0.5f) : 0);
-  for (step = 128; step > 0; step >>= 1)
-    if (threshold[k + step - 1] <= x) k += step;
-  return (unsigned char)k;
+/* The sRGB byte of linear x, exactly rounded: how many thresholds lie at or below x.
+   aniso__srgb_guess finds 255 s(x) - 1/2 to within 0.18 (s: the sRGB encoding; x times
+   12.92 below 0.0031308, a degree-5 polynomial in sqrt(x) above), and from its floor
+   the count is reached in two comparisons, where a binary search took eight (and 2.4x
+   the time of NEAREST's whole frame). Every float agrees with the binary search. */
+static const float aniso__srgb_poly[6] = { /* 255 s(x) - 1/2 in powers of sqrt(x), from 0.0031308 */
+    -10.272311f, 378.14207f, -306.38970f, 397.39425f, -290.29142f, 85.942356f};
+ANISO__INLINE float aniso__srgb_guess(float x) {
+  float y = sqrtf(x > 0.0f ? x : 0.0f), g = aniso__srgb_poly[5];
+  int k;
+  if (x < 0.0031308f) return x * (12.92f * 255.0f) - 0.5f;
+  for (k = 4; k >= 0; k--) g = aniso__srgb_poly[k] + y * g;
+  return g;
+}
+ANISO__INLINE unsigned char aniso__srgb_byte(float x, float guess, const float *threshold) {
+  int k;
+  if (!(x > 0.0f)) return 0; /* NaN too */
+  if (x >= 1.0f) return 255;
+  k = guess < 0.0f ? 0 : guess > 254.0f ? 254 : (int)guess;
+  return (unsigned char)(k + (threshold[k] <= x) + (threshold[k + 1] <= x));
+}
+ANISO__INLINE unsigned char aniso__linear_byte(float x) {
+  return (unsigned char)(x >= 1.0f ? 255 : x > 0.0f ? (int)(x * 255.0f + 0.5f) : 0);
+}
+
+/* aniso__srgb_guess of n values, in lanes in SIMD builds (which read x up to the next
+   multiple of ANISO__VD): in double there, so not the same guesses but the same bytes
+   (every float checked). */
+ANISO__PRIVATE void aniso__srgb_guesses(const float *x, int n, float *guess) {
+  int k;
+#if defined(ANISO__SIMD)
+  const aniso__vd zero = aniso__vd_set1(0.0), knee = aniso__vd_set1((double)0.0031308f);
+  const aniso__vd slope = aniso__vd_set1((double)(12.92f * 255.0f)), half = aniso__vd_set1(0.5);
+  int i;
+  for (k = 0; k < n; k += ANISO__VD) {
+    aniso__vd v = aniso__vd_load_float(x + k), y = aniso__vd_sqrt(aniso__vd_select(aniso__vd_gt(v, zero), v, zero));
+    aniso__vd g = aniso__vd_set1((double)aniso__srgb_poly[5]);
+    for (i = 4; i >= 0; i--) g = aniso__vd_add(aniso__vd_set1((double)aniso__srgb_poly[i]), aniso__vd_mul(y, g));
+    g = aniso__vd_select(aniso__vd_gt(knee, v), aniso__vd_sub(aniso__vd_mul(v, slope), half), g);
+    aniso__vd_store_float(guess + k, g);
+  }
+#else
+  for (k = 0; k < n; k++) guess[k] = aniso__srgb_guess(x[k]);
+#endif
 }
 
 /* Both span functions: the part of the row inside the cache, a chunk at a time, into
    floats (straight into out_f) or bytes (through a float chunk on the stack). */
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                       int x0, int count, float *out_f, unsigned char *out_8, int srgb) {
-  float rgba[ANISO__CHUNK * 4];
+  float rgba[ANISO__CHUNK * 4], guess[ANISO__CHUNK * 4];
   const float *threshold = srgb ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
@@ -3593,13 +3630,15 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     unsigned long long done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
+    if (out_8 && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
     for (k = 0; out_8 && k < n; k++) {
       unsigned char *o = out_8 + (x - x0 + k) * 4;
+      const float *r = rgba + 4 * k;
       if (!((done >> k) & 1u)) continue;
-      o[0] = aniso__to_byte(rgba[4 * k], threshold);
-      o[1] = aniso__to_byte(rgba[4 * k + 1], threshold);
-      o[2] = aniso__to_byte(rgba[4 * k + 2], threshold);
-      o[3] = aniso__to_byte(rgba[4 * k + 3], NULL);
+      o[0] = threshold ? aniso__srgb_byte(r[0], guess[4 * k], threshold) : aniso__linear_byte(r[0]);
+      o[1] = threshold ? aniso__srgb_byte(r[1], guess[4 * k + 1], threshold) : aniso__linear_byte(r[1]);
+      o[2] = threshold ? aniso__srgb_byte(r[2], guess[4 * k + 2], threshold) : aniso__linear_byte(r[2]);
+      o[3] = aniso__linear_byte(r[3]);
     }
   }
 }
