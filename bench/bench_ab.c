@@ -24,7 +24,7 @@ BENCH_UNIT_DECLARE(now)
 
 static double frame_ms(const bench_unit *u, int filter) {
   double t0 = bench_now_ms();
-  u->rows(filter, 8.0f, 0, 1);
+  u->rows(filter, 8.0f, 0, 1, 0);
   return bench_now_ms() - t0;
 }
 
@@ -80,8 +80,8 @@ int main(int argc, char **argv) {
         return 1;
       }
     }
-    bench_unit_ref.rows(f, 8.0f, 0, 1); /* the frames, here */
-    bench_unit_now.rows(f, 8.0f, 0, 1);
+    bench_unit_ref.rows(f, 8.0f, 0, 1, 0); /* the frames, here */
+    bench_unit_now.rows(f, 8.0f, 0, 1, 0);
     for (k = 0; k < (size_t)w * (size_t)h * 4; k++) {
       double d = fabs((double)bench_unit_ref.frame()[k] - (double)bench_unit_now.frame()[k]);
       if (d > worst) worst = d;

@@ -14,29 +14,37 @@
 static aniso_texture unit_texture;
 static aniso_cache unit_cache;
 static float *unit_pixels;
+static unsigned char *unit_bytes;
 static int unit_w, unit_h;
 
 static void unit_setup(const unsigned char *pixels, int side, const aniso_map *map, int w, int h) {
   unit_w = w;
   unit_h = h;
   unit_pixels = (float *)calloc((size_t)w * (size_t)h * 4, sizeof(float));
-  if (!unit_pixels || aniso_texture_init_rgba8(&unit_texture, pixels, side, side, 0, 1) != ANISO_OK ||
+  unit_bytes = (unsigned char *)calloc((size_t)w * (size_t)h, 4);
+  if (!unit_pixels || !unit_bytes || aniso_texture_init_rgba8(&unit_texture, pixels, side, side, 0, 1) != ANISO_OK ||
       aniso_cache_init(&unit_cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, map, w, h) != ANISO_OK)
     exit(1);
 }
 
-static void unit_rows(int filter, float max_anisotropy, int first, int step) {
+static void unit_rows(int filter, float max_anisotropy, int first, int step, int bytes) {
   aniso_sampler s;
   int y;
   aniso_sampler_default(&s);
   s.filter = (aniso_filter)filter;
   s.max_anisotropy = max_anisotropy;
-  for (y = 0; y < unit_h; y++)
-    if (bench_row_is_mine(y, first, step))
-      aniso_shade_span(&unit_cache, &unit_texture, &s, y, 0, unit_w, unit_pixels + (size_t)y * (size_t)unit_w * 4);
+  for (y = 0; y < unit_h; y++) {
+    size_t row = (size_t)y * (size_t)unit_w * 4;
+    if (!bench_row_is_mine(y, first, step)) continue;
+    if (bytes)
+      aniso_shade_span_rgba8(&unit_cache, &unit_texture, &s, y, 0, unit_w, unit_bytes + row, 1);
+    else
+      aniso_shade_span(&unit_cache, &unit_texture, &s, y, 0, unit_w, unit_pixels + row);
+  }
 }
 
 static const float *unit_frame(void) { return unit_pixels; }
+static const unsigned char *unit_frame_rgba8(void) { return unit_bytes; }
 static size_t unit_texture_bytes(void) { return unit_texture.bytes; }
 static const char *unit_simd(void) { return aniso_simd_name(); }
 
@@ -44,8 +52,10 @@ static void unit_release(void) {
   aniso_texture_free(&unit_texture);
   aniso_cache_free(&unit_cache);
   free(unit_pixels);
+  free(unit_bytes);
   unit_pixels = NULL;
+  unit_bytes = NULL;
 }
 
-const bench_unit UNIT_CAT(bench_unit_, BUILD) = {UNIT_NAME(BUILD), unit_setup, unit_rows, unit_frame,
-                                                 unit_texture_bytes, unit_simd, unit_release};
+const bench_unit UNIT_CAT(bench_unit_, BUILD) = {
+    UNIT_NAME(BUILD), unit_setup, unit_rows, unit_frame, unit_frame_rgba8, unit_texture_bytes, unit_simd, unit_release};

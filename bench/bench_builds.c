@@ -3,7 +3,8 @@
    native (-O3 -march=native), each unit a private copy of the library (bench_units.h).
    The bench scene (ground plane, horizon at 30 % of the height, the 1024 x 1024 RGBA8
    texture stored at 16 bits a channel, max anisotropy 8, float separable cache) at
-   1280x720 and 1920x1080, every filter, on one and two threads (blocks of 8 rows in turn). Each
+   1280x720 and 1920x1080, every filter into floats and two (nearest, trilinear) into sRGB
+   bytes as a display takes them, on one and two threads (blocks of 8 rows in turn). Each
    round times one frame of every build in turn, so that the machine's changes of speed
    fall on all of them alike; the medians are compared as ratios to the scalar build.
 
@@ -28,6 +29,13 @@ static const double target_ms[BUILDS][BENCH_FILTERS] = {
     {0, 0, 0, 0, 0, 0}, {0, 0, 15, 50, 150, 0}, {10, 0, 12, 40, 130, 0}, {6, 0, 7, 30, 90, 0}};
 #define TARGET_TEXTURE_BYTES 11.6e6 /* 1024 x 1024 RGBA8 with its pyramid */
 
+/* The rows of the tables: every filter into floats, then nearest and trilinear into
+   sRGB bytes (aniso_shade_span_rgba8). */
+#define CASES (BENCH_FILTERS + 2)
+static const int case_filter[CASES] = {0, 1, 2, 3, 4, 5, 0, 2};
+static const char *const case_names[CASES] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa", "ewa-fast",
+                                              "nearest-srgb8", "trilinear-srgb8"};
+
 /* Whether this processor runs the unit (avx2 needs AVX2 and FMA). */
 static int runs_here(const bench_unit *u) {
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
@@ -37,31 +45,33 @@ static int runs_here(const bench_unit *u) {
   return 1;
 }
 
-typedef struct job { const bench_unit *u; int filter, first, step; } job;
+typedef struct job { const bench_unit *u; int c, first, step; } job;
 
 static void *run_rows(void *arg) {
   const job *j = (const job *)arg;
-  j->u->rows(j->filter, MAX_ANISO, j->first, j->step);
+  j->u->rows(case_filter[j->c], MAX_ANISO, j->first, j->step, j->c >= BENCH_FILTERS);
   return NULL;
 }
 
-/* One frame of the unit on `threads` threads (1 or 2): wall ms. */
-static double frame_ms(const bench_unit *u, int filter, int threads) {
-  job other = {u, filter, 1, 2};
+/* One frame of case c by the unit on `threads` threads (1 or 2): wall ms. */
+static double frame_ms(const bench_unit *u, int c, int threads) {
+  job mine = {u, c, 0, 1}, other = {u, c, 1, 2};
   pthread_t tid;
   double t0 = bench_now_ms();
+  mine.step = threads;
   if (threads == 2 && pthread_create(&tid, NULL, run_rows, &other) != 0) exit(1);
-  u->rows(filter, MAX_ANISO, 0, threads);
+  run_rows(&mine);
   if (threads == 2) pthread_join(tid, NULL);
   return bench_now_ms() - t0;
 }
 
-/* The largest difference of a build's frame from the scalar build's (the same filter). */
-static double max_difference(const float *a, const float *b, int w, int h) {
+/* The largest difference of a build's frame of case c from the scalar build's. */
+static double max_difference(const bench_unit *u, const bench_unit *scalar, int c, int w, int h) {
   double worst = 0;
   size_t k;
   for (k = 0; k < (size_t)w * (size_t)h * 4; k++) {
-    double d = fabs((double)a[k] - (double)b[k]);
+    double d = c >= BENCH_FILTERS ? fabs((double)u->frame_rgba8()[k] - (double)scalar->frame_rgba8()[k])
+                                  : fabs((double)u->frame()[k] - (double)scalar->frame()[k]);
     if (d > worst) worst = d;
   }
   return worst;
@@ -70,7 +80,7 @@ static double max_difference(const float *a, const float *b, int w, int h) {
 int main(int argc, char **argv) {
   static const int sizes[2][2] = {{1280, 720}, {1920, 1080}};
   const char *dir = argc > 1 ? argv[1] : ".";
-  int rounds = argc > 2 ? atoi(argv[2]) : 5, s, f, th, r, b, met = 0, missed = 0;
+  int rounds = argc > 2 ? atoi(argv[2]) : 5, s, c, f, th, r, b, met = 0, missed = 0;
   double one_thread[BUILDS][BENCH_FILTERS], speedup[BENCH_FILTERS];
   size_t texture_bytes = 0;
   unsigned char *px = (unsigned char *)malloc((size_t)BENCH_TEX * BENCH_TEX * 4);
@@ -105,41 +115,42 @@ int main(int argc, char **argv) {
     bytes_per_texel = (double)units[0]->texture_bytes() / (double)pyramid;
     printf("\n%dx%d: %lu pixels see the ground; texture %lu bytes, %.2f bytes per texel over the pyramid\n", w, h,
            (unsigned long)shaded, (unsigned long)units[0]->texture_bytes(), bytes_per_texel);
-    printf("%-12s %6s %3s", "filter", "tex/px", "thr");
+    printf("%-15s %6s %3s", "filter", "tex/px", "thr");
     for (b = 0; b < BUILDS; b++) printf(" %22s", units[b]->name);
     printf("\n");
-    for (f = 0; f < BENCH_FILTERS; f++) {
+    for (c = 0; c < CASES; c++) {
       double one_native = 0;
+      f = case_filter[c];
       for (th = 1; th <= 2; th++) {
         double ms[BUILDS][MAX_ROUNDS];
         bench_stats st[BUILDS];
         for (b = 0; b < BUILDS; b++) /* a warm-up frame each */
-          if (runs_here(units[b])) frame_ms(units[b], f, th);
+          if (runs_here(units[b])) frame_ms(units[b], c, th);
         for (r = 0; r < rounds; r++)
-          for (b = 0; b < BUILDS; b++) ms[b][r] = runs_here(units[b]) ? frame_ms(units[b], f, th) : 0.0;
-        printf("%-12s %6.1f %3d", bench_filter_names[f], texels[f], th);
+          for (b = 0; b < BUILDS; b++) ms[b][r] = runs_here(units[b]) ? frame_ms(units[b], c, th) : 0.0;
+        printf("%-15s %6.1f %3d", case_names[c], texels[f], th);
         for (b = 0; b < BUILDS; b++) {
-          double diff = b && runs_here(units[b]) ? max_difference(units[b]->frame(), units[0]->frame(), w, h) : 0.0;
+          double diff = b && runs_here(units[b]) ? max_difference(units[b], units[0], c, w, h) : 0.0;
           st[b] = bench_summarize(ms[b], rounds);
           if (!runs_here(units[b])) {
             printf(" %22s", "(not on this CPU)");
             continue;
           }
           printf(" %6.2f (%5.2f-%5.2f) %4.1fx", st[b].median, st[b].p25, st[b].p75, st[0].median / st[b].median);
-          fprintf(csv, "%d,%d,%s,%d,%s,%s,%d,%.3f,%.3f,%.3f,%.3f,%.1f,%.2f,%.3g\n", w, h, bench_filter_names[f], th,
+          fprintf(csv, "%d,%d,%s,%d,%s,%s,%d,%.3f,%.3f,%.3f,%.3f,%.1f,%.2f,%.3g\n", w, h, case_names[c], th,
                   units[b]->name, units[b]->simd(), rounds, st[b].median, st[b].p25, st[b].p75,
                   st[0].median / st[b].median, texels[f], bytes_per_texel, diff);
         }
         printf("\n");
         if (th == 1) one_native = st[BUILDS - 1].median;
-        if (s == 0 && th == 1)
+        if (s == 0 && th == 1 && c < BENCH_FILTERS)
           for (b = 0; b < BUILDS; b++) one_thread[b][f] = runs_here(units[b]) ? st[b].median : 0.0;
-        if (s == 0 && th == 2) speedup[f] = one_native / st[BUILDS - 1].median;
-        fprintf(md, "| %dx%d | %s | %.1f | %d | %.1f | %.1f | %.1f | %.1f | %.1fx | ", w, h, bench_filter_names[f],
+        if (s == 0 && th == 2 && c < BENCH_FILTERS) speedup[f] = one_native / st[BUILDS - 1].median;
+        fprintf(md, "| %dx%d | %s | %.1f | %d | %.1f | %.1f | %.1f | %.1f | %.1fx | ", w, h, case_names[c],
                 texels[f], th, st[0].median, st[1].median, st[2].median, st[3].median, st[0].median / st[3].median);
         if (th == 2) {
           fprintf(md, "%.2fx |\n", one_native / st[BUILDS - 1].median);
-          printf("%-23s 2 threads over 1 (native): %.2fx\n", "", one_native / st[BUILDS - 1].median);
+          printf("%-26s 2 threads over 1 (native): %.2fx\n", "", one_native / st[BUILDS - 1].median);
         } else {
           fprintf(md, "- |\n");
         }

@@ -18,9 +18,11 @@ typedef struct bench_unit {
   /* the texture (RGBA8 sRGB, side x side) and a float separable cache for the map */
   void (*setup)(const unsigned char *pixels, int side, const aniso_map *map, int w, int h);
   /* shades the rows of blocks first, first + step, ... (bench_row_is_mine) with the
-     filter into the unit's frame */
-  void (*rows)(int filter, float max_anisotropy, int first, int step);
+     filter into the unit's frame: floats (aniso_shade_span), or with bytes set sRGB
+     bytes (aniso_shade_span_rgba8, what a display takes) */
+  void (*rows)(int filter, float max_anisotropy, int first, int step, int bytes);
   const float *(*frame)(void);
+  const unsigned char *(*frame_rgba8)(void);
   size_t (*texture_bytes)(void);
   const char *(*simd)(void);
   void (*release)(void);
