@@ -126,12 +126,15 @@ TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix 
             $(foreach c,$(filter-out static noclock $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
-# The binaries build on every core (a serial make test is mostly compiling the header),
-# unless the caller chose with -j; then the tests run one after another, undisturbed.
+# Asked alone (make, make test), make test builds its binaries on every core (a serial
+# make test is mostly compiling the header) unless the caller chose with -j; with other
+# goals they are plain prerequisites, so that one make builds each file once. Then the
+# tests run one after another, undisturbed.
 NPROC := $(shell nproc 2>/dev/null || getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
+TEST_ALONE := $(if $(filter-out all test,$(MAKECMDGOALS)),,yes)
 test-binaries: $(TEST_BINS) $(BUILD)/examples/plane $(BUILD)/examples/animate
-test:
-	@$(MAKE) --no-print-directory $(if $(filter -j%,$(MAKEFLAGS)),,-j$(NPROC)) test-binaries
+test: $(if $(TEST_ALONE),,test-binaries)
+	$(if $(TEST_ALONE),@$(MAKE) --no-print-directory -f $(firstword $(MAKEFILE_LIST)) $(if $(filter -j%,$(MAKEFLAGS)),,-j$(NPROC)) test-binaries)
 	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images MAKE="$(MAKE)" \
 	  sh tests/run.sh $(TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh
 
@@ -318,14 +321,19 @@ neon:
 	@ANISO_TEST_QUICK=1 ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $(addprefix $(BUILD)/neon/run-,$(TESTS))
 
 # make valgrind: the gcc configuration of the suite under memcheck, zero errors and
-# zero leaks. ANISO_TEST_QUICK=1 asks the tests that read it for a smaller workload.
+# zero leaks, and the scalar build's test_filters (its spans take the scalar code,
+# whose reads of unset values SSE2's lanes hide). ANISO_TEST_QUICK=1 asks the tests
+# that read it for a smaller workload.
 VALGRIND = valgrind -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect
 # run.sh takes programs: one small script per test binary runs it under valgrind.
 $(BUILD)/valgrind/%: $(BUILD)/gcc/%
 	@mkdir -p $(BUILD)/valgrind
 	@printf '#!/bin/sh\nexec $(VALGRIND) %s "$$@"\n' $< >$@ && chmod +x $@
+$(BUILD)/valgrind/scalar-%: $(BUILD)/scalar/%
+	@mkdir -p $(BUILD)/valgrind
+	@printf '#!/bin/sh\nexec $(VALGRIND) %s "$$@"\n' $< >$@ && chmod +x $@
 
-valgrind: $(addprefix $(BUILD)/valgrind/,$(TESTS) link_two_units)
+valgrind: $(addprefix $(BUILD)/valgrind/,$(TESTS) link_two_units) $(BUILD)/valgrind/scalar-test_filters
 	@command -v valgrind >/dev/null || { echo "make valgrind: valgrind is not installed (apt-get install valgrind)"; exit 1; }
 	@ANISO_TEST_QUICK=1 ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $^
 

@@ -189,8 +189,8 @@
    lanes of pixels with no footprint may raise floating-point exception flags
    (invalid, division by zero) that the scalar code would not: do not shade with
    floating-point traps enabled. A span call keeps its chunk on the stack: about 29 KB
-   in SIMD builds (25 KB before 0.2.1: the probe batch), 17 KB in the scalar one (gcc 12
-   -O2, -fstack-usage).
+   in SIMD builds (25 KB before 0.2.1: the probe batch), 18 KB in the scalar one (17 KB
+   before 0.2.3: the sRGB guesses; gcc 12 -O2, -fstack-usage).
 
    STORAGE
    aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
@@ -209,6 +209,11 @@
    failure nothing is allocated and the object passed in is left exactly as it was.
 
    CHANGES
+   0.2.3  faster spans, the same images and bytes: sRGB bytes from a guess and two
+          comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB
+          about 1.8x as fast); the footprint phase divides only for what the filter
+          reads; TRILINEAR's levels without per-pixel tables. aniso_texture grows by
+          512 bytes (each level's 1 / w and 1 / h).
    0.2.2  faster SIMD spans: levels picked for a chunk's pixels at once (in lanes where
           there are 4 or more), ANISOTROPIC's and EWA_FAST's plans in lanes, EWA_FAST's
           probe weights four at a time; frames as 0.2.1's but for EWA_FAST, whose
@@ -232,8 +237,8 @@
 
 #define ANISO_CACHE_VERSION_MAJOR 0
 #define ANISO_CACHE_VERSION_MINOR 2
-#define ANISO_CACHE_VERSION_PATCH 2
-#define ANISO_CACHE_VERSION_STRING "0.2.2"
+#define ANISO_CACHE_VERSION_PATCH 3
+#define ANISO_CACHE_VERSION_STRING "0.2.3"
 
 #ifndef ANISO_MAX_DIMENSION
 #define ANISO_MAX_DIMENSION 16384
@@ -3136,6 +3141,7 @@ typedef struct aniso__block {
   unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
 } aniso__block;
 
+/* Pixel k's footprint, for the filters after TRILINEAR (the others' blocks lack it). */
 ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__footprint *f) {
   f->at = B->at[k];
   f->bt = B->bt[k];
@@ -3153,7 +3159,7 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
    and are not used. The coordinates come from the map at the centres of row y from x,
    or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
    is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
-   TRILINEAR radius2 too, the others all but radius2. */
+   TRILINEAR radius2 too, the later filters all but radius2. */
 ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
                                            const aniso_ellipse *e, int filter, aniso__block *B) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
@@ -3209,21 +3215,22 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
     aniso__vd_store(B->u + k, uu);
     aniso__vd_store(B->v + k, vv);
-    aniso__vd_store(B->at + k, at);
-    aniso__vd_store(B->bt + k, bt);
-    aniso__vd_store(B->ct + k, ct);
     B->done |= (unsigned long long)aniso__md_bits(ok) << k;
     if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
       aniso__md wide = aniso__vd_gt(det, zero);
       aniso__vd major2 = aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
       aniso__md bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
-      aniso__vd_store(B->major2 + k, major2);
-      B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
-      if (filter == ANISO_FILTER_TRILINEAR) aniso__vd_store(B->radius2 + k, aniso__vd_select(bounded, major2, aniso__vd_set1(1e300)));
-    }
-    if (filter > ANISO_FILTER_TRILINEAR) {
+      if (filter == ANISO_FILTER_TRILINEAR) {
+        aniso__vd_store(B->radius2 + k, aniso__vd_select(bounded, major2, aniso__vd_set1(1e300)));
+        continue;
+      }
+      aniso__vd_store(B->at + k, at);
+      aniso__vd_store(B->bt + k, bt);
+      aniso__vd_store(B->ct + k, ct);
       aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
+      aniso__vd_store(B->major2 + k, major2);
       aniso__vd_store(B->minor2 + k, aniso__vd_div(F, lmax));
+      B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
     }
   }
   if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
@@ -3353,6 +3360,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
     for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
     for (k = 0; k < pad; k += ANISO__VD)
       blended |= (unsigned long long)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
+    blended &= B->done;
   } else {
     memset(level[0], 0, sizeof level[0]);
   }
@@ -3588,7 +3596,7 @@ ANISO__INLINE unsigned char aniso__srgb_byte(float x, float guess, const float *
   int k;
   if (!(x > 0.0f)) return 0; /* NaN too */
   if (x >= 1.0f) return 255;
-  k = guess < 0.0f ? 0 : guess > 254.0f ? 254 : (int)guess;
+  k = !(guess >= 0.0f) ? 0 : guess > 254.0f ? 254 : (int)guess; /* a NaN guess too */
   return (unsigned char)(k + (threshold[k] <= x) + (threshold[k + 1] <= x));
 }
 ANISO__INLINE unsigned char aniso__linear_byte(float x) {
@@ -3620,7 +3628,7 @@ ANISO__PRIVATE void aniso__srgb_guesses(const float *x, int n, float *guess) {
    floats (straight into out_f) or bytes (through a float chunk on the stack). */
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                       int x0, int count, float *out_f, unsigned char *out_8, int srgb) {
-  float rgba[ANISO__CHUNK * 4], guess[ANISO__CHUNK * 4];
+  float rgba[ANISO__CHUNK * 4] = {0.0f}, guess[ANISO__CHUNK * 4]; /* all set: the guesses read every value */
   const float *threshold = srgb ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
   aniso__params p;

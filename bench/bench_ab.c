@@ -36,6 +36,7 @@ static double fresh_frame_ms(const bench_unit *u, const unsigned char *px, const
   int fd[2];
   pid_t pid;
   if (pipe(fd) != 0) return -1.0;
+  fflush(stdout); /* or a child that fails would print this process's lines again */
   pid = fork();
   if (pid == 0) {
     close(fd[0]);

@@ -811,6 +811,38 @@ static void test_srgb_round_trip(void) {
   aniso_texture_free(&t);
 }
 
+/* A span whose last pixels have no footprint (the map's horizon crosses the row at
+   x = 40, inside the cache): those bytes are left as they were, and the others are
+   those of the span cut at the horizon, for every filter. Run under valgrind in the
+   scalar build (make valgrind), it also checks that no value the span left unset is
+   read (the sRGB guesses once read them). */
+static void test_span_horizon_bytes(void) {
+  unsigned char px[32 * 32 * 4], whole[64 * 4], cut[64 * 4];
+  aniso_texture t;
+  aniso_sampler s;
+  aniso_cache cache;
+  aniso_map map = {1.0 / 32, 0, 0, 0, 1.0 / 32, 0, -1.0 / 40, 0, 1}; /* denominator 1 - x / 40 */
+  int k, f, srgb, y, bad = 0, untouched = 1;
+  for (k = 0; k < 32 * 32 * 4; k++) px[k] = (unsigned char)((k * 53 + k / 7) & 255);
+  CHECK(aniso_texture_init_rgba8(&t, px, 32, 32, 0, 1) == ANISO_OK);
+  CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, 64, 4) == ANISO_OK);
+  for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++)
+    for (srgb = 0; srgb <= 1; srgb++)
+      for (y = 0; y < 4; y++) {
+        sampler(&s, (aniso_filter)f, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 8.0f);
+        memset(whole, 0x77, sizeof whole);
+        memset(cut, 0x77, sizeof cut);
+        aniso_shade_span_rgba8(&cache, &t, &s, y, 0, 64, whole, srgb);
+        aniso_shade_span_rgba8(&cache, &t, &s, y, 0, 40, cut, srgb);
+        for (k = 0; k < 40 * 4; k++) bad += whole[k] != cut[k];
+        for (k = 40 * 4; k < 64 * 4; k++) untouched &= whole[k] == 0x77;
+      }
+  CHECK_MSG(bad == 0, "%d bytes of the span differ from the span cut at the horizon", bad);
+  CHECK_MSG(untouched, "a pixel past the horizon was written");
+  aniso_cache_free(&cache);
+  aniso_texture_free(&t);
+}
+
 /* Near the horizon the span's coordinates are large: wrapped in double before they are
    scaled, a scroll by a million texture widths changes nothing. */
 static void test_span_far_scroll(void) {
@@ -1015,6 +1047,7 @@ int main(void) {
   test_ewa_level();
   test_ewa_magnification();
   test_srgb_round_trip();
+  test_span_horizon_bytes();
   test_huge_coordinates();
   test_bad_input();
   test_spans();
