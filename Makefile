@@ -60,7 +60,7 @@ help:
 	@echo "make test                 the suite in every configuration (all of it in gcc, asan, clang; a part in"
 	@echo "                          g++, clang++, static, scalar, and avx2/avx512/fma where the CPU has them), plane's and"
 	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
-	@echo "                          It builds on every core unless -j is given: 5.6 min on 2 cores (sh .ci/run on a"
+	@echo "                          It builds on every core unless -j is given: 5.5 min on 2 cores (sh .ci/run on a"
 	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"
 	@echo "make test-binaries        make test's builds alone, without running them: 3.6 min on 2 cores"
 	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core): seconds"

@@ -210,8 +210,8 @@
 
    CHANGES
    0.2.3  faster spans, the same images and bytes: sRGB bytes from a guess and two
-          comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB
-          about 1.8x as fast); the footprint phase divides only for what the filter
+          comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB up
+          to 1.8x as fast, NEAREST); the footprint phase divides only for what the filter
           reads; TRILINEAR's levels without per-pixel tables. aniso_texture grows by
           512 bytes (each level's 1 / w and 1 / h).
    0.2.2  faster SIMD spans: levels picked for a chunk's pixels at once (in lanes where
