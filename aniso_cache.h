@@ -3050,7 +3050,8 @@ ANISO__PRIVATE double aniso__plan_start(const aniso_texture *t, const aniso__par
 
 /* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). Only
    TRILINEAR and the filters after it come here, but without the test gcc -O3 laid out
-   the SIMD spans so that NEAREST to TRILINEAR took 3 % longer (make bench-ab). */
+   the SIMD spans so that NEAREST to TRILINEAR took 2-3 % longer (make bench-ab, also
+   with each frame in a fresh process: 1.02-1.03 in two runs of 9 and 11 rounds). */
 ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__params *p, aniso__plan *pl, int level,
                                        float frac) {
   pl->level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : level;
