@@ -1072,7 +1072,8 @@ static const unsigned char aniso__kept[ANISO_METHOD_COUNT][3] = {
   {3, 3, 0}  /* ANISO_CACHE_SEPARABLE: n2^2, -2 n1 n2, n1^2 per row; n4^2, -2 n3 n4, n3^2 per column */
 };
 
-ANISO__PRIVATE int aniso__method_ok(aniso_method m) { return (int)m >= 0 && (int)m < ANISO_METHOD_COUNT; }
+/* unsigned: where enums are short (arm-none-eabi-gcc), a test of >= 0 is always true and warns */
+ANISO__PRIVATE int aniso__method_ok(aniso_method m) { return (unsigned)m < (unsigned)ANISO_METHOD_COUNT; }
 ANISO__PRIVATE int aniso__precision_ok(aniso_precision p) { return p == ANISO_FLOAT || p == ANISO_DOUBLE; }
 
 ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h) {
