@@ -20,7 +20,7 @@ HEADERS = aniso_cache.h $(wildcard tests/*.h) $(wildcard tests/fuzz/*.h) $(wildc
 # is the portable reference (ANISO_NO_SIMD); avx2, avx512 and fma (SSE2 with FMA) run
 # where this processor has them. tests/test_simd.c checks each build against the scalar
 # code in-process.
-CONFIGS = gcc gxx static asan scalar noclock
+CONFIGS = gcc gxx static asan scalar noclock floatonly
 HAVE_CLANG := $(shell command -v $(CLANG) >/dev/null 2>&1 && echo yes)
 ifeq ($(HAVE_CLANG),yes)
 CONFIGS += clang clangxx
@@ -49,6 +49,7 @@ CMD_avx2    = gcc $(CSTD) $(OPT) $(WARN) -mavx2 -mfma
 CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
 CMD_fma     = gcc $(CSTD) $(OPT) $(WARN) -mavx -mfma
 CMD_noclock = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
+CMD_floatonly = gcc $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
 
 .PHONY: all test test-binaries demo bench fuzz valgrind clean help
 all: test
@@ -58,7 +59,7 @@ all: test
 help:
 	@echo "make all                  the same as make test (the default)"
 	@echo "make test                 the suite in every configuration (all of it in gcc, asan, clang; a part in"
-	@echo "                          g++, clang++, static, scalar, and avx2/avx512/fma where the CPU has them), plane's and"
+	@echo "                          g++, clang++, static, scalar, floatonly, avx2/avx512/fma where the CPU has them), plane's and"
 	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
 	@echo "                          It builds on every core unless -j is given: 5.5 min on 2 cores (sh .ci/run on a"
 	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"
@@ -109,7 +110,10 @@ $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 # - g++ and clang++ the tests that reach every function and every header the examples
 #   share (the header's C++ warnings show in any one of them);
 # - static (every function static, marked unused) three, for its linkage;
-# - noclock (ANISO_NO_CLOCK: no <time.h>, MEASURE acts as ESTIMATE) test_choose only.
+# - noclock (ANISO_NO_CLOCK: no <time.h>, MEASURE acts as ESTIMATE) test_choose only;
+# - floatonly (ANISO_FLOAT_ONLY: the per-pixel work in float, as on a Cortex-M4F) the
+#   tests of the filters and caches; its test_simd compares it with the double scalar
+#   build within the tolerances stated there.
 # The two-unit link test needs extern linkage, so static skips it.
 SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh
@@ -117,13 +121,14 @@ CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allo
                test_ppm
 TESTS_fma    = test_simd
 TESTS_noclock = test_choose
+TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes
 TESTS_static = test_core test_filters test_mesh
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)
-LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock static gxx clangxx
+LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock static gxx clangxx floatonly
 TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
-            $(foreach c,$(filter-out static noclock $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
+            $(foreach c,$(filter-out static noclock floatonly $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 # Asked alone (make, make test), make test builds its binaries on every core (a serial

@@ -244,6 +244,14 @@
 #define ANISO_MAX_DIMENSION 16384
 #endif
 
+/* Float-only mode (see FLOAT-ONLY at the top): on M-profile ARM without double-precision
+   hardware (Cortex-M0+, M3, M4F, M33: __ARM_FP undefined or without its 0x8 bit), or where
+   ANISO_FLOAT_ONLY is defined. Defined here so that a program can test it. */
+#if defined(ANISO_FLOAT_ONLY) || \
+    (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M' && !(defined(__ARM_FP) && (__ARM_FP & 8)))
+#define ANISO_FLOAT_ONLY_ACTIVE 1
+#endif
+
 #ifndef ANISODEF
 #if defined(ANISO_CACHE_STATIC) && (defined(__GNUC__) || defined(__clang__))
 #define ANISODEF static __attribute__((unused)) /* no warning for what a file does not call */
@@ -372,6 +380,18 @@ typedef struct aniso__terms {
   double classic[9], classic_det; /* ANISO_CLASSIC's own copy of the map, every |coefficient| < 1 */
 } aniso__terms;
 
+/* An affine function c + x col + y row of a pixel's column and row in a cache's rectangle,
+   each coefficient a pair of floats hi + lo (private). x_hi and y_hi have 9 bits, so that
+   their products with a column or row below 2^15 are exact: float-only builds evaluate
+   Dn, the coordinates' numerators and the numerators of the ellipses with them, to
+   about double's accuracy where Dn cancels near the horizon. */
+typedef struct aniso__affine { float c_hi, c_lo, x_hi, x_lo, y_hi, y_lo; } aniso__affine;
+enum { ANISO__DN, ANISO__NU, ANISO__NV, ANISO__DM, ANISO__N1, ANISO__N2, ANISO__N3, ANISO__N4, ANISO__AFFINES };
+typedef struct aniso__live {
+  aniso__affine at[ANISO__AFFINES]; /* the terms' Dn; the classic map's u and v numerators and Dn; n1..n4 */
+  float det, classic_det, classic[9];
+} aniso__live;
+
 /* Public so that it can live on the stack or inside another struct; every field
    is private: use the functions. */
 typedef struct aniso_cache {
@@ -380,6 +400,7 @@ typedef struct aniso_cache {
   int x0, y0, w, h;        /* the screen rectangle covered */
   aniso_map map;           /* the current map (texture coordinates), normalized (aniso__normalize9) */
   aniso__terms terms;      /* what the stored terms were built from (normalized map) */
+  aniso__live live;        /* the per-pixel constants in float pairs, from terms (float-only builds) */
   void *memory;            /* row terms, column terms, per-pixel values: one block */
   size_t bytes;
   unsigned rebuilt;        /* ANISO_REBUILT_* of the last init or update */
@@ -504,6 +525,7 @@ typedef enum aniso_storage {
 typedef struct aniso__level {
   int w, h;
   double inv_w, inv_h; /* 1 / w, 1 / h */
+  float inv_w_float, inv_h_float; /* the same in float, for float-only builds */
   float *texels;
   unsigned short *texels16;
 } aniso__level;
@@ -514,6 +536,7 @@ typedef struct aniso__level {
 typedef struct aniso_texture {
   int w, h, levels;                    /* level 0's size; levels down to 1 x 1 */
   double inv_w, inv_h;                 /* 1 / w, 1 / h */
+  float inv_w_float, inv_h_float;      /* the same in float, for float-only builds */
   aniso_storage storage;
   float unit;                          /* the linear value of a stored 1: 1, 2^k for huge floats, or 1 / 65535 */
   float least[4], most[4];             /* each channel's range over the texels, stored units */
@@ -722,6 +745,32 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
 #include <limits.h>
 #include <string.h>
 #include <stdint.h>
+
+/* The precision of the per-pixel work (coordinates, footprints, plans, texel positions):
+   double, or float in float-only builds, where every double operation is a library call.
+   ANISO__R(x) writes a constant in it (a cast the compiler folds). */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+typedef float aniso__real;
+#define ANISO__SQRT sqrtf
+#define ANISO__FABS fabsf
+#define ANISO__HUGE 1e38f /* a radius^2 at least this picks the last level */
+#define ANISO__TINY 1e-30f
+#else
+typedef double aniso__real;
+#define ANISO__SQRT sqrt
+#define ANISO__FABS fabs
+#define ANISO__HUGE 1e300
+#define ANISO__TINY 1e-300
+#endif
+#define ANISO__R(x) ((aniso__real)(x))
+/* 1 / w and 1 / h of a texture or level in that precision */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+#define ANISO__INV_W(t) ((t)->inv_w_float)
+#define ANISO__INV_H(t) ((t)->inv_h_float)
+#else
+#define ANISO__INV_W(t) ((t)->inv_w)
+#define ANISO__INV_H(t) ((t)->inv_h)
+#endif
 
 /* Private helpers are static; in ANISO_CACHE_STATIC builds some may go unused. */
 #if defined(__GNUC__) || defined(__clang__)
@@ -1094,6 +1143,54 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 
 /* ---- per-pixel kernels, written once for float and once for double -------------------- */
 
+/* A function of the column j along one row: at0 + step j (the double kernels, and every
+   kernel outside float-only builds), or in float-only builds a float pair hi + lo plus
+   the pair x_hi + x_lo times j (x_hi j exact), summed as (hi + x_hi j) + (lo + x_lo j):
+   one rounding of the result, plus what the pairs miss (about 2^-48 of the terms). */
+typedef struct aniso__line_d { double at0, step; } aniso__line_d;
+ANISO__INLINE double aniso__line_at_d(const aniso__line_d *l, int j) { return l->at0 + l->step * j; }
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+typedef struct aniso__line_f { float hi, lo, x_hi, x_lo; } aniso__line_f;
+ANISO__INLINE float aniso__line_at_f(const aniso__line_f *l, int j) {
+  float t = (float)j;
+  return (l->hi + l->x_hi * t) + (l->lo + l->x_lo * t);
+}
+#else
+typedef aniso__line_d aniso__line_f;
+#define aniso__line_at_f aniso__line_at_d
+#endif
+
+/* What the kernels of one precision T need of one row (row relative to the rectangle):
+   Dn along it (the terms' dn; the classic map's dm with its numerators nu, nv), the row
+   numerators, the column numerators at column 0 with their step, the determinant, and
+   ANISO_CLASSIC's map. From the double terms (as the kernels always computed them), or
+   in float-only builds' float kernels from the float pairs of c->live. */
+#define ANISO__DEFINE_ROW(T, SUF, TO_T)                                                                 \
+  typedef struct aniso__row_##SUF {                                                                     \
+    aniso__line_##SUF dn, nu, nv, dm;                                                                   \
+    T n1, n2, n3_0, n3_x, n4_0, n4_x, det, classic[9], classic_det;                                     \
+  } aniso__row_##SUF;                                                                                   \
+  ANISO__INLINE aniso__line_##SUF aniso__row_line_##SUF(const aniso_cache *c, const double *k, int row) { \
+    aniso__line_##SUF l; /* k: the coefficients of x, y, 1 */                                           \
+    l.at0 = k[0] * (c->x0 + 0.5) + k[1] * (c->y0 + row + 0.5) + k[2];                                   \
+    l.step = k[0];                                                                                      \
+    return l;                                                                                           \
+  }                                                                                                     \
+  ANISO__INLINE void aniso__row_of_##SUF(const aniso_cache *c, int row, aniso__row_##SUF *r) {           \
+    const aniso__terms *k = &c->terms;                                                                  \
+    double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5;                                                    \
+    int j;                                                                                              \
+    r->dn = aniso__row_line_##SUF(c, &k->g, row);                                                       \
+    r->nu = aniso__row_line_##SUF(c, k->classic, row);                                                  \
+    r->nv = aniso__row_line_##SUF(c, k->classic + 3, row);                                              \
+    r->dm = aniso__row_line_##SUF(c, k->classic + 6, row);                                              \
+    r->n1 = TO_T(k->n1_0 + k->n1_y * yc); r->n2 = TO_T(k->n2_0 + k->n2_y * yc);                         \
+    r->n3_0 = TO_T(k->n3_0 + k->n3_x * x0); r->n4_0 = TO_T(k->n4_0 + k->n4_x * x0);                     \
+    r->n3_x = TO_T(k->n3_x); r->n4_x = TO_T(k->n4_x); r->det = TO_T(k->det);                            \
+    for (j = 0; j < 9; j++) r->classic[j] = (T)k->classic[j];                                           \
+    r->classic_det = (T)k->classic_det;                                                                 \
+  }
+
 /* Converting a double beyond float's range to float is undefined in C: clamp to
    +-FLT_MAX first (NaN becomes a bound too). The validity test below treats a
    coefficient sum that reaches FLT_MAX as not finite, so a clamped value never
@@ -1104,16 +1201,50 @@ ANISO__PRIVATE float aniso__to_float(double v) {
 }
 ANISO__PRIVATE double aniso__to_double(double v) { return v; }
 
+ANISO__DEFINE_ROW(double, d, aniso__to_double)
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+typedef struct aniso__row_f {
+  aniso__line_f dn, nu, nv, dm;
+  float n1, n2, n3_0, n3_x, n4_0, n4_x, det, classic[9], classic_det;
+} aniso__row_f;
+/* a's value along row `row`: the row's part added to the constant as a float pair (two-sum) */
+ANISO__INLINE aniso__line_f aniso__row_line_live(const aniso__affine *a, int row) {
+  aniso__line_f l;
+  float p = a->y_hi * (float)row, s = a->c_hi + p, b = s - a->c_hi;
+  l.hi = s;
+  l.lo = ((a->c_hi - (s - b)) + (p - b)) + (a->c_lo + a->y_lo * (float)row);
+  l.x_hi = a->x_hi;
+  l.x_lo = a->x_lo;
+  return l;
+}
+ANISO__INLINE void aniso__row_of_f(const aniso_cache *c, int row, aniso__row_f *r) {
+  const aniso__affine *a = c->live.at;
+  aniso__line_f n3 = aniso__row_line_live(&a[ANISO__N3], 0), n4 = aniso__row_line_live(&a[ANISO__N4], 0);
+  aniso__line_f n1 = aniso__row_line_live(&a[ANISO__N1], row), n2 = aniso__row_line_live(&a[ANISO__N2], row);
+  r->dn = aniso__row_line_live(&a[ANISO__DN], row);
+  r->nu = aniso__row_line_live(&a[ANISO__NU], row);
+  r->nv = aniso__row_line_live(&a[ANISO__NV], row);
+  r->dm = aniso__row_line_live(&a[ANISO__DM], row);
+  r->n1 = n1.hi + n1.lo; r->n2 = n2.hi + n2.lo;
+  r->n3_0 = n3.hi + n3.lo; r->n4_0 = n4.hi + n4.lo;
+  r->n3_x = n3.x_hi + n3.x_lo; r->n4_x = n4.x_hi + n4.x_lo; r->det = c->live.det;
+  memcpy(r->classic, c->live.classic, sizeof r->classic);
+  r->classic_det = c->live.classic_det;
+}
+#else
+ANISO__DEFINE_ROW(float, f, aniso__to_float)
+#endif
+
 /* The kernels for one precision T: every cached and uncached method, one row segment
    of n pixels starting at column col of row row (both relative to the cache's
-   rectangle). Dn is evaluated in double (its terms cancel near the horizon), the
-   rest in T; it needs no saturation on the way to float, as the normalized map has
-   |g|, |h|, |i| < 1 and |x|, |y| <= 2^31. Every value is a function of the pixel's
-   place in the rectangle alone,
-   so results never depend on how a row is split into spans. Each kernel ends in
+   rectangle). Dn is evaluated in double (its terms cancel near the horizon; in float
+   pairs by the float kernels of float-only builds), the rest in T; it needs no
+   saturation on the way to float, as the normalized map has |g|, |h|, |i| < 1 and
+   |x|, |y| <= 2^31. Every value is a function of the pixel's place in the rectangle
+   alone, so results never depend on how a row is split into spans. Each kernel ends in
    store, which writes the invalid ellipse where the footprint is not finite and
    positive. */
-#define ANISO__DEFINE_KERNELS(T, E, SUF, TMAX, TO_T)                                                    \
+#define ANISO__DEFINE_KERNELS(T, E, SUF, TMAX)                                                          \
   ANISO__INLINE void aniso__store_##SUF(E *o, T dn, T A, T B, T C, T F) {                              \
     int ok = (dn > 0) & (F > 0) & (A + C + F < TMAX); /* no branches: loops stay vectorizable */   \
     o->A = ok ? A : (T)0; o->B = ok ? B : (T)0; o->C = ok ? C : (T)0; o->F = ok ? F : (T)0;             \
@@ -1126,76 +1257,71 @@ ANISO__PRIVATE double aniso__to_double(double v) { return v; }
     T t = (T)1 / dn, t2 = t * t;                                                                        \
     aniso__from_derivatives_##SUF(o, dn, n1 * t2, n2 * t2, n3 * t2, n4 * t2, det * t2 * t);            \
   }                                                                                                     \
-  static void aniso__span_classic_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {        \
-    const double *m = c->terms.classic, du = m[0], dv = m[3], ddn = m[6]; /* locals: out may alias */    \
-    double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5;                                                    \
-    double nu0 = m[0] * x0 + m[1] * yc + m[2], nv0 = m[3] * x0 + m[4] * yc + m[5];                      \
-    double dn0 = m[6] * x0 + m[7] * yc + m[8];                                                          \
-    T a = (T)m[0], b = (T)m[1], d = (T)m[3], e = (T)m[4], g = (T)m[6], h = (T)m[7];                     \
-    T det = (T)c->terms.classic_det;                                                                    \
+  static void aniso__span_classic_##SUF(const aniso__row_##SUF *r, int col, int n, E *out) {           \
+    const T *m = r->classic, a = m[0], b = m[1], d = m[3], e = m[4], g = m[6], h = m[7];               \
     int j;                                                                                              \
     for (j = col; j < col + n; j++) { /* formula (1) and the quotient rule, per pixel */                \
-      T dn = (T)(dn0 + ddn * j), nu = (T)(nu0 + du * j), nv = (T)(nv0 + dv * j);                        \
-      T u = nu / dn, v = nv / dn;                                                                       \
+      T dn = (T)aniso__line_at_##SUF(&r->dm, j), nu = (T)aniso__line_at_##SUF(&r->nu, j);               \
+      T nv = (T)aniso__line_at_##SUF(&r->nv, j), u = nu / dn, v = nv / dn;                              \
       aniso__from_derivatives_##SUF(out + j - col, dn, (a - g * u) / dn, (d - g * v) / dn,              \
-                                    (b - h * u) / dn, (e - h * v) / dn, det / (dn * dn * dn));          \
+                                    (b - h * u) / dn, (e - h * v) / dn, r->classic_det / (dn * dn * dn)); \
     }                                                                                                   \
   }                                                                                                     \
-  static void aniso__span_accelerated_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {    \
-    const aniso__terms *k = &c->terms;                                                                  \
-    double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5, dn0 = k->g * x0 + k->h * yc + k->i, ddn = k->g;    \
-    T n1 = TO_T(k->n1_0 + k->n1_y * yc), n2 = TO_T(k->n2_0 + k->n2_y * yc);                             \
-    T n3_0 = TO_T(k->n3_0 + k->n3_x * x0), n4_0 = TO_T(k->n4_0 + k->n4_x * x0);                         \
-    T n3_x = TO_T(k->n3_x), n4_x = TO_T(k->n4_x), det = TO_T(k->det);                                   \
+  static void aniso__span_accelerated_##SUF(const aniso__row_##SUF *r, int col, int n, E *out) {        \
     int j;                                                                                              \
     for (j = col; j < col + n; j++) /* row numerators once; column numerators one multiply-add */      \
-      aniso__from_numerators_##SUF(out + j - col, (T)(dn0 + ddn * j), n1, n2, n3_0 + n3_x * (T)j,         \
-                                   n4_0 + n4_x * (T)j, det);                                            \
+      aniso__from_numerators_##SUF(out + j - col, (T)aniso__line_at_##SUF(&r->dn, j), r->n1, r->n2,      \
+                                   r->n3_0 + r->n3_x * (T)j, r->n4_0 + r->n4_x * (T)j, r->det);         \
   }                                                                                                     \
   static void aniso__span_ellipse_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {        \
     memcpy(out, (const T *)c->memory + 4 * ((size_t)row * (size_t)c->w + (size_t)col), (size_t)n * sizeof(E)); \
   }                                                                                                     \
-  static void aniso__span_numerators_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {     \
+  static void aniso__span_numerators_##SUF(const aniso_cache *c, const aniso__row_##SUF *r, int row,   \
+                                           int col, int n, E *out) {                                    \
     const T *rows = (const T *)c->memory, *cols = rows + 2 * c->h;                                      \
     const T *n3 = cols + col, *n4 = cols + c->w + col;                                                  \
-    const aniso__terms *k = &c->terms;                                                                  \
-    double dn0 = k->g * (c->x0 + 0.5) + k->h * (c->y0 + row + 0.5) + k->i, ddn = k->g;                  \
-    T n1 = rows[row], n2 = rows[c->h + row], det = TO_T(k->det);                                        \
+    T n1 = rows[row], n2 = rows[c->h + row], det = r->det;                                              \
     int j;                                                                                              \
     if (aniso__kept[c->method][2]) { /* method 3: Dn cached per pixel */                                \
       const T *dn = cols + 2 * c->w + (size_t)row * (size_t)c->w + col;                                 \
       for (j = 0; j < n; j++) aniso__from_numerators_##SUF(out + j, dn[j], n1, n2, n3[j], n4[j], det);  \
     } else {                                                                                            \
       for (j = 0; j < n; j++)                                                                           \
-        aniso__from_numerators_##SUF(out + j, (T)(dn0 + ddn * (col + j)), n1, n2, n3[j], n4[j], det);     \
+        aniso__from_numerators_##SUF(out + j, (T)aniso__line_at_##SUF(&r->dn, col + j), n1, n2, n3[j],   \
+                                     n4[j], det);                                                       \
     }                                                                                                   \
   }                                                                                                     \
-  static void aniso__span_separable_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {      \
+  static void aniso__span_separable_##SUF(const aniso_cache *c, const aniso__row_##SUF *r, int row,    \
+                                          int col, int n, E *out) {                                     \
     const T *rows = (const T *)c->memory, *cols = rows + 3 * c->h;                                      \
     const T *cA = cols + col, *cB = cols + c->w + col, *cC = cols + 2 * c->w + col;                     \
-    const aniso__terms *k = &c->terms;                                                                  \
-    double dn0 = k->g * (c->x0 + 0.5) + k->h * (c->y0 + row + 0.5) + k->i, ddn = k->g;                  \
-    T rA = rows[row], rB = rows[c->h + row], rC = rows[2 * c->h + row], det = TO_T(k->det);             \
+    T rA = rows[row], rB = rows[c->h + row], rC = rows[2 * c->h + row], det = r->det;                   \
     int j;                                                                                              \
     for (j = 0; j < n; j++) { /* A Dn^4 = row term + column term; likewise B, C */                     \
-      T dn = (T)(dn0 + ddn * (col + j)), t = (T)1 / dn, t2 = t * t, t4 = t2 * t2, q = det * t2 * t;   \
+      T dn = (T)aniso__line_at_##SUF(&r->dn, col + j), t = (T)1 / dn, t2 = t * t, t4 = t2 * t2;         \
+      T q = det * t2 * t;                                                                               \
       aniso__store_##SUF(out + j, dn, (rA + cA[j]) * t4, (rB + cB[j]) * t4, (rC + cC[j]) * t4, q * q);  \
     }                                                                                                   \
   }                                                                                                     \
   static void aniso__span_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {                \
+    aniso__row_##SUF r;                                                                                 \
     ANISO_ASSERT(row >= 0 && row < c->h && col >= 0 && n >= 0 && col <= c->w - n);                      \
+    if (c->method == ANISO_CACHE_ELLIPSE) {                                                             \
+      aniso__span_ellipse_##SUF(c, row, col, n, out);                                                   \
+      return;                                                                                           \
+    }                                                                                                   \
+    aniso__row_of_##SUF(c, row, &r);                                                                    \
     switch (c->method) {                                                                                \
-      case ANISO_CLASSIC: aniso__span_classic_##SUF(c, row, col, n, out); break;                        \
-      case ANISO_ACCELERATED: aniso__span_accelerated_##SUF(c, row, col, n, out); break;                \
-      case ANISO_CACHE_ELLIPSE: aniso__span_ellipse_##SUF(c, row, col, n, out); break;                  \
+      case ANISO_CLASSIC: aniso__span_classic_##SUF(&r, col, n, out); break;                            \
+      case ANISO_ACCELERATED: aniso__span_accelerated_##SUF(&r, col, n, out); break;                    \
       case ANISO_CACHE_NUMERATORS:                                                                      \
-      case ANISO_CACHE_NUMERATORS_DENOMINATORS: aniso__span_numerators_##SUF(c, row, col, n, out); break; \
-      case ANISO_CACHE_SEPARABLE: aniso__span_separable_##SUF(c, row, col, n, out); break;              \
+      case ANISO_CACHE_NUMERATORS_DENOMINATORS: aniso__span_numerators_##SUF(c, &r, row, col, n, out); break; \
+      default: aniso__span_separable_##SUF(c, &r, row, col, n, out); break;                             \
     }                                                                                                   \
   }
 
-ANISO__DEFINE_KERNELS(float, aniso_ellipse, f, FLT_MAX, aniso__to_float)
-ANISO__DEFINE_KERNELS(double, aniso_ellipse_d, d, DBL_MAX, aniso__to_double)
+ANISO__DEFINE_KERNELS(float, aniso_ellipse, f, FLT_MAX)
+ANISO__DEFINE_KERNELS(double, aniso_ellipse_d, d, DBL_MAX)
 
 /* A double ellipse rounded to float, checked again: it may not be finite there. */
 ANISO__PRIVATE void aniso__narrow(aniso_ellipse *o, const aniso_ellipse_d *e) {
@@ -1252,6 +1378,7 @@ ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, in
   int r, x, j;
   for (r = r0; r < r1; r++) {
     size_t base = at + (size_t)r * w * aniso__kept[c->method][2];
+    aniso__row_d row;
     if (c->method == ANISO_CACHE_NUMERATORS_DENOMINATORS) {
       double yc = c->y0 + r + 0.5;
       for (x = x0; x < x1; x++) aniso__put(c, base + (size_t)x, k->g * (c->x0 + x + 0.5) + k->h * yc + k->i);
@@ -1260,7 +1387,8 @@ ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, in
     for (x = x0; x < x1; x += 64) {
       aniso_ellipse_d e[64];
       int n = x1 - x < 64 ? x1 - x : 64;
-      aniso__span_accelerated_d(c, r, x, n, e);
+      aniso__row_of_d(c, r, &row);
+      aniso__span_accelerated_d(&row, x, n, e);
       if (c->precision == ANISO_DOUBLE) {
         memcpy((double *)c->memory + base + 4 * (size_t)x, e, (size_t)n * sizeof(e[0]));
       } else {
@@ -1285,6 +1413,42 @@ ANISO__PRIVATE aniso_result aniso__check(const aniso_map *map, int x0, int y0, i
 
 ANISO__PRIVATE size_t aniso__value_size(const aniso_cache *c) {
   return c->precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
+}
+
+/* v as hi + lo floats, hi rounded to `bits` significant bits (0: to float). */
+ANISO__PRIVATE void aniso__split(double v, int bits, float *hi, float *lo) {
+  double h = v;
+  int e = 0;
+  if (bits > 0 && v != 0.0 && isfinite(v)) {
+    double m = frexp(v, &e); /* first: e is read below */
+    h = ldexp(floor(ldexp(m, bits) + 0.5), e - bits);
+  }
+  *hi = aniso__to_float(h);
+  *lo = aniso__to_float(v - (double)*hi);
+}
+ANISO__PRIVATE void aniso__affine_set(aniso__affine *a, double at0, double x, double y) {
+  aniso__split(at0, 0, &a->c_hi, &a->c_lo);
+  aniso__split(x, 9, &a->x_hi, &a->x_lo);
+  aniso__split(y, 9, &a->y_hi, &a->y_lo);
+}
+/* c->live from c->terms: each function at the rectangle's first pixel centre, and its
+   steps per column and row. */
+ANISO__PRIVATE void aniso__live_from(aniso_cache *c) {
+  const aniso__terms *k = &c->terms;
+  const double *m = k->classic;
+  double x0 = c->x0 + 0.5, y0 = c->y0 + 0.5;
+  aniso__affine *a = c->live.at;
+  int j;
+  aniso__affine_set(&a[ANISO__DN], k->g * x0 + k->h * y0 + k->i, k->g, k->h);
+  for (j = 0; j < 3; j++) /* ANISO__NU, ANISO__NV, ANISO__DM: the classic map's three rows */
+    aniso__affine_set(&a[ANISO__NU + j], m[3 * j] * x0 + m[3 * j + 1] * y0 + m[3 * j + 2], m[3 * j], m[3 * j + 1]);
+  aniso__affine_set(&a[ANISO__N1], k->n1_0 + k->n1_y * y0, 0.0, k->n1_y);
+  aniso__affine_set(&a[ANISO__N2], k->n2_0 + k->n2_y * y0, 0.0, k->n2_y);
+  aniso__affine_set(&a[ANISO__N3], k->n3_0 + k->n3_x * x0, k->n3_x, 0.0);
+  aniso__affine_set(&a[ANISO__N4], k->n4_0 + k->n4_x * x0, k->n4_x, 0.0);
+  c->live.det = aniso__to_float(k->det);
+  c->live.classic_det = aniso__to_float(k->classic_det);
+  for (j = 0; j < 9; j++) c->live.classic[j] = (float)m[j];
 }
 
 /* Makes *c describe map k over w x h, computing only what *old (NULL for a new
@@ -1365,6 +1529,7 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   if (next.rebuilt_pixels) next.rebuilt |= ANISO_REBUILT_PIXELS;
   if (!same_size && old) aniso__free(&old->allocator, old->memory);
   next.initialized = 1;
+  aniso__live_from(&next);
   *c = next;
   return ANISO_OK;
 }
@@ -1502,7 +1667,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
      in the scalar build). All texel arithmetic of the filters goes through it.
    - aniso__vd: as many doubles as the widest register holds (8, 4 or 2), for the
      span's coordinate and footprint phase; SIMD builds only. */
-#if !defined(ANISO_NO_SIMD)
+#if !defined(ANISO_NO_SIMD) && !defined(ANISO_FLOAT_ONLY_ACTIVE) /* float-only: the scalar code */
 #if defined(__AVX512F__)
 #define ANISO__AVX512 1
 #elif defined(__AVX2__)
@@ -1872,6 +2037,8 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
   n->h = h;
   n->inv_w = 1.0 / w;
   n->inv_h = 1.0 / h;
+  n->inv_w_float = 1.0f / (float)w;
+  n->inv_h_float = 1.0f / (float)h;
   n->storage = storage;
   n->unit = storage == ANISO_STORAGE_RGBA16 ? (float)(1.0 / ANISO__UNORM16) : 1.0f;
   n->memory = mem;
@@ -1885,6 +2052,8 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
     n->level[l].h = h;
     n->level[l].inv_w = 1.0 / w;
     n->level[l].inv_h = 1.0 / h;
+    n->level[l].inv_w_float = 1.0f / (float)w;
+    n->level[l].inv_h_float = 1.0f / (float)h;
     if (storage == ANISO_STORAGE_RGBA16) n->level[l].texels16 = (unsigned short *)(void *)(mem + ANISO__TABLE_FLOATS) + offset;
     else n->level[l].texels = mem + ANISO__TABLE_FLOATS + offset;
     offset += (size_t)w * (size_t)h * 4;
@@ -2093,16 +2262,24 @@ ANISO__PRIVATE int aniso__wrap_index(int i, int n, aniso_wrap mode) {
   return first;
 }
 
-#define ANISO__EXACT 4503599627370496.0 /* 2^52: from here on a double has no fraction */
+/* From here on an aniso__real has no fraction: 2^52 (double), 2^23 (float). */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+#define ANISO__EXACT 8388608.0f
+typedef int aniso__whole; /* holds any such value below ANISO__EXACT, without a library call */
+#else
+#define ANISO__EXACT 4503599627370496.0
+typedef long long aniso__whole;
+#endif
 
-/* floor without a libm call (the filters call it per probe and per level). */
-ANISO__PRIVATE double aniso__floor(double x) {
+/* floor and ceil without a libm call (the filters call them per probe and per level). */
+ANISO__PRIVATE aniso__real aniso__floor(aniso__real x) {
   if (x > -ANISO__EXACT && x < ANISO__EXACT) {
-    double t = (double)(long long)x;
-    return t > x ? t - 1.0 : t;
+    aniso__real t = (aniso__real)(aniso__whole)x;
+    return t > x ? t - 1 : t;
   }
   return x;
 }
+ANISO__PRIVATE aniso__real aniso__ceil(aniso__real x) { return -aniso__floor(-x); }
 ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: called per line, unpredictable */
   int i = (int)x;
   return i - ((float)i > x);
@@ -2134,24 +2311,24 @@ ANISO__INLINE aniso__v4 aniso__texel(const aniso__level *L, int i, int j) {
 }
 
 /* Where u falls along an axis of n texels, in texels (texel k's centre at k). Repeat
-   and mirror reduce u to its period first, in double, so that a huge coordinate keeps
+   and mirror reduce u to its period first, in aniso__real, so that a huge coordinate keeps
    its fraction and every index fits an int. Clamp and border move a far centre by
    whole texels to just beyond the edge: the filter, reading up to reach texels away,
    then sees the same edge texels (or border) with the same weights. */
-ANISO__INLINE double aniso__texel_centre_inline(double u, int n, aniso_wrap mode, double reach) {
-  double s, lo, hi;
-  if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * aniso__floor(0.5 * u);
+ANISO__INLINE aniso__real aniso__texel_centre_inline(aniso__real u, int n, aniso_wrap mode, aniso__real reach) {
+  aniso__real s, lo, hi;
+  if (mode == ANISO_WRAP_MIRROR) u -= 2 * aniso__floor(ANISO__R(0.5) * u);
   else if (mode == ANISO_WRAP_REPEAT) u -= aniso__floor(u);
-  s = u * n - 0.5;
+  s = u * (aniso__real)n - ANISO__R(0.5);
   if (mode != ANISO_WRAP_CLAMP && mode != ANISO_WRAP_BORDER) return s;
-  lo = -reach - 2.0; /* beyond: every read, to reach away and nearest's rounding, is outside */
-  hi = n + reach + 1.0;
-  if (s < lo) s = s > -ANISO__EXACT ? s + ceil(lo - s) : floor(lo);
-  if (s > hi) s = s < ANISO__EXACT ? s - ceil(s - hi) : ceil(hi);
+  lo = -reach - 2; /* beyond: every read, to reach away and nearest's rounding, is outside */
+  hi = (aniso__real)n + reach + 1;
+  if (s < lo) s = s > -ANISO__EXACT ? s + aniso__ceil(lo - s) : aniso__floor(lo);
+  if (s > hi) s = s < ANISO__EXACT ? s - aniso__ceil(s - hi) : aniso__ceil(hi);
   return s;
 }
 
-ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
+ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap mode, aniso__real reach) {
   return aniso__texel_centre_inline(u, n, mode, reach);
 }
 
@@ -2162,8 +2339,8 @@ ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, doub
 typedef struct aniso__params {
   int filter;
   aniso_wrap wrap_u, wrap_v;
-  double anisotropy;                /* 1 .. ANISO_MAX_ANISOTROPY */
-  double lod_bias, min_lod, max_lod; /* not NaN; min_lod <= max_lod */
+  aniso__real anisotropy;                /* 1 .. ANISO_MAX_ANISOTROPY */
+  aniso__real lod_bias, min_lod, max_lod; /* not NaN; min_lod <= max_lod */
   float border[4];                  /* finite, linear */
   float border_stored[4];           /* the same in the texture's stored units */
   float least[4], most[4];          /* the results' range, stored units: the texels', and the border's if read */
@@ -2185,18 +2362,18 @@ ANISO__PRIVATE aniso_wrap aniso__wrap_ok(int w) {
   return w >= (int)ANISO_WRAP_REPEAT && w <= (int)ANISO_WRAP_BORDER ? (aniso_wrap)w : ANISO_WRAP_REPEAT;
 }
 
-ANISO__PRIVATE double aniso__or(float x, double otherwise) { return x == x ? (double)x : otherwise; }
+ANISO__PRIVATE aniso__real aniso__or(float x, aniso__real otherwise) { return x == x ? (aniso__real)x : otherwise; }
 
 ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampler *s, aniso__params *p) {
   int f = (int)s->filter, c;
-  double a = (double)s->max_anisotropy;
+  aniso__real a = (aniso__real)s->max_anisotropy;
   p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA_FAST ? f : (int)ANISO_FILTER_EWA;
   p->wrap_u = aniso__wrap_ok((int)s->wrap_u);
   p->wrap_v = aniso__wrap_ok((int)s->wrap_v);
-  p->anisotropy = !(a >= 1.0) ? 1.0 : a > ANISO_MAX_ANISOTROPY ? (double)ANISO_MAX_ANISOTROPY : a;
-  p->lod_bias = aniso__or(s->lod_bias, 0.0);
-  p->max_lod = aniso__or(s->max_lod, 1000.0);
-  p->min_lod = aniso__or(s->min_lod, 0.0);
+  p->anisotropy = !(a >= 1) ? 1 : a > ANISO_MAX_ANISOTROPY ? (aniso__real)ANISO_MAX_ANISOTROPY : a;
+  p->lod_bias = aniso__or(s->lod_bias, 0);
+  p->max_lod = aniso__or(s->max_lod, 1000);
+  p->min_lod = aniso__or(s->min_lod, 0);
   if (p->min_lod > p->max_lod) p->min_lod = p->max_lod;
   for (c = 0; c < 4; c++) {
     p->border[c] = isfinite(s->border[c]) ? s->border[c] : 0.0f;
@@ -2214,88 +2391,97 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
    Jacobian for the library's ellipses), squared: the filters need the squares, and
    square roots only where they use a length. */
 typedef struct aniso__footprint {
-  double major2, minor2;
-  double at, bt, ct, lmin; /* [A B/2; B/2 C] in texel units and its smaller eigenvalue */
+  aniso__real major2, minor2;
+  aniso__real at, bt, ct, lmin; /* [A B/2; B/2 C] in texel units and its smaller eigenvalue */
   int unbounded;           /* degenerate or longer than any texture: covers the whole texture */
 } aniso__footprint;
 
 /* 0 for what is no ellipse. The eigenvalues of [A B/2; B/2 C] in texel units, without
    cancellation: the larger from the trace, the smaller as det / larger. */
-ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, double A, double B, double C, double F,
+ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, aniso__real B, aniso__real C, aniso__real F,
                                        aniso__footprint *fp) {
-  double at = A * t->inv_w * t->inv_w, bt = B * t->inv_w * t->inv_h, ct = C * t->inv_h * t->inv_h;
-  double det = (A * C - 0.25 * B * B) * (t->inv_w * t->inv_w) * (t->inv_h * t->inv_h);
-  double half = 0.5 * (at - ct), lmax = 0.5 * (at + ct) + sqrt(half * half + 0.25 * bt * bt);
-  if (!(F > 0.0) || !(A >= 0.0) || !(C >= 0.0) || !(lmax > 0.0) || !isfinite(lmax)) return 0;
+  aniso__real iw = ANISO__INV_W(t), ih = ANISO__INV_H(t);
+  aniso__real at = A * iw * iw, bt = B * iw * ih, ct = C * ih * ih;
+  aniso__real det = (A * C - ANISO__R(0.25) * B * B) * (iw * iw) * (ih * ih);
+  aniso__real half = ANISO__R(0.5) * (at - ct), lmax = ANISO__R(0.5) * (at + ct) + ANISO__SQRT(half * half + ANISO__R(0.25) * bt * bt);
+  if (!(F > 0) || !(A >= 0) || !(C >= 0) || !(lmax > 0) || !isfinite(lmax)) return 0;
   fp->at = at;
   fp->bt = bt;
   fp->ct = ct;
   fp->lmin = det / lmax;
   fp->minor2 = F / lmax;
-  fp->major2 = det > 0.0 ? F * lmax / det : fp->minor2;
-  fp->unbounded = !(det > 0.0) || !(fp->major2 < 1e30); /* major over 1e15 texels */
+  fp->major2 = det > 0 ? F * lmax / det : fp->minor2;
+  fp->unbounded = !(det > 0) || !(fp->major2 < ANISO__R(1e30)); /* major over 1e15 texels (or NaN: float's overflow) */
   return 1;
 }
 
 /* The unit vector along the major axis (level-0 texel space): of the two forms of the
    eigenvector of the smaller eigenvalue, the better conditioned. */
-ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, double *ds, double *dt) {
-  double vs = 0.5 * fp->bt, vt = fp->lmin - fp->at, ws = fp->lmin - fp->ct, wt = 0.5 * fp->bt, n;
+ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, aniso__real *ds, aniso__real *dt) {
+  aniso__real vs = ANISO__R(0.5) * fp->bt, vt = fp->lmin - fp->at, ws = fp->lmin - fp->ct, wt = ANISO__R(0.5) * fp->bt, n;
   if (ws * ws + wt * wt > vs * vs + vt * vt) {
     vs = ws;
     vt = wt;
   }
-  n = sqrt(vs * vs + vt * vt);
-  *ds = n > 0.0 ? vs / n : 1.0;
-  *dt = n > 0.0 ? vt / n : 0.0;
+  n = ANISO__SQRT(vs * vs + vt * vt);
+  *ds = n > 0 ? vs / n : 1;
+  *dt = n > 0 ? vt / n : 0;
 }
 
 /* log2 of a positive normal x, to about 1e-10, without libm (whose log2 took a tenth of
    trilinear's time) and without a division: x = 2^e m with m in [1, 2), and
    m = (1 + r) / inv with inv picked by m's top four bits (|r| < 1/32), so
    log2 x = e - log2(inv) + log2(1 + r), the last from five terms of its series. */
-static const double aniso__log2_inv[16] = { /* 1 / (1 + (i + 1/2) / 16) */
-    0.9696969696969697, 0.9142857142857143, 0.8648648648648649, 0.8205128205128205,
-    0.7804878048780488, 0.7441860465116279, 0.7111111111111111, 0.6808510638297872,
-    0.6530612244897959, 0.6274509803921569, 0.6037735849056604, 0.5818181818181818,
-    0.5614035087719298, 0.5423728813559322, 0.5245901639344263, 0.5079365079365079};
-static const double aniso__log2_step[16] = { /* -log2 of the above */
-    0.044394119358453395, 0.12928301694496649, 0.2094533656289497,  0.28540221886224837,
-    0.35755200461808362,  0.42626475470209796, 0.49185309632967467, 0.55458885167763738,
-    0.61470984411520835,  0.67242534197149562, 0.7279204545631992,  0.78135971352465972,
-    0.83289001416474173,  0.88264304936184124, 0.93073733756288624, 0.97727992349991655};
-ANISO__PRIVATE double aniso__log2(double x) {
-  uint64_t bits;
-  double m, r, r2, ln;
+static const aniso__real aniso__log2_inv[16] = { /* 1 / (1 + (i + 1/2) / 16) */
+    ANISO__R(0.9696969696969697), ANISO__R(0.9142857142857143), ANISO__R(0.8648648648648649), ANISO__R(0.8205128205128205),
+    ANISO__R(0.7804878048780488), ANISO__R(0.7441860465116279), ANISO__R(0.7111111111111111), ANISO__R(0.6808510638297872),
+    ANISO__R(0.6530612244897959), ANISO__R(0.6274509803921569), ANISO__R(0.6037735849056604), ANISO__R(0.5818181818181818),
+    ANISO__R(0.5614035087719298), ANISO__R(0.5423728813559322), ANISO__R(0.5245901639344263), ANISO__R(0.5079365079365079)};
+static const aniso__real aniso__log2_step[16] = { /* -log2 of the above */
+    ANISO__R(0.044394119358453395), ANISO__R(0.12928301694496649), ANISO__R(0.2094533656289497),  ANISO__R(0.28540221886224837),
+    ANISO__R(0.35755200461808362),  ANISO__R(0.42626475470209796), ANISO__R(0.49185309632967467), ANISO__R(0.55458885167763738),
+    ANISO__R(0.61470984411520835),  ANISO__R(0.67242534197149562), ANISO__R(0.7279204545631992),  ANISO__R(0.78135971352465972),
+    ANISO__R(0.83289001416474173),  ANISO__R(0.88264304936184124), ANISO__R(0.93073733756288624), ANISO__R(0.97727992349991655)};
+ANISO__PRIVATE aniso__real aniso__log2(aniso__real x) {
+  aniso__real m, r, r2, ln;
   int e, i;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE) /* float: 8 exponent bits, 23 of mantissa */
+  uint32_t bits;
+  memcpy(&bits, &x, sizeof bits);
+  e = (int)((bits >> 23) & 0xff) - 127;
+  i = (int)((bits >> 19) & 15);
+  bits = (bits & 0x007fffffu) | 0x3f800000u;
+#else
+  uint64_t bits;
   memcpy(&bits, &x, sizeof bits);
   e = (int)((bits >> 52) & 0x7ff) - 1023;
   i = (int)((bits >> 48) & 15);
   bits = (bits & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
+#endif
   memcpy(&m, &bits, sizeof m);
-  r = m * aniso__log2_inv[i] - 1.0;
+  r = m * aniso__log2_inv[i] - 1;
   r2 = r * r;
   /* ln(1 + r) = r - r^2/2 + r^3/3 - r^4/4 + r^5/5, grouped so that the terms overlap */
-  ln = (r - 0.5 * r2) + r2 * r * ((1.0 / 3) - 0.25 * r + 0.2 * r2);
-  return (double)e + aniso__log2_step[i] + 1.4426950408889634 * ln;
+  ln = (r - ANISO__R(0.5) * r2) + r2 * r * (ANISO__R(1.0 / 3) - ANISO__R(0.25) * r + ANISO__R(0.2) * r2);
+  return (aniso__real)e + aniso__log2_step[i] + ANISO__R(1.4426950408889634) * ln;
 }
 
 /* The level choice (aniso__pick_levels makes it for many pixels): log2 of a radius in
    level-0 texels (given squared) plus the sampler's bias, clamped to its bounds, then
    to the pyramid; *frac is the weight of the next coarser level. A radius of 1e150 or more (infinity included)
    has the largest level of detail. */
-ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params *p, double radius2, float *frac) {
-  double lod;
+ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params *p, aniso__real radius2, float *frac) {
+  aniso__real lod;
   int l;
   *frac = 0.0f;
-  if (!(radius2 > 1.0) && p->lod_bias <= 0.0 && p->min_lod <= 0.0) return 0; /* magnified: level 0 */
-  lod = radius2 >= 1e300 ? 1e9 : radius2 > 1e-300 ? 0.5 * aniso__log2(radius2) : -1e9; /* NaN: -1e9 */
+  if (!(radius2 > 1) && p->lod_bias <= 0 && p->min_lod <= 0) return 0; /* magnified: level 0 */
+  lod = radius2 >= ANISO__HUGE ? ANISO__R(1e9) : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__log2(radius2) : ANISO__R(-1e9); /* NaN: -1e9 */
   lod += p->lod_bias;
   lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
-  if (!(lod > 0.0)) return 0;
-  if (lod >= (double)(t->levels - 1)) return t->levels - 1;
+  if (!(lod > 0)) return 0;
+  if (lod >= (aniso__real)(t->levels - 1)) return t->levels - 1;
   l = (int)lod;
-  *frac = (float)(lod - l);
+  *frac = (float)(lod - (aniso__real)l);
   return l;
 }
 
@@ -2351,9 +2537,9 @@ ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__para
 /* The offset (as aniso__texel_at's) of the texel nearest (u, v) on level L, wrapped;
    ANISO__BORDER where it lies beyond a border edge. */
 #define ANISO__BORDER ((size_t)-1)
-ANISO__PRIVATE size_t aniso__nearest_at(const aniso__level *L, const aniso__params *p, double u, double v) {
-  int i = (int)aniso__floor(aniso__texel_centre(u, L->w, p->wrap_u, 0.0) + 0.5);
-  int j = (int)aniso__floor(aniso__texel_centre(v, L->h, p->wrap_v, 0.0) + 0.5);
+ANISO__PRIVATE size_t aniso__nearest_at(const aniso__level *L, const aniso__params *p, aniso__real u, aniso__real v) {
+  int i = (int)aniso__floor(aniso__texel_centre(u, L->w, p->wrap_u, 0) + ANISO__R(0.5));
+  int j = (int)aniso__floor(aniso__texel_centre(v, L->h, p->wrap_v, 0) + ANISO__R(0.5));
   int wi = aniso__wrap_index(i, L->w, p->wrap_u), wj = aniso__wrap_index(j, L->h, p->wrap_v);
   return wi < 0 || wj < 0 ? ANISO__BORDER : ((size_t)wj * (size_t)L->w + (size_t)wi) * 4;
 }
@@ -2376,9 +2562,9 @@ typedef struct aniso__taps {
   const float *fill;
 } aniso__taps;
 
-ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__params *p, double s, double r,
+ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__params *p, aniso__real s, aniso__real r,
                                         aniso__taps *k) {
-  double fs = aniso__floor(s), fr = aniso__floor(r);
+  aniso__real fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1;
   size_t w = (size_t)L->w;
   k->a = (float)(s - fs);
@@ -2537,25 +2723,25 @@ ANISO__INLINE aniso__v4 aniso__bilinear_numbered(const aniso__level *L, const in
 }
 #endif
 
-ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r) {
+ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, aniso__real s, aniso__real r) {
   aniso__taps k;
   aniso__bilinear_taps(L, p, s, r, &k);
   return aniso__bilinear_value(L, &k);
 }
 
 /* Bilinear at (u, v); inlined into trilinear, so that its two levels overlap. */
-ANISO__INLINE aniso__v4 aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, double u, double v) {
+ANISO__INLINE aniso__v4 aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, aniso__real u, aniso__real v) {
   return aniso__bilinear_inline(L, p, aniso__texel_centre_inline(u, L->w, p->wrap_u, 1.0),
                                 aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0));
 }
 
-ANISO__PRIVATE aniso__v4 aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v) {
+ANISO__PRIVATE aniso__v4 aniso__bilinear(const aniso__level *L, const aniso__params *p, aniso__real u, aniso__real v) {
   return aniso__bilinear_uv(L, p, u, v);
 }
 
 /* Bilinear on level l and, with weight frac, on level l + 1. */
-ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, double u,
-                                          double v) {
+ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, aniso__real u,
+                                          aniso__real v) {
   aniso__v4 out = aniso__bilinear_uv(&t->level[l], p, u, v);
   if (frac > 0.0f) out = aniso__v4_lerp(out, aniso__bilinear_uv(&t->level[l + 1], p, u, v), frac);
   return out;
@@ -2568,8 +2754,8 @@ ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__p
    Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
    a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
 typedef struct aniso__ewa_shape {
-  double a, b, c, det; /* the covariance, reconstruction included */
-  double rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
+  aniso__real a, b, c, det; /* the covariance, reconstruction included */
+  aniso__real rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
   int by_column;       /* walk columns */
   float across;        /* the variance across the lines: c for rows, a for columns */
   float A;             /* across / det */
@@ -2579,7 +2765,7 @@ typedef struct aniso__ewa_shape {
 } aniso__ewa_shape;
 
 /* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
-typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
+typedef struct aniso__ewa_axes { aniso__real major2, minor2, cs, ct; } aniso__ewa_axes;
 
 /* A pixel's filtering, decided before any texel is read: which levels, and what is read
    there. A span plans all pixels of a chunk before it reads any texel. A plan is made
@@ -2590,7 +2776,7 @@ typedef struct aniso__plan {
   float frac;            /* the weight of level + 1 (0: level alone) */
   int probes;            /* ANISOTROPIC: how many along (mu, mv); 0: one trilinear probe */
   int unbounded;         /* EWA: the footprint covers the texture: the last level's texel */
-  double mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
+  aniso__real mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
   float step2;           /* EWA_FAST: (probe spacing / major radius)^2 */
   aniso__ewa_axes axes;  /* EWA: the kept ellipse */
   aniso__ewa_shape shape; /* EWA: it on the finer level */
@@ -2598,28 +2784,28 @@ typedef struct aniso__plan {
 
 /* Each filter's plan up to its level choice: the squared radius whose level it reads.
    Trilinear: the levels of the major radius. */
-ANISO__PRIVATE double aniso__plan_trilinear(const aniso__footprint *fp, aniso__plan *pl) {
+ANISO__PRIVATE aniso__real aniso__plan_trilinear(const aniso__footprint *fp, aniso__plan *pl) {
   pl->probes = 0;
-  return fp->unbounded ? 1e300 : fp->major2;
+  return fp->unbounded ? ANISO__HUGE : fp->major2;
 }
 
 /* n bilinear probes on level l, spread evenly over the vector (mu, mv) (normalized
    units) about (u, v), probe i at (i / (n + 1) - 1/2) (mu, mv), summed with the
    weights and scaled: the probe positions in the level's texels are found once and
    stepped, as they stay within a few hundred texels of the centre. */
-ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, double u,
-                                           double v, double mu, double mv, const float *weight, float scale) {
+ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, aniso__real u,
+                                           aniso__real v, aniso__real mu, aniso__real mv, const float *weight, float scale) {
   const aniso__level *L = &t->level[l];
-  double ms = mu * L->w, mt = mv * L->h;
-  double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
-  double r = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+  aniso__real ms = mu * (aniso__real)L->w, mt = mv * (aniso__real)L->h;
+  aniso__real s = aniso__texel_centre(u, L->w, p->wrap_u, ANISO__R(0.5) * ANISO__FABS(ms) + 1);
+  aniso__real r = aniso__texel_centre(v, L->h, p->wrap_v, ANISO__R(0.5) * ANISO__FABS(mt) + 1);
   aniso__v4 sum = aniso__v4_set1(0.0f);
-  double step;
+  aniso__real step;
   int i;
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel, however long the line */
-  step = 1.0 / (n + 1); /* a multiply per probe, not a division */
+  step = 1 / (aniso__real)(n + 1); /* a multiply per probe, not a division */
   for (i = 1; i <= n; i++) {
-    double o = (double)i * step - 0.5;
+    aniso__real o = (aniso__real)i * step - ANISO__R(0.5);
     sum = aniso__v4_madd(aniso__bilinear_inline(L, p, s + o * ms, r + o * mt), aniso__v4_set1(weight[i - 1]), sum);
   }
   return aniso__v4_mul(sum, aniso__v4_set1(scale));
@@ -2706,7 +2892,8 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const an
 #define ANISO__PROBE_REACH 65536.0
 ANISO__PRIVATE void aniso__bound_probe_line(const aniso_texture *t, aniso__plan *pl) {
   while (pl->level < t->levels - 1 &&
-         fabs(pl->mu) * t->level[pl->level].w + fabs(pl->mv) * t->level[pl->level].h > ANISO__PROBE_REACH)
+         ANISO__FABS(pl->mu) * (aniso__real)t->level[pl->level].w + ANISO__FABS(pl->mv) * (aniso__real)t->level[pl->level].h >
+             ANISO__R(ANISO__PROBE_REACH))
     pl->level++;
   if (pl->level == t->levels - 1) pl->frac = 0.0f;
 }
@@ -2714,26 +2901,26 @@ ANISO__PRIVATE void aniso__bound_probe_line(const aniso_texture *t, aniso__plan 
 /* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
    M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N.
    Their mean is the blend of each level's mean. */
-ANISO__PRIVATE double aniso__plan_anisotropic(const aniso_texture *t, const aniso__params *p,
+ANISO__PRIVATE aniso__real aniso__plan_anisotropic(const aniso_texture *t, const aniso__params *p,
                                               const aniso__footprint *fp, aniso__plan *pl) {
-  double most = floor(p->anisotropy), ratio, major, ds, dt;
+  aniso__real most = aniso__floor(p->anisotropy), ratio, major, ds, dt;
   int n;
   if (fp->unbounded) return aniso__plan_trilinear(fp, pl);
-  ratio = sqrt(fp->major2 / fp->minor2);
-  major = sqrt(fp->major2);
-  n = ratio < most ? (int)ceil(ratio) : (int)most;
+  ratio = ANISO__SQRT(fp->major2 / fp->minor2);
+  major = ANISO__SQRT(fp->major2);
+  n = ratio < most ? (int)aniso__ceil(ratio) : (int)most;
   if (n < 1) n = 1;
   pl->probes = n;
   aniso__major_direction(fp, &ds, &dt);
-  pl->mu = major * ds * t->inv_w;
-  pl->mv = major * dt * t->inv_h;
-  return fp->major2 / ((double)n * n);
+  pl->mu = major * ds * ANISO__INV_W(t);
+  pl->mv = major * dt * ANISO__INV_H(t);
+  return fp->major2 / ((aniso__real)n * (aniso__real)n);
 }
 
 /* The probes of a plan on its two levels, with the given weights. Weights of 1 and a
    scale of 1 / n give the GPU rule's mean, exactly as a sum and a division would. */
-ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, double u,
-                                       double v, const float *weight, float scale) {
+ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, aniso__real u,
+                                       aniso__real v, const float *weight, float scale) {
   int l = pl->level, n = pl->probes;
   aniso__v4 out;
   if (n == 0) return aniso__trilinear(t, p, l, pl->frac, u, v);
@@ -2749,7 +2936,7 @@ static const float aniso__ones[ANISO_MAX_ANISOTROPY] = {
     1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
 
 ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
-                                                   const aniso__plan *pl, double u, double v) {
+                                                   const aniso__plan *pl, aniso__real u, aniso__real v) {
   return aniso__probes(t, p, pl, u, v, aniso__ones, pl->probes > 0 ? 1.0f / (float)pl->probes : 1.0f);
 }
 
@@ -2763,14 +2950,14 @@ ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const
    0.9 m apart 44.1; EWA itself 46.1. A single trilinear probe is no Gaussian: the
    pixels of low anisotropy need the three probes that m apart gives them. */
 #define ANISO__FAST_LEVEL 1.5 /* the probes' radius^2 over m^2: 0.29 of a level coarser */
-ANISO__PRIVATE double aniso__plan_ewa_fast(const aniso_texture *t, const aniso__params *p,
+ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const aniso__params *p,
                                            const aniso__footprint *fp, aniso__plan *pl) {
-  double minor2 = fp->minor2, spacing, reach, ds, dt;
+  aniso__real minor2 = fp->minor2, spacing, reach, ds, dt;
   int half;
   if (fp->unbounded) return aniso__plan_trilinear(fp, pl);
   if (fp->major2 > p->anisotropy * p->anisotropy * minor2) minor2 = fp->major2 / (p->anisotropy * p->anisotropy);
-  spacing = sqrt(minor2);
-  reach = sqrt(fp->major2) / spacing; /* the major radius in probe steps */
+  spacing = ANISO__SQRT(minor2);
+  reach = ANISO__SQRT(fp->major2) / spacing; /* the major radius in probe steps */
   if (reach > ANISO_MAX_ANISOTROPY / 2) { /* 63 probes at most: wider steps beyond anisotropy 32 */
     spacing *= reach / (ANISO_MAX_ANISOTROPY / 2);
     reach = ANISO_MAX_ANISOTROPY / 2;
@@ -2778,11 +2965,11 @@ ANISO__PRIVATE double aniso__plan_ewa_fast(const aniso_texture *t, const aniso__
   half = (int)reach;
   if (half == reach && half > 0) half--; /* a probe on the edge would weigh 0 */
   pl->probes = 2 * half + 1;
-  pl->step2 = (float)(1.0 / (reach * reach));
+  pl->step2 = (float)(1 / (reach * reach));
   aniso__major_direction(fp, &ds, &dt);
-  pl->mu = (2 * half + 2) * spacing * ds * t->inv_w; /* probe i of n at (i / (n + 1) - 1/2) of this */
-  pl->mv = (2 * half + 2) * spacing * dt * t->inv_h;
-  return minor2 * ANISO__FAST_LEVEL;
+  pl->mu = (aniso__real)(2 * half + 2) * spacing * ds * ANISO__INV_W(t); /* probe i of n at (i / (n + 1) - 1/2) of this */
+  pl->mv = (aniso__real)(2 * half + 2) * spacing * dt * ANISO__INV_H(t);
+  return minor2 * ANISO__R(ANISO__FAST_LEVEL);
 }
 
 /* EWA_FAST's probe weights, weight[i] for probe i of a plan: EWA's weight of Q = (i -
@@ -2815,7 +3002,7 @@ ANISO__PRIVATE float aniso__ewa_fast_weights(const aniso__plan *pl, float *weigh
 }
 
 ANISO__PRIVATE aniso__v4 aniso__filter_ewa_fast(const aniso_texture *t, const aniso__params *p,
-                                                const aniso__plan *pl, double u, double v) {
+                                                const aniso__plan *pl, aniso__real u, aniso__real v) {
   float weight[ANISO_MAX_ANISOTROPY];
   float scale = aniso__ewa_fast_weights(pl, weight);
   return aniso__probes(t, p, pl, u, v, weight, scale);
@@ -2833,18 +3020,18 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa_fast(const aniso_texture *t, const an
    and C with F recomputed as AC - B^2/4. */
 ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa_axes *k, int l,
                                         aniso__ewa_shape *e) {
-  double sx = (double)t->level[l].w * t->inv_w, sy = (double)t->level[l].h * t->inv_h;
-  double big = k->major2, small = k->minor2, cs = k->cs, ct = k->ct, across, inv;
-  e->a = (big * cs * cs + small * ct * ct) * sx * sx + 1.0;
+  aniso__real sx = (aniso__real)t->level[l].w * ANISO__INV_W(t), sy = (aniso__real)t->level[l].h * ANISO__INV_H(t);
+  aniso__real big = k->major2, small = k->minor2, cs = k->cs, ct = k->ct, across, inv;
+  e->a = (big * cs * cs + small * ct * ct) * sx * sx + 1;
   e->b = (big - small) * cs * ct * sx * sy;
-  e->c = (big * ct * ct + small * cs * cs) * sy * sy + 1.0;
+  e->c = (big * ct * ct + small * cs * cs) * sy * sy + 1;
   e->det = e->a * e->c - e->b * e->b;
-  e->rs = sqrt(e->a);
-  e->rt = sqrt(e->c);
-  e->root = sqrt(e->det);
+  e->rs = ANISO__SQRT(e->a);
+  e->rt = ANISO__SQRT(e->c);
+  e->root = ANISO__SQRT(e->det);
   e->by_column = e->a < e->c;
   across = e->by_column ? e->a : e->c;
-  inv = 1.0 / across;
+  inv = 1 / across;
   e->across = (float)across;
   e->A = (float)(across / e->det);
   e->slope = (float)(e->b * inv);
@@ -2917,22 +3104,22 @@ ANISO__PRIVATE void aniso__ewa_setup(const aniso__ewa_shape *e, int k0, int k1, 
 
 /* One level (not 1 x 1), line by line over each line's exact extent. Positions are
    kept relative to the texel that holds the centre, so the per-line work is in small
-   floats; lines are summed in float, the level in double. */
+   floats; lines are summed in float, the level in aniso__real (double but in float-only builds). */
 ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
-                                         const aniso__ewa_shape *e, double u, double v) {
+                                         const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
   const aniso__level *L = &t->level[l];
-  double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
-  double s = aniso__texel_centre_inline(u, L->w, p->wrap_u, rs);
-  double r = aniso__texel_centre_inline(v, L->h, p->wrap_v, rt);
+  aniso__real rs = e->rs, rt = e->rt, sr = 0, sg = 0, sb = 0, sa = 0, sw = 0;
+  aniso__real s = aniso__texel_centre_inline(u, L->w, p->wrap_u, rs);
+  aniso__real r = aniso__texel_centre_inline(v, L->h, p->wrap_v, rt);
   /* the walk: lines across axis o, each a run along axis n */
   int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
   aniso_wrap wo = col ? p->wrap_u : p->wrap_v, wn = col ? p->wrap_v : p->wrap_u;
   ptrdiff_t so = col ? 4 : 4 * (ptrdiff_t)L->w, sn = col ? 4 * (ptrdiff_t)L->w : 4;
-  double co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
+  aniso__real co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
   int io = (int)fo, in = (int)fn, k, k1, m;
   float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
   float line_sum[4], fill[4];
-  aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL}; /* a level of one texel, the border colour */
+  aniso__level border = {1, 1, 1.0, 1.0, 1.0f, 1.0f, NULL, NULL}; /* a level of one texel, the border colour */
   aniso__ewa_lines b;
   memcpy(fill, p->border_stored, sizeof fill);
   border.texels = fill;
@@ -2952,15 +3139,15 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
         i += n;
       }
       aniso__v4_store(line_sum, acc);
-      sr += (double)line_sum[0];
-      sg += (double)line_sum[1];
-      sb += (double)line_sum[2];
-      sa += (double)line_sum[3];
-      sw += (double)weights;
+      sr += (aniso__real)line_sum[0];
+      sg += (aniso__real)line_sum[1];
+      sb += (aniso__real)line_sum[2];
+      sa += (aniso__real)line_sum[3];
+      sw += (aniso__real)weights;
     }
   }
-  if (!(sw > 0.0)) return aniso__bilinear(L, p, u, v); /* cannot happen: the unit term puts a texel centre inside */
-  sw = 1.0 / sw;
+  if (!(sw > 0)) return aniso__bilinear(L, p, u, v); /* cannot happen: the unit term puts a texel centre inside */
+  sw = 1 / sw;
   line_sum[0] = (float)(sr * sw);
   line_sum[1] = (float)(sg * sw);
   line_sum[2] = (float)(sb * sw);
@@ -2971,7 +3158,7 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
 /* The last level is the mean whatever the ellipse; the walk must not even start there,
    as the reach of a huge footprint (kept only by the level bound) overflows an int. */
 ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
-                                          const aniso__ewa_shape *e, double u, double v) {
+                                          const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
   if (t->level[l].w == 1 && t->level[l].h == 1) return aniso__texel(&t->level[l], 0, 0);
   return aniso__ewa_walk(t, p, l, e, u, v);
 }
@@ -2986,20 +3173,20 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__p
    texels as before, and still continuous. Magnified footprints need nothing special:
    the unit term makes them a one-texel Gaussian, as sharp as bilinear, so no seam. */
 #define ANISO__EWA_FINER 0.70710678118654752 /* radius^2 times this: a quarter of a level finer */
-ANISO__PRIVATE double aniso__plan_ewa(const aniso__params *p, const aniso__footprint *fp, aniso__plan *pl) {
+ANISO__PRIVATE aniso__real aniso__plan_ewa(const aniso__params *p, const aniso__footprint *fp, aniso__plan *pl) {
   aniso__ewa_axes *k = &pl->axes;
   pl->probes = 0;
   pl->unbounded = fp->unbounded;
   if (fp->unbounded) { /* the last level (1 x 1): its texel */
-    k->major2 = k->minor2 = k->ct = 0.0;
-    k->cs = 1.0;
-    return 1e300;
+    k->major2 = k->minor2 = k->ct = 0;
+    k->cs = 1;
+    return ANISO__HUGE;
   }
   k->major2 = fp->major2;
   k->minor2 = fp->minor2;
   if (k->major2 > p->anisotropy * p->anisotropy * k->minor2) k->minor2 = k->major2 / (p->anisotropy * p->anisotropy);
   aniso__major_direction(fp, &k->cs, &k->ct);
-  return k->minor2 * ANISO__EWA_FINER;
+  return k->minor2 * ANISO__R(ANISO__EWA_FINER);
 }
 
 /* EWA's plan on its picked levels: the blend over the top quarter only, then as many
@@ -3009,14 +3196,14 @@ ANISO__PRIVATE void aniso__plan_ewa_levels(const aniso_texture *t, aniso__plan *
   int l = pl->unbounded ? t->levels - 1 : pl->level;
   pl->frac = pl->frac > 0.75f ? 4.0f * (pl->frac - 0.75f) : 0.0f; /* exact in float */
   aniso__ewa_shape_at(t, &pl->axes, l, e);
-  while (l < t->levels - 1 && 3.14159265 * e->root + 2.0 * e->rt > ANISO__EWA_MAX_TEXELS)
+  while (l < t->levels - 1 && ANISO__R(3.14159265) * e->root + 2 * e->rt > ANISO__R(ANISO__EWA_MAX_TEXELS))
     aniso__ewa_shape_at(t, &pl->axes, ++l, e);
   if (l == t->levels - 1) pl->frac = 0.0f;
   pl->level = l;
 }
 
 ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
-                                           double u, double v) {
+                                           aniso__real u, aniso__real v) {
   aniso__ewa_shape e;
   aniso__v4 out;
   int l = pl->level;
@@ -3029,7 +3216,7 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__
 }
 
 /* The footprint of a pixel, or 0 for no footprint (non-finite input, no ellipse). */
-ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, double u, double v, double A, double B, double C, double F,
+ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, aniso__real u, aniso__real v, aniso__real A, aniso__real B, aniso__real C, aniso__real F,
                                   aniso__footprint *fp) {
   if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
   return aniso__footprint_of(t, A, B, C, F, fp);
@@ -3038,14 +3225,14 @@ ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, double u, double v, do
 /* A prepared footprint's plan up to its level choice: the squared radius to pick its
    levels from (aniso__pick_level), then aniso__plan_finish; the plan of every pixel,
    NEAREST and BILINEAR level 0 without either, is aniso__plan_of. */
-ANISO__PRIVATE double aniso__plan_start(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
+ANISO__PRIVATE aniso__real aniso__plan_start(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                         aniso__plan *pl) {
   switch (p->filter) {
   case ANISO_FILTER_TRILINEAR: return aniso__plan_trilinear(fp, pl);
   case ANISO_FILTER_ANISOTROPIC: return aniso__plan_anisotropic(t, p, fp, pl);
   case ANISO_FILTER_EWA: return aniso__plan_ewa(p, fp, pl);
   case ANISO_FILTER_EWA_FAST: return aniso__plan_ewa_fast(t, p, fp, pl);
-  default: pl->probes = 0; return 0.0;
+  default: pl->probes = 0; return 0;
   }
 }
 
@@ -3083,8 +3270,8 @@ ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__para
 }
 
 /* The filter on a plan: out in linear units. */
-ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, double u,
-                                  double v, float out[4]) {
+ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, aniso__real u,
+                                  aniso__real v, float out[4]) {
   aniso__v4 r;
   switch (p->filter) {
   case ANISO_FILTER_NEAREST: aniso__nearest_out(t, p, aniso__nearest_at(&t->level[0], p, u, v), out); return;
@@ -3098,8 +3285,8 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
 }
 
 /* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
-ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, double u, double v, double A,
-                                   double B, double C, double F, float out[4]) {
+ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v, aniso__real A,
+                                   aniso__real B, aniso__real C, aniso__real F, float out[4]) {
   aniso__footprint fp;
   aniso__plan pl;
   if (!aniso__prepare(t, u, v, A, B, C, F, &fp)) return 0;
@@ -3114,7 +3301,7 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
   if (!out) return;
   if (s && e && aniso__texture_ok(t)) {
     aniso__params_from(t, s, &p);
-    if (aniso__sample_d(t, &p, (double)u, (double)v, (double)e->A, (double)e->B, (double)e->C, (double)e->F, out))
+    if (aniso__sample_d(t, &p, (aniso__real)u, (aniso__real)v, (aniso__real)e->A, (aniso__real)e->B, (aniso__real)e->C, (aniso__real)e->F, out))
       return;
   }
   out[0] = out[1] = out[2] = out[3] = 0.0f;
@@ -3128,9 +3315,85 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
    from x (the spans), or with map NULL the caller's u[k], v[k] (aniso_sample_n). */
 typedef struct aniso__coords {
   const aniso_map *map;
+  const aniso_cache *cache; /* the map's cache (float-only builds take the coordinates from its float pairs) */
   int y, x;
   const float *u, *v;
 } aniso__coords;
+
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* hi + lo plus x, kept exactly as a pair (a two-sum). */
+ANISO__INLINE void aniso__pair_add(float *hi, float *lo, float x) {
+  float s = *hi + x, b = s - *hi;
+  *lo += (*hi - (s - b)) + (x - b);
+  *hi = s;
+}
+/* x rounded towards zero to its top `bits` significant bits (its other mantissa bits cleared). */
+ANISO__INLINE float aniso__top_bits(float x, int bits) {
+  uint32_t b;
+  memcpy(&b, &x, sizeof b);
+  b &= ~((1u << (24 - bits)) - 1u);
+  memcpy(&x, &b, sizeof b);
+  return x;
+}
+
+/* Float-only coordinates over a block of 64 columns of a row (blocks counted from the
+   cache's first column, so a pixel's block does not depend on the span): Dn and the
+   numerators of u and v as float pairs at the block's first column, the numerators
+   less k Dn (and l Dn for v), k an even integer near u there where the wrap repeats or
+   mirrors (period 2 serves both): u - k reads the same texels, and its fraction keeps
+   float's precision however many times the texture repeats (up to 2^23 times; beyond,
+   u as it is). The numerators' steps are rounded to float: within a block their
+   products with the column err by little beside the numerator. */
+typedef struct aniso__uv_block {
+  float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
+  float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
+} aniso__uv_block;
+ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_block *b) {
+  const aniso__line_f *num[2];
+  float t = (float)j0;
+  int c;
+  num[0] = &r->nu;
+  num[1] = &r->nv;
+  b->dh = r->dm.hi;
+  b->dl = r->dm.lo + r->dm.x_lo * t;
+  aniso__pair_add(&b->dh, &b->dl, r->dm.x_hi * t); /* x_hi t is exact */
+  b->dxh = r->dm.x_hi;
+  b->dxl = r->dm.x_lo;
+  for (c = 0; c < 2; c++) {
+    aniso_wrap wrap = c ? p->wrap_v : p->wrap_u;
+    float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, k = 0.0f, top = aniso__top_bits(b->dh, 12), step;
+    int pass;
+    aniso__pair_add(&hi, &lo, num[c]->x_hi * t);
+    for (pass = 0; pass < 2 && (wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f; pass++) {
+      float q = (hi + lo) / (b->dh + b->dl), kk;
+      if (!(fabsf(q) < 8388608.0f)) break;
+      /* even, and 12 significant bits: kk times the 12-bit halves of Dn's high part is
+         exact; a second pass takes what the first left (up to u's top bits' unit) */
+      kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
+      aniso__pair_add(&hi, &lo, -kk * top);
+      aniso__pair_add(&hi, &lo, -kk * (b->dh - top));
+      lo -= kk * b->dl;
+      k += kk;
+    }
+    step = (num[c]->x_hi + num[c]->x_lo) - k * (r->dm.x_hi + r->dm.x_lo);
+    b->nh[c] = hi;
+    b->nl[c] = lo;
+    b->sh[c] = aniso__top_bits(step, 9);
+    b->sl[c] = step - b->sh[c];
+  }
+}
+/* (u - k, v - l) at column j0 + t of the block; 0 where aniso__map_uv gives none. */
+ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v) {
+  float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), uu, vv;
+  if (!(dm > 0.0f)) return 0; /* also rejects NaN */
+  uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) / dm;
+  vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) / dm;
+  if (!isfinite(uu) || !isfinite(vv)) return 0;
+  *u = uu;
+  *v = vv;
+  return 1;
+}
+#endif
 
 #if defined(ANISO__SIMD)
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
@@ -3543,20 +3806,33 @@ ANISO__PRIVATE unsigned long long aniso__filter_chunk(const aniso_texture *t, co
   }
 #else
   aniso__footprint fp[ANISO__CHUNK];
-  double u[ANISO__CHUNK], v[ANISO__CHUNK];
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  aniso__row_f row;
+  aniso__uv_block block;
+  int block_at = -1;
+  memset(&block, 0, sizeof block); /* set before its first use: gcc cannot see that */
+  if (src->map) aniso__row_of_f(src->cache, src->y - src->cache->y0, &row);
+#endif
   for (k = 0; k < n; k++) {
     int mapped = 1;
     if (src->map) {
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+      int j = src->x - src->cache->x0 + k;
+      if ((j & ~63) != block_at) aniso__uv_block_at(&row, block_at = j & ~63, p, &block);
+      mapped = e[k].F > 0.0f && aniso__block_uv(&block, j - block_at, &u[k], &v[k]);
+#else
       mapped = e[k].F > 0.0f && aniso__map_uv(src->map, (double)src->x + k + 0.5, src->y + 0.5, &u[k], &v[k]);
+#endif
     } else {
-      u[k] = (double)src->u[k];
-      v[k] = (double)src->v[k];
+      u[k] = (aniso__real)src->u[k];
+      v[k] = (aniso__real)src->v[k];
     }
     done |= (unsigned long long)mapped << k;
   }
   for (k = 0; k < n; k++)
-    if ((done >> k) & 1u && !aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B, (double)e[k].C,
-                                            (double)e[k].F, &fp[k]))
+    if ((done >> k) & 1u && !aniso__prepare(t, u[k], v[k], (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C,
+                                            (aniso__real)e[k].F, &fp[k]))
       done &= ~(1ull << k);
   for (k = 0; k < n; k++) /* the levels of every pixel, then the texel reads */
     if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
@@ -3573,6 +3849,7 @@ ANISO__PRIVATE unsigned long long aniso__shade_chunk(const aniso_cache *c, const
   aniso_ellipse e[ANISO__CHUNK];
   aniso__coords src;
   src.map = &c->map;
+  src.cache = c;
   src.y = y;
   src.x = x;
   src.u = src.v = NULL;
@@ -3672,6 +3949,7 @@ ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int
   if (!s || n <= 0 || !u || !v || !e || !out_rgba || !aniso__texture_ok(t)) return;
   aniso__params_from(t, s, &p);
   src.map = NULL;
+  src.cache = NULL;
   src.y = src.x = 0;
   for (k = 0; k < n; k += ANISO__CHUNK) {
     src.u = u + k;

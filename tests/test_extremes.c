@@ -246,7 +246,12 @@ static void test_decimal_scales(void) {
         aniso_ellipse_d want[64], got[64];
         aniso_result r;
         int j, close = 1;
+        /* float-only builds: Dn from float pairs, steps of 33 bits (1e-6 measured, near the horizon) */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+        double tol = precision == ANISO_FLOAT ? 4e-6 : 1e-12;
+#else
         double tol = precision == ANISO_FLOAT ? 1e-6 : 1e-12;
+#endif
         CHECK(aniso_cache_init(&base, (aniso_method)method, (aniso_precision)precision, &m, 64, 8) == ANISO_OK);
         r = aniso_cache_init(&c, (aniso_method)method, (aniso_precision)precision, &s, 64, 8);
         CHECK_MSG(r == ANISO_OK, "method %d: map scaled by %g: %s", method, scales[k], aniso_result_string(r));

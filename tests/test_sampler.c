@@ -44,6 +44,18 @@ static void bilinear_on(const aniso_texture *t, int l, double u, double v, doubl
   }
 }
 
+/* Two results alike: the same bits, or in float-only builds within 1e-5 (there the level
+   of detail is a float, whose last bit the bias's addition may round away). */
+static int same_result(const float *a, const float *b) {
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  int c, ok = 1;
+  for (c = 0; c < 4; c++) ok &= fabs((double)a[c] - (double)b[c]) <= 1e-5;
+  return ok;
+#else
+  return memcmp(a, b, 4 * sizeof(float)) == 0;
+#endif
+}
+
 /* lod_bias: with trilinear, +1 gives exactly the result of a footprint twice as large
    (F times 4 doubles the ellipse); -1 exactly that of one half as large. */
 static void test_lod_bias(void) {
@@ -65,12 +77,12 @@ static void test_lod_bias(void) {
     half.F = 0.25f * e.F;
     aniso_sample(&t, &up, u, v, &e, a);
     aniso_sample(&t, &plain, u, v, &twice, b);
-    CHECK_MSG(memcmp(a, b, sizeof a) == 0, "bias +1 %g, footprint twice as large %g (major %g)", (double)a[0],
+    CHECK_MSG(same_result(a, b), "bias +1 %g, footprint twice as large %g (major %g)", (double)a[0],
               (double)b[0], major);
     if (major >= 3.0) { /* half of it still at least 1.5 texels */
       aniso_sample(&t, &down, u, v, &e, c);
       aniso_sample(&t, &plain, u, v, &half, d);
-      CHECK_MSG(memcmp(c, d, sizeof c) == 0, "bias -1 %g, footprint half as large %g", (double)c[0], (double)d[0]);
+      CHECK_MSG(same_result(c, d), "bias -1 %g, footprint half as large %g", (double)c[0], (double)d[0]);
     }
   }
   aniso_texture_free(&t);

@@ -29,11 +29,24 @@ const char *render_scalar(const simd_case *sc, float *out);
    on random textures; SSE2 gives 0 (coordinates, levels and texel positions agree bit
    for bit). About 6x the most measured. */
 #define FILTERS 6
+#if !defined(ANISO_FLOAT_ONLY_ACTIVE)
 static const double tolerance[FILTERS] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
+#else
+/* The float-only build (ANISO_FLOAT_ONLY) against the double scalar reference, at pixels
+   at least 2 rows in front of the horizon (nearer, a float coordinate keeps no fraction
+   under clamp and border, and such pixels are only required to be drawn alike). Its
+   coordinates err by about 1e-7 of the texture, which moves a bilinear weight by up to
+   1e-7 of the texture's width, and a texel boundary under NEAREST: measured at most 1.1e-4
+   for BILINEAR (checker edges near the horizon), 1.1e-3 for EWA (a weight bin of its
+   table crossed), 1.1e-5 for the others; NEAREST read no other texel there. About 4x
+   that allowed, and NEAREST another texel at 0.1 % of the pixels. */
+static const double tolerance[FILTERS] = {1.0, 5e-4, 5e-5, 5e-5, 4e-3, 5e-5};
+#define NEAREST_FLIPS 1e-3
+#endif
 static const char *const filter_names[FILTERS] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa", "ewa-fast"};
 
 static const char *expected_build(void) {
-#if defined(ANISO_NO_SIMD)
+#if defined(ANISO_NO_SIMD) || defined(ANISO_FLOAT_ONLY_ACTIVE) || defined(ANISO_FLOAT_ONLY_ACTIVE)
   return "scalar";
 #elif defined(__AVX512F__)
   return "avx512";
@@ -276,7 +289,7 @@ int main(void) {
           simd_case sc;
           const char *got_a, *got_b;
           double lo = 0.0, range = tx == 1 ? 3.0 : 1.0, diff = 0.0;
-          int k, drawn = 0, same_set = 1;
+          int k, drawn = 0, same_set = 1, flips = 0;
           memset(&sc, 0, sizeof sc);
           memcpy(sc.map, maps[m], sizeof sc.map);
           /* three ways to the ellipses: the paper's caches would change nothing here */
@@ -310,6 +323,15 @@ int main(void) {
             drawn += k % 4 == 0;
             x = (double)a[k];
             d = fabs(x - (double)b[k]) / range;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+            { /* the horizon 2 rows up: the map's denominator there */
+              const double *q = sc.map;
+              double px = (k / 4) % W + 0.5, py = (k / 4) / W + 0.5 - 2.0;
+              if (!(q[6] * px + q[7] * py + q[8] > 0.0)) d = 0.0;
+              if (f == 0 && k % 4 == 0 && d > 0.0) flips++;
+              if (f == 0) d = 0.0;
+            }
+#endif
             if (d > diff) diff = d;
             if (!(x >= lo - 1e-6 && x <= lo + range + 1e-6)) same_set = 0; /* within the texels' range */
           }
@@ -318,6 +340,10 @@ int main(void) {
           CHECK_MSG(diff <= tolerance[f], "case %d (map %d texture %d %s wrap %d): SIMD differs by %.3g of the range",
                     cases, m, tx, filter_names[f], wr, diff);
           CHECK_MSG(drawn > W * H / 4, "case %d: only %d pixels drawn", cases, drawn);
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+          CHECK_MSG(flips <= NEAREST_FLIPS * drawn, "case %d: NEAREST reads other texels at %d of %d pixels", cases, flips,
+                    drawn);
+#endif
           if (diff > worst[f]) worst[f] = diff;
           drawn_total += drawn;
           cases++;
