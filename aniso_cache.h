@@ -1615,6 +1615,13 @@ ANISO__PRIVATE int aniso__clear_outside(const aniso_cache *c, int y, int x0, int
   return 1;
 }
 
+/* Pixels of a double cache narrowed at a time (their double ellipses on the stack: 2 KB,
+   512 bytes in float-only builds, whose stacks are small). */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+#define ANISO__NARROWED 16
+#else
+#define ANISO__NARROWED 64
+#endif
 ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse *out) {
   long long in0 = 0, in1 = 0, x;
   if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
@@ -1622,9 +1629,9 @@ ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, 
     aniso__span_f(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
   }
-  for (x = in0; x < in1; x += 64) { /* a double cache, rounded to float and checked again */
-    aniso_ellipse_d e[64];
-    int n = in1 - x < 64 ? (int)(in1 - x) : 64, j;
+  for (x = in0; x < in1; x += ANISO__NARROWED) { /* a double cache, rounded to float and checked again */
+    aniso_ellipse_d e[ANISO__NARROWED];
+    int n = in1 - x < ANISO__NARROWED ? (int)(in1 - x) : ANISO__NARROWED, j;
     aniso__span_d(cache, y - cache->y0, (int)(x - cache->x0), n, e);
     for (j = 0; j < n; j++) aniso__narrow(out + (x - x0) + j, &e[j]);
   }
@@ -1738,48 +1745,47 @@ ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return vminq_f
 ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vfmaq_f32(c, a, b); }
 #else
+/* Four floats, each helper written out lane by lane: loops over the lanes kept the
+   structs on the stack (arm-none-eabi-gcc 12 -O2: 0.9 KB a bilinear call) */
 typedef struct aniso__v4 { float c[4]; } aniso__v4;
-ANISO__INLINE aniso__v4 aniso__v4_set1(float x) {
+ANISO__INLINE aniso__v4 aniso__v4_of(float x0, float x1, float x2, float x3) {
   aniso__v4 r;
-  r.c[0] = r.c[1] = r.c[2] = r.c[3] = x;
+  r.c[0] = x0;
+  r.c[1] = x1;
+  r.c[2] = x2;
+  r.c[3] = x3;
   return r;
 }
-ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) {
-  aniso__v4 r;
-  memcpy(r.c, p, sizeof(r.c));
-  return r;
-}
+ANISO__INLINE aniso__v4 aniso__v4_set1(float x) { return aniso__v4_of(x, x, x, x); }
+ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) { return aniso__v4_of(p[0], p[1], p[2], p[3]); }
 ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) {
-  aniso__v4 r;
-  int k;
-  for (k = 0; k < 4; k++) r.c[k] = (float)p[k];
-  return r;
+  return aniso__v4_of((float)p[0], (float)p[1], (float)p[2], (float)p[3]);
 }
-ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { memcpy(o, a.c, sizeof(a.c)); }
+ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) {
+  o[0] = a.c[0];
+  o[1] = a.c[1];
+  o[2] = a.c[2];
+  o[3] = a.c[3];
+}
 ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) {
-  int k;
-  for (k = 0; k < 4; k++) a.c[k] += b.c[k];
-  return a;
+  return aniso__v4_of(a.c[0] + b.c[0], a.c[1] + b.c[1], a.c[2] + b.c[2], a.c[3] + b.c[3]);
 }
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) {
-  int k;
-  for (k = 0; k < 4; k++) a.c[k] *= b.c[k];
-  return a;
+  return aniso__v4_of(a.c[0] * b.c[0], a.c[1] * b.c[1], a.c[2] * b.c[2], a.c[3] * b.c[3]);
 }
-ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { /* as SSE's: b where either is NaN */
-  int k;
-  for (k = 0; k < 4; k++) a.c[k] = a.c[k] < b.c[k] ? a.c[k] : b.c[k];
-  return a;
+ANISO__INLINE float aniso__min1(float a, float b) { return a < b ? a : b; } /* as SSE's: b where either is NaN */
+ANISO__INLINE float aniso__max1(float a, float b) { return a > b ? a : b; }
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) {
+  return aniso__v4_of(aniso__min1(a.c[0], b.c[0]), aniso__min1(a.c[1], b.c[1]), aniso__min1(a.c[2], b.c[2]),
+                      aniso__min1(a.c[3], b.c[3]));
 }
 ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) {
-  int k;
-  for (k = 0; k < 4; k++) a.c[k] = a.c[k] > b.c[k] ? a.c[k] : b.c[k];
-  return a;
+  return aniso__v4_of(aniso__max1(a.c[0], b.c[0]), aniso__max1(a.c[1], b.c[1]), aniso__max1(a.c[2], b.c[2]),
+                      aniso__max1(a.c[3], b.c[3]));
 }
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) {
-  int k;
-  for (k = 0; k < 4; k++) c.c[k] += a.c[k] * b.c[k];
-  return c;
+  return aniso__v4_of(c.c[0] + a.c[0] * b.c[0], c.c[1] + a.c[1] * b.c[1], c.c[2] + a.c[2] * b.c[2],
+                      c.c[3] + a.c[3] * b.c[3]);
 }
 #endif
 /* (1 - f) a + f b */
@@ -2397,9 +2403,11 @@ typedef struct aniso__footprint {
 } aniso__footprint;
 
 /* 0 for what is no ellipse. The eigenvalues of [A B/2; B/2 C] in texel units, without
-   cancellation: the larger from the trace, the smaller as det / larger. */
+   cancellation: the larger from the trace, the smaller as det / larger. Only what the
+   filter reads, as the SIMD footprints: NEAREST and BILINEAR no axis, TRILINEAR major2
+   (and unbounded), the others all. */
 ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, aniso__real B, aniso__real C, aniso__real F,
-                                       aniso__footprint *fp) {
+                                       int filter, aniso__footprint *fp) {
   aniso__real iw = ANISO__INV_W(t), ih = ANISO__INV_H(t);
   aniso__real at = A * iw * iw, bt = B * iw * ih, ct = C * ih * ih;
   aniso__real det = (A * C - ANISO__R(0.25) * B * B) * (iw * iw) * (ih * ih);
@@ -2408,10 +2416,13 @@ ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, an
   fp->at = at;
   fp->bt = bt;
   fp->ct = ct;
+  fp->unbounded = 0;
+  if (filter <= ANISO_FILTER_BILINEAR) return 1;
+  fp->major2 = det > 0 ? F * lmax / det : F / lmax;
+  fp->unbounded = !(det > 0) || !(fp->major2 < ANISO__R(1e30)); /* major over 1e15 texels (or NaN: float's overflow) */
+  if (filter == ANISO_FILTER_TRILINEAR) return 1;
   fp->lmin = det / lmax;
   fp->minor2 = F / lmax;
-  fp->major2 = det > 0 ? F * lmax / det : fp->minor2;
-  fp->unbounded = !(det > 0) || !(fp->major2 < ANISO__R(1e30)); /* major over 1e15 texels (or NaN: float's overflow) */
   return 1;
 }
 
@@ -2538,9 +2549,10 @@ ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__para
    ANISO__BORDER where it lies beyond a border edge. */
 #define ANISO__BORDER ((size_t)-1)
 ANISO__PRIVATE size_t aniso__nearest_at(const aniso__level *L, const aniso__params *p, aniso__real u, aniso__real v) {
-  int i = (int)aniso__floor(aniso__texel_centre(u, L->w, p->wrap_u, 0) + ANISO__R(0.5));
-  int j = (int)aniso__floor(aniso__texel_centre(v, L->h, p->wrap_v, 0) + ANISO__R(0.5));
-  int wi = aniso__wrap_index(i, L->w, p->wrap_u), wj = aniso__wrap_index(j, L->h, p->wrap_v);
+  int i = (int)aniso__floor(aniso__texel_centre_inline(u, L->w, p->wrap_u, 0) + ANISO__R(0.5));
+  int j = (int)aniso__floor(aniso__texel_centre_inline(v, L->h, p->wrap_v, 0) + ANISO__R(0.5));
+  int wi = i >= 0 && i < L->w ? i : aniso__wrap_index(i, L->w, p->wrap_u);
+  int wj = j >= 0 && j < L->h ? j : aniso__wrap_index(j, L->h, p->wrap_v);
   return wi < 0 || wj < 0 ? ANISO__BORDER : ((size_t)wj * (size_t)L->w + (size_t)wi) * 4;
 }
 
@@ -3071,7 +3083,11 @@ ANISO__INLINE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdif
 /* The lines of a walk, set up a batch at a time before any texel is read: the texel
    loop's exit mispredicts at the end of almost every line, and the next line's set-up
    (a square root, roundings) then waits in memory rather than starting from scratch. */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+#define ANISO__EWA_BATCH 16 /* 320 bytes of stack, not 640 */
+#else
 #define ANISO__EWA_BATCH 32
+#endif
 typedef struct aniso__ewa_lines {
   int count;
   int j[ANISO__EWA_BATCH], i[ANISO__EWA_BATCH], i1[ANISO__EWA_BATCH]; /* the line, its first and last texel */
@@ -3216,10 +3232,10 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__
 }
 
 /* The footprint of a pixel, or 0 for no footprint (non-finite input, no ellipse). */
-ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, aniso__real u, aniso__real v, aniso__real A, aniso__real B, aniso__real C, aniso__real F,
-                                  aniso__footprint *fp) {
+ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
+                                  aniso__real A, aniso__real B, aniso__real C, aniso__real F, aniso__footprint *fp) {
   if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
-  return aniso__footprint_of(t, A, B, C, F, fp);
+  return aniso__footprint_of(t, A, B, C, F, p->filter, fp);
 }
 
 /* A prepared footprint's plan up to its level choice: the squared radius to pick its
@@ -3289,7 +3305,7 @@ ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *
                                    aniso__real B, aniso__real C, aniso__real F, float out[4]) {
   aniso__footprint fp;
   aniso__plan pl;
-  if (!aniso__prepare(t, u, v, A, B, C, F, &fp)) return 0;
+  if (!aniso__prepare(t, p, u, v, A, B, C, F, &fp)) return 0;
   aniso__plan_of(t, p, &fp, &pl);
   aniso__filter(t, p, &pl, u, v, out);
   return 1;
@@ -3309,7 +3325,21 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 
 /* ---- spans ----------------------------------------------------------------------------- */
 
-#define ANISO__CHUNK 64 /* a multiple of every ANISO__VD */
+/* Pixels a span call works on at a time, on its stack (ANISO_SPAN_CHUNK, a multiple of 8
+   from 8 to 64): 64 by default, 16 in float-only builds, whose callers are small
+   stacks (about 3 KB there: see FLOAT-ONLY at the top). Fewer pixels, less stack, a
+   little more set-up per pixel; the values do not change. */
+#ifndef ANISO_SPAN_CHUNK
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+#define ANISO_SPAN_CHUNK 16
+#else
+#define ANISO_SPAN_CHUNK 64
+#endif
+#endif
+#if ANISO_SPAN_CHUNK < 8 || ANISO_SPAN_CHUNK > 64 || ANISO_SPAN_CHUNK % 8 != 0
+#error "ANISO_SPAN_CHUNK must be a multiple of 8 from 8 to 64"
+#endif
+#define ANISO__CHUNK ANISO_SPAN_CHUNK /* a multiple of every ANISO__VD */
 
 /* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
    from x (the spans), or with map NULL the caller's u[k], v[k] (aniso_sample_n). */
@@ -3384,10 +3414,11 @@ ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const anis
 }
 /* (u - k, v - l) at column j0 + t of the block; 0 where aniso__map_uv gives none. */
 ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v) {
-  float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), uu, vv;
+  float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), inv, uu, vv;
   if (!(dm > 0.0f)) return 0; /* also rejects NaN */
-  uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) / dm;
-  vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) / dm;
+  inv = 1.0f / dm; /* one division: a reciprocal's rounding is within float's tolerances */
+  uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
+  vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) * inv;
   if (!isfinite(uu) || !isfinite(vv)) return 0;
   *u = uu;
   *v = vv;
@@ -3805,7 +3836,7 @@ ANISO__PRIVATE unsigned long long aniso__filter_chunk(const aniso_texture *t, co
     return done;
   }
 #else
-  aniso__footprint fp[ANISO__CHUNK];
+  aniso__footprint fp; /* one at a time: a plan keeps what the reads need of it */
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   aniso__row_f row;
@@ -3830,12 +3861,14 @@ ANISO__PRIVATE unsigned long long aniso__filter_chunk(const aniso_texture *t, co
     }
     done |= (unsigned long long)mapped << k;
   }
-  for (k = 0; k < n; k++)
-    if ((done >> k) & 1u && !aniso__prepare(t, u[k], v[k], (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C,
-                                            (aniso__real)e[k].F, &fp[k]))
+  for (k = 0; k < n; k++) { /* the footprint and levels of every pixel, then the texel reads */
+    if (!((done >> k) & 1u)) continue;
+    if (aniso__prepare(t, p, u[k], v[k], (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C,
+                       (aniso__real)e[k].F, &fp))
+      aniso__plan_of(t, p, &fp, &plan[k]);
+    else
       done &= ~(1ull << k);
-  for (k = 0; k < n; k++) /* the levels of every pixel, then the texel reads */
-    if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
+  }
 #endif
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);

@@ -289,7 +289,10 @@ int main(void) {
           simd_case sc;
           const char *got_a, *got_b;
           double lo = 0.0, range = tx == 1 ? 3.0 : 1.0, diff = 0.0;
-          int k, drawn = 0, same_set = 1, flips = 0;
+          int k, drawn = 0, same_set = 1;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+          int flips = 0;
+#endif
           memset(&sc, 0, sizeof sc);
           memcpy(sc.map, maps[m], sizeof sc.map);
           /* three ways to the ellipses: the paper's caches would change nothing here */
