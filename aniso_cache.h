@@ -2975,7 +2975,7 @@ ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const an
     reach = ANISO_MAX_ANISOTROPY / 2;
   }
   half = (int)reach;
-  if (half == reach && half > 0) half--; /* a probe on the edge would weigh 0 */
+  if ((aniso__real)half == reach && half > 0) half--; /* a probe on the edge would weigh 0 */
   pl->probes = 2 * half + 1;
   pl->step2 = (float)(1 / (reach * reach));
   aniso__major_direction(fp, &ds, &dt);
