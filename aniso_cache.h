@@ -28,6 +28,11 @@
        ANISO_NO_SIMD           the portable scalar code only (see SIMD below)
        ANISO_NO_CLOCK          no <time.h>: aniso_choose_method's MEASURE acts as
                                ESTIMATE (embedded builds without a clock)
+       ANISO_FLOAT_ONLY        per-pixel work in float (see FLOAT-ONLY): automatic on
+                               Cortex-M without a double FPU; define it for other
+                               single-precision FPUs (ESP32-S3)
+       ANISO_SPAN_CHUNK        pixels a span call works on at once (8 to 64, a multiple
+                               of 8; 64, or 16 in float-only builds): its stack
 
    USAGE
        aniso_map map;                       // screen (x, y) -> texture (u, v)
@@ -191,6 +196,31 @@
    floating-point traps enabled. A span call keeps its chunk on the stack: about 29 KB
    in SIMD builds (25 KB before 0.2.1: the probe batch), 18 KB in the scalar one (17 KB
    before 0.2.3: the sRGB guesses; gcc 12 -O2, -fstack-usage).
+
+   FLOAT-ONLY
+   Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
+   ESP32-S3; Cortex-M0+ and M3 have none), the per-pixel calls compute in float:
+   aniso_shade_span, aniso_shade_span_rgba8, aniso_sample, aniso_sample_n,
+   aniso_cache_ellipse and aniso_cache_ellipse_span make no double operation for a
+   float cache (tests/embedded checks it on a Cortex-M4F by wrapping the compiler's
+   double routines). On when ANISO_FLOAT_ONLY_ACTIVE is defined (this header defines it
+   for M-profile ARM without double hardware, __ARM_FP without its 0x8 bit, or where
+   ANISO_FLOAT_ONLY is defined); it implies the scalar code. Set-up stays in double:
+   maps, cache builds and updates, textures (their cost on a Cortex-M4F: docs/EMBEDDED.md).
+   A double cache still works there, at software double's speed. Precision: where a
+   double build evaluates Dn in double, the cache keeps Dn, the map's numerators and the
+   row and column numerators as pairs of floats (about 48 bits; steps 33), set up in
+   double, so the ellipses keep the float bound of ACCURACY (1e-4) with Dn's conditioning
+   k at about 2^-33 k instead of 1.1e-16 k; u and v come from those pairs over blocks of
+   64 columns, less an even multiple of Dn where the wrap repeats or mirrors, so their
+   fraction keeps float's precision (about 1e-7 of the texture) however often the
+   texture repeats (up to 2^23 times). Measured against the double scalar build
+   (tests/test_simd.c, pixels 2 rows or more in front of the horizon, of the texels'
+   range): BILINEAR 1.1e-4, EWA 1.1e-3 (a weight bin of its table crossed), the other
+   filters 1.1e-5; NEAREST reads the same texels but at texel edges. Nearer the horizon,
+   clamped and bordered coordinates lose their fraction (a float's 24 bits). Results
+   still do not depend on how a row is split. Spans keep a chunk of 16 pixels (at most 4 KB
+   of stack on a Cortex-M4F with gcc 12 -O2, painted: docs/EMBEDDED.md).
 
    STORAGE
    aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
