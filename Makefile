@@ -79,6 +79,10 @@ help:
 	@echo "make determinism-builds   test_determinism in four builds (-O0, -O3 native gcc and clang, gnu99),"
 	@echo "                          each compared with the first: 9 s"
 	@echo "make valgrind             the gcc configuration's tests under memcheck (quick workloads): 8 min"
+	@echo "make embedded             the Cortex-M suite (tests/embedded) under qemu-system-arm on a Cortex-M4F and a"
+	@echo "                          Cortex-M7 board: the checks, instructions per pixel per filter, software double"
+	@echo "                          calls per call, code size and stack of a span call (needs arm-none-eabi-gcc,"
+	@echo "                          libnewlib-arm-none-eabi, qemu-system-arm; part of make test where they exist): 25 s"
 	@echo "make neon                 the suite cross-built for AArch64 and run under qemu (needs"
 	@echo "                          gcc-aarch64-linux-gnu and qemu-user): a few minutes (not measured)"
 	@echo "make clean                removes build/: instant"
@@ -130,13 +134,22 @@ TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix 
 # make test is mostly compiling the header) unless the caller chose with -j; with other
 # goals they are plain prerequisites, so that one make builds each file once. Then the
 # tests run one after another, undisturbed.
+# The Cortex-M suite joins make test where its tools exist (the embedded section below).
+EMB_CC   ?= arm-none-eabi-gcc
+EMB_QEMU ?= qemu-system-arm
+HAVE_EMB := $(shell command -v $(EMB_CC) >/dev/null 2>&1 && command -v $(EMB_QEMU) >/dev/null 2>&1 && echo yes)
+EMB_DIR   = $(BUILD)/embedded
+EMB_TESTS = $(foreach b,m4 m7,$(EMB_DIR)/run-test_embedded_$(b) $(EMB_DIR)/run-test_doubles_$(b))
+EMB_TEST_BINS = $(if $(HAVE_EMB),$(EMB_TESTS))
+
 NPROC := $(shell nproc 2>/dev/null || getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 TEST_ALONE := $(if $(filter-out all test,$(MAKECMDGOALS)),,yes)
-test-binaries: $(TEST_BINS) $(BUILD)/examples/plane $(BUILD)/examples/animate
+test-binaries: $(TEST_BINS) $(EMB_TEST_BINS) $(BUILD)/examples/plane $(BUILD)/examples/animate
 test: $(if $(TEST_ALONE),,test-binaries)
 	$(if $(TEST_ALONE),@$(MAKE) --no-print-directory -f $(firstword $(MAKEFILE_LIST)) $(if $(filter -j%,$(MAKEFLAGS)),,-j$(NPROC)) test-binaries)
+	$(if $(HAVE_EMB),,@echo "make test: skipped the Cortex-M suite (tests/embedded): $(EMB_CC) or $(EMB_QEMU) not found")
 	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images MAKE="$(MAKE)" \
-	  sh tests/run.sh $(TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh
+	  sh tests/run.sh $(TEST_BINS) $(EMB_TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh
 
 clean:
 	rm -rf $(BUILD)
@@ -338,3 +351,79 @@ valgrind: $(addprefix $(BUILD)/valgrind/,$(TESTS) link_two_units) $(BUILD)/valgr
 	@ANISO_TEST_QUICK=1 ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $^
 
 # ---- end of hardening ----
+
+# ---- the Cortex-M suite (make embedded; in make test where the tools exist) ----
+# tests/embedded/ builds the library for two of QEMU's Cortex-M boards with semihosting and a
+# 192 KB RAM limit (link.ld): mps2-an386, a Cortex-M4F (single-precision FPU, as STM32F4), and
+# mps2-an500, a Cortex-M7 with a double FPU. Per board: test_embedded (the checks against the
+# host's reference values, which gen_ref.c computes in the double scalar build into
+# $(EMB_DIR)/ref.h; the instructions-per-pixel table; the stack of a span call) and
+# test_doubles (the software double calls of each per-pixel call, every routine of
+# tests/embedded/double_routines.h wrapped at link time). Each runs through
+# tests/embedded/qemu.sh, which stops a hung program after EMB_TIMEOUT seconds.
+# make embedded also prints the code size (arm-none-eabi-size text) of the implementation at
+# -Os and -O2 and of a minimal program, and the largest stack frames (-fstack-usage).
+comma := ,
+EMB_SIZE   ?= arm-none-eabi-size
+EMB_WARN    = -std=c99 -Wall -Wextra -Wpedantic -Wshadow -Werror
+EMB_FLAGS   = $(EMB_WARN) -O2
+EMB_CPU_m4  = -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+EMB_CPU_m7  = -mcpu=cortex-m7 -mthumb -mfloat-abi=hard -mfpu=fpv5-d16
+EMB_BOARD_m4 = mps2-an386
+EMB_BOARD_m7 = mps2-an500
+EMB_LINK    = -nostartfiles -T tests/embedded/link.ld --specs=rdimon.specs
+EMB_WRAP    = $(addprefix -Wl$(comma)--wrap=,$(shell sed -n 's/^EMB_DOUBLE.\([A-Za-z0-9_]*\),.*/\1/p' tests/embedded/double_routines.h))
+EMB_HEADERS = aniso_cache.h tests/test.h $(wildcard tests/embedded/*.h)
+
+$(EMB_DIR)/gen_ref: tests/embedded/gen_ref.c tests/embedded/scene.h aniso_cache.h
+	@mkdir -p $(EMB_DIR)
+	gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD -I. -o $@ $< $(LIBS)
+$(EMB_DIR)/ref.h: $(EMB_DIR)/gen_ref
+	$< > $@.tmp && mv $@.tmp $@
+
+define emb_rules
+$(EMB_DIR)/$(1)/aniso_impl.o: tests/embedded/aniso_impl.c aniso_cache.h
+	@mkdir -p $(EMB_DIR)/$(1)
+	$(EMB_CC) $(EMB_FLAGS) $(EMB_CPU_$(1)) -fstack-usage -I. -c -o $$@ $$<
+$(EMB_DIR)/$(1)/%.o: tests/embedded/%.c $(EMB_HEADERS) $(EMB_DIR)/ref.h
+	@mkdir -p $(EMB_DIR)/$(1)
+	$(EMB_CC) $(EMB_FLAGS) $(EMB_CPU_$(1)) -DEMB_BOARD='"$(1)"' -I. -I$(EMB_DIR) -c -o $$@ $$<
+$(EMB_DIR)/$(1)/test_embedded.elf: $(addprefix $(EMB_DIR)/$(1)/,start.o test_embedded.o aniso_impl.o) tests/embedded/link.ld
+	$(EMB_CC) $(EMB_CPU_$(1)) $(EMB_LINK) -o $$@ $$(filter %.o,$$^) -lm
+$(EMB_DIR)/$(1)/test_doubles.elf: $(addprefix $(EMB_DIR)/$(1)/,start.o test_doubles.o double_wrap.o aniso_impl.o) \
+                                  tests/embedded/link.ld tests/embedded/double_routines.h
+	$(EMB_CC) $(EMB_CPU_$(1)) $(EMB_LINK) $(EMB_WRAP) -o $$@ $$(filter %.o,$$^) -lm
+$(EMB_DIR)/run-%_$(1): $(EMB_DIR)/$(1)/%.elf tests/embedded/qemu.sh
+	@printf '#!/bin/sh\nexec sh tests/embedded/qemu.sh $(EMB_BOARD_$(1)) %s\n' $$< >$$@ && chmod +x $$@
+endef
+$(foreach b,m4 m7,$(eval $(call emb_rules,$(b))))
+
+# The size report's builds, Cortex-M4F: the implementation at -Os (-O2 is the suite's), and a
+# minimal program at -Os with unused sections dropped and newlib-nano, as a firmware links.
+EMB_MIN = -Os -ffunction-sections -fdata-sections
+$(EMB_DIR)/m4/aniso_impl_Os.o: tests/embedded/aniso_impl.c aniso_cache.h
+	@mkdir -p $(EMB_DIR)/m4
+	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) -I. -c -o $@ $<
+$(EMB_DIR)/m4/minimal.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h tests/embedded/link.ld aniso_cache.h
+	@mkdir -p $(EMB_DIR)/m4
+	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) -I. -Itests/embedded -nostartfiles -T tests/embedded/link.ld \
+	  --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -o $@ tests/embedded/start.c tests/embedded/minimal.c -lm
+
+.PHONY: embedded
+ifeq ($(HAVE_EMB),yes)
+embedded: $(EMB_TESTS) $(EMB_DIR)/m4/aniso_impl_Os.o $(EMB_DIR)/m4/minimal.elf
+	@fail=0; for t in $(EMB_TESTS); do echo; echo "== $$t"; $$t || fail=1; done; \
+	 sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal.elf || fail=1; \
+	 text() { $(EMB_SIZE) $$1 | awk 'NR == 2 { print $$1 }'; }; echo; \
+	 echo "code size, Cortex-M4F (arm-none-eabi-size, text bytes):"; \
+	 echo "  the implementation (tests/embedded/aniso_impl.c), -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os.o)"; \
+	 echo "  the implementation, -O2:                             $$(text $(EMB_DIR)/m4/aniso_impl.o)"; \
+	 echo "  a minimal program (tests/embedded/minimal.c: start-up, newlib-nano, libm; -Os, --gc-sections): $$(text $(EMB_DIR)/m4/minimal.elf)"; \
+	 echo "stack, Cortex-M4F -O2: the largest frames (-fstack-usage, bytes; a span call's chain is painted above):"; \
+	 sort -t '	' -k2 -n -r $(EMB_DIR)/m4/aniso_impl.su | head -n 6 | sed 's/^.*:\([a-z_0-9]*\)	\([0-9]*\).*/  \2 \1/'; \
+	 [ $$fail -eq 0 ] && echo "make embedded: passed" || { echo "make embedded: FAILED"; exit 1; }
+else
+embedded:
+	@echo "make embedded: needs $(EMB_CC) and $(EMB_QEMU) (Debian: apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm)"; exit 1
+endif
+# ---- end of the Cortex-M suite ----
