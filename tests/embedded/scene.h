@@ -46,9 +46,17 @@ SCENE_FN void scene_checker(unsigned char *rgba) {
     for (i = 0; i < SCENE_TEX; i++) memcpy(rgba + 4 * (j * SCENE_TEX + i), colour[((i >> 3) ^ (j >> 3)) & 1], 4);
 }
 
-/* How a case keeps its texture. Today one kind; the compact and in-place storages of issue 19
-   (ANISO_STORAGE_RGBA8, ANISO_STORAGE_RGB565, aniso_texture_view_mips) get a kind each. */
-enum { SCENE_TEX_RGBA16 /* aniso_texture_init_rgba8 */, SCENE_TEX_KINDS };
+/* How a case keeps its texture: today RGBA16 (aniso_texture_init_rgba8); with the compact and
+   in-place storages of issue 19 (items 2 and 3; the header then defines ANISO_RGB565_SRGB) also
+   RGBA8 and RGB565 copies with their pyramids (aniso_texture_init_mips_as) and a view of an
+   RGB565 level 0 left where it is (aniso_texture_view_mips). */
+enum {
+  SCENE_TEX_RGBA16,
+#ifdef ANISO_RGB565_SRGB
+  SCENE_TEX_RGBA8, SCENE_TEX_RGB565, SCENE_TEX_RGB565_VIEW,
+#endif
+  SCENE_TEX_KINDS
+};
 /* What a case writes: RGBA8 with sRGB or linear colour; RGB565 once the header has it. */
 enum { SCENE_OUT_RGBA8_SRGB, SCENE_OUT_RGBA8_LINEAR, SCENE_OUT_RGB565_SRGB, SCENE_OUT_RGB565_SRGB_SWAP };
 
@@ -76,6 +84,10 @@ static const scene_case scene_cases[] = {
 #ifdef ANISO_RGB565_SRGB /* defined by the header once aniso_shade_span_rgb565 exists (issue 19, item 3) */
   SCENE_EACH_FILTER(ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, SCENE_OUT_RGB565_SRGB, SCENE_TEX_RGBA16)
   SCENE_EACH_FILTER(ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, SCENE_OUT_RGB565_SRGB_SWAP, SCENE_TEX_RGBA16)
+  SCENE_EACH_FILTER(ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, SCENE_OUT_RGBA8_SRGB, SCENE_TEX_RGBA8)
+  SCENE_EACH_FILTER(ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, SCENE_OUT_RGBA8_SRGB, SCENE_TEX_RGB565)
+  SCENE_EACH_FILTER(ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, SCENE_OUT_RGBA8_SRGB, SCENE_TEX_RGB565_VIEW)
+  SCENE_EACH_FILTER(ANISO_WRAP_MIRROR, ANISO_WRAP_CLAMP, SCENE_OUT_RGB565_SRGB, SCENE_TEX_RGB565_VIEW)
 #endif
 };
 #define SCENE_CASES ((int)(sizeof scene_cases / sizeof scene_cases[0]))
@@ -88,6 +100,10 @@ SCENE_FN const char *scene_filter_name(aniso_filter f) {
 SCENE_FN const char *scene_wrap_name(aniso_wrap w) {
   static const char *const name[4] = {"repeat", "clamp", "mirror", "border"};
   return (unsigned)w < 4 ? name[w] : "?";
+}
+SCENE_FN const char *scene_texture_name(int kind) {
+  static const char *const name[4] = {"RGBA16", "RGBA8", "RGB565", "RGB565 view"};
+  return (unsigned)kind < 4 ? name[kind] : "?";
 }
 SCENE_FN const char *scene_out_name(int out) {
   static const char *const name[4] = {"rgba8 sRGB", "rgba8 linear", "rgb565 sRGB", "rgb565 sRGB swapped"};
@@ -106,10 +122,31 @@ SCENE_FN void scene_sampler(aniso_sampler *s, const scene_case *c) {
   s->border[3] = 1.0f;
 }
 
+#ifdef ANISO_RGB565_SRGB
+/* The checker as RGB565 values (sRGB-encoded channels rounded to 5, 6, 5 bits): what a view
+   reads in place, so it must outlive the texture (static). */
+static unsigned short scene_rgb565[SCENE_TEX * SCENE_TEX];
+#endif
+
 /* The texture of a kind from the checker (rgba, scene_checker's bytes); ANISO_OK or the error. */
 SCENE_FN aniso_result scene_texture_init(aniso_texture *t, int kind, const unsigned char *rgba) {
+#ifdef ANISO_RGB565_SRGB
+  aniso_mip_level level0;
+  int k;
+  for (k = 0; k < SCENE_TEX * SCENE_TEX; k++)
+    scene_rgb565[k] = (unsigned short)(((rgba[4 * k] * 31 + 127) / 255) << 11 | ((rgba[4 * k + 1] * 63 + 127) / 255) << 5 |
+                                       (rgba[4 * k + 2] * 31 + 127) / 255);
+  level0.w = level0.h = SCENE_TEX;
+  level0.stride = 0;
+  level0.pixels = kind == SCENE_TEX_RGBA8 ? (const void *)rgba : (const void *)scene_rgb565;
+#endif
   switch (kind) {
   case SCENE_TEX_RGBA16: return aniso_texture_init_rgba8(t, rgba, SCENE_TEX, SCENE_TEX, 0, 1);
+#ifdef ANISO_RGB565_SRGB
+  case SCENE_TEX_RGBA8: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGBA8, &level0, 1, 1, NULL);
+  case SCENE_TEX_RGB565: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGB565, &level0, 1, 1, NULL);
+  case SCENE_TEX_RGB565_VIEW: return aniso_texture_view_mips(t, ANISO_STORAGE_RGB565, &level0, 1, 1, NULL);
+#endif
   default: return ANISO_ERROR_BAD_ENUM;
   }
 }

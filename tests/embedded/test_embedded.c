@@ -50,7 +50,7 @@ static void tally_pixel(tally *t, float diff, float tol, int x, int y) {
 }
 
 static void tally_check(const tally *t, const char *what, const char *unit) {
-  CHECK_MSG(t->beyond * 100 <= t->pixels * EMB_MISMATCH_PERCENT, "%s: %d of %d pixels beyond the tolerance", what,
+  CHECK_MSG(t->beyond * 100 <= t->pixels * EMB_MISMATCH_PERCENT, "%s %d of %d pixels beyond the tolerance", what,
             t->beyond, t->pixels);
   printf("  %-44s largest difference %.3g%s at (%d, %d), %d of %d pixels beyond\n", what, (double)t->worst, unit,
          t->worst_x, t->worst_y, t->beyond, t->pixels);
@@ -74,7 +74,9 @@ static uint32_t instructions_per_tick = 40;
 static void calibrate(void) {
   uint64_t t0, t1;
   t0 = emb_ticks();
-  __asm volatile("mov r0, #0\n ldr r1, =10000000\n1: adds r0, r0, #1\n cmp r0, r1\n bne 1b" ::: "r0", "r1", "cc");
+  /* movw/movt rather than ldr r1, =10000000, whose literal pool may land out of reach */
+  __asm volatile("mov r0, #0\n movw r1, #:lower16:10000000\n movt r1, #:upper16:10000000\n"
+                 "1: adds r0, r0, #1\n cmp r0, r1\n bne 1b" ::: "r0", "r1", "cc");
   t1 = emb_ticks();
   printf("calibration: %lu SysTick ticks for 30,000,000 instructions", (unsigned long)(t1 - t0));
   CHECK_MSG(t1 - t0 >= 749000 && t1 - t0 <= 751000, "SysTick: expected 750,000 ticks under -icount shift=0");
@@ -96,7 +98,7 @@ static void check_cases(const aniso_cache *cache, const aniso_texture *tex) {
   for (k = 0; k < SCENE_CASES && k < REF_CASES; k++) {
     const scene_case *c = &scene_cases[k];
     int tol = c->out >= SCENE_OUT_RGB565_SRGB ? EMB_RGB565_TOL : EMB_BYTE_TOL;
-    char what[64];
+    char what[96];
     tally t = {0, 0, 0, 0, 0};
     for (y = 0; y < SCENE_H; y++) {
       const unsigned char *ref = ref_rgba8 + ((size_t)k * SCENE_H + (size_t)y) * SCENE_W * 4;
@@ -107,8 +109,9 @@ static void check_cases(const aniso_cache *cache, const aniso_texture *tex) {
         tally_pixel(&t, (float)d, (float)tol, x, y);
       }
     }
-    snprintf(what, sizeof what, "%s, %s, %s/%s:", scene_filter_name(c->filter), scene_out_name(c->out),
-             scene_wrap_name(c->wrap_u), scene_wrap_name(c->wrap_v));
+    snprintf(what, sizeof what, "%s, %s, %s/%s%s%s:", scene_filter_name(c->filter), scene_out_name(c->out),
+             scene_wrap_name(c->wrap_u), scene_wrap_name(c->wrap_v), c->texture ? ", " : "",
+             c->texture ? scene_texture_name(c->texture) : "");
     tally_check(&t, what, "");
   }
 }
@@ -118,7 +121,7 @@ static void check_float_calls(const aniso_map *map, const aniso_cache *cache, co
   int call, f, r, x;
   for (call = 0; call < SCENE_FLOAT_CALLS; call++)
     for (f = 0; f < SCENE_FILTERS; f++) {
-      char what[64];
+      char what[96];
       tally t = {0, 0, 0, 0, 0};
       int rows = call == 0 ? SCENE_H : SCENE_SAMPLE_ROWS;
       for (r = 0; r < rows; r++) {
@@ -173,20 +176,48 @@ static void timed_update(aniso_cache *cache, const aniso_map *map, const char *w
   printf("  %-52s %10lu (%d rows, %d columns rebuilt)\n", what, (unsigned long)n, rows, columns);
 }
 
-static void measure(const aniso_texture *tex) {
+/* One table: each filter's frame, one span call per row into out (SCENE_OUT_*), in issue 19's
+   order of filters. */
+static void measure_table(const aniso_cache *cache, const aniso_texture *tex, int drawn, int out, const char *what) {
   static const int order[SCENE_FILTERS] = {ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_TRILINEAR,
                                            ANISO_FILTER_ANISOTROPIC, ANISO_FILTER_EWA_FAST, ANISO_FILTER_EWA};
   static unsigned char row[MEASURE_W * 4];
+  const long frame = MEASURE_W * MEASURE_H;
+  aniso_sampler s;
+  uint64_t t0, n;
+  int f, y;
+  printf("%s, %s out:\n", what, scene_out_name(out));
+  printf("| filter      | per frame pixel | per drawn pixel | frame, instructions |\n");
+  printf("|-------------|-----------------|-----------------|---------------------|\n");
+  for (f = 0; f < SCENE_FILTERS; f++) {
+    scene_case c = {ANISO_FILTER_NEAREST, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 0, 0};
+    c.filter = (aniso_filter)order[f];
+    scene_sampler(&s, &c);
+    t0 = emb_ticks();
+    for (y = 0; y < MEASURE_H; y++) switch (out) {
+      case SCENE_OUT_RGBA8_SRGB: aniso_shade_span_rgba8(cache, tex, &s, y, 0, MEASURE_W, row, 1); break;
+#ifdef ANISO_RGB565_SRGB
+      case SCENE_OUT_RGB565_SRGB:
+        aniso_shade_span_rgb565(cache, tex, &s, y, 0, MEASURE_W, (unsigned short *)(void *)row, ANISO_RGB565_SRGB);
+        break;
+#endif
+      default: break;
+      }
+    n = instructions_since(t0);
+    printf("| %-11s | %15lu | %15lu | %19lu |\n", scene_filter_name(c.filter), (unsigned long)((n + frame / 2) / frame),
+           (unsigned long)(drawn ? (n + (uint64_t)drawn / 2) / (uint64_t)drawn : 0), (unsigned long)n);
+  }
+}
+
+static void measure(const aniso_texture tex[SCENE_TEX_KINDS]) {
   static const double moved[8] = {58, 42, 102, 42, 160, 128, 0, 128}; /* the camera moved a little */
   aniso_map map, next;
   aniso_cache cache;
   aniso_texture t2;
-  aniso_sampler s;
   aniso_ellipse e[MEASURE_W];
   uint64_t t0, n;
   unsigned char *checker;
-  int f, x, y, drawn = 0;
-  const long frame = MEASURE_W * MEASURE_H;
+  int x, y, drawn = 0;
 
   CHECK(aniso_map_from_quad(&map, measure_screen, scene_tex_uv) == ANISO_OK);
   CHECK(aniso_map_from_quad(&next, moved, scene_tex_uv) == ANISO_OK);
@@ -219,20 +250,14 @@ static void measure(const aniso_texture *tex) {
     for (x = 0; x < MEASURE_W; x++) drawn += e[x].F > 0;
   }
   printf("\ninstructions per pixel, %s: 160 x 128 frame (%d pixels in front of the horizon), float separable cache,\n"
-         "64 x 64 sRGB checker (RGBA16 storage), one aniso_shade_span_rgba8 per row, sRGB bytes out\n",
+         "64 x 64 sRGB checker, one span call per row\n",
          EMB_BOARD[1] == '4' ? "Cortex-M4F (mps2-an386)" : "Cortex-M7 with a double FPU (mps2-an500)", drawn);
-  printf("| filter      | per frame pixel | per drawn pixel | frame, instructions |\n");
-  printf("|-------------|-----------------|-----------------|---------------------|\n");
-  for (f = 0; f < SCENE_FILTERS; f++) {
-    scene_case c = {ANISO_FILTER_NEAREST, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 0, 0};
-    c.filter = (aniso_filter)order[f];
-    scene_sampler(&s, &c);
-    t0 = emb_ticks();
-    for (y = 0; y < MEASURE_H; y++) aniso_shade_span_rgba8(&cache, tex, &s, y, 0, MEASURE_W, row, 1);
-    n = instructions_since(t0);
-    printf("| %-11s | %15lu | %15lu | %19lu |\n", scene_filter_name(c.filter), (unsigned long)((n + frame / 2) / frame),
-           (unsigned long)(drawn ? (n + (uint64_t)drawn / 2) / (uint64_t)drawn : 0), (unsigned long)n);
-  }
+  measure_table(&cache, &tex[SCENE_TEX_RGBA16], drawn, SCENE_OUT_RGBA8_SRGB, "RGBA16 texture (aniso_texture_init_rgba8)");
+#ifdef ANISO_RGB565_SRGB
+  measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGBA8_SRGB, "RGB565 view (aniso_texture_view_mips)");
+  measure_table(&cache, &tex[SCENE_TEX_RGBA16], drawn, SCENE_OUT_RGB565_SRGB, "RGBA16 texture");
+  measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGB565_SRGB, "RGB565 view");
+#endif
   aniso_cache_free(&cache);
 }
 
@@ -318,7 +343,7 @@ int main(void) {
   check_float_calls(&map, &cache, &tex[0]);
   check_ellipses(&cache);
   aniso_cache_free(&cache);
-  measure(&tex[0]);
+  measure(tex);
   measure_stack(&tex[0]);
   for (k = 0; k < SCENE_TEX_KINDS; k++) aniso_texture_free(&tex[k]);
   return test_summary("test_embedded_" EMB_BOARD);
