@@ -2301,18 +2301,25 @@ ANISO__PRIVATE int aniso__wrap_index(int i, int n, aniso_wrap mode) {
 /* From here on an aniso__real has no fraction: 2^52 (double), 2^23 (float). */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
 #define ANISO__EXACT 8388608.0f
-typedef int aniso__whole; /* holds any such value below ANISO__EXACT, without a library call */
 #else
 #define ANISO__EXACT 4503599627370496.0
-typedef long long aniso__whole;
 #endif
 
-/* floor and ceil without a libm call (the filters call them per probe and per level). */
+/* floor and ceil without a libm call (the filters call them per probe and per level),
+   through int where the value fits one: 64-bit conversions are library calls on 32-bit
+   targets (a Cortex-M7 made 12 a NEAREST pixel). */
 ANISO__PRIVATE aniso__real aniso__floor(aniso__real x) {
-  if (x > -ANISO__EXACT && x < ANISO__EXACT) {
-    aniso__real t = (aniso__real)(aniso__whole)x;
+  aniso__real t;
+  if (x > ANISO__R(-2147483648.0) && x < ANISO__R(2147483648.0)) {
+    t = (aniso__real)(int)x;
     return t > x ? t - 1 : t;
   }
+#if !defined(ANISO_FLOAT_ONLY_ACTIVE) /* in float, such a value has no fraction */
+  if (x > -ANISO__EXACT && x < ANISO__EXACT) {
+    t = (aniso__real)(long long)x;
+    return t > x ? t - 1 : t;
+  }
+#endif
   return x;
 }
 ANISO__PRIVATE aniso__real aniso__ceil(aniso__real x) { return -aniso__floor(-x); }
