@@ -497,22 +497,28 @@ typedef enum aniso_filter {
 /* How a texture keeps its texels (aniso_texture_storage_bytes gives the memory). */
 typedef enum aniso_storage {
   ANISO_STORAGE_RGBA32F, /* 16 bytes a texel: float, any finite range (HDR); aniso_texture_init_rgba32f */
-  ANISO_STORAGE_RGBA16   /* 8 bytes a texel: 16 bits a channel, linear light; aniso_texture_init_rgba8 */
+  ANISO_STORAGE_RGBA16,  /* 8 bytes a texel: 16 bits a channel, linear light; aniso_texture_init_rgba8 */
+  ANISO_STORAGE_RGBA8,   /* 4 bytes a texel: the bytes as given, sRGB or linear, decoded by table on read */
+  ANISO_STORAGE_RGB565   /* 2 bytes a texel, one native-order unsigned short: bits 15-11 red, 10-5 green,
+                            4-0 blue, sRGB or linear, decoded by table on read; alpha reads 1 */
 } aniso_storage;
 
-/* One level of the pyramid (private): texels or texels16 is set, as the storage says. */
+/* One level of the pyramid (private): texels, texels16 or packed is set, as the storage says. */
 typedef struct aniso__level {
   int w, h;
   double inv_w, inv_h; /* 1 / w, 1 / h */
   float *texels;
   unsigned short *texels16;
+  const void *packed;  /* RGBA8 bytes or RGB565 values: the texture's block, or a view's caller's */
+  const float *decode; /* packed's tables, to 16-bit units: RGBA8 colour[256]; RGB565 red and blue[32], green[64] */
+  int rgb565;          /* packed holds RGB565 values (else RGBA8 bytes) */
 } aniso__level;
 #define ANISO__MAX_LEVELS 32
 
 /* Public so that it can live on the stack or inside another struct; every field
    is private: use the functions. A zeroed struct is an empty texture. */
 typedef struct aniso_texture {
-  int w, h, levels;                    /* level 0's size; levels down to 1 x 1 */
+  int w, h, levels;                    /* level 0's size; levels down to 1 x 1 (or those a view was given) */
   double inv_w, inv_h;                 /* 1 / w, 1 / h */
   aniso_storage storage;
   float unit;                          /* the linear value of a stored 1: 1, 2^k for huge floats, or 1 / 65535 */
@@ -526,11 +532,14 @@ typedef struct aniso_texture {
   int initialized;                     /* 1 once built: only then is memory ours to read or free */
 } aniso_texture;
 
-/* Bytes a w x h texture allocates with the given storage: 16 bytes (RGBA32F) or 8
-   bytes (RGBA16) per texel of every level, the levels halving each side (rounded down,
-   odd sizes included) down to 1 x 1, plus 2052 bytes of tables; one allocation. A
-   1024 x 1024 texture: 22,371,668 bytes as RGBA32F, 11,186,860 as RGBA16. 0 for a bad
-   storage, a size out of range or one that overflows. */
+/* Bytes a w x h texture allocates with the given storage: 16 bytes (RGBA32F), 8 (RGBA16),
+   4 (RGBA8) or 2 (RGB565) per texel of every level, the levels halving each side (rounded
+   down, odd sizes included) down to 1 x 1, plus 2052 bytes of tables, and the decode
+   tables: 1024 more for RGBA8, 384 for RGB565; one allocation. A 1024 x 1024 texture:
+   22,371,668 bytes as RGBA32F, 11,186,860 as RGBA16, 5,595,480 as RGBA8, 2,798,638 as
+   RGB565 (256 x 256: 177,198). A view (aniso_texture_view_mips) allocates the tables
+   alone: 3076 bytes (RGBA8) or 2436 (RGB565). 0 for a bad storage, a size out of range
+   or one that overflows. */
 ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h);
 /* The same for ANISO_STORAGE_RGBA32F (what aniso_texture_init_rgba32f allocates). */
 ANISODEF size_t aniso_texture_bytes(int w, int h);
@@ -583,6 +592,35 @@ ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const anis
                                                     int level_count, int srgb, const aniso_allocator *allocator);
 ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
                                                       int level_count, const aniso_allocator *allocator);
+/* The first level_count levels of a chain (1 to the full chain, sizes as above), copied
+   into the given storage; the library builds the rest of the pyramid (area averages in
+   linear light, each level from the one above, then encoded into the storage: RGBA8 and
+   RGB565 rounded to the nearest code of the sRGB or linear encoding, alpha linear).
+   levels[k].pixels: RGBA8 bytes for ANISO_STORAGE_RGBA8 and ANISO_STORAGE_RGBA16 (kept as
+   aniso_texture_init_rgba8 keeps them), RGB565 unsigned shorts (native byte order) for
+   ANISO_STORAGE_RGB565, RGBA floats for ANISO_STORAGE_RGBA32F (srgb ignored: linear);
+   stride in bytes between rows (0 = packed), a multiple of the element (2 bytes RGB565, 4
+   floats), the pixels aligned to it. srgb != 0: colour is sRGB-encoded. Errors: as
+   _rgba8_mips (a chain of the wrong sizes: ANISO_ERROR_BAD_SIZE), ANISO_ERROR_BAD_ENUM for
+   a storage out of range, ANISO_ERROR_BAD_STRIDE for a stride or pointer off the
+   element; *t unchanged on failure. Memory: aniso_texture_storage_bytes(storage, w, h),
+   one allocation. Cost: the copy, and about 0.33 w h texels averaged. */
+ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                                 int level_count, int srgb, const aniso_allocator *allocator);
+/* A texture that reads the caller's levels where they are (const arrays in flash, or a
+   buffer the caller owns), ANISO_STORAGE_RGBA8 or ANISO_STORAGE_RGB565 only (others:
+   ANISO_ERROR_BAD_ENUM), pixels as for aniso_texture_init_mips_as but with packed rows
+   only (stride 0 or exactly a row: else ANISO_ERROR_BAD_STRIDE). The data must not change
+   while it is viewed. level_count may be short of the full chain (level 0 alone is the
+   usual case): the filters then clamp the level of detail to the coarsest level given,
+   as max_lod would; there a footprint beyond the filter's texel bound is shrunk to it
+   (EWA's about 2048 texels, the probes' line 65536), and one that covers the whole
+   texture (beyond 1e15 texels, or degenerate) reads that level as a one-texel footprint
+   would (a full chain reads its 1 x 1 mean). Memory: one allocation of 3076 bytes (RGBA8)
+   or 2436 (RGB565), the tables; aniso_texture_free frees that alone. Cost: one pass over
+   the given levels (each channel's range). Errors and allocator as above. */
+ANISODEF aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                              int level_count, int srgb, const aniso_allocator *allocator);
 /* Frees the texture's memory and zeroes it; NULL, a zeroed or a freed texture is fine
    (a never-initialized one: see MEMORY AND THREADS at the top). */
 ANISODEF void aniso_texture_free(aniso_texture *t);
@@ -602,7 +640,9 @@ ANISODEF void aniso_texture_free(aniso_texture *t);
    pixel reads (see ANISO_MAX_ANISOTROPY), and the probe filters' bound of 65536
    texels on their line of probes, still move them to a coarser level than max_lod
    allows. With ANISO_WRAP_BORDER the last level (1 x 1) is the texture's mean
-   everywhere: a footprint that covers the whole texture does not see the border. */
+   everywhere: a footprint that covers the whole texture does not see the border. A
+   view's short chain (aniso_texture_view_mips) has no such level: its coarsest level
+   is clamped to as max_lod would, and sees the border beyond its edges as the others. */
 typedef struct aniso_sampler {
   aniso_filter filter;
   aniso_wrap wrap_u, wrap_v;
@@ -645,6 +685,15 @@ ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, con
    rounded, by a search in a table), alpha always linear. */
 ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
                                      int y, int x0, int count, unsigned char *out_rgba8, int srgb);
+/* The same into count RGB565 values (a display's frame buffer: bits 15-11 red, 10-5 green,
+   4-0 blue; alpha dropped): each channel clamped to [0, 1], encoded (sRGB with
+   ANISO_RGB565_SRGB, else as it is) and exactly rounded to the nearest of 32 levels (red,
+   blue) or 64 (green), by two comparisons in a table as the sRGB bytes are;
+   ANISO_RGB565_SWAP swaps the two bytes of each value (SPI displays). */
+#define ANISO_RGB565_SRGB 1
+#define ANISO_RGB565_SWAP 2
+ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
+                                      int y, int x0, int count, unsigned short *out_rgb565, int flags);
 
 /* n pixels given by their own (u, v) and ellipses, filtered into out (4 floats each), through the same
    SIMD path as the spans (from the ellipse, as the spans of method 1 do); pixels with an invalid ellipse
@@ -1768,13 +1817,26 @@ ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h) {
   return total;
 }
 
+ANISO__PRIVATE int aniso__storage_ok(aniso_storage storage) {
+  return (unsigned)storage <= (unsigned)ANISO_STORAGE_RGB565; /* compared as unsigned: short enums */
+}
 ANISO__PRIVATE size_t aniso__texel_bytes(aniso_storage storage) {
-  return storage == ANISO_STORAGE_RGBA16 ? 4 * sizeof(unsigned short) : 4 * sizeof(float);
+  return storage == ANISO_STORAGE_RGBA16 ? 4 * sizeof(unsigned short) : storage == ANISO_STORAGE_RGBA8 ? 4
+         : storage == ANISO_STORAGE_RGB565 ? sizeof(unsigned short) : 4 * sizeof(float);
+}
+/* The decode tables of the packed storages: RGBA8's colour (alpha is b * 257), RGB565's
+   5-bit red and blue, then 6-bit green; in floats after the other tables. */
+ANISO__PRIVATE size_t aniso__decode_floats(aniso_storage storage) {
+  return storage == ANISO_STORAGE_RGBA8 ? 256 : storage == ANISO_STORAGE_RGB565 ? 32 + 64 : 0;
+}
+ANISO__PRIVATE size_t aniso__table_bytes(aniso_storage storage) {
+  return sizeof(float) * (ANISO__TABLE_FLOATS + aniso__decode_floats(storage));
 }
 
 ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h) {
-  size_t texels = aniso__pyramid_texels(w, h), tables = sizeof(float) * ANISO__TABLE_FLOATS, each;
-  if (storage != ANISO_STORAGE_RGBA32F && storage != ANISO_STORAGE_RGBA16) return 0;
+  size_t texels = aniso__pyramid_texels(w, h), tables, each;
+  if (!aniso__storage_ok(storage)) return 0;
+  tables = aniso__table_bytes(storage);
   each = aniso__texel_bytes(storage);
   if (texels == 0 || texels > (((size_t)-1) - tables) / each) return 0;
   return texels * each + tables;
@@ -1784,6 +1846,13 @@ ANISODEF size_t aniso_texture_bytes(int w, int h) { return aniso_texture_storage
 
 ANISO__PRIVATE double aniso__srgb_decode(double c) {
   return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+
+/* Code k of n + 1 levels (k / n, sRGB-decoded where srgb) in 16-bit linear units, rounded
+   to the nearest: what every 8-bit and 565 source reads as. */
+ANISO__PRIVATE unsigned short aniso__unorm16(int k, int n, int srgb) {
+  double linear = srgb ? aniso__srgb_decode((double)k / n) : (double)k / n;
+  return (unsigned short)(linear * ANISO__UNORM16 + 0.5);
 }
 
 /* The Gaussian, offset and scaled so that it is 1 at the centre and reaches 0 at the
@@ -1815,55 +1884,139 @@ ANISO__PRIVATE int aniso__box_taps(int i, int n, int m, int *first, double weigh
   return count;
 }
 
-/* Channel k of a level's texels (k = 4 * texel + channel) in stored units, and its
-   write, rounded to the nearest 16-bit value where the level stores 16 bits. */
-ANISO__PRIVATE double aniso__stored(const aniso__level *L, size_t k) {
-  return L->texels ? (double)L->texels[k] : (double)L->texels16[k];
+/* The packed storages' texels, at k = 4 * texel (aniso__texel_at's offsets), in stored
+   units: 16-bit linear (0..65535, as RGBA16), colour through the level's tables, RGBA8's
+   alpha as b * 257 (linear), RGB565's as 65535. */
+ANISO__INLINE aniso__v4 aniso__texel8(const aniso__level *L, size_t k) {
+  const unsigned char *p = (const unsigned char *)L->packed + k;
+  float c[4];
+  c[0] = L->decode[p[0]];
+  c[1] = L->decode[p[1]];
+  c[2] = L->decode[p[2]];
+  c[3] = (float)(257 * p[3]);
+  return aniso__v4_load(c);
 }
-ANISO__PRIVATE void aniso__store(const aniso__level *L, size_t k, double v) {
-  if (L->texels) L->texels[k] = (float)v;
-  else L->texels16[k] = (unsigned short)(v + 0.5); /* v is an average of values in 0..65535 */
+ANISO__INLINE aniso__v4 aniso__texel565(const aniso__level *L, size_t k) {
+  unsigned v = ((const unsigned short *)L->packed)[k >> 2];
+  float c[4];
+  c[0] = L->decode[v >> 11];
+  c[1] = L->decode[32 + ((v >> 5) & 63u)];
+  c[2] = L->decode[v & 31u];
+  c[3] = (float)ANISO__UNORM16;
+  return aniso__v4_load(c);
+}
+ANISO__INLINE aniso__v4 aniso__texel_packed(const aniso__level *L, size_t k) {
+  return L->rgb565 ? aniso__texel565(L, k) : aniso__texel8(L, k);
+}
+
+/* Texel i of a level in stored units, and its write: rounded to the nearest 16-bit value
+   where the level stores 16 bits, to the nearest code (in the encoding's own scale:
+   round(n enc(x))) where it is packed, through the thresholds in e. */
+typedef struct aniso__encoding {
+  float mid[2][255]; /* stored values where the code changes: RGBA8 colour or 565 red and blue; 565 green */
+  int n[2];          /* how many: 255 (RGBA8), or 31 and 63 (RGB565) */
+} aniso__encoding;
+/* A built texture's packed level, writable: in the texture's own block. */
+ANISO__PRIVATE unsigned char *aniso__own(const aniso_texture *n, const aniso__level *L) {
+  return (unsigned char *)n->memory + ((const unsigned char *)L->packed - (const unsigned char *)n->memory);
+}
+ANISO__PRIVATE void aniso__stored_texel(const aniso__level *L, size_t i, double v[4]) {
+  float c[4];
+  int k;
+  if (L->texels) for (k = 0; k < 4; k++) v[k] = (double)L->texels[4 * i + (size_t)k];
+  else if (L->texels16) for (k = 0; k < 4; k++) v[k] = (double)L->texels16[4 * i + (size_t)k];
+  else {
+    aniso__v4_store(c, aniso__texel_packed(L, 4 * i));
+    for (k = 0; k < 4; k++) v[k] = (double)c[k];
+  }
+}
+ANISO__PRIVATE unsigned aniso__code(double v, const float *mid, int n) { /* how many mid[k] <= v */
+  int lo = 0, hi = n; /* the answer lies in [lo, hi] */
+  while (lo < hi) {
+    int m = (lo + hi) / 2;
+    if ((double)mid[m] <= v) lo = m + 1;
+    else hi = m;
+  }
+  return (unsigned)lo;
+}
+ANISO__PRIVATE void aniso__store_texel(const aniso_texture *n, const aniso__level *L, size_t i, const double v[4],
+                                       const aniso__encoding *e) {
+  int k;
+  if (L->texels) for (k = 0; k < 4; k++) L->texels[4 * i + (size_t)k] = (float)v[k];
+  else if (L->texels16) /* v is an average of values in 0..65535 */
+    for (k = 0; k < 4; k++) L->texels16[4 * i + (size_t)k] = (unsigned short)(v[k] + 0.5);
+  else {
+    unsigned char *o = aniso__own(n, L);
+    if (L->rgb565) {
+      unsigned short c = (unsigned short)(aniso__code(v[0], e->mid[0], e->n[0]) << 11 |
+                                          aniso__code(v[1], e->mid[1], e->n[1]) << 5 | aniso__code(v[2], e->mid[0], e->n[0]));
+      memcpy(o + 2 * i, &c, sizeof c);
+    } else {
+      for (k = 0; k < 3; k++) o[4 * i + (size_t)k] = (unsigned char)aniso__code(v[k], e->mid[0], e->n[0]);
+      o[4 * i + 3] = (unsigned char)(v[3] / 257.0 + 0.5);
+    }
+  }
+}
+
+/* The thresholds of a packed level's codes: sRGB or linear, halfway between codes in the
+   encoding's scale (linear light at (k + 1/2) / n encoded), in 16-bit units. */
+ANISO__PRIVATE void aniso__encoding_of(aniso_storage storage, int srgb, aniso__encoding *e) {
+  int m, k;
+  e->n[0] = storage == ANISO_STORAGE_RGB565 ? 31 : 255;
+  e->n[1] = storage == ANISO_STORAGE_RGB565 ? 63 : 0;
+  for (m = 0; m < 2; m++)
+    for (k = 0; k < e->n[m]; k++) {
+      double x = (k + 0.5) / e->n[m];
+      e->mid[m][k] = (float)((srgb ? aniso__srgb_decode(x) : x) * ANISO__UNORM16);
+    }
 }
 
 /* The exact area average of src onto dst's size: every level keeps level 0's mean (to
-   the 16-bit rounding of each level, where the texture stores 16 bits). */
-ANISO__PRIVATE void aniso__downsample(const aniso__level *src, const aniso__level *dst) {
+   the rounding of each level, where the texture stores 16 bits or packed codes). */
+ANISO__PRIVATE void aniso__downsample(const aniso_texture *n, const aniso__level *src, const aniso__level *dst,
+                                      const aniso__encoding *e) {
   int x, y, i, j, c;
   for (y = 0; y < dst->h; y++) {
     double wy[3];
     int y0, ny = aniso__box_taps(y, src->h, dst->h, &y0, wy);
     for (x = 0; x < dst->w; x++) {
-      double wx[3], sum[4] = {0.0, 0.0, 0.0, 0.0};
+      double wx[3], sum[4] = {0.0, 0.0, 0.0, 0.0}, texel[4];
       int x0, nx = aniso__box_taps(x, src->w, dst->w, &x0, wx);
-      size_t o = ((size_t)y * (size_t)dst->w + (size_t)x) * 4;
       for (j = 0; j < ny; j++)
         for (i = 0; i < nx; i++) {
-          size_t p = ((size_t)(y0 + j) * (size_t)src->w + (size_t)(x0 + i)) * 4;
-          for (c = 0; c < 4; c++) sum[c] += wy[j] * wx[i] * aniso__stored(src, p + (size_t)c);
+          aniso__stored_texel(src, (size_t)(y0 + j) * (size_t)src->w + (size_t)(x0 + i), texel);
+          for (c = 0; c < 4; c++) sum[c] += wy[j] * wx[i] * texel[c];
         }
-      for (c = 0; c < 4; c++) aniso__store(dst, o + (size_t)c, sum[c]);
+      aniso__store_texel(n, dst, (size_t)y * (size_t)dst->w + (size_t)x, sum, e);
     }
   }
 }
 
-/* Arguments of both init functions; stride and row in elements (bytes or floats). */
+/* Arguments of every init; stride and row in elements (bytes, floats or RGB565 values),
+   per_texel of them a texel; element: the bytes of one where the stride is in bytes (the
+   pixels and the stride must then be multiples of it), 0 where it is in elements. */
 ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const void *pixels, int w, int h,
-                                                 int stride, size_t *row) {
+                                                 int stride, size_t per_texel, size_t element, size_t *row) {
   size_t packed;
   if (!t || !pixels) return ANISO_ERROR_NULL_POINTER;
   if (aniso_texture_bytes(w, h) == 0) return ANISO_ERROR_BAD_SIZE;
-  packed = (size_t)w * 4;
+  if (element > 1) {
+    if (stride % (int)element != 0 || (uintptr_t)pixels % element != 0) return ANISO_ERROR_BAD_STRIDE;
+    stride /= (int)element;
+  }
+  packed = (size_t)w * per_texel;
   if (stride < 0 || (stride > 0 && (size_t)stride < packed)) return ANISO_ERROR_BAD_STRIDE;
   *row = stride > 0 ? (size_t)stride : packed;
   if ((size_t)(h - 1) > (((size_t)-1) - packed) / *row) return ANISO_ERROR_BAD_STRIDE;
   return ANISO_OK;
 }
 
-/* One block: the tables, then the levels one after the other. */
-ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage,
-                                                 const aniso_allocator *allocator) {
-  size_t bytes = aniso_texture_storage_bytes(storage, w, h), offset = 0;
-  float *mem = (float *)aniso__alloc(allocator, bytes);
+/* One block: the tables (the decode tables of a packed storage last), then the levels one
+   after the other; a view's block is the tables alone (its levels are the caller's). */
+ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage, int srgb,
+                                                 int view, const aniso_allocator *allocator) {
+  size_t bytes = view ? aniso__table_bytes(storage) : aniso_texture_storage_bytes(storage, w, h), at = 0, k;
+  float *mem = (float *)aniso__alloc(allocator, bytes), *decode, *tex;
   int l = 0;
   if (!mem) return ANISO_ERROR_OUT_OF_MEMORY;
   memset(n, 0, sizeof(*n));
@@ -1873,21 +2026,34 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
   n->inv_w = 1.0 / w;
   n->inv_h = 1.0 / h;
   n->storage = storage;
-  n->unit = storage == ANISO_STORAGE_RGBA16 ? (float)(1.0 / ANISO__UNORM16) : 1.0f;
+  n->unit = storage != ANISO_STORAGE_RGBA32F ? (float)(1.0 / ANISO__UNORM16) : 1.0f;
   n->memory = mem;
   n->bytes = bytes;
   n->initialized = 1;
   aniso__build_tables(mem, mem + ANISO__EWA_TABLE + 1);
   n->ewa_weight = mem;
   n->srgb_threshold = mem + ANISO__EWA_TABLE + 1;
-  for (;; l++) { /* offset in texels after the tables */
-    n->level[l].w = w;
-    n->level[l].h = h;
-    n->level[l].inv_w = 1.0 / w;
-    n->level[l].inv_h = 1.0 / h;
-    if (storage == ANISO_STORAGE_RGBA16) n->level[l].texels16 = (unsigned short *)(void *)(mem + ANISO__TABLE_FLOATS) + offset;
-    else n->level[l].texels = mem + ANISO__TABLE_FLOATS + offset;
-    offset += (size_t)w * (size_t)h * 4;
+  decode = mem + ANISO__TABLE_FLOATS;
+  tex = decode + aniso__decode_floats(storage);
+  if (storage == ANISO_STORAGE_RGBA8)
+    for (k = 0; k < 256; k++) decode[k] = (float)aniso__unorm16((int)k, 255, srgb);
+  if (storage == ANISO_STORAGE_RGB565)
+    for (k = 0; k < 64; k++) {
+      if (k < 32) decode[k] = (float)aniso__unorm16((int)k, 31, srgb);
+      decode[32 + k] = (float)aniso__unorm16((int)k, 63, srgb);
+    }
+  for (;; l++) { /* at: texels before this level */
+    aniso__level *L = &n->level[l];
+    L->w = w;
+    L->h = h;
+    L->inv_w = 1.0 / w;
+    L->inv_h = 1.0 / h;
+    if (storage == ANISO_STORAGE_RGBA16) L->texels16 = (unsigned short *)(void *)tex + 4 * at;
+    else if (storage == ANISO_STORAGE_RGBA32F) L->texels = tex + 4 * at;
+    else if (!view) L->packed = (unsigned char *)(void *)tex + aniso__texel_bytes(storage) * at;
+    L->decode = decode;
+    L->rgb565 = storage == ANISO_STORAGE_RGB565;
+    at += (size_t)w * (size_t)h;
     if (w == 1 && h == 1) break;
     w = aniso__half(w);
     h = aniso__half(h);
@@ -1897,19 +2063,25 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
 }
 
 /* Each channel's least and greatest stored value over the given levels [0, count);
-   then the rest of the pyramid (averages, within that range). */
-ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n, int count) {
+   then the rest of the pyramid (averages, within that range: the packed codes round to
+   one of the two codes about an average, both within it). */
+ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n, int count, int srgb) {
+  aniso__encoding e;
+  double x[4];
   int l, c;
   size_t k;
-  for (c = 0; c < 4; c++) n->least[c] = n->most[c] = (float)aniso__stored(&n->level[0], (size_t)c);
+  aniso__stored_texel(&n->level[0], 0, x);
+  for (c = 0; c < 4; c++) n->least[c] = n->most[c] = (float)x[c];
   for (l = 0; l < count; l++)
-    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++) {
-      float x = (float)aniso__stored(&n->level[l], k);
-      c = (int)(k % 4);
-      n->least[c] = x < n->least[c] ? x : n->least[c];
-      n->most[c] = x > n->most[c] ? x : n->most[c];
+    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h; k++) {
+      aniso__stored_texel(&n->level[l], k, x);
+      for (c = 0; c < 4; c++) {
+        n->least[c] = (float)x[c] < n->least[c] ? (float)x[c] : n->least[c];
+        n->most[c] = (float)x[c] > n->most[c] ? (float)x[c] : n->most[c];
+      }
     }
-  for (l = count; l < n->levels; l++) aniso__downsample(&n->level[l - 1], &n->level[l]);
+  if (count < n->levels && n->level[0].packed) aniso__encoding_of(n->storage, srgb, &e);
+  for (l = count; l < n->levels; l++) aniso__downsample(n, &n->level[l - 1], &n->level[l], &e);
 }
 
 /* Float texels up to this magnitude are stored as given: a filter's float sums of up to
@@ -1936,14 +2108,17 @@ ANISO__PRIVATE void aniso__scale_huge_texels(aniso_texture *n, int count) {
   n->unit = ldexpf(1.0f, exponent);
 }
 
-/* Copies level L from the caller's pixels, rows row elements apart: 8-bit sources
-   through the tables colour and alpha (byte -> 16-bit linear), floats with non-finite
-   values as 0. */
-ANISO__PRIVATE void aniso__copy_level(const aniso__level *L, const void *pixels, size_t row,
+/* Copies level L of texture t from the caller's pixels, rows row elements apart: 8-bit
+   sources of RGBA16 through the tables colour and alpha (byte -> 16-bit linear), floats
+   with non-finite values as 0, the packed storages as they are. */
+ANISO__PRIVATE void aniso__copy_level(const aniso_texture *t, const aniso__level *L, const void *pixels, size_t row,
                                       const unsigned short *colour, const unsigned short *alpha) {
   size_t x, y, n = (size_t)L->w * 4;
   for (y = 0; y < (size_t)L->h; y++) {
-    if (L->texels16) {
+    if (L->packed) {
+      size_t bytes = L->rgb565 ? (size_t)L->w * 2 : n, element = L->rgb565 ? 2 : 1;
+      memcpy(aniso__own(t, L) + y * bytes, (const unsigned char *)pixels + y * row * element, bytes);
+    } else if (L->texels16) {
       const unsigned char *p = (const unsigned char *)pixels + y * row;
       unsigned short *o = L->texels16 + y * n;
       for (x = 0; x < n; x += 4) {
@@ -1960,39 +2135,50 @@ ANISO__PRIVATE void aniso__copy_level(const aniso__level *L, const void *pixels,
   }
 }
 
-/* Every init: the caller's levels [0, count) copied, the rest built by area averages.
-   whole_chain: the levels must be the full pyramid (each half the one before, rounded
-   down, to 1 x 1); otherwise count is 1 and the library builds the rest. */
-ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mip_level *levels, int count,
-                                                int whole_chain, aniso_storage storage, int srgb,
-                                                const aniso_allocator *allocator) {
+/* Every init: the caller's levels [0, count) copied, the rest built by area averages;
+   or, for a view, read where they are. how: ANISO__WHOLE_CHAIN (the levels must be the
+   full pyramid, each half the one before, rounded down, to 1 x 1), ANISO__BYTE_STRIDES
+   (strides in bytes, not elements), ANISO__VIEW (packed storages only, packed rows). */
+#define ANISO__WHOLE_CHAIN 1
+#define ANISO__BYTE_STRIDES 2
+#define ANISO__VIEW 4
+ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mip_level *levels, int count, int how,
+                                                aniso_storage storage, int srgb, const aniso_allocator *allocator) {
   aniso_allocator kept;
   aniso_texture n;
   unsigned short colour[256], alpha[256];
-  size_t row[ANISO__MAX_LEVELS];
-  int k, l;
+  size_t row[ANISO__MAX_LEVELS], per_texel = storage == ANISO_STORAGE_RGB565 ? 1 : 4, element = 0;
+  int k, l, view = (how & ANISO__VIEW) != 0;
   aniso_result r;
   if (!t || !levels || !aniso__allocator_from(allocator, &kept)) return ANISO_ERROR_NULL_POINTER;
+  if (!aniso__storage_ok(storage) || (view && aniso__decode_floats(storage) == 0)) return ANISO_ERROR_BAD_ENUM;
   if (count < 1 || count > ANISO__MAX_LEVELS) return ANISO_ERROR_BAD_SIZE;
+  if (how & ANISO__BYTE_STRIDES)
+    element = storage == ANISO_STORAGE_RGBA32F ? sizeof(float) : storage == ANISO_STORAGE_RGB565 ? 2 : 1;
   for (l = 0; l < count; l++) {
     const aniso_mip_level *L = &levels[l];
-    r = aniso__texture_check(t, L->pixels, L->w, L->h, L->stride, &row[l]);
+    r = aniso__texture_check(t, L->pixels, L->w, L->h, L->stride, per_texel, element, &row[l]);
     if (r != ANISO_OK) return r;
     if (l > 0 && (L->w != aniso__half(levels[l - 1].w) || L->h != aniso__half(levels[l - 1].h) ||
                   (levels[l - 1].w == 1 && levels[l - 1].h == 1)))
       return ANISO_ERROR_BAD_SIZE;
+    if (view && row[l] != (size_t)L->w * per_texel) return ANISO_ERROR_BAD_STRIDE; /* read in place: packed rows */
   }
-  if (whole_chain && (levels[count - 1].w != 1 || levels[count - 1].h != 1)) return ANISO_ERROR_BAD_SIZE;
-  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, storage, &kept);
+  if ((how & ANISO__WHOLE_CHAIN) && (levels[count - 1].w != 1 || levels[count - 1].h != 1)) return ANISO_ERROR_BAD_SIZE;
+  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, storage, srgb, view, &kept);
   if (r != ANISO_OK) return r;
-  for (k = 0; k < 256; k++) { /* byte k means k / 255, which is 257 k / 65535 */
-    double linear = srgb ? aniso__srgb_decode(k / 255.0) : k / 255.0;
-    alpha[k] = (unsigned short)(257 * k);
-    colour[k] = (unsigned short)(linear * ANISO__UNORM16 + 0.5);
+  if (view) {
+    for (l = 0; l < count; l++) n.level[l].packed = levels[l].pixels;
+    n.levels = count;
+  } else {
+    for (k = 0; k < 256; k++) { /* byte k means k / 255, which is 257 k / 65535 */
+      alpha[k] = (unsigned short)(257 * k);
+      colour[k] = aniso__unorm16(k, 255, srgb);
+    }
+    for (l = 0; l < count; l++) aniso__copy_level(&n, &n.level[l], levels[l].pixels, row[l], colour, alpha);
+    aniso__scale_huge_texels(&n, count);
   }
-  for (l = 0; l < count; l++) aniso__copy_level(&n.level[l], levels[l].pixels, row[l], colour, alpha);
-  aniso__scale_huge_texels(&n, count);
-  aniso__build_pyramid(&n, count);
+  aniso__build_pyramid(&n, count, srgb);
   *t = n;
   return ANISO_OK;
 }
@@ -2031,12 +2217,22 @@ ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *
 
 ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
                                                     int level_count, int srgb, const aniso_allocator *allocator) {
-  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA16, srgb, allocator);
+  return aniso__texture_init(t, levels, level_count, ANISO__WHOLE_CHAIN, ANISO_STORAGE_RGBA16, srgb, allocator);
 }
 
 ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
                                                       int level_count, const aniso_allocator *allocator) {
-  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA32F, 0, allocator);
+  return aniso__texture_init(t, levels, level_count, ANISO__WHOLE_CHAIN, ANISO_STORAGE_RGBA32F, 0, allocator);
+}
+
+ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                                 int level_count, int srgb, const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES, storage, srgb, allocator);
+}
+
+ANISODEF aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                              int level_count, int srgb, const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES | ANISO__VIEW, storage, srgb, allocator);
 }
 
 ANISODEF void aniso_texture_free(aniso_texture *t) {
@@ -2112,15 +2308,18 @@ ANISO__PRIVATE int aniso__iceilf(float x) {
   return i + ((float)i < x);
 }
 
-/* Texel (i, j) of a level, in stored units (a 16-bit level's 0..65535): the filters
-   work in stored units and scale by the texture's unit once, at the end. */
+/* Texel (i, j) of a level, in stored units (a 16-bit or packed level's 0..65535): the
+   filters work in stored units and scale by the texture's unit once, at the end. */
 ANISO__INLINE aniso__v4 aniso__texel_at(const aniso__level *L, size_t k) { /* k: 4 * (j w + i) */
-  return L->texels ? aniso__v4_load(L->texels + k) : aniso__v4_load16(L->texels16 + k);
+  if (L->texels) return aniso__v4_load(L->texels + k);
+  return L->texels16 ? aniso__v4_load16(L->texels16 + k) : aniso__texel_packed(L, k);
 }
 /* A hint to bring texel k's line into the cache: the SIMD phases find where a whole
    chunk reads before reading, so its cache misses overlap instead of queueing. */
 ANISO__INLINE void aniso__prefetch_texel(const aniso__level *L, size_t k) {
-  const char *at = L->texels ? (const char *)(const void *)(L->texels + k) : (const char *)(const void *)(L->texels16 + k);
+  const char *at = L->texels ? (const char *)(const void *)(L->texels + k)
+                   : L->texels16 ? (const char *)(const void *)(L->texels16 + k)
+                   : (const char *)L->packed + (L->rgb565 ? (k >> 2) * 2 : k);
 #if defined(ANISO__SSE2)
   _mm_prefetch(at, _MM_HINT_T0);
 #elif defined(__GNUC__) || defined(__clang__)
@@ -2427,10 +2626,16 @@ ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso
     const unsigned short *q = L->texels16;
     return aniso__bilinear4(aniso__v4_load16(q + k->at[0]), aniso__v4_load16(q + k->at[1]), aniso__v4_load16(q + k->at[2]),
                             aniso__v4_load16(q + k->at[3]), k->a, k->b);
-  } else {
+  } else if (L->texels) {
     const float *q = L->texels;
     return aniso__bilinear4(aniso__v4_load(q + k->at[0]), aniso__v4_load(q + k->at[1]), aniso__v4_load(q + k->at[2]),
                             aniso__v4_load(q + k->at[3]), k->a, k->b);
+  } else if (L->rgb565) {
+    return aniso__bilinear4(aniso__texel565(L, k->at[0]), aniso__texel565(L, k->at[1]), aniso__texel565(L, k->at[2]),
+                            aniso__texel565(L, k->at[3]), k->a, k->b);
+  } else {
+    return aniso__bilinear4(aniso__texel8(L, k->at[0]), aniso__texel8(L, k->at[1]), aniso__texel8(L, k->at[2]),
+                            aniso__texel8(L, k->at[3]), k->a, k->b);
   }
 }
 
@@ -2702,13 +2907,23 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const an
 
 /* A line of probes longer than this many texels of its finer level (a long footprint
    held on a fine level by max_lod or a negative lod_bias) moves to coarser levels,
-   as EWA's texel bound does: probe positions then stay far inside an int. */
+   as EWA's texel bound does: probe positions then stay far inside an int. On the
+   coarsest level of a short chain (a view's) the line is shortened to the bound. */
 #define ANISO__PROBE_REACH 65536.0
 ANISO__PRIVATE void aniso__bound_probe_line(const aniso_texture *t, aniso__plan *pl) {
+  const aniso__level *L;
+  double reach;
   while (pl->level < t->levels - 1 &&
          fabs(pl->mu) * t->level[pl->level].w + fabs(pl->mv) * t->level[pl->level].h > ANISO__PROBE_REACH)
     pl->level++;
-  if (pl->level == t->levels - 1) pl->frac = 0.0f;
+  if (pl->level < t->levels - 1) return;
+  pl->frac = 0.0f;
+  L = &t->level[pl->level];
+  reach = fabs(pl->mu) * L->w + fabs(pl->mv) * L->h;
+  if (reach > ANISO__PROBE_REACH && (L->w > 1 || L->h > 1)) { /* a full chain's 1 x 1 level reads its texel */
+    pl->mu *= ANISO__PROBE_REACH / reach;
+    pl->mv *= ANISO__PROBE_REACH / reach;
+  }
 }
 
 /* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
@@ -2867,19 +3082,25 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
     Q += dQ;                                                                                    \
     dQ += ddq;                                                                                  \
   }
+#define ANISO__EWA_565(at) aniso__texel565(L, (size_t)(at)) /* the packed storages: offsets from 0 */
+#define ANISO__EWA_8(at) aniso__texel8(L, (size_t)(at))
 ANISO__INLINE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n, float *q,
                                   float *dq, float ddq, const float *table, aniso__v4 *acc, float *sum) {
   float Q = *q, dQ = *dq, w = *sum;
   aniso__v4 a = *acc;
   int k;
   if (L->texels) ANISO__EWA_RUN(L->texels, aniso__v4_load)
-  else ANISO__EWA_RUN(L->texels16, aniso__v4_load16)
+  else if (L->texels16) ANISO__EWA_RUN(L->texels16, aniso__v4_load16)
+  else if (L->rgb565) ANISO__EWA_RUN(0, ANISO__EWA_565)
+  else ANISO__EWA_RUN(0, ANISO__EWA_8)
   *q = Q;
   *dq = dQ;
   *acc = a;
   *sum = w;
 }
 #undef ANISO__EWA_RUN
+#undef ANISO__EWA_565
+#undef ANISO__EWA_8
 
 /* The lines of a walk, set up a batch at a time before any texel is read: the texel
    loop's exit mispredicts at the end of almost every line, and the next line's set-up
@@ -2932,7 +3153,7 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   int io = (int)fo, in = (int)fn, k, k1, m;
   float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
   float line_sum[4], fill[4];
-  aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL}; /* a level of one texel, the border colour */
+  aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL, NULL, NULL, 0}; /* a level of one texel, the border colour */
   aniso__ewa_lines b;
   memcpy(fill, p->border_stored, sizeof fill);
   border.texels = fill;
@@ -3003,16 +3224,24 @@ ANISO__PRIVATE double aniso__plan_ewa(const aniso__params *p, const aniso__footp
 }
 
 /* EWA's plan on its picked levels: the blend over the top quarter only, then as many
-   levels coarser as its texel bound asks. */
+   levels coarser as its texel bound asks. On the coarsest level of a short chain (a
+   view's) the kept ellipse shrinks to the bound instead. */
 ANISO__PRIVATE void aniso__plan_ewa_levels(const aniso_texture *t, aniso__plan *pl) {
   aniso__ewa_shape *e = &pl->shape;
   int l = pl->unbounded ? t->levels - 1 : pl->level;
+  double texels;
   pl->frac = pl->frac > 0.75f ? 4.0f * (pl->frac - 0.75f) : 0.0f; /* exact in float */
   aniso__ewa_shape_at(t, &pl->axes, l, e);
   while (l < t->levels - 1 && 3.14159265 * e->root + 2.0 * e->rt > ANISO__EWA_MAX_TEXELS)
     aniso__ewa_shape_at(t, &pl->axes, ++l, e);
   if (l == t->levels - 1) pl->frac = 0.0f;
   pl->level = l;
+  while ((t->level[l].w > 1 || t->level[l].h > 1) && (texels = 3.14159265 * e->root + 2.0 * e->rt) > ANISO__EWA_MAX_TEXELS) {
+    double f = 0.9 * ANISO__EWA_MAX_TEXELS / texels; /* the area's share, about (the unit term aside) */
+    pl->axes.major2 *= f;
+    pl->axes.minor2 *= f;
+    aniso__ewa_shape_at(t, &pl->axes, l, e);
+  }
 }
 
 ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
@@ -3605,6 +3834,64 @@ ANISO__INLINE unsigned char aniso__linear_byte(float x) {
   return (unsigned char)(x >= 1.0f ? 255 : x > 0.0f ? (int)(x * 255.0f + 0.5f) : 0);
 }
 
+/* RGB565 out: the linear values where round(n enc(x)) changes (n = 31 for red and blue,
+   63 for green; enc the sRGB encoding, or none), each the least float x with
+   n enc(x) >= k + 1/2 in double (tests/test_storage.c checks every flag against that
+   reference). The code of x is k or k + 1 for k from a guess (the sRGB bytes' guess, or
+   n x) within 0.1, so one comparison finds it. */
+static const float aniso__srgb_level5[31] = {
+    0.00124837714f, 0.00379239302f, 0.00727720233f, 0.0121432748f, 0.0185142588f, 0.0265001059f, 0.0362005085f,
+    0.0477071144f, 0.0611050725f, 0.0764741227f, 0.0938894376f, 0.113422237f, 0.135140345f, 0.159108534f,
+    0.185388908f, 0.214041144f, 0.24512279f, 0.278689355f, 0.31479463f, 0.353490651f, 0.394827962f,
+    0.438855767f, 0.485621899f, 0.535172939f, 0.587554336f, 0.642810583f, 0.700984955f, 0.762120008f,
+    0.826257229f, 0.893437326f, 0.963700235f};
+static const float aniso__srgb_level6[63] = {
+    0.000614280812f, 0.00184284244f, 0.00307140406f, 0.00445438223f, 0.00614642631f, 0.00816389639f, 0.0105225826f,
+    0.0132372426f, 0.0163217708f, 0.0197893195f, 0.0236523915f, 0.0279229265f, 0.032612361f, 0.0377316736f,
+    0.0432914495f, 0.0493018962f, 0.0557728894f, 0.0627139956f, 0.0701344982f, 0.0780434161f, 0.0864495337f,
+    0.0953613892f, 0.104787327f, 0.114735499f, 0.125213847f, 0.136230171f, 0.147792056f, 0.159906968f,
+    0.172582239f, 0.18582502f, 0.19964236f, 0.214041144f, 0.229028195f, 0.244610161f, 0.260793626f,
+    0.27758503f, 0.294990718f, 0.313016981f, 0.331669956f, 0.350955755f, 0.370880306f, 0.391449571f,
+    0.412669361f, 0.434545428f, 0.457083434f, 0.480288982f, 0.504167616f, 0.52872479f, 0.553965926f,
+    0.579896331f, 0.606521249f, 0.633845985f, 0.661875665f, 0.690615356f, 0.720070183f, 0.750245035f,
+    0.781144917f, 0.812774718f, 0.845139265f, 0.878243387f, 0.912091851f, 0.946689248f, 0.982040405f};
+static const float aniso__linear_level5[31] = {
+    0.0161290336f, 0.0483870991f, 0.0806451663f, 0.11290323f, 0.145161301f, 0.177419364f, 0.209677428f,
+    0.241935492f, 0.274193555f, 0.306451619f, 0.338709682f, 0.370967746f, 0.403225809f, 0.435483873f,
+    0.467741936f, 0.5f, 0.532258093f, 0.564516187f, 0.59677422f, 0.629032314f, 0.661290348f,
+    0.693548441f, 0.725806475f, 0.758064568f, 0.790322602f, 0.822580695f, 0.854838729f, 0.887096822f,
+    0.919354856f, 0.951612949f, 0.983870983f};
+static const float aniso__linear_level6[63] = {
+    0.00793650839f, 0.0238095243f, 0.039682541f, 0.055555556f, 0.0714285746f, 0.0873015895f, 0.103174604f,
+    0.119047619f, 0.134920642f, 0.150793657f, 0.166666672f, 0.182539687f, 0.198412701f, 0.214285716f,
+    0.230158731f, 0.246031746f, 0.261904776f, 0.277777791f, 0.293650806f, 0.309523821f, 0.325396836f,
+    0.341269851f, 0.357142866f, 0.373015881f, 0.388888896f, 0.40476191f, 0.420634925f, 0.43650794f,
+    0.452380955f, 0.46825397f, 0.484126985f, 0.5f, 0.515873075f, 0.531746089f, 0.547619104f,
+    0.563492119f, 0.579365134f, 0.595238149f, 0.611111164f, 0.626984179f, 0.642857194f, 0.658730209f,
+    0.674603224f, 0.690476239f, 0.706349254f, 0.722222269f, 0.738095284f, 0.753968298f, 0.769841313f,
+    0.785714328f, 0.801587343f, 0.817460358f, 0.833333373f, 0.849206388f, 0.865079403f, 0.880952418f,
+    0.896825433f, 0.912698448f, 0.928571463f, 0.944444478f, 0.960317492f, 0.976190507f, 0.992063522f};
+ANISO__INLINE unsigned aniso__level565(float x, float guess, const float *threshold, int n) {
+  int k;
+  if (!(x > 0.0f)) return 0; /* NaN too */
+  if (x >= 1.0f) return (unsigned)n;
+  k = !(guess >= 0.0f) ? 0 : guess > (float)(n - 1) ? n - 1 : (int)guess; /* a NaN guess too */
+  return (unsigned)(k + (threshold[k] <= x));
+}
+/* One pixel's RGB565 value from linear r (guess: the sRGB bytes' guesses of r, or NULL). */
+ANISO__INLINE unsigned short aniso__rgb565(const float *r, const float *guess, int flags) {
+  static const float levels[3] = {31.0f, 63.0f, 31.0f};
+  const float *t5 = guess ? aniso__srgb_level5 : aniso__linear_level5, *t6 = guess ? aniso__srgb_level6 : aniso__linear_level6;
+  float k[3]; /* floor(this) is the code or one less: n enc(x) to within 0.1, plus 1/2 - 0.1 */
+  unsigned v;
+  int c;
+  for (c = 0; c < 3; c++) /* the guess is 255 s(x) - 1/2 to within 0.18: n s(x) to within 0.045 */
+    k[c] = (guess ? (guess[c] + 0.5f) * (levels[c] / 255.0f) : r[c] * levels[c]) + 0.4f;
+  v = aniso__level565(r[0], k[0], t5, 31) << 11 | aniso__level565(r[1], k[1], t6, 63) << 5 | aniso__level565(r[2], k[2], t5, 31);
+  if (flags & ANISO_RGB565_SWAP) v = (v >> 8 | v << 8) & 0xffffu;
+  return (unsigned short)v;
+}
+
 /* aniso__srgb_guess of n values, in lanes in SIMD builds (which read x up to the next
    multiple of ANISO__VD): in double there, so not the same guesses but the same bytes
    (every float checked). */
@@ -3626,12 +3913,14 @@ ANISO__PRIVATE void aniso__srgb_guesses(const float *x, int n, float *guess) {
 #endif
 }
 
-/* Both span functions: the part of the row inside the cache, a chunk at a time, into
-   floats (straight into out_f) or bytes (through a float chunk on the stack). */
+/* Every span function: the part of the row inside the cache, a chunk at a time, into
+   floats (straight into out_f), bytes or RGB565 values (through a float chunk on the
+   stack); flags: ANISO_RGB565_SRGB (both encodings), ANISO_RGB565_SWAP. */
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                                      int x0, int count, float *out_f, unsigned char *out_8, int srgb) {
+                                      int x0, int count, float *out_f, unsigned char *out_8, unsigned short *out_565,
+                                      int flags) {
   float rgba[ANISO__CHUNK * 4] = {0.0f}, guess[ANISO__CHUNK * 4]; /* all set: the guesses read every value */
-  const float *threshold = srgb ? t->srgb_threshold : NULL;
+  const float *threshold = flags & ANISO_RGB565_SRGB ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
   int k;
@@ -3640,11 +3929,16 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     unsigned long long done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
-    if (out_8 && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
-    for (k = 0; out_8 && k < n; k++) {
-      unsigned char *o = out_8 + (x - x0 + k) * 4;
+    if (!out_f && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
+    for (k = 0; !out_f && k < n; k++) {
       const float *r = rgba + 4 * k;
+      unsigned char *o;
       if (!((done >> k) & 1u)) continue;
+      if (out_565) {
+        out_565[x - x0 + k] = aniso__rgb565(r, threshold ? guess + 4 * k : NULL, flags);
+        continue;
+      }
+      o = out_8 + (x - x0 + k) * 4;
       o[0] = threshold ? aniso__srgb_byte(r[0], guess[4 * k], threshold) : aniso__linear_byte(r[0]);
       o[1] = threshold ? aniso__srgb_byte(r[1], guess[4 * k + 1], threshold) : aniso__linear_byte(r[1]);
       o[2] = threshold ? aniso__srgb_byte(r[2], guess[4 * k + 2], threshold) : aniso__linear_byte(r[2]);
@@ -3655,13 +3949,19 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
 
 ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                int x0, int count, float *out_rgba) {
-  if (s && out_rgba && count > 0 && aniso__texture_ok(t)) aniso__shade_span(c, t, s, y, x0, count, out_rgba, NULL, 0);
+  if (s && out_rgba && count > 0 && aniso__texture_ok(t)) aniso__shade_span(c, t, s, y, x0, count, out_rgba, NULL, NULL, 0);
 }
 
 ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                      int x0, int count, unsigned char *out_rgba8, int srgb) {
   if (s && out_rgba8 && count > 0 && aniso__texture_ok(t))
-    aniso__shade_span(c, t, s, y, x0, count, NULL, out_rgba8, srgb);
+    aniso__shade_span(c, t, s, y, x0, count, NULL, out_rgba8, NULL, srgb ? ANISO_RGB565_SRGB : 0);
+}
+
+ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                      int x0, int count, unsigned short *out_rgb565, int flags) {
+  if (s && out_rgb565 && count > 0 && aniso__texture_ok(t))
+    aniso__shade_span(c, t, s, y, x0, count, NULL, NULL, out_rgb565, flags);
 }
 
 ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,

@@ -86,7 +86,7 @@ static void test_init_errors(void) {
   CHECK(aniso_texture_bytes(0, 5) == 0);
   CHECK(aniso_texture_bytes(5, ANISO_MAX_DIMENSION + 1) == 0);
   CHECK(aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, 0, 5) == 0);
-  for (k = -1; k <= 2; k += 3) CHECK(aniso_texture_storage_bytes((aniso_storage)k, 5, 5) == 0); /* -1 and 2 */
+  for (k = -1; k <= 4; k += 5) CHECK(aniso_texture_storage_bytes((aniso_storage)k, 5, 5) == 0); /* -1 and 4 */
   CHECK(strcmp(aniso_result_string(ANISO_ERROR_BAD_STRIDE), aniso_result_string(ANISO_OK)) != 0);
   aniso_texture_free(NULL);
 }
