@@ -112,7 +112,8 @@ $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 # - noclock (ANISO_NO_CLOCK: no <time.h>, MEASURE acts as ESTIMATE) test_choose only.
 # The two-unit link test needs extern linkage, so static skips it.
 SIMD_CONFIGS = scalar avx2 avx512 fma
-SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh
+SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh \
+               test_storage
 CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
                test_ppm
 TESTS_fma    = test_simd
