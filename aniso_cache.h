@@ -61,9 +61,11 @@
                          ellipse queries, aniso_cache_bytes,
                          aniso_ellipse_from_derivatives (a caller's own Jacobian)
      texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, the caller's own mip
-                         chain (_rgba8_mips / _rgba32f_mips), aniso_texture_free
+                         chain (_rgba8_mips / _rgba32f_mips), another storage
+                         (_mips_as), texels read in place (aniso_texture_view_mips),
+                         aniso_texture_free
      filters             aniso_sampler_default, aniso_sample
-     spans               aniso_shade_span, aniso_shade_span_rgba8 (what a rasterizer
+     spans               aniso_shade_span, _rgba8, _rgb565 (what a rasterizer
                          calls per scanline: coordinates, ellipses and filtering),
                          aniso_sample_n (the caller's coordinates and ellipses),
                          aniso_simd_name; the SIMD helpers open the filters' section
@@ -147,6 +149,8 @@
      its block (free it first); init into garbage is fine.
    - a failed init leaves the struct exactly as it was (garbage stays garbage).
    - a by-value copy shares the block: free one of the two, once, and use neither after.
+   - a view (aniso_texture_view_mips) reads the caller's texels, which must outlive it
+     unchanged; its block holds only its tables.
    - free is safe on a zeroed (= {0}), freed or successfully initialized struct only;
      free zeroes it, so a second free does nothing. (Given a never-initialized struct,
      free and the queries see no cache or texture unless its garbage happens to hold
@@ -196,7 +200,15 @@
    aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
    (ANISO_STORAGE_RGBA16: 8 bytes a texel, about 10.7 w h bytes with the pyramid);
    aniso_texture_init_rgba32f keeps floats (ANISO_STORAGE_RGBA32F: 16 bytes a texel,
-   about 21.3 w h). aniso_texture_storage_bytes gives the exact figure of either.
+   about 21.3 w h). aniso_texture_init_mips_as keeps a storage of the caller's choice,
+   among them the bytes as given (ANISO_STORAGE_RGBA8: 4 bytes, about 5.3 w h) or
+   RGB565 values (ANISO_STORAGE_RGB565: 2 bytes, about 2.7 w h; 256 x 256 with its
+   pyramid: 177,198 bytes), decoded by table on read into the same 16-bit units (level
+   0 of RGBA8 reads exactly as RGBA16 of the same bytes; coarser levels are rounded to
+   the nearest code). aniso_texture_view_mips reads RGBA8 or RGB565 levels where they
+   are (flash), allocating only 3076 or 2436 bytes of tables; its chain may be short (the
+   level of detail is then clamped to the coarsest level given). aniso_texture_storage_bytes
+   gives the exact figure of each.
 
    DETERMINISM
    One build gives the same bits run after run, however a row is split into spans,
@@ -209,6 +221,11 @@
    failure nothing is allocated and the object passed in is left exactly as it was.
 
    CHANGES
+   0.3.0  textures in less memory, and in place: ANISO_STORAGE_RGBA8 and _RGB565
+          (aniso_texture_init_mips_as), views of the caller's levels, short chains
+          included (aniso_texture_view_mips); RGB565 out (aniso_shade_span_rgb565,
+          sRGB or linear, bytes swapped on request). aniso_texture grows by 768 bytes
+          on 64-bit targets, 512 on 32-bit ones (each level's packed texels and tables).
    0.2.3  faster spans, the same images and bytes: sRGB bytes from a guess and two
           comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB up
           to 1.8x as fast, NEAREST); the footprint phase divides only for what the filter
@@ -236,9 +253,9 @@
 #include <stddef.h>
 
 #define ANISO_CACHE_VERSION_MAJOR 0
-#define ANISO_CACHE_VERSION_MINOR 2
-#define ANISO_CACHE_VERSION_PATCH 3
-#define ANISO_CACHE_VERSION_STRING "0.2.3"
+#define ANISO_CACHE_VERSION_MINOR 3
+#define ANISO_CACHE_VERSION_PATCH 0
+#define ANISO_CACHE_VERSION_STRING "0.3.0"
 
 #ifndef ANISO_MAX_DIMENSION
 #define ANISO_MAX_DIMENSION 16384
@@ -458,8 +475,9 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
    the one to use with a Gaussian pixel filter. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
    Memory: aniso_texture_storage_bytes(storage, w, h), one allocation per texture (8
-   bytes per texel over all levels for 8-bit sources, 16 for float ones, plus 2 KB of
-   tables; see STORAGE above). A built texture is read
+   bytes per texel over all levels for 8-bit sources, 16 for float ones, 4 or 2 for the
+   packed storages, plus 2 to 3 KB of tables; a view the tables alone; see STORAGE
+   above). A built texture is read
    only: any number of threads may sample it at once, with one cache or many.
    Quality on a receding ground plane (tests/test_quality.c, 256x192, PSNR against a
    supersampled truth with the Gaussian pixel filter): nearest 19 dB, bilinear 22,
