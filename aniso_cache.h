@@ -2098,6 +2098,7 @@ ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n, int count, int srgb) 
         n->most[c] = (float)x[c] > n->most[c] ? (float)x[c] : n->most[c];
       }
     }
+  memset(&e, 0, sizeof e); /* unread but for packed levels: gcc's static builds warn all the same */
   if (count < n->levels && n->level[0].packed) aniso__encoding_of(n->storage, srgb, &e);
   for (l = count; l < n->levels; l++) aniso__downsample(n, &n->level[l - 1], &n->level[l], &e);
 }
