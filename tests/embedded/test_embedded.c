@@ -209,30 +209,30 @@ static void measure_table(const aniso_cache *cache, const aniso_texture *tex, in
   }
 }
 
+/* What main's texture builds cost, instructions, and the memory each keeps. */
+static uint64_t texture_cost[SCENE_TEX_KINDS];
+static size_t texture_bytes[SCENE_TEX_KINDS];
+static const char *const texture_built[] = {"aniso_texture_init_rgba8, 64 x 64 sRGB, pyramid:",
+#ifdef ANISO_RGB565_SRGB
+                                            "aniso_texture_init_mips_as, RGBA8, pyramid:",
+                                            "aniso_texture_init_mips_as, RGB565, pyramid:",
+                                            "aniso_texture_view_mips, RGB565, level 0 in place:",
+#endif
+                                            NULL};
+
 static void measure(const aniso_texture tex[SCENE_TEX_KINDS]) {
   static const double moved[8] = {58, 42, 102, 42, 160, 128, 0, 128}; /* the camera moved a little */
   aniso_map map, next;
   aniso_cache cache;
-  aniso_texture t2;
   aniso_ellipse e[MEASURE_W];
   uint64_t t0, n;
-  unsigned char *checker;
-  int x, y, drawn = 0;
+  int x, y, k, drawn = 0;
 
   CHECK(aniso_map_from_quad(&map, measure_screen, scene_tex_uv) == ANISO_OK);
   CHECK(aniso_map_from_quad(&next, moved, scene_tex_uv) == ANISO_OK);
   printf("\nset-up, instructions:\n");
-  checker = (unsigned char *)malloc(SCENE_TEX * SCENE_TEX * 4);
-  CHECK(checker != NULL);
-  if (!checker) return;
-  scene_checker(checker);
-  t0 = emb_ticks();
-  CHECK(aniso_texture_init_rgba8(&t2, checker, SCENE_TEX, SCENE_TEX, 0, 1) == ANISO_OK);
-  n = instructions_since(t0);
-  printf("  %-52s %10lu (%lu bytes)\n", "aniso_texture_init_rgba8, 64 x 64 sRGB, pyramid:", (unsigned long)n,
-         (unsigned long)aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, SCENE_TEX, SCENE_TEX));
-  aniso_texture_free(&t2);
-  free(checker);
+  for (k = 0; k < SCENE_TEX_KINDS; k++) /* built by main, before the checks: all of them at once fill the RAM */
+    printf("  %-52s %10lu (%lu bytes)\n", texture_built[k], (unsigned long)texture_cost[k], (unsigned long)texture_bytes[k]);
   t0 = emb_ticks();
   CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, MEASURE_W, MEASURE_H) == ANISO_OK);
   n = instructions_since(t0);
@@ -336,7 +336,12 @@ int main(void) {
   );
   calibrate();
   scene_checker(checker);
-  for (k = 0; k < SCENE_TEX_KINDS; k++) CHECK_MSG(scene_texture_init(&tex[k], k, checker) == ANISO_OK, "texture kind %d", k);
+  for (k = 0; k < SCENE_TEX_KINDS; k++) {
+    uint64_t t0 = emb_ticks();
+    CHECK_MSG(scene_texture_init(&tex[k], k, checker) == ANISO_OK, "texture kind %d", k);
+    texture_cost[k] = instructions_since(t0);
+    texture_bytes[k] = tex[k].bytes;
+  }
   CHECK(aniso_map_from_quad(&map, scene_screen, scene_tex_uv) == ANISO_OK);
   CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, SCENE_W, SCENE_H) == ANISO_OK);
   check_cases(&cache, tex);
