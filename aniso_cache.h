@@ -876,8 +876,12 @@ typedef double aniso__real;
 #define ANISO__PRIVATE static
 #endif
 /* The few helpers of the hot loops (the per-pixel kernels, texel access) are forced
-   inline: measured, the compilers' own choice at -O2 left them as calls. */
-#if defined(__GNUC__) || defined(__clang__)
+   inline: measured, the compilers' own choice at -O2 left them as calls. At -Os the
+   choice is the compiler's: a Cortex-M4F's implementation then takes 33.6 KB of code
+   instead of 44.6 KB, for 7 to 20 % more instructions a pixel (gcc 12). */
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE_SIZE__) /* -Os: the compiler's choice, for size */
+#define ANISO__INLINE static __inline__ __attribute__((unused))
+#elif defined(__GNUC__) || defined(__clang__)
 #define ANISO__INLINE static __inline__ __attribute__((unused, always_inline))
 #else
 #define ANISO__INLINE ANISO__PRIVATE
