@@ -3343,6 +3343,20 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
   }
 #define ANISO__EWA_565(at) aniso__texel565(L, (size_t)(at)) /* the packed storages: offsets from 0 */
 #define ANISO__EWA_8(at) aniso__texel8(L, (size_t)(at))
+/* The packed storages' runs, called: inlined beside the others, they made the walk 1.10x
+   slower for the float and 16-bit storages (make bench-ab, native). */
+ANISO__PRIVATE void aniso__ewa_run_packed(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n, float *q,
+                                          float *dq, float ddq, const float *table, aniso__v4 *acc, float *sum) {
+  float Q = *q, dQ = *dq, w = *sum;
+  aniso__v4 a = *acc;
+  int k;
+  if (L->rgb565) ANISO__EWA_RUN(0, ANISO__EWA_565)
+  else ANISO__EWA_RUN(0, ANISO__EWA_8)
+  *q = Q;
+  *dq = dQ;
+  *acc = a;
+  *sum = w;
+}
 ANISO__INLINE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n, float *q,
                                   float *dq, float ddq, const float *table, aniso__v4 *acc, float *sum) {
   float Q = *q, dQ = *dq, w = *sum;
@@ -3350,8 +3364,10 @@ ANISO__INLINE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdif
   int k;
   if (L->texels) ANISO__EWA_RUN(L->texels, aniso__v4_load)
   else if (L->texels16) ANISO__EWA_RUN(L->texels16, aniso__v4_load16)
-  else if (L->rgb565) ANISO__EWA_RUN(0, ANISO__EWA_565)
-  else ANISO__EWA_RUN(0, ANISO__EWA_8)
+  else {
+    aniso__ewa_run_packed(L, first, stride, n, q, dq, ddq, table, acc, sum);
+    return;
+  }
   *q = Q;
   *dq = dQ;
   *acc = a;
