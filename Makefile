@@ -65,7 +65,7 @@ help:
 	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"
 	@echo "make test-binaries        make test's builds alone, without running them: 3.6 min on 2 cores"
 	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core): seconds"
-	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo) into build/examples: 12 s"
+	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo, rgb565) into build/examples: 12 s"
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
 	@echo "make bench                the benchmarks: three builds of the coefficient bench, the pipeline in four"
 	@echo "                          builds, the report, SVG charts, docs/BENCHMARKS.md: 95 to 155 s measured"
@@ -162,7 +162,7 @@ clean:
 
 # ---- examples and demo (make demo) ----
 # The examples build with the suite's warnings; plane uses pthreads.
-EXAMPLES     = minimal plane corridor animate demo mesh
+EXAMPLES     = minimal plane corridor animate demo mesh rgb565
 EXAMPLE_BINS = $(addprefix $(BUILD)/examples/,$(EXAMPLES))
 DEMO_OUT     = $(BUILD)/demo
 
@@ -185,6 +185,8 @@ demo: $(EXAMPLE_BINS)
 	@$(BUILD)/examples/animate $(DEMO_OUT)/animate 4
 	@echo
 	@$(BUILD)/examples/mesh $(DEMO_OUT)/mesh.ppm
+	@echo
+	@$(BUILD)/examples/rgb565 $(DEMO_OUT)/rgb565.ppm && echo "rgb565: -> $(DEMO_OUT)/rgb565.ppm"
 	@echo
 	@echo "demo: the images are in $(DEMO_OUT)/ (comparison.ppm side by side; one PPM per filter)"
 
