@@ -3504,20 +3504,21 @@ ANISO__PRIVATE aniso__real aniso__plan_ewa(const aniso__params *p, const aniso__
 
 /* EWA's plan on its picked levels: the blend over the top quarter only, then as many
    levels coarser as its texel bound asks. On the coarsest level of a short chain (a
-   view's) the kept ellipse shrinks to the bound instead. */
-ANISO__PRIVATE void aniso__plan_ewa_levels(const aniso_texture *t, aniso__plan *pl) {
+   view's) the kept ellipse shrinks instead, to what a full chain's pixel reads at most
+   (about 32 max_anisotropy texels: a coarser level would have held it there). */
+ANISO__PRIVATE void aniso__plan_ewa_levels(const aniso_texture *t, const aniso__params *p, aniso__plan *pl) {
   aniso__ewa_shape *e = &pl->shape;
   int l = pl->unbounded ? t->levels - 1 : pl->level;
-  aniso__real texels;
+  aniso__real texels, most;
   pl->frac = pl->frac > 0.75f ? 4.0f * (pl->frac - 0.75f) : 0.0f; /* exact in float */
   aniso__ewa_shape_at(t, &pl->axes, l, e);
   while (l < t->levels - 1 && ANISO__R(3.14159265) * e->root + 2 * e->rt > ANISO__R(ANISO__EWA_MAX_TEXELS))
     aniso__ewa_shape_at(t, &pl->axes, ++l, e);
   if (l == t->levels - 1) pl->frac = 0.0f;
   pl->level = l;
-  while ((t->level[l].w > 1 || t->level[l].h > 1) &&
-         (texels = ANISO__R(3.14159265) * e->root + 2 * e->rt) > ANISO__R(ANISO__EWA_MAX_TEXELS)) {
-    aniso__real f = ANISO__R(0.9 * ANISO__EWA_MAX_TEXELS) / texels; /* the area's share, about (the unit term aside) */
+  most = ANISO__R(32) * p->anisotropy;
+  while ((t->level[l].w > 1 || t->level[l].h > 1) && (texels = ANISO__R(3.14159265) * e->root + 2 * e->rt) > most) {
+    aniso__real f = ANISO__R(0.9) * most / texels; /* the area's share, about (the unit term aside) */
     pl->axes.major2 *= f;
     pl->axes.minor2 *= f;
     aniso__ewa_shape_at(t, &pl->axes, l, e);
@@ -3566,7 +3567,7 @@ ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__para
                                        float frac) {
   pl->level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : level;
   pl->frac = p->filter <= ANISO_FILTER_BILINEAR ? 0.0f : frac;
-  if (p->filter == ANISO_FILTER_EWA) aniso__plan_ewa_levels(t, pl);
+  if (p->filter == ANISO_FILTER_EWA) aniso__plan_ewa_levels(t, p, pl);
   else if (pl->probes > 0) aniso__bound_probe_line(t, pl);
 }
 
