@@ -685,7 +685,7 @@ ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage
    while it is viewed. level_count may be short of the full chain (level 0 alone is the
    usual case): the filters then clamp the level of detail to the coarsest level given,
    as max_lod would; there a footprint beyond the filter's texel bound is shrunk to it
-   (EWA's about 2048 texels, the probes' line 65536), and one that covers the whole
+   (EWA's about 32 max_anisotropy texels, the probes' line 65536), and one that covers the whole
    texture (beyond 1e15 texels, or degenerate) reads that level as a one-texel footprint
    would (a full chain reads its 1 x 1 mean). Memory: one allocation of 3076 bytes (RGBA8)
    or 2436 (RGB565), the tables; aniso_texture_free frees that alone. Cost: one pass over
