@@ -160,6 +160,7 @@ static void check_plan_kernels(void) {
         double c = cos(angle), sn = sin(angle), A, Bc, C;
         aniso__footprint fp;
         if (k % 16 == 5) small = 0.0; /* a line: det 0 */
+        memset(&fp, 0, sizeof fp); /* both filters set every field: gcc cannot see it */
         A = big * c * c + small * sn * sn;
         Bc = 2.0 * (big - small) * c * sn;
         C = big * sn * sn + small * c * c;
@@ -168,7 +169,7 @@ static void check_plan_kernels(void) {
           Bc = 0.0;
           C = big * 64.0 * 64.0;
         }
-        if (!aniso__footprint_of(&t, A, Bc, C, k % 16 == 9 ? 1e-30 : 1.0, &fp)) continue;
+        if (!aniso__footprint_of(&t, A, Bc, C, k % 16 == 9 ? 1e-30 : 1.0, p.filter, &fp)) continue;
         B.at[k] = fp.at;
         B.bt[k] = fp.bt;
         B.ct[k] = fp.ct;
