@@ -3891,19 +3891,17 @@ ANISO__PRIVATE unsigned long long aniso__shade_chunk(const aniso_cache *c, const
 }
 
 /* The sRGB byte of linear x, exactly rounded: how many thresholds lie at or below x.
-   aniso__srgb_guess finds 255 s(x) - 1/2 to within 0.18 (s: the sRGB encoding; x times
-   12.92 below 0.0031308, a degree-5 polynomial in sqrt(x) above), and from its floor
-   the count is reached in two comparisons, where a binary search took eight (and 2.4x
-   the time of NEAREST's whole frame). Every float agrees with the binary search. */
+   SIMD builds: aniso__srgb_guesses finds 255 s(x) - 1/2 to within 0.18 (s: the sRGB
+   encoding; x times 12.92 below 0.0031308, a degree-5 polynomial in sqrt(x) above), and
+   from its floor the count is reached in two comparisons, where a binary search took
+   eight (and 2.4x the time of NEAREST's whole frame). Scalar builds: aniso__srgb_byte_of
+   takes the byte at the start of x's bucket from a table, then two comparisons, in
+   integers and for the colour only (a Cortex-M4F's NEAREST frame with sRGB bytes: 527
+   instructions a pixel, 695 with the guess in float). Every float agrees with the
+   binary search. */
+#if defined(ANISO__SIMD)
 static const float aniso__srgb_poly[6] = { /* 255 s(x) - 1/2 in powers of sqrt(x), from 0.0031308 */
     -10.272311f, 378.14207f, -306.38970f, 397.39425f, -290.29142f, 85.942356f};
-ANISO__INLINE float aniso__srgb_guess(float x) {
-  float y = sqrtf(x > 0.0f ? x : 0.0f), g = aniso__srgb_poly[5];
-  int k;
-  if (x < 0.0031308f) return x * (12.92f * 255.0f) - 0.5f;
-  for (k = 4; k >= 0; k--) g = aniso__srgb_poly[k] + y * g;
-  return g;
-}
 ANISO__INLINE unsigned char aniso__srgb_byte(float x, float guess, const float *threshold) {
   int k;
   if (!(x > 0.0f)) return 0; /* NaN too */
@@ -3911,16 +3909,16 @@ ANISO__INLINE unsigned char aniso__srgb_byte(float x, float guess, const float *
   k = !(guess >= 0.0f) ? 0 : guess > 254.0f ? 254 : (int)guess; /* a NaN guess too */
   return (unsigned char)(k + (threshold[k] <= x) + (threshold[k + 1] <= x));
 }
+#endif
 ANISO__INLINE unsigned char aniso__linear_byte(float x) {
   return (unsigned char)(x >= 1.0f ? 255 : x > 0.0f ? (int)(x * 255.0f + 0.5f) : 0);
 }
 
-/* aniso__srgb_guess of n values, in lanes in SIMD builds (which read x up to the next
-   multiple of ANISO__VD): in double there, so not the same guesses but the same bytes
-   (every float checked). */
+#if defined(ANISO__SIMD)
+/* The guesses of n values, in double lanes (which read x up to the next multiple of
+   ANISO__VD): every float checked. */
 ANISO__PRIVATE void aniso__srgb_guesses(const float *x, int n, float *guess) {
   int k;
-#if defined(ANISO__SIMD)
   const aniso__vd zero = aniso__vd_set1(0.0), knee = aniso__vd_set1((double)0.0031308f);
   const aniso__vd slope = aniso__vd_set1((double)(12.92f * 255.0f)), half = aniso__vd_set1(0.5);
   int i;
@@ -3931,16 +3929,66 @@ ANISO__PRIVATE void aniso__srgb_guesses(const float *x, int n, float *guess) {
     g = aniso__vd_select(aniso__vd_gt(knee, v), aniso__vd_sub(aniso__vd_mul(v, slope), half), g);
     aniso__vd_store_float(guess + k, g);
   }
-#else
-  for (k = 0; k < n; k++) guess[k] = aniso__srgb_guess(x[k]);
+}
 #endif
+
+/* The scalar builds' table, integers only (no FPU needed): bucket i of [2^-13, 1) holds
+   the floats whose bits, less 2^-13's, are i in bits 17 and up (the exponent and the
+   top 6 mantissa bits); its entry is the byte at its start. A bucket holds at most two
+   thresholds (1.31 bytes wide at most, just above 0.5), so two comparisons settle the
+   byte; below 2^-13 < threshold[0] it is 0. tests/test_simd.c rebuilds the table from
+   the thresholds and checks both. 7 bits would save a comparison (13 instructions a
+   NEAREST pixel on a Cortex-M4F) for 832 more bytes of flash. */
+static const unsigned char aniso__srgb_bucket[13 << 6] = {
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2,
+    2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3,
+    3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5,
+    5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7, 7, 7, 7,
+    7, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 11, 11,
+    11, 11, 11, 11, 11, 11, 11, 11, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 13, 13, 13, 13, 13, 13, 14, 14,
+    14, 14, 14, 14, 14, 15, 15, 15, 15, 15, 15, 16, 16, 16, 16, 16, 16, 16, 17, 17, 17, 17, 17, 17, 17, 18, 18, 18,
+    18, 18, 18, 18, 19, 19, 19, 19, 19, 19, 19, 19, 20, 20, 20, 20, 20, 20, 20, 20, 21, 21, 21, 21, 21, 21, 21, 21,
+    21, 22, 22, 22, 22, 23, 23, 23, 23, 23, 24, 24, 24, 24, 24, 25, 25, 25, 25, 25, 26, 26, 26, 26, 26, 27, 27, 27,
+    27, 27, 28, 28, 28, 28, 28, 29, 29, 29, 29, 29, 29, 30, 30, 30, 30, 30, 30, 31, 31, 31, 31, 31, 31, 32, 32, 32,
+    32, 32, 32, 33, 33, 33, 33, 33, 33, 34, 34, 34, 34, 35, 35, 35, 36, 36, 36, 36, 37, 37, 37, 38, 38, 38, 38, 39,
+    39, 39, 40, 40, 40, 40, 41, 41, 41, 41, 42, 42, 42, 42, 43, 43, 43, 43, 43, 44, 44, 44, 44, 45, 45, 45, 45, 46,
+    46, 46, 46, 46, 47, 47, 47, 47, 48, 48, 48, 48, 48, 49, 49, 49, 49, 49, 50, 50, 51, 51, 51, 52, 52, 53, 53, 53,
+    54, 54, 55, 55, 55, 56, 56, 56, 57, 57, 57, 58, 58, 58, 59, 59, 59, 60, 60, 60, 61, 61, 61, 62, 62, 62, 63, 63,
+    63, 64, 64, 64, 65, 65, 65, 66, 66, 66, 66, 67, 67, 67, 68, 68, 68, 68, 69, 69, 69, 70, 70, 70, 70, 71, 71, 72,
+    72, 73, 73, 74, 74, 75, 75, 76, 77, 77, 77, 78, 78, 79, 79, 80, 80, 81, 81, 82, 82, 83, 83, 84, 84, 85, 85, 85,
+    86, 86, 87, 87, 88, 88, 88, 89, 89, 90, 90, 91, 91, 91, 92, 92, 93, 93, 93, 94, 94, 95, 95, 95, 96, 96, 96, 97,
+    97, 98, 98, 98, 99, 99, 100, 101, 101, 102, 103, 103, 104, 105, 105, 106, 107, 107, 108, 109, 109, 110, 111, 111,
+    112, 113, 113, 114, 115, 115, 116, 116, 117, 118, 118, 119, 119, 120, 120, 121, 122, 122, 123, 123, 124, 124,
+    125, 126, 126, 127, 127, 128, 128, 129, 129, 130, 130, 131, 131, 132, 132, 133, 133, 134, 134, 135, 135, 136,
+    136, 137, 138, 139, 140, 141, 142, 143, 144, 145, 145, 146, 147, 148, 149, 150, 151, 152, 153, 153, 154, 155,
+    156, 157, 158, 158, 159, 160, 161, 162, 162, 163, 164, 165, 166, 166, 167, 168, 169, 169, 170, 171, 172, 172,
+    173, 174, 174, 175, 176, 177, 177, 178, 179, 179, 180, 181, 181, 182, 183, 184, 184, 185, 186, 186, 187, 188,
+    189, 190, 191, 193, 194, 195, 196, 198, 199, 200, 201, 202, 204, 205, 206, 207, 208, 209, 211, 212, 213, 214,
+    215, 216, 217, 218, 219, 220, 221, 223, 224, 225, 226, 227, 228, 229, 230, 231, 232, 233, 234, 235, 236, 237,
+    238, 239, 239, 240, 241, 242, 243, 244, 245, 246, 247, 248, 249, 250, 251, 251, 252, 253, 254};
+ANISO__INLINE unsigned char aniso__srgb_byte_of(float x, const float *threshold) {
+  uint32_t bits, at0, at1;
+  unsigned b;
+  memcpy(&bits, &x, sizeof bits);
+  if (bits - 0x39000000u >= 0x06800000u) /* outside [2^-13, 1): 255 from 1 to infinity, else 0 (NaN too) */
+    return (unsigned char)(bits >= 0x3f800000u && bits <= 0x7f800000u ? 255 : 0);
+  b = aniso__srgb_bucket[(bits - 0x39000000u) >> 17];
+  memcpy(&at0, threshold + b, sizeof at0); /* positive floats order as their bits do */
+  memcpy(&at1, threshold + b + 1, sizeof at1);
+  return (unsigned char)(b + (at0 <= bits) + (at1 <= bits));
 }
 
 /* Both span functions: the part of the row inside the cache, a chunk at a time, into
    floats (straight into out_f) or bytes (through a float chunk on the stack). */
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                       int x0, int count, float *out_f, unsigned char *out_8, int srgb) {
-  float rgba[ANISO__CHUNK * 4] = {0.0f}, guess[ANISO__CHUNK * 4]; /* all set: the guesses read every value */
+  float rgba[ANISO__CHUNK * 4] = {0.0f}; /* all set: the guesses read every value */
+#if defined(ANISO__SIMD)
+  float guess[ANISO__CHUNK * 4];
+#endif
   const float *threshold = srgb ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
@@ -3950,14 +3998,22 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     unsigned long long done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
+#if defined(ANISO__SIMD)
     if (out_8 && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
+#endif
     for (k = 0; out_8 && k < n; k++) {
       unsigned char *o = out_8 + (x - x0 + k) * 4;
       const float *r = rgba + 4 * k;
       if (!((done >> k) & 1u)) continue;
+#if defined(ANISO__SIMD)
       o[0] = threshold ? aniso__srgb_byte(r[0], guess[4 * k], threshold) : aniso__linear_byte(r[0]);
       o[1] = threshold ? aniso__srgb_byte(r[1], guess[4 * k + 1], threshold) : aniso__linear_byte(r[1]);
       o[2] = threshold ? aniso__srgb_byte(r[2], guess[4 * k + 2], threshold) : aniso__linear_byte(r[2]);
+#else
+      o[0] = threshold ? aniso__srgb_byte_of(r[0], threshold) : aniso__linear_byte(r[0]);
+      o[1] = threshold ? aniso__srgb_byte_of(r[1], threshold) : aniso__linear_byte(r[1]);
+      o[2] = threshold ? aniso__srgb_byte_of(r[2], threshold) : aniso__linear_byte(r[2]);
+#endif
       o[3] = aniso__linear_byte(r[3]);
     }
   }

@@ -205,11 +205,12 @@ static void check_plan_kernels(void) {
 }
 #endif
 
-/* The sRGB bytes of the span functions (aniso__srgb_byte from aniso__srgb_guesses, in
-   lanes here, and from the scalar aniso__srgb_guess) against a binary search over the
-   thresholds: every float within 300 steps of each threshold, every 997th float in
-   [0, 1.5], the ends and the specials. (Every float in [0, 1.5] was checked once, in
-   each of this build's kinds: 1,077,936,136 values, none differs.) */
+/* The sRGB bytes of the span functions (in SIMD builds aniso__srgb_byte from
+   aniso__srgb_guesses, in lanes; in every build the scalar aniso__srgb_byte_of) against
+   a binary search over the thresholds: every float within 300 steps of each threshold,
+   every 997th float in [0, 1.5], the ends and the specials. (Every float in [0, 1.5]
+   was checked once, in each of this build's kinds: 1,077,936,136 values, none differs;
+   aniso__srgb_byte_of all 2^32 floats, none differs.) */
 static unsigned char srgb_by_search(float x, const float *threshold) {
   int k = 0, step;
   for (step = 128; step > 0; step >>= 1)
@@ -221,13 +222,19 @@ typedef struct srgb_batch {
   int n, checked, bad;
 } srgb_batch;
 static void srgb_flush(srgb_batch *b) {
+#if defined(ANISO__SIMD)
   float guess[64];
+#endif
   int k;
+#if defined(ANISO__SIMD)
   aniso__srgb_guesses(b->x, b->n, guess);
+#endif
   for (k = 0; k < b->n; k++) {
     unsigned char want = srgb_by_search(b->x[k], b->threshold);
-    b->bad += aniso__srgb_byte(b->x[k], guess[k], b->threshold) != want ||
-              aniso__srgb_byte(b->x[k], aniso__srgb_guess(b->x[k]), b->threshold) != want;
+#if defined(ANISO__SIMD)
+    b->bad += aniso__srgb_byte(b->x[k], guess[k], b->threshold) != want;
+#endif
+    b->bad += aniso__srgb_byte_of(b->x[k], b->threshold) != want;
   }
   b->checked += b->n;
   b->n = 0;
@@ -236,16 +243,37 @@ static void srgb_add(srgb_batch *b, unsigned bits) {
   memcpy(&b->x[b->n++], &bits, sizeof bits);
   if (b->n == 64) srgb_flush(b);
 }
+/* aniso__srgb_byte_of's table, rebuilt from the thresholds: each bucket's entry is the
+   byte at its start and at most two thresholds lie above that start in it, so that the
+   two comparisons give every float of [2^-13, 1) its byte; below 2^-13 the byte is 0. */
+static int check_srgb_table(const float *threshold) {
+  int i, k, bad = threshold[0] < 1.0f / 8192.0f;
+  for (i = 0; i < (int)sizeof aniso__srgb_bucket; i++) {
+    uint32_t lo = 0x39000000u + ((uint32_t)i << 17), hi = lo + (1u << 17);
+    float start, end;
+    int at_start = 0, inside = 0;
+    memcpy(&start, &lo, sizeof start);
+    memcpy(&end, &hi, sizeof end);
+    for (k = 0; k < 255; k++) {
+      at_start += threshold[k] <= start;
+      inside += threshold[k] > start && threshold[k] < end;
+    }
+    bad += aniso__srgb_bucket[i] != at_start || inside > 2 || at_start > 254;
+  }
+  return bad;
+}
 static void check_srgb_bytes(void) {
   static const float specials[10] = {0.0f, -0.0f, 1.0f, 1e-45f, -1.0f, 3.4e38f, 0.0031308f, 0.99999994f, 0.0f, 0.0f};
   static srgb_batch b;
   float ewa[ANISO__EWA_TABLE + 1], special[10];
   unsigned bits, at;
-  int k;
+  int k, table_bad;
   memcpy(special, specials, sizeof special);
   special[8] = (float)INFINITY;
   special[9] = (float)NAN;
   aniso__build_tables(ewa, b.threshold);
+  table_bad = check_srgb_table(b.threshold);
+  CHECK_MSG(table_bad == 0, "%d buckets of the sRGB table disagree with the thresholds", table_bad);
   for (k = 0; k < 255; k++) {
     memcpy(&at, &b.threshold[k], sizeof at);
     for (bits = at - 300; bits <= at + 300; bits++) srgb_add(&b, bits);
@@ -257,7 +285,8 @@ static void check_srgb_bytes(void) {
   }
   srgb_flush(&b);
   CHECK_MSG(b.bad == 0, "%d of %d sRGB bytes differ from the binary search's", b.bad, b.checked);
-  printf("  sRGB bytes: %d values checked, %d differ\n", b.checked, b.bad);
+  printf("  sRGB bytes: %d values checked, %d differ; table %d buckets\n", b.checked, b.bad,
+         (int)sizeof aniso__srgb_bucket);
 }
 
 int main(void) {
