@@ -430,12 +430,15 @@ static void test_pyramid(void) {
 }
 
 /* RGB565 out: the encoder over floats around every threshold and random ones (the
-   sRGB guesses as the spans make them), then spans of a floor against the float span's
-   values, every flag; pixels with no footprint untouched. */
+   sRGB guesses as SIMD spans make them; scalar ones take none), then spans of a floor
+   against the float span's values, every flag; pixels with no footprint untouched. */
 static void test_rgb565_out(void) {
   enum { N = 4096 };
   static float x[N], guess[N];
+  static const unsigned char one[4] = {0, 0, 0, 255};
+  aniso_texture any; /* its sRGB thresholds */
   int flags, k, m, bad = 0;
+  CHECK(aniso_texture_init_rgba8(&any, one, 1, 1, 0, 1) == ANISO_OK);
   const float *tables[4] = {aniso__srgb_level5, aniso__srgb_level6, aniso__linear_level5, aniso__linear_level6};
   for (m = 0; m < 4 * 63 + 16; m++) { /* near each threshold, then random floats (all of [0, 1] and beyond) */
     int n = 0;
@@ -455,18 +458,22 @@ static void test_rgb565_out(void) {
       x[0] = -0.5f, x[1] = 1.5f, x[2] = 0.0f, x[3] = 1.0f;
     }
     while (n % 4) x[n++] = 0.5f;
+#if defined(ANISO__SIMD)
     aniso__srgb_guesses(x, n, guess);
+#endif
     for (k = 0; k < n; k++)
       for (flags = 0; flags < 4; flags++) {
         float r[3], g[3];
         int c;
         for (c = 0; c < 3; c++) r[c] = x[k], g[c] = guess[k];
-        if (aniso__rgb565(r, flags & ANISO_RGB565_SRGB ? g : NULL, flags) != ref_565(r, flags) && bad++ < 5)
+        const float *thr = flags & ANISO_RGB565_SRGB ? any.srgb_threshold : NULL;
+        if (aniso__rgb565(r, g, thr, flags) != ref_565(r, flags) && bad++ < 5)
           fprintf(stderr, "rgb565 of %.9g, flags %d: %04x, want %04x\n", (double)x[k], flags,
-                  aniso__rgb565(r, flags & ANISO_RGB565_SRGB ? g : NULL, flags), ref_565(r, flags));
+                  aniso__rgb565(r, g, thr, flags), ref_565(r, flags));
       }
   }
   CHECK_MSG(bad == 0, "%d floats encoded off round(n enc(x))", bad);
+  aniso_texture_free(&any);
   { /* the spans of a receding floor, every filter and flag */
     static const double xy[8] = {20, 12, 44, 12, 64, 40, 0, 40}, uv[8] = {0, 0, 3, 0, 3, 3, 0, 3};
     enum { W = 64, H = 40 };
