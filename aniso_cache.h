@@ -198,8 +198,9 @@
    lanes of pixels with no footprint may raise floating-point exception flags
    (invalid, division by zero) that the scalar code would not: do not shade with
    floating-point traps enabled. A span call keeps its chunk on the stack: about 29 KB
-   in SIMD builds (25 KB before 0.2.1: the probe batch), 18 KB in the scalar one (17 KB
-   before 0.2.3: the sRGB guesses; gcc 12 -O2, -fstack-usage).
+   in SIMD builds (25 KB before 0.2.1: the probe batch), 15 KB in the scalar one (18 KB
+   before 0.3.0: the sRGB guesses and a footprint a pixel; gcc 12 -O2, -fstack-usage),
+   under 4 KB in float-only builds (FLOAT-ONLY).
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -753,14 +754,15 @@ ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, con
                                int y, int x0, int count, float *out_rgba);
 /* The same into count * 4 bytes of RGBA8 (a game's or display's frame buffer): each
    channel rounded to the nearest byte, colour sRGB-encoded when srgb != 0 (exactly
-   rounded, by a search in a table), alpha always linear. */
+   rounded: a guess, or a table, and two comparisons), alpha always linear. */
 ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
                                      int y, int x0, int count, unsigned char *out_rgba8, int srgb);
 /* The same into count RGB565 values (a display's frame buffer: bits 15-11 red, 10-5 green,
    4-0 blue; alpha dropped): each channel clamped to [0, 1], encoded (sRGB with
    ANISO_RGB565_SRGB, else as it is) and exactly rounded to the nearest of 32 levels (red,
-   blue) or 64 (green), by two comparisons in a table as the sRGB bytes are;
-   ANISO_RGB565_SWAP swaps the two bytes of each value (SPI displays). */
+   blue) or 64 (green): from the sRGB byte and one comparison (every float in [0, 1.5]
+   checked in the scalar, float-only, SSE2 and AVX-512 builds), costing no more than the
+   bytes; ANISO_RGB565_SWAP swaps the two bytes of each value (SPI displays). */
 #define ANISO_RGB565_SRGB 1
 #define ANISO_RGB565_SWAP 2
 ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
