@@ -760,9 +760,9 @@ ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *
 /* The same into count RGB565 values (a display's frame buffer: bits 15-11 red, 10-5 green,
    4-0 blue; alpha dropped): each channel clamped to [0, 1], encoded (sRGB with
    ANISO_RGB565_SRGB, else as it is) and exactly rounded to the nearest of 32 levels (red,
-   blue) or 64 (green): from the sRGB byte and one comparison (every float in [0, 1.5]
-   checked in the scalar, float-only, SSE2 and AVX-512 builds), costing no more than the
-   bytes; ANISO_RGB565_SWAP swaps the two bytes of each value (SPI displays). */
+   blue) or 64 (green): by a table and one comparison (every float in [0, 1.5] checked in
+   the scalar, float-only and AVX-512 builds), costing less than the sRGB bytes (522
+   instructions a NEAREST pixel against 553 on a Cortex-M4F); ANISO_RGB565_SWAP swaps the two bytes of each value (SPI displays). */
 #define ANISO_RGB565_SRGB 1
 #define ANISO_RGB565_SWAP 2
 ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
@@ -4226,8 +4226,8 @@ ANISO__INLINE unsigned char aniso__linear_byte(float x) {
 /* RGB565 out: the linear values where round(n enc(x)) changes (n = 31 for red and blue,
    63 for green; enc the sRGB encoding, or none), each the least float x with
    n enc(x) >= k + 1/2 in double (tests/test_storage.c checks every flag against that
-   reference). The code of x is k or k + 1 for a k found without them, so one comparison
-   settles it (aniso__level565). */
+   reference). One comparison with them settles a code: after the buckets below (sRGB),
+   or after floor(n x + 0.4) (linear, aniso__level565). */
 static const float aniso__srgb_level5[31] = {
     0.00124837714f, 0.00379239302f, 0.00727720233f, 0.0121432748f, 0.0185142588f, 0.0265001059f, 0.0362005085f,
     0.0477071144f, 0.0611050725f, 0.0764741227f, 0.0938894376f, 0.113422237f, 0.135140345f, 0.159108534f,
@@ -4338,34 +4338,95 @@ ANISO__INLINE unsigned char aniso__srgb_exact(float x, const float *guess, const
 #endif
 }
 
-/* The code round(n enc(x)) of x (n = 31 or 63; enc as threshold says), from k, the code
-   or one less. */
+/* The code round(n x) of x (n = 31 or 63; linear), from k, the code or one less. */
 ANISO__INLINE unsigned aniso__level565(float x, int k, const float *threshold, int n) {
   if (!(x > 0.0f)) return 0; /* NaN too */
   if (x >= 1.0f) return (unsigned)n;
   k = k < 0 ? 0 : k > n - 1 ? n - 1 : k;
   return (unsigned)(k + (threshold[k] <= x));
 }
-/* One channel's code. sRGB: from x's exact byte b, since 255 s(x) is within 1/2 of b, n s(x)
-   lies in [n (b - 1/2) / 255, n (b + 1/2) / 255], under 1/4 wide, so the code is that
-   lower end's, rounded down where it is a half (in integers), or the next: where an end
-   is a half (1/6, 1/2, 5/6 for green, 1/2 for red and blue) the byte's and the code's
-   thresholds are one value, rounded apart by an ulp. Linear: floor(n x + 0.4), n x being
-   within float rounding of itself. */
-ANISO__INLINE unsigned aniso__code565(float x, const float *guess, const float *srgb_threshold, int n) {
+/* The sRGB codes by the buckets of the scalar sRGB bytes (aniso__srgb_bucket): the code at
+   the start of x's bucket, then one comparison, a bucket holding at most one of the 31 or 63
+   thresholds (tests/test_storage.c rebuilds both tables from the thresholds and checks
+   that). Integers only, in every build, and no more work than the bytes. */
+static const unsigned char aniso__srgb_bucket5[13 << 6] = {
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2,
+    2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3,
+    3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3,
+    3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4,
+    4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6,
+    6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7, 7, 7, 7,
+    7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8,
+    8, 8, 8, 8, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10,
+    10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 12, 12, 12,
+    12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 13, 13, 13, 13, 13, 13, 13, 13, 13, 13, 13, 13, 14, 14,
+    14, 14, 14, 14, 14, 14, 14, 14, 14, 14, 14, 15, 15, 15, 15, 15, 15, 15, 15, 15, 15, 15, 15, 15, 15, 15, 16, 16,
+    16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 17, 17, 17, 17, 17, 17, 17, 17, 17, 17, 18, 18, 18, 18,
+    18, 18, 18, 18, 18, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 21, 21,
+    21, 21, 21, 21, 21, 21, 21, 21, 21, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 23, 23, 23, 23, 23, 23, 23,
+    23, 24, 24, 24, 24, 24, 24, 24, 25, 25, 25, 25, 25, 25, 25, 26, 26, 26, 26, 26, 26, 26, 27, 27, 27, 27, 27, 27,
+    27, 27, 28, 28, 28, 28, 28, 28, 28, 28, 29, 29, 29, 29, 29, 29, 29, 29, 29, 30, 30, 30, 30, 30, 30, 30, 30, 30,
+    31, 31, 31, 31};
+static const unsigned char aniso__srgb_bucket6[13 << 6] = {
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2,
+    2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3,
+    3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4,
+    4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5,
+    5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7,
+    7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 9, 9, 9, 9, 9,
+    9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 11,
+    11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12,
+    13, 13, 13, 13, 13, 13, 13, 13, 13, 13, 13, 14, 14, 14, 14, 14, 14, 14, 14, 14, 14, 14, 15, 15, 15, 15, 15, 15,
+    15, 15, 15, 15, 15, 15, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 17, 17, 17, 17, 17, 17, 17, 17,
+    17, 17, 17, 17, 17, 17, 18, 18, 18, 18, 18, 18, 18, 19, 19, 19, 19, 19, 19, 19, 19, 20, 20, 20, 20, 20, 20, 20,
+    20, 20, 21, 21, 21, 21, 21, 21, 21, 21, 21, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 23, 23, 23, 23, 23, 23, 23,
+    23, 23, 23, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 25, 25, 25, 25, 25, 26, 26, 26, 26, 26, 26, 27, 27, 27,
+    27, 27, 27, 28, 28, 28, 28, 28, 28, 28, 29, 29, 29, 29, 29, 29, 29, 30, 30, 30, 30, 30, 30, 30, 31, 31, 31, 31,
+    31, 31, 31, 32, 32, 32, 32, 32, 32, 32, 32, 33, 33, 33, 33, 33, 33, 33, 33, 34, 34, 34, 34, 34, 35, 35, 35, 35,
+    35, 36, 36, 36, 36, 37, 37, 37, 37, 37, 38, 38, 38, 38, 39, 39, 39, 39, 39, 40, 40, 40, 40, 40, 41, 41, 41, 41,
+    41, 41, 42, 42, 42, 42, 42, 43, 43, 43, 43, 43, 43, 44, 44, 44, 44, 44, 44, 45, 45, 45, 45, 45, 46, 46, 46, 46,
+    46, 46, 47, 47, 47, 48, 48, 48, 49, 49, 49, 49, 50, 50, 50, 51, 51, 51, 51, 52, 52, 52, 53, 53, 53, 53, 54, 54,
+    54, 54, 55, 55, 55, 55, 56, 56, 56, 57, 57, 57, 57, 57, 58, 58, 58, 58, 59, 59, 59, 59, 60, 60, 60, 60, 61, 61,
+    61, 61, 61, 62, 62, 62, 62, 63, 63};
+ANISO__INLINE unsigned aniso__srgb_code(float x, const unsigned char *bucket, const float *threshold, int n) {
+  uint32_t bits, at;
+  unsigned k;
+  memcpy(&bits, &x, sizeof bits);
+  if (bits - 0x39000000u >= 0x06800000u) /* outside [2^-13, 1): n from 1 to infinity, else 0 (NaN too) */
+    return bits >= 0x3f800000u && bits <= 0x7f800000u ? (unsigned)n : 0u;
+  k = bucket[(bits - 0x39000000u) >> 17];
+  if (k >= (unsigned)n) return (unsigned)n;
+  memcpy(&at, threshold + k, sizeof at); /* positive floats order as their bits do */
+  return k + (at <= bits);
+}
+/* One channel's code: sRGB by the buckets; linear from floor(n x + 0.4), the code or one
+   less (n x is within float rounding of itself). */
+ANISO__INLINE unsigned aniso__code565(float x, int srgb, int n) {
   int k;
-  if (srgb_threshold) {
-    int b = aniso__srgb_exact(x, guess, srgb_threshold);
-    k = b > 0 ? (n * (2 * b - 1) + 254) / 510 : 0;
-    return aniso__level565(x, k, n == 31 ? aniso__srgb_level5 : aniso__srgb_level6, n);
-  }
+  if (srgb)
+    return n == 31 ? aniso__srgb_code(x, aniso__srgb_bucket5, aniso__srgb_level5, 31)
+                   : aniso__srgb_code(x, aniso__srgb_bucket6, aniso__srgb_level6, 63);
   k = x > 0.0f && x < 1.0f ? (int)(x * (float)n + 0.4f) : 0;
   return aniso__level565(x, k, n == 31 ? aniso__linear_level5 : aniso__linear_level6, n);
 }
-/* One pixel's RGB565 value from linear r (guess: its guesses where SIMD builds make them). */
-ANISO__INLINE unsigned short aniso__rgb565(const float *r, const float *guess, const float *srgb_threshold, int flags) {
-  unsigned v = aniso__code565(r[0], guess, srgb_threshold, 31) << 11 | aniso__code565(r[1], guess + 1, srgb_threshold, 63) << 5 |
-               aniso__code565(r[2], guess + 2, srgb_threshold, 31);
+/* One pixel's RGB565 value from linear r. */
+ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
+  int srgb = flags & ANISO_RGB565_SRGB;
+  unsigned v = aniso__code565(r[0], srgb, 31) << 11 | aniso__code565(r[1], srgb, 63) << 5 | aniso__code565(r[2], srgb, 31);
   if (flags & ANISO_RGB565_SWAP) v = (v >> 8 | v << 8) & 0xffffu;
   return (unsigned short)v;
 }
@@ -4392,14 +4453,14 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     unsigned long long done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
 #if defined(ANISO__SIMD)
-    if (!out_f && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
+    if (out_8 && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
 #endif
     for (k = 0; !out_f && k < n; k++) {
       const float *r = rgba + 4 * k, *g = guess + 4 * k;
       unsigned char *o;
       if (!((done >> k) & 1u)) continue;
       if (out_565) {
-        out_565[x - x0 + k] = aniso__rgb565(r, g, threshold, flags);
+        out_565[x - x0 + k] = aniso__rgb565(r, flags);
         continue;
       }
       o = out_8 + (x - x0 + k) * 4;

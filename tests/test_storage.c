@@ -429,16 +429,31 @@ static void test_pyramid(void) {
   free(fl);
 }
 
-/* RGB565 out: the encoder over floats around every threshold and random ones (the
-   sRGB guesses as SIMD spans make them; scalar ones take none), then spans of a floor
-   against the float span's values, every flag; pixels with no footprint untouched. */
+/* RGB565 out: the sRGB codes' buckets, the encoder over floats around every threshold
+   and random ones, then spans of a floor against the float span's values, every flag;
+   pixels with no footprint untouched. */
 static void test_rgb565_out(void) {
   enum { N = 4096 };
-  static float x[N], guess[N];
-  static const unsigned char one[4] = {0, 0, 0, 255};
-  aniso_texture any; /* its sRGB thresholds */
-  int flags, k, m, bad = 0;
-  CHECK(aniso_texture_init_rgba8(&any, one, 1, 1, 0, 1) == ANISO_OK);
+  static float x[N];
+  int flags, k, m, bad = 0, table;
+  for (table = 0; table < 2; table++) { /* the sRGB codes' buckets, rebuilt from the thresholds */
+    const float *thr = table ? aniso__srgb_level6 : aniso__srgb_level5;
+    const unsigned char *bucket = table ? aniso__srgb_bucket6 : aniso__srgb_bucket5;
+    int n = table ? 63 : 31, i, wrong = 0, crowded = 0;
+    for (i = 0; i < 13 << 6; i++) {
+      uint32_t b0 = 0x39000000u + ((uint32_t)i << 17), b1 = b0 + (1u << 17) - 1;
+      float x0, x1;
+      int c0 = 0, c1 = 0;
+      memcpy(&x0, &b0, sizeof x0);
+      memcpy(&x1, &b1, sizeof x1);
+      while (c0 < n && thr[c0] <= x0) c0++;
+      while (c1 < n && thr[c1] <= x1) c1++;
+      wrong += bucket[i] != c0;
+      crowded += c1 - c0 > 1;
+    }
+    CHECK_MSG(wrong == 0 && crowded == 0, "RGB565 buckets of %d levels: %d entries wrong, %d holding two thresholds", n,
+              wrong, crowded);
+  }
   const float *tables[4] = {aniso__srgb_level5, aniso__srgb_level6, aniso__linear_level5, aniso__linear_level6};
   for (m = 0; m < 4 * 63 + 16; m++) { /* near each threshold, then random floats (all of [0, 1] and beyond) */
     int n = 0;
@@ -458,22 +473,17 @@ static void test_rgb565_out(void) {
       x[0] = -0.5f, x[1] = 1.5f, x[2] = 0.0f, x[3] = 1.0f;
     }
     while (n % 4) x[n++] = 0.5f;
-#if defined(ANISO__SIMD)
-    aniso__srgb_guesses(x, n, guess);
-#endif
     for (k = 0; k < n; k++)
       for (flags = 0; flags < 4; flags++) {
-        float r[3], g[3];
+        float r[3];
         int c;
-        for (c = 0; c < 3; c++) r[c] = x[k], g[c] = guess[k];
-        const float *thr = flags & ANISO_RGB565_SRGB ? any.srgb_threshold : NULL;
-        if (aniso__rgb565(r, g, thr, flags) != ref_565(r, flags) && bad++ < 5)
-          fprintf(stderr, "rgb565 of %.9g, flags %d: %04x, want %04x\n", (double)x[k], flags,
-                  aniso__rgb565(r, g, thr, flags), ref_565(r, flags));
+        for (c = 0; c < 3; c++) r[c] = x[k];
+        if (aniso__rgb565(r, flags) != ref_565(r, flags) && bad++ < 5)
+          fprintf(stderr, "rgb565 of %.9g, flags %d: %04x, want %04x\n", (double)x[k], flags, aniso__rgb565(r, flags),
+                  ref_565(r, flags));
       }
   }
   CHECK_MSG(bad == 0, "%d floats encoded off round(n enc(x))", bad);
-  aniso_texture_free(&any);
   { /* the spans of a receding floor, every filter and flag */
     static const double xy[8] = {20, 12, 44, 12, 64, 40, 0, 40}, uv[8] = {0, 0, 3, 0, 3, 3, 0, 3};
     enum { W = 64, H = 40 };
