@@ -3649,6 +3649,13 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 #error "ANISO_SPAN_CHUNK must be a multiple of 8 from 8 to 64"
 #endif
 #define ANISO__CHUNK ANISO_SPAN_CHUNK /* a multiple of every ANISO__VD */
+/* A bit a pixel of a chunk: 32 bits where they suffice (a 64-bit shift is a library-free
+   but 9-instruction affair on a Cortex-M4F, per pixel and pass). */
+#if ANISO__CHUNK <= 32
+typedef uint32_t aniso__pixels;
+#else
+typedef unsigned long long aniso__pixels;
+#endif
 
 /* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
    from x (the spans), or with map NULL the caller's u[k], v[k] (aniso_sample_n). */
@@ -4108,16 +4115,16 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
    pixel: each pass is a short loop of independent iterations whose divisions and
    square roots overlap, where one pixel's whole chain was too long for the processor
    to overlap two pixels. */
-ANISO__PRIVATE unsigned long long aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
+ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
                                                       const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
   aniso__plan plan[ANISO__CHUNK];
-  unsigned long long done = 0u;
+  aniso__pixels done = 0u;
   int k;
 #if defined(ANISO__SIMD)
   aniso__block B;
   const double *u = B.u, *v = B.v;
   aniso__footprints_simd(src, t, n, e, p->filter, &B);
-  done = B.done;
+  done = (aniso__pixels)B.done;
   if (p->filter <= ANISO_FILTER_TRILINEAR) {
     aniso__isotropic_chunk(t, p, &B, n, out);
     return done;
@@ -4168,7 +4175,7 @@ ANISO__PRIVATE unsigned long long aniso__filter_chunk(const aniso_texture *t, co
       u[k] = (aniso__real)src->u[k];
       v[k] = (aniso__real)src->v[k];
     }
-    done |= (unsigned long long)mapped << k;
+    done |= (aniso__pixels)mapped << k;
   }
   for (k = 0; k < n; k++) { /* the footprint and levels of every pixel, then the texel reads */
     if (!((done >> k) & 1u)) continue;
@@ -4176,7 +4183,7 @@ ANISO__PRIVATE unsigned long long aniso__filter_chunk(const aniso_texture *t, co
                        (aniso__real)e[k].F, &fp))
       aniso__plan_of(t, p, &fp, &plan[k]);
     else
-      done &= ~(1ull << k);
+      done &= ~((aniso__pixels)1 << k);
   }
 #endif
   for (k = 0; k < n; k++)
@@ -4186,7 +4193,7 @@ ANISO__PRIVATE unsigned long long aniso__filter_chunk(const aniso_texture *t, co
 
 /* n <= ANISO__CHUNK pixels of row y from x inside the cache: their ellipses from the
    cache, their coordinates from its map; returns aniso__filter_chunk's bits. */
-ANISO__PRIVATE unsigned long long aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p,
+ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p,
                                                      int y, int x, int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
   aniso__coords src;
@@ -4451,7 +4458,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__params_from(t, s, &p);
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    unsigned long long done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
+    aniso__pixels done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
 #if defined(ANISO__SIMD)
     if (out_8 && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
 #endif
