@@ -577,7 +577,6 @@ typedef enum aniso_storage {
 typedef struct aniso__level {
   int w, h;
   double inv_w, inv_h; /* 1 / w, 1 / h */
-  float inv_w_float, inv_h_float; /* the same in float, for float-only builds */
   float *texels;
   unsigned short *texels16;
   const void *packed;  /* RGBA8 bytes or RGB565 values: the texture's block, or a view's caller's */
@@ -862,6 +861,12 @@ typedef double aniso__real;
 #define ANISO__TINY 1e-300
 #endif
 #define ANISO__R(x) ((aniso__real)(x))
+/* a in float-only builds, b in the others */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+#define ANISO__FLOAT_ONLY_OR(a, b) (a)
+#else
+#define ANISO__FLOAT_ONLY_OR(a, b) (b)
+#endif
 /* 1 / w and 1 / h of a texture or level in that precision */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
 #define ANISO__INV_W(t) ((t)->inv_w_float)
@@ -1266,8 +1271,9 @@ typedef aniso__line_d aniso__line_f;
 /* What the kernels of one precision T need of one row (row relative to the rectangle):
    Dn along it (the terms' dn; the classic map's dm with its numerators nu, nv), the row
    numerators, the column numerators at column 0 with their step, the determinant, and
-   ANISO_CLASSIC's map. From the double terms (as the kernels always computed them), or
-   in float-only builds' float kernels from the float pairs of c->live. */
+   ANISO_CLASSIC's map; map says which half a kernel reads: the classic map's (1) or the
+   rest (0). From the double terms (as the kernels always computed them), or in
+   float-only builds' float kernels from the float pairs of c->live. */
 #define ANISO__DEFINE_ROW(T, SUF, TO_T)                                                                 \
   typedef struct aniso__row_##SUF {                                                                     \
     aniso__line_##SUF dn, nu, nv, dm;                                                                   \
@@ -1279,19 +1285,22 @@ typedef aniso__line_d aniso__line_f;
     l.step = k[0];                                                                                      \
     return l;                                                                                           \
   }                                                                                                     \
-  ANISO__INLINE void aniso__row_of_##SUF(const aniso_cache *c, int row, aniso__row_##SUF *r) {           \
+  ANISO__INLINE void aniso__row_of_##SUF(const aniso_cache *c, int row, int map, aniso__row_##SUF *r) {  \
     const aniso__terms *k = &c->terms;                                                                  \
     double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5;                                                    \
-    int j;                                                                                              \
+    if (map) {                                                                                          \
+      int j;                                                                                            \
+      r->nu = aniso__row_line_##SUF(c, k->classic, row);                                                \
+      r->nv = aniso__row_line_##SUF(c, k->classic + 3, row);                                            \
+      r->dm = aniso__row_line_##SUF(c, k->classic + 6, row);                                            \
+      for (j = 0; j < 9; j++) r->classic[j] = (T)k->classic[j];                                         \
+      r->classic_det = (T)k->classic_det;                                                               \
+      return;                                                                                           \
+    }                                                                                                   \
     r->dn = aniso__row_line_##SUF(c, &k->g, row);                                                       \
-    r->nu = aniso__row_line_##SUF(c, k->classic, row);                                                  \
-    r->nv = aniso__row_line_##SUF(c, k->classic + 3, row);                                              \
-    r->dm = aniso__row_line_##SUF(c, k->classic + 6, row);                                              \
     r->n1 = TO_T(k->n1_0 + k->n1_y * yc); r->n2 = TO_T(k->n2_0 + k->n2_y * yc);                         \
     r->n3_0 = TO_T(k->n3_0 + k->n3_x * x0); r->n4_0 = TO_T(k->n4_0 + k->n4_x * x0);                     \
     r->n3_x = TO_T(k->n3_x); r->n4_x = TO_T(k->n4_x); r->det = TO_T(k->det);                            \
-    for (j = 0; j < 9; j++) r->classic[j] = (T)k->classic[j];                                           \
-    r->classic_det = (T)k->classic_det;                                                                 \
   }
 
 /* Converting a double beyond float's range to float is undefined in C: clamp to
@@ -1320,19 +1329,25 @@ ANISO__INLINE aniso__line_f aniso__row_line_live(const aniso__affine *a, int row
   l.x_lo = a->x_lo;
   return l;
 }
-ANISO__INLINE void aniso__row_of_f(const aniso_cache *c, int row, aniso__row_f *r) {
+ANISO__INLINE void aniso__row_of_f(const aniso_cache *c, int row, int map, aniso__row_f *r) {
   const aniso__affine *a = c->live.at;
-  aniso__line_f n3 = aniso__row_line_live(&a[ANISO__N3], 0), n4 = aniso__row_line_live(&a[ANISO__N4], 0);
-  aniso__line_f n1 = aniso__row_line_live(&a[ANISO__N1], row), n2 = aniso__row_line_live(&a[ANISO__N2], row);
+  aniso__line_f n1, n2, n3, n4;
+  if (map) {
+    r->nu = aniso__row_line_live(&a[ANISO__NU], row);
+    r->nv = aniso__row_line_live(&a[ANISO__NV], row);
+    r->dm = aniso__row_line_live(&a[ANISO__DM], row);
+    memcpy(r->classic, c->live.classic, sizeof r->classic);
+    r->classic_det = c->live.classic_det;
+    return;
+  }
+  n1 = aniso__row_line_live(&a[ANISO__N1], row);
+  n2 = aniso__row_line_live(&a[ANISO__N2], row);
+  n3 = aniso__row_line_live(&a[ANISO__N3], 0);
+  n4 = aniso__row_line_live(&a[ANISO__N4], 0);
   r->dn = aniso__row_line_live(&a[ANISO__DN], row);
-  r->nu = aniso__row_line_live(&a[ANISO__NU], row);
-  r->nv = aniso__row_line_live(&a[ANISO__NV], row);
-  r->dm = aniso__row_line_live(&a[ANISO__DM], row);
   r->n1 = n1.hi + n1.lo; r->n2 = n2.hi + n2.lo;
   r->n3_0 = n3.hi + n3.lo; r->n4_0 = n4.hi + n4.lo;
   r->n3_x = n3.x_hi + n3.x_lo; r->n4_x = n4.x_hi + n4.x_lo; r->det = c->live.det;
-  memcpy(r->classic, c->live.classic, sizeof r->classic);
-  r->classic_det = c->live.classic_det;
 }
 #else
 ANISO__DEFINE_ROW(float, f, aniso__to_float)
@@ -1413,7 +1428,7 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
       aniso__span_ellipse_##SUF(c, row, col, n, out);                                                   \
       return;                                                                                           \
     }                                                                                                   \
-    aniso__row_of_##SUF(c, row, &r);                                                                    \
+    aniso__row_of_##SUF(c, row, c->method == ANISO_CLASSIC, &r);                                        \
     switch (c->method) {                                                                                \
       case ANISO_CLASSIC: aniso__span_classic_##SUF(&r, col, n, out); break;                            \
       case ANISO_ACCELERATED: aniso__span_accelerated_##SUF(&r, col, n, out); break;                    \
@@ -1490,7 +1505,7 @@ ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, in
     for (x = x0; x < x1; x += 64) {
       aniso_ellipse_d e[64];
       int n = x1 - x < 64 ? x1 - x : 64;
-      aniso__row_of_d(c, r, &row);
+      aniso__row_of_d(c, r, 0, &row);
       aniso__span_accelerated_d(&row, x, n, e);
       if (c->precision == ANISO_DOUBLE) {
         memcpy((double *)c->memory + base + 4 * (size_t)x, e, (size_t)n * sizeof(e[0]));
@@ -1848,47 +1863,61 @@ ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return vminq_f
 ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vfmaq_f32(c, a, b); }
 #else
-/* Four floats, each helper written out lane by lane: loops over the lanes kept the
-   structs on the stack (arm-none-eabi-gcc 12 -O2: 0.9 KB a bilinear call) */
+/* Four floats; where the compiler has no vectors for them (float-only builds: Cortex-M),
+   gcc unrolls the lanes first, else its structs stayed on the stack (arm-none-eabi-gcc 12
+   -O2: 0.9 KB a bilinear call, every texel blend through memory); elsewhere the loops
+   are left to its vectorizer (x86 scalar builds: TRILINEAR 1.27x slower unrolled). */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE) && defined(__GNUC__) && !defined(__clang__)
+#define ANISO__UNROLL4 _Pragma("GCC unroll 4")
+#else
+#define ANISO__UNROLL4
+#endif
 typedef struct aniso__v4 { float c[4]; } aniso__v4;
-ANISO__INLINE aniso__v4 aniso__v4_of(float x0, float x1, float x2, float x3) {
+ANISO__INLINE aniso__v4 aniso__v4_set1(float x) {
   aniso__v4 r;
-  r.c[0] = x0;
-  r.c[1] = x1;
-  r.c[2] = x2;
-  r.c[3] = x3;
+  r.c[0] = r.c[1] = r.c[2] = r.c[3] = x;
   return r;
 }
-ANISO__INLINE aniso__v4 aniso__v4_set1(float x) { return aniso__v4_of(x, x, x, x); }
-ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) { return aniso__v4_of(p[0], p[1], p[2], p[3]); }
+ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) {
+  aniso__v4 r;
+  int k;
+  ANISO__UNROLL4 for (k = 0; k < 4; k++) r.c[k] = p[k];
+  return r;
+}
 ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) {
-  return aniso__v4_of((float)p[0], (float)p[1], (float)p[2], (float)p[3]);
+  aniso__v4 r;
+  int k;
+  ANISO__UNROLL4 for (k = 0; k < 4; k++) r.c[k] = (float)p[k];
+  return r;
 }
 ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) {
-  o[0] = a.c[0];
-  o[1] = a.c[1];
-  o[2] = a.c[2];
-  o[3] = a.c[3];
+  int k;
+  ANISO__UNROLL4 for (k = 0; k < 4; k++) o[k] = a.c[k];
 }
 ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) {
-  return aniso__v4_of(a.c[0] + b.c[0], a.c[1] + b.c[1], a.c[2] + b.c[2], a.c[3] + b.c[3]);
+  int k;
+  ANISO__UNROLL4 for (k = 0; k < 4; k++) a.c[k] += b.c[k];
+  return a;
 }
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) {
-  return aniso__v4_of(a.c[0] * b.c[0], a.c[1] * b.c[1], a.c[2] * b.c[2], a.c[3] * b.c[3]);
+  int k;
+  ANISO__UNROLL4 for (k = 0; k < 4; k++) a.c[k] *= b.c[k];
+  return a;
 }
-ANISO__INLINE float aniso__min1(float a, float b) { return a < b ? a : b; } /* as SSE's: b where either is NaN */
-ANISO__INLINE float aniso__max1(float a, float b) { return a > b ? a : b; }
-ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) {
-  return aniso__v4_of(aniso__min1(a.c[0], b.c[0]), aniso__min1(a.c[1], b.c[1]), aniso__min1(a.c[2], b.c[2]),
-                      aniso__min1(a.c[3], b.c[3]));
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { /* as SSE's: b where either is NaN */
+  int k;
+  ANISO__UNROLL4 for (k = 0; k < 4; k++) a.c[k] = a.c[k] < b.c[k] ? a.c[k] : b.c[k];
+  return a;
 }
 ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) {
-  return aniso__v4_of(aniso__max1(a.c[0], b.c[0]), aniso__max1(a.c[1], b.c[1]), aniso__max1(a.c[2], b.c[2]),
-                      aniso__max1(a.c[3], b.c[3]));
+  int k;
+  ANISO__UNROLL4 for (k = 0; k < 4; k++) a.c[k] = a.c[k] > b.c[k] ? a.c[k] : b.c[k];
+  return a;
 }
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) {
-  return aniso__v4_of(c.c[0] + a.c[0] * b.c[0], c.c[1] + a.c[1] * b.c[1], c.c[2] + a.c[2] * b.c[2],
-                      c.c[3] + a.c[3] * b.c[3]);
+  int k;
+  ANISO__UNROLL4 for (k = 0; k < 4; k++) c.c[k] += a.c[k] * b.c[k];
+  return c;
 }
 #endif
 /* (1 - f) a + f b */
@@ -2275,8 +2304,6 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
     L->h = h;
     L->inv_w = 1.0 / w;
     L->inv_h = 1.0 / h;
-    L->inv_w_float = 1.0f / (float)w;
-    L->inv_h_float = 1.0f / (float)h;
     if (storage == ANISO_STORAGE_RGBA16) L->texels16 = (unsigned short *)(void *)tex + 4 * at;
     else if (storage == ANISO_STORAGE_RGBA32F) L->texels = tex + 4 * at;
     else if (!view) L->packed = (unsigned char *)(void *)tex + aniso__texel_bytes(storage) * at;
@@ -3434,7 +3461,7 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   int io = (int)fo, in = (int)fn, k, k1, m;
   float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
   float line_sum[4], fill[4];
-  aniso__level border = {1, 1, 1.0, 1.0, 1.0f, 1.0f, NULL, NULL, NULL, NULL, 0}; /* a level of one texel, the border colour */
+  aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL, NULL, NULL, 0}; /* a level of one texel, the border colour */
   aniso__ewa_lines b;
   memcpy(fill, p->border_stored, sizeof fill);
   border.texels = fill;
@@ -4152,14 +4179,14 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
     return done;
   }
 #else
-  aniso__footprint fp; /* one at a time: a plan keeps what the reads need of it */
+  aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   aniso__row_f row;
   aniso__uv_block block;
   int block_at = -1;
   memset(&block, 0, sizeof block); /* set before its first use: gcc cannot see that */
-  if (src->map) aniso__row_of_f(src->cache, src->y - src->cache->y0, &row);
+  if (src->map) aniso__row_of_f(src->cache, src->y - src->cache->y0, 1, &row);
 #endif
   for (k = 0; k < n; k++) {
     int mapped = 1;
@@ -4177,14 +4204,25 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
     }
     done |= (aniso__pixels)mapped << k;
   }
-  for (k = 0; k < n; k++) { /* the footprint and levels of every pixel, then the texel reads */
+  /* the footprints of every pixel, then their levels, then the texel reads; float-only
+     builds plan each footprint as it is found (a chunk's footprints are 512 bytes of a
+     4 KB stack there), the others in passes (x86 scalar: TRILINEAR and EWA 1.08x slower
+     fused: the divisions of a pass overlap) */
+  for (k = 0; k < n; k++) {
+    aniso__footprint *f = &fp[ANISO__FLOAT_ONLY_OR(0, k)];
     if (!((done >> k) & 1u)) continue;
-    if (aniso__prepare(t, p, u[k], v[k], (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C,
-                       (aniso__real)e[k].F, &fp))
-      aniso__plan_of(t, p, &fp, &plan[k]);
-    else
+    if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C,
+                        (aniso__real)e[k].F, f))
       done &= ~((aniso__pixels)1 << k);
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+    else
+      aniso__plan_of(t, p, f, &plan[k]);
+#endif
   }
+#if !defined(ANISO_FLOAT_ONLY_ACTIVE)
+  for (k = 0; k < n; k++)
+    if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
+#endif
 #endif
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
