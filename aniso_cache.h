@@ -1863,11 +1863,12 @@ ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return vminq_f
 ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vfmaq_f32(c, a, b); }
 #else
-/* Four floats; where the compiler has no vectors for them (float-only builds: Cortex-M),
-   gcc unrolls the lanes first, else its structs stayed on the stack (arm-none-eabi-gcc 12
-   -O2: 0.9 KB a bilinear call, every texel blend through memory); elsewhere the loops
-   are left to its vectorizer (x86 scalar builds: TRILINEAR 1.27x slower unrolled). */
-#if defined(ANISO_FLOAT_ONLY_ACTIVE) && defined(__GNUC__) && !defined(__clang__)
+/* Four floats; where the target has no vectors of four floats (Cortex-M: neither SSE
+   nor NEON), gcc unrolls the lanes first, else its structs stayed on the stack
+   (arm-none-eabi-gcc 12 -O2: 0.9 KB a bilinear call, every texel blend through memory);
+   elsewhere the loops are left to its vectorizer (x86 scalar builds: TRILINEAR 1.27x
+   slower unrolled). */
+#if !defined(__SSE__) && !defined(__ARM_NEON) && defined(__GNUC__) && !defined(__clang__)
 #define ANISO__UNROLL4 _Pragma("GCC unroll 4")
 #else
 #define ANISO__UNROLL4
