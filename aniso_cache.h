@@ -252,11 +252,17 @@
    failure nothing is allocated and the object passed in is left exactly as it was.
 
    CHANGES
-   0.3.0  textures in less memory, and in place: ANISO_STORAGE_RGBA8 and _RGB565
-          (aniso_texture_init_mips_as), views of the caller's levels, short chains
-          included (aniso_texture_view_mips); RGB565 out (aniso_shade_span_rgb565,
-          sRGB or linear, bytes swapped on request). aniso_texture grows by 768 bytes
-          on 64-bit targets, 512 on 32-bit ones (each level's packed texels and tables).
+   0.3.0  microcontrollers (docs/EMBEDDED.md): float-only pixels where doubles are
+          software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 523
+          instructions, was 8,796; EWA 3,799, was 28,282), ANISO_SPAN_CHUNK (16 pixels
+          there: under 4 KB of stack); textures in less memory, and in place:
+          ANISO_STORAGE_RGBA8 and _RGB565 (aniso_texture_init_mips_as), views of the
+          caller's levels, short chains included (aniso_texture_view_mips); RGB565 out
+          (aniso_shade_span_rgb565, sRGB or linear, bytes swapped on request); the scalar
+          builds' sRGB bytes by a table. The same images and bytes in the other builds.
+          aniso_texture grows by 776 bytes on 64-bit targets, 520 on 32-bit ones (each
+          level's packed texels and tables, float copies of 1 / w and 1 / h), aniso_cache
+          by 240 (its float pairs).
    0.2.3  faster spans, the same images and bytes: sRGB bytes from a guess and two
           comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB up
           to 1.8x as fast, NEAREST); the footprint phase divides only for what the filter
@@ -884,8 +890,8 @@ typedef double aniso__real;
 #endif
 /* The few helpers of the hot loops (the per-pixel kernels, texel access) are forced
    inline: measured, the compilers' own choice at -O2 left them as calls. At -Os the
-   choice is the compiler's: a Cortex-M4F's implementation then takes 33.6 KB of code
-   instead of 44.6 KB, for 7 to 20 % more instructions a pixel (gcc 12). */
+   choice is the compiler's: a Cortex-M4F's implementation took 33.6 KB of code instead
+   of 44.6 KB when measured, for 7 to 20 % more instructions a pixel (gcc 12). */
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE_SIZE__) /* -Os: the compiler's choice, for size */
 #define ANISO__INLINE static __inline__ __attribute__((unused))
 #elif defined(__GNUC__) || defined(__clang__)

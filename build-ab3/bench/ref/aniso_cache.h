@@ -1,0 +1,3889 @@
+/* aniso_cache.h - anisotropic texture filtering with cached ellipse coefficients.
+   Single-file C99 library, no dependencies beyond the C library and libm.
+   MIT license or public domain (your choice): see the end of this file.
+
+   WHAT IT IS
+   Heckbert's Elliptical Weighted Average (EWA) filter gives every screen pixel an
+   ellipse in the texture: A U^2 + B U V + C V^2 = F. Computing A, B, C, F per pixel
+   costs a dozen multiplications and several divisions. Romaniuk and Dudnyk (2016)
+   observed that when many polygons share one projective map (a floor, a road, a
+   wall), the coefficients depend only on the pixel position, so their intermediate
+   results can be cached. This library implements their three caches, the two
+   uncached baselines, and one more cache of ours (ANISO_CACHE_SEPARABLE), in float
+   and double, plus a mip-mapped texture and the filters that consume the ellipses.
+
+   BUILDING
+   In exactly one C or C++ file:
+       #define ANISO_CACHE_IMPLEMENTATION
+       #include "aniso_cache.h"
+   Every other file includes the header without the define. Link with -lm.
+
+   CONFIGURATION (define before the #include that has ANISO_CACHE_IMPLEMENTATION)
+       ANISO_CACHE_STATIC      every function static (private to that file)
+       ANISO_MALLOC(size)      allocator; define ANISO_FREE(ptr) with it (both or neither)
+       ANISO_FREE(ptr)         (per object, a caller's allocator with a user pointer: the
+                               _with inits, see MEMORY AND THREADS)
+       ANISO_ASSERT(x)         internal consistency checks (default: assert from <assert.h>)
+       ANISO_MAX_DIMENSION     largest width or height accepted (default 16384)
+       ANISO_NO_SIMD           the portable scalar code only (see SIMD below)
+       ANISO_NO_CLOCK          no <time.h>: aniso_choose_method's MEASURE acts as
+                               ESTIMATE (embedded builds without a clock)
+
+   USAGE
+       aniso_map map;                       // screen (x, y) -> texture (u, v)
+       aniso_map_from_quad(&map, screen_xy, tex_uv);
+       aniso_cache cache;                   // may live on the stack
+       aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, width, height);
+       aniso_texture tex;                   // copies the pixels, builds the pyramid
+       aniso_texture_init_rgba8(&tex, pixels, tex_w, tex_h, 0, 1);   // 1: sRGB bytes
+       aniso_sampler sampler;
+       aniso_sampler_default(&sampler);     // EWA, repeat, max anisotropy 16
+       for (y = 0; y < height; y++)         // per scanline, from any thread
+         aniso_shade_span_rgba8(&cache, &tex, &sampler, y, 0, width, frame + 4 * width * y, 1);
+       // next frame: rebuilds only what the new map changed (nothing for a scroll)
+       aniso_cache_update(&cache, &next_map, width, height);
+       ...
+       aniso_texture_free(&tex);
+       aniso_cache_free(&cache);
+   The ellipses alone: aniso_cache_ellipse_span(&cache, y, x0, count, ellipses).
+   A triangle mesh: each triangle drawn with perspective-correct interpolation has its
+   own projective map, aniso_map_from_triangle(&map, screen_xy, inv_w, tex_uv); shade
+   its spans through a cache over its bounding box (aniso_cache_init_rect): a live
+   method (ANISO_ACCELERATED, nothing built) for small triangles, ANISO_CACHE_SEPARABLE
+   for large ones (examples/mesh.c measures where they break even). A rasterizer with
+   its own (u, v) and derivatives: aniso_ellipse_from_derivatives, then aniso_sample_n.
+
+   WHAT IS WHERE (the header reads in the order the data flows)
+     the map             aniso_map_from_quad, aniso_map_from_plane (a 3D camera),
+                         aniso_map_from_triangle (a mesh's triangle), aniso_map_uv,
+                         aniso_map_scroll
+     coefficients        aniso_cache_init / _init_rect / _update / _free, the
+                         ellipse queries, aniso_cache_bytes,
+                         aniso_ellipse_from_derivatives (a caller's own Jacobian)
+     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, the caller's own mip
+                         chain (_rgba8_mips / _rgba32f_mips), aniso_texture_free
+     filters             aniso_sampler_default, aniso_sample
+     spans               aniso_shade_span, aniso_shade_span_rgba8 (what a rasterizer
+                         calls per scanline: coordinates, ellipses and filtering),
+                         aniso_sample_n (the caller's coordinates and ellipses),
+                         aniso_simd_name; the SIMD helpers open the filters' section
+     choosing a method   aniso_choose_method (last: it plans over the rest)
+   Each section's declarations carry their own documentation.
+
+   CONVENTIONS
+   - Screen: x to the right, y down, row 0 at the top. Pixel (x, y) covers
+     [x, x+1) x [y, y+1); its values are those at its centre (x + 0.5, y + 0.5).
+   - Texture coordinates are normalized: u = 1 is one texture width, v = 1 one
+     texture height; texel (i, j) is centred at ((i + 0.5)/w, (j + 0.5)/h); texture
+     row j = 0 is the first row in memory.
+   - The map is u = (a x + b y + c) / Dn, v = (d x + e y + f) / Dn with
+     Dn = g x + h y + i. Where Dn <= 0 the pixel sees the plane at or beyond the
+     horizon (or behind the eye): it has no footprint.
+   - Derivatives are the exact (analytic) Jacobian of the map at the pixel centre.
+     With the numerators (the paper's, corrected: errata 2 and 4)
+         n1(y) = a i - c g + (a h - b g) y     du/dx = n1 / Dn^2
+         n2(y) = d i - f g + (d h - e g) y     dv/dx = n2 / Dn^2
+         n3(x) = b i - c h + (b g - a h) x     du/dy = n3 / Dn^2
+         n4(x) = e i - f h + (e g - d h) x     dv/dy = n4 / Dn^2
+     the ellipse coefficients are the paper's formula (2) with F's sign corrected:
+         A = (n2^2 + n4^2) / Dn^4,  B = -2 (n1 n2 + n3 n4) / Dn^4,
+         C = (n1^2 + n3^2) / Dn^4,  F = det(map)^2 / Dn^6 = (Ux Vy - Uy Vx)^2
+     in normalized texture units. F is computed from the determinant (errata 5),
+     so it is positive at every valid pixel however eccentric the ellipse. No
+     reconstruction term is added here; the filters add it, in texel units.
+   - A pixel with no valid footprint gets the invalid ellipse A = B = C = F = 0:
+     Dn <= 0, or a coefficient that would not be finite in the chosen precision.
+
+   THE METHODS (extra memory for a w x h cache, float / double)
+     ANISO_CLASSIC                        0 / 0      u, v and the four derivatives per
+                                                     pixel from the map, quotient rule
+     ANISO_ACCELERATED                    0 / 0      row numerators once per row, column
+                                                     numerators and Dn per pixel
+     ANISO_CACHE_ELLIPSE          (paper 1)  16wh / 32wh        A, B, C, F per pixel
+     ANISO_CACHE_NUMERATORS       (paper 2)  8(w+h) / 16(w+h)   n1, n2 per row, n3, n4
+                                                                per column; Dn live
+     ANISO_CACHE_NUMERATORS_DENOMINATORS (3) 8(w+h)+4wh / 16(w+h)+8wh   method 2 plus
+                                                                Dn per pixel
+     ANISO_CACHE_SEPARABLE        (ours)     12(w+h) / 24(w+h)  the row and column parts
+                                  of A, B, C Dn^4 (errata 5): n2^2, -2 n1 n2, n1^2 per
+                                  row and n4^2, -2 n3 n4, n3^2 per column; Dn live
+   aniso_cache_bytes() returns exactly these figures, and they are exactly what the
+   cache allocates (one allocation per cache; none for the first two methods).
+   Every method gives the same coefficients to its precision's rounding: they differ
+   only in what they keep and what they compute per pixel.
+
+   ACCURACY
+   Error measure: |dA|, |dB|, |dC| over (|A| + |C|), |dF| over ((|A| + |C|)/2)^2,
+   against exact arithmetic. At every pixel whose centre lies at least 2 pixels in
+   front of the horizon: at most 1e-4 for float and 1e-9 for double. Dn is the one
+   ill-conditioned quantity: it vanishes at the horizon while its terms g x, h y, i
+   do not. Every method evaluates it in double, float caches too, so its relative
+   error is about k * 1.1e-16 with k = (|g x| + |h y| + |i|) / |Dn|, and A, B, C, F
+   inherit at most 6 k of it. 2 pixels from the horizon k is about the distance to
+   the screen origin in pixels: the double bound holds while k < 1e6, i.e. for any
+   rectangle within a few hundred thousand pixels of the origin; beyond, the error
+   grows in proportion to k. Closer to the horizon every value is finite and either
+   valid (F > 0) or the invalid ellipse. Results do not depend on how a row is split
+   into spans (see DETERMINISM). Builds that contract a * b + c into one FMA (gcc's
+   default in GNU modes, clang with -march=native) round differently from builds that
+   do not: their values differ in the last bits, within the bounds above. -ffast-math
+   voids these promises (spans cut differently may then differ; the SIMD code's
+   finiteness tests may be removed).
+
+   DYNAMIC CACHING
+   aniso_cache_update() compares the new map with what the cache was built from,
+   group by group (row terms, column terms, denominators), and rebuilds only the
+   groups that changed, keeping what a new size leaves valid. A map that differs only
+   by a translation of (u, v), a texture scroll (see aniso_map_scroll), leaves every
+   derivative unchanged: nothing is rebuilt. aniso_cache_last_rebuild() says what the
+   last init or update computed (ANISO_REBUILT_* bits), aniso_cache_last_rebuild_counts()
+   how many rows, columns and pixels.
+
+   MEMORY AND THREADS
+   The caller owns every struct (they may live on the stack); the library owns the
+   memory behind a cache or texture (one block each) and frees it in aniso_cache_free()
+   and aniso_texture_free(). The rules of that block:
+   - init does not read what the struct held: init over a live cache or texture leaks
+     its block (free it first); init into garbage is fine.
+   - a failed init leaves the struct exactly as it was (garbage stays garbage).
+   - a by-value copy shares the block: free one of the two, once, and use neither after.
+   - free is safe on a zeroed (= {0}), freed or successfully initialized struct only;
+     free zeroes it, so a second free does nothing. (Given a never-initialized struct,
+     free and the queries see no cache or texture unless its garbage happens to hold
+     1 in the private initialized field: do not rely on it.)
+   Memory with a context: aniso_cache_init_rect_with, aniso_texture_init_rgba8_with /
+   _rgba32f_with and the _mips inits take a const aniso_allocator * (alloc(size,
+   user), free(ptr, user), user; NULL: ANISO_MALLOC / ANISO_FREE), which the object
+   keeps and uses for every allocation and free it makes (a cache's updates too), e.g.
+   one arena per frame for per-triangle rectangle caches (aniso_choose_method's
+   MEASURE uses ANISO_MALLOC).
+   A built cache is read only for queries: any number of threads may query one cache
+   at once. init, update and free need exclusive access. There is no global state.
+
+   SIMD
+   The span functions run in phases over chunks of 64 pixels: the ellipses (the
+   cache's kernel), the coordinates and footprints, each pixel's levels, where its
+   texel reads fall, then the reads. Chosen at compile time from the compiler's own
+   macros (no run-time dispatch): AVX-512 where __AVX512F__ (8 doubles a vector), AVX2
+   where __AVX2__ (4), SSE2 on every x86-64 build (2), NEON on AArch64 (2).
+   ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is the
+   reference every SIMD build is tested against (tests/test_simd.c), and what
+   aniso_simd_name() reports as "scalar". In SIMD builds the coordinates and footprints
+   of every filter, and the texel positions of NEAREST to ANISOTROPIC and EWA_FAST
+   (wraps included), are computed a vector of pixels (or probes) at a time, and
+   ANISOTROPIC and EWA_FAST find every probe's taps for a batch of pixels before the
+   first read; their plans (probe counts, spacing, major axis) are found in lanes too,
+   and with AVX2 and AVX-512 so are the levels of every filter but NEAREST and BILINEAR
+   (at 2 lanes the scalar choice is faster); EWA's plans and lines stay the scalar
+   code; the texel arithmetic (four channels, one texel at a time) uses SSE2 or NEON
+   vectors, and four floats in the scalar build. The vector phases compute in
+   double, as the scalar code does, with the same operations in the same order, so a
+   SIMD build's coordinates, footprints and texel positions are the scalar build's bit
+   for bit, unless the compiler contracts the scalar code's a * b + c into FMAs (gcc in
+   GNU modes, clang by default where the target has FMA: -march=native, AArch64) or
+   computes it in x87 registers (32-bit x86 without -mfpmath=sse). A double cache's
+   span rounds its ellipses to float before the footprints, in every build. The blends
+   of texels differ where the helpers fuse a * b + c (builds with FMA: -mfma, AVX-512,
+   NEON): by up to 2.4e-7 of the texels' range on the suite's scenes, 1.6e-6 for
+   ANISOTROPIC's long sums on random textures (the suite allows 1e-5). The vector
+   lanes of pixels with no footprint may raise floating-point exception flags
+   (invalid, division by zero) that the scalar code would not: do not shade with
+   floating-point traps enabled. A span call keeps its chunk on the stack: about 29 KB
+   in SIMD builds (25 KB before 0.2.1: the probe batch), 18 KB in the scalar one (17 KB
+   before 0.2.3: the sRGB guesses; gcc 12 -O2, -fstack-usage).
+
+   STORAGE
+   aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
+   (ANISO_STORAGE_RGBA16: 8 bytes a texel, about 10.7 w h bytes with the pyramid);
+   aniso_texture_init_rgba32f keeps floats (ANISO_STORAGE_RGBA32F: 16 bytes a texel,
+   about 21.3 w h). aniso_texture_storage_bytes gives the exact figure of either.
+
+   DETERMINISM
+   One build gives the same bits run after run, however a row is split into spans,
+   whichever thread shades it: each pixel's value is a function of its position alone,
+   and a span's tail runs through the same kernels as its middle. Builds differ in the
+   last bits only (FMA above; the ACCURACY bounds hold for every build).
+
+   ERRORS
+   Functions that can fail return aniso_result; aniso_result_string() names it. On
+   failure nothing is allocated and the object passed in is left exactly as it was.
+
+   CHANGES
+   0.2.3  faster spans, the same images and bytes: sRGB bytes from a guess and two
+          comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB up
+          to 1.8x as fast, NEAREST); the footprint phase divides only for what the filter
+          reads; TRILINEAR's levels without per-pixel tables. aniso_texture grows by
+          512 bytes (each level's 1 / w and 1 / h).
+   0.2.2  faster SIMD spans: levels picked for a chunk's pixels at once (in lanes where
+          there are 4 or more), ANISOTROPIC's and EWA_FAST's plans in lanes, EWA_FAST's
+          probe weights four at a time; frames as 0.2.1's but for EWA_FAST, whose
+          weights now sum in a fixed order of four (up to 5e-7 of the range).
+   0.2.1  faster SIMD spans, the same images: wraps (repeat, mirror, clamp) computed in
+          vector lanes, ANISOTROPIC and EWA_FAST read in phases over a chunk, NEAREST
+          and BILINEAR prefetch their level-0 texels; a SIMD span call's stack grows
+          from about 25 KB to 29 KB.
+   0.2.0  16-bit storage for 8-bit sources (aniso_texture_storage_bytes); SIMD spans;
+          EWA reads a quarter of a level finer and blends levels over a quarter of
+          the range only (sharper: images differ from 0.1.0's); ANISO_FILTER_EWA_FAST;
+          aniso_sampler gains lod_bias, min_lod, max_lod and border (with
+          ANISO_WRAP_BORDER): a sampler filled by hand must start from
+          aniso_sampler_default, or its max_lod of 0 reads level 0 only.
+   0.1.0  the first release.
+*/
+#ifndef ANISO_CACHE_H
+#define ANISO_CACHE_H
+
+#include <stddef.h>
+
+#define ANISO_CACHE_VERSION_MAJOR 0
+#define ANISO_CACHE_VERSION_MINOR 2
+#define ANISO_CACHE_VERSION_PATCH 3
+#define ANISO_CACHE_VERSION_STRING "0.2.3"
+
+#ifndef ANISO_MAX_DIMENSION
+#define ANISO_MAX_DIMENSION 16384
+#endif
+
+#ifndef ANISODEF
+#if defined(ANISO_CACHE_STATIC) && (defined(__GNUC__) || defined(__clang__))
+#define ANISODEF static __attribute__((unused)) /* no warning for what a file does not call */
+#elif defined(ANISO_CACHE_STATIC)
+#define ANISODEF static
+#elif defined(__cplusplus)
+#define ANISODEF extern "C"
+#else
+#define ANISODEF extern
+#endif
+#endif
+
+/* ---- results ------------------------------------------------------------ */
+
+typedef enum aniso_result {
+  ANISO_OK = 0,
+  ANISO_ERROR_NULL_POINTER,     /* a required pointer argument is NULL */
+  ANISO_ERROR_BAD_SIZE,         /* w or h <= 0 or > ANISO_MAX_DIMENSION, or the rectangle overflows int */
+  ANISO_ERROR_NOT_FINITE,       /* a map coefficient is NaN or infinite */
+  ANISO_ERROR_SINGULAR_MAP,     /* the map's determinant is zero (any common scale of the nine is accepted) */
+  ANISO_ERROR_DEGENERATE_QUAD,  /* two equal or three collinear points, a non-convex quad, or a non-finite coordinate */
+  ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC (or the caller's allocator) returned NULL */
+  ANISO_ERROR_BAD_ENUM,         /* a method, precision or other enum argument out of range */
+  ANISO_ERROR_NOT_INITIALIZED,  /* a cache that was never initialized, or was freed */
+  ANISO_ERROR_BAD_STRIDE,       /* a stride other than 0 smaller than one row, or overflowing */
+  ANISO_ERROR_BEHIND_CAMERA     /* a triangle vertex with inv_w <= 0 (at or behind the eye): clip first */
+} aniso_result;
+
+/* A short English description of r ("ok", "out of memory", ...); never NULL. */
+ANISODEF const char *aniso_result_string(aniso_result r);
+
+/* ---- memory with a context ------------------------------------------------ */
+
+/* The caller's allocator for one object (a cache or a texture), with its user pointer:
+   given to an init's _with variant (NULL: ANISO_MALLOC / ANISO_FREE), kept in the
+   object, used for every allocation and free of it (init, update's reallocations,
+   free). alloc returns NULL for failure; both functions must be set. */
+typedef struct aniso_allocator {
+  void *(*alloc)(size_t size, void *user);
+  void (*free)(void *ptr, void *user);
+  void *user;
+} aniso_allocator;
+
+/* ---- the projective map --------------------------------------------------- */
+
+/* u = (a x + b y + c) / (g x + h y + i),  v = (d x + e y + f) / (g x + h y + i) */
+typedef struct aniso_map { double a, b, c, d, e, f, g, h, i; } aniso_map;
+
+/* The map that sends screen point k = (screen_xy[2k], screen_xy[2k+1]) to
+   (tex_uv[2k], tex_uv[2k+1]), k = 0..3 (Heckbert's square-to-quad construction,
+   composed with its inverse). Its sign is chosen so that g x + h y + i > 0 inside
+   the quad. The points go round the quad in order (either direction); both quads
+   must be convex (a bow-tie, a dart or an arrowhead is ANISO_ERROR_DEGENERATE_QUAD). */
+ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy[8], const double tex_uv[8]);
+
+/* The projective map of a triangle drawn with perspective-correct interpolation: vertex k at screen
+   (screen_xy[2k], screen_xy[2k+1]) with inv_w[k] = 1 / (its clip w) and texture coordinates
+   (tex_uv[2k], tex_uv[2k+1]). All inv_w equal gives the affine map. Errors: ANISO_ERROR_NULL_POINTER,
+   ANISO_ERROR_NOT_FINITE, ANISO_ERROR_DEGENERATE_QUAD (a zero-area triangle on screen or in the texture),
+   and for inv_w <= 0 (a vertex at or behind the eye: clip first) ANISO_ERROR_BEHIND_CAMERA, appended to
+   aniso_result; *map unchanged on failure. A triangle whose three vertices share one uv has no footprint:
+   the README says how to draw it (one aniso_sample at that uv with a tiny ellipse).
+   u q, v q and q = 1/w are affine in screen space, so the map is their quotient: g x + h y + i is the
+   interpolated inv_w (positive over the triangle, 1 / clip w as for aniso_map_from_plane). Screen
+   coordinates are continuous, as everywhere (pixel (x, y)'s centre is (x + 0.5, y + 0.5)); with
+   aniso_map_from_plane's viewport, x = (clip x / w + 1) width / 2, y = (1 - clip y / w) height / 2. */
+ANISODEF aniso_result aniso_map_from_triangle(aniso_map *map, const double screen_xy[6], const double inv_w[3],
+                                              const double tex_uv[6]);
+
+/* 1 and (u, v) where g x + h y + i > 0 and both results are finite; 0 (nothing
+   written) at or beyond the horizon, for a NULL argument or non-finite input. */
+ANISODEF int aniso_map_uv(const aniso_map *map, double x, double y, double *u, double *v);
+
+/* Adds (du, dv) to the texture coordinates the map gives: a texture scroll. The
+   derivatives stay exactly the same, so aniso_cache_update rebuilds nothing. */
+ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv);
+
+/* The map of a textured plane seen by a 3D camera: the plane's points are
+   origin + s axis_u + t axis_v for texture coordinates (u, v) = (s, t); clip_from_world
+   is projection times view (clip = M p for column vectors, element [4 row + column]:
+   transpose a column-major OpenGL array), drawn into a viewport of w x h pixels (clip
+   x = -1 at the left edge, y = +1 at the top). Dn is then a positive multiple of
+   1 / clip w, positive in front of the camera. Errors: ANISO_ERROR_NULL_POINTER,
+   ANISO_ERROR_BAD_SIZE (w, h not in 1..ANISO_MAX_DIMENSION), ANISO_ERROR_NOT_FINITE,
+   ANISO_ERROR_SINGULAR_MAP (the plane seen edge-on, or parallel axes); *map is
+   unchanged on failure. */
+ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
+                                           const double origin[3], const double axis_u[3], const double axis_v[3]);
+
+/* ---- ellipse coefficients and their caches -------------------------------- */
+
+typedef enum aniso_method {
+  ANISO_CLASSIC,                        /* everything per pixel from formula (1); no cache */
+  ANISO_ACCELERATED,                    /* the accelerated derivatives (corrected), no cache */
+  ANISO_CACHE_ELLIPSE,                  /* paper's method 1: A, B, C, F for every pixel */
+  ANISO_CACHE_NUMERATORS,               /* method 2: numerators per row and per column */
+  ANISO_CACHE_NUMERATORS_DENOMINATORS,  /* method 3: method 2 plus one denominator per pixel */
+  ANISO_CACHE_SEPARABLE                 /* ours, beyond the paper: errata 5, row terms + column terms */
+} aniso_method;
+#define ANISO_METHOD_COUNT 6
+
+typedef enum aniso_precision { ANISO_FLOAT, ANISO_DOUBLE } aniso_precision;
+
+/* F <= 0 (and A = B = C = 0) marks a pixel with no valid footprint. */
+typedef struct aniso_ellipse { float A, B, C, F; } aniso_ellipse;
+typedef struct aniso_ellipse_d { double A, B, C, F; } aniso_ellipse_d;
+
+/* Extra memory the method keeps for a w x h cache, in bytes (see THE METHODS above).
+   0 for ANISO_CLASSIC and ANISO_ACCELERATED, for a bad method or precision, for a
+   size out of range, and where the count would overflow size_t. */
+ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h);
+
+/* What the last init or update computed (aniso_cache_last_rebuild bits). */
+#define ANISO_REBUILT_CONSTANTS 1u  /* the derivative constants changed (every method) */
+#define ANISO_REBUILT_ROWS      2u  /* per-row terms were computed */
+#define ANISO_REBUILT_COLUMNS   4u  /* per-column terms were computed */
+#define ANISO_REBUILT_PIXELS    8u  /* per-pixel values were computed (methods 1 and 3) */
+#define ANISO_REBUILT_RESIZED  16u  /* the cache's memory was allocated anew */
+
+/* The constants one group of cached terms was computed from (private). */
+typedef struct aniso__terms {
+  double n1_0, n1_y, n2_0, n2_y;  /* row numerators n(y) = n_0 + n_y * (y + 0.5) */
+  double n3_0, n3_x, n4_0, n4_x;  /* column numerators n(x) = n_0 + n_x * (x + 0.5) */
+  double g, h, i;                 /* denominator Dn = g (x + 0.5) + h (y + 0.5) + i */
+  double det;                     /* determinant of the normalized map */
+  double classic[9], classic_det; /* ANISO_CLASSIC's own copy of the map, every |coefficient| < 1 */
+} aniso__terms;
+
+/* Public so that it can live on the stack or inside another struct; every field
+   is private: use the functions. */
+typedef struct aniso_cache {
+  aniso_method method;
+  aniso_precision precision;
+  int x0, y0, w, h;        /* the screen rectangle covered */
+  aniso_map map;           /* the current map (texture coordinates), normalized (aniso__normalize9) */
+  aniso__terms terms;      /* what the stored terms were built from (normalized map) */
+  void *memory;            /* row terms, column terms, per-pixel values: one block */
+  size_t bytes;
+  unsigned rebuilt;        /* ANISO_REBUILT_* of the last init or update */
+  int rebuilt_rows, rebuilt_columns;
+  size_t rebuilt_pixels;
+  int initialized;
+  aniso_allocator allocator; /* the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE */
+} aniso_cache;
+
+/* Builds a cache for the screen rectangle [0, w) x [0, h). The cache struct must be
+   new or freed (init does not free what it held). Cost: the whole cache's terms. */
+ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                       const aniso_map *map, int w, int h);
+/* A cache that covers only [x0, x0+w) x [y0, y0+h), e.g. one polygon's bounding box
+   where every polygon has its own map. Queries still take screen coordinates;
+   memory follows the rectangle. x0, y0 may be negative. */
+ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int x0, int y0, int w, int h);
+/* init_rect with the caller's allocator (NULL: ANISO_MALLOC), kept for the cache's
+   updates and its free; an allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                                 const aniso_map *map, int x0, int y0, int w, int h,
+                                                 const aniso_allocator *allocator);
+/* The paper's dynamic caching: rebuilds only what the new map or size invalidates
+   (nothing for the same map and size or a texture scroll). Keeps the origin. On
+   failure the cache keeps its previous, valid state. */
+ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *map, int w, int h);
+/* Frees the cache's memory and marks it uninitialized; NULL, a zeroed or a freed cache
+   is fine (a never-initialized one: see MEMORY AND THREADS at the top). */
+ANISODEF void aniso_cache_free(aniso_cache *cache);
+
+/* 0 when the last init or update rebuilt nothing; otherwise ANISO_REBUILT_* bits. */
+ANISODEF unsigned aniso_cache_last_rebuild(const aniso_cache *cache);
+/* How many rows, columns and pixels of terms the last init or update computed
+   (any pointer may be NULL). */
+ANISODEF void aniso_cache_last_rebuild_counts(const aniso_cache *cache, int *rows, int *columns, size_t *pixels);
+
+/* The ellipse of pixel (x, y), and of count pixels of row y from x0 (the hot path).
+   Read-only and thread-safe. Pixels outside the cache's rectangle, a NULL or
+   uninitialized cache, give the invalid ellipse; count <= 0 or a NULL out writes
+   nothing. Any x0 and count are accepted. The _d variant returns double values (of
+   float precision for a float cache); the float variant rounds a double cache's. */
+ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_ellipse *out);
+ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse *out);
+ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse_d *out);
+
+/* The ellipse of a pixel from its screen derivatives in normalized texture units (du/dx, dv/dx, du/dy,
+   dv/dy): the same A, B, C, F as the caches give for the same Jacobian; the invalid ellipse for a zero
+   determinant or non-finite input. For a rasterizer that has its own derivatives (per 2x2 quad, as
+   GPUs take them): computed in double and rounded to float, as a double cache's float span. A NULL
+   out writes nothing. */
+ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy, float dvdy, aniso_ellipse *out);
+
+/* ==== TEXTURE, PYRAMID, FILTERS, SPANS: declarations (filters section) ==== */
+
+/* TEXTURES AND FILTERS (this section)
+   aniso_texture_init_rgba8 / _rgba32f copy an RGBA image and build its whole mip
+   pyramid in linear light (sRGB colour decoded first on request; alpha is always
+   linear). aniso_sample filters one pixel from its (u, v) and ellipse;
+   aniso_shade_span and aniso_shade_span_rgba8 filter a scanline straight from a
+   cache, which is what a software rasterizer calls per row:
+       aniso_texture tex;
+       aniso_sampler smp;
+       aniso_texture_init_rgba8(&tex, pixels, tw, th, 0, 1);   // 1: sRGB bytes
+       aniso_sampler_default(&smp);                             // EWA, repeat, 16
+       aniso_shade_span_rgba8(&cache, &tex, &smp, y, x0, n, row_pixels, 1);
+       aniso_texture_free(&tex);
+   The filters, from cheapest to best: NEAREST and BILINEAR read level 0 only;
+   TRILINEAR blends two levels picked by the ellipse's major radius (isotropic, so
+   blurry on oblique surfaces); ANISOTROPIC is the rule of GPUs
+   (EXT_texture_filter_anisotropic): up to max_anisotropy trilinear probes along the
+   major axis, equally weighted (the sharpest against a box pixel filter, but it
+   flickers); EWA_FAST weighs about twice as many probes by EWA's Gaussian (smooth,
+   no flicker, 2 dB under EWA; 1.3x ANISOTROPIC's time at max anisotropy 8 on the
+   bench scene, native build; 1.5x at 16 in 0.2.0); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
+   the one to use with a Gaussian pixel filter. Channels are filtered
+   independently: premultiply alpha before init if it should weigh colour.
+   Memory: aniso_texture_storage_bytes(storage, w, h), one allocation per texture (8
+   bytes per texel over all levels for 8-bit sources, 16 for float ones, plus 2 KB of
+   tables; see STORAGE above). A built texture is read
+   only: any number of threads may sample it at once, with one cache or many.
+   Quality on a receding ground plane (tests/test_quality.c, 256x192, PSNR against a
+   supersampled truth with the Gaussian pixel filter): nearest 19 dB, bilinear 22,
+   trilinear 30, anisotropic 32, EWA_FAST 44, EWA 46 (exact EWA on level 0: 46.3);
+   with a box pixel filter anisotropic 37.5. */
+
+/* Anisotropy beyond this acts as this. It bounds the texels an EWA pixel reads (about
+   30 * max_anisotropy at most on a square texture, never over about 4200 on any) and
+   the probes of ANISO_FILTER_ANISOTROPIC and ANISO_FILTER_EWA_FAST (63 at most). */
+#define ANISO_MAX_ANISOTROPY 64
+
+/* Per axis. MIRROR is mirrored repeat (GL_MIRRORED_REPEAT): 0..1 forwards,
+   1..2 backwards, and so on. CLAMP repeats the edge texels outwards. BORDER reads
+   the sampler's border colour beyond the edge (on every level). */
+typedef enum aniso_wrap {
+  ANISO_WRAP_REPEAT,
+  ANISO_WRAP_CLAMP,
+  ANISO_WRAP_MIRROR,
+  ANISO_WRAP_BORDER /* texels outside [0, 1) read as the sampler's border colour (GL_CLAMP_TO_BORDER) */
+} aniso_wrap;
+
+typedef enum aniso_filter {
+  ANISO_FILTER_NEAREST,     /* the texel under (u, v), level 0 */
+  ANISO_FILTER_BILINEAR,    /* the four nearest texels, level 0 */
+  ANISO_FILTER_TRILINEAR,   /* bilinear on the two levels of log2(major radius), blended */
+  ANISO_FILTER_ANISOTROPIC, /* N = min(ceil(major/minor), max_anisotropy) trilinear probes
+                               along the major axis, level log2(major / N) */
+  ANISO_FILTER_EWA,         /* Heckbert's EWA, Gaussian weights, on the level where the kept
+                               minor radius is 1.19 to 2.38 texels, blended with the next
+                               coarser over the top quarter of that range */
+  ANISO_FILTER_EWA_FAST     /* Gaussian-weighted trilinear probes along the major axis, about
+                               one per minor diameter: EWA's look at the GPU rule's cost */
+} aniso_filter;
+
+/* How a texture keeps its texels (aniso_texture_storage_bytes gives the memory). */
+typedef enum aniso_storage {
+  ANISO_STORAGE_RGBA32F, /* 16 bytes a texel: float, any finite range (HDR); aniso_texture_init_rgba32f */
+  ANISO_STORAGE_RGBA16   /* 8 bytes a texel: 16 bits a channel, linear light; aniso_texture_init_rgba8 */
+} aniso_storage;
+
+/* One level of the pyramid (private): texels or texels16 is set, as the storage says. */
+typedef struct aniso__level {
+  int w, h;
+  double inv_w, inv_h; /* 1 / w, 1 / h */
+  float *texels;
+  unsigned short *texels16;
+} aniso__level;
+#define ANISO__MAX_LEVELS 32
+
+/* Public so that it can live on the stack or inside another struct; every field
+   is private: use the functions. A zeroed struct is an empty texture. */
+typedef struct aniso_texture {
+  int w, h, levels;                    /* level 0's size; levels down to 1 x 1 */
+  double inv_w, inv_h;                 /* 1 / w, 1 / h */
+  aniso_storage storage;
+  float unit;                          /* the linear value of a stored 1: 1, 2^k for huge floats, or 1 / 65535 */
+  float least[4], most[4];             /* each channel's range over the texels, stored units */
+  aniso__level level[ANISO__MAX_LEVELS];
+  const float *ewa_weight;             /* the Gaussian of Q, ANISO__EWA_TABLE + 1 entries */
+  const float *srgb_threshold;         /* 256 linear values where sRGB bytes change */
+  void *memory;                        /* texels of every level and the tables: one block */
+  size_t bytes;
+  aniso_allocator allocator;           /* the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE */
+  int initialized;                     /* 1 once built: only then is memory ours to read or free */
+} aniso_texture;
+
+/* Bytes a w x h texture allocates with the given storage: 16 bytes (RGBA32F) or 8
+   bytes (RGBA16) per texel of every level, the levels halving each side (rounded down,
+   odd sizes included) down to 1 x 1, plus 2052 bytes of tables; one allocation. A
+   1024 x 1024 texture: 22,371,668 bytes as RGBA32F, 11,186,860 as RGBA16. 0 for a bad
+   storage, a size out of range or one that overflows. */
+ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h);
+/* The same for ANISO_STORAGE_RGBA32F (what aniso_texture_init_rgba32f allocates). */
+ANISODEF size_t aniso_texture_bytes(int w, int h);
+
+/* Copies the pixels (4 channels, any width and height from 1 to ANISO_MAX_DIMENSION,
+   rows stride_bytes / stride_floats apart, 0 = tightly packed) and builds the whole
+   mip pyramid: each level is the exact area average of the finer one (2 x 2 boxes
+   for even sizes, three weighted texels per axis for odd ones), so every level's
+   mean is level 0's. srgb != 0: the colour bytes are sRGB-encoded and decoded to
+   linear light first; alpha is always linear. Storage: an 8-bit source is kept as
+   ANISO_STORAGE_RGBA16, 16 bits a channel in linear light (each value rounded to the
+   nearest 1/65535, every level too, each from the rounded one above it: level l
+   within about (l + 1) 7.7e-6 of float storage, 1.5e-5 measured at most, and
+   half the memory and bandwidth); a float source as ANISO_STORAGE_RGBA32F, with its
+   range. Float texels that are not finite are stored as 0. A float texture with a
+   texel beyond 2^100 in magnitude (up to FLT_MAX) is kept times a power of two, so
+   that no filter's sum overflows: exact, except that its values below 2^-126 of that
+   power (below about 3e-30 for FLT_MAX texels) lose precision as denormals.
+   Errors: ANISO_ERROR_NULL_POINTER (t or pixels NULL),
+   ANISO_ERROR_BAD_SIZE (w or h out of range, or a byte count that overflows),
+   ANISO_ERROR_BAD_STRIDE (negative, smaller than a row, or overflowing),
+   ANISO_ERROR_OUT_OF_MEMORY. On failure *t is left as it was. The texture must be
+   new or freed. Cost: about 1.4 w h texel writes. */
+ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                               int stride_bytes, int srgb);
+ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
+                                                 int stride_floats);
+/* The same with the caller's allocator (NULL: ANISO_MALLOC), kept for aniso_texture_free;
+   an allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+ANISODEF aniso_result aniso_texture_init_rgba8_with(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                                    int stride_bytes, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba32f_with(aniso_texture *t, const float *pixels, int w, int h,
+                                                      int stride_floats, const aniso_allocator *allocator);
+
+/* A caller's own mip chain (from an asset pipeline, or a better downsampling filter
+   than the box): level l of the pyramid is levels[l], each half the size of the one
+   before (rounded down, odd sizes included) to 1 x 1, level_count of them (the full
+   chain: 11 for 1024 x 1024, 1 for 1 x 1), copied as the inits above copy level 0
+   (same storage, sRGB decoding, non-finite floats as 0). pixels is RGBA8 bytes for
+   _rgba8_mips, RGBA32F floats for _rgba32f_mips; stride as above, per level. Errors:
+   those of the inits above, per level, and ANISO_ERROR_BAD_SIZE for a chain of the
+   wrong sizes or length. allocator: as for the _with inits (NULL: ANISO_MALLOC).
+   Cost: the copy of every level. */
+typedef struct aniso_mip_level {
+  const void *pixels;
+  int w, h;
+  int stride;   /* bytes (rgba8) or floats (rgba32f) between rows; 0 = tightly packed */
+} aniso_mip_level;
+ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                    int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                      int level_count, const aniso_allocator *allocator);
+/* Frees the texture's memory and zeroes it; NULL, a zeroed or a freed texture is fine
+   (a never-initialized one: see MEMORY AND THREADS at the top). */
+ANISODEF void aniso_texture_free(aniso_texture *t);
+
+/* How to filter: start from aniso_sampler_default (since 0.2.0 a zero max_lod means
+   level 0, as Vulkan's maxLod), then change what differs. A field out of range never
+   gives NaN: an unknown filter acts as ANISO_FILTER_EWA, an unknown wrap as
+   ANISO_WRAP_REPEAT, max_anisotropy below 1 or NaN as 1, above ANISO_MAX_ANISOTROPY
+   (infinity included) as ANISO_MAX_ANISOTROPY; a NaN lod field as its default, a
+   min_lod above max_lod as max_lod, a border channel that is not finite as 0.
+   The level of detail of TRILINEAR, ANISOTROPIC, EWA_FAST and EWA is
+   clamp(log2(radius) + lod_bias, min_lod, max_lod), then clamped to the pyramid, with
+   radius in level-0 texels: TRILINEAR's the major radius, ANISOTROPIC's the major
+   radius over its probe count, EWA_FAST's 1.22 times the kept minor radius, EWA's the
+   kept minor radius over 2^(1/4) (see the filters). NEAREST and BILINEAR read level 0
+   whatever these say (as GL's filters without mipmaps). EWA's bound on the texels a
+   pixel reads (see ANISO_MAX_ANISOTROPY), and the probe filters' bound of 65536
+   texels on their line of probes, still move them to a coarser level than max_lod
+   allows. With ANISO_WRAP_BORDER the last level (1 x 1) is the texture's mean
+   everywhere: a footprint that covers the whole texture does not see the border. */
+typedef struct aniso_sampler {
+  aniso_filter filter;
+  aniso_wrap wrap_u, wrap_v;
+  float max_anisotropy;   /* the eccentricity EWA and EWA_FAST keep, the probes ANISOTROPIC takes */
+  float lod_bias;         /* added to the level of detail (default 0): + 1 reads a level coarser */
+  float min_lod, max_lod; /* its bounds (defaults 0 and 1000), fractional levels allowed */
+  float border[4];        /* ANISO_WRAP_BORDER's colour, linear RGBA as given (default 0, 0, 0, 0) */
+} aniso_sampler;
+
+/* EWA, repeat both ways, max anisotropy 16, no bias, lod in [0, 1000], a transparent
+   black border; sets every field. */
+ANISODEF void aniso_sampler_default(aniso_sampler *s);
+
+/* One pixel: (u, v) its texture coordinates, e its ellipse (from any cache), in
+   normalized texture units. out: linear RGBA, each channel within that channel's range
+   over the texels (clamped: rounding never crosses it, nor overflows). An
+   invalid ellipse (F <= 0, A or C negative), non-finite input, or a NULL t, s or e
+   (or a texture not initialized) writes transparent black (0, 0, 0, 0); a NULL out
+   writes nothing. Cost in texels read: NEAREST 1, BILINEAR 4, TRILINEAR 8,
+   ANISOTROPIC 8 per probe, EWA_FAST 8 per probe (2 ratio + 1 probes, the ratio of
+   the axes clamped to max_anisotropy), EWA about 5 + 10 * that ratio, each line of
+   texels over its exact extent (a second level over a quarter of the range). */
+ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
+                           const aniso_ellipse *e, float out[4]);
+
+/* The instruction set this file's implementation was compiled for: "avx512", "avx2",
+   "sse2", "neon", or "scalar" (ANISO_NO_SIMD, or none of those). */
+ANISODEF const char *aniso_simd_name(void);
+
+/* count pixels of row y from x0: (u, v) from the cache's map at the pixel centres,
+   in double and wrapped before they are scaled to texels (no precision is lost near
+   the horizon), ellipses from the cache, filtered. out_rgba: count * 4 floats,
+   linear RGBA; pixels with no footprint, or outside the cache's rectangle, are left
+   untouched; a NULL argument or count <= 0 writes nothing. Thread-safe: no state
+   but the arguments, works on 64 pixels at a time on the stack. */
+ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
+                               int y, int x0, int count, float *out_rgba);
+/* The same into count * 4 bytes of RGBA8 (a game's or display's frame buffer): each
+   channel rounded to the nearest byte, colour sRGB-encoded when srgb != 0 (exactly
+   rounded, by a search in a table), alpha always linear. */
+ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
+                                     int y, int x0, int count, unsigned char *out_rgba8, int srgb);
+
+/* n pixels given by their own (u, v) and ellipses, filtered into out (4 floats each), through the same
+   SIMD path as the spans (from the ellipse, as the spans of method 1 do); pixels with an invalid ellipse
+   are left untouched (aniso_sample writes zeros there: the one difference). For a rasterizer with its
+   own coordinates and derivatives (aniso_ellipse_from_derivatives). A NULL argument or n <= 0 writes
+   nothing. Thread-safe, 64 pixels at a time on the stack, as the spans. */
+ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
+                             const aniso_ellipse *e, float *out_rgba);
+
+/* ==== end of filters declarations ==== */
+
+/* ==== CHOOSING A METHOD: declarations (benchmarks section) ==== */
+
+/* How aniso_choose_method decides. */
+typedef enum aniso_choose {
+  ANISO_CHOOSE_ESTIMATE,  /* from a fixed cost model; runs nothing, allocates nothing */
+  ANISO_CHOOSE_MEASURE    /* times the candidates on this machine for a bounded time */
+} aniso_choose;
+
+/* The longest MEASURE may run, in milliseconds of the clock below (default 4). */
+#ifndef ANISO_CHOOSE_MEASURE_MS
+#define ANISO_CHOOSE_MEASURE_MS 4
+#endif
+
+/* The fastest method whose aniso_cache_bytes(method, precision, w, h) is at most
+   memory_budget bytes: never one over budget, and with a budget of 0 one of the two
+   methods that keep no memory (ANISO_CLASSIC, ANISO_ACCELERATED). "Fastest" means the
+   span queries of a built cache (built once, queried every frame); where the map
+   changes every frame the build counts too, and methods 1 and 3 lose (see the
+   README's benchmarks).
+   ESTIMATE ranks the methods by a fixed model of their cost per pixel, measured for
+   the portable -O2 build on a 64-bit desktop core: the arithmetic of each method,
+   plus the memory traffic of methods 1 and 3 (16 / 4 bytes per pixel in float, twice
+   that in double) once their per-pixel array is larger than a desktop's last-level
+   cache (8 MB). It runs nothing and allocates nothing.
+   MEASURE builds each candidate for a strip of the screen (at most 1024 x 4 pixels,
+   under 200 KB each, freed before it returns), queries them in turn, 64 pixels at a
+   time, for at most ANISO_CHOOSE_MEASURE_MS of processor time by C's clock(), and
+   adds the model's memory traffic (the strip is hot in the processor's caches, so it
+   cannot show that). It falls back to ESTIMATE where clock() is missing or coarser
+   than 1/64 of the bound (it waits for two ticks to find out) and where no strip can
+   be allocated. clock() counts the processor time of the whole process: call it
+   while the program's other threads are idle (at start-up, say), or their work both
+   shortens the bound and blurs the timing. Under ANISO_NO_CLOCK, MEASURE is ESTIMATE.
+   An invalid size or precision gives ANISO_ACCELERATED. Thread-safe; no global state. */
+ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
+                                          aniso_choose how);
+
+/* ==== end of choosing declarations ==== */
+
+#endif /* ANISO_CACHE_H */
+
+/* ========================================================================== */
+/* Stop here if you only want the API: the implementation follows.            */
+/* ========================================================================== */
+
+#ifdef ANISO_CACHE_IMPLEMENTATION
+#ifndef ANISO_CACHE_IMPLEMENTATION_DONE
+#define ANISO_CACHE_IMPLEMENTATION_DONE
+
+#if defined(ANISO_MALLOC) != defined(ANISO_FREE)
+#error "define both ANISO_MALLOC and ANISO_FREE, or neither"
+#endif
+#ifndef ANISO_MALLOC
+#include <stdlib.h>
+#define ANISO_MALLOC(size) malloc(size)
+#define ANISO_FREE(ptr) free(ptr)
+#endif
+#ifndef ANISO_ASSERT
+#include <assert.h>
+#define ANISO_ASSERT(x) assert(x)
+#endif
+#include <math.h>
+#include <float.h>
+#include <limits.h>
+#include <string.h>
+#include <stdint.h>
+
+/* Private helpers are static; in ANISO_CACHE_STATIC builds some may go unused. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO__PRIVATE static __attribute__((unused))
+#else
+#define ANISO__PRIVATE static
+#endif
+/* The few helpers of the hot loops (the per-pixel kernels, texel access) are forced
+   inline: measured, the compilers' own choice at -O2 left them as calls. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO__INLINE static __inline__ __attribute__((unused, always_inline))
+#else
+#define ANISO__INLINE ANISO__PRIVATE
+#endif
+
+/* ==== CORE IMPLEMENTATION ==== */
+
+/* ---- results ---------------------------------------------------------------- */
+
+ANISODEF const char *aniso_result_string(aniso_result r) {
+  switch (r) {
+    case ANISO_OK: return "ok";
+    case ANISO_ERROR_NULL_POINTER: return "a required pointer is NULL";
+    case ANISO_ERROR_BAD_SIZE: return "size out of range (w, h in 1..ANISO_MAX_DIMENSION, rectangle within int)";
+    case ANISO_ERROR_NOT_FINITE: return "a map coefficient is not finite";
+    case ANISO_ERROR_SINGULAR_MAP: return "the map is singular (determinant zero or not finite)";
+    case ANISO_ERROR_DEGENERATE_QUAD: return "degenerate quad (equal or collinear points, non-convex, non-finite)";
+    case ANISO_ERROR_OUT_OF_MEMORY: return "out of memory";
+    case ANISO_ERROR_BAD_ENUM: return "an enum argument is out of range";
+    case ANISO_ERROR_NOT_INITIALIZED: return "the cache is not initialized (never built, or freed)";
+    case ANISO_ERROR_BAD_STRIDE: return "bad stride (smaller than a row, or overflowing)";
+    case ANISO_ERROR_BEHIND_CAMERA: return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
+  }
+  return "unknown aniso_result";
+}
+
+/* ---- memory with a context --------------------------------------------------------- */
+
+/* The allocator an object keeps: the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE.
+   0 for one with a function missing. */
+ANISO__PRIVATE int aniso__allocator_from(const aniso_allocator *given, aniso_allocator *kept) {
+  memset(kept, 0, sizeof(*kept));
+  if (!given) return 1;
+  if (!given->alloc || !given->free) return 0;
+  *kept = *given;
+  return 1;
+}
+ANISO__PRIVATE void *aniso__alloc(const aniso_allocator *a, size_t size) {
+  return a->alloc ? a->alloc(size, a->user) : ANISO_MALLOC(size);
+}
+ANISO__PRIVATE void aniso__free(const aniso_allocator *a, void *ptr) {
+  if (!ptr) return;
+  if (a->alloc) a->free(ptr, a->user);
+  else ANISO_FREE(ptr);
+}
+
+/* ---- the projective map ------------------------------------------------------- */
+
+/* A screen, viewport or texture size the library accepts. */
+ANISO__PRIVATE int aniso__size_ok(int w, int h) { return w >= 1 && h >= 1 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION; }
+
+
+ANISO__PRIVATE int aniso__map_is_finite(const aniso_map *m) {
+  const double *k = &m->a;
+  int n;
+  for (n = 0; n < 9; n++)
+    if (!isfinite(k[n])) return 0;
+  return 1;
+}
+
+/* The determinant of the nine coefficients k[0..8] (a..i). */
+ANISO__PRIVATE double aniso__det9(const double *k) {
+  return k[0] * (k[4] * k[8] - k[5] * k[7]) - k[1] * (k[3] * k[8] - k[5] * k[6]) + k[2] * (k[3] * k[7] - k[4] * k[6]);
+}
+
+/* The nine coefficients k[0..8] scaled by a power of two (exact while none becomes a
+   denormal) so that the largest |coefficient| is in [0.5, 1). The map is homogeneous:
+   the same map, whose determinant and products neither overflow nor underflow
+   whatever the caller's scale (1e-300 or 1e300 times another map). Returns 0, out
+   a copy of k, when the nine are all zero or one is not finite; out may be k. */
+ANISO__PRIVATE int aniso__normalize9(const double *k, double *out) {
+  double big = 0.0;
+  int n, exponent = 0;
+  for (n = 0; n < 9; n++) big = isfinite(k[n]) ? fmax(big, fabs(k[n])) : (double)INFINITY;
+  if (!(big > 0.0 && big <= DBL_MAX)) {
+    for (n = 0; n < 9; n++) out[n] = k[n];
+    return 0;
+  }
+  frexp(big, &exponent);
+  for (n = 0; n < 9; n++) out[n] = ldexp(k[n], -exponent);
+  return 1;
+}
+
+/* The contract's checks on a map: finite coefficients first, then a determinant
+   that is not zero, once normalized (so that no scale of the map is refused). */
+ANISO__PRIVATE aniso_result aniso__map_check(const aniso_map *m) {
+  double n[9];
+  if (!aniso__map_is_finite(m)) return ANISO_ERROR_NOT_FINITE;
+  if (!aniso__normalize9(&m->a, n) || aniso__det9(n) == 0.0) return ANISO_ERROR_SINGULAR_MAP;
+  return ANISO_OK;
+}
+
+/* The adjugate of a 3x3 matrix (row-major): its inverse times its determinant. */
+ANISO__PRIVATE void aniso__adjugate(const double *S, double *adj) {
+  adj[0] = S[4] * S[8] - S[5] * S[7]; adj[1] = S[2] * S[7] - S[1] * S[8]; adj[2] = S[1] * S[5] - S[2] * S[4];
+  adj[3] = S[5] * S[6] - S[3] * S[8]; adj[4] = S[0] * S[8] - S[2] * S[6]; adj[5] = S[2] * S[3] - S[0] * S[5];
+  adj[6] = S[3] * S[7] - S[4] * S[6]; adj[7] = S[1] * S[6] - S[0] * S[7]; adj[8] = S[0] * S[4] - S[1] * S[3];
+}
+
+/* Heckbert's square-to-quad map: the unit square's corners (0,0), (1,0), (1,1), (0,1)
+   go to the quad's points 0..3. Column-vector convention: [X Y W] = M [s t 1]. */
+ANISO__PRIVATE void aniso__square_to_quad(const double *p, double M[9]) {
+  double dx1 = p[2] - p[4], dx2 = p[6] - p[4], dx3 = p[0] - p[2] + p[4] - p[6];
+  double dy1 = p[3] - p[5], dy2 = p[7] - p[5], dy3 = p[1] - p[3] + p[5] - p[7];
+  double g = 0.0, h = 0.0;
+  if (dx3 != 0.0 || dy3 != 0.0) { /* projective; an affine quad (a parallelogram) has g = h = 0 */
+    double den = dx1 * dy2 - dx2 * dy1;
+    g = (dx3 * dy2 - dx2 * dy3) / den;
+    h = (dx1 * dy3 - dx3 * dy1) / den;
+  }
+  M[0] = p[2] - p[0] + g * p[2]; M[1] = p[6] - p[0] + h * p[6]; M[2] = p[0];
+  M[3] = p[3] - p[1] + g * p[3]; M[4] = p[7] - p[1] + h * p[7]; M[5] = p[1];
+  M[6] = g;                      M[7] = h;                      M[8] = 1.0;
+}
+
+/* Two equal points, three collinear ones (within rounding), a non-finite coordinate,
+   or a quad that is not convex: the turns at its four corners (consecutive cross
+   products) must all have one sign, whichever it is. No projective map sends a convex
+   quad to a non-convex one, and Dn would not be positive at all four corners. */
+ANISO__PRIVATE int aniso__quad_is_degenerate(const double *p) {
+  int k, left = 0;
+  for (k = 0; k < 8; k++)
+    if (!isfinite(p[k])) return 1;
+  for (k = 0; k < 4; k++) {
+    const double *o = p + 2 * k, *q = p + 2 * ((k + 1) % 4), *r = p + 2 * ((k + 2) % 4);
+    double ux = q[0] - o[0], uy = q[1] - o[1], vx = r[0] - o[0], vy = r[1] - o[1];
+    double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
+    if (!(fabs(cross) > 64.0 * DBL_EPSILON * scale)) return 1;
+    left += cross > 0.0;
+  }
+  return left != 0 && left != 4;
+}
+
+ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy[8], const double tex_uv[8]) {
+  double S[9], T[9], adj[9], M[9], cx = 0.0, cy = 0.0;
+  aniso_map m;
+  int r, k;
+  aniso_result res;
+  if (!map || !screen_xy || !tex_uv) return ANISO_ERROR_NULL_POINTER;
+  if (aniso__quad_is_degenerate(screen_xy) || aniso__quad_is_degenerate(tex_uv)) return ANISO_ERROR_DEGENERATE_QUAD;
+  aniso__square_to_quad(screen_xy, S);
+  aniso__square_to_quad(tex_uv, T);
+  aniso__adjugate(S, adj); /* screen -> square is S's inverse; the adjugate serves, the scale cancels */
+  for (r = 0; r < 3; r++)
+    for (k = 0; k < 3; k++) M[3 * r + k] = T[3 * r] * adj[k] + T[3 * r + 1] * adj[3 + k] + T[3 * r + 2] * adj[6 + k];
+  m.a = M[0]; m.b = M[1]; m.c = M[2]; m.d = M[3]; m.e = M[4]; m.f = M[5]; m.g = M[6]; m.h = M[7]; m.i = M[8];
+  for (k = 0; k < 4; k++) { cx += 0.25 * screen_xy[2 * k]; cy += 0.25 * screen_xy[2 * k + 1]; }
+  if (m.g * cx + m.h * cy + m.i < 0.0) {
+    double *c = &m.a;
+    for (k = 0; k < 9; k++) c[k] = -c[k];
+  }
+  res = aniso__map_check(&m);
+  if (res != ANISO_OK) return res == ANISO_ERROR_NOT_FINITE ? ANISO_ERROR_DEGENERATE_QUAD : res;
+  *map = m;
+  return ANISO_OK;
+}
+
+/* Twice the signed area of triangle p[0..5], and whether it is clearly non-zero (beyond the
+   rounding of its two edge vectors, as aniso__quad_is_degenerate judges three points). */
+ANISO__PRIVATE double aniso__triangle_cross(const double *p, int *flat) {
+  double ux = p[2] - p[0], uy = p[3] - p[1], vx = p[4] - p[0], vy = p[5] - p[1];
+  double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
+  *flat = !(fabs(cross) > 64.0 * DBL_EPSILON * scale);
+  return cross;
+}
+
+/* The affine function (coefficients of x, y, 1) through value[k] at screen vertex k,
+   relative to vertex 0 (better conditioned far from the origin); cross from above. */
+ANISO__PRIVATE void aniso__affine_through(const double *p, double cross, const double value[3], double *k) {
+  double d1 = value[1] - value[0], d2 = value[2] - value[0];
+  k[0] = (d1 * (p[5] - p[1]) - d2 * (p[3] - p[1])) / cross;
+  k[1] = (d2 * (p[2] - p[0]) - d1 * (p[4] - p[0])) / cross;
+  k[2] = value[0] - k[0] * p[0] - k[1] * p[1];
+}
+
+ANISODEF aniso_result aniso_map_from_triangle(aniso_map *map, const double screen_xy[6], const double inv_w[3],
+                                              const double tex_uv[6]) {
+  double cross, uq[3], vq[3];
+  aniso_map m;
+  int k, flat_screen, flat_texture;
+  aniso_result res;
+  if (!map || !screen_xy || !inv_w || !tex_uv) return ANISO_ERROR_NULL_POINTER;
+  for (k = 0; k < 6; k++)
+    if (!isfinite(screen_xy[k]) || !isfinite(tex_uv[k]) || !isfinite(inv_w[k / 2])) return ANISO_ERROR_NOT_FINITE;
+  for (k = 0; k < 3; k++)
+    if (!(inv_w[k] > 0.0)) return ANISO_ERROR_BEHIND_CAMERA;
+  cross = aniso__triangle_cross(screen_xy, &flat_screen);
+  (void)aniso__triangle_cross(tex_uv, &flat_texture);
+  if (flat_screen || flat_texture) return ANISO_ERROR_DEGENERATE_QUAD;
+  for (k = 0; k < 3; k++) { uq[k] = tex_uv[2 * k] * inv_w[k]; vq[k] = tex_uv[2 * k + 1] * inv_w[k]; }
+  aniso__affine_through(screen_xy, cross, uq, &m.a);
+  aniso__affine_through(screen_xy, cross, vq, &m.d);
+  aniso__affine_through(screen_xy, cross, inv_w, &m.g);
+  res = aniso__map_check(&m);
+  if (res != ANISO_OK) return res == ANISO_ERROR_NOT_FINITE ? res : ANISO_ERROR_DEGENERATE_QUAD;
+  *map = m;
+  return ANISO_OK;
+}
+
+/* aniso_map_uv on a normalized map (the cache's): no product can overflow there. */
+ANISO__PRIVATE int aniso__map_uv(const aniso_map *map, double x, double y, double *u, double *v) {
+  double dn, uu, vv;
+  dn = map->g * x + map->h * y + map->i;
+  if (!(dn > 0.0)) return 0; /* also rejects NaN */
+  uu = (map->a * x + map->b * y + map->c) / dn;
+  vv = (map->d * x + map->e * y + map->f) / dn;
+  if (!isfinite(uu) || !isfinite(vv)) return 0;
+  *u = uu;
+  *v = vv;
+  return 1;
+}
+
+ANISODEF int aniso_map_uv(const aniso_map *map, double x, double y, double *u, double *v) {
+  aniso_map n;
+  if (!map || !u || !v || !aniso__normalize9(&map->a, &n.a)) return 0;
+  return aniso__map_uv(&n, x, y, u, v);
+}
+
+ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv) {
+  if (!map) return;
+  map->a += du * map->g; map->b += du * map->h; map->c += du * map->i;
+  map->d += dv * map->g; map->e += dv * map->h; map->f += dv * map->i;
+}
+
+ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
+                                           const double origin[3], const double axis_u[3], const double axis_v[3]) {
+  const double *M = clip_from_world;
+  double K[12], H[9], adj[9], det, sign;
+  aniso_map m;
+  int r, k;
+  aniso_result res;
+  if (!map || !M || !origin || !axis_u || !axis_v) return ANISO_ERROR_NULL_POINTER;
+  if (!aniso__size_ok(w, h)) return ANISO_ERROR_BAD_SIZE;
+  for (k = 0; k < 16; k++)
+    if (!isfinite(M[k])) return ANISO_ERROR_NOT_FINITE;
+  for (k = 0; k < 3; k++)
+    if (!isfinite(origin[k]) || !isfinite(axis_u[k]) || !isfinite(axis_v[k])) return ANISO_ERROR_NOT_FINITE;
+  /* clip = K (s, t, 1): the plane's parametrization through the camera */
+  for (r = 0; r < 4; r++) {
+    const double *row = M + 4 * r;
+    K[3 * r + 0] = row[0] * axis_u[0] + row[1] * axis_u[1] + row[2] * axis_u[2];
+    K[3 * r + 1] = row[0] * axis_v[0] + row[1] * axis_v[1] + row[2] * axis_v[2];
+    K[3 * r + 2] = row[0] * origin[0] + row[1] * origin[1] + row[2] * origin[2] + row[3];
+  }
+  /* to homogeneous pixels: X = (x + w) W / 2, Y = (W - y) H / 2, W = clip w */
+  for (k = 0; k < 3; k++) {
+    H[k] = 0.5 * w * (K[k] + K[9 + k]);
+    H[3 + k] = 0.5 * h * (K[9 + k] - K[3 + k]);
+    H[6 + k] = K[9 + k];
+  }
+  /* pixels -> (s, t) is H's inverse: its adjugate with det's sign keeps Dn, a positive
+     multiple of 1 / W, positive; H normalized first, so that no scale of M is refused */
+  if (!aniso__normalize9(H, H)) return ANISO_ERROR_SINGULAR_MAP;
+  aniso__adjugate(H, adj);
+  det = aniso__det9(H);
+  if (det == 0.0) return ANISO_ERROR_SINGULAR_MAP;
+  sign = det > 0.0 ? 1.0 : -1.0;
+  m.a = sign * adj[0]; m.b = sign * adj[1]; m.c = sign * adj[2];
+  m.d = sign * adj[3]; m.e = sign * adj[4]; m.f = sign * adj[5];
+  m.g = sign * adj[6]; m.h = sign * adj[7]; m.i = sign * adj[8];
+  res = aniso__map_check(&m);
+  if (res != ANISO_OK) return ANISO_ERROR_SINGULAR_MAP;
+  *map = m;
+  return ANISO_OK;
+}
+
+/* ---- derivative constants ------------------------------------------------------- */
+
+/* 2^-e with e the exponent of big: big times it is in [0.5, 1). */
+ANISO__PRIVATE double aniso__power_of_two_below(double big) {
+  int exponent = 0;
+  if (big > 0.0) frexp(big, &exponent);
+  return ldexp(1.0, -exponent);
+}
+
+/* The map is homogeneous: scaling all nine coefficients changes nothing. Scale by a
+   power of two (exact) so that max(|g|, |h|, |i|) is in [0.5, 1): equal maps up to
+   such a scale, and scrolled maps (same g, h, i), give identical denominators.
+   ANISO_CLASSIC, which evaluates u and v themselves, gets a copy scaled so that all
+   nine are below 1: then no per-pixel value can leave float's range. */
+ANISO__PRIVATE void aniso__terms_from_map(aniso__terms *k, const aniso_map *m) {
+  double raw[9], big = 0.0, n[9], s;
+  int j;
+  aniso__normalize9(&m->a, raw); /* first, so that no scale of the map overflows below */
+  s = aniso__power_of_two_below(fmax(fabs(raw[6]), fmax(fabs(raw[7]), fabs(raw[8]))));
+  for (j = 0; j < 9; j++) { n[j] = raw[j] * s; big = fmax(big, fabs(raw[j])); }
+  /* n = a b c / d e f / g h i, normalized */
+  k->n1_0 = n[0] * n[8] - n[2] * n[6]; k->n1_y = n[0] * n[7] - n[1] * n[6];
+  k->n2_0 = n[3] * n[8] - n[5] * n[6]; k->n2_y = n[3] * n[7] - n[4] * n[6];
+  k->n3_0 = n[1] * n[8] - n[2] * n[7]; k->n3_x = n[1] * n[6] - n[0] * n[7];
+  k->n4_0 = n[4] * n[8] - n[5] * n[7]; k->n4_x = n[4] * n[6] - n[3] * n[7];
+  k->g = n[6]; k->h = n[7]; k->i = n[8];
+  k->det = aniso__det9(n);
+  s = aniso__power_of_two_below(big);
+  for (j = 0; j < 9; j++) k->classic[j] = raw[j] * s;
+  k->classic_det = aniso__det9(k->classic);
+}
+
+ANISO__PRIVATE int aniso__terms_are_finite(const aniso__terms *k) {
+  const double *v = &k->n1_0;
+  size_t n;
+  for (n = 0; n < sizeof(*k) / sizeof(double); n++)
+    if (!isfinite(v[n])) return 0;
+  return k->det != 0.0 && k->classic_det != 0.0;
+}
+
+/* Numerators agree over the rectangle when they agree at its first and last row
+   (or column): they are linear. Tolerance: far below float rounding, and below the
+   double accuracy bound, relative to the new map's largest numerator in the
+   rectangle (so a repeated update with the same map decides the same way). */
+#define ANISO__SAME_TERMS_TOLERANCE 1e-11
+
+ANISO__PRIVATE double aniso__max4(double p, double q, double r, double s) {
+  return fmax(fmax(fabs(p), fabs(q)), fmax(fabs(r), fabs(s)));
+}
+
+ANISO__PRIVATE double aniso__numerator_scale(const aniso__terms *k, double y0, double y1, double x0, double x1) {
+  return fmax(fmax(aniso__max4(k->n1_0 + k->n1_y * y0, k->n1_0 + k->n1_y * y1, k->n2_0 + k->n2_y * y0, k->n2_0 + k->n2_y * y1),
+                   aniso__max4(k->n3_0 + k->n3_x * x0, k->n3_0 + k->n3_x * x1, k->n4_0 + k->n4_x * x0, k->n4_0 + k->n4_x * x1)),
+              DBL_MIN);
+}
+
+/* Do two linear functions p0 + p1 t and q0 + q1 t agree at t = t0 and t = t1? */
+ANISO__PRIVATE int aniso__linear_same(double p0, double p1, double q0, double q1, double t0, double t1, double tol) {
+  return fabs((p0 + p1 * t0) - (q0 + q1 * t0)) <= tol && fabs((p0 + p1 * t1) - (q0 + q1 * t1)) <= tol;
+}
+
+/* ---- what each method keeps --------------------------------------------------------- */
+
+/* Row terms (h values each), column terms (w values each), values per pixel. The
+   memory formulas, the allocation and the layout all come from this one table. */
+static const unsigned char aniso__kept[ANISO_METHOD_COUNT][3] = {
+  {0, 0, 0}, /* ANISO_CLASSIC */
+  {0, 0, 0}, /* ANISO_ACCELERATED */
+  {0, 0, 4}, /* ANISO_CACHE_ELLIPSE: A, B, C, F */
+  {2, 2, 0}, /* ANISO_CACHE_NUMERATORS: n1, n2 per row; n3, n4 per column */
+  {2, 2, 1}, /* ANISO_CACHE_NUMERATORS_DENOMINATORS: the same and Dn per pixel */
+  {3, 3, 0}  /* ANISO_CACHE_SEPARABLE: n2^2, -2 n1 n2, n1^2 per row; n4^2, -2 n3 n4, n3^2 per column */
+};
+
+ANISO__PRIVATE int aniso__method_ok(aniso_method m) { return (int)m >= 0 && (int)m < ANISO_METHOD_COUNT; }
+ANISO__PRIVATE int aniso__precision_ok(aniso_precision p) { return p == ANISO_FLOAT || p == ANISO_DOUBLE; }
+
+ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h) {
+  size_t sw, sh, per_pixel, per_row, per_column, values, size;
+  if (!aniso__method_ok(method) || !aniso__precision_ok(precision) || !aniso__size_ok(w, h)) return 0;
+  sw = (size_t)w; sh = (size_t)h;
+  per_row = aniso__kept[method][0]; per_column = aniso__kept[method][1]; per_pixel = aniso__kept[method][2];
+  size = precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
+  if (per_pixel && sw > SIZE_MAX / sh / per_pixel) return 0;
+  values = per_pixel * sw * sh;
+  if (per_row * sh > SIZE_MAX - values) return 0;
+  values += per_row * sh;
+  if (per_column * sw > SIZE_MAX - values) return 0;
+  values += per_column * sw;
+  if (values > SIZE_MAX / size) return 0;
+  return values * size;
+}
+
+/* ---- per-pixel kernels, written once for float and once for double -------------------- */
+
+/* Converting a double beyond float's range to float is undefined in C: clamp to
+   +-FLT_MAX first (NaN becomes a bound too). The validity test below treats a
+   coefficient sum that reaches FLT_MAX as not finite, so a clamped value never
+   passes for a real one. Written as selects so that loops stay vectorizable. */
+ANISO__PRIVATE float aniso__to_float(double v) {
+  double up = v < (double)FLT_MAX ? v : (double)FLT_MAX;
+  return (float)(up > -(double)FLT_MAX ? up : -(double)FLT_MAX);
+}
+ANISO__PRIVATE double aniso__to_double(double v) { return v; }
+
+/* The kernels for one precision T: every cached and uncached method, one row segment
+   of n pixels starting at column col of row row (both relative to the cache's
+   rectangle). Dn is evaluated in double (its terms cancel near the horizon), the
+   rest in T; it needs no saturation on the way to float, as the normalized map has
+   |g|, |h|, |i| < 1 and |x|, |y| <= 2^31. Every value is a function of the pixel's
+   place in the rectangle alone,
+   so results never depend on how a row is split into spans. Each kernel ends in
+   store, which writes the invalid ellipse where the footprint is not finite and
+   positive. */
+#define ANISO__DEFINE_KERNELS(T, E, SUF, TMAX, TO_T)                                                    \
+  ANISO__INLINE void aniso__store_##SUF(E *o, T dn, T A, T B, T C, T F) {                              \
+    int ok = (dn > 0) & (F > 0) & (A + C + F < TMAX); /* no branches: loops stay vectorizable */   \
+    o->A = ok ? A : (T)0; o->B = ok ? B : (T)0; o->C = ok ? C : (T)0; o->F = ok ? F : (T)0;             \
+  }                                                                                                     \
+  /* q = det / Dn^3, so that F = q^2 = (Ux Vy - Uy Vx)^2 without cancellation */                       \
+  ANISO__INLINE void aniso__from_derivatives_##SUF(E *o, T dn, T ux, T vx, T uy, T vy, T q) {          \
+    aniso__store_##SUF(o, dn, vx * vx + vy * vy, (T)-2 * (ux * vx + uy * vy), ux * ux + uy * uy, q * q);\
+  }                                                                                                     \
+  ANISO__INLINE void aniso__from_numerators_##SUF(E *o, T dn, T n1, T n2, T n3, T n4, T det) {         \
+    T t = (T)1 / dn, t2 = t * t;                                                                        \
+    aniso__from_derivatives_##SUF(o, dn, n1 * t2, n2 * t2, n3 * t2, n4 * t2, det * t2 * t);            \
+  }                                                                                                     \
+  static void aniso__span_classic_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {        \
+    const double *m = c->terms.classic, du = m[0], dv = m[3], ddn = m[6]; /* locals: out may alias */    \
+    double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5;                                                    \
+    double nu0 = m[0] * x0 + m[1] * yc + m[2], nv0 = m[3] * x0 + m[4] * yc + m[5];                      \
+    double dn0 = m[6] * x0 + m[7] * yc + m[8];                                                          \
+    T a = (T)m[0], b = (T)m[1], d = (T)m[3], e = (T)m[4], g = (T)m[6], h = (T)m[7];                     \
+    T det = (T)c->terms.classic_det;                                                                    \
+    int j;                                                                                              \
+    for (j = col; j < col + n; j++) { /* formula (1) and the quotient rule, per pixel */                \
+      T dn = (T)(dn0 + ddn * j), nu = (T)(nu0 + du * j), nv = (T)(nv0 + dv * j);                        \
+      T u = nu / dn, v = nv / dn;                                                                       \
+      aniso__from_derivatives_##SUF(out + j - col, dn, (a - g * u) / dn, (d - g * v) / dn,              \
+                                    (b - h * u) / dn, (e - h * v) / dn, det / (dn * dn * dn));          \
+    }                                                                                                   \
+  }                                                                                                     \
+  static void aniso__span_accelerated_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {    \
+    const aniso__terms *k = &c->terms;                                                                  \
+    double x0 = c->x0 + 0.5, yc = c->y0 + row + 0.5, dn0 = k->g * x0 + k->h * yc + k->i, ddn = k->g;    \
+    T n1 = TO_T(k->n1_0 + k->n1_y * yc), n2 = TO_T(k->n2_0 + k->n2_y * yc);                             \
+    T n3_0 = TO_T(k->n3_0 + k->n3_x * x0), n4_0 = TO_T(k->n4_0 + k->n4_x * x0);                         \
+    T n3_x = TO_T(k->n3_x), n4_x = TO_T(k->n4_x), det = TO_T(k->det);                                   \
+    int j;                                                                                              \
+    for (j = col; j < col + n; j++) /* row numerators once; column numerators one multiply-add */      \
+      aniso__from_numerators_##SUF(out + j - col, (T)(dn0 + ddn * j), n1, n2, n3_0 + n3_x * (T)j,         \
+                                   n4_0 + n4_x * (T)j, det);                                            \
+  }                                                                                                     \
+  static void aniso__span_ellipse_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {        \
+    memcpy(out, (const T *)c->memory + 4 * ((size_t)row * (size_t)c->w + (size_t)col), (size_t)n * sizeof(E)); \
+  }                                                                                                     \
+  static void aniso__span_numerators_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {     \
+    const T *rows = (const T *)c->memory, *cols = rows + 2 * c->h;                                      \
+    const T *n3 = cols + col, *n4 = cols + c->w + col;                                                  \
+    const aniso__terms *k = &c->terms;                                                                  \
+    double dn0 = k->g * (c->x0 + 0.5) + k->h * (c->y0 + row + 0.5) + k->i, ddn = k->g;                  \
+    T n1 = rows[row], n2 = rows[c->h + row], det = TO_T(k->det);                                        \
+    int j;                                                                                              \
+    if (aniso__kept[c->method][2]) { /* method 3: Dn cached per pixel */                                \
+      const T *dn = cols + 2 * c->w + (size_t)row * (size_t)c->w + col;                                 \
+      for (j = 0; j < n; j++) aniso__from_numerators_##SUF(out + j, dn[j], n1, n2, n3[j], n4[j], det);  \
+    } else {                                                                                            \
+      for (j = 0; j < n; j++)                                                                           \
+        aniso__from_numerators_##SUF(out + j, (T)(dn0 + ddn * (col + j)), n1, n2, n3[j], n4[j], det);     \
+    }                                                                                                   \
+  }                                                                                                     \
+  static void aniso__span_separable_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {      \
+    const T *rows = (const T *)c->memory, *cols = rows + 3 * c->h;                                      \
+    const T *cA = cols + col, *cB = cols + c->w + col, *cC = cols + 2 * c->w + col;                     \
+    const aniso__terms *k = &c->terms;                                                                  \
+    double dn0 = k->g * (c->x0 + 0.5) + k->h * (c->y0 + row + 0.5) + k->i, ddn = k->g;                  \
+    T rA = rows[row], rB = rows[c->h + row], rC = rows[2 * c->h + row], det = TO_T(k->det);             \
+    int j;                                                                                              \
+    for (j = 0; j < n; j++) { /* A Dn^4 = row term + column term; likewise B, C */                     \
+      T dn = (T)(dn0 + ddn * (col + j)), t = (T)1 / dn, t2 = t * t, t4 = t2 * t2, q = det * t2 * t;   \
+      aniso__store_##SUF(out + j, dn, (rA + cA[j]) * t4, (rB + cB[j]) * t4, (rC + cC[j]) * t4, q * q);  \
+    }                                                                                                   \
+  }                                                                                                     \
+  static void aniso__span_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {                \
+    ANISO_ASSERT(row >= 0 && row < c->h && col >= 0 && n >= 0 && col <= c->w - n);                      \
+    switch (c->method) {                                                                                \
+      case ANISO_CLASSIC: aniso__span_classic_##SUF(c, row, col, n, out); break;                        \
+      case ANISO_ACCELERATED: aniso__span_accelerated_##SUF(c, row, col, n, out); break;                \
+      case ANISO_CACHE_ELLIPSE: aniso__span_ellipse_##SUF(c, row, col, n, out); break;                  \
+      case ANISO_CACHE_NUMERATORS:                                                                      \
+      case ANISO_CACHE_NUMERATORS_DENOMINATORS: aniso__span_numerators_##SUF(c, row, col, n, out); break; \
+      case ANISO_CACHE_SEPARABLE: aniso__span_separable_##SUF(c, row, col, n, out); break;              \
+    }                                                                                                   \
+  }
+
+ANISO__DEFINE_KERNELS(float, aniso_ellipse, f, FLT_MAX, aniso__to_float)
+ANISO__DEFINE_KERNELS(double, aniso_ellipse_d, d, DBL_MAX, aniso__to_double)
+
+/* A double ellipse rounded to float, checked again: it may not be finite there. */
+ANISO__PRIVATE void aniso__narrow(aniso_ellipse *o, const aniso_ellipse_d *e) {
+  aniso__store_f(o, 1.0f, aniso__to_float(e->A), aniso__to_float(e->B), aniso__to_float(e->C), aniso__to_float(e->F));
+}
+
+ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy, float dvdy, aniso_ellipse *out) {
+  double ux = (double)dudx, vx = (double)dvdx, uy = (double)dudy, vy = (double)dvdy;
+  aniso_ellipse_d e;
+  if (!out) return;
+  /* the caches' own kernel, with Dn = 1 and q the Jacobian's determinant */
+  aniso__from_derivatives_d(&e, 1.0, ux, vx, uy, vy, ux * vy - uy * vx);
+  aniso__narrow(out, &e);
+}
+
+/* ---- building the cached terms (in double, stored in the cache's precision) ----------- */
+
+ANISO__PRIVATE void aniso__put(const aniso_cache *c, size_t index, double v) {
+  if (c->precision == ANISO_FLOAT) ((float *)c->memory)[index] = aniso__to_float(v);
+  else ((double *)c->memory)[index] = v;
+}
+
+ANISO__PRIVATE void aniso__build_rows(const aniso_cache *c, int from, int to) {
+  const aniso__terms *k = &c->terms;
+  size_t h = (size_t)c->h, r;
+  for (r = (size_t)from; r < (size_t)to; r++) {
+    double yc = c->y0 + (double)r + 0.5, n1 = k->n1_0 + k->n1_y * yc, n2 = k->n2_0 + k->n2_y * yc;
+    if (c->method == ANISO_CACHE_SEPARABLE) {
+      aniso__put(c, r, n2 * n2); aniso__put(c, h + r, -2.0 * n1 * n2); aniso__put(c, 2 * h + r, n1 * n1);
+    } else {
+      aniso__put(c, r, n1); aniso__put(c, h + r, n2);
+    }
+  }
+}
+
+ANISO__PRIVATE void aniso__build_columns(const aniso_cache *c, int from, int to) {
+  const aniso__terms *k = &c->terms;
+  size_t w = (size_t)c->w, at = (size_t)aniso__kept[c->method][0] * (size_t)c->h, x;
+  for (x = (size_t)from; x < (size_t)to; x++) {
+    double xc = c->x0 + (double)x + 0.5, n3 = k->n3_0 + k->n3_x * xc, n4 = k->n4_0 + k->n4_x * xc;
+    if (c->method == ANISO_CACHE_SEPARABLE) {
+      aniso__put(c, at + x, n4 * n4); aniso__put(c, at + w + x, -2.0 * n3 * n4); aniso__put(c, at + 2 * w + x, n3 * n3);
+    } else {
+      aniso__put(c, at + x, n3); aniso__put(c, at + w + x, n4);
+    }
+  }
+}
+
+/* Per-pixel values of rows [r0, r1) x columns [x0, x1): the ellipse (method 1, from
+   the double accelerated kernel) or Dn (method 3). */
+ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, int x0, int x1) {
+  const aniso__terms *k = &c->terms;
+  size_t w = (size_t)c->w, at = ((size_t)aniso__kept[c->method][0] * (size_t)c->h + (size_t)aniso__kept[c->method][1] * w);
+  int r, x, j;
+  for (r = r0; r < r1; r++) {
+    size_t base = at + (size_t)r * w * aniso__kept[c->method][2];
+    if (c->method == ANISO_CACHE_NUMERATORS_DENOMINATORS) {
+      double yc = c->y0 + r + 0.5;
+      for (x = x0; x < x1; x++) aniso__put(c, base + (size_t)x, k->g * (c->x0 + x + 0.5) + k->h * yc + k->i);
+      continue;
+    }
+    for (x = x0; x < x1; x += 64) {
+      aniso_ellipse_d e[64];
+      int n = x1 - x < 64 ? x1 - x : 64;
+      aniso__span_accelerated_d(c, r, x, n, e);
+      if (c->precision == ANISO_DOUBLE) {
+        memcpy((double *)c->memory + base + 4 * (size_t)x, e, (size_t)n * sizeof(e[0]));
+      } else {
+        aniso_ellipse *o = (aniso_ellipse *)((float *)c->memory + base) + x;
+        for (j = 0; j < n; j++) aniso__narrow(o + j, &e[j]);
+      }
+    }
+  }
+}
+
+/* ---- the cache: init, update, free ------------------------------------------------------ */
+
+/* Sizes and the map, in the order of the contract's error list. */
+ANISO__PRIVATE aniso_result aniso__check(const aniso_map *map, int x0, int y0, int w, int h, aniso__terms *terms) {
+  aniso_result r;
+  if (!aniso__size_ok(w, h) || (long long)x0 + w > INT_MAX || (long long)y0 + h > INT_MAX) return ANISO_ERROR_BAD_SIZE;
+  r = aniso__map_check(map);
+  if (r != ANISO_OK) return r;
+  aniso__terms_from_map(terms, map);
+  return aniso__terms_are_finite(terms) ? ANISO_OK : ANISO_ERROR_SINGULAR_MAP;
+}
+
+ANISO__PRIVATE size_t aniso__value_size(const aniso_cache *c) {
+  return c->precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
+}
+
+/* Makes *c describe map k over w x h, computing only what *old (NULL for a new
+   cache) does not already hold for it. Nothing is changed unless it succeeds. */
+ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *old, const aniso__terms *k,
+                                           const aniso_map *map, int w, int h) {
+  aniso_cache next;
+  const unsigned char *kept;
+  double ylo, yhi, xlo, xhi, tol;
+  int keep_rows = 0, keep_columns = 0, keep_dn = 0, keep_pixels, same_size, kh = 0, kw = 0, t;
+  size_t vs;
+  next = old ? *old : *c;
+  kept = aniso__kept[next.method];
+  next.w = w; next.h = h;
+  aniso__normalize9(&map->a, &next.map.a); /* the same (u, v), and no overflow in the span's */
+  ylo = next.y0 + 0.5; yhi = next.y0 + h - 0.5; xlo = next.x0 + 0.5; xhi = next.x0 + w - 0.5;
+  if (old) {
+    const aniso__terms *p = &old->terms;
+    tol = ANISO__SAME_TERMS_TOLERANCE * aniso__numerator_scale(k, ylo, yhi, xlo, xhi); /* the new map decides */
+    keep_rows = aniso__linear_same(p->n1_0, p->n1_y, k->n1_0, k->n1_y, ylo, yhi, tol) &&
+                aniso__linear_same(p->n2_0, p->n2_y, k->n2_0, k->n2_y, ylo, yhi, tol);
+    keep_columns = aniso__linear_same(p->n3_0, p->n3_x, k->n3_0, k->n3_x, xlo, xhi, tol) &&
+                   aniso__linear_same(p->n4_0, p->n4_x, k->n4_0, k->n4_x, xlo, xhi, tol);
+    keep_dn = p->g == k->g && p->h == k->h && p->i == k->i;
+  }
+  keep_pixels = keep_dn && (next.method != ANISO_CACHE_ELLIPSE || (keep_rows && keep_columns));
+  same_size = old && w == old->w && h == old->h;
+  next.rebuilt = keep_rows && keep_columns && keep_dn ? 0u : ANISO_REBUILT_CONSTANTS;
+  next.rebuilt_rows = next.rebuilt_columns = 0;
+  next.rebuilt_pixels = 0;
+  /* Each group keeps the constants its stored terms were built from; the live ones
+     (the determinant, ANISO_CLASSIC's map) always follow the new map. */
+  if (!keep_rows) { next.terms.n1_0 = k->n1_0; next.terms.n1_y = k->n1_y; next.terms.n2_0 = k->n2_0; next.terms.n2_y = k->n2_y; }
+  if (!keep_columns) { next.terms.n3_0 = k->n3_0; next.terms.n3_x = k->n3_x; next.terms.n4_0 = k->n4_0; next.terms.n4_x = k->n4_x; }
+  if (!keep_dn) { next.terms.g = k->g; next.terms.h = k->h; next.terms.i = k->i; }
+  next.terms.det = k->det;
+  memcpy(next.terms.classic, k->classic, sizeof(k->classic));
+  next.terms.classic_det = k->classic_det;
+  if (!same_size) {
+    next.bytes = aniso_cache_bytes(next.method, next.precision, w, h);
+    next.memory = NULL;
+    if (next.bytes) {
+      next.memory = aniso__alloc(&next.allocator, next.bytes);
+      if (!next.memory) return ANISO_ERROR_OUT_OF_MEMORY;
+      next.rebuilt |= ANISO_REBUILT_RESIZED;
+    }
+  }
+  vs = aniso__value_size(&next);
+  /* What the old memory still holds for the new map: rows [0, kh), columns [0, kw). */
+  if (old) { kh = h < old->h ? h : old->h; kw = w < old->w ? w : old->w; }
+  if (!keep_rows) kh = 0;
+  if (!keep_columns) kw = 0;
+  if (!same_size && old && old->memory) { /* carry what stays valid into the new block */
+    for (t = 0; t < kept[0]; t++)
+      memcpy((char *)next.memory + vs * (size_t)t * (size_t)h, (const char *)old->memory + vs * (size_t)t * (size_t)old->h, vs * (size_t)kh);
+    for (t = 0; t < kept[1]; t++)
+      memcpy((char *)next.memory + vs * ((size_t)kept[0] * (size_t)h + (size_t)t * (size_t)w),
+             (const char *)old->memory + vs * ((size_t)kept[0] * (size_t)old->h + (size_t)t * (size_t)old->w), vs * (size_t)kw);
+  }
+  if (kept[0] && kh < h) { aniso__build_rows(&next, kh, h); next.rebuilt_rows = h - kh; }
+  if (kept[1] && kw < w) { aniso__build_columns(&next, kw, w); next.rebuilt_columns = w - kw; }
+  if (kept[2]) {
+    int ph = 0, pw = 0, r;
+    if (old && keep_pixels) { ph = h < old->h ? h : old->h; pw = w < old->w ? w : old->w; }
+    if (!same_size && ph > 0) {
+      size_t nv = kept[2], from = (size_t)kept[0] * (size_t)old->h + (size_t)kept[1] * (size_t)old->w;
+      size_t to = (size_t)kept[0] * (size_t)h + (size_t)kept[1] * (size_t)w;
+      for (r = 0; r < ph; r++)
+        memcpy((char *)next.memory + vs * (to + nv * (size_t)r * (size_t)w),
+               (const char *)old->memory + vs * (from + nv * (size_t)r * (size_t)old->w), vs * nv * (size_t)pw);
+    }
+    aniso__build_pixels(&next, 0, ph, pw, w);  /* the strip right of what was kept */
+    aniso__build_pixels(&next, ph, h, 0, w);   /* and every row below it */
+    next.rebuilt_pixels = (size_t)w * (size_t)h - (size_t)pw * (size_t)ph;
+  }
+  if (next.rebuilt_rows) next.rebuilt |= ANISO_REBUILT_ROWS;
+  if (next.rebuilt_columns) next.rebuilt |= ANISO_REBUILT_COLUMNS;
+  if (next.rebuilt_pixels) next.rebuilt |= ANISO_REBUILT_PIXELS;
+  if (!same_size && old) aniso__free(&old->allocator, old->memory);
+  next.initialized = 1;
+  *c = next;
+  return ANISO_OK;
+}
+
+ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                                 const aniso_map *map, int x0, int y0, int w, int h,
+                                                 const aniso_allocator *allocator) {
+  aniso_cache fresh;
+  aniso__terms k;
+  aniso_result r;
+  memset(&fresh, 0, sizeof(fresh));
+  if (!cache || !map || !aniso__allocator_from(allocator, &fresh.allocator)) return ANISO_ERROR_NULL_POINTER;
+  if (!aniso__method_ok(method) || !aniso__precision_ok(precision)) return ANISO_ERROR_BAD_ENUM;
+  r = aniso__check(map, x0, y0, w, h, &k);
+  if (r != ANISO_OK) return r;
+  fresh.method = method; fresh.precision = precision; fresh.x0 = x0; fresh.y0 = y0;
+  r = aniso__rebuild(&fresh, NULL, &k, map, w, h);
+  if (r == ANISO_OK) *cache = fresh;
+  return r;
+}
+
+ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int x0, int y0, int w, int h) {
+  return aniso_cache_init_rect_with(cache, method, precision, map, x0, y0, w, h, NULL);
+}
+
+ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                       const aniso_map *map, int w, int h) {
+  return aniso_cache_init_rect(cache, method, precision, map, 0, 0, w, h);
+}
+
+ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *map, int w, int h) {
+  aniso__terms k;
+  aniso_result r;
+  if (!cache || !map) return ANISO_ERROR_NULL_POINTER;
+  if (cache->initialized != 1) return ANISO_ERROR_NOT_INITIALIZED;
+  r = aniso__check(map, cache->x0, cache->y0, w, h, &k);
+  if (r != ANISO_OK) return r;
+  return aniso__rebuild(cache, cache, &k, map, w, h);
+}
+
+ANISODEF void aniso_cache_free(aniso_cache *cache) {
+  if (!cache) return;
+  if (cache->initialized == 1) aniso__free(&cache->allocator, cache->memory);
+  memset(cache, 0, sizeof(*cache));
+}
+
+ANISODEF unsigned aniso_cache_last_rebuild(const aniso_cache *cache) {
+  return cache && cache->initialized == 1 ? cache->rebuilt : 0u;
+}
+
+ANISODEF void aniso_cache_last_rebuild_counts(const aniso_cache *cache, int *rows, int *columns, size_t *pixels) {
+  int ok = cache && cache->initialized == 1;
+  if (rows) *rows = ok ? cache->rebuilt_rows : 0;
+  if (columns) *columns = ok ? cache->rebuilt_columns : 0;
+  if (pixels) *pixels = ok ? cache->rebuilt_pixels : 0;
+}
+
+/* ---- queries ------------------------------------------------------------------------------ */
+
+/* Splits [x0, x0 + count) of row y into the part inside the cache's rectangle,
+   [*in0, *in1) in screen columns, and what lies outside; 64-bit so that no sum
+   overflows. Returns 0 when nothing is inside. */
+ANISO__PRIVATE int aniso__clip_span(const aniso_cache *c, int y, int x0, int count, long long *in0, long long *in1) {
+  long long b = x0, e = (long long)x0 + count;
+  if (!c || c->initialized != 1 || y < c->y0 || (long long)y >= (long long)c->y0 + c->h) return 0;
+  *in0 = b > c->x0 ? b : c->x0;
+  *in1 = e < (long long)c->x0 + c->w ? e : (long long)c->x0 + c->w;
+  return *in0 < *in1;
+}
+
+/* Writes the invalid ellipse (all zeros) wherever [x0, x0 + count) of row y lies
+   outside the cache, elements of size bytes; 0 when nothing is inside. */
+ANISO__PRIVATE int aniso__clear_outside(const aniso_cache *c, int y, int x0, int count, void *out, size_t size,
+                                        long long *in0, long long *in1) {
+  char *o = (char *)out;
+  if (!aniso__clip_span(c, y, x0, count, in0, in1)) {
+    memset(o, 0, (size_t)count * size);
+    return 0;
+  }
+  memset(o, 0, (size_t)(*in0 - x0) * size);
+  memset(o + (size_t)(*in1 - x0) * size, 0, (size_t)((long long)x0 + count - *in1) * size);
+  return 1;
+}
+
+ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse *out) {
+  long long in0 = 0, in1 = 0, x;
+  if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
+  if (cache->precision == ANISO_FLOAT) {
+    aniso__span_f(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
+    return;
+  }
+  for (x = in0; x < in1; x += 64) { /* a double cache, rounded to float and checked again */
+    aniso_ellipse_d e[64];
+    int n = in1 - x < 64 ? (int)(in1 - x) : 64, j;
+    aniso__span_d(cache, y - cache->y0, (int)(x - cache->x0), n, e);
+    for (j = 0; j < n; j++) aniso__narrow(out + (x - x0) + j, &e[j]);
+  }
+}
+
+ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse_d *out) {
+  long long in0 = 0, in1 = 0, x;
+  if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
+  if (cache->precision == ANISO_DOUBLE) {
+    aniso__span_d(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
+    return;
+  }
+  for (x = in0; x < in1; x += 64) { /* a float cache: its values, widened exactly */
+    aniso_ellipse e[64];
+    int n = in1 - x < 64 ? (int)(in1 - x) : 64, j;
+    aniso__span_f(cache, y - cache->y0, (int)(x - cache->x0), n, e);
+    for (j = 0; j < n; j++) {
+      aniso_ellipse_d *o = out + (x - x0) + j;
+      o->A = (double)e[j].A; o->B = (double)e[j].B; o->C = (double)e[j].C; o->F = (double)e[j].F;
+    }
+  }
+}
+
+ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_ellipse *out) {
+  aniso_cache_ellipse_span(cache, y, x, 1, out);
+}
+
+/* ==== end of core implementation ==== */
+
+/* ==== TEXTURE AND PYRAMID, FILTERS, SPANS: implementation (filters section) ==== */
+
+/* ---- SIMD: the instruction set, chosen at compile time, and the vector helpers ------- */
+
+/* The gates are the compiler's own macros (gcc, clang and MSVC define them for the
+   target they build for): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every
+   x86-64 build, NEON on AArch64; ANISO_NO_SIMD keeps the portable scalar code, the
+   reference every SIMD build is tested against. Two kinds of vector, each a thin set of
+   helpers, so that the code using them is written once:
+   - aniso__v4: the four channels of one texel (SSE2 or NEON; four floats in a struct
+     in the scalar build). All texel arithmetic of the filters goes through it.
+   - aniso__vd: as many doubles as the widest register holds (8, 4 or 2), for the
+     span's coordinate and footprint phase; SIMD builds only. */
+#if !defined(ANISO_NO_SIMD)
+#if defined(__AVX512F__)
+#define ANISO__AVX512 1
+#elif defined(__AVX2__)
+#define ANISO__AVX2 1
+#endif
+#if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+#define ANISO__SSE2 1
+#include <emmintrin.h>
+#if defined(ANISO__AVX512) || defined(ANISO__AVX2)
+#include <immintrin.h>
+#endif
+#elif (defined(__ARM_NEON) || defined(_M_ARM64)) && (defined(__aarch64__) || defined(_M_ARM64))
+#define ANISO__NEON 1
+#include <arm_neon.h>
+#endif
+#endif
+#if defined(ANISO__SSE2) || defined(ANISO__NEON)
+#define ANISO__SIMD 1
+#endif
+/* a * b + c in one rounding where the instruction set has it */
+#if defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))
+#define ANISO__FMA 1
+#if !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
+#include <immintrin.h>
+#endif
+#endif
+
+ANISODEF const char *aniso_simd_name(void) {
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+  return "avx512";
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+  return "avx2";
+#elif defined(ANISO__SSE2)
+  return "sse2";
+#elif defined(ANISO__NEON)
+  return "neon";
+#else
+  return "scalar";
+#endif
+}
+
+#if defined(ANISO__SSE2)
+typedef __m128 aniso__v4;
+ANISO__INLINE aniso__v4 aniso__v4_set1(float x) { return _mm_set1_ps(x); }
+ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) { return _mm_loadu_ps(p); }
+ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { /* 4 x 16 bits, widened, to float */
+  return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_loadl_epi64((const __m128i *)(const void *)p), _mm_setzero_si128()));
+}
+ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { _mm_storeu_ps(o, a); }
+ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return _mm_add_ps(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return _mm_mul_ps(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return _mm_min_ps(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return _mm_max_ps(a, b); }
+#if defined(ANISO__FMA)
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return _mm_fmadd_ps(a, b, c); }
+#else
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return _mm_add_ps(_mm_mul_ps(a, b), c); }
+#endif
+#elif defined(ANISO__NEON)
+typedef float32x4_t aniso__v4;
+ANISO__INLINE aniso__v4 aniso__v4_set1(float x) { return vdupq_n_f32(x); }
+ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) { return vld1q_f32(p); }
+ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { return vcvtq_f32_u32(vmovl_u16(vld1_u16(p))); }
+ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { vst1q_f32(o, a); }
+ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return vaddq_f32(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return vmulq_f32(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return vminq_f32(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return vmaxq_f32(a, b); }
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vfmaq_f32(c, a, b); }
+#else
+typedef struct aniso__v4 { float c[4]; } aniso__v4;
+ANISO__INLINE aniso__v4 aniso__v4_set1(float x) {
+  aniso__v4 r;
+  r.c[0] = r.c[1] = r.c[2] = r.c[3] = x;
+  return r;
+}
+ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) {
+  aniso__v4 r;
+  memcpy(r.c, p, sizeof(r.c));
+  return r;
+}
+ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) {
+  aniso__v4 r;
+  int k;
+  for (k = 0; k < 4; k++) r.c[k] = (float)p[k];
+  return r;
+}
+ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { memcpy(o, a.c, sizeof(a.c)); }
+ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) {
+  int k;
+  for (k = 0; k < 4; k++) a.c[k] += b.c[k];
+  return a;
+}
+ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) {
+  int k;
+  for (k = 0; k < 4; k++) a.c[k] *= b.c[k];
+  return a;
+}
+ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { /* as SSE's: b where either is NaN */
+  int k;
+  for (k = 0; k < 4; k++) a.c[k] = a.c[k] < b.c[k] ? a.c[k] : b.c[k];
+  return a;
+}
+ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) {
+  int k;
+  for (k = 0; k < 4; k++) a.c[k] = a.c[k] > b.c[k] ? a.c[k] : b.c[k];
+  return a;
+}
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) {
+  int k;
+  for (k = 0; k < 4; k++) c.c[k] += a.c[k] * b.c[k];
+  return c;
+}
+#endif
+/* (1 - f) a + f b */
+ANISO__INLINE aniso__v4 aniso__v4_lerp(aniso__v4 a, aniso__v4 b, float f) {
+  return aniso__v4_madd(b, aniso__v4_set1(f), aniso__v4_mul(a, aniso__v4_set1(1.0f - f)));
+}
+
+/* aniso__vd: doubles, ANISO__VD lanes; aniso__md: a mask of lanes. */
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+#define ANISO__VD 8
+typedef __m512d aniso__vd;
+typedef __mmask8 aniso__md;
+ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm512_set1_pd(x); }
+ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm512_loadu_pd(p); }
+ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return _mm512_cvtps_pd(_mm256_loadu_ps(p)); }
+ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm512_storeu_pd(o, a); }
+ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return _mm512_add_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return _mm512_sub_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return _mm512_mul_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return _mm512_div_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm512_sqrt_pd(a); }
+ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
+ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return (aniso__md)(a & b); }
+ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm512_mask_blend_pd(m, b, a); }
+ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
+ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm256_storeu_si256((__m256i *)(void *)o, _mm512_cvttpd_epi32(a)); }
+ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm256_storeu_ps(o, _mm512_cvtpd_ps(a)); }
+ANISO__INLINE aniso__vd aniso__vd_split(aniso__vd a, aniso__vd *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  *e = _mm512_getexp_pd(a);
+  return _mm512_getmant_pd(a, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
+}
+ANISO__INLINE aniso__vd aniso__vd_lookup16(const double *table, aniso__vd a) { /* table[a's mantissa bits 51-48] */
+  return _mm512_permutex2var_pd(_mm512_loadu_pd(table), _mm512_srli_epi64(_mm512_castpd_si512(a), 48),
+                                _mm512_loadu_pd(table + 8));
+}
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+#define ANISO__VD 4
+typedef __m256d aniso__vd;
+typedef __m256d aniso__md;
+ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm256_set1_pd(x); }
+ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm256_loadu_pd(p); }
+ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return _mm256_cvtps_pd(_mm_loadu_ps(p)); }
+ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm256_storeu_pd(o, a); }
+ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return _mm256_add_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return _mm256_sub_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return _mm256_mul_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return _mm256_div_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm256_sqrt_pd(a); }
+ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
+ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm256_and_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm256_blendv_pd(b, a, m); }
+ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
+ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm256_floor_pd(a); }
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm_storeu_si128((__m128i *)(void *)o, _mm256_cvttpd_epi32(a)); }
+ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm_storeu_ps(o, _mm256_cvtpd_ps(a)); }
+ANISO__INLINE aniso__vd aniso__vd_split(aniso__vd a, aniso__vd *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  __m256i bits = _mm256_castpd_si256(a);
+  /* the biased exponent as the low bits of 2^52's double, then 2^52 + 1023 off */
+  *e = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(0x4330000000000000))),
+                     _mm256_set1_pd(4503599627371519.0));
+  return _mm256_castsi256_pd(_mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi64x(0x000fffffffffffff)),
+                                             _mm256_set1_epi64x(0x3ff0000000000000)));
+}
+ANISO__INLINE aniso__vd aniso__vd_lookup16(const double *table, aniso__vd a) { /* table[a's mantissa bits 51-48] */
+  double lane[4]; /* four loads: as fast as a gather here */
+  uint64_t bits;
+  int j;
+  _mm256_storeu_pd(lane, a);
+  for (j = 0; j < 4; j++) {
+    memcpy(&bits, &lane[j], sizeof bits);
+    lane[j] = table[(bits >> 48) & 15];
+  }
+  return _mm256_loadu_pd(lane);
+}
+#elif defined(ANISO__SSE2)
+#define ANISO__VD 2
+typedef __m128d aniso__vd;
+typedef __m128d aniso__md;
+ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm_set1_pd(x); }
+ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm_loadu_pd(p); }
+ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) {
+  return _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)(const void *)p)));
+}
+ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm_storeu_pd(o, a); }
+ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return _mm_add_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return _mm_sub_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return _mm_mul_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return _mm_div_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm_sqrt_pd(a); }
+ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm_cmpgt_pd(a, b); }
+ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm_cmpge_pd(a, b); }
+ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm_and_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
+  return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
+}
+ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm_movemask_pd(m); }
+ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { /* exact where |a| < 2^31, the only lanes used */
+  aniso__vd t = _mm_cvtepi32_pd(_mm_cvttpd_epi32(a));
+  return _mm_sub_pd(t, _mm_and_pd(_mm_cmpgt_pd(t, a), _mm_set1_pd(1.0)));
+}
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm_storel_epi64((__m128i *)(void *)o, _mm_cvttpd_epi32(a)); }
+ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm_storel_pi((__m64 *)(void *)o, _mm_cvtpd_ps(a)); }
+#elif defined(ANISO__NEON)
+#define ANISO__VD 2
+typedef float64x2_t aniso__vd;
+typedef uint64x2_t aniso__md;
+ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return vdupq_n_f64(x); }
+ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return vld1q_f64(p); }
+ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return vcvt_f64_f32(vld1_f32(p)); }
+ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { vst1q_f64(o, a); }
+ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return vaddq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return vsubq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return vmulq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return vdivq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return vsqrtq_f64(a); }
+ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return vcgtq_f64(a, b); }
+ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return vcgeq_f64(a, b); }
+ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return vandq_u64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return vbslq_f64(m, a, b); }
+ANISO__INLINE int aniso__md_bits(aniso__md m) {
+  return (int)(vgetq_lane_u64(m, 0) & 1u) | (int)((vgetq_lane_u64(m, 1) & 1u) << 1);
+}
+ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return vrndmq_f64(a); }
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { vst1_s32(o, vmovn_s64(vcvtq_s64_f64(a))); }
+ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { vst1_f32(o, vcvt_f32_f64(a)); }
+#endif
+
+/* ---- texture and pyramid ------------------------------------------------------------- */
+
+#define ANISO__EWA_TABLE 256     /* Gaussian weights over Q in [0, 1), one more (0) beyond */
+#define ANISO__EWA_ALPHA 2.0     /* weight exp(-alpha r^2), r = 1 at the ellipse's edge */
+#define ANISO__TABLE_FLOATS (ANISO__EWA_TABLE + 1 + 256)
+#define ANISO__UNORM16 65535.0   /* a 16-bit stored value v means v / 65535 */
+
+/* Each side halves, rounded down, and stops at 1. */
+ANISO__PRIVATE int aniso__half(int n) { return n > 1 ? n / 2 : 1; }
+
+/* Texels over every level of a w x h pyramid; 0 when the size is out of range. */
+ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h) {
+  size_t total = 0;
+  if (!aniso__size_ok(w, h)) return 0;
+  for (;;) {
+    total += (size_t)w * (size_t)h;
+    if (w == 1 && h == 1) break;
+    w = aniso__half(w);
+    h = aniso__half(h);
+  }
+  return total;
+}
+
+ANISO__PRIVATE size_t aniso__texel_bytes(aniso_storage storage) {
+  return storage == ANISO_STORAGE_RGBA16 ? 4 * sizeof(unsigned short) : 4 * sizeof(float);
+}
+
+ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h) {
+  size_t texels = aniso__pyramid_texels(w, h), tables = sizeof(float) * ANISO__TABLE_FLOATS, each;
+  if (storage != ANISO_STORAGE_RGBA32F && storage != ANISO_STORAGE_RGBA16) return 0;
+  each = aniso__texel_bytes(storage);
+  if (texels == 0 || texels > (((size_t)-1) - tables) / each) return 0;
+  return texels * each + tables;
+}
+
+ANISODEF size_t aniso_texture_bytes(int w, int h) { return aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, w, h); }
+
+ANISO__PRIVATE double aniso__srgb_decode(double c) {
+  return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+
+/* The Gaussian, offset and scaled so that it is 1 at the centre and reaches 0 at the
+   edge (Q = 1) continuously, sampled at the middle of each bin of Q; and the linear
+   values halfway between consecutive sRGB bytes, where rounding changes. */
+ANISO__PRIVATE void aniso__build_tables(float *ewa, float *srgb) {
+  double edge = exp(-ANISO__EWA_ALPHA);
+  int k;
+  for (k = 0; k < ANISO__EWA_TABLE; k++) {
+    double q = (k + 0.5) / ANISO__EWA_TABLE;
+    ewa[k] = (float)((exp(-ANISO__EWA_ALPHA * q) - edge) / (1.0 - edge));
+  }
+  ewa[ANISO__EWA_TABLE] = 0.0f;
+  for (k = 0; k < 255; k++) srgb[k] = (float)aniso__srgb_decode((k + 0.5) / 255.0);
+  srgb[255] = FLT_MAX;
+}
+
+/* Output texel i of m covers input texels [i n/m, (i+1) n/m) of n: their weights by
+   area (0.5, 0.5 for n = 2m; three for an odd n). Returns how many, from *first. */
+ANISO__PRIVATE int aniso__box_taps(int i, int n, int m, int *first, double weight[3]) {
+  long long lo = (long long)i * n, hi = lo + n; /* in units of 1/m input texel */
+  int k = (int)(lo / m), count = 0;
+  *first = k;
+  for (; (long long)k * m < hi && count < 3; k++) {
+    long long a = (long long)k * m > lo ? (long long)k * m : lo;
+    long long b = (long long)(k + 1) * m < hi ? (long long)(k + 1) * m : hi;
+    weight[count++] = (double)(b - a) / (double)n;
+  }
+  return count;
+}
+
+/* Channel k of a level's texels (k = 4 * texel + channel) in stored units, and its
+   write, rounded to the nearest 16-bit value where the level stores 16 bits. */
+ANISO__PRIVATE double aniso__stored(const aniso__level *L, size_t k) {
+  return L->texels ? (double)L->texels[k] : (double)L->texels16[k];
+}
+ANISO__PRIVATE void aniso__store(const aniso__level *L, size_t k, double v) {
+  if (L->texels) L->texels[k] = (float)v;
+  else L->texels16[k] = (unsigned short)(v + 0.5); /* v is an average of values in 0..65535 */
+}
+
+/* The exact area average of src onto dst's size: every level keeps level 0's mean (to
+   the 16-bit rounding of each level, where the texture stores 16 bits). */
+ANISO__PRIVATE void aniso__downsample(const aniso__level *src, const aniso__level *dst) {
+  int x, y, i, j, c;
+  for (y = 0; y < dst->h; y++) {
+    double wy[3];
+    int y0, ny = aniso__box_taps(y, src->h, dst->h, &y0, wy);
+    for (x = 0; x < dst->w; x++) {
+      double wx[3], sum[4] = {0.0, 0.0, 0.0, 0.0};
+      int x0, nx = aniso__box_taps(x, src->w, dst->w, &x0, wx);
+      size_t o = ((size_t)y * (size_t)dst->w + (size_t)x) * 4;
+      for (j = 0; j < ny; j++)
+        for (i = 0; i < nx; i++) {
+          size_t p = ((size_t)(y0 + j) * (size_t)src->w + (size_t)(x0 + i)) * 4;
+          for (c = 0; c < 4; c++) sum[c] += wy[j] * wx[i] * aniso__stored(src, p + (size_t)c);
+        }
+      for (c = 0; c < 4; c++) aniso__store(dst, o + (size_t)c, sum[c]);
+    }
+  }
+}
+
+/* Arguments of both init functions; stride and row in elements (bytes or floats). */
+ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const void *pixels, int w, int h,
+                                                 int stride, size_t *row) {
+  size_t packed;
+  if (!t || !pixels) return ANISO_ERROR_NULL_POINTER;
+  if (aniso_texture_bytes(w, h) == 0) return ANISO_ERROR_BAD_SIZE;
+  packed = (size_t)w * 4;
+  if (stride < 0 || (stride > 0 && (size_t)stride < packed)) return ANISO_ERROR_BAD_STRIDE;
+  *row = stride > 0 ? (size_t)stride : packed;
+  if ((size_t)(h - 1) > (((size_t)-1) - packed) / *row) return ANISO_ERROR_BAD_STRIDE;
+  return ANISO_OK;
+}
+
+/* One block: the tables, then the levels one after the other. */
+ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage,
+                                                 const aniso_allocator *allocator) {
+  size_t bytes = aniso_texture_storage_bytes(storage, w, h), offset = 0;
+  float *mem = (float *)aniso__alloc(allocator, bytes);
+  int l = 0;
+  if (!mem) return ANISO_ERROR_OUT_OF_MEMORY;
+  memset(n, 0, sizeof(*n));
+  n->allocator = *allocator;
+  n->w = w;
+  n->h = h;
+  n->inv_w = 1.0 / w;
+  n->inv_h = 1.0 / h;
+  n->storage = storage;
+  n->unit = storage == ANISO_STORAGE_RGBA16 ? (float)(1.0 / ANISO__UNORM16) : 1.0f;
+  n->memory = mem;
+  n->bytes = bytes;
+  n->initialized = 1;
+  aniso__build_tables(mem, mem + ANISO__EWA_TABLE + 1);
+  n->ewa_weight = mem;
+  n->srgb_threshold = mem + ANISO__EWA_TABLE + 1;
+  for (;; l++) { /* offset in texels after the tables */
+    n->level[l].w = w;
+    n->level[l].h = h;
+    n->level[l].inv_w = 1.0 / w;
+    n->level[l].inv_h = 1.0 / h;
+    if (storage == ANISO_STORAGE_RGBA16) n->level[l].texels16 = (unsigned short *)(void *)(mem + ANISO__TABLE_FLOATS) + offset;
+    else n->level[l].texels = mem + ANISO__TABLE_FLOATS + offset;
+    offset += (size_t)w * (size_t)h * 4;
+    if (w == 1 && h == 1) break;
+    w = aniso__half(w);
+    h = aniso__half(h);
+  }
+  n->levels = l + 1;
+  return ANISO_OK;
+}
+
+/* Each channel's least and greatest stored value over the given levels [0, count);
+   then the rest of the pyramid (averages, within that range). */
+ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n, int count) {
+  int l, c;
+  size_t k;
+  for (c = 0; c < 4; c++) n->least[c] = n->most[c] = (float)aniso__stored(&n->level[0], (size_t)c);
+  for (l = 0; l < count; l++)
+    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++) {
+      float x = (float)aniso__stored(&n->level[l], k);
+      c = (int)(k % 4);
+      n->least[c] = x < n->least[c] ? x : n->least[c];
+      n->most[c] = x > n->most[c] ? x : n->most[c];
+    }
+  for (l = count; l < n->levels; l++) aniso__downsample(&n->level[l - 1], &n->level[l]);
+}
+
+/* Float texels up to this magnitude are stored as given: a filter's float sums of up to
+   about 4200 weighted texels stay far from overflow. 2^100. */
+#define ANISO__LARGEST_STORED 1.2676506002282294e30
+
+/* Float levels [0, count) with larger texels are stored times 2^-k, the unit becoming
+   2^k: exact (but for values below 2^-126 of 2^k, which become denormals, and are
+   negligible beside the texture's large ones), so the results, scaled back once, are
+   the same. */
+ANISO__PRIVATE void aniso__scale_huge_texels(aniso_texture *n, int count) {
+  float big = 0.0f, scale;
+  size_t k;
+  int exponent = 0, l;
+  if (!n->level[0].texels) return;
+  for (l = 0; l < count; l++)
+    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++) big = fmaxf(big, fabsf(n->level[l].texels[k]));
+  if (!((double)big > ANISO__LARGEST_STORED)) return;
+  frexpf(big, &exponent);
+  exponent -= 100;
+  scale = ldexpf(1.0f, -exponent);
+  for (l = 0; l < count; l++)
+    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++) n->level[l].texels[k] *= scale;
+  n->unit = ldexpf(1.0f, exponent);
+}
+
+/* Copies level L from the caller's pixels, rows row elements apart: 8-bit sources
+   through the tables colour and alpha (byte -> 16-bit linear), floats with non-finite
+   values as 0. */
+ANISO__PRIVATE void aniso__copy_level(const aniso__level *L, const void *pixels, size_t row,
+                                      const unsigned short *colour, const unsigned short *alpha) {
+  size_t x, y, n = (size_t)L->w * 4;
+  for (y = 0; y < (size_t)L->h; y++) {
+    if (L->texels16) {
+      const unsigned char *p = (const unsigned char *)pixels + y * row;
+      unsigned short *o = L->texels16 + y * n;
+      for (x = 0; x < n; x += 4) {
+        o[x] = colour[p[x]];
+        o[x + 1] = colour[p[x + 1]];
+        o[x + 2] = colour[p[x + 2]];
+        o[x + 3] = alpha[p[x + 3]];
+      }
+    } else {
+      const float *p = (const float *)pixels + y * row;
+      float *o = L->texels + y * n;
+      for (x = 0; x < n; x++) o[x] = isfinite(p[x]) ? p[x] : 0.0f;
+    }
+  }
+}
+
+/* Every init: the caller's levels [0, count) copied, the rest built by area averages.
+   whole_chain: the levels must be the full pyramid (each half the one before, rounded
+   down, to 1 x 1); otherwise count is 1 and the library builds the rest. */
+ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mip_level *levels, int count,
+                                                int whole_chain, aniso_storage storage, int srgb,
+                                                const aniso_allocator *allocator) {
+  aniso_allocator kept;
+  aniso_texture n;
+  unsigned short colour[256], alpha[256];
+  size_t row[ANISO__MAX_LEVELS];
+  int k, l;
+  aniso_result r;
+  if (!t || !levels || !aniso__allocator_from(allocator, &kept)) return ANISO_ERROR_NULL_POINTER;
+  if (count < 1 || count > ANISO__MAX_LEVELS) return ANISO_ERROR_BAD_SIZE;
+  for (l = 0; l < count; l++) {
+    const aniso_mip_level *L = &levels[l];
+    r = aniso__texture_check(t, L->pixels, L->w, L->h, L->stride, &row[l]);
+    if (r != ANISO_OK) return r;
+    if (l > 0 && (L->w != aniso__half(levels[l - 1].w) || L->h != aniso__half(levels[l - 1].h) ||
+                  (levels[l - 1].w == 1 && levels[l - 1].h == 1)))
+      return ANISO_ERROR_BAD_SIZE;
+  }
+  if (whole_chain && (levels[count - 1].w != 1 || levels[count - 1].h != 1)) return ANISO_ERROR_BAD_SIZE;
+  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, storage, &kept);
+  if (r != ANISO_OK) return r;
+  for (k = 0; k < 256; k++) { /* byte k means k / 255, which is 257 k / 65535 */
+    double linear = srgb ? aniso__srgb_decode(k / 255.0) : k / 255.0;
+    alpha[k] = (unsigned short)(257 * k);
+    colour[k] = (unsigned short)(linear * ANISO__UNORM16 + 0.5);
+  }
+  for (l = 0; l < count; l++) aniso__copy_level(&n.level[l], levels[l].pixels, row[l], colour, alpha);
+  aniso__scale_huge_texels(&n, count);
+  aniso__build_pyramid(&n, count);
+  *t = n;
+  return ANISO_OK;
+}
+
+/* Level 0 alone, as the caller's chain of one. */
+ANISO__PRIVATE aniso_mip_level aniso__only_level(const void *pixels, int w, int h, int stride) {
+  aniso_mip_level L;
+  L.pixels = pixels;
+  L.w = w;
+  L.h = h;
+  L.stride = stride;
+  return L;
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba8_with(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                                    int stride_bytes, int srgb, const aniso_allocator *allocator) {
+  aniso_mip_level L = aniso__only_level(pixels, w, h, stride_bytes);
+  return aniso__texture_init(t, &L, 1, 0, ANISO_STORAGE_RGBA16, srgb, allocator);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba32f_with(aniso_texture *t, const float *pixels, int w, int h,
+                                                      int stride_floats, const aniso_allocator *allocator) {
+  aniso_mip_level L = aniso__only_level(pixels, w, h, stride_floats);
+  return aniso__texture_init(t, &L, 1, 0, ANISO_STORAGE_RGBA32F, 0, allocator);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
+                                               int stride_bytes, int srgb) {
+  return aniso_texture_init_rgba8_with(t, pixels, w, h, stride_bytes, srgb, NULL);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
+                                                 int stride_floats) {
+  return aniso_texture_init_rgba32f_with(t, pixels, w, h, stride_floats, NULL);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                    int level_count, int srgb, const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA16, srgb, allocator);
+}
+
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
+                                                      int level_count, const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, 1, ANISO_STORAGE_RGBA32F, 0, allocator);
+}
+
+ANISODEF void aniso_texture_free(aniso_texture *t) {
+  if (!t) return;
+  if (t->initialized == 1 && t->memory) aniso__free(&t->allocator, t->memory);
+  memset(t, 0, sizeof(*t));
+}
+
+ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
+  return t && t->initialized == 1 && t->memory && t->levels >= 1 && t->levels <= ANISO__MAX_LEVELS;
+}
+/* ---- texel access and wrapping ------------------------------------------------------- */
+
+ANISO__PRIVATE int aniso__mod(int i, int n) {
+  int k = i % n;
+  return k < 0 ? k + n : k;
+}
+
+/* Texels i..last of a row or column of n, wrapped, as one run of consecutive memory:
+   returns its length, its first texel in *first and its step (1; 0 beyond a clamped
+   edge; -1 in a mirrored copy). Beyond a border edge *first is -1: the run is the
+   border colour. Every wrapped access goes through here. */
+ANISO__PRIVATE int aniso__wrap_run(int i, int last, int n, aniso_wrap mode, int *first, int *step) {
+  int left = last - i + 1, len;
+  *step = 1;
+  if (i >= 0 && i < n) {
+    *first = i;
+    len = n - i;
+  } else if (mode == ANISO_WRAP_CLAMP || mode == ANISO_WRAP_BORDER) {
+    *step = 0;
+    *first = mode == ANISO_WRAP_BORDER ? -1 : i < 0 ? 0 : n - 1;
+    len = i < 0 ? -i : left;
+  } else if (mode == ANISO_WRAP_MIRROR) {
+    int k = aniso__mod(i, 2 * n);
+    if (k < n) {
+      *first = k;
+      len = n - k;
+    } else {
+      *first = 2 * n - 1 - k;
+      *step = -1;
+      len = *first + 1;
+    }
+  } else {
+    *first = aniso__mod(i, n);
+    len = n - *first;
+  }
+  return len < left ? len : left;
+}
+
+/* Texel i's place along an axis of n, wrapped; -1 beyond a border edge. */
+ANISO__PRIVATE int aniso__wrap_index(int i, int n, aniso_wrap mode) {
+  int first, step;
+  aniso__wrap_run(i, i, n, mode, &first, &step);
+  return first;
+}
+
+#define ANISO__EXACT 4503599627370496.0 /* 2^52: from here on a double has no fraction */
+
+/* floor without a libm call (the filters call it per probe and per level). */
+ANISO__PRIVATE double aniso__floor(double x) {
+  if (x > -ANISO__EXACT && x < ANISO__EXACT) {
+    double t = (double)(long long)x;
+    return t > x ? t - 1.0 : t;
+  }
+  return x;
+}
+ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: called per line, unpredictable */
+  int i = (int)x;
+  return i - ((float)i > x);
+}
+ANISO__PRIVATE int aniso__iceilf(float x) {
+  int i = (int)x;
+  return i + ((float)i < x);
+}
+
+/* Texel (i, j) of a level, in stored units (a 16-bit level's 0..65535): the filters
+   work in stored units and scale by the texture's unit once, at the end. */
+ANISO__INLINE aniso__v4 aniso__texel_at(const aniso__level *L, size_t k) { /* k: 4 * (j w + i) */
+  return L->texels ? aniso__v4_load(L->texels + k) : aniso__v4_load16(L->texels16 + k);
+}
+/* A hint to bring texel k's line into the cache: the SIMD phases find where a whole
+   chunk reads before reading, so its cache misses overlap instead of queueing. */
+ANISO__INLINE void aniso__prefetch_texel(const aniso__level *L, size_t k) {
+  const char *at = L->texels ? (const char *)(const void *)(L->texels + k) : (const char *)(const void *)(L->texels16 + k);
+#if defined(ANISO__SSE2)
+  _mm_prefetch(at, _MM_HINT_T0);
+#elif defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(at);
+#else
+  (void)at;
+#endif
+}
+ANISO__INLINE aniso__v4 aniso__texel(const aniso__level *L, int i, int j) {
+  return aniso__texel_at(L, ((size_t)j * (size_t)L->w + (size_t)i) * 4);
+}
+
+/* Where u falls along an axis of n texels, in texels (texel k's centre at k). Repeat
+   and mirror reduce u to its period first, in double, so that a huge coordinate keeps
+   its fraction and every index fits an int. Clamp and border move a far centre by
+   whole texels to just beyond the edge: the filter, reading up to reach texels away,
+   then sees the same edge texels (or border) with the same weights. */
+ANISO__INLINE double aniso__texel_centre_inline(double u, int n, aniso_wrap mode, double reach) {
+  double s, lo, hi;
+  if (mode == ANISO_WRAP_MIRROR) u -= 2.0 * aniso__floor(0.5 * u);
+  else if (mode == ANISO_WRAP_REPEAT) u -= aniso__floor(u);
+  s = u * n - 0.5;
+  if (mode != ANISO_WRAP_CLAMP && mode != ANISO_WRAP_BORDER) return s;
+  lo = -reach - 2.0; /* beyond: every read, to reach away and nearest's rounding, is outside */
+  hi = n + reach + 1.0;
+  if (s < lo) s = s > -ANISO__EXACT ? s + ceil(lo - s) : floor(lo);
+  if (s > hi) s = s < ANISO__EXACT ? s - ceil(s - hi) : ceil(hi);
+  return s;
+}
+
+ANISO__PRIVATE double aniso__texel_centre(double u, int n, aniso_wrap mode, double reach) {
+  return aniso__texel_centre_inline(u, n, mode, reach);
+}
+
+
+/* ---- the footprint and the level ----------------------------------------------------- */
+
+/* The sampler with every field made safe. */
+typedef struct aniso__params {
+  int filter;
+  aniso_wrap wrap_u, wrap_v;
+  double anisotropy;                /* 1 .. ANISO_MAX_ANISOTROPY */
+  double lod_bias, min_lod, max_lod; /* not NaN; min_lod <= max_lod */
+  float border[4];                  /* finite, linear */
+  float border_stored[4];           /* the same in the texture's stored units */
+  float least[4], most[4];          /* the results' range, stored units: the texels', and the border's if read */
+} aniso__params;
+
+ANISODEF void aniso_sampler_default(aniso_sampler *s) {
+  if (!s) return;
+  s->filter = ANISO_FILTER_EWA;
+  s->wrap_u = ANISO_WRAP_REPEAT;
+  s->wrap_v = ANISO_WRAP_REPEAT;
+  s->max_anisotropy = 16.0f;
+  s->lod_bias = 0.0f;
+  s->min_lod = 0.0f;
+  s->max_lod = 1000.0f;
+  s->border[0] = s->border[1] = s->border[2] = s->border[3] = 0.0f;
+}
+
+ANISO__PRIVATE aniso_wrap aniso__wrap_ok(int w) {
+  return w >= (int)ANISO_WRAP_REPEAT && w <= (int)ANISO_WRAP_BORDER ? (aniso_wrap)w : ANISO_WRAP_REPEAT;
+}
+
+ANISO__PRIVATE double aniso__or(float x, double otherwise) { return x == x ? (double)x : otherwise; }
+
+ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampler *s, aniso__params *p) {
+  int f = (int)s->filter, c;
+  double a = (double)s->max_anisotropy;
+  p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA_FAST ? f : (int)ANISO_FILTER_EWA;
+  p->wrap_u = aniso__wrap_ok((int)s->wrap_u);
+  p->wrap_v = aniso__wrap_ok((int)s->wrap_v);
+  p->anisotropy = !(a >= 1.0) ? 1.0 : a > ANISO_MAX_ANISOTROPY ? (double)ANISO_MAX_ANISOTROPY : a;
+  p->lod_bias = aniso__or(s->lod_bias, 0.0);
+  p->max_lod = aniso__or(s->max_lod, 1000.0);
+  p->min_lod = aniso__or(s->min_lod, 0.0);
+  if (p->min_lod > p->max_lod) p->min_lod = p->max_lod;
+  for (c = 0; c < 4; c++) {
+    p->border[c] = isfinite(s->border[c]) ? s->border[c] : 0.0f;
+    p->border_stored[c] = p->border[c] / t->unit;
+    p->least[c] = t->least[c];
+    p->most[c] = t->most[c];
+    if (p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER) {
+      p->least[c] = p->border_stored[c] < p->least[c] ? p->border_stored[c] : p->least[c];
+      p->most[c] = p->border_stored[c] > p->most[c] ? p->border_stored[c] : p->most[c];
+    }
+  }
+}
+
+/* The ellipse's true semi-axes in level-0 texels (the singular values of the pixel's
+   Jacobian for the library's ellipses), squared: the filters need the squares, and
+   square roots only where they use a length. */
+typedef struct aniso__footprint {
+  double major2, minor2;
+  double at, bt, ct, lmin; /* [A B/2; B/2 C] in texel units and its smaller eigenvalue */
+  int unbounded;           /* degenerate or longer than any texture: covers the whole texture */
+} aniso__footprint;
+
+/* 0 for what is no ellipse. The eigenvalues of [A B/2; B/2 C] in texel units, without
+   cancellation: the larger from the trace, the smaller as det / larger. */
+ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, double A, double B, double C, double F,
+                                       aniso__footprint *fp) {
+  double at = A * t->inv_w * t->inv_w, bt = B * t->inv_w * t->inv_h, ct = C * t->inv_h * t->inv_h;
+  double det = (A * C - 0.25 * B * B) * (t->inv_w * t->inv_w) * (t->inv_h * t->inv_h);
+  double half = 0.5 * (at - ct), lmax = 0.5 * (at + ct) + sqrt(half * half + 0.25 * bt * bt);
+  if (!(F > 0.0) || !(A >= 0.0) || !(C >= 0.0) || !(lmax > 0.0) || !isfinite(lmax)) return 0;
+  fp->at = at;
+  fp->bt = bt;
+  fp->ct = ct;
+  fp->lmin = det / lmax;
+  fp->minor2 = F / lmax;
+  fp->major2 = det > 0.0 ? F * lmax / det : fp->minor2;
+  fp->unbounded = !(det > 0.0) || !(fp->major2 < 1e30); /* major over 1e15 texels */
+  return 1;
+}
+
+/* The unit vector along the major axis (level-0 texel space): of the two forms of the
+   eigenvector of the smaller eigenvalue, the better conditioned. */
+ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, double *ds, double *dt) {
+  double vs = 0.5 * fp->bt, vt = fp->lmin - fp->at, ws = fp->lmin - fp->ct, wt = 0.5 * fp->bt, n;
+  if (ws * ws + wt * wt > vs * vs + vt * vt) {
+    vs = ws;
+    vt = wt;
+  }
+  n = sqrt(vs * vs + vt * vt);
+  *ds = n > 0.0 ? vs / n : 1.0;
+  *dt = n > 0.0 ? vt / n : 0.0;
+}
+
+/* log2 of a positive normal x, to about 1e-10, without libm (whose log2 took a tenth of
+   trilinear's time) and without a division: x = 2^e m with m in [1, 2), and
+   m = (1 + r) / inv with inv picked by m's top four bits (|r| < 1/32), so
+   log2 x = e - log2(inv) + log2(1 + r), the last from five terms of its series. */
+static const double aniso__log2_inv[16] = { /* 1 / (1 + (i + 1/2) / 16) */
+    0.9696969696969697, 0.9142857142857143, 0.8648648648648649, 0.8205128205128205,
+    0.7804878048780488, 0.7441860465116279, 0.7111111111111111, 0.6808510638297872,
+    0.6530612244897959, 0.6274509803921569, 0.6037735849056604, 0.5818181818181818,
+    0.5614035087719298, 0.5423728813559322, 0.5245901639344263, 0.5079365079365079};
+static const double aniso__log2_step[16] = { /* -log2 of the above */
+    0.044394119358453395, 0.12928301694496649, 0.2094533656289497,  0.28540221886224837,
+    0.35755200461808362,  0.42626475470209796, 0.49185309632967467, 0.55458885167763738,
+    0.61470984411520835,  0.67242534197149562, 0.7279204545631992,  0.78135971352465972,
+    0.83289001416474173,  0.88264304936184124, 0.93073733756288624, 0.97727992349991655};
+ANISO__PRIVATE double aniso__log2(double x) {
+  uint64_t bits;
+  double m, r, r2, ln;
+  int e, i;
+  memcpy(&bits, &x, sizeof bits);
+  e = (int)((bits >> 52) & 0x7ff) - 1023;
+  i = (int)((bits >> 48) & 15);
+  bits = (bits & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
+  memcpy(&m, &bits, sizeof m);
+  r = m * aniso__log2_inv[i] - 1.0;
+  r2 = r * r;
+  /* ln(1 + r) = r - r^2/2 + r^3/3 - r^4/4 + r^5/5, grouped so that the terms overlap */
+  ln = (r - 0.5 * r2) + r2 * r * ((1.0 / 3) - 0.25 * r + 0.2 * r2);
+  return (double)e + aniso__log2_step[i] + 1.4426950408889634 * ln;
+}
+
+/* The level choice (aniso__pick_levels makes it for many pixels): log2 of a radius in
+   level-0 texels (given squared) plus the sampler's bias, clamped to its bounds, then
+   to the pyramid; *frac is the weight of the next coarser level. A radius of 1e150 or more (infinity included)
+   has the largest level of detail. */
+ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params *p, double radius2, float *frac) {
+  double lod;
+  int l;
+  *frac = 0.0f;
+  if (!(radius2 > 1.0) && p->lod_bias <= 0.0 && p->min_lod <= 0.0) return 0; /* magnified: level 0 */
+  lod = radius2 >= 1e300 ? 1e9 : radius2 > 1e-300 ? 0.5 * aniso__log2(radius2) : -1e9; /* NaN: -1e9 */
+  lod += p->lod_bias;
+  lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
+  if (!(lod > 0.0)) return 0;
+  if (lod >= (double)(t->levels - 1)) return t->levels - 1;
+  l = (int)lod;
+  *frac = (float)(lod - l);
+  return l;
+}
+
+#if defined(ANISO__SIMD)
+/* aniso__pick_level for n pixels (a multiple of ANISO__VD), ANISO__VD at a time where
+   there are 4 lanes or more: the same operations, aniso__log2's included, so the same
+   levels and weights. The lanes the scalar code keeps from aniso__log2 (too large, too
+   small, NaN) take log2(1). At 2 lanes the scalar loop is faster (trilinear 0.93x). */
+ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__params *p, const double *radius2, int n,
+                                       int *level, float *frac) {
+#if ANISO__VD == 2
+  int k;
+  for (k = 0; k < n; k++) level[k] = aniso__pick_level(t, p, radius2[k], &frac[k]);
+#else
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd huge = aniso__vd_set1(1e300), tiny = aniso__vd_set1(1e-300), top = aniso__vd_set1(t->levels - 1.0);
+  const aniso__vd least = aniso__vd_set1(p->min_lod), most = aniso__vd_set1(p->max_lod);
+  int magnified = p->lod_bias <= 0.0 && p->min_lod <= 0.0, k;
+  for (k = 0; k + ANISO__VD <= n; k += ANISO__VD) {
+    aniso__vd x = aniso__vd_load(radius2 + k), e, m, r, r2, ln, lod, l, f;
+    aniso__md big = aniso__vd_ge(x, huge), normal = aniso__vd_gt(x, tiny), inside, last;
+    if (magnified && !aniso__md_bits(aniso__vd_gt(x, one))) { /* the shortcut, for all lanes */
+      aniso__vd_store_int(level + k, zero);
+      aniso__vd_store_float(frac + k, zero);
+      continue;
+    }
+    m = aniso__vd_split(aniso__vd_select(normal, aniso__vd_select(big, one, x), one), &e);
+    r = aniso__vd_sub(aniso__vd_mul(m, aniso__vd_lookup16(aniso__log2_inv, m)), one);
+    r2 = aniso__vd_mul(r, r);
+    ln = aniso__vd_add(aniso__vd_sub(r, aniso__vd_mul(half, r2)),
+                       aniso__vd_mul(aniso__vd_mul(r2, r),
+                                     aniso__vd_add(aniso__vd_sub(aniso__vd_set1(1.0 / 3), aniso__vd_mul(aniso__vd_set1(0.25), r)),
+                                                   aniso__vd_mul(aniso__vd_set1(0.2), r2))));
+    lod = aniso__vd_add(aniso__vd_add(e, aniso__vd_lookup16(aniso__log2_step, m)),
+                        aniso__vd_mul(aniso__vd_set1(1.4426950408889634), ln));
+    lod = aniso__vd_select(big, aniso__vd_set1(1e9), aniso__vd_select(normal, aniso__vd_mul(half, lod), aniso__vd_set1(-1e9)));
+    lod = aniso__vd_add(lod, aniso__vd_set1(p->lod_bias));
+    lod = aniso__vd_select(aniso__vd_gt(least, lod), least, aniso__vd_select(aniso__vd_gt(lod, most), most, lod));
+    inside = aniso__vd_gt(lod, zero); /* !(lod > 0): level 0 */
+    if (magnified) inside = aniso__md_and(inside, aniso__vd_gt(x, one));
+    last = aniso__vd_ge(lod, top);
+    l = aniso__vd_floor(lod);
+    f = aniso__vd_select(inside, aniso__vd_select(last, zero, aniso__vd_sub(lod, l)), zero);
+    aniso__vd_store_int(level + k, aniso__vd_select(inside, aniso__vd_select(last, top, l), zero));
+    aniso__vd_store_float(frac + k, f);
+  }
+#endif
+}
+#endif
+
+/* ---- the filters ------------------------------------------------------------------------ */
+
+/* The offset (as aniso__texel_at's) of the texel nearest (u, v) on level L, wrapped;
+   ANISO__BORDER where it lies beyond a border edge. */
+#define ANISO__BORDER ((size_t)-1)
+ANISO__PRIVATE size_t aniso__nearest_at(const aniso__level *L, const aniso__params *p, double u, double v) {
+  int i = (int)aniso__floor(aniso__texel_centre(u, L->w, p->wrap_u, 0.0) + 0.5);
+  int j = (int)aniso__floor(aniso__texel_centre(v, L->h, p->wrap_v, 0.0) + 0.5);
+  int wi = aniso__wrap_index(i, L->w, p->wrap_u), wj = aniso__wrap_index(j, L->h, p->wrap_v);
+  return wi < 0 || wj < 0 ? ANISO__BORDER : ((size_t)wj * (size_t)L->w + (size_t)wi) * 4;
+}
+
+/* Writes the texel at offset k of level 0 in linear units; the border colour exactly
+   as given, not through the stored units. */
+ANISO__PRIVATE void aniso__nearest_out(const aniso_texture *t, const aniso__params *p, size_t k, float out[4]) {
+  if (k == ANISO__BORDER) memcpy(out, p->border, sizeof p->border);
+  else aniso__v4_store(out, aniso__v4_mul(aniso__texel_at(&t->level[0], k), aniso__v4_set1(t->unit)));
+}
+
+/* What bilinear at (s, r) reads (in the level's texels, texel (i, j)'s centre at
+   (i, j)): four texels (offsets as aniso__texel_at's: i0 j0, i1 j0, i0 j1, i1 j1) and
+   the weights of the second column and row; border: bit k set where tap k lies beyond
+   a border edge and reads fill (the border colour in stored units) instead. */
+typedef struct aniso__taps {
+  size_t at[4];
+  float a, b;
+  unsigned border;
+  const float *fill;
+} aniso__taps;
+
+ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__params *p, double s, double r,
+                                        aniso__taps *k) {
+  double fs = aniso__floor(s), fr = aniso__floor(r);
+  int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1;
+  size_t w = (size_t)L->w;
+  k->a = (float)(s - fs);
+  k->b = (float)(r - fr);
+  k->border = 0u;
+  if (i0 < 0 || i1 >= L->w) {
+    i0 = aniso__wrap_index(i0, L->w, p->wrap_u);
+    i1 = aniso__wrap_index(i1, L->w, p->wrap_u);
+  }
+  if (j0 < 0 || j1 >= L->h) {
+    j0 = aniso__wrap_index(j0, L->h, p->wrap_v);
+    j1 = aniso__wrap_index(j1, L->h, p->wrap_v);
+  }
+  if ((i0 | i1 | j0 | j1) < 0) { /* a border edge: those taps read the border colour */
+    k->border = (unsigned)((i0 < 0 || j0 < 0) | (i1 < 0 || j0 < 0) << 1 | (i0 < 0 || j1 < 0) << 2 | (i1 < 0 || j1 < 0) << 3);
+    k->fill = p->border_stored;
+    i0 = i0 < 0 ? 0 : i0;
+    i1 = i1 < 0 ? 0 : i1;
+    j0 = j0 < 0 ? 0 : j0;
+    j1 = j1 < 0 ? 0 : j1;
+  }
+  k->at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
+  k->at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
+  k->at[2] = ((size_t)j1 * w + (size_t)i0) * 4;
+  k->at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
+}
+
+/* Bilinear of four texels: the lerp along the row, then across (aniso__v4_lerp's
+   arithmetic), each weight broadcast once: the scalar build measured faster so. */
+ANISO__INLINE aniso__v4 aniso__bilinear4(aniso__v4 p00, aniso__v4 p10, aniso__v4 p01, aniso__v4 p11, float a, float b) {
+  aniso__v4 fa = aniso__v4_set1(a), ga = aniso__v4_set1(1.0f - a);
+  aniso__v4 top = aniso__v4_madd(p10, fa, aniso__v4_mul(p00, ga)), bottom = aniso__v4_madd(p11, fa, aniso__v4_mul(p01, ga));
+  return aniso__v4_madd(bottom, aniso__v4_set1(b), aniso__v4_mul(top, aniso__v4_set1(1.0f - b)));
+}
+
+/* Tap k's texel, or the border colour. */
+ANISO__PRIVATE aniso__v4 aniso__tap(const aniso__level *L, const aniso__taps *k, int n) {
+  return (k->border >> n) & 1u ? aniso__v4_load(k->fill) : aniso__texel_at(L, k->at[n]);
+}
+
+/* The taps' value; the storage is tested once for the four texels. */
+ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__taps *k) {
+  if (k->border)
+    return aniso__bilinear4(aniso__tap(L, k, 0), aniso__tap(L, k, 1), aniso__tap(L, k, 2), aniso__tap(L, k, 3), k->a, k->b);
+  if (L->texels16) {
+    const unsigned short *q = L->texels16;
+    return aniso__bilinear4(aniso__v4_load16(q + k->at[0]), aniso__v4_load16(q + k->at[1]), aniso__v4_load16(q + k->at[2]),
+                            aniso__v4_load16(q + k->at[3]), k->a, k->b);
+  } else {
+    const float *q = L->texels;
+    return aniso__bilinear4(aniso__v4_load(q + k->at[0]), aniso__v4_load(q + k->at[1]), aniso__v4_load(q + k->at[2]),
+                            aniso__v4_load(q + k->at[3]), k->a, k->b);
+  }
+}
+
+/* The same where no wrap is needed: texel (i0, j0) at offset at, the others beside it. */
+ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, float a, float b) {
+  aniso__taps k;
+  k.at[0] = at;
+  k.at[1] = at + 4;
+  k.at[2] = at + 4 * (size_t)L->w;
+  k.at[3] = k.at[2] + 4;
+  k.a = a;
+  k.b = b;
+  k.border = 0u;
+  return aniso__bilinear_value(L, &k);
+}
+
+#if defined(ANISO__SIMD)
+/* Integer-valued lanes x (|x| < 2^30) and x + 1 onto 0..n-1 as aniso__wrap_index puts
+   them, for REPEAT, MIRROR and CLAMP (inv: 1 / n); BORDER lanes come back as they are,
+   for the caller to test. */
+ANISO__INLINE void aniso__vd_wrap2(aniso__vd x, aniso__vd n, aniso__vd inv, aniso_wrap mode, aniso__vd *x0,
+                                   aniso__vd *x1) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0);
+  aniso__vd next = aniso__vd_add(x, one);
+  if (mode == ANISO_WRAP_CLAMP) {
+    aniso__vd last = aniso__vd_sub(n, one);
+    *x0 = aniso__vd_select(aniso__vd_gt(x, last), last, aniso__vd_select(aniso__vd_gt(zero, x), zero, x));
+    *x1 = aniso__vd_select(aniso__vd_gt(next, last), last, aniso__vd_select(aniso__vd_gt(zero, next), zero, next));
+  } else if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    int mirror = mode == ANISO_WRAP_MIRROR;
+    aniso__vd period = mirror ? aniso__vd_add(n, n) : n, last = aniso__vd_sub(period, one);
+    aniso__vd q = aniso__vd_floor(aniso__vd_mul(x, mirror ? aniso__vd_mul(inv, aniso__vd_set1(0.5)) : inv));
+    aniso__vd m = aniso__vd_sub(x, aniso__vd_mul(q, period)), m1; /* exact: integers */
+    m = aniso__vd_select(aniso__vd_gt(zero, m), aniso__vd_add(m, period), m); /* the quotient's rounding undone */
+    m = aniso__vd_select(aniso__vd_ge(m, period), aniso__vd_sub(m, period), m);
+    m1 = aniso__vd_select(aniso__vd_ge(m, last), zero, aniso__vd_add(m, one));
+    if (mirror) { /* the second half of the period runs back */
+      m = aniso__vd_select(aniso__vd_ge(m, n), aniso__vd_sub(last, m), m);
+      m1 = aniso__vd_select(aniso__vd_ge(m1, n), aniso__vd_sub(last, m1), m1);
+    }
+    *x0 = m;
+    *x1 = m1;
+  } else {
+    *x0 = x;
+    *x1 = next;
+  }
+}
+
+/* Where bilinear reads at (s, r) (ANISO__VD lanes, in texels of levels w x h; iw, ih:
+   1 / w, 1 / h) take their four taps, as aniso__bilinear_taps finds them: the texel
+   numbers of (i0, j0), (i1, j0), (i0, j1) and (i1, j1), wrapped, at at, at + stride,
+   at + 2 stride and at + 3 stride, and the fractions at a and b; where no lane wraps,
+   only the first (the others are beside it: aniso__bilinear_at), and *spread is 0, else
+   a bit per lane. Returns the lanes left to the scalar taps: a tap across a border
+   edge, a position 2^30 texels out, all where texel numbers may pass an int. */
+ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r, aniso__vd w, aniso__vd h,
+                                   aniso__vd iw, aniso__vd ih, int numbered, int *at, int stride, float *a, float *b,
+                                   int *spread) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
+  const aniso__vd near = aniso__vd_set1(-1073741824.0);
+  aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
+  aniso__md ok = aniso__md_and(aniso__md_and(aniso__vd_gt(far, s), aniso__vd_gt(s, near)),
+                               aniso__md_and(aniso__vd_gt(far, r), aniso__vd_gt(r, near))); /* and not NaN */
+  aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)),
+                               aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
+  int all = (1 << ANISO__VD) - 1;
+  aniso__vd_store_float(a, aniso__vd_sub(s, fs));
+  aniso__vd_store_float(b, aniso__vd_sub(r, fr));
+  if (aniso__md_bits(in) == all) { /* no wrap, the usual case: one texel number a lane */
+    aniso__vd_store_int(at, aniso__vd_add(aniso__vd_mul(fr, w), fs));
+    *spread = 0;
+    return numbered ? 0 : all;
+  }
+  if (p->wrap_u == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
+  if (p->wrap_v == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
+  aniso__vd_wrap2(fs, w, iw, p->wrap_u, &i0, &i1);
+  aniso__vd_wrap2(fr, h, ih, p->wrap_v, &j0, &j1);
+  j0 = aniso__vd_select(ok, aniso__vd_mul(j0, w), zero); /* the scalar taps' lanes: texel 0, a real texel */
+  j1 = aniso__vd_select(ok, aniso__vd_mul(j1, w), zero);
+  i0 = aniso__vd_select(ok, i0, zero);
+  i1 = aniso__vd_select(ok, i1, zero);
+  aniso__vd_store_int(at, aniso__vd_add(j0, i0));
+  aniso__vd_store_int(at + stride, aniso__vd_add(j0, i1));
+  aniso__vd_store_int(at + 2 * stride, aniso__vd_add(j1, i0));
+  aniso__vd_store_int(at + 3 * stride, aniso__vd_add(j1, i1));
+  *spread = all;
+  return (numbered ? ~aniso__md_bits(ok) : ~0) & all;
+}
+
+/* Bilinear of the taps that aniso__taps_simd numbered (tap k at at[k * stride], or the
+   others beside the first where spread is 0). */
+ANISO__INLINE aniso__v4 aniso__bilinear_numbered(const aniso__level *L, const int *at, int stride, float a, float b,
+                                                 int spread) {
+  aniso__taps k;
+  if (!spread) return aniso__bilinear_at(L, 4 * (size_t)at[0], a, b);
+  k.at[0] = 4 * (size_t)at[0];
+  k.at[1] = 4 * (size_t)at[stride];
+  k.at[2] = 4 * (size_t)at[2 * stride];
+  k.at[3] = 4 * (size_t)at[3 * stride];
+  k.a = a;
+  k.b = b;
+  k.border = 0u;
+  return aniso__bilinear_value(L, &k);
+}
+#endif
+
+ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, double s, double r) {
+  aniso__taps k;
+  aniso__bilinear_taps(L, p, s, r, &k);
+  return aniso__bilinear_value(L, &k);
+}
+
+/* Bilinear at (u, v); inlined into trilinear, so that its two levels overlap. */
+ANISO__INLINE aniso__v4 aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, double u, double v) {
+  return aniso__bilinear_inline(L, p, aniso__texel_centre_inline(u, L->w, p->wrap_u, 1.0),
+                                aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0));
+}
+
+ANISO__PRIVATE aniso__v4 aniso__bilinear(const aniso__level *L, const aniso__params *p, double u, double v) {
+  return aniso__bilinear_uv(L, p, u, v);
+}
+
+/* Bilinear on level l and, with weight frac, on level l + 1. */
+ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, double u,
+                                          double v) {
+  aniso__v4 out = aniso__bilinear_uv(&t->level[l], p, u, v);
+  if (frac > 0.0f) out = aniso__v4_lerp(out, aniso__bilinear_uv(&t->level[l + 1], p, u, v), frac);
+  return out;
+}
+
+/* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
+   (ds, dt in the level's texels from the centre), the inverse of the covariance
+   [a b; b c]. It is walked in lines (rows, or columns where the ellipse is taller than
+   wide, so that there are fewer lines). Along a row Q is a parabola,
+   Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
+   a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
+typedef struct aniso__ewa_shape {
+  double a, b, c, det; /* the covariance, reconstruction included */
+  double rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
+  int by_column;       /* walk columns */
+  float across;        /* the variance across the lines: c for rows, a for columns */
+  float A;             /* across / det */
+  float slope;         /* b / across: how far a line's middle moves per line */
+  float width;         /* sqrt(det) / across: a line's half width over sqrt(across - d^2) */
+  float inv_across;    /* 1 / across */
+} aniso__ewa_shape;
+
+/* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
+typedef struct aniso__ewa_axes { double major2, minor2, cs, ct; } aniso__ewa_axes;
+
+/* A pixel's filtering, decided before any texel is read: which levels, and what is read
+   there. A span plans all pixels of a chunk before it reads any texel. A plan is made
+   in two halves about its level choice (aniso__plan_start, aniso__plan_finish), so that
+   a span can pick the levels of a chunk's pixels together. */
+typedef struct aniso__plan {
+  int level;             /* the finer level */
+  float frac;            /* the weight of level + 1 (0: level alone) */
+  int probes;            /* ANISOTROPIC: how many along (mu, mv); 0: one trilinear probe */
+  int unbounded;         /* EWA: the footprint covers the texture: the last level's texel */
+  double mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
+  float step2;           /* EWA_FAST: (probe spacing / major radius)^2 */
+  aniso__ewa_axes axes;  /* EWA: the kept ellipse */
+  aniso__ewa_shape shape; /* EWA: it on the finer level */
+} aniso__plan;
+
+/* Each filter's plan up to its level choice: the squared radius whose level it reads.
+   Trilinear: the levels of the major radius. */
+ANISO__PRIVATE double aniso__plan_trilinear(const aniso__footprint *fp, aniso__plan *pl) {
+  pl->probes = 0;
+  return fp->unbounded ? 1e300 : fp->major2;
+}
+
+/* n bilinear probes on level l, spread evenly over the vector (mu, mv) (normalized
+   units) about (u, v), probe i at (i / (n + 1) - 1/2) (mu, mv), summed with the
+   weights and scaled: the probe positions in the level's texels are found once and
+   stepped, as they stay within a few hundred texels of the centre. */
+ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, double u,
+                                           double v, double mu, double mv, const float *weight, float scale) {
+  const aniso__level *L = &t->level[l];
+  double ms = mu * L->w, mt = mv * L->h;
+  double s = aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+  double r = aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+  aniso__v4 sum = aniso__v4_set1(0.0f);
+  double step;
+  int i;
+  if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel, however long the line */
+  step = 1.0 / (n + 1); /* a multiply per probe, not a division */
+  for (i = 1; i <= n; i++) {
+    double o = (double)i * step - 0.5;
+    sum = aniso__v4_madd(aniso__bilinear_inline(L, p, s + o * ms, r + o * mt), aniso__v4_set1(weight[i - 1]), sum);
+  }
+  return aniso__v4_mul(sum, aniso__v4_set1(scale));
+}
+
+#if defined(ANISO__SIMD)
+/* The same in SIMD builds, in two steps that a chunk can also take for all its pixels
+   at once (aniso__probe_chunk). First the taps of the n probes of level l, ANISO__VD at a
+   time (the operations above and aniso__bilinear_taps', so the same values): tap q of
+   probe i at at[q * stride + i] (as aniso__taps_simd says in *spread, a bit a probe);
+   returns the probes left to the scalar taps (those across a border edge), a bit each. */
+ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, const aniso__params *p, int l, int n,
+                                                    double u, double v, double mu, double mv, int *at, int stride,
+                                                    float *a, float *b, unsigned long long *spread) {
+  static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  const aniso__level *L = &t->level[l];
+  double ms = mu * L->w, mt = mv * L->h;
+  double s0 = aniso__texel_centre_inline(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+  double r0 = aniso__texel_centre_inline(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+  const aniso__vd half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(1.0 / (n + 1));
+  const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms), vmt = aniso__vd_set1(mt);
+  const aniso__vd wd = aniso__vd_set1(L->w), hd = aniso__vd_set1(L->h);
+  const aniso__vd iw = aniso__vd_set1(L->inv_w), ih = aniso__vd_set1(L->inv_h);
+  int numbered = (double)t->w * t->h < INT_MAX, i;
+  unsigned long long slow = 0u;
+  *spread = 0u;
+  for (i = 0; i < n; i += ANISO__VD) {
+    aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
+    aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
+    int apart;
+    slow |= (unsigned long long)aniso__taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i, b + i, &apart) << i;
+    *spread |= (unsigned long long)apart << i;
+  }
+  return n < 64 ? slow & ((1ull << n) - 1u) : slow;
+}
+
+/* Then the reads: the weighted sum of n probes whose taps are all numbered. */
+ANISO__INLINE aniso__v4 aniso__probe_sum(const aniso__level *L, int n, const int *at, int stride, const float *a,
+                                         const float *b, unsigned long long spread, const float *weight) {
+  aniso__v4 sum = aniso__v4_set1(0.0f);
+  int i;
+  for (i = 0; i < n; i++)
+    sum = aniso__v4_madd(aniso__bilinear_numbered(L, at + i, stride, a[i], b[i], (int)((spread >> i) & 1u)),
+                         aniso__v4_set1(weight[i]), sum);
+  return sum;
+}
+
+ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const aniso__params *p, int l, int n,
+                                                double u, double v, double mu, double mv, const float *weight,
+                                                float scale) {
+  enum { most = ANISO_MAX_ANISOTROPY + ANISO__VD };
+  const aniso__level *L = &t->level[l];
+  int at[4 * most], i;
+  float a[most], b[most];
+  unsigned long long slow, spread;
+  aniso__v4 sum;
+  if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel */
+  slow = aniso__probe_taps(t, p, l, n, u, v, mu, mv, at, most, a, b, &spread);
+  if (!slow) return aniso__v4_mul(aniso__probe_sum(L, n, at, most, a, b, spread, weight), aniso__v4_set1(scale));
+  sum = aniso__v4_set1(0.0f);
+  for (i = 0; i < n; i++) { /* some across a border edge */
+    aniso__v4 value;
+    if ((slow >> i) & 1u) {
+      double o = (double)(i + 1) * (1.0 / (n + 1)) - 0.5, ms = mu * L->w, mt = mv * L->h;
+      aniso__taps taps;
+      aniso__bilinear_taps(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0) + o * ms,
+                           aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0) + o * mt, &taps);
+      value = aniso__bilinear_value(L, &taps);
+    } else {
+      value = aniso__bilinear_numbered(L, at + i, most, a[i], b[i], (int)((spread >> i) & 1u));
+    }
+    sum = aniso__v4_madd(value, aniso__v4_set1(weight[i]), sum);
+  }
+  return aniso__v4_mul(sum, aniso__v4_set1(scale));
+}
+#define ANISO__PROBE_LINE aniso__probe_line_simd
+#else
+#define ANISO__PROBE_LINE aniso__probe_line
+#endif
+
+/* A line of probes longer than this many texels of its finer level (a long footprint
+   held on a fine level by max_lod or a negative lod_bias) moves to coarser levels,
+   as EWA's texel bound does: probe positions then stay far inside an int. */
+#define ANISO__PROBE_REACH 65536.0
+ANISO__PRIVATE void aniso__bound_probe_line(const aniso_texture *t, aniso__plan *pl) {
+  while (pl->level < t->levels - 1 &&
+         fabs(pl->mu) * t->level[pl->level].w + fabs(pl->mv) * t->level[pl->level].h > ANISO__PROBE_REACH)
+    pl->level++;
+  if (pl->level == t->levels - 1) pl->frac = 0.0f;
+}
+
+/* EXT_texture_filter_anisotropic: N trilinear probes spread evenly over the major axis
+   M (the pixel's extent along it), at (i/(N+1) - 1/2) M, on the level of major / N.
+   Their mean is the blend of each level's mean. */
+ANISO__PRIVATE double aniso__plan_anisotropic(const aniso_texture *t, const aniso__params *p,
+                                              const aniso__footprint *fp, aniso__plan *pl) {
+  double most = floor(p->anisotropy), ratio, major, ds, dt;
+  int n;
+  if (fp->unbounded) return aniso__plan_trilinear(fp, pl);
+  ratio = sqrt(fp->major2 / fp->minor2);
+  major = sqrt(fp->major2);
+  n = ratio < most ? (int)ceil(ratio) : (int)most;
+  if (n < 1) n = 1;
+  pl->probes = n;
+  aniso__major_direction(fp, &ds, &dt);
+  pl->mu = major * ds * t->inv_w;
+  pl->mv = major * dt * t->inv_h;
+  return fp->major2 / ((double)n * n);
+}
+
+/* The probes of a plan on its two levels, with the given weights. Weights of 1 and a
+   scale of 1 / n give the GPU rule's mean, exactly as a sum and a division would. */
+ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, double u,
+                                       double v, const float *weight, float scale) {
+  int l = pl->level, n = pl->probes;
+  aniso__v4 out;
+  if (n == 0) return aniso__trilinear(t, p, l, pl->frac, u, v);
+  out = ANISO__PROBE_LINE(t, p, l, n, u, v, pl->mu, pl->mv, weight, scale);
+  if (pl->frac > 0.0f)
+    out = aniso__v4_lerp(out, ANISO__PROBE_LINE(t, p, l + 1, n, u, v, pl->mu, pl->mv, weight, scale), pl->frac);
+  return out;
+}
+
+/* The GPU rule's probe weights (all probes alike). */
+static const float aniso__ones[ANISO_MAX_ANISOTROPY] = {
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+
+ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
+                                                   const aniso__plan *pl, double u, double v) {
+  return aniso__probes(t, p, pl, u, v, aniso__ones, pl->probes > 0 ? 1.0f / (float)pl->probes : 1.0f);
+}
+
+/* EWA_FAST: trilinear probes one kept minor radius m apart along the major axis, at
+   k m for |k m| < the major radius R, weighted by EWA's Gaussian of Q = (k m / R)^2,
+   on the level of log2(1.22 m). A probe enters at the edge with weight 0, so the
+   filter is continuous as the ellipse turns or stretches. Measured on
+   tests/test_quality.c's scene against EWA (dB from the Gaussian truth; 2 m apart
+   takes about ANISOTROPIC's probe count): 2 m apart on log2(m) 34.9; 1.4 m on log2(1.22 m)
+   42.1; m apart on log2(m) 43.2, on log2(1.22 m) 43.9 (chosen), on log2(1.41 m) 43.5;
+   0.9 m apart 44.1; EWA itself 46.1. A single trilinear probe is no Gaussian: the
+   pixels of low anisotropy need the three probes that m apart gives them. */
+#define ANISO__FAST_LEVEL 1.5 /* the probes' radius^2 over m^2: 0.29 of a level coarser */
+ANISO__PRIVATE double aniso__plan_ewa_fast(const aniso_texture *t, const aniso__params *p,
+                                           const aniso__footprint *fp, aniso__plan *pl) {
+  double minor2 = fp->minor2, spacing, reach, ds, dt;
+  int half;
+  if (fp->unbounded) return aniso__plan_trilinear(fp, pl);
+  if (fp->major2 > p->anisotropy * p->anisotropy * minor2) minor2 = fp->major2 / (p->anisotropy * p->anisotropy);
+  spacing = sqrt(minor2);
+  reach = sqrt(fp->major2) / spacing; /* the major radius in probe steps */
+  if (reach > ANISO_MAX_ANISOTROPY / 2) { /* 63 probes at most: wider steps beyond anisotropy 32 */
+    spacing *= reach / (ANISO_MAX_ANISOTROPY / 2);
+    reach = ANISO_MAX_ANISOTROPY / 2;
+  }
+  half = (int)reach;
+  if (half == reach && half > 0) half--; /* a probe on the edge would weigh 0 */
+  pl->probes = 2 * half + 1;
+  pl->step2 = (float)(1.0 / (reach * reach));
+  aniso__major_direction(fp, &ds, &dt);
+  pl->mu = (2 * half + 2) * spacing * ds * t->inv_w; /* probe i of n at (i / (n + 1) - 1/2) of this */
+  pl->mv = (2 * half + 2) * spacing * dt * t->inv_h;
+  return minor2 * ANISO__FAST_LEVEL;
+}
+
+/* EWA_FAST's probe weights, weight[i] for probe i of a plan: EWA's weight of Q = (i -
+   half)^2 step2, (exp(-2 Q) - exp(-2)) / (1 - exp(-2)), as a cubic times (1 - Q): within
+   3.7e-4 of it over [0, 1], 1 at 0 and 0 at 1, smooth (the table's bins would step).
+   Four at a time, in aniso__v4 in every build, so that SIMD and scalar spans sum them
+   alike; returns 1 / their sum. weight holds ANISO_MAX_ANISOTROPY floats. */
+ANISO__PRIVATE float aniso__ewa_fast_weights(const aniso__plan *pl, float *weight) {
+  static const float in[8] = {1, 1, 1, 1, 0, 0, 0, 0}; /* from 4 - (probes left): the lanes in use */
+  static const float lane[4] = {0, 1, 2, 3};
+  const aniso__v4 one = aniso__v4_set1(1.0f), minus = aniso__v4_set1(-1.0f);
+  aniso__v4 sum = aniso__v4_set1(0.0f), step2;
+  float part[4];
+  int half = (pl->probes - 1) / 2, k;
+  if (pl->probes <= 0) return 1.0f; /* one trilinear probe, unweighted (step2 unset) */
+  step2 = aniso__v4_set1(pl->step2);
+  for (k = 0; k < pl->probes; k += 4) { /* (1 - Q) (1 + Q (-1.3018601 + Q (0.9046840 - 0.2985690 Q))) */
+    aniso__v4 d = aniso__v4_add(aniso__v4_load(lane), aniso__v4_set1((float)(k - half))), q, w;
+    q = aniso__v4_mul(aniso__v4_mul(d, d), step2);
+    w = aniso__v4_madd(q, aniso__v4_set1(-0.2985690f), aniso__v4_set1(0.9046840f));
+    w = aniso__v4_madd(q, w, aniso__v4_set1(-1.3018601f));
+    w = aniso__v4_madd(q, w, one);
+    w = aniso__v4_mul(aniso__v4_madd(q, minus, one), w);
+    w = aniso__v4_mul(w, aniso__v4_load(in + (pl->probes - k < 4 ? 4 - (pl->probes - k) : 0)));
+    aniso__v4_store(weight + k, w);
+    sum = aniso__v4_add(sum, w);
+  }
+  aniso__v4_store(part, sum);
+  return 1.0f / ((part[0] + part[1]) + (part[2] + part[3]));
+}
+
+ANISO__PRIVATE aniso__v4 aniso__filter_ewa_fast(const aniso_texture *t, const aniso__params *p,
+                                                const aniso__plan *pl, double u, double v) {
+  float weight[ANISO_MAX_ANISOTROPY];
+  float scale = aniso__ewa_fast_weights(pl, weight);
+  return aniso__probes(t, p, pl, u, v, weight, scale);
+}
+
+
+/* Level 0 texels: above this an EWA level gives way to the next coarser. It never acts
+   on a square texture (at most about 20 * ANISO_MAX_ANISOTROPY texels there); it bounds
+   the strongly non-square levels of odd-sized textures. */
+#define ANISO__EWA_MAX_TEXELS 2048.0
+
+/* The kept ellipse in texels of level l, plus Heckbert's reconstruction term: a unit
+   circle, 1 on both diagonal entries of the covariance. For the library's ellipses
+   (F = AC - B^2/4) the covariance is [C -B/2; -B/2 A]: this is Heckbert's 1 added to A
+   and C with F recomputed as AC - B^2/4. */
+ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa_axes *k, int l,
+                                        aniso__ewa_shape *e) {
+  double sx = (double)t->level[l].w * t->inv_w, sy = (double)t->level[l].h * t->inv_h;
+  double big = k->major2, small = k->minor2, cs = k->cs, ct = k->ct, across, inv;
+  e->a = (big * cs * cs + small * ct * ct) * sx * sx + 1.0;
+  e->b = (big - small) * cs * ct * sx * sy;
+  e->c = (big * ct * ct + small * cs * cs) * sy * sy + 1.0;
+  e->det = e->a * e->c - e->b * e->b;
+  e->rs = sqrt(e->a);
+  e->rt = sqrt(e->c);
+  e->root = sqrt(e->det);
+  e->by_column = e->a < e->c;
+  across = e->by_column ? e->a : e->c;
+  inv = 1.0 / across;
+  e->across = (float)across;
+  e->A = (float)(across / e->det);
+  e->slope = (float)(e->b * inv);
+  e->width = (float)(e->root * inv);
+  e->inv_across = (float)inv;
+}
+
+/* n texels of level L from element first, stride elements apart, added into acc with
+   their weights, the weights into sum: Q stepped incrementally (Q += dQ, dQ += 2A:
+   Heckbert 1989, as in Mesa's softpipe), each weight read from the table. Q stays
+   within [0, 1] up to rounding; the index is clamped all the same. Inlined, so that the
+   sums stay in registers from one run to the next (EWA 0.93x the time of the called run
+   on the bench scene, native and SSE2 builds, 7 interleaved rounds). */
+#define ANISO__EWA_RUN(texels, load)                                                            \
+  for (k = 0; k < n; k++) {                                                                     \
+    int bin = (int)(Q * (float)ANISO__EWA_TABLE);                                               \
+    float wgt = table[(unsigned)bin > ANISO__EWA_TABLE ? ANISO__EWA_TABLE : bin];               \
+    a = aniso__v4_madd(load(texels + first + stride * k), aniso__v4_set1(wgt), a);              \
+    w += wgt;                                                                                   \
+    Q += dQ;                                                                                    \
+    dQ += ddq;                                                                                  \
+  }
+ANISO__INLINE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n, float *q,
+                                  float *dq, float ddq, const float *table, aniso__v4 *acc, float *sum) {
+  float Q = *q, dQ = *dq, w = *sum;
+  aniso__v4 a = *acc;
+  int k;
+  if (L->texels) ANISO__EWA_RUN(L->texels, aniso__v4_load)
+  else ANISO__EWA_RUN(L->texels16, aniso__v4_load16)
+  *q = Q;
+  *dq = dQ;
+  *acc = a;
+  *sum = w;
+}
+#undef ANISO__EWA_RUN
+
+/* The lines of a walk, set up a batch at a time before any texel is read: the texel
+   loop's exit mispredicts at the end of almost every line, and the next line's set-up
+   (a square root, roundings) then waits in memory rather than starting from scratch. */
+#define ANISO__EWA_BATCH 32
+typedef struct aniso__ewa_lines {
+  int count;
+  int j[ANISO__EWA_BATCH], i[ANISO__EWA_BATCH], i1[ANISO__EWA_BATCH]; /* the line, its first and last texel */
+  float q[ANISO__EWA_BATCH], dq[ANISO__EWA_BATCH];                     /* Q and its step at the first */
+} aniso__ewa_lines;
+
+/* Lines k0..k1 (k0 + ANISO__EWA_BATCH - 1 at most) of the walk: lines across axis o at
+   offsets d = k - of from the centre, which lies at nf along them. */
+ANISO__PRIVATE void aniso__ewa_setup(const aniso__ewa_shape *e, int k0, int k1, float of, float nf, int io, int in,
+                                     aniso__ewa_lines *b) {
+  float A = e->A;
+  int k, m = 0;
+  for (k = k0; k <= k1; k++) {
+    float d = (float)k - of, room = e->across - d * d, mid, half, x;
+    int i;
+    if (room < 0.0f) continue;
+    mid = nf + e->slope * d;
+    half = e->width * sqrtf(room);
+    i = aniso__iceilf(mid - half);
+    x = (float)i - mid;
+    b->j[m] = io + k;
+    b->i[m] = i + in;
+    b->i1[m] = aniso__ifloorf(mid + half) + in;
+    b->q[m] = A * x * x + d * d * e->inv_across;
+    b->dq[m] = A * (2.0f * x + 1.0f);
+    m++;
+  }
+  b->count = m;
+}
+
+/* One level (not 1 x 1), line by line over each line's exact extent. Positions are
+   kept relative to the texel that holds the centre, so the per-line work is in small
+   floats; lines are summed in float, the level in double. */
+ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
+                                         const aniso__ewa_shape *e, double u, double v) {
+  const aniso__level *L = &t->level[l];
+  double rs = e->rs, rt = e->rt, sr = 0.0, sg = 0.0, sb = 0.0, sa = 0.0, sw = 0.0;
+  double s = aniso__texel_centre_inline(u, L->w, p->wrap_u, rs);
+  double r = aniso__texel_centre_inline(v, L->h, p->wrap_v, rt);
+  /* the walk: lines across axis o, each a run along axis n */
+  int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
+  aniso_wrap wo = col ? p->wrap_u : p->wrap_v, wn = col ? p->wrap_v : p->wrap_u;
+  ptrdiff_t so = col ? 4 : 4 * (ptrdiff_t)L->w, sn = col ? 4 * (ptrdiff_t)L->w : 4;
+  double co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
+  int io = (int)fo, in = (int)fn, k, k1, m;
+  float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
+  float line_sum[4], fill[4];
+  aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL}; /* a level of one texel, the border colour */
+  aniso__ewa_lines b;
+  memcpy(fill, p->border_stored, sizeof fill);
+  border.texels = fill;
+  k1 = aniso__ifloorf(of + reach);
+  for (k = aniso__iceilf(of - reach); k <= k1; k += ANISO__EWA_BATCH) {
+    aniso__ewa_setup(e, k, k1 - k < ANISO__EWA_BATCH ? k1 : k + ANISO__EWA_BATCH - 1, of, nf, io, in, &b);
+    for (m = 0; m < b.count; m++) {
+      aniso__v4 acc = aniso__v4_set1(0.0f);
+      float Q = b.q[m], dQ = b.dq[m], weights = 0.0f;
+      int i = b.i[m], i1 = b.i1[m], j = b.j[m], at = j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo);
+      ptrdiff_t line = so * at;
+      while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
+        int first = i, step = 1, n = i1 - i + 1;
+        if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
+        if (at < 0 || first < 0) aniso__ewa_run(&border, 0, 0, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
+        else aniso__ewa_run(L, line + sn * first, sn * step, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
+        i += n;
+      }
+      aniso__v4_store(line_sum, acc);
+      sr += (double)line_sum[0];
+      sg += (double)line_sum[1];
+      sb += (double)line_sum[2];
+      sa += (double)line_sum[3];
+      sw += (double)weights;
+    }
+  }
+  if (!(sw > 0.0)) return aniso__bilinear(L, p, u, v); /* cannot happen: the unit term puts a texel centre inside */
+  sw = 1.0 / sw;
+  line_sum[0] = (float)(sr * sw);
+  line_sum[1] = (float)(sg * sw);
+  line_sum[2] = (float)(sb * sw);
+  line_sum[3] = (float)(sa * sw);
+  return aniso__v4_load(line_sum);
+}
+
+/* The last level is the mean whatever the ellipse; the walk must not even start there,
+   as the reach of a huge footprint (kept only by the level bound) overflows an int. */
+ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
+                                          const aniso__ewa_shape *e, double u, double v) {
+  if (t->level[l].w == 1 && t->level[l].h == 1) return aniso__texel(&t->level[l], 0, 0);
+  return aniso__ewa_walk(t, p, l, e, u, v);
+}
+
+/* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
+   major / max_anisotropy), on level l where that minor radius is 2^(1/4) to 2^(5/4)
+   texels, blended with level l + 1 only over the top quarter of that range. Heckbert's
+   unit reconstruction term, added on whichever level is read, widens a one-texel minor
+   axis to sqrt(2): the usual pair (minor 1 to 2 texels, then 0.5 to 1 on the coarser,
+   blended all the way) was 1.3 dB blurrier than EWA on level 0 on tests/test_quality.c's
+   scene; this pair is within 0.2 dB of it, as sharp as level l alone, for as many
+   texels as before, and still continuous. Magnified footprints need nothing special:
+   the unit term makes them a one-texel Gaussian, as sharp as bilinear, so no seam. */
+#define ANISO__EWA_FINER 0.70710678118654752 /* radius^2 times this: a quarter of a level finer */
+ANISO__PRIVATE double aniso__plan_ewa(const aniso__params *p, const aniso__footprint *fp, aniso__plan *pl) {
+  aniso__ewa_axes *k = &pl->axes;
+  pl->probes = 0;
+  pl->unbounded = fp->unbounded;
+  if (fp->unbounded) { /* the last level (1 x 1): its texel */
+    k->major2 = k->minor2 = k->ct = 0.0;
+    k->cs = 1.0;
+    return 1e300;
+  }
+  k->major2 = fp->major2;
+  k->minor2 = fp->minor2;
+  if (k->major2 > p->anisotropy * p->anisotropy * k->minor2) k->minor2 = k->major2 / (p->anisotropy * p->anisotropy);
+  aniso__major_direction(fp, &k->cs, &k->ct);
+  return k->minor2 * ANISO__EWA_FINER;
+}
+
+/* EWA's plan on its picked levels: the blend over the top quarter only, then as many
+   levels coarser as its texel bound asks. */
+ANISO__PRIVATE void aniso__plan_ewa_levels(const aniso_texture *t, aniso__plan *pl) {
+  aniso__ewa_shape *e = &pl->shape;
+  int l = pl->unbounded ? t->levels - 1 : pl->level;
+  pl->frac = pl->frac > 0.75f ? 4.0f * (pl->frac - 0.75f) : 0.0f; /* exact in float */
+  aniso__ewa_shape_at(t, &pl->axes, l, e);
+  while (l < t->levels - 1 && 3.14159265 * e->root + 2.0 * e->rt > ANISO__EWA_MAX_TEXELS)
+    aniso__ewa_shape_at(t, &pl->axes, ++l, e);
+  if (l == t->levels - 1) pl->frac = 0.0f;
+  pl->level = l;
+}
+
+ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
+                                           double u, double v) {
+  aniso__ewa_shape e;
+  aniso__v4 out;
+  int l = pl->level;
+  out = aniso__ewa_level(t, p, l, &pl->shape, u, v);
+  if (pl->frac > 0.0f) {
+    aniso__ewa_shape_at(t, &pl->axes, l + 1, &e);
+    out = aniso__v4_lerp(out, aniso__ewa_level(t, p, l + 1, &e, u, v), pl->frac);
+  }
+  return out;
+}
+
+/* The footprint of a pixel, or 0 for no footprint (non-finite input, no ellipse). */
+ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, double u, double v, double A, double B, double C, double F,
+                                  aniso__footprint *fp) {
+  if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
+  return aniso__footprint_of(t, A, B, C, F, fp);
+}
+
+/* A prepared footprint's plan up to its level choice: the squared radius to pick its
+   levels from (aniso__pick_level), then aniso__plan_finish; the plan of every pixel,
+   NEAREST and BILINEAR level 0 without either, is aniso__plan_of. */
+ANISO__PRIVATE double aniso__plan_start(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
+                                        aniso__plan *pl) {
+  switch (p->filter) {
+  case ANISO_FILTER_TRILINEAR: return aniso__plan_trilinear(fp, pl);
+  case ANISO_FILTER_ANISOTROPIC: return aniso__plan_anisotropic(t, p, fp, pl);
+  case ANISO_FILTER_EWA: return aniso__plan_ewa(p, fp, pl);
+  case ANISO_FILTER_EWA_FAST: return aniso__plan_ewa_fast(t, p, fp, pl);
+  default: pl->probes = 0; return 0.0;
+  }
+}
+
+/* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). Only
+   TRILINEAR and the filters after it come here, but without the test gcc -O3 laid out
+   the SIMD spans so that NEAREST to TRILINEAR took 2-3 % longer (make bench-ab, also
+   with each frame in a fresh process: 1.02-1.03 in two runs of 9 and 11 rounds). */
+ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__params *p, aniso__plan *pl, int level,
+                                       float frac) {
+  pl->level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : level;
+  pl->frac = p->filter <= ANISO_FILTER_BILINEAR ? 0.0f : frac;
+  if (p->filter == ANISO_FILTER_EWA) aniso__plan_ewa_levels(t, pl);
+  else if (pl->probes > 0) aniso__bound_probe_line(t, pl);
+}
+
+ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
+                                   aniso__plan *pl) {
+  float frac;
+  int level;
+  if (p->filter <= ANISO_FILTER_BILINEAR) { /* level 0, nothing to pick */
+    pl->level = pl->probes = 0;
+    pl->frac = 0.0f;
+    return;
+  }
+  level = aniso__pick_level(t, p, aniso__plan_start(t, p, fp, pl), &frac);
+  aniso__plan_finish(t, p, pl, level, frac);
+}
+
+/* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
+   rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
+   then times the texture's unit (the one multiply of the 16-bit storage). */
+ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
+  r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
+  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+}
+
+/* The filter on a plan: out in linear units. */
+ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, double u,
+                                  double v, float out[4]) {
+  aniso__v4 r;
+  switch (p->filter) {
+  case ANISO_FILTER_NEAREST: aniso__nearest_out(t, p, aniso__nearest_at(&t->level[0], p, u, v), out); return;
+  case ANISO_FILTER_BILINEAR: r = aniso__bilinear(&t->level[0], p, u, v); break;
+  case ANISO_FILTER_TRILINEAR: r = aniso__trilinear(t, p, pl->level, pl->frac, u, v); break;
+  case ANISO_FILTER_ANISOTROPIC: r = aniso__filter_anisotropic(t, p, pl, u, v); break;
+  case ANISO_FILTER_EWA_FAST: r = aniso__filter_ewa_fast(t, p, pl, u, v); break;
+  default: r = aniso__filter_ewa(t, p, pl, u, v); break;
+  }
+  aniso__store_linear(t, p, r, out);
+}
+
+/* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
+ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, double u, double v, double A,
+                                   double B, double C, double F, float out[4]) {
+  aniso__footprint fp;
+  aniso__plan pl;
+  if (!aniso__prepare(t, u, v, A, B, C, F, &fp)) return 0;
+  aniso__plan_of(t, p, &fp, &pl);
+  aniso__filter(t, p, &pl, u, v, out);
+  return 1;
+}
+
+ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
+                           const aniso_ellipse *e, float out[4]) {
+  aniso__params p;
+  if (!out) return;
+  if (s && e && aniso__texture_ok(t)) {
+    aniso__params_from(t, s, &p);
+    if (aniso__sample_d(t, &p, (double)u, (double)v, (double)e->A, (double)e->B, (double)e->C, (double)e->F, out))
+      return;
+  }
+  out[0] = out[1] = out[2] = out[3] = 0.0f;
+}
+
+/* ---- spans ----------------------------------------------------------------------------- */
+
+#define ANISO__CHUNK 64 /* a multiple of every ANISO__VD */
+
+/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
+   from x (the spans), or with map NULL the caller's u[k], v[k] (aniso_sample_n). */
+typedef struct aniso__coords {
+  const aniso_map *map;
+  int y, x;
+  const float *u, *v;
+} aniso__coords;
+
+#if defined(ANISO__SIMD)
+/* A chunk between the phases of a SIMD build, one array per quantity (what the vector
+   kernels load and store): the coordinates, and the footprint as aniso__footprint. */
+typedef struct aniso__block {
+  double u[ANISO__CHUNK], v[ANISO__CHUNK];
+  double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
+  double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
+  double radius2[ANISO__CHUNK]; /* TRILINEAR: aniso__plan_trilinear's, which picks the levels */
+  unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
+} aniso__block;
+
+/* Pixel k's footprint, for the filters after TRILINEAR (the others' blocks lack it). */
+ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__footprint *f) {
+  f->at = B->at[k];
+  f->bt = B->bt[k];
+  f->ct = B->ct[k];
+  f->lmin = B->lmin[k];
+  f->major2 = B->major2[k];
+  f->minor2 = B->minor2[k];
+  f->unbounded = (int)((B->unbounded >> k) & 1u);
+}
+
+/* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
+   the operations of aniso_map_uv and aniso__prepare in the same order, so the same
+   values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
+   modes). Every lane runs the same code; the lanes past n see the invalid ellipse
+   and are not used. The coordinates come from the map at the centres of row y from x,
+   or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
+   is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
+   TRILINEAR radius2 too, the later filters all but radius2. */
+ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
+                                           const aniso_ellipse *e, int filter, aniso__block *B) {
+  static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
+  const aniso_map *m = src->map ? src->map : &none;
+  int y = src->y, x = src->x;
+  float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
+  double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd quarter = aniso__vd_set1(0.25), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
+  const aniso__vd yc = aniso__vd_set1(y + 0.5), huge = aniso__vd_set1(1e30);
+  const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
+  const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
+  const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
+  int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  B->done = B->unbounded = 0u;
+  for (k = 0; k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
+    int in = k < n;
+    fA[k] = in ? e[k].A : 0.0f;
+    fB[k] = in ? e[k].B : 0.0f;
+    fC[k] = in ? e[k].C : 0.0f;
+    fF[k] = in ? e[k].F : 0.0f;
+    xs[k] = (double)x + k + 0.5;
+    if (!src->map) {
+      B->u[k] = in ? (double)src->u[k] : 0.0;
+      B->v[k] = in ? (double)src->v[k] : 0.0;
+    }
+  }
+  for (k = 0; k < lanes; k += ANISO__VD) {
+    aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), Bc = aniso__vd_load_float(fB + k);
+    aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
+    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi), uu, vv;
+    if (src->map) {
+      uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
+      vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
+    } else {
+      uu = aniso__vd_load(B->u + k);
+      vv = aniso__vd_load(B->v + k);
+    }
+    aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
+    aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
+    aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
+    aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax;
+    aniso__md ok;
+    det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
+    lmax = aniso__vd_add(aniso__vd_mul(half, aniso__vd_add(at, ct)),
+                         aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
+    /* finite: x - x is 0, not NaN */
+    ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
+    aniso__vd_store(B->u + k, uu);
+    aniso__vd_store(B->v + k, vv);
+    B->done |= (unsigned long long)aniso__md_bits(ok) << k;
+    if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
+      aniso__md wide = aniso__vd_gt(det, zero);
+      aniso__vd major2 = aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
+      aniso__md bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
+      if (filter == ANISO_FILTER_TRILINEAR) {
+        aniso__vd_store(B->radius2 + k, aniso__vd_select(bounded, major2, aniso__vd_set1(1e300)));
+        continue;
+      }
+      aniso__vd_store(B->at + k, at);
+      aniso__vd_store(B->bt + k, bt);
+      aniso__vd_store(B->ct + k, ct);
+      aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
+      aniso__vd_store(B->major2 + k, major2);
+      aniso__vd_store(B->minor2 + k, aniso__vd_div(F, lmax));
+      B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
+    }
+  }
+  if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
+}
+
+/* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
+   a time (the same operations, so the same plans), with aniso__major_direction in
+   lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
+ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
+                                            int pad, aniso__plan *plan, double *radius2) {
+  double probes[ANISO__CHUNK], mu[ANISO__CHUNK], mv[ANISO__CHUNK], r2[ANISO__CHUNK];
+  float step2[ANISO__CHUNK];
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
+  const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
+  const aniso__vd cap = aniso__vd_set1(ANISO_MAX_ANISOTROPY / 2);
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, k;
+  for (k = 0; k < pad; k += ANISO__VD) {
+    aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k);
+    aniso__vd lmin = aniso__vd_load(B->lmin + k), hb = aniso__vd_mul(half, aniso__vd_load(B->bt + k));
+    aniso__vd vt = aniso__vd_sub(lmin, aniso__vd_load(B->at + k)), ws = aniso__vd_sub(lmin, aniso__vd_load(B->ct + k));
+    aniso__vd vs, len, ds, dt;
+    aniso__md swap = aniso__vd_gt(aniso__vd_add(aniso__vd_mul(ws, ws), aniso__vd_mul(hb, hb)),
+                                  aniso__vd_add(aniso__vd_mul(hb, hb), aniso__vd_mul(vt, vt)));
+    vs = aniso__vd_select(swap, ws, hb);
+    vt = aniso__vd_select(swap, hb, vt);
+    len = aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
+    ds = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vs, len), one);
+    dt = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vt, len), zero);
+    if (!fast) {
+      aniso__vd ratio = aniso__vd_sqrt(aniso__vd_div(major2, minor2)), major = aniso__vd_sqrt(major2), count;
+      count = aniso__vd_sub(zero, aniso__vd_floor(aniso__vd_sub(zero, ratio))); /* ceil */
+      count = aniso__vd_select(aniso__vd_gt(most, ratio), count, most);
+      count = aniso__vd_select(aniso__vd_gt(one, count), one, count);
+      aniso__vd_store(probes + k, count);
+      aniso__vd_store(mu + k, aniso__vd_mul(aniso__vd_mul(major, ds), iw));
+      aniso__vd_store(mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
+      aniso__vd_store(r2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
+    } else {
+      aniso__vd kept = aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
+      aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
+      aniso__md far = aniso__vd_gt(reach, cap);
+      spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
+      reach = aniso__vd_select(far, cap, reach);
+      h = aniso__vd_floor(reach);
+      h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
+      wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
+      aniso__vd_store(probes + k, aniso__vd_add(aniso__vd_mul(two, h), one));
+      aniso__vd_store_float(step2 + k, aniso__vd_div(one, aniso__vd_mul(reach, reach)));
+      aniso__vd_store(mu + k, aniso__vd_mul(aniso__vd_mul(wide, ds), iw));
+      aniso__vd_store(mv + k, aniso__vd_mul(aniso__vd_mul(wide, dt), ih));
+      aniso__vd_store(r2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
+    }
+  }
+  for (k = 0; k < pad; k++) {
+    aniso__plan *pl = &plan[k];
+    radius2[k] = 0.0;
+    if (!((B->done >> k) & 1u)) continue;
+    if ((B->unbounded >> k) & 1u) { /* one trilinear probe, as the scalar plans */
+      aniso__footprint fp;
+      aniso__block_footprint(B, k, &fp);
+      radius2[k] = aniso__plan_trilinear(&fp, pl);
+      continue;
+    }
+    pl->probes = (int)probes[k];
+    pl->mu = mu[k];
+    pl->mv = mv[k];
+    if (fast) pl->step2 = step2[k];
+    radius2[k] = r2[k];
+  }
+}
+
+/* The sides of the levels of ANISO__VD pixels, and their reciprocals, in lanes.
+   Neighbouring pixels mostly share a level, and then they are one broadcast. */
+ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__vd *w, aniso__vd *h,
+                                      aniso__vd *iw, aniso__vd *ih) {
+  double side[4][ANISO__VD];
+  int j, same = 1;
+  for (j = 1; j < ANISO__VD; j++) same &= level[j] == level[0];
+  if (same) {
+    const aniso__level *L = &t->level[level[0]];
+    *w = aniso__vd_set1(L->w);
+    *h = aniso__vd_set1(L->h);
+    *iw = aniso__vd_set1(L->inv_w);
+    *ih = aniso__vd_set1(L->inv_h);
+    return;
+  }
+  for (j = 0; j < ANISO__VD; j++) {
+    const aniso__level *L = &t->level[level[j]];
+    side[0][j] = L->w;
+    side[1][j] = L->h;
+    side[2][j] = L->inv_w;
+    side[3][j] = L->inv_h;
+  }
+  *w = aniso__vd_load(side[0]);
+  *h = aniso__vd_load(side[1]);
+  *iw = aniso__vd_load(side[2]);
+  *ih = aniso__vd_load(side[3]);
+}
+
+/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: TRILINEAR's levels are those of
+   the major radius (aniso__plan_trilinear's, picked by aniso__pick_levels), the
+   others read level 0; then where each pixel reads on them is found ANISO__VD
+   pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
+   operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
+   reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
+   Then the texels are read, pixel after pixel. */
+ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
+                                           int n, float *out) {
+  aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
+  int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
+  float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
+  unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
+  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
+  const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
+  const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
+  int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
+  int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
+  /* level 0 under a minified footprint: neighbours read texels far apart, so the
+     reads are announced as soon as they are known (0.77x the time for NEAREST on the
+     bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
+  int sparse = !trilinear && numbered;
+  double reach = nearest ? 0.0 : 1.0;
+  if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0); those of pixels without a footprint are unused */
+    aniso__pick_levels(t, p, B->radius2, pad, level[0], frac);
+    for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
+    for (k = 0; k < pad; k += ANISO__VD)
+      blended |= (unsigned long long)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
+    blended &= B->done;
+  } else {
+    memset(level[0], 0, sizeof level[0]);
+  }
+  for (m = 0; m < (blended ? 2 : 1); m++) {
+    for (k = 0; k < n; k += ANISO__VD) {
+      int slow;
+      aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
+      aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
+      if (trilinear) aniso__level_sides(t, level[m] + k, &w, &h, &iw, &ih);
+      /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
+         move nothing that lies inside, and the lanes far outside are the scalar code's) */
+      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
+      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
+      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
+      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
+      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
+      if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
+        aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
+        aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
+                                     aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(h, fr)));
+        /* texel (fs, fr) is number fr w + fs of its level (exact in double) */
+        aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
+        slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
+      } else {
+        int apart;
+        slow = aniso__taps_simd(p, s, r, w, h, iw, ih, numbered,
+                                at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k, &apart);
+        spread[m] |= (unsigned long long)apart << k;
+      }
+      for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
+      slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
+      wrapped[m] |= (unsigned long long)slow << k;
+      for (j = 0; slow && j < ANISO__VD; j++) {
+        const aniso__level *L = &t->level[level[m][k + j]];
+        aniso__taps *tp = &taps[m][k + j];
+        if (!((slow >> j) & 1)) continue;
+        if (nearest) {
+          tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
+        } else {
+          aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
+                               aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
+        }
+      }
+    }
+  }
+  for (k = 0; k < n; k++) {
+    aniso__v4 value;
+    const aniso__level *L = &t->level[level[0][k]];
+    if (!((B->done >> k) & 1u)) continue;
+    if (nearest && ((wrapped[0] >> k) & 1u)) {
+      aniso__nearest_out(t, p, taps[0][k].at[0], out + 4 * k);
+      continue;
+    }
+    if ((wrapped[0] >> k) & 1u) value = aniso__bilinear_value(L, &taps[0][k]);
+    else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
+    else value = aniso__bilinear_numbered(L, at[0] + k, ANISO__CHUNK, a[0][k], b[0][k], (int)((spread[0] >> k) & 1u));
+    if ((blended >> k) & 1u) {
+      const aniso__level *L1 = L + 1;
+      aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
+                                               : aniso__bilinear_numbered(L1, at[1] + k, ANISO__CHUNK, a[1][k], b[1][k],
+                                                                          (int)((spread[1] >> k) & 1u));
+      value = aniso__v4_lerp(value, next, frac[k]);
+    }
+    aniso__store_linear(t, p, value, out + 4 * k);
+  }
+}
+
+/* ANISOTROPIC and EWA_FAST in SIMD builds, over a chunk's planned pixels in batches:
+   the taps of every probe of a batch of pixels first, then all their reads. A pixel's
+   chain (its levels, its probes' positions, their taps, the reads) was too long for
+   the processor to overlap the next pixel's; in phases every read is ready at once.
+   The values are aniso__filter's: a pixel whose probes cross a border edge, or that
+   has a trilinear probe or a 1 x 1 level, takes aniso__filter itself. */
+#define ANISO__PROBE_BATCH 256 /* at least 2 (ANISO_MAX_ANISOTROPY + ANISO__VD); as fast as 512 here */
+ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
+                                       const double *u, const double *v, unsigned long long done, int n,
+                                       float *out) {
+  enum { stride = ANISO__PROBE_BATCH + ANISO__VD };
+  int at[4 * stride], start[ANISO__CHUNK], first = 0, k;
+  float a[stride], b[stride];
+  unsigned long long spread[2][ANISO__CHUNK]; /* aniso__probe_taps' */
+  unsigned long long direct = 0u; /* the pixels left to aniso__filter */
+  while (first < n) {
+    int used = 0;
+    for (k = first; k < n; k++) { /* the taps of a batch */
+      const aniso__plan *pl = &plan[k];
+      const aniso__level *last;
+      int levels, m;
+      if (!((done >> k) & 1u)) continue; /* a pixel's plan exists where it has a footprint */
+      levels = pl->frac > 0.0f ? 2 : 1;
+      last = &t->level[pl->level + levels - 1];
+      if (pl->probes == 0 || (last->w == 1 && last->h == 1)) {
+        direct |= 1ull << k;
+        continue;
+      }
+      if (used + levels * (pl->probes + ANISO__VD) > ANISO__PROBE_BATCH) break;
+      start[k] = used;
+      for (m = 0; m < levels; m++) {
+        if (aniso__probe_taps(t, p, pl->level + m, pl->probes, u[k], v[k], pl->mu, pl->mv, at + used, stride, a + used,
+                              b + used, &spread[m][k]))
+          direct |= 1ull << k;
+        used += pl->probes + ANISO__VD;
+      }
+    }
+    for (; first < k; first++) { /* then the reads */
+      const aniso__plan *pl = &plan[first];
+      const float *weight = aniso__ones;
+      float gauss[ANISO_MAX_ANISOTROPY], scale;
+      int i;
+      aniso__v4 r;
+      if (!((done >> first) & 1u)) continue;
+      if ((direct >> first) & 1u) {
+        aniso__filter(t, p, pl, u[first], v[first], out + 4 * first);
+        continue;
+      }
+      i = start[first];
+      scale = 1.0f / (float)pl->probes;
+      if (p->filter == ANISO_FILTER_EWA_FAST) { /* aniso__filter_ewa_fast's weights */
+        scale = aniso__ewa_fast_weights(pl, gauss);
+        weight = gauss;
+      }
+      r = aniso__v4_mul(aniso__probe_sum(&t->level[pl->level], pl->probes, at + i, stride, a + i, b + i,
+                                         spread[0][first], weight), aniso__v4_set1(scale));
+      if (pl->frac > 0.0f) {
+        i += pl->probes + ANISO__VD;
+        r = aniso__v4_lerp(r, aniso__v4_mul(aniso__probe_sum(&t->level[pl->level + 1], pl->probes, at + i, stride, a + i,
+                                                             b + i, spread[1][first], weight), aniso__v4_set1(scale)), pl->frac);
+      }
+      aniso__store_linear(t, p, r, out + 4 * first);
+    }
+  }
+}
+
+#endif
+
+/* n <= ANISO__CHUNK pixels with ellipses e and coordinates from src: the ones with a
+   footprint written to out; returns which, bit k for pixel k. In passes over the chunk (the
+   coordinates and footprints of all its pixels, then the filtering), not pixel by
+   pixel: each pass is a short loop of independent iterations whose divisions and
+   square roots overlap, where one pixel's whole chain was too long for the processor
+   to overlap two pixels. */
+ANISO__PRIVATE unsigned long long aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
+                                                      const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
+  aniso__plan plan[ANISO__CHUNK];
+  unsigned long long done = 0u;
+  int k;
+#if defined(ANISO__SIMD)
+  aniso__block B;
+  const double *u = B.u, *v = B.v;
+  aniso__footprints_simd(src, t, n, e, p->filter, &B);
+  done = B.done;
+  if (p->filter <= ANISO_FILTER_TRILINEAR) {
+    aniso__isotropic_chunk(t, p, &B, n, out);
+    return done;
+  }
+  { /* the plans of every pixel, their levels picked together, then the texel reads */
+    double radius2[ANISO__CHUNK] = {0.0}; /* all of it, or gcc 12 warns that pick_levels may read it unset */
+    float frac[ANISO__CHUNK];
+    int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+    if (p->filter == ANISO_FILTER_EWA) {
+      for (k = 0; k < pad; k++) {
+        aniso__footprint fp;
+        if (!((done >> k) & 1u)) continue;
+        aniso__block_footprint(&B, k, &fp);
+        radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
+      }
+    } else {
+      aniso__plan_probes_simd(t, p, &B, pad, plan, radius2);
+    }
+    aniso__pick_levels(t, p, radius2, pad, level, frac);
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
+  }
+  if (p->filter == ANISO_FILTER_ANISOTROPIC || p->filter == ANISO_FILTER_EWA_FAST) {
+    aniso__probe_chunk(t, p, plan, u, v, done, n, out);
+    return done;
+  }
+#else
+  aniso__footprint fp[ANISO__CHUNK];
+  double u[ANISO__CHUNK], v[ANISO__CHUNK];
+  for (k = 0; k < n; k++) {
+    int mapped = 1;
+    if (src->map) {
+      mapped = e[k].F > 0.0f && aniso__map_uv(src->map, (double)src->x + k + 0.5, src->y + 0.5, &u[k], &v[k]);
+    } else {
+      u[k] = (double)src->u[k];
+      v[k] = (double)src->v[k];
+    }
+    done |= (unsigned long long)mapped << k;
+  }
+  for (k = 0; k < n; k++)
+    if ((done >> k) & 1u && !aniso__prepare(t, u[k], v[k], (double)e[k].A, (double)e[k].B, (double)e[k].C,
+                                            (double)e[k].F, &fp[k]))
+      done &= ~(1ull << k);
+  for (k = 0; k < n; k++) /* the levels of every pixel, then the texel reads */
+    if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
+#endif
+  for (k = 0; k < n; k++)
+    if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
+  return done;
+}
+
+/* n <= ANISO__CHUNK pixels of row y from x inside the cache: their ellipses from the
+   cache, their coordinates from its map; returns aniso__filter_chunk's bits. */
+ANISO__PRIVATE unsigned long long aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p,
+                                                     int y, int x, int n, float *out) {
+  aniso_ellipse e[ANISO__CHUNK];
+  aniso__coords src;
+  src.map = &c->map;
+  src.y = y;
+  src.x = x;
+  src.u = src.v = NULL;
+  aniso_cache_ellipse_span(c, y, x, n, e);
+  return aniso__filter_chunk(t, p, &src, n, e, out);
+}
+
+/* The sRGB byte of linear x, exactly rounded: how many thresholds lie at or below x.
+   aniso__srgb_guess finds 255 s(x) - 1/2 to within 0.18 (s: the sRGB encoding; x times
+   12.92 below 0.0031308, a degree-5 polynomial in sqrt(x) above), and from its floor
+   the count is reached in two comparisons, where a binary search took eight (and 2.4x
+   the time of NEAREST's whole frame). Every float agrees with the binary search. */
+static const float aniso__srgb_poly[6] = { /* 255 s(x) - 1/2 in powers of sqrt(x), from 0.0031308 */
+    -10.272311f, 378.14207f, -306.38970f, 397.39425f, -290.29142f, 85.942356f};
+ANISO__INLINE float aniso__srgb_guess(float x) {
+  float y = sqrtf(x > 0.0f ? x : 0.0f), g = aniso__srgb_poly[5];
+  int k;
+  if (x < 0.0031308f) return x * (12.92f * 255.0f) - 0.5f;
+  for (k = 4; k >= 0; k--) g = aniso__srgb_poly[k] + y * g;
+  return g;
+}
+ANISO__INLINE unsigned char aniso__srgb_byte(float x, float guess, const float *threshold) {
+  int k;
+  if (!(x > 0.0f)) return 0; /* NaN too */
+  if (x >= 1.0f) return 255;
+  k = !(guess >= 0.0f) ? 0 : guess > 254.0f ? 254 : (int)guess; /* a NaN guess too */
+  return (unsigned char)(k + (threshold[k] <= x) + (threshold[k + 1] <= x));
+}
+ANISO__INLINE unsigned char aniso__linear_byte(float x) {
+  return (unsigned char)(x >= 1.0f ? 255 : x > 0.0f ? (int)(x * 255.0f + 0.5f) : 0);
+}
+
+/* aniso__srgb_guess of n values, in lanes in SIMD builds (which read x up to the next
+   multiple of ANISO__VD): in double there, so not the same guesses but the same bytes
+   (every float checked). */
+ANISO__PRIVATE void aniso__srgb_guesses(const float *x, int n, float *guess) {
+  int k;
+#if defined(ANISO__SIMD)
+  const aniso__vd zero = aniso__vd_set1(0.0), knee = aniso__vd_set1((double)0.0031308f);
+  const aniso__vd slope = aniso__vd_set1((double)(12.92f * 255.0f)), half = aniso__vd_set1(0.5);
+  int i;
+  for (k = 0; k < n; k += ANISO__VD) {
+    aniso__vd v = aniso__vd_load_float(x + k), y = aniso__vd_sqrt(aniso__vd_select(aniso__vd_gt(v, zero), v, zero));
+    aniso__vd g = aniso__vd_set1((double)aniso__srgb_poly[5]);
+    for (i = 4; i >= 0; i--) g = aniso__vd_add(aniso__vd_set1((double)aniso__srgb_poly[i]), aniso__vd_mul(y, g));
+    g = aniso__vd_select(aniso__vd_gt(knee, v), aniso__vd_sub(aniso__vd_mul(v, slope), half), g);
+    aniso__vd_store_float(guess + k, g);
+  }
+#else
+  for (k = 0; k < n; k++) guess[k] = aniso__srgb_guess(x[k]);
+#endif
+}
+
+/* Both span functions: the part of the row inside the cache, a chunk at a time, into
+   floats (straight into out_f) or bytes (through a float chunk on the stack). */
+ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                      int x0, int count, float *out_f, unsigned char *out_8, int srgb) {
+  float rgba[ANISO__CHUNK * 4] = {0.0f}, guess[ANISO__CHUNK * 4]; /* all set: the guesses read every value */
+  const float *threshold = srgb ? t->srgb_threshold : NULL;
+  long long in0 = 0, in1 = 0, x;
+  aniso__params p;
+  int k;
+  if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
+  aniso__params_from(t, s, &p);
+  for (x = in0; x < in1; x += ANISO__CHUNK) {
+    int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
+    unsigned long long done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
+    if (out_8 && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
+    for (k = 0; out_8 && k < n; k++) {
+      unsigned char *o = out_8 + (x - x0 + k) * 4;
+      const float *r = rgba + 4 * k;
+      if (!((done >> k) & 1u)) continue;
+      o[0] = threshold ? aniso__srgb_byte(r[0], guess[4 * k], threshold) : aniso__linear_byte(r[0]);
+      o[1] = threshold ? aniso__srgb_byte(r[1], guess[4 * k + 1], threshold) : aniso__linear_byte(r[1]);
+      o[2] = threshold ? aniso__srgb_byte(r[2], guess[4 * k + 2], threshold) : aniso__linear_byte(r[2]);
+      o[3] = aniso__linear_byte(r[3]);
+    }
+  }
+}
+
+ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                               int x0, int count, float *out_rgba) {
+  if (s && out_rgba && count > 0 && aniso__texture_ok(t)) aniso__shade_span(c, t, s, y, x0, count, out_rgba, NULL, 0);
+}
+
+ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                     int x0, int count, unsigned char *out_rgba8, int srgb) {
+  if (s && out_rgba8 && count > 0 && aniso__texture_ok(t))
+    aniso__shade_span(c, t, s, y, x0, count, NULL, out_rgba8, srgb);
+}
+
+ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
+                             const aniso_ellipse *e, float *out_rgba) {
+  aniso__coords src;
+  aniso__params p;
+  int k;
+  if (!s || n <= 0 || !u || !v || !e || !out_rgba || !aniso__texture_ok(t)) return;
+  aniso__params_from(t, s, &p);
+  src.map = NULL;
+  src.y = src.x = 0;
+  for (k = 0; k < n; k += ANISO__CHUNK) {
+    src.u = u + k;
+    src.v = v + k;
+    aniso__filter_chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k);
+  }
+}
+
+/* ==== end of filters implementation ==== */
+
+/* ==== CHOOSING A METHOD: implementation (benchmarks section) ==== */
+
+#if !defined(ANISO_NO_CLOCK)
+#include <time.h>
+#endif
+
+/* The fixed model of ESTIMATE: nanoseconds per pixel of a span query on a built
+   cache (float, double) with what the method keeps hot in the processor's caches;
+   then aniso__choose_traffic_ns: what reading the per-pixel array of methods 1 and 3
+   adds once the whole array is larger than a desktop's last-level cache (8 MB; on a
+   small core without one the model picks method 1 anyway). MEASURE times the
+   first part on the machine it runs on and adds the second. The figures are the
+   portable -O2 build of `make bench` (gcc 12 on a 2-core AMD EPYC, 1920x1080, used
+   64 pixels at a time; README); only their order matters much. */
+static const float aniso__choose_ns[ANISO_METHOD_COUNT][2] = {
+  {7.2f, 8.4f},   /* ANISO_CLASSIC */
+  {5.4f, 5.0f},   /* ANISO_ACCELERATED */
+  {0.2f, 0.2f},   /* ANISO_CACHE_ELLIPSE: a copy, when hot */
+  {4.9f, 4.7f},   /* ANISO_CACHE_NUMERATORS */
+  {3.5f, 3.4f},   /* ANISO_CACHE_NUMERATORS_DENOMINATORS, when hot */
+  {3.2f, 3.0f}    /* ANISO_CACHE_SEPARABLE */
+};
+static const float aniso__choose_pixel_bytes[ANISO_METHOD_COUNT] = {0, 0, 16, 0, 4, 0}; /* float; x2 double */
+#define ANISO__CHOOSE_HOT_BYTES (8.0f * 1024.0f * 1024.0f) /* a desktop's last-level cache */
+#define ANISO__CHOOSE_COLD_NS_PER_BYTE 0.06f       /* streaming from memory, about 16 GB/s */
+
+/* What reading a per-pixel cache from memory adds per pixel, in ns. */
+ANISO__PRIVATE float aniso__choose_traffic_ns(aniso_method method, aniso_precision precision, int w, int h) {
+  float per_pixel = aniso__choose_pixel_bytes[method] * (precision == ANISO_DOUBLE ? 2.0f : 1.0f);
+  return per_pixel * (float)w * (float)h > ANISO__CHOOSE_HOT_BYTES ? per_pixel * ANISO__CHOOSE_COLD_NS_PER_BYTE : 0.0f;
+}
+
+/* Whether `method` fits the budget; the two methods without a cache always do. A
+   cached method whose size is invalid or overflows (aniso_cache_bytes 0) does not. */
+ANISO__PRIVATE int aniso__choose_fits(aniso_method method, aniso_precision precision, int w, int h,
+                                      size_t budget) {
+  size_t bytes;
+  if (method == ANISO_CLASSIC || method == ANISO_ACCELERATED) return 1;
+  bytes = aniso_cache_bytes(method, precision, w, h);
+  return bytes != 0 && bytes <= budget;
+}
+
+ANISO__PRIVATE float aniso__choose_model_ns(aniso_method method, aniso_precision precision, int w, int h) {
+  return aniso__choose_ns[method][precision == ANISO_DOUBLE] + aniso__choose_traffic_ns(method, precision, w, h);
+}
+
+ANISO__PRIVATE aniso_method aniso__choose_estimate(const aniso_method *cand, int n, aniso_precision precision,
+                                                   int w, int h) {
+  int k, best = 0;
+  float best_ns = aniso__choose_model_ns(cand[0], precision, w, h);
+  for (k = 1; k < n; k++) {
+    float ns = aniso__choose_model_ns(cand[k], precision, w, h);
+    if (ns < best_ns) {
+      best = k;
+      best_ns = ns;
+    }
+  }
+  return cand[best];
+}
+
+#if !defined(ANISO_NO_CLOCK) /* MEASURE: timing on this machine */
+/* Processor seconds by C's clock(); negative where the clock is unavailable. */
+ANISO__PRIVATE double aniso__choose_seconds(void) {
+  clock_t t = clock();
+  if (t == (clock_t)-1) return -1.0;
+  return (double)t / (double)CLOCKS_PER_SEC;
+}
+
+/* The clock's step in seconds (waits for two changes, at most a bounded number of
+   reads); negative where it does not move. */
+ANISO__PRIVATE double aniso__choose_clock_step(void) {
+  double t0 = aniso__choose_seconds(), t1 = t0, t2;
+  long k;
+  if (t0 < 0.0) return -1.0;
+  for (k = 0; k < 20000 && t1 == t0; k++) t1 = aniso__choose_seconds();
+  t2 = t1;
+  for (k = 0; k < 20000 && t2 == t1; k++) t2 = aniso__choose_seconds();
+  return t2 > t1 ? t2 - t1 : -1.0;
+}
+
+/* One pass over the strip as a rasterizer does it, 64 pixels at a time; returns a
+   value of the results so the work cannot be optimized away. */
+ANISO__PRIVATE float aniso__choose_pass(const aniso_cache *c, aniso_precision precision, int y0, int w, int h) {
+  aniso_ellipse buf[64];
+  aniso_ellipse_d bufd[64];
+  float sink = 0.0f;
+  int y, x, n;
+  for (y = y0; y < y0 + h; y++) {
+    for (x = 0; x < w; x += 64) {
+      n = w - x < 64 ? w - x : 64;
+      if (precision == ANISO_DOUBLE) {
+        aniso_cache_ellipse_span_d(c, y, x, n, bufd);
+        sink += (float)bufd[(x + y) & (n - 1)].A;
+      } else {
+        aniso_cache_ellipse_span(c, y, x, n, buf);
+        sink += buf[(x + y) & (n - 1)].A;
+      }
+    }
+  }
+  return sink;
+}
+
+ANISO__PRIVATE aniso_method aniso__choose_measure(const aniso_method *cand, int n, aniso_precision precision,
+                                                  int w, int h) {
+  aniso_cache caches[ANISO_METHOD_COUNT];
+  aniso_method built[ANISO_METHOD_COUNT];
+  double spent[ANISO_METHOD_COUNT];
+  double bound = (double)ANISO_CHOOSE_MEASURE_MS / 1000.0, step, start, t0, t1, total = 0.0;
+  volatile float sink = 0.0f;
+  aniso_map map;
+  int k, m = 0, best = 0, rounds = 0, sw = w < 1024 ? w : 1024, sh = h < 4 ? h : 4, sy = h / 2 - sh / 2;
+  step = aniso__choose_clock_step();
+  if (step <= 0.0 || step > bound / 64.0) return aniso__choose_estimate(cand, n, precision, w, h);
+  start = aniso__choose_seconds();
+  /* A ground plane seen by a camera tilted down, horizon a little above the screen,
+     the texture turned against the screen: every pixel valid, no ellipse axis-aligned. */
+  map.a = 0.8; map.b = 0.3; map.c = 0.1 * w;  map.d = -0.3; map.e = 0.8; map.f = 0.2 * h;
+  map.g = 0.0; map.h = 1.0 / h; map.i = 0.25;
+  for (k = 0; k < n; k++) {
+    if (aniso_cache_init_rect(&caches[m], cand[k], precision, &map, 0, sy, sw, sh) == ANISO_OK) {
+      sink = sink + aniso__choose_pass(&caches[m], precision, sy, sw, sh); /* warm-up */
+      built[m] = cand[k];
+      spent[m++] = 0.0;
+    }
+  }
+  if (m == 0) return aniso__choose_estimate(cand, n, precision, w, h);
+  /* Rounds of one pass per candidate in turn, so that a change of machine load hits
+     them all alike, until the bound. */
+  while (aniso__choose_seconds() - start < bound) {
+    for (k = 0; k < m; k++) {
+      t0 = aniso__choose_seconds();
+      sink = sink + aniso__choose_pass(&caches[k], precision, sy, sw, sh);
+      t1 = aniso__choose_seconds();
+      spent[k] += t1 - t0;
+      total += t1 - t0;
+    }
+    rounds++;
+  }
+  /* Per pixel: the time measured on the hot strip, plus the memory traffic of a
+     full-size per-pixel cache, which the strip cannot show. */
+  for (k = 0; k < m && rounds > 0; k++)
+    spent[k] = spent[k] / ((double)rounds * sw * sh) + 1e-9 * (double)aniso__choose_traffic_ns(built[k], precision, w, h);
+  for (k = 1; k < m; k++)
+    if (spent[k] < spent[best]) best = k;
+  for (k = 0; k < m; k++) aniso_cache_free(&caches[k]);
+  (void)sink;
+  /* Too few clock steps to tell the candidates apart: use the model. */
+  if (total < 32.0 * step) return aniso__choose_estimate(cand, n, precision, w, h);
+  return built[best];
+}
+#endif
+
+ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
+                                          aniso_choose how) {
+  static const aniso_method all[ANISO_METHOD_COUNT] = {
+    ANISO_CLASSIC, ANISO_ACCELERATED, ANISO_CACHE_ELLIPSE, ANISO_CACHE_NUMERATORS,
+    ANISO_CACHE_NUMERATORS_DENOMINATORS, ANISO_CACHE_SEPARABLE};
+  aniso_method cand[ANISO_METHOD_COUNT];
+  int k, n = 0;
+  int valid = w > 0 && h > 0 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION &&
+              (precision == ANISO_FLOAT || precision == ANISO_DOUBLE);
+  if (!valid) return ANISO_ACCELERATED; /* keeps no memory, and the faster of the two */
+  for (k = 0; k < ANISO_METHOD_COUNT; k++)
+    if (aniso__choose_fits(all[k], precision, w, h, memory_budget)) cand[n++] = all[k];
+#if !defined(ANISO_NO_CLOCK)
+  if (how == ANISO_CHOOSE_MEASURE) return aniso__choose_measure(cand, n, precision, w, h);
+#else
+  (void)how; /* no clock: MEASURE acts as ESTIMATE */
+#endif
+  return aniso__choose_estimate(cand, n, precision, w, h);
+}
+
+/* ==== end of choosing implementation ==== */
+
+#endif /* ANISO_CACHE_IMPLEMENTATION_DONE */
+#endif /* ANISO_CACHE_IMPLEMENTATION */
+
+/*
+   VERSION HISTORY
+     0.1.0  first release: map, six coefficient methods in float and double.
+
+   LICENSE
+   This software is available under either of two licenses; choose the one you like.
+   ---------------------------------------------------------------------------------
+   A - MIT License. Copyright (c) 2026 the aniso_cache authors.
+   Permission is hereby granted, free of charge, to any person obtaining a copy of
+   this software and associated documentation files (the "Software"), to deal in the
+   Software without restriction, including without limitation the rights to use,
+   copy, modify, merge, publish, distribute, sublicense, and/or sell copies of the
+   Software, and to permit persons to whom the Software is furnished to do so,
+   subject to the following conditions: The above copyright notice and this
+   permission notice shall be included in all copies or substantial portions of the
+   Software. THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS
+   OR IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+   FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
+   AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER LIABILITY,
+   WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM, OUT OF OR IN
+   CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE SOFTWARE.
+   ---------------------------------------------------------------------------------
+   B - Public Domain (www.unlicense.org). Anyone is free to copy, modify, publish,
+   use, compile, sell, or distribute this software, either in source code form or as
+   a compiled binary, for any purpose, commercial or non-commercial, and by any
+   means. In jurisdictions that recognize copyright laws, the author or authors of
+   this software dedicate any and all copyright interest in the software to the
+   public domain.
+*/
