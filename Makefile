@@ -126,7 +126,8 @@ CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allo
                test_ppm
 TESTS_fma    = test_simd
 TESTS_noclock = test_choose
-TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes
+TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes test_determinism \
+                  test_storage test_fuzz_replay test_mesh
 TESTS_static = test_core test_filters test_mesh
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)

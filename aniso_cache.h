@@ -216,13 +216,16 @@
    double build evaluates Dn in double, the cache keeps Dn, the map's numerators and the
    row and column numerators as pairs of floats (about 48 bits; steps 33), set up in
    double, so the ellipses keep the float bound of ACCURACY (1e-4) with Dn's conditioning
-   k at about 2^-33 k instead of 1.1e-16 k; u and v come from those pairs over blocks of
-   64 columns, less an even multiple of Dn where the wrap repeats or mirrors, so their
-   fraction keeps float's precision (about 1e-7 of the texture) however often the
-   texture repeats (up to 2^23 times). Measured against the double scalar build
-   (tests/test_simd.c, pixels 2 rows or more in front of the horizon, of the texels'
+   k at about 2^-33 k instead of 1.1e-16 k (ANISO_MAX_DIMENSION up to 32768 there); u and
+   v come from those pairs over blocks of 64 columns, less an even multiple of Dn where the
+   wrap repeats or mirrors, so a huge coordinate keeps its fraction: their error is about
+   2^-24 of u's change over a block (its step is a float), some 4e-6 of a pixel's
+   footprint, plus where the horizon is tilted about 2^-24 k 63 |dDn/dx| / Dn (measured
+   3.8e-4 of the texture repeated 1e4 times, 0.044 at 1e6 times; 3.6e-3 at 1e4 tilted). Measured against the double scalar build
+   (tests/test_simd.c, pixels 2 or more in front of the horizon, of the texels'
    range): BILINEAR 1.1e-4, EWA 1.1e-3 (a weight bin of its table crossed), the other
-   filters 1.1e-5; NEAREST reads the same texels but at texel edges. Nearer the horizon,
+   filters 1.1e-5 (its scenes repeat their textures a few times); NEAREST reads the same
+   texels but at texel edges. Nearer the horizon,
    clamped and bordered coordinates lose their fraction (a float's 24 bits). Results
    still do not depend on how a row is split. Spans keep a chunk of 16 pixels (at most 4 KB
    of stack on a Cortex-M4F with gcc 12 -O2, painted: docs/EMBEDDED.md).
@@ -853,6 +856,9 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
 /* The precision of the per-pixel work (coordinates, footprints, plans, texel positions):
    double, or float in float-only builds, where every double operation is a library call.
    ANISO__R(x) writes a constant in it (a cast the compiler folds). */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO_MAX_DIMENSION > 32768
+#error "float-only builds take ANISO_MAX_DIMENSION up to 32768 (their float pairs' steps have 9 bits beside a 15-bit column)"
+#endif
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
 typedef float aniso__real;
 #define ANISO__SQRT sqrtf

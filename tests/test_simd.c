@@ -33,7 +33,7 @@ const char *render_scalar(const simd_case *sc, float *out);
 static const double tolerance[FILTERS] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
 #else
 /* The float-only build (ANISO_FLOAT_ONLY) against the double scalar reference, at pixels
-   at least 2 rows in front of the horizon (nearer, a float coordinate keeps no fraction
+   at least 2 pixels in front of the horizon (nearer, a float coordinate keeps no fraction
    under clamp and border, and such pixels are only required to be drawn alike). Its
    coordinates err by about 1e-7 of the texture, which moves a bilinear weight by up to
    1e-7 of the texture's width, and a texel boundary under NEAREST: measured at most 1.1e-4
@@ -46,7 +46,7 @@ static const double tolerance[FILTERS] = {1.0, 5e-4, 5e-5, 5e-5, 4e-3, 5e-5};
 static const char *const filter_names[FILTERS] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa", "ewa-fast"};
 
 static const char *expected_build(void) {
-#if defined(ANISO_NO_SIMD) || defined(ANISO_FLOAT_ONLY_ACTIVE) || defined(ANISO_FLOAT_ONLY_ACTIVE)
+#if defined(ANISO_NO_SIMD) || defined(ANISO_FLOAT_ONLY_ACTIVE)
   return "scalar";
 #elif defined(__AVX512F__)
   return "avx512";
@@ -321,7 +321,7 @@ int main(void) {
           double lo = 0.0, range = tx == 1 ? 3.0 : 1.0, diff = 0.0;
           int k, drawn = 0, same_set = 1;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-          int flips = 0;
+          int flips = 0, flipped = -1;
 #endif
           memset(&sc, 0, sizeof sc);
           memcpy(sc.map, maps[m], sizeof sc.map);
@@ -357,11 +357,14 @@ int main(void) {
             x = (double)a[k];
             d = fabs(x - (double)b[k]) / range;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-            { /* the horizon 2 rows up: the map's denominator there */
+            { /* the horizon within 2 pixels: the map's denominator over its gradient */
               const double *q = sc.map;
-              double px = (k / 4) % W + 0.5, py = (k / 4) / W + 0.5 - 2.0;
-              if (!(q[6] * px + q[7] * py + q[8] > 0.0)) d = 0.0;
-              if (f == 0 && k % 4 == 0 && d > 0.0) flips++;
+              double px = (k / 4) % W + 0.5, py = (k / 4) / W + 0.5;
+              if (!((q[6] * px + q[7] * py + q[8]) / hypot(q[6], q[7]) >= 2.0)) d = 0.0;
+              if (f == 0 && d > 0.0 && k / 4 != flipped) { /* a pixel with any channel off */
+                flips++;
+                flipped = k / 4;
+              }
               if (f == 0) d = 0.0;
             }
 #endif
