@@ -221,10 +221,10 @@
    wrap repeats or mirrors, so a huge coordinate keeps its fraction: their error is about
    2^-24 of u's change over a block (its step is a float), some 4e-6 of a pixel's
    footprint, plus where the horizon is tilted about 2^-24 k 63 |dDn/dx| / Dn (measured
-   3.8e-4 of the texture repeated 1e4 times, 0.044 at 1e6 times; 3.6e-3 at 1e4 tilted). Measured against the double scalar build
-   (tests/test_simd.c, pixels 2 or more in front of the horizon, of the texels'
-   range): BILINEAR 1.1e-4, EWA 1.1e-3 (a weight bin of its table crossed), the other
-   filters 1.1e-5 (its scenes repeat their textures a few times); NEAREST reads the same
+   3.8e-4 of the texture repeated 1e4 times, 0.044 at 1e6 times; 3.6e-3 at 1e4 tilted).
+   Measured against the double scalar build (tests/test_simd.c, pixels 2 or more in front
+   of the horizon, of the texels' range): BILINEAR 6.6e-5, EWA 1.1e-3 (a weight bin of its table crossed), the other
+   filters 1.3e-5 (its scenes repeat their textures a few times); NEAREST reads the same
    texels but at texel edges. Nearer the horizon,
    clamped and bordered coordinates lose their fraction (a float's 24 bits). Results
    still do not depend on how a row is split. Spans keep a chunk of 16 pixels (at most 4 KB

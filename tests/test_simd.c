@@ -36,9 +36,9 @@ static const double tolerance[FILTERS] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
    at least 2 pixels in front of the horizon (nearer, a float coordinate keeps no fraction
    under clamp and border, and such pixels are only required to be drawn alike). Its
    coordinates err by about 1e-7 of the texture, which moves a bilinear weight by up to
-   1e-7 of the texture's width, and a texel boundary under NEAREST: measured at most 1.1e-4
+   1e-7 of the texture's width, and a texel boundary under NEAREST: measured at most 6.6e-5
    for BILINEAR (checker edges near the horizon), 1.1e-3 for EWA (a weight bin of its
-   table crossed), 1.1e-5 for the others; NEAREST read no other texel there. About 4x
+   table crossed), 1.3e-5 for the others; NEAREST read no other texel there. About 4x
    that allowed, and NEAREST another texel at 0.1 % of the pixels. */
 static const double tolerance[FILTERS] = {1.0, 5e-4, 5e-5, 5e-5, 4e-3, 5e-5};
 #define NEAREST_FLIPS 1e-3
