@@ -223,11 +223,11 @@
    footprint, plus where the horizon is tilted about 2^-24 k 63 |dDn/dx| / Dn (measured
    3.8e-4 of the texture repeated 1e4 times, 0.044 at 1e6 times; 3.6e-3 at 1e4 tilted).
    Measured against the double scalar build (tests/test_simd.c, pixels 2 or more in front
-   of the horizon, of the texels' range): BILINEAR 6.6e-5, EWA 1.1e-3 (a weight bin of its table crossed), the other
-   filters 1.3e-5 (its scenes repeat their textures a few times); NEAREST reads the same
-   texels but at texel edges. Nearer the horizon,
-   clamped and bordered coordinates lose their fraction (a float's 24 bits). Results
-   still do not depend on how a row is split. Spans keep a chunk of 16 pixels (at most 4 KB
+   of the horizon, of the texels' range): BILINEAR 6.6e-5, EWA 1.1e-3 (a weight bin of
+   its table crossed), the other filters 1.3e-5 (its scenes repeat their textures a few
+   times); NEAREST reads the same texels but at texel edges. Nearer the horizon, clamped
+   and bordered coordinates lose their fraction (a float's 24 bits). Results still do
+   not depend on how a row is split. Spans keep a chunk of 16 pixels (at most 4 KB
    of stack on a Cortex-M4F with gcc 12 -O2, painted: docs/EMBEDDED.md).
 
    STORAGE
