@@ -149,14 +149,18 @@ EMB_DIR   = $(BUILD)/embedded
 EMB_TESTS = $(foreach b,m4 m7,$(EMB_DIR)/run-test_embedded_$(b) $(EMB_DIR)/run-test_doubles_$(b))
 EMB_TEST_BINS = $(if $(HAVE_EMB),$(EMB_TESTS))
 
+# The scripts' make, named without $(MAKE): a line that names $(MAKE) runs even under make -n,
+# and a dry run must run no test.
+TEST_MAKE = $(MAKE)
 NPROC := $(shell nproc 2>/dev/null || getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 TEST_ALONE := $(if $(filter-out all test,$(MAKECMDGOALS)),,yes)
 test-binaries: $(TEST_BINS) $(EMB_TEST_BINS) $(BUILD)/examples/plane $(BUILD)/examples/animate
 test: $(if $(TEST_ALONE),,test-binaries)
 	$(if $(TEST_ALONE),@$(MAKE) --no-print-directory -f $(firstword $(MAKEFILE_LIST)) $(if $(filter -j%,$(MAKEFLAGS)),,-j$(NPROC)) test-binaries)
 	$(if $(HAVE_EMB),,@echo "make test: skipped the Cortex-M suite (tests/embedded): $(EMB_CC) or $(EMB_QEMU) not found")
-	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images MAKE="$(MAKE)" \
-	  sh tests/run.sh $(TEST_BINS) $(EMB_TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh
+	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images MAKE="$(TEST_MAKE)" \
+	  sh tests/run.sh $(TEST_BINS) $(EMB_TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh \
+	  tests/bench_warnings.sh
 
 clean:
 	rm -rf $(BUILD)

@@ -240,7 +240,7 @@ static inline size_t bench_texels_per_pixel(const aniso_map *map, int w, int h, 
       aniso_cache_ellipse(&cache, x, y, &e);
       if (!(e.F > 0)) continue;
       shaded++;
-      bench_estimate_texels(e.A, e.B, e.C, e.F, max_aniso, one);
+      bench_estimate_texels((double)e.A, (double)e.B, (double)e.C, (double)e.F, max_aniso, one);
       for (f = 0; f < BENCH_FILTERS; f++) sum[f] += one[f];
     }
   for (f = 0; f < BENCH_FILTERS; f++) texels[f] = sum[f] / (double)shaded;

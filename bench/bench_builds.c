@@ -103,7 +103,7 @@ int main(int argc, char **argv) {
     size_t pyramid = 0, shaded;
     int lw = BENCH_TEX, lh = BENCH_TEX;
     bench_ground_map(&map, w, h, 0.3 * h, 2.0, 0.5);
-    shaded = bench_texels_per_pixel(&map, w, h, MAX_ANISO, texels);
+    shaded = bench_texels_per_pixel(&map, w, h, (double)MAX_ANISO, texels);
     for (;;) {
       pyramid += (size_t)lw * (size_t)lh;
       if (lw == 1 && lh == 1) break;

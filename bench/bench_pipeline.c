@@ -70,7 +70,7 @@ static double render(const aniso_cache *c, const aniso_texture *t, const aniso_s
 static double coefficients_only(const aniso_cache *c, int w, int h) {
   static volatile uint64_t sink;
   double t0 = bench_now_ms();
-  sink ^= bench_pass_at_once(c, w, h, ANISO_FLOAT);
+  sink = sink ^ bench_pass_at_once(c, w, h, ANISO_FLOAT); /* read and written: clang's unused-but-set warning */
   return bench_now_ms() - t0;
 }
 
@@ -106,7 +106,7 @@ static void write_ppm(const char *dir, const char *name, const float *frame, int
   size_t k;
   fprintf(f, "P6\n%d %d\n255\n", w, h);
   for (k = 0; k < (size_t)w * (size_t)h * 4; k++) {
-    double v = frame[k] < 0 ? 0 : frame[k] > 1 ? 1 : frame[k];
+    double v = frame[k] < 0 ? 0 : frame[k] > 1 ? 1 : (double)frame[k];
     if (k % 4 == 3) continue;
     v = v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1 / 2.4) - 0.055;
     fputc((int)(v * 255.0 + 0.5), f);

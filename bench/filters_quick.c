@@ -64,7 +64,7 @@ int main(int argc, char **argv) {
   double sink = 0;
   for (j = 0; j < TS; j++)
     for (i = 0; i < TS; i++)
-      for (k = 0; k < 4; k++) px[((size_t)j * TS + i) * 4 + k] = (unsigned char)(((i / 8 + j / 8) & 1) * 160 + (i * 7 + j * 13 + k * 50) % 90);
+      for (k = 0; k < 4; k++) px[((size_t)j * TS + (size_t)i) * 4 + (size_t)k] = (unsigned char)(((i / 8 + j / 8) & 1) * 160 + (i * 7 + j * 13 + k * 50) % 90);
   if (aniso_texture_init_rgba8(&tex, px, TS, TS, 0, 1) != ANISO_OK) return 1;
   ground_map(&map);
   if (aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, W, H) != ANISO_OK) return 1;
