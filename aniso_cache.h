@@ -939,11 +939,11 @@ ANISO__PRIVATE int aniso__allocator_from(const aniso_allocator *given, aniso_all
   return 1;
 }
 ANISO__PRIVATE void *aniso__alloc(const aniso_allocator *a, size_t size) {
-  return a->alloc ? a->alloc(size, a->user) : ANISO_MALLOC(size);
+  return a->alloc ? (a->alloc)(size, a->user) : ANISO_MALLOC(size);
 }
 ANISO__PRIVATE void aniso__free(const aniso_allocator *a, void *ptr) {
   if (!ptr) return;
-  if (a->alloc) a->free(ptr, a->user);
+  if (a->alloc) (a->free)(ptr, a->user); /* parenthesized: a caller's free macro cannot take it */
   else ANISO_FREE(ptr);
 }
 
