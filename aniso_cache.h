@@ -2651,6 +2651,7 @@ typedef struct aniso__params {
   float border[4];                  /* finite, linear */
   float border_stored[4];           /* the same in the texture's stored units */
   float least[4], most[4];          /* the results' range, stored units: the texels', and the border's if read */
+  int huge_border;                  /* bit c: border_stored[c] clamped to +-ANISO__LARGEST_STORED (aniso__store_linear) */
 } aniso__params;
 
 ANISODEF void aniso_sampler_default(aniso_sampler *s) {
@@ -2684,7 +2685,13 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
   if (p->min_lod > p->max_lod) p->min_lod = p->max_lod;
   for (c = 0; c < 4; c++) {
     p->border[c] = isfinite(s->border[c]) ? s->border[c] : 0.0f;
-    p->border_stored[c] = p->border[c] / t->unit;
+    p->border_stored[c] = p->border[c] / t->unit; /* +-inf for a huge border in the 16-bit unit: clamped, */
+    if (c == 0) p->huge_border = 0;                /* as huge texels are scaled, so that sums stay finite */
+    if (!(fabsf(p->border_stored[c]) <= (float)ANISO__LARGEST_STORED) &&
+        (p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER)) {
+      p->border_stored[c] = p->border[c] > 0.0f ? (float)ANISO__LARGEST_STORED : -(float)ANISO__LARGEST_STORED;
+      p->huge_border |= 1 << c;
+    }
     p->least[c] = t->least[c];
     p->most[c] = t->most[c];
     if (p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER) {
@@ -3629,9 +3636,28 @@ ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *
 /* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
    rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
    then times the texture's unit (the one multiply of the 16-bit storage). */
+ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out);
 ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
   r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
   aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+  if (p->huge_border) aniso__huge_border_linear(t, p, r, out);
+}
+/* A channel whose border was clamped to +-ANISO__LARGEST_STORED: r between the texels'
+   edge on the border's side and the clamped border is the border's share a of the
+   footprint, about, so out is (1 - a) edge + a border in linear units (the border
+   itself where only the border is read), within the hull of the texels and the border. */
+ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
+  float in[4];
+  int c;
+  aniso__v4_store(in, r);
+  for (c = 0; c < 4; c++) {
+    float b = p->border_stored[c], edge = b > 0.0f ? t->most[c] : t->least[c], x = edge * t->unit, y = p->border[c];
+    float d = b - edge, a, o;
+    if (!(p->huge_border >> c & 1) || (b > 0.0f ? in[c] <= edge : in[c] >= edge)) continue;
+    a = d != 0.0f ? (in[c] - edge) / d : 1.0f;
+    o = a >= 1.0f ? y : (1.0f - a) * x + a * y;
+    out[c] = o < fminf(x, y) ? fminf(x, y) : o > fmaxf(x, y) ? fmaxf(x, y) : o;
+  }
 }
 
 /* The filter on a plan: out in linear units. */

@@ -466,6 +466,97 @@ static void test_huge_texels(void) {
   }
 }
 
+/* A border colour near float's limits (1e38, -1e38, +-FLT_MAX; wrap_u BORDER, wrap_v
+   REPEAT) on RGBA16 (aniso_texture_init_rgba8), RGBA32F and huge-texel RGBA32F textures:
+   every filter, through aniso_sample and aniso_shade_span, over long anisotropic
+   footprints off the texture's edge, gives per channel a finite result within the
+   hull of the texels' range and the border; a footprint that reads the border alone
+   gives the border (to 1e-6). The border stored in the 16-bit unit (1/65535) overflows else. */
+static void test_huge_border(void) {
+  static const float borders[2][4] = {{1e38f, 0.5f, -1e38f, FLT_MAX}, {-FLT_MAX, 1e38f, 0.25f, -1e38f}};
+  enum { TW = 16, TH = 8, SW = 96, SH = 12 };
+  int kind, b, f, k, m, y, c;
+  aniso_map maps[2];
+  maps[0] = horizon_map(-30.0, 0.2);
+  maps[1] = horizon_map(-30.0, 0.7);
+  aniso_map_scroll(&maps[0], -0.5, 0.0);
+  aniso_map_scroll(&maps[1], 0.3, 0.0);
+  srand(21);
+  for (kind = 0; kind < 3; kind++) { /* RGBA16, RGBA32F, RGBA32F of texels near FLT_MAX (scaled) */
+    unsigned char bytes[TW * TH * 4];
+    float px[TW * TH * 4], tlo[4], thi[4];
+    aniso_texture t;
+    for (c = 0; c < 4; c++) { tlo[c] = FLT_MAX; thi[c] = -FLT_MAX; }
+    for (k = 0; k < TW * TH * 4; k++) {
+      bytes[k] = (unsigned char)(rand() & 255);
+      px[k] = kind == 1 ? (float)(rand() % 2001 - 1000) / 500.0f : (rand() & 1 ? 3e37f : -2e38f);
+      if (kind == 0) px[k] = (float)bytes[k] / 255.0f;
+      tlo[k % 4] = fminf(tlo[k % 4], px[k]);
+      thi[k % 4] = fmaxf(thi[k % 4], px[k]);
+    }
+    if (kind == 0) CHECK(aniso_texture_init_rgba8(&t, bytes, TW, TH, 0, 0) == ANISO_OK);
+    else CHECK(aniso_texture_init_rgba32f(&t, px, TW, TH, 0) == ANISO_OK);
+    for (b = 0; b < 2; b++) {
+      float lo[4], hi[4];
+      for (c = 0; c < 4; c++) {
+        lo[c] = fminf(tlo[c], borders[b][c]);
+        hi[c] = fmaxf(thi[c], borders[b][c]);
+      }
+      for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++) {
+        aniso_sampler s;
+        int bad = 0, shaded = 0, not_border = 0;
+        aniso_sampler_default(&s);
+        s.filter = (aniso_filter)f;
+        s.wrap_u = ANISO_WRAP_BORDER;
+        s.wrap_v = ANISO_WRAP_REPEAT;
+        memcpy(s.border, borders[b], sizeof s.border);
+        for (k = 0; k < 60; k++) { /* long footprints along u, centred from off the left edge to off the right */
+          float out[4];
+          double major = 0.01 * pow(1.15, k % 30), minor = major / (1.0 + (k % 7) * 8.0), turn = 0.05 * (k % 5);
+          double ia = 1.0 / (major * major), ib = 1.0 / (minor * minor), cs = cos(turn), sn = sin(turn);
+          aniso_ellipse e;
+          e.A = (float)(ia * cs * cs + ib * sn * sn);
+          e.B = (float)(2.0 * (ia - ib) * cs * sn);
+          e.C = (float)(ia * sn * sn + ib * cs * cs);
+          e.F = 1.0f;
+          aniso_sample(&t, &s, -1.5f + 0.07f * (float)k, 0.13f * (float)k, &e, out);
+          bad += !in_range(out, lo, hi);
+        }
+        { /* far off the edge, a small footprint: the border alone */
+          float out[4];
+          aniso_ellipse e;
+          e.A = e.C = 1e4f;
+          e.B = 0.0f;
+          e.F = 1.0f;
+          aniso_sample(&t, &s, -3.0f, 0.4f, &e, out);
+          for (c = 0; c < 4; c++) not_border += !(fabsf(out[c] - borders[b][c]) <= 1e-6f * fabsf(borders[b][c]));
+        }
+        for (m = 0; m < 2; m++) {
+          aniso_cache cache;
+          CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &maps[m], SW, SH) == ANISO_OK);
+          for (y = 0; y < SH; y++) {
+            float rgba[SW * 4];
+            for (k = 0; k < SW * 4; k++) rgba[k] = nanf("");
+            aniso_shade_span(&cache, &t, &s, y, 0, SW, rgba);
+            for (k = 0; k < SW; k++) {
+              if (isnan(rgba[4 * k])) continue; /* no footprint: untouched */
+              shaded++;
+              bad += !in_range(rgba + 4 * k, lo, hi);
+            }
+          }
+          aniso_cache_free(&cache);
+        }
+        CHECK_MSG(shaded > SW * SH, "texture %d, filter %d: only %d pixels shaded", kind, f, shaded);
+        CHECK_MSG(bad == 0, "texture %d, border %d, filter %d: %d results not finite or outside the hull", kind, b, f,
+                  bad);
+        CHECK_MSG(not_border == 0, "texture %d, border %d, filter %d: %d channels of the border alone differ", kind,
+                  b, f, not_border);
+      }
+    }
+    aniso_texture_free(&t);
+  }
+}
+
 /* ---- max_anisotropy ---- */
 
 /* Below 1 or NaN acts as 1; above ANISO_MAX_ANISOTROPY, infinity included, as the
@@ -558,5 +649,6 @@ int main(void) {
   test_sizes();
   test_anisotropy();
   test_huge_texels();
+  test_huge_border();
   return test_summary("extremes");
 }
