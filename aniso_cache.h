@@ -328,7 +328,8 @@ typedef enum aniso_result {
   ANISO_ERROR_NULL_POINTER,     /* a required pointer argument is NULL */
   ANISO_ERROR_BAD_SIZE,         /* w or h <= 0 or > ANISO_MAX_DIMENSION, or the rectangle overflows int */
   ANISO_ERROR_NOT_FINITE,       /* a map coefficient is NaN or infinite */
-  ANISO_ERROR_SINGULAR_MAP,     /* the map's determinant is zero (any common scale of the nine is accepted) */
+  ANISO_ERROR_SINGULAR_MAP,     /* |det| <= 16 DBL_EPSILON |r1| |r2| |r3| (the rows' lengths), the
+                                   nine normalized: zero to rounding; any common scale is accepted */
   ANISO_ERROR_DEGENERATE_QUAD,  /* two equal or three collinear points, a non-convex quad, or a non-finite coordinate */
   ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC (or the caller's allocator) returned NULL */
   ANISO_ERROR_BAD_ENUM,         /* a method, precision or other enum argument out of range */
@@ -393,7 +394,8 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv);
    x = -1 at the left edge, y = +1 at the top). Dn is then a positive multiple of
    1 / clip w, positive in front of the camera. Errors: ANISO_ERROR_NULL_POINTER,
    ANISO_ERROR_BAD_SIZE (w, h not in 1..ANISO_MAX_DIMENSION), ANISO_ERROR_NOT_FINITE,
-   ANISO_ERROR_SINGULAR_MAP (the plane seen edge-on, or parallel axes); *map is
+   ANISO_ERROR_SINGULAR_MAP (the plane seen edge-on, or parallel axes: the pixels-to-plane
+   matrix's |det| <= 16 DBL_EPSILON times its rows' lengths, as for the map); *map is
    unchanged on failure. */
 ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
                                            const double origin[3], const double axis_u[3], const double axis_v[3]);
@@ -966,6 +968,19 @@ ANISO__PRIVATE double aniso__det9(const double *k) {
   return k[0] * (k[4] * k[8] - k[5] * k[7]) - k[1] * (k[3] * k[8] - k[5] * k[6]) + k[2] * (k[3] * k[7] - k[4] * k[6]);
 }
 
+/* 1 where the normalized nine k[0..8] are singular to double's rounding: |det| <=
+   ANISO__SINGULAR_C DBL_EPSILON |r1| |r2| |r3|, the rows' Euclidean lengths (each scaled
+   by its largest element, so that no square underflows). */
+#define ANISO__SINGULAR_C 16.0
+ANISO__PRIVATE double aniso__row_length(const double *r) {
+  double b = fmax(fabs(r[0]), fmax(fabs(r[1]), fabs(r[2])));
+  return b > 0.0 ? b * sqrt((r[0] / b) * (r[0] / b) + (r[1] / b) * (r[1] / b) + (r[2] / b) * (r[2] / b)) : 0.0;
+}
+ANISO__PRIVATE int aniso__singular9(const double *k) {
+  return !(fabs(aniso__det9(k)) >
+           ANISO__SINGULAR_C * DBL_EPSILON * aniso__row_length(k) * aniso__row_length(k + 3) * aniso__row_length(k + 6));
+}
+
 /* The nine coefficients k[0..8] scaled by a power of two (exact while none becomes a
    denormal) so that the largest |coefficient| is in [0.5, 1). The map is homogeneous:
    the same map, whose determinant and products neither overflow nor underflow
@@ -985,11 +1000,12 @@ ANISO__PRIVATE int aniso__normalize9(const double *k, double *out) {
 }
 
 /* The contract's checks on a map: finite coefficients first, then a determinant
-   that is not zero, once normalized (so that no scale of the map is refused). */
+   that is not zero to rounding (aniso__singular9), once normalized (so that no scale of
+   the map is refused). */
 ANISO__PRIVATE aniso_result aniso__map_check(const aniso_map *m) {
   double n[9];
   if (!aniso__map_is_finite(m)) return ANISO_ERROR_NOT_FINITE;
-  if (!aniso__normalize9(&m->a, n) || aniso__det9(n) == 0.0) return ANISO_ERROR_SINGULAR_MAP;
+  if (!aniso__normalize9(&m->a, n) || aniso__singular9(n)) return ANISO_ERROR_SINGULAR_MAP;
   return ANISO_OK;
 }
 
@@ -1156,7 +1172,7 @@ ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_fro
   if (!aniso__normalize9(H, H)) return ANISO_ERROR_SINGULAR_MAP;
   aniso__adjugate(H, adj);
   det = aniso__det9(H);
-  if (det == 0.0) return ANISO_ERROR_SINGULAR_MAP;
+  if (aniso__singular9(H)) return ANISO_ERROR_SINGULAR_MAP;
   sign = det > 0.0 ? 1.0 : -1.0;
   m.a = sign * adj[0]; m.b = sign * adj[1]; m.c = sign * adj[2];
   m.d = sign * adj[3]; m.e = sign * adj[4]; m.f = sign * adj[5];

@@ -557,6 +557,41 @@ static void test_huge_border(void) {
   }
 }
 
+/* Nearly singular maps: row 3 equal to row 1 (or rows 1 and 2 equal), the row or the
+   whole map scaled by 1e200 or 1e-200, whose determinant is a rounding error instead
+   of 0, are ANISO_ERROR_SINGULAR_MAP (|det| <= 16 DBL_EPSILON |r1| |r2| |r3|) from
+   aniso_cache_init, _init_rect and _update; a plane at a grazing angle is accepted. */
+static void test_nearly_singular(void) {
+  static const double scales[] = {1e200, 1e-200, 1.0};
+  const aniso_map good = {0.013, 0.0021, 0.3, -0.0017, 0.011, 0.7, 0.00031, 0.0047, 1.1};
+  int sc, kind;
+  for (sc = 0; sc < 3; sc++)
+    for (kind = 0; kind < 4; kind++) {
+      aniso_map m = good;
+      aniso_cache c;
+      double *k = &m.a;
+      int j;
+      if (kind == 0) for (j = 0; j < 3; j++) k[6 + j] = k[j] * scales[sc];   /* row 3 = row 1 scaled */
+      if (kind == 1) for (j = 0; j < 3; j++) k[3 + j] = k[j] * scales[sc];   /* row 2 = row 1 scaled */
+      if (kind >= 2) for (j = 0; j < 3; j++) k[6 + j] = k[j];                /* then the whole map scaled */
+      if (kind == 3) for (j = 0; j < 3; j++) k[3 + j] = k[j];
+      if (kind >= 2) for (j = 0; j < 9; j++) k[j] *= scales[sc];
+      CHECK_MSG(aniso_cache_init(&c, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &m, 16, 16) == ANISO_ERROR_SINGULAR_MAP,
+                "scale %g, kind %d: accepted", scales[sc], kind);
+      CHECK(aniso_cache_init_rect(&c, ANISO_CLASSIC, ANISO_DOUBLE, &m, -3, 2, 8, 8) == ANISO_ERROR_SINGULAR_MAP);
+      CHECK(aniso_cache_init(&c, ANISO_CACHE_ELLIPSE, ANISO_DOUBLE, &good, 16, 16) == ANISO_OK);
+      CHECK(aniso_cache_update(&c, &m, 16, 16) == ANISO_ERROR_SINGULAR_MAP);
+      aniso_cache_free(&c);
+    }
+  { /* a floor seen at a grazing angle, 0.05 degrees above edge-on: ill-conditioned, accepted */
+    double eye = 1e-3, M[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, -0.2, 0, 0, -1, 0}, o[3], au[3] = {1, 0, 0},
+           av[3] = {0, 0, -1};
+    aniso_map m;
+    o[0] = -0.5; o[1] = -eye; o[2] = -1.0;
+    CHECK(aniso_map_from_plane(&m, M, 256, 256, o, au, av) == ANISO_OK);
+  }
+}
+
 /* ---- max_anisotropy ---- */
 
 /* Below 1 or NaN acts as 1; above ANISO_MAX_ANISOTROPY, infinity included, as the
@@ -650,5 +685,6 @@ int main(void) {
   test_anisotropy();
   test_huge_texels();
   test_huge_border();
+  test_nearly_singular();
   return test_summary("extremes");
 }
