@@ -255,6 +255,9 @@
    failure nothing is allocated and the object passed in is left exactly as it was.
 
    CHANGES
+   next   a caller's free / malloc macros no longer break the implementation, a border near
+          FLT_MAX gives finite results within the texels' and its hull, and nearly singular maps
+          (|det| <= 16 DBL_EPSILON |r1| |r2| |r3|) are ANISO_ERROR_SINGULAR_MAP.
    0.3.0  microcontrollers (docs/EMBEDDED.md): float-only pixels where doubles are
           software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 523
           instructions, was 8,796; EWA 3,799, was 28,282), ANISO_SPAN_CHUNK (16 pixels
