@@ -255,6 +255,9 @@
    failure nothing is allocated and the object passed in is left exactly as it was.
 
    CHANGES
+   next   a caller's free / malloc macros no longer break the implementation, a border near
+          FLT_MAX gives finite results within the texels' and its hull, and nearly singular maps
+          (|det| <= 16 DBL_EPSILON |r1| |r2| |r3|) are ANISO_ERROR_SINGULAR_MAP.
    0.3.0  microcontrollers (docs/EMBEDDED.md): float-only pixels where doubles are
           software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 523
           instructions, was 8,796; EWA 3,799, was 28,282), ANISO_SPAN_CHUNK (16 pixels
@@ -328,7 +331,8 @@ typedef enum aniso_result {
   ANISO_ERROR_NULL_POINTER,     /* a required pointer argument is NULL */
   ANISO_ERROR_BAD_SIZE,         /* w or h <= 0 or > ANISO_MAX_DIMENSION, or the rectangle overflows int */
   ANISO_ERROR_NOT_FINITE,       /* a map coefficient is NaN or infinite */
-  ANISO_ERROR_SINGULAR_MAP,     /* the map's determinant is zero (any common scale of the nine is accepted) */
+  ANISO_ERROR_SINGULAR_MAP,     /* |det| <= 16 DBL_EPSILON |r1| |r2| |r3| (the rows' lengths), the
+                                   nine normalized: zero to rounding; any common scale is accepted */
   ANISO_ERROR_DEGENERATE_QUAD,  /* two equal or three collinear points, a non-convex quad, or a non-finite coordinate */
   ANISO_ERROR_OUT_OF_MEMORY,    /* ANISO_MALLOC (or the caller's allocator) returned NULL */
   ANISO_ERROR_BAD_ENUM,         /* a method, precision or other enum argument out of range */
@@ -393,7 +397,8 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv);
    x = -1 at the left edge, y = +1 at the top). Dn is then a positive multiple of
    1 / clip w, positive in front of the camera. Errors: ANISO_ERROR_NULL_POINTER,
    ANISO_ERROR_BAD_SIZE (w, h not in 1..ANISO_MAX_DIMENSION), ANISO_ERROR_NOT_FINITE,
-   ANISO_ERROR_SINGULAR_MAP (the plane seen edge-on, or parallel axes); *map is
+   ANISO_ERROR_SINGULAR_MAP (the plane seen edge-on, or parallel axes: the pixels-to-plane
+   matrix's |det| <= 16 DBL_EPSILON times its rows' lengths, as for the map); *map is
    unchanged on failure. */
 ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
                                            const double origin[3], const double axis_u[3], const double axis_v[3]);
@@ -939,11 +944,11 @@ ANISO__PRIVATE int aniso__allocator_from(const aniso_allocator *given, aniso_all
   return 1;
 }
 ANISO__PRIVATE void *aniso__alloc(const aniso_allocator *a, size_t size) {
-  return a->alloc ? a->alloc(size, a->user) : ANISO_MALLOC(size);
+  return a->alloc ? (a->alloc)(size, a->user) : ANISO_MALLOC(size);
 }
 ANISO__PRIVATE void aniso__free(const aniso_allocator *a, void *ptr) {
   if (!ptr) return;
-  if (a->alloc) a->free(ptr, a->user);
+  if (a->alloc) (a->free)(ptr, a->user); /* parenthesized: a caller's free macro cannot take it */
   else ANISO_FREE(ptr);
 }
 
@@ -966,6 +971,19 @@ ANISO__PRIVATE double aniso__det9(const double *k) {
   return k[0] * (k[4] * k[8] - k[5] * k[7]) - k[1] * (k[3] * k[8] - k[5] * k[6]) + k[2] * (k[3] * k[7] - k[4] * k[6]);
 }
 
+/* 1 where the normalized nine k[0..8] are singular to double's rounding: |det| <=
+   ANISO__SINGULAR_C DBL_EPSILON |r1| |r2| |r3|, the rows' Euclidean lengths (each scaled
+   by its largest element, so that no square underflows). */
+#define ANISO__SINGULAR_C 16.0
+ANISO__PRIVATE double aniso__row_length(const double *r) {
+  double b = fmax(fabs(r[0]), fmax(fabs(r[1]), fabs(r[2])));
+  return b > 0.0 ? b * sqrt((r[0] / b) * (r[0] / b) + (r[1] / b) * (r[1] / b) + (r[2] / b) * (r[2] / b)) : 0.0;
+}
+ANISO__PRIVATE int aniso__singular9(const double *k) {
+  return !(fabs(aniso__det9(k)) >
+           ANISO__SINGULAR_C * DBL_EPSILON * aniso__row_length(k) * aniso__row_length(k + 3) * aniso__row_length(k + 6));
+}
+
 /* The nine coefficients k[0..8] scaled by a power of two (exact while none becomes a
    denormal) so that the largest |coefficient| is in [0.5, 1). The map is homogeneous:
    the same map, whose determinant and products neither overflow nor underflow
@@ -985,11 +1003,12 @@ ANISO__PRIVATE int aniso__normalize9(const double *k, double *out) {
 }
 
 /* The contract's checks on a map: finite coefficients first, then a determinant
-   that is not zero, once normalized (so that no scale of the map is refused). */
+   that is not zero to rounding (aniso__singular9), once normalized (so that no scale of
+   the map is refused). */
 ANISO__PRIVATE aniso_result aniso__map_check(const aniso_map *m) {
   double n[9];
   if (!aniso__map_is_finite(m)) return ANISO_ERROR_NOT_FINITE;
-  if (!aniso__normalize9(&m->a, n) || aniso__det9(n) == 0.0) return ANISO_ERROR_SINGULAR_MAP;
+  if (!aniso__normalize9(&m->a, n) || aniso__singular9(n)) return ANISO_ERROR_SINGULAR_MAP;
   return ANISO_OK;
 }
 
@@ -1156,7 +1175,7 @@ ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_fro
   if (!aniso__normalize9(H, H)) return ANISO_ERROR_SINGULAR_MAP;
   aniso__adjugate(H, adj);
   det = aniso__det9(H);
-  if (det == 0.0) return ANISO_ERROR_SINGULAR_MAP;
+  if (aniso__singular9(H)) return ANISO_ERROR_SINGULAR_MAP;
   sign = det > 0.0 ? 1.0 : -1.0;
   m.a = sign * adj[0]; m.b = sign * adj[1]; m.c = sign * adj[2];
   m.d = sign * adj[3]; m.e = sign * adj[4]; m.f = sign * adj[5];
@@ -2651,6 +2670,7 @@ typedef struct aniso__params {
   float border[4];                  /* finite, linear */
   float border_stored[4];           /* the same in the texture's stored units */
   float least[4], most[4];          /* the results' range, stored units: the texels', and the border's if read */
+  int huge_border;                  /* bit c: border_stored[c] clamped to +-ANISO__LARGEST_STORED (aniso__store_linear) */
 } aniso__params;
 
 ANISODEF void aniso_sampler_default(aniso_sampler *s) {
@@ -2684,7 +2704,13 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
   if (p->min_lod > p->max_lod) p->min_lod = p->max_lod;
   for (c = 0; c < 4; c++) {
     p->border[c] = isfinite(s->border[c]) ? s->border[c] : 0.0f;
-    p->border_stored[c] = p->border[c] / t->unit;
+    p->border_stored[c] = p->border[c] / t->unit; /* +-inf for a huge border in the 16-bit unit: clamped, */
+    if (c == 0) p->huge_border = 0;                /* as huge texels are scaled, so that sums stay finite */
+    if (!(fabsf(p->border_stored[c]) <= (float)ANISO__LARGEST_STORED) &&
+        (p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER)) {
+      p->border_stored[c] = p->border[c] > 0.0f ? (float)ANISO__LARGEST_STORED : -(float)ANISO__LARGEST_STORED;
+      p->huge_border |= 1 << c;
+    }
     p->least[c] = t->least[c];
     p->most[c] = t->most[c];
     if (p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER) {
@@ -3629,9 +3655,28 @@ ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *
 /* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
    rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
    then times the texture's unit (the one multiply of the 16-bit storage). */
+ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out);
 ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
   r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
   aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+  if (p->huge_border) aniso__huge_border_linear(t, p, r, out);
+}
+/* A channel whose border was clamped to +-ANISO__LARGEST_STORED: r between the texels'
+   edge on the border's side and the clamped border is the border's share a of the
+   footprint, about, so out is (1 - a) edge + a border in linear units (the border
+   itself where only the border is read), within the hull of the texels and the border. */
+ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
+  float in[4];
+  int c;
+  aniso__v4_store(in, r);
+  for (c = 0; c < 4; c++) {
+    float b = p->border_stored[c], edge = b > 0.0f ? t->most[c] : t->least[c], x = edge * t->unit, y = p->border[c];
+    float d = b - edge, a, o;
+    if (!(p->huge_border >> c & 1) || (b > 0.0f ? in[c] <= edge : in[c] >= edge)) continue;
+    a = d != 0.0f ? (in[c] - edge) / d : 1.0f;
+    o = a >= 1.0f ? y : (1.0f - a) * x + a * y;
+    out[c] = o < fminf(x, y) ? fminf(x, y) : o > fmaxf(x, y) ? fmaxf(x, y) : o;
+  }
 }
 
 /* The filter on a plan: out in linear units. */
