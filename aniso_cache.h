@@ -255,9 +255,6 @@
    failure nothing is allocated and the object passed in is left exactly as it was.
 
    CHANGES
-   next   a caller's free / malloc macros no longer break the implementation, a border near
-          FLT_MAX gives finite results within the texels' and its hull, and nearly singular maps
-          (|det| <= 16 DBL_EPSILON |r1| |r2| |r3|) are ANISO_ERROR_SINGULAR_MAP.
    0.3.0  microcontrollers (docs/EMBEDDED.md): float-only pixels where doubles are
           software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 523
           instructions, was 8,796; EWA 3,799, was 28,282), ANISO_SPAN_CHUNK (16 pixels
@@ -268,7 +265,10 @@
           builds' sRGB bytes by a table. The same images and bytes in the other builds.
           aniso_texture grows by 776 bytes on 64-bit targets, 520 on 32-bit ones (each
           level's packed texels and tables, float copies of 1 / w and 1 / h), aniso_cache
-          by 240 (its float pairs).
+          by 240 (its float pairs). Also: a caller's free / malloc macros no longer break
+          the implementation, a border near FLT_MAX gives finite results within the
+          texels' and its hull, and nearly singular maps (|det| <= 16 DBL_EPSILON |r1| |r2|
+          |r3|) are ANISO_ERROR_SINGULAR_MAP.
    0.2.3  faster spans, the same images and bytes: sRGB bytes from a guess and two
           comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB up
           to 1.8x as fast, NEAREST); the footprint phase divides only for what the filter
