@@ -533,7 +533,9 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
    flickers); EWA_FAST weighs about twice as many probes by EWA's Gaussian (smooth,
    no flicker, 2 dB under EWA; 1.3x ANISOTROPIC's time at max anisotropy 8 on the
    bench scene, native build; 1.5x at 16 in 0.2.0); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
-   the one to use with a Gaussian pixel filter. Channels are filtered
+   the one to use with a Gaussian pixel filter. The sampler's mag_filter may replace
+   any of them where the pixel is magnified (the major radius's level of detail at or
+   below 0: see aniso_sampler) by NEAREST's or BILINEAR's read of level 0. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
    Memory: aniso_texture_storage_bytes(storage, w, h), one allocation per texture (8
    bytes per texel over all levels for 8-bit sources, 16 for float ones, 4 or 2 for the
@@ -722,7 +724,16 @@ ANISODEF void aniso_texture_free(aniso_texture *t);
    allows. With ANISO_WRAP_BORDER the last level (1 x 1) is the texture's mean
    everywhere: a footprint that covers the whole texture does not see the border. A
    view's short chain (aniso_texture_view_mips) has no such level: its coarsest level
-   is clamped to as max_lod would, and sees the border beyond its edges as the others. */
+   is clamped to as max_lod would, and sees the border beyond its edges as the others.
+   mag_filter (GL's magnification filter): where a pixel is magnified, that is where
+   clamp(log2(major radius in level-0 texels) + lod_bias, min_lod, max_lod) <= 0 (GL's
+   rule on the footprint's larger axis, the same test for every filter; a footprint
+   that covers the texture is never magnified unless max_lod <= 0), ANISO_MAG_NEAREST
+   reads level 0 as ANISO_FILTER_NEAREST does and ANISO_MAG_LINEAR as
+   ANISO_FILTER_BILINEAR does, bit for bit; elsewhere, and everywhere with
+   ANISO_MAG_DEFAULT (0: a zero-filled sampler's) or an unknown value, the filter acts
+   alone, as before 0.3.0. */
+typedef enum aniso_mag_filter { ANISO_MAG_DEFAULT = 0, ANISO_MAG_NEAREST, ANISO_MAG_LINEAR } aniso_mag_filter;
 typedef struct aniso_sampler {
   aniso_filter filter;
   aniso_wrap wrap_u, wrap_v;
@@ -730,10 +741,11 @@ typedef struct aniso_sampler {
   float lod_bias;         /* added to the level of detail (default 0): + 1 reads a level coarser */
   float min_lod, max_lod; /* its bounds (defaults 0 and 1000), fractional levels allowed */
   float border[4];        /* ANISO_WRAP_BORDER's colour, linear RGBA as given (default 0, 0, 0, 0) */
+  aniso_mag_filter mag_filter; /* where magnified (since 0.3.0; default and unknown: ANISO_MAG_DEFAULT) */
 } aniso_sampler;
 
 /* EWA, repeat both ways, max anisotropy 16, no bias, lod in [0, 1000], a transparent
-   black border; sets every field. */
+   black border, ANISO_MAG_DEFAULT; sets every field. */
 ANISODEF void aniso_sampler_default(aniso_sampler *s);
 
 /* One pixel: (u, v) its texture coordinates, e its ellipse (from any cache), in
@@ -2651,6 +2663,7 @@ typedef struct aniso__params {
   float border[4];                  /* finite, linear */
   float border_stored[4];           /* the same in the texture's stored units */
   float least[4], most[4];          /* the results' range, stored units: the texels', and the border's if read */
+  int mag;                          /* the filter where magnified (ANISO_FILTER_NEAREST or _BILINEAR); -1: filter alone */
 } aniso__params;
 
 ANISODEF void aniso_sampler_default(aniso_sampler *s) {
@@ -2663,6 +2676,7 @@ ANISODEF void aniso_sampler_default(aniso_sampler *s) {
   s->min_lod = 0.0f;
   s->max_lod = 1000.0f;
   s->border[0] = s->border[1] = s->border[2] = s->border[3] = 0.0f;
+  s->mag_filter = ANISO_MAG_DEFAULT;
 }
 
 ANISO__PRIVATE aniso_wrap aniso__wrap_ok(int w) {
@@ -2682,6 +2696,9 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
   p->max_lod = aniso__or(s->max_lod, 1000);
   p->min_lod = aniso__or(s->min_lod, 0);
   if (p->min_lod > p->max_lod) p->min_lod = p->max_lod;
+  c = (int)s->mag_filter; /* a mag filter that is the filter itself changes nothing */
+  p->mag = c == (int)ANISO_MAG_NEAREST ? (int)ANISO_FILTER_NEAREST : c == (int)ANISO_MAG_LINEAR ? (int)ANISO_FILTER_BILINEAR : -1;
+  if (p->mag == p->filter) p->mag = -1;
   for (c = 0; c < 4; c++) {
     p->border[c] = isfinite(s->border[c]) ? s->border[c] : 0.0f;
     p->border_stored[c] = p->border[c] / t->unit;
@@ -2795,6 +2812,24 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params
   l = (int)lod;
   *frac = (float)(lod - (aniso__real)l);
   return l;
+}
+
+/* The mag filter's test: 1 where ellipse (A, B, C, F) is magnified, GL's rule:
+   clamp(log2(major radius) + lod_bias, min_lod, max_lod) <= 0, the major radius in
+   level-0 texels as TRILINEAR's (an unbounded footprint: the largest level of detail);
+   no footprint: 0 (the filter rejects it either way). */
+ANISO__PRIVATE int aniso__magnified(const aniso_texture *t, const aniso__params *p, aniso__real A, aniso__real B,
+                                    aniso__real C, aniso__real F) {
+  aniso__footprint fp;
+  aniso__real radius2, lod;
+  if (!isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F) ||
+      !aniso__footprint_of(t, A, B, C, F, ANISO_FILTER_TRILINEAR, &fp))
+    return 0;
+  radius2 = fp.unbounded ? ANISO__HUGE : fp.major2;
+  lod = radius2 >= ANISO__HUGE ? ANISO__R(1e9) : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__log2(radius2) : ANISO__R(-1e9);
+  lod += p->lod_bias;
+  lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
+  return !(lod > 0);
 }
 
 #if defined(ANISO__SIMD)
@@ -3654,6 +3689,13 @@ ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *
                                    aniso__real B, aniso__real C, aniso__real F, float out[4]) {
   aniso__footprint fp;
   aniso__plan pl;
+  aniso__params q;
+  if (p->mag >= 0 && aniso__magnified(t, p, A, B, C, F)) { /* the mag filter: NEAREST or BILINEAR */
+    q = *p;
+    q.filter = q.mag;
+    q.mag = -1;
+    p = &q;
+  }
   if (!aniso__prepare(t, p, u, v, A, B, C, F, &fp)) return 0;
   aniso__plan_of(t, p, &fp, &pl);
   aniso__filter(t, p, &pl, u, v, out);
@@ -4149,6 +4191,9 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
 
 #endif
 
+ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                              int n, const aniso_ellipse *e, float *out);
+
 /* n <= ANISO__CHUNK pixels with ellipses e and coordinates from src: the ones with a
    footprint written to out; returns which, bit k for pixel k. In passes over the chunk (the
    coordinates and footprints of all its pixels, then the filtering), not pixel by
@@ -4160,6 +4205,7 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   aniso__plan plan[ANISO__CHUNK];
   aniso__pixels done = 0u;
   int k;
+  if (p->mag >= 0) return aniso__mag_chunk(t, p, src, n, e, out); /* once a chunk: nothing per pixel by default */
 #if defined(ANISO__SIMD)
   aniso__block B;
   const double *u = B.u, *v = B.v;
@@ -4240,6 +4286,34 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
   return done;
+}
+
+/* A chunk with a mag filter: the magnified pixels through the chunk code as the mag
+   filter, the others as the filter, each pass with the other's ellipses made invalid
+   (F = 0: no footprint, nothing written), so that each pixel's value is that filter's
+   own, bit for bit. The test is scalar, per pixel (a chunk of ellipses more on the stack). */
+ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                              int n, const aniso_ellipse *e, float *out) {
+  aniso_ellipse part[ANISO__CHUNK];
+  aniso__params q = *p;
+  aniso__pixels mag = 0u, done;
+  int k;
+  for (k = 0; k < n; k++)
+    if (aniso__magnified(t, p, (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C, (aniso__real)e[k].F))
+      mag |= (aniso__pixels)1 << k;
+  q.mag = -1;
+  if (mag == 0u) return aniso__filter_chunk(t, &q, src, n, e, out);
+  for (k = 0; k < n; k++) {
+    part[k] = e[k];
+    if ((mag >> k) & 1u) part[k].F = 0.0f;
+  }
+  done = mag == (((aniso__pixels)2 << (n - 1)) - 1u) ? 0u : aniso__filter_chunk(t, &q, src, n, part, out);
+  for (k = 0; k < n; k++) {
+    part[k] = e[k];
+    if (!((mag >> k) & 1u)) part[k].F = 0.0f;
+  }
+  q.filter = p->mag;
+  return done | aniso__filter_chunk(t, &q, src, n, part, out);
 }
 
 /* n <= ANISO__CHUNK pixels of row y from x inside the cache: their ellipses from the
