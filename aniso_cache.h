@@ -265,7 +265,11 @@
           builds' sRGB bytes by a table. The same images and bytes in the other builds.
           aniso_texture grows by 776 bytes on 64-bit targets, 520 on 32-bit ones (each
           level's packed texels and tables, float copies of 1 / w and 1 / h), aniso_cache
-          by 240 (its float pairs).
+          by 240 (its float pairs). A magnification filter (issue 21): aniso_sampler's
+          new last field mag_filter, ANISO_MAG_NEAREST or _LINEAR, reads level 0 as
+          NEAREST or BILINEAR where clamp(log2(major radius) + lod_bias, min_lod,
+          max_lod) <= 0, for every filter; ANISO_MAG_DEFAULT (zero) keeps each filter's
+          images and speed; aniso_sampler grows by 4 bytes.
    0.2.3  faster spans, the same images and bytes: sRGB bytes from a guess and two
           comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB up
           to 1.8x as fast, NEAREST); the footprint phase divides only for what the filter

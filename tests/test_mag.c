@@ -10,7 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { TW = 64, TH = 64, N = 150 };
+#define TW 64
+#define TH 64
+#define N 150
 
 static unsigned rng = 12345u;
 static float rnd(void) {
@@ -107,10 +109,12 @@ static void test_sample(const aniso_texture *t) {
     sampler(&ref, f, ANISO_MAG_DEFAULT);
     sampler(&s, f, 3);
     CHECK(sample_same(t, &s, &ref, &e));
+#ifndef __cplusplus /* C++ leaves an enum's value beyond its bits unspecified */
     s.mag_filter = (aniso_mag_filter)-1;
     CHECK(sample_same(t, &s, &ref, &e));
     s.mag_filter = (aniso_mag_filter)1000;
     CHECK(sample_same(t, &s, &ref, &e));
+#endif
     sampler(&s, ANISO_FILTER_NEAREST, ANISO_MAG_DEFAULT);
     bad = !sample_same(t, &s, &ref, &e);
     CHECK(f == ANISO_FILTER_NEAREST || bad);
