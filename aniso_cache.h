@@ -4195,9 +4195,6 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
 
 #endif
 
-ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                              int n, const aniso_ellipse *e, float *out);
-
 /* n <= ANISO__CHUNK pixels with ellipses e and coordinates from src: the ones with a
    footprint written to out; returns which, bit k for pixel k. In passes over the chunk (the
    coordinates and footprints of all its pixels, then the filtering), not pixel by
@@ -4209,7 +4206,6 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   aniso__plan plan[ANISO__CHUNK];
   aniso__pixels done = 0u;
   int k;
-  if (p->mag >= 0) return aniso__mag_chunk(t, p, src, n, e, out); /* once a chunk: nothing per pixel by default */
 #if defined(ANISO__SIMD)
   aniso__block B;
   const double *u = B.u, *v = B.v;
@@ -4292,10 +4288,13 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   return done;
 }
 
-/* A chunk with a mag filter: the magnified pixels through the chunk code as the mag
-   filter, the others as the filter, each pass with the other's ellipses made invalid
-   (F = 0: no footprint, nothing written), so that each pixel's value is that filter's
-   own, bit for bit. The test is scalar, per pixel (a chunk of ellipses more on the stack). */
+/* aniso__filter_chunk with the sampler's mag filter, which the callers take once a
+   chunk where there is one (nothing per pixel without): the magnified pixels through
+   the chunk code as the mag filter, the others as the filter, each pass with the
+   other's ellipses made invalid (F = 0: no footprint, nothing written), so that each
+   pixel's value is that filter's own, bit for bit. The test is scalar, per pixel; the
+   stack grows by a chunk of ellipses and the params (about 400 bytes in float-only
+   builds), not by a second chunk's frame. */
 ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                               int n, const aniso_ellipse *e, float *out) {
   aniso_ellipse part[ANISO__CHUNK];
@@ -4332,7 +4331,7 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_cache *c, const anis
   src.x = x;
   src.u = src.v = NULL;
   aniso_cache_ellipse_span(c, y, x, n, e);
-  return aniso__filter_chunk(t, p, &src, n, e, out);
+  return p->mag >= 0 ? aniso__mag_chunk(t, p, &src, n, e, out) : aniso__filter_chunk(t, p, &src, n, e, out);
 }
 
 /* The sRGB byte of linear x, exactly rounded: how many thresholds lie at or below x.
@@ -4636,7 +4635,8 @@ ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int
   for (k = 0; k < n; k += ANISO__CHUNK) {
     src.u = u + k;
     src.v = v + k;
-    aniso__filter_chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k);
+    if (p.mag >= 0) aniso__mag_chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k);
+    else aniso__filter_chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k);
   }
 }
 
