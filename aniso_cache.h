@@ -256,8 +256,8 @@
 
    CHANGES
    0.3.0  microcontrollers (docs/EMBEDDED.md): float-only pixels where doubles are
-          software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 523
-          instructions, was 8,796; EWA 3,799, was 28,282), ANISO_SPAN_CHUNK (16 pixels
+          software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 527
+          instructions, was 8,796; EWA 3,807, was 28,282), ANISO_SPAN_CHUNK (16 pixels
           there: under 4 KB of stack); textures in less memory, and in place:
           ANISO_STORAGE_RGBA8 and _RGB565 (aniso_texture_init_mips_as), views of the
           caller's levels, short chains included (aniso_texture_view_mips); RGB565 out
@@ -790,8 +790,8 @@ ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *
    4-0 blue; alpha dropped): each channel clamped to [0, 1], encoded (sRGB with
    ANISO_RGB565_SRGB, else as it is) and exactly rounded to the nearest of 32 levels (red,
    blue) or 64 (green): by a table and one comparison (every float in [0, 1.5] checked in
-   the scalar, float-only and AVX-512 builds), costing less than the sRGB bytes (522
-   instructions a NEAREST pixel against 553 on a Cortex-M4F); ANISO_RGB565_SWAP swaps the two bytes of each value (SPI displays). */
+   the scalar, float-only and AVX-512 builds), costing less than the sRGB bytes (494
+   instructions a NEAREST pixel against 527 on a Cortex-M4F); ANISO_RGB565_SWAP swaps the two bytes of each value (SPI displays). */
 #define ANISO_RGB565_SRGB 1
 #define ANISO_RGB565_SWAP 2
 ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
