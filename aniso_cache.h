@@ -3694,20 +3694,18 @@ ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *
 /* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
    rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
    then times the texture's unit (the one multiply of the 16-bit storage). */
-ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out);
 ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
   r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
   aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
-  if (p->huge_border) aniso__huge_border_linear(t, p, r, out);
 }
 /* A channel whose border was clamped to +-ANISO__LARGEST_STORED: r between the texels'
    edge on the border's side and the clamped border is the border's share a of the
    footprint, about, so out is (1 - a) edge + a border in linear units (the border
    itself where only the border is read), within the hull of the texels and the border. */
-ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
+ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, float *out) {
   float in[4];
   int c;
-  aniso__v4_store(in, r);
+  for (c = 0; c < 4; c++) in[c] = out[c] / t->unit; /* back to stored units: the share is approximate anyway */
   for (c = 0; c < 4; c++) {
     float b = p->border_stored[c], edge = b > 0.0f ? t->most[c] : t->least[c], x = edge * t->unit, y = p->border[c];
     float d = b - edge, a, o;
@@ -3748,6 +3746,7 @@ ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *
   if (!aniso__prepare(t, p, u, v, A, B, C, F, &fp)) return 0;
   aniso__plan_of(t, p, &fp, &pl);
   aniso__filter(t, p, &pl, u, v, out);
+  if (p->huge_border) aniso__huge_border_linear(t, p, out);
   return 1;
 }
 
@@ -4366,6 +4365,19 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
 
 /* n <= ANISO__CHUNK pixels of row y from x inside the cache: their ellipses from the
    cache, their coordinates from its map; returns aniso__filter_chunk's bits. */
+/* Every chunk of pixels: the filter, or with a mag filter aniso__mag_chunk; then the
+   channels of a huge border mapped back (a pass of their own, off the pixels' path:
+   tested per pixel, it cost NEAREST to TRILINEAR 3-4 %). */
+ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src, int n,
+                                          const aniso_ellipse *e, float *out) {
+  aniso__pixels done = p->mag >= 0 ? aniso__mag_chunk(t, p, src, n, e, out) : aniso__filter_chunk(t, p, src, n, e, out);
+  int k;
+  if (p->huge_border)
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u) aniso__huge_border_linear(t, p, out + 4 * k);
+  return done;
+}
+
 ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p,
                                                      int y, int x, int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
@@ -4376,7 +4388,7 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_cache *c, const anis
   src.x = x;
   src.u = src.v = NULL;
   aniso_cache_ellipse_span(c, y, x, n, e);
-  return p->mag >= 0 ? aniso__mag_chunk(t, p, &src, n, e, out) : aniso__filter_chunk(t, p, &src, n, e, out);
+  return aniso__chunk(t, p, &src, n, e, out);
 }
 
 /* The sRGB byte of linear x, exactly rounded: how many thresholds lie at or below x.
@@ -4680,8 +4692,7 @@ ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int
   for (k = 0; k < n; k += ANISO__CHUNK) {
     src.u = u + k;
     src.v = v + k;
-    if (p.mag >= 0) aniso__mag_chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k);
-    else aniso__filter_chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k);
+    aniso__chunk(t, &p, &src, n - k < ANISO__CHUNK ? n - k : ANISO__CHUNK, e + k, out_rgba + 4 * (size_t)k);
   }
 }
 
