@@ -201,8 +201,9 @@ demo: $(EXAMPLE_BINS)
 # ---- benchmarks (make bench) ----
 # The coefficient bench is built three ways (no vectorization, as on a small core;
 # the portable -O2; native -O3 -march=native) and each is run; the pipeline bench
-# runs native; the report compares the builds, judges the targets and draws the
-# SVG charts. Everything lands in build/bench/. A few minutes on two cores.
+# runs native (one and two threads, then the rolled scene against the bench scene on
+# one thread it pins to core 1); the report compares the builds, judges the targets
+# and draws the SVG charts. Everything lands in build/bench/. A few minutes on two cores.
 BENCH_DIR      = $(BUILD)/bench
 BENCH_CC       = gcc
 BENCH_FLAGS    = -std=c99 -g $(WARN) -I.
@@ -247,7 +248,8 @@ bench: $(BENCH_BINS)
 	@CC=$(BENCH_CC) sh bench/benchmarks_md.sh $(BENCH_DIR) > docs/BENCHMARKS.md && echo "bench: docs/BENCHMARKS.md written"
 
 # make bench-ab REF=<commit>: this tree's pipeline against that commit's header (0.2.0 or
-# later), both with AB_FLAGS, in one program (bench/bench_ab.c) that times each frame in
+# later), both with AB_FLAGS, on the bench scene and the rolled one (public API only, so
+# any such commit builds), in one program (bench/bench_ab.c) that times each frame in
 # a child process; the ref's header is put first on the include path, so its unit sees
 # it instead of ours.
 AB_FLAGS  ?= -O3 -march=native

@@ -104,21 +104,47 @@ static inline bench_stats bench_summarize(double *samples, int n) {
 
 /* ---- the scene: a camera over a textured ground plane ------------------------- */
 
+/* A row (p, q, t) of a map, read at (x', y') = (cr x - sr y + tx, sr x + cr y + ty)
+   instead of (x, y): (p cr + q sr, q cr - p sr, p tx + q ty + t). */
+static inline void bench_turn_row(double *p, double *q, double *t, double cr, double sr, double tx, double ty) {
+  double p0 = *p, q0 = *q;
+  *p = p0 * cr + q0 * sr;
+  *q = q0 * cr - p0 * sr;
+  *t += p0 * tx + q0 * ty;
+}
+
 /* The map of a camera 1 unit above the ground plane, 60 degrees of horizontal field
    of view, pitched down so that the horizon lies at row horizon_row (negative: above
    the screen, every pixel sees the ground), looking at a texture that repeats every
-   `repeat` units of ground and is turned by `angle` radians against the screen.
+   `repeat` units of ground and is turned by `angle` radians against the screen, the
+   camera then rolled by `roll` radians about its axis (0: level, the horizon a row).
    Dn = (y - horizon_row) cos(pitch): positive below the horizon. */
-static inline void bench_ground_map(aniso_map *m, int w, int h, double horizon_row, double repeat, double angle) {
+static inline void bench_ground_map(aniso_map *m, int w, int h, double horizon_row, double repeat, double angle,
+                                    double roll) {
   double f = 0.5 * (double)w / tan(3.14159265358979 / 6.0), cy = 0.5 * (double)h, cx = 0.5 * (double)w;
   double pitch = atan((cy - horizon_row) / f), sp = sin(pitch), cp = cos(pitch);
   double ca = cos(angle) / repeat, sa = sin(angle) / repeat;
+  double cr = cos(roll), sr = sin(roll), tx = cx - cr * cx + sr * cy, ty = cy - sr * cx - cr * cy;
   /* ground X = (x - cx) / Dn, ground Z = ((cy - y) sp + f cp) / Dn */
   double xa = 1.0, xc = -cx;                      /* X numerator: xa x + xc */
   double zb = -sp, zc = cy * sp + f * cp;         /* Z numerator: zb y + zc */
   m->a = ca * xa;  m->b = -sa * zb; m->c = ca * xc - sa * zc;
   m->d = sa * xa;  m->e = ca * zb;  m->f = sa * xc + ca * zc;
   m->g = 0.0;      m->h = cp;       m->i = f * sp - cy * cp;
+  /* The roll: the rolled camera sees at (x, y) what the level one saw at (x, y) turned
+     by `roll` about the screen's centre. Then g = h sin(roll): depth changes along a row. */
+  bench_turn_row(&m->a, &m->b, &m->c, cr, sr, tx, ty);
+  bench_turn_row(&m->d, &m->e, &m->f, cr, sr, tx, ty);
+  bench_turn_row(&m->g, &m->h, &m->i, cr, sr, tx, ty);
+}
+
+/* The scene of the pipeline benches: the horizon at 30 % of the height (at the centre
+   column), the texture repeating every 2 units, turned 0.5 radians. The bench scene is
+   it level (roll 0: every row at one depth, the map's g = 0, the easy case); the rolled
+   scene is it rolled BENCH_ROLL radians, its horizon tilted across the screen. */
+#define BENCH_ROLL 0.3
+static inline void bench_scene_map(aniso_map *m, int w, int h, double roll) {
+  bench_ground_map(m, w, h, 0.3 * h, 2.0, 0.5, roll);
 }
 
 /* The pipeline benches' texture side and filters. */
@@ -147,7 +173,9 @@ static inline void bench_texture_pixels(unsigned char *px) {
    the header states for each filter (the filters expose no counter): nearest 1,
    bilinear 4, trilinear 8 (4 on level 0 alone), anisotropic that per probe times the
    probes, EWA the texel centres inside the clamped ellipse plus the reconstruction
-   term on its level, and on the next one when two are blended. */
+   term on its level, and on the next one when two are blended. A degenerate ellipse
+   (det <= 0, as near a tilted horizon) covers the whole texture: the filters read the
+   last level, one trilinear probe there, EWA its one texel. */
 static inline void bench_estimate_texels(double A, double B, double C, double F, double max_aniso,
                                          double texels[BENCH_FILTERS]) {
   double at = A / (BENCH_TEX * BENCH_TEX), bt = B / (BENCH_TEX * BENCH_TEX), ct = C / (BENCH_TEX * BENCH_TEX), det = at * ct - 0.25 * bt * bt;
@@ -156,6 +184,11 @@ static inline void bench_estimate_texels(double A, double B, double C, double F,
   int k;
   texels[0] = 1;
   texels[1] = 4;
+  if (!(det > 0) || !(major < 1e15)) { /* the library's "unbounded" footprint */
+    texels[2] = texels[3] = texels[5] = 4;
+    texels[4] = 1;
+    return;
+  }
   texels[2] = major > 1 && log2(major) < top ? 8 : 4;
   n = ceil(major / minor) < floor(max_aniso) ? ceil(major / minor) : floor(max_aniso);
   texels[3] = n * (major / n > 1 && log2(major / n) < top ? 8 : 4);
@@ -166,7 +199,8 @@ static inline void bench_estimate_texels(double A, double B, double C, double F,
   for (k = 0; k < 2; k++) { /* level floor(lod), and the next if blended */
     if (k == 1 && (lod - floor(lod) <= 0.75 || lod >= top)) break;
     scale = pow(2.0, -(floor(lod) + k));
-    texels[4] += 3.14159265 * sqrt(major * major * scale * scale + 1) * sqrt(kept * kept * scale * scale + 1);
+    texels[4] += floor(lod) + k >= top ? 1 /* the last level is its mean */
+                                       : 3.14159265 * sqrt(major * major * scale * scale + 1) * sqrt(kept * kept * scale * scale + 1);
   }
   /* EWA_FAST: probes one kept minor apart within the major radius, on log2(1.22 kept) */
   n = 2 * floor(major / kept) + 1;

@@ -102,7 +102,7 @@ int main(int argc, char **argv) {
     aniso_map map;
     size_t pyramid = 0, shaded;
     int lw = BENCH_TEX, lh = BENCH_TEX;
-    bench_ground_map(&map, w, h, 0.3 * h, 2.0, 0.5);
+    bench_scene_map(&map, w, h, 0.0);
     shaded = bench_texels_per_pixel(&map, w, h, (double)MAX_ANISO, texels);
     for (;;) {
       pyramid += (size_t)lw * (size_t)lh;

@@ -67,8 +67,8 @@ static void measure(int w, int h, aniso_precision p, double ms_per_config, resul
   }
   /* Horizon a tenth of the screen above its top: every pixel sees the ground, as in
      the paper's whole-screen figures. */
-  bench_ground_map(&map, w, h, -0.1 * h, 4.0, 0.5);
-  bench_ground_map(&turned, w, h, -0.12 * h, 4.0, 0.51); /* pitched and turned: every term changes */
+  bench_ground_map(&map, w, h, -0.1 * h, 4.0, 0.5, 0.0);
+  bench_ground_map(&turned, w, h, -0.12 * h, 4.0, 0.51, 0.0); /* pitched and turned: every term changes */
   for (m = 0; m < ANISO_METHOD_COUNT; m++) {
     size_t before = bench_live_bytes;
     t0 = bench_now_ms();

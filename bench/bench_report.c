@@ -2,7 +2,7 @@
    met, and draws the charts as SVG (no dependencies).
 
    usage: bench_report OUT_DIR BUILD...      (the builds as named to bench_coeffs)
-   reads OUT_DIR/coeffs-BUILD.csv and, if present, OUT_DIR/pipeline.csv;
+   reads OUT_DIR/coeffs-BUILD.csv and, if present, OUT_DIR/pipeline.csv and OUT_DIR/scenes.csv;
    writes OUT_DIR/fig3_memory.svg, coeffs_time_vs_paper.svg, coeffs_time_at_once.svg, coeffs_time_written.svg,
    pipeline_frame.svg and targets.txt */
 #include "bench.h"
@@ -261,9 +261,22 @@ static int pipe_row(const table *t, const char *width, const char *filter, const
   return table_find(t, "width", width, "filter", filter, "threads", threads, "method", method, (const char *)NULL);
 }
 
+/* The row of one filter of one scene ("bench" or "rolled") in scenes.csv (-1 if missing). */
+static int scene_row(const table *t, const char *filter, const char *scene) {
+  return table_find(t, "filter", filter, "scene", scene, (const char *)NULL);
+}
+
+/* One filter's time on the rolled scene over the bench scene's, per pixel drawn or
+   (col "ns_per_texel") per texel read. */
+static double rolled_over_bench(const table *t, const char *filter, const char *col) {
+  return table_num(t, scene_row(t, filter, "rolled"), col) / table_num(t, scene_row(t, filter, "bench"), col);
+}
+
 /* summary.md: the paper's tables beside this machine's (double, every size, the last
-   build), the builds compared (float, 1920x1080), and the pipeline. */
-static void write_summary(const char *dir, const table *coeffs, const char *const *builds, int nb, const table *pipe) {
+   build), the builds compared (float, 1920x1080), the pipeline, and the rolled scene
+   against the bench scene. */
+static void write_summary(const char *dir, const table *coeffs, const char *const *builds, int nb, const table *pipe,
+                          const table *scenes) {
   FILE *f = bench_open(dir, "summary.md", "w");
   const table *native = &coeffs[nb - 1];
   int s, m, b, c;
@@ -376,6 +389,29 @@ static void write_summary(const char *dir, const table *coeffs, const char *cons
               100 * table_num(pipe, re, "coeff_share"));
     }
   }
+  if (scenes->nrows > 0) {
+    int r0 = scene_row(scenes, "nearest", "bench"), r1 = scene_row(scenes, "nearest", "rolled");
+    fprintf(f, "\nThe rolled scene (the camera rolled %s rad: rows not at one depth) against the bench scene, %sx%s, "
+               "one thread%s, %s rounds with the scenes in alternate frames; ms: median (p25-p75); drawn: pixels in "
+               "front of the horizon (bench %s, rolled %s); texels read per pixel drawn estimated (bench.h):\n\n",
+            table_get(scenes, r1, "roll"), table_get(scenes, r0, "width"), table_get(scenes, r0, "height"),
+            atoi(table_get(scenes, r0, "pinned")) ? " pinned to core 1" : " (not pinned)", table_get(scenes, r0, "frames"),
+            table_get(scenes, r0, "drawn_pixels"), table_get(scenes, r1, "drawn_pixels"));
+    fprintf(f, "| filter | bench ms | rolled ms | bench ns/pixel | rolled ns/pixel | bench texels/pixel | "
+               "rolled texels/pixel | bench ns/texel | rolled ns/texel | rolled/bench per pixel | rolled/bench per texel |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (c = 0; c < FILTERS; c++) {
+      int rb = scene_row(scenes, filter_names[c], "bench"), rr = scene_row(scenes, filter_names[c], "rolled");
+      fprintf(f, "| %s | %.1f (%.1f-%.1f) | %.1f (%.1f-%.1f) | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %.2fx | %.2fx |\n",
+              filter_names[c], table_num(scenes, rb, "median_ms"), table_num(scenes, rb, "p25_ms"),
+              table_num(scenes, rb, "p75_ms"), table_num(scenes, rr, "median_ms"), table_num(scenes, rr, "p25_ms"),
+              table_num(scenes, rr, "p75_ms"), table_num(scenes, rb, "ns_per_pixel"), table_num(scenes, rr, "ns_per_pixel"),
+              table_num(scenes, rb, "texels_per_pixel_est"), table_num(scenes, rr, "texels_per_pixel_est"),
+              table_num(scenes, rb, "ns_per_texel"), table_num(scenes, rr, "ns_per_texel"),
+              rolled_over_bench(scenes, filter_names[c], "ns_per_pixel"),
+              rolled_over_bench(scenes, filter_names[c], "ns_per_texel"));
+    }
+  }
   fclose(f);
 }
 
@@ -468,9 +504,8 @@ static void pipeline_section(const char *dir, const table *pipe) {
     if (budget_ms[f] > 0)
       target(t1 <= budget_ms[f], "pipeline 1280x720 %-11s <= %.0f ms per frame: %.1f ms (processor time %.1f ms; %.2f of a core)",
              filter_names[f], budget_ms[f], t1, table_num(pipe, r1, "cpu_ms"), table_num(pipe, r1, "cores_used"));
-    if (budget_ms[f] > 0)
-      target(t1 / t2 >= 1.8, "pipeline 1280x720 %-11s two threads >= 1.8x one: %.2fx (%.1f -> %.1f ms; %.2f cores got)",
-             filter_names[f], t1 / t2, t1, t2, table_num(pipe, r2, "cores_used"));
+    target(t1 / t2 >= 1.8, "pipeline 1280x720 %-11s two threads >= 1.8x one: %.2fx (%.1f -> %.1f ms; %.2f cores got)",
+           filter_names[f], t1 / t2, t1, t2, table_num(pipe, r2, "cores_used"));
     for (s = 0; s < 4; s++)
       v[f * 4 + s] = table_num(pipe, pipe_row(pipe, s < 2 ? "1280" : "1920", filter_names[f], s % 2 ? "2" : "1", method),
                                "median_ms");
@@ -479,13 +514,29 @@ static void pipeline_section(const char *dir, const table *pipe) {
            "ms per frame (median)", FILTERS, filter_names, 4, series, v, 0, "");
 }
 
+/* The rolled scene's targets (issue 20): per texel read, at most 1.15x the bench
+   scene's time, for the filters whose work follows the footprint. */
+static void scenes_section(const table *scenes) {
+  static const int judged[FILTERS] = {0, 0, 1, 1, 1, 1};
+  int f;
+  for (f = 0; f < FILTERS; f++) {
+    if (!judged[f]) continue;
+    target(rolled_over_bench(scenes, filter_names[f], "ns_per_texel") <= 1.15,
+           "rolled scene 1280x720 %-11s <= 1.15x the bench scene per texel read: %.2fx (per pixel drawn %.2fx; "
+           "%.1f -> %.1f ms)", filter_names[f], rolled_over_bench(scenes, filter_names[f], "ns_per_texel"),
+           rolled_over_bench(scenes, filter_names[f], "ns_per_pixel"),
+           table_num(scenes, scene_row(scenes, filter_names[f], "bench"), "median_ms"),
+           table_num(scenes, scene_row(scenes, filter_names[f], "rolled"), "median_ms"));
+  }
+}
+
 /* ---- main ----------------------------------------------------------------------- */
 
 int main(int argc, char **argv) {
   const char *dir = argc > 1 ? argv[1] : ".";
   const char *const *builds = (const char *const *)(argv + 2);
-  int nb = argc - 2 > MAX_BUILDS ? MAX_BUILDS : argc - 2, b, have_pipe;
-  table coeffs[MAX_BUILDS], pipe;
+  int nb = argc - 2 > MAX_BUILDS ? MAX_BUILDS : argc - 2, b, have_pipe, have_scenes;
+  table coeffs[MAX_BUILDS], pipe, scenes;
   char name[256];
   if (nb < 1) {
     fprintf(stderr, "usage: bench_report OUT_DIR BUILD...\n");
@@ -499,6 +550,7 @@ int main(int argc, char **argv) {
     }
   }
   have_pipe = table_load(&pipe, dir, "pipeline.csv") && pipe.nrows > 0;
+  have_scenes = table_load(&scenes, dir, "scenes.csv") && scenes.nrows > 0;
   targets_out = bench_open(dir, "targets.txt", "w");
   compare_builds(coeffs, builds, nb);
   coeff_charts(dir, coeffs, builds, nb);
@@ -509,7 +561,8 @@ int main(int argc, char **argv) {
     pipeline_section(dir, &pipe);
   else
     printf("  (pipeline.csv missing: the pipeline bench did not run, its targets are not judged)\n");
-  write_summary(dir, coeffs, builds, nb, &pipe);
+  if (have_scenes) scenes_section(&scenes);
+  write_summary(dir, coeffs, builds, nb, &pipe, &scenes);
   fclose(targets_out);
   printf("\n%d targets met, %d missed (written to %s/targets.txt; tables for the README in summary.md)\n", targets_met,
          targets_missed, dir);

@@ -12,7 +12,17 @@ Written by \`make bench\` ($(date -u '+%Y-%m-%d %H:%M UTC')); do not edit: run i
 - compiler: $(${CC:-gcc} --version | head -n 1)
 - scene of every pipeline figure: a receding ground plane (bench/bench.h), 1024 x 1024
   RGBA8 texture (16-bit storage), float ANISO_CACHE_SEPARABLE cache, max anisotropy 8;
-  times are medians of interleaved rounds.
+  times are medians of interleaved rounds. The rolled scene is the same camera rolled
+  0.3 radians about its axis (\`bench_scene_map\`): its horizon is tilted and its rows
+  are not at one depth (the map's g != 0), where the bench scene's rows each are.
+- texels read are not counted (the library has no counter): bench/bench.h
+  (\`bench_estimate_texels\`) estimates them from each drawn pixel's ellipse by each
+  filter's stated rule, one model for both scenes: nearest 1, bilinear 4, trilinear 8
+  (4 where it reads one level), anisotropic its probes times 8 or 4, EWA the texel
+  centres in the clamped ellipse (its area in the read level's texels, with Heckbert's
+  unit term) on each level it reads, EWA_FAST its probes times 8 or 4; a degenerate
+  footprint reads the 1 x 1 level. Per-texel figures are that model's: good for
+  comparing the scenes, not a count.
 
 ## The pipeline in four builds (bench/bench_builds.c: builds.md)
 
