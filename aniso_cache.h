@@ -3522,40 +3522,66 @@ ANISO__PRIVATE void aniso__ewa_setup(const aniso__ewa_shape *e, int k0, int k1, 
   b->count = m;
 }
 
+/* Where a walk of level l goes: lines across axis o (columns where the shape walks by
+   column), at offsets d = k - of from the centre for k in k0..k1, each a run along
+   axis n whose middle lies at nf + slope d; texel (i, k) of the walk is line io + k,
+   texel in + i of it, element so (io + k) + sn (in + i) once wrapped. */
+typedef struct aniso__ewa_frame {
+  int no, nn;             /* the level's texels across o and along n */
+  aniso_wrap wo, wn;
+  ptrdiff_t so, sn;       /* element steps between lines and along a line */
+  int io, in, k0, k1;
+  float of, nf;           /* the centre's offsets from texel (in, io) */
+} aniso__ewa_frame;
+ANISO__PRIVATE void aniso__ewa_frame_of(const aniso_texture *t, const aniso__params *p, int l, const aniso__ewa_shape *e,
+                                        aniso__real u, aniso__real v, aniso__ewa_frame *f) {
+  const aniso__level *L = &t->level[l];
+  aniso__real s = aniso__texel_centre_inline(u, L->w, p->wrap_u, e->rs);
+  aniso__real r = aniso__texel_centre_inline(v, L->h, p->wrap_v, e->rt);
+  int col = e->by_column;
+  aniso__real co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
+  float reach = (float)(col ? e->rs : e->rt);
+  f->no = col ? L->w : L->h;
+  f->nn = col ? L->h : L->w;
+  f->wo = col ? p->wrap_u : p->wrap_v;
+  f->wn = col ? p->wrap_v : p->wrap_u;
+  f->so = col ? 4 : 4 * (ptrdiff_t)L->w;
+  f->sn = col ? 4 * (ptrdiff_t)L->w : 4;
+  f->io = (int)fo;
+  f->in = (int)fn;
+  f->of = (float)(co - fo);
+  f->nf = (float)(cn - fn);
+  f->k0 = aniso__iceilf(f->of - reach);
+  f->k1 = aniso__ifloorf(f->of + reach);
+}
+
 /* One level (not 1 x 1), line by line over each line's exact extent. Positions are
    kept relative to the texel that holds the centre, so the per-line work is in small
    floats; lines are summed in float, the level in aniso__real (double but in float-only builds). */
 ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
                                          const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
   const aniso__level *L = &t->level[l];
-  aniso__real rs = e->rs, rt = e->rt, sr = 0, sg = 0, sb = 0, sa = 0, sw = 0;
-  aniso__real s = aniso__texel_centre_inline(u, L->w, p->wrap_u, rs);
-  aniso__real r = aniso__texel_centre_inline(v, L->h, p->wrap_v, rt);
-  /* the walk: lines across axis o, each a run along axis n */
-  int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
-  aniso_wrap wo = col ? p->wrap_u : p->wrap_v, wn = col ? p->wrap_v : p->wrap_u;
-  ptrdiff_t so = col ? 4 : 4 * (ptrdiff_t)L->w, sn = col ? 4 * (ptrdiff_t)L->w : 4;
-  aniso__real co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
-  int io = (int)fo, in = (int)fn, k, k1, m;
-  float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
-  float line_sum[4], fill[4];
+  aniso__real sr = 0, sg = 0, sb = 0, sa = 0, sw = 0;
+  aniso__ewa_frame f;
+  int k, m;
+  float ddq = 2.0f * e->A, line_sum[4], fill[4];
   aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL, NULL, NULL, 0}; /* a level of one texel, the border colour */
   aniso__ewa_lines b;
   memcpy(fill, p->border_stored, sizeof fill);
   border.texels = fill;
-  k1 = aniso__ifloorf(of + reach);
-  for (k = aniso__iceilf(of - reach); k <= k1; k += ANISO__EWA_BATCH) {
-    aniso__ewa_setup(e, k, k1 - k < ANISO__EWA_BATCH ? k1 : k + ANISO__EWA_BATCH - 1, of, nf, io, in, &b);
+  aniso__ewa_frame_of(t, p, l, e, u, v, &f);
+  for (k = f.k0; k <= f.k1; k += ANISO__EWA_BATCH) {
+    aniso__ewa_setup(e, k, f.k1 - k < ANISO__EWA_BATCH ? f.k1 : k + ANISO__EWA_BATCH - 1, f.of, f.nf, f.io, f.in, &b);
     for (m = 0; m < b.count; m++) {
       aniso__v4 acc = aniso__v4_set1(0.0f);
       float Q = b.q[m], dQ = b.dq[m], weights = 0.0f;
-      int i = b.i[m], i1 = b.i1[m], j = b.j[m], at = j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo);
-      ptrdiff_t line = so * at;
+      int i = b.i[m], i1 = b.i1[m], j = b.j[m], at = j >= 0 && j < f.no ? j : aniso__wrap_index(j, f.no, f.wo);
+      ptrdiff_t line = f.so * at;
       while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
         int first = i, step = 1, n = i1 - i + 1;
-        if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
+        if (i < 0 || i1 >= f.nn) n = aniso__wrap_run(i, i1, f.nn, f.wn, &first, &step);
         if (at < 0 || first < 0) aniso__ewa_run(&border, 0, 0, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
-        else aniso__ewa_run(L, line + sn * first, sn * step, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
+        else aniso__ewa_run(L, line + f.sn * first, f.sn * step, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
         i += n;
       }
       aniso__v4_store(line_sum, acc);
@@ -3575,12 +3601,248 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   return aniso__v4_load(line_sum);
 }
 
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+/* The walk in AVX-512 builds, in two phases per level. First its lines (aniso__ewa_setup's
+   operations, four lines at a time in lanes) are cut into segments of up to four texels
+   of one run; then four segments at a time fill the 16 lanes: Q from each texel's
+   position, A x^2 + d^2 / across (not stepped from the last texel), the weights by a
+   polynomial (aniso__ewa_weights16), the texels gathered (a segment's 4 texels of 16-bit
+   storage are one 64-bit gather each), four accumulators. The scalar walk's loop ends at
+   every line (about 5 texels on the bench scene) with a mispredicted exit and sums one
+   texel after another; this loop runs over the whole level. The sums differ from the
+   scalar walk's in rounding, and a texel whose Q lies within rounding of a bin's edge
+   may take the next bin's weight. A level that reads the border, is stored packed, has
+   2^29 texels or more, or more lines or segments than the lists hold, is walked by the
+   scalar code. */
+#define ANISO__EWA_SEGMENTS 256 /* 6 KB of stack */
+typedef struct aniso__ewa_segments {
+  int count;
+  int at[4][ANISO__EWA_SEGMENTS + 16]; /* texel k's element in the level (past the last, the first's) */
+  int last[ANISO__EWA_SEGMENTS + 16];  /* texels less one (0..3) */
+  float x[ANISO__EWA_SEGMENTS + 16];   /* the first texel's offset from the line's middle */
+  float c[ANISO__EWA_SEGMENTS + 16];   /* the line's d^2 / across */
+} aniso__ewa_segments;
+
+/* One segment in each lane of `lanes`, appended (compressed into registers and stored
+   whole: the lists have 16 spare entries; a compress to memory is slow on Zen 4). */
+ANISO__INLINE void aniso__ewa_emit(aniso__ewa_segments *g, __mmask16 lanes, __m512i at, __m512i step, __m512i last,
+                                   __m512 x, __m512 c) {
+  int k, n = g->count;
+  for (k = 0; k < 4; k++) {
+    __mmask16 reach = _mm512_cmpge_epi32_mask(last, _mm512_set1_epi32(k));
+    __m512i mine = _mm512_maskz_mullo_epi32(reach, step, _mm512_set1_epi32(k));
+    _mm512_storeu_si512((void *)(g->at[k] + n), _mm512_maskz_compress_epi32(lanes, _mm512_add_epi32(at, mine)));
+  }
+  _mm512_storeu_si512((void *)(g->last + n), _mm512_maskz_compress_epi32(lanes, last));
+  _mm512_storeu_ps(g->x + n, _mm512_maskz_compress_ps(lanes, x));
+  _mm512_storeu_ps(g->c + n, _mm512_maskz_compress_ps(lanes, c));
+  g->count = n + _mm_popcnt_u32(lanes);
+}
+
+/* In each lane of `lanes` a run of n <= 16 texels, element at + step t for texel t, the
+   first x from its line's middle, in up to four segments. */
+ANISO__INLINE void aniso__ewa_emit_run(aniso__ewa_segments *g, __mmask16 lanes, __m512i at, __m512i step, __m512i n,
+                                       __m512 x, __m512 c) {
+  const __m512i four = _mm512_set1_epi32(4);
+  int m;
+  for (m = 0; m < 4 && lanes; m++) { /* segment m of the runs longer than 4 m texels */
+    aniso__ewa_emit(g, lanes, at, step, _mm512_min_epi32(_mm512_sub_epi32(n, _mm512_set1_epi32(1)), _mm512_set1_epi32(3)), x, c);
+    n = _mm512_sub_epi32(n, four);
+    lanes = (__mmask16)(lanes & _mm512_cmpgt_epi32_mask(n, _mm512_setzero_si512()));
+    at = _mm512_add_epi32(at, _mm512_mullo_epi32(four, step));
+    x = _mm512_add_ps(x, _mm512_set1_ps(4.0f));
+  }
+}
+
+/* A run of n texels (one that wraps, or is long) in segments, one at a time. */
+ANISO__PRIVATE void aniso__ewa_cut(aniso__ewa_segments *g, int at, int step, int n, float x, float c) {
+  int s, k;
+  for (s = 0; s < n; s += 4) {
+    int last = n - s > 4 ? 3 : n - s - 1;
+    for (k = 0; k < 4; k++) g->at[k][g->count] = at + (k <= last ? (s + k) * step : s * step);
+    g->last[g->count] = last;
+    g->x[g->count] = x + (float)s;
+    g->c[g->count] = c;
+    g->count++;
+  }
+}
+
+/* The segments of a level's walk, its lines 16 at a time in lanes (aniso__ewa_setup's
+   operations): the lines inside the level of up to 16 texels in up to four segments
+   each, listed by lanes; the others are cut one run at a time. 0 where the scalar walk must
+   take the level (it reads the border, or the lists are full). */
+ANISO__PRIVATE int aniso__ewa_segments_of(const aniso__ewa_shape *e, const aniso__ewa_frame *f, aniso__ewa_segments *g) {
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15), one = _mm512_set1_epi32(1);
+  const __m512i none = _mm512_setzero_si512(), no = _mm512_set1_epi32(f->no), nn = _mm512_set1_epi32(f->nn);
+  const __m512i sn = _mm512_set1_epi32((int)f->sn), so = _mm512_set1_epi32((int)f->so);
+  const __m512 zero = _mm512_setzero_ps();
+  int k, m, lines = f->k1 - f->k0 + 1;
+  g->count = 0;
+  for (k = 0; k < lines; k += 16) {
+    __m512i kk = _mm512_add_epi32(_mm512_set1_epi32(f->k0 + k), iota);
+    __m512 d = _mm512_sub_ps(_mm512_cvtepi32_ps(kk), _mm512_set1_ps(f->of));
+    __m512 room = _mm512_sub_ps(_mm512_set1_ps(e->across), _mm512_mul_ps(d, d));
+    __m512 mid = _mm512_add_ps(_mm512_set1_ps(f->nf), _mm512_mul_ps(_mm512_set1_ps(e->slope), d));
+    __m512 half = _mm512_mul_ps(_mm512_set1_ps(e->width), _mm512_sqrt_ps(_mm512_max_ps(room, zero)));
+    __m512 lo = _mm512_sub_ps(zero, _mm512_roundscale_ps(_mm512_sub_ps(half, mid), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
+    __m512 hi = _mm512_roundscale_ps(_mm512_add_ps(mid, half), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    __m512 x = _mm512_sub_ps(lo, mid), c = _mm512_mul_ps(_mm512_mul_ps(d, d), _mm512_set1_ps(e->inv_across));
+    __m512i j = _mm512_add_epi32(kk, _mm512_set1_epi32(f->io));
+    __m512i i = _mm512_add_epi32(_mm512_cvttps_epi32(lo), _mm512_set1_epi32(f->in));
+    __m512i i1 = _mm512_add_epi32(_mm512_cvttps_epi32(hi), _mm512_set1_epi32(f->in));
+    __m512i n = _mm512_add_epi32(_mm512_sub_epi32(i1, i), one), line = j, from = i, part = n;
+    __mmask16 ok = (__mmask16)(_mm512_cmplt_epi32_mask(kk, _mm512_set1_epi32(f->k1 + 1)) &
+                               _mm512_cmp_ps_mask(room, zero, _CMP_GE_OQ) & _mm512_cmpgt_epi32_mask(n, none));
+    __mmask16 listed, wraps = 0, rest;
+    if (f->wo == ANISO_WRAP_REPEAT) { /* a line a period away */
+      line = _mm512_mask_add_epi32(line, _mm512_cmplt_epi32_mask(j, none), j, no);
+      line = _mm512_mask_sub_epi32(line, _mm512_cmpge_epi32_mask(j, no), j, no);
+    }
+    if (f->wn == ANISO_WRAP_REPEAT) { /* a run a period away, or across one edge: two runs, the first to the edge */
+      __mmask16 before = _mm512_cmplt_epi32_mask(i, none), after = _mm512_cmpge_epi32_mask(i1, nn);
+      __mmask16 away = (__mmask16)((before & _mm512_cmplt_epi32_mask(i1, none)) | (after & _mm512_cmpge_epi32_mask(i, nn)));
+      from = _mm512_mask_add_epi32(from, before, i, nn);
+      from = _mm512_mask_sub_epi32(from, (__mmask16)(after & away), i, nn);
+      wraps = (__mmask16)((before | after) & ~away);
+      part = _mm512_mask_sub_epi32(part, wraps, _mm512_mask_mov_epi32(nn, before, none), i);
+    }
+    /* listed in lanes: lines inside the level (once moved), of up to 16 texels */
+    listed = (__mmask16)(ok & _mm512_cmpge_epi32_mask(line, none) & _mm512_cmplt_epi32_mask(line, no) &
+                         _mm512_cmple_epi32_mask(n, _mm512_set1_epi32(16)) & _mm512_cmple_epi32_mask(n, nn) &
+                         _mm512_cmpge_epi32_mask(from, none) & _mm512_cmple_epi32_mask(_mm512_add_epi32(from, part), nn));
+    rest = (__mmask16)(ok & ~listed);
+    if (g->count + 8 * 16 > ANISO__EWA_SEGMENTS) return 0;
+    line = _mm512_mullo_epi32(line, so);
+    aniso__ewa_emit_run(g, listed, _mm512_add_epi32(line, _mm512_mullo_epi32(from, sn)), sn, part, x, c);
+    aniso__ewa_emit_run(g, (__mmask16)(listed & wraps), line, sn, _mm512_sub_epi32(n, part),
+                        _mm512_add_ps(x, _mm512_cvtepi32_ps(part)), c);
+    if (rest) { /* the others (mirrored, clamped, several periods away): run by run */
+      int ja[16], ia[16], i1a[16];
+      float xa[16], ca[16];
+      _mm512_storeu_si512((void *)ja, j);
+      _mm512_storeu_si512((void *)ia, i);
+      _mm512_storeu_si512((void *)i1a, i1);
+      _mm512_storeu_ps(xa, x);
+      _mm512_storeu_ps(ca, c);
+      for (m = 0; m < 16; m++) {
+        int at, t, last, done = 0;
+        if (!((rest >> m) & 1)) continue;
+        at = ja[m] >= 0 && ja[m] < f->no ? ja[m] : aniso__wrap_index(ja[m], f->no, f->wo);
+        if (at < 0) return 0;
+        for (t = ia[m], last = i1a[m]; t <= last;) {
+          int first = t, step = 1, len = last - t + 1;
+          if (t < 0 || last >= f->nn) len = aniso__wrap_run(t, last, f->nn, f->wn, &first, &step);
+          if (first < 0 || g->count + (len + 3) / 4 + 16 > ANISO__EWA_SEGMENTS) return 0;
+          aniso__ewa_cut(g, (int)(f->so * at + f->sn * first), (int)(f->sn * step), len, xa[m] + (float)done, ca[m]);
+          t += len;
+          done += len;
+        }
+      }
+    }
+  }
+  for (k = 0; k < 4; k++) _mm_storeu_si128((__m128i *)(void *)(g->at[k] + g->count), _mm_setzero_si128());
+  _mm_storeu_si128((__m128i *)(void *)(g->last + g->count), _mm_set1_epi32(-1)); /* the last group's spare lanes */
+  return 1;
+}
+
+/* The table's weights (aniso__build_tables) at the middles of the bins of Q, from a
+   polynomial rather than a gather: (exp(-2 q) - e^-2) / (1 - e^-2) is K e^z - E with
+   z = 1 - 2 q, K = e^-1 / (1 - e^-2), E = e^-2 / (1 - e^-2), and e^z by its Taylor
+   series to z^8 (|z| <= 1: within 1.3e-6 of the table). Beyond the last bin (Q >= 1)
+   it is negative, so 0. */
+ANISO__INLINE __m512 aniso__ewa_weights16(__m512 Q) {
+  const float K = 0.42545906411980800f, E = 0.15651764274966565f;
+  const float size = (float)ANISO__EWA_TABLE;
+  __m512 bin = _mm512_min_ps(_mm512_roundscale_ps(_mm512_mul_ps(Q, _mm512_set1_ps(size)),
+                                                  _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC), _mm512_set1_ps(size));
+  __m512 z = _mm512_fmadd_ps(bin, _mm512_set1_ps(-2.0f / size), _mm512_set1_ps(1.0f - 1.0f / size));
+  __m512 w = _mm512_set1_ps(K / 40320.0f);
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 5040.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 720.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 120.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 24.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 6.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 2.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K - E));
+  return _mm512_max_ps(w, _mm512_setzero_ps());
+}
+
+/* Segment s's texel k. */
+#define ANISO__EWA_TEXEL(g, s, k) ((g)->at[k][s])
+/* Segment s's four texels in 16 lanes (plain loads: a gather of them took longer). */
+ANISO__INLINE __m512 aniso__ewa_texels16(const unsigned short *texels, const aniso__ewa_segments *g, int s) {
+  __m128i t01 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(texels + ANISO__EWA_TEXEL(g, s, 0))),
+                                   _mm_loadl_epi64((const __m128i *)(const void *)(texels + ANISO__EWA_TEXEL(g, s, 1))));
+  __m128i t23 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(texels + ANISO__EWA_TEXEL(g, s, 2))),
+                                   _mm_loadl_epi64((const __m128i *)(const void *)(texels + ANISO__EWA_TEXEL(g, s, 3))));
+  return _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(t01), t23, 1)));
+}
+ANISO__INLINE __m512 aniso__ewa_texels32(const float *texels, const aniso__ewa_segments *g, int s) {
+  __m256 t01 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + ANISO__EWA_TEXEL(g, s, 0))),
+                                    _mm_loadu_ps(texels + ANISO__EWA_TEXEL(g, s, 1)), 1);
+  __m256 t23 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + ANISO__EWA_TEXEL(g, s, 2))),
+                                    _mm_loadu_ps(texels + ANISO__EWA_TEXEL(g, s, 3)), 1);
+  return _mm512_insertf32x8(_mm512_castps256_ps512(t01), t23, 1);
+}
+
+ANISO__PRIVATE aniso__v4 aniso__ewa_walk_simd(const aniso_texture *t, const aniso__params *p, int l,
+                                              const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
+  const aniso__level *L = &t->level[l];
+  const __m512i k4i = _mm512_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3);
+  const __m512i p0 = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3), four = _mm512_set1_epi32(4);
+  const __m512i p1 = _mm512_add_epi32(p0, four), p2 = _mm512_add_epi32(p1, four), p3 = _mm512_add_epi32(p2, four);
+  const __m512 k4 = _mm512_cvtepi32_ps(k4i), A = _mm512_set1_ps(e->A);
+  __m512 a0 = _mm512_setzero_ps(), a1 = a0, a2 = a0, a3 = a0, ws = a0;
+  aniso__ewa_segments g;
+  aniso__ewa_frame f;
+  float sum[16], weights;
+  int s;
+  if ((!L->texels && !L->texels16) || (double)L->w * L->h >= 536870912.0) return aniso__ewa_walk(t, p, l, e, u, v);
+  aniso__ewa_frame_of(t, p, l, e, u, v, &f);
+  if (!aniso__ewa_segments_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, u, v);
+  for (s = 0; s < g.count; s += 4) {
+    __m512 x = _mm512_add_ps(_mm512_permutexvar_ps(p0, _mm512_castps128_ps512(_mm_loadu_ps(g.x + s))), k4);
+    __m512 c = _mm512_permutexvar_ps(p0, _mm512_castps128_ps512(_mm_loadu_ps(g.c + s)));
+    __m512i last = _mm512_permutexvar_epi32(p0, _mm512_castsi128_si512(_mm_loadu_si128((const __m128i *)(const void *)(g.last + s))));
+    __mmask16 live = _mm512_cmple_epi32_mask(k4i, last);
+    __m512 w = _mm512_maskz_mov_ps(live, aniso__ewa_weights16(_mm512_fmadd_ps(_mm512_mul_ps(A, x), x, c)));
+    __m512 t0, t1, t2, t3;
+    if (L->texels16) {
+      t0 = aniso__ewa_texels16(L->texels16, &g, s);
+      t1 = aniso__ewa_texels16(L->texels16, &g, s + 1);
+      t2 = aniso__ewa_texels16(L->texels16, &g, s + 2);
+      t3 = aniso__ewa_texels16(L->texels16, &g, s + 3);
+    } else {
+      t0 = aniso__ewa_texels32(L->texels, &g, s);
+      t1 = aniso__ewa_texels32(L->texels, &g, s + 1);
+      t2 = aniso__ewa_texels32(L->texels, &g, s + 2);
+      t3 = aniso__ewa_texels32(L->texels, &g, s + 3);
+    }
+    a0 = _mm512_fmadd_ps(t0, _mm512_permutexvar_ps(p0, w), a0);
+    a1 = _mm512_fmadd_ps(t1, _mm512_permutexvar_ps(p1, w), a1);
+    a2 = _mm512_fmadd_ps(t2, _mm512_permutexvar_ps(p2, w), a2);
+    a3 = _mm512_fmadd_ps(t3, _mm512_permutexvar_ps(p3, w), a3);
+    ws = _mm512_add_ps(ws, w);
+  }
+  weights = _mm512_reduce_add_ps(ws);
+  if (!(weights > 0.0f)) return aniso__bilinear(L, p, u, v); /* as the scalar walk */
+  _mm512_storeu_ps(sum, _mm512_add_ps(_mm512_add_ps(a0, a1), _mm512_add_ps(a2, a3)));
+  return aniso__v4_mul(aniso__v4_add(aniso__v4_add(aniso__v4_load(sum), aniso__v4_load(sum + 4)),
+                                     aniso__v4_add(aniso__v4_load(sum + 8), aniso__v4_load(sum + 12))),
+                       aniso__v4_set1(1.0f / weights));
+}
+#define ANISO__EWA_WALK aniso__ewa_walk_simd
+#else
+#define ANISO__EWA_WALK aniso__ewa_walk
+#endif
+
 /* The last level is the mean whatever the ellipse; the walk must not even start there,
    as the reach of a huge footprint (kept only by the level bound) overflows an int. */
 ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
                                           const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
   if (t->level[l].w == 1 && t->level[l].h == 1) return aniso__texel(&t->level[l], 0, 0);
-  return aniso__ewa_walk(t, p, l, e, u, v);
+  return ANISO__EWA_WALK(t, p, l, e, u, v);
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
