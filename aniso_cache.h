@@ -3625,36 +3625,36 @@ typedef struct aniso__ewa_segments {
 
 /* One segment in each lane of `lanes`, appended (compressed into registers and stored
    whole: the lists have 16 spare entries; a compress to memory is slow on Zen 4). */
-ANISO__INLINE void aniso__ewa_emit(aniso__ewa_segments *g, __mmask16 lanes, __m512i at, __m512i step, __m512i last,
-                                   __m512 x, __m512 c) {
+ANISO__INLINE void aniso__ewa_emit(aniso__ewa_segments *g, __mmask16 lanes, const __m512i *at, __m512i last, __m512 x,
+                                   __m512 c) {
   int k, n = g->count;
-  for (k = 0; k < 4; k++) {
-    __mmask16 reach = _mm512_cmpge_epi32_mask(last, _mm512_set1_epi32(k));
-    __m512i mine = _mm512_maskz_mullo_epi32(reach, step, _mm512_set1_epi32(k));
-    _mm512_storeu_si512((void *)(g->at[k] + n), _mm512_maskz_compress_epi32(lanes, _mm512_add_epi32(at, mine)));
-  }
+  for (k = 0; k < 4; k++) _mm512_storeu_si512((void *)(g->at[k] + n), _mm512_maskz_compress_epi32(lanes, at[k]));
   _mm512_storeu_si512((void *)(g->last + n), _mm512_maskz_compress_epi32(lanes, last));
   _mm512_storeu_ps(g->x + n, _mm512_maskz_compress_ps(lanes, x));
   _mm512_storeu_ps(g->c + n, _mm512_maskz_compress_ps(lanes, c));
   g->count = n + _mm_popcnt_u32(lanes);
 }
 
-/* In each lane of `lanes` a run of n <= 16 texels, element at + step t for texel t, the
-   first x from its line's middle, in up to four segments. */
-ANISO__INLINE void aniso__ewa_emit_run(aniso__ewa_segments *g, __mmask16 lanes, __m512i at, __m512i step, __m512i n,
-                                       __m512 x, __m512 c) {
-  const __m512i four = _mm512_set1_epi32(4);
-  int m;
-  for (m = 0; m < 4 && lanes; m++) { /* segment m of the runs longer than 4 m texels */
-    aniso__ewa_emit(g, lanes, at, step, _mm512_min_epi32(_mm512_sub_epi32(n, _mm512_set1_epi32(1)), _mm512_set1_epi32(3)), x, c);
-    n = _mm512_sub_epi32(n, four);
-    lanes = (__mmask16)(lanes & _mm512_cmpgt_epi32_mask(n, _mm512_setzero_si512()));
-    at = _mm512_add_epi32(at, _mm512_mullo_epi32(four, step));
-    x = _mm512_add_ps(x, _mm512_set1_ps(4.0f));
+/* Texel positions p of an axis of n texels wrapped into 0..n - 1 by repeat, mirror or
+   clamp (aniso__wrap_run's), in lanes, for |p| < 2^22; border leaves them. */
+ANISO__INLINE __m512i aniso__ewa_wrap(__m512i p, int n, aniso_wrap mode) {
+  if (mode == ANISO_WRAP_CLAMP) return _mm512_min_epi32(_mm512_max_epi32(p, _mm512_setzero_si512()), _mm512_set1_epi32(n - 1));
+  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    int period = mode == ANISO_WRAP_MIRROR ? 2 * n : n;
+    const __m512i whole = _mm512_set1_epi32(period);
+    __m512 q = _mm512_roundscale_ps(_mm512_mul_ps(_mm512_cvtepi32_ps(p), _mm512_set1_ps(1.0f / (float)period)),
+                                    _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    __m512i r = _mm512_sub_epi32(p, _mm512_mullo_epi32(_mm512_cvttps_epi32(q), whole)); /* off by a period at most */
+    r = _mm512_mask_add_epi32(r, _mm512_cmplt_epi32_mask(r, _mm512_setzero_si512()), r, whole);
+    r = _mm512_mask_sub_epi32(r, _mm512_cmpge_epi32_mask(r, whole), r, whole);
+    if (mode == ANISO_WRAP_MIRROR) /* the second half of the period runs back */
+      r = _mm512_mask_sub_epi32(r, _mm512_cmpge_epi32_mask(r, _mm512_set1_epi32(n)), _mm512_set1_epi32(2 * n - 1), r);
+    return r;
   }
+  return p;
 }
 
-/* A run of n texels (one that wraps, or is long) in segments, one at a time. */
+/* A run of n texels (a line too long for the lanes) in segments, one at a time. */
 ANISO__PRIVATE void aniso__ewa_cut(aniso__ewa_segments *g, int at, int step, int n, float x, float c) {
   int s, k;
   for (s = 0; s < n; s += 4) {
@@ -3668,16 +3668,20 @@ ANISO__PRIVATE void aniso__ewa_cut(aniso__ewa_segments *g, int at, int step, int
 }
 
 /* The segments of a level's walk, its lines 16 at a time in lanes (aniso__ewa_setup's
-   operations): the lines inside the level of up to 16 texels in up to four segments
-   each, listed by lanes; the others are cut one run at a time. 0 where the scalar walk must
-   take the level (it reads the border, or the lists are full). */
+   operations), each texel's position wrapped in lanes: a line of up to 32 texels is up
+   to 8 segments, listed without a branch on where it lies; longer lines are cut one run
+   at a time. 0 where the scalar walk must take the level (it reads the border, the
+   lists are full, or positions are too far out for the lanes' wrap). */
+#define ANISO__EWA_LANE_SEGMENTS 8
 ANISO__PRIVATE int aniso__ewa_segments_of(const aniso__ewa_shape *e, const aniso__ewa_frame *f, aniso__ewa_segments *g) {
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15), one = _mm512_set1_epi32(1);
-  const __m512i none = _mm512_setzero_si512(), no = _mm512_set1_epi32(f->no), nn = _mm512_set1_epi32(f->nn);
+  const __m512i none = _mm512_setzero_si512(), four = _mm512_set1_epi32(4);
   const __m512i sn = _mm512_set1_epi32((int)f->sn), so = _mm512_set1_epi32((int)f->so);
   const __m512 zero = _mm512_setzero_ps();
+  const int far = 1 << 22;
   int k, m, lines = f->k1 - f->k0 + 1;
   g->count = 0;
+  if (f->io < -far || f->io > far || f->in < -far || f->in > far) return 0;
   for (k = 0; k < lines; k += 16) {
     __m512i kk = _mm512_add_epi32(_mm512_set1_epi32(f->k0 + k), iota);
     __m512 d = _mm512_sub_ps(_mm512_cvtepi32_ps(kk), _mm512_set1_ps(f->of));
@@ -3690,51 +3694,51 @@ ANISO__PRIVATE int aniso__ewa_segments_of(const aniso__ewa_shape *e, const aniso
     __m512i j = _mm512_add_epi32(kk, _mm512_set1_epi32(f->io));
     __m512i i = _mm512_add_epi32(_mm512_cvttps_epi32(lo), _mm512_set1_epi32(f->in));
     __m512i i1 = _mm512_add_epi32(_mm512_cvttps_epi32(hi), _mm512_set1_epi32(f->in));
-    __m512i n = _mm512_add_epi32(_mm512_sub_epi32(i1, i), one), line = j, from = i, part = n;
+    __m512i n = _mm512_add_epi32(_mm512_sub_epi32(i1, i), one), line = aniso__ewa_wrap(j, f->no, f->wo), last;
     __mmask16 ok = (__mmask16)(_mm512_cmplt_epi32_mask(kk, _mm512_set1_epi32(f->k1 + 1)) &
                                _mm512_cmp_ps_mask(room, zero, _CMP_GE_OQ) & _mm512_cmpgt_epi32_mask(n, none));
-    __mmask16 listed, wraps = 0, rest;
-    if (f->wo == ANISO_WRAP_REPEAT) { /* a line a period away */
-      line = _mm512_mask_add_epi32(line, _mm512_cmplt_epi32_mask(j, none), j, no);
-      line = _mm512_mask_sub_epi32(line, _mm512_cmpge_epi32_mask(j, no), j, no);
-    }
-    if (f->wn == ANISO_WRAP_REPEAT) { /* a run a period away, or across one edge: two runs, the first to the edge */
-      __mmask16 before = _mm512_cmplt_epi32_mask(i, none), after = _mm512_cmpge_epi32_mask(i1, nn);
-      __mmask16 away = (__mmask16)((before & _mm512_cmplt_epi32_mask(i1, none)) | (after & _mm512_cmpge_epi32_mask(i, nn)));
-      from = _mm512_mask_add_epi32(from, before, i, nn);
-      from = _mm512_mask_sub_epi32(from, (__mmask16)(after & away), i, nn);
-      wraps = (__mmask16)((before | after) & ~away);
-      part = _mm512_mask_sub_epi32(part, wraps, _mm512_mask_mov_epi32(nn, before, none), i);
-    }
-    /* listed in lanes: lines inside the level (once moved), of up to 16 texels */
-    listed = (__mmask16)(ok & _mm512_cmpge_epi32_mask(line, none) & _mm512_cmplt_epi32_mask(line, no) &
-                         _mm512_cmple_epi32_mask(n, _mm512_set1_epi32(16)) & _mm512_cmple_epi32_mask(n, nn) &
-                         _mm512_cmpge_epi32_mask(from, none) & _mm512_cmple_epi32_mask(_mm512_add_epi32(from, part), nn));
-    rest = (__mmask16)(ok & ~listed);
-    if (g->count + 8 * 16 > ANISO__EWA_SEGMENTS) return 0;
+    __mmask16 across = (__mmask16)(ok & (_mm512_cmplt_epi32_mask(i, none) | _mm512_cmpge_epi32_mask(i1, _mm512_set1_epi32(f->nn))));
+    __mmask16 listed = (__mmask16)(ok & _mm512_cmple_epi32_mask(n, _mm512_set1_epi32(4 * ANISO__EWA_LANE_SEGMENTS)));
+    __mmask16 rest = (__mmask16)(ok & ~listed);
+    /* a line or a run beyond a border edge: the scalar walk */
+    if ((ok & (_mm512_cmplt_epi32_mask(line, none) | _mm512_cmpge_epi32_mask(line, _mm512_set1_epi32(f->no)))) ||
+        (across && f->wn == ANISO_WRAP_BORDER))
+      return 0;
+    if (g->count + ANISO__EWA_LANE_SEGMENTS * 16 > ANISO__EWA_SEGMENTS) return 0;
     line = _mm512_mullo_epi32(line, so);
-    aniso__ewa_emit_run(g, listed, _mm512_add_epi32(line, _mm512_mullo_epi32(from, sn)), sn, part, x, c);
-    aniso__ewa_emit_run(g, (__mmask16)(listed & wraps), line, sn, _mm512_sub_epi32(n, part),
-                        _mm512_add_ps(x, _mm512_cvtepi32_ps(part)), c);
-    if (rest) { /* the others (mirrored, clamped, several periods away): run by run */
+    for (m = 0; m < ANISO__EWA_LANE_SEGMENTS && listed; m++) { /* segment m of the lines longer than 4 m texels */
+      __m512i at[4];
+      int t;
+      last = _mm512_min_epi32(_mm512_sub_epi32(n, one), _mm512_set1_epi32(3));
+      for (t = 0; t < 4; t++) { /* texel t, or past the last the first */
+        __m512i pos = _mm512_mask_add_epi32(i, _mm512_cmpge_epi32_mask(last, _mm512_set1_epi32(t)), i, _mm512_set1_epi32(t));
+        if (across) pos = aniso__ewa_wrap(pos, f->nn, f->wn);
+        at[t] = _mm512_add_epi32(line, _mm512_mullo_epi32(pos, sn));
+      }
+      aniso__ewa_emit(g, listed, at, last, x, c);
+      n = _mm512_sub_epi32(n, four);
+      i = _mm512_add_epi32(i, four);
+      x = _mm512_add_ps(x, _mm512_set1_ps(4.0f));
+      listed = (__mmask16)(listed & _mm512_cmpgt_epi32_mask(n, none));
+    }
+    if (rest) { /* lines too long for the lanes: run by run */
       int ja[16], ia[16], i1a[16];
       float xa[16], ca[16];
       _mm512_storeu_si512((void *)ja, j);
-      _mm512_storeu_si512((void *)ia, i);
+      _mm512_storeu_si512((void *)ia, _mm512_add_epi32(_mm512_cvttps_epi32(lo), _mm512_set1_epi32(f->in)));
       _mm512_storeu_si512((void *)i1a, i1);
-      _mm512_storeu_ps(xa, x);
+      _mm512_storeu_ps(xa, _mm512_sub_ps(lo, mid));
       _mm512_storeu_ps(ca, c);
       for (m = 0; m < 16; m++) {
-        int at, t, last, done = 0;
+        int at, p, end, done = 0;
         if (!((rest >> m) & 1)) continue;
-        at = ja[m] >= 0 && ja[m] < f->no ? ja[m] : aniso__wrap_index(ja[m], f->no, f->wo);
-        if (at < 0) return 0;
-        for (t = ia[m], last = i1a[m]; t <= last;) {
-          int first = t, step = 1, len = last - t + 1;
-          if (t < 0 || last >= f->nn) len = aniso__wrap_run(t, last, f->nn, f->wn, &first, &step);
+        at = aniso__wrap_index(ja[m], f->no, f->wo);
+        for (p = ia[m], end = i1a[m]; p <= end;) {
+          int first = p, step = 1, len = end - p + 1;
+          if (p < 0 || end >= f->nn) len = aniso__wrap_run(p, end, f->nn, f->wn, &first, &step);
           if (first < 0 || g->count + (len + 3) / 4 + 16 > ANISO__EWA_SEGMENTS) return 0;
           aniso__ewa_cut(g, (int)(f->so * at + f->sn * first), (int)(f->sn * step), len, xa[m] + (float)done, ca[m]);
-          t += len;
+          p += len;
           done += len;
         }
       }
