@@ -3602,38 +3602,26 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
 }
 
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
-/* The walk in AVX-512 builds, in two phases per level. First its lines (aniso__ewa_setup's
-   operations, four lines at a time in lanes) are cut into segments of up to four texels
-   of one run; then four segments at a time fill the 16 lanes: Q from each texel's
-   position, A x^2 + d^2 / across (not stepped from the last texel), the weights by a
-   polynomial (aniso__ewa_weights16), the texels gathered (a segment's 4 texels of 16-bit
-   storage are one 64-bit gather each), four accumulators. The scalar walk's loop ends at
-   every line (about 5 texels on the bench scene) with a mispredicted exit and sums one
-   texel after another; this loop runs over the whole level. The sums differ from the
-   scalar walk's in rounding, and a texel whose Q lies within rounding of a bin's edge
-   may take the next bin's weight. A level that reads the border, is stored packed, has
-   2^29 texels or more, or more lines or segments than the lists hold, is walked by the
+/* The walk in AVX-512 builds, in two phases per level. First its texels are listed: the
+   lines 16 at a time in lanes (aniso__ewa_setup's operations, so the same extents),
+   every texel's position wrapped in lanes, texel t of every line appended at once (the
+   list's order is not the walk's). Then the list 16 texels at a time: Q from each
+   texel's position, A x^2 + d^2 / across (not stepped from the last texel), the
+   weights by a polynomial (aniso__ewa_weights16), the texels read by their offsets,
+   four accumulators. The scalar walk's loop ends at every line (about 5 texels on the
+   bench scene) with a mispredicted exit and sums one texel after another; here no
+   branch depends on where a line lies, and every lane holds a texel. The sums differ
+   from the scalar walk's in rounding, and a texel whose Q lies within rounding of a
+   bin's edge may take the next bin's weight. A level that reads the border, is stored
+   packed, has 2^29 texels or more, or more texels than the list holds, is walked by the
    scalar code. */
-#define ANISO__EWA_SEGMENTS 256 /* 6 KB of stack */
-typedef struct aniso__ewa_segments {
+#define ANISO__EWA_LISTED 512 /* texels: 6 KB of stack */
+typedef struct aniso__ewa_list {
   int count;
-  int at[4][ANISO__EWA_SEGMENTS + 16]; /* texel k's element in the level (past the last, the first's) */
-  int last[ANISO__EWA_SEGMENTS + 16];  /* texels less one (0..3) */
-  float x[ANISO__EWA_SEGMENTS + 16];   /* the first texel's offset from the line's middle */
-  float c[ANISO__EWA_SEGMENTS + 16];   /* the line's d^2 / across */
-} aniso__ewa_segments;
-
-/* One segment in each lane of `lanes`, appended (compressed into registers and stored
-   whole: the lists have 16 spare entries; a compress to memory is slow on Zen 4). */
-ANISO__INLINE void aniso__ewa_emit(aniso__ewa_segments *g, __mmask16 lanes, const __m512i *at, __m512i last, __m512 x,
-                                   __m512 c) {
-  int k, n = g->count;
-  for (k = 0; k < 4; k++) _mm512_storeu_si512((void *)(g->at[k] + n), _mm512_maskz_compress_epi32(lanes, at[k]));
-  _mm512_storeu_si512((void *)(g->last + n), _mm512_maskz_compress_epi32(lanes, last));
-  _mm512_storeu_ps(g->x + n, _mm512_maskz_compress_ps(lanes, x));
-  _mm512_storeu_ps(g->c + n, _mm512_maskz_compress_ps(lanes, c));
-  g->count = n + _mm_popcnt_u32(lanes);
-}
+  int at[ANISO__EWA_LISTED + 16];  /* the texel's element in the level */
+  float x[ANISO__EWA_LISTED + 16]; /* its offset from its line's middle */
+  float c[ANISO__EWA_LISTED + 16]; /* its line's d^2 / across */
+} aniso__ewa_list;
 
 /* Texel positions p of an axis of n texels wrapped into 0..n - 1 by repeat, mirror or
    clamp (aniso__wrap_run's), in lanes, for |p| < 2^22; border leaves them. */
@@ -3654,33 +3642,15 @@ ANISO__INLINE __m512i aniso__ewa_wrap(__m512i p, int n, aniso_wrap mode) {
   return p;
 }
 
-/* A run of n texels (a line too long for the lanes) in segments, one at a time. */
-ANISO__PRIVATE void aniso__ewa_cut(aniso__ewa_segments *g, int at, int step, int n, float x, float c) {
-  int s, k;
-  for (s = 0; s < n; s += 4) {
-    int last = n - s > 4 ? 3 : n - s - 1;
-    for (k = 0; k < 4; k++) g->at[k][g->count] = at + (k <= last ? (s + k) * step : s * step);
-    g->last[g->count] = last;
-    g->x[g->count] = x + (float)s;
-    g->c[g->count] = c;
-    g->count++;
-  }
-}
-
-/* The segments of a level's walk, its lines 16 at a time in lanes (aniso__ewa_setup's
-   operations), each texel's position wrapped in lanes: a line of up to 32 texels is up
-   to 8 segments, listed without a branch on where it lies; longer lines are cut one run
-   at a time. 0 where the scalar walk must take the level (it reads the border, the
-   lists are full, or positions are too far out for the lanes' wrap). */
-#define ANISO__EWA_LANE_SEGMENTS 8
-ANISO__PRIVATE int aniso__ewa_segments_of(const aniso__ewa_shape *e, const aniso__ewa_frame *f, aniso__ewa_segments *g) {
+/* The texels of a level's walk listed; 0 where the scalar walk must take the level (it
+   reads the border, or the list is full). */
+ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ewa_frame *f, aniso__ewa_list *g) {
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15), one = _mm512_set1_epi32(1);
-  const __m512i none = _mm512_setzero_si512(), four = _mm512_set1_epi32(4);
+  const __m512i none = _mm512_setzero_si512(), no = _mm512_set1_epi32(f->no);
   const __m512i sn = _mm512_set1_epi32((int)f->sn), so = _mm512_set1_epi32((int)f->so);
   const __m512 zero = _mm512_setzero_ps();
   const int far = 1 << 22;
-  int k, m, lines = f->k1 - f->k0 + 1;
-  g->count = 0;
+  int k, count = 0, lines = f->k1 - f->k0 + 1;
   if (f->io < -far || f->io > far || f->in < -far || f->in > far) return 0;
   for (k = 0; k < lines; k += 16) {
     __m512i kk = _mm512_add_epi32(_mm512_set1_epi32(f->k0 + k), iota);
@@ -3691,61 +3661,35 @@ ANISO__PRIVATE int aniso__ewa_segments_of(const aniso__ewa_shape *e, const aniso
     __m512 lo = _mm512_sub_ps(zero, _mm512_roundscale_ps(_mm512_sub_ps(half, mid), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
     __m512 hi = _mm512_roundscale_ps(_mm512_add_ps(mid, half), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     __m512 x = _mm512_sub_ps(lo, mid), c = _mm512_mul_ps(_mm512_mul_ps(d, d), _mm512_set1_ps(e->inv_across));
-    __m512i j = _mm512_add_epi32(kk, _mm512_set1_epi32(f->io));
     __m512i i = _mm512_add_epi32(_mm512_cvttps_epi32(lo), _mm512_set1_epi32(f->in));
     __m512i i1 = _mm512_add_epi32(_mm512_cvttps_epi32(hi), _mm512_set1_epi32(f->in));
-    __m512i n = _mm512_add_epi32(_mm512_sub_epi32(i1, i), one), line = aniso__ewa_wrap(j, f->no, f->wo), last;
-    __mmask16 ok = (__mmask16)(_mm512_cmplt_epi32_mask(kk, _mm512_set1_epi32(f->k1 + 1)) &
-                               _mm512_cmp_ps_mask(room, zero, _CMP_GE_OQ) & _mm512_cmpgt_epi32_mask(n, none));
-    __mmask16 across = (__mmask16)(ok & (_mm512_cmplt_epi32_mask(i, none) | _mm512_cmpge_epi32_mask(i1, _mm512_set1_epi32(f->nn))));
-    __mmask16 listed = (__mmask16)(ok & _mm512_cmple_epi32_mask(n, _mm512_set1_epi32(4 * ANISO__EWA_LANE_SEGMENTS)));
-    __mmask16 rest = (__mmask16)(ok & ~listed);
-    /* a line or a run beyond a border edge: the scalar walk */
-    if ((ok & (_mm512_cmplt_epi32_mask(line, none) | _mm512_cmpge_epi32_mask(line, _mm512_set1_epi32(f->no)))) ||
+    __m512i n = _mm512_add_epi32(_mm512_sub_epi32(i1, i), one);
+    __m512i line = aniso__ewa_wrap(_mm512_add_epi32(kk, _mm512_set1_epi32(f->io)), f->no, f->wo);
+    __mmask16 lanes = (__mmask16)(_mm512_cmplt_epi32_mask(kk, _mm512_set1_epi32(f->k1 + 1)) &
+                                  _mm512_cmp_ps_mask(room, zero, _CMP_GE_OQ) & _mm512_cmpgt_epi32_mask(n, none));
+    __mmask16 across = (__mmask16)(lanes & (_mm512_cmplt_epi32_mask(i, none) |
+                                            _mm512_cmpge_epi32_mask(i1, _mm512_set1_epi32(f->nn))));
+    if ((lanes & (_mm512_cmplt_epi32_mask(line, none) | _mm512_cmpge_epi32_mask(line, no))) ||
         (across && f->wn == ANISO_WRAP_BORDER))
-      return 0;
-    if (g->count + ANISO__EWA_LANE_SEGMENTS * 16 > ANISO__EWA_SEGMENTS) return 0;
+      return 0; /* a line or a run beyond a border edge */
     line = _mm512_mullo_epi32(line, so);
-    for (m = 0; m < ANISO__EWA_LANE_SEGMENTS && listed; m++) { /* segment m of the lines longer than 4 m texels */
-      __m512i at[4];
-      int t;
-      last = _mm512_min_epi32(_mm512_sub_epi32(n, one), _mm512_set1_epi32(3));
-      for (t = 0; t < 4; t++) { /* texel t, or past the last the first */
-        __m512i pos = _mm512_mask_add_epi32(i, _mm512_cmpge_epi32_mask(last, _mm512_set1_epi32(t)), i, _mm512_set1_epi32(t));
-        if (across) pos = aniso__ewa_wrap(pos, f->nn, f->wn);
-        at[t] = _mm512_add_epi32(line, _mm512_mullo_epi32(pos, sn));
-      }
-      aniso__ewa_emit(g, listed, at, last, x, c);
-      n = _mm512_sub_epi32(n, four);
-      i = _mm512_add_epi32(i, four);
-      x = _mm512_add_ps(x, _mm512_set1_ps(4.0f));
-      listed = (__mmask16)(listed & _mm512_cmpgt_epi32_mask(n, none));
-    }
-    if (rest) { /* lines too long for the lanes: run by run */
-      int ja[16], ia[16], i1a[16];
-      float xa[16], ca[16];
-      _mm512_storeu_si512((void *)ja, j);
-      _mm512_storeu_si512((void *)ia, _mm512_add_epi32(_mm512_cvttps_epi32(lo), _mm512_set1_epi32(f->in)));
-      _mm512_storeu_si512((void *)i1a, i1);
-      _mm512_storeu_ps(xa, _mm512_sub_ps(lo, mid));
-      _mm512_storeu_ps(ca, c);
-      for (m = 0; m < 16; m++) {
-        int at, p, end, done = 0;
-        if (!((rest >> m) & 1)) continue;
-        at = aniso__wrap_index(ja[m], f->no, f->wo);
-        for (p = ia[m], end = i1a[m]; p <= end;) {
-          int first = p, step = 1, len = end - p + 1;
-          if (p < 0 || end >= f->nn) len = aniso__wrap_run(p, end, f->nn, f->wn, &first, &step);
-          if (first < 0 || g->count + (len + 3) / 4 + 16 > ANISO__EWA_SEGMENTS) return 0;
-          aniso__ewa_cut(g, (int)(f->so * at + f->sn * first), (int)(f->sn * step), len, xa[m] + (float)done, ca[m]);
-          p += len;
-          done += len;
-        }
-      }
+    while (lanes) { /* texel t of every line longer than t */
+      __m512i pos = across ? aniso__ewa_wrap(i, f->nn, f->wn) : i;
+      if (count + 16 > ANISO__EWA_LISTED) return 0;
+      _mm512_storeu_si512((void *)(g->at + count), _mm512_maskz_compress_epi32(lanes, _mm512_add_epi32(line, _mm512_mullo_epi32(pos, sn))));
+      _mm512_storeu_ps(g->x + count, _mm512_maskz_compress_ps(lanes, x));
+      _mm512_storeu_ps(g->c + count, _mm512_maskz_compress_ps(lanes, c));
+      count += _mm_popcnt_u32(lanes); /* stored whole, compressed in registers: to memory, slow on Zen 4 */
+      i = _mm512_add_epi32(i, one);
+      x = _mm512_add_ps(x, _mm512_set1_ps(1.0f));
+      n = _mm512_sub_epi32(n, one);
+      lanes = (__mmask16)(lanes & _mm512_cmpgt_epi32_mask(n, none));
     }
   }
-  for (k = 0; k < 4; k++) _mm_storeu_si128((__m128i *)(void *)(g->at[k] + g->count), _mm_setzero_si128());
-  _mm_storeu_si128((__m128i *)(void *)(g->last + g->count), _mm_set1_epi32(-1)); /* the last group's spare lanes */
+  _mm512_storeu_si512((void *)(g->at + count), none); /* the last step's spare lanes: texel 0, weight 0 */
+  _mm512_storeu_ps(g->x + count, zero);
+  _mm512_storeu_ps(g->c + count, _mm512_set1_ps(2.0f));
+  g->count = count;
   return 1;
 }
 
@@ -3772,56 +3716,48 @@ ANISO__INLINE __m512 aniso__ewa_weights16(__m512 Q) {
   return _mm512_max_ps(w, _mm512_setzero_ps());
 }
 
-/* Segment s's texel k. */
-#define ANISO__EWA_TEXEL(g, s, k) ((g)->at[k][s])
-/* Segment s's four texels in 16 lanes (plain loads: a gather of them took longer). */
-ANISO__INLINE __m512 aniso__ewa_texels16(const unsigned short *texels, const aniso__ewa_segments *g, int s) {
-  __m128i t01 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(texels + ANISO__EWA_TEXEL(g, s, 0))),
-                                   _mm_loadl_epi64((const __m128i *)(const void *)(texels + ANISO__EWA_TEXEL(g, s, 1))));
-  __m128i t23 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(texels + ANISO__EWA_TEXEL(g, s, 2))),
-                                   _mm_loadl_epi64((const __m128i *)(const void *)(texels + ANISO__EWA_TEXEL(g, s, 3))));
+/* Listed texels k..k + 3 in 16 lanes (plain loads: gathers of them took longer). */
+ANISO__INLINE __m512 aniso__ewa_texels16(const unsigned short *texels, const int *at) {
+  __m128i t01 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(texels + at[0])),
+                                   _mm_loadl_epi64((const __m128i *)(const void *)(texels + at[1])));
+  __m128i t23 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(texels + at[2])),
+                                   _mm_loadl_epi64((const __m128i *)(const void *)(texels + at[3])));
   return _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(t01), t23, 1)));
 }
-ANISO__INLINE __m512 aniso__ewa_texels32(const float *texels, const aniso__ewa_segments *g, int s) {
-  __m256 t01 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + ANISO__EWA_TEXEL(g, s, 0))),
-                                    _mm_loadu_ps(texels + ANISO__EWA_TEXEL(g, s, 1)), 1);
-  __m256 t23 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + ANISO__EWA_TEXEL(g, s, 2))),
-                                    _mm_loadu_ps(texels + ANISO__EWA_TEXEL(g, s, 3)), 1);
+ANISO__INLINE __m512 aniso__ewa_texels32(const float *texels, const int *at) {
+  __m256 t01 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + at[0])), _mm_loadu_ps(texels + at[1]), 1);
+  __m256 t23 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + at[2])), _mm_loadu_ps(texels + at[3]), 1);
   return _mm512_insertf32x8(_mm512_castps256_ps512(t01), t23, 1);
 }
 
 ANISO__PRIVATE aniso__v4 aniso__ewa_walk_simd(const aniso_texture *t, const aniso__params *p, int l,
                                               const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
   const aniso__level *L = &t->level[l];
-  const __m512i k4i = _mm512_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3);
   const __m512i p0 = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3), four = _mm512_set1_epi32(4);
   const __m512i p1 = _mm512_add_epi32(p0, four), p2 = _mm512_add_epi32(p1, four), p3 = _mm512_add_epi32(p2, four);
-  const __m512 k4 = _mm512_cvtepi32_ps(k4i), A = _mm512_set1_ps(e->A);
+  const __m512 A = _mm512_set1_ps(e->A);
   __m512 a0 = _mm512_setzero_ps(), a1 = a0, a2 = a0, a3 = a0, ws = a0;
-  aniso__ewa_segments g;
+  aniso__ewa_list g;
   aniso__ewa_frame f;
   float sum[16], weights;
-  int s;
+  int k;
   if ((!L->texels && !L->texels16) || (double)L->w * L->h >= 536870912.0) return aniso__ewa_walk(t, p, l, e, u, v);
   aniso__ewa_frame_of(t, p, l, e, u, v, &f);
-  if (!aniso__ewa_segments_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, u, v);
-  for (s = 0; s < g.count; s += 4) {
-    __m512 x = _mm512_add_ps(_mm512_permutexvar_ps(p0, _mm512_castps128_ps512(_mm_loadu_ps(g.x + s))), k4);
-    __m512 c = _mm512_permutexvar_ps(p0, _mm512_castps128_ps512(_mm_loadu_ps(g.c + s)));
-    __m512i last = _mm512_permutexvar_epi32(p0, _mm512_castsi128_si512(_mm_loadu_si128((const __m128i *)(const void *)(g.last + s))));
-    __mmask16 live = _mm512_cmple_epi32_mask(k4i, last);
-    __m512 w = _mm512_maskz_mov_ps(live, aniso__ewa_weights16(_mm512_fmadd_ps(_mm512_mul_ps(A, x), x, c)));
+  if (!aniso__ewa_list_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, u, v);
+  for (k = 0; k < g.count; k += 16) {
+    __m512 x = _mm512_loadu_ps(g.x + k);
+    __m512 w = aniso__ewa_weights16(_mm512_fmadd_ps(_mm512_mul_ps(A, x), x, _mm512_loadu_ps(g.c + k)));
     __m512 t0, t1, t2, t3;
     if (L->texels16) {
-      t0 = aniso__ewa_texels16(L->texels16, &g, s);
-      t1 = aniso__ewa_texels16(L->texels16, &g, s + 1);
-      t2 = aniso__ewa_texels16(L->texels16, &g, s + 2);
-      t3 = aniso__ewa_texels16(L->texels16, &g, s + 3);
+      t0 = aniso__ewa_texels16(L->texels16, g.at + k);
+      t1 = aniso__ewa_texels16(L->texels16, g.at + k + 4);
+      t2 = aniso__ewa_texels16(L->texels16, g.at + k + 8);
+      t3 = aniso__ewa_texels16(L->texels16, g.at + k + 12);
     } else {
-      t0 = aniso__ewa_texels32(L->texels, &g, s);
-      t1 = aniso__ewa_texels32(L->texels, &g, s + 1);
-      t2 = aniso__ewa_texels32(L->texels, &g, s + 2);
-      t3 = aniso__ewa_texels32(L->texels, &g, s + 3);
+      t0 = aniso__ewa_texels32(L->texels, g.at + k);
+      t1 = aniso__ewa_texels32(L->texels, g.at + k + 4);
+      t2 = aniso__ewa_texels32(L->texels, g.at + k + 8);
+      t3 = aniso__ewa_texels32(L->texels, g.at + k + 12);
     }
     a0 = _mm512_fmadd_ps(t0, _mm512_permutexvar_ps(p0, w), a0);
     a1 = _mm512_fmadd_ps(t1, _mm512_permutexvar_ps(p1, w), a1);
