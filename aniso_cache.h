@@ -3615,12 +3615,11 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
    bin's edge may take the next bin's weight. A level that reads the border, is stored
    packed, has 2^29 texels or more, or more texels than the list holds, is walked by the
    scalar code. */
-#define ANISO__EWA_LISTED 512 /* texels: 6 KB of stack */
+#define ANISO__EWA_LISTED 512 /* texels: 4 KB of stack */
 typedef struct aniso__ewa_list {
   int count;
   int at[ANISO__EWA_LISTED + 16];  /* the texel's element in the level */
-  float x[ANISO__EWA_LISTED + 16]; /* its offset from its line's middle */
-  float c[ANISO__EWA_LISTED + 16]; /* its line's d^2 / across */
+  float q[ANISO__EWA_LISTED + 16]; /* its Q */
 } aniso__ewa_list;
 
 /* Texel positions p of an axis of n texels wrapped into 0..n - 1 by repeat, mirror or
@@ -3648,9 +3647,9 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15), one = _mm512_set1_epi32(1);
   const __m512i none = _mm512_setzero_si512(), no = _mm512_set1_epi32(f->no);
   const __m512i sn = _mm512_set1_epi32((int)f->sn), so = _mm512_set1_epi32((int)f->so);
-  const __m512 zero = _mm512_setzero_ps();
+  const __m512 zero = _mm512_setzero_ps(), A = _mm512_set1_ps(e->A);
   const int far = 1 << 22;
-  int k, count = 0, lines = f->k1 - f->k0 + 1;
+  int k, t, longest, count = 0, lines = f->k1 - f->k0 + 1;
   if (f->io < -far || f->io > far || f->in < -far || f->in > far) return 0;
   for (k = 0; k < lines; k += 16) {
     __m512i kk = _mm512_add_epi32(_mm512_set1_epi32(f->k0 + k), iota);
@@ -3660,7 +3659,7 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
     __m512 half = _mm512_mul_ps(_mm512_set1_ps(e->width), _mm512_sqrt_ps(_mm512_max_ps(room, zero)));
     __m512 lo = _mm512_sub_ps(zero, _mm512_roundscale_ps(_mm512_sub_ps(half, mid), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
     __m512 hi = _mm512_roundscale_ps(_mm512_add_ps(mid, half), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-    __m512 x = _mm512_sub_ps(lo, mid), c = _mm512_mul_ps(_mm512_mul_ps(d, d), _mm512_set1_ps(e->inv_across));
+    __m512 x = _mm512_sub_ps(lo, mid), c = _mm512_mul_ps(_mm512_mul_ps(d, d), _mm512_set1_ps(e->inv_across)), q;
     __m512i i = _mm512_add_epi32(_mm512_cvttps_epi32(lo), _mm512_set1_epi32(f->in));
     __m512i i1 = _mm512_add_epi32(_mm512_cvttps_epi32(hi), _mm512_set1_epi32(f->in));
     __m512i n = _mm512_add_epi32(_mm512_sub_epi32(i1, i), one);
@@ -3673,22 +3672,22 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
         (across && f->wn == ANISO_WRAP_BORDER))
       return 0; /* a line or a run beyond a border edge */
     line = _mm512_mullo_epi32(line, so);
-    while (lanes) { /* texel t of every line longer than t */
-      __m512i pos = across ? aniso__ewa_wrap(i, f->nn, f->wn) : i;
-      if (count + 16 > ANISO__EWA_LISTED) return 0;
-      _mm512_storeu_si512((void *)(g->at + count), _mm512_maskz_compress_epi32(lanes, _mm512_add_epi32(line, _mm512_mullo_epi32(pos, sn))));
-      _mm512_storeu_ps(g->x + count, _mm512_maskz_compress_ps(lanes, x));
-      _mm512_storeu_ps(g->c + count, _mm512_maskz_compress_ps(lanes, c));
-      count += _mm_popcnt_u32(lanes); /* stored whole, compressed in registers: to memory, slow on Zen 4 */
-      i = _mm512_add_epi32(i, one);
-      x = _mm512_add_ps(x, _mm512_set1_ps(1.0f));
-      n = _mm512_sub_epi32(n, one);
-      lanes = (__mmask16)(lanes & _mm512_cmpgt_epi32_mask(n, none));
+    longest = _mm512_reduce_max_epi32(_mm512_maskz_mov_epi32(lanes, n));
+    if (count + 16 * longest > ANISO__EWA_LISTED) return 0;
+    q = _mm512_fmadd_ps(_mm512_mul_ps(A, x), x, c);
+    for (t = 0; t < longest; t++) { /* texel t of every line longer than t: no chain from one to the next */
+      __m512i tt = _mm512_set1_epi32(t), pos = _mm512_add_epi32(i, tt);
+      __m512 xt = _mm512_add_ps(x, _mm512_set1_ps((float)t));
+      __mmask16 mine = (__mmask16)(lanes & _mm512_cmpgt_epi32_mask(n, tt));
+      if (across) pos = aniso__ewa_wrap(pos, f->nn, f->wn);
+      if (t > 0) q = _mm512_fmadd_ps(_mm512_mul_ps(A, xt), xt, c);
+      _mm512_storeu_si512((void *)(g->at + count), _mm512_maskz_compress_epi32(mine, _mm512_add_epi32(line, _mm512_mullo_epi32(pos, sn))));
+      _mm512_storeu_ps(g->q + count, _mm512_maskz_compress_ps(mine, q));
+      count += _mm_popcnt_u32(mine); /* stored whole, compressed in registers: to memory, slow on Zen 4 */
     }
   }
   _mm512_storeu_si512((void *)(g->at + count), none); /* the last step's spare lanes: texel 0, weight 0 */
-  _mm512_storeu_ps(g->x + count, zero);
-  _mm512_storeu_ps(g->c + count, _mm512_set1_ps(2.0f));
+  _mm512_storeu_ps(g->q + count, _mm512_set1_ps(2.0f));
   g->count = count;
   return 1;
 }
@@ -3735,7 +3734,6 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk_simd(const aniso_texture *t, const anis
   const aniso__level *L = &t->level[l];
   const __m512i p0 = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3), four = _mm512_set1_epi32(4);
   const __m512i p1 = _mm512_add_epi32(p0, four), p2 = _mm512_add_epi32(p1, four), p3 = _mm512_add_epi32(p2, four);
-  const __m512 A = _mm512_set1_ps(e->A);
   __m512 a0 = _mm512_setzero_ps(), a1 = a0, a2 = a0, a3 = a0, ws = a0;
   aniso__ewa_list g;
   aniso__ewa_frame f;
@@ -3745,8 +3743,7 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk_simd(const aniso_texture *t, const anis
   aniso__ewa_frame_of(t, p, l, e, u, v, &f);
   if (!aniso__ewa_list_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, u, v);
   for (k = 0; k < g.count; k += 16) {
-    __m512 x = _mm512_loadu_ps(g.x + k);
-    __m512 w = aniso__ewa_weights16(_mm512_fmadd_ps(_mm512_mul_ps(A, x), x, _mm512_loadu_ps(g.c + k)));
+    __m512 w = aniso__ewa_weights16(_mm512_loadu_ps(g.q + k));
     __m512 t0, t1, t2, t3;
     if (L->texels16) {
       t0 = aniso__ewa_texels16(L->texels16, g.at + k);
