@@ -3522,40 +3522,66 @@ ANISO__PRIVATE void aniso__ewa_setup(const aniso__ewa_shape *e, int k0, int k1, 
   b->count = m;
 }
 
+/* Where a walk of level l goes: lines across axis o (columns where the shape walks by
+   column), at offsets d = k - of from the centre for k in k0..k1, each a run along
+   axis n whose middle lies at nf + slope d; texel (i, k) of the walk is line io + k,
+   texel in + i of it, element so (io + k) + sn (in + i) once wrapped. */
+typedef struct aniso__ewa_frame {
+  int no, nn;             /* the level's texels across o and along n */
+  aniso_wrap wo, wn;
+  ptrdiff_t so, sn;       /* element steps between lines and along a line */
+  int io, in, k0, k1;
+  float of, nf;           /* the centre's offsets from texel (in, io) */
+} aniso__ewa_frame;
+ANISO__PRIVATE void aniso__ewa_frame_of(const aniso_texture *t, const aniso__params *p, int l, const aniso__ewa_shape *e,
+                                        aniso__real u, aniso__real v, aniso__ewa_frame *f) {
+  const aniso__level *L = &t->level[l];
+  aniso__real s = aniso__texel_centre_inline(u, L->w, p->wrap_u, e->rs);
+  aniso__real r = aniso__texel_centre_inline(v, L->h, p->wrap_v, e->rt);
+  int col = e->by_column;
+  aniso__real co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
+  float reach = (float)(col ? e->rs : e->rt);
+  f->no = col ? L->w : L->h;
+  f->nn = col ? L->h : L->w;
+  f->wo = col ? p->wrap_u : p->wrap_v;
+  f->wn = col ? p->wrap_v : p->wrap_u;
+  f->so = col ? 4 : 4 * (ptrdiff_t)L->w;
+  f->sn = col ? 4 * (ptrdiff_t)L->w : 4;
+  f->io = (int)fo;
+  f->in = (int)fn;
+  f->of = (float)(co - fo);
+  f->nf = (float)(cn - fn);
+  f->k0 = aniso__iceilf(f->of - reach);
+  f->k1 = aniso__ifloorf(f->of + reach);
+}
+
 /* One level (not 1 x 1), line by line over each line's exact extent. Positions are
    kept relative to the texel that holds the centre, so the per-line work is in small
    floats; lines are summed in float, the level in aniso__real (double but in float-only builds). */
 ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
                                          const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
   const aniso__level *L = &t->level[l];
-  aniso__real rs = e->rs, rt = e->rt, sr = 0, sg = 0, sb = 0, sa = 0, sw = 0;
-  aniso__real s = aniso__texel_centre_inline(u, L->w, p->wrap_u, rs);
-  aniso__real r = aniso__texel_centre_inline(v, L->h, p->wrap_v, rt);
-  /* the walk: lines across axis o, each a run along axis n */
-  int col = e->by_column, no = col ? L->w : L->h, nn = col ? L->h : L->w;
-  aniso_wrap wo = col ? p->wrap_u : p->wrap_v, wn = col ? p->wrap_v : p->wrap_u;
-  ptrdiff_t so = col ? 4 : 4 * (ptrdiff_t)L->w, sn = col ? 4 * (ptrdiff_t)L->w : 4;
-  aniso__real co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
-  int io = (int)fo, in = (int)fn, k, k1, m;
-  float of = (float)(co - fo), nf = (float)(cn - fn), reach = (float)(col ? rs : rt), ddq = 2.0f * e->A;
-  float line_sum[4], fill[4];
+  aniso__real sr = 0, sg = 0, sb = 0, sa = 0, sw = 0;
+  aniso__ewa_frame f;
+  int k, m;
+  float ddq = 2.0f * e->A, line_sum[4], fill[4];
   aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL, NULL, NULL, 0}; /* a level of one texel, the border colour */
   aniso__ewa_lines b;
   memcpy(fill, p->border_stored, sizeof fill);
   border.texels = fill;
-  k1 = aniso__ifloorf(of + reach);
-  for (k = aniso__iceilf(of - reach); k <= k1; k += ANISO__EWA_BATCH) {
-    aniso__ewa_setup(e, k, k1 - k < ANISO__EWA_BATCH ? k1 : k + ANISO__EWA_BATCH - 1, of, nf, io, in, &b);
+  aniso__ewa_frame_of(t, p, l, e, u, v, &f);
+  for (k = f.k0; k <= f.k1; k += ANISO__EWA_BATCH) {
+    aniso__ewa_setup(e, k, f.k1 - k < ANISO__EWA_BATCH ? f.k1 : k + ANISO__EWA_BATCH - 1, f.of, f.nf, f.io, f.in, &b);
     for (m = 0; m < b.count; m++) {
       aniso__v4 acc = aniso__v4_set1(0.0f);
       float Q = b.q[m], dQ = b.dq[m], weights = 0.0f;
-      int i = b.i[m], i1 = b.i1[m], j = b.j[m], at = j >= 0 && j < no ? j : aniso__wrap_index(j, no, wo);
-      ptrdiff_t line = so * at;
+      int i = b.i[m], i1 = b.i1[m], j = b.j[m], at = j >= 0 && j < f.no ? j : aniso__wrap_index(j, f.no, f.wo);
+      ptrdiff_t line = f.so * at;
       while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
         int first = i, step = 1, n = i1 - i + 1;
-        if (i < 0 || i1 >= nn) n = aniso__wrap_run(i, i1, nn, wn, &first, &step);
+        if (i < 0 || i1 >= f.nn) n = aniso__wrap_run(i, i1, f.nn, f.wn, &first, &step);
         if (at < 0 || first < 0) aniso__ewa_run(&border, 0, 0, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
-        else aniso__ewa_run(L, line + sn * first, sn * step, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
+        else aniso__ewa_run(L, line + f.sn * first, f.sn * step, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
         i += n;
       }
       aniso__v4_store(line_sum, acc);
@@ -3575,12 +3601,185 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   return aniso__v4_load(line_sum);
 }
 
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+/* The walk in AVX-512 builds, in two phases per level. First its texels are listed: the
+   lines 16 at a time in lanes (aniso__ewa_setup's operations, so the same extents),
+   every texel's position wrapped in lanes, texel t of every line appended at once (the
+   list's order is not the walk's). Then the list 16 texels at a time: Q from each
+   texel's position, A x^2 + d^2 / across (not stepped from the last texel), the
+   weights by a polynomial (aniso__ewa_weights16), the texels read by their offsets,
+   four accumulators. The scalar walk's loop ends at every line (about 5 texels on the
+   bench scene) with a mispredicted exit and sums one texel after another; here no
+   branch depends on where a line lies, and every lane holds a texel. The sums differ
+   from the scalar walk's in rounding, and a texel whose Q lies within rounding of a
+   bin's edge may take the next bin's weight. A level that reads the border, is stored
+   packed, has 2^29 texels or more, or more texels than the list holds, is walked by the
+   scalar code. */
+#define ANISO__EWA_LISTED 512 /* texels: 4 KB of stack */
+typedef struct aniso__ewa_list {
+  int count;
+  int at[ANISO__EWA_LISTED + 16];  /* the texel's element in the level */
+  float q[ANISO__EWA_LISTED + 16]; /* its Q */
+} aniso__ewa_list;
+
+/* Texel positions p of an axis of n texels wrapped into 0..n - 1 by repeat, mirror or
+   clamp (aniso__wrap_run's), in lanes, for |p| < 2^22; border leaves them. */
+ANISO__INLINE __m512i aniso__ewa_wrap(__m512i p, int n, aniso_wrap mode) {
+  if (mode == ANISO_WRAP_CLAMP) return _mm512_min_epi32(_mm512_max_epi32(p, _mm512_setzero_si512()), _mm512_set1_epi32(n - 1));
+  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    int period = mode == ANISO_WRAP_MIRROR ? 2 * n : n;
+    const __m512i whole = _mm512_set1_epi32(period);
+    __m512 q = _mm512_roundscale_ps(_mm512_mul_ps(_mm512_cvtepi32_ps(p), _mm512_set1_ps(1.0f / (float)period)),
+                                    _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    __m512i r = _mm512_sub_epi32(p, _mm512_mullo_epi32(_mm512_cvttps_epi32(q), whole)); /* off by a period at most */
+    r = _mm512_mask_add_epi32(r, _mm512_cmplt_epi32_mask(r, _mm512_setzero_si512()), r, whole);
+    r = _mm512_mask_sub_epi32(r, _mm512_cmpge_epi32_mask(r, whole), r, whole);
+    if (mode == ANISO_WRAP_MIRROR) /* the second half of the period runs back */
+      r = _mm512_mask_sub_epi32(r, _mm512_cmpge_epi32_mask(r, _mm512_set1_epi32(n)), _mm512_set1_epi32(2 * n - 1), r);
+    return r;
+  }
+  return p;
+}
+
+/* The texels of a level's walk listed; 0 where the scalar walk must take the level (it
+   reads the border, or the list is full). */
+ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ewa_frame *f, aniso__ewa_list *g) {
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15), one = _mm512_set1_epi32(1);
+  const __m512i none = _mm512_setzero_si512(), no = _mm512_set1_epi32(f->no);
+  const __m512i sn = _mm512_set1_epi32((int)f->sn), so = _mm512_set1_epi32((int)f->so);
+  const __m512 zero = _mm512_setzero_ps(), A = _mm512_set1_ps(e->A);
+  const int far = 1 << 22;
+  int k, t, longest, count = 0, lines = f->k1 - f->k0 + 1;
+  if (f->io < -far || f->io > far || f->in < -far || f->in > far) return 0;
+  for (k = 0; k < lines; k += 16) {
+    __m512i kk = _mm512_add_epi32(_mm512_set1_epi32(f->k0 + k), iota);
+    __m512 d = _mm512_sub_ps(_mm512_cvtepi32_ps(kk), _mm512_set1_ps(f->of));
+    __m512 room = _mm512_sub_ps(_mm512_set1_ps(e->across), _mm512_mul_ps(d, d));
+    __m512 mid = _mm512_add_ps(_mm512_set1_ps(f->nf), _mm512_mul_ps(_mm512_set1_ps(e->slope), d));
+    __m512 half = _mm512_mul_ps(_mm512_set1_ps(e->width), _mm512_sqrt_ps(_mm512_max_ps(room, zero)));
+    __m512 lo = _mm512_sub_ps(zero, _mm512_roundscale_ps(_mm512_sub_ps(half, mid), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
+    __m512 hi = _mm512_roundscale_ps(_mm512_add_ps(mid, half), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    __m512 x = _mm512_sub_ps(lo, mid), c = _mm512_mul_ps(_mm512_mul_ps(d, d), _mm512_set1_ps(e->inv_across)), q;
+    __m512i i = _mm512_add_epi32(_mm512_cvttps_epi32(lo), _mm512_set1_epi32(f->in));
+    __m512i i1 = _mm512_add_epi32(_mm512_cvttps_epi32(hi), _mm512_set1_epi32(f->in));
+    __m512i n = _mm512_add_epi32(_mm512_sub_epi32(i1, i), one);
+    __m512i line = aniso__ewa_wrap(_mm512_add_epi32(kk, _mm512_set1_epi32(f->io)), f->no, f->wo);
+    __mmask16 lanes = (__mmask16)(_mm512_cmplt_epi32_mask(kk, _mm512_set1_epi32(f->k1 + 1)) &
+                                  _mm512_cmp_ps_mask(room, zero, _CMP_GE_OQ) & _mm512_cmpgt_epi32_mask(n, none));
+    __mmask16 across = (__mmask16)(lanes & (_mm512_cmplt_epi32_mask(i, none) |
+                                            _mm512_cmpge_epi32_mask(i1, _mm512_set1_epi32(f->nn))));
+    if ((lanes & (_mm512_cmplt_epi32_mask(line, none) | _mm512_cmpge_epi32_mask(line, no))) ||
+        (across && f->wn == ANISO_WRAP_BORDER))
+      return 0; /* a line or a run beyond a border edge */
+    line = _mm512_mullo_epi32(line, so);
+    longest = _mm512_reduce_max_epi32(_mm512_maskz_mov_epi32(lanes, n));
+    if (count + 16 * longest > ANISO__EWA_LISTED) return 0;
+    q = _mm512_fmadd_ps(_mm512_mul_ps(A, x), x, c);
+    for (t = 0; t < longest; t++) { /* texel t of every line longer than t: no chain from one to the next */
+      __m512i tt = _mm512_set1_epi32(t), pos = _mm512_add_epi32(i, tt);
+      __m512 xt = _mm512_add_ps(x, _mm512_set1_ps((float)t));
+      __mmask16 mine = (__mmask16)(lanes & _mm512_cmpgt_epi32_mask(n, tt));
+      if (across) pos = aniso__ewa_wrap(pos, f->nn, f->wn);
+      if (t > 0) q = _mm512_fmadd_ps(_mm512_mul_ps(A, xt), xt, c);
+      _mm512_storeu_si512((void *)(g->at + count), _mm512_maskz_compress_epi32(mine, _mm512_add_epi32(line, _mm512_mullo_epi32(pos, sn))));
+      _mm512_storeu_ps(g->q + count, _mm512_maskz_compress_ps(mine, q));
+      count += _mm_popcnt_u32(mine); /* stored whole, compressed in registers: to memory, slow on Zen 4 */
+    }
+  }
+  _mm512_storeu_si512((void *)(g->at + count), none); /* the last step's spare lanes: texel 0, weight 0 */
+  _mm512_storeu_ps(g->q + count, _mm512_set1_ps(2.0f));
+  g->count = count;
+  return 1;
+}
+
+/* The table's weights (aniso__build_tables) at the middles of the bins of Q, from a
+   polynomial rather than a gather: (exp(-2 q) - e^-2) / (1 - e^-2) is K e^z - E with
+   z = 1 - 2 q, K = e^-1 / (1 - e^-2), E = e^-2 / (1 - e^-2), and e^z by its Taylor
+   series to z^8 (|z| <= 1: within 1.3e-6 of the table). Beyond the last bin (Q >= 1)
+   it is negative, so 0. */
+ANISO__INLINE __m512 aniso__ewa_weights16(__m512 Q) {
+  const float K = 0.42545906411980800f, E = 0.15651764274966565f;
+  const float size = (float)ANISO__EWA_TABLE;
+  __m512 bin = _mm512_min_ps(_mm512_roundscale_ps(_mm512_mul_ps(Q, _mm512_set1_ps(size)),
+                                                  _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC), _mm512_set1_ps(size));
+  __m512 z = _mm512_fmadd_ps(bin, _mm512_set1_ps(-2.0f / size), _mm512_set1_ps(1.0f - 1.0f / size));
+  __m512 w = _mm512_set1_ps(K / 40320.0f);
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 5040.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 720.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 120.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 24.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 6.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 2.0f));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K));
+  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K - E));
+  return _mm512_max_ps(w, _mm512_setzero_ps());
+}
+
+/* Listed texels k..k + 3 in 16 lanes (plain loads: gathers of them took longer). */
+ANISO__INLINE __m512 aniso__ewa_texels16(const unsigned short *texels, const int *at) {
+  __m128i t01 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(texels + at[0])),
+                                   _mm_loadl_epi64((const __m128i *)(const void *)(texels + at[1])));
+  __m128i t23 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(texels + at[2])),
+                                   _mm_loadl_epi64((const __m128i *)(const void *)(texels + at[3])));
+  return _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(t01), t23, 1)));
+}
+ANISO__INLINE __m512 aniso__ewa_texels32(const float *texels, const int *at) {
+  __m256 t01 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + at[0])), _mm_loadu_ps(texels + at[1]), 1);
+  __m256 t23 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + at[2])), _mm_loadu_ps(texels + at[3]), 1);
+  return _mm512_insertf32x8(_mm512_castps256_ps512(t01), t23, 1);
+}
+
+ANISO__PRIVATE aniso__v4 aniso__ewa_walk_simd(const aniso_texture *t, const aniso__params *p, int l,
+                                              const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
+  const aniso__level *L = &t->level[l];
+  const __m512i p0 = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3), four = _mm512_set1_epi32(4);
+  const __m512i p1 = _mm512_add_epi32(p0, four), p2 = _mm512_add_epi32(p1, four), p3 = _mm512_add_epi32(p2, four);
+  __m512 a0 = _mm512_setzero_ps(), a1 = a0, a2 = a0, a3 = a0, ws = a0;
+  aniso__ewa_list g;
+  aniso__ewa_frame f;
+  float sum[16], weights;
+  int k;
+  if ((!L->texels && !L->texels16) || (double)L->w * L->h >= 536870912.0) return aniso__ewa_walk(t, p, l, e, u, v);
+  aniso__ewa_frame_of(t, p, l, e, u, v, &f);
+  if (!aniso__ewa_list_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, u, v);
+  for (k = 0; k < g.count; k += 16) {
+    __m512 w = aniso__ewa_weights16(_mm512_loadu_ps(g.q + k));
+    __m512 t0, t1, t2, t3;
+    if (L->texels16) {
+      t0 = aniso__ewa_texels16(L->texels16, g.at + k);
+      t1 = aniso__ewa_texels16(L->texels16, g.at + k + 4);
+      t2 = aniso__ewa_texels16(L->texels16, g.at + k + 8);
+      t3 = aniso__ewa_texels16(L->texels16, g.at + k + 12);
+    } else {
+      t0 = aniso__ewa_texels32(L->texels, g.at + k);
+      t1 = aniso__ewa_texels32(L->texels, g.at + k + 4);
+      t2 = aniso__ewa_texels32(L->texels, g.at + k + 8);
+      t3 = aniso__ewa_texels32(L->texels, g.at + k + 12);
+    }
+    a0 = _mm512_fmadd_ps(t0, _mm512_permutexvar_ps(p0, w), a0);
+    a1 = _mm512_fmadd_ps(t1, _mm512_permutexvar_ps(p1, w), a1);
+    a2 = _mm512_fmadd_ps(t2, _mm512_permutexvar_ps(p2, w), a2);
+    a3 = _mm512_fmadd_ps(t3, _mm512_permutexvar_ps(p3, w), a3);
+    ws = _mm512_add_ps(ws, w);
+  }
+  weights = _mm512_reduce_add_ps(ws);
+  if (!(weights > 0.0f)) return aniso__bilinear(L, p, u, v); /* as the scalar walk */
+  _mm512_storeu_ps(sum, _mm512_add_ps(_mm512_add_ps(a0, a1), _mm512_add_ps(a2, a3)));
+  return aniso__v4_mul(aniso__v4_add(aniso__v4_add(aniso__v4_load(sum), aniso__v4_load(sum + 4)),
+                                     aniso__v4_add(aniso__v4_load(sum + 8), aniso__v4_load(sum + 12))),
+                       aniso__v4_set1(1.0f / weights));
+}
+#define ANISO__EWA_WALK aniso__ewa_walk_simd
+#else
+#define ANISO__EWA_WALK aniso__ewa_walk
+#endif
+
 /* The last level is the mean whatever the ellipse; the walk must not even start there,
    as the reach of a huge footprint (kept only by the level bound) overflows an int. */
 ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
                                           const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
   if (t->level[l].w == 1 && t->level[l].h == 1) return aniso__texel(&t->level[l], 0, 0);
-  return aniso__ewa_walk(t, p, l, e, u, v);
+  return ANISO__EWA_WALK(t, p, l, e, u, v);
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
