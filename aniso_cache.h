@@ -2096,6 +2096,103 @@ ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { vst1_s32(o, vmovn_
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { vst1_f32(o, vcvt_f32_f64(a)); }
 #endif
 
+/* aniso__vf: floats, ANISO__VF lanes (16 AVX-512, 8 AVX2, 4 SSE2 and NEON), for the
+   probe filters' taps (their integer-valued lanes exact below 2^24); aniso__mf: a
+   mask of lanes. madd fuses where aniso__v4_madd does. */
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+#define ANISO__VF 16
+typedef __m512 aniso__vf;
+typedef __mmask16 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm512_set1_ps(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm512_loadu_ps(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm512_storeu_ps(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm512_add_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm512_sub_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm512_mul_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm512_fmadd_ps(a, b, c); }
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm512_min_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
+ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return (aniso__mf)(a & b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm512_mask_blend_ps(m, b, a); }
+ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return (int)m; }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm512_storeu_si512((void *)o, _mm512_cvttps_epi32(a)); }
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+#define ANISO__VF 8
+typedef __m256 aniso__vf;
+typedef __m256 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm256_set1_ps(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm256_loadu_ps(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm256_storeu_ps(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm256_add_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm256_sub_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm256_mul_ps(a, b); }
+#if defined(ANISO__FMA)
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm256_fmadd_ps(a, b, c); }
+#else
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm256_add_ps(_mm256_mul_ps(a, b), c); }
+#endif
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm256_min_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm256_max_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm256_floor_ps(a); }
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
+ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm256_and_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm256_blendv_ps(b, a, m); }
+ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm256_movemask_ps(m); }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm256_storeu_si256((__m256i *)(void *)o, _mm256_cvttps_epi32(a)); }
+#elif defined(ANISO__SSE2)
+#define ANISO__VF 4
+typedef __m128 aniso__vf;
+typedef __m128 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm_set1_ps(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm_loadu_ps(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm_storeu_ps(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm_add_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm_sub_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm_mul_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return aniso__v4_madd(a, b, c); }
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm_min_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { /* exact where |a| < 2^31, the only lanes used */
+  aniso__vf t = _mm_cvtepi32_ps(_mm_cvttps_epi32(a));
+  return _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, a), _mm_set1_ps(1.0f)));
+}
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm_cmpgt_ps(a, b); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm_cmpge_ps(a, b); }
+ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm_and_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
+  return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
+}
+ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm_movemask_ps(m); }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm_storeu_si128((__m128i *)(void *)o, _mm_cvttps_epi32(a)); }
+#elif defined(ANISO__NEON)
+#define ANISO__VF 4
+typedef float32x4_t aniso__vf;
+typedef uint32x4_t aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return vdupq_n_f32(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return vld1q_f32(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { vst1q_f32(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return vaddq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return vsubq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return vmulq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return vfmaq_f32(c, a, b); }
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return vcgtq_f32(a, b); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return vcgeq_f32(a, b); }
+ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return vandq_u32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return vbslq_f32(m, a, b); }
+ANISO__INLINE int aniso__mf_bits(aniso__mf m) {
+  static const uint32_t bit[4] = {1u, 2u, 4u, 8u};
+  return (int)vaddvq_u32(vandq_u32(m, vld1q_u32(bit)));
+}
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { vst1q_s32(o, vcvtq_s32_f32(a)); }
+#endif
+
 /* ---- texture and pyramid ------------------------------------------------------------- */
 
 #define ANISO__EWA_TABLE 256     /* Gaussian weights over Q in [0, 1), one more (0) beyond */
@@ -4171,68 +4268,286 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   }
 }
 
-/* ANISOTROPIC and EWA_FAST in SIMD builds, over a chunk's planned pixels in batches:
-   the taps of every probe of a batch of pixels first, then all their reads. A pixel's
-   chain (its levels, its probes' positions, their taps, the reads) was too long for
-   the processor to overlap the next pixel's; in phases every read is ready at once.
-   The values are aniso__filter's: a pixel whose probes cross a border edge, or that
-   has a trilinear probe or a 1 x 1 level, takes aniso__filter itself. */
-#define ANISO__PROBE_BATCH 256 /* at least 2 (ANISO_MAX_ANISOTROPY + ANISO__VD); as fast as 512 here */
+/* ANISOTROPIC and EWA_FAST in SIMD builds, ANISO__VF pixels at a time, a lane a pixel:
+   first every probe's taps in float lanes, then each pixel's reads, four loads and
+   multiply-adds a probe. A probe's position is its line's centre texel (exact, from
+   the double coordinates) plus a float offset of at most ANISO__PROBE_OFFSET texels,
+   so within 2^-16 texel of the double path's; texel numbers are integer-valued floats,
+   exact on levels of at most 2^24 texels. Each tap's weight carries its level's blend
+   weight and EWA_FAST's Gaussian, so a pixel's sum needs one scale at the end. A pixel
+   beyond those bounds, whose probes cross a border edge, or that has a trilinear probe
+   or a 1 x 1 level, takes aniso__filter itself. */
+#define ANISO__PROBE_OFFSET 256.0
+#define ANISO__PROBE_SLOTS (256 / ANISO__VF) /* probes times levels a batch finds: 8 KB of taps */
+
+/* A group's pixels in lanes, levels 0 and 1 of each its finer and coarser (the finer
+   again where it blends none); lanes without probes have n 0. */
+typedef struct aniso__probe_group {
+  float n[ANISO__VF], step[ANISO__VF], half[ANISO__VF], step2[ANISO__VF]; /* probes, 1 / (n + 1), EWA_FAST's */
+  float blend[2][ANISO__VF];                                              /* 1 - frac, frac */
+  float w[2][ANISO__VF], h[2][ANISO__VF], iw[2][ANISO__VF], ih[2][ANISO__VF];
+  float i[2][ANISO__VF], j[2][ANISO__VF]; /* the texel of the line's centre */
+  float s[2][ANISO__VF], r[2][ANISO__VF]; /* the centre's offset from that texel */
+  float ms[2][ANISO__VF], mt[2][ANISO__VF]; /* the line, in the level's texels */
+  int level[2][ANISO__VF];
+} aniso__probe_group;
+
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes: returns the lanes
+   that have probes (bit j for lane j); *direct: those left to aniso__filter; *most: the
+   most probes of a lane; *levels: 2 where a lane blends two levels. */
+ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
+                                         const double *u, const double *v, unsigned long long done, int first,
+                                         int count, aniso__probe_group *G, int *direct, int *most, int *levels) {
+  double cu[ANISO__VF], cv[ANISO__VF], cs[ANISO__VF], cr[ANISO__VF];
+  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
+  const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
+  int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  int lanes = 0, j, m;
+  *direct = 0;
+  *most = 0;
+  *levels = 1;
+  for (j = 0; j < ANISO__VF; j++) { /* the plans, lane by lane */
+    const aniso__plan *pl;
+    int ok, lv;
+    G->n[j] = 0.0f;
+    cu[j] = cv[j] = 0.0;
+    for (m = 0; m < 2; m++) {
+      G->level[m][j] = 0;
+      G->ms[m][j] = G->mt[m][j] = 0.0f;
+    }
+    if (j >= count || !((done >> (first + j)) & 1u)) continue;
+    pl = &plan[first + j];
+    lv = pl->frac > 0.0f ? 2 : 1;
+    ok = pl->probes > 0 && (t->level[pl->level + lv - 1].w > 1 || t->level[pl->level + lv - 1].h > 1);
+    for (m = 0; ok && m < lv; m++) {
+      const aniso__level *L = &t->level[pl->level + m];
+      double ms = pl->mu * L->w, mt = pl->mv * L->h;
+      ok = (double)L->w * L->h <= 16777216.0 && fabs(ms) <= 2.0 * ANISO__PROBE_OFFSET &&
+           fabs(mt) <= 2.0 * ANISO__PROBE_OFFSET; /* and not NaN */
+      G->ms[m][j] = (float)ms;
+      G->mt[m][j] = (float)mt;
+    }
+    if (!ok) {
+      *direct |= 1 << j;
+      G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
+      continue;
+    }
+    lanes |= 1 << j;
+    if (lv == 2) *levels = 2;
+    if (pl->probes > *most) *most = pl->probes;
+    G->n[j] = (float)pl->probes;
+    G->step[j] = 1.0f / (float)(pl->probes + 1);
+    G->half[j] = (float)((pl->probes - 1) / 2);
+    G->step2[j] = p->filter == ANISO_FILTER_EWA_FAST ? pl->step2 : 0.0f;
+    G->blend[0][j] = 1.0f - pl->frac;
+    G->blend[1][j] = pl->frac;
+    G->level[0][j] = pl->level;
+    G->level[1][j] = pl->level + lv - 1;
+    cu[j] = u[first + j];
+    cv[j] = v[first + j];
+  }
+  for (m = 0; m < *levels; m++) {
+    int outside = 0;
+    for (j = 0; j < ANISO__VF; j += ANISO__VD) { /* the centre, as aniso__texel_centre finds it inside */
+      aniso__vd s = aniso__vd_load(cu + j), r = aniso__vd_load(cv + j), w, h, iw, ih;
+      aniso__md in;
+      aniso__level_sides(t, G->level[m] + j, &w, &h, &iw, &ih);
+      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
+      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
+      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
+      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
+      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
+      /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
+      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near), aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
+                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near), aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
+      outside |= (~aniso__md_bits(in) & ((1 << ANISO__VD) - 1)) << j;
+      aniso__vd_store(cs + j, s);
+      aniso__vd_store(cr + j, r);
+      aniso__vd_store_float(G->w[m] + j, w);
+      aniso__vd_store_float(G->h[m] + j, h);
+      aniso__vd_store_float(G->iw[m] + j, iw);
+      aniso__vd_store_float(G->ih[m] + j, ih);
+    }
+    outside &= lanes;
+    for (j = 0; outside && j < ANISO__VF; j++) { /* far outside: the scalar code */
+      const aniso__level *L = &t->level[G->level[m][j]];
+      if (!((outside >> j) & 1)) continue;
+      cs[j] = aniso__texel_centre(cu[j], L->w, p->wrap_u, 0.5 * fabs(plan[first + j].mu * L->w) + 1.0);
+      cr[j] = aniso__texel_centre(cv[j], L->h, p->wrap_v, 0.5 * fabs(plan[first + j].mv * L->h) + 1.0);
+      outside &= ~(1 << j);
+    }
+    for (j = 0; j < ANISO__VF; j += ANISO__VD) { /* split into the texel and the offset */
+      aniso__vd s = aniso__vd_load(cs + j), r = aniso__vd_load(cr + j), fs = aniso__vd_floor(s), fr = aniso__vd_floor(r);
+      aniso__vd_store_float(G->i[m] + j, fs);
+      aniso__vd_store_float(G->j[m] + j, fr);
+      aniso__vd_store_float(G->s[m] + j, aniso__vd_sub(s, fs));
+      aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
+    }
+  }
+  return lanes;
+}
+
+/* Integer-valued lanes x and x + 1 onto 0..n-1 as aniso__wrap_index puts them
+   (aniso__vd_wrap2's arithmetic in float, exact below 2^24; inv: 1 / n); returns the
+   lanes whose x or x + 1 lies beyond a border edge (their values clamped). */
+ANISO__INLINE int aniso__vf_wrap2(aniso__vf x, aniso__vf n, aniso__vf inv, aniso_wrap mode, aniso__vf *x0,
+                                  aniso__vf *x1) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f);
+  aniso__vf next = aniso__vf_add(x, one), last = aniso__vf_sub(n, one);
+  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    int mirror = mode == ANISO_WRAP_MIRROR;
+    aniso__vf period = mirror ? aniso__vf_add(n, n) : n, end = aniso__vf_sub(period, one), m, m1;
+    aniso__vf q = aniso__vf_floor(aniso__vf_mul(x, mirror ? aniso__vf_mul(inv, aniso__vf_set1(0.5f)) : inv));
+    m = aniso__vf_sub(x, aniso__vf_mul(q, period));
+    m = aniso__vf_select(aniso__vf_gt(zero, m), aniso__vf_add(m, period), m); /* the quotient's rounding undone */
+    m = aniso__vf_select(aniso__vf_ge(m, period), aniso__vf_sub(m, period), m);
+    m1 = aniso__vf_select(aniso__vf_ge(m, end), zero, aniso__vf_add(m, one));
+    if (mirror) {
+      m = aniso__vf_select(aniso__vf_ge(m, n), aniso__vf_sub(end, m), m);
+      m1 = aniso__vf_select(aniso__vf_ge(m1, n), aniso__vf_sub(end, m1), m1);
+    }
+    *x0 = m;
+    *x1 = m1;
+    return 0;
+  }
+  *x0 = aniso__vf_min(aniso__vf_max(x, zero), last);
+  *x1 = aniso__vf_min(aniso__vf_max(next, zero), last);
+  if (mode == ANISO_WRAP_CLAMP) return 0;
+  return ~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_ge(last, next))) & ((1 << ANISO__VF) - 1);
+}
+
+/* The taps of probes first .. first + count - 1 of a group's lanes, probe i's on level
+   m in slot (i - first) levels + m: texel numbers at[slot][tap][lane], weights
+   wt[slot][tap][lane] (taps i0 j0, i1 j0, i0 j1, i1 j1). *spread: set where a lane
+   wrapped (else taps 1-3 lie beside tap 0 for every lane); *gauss: EWA_FAST's weights
+   summed per lane. Returns the lanes whose taps cross a border edge. */
+ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, int first, int count,
+                                      int levels, int (*at)[4][ANISO__VF], float (*wt)[4][ANISO__VF], int *spread,
+                                      aniso__vf *gauss) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
+  for (q = 0; q < count; q++) {
+    aniso__vf i = aniso__vf_set1((float)(first + q)), c = one;
+    aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), half);
+    aniso__mf active = aniso__vf_gt(aniso__vf_load(G->n), i);
+    int live = aniso__mf_bits(active);
+    if (fast) { /* aniso__ewa_fast_weights' polynomial */
+      aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half)), g;
+      aniso__vf x = aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2));
+      g = aniso__vf_madd(x, aniso__vf_set1(-0.2985690f), aniso__vf_set1(0.9046840f));
+      g = aniso__vf_madd(x, g, aniso__vf_set1(-1.3018601f));
+      g = aniso__vf_madd(x, g, one);
+      g = aniso__vf_mul(aniso__vf_madd(x, aniso__vf_set1(-1.0f), one), g);
+      c = aniso__vf_select(active, g, zero);
+      *gauss = aniso__vf_add(*gauss, c);
+    }
+    for (m = 0; m < levels; m++) {
+      int (*tap)[ANISO__VF] = at[q * levels + m];
+      float (*weight)[ANISO__VF] = wt[q * levels + m];
+      aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]), cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
+      aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
+      aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
+      aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
+      aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
+      aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
+      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
+        crossed |= aniso__vf_wrap2(x, w, aniso__vf_load(G->iw[m]), p->wrap_u, &x, &x1) & live;
+        *spread = 1;
+      }
+      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
+        crossed |= aniso__vf_wrap2(y, h, aniso__vf_load(G->ih[m]), p->wrap_v, &y, &y1) & live;
+        *spread = 1;
+      }
+      row0 = aniso__vf_mul(y, w);
+      row1 = aniso__vf_mul(y1, w);
+      aniso__vf_store_int(tap[0], aniso__vf_add(row0, x));
+      aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
+      aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
+      aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
+      ga = aniso__vf_sub(one, a);
+      gb = aniso__vf_mul(aniso__vf_sub(one, b), cb);
+      fb = aniso__vf_mul(b, cb);
+      aniso__vf_store(weight[0], aniso__vf_mul(ga, gb));
+      aniso__vf_store(weight[1], aniso__vf_mul(a, gb));
+      aniso__vf_store(weight[2], aniso__vf_mul(ga, fb));
+      aniso__vf_store(weight[3], aniso__vf_mul(a, fb));
+    }
+  }
+  return crossed;
+}
+
+/* Texel k (as aniso__texel_at's) of a level whose storage is known: 0 16-bit, 1 float,
+   2 packed; constant at each call, so that each storage's loop has no test. */
+ANISO__INLINE aniso__v4 aniso__probe_texel(const aniso__level *L, int storage, size_t k) {
+  return storage == 0 ? aniso__v4_load16(L->texels16 + k) : storage == 1 ? aniso__v4_load(L->texels + k)
+                                                                          : aniso__texel_packed(L, k);
+}
+
+/* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
+   to *sum; four sums, one a tap, so that the multiply-adds do not wait on each other. */
+ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int storage, const aniso__probe_group *G, int lane,
+                                      int first, int end, int levels, int spread, int (*at)[4][ANISO__VF],
+                                      float (*wt)[4][ANISO__VF], aniso__v4 *sum) {
+  aniso__v4 part[4];
+  int i, m, q, own = G->level[1][lane] > G->level[0][lane] ? 2 : 1;
+  for (q = 0; q < 4; q++) part[q] = aniso__v4_set1(0.0f);
+  for (m = 0; m < own; m++) {
+    const aniso__level *L = &t->level[G->level[m][lane]];
+    size_t row = 4 * (size_t)L->w;
+    for (i = first; i < end; i++) {
+      const int *tap = at[(i - first) * levels + m][0] + lane;
+      const float *weight = wt[(i - first) * levels + m][0] + lane;
+      size_t k0 = 4 * (size_t)tap[0], k1 = k0 + 4, k2 = k0 + row, k3 = k2 + 4;
+      if (spread) {
+        k1 = 4 * (size_t)tap[ANISO__VF];
+        k2 = 4 * (size_t)tap[2 * ANISO__VF];
+        k3 = 4 * (size_t)tap[3 * ANISO__VF];
+      }
+      part[0] = aniso__v4_madd(aniso__probe_texel(L, storage, k0), aniso__v4_set1(weight[0]), part[0]);
+      part[1] = aniso__v4_madd(aniso__probe_texel(L, storage, k1), aniso__v4_set1(weight[ANISO__VF]), part[1]);
+      part[2] = aniso__v4_madd(aniso__probe_texel(L, storage, k2), aniso__v4_set1(weight[2 * ANISO__VF]), part[2]);
+      part[3] = aniso__v4_madd(aniso__probe_texel(L, storage, k3), aniso__v4_set1(weight[3 * ANISO__VF]), part[3]);
+    }
+  }
+  *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[0], part[1]), aniso__v4_add(part[2], part[3])));
+}
+
 ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
                                        const double *u, const double *v, unsigned long long done, int n,
                                        float *out) {
-  enum { stride = ANISO__PROBE_BATCH + ANISO__VD };
-  int at[4 * stride], start[ANISO__CHUNK], first = 0, k;
-  float a[stride], b[stride];
-  unsigned long long spread[2][ANISO__CHUNK]; /* aniso__probe_taps' */
-  unsigned long long direct = 0u; /* the pixels left to aniso__filter */
-  while (first < n) {
-    int used = 0;
-    for (k = first; k < n; k++) { /* the taps of a batch */
-      const aniso__plan *pl = &plan[k];
-      const aniso__level *last;
-      int levels, m;
-      if (!((done >> k) & 1u)) continue; /* a pixel's plan exists where it has a footprint */
-      levels = pl->frac > 0.0f ? 2 : 1;
-      last = &t->level[pl->level + levels - 1];
-      if (pl->probes == 0 || (last->w == 1 && last->h == 1)) {
-        direct |= 1ull << k;
-        continue;
-      }
-      if (used + levels * (pl->probes + ANISO__VD) > ANISO__PROBE_BATCH) break;
-      start[k] = used;
-      for (m = 0; m < levels; m++) {
-        if (aniso__probe_taps(t, p, pl->level + m, pl->probes, u[k], v[k], pl->mu, pl->mv, at + used, stride, a + used,
-                              b + used, &spread[m][k]))
-          direct |= 1ull << k;
-        used += pl->probes + ANISO__VD;
+  int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
+  float wt[ANISO__PROBE_SLOTS][4][ANISO__VF], scale[ANISO__VF];
+  aniso__probe_group G;
+  aniso__v4 sum[ANISO__VF];
+  const aniso__level *L0 = &t->level[0];
+  int storage = L0->texels16 ? 0 : L0->texels ? 1 : 2, group, j;
+  for (group = 0; group < n; group += ANISO__VF) {
+    int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
+    aniso__vf gauss = aniso__vf_set1(0.0f);
+    lanes = aniso__probe_group_of(t, p, plan, u, v, done, group, count, &G, &direct, &most, &levels);
+    batch = ANISO__PROBE_SLOTS / levels;
+    for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
+    for (first = 0; lanes && first < most; first += batch) {
+      int end = most - first < batch ? most : first + batch, spread = 0, crossed;
+      crossed = aniso__probe_slots(p, &G, first, end - first, levels, at, wt, &spread, &gauss);
+      direct |= crossed;
+      lanes &= ~crossed;
+      for (j = 0; j < ANISO__VF; j++) {
+        int last = (int)G.n[j] < end ? (int)G.n[j] : end;
+        if (!((lanes >> j) & 1) || last <= first) continue;
+        if (storage == 0) aniso__probe_reads(t, 0, &G, j, first, last, levels, spread, at, wt, &sum[j]);
+        else if (storage == 1) aniso__probe_reads(t, 1, &G, j, first, last, levels, spread, at, wt, &sum[j]);
+        else aniso__probe_reads(t, 2, &G, j, first, last, levels, spread, at, wt, &sum[j]);
       }
     }
-    for (; first < k; first++) { /* then the reads */
-      const aniso__plan *pl = &plan[first];
-      const float *weight = aniso__ones;
-      float gauss[ANISO_MAX_ANISOTROPY], scale;
-      int i;
-      aniso__v4 r;
-      if (!((done >> first) & 1u)) continue;
-      if ((direct >> first) & 1u) {
-        aniso__filter(t, p, pl, u[first], v[first], out + 4 * first);
-        continue;
-      }
-      i = start[first];
-      scale = 1.0f / (float)pl->probes;
-      if (p->filter == ANISO_FILTER_EWA_FAST) { /* aniso__filter_ewa_fast's weights */
-        scale = aniso__ewa_fast_weights(pl, gauss);
-        weight = gauss;
-      }
-      r = aniso__v4_mul(aniso__probe_sum(&t->level[pl->level], pl->probes, at + i, stride, a + i, b + i,
-                                         spread[0][first], weight), aniso__v4_set1(scale));
-      if (pl->frac > 0.0f) {
-        i += pl->probes + ANISO__VD;
-        r = aniso__v4_lerp(r, aniso__v4_mul(aniso__probe_sum(&t->level[pl->level + 1], pl->probes, at + i, stride, a + i,
-                                                             b + i, spread[1][first], weight), aniso__v4_set1(scale)), pl->frac);
-      }
-      aniso__store_linear(t, p, r, out + 4 * first);
+    if (p->filter == ANISO_FILTER_EWA_FAST) aniso__vf_store(scale, gauss);
+    else aniso__vf_store(scale, aniso__vf_load(G.n));
+    for (j = 0; j < count; j++) {
+      int k = group + j;
+      if ((lanes >> j) & 1) aniso__store_linear(t, p, aniso__v4_mul(sum[j], aniso__v4_set1(1.0f / scale[j])), out + 4 * k);
+      else if ((direct >> j) & 1) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
     }
   }
 }
