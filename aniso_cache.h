@@ -2098,7 +2098,8 @@ ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { vst1_f32(o, vc
 
 /* aniso__vf: floats, ANISO__VF lanes (16 AVX-512, 8 AVX2, 4 SSE2 and NEON), for the
    probe filters' taps (their integer-valued lanes exact below 2^24); aniso__mf: a
-   mask of lanes. madd fuses where aniso__v4_madd does. */
+   mask of lanes. madd fuses where aniso__v4_madd does; store4 interleaves four
+   vectors, o[4 j + k] lane j of the k-th (a lane's four values beside each other). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VF 16
 typedef __m512 aniso__vf;
@@ -2109,6 +2110,7 @@ ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm512_storeu_ps(o, 
 ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm512_add_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm512_sub_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm512_mul_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm512_div_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm512_fmadd_ps(a, b, c); }
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm512_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
@@ -2119,6 +2121,19 @@ ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return (aniso_
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm512_mask_blend_ps(m, b, a); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return (int)m; }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm512_storeu_si512((void *)o, _mm512_cvttps_epi32(a)); }
+ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
+  __m512d ab0 = _mm512_castps_pd(_mm512_unpacklo_ps(a, b)), ab1 = _mm512_castps_pd(_mm512_unpackhi_ps(a, b));
+  __m512d cd0 = _mm512_castps_pd(_mm512_unpacklo_ps(c, d)), cd1 = _mm512_castps_pd(_mm512_unpackhi_ps(c, d));
+  /* q[r]'s block k: lane 4 k + r's four; then the blocks transposed */
+  __m512 q0 = _mm512_castpd_ps(_mm512_unpacklo_pd(ab0, cd0)), q1 = _mm512_castpd_ps(_mm512_unpackhi_pd(ab0, cd0));
+  __m512 q2 = _mm512_castpd_ps(_mm512_unpacklo_pd(ab1, cd1)), q3 = _mm512_castpd_ps(_mm512_unpackhi_pd(ab1, cd1));
+  __m512 t0 = _mm512_shuffle_f32x4(q0, q1, 0x44), t1 = _mm512_shuffle_f32x4(q2, q3, 0x44);
+  __m512 t2 = _mm512_shuffle_f32x4(q0, q1, 0xee), t3 = _mm512_shuffle_f32x4(q2, q3, 0xee);
+  _mm512_storeu_ps(o, _mm512_shuffle_f32x4(t0, t1, 0x88));
+  _mm512_storeu_ps(o + 16, _mm512_shuffle_f32x4(t0, t1, 0xdd));
+  _mm512_storeu_ps(o + 32, _mm512_shuffle_f32x4(t2, t3, 0x88));
+  _mm512_storeu_ps(o + 48, _mm512_shuffle_f32x4(t2, t3, 0xdd));
+}
 #elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
 #define ANISO__VF 8
 typedef __m256 aniso__vf;
@@ -2129,6 +2144,7 @@ ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm256_storeu_ps(o, 
 ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm256_add_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm256_sub_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm256_mul_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm256_div_ps(a, b); }
 #if defined(ANISO__FMA)
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm256_fmadd_ps(a, b, c); }
 #else
@@ -2143,6 +2159,17 @@ ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm256_
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm256_blendv_ps(b, a, m); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm256_movemask_ps(m); }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm256_storeu_si256((__m256i *)(void *)o, _mm256_cvttps_epi32(a)); }
+ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
+  __m256d ab0 = _mm256_castps_pd(_mm256_unpacklo_ps(a, b)), ab1 = _mm256_castps_pd(_mm256_unpackhi_ps(a, b));
+  __m256d cd0 = _mm256_castps_pd(_mm256_unpacklo_ps(c, d)), cd1 = _mm256_castps_pd(_mm256_unpackhi_ps(c, d));
+  /* q[r]'s half k: lane 4 k + r's four */
+  __m256 q0 = _mm256_castpd_ps(_mm256_unpacklo_pd(ab0, cd0)), q1 = _mm256_castpd_ps(_mm256_unpackhi_pd(ab0, cd0));
+  __m256 q2 = _mm256_castpd_ps(_mm256_unpacklo_pd(ab1, cd1)), q3 = _mm256_castpd_ps(_mm256_unpackhi_pd(ab1, cd1));
+  _mm256_storeu_ps(o, _mm256_permute2f128_ps(q0, q1, 0x20));
+  _mm256_storeu_ps(o + 8, _mm256_permute2f128_ps(q2, q3, 0x20));
+  _mm256_storeu_ps(o + 16, _mm256_permute2f128_ps(q0, q1, 0x31));
+  _mm256_storeu_ps(o + 24, _mm256_permute2f128_ps(q2, q3, 0x31));
+}
 #elif defined(ANISO__SSE2)
 #define ANISO__VF 4
 typedef __m128 aniso__vf;
@@ -2153,6 +2180,7 @@ ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm_storeu_ps(o, a);
 ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm_add_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm_sub_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm_mul_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm_div_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return aniso__v4_madd(a, b, c); }
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
@@ -2168,6 +2196,14 @@ ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) 
 }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm_movemask_ps(m); }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm_storeu_si128((__m128i *)(void *)o, _mm_cvttps_epi32(a)); }
+ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
+  __m128d ab0 = _mm_castps_pd(_mm_unpacklo_ps(a, b)), ab1 = _mm_castps_pd(_mm_unpackhi_ps(a, b));
+  __m128d cd0 = _mm_castps_pd(_mm_unpacklo_ps(c, d)), cd1 = _mm_castps_pd(_mm_unpackhi_ps(c, d));
+  _mm_storeu_ps(o, _mm_castpd_ps(_mm_unpacklo_pd(ab0, cd0)));
+  _mm_storeu_ps(o + 4, _mm_castpd_ps(_mm_unpackhi_pd(ab0, cd0)));
+  _mm_storeu_ps(o + 8, _mm_castpd_ps(_mm_unpacklo_pd(ab1, cd1)));
+  _mm_storeu_ps(o + 12, _mm_castpd_ps(_mm_unpackhi_pd(ab1, cd1)));
+}
 #elif defined(ANISO__NEON)
 #define ANISO__VF 4
 typedef float32x4_t aniso__vf;
@@ -2178,6 +2214,7 @@ ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { vst1q_f32(o, a); }
 ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return vaddq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return vsubq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return vmulq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return vdivq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return vfmaq_f32(c, a, b); }
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
@@ -2191,6 +2228,14 @@ ANISO__INLINE int aniso__mf_bits(aniso__mf m) {
   return (int)vaddvq_u32(vandq_u32(m, vld1q_u32(bit)));
 }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { vst1q_s32(o, vcvtq_s32_f32(a)); }
+ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
+  float32x4x4_t q;
+  q.val[0] = a;
+  q.val[1] = b;
+  q.val[2] = c;
+  q.val[3] = d;
+  vst4q_f32(o, q);
+}
 #endif
 
 /* ---- texture and pyramid ------------------------------------------------------------- */
@@ -4278,7 +4323,7 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
    beyond those bounds, whose probes cross a border edge, or that has a trilinear probe
    or a 1 x 1 level, takes aniso__filter itself. */
 #define ANISO__PROBE_OFFSET 256.0
-#define ANISO__PROBE_SLOTS (256 / ANISO__VF) /* probes times levels a batch finds: 8 KB of taps */
+#define ANISO__PROBE_SLOTS (192 / ANISO__VF) /* probes times levels a batch finds: 6 KB of taps */
 
 /* A group's pixels in lanes, levels 0 and 1 of each its finer and coarser (the finer
    again where it blends none); lanes without probes have n 0. */
@@ -4298,61 +4343,63 @@ typedef struct aniso__probe_group {
 ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
                                          const double *u, const double *v, unsigned long long done, int first,
                                          int count, aniso__probe_group *G, int *direct, int *most, int *levels) {
-  double cu[ANISO__VF], cv[ANISO__VF], cs[ANISO__VF], cr[ANISO__VF];
+  double cu[ANISO__VF], cv[ANISO__VF], cs[ANISO__VF], cr[ANISO__VF], mu[ANISO__VF], mv[ANISO__VF];
   const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
   const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
+  const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
+  const aniso__vd exact = aniso__vd_set1(16777216.0);
   int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
   int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int lanes = 0, j, m;
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, lanes = 0, blends = 0, j, m;
   *direct = 0;
   *most = 0;
-  *levels = 1;
-  for (j = 0; j < ANISO__VF; j++) { /* the plans, lane by lane */
+  for (j = 0; j < ANISO__VF; j++) { /* the plans, lane by lane (the lanes of no pixel: level 0, no probes) */
     const aniso__plan *pl;
-    int ok, lv;
+    int blend;
     G->n[j] = 0.0f;
-    cu[j] = cv[j] = 0.0;
-    for (m = 0; m < 2; m++) {
-      G->level[m][j] = 0;
-      G->ms[m][j] = G->mt[m][j] = 0.0f;
-    }
+    G->level[0][j] = G->level[1][j] = 0;
+    cu[j] = cv[j] = mu[j] = mv[j] = 0.0;
     if (j >= count || !((done >> (first + j)) & 1u)) continue;
     pl = &plan[first + j];
-    lv = pl->frac > 0.0f ? 2 : 1;
-    ok = pl->probes > 0 && (t->level[pl->level + lv - 1].w > 1 || t->level[pl->level + lv - 1].h > 1);
-    for (m = 0; ok && m < lv; m++) {
-      const aniso__level *L = &t->level[pl->level + m];
-      double ms = pl->mu * L->w, mt = pl->mv * L->h;
-      ok = (double)L->w * L->h <= 16777216.0 && fabs(ms) <= 2.0 * ANISO__PROBE_OFFSET &&
-           fabs(mt) <= 2.0 * ANISO__PROBE_OFFSET; /* and not NaN */
-      G->ms[m][j] = (float)ms;
-      G->mt[m][j] = (float)mt;
-    }
-    if (!ok) {
+    if (pl->probes == 0) { /* one trilinear probe */
       *direct |= 1 << j;
-      G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
       continue;
     }
+    blend = pl->frac > 0.0f;
+    blends |= blend;
     lanes |= 1 << j;
-    if (lv == 2) *levels = 2;
-    if (pl->probes > *most) *most = pl->probes;
+    *most = pl->probes > *most ? pl->probes : *most;
     G->n[j] = (float)pl->probes;
-    G->step[j] = 1.0f / (float)(pl->probes + 1);
-    G->half[j] = (float)((pl->probes - 1) / 2);
-    G->step2[j] = p->filter == ANISO_FILTER_EWA_FAST ? pl->step2 : 0.0f;
+    G->step2[j] = fast ? pl->step2 : 0.0f;
     G->blend[0][j] = 1.0f - pl->frac;
     G->blend[1][j] = pl->frac;
     G->level[0][j] = pl->level;
-    G->level[1][j] = pl->level + lv - 1;
+    G->level[1][j] = pl->level + blend;
     cu[j] = u[first + j];
     cv[j] = v[first + j];
+    mu[j] = pl->mu;
+    mv[j] = pl->mv;
+  }
+  *levels = 1 + blends;
+  { /* 1 / (n + 1), and EWA_FAST's probe in the middle, (n - 1) / 2 */
+    aniso__vf n = aniso__vf_load(G->n), unit = aniso__vf_set1(1.0f);
+    aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
+    aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f))));
   }
   for (m = 0; m < *levels; m++) {
-    int outside = 0;
+    int outside = 0, bounded = 0;
     for (j = 0; j < ANISO__VF; j += ANISO__VD) { /* the centre, as aniso__texel_centre finds it inside */
-      aniso__vd s = aniso__vd_load(cu + j), r = aniso__vd_load(cv + j), w, h, iw, ih;
-      aniso__md in;
+      aniso__vd s = aniso__vd_load(cu + j), r = aniso__vd_load(cv + j), w, h, iw, ih, ms, mt, area;
+      aniso__md in, ok;
       aniso__level_sides(t, G->level[m] + j, &w, &h, &iw, &ih);
+      ms = aniso__vd_mul(aniso__vd_load(mu + j), w);
+      mt = aniso__vd_mul(aniso__vd_load(mv + j), h);
+      area = aniso__vd_mul(w, h);
+      /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
+      ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
+                         aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
+      ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
+      bounded |= aniso__md_bits(ok) << j;
       if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
       else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
       if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
@@ -4365,17 +4412,28 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
       outside |= (~aniso__md_bits(in) & ((1 << ANISO__VD) - 1)) << j;
       aniso__vd_store(cs + j, s);
       aniso__vd_store(cr + j, r);
+      aniso__vd_store_float(G->ms[m] + j, ms);
+      aniso__vd_store_float(G->mt[m] + j, mt);
       aniso__vd_store_float(G->w[m] + j, w);
       aniso__vd_store_float(G->h[m] + j, h);
       aniso__vd_store_float(G->iw[m] + j, iw);
       aniso__vd_store_float(G->ih[m] + j, ih);
     }
+    bounded = ~bounded & lanes;
+    for (j = 0; bounded && j < ANISO__VF; j++) /* beyond: aniso__filter's, and no probes here */
+      if ((bounded >> j) & 1) {
+        G->n[j] = 0.0f;
+        G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
+        bounded &= ~(1 << j);
+        lanes &= ~(1 << j);
+        *direct |= 1 << j;
+      }
     outside &= lanes;
     for (j = 0; outside && j < ANISO__VF; j++) { /* far outside: the scalar code */
       const aniso__level *L = &t->level[G->level[m][j]];
       if (!((outside >> j) & 1)) continue;
-      cs[j] = aniso__texel_centre(cu[j], L->w, p->wrap_u, 0.5 * fabs(plan[first + j].mu * L->w) + 1.0);
-      cr[j] = aniso__texel_centre(cv[j], L->h, p->wrap_v, 0.5 * fabs(plan[first + j].mv * L->h) + 1.0);
+      cs[j] = aniso__texel_centre(cu[j], L->w, p->wrap_u, 0.5 * fabs(mu[j] * L->w) + 1.0);
+      cr[j] = aniso__texel_centre(cv[j], L->h, p->wrap_v, 0.5 * fabs(mv[j] * L->h) + 1.0);
       outside &= ~(1 << j);
     }
     for (j = 0; j < ANISO__VF; j += ANISO__VD) { /* split into the texel and the offset */
@@ -4420,11 +4478,11 @@ ANISO__INLINE int aniso__vf_wrap2(aniso__vf x, aniso__vf n, aniso__vf inv, aniso
 
 /* The taps of probes first .. first + count - 1 of a group's lanes, probe i's on level
    m in slot (i - first) levels + m: texel numbers at[slot][tap][lane], weights
-   wt[slot][tap][lane] (taps i0 j0, i1 j0, i0 j1, i1 j1). *spread: set where a lane
+   wt[slot][4 lane + tap] (taps i0 j0, i1 j0, i0 j1, i1 j1). *spread: set where a lane
    wrapped (else taps 1-3 lie beside tap 0 for every lane); *gauss: EWA_FAST's weights
    summed per lane. Returns the lanes whose taps cross a border edge. */
 ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, int first, int count,
-                                      int levels, int (*at)[4][ANISO__VF], float (*wt)[4][ANISO__VF], int *spread,
+                                      int levels, int (*at)[4][ANISO__VF], float (*wt)[4 * ANISO__VF], int *spread,
                                       aniso__vf *gauss) {
   const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
   int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
@@ -4445,7 +4503,6 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
     }
     for (m = 0; m < levels; m++) {
       int (*tap)[ANISO__VF] = at[q * levels + m];
-      float (*weight)[ANISO__VF] = wt[q * levels + m];
       aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]), cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
       aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
       aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
@@ -4469,60 +4526,136 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
       ga = aniso__vf_sub(one, a);
       gb = aniso__vf_mul(aniso__vf_sub(one, b), cb);
       fb = aniso__vf_mul(b, cb);
-      aniso__vf_store(weight[0], aniso__vf_mul(ga, gb));
-      aniso__vf_store(weight[1], aniso__vf_mul(a, gb));
-      aniso__vf_store(weight[2], aniso__vf_mul(ga, fb));
-      aniso__vf_store(weight[3], aniso__vf_mul(a, fb));
+      aniso__vf_store4(wt[q * levels + m], aniso__vf_mul(ga, gb), aniso__vf_mul(a, gb), aniso__vf_mul(ga, fb),
+                       aniso__vf_mul(a, fb));
     }
   }
   return crossed;
 }
 
-/* Texel k (as aniso__texel_at's) of a level whose storage is known: 0 16-bit, 1 float,
-   2 packed; constant at each call, so that each storage's loop has no test. */
-ANISO__INLINE aniso__v4 aniso__probe_texel(const aniso__level *L, int storage, size_t k) {
-  return storage == 0 ? aniso__v4_load16(L->texels16 + k) : storage == 1 ? aniso__v4_load(L->texels + k)
-                                                                          : aniso__texel_packed(L, k);
+/* A probe's four taps of 16-bit texels times their weights (w: the four), summed over
+   probes: each row's two texels in one 16-byte row (aniso__row16: one load where they
+   lie beside each other, else two 8-byte loads); with AVX-512 the four taps fill one
+   register, with AVX2 two, else four aniso__v4. */
+#if defined(ANISO__SSE2)
+typedef __m128i aniso__row16;
+ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return _mm_loadu_si128((const __m128i *)(const void *)p); }
+ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
+  return _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)p), _mm_loadl_epi64((const __m128i *)(const void *)q));
 }
+#else
+typedef uint16x8_t aniso__row16;
+ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return vld1q_u16(p); }
+ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
+  return vcombine_u16(vld1_u16(p), vld1_u16(q));
+}
+#endif
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+typedef __m512 aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) { return _mm512_setzero_ps(); }
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  __m512 x = _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(row0), row1, 1)));
+  __m512 each = _mm512_permutexvar_ps(_mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0),
+                                      _mm512_castps128_ps512(_mm_loadu_ps(w)));
+  return _mm512_fmadd_ps(x, each, sum);
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  __m256 half = _mm256_add_ps(_mm512_castps512_ps256(sum), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(sum), 1)));
+  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
+}
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+typedef struct aniso__taps4 { __m256 top, bottom; } aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
+  aniso__taps4 z;
+  z.top = z.bottom = _mm256_setzero_ps();
+  return z;
+}
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  __m256 each = _mm256_castps128_ps256(_mm_loadu_ps(w));
+  sum.top = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row0)),
+                           _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1)), sum.top);
+  sum.bottom = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row1)),
+                              _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(2, 2, 2, 2, 3, 3, 3, 3)), sum.bottom);
+  return sum;
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  __m256 half = _mm256_add_ps(sum.top, sum.bottom);
+  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
+}
+#else
+typedef struct aniso__taps4 { aniso__v4 tap[4]; } aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
+  aniso__taps4 z;
+  z.tap[0] = z.tap[1] = z.tap[2] = z.tap[3] = aniso__v4_set1(0.0f);
+  return z;
+}
+#if defined(ANISO__SSE2)
+ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
+  return _mm_cvtepi32_ps(second ? _mm_unpackhi_epi16(row, _mm_setzero_si128()) : _mm_unpacklo_epi16(row, _mm_setzero_si128()));
+}
+#else
+ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
+  return vcvtq_f32_u32(vmovl_u16(second ? vget_high_u16(row) : vget_low_u16(row)));
+}
+#endif
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  sum.tap[0] = aniso__v4_madd(aniso__row16_texel(row0, 0), aniso__v4_set1(w[0]), sum.tap[0]);
+  sum.tap[1] = aniso__v4_madd(aniso__row16_texel(row0, 1), aniso__v4_set1(w[1]), sum.tap[1]);
+  sum.tap[2] = aniso__v4_madd(aniso__row16_texel(row1, 0), aniso__v4_set1(w[2]), sum.tap[2]);
+  sum.tap[3] = aniso__v4_madd(aniso__row16_texel(row1, 1), aniso__v4_set1(w[3]), sum.tap[3]);
+  return sum;
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  return aniso__v4_add(aniso__v4_add(sum.tap[0], sum.tap[2]), aniso__v4_add(sum.tap[1], sum.tap[3]));
+}
+#endif
 
 /* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
-   to *sum; four sums, one a tap, so that the multiply-adds do not wait on each other. */
-ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int storage, const aniso__probe_group *G, int lane,
+   to *sum. 16-bit storage through aniso__taps4; the others a texel at a time, four
+   sums (a tap each) so that the multiply-adds do not wait on each other. */
+ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, const aniso__probe_group *G, int lane,
                                       int first, int end, int levels, int spread, int (*at)[4][ANISO__VF],
-                                      float (*wt)[4][ANISO__VF], aniso__v4 *sum) {
-  aniso__v4 part[4];
+                                      float (*wt)[4 * ANISO__VF], aniso__v4 *sum) {
   int i, m, q, own = G->level[1][lane] > G->level[0][lane] ? 2 : 1;
-  for (q = 0; q < 4; q++) part[q] = aniso__v4_set1(0.0f);
   for (m = 0; m < own; m++) {
     const aniso__level *L = &t->level[G->level[m][lane]];
     size_t row = 4 * (size_t)L->w;
+    aniso__taps4 quad = aniso__taps4_zero();
+    aniso__v4 part[4];
+    for (q = 0; q < 4; q++) part[q] = aniso__v4_set1(0.0f);
     for (i = first; i < end; i++) {
       const int *tap = at[(i - first) * levels + m][0] + lane;
-      const float *weight = wt[(i - first) * levels + m][0] + lane;
+      const float *w = wt[(i - first) * levels + m] + 4 * lane;
       size_t k0 = 4 * (size_t)tap[0], k1 = k0 + 4, k2 = k0 + row, k3 = k2 + 4;
       if (spread) {
         k1 = 4 * (size_t)tap[ANISO__VF];
         k2 = 4 * (size_t)tap[2 * ANISO__VF];
         k3 = 4 * (size_t)tap[3 * ANISO__VF];
       }
-      part[0] = aniso__v4_madd(aniso__probe_texel(L, storage, k0), aniso__v4_set1(weight[0]), part[0]);
-      part[1] = aniso__v4_madd(aniso__probe_texel(L, storage, k1), aniso__v4_set1(weight[ANISO__VF]), part[1]);
-      part[2] = aniso__v4_madd(aniso__probe_texel(L, storage, k2), aniso__v4_set1(weight[2 * ANISO__VF]), part[2]);
-      part[3] = aniso__v4_madd(aniso__probe_texel(L, storage, k3), aniso__v4_set1(weight[3 * ANISO__VF]), part[3]);
+      if (sixteen) {
+        const unsigned short *x = L->texels16;
+        quad = spread ? aniso__taps4_add16(quad, aniso__row16_pair(x + k0, x + k1), aniso__row16_pair(x + k2, x + k3), w)
+                      : aniso__taps4_add16(quad, aniso__row16_load(x + k0), aniso__row16_load(x + k2), w);
+        continue;
+      }
+      part[0] = aniso__v4_madd(aniso__texel_at(L, k0), aniso__v4_set1(w[0]), part[0]);
+      part[1] = aniso__v4_madd(aniso__texel_at(L, k1), aniso__v4_set1(w[1]), part[1]);
+      part[2] = aniso__v4_madd(aniso__texel_at(L, k2), aniso__v4_set1(w[2]), part[2]);
+      part[3] = aniso__v4_madd(aniso__texel_at(L, k3), aniso__v4_set1(w[3]), part[3]);
     }
+    if (sixteen) *sum = aniso__v4_add(*sum, aniso__taps4_sum(quad));
+    else *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[0], part[2]), aniso__v4_add(part[1], part[3])));
   }
-  *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[0], part[1]), aniso__v4_add(part[2], part[3])));
 }
 
 ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
                                        const double *u, const double *v, unsigned long long done, int n,
                                        float *out) {
   int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
-  float wt[ANISO__PROBE_SLOTS][4][ANISO__VF], scale[ANISO__VF];
+  float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
   aniso__probe_group G;
   aniso__v4 sum[ANISO__VF];
-  const aniso__level *L0 = &t->level[0];
-  int storage = L0->texels16 ? 0 : L0->texels ? 1 : 2, group, j;
+  int sixteen = t->level[0].texels16 != NULL, group, j; /* every level has the same storage */
   for (group = 0; group < n; group += ANISO__VF) {
     int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
     aniso__vf gauss = aniso__vf_set1(0.0f);
@@ -4537,9 +4670,8 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
       for (j = 0; j < ANISO__VF; j++) {
         int last = (int)G.n[j] < end ? (int)G.n[j] : end;
         if (!((lanes >> j) & 1) || last <= first) continue;
-        if (storage == 0) aniso__probe_reads(t, 0, &G, j, first, last, levels, spread, at, wt, &sum[j]);
-        else if (storage == 1) aniso__probe_reads(t, 1, &G, j, first, last, levels, spread, at, wt, &sum[j]);
-        else aniso__probe_reads(t, 2, &G, j, first, last, levels, spread, at, wt, &sum[j]);
+        if (sixteen) aniso__probe_reads(t, 1, &G, j, first, last, levels, spread, at, wt, &sum[j]);
+        else aniso__probe_reads(t, 0, &G, j, first, last, levels, spread, at, wt, &sum[j]);
       }
     }
     if (p->filter == ANISO_FILTER_EWA_FAST) aniso__vf_store(scale, gauss);
