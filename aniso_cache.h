@@ -4017,11 +4017,12 @@ ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, flo
 #if defined(ANISO__SIMD)
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
    kernels load and store): the coordinates, and the footprint as aniso__footprint. */
+#define ANISO__CHUNK_VF ((ANISO__CHUNK + ANISO__VF - 1) / ANISO__VF * ANISO__VF) /* whole groups of float lanes */
 typedef struct aniso__block {
-  double u[ANISO__CHUNK], v[ANISO__CHUNK];
+  double u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF]; /* (ANISOTROPIC and EWA_FAST load a group's lanes at once) */
   double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
   double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
-  double radius2[ANISO__CHUNK]; /* TRILINEAR: aniso__plan_trilinear's, which picks the levels */
+  double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later filters' plans' */
   unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
 } aniso__block;
 
@@ -4120,13 +4121,20 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso
   if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
 }
 
+/* ANISOTROPIC's and EWA_FAST's plans of a chunk's pixels, an array a quantity (what
+   aniso__probe_chunk's lanes load), as aniso__plan's fields; probes 0 where a pixel has
+   no footprint or one trilinear probe, and in the lanes past the chunk's last group of
+   ANISO__VF pixels. */
+typedef struct aniso__probe_lines {
+  double mu[ANISO__CHUNK_VF], mv[ANISO__CHUNK_VF];
+  float probes[ANISO__CHUNK_VF], step2[ANISO__CHUNK_VF];
+} aniso__probe_lines;
+
 /* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
    a time (the same operations, so the same plans), with aniso__major_direction in
    lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
 ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                            int pad, aniso__plan *plan, double *radius2) {
-  double probes[ANISO__CHUNK], mu[ANISO__CHUNK], mv[ANISO__CHUNK], r2[ANISO__CHUNK];
-  float step2[ANISO__CHUNK];
+                                            int pad, aniso__probe_lines *line, double *radius2) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
   const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
@@ -4149,10 +4157,10 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
       count = aniso__vd_sub(zero, aniso__vd_floor(aniso__vd_sub(zero, ratio))); /* ceil */
       count = aniso__vd_select(aniso__vd_gt(most, ratio), count, most);
       count = aniso__vd_select(aniso__vd_gt(one, count), one, count);
-      aniso__vd_store(probes + k, count);
-      aniso__vd_store(mu + k, aniso__vd_mul(aniso__vd_mul(major, ds), iw));
-      aniso__vd_store(mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
-      aniso__vd_store(r2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
+      aniso__vd_store_float(line->probes + k, count);
+      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(major, ds), iw));
+      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
+      aniso__vd_store(radius2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
     } else {
       aniso__vd kept = aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
       aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
@@ -4162,28 +4170,19 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
       h = aniso__vd_floor(reach);
       h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
       wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
-      aniso__vd_store(probes + k, aniso__vd_add(aniso__vd_mul(two, h), one));
-      aniso__vd_store_float(step2 + k, aniso__vd_div(one, aniso__vd_mul(reach, reach)));
-      aniso__vd_store(mu + k, aniso__vd_mul(aniso__vd_mul(wide, ds), iw));
-      aniso__vd_store(mv + k, aniso__vd_mul(aniso__vd_mul(wide, dt), ih));
-      aniso__vd_store(r2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
+      aniso__vd_store_float(line->probes + k, aniso__vd_add(aniso__vd_mul(two, h), one));
+      aniso__vd_store_float(line->step2 + k, aniso__vd_div(one, aniso__vd_mul(reach, reach)));
+      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(wide, ds), iw));
+      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(wide, dt), ih));
+      aniso__vd_store(radius2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
     }
   }
-  for (k = 0; k < pad; k++) {
-    aniso__plan *pl = &plan[k];
-    radius2[k] = 0.0;
-    if (!((B->done >> k) & 1u)) continue;
-    if ((B->unbounded >> k) & 1u) { /* one trilinear probe, as the scalar plans */
-      aniso__footprint fp;
-      aniso__block_footprint(B, k, &fp);
-      radius2[k] = aniso__plan_trilinear(&fp, pl);
-      continue;
-    }
-    pl->probes = (int)probes[k];
-    pl->mu = mu[k];
-    pl->mv = mv[k];
-    if (fast) pl->step2 = step2[k];
-    radius2[k] = r2[k];
+  for (k = 0; k < ANISO__CHUNK_VF; k++) {
+    if (k < pad && ((B->done >> k) & 1u) && !((B->unbounded >> k) & 1u)) continue;
+    line->probes[k] = 0.0f; /* no footprint, or one trilinear probe, as the scalar plans */
+    line->mu[k] = line->mv[k] = 0.0;
+    line->step2[k] = 0.0f;
+    if (k < pad) radius2[k] = (B->done >> k) & 1u ? ANISO__HUGE : 0.0;
   }
 }
 
@@ -4330,66 +4329,51 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
 typedef struct aniso__probe_group {
   float n[ANISO__VF], step[ANISO__VF], half[ANISO__VF], step2[ANISO__VF]; /* probes, 1 / (n + 1), EWA_FAST's */
   float blend[2][ANISO__VF];                                              /* 1 - frac, frac */
-  float w[2][ANISO__VF], h[2][ANISO__VF], iw[2][ANISO__VF], ih[2][ANISO__VF];
+  float w[2][ANISO__VF], h[2][ANISO__VF];
   float i[2][ANISO__VF], j[2][ANISO__VF]; /* the texel of the line's centre */
   float s[2][ANISO__VF], r[2][ANISO__VF]; /* the centre's offset from that texel */
   float ms[2][ANISO__VF], mt[2][ANISO__VF]; /* the line, in the level's texels */
   int level[2][ANISO__VF];
 } aniso__probe_group;
 
-/* Pixels first .. first + count - 1 of a chunk into a group's lanes: returns the lanes
-   that have probes (bit j for lane j); *direct: those left to aniso__filter; *most: the
-   most probes of a lane; *levels: 2 where a lane blends two levels. */
-ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
-                                         const double *u, const double *v, unsigned long long done, int first,
-                                         int count, aniso__probe_group *G, int *direct, int *most, int *levels) {
-  double cu[ANISO__VF], cv[ANISO__VF], cs[ANISO__VF], cr[ANISO__VF], mu[ANISO__VF], mv[ANISO__VF];
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans:
+   line, level and frac; coordinates u, v): returns the lanes that have probes (bit j
+   for lane j); *direct: the pixels left to aniso__filter; *most: the most probes of a
+   lane; *levels: 2 where a lane blends two levels. */
+ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
+                                         const int *level, const float *frac, const double *u, const double *v,
+                                         unsigned long long done, int first, int count, aniso__probe_group *G,
+                                         int *direct, int *most, int *levels) {
+  double cs[ANISO__VD], cr[ANISO__VD];
+  const double *gu = u + first, *gv = v + first, *mu = line->mu + first, *mv = line->mv + first;
   const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
   const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
   const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
   const aniso__vd exact = aniso__vd_set1(16777216.0);
+  const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(frac + first), n = aniso__vf_load(line->probes + first);
   int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
   int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int fast = p->filter == ANISO_FILTER_EWA_FAST, lanes = 0, blends = 0, j, m;
-  *direct = 0;
-  *most = 0;
-  for (j = 0; j < ANISO__VF; j++) { /* the plans, lane by lane (the lanes of no pixel: level 0, no probes) */
-    const aniso__plan *pl;
-    int blend;
-    G->n[j] = 0.0f;
-    G->level[0][j] = G->level[1][j] = 0;
-    cu[j] = cv[j] = mu[j] = mv[j] = 0.0;
-    if (j >= count || !((done >> (first + j)) & 1u)) continue;
-    pl = &plan[first + j];
-    if (pl->probes == 0) { /* one trilinear probe */
-      *direct |= 1 << j;
-      continue;
-    }
-    blend = pl->frac > 0.0f;
-    blends |= blend;
-    lanes |= 1 << j;
-    *most = pl->probes > *most ? pl->probes : *most;
-    G->n[j] = (float)pl->probes;
-    G->step2[j] = fast ? pl->step2 : 0.0f;
-    G->blend[0][j] = 1.0f - pl->frac;
-    G->blend[1][j] = pl->frac;
-    G->level[0][j] = pl->level;
-    G->level[1][j] = pl->level + blend;
-    cu[j] = u[first + j];
-    cv[j] = v[first + j];
-    mu[j] = pl->mu;
-    mv[j] = pl->mv;
+  int mine = (int)((done >> first) & ((1ull << count) - 1u)), lanes, longest = 0, j, m;
+  lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
+  *levels = 1;
+  for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
+    int blend = ((lanes >> j) & 1) && frac[first + j] > 0.0f;
+    G->level[0][j] = (lanes >> j) & 1 ? level[first + j] : 0;
+    G->level[1][j] = G->level[0][j] + blend;
+    *levels |= blend << 1;
+    longest = (lanes >> j) & 1 && line->probes[first + j] > (float)longest ? (int)line->probes[first + j] : longest;
   }
-  *levels = 1 + blends;
-  { /* 1 / (n + 1), and EWA_FAST's probe in the middle, (n - 1) / 2 */
-    aniso__vf n = aniso__vf_load(G->n), unit = aniso__vf_set1(1.0f);
-    aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
-    aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f))));
-  }
+  *levels = *levels > 1 ? 2 : 1;
+  aniso__vf_store(G->n, n);
+  aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
+  aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n - 1) / 2 */
+  aniso__vf_store(G->step2, p->filter == ANISO_FILTER_EWA_FAST ? aniso__vf_load(line->step2 + first) : aniso__vf_set1(0.0f));
+  aniso__vf_store(G->blend[0], aniso__vf_sub(unit, f));
+  aniso__vf_store(G->blend[1], f);
   for (m = 0; m < *levels; m++) {
-    int outside = 0, bounded = 0;
-    for (j = 0; j < ANISO__VF; j += ANISO__VD) { /* the centre, as aniso__texel_centre finds it inside */
-      aniso__vd s = aniso__vd_load(cu + j), r = aniso__vd_load(cv + j), w, h, iw, ih, ms, mt, area;
+    int bounded = 0, outside, i;
+    for (j = 0; j < ANISO__VF; j += ANISO__VD) {
+      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), w, h, iw, ih, ms, mt, area, fs, fr;
       aniso__md in, ok;
       aniso__level_sides(t, G->level[m] + j, &w, &h, &iw, &ih);
       ms = aniso__vd_mul(aniso__vd_load(mu + j), w);
@@ -4400,6 +4384,7 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
                          aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
       ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
       bounded |= aniso__md_bits(ok) << j;
+      /* the centre, as aniso__texel_centre finds it inside */
       if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
       else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
       if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
@@ -4409,15 +4394,29 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
       /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
       in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near), aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
                          aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near), aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
-      outside |= (~aniso__md_bits(in) & ((1 << ANISO__VD) - 1)) << j;
-      aniso__vd_store(cs + j, s);
-      aniso__vd_store(cr + j, r);
+      outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
+      if (outside) { /* far outside: the scalar code */
+        aniso__vd_store(cs, s);
+        aniso__vd_store(cr, r);
+        for (i = 0; i < ANISO__VD; i++) {
+          const aniso__level *L = &t->level[G->level[m][j + i]];
+          if (!((outside >> i) & 1)) continue;
+          cs[i] = aniso__texel_centre(gu[j + i], L->w, p->wrap_u, 0.5 * fabs(mu[j + i] * L->w) + 1.0);
+          cr[i] = aniso__texel_centre(gv[j + i], L->h, p->wrap_v, 0.5 * fabs(mv[j + i] * L->h) + 1.0);
+        }
+        s = aniso__vd_load(cs);
+        r = aniso__vd_load(cr);
+      }
+      fs = aniso__vd_floor(s); /* split into the texel and the offset */
+      fr = aniso__vd_floor(r);
+      aniso__vd_store_float(G->i[m] + j, fs);
+      aniso__vd_store_float(G->j[m] + j, fr);
+      aniso__vd_store_float(G->s[m] + j, aniso__vd_sub(s, fs));
+      aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
       aniso__vd_store_float(G->ms[m] + j, ms);
       aniso__vd_store_float(G->mt[m] + j, mt);
       aniso__vd_store_float(G->w[m] + j, w);
       aniso__vd_store_float(G->h[m] + j, h);
-      aniso__vd_store_float(G->iw[m] + j, iw);
-      aniso__vd_store_float(G->ih[m] + j, ih);
     }
     bounded = ~bounded & lanes;
     for (j = 0; bounded && j < ANISO__VF; j++) /* beyond: aniso__filter's, and no probes here */
@@ -4426,24 +4425,10 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
         G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
         bounded &= ~(1 << j);
         lanes &= ~(1 << j);
-        *direct |= 1 << j;
       }
-    outside &= lanes;
-    for (j = 0; outside && j < ANISO__VF; j++) { /* far outside: the scalar code */
-      const aniso__level *L = &t->level[G->level[m][j]];
-      if (!((outside >> j) & 1)) continue;
-      cs[j] = aniso__texel_centre(cu[j], L->w, p->wrap_u, 0.5 * fabs(mu[j] * L->w) + 1.0);
-      cr[j] = aniso__texel_centre(cv[j], L->h, p->wrap_v, 0.5 * fabs(mv[j] * L->h) + 1.0);
-      outside &= ~(1 << j);
-    }
-    for (j = 0; j < ANISO__VF; j += ANISO__VD) { /* split into the texel and the offset */
-      aniso__vd s = aniso__vd_load(cs + j), r = aniso__vd_load(cr + j), fs = aniso__vd_floor(s), fr = aniso__vd_floor(r);
-      aniso__vd_store_float(G->i[m] + j, fs);
-      aniso__vd_store_float(G->j[m] + j, fr);
-      aniso__vd_store_float(G->s[m] + j, aniso__vd_sub(s, fs));
-      aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
-    }
   }
+  *direct = mine & ~lanes;
+  *most = longest;
   return lanes;
 }
 
@@ -4510,11 +4495,11 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
       aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
       aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
       if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
-        crossed |= aniso__vf_wrap2(x, w, aniso__vf_load(G->iw[m]), p->wrap_u, &x, &x1) & live;
+        crossed |= aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, &x, &x1) & live;
         *spread = 1;
       }
       if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
-        crossed |= aniso__vf_wrap2(y, h, aniso__vf_load(G->ih[m]), p->wrap_v, &y, &y1) & live;
+        crossed |= aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, &y, &y1) & live;
         *spread = 1;
       }
       row0 = aniso__vf_mul(y, w);
@@ -4648,9 +4633,9 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, const
   }
 }
 
-ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
-                                       const double *u, const double *v, unsigned long long done, int n,
-                                       float *out) {
+ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
+                                       const int *level, const float *frac, const double *u, const double *v,
+                                       unsigned long long done, int n, aniso__plan *plan, float *out) {
   int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
   float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
   aniso__probe_group G;
@@ -4659,7 +4644,7 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
   for (group = 0; group < n; group += ANISO__VF) {
     int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
     aniso__vf gauss = aniso__vf_set1(0.0f);
-    lanes = aniso__probe_group_of(t, p, plan, u, v, done, group, count, &G, &direct, &most, &levels);
+    lanes = aniso__probe_group_of(t, p, line, level, frac, u, v, done, group, count, &G, &direct, &most, &levels);
     batch = ANISO__PROBE_SLOTS / levels;
     for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
     for (first = 0; lanes && first < most; first += batch) {
@@ -4678,8 +4663,17 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
     else aniso__vf_store(scale, aniso__vf_load(G.n));
     for (j = 0; j < count; j++) {
       int k = group + j;
-      if ((lanes >> j) & 1) aniso__store_linear(t, p, aniso__v4_mul(sum[j], aniso__v4_set1(1.0f / scale[j])), out + 4 * k);
-      else if ((direct >> j) & 1) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
+      aniso__plan *pl = &plan[k];
+      if ((lanes >> j) & 1) {
+        aniso__store_linear(t, p, aniso__v4_mul(sum[j], aniso__v4_set1(1.0f / scale[j])), out + 4 * k);
+      } else if ((direct >> j) & 1) { /* the plan aniso__plan_of would have made */
+        pl->probes = (int)line->probes[k];
+        pl->mu = line->mu[k];
+        pl->mv = line->mv[k];
+        pl->step2 = line->step2[k];
+        aniso__plan_finish(t, p, pl, level[k], frac[k]);
+        aniso__filter(t, p, pl, u[k], v[k], out + 4 * k);
+      }
     }
   }
 }
@@ -4707,10 +4701,12 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
     return done;
   }
   { /* the plans of every pixel, their levels picked together, then the texel reads */
-    double radius2[ANISO__CHUNK] = {0.0}; /* all of it, or gcc 12 warns that pick_levels may read it unset */
-    float frac[ANISO__CHUNK];
+    double *radius2 = B.radius2;
+    float frac[ANISO__CHUNK_VF];
     int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+    aniso__probe_lines line;
     if (p->filter == ANISO_FILTER_EWA) {
+      memset(radius2, 0, sizeof B.radius2); /* the pixels without a footprint pick level 0 */
       for (k = 0; k < pad; k++) {
         aniso__footprint fp;
         if (!((done >> k) & 1u)) continue;
@@ -4718,15 +4714,15 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
         radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
       }
     } else {
-      aniso__plan_probes_simd(t, p, &B, pad, plan, radius2);
+      aniso__plan_probes_simd(t, p, &B, pad, &line, radius2);
     }
     aniso__pick_levels(t, p, radius2, pad, level, frac);
+    if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST */
+      aniso__probe_chunk(t, p, &line, level, frac, u, v, done, n, plan, out);
+      return done;
+    }
     for (k = 0; k < n; k++)
       if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
-  }
-  if (p->filter == ANISO_FILTER_ANISOTROPIC || p->filter == ANISO_FILTER_EWA_FAST) {
-    aniso__probe_chunk(t, p, plan, u, v, done, n, out);
-    return done;
   }
 #else
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];

@@ -150,7 +150,7 @@ static void check_plan_kernels(void) {
   for (f = 0; f < 2; f++)
     for (round = 0; round < 100; round++) {
       aniso__block B;
-      aniso__plan plan[ANISO__CHUNK];
+      aniso__probe_lines line;
       smp.filter = f ? ANISO_FILTER_EWA_FAST : ANISO_FILTER_ANISOTROPIC;
       smp.max_anisotropy = round % 3 == 0 ? 64.0f : round % 3 == 1 ? 8.0f : 2.5f;
       aniso__params_from(&t, &smp, &p);
@@ -179,7 +179,7 @@ static void check_plan_kernels(void) {
         B.done |= 1ull << k;
         if (fp.unbounded) B.unbounded |= 1ull << k;
       }
-      aniso__plan_probes_simd(&t, &p, &B, ANISO__CHUNK, plan, radius2);
+      aniso__plan_probes_simd(&t, &p, &B, ANISO__CHUNK, &line, radius2);
       for (k = 0; k < ANISO__CHUNK; k++) {
         aniso__footprint fp;
         aniso__plan want;
@@ -190,13 +190,13 @@ static void check_plan_kernels(void) {
         }
         aniso__block_footprint(&B, k, &fp);
         want_r2 = aniso__plan_start(&t, &p, &fp, &want);
-        if (memcmp(&want_r2, &radius2[k], sizeof want_r2) != 0 || want.probes != plan[k].probes ||
-            (want.probes > 0 && (memcmp(&want.mu, &plan[k].mu, sizeof want.mu) != 0 ||
-                                 memcmp(&want.mv, &plan[k].mv, sizeof want.mv) != 0 ||
-                                 (f && memcmp(&want.step2, &plan[k].step2, sizeof want.step2) != 0)))) {
+        if (memcmp(&want_r2, &radius2[k], sizeof want_r2) != 0 || (float)want.probes != line.probes[k] ||
+            (want.probes > 0 && (memcmp(&want.mu, &line.mu[k], sizeof want.mu) != 0 ||
+                                 memcmp(&want.mv, &line.mv[k], sizeof want.mv) != 0 ||
+                                 (f && memcmp(&want.step2, &line.step2[k], sizeof want.step2) != 0)))) {
           if (bad++ < 5)
-            fprintf(stderr, "plan_probes_simd (%s, pixel %d): probes %d r2 %.17g, scalar %d %.17g\n",
-                    f ? "ewa-fast" : "anisotropic", k, plan[k].probes, radius2[k], want.probes, want_r2);
+            fprintf(stderr, "plan_probes_simd (%s, pixel %d): probes %g r2 %.17g, scalar %d %.17g\n",
+                    f ? "ewa-fast" : "anisotropic", k, (double)line.probes[k], radius2[k], want.probes, want_r2);
         }
       }
     }
