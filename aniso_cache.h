@@ -180,7 +180,8 @@
    aniso_simd_name() reports as "scalar". In SIMD builds the coordinates and footprints
    of every filter, and the texel positions of NEAREST to ANISOTROPIC and EWA_FAST
    (wraps included), are computed a vector of pixels (or probes) at a time, and
-   ANISOTROPIC and EWA_FAST find every probe's taps for a batch of pixels before the
+   ANISOTROPIC and EWA_FAST find the taps of every probe of ANISO__VF pixels (16 with
+   AVX-512, 8 AVX2, 4 SSE2 and NEON) at once in float lanes, a lane a pixel, before the
    first read; their plans (probe counts, spacing, major axis) are found in lanes too,
    and with AVX2 and AVX-512 so are the levels of every filter but NEAREST and BILINEAR
    (at 2 lanes the scalar choice is faster); EWA's plans and lines stay the scalar
@@ -190,17 +191,22 @@
    SIMD build's coordinates, footprints and texel positions are the scalar build's bit
    for bit, unless the compiler contracts the scalar code's a * b + c into FMAs (gcc in
    GNU modes, clang by default where the target has FMA: -march=native, AArch64) or
-   computes it in x87 registers (32-bit x86 without -mfpmath=sse). A double cache's
-   span rounds its ellipses to float before the footprints, in every build. The blends
+   computes it in x87 registers (32-bit x86 without -mfpmath=sse); but for the probes
+   of ANISOTROPIC and EWA_FAST, each placed in float as its line's centre texel (exact)
+   plus an offset of at most 256 texels, so within 2^-16 texel of the double position
+   (a pixel whose line is longer, or on a level of more than 2^24 texels, takes the
+   scalar code): their images differ from the scalar build's by up to 5.2e-7 of the
+   texels' range on the suite's scenes. A double cache's span rounds its ellipses to
+   float before the footprints, in every build. The blends
    of texels differ where the helpers fuse a * b + c (builds with FMA: -mfma, AVX-512,
    NEON): by up to 2.4e-7 of the texels' range on the suite's scenes, 1.6e-6 for
    ANISOTROPIC's long sums on random textures (the suite allows 1e-5). The vector
    lanes of pixels with no footprint may raise floating-point exception flags
    (invalid, division by zero) that the scalar code would not: do not shade with
    floating-point traps enabled. A span call keeps its chunk on the stack: about 29 KB
-   in SIMD builds (25 KB before 0.2.1: the probe batch), 15 KB in the scalar one (18 KB
-   before 0.3.0: the sRGB guesses and a footprint a pixel; gcc 12 -O2, -fstack-usage),
-   under 4 KB in float-only builds (FLOAT-ONLY).
+   in SIMD builds, 31 KB with AVX-512 (25 KB before 0.2.1: the probe batch), 15 KB in
+   the scalar one (18 KB before 0.3.0: the sRGB guesses and a footprint a pixel; gcc 12
+   -O2, -fstack-usage), under 4 KB in float-only builds (FLOAT-ONLY).
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -265,7 +271,10 @@
           builds' sRGB bytes by a table. The same images and bytes in the other builds.
           aniso_texture grows by 776 bytes on 64-bit targets, 520 on 32-bit ones (each
           level's packed texels and tables, float copies of 1 / w and 1 / h), aniso_cache
-          by 240 (its float pairs). A magnification filter (issue 21): aniso_sampler's
+          by 240 (its float pairs). SIMD ANISOTROPIC and EWA_FAST 1.7x and 2.1x as fast
+          (0.59x and 0.48x 0.2.3's time, AVX-512): their probes' taps in float lanes, a
+          lane a pixel, and four 16-bit taps in one multiply-add; their images move by
+          up to 5e-7 of the range. A magnification filter (issue 21): aniso_sampler's
           new last field mag_filter, ANISO_MAG_NEAREST or _LINEAR, reads level 0 as
           NEAREST or BILINEAR where clamp(log2(major radius) + lod_bias, min_lod,
           max_lod) <= 0, for every filter; ANISO_MAG_DEFAULT (zero) keeps each filter's

@@ -27,7 +27,9 @@ const char *render_scalar(const simd_case *sc, float *out);
    FMA builds (AVX2 with -mfma, AVX-512, NEON) differ in the last bits of the texel
    blends: up to 2.4e-7 measured here, 1.6e-6 for ANISOTROPIC's sums of up to 64 probes
    on random textures; SSE2 gives 0 (coordinates, levels and texel positions agree bit
-   for bit). About 6x the most measured. */
+   for bit) but for ANISOTROPIC and EWA_FAST, whose probes are placed in float lanes
+   (within 2^-16 texel) with the blend weights folded into the taps: 5.2e-7 and 4.2e-7
+   (SSE2, clang), 4.4e-7 and 4.2e-7 (AVX2, AVX-512). About 6x the most measured. */
 #define FILTERS 6
 #if !defined(ANISO_FLOAT_ONLY_ACTIVE)
 static const double tolerance[FILTERS] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
