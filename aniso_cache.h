@@ -180,7 +180,8 @@
    aniso_simd_name() reports as "scalar". In SIMD builds the coordinates and footprints
    of every filter, and the texel positions of NEAREST to ANISOTROPIC and EWA_FAST
    (wraps included), are computed a vector of pixels (or probes) at a time, and
-   ANISOTROPIC and EWA_FAST find every probe's taps for a batch of pixels before the
+   ANISOTROPIC and EWA_FAST find the taps of every probe of ANISO__VF pixels (16 with
+   AVX-512, 8 AVX2, 4 SSE2 and NEON) at once in float lanes, a lane a pixel, before the
    first read; their plans (probe counts, spacing, major axis) are found in lanes too,
    and with AVX2 and AVX-512 so are the levels of every filter but NEAREST and BILINEAR
    (at 2 lanes the scalar choice is faster); EWA's plans and lines stay the scalar
@@ -190,17 +191,22 @@
    SIMD build's coordinates, footprints and texel positions are the scalar build's bit
    for bit, unless the compiler contracts the scalar code's a * b + c into FMAs (gcc in
    GNU modes, clang by default where the target has FMA: -march=native, AArch64) or
-   computes it in x87 registers (32-bit x86 without -mfpmath=sse). A double cache's
-   span rounds its ellipses to float before the footprints, in every build. The blends
+   computes it in x87 registers (32-bit x86 without -mfpmath=sse); but for the probes
+   of ANISOTROPIC and EWA_FAST, each placed in float as its line's centre texel (exact)
+   plus an offset of at most 256 texels, so within 2^-16 texel of the double position
+   (a pixel whose line is longer, or on a level of more than 2^24 texels, takes the
+   scalar code): their images differ from the scalar build's by up to 5.2e-7 of the
+   texels' range on the suite's scenes. A double cache's span rounds its ellipses to
+   float before the footprints, in every build. The blends
    of texels differ where the helpers fuse a * b + c (builds with FMA: -mfma, AVX-512,
    NEON): by up to 2.4e-7 of the texels' range on the suite's scenes, 1.6e-6 for
    ANISOTROPIC's long sums on random textures (the suite allows 1e-5). The vector
    lanes of pixels with no footprint may raise floating-point exception flags
    (invalid, division by zero) that the scalar code would not: do not shade with
    floating-point traps enabled. A span call keeps its chunk on the stack: about 29 KB
-   in SIMD builds (25 KB before 0.2.1: the probe batch), 15 KB in the scalar one (18 KB
-   before 0.3.0: the sRGB guesses and a footprint a pixel; gcc 12 -O2, -fstack-usage),
-   under 4 KB in float-only builds (FLOAT-ONLY).
+   in SIMD builds, 31 KB with AVX-512 (25 KB before 0.2.1: the probe batch), 15 KB in
+   the scalar one (18 KB before 0.3.0: the sRGB guesses and a footprint a pixel; gcc 12
+   -O2, -fstack-usage), under 4 KB in float-only builds (FLOAT-ONLY).
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -265,7 +271,10 @@
           builds' sRGB bytes by a table. The same images and bytes in the other builds.
           aniso_texture grows by 776 bytes on 64-bit targets, 520 on 32-bit ones (each
           level's packed texels and tables, float copies of 1 / w and 1 / h), aniso_cache
-          by 240 (its float pairs). A magnification filter (issue 21): aniso_sampler's
+          by 240 (its float pairs). SIMD ANISOTROPIC and EWA_FAST 1.7x and 2.1x as fast
+          (0.59x and 0.48x 0.2.3's time, AVX-512): their probes' taps in float lanes, a
+          lane a pixel, and four 16-bit taps in one multiply-add; their images move by
+          up to 5e-7 of the range. A magnification filter (issue 21): aniso_sampler's
           new last field mag_filter, ANISO_MAG_NEAREST or _LINEAR, reads level 0 as
           NEAREST or BILINEAR where clamp(log2(major radius) + lod_bias, min_lod,
           max_lod) <= 0, for every filter; ANISO_MAG_DEFAULT (zero) keeps each filter's
@@ -2094,6 +2103,148 @@ ANISO__INLINE int aniso__md_bits(aniso__md m) {
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return vrndmq_f64(a); }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { vst1_s32(o, vmovn_s64(vcvtq_s64_f64(a))); }
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { vst1_f32(o, vcvt_f32_f64(a)); }
+#endif
+
+/* aniso__vf: floats, ANISO__VF lanes (16 AVX-512, 8 AVX2, 4 SSE2 and NEON), for the
+   probe filters' taps (their integer-valued lanes exact below 2^24); aniso__mf: a
+   mask of lanes. madd fuses where aniso__v4_madd does; store4 interleaves four
+   vectors, o[4 j + k] lane j of the k-th (a lane's four values beside each other). */
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+#define ANISO__VF 16
+typedef __m512 aniso__vf;
+typedef __mmask16 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm512_set1_ps(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm512_loadu_ps(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm512_storeu_ps(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm512_add_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm512_sub_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm512_mul_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm512_div_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm512_fmadd_ps(a, b, c); }
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm512_min_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
+ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return (aniso__mf)(a & b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm512_mask_blend_ps(m, b, a); }
+ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return (int)m; }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm512_storeu_si512((void *)o, _mm512_cvttps_epi32(a)); }
+ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
+  __m512d ab0 = _mm512_castps_pd(_mm512_unpacklo_ps(a, b)), ab1 = _mm512_castps_pd(_mm512_unpackhi_ps(a, b));
+  __m512d cd0 = _mm512_castps_pd(_mm512_unpacklo_ps(c, d)), cd1 = _mm512_castps_pd(_mm512_unpackhi_ps(c, d));
+  /* q[r]'s block k: lane 4 k + r's four; then the blocks transposed */
+  __m512 q0 = _mm512_castpd_ps(_mm512_unpacklo_pd(ab0, cd0)), q1 = _mm512_castpd_ps(_mm512_unpackhi_pd(ab0, cd0));
+  __m512 q2 = _mm512_castpd_ps(_mm512_unpacklo_pd(ab1, cd1)), q3 = _mm512_castpd_ps(_mm512_unpackhi_pd(ab1, cd1));
+  __m512 t0 = _mm512_shuffle_f32x4(q0, q1, 0x44), t1 = _mm512_shuffle_f32x4(q2, q3, 0x44);
+  __m512 t2 = _mm512_shuffle_f32x4(q0, q1, 0xee), t3 = _mm512_shuffle_f32x4(q2, q3, 0xee);
+  _mm512_storeu_ps(o, _mm512_shuffle_f32x4(t0, t1, 0x88));
+  _mm512_storeu_ps(o + 16, _mm512_shuffle_f32x4(t0, t1, 0xdd));
+  _mm512_storeu_ps(o + 32, _mm512_shuffle_f32x4(t2, t3, 0x88));
+  _mm512_storeu_ps(o + 48, _mm512_shuffle_f32x4(t2, t3, 0xdd));
+}
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+#define ANISO__VF 8
+typedef __m256 aniso__vf;
+typedef __m256 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm256_set1_ps(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm256_loadu_ps(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm256_storeu_ps(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm256_add_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm256_sub_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm256_mul_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm256_div_ps(a, b); }
+#if defined(ANISO__FMA)
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm256_fmadd_ps(a, b, c); }
+#else
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm256_add_ps(_mm256_mul_ps(a, b), c); }
+#endif
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm256_min_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm256_max_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm256_floor_ps(a); }
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
+ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm256_and_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm256_blendv_ps(b, a, m); }
+ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm256_movemask_ps(m); }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm256_storeu_si256((__m256i *)(void *)o, _mm256_cvttps_epi32(a)); }
+ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
+  __m256d ab0 = _mm256_castps_pd(_mm256_unpacklo_ps(a, b)), ab1 = _mm256_castps_pd(_mm256_unpackhi_ps(a, b));
+  __m256d cd0 = _mm256_castps_pd(_mm256_unpacklo_ps(c, d)), cd1 = _mm256_castps_pd(_mm256_unpackhi_ps(c, d));
+  /* q[r]'s half k: lane 4 k + r's four */
+  __m256 q0 = _mm256_castpd_ps(_mm256_unpacklo_pd(ab0, cd0)), q1 = _mm256_castpd_ps(_mm256_unpackhi_pd(ab0, cd0));
+  __m256 q2 = _mm256_castpd_ps(_mm256_unpacklo_pd(ab1, cd1)), q3 = _mm256_castpd_ps(_mm256_unpackhi_pd(ab1, cd1));
+  _mm256_storeu_ps(o, _mm256_permute2f128_ps(q0, q1, 0x20));
+  _mm256_storeu_ps(o + 8, _mm256_permute2f128_ps(q2, q3, 0x20));
+  _mm256_storeu_ps(o + 16, _mm256_permute2f128_ps(q0, q1, 0x31));
+  _mm256_storeu_ps(o + 24, _mm256_permute2f128_ps(q2, q3, 0x31));
+}
+#elif defined(ANISO__SSE2)
+#define ANISO__VF 4
+typedef __m128 aniso__vf;
+typedef __m128 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm_set1_ps(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm_loadu_ps(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm_storeu_ps(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm_add_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm_sub_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm_mul_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm_div_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return aniso__v4_madd(a, b, c); }
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm_min_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { /* exact where |a| < 2^31, the only lanes used */
+  aniso__vf t = _mm_cvtepi32_ps(_mm_cvttps_epi32(a));
+  return _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, a), _mm_set1_ps(1.0f)));
+}
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm_cmpgt_ps(a, b); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm_cmpge_ps(a, b); }
+ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm_and_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
+  return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
+}
+ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm_movemask_ps(m); }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm_storeu_si128((__m128i *)(void *)o, _mm_cvttps_epi32(a)); }
+ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
+  __m128d ab0 = _mm_castps_pd(_mm_unpacklo_ps(a, b)), ab1 = _mm_castps_pd(_mm_unpackhi_ps(a, b));
+  __m128d cd0 = _mm_castps_pd(_mm_unpacklo_ps(c, d)), cd1 = _mm_castps_pd(_mm_unpackhi_ps(c, d));
+  _mm_storeu_ps(o, _mm_castpd_ps(_mm_unpacklo_pd(ab0, cd0)));
+  _mm_storeu_ps(o + 4, _mm_castpd_ps(_mm_unpackhi_pd(ab0, cd0)));
+  _mm_storeu_ps(o + 8, _mm_castpd_ps(_mm_unpacklo_pd(ab1, cd1)));
+  _mm_storeu_ps(o + 12, _mm_castpd_ps(_mm_unpackhi_pd(ab1, cd1)));
+}
+#elif defined(ANISO__NEON)
+#define ANISO__VF 4
+typedef float32x4_t aniso__vf;
+typedef uint32x4_t aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return vdupq_n_f32(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return vld1q_f32(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { vst1q_f32(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return vaddq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return vsubq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return vmulq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return vdivq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return vfmaq_f32(c, a, b); }
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return vcgtq_f32(a, b); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return vcgeq_f32(a, b); }
+ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return vandq_u32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return vbslq_f32(m, a, b); }
+ANISO__INLINE int aniso__mf_bits(aniso__mf m) {
+  static const uint32_t bit[4] = {1u, 2u, 4u, 8u};
+  return (int)vaddvq_u32(vandq_u32(m, vld1q_u32(bit)));
+}
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { vst1q_s32(o, vcvtq_s32_f32(a)); }
+ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
+  float32x4x4_t q;
+  q.val[0] = a;
+  q.val[1] = b;
+  q.val[2] = c;
+  q.val[3] = d;
+  vst4q_f32(o, q);
+}
 #endif
 
 /* ---- texture and pyramid ------------------------------------------------------------- */
@@ -4074,11 +4225,12 @@ ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, flo
 #if defined(ANISO__SIMD)
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
    kernels load and store): the coordinates, and the footprint as aniso__footprint. */
+#define ANISO__CHUNK_VF ((ANISO__CHUNK + ANISO__VF - 1) / ANISO__VF * ANISO__VF) /* whole groups of float lanes */
 typedef struct aniso__block {
-  double u[ANISO__CHUNK], v[ANISO__CHUNK];
+  double u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF]; /* (ANISOTROPIC and EWA_FAST load a group's lanes at once) */
   double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
   double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
-  double radius2[ANISO__CHUNK]; /* TRILINEAR: aniso__plan_trilinear's, which picks the levels */
+  double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later filters' plans' */
   unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
 } aniso__block;
 
@@ -4177,13 +4329,20 @@ ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso
   if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
 }
 
+/* ANISOTROPIC's and EWA_FAST's plans of a chunk's pixels, an array a quantity (what
+   aniso__probe_chunk's lanes load), as aniso__plan's fields; probes 0 where a pixel has
+   no footprint or one trilinear probe, and in the lanes past the chunk's last group of
+   ANISO__VF pixels. */
+typedef struct aniso__probe_lines {
+  double mu[ANISO__CHUNK_VF], mv[ANISO__CHUNK_VF];
+  float probes[ANISO__CHUNK_VF], step2[ANISO__CHUNK_VF];
+} aniso__probe_lines;
+
 /* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
    a time (the same operations, so the same plans), with aniso__major_direction in
    lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
 ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                            int pad, aniso__plan *plan, double *radius2) {
-  double probes[ANISO__CHUNK], mu[ANISO__CHUNK], mv[ANISO__CHUNK], r2[ANISO__CHUNK];
-  float step2[ANISO__CHUNK];
+                                            int pad, aniso__probe_lines *line, double *radius2) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
   const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
@@ -4206,10 +4365,10 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
       count = aniso__vd_sub(zero, aniso__vd_floor(aniso__vd_sub(zero, ratio))); /* ceil */
       count = aniso__vd_select(aniso__vd_gt(most, ratio), count, most);
       count = aniso__vd_select(aniso__vd_gt(one, count), one, count);
-      aniso__vd_store(probes + k, count);
-      aniso__vd_store(mu + k, aniso__vd_mul(aniso__vd_mul(major, ds), iw));
-      aniso__vd_store(mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
-      aniso__vd_store(r2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
+      aniso__vd_store_float(line->probes + k, count);
+      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(major, ds), iw));
+      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
+      aniso__vd_store(radius2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
     } else {
       aniso__vd kept = aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
       aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
@@ -4219,28 +4378,19 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
       h = aniso__vd_floor(reach);
       h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
       wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
-      aniso__vd_store(probes + k, aniso__vd_add(aniso__vd_mul(two, h), one));
-      aniso__vd_store_float(step2 + k, aniso__vd_div(one, aniso__vd_mul(reach, reach)));
-      aniso__vd_store(mu + k, aniso__vd_mul(aniso__vd_mul(wide, ds), iw));
-      aniso__vd_store(mv + k, aniso__vd_mul(aniso__vd_mul(wide, dt), ih));
-      aniso__vd_store(r2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
+      aniso__vd_store_float(line->probes + k, aniso__vd_add(aniso__vd_mul(two, h), one));
+      aniso__vd_store_float(line->step2 + k, aniso__vd_div(one, aniso__vd_mul(reach, reach)));
+      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(wide, ds), iw));
+      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(wide, dt), ih));
+      aniso__vd_store(radius2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
     }
   }
-  for (k = 0; k < pad; k++) {
-    aniso__plan *pl = &plan[k];
-    radius2[k] = 0.0;
-    if (!((B->done >> k) & 1u)) continue;
-    if ((B->unbounded >> k) & 1u) { /* one trilinear probe, as the scalar plans */
-      aniso__footprint fp;
-      aniso__block_footprint(B, k, &fp);
-      radius2[k] = aniso__plan_trilinear(&fp, pl);
-      continue;
-    }
-    pl->probes = (int)probes[k];
-    pl->mu = mu[k];
-    pl->mv = mv[k];
-    if (fast) pl->step2 = step2[k];
-    radius2[k] = r2[k];
+  for (k = 0; k < ANISO__CHUNK_VF; k++) {
+    if (k < pad && ((B->done >> k) & 1u) && !((B->unbounded >> k) & 1u)) continue;
+    line->probes[k] = 0.0f; /* no footprint, or one trilinear probe, as the scalar plans */
+    line->mu[k] = line->mv[k] = 0.0;
+    line->step2[k] = 0.0f;
+    if (k < pad) radius2[k] = (B->done >> k) & 1u ? ANISO__HUGE : 0.0;
   }
 }
 
@@ -4370,68 +4520,388 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   }
 }
 
-/* ANISOTROPIC and EWA_FAST in SIMD builds, over a chunk's planned pixels in batches:
-   the taps of every probe of a batch of pixels first, then all their reads. A pixel's
-   chain (its levels, its probes' positions, their taps, the reads) was too long for
-   the processor to overlap the next pixel's; in phases every read is ready at once.
-   The values are aniso__filter's: a pixel whose probes cross a border edge, or that
-   has a trilinear probe or a 1 x 1 level, takes aniso__filter itself. */
-#define ANISO__PROBE_BATCH 256 /* at least 2 (ANISO_MAX_ANISOTROPY + ANISO__VD); as fast as 512 here */
-ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
-                                       const double *u, const double *v, unsigned long long done, int n,
-                                       float *out) {
-  enum { stride = ANISO__PROBE_BATCH + ANISO__VD };
-  int at[4 * stride], start[ANISO__CHUNK], first = 0, k;
-  float a[stride], b[stride];
-  unsigned long long spread[2][ANISO__CHUNK]; /* aniso__probe_taps' */
-  unsigned long long direct = 0u; /* the pixels left to aniso__filter */
-  while (first < n) {
-    int used = 0;
-    for (k = first; k < n; k++) { /* the taps of a batch */
-      const aniso__plan *pl = &plan[k];
-      const aniso__level *last;
-      int levels, m;
-      if (!((done >> k) & 1u)) continue; /* a pixel's plan exists where it has a footprint */
-      levels = pl->frac > 0.0f ? 2 : 1;
-      last = &t->level[pl->level + levels - 1];
-      if (pl->probes == 0 || (last->w == 1 && last->h == 1)) {
-        direct |= 1ull << k;
-        continue;
+/* ANISOTROPIC and EWA_FAST in SIMD builds, ANISO__VF pixels at a time, a lane a pixel:
+   first every probe's taps in float lanes, then each pixel's reads, four loads and
+   multiply-adds a probe. A probe's position is its line's centre texel (exact, from
+   the double coordinates) plus a float offset of at most ANISO__PROBE_OFFSET texels,
+   so within 2^-16 texel of the double path's; texel numbers are integer-valued floats,
+   exact on levels of at most 2^24 texels. Each tap's weight carries its level's blend
+   weight and EWA_FAST's Gaussian, so a pixel's sum needs one scale at the end. A pixel
+   beyond those bounds, whose probes cross a border edge, or that has a trilinear probe
+   or a 1 x 1 level, takes aniso__filter itself. */
+#define ANISO__PROBE_OFFSET 256.0
+#define ANISO__PROBE_SLOTS (192 / ANISO__VF) /* probes times levels a batch finds: 6 KB of taps */
+
+/* A group's pixels in lanes, levels 0 and 1 of each its finer and coarser (the finer
+   again where it blends none); lanes without probes have n 0. */
+typedef struct aniso__probe_group {
+  float n[ANISO__VF], step[ANISO__VF], half[ANISO__VF], step2[ANISO__VF]; /* probes, 1 / (n + 1), EWA_FAST's */
+  float blend[2][ANISO__VF];                                              /* 1 - frac, frac */
+  float w[2][ANISO__VF], h[2][ANISO__VF];
+  float i[2][ANISO__VF], j[2][ANISO__VF]; /* the texel of the line's centre */
+  float s[2][ANISO__VF], r[2][ANISO__VF]; /* the centre's offset from that texel */
+  float ms[2][ANISO__VF], mt[2][ANISO__VF]; /* the line, in the level's texels */
+  int level[2][ANISO__VF];
+} aniso__probe_group;
+
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans:
+   line, level and frac; coordinates u, v): returns the lanes that have probes (bit j
+   for lane j); *direct: the pixels left to aniso__filter; *most: the most probes of a
+   lane; *levels: 2 where a lane blends two levels. */
+ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
+                                         const int *level, const float *frac, const double *u, const double *v,
+                                         unsigned long long done, int first, int count, aniso__probe_group *G,
+                                         int *direct, int *most, int *levels) {
+  double cs[ANISO__VD], cr[ANISO__VD];
+  const double *gu = u + first, *gv = v + first, *mu = line->mu + first, *mv = line->mv + first;
+  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
+  const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
+  const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
+  const aniso__vd exact = aniso__vd_set1(16777216.0);
+  const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(frac + first), n = aniso__vf_load(line->probes + first);
+  int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  int mine = (int)((done >> first) & ((1ull << count) - 1u)), lanes, longest = 0, j, m;
+  lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
+  *levels = 1;
+  for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
+    int blend = ((lanes >> j) & 1) && frac[first + j] > 0.0f;
+    G->level[0][j] = (lanes >> j) & 1 ? level[first + j] : 0;
+    G->level[1][j] = G->level[0][j] + blend;
+    *levels |= blend << 1;
+    longest = (lanes >> j) & 1 && line->probes[first + j] > (float)longest ? (int)line->probes[first + j] : longest;
+  }
+  *levels = *levels > 1 ? 2 : 1;
+  aniso__vf_store(G->n, n);
+  aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
+  aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n - 1) / 2 */
+  aniso__vf_store(G->step2, p->filter == ANISO_FILTER_EWA_FAST ? aniso__vf_load(line->step2 + first) : aniso__vf_set1(0.0f));
+  aniso__vf_store(G->blend[0], aniso__vf_sub(unit, f));
+  aniso__vf_store(G->blend[1], f);
+  for (m = 0; m < *levels; m++) {
+    int bounded = 0, outside, i;
+    for (j = 0; j < ANISO__VF; j += ANISO__VD) {
+      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), w, h, iw, ih, ms, mt, area, fs, fr;
+      aniso__md in, ok;
+      aniso__level_sides(t, G->level[m] + j, &w, &h, &iw, &ih);
+      ms = aniso__vd_mul(aniso__vd_load(mu + j), w);
+      mt = aniso__vd_mul(aniso__vd_load(mv + j), h);
+      area = aniso__vd_mul(w, h);
+      /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
+      ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
+                         aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
+      ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
+      bounded |= aniso__md_bits(ok) << j;
+      /* the centre, as aniso__texel_centre finds it inside */
+      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
+      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
+      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
+      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
+      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
+      /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
+      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near), aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
+                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near), aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
+      outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
+      if (outside) { /* far outside: the scalar code */
+        aniso__vd_store(cs, s);
+        aniso__vd_store(cr, r);
+        for (i = 0; i < ANISO__VD; i++) {
+          const aniso__level *L = &t->level[G->level[m][j + i]];
+          if (!((outside >> i) & 1)) continue;
+          cs[i] = aniso__texel_centre(gu[j + i], L->w, p->wrap_u, 0.5 * fabs(mu[j + i] * L->w) + 1.0);
+          cr[i] = aniso__texel_centre(gv[j + i], L->h, p->wrap_v, 0.5 * fabs(mv[j + i] * L->h) + 1.0);
+        }
+        s = aniso__vd_load(cs);
+        r = aniso__vd_load(cr);
       }
-      if (used + levels * (pl->probes + ANISO__VD) > ANISO__PROBE_BATCH) break;
-      start[k] = used;
-      for (m = 0; m < levels; m++) {
-        if (aniso__probe_taps(t, p, pl->level + m, pl->probes, u[k], v[k], pl->mu, pl->mv, at + used, stride, a + used,
-                              b + used, &spread[m][k]))
-          direct |= 1ull << k;
-        used += pl->probes + ANISO__VD;
+      fs = aniso__vd_floor(s); /* split into the texel and the offset */
+      fr = aniso__vd_floor(r);
+      aniso__vd_store_float(G->i[m] + j, fs);
+      aniso__vd_store_float(G->j[m] + j, fr);
+      aniso__vd_store_float(G->s[m] + j, aniso__vd_sub(s, fs));
+      aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
+      aniso__vd_store_float(G->ms[m] + j, ms);
+      aniso__vd_store_float(G->mt[m] + j, mt);
+      aniso__vd_store_float(G->w[m] + j, w);
+      aniso__vd_store_float(G->h[m] + j, h);
+    }
+    bounded = ~bounded & lanes;
+    for (j = 0; bounded && j < ANISO__VF; j++) /* beyond: aniso__filter's, and no probes here */
+      if ((bounded >> j) & 1) {
+        G->n[j] = 0.0f;
+        G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
+        bounded &= ~(1 << j);
+        lanes &= ~(1 << j);
+      }
+  }
+  *direct = mine & ~lanes;
+  *most = longest;
+  return lanes;
+}
+
+/* Integer-valued lanes x and x + 1 onto 0..n-1 as aniso__wrap_index puts them
+   (aniso__vd_wrap2's arithmetic in float, exact below 2^24; inv: 1 / n); returns the
+   lanes whose x or x + 1 lies beyond a border edge (their values clamped). */
+ANISO__INLINE int aniso__vf_wrap2(aniso__vf x, aniso__vf n, aniso__vf inv, aniso_wrap mode, aniso__vf *x0,
+                                  aniso__vf *x1) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f);
+  aniso__vf next = aniso__vf_add(x, one), last = aniso__vf_sub(n, one);
+  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    int mirror = mode == ANISO_WRAP_MIRROR;
+    aniso__vf period = mirror ? aniso__vf_add(n, n) : n, end = aniso__vf_sub(period, one), m, m1;
+    aniso__vf q = aniso__vf_floor(aniso__vf_mul(x, mirror ? aniso__vf_mul(inv, aniso__vf_set1(0.5f)) : inv));
+    m = aniso__vf_sub(x, aniso__vf_mul(q, period));
+    m = aniso__vf_select(aniso__vf_gt(zero, m), aniso__vf_add(m, period), m); /* the quotient's rounding undone */
+    m = aniso__vf_select(aniso__vf_ge(m, period), aniso__vf_sub(m, period), m);
+    m1 = aniso__vf_select(aniso__vf_ge(m, end), zero, aniso__vf_add(m, one));
+    if (mirror) {
+      m = aniso__vf_select(aniso__vf_ge(m, n), aniso__vf_sub(end, m), m);
+      m1 = aniso__vf_select(aniso__vf_ge(m1, n), aniso__vf_sub(end, m1), m1);
+    }
+    *x0 = m;
+    *x1 = m1;
+    return 0;
+  }
+  *x0 = aniso__vf_min(aniso__vf_max(x, zero), last);
+  *x1 = aniso__vf_min(aniso__vf_max(next, zero), last);
+  if (mode == ANISO_WRAP_CLAMP) return 0;
+  return ~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_ge(last, next))) & ((1 << ANISO__VF) - 1);
+}
+
+/* The taps of probes first .. first + count - 1 of a group's lanes, probe i's on level
+   m in slot (i - first) levels + m: texel numbers at[slot][tap][lane], weights
+   wt[slot][4 lane + tap] (taps i0 j0, i1 j0, i0 j1, i1 j1). *spread: set where a lane
+   wrapped (else taps 1-3 lie beside tap 0 for every lane); *gauss: EWA_FAST's weights
+   summed per lane. Returns the lanes whose taps cross a border edge. */
+ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, int first, int count,
+                                      int levels, int (*at)[4][ANISO__VF], float (*wt)[4 * ANISO__VF], int *spread,
+                                      aniso__vf *gauss) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
+  for (q = 0; q < count; q++) {
+    aniso__vf i = aniso__vf_set1((float)(first + q)), c = one;
+    aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), half);
+    aniso__mf active = aniso__vf_gt(aniso__vf_load(G->n), i);
+    int live = aniso__mf_bits(active);
+    if (fast) { /* aniso__ewa_fast_weights' polynomial */
+      aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half)), g;
+      aniso__vf x = aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2));
+      g = aniso__vf_madd(x, aniso__vf_set1(-0.2985690f), aniso__vf_set1(0.9046840f));
+      g = aniso__vf_madd(x, g, aniso__vf_set1(-1.3018601f));
+      g = aniso__vf_madd(x, g, one);
+      g = aniso__vf_mul(aniso__vf_madd(x, aniso__vf_set1(-1.0f), one), g);
+      c = aniso__vf_select(active, g, zero);
+      *gauss = aniso__vf_add(*gauss, c);
+    }
+    for (m = 0; m < levels; m++) {
+      int (*tap)[ANISO__VF] = at[q * levels + m];
+      aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]), cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
+      aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
+      aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
+      aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
+      aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
+      aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
+      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
+        crossed |= aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, &x, &x1) & live;
+        *spread = 1;
+      }
+      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
+        crossed |= aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, &y, &y1) & live;
+        *spread = 1;
+      }
+      row0 = aniso__vf_mul(y, w);
+      row1 = aniso__vf_mul(y1, w);
+      aniso__vf_store_int(tap[0], aniso__vf_add(row0, x));
+      aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
+      aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
+      aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
+      ga = aniso__vf_sub(one, a);
+      gb = aniso__vf_mul(aniso__vf_sub(one, b), cb);
+      fb = aniso__vf_mul(b, cb);
+      aniso__vf_store4(wt[q * levels + m], aniso__vf_mul(ga, gb), aniso__vf_mul(a, gb), aniso__vf_mul(ga, fb),
+                       aniso__vf_mul(a, fb));
+    }
+  }
+  return crossed;
+}
+
+/* A probe's four taps of 16-bit texels times their weights (w: the four), summed over
+   probes: each row's two texels in one 16-byte row (aniso__row16: one load where they
+   lie beside each other, else two 8-byte loads); with AVX-512 the four taps fill one
+   register, with AVX2 two, else four aniso__v4. */
+#if defined(ANISO__SSE2)
+typedef __m128i aniso__row16;
+ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return _mm_loadu_si128((const __m128i *)(const void *)p); }
+ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
+  return _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)p), _mm_loadl_epi64((const __m128i *)(const void *)q));
+}
+#else
+typedef uint16x8_t aniso__row16;
+ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return vld1q_u16(p); }
+ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
+  return vcombine_u16(vld1_u16(p), vld1_u16(q));
+}
+#endif
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+typedef __m512 aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) { return _mm512_setzero_ps(); }
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  __m512 x = _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(row0), row1, 1)));
+  __m512 each = _mm512_permutexvar_ps(_mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0),
+                                      _mm512_castps128_ps512(_mm_loadu_ps(w)));
+  return _mm512_fmadd_ps(x, each, sum);
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  __m256 half = _mm256_add_ps(_mm512_castps512_ps256(sum), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(sum), 1)));
+  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
+}
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+typedef struct aniso__taps4 { __m256 top, bottom; } aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
+  aniso__taps4 z;
+  z.top = z.bottom = _mm256_setzero_ps();
+  return z;
+}
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  __m256 each = _mm256_castps128_ps256(_mm_loadu_ps(w));
+  sum.top = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row0)),
+                           _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1)), sum.top);
+  sum.bottom = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row1)),
+                              _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(2, 2, 2, 2, 3, 3, 3, 3)), sum.bottom);
+  return sum;
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  __m256 half = _mm256_add_ps(sum.top, sum.bottom);
+  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
+}
+#else
+typedef struct aniso__taps4 { aniso__v4 tap[4]; } aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
+  aniso__taps4 z;
+  z.tap[0] = z.tap[1] = z.tap[2] = z.tap[3] = aniso__v4_set1(0.0f);
+  return z;
+}
+#if defined(ANISO__SSE2)
+ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
+  return _mm_cvtepi32_ps(second ? _mm_unpackhi_epi16(row, _mm_setzero_si128()) : _mm_unpacklo_epi16(row, _mm_setzero_si128()));
+}
+#else
+ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
+  return vcvtq_f32_u32(vmovl_u16(second ? vget_high_u16(row) : vget_low_u16(row)));
+}
+#endif
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  sum.tap[0] = aniso__v4_madd(aniso__row16_texel(row0, 0), aniso__v4_set1(w[0]), sum.tap[0]);
+  sum.tap[1] = aniso__v4_madd(aniso__row16_texel(row0, 1), aniso__v4_set1(w[1]), sum.tap[1]);
+  sum.tap[2] = aniso__v4_madd(aniso__row16_texel(row1, 0), aniso__v4_set1(w[2]), sum.tap[2]);
+  sum.tap[3] = aniso__v4_madd(aniso__row16_texel(row1, 1), aniso__v4_set1(w[3]), sum.tap[3]);
+  return sum;
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  return aniso__v4_add(aniso__v4_add(sum.tap[0], sum.tap[2]), aniso__v4_add(sum.tap[1], sum.tap[3]));
+}
+#endif
+
+/* One probe's taps on level L (tap: its texel numbers, a lane's, ANISO__VF apart; w:
+   their weights): 16-bit storage into *quad (aniso__taps4), the others a texel at a
+   time into part, a sum a tap so that the multiply-adds do not wait on each other. */
+ANISO__INLINE void aniso__probe_read(const aniso__level *L, int sixteen, int spread, const int *tap, const float *w,
+                                     aniso__taps4 *quad, aniso__v4 *part) {
+  size_t k0 = 4 * (size_t)tap[0], k1 = k0 + 4, k2 = k0 + 4 * (size_t)L->w, k3 = k2 + 4;
+  if (spread) {
+    k1 = 4 * (size_t)tap[ANISO__VF];
+    k2 = 4 * (size_t)tap[2 * ANISO__VF];
+    k3 = 4 * (size_t)tap[3 * ANISO__VF];
+  }
+  if (sixteen) {
+    const unsigned short *x = L->texels16;
+    *quad = spread ? aniso__taps4_add16(*quad, aniso__row16_pair(x + k0, x + k1), aniso__row16_pair(x + k2, x + k3), w)
+                   : aniso__taps4_add16(*quad, aniso__row16_load(x + k0), aniso__row16_load(x + k2), w);
+    return;
+  }
+  part[0] = aniso__v4_madd(aniso__texel_at(L, k0), aniso__v4_set1(w[0]), part[0]);
+  part[1] = aniso__v4_madd(aniso__texel_at(L, k1), aniso__v4_set1(w[1]), part[1]);
+  part[2] = aniso__v4_madd(aniso__texel_at(L, k2), aniso__v4_set1(w[2]), part[2]);
+  part[3] = aniso__v4_madd(aniso__texel_at(L, k3), aniso__v4_set1(w[3]), part[3]);
+}
+
+/* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
+   to *sum; both levels of a probe in one loop (a loop's end is a branch mispredicted
+   about once a pixel: 0.91x the time for ANISOTROPIC, 0.87x for EWA_FAST, than a loop
+   a level). sixteen and spread are constants at each call. */
+ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int spread, const aniso__probe_group *G,
+                                      int lane, int first, int end, int levels, int (*at)[4][ANISO__VF],
+                                      float (*wt)[4 * ANISO__VF], aniso__v4 *sum) {
+  const aniso__level *L0 = &t->level[G->level[0][lane]], *L1 = &t->level[G->level[1][lane]];
+  aniso__taps4 quad[2];
+  aniso__v4 part[2][4];
+  int i, k;
+  for (k = 0; k < 2; k++) {
+    quad[k] = aniso__taps4_zero();
+    part[k][0] = part[k][1] = part[k][2] = part[k][3] = aniso__v4_set1(0.0f);
+  }
+  if (L1 != L0) { /* two levels, so levels is 2 */
+    for (i = first; i < end; i++) {
+      aniso__probe_read(L0, sixteen, spread, at[2 * (i - first)][0] + lane, wt[2 * (i - first)] + 4 * lane, &quad[0], part[0]);
+      aniso__probe_read(L1, sixteen, spread, at[2 * (i - first) + 1][0] + lane, wt[2 * (i - first) + 1] + 4 * lane, &quad[1],
+                        part[1]);
+    }
+  } else {
+    for (i = first; i < end; i++)
+      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane, &quad[0],
+                        part[0]);
+  }
+  if (sixteen) {
+    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__taps4_sum(quad[0]), aniso__taps4_sum(quad[1])));
+    return;
+  }
+  for (k = 0; k < 2; k++)
+    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[k][0], part[k][2]), aniso__v4_add(part[k][1], part[k][3])));
+}
+
+ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
+                                       const int *level, const float *frac, const double *u, const double *v,
+                                       unsigned long long done, int n, aniso__plan *plan, float *out) {
+  int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
+  float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
+  aniso__probe_group G;
+  aniso__v4 sum[ANISO__VF];
+  int sixteen = t->level[0].texels16 != NULL, group, j; /* every level has the same storage */
+  for (group = 0; group < n; group += ANISO__VF) {
+    int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
+    aniso__vf gauss = aniso__vf_set1(0.0f);
+    lanes = aniso__probe_group_of(t, p, line, level, frac, u, v, done, group, count, &G, &direct, &most, &levels);
+    batch = ANISO__PROBE_SLOTS / levels;
+    for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
+    for (first = 0; lanes && first < most; first += batch) {
+      int end = most - first < batch ? most : first + batch, spread = 0, crossed;
+      crossed = aniso__probe_slots(p, &G, first, end - first, levels, at, wt, &spread, &gauss);
+      direct |= crossed;
+      lanes &= ~crossed;
+      for (j = 0; j < ANISO__VF; j++) {
+        int last = (int)G.n[j] < end ? (int)G.n[j] : end;
+        if (!((lanes >> j) & 1) || last <= first) continue;
+        if (sixteen && !spread) aniso__probe_reads(t, 1, 0, &G, j, first, last, levels, at, wt, &sum[j]);
+        else if (sixteen) aniso__probe_reads(t, 1, 1, &G, j, first, last, levels, at, wt, &sum[j]);
+        else aniso__probe_reads(t, 0, spread, &G, j, first, last, levels, at, wt, &sum[j]);
       }
     }
-    for (; first < k; first++) { /* then the reads */
-      const aniso__plan *pl = &plan[first];
-      const float *weight = aniso__ones;
-      float gauss[ANISO_MAX_ANISOTROPY], scale;
-      int i;
-      aniso__v4 r;
-      if (!((done >> first) & 1u)) continue;
-      if ((direct >> first) & 1u) {
-        aniso__filter(t, p, pl, u[first], v[first], out + 4 * first);
-        continue;
+    if (p->filter == ANISO_FILTER_EWA_FAST) aniso__vf_store(scale, gauss);
+    else aniso__vf_store(scale, aniso__vf_load(G.n));
+    for (j = 0; j < count; j++) {
+      int k = group + j;
+      aniso__plan *pl = &plan[k];
+      if ((lanes >> j) & 1) {
+        aniso__store_linear(t, p, aniso__v4_mul(sum[j], aniso__v4_set1(1.0f / scale[j])), out + 4 * k);
+      } else if ((direct >> j) & 1) { /* the plan aniso__plan_of would have made */
+        pl->probes = (int)line->probes[k];
+        pl->mu = line->mu[k];
+        pl->mv = line->mv[k];
+        pl->step2 = line->step2[k];
+        aniso__plan_finish(t, p, pl, level[k], frac[k]);
+        aniso__filter(t, p, pl, u[k], v[k], out + 4 * k);
       }
-      i = start[first];
-      scale = 1.0f / (float)pl->probes;
-      if (p->filter == ANISO_FILTER_EWA_FAST) { /* aniso__filter_ewa_fast's weights */
-        scale = aniso__ewa_fast_weights(pl, gauss);
-        weight = gauss;
-      }
-      r = aniso__v4_mul(aniso__probe_sum(&t->level[pl->level], pl->probes, at + i, stride, a + i, b + i,
-                                         spread[0][first], weight), aniso__v4_set1(scale));
-      if (pl->frac > 0.0f) {
-        i += pl->probes + ANISO__VD;
-        r = aniso__v4_lerp(r, aniso__v4_mul(aniso__probe_sum(&t->level[pl->level + 1], pl->probes, at + i, stride, a + i,
-                                                             b + i, spread[1][first], weight), aniso__v4_set1(scale)), pl->frac);
-      }
-      aniso__store_linear(t, p, r, out + 4 * first);
     }
   }
 }
@@ -4459,10 +4929,12 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
     return done;
   }
   { /* the plans of every pixel, their levels picked together, then the texel reads */
-    double radius2[ANISO__CHUNK] = {0.0}; /* all of it, or gcc 12 warns that pick_levels may read it unset */
-    float frac[ANISO__CHUNK];
+    double *radius2 = B.radius2;
+    float frac[ANISO__CHUNK_VF];
     int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+    aniso__probe_lines line;
     if (p->filter == ANISO_FILTER_EWA) {
+      memset(radius2, 0, sizeof B.radius2); /* the pixels without a footprint pick level 0 */
       for (k = 0; k < pad; k++) {
         aniso__footprint fp;
         if (!((done >> k) & 1u)) continue;
@@ -4470,15 +4942,15 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
         radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
       }
     } else {
-      aniso__plan_probes_simd(t, p, &B, pad, plan, radius2);
+      aniso__plan_probes_simd(t, p, &B, pad, &line, radius2);
     }
     aniso__pick_levels(t, p, radius2, pad, level, frac);
+    if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST */
+      aniso__probe_chunk(t, p, &line, level, frac, u, v, done, n, plan, out);
+      return done;
+    }
     for (k = 0; k < n; k++)
       if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
-  }
-  if (p->filter == ANISO_FILTER_ANISOTROPIC || p->filter == ANISO_FILTER_EWA_FAST) {
-    aniso__probe_chunk(t, p, plan, u, v, done, n, out);
-    return done;
   }
 #else
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
