@@ -3758,14 +3758,16 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
    every texel's position wrapped in lanes, texel t of every line appended at once (the
    list's order is not the walk's). Then the list 16 texels at a time: Q from each
    texel's position, A x^2 + d^2 / across (not stepped from the last texel), the
-   weights by a polynomial (aniso__ewa_weights16), the texels read by their offsets,
+   weights by a polynomial (aniso__ewa_weights), the texels read by their offsets,
    four accumulators. The scalar walk's loop ends at every line (about 5 texels on the
    bench scene) with a mispredicted exit and sums one texel after another; here no
    branch depends on where a line lies, and every lane holds a texel. The sums differ
    from the scalar walk's in rounding, and a texel whose Q lies within rounding of a
    bin's edge may take the next bin's weight. A level that reads the border, is stored
    packed, has 2^29 texels or more, or more texels than the list holds, is walked by the
-   scalar code. */
+   scalar code. The other SIMD builds keep the scalar walk: the same listing with 8 or 4
+   float lanes and the list compacted by scalar stores was 1.05x (AVX2) and 1.2x (SSE2)
+   its time on the bench scene, without a compress instruction. */
 #define ANISO__EWA_LISTED 512 /* texels: 4 KB of stack */
 typedef struct aniso__ewa_list {
   int count;
@@ -3848,22 +3850,20 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
    z = 1 - 2 q, K = e^-1 / (1 - e^-2), E = e^-2 / (1 - e^-2), and e^z by its Taylor
    series to z^8 (|z| <= 1: within 1.3e-6 of the table). Beyond the last bin (Q >= 1)
    it is negative, so 0. */
-ANISO__INLINE __m512 aniso__ewa_weights16(__m512 Q) {
-  const float K = 0.42545906411980800f, E = 0.15651764274966565f;
-  const float size = (float)ANISO__EWA_TABLE;
-  __m512 bin = _mm512_min_ps(_mm512_roundscale_ps(_mm512_mul_ps(Q, _mm512_set1_ps(size)),
-                                                  _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC), _mm512_set1_ps(size));
-  __m512 z = _mm512_fmadd_ps(bin, _mm512_set1_ps(-2.0f / size), _mm512_set1_ps(1.0f - 1.0f / size));
-  __m512 w = _mm512_set1_ps(K / 40320.0f);
-  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 5040.0f));
-  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 720.0f));
-  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 120.0f));
-  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 24.0f));
-  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 6.0f));
-  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K / 2.0f));
-  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K));
-  w = _mm512_fmadd_ps(w, z, _mm512_set1_ps(K - E));
-  return _mm512_max_ps(w, _mm512_setzero_ps());
+ANISO__INLINE aniso__vf aniso__ewa_weights(aniso__vf Q) {
+  const float K = 0.42545906411980800f, E = 0.15651764274966565f, size = (float)ANISO__EWA_TABLE;
+  aniso__vf bin = aniso__vf_min(aniso__vf_floor(aniso__vf_mul(Q, aniso__vf_set1(size))), aniso__vf_set1(size));
+  aniso__vf z = aniso__vf_madd(bin, aniso__vf_set1(-2.0f / size), aniso__vf_set1(1.0f - 1.0f / size));
+  aniso__vf w = aniso__vf_set1(K / 40320.0f);
+  w = aniso__vf_madd(w, z, aniso__vf_set1(K / 5040.0f));
+  w = aniso__vf_madd(w, z, aniso__vf_set1(K / 720.0f));
+  w = aniso__vf_madd(w, z, aniso__vf_set1(K / 120.0f));
+  w = aniso__vf_madd(w, z, aniso__vf_set1(K / 24.0f));
+  w = aniso__vf_madd(w, z, aniso__vf_set1(K / 6.0f));
+  w = aniso__vf_madd(w, z, aniso__vf_set1(K / 2.0f));
+  w = aniso__vf_madd(w, z, aniso__vf_set1(K));
+  w = aniso__vf_madd(w, z, aniso__vf_set1(K - E));
+  return aniso__vf_max(w, aniso__vf_set1(0.0f));
 }
 
 /* Listed texels k..k + 3 in 16 lanes (plain loads: gathers of them took longer). */
@@ -3894,7 +3894,7 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk_simd(const aniso_texture *t, const anis
   aniso__ewa_frame_of(t, p, l, e, u, v, &f);
   if (!aniso__ewa_list_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, u, v);
   for (k = 0; k < g.count; k += 16) {
-    __m512 w = aniso__ewa_weights16(_mm512_loadu_ps(g.q + k));
+    __m512 w = aniso__ewa_weights(_mm512_loadu_ps(g.q + k));
     __m512 t0, t1, t2, t3;
     if (L->texels16) {
       t0 = aniso__ewa_texels16(L->texels16, g.at + k);
