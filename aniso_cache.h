@@ -4331,10 +4331,10 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
    beyond those bounds, whose probes cross a border edge, or that has a trilinear probe
    or a 1 x 1 level, takes aniso__filter itself. */
 #define ANISO__PROBE_OFFSET 256.0
-#define ANISO__PROBE_SLOTS (192 / ANISO__VF) /* probes times levels a batch finds: 6 KB of taps */
+#define ANISO__PROBE_SLOTS (192 / ANISO__VF) /* two levels of half as many probes a batch: 6 KB of taps */
 
-/* A group's pixels in lanes, levels 0 and 1 of each its finer and coarser (the finer
-   again where it blends none); lanes without probes have n 0. */
+/* A group's pixels in lanes; [0] of a pair is a pixel's finer level, [1] its coarser
+   (the finer again where it blends none); lanes without probes have n 0. */
 typedef struct aniso__probe_group {
   float n[ANISO__VF], step[ANISO__VF], half[ANISO__VF], step2[ANISO__VF]; /* probes, 1 / (n + 1), EWA_FAST's */
   float blend[2][ANISO__VF];                                              /* 1 - frac, frac */
@@ -4362,17 +4362,16 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
   const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(frac + first), n = aniso__vf_load(line->probes + first);
   int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
   int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int mine = (int)((done >> first) & ((1ull << count) - 1u)), lanes, longest = 0, j, m;
+  int mine = (int)((done >> first) & ((1ull << count) - 1u)), lanes, longest = 0, blends = 0, j, m;
   lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
-  *levels = 1;
   for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
-    int blend = ((lanes >> j) & 1) && frac[first + j] > 0.0f;
-    G->level[0][j] = (lanes >> j) & 1 ? level[first + j] : 0;
+    int in = (lanes >> j) & 1, blend = in && frac[first + j] > 0.0f;
+    G->level[0][j] = in ? level[first + j] : 0;
     G->level[1][j] = G->level[0][j] + blend;
-    *levels |= blend << 1;
-    longest = (lanes >> j) & 1 && line->probes[first + j] > (float)longest ? (int)line->probes[first + j] : longest;
+    blends |= blend;
+    longest = in && line->probes[first + j] > (float)longest ? (int)line->probes[first + j] : longest;
   }
-  *levels = *levels > 1 ? 2 : 1;
+  *levels = 1 + blends;
   aniso__vf_store(G->n, n);
   aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
   aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n - 1) / 2 */
@@ -4673,7 +4672,9 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
     int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
     aniso__vf gauss = aniso__vf_set1(0.0f);
     lanes = aniso__probe_group_of(t, p, line, level, frac, u, v, done, group, count, &G, &direct, &most, &levels);
-    batch = ANISO__PROBE_SLOTS / levels;
+    /* as many probes a batch whatever the group's levels: a pixel's sums, cut by batch,
+       do not depend on its neighbours (test_determinism: rows shaded in pieces) */
+    batch = ANISO__PROBE_SLOTS / 2;
     for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
     for (first = 0; lanes && first < most; first += batch) {
       int end = most - first < batch ? most : first + batch, spread = 0, crossed;
