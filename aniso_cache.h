@@ -2096,6 +2096,130 @@ ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { vst1_s32(o, vmovn_
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { vst1_f32(o, vcvt_f32_f64(a)); }
 #endif
 
+/* aniso__vf: floats, ANISO__VF lanes (16, 8 or 4: twice aniso__vd's), for the phases
+   that float's precision serves; aniso__mf: a mask of lanes. */
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+#define ANISO__VF 16
+typedef __m512 aniso__vf;
+typedef __mmask16 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm512_set1_ps(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm512_loadu_ps(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm512_storeu_ps(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm512_add_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm512_sub_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm512_mul_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm512_fmadd_ps(a, b, c); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm512_div_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm512_min_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
+ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return (aniso__mf)(a | b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm512_mask_blend_ps(m, b, a); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm512_storeu_si512((void *)o, _mm512_cvttps_epi32(a)); }
+ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  *e = _mm512_getexp_ps(a);
+  return _mm512_getmant_ps(a, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
+}
+ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
+  return _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(_mm512_cvttps_epi32(a), _mm512_set1_epi32(127)), 23));
+}
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+#define ANISO__VF 8
+typedef __m256 aniso__vf;
+typedef __m256 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm256_set1_ps(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm256_loadu_ps(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm256_storeu_ps(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm256_add_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm256_sub_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm256_mul_ps(a, b); }
+#if defined(ANISO__FMA)
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm256_fmadd_ps(a, b, c); }
+#else
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm256_add_ps(_mm256_mul_ps(a, b), c); }
+#endif
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm256_div_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm256_min_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm256_max_ps(a, b); }
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
+ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return _mm256_or_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm256_blendv_ps(b, a, m); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm256_floor_ps(a); }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm256_storeu_si256((__m256i *)(void *)o, _mm256_cvttps_epi32(a)); }
+ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  __m256i bits = _mm256_castps_si256(a);
+  *e = _mm256_cvtepi32_ps(_mm256_sub_epi32(_mm256_srli_epi32(bits, 23), _mm256_set1_epi32(127)));
+  return _mm256_castsi256_ps(_mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(0x3f800000)));
+}
+ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
+  return _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(a), _mm256_set1_epi32(127)), 23));
+}
+#elif defined(ANISO__SSE2)
+#define ANISO__VF 4
+typedef __m128 aniso__vf;
+typedef __m128 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm_set1_ps(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm_loadu_ps(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm_storeu_ps(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm_add_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm_sub_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm_mul_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return aniso__v4_madd(a, b, c); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm_div_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm_min_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm_cmpgt_ps(a, b); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm_cmpge_ps(a, b); }
+ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return _mm_or_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
+  return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
+}
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { /* exact where |a| < 2^31, the only lanes used */
+  aniso__vf t = _mm_cvtepi32_ps(_mm_cvttps_epi32(a));
+  return _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, a), _mm_set1_ps(1.0f)));
+}
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm_storeu_si128((__m128i *)(void *)o, _mm_cvttps_epi32(a)); }
+ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  __m128i bits = _mm_castps_si128(a);
+  *e = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127)));
+  return _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x007fffff)), _mm_set1_epi32(0x3f800000)));
+}
+ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
+  return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(127)), 23));
+}
+#elif defined(ANISO__NEON)
+#define ANISO__VF 4
+typedef float32x4_t aniso__vf;
+typedef uint32x4_t aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return vdupq_n_f32(x); }
+ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return vld1q_f32(p); }
+ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { vst1q_f32(o, a); }
+ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return vaddq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return vsubq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return vmulq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return vfmaq_f32(c, a, b); }
+ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return vdivq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
+ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return vcgtq_f32(a, b); }
+ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return vcgeq_f32(a, b); }
+ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return vorrq_u32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return vbslq_f32(m, a, b); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { vst1q_s32(o, vcvtq_s32_f32(a)); }
+ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  uint32x4_t bits = vreinterpretq_u32_f32(a);
+  *e = vcvtq_f32_s32(vsubq_s32(vreinterpretq_s32_u32(vshrq_n_u32(bits, 23)), vdupq_n_s32(127)));
+  return vreinterpretq_f32_u32(vorrq_u32(vandq_u32(bits, vdupq_n_u32(0x007fffffu)), vdupq_n_u32(0x3f800000u)));
+}
+ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
+  return vreinterpretq_f32_s32(vshlq_n_s32(vaddq_s32(vcvtq_s32_f32(a), vdupq_n_s32(127)), 23));
+}
+#endif
+
 /* ---- texture and pyramid ------------------------------------------------------------- */
 
 #define ANISO__EWA_TABLE 256     /* Gaussian weights over Q in [0, 1), one more (0) beyond */
@@ -4171,6 +4295,179 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
   }
 }
 
+/* TRILINEAR's kernel in SIMD builds, ANISO__VF float lanes at a time. Float holds a
+   level's texel numbers exactly where the texture has at most 2^24 texels (the others
+   take aniso__isotropic_chunk); its coordinates are reduced to their period in double
+   first, so that float keeps their fraction. */
+#define ANISO__CHUNK_VF ((ANISO__CHUNK + ANISO__VF - 1) / ANISO__VF * ANISO__VF)
+ANISO__PRIVATE int aniso__trilinear_in_float(const aniso_texture *t) { return (double)t->w * t->h <= 16777216.0; }
+
+/* Integer-valued lanes x onto the n texels of an axis as aniso__wrap_index puts them:
+   REPEAT's x in [-1, n], MIRROR's in [-1, 2n] (a coordinate reduced to its period),
+   CLAMP's and BORDER's any; *beyond: the BORDER lanes off the axis (clamped here, for
+   a real texel number). */
+ANISO__INLINE aniso__vf aniso__vf_wrap(aniso__vf x, aniso__vf n, aniso_wrap mode, aniso__mf *beyond) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), last = aniso__vf_sub(n, aniso__vf_set1(1.0f));
+  *beyond = aniso__vf_gt(zero, zero);
+  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    aniso__vf period = mode == ANISO_WRAP_MIRROR ? aniso__vf_add(n, n) : n;
+    x = aniso__vf_select(aniso__vf_gt(zero, x), aniso__vf_add(x, period), x);
+    x = aniso__vf_select(aniso__vf_ge(x, period), aniso__vf_sub(x, period), x);
+    if (mode == ANISO_WRAP_MIRROR) x = aniso__vf_select(aniso__vf_ge(x, n), aniso__vf_sub(aniso__vf_add(n, last), x), x);
+    return x;
+  }
+  if (mode == ANISO_WRAP_BORDER) *beyond = aniso__mf_or(aniso__vf_gt(zero, x), aniso__vf_gt(x, last));
+  return aniso__vf_min(aniso__vf_max(x, zero), last);
+}
+
+/* Texel number at of level L; kind 1: 16-bit, 2: float, 0: any storage. */
+ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, int kind, int at) {
+  size_t k = 4 * (size_t)at;
+  return kind == 1 ? aniso__v4_load16(L->texels16 + k) : kind == 2 ? aniso__v4_load(L->texels + k) : aniso__texel_at(L, k);
+}
+
+/* What aniso__trilinear_chunk found for its pixels: the levels (the second the first where
+   a pixel reads one), texel numbers and weights of the eight taps (four a level), the
+   weight of the border colour, and the pixels left to the scalar code. */
+typedef struct aniso__trilinear_taps {
+  int level[2][ANISO__CHUNK_VF], at[8][ANISO__CHUNK_VF];
+  float weight[8][ANISO__CHUNK_VF], border[ANISO__CHUNK_VF];
+  unsigned long long scalar;
+} aniso__trilinear_taps;
+
+/* The reads: eight a pixel, weighted, a sum for each level (two short chains). */
+ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
+                                          const aniso__trilinear_taps *T, int kind, int bordered, float *out) {
+  int k, j;
+  for (k = 0; k < n; k++) {
+    const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
+    aniso__v4 r0, r1;
+    if (!((B->done >> k) & 1u)) continue;
+    if ((T->scalar >> k) & 1u) {
+      float frac;
+      int l = aniso__pick_level(t, p, B->radius2[k], &frac);
+      aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * k);
+      continue;
+    }
+    r0 = aniso__v4_mul(aniso__texel_numbered(L0, kind, T->at[0][k]), aniso__v4_set1(T->weight[0][k]));
+    r1 = aniso__v4_mul(aniso__texel_numbered(L1, kind, T->at[4][k]), aniso__v4_set1(T->weight[4][k]));
+    for (j = 1; j < 4; j++) {
+      r0 = aniso__v4_madd(aniso__texel_numbered(L0, kind, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r0);
+      r1 = aniso__v4_madd(aniso__texel_numbered(L1, kind, T->at[4 + j][k]), aniso__v4_set1(T->weight[4 + j][k]), r1);
+    }
+    r0 = aniso__v4_add(r0, r1);
+    if (bordered) r0 = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r0);
+    aniso__store_linear(t, p, r0, out + 4 * k);
+  }
+}
+
+/* TRILINEAR where aniso__trilinear_in_float: first in double, ANISO__VD pixels at a
+   time, the coordinates reduced to their period (as aniso__texel_centre) and the major
+   radii; then in float lanes the levels (aniso__pick_level's rule, log2 by a series) and
+   where each level's bilinear reads (aniso__bilinear_taps' texels, wraps included), its
+   four weights multiplied out with the level's share, a tap beyond a border edge giving
+   its weight to the border colour; then the reads. A pixel 2^30 periods out or more
+   takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
+ANISO__PRIVATE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
+                                           float *out) {
+  aniso__trilinear_taps T;
+  float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], lod[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
+  unsigned long long odd = 0u;
+  const aniso__vd dzero = aniso__vd_set1(0.0), done = aniso__vd_set1(1.0), dhalf = aniso__vd_set1(0.5);
+  const aniso__vd dtwo = aniso__vd_set1(2.0), reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
+  const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
+  const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
+  int k, m, q, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
+  int all = (1 << ANISO__VD) - 1, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
+  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  T.scalar = 0u;
+  for (k = 0; k < pad; k += ANISO__VD) {
+    aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), x = aniso__vd_load(B->radius2 + k);
+    aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
+                                   aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
+    aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
+    T.scalar |= (unsigned long long)(~aniso__md_bits(near) & all) << k;
+    odd |= (unsigned long long)(~aniso__md_bits(normal) & all) << k;
+    s = aniso__vd_select(near, s, dzero);
+    r = aniso__vd_select(near, r, dzero);
+    if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, s))));
+    else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
+    if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, r))));
+    else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+    aniso__vd_store_float(u + k, s);
+    aniso__vd_store_float(v + k, r);
+    aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, done));
+  }
+  for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
+  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped; log2 m = 2 atanh(y) / ln 2 */
+    aniso__vf e, mant = aniso__vf_split(aniso__vf_load(lod + k), &e), y, y2, series, l;
+    aniso__mf high = aniso__vf_gt(mant, aniso__vf_set1(1.41421356f)), inside, last;
+    mant = aniso__vf_select(high, aniso__vf_mul(mant, half), mant); /* m in [0.71, 1.42): |y| < 0.172 */
+    e = aniso__vf_select(high, aniso__vf_add(e, one), e);
+    y = aniso__vf_div(aniso__vf_sub(mant, one), aniso__vf_add(mant, one));
+    y2 = aniso__vf_mul(y, y);
+    series = aniso__vf_madd(y2, aniso__vf_set1(1.0f / 9), aniso__vf_set1(1.0f / 7));
+    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 5));
+    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 3));
+    series = aniso__vf_madd(y2, series, one);
+    l = aniso__vf_madd(aniso__vf_mul(y, series), aniso__vf_set1(2.8853900817779268f), e); /* log2 of radius2 */
+    l = aniso__vf_madd(l, half, bias);
+    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
+    inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
+    last = aniso__vf_ge(l, top);
+    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
+    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
+  }
+  odd &= B->done; /* radius2 is not set where a pixel has no footprint */
+  for (k = 0; odd && k < n; k++)
+    if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
+  for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
+    aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k), uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
+    aniso__vf to_border = zero;
+    for (m = 0; m < 2; m++) {
+      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
+      aniso__vf size = aniso__vf_pow2(aniso__vf_sub(zero, l)), share = m ? f : aniso__vf_sub(one, f);
+      aniso__vf w = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(w0, size)), one); /* aniso__half's sides */
+      aniso__vf h = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(h0, size)), one);
+      aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
+      aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
+      aniso__mf bi[2], bj[2];
+      /* off the texture, clamp and border read the same texels 2 texels out as further */
+      if (outside_u) s = aniso__vf_min(aniso__vf_max(s, aniso__vf_set1(-2.0f)), aniso__vf_add(w, one));
+      if (outside_v) r = aniso__vf_min(aniso__vf_max(r, aniso__vf_set1(-2.0f)), aniso__vf_add(h, one));
+      fs = aniso__vf_floor(s);
+      fr = aniso__vf_floor(r);
+      a = aniso__vf_sub(s, fs);
+      b = aniso__vf_sub(r, fr);
+      i[0] = aniso__vf_wrap(fs, w, p->wrap_u, &bi[0]);
+      i[1] = aniso__vf_wrap(aniso__vf_add(fs, one), w, p->wrap_u, &bi[1]);
+      j[0] = aniso__vf_mul(aniso__vf_wrap(fr, h, p->wrap_v, &bj[0]), w);
+      j[1] = aniso__vf_mul(aniso__vf_wrap(aniso__vf_add(fr, one), h, p->wrap_v, &bj[1]), w);
+      wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
+      wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
+      wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
+      wt[2] = aniso__vf_sub(aniso__vf_mul(b, share), wt[3]);
+      for (q = 0; q < 4; q++) {
+        if (bordered) { /* a tap off either axis: the border's weight */
+          aniso__mf off = aniso__mf_or(bi[q & 1], bj[q >> 1]);
+          to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
+          wt[q] = aniso__vf_select(off, zero, wt[q]);
+        }
+        aniso__vf_store_int(T.at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
+        aniso__vf_store(T.weight[4 * m + q] + k, wt[q]);
+      }
+      aniso__vf_store_int(T.level[m] + k, l);
+    }
+    aniso__vf_store(T.border + k, to_border);
+  }
+  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_reads(t, p, B, n, &T, 1, bordered, out);
+  else if (t->storage == ANISO_STORAGE_RGBA32F) aniso__trilinear_reads(t, p, B, n, &T, 2, bordered, out);
+  else aniso__trilinear_reads(t, p, B, n, &T, 0, bordered, out);
+}
+
 /* ANISOTROPIC and EWA_FAST in SIMD builds, over a chunk's planned pixels in batches:
    the taps of every probe of a batch of pixels first, then all their reads. A pixel's
    chain (its levels, its probes' positions, their taps, the reads) was too long for
@@ -4255,6 +4552,10 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   const double *u = B.u, *v = B.v;
   aniso__footprints_simd(src, t, n, e, p->filter, &B);
   done = (aniso__pixels)B.done;
+  if (p->filter == ANISO_FILTER_TRILINEAR && aniso__trilinear_in_float(t)) {
+    aniso__trilinear_chunk(t, p, &B, n, out);
+    return done;
+  }
   if (p->filter <= ANISO_FILTER_TRILINEAR) {
     aniso__isotropic_chunk(t, p, &B, n, out);
     return done;

@@ -27,10 +27,12 @@ const char *render_scalar(const simd_case *sc, float *out);
    FMA builds (AVX2 with -mfma, AVX-512, NEON) differ in the last bits of the texel
    blends: up to 2.4e-7 measured here, 1.6e-6 for ANISOTROPIC's sums of up to 64 probes
    on random textures; SSE2 gives 0 (coordinates, levels and texel positions agree bit
-   for bit). About 6x the most measured. */
+   for bit). TRILINEAR's kernel finds its levels, taps and weights in float from the
+   coordinates reduced in double: up to 6.6e-6 measured in every SIMD build (a texel
+   position's rounding at 256 texels). About 6x the most measured (TRILINEAR 4.5x). */
 #define FILTERS 6
 #if !defined(ANISO_FLOAT_ONLY_ACTIVE)
-static const double tolerance[FILTERS] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
+static const double tolerance[FILTERS] = {1e-5, 1e-5, 3e-5, 1e-5, 1e-5, 1e-5};
 #else
 /* The float-only build (ANISO_FLOAT_ONLY) against the double scalar reference, at pixels
    at least 2 pixels in front of the horizon (nearer, a float coordinate keeps no fraction
