@@ -4550,8 +4550,11 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
 #if defined(ANISO__SIMD)
   aniso__block B;
   const double *u = B.u, *v = B.v;
+  for (k = 0; k < n && !(e[k].F > 0.0f); k++) {}
+  if (k == n) return 0u; /* no ellipse (a chunk of sky): no footprint either */
   aniso__footprints_simd(src, t, n, e, p->filter, &B);
   done = (aniso__pixels)B.done;
+  if (!done) return 0u;
   if (p->filter == ANISO_FILTER_TRILINEAR && aniso__trilinear_in_float(t)) {
     aniso__trilinear_chunk(t, p, &B, n, out);
     return done;
