@@ -179,28 +179,34 @@
    reference every SIMD build is tested against (tests/test_simd.c), and what
    aniso_simd_name() reports as "scalar". In SIMD builds the coordinates and footprints
    of every filter, and the texel positions of NEAREST to ANISOTROPIC and EWA_FAST
-   (wraps included), are computed a vector of pixels (or probes) at a time, and
-   ANISOTROPIC and EWA_FAST find every probe's taps for a batch of pixels before the
-   first read; their plans (probe counts, spacing, major axis) are found in lanes too,
-   and with AVX2 and AVX-512 so are the levels of every filter but NEAREST and BILINEAR
-   (at 2 lanes the scalar choice is faster); EWA's plans and lines stay the scalar
-   code; the texel arithmetic (four channels, one texel at a time) uses SSE2 or NEON
-   vectors, and four floats in the scalar build. The vector phases compute in
-   double, as the scalar code does, with the same operations in the same order, so a
-   SIMD build's coordinates, footprints and texel positions are the scalar build's bit
-   for bit, unless the compiler contracts the scalar code's a * b + c into FMAs (gcc in
-   GNU modes, clang by default where the target has FMA: -march=native, AArch64) or
-   computes it in x87 registers (32-bit x86 without -mfpmath=sse). A double cache's
-   span rounds its ellipses to float before the footprints, in every build. The blends
-   of texels differ where the helpers fuse a * b + c (builds with FMA: -mfma, AVX-512,
-   NEON): by up to 2.4e-7 of the texels' range on the suite's scenes, 1.6e-6 for
-   ANISOTROPIC's long sums on random textures (the suite allows 1e-5). The vector
-   lanes of pixels with no footprint may raise floating-point exception flags
-   (invalid, division by zero) that the scalar code would not: do not shade with
-   floating-point traps enabled. A span call keeps its chunk on the stack: about 29 KB
-   in SIMD builds (25 KB before 0.2.1: the probe batch), 15 KB in the scalar one (18 KB
-   before 0.3.0: the sRGB guesses and a footprint a pixel; gcc 12 -O2, -fstack-usage),
-   under 4 KB in float-only builds (FLOAT-ONLY).
+   (wraps included), are computed a vector of pixels (or probes) at a time; TRILINEAR
+   finds its levels, taps and weights in float, 16, 8 or 4 pixels a vector (AVX-512,
+   AVX2, SSE2 and NEON), from coordinates reduced to their period in double (a texture
+   of more than 2^24 texels keeps the double phases). ANISOTROPIC and EWA_FAST find
+   every probe's taps for a batch of pixels before the first read; their plans (probe
+   counts, spacing, major axis) are found in lanes too, and with AVX2 and AVX-512 so are
+   the levels of the filters after TRILINEAR (at 2 lanes the scalar choice is faster);
+   EWA's plans and lines stay the scalar code; the texel arithmetic (four channels, one
+   texel at a time) uses SSE2 or NEON vectors, and four floats in the scalar build. The
+   double phases compute as the scalar code does, with the same operations in the same
+   order, so a SIMD build's coordinates, footprints and texel positions (TRILINEAR's
+   aside) are the scalar build's bit for bit, unless the compiler contracts the scalar
+   code's a * b + c into FMAs (gcc in GNU modes, clang by default where the target has
+   FMA: -march=native, AArch64) or computes it in x87 registers (32-bit x86 without
+   -mfpmath=sse). A double cache's span rounds its ellipses to float before the
+   footprints, in every build. The blends of texels differ where the helpers fuse
+   a * b + c (builds with FMA: -mfma, AVX-512, NEON): by up to 2.4e-7 of the texels'
+   range on the suite's scenes, 1.6e-6 for ANISOTROPIC's long sums on random textures
+   (the suite allows 1e-5); TRILINEAR's float texel positions move its values by up to
+   6.6e-6 in every SIMD build (allowed 3e-5). The vector lanes of pixels with no
+   footprint may raise floating-point exception flags (invalid, division by zero) that
+   the scalar code would not: do not shade with floating-point traps enabled. A span
+   call keeps its chunk on the stack: up to about 31 KB in SIMD builds (EWA; NEAREST and
+   BILINEAR 22 KB, TRILINEAR 17 KB: the later filters' plans are out of line, not under
+   their chunk code, where the three took 38 KB; gcc 12 -O2, the stack painted and
+   measured), 15 KB in the scalar one (18 KB before 0.3.0: the sRGB guesses and a
+   footprint a pixel; gcc 12 -O2, -fstack-usage), under 4 KB in float-only builds
+   (FLOAT-ONLY).
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -925,6 +931,14 @@ typedef double aniso__real;
 #define ANISO__INLINE static __inline__ __attribute__((unused, always_inline))
 #else
 #define ANISO__INLINE ANISO__PRIVATE
+#endif
+/* Kept a call of its own: its frame is then on the stack only while it runs. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO__OUT_OF_LINE static __attribute__((unused, noinline))
+#elif defined(_MSC_VER)
+#define ANISO__OUT_OF_LINE static __declspec(noinline)
+#else
+#define ANISO__OUT_OF_LINE ANISO__PRIVATE
 #endif
 
 /* ==== CORE IMPLEMENTATION ==== */
@@ -4204,7 +4218,7 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
    operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
    reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
    Then the texels are read, pixel after pixel. */
-ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
+ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
                                            int n, float *out) {
   aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
@@ -4368,7 +4382,7 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
    four weights multiplied out with the level's share, a tap beyond a border edge giving
    its weight to the border colour; then the reads. A pixel 2^30 periods out or more
    takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
-ANISO__PRIVATE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
+ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
                                            float *out) {
   aniso__trilinear_taps T;
   float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], lod[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
@@ -4536,6 +4550,39 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
 
 #endif
 
+#if defined(ANISO__SIMD)
+/* The filters after TRILINEAR in SIMD builds: the plans of every pixel, their levels
+   picked together, then the texel reads. Out of line, so that the plans (10 KB of
+   stack) are not under NEAREST to TRILINEAR's chunk code. */
+ANISO__OUT_OF_LINE void aniso__planned_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
+                                             float *out) {
+  aniso__plan plan[ANISO__CHUNK];
+  double radius2[ANISO__CHUNK] = {0.0}; /* all of it, or gcc 12 warns that pick_levels may read it unset */
+  float frac[ANISO__CHUNK];
+  int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, k;
+  unsigned long long done = B->done;
+  if (p->filter == ANISO_FILTER_EWA) {
+    for (k = 0; k < pad; k++) {
+      aniso__footprint fp;
+      if (!((done >> k) & 1u)) continue;
+      aniso__block_footprint(B, k, &fp);
+      radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
+    }
+  } else {
+    aniso__plan_probes_simd(t, p, B, pad, plan, radius2);
+  }
+  aniso__pick_levels(t, p, radius2, pad, level, frac);
+  for (k = 0; k < n; k++)
+    if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
+  if (p->filter == ANISO_FILTER_ANISOTROPIC || p->filter == ANISO_FILTER_EWA_FAST) {
+    aniso__probe_chunk(t, p, plan, B->u, B->v, done, n, out);
+    return;
+  }
+  for (k = 0; k < n; k++)
+    if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], B->u[k], B->v[k], out + 4 * k);
+}
+#endif
+
 /* n <= ANISO__CHUNK pixels with ellipses e and coordinates from src: the ones with a
    footprint written to out; returns which, bit k for pixel k. In passes over the chunk (the
    coordinates and footprints of all its pixels, then the filtering), not pixel by
@@ -4544,12 +4591,10 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
    to overlap two pixels. */
 ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
                                                       const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
-  aniso__plan plan[ANISO__CHUNK];
   aniso__pixels done = 0u;
   int k;
 #if defined(ANISO__SIMD)
   aniso__block B;
-  const double *u = B.u, *v = B.v;
   for (k = 0; k < n && !(e[k].F > 0.0f); k++) {}
   if (k == n) return 0u; /* no ellipse (a chunk of sky): no footprint either */
   aniso__footprints_simd(src, t, n, e, p->filter, &B);
@@ -4563,29 +4608,10 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
     aniso__isotropic_chunk(t, p, &B, n, out);
     return done;
   }
-  { /* the plans of every pixel, their levels picked together, then the texel reads */
-    double radius2[ANISO__CHUNK] = {0.0}; /* all of it, or gcc 12 warns that pick_levels may read it unset */
-    float frac[ANISO__CHUNK];
-    int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-    if (p->filter == ANISO_FILTER_EWA) {
-      for (k = 0; k < pad; k++) {
-        aniso__footprint fp;
-        if (!((done >> k) & 1u)) continue;
-        aniso__block_footprint(&B, k, &fp);
-        radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
-      }
-    } else {
-      aniso__plan_probes_simd(t, p, &B, pad, plan, radius2);
-    }
-    aniso__pick_levels(t, p, radius2, pad, level, frac);
-    for (k = 0; k < n; k++)
-      if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
-  }
-  if (p->filter == ANISO_FILTER_ANISOTROPIC || p->filter == ANISO_FILTER_EWA_FAST) {
-    aniso__probe_chunk(t, p, plan, u, v, done, n, out);
-    return done;
-  }
+  aniso__planned_chunk(t, p, &B, n, out);
+  return done;
 #else
+  aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
@@ -4630,10 +4656,10 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
 #endif
-#endif
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
   return done;
+#endif
 }
 
 /* aniso__filter_chunk with the sampler's mag filter, which the callers take once a
