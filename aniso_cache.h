@@ -201,10 +201,10 @@
    6.6e-6 in every SIMD build (allowed 3e-5). The vector lanes of pixels with no
    footprint may raise floating-point exception flags (invalid, division by zero) that
    the scalar code would not: do not shade with floating-point traps enabled. A span
-   call keeps its chunk on the stack: up to about 31 KB in SIMD builds (EWA; NEAREST and
-   BILINEAR 22 KB, TRILINEAR 17 KB: the later filters' plans are out of line, not under
-   their chunk code, where the three took 38 KB; gcc 12 -O2, the stack painted and
-   measured), 15 KB in the scalar one (18 KB before 0.3.0: the sRGB guesses and a
+   call keeps its chunk on the stack: up to about 29 KB in SIMD builds, 30 KB with a mag
+   filter (EWA; NEAREST and BILINEAR 22 KB, TRILINEAR 17 KB: the later filters' plans
+   are not under their chunk code, where the three took 38 KB, 40 with a mag filter;
+   gcc 12 -O2, the stack painted and measured), 15 KB in the scalar one (18 KB before 0.3.0: the sRGB guesses and a
    footprint a pixel; gcc 12 -O2, -fstack-usage), under 4 KB in float-only builds
    (FLOAT-ONLY).
 
@@ -4040,7 +4040,7 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
    or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
    is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
    TRILINEAR radius2 too, the later filters all but radius2. */
-ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
+ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
                                            const aniso_ellipse *e, int filter, aniso__block *B) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
   const aniso_map *m = src->map ? src->map : &none;
@@ -4387,7 +4387,7 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
   aniso__trilinear_taps T;
   float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], lod[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
   unsigned long long odd = 0u;
-  const aniso__vd dzero = aniso__vd_set1(0.0), done = aniso__vd_set1(1.0), dhalf = aniso__vd_set1(0.5);
+  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0), dhalf = aniso__vd_set1(0.5);
   const aniso__vd dtwo = aniso__vd_set1(2.0), reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
   const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
   const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
@@ -4413,7 +4413,7 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
     else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
     aniso__vd_store_float(u + k, s);
     aniso__vd_store_float(v + k, r);
-    aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, done));
+    aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
   }
   for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
   for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped; log2 m = 2 atanh(y) / ln 2 */
@@ -4551,35 +4551,54 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
 #endif
 
 #if defined(ANISO__SIMD)
-/* The filters after TRILINEAR in SIMD builds: the plans of every pixel, their levels
-   picked together, then the texel reads. Out of line, so that the plans (10 KB of
-   stack) are not under NEAREST to TRILINEAR's chunk code. */
-ANISO__OUT_OF_LINE void aniso__planned_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                             float *out) {
+/* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own block, so
+   that the plans of the filters after TRILINEAR (10 KB of stack) are never under NEAREST
+   to TRILINEAR's chunk code: NEAREST to TRILINEAR straight from the footprints, */
+ANISO__OUT_OF_LINE aniso__pixels aniso__isotropic_filter(const aniso_texture *t, const aniso__params *p,
+                                                         const aniso__coords *src, int n, const aniso_ellipse *e,
+                                                         float *out) {
+  aniso__block B;
+  aniso__footprints_simd(src, t, n, e, p->filter, &B);
+  if (!B.done) return 0u;
+  if (p->filter == ANISO_FILTER_TRILINEAR && aniso__trilinear_in_float(t)) aniso__trilinear_chunk(t, p, &B, n, out);
+  else aniso__isotropic_chunk(t, p, &B, n, out);
+  return (aniso__pixels)B.done;
+}
+
+/* the later filters through the plans of every pixel, their levels picked together,
+   then the texel reads. */
+ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, const aniso__params *p,
+                                                       const aniso__coords *src, int n, const aniso_ellipse *e,
+                                                       float *out) {
+  aniso__block B;
   aniso__plan plan[ANISO__CHUNK];
   double radius2[ANISO__CHUNK] = {0.0}; /* all of it, or gcc 12 warns that pick_levels may read it unset */
   float frac[ANISO__CHUNK];
   int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, k;
-  unsigned long long done = B->done;
+  unsigned long long done;
+  aniso__footprints_simd(src, t, n, e, p->filter, &B);
+  done = B.done;
+  if (!done) return 0u;
   if (p->filter == ANISO_FILTER_EWA) {
     for (k = 0; k < pad; k++) {
       aniso__footprint fp;
       if (!((done >> k) & 1u)) continue;
-      aniso__block_footprint(B, k, &fp);
+      aniso__block_footprint(&B, k, &fp);
       radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
     }
   } else {
-    aniso__plan_probes_simd(t, p, B, pad, plan, radius2);
+    aniso__plan_probes_simd(t, p, &B, pad, plan, radius2);
   }
   aniso__pick_levels(t, p, radius2, pad, level, frac);
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
   if (p->filter == ANISO_FILTER_ANISOTROPIC || p->filter == ANISO_FILTER_EWA_FAST) {
-    aniso__probe_chunk(t, p, plan, B->u, B->v, done, n, out);
-    return;
+    aniso__probe_chunk(t, p, plan, B.u, B.v, done, n, out);
+  } else {
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
   }
-  for (k = 0; k < n; k++)
-    if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], B->u[k], B->v[k], out + 4 * k);
+  return (aniso__pixels)done;
 }
 #endif
 
@@ -4591,26 +4610,14 @@ ANISO__OUT_OF_LINE void aniso__planned_chunk(const aniso_texture *t, const aniso
    to overlap two pixels. */
 ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
                                                       const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
-  aniso__pixels done = 0u;
   int k;
 #if defined(ANISO__SIMD)
-  aniso__block B;
   for (k = 0; k < n && !(e[k].F > 0.0f); k++) {}
   if (k == n) return 0u; /* no ellipse (a chunk of sky): no footprint either */
-  aniso__footprints_simd(src, t, n, e, p->filter, &B);
-  done = (aniso__pixels)B.done;
-  if (!done) return 0u;
-  if (p->filter == ANISO_FILTER_TRILINEAR && aniso__trilinear_in_float(t)) {
-    aniso__trilinear_chunk(t, p, &B, n, out);
-    return done;
-  }
-  if (p->filter <= ANISO_FILTER_TRILINEAR) {
-    aniso__isotropic_chunk(t, p, &B, n, out);
-    return done;
-  }
-  aniso__planned_chunk(t, p, &B, n, out);
-  return done;
+  return p->filter <= ANISO_FILTER_TRILINEAR ? aniso__isotropic_filter(t, p, src, n, e, out)
+                                             : aniso__planned_filter(t, p, src, n, e, out);
 #else
+  aniso__pixels done = 0u;
   aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
