@@ -4219,7 +4219,7 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
    reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
    Then the texels are read, pixel after pixel. */
 ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                           int n, float *out) {
+                                               int n, float *out) {
   aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
@@ -4380,12 +4380,13 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
    radii; then in float lanes the levels (aniso__pick_level's rule, log2 by a series) and
    where each level's bilinear reads (aniso__bilinear_taps' texels, wraps included), its
    four weights multiplied out with the level's share, a tap beyond a border edge giving
-   its weight to the border colour; then the reads. A pixel 2^30 periods out or more
-   takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
+   its weight to the border colour; then the reads. A pixel with |u| or |v| of 2^30 or
+   more takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
 ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                           float *out) {
+                                               float *out) {
   aniso__trilinear_taps T;
-  float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], lod[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
+  float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
+  float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
   unsigned long long odd = 0u;
   const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0), dhalf = aniso__vd_set1(0.5);
   const aniso__vd dtwo = aniso__vd_set1(2.0), reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
