@@ -4349,13 +4349,23 @@ typedef struct aniso__trilinear_taps {
   unsigned long long scalar;
 } aniso__trilinear_taps;
 
-/* The reads: eight a pixel, weighted, a sum for each level (two short chains). */
+/* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
+ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const aniso__trilinear_taps *T, int first, int k) {
+  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, kind, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
+  int j;
+  for (j = first + 1; j < first + 4; j++)
+    r = aniso__v4_madd(aniso__texel_numbered(L, kind, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
+  return r;
+}
+
+/* The reads: four a level, the second level's only where it has a weight (the
+   magnified pixels and the last level's have none). */
 ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
                                           const aniso__trilinear_taps *T, int kind, int bordered, float *out) {
-  int k, j;
+  int k;
   for (k = 0; k < n; k++) {
     const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
-    aniso__v4 r0, r1;
+    aniso__v4 r;
     if (!((B->done >> k) & 1u)) continue;
     if ((T->scalar >> k) & 1u) {
       float frac;
@@ -4363,15 +4373,10 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
       aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * k);
       continue;
     }
-    r0 = aniso__v4_mul(aniso__texel_numbered(L0, kind, T->at[0][k]), aniso__v4_set1(T->weight[0][k]));
-    r1 = aniso__v4_mul(aniso__texel_numbered(L1, kind, T->at[4][k]), aniso__v4_set1(T->weight[4][k]));
-    for (j = 1; j < 4; j++) {
-      r0 = aniso__v4_madd(aniso__texel_numbered(L0, kind, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r0);
-      r1 = aniso__v4_madd(aniso__texel_numbered(L1, kind, T->at[4 + j][k]), aniso__v4_set1(T->weight[4 + j][k]), r1);
-    }
-    r0 = aniso__v4_add(r0, r1);
-    if (bordered) r0 = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r0);
-    aniso__store_linear(t, p, r0, out + 4 * k);
+    r = aniso__level_sum(L0, kind, T, 0, k);
+    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, kind, T, 4, k));
+    if (bordered) r = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r);
+    aniso__store_linear(t, p, r, out + 4 * k);
   }
 }
 
