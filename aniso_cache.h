@@ -204,9 +204,9 @@
    call keeps its chunk on the stack: up to about 29 KB in SIMD builds, 30 KB with a mag
    filter (EWA; NEAREST and BILINEAR 22 KB, TRILINEAR 17 KB: the later filters' plans
    are not under their chunk code, where the three took 38 KB, 40 with a mag filter;
-   gcc 12 -O2, the stack painted and measured), 15 KB in the scalar one (18 KB before 0.3.0: the sRGB guesses and a
-   footprint a pixel; gcc 12 -O2, -fstack-usage), under 4 KB in float-only builds
-   (FLOAT-ONLY).
+   gcc 12 -O2, the stack painted and measured), 15 KB in the scalar one (18 KB before
+   0.3.0: the sRGB guesses and a footprint a pixel; gcc 12 -O2, -fstack-usage), under
+   4 KB in float-only builds (FLOAT-ONLY).
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
