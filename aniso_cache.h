@@ -198,15 +198,16 @@
    a * b + c (builds with FMA: -mfma, AVX-512, NEON): by up to 2.4e-7 of the texels'
    range on the suite's scenes, 1.6e-6 for ANISOTROPIC's long sums on random textures
    (the suite allows 1e-5); TRILINEAR's float texel positions move its values by up to
-   6.6e-6 in every SIMD build (allowed 3e-5). The vector lanes of pixels with no
-   footprint may raise floating-point exception flags (invalid, division by zero) that
-   the scalar code would not: do not shade with floating-point traps enabled. A span
-   call keeps its chunk on the stack: up to about 29 KB in SIMD builds, 30 KB with a mag
-   filter (EWA; NEAREST and BILINEAR 22 KB, TRILINEAR 17 KB: the later filters' plans
-   are not under their chunk code, where the three took 38 KB, 40 with a mag filter;
-   gcc 12 -O2, the stack painted and measured), 15 KB in the scalar one (18 KB before
-   0.3.0: the sRGB guesses and a footprint a pixel; gcc 12 -O2, -fstack-usage), under
-   4 KB in float-only builds (FLOAT-ONLY).
+   6.6e-6 in every SIMD build on the suite's 256-texel textures (allowed 3e-5), 1.1e-5
+   on the bench's 1024 (the rounding grows with the width). The vector lanes of pixels
+   with no footprint may raise floating-point exception flags (invalid, division by
+   zero) that the scalar code would not: do not shade with floating-point traps
+   enabled. A span call keeps its chunk on the stack: up to about 29 KB in SIMD builds,
+   30 KB with a mag filter (EWA; NEAREST and BILINEAR 22 KB, TRILINEAR 17 KB: the later
+   filters' plans are not under their chunk code, where the three took 38 KB, 40 with a
+   mag filter; gcc 12 -O2, the stack painted and measured), 15 KB in the scalar one (18
+   KB before 0.3.0: the sRGB guesses and a footprint a pixel; gcc 12 -O2,
+   -fstack-usage), under 4 KB in float-only builds (FLOAT-ONLY).
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
