@@ -935,6 +935,14 @@ typedef double aniso__real;
 #else
 #define ANISO__INLINE ANISO__PRIVATE
 #endif
+/* Kept a call of its own: its frame is then on the stack only while it runs. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO__OUT_OF_LINE static __attribute__((unused, noinline))
+#elif defined(_MSC_VER)
+#define ANISO__OUT_OF_LINE static __declspec(noinline)
+#else
+#define ANISO__OUT_OF_LINE ANISO__PRIVATE
+#endif
 
 /* ==== CORE IMPLEMENTATION ==== */
 
@@ -2105,10 +2113,11 @@ ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { vst1_s32(o, vmovn_
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { vst1_f32(o, vcvt_f32_f64(a)); }
 #endif
 
-/* aniso__vf: floats, ANISO__VF lanes (16 AVX-512, 8 AVX2, 4 SSE2 and NEON), for the
-   probe filters' taps (their integer-valued lanes exact below 2^24); aniso__mf: a
-   mask of lanes. madd fuses where aniso__v4_madd does; store4 interleaves four
-   vectors, o[4 j + k] lane j of the k-th (a lane's four values beside each other). */
+/* aniso__vf: floats, ANISO__VF lanes (16 AVX-512, 8 AVX2, 4 SSE2 and NEON: twice
+   aniso__vd's), for the phases that float's precision serves (TRILINEAR's kernel, the
+   probe filters' taps); aniso__mf: a mask of lanes. madd fuses where aniso__v4_madd
+   does; store4 interleaves four vectors, o[4 j + k] lane j of the k-th (a lane's four
+   values beside each other). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VF 16
 typedef __m512 aniso__vf;
@@ -2142,6 +2151,14 @@ ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__v
   _mm512_storeu_ps(o + 16, _mm512_shuffle_f32x4(t0, t1, 0xdd));
   _mm512_storeu_ps(o + 32, _mm512_shuffle_f32x4(t2, t3, 0x88));
   _mm512_storeu_ps(o + 48, _mm512_shuffle_f32x4(t2, t3, 0xdd));
+}
+ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return (aniso__mf)(a | b); }
+ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  *e = _mm512_getexp_ps(a);
+  return _mm512_getmant_ps(a, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
+}
+ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
+  return _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(_mm512_cvttps_epi32(a), _mm512_set1_epi32(127)), 23));
 }
 #elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
 #define ANISO__VF 8
@@ -2179,6 +2196,15 @@ ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__v
   _mm256_storeu_ps(o + 16, _mm256_permute2f128_ps(q0, q1, 0x31));
   _mm256_storeu_ps(o + 24, _mm256_permute2f128_ps(q2, q3, 0x31));
 }
+ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return _mm256_or_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  __m256i bits = _mm256_castps_si256(a);
+  *e = _mm256_cvtepi32_ps(_mm256_sub_epi32(_mm256_srli_epi32(bits, 23), _mm256_set1_epi32(127)));
+  return _mm256_castsi256_ps(_mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(0x3f800000)));
+}
+ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
+  return _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(a), _mm256_set1_epi32(127)), 23));
+}
 #elif defined(ANISO__SSE2)
 #define ANISO__VF 4
 typedef __m128 aniso__vf;
@@ -2213,6 +2239,14 @@ ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__v
   _mm_storeu_ps(o + 8, _mm_castpd_ps(_mm_unpacklo_pd(ab1, cd1)));
   _mm_storeu_ps(o + 12, _mm_castpd_ps(_mm_unpackhi_pd(ab1, cd1)));
 }
+ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  __m128i bits = _mm_castps_si128(a);
+  *e = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127)));
+  return _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x007fffff)), _mm_set1_epi32(0x3f800000)));
+}
+ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
+  return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(127)), 23));
+}
 #elif defined(ANISO__NEON)
 #define ANISO__VF 4
 typedef float32x4_t aniso__vf;
@@ -2244,6 +2278,15 @@ ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__v
   q.val[2] = c;
   q.val[3] = d;
   vst4q_f32(o, q);
+}
+ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return vorrq_u32(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
+  uint32x4_t bits = vreinterpretq_u32_f32(a);
+  *e = vcvtq_f32_s32(vsubq_s32(vreinterpretq_s32_u32(vshrq_n_u32(bits, 23)), vdupq_n_s32(127)));
+  return vreinterpretq_f32_u32(vorrq_u32(vandq_u32(bits, vdupq_n_u32(0x007fffffu)), vdupq_n_u32(0x3f800000u)));
+}
+ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
+  return vreinterpretq_f32_s32(vshlq_n_s32(vaddq_s32(vcvtq_s32_f32(a), vdupq_n_s32(127)), 23));
 }
 #endif
 
@@ -4253,7 +4296,7 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
    or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
    is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
    TRILINEAR radius2 too, the later filters all but radius2. */
-ANISO__PRIVATE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
+ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
                                            const aniso_ellipse *e, int filter, aniso__block *B) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
   const aniso_map *m = src->map ? src->map : &none;
@@ -4429,8 +4472,8 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
    operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
    reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
    Then the texels are read, pixel after pixel. */
-ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                           int n, float *out) {
+ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
+                                               int n, float *out) {
   aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
@@ -4519,6 +4562,185 @@ ANISO__PRIVATE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__
     aniso__store_linear(t, p, value, out + 4 * k);
   }
 }
+
+/* TRILINEAR's kernel in SIMD builds, ANISO__VF float lanes at a time. Float holds a
+   level's texel numbers exactly where the texture has at most 2^24 texels (the others
+   take aniso__isotropic_chunk); its coordinates are reduced to their period in double
+   first, so that float keeps their fraction. */
+ANISO__PRIVATE int aniso__trilinear_in_float(const aniso_texture *t) { return (double)t->w * t->h <= 16777216.0; }
+
+/* Integer-valued lanes x onto the n texels of an axis as aniso__wrap_index puts them:
+   REPEAT's x in [-1, n], MIRROR's in [-1, 2n] (a coordinate reduced to its period),
+   CLAMP's and BORDER's any; *beyond: the BORDER lanes off the axis (clamped here, for
+   a real texel number). */
+ANISO__INLINE aniso__vf aniso__vf_wrap(aniso__vf x, aniso__vf n, aniso_wrap mode, aniso__mf *beyond) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), last = aniso__vf_sub(n, aniso__vf_set1(1.0f));
+  *beyond = aniso__vf_gt(zero, zero);
+  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    aniso__vf period = mode == ANISO_WRAP_MIRROR ? aniso__vf_add(n, n) : n;
+    x = aniso__vf_select(aniso__vf_gt(zero, x), aniso__vf_add(x, period), x);
+    x = aniso__vf_select(aniso__vf_ge(x, period), aniso__vf_sub(x, period), x);
+    if (mode == ANISO_WRAP_MIRROR) x = aniso__vf_select(aniso__vf_ge(x, n), aniso__vf_sub(aniso__vf_add(n, last), x), x);
+    return x;
+  }
+  if (mode == ANISO_WRAP_BORDER) *beyond = aniso__mf_or(aniso__vf_gt(zero, x), aniso__vf_gt(x, last));
+  return aniso__vf_min(aniso__vf_max(x, zero), last);
+}
+
+/* Texel number at of level L; kind 1: 16-bit, 2: float, 0: any storage. */
+ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, int kind, int at) {
+  size_t k = 4 * (size_t)at;
+  return kind == 1 ? aniso__v4_load16(L->texels16 + k) : kind == 2 ? aniso__v4_load(L->texels + k) : aniso__texel_at(L, k);
+}
+
+/* What aniso__trilinear_chunk found for its pixels: the levels (the second the first where
+   a pixel reads one), texel numbers and weights of the eight taps (four a level), the
+   weight of the border colour, and the pixels left to the scalar code. */
+typedef struct aniso__trilinear_taps {
+  int level[2][ANISO__CHUNK_VF], at[8][ANISO__CHUNK_VF];
+  float weight[8][ANISO__CHUNK_VF], border[ANISO__CHUNK_VF];
+  unsigned long long scalar;
+} aniso__trilinear_taps;
+
+/* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
+ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const aniso__trilinear_taps *T, int first, int k) {
+  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, kind, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
+  int j;
+  for (j = first + 1; j < first + 4; j++)
+    r = aniso__v4_madd(aniso__texel_numbered(L, kind, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
+  return r;
+}
+
+/* The reads: four a level, the second level's only where it has a weight (the
+   magnified pixels and the last level's have none). */
+ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
+                                          const aniso__trilinear_taps *T, int kind, int bordered, float *out) {
+  int k;
+  for (k = 0; k < n; k++) {
+    const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
+    aniso__v4 r;
+    if (!((B->done >> k) & 1u)) continue;
+    if ((T->scalar >> k) & 1u) {
+      float frac;
+      int l = aniso__pick_level(t, p, B->radius2[k], &frac);
+      aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * k);
+      continue;
+    }
+    r = aniso__level_sum(L0, kind, T, 0, k);
+    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, kind, T, 4, k));
+    if (bordered) r = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r);
+    aniso__store_linear(t, p, r, out + 4 * k);
+  }
+}
+
+/* TRILINEAR where aniso__trilinear_in_float: first in double, ANISO__VD pixels at a
+   time, the coordinates reduced to their period (as aniso__texel_centre) and the major
+   radii; then in float lanes the levels (aniso__pick_level's rule, log2 by a series) and
+   where each level's bilinear reads (aniso__bilinear_taps' texels, wraps included), its
+   four weights multiplied out with the level's share, a tap beyond a border edge giving
+   its weight to the border colour; then the reads. A pixel with |u| or |v| of 2^30 or
+   more takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
+ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
+                                               float *out) {
+  aniso__trilinear_taps T;
+  float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
+  float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
+  unsigned long long odd = 0u;
+  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0), dhalf = aniso__vd_set1(0.5);
+  const aniso__vd dtwo = aniso__vd_set1(2.0), reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
+  const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
+  const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
+  int k, m, q, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
+  int all = (1 << ANISO__VD) - 1, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
+  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  T.scalar = 0u;
+  for (k = 0; k < pad; k += ANISO__VD) {
+    aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), x = aniso__vd_load(B->radius2 + k);
+    aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
+                                   aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
+    aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
+    T.scalar |= (unsigned long long)(~aniso__md_bits(near) & all) << k;
+    odd |= (unsigned long long)(~aniso__md_bits(normal) & all) << k;
+    s = aniso__vd_select(near, s, dzero);
+    r = aniso__vd_select(near, r, dzero);
+    if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, s))));
+    else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
+    if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, r))));
+    else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+    aniso__vd_store_float(u + k, s);
+    aniso__vd_store_float(v + k, r);
+    aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
+  }
+  for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
+  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped; log2 m = 2 atanh(y) / ln 2 */
+    aniso__vf e, mant = aniso__vf_split(aniso__vf_load(lod + k), &e), y, y2, series, l;
+    aniso__mf high = aniso__vf_gt(mant, aniso__vf_set1(1.41421356f)), inside, last;
+    mant = aniso__vf_select(high, aniso__vf_mul(mant, half), mant); /* m in [0.71, 1.42): |y| < 0.172 */
+    e = aniso__vf_select(high, aniso__vf_add(e, one), e);
+    y = aniso__vf_div(aniso__vf_sub(mant, one), aniso__vf_add(mant, one));
+    y2 = aniso__vf_mul(y, y);
+    series = aniso__vf_madd(y2, aniso__vf_set1(1.0f / 9), aniso__vf_set1(1.0f / 7));
+    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 5));
+    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 3));
+    series = aniso__vf_madd(y2, series, one);
+    l = aniso__vf_madd(aniso__vf_mul(y, series), aniso__vf_set1(2.8853900817779268f), e); /* log2 of radius2 */
+    l = aniso__vf_madd(l, half, bias);
+    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
+    inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
+    last = aniso__vf_ge(l, top);
+    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
+    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
+  }
+  odd &= B->done; /* radius2 is not set where a pixel has no footprint */
+  for (k = 0; odd && k < n; k++)
+    if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
+  for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
+    aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k), uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
+    aniso__vf to_border = zero;
+    for (m = 0; m < 2; m++) {
+      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
+      aniso__vf size = aniso__vf_pow2(aniso__vf_sub(zero, l)), share = m ? f : aniso__vf_sub(one, f);
+      aniso__vf w = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(w0, size)), one); /* aniso__half's sides */
+      aniso__vf h = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(h0, size)), one);
+      aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
+      aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
+      aniso__mf bi[2], bj[2];
+      /* off the texture, clamp and border read the same texels 2 texels out as further */
+      if (outside_u) s = aniso__vf_min(aniso__vf_max(s, aniso__vf_set1(-2.0f)), aniso__vf_add(w, one));
+      if (outside_v) r = aniso__vf_min(aniso__vf_max(r, aniso__vf_set1(-2.0f)), aniso__vf_add(h, one));
+      fs = aniso__vf_floor(s);
+      fr = aniso__vf_floor(r);
+      a = aniso__vf_sub(s, fs);
+      b = aniso__vf_sub(r, fr);
+      i[0] = aniso__vf_wrap(fs, w, p->wrap_u, &bi[0]);
+      i[1] = aniso__vf_wrap(aniso__vf_add(fs, one), w, p->wrap_u, &bi[1]);
+      j[0] = aniso__vf_mul(aniso__vf_wrap(fr, h, p->wrap_v, &bj[0]), w);
+      j[1] = aniso__vf_mul(aniso__vf_wrap(aniso__vf_add(fr, one), h, p->wrap_v, &bj[1]), w);
+      wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
+      wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
+      wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
+      wt[2] = aniso__vf_sub(aniso__vf_mul(b, share), wt[3]);
+      for (q = 0; q < 4; q++) {
+        if (bordered) { /* a tap off either axis: the border's weight */
+          aniso__mf off = aniso__mf_or(bi[q & 1], bj[q >> 1]);
+          to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
+          wt[q] = aniso__vf_select(off, zero, wt[q]);
+        }
+        aniso__vf_store_int(T.at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
+        aniso__vf_store(T.weight[4 * m + q] + k, wt[q]);
+      }
+      aniso__vf_store_int(T.level[m] + k, l);
+    }
+    aniso__vf_store(T.border + k, to_border);
+  }
+  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_reads(t, p, B, n, &T, 1, bordered, out);
+  else if (t->storage == ANISO_STORAGE_RGBA32F) aniso__trilinear_reads(t, p, B, n, &T, 2, bordered, out);
+  else aniso__trilinear_reads(t, p, B, n, &T, 0, bordered, out);
+}
+
 
 /* ANISOTROPIC and EWA_FAST in SIMD builds, ANISO__VF pixels at a time, a lane a pixel:
    first every probe's taps in float lanes, then each pixel's reads, four loads and
@@ -4909,6 +5131,60 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
 
 #endif
 
+#if defined(ANISO__SIMD)
+/* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own block, so
+   that the plans of the filters after TRILINEAR (10 KB of stack) are never under NEAREST
+   to TRILINEAR's chunk code: NEAREST to TRILINEAR straight from the footprints, */
+ANISO__OUT_OF_LINE aniso__pixels aniso__isotropic_filter(const aniso_texture *t, const aniso__params *p,
+                                                         const aniso__coords *src, int n, const aniso_ellipse *e,
+                                                         float *out) {
+  aniso__block B;
+  aniso__footprints_simd(src, t, n, e, p->filter, &B);
+  if (!B.done) return 0u;
+  if (p->filter == ANISO_FILTER_TRILINEAR && aniso__trilinear_in_float(t)) aniso__trilinear_chunk(t, p, &B, n, out);
+  else aniso__isotropic_chunk(t, p, &B, n, out);
+  return (aniso__pixels)B.done;
+}
+
+/* the later filters through the plans of every pixel, their levels picked together,
+   then the texel reads. */
+ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, const aniso__params *p,
+                                                       const aniso__coords *src, int n, const aniso_ellipse *e,
+                                                       float *out) {
+  aniso__block B;
+  aniso__plan plan[ANISO__CHUNK];
+  aniso__probe_lines line;
+  double *radius2 = B.radius2;
+  float frac[ANISO__CHUNK_VF];
+  int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, k;
+  unsigned long long done;
+  aniso__footprints_simd(src, t, n, e, p->filter, &B);
+  done = B.done;
+  if (!done) return 0u;
+  if (p->filter == ANISO_FILTER_EWA) {
+    memset(radius2, 0, sizeof B.radius2); /* the pixels without a footprint pick level 0 */
+    for (k = 0; k < pad; k++) {
+      aniso__footprint fp;
+      if (!((done >> k) & 1u)) continue;
+      aniso__block_footprint(&B, k, &fp);
+      radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
+    }
+  } else {
+    aniso__plan_probes_simd(t, p, &B, pad, &line, radius2);
+  }
+  aniso__pick_levels(t, p, radius2, pad, level, frac);
+  if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST */
+    aniso__probe_chunk(t, p, &line, level, frac, B.u, B.v, done, n, plan, out);
+    return (aniso__pixels)done;
+  }
+  for (k = 0; k < n; k++)
+    if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
+  for (k = 0; k < n; k++)
+    if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
+  return (aniso__pixels)done;
+}
+#endif
+
 /* n <= ANISO__CHUNK pixels with ellipses e and coordinates from src: the ones with a
    footprint written to out; returns which, bit k for pixel k. In passes over the chunk (the
    coordinates and footprints of all its pixels, then the filtering), not pixel by
@@ -4917,43 +5193,15 @@ ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__para
    to overlap two pixels. */
 ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
                                                       const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
-  aniso__plan plan[ANISO__CHUNK];
-  aniso__pixels done = 0u;
   int k;
 #if defined(ANISO__SIMD)
-  aniso__block B;
-  const double *u = B.u, *v = B.v;
-  aniso__footprints_simd(src, t, n, e, p->filter, &B);
-  done = (aniso__pixels)B.done;
-  if (p->filter <= ANISO_FILTER_TRILINEAR) {
-    aniso__isotropic_chunk(t, p, &B, n, out);
-    return done;
-  }
-  { /* the plans of every pixel, their levels picked together, then the texel reads */
-    double *radius2 = B.radius2;
-    float frac[ANISO__CHUNK_VF];
-    int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-    aniso__probe_lines line;
-    if (p->filter == ANISO_FILTER_EWA) {
-      memset(radius2, 0, sizeof B.radius2); /* the pixels without a footprint pick level 0 */
-      for (k = 0; k < pad; k++) {
-        aniso__footprint fp;
-        if (!((done >> k) & 1u)) continue;
-        aniso__block_footprint(&B, k, &fp);
-        radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
-      }
-    } else {
-      aniso__plan_probes_simd(t, p, &B, pad, &line, radius2);
-    }
-    aniso__pick_levels(t, p, radius2, pad, level, frac);
-    if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST */
-      aniso__probe_chunk(t, p, &line, level, frac, u, v, done, n, plan, out);
-      return done;
-    }
-    for (k = 0; k < n; k++)
-      if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
-  }
+  for (k = 0; k < n && !(e[k].F > 0.0f); k++) {}
+  if (k == n) return 0u; /* no ellipse (a chunk of sky): no footprint either */
+  return p->filter <= ANISO_FILTER_TRILINEAR ? aniso__isotropic_filter(t, p, src, n, e, out)
+                                             : aniso__planned_filter(t, p, src, n, e, out);
 #else
+  aniso__pixels done = 0u;
+  aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
@@ -4998,10 +5246,10 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
 #endif
-#endif
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
   return done;
+#endif
 }
 
 /* aniso__filter_chunk with the sampler's mag filter, which the callers take once a

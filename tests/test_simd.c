@@ -27,18 +27,21 @@ const char *render_scalar(const simd_case *sc, float *out);
    FMA builds (AVX2 with -mfma, AVX-512, NEON) differ in the last bits of the texel
    blends: up to 2.4e-7 measured here, 1.6e-6 for ANISOTROPIC's sums of up to 64 probes
    on random textures; SSE2 gives 0 (coordinates, levels and texel positions agree bit
-   for bit) but for ANISOTROPIC and EWA_FAST, whose probes are placed in float lanes
-   (within 2^-16 texel) with the blend weights folded into the taps: 5.2e-7 and 4.2e-7
-   (SSE2, clang), 4.4e-7 and 4.2e-7 (AVX2, AVX-512). About 6x the most measured. */
+   for bit) but for three kernels in float lanes: ANISOTROPIC's and EWA_FAST's probes
+   (placed within 2^-16 texel, the blend weights folded into the taps: 5.2e-7 and
+   4.2e-7 SSE2 and clang, 4.4e-7 and 4.2e-7 AVX2 and AVX-512), and TRILINEAR's levels,
+   taps and weights, found in float from the coordinates reduced in double (up to 6.6e-6
+   in every SIMD build: a texel position's rounding at 256 texels). About 6x the most
+   measured (TRILINEAR 4.5x). */
 #define FILTERS 6
 #if !defined(ANISO_FLOAT_ONLY_ACTIVE) && defined(__AVX512F__) && !defined(ANISO_NO_SIMD)
 /* AVX-512's EWA finds each texel's Q from its position, not stepped from the last (and
    sums in float): a texel whose Q lies within rounding of a weight bin's edge may take
    the next bin's weight, up to 1/128 of the centre's, which moved a pixel by up to 9.7e-4
    of the range here (the bench scene: 3.1e-4, 125 dB). About 4x that allowed. */
-static const double tolerance[FILTERS] = {1e-5, 1e-5, 1e-5, 1e-5, 4e-3, 1e-5};
+static const double tolerance[FILTERS] = {1e-5, 1e-5, 3e-5, 1e-5, 4e-3, 1e-5};
 #elif !defined(ANISO_FLOAT_ONLY_ACTIVE)
-static const double tolerance[FILTERS] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
+static const double tolerance[FILTERS] = {1e-5, 1e-5, 3e-5, 1e-5, 1e-5, 1e-5};
 #else
 /* The float-only build (ANISO_FLOAT_ONLY) against the double scalar reference, at pixels
    at least 2 pixels in front of the horizon (nearer, a float coordinate keeps no fraction
