@@ -2226,6 +2226,7 @@ ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { /* exact where |a| < 2^31
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm_cmpgt_ps(a, b); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm_cmpge_ps(a, b); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm_and_ps(a, b); }
+ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return _mm_or_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
   return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
 }
@@ -5081,9 +5082,9 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int s
     *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[k][0], part[k][2]), aniso__v4_add(part[k][1], part[k][3])));
 }
 
-ANISO__PRIVATE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
-                                       const int *level, const float *frac, const double *u, const double *v,
-                                       unsigned long long done, int n, aniso__plan *plan, float *out) {
+ANISO__OUT_OF_LINE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
+                                           const int *level, const float *frac, const double *u, const double *v,
+                                           unsigned long long done, int n, aniso__plan *plan, float *out) {
   int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
   float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
   aniso__probe_group G;
