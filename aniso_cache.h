@@ -5082,9 +5082,13 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int s
     *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[k][0], part[k][2]), aniso__v4_add(part[k][1], part[k][3])));
 }
 
-ANISO__OUT_OF_LINE void aniso__probe_chunk(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
-                                           const int *level, const float *frac, const double *u, const double *v,
-                                           unsigned long long done, int n, aniso__plan *plan, float *out) {
+/* The chunk's pixels with probes, group by group; returns those left to aniso__filter,
+   their plans made (the caller filters them, so that its frame is not under this one). */
+ANISO__OUT_OF_LINE unsigned long long aniso__probe_chunk(const aniso_texture *t, const aniso__params *p,
+                                                         const aniso__probe_lines *line, const int *level,
+                                                         const float *frac, const double *u, const double *v,
+                                                         unsigned long long done, int n, aniso__plan *plan, float *out) {
+  unsigned long long left = 0u;
   int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
   float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
   aniso__probe_group G;
@@ -5124,10 +5128,11 @@ ANISO__OUT_OF_LINE void aniso__probe_chunk(const aniso_texture *t, const aniso__
         pl->mv = line->mv[k];
         pl->step2 = line->step2[k];
         aniso__plan_finish(t, p, pl, level[k], frac[k]);
-        aniso__filter(t, p, pl, u[k], v[k], out + 4 * k);
+        left |= 1ull << k;
       }
     }
   }
+  return left;
 }
 
 #endif
@@ -5174,8 +5179,10 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     aniso__plan_probes_simd(t, p, &B, pad, &line, radius2);
   }
   aniso__pick_levels(t, p, radius2, pad, level, frac);
-  if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST */
-    aniso__probe_chunk(t, p, &line, level, frac, B.u, B.v, done, n, plan, out);
+  if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST; the pixels it leaves after it, off its stack */
+    unsigned long long left = aniso__probe_chunk(t, p, &line, level, frac, B.u, B.v, done, n, plan, out);
+    for (k = 0; k < n; k++)
+      if ((left >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
     return (aniso__pixels)done;
   }
   for (k = 0; k < n; k++)
