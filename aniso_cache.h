@@ -173,40 +173,43 @@
    The span functions run in phases over chunks of 64 pixels: the ellipses (the
    cache's kernel), the coordinates and footprints, each pixel's levels, where its
    texel reads fall, then the reads. Chosen at compile time from the compiler's own
-   macros (no run-time dispatch): AVX-512 where __AVX512F__ (8 doubles a vector), AVX2
-   where __AVX2__ (4), SSE2 on every x86-64 build (2), NEON on AArch64 (2).
-   ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is the
-   reference every SIMD build is tested against (tests/test_simd.c), and what
-   aniso_simd_name() reports as "scalar". In SIMD builds the coordinates and footprints
-   of every filter, and the texel positions of NEAREST to ANISOTROPIC and EWA_FAST
-   (wraps included), are computed a vector of pixels (or probes) at a time, and
-   ANISOTROPIC and EWA_FAST find the taps of every probe of ANISO__VF pixels (16 with
-   AVX-512, 8 AVX2, 4 SSE2 and NEON) at once in float lanes, a lane a pixel, before the
-   first read; their plans (probe counts, spacing, major axis) are found in lanes too,
-   and with AVX2 and AVX-512 so are the levels of every filter but NEAREST and BILINEAR
-   (at 2 lanes the scalar choice is faster); EWA's plans and lines stay the scalar
-   code; the texel arithmetic (four channels, one texel at a time) uses SSE2 or NEON
-   vectors, and four floats in the scalar build. The vector phases compute in
-   double, as the scalar code does, with the same operations in the same order, so a
-   SIMD build's coordinates, footprints and texel positions are the scalar build's bit
-   for bit, unless the compiler contracts the scalar code's a * b + c into FMAs (gcc in
-   GNU modes, clang by default where the target has FMA: -march=native, AArch64) or
-   computes it in x87 registers (32-bit x86 without -mfpmath=sse); but for the probes
-   of ANISOTROPIC and EWA_FAST, each placed in float as its line's centre texel (exact)
-   plus an offset of at most 256 texels, so within 2^-16 texel of the double position
-   (a pixel whose line is longer, or on a level of more than 2^24 texels, takes the
-   scalar code): their images differ from the scalar build's by up to 5.2e-7 of the
-   texels' range on the suite's scenes. A double cache's span rounds its ellipses to
-   float before the footprints, in every build. The blends
-   of texels differ where the helpers fuse a * b + c (builds with FMA: -mfma, AVX-512,
-   NEON): by up to 2.4e-7 of the texels' range on the suite's scenes, 1.6e-6 for
-   ANISOTROPIC's long sums on random textures (the suite allows 1e-5). The vector
-   lanes of pixels with no footprint may raise floating-point exception flags
-   (invalid, division by zero) that the scalar code would not: do not shade with
-   floating-point traps enabled. A span call keeps its chunk on the stack: about 29 KB
-   in SIMD builds, 31 KB with AVX-512 (25 KB before 0.2.1: the probe batch), 15 KB in
-   the scalar one (18 KB before 0.3.0: the sRGB guesses and a footprint a pixel; gcc 12
-   -O2, -fstack-usage), under 4 KB in float-only builds (FLOAT-ONLY).
+   macros (no run-time dispatch): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2
+   on every x86-64 build, NEON on AArch64 (8, 4, 2 and 2 doubles a vector; 16, 8, 4 and
+   4 floats). ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is
+   the reference every SIMD build is tested against (tests/test_simd.c, with a
+   tolerance per filter), and what aniso_simd_name() reports as "scalar".
+   In double lanes, with the scalar code's operations in the same order (so its values
+   bit for bit, unless the compiler contracts a * b + c into FMAs, as gcc does in GNU
+   modes and clang where the target has FMA, or computes in x87 registers): every
+   filter's coordinates and footprints, NEAREST's and BILINEAR's texel positions, the
+   probe filters' plans, and with AVX2 and AVX-512 the levels of the filters after
+   TRILINEAR. In float lanes, where float's precision serves:
+   - TRILINEAR: levels, taps (every wrap) and weights, from coordinates reduced to their
+     period in double; up to 6.6e-6 of the texels' range from the scalar build on the
+     suite's 256-texel textures, 1.1e-5 at 1024 (the rounding grows with the width;
+     allowed 3e-5). A texture of more than 2^24 texels keeps the double phases.
+   - ANISOTROPIC and EWA_FAST: every probe's taps for 16, 8 or 4 pixels at once, a probe
+     placed as its line's centre texel (exact) plus an offset of at most 256 texels, so
+     within 2^-16 texel; up to 5.2e-7 (allowed 1e-5). Longer lines, levels of more than
+     2^24 texels and taps across a border edge take the scalar code.
+   - EWA, AVX-512 only: a level's lines 16 at a time and every texel listed (its
+     position wrapped in lanes), then read 16 at a time with each texel's Q found from
+     its position (not stepped from the last) and its weight by a polynomial equal to
+     the table's within 1.3e-6; a texel within rounding of a bin's edge may take the
+     next bin's weight: up to 9.7e-4 (allowed 4e-3; the bench scene 3.1e-4, 125 dB). The
+     border, packed storages and levels of 2^29 texels take the scalar walk, as every
+     level does in the other SIMD builds (a 4- and 8-lane version was slower there).
+   The texel arithmetic (four channels, one texel at a time) uses SSE2 or NEON vectors,
+   four floats in the scalar build; where the helpers fuse a * b + c (-mfma, AVX-512,
+   NEON) blends differ by up to 2.4e-7, 1.6e-6 for ANISOTROPIC's long sums on random
+   textures. A double cache's span rounds its ellipses to float before the footprints,
+   in every build. The vector lanes of pixels with no footprint may raise
+   floating-point exception flags (invalid, division by zero) that the scalar code
+   would not: do not shade with floating-point traps enabled. A span call keeps its
+   chunk on the stack: at most about 30 KB in SIMD builds (AVX-512: ANISOTROPIC and
+   EWA_FAST 29.9 KB, 31.2 with a mag filter, EWA 26.7, NEAREST to TRILINEAR 22; SSE2
+   28.1 at most; gcc 12 -O2, -fstack-usage summed along the calls), 15 KB in the scalar
+   one, under 4 KB in float-only builds (FLOAT-ONLY).
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -261,6 +264,15 @@
    failure nothing is allocated and the object passed in is left exactly as it was.
 
    CHANGES
+   0.4.0  faster SIMD spans (SIMD above; docs/PERFORMANCE.md): TRILINEAR in float lanes
+          from coordinates reduced in double (0.65x 0.2.3's time, AVX-512; images move
+          by up to 1.1e-5 of the range); ANISOTROPIC and EWA_FAST's probes' taps in float
+          lanes, a lane a pixel, four 16-bit taps in one multiply-add (0.59x and 0.58x;
+          up to 5e-7); AVX-512's EWA as a listed texel kernel, 16 texels a step with
+          polynomial weights (0.65x; up to 1e-3 from the scalar walk); chunks with no
+          ellipse return at once; a SIMD span call's stack at most about 31 KB (it
+          reached 40 with a mag filter). The scalar and float-only builds' images are
+          0.3.0's. make bench: the bench scene rolled 0.3 rad beside it, per texel read.
    0.3.0  microcontrollers (docs/EMBEDDED.md): float-only pixels where doubles are
           software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 527
           instructions, was 8,796; EWA 3,807, was 28,282), ANISO_SPAN_CHUNK (16 pixels
@@ -271,10 +283,7 @@
           builds' sRGB bytes by a table. The same images and bytes in the other builds.
           aniso_texture grows by 776 bytes on 64-bit targets, 520 on 32-bit ones (each
           level's packed texels and tables, float copies of 1 / w and 1 / h), aniso_cache
-          by 240 (its float pairs). SIMD ANISOTROPIC and EWA_FAST 1.7x and 2.1x as fast
-          (0.59x and 0.48x 0.2.3's time, AVX-512): their probes' taps in float lanes, a
-          lane a pixel, and four 16-bit taps in one multiply-add; their images move by
-          up to 5e-7 of the range. A magnification filter (issue 21): aniso_sampler's
+          by 240 (its float pairs). A magnification filter (issue 21): aniso_sampler's
           new last field mag_filter, ANISO_MAG_NEAREST or _LINEAR, reads level 0 as
           NEAREST or BILINEAR where clamp(log2(major radius) + lod_bias, min_lod,
           max_lod) <= 0, for every filter; ANISO_MAG_DEFAULT (zero) keeps each filter's
@@ -309,9 +318,9 @@
 #include <stddef.h>
 
 #define ANISO_CACHE_VERSION_MAJOR 0
-#define ANISO_CACHE_VERSION_MINOR 3
+#define ANISO_CACHE_VERSION_MINOR 4
 #define ANISO_CACHE_VERSION_PATCH 0
-#define ANISO_CACHE_VERSION_STRING "0.3.0"
+#define ANISO_CACHE_VERSION_STRING "0.4.0"
 
 #ifndef ANISO_MAX_DIMENSION
 #define ANISO_MAX_DIMENSION 16384
