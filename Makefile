@@ -337,12 +337,16 @@ determinism-builds:
 NEON_CC   ?= aarch64-linux-gnu-gcc
 NEON_RUN  ?= qemu-aarch64
 NEON_CMD   = $(NEON_CC) $(CSTD) $(OPT) $(WARN) -static
+# Debian 12's aarch64-linux-gnu-gcc 12.2 stops with an internal compiler error (in
+# vect_transform_reduction) on test_storage.c's compare, with 0.3.0's header too.
+NEON_ICE   = -fno-tree-vectorize
 .PHONY: neon
 neon:
 	@command -v $(NEON_CC) >/dev/null && command -v $(NEON_RUN) >/dev/null || { \
 	  echo "make neon: needs $(NEON_CC) and $(NEON_RUN) (apt-get install gcc-aarch64-linux-gnu qemu-user)"; exit 1; }
 	@mkdir -p $(BUILD)/neon
-	@for t in $(filter-out test_simd,$(TESTS)); do $(NEON_CMD) -I. -o $(BUILD)/neon/$$t tests/$$t.c $(LIBS) || exit 1; done
+	@for t in $(filter-out test_simd,$(TESTS)); do \
+	  $(NEON_CMD) $$(test $$t = test_storage && echo $(NEON_ICE)) -I. -o $(BUILD)/neon/$$t tests/$$t.c $(LIBS) || exit 1; done
 	@$(NEON_CMD) -I. -c -o $(BUILD)/neon/simd_scalar.o tests/simd_scalar.c
 	@$(NEON_CMD) -I. -o $(BUILD)/neon/test_simd tests/test_simd.c $(BUILD)/neon/simd_scalar.o $(LIBS)
 	@for t in $(TESTS); do printf '#!/bin/sh\nexec $(NEON_RUN) %s "$$@"\n' $(BUILD)/neon/$$t >$(BUILD)/neon/run-$$t; \
