@@ -3930,7 +3930,7 @@ ANISO__INLINE __m512 aniso__ewa_texels16(const unsigned short *texels, const int
 ANISO__INLINE __m512 aniso__ewa_texels32(const float *texels, const int *at) {
   __m256 t01 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + at[0])), _mm_loadu_ps(texels + at[1]), 1);
   __m256 t23 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + at[2])), _mm_loadu_ps(texels + at[3]), 1);
-  return _mm512_insertf32x8(_mm512_castps256_ps512(t01), t23, 1);
+  return _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(t01)), _mm256_castps_pd(t23), 1));
 }
 
 ANISO__PRIVATE aniso__v4 aniso__ewa_walk_simd(const aniso_texture *t, const aniso__params *p, int l,
@@ -5188,6 +5188,10 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     aniso__plan_probes_simd(t, p, &B, pad, &line, radius2);
   }
   aniso__pick_levels(t, p, radius2, pad, level, frac);
+  for (k = pad; k < ANISO__CHUNK_VF; k++) { /* the lanes past the chunk that the probes' groups load */
+    frac[k] = 0.0f;
+    B.u[k] = B.v[k] = 0.0;
+  }
   if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST; the pixels it leaves after it, off its stack */
     unsigned long long left = aniso__probe_chunk(t, p, &line, level, frac, B.u, B.v, done, n, plan, out);
     for (k = 0; k < n; k++)

@@ -37,7 +37,7 @@ const char *render_scalar(const simd_case *sc, float *out);
 #if !defined(ANISO_FLOAT_ONLY_ACTIVE) && defined(__AVX512F__) && !defined(ANISO_NO_SIMD)
 /* AVX-512's EWA finds each texel's Q from its position, not stepped from the last (and
    sums in float): a texel whose Q lies within rounding of a weight bin's edge may take
-   the next bin's weight, up to 1/128 of the centre's, which moved a pixel by up to 9.7e-4
+   the next bin's weight, up to about 1/110 of the centre's, which moved a pixel by up to 9.7e-4
    of the range here (the bench scene: 3.1e-4, 125 dB). About 4x that allowed. */
 static const double tolerance[FILTERS] = {1e-5, 1e-5, 3e-5, 1e-5, 4e-3, 1e-5};
 #elif !defined(ANISO_FLOAT_ONLY_ACTIVE)
