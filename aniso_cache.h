@@ -267,12 +267,13 @@
    0.4.0  faster SIMD spans (SIMD above; docs/PERFORMANCE.md): TRILINEAR in float lanes
           from coordinates reduced in double (0.65x 0.2.3's time, AVX-512; images move
           by up to 1.1e-5 of the range); ANISOTROPIC and EWA_FAST's probes' taps in float
-          lanes, a lane a pixel, four 16-bit taps in one multiply-add (0.59x and 0.58x;
-          up to 5e-7); AVX-512's EWA as a listed texel kernel, 16 texels a step with
-          polynomial weights (0.65x; up to 1e-3 from the scalar walk); chunks with no
-          ellipse return at once; a SIMD span call's stack at most about 31 KB (it
-          reached 40 with a mag filter). The scalar and float-only builds' images are
-          0.3.0's. make bench: the bench scene rolled 0.3 rad beside it, per texel read.
+          lanes, a lane a pixel, four 16-bit taps in one multiply-add (0.51-0.57x and
+          0.51-0.52x; up to 5e-7); AVX-512's EWA as a listed texel kernel, 16 texels a
+          step with polynomial weights (0.68-0.70x; up to 1e-3 from the scalar walk);
+          chunks with no ellipse return at once; a SIMD span call's stack at most about
+          31 KB (it reached 40 with a mag filter). The scalar and float-only builds'
+          images are 0.3.0's. make bench: the bench scene rolled 0.3 rad beside it, per
+          texel read.
    0.3.0  microcontrollers (docs/EMBEDDED.md): float-only pixels where doubles are
           software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 527
           instructions, was 8,796; EWA 3,807, was 28,282), ANISO_SPAN_CHUNK (16 pixels
