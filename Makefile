@@ -20,7 +20,7 @@ HEADERS = aniso_cache.h $(wildcard tests/*.h) $(wildcard tests/fuzz/*.h) $(wildc
 # is the portable reference (ANISO_NO_SIMD); avx2, avx512 and fma (SSE2 with FMA) run
 # where this processor has them. tests/test_simd.c checks each build against the scalar
 # code in-process.
-CONFIGS = gcc gxx static asan scalar noclock floatonly
+CONFIGS = gcc gxx static asan scalar noclock floatonly native3
 HAVE_CLANG := $(shell command -v $(CLANG) >/dev/null 2>&1 && echo yes)
 ifeq ($(HAVE_CLANG),yes)
 CONFIGS += clang clangxx
@@ -50,6 +50,7 @@ CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
 CMD_fma     = gcc $(CSTD) $(OPT) $(WARN) -mavx -mfma
 CMD_noclock = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
 CMD_floatonly = gcc $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
+CMD_native3 = gcc $(CSTD) -O3 -g -march=native $(WARN)
 
 .PHONY: all test test-binaries demo bench fuzz valgrind clean help
 all: test
@@ -118,7 +119,9 @@ $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 # - noclock (ANISO_NO_CLOCK: no <time.h>, MEASURE acts as ESTIMATE) test_choose only;
 # - floatonly (ANISO_FLOAT_ONLY: the per-pixel work in float, as on a Cortex-M4F) the
 #   tests of the filters and caches; its test_simd compares it with the double scalar
-#   build within the tolerances stated there.
+#   build within the tolerances stated there;
+# - native3 (-O3 -march=native, the benches' flags) the tests that split rows into spans of
+#   every length: gcc 12's vectorizer at -O3 has miscompiled lane code the -O2 builds ran.
 # The two-unit link test needs extern linkage, so static skips it.
 SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh \
@@ -126,16 +129,17 @@ SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality
 CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
                test_ppm test_mag
 TESTS_fma    = test_simd
+TESTS_native3 = test_simd test_filters test_determinism test_mag
 TESTS_noclock = test_choose
 TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes test_determinism \
                   test_storage test_fuzz_replay test_mesh test_mag
 TESTS_static = test_core test_filters test_mesh
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)
-LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock static gxx clangxx floatonly
+LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock static gxx clangxx floatonly native3
 TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
-            $(foreach c,$(filter-out static noclock floatonly $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
+            $(foreach c,$(filter-out static noclock floatonly native3 $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 # Asked alone (make, make test), make test builds its binaries on every core (a serial

@@ -945,6 +945,15 @@ typedef double aniso__real;
 #else
 #define ANISO__INLINE ANISO__PRIVATE
 #endif
+/* Lane arrays aligned to the widest vector. Needed, not only faster: gcc 12 -O3 -march=native
+   (AVX-512) stored with aligned moves into TRILINEAR's unaligned level array and crashed. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO__ALIGNED __attribute__((aligned(64)))
+#elif defined(_MSC_VER)
+#define ANISO__ALIGNED __declspec(align(64))
+#else
+#define ANISO__ALIGNED
+#endif
 /* Kept a call of its own: its frame is then on the stack only while it runs. */
 #if defined(__GNUC__) || defined(__clang__)
 #define ANISO__OUT_OF_LINE static __attribute__((unused, noinline))
@@ -4888,8 +4897,8 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
 ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
                                                float *out) {
   aniso__trilinear_taps T;
-  float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
-  float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
+  ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
+  ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
   unsigned long long odd = 0u;
   const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0), dhalf = aniso__vd_set1(0.5);
   const aniso__vd dtwo = aniso__vd_set1(2.0), reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
