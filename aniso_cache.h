@@ -347,7 +347,7 @@
 #endif
 #endif
 
-/* ---- results ------------------------------------------------------------ */
+/* ---- results --------------------------------------------------------------------------------- */
 
 typedef enum aniso_result {
   ANISO_OK = 0,
@@ -367,7 +367,7 @@ typedef enum aniso_result {
 /* A short English description of r ("ok", "out of memory", ...); never NULL. */
 ANISODEF const char *aniso_result_string(aniso_result r);
 
-/* ---- memory with a context ------------------------------------------------ */
+/* ---- memory with a context ------------------------------------------------------------------- */
 
 /* The caller's allocator for one object (a cache or a texture), with its user pointer:
    given to an init's _with variant (NULL: ANISO_MALLOC / ANISO_FREE), kept in the
@@ -379,7 +379,7 @@ typedef struct aniso_allocator {
   void *user;
 } aniso_allocator;
 
-/* ---- the projective map --------------------------------------------------- */
+/* ---- the projective map ---------------------------------------------------------------------- */
 
 /* u = (a x + b y + c) / (g x + h y + i),  v = (d x + e y + f) / (g x + h y + i) */
 typedef struct aniso_map { double a, b, c, d, e, f, g, h, i; } aniso_map;
@@ -426,7 +426,7 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv);
 ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
                                            const double origin[3], const double axis_u[3], const double axis_v[3]);
 
-/* ---- ellipse coefficients and their caches -------------------------------- */
+/* ---- ellipse coefficients and their caches --------------------------------------------------- */
 
 typedef enum aniso_method {
   ANISO_CLASSIC,                        /* everything per pixel from formula (1); no cache */
@@ -965,7 +965,7 @@ typedef double aniso__real;
 
 /* ==== CORE IMPLEMENTATION ==== */
 
-/* ---- results ---------------------------------------------------------------- */
+/* ---- results --------------------------------------------------------------------------------- */
 
 ANISODEF const char *aniso_result_string(aniso_result r) {
   switch (r) {
@@ -984,7 +984,7 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
   return "unknown aniso_result";
 }
 
-/* ---- memory with a context --------------------------------------------------------- */
+/* ---- memory with a context ------------------------------------------------------------------- */
 
 /* The allocator an object keeps: the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE.
    0 for one with a function missing. */
@@ -1004,7 +1004,7 @@ ANISO__PRIVATE void aniso__free(const aniso_allocator *a, void *ptr) {
   else ANISO_FREE(ptr);
 }
 
-/* ---- the projective map ------------------------------------------------------- */
+/* ---- the projective map ---------------------------------------------------------------------- */
 
 /* A screen, viewport or texture size the library accepts. */
 ANISO__PRIVATE int aniso__size_ok(int w, int h) { return w >= 1 && h >= 1 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION; }
@@ -1238,7 +1238,7 @@ ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_fro
   return ANISO_OK;
 }
 
-/* ---- derivative constants ------------------------------------------------------- */
+/* ---- derivative constants -------------------------------------------------------------------- */
 
 /* 2^-e with e the exponent of big: big times it is in [0.5, 1). */
 ANISO__PRIVATE double aniso__power_of_two_below(double big) {
@@ -1299,7 +1299,7 @@ ANISO__PRIVATE int aniso__linear_same(double p0, double p1, double q0, double q1
   return fabs((p0 + p1 * t0) - (q0 + q1 * t0)) <= tol && fabs((p0 + p1 * t1) - (q0 + q1 * t1)) <= tol;
 }
 
-/* ---- what each method keeps --------------------------------------------------------- */
+/* ---- what each method keeps ------------------------------------------------------------------ */
 
 /* Row terms (h values each), column terms (w values each), values per pixel. The
    memory formulas, the allocation and the layout all come from this one table. */
@@ -1332,7 +1332,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
   return values * size;
 }
 
-/* ---- per-pixel kernels, written once for float and once for double -------------------- */
+/* ---- per-pixel kernels, written once for float and once for double --------------------------- */
 
 /* A function of the column j along one row: at0 + step j (the double kernels, and every
    kernel outside float-only builds), or in float-only builds a float pair hi + lo plus
@@ -1538,7 +1538,7 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
   aniso__narrow(out, &e);
 }
 
-/* ---- building the cached terms (in double, stored in the cache's precision) ----------- */
+/* ---- building the cached terms (in double, stored in the cache's precision) ------------------ */
 
 ANISO__PRIVATE void aniso__put(const aniso_cache *c, size_t index, double v) {
   if (c->precision == ANISO_FLOAT) ((float *)c->memory)[index] = aniso__to_float(v);
@@ -1600,7 +1600,7 @@ ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, in
   }
 }
 
-/* ---- the cache: init, update, free ------------------------------------------------------ */
+/* ---- the cache: init, update, free ----------------------------------------------------------- */
 
 /* Sizes and the map, in the order of the contract's error list. */
 ANISO__PRIVATE aniso_result aniso__check(const aniso_map *map, int x0, int y0, int w, int h, aniso__terms *terms) {
@@ -1789,7 +1789,7 @@ ANISODEF void aniso_cache_last_rebuild_counts(const aniso_cache *cache, int *row
   if (pixels) *pixels = ok ? cache->rebuilt_pixels : 0;
 }
 
-/* ---- queries ------------------------------------------------------------------------------ */
+/* ---- queries --------------------------------------------------------------------------------- */
 
 /* Splits [x0, x0 + count) of row y into the part inside the cache's rectangle,
    [*in0, *in1) in screen columns, and what lies outside; 64-bit so that no sum
@@ -1864,7 +1864,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 
 /* ==== TEXTURE AND PYRAMID, FILTERS, SPANS: implementation (filters section) ==== */
 
-/* ---- SIMD: the instruction set, chosen at compile time, and the vector helpers ------- */
+/* ---- SIMD: the instruction set, chosen at compile time, and the vector helpers --------------- */
 
 /* The gates are the compiler's own macros (gcc, clang and MSVC define them for the
    target they build for): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every
@@ -2310,7 +2310,88 @@ ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued i
 }
 #endif
 
-/* ---- texture and pyramid ------------------------------------------------------------- */
+/* The probes' 16-bit taps (aniso__probe_read): SIMD builds only. */
+#if defined(ANISO__SIMD)
+/* A probe's four taps of 16-bit texels times their weights (w: the four), summed over
+   probes: each row's two texels in one 16-byte row (aniso__row16: one load where they
+   lie beside each other, else two 8-byte loads); with AVX-512 the four taps fill one
+   register, with AVX2 two, else four aniso__v4. */
+#if defined(ANISO__SSE2)
+typedef __m128i aniso__row16;
+ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return _mm_loadu_si128((const __m128i *)(const void *)p); }
+ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
+  return _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)p), _mm_loadl_epi64((const __m128i *)(const void *)q));
+}
+#else
+typedef uint16x8_t aniso__row16;
+ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return vld1q_u16(p); }
+ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
+  return vcombine_u16(vld1_u16(p), vld1_u16(q));
+}
+#endif
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+typedef __m512 aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) { return _mm512_setzero_ps(); }
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  __m512 x = _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(row0), row1, 1)));
+  __m512 each = _mm512_permutexvar_ps(_mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0),
+                                      _mm512_castps128_ps512(_mm_loadu_ps(w)));
+  return _mm512_fmadd_ps(x, each, sum);
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  __m256 half = _mm256_add_ps(_mm512_castps512_ps256(sum), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(sum), 1)));
+  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
+}
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+typedef struct aniso__taps4 { __m256 top, bottom; } aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
+  aniso__taps4 z;
+  z.top = z.bottom = _mm256_setzero_ps();
+  return z;
+}
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  __m256 each = _mm256_castps128_ps256(_mm_loadu_ps(w));
+  sum.top = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row0)),
+                           _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1)), sum.top);
+  sum.bottom = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row1)),
+                              _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(2, 2, 2, 2, 3, 3, 3, 3)), sum.bottom);
+  return sum;
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  __m256 half = _mm256_add_ps(sum.top, sum.bottom);
+  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
+}
+#else
+typedef struct aniso__taps4 { aniso__v4 tap[4]; } aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
+  aniso__taps4 z;
+  z.tap[0] = z.tap[1] = z.tap[2] = z.tap[3] = aniso__v4_set1(0.0f);
+  return z;
+}
+#if defined(ANISO__SSE2)
+ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
+  return _mm_cvtepi32_ps(second ? _mm_unpackhi_epi16(row, _mm_setzero_si128()) : _mm_unpacklo_epi16(row, _mm_setzero_si128()));
+}
+#else
+ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
+  return vcvtq_f32_u32(vmovl_u16(second ? vget_high_u16(row) : vget_low_u16(row)));
+}
+#endif
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  sum.tap[0] = aniso__v4_madd(aniso__row16_texel(row0, 0), aniso__v4_set1(w[0]), sum.tap[0]);
+  sum.tap[1] = aniso__v4_madd(aniso__row16_texel(row0, 1), aniso__v4_set1(w[1]), sum.tap[1]);
+  sum.tap[2] = aniso__v4_madd(aniso__row16_texel(row1, 0), aniso__v4_set1(w[2]), sum.tap[2]);
+  sum.tap[3] = aniso__v4_madd(aniso__row16_texel(row1, 1), aniso__v4_set1(w[3]), sum.tap[3]);
+  return sum;
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  return aniso__v4_add(aniso__v4_add(sum.tap[0], sum.tap[2]), aniso__v4_add(sum.tap[1], sum.tap[3]));
+}
+#endif
+
+#endif
+
+/* ---- texture and pyramid --------------------------------------------------------------------- */
 
 #define ANISO__EWA_TABLE 256     /* Gaussian weights over Q in [0, 1), one more (0) beyond */
 #define ANISO__EWA_ALPHA 2.0     /* weight exp(-alpha r^2), r = 1 at the ellipse's edge */
@@ -2763,7 +2844,7 @@ ANISODEF void aniso_texture_free(aniso_texture *t) {
 ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
   return t && t->initialized == 1 && t->memory && t->levels >= 1 && t->levels <= ANISO__MAX_LEVELS;
 }
-/* ---- texel access and wrapping ------------------------------------------------------- */
+/* ---- texel access and wrapping --------------------------------------------------------------- */
 
 ANISO__PRIVATE int aniso__mod(int i, int n) {
   int k = i % n;
@@ -2889,7 +2970,7 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
 }
 
 
-/* ---- the footprint and the level ----------------------------------------------------- */
+/* ---- the footprint and the level ------------------------------------------------------------- */
 
 /* The sampler with every field made safe. */
 typedef struct aniso__params {
@@ -3000,6 +3081,225 @@ ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, aniso__re
   *ds = n > 0 ? vs / n : 1;
   *dt = n > 0 ? vt / n : 0;
 }
+
+/* ---- a chunk of pixels: its coordinates and footprints --------------------------------------- */
+
+/* Pixels a span call works on at a time, on its stack (ANISO_SPAN_CHUNK, a multiple of 8
+   from 8 to 64): 64 by default, 16 in float-only builds, whose callers are small
+   stacks (about 3 KB there: see FLOAT-ONLY at the top). Fewer pixels, less stack, a
+   little more set-up per pixel; the values do not change. */
+#ifndef ANISO_SPAN_CHUNK
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+#define ANISO_SPAN_CHUNK 16
+#else
+#define ANISO_SPAN_CHUNK 64
+#endif
+#endif
+#if ANISO_SPAN_CHUNK < 8 || ANISO_SPAN_CHUNK > 64 || ANISO_SPAN_CHUNK % 8 != 0
+#error "ANISO_SPAN_CHUNK must be a multiple of 8 from 8 to 64"
+#endif
+#define ANISO__CHUNK ANISO_SPAN_CHUNK /* a multiple of every ANISO__VD */
+/* A bit a pixel of a chunk: 32 bits where they suffice (a 64-bit shift is a library-free
+   but 9-instruction affair on a Cortex-M4F, per pixel and pass). */
+#if ANISO__CHUNK <= 32
+typedef uint32_t aniso__pixels;
+#else
+typedef unsigned long long aniso__pixels;
+#endif
+
+/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
+   from x (the spans), or with map NULL the caller's u[k], v[k] (aniso_sample_n). */
+typedef struct aniso__coords {
+  const aniso_map *map;
+  const aniso_cache *cache; /* the map's cache (float-only builds take the coordinates from its float pairs) */
+  int y, x;
+  const float *u, *v;
+} aniso__coords;
+
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* hi + lo plus x, kept exactly as a pair (a two-sum). */
+ANISO__INLINE void aniso__pair_add(float *hi, float *lo, float x) {
+  float s = *hi + x, b = s - *hi;
+  *lo += (*hi - (s - b)) + (x - b);
+  *hi = s;
+}
+/* x rounded towards zero to its top `bits` significant bits (its other mantissa bits cleared). */
+ANISO__INLINE float aniso__top_bits(float x, int bits) {
+  uint32_t b;
+  memcpy(&b, &x, sizeof b);
+  b &= ~((1u << (24 - bits)) - 1u);
+  memcpy(&x, &b, sizeof b);
+  return x;
+}
+
+/* Float-only coordinates over a block of 64 columns of a row (blocks counted from the
+   cache's first column, so a pixel's block does not depend on the span): Dn and the
+   numerators of u and v as float pairs at the block's first column, the numerators
+   less k Dn (and l Dn for v), k an even integer near u there where the wrap repeats or
+   mirrors (period 2 serves both): u - k reads the same texels, and its fraction keeps
+   float's precision however many times the texture repeats (up to 2^23 times; beyond,
+   u as it is). The numerators' steps are rounded to float: within a block their
+   products with the column err by little beside the numerator. */
+typedef struct aniso__uv_block {
+  float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
+  float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
+} aniso__uv_block;
+ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_block *b) {
+  const aniso__line_f *num[2];
+  float t = (float)j0;
+  int c;
+  num[0] = &r->nu;
+  num[1] = &r->nv;
+  b->dh = r->dm.hi;
+  b->dl = r->dm.lo + r->dm.x_lo * t;
+  aniso__pair_add(&b->dh, &b->dl, r->dm.x_hi * t); /* x_hi t is exact */
+  b->dxh = r->dm.x_hi;
+  b->dxl = r->dm.x_lo;
+  for (c = 0; c < 2; c++) {
+    aniso_wrap wrap = c ? p->wrap_v : p->wrap_u;
+    float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, k = 0.0f, top = aniso__top_bits(b->dh, 12), step;
+    int pass;
+    aniso__pair_add(&hi, &lo, num[c]->x_hi * t);
+    for (pass = 0; pass < 2 && (wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f; pass++) {
+      float q = (hi + lo) / (b->dh + b->dl), kk;
+      if (!(fabsf(q) < 8388608.0f)) break;
+      /* even, and 12 significant bits: kk times the 12-bit halves of Dn's high part is
+         exact; a second pass takes what the first left (up to u's top bits' unit) */
+      kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
+      aniso__pair_add(&hi, &lo, -kk * top);
+      aniso__pair_add(&hi, &lo, -kk * (b->dh - top));
+      lo -= kk * b->dl;
+      k += kk;
+    }
+    step = (num[c]->x_hi + num[c]->x_lo) - k * (r->dm.x_hi + r->dm.x_lo);
+    b->nh[c] = hi;
+    b->nl[c] = lo;
+    b->sh[c] = aniso__top_bits(step, 9);
+    b->sl[c] = step - b->sh[c];
+  }
+}
+/* (u - k, v - l) at column j0 + t of the block; 0 where aniso__map_uv gives none. */
+ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v) {
+  float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), inv, uu, vv;
+  if (!(dm > 0.0f)) return 0; /* also rejects NaN */
+  inv = 1.0f / dm; /* one division: a reciprocal's rounding is within float's tolerances */
+  uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
+  vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) * inv;
+  if (!isfinite(uu) || !isfinite(vv)) return 0;
+  *u = uu;
+  *v = vv;
+  return 1;
+}
+#endif
+
+#if defined(ANISO__SIMD)
+/* A chunk between the phases of a SIMD build, one array per quantity (what the vector
+   kernels load and store): the coordinates, and the footprint as aniso__footprint. */
+#define ANISO__CHUNK_VF ((ANISO__CHUNK + ANISO__VF - 1) / ANISO__VF * ANISO__VF) /* whole groups of float lanes */
+typedef struct aniso__block {
+  double u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF]; /* (ANISOTROPIC and EWA_FAST load a group's lanes at once) */
+  double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
+  double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
+  double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later filters' plans' */
+  unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
+} aniso__block;
+
+/* Pixel k's footprint, for the filters after TRILINEAR (the others' blocks lack it). */
+ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__footprint *f) {
+  f->at = B->at[k];
+  f->bt = B->bt[k];
+  f->ct = B->ct[k];
+  f->lmin = B->lmin[k];
+  f->major2 = B->major2[k];
+  f->minor2 = B->minor2[k];
+  f->unbounded = (int)((B->unbounded >> k) & 1u);
+}
+
+/* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
+   the operations of aniso_map_uv and aniso__prepare in the same order, so the same
+   values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
+   modes). Every lane runs the same code; the lanes past n see the invalid ellipse
+   and are not used. The coordinates come from the map at the centres of row y from x,
+   or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
+   is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
+   TRILINEAR radius2 too, the later filters all but radius2. */
+ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
+                                           const aniso_ellipse *e, int filter, aniso__block *B) {
+  static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
+  const aniso_map *m = src->map ? src->map : &none;
+  int y = src->y, x = src->x;
+  float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
+  double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd quarter = aniso__vd_set1(0.25), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
+  const aniso__vd yc = aniso__vd_set1(y + 0.5), huge = aniso__vd_set1(1e30);
+  const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
+  const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
+  const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
+  int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  B->done = B->unbounded = 0u;
+  for (k = 0; k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
+    int in = k < n;
+    fA[k] = in ? e[k].A : 0.0f;
+    fB[k] = in ? e[k].B : 0.0f;
+    fC[k] = in ? e[k].C : 0.0f;
+    fF[k] = in ? e[k].F : 0.0f;
+    xs[k] = (double)x + k + 0.5;
+    if (!src->map) {
+      B->u[k] = in ? (double)src->u[k] : 0.0;
+      B->v[k] = in ? (double)src->v[k] : 0.0;
+    }
+  }
+  for (k = 0; k < lanes; k += ANISO__VD) {
+    aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), Bc = aniso__vd_load_float(fB + k);
+    aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
+    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi), uu, vv;
+    if (src->map) {
+      uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
+      vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
+    } else {
+      uu = aniso__vd_load(B->u + k);
+      vv = aniso__vd_load(B->v + k);
+    }
+    aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
+    aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
+    aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
+    aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax;
+    aniso__md ok;
+    det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
+    lmax = aniso__vd_add(aniso__vd_mul(half, aniso__vd_add(at, ct)),
+                         aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
+    /* finite: x - x is 0, not NaN */
+    ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
+    aniso__vd_store(B->u + k, uu);
+    aniso__vd_store(B->v + k, vv);
+    B->done |= (unsigned long long)aniso__md_bits(ok) << k;
+    if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
+      aniso__md wide = aniso__vd_gt(det, zero);
+      aniso__vd major2 = aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
+      aniso__md bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
+      if (filter == ANISO_FILTER_TRILINEAR) {
+        aniso__vd_store(B->radius2 + k, aniso__vd_select(bounded, major2, aniso__vd_set1(1e300)));
+        continue;
+      }
+      aniso__vd_store(B->at + k, at);
+      aniso__vd_store(B->bt + k, bt);
+      aniso__vd_store(B->ct + k, ct);
+      aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
+      aniso__vd_store(B->major2 + k, major2);
+      aniso__vd_store(B->minor2 + k, aniso__vd_div(F, lmax));
+      B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
+    }
+  }
+  if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
+}
+
+#endif
 
 /* log2 of a positive normal x, to about 1e-10, without libm (whose log2 took a tenth of
    trilinear's time) and without a division: x = 2^e m with m in [1, 2), and
@@ -3123,7 +3423,69 @@ ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__para
 }
 #endif
 
-/* ---- the filters ------------------------------------------------------------------------ */
+/* ---- the filters: their results, their plans ------------------------------------------------- */
+
+/* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
+   rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
+   then times the texture's unit (the one multiply of the 16-bit storage). */
+ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
+  r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
+  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+}
+/* A channel whose border was clamped to +-ANISO__LARGEST_STORED: r between the texels'
+   edge on the border's side and the clamped border is the border's share a of the
+   footprint, about, so out is (1 - a) edge + a border in linear units (the border
+   itself where only the border is read), within the hull of the texels and the border. */
+ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, float *out) {
+  float in[4];
+  int c;
+  for (c = 0; c < 4; c++) in[c] = out[c] / t->unit; /* back to stored units: the share is approximate anyway */
+  for (c = 0; c < 4; c++) {
+    float b = p->border_stored[c], edge = b > 0.0f ? t->most[c] : t->least[c], x = edge * t->unit, y = p->border[c];
+    float d = b - edge, a, o;
+    if (!(p->huge_border >> c & 1) || (b > 0.0f ? in[c] <= edge : in[c] >= edge)) continue;
+    a = d != 0.0f ? (in[c] - edge) / d : 1.0f;
+    o = a >= 1.0f ? y : (1.0f - a) * x + a * y;
+    out[c] = o < fminf(x, y) ? fminf(x, y) : o > fmaxf(x, y) ? fmaxf(x, y) : o;
+  }
+}
+
+/* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
+   (ds, dt in the level's texels from the centre), the inverse of the covariance
+   [a b; b c]. It is walked in lines (rows, or columns where the ellipse is taller than
+   wide, so that there are fewer lines). Along a row Q is a parabola,
+   Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
+   a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
+typedef struct aniso__ewa_shape {
+  aniso__real a, b, c, det; /* the covariance, reconstruction included */
+  aniso__real rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
+  int by_column;       /* walk columns */
+  float across;        /* the variance across the lines: c for rows, a for columns */
+  float A;             /* across / det */
+  float slope;         /* b / across: how far a line's middle moves per line */
+  float width;         /* sqrt(det) / across: a line's half width over sqrt(across - d^2) */
+  float inv_across;    /* 1 / across */
+} aniso__ewa_shape;
+
+/* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
+typedef struct aniso__ewa_axes { aniso__real major2, minor2, cs, ct; } aniso__ewa_axes;
+
+/* A pixel's filtering, decided before any texel is read: which levels, and what is read
+   there. A span plans all pixels of a chunk before it reads any texel. A plan is made
+   in two halves about its level choice (aniso__plan_start, aniso__plan_finish), so that
+   a span can pick the levels of a chunk's pixels together. */
+typedef struct aniso__plan {
+  int level;             /* the finer level */
+  float frac;            /* the weight of level + 1 (0: level alone) */
+  int probes;            /* ANISOTROPIC: how many along (mu, mv); 0: one trilinear probe */
+  int unbounded;         /* EWA: the footprint covers the texture: the last level's texel */
+  aniso__real mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
+  float step2;           /* EWA_FAST: (probe spacing / major radius)^2 */
+  aniso__ewa_axes axes;  /* EWA: the kept ellipse */
+  aniso__ewa_shape shape; /* EWA: it on the finer level */
+} aniso__plan;
+
+/* ---- NEAREST, BILINEAR, TRILINEAR ------------------------------------------------------------ */
 
 /* The offset (as aniso__texel_at's) of the texel nearest (u, v) on level L, wrapped;
    ANISO__BORDER where it lies beyond a border edge. */
@@ -3345,47 +3707,322 @@ ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__p
   return out;
 }
 
-/* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
-   (ds, dt in the level's texels from the centre), the inverse of the covariance
-   [a b; b c]. It is walked in lines (rows, or columns where the ellipse is taller than
-   wide, so that there are fewer lines). Along a row Q is a parabola,
-   Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
-   a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
-typedef struct aniso__ewa_shape {
-  aniso__real a, b, c, det; /* the covariance, reconstruction included */
-  aniso__real rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
-  int by_column;       /* walk columns */
-  float across;        /* the variance across the lines: c for rows, a for columns */
-  float A;             /* across / det */
-  float slope;         /* b / across: how far a line's middle moves per line */
-  float width;         /* sqrt(det) / across: a line's half width over sqrt(across - d^2) */
-  float inv_across;    /* 1 / across */
-} aniso__ewa_shape;
-
-/* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
-typedef struct aniso__ewa_axes { aniso__real major2, minor2, cs, ct; } aniso__ewa_axes;
-
-/* A pixel's filtering, decided before any texel is read: which levels, and what is read
-   there. A span plans all pixels of a chunk before it reads any texel. A plan is made
-   in two halves about its level choice (aniso__plan_start, aniso__plan_finish), so that
-   a span can pick the levels of a chunk's pixels together. */
-typedef struct aniso__plan {
-  int level;             /* the finer level */
-  float frac;            /* the weight of level + 1 (0: level alone) */
-  int probes;            /* ANISOTROPIC: how many along (mu, mv); 0: one trilinear probe */
-  int unbounded;         /* EWA: the footprint covers the texture: the last level's texel */
-  aniso__real mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
-  float step2;           /* EWA_FAST: (probe spacing / major radius)^2 */
-  aniso__ewa_axes axes;  /* EWA: the kept ellipse */
-  aniso__ewa_shape shape; /* EWA: it on the finer level */
-} aniso__plan;
-
 /* Each filter's plan up to its level choice: the squared radius whose level it reads.
    Trilinear: the levels of the major radius. */
 ANISO__PRIVATE aniso__real aniso__plan_trilinear(const aniso__footprint *fp, aniso__plan *pl) {
   pl->probes = 0;
   return fp->unbounded ? ANISO__HUGE : fp->major2;
 }
+
+#if defined(ANISO__SIMD)
+/* The sides of the levels of ANISO__VD pixels, and their reciprocals, in lanes.
+   Neighbouring pixels mostly share a level, and then they are one broadcast. */
+ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__vd *w, aniso__vd *h,
+                                      aniso__vd *iw, aniso__vd *ih) {
+  double side[4][ANISO__VD];
+  int j, same = 1;
+  for (j = 1; j < ANISO__VD; j++) same &= level[j] == level[0];
+  if (same) {
+    const aniso__level *L = &t->level[level[0]];
+    *w = aniso__vd_set1(L->w);
+    *h = aniso__vd_set1(L->h);
+    *iw = aniso__vd_set1(L->inv_w);
+    *ih = aniso__vd_set1(L->inv_h);
+    return;
+  }
+  for (j = 0; j < ANISO__VD; j++) {
+    const aniso__level *L = &t->level[level[j]];
+    side[0][j] = L->w;
+    side[1][j] = L->h;
+    side[2][j] = L->inv_w;
+    side[3][j] = L->inv_h;
+  }
+  *w = aniso__vd_load(side[0]);
+  *h = aniso__vd_load(side[1]);
+  *iw = aniso__vd_load(side[2]);
+  *ih = aniso__vd_load(side[3]);
+}
+
+/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: TRILINEAR's levels are those of
+   the major radius (aniso__plan_trilinear's, picked by aniso__pick_levels), the
+   others read level 0; then where each pixel reads on them is found ANISO__VD
+   pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
+   operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
+   reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
+   Then the texels are read, pixel after pixel. */
+ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
+                                               int n, float *out) {
+  aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
+  int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
+  float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
+  unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
+  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
+  const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
+  const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
+  int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
+  int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
+  /* level 0 under a minified footprint: neighbours read texels far apart, so the
+     reads are announced as soon as they are known (0.77x the time for NEAREST on the
+     bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
+  int sparse = !trilinear && numbered;
+  double reach = nearest ? 0.0 : 1.0;
+  if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0); those of pixels without a footprint are unused */
+    aniso__pick_levels(t, p, B->radius2, pad, level[0], frac);
+    for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
+    for (k = 0; k < pad; k += ANISO__VD)
+      blended |= (unsigned long long)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
+    blended &= B->done;
+  } else {
+    memset(level[0], 0, sizeof level[0]);
+  }
+  for (m = 0; m < (blended ? 2 : 1); m++) {
+    for (k = 0; k < n; k += ANISO__VD) {
+      int slow;
+      aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
+      aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
+      if (trilinear) aniso__level_sides(t, level[m] + k, &w, &h, &iw, &ih);
+      /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
+         move nothing that lies inside, and the lanes far outside are the scalar code's) */
+      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
+      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
+      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
+      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
+      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
+      if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
+        aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
+        aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
+                                     aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(h, fr)));
+        /* texel (fs, fr) is number fr w + fs of its level (exact in double) */
+        aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
+        slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
+      } else {
+        int apart;
+        slow = aniso__taps_simd(p, s, r, w, h, iw, ih, numbered,
+                                at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k, &apart);
+        spread[m] |= (unsigned long long)apart << k;
+      }
+      for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
+      slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
+      wrapped[m] |= (unsigned long long)slow << k;
+      for (j = 0; slow && j < ANISO__VD; j++) {
+        const aniso__level *L = &t->level[level[m][k + j]];
+        aniso__taps *tp = &taps[m][k + j];
+        if (!((slow >> j) & 1)) continue;
+        if (nearest) {
+          tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
+        } else {
+          aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
+                               aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
+        }
+      }
+    }
+  }
+  for (k = 0; k < n; k++) {
+    aniso__v4 value;
+    const aniso__level *L = &t->level[level[0][k]];
+    if (!((B->done >> k) & 1u)) continue;
+    if (nearest && ((wrapped[0] >> k) & 1u)) {
+      aniso__nearest_out(t, p, taps[0][k].at[0], out + 4 * k);
+      continue;
+    }
+    if ((wrapped[0] >> k) & 1u) value = aniso__bilinear_value(L, &taps[0][k]);
+    else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
+    else value = aniso__bilinear_numbered(L, at[0] + k, ANISO__CHUNK, a[0][k], b[0][k], (int)((spread[0] >> k) & 1u));
+    if ((blended >> k) & 1u) {
+      const aniso__level *L1 = L + 1;
+      aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
+                                               : aniso__bilinear_numbered(L1, at[1] + k, ANISO__CHUNK, a[1][k], b[1][k],
+                                                                          (int)((spread[1] >> k) & 1u));
+      value = aniso__v4_lerp(value, next, frac[k]);
+    }
+    aniso__store_linear(t, p, value, out + 4 * k);
+  }
+}
+
+/* TRILINEAR's kernel in SIMD builds, ANISO__VF float lanes at a time. Float holds a
+   level's texel numbers exactly where the texture has at most 2^24 texels (the others
+   take aniso__isotropic_chunk); its coordinates are reduced to their period in double
+   first, so that float keeps their fraction. */
+ANISO__PRIVATE int aniso__trilinear_in_float(const aniso_texture *t) { return (double)t->w * t->h <= 16777216.0; }
+
+/* Integer-valued lanes x onto the n texels of an axis as aniso__wrap_index puts them:
+   REPEAT's x in [-1, n], MIRROR's in [-1, 2n] (a coordinate reduced to its period),
+   CLAMP's and BORDER's any; *beyond: the BORDER lanes off the axis (clamped here, for
+   a real texel number). */
+ANISO__INLINE aniso__vf aniso__vf_wrap(aniso__vf x, aniso__vf n, aniso_wrap mode, aniso__mf *beyond) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), last = aniso__vf_sub(n, aniso__vf_set1(1.0f));
+  *beyond = aniso__vf_gt(zero, zero);
+  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    aniso__vf period = mode == ANISO_WRAP_MIRROR ? aniso__vf_add(n, n) : n;
+    x = aniso__vf_select(aniso__vf_gt(zero, x), aniso__vf_add(x, period), x);
+    x = aniso__vf_select(aniso__vf_ge(x, period), aniso__vf_sub(x, period), x);
+    if (mode == ANISO_WRAP_MIRROR) x = aniso__vf_select(aniso__vf_ge(x, n), aniso__vf_sub(aniso__vf_add(n, last), x), x);
+    return x;
+  }
+  if (mode == ANISO_WRAP_BORDER) *beyond = aniso__mf_or(aniso__vf_gt(zero, x), aniso__vf_gt(x, last));
+  return aniso__vf_min(aniso__vf_max(x, zero), last);
+}
+
+/* Texel number at of level L; kind 1: 16-bit, 2: float, 0: any storage. */
+ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, int kind, int at) {
+  size_t k = 4 * (size_t)at;
+  return kind == 1 ? aniso__v4_load16(L->texels16 + k) : kind == 2 ? aniso__v4_load(L->texels + k) : aniso__texel_at(L, k);
+}
+
+/* What aniso__trilinear_chunk found for its pixels: the levels (the second the first where
+   a pixel reads one), texel numbers and weights of the eight taps (four a level), the
+   weight of the border colour, and the pixels left to the scalar code. */
+typedef struct aniso__trilinear_taps {
+  int level[2][ANISO__CHUNK_VF], at[8][ANISO__CHUNK_VF];
+  float weight[8][ANISO__CHUNK_VF], border[ANISO__CHUNK_VF];
+  unsigned long long scalar;
+} aniso__trilinear_taps;
+
+/* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
+ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const aniso__trilinear_taps *T, int first, int k) {
+  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, kind, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
+  int j;
+  for (j = first + 1; j < first + 4; j++)
+    r = aniso__v4_madd(aniso__texel_numbered(L, kind, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
+  return r;
+}
+
+/* The reads: four a level, the second level's only where it has a weight (the
+   magnified pixels and the last level's have none). */
+ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
+                                          const aniso__trilinear_taps *T, int kind, int bordered, float *out) {
+  int k;
+  for (k = 0; k < n; k++) {
+    const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
+    aniso__v4 r;
+    if (!((B->done >> k) & 1u)) continue;
+    if ((T->scalar >> k) & 1u) {
+      float frac;
+      int l = aniso__pick_level(t, p, B->radius2[k], &frac);
+      aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * k);
+      continue;
+    }
+    r = aniso__level_sum(L0, kind, T, 0, k);
+    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, kind, T, 4, k));
+    if (bordered) r = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r);
+    aniso__store_linear(t, p, r, out + 4 * k);
+  }
+}
+
+/* TRILINEAR where aniso__trilinear_in_float: first in double, ANISO__VD pixels at a
+   time, the coordinates reduced to their period (as aniso__texel_centre) and the major
+   radii; then in float lanes the levels (aniso__pick_level's rule, log2 by a series) and
+   where each level's bilinear reads (aniso__bilinear_taps' texels, wraps included), its
+   four weights multiplied out with the level's share, a tap beyond a border edge giving
+   its weight to the border colour; then the reads. A pixel with |u| or |v| of 2^30 or
+   more takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
+ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
+                                               float *out) {
+  aniso__trilinear_taps T;
+  ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
+  ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
+  unsigned long long odd = 0u;
+  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0), dhalf = aniso__vd_set1(0.5);
+  const aniso__vd dtwo = aniso__vd_set1(2.0), reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
+  const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
+  const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
+  int k, m, q, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
+  int all = (1 << ANISO__VD) - 1, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
+  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  T.scalar = 0u;
+  for (k = 0; k < pad; k += ANISO__VD) {
+    aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), x = aniso__vd_load(B->radius2 + k);
+    aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
+                                   aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
+    aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
+    T.scalar |= (unsigned long long)(~aniso__md_bits(near) & all) << k;
+    odd |= (unsigned long long)(~aniso__md_bits(normal) & all) << k;
+    s = aniso__vd_select(near, s, dzero);
+    r = aniso__vd_select(near, r, dzero);
+    if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, s))));
+    else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
+    if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, r))));
+    else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+    aniso__vd_store_float(u + k, s);
+    aniso__vd_store_float(v + k, r);
+    aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
+  }
+  for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
+  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped; log2 m = 2 atanh(y) / ln 2 */
+    aniso__vf e, mant = aniso__vf_split(aniso__vf_load(lod + k), &e), y, y2, series, l;
+    aniso__mf high = aniso__vf_gt(mant, aniso__vf_set1(1.41421356f)), inside, last;
+    mant = aniso__vf_select(high, aniso__vf_mul(mant, half), mant); /* m in [0.71, 1.42): |y| < 0.172 */
+    e = aniso__vf_select(high, aniso__vf_add(e, one), e);
+    y = aniso__vf_div(aniso__vf_sub(mant, one), aniso__vf_add(mant, one));
+    y2 = aniso__vf_mul(y, y);
+    series = aniso__vf_madd(y2, aniso__vf_set1(1.0f / 9), aniso__vf_set1(1.0f / 7));
+    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 5));
+    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 3));
+    series = aniso__vf_madd(y2, series, one);
+    l = aniso__vf_madd(aniso__vf_mul(y, series), aniso__vf_set1(2.8853900817779268f), e); /* log2 of radius2 */
+    l = aniso__vf_madd(l, half, bias);
+    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
+    inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
+    last = aniso__vf_ge(l, top);
+    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
+    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
+  }
+  odd &= B->done; /* radius2 is not set where a pixel has no footprint */
+  for (k = 0; odd && k < n; k++)
+    if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
+  for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
+    aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k), uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
+    aniso__vf to_border = zero;
+    for (m = 0; m < 2; m++) {
+      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
+      aniso__vf size = aniso__vf_pow2(aniso__vf_sub(zero, l)), share = m ? f : aniso__vf_sub(one, f);
+      aniso__vf w = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(w0, size)), one); /* aniso__half's sides */
+      aniso__vf h = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(h0, size)), one);
+      aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
+      aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
+      aniso__mf bi[2], bj[2];
+      /* off the texture, clamp and border read the same texels 2 texels out as further */
+      if (outside_u) s = aniso__vf_min(aniso__vf_max(s, aniso__vf_set1(-2.0f)), aniso__vf_add(w, one));
+      if (outside_v) r = aniso__vf_min(aniso__vf_max(r, aniso__vf_set1(-2.0f)), aniso__vf_add(h, one));
+      fs = aniso__vf_floor(s);
+      fr = aniso__vf_floor(r);
+      a = aniso__vf_sub(s, fs);
+      b = aniso__vf_sub(r, fr);
+      i[0] = aniso__vf_wrap(fs, w, p->wrap_u, &bi[0]);
+      i[1] = aniso__vf_wrap(aniso__vf_add(fs, one), w, p->wrap_u, &bi[1]);
+      j[0] = aniso__vf_mul(aniso__vf_wrap(fr, h, p->wrap_v, &bj[0]), w);
+      j[1] = aniso__vf_mul(aniso__vf_wrap(aniso__vf_add(fr, one), h, p->wrap_v, &bj[1]), w);
+      wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
+      wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
+      wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
+      wt[2] = aniso__vf_sub(aniso__vf_mul(b, share), wt[3]);
+      for (q = 0; q < 4; q++) {
+        if (bordered) { /* a tap off either axis: the border's weight */
+          aniso__mf off = aniso__mf_or(bi[q & 1], bj[q >> 1]);
+          to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
+          wt[q] = aniso__vf_select(off, zero, wt[q]);
+        }
+        aniso__vf_store_int(T.at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
+        aniso__vf_store(T.weight[4 * m + q] + k, wt[q]);
+      }
+      aniso__vf_store_int(T.level[m] + k, l);
+    }
+    aniso__vf_store(T.border + k, to_border);
+  }
+  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_reads(t, p, B, n, &T, 1, bordered, out);
+  else if (t->storage == ANISO_STORAGE_RGBA32F) aniso__trilinear_reads(t, p, B, n, &T, 2, bordered, out);
+  else aniso__trilinear_reads(t, p, B, n, &T, 0, bordered, out);
+}
+
+
+#endif
+
+/* ---- ANISOTROPIC and EWA_FAST: probes along the major axis ----------------------------------- */
 
 /* n bilinear probes on level l, spread evenly over the vector (mu, mv) (normalized
    units) about (u, v), probe i at (i / (n + 1) - 1/2) (mu, mv), summed with the
@@ -3616,6 +4253,396 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa_fast(const aniso_texture *t, const an
   return aniso__probes(t, p, pl, u, v, weight, scale);
 }
 
+
+#if defined(ANISO__SIMD)
+/* The probe filters' lane kernels, below, leave some pixels to the scalar filter, whose
+   plans they finish as aniso__plan_of does (defined with the other filters' plans). */
+ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__params *p, aniso__plan *pl, int level,
+                                       float frac);
+
+/* ANISOTROPIC's and EWA_FAST's plans of a chunk's pixels, an array a quantity (what
+   aniso__probe_chunk's lanes load), as aniso__plan's fields; probes 0 where a pixel has
+   no footprint or one trilinear probe, and in the lanes past the chunk's last group of
+   ANISO__VF pixels. */
+typedef struct aniso__probe_lines {
+  double mu[ANISO__CHUNK_VF], mv[ANISO__CHUNK_VF];
+  float probes[ANISO__CHUNK_VF], step2[ANISO__CHUNK_VF];
+} aniso__probe_lines;
+
+/* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
+   a time (the same operations, so the same plans), with aniso__major_direction in
+   lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
+ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
+                                            int pad, aniso__probe_lines *line, double *radius2) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
+  const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
+  const aniso__vd cap = aniso__vd_set1(ANISO_MAX_ANISOTROPY / 2);
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, k;
+  for (k = 0; k < pad; k += ANISO__VD) {
+    aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k);
+    aniso__vd lmin = aniso__vd_load(B->lmin + k), hb = aniso__vd_mul(half, aniso__vd_load(B->bt + k));
+    aniso__vd vt = aniso__vd_sub(lmin, aniso__vd_load(B->at + k)), ws = aniso__vd_sub(lmin, aniso__vd_load(B->ct + k));
+    aniso__vd vs, len, ds, dt;
+    aniso__md swap = aniso__vd_gt(aniso__vd_add(aniso__vd_mul(ws, ws), aniso__vd_mul(hb, hb)),
+                                  aniso__vd_add(aniso__vd_mul(hb, hb), aniso__vd_mul(vt, vt)));
+    vs = aniso__vd_select(swap, ws, hb);
+    vt = aniso__vd_select(swap, hb, vt);
+    len = aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
+    ds = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vs, len), one);
+    dt = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vt, len), zero);
+    if (!fast) {
+      aniso__vd ratio = aniso__vd_sqrt(aniso__vd_div(major2, minor2)), major = aniso__vd_sqrt(major2), count;
+      count = aniso__vd_sub(zero, aniso__vd_floor(aniso__vd_sub(zero, ratio))); /* ceil */
+      count = aniso__vd_select(aniso__vd_gt(most, ratio), count, most);
+      count = aniso__vd_select(aniso__vd_gt(one, count), one, count);
+      aniso__vd_store_float(line->probes + k, count);
+      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(major, ds), iw));
+      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
+      aniso__vd_store(radius2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
+    } else {
+      aniso__vd kept = aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
+      aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
+      aniso__md far = aniso__vd_gt(reach, cap);
+      spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
+      reach = aniso__vd_select(far, cap, reach);
+      h = aniso__vd_floor(reach);
+      h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
+      wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
+      aniso__vd_store_float(line->probes + k, aniso__vd_add(aniso__vd_mul(two, h), one));
+      aniso__vd_store_float(line->step2 + k, aniso__vd_div(one, aniso__vd_mul(reach, reach)));
+      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(wide, ds), iw));
+      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(wide, dt), ih));
+      aniso__vd_store(radius2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
+    }
+  }
+  for (k = 0; k < ANISO__CHUNK_VF; k++) {
+    if (k < pad && ((B->done >> k) & 1u) && !((B->unbounded >> k) & 1u)) continue;
+    line->probes[k] = 0.0f; /* no footprint, or one trilinear probe, as the scalar plans */
+    line->mu[k] = line->mv[k] = 0.0;
+    line->step2[k] = 0.0f;
+    if (k < pad) radius2[k] = (B->done >> k) & 1u ? ANISO__HUGE : 0.0;
+  }
+}
+
+/* ANISOTROPIC and EWA_FAST in SIMD builds, ANISO__VF pixels at a time, a lane a pixel:
+   first every probe's taps in float lanes, then each pixel's reads, four loads and
+   multiply-adds a probe. A probe's position is its line's centre texel (exact, from
+   the double coordinates) plus a float offset of at most ANISO__PROBE_OFFSET texels,
+   so within 2^-16 texel of the double path's; texel numbers are integer-valued floats,
+   exact on levels of at most 2^24 texels. Each tap's weight carries its level's blend
+   weight and EWA_FAST's Gaussian, so a pixel's sum needs one scale at the end. A pixel
+   beyond those bounds, whose probes cross a border edge, or that has a trilinear probe
+   or a 1 x 1 level, takes aniso__filter itself. */
+#define ANISO__PROBE_OFFSET 256.0
+#define ANISO__PROBE_SLOTS (192 / ANISO__VF) /* two levels of half as many probes a batch: 6 KB of taps */
+
+/* A group's pixels in lanes; [0] of a pair is a pixel's finer level, [1] its coarser
+   (the finer again where it blends none); lanes without probes have n 0. */
+typedef struct aniso__probe_group {
+  float n[ANISO__VF], step[ANISO__VF], half[ANISO__VF], step2[ANISO__VF]; /* probes, 1 / (n + 1), EWA_FAST's */
+  float blend[2][ANISO__VF];                                              /* 1 - frac, frac */
+  float w[2][ANISO__VF], h[2][ANISO__VF];
+  float i[2][ANISO__VF], j[2][ANISO__VF]; /* the texel of the line's centre */
+  float s[2][ANISO__VF], r[2][ANISO__VF]; /* the centre's offset from that texel */
+  float ms[2][ANISO__VF], mt[2][ANISO__VF]; /* the line, in the level's texels */
+  int level[2][ANISO__VF];
+} aniso__probe_group;
+
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans:
+   line, level and frac; coordinates u, v): returns the lanes that have probes (bit j
+   for lane j); *direct: the pixels left to aniso__filter; *most: the most probes of a
+   lane; *levels: 2 where a lane blends two levels. */
+ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
+                                         const int *level, const float *frac, const double *u, const double *v,
+                                         unsigned long long done, int first, int count, aniso__probe_group *G,
+                                         int *direct, int *most, int *levels) {
+  double cs[ANISO__VD], cr[ANISO__VD];
+  const double *gu = u + first, *gv = v + first, *mu = line->mu + first, *mv = line->mv + first;
+  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
+  const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
+  const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
+  const aniso__vd exact = aniso__vd_set1(16777216.0);
+  const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(frac + first), n = aniso__vf_load(line->probes + first);
+  int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  int mine = (int)((done >> first) & ((1ull << count) - 1u)), lanes, longest = 0, blends = 0, j, m;
+  lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
+  for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
+    int in = (lanes >> j) & 1, blend = in && frac[first + j] > 0.0f;
+    G->level[0][j] = in ? level[first + j] : 0;
+    G->level[1][j] = G->level[0][j] + blend;
+    blends |= blend;
+    longest = in && line->probes[first + j] > (float)longest ? (int)line->probes[first + j] : longest;
+  }
+  *levels = 1 + blends;
+  aniso__vf_store(G->n, n);
+  aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
+  aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n - 1) / 2 */
+  aniso__vf_store(G->step2, p->filter == ANISO_FILTER_EWA_FAST ? aniso__vf_load(line->step2 + first) : aniso__vf_set1(0.0f));
+  aniso__vf_store(G->blend[0], aniso__vf_sub(unit, f));
+  aniso__vf_store(G->blend[1], f);
+  for (m = 0; m < *levels; m++) {
+    int bounded = 0, outside, i;
+    for (j = 0; j < ANISO__VF; j += ANISO__VD) {
+      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), w, h, iw, ih, ms, mt, area, fs, fr;
+      aniso__md in, ok;
+      aniso__level_sides(t, G->level[m] + j, &w, &h, &iw, &ih);
+      ms = aniso__vd_mul(aniso__vd_load(mu + j), w);
+      mt = aniso__vd_mul(aniso__vd_load(mv + j), h);
+      area = aniso__vd_mul(w, h);
+      /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
+      ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
+                         aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
+      ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
+      bounded |= aniso__md_bits(ok) << j;
+      /* the centre, as aniso__texel_centre finds it inside */
+      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
+      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
+      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
+      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
+      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
+      /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
+      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near), aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
+                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near), aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
+      outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
+      if (outside) { /* far outside: the scalar code */
+        aniso__vd_store(cs, s);
+        aniso__vd_store(cr, r);
+        for (i = 0; i < ANISO__VD; i++) {
+          const aniso__level *L = &t->level[G->level[m][j + i]];
+          if (!((outside >> i) & 1)) continue;
+          cs[i] = aniso__texel_centre(gu[j + i], L->w, p->wrap_u, 0.5 * fabs(mu[j + i] * L->w) + 1.0);
+          cr[i] = aniso__texel_centre(gv[j + i], L->h, p->wrap_v, 0.5 * fabs(mv[j + i] * L->h) + 1.0);
+        }
+        s = aniso__vd_load(cs);
+        r = aniso__vd_load(cr);
+      }
+      fs = aniso__vd_floor(s); /* split into the texel and the offset */
+      fr = aniso__vd_floor(r);
+      aniso__vd_store_float(G->i[m] + j, fs);
+      aniso__vd_store_float(G->j[m] + j, fr);
+      aniso__vd_store_float(G->s[m] + j, aniso__vd_sub(s, fs));
+      aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
+      aniso__vd_store_float(G->ms[m] + j, ms);
+      aniso__vd_store_float(G->mt[m] + j, mt);
+      aniso__vd_store_float(G->w[m] + j, w);
+      aniso__vd_store_float(G->h[m] + j, h);
+    }
+    bounded = ~bounded & lanes;
+    for (j = 0; bounded && j < ANISO__VF; j++) /* beyond: aniso__filter's, and no probes here */
+      if ((bounded >> j) & 1) {
+        G->n[j] = 0.0f;
+        G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
+        bounded &= ~(1 << j);
+        lanes &= ~(1 << j);
+      }
+  }
+  *direct = mine & ~lanes;
+  *most = longest;
+  return lanes;
+}
+
+/* Integer-valued lanes x and x + 1 onto 0..n-1 as aniso__wrap_index puts them
+   (aniso__vd_wrap2's arithmetic in float, exact below 2^24; inv: 1 / n); returns the
+   lanes whose x or x + 1 lies beyond a border edge (their values clamped). */
+ANISO__INLINE int aniso__vf_wrap2(aniso__vf x, aniso__vf n, aniso__vf inv, aniso_wrap mode, aniso__vf *x0,
+                                  aniso__vf *x1) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f);
+  aniso__vf next = aniso__vf_add(x, one), last = aniso__vf_sub(n, one);
+  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    int mirror = mode == ANISO_WRAP_MIRROR;
+    aniso__vf period = mirror ? aniso__vf_add(n, n) : n, end = aniso__vf_sub(period, one), m, m1;
+    aniso__vf q = aniso__vf_floor(aniso__vf_mul(x, mirror ? aniso__vf_mul(inv, aniso__vf_set1(0.5f)) : inv));
+    m = aniso__vf_sub(x, aniso__vf_mul(q, period));
+    m = aniso__vf_select(aniso__vf_gt(zero, m), aniso__vf_add(m, period), m); /* the quotient's rounding undone */
+    m = aniso__vf_select(aniso__vf_ge(m, period), aniso__vf_sub(m, period), m);
+    m1 = aniso__vf_select(aniso__vf_ge(m, end), zero, aniso__vf_add(m, one));
+    if (mirror) {
+      m = aniso__vf_select(aniso__vf_ge(m, n), aniso__vf_sub(end, m), m);
+      m1 = aniso__vf_select(aniso__vf_ge(m1, n), aniso__vf_sub(end, m1), m1);
+    }
+    *x0 = m;
+    *x1 = m1;
+    return 0;
+  }
+  *x0 = aniso__vf_min(aniso__vf_max(x, zero), last);
+  *x1 = aniso__vf_min(aniso__vf_max(next, zero), last);
+  if (mode == ANISO_WRAP_CLAMP) return 0;
+  return ~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_ge(last, next))) & ((1 << ANISO__VF) - 1);
+}
+
+/* The taps of probes first .. first + count - 1 of a group's lanes, probe i's on level
+   m in slot (i - first) levels + m: texel numbers at[slot][tap][lane], weights
+   wt[slot][4 lane + tap] (taps i0 j0, i1 j0, i0 j1, i1 j1). *spread: set where a lane
+   wrapped (else taps 1-3 lie beside tap 0 for every lane); *gauss: EWA_FAST's weights
+   summed per lane. Returns the lanes whose taps cross a border edge. */
+ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, int first, int count,
+                                      int levels, int (*at)[4][ANISO__VF], float (*wt)[4 * ANISO__VF], int *spread,
+                                      aniso__vf *gauss) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
+  for (q = 0; q < count; q++) {
+    aniso__vf i = aniso__vf_set1((float)(first + q)), c = one;
+    aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), half);
+    aniso__mf active = aniso__vf_gt(aniso__vf_load(G->n), i);
+    int live = aniso__mf_bits(active);
+    if (fast) { /* aniso__ewa_fast_weights' polynomial */
+      aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half)), g;
+      aniso__vf x = aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2));
+      g = aniso__vf_madd(x, aniso__vf_set1(-0.2985690f), aniso__vf_set1(0.9046840f));
+      g = aniso__vf_madd(x, g, aniso__vf_set1(-1.3018601f));
+      g = aniso__vf_madd(x, g, one);
+      g = aniso__vf_mul(aniso__vf_madd(x, aniso__vf_set1(-1.0f), one), g);
+      c = aniso__vf_select(active, g, zero);
+      *gauss = aniso__vf_add(*gauss, c);
+    }
+    for (m = 0; m < levels; m++) {
+      int (*tap)[ANISO__VF] = at[q * levels + m];
+      aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]), cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
+      aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
+      aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
+      aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
+      aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
+      aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
+      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
+        crossed |= aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, &x, &x1) & live;
+        *spread = 1;
+      }
+      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
+        crossed |= aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, &y, &y1) & live;
+        *spread = 1;
+      }
+      row0 = aniso__vf_mul(y, w);
+      row1 = aniso__vf_mul(y1, w);
+      aniso__vf_store_int(tap[0], aniso__vf_add(row0, x));
+      aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
+      aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
+      aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
+      ga = aniso__vf_sub(one, a);
+      gb = aniso__vf_mul(aniso__vf_sub(one, b), cb);
+      fb = aniso__vf_mul(b, cb);
+      aniso__vf_store4(wt[q * levels + m], aniso__vf_mul(ga, gb), aniso__vf_mul(a, gb), aniso__vf_mul(ga, fb),
+                       aniso__vf_mul(a, fb));
+    }
+  }
+  return crossed;
+}
+
+/* One probe's taps on level L (tap: its texel numbers, a lane's, ANISO__VF apart; w:
+   their weights): 16-bit storage into *quad (aniso__taps4), the others a texel at a
+   time into part, a sum a tap so that the multiply-adds do not wait on each other. */
+ANISO__INLINE void aniso__probe_read(const aniso__level *L, int sixteen, int spread, const int *tap, const float *w,
+                                     aniso__taps4 *quad, aniso__v4 *part) {
+  size_t k0 = 4 * (size_t)tap[0], k1 = k0 + 4, k2 = k0 + 4 * (size_t)L->w, k3 = k2 + 4;
+  if (spread) {
+    k1 = 4 * (size_t)tap[ANISO__VF];
+    k2 = 4 * (size_t)tap[2 * ANISO__VF];
+    k3 = 4 * (size_t)tap[3 * ANISO__VF];
+  }
+  if (sixteen) {
+    const unsigned short *x = L->texels16;
+    *quad = spread ? aniso__taps4_add16(*quad, aniso__row16_pair(x + k0, x + k1), aniso__row16_pair(x + k2, x + k3), w)
+                   : aniso__taps4_add16(*quad, aniso__row16_load(x + k0), aniso__row16_load(x + k2), w);
+    return;
+  }
+  part[0] = aniso__v4_madd(aniso__texel_at(L, k0), aniso__v4_set1(w[0]), part[0]);
+  part[1] = aniso__v4_madd(aniso__texel_at(L, k1), aniso__v4_set1(w[1]), part[1]);
+  part[2] = aniso__v4_madd(aniso__texel_at(L, k2), aniso__v4_set1(w[2]), part[2]);
+  part[3] = aniso__v4_madd(aniso__texel_at(L, k3), aniso__v4_set1(w[3]), part[3]);
+}
+
+/* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
+   to *sum; both levels of a probe in one loop (a loop's end is a branch mispredicted
+   about once a pixel: 0.91x the time for ANISOTROPIC, 0.87x for EWA_FAST, than a loop
+   a level). sixteen and spread are constants at each call. */
+ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int spread, const aniso__probe_group *G,
+                                      int lane, int first, int end, int levels, int (*at)[4][ANISO__VF],
+                                      float (*wt)[4 * ANISO__VF], aniso__v4 *sum) {
+  const aniso__level *L0 = &t->level[G->level[0][lane]], *L1 = &t->level[G->level[1][lane]];
+  aniso__taps4 quad[2];
+  aniso__v4 part[2][4];
+  int i, k;
+  for (k = 0; k < 2; k++) {
+    quad[k] = aniso__taps4_zero();
+    part[k][0] = part[k][1] = part[k][2] = part[k][3] = aniso__v4_set1(0.0f);
+  }
+  if (L1 != L0) { /* two levels, so levels is 2 */
+    for (i = first; i < end; i++) {
+      aniso__probe_read(L0, sixteen, spread, at[2 * (i - first)][0] + lane, wt[2 * (i - first)] + 4 * lane, &quad[0], part[0]);
+      aniso__probe_read(L1, sixteen, spread, at[2 * (i - first) + 1][0] + lane, wt[2 * (i - first) + 1] + 4 * lane, &quad[1],
+                        part[1]);
+    }
+  } else {
+    for (i = first; i < end; i++)
+      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane, &quad[0],
+                        part[0]);
+  }
+  if (sixteen) {
+    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__taps4_sum(quad[0]), aniso__taps4_sum(quad[1])));
+    return;
+  }
+  for (k = 0; k < 2; k++)
+    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[k][0], part[k][2]), aniso__v4_add(part[k][1], part[k][3])));
+}
+
+/* The chunk's pixels with probes, group by group; returns those left to aniso__filter,
+   their plans made (the caller filters them, so that its frame is not under this one). */
+ANISO__OUT_OF_LINE unsigned long long aniso__probe_chunk(const aniso_texture *t, const aniso__params *p,
+                                                         const aniso__probe_lines *line, const int *level,
+                                                         const float *frac, const double *u, const double *v,
+                                                         unsigned long long done, int n, aniso__plan *plan, float *out) {
+  unsigned long long left = 0u;
+  int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
+  float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
+  aniso__probe_group G;
+  aniso__v4 sum[ANISO__VF];
+  int sixteen = t->level[0].texels16 != NULL, group, j; /* every level has the same storage */
+  for (group = 0; group < n; group += ANISO__VF) {
+    int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
+    aniso__vf gauss = aniso__vf_set1(0.0f);
+    lanes = aniso__probe_group_of(t, p, line, level, frac, u, v, done, group, count, &G, &direct, &most, &levels);
+    /* as many probes a batch whatever the group's levels: a pixel's sums, cut by batch,
+       do not depend on its neighbours (test_determinism: rows shaded in pieces) */
+    batch = ANISO__PROBE_SLOTS / 2;
+    for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
+    for (first = 0; lanes && first < most; first += batch) {
+      int end = most - first < batch ? most : first + batch, spread = 0, crossed;
+      crossed = aniso__probe_slots(p, &G, first, end - first, levels, at, wt, &spread, &gauss);
+      direct |= crossed;
+      lanes &= ~crossed;
+      for (j = 0; j < ANISO__VF; j++) {
+        int last = (int)G.n[j] < end ? (int)G.n[j] : end;
+        if (!((lanes >> j) & 1) || last <= first) continue;
+        if (sixteen && !spread) aniso__probe_reads(t, 1, 0, &G, j, first, last, levels, at, wt, &sum[j]);
+        else if (sixteen) aniso__probe_reads(t, 1, 1, &G, j, first, last, levels, at, wt, &sum[j]);
+        else aniso__probe_reads(t, 0, spread, &G, j, first, last, levels, at, wt, &sum[j]);
+      }
+    }
+    if (p->filter == ANISO_FILTER_EWA_FAST) aniso__vf_store(scale, gauss);
+    else aniso__vf_store(scale, aniso__vf_load(G.n));
+    for (j = 0; j < count; j++) {
+      int k = group + j;
+      aniso__plan *pl = &plan[k];
+      if ((lanes >> j) & 1) {
+        aniso__store_linear(t, p, aniso__v4_mul(sum[j], aniso__v4_set1(1.0f / scale[j])), out + 4 * k);
+      } else if ((direct >> j) & 1) { /* the plan aniso__plan_of would have made */
+        pl->probes = (int)line->probes[k];
+        pl->mu = line->mu[k];
+        pl->mv = line->mv[k];
+        pl->step2 = line->step2[k];
+        aniso__plan_finish(t, p, pl, level[k], frac[k]);
+        left |= 1ull << k;
+      }
+    }
+  }
+  return left;
+}
+
+#endif
+
+/* ---- EWA ------------------------------------------------------------------------------------- */
 
 /* Level 0 texels: above this an EWA level gives way to the next coarser. It never acts
    on a square texture (at most about 20 * ANISO_MAX_ANISOTROPY texels there); it bounds
@@ -4058,6 +5085,8 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__
   return out;
 }
 
+/* ---- a pixel's plan and filter: every filter's entry ----------------------------------------- */
+
 /* The footprint of a pixel, or 0 for no footprint (non-finite input, no ellipse). */
 ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
                                   aniso__real A, aniso__real B, aniso__real C, aniso__real F, aniso__footprint *fp) {
@@ -4102,31 +5131,6 @@ ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *
   }
   level = aniso__pick_level(t, p, aniso__plan_start(t, p, fp, pl), &frac);
   aniso__plan_finish(t, p, pl, level, frac);
-}
-
-/* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
-   rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
-   then times the texture's unit (the one multiply of the 16-bit storage). */
-ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
-  r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
-  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
-}
-/* A channel whose border was clamped to +-ANISO__LARGEST_STORED: r between the texels'
-   edge on the border's side and the clamped border is the border's share a of the
-   footprint, about, so out is (1 - a) edge + a border in linear units (the border
-   itself where only the border is read), within the hull of the texels and the border. */
-ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, float *out) {
-  float in[4];
-  int c;
-  for (c = 0; c < 4; c++) in[c] = out[c] / t->unit; /* back to stored units: the share is approximate anyway */
-  for (c = 0; c < 4; c++) {
-    float b = p->border_stored[c], edge = b > 0.0f ? t->most[c] : t->least[c], x = edge * t->unit, y = p->border[c];
-    float d = b - edge, a, o;
-    if (!(p->huge_border >> c & 1) || (b > 0.0f ? in[c] <= edge : in[c] >= edge)) continue;
-    a = d != 0.0f ? (in[c] - edge) / d : 1.0f;
-    o = a >= 1.0f ? y : (1.0f - a) * x + a * y;
-    out[c] = o < fminf(x, y) ? fminf(x, y) : o > fmaxf(x, y) ? fmaxf(x, y) : o;
-  }
 }
 
 /* The filter on a plan: out in linear units. */
@@ -4175,7 +5179,7 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
   out[0] = out[1] = out[2] = out[3] = 0.0f;
 }
 
-/* ---- outputs: float, sRGB bytes, RGB565 ------------------------------------------------ */
+/* ---- outputs: float, sRGB bytes, RGB565 ------------------------------------------------------ */
 
 /* The sRGB byte of linear x, exactly rounded: how many thresholds lie at or below x.
    SIMD builds: aniso__srgb_guesses finds 255 s(x) - 1/2 to within 0.18 (s: the sRGB
@@ -4409,986 +5413,7 @@ ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
   return (unsigned short)v;
 }
 
-/* ---- spans ----------------------------------------------------------------------------- */
-
-/* Pixels a span call works on at a time, on its stack (ANISO_SPAN_CHUNK, a multiple of 8
-   from 8 to 64): 64 by default, 16 in float-only builds, whose callers are small
-   stacks (about 3 KB there: see FLOAT-ONLY at the top). Fewer pixels, less stack, a
-   little more set-up per pixel; the values do not change. */
-#ifndef ANISO_SPAN_CHUNK
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-#define ANISO_SPAN_CHUNK 16
-#else
-#define ANISO_SPAN_CHUNK 64
-#endif
-#endif
-#if ANISO_SPAN_CHUNK < 8 || ANISO_SPAN_CHUNK > 64 || ANISO_SPAN_CHUNK % 8 != 0
-#error "ANISO_SPAN_CHUNK must be a multiple of 8 from 8 to 64"
-#endif
-#define ANISO__CHUNK ANISO_SPAN_CHUNK /* a multiple of every ANISO__VD */
-/* A bit a pixel of a chunk: 32 bits where they suffice (a 64-bit shift is a library-free
-   but 9-instruction affair on a Cortex-M4F, per pixel and pass). */
-#if ANISO__CHUNK <= 32
-typedef uint32_t aniso__pixels;
-#else
-typedef unsigned long long aniso__pixels;
-#endif
-
-/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
-   from x (the spans), or with map NULL the caller's u[k], v[k] (aniso_sample_n). */
-typedef struct aniso__coords {
-  const aniso_map *map;
-  const aniso_cache *cache; /* the map's cache (float-only builds take the coordinates from its float pairs) */
-  int y, x;
-  const float *u, *v;
-} aniso__coords;
-
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-/* hi + lo plus x, kept exactly as a pair (a two-sum). */
-ANISO__INLINE void aniso__pair_add(float *hi, float *lo, float x) {
-  float s = *hi + x, b = s - *hi;
-  *lo += (*hi - (s - b)) + (x - b);
-  *hi = s;
-}
-/* x rounded towards zero to its top `bits` significant bits (its other mantissa bits cleared). */
-ANISO__INLINE float aniso__top_bits(float x, int bits) {
-  uint32_t b;
-  memcpy(&b, &x, sizeof b);
-  b &= ~((1u << (24 - bits)) - 1u);
-  memcpy(&x, &b, sizeof b);
-  return x;
-}
-
-/* Float-only coordinates over a block of 64 columns of a row (blocks counted from the
-   cache's first column, so a pixel's block does not depend on the span): Dn and the
-   numerators of u and v as float pairs at the block's first column, the numerators
-   less k Dn (and l Dn for v), k an even integer near u there where the wrap repeats or
-   mirrors (period 2 serves both): u - k reads the same texels, and its fraction keeps
-   float's precision however many times the texture repeats (up to 2^23 times; beyond,
-   u as it is). The numerators' steps are rounded to float: within a block their
-   products with the column err by little beside the numerator. */
-typedef struct aniso__uv_block {
-  float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
-  float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
-} aniso__uv_block;
-ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_block *b) {
-  const aniso__line_f *num[2];
-  float t = (float)j0;
-  int c;
-  num[0] = &r->nu;
-  num[1] = &r->nv;
-  b->dh = r->dm.hi;
-  b->dl = r->dm.lo + r->dm.x_lo * t;
-  aniso__pair_add(&b->dh, &b->dl, r->dm.x_hi * t); /* x_hi t is exact */
-  b->dxh = r->dm.x_hi;
-  b->dxl = r->dm.x_lo;
-  for (c = 0; c < 2; c++) {
-    aniso_wrap wrap = c ? p->wrap_v : p->wrap_u;
-    float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, k = 0.0f, top = aniso__top_bits(b->dh, 12), step;
-    int pass;
-    aniso__pair_add(&hi, &lo, num[c]->x_hi * t);
-    for (pass = 0; pass < 2 && (wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f; pass++) {
-      float q = (hi + lo) / (b->dh + b->dl), kk;
-      if (!(fabsf(q) < 8388608.0f)) break;
-      /* even, and 12 significant bits: kk times the 12-bit halves of Dn's high part is
-         exact; a second pass takes what the first left (up to u's top bits' unit) */
-      kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
-      aniso__pair_add(&hi, &lo, -kk * top);
-      aniso__pair_add(&hi, &lo, -kk * (b->dh - top));
-      lo -= kk * b->dl;
-      k += kk;
-    }
-    step = (num[c]->x_hi + num[c]->x_lo) - k * (r->dm.x_hi + r->dm.x_lo);
-    b->nh[c] = hi;
-    b->nl[c] = lo;
-    b->sh[c] = aniso__top_bits(step, 9);
-    b->sl[c] = step - b->sh[c];
-  }
-}
-/* (u - k, v - l) at column j0 + t of the block; 0 where aniso__map_uv gives none. */
-ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v) {
-  float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), inv, uu, vv;
-  if (!(dm > 0.0f)) return 0; /* also rejects NaN */
-  inv = 1.0f / dm; /* one division: a reciprocal's rounding is within float's tolerances */
-  uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
-  vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) * inv;
-  if (!isfinite(uu) || !isfinite(vv)) return 0;
-  *u = uu;
-  *v = vv;
-  return 1;
-}
-#endif
-
-#if defined(ANISO__SIMD)
-/* A chunk between the phases of a SIMD build, one array per quantity (what the vector
-   kernels load and store): the coordinates, and the footprint as aniso__footprint. */
-#define ANISO__CHUNK_VF ((ANISO__CHUNK + ANISO__VF - 1) / ANISO__VF * ANISO__VF) /* whole groups of float lanes */
-typedef struct aniso__block {
-  double u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF]; /* (ANISOTROPIC and EWA_FAST load a group's lanes at once) */
-  double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
-  double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
-  double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later filters' plans' */
-  unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
-} aniso__block;
-
-/* Pixel k's footprint, for the filters after TRILINEAR (the others' blocks lack it). */
-ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__footprint *f) {
-  f->at = B->at[k];
-  f->bt = B->bt[k];
-  f->ct = B->ct[k];
-  f->lmin = B->lmin[k];
-  f->major2 = B->major2[k];
-  f->minor2 = B->minor2[k];
-  f->unbounded = (int)((B->unbounded >> k) & 1u);
-}
-
-/* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
-   the operations of aniso_map_uv and aniso__prepare in the same order, so the same
-   values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
-   modes). Every lane runs the same code; the lanes past n see the invalid ellipse
-   and are not used. The coordinates come from the map at the centres of row y from x,
-   or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
-   is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
-   TRILINEAR radius2 too, the later filters all but radius2. */
-ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
-                                           const aniso_ellipse *e, int filter, aniso__block *B) {
-  static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
-  const aniso_map *m = src->map ? src->map : &none;
-  int y = src->y, x = src->x;
-  float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
-  double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
-  const aniso__vd quarter = aniso__vd_set1(0.25), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
-  const aniso__vd yc = aniso__vd_set1(y + 0.5), huge = aniso__vd_set1(1e30);
-  const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
-  const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
-  const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
-  int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  B->done = B->unbounded = 0u;
-  for (k = 0; k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
-    int in = k < n;
-    fA[k] = in ? e[k].A : 0.0f;
-    fB[k] = in ? e[k].B : 0.0f;
-    fC[k] = in ? e[k].C : 0.0f;
-    fF[k] = in ? e[k].F : 0.0f;
-    xs[k] = (double)x + k + 0.5;
-    if (!src->map) {
-      B->u[k] = in ? (double)src->u[k] : 0.0;
-      B->v[k] = in ? (double)src->v[k] : 0.0;
-    }
-  }
-  for (k = 0; k < lanes; k += ANISO__VD) {
-    aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), Bc = aniso__vd_load_float(fB + k);
-    aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
-    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi), uu, vv;
-    if (src->map) {
-      uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
-      vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
-    } else {
-      uu = aniso__vd_load(B->u + k);
-      vv = aniso__vd_load(B->v + k);
-    }
-    aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
-    aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
-    aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
-    aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax;
-    aniso__md ok;
-    det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
-    lmax = aniso__vd_add(aniso__vd_mul(half, aniso__vd_add(at, ct)),
-                         aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
-    /* finite: x - x is 0, not NaN */
-    ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
-    aniso__vd_store(B->u + k, uu);
-    aniso__vd_store(B->v + k, vv);
-    B->done |= (unsigned long long)aniso__md_bits(ok) << k;
-    if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
-      aniso__md wide = aniso__vd_gt(det, zero);
-      aniso__vd major2 = aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
-      aniso__md bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
-      if (filter == ANISO_FILTER_TRILINEAR) {
-        aniso__vd_store(B->radius2 + k, aniso__vd_select(bounded, major2, aniso__vd_set1(1e300)));
-        continue;
-      }
-      aniso__vd_store(B->at + k, at);
-      aniso__vd_store(B->bt + k, bt);
-      aniso__vd_store(B->ct + k, ct);
-      aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
-      aniso__vd_store(B->major2 + k, major2);
-      aniso__vd_store(B->minor2 + k, aniso__vd_div(F, lmax));
-      B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
-    }
-  }
-  if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
-}
-
-/* ANISOTROPIC's and EWA_FAST's plans of a chunk's pixels, an array a quantity (what
-   aniso__probe_chunk's lanes load), as aniso__plan's fields; probes 0 where a pixel has
-   no footprint or one trilinear probe, and in the lanes past the chunk's last group of
-   ANISO__VF pixels. */
-typedef struct aniso__probe_lines {
-  double mu[ANISO__CHUNK_VF], mv[ANISO__CHUNK_VF];
-  float probes[ANISO__CHUNK_VF], step2[ANISO__CHUNK_VF];
-} aniso__probe_lines;
-
-/* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
-   a time (the same operations, so the same plans), with aniso__major_direction in
-   lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
-ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                            int pad, aniso__probe_lines *line, double *radius2) {
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
-  const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
-  const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
-  const aniso__vd cap = aniso__vd_set1(ANISO_MAX_ANISOTROPY / 2);
-  int fast = p->filter == ANISO_FILTER_EWA_FAST, k;
-  for (k = 0; k < pad; k += ANISO__VD) {
-    aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k);
-    aniso__vd lmin = aniso__vd_load(B->lmin + k), hb = aniso__vd_mul(half, aniso__vd_load(B->bt + k));
-    aniso__vd vt = aniso__vd_sub(lmin, aniso__vd_load(B->at + k)), ws = aniso__vd_sub(lmin, aniso__vd_load(B->ct + k));
-    aniso__vd vs, len, ds, dt;
-    aniso__md swap = aniso__vd_gt(aniso__vd_add(aniso__vd_mul(ws, ws), aniso__vd_mul(hb, hb)),
-                                  aniso__vd_add(aniso__vd_mul(hb, hb), aniso__vd_mul(vt, vt)));
-    vs = aniso__vd_select(swap, ws, hb);
-    vt = aniso__vd_select(swap, hb, vt);
-    len = aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
-    ds = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vs, len), one);
-    dt = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vt, len), zero);
-    if (!fast) {
-      aniso__vd ratio = aniso__vd_sqrt(aniso__vd_div(major2, minor2)), major = aniso__vd_sqrt(major2), count;
-      count = aniso__vd_sub(zero, aniso__vd_floor(aniso__vd_sub(zero, ratio))); /* ceil */
-      count = aniso__vd_select(aniso__vd_gt(most, ratio), count, most);
-      count = aniso__vd_select(aniso__vd_gt(one, count), one, count);
-      aniso__vd_store_float(line->probes + k, count);
-      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(major, ds), iw));
-      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
-      aniso__vd_store(radius2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
-    } else {
-      aniso__vd kept = aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
-      aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
-      aniso__md far = aniso__vd_gt(reach, cap);
-      spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
-      reach = aniso__vd_select(far, cap, reach);
-      h = aniso__vd_floor(reach);
-      h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
-      wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
-      aniso__vd_store_float(line->probes + k, aniso__vd_add(aniso__vd_mul(two, h), one));
-      aniso__vd_store_float(line->step2 + k, aniso__vd_div(one, aniso__vd_mul(reach, reach)));
-      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(wide, ds), iw));
-      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(wide, dt), ih));
-      aniso__vd_store(radius2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
-    }
-  }
-  for (k = 0; k < ANISO__CHUNK_VF; k++) {
-    if (k < pad && ((B->done >> k) & 1u) && !((B->unbounded >> k) & 1u)) continue;
-    line->probes[k] = 0.0f; /* no footprint, or one trilinear probe, as the scalar plans */
-    line->mu[k] = line->mv[k] = 0.0;
-    line->step2[k] = 0.0f;
-    if (k < pad) radius2[k] = (B->done >> k) & 1u ? ANISO__HUGE : 0.0;
-  }
-}
-
-/* The sides of the levels of ANISO__VD pixels, and their reciprocals, in lanes.
-   Neighbouring pixels mostly share a level, and then they are one broadcast. */
-ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__vd *w, aniso__vd *h,
-                                      aniso__vd *iw, aniso__vd *ih) {
-  double side[4][ANISO__VD];
-  int j, same = 1;
-  for (j = 1; j < ANISO__VD; j++) same &= level[j] == level[0];
-  if (same) {
-    const aniso__level *L = &t->level[level[0]];
-    *w = aniso__vd_set1(L->w);
-    *h = aniso__vd_set1(L->h);
-    *iw = aniso__vd_set1(L->inv_w);
-    *ih = aniso__vd_set1(L->inv_h);
-    return;
-  }
-  for (j = 0; j < ANISO__VD; j++) {
-    const aniso__level *L = &t->level[level[j]];
-    side[0][j] = L->w;
-    side[1][j] = L->h;
-    side[2][j] = L->inv_w;
-    side[3][j] = L->inv_h;
-  }
-  *w = aniso__vd_load(side[0]);
-  *h = aniso__vd_load(side[1]);
-  *iw = aniso__vd_load(side[2]);
-  *ih = aniso__vd_load(side[3]);
-}
-
-/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: TRILINEAR's levels are those of
-   the major radius (aniso__plan_trilinear's, picked by aniso__pick_levels), the
-   others read level 0; then where each pixel reads on them is found ANISO__VD
-   pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
-   operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
-   reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
-   Then the texels are read, pixel after pixel. */
-ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                               int n, float *out) {
-  aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
-  int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
-  float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
-  unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
-  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
-  const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
-  const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
-  int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
-  int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
-  /* level 0 under a minified footprint: neighbours read texels far apart, so the
-     reads are announced as soon as they are known (0.77x the time for NEAREST on the
-     bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
-  int sparse = !trilinear && numbered;
-  double reach = nearest ? 0.0 : 1.0;
-  if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0); those of pixels without a footprint are unused */
-    aniso__pick_levels(t, p, B->radius2, pad, level[0], frac);
-    for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
-    for (k = 0; k < pad; k += ANISO__VD)
-      blended |= (unsigned long long)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
-    blended &= B->done;
-  } else {
-    memset(level[0], 0, sizeof level[0]);
-  }
-  for (m = 0; m < (blended ? 2 : 1); m++) {
-    for (k = 0; k < n; k += ANISO__VD) {
-      int slow;
-      aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
-      aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
-      if (trilinear) aniso__level_sides(t, level[m] + k, &w, &h, &iw, &ih);
-      /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
-         move nothing that lies inside, and the lanes far outside are the scalar code's) */
-      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
-      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
-      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
-      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
-      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
-      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
-      if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
-        aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
-        aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
-                                     aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(h, fr)));
-        /* texel (fs, fr) is number fr w + fs of its level (exact in double) */
-        aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
-        slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
-      } else {
-        int apart;
-        slow = aniso__taps_simd(p, s, r, w, h, iw, ih, numbered,
-                                at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k, &apart);
-        spread[m] |= (unsigned long long)apart << k;
-      }
-      for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
-      slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
-      wrapped[m] |= (unsigned long long)slow << k;
-      for (j = 0; slow && j < ANISO__VD; j++) {
-        const aniso__level *L = &t->level[level[m][k + j]];
-        aniso__taps *tp = &taps[m][k + j];
-        if (!((slow >> j) & 1)) continue;
-        if (nearest) {
-          tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
-        } else {
-          aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
-                               aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
-        }
-      }
-    }
-  }
-  for (k = 0; k < n; k++) {
-    aniso__v4 value;
-    const aniso__level *L = &t->level[level[0][k]];
-    if (!((B->done >> k) & 1u)) continue;
-    if (nearest && ((wrapped[0] >> k) & 1u)) {
-      aniso__nearest_out(t, p, taps[0][k].at[0], out + 4 * k);
-      continue;
-    }
-    if ((wrapped[0] >> k) & 1u) value = aniso__bilinear_value(L, &taps[0][k]);
-    else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
-    else value = aniso__bilinear_numbered(L, at[0] + k, ANISO__CHUNK, a[0][k], b[0][k], (int)((spread[0] >> k) & 1u));
-    if ((blended >> k) & 1u) {
-      const aniso__level *L1 = L + 1;
-      aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
-                                               : aniso__bilinear_numbered(L1, at[1] + k, ANISO__CHUNK, a[1][k], b[1][k],
-                                                                          (int)((spread[1] >> k) & 1u));
-      value = aniso__v4_lerp(value, next, frac[k]);
-    }
-    aniso__store_linear(t, p, value, out + 4 * k);
-  }
-}
-
-/* TRILINEAR's kernel in SIMD builds, ANISO__VF float lanes at a time. Float holds a
-   level's texel numbers exactly where the texture has at most 2^24 texels (the others
-   take aniso__isotropic_chunk); its coordinates are reduced to their period in double
-   first, so that float keeps their fraction. */
-ANISO__PRIVATE int aniso__trilinear_in_float(const aniso_texture *t) { return (double)t->w * t->h <= 16777216.0; }
-
-/* Integer-valued lanes x onto the n texels of an axis as aniso__wrap_index puts them:
-   REPEAT's x in [-1, n], MIRROR's in [-1, 2n] (a coordinate reduced to its period),
-   CLAMP's and BORDER's any; *beyond: the BORDER lanes off the axis (clamped here, for
-   a real texel number). */
-ANISO__INLINE aniso__vf aniso__vf_wrap(aniso__vf x, aniso__vf n, aniso_wrap mode, aniso__mf *beyond) {
-  const aniso__vf zero = aniso__vf_set1(0.0f), last = aniso__vf_sub(n, aniso__vf_set1(1.0f));
-  *beyond = aniso__vf_gt(zero, zero);
-  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
-    aniso__vf period = mode == ANISO_WRAP_MIRROR ? aniso__vf_add(n, n) : n;
-    x = aniso__vf_select(aniso__vf_gt(zero, x), aniso__vf_add(x, period), x);
-    x = aniso__vf_select(aniso__vf_ge(x, period), aniso__vf_sub(x, period), x);
-    if (mode == ANISO_WRAP_MIRROR) x = aniso__vf_select(aniso__vf_ge(x, n), aniso__vf_sub(aniso__vf_add(n, last), x), x);
-    return x;
-  }
-  if (mode == ANISO_WRAP_BORDER) *beyond = aniso__mf_or(aniso__vf_gt(zero, x), aniso__vf_gt(x, last));
-  return aniso__vf_min(aniso__vf_max(x, zero), last);
-}
-
-/* Texel number at of level L; kind 1: 16-bit, 2: float, 0: any storage. */
-ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, int kind, int at) {
-  size_t k = 4 * (size_t)at;
-  return kind == 1 ? aniso__v4_load16(L->texels16 + k) : kind == 2 ? aniso__v4_load(L->texels + k) : aniso__texel_at(L, k);
-}
-
-/* What aniso__trilinear_chunk found for its pixels: the levels (the second the first where
-   a pixel reads one), texel numbers and weights of the eight taps (four a level), the
-   weight of the border colour, and the pixels left to the scalar code. */
-typedef struct aniso__trilinear_taps {
-  int level[2][ANISO__CHUNK_VF], at[8][ANISO__CHUNK_VF];
-  float weight[8][ANISO__CHUNK_VF], border[ANISO__CHUNK_VF];
-  unsigned long long scalar;
-} aniso__trilinear_taps;
-
-/* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
-ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const aniso__trilinear_taps *T, int first, int k) {
-  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, kind, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
-  int j;
-  for (j = first + 1; j < first + 4; j++)
-    r = aniso__v4_madd(aniso__texel_numbered(L, kind, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
-  return r;
-}
-
-/* The reads: four a level, the second level's only where it has a weight (the
-   magnified pixels and the last level's have none). */
-ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                          const aniso__trilinear_taps *T, int kind, int bordered, float *out) {
-  int k;
-  for (k = 0; k < n; k++) {
-    const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
-    aniso__v4 r;
-    if (!((B->done >> k) & 1u)) continue;
-    if ((T->scalar >> k) & 1u) {
-      float frac;
-      int l = aniso__pick_level(t, p, B->radius2[k], &frac);
-      aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * k);
-      continue;
-    }
-    r = aniso__level_sum(L0, kind, T, 0, k);
-    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, kind, T, 4, k));
-    if (bordered) r = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r);
-    aniso__store_linear(t, p, r, out + 4 * k);
-  }
-}
-
-/* TRILINEAR where aniso__trilinear_in_float: first in double, ANISO__VD pixels at a
-   time, the coordinates reduced to their period (as aniso__texel_centre) and the major
-   radii; then in float lanes the levels (aniso__pick_level's rule, log2 by a series) and
-   where each level's bilinear reads (aniso__bilinear_taps' texels, wraps included), its
-   four weights multiplied out with the level's share, a tap beyond a border edge giving
-   its weight to the border colour; then the reads. A pixel with |u| or |v| of 2^30 or
-   more takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
-ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                               float *out) {
-  aniso__trilinear_taps T;
-  ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
-  ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
-  unsigned long long odd = 0u;
-  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0), dhalf = aniso__vd_set1(0.5);
-  const aniso__vd dtwo = aniso__vd_set1(2.0), reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
-  const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
-  const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
-  const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
-  int k, m, q, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
-  int all = (1 << ANISO__VD) - 1, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
-  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
-  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  T.scalar = 0u;
-  for (k = 0; k < pad; k += ANISO__VD) {
-    aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), x = aniso__vd_load(B->radius2 + k);
-    aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
-                                   aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
-    aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
-    T.scalar |= (unsigned long long)(~aniso__md_bits(near) & all) << k;
-    odd |= (unsigned long long)(~aniso__md_bits(normal) & all) << k;
-    s = aniso__vd_select(near, s, dzero);
-    r = aniso__vd_select(near, r, dzero);
-    if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, s))));
-    else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
-    if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, r))));
-    else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
-    aniso__vd_store_float(u + k, s);
-    aniso__vd_store_float(v + k, r);
-    aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
-  }
-  for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
-  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped; log2 m = 2 atanh(y) / ln 2 */
-    aniso__vf e, mant = aniso__vf_split(aniso__vf_load(lod + k), &e), y, y2, series, l;
-    aniso__mf high = aniso__vf_gt(mant, aniso__vf_set1(1.41421356f)), inside, last;
-    mant = aniso__vf_select(high, aniso__vf_mul(mant, half), mant); /* m in [0.71, 1.42): |y| < 0.172 */
-    e = aniso__vf_select(high, aniso__vf_add(e, one), e);
-    y = aniso__vf_div(aniso__vf_sub(mant, one), aniso__vf_add(mant, one));
-    y2 = aniso__vf_mul(y, y);
-    series = aniso__vf_madd(y2, aniso__vf_set1(1.0f / 9), aniso__vf_set1(1.0f / 7));
-    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 5));
-    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 3));
-    series = aniso__vf_madd(y2, series, one);
-    l = aniso__vf_madd(aniso__vf_mul(y, series), aniso__vf_set1(2.8853900817779268f), e); /* log2 of radius2 */
-    l = aniso__vf_madd(l, half, bias);
-    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
-    inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
-    last = aniso__vf_ge(l, top);
-    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
-    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
-  }
-  odd &= B->done; /* radius2 is not set where a pixel has no footprint */
-  for (k = 0; odd && k < n; k++)
-    if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
-  for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
-    aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k), uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
-    aniso__vf to_border = zero;
-    for (m = 0; m < 2; m++) {
-      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
-      aniso__vf size = aniso__vf_pow2(aniso__vf_sub(zero, l)), share = m ? f : aniso__vf_sub(one, f);
-      aniso__vf w = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(w0, size)), one); /* aniso__half's sides */
-      aniso__vf h = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(h0, size)), one);
-      aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
-      aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
-      aniso__mf bi[2], bj[2];
-      /* off the texture, clamp and border read the same texels 2 texels out as further */
-      if (outside_u) s = aniso__vf_min(aniso__vf_max(s, aniso__vf_set1(-2.0f)), aniso__vf_add(w, one));
-      if (outside_v) r = aniso__vf_min(aniso__vf_max(r, aniso__vf_set1(-2.0f)), aniso__vf_add(h, one));
-      fs = aniso__vf_floor(s);
-      fr = aniso__vf_floor(r);
-      a = aniso__vf_sub(s, fs);
-      b = aniso__vf_sub(r, fr);
-      i[0] = aniso__vf_wrap(fs, w, p->wrap_u, &bi[0]);
-      i[1] = aniso__vf_wrap(aniso__vf_add(fs, one), w, p->wrap_u, &bi[1]);
-      j[0] = aniso__vf_mul(aniso__vf_wrap(fr, h, p->wrap_v, &bj[0]), w);
-      j[1] = aniso__vf_mul(aniso__vf_wrap(aniso__vf_add(fr, one), h, p->wrap_v, &bj[1]), w);
-      wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
-      wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
-      wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
-      wt[2] = aniso__vf_sub(aniso__vf_mul(b, share), wt[3]);
-      for (q = 0; q < 4; q++) {
-        if (bordered) { /* a tap off either axis: the border's weight */
-          aniso__mf off = aniso__mf_or(bi[q & 1], bj[q >> 1]);
-          to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
-          wt[q] = aniso__vf_select(off, zero, wt[q]);
-        }
-        aniso__vf_store_int(T.at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
-        aniso__vf_store(T.weight[4 * m + q] + k, wt[q]);
-      }
-      aniso__vf_store_int(T.level[m] + k, l);
-    }
-    aniso__vf_store(T.border + k, to_border);
-  }
-  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_reads(t, p, B, n, &T, 1, bordered, out);
-  else if (t->storage == ANISO_STORAGE_RGBA32F) aniso__trilinear_reads(t, p, B, n, &T, 2, bordered, out);
-  else aniso__trilinear_reads(t, p, B, n, &T, 0, bordered, out);
-}
-
-
-/* ANISOTROPIC and EWA_FAST in SIMD builds, ANISO__VF pixels at a time, a lane a pixel:
-   first every probe's taps in float lanes, then each pixel's reads, four loads and
-   multiply-adds a probe. A probe's position is its line's centre texel (exact, from
-   the double coordinates) plus a float offset of at most ANISO__PROBE_OFFSET texels,
-   so within 2^-16 texel of the double path's; texel numbers are integer-valued floats,
-   exact on levels of at most 2^24 texels. Each tap's weight carries its level's blend
-   weight and EWA_FAST's Gaussian, so a pixel's sum needs one scale at the end. A pixel
-   beyond those bounds, whose probes cross a border edge, or that has a trilinear probe
-   or a 1 x 1 level, takes aniso__filter itself. */
-#define ANISO__PROBE_OFFSET 256.0
-#define ANISO__PROBE_SLOTS (192 / ANISO__VF) /* two levels of half as many probes a batch: 6 KB of taps */
-
-/* A group's pixels in lanes; [0] of a pair is a pixel's finer level, [1] its coarser
-   (the finer again where it blends none); lanes without probes have n 0. */
-typedef struct aniso__probe_group {
-  float n[ANISO__VF], step[ANISO__VF], half[ANISO__VF], step2[ANISO__VF]; /* probes, 1 / (n + 1), EWA_FAST's */
-  float blend[2][ANISO__VF];                                              /* 1 - frac, frac */
-  float w[2][ANISO__VF], h[2][ANISO__VF];
-  float i[2][ANISO__VF], j[2][ANISO__VF]; /* the texel of the line's centre */
-  float s[2][ANISO__VF], r[2][ANISO__VF]; /* the centre's offset from that texel */
-  float ms[2][ANISO__VF], mt[2][ANISO__VF]; /* the line, in the level's texels */
-  int level[2][ANISO__VF];
-} aniso__probe_group;
-
-/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans:
-   line, level and frac; coordinates u, v): returns the lanes that have probes (bit j
-   for lane j); *direct: the pixels left to aniso__filter; *most: the most probes of a
-   lane; *levels: 2 where a lane blends two levels. */
-ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
-                                         const int *level, const float *frac, const double *u, const double *v,
-                                         unsigned long long done, int first, int count, aniso__probe_group *G,
-                                         int *direct, int *most, int *levels) {
-  double cs[ANISO__VD], cr[ANISO__VD];
-  const double *gu = u + first, *gv = v + first, *mu = line->mu + first, *mv = line->mv + first;
-  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
-  const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
-  const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
-  const aniso__vd exact = aniso__vd_set1(16777216.0);
-  const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(frac + first), n = aniso__vf_load(line->probes + first);
-  int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
-  int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int mine = (int)((done >> first) & ((1ull << count) - 1u)), lanes, longest = 0, blends = 0, j, m;
-  lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
-  for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
-    int in = (lanes >> j) & 1, blend = in && frac[first + j] > 0.0f;
-    G->level[0][j] = in ? level[first + j] : 0;
-    G->level[1][j] = G->level[0][j] + blend;
-    blends |= blend;
-    longest = in && line->probes[first + j] > (float)longest ? (int)line->probes[first + j] : longest;
-  }
-  *levels = 1 + blends;
-  aniso__vf_store(G->n, n);
-  aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
-  aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n - 1) / 2 */
-  aniso__vf_store(G->step2, p->filter == ANISO_FILTER_EWA_FAST ? aniso__vf_load(line->step2 + first) : aniso__vf_set1(0.0f));
-  aniso__vf_store(G->blend[0], aniso__vf_sub(unit, f));
-  aniso__vf_store(G->blend[1], f);
-  for (m = 0; m < *levels; m++) {
-    int bounded = 0, outside, i;
-    for (j = 0; j < ANISO__VF; j += ANISO__VD) {
-      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), w, h, iw, ih, ms, mt, area, fs, fr;
-      aniso__md in, ok;
-      aniso__level_sides(t, G->level[m] + j, &w, &h, &iw, &ih);
-      ms = aniso__vd_mul(aniso__vd_load(mu + j), w);
-      mt = aniso__vd_mul(aniso__vd_load(mv + j), h);
-      area = aniso__vd_mul(w, h);
-      /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
-      ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
-                         aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
-      ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
-      bounded |= aniso__md_bits(ok) << j;
-      /* the centre, as aniso__texel_centre finds it inside */
-      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
-      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
-      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
-      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
-      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
-      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
-      /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
-      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near), aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
-                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near), aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
-      outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
-      if (outside) { /* far outside: the scalar code */
-        aniso__vd_store(cs, s);
-        aniso__vd_store(cr, r);
-        for (i = 0; i < ANISO__VD; i++) {
-          const aniso__level *L = &t->level[G->level[m][j + i]];
-          if (!((outside >> i) & 1)) continue;
-          cs[i] = aniso__texel_centre(gu[j + i], L->w, p->wrap_u, 0.5 * fabs(mu[j + i] * L->w) + 1.0);
-          cr[i] = aniso__texel_centre(gv[j + i], L->h, p->wrap_v, 0.5 * fabs(mv[j + i] * L->h) + 1.0);
-        }
-        s = aniso__vd_load(cs);
-        r = aniso__vd_load(cr);
-      }
-      fs = aniso__vd_floor(s); /* split into the texel and the offset */
-      fr = aniso__vd_floor(r);
-      aniso__vd_store_float(G->i[m] + j, fs);
-      aniso__vd_store_float(G->j[m] + j, fr);
-      aniso__vd_store_float(G->s[m] + j, aniso__vd_sub(s, fs));
-      aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
-      aniso__vd_store_float(G->ms[m] + j, ms);
-      aniso__vd_store_float(G->mt[m] + j, mt);
-      aniso__vd_store_float(G->w[m] + j, w);
-      aniso__vd_store_float(G->h[m] + j, h);
-    }
-    bounded = ~bounded & lanes;
-    for (j = 0; bounded && j < ANISO__VF; j++) /* beyond: aniso__filter's, and no probes here */
-      if ((bounded >> j) & 1) {
-        G->n[j] = 0.0f;
-        G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
-        bounded &= ~(1 << j);
-        lanes &= ~(1 << j);
-      }
-  }
-  *direct = mine & ~lanes;
-  *most = longest;
-  return lanes;
-}
-
-/* Integer-valued lanes x and x + 1 onto 0..n-1 as aniso__wrap_index puts them
-   (aniso__vd_wrap2's arithmetic in float, exact below 2^24; inv: 1 / n); returns the
-   lanes whose x or x + 1 lies beyond a border edge (their values clamped). */
-ANISO__INLINE int aniso__vf_wrap2(aniso__vf x, aniso__vf n, aniso__vf inv, aniso_wrap mode, aniso__vf *x0,
-                                  aniso__vf *x1) {
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f);
-  aniso__vf next = aniso__vf_add(x, one), last = aniso__vf_sub(n, one);
-  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
-    int mirror = mode == ANISO_WRAP_MIRROR;
-    aniso__vf period = mirror ? aniso__vf_add(n, n) : n, end = aniso__vf_sub(period, one), m, m1;
-    aniso__vf q = aniso__vf_floor(aniso__vf_mul(x, mirror ? aniso__vf_mul(inv, aniso__vf_set1(0.5f)) : inv));
-    m = aniso__vf_sub(x, aniso__vf_mul(q, period));
-    m = aniso__vf_select(aniso__vf_gt(zero, m), aniso__vf_add(m, period), m); /* the quotient's rounding undone */
-    m = aniso__vf_select(aniso__vf_ge(m, period), aniso__vf_sub(m, period), m);
-    m1 = aniso__vf_select(aniso__vf_ge(m, end), zero, aniso__vf_add(m, one));
-    if (mirror) {
-      m = aniso__vf_select(aniso__vf_ge(m, n), aniso__vf_sub(end, m), m);
-      m1 = aniso__vf_select(aniso__vf_ge(m1, n), aniso__vf_sub(end, m1), m1);
-    }
-    *x0 = m;
-    *x1 = m1;
-    return 0;
-  }
-  *x0 = aniso__vf_min(aniso__vf_max(x, zero), last);
-  *x1 = aniso__vf_min(aniso__vf_max(next, zero), last);
-  if (mode == ANISO_WRAP_CLAMP) return 0;
-  return ~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_ge(last, next))) & ((1 << ANISO__VF) - 1);
-}
-
-/* The taps of probes first .. first + count - 1 of a group's lanes, probe i's on level
-   m in slot (i - first) levels + m: texel numbers at[slot][tap][lane], weights
-   wt[slot][4 lane + tap] (taps i0 j0, i1 j0, i0 j1, i1 j1). *spread: set where a lane
-   wrapped (else taps 1-3 lie beside tap 0 for every lane); *gauss: EWA_FAST's weights
-   summed per lane. Returns the lanes whose taps cross a border edge. */
-ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, int first, int count,
-                                      int levels, int (*at)[4][ANISO__VF], float (*wt)[4 * ANISO__VF], int *spread,
-                                      aniso__vf *gauss) {
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
-  int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
-  for (q = 0; q < count; q++) {
-    aniso__vf i = aniso__vf_set1((float)(first + q)), c = one;
-    aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), half);
-    aniso__mf active = aniso__vf_gt(aniso__vf_load(G->n), i);
-    int live = aniso__mf_bits(active);
-    if (fast) { /* aniso__ewa_fast_weights' polynomial */
-      aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half)), g;
-      aniso__vf x = aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2));
-      g = aniso__vf_madd(x, aniso__vf_set1(-0.2985690f), aniso__vf_set1(0.9046840f));
-      g = aniso__vf_madd(x, g, aniso__vf_set1(-1.3018601f));
-      g = aniso__vf_madd(x, g, one);
-      g = aniso__vf_mul(aniso__vf_madd(x, aniso__vf_set1(-1.0f), one), g);
-      c = aniso__vf_select(active, g, zero);
-      *gauss = aniso__vf_add(*gauss, c);
-    }
-    for (m = 0; m < levels; m++) {
-      int (*tap)[ANISO__VF] = at[q * levels + m];
-      aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]), cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
-      aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
-      aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
-      aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
-      aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
-      aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
-      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
-        crossed |= aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, &x, &x1) & live;
-        *spread = 1;
-      }
-      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
-        crossed |= aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, &y, &y1) & live;
-        *spread = 1;
-      }
-      row0 = aniso__vf_mul(y, w);
-      row1 = aniso__vf_mul(y1, w);
-      aniso__vf_store_int(tap[0], aniso__vf_add(row0, x));
-      aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
-      aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
-      aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
-      ga = aniso__vf_sub(one, a);
-      gb = aniso__vf_mul(aniso__vf_sub(one, b), cb);
-      fb = aniso__vf_mul(b, cb);
-      aniso__vf_store4(wt[q * levels + m], aniso__vf_mul(ga, gb), aniso__vf_mul(a, gb), aniso__vf_mul(ga, fb),
-                       aniso__vf_mul(a, fb));
-    }
-  }
-  return crossed;
-}
-
-/* A probe's four taps of 16-bit texels times their weights (w: the four), summed over
-   probes: each row's two texels in one 16-byte row (aniso__row16: one load where they
-   lie beside each other, else two 8-byte loads); with AVX-512 the four taps fill one
-   register, with AVX2 two, else four aniso__v4. */
-#if defined(ANISO__SSE2)
-typedef __m128i aniso__row16;
-ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return _mm_loadu_si128((const __m128i *)(const void *)p); }
-ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
-  return _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)p), _mm_loadl_epi64((const __m128i *)(const void *)q));
-}
-#else
-typedef uint16x8_t aniso__row16;
-ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return vld1q_u16(p); }
-ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
-  return vcombine_u16(vld1_u16(p), vld1_u16(q));
-}
-#endif
-#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
-typedef __m512 aniso__taps4;
-ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) { return _mm512_setzero_ps(); }
-ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
-  __m512 x = _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(row0), row1, 1)));
-  __m512 each = _mm512_permutexvar_ps(_mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0),
-                                      _mm512_castps128_ps512(_mm_loadu_ps(w)));
-  return _mm512_fmadd_ps(x, each, sum);
-}
-ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
-  __m256 half = _mm256_add_ps(_mm512_castps512_ps256(sum), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(sum), 1)));
-  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
-}
-#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
-typedef struct aniso__taps4 { __m256 top, bottom; } aniso__taps4;
-ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
-  aniso__taps4 z;
-  z.top = z.bottom = _mm256_setzero_ps();
-  return z;
-}
-ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
-  __m256 each = _mm256_castps128_ps256(_mm_loadu_ps(w));
-  sum.top = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row0)),
-                           _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1)), sum.top);
-  sum.bottom = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row1)),
-                              _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(2, 2, 2, 2, 3, 3, 3, 3)), sum.bottom);
-  return sum;
-}
-ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
-  __m256 half = _mm256_add_ps(sum.top, sum.bottom);
-  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
-}
-#else
-typedef struct aniso__taps4 { aniso__v4 tap[4]; } aniso__taps4;
-ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
-  aniso__taps4 z;
-  z.tap[0] = z.tap[1] = z.tap[2] = z.tap[3] = aniso__v4_set1(0.0f);
-  return z;
-}
-#if defined(ANISO__SSE2)
-ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
-  return _mm_cvtepi32_ps(second ? _mm_unpackhi_epi16(row, _mm_setzero_si128()) : _mm_unpacklo_epi16(row, _mm_setzero_si128()));
-}
-#else
-ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
-  return vcvtq_f32_u32(vmovl_u16(second ? vget_high_u16(row) : vget_low_u16(row)));
-}
-#endif
-ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
-  sum.tap[0] = aniso__v4_madd(aniso__row16_texel(row0, 0), aniso__v4_set1(w[0]), sum.tap[0]);
-  sum.tap[1] = aniso__v4_madd(aniso__row16_texel(row0, 1), aniso__v4_set1(w[1]), sum.tap[1]);
-  sum.tap[2] = aniso__v4_madd(aniso__row16_texel(row1, 0), aniso__v4_set1(w[2]), sum.tap[2]);
-  sum.tap[3] = aniso__v4_madd(aniso__row16_texel(row1, 1), aniso__v4_set1(w[3]), sum.tap[3]);
-  return sum;
-}
-ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
-  return aniso__v4_add(aniso__v4_add(sum.tap[0], sum.tap[2]), aniso__v4_add(sum.tap[1], sum.tap[3]));
-}
-#endif
-
-/* One probe's taps on level L (tap: its texel numbers, a lane's, ANISO__VF apart; w:
-   their weights): 16-bit storage into *quad (aniso__taps4), the others a texel at a
-   time into part, a sum a tap so that the multiply-adds do not wait on each other. */
-ANISO__INLINE void aniso__probe_read(const aniso__level *L, int sixteen, int spread, const int *tap, const float *w,
-                                     aniso__taps4 *quad, aniso__v4 *part) {
-  size_t k0 = 4 * (size_t)tap[0], k1 = k0 + 4, k2 = k0 + 4 * (size_t)L->w, k3 = k2 + 4;
-  if (spread) {
-    k1 = 4 * (size_t)tap[ANISO__VF];
-    k2 = 4 * (size_t)tap[2 * ANISO__VF];
-    k3 = 4 * (size_t)tap[3 * ANISO__VF];
-  }
-  if (sixteen) {
-    const unsigned short *x = L->texels16;
-    *quad = spread ? aniso__taps4_add16(*quad, aniso__row16_pair(x + k0, x + k1), aniso__row16_pair(x + k2, x + k3), w)
-                   : aniso__taps4_add16(*quad, aniso__row16_load(x + k0), aniso__row16_load(x + k2), w);
-    return;
-  }
-  part[0] = aniso__v4_madd(aniso__texel_at(L, k0), aniso__v4_set1(w[0]), part[0]);
-  part[1] = aniso__v4_madd(aniso__texel_at(L, k1), aniso__v4_set1(w[1]), part[1]);
-  part[2] = aniso__v4_madd(aniso__texel_at(L, k2), aniso__v4_set1(w[2]), part[2]);
-  part[3] = aniso__v4_madd(aniso__texel_at(L, k3), aniso__v4_set1(w[3]), part[3]);
-}
-
-/* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
-   to *sum; both levels of a probe in one loop (a loop's end is a branch mispredicted
-   about once a pixel: 0.91x the time for ANISOTROPIC, 0.87x for EWA_FAST, than a loop
-   a level). sixteen and spread are constants at each call. */
-ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int spread, const aniso__probe_group *G,
-                                      int lane, int first, int end, int levels, int (*at)[4][ANISO__VF],
-                                      float (*wt)[4 * ANISO__VF], aniso__v4 *sum) {
-  const aniso__level *L0 = &t->level[G->level[0][lane]], *L1 = &t->level[G->level[1][lane]];
-  aniso__taps4 quad[2];
-  aniso__v4 part[2][4];
-  int i, k;
-  for (k = 0; k < 2; k++) {
-    quad[k] = aniso__taps4_zero();
-    part[k][0] = part[k][1] = part[k][2] = part[k][3] = aniso__v4_set1(0.0f);
-  }
-  if (L1 != L0) { /* two levels, so levels is 2 */
-    for (i = first; i < end; i++) {
-      aniso__probe_read(L0, sixteen, spread, at[2 * (i - first)][0] + lane, wt[2 * (i - first)] + 4 * lane, &quad[0], part[0]);
-      aniso__probe_read(L1, sixteen, spread, at[2 * (i - first) + 1][0] + lane, wt[2 * (i - first) + 1] + 4 * lane, &quad[1],
-                        part[1]);
-    }
-  } else {
-    for (i = first; i < end; i++)
-      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane, &quad[0],
-                        part[0]);
-  }
-  if (sixteen) {
-    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__taps4_sum(quad[0]), aniso__taps4_sum(quad[1])));
-    return;
-  }
-  for (k = 0; k < 2; k++)
-    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[k][0], part[k][2]), aniso__v4_add(part[k][1], part[k][3])));
-}
-
-/* The chunk's pixels with probes, group by group; returns those left to aniso__filter,
-   their plans made (the caller filters them, so that its frame is not under this one). */
-ANISO__OUT_OF_LINE unsigned long long aniso__probe_chunk(const aniso_texture *t, const aniso__params *p,
-                                                         const aniso__probe_lines *line, const int *level,
-                                                         const float *frac, const double *u, const double *v,
-                                                         unsigned long long done, int n, aniso__plan *plan, float *out) {
-  unsigned long long left = 0u;
-  int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
-  float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
-  aniso__probe_group G;
-  aniso__v4 sum[ANISO__VF];
-  int sixteen = t->level[0].texels16 != NULL, group, j; /* every level has the same storage */
-  for (group = 0; group < n; group += ANISO__VF) {
-    int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
-    aniso__vf gauss = aniso__vf_set1(0.0f);
-    lanes = aniso__probe_group_of(t, p, line, level, frac, u, v, done, group, count, &G, &direct, &most, &levels);
-    /* as many probes a batch whatever the group's levels: a pixel's sums, cut by batch,
-       do not depend on its neighbours (test_determinism: rows shaded in pieces) */
-    batch = ANISO__PROBE_SLOTS / 2;
-    for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
-    for (first = 0; lanes && first < most; first += batch) {
-      int end = most - first < batch ? most : first + batch, spread = 0, crossed;
-      crossed = aniso__probe_slots(p, &G, first, end - first, levels, at, wt, &spread, &gauss);
-      direct |= crossed;
-      lanes &= ~crossed;
-      for (j = 0; j < ANISO__VF; j++) {
-        int last = (int)G.n[j] < end ? (int)G.n[j] : end;
-        if (!((lanes >> j) & 1) || last <= first) continue;
-        if (sixteen && !spread) aniso__probe_reads(t, 1, 0, &G, j, first, last, levels, at, wt, &sum[j]);
-        else if (sixteen) aniso__probe_reads(t, 1, 1, &G, j, first, last, levels, at, wt, &sum[j]);
-        else aniso__probe_reads(t, 0, spread, &G, j, first, last, levels, at, wt, &sum[j]);
-      }
-    }
-    if (p->filter == ANISO_FILTER_EWA_FAST) aniso__vf_store(scale, gauss);
-    else aniso__vf_store(scale, aniso__vf_load(G.n));
-    for (j = 0; j < count; j++) {
-      int k = group + j;
-      aniso__plan *pl = &plan[k];
-      if ((lanes >> j) & 1) {
-        aniso__store_linear(t, p, aniso__v4_mul(sum[j], aniso__v4_set1(1.0f / scale[j])), out + 4 * k);
-      } else if ((direct >> j) & 1) { /* the plan aniso__plan_of would have made */
-        pl->probes = (int)line->probes[k];
-        pl->mu = line->mu[k];
-        pl->mv = line->mv[k];
-        pl->step2 = line->step2[k];
-        aniso__plan_finish(t, p, pl, level[k], frac[k]);
-        left |= 1ull << k;
-      }
-    }
-  }
-  return left;
-}
-
-#endif
+/* ---- spans ----------------------------------------------------------------------------------- */
 
 #if defined(ANISO__SIMD)
 /* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own block, so
