@@ -2026,6 +2026,9 @@ ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm512_sqrt_pd(a); 
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return (aniso__md)(a & b); }
+ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return (aniso__md)(a | b); }
+ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return _mm512_min_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm512_max_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm512_mask_blend_pd(m, b, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
@@ -2055,6 +2058,9 @@ ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm256_sqrt_pd(a); 
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm256_and_pd(a, b); }
+ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return _mm256_or_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return _mm256_min_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm256_max_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm256_blendv_pd(b, a, m); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm256_floor_pd(a); }
@@ -2097,6 +2103,9 @@ ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm_sqrt_pd(a); }
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm_cmpgt_pd(a, b); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm_cmpge_pd(a, b); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm_and_pd(a, b); }
+ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return _mm_or_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return _mm_min_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm_max_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
   return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
 }
@@ -2123,6 +2132,9 @@ ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return vsqrtq_f64(a); }
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return vcgtq_f64(a, b); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return vcgeq_f64(a, b); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return vandq_u64(a, b); }
+ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return vorrq_u64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return vminq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return vmaxq_f64(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return vbslq_f64(m, a, b); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) {
   return (int)(vgetq_lane_u64(m, 0) & 1u) | (int)((vgetq_lane_u64(m, 1) & 1u) << 1);
@@ -2312,6 +2324,44 @@ ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued i
 
 /* The probes' 16-bit taps (aniso__probe_read): SIMD builds only. */
 #if defined(ANISO__SIMD)
+/* The lane wrap, one body for double lanes (aniso__vd_wrap2) and float lanes (aniso__vf_wrap2):
+   integer-valued lanes x and x + 1 onto 0..n-1 as aniso__wrap_index puts them (exact while
+   |x| < 2^30 in double, 2^24 in float; inv: 1 / n). Where x is known to lie in [-1, 2n] (a
+   coordinate reduced to its period: reduced) repeat and mirror need no quotient. Clamp and
+   border clamp; *off0, *off1: the border's lanes of x, of x + 1, off the axis (none otherwise). */
+#define ANISO__DEFINE_WRAP2(P, V, Q, M)                                                                               \
+  ANISO__INLINE void aniso__##P##_wrap2(V x, V n, V inv, aniso_wrap mode, int reduced, V *x0, V *x1, M *off0,   \
+                                        M *off1) {                                                             \
+    const V zero = aniso__##P##_set1(0), one = aniso__##P##_set1(1), last = aniso__##P##_sub(n, one);          \
+    V next = aniso__##P##_add(x, one);                                                                         \
+    *off0 = *off1 = aniso__##P##_gt(zero, zero);                                                               \
+    if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {                                              \
+      int mirror = mode == ANISO_WRAP_MIRROR;                                                                  \
+      V period = mirror ? aniso__##P##_add(n, n) : n, end = aniso__##P##_sub(period, one), m = x, m1;          \
+      if (!reduced) { /* m = x - q period, exact: integers */                                                  \
+        V q = aniso__##P##_mul(x, mirror ? aniso__##P##_mul(inv, aniso__##P##_set1(0.5)) : inv);               \
+        m = aniso__##P##_sub(x, aniso__##P##_mul(aniso__##P##_floor(q), period));                              \
+      }                                                                                                        \
+      m = aniso__##P##_select(aniso__##P##_gt(zero, m), aniso__##P##_add(m, period), m); /* q's rounding */   \
+      m = aniso__##P##_select(aniso__##P##_ge(m, period), aniso__##P##_sub(m, period), m);                     \
+      m1 = aniso__##P##_select(aniso__##P##_ge(m, end), zero, aniso__##P##_add(m, one));                       \
+      if (mirror) { /* the second half of the period runs back */                                              \
+        m = aniso__##P##_select(aniso__##P##_ge(m, n), aniso__##P##_sub(end, m), m);                           \
+        m1 = aniso__##P##_select(aniso__##P##_ge(m1, n), aniso__##P##_sub(end, m1), m1);                       \
+      }                                                                                                        \
+      *x0 = m;                                                                                                 \
+      *x1 = m1;                                                                                                \
+      return;                                                                                                  \
+    }                                                                                                          \
+    *x0 = aniso__##P##_min(aniso__##P##_max(x, zero), last);                                                   \
+    *x1 = aniso__##P##_min(aniso__##P##_max(next, zero), last);                                                \
+    if (mode != ANISO_WRAP_BORDER) return;                                                                     \
+    *off0 = aniso__##Q##_or(aniso__##P##_gt(zero, x), aniso__##P##_gt(x, last));                               \
+    *off1 = aniso__##Q##_or(aniso__##P##_gt(zero, next), aniso__##P##_gt(next, last));                         \
+  }
+ANISO__DEFINE_WRAP2(vd, aniso__vd, md, aniso__md)
+ANISO__DEFINE_WRAP2(vf, aniso__vf, mf, aniso__mf)
+
 /* A probe's four taps of 16-bit texels times their weights (w: the four), summed over
    probes: each row's two texels in one 16-byte row (aniso__row16: one load where they
    lie beside each other, else two 8-byte loads); with AVX-512 the four taps fill one
@@ -3594,36 +3644,6 @@ ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, flo
 }
 
 #if defined(ANISO__SIMD)
-/* Integer-valued lanes x (|x| < 2^30) and x + 1 onto 0..n-1 as aniso__wrap_index puts
-   them, for REPEAT, MIRROR and CLAMP (inv: 1 / n); BORDER lanes come back as they are,
-   for the caller to test. */
-ANISO__INLINE void aniso__vd_wrap2(aniso__vd x, aniso__vd n, aniso__vd inv, aniso_wrap mode, aniso__vd *x0,
-                                   aniso__vd *x1) {
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0);
-  aniso__vd next = aniso__vd_add(x, one);
-  if (mode == ANISO_WRAP_CLAMP) {
-    aniso__vd last = aniso__vd_sub(n, one);
-    *x0 = aniso__vd_select(aniso__vd_gt(x, last), last, aniso__vd_select(aniso__vd_gt(zero, x), zero, x));
-    *x1 = aniso__vd_select(aniso__vd_gt(next, last), last, aniso__vd_select(aniso__vd_gt(zero, next), zero, next));
-  } else if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
-    int mirror = mode == ANISO_WRAP_MIRROR;
-    aniso__vd period = mirror ? aniso__vd_add(n, n) : n, last = aniso__vd_sub(period, one);
-    aniso__vd q = aniso__vd_floor(aniso__vd_mul(x, mirror ? aniso__vd_mul(inv, aniso__vd_set1(0.5)) : inv));
-    aniso__vd m = aniso__vd_sub(x, aniso__vd_mul(q, period)), m1; /* exact: integers */
-    m = aniso__vd_select(aniso__vd_gt(zero, m), aniso__vd_add(m, period), m); /* the quotient's rounding undone */
-    m = aniso__vd_select(aniso__vd_ge(m, period), aniso__vd_sub(m, period), m);
-    m1 = aniso__vd_select(aniso__vd_ge(m, last), zero, aniso__vd_add(m, one));
-    if (mirror) { /* the second half of the period runs back */
-      m = aniso__vd_select(aniso__vd_ge(m, n), aniso__vd_sub(last, m), m);
-      m1 = aniso__vd_select(aniso__vd_ge(m1, n), aniso__vd_sub(last, m1), m1);
-    }
-    *x0 = m;
-    *x1 = m1;
-  } else {
-    *x0 = x;
-    *x1 = next;
-  }
-}
 
 /* Where bilinear reads at (s, r) (ANISO__VD lanes, in texels of levels w x h; iw, ih:
    1 / w, 1 / h) take their four taps, as aniso__bilinear_taps finds them: the texel
@@ -3638,6 +3658,7 @@ ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__v
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
   const aniso__vd near = aniso__vd_set1(-1073741824.0);
   aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
+  aniso__md off0, off1;
   aniso__md ok = aniso__md_and(aniso__md_and(aniso__vd_gt(far, s), aniso__vd_gt(s, near)),
                                aniso__md_and(aniso__vd_gt(far, r), aniso__vd_gt(r, near))); /* and not NaN */
   aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)),
@@ -3652,8 +3673,8 @@ ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__v
   }
   if (p->wrap_u == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
   if (p->wrap_v == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
-  aniso__vd_wrap2(fs, w, iw, p->wrap_u, &i0, &i1);
-  aniso__vd_wrap2(fr, h, ih, p->wrap_v, &j0, &j1);
+  aniso__vd_wrap2(fs, w, iw, p->wrap_u, 0, &i0, &i1, &off0, &off1); /* ok holds the border's tests */
+  aniso__vd_wrap2(fr, h, ih, p->wrap_v, 0, &j0, &j1, &off0, &off1);
   j0 = aniso__vd_select(ok, aniso__vd_mul(j0, w), zero); /* the scalar taps' lanes: texel 0, a real texel */
   j1 = aniso__vd_select(ok, aniso__vd_mul(j1, w), zero);
   i0 = aniso__vd_select(ok, i0, zero);
@@ -3847,23 +3868,6 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
    first, so that float keeps their fraction. */
 ANISO__PRIVATE int aniso__trilinear_in_float(const aniso_texture *t) { return (double)t->w * t->h <= 16777216.0; }
 
-/* Integer-valued lanes x onto the n texels of an axis as aniso__wrap_index puts them:
-   REPEAT's x in [-1, n], MIRROR's in [-1, 2n] (a coordinate reduced to its period),
-   CLAMP's and BORDER's any; *beyond: the BORDER lanes off the axis (clamped here, for
-   a real texel number). */
-ANISO__INLINE aniso__vf aniso__vf_wrap(aniso__vf x, aniso__vf n, aniso_wrap mode, aniso__mf *beyond) {
-  const aniso__vf zero = aniso__vf_set1(0.0f), last = aniso__vf_sub(n, aniso__vf_set1(1.0f));
-  *beyond = aniso__vf_gt(zero, zero);
-  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
-    aniso__vf period = mode == ANISO_WRAP_MIRROR ? aniso__vf_add(n, n) : n;
-    x = aniso__vf_select(aniso__vf_gt(zero, x), aniso__vf_add(x, period), x);
-    x = aniso__vf_select(aniso__vf_ge(x, period), aniso__vf_sub(x, period), x);
-    if (mode == ANISO_WRAP_MIRROR) x = aniso__vf_select(aniso__vf_ge(x, n), aniso__vf_sub(aniso__vf_add(n, last), x), x);
-    return x;
-  }
-  if (mode == ANISO_WRAP_BORDER) *beyond = aniso__mf_or(aniso__vf_gt(zero, x), aniso__vf_gt(x, last));
-  return aniso__vf_min(aniso__vf_max(x, zero), last);
-}
 
 /* Texel number at of level L; kind 1: 16-bit, 2: float, 0: any storage. */
 ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, int kind, int at) {
@@ -3993,10 +3997,10 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
       fr = aniso__vf_floor(r);
       a = aniso__vf_sub(s, fs);
       b = aniso__vf_sub(r, fr);
-      i[0] = aniso__vf_wrap(fs, w, p->wrap_u, &bi[0]);
-      i[1] = aniso__vf_wrap(aniso__vf_add(fs, one), w, p->wrap_u, &bi[1]);
-      j[0] = aniso__vf_mul(aniso__vf_wrap(fr, h, p->wrap_v, &bj[0]), w);
-      j[1] = aniso__vf_mul(aniso__vf_wrap(aniso__vf_add(fr, one), h, p->wrap_v, &bj[1]), w);
+      aniso__vf_wrap2(fs, w, w, p->wrap_u, 1, &i[0], &i[1], &bi[0], &bi[1]); /* reduced: inv unread */
+      aniso__vf_wrap2(fr, h, h, p->wrap_v, 1, &j[0], &j[1], &bj[0], &bj[1]);
+      j[0] = aniso__vf_mul(j[0], w);
+      j[1] = aniso__vf_mul(j[1], w);
       wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
       wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
       wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
@@ -4217,6 +4221,20 @@ ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const an
   return minor2 * ANISO__R(ANISO__FAST_LEVEL);
 }
 
+/* EWA_FAST's weight of a probe at Q, (1 - Q) (1 + Q (c1 + Q (c2 + c3 Q))), one body for the
+   texel vector (the scalar filter) and the float lanes (the probes' lane kernel). */
+#define ANISO__DEFINE_FAST_WEIGHT(P, V)                                                                               \
+  ANISO__INLINE V aniso__##P##_fast_weight(V q) {                                                              \
+    V w = aniso__##P##_madd(q, aniso__##P##_set1(-0.2985690f), aniso__##P##_set1(0.9046840f));                 \
+    w = aniso__##P##_madd(q, w, aniso__##P##_set1(-1.3018601f));                                               \
+    w = aniso__##P##_madd(q, w, aniso__##P##_set1(1.0f));                                                      \
+    return aniso__##P##_mul(aniso__##P##_madd(q, aniso__##P##_set1(-1.0f), aniso__##P##_set1(1.0f)), w);       \
+  }
+ANISO__DEFINE_FAST_WEIGHT(v4, aniso__v4)
+#if defined(ANISO__SIMD)
+ANISO__DEFINE_FAST_WEIGHT(vf, aniso__vf)
+#endif
+
 /* EWA_FAST's probe weights, weight[i] for probe i of a plan: EWA's weight of Q = (i -
    half)^2 step2, (exp(-2 Q) - exp(-2)) / (1 - exp(-2)), as a cubic times (1 - Q): within
    3.7e-4 of it over [0, 1], 1 at 0 and 0 at 1, smooth (the table's bins would step).
@@ -4225,20 +4243,15 @@ ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const an
 ANISO__PRIVATE float aniso__ewa_fast_weights(const aniso__plan *pl, float *weight) {
   static const float in[8] = {1, 1, 1, 1, 0, 0, 0, 0}; /* from 4 - (probes left): the lanes in use */
   static const float lane[4] = {0, 1, 2, 3};
-  const aniso__v4 one = aniso__v4_set1(1.0f), minus = aniso__v4_set1(-1.0f);
   aniso__v4 sum = aniso__v4_set1(0.0f), step2;
   float part[4];
   int half = (pl->probes - 1) / 2, k;
   if (pl->probes <= 0) return 1.0f; /* one trilinear probe, unweighted (step2 unset) */
   step2 = aniso__v4_set1(pl->step2);
-  for (k = 0; k < pl->probes; k += 4) { /* (1 - Q) (1 + Q (-1.3018601 + Q (0.9046840 - 0.2985690 Q))) */
+  for (k = 0; k < pl->probes; k += 4) {
     aniso__v4 d = aniso__v4_add(aniso__v4_load(lane), aniso__v4_set1((float)(k - half))), q, w;
     q = aniso__v4_mul(aniso__v4_mul(d, d), step2);
-    w = aniso__v4_madd(q, aniso__v4_set1(-0.2985690f), aniso__v4_set1(0.9046840f));
-    w = aniso__v4_madd(q, w, aniso__v4_set1(-1.3018601f));
-    w = aniso__v4_madd(q, w, one);
-    w = aniso__v4_mul(aniso__v4_madd(q, minus, one), w);
-    w = aniso__v4_mul(w, aniso__v4_load(in + (pl->probes - k < 4 ? 4 - (pl->probes - k) : 0)));
+    w = aniso__v4_mul(aniso__v4_fast_weight(q), aniso__v4_load(in + (pl->probes - k < 4 ? 4 - (pl->probes - k) : 0)));
     aniso__v4_store(weight + k, w);
     sum = aniso__v4_add(sum, w);
   }
@@ -4444,34 +4457,6 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
   return lanes;
 }
 
-/* Integer-valued lanes x and x + 1 onto 0..n-1 as aniso__wrap_index puts them
-   (aniso__vd_wrap2's arithmetic in float, exact below 2^24; inv: 1 / n); returns the
-   lanes whose x or x + 1 lies beyond a border edge (their values clamped). */
-ANISO__INLINE int aniso__vf_wrap2(aniso__vf x, aniso__vf n, aniso__vf inv, aniso_wrap mode, aniso__vf *x0,
-                                  aniso__vf *x1) {
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f);
-  aniso__vf next = aniso__vf_add(x, one), last = aniso__vf_sub(n, one);
-  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
-    int mirror = mode == ANISO_WRAP_MIRROR;
-    aniso__vf period = mirror ? aniso__vf_add(n, n) : n, end = aniso__vf_sub(period, one), m, m1;
-    aniso__vf q = aniso__vf_floor(aniso__vf_mul(x, mirror ? aniso__vf_mul(inv, aniso__vf_set1(0.5f)) : inv));
-    m = aniso__vf_sub(x, aniso__vf_mul(q, period));
-    m = aniso__vf_select(aniso__vf_gt(zero, m), aniso__vf_add(m, period), m); /* the quotient's rounding undone */
-    m = aniso__vf_select(aniso__vf_ge(m, period), aniso__vf_sub(m, period), m);
-    m1 = aniso__vf_select(aniso__vf_ge(m, end), zero, aniso__vf_add(m, one));
-    if (mirror) {
-      m = aniso__vf_select(aniso__vf_ge(m, n), aniso__vf_sub(end, m), m);
-      m1 = aniso__vf_select(aniso__vf_ge(m1, n), aniso__vf_sub(end, m1), m1);
-    }
-    *x0 = m;
-    *x1 = m1;
-    return 0;
-  }
-  *x0 = aniso__vf_min(aniso__vf_max(x, zero), last);
-  *x1 = aniso__vf_min(aniso__vf_max(next, zero), last);
-  if (mode == ANISO_WRAP_CLAMP) return 0;
-  return ~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_ge(last, next))) & ((1 << ANISO__VF) - 1);
-}
 
 /* The taps of probes first .. first + count - 1 of a group's lanes, probe i's on level
    m in slot (i - first) levels + m: texel numbers at[slot][tap][lane], weights
@@ -4488,14 +4473,9 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
     aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), half);
     aniso__mf active = aniso__vf_gt(aniso__vf_load(G->n), i);
     int live = aniso__mf_bits(active);
-    if (fast) { /* aniso__ewa_fast_weights' polynomial */
-      aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half)), g;
-      aniso__vf x = aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2));
-      g = aniso__vf_madd(x, aniso__vf_set1(-0.2985690f), aniso__vf_set1(0.9046840f));
-      g = aniso__vf_madd(x, g, aniso__vf_set1(-1.3018601f));
-      g = aniso__vf_madd(x, g, one);
-      g = aniso__vf_mul(aniso__vf_madd(x, aniso__vf_set1(-1.0f), one), g);
-      c = aniso__vf_select(active, g, zero);
+    if (fast) {
+      aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half));
+      c = aniso__vf_select(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))), zero);
       *gauss = aniso__vf_add(*gauss, c);
     }
     for (m = 0; m < levels; m++) {
@@ -4506,12 +4486,15 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
       aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
       aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
       aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
+      aniso__mf off0, off1;
       if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
-        crossed |= aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, &x, &x1) & live;
+        aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, 0, &x, &x1, &off0, &off1);
+        crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
         *spread = 1;
       }
       if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
-        crossed |= aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, &y, &y1) & live;
+        aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, 0, &y, &y1, &off0, &off1);
+        crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
         *spread = 1;
       }
       row0 = aniso__vf_mul(y, w);
