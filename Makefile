@@ -2,7 +2,11 @@
 # make help lists every target. Nothing here needs more than a C compiler and make; clang
 # builds run where clang exists.
 
+# CC builds every configuration not named after a compiler (static, asan, scalar, noclock, floatonly,
+# avx2, avx512, fma) and the examples; CXX the cxx configuration (make build/cxx/TEST; not in make test, where
+# g++ and clang++ run). make's own defaults are cc and g++; the ?= lines serve make -R.
 CC     ?= cc
+CXX    ?= g++
 CLANG  ?= clang
 BUILD  ?= build
 WARN    = -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion -Werror
@@ -40,16 +44,17 @@ endif
 
 CMD_gcc     = gcc $(CSTD) $(OPT) $(WARN)
 CMD_gxx     = g++ $(CXXSTD) $(OPT) $(WARN)
-CMD_static  = gcc $(CSTD) $(OPT) $(WARN) -DANISO_CACHE_STATIC
-CMD_asan    = gcc $(CSTD) -O1 -g $(WARN) $(SAN)
 CMD_clang   = $(CLANG) $(CSTD) $(OPT) $(WARN)
 CMD_clangxx = $(CLANG) $(CXXSTD) $(OPT) $(WARN)
-CMD_scalar  = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
-CMD_avx2    = gcc $(CSTD) $(OPT) $(WARN) -mavx2 -mfma
-CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
-CMD_fma     = gcc $(CSTD) $(OPT) $(WARN) -mavx -mfma
-CMD_noclock = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
-CMD_floatonly = gcc $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
+CMD_cxx     = $(CXX) $(CXXSTD) $(OPT) $(WARN)
+CMD_static  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_CACHE_STATIC
+CMD_asan    = $(CC) $(CSTD) -O1 -g $(WARN) $(SAN)
+CMD_scalar  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
+CMD_avx2    = $(CC) $(CSTD) $(OPT) $(WARN) -mavx2 -mfma
+CMD_avx512  = $(CC) $(CSTD) $(OPT) $(WARN) -march=native
+CMD_fma     = $(CC) $(CSTD) $(OPT) $(WARN) -mavx -mfma
+CMD_noclock = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
+CMD_floatonly = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
 
 .PHONY: all test test-binaries demo bench fuzz valgrind clean help
 all: test
@@ -64,7 +69,7 @@ help:
 	@echo "                          It builds on every core unless -j is given: 5.5 min on 2 cores (sh .ci/run on a"
 	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"
 	@echo "make test-binaries        make test's builds alone, without running them: 3.6 min on 2 cores"
-	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core): seconds"
+	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core; build/cxx/TEST: \$$CXX): seconds"
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo, rgb565) into build/examples: 12 s"
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
 	@echo "make bench                the benchmarks: three builds of the coefficient bench, the pipeline in four"
@@ -105,7 +110,7 @@ $(BUILD)/$(1)/test_simd: tests/test_simd.c tests/simd_scalar.c tests/simd_render
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/test_simd.o tests/test_simd.c
 	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(BUILD)/$(1)/test_simd.o $(BUILD)/$(1)/simd_scalar.o $(LIBS)
 endef
-$(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
+$(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 
 # gcc, asan and clang build every test; the others a part, to keep make test short (a
 # serial run is mostly compiling the header, once per test and configuration):
