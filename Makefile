@@ -41,6 +41,14 @@ endif
 ifneq ($(filter fma,$(CPU_FLAGS)),)
 CONFIGS += fma
 endif
+# The build switches on a native build: noavx512 (ANISO_NO_AVX512: AVX2 kernels), noavx2 (ANISO_NO_AVX2 and
+# ANISO_NO_FMA, the compiler's contraction off: SSE2 kernels, unfused, as the gcc configuration's).
+ifneq ($(filter avx512f,$(CPU_FLAGS)),)
+CONFIGS += noavx512
+endif
+ifneq ($(filter avx2,$(CPU_FLAGS)),)
+CONFIGS += noavx2
+endif
 
 CMD_gcc     = gcc $(CSTD) $(OPT) $(WARN)
 CMD_gxx     = g++ $(CXXSTD) $(OPT) $(WARN)
@@ -55,6 +63,8 @@ CMD_avx512  = $(CC) $(CSTD) $(OPT) $(WARN) -march=native
 CMD_fma     = $(CC) $(CSTD) $(OPT) $(WARN) -mavx -mfma
 CMD_noclock = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
 CMD_floatonly = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
+CMD_noavx512 = $(CC) $(CSTD) $(OPT) $(WARN) -march=native -DANISO_NO_AVX512
+CMD_noavx2  = $(CC) $(CSTD) $(OPT) $(WARN) -march=native -DANISO_NO_AVX2 -DANISO_NO_FMA -ffp-contract=off
 
 .PHONY: all test test-binaries demo bench fuzz valgrind clean help
 all: test
@@ -116,7 +126,7 @@ $(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 # serial run is mostly compiling the header, once per test and configuration):
 # - the instruction-set configurations (scalar, avx2, avx512) the tests that run the
 #   filters and spans (the rest is the same code in every build); fma (SSE2 kernels
-#   with FMA, no AVX2) test_simd only;
+#   with FMA, no AVX2), noavx512 and noavx2 test_simd only;
 # - g++ and clang++ the tests that reach every function and every header the examples
 #   share (the header's C++ warnings show in any one of them);
 # - static (every function static, marked unused) three, for its linkage;
@@ -131,16 +141,18 @@ SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality
 CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
                test_ppm test_mag
 TESTS_fma    = test_simd
+TESTS_noavx512 = test_simd
+TESTS_noavx2 = test_simd
 TESTS_noclock = test_choose
 TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes test_determinism \
                   test_storage test_fuzz_replay test_mesh test_mag
 TESTS_static = test_core test_filters test_mesh
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)
-LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock static gxx clangxx floatonly
+LIMITED_CONFIGS = $(SIMD_CONFIGS) noavx512 noavx2 noclock static gxx clangxx floatonly
 TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
-            $(foreach c,$(filter-out static noclock floatonly $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
+            $(foreach c,$(filter-out static noclock floatonly noavx512 noavx2 $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 # Asked alone (make, make test), make test builds its binaries on every core (a serial

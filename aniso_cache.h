@@ -26,6 +26,12 @@
        ANISO_ASSERT(x)         internal consistency checks (default: assert from <assert.h>)
        ANISO_MAX_DIMENSION     largest width or height accepted (default 16384)
        ANISO_NO_SIMD           the portable scalar code only (see SIMD below)
+       ANISO_NO_AVX512         no AVX-512 kernels: AVX2's where the target has AVX2
+       ANISO_NO_AVX2           no AVX2 nor AVX-512 kernels: SSE2's (implies ANISO_NO_AVX512)
+       ANISO_NO_FMA            no fused multiply-add of the library's own (by default its vector helpers
+                               fuse a * b + c where the target has FMA); with the compiler's contraction
+                               off too (-ffp-contract=off in gcc and clang; gcc's -std=c* modes are off
+                               already) an FMA target's build computes what the same kernels do without FMA
        ANISO_NO_CLOCK          no <time.h>: aniso_choose_method's MEASURE acts as
                                ESTIMATE (embedded builds without a clock)
        ANISO_FLOAT_ONLY        per-pixel work in float (see FLOAT-ONLY): automatic on
@@ -1857,19 +1863,22 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 
 /* ---- SIMD: the instruction set, chosen at compile time, and the vector helpers ------- */
 
-/* The gates are the compiler's own macros (gcc, clang and MSVC define them for the
-   target they build for): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every
-   x86-64 build, NEON on AArch64; ANISO_NO_SIMD keeps the portable scalar code, the
-   reference every SIMD build is tested against. Two kinds of vector, each a thin set of
-   helpers, so that the code using them is written once:
+/* The gates are the compiler's own macros (gcc, clang and MSVC define them for the target they build for):
+   AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every x86-64 build, NEON on AArch64. The caller's
+   ANISO_NO_SIMD (the portable scalar code, the reference every SIMD build is tested against), ANISO_NO_AVX2
+   (at most SSE2) and ANISO_NO_AVX512 (at most AVX2) lower them; ANISO_NO_FMA keeps a * b + c in two roundings.
+   Two kinds of vector, each a thin set of helpers, so that the code using them is written once:
    - aniso__v4: the four channels of one texel (SSE2 or NEON; four floats in a struct
      in the scalar build). All texel arithmetic of the filters goes through it.
    - aniso__vd: as many doubles as the widest register holds (8, 4 or 2), for the
      span's coordinate and footprint phase; SIMD builds only. */
+#if defined(ANISO_NO_AVX2) && !defined(ANISO_NO_AVX512)
+#define ANISO_NO_AVX512
+#endif
 #if !defined(ANISO_NO_SIMD) && !defined(ANISO_FLOAT_ONLY_ACTIVE) /* float-only: the scalar code */
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && !defined(ANISO_NO_AVX512)
 #define ANISO__AVX512 1
-#elif defined(__AVX2__)
+#elif defined(__AVX2__) && !defined(ANISO_NO_AVX2)
 #define ANISO__AVX2 1
 #endif
 #if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
@@ -1886,10 +1895,12 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #if defined(ANISO__SSE2) || defined(ANISO__NEON)
 #define ANISO__SIMD 1
 #endif
-/* a * b + c in one rounding where the instruction set has it */
-#if defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))
+/* The helpers' madd as one fused multiply-add where the target has it (AVX-512 and AArch64 always do; x86
+   otherwise with __FMA__), unless ANISO_NO_FMA. */
+#if !defined(ANISO_NO_FMA) && (defined(ANISO__AVX512) || defined(ANISO__NEON) || \
+                               (defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))))
 #define ANISO__FMA 1
-#if !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
+#if defined(ANISO__SSE2) && !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
 #include <immintrin.h>
 #endif
 #endif
@@ -1935,7 +1946,11 @@ ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return vaddq_f
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return vmulq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return vminq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return vmaxq_f32(a, b); }
+#if defined(ANISO__FMA)
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vfmaq_f32(c, a, b); }
+#else
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vaddq_f32(vmulq_f32(a, b), c); }
+#endif
 #else
 /* Four floats; where the target has no vectors of four floats (Cortex-M: neither SSE
    nor NEON), gcc unrolls the lanes first, else its structs stayed on the stack
@@ -2139,7 +2154,11 @@ ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm512_
 ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm512_sub_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm512_mul_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm512_div_ps(a, b); }
+#if defined(ANISO__FMA)
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm512_fmadd_ps(a, b, c); }
+#else
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm512_add_ps(_mm512_mul_ps(a, b), c); }
+#endif
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm512_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
@@ -2269,7 +2288,11 @@ ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return vaddq_f
 ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return vsubq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return vmulq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return vdivq_f32(a, b); }
+#if defined(ANISO__FMA)
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return vfmaq_f32(c, a, b); }
+#else
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return vaddq_f32(vmulq_f32(a, b), c); }
+#endif
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
