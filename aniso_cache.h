@@ -139,7 +139,7 @@
    valid (F > 0) or the invalid ellipse. Results do not depend on how a row is split
    into spans (see DETERMINISM). Builds that contract a * b + c into one FMA (gcc's
    default in GNU modes, clang with -march=native) round differently from builds that
-   do not: their values differ in the last bits, within the bounds above. -ffast-math
+   do not (-ffp-contract=off): their values differ in the last bits, within the bounds above. -ffast-math
    voids these promises (spans cut differently may then differ; the SIMD code's
    finiteness tests may be removed).
 
@@ -181,7 +181,8 @@
    texel reads fall, then the reads. Chosen at compile time from the compiler's own
    macros (no run-time dispatch): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2
    on every x86-64 build, NEON on AArch64 (8, 4, 2 and 2 doubles a vector; 16, 8, 4 and
-   4 floats). ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is
+   4 floats); ANISO_NO_AVX512 and ANISO_NO_AVX2 cap the choice at AVX2 and SSE2.
+   ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is
    the reference every SIMD build is tested against (tests/test_simd.c, with a
    tolerance per filter), and what aniso_simd_name() reports as "scalar".
    In double lanes, with the scalar code's operations in the same order (so its values
@@ -1872,11 +1873,8 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
      in the scalar build). All texel arithmetic of the filters goes through it.
    - aniso__vd: as many doubles as the widest register holds (8, 4 or 2), for the
      span's coordinate and footprint phase; SIMD builds only. */
-#if defined(ANISO_NO_AVX2) && !defined(ANISO_NO_AVX512)
-#define ANISO_NO_AVX512
-#endif
 #if !defined(ANISO_NO_SIMD) && !defined(ANISO_FLOAT_ONLY_ACTIVE) /* float-only: the scalar code */
-#if defined(__AVX512F__) && !defined(ANISO_NO_AVX512)
+#if defined(__AVX512F__) && !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
 #define ANISO__AVX512 1
 #elif defined(__AVX2__) && !defined(ANISO_NO_AVX2)
 #define ANISO__AVX2 1
@@ -2157,7 +2155,9 @@ ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm512_
 #if defined(ANISO__FMA)
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm512_fmadd_ps(a, b, c); }
 #else
-ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm512_add_ps(_mm512_mul_ps(a, b), c); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) {
+  return _mm512_add_ps(_mm512_mul_ps(a, b), c);
+}
 #endif
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm512_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
