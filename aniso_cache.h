@@ -68,18 +68,19 @@
      the map             aniso_map_from_quad, aniso_map_from_plane (a 3D camera),
                          aniso_map_from_triangle (a mesh's triangle), aniso_map_uv,
                          aniso_map_scroll
-     coefficients        aniso_cache_init / _init_rect / _update / _free, the
-                         ellipse queries, aniso_cache_bytes,
+     coefficients        aniso_cache_init / _init_rect (and their _with), _update, _free,
+                         the ellipse queries, aniso_cache_bytes,
                          aniso_ellipse_from_derivatives (a caller's own Jacobian)
-     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, the caller's own mip
-                         chain (_rgba8_mips / _rgba32f_mips), another storage
-                         (_mips_as), texels read in place (aniso_texture_view_mips),
-                         aniso_texture_free
-     filters             aniso_sampler_default, aniso_sample
+     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f (and their _with), the caller's
+                         own mip chain (_rgba8_mips_with / _rgba32f_mips_with), another
+                         storage (_mips_as_with), texels read in place
+                         (aniso_texture_view_mips_with), aniso_texture_free
+     filters             aniso_sampler_default, aniso_sample; the SIMD helpers open the
+                         section (aniso_simd_name), each filter's kernels follow
+     outputs             a chunk's linear floats to RGBA8 (sRGB or linear) and RGB565
      spans               aniso_shade_span, _rgba8, _rgb565 (what a rasterizer
                          calls per scanline: coordinates, ellipses and filtering),
-                         aniso_sample_n (the caller's coordinates and ellipses),
-                         aniso_simd_name; the SIMD helpers open the filters' section
+                         aniso_sample_n (the caller's coordinates and ellipses)
      choosing a method   aniso_choose_method (last: it plans over the rest)
    Each section's declarations carry their own documentation.
 
@@ -160,18 +161,19 @@
      its block (free it first); init into garbage is fine.
    - a failed init leaves the struct exactly as it was (garbage stays garbage).
    - a by-value copy shares the block: free one of the two, once, and use neither after.
-   - a view (aniso_texture_view_mips) reads the caller's texels, which must outlive it
+   - a view (aniso_texture_view_mips_with) reads the caller's texels, which must outlive it
      unchanged; its block holds only its tables.
    - free is safe on a zeroed (= {0}), freed or successfully initialized struct only;
      free zeroes it, so a second free does nothing. (Given a never-initialized struct,
      free and the queries see no cache or texture unless its garbage happens to hold
      1 in the private initialized field: do not rely on it.)
-   Memory with a context: aniso_cache_init_rect_with, aniso_texture_init_rgba8_with /
-   _rgba32f_with and the _mips inits take a const aniso_allocator * (alloc(size,
-   user), free(ptr, user), user; NULL: ANISO_MALLOC / ANISO_FREE), which the object
-   keeps and uses for every allocation and free it makes (a cache's updates too), e.g.
-   one arena per frame for per-triangle rectangle caches (aniso_choose_method's
-   MEASURE uses ANISO_MALLOC).
+   Memory with a context: each init's _with form (aniso_cache_init_with / _init_rect_with,
+   aniso_texture_init_rgba8_with / _rgba32f_with / _rgba8_mips_with / _rgba32f_mips_with /
+   _mips_as_with, aniso_texture_view_mips_with) takes a const aniso_allocator * last
+   (alloc(size, user), free(ptr, user), user; NULL: ANISO_MALLOC / ANISO_FREE), which the
+   object keeps and uses for every allocation and free it makes (a cache's updates too),
+   e.g. one arena per frame for per-triangle rectangle caches (aniso_choose_method's
+   MEASURE uses ANISO_MALLOC). The chains and views have only the _with form.
    A built cache is read only for queries: any number of threads may query one cache
    at once. init, update and free need exclusive access. There is no global state.
 
@@ -250,12 +252,12 @@
    aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
    (ANISO_STORAGE_RGBA16: 8 bytes a texel, about 10.7 w h bytes with the pyramid);
    aniso_texture_init_rgba32f keeps floats (ANISO_STORAGE_RGBA32F: 16 bytes a texel,
-   about 21.3 w h). aniso_texture_init_mips_as keeps a storage of the caller's choice,
+   about 21.3 w h). aniso_texture_init_mips_as_with keeps a storage of the caller's choice,
    among them the bytes as given (ANISO_STORAGE_RGBA8: 4 bytes, about 5.3 w h) or
    RGB565 values (ANISO_STORAGE_RGB565: 2 bytes, about 2.7 w h; 256 x 256 with its
    pyramid: 177,198 bytes), decoded by table on read into the same 16-bit units (level
    0 of RGBA8 reads exactly as RGBA16 of the same bytes; coarser levels are rounded to
-   the nearest code). aniso_texture_view_mips reads RGBA8 or RGB565 levels where they
+   the nearest code). aniso_texture_view_mips_with reads RGBA8 or RGB565 levels where they
    are (flash), allocating only 3076 or 2436 bytes of tables; its chain may be short (the
    level of detail is then clamped to the coarsest level given). aniso_texture_storage_bytes
    gives the exact figure of each.
@@ -351,6 +353,17 @@
 #define ANISODEF extern "C"
 #else
 #define ANISODEF extern
+#endif
+#endif
+
+/* Marks the names kept one release after their rename (CHANGES); define it empty to silence the warning. */
+#ifndef ANISO_DEPRECATED
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO_DEPRECATED(message) __attribute__((deprecated(message)))
+#elif defined(_MSC_VER)
+#define ANISO_DEPRECATED(message) __declspec(deprecated(message))
+#else
+#define ANISO_DEPRECATED(message)
 #endif
 #endif
 
@@ -511,8 +524,10 @@ ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, 
    memory follows the rectangle. x0, y0 may be negative. */
 ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                             const aniso_map *map, int x0, int y0, int w, int h);
-/* init_rect with the caller's allocator (NULL: ANISO_MALLOC), kept for the cache's
-   updates and its free; an allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+/* The two with the caller's allocator (NULL: ANISO_MALLOC), kept for the cache's updates and its free; an
+   allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+ANISODEF aniso_result aniso_cache_init_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int w, int h, const aniso_allocator *allocator);
 ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                                  const aniso_map *map, int x0, int y0, int w, int h,
                                                  const aniso_allocator *allocator);
@@ -654,12 +669,12 @@ typedef struct aniso_texture {
    down, odd sizes included) down to 1 x 1, plus 2052 bytes of tables, and the decode
    tables: 1024 more for RGBA8, 384 for RGB565; one allocation. A 1024 x 1024 texture:
    22,371,668 bytes as RGBA32F, 11,186,860 as RGBA16, 5,595,480 as RGBA8, 2,798,638 as
-   RGB565 (256 x 256: 177,198). A view (aniso_texture_view_mips) allocates the tables
+   RGB565 (256 x 256: 177,198). A view (aniso_texture_view_mips_with) allocates the tables
    alone: 3076 bytes (RGBA8) or 2436 (RGB565). 0 for a bad storage, a size out of range
    or one that overflows. */
 ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h);
 /* The same for ANISO_STORAGE_RGBA32F (what aniso_texture_init_rgba32f allocates). */
-ANISODEF size_t aniso_texture_bytes(int w, int h);
+ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h);
 
 /* Copies the pixels (4 channels, any width and height from 1 to ANISO_MAX_DIMENSION,
    rows stride_bytes / stride_floats apart, 0 = tightly packed) and builds the whole
@@ -696,7 +711,7 @@ ANISODEF aniso_result aniso_texture_init_rgba32f_with(aniso_texture *t, const fl
    before (rounded down, odd sizes included) to 1 x 1, level_count of them (the full
    chain: 11 for 1024 x 1024, 1 for 1 x 1), copied as the inits above copy level 0
    (same storage, sRGB decoding, non-finite floats as 0). pixels is RGBA8 bytes for
-   _rgba8_mips, RGBA32F floats for _rgba32f_mips; stride as above, per level. Errors:
+   _rgba8_mips_with, RGBA32F floats for _rgba32f_mips_with; stride as above, per level. Errors:
    those of the inits above, per level, and ANISO_ERROR_BAD_SIZE for a chain of the
    wrong sizes or length. allocator: as for the _with inits (NULL: ANISO_MALLOC).
    Cost: the copy of every level. */
@@ -705,10 +720,10 @@ typedef struct aniso_mip_level {
   int w, h;
   int stride;   /* bytes (rgba8) or floats (rgba32f) between rows; 0 = tightly packed */
 } aniso_mip_level;
-ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                    int level_count, int srgb, const aniso_allocator *allocator);
-ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                      int level_count, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba8_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                         int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                           int level_count, const aniso_allocator *allocator);
 /* The first level_count levels of a chain (1 to the full chain, sizes as above), copied
    into the given storage; the library builds the rest of the pyramid (area averages in
    linear light, each level from the one above, then encoded into the storage: RGBA8 and
@@ -718,15 +733,16 @@ ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const an
    ANISO_STORAGE_RGB565, RGBA floats for ANISO_STORAGE_RGBA32F (srgb ignored: linear);
    stride in bytes between rows (0 = packed), a multiple of the element (2 bytes RGB565, 4
    floats), the pixels aligned to it. srgb != 0: colour is sRGB-encoded. Errors: as
-   _rgba8_mips (a chain of the wrong sizes: ANISO_ERROR_BAD_SIZE), ANISO_ERROR_BAD_ENUM for
+   _rgba8_mips_with (a chain of the wrong sizes: ANISO_ERROR_BAD_SIZE), ANISO_ERROR_BAD_ENUM for
    a storage out of range, ANISO_ERROR_BAD_STRIDE for a stride or pointer off the
    element; *t unchanged on failure. Memory: aniso_texture_storage_bytes(storage, w, h),
    one allocation. Cost: the copy, and about 0.33 w h texels averaged. */
-ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
-                                                 int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_mips_as_with(aniso_texture *t, aniso_storage storage,
+                                                      const aniso_mip_level *levels, int level_count, int srgb,
+                                                      const aniso_allocator *allocator);
 /* A texture that reads the caller's levels where they are (const arrays in flash, or a
    buffer the caller owns), ANISO_STORAGE_RGBA8 or ANISO_STORAGE_RGB565 only (others:
-   ANISO_ERROR_BAD_ENUM), pixels as for aniso_texture_init_mips_as but with packed rows
+   ANISO_ERROR_BAD_ENUM), pixels as for aniso_texture_init_mips_as_with but with packed rows
    only (stride 0 or exactly a row: else ANISO_ERROR_BAD_STRIDE). The data must not change
    while it is viewed. level_count may be short of the full chain (level 0 alone is the
    usual case): the filters then clamp the level of detail to the coarsest level given,
@@ -736,14 +752,31 @@ ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage
    would (a full chain reads its 1 x 1 mean). Memory: one allocation of 3076 bytes (RGBA8)
    or 2436 (RGB565), the tables; aniso_texture_free frees that alone. Cost: one pass over
    the given levels (each channel's range). Errors and allocator as above. */
-ANISODEF aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
-                                              int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_view_mips_with(aniso_texture *t, aniso_storage storage,
+                                                   const aniso_mip_level *levels, int level_count, int srgb,
+                                                   const aniso_allocator *allocator);
 /* Frees the texture's memory and zeroes it; NULL, a zeroed or a freed texture is fine
    (a never-initialized one: see MEMORY AND THREADS at the top). */
 ANISODEF void aniso_texture_free(aniso_texture *t);
 
-/* How to filter: start from aniso_sampler_default (since 0.2.0 a zero max_lod means
-   level 0, as Vulkan's maxLod), then change what differs. A field out of range never
+/* The names before 0.5.0, kept through 0.5.x: each is the function it names, the same arguments and results. */
+ANISODEF ANISO_DEPRECATED("use aniso_texture_rgba32f_bytes")
+size_t aniso_texture_bytes(int w, int h);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_init_rgba8_mips_with")
+aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count, int srgb,
+                                           const aniso_allocator *allocator);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_init_rgba32f_mips_with")
+aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count,
+                                             const aniso_allocator *allocator);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_init_mips_as_with")
+aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                        int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_view_mips_with")
+aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                     int level_count, int srgb, const aniso_allocator *allocator);
+
+/* How to filter: start from aniso_sampler_default (a zero max_lod means level 0, as
+   Vulkan's maxLod), then change what differs. A field out of range never
    gives NaN: an unknown filter acts as ANISO_FILTER_EWA, an unknown wrap as
    ANISO_WRAP_REPEAT, max_anisotropy below 1 or NaN as 1, above ANISO_MAX_ANISOTROPY
    (infinity included) as ANISO_MAX_ANISOTROPY; a NaN lod field as its default, a
@@ -758,7 +791,7 @@ ANISODEF void aniso_texture_free(aniso_texture *t);
    texels on their line of probes, still move them to a coarser level than max_lod
    allows. With ANISO_WRAP_BORDER the last level (1 x 1) is the texture's mean
    everywhere: a footprint that covers the whole texture does not see the border. A
-   view's short chain (aniso_texture_view_mips) has no such level: its coarsest level
+   view's short chain (aniso_texture_view_mips_with) has no such level: its coarsest level
    is clamped to as max_lod would, and sees the border beyond its edges as the others.
    mag_filter (GL's magnification filter): where a pixel is magnified, that is where
    clamp(log2(major radius in level-0 texels) + lod_bias, min_lod, max_lod) <= 0 (GL's
@@ -1755,9 +1788,14 @@ ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method met
   return aniso_cache_init_rect_with(cache, method, precision, map, x0, y0, w, h, NULL);
 }
 
+ANISODEF aniso_result aniso_cache_init_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int w, int h, const aniso_allocator *allocator) {
+  return aniso_cache_init_rect_with(cache, method, precision, map, 0, 0, w, h, allocator);
+}
+
 ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                        const aniso_map *map, int w, int h) {
-  return aniso_cache_init_rect(cache, method, precision, map, 0, 0, w, h);
+  return aniso_cache_init_rect_with(cache, method, precision, map, 0, 0, w, h, NULL);
 }
 
 ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *map, int w, int h) {
@@ -2372,7 +2410,10 @@ ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h)
   return texels * each + tables;
 }
 
-ANISODEF size_t aniso_texture_bytes(int w, int h) { return aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, w, h); }
+ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h) {
+  return aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, w, h);
+}
+ANISODEF size_t aniso_texture_bytes(int w, int h) { return aniso_texture_rgba32f_bytes(w, h); }
 
 ANISO__PRIVATE double aniso__srgb_decode(double c) {
   return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
@@ -2529,7 +2570,7 @@ ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const v
                                                  int stride, size_t per_texel, size_t element, size_t *row) {
   size_t packed;
   if (!t || !pixels) return ANISO_ERROR_NULL_POINTER;
-  if (aniso_texture_bytes(w, h) == 0) return ANISO_ERROR_BAD_SIZE;
+  if (aniso_texture_rgba32f_bytes(w, h) == 0) return ANISO_ERROR_BAD_SIZE;
   if (element > 1) {
     if (stride % (int)element != 0 || (uintptr_t)pixels % element != 0) return ANISO_ERROR_BAD_STRIDE;
     stride /= (int)element;
@@ -2748,24 +2789,44 @@ ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *
   return aniso_texture_init_rgba32f_with(t, pixels, w, h, stride_floats, NULL);
 }
 
-ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                    int level_count, int srgb, const aniso_allocator *allocator) {
+ANISODEF aniso_result aniso_texture_init_rgba8_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                         int level_count, int srgb, const aniso_allocator *allocator) {
   return aniso__texture_init(t, levels, level_count, ANISO__WHOLE_CHAIN, ANISO_STORAGE_RGBA16, srgb, allocator);
 }
 
-ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                      int level_count, const aniso_allocator *allocator) {
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                           int level_count, const aniso_allocator *allocator) {
   return aniso__texture_init(t, levels, level_count, ANISO__WHOLE_CHAIN, ANISO_STORAGE_RGBA32F, 0, allocator);
 }
 
-ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
-                                                 int level_count, int srgb, const aniso_allocator *allocator) {
+ANISODEF aniso_result aniso_texture_init_mips_as_with(aniso_texture *t, aniso_storage storage,
+                                                      const aniso_mip_level *levels, int level_count, int srgb,
+                                                      const aniso_allocator *allocator) {
   return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES, storage, srgb, allocator);
 }
 
+ANISODEF aniso_result aniso_texture_view_mips_with(aniso_texture *t, aniso_storage storage,
+                                                   const aniso_mip_level *levels, int level_count, int srgb,
+                                                   const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES | ANISO__VIEW, storage, srgb, allocator);
+}
+
+/* The names before 0.5.0 (deprecated). */
+ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count,
+                                                    int srgb, const aniso_allocator *allocator) {
+  return aniso_texture_init_rgba8_mips_with(t, levels, level_count, srgb, allocator);
+}
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count,
+                                                      const aniso_allocator *allocator) {
+  return aniso_texture_init_rgba32f_mips_with(t, levels, level_count, allocator);
+}
+ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                                 int level_count, int srgb, const aniso_allocator *allocator) {
+  return aniso_texture_init_mips_as_with(t, storage, levels, level_count, srgb, allocator);
+}
 ANISODEF aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
                                               int level_count, int srgb, const aniso_allocator *allocator) {
-  return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES | ANISO__VIEW, storage, srgb, allocator);
+  return aniso_texture_view_mips_with(t, storage, levels, level_count, srgb, allocator);
 }
 
 ANISODEF void aniso_texture_free(aniso_texture *t) {

@@ -72,8 +72,9 @@ int main(int argc, char **argv) {
   level0.w = level0.h = T;
   level0.stride = 0;
   r = aniso_map_from_quad(&map, screen, tex_uv);
-  if (r == ANISO_OK) r = aniso_cache_init_rect_with(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, 0, 0, W, H, &from_arena);
-  if (r == ANISO_OK) r = aniso_texture_view_mips(&tex, ANISO_STORAGE_RGB565, &level0, 1, 1, &from_arena); /* 1: sRGB */
+  if (r == ANISO_OK) r = aniso_cache_init_with(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, W, H, &from_arena);
+  if (r == ANISO_OK) /* 1: sRGB */
+    r = aniso_texture_view_mips_with(&tex, ANISO_STORAGE_RGB565, &level0, 1, 1, &from_arena);
   if (r != ANISO_OK) {
     fprintf(stderr, "rgb565: %s\n", aniso_result_string(r));
     return 1;

@@ -38,8 +38,8 @@ static aniso_result run_texture(op *o) {
   if (o->mips) {
     aniso_mip_level chain[16];
     int n = test_mip_chain_sizes(chain, 16, o->w, o->h, o->as_float ? (const void *)texels_f : (const void *)texels);
-    if (o->as_float) return aniso_texture_init_rgba32f_mips(o->texture, chain, n, NULL);
-    return aniso_texture_init_rgba8_mips(o->texture, chain, n, o->srgb, NULL);
+    if (o->as_float) return aniso_texture_init_rgba32f_mips_with(o->texture, chain, n, NULL);
+    return aniso_texture_init_rgba8_mips_with(o->texture, chain, n, o->srgb, NULL);
   }
   if (o->as_float) return aniso_texture_init_rgba32f(o->texture, texels_f, o->w, o->h, 0);
   return aniso_texture_init_rgba8(o->texture, texels, o->w, o->h, 0, o->srgb);

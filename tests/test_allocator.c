@@ -1,11 +1,13 @@
 /* Memory with a context: a counting allocator with a user pointer receives every
    allocation and free of the caches and textures given it (exact counts and bytes
    against aniso_cache_bytes and aniso_texture_storage_bytes), ANISO_MALLOC none; one
-   failing at call k, for every k, leaks nothing and leaves the object as it was. */
+   failing at call k, for every k, leaks nothing and leaves the object as it was. The
+   names kept from before 0.5.0 do what the functions they alias do. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "alloc_hook.h" /* ANISO_MALLOC counted: it must see no call here */
+#define ANISO_DEPRECATED(message) /* the old names are called here, on purpose */
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
@@ -99,8 +101,8 @@ static aniso_result texture_init(int kind, aniso_texture *t, const aniso_allocat
   switch (kind) {
     case 0: return aniso_texture_init_rgba8_with(t, bytes, 13, 6, 0, 1, al);
     case 1: return aniso_texture_init_rgba32f_with(t, floats, 13, 6, 0, al);
-    case 2: return aniso_texture_init_rgba8_mips(t, chain, 4, 1, al);
-    default: return aniso_texture_init_rgba32f_mips(t, chain, 4, al);
+    case 2: return aniso_texture_init_rgba8_mips_with(t, chain, 4, 1, al);
+    default: return aniso_texture_init_rgba32f_mips_with(t, chain, 4, al);
   }
 }
 
@@ -183,9 +185,113 @@ static void test_failing_context(void) {
   }
 }
 
+/* A texture by an old name (old != 0) or the new one: 0 rgba8 chain, 1 rgba32f chain, 2 RGB565 copy, 3 RGB565
+   view, 4 a chain of the wrong length. */
+static unsigned short rgb565[13 * 6];
+static aniso_result texture_by_name(int kind, int old, aniso_texture *t, const aniso_allocator *al) {
+  aniso_mip_level chain[4];
+  int n = test_mip_chain_sizes(chain, 4, 13, 6, kind == 1 ? (const void *)floats : (const void *)bytes);
+  chain[0].pixels = kind == 2 || kind == 3 ? (const void *)rgb565 : chain[0].pixels;
+  switch (kind) {
+    case 0:
+      return old ? aniso_texture_init_rgba8_mips(t, chain, n, 1, al)
+                 : aniso_texture_init_rgba8_mips_with(t, chain, n, 1, al);
+    case 1:
+      return old ? aniso_texture_init_rgba32f_mips(t, chain, n, al)
+                 : aniso_texture_init_rgba32f_mips_with(t, chain, n, al);
+    case 2:
+      return old ? aniso_texture_init_mips_as(t, ANISO_STORAGE_RGB565, chain, 1, 1, al)
+                 : aniso_texture_init_mips_as_with(t, ANISO_STORAGE_RGB565, chain, 1, 1, al);
+    case 3:
+      return old ? aniso_texture_view_mips(t, ANISO_STORAGE_RGB565, chain, 1, 0, al)
+                 : aniso_texture_view_mips_with(t, ANISO_STORAGE_RGB565, chain, 1, 0, al);
+    default:
+      return old ? aniso_texture_init_rgba8_mips(t, chain, 2, 0, al)
+                 : aniso_texture_init_rgba8_mips_with(t, chain, 2, 0, al);
+  }
+}
+
+static void test_old_names(void) {
+  static const int sizes[5][2] = {{13, 6}, {1, 1}, {1024, 3}, {0, 4}, {ANISO_MAX_DIMENSION + 1, 1}};
+  aniso_map m1 = test_map(0.0);
+  aniso_ellipse e[2];
+  aniso_sampler s;
+  int kind, k;
+  for (k = 0; k < 13 * 6 * 4; k++) {
+    bytes[k] = (unsigned char)(k * 37 % 251);
+    floats[k] = (float)(k % 29) / 7.0f;
+  }
+  for (k = 0; k < 13 * 6; k++) rgb565[k] = (unsigned short)((unsigned)k * 2957u);
+  for (k = 0; k < 5; k++)
+    CHECK(aniso_texture_bytes(sizes[k][0], sizes[k][1]) == aniso_texture_rgba32f_bytes(sizes[k][0], sizes[k][1]) &&
+          aniso_texture_rgba32f_bytes(sizes[k][0], sizes[k][1]) ==
+              aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, sizes[k][0], sizes[k][1]));
+  aniso_ellipse_from_derivatives(0.02f, 0.01f, -0.01f, 0.03f, &e[0]); /* a few texels */
+  aniso_ellipse_from_derivatives(0.3f, 0.0f, 0.0f, 0.1f, &e[1]);      /* coarser levels */
+  aniso_sampler_default(&s);
+  for (kind = 0; kind < 5; kind++) {
+    arena a[2];
+    aniso_allocator al[2];
+    aniso_texture t[2];
+    aniso_result r[2];
+    int old, same = 1;
+    for (old = 0; old < 2; old++) {
+      memset(&a[old], 0, sizeof a[old]);
+      al[old] = allocator_of(&a[old]);
+      memset(&t[old], 0, sizeof t[old]);
+      r[old] = texture_by_name(kind, old, &t[old], &al[old]);
+    }
+    CHECK_MSG(r[0] == r[1] && (r[0] == ANISO_OK) == (kind != 4) && a[0].allocs == a[1].allocs &&
+                  a[0].bytes_live == a[1].bytes_live && t[0].bytes == t[1].bytes && t[0].levels == t[1].levels &&
+                  t[0].storage == t[1].storage,
+              "texture %d: %s and %s, %zu and %zu bytes", kind, aniso_result_string(r[0]), aniso_result_string(r[1]),
+              a[0].bytes_live, a[1].bytes_live);
+    for (k = 0; r[0] == ANISO_OK && k < 2 * 64; k++) {
+      float out[2][4];
+      int f = k % 2 ? ANISO_FILTER_EWA : ANISO_FILTER_TRILINEAR;
+      s.filter = (aniso_filter)f;
+      for (old = 0; old < 2; old++)
+        aniso_sample(&t[old], &s, (float)(k % 8) / 7.5f, (float)(k / 16) / 7.5f, &e[k / 8 % 2], out[old]);
+      same &= memcmp(out[0], out[1], sizeof out[0]) == 0;
+    }
+    CHECK_MSG(same, "texture %d: the two names filter differently", kind);
+    for (old = 0; old < 2; old++) {
+      aniso_texture_free(&t[old]);
+      CHECK(a[old].live == 0);
+    }
+  }
+  { /* aniso_cache_init_with is init_rect_with at the origin, aniso_cache_init it with ANISO_MALLOC */
+    arena a[2];
+    aniso_allocator al[2];
+    aniso_cache c[3];
+    aniso_ellipse_d row[3][30];
+    int same = 1, which;
+    for (which = 0; which < 2; which++) {
+      memset(&a[which], 0, sizeof a[which]);
+      al[which] = allocator_of(&a[which]);
+    }
+    CHECK(aniso_cache_init_with(&c[0], ANISO_CACHE_ELLIPSE, ANISO_DOUBLE, &m1, 30, 17, &al[0]) == ANISO_OK);
+    CHECK(aniso_cache_init_rect_with(&c[1], ANISO_CACHE_ELLIPSE, ANISO_DOUBLE, &m1, 0, 0, 30, 17, &al[1]) == ANISO_OK);
+    alloc_calls = 0;
+    CHECK(aniso_cache_init(&c[2], ANISO_CACHE_ELLIPSE, ANISO_DOUBLE, &m1, 30, 17) == ANISO_OK);
+    CHECK_MSG(alloc_calls == 1 && a[0].allocs == 1 && a[1].allocs == 1 && a[0].bytes_live == a[1].bytes_live,
+              "ANISO_MALLOC %d, the arenas %d and %d allocations", alloc_calls, a[0].allocs, a[1].allocs);
+    for (k = 0; k < 17; k++) {
+      for (which = 0; which < 3; which++) aniso_cache_ellipse_span_d(&c[which], k, 0, 30, row[which]);
+      same &= memcmp(row[0], row[1], sizeof row[0]) == 0 && memcmp(row[0], row[2], sizeof row[0]) == 0;
+    }
+    CHECK_MSG(same, "aniso_cache_init_with, _init_rect_with and _init give different ellipses");
+    CHECK(aniso_cache_init_with(&c[0], ANISO_CACHE_ELLIPSE, ANISO_DOUBLE, NULL, 30, 17, &al[0]) ==
+          ANISO_ERROR_NULL_POINTER);
+    for (which = 0; which < 3; which++) aniso_cache_free(&c[which]);
+    CHECK(a[0].live == 0 && a[1].live == 0);
+  }
+}
+
 int main(void) {
   test_cache_counts();
   test_texture_counts();
   test_failing_context();
+  test_old_names();
   return test_summary("test_allocator");
 }

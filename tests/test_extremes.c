@@ -327,7 +327,7 @@ static void test_sizes(void) {
     CHECK(aniso_cache_bytes(ANISO_CACHE_SEPARABLE, ANISO_DOUBLE, MAXD, MAXD) == 24 * wph);
     CHECK(aniso_cache_bytes(ANISO_CACHE_ELLIPSE, ANISO_FLOAT, MAXD + 1, 1) == 0);
     CHECK(aniso_cache_bytes(ANISO_CACHE_ELLIPSE, ANISO_FLOAT, 1, MAXD + 1) == 0);
-    CHECK(aniso_texture_bytes(MAXD, MAXD) > 16 * wh && aniso_texture_bytes(MAXD + 1, 1) == 0);
+    CHECK(aniso_texture_rgba32f_bytes(MAXD, MAXD) > 16 * wh && aniso_texture_rgba32f_bytes(MAXD + 1, 1) == 0);
   }
   for (method = 0; method < ANISO_METHOD_COUNT; method++)
     for (precision = 0; precision < 2; precision++) {
@@ -368,7 +368,7 @@ static void test_sizes(void) {
       aniso_sampler s;
       aniso_ellipse e = {4e6f, 1e6f, 3e6f, 1e3f};
       aniso_sampler_default(&s);
-      CHECK(aniso_texture_bytes(dims[d][0], dims[d][1]) > 0);
+      CHECK(aniso_texture_rgba32f_bytes(dims[d][0], dims[d][1]) > 0);
       for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++) {
         float out[4];
         s.filter = (aniso_filter)f;

@@ -83,8 +83,8 @@ static void test_init_errors(void) {
   CHECK(aniso_texture_init_rgba32f(&t, (const float *)(const void *)px, -3, 4, 0) == ANISO_ERROR_BAD_SIZE);
   CHECK(aniso_texture_init_rgba32f(&t, (const float *)(const void *)px, 2, 2, 7) == ANISO_ERROR_BAD_STRIDE);
   CHECK_MSG(memcmp(&t, &before, sizeof t) == 0, "a failed init changed the texture");
-  CHECK(aniso_texture_bytes(0, 5) == 0);
-  CHECK(aniso_texture_bytes(5, ANISO_MAX_DIMENSION + 1) == 0);
+  CHECK(aniso_texture_rgba32f_bytes(0, 5) == 0);
+  CHECK(aniso_texture_rgba32f_bytes(5, ANISO_MAX_DIMENSION + 1) == 0);
   CHECK(aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, 0, 5) == 0);
   for (k = -1; k <= 4; k += 5) CHECK(aniso_texture_storage_bytes((aniso_storage)k, 5, 5) == 0); /* -1 and 4 */
   CHECK(strcmp(aniso_result_string(ANISO_ERROR_BAD_STRIDE), aniso_result_string(ANISO_OK)) != 0);
@@ -99,7 +99,7 @@ static void test_bytes_and_levels(void) {
   size_t k;
   /* the figures the header gives for 1024 x 1024 (the bound: 11.6 MB for RGBA16) */
   CHECK(aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, 1024, 1024) == 22371668u);
-  CHECK(aniso_texture_bytes(1024, 1024) == 22371668u);
+  CHECK(aniso_texture_rgba32f_bytes(1024, 1024) == 22371668u);
   CHECK(aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, 1024, 1024) == 11186860u);
   for (k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
     int w = sizes[k][0], h = sizes[k][1], lw = w, lh = h, levels = 0, l, i;
@@ -128,10 +128,10 @@ static void test_bytes_and_levels(void) {
       lw = lw > 1 ? lw / 2 : 1;
       lh = lh > 1 ? lh / 2 : 1;
     }
-    CHECK_MSG(aniso_texture_bytes(w, h) == 16 * texels + 2052, "%dx%d: %lu bytes", w, h,
-              (unsigned long)aniso_texture_bytes(w, h));
+    CHECK_MSG(aniso_texture_rgba32f_bytes(w, h) == 16 * texels + 2052, "%dx%d: %lu bytes", w, h,
+              (unsigned long)aniso_texture_rgba32f_bytes(w, h));
     CHECK(aniso_texture_init_rgba32f(&t, px, w, h, 0) == ANISO_OK);
-    CHECK(t.storage == ANISO_STORAGE_RGBA32F && t.bytes == aniso_texture_bytes(w, h) && t.levels == levels);
+    CHECK(t.storage == ANISO_STORAGE_RGBA32F && t.bytes == aniso_texture_rgba32f_bytes(w, h) && t.levels == levels);
     CHECK(t.level[levels - 1].w == 1 && t.level[levels - 1].h == 1);
     /* every level's mean is level 0's, to float rounding */
     for (l = 1; l < t.levels; l++) {
@@ -878,7 +878,7 @@ static void test_span_far_scroll(void) {
 
 static aniso_result mips_init_and_free(const aniso_mip_level *chain, int count) {
   aniso_texture t;
-  aniso_result r = aniso_texture_init_rgba32f_mips(&t, chain, count, NULL);
+  aniso_result r = aniso_texture_init_rgba32f_mips_with(&t, chain, count, NULL);
   if (r == ANISO_OK) aniso_texture_free(&t);
   return r;
 }
@@ -909,7 +909,8 @@ static void test_mip_chain(void) {
   for (storage = 0; storage < 2; storage++) {
     aniso_result r;
     for (l = 0; l < LEVELS; l++) chain[l].pixels = storage ? (const void *)by[l] : (const void *)fl[l];
-    r = storage ? aniso_texture_init_rgba8_mips(&t, chain, LEVELS, 0, NULL) : aniso_texture_init_rgba32f_mips(&t, chain, LEVELS, NULL);
+    r = storage ? aniso_texture_init_rgba8_mips_with(&t, chain, LEVELS, 0, NULL)
+                : aniso_texture_init_rgba32f_mips_with(&t, chain, LEVELS, NULL);
     CHECK_MSG(r == ANISO_OK, "init mips (%s): %s", storage ? "rgba8" : "rgba32f", aniso_result_string(r));
     if (r != ANISO_OK) continue;
     CHECK(t.levels == LEVELS);
@@ -928,24 +929,24 @@ static void test_mip_chain(void) {
   t = before;
   for (l = 0; l < LEVELS; l++) chain[l].pixels = fl[l];
   chain[LEVELS].pixels = fl[LEVELS - 1];
-  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, LEVELS - 1, NULL) == ANISO_ERROR_BAD_SIZE);
-  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, LEVELS + 1, NULL) == ANISO_ERROR_BAD_SIZE);
-  CHECK(aniso_texture_init_rgba32f_mips(&t, chain, 0, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips_with(&t, chain, LEVELS - 1, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips_with(&t, chain, LEVELS + 1, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips_with(&t, chain, 0, NULL) == ANISO_ERROR_BAD_SIZE);
   CHECK(mips_init_and_free(chain + 1, LEVELS - 1) == ANISO_OK); /* the chain of a 20 x 12 texture */
   memcpy(bad, chain, sizeof bad);
   bad[2].w++;
-  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips_with(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_SIZE);
   memcpy(bad, chain, sizeof bad);
   bad[0].h = 26; /* level 1 must be 13 high */
-  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_rgba32f_mips_with(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_SIZE);
   memcpy(bad, chain, sizeof bad);
   bad[3].pixels = NULL;
-  CHECK(aniso_texture_init_rgba8_mips(&t, bad, LEVELS, 1, NULL) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_init_rgba8_mips_with(&t, bad, LEVELS, 1, NULL) == ANISO_ERROR_NULL_POINTER);
   memcpy(bad, chain, sizeof bad);
   bad[1].stride = 3;
-  CHECK(aniso_texture_init_rgba32f_mips(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_STRIDE);
-  CHECK(aniso_texture_init_rgba32f_mips(&t, NULL, LEVELS, NULL) == ANISO_ERROR_NULL_POINTER);
-  CHECK(aniso_texture_init_rgba32f_mips(NULL, chain, LEVELS, NULL) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_init_rgba32f_mips_with(&t, bad, LEVELS, NULL) == ANISO_ERROR_BAD_STRIDE);
+  CHECK(aniso_texture_init_rgba32f_mips_with(&t, NULL, LEVELS, NULL) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_init_rgba32f_mips_with(NULL, chain, LEVELS, NULL) == ANISO_ERROR_NULL_POINTER);
   CHECK(memcmp(&t, &before, sizeof t) == 0);
   for (l = 0; l < LEVELS; l++) {
     free(fl[l]);

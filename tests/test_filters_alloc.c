@@ -1,5 +1,5 @@
 /* The texture's memory through ANISO_MALLOC / ANISO_FREE: exactly one allocation of
-   aniso_texture_bytes() per texture, freed once; a failing allocator gives
+   aniso_texture_rgba32f_bytes() per texture, freed once; a failing allocator gives
    ANISO_ERROR_OUT_OF_MEMORY and leaves the texture as it was. */
 #include <stdlib.h>
 #include <string.h>

@@ -101,7 +101,7 @@ static void test_bytes(void) {
     int s;
     p[0] = px;
     chain_of(&L, 1, 256, 256, p);
-    CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGB565, &L, 1, 1, &a) == ANISO_OK);
+    CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGB565, &L, 1, 1, &a) == ANISO_OK);
     CHECK(c.allocs == 1 && c.bytes == 177198u && t.bytes == 177198u);
     aniso_texture_free(&t);
     CHECK(c.frees == 1 && c.live == 0);
@@ -110,7 +110,7 @@ static void test_bytes(void) {
       unsigned short before = px[1234];
       a = counting(&c);
       px[1234] = 0x1234;
-      CHECK(aniso_texture_view_mips(&t, (aniso_storage)s, &L, 1, s == ANISO_STORAGE_RGBA8, &a) == ANISO_OK);
+      CHECK(aniso_texture_view_mips_with(&t, (aniso_storage)s, &L, 1, s == ANISO_STORAGE_RGBA8, &a) == ANISO_OK);
       CHECK_MSG(c.allocs == 1 && c.bytes == want && c.bytes <= 4096, "storage %d: %d allocations, %lu bytes", s,
                 c.allocs, (unsigned long)c.bytes);
       CHECK(t.level[0].packed == (const void *)px && t.levels == 1);
@@ -143,7 +143,7 @@ static void test_decode(void) {
   p[0] = px;
   chain_of(&L, 1, 8, 1, p);
   for (srgb = 0; srgb < 2; srgb++) {
-    CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGB565, &L, 1, srgb, NULL) == ANISO_OK);
+    CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGB565, &L, 1, srgb, NULL) == ANISO_OK);
     for (k = 0; k < 8; k++) {
       float out[4];
       unsigned code[3];
@@ -175,7 +175,7 @@ static void test_decode(void) {
   p[0] = bytes;
   chain_of(&L, 1, 4, 1, p);
   for (srgb = 0; srgb < 2; srgb++) {
-    CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGBA8, &L, 1, srgb, NULL) == ANISO_OK);
+    CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGBA8, &L, 1, srgb, NULL) == ANISO_OK);
     for (k = 0; k < 4; k++) {
       float out[4];
       nearest_at(&t, k, 0, out);
@@ -264,7 +264,7 @@ static void test_rgba8_vs_rgba16(void) {
     double step = srgb ? 0.0045 : 0.5 / 255, worst[6] = {0, 0, 0, 0, 0, 0};
     int levels;
     CHECK(aniso_texture_init_rgba8(&t16, px, w, h, 0, srgb) == ANISO_OK);
-    CHECK(aniso_texture_init_mips_as(&t8, ANISO_STORAGE_RGBA8, &L, 1, srgb, NULL) == ANISO_OK);
+    CHECK(aniso_texture_init_mips_as_with(&t8, ANISO_STORAGE_RGBA8, &L, 1, srgb, NULL) == ANISO_OK);
     levels = t8.levels;
     CHECK(levels == t16.levels && memcmp(t8.least, t16.least, sizeof t8.least) == 0 &&
           memcmp(t8.most, t16.most, sizeof t8.most) == 0);
@@ -305,8 +305,8 @@ static void test_view_vs_built(void) {
         aniso_texture view, built;
         double worst = 0.0;
         chain_of(L, count, w, h, cp);
-        CHECK(aniso_texture_view_mips(&view, (aniso_storage)st, L, count, srgb, NULL) == ANISO_OK);
-        CHECK(aniso_texture_init_mips_as(&built, (aniso_storage)st, L, count, srgb, NULL) == ANISO_OK);
+        CHECK(aniso_texture_view_mips_with(&view, (aniso_storage)st, L, count, srgb, NULL) == ANISO_OK);
+        CHECK(aniso_texture_init_mips_as_with(&built, (aniso_storage)st, L, count, srgb, NULL) == ANISO_OK);
         CHECK(view.levels == count && built.levels == 6);
         CHECK(memcmp(view.least, built.least, sizeof view.least) == 0 && memcmp(view.most, built.most, sizeof view.most) == 0);
         for (f = 0; f < 6; f++)
@@ -332,7 +332,7 @@ static void test_view_huge(void) {
   int f, wrap, k, c, bad = 0;
   p[0] = px;
   chain_of(&L, 1, w, h, p);
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGB565, &L, 1, 1, NULL) == ANISO_OK);
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGB565, &L, 1, 1, NULL) == ANISO_OK);
   aniso_sampler_default(&s);
   for (f = 0; f < 6; f++)
     for (wrap = 0; wrap < 4; wrap++)
@@ -370,7 +370,7 @@ static void test_pyramid(void) {
     const unsigned char *b;
     p[0] = px;
     chain_of(&L, 1, w, h, p);
-    CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGB565, &L, 1, srgb, NULL) == ANISO_OK);
+    CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGB565, &L, 1, srgb, NULL) == ANISO_OK);
     q = (const unsigned short *)t.level[1].packed;
     for (j = 0; j < h / 2; j++)
       for (i = 0; i < w / 2; i++)
@@ -390,7 +390,7 @@ static void test_pyramid(void) {
         }
     aniso_texture_free(&t);
     L.pixels = bytes;
-    CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGBA8, &L, 1, srgb, NULL) == ANISO_OK);
+    CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGBA8, &L, 1, srgb, NULL) == ANISO_OK);
     b = (const unsigned char *)t.level[1].packed;
     for (j = 0; j < h / 2; j++)
       for (i = 0; i < w / 2; i++)
@@ -409,7 +409,7 @@ static void test_pyramid(void) {
     aniso_texture_free(&t);
     /* RGBA16 through _as is aniso_texture_init_rgba8, with a stride in bytes */
     L.stride = 4 * w;
-    CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGBA16, &L, 1, srgb, NULL) == ANISO_OK);
+    CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGBA16, &L, 1, srgb, NULL) == ANISO_OK);
     CHECK(aniso_texture_init_rgba8(&u, bytes, w, h, 4 * w, srgb) == ANISO_OK);
     CHECK(t.bytes == u.bytes && memcmp(t.memory, u.memory, t.bytes) == 0);
     aniso_texture_free(&t);
@@ -419,7 +419,7 @@ static void test_pyramid(void) {
   p[0] = fl;
   chain_of(&L, 1, w, h, p);
   L.stride = 16 * w; /* bytes: 4 floats a texel */
-  CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGBA32F, &L, 1, 1, NULL) == ANISO_OK);
+  CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGBA32F, &L, 1, 1, NULL) == ANISO_OK);
   CHECK(aniso_texture_init_rgba32f(&u, fl, w, h, 4 * w) == ANISO_OK);
   CHECK(t.bytes == u.bytes && memcmp(t.memory, u.memory, t.bytes) == 0);
   aniso_texture_free(&t);
@@ -501,7 +501,7 @@ static void test_rgb565_out(void) {
     chain_of(&L, 1, 16, 16, p);
     CHECK(aniso_map_from_quad(&map, xy, uv) == ANISO_OK);
     CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, W, H) == ANISO_OK);
-    CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGBA8, &L, 1, 1, NULL) == ANISO_OK);
+    CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGBA8, &L, 1, 1, NULL) == ANISO_OK);
     aniso_sampler_default(&s);
     for (f = 0; f < 6; f++)
       for (flags = 0; flags < 4; flags++)
@@ -538,47 +538,47 @@ static void test_errors(void) {
   chain_of(L, 4, 8, 8, p);
   memset(&t, 0x5A, sizeof t);
   before = t;
-  CHECK(aniso_texture_view_mips(NULL, ANISO_STORAGE_RGB565, L, 1, 0, NULL) == ANISO_ERROR_NULL_POINTER);
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGB565, NULL, 1, 0, NULL) == ANISO_ERROR_NULL_POINTER);
-  CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGB565, L, 1, 0, &none) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_view_mips_with(NULL, ANISO_STORAGE_RGB565, L, 1, 0, NULL) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGB565, NULL, 1, 0, NULL) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGB565, L, 1, 0, &none) == ANISO_ERROR_NULL_POINTER);
   M = L[0];
   M.pixels = NULL;
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGBA8, &M, 1, 0, NULL) == ANISO_ERROR_NULL_POINTER);
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGBA8, &M, 1, 0, NULL) == ANISO_ERROR_NULL_POINTER);
   for (k = -1; k <= 4; k++) { /* views of RGBA32F and RGBA16 too */
     if (k != ANISO_STORAGE_RGBA8 && k != ANISO_STORAGE_RGB565)
-      CHECK_MSG(aniso_texture_view_mips(&t, (aniso_storage)k, L, 1, 0, NULL) == ANISO_ERROR_BAD_ENUM, "%d", k);
+      CHECK_MSG(aniso_texture_view_mips_with(&t, (aniso_storage)k, L, 1, 0, NULL) == ANISO_ERROR_BAD_ENUM, "%d", k);
     if (k < 0 || k > ANISO_STORAGE_RGB565)
-      CHECK(aniso_texture_init_mips_as(&t, (aniso_storage)k, L, 1, 0, NULL) == ANISO_ERROR_BAD_ENUM);
+      CHECK(aniso_texture_init_mips_as_with(&t, (aniso_storage)k, L, 1, 0, NULL) == ANISO_ERROR_BAD_ENUM);
   }
   M = L[0];
   M.stride = 17; /* odd: not on a 565 value */
-  CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
+  CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
   M.stride = 14; /* shorter than a row of 8 */
-  CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
+  CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
   M.stride = -16;
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
   M.stride = 18; /* fine for a copy, not for a view (rows read in place, packed) */
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
   M.stride = 32;
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGBA8, &M, 1, 0, NULL) == ANISO_OK); /* exactly a row */
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGBA8, &M, 1, 0, NULL) == ANISO_OK); /* exactly a row */
   aniso_texture_free(&t);
   memset(&t, 0x5A, sizeof t);
   M.stride = 18;
   M.w = 4; /* RGBA32F: 16 bytes a row, 18 is no multiple of a float */
-  CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGBA32F, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
+  CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGBA32F, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
   M = L[0];
   M.pixels = (const unsigned char *)(const void *)px + 1; /* 565 values off their alignment */
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_STRIDE);
   M = L[0];
   M.w = 0;
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_SIZE);
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGB565, L, 0, 0, NULL) == ANISO_ERROR_BAD_SIZE);
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGB565, L, 33, 0, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGB565, &M, 1, 0, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGB565, L, 0, 0, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGB565, L, 33, 0, NULL) == ANISO_ERROR_BAD_SIZE);
   L[2].w = 3; /* a chain of the wrong sizes */
-  CHECK(aniso_texture_view_mips(&t, ANISO_STORAGE_RGB565, L, 3, 0, NULL) == ANISO_ERROR_BAD_SIZE);
-  CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGBA8, L, 3, 0, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_view_mips_with(&t, ANISO_STORAGE_RGB565, L, 3, 0, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGBA8, L, 3, 0, NULL) == ANISO_ERROR_BAD_SIZE);
   chain_of(L, 4, 1, 1, p); /* a level after 1 x 1 */
-  CHECK(aniso_texture_init_mips_as(&t, ANISO_STORAGE_RGB565, L, 2, 0, NULL) == ANISO_ERROR_BAD_SIZE);
+  CHECK(aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGB565, L, 2, 0, NULL) == ANISO_ERROR_BAD_SIZE);
   CHECK_MSG(memcmp(&t, &before, sizeof t) == 0, "a failed init changed the texture");
   aniso_shade_span_rgb565(NULL, NULL, NULL, 0, 0, 4, NULL, 0); /* NULL: nothing, no crash */
 }

@@ -48,8 +48,8 @@ SCENE_FN void scene_checker(unsigned char *rgba) {
 
 /* How a case keeps its texture: today RGBA16 (aniso_texture_init_rgba8); with the compact and
    in-place storages of issue 19 (items 2 and 3; the header then defines ANISO_RGB565_SRGB) also
-   RGBA8 and RGB565 copies with their pyramids (aniso_texture_init_mips_as) and a view of an
-   RGB565 level 0 left where it is (aniso_texture_view_mips). */
+   RGBA8 and RGB565 copies with their pyramids (aniso_texture_init_mips_as_with) and a view of an
+   RGB565 level 0 left where it is (aniso_texture_view_mips_with). */
 enum {
   SCENE_TEX_RGBA16,
 #ifdef ANISO_RGB565_SRGB
@@ -143,9 +143,9 @@ SCENE_FN aniso_result scene_texture_init(aniso_texture *t, int kind, const unsig
   switch (kind) {
   case SCENE_TEX_RGBA16: return aniso_texture_init_rgba8(t, rgba, SCENE_TEX, SCENE_TEX, 0, 1);
 #ifdef ANISO_RGB565_SRGB
-  case SCENE_TEX_RGBA8: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGBA8, &level0, 1, 1, NULL);
-  case SCENE_TEX_RGB565: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGB565, &level0, 1, 1, NULL);
-  case SCENE_TEX_RGB565_VIEW: return aniso_texture_view_mips(t, ANISO_STORAGE_RGB565, &level0, 1, 1, NULL);
+  case SCENE_TEX_RGBA8: return aniso_texture_init_mips_as_with(t, ANISO_STORAGE_RGBA8, &level0, 1, 1, NULL);
+  case SCENE_TEX_RGB565: return aniso_texture_init_mips_as_with(t, ANISO_STORAGE_RGB565, &level0, 1, 1, NULL);
+  case SCENE_TEX_RGB565_VIEW: return aniso_texture_view_mips_with(t, ANISO_STORAGE_RGB565, &level0, 1, 1, NULL);
 #endif
   default: return ANISO_ERROR_BAD_ENUM;
   }

@@ -101,7 +101,7 @@ int main(void) {
   printf("software double calls per pixel (__aeabi_d* and double libm), float separable cache, rows 16, 64 and 120\n"
          "of the 160 x 128 frame (%d pixels), %s, %s:\n", PIXELS,
          EMB_BOARD[1] == '4' ? "Cortex-M4F (mps2-an386)" : "Cortex-M7 with a double FPU (mps2-an500)",
-         which ? "an RGB565 view (aniso_texture_view_mips)" : "an RGBA16 texture (aniso_texture_init_rgba8)");
+         which ? "an RGB565 view (aniso_texture_view_mips_with)" : "an RGBA16 texture (aniso_texture_init_rgba8)");
   printf("| %-24s |", "call");
   for (f = 0; f < SCENE_FILTERS; f++) printf(" %11s |", scene_filter_name((aniso_filter)f));
   printf("\n|--------------------------|");

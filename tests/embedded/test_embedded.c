@@ -214,9 +214,9 @@ static uint64_t texture_cost[SCENE_TEX_KINDS];
 static size_t texture_bytes[SCENE_TEX_KINDS];
 static const char *const texture_built[] = {"aniso_texture_init_rgba8, 64 x 64 sRGB, pyramid:",
 #ifdef ANISO_RGB565_SRGB
-                                            "aniso_texture_init_mips_as, RGBA8, pyramid:",
-                                            "aniso_texture_init_mips_as, RGB565, pyramid:",
-                                            "aniso_texture_view_mips, RGB565, level 0 in place:",
+                                            "aniso_texture_init_mips_as_with, RGBA8, pyramid:",
+                                            "aniso_texture_init_mips_as_with, RGB565, pyramid:",
+                                            "aniso_texture_view_mips_with, RGB565, level 0 in place:",
 #endif
                                             NULL};
 
@@ -254,7 +254,8 @@ static void measure(const aniso_texture tex[SCENE_TEX_KINDS]) {
          EMB_BOARD[1] == '4' ? "Cortex-M4F (mps2-an386)" : "Cortex-M7 with a double FPU (mps2-an500)", drawn);
   measure_table(&cache, &tex[SCENE_TEX_RGBA16], drawn, SCENE_OUT_RGBA8_SRGB, "RGBA16 texture (aniso_texture_init_rgba8)");
 #ifdef ANISO_RGB565_SRGB
-  measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGBA8_SRGB, "RGB565 view (aniso_texture_view_mips)");
+  measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGBA8_SRGB,
+                "RGB565 view (aniso_texture_view_mips_with)");
   measure_table(&cache, &tex[SCENE_TEX_RGBA16], drawn, SCENE_OUT_RGB565_SRGB, "RGBA16 texture");
   measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGB565_SRGB, "RGB565 view");
 #endif

@@ -387,10 +387,10 @@ static int fuzz_texture(const uint8_t *data, size_t size) {
     stride = how & 8 ? 0 : 4 * w + (int)(fuzz_u8(&b) % 16) - 4;
   }
   if (fuzz_size_ok(w, h)) {
-    FUZZ_CHECK(aniso_texture_bytes(w, h) == fuzz_expected_texture_bytes(w, h, 16u));
+    FUZZ_CHECK(aniso_texture_rgba32f_bytes(w, h) == fuzz_expected_texture_bytes(w, h, 16u));
     FUZZ_CHECK(aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, w, h) == fuzz_expected_texture_bytes(w, h, 8u));
   } else {
-    FUZZ_CHECK(aniso_texture_bytes(w, h) == 0 && aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, w, h) == 0);
+    FUZZ_CHECK(aniso_texture_rgba32f_bytes(w, h) == 0 && aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, w, h) == 0);
   }
   /* Keep what a valid input reads small: fold a large size, then a large stride. */
   if (fuzz_size_ok(w, h) && (long long)w * h > 256 * 256) {
@@ -673,8 +673,8 @@ static void fuzz_check_mips(fuzz_bytes *b) {
               chain[k].h == (chain[k - 1].h > 1 ? chain[k - 1].h / 2 : 1) && (chain[k - 1].w > 1 || chain[k - 1].h > 1);
     memset(&t, 0xa5, sizeof(t));
     before = t;
-    r = fuzz_u8(b) & 1 ? aniso_texture_init_rgba32f_mips(&t, chain, count, NULL)
-                       : aniso_texture_init_rgba8_mips(&t, chain, count, (int)(fuzz_u8(b) & 1), NULL);
+    r = fuzz_u8(b) & 1 ? aniso_texture_init_rgba32f_mips_with(&t, chain, count, NULL)
+                       : aniso_texture_init_rgba8_mips_with(&t, chain, count, (int)(fuzz_u8(b) & 1), NULL);
     FUZZ_CHECK(right ? r == ANISO_OK : r == ANISO_ERROR_BAD_SIZE);
     if (r == ANISO_OK) {
       FUZZ_CHECK(t.levels == count);
