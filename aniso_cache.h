@@ -205,20 +205,19 @@
      position wrapped in lanes), then read 16 at a time with each texel's Q found from
      its position (not stepped from the last) and its weight by a polynomial equal to
      the table's within 1.3e-6; a texel within rounding of a bin's edge may take the
-     next bin's weight: up to 9.7e-4 (allowed 4e-3; the bench scene 3.1e-4, 125 dB). The
-     border, packed storages and levels of 2^29 texels take the scalar walk, as every
-     level does in the other SIMD builds (a 4- and 8-lane version was slower there).
+     next bin's weight: up to 9.7e-4 (allowed 4e-3). The border, packed storages and
+     levels of 2^29 texels take the scalar walk, as every level does in the other SIMD
+     builds (where 4 and 8 lanes did not pay: docs/PERFORMANCE.md).
    The texel arithmetic (four channels, one texel at a time) uses SSE2 or NEON vectors,
    four floats in the scalar build; where the helpers fuse a * b + c (-mfma, AVX-512,
-   NEON) blends differ by up to 2.4e-7, 1.6e-6 for ANISOTROPIC's long sums on random
-   textures. A double cache's span rounds its ellipses to float before the footprints,
+   NEON; not under ANISO_NO_FMA) blends differ by up to 2.4e-7, 1.6e-6 for ANISOTROPIC's
+   long sums on random textures. A double cache's span rounds its ellipses to float before the footprints,
    in every build. The vector lanes of pixels with no footprint may raise
    floating-point exception flags (invalid, division by zero) that the scalar code
    would not: do not shade with floating-point traps enabled. A span call keeps its
-   chunk on the stack: at most about 30 KB in SIMD builds (AVX-512: ANISOTROPIC and
-   EWA_FAST 29.9 KB, 31.2 with a mag filter, EWA 26.7, NEAREST to TRILINEAR 22; SSE2
-   28.1 at most; gcc 12 -O2, -fstack-usage summed along the calls), 15 KB in the scalar
-   one, under 4 KB in float-only builds (FLOAT-ONLY).
+   chunk on the stack: at most about 31 KB in SIMD builds (gcc 12 -O2; per filter:
+   docs/PERFORMANCE.md), 15 KB in the scalar one, under 4 KB in float-only builds
+   (FLOAT-ONLY).
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -272,54 +271,18 @@
    Functions that can fail return aniso_result; aniso_result_string() names it. On
    failure nothing is allocated and the object passed in is left exactly as it was.
 
-   CHANGES
-   0.4.0  faster SIMD spans (SIMD above; docs/PERFORMANCE.md): TRILINEAR in float lanes
-          from coordinates reduced in double (0.65x 0.2.3's time, AVX-512; images move
-          by up to 1.1e-5 of the range); ANISOTROPIC and EWA_FAST's probes' taps in float
-          lanes, a lane a pixel, four 16-bit taps in one multiply-add (0.51-0.57x and
-          0.51-0.52x; up to 5e-7); AVX-512's EWA as a listed texel kernel, 16 texels a
-          step with polynomial weights (0.68-0.70x; up to 1e-3 from the scalar walk);
-          chunks with no ellipse return at once; a SIMD span call's stack at most about
-          31 KB (it reached 40 with a mag filter). The scalar and float-only builds'
-          images are 0.3.0's. make bench: the bench scene rolled 0.3 rad beside it, per
-          texel read.
-   0.3.0  microcontrollers (docs/EMBEDDED.md): float-only pixels where doubles are
-          software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 527
-          instructions, was 8,796; EWA 3,807, was 28,282), ANISO_SPAN_CHUNK (16 pixels
-          there: under 4 KB of stack); textures in less memory, and in place:
-          ANISO_STORAGE_RGBA8 and _RGB565 (aniso_texture_init_mips_as), views of the
-          caller's levels, short chains included (aniso_texture_view_mips); RGB565 out
-          (aniso_shade_span_rgb565, sRGB or linear, bytes swapped on request); the scalar
-          builds' sRGB bytes by a table. The same images and bytes in the other builds.
-          aniso_texture grows by 776 bytes on 64-bit targets, 520 on 32-bit ones (each
-          level's packed texels and tables, float copies of 1 / w and 1 / h), aniso_cache
-          by 240 (its float pairs). A magnification filter (issue 21): aniso_sampler's
-          new last field mag_filter, ANISO_MAG_NEAREST or _LINEAR, reads level 0 as
-          NEAREST or BILINEAR where clamp(log2(major radius) + lod_bias, min_lod,
-          max_lod) <= 0, for every filter; ANISO_MAG_DEFAULT (zero) keeps each filter's
-          images and speed; aniso_sampler grows by 4 bytes. Also: a caller's free /
-          malloc macros no longer break the implementation, a border near FLT_MAX gives
-          finite results within the texels' and its hull, and nearly singular maps
-          (|det| <= 16 DBL_EPSILON |r1| |r2| |r3|) are ANISO_ERROR_SINGULAR_MAP.
-   0.2.3  faster spans, the same images and bytes: sRGB bytes from a guess and two
-          comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB up
-          to 1.8x as fast, NEAREST); the footprint phase divides only for what the filter
-          reads; TRILINEAR's levels without per-pixel tables. aniso_texture grows by
-          512 bytes (each level's 1 / w and 1 / h).
-   0.2.2  faster SIMD spans: levels picked for a chunk's pixels at once (in lanes where
-          there are 4 or more), ANISOTROPIC's and EWA_FAST's plans in lanes, EWA_FAST's
-          probe weights four at a time; frames as 0.2.1's but for EWA_FAST, whose
-          weights now sum in a fixed order of four (up to 5e-7 of the range).
-   0.2.1  faster SIMD spans, the same images: wraps (repeat, mirror, clamp) computed in
-          vector lanes, ANISOTROPIC and EWA_FAST read in phases over a chunk, NEAREST
-          and BILINEAR prefetch their level-0 texels; a SIMD span call's stack grows
-          from about 25 KB to 29 KB.
-   0.2.0  16-bit storage for 8-bit sources (aniso_texture_storage_bytes); SIMD spans;
-          EWA reads a quarter of a level finer and blends levels over a quarter of
-          the range only (sharper: images differ from 0.1.0's); ANISO_FILTER_EWA_FAST;
-          aniso_sampler gains lod_bias, min_lod, max_lod and border (with
-          ANISO_WRAP_BORDER): a sampler filled by hand must start from
-          aniso_sampler_default, or its max_lod of 0 reads level 0 only.
+   CHANGES (in full: docs/CHANGES.md)
+   0.5.0  (in progress) names that say what they do: aniso_texture_rgba32f_bytes, a _with form of every init
+          with an allocator (the old names deprecated aliases through 0.5.x); ANISO_NO_AVX512, _AVX2, _FMA.
+   0.4.0  faster SIMD spans: TRILINEAR and the probe filters' taps in float lanes, AVX-512's EWA by listed
+          texels (within 1e-3 of the scalar walk); the scalar and float-only builds' images are 0.3.0's.
+   0.3.0  microcontrollers: float-only pixels, ANISO_SPAN_CHUNK, RGBA8 and RGB565 storages and views,
+          RGB565 out; aniso_sampler's mag_filter; aniso_texture and aniso_cache grow.
+   0.2.3  faster spans (sRGB bytes, footprints, TRILINEAR's levels), the same images and bytes.
+   0.2.2  faster SIMD spans; EWA_FAST's weights sum in a fixed order (up to 5e-7 of the range).
+   0.2.1  faster SIMD spans (wraps in lanes, the probe filters in phases), the same images.
+   0.2.0  16-bit storage for 8-bit sources, SIMD spans, a sharper EWA, EWA_FAST, aniso_sampler's lod and
+          border fields (a sampler filled by hand must start from aniso_sampler_default).
    0.1.0  the first release.
 */
 #ifndef ANISO_CACHE_H
@@ -581,9 +544,9 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
    (EXT_texture_filter_anisotropic): up to max_anisotropy trilinear probes along the
    major axis, equally weighted (the sharpest against a box pixel filter, but it
    flickers); EWA_FAST weighs about twice as many probes by EWA's Gaussian (smooth,
-   no flicker, 2 dB under EWA; 1.3x ANISOTROPIC's time at max anisotropy 8 on the
-   bench scene, native build; 1.5x at 16 in 0.2.0); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
-   the one to use with a Gaussian pixel filter. The sampler's mag_filter may replace
+   no flicker, 2 dB under EWA, at a little more than ANISOTROPIC's cost: docs/PERFORMANCE.md);
+   EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse, the one to
+   use with a Gaussian pixel filter. The sampler's mag_filter may replace
    any of them where the pixel is magnified (the major radius's level of detail at or
    below 0: see aniso_sampler) by NEAREST's or BILINEAR's read of level 0. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
@@ -800,7 +763,7 @@ aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, co
    reads level 0 as ANISO_FILTER_NEAREST does and ANISO_MAG_LINEAR as
    ANISO_FILTER_BILINEAR does, bit for bit; elsewhere, and everywhere with
    ANISO_MAG_DEFAULT (0: a zero-filled sampler's) or an unknown value, the filter acts
-   alone, as before 0.3.0. */
+   alone. */
 typedef enum aniso_mag_filter { ANISO_MAG_DEFAULT = 0, ANISO_MAG_NEAREST, ANISO_MAG_LINEAR } aniso_mag_filter;
 typedef struct aniso_sampler {
   aniso_filter filter;
@@ -809,7 +772,7 @@ typedef struct aniso_sampler {
   float lod_bias;         /* added to the level of detail (default 0): + 1 reads a level coarser */
   float min_lod, max_lod; /* its bounds (defaults 0 and 1000), fractional levels allowed */
   float border[4];        /* ANISO_WRAP_BORDER's colour, linear RGBA as given (default 0, 0, 0, 0) */
-  aniso_mag_filter mag_filter; /* where magnified (since 0.3.0; default and unknown: ANISO_MAG_DEFAULT) */
+  aniso_mag_filter mag_filter; /* where magnified (default and unknown: ANISO_MAG_DEFAULT) */
 } aniso_sampler;
 
 /* EWA, repeat both ways, max anisotropy 16, no bias, lod in [0, 1000], a transparent
@@ -849,8 +812,9 @@ ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *
    4-0 blue; alpha dropped): each channel clamped to [0, 1], encoded (sRGB with
    ANISO_RGB565_SRGB, else as it is) and exactly rounded to the nearest of 32 levels (red,
    blue) or 64 (green): by a table and one comparison (every float in [0, 1.5] checked in
-   the scalar, float-only and AVX-512 builds), costing less than the sRGB bytes (494
-   instructions a NEAREST pixel against 527 on a Cortex-M4F); ANISO_RGB565_SWAP swaps the two bytes of each value (SPI displays). */
+   the scalar, float-only and AVX-512 builds), cheaper than the sRGB bytes (a Cortex-M4F's
+   figures: docs/EMBEDDED.md). ANISO_RGB565_SWAP swaps the two bytes of each value (SPI
+   displays). */
 #define ANISO_RGB565_SRGB 1
 #define ANISO_RGB565_SWAP 2
 ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
