@@ -50,6 +50,9 @@ ifneq ($(filter avx2,$(CPU_FLAGS)),)
 CONFIGS += noavx2
 endif
 
+# The FMA targets' configurations keep a * b + c in two roundings, as gcc's -std=c99 does by default and clang's
+# default does not: test_simd compares some of their lanes with the scalar code bit for bit, for any CC.
+NOCONTRACT  = -ffp-contract=off
 CMD_gcc     = gcc $(CSTD) $(OPT) $(WARN)
 CMD_gxx     = g++ $(CXXSTD) $(OPT) $(WARN)
 CMD_clang   = $(CLANG) $(CSTD) $(OPT) $(WARN)
@@ -58,13 +61,13 @@ CMD_cxx     = $(CXX) $(CXXSTD) $(OPT) $(WARN)
 CMD_static  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_CACHE_STATIC
 CMD_asan    = $(CC) $(CSTD) -O1 -g $(WARN) $(SAN)
 CMD_scalar  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
-CMD_avx2    = $(CC) $(CSTD) $(OPT) $(WARN) -mavx2 -mfma
-CMD_avx512  = $(CC) $(CSTD) $(OPT) $(WARN) -march=native
-CMD_fma     = $(CC) $(CSTD) $(OPT) $(WARN) -mavx -mfma
+CMD_avx2    = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -mavx2 -mfma
+CMD_avx512  = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native
+CMD_fma     = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -mavx -mfma
 CMD_noclock = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
 CMD_floatonly = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
-CMD_noavx512 = $(CC) $(CSTD) $(OPT) $(WARN) -march=native -DANISO_NO_AVX512
-CMD_noavx2  = $(CC) $(CSTD) $(OPT) $(WARN) -march=native -DANISO_NO_AVX2 -DANISO_NO_FMA -ffp-contract=off
+CMD_noavx512 = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native -DANISO_NO_AVX512
+CMD_noavx2  = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native -DANISO_NO_AVX2 -DANISO_NO_FMA
 
 .PHONY: all test test-binaries demo bench fuzz valgrind clean help
 all: test
