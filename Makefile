@@ -82,7 +82,8 @@ help:
 	@echo "                          It builds on every core unless -j is given: 5.5 min on 2 cores (sh .ci/run on a"
 	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"
 	@echo "make test-binaries        make test's builds alone, without running them: 3.6 min on 2 cores"
-	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core; build/cxx/TEST: \$$CXX): seconds"
+	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core; build/cxx/TEST"
+	@echo "                          builds with \$$CXX): seconds"
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo, rgb565) into build/examples: 12 s"
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
 	@echo "make bench                the benchmarks: three builds of the coefficient bench, the pipeline in four"
@@ -155,7 +156,8 @@ TESTS_clangxx = $(CXX_TESTS)
 LIMITED_CONFIGS = $(SIMD_CONFIGS) noavx512 noavx2 noclock static gxx clangxx floatonly
 TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
-            $(foreach c,$(filter-out static noclock floatonly noavx512 noavx2 $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
+            $(foreach c,$(filter-out static noclock floatonly noavx512 noavx2 $(SIMD_CONFIGS),$(CONFIGS)), \
+              $(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 # Asked alone (make, make test), make test builds its binaries on every core (a serial

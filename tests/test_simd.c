@@ -34,8 +34,8 @@ const char *render_scalar(const simd_case *sc, float *out);
    in every SIMD build: a texel position's rounding at 256 texels). About 6x the most
    measured (TRILINEAR 4.5x). */
 #define FILTERS 6
-#if !defined(ANISO_FLOAT_ONLY_ACTIVE) && defined(__AVX512F__) && !defined(ANISO_NO_SIMD) && !defined(ANISO_NO_AVX512) && \
-    !defined(ANISO_NO_AVX2)
+#if !defined(ANISO_FLOAT_ONLY_ACTIVE) && defined(__AVX512F__) && !defined(ANISO_NO_SIMD) && \
+    !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
 /* AVX-512's EWA finds each texel's Q from its position, not stepped from the last (and
    sums in float): a texel whose Q lies within rounding of a weight bin's edge may take
    the next bin's weight, up to about 1/110 of the centre's, which moved a pixel by up to 9.7e-4
