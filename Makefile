@@ -2,7 +2,11 @@
 # make help lists every target. Nothing here needs more than a C compiler and make; clang
 # builds run where clang exists.
 
+# CC builds every configuration not named after a compiler (static, asan, scalar, noclock, floatonly,
+# avx2, avx512, fma) and the examples; CXX the cxx configuration (make build/cxx/TEST; not in make test, where
+# g++ and clang++ run). make's own defaults are cc and g++; the ?= lines serve make -R.
 CC     ?= cc
+CXX    ?= g++
 CLANG  ?= clang
 BUILD  ?= build
 WARN    = -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion -Werror
@@ -37,20 +41,34 @@ endif
 ifneq ($(filter fma,$(CPU_FLAGS)),)
 CONFIGS += fma
 endif
+# The build switches on a native build: noavx512 (ANISO_NO_AVX512: AVX2 kernels), noavx2 (ANISO_NO_AVX2 and
+# ANISO_NO_FMA, the compiler's contraction off: SSE2 kernels, unfused, as the gcc configuration's).
+ifneq ($(filter avx512f,$(CPU_FLAGS)),)
+CONFIGS += noavx512
+endif
+ifneq ($(filter avx2,$(CPU_FLAGS)),)
+CONFIGS += noavx2
+endif
 
+# The FMA targets' configurations keep a * b + c in two roundings, as gcc's -std=c99 does by default and clang's
+# default does not: test_simd compares some of their lanes with the scalar code bit for bit, for any CC.
+NOCONTRACT  = -ffp-contract=off
 CMD_gcc     = gcc $(CSTD) $(OPT) $(WARN)
 CMD_gxx     = g++ $(CXXSTD) $(OPT) $(WARN)
-CMD_static  = gcc $(CSTD) $(OPT) $(WARN) -DANISO_CACHE_STATIC
-CMD_asan    = gcc $(CSTD) -O1 -g $(WARN) $(SAN)
 CMD_clang   = $(CLANG) $(CSTD) $(OPT) $(WARN)
 CMD_clangxx = $(CLANG) $(CXXSTD) $(OPT) $(WARN)
-CMD_scalar  = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
-CMD_avx2    = gcc $(CSTD) $(OPT) $(WARN) -mavx2 -mfma
-CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
-CMD_fma     = gcc $(CSTD) $(OPT) $(WARN) -mavx -mfma
-CMD_noclock = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
-CMD_floatonly = gcc $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
-CMD_native3 = gcc $(CSTD) -O3 -g -march=native $(WARN)
+CMD_cxx     = $(CXX) $(CXXSTD) $(OPT) $(WARN)
+CMD_static  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_CACHE_STATIC
+CMD_asan    = $(CC) $(CSTD) -O1 -g $(WARN) $(SAN)
+CMD_scalar  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
+CMD_avx2    = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -mavx2 -mfma
+CMD_avx512  = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native
+CMD_fma     = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -mavx -mfma
+CMD_noclock = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
+CMD_floatonly = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
+CMD_noavx512 = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native -DANISO_NO_AVX512
+CMD_noavx2  = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native -DANISO_NO_AVX2 -DANISO_NO_FMA
+CMD_native3 = $(CC) $(CSTD) -O3 -g $(WARN) $(NOCONTRACT) -march=native
 
 .PHONY: all test test-binaries demo bench fuzz valgrind clean help
 all: test
@@ -65,7 +83,8 @@ help:
 	@echo "                          It builds on every core unless -j is given: 5.5 min on 2 cores (sh .ci/run on a"
 	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"
 	@echo "make test-binaries        make test's builds alone, without running them: 3.6 min on 2 cores"
-	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core): seconds"
+	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core; build/cxx/TEST"
+	@echo "                          builds with \$$CXX): seconds"
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo, rgb565) into build/examples: 12 s"
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
 	@echo "make bench                the benchmarks: three builds of the coefficient bench, the pipeline in four"
@@ -106,13 +125,13 @@ $(BUILD)/$(1)/test_simd: tests/test_simd.c tests/simd_scalar.c tests/simd_render
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/test_simd.o tests/test_simd.c
 	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(BUILD)/$(1)/test_simd.o $(BUILD)/$(1)/simd_scalar.o $(LIBS)
 endef
-$(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
+$(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 
 # gcc, asan and clang build every test; the others a part, to keep make test short (a
 # serial run is mostly compiling the header, once per test and configuration):
 # - the instruction-set configurations (scalar, avx2, avx512) the tests that run the
 #   filters and spans (the rest is the same code in every build); fma (SSE2 kernels
-#   with FMA, no AVX2) test_simd only;
+#   with FMA, no AVX2), noavx512 and noavx2 test_simd only;
 # - g++ and clang++ the tests that reach every function and every header the examples
 #   share (the header's C++ warnings show in any one of them);
 # - static (every function static, marked unused) three, for its linkage;
@@ -129,6 +148,8 @@ SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality
 CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
                test_ppm test_mag
 TESTS_fma    = test_simd
+TESTS_noavx512 = test_simd
+TESTS_noavx2 = test_simd
 TESTS_native3 = test_simd test_filters test_determinism test_mag
 TESTS_noclock = test_choose
 TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes test_determinism \
@@ -136,10 +157,11 @@ TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality tes
 TESTS_static = test_core test_filters test_mesh
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)
-LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock static gxx clangxx floatonly native3
+LIMITED_CONFIGS = $(SIMD_CONFIGS) noavx512 noavx2 native3 noclock static gxx clangxx floatonly
 TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
-            $(foreach c,$(filter-out static noclock floatonly native3 $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
+            $(foreach c,$(filter-out static noclock floatonly noavx512 noavx2 native3 $(SIMD_CONFIGS),$(CONFIGS)), \
+              $(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 # Asked alone (make, make test), make test builds its binaries on every core (a serial

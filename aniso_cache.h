@@ -26,6 +26,12 @@
        ANISO_ASSERT(x)         internal consistency checks (default: assert from <assert.h>)
        ANISO_MAX_DIMENSION     largest width or height accepted (default 16384)
        ANISO_NO_SIMD           the portable scalar code only (see SIMD below)
+       ANISO_NO_AVX512         no AVX-512 kernels: AVX2's where the target has AVX2
+       ANISO_NO_AVX2           no AVX2 nor AVX-512 kernels: SSE2's (implies ANISO_NO_AVX512)
+       ANISO_NO_FMA            no fused multiply-add of the library's own (by default its vector helpers
+                               fuse a * b + c where the target has FMA); with the compiler's contraction
+                               off too (-ffp-contract=off in gcc and clang; gcc's -std=c* modes are off
+                               already) an FMA target's build computes what the same kernels do without FMA
        ANISO_NO_CLOCK          no <time.h>: aniso_choose_method's MEASURE acts as
                                ESTIMATE (embedded builds without a clock)
        ANISO_FLOAT_ONLY        per-pixel work in float (see FLOAT-ONLY): automatic on
@@ -62,18 +68,19 @@
      the map             aniso_map_from_quad, aniso_map_from_plane (a 3D camera),
                          aniso_map_from_triangle (a mesh's triangle), aniso_map_uv,
                          aniso_map_scroll
-     coefficients        aniso_cache_init / _init_rect / _update / _free, the
-                         ellipse queries, aniso_cache_bytes,
+     coefficients        aniso_cache_init / _init_rect (and their _with), _update, _free,
+                         the ellipse queries, aniso_cache_bytes,
                          aniso_ellipse_from_derivatives (a caller's own Jacobian)
-     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, the caller's own mip
-                         chain (_rgba8_mips / _rgba32f_mips), another storage
-                         (_mips_as), texels read in place (aniso_texture_view_mips),
-                         aniso_texture_free
-     filters             aniso_sampler_default, aniso_sample
+     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f (and their _with), the caller's
+                         own mip chain (_rgba8_mips_with / _rgba32f_mips_with), another
+                         storage (_mips_as_with), texels read in place
+                         (aniso_texture_view_mips_with), aniso_texture_free
+     filters             aniso_sampler_default, aniso_sample; the SIMD helpers open the
+                         section (aniso_simd_name), each filter's kernels follow
+     outputs             a chunk's linear floats to RGBA8 (sRGB or linear) and RGB565
      spans               aniso_shade_span, _rgba8, _rgb565 (what a rasterizer
                          calls per scanline: coordinates, ellipses and filtering),
-                         aniso_sample_n (the caller's coordinates and ellipses),
-                         aniso_simd_name; the SIMD helpers open the filters' section
+                         aniso_sample_n (the caller's coordinates and ellipses)
      choosing a method   aniso_choose_method (last: it plans over the rest)
    Each section's declarations carry their own documentation.
 
@@ -133,7 +140,7 @@
    valid (F > 0) or the invalid ellipse. Results do not depend on how a row is split
    into spans (see DETERMINISM). Builds that contract a * b + c into one FMA (gcc's
    default in GNU modes, clang with -march=native) round differently from builds that
-   do not: their values differ in the last bits, within the bounds above. -ffast-math
+   do not (-ffp-contract=off): their values differ in the last bits, within the bounds above. -ffast-math
    voids these promises (spans cut differently may then differ; the SIMD code's
    finiteness tests may be removed).
 
@@ -154,18 +161,19 @@
      its block (free it first); init into garbage is fine.
    - a failed init leaves the struct exactly as it was (garbage stays garbage).
    - a by-value copy shares the block: free one of the two, once, and use neither after.
-   - a view (aniso_texture_view_mips) reads the caller's texels, which must outlive it
+   - a view (aniso_texture_view_mips_with) reads the caller's texels, which must outlive it
      unchanged; its block holds only its tables.
    - free is safe on a zeroed (= {0}), freed or successfully initialized struct only;
      free zeroes it, so a second free does nothing. (Given a never-initialized struct,
      free and the queries see no cache or texture unless its garbage happens to hold
      1 in the private initialized field: do not rely on it.)
-   Memory with a context: aniso_cache_init_rect_with, aniso_texture_init_rgba8_with /
-   _rgba32f_with and the _mips inits take a const aniso_allocator * (alloc(size,
-   user), free(ptr, user), user; NULL: ANISO_MALLOC / ANISO_FREE), which the object
-   keeps and uses for every allocation and free it makes (a cache's updates too), e.g.
-   one arena per frame for per-triangle rectangle caches (aniso_choose_method's
-   MEASURE uses ANISO_MALLOC).
+   Memory with a context: each init's _with form (aniso_cache_init_with / _init_rect_with,
+   aniso_texture_init_rgba8_with / _rgba32f_with / _rgba8_mips_with / _rgba32f_mips_with /
+   _mips_as_with, aniso_texture_view_mips_with) takes a const aniso_allocator * last
+   (alloc(size, user), free(ptr, user), user; NULL: ANISO_MALLOC / ANISO_FREE), which the
+   object keeps and uses for every allocation and free it makes (a cache's updates too),
+   e.g. one arena per frame for per-triangle rectangle caches (aniso_choose_method's
+   MEASURE uses ANISO_MALLOC). The chains and views have only the _with form.
    A built cache is read only for queries: any number of threads may query one cache
    at once. init, update and free need exclusive access. There is no global state.
 
@@ -175,7 +183,8 @@
    texel reads fall, then the reads. Chosen at compile time from the compiler's own
    macros (no run-time dispatch): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2
    on every x86-64 build, NEON on AArch64 (8, 4, 2 and 2 doubles a vector; 16, 8, 4 and
-   4 floats). ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is
+   4 floats); ANISO_NO_AVX512 and ANISO_NO_AVX2 cap the choice at AVX2 and SSE2.
+   ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is
    the reference every SIMD build is tested against (tests/test_simd.c, with a
    tolerance per filter), and what aniso_simd_name() reports as "scalar".
    In double lanes, with the scalar code's operations in the same order (so its values
@@ -196,20 +205,19 @@
      position wrapped in lanes), then read 16 at a time with each texel's Q found from
      its position (not stepped from the last) and its weight by a polynomial equal to
      the table's within 1.3e-6; a texel within rounding of a bin's edge may take the
-     next bin's weight: up to 9.7e-4 (allowed 4e-3; the bench scene 3.1e-4, 125 dB). The
-     border, packed storages and levels of 2^29 texels take the scalar walk, as every
-     level does in the other SIMD builds (a 4- and 8-lane version was slower there).
+     next bin's weight: up to 9.7e-4 (allowed 4e-3). The border, packed storages and
+     levels of 2^29 texels take the scalar walk, as every level does in the other SIMD
+     builds (where 4 and 8 lanes did not pay: docs/PERFORMANCE.md).
    The texel arithmetic (four channels, one texel at a time) uses SSE2 or NEON vectors,
    four floats in the scalar build; where the helpers fuse a * b + c (-mfma, AVX-512,
-   NEON) blends differ by up to 2.4e-7, 1.6e-6 for ANISOTROPIC's long sums on random
-   textures. A double cache's span rounds its ellipses to float before the footprints,
+   NEON; not under ANISO_NO_FMA) blends differ by up to 2.4e-7, 1.6e-6 for ANISOTROPIC's
+   long sums on random textures. A double cache's span rounds its ellipses to float before the footprints,
    in every build. The vector lanes of pixels with no footprint may raise
    floating-point exception flags (invalid, division by zero) that the scalar code
    would not: do not shade with floating-point traps enabled. A span call keeps its
-   chunk on the stack: at most about 30 KB in SIMD builds (AVX-512: ANISOTROPIC and
-   EWA_FAST 29.9 KB, 31.2 with a mag filter, EWA 26.7, NEAREST to TRILINEAR 22; SSE2
-   28.1 at most; gcc 12 -O2, -fstack-usage summed along the calls), 15 KB in the scalar
-   one, under 4 KB in float-only builds (FLOAT-ONLY).
+   chunk on the stack: at most about 31 KB in SIMD builds (gcc 12 -O2; per filter:
+   docs/PERFORMANCE.md), 15 KB in the scalar one, under 4 KB in float-only builds
+   (FLOAT-ONLY).
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -243,12 +251,12 @@
    aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
    (ANISO_STORAGE_RGBA16: 8 bytes a texel, about 10.7 w h bytes with the pyramid);
    aniso_texture_init_rgba32f keeps floats (ANISO_STORAGE_RGBA32F: 16 bytes a texel,
-   about 21.3 w h). aniso_texture_init_mips_as keeps a storage of the caller's choice,
+   about 21.3 w h). aniso_texture_init_mips_as_with keeps a storage of the caller's choice,
    among them the bytes as given (ANISO_STORAGE_RGBA8: 4 bytes, about 5.3 w h) or
    RGB565 values (ANISO_STORAGE_RGB565: 2 bytes, about 2.7 w h; 256 x 256 with its
    pyramid: 177,198 bytes), decoded by table on read into the same 16-bit units (level
    0 of RGBA8 reads exactly as RGBA16 of the same bytes; coarser levels are rounded to
-   the nearest code). aniso_texture_view_mips reads RGBA8 or RGB565 levels where they
+   the nearest code). aniso_texture_view_mips_with reads RGBA8 or RGB565 levels where they
    are (flash), allocating only 3076 or 2436 bytes of tables; its chain may be short (the
    level of detail is then clamped to the coarsest level given). aniso_texture_storage_bytes
    gives the exact figure of each.
@@ -263,54 +271,18 @@
    Functions that can fail return aniso_result; aniso_result_string() names it. On
    failure nothing is allocated and the object passed in is left exactly as it was.
 
-   CHANGES
-   0.4.0  faster SIMD spans (SIMD above; docs/PERFORMANCE.md): TRILINEAR in float lanes
-          from coordinates reduced in double (0.65x 0.2.3's time, AVX-512; images move
-          by up to 1.1e-5 of the range); ANISOTROPIC and EWA_FAST's probes' taps in float
-          lanes, a lane a pixel, four 16-bit taps in one multiply-add (0.51-0.57x and
-          0.51-0.52x; up to 5e-7); AVX-512's EWA as a listed texel kernel, 16 texels a
-          step with polynomial weights (0.68-0.70x; up to 1e-3 from the scalar walk);
-          chunks with no ellipse return at once; a SIMD span call's stack at most about
-          31 KB (it reached 40 with a mag filter). The scalar and float-only builds'
-          images are 0.3.0's. make bench: the bench scene rolled 0.3 rad beside it, per
-          texel read.
-   0.3.0  microcontrollers (docs/EMBEDDED.md): float-only pixels where doubles are
-          software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 527
-          instructions, was 8,796; EWA 3,807, was 28,282), ANISO_SPAN_CHUNK (16 pixels
-          there: under 4 KB of stack); textures in less memory, and in place:
-          ANISO_STORAGE_RGBA8 and _RGB565 (aniso_texture_init_mips_as), views of the
-          caller's levels, short chains included (aniso_texture_view_mips); RGB565 out
-          (aniso_shade_span_rgb565, sRGB or linear, bytes swapped on request); the scalar
-          builds' sRGB bytes by a table. The same images and bytes in the other builds.
-          aniso_texture grows by 776 bytes on 64-bit targets, 520 on 32-bit ones (each
-          level's packed texels and tables, float copies of 1 / w and 1 / h), aniso_cache
-          by 240 (its float pairs). A magnification filter (issue 21): aniso_sampler's
-          new last field mag_filter, ANISO_MAG_NEAREST or _LINEAR, reads level 0 as
-          NEAREST or BILINEAR where clamp(log2(major radius) + lod_bias, min_lod,
-          max_lod) <= 0, for every filter; ANISO_MAG_DEFAULT (zero) keeps each filter's
-          images and speed; aniso_sampler grows by 4 bytes. Also: a caller's free /
-          malloc macros no longer break the implementation, a border near FLT_MAX gives
-          finite results within the texels' and its hull, and nearly singular maps
-          (|det| <= 16 DBL_EPSILON |r1| |r2| |r3|) are ANISO_ERROR_SINGULAR_MAP.
-   0.2.3  faster spans, the same images and bytes: sRGB bytes from a guess and two
-          comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB up
-          to 1.8x as fast, NEAREST); the footprint phase divides only for what the filter
-          reads; TRILINEAR's levels without per-pixel tables. aniso_texture grows by
-          512 bytes (each level's 1 / w and 1 / h).
-   0.2.2  faster SIMD spans: levels picked for a chunk's pixels at once (in lanes where
-          there are 4 or more), ANISOTROPIC's and EWA_FAST's plans in lanes, EWA_FAST's
-          probe weights four at a time; frames as 0.2.1's but for EWA_FAST, whose
-          weights now sum in a fixed order of four (up to 5e-7 of the range).
-   0.2.1  faster SIMD spans, the same images: wraps (repeat, mirror, clamp) computed in
-          vector lanes, ANISOTROPIC and EWA_FAST read in phases over a chunk, NEAREST
-          and BILINEAR prefetch their level-0 texels; a SIMD span call's stack grows
-          from about 25 KB to 29 KB.
-   0.2.0  16-bit storage for 8-bit sources (aniso_texture_storage_bytes); SIMD spans;
-          EWA reads a quarter of a level finer and blends levels over a quarter of
-          the range only (sharper: images differ from 0.1.0's); ANISO_FILTER_EWA_FAST;
-          aniso_sampler gains lod_bias, min_lod, max_lod and border (with
-          ANISO_WRAP_BORDER): a sampler filled by hand must start from
-          aniso_sampler_default, or its max_lod of 0 reads level 0 only.
+   CHANGES (in full: docs/CHANGES.md)
+   0.5.0  (in progress) names that say what they do: aniso_texture_rgba32f_bytes, a _with form of every init
+          with an allocator (the old names deprecated aliases through 0.5.x); ANISO_NO_AVX512, _AVX2, _FMA.
+   0.4.0  faster SIMD spans: TRILINEAR and the probe filters' taps in float lanes, AVX-512's EWA by listed
+          texels (within 1e-3 of the scalar walk); the scalar and float-only builds' images are 0.3.0's.
+   0.3.0  microcontrollers: float-only pixels, ANISO_SPAN_CHUNK, RGBA8 and RGB565 storages and views,
+          RGB565 out; aniso_sampler's mag_filter; aniso_texture and aniso_cache grow.
+   0.2.3  faster spans (sRGB bytes, footprints, TRILINEAR's levels), the same images and bytes.
+   0.2.2  faster SIMD spans; EWA_FAST's weights sum in a fixed order (up to 5e-7 of the range).
+   0.2.1  faster SIMD spans (wraps in lanes, the probe filters in phases), the same images.
+   0.2.0  16-bit storage for 8-bit sources, SIMD spans, a sharper EWA, EWA_FAST, aniso_sampler's lod and
+          border fields (a sampler filled by hand must start from aniso_sampler_default).
    0.1.0  the first release.
 */
 #ifndef ANISO_CACHE_H
@@ -344,6 +316,17 @@
 #define ANISODEF extern "C"
 #else
 #define ANISODEF extern
+#endif
+#endif
+
+/* Marks the names kept one release after their rename (CHANGES); define it empty to silence the warning. */
+#ifndef ANISO_DEPRECATED
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO_DEPRECATED(message) __attribute__((deprecated(message)))
+#elif defined(_MSC_VER)
+#define ANISO_DEPRECATED(message) __declspec(deprecated(message))
+#else
+#define ANISO_DEPRECATED(message)
 #endif
 #endif
 
@@ -504,8 +487,10 @@ ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, 
    memory follows the rectangle. x0, y0 may be negative. */
 ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                             const aniso_map *map, int x0, int y0, int w, int h);
-/* init_rect with the caller's allocator (NULL: ANISO_MALLOC), kept for the cache's
-   updates and its free; an allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+/* The two with the caller's allocator (NULL: ANISO_MALLOC), kept for the cache's updates and its free; an
+   allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+ANISODEF aniso_result aniso_cache_init_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int w, int h, const aniso_allocator *allocator);
 ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                                  const aniso_map *map, int x0, int y0, int w, int h,
                                                  const aniso_allocator *allocator);
@@ -559,9 +544,9 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
    (EXT_texture_filter_anisotropic): up to max_anisotropy trilinear probes along the
    major axis, equally weighted (the sharpest against a box pixel filter, but it
    flickers); EWA_FAST weighs about twice as many probes by EWA's Gaussian (smooth,
-   no flicker, 2 dB under EWA; 1.3x ANISOTROPIC's time at max anisotropy 8 on the
-   bench scene, native build; 1.5x at 16 in 0.2.0); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
-   the one to use with a Gaussian pixel filter. The sampler's mag_filter may replace
+   no flicker, 2 dB under EWA, at a little more than ANISOTROPIC's cost: docs/PERFORMANCE.md);
+   EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse, the one to
+   use with a Gaussian pixel filter. The sampler's mag_filter may replace
    any of them where the pixel is magnified (the major radius's level of detail at or
    below 0: see aniso_sampler) by NEAREST's or BILINEAR's read of level 0. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
@@ -647,12 +632,12 @@ typedef struct aniso_texture {
    down, odd sizes included) down to 1 x 1, plus 2052 bytes of tables, and the decode
    tables: 1024 more for RGBA8, 384 for RGB565; one allocation. A 1024 x 1024 texture:
    22,371,668 bytes as RGBA32F, 11,186,860 as RGBA16, 5,595,480 as RGBA8, 2,798,638 as
-   RGB565 (256 x 256: 177,198). A view (aniso_texture_view_mips) allocates the tables
+   RGB565 (256 x 256: 177,198). A view (aniso_texture_view_mips_with) allocates the tables
    alone: 3076 bytes (RGBA8) or 2436 (RGB565). 0 for a bad storage, a size out of range
    or one that overflows. */
 ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h);
 /* The same for ANISO_STORAGE_RGBA32F (what aniso_texture_init_rgba32f allocates). */
-ANISODEF size_t aniso_texture_bytes(int w, int h);
+ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h);
 
 /* Copies the pixels (4 channels, any width and height from 1 to ANISO_MAX_DIMENSION,
    rows stride_bytes / stride_floats apart, 0 = tightly packed) and builds the whole
@@ -689,7 +674,7 @@ ANISODEF aniso_result aniso_texture_init_rgba32f_with(aniso_texture *t, const fl
    before (rounded down, odd sizes included) to 1 x 1, level_count of them (the full
    chain: 11 for 1024 x 1024, 1 for 1 x 1), copied as the inits above copy level 0
    (same storage, sRGB decoding, non-finite floats as 0). pixels is RGBA8 bytes for
-   _rgba8_mips, RGBA32F floats for _rgba32f_mips; stride as above, per level. Errors:
+   _rgba8_mips_with, RGBA32F floats for _rgba32f_mips_with; stride as above, per level. Errors:
    those of the inits above, per level, and ANISO_ERROR_BAD_SIZE for a chain of the
    wrong sizes or length. allocator: as for the _with inits (NULL: ANISO_MALLOC).
    Cost: the copy of every level. */
@@ -698,10 +683,10 @@ typedef struct aniso_mip_level {
   int w, h;
   int stride;   /* bytes (rgba8) or floats (rgba32f) between rows; 0 = tightly packed */
 } aniso_mip_level;
-ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                    int level_count, int srgb, const aniso_allocator *allocator);
-ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                      int level_count, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba8_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                         int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                           int level_count, const aniso_allocator *allocator);
 /* The first level_count levels of a chain (1 to the full chain, sizes as above), copied
    into the given storage; the library builds the rest of the pyramid (area averages in
    linear light, each level from the one above, then encoded into the storage: RGBA8 and
@@ -711,15 +696,16 @@ ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const an
    ANISO_STORAGE_RGB565, RGBA floats for ANISO_STORAGE_RGBA32F (srgb ignored: linear);
    stride in bytes between rows (0 = packed), a multiple of the element (2 bytes RGB565, 4
    floats), the pixels aligned to it. srgb != 0: colour is sRGB-encoded. Errors: as
-   _rgba8_mips (a chain of the wrong sizes: ANISO_ERROR_BAD_SIZE), ANISO_ERROR_BAD_ENUM for
+   _rgba8_mips_with (a chain of the wrong sizes: ANISO_ERROR_BAD_SIZE), ANISO_ERROR_BAD_ENUM for
    a storage out of range, ANISO_ERROR_BAD_STRIDE for a stride or pointer off the
    element; *t unchanged on failure. Memory: aniso_texture_storage_bytes(storage, w, h),
    one allocation. Cost: the copy, and about 0.33 w h texels averaged. */
-ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
-                                                 int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_mips_as_with(aniso_texture *t, aniso_storage storage,
+                                                      const aniso_mip_level *levels, int level_count, int srgb,
+                                                      const aniso_allocator *allocator);
 /* A texture that reads the caller's levels where they are (const arrays in flash, or a
    buffer the caller owns), ANISO_STORAGE_RGBA8 or ANISO_STORAGE_RGB565 only (others:
-   ANISO_ERROR_BAD_ENUM), pixels as for aniso_texture_init_mips_as but with packed rows
+   ANISO_ERROR_BAD_ENUM), pixels as for aniso_texture_init_mips_as_with but with packed rows
    only (stride 0 or exactly a row: else ANISO_ERROR_BAD_STRIDE). The data must not change
    while it is viewed. level_count may be short of the full chain (level 0 alone is the
    usual case): the filters then clamp the level of detail to the coarsest level given,
@@ -729,14 +715,31 @@ ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage
    would (a full chain reads its 1 x 1 mean). Memory: one allocation of 3076 bytes (RGBA8)
    or 2436 (RGB565), the tables; aniso_texture_free frees that alone. Cost: one pass over
    the given levels (each channel's range). Errors and allocator as above. */
-ANISODEF aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
-                                              int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_view_mips_with(aniso_texture *t, aniso_storage storage,
+                                                   const aniso_mip_level *levels, int level_count, int srgb,
+                                                   const aniso_allocator *allocator);
 /* Frees the texture's memory and zeroes it; NULL, a zeroed or a freed texture is fine
    (a never-initialized one: see MEMORY AND THREADS at the top). */
 ANISODEF void aniso_texture_free(aniso_texture *t);
 
-/* How to filter: start from aniso_sampler_default (since 0.2.0 a zero max_lod means
-   level 0, as Vulkan's maxLod), then change what differs. A field out of range never
+/* The names before 0.5.0, kept through 0.5.x: each is the function it names, the same arguments and results. */
+ANISODEF ANISO_DEPRECATED("use aniso_texture_rgba32f_bytes")
+size_t aniso_texture_bytes(int w, int h);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_init_rgba8_mips_with")
+aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count, int srgb,
+                                           const aniso_allocator *allocator);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_init_rgba32f_mips_with")
+aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count,
+                                             const aniso_allocator *allocator);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_init_mips_as_with")
+aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                        int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_view_mips_with")
+aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                     int level_count, int srgb, const aniso_allocator *allocator);
+
+/* How to filter: start from aniso_sampler_default (a zero max_lod means level 0, as
+   Vulkan's maxLod), then change what differs. A field out of range never
    gives NaN: an unknown filter acts as ANISO_FILTER_EWA, an unknown wrap as
    ANISO_WRAP_REPEAT, max_anisotropy below 1 or NaN as 1, above ANISO_MAX_ANISOTROPY
    (infinity included) as ANISO_MAX_ANISOTROPY; a NaN lod field as its default, a
@@ -751,7 +754,7 @@ ANISODEF void aniso_texture_free(aniso_texture *t);
    texels on their line of probes, still move them to a coarser level than max_lod
    allows. With ANISO_WRAP_BORDER the last level (1 x 1) is the texture's mean
    everywhere: a footprint that covers the whole texture does not see the border. A
-   view's short chain (aniso_texture_view_mips) has no such level: its coarsest level
+   view's short chain (aniso_texture_view_mips_with) has no such level: its coarsest level
    is clamped to as max_lod would, and sees the border beyond its edges as the others.
    mag_filter (GL's magnification filter): where a pixel is magnified, that is where
    clamp(log2(major radius in level-0 texels) + lod_bias, min_lod, max_lod) <= 0 (GL's
@@ -760,7 +763,7 @@ ANISODEF void aniso_texture_free(aniso_texture *t);
    reads level 0 as ANISO_FILTER_NEAREST does and ANISO_MAG_LINEAR as
    ANISO_FILTER_BILINEAR does, bit for bit; elsewhere, and everywhere with
    ANISO_MAG_DEFAULT (0: a zero-filled sampler's) or an unknown value, the filter acts
-   alone, as before 0.3.0. */
+   alone. */
 typedef enum aniso_mag_filter { ANISO_MAG_DEFAULT = 0, ANISO_MAG_NEAREST, ANISO_MAG_LINEAR } aniso_mag_filter;
 typedef struct aniso_sampler {
   aniso_filter filter;
@@ -769,7 +772,7 @@ typedef struct aniso_sampler {
   float lod_bias;         /* added to the level of detail (default 0): + 1 reads a level coarser */
   float min_lod, max_lod; /* its bounds (defaults 0 and 1000), fractional levels allowed */
   float border[4];        /* ANISO_WRAP_BORDER's colour, linear RGBA as given (default 0, 0, 0, 0) */
-  aniso_mag_filter mag_filter; /* where magnified (since 0.3.0; default and unknown: ANISO_MAG_DEFAULT) */
+  aniso_mag_filter mag_filter; /* where magnified (default and unknown: ANISO_MAG_DEFAULT) */
 } aniso_sampler;
 
 /* EWA, repeat both ways, max anisotropy 16, no bias, lod in [0, 1000], a transparent
@@ -809,8 +812,9 @@ ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *
    4-0 blue; alpha dropped): each channel clamped to [0, 1], encoded (sRGB with
    ANISO_RGB565_SRGB, else as it is) and exactly rounded to the nearest of 32 levels (red,
    blue) or 64 (green): by a table and one comparison (every float in [0, 1.5] checked in
-   the scalar, float-only and AVX-512 builds), costing less than the sRGB bytes (494
-   instructions a NEAREST pixel against 527 on a Cortex-M4F); ANISO_RGB565_SWAP swaps the two bytes of each value (SPI displays). */
+   the scalar, float-only and AVX-512 builds), cheaper than the sRGB bytes (a Cortex-M4F's
+   figures: docs/EMBEDDED.md). ANISO_RGB565_SWAP swaps the two bytes of each value (SPI
+   displays). */
 #define ANISO_RGB565_SRGB 1
 #define ANISO_RGB565_SWAP 2
 ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
@@ -1757,9 +1761,14 @@ ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method met
   return aniso_cache_init_rect_with(cache, method, precision, map, x0, y0, w, h, NULL);
 }
 
+ANISODEF aniso_result aniso_cache_init_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int w, int h, const aniso_allocator *allocator) {
+  return aniso_cache_init_rect_with(cache, method, precision, map, 0, 0, w, h, allocator);
+}
+
 ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                        const aniso_map *map, int w, int h) {
-  return aniso_cache_init_rect(cache, method, precision, map, 0, 0, w, h);
+  return aniso_cache_init_rect_with(cache, method, precision, map, 0, 0, w, h, NULL);
 }
 
 ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *map, int w, int h) {
@@ -1866,19 +1875,19 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 
 /* ---- SIMD: the instruction set, chosen at compile time, and the vector helpers --------------- */
 
-/* The gates are the compiler's own macros (gcc, clang and MSVC define them for the
-   target they build for): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every
-   x86-64 build, NEON on AArch64; ANISO_NO_SIMD keeps the portable scalar code, the
-   reference every SIMD build is tested against. Two kinds of vector, each a thin set of
-   helpers, so that the code using them is written once:
+/* The gates are the compiler's own macros (gcc, clang and MSVC define them for the target they build for):
+   AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every x86-64 build, NEON on AArch64. The caller's
+   ANISO_NO_SIMD (the portable scalar code, the reference every SIMD build is tested against), ANISO_NO_AVX2
+   (at most SSE2) and ANISO_NO_AVX512 (at most AVX2) lower them; ANISO_NO_FMA keeps a * b + c in two roundings.
+   Two kinds of vector, each a thin set of helpers, so that the code using them is written once:
    - aniso__v4: the four channels of one texel (SSE2 or NEON; four floats in a struct
      in the scalar build). All texel arithmetic of the filters goes through it.
    - aniso__vd: as many doubles as the widest register holds (8, 4 or 2), for the
      span's coordinate and footprint phase; SIMD builds only. */
 #if !defined(ANISO_NO_SIMD) && !defined(ANISO_FLOAT_ONLY_ACTIVE) /* float-only: the scalar code */
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
 #define ANISO__AVX512 1
-#elif defined(__AVX2__)
+#elif defined(__AVX2__) && !defined(ANISO_NO_AVX2)
 #define ANISO__AVX2 1
 #endif
 #if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
@@ -1895,10 +1904,12 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #if defined(ANISO__SSE2) || defined(ANISO__NEON)
 #define ANISO__SIMD 1
 #endif
-/* a * b + c in one rounding where the instruction set has it */
-#if defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))
+/* The helpers' madd as one fused multiply-add where the target has it (AVX-512 and AArch64 always do; x86
+   otherwise with __FMA__), unless ANISO_NO_FMA. */
+#if !defined(ANISO_NO_FMA) && (defined(ANISO__AVX512) || defined(ANISO__NEON) || \
+                               (defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))))
 #define ANISO__FMA 1
-#if !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
+#if defined(ANISO__SSE2) && !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
 #include <immintrin.h>
 #endif
 #endif
@@ -1944,7 +1955,11 @@ ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return vaddq_f
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return vmulq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return vminq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return vmaxq_f32(a, b); }
+#if defined(ANISO__FMA)
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vfmaq_f32(c, a, b); }
+#else
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vaddq_f32(vmulq_f32(a, b), c); }
+#endif
 #else
 /* Four floats; where the target has no vectors of four floats (Cortex-M: neither SSE
    nor NEON), gcc unrolls the lanes first, else its structs stayed on the stack
@@ -2160,7 +2175,13 @@ ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm512_
 ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm512_sub_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm512_mul_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm512_div_ps(a, b); }
+#if defined(ANISO__FMA)
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm512_fmadd_ps(a, b, c); }
+#else
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) {
+  return _mm512_add_ps(_mm512_mul_ps(a, b), c);
+}
+#endif
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm512_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
@@ -2290,7 +2311,11 @@ ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return vaddq_f
 ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return vsubq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return vmulq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return vdivq_f32(a, b); }
+#if defined(ANISO__FMA)
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return vfmaq_f32(c, a, b); }
+#else
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return vaddq_f32(vmulq_f32(a, b), c); }
+#endif
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
@@ -2386,7 +2411,7 @@ ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row
   __m512 x = _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(row0), row1, 1)));
   __m512 each = _mm512_permutexvar_ps(_mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0),
                                       _mm512_castps128_ps512(_mm_loadu_ps(w)));
-  return _mm512_fmadd_ps(x, each, sum);
+  return aniso__vf_madd(x, each, sum);
 }
 ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
   __m256 half = _mm256_add_ps(_mm512_castps512_ps256(sum), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(sum), 1)));
@@ -2489,7 +2514,10 @@ ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h)
   return texels * each + tables;
 }
 
-ANISODEF size_t aniso_texture_bytes(int w, int h) { return aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, w, h); }
+ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h) {
+  return aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, w, h);
+}
+ANISODEF size_t aniso_texture_bytes(int w, int h) { return aniso_texture_rgba32f_bytes(w, h); }
 
 ANISO__PRIVATE double aniso__srgb_decode(double c) {
   return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
@@ -2646,7 +2674,7 @@ ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const v
                                                  int stride, size_t per_texel, size_t element, size_t *row) {
   size_t packed;
   if (!t || !pixels) return ANISO_ERROR_NULL_POINTER;
-  if (aniso_texture_bytes(w, h) == 0) return ANISO_ERROR_BAD_SIZE;
+  if (aniso_texture_rgba32f_bytes(w, h) == 0) return ANISO_ERROR_BAD_SIZE;
   if (element > 1) {
     if (stride % (int)element != 0 || (uintptr_t)pixels % element != 0) return ANISO_ERROR_BAD_STRIDE;
     stride /= (int)element;
@@ -2865,24 +2893,44 @@ ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *
   return aniso_texture_init_rgba32f_with(t, pixels, w, h, stride_floats, NULL);
 }
 
-ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                    int level_count, int srgb, const aniso_allocator *allocator) {
+ANISODEF aniso_result aniso_texture_init_rgba8_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                         int level_count, int srgb, const aniso_allocator *allocator) {
   return aniso__texture_init(t, levels, level_count, ANISO__WHOLE_CHAIN, ANISO_STORAGE_RGBA16, srgb, allocator);
 }
 
-ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                      int level_count, const aniso_allocator *allocator) {
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                           int level_count, const aniso_allocator *allocator) {
   return aniso__texture_init(t, levels, level_count, ANISO__WHOLE_CHAIN, ANISO_STORAGE_RGBA32F, 0, allocator);
 }
 
-ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
-                                                 int level_count, int srgb, const aniso_allocator *allocator) {
+ANISODEF aniso_result aniso_texture_init_mips_as_with(aniso_texture *t, aniso_storage storage,
+                                                      const aniso_mip_level *levels, int level_count, int srgb,
+                                                      const aniso_allocator *allocator) {
   return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES, storage, srgb, allocator);
 }
 
+ANISODEF aniso_result aniso_texture_view_mips_with(aniso_texture *t, aniso_storage storage,
+                                                   const aniso_mip_level *levels, int level_count, int srgb,
+                                                   const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES | ANISO__VIEW, storage, srgb, allocator);
+}
+
+/* The names before 0.5.0 (deprecated). */
+ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count,
+                                                    int srgb, const aniso_allocator *allocator) {
+  return aniso_texture_init_rgba8_mips_with(t, levels, level_count, srgb, allocator);
+}
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count,
+                                                      const aniso_allocator *allocator) {
+  return aniso_texture_init_rgba32f_mips_with(t, levels, level_count, allocator);
+}
+ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                                 int level_count, int srgb, const aniso_allocator *allocator) {
+  return aniso_texture_init_mips_as_with(t, storage, levels, level_count, srgb, allocator);
+}
 ANISODEF aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
                                               int level_count, int srgb, const aniso_allocator *allocator) {
-  return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES | ANISO__VIEW, storage, srgb, allocator);
+  return aniso_texture_view_mips_with(t, storage, levels, level_count, srgb, allocator);
 }
 
 ANISODEF void aniso_texture_free(aniso_texture *t) {
@@ -4900,13 +4948,13 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
     line = _mm512_mullo_epi32(line, so);
     longest = _mm512_reduce_max_epi32(_mm512_maskz_mov_epi32(lanes, n));
     if (count + 16 * longest > ANISO__EWA_LISTED) return 0;
-    q = _mm512_fmadd_ps(_mm512_mul_ps(A, x), x, c);
+    q = aniso__vf_madd(_mm512_mul_ps(A, x), x, c);
     for (t = 0; t < longest; t++) { /* texel t of every line longer than t: no chain from one to the next */
       __m512i tt = _mm512_set1_epi32(t), pos = _mm512_add_epi32(i, tt);
       __m512 xt = _mm512_add_ps(x, _mm512_set1_ps((float)t));
       __mmask16 mine = (__mmask16)(lanes & _mm512_cmpgt_epi32_mask(n, tt));
       if (across) pos = aniso__ewa_wrap(pos, f->nn, f->wn);
-      if (t > 0) q = _mm512_fmadd_ps(_mm512_mul_ps(A, xt), xt, c);
+      if (t > 0) q = aniso__vf_madd(_mm512_mul_ps(A, xt), xt, c);
       _mm512_storeu_si512((void *)(g->at + count), _mm512_maskz_compress_epi32(mine, _mm512_add_epi32(line, _mm512_mullo_epi32(pos, sn))));
       _mm512_storeu_ps(g->q + count, _mm512_maskz_compress_ps(mine, q));
       count += _mm_popcnt_u32(mine); /* stored whole, compressed in registers: to memory, slow on Zen 4 */
@@ -4980,10 +5028,10 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk_simd(const aniso_texture *t, const anis
       t2 = aniso__ewa_texels32(L->texels, g.at + k + 8);
       t3 = aniso__ewa_texels32(L->texels, g.at + k + 12);
     }
-    a0 = _mm512_fmadd_ps(t0, _mm512_permutexvar_ps(p0, w), a0);
-    a1 = _mm512_fmadd_ps(t1, _mm512_permutexvar_ps(p1, w), a1);
-    a2 = _mm512_fmadd_ps(t2, _mm512_permutexvar_ps(p2, w), a2);
-    a3 = _mm512_fmadd_ps(t3, _mm512_permutexvar_ps(p3, w), a3);
+    a0 = aniso__vf_madd(t0, _mm512_permutexvar_ps(p0, w), a0);
+    a1 = aniso__vf_madd(t1, _mm512_permutexvar_ps(p1, w), a1);
+    a2 = aniso__vf_madd(t2, _mm512_permutexvar_ps(p2, w), a2);
+    a3 = aniso__vf_madd(t3, _mm512_permutexvar_ps(p3, w), a3);
     ws = _mm512_add_ps(ws, w);
   }
   weights = _mm512_reduce_add_ps(ws);
