@@ -2387,6 +2387,14 @@ ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued i
 ANISO__DEFINE_WRAP2(vd, aniso__vd, md, aniso__md)
 ANISO__DEFINE_WRAP2(vf, aniso__vf, mf, aniso__mf)
 
+/* A coordinate reduced to its period in double lanes, as aniso__texel_centre reduces it:
+   repeat's 1, mirror's 2 (forwards, then back); clamp and border as it is. */
+ANISO__INLINE aniso__vd aniso__vd_period(aniso__vd x, aniso_wrap mode) {
+  if (mode == ANISO_WRAP_MIRROR)
+    return aniso__vd_sub(x, aniso__vd_mul(aniso__vd_set1(2.0), aniso__vd_floor(aniso__vd_mul(aniso__vd_set1(0.5), x))));
+  return mode == ANISO_WRAP_REPEAT ? aniso__vd_sub(x, aniso__vd_floor(x)) : x;
+}
+
 /* A probe's four taps of 16-bit texels times their weights (w: the four), summed over
    probes: each row's two texels in one 16-byte row (aniso__row16: one load where they
    lie beside each other, else two 8-byte loads); with AVX-512 the four taps fill one
@@ -3825,7 +3833,7 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
   unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
-  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
+  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
   const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
   const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
@@ -3853,10 +3861,8 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
       if (trilinear) aniso__level_sides(t, level[m] + k, &w, &h, &iw, &ih);
       /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
          move nothing that lies inside, and the lanes far outside are the scalar code's) */
-      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
-      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
-      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
-      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+      s = aniso__vd_period(s, p->wrap_u);
+      r = aniso__vd_period(r, p->wrap_v);
       s = aniso__vd_sub(aniso__vd_mul(s, w), half);
       r = aniso__vd_sub(aniso__vd_mul(r, h), half);
       if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
@@ -3976,8 +3982,8 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
   ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
   ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
   unsigned long long odd = 0u;
-  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0), dhalf = aniso__vd_set1(0.5);
-  const aniso__vd dtwo = aniso__vd_set1(2.0), reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
+  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0);
+  const aniso__vd reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
   const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
   const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
   const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
@@ -3996,10 +4002,8 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
     odd |= (unsigned long long)(~aniso__md_bits(normal) & all) << k;
     s = aniso__vd_select(near, s, dzero);
     r = aniso__vd_select(near, r, dzero);
-    if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, s))));
-    else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
-    if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, r))));
-    else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+    s = aniso__vd_period(s, p->wrap_u);
+    r = aniso__vd_period(r, p->wrap_v);
     aniso__vd_store_float(u + k, s);
     aniso__vd_store_float(v + k, r);
     aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
@@ -4420,7 +4424,7 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
                                          int *direct, int *most, int *levels) {
   double cs[ANISO__VD], cr[ANISO__VD];
   const double *gu = u + first, *gv = v + first, *mu = line->mu + first, *mv = line->mv + first;
-  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
+  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
   const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
   const aniso__vd exact = aniso__vd_set1(16777216.0);
@@ -4458,10 +4462,8 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
       ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
       bounded |= aniso__md_bits(ok) << j;
       /* the centre, as aniso__texel_centre finds it inside */
-      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
-      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
-      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
-      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
+      s = aniso__vd_period(s, p->wrap_u);
+      r = aniso__vd_period(r, p->wrap_v);
       s = aniso__vd_sub(aniso__vd_mul(s, w), half);
       r = aniso__vd_sub(aniso__vd_mul(r, h), half);
       /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
