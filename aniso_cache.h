@@ -802,7 +802,7 @@ ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, con
                                int y, int x0, int count, float *out_rgba);
 /* The same into count * 4 bytes of RGBA8 (a game's or display's frame buffer): each
    channel rounded to the nearest byte, colour sRGB-encoded when srgb != 0 (exactly
-   rounded: a guess, or a table, and two comparisons), alpha always linear. */
+   rounded: a guess and a comparison, or a table and two), alpha always linear. */
 ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
                                      int y, int x0, int count, unsigned char *out_rgba8, int srgb);
 /* The same into count RGB565 values (a display's frame buffer: bits 15-11 red, 10-5 green,
@@ -2170,6 +2170,34 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(_mm512_cvttps_epi32(a), _mm512_set1_epi32(127)), 23));
 }
+ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm512_sqrt_ps(a); }
+ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
+  __m512 m0 = _mm512_loadu_ps(p), m1 = _mm512_loadu_ps(p + 16);
+  __m512 m2 = _mm512_loadu_ps(p + 32), m3 = _mm512_loadu_ps(p + 48);
+  /* n[i]'s block k: lane 4 k + i's four; then each block transposed */
+  __m512 t0 = _mm512_shuffle_f32x4(m0, m1, 0x44), t1 = _mm512_shuffle_f32x4(m2, m3, 0x44);
+  __m512 t2 = _mm512_shuffle_f32x4(m0, m1, 0xee), t3 = _mm512_shuffle_f32x4(m2, m3, 0xee);
+  __m512 n0 = _mm512_shuffle_f32x4(t0, t1, 0x88), n1 = _mm512_shuffle_f32x4(t0, t1, 0xdd);
+  __m512 n2 = _mm512_shuffle_f32x4(t2, t3, 0x88), n3 = _mm512_shuffle_f32x4(t2, t3, 0xdd);
+  __m512d q0 = _mm512_castps_pd(_mm512_unpacklo_ps(n0, n1)), q1 = _mm512_castps_pd(_mm512_unpackhi_ps(n0, n1));
+  __m512d q2 = _mm512_castps_pd(_mm512_unpacklo_ps(n2, n3)), q3 = _mm512_castps_pd(_mm512_unpackhi_ps(n2, n3));
+  *a = _mm512_castpd_ps(_mm512_unpacklo_pd(q0, q2));
+  *b = _mm512_castpd_ps(_mm512_unpackhi_pd(q0, q2));
+  *c = _mm512_castpd_ps(_mm512_unpacklo_pd(q1, q3));
+  *d = _mm512_castpd_ps(_mm512_unpackhi_pd(q1, q3));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup(const float *table, aniso__vf i) { /* table[i], i integer-valued, >= 0 */
+  return _mm512_i32gather_ps(_mm512_cvttps_epi32(i), table, 4);
+}
+ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__vf g, aniso__vf b, aniso__vf a) {
+  __m512i rg = _mm512_or_si512(_mm512_cvttps_epi32(r), _mm512_slli_epi32(_mm512_cvttps_epi32(g), 8));
+  __m512i ba = _mm512_or_si512(_mm512_slli_epi32(_mm512_cvttps_epi32(b), 16),
+                               _mm512_slli_epi32(_mm512_cvttps_epi32(a), 24));
+  _mm512_storeu_si512((void *)o, _mm512_or_si512(rg, ba));
+}
+ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) {
+  _mm256_storeu_si256((__m256i *)(void *)o, _mm512_cvtepi32_epi16(_mm512_cvttps_epi32(a)));
+}
 #elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
 #define ANISO__VF 8
 typedef __m256 aniso__vf;
@@ -2215,6 +2243,33 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(a), _mm256_set1_epi32(127)), 23));
 }
+ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm256_sqrt_ps(a); }
+ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
+  __m256 m0 = _mm256_loadu_ps(p), m1 = _mm256_loadu_ps(p + 8);
+  __m256 m2 = _mm256_loadu_ps(p + 16), m3 = _mm256_loadu_ps(p + 24);
+  /* n[i]'s half k: lane 4 k + i's four; then each half transposed */
+  __m256 n0 = _mm256_permute2f128_ps(m0, m2, 0x20), n1 = _mm256_permute2f128_ps(m0, m2, 0x31);
+  __m256 n2 = _mm256_permute2f128_ps(m1, m3, 0x20), n3 = _mm256_permute2f128_ps(m1, m3, 0x31);
+  __m256d q0 = _mm256_castps_pd(_mm256_unpacklo_ps(n0, n1)), q1 = _mm256_castps_pd(_mm256_unpackhi_ps(n0, n1));
+  __m256d q2 = _mm256_castps_pd(_mm256_unpacklo_ps(n2, n3)), q3 = _mm256_castps_pd(_mm256_unpackhi_ps(n2, n3));
+  *a = _mm256_castpd_ps(_mm256_unpacklo_pd(q0, q2));
+  *b = _mm256_castpd_ps(_mm256_unpackhi_pd(q0, q2));
+  *c = _mm256_castpd_ps(_mm256_unpacklo_pd(q1, q3));
+  *d = _mm256_castpd_ps(_mm256_unpackhi_pd(q1, q3));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup(const float *table, aniso__vf i) { /* table[i], i integer-valued, >= 0 */
+  return _mm256_i32gather_ps(table, _mm256_cvttps_epi32(i), 4);
+}
+ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__vf g, aniso__vf b, aniso__vf a) {
+  __m256i rg = _mm256_or_si256(_mm256_cvttps_epi32(r), _mm256_slli_epi32(_mm256_cvttps_epi32(g), 8));
+  __m256i ba = _mm256_or_si256(_mm256_slli_epi32(_mm256_cvttps_epi32(b), 16),
+                               _mm256_slli_epi32(_mm256_cvttps_epi32(a), 24));
+  _mm256_storeu_si256((__m256i *)(void *)o, _mm256_or_si256(rg, ba));
+}
+ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in [0, 65535] */
+  __m256i i = _mm256_cvttps_epi32(a), packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(i, i), 0x08);
+  _mm_storeu_si128((__m128i *)(void *)o, _mm256_castsi256_si128(packed));
+}
 #elif defined(ANISO__SSE2)
 #define ANISO__VF 4
 typedef __m128 aniso__vf;
@@ -2258,6 +2313,30 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(127)), 23));
 }
+ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm_sqrt_ps(a); }
+ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
+  __m128 m0 = _mm_loadu_ps(p), m1 = _mm_loadu_ps(p + 4), m2 = _mm_loadu_ps(p + 8), m3 = _mm_loadu_ps(p + 12);
+  __m128d q0 = _mm_castps_pd(_mm_unpacklo_ps(m0, m1)), q1 = _mm_castps_pd(_mm_unpackhi_ps(m0, m1));
+  __m128d q2 = _mm_castps_pd(_mm_unpacklo_ps(m2, m3)), q3 = _mm_castps_pd(_mm_unpackhi_ps(m2, m3));
+  *a = _mm_castpd_ps(_mm_unpacklo_pd(q0, q2));
+  *b = _mm_castpd_ps(_mm_unpackhi_pd(q0, q2));
+  *c = _mm_castpd_ps(_mm_unpacklo_pd(q1, q3));
+  *d = _mm_castpd_ps(_mm_unpackhi_pd(q1, q3));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup(const float *table, aniso__vf i) { /* table[i], i integer-valued, >= 0 */
+  int k[4];
+  _mm_storeu_si128((__m128i *)(void *)k, _mm_cvttps_epi32(i));
+  return _mm_setr_ps(table[k[0]], table[k[1]], table[k[2]], table[k[3]]);
+}
+ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__vf g, aniso__vf b, aniso__vf a) {
+  __m128i rg = _mm_or_si128(_mm_cvttps_epi32(r), _mm_slli_epi32(_mm_cvttps_epi32(g), 8));
+  __m128i ba = _mm_or_si128(_mm_slli_epi32(_mm_cvttps_epi32(b), 16), _mm_slli_epi32(_mm_cvttps_epi32(a), 24));
+  _mm_storeu_si128((__m128i *)(void *)o, _mm_or_si128(rg, ba));
+}
+ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in [0, 65535]: signed packs, 2^15 off */
+  __m128i i = _mm_sub_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(32768));
+  _mm_storel_epi64((__m128i *)(void *)o, _mm_xor_si128(_mm_packs_epi32(i, i), _mm_set1_epi16(-32768)));
+}
 #elif defined(ANISO__NEON)
 #define ANISO__VF 4
 typedef float32x4_t aniso__vf;
@@ -2299,6 +2378,28 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return vreinterpretq_f32_s32(vshlq_n_s32(vaddq_s32(vcvtq_s32_f32(a), vdupq_n_s32(127)), 23));
 }
+ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return vsqrtq_f32(a); }
+ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
+  float32x4x4_t q = vld4q_f32(p);
+  *a = q.val[0];
+  *b = q.val[1];
+  *c = q.val[2];
+  *d = q.val[3];
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup(const float *table, aniso__vf i) { /* table[i], i integer-valued, >= 0 */
+  int32x4_t k = vcvtq_s32_f32(i);
+  aniso__vf r = vdupq_n_f32(table[vgetq_lane_s32(k, 0)]);
+  r = vsetq_lane_f32(table[vgetq_lane_s32(k, 1)], r, 1);
+  r = vsetq_lane_f32(table[vgetq_lane_s32(k, 2)], r, 2);
+  return vsetq_lane_f32(table[vgetq_lane_s32(k, 3)], r, 3);
+}
+ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__vf g, aniso__vf b, aniso__vf a) {
+  uint8x8_t rg = vmovn_u16(vcombine_u16(vmovn_u32(vcvtq_u32_f32(r)), vmovn_u32(vcvtq_u32_f32(g))));
+  uint8x8_t ba = vmovn_u16(vcombine_u16(vmovn_u32(vcvtq_u32_f32(b)), vmovn_u32(vcvtq_u32_f32(a))));
+  uint8x8x2_t rb_ga = vzip_u8(rg, ba), px = vzip_u8(rb_ga.val[0], rb_ga.val[1]); /* r b r b .., g a g a .. */
+  vst1q_u8(o, vcombine_u8(px.val[0], px.val[1]));
+}
+ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { vst1_u16(o, vmovn_u32(vcvtq_u32_f32(a))); }
 #endif
 
 /* ---- texture and pyramid ------------------------------------------------------------- */
@@ -4169,25 +4270,13 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 /* ---- outputs: float, sRGB bytes, RGB565 ------------------------------------------------ */
 
 /* The sRGB byte of linear x, exactly rounded: how many thresholds lie at or below x.
-   SIMD builds: aniso__srgb_guesses finds 255 s(x) - 1/2 to within 0.18 (s: the sRGB
-   encoding; x times 12.92 below 0.0031308, a degree-5 polynomial in sqrt(x) above), and
-   from its floor the count is reached in two comparisons, where a binary search took
-   eight (and 2.4x the time of NEAREST's whole frame). Scalar builds: aniso__srgb_byte_of
-   takes the byte at the start of x's bucket from a table, then two comparisons, in
-   integers and for the colour only (a Cortex-M4F's NEAREST frame with sRGB bytes: 527
-   instructions a pixel, 695 with the guess in float). Every float agrees with the
-   binary search. */
-#if defined(ANISO__SIMD)
-static const float aniso__srgb_poly[6] = { /* 255 s(x) - 1/2 in powers of sqrt(x), from 0.0031308 */
-    -10.272311f, 378.14207f, -306.38970f, 397.39425f, -290.29142f, 85.942356f};
-ANISO__INLINE unsigned char aniso__srgb_byte(float x, float guess, const float *threshold) {
-  int k;
-  if (!(x > 0.0f)) return 0; /* NaN too */
-  if (x >= 1.0f) return 255;
-  k = !(guess >= 0.0f) ? 0 : guess > 254.0f ? 254 : (int)guess; /* a NaN guess too */
-  return (unsigned char)(k + (threshold[k] <= x) + (threshold[k + 1] <= x));
-}
-#endif
+   Scalar builds: aniso__srgb_byte_of takes the byte at the start of x's bucket from a
+   table, then two comparisons, in integers and for the colour only (a Cortex-M4F's
+   NEAREST frame with sRGB bytes: 527 instructions a pixel, 695 with the guess in float).
+   SIMD builds encode in lanes (aniso__encode_rgba8 below): 255 s(x) from a polynomial in
+   sqrt(x) to within 0.18 (s: the sRGB encoding), its floor the byte or one less, then
+   one comparison with the threshold there, looked up in lanes. Every float agrees with
+   the binary search. */
 ANISO__INLINE unsigned char aniso__linear_byte(float x) {
   return (unsigned char)(x >= 1.0f ? 255 : x > 0.0f ? (int)(x * 255.0f + 0.5f) : 0);
 }
@@ -4229,23 +4318,6 @@ static const float aniso__linear_level6[63] = {
     0.674603224f, 0.690476239f, 0.706349254f, 0.722222269f, 0.738095284f, 0.753968298f, 0.769841313f,
     0.785714328f, 0.801587343f, 0.817460358f, 0.833333373f, 0.849206388f, 0.865079403f, 0.880952418f,
     0.896825433f, 0.912698448f, 0.928571463f, 0.944444478f, 0.960317492f, 0.976190507f, 0.992063522f};
-#if defined(ANISO__SIMD)
-/* The guesses of n values, in double lanes (which read x up to the next multiple of
-   ANISO__VD): every float checked. */
-ANISO__PRIVATE void aniso__srgb_guesses(const float *x, int n, float *guess) {
-  int k;
-  const aniso__vd zero = aniso__vd_set1(0.0), knee = aniso__vd_set1((double)0.0031308f);
-  const aniso__vd slope = aniso__vd_set1((double)(12.92f * 255.0f)), half = aniso__vd_set1(0.5);
-  int i;
-  for (k = 0; k < n; k += ANISO__VD) {
-    aniso__vd v = aniso__vd_load_float(x + k), y = aniso__vd_sqrt(aniso__vd_select(aniso__vd_gt(v, zero), v, zero));
-    aniso__vd g = aniso__vd_set1((double)aniso__srgb_poly[5]);
-    for (i = 4; i >= 0; i--) g = aniso__vd_add(aniso__vd_set1((double)aniso__srgb_poly[i]), aniso__vd_mul(y, g));
-    g = aniso__vd_select(aniso__vd_gt(knee, v), aniso__vd_sub(aniso__vd_mul(v, slope), half), g);
-    aniso__vd_store_float(guess + k, g);
-  }
-}
-#endif
 
 /* The scalar builds' table, integers only (no FPU needed): bucket i of [2^-13, 1) holds
    the floats whose bits, less 2^-13's, are i in bits 17 and up (the exponent and the
@@ -4294,17 +4366,6 @@ ANISO__INLINE unsigned char aniso__srgb_byte_of(float x, const float *threshold)
   memcpy(&at0, threshold + b, sizeof at0); /* positive floats order as their bits do */
   memcpy(&at1, threshold + b + 1, sizeof at1);
   return (unsigned char)(b + (at0 <= bits) + (at1 <= bits));
-}
-
-/* The exactly rounded sRGB byte of x: from its guess in SIMD builds, from the table in
-   scalar ones (which pass no guesses). */
-ANISO__INLINE unsigned char aniso__srgb_exact(float x, const float *guess, const float *threshold) {
-#if defined(ANISO__SIMD)
-  return aniso__srgb_byte(x, *guess, threshold);
-#else
-  (void)guess;
-  return aniso__srgb_byte_of(x, threshold);
-#endif
 }
 
 /* The code round(n x) of x (n = 31 or 63; linear), from k, the code or one less. */
@@ -4399,6 +4460,81 @@ ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
   if (flags & ANISO_RGB565_SWAP) v = (v >> 8 | v << 8) & 0xffffu;
   return (unsigned short)v;
 }
+
+/* The span's encoders, ANISO__ENCODE_GROUP pixels of linear floats at a time (rgba: four
+   floats a pixel) into RGBA8 bytes (sRGB colour where threshold, else linear; alpha
+   linear) or RGB565 values (flags as aniso_shade_span_rgb565's). Scalar builds: a
+   pixel, by the functions above. SIMD builds: ANISO__VF pixels in lanes, each channel
+   clamped to [0, 1] (NaN to 0), then its code from k, the code or one less, and one
+   comparison with the threshold at k, the tables the scalar code uses; k is the floor of
+   255 s(x) (sRGB bytes), of n s(x) from it (sRGB RGB565: within 0.045 of n s(x)) or of
+   n x + 0.4 (linear RGB565). Linear bytes round x * 255 + 0.5 down, as the scalar code. */
+#if defined(ANISO__SIMD)
+#define ANISO__ENCODE_GROUP ANISO__VF
+static const float aniso__srgb_poly[6] = { /* 255 s(x) in powers of sqrt(x), from 0.0031308 */
+    -9.772311f, 378.14207f, -306.38970f, 397.39425f, -290.29142f, 85.942356f};
+ANISO__INLINE aniso__vf aniso__vf_unit(aniso__vf x) { /* clamped to [0, 1], NaN to 0 */
+  const aniso__vf zero = aniso__vf_set1(0.0f);
+  return aniso__vf_min(aniso__vf_select(aniso__vf_gt(x, zero), x, zero), aniso__vf_set1(1.0f));
+}
+ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x) to within 0.18, x in [0, 1] */
+  aniso__vf y = aniso__vf_sqrt(x), g = aniso__vf_set1(aniso__srgb_poly[5]);
+  aniso__vf line = aniso__vf_mul(x, aniso__vf_set1(12.92f * 255.0f)); /* below the knee */
+  int i;
+  for (i = 4; i >= 0; i--) g = aniso__vf_madd(y, g, aniso__vf_set1(aniso__srgb_poly[i]));
+  return aniso__vf_select(aniso__vf_gt(aniso__vf_set1(0.0031308f), x), line, g);
+}
+/* The code of x in [0, 1] from k (floored and clamped to [0, top] here): k + (threshold[k] <= x). */
+ANISO__INLINE aniso__vf aniso__vf_code(aniso__vf x, aniso__vf k, const float *threshold, float top) {
+  k = aniso__vf_floor(aniso__vf_min(aniso__vf_max(k, aniso__vf_set1(0.0f)), aniso__vf_set1(top)));
+  return aniso__vf_add(k, aniso__vf_select(aniso__vf_ge(x, aniso__vf_lookup(threshold, k)), aniso__vf_set1(1.0f),
+                                           aniso__vf_set1(0.0f)));
+}
+ANISO__INLINE void aniso__encode_rgba8(const float *rgba, const float *threshold, unsigned char *o) {
+  aniso__vf c[4];
+  int i;
+  aniso__vf_load4(rgba, &c[0], &c[1], &c[2], &c[3]);
+  for (i = 0; i < 4; i++) {
+    aniso__vf x = aniso__vf_unit(c[i]);
+    if (threshold && i < 3)
+      c[i] = aniso__vf_code(x, aniso__vf_srgb_guess(x), threshold, 254.0f);
+    else
+      c[i] = aniso__vf_floor(aniso__vf_add(aniso__vf_mul(x, aniso__vf_set1(255.0f)), aniso__vf_set1(0.5f)));
+  }
+  aniso__vf_store_rgba8(o, c[0], c[1], c[2], c[3]);
+}
+ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned short *o) {
+  aniso__vf c[4], v;
+  int i;
+  aniso__vf_load4(rgba, &c[0], &c[1], &c[2], &c[3]);
+  for (i = 0; i < 3; i++) {
+    float n = i == 1 ? 63.0f : 31.0f;
+    aniso__vf x = aniso__vf_unit(c[i]);
+    if (flags & ANISO_RGB565_SRGB)
+      c[i] = aniso__vf_code(x, aniso__vf_mul(aniso__vf_srgb_guess(x), aniso__vf_set1(n / 255.0f)),
+                            i == 1 ? aniso__srgb_level6 : aniso__srgb_level5, n - 1.0f);
+    else
+      c[i] = aniso__vf_code(x, aniso__vf_madd(x, aniso__vf_set1(n), aniso__vf_set1(0.4f)),
+                            i == 1 ? aniso__linear_level6 : aniso__linear_level5, n - 1.0f);
+  }
+  v = aniso__vf_madd(c[0], aniso__vf_set1(2048.0f), aniso__vf_madd(c[1], aniso__vf_set1(32.0f), c[2])); /* exact */
+  if (flags & ANISO_RGB565_SWAP) { /* the bytes swapped, exactly in floats */
+    aniso__vf high = aniso__vf_floor(aniso__vf_mul(v, aniso__vf_set1(1.0f / 256.0f)));
+    v = aniso__vf_madd(aniso__vf_sub(v, aniso__vf_mul(high, aniso__vf_set1(256.0f))), aniso__vf_set1(256.0f), high);
+  }
+  aniso__vf_store_u16(o, v);
+}
+#else
+#define ANISO__ENCODE_GROUP 1
+ANISO__INLINE void aniso__encode_rgba8(const float *rgba, const float *threshold, unsigned char *o) {
+  int i;
+  for (i = 0; i < 3; i++) o[i] = threshold ? aniso__srgb_byte_of(rgba[i], threshold) : aniso__linear_byte(rgba[i]);
+  o[3] = aniso__linear_byte(rgba[3]);
+}
+ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned short *o) {
+  *o = aniso__rgb565(rgba, flags);
+}
+#endif
 
 /* ---- spans ----------------------------------------------------------------------------- */
 
@@ -5569,17 +5705,16 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_cache *c, const anis
 
 /* Every span function: the part of the row inside the cache, a chunk at a time, into
    floats (straight into out_f), bytes or RGB565 values (through a float chunk on the
-   stack); flags: ANISO_RGB565_SRGB (both encodings), ANISO_RGB565_SWAP. */
+   stack, encoded a group at a time); flags: ANISO_RGB565_SRGB (both encodings),
+   ANISO_RGB565_SWAP. Pixels without a footprint keep the caller's values. */
+#define ANISO__ENCODE_CHUNK ((ANISO__CHUNK + ANISO__ENCODE_GROUP - 1) / ANISO__ENCODE_GROUP * ANISO__ENCODE_GROUP)
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                       int x0, int count, float *out_f, unsigned char *out_8, unsigned short *out_565,
                                       int flags) {
-  float rgba[ANISO__CHUNK * 4] = {0.0f}; /* all set: the guesses read every value */
-#if defined(ANISO__SIMD)
-  float guess[ANISO__CHUNK * 4];
-#else
-  float *guess = rgba; /* unread: the scalar bytes take no guess */
-#endif
+  float rgba[ANISO__ENCODE_CHUNK * 4] = {0.0f}; /* all set: the lanes read whole groups */
+  unsigned short part[2 * ANISO__ENCODE_GROUP];   /* a group's values where only some pixels are written */
   const float *threshold = flags & ANISO_RGB565_SRGB ? t->srgb_threshold : NULL;
+  const size_t size = out_565 ? sizeof *out_565 : 4; /* bytes a pixel out */
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
   int k, i;
@@ -5588,20 +5723,20 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     aniso__pixels done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
-#if defined(ANISO__SIMD)
-    if (out_8 && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
-#endif
-    for (k = 0; !out_f && k < n; k++) {
-      const float *r = rgba + 4 * k, *g = guess + 4 * k;
-      unsigned char *o;
-      if (!((done >> k) & 1u)) continue;
-      if (out_565) {
-        out_565[x - x0 + k] = aniso__rgb565(r, flags);
-        continue;
-      }
-      o = out_8 + (x - x0 + k) * 4;
-      for (i = 0; i < 3; i++) o[i] = threshold ? aniso__srgb_exact(r[i], g + i, threshold) : aniso__linear_byte(r[i]);
-      o[3] = aniso__linear_byte(r[3]);
+    for (k = 0; !out_f && k < n; k += ANISO__ENCODE_GROUP) { /* a group straight out where all its pixels are */
+      int m = n - k < ANISO__ENCODE_GROUP ? n - k : ANISO__ENCODE_GROUP;
+      aniso__pixels all = ((aniso__pixels)2 << (m - 1)) - 1u, mine = (done >> k) & all;
+      size_t at = (size_t)(x - x0 + k);
+      int whole = mine == all && m == ANISO__ENCODE_GROUP;
+      if (!mine) continue;
+      if (out_565)
+        aniso__encode_rgb565(rgba + 4 * k, flags, whole ? out_565 + at : part);
+      else
+        aniso__encode_rgba8(rgba + 4 * k, threshold, whole ? out_8 + 4 * at : (unsigned char *)part);
+      for (i = 0; !whole && i < m; i++)
+        if ((mine >> i) & 1u)
+          memcpy(out_565 ? (unsigned char *)(out_565 + at + (size_t)i) : out_8 + 4 * (at + (size_t)i),
+                 (unsigned char *)part + size * (size_t)i, size);
     }
   }
 }

@@ -216,12 +216,15 @@ static void check_plan_kernels(void) {
 }
 #endif
 
-/* The sRGB bytes of the span functions (in SIMD builds aniso__srgb_byte from
-   aniso__srgb_guesses, in lanes; in every build the scalar aniso__srgb_byte_of) against
-   a binary search over the thresholds: every float within 300 steps of each threshold,
-   every 997th float in [0, 1.5], the ends and the specials. (Every float in [0, 1.5]
-   was checked once, in each of this build's kinds: 1,077,936,136 values, none differs;
-   aniso__srgb_byte_of all 2^32 floats, none differs.) */
+/* The bytes of the span functions (aniso__encode_rgba8: in lanes in SIMD builds, a pixel
+   at a time in scalar ones; and the scalar aniso__srgb_byte_of in every build) against a
+   binary search over the thresholds (sRGB) and aniso__linear_byte (alpha, and every
+   channel without sRGB): every float within 300 steps of each threshold, every 997th
+   float in [0, 1.5], every 65521st of all 2^32 (negatives, beyond 1, infinities, NaNs),
+   every 4099th denormal, the ends and the specials. Each value passes through each of
+   the four channels of a pixel. (All 2^32 floats were checked once, sRGB and linear
+   bytes and RGB565 with every flag, in the SSE2, AVX2 and AVX-512 builds: none
+   differs; aniso__srgb_byte_of all 2^32 floats, none differs.) */
 static unsigned char srgb_by_search(float x, const float *threshold) {
   int k = 0, step;
   for (step = 128; step > 0; step >>= 1)
@@ -229,24 +232,26 @@ static unsigned char srgb_by_search(float x, const float *threshold) {
   return (unsigned char)k;
 }
 typedef struct srgb_batch {
-  float threshold[256], x[64];
+  float threshold[256], x[64]; /* 16 pixels: whole groups of every build's lanes */
   int n, checked, bad;
 } srgb_batch;
 static void srgb_flush(srgb_batch *b) {
-#if defined(ANISO__SIMD)
-  float guess[64];
-#endif
-  int k;
-#if defined(ANISO__SIMD)
-  aniso__srgb_guesses(b->x, b->n, guess);
-#endif
-  for (k = 0; k < b->n; k++) {
-    unsigned char want = srgb_by_search(b->x[k], b->threshold);
-#if defined(ANISO__SIMD)
-    b->bad += aniso__srgb_byte(b->x[k], guess[k], b->threshold) != want;
-#endif
-    b->bad += aniso__srgb_byte_of(b->x[k], b->threshold) != want;
+  float px[64];
+  unsigned char srgb[64], linear[64];
+  int k, turn, g;
+  for (turn = 0; turn < 4; turn++) {
+    for (k = 0; k < 64; k++) px[k] = b->x[(k + turn) % 64];
+    for (g = 0; g < 16; g += ANISO__ENCODE_GROUP) {
+      aniso__encode_rgba8(px + 4 * g, b->threshold, srgb + 4 * g);
+      aniso__encode_rgba8(px + 4 * g, NULL, linear + 4 * g);
+    }
+    for (k = 0; k < 64; k++) {
+      unsigned char lin = aniso__linear_byte(px[k]);
+      b->bad += srgb[k] != (k % 4 == 3 ? lin : srgb_by_search(px[k], b->threshold)) || linear[k] != lin;
+    }
   }
+  for (k = 0; k < b->n; k++)
+    b->bad += aniso__srgb_byte_of(b->x[k], b->threshold) != srgb_by_search(b->x[k], b->threshold);
   b->checked += b->n;
   b->n = 0;
 }
@@ -274,14 +279,16 @@ static int check_srgb_table(const float *threshold) {
   return bad;
 }
 static void check_srgb_bytes(void) {
-  static const float specials[10] = {0.0f, -0.0f, 1.0f, 1e-45f, -1.0f, 3.4e38f, 0.0031308f, 0.99999994f, 0.0f, 0.0f};
+  static const float specials[12] = {0.0f, -0.0f, 1.0f, 1e-45f, -1.0f, 3.4e38f, 0.0031308f, 0.99999994f, 1.00000012f,
+                                     -3.4e38f, 0.0f, 0.0f};
+  static const unsigned nans[4] = {0x7fc00000u, 0x7f800001u, 0xffc00000u, 0xffffffffu};
   static srgb_batch b;
-  float ewa[ANISO__EWA_TABLE + 1], special[10];
+  float ewa[ANISO__EWA_TABLE + 1], special[12];
   unsigned bits, at;
   int k, table_bad;
   memcpy(special, specials, sizeof special);
-  special[8] = (float)INFINITY;
-  special[9] = (float)NAN;
+  special[10] = (float)INFINITY;
+  special[11] = -(float)INFINITY;
   aniso__build_tables(ewa, b.threshold);
   table_bad = check_srgb_table(b.threshold);
   CHECK_MSG(table_bad == 0, "%d buckets of the sRGB table disagree with the thresholds", table_bad);
@@ -290,10 +297,16 @@ static void check_srgb_bytes(void) {
     for (bits = at - 300; bits <= at + 300; bits++) srgb_add(&b, bits);
   }
   for (bits = 0; bits <= 0x3fc00000u; bits += 997) srgb_add(&b, bits);
-  for (k = 0; k < 10; k++) {
+  for (bits = 0; bits <= 0xffffffffu - 65521u; bits += 65521u) srgb_add(&b, bits);
+  for (bits = 1; bits < 0x00800000u; bits += 4099u) {
+    srgb_add(&b, bits);
+    srgb_add(&b, bits | 0x80000000u);
+  }
+  for (k = 0; k < 12; k++) {
     memcpy(&bits, &special[k], sizeof bits);
     srgb_add(&b, bits);
   }
+  for (k = 0; k < 4; k++) srgb_add(&b, nans[k]);
   srgb_flush(&b);
   CHECK_MSG(b.bad == 0, "%d of %d sRGB bytes differ from the binary search's", b.bad, b.checked);
   printf("  sRGB bytes: %d values checked, %d differ; table %d buckets\n", b.checked, b.bad,

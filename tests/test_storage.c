@@ -429,13 +429,35 @@ static void test_pyramid(void) {
   free(fl);
 }
 
+/* The span's encoder (aniso__encode_rgb565: lanes in SIMD builds, a pixel at a time in
+   scalar ones) over the n floats of x (n a multiple of 4), each float in each channel
+   (pixel k: red x[k], green x[k + 1], blue x[k + 2], alpha 1), every flag, against the
+   reference; returns how many pixels differ. */
+static int rgb565_lanes(const float *x, int n) {
+  enum { G = ANISO__ENCODE_GROUP };
+  static float px[4 * (4096 + G)];
+  static unsigned short got[4096 + G];
+  int k, flags, bad = 0;
+  for (k = 0; k < n + G; k++) {
+    px[4 * k] = x[k % n];
+    px[4 * k + 1] = x[(k + 1) % n];
+    px[4 * k + 2] = x[(k + 2) % n];
+    px[4 * k + 3] = 1.0f;
+  }
+  for (flags = 0; flags < 4; flags++) {
+    for (k = 0; k < n; k += G) aniso__encode_rgb565(px + 4 * k, flags, got + k);
+    for (k = 0; k < n; k++) bad += got[k] != ref_565(px + 4 * k, flags);
+  }
+  return bad;
+}
+
 /* RGB565 out: the sRGB codes' buckets, the encoder over floats around every threshold
    and random ones, then spans of a floor against the float span's values, every flag;
    pixels with no footprint untouched. */
 static void test_rgb565_out(void) {
   enum { N = 4096 };
   static float x[N];
-  int flags, k, m, bad = 0, table;
+  int flags, k, m, bad = 0, lanes_bad = 0, table;
   for (table = 0; table < 2; table++) { /* the sRGB codes' buckets, rebuilt from the thresholds */
     const float *thr = table ? aniso__srgb_level6 : aniso__srgb_level5;
     const unsigned char *bucket = table ? aniso__srgb_bucket6 : aniso__srgb_bucket5;
@@ -482,8 +504,10 @@ static void test_rgb565_out(void) {
           fprintf(stderr, "rgb565 of %.9g, flags %d: %04x, want %04x\n", (double)x[k], flags, aniso__rgb565(r, flags),
                   ref_565(r, flags));
       }
+    lanes_bad += rgb565_lanes(x, n);
   }
   CHECK_MSG(bad == 0, "%d floats encoded off round(n enc(x))", bad);
+  CHECK_MSG(lanes_bad == 0, "%d pixels encoded in groups (aniso__encode_rgb565) off the reference", lanes_bad);
   { /* the spans of a receding floor, every filter and flag */
     static const double xy[8] = {20, 12, 44, 12, 64, 40, 0, 40}, uv[8] = {0, 0, 3, 0, 3, 3, 0, 3};
     enum { W = 64, H = 40 };
