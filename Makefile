@@ -68,10 +68,12 @@ help:
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo, rgb565) into build/examples: 12 s"
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
 	@echo "make bench                the benchmarks: three builds of the coefficient bench, the pipeline in four"
-	@echo "                          builds, the report, SVG charts, docs/BENCHMARKS.md: 95 to 155 s measured"
+	@echo "                          builds and each output kind, the report, SVG charts, docs/BENCHMARKS.md:"
+	@echo "                          95 to 155 s measured before the output kinds' table (about 20 s more)"
 	@echo "make bench-ab REF=commit  this tree's filters against that commit's header, bench and rolled scenes,"
 	@echo "                          rounds alternating, each frame in a fresh process (AB_FLAGS, default"
-	@echo "                          -O3 -march=native; AB_ROUNDS, 7): 50 s"
+	@echo "                          -O3 -march=native; AB_ROUNDS, 7; AB_OUTPUT, float: srgb8, linear8,"
+	@echo "                          rgb565-srgb or all, each filter into each output): 50 s (all: about 4x)"
 	@echo "make fuzz                 each libFuzzer target for FUZZ_SECONDS (default 60) on its corpus; needs clang's"
 	@echo "                          libFuzzer: 1 min of builds, then 4 x FUZZ_SECONDS (5 min)"
 	@echo "make fuzz-check           whether clang's libFuzzer links (make fuzz's first step): 1 s"
@@ -252,9 +254,11 @@ bench: $(BENCH_BINS)
 # later), both with AB_FLAGS, on the bench scene and the rolled one (public API only, so
 # any such commit builds), in one program (bench/bench_ab.c) that times each frame in
 # a child process; the ref's header is put first on the include path, so its unit sees
-# it instead of ours.
+# it instead of ours. AB_OUTPUT: what the frames are shaded into: float (the default),
+# srgb8, linear8, rgb565-srgb (n/a for refs before 0.3.0) or all (each in turn).
 AB_FLAGS  ?= -O3 -march=native
 AB_ROUNDS ?= 7
+AB_OUTPUT ?= float
 bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_units.h
 	@test -n "$(REF)" || { echo "make bench-ab: name the commit to compare with, REF=<commit>"; exit 1; }
 	@mkdir -p $(BENCH_DIR)/ref
@@ -262,7 +266,8 @@ bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_un
 	$(BENCH_CC) -I$(BENCH_DIR)/ref $(BENCH_FLAGS) $(AB_FLAGS) -DBUILD=ref -c -o $(BENCH_DIR)/ab-ref.o bench/bench_build_unit.c
 	$(BENCH_CC) $(BENCH_FLAGS) $(AB_FLAGS) -DBUILD=now -c -o $(BENCH_DIR)/ab-now.o bench/bench_build_unit.c
 	$(BENCH_CC) $(BENCH_FLAGS) -O2 -o $(BENCH_DIR)/ab bench/bench_ab.c $(BENCH_DIR)/ab-ref.o $(BENCH_DIR)/ab-now.o -lm
-	@if command -v taskset >/dev/null; then taskset -c 1 $(BENCH_DIR)/ab $(AB_ROUNDS); else $(BENCH_DIR)/ab $(AB_ROUNDS); fi
+	@if command -v taskset >/dev/null; then taskset -c 1 $(BENCH_DIR)/ab $(AB_ROUNDS) $(AB_OUTPUT); \
+	 else $(BENCH_DIR)/ab $(AB_ROUNDS) $(AB_OUTPUT); fi
 .PHONY: bench-ab
 # ---- end of benchmarks ----
 

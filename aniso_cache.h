@@ -4274,9 +4274,9 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
    table, then two comparisons, in integers and for the colour only (a Cortex-M4F's
    NEAREST frame with sRGB bytes: 527 instructions a pixel, 695 with the guess in float).
    SIMD builds encode in lanes (aniso__encode_rgba8 below): 255 s(x) from a polynomial in
-   sqrt(x) to within 0.18 (s: the sRGB encoding), its floor the byte or one less, then
-   one comparison with the threshold there, looked up in lanes. Every float agrees with
-   the binary search. */
+   sqrt(x) to within 0.008 (s: the sRGB encoding) gives the byte, but within 0.008 of a
+   half, where one comparison with the threshold of the byte or one less settles it.
+   Every float agrees with the binary search. */
 ANISO__INLINE unsigned char aniso__linear_byte(float x) {
   return (unsigned char)(x >= 1.0f ? 255 : x > 0.0f ? (int)(x * 255.0f + 0.5f) : 0);
 }
@@ -4465,59 +4465,77 @@ ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
    floats a pixel) into RGBA8 bytes (sRGB colour where threshold, else linear; alpha
    linear) or RGB565 values (flags as aniso_shade_span_rgb565's). Scalar builds: a
    pixel, by the functions above. SIMD builds: ANISO__VF pixels in lanes, each channel
-   clamped to [0, 1] (NaN to 0), then its code from k, the code or one less, and one
-   comparison with the threshold at k, the tables the scalar code uses; k is the floor of
-   255 s(x) (sRGB bytes), of n s(x) from it (sRGB RGB565: within 0.045 of n s(x)) or of
-   n x + 0.4 (linear RGB565). Linear bytes round x * 255 + 0.5 down, as the scalar code. */
+   clamped to [0, 1] (NaN to 0); its code n enc(x) + 1/2 rounded down, from a value
+   within err of it (sRGB: a polynomial in sqrt(x); linear RGB565: n x + 1/2 in float),
+   where that decides it in every lane; else one comparison a lane with the threshold
+   of the code or one less, looked up (the tables of the scalar code). Linear bytes
+   round x * 255 + 0.5 down, as the scalar code. */
 #if defined(ANISO__SIMD)
 #define ANISO__ENCODE_GROUP ANISO__VF
-static const float aniso__srgb_poly[6] = { /* 255 s(x) in powers of sqrt(x), from 0.0031308 */
-    -9.772311f, 378.14207f, -306.38970f, 397.39425f, -290.29142f, 85.942356f};
+static const float aniso__srgb_poly[11] = { /* 255 s(x) in powers of sqrt(x) from 0.0031308, within 0.0056 */
+    -11.7416641f, 436.518771f, -947.368665f, 4109.10518f,  -13490.9038f, 31034.1357f,
+    -48951.9224f, 51683.4849f, -34833.8513f, 13529.5891f, -2302.04641f};
+#define ANISO__SRGB_GUESS_ERR 0.008f /* |aniso__vf_srgb_guess - 255 s(x)| at most, float rounding too (0.0059) */
 ANISO__INLINE aniso__vf aniso__vf_unit(aniso__vf x) { /* clamped to [0, 1], NaN to 0 */
   const aniso__vf zero = aniso__vf_set1(0.0f);
   return aniso__vf_min(aniso__vf_select(aniso__vf_gt(x, zero), x, zero), aniso__vf_set1(1.0f));
 }
-ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x) to within 0.18, x in [0, 1] */
-  aniso__vf y = aniso__vf_sqrt(x), g = aniso__vf_set1(aniso__srgb_poly[5]);
+ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0, 1] */
+  aniso__vf y = aniso__vf_sqrt(x), g = aniso__vf_set1(aniso__srgb_poly[10]);
   aniso__vf line = aniso__vf_mul(x, aniso__vf_set1(12.92f * 255.0f)); /* below the knee */
   int i;
-  for (i = 4; i >= 0; i--) g = aniso__vf_madd(y, g, aniso__vf_set1(aniso__srgb_poly[i]));
+  for (i = 9; i >= 0; i--) g = aniso__vf_madd(y, g, aniso__vf_set1(aniso__srgb_poly[i]));
   return aniso__vf_select(aniso__vf_gt(aniso__vf_set1(0.0031308f), x), line, g);
 }
-/* The code of x in [0, 1] from k (floored and clamped to [0, top] here): k + (threshold[k] <= x). */
-ANISO__INLINE aniso__vf aniso__vf_code(aniso__vf x, aniso__vf k, const float *threshold, float top) {
-  k = aniso__vf_floor(aniso__vf_min(aniso__vf_max(k, aniso__vf_set1(0.0f)), aniso__vf_set1(top)));
+/* The code of x in [0, 1], from g, n enc(x) + 1/2 to within err (< 1/4; n enc(x): the code
+   before rounding): floor(g) where g - err and g + err have the same floor in every lane;
+   else in each lane k = floor(g - err), the code or one less (clamped to [0, top]), and
+   k + (threshold[k] <= x). */
+ANISO__INLINE aniso__vf aniso__vf_code(aniso__vf x, aniso__vf g, float err, const float *threshold, float top) {
+  aniso__vf k = aniso__vf_floor(aniso__vf_sub(g, aniso__vf_set1(err)));
+  if (!aniso__mf_bits(aniso__vf_gt(aniso__vf_floor(aniso__vf_add(g, aniso__vf_set1(err))), k))) return k;
+  k = aniso__vf_min(aniso__vf_max(k, aniso__vf_set1(0.0f)), aniso__vf_set1(top));
   return aniso__vf_add(k, aniso__vf_select(aniso__vf_ge(x, aniso__vf_lookup(threshold, k)), aniso__vf_set1(1.0f),
                                            aniso__vf_set1(0.0f)));
 }
+ANISO__INLINE aniso__vf aniso__vf_srgb_byte(aniso__vf x, const float *threshold) {
+  x = aniso__vf_unit(x);
+  aniso__vf g = aniso__vf_add(aniso__vf_srgb_guess(x), aniso__vf_set1(0.5f));
+  return aniso__vf_code(x, g, ANISO__SRGB_GUESS_ERR, threshold, 254.0f);
+}
+ANISO__INLINE aniso__vf aniso__vf_linear_byte(aniso__vf x) { /* truncated when stored */
+  return aniso__vf_add(aniso__vf_mul(aniso__vf_unit(x), aniso__vf_set1(255.0f)), aniso__vf_set1(0.5f));
+}
+ANISO__INLINE aniso__vf aniso__vf_code565(aniso__vf x, int srgb, int n) { /* n = 31 or 63 */
+  const aniso__vf half = aniso__vf_set1(0.5f);
+  x = aniso__vf_unit(x);
+  if (srgb)
+    return aniso__vf_code(x, aniso__vf_madd(aniso__vf_srgb_guess(x), aniso__vf_set1((float)n / 255.0f), half),
+                          ANISO__SRGB_GUESS_ERR * (float)n / 255.0f, n == 63 ? aniso__srgb_level6 : aniso__srgb_level5,
+                          (float)(n - 1));
+  return aniso__vf_code(x, aniso__vf_madd(x, aniso__vf_set1((float)n), half), 1e-4f,
+                        n == 63 ? aniso__linear_level6 : aniso__linear_level5, (float)(n - 1));
+}
 ANISO__INLINE void aniso__encode_rgba8(const float *rgba, const float *threshold, unsigned char *o) {
-  aniso__vf c[4];
-  int i;
-  aniso__vf_load4(rgba, &c[0], &c[1], &c[2], &c[3]);
-  for (i = 0; i < 4; i++) {
-    aniso__vf x = aniso__vf_unit(c[i]);
-    if (threshold && i < 3)
-      c[i] = aniso__vf_code(x, aniso__vf_srgb_guess(x), threshold, 254.0f);
-    else
-      c[i] = aniso__vf_floor(aniso__vf_add(aniso__vf_mul(x, aniso__vf_set1(255.0f)), aniso__vf_set1(0.5f)));
+  aniso__vf r, g, b, a;
+  aniso__vf_load4(rgba, &r, &g, &b, &a);
+  if (threshold) {
+    r = aniso__vf_srgb_byte(r, threshold);
+    g = aniso__vf_srgb_byte(g, threshold);
+    b = aniso__vf_srgb_byte(b, threshold);
+  } else {
+    r = aniso__vf_linear_byte(r);
+    g = aniso__vf_linear_byte(g);
+    b = aniso__vf_linear_byte(b);
   }
-  aniso__vf_store_rgba8(o, c[0], c[1], c[2], c[3]);
+  aniso__vf_store_rgba8(o, r, g, b, aniso__vf_linear_byte(a));
 }
 ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned short *o) {
-  aniso__vf c[4], v;
-  int i;
-  aniso__vf_load4(rgba, &c[0], &c[1], &c[2], &c[3]);
-  for (i = 0; i < 3; i++) {
-    float n = i == 1 ? 63.0f : 31.0f;
-    aniso__vf x = aniso__vf_unit(c[i]);
-    if (flags & ANISO_RGB565_SRGB)
-      c[i] = aniso__vf_code(x, aniso__vf_mul(aniso__vf_srgb_guess(x), aniso__vf_set1(n / 255.0f)),
-                            i == 1 ? aniso__srgb_level6 : aniso__srgb_level5, n - 1.0f);
-    else
-      c[i] = aniso__vf_code(x, aniso__vf_madd(x, aniso__vf_set1(n), aniso__vf_set1(0.4f)),
-                            i == 1 ? aniso__linear_level6 : aniso__linear_level5, n - 1.0f);
-  }
-  v = aniso__vf_madd(c[0], aniso__vf_set1(2048.0f), aniso__vf_madd(c[1], aniso__vf_set1(32.0f), c[2])); /* exact */
+  aniso__vf r, g, b, a, v;
+  int srgb = flags & ANISO_RGB565_SRGB;
+  aniso__vf_load4(rgba, &r, &g, &b, &a);
+  v = aniso__vf_madd(aniso__vf_code565(g, srgb, 63), aniso__vf_set1(32.0f), aniso__vf_code565(b, srgb, 31));
+  v = aniso__vf_madd(aniso__vf_code565(r, srgb, 31), aniso__vf_set1(2048.0f), v); /* exact: integers below 2^16 */
   if (flags & ANISO_RGB565_SWAP) { /* the bytes swapped, exactly in floats */
     aniso__vf high = aniso__vf_floor(aniso__vf_mul(v, aniso__vf_set1(1.0f / 256.0f)));
     v = aniso__vf_madd(aniso__vf_sub(v, aniso__vf_mul(high, aniso__vf_set1(256.0f))), aniso__vf_set1(256.0f), high);

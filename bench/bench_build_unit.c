@@ -15,6 +15,7 @@ static aniso_texture unit_texture;
 static aniso_cache unit_cache;
 static float *unit_pixels;
 static unsigned char *unit_bytes;
+static unsigned short *unit_565;
 static int unit_w, unit_h;
 
 static void unit_setup(const unsigned char *pixels, int side, const aniso_map *map, int w, int h) {
@@ -22,12 +23,21 @@ static void unit_setup(const unsigned char *pixels, int side, const aniso_map *m
   unit_h = h;
   unit_pixels = (float *)calloc((size_t)w * (size_t)h * 4, sizeof(float));
   unit_bytes = (unsigned char *)calloc((size_t)w * (size_t)h, 4);
-  if (!unit_pixels || !unit_bytes || aniso_texture_init_rgba8(&unit_texture, pixels, side, side, 0, 1) != ANISO_OK ||
+  unit_565 = (unsigned short *)calloc((size_t)w * (size_t)h, sizeof *unit_565);
+  if (!unit_pixels || !unit_bytes || !unit_565 ||
+      aniso_texture_init_rgba8(&unit_texture, pixels, side, side, 0, 1) != ANISO_OK ||
       aniso_cache_init(&unit_cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, map, w, h) != ANISO_OK)
     exit(1);
 }
 
-static void unit_rows(int filter, float max_anisotropy, int first, int step, int bytes) {
+static int unit_has_output(int output) {
+#if !defined(ANISO_RGB565_SRGB) /* a header before 0.3.0 */
+  if (output == BENCH_OUT_RGB565) return 0;
+#endif
+  return output >= 0 && output < BENCH_OUTPUTS;
+}
+
+static void unit_rows(int filter, float max_anisotropy, int first, int step, int output) {
   aniso_sampler s;
   int y;
   aniso_sampler_default(&s);
@@ -36,8 +46,13 @@ static void unit_rows(int filter, float max_anisotropy, int first, int step, int
   for (y = 0; y < unit_h; y++) {
     size_t row = (size_t)y * (size_t)unit_w * 4;
     if (!bench_row_is_mine(y, first, step)) continue;
-    if (bytes)
-      aniso_shade_span_rgba8(&unit_cache, &unit_texture, &s, y, 0, unit_w, unit_bytes + row, 1);
+    if (output == BENCH_OUT_SRGB8 || output == BENCH_OUT_LINEAR8)
+      aniso_shade_span_rgba8(&unit_cache, &unit_texture, &s, y, 0, unit_w, unit_bytes + row,
+                             output == BENCH_OUT_SRGB8);
+#if defined(ANISO_RGB565_SRGB)
+    else if (output == BENCH_OUT_RGB565)
+      aniso_shade_span_rgb565(&unit_cache, &unit_texture, &s, y, 0, unit_w, unit_565 + row / 4, ANISO_RGB565_SRGB);
+#endif
     else
       aniso_shade_span(&unit_cache, &unit_texture, &s, y, 0, unit_w, unit_pixels + row);
   }
@@ -45,6 +60,7 @@ static void unit_rows(int filter, float max_anisotropy, int first, int step, int
 
 static const float *unit_frame(void) { return unit_pixels; }
 static const unsigned char *unit_frame_rgba8(void) { return unit_bytes; }
+static const unsigned short *unit_frame_rgb565(void) { return unit_565; }
 static size_t unit_texture_bytes(void) { return unit_texture.bytes; }
 static const char *unit_simd(void) { return aniso_simd_name(); }
 
@@ -53,9 +69,12 @@ static void unit_release(void) {
   aniso_cache_free(&unit_cache);
   free(unit_pixels);
   free(unit_bytes);
+  free(unit_565);
   unit_pixels = NULL;
   unit_bytes = NULL;
+  unit_565 = NULL;
 }
 
 const bench_unit UNIT_CAT(bench_unit_, BUILD) = {
-    UNIT_NAME(BUILD), unit_setup, unit_rows, unit_frame, unit_frame_rgba8, unit_texture_bytes, unit_simd, unit_release};
+    UNIT_NAME(BUILD), unit_setup, unit_rows, unit_has_output, unit_frame, unit_frame_rgba8, unit_frame_rgb565,
+    unit_texture_bytes, unit_simd, unit_release};

@@ -49,7 +49,8 @@ typedef struct job { const bench_unit *u; int c, first, step; } job;
 
 static void *run_rows(void *arg) {
   const job *j = (const job *)arg;
-  j->u->rows(case_filter[j->c], MAX_ANISO, j->first, j->step, j->c >= BENCH_FILTERS);
+  int output = j->c >= BENCH_FILTERS ? BENCH_OUT_SRGB8 : BENCH_OUT_FLOAT;
+  j->u->rows(case_filter[j->c], MAX_ANISO, j->first, j->step, output);
   return NULL;
 }
 
@@ -75,6 +76,70 @@ static double max_difference(const bench_unit *u, const bench_unit *scalar, int 
     if (d > worst) worst = d;
   }
   return worst;
+}
+
+/* The output kinds (bench_units.h): every filter into each, at 1280x720 on one thread,
+   the frames of every build and output timed in turn each round; each build's time
+   against its own float frame, and the issue's target judged: sRGB bytes at most 1.15x
+   the float output of the same filter (SSE2, AVX2 and native builds). Writes
+   OUT_DIR/outputs.csv and OUT_DIR/outputs.md; adds to *met and *missed. */
+#define OUTPUT_TARGET 1.15
+static void outputs_table(const char *dir, int rounds, int *met, int *missed) {
+  FILE *csv = bench_open(dir, "outputs.csv", "w"), *md = bench_open(dir, "outputs.md", "w");
+  int f, o, b, r;
+  fprintf(csv, "filter,output,build,simd,rounds,median_ms,p25_ms,p75_ms,ratio_to_float\n");
+  fprintf(md, "| filter | output | scalar ms | portable (SSE2) ms | AVX2 ms | native ms | native vs its float |\n"
+              "|---|---|---|---|---|---|---|\n");
+  printf("\n1280x720, one thread, each output kind: ms median (p25-p75), x: over the same build's float frame\n");
+  printf("%-12s %-12s", "filter", "output");
+  for (b = 0; b < BUILDS; b++) printf(" %22s", units[b]->name);
+  printf("\n");
+  for (f = 0; f < BENCH_FILTERS; f++) {
+    double ms[BENCH_OUTPUTS][BUILDS][MAX_ROUNDS], float_ms[BUILDS] = {0, 0, 0, 0};
+    for (b = 0; b < BUILDS; b++) /* a warm-up frame of each */
+      for (o = 0; o < BENCH_OUTPUTS; o++)
+        if (runs_here(units[b])) units[b]->rows(f, MAX_ANISO, 0, 1, o);
+    for (r = 0; r < rounds; r++)
+      for (o = 0; o < BENCH_OUTPUTS; o++)
+        for (b = 0; b < BUILDS; b++) {
+          double t0 = bench_now_ms();
+          if (!runs_here(units[b])) continue;
+          units[b]->rows(f, MAX_ANISO, 0, 1, o);
+          ms[o][b][r] = bench_now_ms() - t0;
+        }
+    for (o = 0; o < BENCH_OUTPUTS; o++) {
+      double median[BUILDS] = {0, 0, 0, 0};
+      printf("%-12s %-12s", bench_filter_names[f], bench_output_names[o]);
+      for (b = 0; b < BUILDS; b++) {
+        bench_stats st;
+        if (!runs_here(units[b])) {
+          printf(" %22s", "(not on this CPU)");
+          continue;
+        }
+        st = bench_summarize(ms[o][b], rounds);
+        median[b] = st.median;
+        if (o == BENCH_OUT_FLOAT) float_ms[b] = st.median;
+        printf(" %6.2f (%5.2f-%5.2f) %4.2fx", st.median, st.p25, st.p75, st.median / float_ms[b]);
+        fprintf(csv, "%s,%s,%s,%s,%d,%.3f,%.3f,%.3f,%.3f\n", bench_filter_names[f], bench_output_names[o],
+                units[b]->name, units[b]->simd(), rounds, st.median, st.p25, st.p75, st.median / float_ms[b]);
+      }
+      printf("\n");
+      fprintf(md, "| %s | %s | %.2f | %.2f | %.2f | %.2f | %.2fx |\n", bench_filter_names[f], bench_output_names[o],
+              median[0], median[1], median[2], median[3], median[3] / float_ms[3]);
+    }
+    for (b = 1; b < BUILDS; b++) { /* the target: the last table's sRGB bytes against its float */
+      double ratio = 0;
+      int ok;
+      if (!runs_here(units[b])) continue;
+      ratio = bench_summarize(ms[BENCH_OUT_SRGB8][b], rounds).median / float_ms[b];
+      ok = ratio <= OUTPUT_TARGET;
+      ok ? (*met)++ : (*missed)++;
+      printf("  %-6s  %-8s %-12s sRGB bytes <= %.2fx float: %.2fx\n", ok ? "MET" : "MISSED", units[b]->name,
+             bench_filter_names[f], OUTPUT_TARGET, ratio);
+    }
+  }
+  fclose(csv);
+  fclose(md);
 }
 
 int main(int argc, char **argv) {
@@ -157,6 +222,7 @@ int main(int argc, char **argv) {
       }
     }
     texture_bytes = units[0]->texture_bytes();
+    if (s == 0) outputs_table(dir, rounds, &met, &missed);
     for (b = 0; b < BUILDS; b++)
       if (runs_here(units[b])) units[b]->release();
   }

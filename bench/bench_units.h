@@ -13,16 +13,23 @@
 #define BENCH_ROW_BLOCK 8
 static inline int bench_row_is_mine(int y, int first, int step) { return (y / BENCH_ROW_BLOCK) % step == first; }
 
+/* What a frame is shaded into: floats (aniso_shade_span), sRGB bytes (aniso_shade_span_rgba8,
+   what a display takes), linear bytes, RGB565 with sRGB (aniso_shade_span_rgb565, in
+   headers from 0.3.0 on: a unit built on an older one has no such output). */
+enum { BENCH_OUT_FLOAT, BENCH_OUT_SRGB8, BENCH_OUT_LINEAR8, BENCH_OUT_RGB565, BENCH_OUTPUTS };
+static const char *const bench_output_names[BENCH_OUTPUTS] = {"float", "srgb8", "linear8", "rgb565-srgb"};
+
 typedef struct bench_unit {
   const char *name;
   /* the texture (RGBA8 sRGB, side x side) and a float separable cache for the map */
   void (*setup)(const unsigned char *pixels, int side, const aniso_map *map, int w, int h);
   /* shades the rows of blocks first, first + step, ... (bench_row_is_mine) with the
-     filter into the unit's frame: floats (aniso_shade_span), or with bytes set sRGB
-     bytes (aniso_shade_span_rgba8, what a display takes) */
-  void (*rows)(int filter, float max_anisotropy, int first, int step, int bytes);
+     filter into the unit's frame of that output (BENCH_OUT_*) */
+  void (*rows)(int filter, float max_anisotropy, int first, int step, int output);
+  int (*has_output)(int output);
   const float *(*frame)(void);
-  const unsigned char *(*frame_rgba8)(void);
+  const unsigned char *(*frame_rgba8)(void); /* both byte outputs */
+  const unsigned short *(*frame_rgb565)(void);
   size_t (*texture_bytes)(void);
   const char *(*simd)(void);
   void (*release)(void);

@@ -33,3 +33,10 @@ cat "$dir/summary.md"
 printf '\n## Targets (bench/bench_report.c: targets.txt)\n\n```\n'
 cat "$dir/targets.txt"
 printf '```\n'
+if [ -f "$dir/outputs.md" ]; then
+  printf '\n## Each output kind, 1280x720, one thread (bench/bench_builds.c: outputs.md)\n\n'
+  printf 'Every filter into floats (`aniso_shade_span`), sRGB bytes and linear bytes (`aniso_shade_span_rgba8`)\n'
+  printf 'and RGB565 with sRGB (`aniso_shade_span_rgb565`); the last column is the native frame against\n'
+  printf 'its float one.\n\n'
+  cat "$dir/outputs.md"
+fi
