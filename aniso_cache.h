@@ -4481,10 +4481,18 @@ ANISO__INLINE aniso__vf aniso__vf_unit(aniso__vf x) { /* clamped to [0, 1], NaN 
   return aniso__vf_min(aniso__vf_select(aniso__vf_gt(x, zero), x, zero), aniso__vf_set1(1.0f));
 }
 ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0, 1] */
-  aniso__vf y = aniso__vf_sqrt(x), g = aniso__vf_set1(aniso__srgb_poly[10]);
+  const float *c = aniso__srgb_poly; /* Horner's steps written out: constants, no loop, in every build */
+  aniso__vf y = aniso__vf_sqrt(x), g = aniso__vf_madd(y, aniso__vf_set1(c[10]), aniso__vf_set1(c[9]));
   aniso__vf line = aniso__vf_mul(x, aniso__vf_set1(12.92f * 255.0f)); /* below the knee */
-  int i;
-  for (i = 9; i >= 0; i--) g = aniso__vf_madd(y, g, aniso__vf_set1(aniso__srgb_poly[i]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[8]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[7]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[6]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[5]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[4]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[3]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[2]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[1]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[0]));
   return aniso__vf_select(aniso__vf_gt(aniso__vf_set1(0.0031308f), x), line, g);
 }
 /* The code of x in [0, 1], from g, n enc(x) + 1/2 to within err (< 1/4; n enc(x): the code
