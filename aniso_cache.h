@@ -4553,8 +4553,19 @@ ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned s
 #else
 #define ANISO__ENCODE_GROUP 1
 ANISO__INLINE void aniso__encode_rgba8(const float *rgba, const float *threshold, unsigned char *o) {
-  int i;
-  for (i = 0; i < 3; i++) o[i] = threshold ? aniso__srgb_byte_of(rgba[i], threshold) : aniso__linear_byte(rgba[i]);
+  unsigned char r, g, b; /* read all before the first store, which might alias them for the compiler */
+  if (threshold) {
+    r = aniso__srgb_byte_of(rgba[0], threshold);
+    g = aniso__srgb_byte_of(rgba[1], threshold);
+    b = aniso__srgb_byte_of(rgba[2], threshold);
+  } else {
+    r = aniso__linear_byte(rgba[0]);
+    g = aniso__linear_byte(rgba[1]);
+    b = aniso__linear_byte(rgba[2]);
+  }
+  o[0] = r;
+  o[1] = g;
+  o[2] = b;
   o[3] = aniso__linear_byte(rgba[3]);
 }
 ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned short *o) {
@@ -5738,31 +5749,43 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
                                       int x0, int count, float *out_f, unsigned char *out_8, unsigned short *out_565,
                                       int flags) {
   float rgba[ANISO__ENCODE_CHUNK * 4] = {0.0f}; /* all set: the lanes read whole groups */
-  unsigned short part[2 * ANISO__ENCODE_GROUP];   /* a group's values where only some pixels are written */
   const float *threshold = flags & ANISO_RGB565_SRGB ? t->srgb_threshold : NULL;
+  const aniso__pixels group = ((aniso__pixels)2 << (ANISO__ENCODE_GROUP - 1)) - 1u; /* a group's bits */
+#if ANISO__ENCODE_GROUP > 1
+  unsigned short part[2 * ANISO__ENCODE_GROUP];   /* a group's values where only some pixels are written */
   const size_t size = out_565 ? sizeof *out_565 : 4; /* bytes a pixel out */
+  int i;
+#endif
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
-  int k, i;
+  int k;
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     aniso__pixels done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
+    done &= ((aniso__pixels)2 << (n - 1)) - 1u; /* pixels of the chunk only: a group's bits all set, it is whole */
     for (k = 0; !out_f && k < n; k += ANISO__ENCODE_GROUP) { /* a group straight out where all its pixels are */
-      int m = n - k < ANISO__ENCODE_GROUP ? n - k : ANISO__ENCODE_GROUP;
-      aniso__pixels all = ((aniso__pixels)2 << (m - 1)) - 1u, mine = (done >> k) & all;
+      aniso__pixels mine = (done >> k) & group;
       size_t at = (size_t)(x - x0 + k);
-      int whole = mine == all && m == ANISO__ENCODE_GROUP;
       if (!mine) continue;
+#if ANISO__ENCODE_GROUP > 1
+      if (mine != group) { /* through part, then only the pixels written */
+        if (out_565)
+          aniso__encode_rgb565(rgba + 4 * k, flags, part);
+        else
+          aniso__encode_rgba8(rgba + 4 * k, threshold, (unsigned char *)part);
+        for (i = 0; i < ANISO__ENCODE_GROUP; i++)
+          if ((mine >> i) & 1u)
+            memcpy(out_565 ? (unsigned char *)(out_565 + at + (size_t)i) : out_8 + 4 * (at + (size_t)i),
+                   (unsigned char *)part + size * (size_t)i, size);
+        continue;
+      }
+#endif
       if (out_565)
-        aniso__encode_rgb565(rgba + 4 * k, flags, whole ? out_565 + at : part);
+        aniso__encode_rgb565(rgba + 4 * k, flags, out_565 + at);
       else
-        aniso__encode_rgba8(rgba + 4 * k, threshold, whole ? out_8 + 4 * at : (unsigned char *)part);
-      for (i = 0; !whole && i < m; i++)
-        if ((mine >> i) & 1u)
-          memcpy(out_565 ? (unsigned char *)(out_565 + at + (size_t)i) : out_8 + 4 * (at + (size_t)i),
-                 (unsigned char *)part + size * (size_t)i, size);
+        aniso__encode_rgba8(rgba + 4 * k, threshold, out_8 + 4 * at);
     }
   }
 }
