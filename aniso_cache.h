@@ -75,8 +75,11 @@
                          own mip chain (_rgba8_mips_with / _rgba32f_mips_with), another
                          storage (_mips_as_with), texels read in place
                          (aniso_texture_view_mips_with), aniso_texture_free
-     filters             aniso_sampler_default, aniso_sample; the SIMD helpers open the
-                         section (aniso_simd_name), each filter's kernels follow
+     filters             aniso_sampler_default, aniso_sample. The implementation: the vector
+                         layer (aniso_simd_name), texels and wraps, the footprint, a
+                         chunk's coordinates and footprints, the level of detail, then
+                         a section per filter family (NEAREST to TRILINEAR, the probes,
+                         EWA), each its scalar code first, its lane kernels after it
      outputs             a chunk's linear floats to RGBA8 (sRGB or linear) and RGB565
      spans               aniso_shade_span, _rgba8, _rgb565 (what a rasterizer
                          calls per scanline: coordinates, ellipses and filtering),
@@ -3177,7 +3180,7 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
 }
 
 
-/* ---- the footprint and the level ------------------------------------------------------------- */
+/* ---- the sampler and the footprint ----------------------------------------------------------- */
 
 /* The sampler with every field made safe. */
 typedef struct aniso__params {
@@ -3507,6 +3510,8 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
 }
 
 #endif
+
+/* ---- the level of detail --------------------------------------------------------------------- */
 
 /* log2 of a positive normal x, to about 1e-10, without libm (whose log2 took a tenth of
    trilinear's time) and without a division: x = 2^e m with m in [1, 2), and
