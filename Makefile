@@ -78,7 +78,8 @@ all: test
 help:
 	@echo "make all                  the same as make test (the default)"
 	@echo "make test                 the suite in every configuration (all of it in gcc, asan, clang; a part in"
-	@echo "                          g++, clang++, static, scalar, floatonly, avx2/avx512/fma where the CPU has them), plane's and"
+	@echo "                          g++, clang++, static, scalar, floatonly, native3 (-O3 -march=native), and avx2/avx512/fma/"
+	@echo "                          noavx512/noavx2 where the CPU has them), plane's and"
 	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
 	@echo "                          It builds on every core unless -j is given: 5.5 min on 2 cores (sh .ci/run on a"
 	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"

@@ -3527,29 +3527,61 @@ static const aniso__real aniso__log2_step[16] = { /* -log2 of the above */
     ANISO__R(0.35755200461808362),  ANISO__R(0.42626475470209796), ANISO__R(0.49185309632967467), ANISO__R(0.55458885167763738),
     ANISO__R(0.61470984411520835),  ANISO__R(0.67242534197149562), ANISO__R(0.7279204545631992),  ANISO__R(0.78135971352465972),
     ANISO__R(0.83289001416474173),  ANISO__R(0.88264304936184124), ANISO__R(0.93073733756288624), ANISO__R(0.97727992349991655)};
-ANISO__PRIVATE aniso__real aniso__log2(aniso__real x) {
-  aniso__real m, r, r2, ln;
-  int e, i;
+/* The scalar lane: aniso__real under the vector helpers' names, so that a rule written once
+   on the layer (the log2 below) is also the scalar code. */
+ANISO__INLINE aniso__real aniso__real_set1(aniso__real x) { return x; }
+ANISO__INLINE aniso__real aniso__real_add(aniso__real a, aniso__real b) { return a + b; }
+ANISO__INLINE aniso__real aniso__real_sub(aniso__real a, aniso__real b) { return a - b; }
+ANISO__INLINE aniso__real aniso__real_mul(aniso__real a, aniso__real b) { return a * b; }
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) /* float: 8 exponent bits, 23 of mantissa */
+ANISO__INLINE aniso__real aniso__real_split(aniso__real a, aniso__real *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
   uint32_t bits;
-  memcpy(&bits, &x, sizeof bits);
-  e = (int)((bits >> 23) & 0xff) - 127;
-  i = (int)((bits >> 19) & 15);
+  memcpy(&bits, &a, sizeof bits);
+  *e = (aniso__real)((int)((bits >> 23) & 0xff) - 127);
   bits = (bits & 0x007fffffu) | 0x3f800000u;
-#else
-  uint64_t bits;
-  memcpy(&bits, &x, sizeof bits);
-  e = (int)((bits >> 52) & 0x7ff) - 1023;
-  i = (int)((bits >> 48) & 15);
-  bits = (bits & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
-#endif
-  memcpy(&m, &bits, sizeof m);
-  r = m * aniso__log2_inv[i] - 1;
-  r2 = r * r;
-  /* ln(1 + r) = r - r^2/2 + r^3/3 - r^4/4 + r^5/5, grouped so that the terms overlap */
-  ln = (r - ANISO__R(0.5) * r2) + r2 * r * (ANISO__R(1.0 / 3) - ANISO__R(0.25) * r + ANISO__R(0.2) * r2);
-  return (aniso__real)e + aniso__log2_step[i] + ANISO__R(1.4426950408889634) * ln;
+  memcpy(&a, &bits, sizeof a);
+  return a;
 }
+ANISO__INLINE aniso__real aniso__real_lookup16(const aniso__real *table, aniso__real a) { /* by mantissa bits 22-19 */
+  uint32_t bits;
+  memcpy(&bits, &a, sizeof bits);
+  return table[(bits >> 19) & 15];
+}
+#else
+ANISO__INLINE aniso__real aniso__real_split(aniso__real a, aniso__real *e) {
+  uint64_t bits;
+  memcpy(&bits, &a, sizeof bits);
+  *e = (aniso__real)((int)((bits >> 52) & 0x7ff) - 1023);
+  bits = (bits & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
+  memcpy(&a, &bits, sizeof a);
+  return a;
+}
+ANISO__INLINE aniso__real aniso__real_lookup16(const aniso__real *table, aniso__real a) { /* by mantissa bits 51-48 */
+  uint64_t bits;
+  memcpy(&bits, &a, sizeof bits);
+  return table[(bits >> 48) & 15];
+}
+#endif
+/* One body: aniso__real_log2 (the scalar code) and, where the double lanes have the table
+   lookup (AVX2, AVX-512), aniso__vd_log2 (aniso__pick_levels); ln(1 + r) = r - r^2/2 +
+   r^3/3 - r^4/4 + r^5/5, grouped so that the terms overlap. */
+#define ANISO__DEFINE_LOG2(P, V)                                                                                     \
+  ANISO__INLINE V aniso__##P##_log2(V x) {                                                                     \
+    V e, m = aniso__##P##_split(x, &e), r, r2, ln;                                                             \
+    r = aniso__##P##_sub(aniso__##P##_mul(m, aniso__##P##_lookup16(aniso__log2_inv, m)), aniso__##P##_set1(1));   \
+    r2 = aniso__##P##_mul(r, r);                                                                               \
+    ln = aniso__##P##_mul(aniso__##P##_mul(r2, r),                                                             \
+                          aniso__##P##_add(aniso__##P##_sub(aniso__##P##_set1(ANISO__R(1.0 / 3)),              \
+                                                            aniso__##P##_mul(aniso__##P##_set1(ANISO__R(0.25)), r)), \
+                                           aniso__##P##_mul(aniso__##P##_set1(ANISO__R(0.2)), r2)));           \
+    ln = aniso__##P##_add(aniso__##P##_sub(r, aniso__##P##_mul(aniso__##P##_set1(ANISO__R(0.5)), r2)), ln);    \
+    return aniso__##P##_add(aniso__##P##_add(e, aniso__##P##_lookup16(aniso__log2_step, m)),                   \
+                            aniso__##P##_mul(aniso__##P##_set1(ANISO__R(1.4426950408889634)), ln));            \
+  }
+ANISO__DEFINE_LOG2(real, aniso__real)
+#if defined(ANISO__SIMD) && ANISO__VD > 2
+ANISO__DEFINE_LOG2(vd, aniso__vd)
+#endif
 
 /* The level choice (aniso__pick_levels makes it for many pixels): log2 of a radius in
    level-0 texels (given squared) plus the sampler's bias, clamped to its bounds, then
@@ -3560,7 +3592,7 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params
   int l;
   *frac = 0.0f;
   if (!(radius2 > 1) && p->lod_bias <= 0 && p->min_lod <= 0) return 0; /* magnified: level 0 */
-  lod = radius2 >= ANISO__HUGE ? ANISO__R(1e9) : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__log2(radius2) : ANISO__R(-1e9); /* NaN: -1e9 */
+  lod = radius2 >= ANISO__HUGE ? ANISO__R(1e9) : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2) : ANISO__R(-1e9); /* NaN: -1e9 */
   lod += p->lod_bias;
   lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
   if (!(lod > 0)) return 0;
@@ -3582,7 +3614,7 @@ ANISO__PRIVATE int aniso__magnified(const aniso_texture *t, const aniso__params 
       !aniso__footprint_of(t, A, B, C, F, ANISO_FILTER_TRILINEAR, &fp))
     return 0;
   radius2 = fp.unbounded ? ANISO__HUGE : fp.major2;
-  lod = radius2 >= ANISO__HUGE ? ANISO__R(1e9) : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__log2(radius2) : ANISO__R(-1e9);
+  lod = radius2 >= ANISO__HUGE ? ANISO__R(1e9) : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2) : ANISO__R(-1e9);
   lod += p->lod_bias;
   lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
   return !(lod > 0);
@@ -3590,8 +3622,8 @@ ANISO__PRIVATE int aniso__magnified(const aniso_texture *t, const aniso__params 
 
 #if defined(ANISO__SIMD)
 /* aniso__pick_level for n pixels (a multiple of ANISO__VD), ANISO__VD at a time where
-   there are 4 lanes or more: the same operations, aniso__log2's included, so the same
-   levels and weights. The lanes the scalar code keeps from aniso__log2 (too large, too
+   there are 4 lanes or more: the same operations, aniso__real_log2's included, so the same
+   levels and weights. The lanes the scalar code keeps from aniso__real_log2 (too large, too
    small, NaN) take log2(1). At 2 lanes the scalar loop is faster (trilinear 0.93x). */
 ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__params *p, const double *radius2, int n,
                                        int *level, float *frac) {
@@ -3604,22 +3636,14 @@ ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__para
   const aniso__vd least = aniso__vd_set1(p->min_lod), most = aniso__vd_set1(p->max_lod);
   int magnified = p->lod_bias <= 0.0 && p->min_lod <= 0.0, k;
   for (k = 0; k + ANISO__VD <= n; k += ANISO__VD) {
-    aniso__vd x = aniso__vd_load(radius2 + k), e, m, r, r2, ln, lod, l, f;
+    aniso__vd x = aniso__vd_load(radius2 + k), lod, l, f;
     aniso__md big = aniso__vd_ge(x, huge), normal = aniso__vd_gt(x, tiny), inside, last;
     if (magnified && !aniso__md_bits(aniso__vd_gt(x, one))) { /* the shortcut, for all lanes */
       aniso__vd_store_int(level + k, zero);
       aniso__vd_store_float(frac + k, zero);
       continue;
     }
-    m = aniso__vd_split(aniso__vd_select(normal, aniso__vd_select(big, one, x), one), &e);
-    r = aniso__vd_sub(aniso__vd_mul(m, aniso__vd_lookup16(aniso__log2_inv, m)), one);
-    r2 = aniso__vd_mul(r, r);
-    ln = aniso__vd_add(aniso__vd_sub(r, aniso__vd_mul(half, r2)),
-                       aniso__vd_mul(aniso__vd_mul(r2, r),
-                                     aniso__vd_add(aniso__vd_sub(aniso__vd_set1(1.0 / 3), aniso__vd_mul(aniso__vd_set1(0.25), r)),
-                                                   aniso__vd_mul(aniso__vd_set1(0.2), r2))));
-    lod = aniso__vd_add(aniso__vd_add(e, aniso__vd_lookup16(aniso__log2_step, m)),
-                        aniso__vd_mul(aniso__vd_set1(1.4426950408889634), ln));
+    lod = aniso__vd_log2(aniso__vd_select(normal, aniso__vd_select(big, one, x), one)); /* normal lanes only */
     lod = aniso__vd_select(big, aniso__vd_set1(1e9), aniso__vd_select(normal, aniso__vd_mul(half, lod), aniso__vd_set1(-1e9)));
     lod = aniso__vd_add(lod, aniso__vd_set1(p->lod_bias));
     lod = aniso__vd_select(aniso__vd_gt(least, lod), least, aniso__vd_select(aniso__vd_gt(lod, most), most, lod));
