@@ -38,13 +38,15 @@ static const double scene_tex_uv[8] = {0, 0, 8, 0, 8, 8, 0, 8};
 static const double measure_screen[8] = {60, 40, 100, 40, 160, 128, 0, 128};
 static const double scene_screen[8] = {15, 10, 25, 10, 40, 32, 0, 32};
 
-/* The checker, RGBA8 sRGB bytes, row after row. */
-SCENE_FN void scene_checker(unsigned char *rgba) {
+/* A w x h checker of 8 x 8-texel squares, RGBA8 sRGB bytes, row after row. */
+SCENE_FN void scene_checker_of(unsigned char *rgba, int w, int h) {
   static const unsigned char colour[2][4] = {{230, 200, 40, 255}, {40, 60, 160, 255}};
   int i, j;
-  for (j = 0; j < SCENE_TEX; j++)
-    for (i = 0; i < SCENE_TEX; i++) memcpy(rgba + 4 * (j * SCENE_TEX + i), colour[((i >> 3) ^ (j >> 3)) & 1], 4);
+  for (j = 0; j < h; j++)
+    for (i = 0; i < w; i++) memcpy(rgba + 4 * (j * w + i), colour[((i >> 3) ^ (j >> 3)) & 1], 4);
 }
+/* The scene's checker: SCENE_TEX x SCENE_TEX. */
+SCENE_FN void scene_checker(unsigned char *rgba) { scene_checker_of(rgba, SCENE_TEX, SCENE_TEX); }
 
 /* How a case keeps its texture: today RGBA16 (aniso_texture_init_rgba8); with the compact and
    in-place storages of issue 19 (items 2 and 3; the header then defines ANISO_RGB565_SRGB) also
@@ -54,11 +56,12 @@ enum {
   SCENE_TEX_RGBA16,
 #ifdef ANISO_RGB565_SRGB
   SCENE_TEX_RGBA8, SCENE_TEX_RGB565, SCENE_TEX_RGB565_VIEW,
+  SCENE_TEX_RGB565_LINEAR, /* TGX's setting (issue 25): RGB565 texels taken as linear, with the library's pyramid */
 #endif
   SCENE_TEX_KINDS
 };
-/* What a case writes: RGBA8 with sRGB or linear colour; RGB565 once the header has it. */
-enum { SCENE_OUT_RGBA8_SRGB, SCENE_OUT_RGBA8_LINEAR, SCENE_OUT_RGB565_SRGB, SCENE_OUT_RGB565_SRGB_SWAP };
+/* What a case writes: RGBA8 with sRGB or linear colour; RGB565 once the header has it (sRGB, swapped, linear). */
+enum { SCENE_OUT_RGBA8_SRGB, SCENE_OUT_RGBA8_LINEAR, SCENE_OUT_RGB565_SRGB, SCENE_OUT_RGB565_SRGB_SWAP, SCENE_OUT_RGB565_LINEAR };
 
 typedef struct scene_case {
   aniso_filter filter;
@@ -88,6 +91,7 @@ static const scene_case scene_cases[] = {
   SCENE_EACH_FILTER(ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, SCENE_OUT_RGBA8_SRGB, SCENE_TEX_RGB565)
   SCENE_EACH_FILTER(ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, SCENE_OUT_RGBA8_SRGB, SCENE_TEX_RGB565_VIEW)
   SCENE_EACH_FILTER(ANISO_WRAP_MIRROR, ANISO_WRAP_CLAMP, SCENE_OUT_RGB565_SRGB, SCENE_TEX_RGB565_VIEW)
+  SCENE_EACH_FILTER(ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, SCENE_OUT_RGB565_LINEAR, SCENE_TEX_RGB565_LINEAR)
 #endif
 };
 #define SCENE_CASES ((int)(sizeof scene_cases / sizeof scene_cases[0]))
@@ -102,12 +106,12 @@ SCENE_FN const char *scene_wrap_name(aniso_wrap w) {
   return (unsigned)w < 4 ? name[w] : "?";
 }
 SCENE_FN const char *scene_texture_name(int kind) {
-  static const char *const name[4] = {"RGBA16", "RGBA8", "RGB565", "RGB565 view"};
-  return (unsigned)kind < 4 ? name[kind] : "?";
+  static const char *const name[5] = {"RGBA16", "RGBA8", "RGB565", "RGB565 view", "RGB565 linear"};
+  return (unsigned)kind < 5 ? name[kind] : "?";
 }
 SCENE_FN const char *scene_out_name(int out) {
-  static const char *const name[4] = {"rgba8 sRGB", "rgba8 linear", "rgb565 sRGB", "rgb565 sRGB swapped"};
-  return (unsigned)out < 4 ? name[out] : "?";
+  static const char *const name[5] = {"rgba8 sRGB", "rgba8 linear", "rgb565 sRGB", "rgb565 sRGB swapped", "rgb565 linear"};
+  return (unsigned)out < 5 ? name[out] : "?";
 }
 
 /* aniso_sampler_default with the case's filter and wraps; a visible border colour. */
@@ -146,6 +150,7 @@ SCENE_FN aniso_result scene_texture_init(aniso_texture *t, int kind, const unsig
   case SCENE_TEX_RGBA8: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGBA8, &level0, 1, 1, NULL);
   case SCENE_TEX_RGB565: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGB565, &level0, 1, 1, NULL);
   case SCENE_TEX_RGB565_VIEW: return aniso_texture_view_mips(t, ANISO_STORAGE_RGB565, &level0, 1, 1, NULL);
+  case SCENE_TEX_RGB565_LINEAR: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGB565, &level0, 1, 0, NULL);
 #endif
   default: return ANISO_ERROR_BAD_ENUM;
   }
@@ -165,11 +170,13 @@ SCENE_FN void scene_shade_row(const scene_case *c, const aniso_cache *cache, con
   case SCENE_OUT_RGBA8_LINEAR: aniso_shade_span_rgba8(cache, t, &s, y, 0, SCENE_W, out, 0); break;
 #ifdef ANISO_RGB565_SRGB
   case SCENE_OUT_RGB565_SRGB:
-  case SCENE_OUT_RGB565_SRGB_SWAP: {
+  case SCENE_OUT_RGB565_SRGB_SWAP:
+  case SCENE_OUT_RGB565_LINEAR: {
     unsigned short px[SCENE_W];
     int x, swap = c->out == SCENE_OUT_RGB565_SRGB_SWAP;
     memset(px, 0, sizeof px);
-    aniso_shade_span_rgb565(cache, t, &s, y, 0, SCENE_W, px, ANISO_RGB565_SRGB | (swap ? ANISO_RGB565_SWAP : 0));
+    aniso_shade_span_rgb565(cache, t, &s, y, 0, SCENE_W, px,
+                            (c->out == SCENE_OUT_RGB565_LINEAR ? 0 : ANISO_RGB565_SRGB) | (swap ? ANISO_RGB565_SWAP : 0));
     for (x = 0; x < SCENE_W; x++) {
       unsigned v = swap ? (unsigned)((px[x] >> 8) | ((px[x] & 0xFFu) << 8)) : px[x];
       out[4 * x] = (unsigned char)(v >> 11);

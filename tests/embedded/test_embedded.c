@@ -176,9 +176,10 @@ static void timed_update(aniso_cache *cache, const aniso_map *map, const char *w
   printf("  %-52s %10lu (%d rows, %d columns rebuilt)\n", what, (unsigned long)n, rows, columns);
 }
 
-/* One table: each filter's frame, one span call per row into out (SCENE_OUT_*), in issue 19's
-   order of filters. */
-static void measure_table(const aniso_cache *cache, const aniso_texture *tex, int drawn, int out, const char *what) {
+/* One table: each filter's frame, one span call per row into out (SCENE_OUT_*), wraps u and v,
+   in issue 19's order of filters. */
+static void measure_table(const aniso_cache *cache, const aniso_texture *tex, int drawn, int out, aniso_wrap wrap_u,
+                          aniso_wrap wrap_v, const char *what) {
   static const int order[SCENE_FILTERS] = {ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_TRILINEAR,
                                            ANISO_FILTER_ANISOTROPIC, ANISO_FILTER_EWA_FAST, ANISO_FILTER_EWA};
   static unsigned char row[MEASURE_W * 4];
@@ -186,19 +187,25 @@ static void measure_table(const aniso_cache *cache, const aniso_texture *tex, in
   aniso_sampler s;
   uint64_t t0, n;
   int f, y;
-  printf("%s, %s out:\n", what, scene_out_name(out));
+  printf("%s, %s out%s:\n", what, scene_out_name(out), wrap_u == ANISO_WRAP_REPEAT && wrap_v == ANISO_WRAP_REPEAT ? "" : ", wraps below");
+  if (wrap_u != ANISO_WRAP_REPEAT || wrap_v != ANISO_WRAP_REPEAT)
+    printf("  (wrap %s across, %s down)\n", scene_wrap_name(wrap_u), scene_wrap_name(wrap_v));
   printf("| filter      | per frame pixel | per drawn pixel | frame, instructions |\n");
   printf("|-------------|-----------------|-----------------|---------------------|\n");
   for (f = 0; f < SCENE_FILTERS; f++) {
     scene_case c = {ANISO_FILTER_NEAREST, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 0, 0};
     c.filter = (aniso_filter)order[f];
+    c.wrap_u = wrap_u;
+    c.wrap_v = wrap_v;
     scene_sampler(&s, &c);
     t0 = emb_ticks();
     for (y = 0; y < MEASURE_H; y++) switch (out) {
       case SCENE_OUT_RGBA8_SRGB: aniso_shade_span_rgba8(cache, tex, &s, y, 0, MEASURE_W, row, 1); break;
 #ifdef ANISO_RGB565_SRGB
       case SCENE_OUT_RGB565_SRGB:
-        aniso_shade_span_rgb565(cache, tex, &s, y, 0, MEASURE_W, (unsigned short *)(void *)row, ANISO_RGB565_SRGB);
+      case SCENE_OUT_RGB565_LINEAR:
+        aniso_shade_span_rgb565(cache, tex, &s, y, 0, MEASURE_W, (unsigned short *)(void *)row,
+                                out == SCENE_OUT_RGB565_SRGB ? ANISO_RGB565_SRGB : 0);
         break;
 #endif
       default: break;
@@ -217,6 +224,7 @@ static const char *const texture_built[] = {"aniso_texture_init_rgba8, 64 x 64 s
                                             "aniso_texture_init_mips_as, RGBA8, pyramid:",
                                             "aniso_texture_init_mips_as, RGB565, pyramid:",
                                             "aniso_texture_view_mips, RGB565, level 0 in place:",
+                                            "aniso_texture_init_mips_as, RGB565 linear, pyramid:",
 #endif
                                             NULL};
 
@@ -252,12 +260,28 @@ static void measure(const aniso_texture tex[SCENE_TEX_KINDS]) {
   printf("\ninstructions per pixel, %s: 160 x 128 frame (%d pixels in front of the horizon), float separable cache,\n"
          "64 x 64 sRGB checker, one span call per row\n",
          EMB_BOARD[1] == '4' ? "Cortex-M4F (mps2-an386)" : "Cortex-M7 with a double FPU (mps2-an500)", drawn);
-  measure_table(&cache, &tex[SCENE_TEX_RGBA16], drawn, SCENE_OUT_RGBA8_SRGB, "RGBA16 texture (aniso_texture_init_rgba8)");
+  measure_table(&cache, &tex[SCENE_TEX_RGBA16], drawn, SCENE_OUT_RGBA8_SRGB, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT,
+                "RGBA16 texture (aniso_texture_init_rgba8)");
 #ifdef ANISO_RGB565_SRGB
-  measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGBA8_SRGB, "RGB565 view (aniso_texture_view_mips)");
-  measure_table(&cache, &tex[SCENE_TEX_RGBA16], drawn, SCENE_OUT_RGB565_SRGB, "RGBA16 texture");
-  measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGB565_SRGB, "RGB565 view");
+  measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGBA8_SRGB, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT,
+                "RGB565 view (aniso_texture_view_mips)");
+  measure_table(&cache, &tex[SCENE_TEX_RGBA16], drawn, SCENE_OUT_RGB565_SRGB, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT,
+                "RGBA16 texture");
+  measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGB565_SRGB, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT,
+                "RGB565 view");
+  measure_table(&cache, &tex[SCENE_TEX_RGB565_LINEAR], drawn, SCENE_OUT_RGB565_LINEAR, ANISO_WRAP_REPEAT,
+                ANISO_WRAP_REPEAT, "TGX's setting (issue 25): RGB565 texels, linear (aniso_texture_init_mips_as)");
 #endif
+  {
+    /* issue 25's 48 x 40 texture: no power of two, mirrored across and clamped down */
+    static unsigned char small[48 * 40 * 4];
+    aniso_texture odd;
+    scene_checker_of(small, 48, 40);
+    CHECK(aniso_texture_init_rgba8(&odd, small, 48, 40, 0, 1) == ANISO_OK);
+    measure_table(&cache, &odd, drawn, SCENE_OUT_RGBA8_SRGB, ANISO_WRAP_MIRROR, ANISO_WRAP_CLAMP,
+                  "a 48 x 40 RGBA16 texture (aniso_texture_init_rgba8)");
+    aniso_texture_free(&odd);
+  }
   aniso_cache_free(&cache);
 }
 
