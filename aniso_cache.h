@@ -475,6 +475,8 @@ enum { ANISO__DN, ANISO__NU, ANISO__NV, ANISO__DM, ANISO__N1, ANISO__N2, ANISO__
 typedef struct aniso__live {
   aniso__affine at[ANISO__AFFINES]; /* the terms' Dn; the classic map's u and v numerators and Dn; n1..n4 */
   float det, classic_det, classic[9];
+  double valid_dn[2]; /* Dn of the map's coordinates within which every pixel's ellipse is valid (the lean path) */
+  float valid_dm[2];  /* the same for the float pairs' Dn (ANISO__DM's scale) */
 } aniso__live;
 
 /* Public so that it can live on the stack or inside another struct; every field
@@ -1643,6 +1645,33 @@ ANISO__PRIVATE void aniso__live_from(aniso_cache *c) {
   for (j = 0; j < 9; j++) c->live.classic[j] = (float)m[j];
 }
 
+/* The range of Dn within which every method's ellipse is valid in float whatever its
+   rounding, so that NEAREST and BILINEAR need no ellipse there: A + C at most 2^60 (A + C
+   + F, and the footprint's squares, then stay finite in float) and F at least 2^-100 (no
+   underflow), with A + C <= 4 S^2 / Dn^4 (S the largest numerator over the rectangle),
+   F = det^2 / Dn^6, each bound 2x inside; Dn at least 2^-20 of its terms (its float
+   pairs' relative error then below 2^-13) and 2^-30 in the classic map's scale (no
+   power of 1 / Dn overflows). An empty range where these cross. */
+ANISO__PRIVATE void aniso__valid_range(aniso_cache *c) {
+  const aniso__terms *k = &c->terms;
+  const double *m = &c->map.a;
+  double st = aniso__power_of_two_below(fmax(fabs(m[6]), fmax(fabs(m[7]), fabs(m[8])))), sc, big = 0.0, lo, hi;
+  double x1 = fabs(c->x0 + 0.5) + c->w, y1 = fabs(c->y0 + 0.5) + c->h;
+  int j;
+  for (j = 0; j < 9; j++) big = fmax(big, fabs(m[j]));
+  sc = aniso__power_of_two_below(big); /* the classic map's scale; the terms' is st */
+  lo = sqrt(2.0 * aniso__numerator_scale(k, c->y0 + 0.5, c->y0 + c->h - 0.5, c->x0 + 0.5, c->x0 + c->w - 0.5)) *
+       ldexp(1.0, -14);
+  lo = fmax(lo, ldexp(fabs(k->g) * x1 + fabs(k->h) * y1 + fabs(k->i), -20));
+  lo = fmax(lo, ldexp(st / sc, -30));
+  hi = cbrt(fabs(k->det)) * ldexp(1.0, 15);
+  if (!(lo < hi)) lo = hi = 0.0; /* empty: no Dn passes lo < Dn < hi */
+  c->live.valid_dn[0] = lo / st;
+  c->live.valid_dn[1] = hi / st;
+  c->live.valid_dm[0] = aniso__to_float(lo * sc / st * (1.0 + ldexp(1.0, -20))); /* float: rounded inwards */
+  c->live.valid_dm[1] = aniso__to_float(hi * sc / st * (1.0 - ldexp(1.0, -20)));
+}
+
 /* Makes *c describe map k over w x h, computing only what *old (NULL for a new
    cache) does not already hold for it. Nothing is changed unless it succeeds. */
 ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *old, const aniso__terms *k,
@@ -1722,6 +1751,7 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   if (!same_size && old) aniso__free(&old->allocator, old->memory);
   next.initialized = 1;
   aniso__live_from(&next);
+  aniso__valid_range(&next);
   *c = next;
   return ANISO_OK;
 }
@@ -3328,6 +3358,50 @@ ANISO__PRIVATE aniso__v4 aniso__bilinear(const aniso__level *L, const aniso__par
   return aniso__bilinear_uv(L, p, u, v);
 }
 
+/* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
+   rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
+   then times the texture's unit (the one multiply of the 16-bit storage). */
+ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
+  r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
+  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+}
+/* The lean path's NEAREST and BILINEAR (issue 25): level 0 at (u, v), out in linear units,
+   from the coordinates alone (no footprint, no plan). mask_w and mask_h: w - 1 and h - 1
+   where both sides are powers of two that repeat (the wrap is then a mask: the same
+   texels and weights as the reduction to the period), else -1: the other sizes and
+   wraps, and coordinates 2^22 texels out or more, take aniso__filter's own wraps. */
+ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int mask_w, int mask_h,
+                                      aniso__real u, aniso__real v, float *out) {
+  const aniso__level *L = &t->level[0];
+  const aniso__real far = ANISO__R(4194304.0);
+  aniso__real s = u * (aniso__real)L->w, r = v * (aniso__real)L->h;
+  size_t w = (size_t)L->w;
+  int masked = (mask_w | mask_h) >= 0 && s < far && s > -far && r < far && r > -far;
+  if (p->filter == ANISO_FILTER_NEAREST) {
+    size_t at = masked ? ((size_t)((int)aniso__floor(r) & mask_h) * w + (size_t)((int)aniso__floor(s) & mask_w)) * 4
+                       : aniso__nearest_at(L, p, u, v);
+    aniso__nearest_out(t, p, at, out);
+  } else if (masked) {
+    aniso__taps k;
+    aniso__real fs = aniso__floor(s - ANISO__R(0.5)), fr = aniso__floor(r - ANISO__R(0.5));
+    int i0 = (int)fs & mask_w, i1 = (i0 + 1) & mask_w, j0 = (int)fr & mask_h, j1 = (j0 + 1) & mask_h;
+    k.a = (float)(s - ANISO__R(0.5) - fs);
+    k.b = (float)(r - ANISO__R(0.5) - fr);
+    k.border = 0u;
+    k.at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
+    k.at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
+    k.at[2] = ((size_t)j1 * w + (size_t)i0) * 4;
+    k.at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
+    aniso__store_linear(t, p, aniso__bilinear_value(L, &k), out);
+  } else {
+    aniso__store_linear(t, p, aniso__bilinear_uv(L, p, u, v), out);
+  }
+}
+/* mask_w or mask_h of aniso__lean_filter for a side of n texels wrapped by mode. */
+ANISO__PRIVATE int aniso__lean_mask(int n, aniso_wrap mode) {
+  return mode == ANISO_WRAP_REPEAT && (n & (n - 1)) == 0 ? n - 1 : -1;
+}
+
 /* Bilinear on level l and, with weight frac, on level l + 1. */
 ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, aniso__real u,
                                           aniso__real v) {
@@ -4095,13 +4169,6 @@ ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *
   aniso__plan_finish(t, p, pl, level, frac);
 }
 
-/* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
-   rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
-   then times the texture's unit (the one multiply of the 16-bit storage). */
-ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
-  r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
-  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
-}
 /* A channel whose border was clamped to +-ANISO__LARGEST_STORED: r between the texels'
    edge on the border's side and the clamped border is the border's share a of the
    footprint, about, so out is (1 - a) edge + a border in linear units (the border
@@ -4496,9 +4563,10 @@ ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const anis
     b->sl[c] = step - b->sh[c];
   }
 }
-/* (u - k, v - l) at column j0 + t of the block; 0 where aniso__map_uv gives none. */
-ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v) {
+/* (u - k, v - l) at column j0 + t of the block, and its Dn; 0 where aniso__map_uv gives none. */
+ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v, float *dn) {
   float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), inv, uu, vv;
+  *dn = dm;
   if (!(dm > 0.0f)) return 0; /* also rejects NaN */
   inv = 1.0f / dm; /* one division: a reciprocal's rounding is within float's tolerances */
   uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
@@ -4509,6 +4577,89 @@ ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, flo
   return 1;
 }
 #endif
+
+/* A chunk's coordinates pixel by pixel: the map's at the pixel centres of row y (float-only
+   builds: from the cache's float pairs, a block of 64 columns at a time), or the caller's. */
+typedef struct aniso__uv_walk {
+  const aniso__coords *src;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  aniso__row_f row;
+  aniso__uv_block block;
+  int block_at;
+#endif
+} aniso__uv_walk;
+ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso__coords *src) {
+  w->src = src;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  w->block_at = -1;
+  memset(&w->block, 0, sizeof w->block); /* set before its first use: gcc cannot see that */
+  if (src->map) aniso__row_of_f(src->cache, src->y - src->cache->y0, 1, &w->row);
+#endif
+}
+/* Pixel k's (u, v) and, from the map, its Dn in the scale of the cache's valid range
+   (aniso__valid_range; 0 for the caller's coordinates); 0 where it has none. */
+ANISO__INLINE int aniso__uv_walk_at(aniso__uv_walk *w, const aniso__params *p, int k, aniso__real *u, aniso__real *v,
+                                    aniso__real *dn) {
+  const aniso__coords *src = w->src;
+  if (!src->map) {
+    *u = (aniso__real)src->u[k];
+    *v = (aniso__real)src->v[k];
+    *dn = 0;
+    return 1;
+  }
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  {
+    int j = src->x - src->cache->x0 + k;
+    if ((j & ~63) != w->block_at) aniso__uv_block_at(&w->row, w->block_at = j & ~63, p, &w->block);
+    return aniso__block_uv(&w->block, j - w->block_at, u, v, dn);
+  }
+#else
+  {
+    const aniso_map *m = src->map;
+    double x = (double)src->x + k + 0.5, y = src->y + 0.5;
+    (void)p;
+    *dn = m->g * x + m->h * y + m->i;
+    return aniso__map_uv(m, x, y, u, v);
+  }
+#endif
+}
+
+/* NEAREST and BILINEAR over a chunk, the lean path (aniso__lean_filter): per pixel the
+   coordinates, the wrap and the reads. The pixels written are those with a footprint, as
+   in aniso__filter_chunk: with e NULL (a span without a mag filter) every pixel whose Dn
+   lies inside the cache's valid range has one, and the others are judged as there, from
+   their ellipses (the chunk's, found once); with e given, every pixel from e. */
+ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                               int n, const aniso_ellipse *e, float *out) {
+  aniso_ellipse own[ANISO__CHUNK];
+  const aniso_ellipse *found = NULL;
+  aniso__uv_walk walk;
+  aniso__pixels done = 0u;
+  aniso__real lo = 0, hi = 0;
+  int mask_w = aniso__lean_mask(t->level[0].w, p->wrap_u), mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v), k;
+  if (!e) {
+    lo = (aniso__real)ANISO__FLOAT_ONLY_OR(src->cache->live.valid_dm[0], src->cache->live.valid_dn[0]);
+    hi = (aniso__real)ANISO__FLOAT_ONLY_OR(src->cache->live.valid_dm[1], src->cache->live.valid_dn[1]);
+  }
+  aniso__uv_walk_start(&walk, src);
+  for (k = 0; k < n; k++) {
+    const aniso_ellipse *q = e ? e + k : NULL;
+    aniso__real u, v, dn;
+    aniso__footprint fp;
+    if ((q && !(q->F > 0.0f)) || !aniso__uv_walk_at(&walk, p, k, &u, &v, &dn)) continue;
+    if (!q && !(dn > lo && dn < hi)) {
+      if (!found) aniso_cache_ellipse_span(src->cache, src->y, src->x, n, own);
+      found = own;
+      q = own + k;
+      if (!(q->F > 0.0f)) continue;
+    }
+    if (q && !aniso__prepare(t, p, u, v, (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C, (aniso__real)q->F, &fp))
+      continue;
+    aniso__lean_filter(t, p, mask_w, mask_h, u, v, out + 4 * k);
+    done |= (aniso__pixels)1 << k;
+  }
+  return done;
+}
 
 #if defined(ANISO__SIMD)
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
@@ -5459,28 +5610,12 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   aniso__pixels done = 0u;
   aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
-  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  aniso__row_f row;
-  aniso__uv_block block;
-  int block_at = -1;
-  memset(&block, 0, sizeof block); /* set before its first use: gcc cannot see that */
-  if (src->map) aniso__row_of_f(src->cache, src->y - src->cache->y0, 1, &row);
-#endif
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], dn;
+  aniso__uv_walk walk;
+  if (p->filter <= ANISO_FILTER_BILINEAR) return aniso__lean_chunk(t, p, src, n, e, out);
+  aniso__uv_walk_start(&walk, src);
   for (k = 0; k < n; k++) {
-    int mapped = 1;
-    if (src->map) {
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-      int j = src->x - src->cache->x0 + k;
-      if ((j & ~63) != block_at) aniso__uv_block_at(&row, block_at = j & ~63, p, &block);
-      mapped = e[k].F > 0.0f && aniso__block_uv(&block, j - block_at, &u[k], &v[k]);
-#else
-      mapped = e[k].F > 0.0f && aniso__map_uv(src->map, (double)src->x + k + 0.5, src->y + 0.5, &u[k], &v[k]);
-#endif
-    } else {
-      u[k] = (aniso__real)src->u[k];
-      v[k] = (aniso__real)src->v[k];
-    }
+    int mapped = (!src->map || e[k].F > 0.0f) && aniso__uv_walk_at(&walk, p, k, &u[k], &v[k], &dn);
     done |= (aniso__pixels)mapped << k;
   }
   /* the footprints of every pixel, then their levels, then the texel reads; float-only
@@ -5563,6 +5698,9 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_cache *c, const anis
   src.y = y;
   src.x = x;
   src.u = src.v = NULL;
+#if !defined(ANISO__SIMD)
+  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag < 0) return aniso__chunk(t, p, &src, n, NULL, out); /* the lean path */
+#endif
   aniso_cache_ellipse_span(c, y, x, n, e);
   return aniso__chunk(t, p, &src, n, e, out);
 }
