@@ -2858,6 +2858,10 @@ ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: called per line, un
   int i = (int)x;
   return i - ((float)i > x);
 }
+ANISO__INLINE int aniso__ifloor(aniso__real x) { /* aniso__ifloorf in aniso__real; |x| < 2^31 */
+  int i = (int)x;
+  return i - ((aniso__real)i > x);
+}
 ANISO__PRIVATE int aniso__iceilf(float x) {
   int i = (int)x;
   return i + ((float)i < x);
@@ -3159,7 +3163,7 @@ ANISO__PRIVATE size_t aniso__nearest_at(const aniso__level *L, const aniso__para
 
 /* Writes the texel at offset k of level 0 in linear units; the border colour exactly
    as given, not through the stored units. */
-ANISO__PRIVATE void aniso__nearest_out(const aniso_texture *t, const aniso__params *p, size_t k, float out[4]) {
+ANISO__INLINE void aniso__nearest_out(const aniso_texture *t, const aniso__params *p, size_t k, float out[4]) {
   if (k == ANISO__BORDER) memcpy(out, p->border, sizeof p->border);
   else aniso__v4_store(out, aniso__v4_mul(aniso__texel_at(&t->level[0], k), aniso__v4_set1(t->unit)));
 }
@@ -3366,27 +3370,30 @@ ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__para
   aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
 }
 /* The lean path's NEAREST and BILINEAR (issue 25): level 0 at (u, v), out in linear units,
-   from the coordinates alone (no footprint, no plan). mask_w and mask_h: w - 1 and h - 1
-   where both sides are powers of two that repeat (the wrap is then a mask: the same
-   texels and weights as the reduction to the period), else -1: the other sizes and
-   wraps, and coordinates 2^22 texels out or more, take aniso__filter's own wraps. */
-ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int mask_w, int mask_h,
+   from the coordinates alone (no footprint, no plan); filter is ANISO_FILTER_NEAREST or
+   _BILINEAR (a constant where inlined). mask_w and mask_h: w - 1 and h - 1 where both
+   sides are powers of two that repeat (the wrap is then a mask: the same texels and
+   weights as the reduction to the period), else -1: the other sizes and wraps, and
+   coordinates 2^22 texels out or more, take aniso__filter's own wraps. */
+ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int filter, int mask_w, int mask_h,
                                       aniso__real u, aniso__real v, float *out) {
   const aniso__level *L = &t->level[0];
   const aniso__real far = ANISO__R(4194304.0);
   aniso__real s = u * (aniso__real)L->w, r = v * (aniso__real)L->h;
   size_t w = (size_t)L->w;
-  int masked = (mask_w | mask_h) >= 0 && s < far && s > -far && r < far && r > -far;
-  if (p->filter == ANISO_FILTER_NEAREST) {
-    size_t at = masked ? ((size_t)((int)aniso__floor(r) & mask_h) * w + (size_t)((int)aniso__floor(s) & mask_w)) * 4
+  int masked = (mask_w | mask_h) >= 0 && ANISO__FABS(s) < far && ANISO__FABS(r) < far;
+  if (filter == ANISO_FILTER_NEAREST) {
+    size_t at = masked ? ((size_t)(aniso__ifloor(r) & mask_h) * w + (size_t)(aniso__ifloor(s) & mask_w)) * 4
                        : aniso__nearest_at(L, p, u, v);
     aniso__nearest_out(t, p, at, out);
   } else if (masked) {
     aniso__taps k;
-    aniso__real fs = aniso__floor(s - ANISO__R(0.5)), fr = aniso__floor(r - ANISO__R(0.5));
-    int i0 = (int)fs & mask_w, i1 = (i0 + 1) & mask_w, j0 = (int)fr & mask_h, j1 = (j0 + 1) & mask_h;
-    k.a = (float)(s - ANISO__R(0.5) - fs);
-    k.b = (float)(r - ANISO__R(0.5) - fr);
+    int i0 = aniso__ifloor(s -= ANISO__R(0.5)), j0 = aniso__ifloor(r -= ANISO__R(0.5));
+    int i1 = (i0 + 1) & mask_w, j1 = (j0 + 1) & mask_h;
+    k.a = (float)(s - (aniso__real)i0);
+    k.b = (float)(r - (aniso__real)j0);
+    i0 &= mask_w;
+    j0 &= mask_h;
     k.border = 0u;
     k.at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
     k.at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
@@ -4492,15 +4499,6 @@ typedef uint32_t aniso__pixels;
 typedef unsigned long long aniso__pixels;
 #endif
 
-/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
-   from x (the spans), or with map NULL the caller's u[k], v[k] (aniso_sample_n). */
-typedef struct aniso__coords {
-  const aniso_map *map;
-  const aniso_cache *cache; /* the map's cache (float-only builds take the coordinates from its float pairs) */
-  int y, x;
-  const float *u, *v;
-} aniso__coords;
-
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
 /* hi + lo plus x, kept exactly as a pair (a two-sum). */
 ANISO__INLINE void aniso__pair_add(float *hi, float *lo, float x) {
@@ -4578,29 +4576,42 @@ ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, flo
 }
 #endif
 
-/* A chunk's coordinates pixel by pixel: the map's at the pixel centres of row y (float-only
-   builds: from the cache's float pairs, a block of 64 columns at a time), or the caller's. */
+/* What a span keeps of its row's coordinates from chunk to chunk: in float-only builds
+   the row's float pairs and the block of 64 columns last used (aniso__uv_block). */
 typedef struct aniso__uv_walk {
-  const aniso__coords *src;
+  int block_at; /* the block's first column in the cache, -1 before the first */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   aniso__row_f row;
   aniso__uv_block block;
-  int block_at;
 #endif
 } aniso__uv_walk;
-ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso__coords *src) {
-  w->src = src;
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+
+/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
+   from x (the spans; walk the span's, aniso__uv_walk_start), or with map NULL the
+   caller's u[k], v[k] (aniso_sample_n). */
+typedef struct aniso__coords {
+  const aniso_map *map;
+  const aniso_cache *cache; /* the map's cache (float-only builds take the coordinates from its float pairs) */
+  int y, x;
+  const float *u, *v;
+  aniso__uv_walk *walk;
+} aniso__coords;
+
+/* The walk of row y of cache c, before its first chunk. */
+ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c, int y) {
   w->block_at = -1;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
   memset(&w->block, 0, sizeof w->block); /* set before its first use: gcc cannot see that */
-  if (src->map) aniso__row_of_f(src->cache, src->y - src->cache->y0, 1, &w->row);
+  aniso__row_of_f(c, y - c->y0, 1, &w->row);
+#else
+  (void)c;
+  (void)y;
 #endif
 }
 /* Pixel k's (u, v) and, from the map, its Dn in the scale of the cache's valid range
    (aniso__valid_range; 0 for the caller's coordinates); 0 where it has none. */
-ANISO__INLINE int aniso__uv_walk_at(aniso__uv_walk *w, const aniso__params *p, int k, aniso__real *u, aniso__real *v,
-                                    aniso__real *dn) {
-  const aniso__coords *src = w->src;
+ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__params *p, int k, aniso__real *u,
+                                    aniso__real *v, aniso__real *dn) {
   if (!src->map) {
     *u = (aniso__real)src->u[k];
     *v = (aniso__real)src->v[k];
@@ -4609,6 +4620,7 @@ ANISO__INLINE int aniso__uv_walk_at(aniso__uv_walk *w, const aniso__params *p, i
   }
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   {
+    aniso__uv_walk *w = src->walk;
     int j = src->x - src->cache->x0 + k;
     if ((j & ~63) != w->block_at) aniso__uv_block_at(&w->row, w->block_at = j & ~63, p, &w->block);
     return aniso__block_uv(&w->block, j - w->block_at, u, v, dn);
@@ -4624,39 +4636,45 @@ ANISO__INLINE int aniso__uv_walk_at(aniso__uv_walk *w, const aniso__params *p, i
 #endif
 }
 
-/* NEAREST and BILINEAR over a chunk, the lean path (aniso__lean_filter): per pixel the
-   coordinates, the wrap and the reads. The pixels written are those with a footprint, as
-   in aniso__filter_chunk: with e NULL (a span without a mag filter) every pixel whose Dn
-   lies inside the cache's valid range has one, and the others are judged as there, from
-   their ellipses (the chunk's, found once); with e given, every pixel from e. */
+/* NEAREST and BILINEAR over a chunk, the lean path (aniso__lean_filter): the coordinates
+   of its pixels, then the wraps and the reads. The pixels written are those with a
+   footprint, as in aniso__filter_chunk: with e NULL (a span without a mag filter) every
+   pixel whose Dn lies inside the cache's valid range has one, and the others are judged
+   as there, from their ellipses (the chunk's, found once); with e given, every pixel
+   from e. */
 ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                                int n, const aniso_ellipse *e, float *out) {
   aniso_ellipse own[ANISO__CHUNK];
   const aniso_ellipse *found = NULL;
-  aniso__uv_walk walk;
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], lo = 0, hi = 0;
   aniso__pixels done = 0u;
-  aniso__real lo = 0, hi = 0;
   int mask_w = aniso__lean_mask(t->level[0].w, p->wrap_u), mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v), k;
   if (!e) {
     lo = (aniso__real)ANISO__FLOAT_ONLY_OR(src->cache->live.valid_dm[0], src->cache->live.valid_dn[0]);
     hi = (aniso__real)ANISO__FLOAT_ONLY_OR(src->cache->live.valid_dm[1], src->cache->live.valid_dn[1]);
   }
-  aniso__uv_walk_start(&walk, src);
   for (k = 0; k < n; k++) {
     const aniso_ellipse *q = e ? e + k : NULL;
-    aniso__real u, v, dn;
+    aniso__real dn;
     aniso__footprint fp;
-    if ((q && !(q->F > 0.0f)) || !aniso__uv_walk_at(&walk, p, k, &u, &v, &dn)) continue;
+    if ((q && !(q->F > 0.0f)) || !aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn)) continue;
     if (!q && !(dn > lo && dn < hi)) {
       if (!found) aniso_cache_ellipse_span(src->cache, src->y, src->x, n, own);
       found = own;
       q = own + k;
       if (!(q->F > 0.0f)) continue;
     }
-    if (q && !aniso__prepare(t, p, u, v, (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C, (aniso__real)q->F, &fp))
+    if (q && !aniso__prepare(t, p, u[k], v[k], (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C,
+                             (aniso__real)q->F, &fp))
       continue;
-    aniso__lean_filter(t, p, mask_w, mask_h, u, v, out + 4 * k);
     done |= (aniso__pixels)1 << k;
+  }
+  if (p->filter == ANISO_FILTER_NEAREST) {
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u) aniso__lean_filter(t, p, ANISO_FILTER_NEAREST, mask_w, mask_h, u[k], v[k], out + 4 * k);
+  } else {
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u) aniso__lean_filter(t, p, ANISO_FILTER_BILINEAR, mask_w, mask_h, u[k], v[k], out + 4 * k);
   }
   return done;
 }
@@ -5611,11 +5629,9 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], dn;
-  aniso__uv_walk walk;
   if (p->filter <= ANISO_FILTER_BILINEAR) return aniso__lean_chunk(t, p, src, n, e, out);
-  aniso__uv_walk_start(&walk, src);
   for (k = 0; k < n; k++) {
-    int mapped = (!src->map || e[k].F > 0.0f) && aniso__uv_walk_at(&walk, p, k, &u[k], &v[k], &dn);
+    int mapped = (!src->map || e[k].F > 0.0f) && aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn);
     done |= (aniso__pixels)mapped << k;
   }
   /* the footprints of every pixel, then their levels, then the texel reads; float-only
@@ -5674,8 +5690,6 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
   return done | aniso__filter_chunk(t, &q, src, n, part, out);
 }
 
-/* n <= ANISO__CHUNK pixels of row y from x inside the cache: their ellipses from the
-   cache, their coordinates from its map; returns aniso__filter_chunk's bits. */
 /* Every chunk of pixels: the filter, or with a mag filter aniso__mag_chunk; then the
    channels of a huge border mapped back (a pass of their own, off the pixels' path:
    tested per pixel, it cost NEAREST to TRILINEAR 3-4 %). */
@@ -5689,20 +5703,16 @@ ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__p
   return done;
 }
 
-ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p,
-                                                     int y, int x, int n, float *out) {
+/* n <= ANISO__CHUNK pixels of a span's row from src->x, inside the cache: their ellipses
+   from the cache (none on the lean path), then aniso__chunk's bits. */
+ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                                int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
-  aniso__coords src;
-  src.map = &c->map;
-  src.cache = c;
-  src.y = y;
-  src.x = x;
-  src.u = src.v = NULL;
 #if !defined(ANISO__SIMD)
-  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag < 0) return aniso__chunk(t, p, &src, n, NULL, out); /* the lean path */
+  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag < 0) return aniso__chunk(t, p, src, n, NULL, out); /* the lean path */
 #endif
-  aniso_cache_ellipse_span(c, y, x, n, e);
-  return aniso__chunk(t, p, &src, n, e, out);
+  aniso_cache_ellipse_span(src->cache, src->y, src->x, n, e);
+  return aniso__chunk(t, p, src, n, e, out);
 }
 
 /* Every span function: the part of the row inside the cache, a chunk at a time, into
@@ -5711,21 +5721,32 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_cache *c, const anis
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                       int x0, int count, float *out_f, unsigned char *out_8, unsigned short *out_565,
                                       int flags) {
-  float rgba[ANISO__CHUNK * 4] = {0.0f}; /* all set: the guesses read every value */
 #if defined(ANISO__SIMD)
+  float rgba[ANISO__CHUNK * 4] = {0.0f}; /* all set: the guesses read every value */
   float guess[ANISO__CHUNK * 4];
 #else
+  float rgba[ANISO__CHUNK * 4]; /* read where written */
   float *guess = rgba; /* unread: the scalar bytes take no guess */
 #endif
   const float *threshold = flags & ANISO_RGB565_SRGB ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
+  aniso__coords src;
+  aniso__uv_walk walk;
   int k, i;
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
+  src.map = &c->map;
+  src.cache = c;
+  src.y = y;
+  src.u = src.v = NULL;
+  src.walk = &walk;
+  aniso__uv_walk_start(&walk, c, y);
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    aniso__pixels done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
+    aniso__pixels done;
+    src.x = (int)x;
+    done = aniso__shade_chunk(t, &p, &src, n, out_f ? out_f + (x - x0) * 4 : rgba);
 #if defined(ANISO__SIMD)
     if (out_8 && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
 #endif
@@ -5771,6 +5792,7 @@ ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int
   src.map = NULL;
   src.cache = NULL;
   src.y = src.x = 0;
+  src.walk = NULL;
   for (k = 0; k < n; k += ANISO__CHUNK) {
     src.u = u + k;
     src.v = v + k;
