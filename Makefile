@@ -122,13 +122,13 @@ $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 # The two-unit link test needs extern linkage, so static skips it.
 SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh \
-               test_storage test_mag
+               test_storage test_mag test_lean
 CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
                test_ppm test_mag
 TESTS_fma    = test_simd
 TESTS_noclock = test_choose
 TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes test_determinism \
-                  test_storage test_fuzz_replay test_mesh test_mag
+                  test_storage test_fuzz_replay test_mesh test_mag test_lean
 TESTS_static = test_core test_filters test_mesh
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)

@@ -227,10 +227,13 @@
    double, so the ellipses keep the float bound of ACCURACY (1e-4) with Dn's conditioning
    k at about 2^-33 k instead of 1.1e-16 k (ANISO_MAX_DIMENSION up to 32768 there); u and
    v come from those pairs over blocks of 64 columns, less an even multiple of Dn where the
-   wrap repeats or mirrors, so a huge coordinate keeps its fraction: their error is about
-   2^-24 of u's change over a block (its step is a float), some 4e-6 of a pixel's
-   footprint, plus where the horizon is tilted about 2^-24 k 63 |dDn/dx| / Dn (measured
-   3.8e-4 of the texture repeated 1e4 times, 0.044 at 1e6 times; 3.6e-3 at 1e4 tilted).
+   wrap repeats or mirrors (found at the block's first column, and again at a pixel where u
+   has moved more than 16 from there, as across a tilted horizon), so a huge coordinate
+   keeps its fraction: their error, in the texture's units, is at most 2^-22 (d + 64
+   |du/dx| + 2) with d u's change since the block's first column (at most 16), plus
+   2^-30 k (|u| + 1) where Dn cancels (tests/test_lean.c: at most 0.7 of this on random
+   planes; before issue 25 the first column alone was reduced, and a tilted horizon
+   could cost u its fraction: 2.1e-3 texel off at a pixel 0.002 texel from an edge).
    Measured against the double scalar build (tests/test_simd.c, pixels 2 or more in front
    of the horizon, of the texels' range): BILINEAR 6.6e-5, EWA 1.1e-3 (a weight bin of
    its table crossed), the other filters 1.3e-5 (its scenes repeat their textures a few
@@ -4521,12 +4524,36 @@ ANISO__INLINE float aniso__top_bits(float x, int bits) {
    less k Dn (and l Dn for v), k an even integer near u there where the wrap repeats or
    mirrors (period 2 serves both): u - k reads the same texels, and its fraction keeps
    float's precision however many times the texture repeats (up to 2^23 times; beyond,
-   u as it is). The numerators' steps are rounded to float: within a block their
-   products with the column err by little beside the numerator. */
+   u as it is). The numerators' steps, less k times Dn's, are kept as pairs too (the
+   high part 9 bits: its products with the column are exact). Where u - k still exceeds
+   16 at a column (a horizon tilted across the block: u runs far from the k of its first
+   column), that column's own pair is reduced again (aniso__block_uv), so that u keeps
+   its fraction there too. */
 typedef struct aniso__uv_block {
   float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
   float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
+  int reduced;                    /* bit c: axis c repeats or mirrors (its numerator reduced) */
 } aniso__uv_block;
+/* The numerator pair (hi, lo) less kk Dn, Dn the pair (dh, dl) > 0, for an even kk near
+   (hi + lo) / Dn, in two passes (the second takes what the first left, up to the
+   quotient's top bits' unit); kk has 12 significant bits, so that its products with
+   Dn's high part, split into two 12-bit halves, and with a 9-bit step are exact. The
+   step pair (sth, stl) loses kk times Dn's step (dxh, dxl) alike. */
+ANISO__INLINE void aniso__pair_reduce(float *hi, float *lo, float dh, float dl, float *sth, float *stl, float dxh,
+                                      float dxl) {
+  float top = aniso__top_bits(dh, 12);
+  int pass;
+  for (pass = 0; pass < 2; pass++) {
+    float q = (*hi + *lo) / (dh + dl), kk;
+    if (!(fabsf(q) < 8388608.0f)) break;
+    kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
+    aniso__pair_add(hi, lo, -kk * top);
+    aniso__pair_add(hi, lo, -kk * (dh - top));
+    *lo -= kk * dl;
+    aniso__pair_add(sth, stl, -kk * dxh);
+    *stl -= kk * dxl;
+  }
+}
 ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_block *b) {
   const aniso__line_f *num[2];
   float t = (float)j0;
@@ -4538,28 +4565,30 @@ ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const anis
   aniso__pair_add(&b->dh, &b->dl, r->dm.x_hi * t); /* x_hi t is exact */
   b->dxh = r->dm.x_hi;
   b->dxl = r->dm.x_lo;
+  b->reduced = 0;
   for (c = 0; c < 2; c++) {
     aniso_wrap wrap = c ? p->wrap_v : p->wrap_u;
-    float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, k = 0.0f, top = aniso__top_bits(b->dh, 12), step;
-    int pass;
+    float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, sth = num[c]->x_hi, stl = num[c]->x_lo;
     aniso__pair_add(&hi, &lo, num[c]->x_hi * t);
-    for (pass = 0; pass < 2 && (wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f; pass++) {
-      float q = (hi + lo) / (b->dh + b->dl), kk;
-      if (!(fabsf(q) < 8388608.0f)) break;
-      /* even, and 12 significant bits: kk times the 12-bit halves of Dn's high part is
-         exact; a second pass takes what the first left (up to u's top bits' unit) */
-      kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
-      aniso__pair_add(&hi, &lo, -kk * top);
-      aniso__pair_add(&hi, &lo, -kk * (b->dh - top));
-      lo -= kk * b->dl;
-      k += kk;
+    if ((wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f) {
+      aniso__pair_reduce(&hi, &lo, b->dh, b->dl, &sth, &stl, b->dxh, b->dxl);
+      b->reduced |= 1 << c;
     }
-    step = (num[c]->x_hi + num[c]->x_lo) - k * (r->dm.x_hi + r->dm.x_lo);
     b->nh[c] = hi;
     b->nl[c] = lo;
-    b->sh[c] = aniso__top_bits(step, 9);
-    b->sl[c] = step - b->sh[c];
+    b->sh[c] = aniso__top_bits(sth, 9);
+    b->sl[c] = (sth - b->sh[c]) + stl;
   }
+}
+/* Axis c's (u or v, less an even integer) at column t of the block, reduced at that column:
+   the numerator's and Dn's pairs there (the steps' high parts times t exact), then
+   aniso__pair_reduce; inv: 1 / Dn. */
+ANISO__PRIVATE float aniso__block_reduced(const aniso__uv_block *b, int c, float ft, float inv) {
+  float hi = b->nh[c], lo = b->nl[c] + b->sl[c] * ft, dh = b->dh, dl = b->dl + b->dxl * ft, sth = 0.0f, stl = 0.0f;
+  aniso__pair_add(&hi, &lo, b->sh[c] * ft);
+  aniso__pair_add(&dh, &dl, b->dxh * ft);
+  if (dh > 0.0f) aniso__pair_reduce(&hi, &lo, dh, dl, &sth, &stl, 0.0f, 0.0f);
+  return (hi + lo) * inv;
 }
 /* (u - k, v - l) at column j0 + t of the block, and its Dn; 0 where aniso__map_uv gives none. */
 ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v, float *dn) {
@@ -4570,6 +4599,8 @@ ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, flo
   uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
   vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) * inv;
   if (!isfinite(uu) || !isfinite(vv)) return 0;
+  if ((b->reduced & 1) && !(fabsf(uu) <= 16.0f)) uu = aniso__block_reduced(b, 0, ft, inv);
+  if ((b->reduced & 2) && !(fabsf(vv) <= 16.0f)) vv = aniso__block_reduced(b, 1, ft, inv);
   *u = uu;
   *v = vv;
   return 1;

@@ -1,0 +1,405 @@
+/* NEAREST and BILINEAR through the spans (issue 25's lean path in the scalar and float-only
+   builds, today's chunk code in the SIMD builds), on random ground planes seen by a camera
+   turned, pitched and rolled at random, the horizon often in the frame:
+   1. the pixels written and their values are those of the path that takes each pixel's
+      ellipse (the same filter as the mag filter of the other one, max_lod 0: every pixel
+      with a footprint magnified), bit for bit, for every cache method and precision;
+   2. the precision of issue 25: each channel within one code of the exact value (the map
+      in double, the texels as the texture decodes them, GL's taps for each wrap, weights
+      in double) wherever the coordinate error the header states (FLOAT-ONLY) moves the
+      value by less than half a code; every 8-bit output within one code of the span's own
+      float output encoded exactly; texture sizes 1 to 256 (odd too), every storage, sRGB
+      and linear, every wrap;
+   3. issue 25's float-only case: a horizon tilted across a block of 64 columns, NEAREST
+      reads the texel the exact coordinate falls in. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#define ANISO_CACHE_IMPLEMENTATION
+#include "aniso_cache.h"
+#include "test.h"
+#define TEST_RANDOM_SEED 0x1ea25u
+#include "test_random.h"
+
+enum { SW = 64, SH = 48 };
+
+/* A ground plane z = 0 seen from height 1 with a 60-degree field of view, the camera pitched
+   down by 2 to 70 degrees (the horizon in the frame below about 30), turned and rolled at
+   random; the texture repeated every `scale` world units, turned too. */
+static int random_plane(aniso_map *map, double scale) {
+  const double pi = 3.14159265358979323846;
+  double pitch = (2 + 68 * rnd()) * pi / 180, yaw = 2 * pi * rnd(), roll = (rnd() - 0.5) * pi / 2, turn = 2 * pi * rnd();
+  double f[3], r[3], up[3], c[3] = {0, 0, 1}, M[16], fy = 1 / tan(pi / 6), fx = fy * SH / SW;
+  double origin[3], au[3], av[3], cr = cos(roll), sr = sin(roll);
+  int k;
+  f[0] = cos(pitch) * cos(yaw), f[1] = cos(pitch) * sin(yaw), f[2] = -sin(pitch);
+  r[0] = sin(yaw), r[1] = -cos(yaw), r[2] = 0;                                            /* f x (0, 0, 1), normalized */
+  up[0] = r[1] * f[2] - r[2] * f[1], up[1] = r[2] * f[0] - r[0] * f[2], up[2] = r[0] * f[1] - r[1] * f[0]; /* r x f */
+  for (k = 0; k < 3; k++) { /* the roll about f */
+    double rk = cr * r[k] + sr * up[k], uk = cr * up[k] - sr * r[k];
+    r[k] = rk, up[k] = uk;
+  }
+  for (k = 0; k < 3; k++) {
+    M[k] = fx * r[k], M[4 + k] = fy * up[k], M[8 + k] = f[k], M[12 + k] = f[k];
+  }
+  M[3] = -fx * (r[0] * c[0] + r[1] * c[1] + r[2] * c[2]);
+  M[7] = -fy * (up[0] * c[0] + up[1] * c[1] + up[2] * c[2]);
+  M[11] = M[15] = -(f[0] * c[0] + f[1] * c[1] + f[2] * c[2]);
+  origin[0] = 10 * rnd() - 5, origin[1] = 10 * rnd() - 5, origin[2] = 0;
+  au[0] = scale * cos(turn), au[1] = scale * sin(turn), au[2] = 0;
+  av[0] = -scale * sin(turn), av[1] = scale * cos(turn), av[2] = 0;
+  return aniso_map_from_plane(map, M, SW, SH, origin, au, av) == ANISO_OK;
+}
+
+/* The storages under test. */
+enum { KIND_RGBA32F, KIND_RGBA16, KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565, KIND_SHORT_CHAIN, KINDS };
+static const char *const kind_name[KINDS] = {"RGBA32F", "RGBA16", "RGBA8", "RGB565", "RGBA8 view", "RGB565 view",
+                                             "RGBA8 view of 2 levels"};
+
+/* A w x h texture of a kind from random bytes (kept in bytes and rgb565 for the views). */
+static int make_texture(aniso_texture *t, int kind, int w, int h, int srgb, unsigned char *bytes, unsigned short *rgb565) {
+  aniso_mip_level level[2];
+  size_t k, n = (size_t)w * (size_t)h;
+  for (k = 0; k < 4 * n; k++) bytes[k] = (unsigned char)(rnd() * 256);
+  for (k = 0; k < n; k++)
+    rgb565[k] = (unsigned short)((bytes[4 * k] >> 3) << 11 | (bytes[4 * k + 1] >> 2) << 5 | bytes[4 * k + 2] >> 3);
+  level[0].w = w, level[0].h = h, level[0].stride = 0;
+  level[0].pixels = kind == KIND_RGB565 || kind == KIND_VIEW565 ? (const void *)rgb565 : (const void *)bytes;
+  level[1].w = w > 1 ? w / 2 : 1, level[1].h = h > 1 ? h / 2 : 1, level[1].stride = 0, level[1].pixels = bytes;
+  switch (kind) {
+  case KIND_RGBA32F: {
+    float *floats = random_pixels(w, h, 0.0, 1.0);
+    int ok = floats && aniso_texture_init_rgba32f(t, floats, w, h, 0) == ANISO_OK;
+    free(floats);
+    return ok;
+  }
+  case KIND_RGBA16: return aniso_texture_init_rgba8(t, bytes, w, h, 0, srgb) == ANISO_OK;
+  case KIND_RGBA8: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGBA8, level, 1, srgb, NULL) == ANISO_OK;
+  case KIND_RGB565: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGB565, level, 1, srgb, NULL) == ANISO_OK;
+  case KIND_VIEW8: return aniso_texture_view_mips(t, ANISO_STORAGE_RGBA8, level, 1, srgb, NULL) == ANISO_OK;
+  case KIND_VIEW565: return aniso_texture_view_mips(t, ANISO_STORAGE_RGB565, level, 1, srgb, NULL) == ANISO_OK;
+  default: return aniso_texture_view_mips(t, ANISO_STORAGE_RGBA8, level, w > 1 || h > 1 ? 2 : 1, srgb, NULL) == ANISO_OK;
+  }
+}
+
+static void sampler_of(aniso_sampler *s, aniso_filter f, aniso_wrap wu, aniso_wrap wv) {
+  aniso_sampler_default(s);
+  s->filter = f;
+  s->wrap_u = wu;
+  s->wrap_v = wv;
+  s->border[0] = 0.25f, s->border[1] = 0.5f, s->border[2] = 0.75f, s->border[3] = 1.0f;
+}
+
+/* ---- 1. the lean path against the path that takes the ellipses ------------------------- */
+
+static void test_against_ellipses(void) {
+  static float lean[SW * 4], given[SW * 4];
+  static unsigned char bytes[64 * 64 * 4];
+  static unsigned short rgb565[64 * 64];
+  int plane, bad_written = 0, bad_value = 0, compared = 0, written = 0, beyond = 0;
+  for (plane = 0; plane < 24; plane++) {
+    aniso_map map;
+    aniso_texture t;
+    int w = 1 + (int)(rnd() * 64), h = 1 + (int)(rnd() * 64), kind = plane % KINDS, m, prec, f, y, x, c;
+    if (plane % 3 == 0) w = 1 << (int)(rnd() * 7), h = 1 << (int)(rnd() * 7); /* masks, for the power-of-two repeat */
+    if (!random_plane(&map, 0.05 + 2 * rnd()) || !make_texture(&t, kind, w, h, plane & 1, bytes, rgb565)) {
+      CHECK_MSG(0, "plane %d: map or texture failed", plane);
+      continue;
+    }
+    for (m = 0; m < ANISO_METHOD_COUNT; m++)
+      for (prec = 0; prec < 2; prec++) {
+        aniso_cache cache;
+        aniso_precision precision = prec ? ANISO_DOUBLE : ANISO_FLOAT;
+        if (aniso_cache_init(&cache, (aniso_method)m, precision, &map, SW, SH) != ANISO_OK) {
+          CHECK_MSG(0, "plane %d method %d: cache failed", plane, m);
+          continue;
+        }
+        for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_BILINEAR; f++) {
+          aniso_sampler a, b;
+          aniso_wrap wu = (aniso_wrap)((plane + m) % 4), wv = (aniso_wrap)((plane + m + f + prec) % 4);
+          if (plane % 3 == 0) wu = wv = ANISO_WRAP_REPEAT;
+          sampler_of(&a, (aniso_filter)f, wu, wv);
+          sampler_of(&b, f == ANISO_FILTER_NEAREST ? ANISO_FILTER_BILINEAR : ANISO_FILTER_NEAREST, wu, wv);
+          b.mag_filter = f == ANISO_FILTER_NEAREST ? ANISO_MAG_NEAREST : ANISO_MAG_LINEAR;
+          b.max_lod = 0.0f; /* every pixel with a footprint magnified: f from its ellipse */
+          for (y = 0; y < SH; y++) {
+            for (x = 0; x < SW * 4; x++) lean[x] = given[x] = -7.0f;
+            aniso_shade_span(&cache, &t, &a, y, 0, SW, lean);
+            aniso_shade_span(&cache, &t, &b, y, 0, SW, given);
+            for (x = 0; x < SW; x++) {
+              aniso_ellipse e;
+              aniso_cache_ellipse(&cache, x, y, &e);
+              bad_written += (lean[4 * x] == -7.0f) != (given[4 * x] == -7.0f);
+              beyond += lean[4 * x] != -7.0f && !(e.F > 0.0f); /* written without an ellipse */
+              written += lean[4 * x] != -7.0f;
+              for (c = 0; c < 4; c++) bad_value += memcmp(&lean[4 * x + c], &given[4 * x + c], sizeof(float)) != 0;
+              compared++;
+            }
+          }
+        }
+        aniso_cache_free(&cache);
+      }
+    aniso_texture_free(&t);
+  }
+  printf("lean against ellipses: %d pixels compared, %d written, %d differ in being written, %d channels differ\n",
+         compared, written, bad_written, bad_value);
+  CHECK_MSG(bad_written == 0, "%d pixels written by one path only", bad_written);
+  CHECK_MSG(bad_value == 0, "%d channels differ from the path with ellipses", bad_value);
+  CHECK_MSG(beyond == 0, "%d pixels written without an ellipse", beyond);
+  CHECK_MSG(written > compared / 4 && written < compared, "the planes show too little or too much ground: %d of %d",
+            written, compared);
+}
+
+/* ---- 2. precision ------------------------------------------------------------------------ */
+
+static double srgb_encode(double x) {
+  x = x < 0 ? 0 : x > 1 ? 1 : x;
+  return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1 / 2.4) - 0.055;
+}
+/* The encoding's slope at x (its largest near black: 12.92). */
+static double srgb_slope(double x) { return x <= 0.0031308 ? 12.92 : 1.055 / 2.4 * pow(x, 1 / 2.4 - 1); }
+static int code_of(double x, int srgb, int levels) {
+  double e = srgb ? srgb_encode(x) : (x < 0 ? 0 : x > 1 ? 1 : x);
+  return (int)floor(e * levels + 0.5);
+}
+
+/* GL's wrap of texel i on a side of n; -1 beyond a border edge. */
+static int gl_wrap(long long i, int n, aniso_wrap mode) {
+  long long m;
+  switch (mode) {
+  case ANISO_WRAP_CLAMP: return i < 0 ? 0 : i >= n ? n - 1 : (int)i;
+  case ANISO_WRAP_BORDER: return i < 0 || i >= n ? -1 : (int)i;
+  case ANISO_WRAP_MIRROR: m = ((i % (2 * n)) + 2 * n) % (2 * n); return (int)(m < n ? m : 2 * n - 1 - m);
+  default: return (int)(((i % n) + n) % n);
+  }
+}
+
+/* Texel (i, j) as the texture decodes it (NEAREST at its centre), or the border. */
+static void texel(const aniso_texture *t, const aniso_sampler *s, int i, int j, double out[4]) {
+  aniso_ellipse e;
+  aniso_sampler q = *s;
+  float o[4];
+  int c;
+  if (i < 0 || j < 0) {
+    for (c = 0; c < 4; c++) out[c] = (double)s->border[c];
+    return;
+  }
+  q.filter = ANISO_FILTER_NEAREST;
+  q.wrap_u = q.wrap_v = ANISO_WRAP_CLAMP;
+  aniso_ellipse_from_derivatives(0.25f / (float)t->level[0].w, 0.0f, 0.0f, 0.25f / (float)t->level[0].h, &e);
+  aniso_sample(t, &q, (float)((i + 0.5) / t->level[0].w), (float)((j + 0.5) / t->level[0].h), &e, o);
+  for (c = 0; c < 4; c++) out[c] = (double)o[c];
+}
+
+/* The exact value of filter f at (u, v), and the largest difference between the texels it
+   weighs (what a coordinate error scales). */
+static void exact_value(const aniso_texture *t, const aniso_sampler *s, double u, double v, double out[4], double *spread) {
+  int w = t->level[0].w, h = t->level[0].h, c, k;
+  double p[4][4];
+  if (s->filter == ANISO_FILTER_NEAREST) {
+    texel(t, s, gl_wrap((long long)floor(u * w), w, s->wrap_u), gl_wrap((long long)floor(v * h), h, s->wrap_v), out);
+    *spread = 0;
+    return;
+  } else {
+    double x = u * w - 0.5, y = v * h - 0.5, fx = floor(x), fy = floor(y), a = x - fx, b = y - fy;
+    long long i = (long long)fx, j = (long long)fy;
+    texel(t, s, gl_wrap(i, w, s->wrap_u), gl_wrap(j, h, s->wrap_v), p[0]);
+    texel(t, s, gl_wrap(i + 1, w, s->wrap_u), gl_wrap(j, h, s->wrap_v), p[1]);
+    texel(t, s, gl_wrap(i, w, s->wrap_u), gl_wrap(j + 1, h, s->wrap_v), p[2]);
+    texel(t, s, gl_wrap(i + 1, w, s->wrap_u), gl_wrap(j + 1, h, s->wrap_v), p[3]);
+    *spread = 0;
+    for (c = 0; c < 4; c++) {
+      out[c] = (1 - b) * ((1 - a) * p[0][c] + a * p[1][c]) + b * ((1 - a) * p[2][c] + a * p[3][c]);
+      for (k = 1; k < 4; k++) *spread = fmax(*spread, fabs(p[k][c] - p[0][c]));
+    }
+  }
+}
+
+/* The coordinate error the header states, in texels along a side of n (u at the pixel,
+   u0 at its block's first column, dudx its step): in float-only builds 2^-22 of u's
+   change since u0 (at most 16: beyond, the pixel's own reduction), of its step times 64,
+   and where Dn cancels 2^-30 k (|u| + 1), k Dn's conditioning; in the double builds
+   2^-40 k (|u| + 1). */
+static double stated_error(const aniso_map *m, int x, int y, double u, double u0, double dudx, int n) {
+  double px = x + 0.5, py = y + 0.5, dn = m->g * px + m->h * py + m->i;
+  double k = (fabs(m->g * px) + fabs(m->h * py) + fabs(m->i)) / fabs(dn);
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  return n * (ldexp(fmin(fabs(u - u0), 16) + 2 + 64 * fabs(dudx), -22) + ldexp(k * (fabs(u) + 1), -30));
+#else
+  (void)u0;
+  (void)dudx;
+  return n * ldexp(k * (fabs(u) + 1), -40);
+#endif
+}
+/* u and v of pixel (x, y)'s centre, of the next column's and of its block's first column's. */
+static int map_uvs(const aniso_map *m, int x, int y, double uv[2], double next[2], double first[2]) {
+  return aniso_map_uv(m, x + 0.5, y + 0.5, &uv[0], &uv[1]) && aniso_map_uv(m, x + 1.5, y + 0.5, &next[0], &next[1]) &&
+         aniso_map_uv(m, (x & ~63) + 0.5, y + 0.5, &first[0], &first[1]);
+}
+
+static void test_precision(void) {
+  static float row[SW * 4];
+  static unsigned char row8[SW * 4], bytes[256 * 256 * 4];
+  static unsigned short row565[SW], rgb565[256 * 256];
+  int plane, checked = 0, skipped = 0, worst = 0, worst8 = 0, bad = 0, bad8 = 0;
+  for (plane = 0; plane < 70; plane++) {
+    aniso_map map;
+    aniso_texture t;
+    aniso_cache cache;
+    int sizes[4] = {1, 7, 64, 256}, kind = plane % KINDS, srgb = (plane / KINDS) & 1, f, y, x, c, i;
+    int w = plane < 40 ? sizes[plane % 4] : 1 + (int)(rnd() * 256), h = plane < 40 ? sizes[(plane / 4) % 4] : 1 + (int)(rnd() * 256);
+    if (kind == KIND_RGBA32F) srgb = 0;
+    if (!random_plane(&map, 0.1 + 3 * rnd()) || !make_texture(&t, kind, w, h, srgb, bytes, rgb565) ||
+        aniso_cache_init(&cache, (aniso_method)(plane % ANISO_METHOD_COUNT), ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
+      CHECK_MSG(0, "plane %d: set-up failed", plane);
+      continue;
+    }
+    for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_BILINEAR; f++) {
+      aniso_sampler s;
+      sampler_of(&s, (aniso_filter)f, (aniso_wrap)(plane % 4), (aniso_wrap)((plane / 4 + f) % 4));
+      for (y = 0; y < SH; y++) {
+        for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
+        aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
+        for (i = 0; i < 5; i++) { /* the 8-bit outputs against the float one */
+          int flags = i == 2 ? 0 : i == 3 ? ANISO_RGB565_SRGB : ANISO_RGB565_SRGB | ANISO_RGB565_SWAP;
+          if (i < 2) aniso_shade_span_rgba8(&cache, &t, &s, y, 0, SW, row8, i);
+          else aniso_shade_span_rgb565(&cache, &t, &s, y, 0, SW, row565, flags);
+          for (x = 0; x < SW; x++) {
+            if (row[4 * x] == -7.0f) continue;
+            for (c = 0; c < (i < 2 ? 4 : 3); c++) {
+              int levels = i < 2 ? 255 : c == 1 ? 63 : 31, got, want, d, enc = (i == 1 || i >= 3) && c < 3;
+              unsigned v565 = i == 4 ? (unsigned)((row565[x] >> 8) | ((row565[x] & 0xFFu) << 8)) : row565[x];
+              got = i < 2 ? row8[4 * x + c] : (int)(c == 0 ? v565 >> 11 : c == 1 ? (v565 >> 5) & 63u : v565 & 31u);
+              want = code_of((double)row[4 * x + c], enc, levels);
+              d = abs(got - want);
+              worst8 = d > worst8 ? d : worst8;
+              bad8 += d > 1;
+            }
+          }
+        }
+        for (x = 0; x < SW; x++) { /* the float output against the exact value */
+          double uv[2], next[2], first[2], u, v, exact[4], spread, eu, ev;
+          if (row[4 * x] == -7.0f || !map_uvs(&map, x, y, uv, next, first)) continue;
+          u = uv[0], v = uv[1];
+          eu = stated_error(&map, x, y, u, first[0], next[0] - u, w);
+          ev = stated_error(&map, x, y, v, first[1], next[1] - v, h);
+          exact_value(&t, &s, u, v, exact, &spread);
+          if (f == ANISO_FILTER_NEAREST) { /* either neighbour within the error of an edge */
+            double fu = u * w - floor(u * w), fv = v * h - floor(v * h);
+            if (fu < eu || fu > 1 - eu || fv < ev || fv > 1 - ev) {
+              skipped++;
+              continue;
+            }
+          }
+          for (c = 0; c < 4; c++) {
+            int enc = srgb && c < 3, got, want, d;
+            double moved = (eu + ev) * spread * (enc ? srgb_slope(exact[c]) : 1.0) * 255;
+            if (eu >= 0.001 || ev >= 0.001 || moved >= 0.5) {
+              skipped++;
+              continue;
+            }
+            got = code_of((double)row[4 * x + c], enc, 255);
+            want = code_of(exact[c], enc, 255);
+            d = abs(got - want);
+            worst = d > worst ? d : worst;
+            if (d > 1 && bad++ < 5)
+              fprintf(stderr, "plane %d (%s %dx%d, wraps %d %d) filter %d pixel (%d, %d) channel %d: %d, exact %d\n", plane,
+                      kind_name[kind], w, h, (int)s.wrap_u, (int)s.wrap_v, f, x, y, c, got, want);
+            checked++;
+          }
+        }
+      }
+    }
+    aniso_cache_free(&cache);
+    aniso_texture_free(&t);
+  }
+  printf("precision: %d channels within %d code(s) of the exact value (%d left out by the stated error), 8-bit outputs "
+         "within %d of the float output encoded\n",
+         checked, worst, skipped, worst8);
+  CHECK_MSG(bad == 0, "%d channels more than one code from the exact value", bad);
+  CHECK_MSG(bad8 == 0, "%d 8-bit channels more than one code from the float output encoded", bad8);
+  CHECK_MSG(checked > skipped, "most channels should be checked: %d checked, %d left out", checked, skipped);
+}
+
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* The float-only coordinates themselves against the map in double (modulo 2, the period
+   that serves repeat and mirror), in units of the stated error, over random planes. */
+static void test_coordinate_error(void) {
+  int plane, y, x, c, measured = 0;
+  double worst = 0, worst_abs = 0;
+  for (plane = 0; plane < 60; plane++) {
+    aniso_map map;
+    aniso_cache cache;
+    aniso_sampler s;
+    aniso_texture t;
+    aniso__params p;
+    float px[4] = {0, 0, 0, 0};
+    if (!random_plane(&map, 0.02 + 3 * rnd()) || aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, SW, SH) != ANISO_OK)
+      continue;
+    CHECK(aniso_texture_init_rgba32f(&t, px, 1, 1, 0) == ANISO_OK);
+    sampler_of(&s, ANISO_FILTER_NEAREST, ANISO_WRAP_REPEAT, ANISO_WRAP_MIRROR);
+    aniso__params_from(&t, &s, &p);
+    for (y = 0; y < SH; y++) {
+      aniso__row_f row;
+      aniso__uv_block b;
+      aniso__row_of_f(&cache, y, 1, &row);
+      for (x = 0; x < SW; x++) {
+        double u[2], u1[2], u0[2];
+        float fu[2], dn;
+        if (x % 64 == 0) aniso__uv_block_at(&row, x, &p, &b);
+        if (!aniso__block_uv(&b, x % 64, &fu[0], &fu[1], &dn) || !map_uvs(&map, x, y, u, u1, u0)) continue;
+        for (c = 0; c < 2; c++) {
+          double d = (double)fu[c] - u[c], e = stated_error(&map, x, y, u[c], u0[c], u1[c] - u[c], 1);
+          d -= 2 * floor(0.5 * d + 0.5);
+          measured++;
+          worst = fmax(worst, fabs(d) / e);
+          if (e < 1e-3) worst_abs = fmax(worst_abs, fabs(d));
+        }
+      }
+    }
+    aniso_cache_free(&cache);
+    aniso_texture_free(&t);
+  }
+  printf("float-only coordinates: %d measured, largest error %.3g of the stated one (%.3g of the texture where it "
+         "states less than 1e-3)\n", measured, worst, worst_abs);
+  CHECK_MSG(measured > 100000 && worst <= 1.0, "the float-only coordinates err by %g of the stated error", worst);
+}
+#endif
+
+/* ---- 3. issue 25's float-only case --------------------------------------------------------- */
+
+static void test_tilted_block(void) {
+  static const aniso_map map = {59.118565019067574, -2.7822829428735645, -5090.2412868543215,
+                                -238.63632450846978, -212.35913971098984, 10531.311895491603,
+                                5.9461670167580563, 14.155243469213103, -376.41086488226841};
+  float px[7 * 7 * 4], row[97 * 4], want[4];
+  aniso_texture t;
+  aniso_cache cache;
+  aniso_sampler s;
+  double u, v;
+  int k, i, j;
+  for (k = 0; k < 7 * 7 * 4; k++) px[k] = (float)k / 196.0f; /* every texel its own value */
+  CHECK(aniso_texture_init_rgba32f(&t, px, 7, 7, 0) == ANISO_OK);
+  CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, 97, 61) == ANISO_OK);
+  sampler_of(&s, ANISO_FILTER_NEAREST, ANISO_WRAP_MIRROR, ANISO_WRAP_CLAMP);
+  aniso_shade_span(&cache, &t, &s, 26, 0, 97, row);
+  CHECK(aniso_map_uv(&map, 60.5, 26.5, &u, &v));
+  i = gl_wrap((long long)floor(u * 7), 7, ANISO_WRAP_MIRROR);
+  j = gl_wrap((long long)floor(v * 7), 7, ANISO_WRAP_CLAMP);
+  for (k = 0; k < 4; k++) want[k] = px[4 * (7 * j + i) + k];
+  CHECK_MSG(i == 2 && j == 0, "the exact texel is (%d, %d)", i, j);
+  CHECK_MSG(memcmp(row + 4 * 60, want, sizeof want) == 0, "pixel (60, 26) reads %g, texel (%d, %d) is %g",
+            (double)row[4 * 60], i, j, (double)want[0]);
+  aniso_cache_free(&cache);
+  aniso_texture_free(&t);
+}
+
+int main(void) {
+  test_against_ellipses();
+  test_precision();
+  test_tilted_block();
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  test_coordinate_error();
+#endif
+  return test_summary("test_lean");
+}
