@@ -33,6 +33,10 @@
                                single-precision FPUs (ESP32-S3)
        ANISO_SPAN_CHUNK        pixels a span call works on at once (8 to 64, a multiple
                                of 8; 64, or 16 in float-only builds): its stack
+       ANISO_NO_TRILINEAR, ANISO_NO_ANISOTROPIC, ANISO_NO_EWA_FAST, ANISO_NO_EWA
+                               that filter left out of the code (NEAREST and BILINEAR
+                               stay): a sampler that asks for it gets the next kept one
+                               in EWA, EWA_FAST, ANISOTROPIC, TRILINEAR, BILINEAR
 
    USAGE
        aniso_map map;                       // screen (x, y) -> texture (u, v)
@@ -2919,6 +2923,39 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
 
 /* ---- the footprint and the level ----------------------------------------------------- */
 
+/* The filters left out at compile time (ANISO_NO_* at the top): bit f for filter f, and
+   what a left-out filter becomes, the next one down in EWA, EWA_FAST, ANISOTROPIC,
+   TRILINEAR, BILINEAR (a constant test, so that the compiler drops their code). */
+#define ANISO__LEFT_OUT_BIT(f, left_out) ((left_out) ? 1 << (f) : 0)
+#if defined(ANISO_NO_TRILINEAR)
+#define ANISO__NO_TRILINEAR 1
+#else
+#define ANISO__NO_TRILINEAR 0
+#endif
+#if defined(ANISO_NO_ANISOTROPIC)
+#define ANISO__NO_ANISOTROPIC 1
+#else
+#define ANISO__NO_ANISOTROPIC 0
+#endif
+#if defined(ANISO_NO_EWA_FAST)
+#define ANISO__NO_EWA_FAST 1
+#else
+#define ANISO__NO_EWA_FAST 0
+#endif
+#if defined(ANISO_NO_EWA)
+#define ANISO__NO_EWA 1
+#else
+#define ANISO__NO_EWA 0
+#endif
+#define ANISO__LEFT_OUT                                                                          \
+  (ANISO__LEFT_OUT_BIT(ANISO_FILTER_TRILINEAR, ANISO__NO_TRILINEAR) |                              \
+   ANISO__LEFT_OUT_BIT(ANISO_FILTER_ANISOTROPIC, ANISO__NO_ANISOTROPIC) |                          \
+   ANISO__LEFT_OUT_BIT(ANISO_FILTER_EWA_FAST, ANISO__NO_EWA_FAST) | ANISO__LEFT_OUT_BIT(ANISO_FILTER_EWA, ANISO__NO_EWA))
+#define ANISO__KEPT(f) (!((ANISO__LEFT_OUT >> (int)(f)) & 1))
+static const unsigned char aniso__next_filter[6] = { /* by aniso_filter's values */
+    ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_BILINEAR, ANISO_FILTER_TRILINEAR,
+    ANISO_FILTER_EWA_FAST, ANISO_FILTER_ANISOTROPIC};
+
 /* The sampler with every field made safe. */
 typedef struct aniso__params {
   int filter;
@@ -2955,6 +2992,7 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
   int f = (int)s->filter, c;
   aniso__real a = (aniso__real)s->max_anisotropy;
   p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA_FAST ? f : (int)ANISO_FILTER_EWA;
+  while (!ANISO__KEPT(p->filter)) p->filter = aniso__next_filter[p->filter]; /* a filter left out */
   p->wrap_u = aniso__wrap_ok((int)s->wrap_u);
   p->wrap_v = aniso__wrap_ok((int)s->wrap_v);
   p->anisotropy = !(a >= 1) ? 1 : a > ANISO_MAX_ANISOTROPY ? (aniso__real)ANISO_MAX_ANISOTROPY : a;
@@ -4146,12 +4184,16 @@ ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, const aniso__params *p
 ANISO__PRIVATE aniso__real aniso__plan_start(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                         aniso__plan *pl) {
   switch (p->filter) {
-  case ANISO_FILTER_TRILINEAR: return aniso__plan_trilinear(fp, pl);
-  case ANISO_FILTER_ANISOTROPIC: return aniso__plan_anisotropic(t, p, fp, pl);
-  case ANISO_FILTER_EWA: return aniso__plan_ewa(p, fp, pl);
-  case ANISO_FILTER_EWA_FAST: return aniso__plan_ewa_fast(t, p, fp, pl);
-  default: pl->probes = 0; return 0;
+  case ANISO_FILTER_TRILINEAR: if (ANISO__KEPT(ANISO_FILTER_TRILINEAR)) return aniso__plan_trilinear(fp, pl); break;
+  case ANISO_FILTER_ANISOTROPIC:
+    if (ANISO__KEPT(ANISO_FILTER_ANISOTROPIC)) return aniso__plan_anisotropic(t, p, fp, pl);
+    break;
+  case ANISO_FILTER_EWA: if (ANISO__KEPT(ANISO_FILTER_EWA)) return aniso__plan_ewa(p, fp, pl); break;
+  case ANISO_FILTER_EWA_FAST: if (ANISO__KEPT(ANISO_FILTER_EWA_FAST)) return aniso__plan_ewa_fast(t, p, fp, pl); break;
+  default: break;
   }
+  pl->probes = 0;
+  return 0;
 }
 
 /* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). Only
@@ -4162,8 +4204,9 @@ ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__para
                                        float frac) {
   pl->level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : level;
   pl->frac = p->filter <= ANISO_FILTER_BILINEAR ? 0.0f : frac;
-  if (p->filter == ANISO_FILTER_EWA) aniso__plan_ewa_levels(t, p, pl);
-  else if (pl->probes > 0) aniso__bound_probe_line(t, pl);
+  if (p->filter == ANISO_FILTER_EWA && ANISO__KEPT(ANISO_FILTER_EWA)) aniso__plan_ewa_levels(t, p, pl);
+  else if (pl->probes > 0 && (ANISO__KEPT(ANISO_FILTER_ANISOTROPIC) || ANISO__KEPT(ANISO_FILTER_EWA_FAST)))
+    aniso__bound_probe_line(t, pl);
 }
 
 ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
@@ -4204,11 +4247,17 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
   switch (p->filter) {
   case ANISO_FILTER_NEAREST: aniso__nearest_out(t, p, aniso__nearest_at(&t->level[0], p, u, v), out); return;
   case ANISO_FILTER_BILINEAR: r = aniso__bilinear(&t->level[0], p, u, v); break;
-  case ANISO_FILTER_TRILINEAR: r = aniso__trilinear(t, p, pl->level, pl->frac, u, v); break;
-  case ANISO_FILTER_ANISOTROPIC: r = aniso__filter_anisotropic(t, p, pl, u, v); break;
-  case ANISO_FILTER_EWA_FAST: r = aniso__filter_ewa_fast(t, p, pl, u, v); break;
-  default: r = aniso__filter_ewa(t, p, pl, u, v); break;
-  }
+  case ANISO_FILTER_TRILINEAR:
+    r = ANISO__KEPT(ANISO_FILTER_TRILINEAR) ? aniso__trilinear(t, p, pl->level, pl->frac, u, v) : aniso__v4_set1(0.0f);
+    break;
+  case ANISO_FILTER_ANISOTROPIC:
+    r = ANISO__KEPT(ANISO_FILTER_ANISOTROPIC) ? aniso__filter_anisotropic(t, p, pl, u, v) : aniso__v4_set1(0.0f);
+    break;
+  case ANISO_FILTER_EWA_FAST:
+    r = ANISO__KEPT(ANISO_FILTER_EWA_FAST) ? aniso__filter_ewa_fast(t, p, pl, u, v) : aniso__v4_set1(0.0f);
+    break;
+  default: r = ANISO__KEPT(ANISO_FILTER_EWA) ? aniso__filter_ewa(t, p, pl, u, v) : aniso__v4_set1(0.0f); break;
+  } /* (a filter left out is never p->filter: aniso__params_from) */
   aniso__store_linear(t, p, r, out);
 }
 
