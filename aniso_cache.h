@@ -3410,44 +3410,72 @@ ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__para
   r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
   aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
 }
-/* The lean path's NEAREST and BILINEAR (issue 25): level 0 at (u, v), out in linear units,
-   from the coordinates alone (no footprint, no plan); filter is ANISO_FILTER_NEAREST or
-   _BILINEAR (a constant where inlined). mask_w and mask_h: w - 1 and h - 1 where both
-   sides are powers of two that repeat (the wrap is then a mask: the same texels and
-   weights as the reduction to the period), else -1: the other sizes and wraps, and
-   coordinates 2^22 texels out or more, take aniso__filter's own wraps. */
-ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int filter, int mask_w, int mask_h,
-                                      aniso__real u, aniso__real v, float *out) {
-  const aniso__level *L = &t->level[0];
-  const aniso__real far = ANISO__R(4194304.0);
-  aniso__real s = u * (aniso__real)L->w, r = v * (aniso__real)L->h;
-  size_t w = (size_t)L->w;
-  int masked = (mask_w | mask_h) >= 0 && ANISO__FABS(s) < far && ANISO__FABS(r) < far;
-  if (filter == ANISO_FILTER_NEAREST) {
-    size_t at = masked ? ((size_t)(aniso__ifloor(r) & mask_h) * w + (size_t)(aniso__ifloor(s) & mask_w)) * 4
-                       : aniso__nearest_at(L, p, u, v);
-    aniso__nearest_out(t, p, at, out);
-  } else if (masked) {
-    aniso__taps k;
-    int i0 = aniso__ifloor(s -= ANISO__R(0.5)), j0 = aniso__ifloor(r -= ANISO__R(0.5));
-    int i1 = (i0 + 1) & mask_w, j1 = (j0 + 1) & mask_h;
-    k.a = (float)(s - (aniso__real)i0);
-    k.b = (float)(r - (aniso__real)j0);
-    i0 &= mask_w;
-    j0 &= mask_h;
-    k.border = 0u;
-    k.at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
-    k.at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
-    k.at[2] = ((size_t)j1 * w + (size_t)i0) * 4;
-    k.at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
-    aniso__store_linear(t, p, aniso__bilinear_value(L, &k), out);
-  } else {
-    aniso__store_linear(t, p, aniso__bilinear_uv(L, p, u, v), out);
-  }
-}
-/* mask_w or mask_h of aniso__lean_filter for a side of n texels wrapped by mode. */
-ANISO__PRIVATE int aniso__lean_mask(int n, aniso_wrap mode) {
+/* mask_w or mask_h of the lean path for a side of n texels wrapped by mode: n - 1 where n
+   is a power of two that repeats (the wrap is then a mask), else -1. */
+ANISO__INLINE int aniso__lean_mask(int n, aniso_wrap mode) {
   return mode == ANISO_WRAP_REPEAT && (n & (n - 1)) == 0 ? n - 1 : -1;
+}
+
+/* Bilinear of level L at (u, v) for the lean path: where both sides are masks (the same
+   texels and weights as the reduction to the period), the taps straight from the
+   coordinates; other sizes and wraps, and coordinates 2^22 texels out or more, as
+   aniso__bilinear_uv. */
+ANISO__INLINE aniso__v4 aniso__lean_bilinear(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
+                                            aniso__real u, aniso__real v) {
+  const aniso__real far = ANISO__R(4194304.0);
+  aniso__real s = u * (aniso__real)L->w - ANISO__R(0.5), r = v * (aniso__real)L->h - ANISO__R(0.5);
+  size_t w = (size_t)L->w;
+  aniso__taps k;
+  int i0, j0, i1, j1;
+  if ((mask_w | mask_h) < 0 || !(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return aniso__bilinear_uv(L, p, u, v);
+  i0 = aniso__ifloor(s);
+  j0 = aniso__ifloor(r);
+  k.a = (float)(s - (aniso__real)i0);
+  k.b = (float)(r - (aniso__real)j0);
+  i1 = (i0 + 1) & mask_w;
+  j1 = (j0 + 1) & mask_h;
+  i0 &= mask_w;
+  j0 &= mask_h;
+  k.border = 0u;
+  k.at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
+  k.at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
+  k.at[2] = ((size_t)j1 * w + (size_t)i0) * 4;
+  k.at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
+  return aniso__bilinear_value(L, &k);
+}
+
+/* The same on level l of t, its masks found there (TRILINEAR's two levels: a call each). */
+ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__params *p, int l, aniso__real u,
+                                           aniso__real v) {
+  const aniso__level *L = &t->level[l];
+  return aniso__lean_bilinear(L, p, aniso__lean_mask(L->w, p->wrap_u), aniso__lean_mask(L->h, p->wrap_v), u, v);
+}
+
+/* The lean path's filters (issue 25), out in linear units from the coordinates alone (no
+   plan; for NEAREST and BILINEAR no footprint either): filter (a constant where inlined)
+   NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
+   NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
+   (its levels picked as aniso__plan_of picks them). */
+ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int filter, int mask_w, int mask_h,
+                                      int l, float frac, aniso__real u, aniso__real v, float *out) {
+  const aniso__level *L = &t->level[0];
+  aniso__v4 r;
+  if (filter == ANISO_FILTER_NEAREST) {
+    const aniso__real far = ANISO__R(4194304.0);
+    aniso__real s = u * (aniso__real)L->w, q = v * (aniso__real)L->h;
+    size_t at = (mask_w | mask_h) >= 0 && ANISO__FABS(s) < far && ANISO__FABS(q) < far
+                    ? ((size_t)(aniso__ifloor(q) & mask_h) * (size_t)L->w + (size_t)(aniso__ifloor(s) & mask_w)) * 4
+                    : aniso__nearest_at(L, p, u, v);
+    aniso__nearest_out(t, p, at, out);
+    return;
+  }
+  if (filter == ANISO_FILTER_BILINEAR) {
+    r = aniso__lean_bilinear(L, p, mask_w, mask_h, u, v);
+  } else {
+    r = aniso__lean_level(t, p, l, u, v);
+    if (frac > 0.0f) r = aniso__v4_lerp(r, aniso__lean_level(t, p, l + 1, u, v), frac);
+  }
+  aniso__store_linear(t, p, r, out);
 }
 
 /* Bilinear on level l and, with weight frac, on level l + 1. */
@@ -4716,19 +4744,21 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
 #endif
 }
 
-/* NEAREST and BILINEAR over a chunk, the lean path (aniso__lean_filter): the coordinates
-   of its pixels, then the wraps and the reads. The pixels written are those with a
-   footprint, as in aniso__filter_chunk: with e NULL (a span without a mag filter) every
-   pixel whose Dn lies inside the cache's valid range has one, and the others are judged
-   as there, from their ellipses (the chunk's, found once); with e given, every pixel
-   from e. */
+/* NEAREST, BILINEAR and TRILINEAR over a chunk, the lean path (aniso__lean_filter): the
+   coordinates of its pixels (and TRILINEAR's levels), then the wraps and the reads. The
+   pixels written are those with a footprint, as in aniso__filter_chunk: with e NULL (a
+   span of NEAREST or BILINEAR without a mag filter) every pixel whose Dn lies inside the
+   cache's valid range has one, and the others are judged as there, from their ellipses
+   (the chunk's, found once); with e given, every pixel from e. */
 ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                                int n, const aniso_ellipse *e, float *out) {
   aniso_ellipse own[ANISO__CHUNK];
   const aniso_ellipse *found = NULL;
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], lo = 0, hi = 0;
+  float frac[ANISO__CHUNK];
+  int level[ANISO__CHUNK], mask_w = aniso__lean_mask(t->level[0].w, p->wrap_u), k;
+  int mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v);
   aniso__pixels done = 0u;
-  int mask_w = aniso__lean_mask(t->level[0].w, p->wrap_u), mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v), k;
   if (!e) {
     lo = (aniso__real)ANISO__FLOAT_ONLY_OR(src->cache->live.valid_dm[0], src->cache->live.valid_dn[0]);
     hi = (aniso__real)ANISO__FLOAT_ONLY_OR(src->cache->live.valid_dm[1], src->cache->live.valid_dn[1]);
@@ -4744,17 +4774,23 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
       q = own + k;
       if (!(q->F > 0.0f)) continue;
     }
-    if (q && !aniso__prepare(t, p, u[k], v[k], (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C,
-                             (aniso__real)q->F, &fp))
-      continue;
+    if (q) {
+      if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C, (aniso__real)q->F, &fp))
+        continue;
+      if (p->filter == ANISO_FILTER_TRILINEAR)
+        level[k] = aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, &frac[k]);
+    }
     done |= (aniso__pixels)1 << k;
   }
-  if (p->filter == ANISO_FILTER_NEAREST) {
+  if (p->filter == ANISO_FILTER_NEAREST) { /* a loop each: the filter a constant in it */
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u) aniso__lean_filter(t, p, ANISO_FILTER_NEAREST, mask_w, mask_h, u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u) aniso__lean_filter(t, p, ANISO_FILTER_NEAREST, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
+  } else if (p->filter == ANISO_FILTER_BILINEAR) {
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u) aniso__lean_filter(t, p, ANISO_FILTER_BILINEAR, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
   } else {
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u) aniso__lean_filter(t, p, ANISO_FILTER_BILINEAR, mask_w, mask_h, u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u) aniso__lean_filter(t, p, ANISO_FILTER_TRILINEAR, -1, -1, level[k], frac[k], u[k], v[k], out + 4 * k);
   }
   return done;
 }
@@ -5709,7 +5745,7 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], dn;
-  if (p->filter <= ANISO_FILTER_BILINEAR) return aniso__lean_chunk(t, p, src, n, e, out);
+  if (p->filter <= ANISO_FILTER_TRILINEAR) return aniso__lean_chunk(t, p, src, n, e, out);
   for (k = 0; k < n; k++) {
     int mapped = (!src->map || e[k].F > 0.0f) && aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn);
     done |= (aniso__pixels)mapped << k;
