@@ -29,7 +29,7 @@ enum { SW = 64, SH = 48 };
 static int random_plane(aniso_map *map, double scale) {
   const double pi = 3.14159265358979323846;
   double pitch = (2 + 68 * rnd()) * pi / 180, yaw = 2 * pi * rnd(), roll = (rnd() - 0.5) * pi / 2, turn = 2 * pi * rnd();
-  double f[3], r[3], up[3], c[3] = {0, 0, 1}, M[16], fy = 1 / tan(pi / 6), fx = fy * SH / SW;
+  double f[3], r[3], up[3], c[3] = {0, 0, 1}, M[16], fy = 1 / tan(pi / 6), fx = fy * (double)SH / (double)SW;
   double origin[3], au[3], av[3], cr = cos(roll), sr = sin(roll);
   int k;
   f[0] = cos(pitch) * cos(yaw), f[1] = cos(pitch) * sin(yaw), f[2] = -sin(pitch);
