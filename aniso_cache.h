@@ -215,6 +215,19 @@
    28.1 at most; gcc 12 -O2, -fstack-usage summed along the calls), 15 KB in the scalar
    one, under 4 KB in float-only builds (FLOAT-ONLY).
 
+   THE LEAN PATH
+   In the scalar and float-only builds the spans of NEAREST, BILINEAR and TRILINEAR read
+   per pixel only what they use: the coordinates, the wrap (a mask where a side is a
+   power of two that repeats), the texels and the weights; TRILINEAR its levels from the
+   pixel's ellipse by the rule of the filters below, without a plan. NEAREST and BILINEAR
+   compute no ellipse: the cache keeps the range of Dn inside which every method's
+   ellipse is valid in float (A + C at most 2^60, F at least 2^-100, with margins), and
+   only a chunk with a pixel outside it (near the horizon) or a mag filter takes the
+   ellipses, which then decide which pixels are written, as everywhere. The texels, the
+   weights and the pixels written are those of the footprint path (tests/test_lean.c
+   compares the two bit for bit for every cache method and precision); the SIMD builds
+   keep their phases.
+
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
    ESP32-S3; Cortex-M0+ and M3 have none), the per-pixel calls compute in float:
