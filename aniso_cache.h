@@ -3431,8 +3431,8 @@ ANISO__INLINE int aniso__lean_mask(int n, aniso_wrap mode) {
 
 /* Bilinear of level L at (u, v) for the lean path: where both sides are masks (the same
    texels and weights as the reduction to the period), the taps straight from the
-   coordinates; other sizes and wraps, and coordinates 2^22 texels out or more, as
-   aniso__bilinear_uv. */
+   coordinates; other sizes and wraps, and coordinates 2^22 texels out or more, through
+   aniso__bilinear (a call: the wraps' code once). */
 ANISO__INLINE aniso__v4 aniso__lean_bilinear(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
                                             aniso__real u, aniso__real v) {
   const aniso__real far = ANISO__R(4194304.0);
@@ -3440,7 +3440,7 @@ ANISO__INLINE aniso__v4 aniso__lean_bilinear(const aniso__level *L, const aniso_
   size_t w = (size_t)L->w;
   aniso__taps k;
   int i0, j0, i1, j1;
-  if ((mask_w | mask_h) < 0 || !(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return aniso__bilinear_uv(L, p, u, v);
+  if ((mask_w | mask_h) < 0 || !(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return aniso__bilinear(L, p, u, v);
   i0 = aniso__ifloor(s);
   j0 = aniso__ifloor(r);
   k.a = (float)(s - (aniso__real)i0);
