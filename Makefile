@@ -430,10 +430,12 @@ EMB_ONLY_CHEAP = -DANISO_NO_TRILINEAR -DANISO_NO_ANISOTROPIC -DANISO_NO_EWA_FAST
 $(EMB_DIR)/m4/aniso_impl_Os_cheap.o: tests/embedded/aniso_impl.c aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
 	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) $(EMB_ONLY_CHEAP) -I. -c -o $@ $<
-$(EMB_DIR)/m4/minimal_cheap.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h tests/embedded/link.ld aniso_cache.h
+$(EMB_DIR)/m4/minimal_cheap.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h \
+                                  tests/embedded/link.ld aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
-	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) $(EMB_ONLY_CHEAP) -I. -Itests/embedded -nostartfiles -T tests/embedded/link.ld \
-	  --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -o $@ tests/embedded/start.c tests/embedded/minimal.c -lm
+	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) $(EMB_ONLY_CHEAP) -I. -Itests/embedded -nostartfiles \
+	  -T tests/embedded/link.ld --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -o $@ \
+	  tests/embedded/start.c tests/embedded/minimal.c -lm
 $(EMB_DIR)/m4/minimal.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h tests/embedded/link.ld aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
 	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) -I. -Itests/embedded -nostartfiles -T tests/embedded/link.ld \
@@ -450,7 +452,8 @@ embedded: $(EMB_TESTS) $(EMB_DIR)/m4/aniso_impl_Os.o $(EMB_DIR)/m4/minimal.elf $
 	 echo "  the implementation (tests/embedded/aniso_impl.c), -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os.o)"; \
 	 echo "  the implementation, -O2:                             $$(text $(EMB_DIR)/m4/aniso_impl.o)"; \
 	 echo "  a minimal program (tests/embedded/minimal.c: start-up, newlib-nano, libm; -Os, --gc-sections): $$(text $(EMB_DIR)/m4/minimal.elf)"; \
-	 echo "  NEAREST and BILINEAR only ($(EMB_ONLY_CHEAP)): the implementation, -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os_cheap.o);" \
+	 echo "  NEAREST and BILINEAR only ($(EMB_ONLY_CHEAP)):"; \
+	 echo "    the implementation, -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os_cheap.o);" \
 	      "the minimal program: $$(text $(EMB_DIR)/m4/minimal_cheap.elf)"; \
 	 echo "stack, Cortex-M4F -O2: the largest frames (-fstack-usage, bytes; a span call's chain is painted above):"; \
 	 sort -t '	' -k2 -n -r $(EMB_DIR)/m4/aniso_impl.su | head -n 6 | sed 's/^.*:\([a-z_0-9]*\)	\([0-9]*\).*/  \2 \1/'; \

@@ -2963,7 +2963,8 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
 #define ANISO__LEFT_OUT                                                                          \
   (ANISO__LEFT_OUT_BIT(ANISO_FILTER_TRILINEAR, ANISO__NO_TRILINEAR) |                              \
    ANISO__LEFT_OUT_BIT(ANISO_FILTER_ANISOTROPIC, ANISO__NO_ANISOTROPIC) |                          \
-   ANISO__LEFT_OUT_BIT(ANISO_FILTER_EWA_FAST, ANISO__NO_EWA_FAST) | ANISO__LEFT_OUT_BIT(ANISO_FILTER_EWA, ANISO__NO_EWA))
+   ANISO__LEFT_OUT_BIT(ANISO_FILTER_EWA_FAST, ANISO__NO_EWA_FAST) |                                \
+   ANISO__LEFT_OUT_BIT(ANISO_FILTER_EWA, ANISO__NO_EWA))
 #define ANISO__KEPT(f) (!((ANISO__LEFT_OUT >> (int)(f)) & 1))
 static const unsigned char aniso__next_filter[6] = { /* by aniso_filter's values */
     ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_BILINEAR, ANISO_FILTER_TRILINEAR,
@@ -3469,8 +3470,8 @@ ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__
    NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
    NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
    (its levels picked as aniso__plan_of picks them). */
-ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int filter, int mask_w, int mask_h,
-                                      int l, float frac, aniso__real u, aniso__real v, float *out) {
+ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int filter, int mask_w,
+                                      int mask_h, int l, float frac, aniso__real u, aniso__real v, float *out) {
   const aniso__level *L = &t->level[0];
   aniso__v4 r;
   if (filter == ANISO_FILTER_NEAREST) {
@@ -4788,7 +4789,8 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
       if (!(q->F > 0.0f)) continue;
     }
     if (q) {
-      if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C, (aniso__real)q->F, &fp))
+      if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C,
+                          (aniso__real)q->F, &fp))
         continue;
       if (p->filter == ANISO_FILTER_TRILINEAR)
         level[k] = aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, &frac[k]);
@@ -4797,13 +4799,16 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
   }
   if (p->filter == ANISO_FILTER_NEAREST) { /* a loop each: the filter a constant in it */
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u) aniso__lean_filter(t, p, ANISO_FILTER_NEAREST, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u)
+        aniso__lean_filter(t, p, ANISO_FILTER_NEAREST, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
   } else if (p->filter == ANISO_FILTER_BILINEAR) {
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u) aniso__lean_filter(t, p, ANISO_FILTER_BILINEAR, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u)
+        aniso__lean_filter(t, p, ANISO_FILTER_BILINEAR, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
   } else {
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u) aniso__lean_filter(t, p, ANISO_FILTER_TRILINEAR, -1, -1, level[k], frac[k], u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u)
+        aniso__lean_filter(t, p, ANISO_FILTER_TRILINEAR, -1, -1, level[k], frac[k], u[k], v[k], out + 4 * k);
   }
   return done;
 }
@@ -5834,11 +5839,11 @@ ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__p
 
 /* n <= ANISO__CHUNK pixels of a span's row from src->x, inside the cache: their ellipses
    from the cache (none on the lean path), then aniso__chunk's bits. */
-ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                                int n, float *out) {
+ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const aniso__params *p,
+                                                const aniso__coords *src, int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
 #if !defined(ANISO__SIMD)
-  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag < 0) return aniso__chunk(t, p, src, n, NULL, out); /* the lean path */
+  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag < 0) return aniso__chunk(t, p, src, n, NULL, out); /* lean */
 #endif
   aniso_cache_ellipse_span(src->cache, src->y, src->x, n, e);
   return aniso__chunk(t, p, src, n, e, out);

@@ -28,12 +28,13 @@ enum { SW = 64, SH = 48 };
    random; the texture repeated every `scale` world units, turned too. */
 static int random_plane(aniso_map *map, double scale) {
   const double pi = 3.14159265358979323846;
-  double pitch = (2 + 68 * rnd()) * pi / 180, yaw = 2 * pi * rnd(), roll = (rnd() - 0.5) * pi / 2, turn = 2 * pi * rnd();
+  double pitch = (2 + 68 * rnd()) * pi / 180, yaw = 2 * pi * rnd(), roll = (rnd() - 0.5) * pi / 2,
+         turn = 2 * pi * rnd();
   double f[3], r[3], up[3], c[3] = {0, 0, 1}, M[16], fy = 1 / tan(pi / 6), fx = fy * (double)SH / (double)SW;
   double origin[3], au[3], av[3], cr = cos(roll), sr = sin(roll);
   int k;
   f[0] = cos(pitch) * cos(yaw), f[1] = cos(pitch) * sin(yaw), f[2] = -sin(pitch);
-  r[0] = sin(yaw), r[1] = -cos(yaw), r[2] = 0;                                            /* f x (0, 0, 1), normalized */
+  r[0] = sin(yaw), r[1] = -cos(yaw), r[2] = 0; /* f x (0, 0, 1), normalized */
   up[0] = r[1] * f[2] - r[2] * f[1], up[1] = r[2] * f[0] - r[0] * f[2], up[2] = r[0] * f[1] - r[1] * f[0]; /* r x f */
   for (k = 0; k < 3; k++) { /* the roll about f */
     double rk = cr * r[k] + sr * up[k], uk = cr * up[k] - sr * r[k];
@@ -53,11 +54,12 @@ static int random_plane(aniso_map *map, double scale) {
 
 /* The storages under test. */
 enum { KIND_RGBA32F, KIND_RGBA16, KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565, KIND_SHORT_CHAIN, KINDS };
-static const char *const kind_name[KINDS] = {"RGBA32F", "RGBA16", "RGBA8", "RGB565", "RGBA8 view", "RGB565 view",
-                                             "RGBA8 view of 2 levels"};
+static const char *const kind_name[KINDS] = {
+    "RGBA32F", "RGBA16", "RGBA8", "RGB565", "RGBA8 view", "RGB565 view", "RGBA8 view of 2 levels"};
 
 /* A w x h texture of a kind from random bytes (kept in bytes and rgb565 for the views). */
-static int make_texture(aniso_texture *t, int kind, int w, int h, int srgb, unsigned char *bytes, unsigned short *rgb565) {
+static int make_texture(aniso_texture *t, int kind, int w, int h, int srgb, unsigned char *bytes,
+                        unsigned short *rgb565) {
   aniso_mip_level level[2];
   size_t k, n = (size_t)w * (size_t)h;
   for (k = 0; k < 4 * n; k++) bytes[k] = (unsigned char)(rnd() * 256);
@@ -67,18 +69,24 @@ static int make_texture(aniso_texture *t, int kind, int w, int h, int srgb, unsi
   level[0].pixels = kind == KIND_RGB565 || kind == KIND_VIEW565 ? (const void *)rgb565 : (const void *)bytes;
   level[1].w = w > 1 ? w / 2 : 1, level[1].h = h > 1 ? h / 2 : 1, level[1].stride = 0, level[1].pixels = bytes;
   switch (kind) {
-  case KIND_RGBA32F: {
-    float *floats = random_pixels(w, h, 0.0, 1.0);
-    int ok = floats && aniso_texture_init_rgba32f(t, floats, w, h, 0) == ANISO_OK;
-    free(floats);
-    return ok;
-  }
-  case KIND_RGBA16: return aniso_texture_init_rgba8(t, bytes, w, h, 0, srgb) == ANISO_OK;
-  case KIND_RGBA8: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGBA8, level, 1, srgb, NULL) == ANISO_OK;
-  case KIND_RGB565: return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGB565, level, 1, srgb, NULL) == ANISO_OK;
-  case KIND_VIEW8: return aniso_texture_view_mips(t, ANISO_STORAGE_RGBA8, level, 1, srgb, NULL) == ANISO_OK;
-  case KIND_VIEW565: return aniso_texture_view_mips(t, ANISO_STORAGE_RGB565, level, 1, srgb, NULL) == ANISO_OK;
-  default: return aniso_texture_view_mips(t, ANISO_STORAGE_RGBA8, level, w > 1 || h > 1 ? 2 : 1, srgb, NULL) == ANISO_OK;
+    case KIND_RGBA32F: {
+      float *floats = random_pixels(w, h, 0.0, 1.0);
+      int ok = floats && aniso_texture_init_rgba32f(t, floats, w, h, 0) == ANISO_OK;
+      free(floats);
+      return ok;
+    }
+    case KIND_RGBA16:
+      return aniso_texture_init_rgba8(t, bytes, w, h, 0, srgb) == ANISO_OK;
+    case KIND_RGBA8:
+      return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGBA8, level, 1, srgb, NULL) == ANISO_OK;
+    case KIND_RGB565:
+      return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGB565, level, 1, srgb, NULL) == ANISO_OK;
+    case KIND_VIEW8:
+      return aniso_texture_view_mips(t, ANISO_STORAGE_RGBA8, level, 1, srgb, NULL) == ANISO_OK;
+    case KIND_VIEW565:
+      return aniso_texture_view_mips(t, ANISO_STORAGE_RGB565, level, 1, srgb, NULL) == ANISO_OK;
+    default:
+      return aniso_texture_view_mips(t, ANISO_STORAGE_RGBA8, level, w > 1 || h > 1 ? 2 : 1, srgb, NULL) == ANISO_OK;
   }
 }
 
@@ -167,10 +175,15 @@ static int code_of(double x, int srgb, int levels) {
 static int gl_wrap(long long i, int n, aniso_wrap mode) {
   long long m;
   switch (mode) {
-  case ANISO_WRAP_CLAMP: return i < 0 ? 0 : i >= n ? n - 1 : (int)i;
-  case ANISO_WRAP_BORDER: return i < 0 || i >= n ? -1 : (int)i;
-  case ANISO_WRAP_MIRROR: m = ((i % (2 * n)) + 2 * n) % (2 * n); return (int)(m < n ? m : 2 * n - 1 - m);
-  default: return (int)(((i % n) + n) % n);
+    case ANISO_WRAP_CLAMP:
+      return i < 0 ? 0 : i >= n ? n - 1 : (int)i;
+    case ANISO_WRAP_BORDER:
+      return i < 0 || i >= n ? -1 : (int)i;
+    case ANISO_WRAP_MIRROR:
+      m = ((i % (2 * n)) + 2 * n) % (2 * n);
+      return (int)(m < n ? m : 2 * n - 1 - m);
+    default:
+      return (int)(((i % n) + n) % n);
   }
 }
 
@@ -193,7 +206,8 @@ static void texel(const aniso_texture *t, const aniso_sampler *s, int i, int j, 
 
 /* The exact value of filter f at (u, v), and the largest difference between the texels it
    weighs (what a coordinate error scales). */
-static void exact_value(const aniso_texture *t, const aniso_sampler *s, double u, double v, double out[4], double *spread) {
+static void exact_value(const aniso_texture *t, const aniso_sampler *s, double u, double v, double out[4],
+                        double *spread) {
   int w = t->level[0].w, h = t->level[0].h, c, k;
   double p[4][4];
   if (s->filter == ANISO_FILTER_NEAREST) {
@@ -247,7 +261,8 @@ static void test_precision(void) {
     aniso_texture t;
     aniso_cache cache;
     int sizes[4] = {1, 7, 64, 256}, kind = plane % KINDS, srgb = (plane / KINDS) & 1, f, y, x, c, i;
-    int w = plane < 40 ? sizes[plane % 4] : 1 + (int)(rnd() * 256), h = plane < 40 ? sizes[(plane / 4) % 4] : 1 + (int)(rnd() * 256);
+    int w = plane < 40 ? sizes[plane % 4] : 1 + (int)(rnd() * 256),
+        h = plane < 40 ? sizes[(plane / 4) % 4] : 1 + (int)(rnd() * 256);
     if (kind == KIND_RGBA32F) srgb = 0;
     if (!random_plane(&map, 0.1 + 3 * rnd()) || !make_texture(&t, kind, w, h, srgb, bytes, rgb565) ||
         aniso_cache_init(&cache, (aniso_method)(plane % ANISO_METHOD_COUNT), ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
@@ -262,8 +277,10 @@ static void test_precision(void) {
         aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
         for (i = 0; i < 5; i++) { /* the 8-bit outputs against the float one */
           int flags = i == 2 ? 0 : i == 3 ? ANISO_RGB565_SRGB : ANISO_RGB565_SRGB | ANISO_RGB565_SWAP;
-          if (i < 2) aniso_shade_span_rgba8(&cache, &t, &s, y, 0, SW, row8, i);
-          else aniso_shade_span_rgb565(&cache, &t, &s, y, 0, SW, row565, flags);
+          if (i < 2)
+            aniso_shade_span_rgba8(&cache, &t, &s, y, 0, SW, row8, i);
+          else
+            aniso_shade_span_rgb565(&cache, &t, &s, y, 0, SW, row565, flags);
           for (x = 0; x < SW; x++) {
             if (row[4 * x] == -7.0f) continue;
             for (c = 0; c < (i < 2 ? 4 : 3); c++) {
@@ -303,8 +320,8 @@ static void test_precision(void) {
             d = abs(got - want);
             worst = d > worst ? d : worst;
             if (d > 1 && bad++ < 5)
-              fprintf(stderr, "plane %d (%s %dx%d, wraps %d %d) filter %d pixel (%d, %d) channel %d: %d, exact %d\n", plane,
-                      kind_name[kind], w, h, (int)s.wrap_u, (int)s.wrap_v, f, x, y, c, got, want);
+              fprintf(stderr, "plane %d (%s %dx%d, wraps %d %d) filter %d pixel (%d, %d) channel %d: %d, exact %d\n",
+                      plane, kind_name[kind], w, h, (int)s.wrap_u, (int)s.wrap_v, f, x, y, c, got, want);
             checked++;
           }
         }
@@ -313,9 +330,10 @@ static void test_precision(void) {
     aniso_cache_free(&cache);
     aniso_texture_free(&t);
   }
-  printf("precision: %d channels within %d code(s) of the exact value (%d left out by the stated error), 8-bit outputs "
-         "within %d of the float output encoded\n",
-         checked, worst, skipped, worst8);
+  printf(
+      "precision: %d channels within %d code(s) of the exact value (%d left out by the stated error), 8-bit outputs "
+      "within %d of the float output encoded\n",
+      checked, worst, skipped, worst8);
   CHECK_MSG(bad == 0, "%d channels more than one code from the exact value", bad);
   CHECK_MSG(bad8 == 0, "%d 8-bit channels more than one code from the float output encoded", bad8);
   CHECK_MSG(checked > skipped, "most channels should be checked: %d checked, %d left out", checked, skipped);
@@ -334,7 +352,8 @@ static void test_coordinate_error(void) {
     aniso_texture t;
     aniso__params p;
     float px[4] = {0, 0, 0, 0};
-    if (!random_plane(&map, 0.02 + 3 * rnd()) || aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, SW, SH) != ANISO_OK)
+    if (!random_plane(&map, 0.02 + 3 * rnd()) ||
+        aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, SW, SH) != ANISO_OK)
       continue;
     CHECK(aniso_texture_init_rgba32f(&t, px, 1, 1, 0) == ANISO_OK);
     sampler_of(&s, ANISO_FILTER_NEAREST, ANISO_WRAP_REPEAT, ANISO_WRAP_MIRROR);
@@ -360,8 +379,10 @@ static void test_coordinate_error(void) {
     aniso_cache_free(&cache);
     aniso_texture_free(&t);
   }
-  printf("float-only coordinates: %d measured, largest error %.3g of the stated one (%.3g of the texture where it "
-         "states less than 1e-3)\n", measured, worst, worst_abs);
+  printf(
+      "float-only coordinates: %d measured, largest error %.3g of the stated one (%.3g of the texture where it "
+      "states less than 1e-3)\n",
+      measured, worst, worst_abs);
   CHECK_MSG(measured > 100000 && worst <= 1.0, "the float-only coordinates err by %g of the stated error", worst);
 }
 #endif
@@ -369,9 +390,9 @@ static void test_coordinate_error(void) {
 /* ---- 3. issue 25's float-only case --------------------------------------------------------- */
 
 static void test_tilted_block(void) {
-  static const aniso_map map = {59.118565019067574, -2.7822829428735645, -5090.2412868543215,
+  static const aniso_map map = {59.118565019067574,  -2.7822829428735645, -5090.2412868543215,
                                 -238.63632450846978, -212.35913971098984, 10531.311895491603,
-                                5.9461670167580563, 14.155243469213103, -376.41086488226841};
+                                5.9461670167580563,  14.155243469213103,  -376.41086488226841};
   float px[7 * 7 * 4], row[97 * 4], want[4];
   aniso_texture t;
   aniso_cache cache;

@@ -61,7 +61,9 @@ enum {
   SCENE_TEX_KINDS
 };
 /* What a case writes: RGBA8 with sRGB or linear colour; RGB565 once the header has it (sRGB, swapped, linear). */
-enum { SCENE_OUT_RGBA8_SRGB, SCENE_OUT_RGBA8_LINEAR, SCENE_OUT_RGB565_SRGB, SCENE_OUT_RGB565_SRGB_SWAP, SCENE_OUT_RGB565_LINEAR };
+enum {
+  SCENE_OUT_RGBA8_SRGB, SCENE_OUT_RGBA8_LINEAR, SCENE_OUT_RGB565_SRGB, SCENE_OUT_RGB565_SRGB_SWAP, SCENE_OUT_RGB565_LINEAR
+};
 
 typedef struct scene_case {
   aniso_filter filter;
@@ -110,7 +112,8 @@ SCENE_FN const char *scene_texture_name(int kind) {
   return (unsigned)kind < 5 ? name[kind] : "?";
 }
 SCENE_FN const char *scene_out_name(int out) {
-  static const char *const name[5] = {"rgba8 sRGB", "rgba8 linear", "rgb565 sRGB", "rgb565 sRGB swapped", "rgb565 linear"};
+  static const char *const name[5] = {"rgba8 sRGB", "rgba8 linear", "rgb565 sRGB", "rgb565 sRGB swapped",
+                                      "rgb565 linear"};
   return (unsigned)out < 5 ? name[out] : "?";
 }
 
@@ -176,7 +179,8 @@ SCENE_FN void scene_shade_row(const scene_case *c, const aniso_cache *cache, con
     int x, swap = c->out == SCENE_OUT_RGB565_SRGB_SWAP;
     memset(px, 0, sizeof px);
     aniso_shade_span_rgb565(cache, t, &s, y, 0, SCENE_W, px,
-                            (c->out == SCENE_OUT_RGB565_LINEAR ? 0 : ANISO_RGB565_SRGB) | (swap ? ANISO_RGB565_SWAP : 0));
+                            (c->out == SCENE_OUT_RGB565_LINEAR ? 0 : ANISO_RGB565_SRGB) |
+                                (swap ? ANISO_RGB565_SWAP : 0));
     for (x = 0; x < SCENE_W; x++) {
       unsigned v = swap ? (unsigned)((px[x] >> 8) | ((px[x] & 0xFFu) << 8)) : px[x];
       out[4 * x] = (unsigned char)(v >> 11);

@@ -187,9 +187,9 @@ static void measure_table(const aniso_cache *cache, const aniso_texture *tex, in
   aniso_sampler s;
   uint64_t t0, n;
   int f, y;
-  printf("%s, %s out%s:\n", what, scene_out_name(out), wrap_u == ANISO_WRAP_REPEAT && wrap_v == ANISO_WRAP_REPEAT ? "" : ", wraps below");
-  if (wrap_u != ANISO_WRAP_REPEAT || wrap_v != ANISO_WRAP_REPEAT)
-    printf("  (wrap %s across, %s down)\n", scene_wrap_name(wrap_u), scene_wrap_name(wrap_v));
+  int repeat = wrap_u == ANISO_WRAP_REPEAT && wrap_v == ANISO_WRAP_REPEAT;
+  printf("%s, %s out%s:\n", what, scene_out_name(out), repeat ? "" : ", wraps below");
+  if (!repeat) printf("  (wrap %s across, %s down)\n", scene_wrap_name(wrap_u), scene_wrap_name(wrap_v));
   printf("| filter      | per frame pixel | per drawn pixel | frame, instructions |\n");
   printf("|-------------|-----------------|-----------------|---------------------|\n");
   for (f = 0; f < SCENE_FILTERS; f++) {
