@@ -2,7 +2,11 @@
 # make help lists every target. Nothing here needs more than a C compiler and make; clang
 # builds run where clang exists.
 
+# CC builds every configuration not named after a compiler (static, asan, scalar, noclock, floatonly,
+# avx2, avx512, fma) and the examples; CXX the cxx configuration (make build/cxx/TEST; not in make test, where
+# g++ and clang++ run). make's own defaults are cc and g++; the ?= lines serve make -R.
 CC     ?= cc
+CXX    ?= g++
 CLANG  ?= clang
 BUILD  ?= build
 WARN    = -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion -Werror
@@ -20,7 +24,7 @@ HEADERS = aniso_cache.h $(wildcard tests/*.h) $(wildcard tests/fuzz/*.h) $(wildc
 # is the portable reference (ANISO_NO_SIMD); avx2, avx512 and fma (SSE2 with FMA) run
 # where this processor has them. tests/test_simd.c checks each build against the scalar
 # code in-process.
-CONFIGS = gcc gxx static asan scalar noclock floatonly
+CONFIGS = gcc gxx static asan scalar noclock floatonly native3
 HAVE_CLANG := $(shell command -v $(CLANG) >/dev/null 2>&1 && echo yes)
 ifeq ($(HAVE_CLANG),yes)
 CONFIGS += clang clangxx
@@ -37,19 +41,34 @@ endif
 ifneq ($(filter fma,$(CPU_FLAGS)),)
 CONFIGS += fma
 endif
+# The build switches on a native build: noavx512 (ANISO_NO_AVX512: AVX2 kernels), noavx2 (ANISO_NO_AVX2 and
+# ANISO_NO_FMA, the compiler's contraction off: SSE2 kernels, unfused, as the gcc configuration's).
+ifneq ($(filter avx512f,$(CPU_FLAGS)),)
+CONFIGS += noavx512
+endif
+ifneq ($(filter avx2,$(CPU_FLAGS)),)
+CONFIGS += noavx2
+endif
 
+# The FMA targets' configurations keep a * b + c in two roundings, as gcc's -std=c99 does by default and clang's
+# default does not: test_simd compares some of their lanes with the scalar code bit for bit, for any CC.
+NOCONTRACT  = -ffp-contract=off
 CMD_gcc     = gcc $(CSTD) $(OPT) $(WARN)
 CMD_gxx     = g++ $(CXXSTD) $(OPT) $(WARN)
-CMD_static  = gcc $(CSTD) $(OPT) $(WARN) -DANISO_CACHE_STATIC
-CMD_asan    = gcc $(CSTD) -O1 -g $(WARN) $(SAN)
 CMD_clang   = $(CLANG) $(CSTD) $(OPT) $(WARN)
 CMD_clangxx = $(CLANG) $(CXXSTD) $(OPT) $(WARN)
-CMD_scalar  = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
-CMD_avx2    = gcc $(CSTD) $(OPT) $(WARN) -mavx2 -mfma
-CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
-CMD_fma     = gcc $(CSTD) $(OPT) $(WARN) -mavx -mfma
-CMD_noclock = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
-CMD_floatonly = gcc $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
+CMD_cxx     = $(CXX) $(CXXSTD) $(OPT) $(WARN)
+CMD_static  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_CACHE_STATIC
+CMD_asan    = $(CC) $(CSTD) -O1 -g $(WARN) $(SAN)
+CMD_scalar  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
+CMD_avx2    = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -mavx2 -mfma
+CMD_avx512  = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native
+CMD_fma     = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -mavx -mfma
+CMD_noclock = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
+CMD_floatonly = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
+CMD_noavx512 = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native -DANISO_NO_AVX512
+CMD_noavx2  = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native -DANISO_NO_AVX2 -DANISO_NO_FMA
+CMD_native3 = $(CC) $(CSTD) -O3 -g $(WARN) $(NOCONTRACT) -march=native
 
 .PHONY: all test test-binaries demo bench fuzz valgrind clean help
 all: test
@@ -64,14 +83,17 @@ help:
 	@echo "                          It builds on every core unless -j is given: 5.5 min on 2 cores (sh .ci/run on a"
 	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"
 	@echo "make test-binaries        make test's builds alone, without running them: 3.6 min on 2 cores"
-	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core): seconds"
+	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core; build/cxx/TEST"
+	@echo "                          builds with \$$CXX): seconds"
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo, rgb565) into build/examples: 12 s"
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
 	@echo "make bench                the benchmarks: three builds of the coefficient bench, the pipeline in four"
-	@echo "                          builds, the report, SVG charts, docs/BENCHMARKS.md: 95 to 155 s measured"
+	@echo "                          builds and each output kind, the report, SVG charts, docs/BENCHMARKS.md:"
+	@echo "                          95 to 155 s measured before the output kinds' table (about 20 s more)"
 	@echo "make bench-ab REF=commit  this tree's filters against that commit's header, bench and rolled scenes,"
 	@echo "                          rounds alternating, each frame in a fresh process (AB_FLAGS, default"
-	@echo "                          -O3 -march=native; AB_ROUNDS, 7): 50 s"
+	@echo "                          -O3 -march=native; AB_ROUNDS, 7; AB_OUTPUT, float: srgb8, linear8,"
+	@echo "                          rgb565-srgb or all, each filter into each output): 50 s (all: about 4x)"
 	@echo "make fuzz                 each libFuzzer target for FUZZ_SECONDS (default 60) on its corpus; needs clang's"
 	@echo "                          libFuzzer: 1 min of builds, then 4 x FUZZ_SECONDS (5 min)"
 	@echo "make fuzz-check           whether clang's libFuzzer links (make fuzz's first step): 1 s"
@@ -105,20 +127,22 @@ $(BUILD)/$(1)/test_simd: tests/test_simd.c tests/simd_scalar.c tests/simd_render
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/test_simd.o tests/test_simd.c
 	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(BUILD)/$(1)/test_simd.o $(BUILD)/$(1)/simd_scalar.o $(LIBS)
 endef
-$(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
+$(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 
 # gcc, asan and clang build every test; the others a part, to keep make test short (a
 # serial run is mostly compiling the header, once per test and configuration):
 # - the instruction-set configurations (scalar, avx2, avx512) the tests that run the
 #   filters and spans (the rest is the same code in every build); fma (SSE2 kernels
-#   with FMA, no AVX2) test_simd only;
+#   with FMA, no AVX2), noavx512 and noavx2 test_simd only;
 # - g++ and clang++ the tests that reach every function and every header the examples
 #   share (the header's C++ warnings show in any one of them);
 # - static (every function static, marked unused) three, for its linkage;
 # - noclock (ANISO_NO_CLOCK: no <time.h>, MEASURE acts as ESTIMATE) test_choose only;
 # - floatonly (ANISO_FLOAT_ONLY: the per-pixel work in float, as on a Cortex-M4F) the
 #   tests of the filters and caches; its test_simd compares it with the double scalar
-#   build within the tolerances stated there.
+#   build within the tolerances stated there;
+# - native3 (-O3 -march=native, the benches' flags) the tests that split rows into spans of
+#   every length: gcc 12's vectorizer at -O3 has miscompiled lane code the -O2 builds ran.
 # The two-unit link test needs extern linkage, so static skips it.
 SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh \
@@ -126,16 +150,20 @@ SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality
 CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
                test_ppm test_mag
 TESTS_fma    = test_simd
+TESTS_noavx512 = test_simd
+TESTS_noavx2 = test_simd
+TESTS_native3 = test_simd test_filters test_determinism test_mag test_lean
 TESTS_noclock = test_choose
 TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes test_determinism \
                   test_storage test_fuzz_replay test_mesh test_mag test_lean
 TESTS_static = test_core test_filters test_mesh
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)
-LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock static gxx clangxx floatonly
+LIMITED_CONFIGS = $(SIMD_CONFIGS) noavx512 noavx2 native3 noclock static gxx clangxx floatonly
 TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
-            $(foreach c,$(filter-out static noclock floatonly $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
+            $(foreach c,$(filter-out static noclock floatonly noavx512 noavx2 native3 $(SIMD_CONFIGS),$(CONFIGS)), \
+              $(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 # Asked alone (make, make test), make test builds its binaries on every core (a serial
@@ -252,9 +280,11 @@ bench: $(BENCH_BINS)
 # later), both with AB_FLAGS, on the bench scene and the rolled one (public API only, so
 # any such commit builds), in one program (bench/bench_ab.c) that times each frame in
 # a child process; the ref's header is put first on the include path, so its unit sees
-# it instead of ours.
+# it instead of ours. AB_OUTPUT: what the frames are shaded into: float (the default),
+# srgb8, linear8, rgb565-srgb (n/a for refs before 0.3.0) or all (each in turn).
 AB_FLAGS  ?= -O3 -march=native
 AB_ROUNDS ?= 7
+AB_OUTPUT ?= float
 bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_units.h
 	@test -n "$(REF)" || { echo "make bench-ab: name the commit to compare with, REF=<commit>"; exit 1; }
 	@mkdir -p $(BENCH_DIR)/ref
@@ -262,7 +292,8 @@ bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_un
 	$(BENCH_CC) -I$(BENCH_DIR)/ref $(BENCH_FLAGS) $(AB_FLAGS) -DBUILD=ref -c -o $(BENCH_DIR)/ab-ref.o bench/bench_build_unit.c
 	$(BENCH_CC) $(BENCH_FLAGS) $(AB_FLAGS) -DBUILD=now -c -o $(BENCH_DIR)/ab-now.o bench/bench_build_unit.c
 	$(BENCH_CC) $(BENCH_FLAGS) -O2 -o $(BENCH_DIR)/ab bench/bench_ab.c $(BENCH_DIR)/ab-ref.o $(BENCH_DIR)/ab-now.o -lm
-	@if command -v taskset >/dev/null; then taskset -c 1 $(BENCH_DIR)/ab $(AB_ROUNDS); else $(BENCH_DIR)/ab $(AB_ROUNDS); fi
+	@if command -v taskset >/dev/null; then taskset -c 1 $(BENCH_DIR)/ab $(AB_ROUNDS) $(AB_OUTPUT); \
+	 else $(BENCH_DIR)/ab $(AB_ROUNDS) $(AB_OUTPUT); fi
 .PHONY: bench-ab
 # ---- end of benchmarks ----
 

@@ -26,6 +26,12 @@
        ANISO_ASSERT(x)         internal consistency checks (default: assert from <assert.h>)
        ANISO_MAX_DIMENSION     largest width or height accepted (default 16384)
        ANISO_NO_SIMD           the portable scalar code only (see SIMD below)
+       ANISO_NO_AVX512         no AVX-512 kernels: AVX2's where the target has AVX2
+       ANISO_NO_AVX2           no AVX2 nor AVX-512 kernels: SSE2's (implies ANISO_NO_AVX512)
+       ANISO_NO_FMA            no fused multiply-add of the library's own (by default its vector helpers
+                               fuse a * b + c where the target has FMA); with the compiler's contraction
+                               off too (-ffp-contract=off in gcc and clang; gcc's -std=c* modes are off
+                               already) an FMA target's build computes what the same kernels do without FMA
        ANISO_NO_CLOCK          no <time.h>: aniso_choose_method's MEASURE acts as
                                ESTIMATE (embedded builds without a clock)
        ANISO_FLOAT_ONLY        per-pixel work in float (see FLOAT-ONLY): automatic on
@@ -66,18 +72,19 @@
      the map             aniso_map_from_quad, aniso_map_from_plane (a 3D camera),
                          aniso_map_from_triangle (a mesh's triangle), aniso_map_uv,
                          aniso_map_scroll
-     coefficients        aniso_cache_init / _init_rect / _update / _free, the
-                         ellipse queries, aniso_cache_bytes,
+     coefficients        aniso_cache_init / _init_rect (and their _with), _update, _free,
+                         the ellipse queries, aniso_cache_bytes,
                          aniso_ellipse_from_derivatives (a caller's own Jacobian)
-     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f, the caller's own mip
-                         chain (_rgba8_mips / _rgba32f_mips), another storage
-                         (_mips_as), texels read in place (aniso_texture_view_mips),
-                         aniso_texture_free
-     filters             aniso_sampler_default, aniso_sample
+     texture, pyramid    aniso_texture_init_rgba8 / _rgba32f (and their _with), the caller's
+                         own mip chain (_rgba8_mips_with / _rgba32f_mips_with), another
+                         storage (_mips_as_with), texels read in place
+                         (aniso_texture_view_mips_with), aniso_texture_free
+     filters             aniso_sampler_default, aniso_sample; the SIMD helpers open the
+                         section (aniso_simd_name), each filter's kernels follow
+     outputs             a chunk's linear floats to RGBA8 (sRGB or linear) and RGB565
      spans               aniso_shade_span, _rgba8, _rgb565 (what a rasterizer
                          calls per scanline: coordinates, ellipses and filtering),
-                         aniso_sample_n (the caller's coordinates and ellipses),
-                         aniso_simd_name; the SIMD helpers open the filters' section
+                         aniso_sample_n (the caller's coordinates and ellipses)
      choosing a method   aniso_choose_method (last: it plans over the rest)
    Each section's declarations carry their own documentation.
 
@@ -137,7 +144,7 @@
    valid (F > 0) or the invalid ellipse. Results do not depend on how a row is split
    into spans (see DETERMINISM). Builds that contract a * b + c into one FMA (gcc's
    default in GNU modes, clang with -march=native) round differently from builds that
-   do not: their values differ in the last bits, within the bounds above. -ffast-math
+   do not (-ffp-contract=off): their values differ in the last bits, within the bounds above. -ffast-math
    voids these promises (spans cut differently may then differ; the SIMD code's
    finiteness tests may be removed).
 
@@ -158,18 +165,19 @@
      its block (free it first); init into garbage is fine.
    - a failed init leaves the struct exactly as it was (garbage stays garbage).
    - a by-value copy shares the block: free one of the two, once, and use neither after.
-   - a view (aniso_texture_view_mips) reads the caller's texels, which must outlive it
+   - a view (aniso_texture_view_mips_with) reads the caller's texels, which must outlive it
      unchanged; its block holds only its tables.
    - free is safe on a zeroed (= {0}), freed or successfully initialized struct only;
      free zeroes it, so a second free does nothing. (Given a never-initialized struct,
      free and the queries see no cache or texture unless its garbage happens to hold
      1 in the private initialized field: do not rely on it.)
-   Memory with a context: aniso_cache_init_rect_with, aniso_texture_init_rgba8_with /
-   _rgba32f_with and the _mips inits take a const aniso_allocator * (alloc(size,
-   user), free(ptr, user), user; NULL: ANISO_MALLOC / ANISO_FREE), which the object
-   keeps and uses for every allocation and free it makes (a cache's updates too), e.g.
-   one arena per frame for per-triangle rectangle caches (aniso_choose_method's
-   MEASURE uses ANISO_MALLOC).
+   Memory with a context: each init's _with form (aniso_cache_init_with / _init_rect_with,
+   aniso_texture_init_rgba8_with / _rgba32f_with / _rgba8_mips_with / _rgba32f_mips_with /
+   _mips_as_with, aniso_texture_view_mips_with) takes a const aniso_allocator * last
+   (alloc(size, user), free(ptr, user), user; NULL: ANISO_MALLOC / ANISO_FREE), which the
+   object keeps and uses for every allocation and free it makes (a cache's updates too),
+   e.g. one arena per frame for per-triangle rectangle caches (aniso_choose_method's
+   MEASURE uses ANISO_MALLOC). The chains and views have only the _with form.
    A built cache is read only for queries: any number of threads may query one cache
    at once. init, update and free need exclusive access. There is no global state.
 
@@ -179,7 +187,8 @@
    texel reads fall, then the reads. Chosen at compile time from the compiler's own
    macros (no run-time dispatch): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2
    on every x86-64 build, NEON on AArch64 (8, 4, 2 and 2 doubles a vector; 16, 8, 4 and
-   4 floats). ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is
+   4 floats); ANISO_NO_AVX512 and ANISO_NO_AVX2 cap the choice at AVX2 and SSE2.
+   ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is
    the reference every SIMD build is tested against (tests/test_simd.c, with a
    tolerance per filter), and what aniso_simd_name() reports as "scalar".
    In double lanes, with the scalar code's operations in the same order (so its values
@@ -200,20 +209,19 @@
      position wrapped in lanes), then read 16 at a time with each texel's Q found from
      its position (not stepped from the last) and its weight by a polynomial equal to
      the table's within 1.3e-6; a texel within rounding of a bin's edge may take the
-     next bin's weight: up to 9.7e-4 (allowed 4e-3; the bench scene 3.1e-4, 125 dB). The
-     border, packed storages and levels of 2^29 texels take the scalar walk, as every
-     level does in the other SIMD builds (a 4- and 8-lane version was slower there).
+     next bin's weight: up to 9.7e-4 (allowed 4e-3). The border, packed storages and
+     levels of 2^29 texels take the scalar walk, as every level does in the other SIMD
+     builds (where 4 and 8 lanes did not pay: docs/PERFORMANCE.md).
    The texel arithmetic (four channels, one texel at a time) uses SSE2 or NEON vectors,
    four floats in the scalar build; where the helpers fuse a * b + c (-mfma, AVX-512,
-   NEON) blends differ by up to 2.4e-7, 1.6e-6 for ANISOTROPIC's long sums on random
-   textures. A double cache's span rounds its ellipses to float before the footprints,
+   NEON; not under ANISO_NO_FMA) blends differ by up to 2.4e-7, 1.6e-6 for ANISOTROPIC's
+   long sums on random textures. A double cache's span rounds its ellipses to float before the footprints,
    in every build. The vector lanes of pixels with no footprint may raise
    floating-point exception flags (invalid, division by zero) that the scalar code
    would not: do not shade with floating-point traps enabled. A span call keeps its
-   chunk on the stack: at most about 30 KB in SIMD builds (AVX-512: ANISOTROPIC and
-   EWA_FAST 29.9 KB, 31.2 with a mag filter, EWA 26.7, NEAREST to TRILINEAR 22; SSE2
-   28.1 at most; gcc 12 -O2, -fstack-usage summed along the calls), 15 KB in the scalar
-   one, under 4 KB in float-only builds (FLOAT-ONLY).
+   chunk on the stack: at most about 31 KB in SIMD builds (gcc 12 -O2; per filter:
+   docs/PERFORMANCE.md), 15 KB in the scalar one, under 4 KB in float-only builds
+   (FLOAT-ONLY).
 
    THE LEAN PATH
    In the scalar and float-only builds the spans of NEAREST, BILINEAR and TRILINEAR read
@@ -263,12 +271,12 @@
    aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
    (ANISO_STORAGE_RGBA16: 8 bytes a texel, about 10.7 w h bytes with the pyramid);
    aniso_texture_init_rgba32f keeps floats (ANISO_STORAGE_RGBA32F: 16 bytes a texel,
-   about 21.3 w h). aniso_texture_init_mips_as keeps a storage of the caller's choice,
+   about 21.3 w h). aniso_texture_init_mips_as_with keeps a storage of the caller's choice,
    among them the bytes as given (ANISO_STORAGE_RGBA8: 4 bytes, about 5.3 w h) or
    RGB565 values (ANISO_STORAGE_RGB565: 2 bytes, about 2.7 w h; 256 x 256 with its
    pyramid: 177,198 bytes), decoded by table on read into the same 16-bit units (level
    0 of RGBA8 reads exactly as RGBA16 of the same bytes; coarser levels are rounded to
-   the nearest code). aniso_texture_view_mips reads RGBA8 or RGB565 levels where they
+   the nearest code). aniso_texture_view_mips_with reads RGBA8 or RGB565 levels where they
    are (flash), allocating only 3076 or 2436 bytes of tables; its chain may be short (the
    level of detail is then clamped to the coarsest level given). aniso_texture_storage_bytes
    gives the exact figure of each.
@@ -283,54 +291,18 @@
    Functions that can fail return aniso_result; aniso_result_string() names it. On
    failure nothing is allocated and the object passed in is left exactly as it was.
 
-   CHANGES
-   0.4.0  faster SIMD spans (SIMD above; docs/PERFORMANCE.md): TRILINEAR in float lanes
-          from coordinates reduced in double (0.65x 0.2.3's time, AVX-512; images move
-          by up to 1.1e-5 of the range); ANISOTROPIC and EWA_FAST's probes' taps in float
-          lanes, a lane a pixel, four 16-bit taps in one multiply-add (0.51-0.57x and
-          0.51-0.52x; up to 5e-7); AVX-512's EWA as a listed texel kernel, 16 texels a
-          step with polynomial weights (0.68-0.70x; up to 1e-3 from the scalar walk);
-          chunks with no ellipse return at once; a SIMD span call's stack at most about
-          31 KB (it reached 40 with a mag filter). The scalar and float-only builds'
-          images are 0.3.0's. make bench: the bench scene rolled 0.3 rad beside it, per
-          texel read.
-   0.3.0  microcontrollers (docs/EMBEDDED.md): float-only pixels where doubles are
-          software (ANISO_FLOAT_ONLY_ACTIVE; a Cortex-M4F's NEAREST pixel 527
-          instructions, was 8,796; EWA 3,807, was 28,282), ANISO_SPAN_CHUNK (16 pixels
-          there: under 4 KB of stack); textures in less memory, and in place:
-          ANISO_STORAGE_RGBA8 and _RGB565 (aniso_texture_init_mips_as), views of the
-          caller's levels, short chains included (aniso_texture_view_mips); RGB565 out
-          (aniso_shade_span_rgb565, sRGB or linear, bytes swapped on request); the scalar
-          builds' sRGB bytes by a table. The same images and bytes in the other builds.
-          aniso_texture grows by 776 bytes on 64-bit targets, 520 on 32-bit ones (each
-          level's packed texels and tables, float copies of 1 / w and 1 / h), aniso_cache
-          by 240 (its float pairs). A magnification filter (issue 21): aniso_sampler's
-          new last field mag_filter, ANISO_MAG_NEAREST or _LINEAR, reads level 0 as
-          NEAREST or BILINEAR where clamp(log2(major radius) + lod_bias, min_lod,
-          max_lod) <= 0, for every filter; ANISO_MAG_DEFAULT (zero) keeps each filter's
-          images and speed; aniso_sampler grows by 4 bytes. Also: a caller's free /
-          malloc macros no longer break the implementation, a border near FLT_MAX gives
-          finite results within the texels' and its hull, and nearly singular maps
-          (|det| <= 16 DBL_EPSILON |r1| |r2| |r3|) are ANISO_ERROR_SINGULAR_MAP.
-   0.2.3  faster spans, the same images and bytes: sRGB bytes from a guess and two
-          comparisons instead of a binary search (aniso_shade_span_rgba8 with sRGB up
-          to 1.8x as fast, NEAREST); the footprint phase divides only for what the filter
-          reads; TRILINEAR's levels without per-pixel tables. aniso_texture grows by
-          512 bytes (each level's 1 / w and 1 / h).
-   0.2.2  faster SIMD spans: levels picked for a chunk's pixels at once (in lanes where
-          there are 4 or more), ANISOTROPIC's and EWA_FAST's plans in lanes, EWA_FAST's
-          probe weights four at a time; frames as 0.2.1's but for EWA_FAST, whose
-          weights now sum in a fixed order of four (up to 5e-7 of the range).
-   0.2.1  faster SIMD spans, the same images: wraps (repeat, mirror, clamp) computed in
-          vector lanes, ANISOTROPIC and EWA_FAST read in phases over a chunk, NEAREST
-          and BILINEAR prefetch their level-0 texels; a SIMD span call's stack grows
-          from about 25 KB to 29 KB.
-   0.2.0  16-bit storage for 8-bit sources (aniso_texture_storage_bytes); SIMD spans;
-          EWA reads a quarter of a level finer and blends levels over a quarter of
-          the range only (sharper: images differ from 0.1.0's); ANISO_FILTER_EWA_FAST;
-          aniso_sampler gains lod_bias, min_lod, max_lod and border (with
-          ANISO_WRAP_BORDER): a sampler filled by hand must start from
-          aniso_sampler_default, or its max_lod of 0 reads level 0 only.
+   CHANGES (in full: docs/CHANGES.md)
+   0.5.0  (in progress) names that say what they do: aniso_texture_rgba32f_bytes, a _with form of every init
+          with an allocator (the old names deprecated aliases through 0.5.x); ANISO_NO_AVX512, _AVX2, _FMA.
+   0.4.0  faster SIMD spans: TRILINEAR and the probe filters' taps in float lanes, AVX-512's EWA by listed
+          texels (within 1e-3 of the scalar walk); the scalar and float-only builds' images are 0.3.0's.
+   0.3.0  microcontrollers: float-only pixels, ANISO_SPAN_CHUNK, RGBA8 and RGB565 storages and views,
+          RGB565 out; aniso_sampler's mag_filter; aniso_texture and aniso_cache grow.
+   0.2.3  faster spans (sRGB bytes, footprints, TRILINEAR's levels), the same images and bytes.
+   0.2.2  faster SIMD spans; EWA_FAST's weights sum in a fixed order (up to 5e-7 of the range).
+   0.2.1  faster SIMD spans (wraps in lanes, the probe filters in phases), the same images.
+   0.2.0  16-bit storage for 8-bit sources, SIMD spans, a sharper EWA, EWA_FAST, aniso_sampler's lod and
+          border fields (a sampler filled by hand must start from aniso_sampler_default).
    0.1.0  the first release.
 */
 #ifndef ANISO_CACHE_H
@@ -367,7 +339,18 @@
 #endif
 #endif
 
-/* ---- results ------------------------------------------------------------ */
+/* Marks the names kept one release after their rename (CHANGES); define it empty to silence the warning. */
+#ifndef ANISO_DEPRECATED
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO_DEPRECATED(message) __attribute__((deprecated(message)))
+#elif defined(_MSC_VER)
+#define ANISO_DEPRECATED(message) __declspec(deprecated(message))
+#else
+#define ANISO_DEPRECATED(message)
+#endif
+#endif
+
+/* ---- results --------------------------------------------------------------------------------- */
 
 typedef enum aniso_result {
   ANISO_OK = 0,
@@ -387,7 +370,7 @@ typedef enum aniso_result {
 /* A short English description of r ("ok", "out of memory", ...); never NULL. */
 ANISODEF const char *aniso_result_string(aniso_result r);
 
-/* ---- memory with a context ------------------------------------------------ */
+/* ---- memory with a context ------------------------------------------------------------------- */
 
 /* The caller's allocator for one object (a cache or a texture), with its user pointer:
    given to an init's _with variant (NULL: ANISO_MALLOC / ANISO_FREE), kept in the
@@ -399,7 +382,7 @@ typedef struct aniso_allocator {
   void *user;
 } aniso_allocator;
 
-/* ---- the projective map --------------------------------------------------- */
+/* ---- the projective map ---------------------------------------------------------------------- */
 
 /* u = (a x + b y + c) / (g x + h y + i),  v = (d x + e y + f) / (g x + h y + i) */
 typedef struct aniso_map { double a, b, c, d, e, f, g, h, i; } aniso_map;
@@ -446,7 +429,7 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv);
 ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
                                            const double origin[3], const double axis_u[3], const double axis_v[3]);
 
-/* ---- ellipse coefficients and their caches -------------------------------- */
+/* ---- ellipse coefficients and their caches --------------------------------------------------- */
 
 typedef enum aniso_method {
   ANISO_CLASSIC,                        /* everything per pixel from formula (1); no cache */
@@ -526,8 +509,10 @@ ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, 
    memory follows the rectangle. x0, y0 may be negative. */
 ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                             const aniso_map *map, int x0, int y0, int w, int h);
-/* init_rect with the caller's allocator (NULL: ANISO_MALLOC), kept for the cache's
-   updates and its free; an allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+/* The two with the caller's allocator (NULL: ANISO_MALLOC), kept for the cache's updates and its free; an
+   allocator without both functions: ANISO_ERROR_NULL_POINTER. */
+ANISODEF aniso_result aniso_cache_init_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int w, int h, const aniso_allocator *allocator);
 ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                                  const aniso_map *map, int x0, int y0, int w, int h,
                                                  const aniso_allocator *allocator);
@@ -581,9 +566,9 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
    (EXT_texture_filter_anisotropic): up to max_anisotropy trilinear probes along the
    major axis, equally weighted (the sharpest against a box pixel filter, but it
    flickers); EWA_FAST weighs about twice as many probes by EWA's Gaussian (smooth,
-   no flicker, 2 dB under EWA; 1.3x ANISOTROPIC's time at max anisotropy 8 on the
-   bench scene, native build; 1.5x at 16 in 0.2.0); EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse,
-   the one to use with a Gaussian pixel filter. The sampler's mag_filter may replace
+   no flicker, 2 dB under EWA, at a little more than ANISOTROPIC's cost: docs/PERFORMANCE.md);
+   EWA is Heckbert's elliptical weighted average, a Gaussian over the ellipse, the one to
+   use with a Gaussian pixel filter. The sampler's mag_filter may replace
    any of them where the pixel is magnified (the major radius's level of detail at or
    below 0: see aniso_sampler) by NEAREST's or BILINEAR's read of level 0. Channels are filtered
    independently: premultiply alpha before init if it should weigh colour.
@@ -669,12 +654,12 @@ typedef struct aniso_texture {
    down, odd sizes included) down to 1 x 1, plus 2052 bytes of tables, and the decode
    tables: 1024 more for RGBA8, 384 for RGB565; one allocation. A 1024 x 1024 texture:
    22,371,668 bytes as RGBA32F, 11,186,860 as RGBA16, 5,595,480 as RGBA8, 2,798,638 as
-   RGB565 (256 x 256: 177,198). A view (aniso_texture_view_mips) allocates the tables
+   RGB565 (256 x 256: 177,198). A view (aniso_texture_view_mips_with) allocates the tables
    alone: 3076 bytes (RGBA8) or 2436 (RGB565). 0 for a bad storage, a size out of range
    or one that overflows. */
 ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h);
 /* The same for ANISO_STORAGE_RGBA32F (what aniso_texture_init_rgba32f allocates). */
-ANISODEF size_t aniso_texture_bytes(int w, int h);
+ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h);
 
 /* Copies the pixels (4 channels, any width and height from 1 to ANISO_MAX_DIMENSION,
    rows stride_bytes / stride_floats apart, 0 = tightly packed) and builds the whole
@@ -711,7 +696,7 @@ ANISODEF aniso_result aniso_texture_init_rgba32f_with(aniso_texture *t, const fl
    before (rounded down, odd sizes included) to 1 x 1, level_count of them (the full
    chain: 11 for 1024 x 1024, 1 for 1 x 1), copied as the inits above copy level 0
    (same storage, sRGB decoding, non-finite floats as 0). pixels is RGBA8 bytes for
-   _rgba8_mips, RGBA32F floats for _rgba32f_mips; stride as above, per level. Errors:
+   _rgba8_mips_with, RGBA32F floats for _rgba32f_mips_with; stride as above, per level. Errors:
    those of the inits above, per level, and ANISO_ERROR_BAD_SIZE for a chain of the
    wrong sizes or length. allocator: as for the _with inits (NULL: ANISO_MALLOC).
    Cost: the copy of every level. */
@@ -720,10 +705,10 @@ typedef struct aniso_mip_level {
   int w, h;
   int stride;   /* bytes (rgba8) or floats (rgba32f) between rows; 0 = tightly packed */
 } aniso_mip_level;
-ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                    int level_count, int srgb, const aniso_allocator *allocator);
-ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                      int level_count, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba8_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                         int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                           int level_count, const aniso_allocator *allocator);
 /* The first level_count levels of a chain (1 to the full chain, sizes as above), copied
    into the given storage; the library builds the rest of the pyramid (area averages in
    linear light, each level from the one above, then encoded into the storage: RGBA8 and
@@ -733,15 +718,16 @@ ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const an
    ANISO_STORAGE_RGB565, RGBA floats for ANISO_STORAGE_RGBA32F (srgb ignored: linear);
    stride in bytes between rows (0 = packed), a multiple of the element (2 bytes RGB565, 4
    floats), the pixels aligned to it. srgb != 0: colour is sRGB-encoded. Errors: as
-   _rgba8_mips (a chain of the wrong sizes: ANISO_ERROR_BAD_SIZE), ANISO_ERROR_BAD_ENUM for
+   _rgba8_mips_with (a chain of the wrong sizes: ANISO_ERROR_BAD_SIZE), ANISO_ERROR_BAD_ENUM for
    a storage out of range, ANISO_ERROR_BAD_STRIDE for a stride or pointer off the
    element; *t unchanged on failure. Memory: aniso_texture_storage_bytes(storage, w, h),
    one allocation. Cost: the copy, and about 0.33 w h texels averaged. */
-ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
-                                                 int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_init_mips_as_with(aniso_texture *t, aniso_storage storage,
+                                                      const aniso_mip_level *levels, int level_count, int srgb,
+                                                      const aniso_allocator *allocator);
 /* A texture that reads the caller's levels where they are (const arrays in flash, or a
    buffer the caller owns), ANISO_STORAGE_RGBA8 or ANISO_STORAGE_RGB565 only (others:
-   ANISO_ERROR_BAD_ENUM), pixels as for aniso_texture_init_mips_as but with packed rows
+   ANISO_ERROR_BAD_ENUM), pixels as for aniso_texture_init_mips_as_with but with packed rows
    only (stride 0 or exactly a row: else ANISO_ERROR_BAD_STRIDE). The data must not change
    while it is viewed. level_count may be short of the full chain (level 0 alone is the
    usual case): the filters then clamp the level of detail to the coarsest level given,
@@ -751,14 +737,31 @@ ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage
    would (a full chain reads its 1 x 1 mean). Memory: one allocation of 3076 bytes (RGBA8)
    or 2436 (RGB565), the tables; aniso_texture_free frees that alone. Cost: one pass over
    the given levels (each channel's range). Errors and allocator as above. */
-ANISODEF aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
-                                              int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF aniso_result aniso_texture_view_mips_with(aniso_texture *t, aniso_storage storage,
+                                                   const aniso_mip_level *levels, int level_count, int srgb,
+                                                   const aniso_allocator *allocator);
 /* Frees the texture's memory and zeroes it; NULL, a zeroed or a freed texture is fine
    (a never-initialized one: see MEMORY AND THREADS at the top). */
 ANISODEF void aniso_texture_free(aniso_texture *t);
 
-/* How to filter: start from aniso_sampler_default (since 0.2.0 a zero max_lod means
-   level 0, as Vulkan's maxLod), then change what differs. A field out of range never
+/* The names before 0.5.0, kept through 0.5.x: each is the function it names, the same arguments and results. */
+ANISODEF ANISO_DEPRECATED("use aniso_texture_rgba32f_bytes")
+size_t aniso_texture_bytes(int w, int h);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_init_rgba8_mips_with")
+aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count, int srgb,
+                                           const aniso_allocator *allocator);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_init_rgba32f_mips_with")
+aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count,
+                                             const aniso_allocator *allocator);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_init_mips_as_with")
+aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                        int level_count, int srgb, const aniso_allocator *allocator);
+ANISODEF ANISO_DEPRECATED("use aniso_texture_view_mips_with")
+aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                     int level_count, int srgb, const aniso_allocator *allocator);
+
+/* How to filter: start from aniso_sampler_default (a zero max_lod means level 0, as
+   Vulkan's maxLod), then change what differs. A field out of range never
    gives NaN: an unknown filter acts as ANISO_FILTER_EWA, an unknown wrap as
    ANISO_WRAP_REPEAT, max_anisotropy below 1 or NaN as 1, above ANISO_MAX_ANISOTROPY
    (infinity included) as ANISO_MAX_ANISOTROPY; a NaN lod field as its default, a
@@ -773,7 +776,7 @@ ANISODEF void aniso_texture_free(aniso_texture *t);
    texels on their line of probes, still move them to a coarser level than max_lod
    allows. With ANISO_WRAP_BORDER the last level (1 x 1) is the texture's mean
    everywhere: a footprint that covers the whole texture does not see the border. A
-   view's short chain (aniso_texture_view_mips) has no such level: its coarsest level
+   view's short chain (aniso_texture_view_mips_with) has no such level: its coarsest level
    is clamped to as max_lod would, and sees the border beyond its edges as the others.
    mag_filter (GL's magnification filter): where a pixel is magnified, that is where
    clamp(log2(major radius in level-0 texels) + lod_bias, min_lod, max_lod) <= 0 (GL's
@@ -782,7 +785,7 @@ ANISODEF void aniso_texture_free(aniso_texture *t);
    reads level 0 as ANISO_FILTER_NEAREST does and ANISO_MAG_LINEAR as
    ANISO_FILTER_BILINEAR does, bit for bit; elsewhere, and everywhere with
    ANISO_MAG_DEFAULT (0: a zero-filled sampler's) or an unknown value, the filter acts
-   alone, as before 0.3.0. */
+   alone. */
 typedef enum aniso_mag_filter { ANISO_MAG_DEFAULT = 0, ANISO_MAG_NEAREST, ANISO_MAG_LINEAR } aniso_mag_filter;
 typedef struct aniso_sampler {
   aniso_filter filter;
@@ -791,7 +794,7 @@ typedef struct aniso_sampler {
   float lod_bias;         /* added to the level of detail (default 0): + 1 reads a level coarser */
   float min_lod, max_lod; /* its bounds (defaults 0 and 1000), fractional levels allowed */
   float border[4];        /* ANISO_WRAP_BORDER's colour, linear RGBA as given (default 0, 0, 0, 0) */
-  aniso_mag_filter mag_filter; /* where magnified (since 0.3.0; default and unknown: ANISO_MAG_DEFAULT) */
+  aniso_mag_filter mag_filter; /* where magnified (default and unknown: ANISO_MAG_DEFAULT) */
 } aniso_sampler;
 
 /* EWA, repeat both ways, max anisotropy 16, no bias, lod in [0, 1000], a transparent
@@ -824,15 +827,16 @@ ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, con
                                int y, int x0, int count, float *out_rgba);
 /* The same into count * 4 bytes of RGBA8 (a game's or display's frame buffer): each
    channel rounded to the nearest byte, colour sRGB-encoded when srgb != 0 (exactly
-   rounded: a guess, or a table, and two comparisons), alpha always linear. */
+   rounded: a guess and a comparison, or a table and two), alpha always linear. */
 ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
                                      int y, int x0, int count, unsigned char *out_rgba8, int srgb);
 /* The same into count RGB565 values (a display's frame buffer: bits 15-11 red, 10-5 green,
    4-0 blue; alpha dropped): each channel clamped to [0, 1], encoded (sRGB with
    ANISO_RGB565_SRGB, else as it is) and exactly rounded to the nearest of 32 levels (red,
    blue) or 64 (green): by a table and one comparison (every float in [0, 1.5] checked in
-   the scalar, float-only and AVX-512 builds), costing less than the sRGB bytes (494
-   instructions a NEAREST pixel against 527 on a Cortex-M4F); ANISO_RGB565_SWAP swaps the two bytes of each value (SPI displays). */
+   the scalar, float-only and AVX-512 builds), cheaper than the sRGB bytes (a Cortex-M4F's
+   figures: docs/EMBEDDED.md). ANISO_RGB565_SWAP swaps the two bytes of each value (SPI
+   displays). */
 #define ANISO_RGB565_SRGB 1
 #define ANISO_RGB565_SWAP 2
 ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s,
@@ -967,6 +971,15 @@ typedef double aniso__real;
 #else
 #define ANISO__INLINE ANISO__PRIVATE
 #endif
+/* Lane arrays aligned to the widest vector. Needed, not only faster: gcc 12 -O3 -march=native
+   (AVX-512) stored with aligned moves into TRILINEAR's unaligned level array and crashed. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO__ALIGNED __attribute__((aligned(64)))
+#elif defined(_MSC_VER)
+#define ANISO__ALIGNED __declspec(align(64))
+#else
+#define ANISO__ALIGNED
+#endif
 /* Kept a call of its own: its frame is then on the stack only while it runs. */
 #if defined(__GNUC__) || defined(__clang__)
 #define ANISO__OUT_OF_LINE static __attribute__((unused, noinline))
@@ -978,7 +991,7 @@ typedef double aniso__real;
 
 /* ==== CORE IMPLEMENTATION ==== */
 
-/* ---- results ---------------------------------------------------------------- */
+/* ---- results --------------------------------------------------------------------------------- */
 
 ANISODEF const char *aniso_result_string(aniso_result r) {
   switch (r) {
@@ -997,7 +1010,7 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
   return "unknown aniso_result";
 }
 
-/* ---- memory with a context --------------------------------------------------------- */
+/* ---- memory with a context ------------------------------------------------------------------- */
 
 /* The allocator an object keeps: the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE.
    0 for one with a function missing. */
@@ -1017,7 +1030,7 @@ ANISO__PRIVATE void aniso__free(const aniso_allocator *a, void *ptr) {
   else ANISO_FREE(ptr);
 }
 
-/* ---- the projective map ------------------------------------------------------- */
+/* ---- the projective map ---------------------------------------------------------------------- */
 
 /* A screen, viewport or texture size the library accepts. */
 ANISO__PRIVATE int aniso__size_ok(int w, int h) { return w >= 1 && h >= 1 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION; }
@@ -1251,7 +1264,7 @@ ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_fro
   return ANISO_OK;
 }
 
-/* ---- derivative constants ------------------------------------------------------- */
+/* ---- derivative constants -------------------------------------------------------------------- */
 
 /* 2^-e with e the exponent of big: big times it is in [0.5, 1). */
 ANISO__PRIVATE double aniso__power_of_two_below(double big) {
@@ -1312,7 +1325,7 @@ ANISO__PRIVATE int aniso__linear_same(double p0, double p1, double q0, double q1
   return fabs((p0 + p1 * t0) - (q0 + q1 * t0)) <= tol && fabs((p0 + p1 * t1) - (q0 + q1 * t1)) <= tol;
 }
 
-/* ---- what each method keeps --------------------------------------------------------- */
+/* ---- what each method keeps ------------------------------------------------------------------ */
 
 /* Row terms (h values each), column terms (w values each), values per pixel. The
    memory formulas, the allocation and the layout all come from this one table. */
@@ -1345,7 +1358,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
   return values * size;
 }
 
-/* ---- per-pixel kernels, written once for float and once for double -------------------- */
+/* ---- per-pixel kernels, written once for float and once for double --------------------------- */
 
 /* A function of the column j along one row: at0 + step j (the double kernels, and every
    kernel outside float-only builds), or in float-only builds a float pair hi + lo plus
@@ -1551,7 +1564,7 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
   aniso__narrow(out, &e);
 }
 
-/* ---- building the cached terms (in double, stored in the cache's precision) ----------- */
+/* ---- building the cached terms (in double, stored in the cache's precision) ------------------ */
 
 ANISO__PRIVATE void aniso__put(const aniso_cache *c, size_t index, double v) {
   if (c->precision == ANISO_FLOAT) ((float *)c->memory)[index] = aniso__to_float(v);
@@ -1613,7 +1626,7 @@ ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, in
   }
 }
 
-/* ---- the cache: init, update, free ------------------------------------------------------ */
+/* ---- the cache: init, update, free ----------------------------------------------------------- */
 
 /* Sizes and the map, in the order of the contract's error list. */
 ANISO__PRIVATE aniso_result aniso__check(const aniso_map *map, int x0, int y0, int w, int h, aniso__terms *terms) {
@@ -1798,9 +1811,14 @@ ANISODEF aniso_result aniso_cache_init_rect(aniso_cache *cache, aniso_method met
   return aniso_cache_init_rect_with(cache, method, precision, map, x0, y0, w, h, NULL);
 }
 
+ANISODEF aniso_result aniso_cache_init_with(aniso_cache *cache, aniso_method method, aniso_precision precision,
+                                            const aniso_map *map, int w, int h, const aniso_allocator *allocator) {
+  return aniso_cache_init_rect_with(cache, method, precision, map, 0, 0, w, h, allocator);
+}
+
 ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                        const aniso_map *map, int w, int h) {
-  return aniso_cache_init_rect(cache, method, precision, map, 0, 0, w, h);
+  return aniso_cache_init_rect_with(cache, method, precision, map, 0, 0, w, h, NULL);
 }
 
 ANISODEF aniso_result aniso_cache_update(aniso_cache *cache, const aniso_map *map, int w, int h) {
@@ -1830,7 +1848,7 @@ ANISODEF void aniso_cache_last_rebuild_counts(const aniso_cache *cache, int *row
   if (pixels) *pixels = ok ? cache->rebuilt_pixels : 0;
 }
 
-/* ---- queries ------------------------------------------------------------------------------ */
+/* ---- queries --------------------------------------------------------------------------------- */
 
 /* Splits [x0, x0 + count) of row y into the part inside the cache's rectangle,
    [*in0, *in1) in screen columns, and what lies outside; 64-bit so that no sum
@@ -1905,21 +1923,21 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 
 /* ==== TEXTURE AND PYRAMID, FILTERS, SPANS: implementation (filters section) ==== */
 
-/* ---- SIMD: the instruction set, chosen at compile time, and the vector helpers ------- */
+/* ---- SIMD: the instruction set, chosen at compile time, and the vector helpers --------------- */
 
-/* The gates are the compiler's own macros (gcc, clang and MSVC define them for the
-   target they build for): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every
-   x86-64 build, NEON on AArch64; ANISO_NO_SIMD keeps the portable scalar code, the
-   reference every SIMD build is tested against. Two kinds of vector, each a thin set of
-   helpers, so that the code using them is written once:
+/* The gates are the compiler's own macros (gcc, clang and MSVC define them for the target they build for):
+   AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every x86-64 build, NEON on AArch64. The caller's
+   ANISO_NO_SIMD (the portable scalar code, the reference every SIMD build is tested against), ANISO_NO_AVX2
+   (at most SSE2) and ANISO_NO_AVX512 (at most AVX2) lower them; ANISO_NO_FMA keeps a * b + c in two roundings.
+   Two kinds of vector, each a thin set of helpers, so that the code using them is written once:
    - aniso__v4: the four channels of one texel (SSE2 or NEON; four floats in a struct
      in the scalar build). All texel arithmetic of the filters goes through it.
    - aniso__vd: as many doubles as the widest register holds (8, 4 or 2), for the
      span's coordinate and footprint phase; SIMD builds only. */
 #if !defined(ANISO_NO_SIMD) && !defined(ANISO_FLOAT_ONLY_ACTIVE) /* float-only: the scalar code */
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
 #define ANISO__AVX512 1
-#elif defined(__AVX2__)
+#elif defined(__AVX2__) && !defined(ANISO_NO_AVX2)
 #define ANISO__AVX2 1
 #endif
 #if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
@@ -1936,10 +1954,12 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #if defined(ANISO__SSE2) || defined(ANISO__NEON)
 #define ANISO__SIMD 1
 #endif
-/* a * b + c in one rounding where the instruction set has it */
-#if defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))
+/* The helpers' madd as one fused multiply-add where the target has it (AVX-512 and AArch64 always do; x86
+   otherwise with __FMA__), unless ANISO_NO_FMA. */
+#if !defined(ANISO_NO_FMA) && (defined(ANISO__AVX512) || defined(ANISO__NEON) || \
+                               (defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))))
 #define ANISO__FMA 1
-#if !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
+#if defined(ANISO__SSE2) && !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
 #include <immintrin.h>
 #endif
 #endif
@@ -1985,7 +2005,11 @@ ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return vaddq_f
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return vmulq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_min(aniso__v4 a, aniso__v4 b) { return vminq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return vmaxq_f32(a, b); }
+#if defined(ANISO__FMA)
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vfmaq_f32(c, a, b); }
+#else
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return vaddq_f32(vmulq_f32(a, b), c); }
+#endif
 #else
 /* Four floats; where the target has no vectors of four floats (Cortex-M: neither SSE
    nor NEON), gcc unrolls the lanes first, else its structs stayed on the stack
@@ -2067,6 +2091,9 @@ ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm512_sqrt_pd(a); 
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return (aniso__md)(a & b); }
+ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return (aniso__md)(a | b); }
+ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return _mm512_min_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm512_max_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm512_mask_blend_pd(m, b, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
@@ -2096,6 +2123,9 @@ ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm256_sqrt_pd(a); 
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm256_and_pd(a, b); }
+ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return _mm256_or_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return _mm256_min_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm256_max_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm256_blendv_pd(b, a, m); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm256_floor_pd(a); }
@@ -2138,6 +2168,9 @@ ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm_sqrt_pd(a); }
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm_cmpgt_pd(a, b); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm_cmpge_pd(a, b); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm_and_pd(a, b); }
+ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return _mm_or_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return _mm_min_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm_max_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
   return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
 }
@@ -2164,6 +2197,9 @@ ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return vsqrtq_f64(a); }
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return vcgtq_f64(a, b); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return vcgeq_f64(a, b); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return vandq_u64(a, b); }
+ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return vorrq_u64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return vminq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return vmaxq_f64(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return vbslq_f64(m, a, b); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) {
   return (int)(vgetq_lane_u64(m, 0) & 1u) | (int)((vgetq_lane_u64(m, 1) & 1u) << 1);
@@ -2189,7 +2225,13 @@ ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return _mm512_
 ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return _mm512_sub_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return _mm512_mul_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm512_div_ps(a, b); }
+#if defined(ANISO__FMA)
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm512_fmadd_ps(a, b, c); }
+#else
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) {
+  return _mm512_add_ps(_mm512_mul_ps(a, b), c);
+}
+#endif
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm512_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
@@ -2219,6 +2261,34 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
 }
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(_mm512_cvttps_epi32(a), _mm512_set1_epi32(127)), 23));
+}
+ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm512_sqrt_ps(a); }
+ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
+  __m512 m0 = _mm512_loadu_ps(p), m1 = _mm512_loadu_ps(p + 16);
+  __m512 m2 = _mm512_loadu_ps(p + 32), m3 = _mm512_loadu_ps(p + 48);
+  /* n[i]'s block k: lane 4 k + i's four; then each block transposed */
+  __m512 t0 = _mm512_shuffle_f32x4(m0, m1, 0x44), t1 = _mm512_shuffle_f32x4(m2, m3, 0x44);
+  __m512 t2 = _mm512_shuffle_f32x4(m0, m1, 0xee), t3 = _mm512_shuffle_f32x4(m2, m3, 0xee);
+  __m512 n0 = _mm512_shuffle_f32x4(t0, t1, 0x88), n1 = _mm512_shuffle_f32x4(t0, t1, 0xdd);
+  __m512 n2 = _mm512_shuffle_f32x4(t2, t3, 0x88), n3 = _mm512_shuffle_f32x4(t2, t3, 0xdd);
+  __m512d q0 = _mm512_castps_pd(_mm512_unpacklo_ps(n0, n1)), q1 = _mm512_castps_pd(_mm512_unpackhi_ps(n0, n1));
+  __m512d q2 = _mm512_castps_pd(_mm512_unpacklo_ps(n2, n3)), q3 = _mm512_castps_pd(_mm512_unpackhi_ps(n2, n3));
+  *a = _mm512_castpd_ps(_mm512_unpacklo_pd(q0, q2));
+  *b = _mm512_castpd_ps(_mm512_unpackhi_pd(q0, q2));
+  *c = _mm512_castpd_ps(_mm512_unpacklo_pd(q1, q3));
+  *d = _mm512_castpd_ps(_mm512_unpackhi_pd(q1, q3));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup(const float *table, aniso__vf i) { /* table[i], i integer-valued, >= 0 */
+  return _mm512_i32gather_ps(_mm512_cvttps_epi32(i), table, 4);
+}
+ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__vf g, aniso__vf b, aniso__vf a) {
+  __m512i rg = _mm512_or_si512(_mm512_cvttps_epi32(r), _mm512_slli_epi32(_mm512_cvttps_epi32(g), 8));
+  __m512i ba = _mm512_or_si512(_mm512_slli_epi32(_mm512_cvttps_epi32(b), 16),
+                               _mm512_slli_epi32(_mm512_cvttps_epi32(a), 24));
+  _mm512_storeu_si512((void *)o, _mm512_or_si512(rg, ba));
+}
+ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) {
+  _mm256_storeu_si256((__m256i *)(void *)o, _mm512_cvtepi32_epi16(_mm512_cvttps_epi32(a)));
 }
 #elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
 #define ANISO__VF 8
@@ -2265,6 +2335,33 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(a), _mm256_set1_epi32(127)), 23));
 }
+ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm256_sqrt_ps(a); }
+ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
+  __m256 m0 = _mm256_loadu_ps(p), m1 = _mm256_loadu_ps(p + 8);
+  __m256 m2 = _mm256_loadu_ps(p + 16), m3 = _mm256_loadu_ps(p + 24);
+  /* n[i]'s half k: lane 4 k + i's four; then each half transposed */
+  __m256 n0 = _mm256_permute2f128_ps(m0, m2, 0x20), n1 = _mm256_permute2f128_ps(m0, m2, 0x31);
+  __m256 n2 = _mm256_permute2f128_ps(m1, m3, 0x20), n3 = _mm256_permute2f128_ps(m1, m3, 0x31);
+  __m256d q0 = _mm256_castps_pd(_mm256_unpacklo_ps(n0, n1)), q1 = _mm256_castps_pd(_mm256_unpackhi_ps(n0, n1));
+  __m256d q2 = _mm256_castps_pd(_mm256_unpacklo_ps(n2, n3)), q3 = _mm256_castps_pd(_mm256_unpackhi_ps(n2, n3));
+  *a = _mm256_castpd_ps(_mm256_unpacklo_pd(q0, q2));
+  *b = _mm256_castpd_ps(_mm256_unpackhi_pd(q0, q2));
+  *c = _mm256_castpd_ps(_mm256_unpacklo_pd(q1, q3));
+  *d = _mm256_castpd_ps(_mm256_unpackhi_pd(q1, q3));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup(const float *table, aniso__vf i) { /* table[i], i integer-valued, >= 0 */
+  return _mm256_i32gather_ps(table, _mm256_cvttps_epi32(i), 4);
+}
+ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__vf g, aniso__vf b, aniso__vf a) {
+  __m256i rg = _mm256_or_si256(_mm256_cvttps_epi32(r), _mm256_slli_epi32(_mm256_cvttps_epi32(g), 8));
+  __m256i ba = _mm256_or_si256(_mm256_slli_epi32(_mm256_cvttps_epi32(b), 16),
+                               _mm256_slli_epi32(_mm256_cvttps_epi32(a), 24));
+  _mm256_storeu_si256((__m256i *)(void *)o, _mm256_or_si256(rg, ba));
+}
+ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in [0, 65535] */
+  __m256i i = _mm256_cvttps_epi32(a), packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(i, i), 0x08);
+  _mm_storeu_si128((__m128i *)(void *)o, _mm256_castsi256_si128(packed));
+}
 #elif defined(ANISO__SSE2)
 #define ANISO__VF 4
 typedef __m128 aniso__vf;
@@ -2308,6 +2405,30 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(127)), 23));
 }
+ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm_sqrt_ps(a); }
+ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
+  __m128 m0 = _mm_loadu_ps(p), m1 = _mm_loadu_ps(p + 4), m2 = _mm_loadu_ps(p + 8), m3 = _mm_loadu_ps(p + 12);
+  __m128d q0 = _mm_castps_pd(_mm_unpacklo_ps(m0, m1)), q1 = _mm_castps_pd(_mm_unpackhi_ps(m0, m1));
+  __m128d q2 = _mm_castps_pd(_mm_unpacklo_ps(m2, m3)), q3 = _mm_castps_pd(_mm_unpackhi_ps(m2, m3));
+  *a = _mm_castpd_ps(_mm_unpacklo_pd(q0, q2));
+  *b = _mm_castpd_ps(_mm_unpackhi_pd(q0, q2));
+  *c = _mm_castpd_ps(_mm_unpacklo_pd(q1, q3));
+  *d = _mm_castpd_ps(_mm_unpackhi_pd(q1, q3));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup(const float *table, aniso__vf i) { /* table[i], i integer-valued, >= 0 */
+  int k[4];
+  _mm_storeu_si128((__m128i *)(void *)k, _mm_cvttps_epi32(i));
+  return _mm_setr_ps(table[k[0]], table[k[1]], table[k[2]], table[k[3]]);
+}
+ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__vf g, aniso__vf b, aniso__vf a) {
+  __m128i rg = _mm_or_si128(_mm_cvttps_epi32(r), _mm_slli_epi32(_mm_cvttps_epi32(g), 8));
+  __m128i ba = _mm_or_si128(_mm_slli_epi32(_mm_cvttps_epi32(b), 16), _mm_slli_epi32(_mm_cvttps_epi32(a), 24));
+  _mm_storeu_si128((__m128i *)(void *)o, _mm_or_si128(rg, ba));
+}
+ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in [0, 65535]: signed packs, 2^15 off */
+  __m128i i = _mm_sub_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(32768));
+  _mm_storel_epi64((__m128i *)(void *)o, _mm_xor_si128(_mm_packs_epi32(i, i), _mm_set1_epi16(-32768)));
+}
 #elif defined(ANISO__NEON)
 #define ANISO__VF 4
 typedef float32x4_t aniso__vf;
@@ -2319,7 +2440,11 @@ ANISO__INLINE aniso__vf aniso__vf_add(aniso__vf a, aniso__vf b) { return vaddq_f
 ANISO__INLINE aniso__vf aniso__vf_sub(aniso__vf a, aniso__vf b) { return vsubq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_mul(aniso__vf a, aniso__vf b) { return vmulq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return vdivq_f32(a, b); }
+#if defined(ANISO__FMA)
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return vfmaq_f32(c, a, b); }
+#else
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return vaddq_f32(vmulq_f32(a, b), c); }
+#endif
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
@@ -2349,9 +2474,158 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return vreinterpretq_f32_s32(vshlq_n_s32(vaddq_s32(vcvtq_s32_f32(a), vdupq_n_s32(127)), 23));
 }
+ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return vsqrtq_f32(a); }
+ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
+  float32x4x4_t q = vld4q_f32(p);
+  *a = q.val[0];
+  *b = q.val[1];
+  *c = q.val[2];
+  *d = q.val[3];
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup(const float *table, aniso__vf i) { /* table[i], i integer-valued, >= 0 */
+  int32x4_t k = vcvtq_s32_f32(i);
+  aniso__vf r = vdupq_n_f32(table[vgetq_lane_s32(k, 0)]);
+  r = vsetq_lane_f32(table[vgetq_lane_s32(k, 1)], r, 1);
+  r = vsetq_lane_f32(table[vgetq_lane_s32(k, 2)], r, 2);
+  return vsetq_lane_f32(table[vgetq_lane_s32(k, 3)], r, 3);
+}
+ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__vf g, aniso__vf b, aniso__vf a) {
+  uint8x8_t rg = vmovn_u16(vcombine_u16(vmovn_u32(vcvtq_u32_f32(r)), vmovn_u32(vcvtq_u32_f32(g))));
+  uint8x8_t ba = vmovn_u16(vcombine_u16(vmovn_u32(vcvtq_u32_f32(b)), vmovn_u32(vcvtq_u32_f32(a))));
+  uint8x8x2_t rb_ga = vzip_u8(rg, ba), px = vzip_u8(rb_ga.val[0], rb_ga.val[1]); /* r b r b .., g a g a .. */
+  vst1q_u8(o, vcombine_u8(px.val[0], px.val[1]));
+}
+ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { vst1_u16(o, vmovn_u32(vcvtq_u32_f32(a))); }
 #endif
 
-/* ---- texture and pyramid ------------------------------------------------------------- */
+/* The probes' 16-bit taps (aniso__probe_read): SIMD builds only. */
+#if defined(ANISO__SIMD)
+/* The lane wrap, one body for double lanes (aniso__vd_wrap2) and float lanes (aniso__vf_wrap2):
+   integer-valued lanes x and x + 1 onto 0..n-1 as aniso__wrap_index puts them (exact while
+   |x| < 2^30 in double, 2^24 in float; inv: 1 / n). Where x is known to lie in [-1, 2n] (a
+   coordinate reduced to its period: reduced) repeat and mirror need no quotient. Clamp and
+   border clamp; *off0, *off1: the border's lanes of x, of x + 1, off the axis (none otherwise). */
+#define ANISO__DEFINE_WRAP2(P, V, Q, M)                                                                               \
+  ANISO__INLINE void aniso__##P##_wrap2(V x, V n, V inv, aniso_wrap mode, int reduced, V *x0, V *x1, M *off0,   \
+                                        M *off1) {                                                             \
+    const V zero = aniso__##P##_set1(0), one = aniso__##P##_set1(1), last = aniso__##P##_sub(n, one);          \
+    V next = aniso__##P##_add(x, one);                                                                         \
+    *off0 = *off1 = aniso__##P##_gt(zero, zero);                                                               \
+    if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {                                              \
+      int mirror = mode == ANISO_WRAP_MIRROR;                                                                  \
+      V period = mirror ? aniso__##P##_add(n, n) : n, end = aniso__##P##_sub(period, one), m = x, m1;          \
+      if (!reduced) { /* m = x - q period, exact: integers */                                                  \
+        V q = aniso__##P##_mul(x, mirror ? aniso__##P##_mul(inv, aniso__##P##_set1(0.5)) : inv);               \
+        m = aniso__##P##_sub(x, aniso__##P##_mul(aniso__##P##_floor(q), period));                              \
+      }                                                                                                        \
+      m = aniso__##P##_select(aniso__##P##_gt(zero, m), aniso__##P##_add(m, period), m); /* q's rounding */   \
+      m = aniso__##P##_select(aniso__##P##_ge(m, period), aniso__##P##_sub(m, period), m);                     \
+      m1 = aniso__##P##_select(aniso__##P##_ge(m, end), zero, aniso__##P##_add(m, one));                       \
+      if (mirror) { /* the second half of the period runs back */                                              \
+        m = aniso__##P##_select(aniso__##P##_ge(m, n), aniso__##P##_sub(end, m), m);                           \
+        m1 = aniso__##P##_select(aniso__##P##_ge(m1, n), aniso__##P##_sub(end, m1), m1);                       \
+      }                                                                                                        \
+      *x0 = m;                                                                                                 \
+      *x1 = m1;                                                                                                \
+      return;                                                                                                  \
+    }                                                                                                          \
+    *x0 = aniso__##P##_min(aniso__##P##_max(x, zero), last);                                                   \
+    *x1 = aniso__##P##_min(aniso__##P##_max(next, zero), last);                                                \
+    if (mode != ANISO_WRAP_BORDER) return;                                                                     \
+    *off0 = aniso__##Q##_or(aniso__##P##_gt(zero, x), aniso__##P##_gt(x, last));                               \
+    *off1 = aniso__##Q##_or(aniso__##P##_gt(zero, next), aniso__##P##_gt(next, last));                         \
+  }
+ANISO__DEFINE_WRAP2(vd, aniso__vd, md, aniso__md)
+ANISO__DEFINE_WRAP2(vf, aniso__vf, mf, aniso__mf)
+
+/* A coordinate reduced to its period in double lanes, as aniso__texel_centre reduces it:
+   repeat's 1, mirror's 2 (forwards, then back); clamp and border as it is. */
+ANISO__INLINE aniso__vd aniso__vd_period(aniso__vd x, aniso_wrap mode) {
+  if (mode == ANISO_WRAP_MIRROR)
+    return aniso__vd_sub(x, aniso__vd_mul(aniso__vd_set1(2.0), aniso__vd_floor(aniso__vd_mul(aniso__vd_set1(0.5), x))));
+  return mode == ANISO_WRAP_REPEAT ? aniso__vd_sub(x, aniso__vd_floor(x)) : x;
+}
+
+/* A probe's four taps of 16-bit texels times their weights (w: the four), summed over
+   probes: each row's two texels in one 16-byte row (aniso__row16: one load where they
+   lie beside each other, else two 8-byte loads); with AVX-512 the four taps fill one
+   register, with AVX2 two, else four aniso__v4. */
+#if defined(ANISO__SSE2)
+typedef __m128i aniso__row16;
+ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return _mm_loadu_si128((const __m128i *)(const void *)p); }
+ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
+  return _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)p), _mm_loadl_epi64((const __m128i *)(const void *)q));
+}
+#else
+typedef uint16x8_t aniso__row16;
+ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return vld1q_u16(p); }
+ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
+  return vcombine_u16(vld1_u16(p), vld1_u16(q));
+}
+#endif
+#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
+typedef __m512 aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) { return _mm512_setzero_ps(); }
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  __m512 x = _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(row0), row1, 1)));
+  __m512 each = _mm512_permutexvar_ps(_mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0),
+                                      _mm512_castps128_ps512(_mm_loadu_ps(w)));
+  return aniso__vf_madd(x, each, sum);
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  __m256 half = _mm256_add_ps(_mm512_castps512_ps256(sum), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(sum), 1)));
+  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
+}
+#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
+typedef struct aniso__taps4 { __m256 top, bottom; } aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
+  aniso__taps4 z;
+  z.top = z.bottom = _mm256_setzero_ps();
+  return z;
+}
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  __m256 each = _mm256_castps128_ps256(_mm_loadu_ps(w));
+  sum.top = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row0)),
+                           _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1)), sum.top);
+  sum.bottom = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row1)),
+                              _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(2, 2, 2, 2, 3, 3, 3, 3)), sum.bottom);
+  return sum;
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  __m256 half = _mm256_add_ps(sum.top, sum.bottom);
+  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
+}
+#else
+typedef struct aniso__taps4 { aniso__v4 tap[4]; } aniso__taps4;
+ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
+  aniso__taps4 z;
+  z.tap[0] = z.tap[1] = z.tap[2] = z.tap[3] = aniso__v4_set1(0.0f);
+  return z;
+}
+#if defined(ANISO__SSE2)
+ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
+  return _mm_cvtepi32_ps(second ? _mm_unpackhi_epi16(row, _mm_setzero_si128()) : _mm_unpacklo_epi16(row, _mm_setzero_si128()));
+}
+#else
+ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
+  return vcvtq_f32_u32(vmovl_u16(second ? vget_high_u16(row) : vget_low_u16(row)));
+}
+#endif
+ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
+  sum.tap[0] = aniso__v4_madd(aniso__row16_texel(row0, 0), aniso__v4_set1(w[0]), sum.tap[0]);
+  sum.tap[1] = aniso__v4_madd(aniso__row16_texel(row0, 1), aniso__v4_set1(w[1]), sum.tap[1]);
+  sum.tap[2] = aniso__v4_madd(aniso__row16_texel(row1, 0), aniso__v4_set1(w[2]), sum.tap[2]);
+  sum.tap[3] = aniso__v4_madd(aniso__row16_texel(row1, 1), aniso__v4_set1(w[3]), sum.tap[3]);
+  return sum;
+}
+ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
+  return aniso__v4_add(aniso__v4_add(sum.tap[0], sum.tap[2]), aniso__v4_add(sum.tap[1], sum.tap[3]));
+}
+#endif
+
+#endif
+
+/* ---- texture and pyramid --------------------------------------------------------------------- */
 
 #define ANISO__EWA_TABLE 256     /* Gaussian weights over Q in [0, 1), one more (0) beyond */
 #define ANISO__EWA_ALPHA 2.0     /* weight exp(-alpha r^2), r = 1 at the ellipse's edge */
@@ -2399,7 +2673,10 @@ ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h)
   return texels * each + tables;
 }
 
-ANISODEF size_t aniso_texture_bytes(int w, int h) { return aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, w, h); }
+ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h) {
+  return aniso_texture_storage_bytes(ANISO_STORAGE_RGBA32F, w, h);
+}
+ANISODEF size_t aniso_texture_bytes(int w, int h) { return aniso_texture_rgba32f_bytes(w, h); }
 
 ANISO__PRIVATE double aniso__srgb_decode(double c) {
   return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
@@ -2556,7 +2833,7 @@ ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const v
                                                  int stride, size_t per_texel, size_t element, size_t *row) {
   size_t packed;
   if (!t || !pixels) return ANISO_ERROR_NULL_POINTER;
-  if (aniso_texture_bytes(w, h) == 0) return ANISO_ERROR_BAD_SIZE;
+  if (aniso_texture_rgba32f_bytes(w, h) == 0) return ANISO_ERROR_BAD_SIZE;
   if (element > 1) {
     if (stride % (int)element != 0 || (uintptr_t)pixels % element != 0) return ANISO_ERROR_BAD_STRIDE;
     stride /= (int)element;
@@ -2775,24 +3052,44 @@ ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *
   return aniso_texture_init_rgba32f_with(t, pixels, w, h, stride_floats, NULL);
 }
 
-ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                    int level_count, int srgb, const aniso_allocator *allocator) {
+ANISODEF aniso_result aniso_texture_init_rgba8_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                         int level_count, int srgb, const aniso_allocator *allocator) {
   return aniso__texture_init(t, levels, level_count, ANISO__WHOLE_CHAIN, ANISO_STORAGE_RGBA16, srgb, allocator);
 }
 
-ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels,
-                                                      int level_count, const aniso_allocator *allocator) {
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips_with(aniso_texture *t, const aniso_mip_level *levels,
+                                                           int level_count, const aniso_allocator *allocator) {
   return aniso__texture_init(t, levels, level_count, ANISO__WHOLE_CHAIN, ANISO_STORAGE_RGBA32F, 0, allocator);
 }
 
-ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
-                                                 int level_count, int srgb, const aniso_allocator *allocator) {
+ANISODEF aniso_result aniso_texture_init_mips_as_with(aniso_texture *t, aniso_storage storage,
+                                                      const aniso_mip_level *levels, int level_count, int srgb,
+                                                      const aniso_allocator *allocator) {
   return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES, storage, srgb, allocator);
 }
 
+ANISODEF aniso_result aniso_texture_view_mips_with(aniso_texture *t, aniso_storage storage,
+                                                   const aniso_mip_level *levels, int level_count, int srgb,
+                                                   const aniso_allocator *allocator) {
+  return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES | ANISO__VIEW, storage, srgb, allocator);
+}
+
+/* The names before 0.5.0 (deprecated). */
+ANISODEF aniso_result aniso_texture_init_rgba8_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count,
+                                                    int srgb, const aniso_allocator *allocator) {
+  return aniso_texture_init_rgba8_mips_with(t, levels, level_count, srgb, allocator);
+}
+ANISODEF aniso_result aniso_texture_init_rgba32f_mips(aniso_texture *t, const aniso_mip_level *levels, int level_count,
+                                                      const aniso_allocator *allocator) {
+  return aniso_texture_init_rgba32f_mips_with(t, levels, level_count, allocator);
+}
+ANISODEF aniso_result aniso_texture_init_mips_as(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
+                                                 int level_count, int srgb, const aniso_allocator *allocator) {
+  return aniso_texture_init_mips_as_with(t, storage, levels, level_count, srgb, allocator);
+}
 ANISODEF aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, const aniso_mip_level *levels,
                                               int level_count, int srgb, const aniso_allocator *allocator) {
-  return aniso__texture_init(t, levels, level_count, ANISO__BYTE_STRIDES | ANISO__VIEW, storage, srgb, allocator);
+  return aniso_texture_view_mips_with(t, storage, levels, level_count, srgb, allocator);
 }
 
 ANISODEF void aniso_texture_free(aniso_texture *t) {
@@ -2804,7 +3101,7 @@ ANISODEF void aniso_texture_free(aniso_texture *t) {
 ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
   return t && t->initialized == 1 && t->memory && t->levels >= 1 && t->levels <= ANISO__MAX_LEVELS;
 }
-/* ---- texel access and wrapping ------------------------------------------------------- */
+/* ---- texel access and wrapping --------------------------------------------------------------- */
 
 ANISO__PRIVATE int aniso__mod(int i, int n) {
   int k = i % n;
@@ -2934,7 +3231,7 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
 }
 
 
-/* ---- the footprint and the level ----------------------------------------------------- */
+/* ---- the footprint and the level ------------------------------------------------------------- */
 
 /* The filters left out at compile time (ANISO_NO_* at the top): bit f for filter f, and
    what a left-out filter becomes, the next one down in EWA, EWA_FAST, ANISOTROPIC,
@@ -3081,6 +3378,305 @@ ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, aniso__re
   *dt = n > 0 ? vt / n : 0;
 }
 
+/* ---- a chunk of pixels: its coordinates and footprints --------------------------------------- */
+
+/* Pixels a span call works on at a time, on its stack (ANISO_SPAN_CHUNK, a multiple of 8
+   from 8 to 64): 64 by default, 16 in float-only builds, whose callers are small
+   stacks (about 3 KB there: see FLOAT-ONLY at the top). Fewer pixels, less stack, a
+   little more set-up per pixel; the values do not change. */
+#ifndef ANISO_SPAN_CHUNK
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+#define ANISO_SPAN_CHUNK 16
+#else
+#define ANISO_SPAN_CHUNK 64
+#endif
+#endif
+#if ANISO_SPAN_CHUNK < 8 || ANISO_SPAN_CHUNK > 64 || ANISO_SPAN_CHUNK % 8 != 0
+#error "ANISO_SPAN_CHUNK must be a multiple of 8 from 8 to 64"
+#endif
+#define ANISO__CHUNK ANISO_SPAN_CHUNK /* a multiple of every ANISO__VD */
+/* A bit a pixel of a chunk: 32 bits where they suffice (a 64-bit shift is a library-free
+   but 9-instruction affair on a Cortex-M4F, per pixel and pass). */
+#if ANISO__CHUNK <= 32
+typedef uint32_t aniso__pixels;
+#else
+typedef unsigned long long aniso__pixels;
+#endif
+
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* hi + lo plus x, kept exactly as a pair (a two-sum). */
+ANISO__INLINE void aniso__pair_add(float *hi, float *lo, float x) {
+  float s = *hi + x, b = s - *hi;
+  *lo += (*hi - (s - b)) + (x - b);
+  *hi = s;
+}
+/* x rounded towards zero to its top `bits` significant bits (its other mantissa bits cleared). */
+ANISO__INLINE float aniso__top_bits(float x, int bits) {
+  uint32_t b;
+  memcpy(&b, &x, sizeof b);
+  b &= ~((1u << (24 - bits)) - 1u);
+  memcpy(&x, &b, sizeof b);
+  return x;
+}
+
+/* Float-only coordinates over a block of 64 columns of a row (blocks counted from the
+   cache's first column, so a pixel's block does not depend on the span): Dn and the
+   numerators of u and v as float pairs at the block's first column, the numerators
+   less k Dn (and l Dn for v), k an even integer near u there where the wrap repeats or
+   mirrors (period 2 serves both): u - k reads the same texels, and its fraction keeps
+   float's precision however many times the texture repeats (up to 2^23 times; beyond,
+   u as it is). The numerators' steps, less k times Dn's, are kept as pairs too (the
+   high part 9 bits: its products with the column are exact). Where u - k still exceeds
+   16 at a column (a horizon tilted across the block: u runs far from the k of its first
+   column), that column's own pair is reduced again (aniso__block_uv), so that u keeps
+   its fraction there too. */
+typedef struct aniso__uv_block {
+  float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
+  float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
+  int reduced;                    /* bit c: axis c repeats or mirrors (its numerator reduced) */
+} aniso__uv_block;
+/* The numerator pair (hi, lo) less kk Dn, Dn the pair (dh, dl) > 0, for an even kk near
+   (hi + lo) / Dn, in two passes (the second takes what the first left, up to the
+   quotient's top bits' unit); kk has 12 significant bits, so that its products with
+   Dn's high part, split into two 12-bit halves, and with a 9-bit step are exact. The
+   step pair (sth, stl) loses kk times Dn's step (dxh, dxl) alike. */
+ANISO__INLINE void aniso__pair_reduce(float *hi, float *lo, float dh, float dl, float *sth, float *stl, float dxh,
+                                      float dxl) {
+  float top = aniso__top_bits(dh, 12);
+  int pass;
+  for (pass = 0; pass < 2; pass++) {
+    float q = (*hi + *lo) / (dh + dl), kk;
+    if (!(fabsf(q) < 8388608.0f)) break;
+    kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
+    aniso__pair_add(hi, lo, -kk * top);
+    aniso__pair_add(hi, lo, -kk * (dh - top));
+    *lo -= kk * dl;
+    aniso__pair_add(sth, stl, -kk * dxh);
+    *stl -= kk * dxl;
+  }
+}
+ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_block *b) {
+  const aniso__line_f *num[2];
+  float t = (float)j0;
+  int c;
+  num[0] = &r->nu;
+  num[1] = &r->nv;
+  b->dh = r->dm.hi;
+  b->dl = r->dm.lo + r->dm.x_lo * t;
+  aniso__pair_add(&b->dh, &b->dl, r->dm.x_hi * t); /* x_hi t is exact */
+  b->dxh = r->dm.x_hi;
+  b->dxl = r->dm.x_lo;
+  b->reduced = 0;
+  for (c = 0; c < 2; c++) {
+    aniso_wrap wrap = c ? p->wrap_v : p->wrap_u;
+    float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, sth = num[c]->x_hi, stl = num[c]->x_lo;
+    aniso__pair_add(&hi, &lo, num[c]->x_hi * t);
+    if ((wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f) {
+      aniso__pair_reduce(&hi, &lo, b->dh, b->dl, &sth, &stl, b->dxh, b->dxl);
+      b->reduced |= 1 << c;
+    }
+    b->nh[c] = hi;
+    b->nl[c] = lo;
+    b->sh[c] = aniso__top_bits(sth, 9);
+    b->sl[c] = (sth - b->sh[c]) + stl;
+  }
+}
+/* Axis c's (u or v, less an even integer) at column t of the block, reduced at that column:
+   the numerator's and Dn's pairs there (the steps' high parts times t exact), then
+   aniso__pair_reduce; inv: 1 / Dn. */
+ANISO__PRIVATE float aniso__block_reduced(const aniso__uv_block *b, int c, float ft, float inv) {
+  float hi = b->nh[c], lo = b->nl[c] + b->sl[c] * ft, dh = b->dh, dl = b->dl + b->dxl * ft, sth = 0.0f, stl = 0.0f;
+  aniso__pair_add(&hi, &lo, b->sh[c] * ft);
+  aniso__pair_add(&dh, &dl, b->dxh * ft);
+  if (dh > 0.0f) aniso__pair_reduce(&hi, &lo, dh, dl, &sth, &stl, 0.0f, 0.0f);
+  return (hi + lo) * inv;
+}
+/* (u - k, v - l) at column j0 + t of the block, and its Dn; 0 where aniso__map_uv gives none. */
+ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v, float *dn) {
+  float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), inv, uu, vv;
+  *dn = dm;
+  if (!(dm > 0.0f)) return 0; /* also rejects NaN */
+  inv = 1.0f / dm; /* one division: a reciprocal's rounding is within float's tolerances */
+  uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
+  vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) * inv;
+  if (!isfinite(uu) || !isfinite(vv)) return 0;
+  if ((b->reduced & 1) && !(fabsf(uu) <= 16.0f)) uu = aniso__block_reduced(b, 0, ft, inv);
+  if ((b->reduced & 2) && !(fabsf(vv) <= 16.0f)) vv = aniso__block_reduced(b, 1, ft, inv);
+  *u = uu;
+  *v = vv;
+  return 1;
+}
+#endif
+
+/* What a span keeps of its row's coordinates from chunk to chunk: in float-only builds
+   the row's float pairs and the block of 64 columns last used (aniso__uv_block). */
+typedef struct aniso__uv_walk {
+  int block_at; /* the block's first column in the cache, -1 before the first */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  aniso__row_f row;
+  aniso__uv_block block;
+#endif
+} aniso__uv_walk;
+
+/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
+   from x (the spans; walk the span's, aniso__uv_walk_start), or with map NULL the
+   caller's u[k], v[k] (aniso_sample_n). */
+typedef struct aniso__coords {
+  const aniso_map *map;
+  const aniso_cache *cache; /* the map's cache (float-only builds take the coordinates from its float pairs) */
+  int y, x;
+  const float *u, *v;
+  aniso__uv_walk *walk;
+} aniso__coords;
+
+/* The walk of row y of cache c, before its first chunk. */
+ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c, int y) {
+  w->block_at = -1;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  memset(&w->block, 0, sizeof w->block); /* set before its first use: gcc cannot see that */
+  aniso__row_of_f(c, y - c->y0, 1, &w->row);
+#else
+  (void)c;
+  (void)y;
+#endif
+}
+/* Pixel k's (u, v) and, from the map, its Dn in the scale of the cache's valid range
+   (aniso__valid_range; 0 for the caller's coordinates); 0 where it has none. */
+ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__params *p, int k, aniso__real *u,
+                                    aniso__real *v, aniso__real *dn) {
+  if (!src->map) {
+    *u = (aniso__real)src->u[k];
+    *v = (aniso__real)src->v[k];
+    *dn = 0;
+    return 1;
+  }
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  {
+    aniso__uv_walk *w = src->walk;
+    int j = src->x - src->cache->x0 + k;
+    if ((j & ~63) != w->block_at) aniso__uv_block_at(&w->row, w->block_at = j & ~63, p, &w->block);
+    return aniso__block_uv(&w->block, j - w->block_at, u, v, dn);
+  }
+#else
+  {
+    const aniso_map *m = src->map;
+    double x = (double)src->x + k + 0.5, y = src->y + 0.5;
+    (void)p;
+    *dn = m->g * x + m->h * y + m->i;
+    return aniso__map_uv(m, x, y, u, v);
+  }
+#endif
+}
+
+#if defined(ANISO__SIMD)
+/* A chunk between the phases of a SIMD build, one array per quantity (what the vector
+   kernels load and store): the coordinates, and the footprint as aniso__footprint. */
+#define ANISO__CHUNK_VF ((ANISO__CHUNK + ANISO__VF - 1) / ANISO__VF * ANISO__VF) /* whole groups of float lanes */
+typedef struct aniso__block {
+  double u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF]; /* (ANISOTROPIC and EWA_FAST load a group's lanes at once) */
+  double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
+  double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
+  double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later filters' plans' */
+  unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
+} aniso__block;
+
+/* Pixel k's footprint, for the filters after TRILINEAR (the others' blocks lack it). */
+ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__footprint *f) {
+  f->at = B->at[k];
+  f->bt = B->bt[k];
+  f->ct = B->ct[k];
+  f->lmin = B->lmin[k];
+  f->major2 = B->major2[k];
+  f->minor2 = B->minor2[k];
+  f->unbounded = (int)((B->unbounded >> k) & 1u);
+}
+
+/* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
+   the operations of aniso_map_uv and aniso__prepare in the same order, so the same
+   values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
+   modes). Every lane runs the same code; the lanes past n see the invalid ellipse
+   and are not used. The coordinates come from the map at the centres of row y from x,
+   or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
+   is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
+   TRILINEAR radius2 too, the later filters all but radius2. */
+ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
+                                           const aniso_ellipse *e, int filter, aniso__block *B) {
+  static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
+  const aniso_map *m = src->map ? src->map : &none;
+  int y = src->y, x = src->x;
+  float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
+  double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd quarter = aniso__vd_set1(0.25), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
+  const aniso__vd yc = aniso__vd_set1(y + 0.5), huge = aniso__vd_set1(1e30);
+  const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
+  const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
+  const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
+  int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  B->done = B->unbounded = 0u;
+  for (k = 0; k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
+    int in = k < n;
+    fA[k] = in ? e[k].A : 0.0f;
+    fB[k] = in ? e[k].B : 0.0f;
+    fC[k] = in ? e[k].C : 0.0f;
+    fF[k] = in ? e[k].F : 0.0f;
+    xs[k] = (double)x + k + 0.5;
+    if (!src->map) {
+      B->u[k] = in ? (double)src->u[k] : 0.0;
+      B->v[k] = in ? (double)src->v[k] : 0.0;
+    }
+  }
+  for (k = 0; k < lanes; k += ANISO__VD) {
+    aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), Bc = aniso__vd_load_float(fB + k);
+    aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
+    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi), uu, vv;
+    if (src->map) {
+      uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
+      vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
+    } else {
+      uu = aniso__vd_load(B->u + k);
+      vv = aniso__vd_load(B->v + k);
+    }
+    aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
+    aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
+    aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
+    aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax;
+    aniso__md ok;
+    det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
+    lmax = aniso__vd_add(aniso__vd_mul(half, aniso__vd_add(at, ct)),
+                         aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
+    /* finite: x - x is 0, not NaN */
+    ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
+    aniso__vd_store(B->u + k, uu);
+    aniso__vd_store(B->v + k, vv);
+    B->done |= (unsigned long long)aniso__md_bits(ok) << k;
+    if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
+      aniso__md wide = aniso__vd_gt(det, zero);
+      aniso__vd major2 = aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
+      aniso__md bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
+      if (filter == ANISO_FILTER_TRILINEAR) {
+        aniso__vd_store(B->radius2 + k, aniso__vd_select(bounded, major2, aniso__vd_set1(1e300)));
+        continue;
+      }
+      aniso__vd_store(B->at + k, at);
+      aniso__vd_store(B->bt + k, bt);
+      aniso__vd_store(B->ct + k, ct);
+      aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
+      aniso__vd_store(B->major2 + k, major2);
+      aniso__vd_store(B->minor2 + k, aniso__vd_div(F, lmax));
+      B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
+    }
+  }
+  if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
+}
+
+#endif
+
 /* log2 of a positive normal x, to about 1e-10, without libm (whose log2 took a tenth of
    trilinear's time) and without a division: x = 2^e m with m in [1, 2), and
    m = (1 + r) / inv with inv picked by m's top four bits (|r| < 1/32), so
@@ -3203,7 +3799,69 @@ ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__para
 }
 #endif
 
-/* ---- the filters ------------------------------------------------------------------------ */
+/* ---- the filters: their results, their plans ------------------------------------------------- */
+
+/* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
+   rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
+   then times the texture's unit (the one multiply of the 16-bit storage). */
+ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
+  r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
+  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+}
+/* A channel whose border was clamped to +-ANISO__LARGEST_STORED: r between the texels'
+   edge on the border's side and the clamped border is the border's share a of the
+   footprint, about, so out is (1 - a) edge + a border in linear units (the border
+   itself where only the border is read), within the hull of the texels and the border. */
+ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, float *out) {
+  float in[4];
+  int c;
+  for (c = 0; c < 4; c++) in[c] = out[c] / t->unit; /* back to stored units: the share is approximate anyway */
+  for (c = 0; c < 4; c++) {
+    float b = p->border_stored[c], edge = b > 0.0f ? t->most[c] : t->least[c], x = edge * t->unit, y = p->border[c];
+    float d = b - edge, a, o;
+    if (!(p->huge_border >> c & 1) || (b > 0.0f ? in[c] <= edge : in[c] >= edge)) continue;
+    a = d != 0.0f ? (in[c] - edge) / d : 1.0f;
+    o = a >= 1.0f ? y : (1.0f - a) * x + a * y;
+    out[c] = o < fminf(x, y) ? fminf(x, y) : o > fmaxf(x, y) ? fmaxf(x, y) : o;
+  }
+}
+
+/* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
+   (ds, dt in the level's texels from the centre), the inverse of the covariance
+   [a b; b c]. It is walked in lines (rows, or columns where the ellipse is taller than
+   wide, so that there are fewer lines). Along a row Q is a parabola,
+   Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
+   a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
+typedef struct aniso__ewa_shape {
+  aniso__real a, b, c, det; /* the covariance, reconstruction included */
+  aniso__real rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
+  int by_column;       /* walk columns */
+  float across;        /* the variance across the lines: c for rows, a for columns */
+  float A;             /* across / det */
+  float slope;         /* b / across: how far a line's middle moves per line */
+  float width;         /* sqrt(det) / across: a line's half width over sqrt(across - d^2) */
+  float inv_across;    /* 1 / across */
+} aniso__ewa_shape;
+
+/* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
+typedef struct aniso__ewa_axes { aniso__real major2, minor2, cs, ct; } aniso__ewa_axes;
+
+/* A pixel's filtering, decided before any texel is read: which levels, and what is read
+   there. A span plans all pixels of a chunk before it reads any texel. A plan is made
+   in two halves about its level choice (aniso__plan_start, aniso__plan_finish), so that
+   a span can pick the levels of a chunk's pixels together. */
+typedef struct aniso__plan {
+  int level;             /* the finer level */
+  float frac;            /* the weight of level + 1 (0: level alone) */
+  int probes;            /* ANISOTROPIC: how many along (mu, mv); 0: one trilinear probe */
+  int unbounded;         /* EWA: the footprint covers the texture: the last level's texel */
+  aniso__real mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
+  float step2;           /* EWA_FAST: (probe spacing / major radius)^2 */
+  aniso__ewa_axes axes;  /* EWA: the kept ellipse */
+  aniso__ewa_shape shape; /* EWA: it on the finer level */
+} aniso__plan;
+
+/* ---- NEAREST, BILINEAR, TRILINEAR ------------------------------------------------------------ */
 
 /* The offset (as aniso__texel_at's) of the texel nearest (u, v) on level L, wrapped;
    ANISO__BORDER where it lies beyond a border edge. */
@@ -3312,36 +3970,6 @@ ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, flo
 }
 
 #if defined(ANISO__SIMD)
-/* Integer-valued lanes x (|x| < 2^30) and x + 1 onto 0..n-1 as aniso__wrap_index puts
-   them, for REPEAT, MIRROR and CLAMP (inv: 1 / n); BORDER lanes come back as they are,
-   for the caller to test. */
-ANISO__INLINE void aniso__vd_wrap2(aniso__vd x, aniso__vd n, aniso__vd inv, aniso_wrap mode, aniso__vd *x0,
-                                   aniso__vd *x1) {
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0);
-  aniso__vd next = aniso__vd_add(x, one);
-  if (mode == ANISO_WRAP_CLAMP) {
-    aniso__vd last = aniso__vd_sub(n, one);
-    *x0 = aniso__vd_select(aniso__vd_gt(x, last), last, aniso__vd_select(aniso__vd_gt(zero, x), zero, x));
-    *x1 = aniso__vd_select(aniso__vd_gt(next, last), last, aniso__vd_select(aniso__vd_gt(zero, next), zero, next));
-  } else if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
-    int mirror = mode == ANISO_WRAP_MIRROR;
-    aniso__vd period = mirror ? aniso__vd_add(n, n) : n, last = aniso__vd_sub(period, one);
-    aniso__vd q = aniso__vd_floor(aniso__vd_mul(x, mirror ? aniso__vd_mul(inv, aniso__vd_set1(0.5)) : inv));
-    aniso__vd m = aniso__vd_sub(x, aniso__vd_mul(q, period)), m1; /* exact: integers */
-    m = aniso__vd_select(aniso__vd_gt(zero, m), aniso__vd_add(m, period), m); /* the quotient's rounding undone */
-    m = aniso__vd_select(aniso__vd_ge(m, period), aniso__vd_sub(m, period), m);
-    m1 = aniso__vd_select(aniso__vd_ge(m, last), zero, aniso__vd_add(m, one));
-    if (mirror) { /* the second half of the period runs back */
-      m = aniso__vd_select(aniso__vd_ge(m, n), aniso__vd_sub(last, m), m);
-      m1 = aniso__vd_select(aniso__vd_ge(m1, n), aniso__vd_sub(last, m1), m1);
-    }
-    *x0 = m;
-    *x1 = m1;
-  } else {
-    *x0 = x;
-    *x1 = next;
-  }
-}
 
 /* Where bilinear reads at (s, r) (ANISO__VD lanes, in texels of levels w x h; iw, ih:
    1 / w, 1 / h) take their four taps, as aniso__bilinear_taps finds them: the texel
@@ -3356,6 +3984,7 @@ ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__v
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
   const aniso__vd near = aniso__vd_set1(-1073741824.0);
   aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
+  aniso__md off0, off1;
   aniso__md ok = aniso__md_and(aniso__md_and(aniso__vd_gt(far, s), aniso__vd_gt(s, near)),
                                aniso__md_and(aniso__vd_gt(far, r), aniso__vd_gt(r, near))); /* and not NaN */
   aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)),
@@ -3370,8 +3999,8 @@ ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__v
   }
   if (p->wrap_u == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
   if (p->wrap_v == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
-  aniso__vd_wrap2(fs, w, iw, p->wrap_u, &i0, &i1);
-  aniso__vd_wrap2(fr, h, ih, p->wrap_v, &j0, &j1);
+  aniso__vd_wrap2(fs, w, iw, p->wrap_u, 0, &i0, &i1, &off0, &off1); /* ok holds the border's tests */
+  aniso__vd_wrap2(fr, h, ih, p->wrap_v, 0, &j0, &j1, &off0, &off1);
   j0 = aniso__vd_select(ok, aniso__vd_mul(j0, w), zero); /* the scalar taps' lanes: texel 0, a real texel */
   j1 = aniso__vd_select(ok, aniso__vd_mul(j1, w), zero);
   i0 = aniso__vd_select(ok, i0, zero);
@@ -3417,13 +4046,6 @@ ANISO__PRIVATE aniso__v4 aniso__bilinear(const aniso__level *L, const aniso__par
   return aniso__bilinear_uv(L, p, u, v);
 }
 
-/* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
-   rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
-   then times the texture's unit (the one multiply of the 16-bit storage). */
-ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
-  r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
-  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
-}
 /* mask_w or mask_h of the lean path for a side of n texels wrapped by mode: n - 1 where n
    is a power of two that repeats (the wrap is then a mask), else -1. */
 ANISO__INLINE int aniso__lean_mask(int n, aniso_wrap mode) {
@@ -3500,47 +4122,301 @@ ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__p
   return out;
 }
 
-/* EWA: the level's Gaussian over Q(ds, dt) = (c ds^2 - 2 b ds dt + a dt^2) / det <= 1
-   (ds, dt in the level's texels from the centre), the inverse of the covariance
-   [a b; b c]. It is walked in lines (rows, or columns where the ellipse is taller than
-   wide, so that there are fewer lines). Along a row Q is a parabola,
-   Q = A (ds - slope dt)^2 + dt^2 / c with A = c / det, slope = b / c (for columns swap
-   a and c, ds and dt): that gives each line's exact extent, and a Q that never cancels. */
-typedef struct aniso__ewa_shape {
-  aniso__real a, b, c, det; /* the covariance, reconstruction included */
-  aniso__real rs, rt, root; /* half extents sqrt(a), sqrt(c); sqrt(det), area / pi */
-  int by_column;       /* walk columns */
-  float across;        /* the variance across the lines: c for rows, a for columns */
-  float A;             /* across / det */
-  float slope;         /* b / across: how far a line's middle moves per line */
-  float width;         /* sqrt(det) / across: a line's half width over sqrt(across - d^2) */
-  float inv_across;    /* 1 / across */
-} aniso__ewa_shape;
-
-/* The axes EWA keeps: squared, in level-0 texels, the major along (cs, ct). */
-typedef struct aniso__ewa_axes { aniso__real major2, minor2, cs, ct; } aniso__ewa_axes;
-
-/* A pixel's filtering, decided before any texel is read: which levels, and what is read
-   there. A span plans all pixels of a chunk before it reads any texel. A plan is made
-   in two halves about its level choice (aniso__plan_start, aniso__plan_finish), so that
-   a span can pick the levels of a chunk's pixels together. */
-typedef struct aniso__plan {
-  int level;             /* the finer level */
-  float frac;            /* the weight of level + 1 (0: level alone) */
-  int probes;            /* ANISOTROPIC: how many along (mu, mv); 0: one trilinear probe */
-  int unbounded;         /* EWA: the footprint covers the texture: the last level's texel */
-  aniso__real mu, mv;         /* ANISOTROPIC: the line of probes, normalized units */
-  float step2;           /* EWA_FAST: (probe spacing / major radius)^2 */
-  aniso__ewa_axes axes;  /* EWA: the kept ellipse */
-  aniso__ewa_shape shape; /* EWA: it on the finer level */
-} aniso__plan;
-
 /* Each filter's plan up to its level choice: the squared radius whose level it reads.
    Trilinear: the levels of the major radius. */
 ANISO__PRIVATE aniso__real aniso__plan_trilinear(const aniso__footprint *fp, aniso__plan *pl) {
   pl->probes = 0;
   return fp->unbounded ? ANISO__HUGE : fp->major2;
 }
+
+#if defined(ANISO__SIMD)
+/* The sides of the levels of ANISO__VD pixels, and their reciprocals, in lanes.
+   Neighbouring pixels mostly share a level, and then they are one broadcast. */
+ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__vd *w, aniso__vd *h,
+                                      aniso__vd *iw, aniso__vd *ih) {
+  double side[4][ANISO__VD];
+  int j, same = 1;
+  for (j = 1; j < ANISO__VD; j++) same &= level[j] == level[0];
+  if (same) {
+    const aniso__level *L = &t->level[level[0]];
+    *w = aniso__vd_set1(L->w);
+    *h = aniso__vd_set1(L->h);
+    *iw = aniso__vd_set1(L->inv_w);
+    *ih = aniso__vd_set1(L->inv_h);
+    return;
+  }
+  for (j = 0; j < ANISO__VD; j++) {
+    const aniso__level *L = &t->level[level[j]];
+    side[0][j] = L->w;
+    side[1][j] = L->h;
+    side[2][j] = L->inv_w;
+    side[3][j] = L->inv_h;
+  }
+  *w = aniso__vd_load(side[0]);
+  *h = aniso__vd_load(side[1]);
+  *iw = aniso__vd_load(side[2]);
+  *ih = aniso__vd_load(side[3]);
+}
+
+/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: TRILINEAR's levels are those of
+   the major radius (aniso__plan_trilinear's, picked by aniso__pick_levels), the
+   others read level 0; then where each pixel reads on them is found ANISO__VD
+   pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
+   operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
+   reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
+   Then the texels are read, pixel after pixel. */
+ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
+                                               int n, float *out) {
+  aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
+  int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
+  float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
+  unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
+  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
+  const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
+  const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
+  int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
+  int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
+  /* level 0 under a minified footprint: neighbours read texels far apart, so the
+     reads are announced as soon as they are known (0.77x the time for NEAREST on the
+     bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
+  int sparse = !trilinear && numbered;
+  double reach = nearest ? 0.0 : 1.0;
+  if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0); those of pixels without a footprint are unused */
+    aniso__pick_levels(t, p, B->radius2, pad, level[0], frac);
+    for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
+    for (k = 0; k < pad; k += ANISO__VD)
+      blended |= (unsigned long long)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
+    blended &= B->done;
+  } else {
+    memset(level[0], 0, sizeof level[0]);
+  }
+  for (m = 0; m < (blended ? 2 : 1); m++) {
+    for (k = 0; k < n; k += ANISO__VD) {
+      int slow;
+      aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
+      aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
+      if (trilinear) aniso__level_sides(t, level[m] + k, &w, &h, &iw, &ih);
+      /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
+         move nothing that lies inside, and the lanes far outside are the scalar code's) */
+      s = aniso__vd_period(s, p->wrap_u);
+      r = aniso__vd_period(r, p->wrap_v);
+      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
+      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
+      if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
+        aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
+        aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
+                                     aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(h, fr)));
+        /* texel (fs, fr) is number fr w + fs of its level (exact in double) */
+        aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
+        slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
+      } else {
+        int apart;
+        slow = aniso__taps_simd(p, s, r, w, h, iw, ih, numbered,
+                                at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k, &apart);
+        spread[m] |= (unsigned long long)apart << k;
+      }
+      for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
+      slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
+      wrapped[m] |= (unsigned long long)slow << k;
+      for (j = 0; slow && j < ANISO__VD; j++) {
+        const aniso__level *L = &t->level[level[m][k + j]];
+        aniso__taps *tp = &taps[m][k + j];
+        if (!((slow >> j) & 1)) continue;
+        if (nearest) {
+          tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
+        } else {
+          aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
+                               aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
+        }
+      }
+    }
+  }
+  for (k = 0; k < n; k++) {
+    aniso__v4 value;
+    const aniso__level *L = &t->level[level[0][k]];
+    if (!((B->done >> k) & 1u)) continue;
+    if (nearest && ((wrapped[0] >> k) & 1u)) {
+      aniso__nearest_out(t, p, taps[0][k].at[0], out + 4 * k);
+      continue;
+    }
+    if ((wrapped[0] >> k) & 1u) value = aniso__bilinear_value(L, &taps[0][k]);
+    else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
+    else value = aniso__bilinear_numbered(L, at[0] + k, ANISO__CHUNK, a[0][k], b[0][k], (int)((spread[0] >> k) & 1u));
+    if ((blended >> k) & 1u) {
+      const aniso__level *L1 = L + 1;
+      aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
+                                               : aniso__bilinear_numbered(L1, at[1] + k, ANISO__CHUNK, a[1][k], b[1][k],
+                                                                          (int)((spread[1] >> k) & 1u));
+      value = aniso__v4_lerp(value, next, frac[k]);
+    }
+    aniso__store_linear(t, p, value, out + 4 * k);
+  }
+}
+
+/* TRILINEAR's kernel in SIMD builds, ANISO__VF float lanes at a time. Float holds a
+   level's texel numbers exactly where the texture has at most 2^24 texels (the others
+   take aniso__isotropic_chunk); its coordinates are reduced to their period in double
+   first, so that float keeps their fraction. */
+ANISO__PRIVATE int aniso__trilinear_in_float(const aniso_texture *t) { return (double)t->w * t->h <= 16777216.0; }
+
+
+/* Texel number at of level L; kind 1: 16-bit, 2: float, 0: any storage. */
+ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, int kind, int at) {
+  size_t k = 4 * (size_t)at;
+  return kind == 1 ? aniso__v4_load16(L->texels16 + k) : kind == 2 ? aniso__v4_load(L->texels + k) : aniso__texel_at(L, k);
+}
+
+/* What aniso__trilinear_chunk found for its pixels: the levels (the second the first where
+   a pixel reads one), texel numbers and weights of the eight taps (four a level), the
+   weight of the border colour, and the pixels left to the scalar code. */
+typedef struct aniso__trilinear_taps {
+  int level[2][ANISO__CHUNK_VF], at[8][ANISO__CHUNK_VF];
+  float weight[8][ANISO__CHUNK_VF], border[ANISO__CHUNK_VF];
+  unsigned long long scalar;
+} aniso__trilinear_taps;
+
+/* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
+ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const aniso__trilinear_taps *T, int first, int k) {
+  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, kind, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
+  int j;
+  for (j = first + 1; j < first + 4; j++)
+    r = aniso__v4_madd(aniso__texel_numbered(L, kind, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
+  return r;
+}
+
+/* The reads: four a level, the second level's only where it has a weight (the
+   magnified pixels and the last level's have none). */
+ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
+                                          const aniso__trilinear_taps *T, int kind, int bordered, float *out) {
+  int k;
+  for (k = 0; k < n; k++) {
+    const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
+    aniso__v4 r;
+    if (!((B->done >> k) & 1u)) continue;
+    if ((T->scalar >> k) & 1u) {
+      float frac;
+      int l = aniso__pick_level(t, p, B->radius2[k], &frac);
+      aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * k);
+      continue;
+    }
+    r = aniso__level_sum(L0, kind, T, 0, k);
+    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, kind, T, 4, k));
+    if (bordered) r = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r);
+    aniso__store_linear(t, p, r, out + 4 * k);
+  }
+}
+
+/* TRILINEAR where aniso__trilinear_in_float: first in double, ANISO__VD pixels at a
+   time, the coordinates reduced to their period (as aniso__texel_centre) and the major
+   radii; then in float lanes the levels (aniso__pick_level's rule, log2 by a series) and
+   where each level's bilinear reads (aniso__bilinear_taps' texels, wraps included), its
+   four weights multiplied out with the level's share, a tap beyond a border edge giving
+   its weight to the border colour; then the reads. A pixel with |u| or |v| of 2^30 or
+   more takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
+ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
+                                               float *out) {
+  aniso__trilinear_taps T;
+  ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
+  ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
+  unsigned long long odd = 0u;
+  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0);
+  const aniso__vd reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
+  const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
+  const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
+  int k, m, q, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
+  int all = (1 << ANISO__VD) - 1, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
+  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  T.scalar = 0u;
+  for (k = 0; k < pad; k += ANISO__VD) {
+    aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), x = aniso__vd_load(B->radius2 + k);
+    aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
+                                   aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
+    aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
+    T.scalar |= (unsigned long long)(~aniso__md_bits(near) & all) << k;
+    odd |= (unsigned long long)(~aniso__md_bits(normal) & all) << k;
+    s = aniso__vd_select(near, s, dzero);
+    r = aniso__vd_select(near, r, dzero);
+    s = aniso__vd_period(s, p->wrap_u);
+    r = aniso__vd_period(r, p->wrap_v);
+    aniso__vd_store_float(u + k, s);
+    aniso__vd_store_float(v + k, r);
+    aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
+  }
+  for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
+  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped; log2 m = 2 atanh(y) / ln 2 */
+    aniso__vf e, mant = aniso__vf_split(aniso__vf_load(lod + k), &e), y, y2, series, l;
+    aniso__mf high = aniso__vf_gt(mant, aniso__vf_set1(1.41421356f)), inside, last;
+    mant = aniso__vf_select(high, aniso__vf_mul(mant, half), mant); /* m in [0.71, 1.42): |y| < 0.172 */
+    e = aniso__vf_select(high, aniso__vf_add(e, one), e);
+    y = aniso__vf_div(aniso__vf_sub(mant, one), aniso__vf_add(mant, one));
+    y2 = aniso__vf_mul(y, y);
+    series = aniso__vf_madd(y2, aniso__vf_set1(1.0f / 9), aniso__vf_set1(1.0f / 7));
+    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 5));
+    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 3));
+    series = aniso__vf_madd(y2, series, one);
+    l = aniso__vf_madd(aniso__vf_mul(y, series), aniso__vf_set1(2.8853900817779268f), e); /* log2 of radius2 */
+    l = aniso__vf_madd(l, half, bias);
+    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
+    inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
+    last = aniso__vf_ge(l, top);
+    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
+    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
+  }
+  odd &= B->done; /* radius2 is not set where a pixel has no footprint */
+  for (k = 0; odd && k < n; k++)
+    if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
+  for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
+    aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k), uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
+    aniso__vf to_border = zero;
+    for (m = 0; m < 2; m++) {
+      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
+      aniso__vf size = aniso__vf_pow2(aniso__vf_sub(zero, l)), share = m ? f : aniso__vf_sub(one, f);
+      aniso__vf w = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(w0, size)), one); /* aniso__half's sides */
+      aniso__vf h = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(h0, size)), one);
+      aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
+      aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
+      aniso__mf bi[2], bj[2];
+      /* off the texture, clamp and border read the same texels 2 texels out as further */
+      if (outside_u) s = aniso__vf_min(aniso__vf_max(s, aniso__vf_set1(-2.0f)), aniso__vf_add(w, one));
+      if (outside_v) r = aniso__vf_min(aniso__vf_max(r, aniso__vf_set1(-2.0f)), aniso__vf_add(h, one));
+      fs = aniso__vf_floor(s);
+      fr = aniso__vf_floor(r);
+      a = aniso__vf_sub(s, fs);
+      b = aniso__vf_sub(r, fr);
+      aniso__vf_wrap2(fs, w, w, p->wrap_u, 1, &i[0], &i[1], &bi[0], &bi[1]); /* reduced: inv unread */
+      aniso__vf_wrap2(fr, h, h, p->wrap_v, 1, &j[0], &j[1], &bj[0], &bj[1]);
+      j[0] = aniso__vf_mul(j[0], w);
+      j[1] = aniso__vf_mul(j[1], w);
+      wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
+      wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
+      wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
+      wt[2] = aniso__vf_sub(aniso__vf_mul(b, share), wt[3]);
+      for (q = 0; q < 4; q++) {
+        if (bordered) { /* a tap off either axis: the border's weight */
+          aniso__mf off = aniso__mf_or(bi[q & 1], bj[q >> 1]);
+          to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
+          wt[q] = aniso__vf_select(off, zero, wt[q]);
+        }
+        aniso__vf_store_int(T.at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
+        aniso__vf_store(T.weight[4 * m + q] + k, wt[q]);
+      }
+      aniso__vf_store_int(T.level[m] + k, l);
+    }
+    aniso__vf_store(T.border + k, to_border);
+  }
+  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_reads(t, p, B, n, &T, 1, bordered, out);
+  else if (t->storage == ANISO_STORAGE_RGBA32F) aniso__trilinear_reads(t, p, B, n, &T, 2, bordered, out);
+  else aniso__trilinear_reads(t, p, B, n, &T, 0, bordered, out);
+}
+
+
+#endif
+
+/* ---- ANISOTROPIC and EWA_FAST: probes along the major axis ----------------------------------- */
 
 /* n bilinear probes on level l, spread evenly over the vector (mu, mv) (normalized
    units) about (u, v), probe i at (i / (n + 1) - 1/2) (mu, mv), summed with the
@@ -3735,6 +4611,20 @@ ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const an
   return minor2 * ANISO__R(ANISO__FAST_LEVEL);
 }
 
+/* EWA_FAST's weight of a probe at Q, (1 - Q) (1 + Q (c1 + Q (c2 + c3 Q))), one body for the
+   texel vector (the scalar filter) and the float lanes (the probes' lane kernel). */
+#define ANISO__DEFINE_FAST_WEIGHT(P, V)                                                                               \
+  ANISO__INLINE V aniso__##P##_fast_weight(V q) {                                                              \
+    V w = aniso__##P##_madd(q, aniso__##P##_set1(-0.2985690f), aniso__##P##_set1(0.9046840f));                 \
+    w = aniso__##P##_madd(q, w, aniso__##P##_set1(-1.3018601f));                                               \
+    w = aniso__##P##_madd(q, w, aniso__##P##_set1(1.0f));                                                      \
+    return aniso__##P##_mul(aniso__##P##_madd(q, aniso__##P##_set1(-1.0f), aniso__##P##_set1(1.0f)), w);       \
+  }
+ANISO__DEFINE_FAST_WEIGHT(v4, aniso__v4)
+#if defined(ANISO__SIMD)
+ANISO__DEFINE_FAST_WEIGHT(vf, aniso__vf)
+#endif
+
 /* EWA_FAST's probe weights, weight[i] for probe i of a plan: EWA's weight of Q = (i -
    half)^2 step2, (exp(-2 Q) - exp(-2)) / (1 - exp(-2)), as a cubic times (1 - Q): within
    3.7e-4 of it over [0, 1], 1 at 0 and 0 at 1, smooth (the table's bins would step).
@@ -3743,20 +4633,15 @@ ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const an
 ANISO__PRIVATE float aniso__ewa_fast_weights(const aniso__plan *pl, float *weight) {
   static const float in[8] = {1, 1, 1, 1, 0, 0, 0, 0}; /* from 4 - (probes left): the lanes in use */
   static const float lane[4] = {0, 1, 2, 3};
-  const aniso__v4 one = aniso__v4_set1(1.0f), minus = aniso__v4_set1(-1.0f);
   aniso__v4 sum = aniso__v4_set1(0.0f), step2;
   float part[4];
   int half = (pl->probes - 1) / 2, k;
   if (pl->probes <= 0) return 1.0f; /* one trilinear probe, unweighted (step2 unset) */
   step2 = aniso__v4_set1(pl->step2);
-  for (k = 0; k < pl->probes; k += 4) { /* (1 - Q) (1 + Q (-1.3018601 + Q (0.9046840 - 0.2985690 Q))) */
+  for (k = 0; k < pl->probes; k += 4) {
     aniso__v4 d = aniso__v4_add(aniso__v4_load(lane), aniso__v4_set1((float)(k - half))), q, w;
     q = aniso__v4_mul(aniso__v4_mul(d, d), step2);
-    w = aniso__v4_madd(q, aniso__v4_set1(-0.2985690f), aniso__v4_set1(0.9046840f));
-    w = aniso__v4_madd(q, w, aniso__v4_set1(-1.3018601f));
-    w = aniso__v4_madd(q, w, one);
-    w = aniso__v4_mul(aniso__v4_madd(q, minus, one), w);
-    w = aniso__v4_mul(w, aniso__v4_load(in + (pl->probes - k < 4 ? 4 - (pl->probes - k) : 0)));
+    w = aniso__v4_mul(aniso__v4_fast_weight(q), aniso__v4_load(in + (pl->probes - k < 4 ? 4 - (pl->probes - k) : 0)));
     aniso__v4_store(weight + k, w);
     sum = aniso__v4_add(sum, w);
   }
@@ -3771,6 +4656,364 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa_fast(const aniso_texture *t, const an
   return aniso__probes(t, p, pl, u, v, weight, scale);
 }
 
+
+#if defined(ANISO__SIMD)
+/* The probe filters' lane kernels, below, leave some pixels to the scalar filter, whose
+   plans they finish as aniso__plan_of does (defined with the other filters' plans). */
+ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__params *p, aniso__plan *pl, int level,
+                                       float frac);
+
+/* ANISOTROPIC's and EWA_FAST's plans of a chunk's pixels, an array a quantity (what
+   aniso__probe_chunk's lanes load), as aniso__plan's fields; probes 0 where a pixel has
+   no footprint or one trilinear probe, and in the lanes past the chunk's last group of
+   ANISO__VF pixels. */
+typedef struct aniso__probe_lines {
+  double mu[ANISO__CHUNK_VF], mv[ANISO__CHUNK_VF];
+  float probes[ANISO__CHUNK_VF], step2[ANISO__CHUNK_VF];
+} aniso__probe_lines;
+
+/* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
+   a time (the same operations, so the same plans), with aniso__major_direction in
+   lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
+ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
+                                            int pad, aniso__probe_lines *line, double *radius2) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
+  const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
+  const aniso__vd cap = aniso__vd_set1(ANISO_MAX_ANISOTROPY / 2);
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, k;
+  for (k = 0; k < pad; k += ANISO__VD) {
+    aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k);
+    aniso__vd lmin = aniso__vd_load(B->lmin + k), hb = aniso__vd_mul(half, aniso__vd_load(B->bt + k));
+    aniso__vd vt = aniso__vd_sub(lmin, aniso__vd_load(B->at + k)), ws = aniso__vd_sub(lmin, aniso__vd_load(B->ct + k));
+    aniso__vd vs, len, ds, dt;
+    aniso__md swap = aniso__vd_gt(aniso__vd_add(aniso__vd_mul(ws, ws), aniso__vd_mul(hb, hb)),
+                                  aniso__vd_add(aniso__vd_mul(hb, hb), aniso__vd_mul(vt, vt)));
+    vs = aniso__vd_select(swap, ws, hb);
+    vt = aniso__vd_select(swap, hb, vt);
+    len = aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
+    ds = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vs, len), one);
+    dt = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vt, len), zero);
+    if (!fast) {
+      aniso__vd ratio = aniso__vd_sqrt(aniso__vd_div(major2, minor2)), major = aniso__vd_sqrt(major2), count;
+      count = aniso__vd_sub(zero, aniso__vd_floor(aniso__vd_sub(zero, ratio))); /* ceil */
+      count = aniso__vd_select(aniso__vd_gt(most, ratio), count, most);
+      count = aniso__vd_select(aniso__vd_gt(one, count), one, count);
+      aniso__vd_store_float(line->probes + k, count);
+      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(major, ds), iw));
+      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
+      aniso__vd_store(radius2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
+    } else {
+      aniso__vd kept = aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
+      aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
+      aniso__md far = aniso__vd_gt(reach, cap);
+      spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
+      reach = aniso__vd_select(far, cap, reach);
+      h = aniso__vd_floor(reach);
+      h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
+      wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
+      aniso__vd_store_float(line->probes + k, aniso__vd_add(aniso__vd_mul(two, h), one));
+      aniso__vd_store_float(line->step2 + k, aniso__vd_div(one, aniso__vd_mul(reach, reach)));
+      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(wide, ds), iw));
+      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(wide, dt), ih));
+      aniso__vd_store(radius2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
+    }
+  }
+  for (k = 0; k < ANISO__CHUNK_VF; k++) {
+    if (k < pad && ((B->done >> k) & 1u) && !((B->unbounded >> k) & 1u)) continue;
+    line->probes[k] = 0.0f; /* no footprint, or one trilinear probe, as the scalar plans */
+    line->mu[k] = line->mv[k] = 0.0;
+    line->step2[k] = 0.0f;
+    if (k < pad) radius2[k] = (B->done >> k) & 1u ? ANISO__HUGE : 0.0;
+  }
+}
+
+/* ANISOTROPIC and EWA_FAST in SIMD builds, ANISO__VF pixels at a time, a lane a pixel:
+   first every probe's taps in float lanes, then each pixel's reads, four loads and
+   multiply-adds a probe. A probe's position is its line's centre texel (exact, from
+   the double coordinates) plus a float offset of at most ANISO__PROBE_OFFSET texels,
+   so within 2^-16 texel of the double path's; texel numbers are integer-valued floats,
+   exact on levels of at most 2^24 texels. Each tap's weight carries its level's blend
+   weight and EWA_FAST's Gaussian, so a pixel's sum needs one scale at the end. A pixel
+   beyond those bounds, whose probes cross a border edge, or that has a trilinear probe
+   or a 1 x 1 level, takes aniso__filter itself. */
+#define ANISO__PROBE_OFFSET 256.0
+#define ANISO__PROBE_SLOTS (192 / ANISO__VF) /* two levels of half as many probes a batch: 6 KB of taps */
+
+/* A group's pixels in lanes; [0] of a pair is a pixel's finer level, [1] its coarser
+   (the finer again where it blends none); lanes without probes have n 0. */
+typedef struct aniso__probe_group {
+  float n[ANISO__VF], step[ANISO__VF], half[ANISO__VF], step2[ANISO__VF]; /* probes, 1 / (n + 1), EWA_FAST's */
+  float blend[2][ANISO__VF];                                              /* 1 - frac, frac */
+  float w[2][ANISO__VF], h[2][ANISO__VF];
+  float i[2][ANISO__VF], j[2][ANISO__VF]; /* the texel of the line's centre */
+  float s[2][ANISO__VF], r[2][ANISO__VF]; /* the centre's offset from that texel */
+  float ms[2][ANISO__VF], mt[2][ANISO__VF]; /* the line, in the level's texels */
+  int level[2][ANISO__VF];
+} aniso__probe_group;
+
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans:
+   line, level and frac; coordinates u, v): returns the lanes that have probes (bit j
+   for lane j); *direct: the pixels left to aniso__filter; *most: the most probes of a
+   lane; *levels: 2 where a lane blends two levels. */
+ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
+                                         const int *level, const float *frac, const double *u, const double *v,
+                                         unsigned long long done, int first, int count, aniso__probe_group *G,
+                                         int *direct, int *most, int *levels) {
+  double cs[ANISO__VD], cr[ANISO__VD];
+  const double *gu = u + first, *gv = v + first, *mu = line->mu + first, *mv = line->mv + first;
+  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
+  const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
+  const aniso__vd exact = aniso__vd_set1(16777216.0);
+  const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(frac + first), n = aniso__vf_load(line->probes + first);
+  int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  int mine = (int)((done >> first) & ((1ull << count) - 1u)), lanes, longest = 0, blends = 0, j, m;
+  lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
+  for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
+    int in = (lanes >> j) & 1, blend = in && frac[first + j] > 0.0f;
+    G->level[0][j] = in ? level[first + j] : 0;
+    G->level[1][j] = G->level[0][j] + blend;
+    blends |= blend;
+    longest = in && line->probes[first + j] > (float)longest ? (int)line->probes[first + j] : longest;
+  }
+  *levels = 1 + blends;
+  aniso__vf_store(G->n, n);
+  aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
+  aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n - 1) / 2 */
+  aniso__vf_store(G->step2, p->filter == ANISO_FILTER_EWA_FAST ? aniso__vf_load(line->step2 + first) : aniso__vf_set1(0.0f));
+  aniso__vf_store(G->blend[0], aniso__vf_sub(unit, f));
+  aniso__vf_store(G->blend[1], f);
+  for (m = 0; m < *levels; m++) {
+    int bounded = 0, outside, i;
+    for (j = 0; j < ANISO__VF; j += ANISO__VD) {
+      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), w, h, iw, ih, ms, mt, area, fs, fr;
+      aniso__md in, ok;
+      aniso__level_sides(t, G->level[m] + j, &w, &h, &iw, &ih);
+      ms = aniso__vd_mul(aniso__vd_load(mu + j), w);
+      mt = aniso__vd_mul(aniso__vd_load(mv + j), h);
+      area = aniso__vd_mul(w, h);
+      /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
+      ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
+                         aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
+      ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
+      bounded |= aniso__md_bits(ok) << j;
+      /* the centre, as aniso__texel_centre finds it inside */
+      s = aniso__vd_period(s, p->wrap_u);
+      r = aniso__vd_period(r, p->wrap_v);
+      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
+      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
+      /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
+      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near), aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
+                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near), aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
+      outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
+      if (outside) { /* far outside: the scalar code */
+        aniso__vd_store(cs, s);
+        aniso__vd_store(cr, r);
+        for (i = 0; i < ANISO__VD; i++) {
+          const aniso__level *L = &t->level[G->level[m][j + i]];
+          if (!((outside >> i) & 1)) continue;
+          cs[i] = aniso__texel_centre(gu[j + i], L->w, p->wrap_u, 0.5 * fabs(mu[j + i] * L->w) + 1.0);
+          cr[i] = aniso__texel_centre(gv[j + i], L->h, p->wrap_v, 0.5 * fabs(mv[j + i] * L->h) + 1.0);
+        }
+        s = aniso__vd_load(cs);
+        r = aniso__vd_load(cr);
+      }
+      fs = aniso__vd_floor(s); /* split into the texel and the offset */
+      fr = aniso__vd_floor(r);
+      aniso__vd_store_float(G->i[m] + j, fs);
+      aniso__vd_store_float(G->j[m] + j, fr);
+      aniso__vd_store_float(G->s[m] + j, aniso__vd_sub(s, fs));
+      aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
+      aniso__vd_store_float(G->ms[m] + j, ms);
+      aniso__vd_store_float(G->mt[m] + j, mt);
+      aniso__vd_store_float(G->w[m] + j, w);
+      aniso__vd_store_float(G->h[m] + j, h);
+    }
+    bounded = ~bounded & lanes;
+    for (j = 0; bounded && j < ANISO__VF; j++) /* beyond: aniso__filter's, and no probes here */
+      if ((bounded >> j) & 1) {
+        G->n[j] = 0.0f;
+        G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
+        bounded &= ~(1 << j);
+        lanes &= ~(1 << j);
+      }
+  }
+  *direct = mine & ~lanes;
+  *most = longest;
+  return lanes;
+}
+
+
+/* The taps of probes first .. first + count - 1 of a group's lanes, probe i's on level
+   m in slot (i - first) levels + m: texel numbers at[slot][tap][lane], weights
+   wt[slot][4 lane + tap] (taps i0 j0, i1 j0, i0 j1, i1 j1). *spread: set where a lane
+   wrapped (else taps 1-3 lie beside tap 0 for every lane); *gauss: EWA_FAST's weights
+   summed per lane. Returns the lanes whose taps cross a border edge. */
+ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, int first, int count,
+                                      int levels, int (*at)[4][ANISO__VF], float (*wt)[4 * ANISO__VF], int *spread,
+                                      aniso__vf *gauss) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
+  for (q = 0; q < count; q++) {
+    aniso__vf i = aniso__vf_set1((float)(first + q)), c = one;
+    aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), half);
+    aniso__mf active = aniso__vf_gt(aniso__vf_load(G->n), i);
+    int live = aniso__mf_bits(active);
+    if (fast) {
+      aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half));
+      c = aniso__vf_select(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))), zero);
+      *gauss = aniso__vf_add(*gauss, c);
+    }
+    for (m = 0; m < levels; m++) {
+      int (*tap)[ANISO__VF] = at[q * levels + m];
+      aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]), cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
+      aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
+      aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
+      aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
+      aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
+      aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
+      aniso__mf off0, off1;
+      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
+        aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, 0, &x, &x1, &off0, &off1);
+        crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
+        *spread = 1;
+      }
+      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
+        aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, 0, &y, &y1, &off0, &off1);
+        crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
+        *spread = 1;
+      }
+      row0 = aniso__vf_mul(y, w);
+      row1 = aniso__vf_mul(y1, w);
+      aniso__vf_store_int(tap[0], aniso__vf_add(row0, x));
+      aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
+      aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
+      aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
+      ga = aniso__vf_sub(one, a);
+      gb = aniso__vf_mul(aniso__vf_sub(one, b), cb);
+      fb = aniso__vf_mul(b, cb);
+      aniso__vf_store4(wt[q * levels + m], aniso__vf_mul(ga, gb), aniso__vf_mul(a, gb), aniso__vf_mul(ga, fb),
+                       aniso__vf_mul(a, fb));
+    }
+  }
+  return crossed;
+}
+
+/* One probe's taps on level L (tap: its texel numbers, a lane's, ANISO__VF apart; w:
+   their weights): 16-bit storage into *quad (aniso__taps4), the others a texel at a
+   time into part, a sum a tap so that the multiply-adds do not wait on each other. */
+ANISO__INLINE void aniso__probe_read(const aniso__level *L, int sixteen, int spread, const int *tap, const float *w,
+                                     aniso__taps4 *quad, aniso__v4 *part) {
+  size_t k0 = 4 * (size_t)tap[0], k1 = k0 + 4, k2 = k0 + 4 * (size_t)L->w, k3 = k2 + 4;
+  if (spread) {
+    k1 = 4 * (size_t)tap[ANISO__VF];
+    k2 = 4 * (size_t)tap[2 * ANISO__VF];
+    k3 = 4 * (size_t)tap[3 * ANISO__VF];
+  }
+  if (sixteen) {
+    const unsigned short *x = L->texels16;
+    *quad = spread ? aniso__taps4_add16(*quad, aniso__row16_pair(x + k0, x + k1), aniso__row16_pair(x + k2, x + k3), w)
+                   : aniso__taps4_add16(*quad, aniso__row16_load(x + k0), aniso__row16_load(x + k2), w);
+    return;
+  }
+  part[0] = aniso__v4_madd(aniso__texel_at(L, k0), aniso__v4_set1(w[0]), part[0]);
+  part[1] = aniso__v4_madd(aniso__texel_at(L, k1), aniso__v4_set1(w[1]), part[1]);
+  part[2] = aniso__v4_madd(aniso__texel_at(L, k2), aniso__v4_set1(w[2]), part[2]);
+  part[3] = aniso__v4_madd(aniso__texel_at(L, k3), aniso__v4_set1(w[3]), part[3]);
+}
+
+/* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
+   to *sum; both levels of a probe in one loop (a loop's end is a branch mispredicted
+   about once a pixel: 0.91x the time for ANISOTROPIC, 0.87x for EWA_FAST, than a loop
+   a level). sixteen and spread are constants at each call. */
+ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int spread, const aniso__probe_group *G,
+                                      int lane, int first, int end, int levels, int (*at)[4][ANISO__VF],
+                                      float (*wt)[4 * ANISO__VF], aniso__v4 *sum) {
+  const aniso__level *L0 = &t->level[G->level[0][lane]], *L1 = &t->level[G->level[1][lane]];
+  aniso__taps4 quad[2];
+  aniso__v4 part[2][4];
+  int i, k;
+  for (k = 0; k < 2; k++) {
+    quad[k] = aniso__taps4_zero();
+    part[k][0] = part[k][1] = part[k][2] = part[k][3] = aniso__v4_set1(0.0f);
+  }
+  if (L1 != L0) { /* two levels, so levels is 2 */
+    for (i = first; i < end; i++) {
+      aniso__probe_read(L0, sixteen, spread, at[2 * (i - first)][0] + lane, wt[2 * (i - first)] + 4 * lane, &quad[0], part[0]);
+      aniso__probe_read(L1, sixteen, spread, at[2 * (i - first) + 1][0] + lane, wt[2 * (i - first) + 1] + 4 * lane, &quad[1],
+                        part[1]);
+    }
+  } else {
+    for (i = first; i < end; i++)
+      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane, &quad[0],
+                        part[0]);
+  }
+  if (sixteen) {
+    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__taps4_sum(quad[0]), aniso__taps4_sum(quad[1])));
+    return;
+  }
+  for (k = 0; k < 2; k++)
+    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[k][0], part[k][2]), aniso__v4_add(part[k][1], part[k][3])));
+}
+
+/* The chunk's pixels with probes, group by group; returns those left to aniso__filter,
+   their plans made (the caller filters them, so that its frame is not under this one). */
+ANISO__OUT_OF_LINE unsigned long long aniso__probe_chunk(const aniso_texture *t, const aniso__params *p,
+                                                         const aniso__probe_lines *line, const int *level,
+                                                         const float *frac, const double *u, const double *v,
+                                                         unsigned long long done, int n, aniso__plan *plan, float *out) {
+  unsigned long long left = 0u;
+  int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
+  float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
+  aniso__probe_group G;
+  aniso__v4 sum[ANISO__VF];
+  int sixteen = t->level[0].texels16 != NULL, group, j; /* every level has the same storage */
+  for (group = 0; group < n; group += ANISO__VF) {
+    int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
+    aniso__vf gauss = aniso__vf_set1(0.0f);
+    lanes = aniso__probe_group_of(t, p, line, level, frac, u, v, done, group, count, &G, &direct, &most, &levels);
+    /* as many probes a batch whatever the group's levels: a pixel's sums, cut by batch,
+       do not depend on its neighbours (test_determinism: rows shaded in pieces) */
+    batch = ANISO__PROBE_SLOTS / 2;
+    for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
+    for (first = 0; lanes && first < most; first += batch) {
+      int end = most - first < batch ? most : first + batch, spread = 0, crossed;
+      crossed = aniso__probe_slots(p, &G, first, end - first, levels, at, wt, &spread, &gauss);
+      direct |= crossed;
+      lanes &= ~crossed;
+      for (j = 0; j < ANISO__VF; j++) {
+        int last = (int)G.n[j] < end ? (int)G.n[j] : end;
+        if (!((lanes >> j) & 1) || last <= first) continue;
+        if (sixteen && !spread) aniso__probe_reads(t, 1, 0, &G, j, first, last, levels, at, wt, &sum[j]);
+        else if (sixteen) aniso__probe_reads(t, 1, 1, &G, j, first, last, levels, at, wt, &sum[j]);
+        else aniso__probe_reads(t, 0, spread, &G, j, first, last, levels, at, wt, &sum[j]);
+      }
+    }
+    if (p->filter == ANISO_FILTER_EWA_FAST) aniso__vf_store(scale, gauss);
+    else aniso__vf_store(scale, aniso__vf_load(G.n));
+    for (j = 0; j < count; j++) {
+      int k = group + j;
+      aniso__plan *pl = &plan[k];
+      if ((lanes >> j) & 1) {
+        aniso__store_linear(t, p, aniso__v4_mul(sum[j], aniso__v4_set1(1.0f / scale[j])), out + 4 * k);
+      } else if ((direct >> j) & 1) { /* the plan aniso__plan_of would have made */
+        pl->probes = (int)line->probes[k];
+        pl->mu = line->mu[k];
+        pl->mv = line->mv[k];
+        pl->step2 = line->step2[k];
+        aniso__plan_finish(t, p, pl, level[k], frac[k]);
+        left |= 1ull << k;
+      }
+    }
+  }
+  return left;
+}
+
+#endif
+
+/* ---- EWA ------------------------------------------------------------------------------------- */
 
 /* Level 0 texels: above this an EWA level gives way to the next coarser. It never acts
    on a square texture (at most about 20 * ANISO_MAX_ANISOTROPY texels there); it bounds
@@ -4045,13 +5288,13 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
     line = _mm512_mullo_epi32(line, so);
     longest = _mm512_reduce_max_epi32(_mm512_maskz_mov_epi32(lanes, n));
     if (count + 16 * longest > ANISO__EWA_LISTED) return 0;
-    q = _mm512_fmadd_ps(_mm512_mul_ps(A, x), x, c);
+    q = aniso__vf_madd(_mm512_mul_ps(A, x), x, c);
     for (t = 0; t < longest; t++) { /* texel t of every line longer than t: no chain from one to the next */
       __m512i tt = _mm512_set1_epi32(t), pos = _mm512_add_epi32(i, tt);
       __m512 xt = _mm512_add_ps(x, _mm512_set1_ps((float)t));
       __mmask16 mine = (__mmask16)(lanes & _mm512_cmpgt_epi32_mask(n, tt));
       if (across) pos = aniso__ewa_wrap(pos, f->nn, f->wn);
-      if (t > 0) q = _mm512_fmadd_ps(_mm512_mul_ps(A, xt), xt, c);
+      if (t > 0) q = aniso__vf_madd(_mm512_mul_ps(A, xt), xt, c);
       _mm512_storeu_si512((void *)(g->at + count), _mm512_maskz_compress_epi32(mine, _mm512_add_epi32(line, _mm512_mullo_epi32(pos, sn))));
       _mm512_storeu_ps(g->q + count, _mm512_maskz_compress_ps(mine, q));
       count += _mm_popcnt_u32(mine); /* stored whole, compressed in registers: to memory, slow on Zen 4 */
@@ -4125,10 +5368,10 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk_simd(const aniso_texture *t, const anis
       t2 = aniso__ewa_texels32(L->texels, g.at + k + 8);
       t3 = aniso__ewa_texels32(L->texels, g.at + k + 12);
     }
-    a0 = _mm512_fmadd_ps(t0, _mm512_permutexvar_ps(p0, w), a0);
-    a1 = _mm512_fmadd_ps(t1, _mm512_permutexvar_ps(p1, w), a1);
-    a2 = _mm512_fmadd_ps(t2, _mm512_permutexvar_ps(p2, w), a2);
-    a3 = _mm512_fmadd_ps(t3, _mm512_permutexvar_ps(p3, w), a3);
+    a0 = aniso__vf_madd(t0, _mm512_permutexvar_ps(p0, w), a0);
+    a1 = aniso__vf_madd(t1, _mm512_permutexvar_ps(p1, w), a1);
+    a2 = aniso__vf_madd(t2, _mm512_permutexvar_ps(p2, w), a2);
+    a3 = aniso__vf_madd(t3, _mm512_permutexvar_ps(p3, w), a3);
     ws = _mm512_add_ps(ws, w);
   }
   weights = _mm512_reduce_add_ps(ws);
@@ -4213,6 +5456,8 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__
   return out;
 }
 
+/* ---- a pixel's plan and filter: every filter's entry ----------------------------------------- */
+
 /* The footprint of a pixel, or 0 for no footprint (non-finite input, no ellipse). */
 ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
                                   aniso__real A, aniso__real B, aniso__real C, aniso__real F, aniso__footprint *fp) {
@@ -4262,24 +5507,6 @@ ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *
   }
   level = aniso__pick_level(t, p, aniso__plan_start(t, p, fp, pl), &frac);
   aniso__plan_finish(t, p, pl, level, frac);
-}
-
-/* A channel whose border was clamped to +-ANISO__LARGEST_STORED: r between the texels'
-   edge on the border's side and the clamped border is the border's share a of the
-   footprint, about, so out is (1 - a) edge + a border in linear units (the border
-   itself where only the border is read), within the hull of the texels and the border. */
-ANISO__PRIVATE void aniso__huge_border_linear(const aniso_texture *t, const aniso__params *p, float *out) {
-  float in[4];
-  int c;
-  for (c = 0; c < 4; c++) in[c] = out[c] / t->unit; /* back to stored units: the share is approximate anyway */
-  for (c = 0; c < 4; c++) {
-    float b = p->border_stored[c], edge = b > 0.0f ? t->most[c] : t->least[c], x = edge * t->unit, y = p->border[c];
-    float d = b - edge, a, o;
-    if (!(p->huge_border >> c & 1) || (b > 0.0f ? in[c] <= edge : in[c] >= edge)) continue;
-    a = d != 0.0f ? (in[c] - edge) / d : 1.0f;
-    o = a >= 1.0f ? y : (1.0f - a) * x + a * y;
-    out[c] = o < fminf(x, y) ? fminf(x, y) : o > fmaxf(x, y) ? fmaxf(x, y) : o;
-  }
 }
 
 /* The filter on a plan: out in linear units. */
@@ -4334,28 +5561,16 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
   out[0] = out[1] = out[2] = out[3] = 0.0f;
 }
 
-/* ---- outputs: float, sRGB bytes, RGB565 ------------------------------------------------ */
+/* ---- outputs: float, sRGB bytes, RGB565 ------------------------------------------------------ */
 
 /* The sRGB byte of linear x, exactly rounded: how many thresholds lie at or below x.
-   SIMD builds: aniso__srgb_guesses finds 255 s(x) - 1/2 to within 0.18 (s: the sRGB
-   encoding; x times 12.92 below 0.0031308, a degree-5 polynomial in sqrt(x) above), and
-   from its floor the count is reached in two comparisons, where a binary search took
-   eight (and 2.4x the time of NEAREST's whole frame). Scalar builds: aniso__srgb_byte_of
-   takes the byte at the start of x's bucket from a table, then two comparisons, in
-   integers and for the colour only (a Cortex-M4F's NEAREST frame with sRGB bytes: 527
-   instructions a pixel, 695 with the guess in float). Every float agrees with the
-   binary search. */
-#if defined(ANISO__SIMD)
-static const float aniso__srgb_poly[6] = { /* 255 s(x) - 1/2 in powers of sqrt(x), from 0.0031308 */
-    -10.272311f, 378.14207f, -306.38970f, 397.39425f, -290.29142f, 85.942356f};
-ANISO__INLINE unsigned char aniso__srgb_byte(float x, float guess, const float *threshold) {
-  int k;
-  if (!(x > 0.0f)) return 0; /* NaN too */
-  if (x >= 1.0f) return 255;
-  k = !(guess >= 0.0f) ? 0 : guess > 254.0f ? 254 : (int)guess; /* a NaN guess too */
-  return (unsigned char)(k + (threshold[k] <= x) + (threshold[k + 1] <= x));
-}
-#endif
+   Scalar builds: aniso__srgb_byte_of takes the byte at the start of x's bucket from a
+   table, then two comparisons, in integers and for the colour only (a Cortex-M4F's
+   NEAREST frame with sRGB bytes: 527 instructions a pixel, 695 with the guess in float).
+   SIMD builds encode in lanes (aniso__encode_rgba8 below): 255 s(x) from a polynomial in
+   sqrt(x) to within 0.008 (s: the sRGB encoding) gives the byte, but within 0.008 of a
+   half, where one comparison with the threshold of the byte or one less settles it.
+   Every float agrees with the binary search. */
 ANISO__INLINE unsigned char aniso__linear_byte(float x) {
   return (unsigned char)(x >= 1.0f ? 255 : x > 0.0f ? (int)(x * 255.0f + 0.5f) : 0);
 }
@@ -4397,23 +5612,6 @@ static const float aniso__linear_level6[63] = {
     0.674603224f, 0.690476239f, 0.706349254f, 0.722222269f, 0.738095284f, 0.753968298f, 0.769841313f,
     0.785714328f, 0.801587343f, 0.817460358f, 0.833333373f, 0.849206388f, 0.865079403f, 0.880952418f,
     0.896825433f, 0.912698448f, 0.928571463f, 0.944444478f, 0.960317492f, 0.976190507f, 0.992063522f};
-#if defined(ANISO__SIMD)
-/* The guesses of n values, in double lanes (which read x up to the next multiple of
-   ANISO__VD): every float checked. */
-ANISO__PRIVATE void aniso__srgb_guesses(const float *x, int n, float *guess) {
-  int k;
-  const aniso__vd zero = aniso__vd_set1(0.0), knee = aniso__vd_set1((double)0.0031308f);
-  const aniso__vd slope = aniso__vd_set1((double)(12.92f * 255.0f)), half = aniso__vd_set1(0.5);
-  int i;
-  for (k = 0; k < n; k += ANISO__VD) {
-    aniso__vd v = aniso__vd_load_float(x + k), y = aniso__vd_sqrt(aniso__vd_select(aniso__vd_gt(v, zero), v, zero));
-    aniso__vd g = aniso__vd_set1((double)aniso__srgb_poly[5]);
-    for (i = 4; i >= 0; i--) g = aniso__vd_add(aniso__vd_set1((double)aniso__srgb_poly[i]), aniso__vd_mul(y, g));
-    g = aniso__vd_select(aniso__vd_gt(knee, v), aniso__vd_sub(aniso__vd_mul(v, slope), half), g);
-    aniso__vd_store_float(guess + k, g);
-  }
-}
-#endif
 
 /* The scalar builds' table, integers only (no FPU needed): bucket i of [2^-13, 1) holds
    the floats whose bits, less 2^-13's, are i in bits 17 and up (the exponent and the
@@ -4462,17 +5660,6 @@ ANISO__INLINE unsigned char aniso__srgb_byte_of(float x, const float *threshold)
   memcpy(&at0, threshold + b, sizeof at0); /* positive floats order as their bits do */
   memcpy(&at1, threshold + b + 1, sizeof at1);
   return (unsigned char)(b + (at0 <= bits) + (at1 <= bits));
-}
-
-/* The exactly rounded sRGB byte of x: from its guess in SIMD builds, from the table in
-   scalar ones (which pass no guesses). */
-ANISO__INLINE unsigned char aniso__srgb_exact(float x, const float *guess, const float *threshold) {
-#if defined(ANISO__SIMD)
-  return aniso__srgb_byte(x, *guess, threshold);
-#else
-  (void)guess;
-  return aniso__srgb_byte_of(x, threshold);
-#endif
 }
 
 /* The code round(n x) of x (n = 31 or 63; linear), from k, the code or one less. */
@@ -4568,195 +5755,119 @@ ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
   return (unsigned short)v;
 }
 
-/* ---- spans ----------------------------------------------------------------------------- */
-
-/* Pixels a span call works on at a time, on its stack (ANISO_SPAN_CHUNK, a multiple of 8
-   from 8 to 64): 64 by default, 16 in float-only builds, whose callers are small
-   stacks (about 3 KB there: see FLOAT-ONLY at the top). Fewer pixels, less stack, a
-   little more set-up per pixel; the values do not change. */
-#ifndef ANISO_SPAN_CHUNK
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-#define ANISO_SPAN_CHUNK 16
+/* The span's encoders, ANISO__ENCODE_GROUP pixels of linear floats at a time (rgba: four
+   floats a pixel) into RGBA8 bytes (sRGB colour where threshold, else linear; alpha
+   linear) or RGB565 values (flags as aniso_shade_span_rgb565's). Scalar builds: a
+   pixel, by the functions above. SIMD builds: ANISO__VF pixels in lanes, each channel
+   clamped to [0, 1] (NaN to 0); its code n enc(x) + 1/2 rounded down, from a value
+   within err of it (sRGB: a polynomial in sqrt(x); linear RGB565: n x + 1/2 in float),
+   where that decides it in every lane; else one comparison a lane with the threshold
+   of the code or one less, looked up (the tables of the scalar code). Linear bytes
+   round x * 255 + 0.5 down, as the scalar code. */
+#if defined(ANISO__SIMD)
+#define ANISO__ENCODE_GROUP ANISO__VF
+static const float aniso__srgb_poly[11] = { /* 255 s(x) in powers of sqrt(x) from 0.0031308, within 0.0056 */
+    -11.7416641f, 436.518771f, -947.368665f, 4109.10518f,  -13490.9038f, 31034.1357f,
+    -48951.9224f, 51683.4849f, -34833.8513f, 13529.5891f, -2302.04641f};
+#define ANISO__SRGB_GUESS_ERR 0.008f /* |aniso__vf_srgb_guess - 255 s(x)| at most, float rounding too (0.0059) */
+ANISO__INLINE aniso__vf aniso__vf_unit(aniso__vf x) { /* clamped to [0, 1], NaN to 0 */
+  const aniso__vf zero = aniso__vf_set1(0.0f);
+  return aniso__vf_min(aniso__vf_select(aniso__vf_gt(x, zero), x, zero), aniso__vf_set1(1.0f));
+}
+ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0, 1] */
+  const float *c = aniso__srgb_poly; /* Horner's steps written out: constants, no loop, in every build */
+  aniso__vf y = aniso__vf_sqrt(x), g = aniso__vf_madd(y, aniso__vf_set1(c[10]), aniso__vf_set1(c[9]));
+  aniso__vf line = aniso__vf_mul(x, aniso__vf_set1(12.92f * 255.0f)); /* below the knee */
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[8]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[7]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[6]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[5]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[4]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[3]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[2]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[1]));
+  g = aniso__vf_madd(y, g, aniso__vf_set1(c[0]));
+  return aniso__vf_select(aniso__vf_gt(aniso__vf_set1(0.0031308f), x), line, g);
+}
+/* The code of x in [0, 1], from g, n enc(x) + 1/2 to within err (< 1/4; n enc(x): the code
+   before rounding): floor(g) where g - err and g + err have the same floor in every lane;
+   else in each lane k = floor(g - err), the code or one less (clamped to [0, top]), and
+   k + (threshold[k] <= x). */
+ANISO__INLINE aniso__vf aniso__vf_code(aniso__vf x, aniso__vf g, float err, const float *threshold, float top) {
+  aniso__vf k = aniso__vf_floor(aniso__vf_sub(g, aniso__vf_set1(err)));
+  if (!aniso__mf_bits(aniso__vf_gt(aniso__vf_floor(aniso__vf_add(g, aniso__vf_set1(err))), k))) return k;
+  k = aniso__vf_min(aniso__vf_max(k, aniso__vf_set1(0.0f)), aniso__vf_set1(top));
+  return aniso__vf_add(k, aniso__vf_select(aniso__vf_ge(x, aniso__vf_lookup(threshold, k)), aniso__vf_set1(1.0f),
+                                           aniso__vf_set1(0.0f)));
+}
+ANISO__INLINE aniso__vf aniso__vf_srgb_byte(aniso__vf x, const float *threshold) {
+  x = aniso__vf_unit(x);
+  aniso__vf g = aniso__vf_add(aniso__vf_srgb_guess(x), aniso__vf_set1(0.5f));
+  return aniso__vf_code(x, g, ANISO__SRGB_GUESS_ERR, threshold, 254.0f);
+}
+ANISO__INLINE aniso__vf aniso__vf_linear_byte(aniso__vf x) { /* truncated when stored */
+  return aniso__vf_add(aniso__vf_mul(aniso__vf_unit(x), aniso__vf_set1(255.0f)), aniso__vf_set1(0.5f));
+}
+ANISO__INLINE aniso__vf aniso__vf_code565(aniso__vf x, int srgb, int n) { /* n = 31 or 63 */
+  const aniso__vf half = aniso__vf_set1(0.5f);
+  x = aniso__vf_unit(x);
+  if (srgb)
+    return aniso__vf_code(x, aniso__vf_madd(aniso__vf_srgb_guess(x), aniso__vf_set1((float)n / 255.0f), half),
+                          ANISO__SRGB_GUESS_ERR * (float)n / 255.0f, n == 63 ? aniso__srgb_level6 : aniso__srgb_level5,
+                          (float)(n - 1));
+  return aniso__vf_code(x, aniso__vf_madd(x, aniso__vf_set1((float)n), half), 1e-4f,
+                        n == 63 ? aniso__linear_level6 : aniso__linear_level5, (float)(n - 1));
+}
+ANISO__INLINE void aniso__encode_rgba8(const float *rgba, const float *threshold, unsigned char *o) {
+  aniso__vf r, g, b, a;
+  aniso__vf_load4(rgba, &r, &g, &b, &a);
+  if (threshold) {
+    r = aniso__vf_srgb_byte(r, threshold);
+    g = aniso__vf_srgb_byte(g, threshold);
+    b = aniso__vf_srgb_byte(b, threshold);
+  } else {
+    r = aniso__vf_linear_byte(r);
+    g = aniso__vf_linear_byte(g);
+    b = aniso__vf_linear_byte(b);
+  }
+  aniso__vf_store_rgba8(o, r, g, b, aniso__vf_linear_byte(a));
+}
+ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned short *o) {
+  aniso__vf r, g, b, a, v;
+  int srgb = flags & ANISO_RGB565_SRGB;
+  aniso__vf_load4(rgba, &r, &g, &b, &a);
+  v = aniso__vf_madd(aniso__vf_code565(g, srgb, 63), aniso__vf_set1(32.0f), aniso__vf_code565(b, srgb, 31));
+  v = aniso__vf_madd(aniso__vf_code565(r, srgb, 31), aniso__vf_set1(2048.0f), v); /* exact: integers below 2^16 */
+  if (flags & ANISO_RGB565_SWAP) { /* the bytes swapped, exactly in floats */
+    aniso__vf high = aniso__vf_floor(aniso__vf_mul(v, aniso__vf_set1(1.0f / 256.0f)));
+    v = aniso__vf_madd(aniso__vf_sub(v, aniso__vf_mul(high, aniso__vf_set1(256.0f))), aniso__vf_set1(256.0f), high);
+  }
+  aniso__vf_store_u16(o, v);
+}
 #else
-#define ANISO_SPAN_CHUNK 64
-#endif
-#endif
-#if ANISO_SPAN_CHUNK < 8 || ANISO_SPAN_CHUNK > 64 || ANISO_SPAN_CHUNK % 8 != 0
-#error "ANISO_SPAN_CHUNK must be a multiple of 8 from 8 to 64"
-#endif
-#define ANISO__CHUNK ANISO_SPAN_CHUNK /* a multiple of every ANISO__VD */
-/* A bit a pixel of a chunk: 32 bits where they suffice (a 64-bit shift is a library-free
-   but 9-instruction affair on a Cortex-M4F, per pixel and pass). */
-#if ANISO__CHUNK <= 32
-typedef uint32_t aniso__pixels;
-#else
-typedef unsigned long long aniso__pixels;
-#endif
-
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-/* hi + lo plus x, kept exactly as a pair (a two-sum). */
-ANISO__INLINE void aniso__pair_add(float *hi, float *lo, float x) {
-  float s = *hi + x, b = s - *hi;
-  *lo += (*hi - (s - b)) + (x - b);
-  *hi = s;
-}
-/* x rounded towards zero to its top `bits` significant bits (its other mantissa bits cleared). */
-ANISO__INLINE float aniso__top_bits(float x, int bits) {
-  uint32_t b;
-  memcpy(&b, &x, sizeof b);
-  b &= ~((1u << (24 - bits)) - 1u);
-  memcpy(&x, &b, sizeof b);
-  return x;
-}
-
-/* Float-only coordinates over a block of 64 columns of a row (blocks counted from the
-   cache's first column, so a pixel's block does not depend on the span): Dn and the
-   numerators of u and v as float pairs at the block's first column, the numerators
-   less k Dn (and l Dn for v), k an even integer near u there where the wrap repeats or
-   mirrors (period 2 serves both): u - k reads the same texels, and its fraction keeps
-   float's precision however many times the texture repeats (up to 2^23 times; beyond,
-   u as it is). The numerators' steps, less k times Dn's, are kept as pairs too (the
-   high part 9 bits: its products with the column are exact). Where u - k still exceeds
-   16 at a column (a horizon tilted across the block: u runs far from the k of its first
-   column), that column's own pair is reduced again (aniso__block_uv), so that u keeps
-   its fraction there too. */
-typedef struct aniso__uv_block {
-  float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
-  float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
-  int reduced;                    /* bit c: axis c repeats or mirrors (its numerator reduced) */
-} aniso__uv_block;
-/* The numerator pair (hi, lo) less kk Dn, Dn the pair (dh, dl) > 0, for an even kk near
-   (hi + lo) / Dn, in two passes (the second takes what the first left, up to the
-   quotient's top bits' unit); kk has 12 significant bits, so that its products with
-   Dn's high part, split into two 12-bit halves, and with a 9-bit step are exact. The
-   step pair (sth, stl) loses kk times Dn's step (dxh, dxl) alike. */
-ANISO__INLINE void aniso__pair_reduce(float *hi, float *lo, float dh, float dl, float *sth, float *stl, float dxh,
-                                      float dxl) {
-  float top = aniso__top_bits(dh, 12);
-  int pass;
-  for (pass = 0; pass < 2; pass++) {
-    float q = (*hi + *lo) / (dh + dl), kk;
-    if (!(fabsf(q) < 8388608.0f)) break;
-    kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
-    aniso__pair_add(hi, lo, -kk * top);
-    aniso__pair_add(hi, lo, -kk * (dh - top));
-    *lo -= kk * dl;
-    aniso__pair_add(sth, stl, -kk * dxh);
-    *stl -= kk * dxl;
+#define ANISO__ENCODE_GROUP 1
+ANISO__INLINE void aniso__encode_rgba8(const float *rgba, const float *threshold, unsigned char *o) {
+  unsigned char r, g, b; /* read all before the first store, which might alias them for the compiler */
+  if (threshold) {
+    r = aniso__srgb_byte_of(rgba[0], threshold);
+    g = aniso__srgb_byte_of(rgba[1], threshold);
+    b = aniso__srgb_byte_of(rgba[2], threshold);
+  } else {
+    r = aniso__linear_byte(rgba[0]);
+    g = aniso__linear_byte(rgba[1]);
+    b = aniso__linear_byte(rgba[2]);
   }
+  o[0] = r;
+  o[1] = g;
+  o[2] = b;
+  o[3] = aniso__linear_byte(rgba[3]);
 }
-ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_block *b) {
-  const aniso__line_f *num[2];
-  float t = (float)j0;
-  int c;
-  num[0] = &r->nu;
-  num[1] = &r->nv;
-  b->dh = r->dm.hi;
-  b->dl = r->dm.lo + r->dm.x_lo * t;
-  aniso__pair_add(&b->dh, &b->dl, r->dm.x_hi * t); /* x_hi t is exact */
-  b->dxh = r->dm.x_hi;
-  b->dxl = r->dm.x_lo;
-  b->reduced = 0;
-  for (c = 0; c < 2; c++) {
-    aniso_wrap wrap = c ? p->wrap_v : p->wrap_u;
-    float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, sth = num[c]->x_hi, stl = num[c]->x_lo;
-    aniso__pair_add(&hi, &lo, num[c]->x_hi * t);
-    if ((wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f) {
-      aniso__pair_reduce(&hi, &lo, b->dh, b->dl, &sth, &stl, b->dxh, b->dxl);
-      b->reduced |= 1 << c;
-    }
-    b->nh[c] = hi;
-    b->nl[c] = lo;
-    b->sh[c] = aniso__top_bits(sth, 9);
-    b->sl[c] = (sth - b->sh[c]) + stl;
-  }
-}
-/* Axis c's (u or v, less an even integer) at column t of the block, reduced at that column:
-   the numerator's and Dn's pairs there (the steps' high parts times t exact), then
-   aniso__pair_reduce; inv: 1 / Dn. */
-ANISO__PRIVATE float aniso__block_reduced(const aniso__uv_block *b, int c, float ft, float inv) {
-  float hi = b->nh[c], lo = b->nl[c] + b->sl[c] * ft, dh = b->dh, dl = b->dl + b->dxl * ft, sth = 0.0f, stl = 0.0f;
-  aniso__pair_add(&hi, &lo, b->sh[c] * ft);
-  aniso__pair_add(&dh, &dl, b->dxh * ft);
-  if (dh > 0.0f) aniso__pair_reduce(&hi, &lo, dh, dl, &sth, &stl, 0.0f, 0.0f);
-  return (hi + lo) * inv;
-}
-/* (u - k, v - l) at column j0 + t of the block, and its Dn; 0 where aniso__map_uv gives none. */
-ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v, float *dn) {
-  float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), inv, uu, vv;
-  *dn = dm;
-  if (!(dm > 0.0f)) return 0; /* also rejects NaN */
-  inv = 1.0f / dm; /* one division: a reciprocal's rounding is within float's tolerances */
-  uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
-  vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) * inv;
-  if (!isfinite(uu) || !isfinite(vv)) return 0;
-  if ((b->reduced & 1) && !(fabsf(uu) <= 16.0f)) uu = aniso__block_reduced(b, 0, ft, inv);
-  if ((b->reduced & 2) && !(fabsf(vv) <= 16.0f)) vv = aniso__block_reduced(b, 1, ft, inv);
-  *u = uu;
-  *v = vv;
-  return 1;
+ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned short *o) {
+  *o = aniso__rgb565(rgba, flags);
 }
 #endif
 
-/* What a span keeps of its row's coordinates from chunk to chunk: in float-only builds
-   the row's float pairs and the block of 64 columns last used (aniso__uv_block). */
-typedef struct aniso__uv_walk {
-  int block_at; /* the block's first column in the cache, -1 before the first */
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  aniso__row_f row;
-  aniso__uv_block block;
-#endif
-} aniso__uv_walk;
-
-/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
-   from x (the spans; walk the span's, aniso__uv_walk_start), or with map NULL the
-   caller's u[k], v[k] (aniso_sample_n). */
-typedef struct aniso__coords {
-  const aniso_map *map;
-  const aniso_cache *cache; /* the map's cache (float-only builds take the coordinates from its float pairs) */
-  int y, x;
-  const float *u, *v;
-  aniso__uv_walk *walk;
-} aniso__coords;
-
-/* The walk of row y of cache c, before its first chunk. */
-ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c, int y) {
-  w->block_at = -1;
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  memset(&w->block, 0, sizeof w->block); /* set before its first use: gcc cannot see that */
-  aniso__row_of_f(c, y - c->y0, 1, &w->row);
-#else
-  (void)c;
-  (void)y;
-#endif
-}
-/* Pixel k's (u, v) and, from the map, its Dn in the scale of the cache's valid range
-   (aniso__valid_range; 0 for the caller's coordinates); 0 where it has none. */
-ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__params *p, int k, aniso__real *u,
-                                    aniso__real *v, aniso__real *dn) {
-  if (!src->map) {
-    *u = (aniso__real)src->u[k];
-    *v = (aniso__real)src->v[k];
-    *dn = 0;
-    return 1;
-  }
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  {
-    aniso__uv_walk *w = src->walk;
-    int j = src->x - src->cache->x0 + k;
-    if ((j & ~63) != w->block_at) aniso__uv_block_at(&w->row, w->block_at = j & ~63, p, &w->block);
-    return aniso__block_uv(&w->block, j - w->block_at, u, v, dn);
-  }
-#else
-  {
-    const aniso_map *m = src->map;
-    double x = (double)src->x + k + 0.5, y = src->y + 0.5;
-    (void)p;
-    *dn = m->g * x + m->h * y + m->i;
-    return aniso__map_uv(m, x, y, u, v);
-  }
-#endif
-}
+/* ---- spans ----------------------------------------------------------------------------------- */
 
 /* NEAREST, BILINEAR and TRILINEAR over a chunk, the lean path (aniso__lean_filter): the
    coordinates of its pixels (and TRILINEAR's levels), then the wraps and the reads. The
@@ -4812,877 +5923,6 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
   }
   return done;
 }
-
-#if defined(ANISO__SIMD)
-/* A chunk between the phases of a SIMD build, one array per quantity (what the vector
-   kernels load and store): the coordinates, and the footprint as aniso__footprint. */
-#define ANISO__CHUNK_VF ((ANISO__CHUNK + ANISO__VF - 1) / ANISO__VF * ANISO__VF) /* whole groups of float lanes */
-typedef struct aniso__block {
-  double u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF]; /* (ANISOTROPIC and EWA_FAST load a group's lanes at once) */
-  double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
-  double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
-  double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later filters' plans' */
-  unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
-} aniso__block;
-
-/* Pixel k's footprint, for the filters after TRILINEAR (the others' blocks lack it). */
-ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__footprint *f) {
-  f->at = B->at[k];
-  f->bt = B->bt[k];
-  f->ct = B->ct[k];
-  f->lmin = B->lmin[k];
-  f->major2 = B->major2[k];
-  f->minor2 = B->minor2[k];
-  f->unbounded = (int)((B->unbounded >> k) & 1u);
-}
-
-/* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
-   the operations of aniso_map_uv and aniso__prepare in the same order, so the same
-   values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
-   modes). Every lane runs the same code; the lanes past n see the invalid ellipse
-   and are not used. The coordinates come from the map at the centres of row y from x,
-   or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
-   is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
-   TRILINEAR radius2 too, the later filters all but radius2. */
-ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
-                                           const aniso_ellipse *e, int filter, aniso__block *B) {
-  static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
-  const aniso_map *m = src->map ? src->map : &none;
-  int y = src->y, x = src->x;
-  float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
-  double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
-  const aniso__vd quarter = aniso__vd_set1(0.25), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
-  const aniso__vd yc = aniso__vd_set1(y + 0.5), huge = aniso__vd_set1(1e30);
-  const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
-  const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
-  const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
-  int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  B->done = B->unbounded = 0u;
-  for (k = 0; k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
-    int in = k < n;
-    fA[k] = in ? e[k].A : 0.0f;
-    fB[k] = in ? e[k].B : 0.0f;
-    fC[k] = in ? e[k].C : 0.0f;
-    fF[k] = in ? e[k].F : 0.0f;
-    xs[k] = (double)x + k + 0.5;
-    if (!src->map) {
-      B->u[k] = in ? (double)src->u[k] : 0.0;
-      B->v[k] = in ? (double)src->v[k] : 0.0;
-    }
-  }
-  for (k = 0; k < lanes; k += ANISO__VD) {
-    aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), Bc = aniso__vd_load_float(fB + k);
-    aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
-    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi), uu, vv;
-    if (src->map) {
-      uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
-      vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
-    } else {
-      uu = aniso__vd_load(B->u + k);
-      vv = aniso__vd_load(B->v + k);
-    }
-    aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
-    aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
-    aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
-    aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax;
-    aniso__md ok;
-    det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
-    lmax = aniso__vd_add(aniso__vd_mul(half, aniso__vd_add(at, ct)),
-                         aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
-    /* finite: x - x is 0, not NaN */
-    ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
-    aniso__vd_store(B->u + k, uu);
-    aniso__vd_store(B->v + k, vv);
-    B->done |= (unsigned long long)aniso__md_bits(ok) << k;
-    if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
-      aniso__md wide = aniso__vd_gt(det, zero);
-      aniso__vd major2 = aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
-      aniso__md bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
-      if (filter == ANISO_FILTER_TRILINEAR) {
-        aniso__vd_store(B->radius2 + k, aniso__vd_select(bounded, major2, aniso__vd_set1(1e300)));
-        continue;
-      }
-      aniso__vd_store(B->at + k, at);
-      aniso__vd_store(B->bt + k, bt);
-      aniso__vd_store(B->ct + k, ct);
-      aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
-      aniso__vd_store(B->major2 + k, major2);
-      aniso__vd_store(B->minor2 + k, aniso__vd_div(F, lmax));
-      B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
-    }
-  }
-  if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
-}
-
-/* ANISOTROPIC's and EWA_FAST's plans of a chunk's pixels, an array a quantity (what
-   aniso__probe_chunk's lanes load), as aniso__plan's fields; probes 0 where a pixel has
-   no footprint or one trilinear probe, and in the lanes past the chunk's last group of
-   ANISO__VF pixels. */
-typedef struct aniso__probe_lines {
-  double mu[ANISO__CHUNK_VF], mv[ANISO__CHUNK_VF];
-  float probes[ANISO__CHUNK_VF], step2[ANISO__CHUNK_VF];
-} aniso__probe_lines;
-
-/* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
-   a time (the same operations, so the same plans), with aniso__major_direction in
-   lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
-ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                            int pad, aniso__probe_lines *line, double *radius2) {
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
-  const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
-  const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
-  const aniso__vd cap = aniso__vd_set1(ANISO_MAX_ANISOTROPY / 2);
-  int fast = p->filter == ANISO_FILTER_EWA_FAST, k;
-  for (k = 0; k < pad; k += ANISO__VD) {
-    aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k);
-    aniso__vd lmin = aniso__vd_load(B->lmin + k), hb = aniso__vd_mul(half, aniso__vd_load(B->bt + k));
-    aniso__vd vt = aniso__vd_sub(lmin, aniso__vd_load(B->at + k)), ws = aniso__vd_sub(lmin, aniso__vd_load(B->ct + k));
-    aniso__vd vs, len, ds, dt;
-    aniso__md swap = aniso__vd_gt(aniso__vd_add(aniso__vd_mul(ws, ws), aniso__vd_mul(hb, hb)),
-                                  aniso__vd_add(aniso__vd_mul(hb, hb), aniso__vd_mul(vt, vt)));
-    vs = aniso__vd_select(swap, ws, hb);
-    vt = aniso__vd_select(swap, hb, vt);
-    len = aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
-    ds = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vs, len), one);
-    dt = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vt, len), zero);
-    if (!fast) {
-      aniso__vd ratio = aniso__vd_sqrt(aniso__vd_div(major2, minor2)), major = aniso__vd_sqrt(major2), count;
-      count = aniso__vd_sub(zero, aniso__vd_floor(aniso__vd_sub(zero, ratio))); /* ceil */
-      count = aniso__vd_select(aniso__vd_gt(most, ratio), count, most);
-      count = aniso__vd_select(aniso__vd_gt(one, count), one, count);
-      aniso__vd_store_float(line->probes + k, count);
-      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(major, ds), iw));
-      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
-      aniso__vd_store(radius2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
-    } else {
-      aniso__vd kept = aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
-      aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
-      aniso__md far = aniso__vd_gt(reach, cap);
-      spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
-      reach = aniso__vd_select(far, cap, reach);
-      h = aniso__vd_floor(reach);
-      h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
-      wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
-      aniso__vd_store_float(line->probes + k, aniso__vd_add(aniso__vd_mul(two, h), one));
-      aniso__vd_store_float(line->step2 + k, aniso__vd_div(one, aniso__vd_mul(reach, reach)));
-      aniso__vd_store(line->mu + k, aniso__vd_mul(aniso__vd_mul(wide, ds), iw));
-      aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(wide, dt), ih));
-      aniso__vd_store(radius2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
-    }
-  }
-  for (k = 0; k < ANISO__CHUNK_VF; k++) {
-    if (k < pad && ((B->done >> k) & 1u) && !((B->unbounded >> k) & 1u)) continue;
-    line->probes[k] = 0.0f; /* no footprint, or one trilinear probe, as the scalar plans */
-    line->mu[k] = line->mv[k] = 0.0;
-    line->step2[k] = 0.0f;
-    if (k < pad) radius2[k] = (B->done >> k) & 1u ? ANISO__HUGE : 0.0;
-  }
-}
-
-/* The sides of the levels of ANISO__VD pixels, and their reciprocals, in lanes.
-   Neighbouring pixels mostly share a level, and then they are one broadcast. */
-ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__vd *w, aniso__vd *h,
-                                      aniso__vd *iw, aniso__vd *ih) {
-  double side[4][ANISO__VD];
-  int j, same = 1;
-  for (j = 1; j < ANISO__VD; j++) same &= level[j] == level[0];
-  if (same) {
-    const aniso__level *L = &t->level[level[0]];
-    *w = aniso__vd_set1(L->w);
-    *h = aniso__vd_set1(L->h);
-    *iw = aniso__vd_set1(L->inv_w);
-    *ih = aniso__vd_set1(L->inv_h);
-    return;
-  }
-  for (j = 0; j < ANISO__VD; j++) {
-    const aniso__level *L = &t->level[level[j]];
-    side[0][j] = L->w;
-    side[1][j] = L->h;
-    side[2][j] = L->inv_w;
-    side[3][j] = L->inv_h;
-  }
-  *w = aniso__vd_load(side[0]);
-  *h = aniso__vd_load(side[1]);
-  *iw = aniso__vd_load(side[2]);
-  *ih = aniso__vd_load(side[3]);
-}
-
-/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: TRILINEAR's levels are those of
-   the major radius (aniso__plan_trilinear's, picked by aniso__pick_levels), the
-   others read level 0; then where each pixel reads on them is found ANISO__VD
-   pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
-   operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
-   reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
-   Then the texels are read, pixel after pixel. */
-ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                               int n, float *out) {
-  aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
-  int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
-  float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
-  unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
-  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
-  const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
-  const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
-  int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
-  int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
-  /* level 0 under a minified footprint: neighbours read texels far apart, so the
-     reads are announced as soon as they are known (0.77x the time for NEAREST on the
-     bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
-  int sparse = !trilinear && numbered;
-  double reach = nearest ? 0.0 : 1.0;
-  if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0); those of pixels without a footprint are unused */
-    aniso__pick_levels(t, p, B->radius2, pad, level[0], frac);
-    for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
-    for (k = 0; k < pad; k += ANISO__VD)
-      blended |= (unsigned long long)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
-    blended &= B->done;
-  } else {
-    memset(level[0], 0, sizeof level[0]);
-  }
-  for (m = 0; m < (blended ? 2 : 1); m++) {
-    for (k = 0; k < n; k += ANISO__VD) {
-      int slow;
-      aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
-      aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
-      if (trilinear) aniso__level_sides(t, level[m] + k, &w, &h, &iw, &ih);
-      /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
-         move nothing that lies inside, and the lanes far outside are the scalar code's) */
-      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
-      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
-      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
-      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
-      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
-      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
-      if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
-        aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
-        aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
-                                     aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(h, fr)));
-        /* texel (fs, fr) is number fr w + fs of its level (exact in double) */
-        aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
-        slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
-      } else {
-        int apart;
-        slow = aniso__taps_simd(p, s, r, w, h, iw, ih, numbered,
-                                at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k, &apart);
-        spread[m] |= (unsigned long long)apart << k;
-      }
-      for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
-      slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
-      wrapped[m] |= (unsigned long long)slow << k;
-      for (j = 0; slow && j < ANISO__VD; j++) {
-        const aniso__level *L = &t->level[level[m][k + j]];
-        aniso__taps *tp = &taps[m][k + j];
-        if (!((slow >> j) & 1)) continue;
-        if (nearest) {
-          tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
-        } else {
-          aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
-                               aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
-        }
-      }
-    }
-  }
-  for (k = 0; k < n; k++) {
-    aniso__v4 value;
-    const aniso__level *L = &t->level[level[0][k]];
-    if (!((B->done >> k) & 1u)) continue;
-    if (nearest && ((wrapped[0] >> k) & 1u)) {
-      aniso__nearest_out(t, p, taps[0][k].at[0], out + 4 * k);
-      continue;
-    }
-    if ((wrapped[0] >> k) & 1u) value = aniso__bilinear_value(L, &taps[0][k]);
-    else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
-    else value = aniso__bilinear_numbered(L, at[0] + k, ANISO__CHUNK, a[0][k], b[0][k], (int)((spread[0] >> k) & 1u));
-    if ((blended >> k) & 1u) {
-      const aniso__level *L1 = L + 1;
-      aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
-                                               : aniso__bilinear_numbered(L1, at[1] + k, ANISO__CHUNK, a[1][k], b[1][k],
-                                                                          (int)((spread[1] >> k) & 1u));
-      value = aniso__v4_lerp(value, next, frac[k]);
-    }
-    aniso__store_linear(t, p, value, out + 4 * k);
-  }
-}
-
-/* TRILINEAR's kernel in SIMD builds, ANISO__VF float lanes at a time. Float holds a
-   level's texel numbers exactly where the texture has at most 2^24 texels (the others
-   take aniso__isotropic_chunk); its coordinates are reduced to their period in double
-   first, so that float keeps their fraction. */
-ANISO__PRIVATE int aniso__trilinear_in_float(const aniso_texture *t) { return (double)t->w * t->h <= 16777216.0; }
-
-/* Integer-valued lanes x onto the n texels of an axis as aniso__wrap_index puts them:
-   REPEAT's x in [-1, n], MIRROR's in [-1, 2n] (a coordinate reduced to its period),
-   CLAMP's and BORDER's any; *beyond: the BORDER lanes off the axis (clamped here, for
-   a real texel number). */
-ANISO__INLINE aniso__vf aniso__vf_wrap(aniso__vf x, aniso__vf n, aniso_wrap mode, aniso__mf *beyond) {
-  const aniso__vf zero = aniso__vf_set1(0.0f), last = aniso__vf_sub(n, aniso__vf_set1(1.0f));
-  *beyond = aniso__vf_gt(zero, zero);
-  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
-    aniso__vf period = mode == ANISO_WRAP_MIRROR ? aniso__vf_add(n, n) : n;
-    x = aniso__vf_select(aniso__vf_gt(zero, x), aniso__vf_add(x, period), x);
-    x = aniso__vf_select(aniso__vf_ge(x, period), aniso__vf_sub(x, period), x);
-    if (mode == ANISO_WRAP_MIRROR) x = aniso__vf_select(aniso__vf_ge(x, n), aniso__vf_sub(aniso__vf_add(n, last), x), x);
-    return x;
-  }
-  if (mode == ANISO_WRAP_BORDER) *beyond = aniso__mf_or(aniso__vf_gt(zero, x), aniso__vf_gt(x, last));
-  return aniso__vf_min(aniso__vf_max(x, zero), last);
-}
-
-/* Texel number at of level L; kind 1: 16-bit, 2: float, 0: any storage. */
-ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, int kind, int at) {
-  size_t k = 4 * (size_t)at;
-  return kind == 1 ? aniso__v4_load16(L->texels16 + k) : kind == 2 ? aniso__v4_load(L->texels + k) : aniso__texel_at(L, k);
-}
-
-/* What aniso__trilinear_chunk found for its pixels: the levels (the second the first where
-   a pixel reads one), texel numbers and weights of the eight taps (four a level), the
-   weight of the border colour, and the pixels left to the scalar code. */
-typedef struct aniso__trilinear_taps {
-  int level[2][ANISO__CHUNK_VF], at[8][ANISO__CHUNK_VF];
-  float weight[8][ANISO__CHUNK_VF], border[ANISO__CHUNK_VF];
-  unsigned long long scalar;
-} aniso__trilinear_taps;
-
-/* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
-ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const aniso__trilinear_taps *T, int first, int k) {
-  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, kind, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
-  int j;
-  for (j = first + 1; j < first + 4; j++)
-    r = aniso__v4_madd(aniso__texel_numbered(L, kind, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
-  return r;
-}
-
-/* The reads: four a level, the second level's only where it has a weight (the
-   magnified pixels and the last level's have none). */
-ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                          const aniso__trilinear_taps *T, int kind, int bordered, float *out) {
-  int k;
-  for (k = 0; k < n; k++) {
-    const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
-    aniso__v4 r;
-    if (!((B->done >> k) & 1u)) continue;
-    if ((T->scalar >> k) & 1u) {
-      float frac;
-      int l = aniso__pick_level(t, p, B->radius2[k], &frac);
-      aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * k);
-      continue;
-    }
-    r = aniso__level_sum(L0, kind, T, 0, k);
-    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, kind, T, 4, k));
-    if (bordered) r = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r);
-    aniso__store_linear(t, p, r, out + 4 * k);
-  }
-}
-
-/* TRILINEAR where aniso__trilinear_in_float: first in double, ANISO__VD pixels at a
-   time, the coordinates reduced to their period (as aniso__texel_centre) and the major
-   radii; then in float lanes the levels (aniso__pick_level's rule, log2 by a series) and
-   where each level's bilinear reads (aniso__bilinear_taps' texels, wraps included), its
-   four weights multiplied out with the level's share, a tap beyond a border edge giving
-   its weight to the border colour; then the reads. A pixel with |u| or |v| of 2^30 or
-   more takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
-ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                               float *out) {
-  aniso__trilinear_taps T;
-  float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
-  float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
-  unsigned long long odd = 0u;
-  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0), dhalf = aniso__vd_set1(0.5);
-  const aniso__vd dtwo = aniso__vd_set1(2.0), reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
-  const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
-  const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
-  const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
-  int k, m, q, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
-  int all = (1 << ANISO__VD) - 1, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
-  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
-  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  T.scalar = 0u;
-  for (k = 0; k < pad; k += ANISO__VD) {
-    aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), x = aniso__vd_load(B->radius2 + k);
-    aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
-                                   aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
-    aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
-    T.scalar |= (unsigned long long)(~aniso__md_bits(near) & all) << k;
-    odd |= (unsigned long long)(~aniso__md_bits(normal) & all) << k;
-    s = aniso__vd_select(near, s, dzero);
-    r = aniso__vd_select(near, r, dzero);
-    if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, s))));
-    else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
-    if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(dtwo, aniso__vd_floor(aniso__vd_mul(dhalf, r))));
-    else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
-    aniso__vd_store_float(u + k, s);
-    aniso__vd_store_float(v + k, r);
-    aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
-  }
-  for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
-  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped; log2 m = 2 atanh(y) / ln 2 */
-    aniso__vf e, mant = aniso__vf_split(aniso__vf_load(lod + k), &e), y, y2, series, l;
-    aniso__mf high = aniso__vf_gt(mant, aniso__vf_set1(1.41421356f)), inside, last;
-    mant = aniso__vf_select(high, aniso__vf_mul(mant, half), mant); /* m in [0.71, 1.42): |y| < 0.172 */
-    e = aniso__vf_select(high, aniso__vf_add(e, one), e);
-    y = aniso__vf_div(aniso__vf_sub(mant, one), aniso__vf_add(mant, one));
-    y2 = aniso__vf_mul(y, y);
-    series = aniso__vf_madd(y2, aniso__vf_set1(1.0f / 9), aniso__vf_set1(1.0f / 7));
-    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 5));
-    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 3));
-    series = aniso__vf_madd(y2, series, one);
-    l = aniso__vf_madd(aniso__vf_mul(y, series), aniso__vf_set1(2.8853900817779268f), e); /* log2 of radius2 */
-    l = aniso__vf_madd(l, half, bias);
-    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
-    inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
-    last = aniso__vf_ge(l, top);
-    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
-    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
-  }
-  odd &= B->done; /* radius2 is not set where a pixel has no footprint */
-  for (k = 0; odd && k < n; k++)
-    if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
-  for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
-    aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k), uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
-    aniso__vf to_border = zero;
-    for (m = 0; m < 2; m++) {
-      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
-      aniso__vf size = aniso__vf_pow2(aniso__vf_sub(zero, l)), share = m ? f : aniso__vf_sub(one, f);
-      aniso__vf w = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(w0, size)), one); /* aniso__half's sides */
-      aniso__vf h = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(h0, size)), one);
-      aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
-      aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
-      aniso__mf bi[2], bj[2];
-      /* off the texture, clamp and border read the same texels 2 texels out as further */
-      if (outside_u) s = aniso__vf_min(aniso__vf_max(s, aniso__vf_set1(-2.0f)), aniso__vf_add(w, one));
-      if (outside_v) r = aniso__vf_min(aniso__vf_max(r, aniso__vf_set1(-2.0f)), aniso__vf_add(h, one));
-      fs = aniso__vf_floor(s);
-      fr = aniso__vf_floor(r);
-      a = aniso__vf_sub(s, fs);
-      b = aniso__vf_sub(r, fr);
-      i[0] = aniso__vf_wrap(fs, w, p->wrap_u, &bi[0]);
-      i[1] = aniso__vf_wrap(aniso__vf_add(fs, one), w, p->wrap_u, &bi[1]);
-      j[0] = aniso__vf_mul(aniso__vf_wrap(fr, h, p->wrap_v, &bj[0]), w);
-      j[1] = aniso__vf_mul(aniso__vf_wrap(aniso__vf_add(fr, one), h, p->wrap_v, &bj[1]), w);
-      wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
-      wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
-      wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
-      wt[2] = aniso__vf_sub(aniso__vf_mul(b, share), wt[3]);
-      for (q = 0; q < 4; q++) {
-        if (bordered) { /* a tap off either axis: the border's weight */
-          aniso__mf off = aniso__mf_or(bi[q & 1], bj[q >> 1]);
-          to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
-          wt[q] = aniso__vf_select(off, zero, wt[q]);
-        }
-        aniso__vf_store_int(T.at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
-        aniso__vf_store(T.weight[4 * m + q] + k, wt[q]);
-      }
-      aniso__vf_store_int(T.level[m] + k, l);
-    }
-    aniso__vf_store(T.border + k, to_border);
-  }
-  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_reads(t, p, B, n, &T, 1, bordered, out);
-  else if (t->storage == ANISO_STORAGE_RGBA32F) aniso__trilinear_reads(t, p, B, n, &T, 2, bordered, out);
-  else aniso__trilinear_reads(t, p, B, n, &T, 0, bordered, out);
-}
-
-
-/* ANISOTROPIC and EWA_FAST in SIMD builds, ANISO__VF pixels at a time, a lane a pixel:
-   first every probe's taps in float lanes, then each pixel's reads, four loads and
-   multiply-adds a probe. A probe's position is its line's centre texel (exact, from
-   the double coordinates) plus a float offset of at most ANISO__PROBE_OFFSET texels,
-   so within 2^-16 texel of the double path's; texel numbers are integer-valued floats,
-   exact on levels of at most 2^24 texels. Each tap's weight carries its level's blend
-   weight and EWA_FAST's Gaussian, so a pixel's sum needs one scale at the end. A pixel
-   beyond those bounds, whose probes cross a border edge, or that has a trilinear probe
-   or a 1 x 1 level, takes aniso__filter itself. */
-#define ANISO__PROBE_OFFSET 256.0
-#define ANISO__PROBE_SLOTS (192 / ANISO__VF) /* two levels of half as many probes a batch: 6 KB of taps */
-
-/* A group's pixels in lanes; [0] of a pair is a pixel's finer level, [1] its coarser
-   (the finer again where it blends none); lanes without probes have n 0. */
-typedef struct aniso__probe_group {
-  float n[ANISO__VF], step[ANISO__VF], half[ANISO__VF], step2[ANISO__VF]; /* probes, 1 / (n + 1), EWA_FAST's */
-  float blend[2][ANISO__VF];                                              /* 1 - frac, frac */
-  float w[2][ANISO__VF], h[2][ANISO__VF];
-  float i[2][ANISO__VF], j[2][ANISO__VF]; /* the texel of the line's centre */
-  float s[2][ANISO__VF], r[2][ANISO__VF]; /* the centre's offset from that texel */
-  float ms[2][ANISO__VF], mt[2][ANISO__VF]; /* the line, in the level's texels */
-  int level[2][ANISO__VF];
-} aniso__probe_group;
-
-/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans:
-   line, level and frac; coordinates u, v): returns the lanes that have probes (bit j
-   for lane j); *direct: the pixels left to aniso__filter; *most: the most probes of a
-   lane; *levels: 2 where a lane blends two levels. */
-ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
-                                         const int *level, const float *frac, const double *u, const double *v,
-                                         unsigned long long done, int first, int count, aniso__probe_group *G,
-                                         int *direct, int *most, int *levels) {
-  double cs[ANISO__VD], cr[ANISO__VD];
-  const double *gu = u + first, *gv = v + first, *mu = line->mu + first, *mv = line->mv + first;
-  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5), two = aniso__vd_set1(2.0);
-  const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
-  const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
-  const aniso__vd exact = aniso__vd_set1(16777216.0);
-  const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(frac + first), n = aniso__vf_load(line->probes + first);
-  int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
-  int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int mine = (int)((done >> first) & ((1ull << count) - 1u)), lanes, longest = 0, blends = 0, j, m;
-  lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
-  for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
-    int in = (lanes >> j) & 1, blend = in && frac[first + j] > 0.0f;
-    G->level[0][j] = in ? level[first + j] : 0;
-    G->level[1][j] = G->level[0][j] + blend;
-    blends |= blend;
-    longest = in && line->probes[first + j] > (float)longest ? (int)line->probes[first + j] : longest;
-  }
-  *levels = 1 + blends;
-  aniso__vf_store(G->n, n);
-  aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
-  aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n - 1) / 2 */
-  aniso__vf_store(G->step2, p->filter == ANISO_FILTER_EWA_FAST ? aniso__vf_load(line->step2 + first) : aniso__vf_set1(0.0f));
-  aniso__vf_store(G->blend[0], aniso__vf_sub(unit, f));
-  aniso__vf_store(G->blend[1], f);
-  for (m = 0; m < *levels; m++) {
-    int bounded = 0, outside, i;
-    for (j = 0; j < ANISO__VF; j += ANISO__VD) {
-      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), w, h, iw, ih, ms, mt, area, fs, fr;
-      aniso__md in, ok;
-      aniso__level_sides(t, G->level[m] + j, &w, &h, &iw, &ih);
-      ms = aniso__vd_mul(aniso__vd_load(mu + j), w);
-      mt = aniso__vd_mul(aniso__vd_load(mv + j), h);
-      area = aniso__vd_mul(w, h);
-      /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
-      ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
-                         aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
-      ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
-      bounded |= aniso__md_bits(ok) << j;
-      /* the centre, as aniso__texel_centre finds it inside */
-      if (p->wrap_u == ANISO_WRAP_MIRROR) s = aniso__vd_sub(s, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, s))));
-      else if (p->wrap_u == ANISO_WRAP_REPEAT) s = aniso__vd_sub(s, aniso__vd_floor(s));
-      if (p->wrap_v == ANISO_WRAP_MIRROR) r = aniso__vd_sub(r, aniso__vd_mul(two, aniso__vd_floor(aniso__vd_mul(half, r))));
-      else if (p->wrap_v == ANISO_WRAP_REPEAT) r = aniso__vd_sub(r, aniso__vd_floor(r));
-      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
-      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
-      /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
-      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near), aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
-                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near), aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
-      outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
-      if (outside) { /* far outside: the scalar code */
-        aniso__vd_store(cs, s);
-        aniso__vd_store(cr, r);
-        for (i = 0; i < ANISO__VD; i++) {
-          const aniso__level *L = &t->level[G->level[m][j + i]];
-          if (!((outside >> i) & 1)) continue;
-          cs[i] = aniso__texel_centre(gu[j + i], L->w, p->wrap_u, 0.5 * fabs(mu[j + i] * L->w) + 1.0);
-          cr[i] = aniso__texel_centre(gv[j + i], L->h, p->wrap_v, 0.5 * fabs(mv[j + i] * L->h) + 1.0);
-        }
-        s = aniso__vd_load(cs);
-        r = aniso__vd_load(cr);
-      }
-      fs = aniso__vd_floor(s); /* split into the texel and the offset */
-      fr = aniso__vd_floor(r);
-      aniso__vd_store_float(G->i[m] + j, fs);
-      aniso__vd_store_float(G->j[m] + j, fr);
-      aniso__vd_store_float(G->s[m] + j, aniso__vd_sub(s, fs));
-      aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
-      aniso__vd_store_float(G->ms[m] + j, ms);
-      aniso__vd_store_float(G->mt[m] + j, mt);
-      aniso__vd_store_float(G->w[m] + j, w);
-      aniso__vd_store_float(G->h[m] + j, h);
-    }
-    bounded = ~bounded & lanes;
-    for (j = 0; bounded && j < ANISO__VF; j++) /* beyond: aniso__filter's, and no probes here */
-      if ((bounded >> j) & 1) {
-        G->n[j] = 0.0f;
-        G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
-        bounded &= ~(1 << j);
-        lanes &= ~(1 << j);
-      }
-  }
-  *direct = mine & ~lanes;
-  *most = longest;
-  return lanes;
-}
-
-/* Integer-valued lanes x and x + 1 onto 0..n-1 as aniso__wrap_index puts them
-   (aniso__vd_wrap2's arithmetic in float, exact below 2^24; inv: 1 / n); returns the
-   lanes whose x or x + 1 lies beyond a border edge (their values clamped). */
-ANISO__INLINE int aniso__vf_wrap2(aniso__vf x, aniso__vf n, aniso__vf inv, aniso_wrap mode, aniso__vf *x0,
-                                  aniso__vf *x1) {
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f);
-  aniso__vf next = aniso__vf_add(x, one), last = aniso__vf_sub(n, one);
-  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
-    int mirror = mode == ANISO_WRAP_MIRROR;
-    aniso__vf period = mirror ? aniso__vf_add(n, n) : n, end = aniso__vf_sub(period, one), m, m1;
-    aniso__vf q = aniso__vf_floor(aniso__vf_mul(x, mirror ? aniso__vf_mul(inv, aniso__vf_set1(0.5f)) : inv));
-    m = aniso__vf_sub(x, aniso__vf_mul(q, period));
-    m = aniso__vf_select(aniso__vf_gt(zero, m), aniso__vf_add(m, period), m); /* the quotient's rounding undone */
-    m = aniso__vf_select(aniso__vf_ge(m, period), aniso__vf_sub(m, period), m);
-    m1 = aniso__vf_select(aniso__vf_ge(m, end), zero, aniso__vf_add(m, one));
-    if (mirror) {
-      m = aniso__vf_select(aniso__vf_ge(m, n), aniso__vf_sub(end, m), m);
-      m1 = aniso__vf_select(aniso__vf_ge(m1, n), aniso__vf_sub(end, m1), m1);
-    }
-    *x0 = m;
-    *x1 = m1;
-    return 0;
-  }
-  *x0 = aniso__vf_min(aniso__vf_max(x, zero), last);
-  *x1 = aniso__vf_min(aniso__vf_max(next, zero), last);
-  if (mode == ANISO_WRAP_CLAMP) return 0;
-  return ~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_ge(last, next))) & ((1 << ANISO__VF) - 1);
-}
-
-/* The taps of probes first .. first + count - 1 of a group's lanes, probe i's on level
-   m in slot (i - first) levels + m: texel numbers at[slot][tap][lane], weights
-   wt[slot][4 lane + tap] (taps i0 j0, i1 j0, i0 j1, i1 j1). *spread: set where a lane
-   wrapped (else taps 1-3 lie beside tap 0 for every lane); *gauss: EWA_FAST's weights
-   summed per lane. Returns the lanes whose taps cross a border edge. */
-ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, int first, int count,
-                                      int levels, int (*at)[4][ANISO__VF], float (*wt)[4 * ANISO__VF], int *spread,
-                                      aniso__vf *gauss) {
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
-  int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
-  for (q = 0; q < count; q++) {
-    aniso__vf i = aniso__vf_set1((float)(first + q)), c = one;
-    aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), half);
-    aniso__mf active = aniso__vf_gt(aniso__vf_load(G->n), i);
-    int live = aniso__mf_bits(active);
-    if (fast) { /* aniso__ewa_fast_weights' polynomial */
-      aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half)), g;
-      aniso__vf x = aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2));
-      g = aniso__vf_madd(x, aniso__vf_set1(-0.2985690f), aniso__vf_set1(0.9046840f));
-      g = aniso__vf_madd(x, g, aniso__vf_set1(-1.3018601f));
-      g = aniso__vf_madd(x, g, one);
-      g = aniso__vf_mul(aniso__vf_madd(x, aniso__vf_set1(-1.0f), one), g);
-      c = aniso__vf_select(active, g, zero);
-      *gauss = aniso__vf_add(*gauss, c);
-    }
-    for (m = 0; m < levels; m++) {
-      int (*tap)[ANISO__VF] = at[q * levels + m];
-      aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]), cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
-      aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
-      aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
-      aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
-      aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
-      aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
-      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
-        crossed |= aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, &x, &x1) & live;
-        *spread = 1;
-      }
-      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
-        crossed |= aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, &y, &y1) & live;
-        *spread = 1;
-      }
-      row0 = aniso__vf_mul(y, w);
-      row1 = aniso__vf_mul(y1, w);
-      aniso__vf_store_int(tap[0], aniso__vf_add(row0, x));
-      aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
-      aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
-      aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
-      ga = aniso__vf_sub(one, a);
-      gb = aniso__vf_mul(aniso__vf_sub(one, b), cb);
-      fb = aniso__vf_mul(b, cb);
-      aniso__vf_store4(wt[q * levels + m], aniso__vf_mul(ga, gb), aniso__vf_mul(a, gb), aniso__vf_mul(ga, fb),
-                       aniso__vf_mul(a, fb));
-    }
-  }
-  return crossed;
-}
-
-/* A probe's four taps of 16-bit texels times their weights (w: the four), summed over
-   probes: each row's two texels in one 16-byte row (aniso__row16: one load where they
-   lie beside each other, else two 8-byte loads); with AVX-512 the four taps fill one
-   register, with AVX2 two, else four aniso__v4. */
-#if defined(ANISO__SSE2)
-typedef __m128i aniso__row16;
-ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return _mm_loadu_si128((const __m128i *)(const void *)p); }
-ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
-  return _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)p), _mm_loadl_epi64((const __m128i *)(const void *)q));
-}
-#else
-typedef uint16x8_t aniso__row16;
-ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return vld1q_u16(p); }
-ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
-  return vcombine_u16(vld1_u16(p), vld1_u16(q));
-}
-#endif
-#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
-typedef __m512 aniso__taps4;
-ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) { return _mm512_setzero_ps(); }
-ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
-  __m512 x = _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(row0), row1, 1)));
-  __m512 each = _mm512_permutexvar_ps(_mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0),
-                                      _mm512_castps128_ps512(_mm_loadu_ps(w)));
-  return _mm512_fmadd_ps(x, each, sum);
-}
-ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
-  __m256 half = _mm256_add_ps(_mm512_castps512_ps256(sum), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(sum), 1)));
-  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
-}
-#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
-typedef struct aniso__taps4 { __m256 top, bottom; } aniso__taps4;
-ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
-  aniso__taps4 z;
-  z.top = z.bottom = _mm256_setzero_ps();
-  return z;
-}
-ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
-  __m256 each = _mm256_castps128_ps256(_mm_loadu_ps(w));
-  sum.top = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row0)),
-                           _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1)), sum.top);
-  sum.bottom = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row1)),
-                              _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(2, 2, 2, 2, 3, 3, 3, 3)), sum.bottom);
-  return sum;
-}
-ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
-  __m256 half = _mm256_add_ps(sum.top, sum.bottom);
-  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
-}
-#else
-typedef struct aniso__taps4 { aniso__v4 tap[4]; } aniso__taps4;
-ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
-  aniso__taps4 z;
-  z.tap[0] = z.tap[1] = z.tap[2] = z.tap[3] = aniso__v4_set1(0.0f);
-  return z;
-}
-#if defined(ANISO__SSE2)
-ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
-  return _mm_cvtepi32_ps(second ? _mm_unpackhi_epi16(row, _mm_setzero_si128()) : _mm_unpacklo_epi16(row, _mm_setzero_si128()));
-}
-#else
-ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
-  return vcvtq_f32_u32(vmovl_u16(second ? vget_high_u16(row) : vget_low_u16(row)));
-}
-#endif
-ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
-  sum.tap[0] = aniso__v4_madd(aniso__row16_texel(row0, 0), aniso__v4_set1(w[0]), sum.tap[0]);
-  sum.tap[1] = aniso__v4_madd(aniso__row16_texel(row0, 1), aniso__v4_set1(w[1]), sum.tap[1]);
-  sum.tap[2] = aniso__v4_madd(aniso__row16_texel(row1, 0), aniso__v4_set1(w[2]), sum.tap[2]);
-  sum.tap[3] = aniso__v4_madd(aniso__row16_texel(row1, 1), aniso__v4_set1(w[3]), sum.tap[3]);
-  return sum;
-}
-ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
-  return aniso__v4_add(aniso__v4_add(sum.tap[0], sum.tap[2]), aniso__v4_add(sum.tap[1], sum.tap[3]));
-}
-#endif
-
-/* One probe's taps on level L (tap: its texel numbers, a lane's, ANISO__VF apart; w:
-   their weights): 16-bit storage into *quad (aniso__taps4), the others a texel at a
-   time into part, a sum a tap so that the multiply-adds do not wait on each other. */
-ANISO__INLINE void aniso__probe_read(const aniso__level *L, int sixteen, int spread, const int *tap, const float *w,
-                                     aniso__taps4 *quad, aniso__v4 *part) {
-  size_t k0 = 4 * (size_t)tap[0], k1 = k0 + 4, k2 = k0 + 4 * (size_t)L->w, k3 = k2 + 4;
-  if (spread) {
-    k1 = 4 * (size_t)tap[ANISO__VF];
-    k2 = 4 * (size_t)tap[2 * ANISO__VF];
-    k3 = 4 * (size_t)tap[3 * ANISO__VF];
-  }
-  if (sixteen) {
-    const unsigned short *x = L->texels16;
-    *quad = spread ? aniso__taps4_add16(*quad, aniso__row16_pair(x + k0, x + k1), aniso__row16_pair(x + k2, x + k3), w)
-                   : aniso__taps4_add16(*quad, aniso__row16_load(x + k0), aniso__row16_load(x + k2), w);
-    return;
-  }
-  part[0] = aniso__v4_madd(aniso__texel_at(L, k0), aniso__v4_set1(w[0]), part[0]);
-  part[1] = aniso__v4_madd(aniso__texel_at(L, k1), aniso__v4_set1(w[1]), part[1]);
-  part[2] = aniso__v4_madd(aniso__texel_at(L, k2), aniso__v4_set1(w[2]), part[2]);
-  part[3] = aniso__v4_madd(aniso__texel_at(L, k3), aniso__v4_set1(w[3]), part[3]);
-}
-
-/* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
-   to *sum; both levels of a probe in one loop (a loop's end is a branch mispredicted
-   about once a pixel: 0.91x the time for ANISOTROPIC, 0.87x for EWA_FAST, than a loop
-   a level). sixteen and spread are constants at each call. */
-ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int spread, const aniso__probe_group *G,
-                                      int lane, int first, int end, int levels, int (*at)[4][ANISO__VF],
-                                      float (*wt)[4 * ANISO__VF], aniso__v4 *sum) {
-  const aniso__level *L0 = &t->level[G->level[0][lane]], *L1 = &t->level[G->level[1][lane]];
-  aniso__taps4 quad[2];
-  aniso__v4 part[2][4];
-  int i, k;
-  for (k = 0; k < 2; k++) {
-    quad[k] = aniso__taps4_zero();
-    part[k][0] = part[k][1] = part[k][2] = part[k][3] = aniso__v4_set1(0.0f);
-  }
-  if (L1 != L0) { /* two levels, so levels is 2 */
-    for (i = first; i < end; i++) {
-      aniso__probe_read(L0, sixteen, spread, at[2 * (i - first)][0] + lane, wt[2 * (i - first)] + 4 * lane, &quad[0], part[0]);
-      aniso__probe_read(L1, sixteen, spread, at[2 * (i - first) + 1][0] + lane, wt[2 * (i - first) + 1] + 4 * lane, &quad[1],
-                        part[1]);
-    }
-  } else {
-    for (i = first; i < end; i++)
-      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane, &quad[0],
-                        part[0]);
-  }
-  if (sixteen) {
-    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__taps4_sum(quad[0]), aniso__taps4_sum(quad[1])));
-    return;
-  }
-  for (k = 0; k < 2; k++)
-    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[k][0], part[k][2]), aniso__v4_add(part[k][1], part[k][3])));
-}
-
-/* The chunk's pixels with probes, group by group; returns those left to aniso__filter,
-   their plans made (the caller filters them, so that its frame is not under this one). */
-ANISO__OUT_OF_LINE unsigned long long aniso__probe_chunk(const aniso_texture *t, const aniso__params *p,
-                                                         const aniso__probe_lines *line, const int *level,
-                                                         const float *frac, const double *u, const double *v,
-                                                         unsigned long long done, int n, aniso__plan *plan, float *out) {
-  unsigned long long left = 0u;
-  int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
-  float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
-  aniso__probe_group G;
-  aniso__v4 sum[ANISO__VF];
-  int sixteen = t->level[0].texels16 != NULL, group, j; /* every level has the same storage */
-  for (group = 0; group < n; group += ANISO__VF) {
-    int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
-    aniso__vf gauss = aniso__vf_set1(0.0f);
-    lanes = aniso__probe_group_of(t, p, line, level, frac, u, v, done, group, count, &G, &direct, &most, &levels);
-    /* as many probes a batch whatever the group's levels: a pixel's sums, cut by batch,
-       do not depend on its neighbours (test_determinism: rows shaded in pieces) */
-    batch = ANISO__PROBE_SLOTS / 2;
-    for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
-    for (first = 0; lanes && first < most; first += batch) {
-      int end = most - first < batch ? most : first + batch, spread = 0, crossed;
-      crossed = aniso__probe_slots(p, &G, first, end - first, levels, at, wt, &spread, &gauss);
-      direct |= crossed;
-      lanes &= ~crossed;
-      for (j = 0; j < ANISO__VF; j++) {
-        int last = (int)G.n[j] < end ? (int)G.n[j] : end;
-        if (!((lanes >> j) & 1) || last <= first) continue;
-        if (sixteen && !spread) aniso__probe_reads(t, 1, 0, &G, j, first, last, levels, at, wt, &sum[j]);
-        else if (sixteen) aniso__probe_reads(t, 1, 1, &G, j, first, last, levels, at, wt, &sum[j]);
-        else aniso__probe_reads(t, 0, spread, &G, j, first, last, levels, at, wt, &sum[j]);
-      }
-    }
-    if (p->filter == ANISO_FILTER_EWA_FAST) aniso__vf_store(scale, gauss);
-    else aniso__vf_store(scale, aniso__vf_load(G.n));
-    for (j = 0; j < count; j++) {
-      int k = group + j;
-      aniso__plan *pl = &plan[k];
-      if ((lanes >> j) & 1) {
-        aniso__store_linear(t, p, aniso__v4_mul(sum[j], aniso__v4_set1(1.0f / scale[j])), out + 4 * k);
-      } else if ((direct >> j) & 1) { /* the plan aniso__plan_of would have made */
-        pl->probes = (int)line->probes[k];
-        pl->mu = line->mu[k];
-        pl->mv = line->mv[k];
-        pl->step2 = line->step2[k];
-        aniso__plan_finish(t, p, pl, level[k], frac[k]);
-        left |= 1ull << k;
-      }
-    }
-  }
-  return left;
-}
-
-#endif
 
 #if defined(ANISO__SIMD)
 /* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own block, so
@@ -5851,23 +6091,29 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const an
 
 /* Every span function: the part of the row inside the cache, a chunk at a time, into
    floats (straight into out_f), bytes or RGB565 values (through a float chunk on the
-   stack); flags: ANISO_RGB565_SRGB (both encodings), ANISO_RGB565_SWAP. */
+   stack, encoded a group at a time); flags: ANISO_RGB565_SRGB (both encodings),
+   ANISO_RGB565_SWAP. Pixels without a footprint keep the caller's values. */
+#define ANISO__ENCODE_CHUNK ((ANISO__CHUNK + ANISO__ENCODE_GROUP - 1) / ANISO__ENCODE_GROUP * ANISO__ENCODE_GROUP)
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                       int x0, int count, float *out_f, unsigned char *out_8, unsigned short *out_565,
                                       int flags) {
-#if defined(ANISO__SIMD)
-  float rgba[ANISO__CHUNK * 4] = {0.0f}; /* all set: the guesses read every value */
-  float guess[ANISO__CHUNK * 4];
+#if ANISO__ENCODE_GROUP > 1
+  float rgba[ANISO__ENCODE_CHUNK * 4] = {0.0f}; /* all set: the lanes read whole groups */
 #else
-  float rgba[ANISO__CHUNK * 4]; /* read where written */
-  float *guess = rgba; /* unread: the scalar bytes take no guess */
+  float rgba[ANISO__ENCODE_CHUNK * 4]; /* read where written */
 #endif
   const float *threshold = flags & ANISO_RGB565_SRGB ? t->srgb_threshold : NULL;
+  const aniso__pixels group = ((aniso__pixels)2 << (ANISO__ENCODE_GROUP - 1)) - 1u; /* a group's bits */
+#if ANISO__ENCODE_GROUP > 1
+  unsigned short part[2 * ANISO__ENCODE_GROUP];   /* a group's values where only some pixels are written */
+  const size_t size = out_565 ? sizeof *out_565 : 4; /* bytes a pixel out */
+  int i;
+#endif
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
   aniso__coords src;
   aniso__uv_walk walk;
-  int k, i;
+  int k;
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
   src.map = &c->map;
@@ -5881,20 +6127,28 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     aniso__pixels done;
     src.x = (int)x;
     done = aniso__shade_chunk(t, &p, &src, n, out_f ? out_f + (x - x0) * 4 : rgba);
-#if defined(ANISO__SIMD)
-    if (out_8 && threshold) aniso__srgb_guesses(rgba, 4 * n, guess);
-#endif
-    for (k = 0; !out_f && k < n; k++) {
-      const float *r = rgba + 4 * k, *g = guess + 4 * k;
-      unsigned char *o;
-      if (!((done >> k) & 1u)) continue;
-      if (out_565) {
-        out_565[x - x0 + k] = aniso__rgb565(r, flags);
+    done &= ((aniso__pixels)2 << (n - 1)) - 1u; /* pixels of the chunk only: a group's bits all set, it is whole */
+    for (k = 0; !out_f && k < n; k += ANISO__ENCODE_GROUP) { /* a group straight out where all its pixels are */
+      aniso__pixels mine = (done >> k) & group;
+      size_t at = (size_t)(x - x0 + k);
+      if (!mine) continue;
+#if ANISO__ENCODE_GROUP > 1
+      if (mine != group) { /* through part, then only the pixels written */
+        if (out_565)
+          aniso__encode_rgb565(rgba + 4 * k, flags, part);
+        else
+          aniso__encode_rgba8(rgba + 4 * k, threshold, (unsigned char *)part);
+        for (i = 0; i < ANISO__ENCODE_GROUP; i++)
+          if ((mine >> i) & 1u)
+            memcpy(out_565 ? (unsigned char *)(out_565 + at + (size_t)i) : out_8 + 4 * (at + (size_t)i),
+                   (unsigned char *)part + size * (size_t)i, size);
         continue;
       }
-      o = out_8 + (x - x0 + k) * 4;
-      for (i = 0; i < 3; i++) o[i] = threshold ? aniso__srgb_exact(r[i], g + i, threshold) : aniso__linear_byte(r[i]);
-      o[3] = aniso__linear_byte(r[3]);
+#endif
+      if (out_565)
+        aniso__encode_rgb565(rgba + 4 * k, flags, out_565 + at);
+      else
+        aniso__encode_rgba8(rgba + 4 * k, threshold, out_8 + 4 * at);
     }
   }
 }

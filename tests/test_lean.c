@@ -78,15 +78,15 @@ static int make_texture(aniso_texture *t, int kind, int w, int h, int srgb, unsi
     case KIND_RGBA16:
       return aniso_texture_init_rgba8(t, bytes, w, h, 0, srgb) == ANISO_OK;
     case KIND_RGBA8:
-      return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGBA8, level, 1, srgb, NULL) == ANISO_OK;
+      return aniso_texture_init_mips_as_with(t, ANISO_STORAGE_RGBA8, level, 1, srgb, NULL) == ANISO_OK;
     case KIND_RGB565:
-      return aniso_texture_init_mips_as(t, ANISO_STORAGE_RGB565, level, 1, srgb, NULL) == ANISO_OK;
+      return aniso_texture_init_mips_as_with(t, ANISO_STORAGE_RGB565, level, 1, srgb, NULL) == ANISO_OK;
     case KIND_VIEW8:
-      return aniso_texture_view_mips(t, ANISO_STORAGE_RGBA8, level, 1, srgb, NULL) == ANISO_OK;
+      return aniso_texture_view_mips_with(t, ANISO_STORAGE_RGBA8, level, 1, srgb, NULL) == ANISO_OK;
     case KIND_VIEW565:
-      return aniso_texture_view_mips(t, ANISO_STORAGE_RGB565, level, 1, srgb, NULL) == ANISO_OK;
+      return aniso_texture_view_mips_with(t, ANISO_STORAGE_RGB565, level, 1, srgb, NULL) == ANISO_OK;
     default:
-      return aniso_texture_view_mips(t, ANISO_STORAGE_RGBA8, level, w > 1 || h > 1 ? 2 : 1, srgb, NULL) == ANISO_OK;
+      return aniso_texture_view_mips_with(t, ANISO_STORAGE_RGBA8, level, w > 1 || h > 1 ? 2 : 1, srgb, NULL) == ANISO_OK;
   }
 }
 

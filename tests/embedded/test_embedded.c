@@ -221,10 +221,10 @@ static uint64_t texture_cost[SCENE_TEX_KINDS];
 static size_t texture_bytes[SCENE_TEX_KINDS];
 static const char *const texture_built[] = {"aniso_texture_init_rgba8, 64 x 64 sRGB, pyramid:",
 #ifdef ANISO_RGB565_SRGB
-                                            "aniso_texture_init_mips_as, RGBA8, pyramid:",
-                                            "aniso_texture_init_mips_as, RGB565, pyramid:",
-                                            "aniso_texture_view_mips, RGB565, level 0 in place:",
-                                            "aniso_texture_init_mips_as, RGB565 linear, pyramid:",
+                                            "aniso_texture_init_mips_as_with, RGBA8, pyramid:",
+                                            "aniso_texture_init_mips_as_with, RGB565, pyramid:",
+                                            "aniso_texture_view_mips_with, RGB565, level 0 in place:",
+                                            "aniso_texture_init_mips_as_with, RGB565 linear, pyramid:",
 #endif
                                             NULL};
 
@@ -264,13 +264,13 @@ static void measure(const aniso_texture tex[SCENE_TEX_KINDS]) {
                 "RGBA16 texture (aniso_texture_init_rgba8)");
 #ifdef ANISO_RGB565_SRGB
   measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGBA8_SRGB, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT,
-                "RGB565 view (aniso_texture_view_mips)");
+                "RGB565 view (aniso_texture_view_mips_with)");
   measure_table(&cache, &tex[SCENE_TEX_RGBA16], drawn, SCENE_OUT_RGB565_SRGB, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT,
                 "RGBA16 texture");
   measure_table(&cache, &tex[SCENE_TEX_RGB565_VIEW], drawn, SCENE_OUT_RGB565_SRGB, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT,
                 "RGB565 view");
   measure_table(&cache, &tex[SCENE_TEX_RGB565_LINEAR], drawn, SCENE_OUT_RGB565_LINEAR, ANISO_WRAP_REPEAT,
-                ANISO_WRAP_REPEAT, "TGX's setting (issue 25): RGB565 texels, linear (aniso_texture_init_mips_as)");
+                ANISO_WRAP_REPEAT, "TGX's setting (issue 25): RGB565 texels, linear (aniso_texture_init_mips_as_with)");
 #endif
   {
     /* issue 25's 48 x 40 texture: no power of two, mirrored across and clamped down */
