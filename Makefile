@@ -147,16 +147,16 @@ $(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 # The two-unit link test needs extern linkage, so static skips it.
 SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh \
-               test_storage test_mag
+               test_storage test_mag test_lean
 CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
                test_ppm test_mag
 TESTS_fma    = test_simd
 TESTS_noavx512 = test_simd
 TESTS_noavx2 = test_simd
-TESTS_native3 = test_simd test_filters test_determinism test_mag
+TESTS_native3 = test_simd test_filters test_determinism test_mag test_lean
 TESTS_noclock = test_choose
 TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes test_determinism \
-                  test_storage test_fuzz_replay test_mesh test_mag
+                  test_storage test_fuzz_replay test_mesh test_mag test_lean
 TESTS_static = test_core test_filters test_mesh
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)
@@ -176,7 +176,7 @@ EMB_CC   ?= arm-none-eabi-gcc
 EMB_QEMU ?= qemu-system-arm
 HAVE_EMB := $(shell command -v $(EMB_CC) >/dev/null 2>&1 && command -v $(EMB_QEMU) >/dev/null 2>&1 && echo yes)
 EMB_DIR   = $(BUILD)/embedded
-EMB_TESTS = $(foreach b,m4 m7,$(EMB_DIR)/run-test_embedded_$(b) $(EMB_DIR)/run-test_doubles_$(b))
+EMB_TESTS = $(foreach b,m4 m7 m7f,$(EMB_DIR)/run-test_embedded_$(b) $(EMB_DIR)/run-test_doubles_$(b))
 EMB_TEST_BINS = $(if $(HAVE_EMB),$(EMB_TESTS))
 
 # The scripts' make, named without $(MAKE): a line that names $(MAKE) runs even under make -n,
@@ -421,8 +421,10 @@ EMB_WARN    = -std=c99 -Wall -Wextra -Wpedantic -Wshadow -Werror
 EMB_FLAGS   = $(EMB_WARN) -O2
 EMB_CPU_m4  = -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 EMB_CPU_m7  = -mcpu=cortex-m7 -mthumb -mfloat-abi=hard -mfpu=fpv5-d16
+EMB_CPU_m7f = $(EMB_CPU_m7) -DANISO_FLOAT_ONLY # the Cortex-M7 on the float-only per-pixel path (issue 25, item 5)
 EMB_BOARD_m4 = mps2-an386
 EMB_BOARD_m7 = mps2-an500
+EMB_BOARD_m7f = mps2-an500
 EMB_LINK    = -nostartfiles -T tests/embedded/link.ld --specs=rdimon.specs
 EMB_WRAP    = $(addprefix -Wl$(comma)--wrap=,$(shell sed -n 's/^EMB_DOUBLE.\([A-Za-z0-9_]*\),.*/\1/p' tests/embedded/double_routines.h))
 EMB_HEADERS = aniso_cache.h tests/test.h $(wildcard tests/embedded/*.h)
@@ -448,7 +450,7 @@ $(EMB_DIR)/$(1)/test_doubles.elf: $(addprefix $(EMB_DIR)/$(1)/,start.o test_doub
 $(EMB_DIR)/run-%_$(1): $(EMB_DIR)/$(1)/%.elf tests/embedded/qemu.sh
 	@printf '#!/bin/sh\nexec sh tests/embedded/qemu.sh $(EMB_BOARD_$(1)) %s\n' $$< >$$@ && chmod +x $$@
 endef
-$(foreach b,m4 m7,$(eval $(call emb_rules,$(b))))
+$(foreach b,m4 m7 m7f,$(eval $(call emb_rules,$(b))))
 
 # The size report's builds, Cortex-M4F: the implementation at -Os (-O2 is the suite's), and a
 # minimal program at -Os with unused sections dropped and newlib-nano, as a firmware links.
@@ -456,6 +458,16 @@ EMB_MIN = -Os -ffunction-sections -fdata-sections
 $(EMB_DIR)/m4/aniso_impl_Os.o: tests/embedded/aniso_impl.c aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
 	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) -I. -c -o $@ $<
+EMB_ONLY_CHEAP = -DANISO_NO_TRILINEAR -DANISO_NO_ANISOTROPIC -DANISO_NO_EWA_FAST -DANISO_NO_EWA
+$(EMB_DIR)/m4/aniso_impl_Os_cheap.o: tests/embedded/aniso_impl.c aniso_cache.h
+	@mkdir -p $(EMB_DIR)/m4
+	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) $(EMB_ONLY_CHEAP) -I. -c -o $@ $<
+$(EMB_DIR)/m4/minimal_cheap.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h \
+                                  tests/embedded/link.ld aniso_cache.h
+	@mkdir -p $(EMB_DIR)/m4
+	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) $(EMB_ONLY_CHEAP) -I. -Itests/embedded -nostartfiles \
+	  -T tests/embedded/link.ld --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -o $@ \
+	  tests/embedded/start.c tests/embedded/minimal.c -lm
 $(EMB_DIR)/m4/minimal.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h tests/embedded/link.ld aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
 	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) -I. -Itests/embedded -nostartfiles -T tests/embedded/link.ld \
@@ -463,7 +475,8 @@ $(EMB_DIR)/m4/minimal.elf: tests/embedded/minimal.c tests/embedded/start.c tests
 
 .PHONY: embedded
 ifeq ($(HAVE_EMB),yes)
-embedded: $(EMB_TESTS) $(EMB_DIR)/m4/aniso_impl_Os.o $(EMB_DIR)/m4/minimal.elf
+embedded: $(EMB_TESTS) $(EMB_DIR)/m4/aniso_impl_Os.o $(EMB_DIR)/m4/minimal.elf $(EMB_DIR)/m4/aniso_impl_Os_cheap.o \
+          $(EMB_DIR)/m4/minimal_cheap.elf
 	@fail=0; for t in $(EMB_TESTS); do echo; echo "== $$t"; $$t || fail=1; done; \
 	 sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal.elf || fail=1; \
 	 text() { $(EMB_SIZE) $$1 | awk 'NR == 2 { print $$1 }'; }; echo; \
@@ -471,6 +484,9 @@ embedded: $(EMB_TESTS) $(EMB_DIR)/m4/aniso_impl_Os.o $(EMB_DIR)/m4/minimal.elf
 	 echo "  the implementation (tests/embedded/aniso_impl.c), -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os.o)"; \
 	 echo "  the implementation, -O2:                             $$(text $(EMB_DIR)/m4/aniso_impl.o)"; \
 	 echo "  a minimal program (tests/embedded/minimal.c: start-up, newlib-nano, libm; -Os, --gc-sections): $$(text $(EMB_DIR)/m4/minimal.elf)"; \
+	 echo "  NEAREST and BILINEAR only ($(EMB_ONLY_CHEAP)):"; \
+	 echo "    the implementation, -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os_cheap.o);" \
+	      "the minimal program: $$(text $(EMB_DIR)/m4/minimal_cheap.elf)"; \
 	 echo "stack, Cortex-M4F -O2: the largest frames (-fstack-usage, bytes; a span call's chain is painted above):"; \
 	 sort -t '	' -k2 -n -r $(EMB_DIR)/m4/aniso_impl.su | head -n 6 | sed 's/^.*:\([a-z_0-9]*\)	\([0-9]*\).*/  \2 \1/'; \
 	 [ $$fail -eq 0 ] && echo "make embedded: passed" || { echo "make embedded: FAILED"; exit 1; }

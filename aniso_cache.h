@@ -39,6 +39,10 @@
                                single-precision FPUs (ESP32-S3)
        ANISO_SPAN_CHUNK        pixels a span call works on at once (8 to 64, a multiple
                                of 8; 64, or 16 in float-only builds): its stack
+       ANISO_NO_TRILINEAR, ANISO_NO_ANISOTROPIC, ANISO_NO_EWA_FAST, ANISO_NO_EWA
+                               that filter left out of the code (NEAREST and BILINEAR
+                               stay): a sampler that asks for it gets the next kept one
+                               in EWA, EWA_FAST, ANISOTROPIC, TRILINEAR, BILINEAR
 
    USAGE
        aniso_map map;                       // screen (x, y) -> texture (u, v)
@@ -222,6 +226,19 @@
    docs/PERFORMANCE.md), 15 KB in the scalar one, under 4 KB in float-only builds
    (FLOAT-ONLY).
 
+   THE LEAN PATH
+   In the scalar and float-only builds the spans of NEAREST, BILINEAR and TRILINEAR read
+   per pixel only what they use: the coordinates, the wrap (a mask where a side is a
+   power of two that repeats), the texels and the weights; TRILINEAR its levels from the
+   pixel's ellipse by the rule of the filters below, without a plan. NEAREST and BILINEAR
+   compute no ellipse: the cache keeps the range of Dn inside which every method's
+   ellipse is valid in float (A + C at most 2^60, F at least 2^-100, with margins), and
+   only a chunk with a pixel outside it (near the horizon) or a mag filter takes the
+   ellipses, which then decide which pixels are written, as everywhere. The texels, the
+   weights and the pixels written are those of the footprint path (tests/test_lean.c
+   compares the two bit for bit for every cache method and precision); the SIMD builds
+   keep their phases.
+
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
    ESP32-S3; Cortex-M0+ and M3 have none), the per-pixel calls compute in float:
@@ -238,10 +255,13 @@
    double, so the ellipses keep the float bound of ACCURACY (1e-4) with Dn's conditioning
    k at about 2^-33 k instead of 1.1e-16 k (ANISO_MAX_DIMENSION up to 32768 there); u and
    v come from those pairs over blocks of 64 columns, less an even multiple of Dn where the
-   wrap repeats or mirrors, so a huge coordinate keeps its fraction: their error is about
-   2^-24 of u's change over a block (its step is a float), some 4e-6 of a pixel's
-   footprint, plus where the horizon is tilted about 2^-24 k 63 |dDn/dx| / Dn (measured
-   3.8e-4 of the texture repeated 1e4 times, 0.044 at 1e6 times; 3.6e-3 at 1e4 tilted).
+   wrap repeats or mirrors (found at the block's first column, and again at a pixel where u
+   has moved more than 16 from there, as across a tilted horizon), so a huge coordinate
+   keeps its fraction: their error, in the texture's units, is at most 2^-22 (d + 64
+   |du/dx| + 2) with d u's change since the block's first column (at most 16), plus
+   2^-30 k (|u| + 1) where Dn cancels (tests/test_lean.c: at most 0.7 of this on random
+   planes; before issue 25 the first column alone was reduced, and a tilted horizon
+   could cost u its fraction: 2.1e-3 texel off at a pixel 0.002 texel from an edge).
    Measured against the double scalar build (tests/test_simd.c, pixels 2 or more in front
    of the horizon, of the texels' range): BILINEAR 6.6e-5, EWA 1.1e-3 (a weight bin of
    its table crossed), the other filters 1.3e-5 (its scenes repeat their textures a few
@@ -461,6 +481,8 @@ enum { ANISO__DN, ANISO__NU, ANISO__NV, ANISO__DM, ANISO__N1, ANISO__N2, ANISO__
 typedef struct aniso__live {
   aniso__affine at[ANISO__AFFINES]; /* the terms' Dn; the classic map's u and v numerators and Dn; n1..n4 */
   float det, classic_det, classic[9];
+  double valid_dn[2]; /* Dn of the map's coordinates within which every pixel's ellipse is valid (the lean path) */
+  float valid_dm[2];  /* the same for the float pairs' Dn (ANISO__DM's scale) */
 } aniso__live;
 
 /* Public so that it can live on the stack or inside another struct; every field
@@ -1659,6 +1681,33 @@ ANISO__PRIVATE void aniso__live_from(aniso_cache *c) {
   for (j = 0; j < 9; j++) c->live.classic[j] = (float)m[j];
 }
 
+/* The range of Dn within which every method's ellipse is valid in float whatever its
+   rounding, so that NEAREST and BILINEAR need no ellipse there: A + C at most 2^60 (A + C
+   + F, and the footprint's squares, then stay finite in float) and F at least 2^-100 (no
+   underflow), with A + C <= 4 S^2 / Dn^4 (S the largest numerator over the rectangle),
+   F = det^2 / Dn^6, each bound 2x inside; Dn at least 2^-20 of its terms (its float
+   pairs' relative error then below 2^-13) and 2^-30 in the classic map's scale (no
+   power of 1 / Dn overflows). An empty range where these cross. */
+ANISO__PRIVATE void aniso__valid_range(aniso_cache *c) {
+  const aniso__terms *k = &c->terms;
+  const double *m = &c->map.a;
+  double st = aniso__power_of_two_below(fmax(fabs(m[6]), fmax(fabs(m[7]), fabs(m[8])))), sc, big = 0.0, lo, hi;
+  double x1 = fabs(c->x0 + 0.5) + c->w, y1 = fabs(c->y0 + 0.5) + c->h;
+  int j;
+  for (j = 0; j < 9; j++) big = fmax(big, fabs(m[j]));
+  sc = aniso__power_of_two_below(big); /* the classic map's scale; the terms' is st */
+  lo = sqrt(2.0 * aniso__numerator_scale(k, c->y0 + 0.5, c->y0 + c->h - 0.5, c->x0 + 0.5, c->x0 + c->w - 0.5)) *
+       ldexp(1.0, -14);
+  lo = fmax(lo, ldexp(fabs(k->g) * x1 + fabs(k->h) * y1 + fabs(k->i), -20));
+  lo = fmax(lo, ldexp(st / sc, -30));
+  hi = cbrt(fabs(k->det)) * ldexp(1.0, 15);
+  if (!(lo < hi)) lo = hi = 0.0; /* empty: no Dn passes lo < Dn < hi */
+  c->live.valid_dn[0] = lo / st;
+  c->live.valid_dn[1] = hi / st;
+  c->live.valid_dm[0] = aniso__to_float(lo * sc / st * (1.0 + ldexp(1.0, -20))); /* float: rounded inwards */
+  c->live.valid_dm[1] = aniso__to_float(hi * sc / st * (1.0 - ldexp(1.0, -20)));
+}
+
 /* Makes *c describe map k over w x h, computing only what *old (NULL for a new
    cache) does not already hold for it. Nothing is changed unless it succeeds. */
 ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *old, const aniso__terms *k,
@@ -1738,6 +1787,7 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   if (!same_size && old) aniso__free(&old->allocator, old->memory);
   next.initialized = 1;
   aniso__live_from(&next);
+  aniso__valid_range(&next);
   *c = next;
   return ANISO_OK;
 }
@@ -3128,6 +3178,10 @@ ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: called per line, un
   int i = (int)x;
   return i - ((float)i > x);
 }
+ANISO__INLINE int aniso__ifloor(aniso__real x) { /* aniso__ifloorf in aniso__real; |x| < 2^31 */
+  int i = (int)x;
+  return i - ((aniso__real)i > x);
+}
 ANISO__PRIVATE int aniso__iceilf(float x) {
   int i = (int)x;
   return i + ((float)i < x);
@@ -3182,6 +3236,40 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
 
 /* ---- the sampler and the footprint ----------------------------------------------------------- */
 
+/* The filters left out at compile time (ANISO_NO_* at the top): bit f for filter f, and
+   what a left-out filter becomes, the next one down in EWA, EWA_FAST, ANISOTROPIC,
+   TRILINEAR, BILINEAR (a constant test, so that the compiler drops their code). */
+#define ANISO__LEFT_OUT_BIT(f, left_out) ((left_out) ? 1 << (f) : 0)
+#if defined(ANISO_NO_TRILINEAR)
+#define ANISO__NO_TRILINEAR 1
+#else
+#define ANISO__NO_TRILINEAR 0
+#endif
+#if defined(ANISO_NO_ANISOTROPIC)
+#define ANISO__NO_ANISOTROPIC 1
+#else
+#define ANISO__NO_ANISOTROPIC 0
+#endif
+#if defined(ANISO_NO_EWA_FAST)
+#define ANISO__NO_EWA_FAST 1
+#else
+#define ANISO__NO_EWA_FAST 0
+#endif
+#if defined(ANISO_NO_EWA)
+#define ANISO__NO_EWA 1
+#else
+#define ANISO__NO_EWA 0
+#endif
+#define ANISO__LEFT_OUT                                                                          \
+  (ANISO__LEFT_OUT_BIT(ANISO_FILTER_TRILINEAR, ANISO__NO_TRILINEAR) |                              \
+   ANISO__LEFT_OUT_BIT(ANISO_FILTER_ANISOTROPIC, ANISO__NO_ANISOTROPIC) |                          \
+   ANISO__LEFT_OUT_BIT(ANISO_FILTER_EWA_FAST, ANISO__NO_EWA_FAST) |                                \
+   ANISO__LEFT_OUT_BIT(ANISO_FILTER_EWA, ANISO__NO_EWA))
+#define ANISO__KEPT(f) (!((ANISO__LEFT_OUT >> (int)(f)) & 1))
+static const unsigned char aniso__next_filter[6] = { /* by aniso_filter's values */
+    ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_BILINEAR, ANISO_FILTER_TRILINEAR,
+    ANISO_FILTER_EWA_FAST, ANISO_FILTER_ANISOTROPIC};
+
 /* The sampler with every field made safe. */
 typedef struct aniso__params {
   int filter;
@@ -3218,6 +3306,7 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
   int f = (int)s->filter, c;
   aniso__real a = (aniso__real)s->max_anisotropy;
   p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA_FAST ? f : (int)ANISO_FILTER_EWA;
+  while (!ANISO__KEPT(p->filter)) p->filter = aniso__next_filter[p->filter]; /* a filter left out */
   p->wrap_u = aniso__wrap_ok((int)s->wrap_u);
   p->wrap_v = aniso__wrap_ok((int)s->wrap_v);
   p->anisotropy = !(a >= 1) ? 1 : a > ANISO_MAX_ANISOTROPY ? (aniso__real)ANISO_MAX_ANISOTROPY : a;
@@ -3317,15 +3406,6 @@ typedef uint32_t aniso__pixels;
 typedef unsigned long long aniso__pixels;
 #endif
 
-/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
-   from x (the spans), or with map NULL the caller's u[k], v[k] (aniso_sample_n). */
-typedef struct aniso__coords {
-  const aniso_map *map;
-  const aniso_cache *cache; /* the map's cache (float-only builds take the coordinates from its float pairs) */
-  int y, x;
-  const float *u, *v;
-} aniso__coords;
-
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
 /* hi + lo plus x, kept exactly as a pair (a two-sum). */
 ANISO__INLINE void aniso__pair_add(float *hi, float *lo, float x) {
@@ -3348,12 +3428,36 @@ ANISO__INLINE float aniso__top_bits(float x, int bits) {
    less k Dn (and l Dn for v), k an even integer near u there where the wrap repeats or
    mirrors (period 2 serves both): u - k reads the same texels, and its fraction keeps
    float's precision however many times the texture repeats (up to 2^23 times; beyond,
-   u as it is). The numerators' steps are rounded to float: within a block their
-   products with the column err by little beside the numerator. */
+   u as it is). The numerators' steps, less k times Dn's, are kept as pairs too (the
+   high part 9 bits: its products with the column are exact). Where u - k still exceeds
+   16 at a column (a horizon tilted across the block: u runs far from the k of its first
+   column), that column's own pair is reduced again (aniso__block_uv), so that u keeps
+   its fraction there too. */
 typedef struct aniso__uv_block {
   float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
   float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
+  int reduced;                    /* bit c: axis c repeats or mirrors (its numerator reduced) */
 } aniso__uv_block;
+/* The numerator pair (hi, lo) less kk Dn, Dn the pair (dh, dl) > 0, for an even kk near
+   (hi + lo) / Dn, in two passes (the second takes what the first left, up to the
+   quotient's top bits' unit); kk has 12 significant bits, so that its products with
+   Dn's high part, split into two 12-bit halves, and with a 9-bit step are exact. The
+   step pair (sth, stl) loses kk times Dn's step (dxh, dxl) alike. */
+ANISO__INLINE void aniso__pair_reduce(float *hi, float *lo, float dh, float dl, float *sth, float *stl, float dxh,
+                                      float dxl) {
+  float top = aniso__top_bits(dh, 12);
+  int pass;
+  for (pass = 0; pass < 2; pass++) {
+    float q = (*hi + *lo) / (dh + dl), kk;
+    if (!(fabsf(q) < 8388608.0f)) break;
+    kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
+    aniso__pair_add(hi, lo, -kk * top);
+    aniso__pair_add(hi, lo, -kk * (dh - top));
+    *lo -= kk * dl;
+    aniso__pair_add(sth, stl, -kk * dxh);
+    *stl -= kk * dxl;
+  }
+}
 ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_block *b) {
   const aniso__line_f *num[2];
   float t = (float)j0;
@@ -3365,42 +3469,107 @@ ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const anis
   aniso__pair_add(&b->dh, &b->dl, r->dm.x_hi * t); /* x_hi t is exact */
   b->dxh = r->dm.x_hi;
   b->dxl = r->dm.x_lo;
+  b->reduced = 0;
   for (c = 0; c < 2; c++) {
     aniso_wrap wrap = c ? p->wrap_v : p->wrap_u;
-    float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, k = 0.0f, top = aniso__top_bits(b->dh, 12), step;
-    int pass;
+    float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, sth = num[c]->x_hi, stl = num[c]->x_lo;
     aniso__pair_add(&hi, &lo, num[c]->x_hi * t);
-    for (pass = 0; pass < 2 && (wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f; pass++) {
-      float q = (hi + lo) / (b->dh + b->dl), kk;
-      if (!(fabsf(q) < 8388608.0f)) break;
-      /* even, and 12 significant bits: kk times the 12-bit halves of Dn's high part is
-         exact; a second pass takes what the first left (up to u's top bits' unit) */
-      kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
-      aniso__pair_add(&hi, &lo, -kk * top);
-      aniso__pair_add(&hi, &lo, -kk * (b->dh - top));
-      lo -= kk * b->dl;
-      k += kk;
+    if ((wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f) {
+      aniso__pair_reduce(&hi, &lo, b->dh, b->dl, &sth, &stl, b->dxh, b->dxl);
+      b->reduced |= 1 << c;
     }
-    step = (num[c]->x_hi + num[c]->x_lo) - k * (r->dm.x_hi + r->dm.x_lo);
     b->nh[c] = hi;
     b->nl[c] = lo;
-    b->sh[c] = aniso__top_bits(step, 9);
-    b->sl[c] = step - b->sh[c];
+    b->sh[c] = aniso__top_bits(sth, 9);
+    b->sl[c] = (sth - b->sh[c]) + stl;
   }
 }
-/* (u - k, v - l) at column j0 + t of the block; 0 where aniso__map_uv gives none. */
-ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v) {
+/* Axis c's (u or v, less an even integer) at column t of the block, reduced at that column:
+   the numerator's and Dn's pairs there (the steps' high parts times t exact), then
+   aniso__pair_reduce; inv: 1 / Dn. */
+ANISO__PRIVATE float aniso__block_reduced(const aniso__uv_block *b, int c, float ft, float inv) {
+  float hi = b->nh[c], lo = b->nl[c] + b->sl[c] * ft, dh = b->dh, dl = b->dl + b->dxl * ft, sth = 0.0f, stl = 0.0f;
+  aniso__pair_add(&hi, &lo, b->sh[c] * ft);
+  aniso__pair_add(&dh, &dl, b->dxh * ft);
+  if (dh > 0.0f) aniso__pair_reduce(&hi, &lo, dh, dl, &sth, &stl, 0.0f, 0.0f);
+  return (hi + lo) * inv;
+}
+/* (u - k, v - l) at column j0 + t of the block, and its Dn; 0 where aniso__map_uv gives none. */
+ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v, float *dn) {
   float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), inv, uu, vv;
+  *dn = dm;
   if (!(dm > 0.0f)) return 0; /* also rejects NaN */
   inv = 1.0f / dm; /* one division: a reciprocal's rounding is within float's tolerances */
   uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
   vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) * inv;
   if (!isfinite(uu) || !isfinite(vv)) return 0;
+  if ((b->reduced & 1) && !(fabsf(uu) <= 16.0f)) uu = aniso__block_reduced(b, 0, ft, inv);
+  if ((b->reduced & 2) && !(fabsf(vv) <= 16.0f)) vv = aniso__block_reduced(b, 1, ft, inv);
   *u = uu;
   *v = vv;
   return 1;
 }
 #endif
+
+/* What a span keeps of its row's coordinates from chunk to chunk: in float-only builds
+   the row's float pairs and the block of 64 columns last used (aniso__uv_block). */
+typedef struct aniso__uv_walk {
+  int block_at; /* the block's first column in the cache, -1 before the first */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  aniso__row_f row;
+  aniso__uv_block block;
+#endif
+} aniso__uv_walk;
+
+/* Where a chunk's texture coordinates come from: the map at the pixel centres of row y
+   from x (the spans; walk the span's, aniso__uv_walk_start), or with map NULL the
+   caller's u[k], v[k] (aniso_sample_n). */
+typedef struct aniso__coords {
+  const aniso_map *map;
+  const aniso_cache *cache; /* the map's cache (float-only builds take the coordinates from its float pairs) */
+  int y, x;
+  const float *u, *v;
+  aniso__uv_walk *walk;
+} aniso__coords;
+
+/* The walk of row y of cache c, before its first chunk. */
+ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c, int y) {
+  w->block_at = -1;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  memset(&w->block, 0, sizeof w->block); /* set before its first use: gcc cannot see that */
+  aniso__row_of_f(c, y - c->y0, 1, &w->row);
+#else
+  (void)c;
+  (void)y;
+#endif
+}
+/* Pixel k's (u, v) and, from the map, its Dn in the scale of the cache's valid range
+   (aniso__valid_range; 0 for the caller's coordinates); 0 where it has none. */
+ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__params *p, int k, aniso__real *u,
+                                    aniso__real *v, aniso__real *dn) {
+  if (!src->map) {
+    *u = (aniso__real)src->u[k];
+    *v = (aniso__real)src->v[k];
+    *dn = 0;
+    return 1;
+  }
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  {
+    aniso__uv_walk *w = src->walk;
+    int j = src->x - src->cache->x0 + k;
+    if ((j & ~63) != w->block_at) aniso__uv_block_at(&w->row, w->block_at = j & ~63, p, &w->block);
+    return aniso__block_uv(&w->block, j - w->block_at, u, v, dn);
+  }
+#else
+  {
+    const aniso_map *m = src->map;
+    double x = (double)src->x + k + 0.5, y = src->y + 0.5;
+    (void)p;
+    *dn = m->g * x + m->h * y + m->i;
+    return aniso__map_uv(m, x, y, u, v);
+  }
+#endif
+}
 
 #if defined(ANISO__SIMD)
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
@@ -3736,7 +3905,7 @@ ANISO__PRIVATE size_t aniso__nearest_at(const aniso__level *L, const aniso__para
 
 /* Writes the texel at offset k of level 0 in linear units; the border colour exactly
    as given, not through the stored units. */
-ANISO__PRIVATE void aniso__nearest_out(const aniso_texture *t, const aniso__params *p, size_t k, float out[4]) {
+ANISO__INLINE void aniso__nearest_out(const aniso_texture *t, const aniso__params *p, size_t k, float out[4]) {
   if (k == ANISO__BORDER) memcpy(out, p->border, sizeof p->border);
   else aniso__v4_store(out, aniso__v4_mul(aniso__texel_at(&t->level[0], k), aniso__v4_set1(t->unit)));
 }
@@ -3904,6 +4073,74 @@ ANISO__INLINE aniso__v4 aniso__bilinear_uv(const aniso__level *L, const aniso__p
 
 ANISO__PRIVATE aniso__v4 aniso__bilinear(const aniso__level *L, const aniso__params *p, aniso__real u, aniso__real v) {
   return aniso__bilinear_uv(L, p, u, v);
+}
+
+/* mask_w or mask_h of the lean path for a side of n texels wrapped by mode: n - 1 where n
+   is a power of two that repeats (the wrap is then a mask), else -1. */
+ANISO__INLINE int aniso__lean_mask(int n, aniso_wrap mode) {
+  return mode == ANISO_WRAP_REPEAT && (n & (n - 1)) == 0 ? n - 1 : -1;
+}
+
+/* Bilinear of level L at (u, v) for the lean path: where both sides are masks (the same
+   texels and weights as the reduction to the period), the taps straight from the
+   coordinates; other sizes and wraps, and coordinates 2^22 texels out or more, through
+   aniso__bilinear (a call: the wraps' code once). */
+ANISO__INLINE aniso__v4 aniso__lean_bilinear(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
+                                            aniso__real u, aniso__real v) {
+  const aniso__real far = ANISO__R(4194304.0);
+  aniso__real s = u * (aniso__real)L->w - ANISO__R(0.5), r = v * (aniso__real)L->h - ANISO__R(0.5);
+  size_t w = (size_t)L->w;
+  aniso__taps k;
+  int i0, j0, i1, j1;
+  if ((mask_w | mask_h) < 0 || !(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return aniso__bilinear(L, p, u, v);
+  i0 = aniso__ifloor(s);
+  j0 = aniso__ifloor(r);
+  k.a = (float)(s - (aniso__real)i0);
+  k.b = (float)(r - (aniso__real)j0);
+  i1 = (i0 + 1) & mask_w;
+  j1 = (j0 + 1) & mask_h;
+  i0 &= mask_w;
+  j0 &= mask_h;
+  k.border = 0u;
+  k.at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
+  k.at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
+  k.at[2] = ((size_t)j1 * w + (size_t)i0) * 4;
+  k.at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
+  return aniso__bilinear_value(L, &k);
+}
+
+/* The same on level l of t, its masks found there (TRILINEAR's two levels: a call each). */
+ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__params *p, int l, aniso__real u,
+                                           aniso__real v) {
+  const aniso__level *L = &t->level[l];
+  return aniso__lean_bilinear(L, p, aniso__lean_mask(L->w, p->wrap_u), aniso__lean_mask(L->h, p->wrap_v), u, v);
+}
+
+/* The lean path's filters (issue 25), out in linear units from the coordinates alone (no
+   plan; for NEAREST and BILINEAR no footprint either): filter (a constant where inlined)
+   NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
+   NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
+   (its levels picked as aniso__plan_of picks them). */
+ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int filter, int mask_w,
+                                      int mask_h, int l, float frac, aniso__real u, aniso__real v, float *out) {
+  const aniso__level *L = &t->level[0];
+  aniso__v4 r;
+  if (filter == ANISO_FILTER_NEAREST) {
+    const aniso__real far = ANISO__R(4194304.0);
+    aniso__real s = u * (aniso__real)L->w, q = v * (aniso__real)L->h;
+    size_t at = (mask_w | mask_h) >= 0 && ANISO__FABS(s) < far && ANISO__FABS(q) < far
+                    ? ((size_t)(aniso__ifloor(q) & mask_h) * (size_t)L->w + (size_t)(aniso__ifloor(s) & mask_w)) * 4
+                    : aniso__nearest_at(L, p, u, v);
+    aniso__nearest_out(t, p, at, out);
+    return;
+  }
+  if (filter == ANISO_FILTER_BILINEAR) {
+    r = aniso__lean_bilinear(L, p, mask_w, mask_h, u, v);
+  } else {
+    r = aniso__lean_level(t, p, l, u, v);
+    if (frac > 0.0f) r = aniso__v4_lerp(r, aniso__lean_level(t, p, l + 1, u, v), frac);
+  }
+  aniso__store_linear(t, p, r, out);
 }
 
 /* Bilinear on level l and, with weight frac, on level l + 1. */
@@ -5263,12 +5500,16 @@ ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, const aniso__params *p
 ANISO__PRIVATE aniso__real aniso__plan_start(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
                                         aniso__plan *pl) {
   switch (p->filter) {
-  case ANISO_FILTER_TRILINEAR: return aniso__plan_trilinear(fp, pl);
-  case ANISO_FILTER_ANISOTROPIC: return aniso__plan_anisotropic(t, p, fp, pl);
-  case ANISO_FILTER_EWA: return aniso__plan_ewa(p, fp, pl);
-  case ANISO_FILTER_EWA_FAST: return aniso__plan_ewa_fast(t, p, fp, pl);
-  default: pl->probes = 0; return 0;
+  case ANISO_FILTER_TRILINEAR: if (ANISO__KEPT(ANISO_FILTER_TRILINEAR)) return aniso__plan_trilinear(fp, pl); break;
+  case ANISO_FILTER_ANISOTROPIC:
+    if (ANISO__KEPT(ANISO_FILTER_ANISOTROPIC)) return aniso__plan_anisotropic(t, p, fp, pl);
+    break;
+  case ANISO_FILTER_EWA: if (ANISO__KEPT(ANISO_FILTER_EWA)) return aniso__plan_ewa(p, fp, pl); break;
+  case ANISO_FILTER_EWA_FAST: if (ANISO__KEPT(ANISO_FILTER_EWA_FAST)) return aniso__plan_ewa_fast(t, p, fp, pl); break;
+  default: break;
   }
+  pl->probes = 0;
+  return 0;
 }
 
 /* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). Only
@@ -5279,8 +5520,9 @@ ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__para
                                        float frac) {
   pl->level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : level;
   pl->frac = p->filter <= ANISO_FILTER_BILINEAR ? 0.0f : frac;
-  if (p->filter == ANISO_FILTER_EWA) aniso__plan_ewa_levels(t, p, pl);
-  else if (pl->probes > 0) aniso__bound_probe_line(t, pl);
+  if (p->filter == ANISO_FILTER_EWA && ANISO__KEPT(ANISO_FILTER_EWA)) aniso__plan_ewa_levels(t, p, pl);
+  else if (pl->probes > 0 && (ANISO__KEPT(ANISO_FILTER_ANISOTROPIC) || ANISO__KEPT(ANISO_FILTER_EWA_FAST)))
+    aniso__bound_probe_line(t, pl);
 }
 
 ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *p, const aniso__footprint *fp,
@@ -5303,11 +5545,17 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
   switch (p->filter) {
   case ANISO_FILTER_NEAREST: aniso__nearest_out(t, p, aniso__nearest_at(&t->level[0], p, u, v), out); return;
   case ANISO_FILTER_BILINEAR: r = aniso__bilinear(&t->level[0], p, u, v); break;
-  case ANISO_FILTER_TRILINEAR: r = aniso__trilinear(t, p, pl->level, pl->frac, u, v); break;
-  case ANISO_FILTER_ANISOTROPIC: r = aniso__filter_anisotropic(t, p, pl, u, v); break;
-  case ANISO_FILTER_EWA_FAST: r = aniso__filter_ewa_fast(t, p, pl, u, v); break;
-  default: r = aniso__filter_ewa(t, p, pl, u, v); break;
-  }
+  case ANISO_FILTER_TRILINEAR:
+    r = ANISO__KEPT(ANISO_FILTER_TRILINEAR) ? aniso__trilinear(t, p, pl->level, pl->frac, u, v) : aniso__v4_set1(0.0f);
+    break;
+  case ANISO_FILTER_ANISOTROPIC:
+    r = ANISO__KEPT(ANISO_FILTER_ANISOTROPIC) ? aniso__filter_anisotropic(t, p, pl, u, v) : aniso__v4_set1(0.0f);
+    break;
+  case ANISO_FILTER_EWA_FAST:
+    r = ANISO__KEPT(ANISO_FILTER_EWA_FAST) ? aniso__filter_ewa_fast(t, p, pl, u, v) : aniso__v4_set1(0.0f);
+    break;
+  default: r = ANISO__KEPT(ANISO_FILTER_EWA) ? aniso__filter_ewa(t, p, pl, u, v) : aniso__v4_set1(0.0f); break;
+  } /* (a filter left out is never p->filter: aniso__params_from) */
   aniso__store_linear(t, p, r, out);
 }
 
@@ -5650,6 +5898,61 @@ ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned s
 
 /* ---- spans ----------------------------------------------------------------------------------- */
 
+/* NEAREST, BILINEAR and TRILINEAR over a chunk, the lean path (aniso__lean_filter): the
+   coordinates of its pixels (and TRILINEAR's levels), then the wraps and the reads. The
+   pixels written are those with a footprint, as in aniso__filter_chunk: with e NULL (a
+   span of NEAREST or BILINEAR without a mag filter) every pixel whose Dn lies inside the
+   cache's valid range has one, and the others are judged as there, from their ellipses
+   (the chunk's, found once); with e given, every pixel from e. */
+ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                               int n, const aniso_ellipse *e, float *out) {
+  aniso_ellipse own[ANISO__CHUNK];
+  const aniso_ellipse *found = NULL;
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], lo = 0, hi = 0;
+  float frac[ANISO__CHUNK];
+  int level[ANISO__CHUNK], mask_w = aniso__lean_mask(t->level[0].w, p->wrap_u), k;
+  int mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v);
+  aniso__pixels done = 0u;
+  if (!e) {
+    lo = (aniso__real)ANISO__FLOAT_ONLY_OR(src->cache->live.valid_dm[0], src->cache->live.valid_dn[0]);
+    hi = (aniso__real)ANISO__FLOAT_ONLY_OR(src->cache->live.valid_dm[1], src->cache->live.valid_dn[1]);
+  }
+  for (k = 0; k < n; k++) {
+    const aniso_ellipse *q = e ? e + k : NULL;
+    aniso__real dn;
+    aniso__footprint fp;
+    if ((q && !(q->F > 0.0f)) || !aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn)) continue;
+    if (!q && !(dn > lo && dn < hi)) {
+      if (!found) aniso_cache_ellipse_span(src->cache, src->y, src->x, n, own);
+      found = own;
+      q = own + k;
+      if (!(q->F > 0.0f)) continue;
+    }
+    if (q) {
+      if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C,
+                          (aniso__real)q->F, &fp))
+        continue;
+      if (p->filter == ANISO_FILTER_TRILINEAR)
+        level[k] = aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, &frac[k]);
+    }
+    done |= (aniso__pixels)1 << k;
+  }
+  if (p->filter == ANISO_FILTER_NEAREST) { /* a loop each: the filter a constant in it */
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u)
+        aniso__lean_filter(t, p, ANISO_FILTER_NEAREST, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
+  } else if (p->filter == ANISO_FILTER_BILINEAR) {
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u)
+        aniso__lean_filter(t, p, ANISO_FILTER_BILINEAR, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
+  } else {
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u)
+        aniso__lean_filter(t, p, ANISO_FILTER_TRILINEAR, -1, -1, level[k], frac[k], u[k], v[k], out + 4 * k);
+  }
+  return done;
+}
+
 #if defined(ANISO__SIMD)
 /* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own block, so
    that the plans of the filters after TRILINEAR (10 KB of stack) are never under NEAREST
@@ -5728,28 +6031,10 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   aniso__pixels done = 0u;
   aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
-  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  aniso__row_f row;
-  aniso__uv_block block;
-  int block_at = -1;
-  memset(&block, 0, sizeof block); /* set before its first use: gcc cannot see that */
-  if (src->map) aniso__row_of_f(src->cache, src->y - src->cache->y0, 1, &row);
-#endif
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], dn;
+  if (p->filter <= ANISO_FILTER_TRILINEAR) return aniso__lean_chunk(t, p, src, n, e, out);
   for (k = 0; k < n; k++) {
-    int mapped = 1;
-    if (src->map) {
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-      int j = src->x - src->cache->x0 + k;
-      if ((j & ~63) != block_at) aniso__uv_block_at(&row, block_at = j & ~63, p, &block);
-      mapped = e[k].F > 0.0f && aniso__block_uv(&block, j - block_at, &u[k], &v[k]);
-#else
-      mapped = e[k].F > 0.0f && aniso__map_uv(src->map, (double)src->x + k + 0.5, src->y + 0.5, &u[k], &v[k]);
-#endif
-    } else {
-      u[k] = (aniso__real)src->u[k];
-      v[k] = (aniso__real)src->v[k];
-    }
+    int mapped = (!src->map || e[k].F > 0.0f) && aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn);
     done |= (aniso__pixels)mapped << k;
   }
   /* the footprints of every pixel, then their levels, then the texel reads; float-only
@@ -5808,8 +6093,6 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
   return done | aniso__filter_chunk(t, &q, src, n, part, out);
 }
 
-/* n <= ANISO__CHUNK pixels of row y from x inside the cache: their ellipses from the
-   cache, their coordinates from its map; returns aniso__filter_chunk's bits. */
 /* Every chunk of pixels: the filter, or with a mag filter aniso__mag_chunk; then the
    channels of a huge border mapped back (a pass of their own, off the pixels' path:
    tested per pixel, it cost NEAREST to TRILINEAR 3-4 %). */
@@ -5823,17 +6106,16 @@ ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__p
   return done;
 }
 
-ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_cache *c, const aniso_texture *t, const aniso__params *p,
-                                                     int y, int x, int n, float *out) {
+/* n <= ANISO__CHUNK pixels of a span's row from src->x, inside the cache: their ellipses
+   from the cache (none on the lean path), then aniso__chunk's bits. */
+ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const aniso__params *p,
+                                                const aniso__coords *src, int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
-  aniso__coords src;
-  src.map = &c->map;
-  src.cache = c;
-  src.y = y;
-  src.x = x;
-  src.u = src.v = NULL;
-  aniso_cache_ellipse_span(c, y, x, n, e);
-  return aniso__chunk(t, p, &src, n, e, out);
+#if !defined(ANISO__SIMD)
+  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag < 0) return aniso__chunk(t, p, src, n, NULL, out); /* lean */
+#endif
+  aniso_cache_ellipse_span(src->cache, src->y, src->x, n, e);
+  return aniso__chunk(t, p, src, n, e, out);
 }
 
 /* Every span function: the part of the row inside the cache, a chunk at a time, into
@@ -5844,7 +6126,11 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_cache *c, const anis
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                       int x0, int count, float *out_f, unsigned char *out_8, unsigned short *out_565,
                                       int flags) {
+#if ANISO__ENCODE_GROUP > 1
   float rgba[ANISO__ENCODE_CHUNK * 4] = {0.0f}; /* all set: the lanes read whole groups */
+#else
+  float rgba[ANISO__ENCODE_CHUNK * 4]; /* read where written */
+#endif
   const float *threshold = flags & ANISO_RGB565_SRGB ? t->srgb_threshold : NULL;
   const aniso__pixels group = ((aniso__pixels)2 << (ANISO__ENCODE_GROUP - 1)) - 1u; /* a group's bits */
 #if ANISO__ENCODE_GROUP > 1
@@ -5854,12 +6140,22 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
 #endif
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
+  aniso__coords src;
+  aniso__uv_walk walk;
   int k;
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
+  src.map = &c->map;
+  src.cache = c;
+  src.y = y;
+  src.u = src.v = NULL;
+  src.walk = &walk;
+  aniso__uv_walk_start(&walk, c, y);
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    aniso__pixels done = aniso__shade_chunk(c, t, &p, y, (int)x, n, out_f ? out_f + (x - x0) * 4 : rgba);
+    aniso__pixels done;
+    src.x = (int)x;
+    done = aniso__shade_chunk(t, &p, &src, n, out_f ? out_f + (x - x0) * 4 : rgba);
     done &= ((aniso__pixels)2 << (n - 1)) - 1u; /* pixels of the chunk only: a group's bits all set, it is whole */
     for (k = 0; !out_f && k < n; k += ANISO__ENCODE_GROUP) { /* a group straight out where all its pixels are */
       aniso__pixels mine = (done >> k) & group;
@@ -5913,6 +6209,7 @@ ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int
   src.map = NULL;
   src.cache = NULL;
   src.y = src.x = 0;
+  src.walk = NULL;
   for (k = 0; k < n; k += ANISO__CHUNK) {
     src.u = u + k;
     src.v = v + k;
