@@ -238,6 +238,13 @@
    and bordered coordinates lose their fraction (a float's 24 bits). Results still do
    not depend on how a row is split. Spans keep a chunk of 16 pixels (at most 4 KB
    of stack on a Cortex-M4F with gcc 12 -O2, painted: docs/EMBEDDED.md).
+   Hostile input as in the double builds: non-finite coordinates and coefficients give
+   no footprint, sampler fields act as the sampler says; finite ones beyond float's
+   products are caught where they enter: an ellipse whose footprint would overflow or
+   underflow float is first rescaled by a power of two (the same ellipse), a major
+   radius over 1e9 texels (double: 1e15) covers the whole texture, and no float
+   becomes an int unless it fits: results stay finite and within the texels' range
+   (tests/test_extremes.c, the fuzz targets built float-only).
 
    STORAGE
    aniso_texture_init_rgba8 keeps 16 bits a channel in linear light
@@ -2958,26 +2965,65 @@ typedef struct aniso__footprint {
 /* 0 for what is no ellipse. The eigenvalues of [A B/2; B/2 C] in texel units, without
    cancellation: the larger from the trace, the smaller as det / larger. Only what the
    filter reads, as the SIMD footprints: NEAREST and BILINEAR no axis, TRILINEAR major2
-   (and unbounded), the others all. */
+   (and unbounded), the others all. Unbounded: major over 1e15 texels (or NaN), 1e9 in
+   float-only builds, whose EWA shapes square it. There a product that leaves float's
+   range (in double, products of floats always fit) rescales the ellipse and starts
+   again (aniso__footprint_rescaled), so that every value the filters read is finite. */
+#define ANISO__UNBOUNDED2 ANISO__R(ANISO__FLOAT_ONLY_OR(1e18, 1e30))
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+ANISO__PRIVATE int aniso__rescalable(float A, float B, float C, float F);
+ANISO__PRIVATE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F, int filter,
+                                             aniso__footprint *fp);
+#define ANISO__RESCALE(out_of_range) \
+  if ((out_of_range) && aniso__rescalable(A, B, C, F)) return aniso__footprint_rescaled(t, A, B, C, F, filter, fp)
+#else
+#define ANISO__RESCALE(out_of_range)
+#endif
 ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, aniso__real B, aniso__real C, aniso__real F,
                                        int filter, aniso__footprint *fp) {
   aniso__real iw = ANISO__INV_W(t), ih = ANISO__INV_H(t);
   aniso__real at = A * iw * iw, bt = B * iw * ih, ct = C * ih * ih;
   aniso__real det = (A * C - ANISO__R(0.25) * B * B) * (iw * iw) * (ih * ih);
   aniso__real half = ANISO__R(0.5) * (at - ct), lmax = ANISO__R(0.5) * (at + ct) + ANISO__SQRT(half * half + ANISO__R(0.25) * bt * bt);
-  if (!(F > 0) || !(A >= 0) || !(C >= 0) || !(lmax > 0) || !isfinite(lmax)) return 0;
+  if (!(F > 0) || !(A >= 0) || !(C >= 0) || !(lmax > 0) || !isfinite(lmax)) {
+    ANISO__RESCALE(1);
+    return 0;
+  }
   fp->at = at;
   fp->bt = bt;
   fp->ct = ct;
   fp->unbounded = 0;
   if (filter <= ANISO_FILTER_BILINEAR) return 1;
   fp->major2 = det > 0 ? F * lmax / det : F / lmax;
-  fp->unbounded = !(det > 0) || !(fp->major2 < ANISO__R(1e30)); /* major over 1e15 texels (or NaN: float's overflow) */
+  ANISO__RESCALE(!(det >= FLT_MIN && det <= FLT_MAX && fp->major2 <= FLT_MAX));
+  fp->unbounded = !(det > 0) || !(fp->major2 < ANISO__UNBOUNDED2);
   if (filter == ANISO_FILTER_TRILINEAR) return 1;
   fp->lmin = det / lmax;
   fp->minor2 = F / lmax;
+  ANISO__RESCALE(!(fp->minor2 >= FLT_MIN));
   return 1;
 }
+#undef ANISO__RESCALE
+
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* Float-only builds: a valid ellipse is rescalable unless its largest coefficient (of
+   A, |B|, C) is in [0.5, 1) and F at least FLT_MIN already; rescaled, it is the same
+   ellipse (it is homogeneous, as the map is: aniso__normalize9) times a power of two
+   that puts the largest there, F raised to FLT_MIN (a smaller one is a point at float's
+   precision): its footprint's products then fit wherever the ellipse's shape allows. */
+ANISO__PRIVATE int aniso__rescalable(float A, float B, float C, float F) {
+  float big = fmaxf(fmaxf(A, C), fabsf(B));
+  return F > 0.0f && A >= 0.0f && C >= 0.0f && big > 0.0f && !(big >= 0.5f && big < 1.0f && F >= FLT_MIN);
+}
+ANISO__PRIVATE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F, int filter,
+                                             aniso__footprint *fp) {
+  int exponent;
+  frexpf(fmaxf(fmaxf(A, C), fabsf(B)), &exponent);
+  F = ldexpf(F, -exponent);
+  return aniso__footprint_of(t, ldexpf(A, -exponent), ldexpf(B, -exponent), ldexpf(C, -exponent),
+                             F > FLT_MIN ? F : FLT_MIN, filter, fp);
+}
+#endif
 
 /* The unit vector along the major axis (level-0 texel space): of the two forms of the
    eigenvector of the smaller eigenvalue, the better conditioned. */

@@ -592,6 +592,127 @@ static void test_nearly_singular(void) {
   }
 }
 
+/* ---- ellipses and coordinates beyond float's products ---- */
+
+/* A 64 x 32 texture of a pattern in [0.1, 0.9], stored as floats (storage 0) or in the
+   16-bit unit (1); lo, hi: each channel's range over the texels and the border given. */
+static aniso_texture pattern_texture(int storage, const float *border, float *lo, float *hi) {
+  static unsigned char bytes[64 * 32 * 4];
+  static float floats[64 * 32 * 4];
+  aniso_texture t;
+  int k;
+  for (k = 0; k < 4; k++) lo[k] = hi[k] = border[k];
+  for (k = 0; k < 64 * 32 * 4; k++) {
+    bytes[k] = (unsigned char)(26 + (k * 37 + k / 256 * 11) % 204); /* 0.1 to 0.9 */
+    floats[k] = (float)bytes[k] / 255.0f;
+    lo[k % 4] = fminf(lo[k % 4], floats[k]);
+    hi[k % 4] = fmaxf(hi[k % 4], floats[k]);
+  }
+  if (storage == 0) CHECK(aniso_texture_init_rgba32f(&t, floats, 64, 32, 0) == ANISO_OK);
+  else CHECK(aniso_texture_init_rgba8(&t, bytes, 64, 32, 0, 0) == ANISO_OK);
+  return t;
+}
+
+/* The ellipse is homogeneous: (A, B, C, F) times 2^k is the same ellipse, and samples
+   as it, bit for bit, for k from -100 to 100 (every product of the base fits float;
+   the scaled ones overflow or underflow it, the float-only build's footprints
+   rescale them), every filter, wrap and storage, with and without a mag filter. */
+static void test_scaled_ellipses(void) {
+  static const int scales[] = {-100, -60, -20, 20, 60, 100};
+  static const float border[4] = {0.5f, 0.5f, 0.5f, 0.5f};
+  static const aniso_ellipse base[3] = {{0.75f, -0.5f, 0.5f, 1.2e-3f},  /* about 1.5 x 3 texels, turned */
+                                        {0.625f, 0.0f, 0.00125f, 2e-3f}, /* long: 2.5 x 80 texels */
+                                        {0.5f, 0.25f, 0.5f, 1e-6f}};     /* magnified */
+  float lo[4], hi[4];
+  int storage, f, w, k, b, mag, differ = 0, cases = 0;
+  for (storage = 0; storage < 2; storage++) {
+    aniso_texture t = pattern_texture(storage, border, lo, hi);
+    for (f = ANISO_FILTER_NEAREST; f <= ANISO_FILTER_EWA_FAST; f++)
+      for (w = ANISO_WRAP_REPEAT; w <= ANISO_WRAP_BORDER; w++)
+        for (mag = 0; mag < 2; mag++)
+          for (b = 0; b < 3; b++) {
+            aniso_sampler s;
+            float want[4], out[4];
+            aniso_sampler_default(&s);
+            s.filter = (aniso_filter)f;
+            s.wrap_u = s.wrap_v = (aniso_wrap)w;
+            s.mag_filter = mag ? ANISO_MAG_LINEAR : ANISO_MAG_DEFAULT;
+            memcpy(s.border, border, sizeof border);
+            aniso_sample(&t, &s, 0.3f, 0.7f, &base[b], want);
+            CHECK_MSG(in_range(want, lo, hi), "filter %d, wrap %d, ellipse %d: outside the texels' range", f, w, b);
+            for (k = 0; k < (int)(sizeof(scales) / sizeof(scales[0])); k++) {
+              aniso_ellipse e;
+              e.A = ldexpf(base[b].A, scales[k]);
+              e.B = ldexpf(base[b].B, scales[k]);
+              e.C = ldexpf(base[b].C, scales[k]);
+              e.F = ldexpf(base[b].F, scales[k]);
+              aniso_sample(&t, &s, 0.3f, 0.7f, &e, out);
+              cases++;
+              if (memcmp(out, want, sizeof out) != 0 && differ++ < 5)
+                fprintf(stderr, "storage %d, filter %d, wrap %d, mag %d, ellipse %d times 2^%d: %g, not %g\n", storage,
+                        f, w, mag, b, scales[k], (double)out[0], (double)want[0]);
+            }
+          }
+    aniso_texture_free(&t);
+  }
+  CHECK_MSG(differ == 0, "%d of %d scaled ellipses sample otherwise than the ellipse", differ, cases);
+}
+
+/* Finite coefficients and coordinates far beyond a texture's, which the double builds
+   take in their stride and the float-only build must catch where they enter: each
+   sample is finite and within the texels' and the border's range. Each case names the
+   place of the float-only build at ff78116 that it reached, undefined behaviour. */
+static void test_float_range(void) {
+  typedef struct hostile {
+    const char *what;
+    aniso_filter filter;
+    int storage; /* 0 float, 1 16-bit */
+    aniso_wrap wrap_u, wrap_v;
+    float u, v;
+    aniso_ellipse e;
+  } hostile;
+  static const hostile cases[] = {
+      /* minor2 and major2 underflow to 0: EWA_FAST's reach 0 / 0 */
+      {"a point-like ellipse (F a denormal)", ANISO_FILTER_EWA_FAST, 1, ANISO_WRAP_BORDER, ANISO_WRAP_BORDER, 0.3f,
+       0.6f, {1e15f, -1.0f, 1e20f, 1e-40f}},
+      {"a point-like ellipse along u (F a denormal)", ANISO_FILTER_EWA_FAST, 1, ANISO_WRAP_BORDER, ANISO_WRAP_BORDER,
+       0.3f, 0.6f, {1e12f, 0.0f, 1e6f, 1e-40f}},
+      /* A C overflows: no direction, an EWA shape of NaN */
+      {"a tiny ellipse whose A C overflows, far beyond a border", ANISO_FILTER_EWA, 0, ANISO_WRAP_BORDER,
+       ANISO_WRAP_BORDER, -1.0f, -1e36f, {1e20f, 1e12f, 1e20f, 1.0f}},
+      {"a tiny ellipse whose A C overflows", ANISO_FILTER_EWA, 1, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 0.3f, 0.6f,
+       {1e20f, 1e12f, 1e20f, 1.0f}},
+      {"a tiny ellipse whose A C overflows, probes", ANISO_FILTER_ANISOTROPIC, 0, ANISO_WRAP_CLAMP, ANISO_WRAP_CLAMP,
+       0.3f, 0.6f, {1e30f, 0.0f, 1e30f, 1e-4f}},
+      /* a huge ellipse whose EWA shape overflows */
+      {"a huge ellipse (F 1e20)", ANISO_FILTER_EWA, 1, ANISO_WRAP_REPEAT, ANISO_WRAP_CLAMP, 1e25f, 1e36f,
+       {1.0f, 1.0f, 0.3f, 1e20f}},
+  };
+  static const float border[4] = {0.9f, 0.1f, 0.5f, 1.0f};
+  float lo[2][4], hi[2][4];
+  aniso_texture t[2];
+  int k, max_lod;
+  t[0] = pattern_texture(0, border, lo[0], hi[0]);
+  t[1] = pattern_texture(1, border, lo[1], hi[1]);
+  for (k = 0; k < (int)(sizeof(cases) / sizeof(cases[0])); k++)
+    for (max_lod = 0; max_lod < 2; max_lod++) {
+      const hostile *h = &cases[k];
+      aniso_sampler s;
+      float out[4];
+      aniso_sampler_default(&s);
+      s.filter = h->filter;
+      s.wrap_u = h->wrap_u;
+      s.wrap_v = h->wrap_v;
+      if (max_lod) s.max_lod = 1.0f; /* held near level 0 */
+      memcpy(s.border, border, sizeof border);
+      aniso_sample(&t[h->storage], &s, h->u, h->v, &h->e, out);
+      CHECK_MSG(in_range(out, lo[h->storage], hi[h->storage]), "%s, max_lod %d: %g %g %g %g", h->what,
+                max_lod ? 1 : 1000, (double)out[0], (double)out[1], (double)out[2], (double)out[3]);
+    }
+  aniso_texture_free(&t[0]);
+  aniso_texture_free(&t[1]);
+}
+
 /* ---- max_anisotropy ---- */
 
 /* Below 1 or NaN acts as 1; above ANISO_MAX_ANISOTROPY, infinity included, as the
@@ -686,5 +807,7 @@ int main(void) {
   test_huge_texels();
   test_huge_border();
   test_nearly_singular();
+  test_scaled_ellipses();
+  test_float_range();
   return test_summary("extremes");
 }
