@@ -20,7 +20,7 @@ HEADERS = aniso_cache.h $(wildcard tests/*.h) $(wildcard tests/fuzz/*.h) $(wildc
 # is the portable reference (ANISO_NO_SIMD); avx2, avx512 and fma (SSE2 with FMA) run
 # where this processor has them. tests/test_simd.c checks each build against the scalar
 # code in-process.
-CONFIGS = gcc gxx static asan scalar noclock floatonly
+CONFIGS = gcc gxx static asan scalar noclock floatonly floatasan
 HAVE_CLANG := $(shell command -v $(CLANG) >/dev/null 2>&1 && echo yes)
 ifeq ($(HAVE_CLANG),yes)
 CONFIGS += clang clangxx
@@ -50,6 +50,7 @@ CMD_avx512  = gcc $(CSTD) $(OPT) $(WARN) -march=native
 CMD_fma     = gcc $(CSTD) $(OPT) $(WARN) -mavx -mfma
 CMD_noclock = gcc $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
 CMD_floatonly = gcc $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
+CMD_floatasan = gcc $(CSTD) -O1 -g $(WARN) $(SAN) -DANISO_FLOAT_ONLY
 
 .PHONY: all test test-binaries demo bench fuzz valgrind clean help
 all: test
@@ -59,8 +60,9 @@ all: test
 help:
 	@echo "make all                  the same as make test (the default)"
 	@echo "make test                 the suite in every configuration (all of it in gcc, asan, clang; a part in"
-	@echo "                          g++, clang++, static, scalar, floatonly, avx2/avx512/fma where the CPU has them), plane's and"
-	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
+	@echo "                          g++, clang++, static, scalar, floatonly, floatasan, avx2/avx512/fma where the CPU has"
+	@echo "                          them), plane's and animate's command lines, the README's code; one line"
+	@echo "                          'N passed, M failed'."
 	@echo "                          It builds on every core unless -j is given: 5.5 min on 2 cores (sh .ci/run on a"
 	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"
 	@echo "make test-binaries        make test's builds alone, without running them: 3.6 min on 2 cores"
@@ -72,8 +74,9 @@ help:
 	@echo "make bench-ab REF=commit  this tree's filters against that commit's header, bench and rolled scenes,"
 	@echo "                          rounds alternating, each frame in a fresh process (AB_FLAGS, default"
 	@echo "                          -O3 -march=native; AB_ROUNDS, 7): 50 s"
-	@echo "make fuzz                 each libFuzzer target for FUZZ_SECONDS (default 60) on its corpus; needs clang's"
-	@echo "                          libFuzzer: 1 min of builds, then 4 x FUZZ_SECONDS (5 min)"
+	@echo "make fuzz                 each libFuzzer target for FUZZ_SECONDS (default 60) on its corpus, then those of"
+	@echo "                          the per-pixel calls built float-only; needs clang's libFuzzer: 1.5 min of builds,"
+	@echo "                          then 8 x FUZZ_SECONDS (9.5 min)"
 	@echo "make fuzz-check           whether clang's libFuzzer links (make fuzz's first step): 1 s"
 	@echo "make fuzz-merge           minimizes tests/fuzz/corpus with what make fuzz found (rewrites it): 4 s once"
 	@echo "                          the fuzz targets are built (1 min)"
@@ -118,7 +121,9 @@ $(foreach c,$(CONFIGS),$(eval $(call config_rules,$(c))))
 # - noclock (ANISO_NO_CLOCK: no <time.h>, MEASURE acts as ESTIMATE) test_choose only;
 # - floatonly (ANISO_FLOAT_ONLY: the per-pixel work in float, as on a Cortex-M4F) the
 #   tests of the filters and caches; its test_simd compares it with the double scalar
-#   build within the tolerances stated there.
+#   build within the tolerances stated there;
+# - floatasan (floatonly under asan's sanitizers) the tests that drive hostile input
+#   (non-finite and huge values, the fuzz corpus).
 # The two-unit link test needs extern linkage, so static skips it.
 SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh \
@@ -129,13 +134,14 @@ TESTS_fma    = test_simd
 TESTS_noclock = test_choose
 TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes test_determinism \
                   test_storage test_fuzz_replay test_mesh test_mag
+TESTS_floatasan = test_extremes test_fuzz_replay test_sampler test_filters
 TESTS_static = test_core test_filters test_mesh
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)
-LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock static gxx clangxx floatonly
+LIMITED_CONFIGS = $(SIMD_CONFIGS) noclock static gxx clangxx floatonly floatasan
 TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
-            $(foreach c,$(filter-out static noclock floatonly $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
+            $(foreach c,$(filter-out static noclock floatonly floatasan $(SIMD_CONFIGS),$(CONFIGS)),$(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
 # Asked alone (make, make test), make test builds its binaries on every core (a serial
@@ -270,7 +276,9 @@ bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_un
 
 # make fuzz: each libFuzzer target (tests/fuzz/fuzz_*.c, bodies in fuzz_targets.h) runs
 # FUZZ_SECONDS on the corpus tests/fuzz/corpus/<target>/ (read only; what it grows goes
-# to $(BUILD)/fuzz/work/<target>). A crash is saved in tests/fuzz/crashes/<target>/ and
+# to $(BUILD)/fuzz/work/<target>), then the targets of the per-pixel calls again built
+# float-only (<target>_float: ANISO_FLOAT_ONLY, the Cortex-M4F's path) on the same corpus.
+# A crash is saved in tests/fuzz/crashes/<target>/ (a float-only one as float-crash-*) and
 # make fuzz fails: turn it into a regression input in the corpus once fixed. Needs
 # clang's libFuzzer runtime (Debian: apt-get install clang libclang-rt-14-dev).
 # make fuzz-merge: minimizes each corpus with what the runs found (libFuzzer -merge=1 on
@@ -278,8 +286,10 @@ bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_un
 # regression inputs, the files with a name of words rather than a hash, always stay.
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS  = fuzz_map_cache fuzz_texture fuzz_sample fuzz_ppm fuzz_mesh
+FUZZ_FLOAT    = fuzz_map_cache fuzz_sample fuzz_mesh
 FUZZ_CMD      = $(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -I.
 FUZZ_BINS     = $(addprefix $(BUILD)/fuzz/,$(FUZZ_TARGETS))
+FUZZ_RUNS     = $(FUZZ_TARGETS) $(addsuffix _float,$(FUZZ_FLOAT))
 
 .PHONY: fuzz-check fuzz-merge fuzz-pending
 fuzz-check:
@@ -292,16 +302,19 @@ fuzz-check:
 $(BUILD)/fuzz/%: tests/fuzz/%.c tests/fuzz/fuzz_targets.h $(HEADERS) | fuzz-check
 	@mkdir -p $(BUILD)/fuzz
 	$(FUZZ_CMD) -o $@ $< $(LIBS)
+$(BUILD)/fuzz/%_float: tests/fuzz/%.c tests/fuzz/fuzz_targets.h $(HEADERS) | fuzz-check
+	@mkdir -p $(BUILD)/fuzz
+	$(FUZZ_CMD) -DANISO_FLOAT_ONLY -o $@ $< $(LIBS)
 
-fuzz: $(FUZZ_BINS)
-	@for t in $(FUZZ_TARGETS); do \
-	  mkdir -p $(BUILD)/fuzz/work/$$t tests/fuzz/crashes/$$t; \
+fuzz: $(addprefix $(BUILD)/fuzz/,$(FUZZ_RUNS))
+	@for t in $(FUZZ_RUNS); do c=$${t%_float}; \
+	  mkdir -p $(BUILD)/fuzz/work/$$t tests/fuzz/crashes/$$c; \
 	  echo "== $$t: $(FUZZ_SECONDS) s"; \
 	  $(BUILD)/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=1024 -timeout=10 -print_final_stats=1 \
-	    -artifact_prefix=tests/fuzz/crashes/$$t/ $(BUILD)/fuzz/work/$$t tests/fuzz/corpus/$$t \
-	    2>$(BUILD)/fuzz/$$t.log; rc=$$?; \
+	    -artifact_prefix=tests/fuzz/crashes/$$c/$$(test $$t = $$c || echo float-) $(BUILD)/fuzz/work/$$t \
+	    tests/fuzz/corpus/$$c 2>$(BUILD)/fuzz/$$t.log; rc=$$?; \
 	  grep -E '^(stat::number_of_executed_units|stat::average_exec_per_sec|stat::new_units_added)' $(BUILD)/fuzz/$$t.log; \
-	  if [ $$rc -ne 0 ]; then tail -n 40 $(BUILD)/fuzz/$$t.log; echo "$$t: FOUND A CRASH (tests/fuzz/crashes/$$t/)"; exit 1; fi; \
+	  if [ $$rc -ne 0 ]; then tail -n 40 $(BUILD)/fuzz/$$t.log; echo "$$t: FOUND A CRASH (tests/fuzz/crashes/$$c/)"; exit 1; fi; \
 	done; echo "make fuzz: no crash"
 
 fuzz-merge: $(FUZZ_BINS)
