@@ -2971,11 +2971,20 @@ typedef struct aniso__footprint {
    again (aniso__footprint_rescaled), so that every value the filters read is finite. */
 #define ANISO__UNBOUNDED2 ANISO__R(ANISO__FLOAT_ONLY_OR(1e18, 1e30))
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-ANISO__PRIVATE int aniso__rescalable(float A, float B, float C, float F);
-ANISO__PRIVATE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F, int filter,
-                                             aniso__footprint *fp);
-#define ANISO__RESCALE(out_of_range) \
-  if ((out_of_range) && aniso__rescalable(A, B, C, F)) return aniso__footprint_rescaled(t, A, B, C, F, filter, fp)
+ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F, int filter,
+                                                 aniso__footprint *fp);
+/* x is no positive normal float (0, a denormal, negative, infinite or NaN): one integer
+   comparison of its bits, cheaper than two of floats on a Cortex-M4F */
+ANISO__INLINE int aniso__not_normal(float x) {
+  uint32_t bits;
+  memcpy(&bits, &x, sizeof bits);
+  return bits - 0x00800000u >= 0x7f000000u;
+}
+#define ANISO__RESCALE(out_of_range)                                   \
+  if (out_of_range) {                                                  \
+    int rescaled = aniso__footprint_rescaled(t, A, B, C, F, filter, fp); \
+    if (rescaled >= 0) return rescaled;                                \
+  }
 #else
 #define ANISO__RESCALE(out_of_range)
 #endif
@@ -2995,30 +3004,28 @@ ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, an
   fp->unbounded = 0;
   if (filter <= ANISO_FILTER_BILINEAR) return 1;
   fp->major2 = det > 0 ? F * lmax / det : F / lmax;
-  ANISO__RESCALE(!(det >= FLT_MIN && det <= FLT_MAX && fp->major2 <= FLT_MAX));
+  ANISO__RESCALE(aniso__not_normal(det));
   fp->unbounded = !(det > 0) || !(fp->major2 < ANISO__UNBOUNDED2);
   if (filter == ANISO_FILTER_TRILINEAR) return 1;
   fp->lmin = det / lmax;
   fp->minor2 = F / lmax;
-  ANISO__RESCALE(!(fp->minor2 >= FLT_MIN));
+  ANISO__RESCALE(aniso__not_normal(fp->minor2));
   return 1;
 }
 #undef ANISO__RESCALE
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-/* Float-only builds: a valid ellipse is rescalable unless its largest coefficient (of
-   A, |B|, C) is in [0.5, 1) and F at least FLT_MIN already; rescaled, it is the same
-   ellipse (it is homogeneous, as the map is: aniso__normalize9) times a power of two
-   that puts the largest there, F raised to FLT_MIN (a smaller one is a point at float's
-   precision): its footprint's products then fit wherever the ellipse's shape allows. */
-ANISO__PRIVATE int aniso__rescalable(float A, float B, float C, float F) {
+/* Float-only builds: the footprint of a valid ellipse as the same ellipse (it is
+   homogeneous, as the map is: aniso__normalize9) times the power of two that puts the
+   largest of A, |B|, C in [0.5, 1), F raised to FLT_MIN (a smaller one is a point at
+   float's precision): its products then fit wherever the ellipse's shape allows. -1
+   where that changes nothing (scaled already) or there is no ellipse to scale. */
+ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F, int filter,
+                                                 aniso__footprint *fp) {
   float big = fmaxf(fmaxf(A, C), fabsf(B));
-  return F > 0.0f && A >= 0.0f && C >= 0.0f && big > 0.0f && !(big >= 0.5f && big < 1.0f && F >= FLT_MIN);
-}
-ANISO__PRIVATE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F, int filter,
-                                             aniso__footprint *fp) {
   int exponent;
-  frexpf(fmaxf(fmaxf(A, C), fabsf(B)), &exponent);
+  if (!(F > 0.0f && A >= 0.0f && C >= 0.0f && big > 0.0f) || (big >= 0.5f && big < 1.0f && F >= FLT_MIN)) return -1;
+  frexpf(big, &exponent);
   F = ldexpf(F, -exponent);
   return aniso__footprint_of(t, ldexpf(A, -exponent), ldexpf(B, -exponent), ldexpf(C, -exponent),
                              F > FLT_MIN ? F : FLT_MIN, filter, fp);

@@ -660,8 +660,9 @@ static void test_scaled_ellipses(void) {
 
 /* Finite coefficients and coordinates far beyond a texture's, which the double builds
    take in their stride and the float-only build must catch where they enter: each
-   sample is finite and within the texels' and the border's range. Each case names the
-   place of the float-only build at ff78116 that it reached, undefined behaviour. */
+   sample is finite and within the texels' and the border's range, held near level 0
+   or not. The comments say what the float-only build made of each before issue 28's
+   fix (its sanitizer build, floatasan, aborted on each but the probes' case). */
 static void test_float_range(void) {
   typedef struct hostile {
     const char *what;
@@ -672,19 +673,23 @@ static void test_float_range(void) {
     aniso_ellipse e;
   } hostile;
   static const hostile cases[] = {
-      /* minor2 and major2 underflow to 0: EWA_FAST's reach 0 / 0 */
+      /* the radii underflowed to 0: EWA_FAST's reach 0 / 0 made an int (its probe count overflowed) */
       {"a point-like ellipse (F a denormal)", ANISO_FILTER_EWA_FAST, 1, ANISO_WRAP_BORDER, ANISO_WRAP_BORDER, 0.3f,
        0.6f, {1e15f, -1.0f, 1e20f, 1e-40f}},
+      /* the minor radius underflowed: NaN probe positions made ints (bilinear taps, then -INT_MIN in a wrap) */
       {"a point-like ellipse along u (F a denormal)", ANISO_FILTER_EWA_FAST, 1, ANISO_WRAP_BORDER, ANISO_WRAP_BORDER,
        0.3f, 0.6f, {1e12f, 0.0f, 1e6f, 1e-40f}},
-      /* A C overflows: no direction, an EWA shape of NaN */
+      /* A C overflowed: no direction, an EWA shape of NaN: the walk's centre -3.2e37 and NaN extents made ints
+         (its lines' numbers overflowed), and the float texels' NaN weights */
       {"a tiny ellipse whose A C overflows, far beyond a border", ANISO_FILTER_EWA, 0, ANISO_WRAP_BORDER,
        ANISO_WRAP_BORDER, -1.0f, -1e36f, {1e20f, 1e12f, 1e20f, 1.0f}},
+      /* the same near the texture: NaN extents, the 16-bit texels' NaN weights */
       {"a tiny ellipse whose A C overflows", ANISO_FILTER_EWA, 1, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, 0.3f, 0.6f,
        {1e20f, 1e12f, 1e20f, 1.0f}},
+      /* lmax overflowed: no footprint, transparent black */
       {"a tiny ellipse whose A C overflows, probes", ANISO_FILTER_ANISOTROPIC, 0, ANISO_WRAP_CLAMP, ANISO_WRAP_CLAMP,
        0.3f, 0.6f, {1e30f, 0.0f, 1e30f, 1e-4f}},
-      /* a huge ellipse whose EWA shape overflows */
+      /* the EWA shape's determinant overflowed: its centre and extents made ints, a line of 2^32 texels */
       {"a huge ellipse (F 1e20)", ANISO_FILTER_EWA, 1, ANISO_WRAP_REPEAT, ANISO_WRAP_CLAMP, 1e25f, 1e36f,
        {1.0f, 1.0f, 0.3f, 1e20f}},
   };
