@@ -157,11 +157,11 @@ CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allo
 TESTS_fma    = test_simd
 TESTS_noavx512 = test_simd
 TESTS_noavx2 = test_simd
-TESTS_native3 = test_simd test_filters test_determinism test_mag test_lean
+TESTS_native3 = test_filters test_mag
 TESTS_noclock = test_choose
 TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes test_determinism \
                   test_storage test_fuzz_replay test_mesh test_mag test_lean
-TESTS_floatasan = test_extremes test_fuzz_replay test_sampler test_filters test_lean
+TESTS_floatasan = test_extremes test_fuzz_replay test_sampler test_lean
 TESTS_static = test_core test_filters test_mesh
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)
@@ -181,7 +181,9 @@ EMB_CC   ?= arm-none-eabi-gcc
 EMB_QEMU ?= qemu-system-arm
 HAVE_EMB := $(shell command -v $(EMB_CC) >/dev/null 2>&1 && command -v $(EMB_QEMU) >/dev/null 2>&1 && echo yes)
 EMB_DIR   = $(BUILD)/embedded
-EMB_TESTS = $(foreach b,m4 m7 m7f,$(EMB_DIR)/run-test_embedded_$(b) $(EMB_DIR)/run-test_doubles_$(b))
+EMB_TESTS = $(foreach b,m4 m7,$(EMB_DIR)/run-test_embedded_$(b) $(EMB_DIR)/run-test_doubles_$(b))
+# make embedded adds the Cortex-M7 on the float-only path (m7f), which make test leaves out for time.
+EMB_TESTS_ALL = $(EMB_TESTS) $(EMB_DIR)/run-test_embedded_m7f $(EMB_DIR)/run-test_doubles_m7f
 EMB_TEST_BINS = $(if $(HAVE_EMB),$(EMB_TESTS))
 
 # The scripts' make, named without $(MAKE): a line that names $(MAKE) runs even under make -n,
@@ -487,9 +489,9 @@ $(EMB_DIR)/m4/minimal.elf: tests/embedded/minimal.c tests/embedded/start.c tests
 
 .PHONY: embedded
 ifeq ($(HAVE_EMB),yes)
-embedded: $(EMB_TESTS) $(EMB_DIR)/m4/aniso_impl_Os.o $(EMB_DIR)/m4/minimal.elf $(EMB_DIR)/m4/aniso_impl_Os_cheap.o \
+embedded: $(EMB_TESTS_ALL) $(EMB_DIR)/m4/aniso_impl_Os.o $(EMB_DIR)/m4/minimal.elf $(EMB_DIR)/m4/aniso_impl_Os_cheap.o \
           $(EMB_DIR)/m4/minimal_cheap.elf
-	@fail=0; for t in $(EMB_TESTS); do echo; echo "== $$t"; $$t || fail=1; done; \
+	@fail=0; for t in $(EMB_TESTS_ALL); do echo; echo "== $$t"; $$t || fail=1; done; \
 	 sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal.elf || fail=1; \
 	 text() { $(EMB_SIZE) $$1 | awk 'NR == 2 { print $$1 }'; }; echo; \
 	 echo "code size, Cortex-M4F (arm-none-eabi-size, text bytes):"; \

@@ -303,7 +303,9 @@
 
    CHANGES (in full: docs/CHANGES.md)
    0.5.0  (in progress) names that say what they do: aniso_texture_rgba32f_bytes, a _with form of every init
-          with an allocator (the old names deprecated aliases through 0.5.x); ANISO_NO_AVX512, _AVX2, _FMA.
+          with an allocator (the old names deprecated aliases through 0.5.x); ANISO_NO_AVX512, _AVX2, _FMA and
+          ANISO_NO_<filter>; the lean NEAREST to TRILINEAR path (scalar, float-only); 8-bit outputs in lanes;
+          float-only hardened against hostile input; -O3 -march=native's AVX-512 crash fixed.
    0.4.0  faster SIMD spans: TRILINEAR and the probe filters' taps in float lanes, AVX-512's EWA by listed
           texels (within 1e-3 of the scalar walk); the scalar and float-only builds' images are 0.3.0's.
    0.3.0  microcontrollers: float-only pixels, ANISO_SPAN_CHUNK, RGBA8 and RGB565 storages and views,
