@@ -12,7 +12,7 @@ BUILD  ?= build
 WARN    = -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion -Werror
 CSTD    = -std=c99
 CXXSTD  = -x c++ -std=c++11
-OPT     = -O2 -g
+OPT     = -O2 -g1 # line tables (backtraces, sanitizer reports): -g took a third longer to build
 LIBS    = -lm
 SAN     = -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
 
@@ -59,7 +59,7 @@ CMD_clang   = $(CLANG) $(CSTD) $(OPT) $(WARN)
 CMD_clangxx = $(CLANG) $(CXXSTD) $(OPT) $(WARN)
 CMD_cxx     = $(CXX) $(CXXSTD) $(OPT) $(WARN)
 CMD_static  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_CACHE_STATIC
-CMD_asan    = $(CC) $(CSTD) -O1 -g $(WARN) $(SAN)
+CMD_asan    = $(CC) $(CSTD) -O1 -g1 $(WARN) $(SAN)
 CMD_scalar  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
 CMD_avx2    = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -mavx2 -mfma
 CMD_avx512  = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native
@@ -68,8 +68,8 @@ CMD_noclock = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
 CMD_floatonly = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
 CMD_noavx512 = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native -DANISO_NO_AVX512
 CMD_noavx2  = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native -DANISO_NO_AVX2 -DANISO_NO_FMA
-CMD_native3 = $(CC) $(CSTD) -O3 -g $(WARN) $(NOCONTRACT) -march=native
-CMD_floatasan = $(CC) $(CSTD) -O1 -g $(WARN) $(SAN) -DANISO_FLOAT_ONLY
+CMD_native3 = $(CC) $(CSTD) -O3 -g1 $(WARN) $(NOCONTRACT) -march=native
+CMD_floatasan = $(CC) $(CSTD) -O1 -g1 $(WARN) $(SAN) -DANISO_FLOAT_ONLY
 
 .PHONY: all test test-binaries demo bench fuzz valgrind clean help
 all: test
@@ -151,7 +151,8 @@ $(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 # The two-unit link test needs extern linkage, so static skips it.
 SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh \
-               test_storage test_mag test_lean
+               test_storage test_mag
+TESTS_scalar = $(SIMD_TESTS) test_lean
 CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
                test_ppm test_mag
 TESTS_fma    = test_simd
