@@ -4961,12 +4961,12 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
       aniso__mf off0, off1;
       if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
         aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, 0, &x, &x1, &off0, &off1);
-        crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
+        if (p->wrap_u == ANISO_WRAP_BORDER) crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
         *spread = 1;
       }
       if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
         aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, 0, &y, &y1, &off0, &off1);
-        crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
+        if (p->wrap_v == ANISO_WRAP_BORDER) crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
         *spread = 1;
       }
       row0 = aniso__vf_mul(y, w);
