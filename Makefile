@@ -96,6 +96,8 @@ help:
 	@echo "                          rounds alternating, each frame in a fresh process (AB_FLAGS, default"
 	@echo "                          -O3 -march=native; AB_ROUNDS, 7; AB_OUTPUT, float: srgb8, linear8,"
 	@echo "                          rgb565-srgb or all, each filter into each output): 50 s (all: about 4x)"
+	@echo "make bench-llvmpipe       the trilinear frame of make bench's builds beside Mesa's llvmpipe (OSMesa, one"
+	@echo "                          thread), rounds alternating; skipped without libosmesa6-dev: about 40 s"
 	@echo "make fuzz                 each libFuzzer target for FUZZ_SECONDS (default 60) on its corpus, then those of"
 	@echo "                          the per-pixel calls built float-only; needs clang's libFuzzer: 1.5 min of builds,"
 	@echo "                          then 8 x FUZZ_SECONDS (9.5 min)"
@@ -304,6 +306,18 @@ bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_un
 	@if command -v taskset >/dev/null; then taskset -c 1 $(BENCH_DIR)/ab $(AB_ROUNDS) $(AB_OUTPUT); \
 	 else $(BENCH_DIR)/ab $(AB_ROUNDS) $(AB_OUTPUT); fi
 .PHONY: bench-ab
+
+# make bench-llvmpipe: the trilinear frame of make bench's four builds beside Mesa's llvmpipe
+# through OSMesa (bench/bench_llvmpipe.c), one thread, rounds alternating; skipped where
+# OSMesa is missing (Debian: apt-get install libosmesa6-dev). Not part of make test.
+LLVMPIPE_ROUNDS ?= 11
+bench-llvmpipe: bench/bench_llvmpipe.c $(BENCH_DEPS) bench/bench_units.h $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(BENCH_UNITS)))
+	@if ! pkg-config --exists osmesa 2>/dev/null; then echo "make bench-llvmpipe: skipped, OSMesa is missing"; else \
+	  $(BENCH_CC) $(BENCH_FLAGS) -O2 -o $(BENCH_DIR)/llvmpipe $< $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(BENCH_UNITS))) \
+	    $$(pkg-config --cflags --libs osmesa) -lm && \
+	  if command -v taskset >/dev/null; then taskset -c 1 $(BENCH_DIR)/llvmpipe $(LLVMPIPE_ROUNDS); \
+	  else $(BENCH_DIR)/llvmpipe $(LLVMPIPE_ROUNDS); fi; fi
+.PHONY: bench-llvmpipe
 # ---- end of benchmarks ----
 
 # ---- hardening (make fuzz, make valgrind) ----
