@@ -153,14 +153,14 @@ $(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 # The two-unit link test needs extern linkage, so static skips it.
 SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh \
-               test_storage test_mag
-TESTS_scalar = $(SIMD_TESTS) test_lean
+               test_storage test_mag test_lean
+TESTS_scalar = $(SIMD_TESTS)
 CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
                test_ppm test_mag
 TESTS_fma    = test_simd
 TESTS_noavx512 = test_simd
 TESTS_noavx2 = test_simd
-TESTS_native3 = test_filters test_mag
+TESTS_native3 = test_filters test_mag test_lean
 TESTS_noclock = test_choose
 TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality test_extremes test_determinism \
                   test_storage test_fuzz_replay test_mesh test_mag test_lean

@@ -236,8 +236,8 @@
    only a chunk with a pixel outside it (near the horizon) or a mag filter takes the
    ellipses, which then decide which pixels are written, as everywhere. The texels, the
    weights and the pixels written are those of the footprint path (tests/test_lean.c
-   compares the two bit for bit for every cache method and precision); the SIMD builds
-   keep their phases.
+   compares the two bit for bit for every cache method and precision). The SIMD builds
+   keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -3656,9 +3656,12 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
    and are not used. The coordinates come from the map at the centres of row y from x,
    or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
    is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
-   TRILINEAR radius2 too, the later filters all but radius2. */
-ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
-                                           const aniso_ellipse *e, int filter, aniso__block *B) {
+   TRILINEAR radius2 too, the later filters all but radius2. With e NULL (NEAREST or
+   BILINEAR on the lean path) the pixels with a footprint are those whose Dn lies inside
+   the cache's valid range, and the coordinates are all that is computed; where a pixel of
+   the chunk lies outside it, 0 is returned and the chunk needs its ellipses. Else 1. */
+ANISO__INLINE int aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
+                                          const aniso_ellipse *e, int filter, aniso__block *B) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
   const aniso_map *m = src->map ? src->map : &none;
   int y = src->y, x = src->x;
@@ -3670,15 +3673,17 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
   const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
   const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
   const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
+  const aniso__vd lo = aniso__vd_set1(e ? 0.0 : src->cache->live.valid_dn[0]);
+  const aniso__vd hi = aniso__vd_set1(e ? 0.0 : src->cache->live.valid_dn[1]);
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   B->done = B->unbounded = 0u;
-  for (k = 0; k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
+  for (k = 0; k < lanes; k++) xs[k] = (double)x + k + 0.5;
+  for (k = 0; e && k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
     int in = k < n;
     fA[k] = in ? e[k].A : 0.0f;
     fB[k] = in ? e[k].B : 0.0f;
     fC[k] = in ? e[k].C : 0.0f;
     fF[k] = in ? e[k].F : 0.0f;
-    xs[k] = (double)x + k + 0.5;
     if (!src->map) {
       B->u[k] = in ? (double)src->u[k] : 0.0;
       B->v[k] = in ? (double)src->v[k] : 0.0;
@@ -3694,6 +3699,17 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
     } else {
       uu = aniso__vd_load(B->u + k);
       vv = aniso__vd_load(B->v + k);
+    }
+    if (!e) { /* the lean path: inside the valid range every ellipse is valid */
+      aniso__md inside = aniso__md_and(aniso__vd_gt(dn, lo), aniso__vd_gt(hi, dn));
+      int tail = n - k < ANISO__VD ? n - k : ANISO__VD, wanted = (1 << tail) - 1;
+      if ((aniso__md_bits(inside) & wanted) != wanted) return 0;
+      inside = aniso__md_and(inside, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)),
+                                                   aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+      aniso__vd_store(B->u + k, uu);
+      aniso__vd_store(B->v + k, vv);
+      B->done |= (unsigned long long)aniso__md_bits(inside) << k;
+      continue;
     }
     aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
     aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
@@ -3731,6 +3747,7 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
     }
   }
   if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
+  return 1;
 }
 
 #endif
@@ -6016,7 +6033,11 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__isotropic_filter(const aniso_texture *t,
                                                          const aniso__coords *src, int n, const aniso_ellipse *e,
                                                          float *out) {
   aniso__block B;
-  aniso__footprints_simd(src, t, n, e, p->filter, &B);
+  aniso_ellipse own[ANISO__CHUNK];
+  if (!aniso__footprints_simd(src, t, n, e, p->filter, &B)) { /* lean, a pixel outside the valid range */
+    aniso_cache_ellipse_span(src->cache, src->y, src->x, n, own);
+    aniso__footprints_simd(src, t, n, own, p->filter, &B);
+  }
   if (!B.done) return 0u;
   if (p->filter == ANISO_FILTER_TRILINEAR && aniso__trilinear_in_float(t)) aniso__trilinear_chunk(t, p, &B, n, out);
   else aniso__isotropic_chunk(t, p, &B, n, out);
@@ -6078,7 +6099,7 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
                                                       const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
   int k;
 #if defined(ANISO__SIMD)
-  for (k = 0; k < n && !(e[k].F > 0.0f); k++) {}
+  for (k = 0; e && k < n && !(e[k].F > 0.0f); k++) {}
   if (k == n) return 0u; /* no ellipse (a chunk of sky): no footprint either */
   return p->filter <= ANISO_FILTER_TRILINEAR ? aniso__isotropic_filter(t, p, src, n, e, out)
                                              : aniso__planned_filter(t, p, src, n, e, out);
@@ -6166,9 +6187,7 @@ ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__p
 ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const aniso__params *p,
                                                 const aniso__coords *src, int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
-#if !defined(ANISO__SIMD)
   if (p->filter <= ANISO_FILTER_BILINEAR && p->mag < 0) return aniso__chunk(t, p, src, n, NULL, out); /* lean */
-#endif
   aniso_cache_ellipse_span(src->cache, src->y, src->x, n, e);
   return aniso__chunk(t, p, src, n, e, out);
 }

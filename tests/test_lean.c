@@ -1,5 +1,5 @@
-/* NEAREST and BILINEAR through the spans (issue 25's lean path in the scalar and float-only
-   builds, today's chunk code in the SIMD builds), on random ground planes seen by a camera
+/* NEAREST and BILINEAR through the spans (issue 25's lean path: no ellipse where the cache's
+   valid range of Dn holds the pixel, in every build), on random ground planes seen by a camera
    turned, pitched and rolled at random, the horizon often in the frame:
    1. the pixels written and their values are those of the path that takes each pixel's
       ellipse (the same filter as the mag filter of the other one, max_lod 0: every pixel
