@@ -659,6 +659,7 @@ typedef struct aniso_texture {
   size_t bytes;
   aniso_allocator allocator;           /* the caller's, or all zeros for ANISO_MALLOC / ANISO_FREE */
   int initialized;                     /* 1 once built: only then is memory ours to read or free */
+  int srgb;                            /* packed levels: their colour decodes as sRGB */
 } aniso_texture;
 
 /* Bytes a w x h texture allocates with the given storage: 16 bytes (RGBA32F), 8 (RGBA16),
@@ -2874,6 +2875,7 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
   n->inv_w_float = 1.0f / (float)w;
   n->inv_h_float = 1.0f / (float)h;
   n->storage = storage;
+  n->srgb = srgb != 0;
   n->unit = storage != ANISO_STORAGE_RGBA32F ? (float)(1.0 / ANISO__UNORM16) : 1.0f;
   n->memory = mem;
   n->bytes = bytes;
@@ -3541,11 +3543,11 @@ ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const anis
 }
 /* Axis c's (u or v, less an even integer) at column t of the block, reduced at that column:
    the numerator's and Dn's pairs there (the steps' high parts times t exact), then
-   aniso__pair_reduce; inv: 1 / Dn. */
-ANISO__PRIVATE float aniso__block_reduced(const aniso__uv_block *b, int c, float ft, float inv) {
-  float hi = b->nh[c], lo = b->nl[c] + b->sl[c] * ft, dh = b->dh, dl = b->dl + b->dxl * ft, sth = 0.0f, stl = 0.0f;
-  aniso__pair_add(&hi, &lo, b->sh[c] * ft);
-  aniso__pair_add(&dh, &dl, b->dxh * ft);
+   aniso__pair_reduce; inv: 1 / Dn. The block by value: a caller's copy stays in registers. */
+ANISO__PRIVATE float aniso__block_reduced(aniso__uv_block b, int c, float ft, float inv) {
+  float hi = b.nh[c], lo = b.nl[c] + b.sl[c] * ft, dh = b.dh, dl = b.dl + b.dxl * ft, sth = 0.0f, stl = 0.0f;
+  aniso__pair_add(&hi, &lo, b.sh[c] * ft);
+  aniso__pair_add(&dh, &dl, b.dxh * ft);
   if (dh > 0.0f) aniso__pair_reduce(&hi, &lo, dh, dl, &sth, &stl, 0.0f, 0.0f);
   return (hi + lo) * inv;
 }
@@ -3558,8 +3560,8 @@ ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, flo
   uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
   vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) * inv;
   if (!isfinite(uu) || !isfinite(vv)) return 0;
-  if ((b->reduced & 1) && !(fabsf(uu) <= 16.0f)) uu = aniso__block_reduced(b, 0, ft, inv);
-  if ((b->reduced & 2) && !(fabsf(vv) <= 16.0f)) vv = aniso__block_reduced(b, 1, ft, inv);
+  if ((b->reduced & 1) && !(fabsf(uu) <= 16.0f)) uu = aniso__block_reduced(*b, 0, ft, inv);
+  if ((b->reduced & 2) && !(fabsf(vv) <= 16.0f)) vv = aniso__block_reduced(*b, 1, ft, inv);
   *u = uu;
   *v = vv;
   return 1;
@@ -3624,6 +3626,38 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
     return aniso__map_uv(m, x, y, u, v);
   }
 #endif
+}
+
+/* aniso__uv_walk_at for pixels 0 to n - 1 of the chunk: which have coordinates, bit k for
+   pixel k, and in *inside which of those have lo < Dn < hi. Float-only builds walk each block
+   of 64 columns with a copy of it, which the compiler keeps in registers (the arrays written
+   could alias the walk's own). */
+ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const aniso__params *p, int n, aniso__real lo,
+                                           aniso__real hi, aniso__real *u, aniso__real *v, aniso__pixels *inside) {
+  aniso__pixels mapped = 0u, in = 0u;
+  aniso__real dn;
+  int k = 0;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  while (src->map && k < n) {
+    aniso__uv_walk *w = src->walk;
+    int j = src->x - src->cache->x0 + k, run = 64 - (j & 63), end = k + (run < n - k ? run : n - k);
+    aniso__uv_block b;
+    if ((j & ~63) != w->block_at) aniso__uv_block_at(&w->row, w->block_at = j & ~63, p, &w->block);
+    b = w->block;
+    for (j &= 63; k < end; k++, j++)
+      if (aniso__block_uv(&b, j, &u[k], &v[k], &dn)) {
+        mapped |= (aniso__pixels)1 << k;
+        in |= (aniso__pixels)(dn > lo && dn < hi) << k;
+      }
+  }
+#endif
+  for (; k < n; k++)
+    if (aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn)) {
+      mapped |= (aniso__pixels)1 << k;
+      in |= (aniso__pixels)(dn > lo && dn < hi) << k;
+    }
+  *inside = in;
+  return mapped;
 }
 
 #if defined(ANISO__SIMD)
@@ -4193,17 +4227,20 @@ ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__
    NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
    NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
    (its levels picked as aniso__plan_of picks them). */
+ANISO__INLINE size_t aniso__lean_nearest_at(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
+                                            aniso__real u, aniso__real v) { /* NEAREST's offset, as aniso__nearest_at's */
+  const aniso__real far = ANISO__R(4194304.0);
+  aniso__real s = u * (aniso__real)L->w, q = v * (aniso__real)L->h;
+  return (mask_w | mask_h) >= 0 && ANISO__FABS(s) < far && ANISO__FABS(q) < far
+             ? ((size_t)(aniso__ifloor(q) & mask_h) * (size_t)L->w + (size_t)(aniso__ifloor(s) & mask_w)) * 4
+             : aniso__nearest_at(L, p, u, v);
+}
 ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int filter, int mask_w,
                                       int mask_h, int l, float frac, aniso__real u, aniso__real v, float *out) {
   const aniso__level *L = &t->level[0];
   aniso__v4 r;
   if (filter == ANISO_FILTER_NEAREST) {
-    const aniso__real far = ANISO__R(4194304.0);
-    aniso__real s = u * (aniso__real)L->w, q = v * (aniso__real)L->h;
-    size_t at = (mask_w | mask_h) >= 0 && ANISO__FABS(s) < far && ANISO__FABS(q) < far
-                    ? ((size_t)(aniso__ifloor(q) & mask_h) * (size_t)L->w + (size_t)(aniso__ifloor(s) & mask_w)) * 4
-                    : aniso__nearest_at(L, p, u, v);
-    aniso__nearest_out(t, p, at, out);
+    aniso__nearest_out(t, p, aniso__lean_nearest_at(L, p, mask_w, mask_h, u, v), out);
     return;
   }
   if (filter == ANISO_FILTER_BILINEAR) {
@@ -5970,31 +6007,30 @@ ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned s
 
 /* ---- spans ----------------------------------------------------------------------------------- */
 
-/* NEAREST, BILINEAR and TRILINEAR over a chunk, the lean path (aniso__lean_filter): the
-   coordinates of its pixels (and TRILINEAR's levels), then the wraps and the reads. The
-   pixels written are those with a footprint, as in aniso__filter_chunk: with e NULL (a
-   span of NEAREST or BILINEAR without a mag filter) every pixel whose Dn lies inside the
-   cache's valid range has one, and the others are judged as there, from their ellipses
-   (the chunk's, found once); with e given, every pixel from e. */
-ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                               int n, const aniso_ellipse *e, float *out) {
+/* The lean path's coordinates of a chunk's pixels (and TRILINEAR's levels, where level is
+   given), and which pixels have a footprint, as in aniso__filter_chunk: with e NULL (a span
+   of NEAREST or BILINEAR without a mag filter) every pixel whose Dn lies inside the cache's
+   valid range has one, and the others are judged as there, from their ellipses (the
+   chunk's, found once); with e given, every pixel from e. */
+ANISO__INLINE aniso__pixels aniso__lean_coords(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                               int n, const aniso_ellipse *e, aniso__real *u, aniso__real *v,
+                                               int *level, float *frac) {
   aniso_ellipse own[ANISO__CHUNK];
   const aniso_ellipse *found = NULL;
-  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], lo = 0, hi = 0;
-  float frac[ANISO__CHUNK];
-  int level[ANISO__CHUNK], mask_w = aniso__lean_mask(t->level[0].w, p->wrap_u), k;
-  int mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v);
-  aniso__pixels done = 0u;
+  aniso__real lo = 0, hi = 0;
+  aniso__pixels done = 0u, mapped, inside;
+  int k;
   if (!e) {
     lo = (aniso__real)ANISO__FLOAT_ONLY_OR(src->cache->live.valid_dm[0], src->cache->live.valid_dn[0]);
     hi = (aniso__real)ANISO__FLOAT_ONLY_OR(src->cache->live.valid_dm[1], src->cache->live.valid_dn[1]);
   }
+  mapped = aniso__uv_chunk(src, p, n, lo, hi, u, v, &inside);
+  if (!e && mapped == inside) return mapped; /* no pixel to judge by its ellipse */
   for (k = 0; k < n; k++) {
     const aniso_ellipse *q = e ? e + k : NULL;
-    aniso__real dn;
     aniso__footprint fp;
-    if ((q && !(q->F > 0.0f)) || !aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn)) continue;
-    if (!q && !(dn > lo && dn < hi)) {
+    if ((q && !(q->F > 0.0f)) || !((mapped >> k) & 1u)) continue;
+    if (!q && !((inside >> k) & 1u)) {
       if (!found) aniso_cache_ellipse_span(src->cache, src->y, src->x, n, own);
       found = own;
       q = own + k;
@@ -6004,11 +6040,23 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
       if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C,
                           (aniso__real)q->F, &fp))
         continue;
-      if (p->filter == ANISO_FILTER_TRILINEAR)
-        level[k] = aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, &frac[k]);
+      if (level) level[k] = aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, &frac[k]);
     }
     done |= (aniso__pixels)1 << k;
   }
+  return done;
+}
+
+/* NEAREST, BILINEAR and TRILINEAR over a chunk, the lean path (aniso__lean_filter): the
+   coordinates of its pixels (and TRILINEAR's levels), then the wraps and the reads. */
+ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                               int n, const aniso_ellipse *e, float *out) {
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
+  float frac[ANISO__CHUNK];
+  int level[ANISO__CHUNK], mask_w = aniso__lean_mask(t->level[0].w, p->wrap_u), k;
+  int mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v);
+  int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
+  aniso__pixels done = aniso__lean_coords(t, p, src, n, e, u, v, trilinear ? level : NULL, frac);
   if (p->filter == ANISO_FILTER_NEAREST) { /* a loop each: the filter a constant in it */
     for (k = 0; k < n; k++)
       if ((done >> k) & 1u)
@@ -6024,6 +6072,45 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
   }
   return done;
 }
+
+#if ANISO__ENCODE_GROUP == 1
+/* Whether the output codes of a packed texture's texels are their stored values: RGBA8
+   into bytes, RGB565 into RGB565 unswapped, each with its own encoding (sRGB or linear);
+   decoded to 16 bits and encoded again each comes back (tests/test_lean.c checks every
+   value), so NEAREST copies them. */
+ANISO__INLINE int aniso__copies_texels(const aniso_texture *t, const float *threshold, int flags, int to_565) {
+  if (to_565) return t->storage == ANISO_STORAGE_RGB565 && !(flags & ANISO_RGB565_SWAP) &&
+                     !(flags & ANISO_RGB565_SRGB) == !t->srgb;
+  return t->storage == ANISO_STORAGE_RGBA8 && !threshold == !t->srgb;
+}
+
+/* NEAREST straight to bytes or RGB565 (the scalar and float-only builds' spans without a
+   mag filter or a huge border): each texel is encoded as it is read, or copied where
+   aniso__copies_texels, with no chunk of floats between; the same values as through them. */
+ANISO__PRIVATE void aniso__nearest_encoded(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                           int n, const float *threshold, int flags, unsigned char *out_8,
+                                           unsigned short *out_565) {
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
+  const aniso__level *L = &t->level[0];
+  int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
+  int copy = aniso__copies_texels(t, threshold, flags, out_565 != NULL);
+  aniso__pixels done = aniso__lean_coords(t, p, src, n, NULL, u, v, NULL, NULL);
+  for (k = 0; k < n; k++) {
+    size_t at;
+    float c[4];
+    if (!((done >> k) & 1u)) continue;
+    at = aniso__lean_nearest_at(L, p, mask_w, mask_h, u[k], v[k]);
+    if (copy && at != ANISO__BORDER) {
+      if (out_565) out_565[k] = ((const unsigned short *)L->packed)[at >> 2];
+      else memcpy(out_8 + 4 * k, (const unsigned char *)L->packed + at, 4);
+      continue;
+    }
+    aniso__nearest_out(t, p, at, c);
+    if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
+    else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
+  }
+}
+#endif
 
 #if defined(ANISO__SIMD)
 /* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own block, so
@@ -6229,6 +6316,13 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     aniso__pixels done;
     src.x = (int)x;
+#if ANISO__ENCODE_GROUP == 1
+    if (!out_f && p.filter == ANISO_FILTER_NEAREST && p.mag < 0 && !p.huge_border) {
+      aniso__nearest_encoded(t, &p, &src, n, threshold, flags, out_8 ? out_8 + 4 * (x - x0) : NULL,
+                             out_565 ? out_565 + (x - x0) : NULL);
+      continue;
+    }
+#endif
     done = aniso__shade_chunk(t, &p, &src, n, out_f ? out_f + (x - x0) * 4 : rgba);
     done &= ((aniso__pixels)2 << (n - 1)) - 1u; /* pixels of the chunk only: a group's bits all set, it is whole */
     for (k = 0; !out_f && k < n; k += ANISO__ENCODE_GROUP) { /* a group straight out where all its pixels are */

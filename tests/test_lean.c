@@ -415,10 +415,72 @@ static void test_tilted_block(void) {
   aniso_texture_free(&t);
 }
 
+/* ---- 4. NEAREST's copies of packed texels ----------------------------------------------- */
+
+/* Where a packed texel's own value is the output's code (RGBA8 into bytes, RGB565 into RGB565
+   unswapped, each with the texture's encoding), NEAREST's spans copy it: every stored value,
+   decoded and encoded again by the float path, must come back. A 256 x 256 texture holds
+   every RGB565 value and every byte in each RGBA8 channel; the screen maps pixel centres to
+   texel centres. The other pairings are encoded: checked against the float output too. */
+static void test_copied_texels(void) {
+  static unsigned char bytes[256 * 256 * 4], row8[256 * 4];
+  static unsigned short rgb565[256 * 256], row565[256];
+  static float rowf[256 * 4];
+  const aniso_map map = {1.0 / 256, 0, 0, 0, 1.0 / 256, 0, 0, 0, 1};
+  aniso_cache cache;
+  aniso_sampler s;
+  aniso_mip_level level;
+  int k, y, srgb, out_srgb, x, c, wrong8 = 0, wrong565 = 0, copied8 = 0, copied565 = 0;
+  for (k = 0; k < 256 * 256; k++) {
+    bytes[4 * k] = (unsigned char)k, bytes[4 * k + 1] = (unsigned char)(k >> 8);
+    bytes[4 * k + 2] = (unsigned char)(k * 37 >> 3), bytes[4 * k + 3] = (unsigned char)(255 - (k & 255));
+    rgb565[k] = (unsigned short)k;
+  }
+  sampler_of(&s, ANISO_FILTER_NEAREST, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT);
+  CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, 256, 256) == ANISO_OK);
+  level.w = level.h = 256, level.stride = 0;
+  for (srgb = 0; srgb < 2; srgb++)
+    for (k = 0; k < 2; k++) {
+      aniso_texture t;
+      level.pixels = k ? (const void *)rgb565 : (const void *)bytes;
+      CHECK(aniso_texture_init_mips_as_with(&t, k ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level, 1, srgb, NULL) ==
+            ANISO_OK);
+      for (out_srgb = 0; out_srgb < 2; out_srgb++)
+        for (y = 0; y < 256; y++) {
+          aniso_shade_span(&cache, &t, &s, y, 0, 256, rowf);
+          if (!k) {
+            aniso_shade_span_rgba8(&cache, &t, &s, y, 0, 256, row8, out_srgb);
+            for (x = 0; x < 256; x++)
+              for (c = 0; c < 4; c++) {
+                int want = code_of((double)rowf[4 * x + c], c < 3 && out_srgb, 255);
+                wrong8 += row8[4 * x + c] != want;
+                copied8 += srgb == out_srgb && row8[4 * x + c] == bytes[4 * (256 * y + x) + c];
+              }
+            continue;
+          }
+          aniso_shade_span_rgb565(&cache, &t, &s, y, 0, 256, row565, out_srgb ? ANISO_RGB565_SRGB : 0);
+          for (x = 0; x < 256; x++) {
+            int want = code_of((double)rowf[4 * x], out_srgb, 31) << 11 | code_of((double)rowf[4 * x + 1], out_srgb, 63)
+                                                                             << 5 |
+                       code_of((double)rowf[4 * x + 2], out_srgb, 31);
+            wrong565 += row565[x] != want;
+            copied565 += srgb == out_srgb && row565[x] == rgb565[256 * y + x];
+          }
+        }
+      aniso_texture_free(&t);
+    }
+  CHECK_MSG(wrong8 == 0, "%d RGBA8 channels differ from the float output encoded", wrong8);
+  CHECK_MSG(wrong565 == 0, "%d RGB565 values differ from the float output encoded", wrong565);
+  CHECK_MSG(copied8 == 2 * 256 * 256 * 4, "%d of %d RGBA8 channels come back as stored", copied8, 2 * 256 * 256 * 4);
+  CHECK_MSG(copied565 == 2 * 256 * 256, "%d of %d RGB565 values come back as stored", copied565, 2 * 256 * 256);
+  aniso_cache_free(&cache);
+}
+
 int main(void) {
   test_against_ellipses();
   test_precision();
   test_tilted_block();
+  test_copied_texels();
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   test_coordinate_error();
 #endif
