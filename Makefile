@@ -16,7 +16,7 @@ OPT     = -O2 -g1 # line tables (backtraces, sanitizer reports): -g took a third
 LIBS    = -lm
 SAN     = -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-TESTS   = $(patsubst tests/%.c,%,$(wildcard tests/test_*.c))
+TESTS   = $(filter-out test_dispatch,$(patsubst tests/%.c,%,$(wildcard tests/test_*.c))) # test_dispatch: below
 HEADERS = aniso_cache.h $(wildcard tests/*.h) $(wildcard tests/fuzz/*.h) $(wildcard examples/*.h)
 
 # One folder per configuration of the suite; each builds every tests/test_*.c. The
@@ -49,22 +49,49 @@ endif
 ifneq ($(filter avx2,$(CPU_FLAGS)),)
 CONFIGS += noavx2
 endif
+# The default build as a program ships it (no -m flags, x86-64): it dispatches at run time (see SIMD in the
+# header). dispatch (gcc), dispatchxx (g++, test_dispatch only) and clangdispatch run test_simd and test_filters
+# with each path the processor has forced (ANISO_SIMD), and test_dispatch; the other configurations test one
+# path each and are built with ANISO_NO_DISPATCH (a dispatched build compiles the lane code three times).
+IS_X86_64 := $(filter x86_64 amd64,$(shell uname -m 2>/dev/null))
+DISPATCH_ISAS = sse2
+ifneq ($(filter avx2,$(CPU_FLAGS)),)
+ifneq ($(filter fma,$(CPU_FLAGS)),)
+DISPATCH_ISAS += avx2
+ifneq ($(filter avx512f,$(CPU_FLAGS)),)
+ifneq ($(filter avx512bw,$(CPU_FLAGS)),)
+ifneq ($(filter avx512dq,$(CPU_FLAGS)),)
+ifneq ($(filter avx512vl,$(CPU_FLAGS)),)
+DISPATCH_ISAS += avx512
+endif
+endif
+endif
+endif
+endif
+endif
+DISPATCH_SKIPPED = $(filter-out $(DISPATCH_ISAS),sse2 avx2 avx512)
+DISPATCH_CONFIGS = $(if $(IS_X86_64),dispatch dispatchxx $(if $(filter yes,$(HAVE_CLANG)),clangdispatch))
+CONFIGS += $(DISPATCH_CONFIGS)
 
 # The FMA targets' configurations keep a * b + c in two roundings, as gcc's -std=c99 does by default and clang's
 # default does not: test_simd compares some of their lanes with the scalar code bit for bit, for any CC.
 NOCONTRACT  = -ffp-contract=off
-CMD_gcc     = gcc $(CSTD) $(OPT) $(WARN)
-CMD_gxx     = g++ $(CXXSTD) $(OPT) $(WARN)
-CMD_clang   = $(CLANG) $(CSTD) $(OPT) $(WARN)
-CMD_clangxx = $(CLANG) $(CXXSTD) $(OPT) $(WARN)
-CMD_cxx     = $(CXX) $(CXXSTD) $(OPT) $(WARN)
-CMD_static  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_CACHE_STATIC
-CMD_asan    = $(CC) $(CSTD) -O1 -g1 $(WARN) $(SAN)
+ONEPATH     = -DANISO_NO_DISPATCH
+CMD_gcc     = gcc $(CSTD) $(OPT) $(WARN) $(ONEPATH)
+CMD_gxx     = g++ $(CXXSTD) $(OPT) $(WARN) $(ONEPATH)
+CMD_clang   = $(CLANG) $(CSTD) $(OPT) $(WARN) $(ONEPATH)
+CMD_clangxx = $(CLANG) $(CXXSTD) $(OPT) $(WARN) $(ONEPATH)
+CMD_cxx     = $(CXX) $(CXXSTD) $(OPT) $(WARN) $(ONEPATH)
+CMD_static  = $(CC) $(CSTD) $(OPT) $(WARN) $(ONEPATH) -DANISO_CACHE_STATIC
+CMD_asan    = $(CC) $(CSTD) -O1 -g1 $(WARN) $(ONEPATH) $(SAN)
+CMD_dispatch = gcc $(CSTD) $(OPT) $(WARN) $(NOCONTRACT)
+CMD_dispatchxx = g++ $(CXXSTD) $(OPT) $(WARN) $(NOCONTRACT)
+CMD_clangdispatch = $(CLANG) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT)
 CMD_scalar  = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_SIMD
 CMD_avx2    = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -mavx2 -mfma
 CMD_avx512  = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native
-CMD_fma     = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -mavx -mfma
-CMD_noclock = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_NO_CLOCK
+CMD_fma     = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) $(ONEPATH) -mavx -mfma
+CMD_noclock = $(CC) $(CSTD) $(OPT) $(WARN) $(ONEPATH) -DANISO_NO_CLOCK
 CMD_floatonly = $(CC) $(CSTD) $(OPT) $(WARN) -DANISO_FLOAT_ONLY
 CMD_noavx512 = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native -DANISO_NO_AVX512
 CMD_noavx2  = $(CC) $(CSTD) $(OPT) $(WARN) $(NOCONTRACT) -march=native -DANISO_NO_AVX2 -DANISO_NO_FMA
@@ -80,7 +107,8 @@ help:
 	@echo "make all                  the same as make test (the default)"
 	@echo "make test                 the suite in every configuration (all of it in gcc, asan, clang; a part in"
 	@echo "                          g++, clang++, static, scalar, floatonly, floatasan, native3 (-O3 -march=native), and"
-	@echo "                          avx2/avx512/fma/noavx512/noavx2 where the CPU has them), plane's and"
+	@echo "                          avx2/avx512/fma/noavx512/noavx2 where the CPU has them; dispatch, dispatchxx and"
+	@echo "                          clangdispatch: the default build's run-time dispatch, each path forced), plane's and"
 	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
 	@echo "                          It builds on every core unless -j is given: 5.5 min on 2 cores (sh .ci/run on a"
 	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"
@@ -132,6 +160,28 @@ $(BUILD)/$(1)/test_simd: tests/test_simd.c tests/simd_scalar.c tests/simd_render
 endef
 $(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 
+# test_dispatch: the dispatched build beside a single-path build of each path (tests/dispatch_unit.c), all
+# without contraction (as every configuration of an FMA path: NOCONTRACT above), so that each forced path
+# must give its single-path build's frames bit for bit.
+DISPATCH_UNITS = sse2 avx2 avx512
+DISPATCH_UNIT_sse2 = -DANISO_NO_DISPATCH
+DISPATCH_UNIT_avx2 = -mavx2 -mfma
+DISPATCH_UNIT_avx512 = -mavx512f -mavx512bw -mavx512dq -mavx512vl -mavx2 -mfma
+define dispatch_rules
+$(BUILD)/$(1)/test_dispatch: tests/test_dispatch.c tests/dispatch_unit.c tests/simd_render.h $(HEADERS)
+	@mkdir -p $(BUILD)/$(1)
+	$(foreach u,$(DISPATCH_UNITS),$(CMD_$(1)) $(DISPATCH_UNIT_$(u)) -DUNIT_RENDER=render_$(u) -I. -c \
+	  -o $(BUILD)/$(1)/dispatch_$(u).o tests/dispatch_unit.c &&) true
+	$(CMD_$(1)) -DDISPATCH_EXACT -I. -c -o $(BUILD)/$(1)/test_dispatch.o tests/test_dispatch.c
+	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(BUILD)/$(1)/test_dispatch.o \
+	  $(foreach u,$(DISPATCH_UNITS),$(BUILD)/$(1)/dispatch_$(u).o) $(LIBS)
+$(foreach i,$(DISPATCH_UNITS),$(BUILD)/$(1)/run-%-$(i): $(BUILD)/$(1)/%
+	@printf '#!/bin/sh\nANISO_SIMD=$(i) exec %s\n' $$< >$$@ && chmod +x $$@
+)
+.SECONDARY: $(BUILD)/$(1)/test_simd $(BUILD)/$(1)/test_filters
+endef
+$(foreach c,$(DISPATCH_CONFIGS),$(eval $(call dispatch_rules,$(c))))
+
 # gcc, asan and clang build every test; the others a part, to keep make test short (a
 # serial run is mostly compiling the header, once per test and configuration):
 # - the instruction-set configurations (scalar, avx2, avx512) the tests that run the
@@ -152,7 +202,7 @@ $(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 SIMD_CONFIGS = scalar avx2 avx512 fma
 SIMD_TESTS   = test_simd test_filters test_sampler test_determinism test_quality test_extremes test_fuzz_replay test_mesh \
                test_storage test_mag
-TESTS_scalar = $(SIMD_TESTS) test_lean
+TESTS_scalar = $(SIMD_TESTS) test_lean test_dispatch # (a single path: aniso_simd_cap takes its name only)
 CXX_TESTS    = test_core test_filters test_simd test_sampler test_mesh test_allocator test_choose test_raster test_scene \
                test_ppm test_mag
 TESTS_fma    = test_simd
@@ -164,12 +214,17 @@ TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality tes
                   test_storage test_fuzz_replay test_mesh test_mag test_lean
 TESTS_floatasan = test_extremes test_fuzz_replay test_sampler test_lean
 TESTS_static = test_core test_filters test_mesh
+TESTS_dispatch = test_dispatch $(foreach t,test_simd test_filters,$(foreach i,$(DISPATCH_ISAS),run-$(t)-$(i)))
+TESTS_clangdispatch = $(TESTS_dispatch)
+TESTS_dispatchxx = test_dispatch
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)
-LIMITED_CONFIGS = $(SIMD_CONFIGS) noavx512 noavx2 native3 noclock static gxx clangxx floatonly floatasan
+LIMITED_CONFIGS = $(SIMD_CONFIGS) noavx512 noavx2 native3 noclock static gxx clangxx floatonly floatasan \
+                  $(DISPATCH_CONFIGS)
 TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(TESTS))) \
             $(foreach c,$(filter $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix $(BUILD)/$(c)/,$(or $(TESTS_$(c)),$(SIMD_TESTS)))) \
-            $(foreach c,$(filter-out static noclock floatonly floatasan noavx512 noavx2 native3 $(SIMD_CONFIGS),$(CONFIGS)), \
+            $(foreach c,$(filter-out static noclock floatonly floatasan noavx512 noavx2 native3 $(SIMD_CONFIGS) \
+                                     $(DISPATCH_CONFIGS),$(CONFIGS)), \
               $(BUILD)/$(c)/link_two_units)
 
 # Builds every configuration, runs each binary, prints one closing line "N passed, M failed".
@@ -196,6 +251,9 @@ test-binaries: $(TEST_BINS) $(EMB_TEST_BINS) $(BUILD)/examples/plane $(BUILD)/ex
 test: $(if $(TEST_ALONE),,test-binaries)
 	$(if $(TEST_ALONE),@$(MAKE) --no-print-directory -f $(firstword $(MAKEFILE_LIST)) $(if $(filter -j%,$(MAKEFLAGS)),,-j$(NPROC)) test-binaries)
 	$(if $(HAVE_EMB),,@echo "make test: skipped the Cortex-M suite (tests/embedded): $(EMB_CC) or $(EMB_QEMU) not found")
+	$(if $(IS_X86_64),,@echo "make test: skipped the dispatched builds: not an x86-64 machine")
+	$(if $(and $(IS_X86_64),$(DISPATCH_SKIPPED)),@echo "make test: the dispatched builds skipped forcing \
+	  $(DISPATCH_SKIPPED): this processor does not have it")
 	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images MAKE="$(TEST_MAKE)" \
 	  sh tests/run.sh $(TEST_BINS) $(EMB_TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh \
 	  tests/bench_warnings.sh

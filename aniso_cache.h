@@ -26,6 +26,9 @@
        ANISO_ASSERT(x)         internal consistency checks (default: assert from <assert.h>)
        ANISO_MAX_DIMENSION     largest width or height accepted (default 16384)
        ANISO_NO_SIMD           the portable scalar code only (see SIMD below)
+       ANISO_NO_DISPATCH       no run-time dispatch on x86-64: the compiler's flags alone choose (SIMD)
+       ANISO_CACHE_HEADER_FILE this file's name where it is not "aniso_cache.h" (a dispatched build
+                               includes itself: SIMD)
        ANISO_NO_AVX512         no AVX-512 kernels: AVX2's where the target has AVX2
        ANISO_NO_AVX2           no AVX2 nor AVX-512 kernels: SSE2's (implies ANISO_NO_AVX512)
        ANISO_NO_FMA            no fused multiply-add of the library's own (by default its vector helpers
@@ -89,6 +92,7 @@
                          calls per scanline: coordinates, ellipses and filtering),
                          aniso_sample_n (the caller's coordinates and ellipses)
      choosing a method   aniso_choose_method (last: it plans over the rest)
+     runtime dispatch    aniso_simd_cap; a default x86-64 build's passes, cpuid, the choice
    Each section's declarations carry their own documentation.
 
    CONVENTIONS
@@ -182,15 +186,39 @@
    e.g. one arena per frame for per-triangle rectangle caches (aniso_choose_method's
    MEASURE uses ANISO_MALLOC). The chains and views have only the _with form.
    A built cache is read only for queries: any number of threads may query one cache
-   at once. init, update and free need exclusive access. There is no global state.
+   at once. init, update and free need exclusive access. The one global state is a dispatched
+   build's choice of instruction set (SIMD): one integer, set by the first call that reaches the
+   lanes (the same value whichever thread comes first: an atomic compare-and-swap) or by
+   aniso_simd_cap, read atomically by every span; a cap set while other threads shade takes effect
+   at their next call. Nothing else is shared.
 
    SIMD
    The span functions run in phases over chunks of 64 pixels: the ellipses (the
    cache's kernel), the coordinates and footprints, each pixel's levels, where its
-   texel reads fall, then the reads. Chosen at compile time from the compiler's own
-   macros (no run-time dispatch): AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2
+   texel reads fall, then the reads. AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2
    on every x86-64 build, NEON on AArch64 (8, 4, 2 and 2 doubles a vector; 16, 8, 4 and
    4 floats); ANISO_NO_AVX512 and ANISO_NO_AVX2 cap the choice at AVX2 and SSE2.
+   Run-time dispatch: an x86-64 build whose flags have no AVX2 (gcc or clang with no -m flags;
+   MSVC without /arch:AVX2, not tested) holds three paths, the same kernels compiled for SSE2,
+   for AVX2 with FMA and for AVX-512 (F, BW, DQ, VL): the header includes itself once per extra
+   path (RUNTIME DISPATCH at the end), each pass renaming what it defines. The first span, or
+   aniso_sample or aniso_sample_n call, picks the best path the processor and the operating
+   system run (cpuid, and xgetbv for the saved AVX and AVX-512 registers), once, from any thread;
+   each later call costs one indirect call. Capping it: ANISO_NO_AVX512 (two paths) or
+   ANISO_NO_AVX2 (SSE2 alone, no dispatch) at build time; the environment's ANISO_SIMD=sse2,
+   avx2 or avx512 (at most that path; an unknown name is ignored) before the first call;
+   aniso_simd_cap("avx2") at any time (an error, and nothing changed, for a name that is none of
+   this build's paths or one the processor lacks). aniso_simd_name() says which runs.
+   ANISO_NO_DISPATCH, -mavx2, -march=native and every other target keep one path, chosen by the
+   compiler's flags alone, with no dispatch. Each path shades what the single-path build of its
+   flags shades (SSE2: the default build with ANISO_NO_DISPATCH; -mavx2 -mfma; AVX-512), bit for
+   bit where a * b + c is not contracted (gcc's -std=c* modes, -ffp-contract=off); where the
+   compiler contracts (gcc's GNU modes, clang's default), a pass's code contracts as that build's
+   does but the code outside the lanes (the cache's ellipses, the textures) is compiled for SSE2,
+   so the last bits may differ (tests/test_dispatch.c). Between the paths images differ as the
+   single-path builds do: the tolerances below; where the compiler contracts, the AVX2 and AVX-512
+   paths' scalar EWA walk fuses too, and a texel within rounding of a weight bin's edge may take the
+   next bin's weight (up to 2.7e-4 of the range from the scalar build: clang 14, tests/test_simd.c).
    ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is
    the reference every SIMD build is tested against (tests/test_simd.c, with a
    tolerance per filter), and what aniso_simd_name() reports as "scalar".
@@ -305,7 +333,8 @@
    0.5.0  (in progress) names that say what they do: aniso_texture_rgba32f_bytes, a _with form of every init
           with an allocator (the old names deprecated aliases through 0.5.x); ANISO_NO_AVX512, _AVX2, _FMA and
           ANISO_NO_<filter>; the lean NEAREST to TRILINEAR path (scalar, float-only); 8-bit outputs in lanes;
-          float-only hardened against hostile input; -O3 -march=native's AVX-512 crash fixed.
+          float-only hardened against hostile input; -O3 -march=native's AVX-512 crash fixed; run-time
+          dispatch on x86-64 (SSE2, AVX2, AVX-512 in a default build), aniso_simd_cap, ANISO_SIMD.
    0.4.0  faster SIMD spans: TRILINEAR and the probe filters' taps in float lanes, AVX-512's EWA by listed
           texels (within 1e-3 of the scalar walk); the scalar and float-only builds' images are 0.3.0's.
    0.3.0  microcontrollers: float-only pixels, ANISO_SPAN_CHUNK, RGBA8 and RGB565 storages and views,
@@ -376,7 +405,8 @@ typedef enum aniso_result {
   ANISO_ERROR_BAD_ENUM,         /* a method, precision or other enum argument out of range */
   ANISO_ERROR_NOT_INITIALIZED,  /* a cache that was never initialized, or was freed */
   ANISO_ERROR_BAD_STRIDE,       /* a stride other than 0 smaller than one row, or overflowing */
-  ANISO_ERROR_BEHIND_CAMERA     /* a triangle vertex with inv_w <= 0 (at or behind the eye): clip first */
+  ANISO_ERROR_BEHIND_CAMERA,    /* a triangle vertex with inv_w <= 0 (at or behind the eye): clip first */
+  ANISO_ERROR_UNSUPPORTED       /* an instruction set this processor or operating system does not run */
 } aniso_result;
 
 /* A short English description of r ("ok", "out of memory", ...); never NULL. */
@@ -829,6 +859,15 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
    "sse2", "neon", or "scalar" (ANISO_NO_SIMD, or none of those). */
 ANISODEF const char *aniso_simd_name(void);
 
+/* Runs the lanes of the instruction set named ("sse2", "avx2", "avx512", as aniso_simd_name says) from now
+   on, in a build that dispatches at run time (see SIMD at the top): for the same images on every machine, or
+   to test a path. ANISO_ERROR_NULL_POINTER for NULL, ANISO_ERROR_BAD_ENUM for a name that none of this
+   build's paths has, ANISO_ERROR_UNSUPPORTED for one this processor or operating system does not run; on
+   error nothing changes. A build with one path (any other) accepts only its own name. The environment's
+   ANISO_SIMD caps the first choice the same way (a name it does not know, it ignores). Call it before
+   other threads shade: a span already running keeps its path. */
+ANISODEF aniso_result aniso_simd_cap(const char *name);
+
 /* count pixels of row y from x0: (u, v) from the cache's map at the pixel centres,
    in double and wrapped before they are scaled to texels (no precision is lost near
    the horizon), ellipses from the cache, filtered. out_rgba: count * 4 floats,
@@ -910,7 +949,10 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
 /* ========================================================================== */
 
 #ifdef ANISO_CACHE_IMPLEMENTATION
-#ifndef ANISO_CACHE_IMPLEMENTATION_DONE
+#if !defined(ANISO_CACHE_IMPLEMENTATION_DONE) || defined(ANISO__PASS)
+/* ANISO__PASS: this file included again by itself, for one more instruction set (RUNTIME DISPATCH at
+   the end): only the lane region (the "SIMD" section to "spans") is compiled again. */
+#if !defined(ANISO__PASS)
 #define ANISO_CACHE_IMPLEMENTATION_DONE
 
 #if defined(ANISO_MALLOC) != defined(ANISO_FREE)
@@ -1018,6 +1060,7 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_NOT_INITIALIZED: return "the cache is not initialized (never built, or freed)";
     case ANISO_ERROR_BAD_STRIDE: return "bad stride (smaller than a row, or overflowing)";
     case ANISO_ERROR_BEHIND_CAMERA: return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
+    case ANISO_ERROR_UNSUPPORTED: return "an instruction set this processor or operating system does not run";
   }
   return "unknown aniso_result";
 }
@@ -1932,6 +1975,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 }
 
 /* ==== end of core implementation ==== */
+#endif /* !ANISO__PASS */
 
 /* ==== TEXTURE AND PYRAMID, FILTERS, SPANS: implementation (filters section) ==== */
 
@@ -1941,13 +1985,42 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
    AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every x86-64 build, NEON on AArch64. The caller's
    ANISO_NO_SIMD (the portable scalar code, the reference every SIMD build is tested against), ANISO_NO_AVX2
    (at most SSE2) and ANISO_NO_AVX512 (at most AVX2) lower them; ANISO_NO_FMA keeps a * b + c in two roundings.
+   An x86-64 build whose flags have no AVX2 (a default build) dispatches (ANISO__DISPATCH, unless
+   ANISO_NO_DISPATCH): this region is compiled as SSE2, then again in each pass (ANISO__PASS: RUNTIME
+   DISPATCH at the end of the implementation), whose instruction set stands in for the compiler's macros.
    Two kinds of vector, each a thin set of helpers, so that the code using them is written once:
    - aniso__v4: the four channels of one texel (SSE2 or NEON; four floats in a struct
      in the scalar build). All texel arithmetic of the filters goes through it.
    - aniso__vd: as many doubles as the widest register holds (8, 4 or 2), for the
      span's coordinate and footprint phase; SIMD builds only. */
+#if defined(ANISO__PASS) /* the macros that differ between passes: the baseline's kept, restored after the pass */
+#pragma push_macro("ANISO__AVX512")
+#pragma push_macro("ANISO__AVX2")
+#pragma push_macro("ANISO__FMA")
+#pragma push_macro("ANISO__ISA_SUFFIX")
+#pragma push_macro("ANISO__VD")
+#pragma push_macro("ANISO__VF")
+#pragma push_macro("ANISO__EWA_WALK")
+#undef ANISO__AVX512
+#undef ANISO__AVX2
+#undef ANISO__FMA
+#undef ANISO__ISA_SUFFIX
+#undef ANISO__VD
+#undef ANISO__VF
+#undef ANISO__EWA_WALK
+#endif
 #if !defined(ANISO_NO_SIMD) && !defined(ANISO_FLOAT_ONLY_ACTIVE) /* float-only: the scalar code */
-#if defined(__AVX512F__) && !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
+#if !defined(ANISO__PASS) && !defined(ANISO_NO_DISPATCH) && !defined(ANISO_NO_AVX2) && !defined(__AVX2__) && \
+    (defined(__x86_64__) || defined(_M_X64)) && (defined(__GNUC__) || defined(__clang__) || defined(_MSC_VER))
+#define ANISO__DISPATCH 1
+#define ANISO__PASS_AVX2 2
+#define ANISO__PASS_AVX512 3
+#endif
+#if defined(ANISO__PASS) && ANISO__PASS == ANISO__PASS_AVX512
+#define ANISO__AVX512 1
+#elif defined(ANISO__PASS)
+#define ANISO__AVX2 1
+#elif defined(__AVX512F__) && !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
 #define ANISO__AVX512 1
 #elif defined(__AVX2__) && !defined(ANISO_NO_AVX2)
 #define ANISO__AVX2 1
@@ -1955,7 +2028,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
 #define ANISO__SSE2 1
 #include <emmintrin.h>
-#if defined(ANISO__AVX512) || defined(ANISO__AVX2)
+#if defined(ANISO__AVX512) || defined(ANISO__AVX2) || defined(ANISO__DISPATCH)
 #include <immintrin.h>
 #endif
 #elif (defined(__ARM_NEON) || defined(_M_ARM64)) && (defined(__aarch64__) || defined(_M_ARM64))
@@ -1968,7 +2041,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #endif
 /* The helpers' madd as one fused multiply-add where the target has it (AVX-512 and AArch64 always do; x86
    otherwise with __FMA__), unless ANISO_NO_FMA. */
-#if !defined(ANISO_NO_FMA) && (defined(ANISO__AVX512) || defined(ANISO__NEON) || \
+#if !defined(ANISO_NO_FMA) && (defined(ANISO__AVX512) || defined(ANISO__NEON) || defined(ANISO__PASS) || \
                                (defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))))
 #define ANISO__FMA 1
 #if defined(ANISO__SSE2) && !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
@@ -1976,7 +2049,286 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #endif
 #endif
 
-ANISODEF const char *aniso_simd_name(void) {
+/* A pass's functions are compiled for its instruction set (MSVC compiles any intrinsic without flags), and
+   every file-scope name the region defines carries the pass's suffix (none in the baseline): the list in
+   ANISO__ISA_NAMES below. */
+#if defined(ANISO__PASS) && defined(__clang__) && ANISO__PASS == ANISO__PASS_AVX512
+#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx2,fma"))), apply_to = function)
+#elif defined(ANISO__PASS) && defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
+#elif defined(ANISO__PASS) && defined(__GNUC__)
+#pragma GCC push_options
+#if ANISO__PASS == ANISO__PASS_AVX512
+#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl,avx2,fma")
+#else
+#pragma GCC target("avx2,fma")
+#endif
+#endif
+#if defined(ANISO__AVX512) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+/* gcc bug 105593: g++'s own _mm512_undefined_pd, inlined, warns "may be used uninitialized" */
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#if defined(ANISO__DISPATCH)
+#if !defined(ANISO__PASS)
+#define ANISO__ISA_SUFFIX
+#elif ANISO__PASS == ANISO__PASS_AVX512
+#define ANISO__ISA_SUFFIX _avx512
+#else
+#define ANISO__ISA_SUFFIX _avx2
+#endif
+#define ANISO__ISA_NAME(name) ANISO__ISA_CAT(name, ANISO__ISA_SUFFIX)
+#define ANISO__ISA_CAT(a, b) ANISO__ISA_CAT2(a, b)
+#define ANISO__ISA_CAT2(a, b) a##b
+#endif
+/* ANISO__ISA_NAMES: every function, table, struct tag and typedef this region defines at file scope, outside
+   the parts a pass skips (texture and pyramid, the public functions). Keep it sorted; a name missing is a
+   redefinition error in a dispatched build (make test's gcc and clang configurations), a name the region no
+   longer defines is harmless. */
+#if defined(ANISO__DISPATCH) && !defined(ANISO__PASS)
+/*ANISO__ISA_NAMES_BEGIN*/
+#define aniso__bilinear ANISO__ISA_NAME(aniso__bilinear)
+#define aniso__bilinear4 ANISO__ISA_NAME(aniso__bilinear4)
+#define aniso__bilinear_at ANISO__ISA_NAME(aniso__bilinear_at)
+#define aniso__bilinear_inline ANISO__ISA_NAME(aniso__bilinear_inline)
+#define aniso__bilinear_numbered ANISO__ISA_NAME(aniso__bilinear_numbered)
+#define aniso__bilinear_taps ANISO__ISA_NAME(aniso__bilinear_taps)
+#define aniso__bilinear_uv ANISO__ISA_NAME(aniso__bilinear_uv)
+#define aniso__bilinear_value ANISO__ISA_NAME(aniso__bilinear_value)
+#define aniso__block ANISO__ISA_NAME(aniso__block)
+#define aniso__block_footprint ANISO__ISA_NAME(aniso__block_footprint)
+#define aniso__bound_probe_line ANISO__ISA_NAME(aniso__bound_probe_line)
+#define aniso__ceil ANISO__ISA_NAME(aniso__ceil)
+#define aniso__chunk ANISO__ISA_NAME(aniso__chunk)
+#define aniso__code565 ANISO__ISA_NAME(aniso__code565)
+#define aniso__coords ANISO__ISA_NAME(aniso__coords)
+#define aniso__encode_rgb565 ANISO__ISA_NAME(aniso__encode_rgb565)
+#define aniso__encode_rgba8 ANISO__ISA_NAME(aniso__encode_rgba8)
+#define aniso__ewa_axes ANISO__ISA_NAME(aniso__ewa_axes)
+#define aniso__ewa_fast_weights ANISO__ISA_NAME(aniso__ewa_fast_weights)
+#define aniso__ewa_frame ANISO__ISA_NAME(aniso__ewa_frame)
+#define aniso__ewa_frame_of ANISO__ISA_NAME(aniso__ewa_frame_of)
+#define aniso__ewa_level ANISO__ISA_NAME(aniso__ewa_level)
+#define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
+#define aniso__ewa_run ANISO__ISA_NAME(aniso__ewa_run)
+#define aniso__ewa_run_packed ANISO__ISA_NAME(aniso__ewa_run_packed)
+#define aniso__ewa_setup ANISO__ISA_NAME(aniso__ewa_setup)
+#define aniso__ewa_shape ANISO__ISA_NAME(aniso__ewa_shape)
+#define aniso__ewa_shape_at ANISO__ISA_NAME(aniso__ewa_shape_at)
+#define aniso__ewa_walk ANISO__ISA_NAME(aniso__ewa_walk)
+#define aniso__filter ANISO__ISA_NAME(aniso__filter)
+#define aniso__filter_anisotropic ANISO__ISA_NAME(aniso__filter_anisotropic)
+#define aniso__filter_chunk ANISO__ISA_NAME(aniso__filter_chunk)
+#define aniso__filter_ewa ANISO__ISA_NAME(aniso__filter_ewa)
+#define aniso__filter_ewa_fast ANISO__ISA_NAME(aniso__filter_ewa_fast)
+#define aniso__floor ANISO__ISA_NAME(aniso__floor)
+#define aniso__footprint ANISO__ISA_NAME(aniso__footprint)
+#define aniso__footprint_of ANISO__ISA_NAME(aniso__footprint_of)
+#define aniso__footprints_simd ANISO__ISA_NAME(aniso__footprints_simd)
+#define aniso__huge_border_linear ANISO__ISA_NAME(aniso__huge_border_linear)
+#define aniso__iceilf ANISO__ISA_NAME(aniso__iceilf)
+#define aniso__ifloor ANISO__ISA_NAME(aniso__ifloor)
+#define aniso__ifloorf ANISO__ISA_NAME(aniso__ifloorf)
+#define aniso__isa_name ANISO__ISA_NAME(aniso__isa_name)
+#define aniso__isotropic_chunk ANISO__ISA_NAME(aniso__isotropic_chunk)
+#define aniso__isotropic_filter ANISO__ISA_NAME(aniso__isotropic_filter)
+#define aniso__lean_bilinear ANISO__ISA_NAME(aniso__lean_bilinear)
+#define aniso__lean_chunk ANISO__ISA_NAME(aniso__lean_chunk)
+#define aniso__lean_filter ANISO__ISA_NAME(aniso__lean_filter)
+#define aniso__lean_level ANISO__ISA_NAME(aniso__lean_level)
+#define aniso__lean_mask ANISO__ISA_NAME(aniso__lean_mask)
+#define aniso__level565 ANISO__ISA_NAME(aniso__level565)
+#define aniso__level_sides ANISO__ISA_NAME(aniso__level_sides)
+#define aniso__level_sum ANISO__ISA_NAME(aniso__level_sum)
+#define aniso__linear_byte ANISO__ISA_NAME(aniso__linear_byte)
+#define aniso__linear_level5 ANISO__ISA_NAME(aniso__linear_level5)
+#define aniso__linear_level6 ANISO__ISA_NAME(aniso__linear_level6)
+#define aniso__log2_inv ANISO__ISA_NAME(aniso__log2_inv)
+#define aniso__log2_step ANISO__ISA_NAME(aniso__log2_step)
+#define aniso__mag_chunk ANISO__ISA_NAME(aniso__mag_chunk)
+#define aniso__magnified ANISO__ISA_NAME(aniso__magnified)
+#define aniso__major_direction ANISO__ISA_NAME(aniso__major_direction)
+#define aniso__md ANISO__ISA_NAME(aniso__md)
+#define aniso__md_and ANISO__ISA_NAME(aniso__md_and)
+#define aniso__md_bits ANISO__ISA_NAME(aniso__md_bits)
+#define aniso__md_or ANISO__ISA_NAME(aniso__md_or)
+#define aniso__mf ANISO__ISA_NAME(aniso__mf)
+#define aniso__mf_and ANISO__ISA_NAME(aniso__mf_and)
+#define aniso__mf_bits ANISO__ISA_NAME(aniso__mf_bits)
+#define aniso__mf_or ANISO__ISA_NAME(aniso__mf_or)
+#define aniso__mod ANISO__ISA_NAME(aniso__mod)
+#define aniso__nearest_at ANISO__ISA_NAME(aniso__nearest_at)
+#define aniso__nearest_out ANISO__ISA_NAME(aniso__nearest_out)
+#define aniso__next_filter ANISO__ISA_NAME(aniso__next_filter)
+#define aniso__ones ANISO__ISA_NAME(aniso__ones)
+#define aniso__or ANISO__ISA_NAME(aniso__or)
+#define aniso__params ANISO__ISA_NAME(aniso__params)
+#define aniso__params_from ANISO__ISA_NAME(aniso__params_from)
+#define aniso__pick_level ANISO__ISA_NAME(aniso__pick_level)
+#define aniso__pick_levels ANISO__ISA_NAME(aniso__pick_levels)
+#define aniso__pixels ANISO__ISA_NAME(aniso__pixels)
+#define aniso__plan ANISO__ISA_NAME(aniso__plan)
+#define aniso__plan_anisotropic ANISO__ISA_NAME(aniso__plan_anisotropic)
+#define aniso__plan_ewa ANISO__ISA_NAME(aniso__plan_ewa)
+#define aniso__plan_ewa_fast ANISO__ISA_NAME(aniso__plan_ewa_fast)
+#define aniso__plan_ewa_levels ANISO__ISA_NAME(aniso__plan_ewa_levels)
+#define aniso__plan_finish ANISO__ISA_NAME(aniso__plan_finish)
+#define aniso__plan_of ANISO__ISA_NAME(aniso__plan_of)
+#define aniso__plan_probes_simd ANISO__ISA_NAME(aniso__plan_probes_simd)
+#define aniso__plan_start ANISO__ISA_NAME(aniso__plan_start)
+#define aniso__plan_trilinear ANISO__ISA_NAME(aniso__plan_trilinear)
+#define aniso__planned_filter ANISO__ISA_NAME(aniso__planned_filter)
+#define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
+#define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
+#define aniso__probe_chunk ANISO__ISA_NAME(aniso__probe_chunk)
+#define aniso__probe_group ANISO__ISA_NAME(aniso__probe_group)
+#define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
+#define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
+#define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
+#define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
+#define aniso__probe_read ANISO__ISA_NAME(aniso__probe_read)
+#define aniso__probe_reads ANISO__ISA_NAME(aniso__probe_reads)
+#define aniso__probe_slots ANISO__ISA_NAME(aniso__probe_slots)
+#define aniso__probe_sum ANISO__ISA_NAME(aniso__probe_sum)
+#define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
+#define aniso__probes ANISO__ISA_NAME(aniso__probes)
+#define aniso__real_add ANISO__ISA_NAME(aniso__real_add)
+#define aniso__real_log2 ANISO__ISA_NAME(aniso__real_log2)
+#define aniso__real_lookup16 ANISO__ISA_NAME(aniso__real_lookup16)
+#define aniso__real_mul ANISO__ISA_NAME(aniso__real_mul)
+#define aniso__real_set1 ANISO__ISA_NAME(aniso__real_set1)
+#define aniso__real_split ANISO__ISA_NAME(aniso__real_split)
+#define aniso__real_sub ANISO__ISA_NAME(aniso__real_sub)
+#define aniso__rgb565 ANISO__ISA_NAME(aniso__rgb565)
+#define aniso__row16 ANISO__ISA_NAME(aniso__row16)
+#define aniso__row16_load ANISO__ISA_NAME(aniso__row16_load)
+#define aniso__row16_pair ANISO__ISA_NAME(aniso__row16_pair)
+#define aniso__sample ANISO__ISA_NAME(aniso__sample)
+#define aniso__sample_d ANISO__ISA_NAME(aniso__sample_d)
+#define aniso__sample_n ANISO__ISA_NAME(aniso__sample_n)
+#define aniso__shade_chunk ANISO__ISA_NAME(aniso__shade_chunk)
+#define aniso__shade_span ANISO__ISA_NAME(aniso__shade_span)
+#define aniso__srgb_bucket ANISO__ISA_NAME(aniso__srgb_bucket)
+#define aniso__srgb_bucket5 ANISO__ISA_NAME(aniso__srgb_bucket5)
+#define aniso__srgb_bucket6 ANISO__ISA_NAME(aniso__srgb_bucket6)
+#define aniso__srgb_byte_of ANISO__ISA_NAME(aniso__srgb_byte_of)
+#define aniso__srgb_code ANISO__ISA_NAME(aniso__srgb_code)
+#define aniso__srgb_level5 ANISO__ISA_NAME(aniso__srgb_level5)
+#define aniso__srgb_level6 ANISO__ISA_NAME(aniso__srgb_level6)
+#define aniso__srgb_poly ANISO__ISA_NAME(aniso__srgb_poly)
+#define aniso__store_linear ANISO__ISA_NAME(aniso__store_linear)
+#define aniso__tap ANISO__ISA_NAME(aniso__tap)
+#define aniso__taps ANISO__ISA_NAME(aniso__taps)
+#define aniso__taps4 ANISO__ISA_NAME(aniso__taps4)
+#define aniso__taps4_add16 ANISO__ISA_NAME(aniso__taps4_add16)
+#define aniso__taps4_sum ANISO__ISA_NAME(aniso__taps4_sum)
+#define aniso__taps4_zero ANISO__ISA_NAME(aniso__taps4_zero)
+#define aniso__taps_simd ANISO__ISA_NAME(aniso__taps_simd)
+#define aniso__texel ANISO__ISA_NAME(aniso__texel)
+#define aniso__texel_at ANISO__ISA_NAME(aniso__texel_at)
+#define aniso__texel_centre ANISO__ISA_NAME(aniso__texel_centre)
+#define aniso__texel_centre_inline ANISO__ISA_NAME(aniso__texel_centre_inline)
+#define aniso__texel_numbered ANISO__ISA_NAME(aniso__texel_numbered)
+#define aniso__trilinear ANISO__ISA_NAME(aniso__trilinear)
+#define aniso__trilinear_chunk ANISO__ISA_NAME(aniso__trilinear_chunk)
+#define aniso__trilinear_in_float ANISO__ISA_NAME(aniso__trilinear_in_float)
+#define aniso__trilinear_reads ANISO__ISA_NAME(aniso__trilinear_reads)
+#define aniso__trilinear_taps ANISO__ISA_NAME(aniso__trilinear_taps)
+#define aniso__uv_walk ANISO__ISA_NAME(aniso__uv_walk)
+#define aniso__uv_walk_at ANISO__ISA_NAME(aniso__uv_walk_at)
+#define aniso__uv_walk_start ANISO__ISA_NAME(aniso__uv_walk_start)
+#define aniso__v4 ANISO__ISA_NAME(aniso__v4)
+#define aniso__v4_add ANISO__ISA_NAME(aniso__v4_add)
+#define aniso__v4_fast_weight ANISO__ISA_NAME(aniso__v4_fast_weight)
+#define aniso__v4_lerp ANISO__ISA_NAME(aniso__v4_lerp)
+#define aniso__v4_load ANISO__ISA_NAME(aniso__v4_load)
+#define aniso__v4_load16 ANISO__ISA_NAME(aniso__v4_load16)
+#define aniso__v4_madd ANISO__ISA_NAME(aniso__v4_madd)
+#define aniso__v4_max ANISO__ISA_NAME(aniso__v4_max)
+#define aniso__v4_min ANISO__ISA_NAME(aniso__v4_min)
+#define aniso__v4_mul ANISO__ISA_NAME(aniso__v4_mul)
+#define aniso__v4_set1 ANISO__ISA_NAME(aniso__v4_set1)
+#define aniso__v4_store ANISO__ISA_NAME(aniso__v4_store)
+#define aniso__vd ANISO__ISA_NAME(aniso__vd)
+#define aniso__vd_add ANISO__ISA_NAME(aniso__vd_add)
+#define aniso__vd_div ANISO__ISA_NAME(aniso__vd_div)
+#define aniso__vd_floor ANISO__ISA_NAME(aniso__vd_floor)
+#define aniso__vd_ge ANISO__ISA_NAME(aniso__vd_ge)
+#define aniso__vd_gt ANISO__ISA_NAME(aniso__vd_gt)
+#define aniso__vd_load ANISO__ISA_NAME(aniso__vd_load)
+#define aniso__vd_load_float ANISO__ISA_NAME(aniso__vd_load_float)
+#define aniso__vd_log2 ANISO__ISA_NAME(aniso__vd_log2)
+#define aniso__vd_lookup16 ANISO__ISA_NAME(aniso__vd_lookup16)
+#define aniso__vd_max ANISO__ISA_NAME(aniso__vd_max)
+#define aniso__vd_min ANISO__ISA_NAME(aniso__vd_min)
+#define aniso__vd_mul ANISO__ISA_NAME(aniso__vd_mul)
+#define aniso__vd_period ANISO__ISA_NAME(aniso__vd_period)
+#define aniso__vd_select ANISO__ISA_NAME(aniso__vd_select)
+#define aniso__vd_set1 ANISO__ISA_NAME(aniso__vd_set1)
+#define aniso__vd_split ANISO__ISA_NAME(aniso__vd_split)
+#define aniso__vd_sqrt ANISO__ISA_NAME(aniso__vd_sqrt)
+#define aniso__vd_store ANISO__ISA_NAME(aniso__vd_store)
+#define aniso__vd_store_float ANISO__ISA_NAME(aniso__vd_store_float)
+#define aniso__vd_store_int ANISO__ISA_NAME(aniso__vd_store_int)
+#define aniso__vd_sub ANISO__ISA_NAME(aniso__vd_sub)
+#define aniso__vd_wrap2 ANISO__ISA_NAME(aniso__vd_wrap2)
+#define aniso__vf ANISO__ISA_NAME(aniso__vf)
+#define aniso__vf_add ANISO__ISA_NAME(aniso__vf_add)
+#define aniso__vf_code ANISO__ISA_NAME(aniso__vf_code)
+#define aniso__vf_code565 ANISO__ISA_NAME(aniso__vf_code565)
+#define aniso__vf_div ANISO__ISA_NAME(aniso__vf_div)
+#define aniso__vf_fast_weight ANISO__ISA_NAME(aniso__vf_fast_weight)
+#define aniso__vf_floor ANISO__ISA_NAME(aniso__vf_floor)
+#define aniso__vf_ge ANISO__ISA_NAME(aniso__vf_ge)
+#define aniso__vf_gt ANISO__ISA_NAME(aniso__vf_gt)
+#define aniso__vf_linear_byte ANISO__ISA_NAME(aniso__vf_linear_byte)
+#define aniso__vf_load ANISO__ISA_NAME(aniso__vf_load)
+#define aniso__vf_load4 ANISO__ISA_NAME(aniso__vf_load4)
+#define aniso__vf_lookup ANISO__ISA_NAME(aniso__vf_lookup)
+#define aniso__vf_madd ANISO__ISA_NAME(aniso__vf_madd)
+#define aniso__vf_max ANISO__ISA_NAME(aniso__vf_max)
+#define aniso__vf_min ANISO__ISA_NAME(aniso__vf_min)
+#define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
+#define aniso__vf_pow2 ANISO__ISA_NAME(aniso__vf_pow2)
+#define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
+#define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
+#define aniso__vf_split ANISO__ISA_NAME(aniso__vf_split)
+#define aniso__vf_sqrt ANISO__ISA_NAME(aniso__vf_sqrt)
+#define aniso__vf_srgb_byte ANISO__ISA_NAME(aniso__vf_srgb_byte)
+#define aniso__vf_srgb_guess ANISO__ISA_NAME(aniso__vf_srgb_guess)
+#define aniso__vf_store ANISO__ISA_NAME(aniso__vf_store)
+#define aniso__vf_store4 ANISO__ISA_NAME(aniso__vf_store4)
+#define aniso__vf_store_int ANISO__ISA_NAME(aniso__vf_store_int)
+#define aniso__vf_store_rgba8 ANISO__ISA_NAME(aniso__vf_store_rgba8)
+#define aniso__vf_store_u16 ANISO__ISA_NAME(aniso__vf_store_u16)
+#define aniso__vf_sub ANISO__ISA_NAME(aniso__vf_sub)
+#define aniso__vf_unit ANISO__ISA_NAME(aniso__vf_unit)
+#define aniso__vf_wrap2 ANISO__ISA_NAME(aniso__vf_wrap2)
+#define aniso__wrap_index ANISO__ISA_NAME(aniso__wrap_index)
+#define aniso__wrap_ok ANISO__ISA_NAME(aniso__wrap_ok)
+#define aniso__wrap_run ANISO__ISA_NAME(aniso__wrap_run)
+/*ANISO__ISA_NAMES_END*/
+#endif
+
+/* The public calls that reach the lanes go through the chosen pass's entries (RUNTIME DISPATCH), else
+   straight to this build's. */
+#if defined(ANISO__DISPATCH) && !defined(ANISO__PASS)
+typedef struct aniso__isa {
+  const char *(*isa_name)(void);
+  void (*shade_span)(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y, int x0, int count,
+                     float *out_f, unsigned char *out_8, unsigned short *out_565, int flags);
+  void (*sample)(const aniso_texture *t, const aniso_sampler *s, float u, float v, const aniso_ellipse *e,
+                 float out[4]);
+  void (*sample_n)(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
+                   const aniso_ellipse *e, float *out_rgba);
+} aniso__isa;
+ANISO__PRIVATE const aniso__isa *aniso__isa_chosen(void);
+#define ANISO__DISPATCHED(entry) (aniso__isa_chosen()->entry)
+#elif !defined(ANISO__DISPATCH)
+#define ANISO__DISPATCHED(entry) aniso__##entry
+#endif
+
+ANISO__PRIVATE const char *aniso__isa_name(void) {
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
   return "avx512";
 #elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
@@ -1989,6 +2341,9 @@ ANISODEF const char *aniso_simd_name(void) {
   return "scalar";
 #endif
 }
+#if !defined(ANISO__PASS)
+ANISODEF const char *aniso_simd_name(void) { return ANISO__DISPATCHED(isa_name)(); }
+#endif
 
 #if defined(ANISO__SSE2)
 typedef __m128 aniso__v4;
@@ -2638,6 +2993,7 @@ ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
 #endif
 
 /* ---- texture and pyramid --------------------------------------------------------------------- */
+#if !defined(ANISO__PASS) /* once: textures are the same for every instruction set */
 
 #define ANISO__EWA_TABLE 256     /* Gaussian weights over Q in [0, 1), one more (0) beyond */
 #define ANISO__EWA_ALPHA 2.0     /* weight exp(-alpha r^2), r = 1 at the ellipse's edge */
@@ -3113,6 +3469,7 @@ ANISODEF void aniso_texture_free(aniso_texture *t) {
 ANISO__PRIVATE int aniso__texture_ok(const aniso_texture *t) {
   return t && t->initialized == 1 && t->memory && t->levels >= 1 && t->levels <= ANISO__MAX_LEVELS;
 }
+#endif /* !ANISO__PASS: texture and pyramid */
 /* ---- texel access and wrapping --------------------------------------------------------------- */
 
 ANISO__PRIVATE int aniso__mod(int i, int n) {
@@ -3292,6 +3649,7 @@ typedef struct aniso__params {
   int mag;                          /* the filter where magnified (ANISO_FILTER_NEAREST or _BILINEAR); -1: filter alone */
 } aniso__params;
 
+#if !defined(ANISO__PASS)
 ANISODEF void aniso_sampler_default(aniso_sampler *s) {
   if (!s) return;
   s->filter = ANISO_FILTER_EWA;
@@ -3304,6 +3662,7 @@ ANISODEF void aniso_sampler_default(aniso_sampler *s) {
   s->border[0] = s->border[1] = s->border[2] = s->border[3] = 0.0f;
   s->mag_filter = ANISO_MAG_DEFAULT;
 }
+#endif
 
 ANISO__PRIVATE aniso_wrap aniso__wrap_ok(int w) {
   return w >= (int)ANISO_WRAP_REPEAT && w <= (int)ANISO_WRAP_BORDER ? (aniso_wrap)w : ANISO_WRAP_REPEAT;
@@ -5633,8 +5992,8 @@ ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *
   return 1;
 }
 
-ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
-                           const aniso_ellipse *e, float out[4]) {
+ANISO__PRIVATE void aniso__sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
+                                  const aniso_ellipse *e, float out[4]) {
   aniso__params p;
   if (!out) return;
   if (s && e && aniso__texture_ok(t)) {
@@ -5644,6 +6003,12 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
   }
   out[0] = out[1] = out[2] = out[3] = 0.0f;
 }
+#if !defined(ANISO__PASS)
+ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float u, float v,
+                           const aniso_ellipse *e, float out[4]) {
+  ANISO__DISPATCHED(sample)(t, s, u, v, e, out);
+}
+#endif
 
 /* ---- outputs: float, sRGB bytes, RGB565 ------------------------------------------------------ */
 
@@ -6237,25 +6602,8 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   }
 }
 
-ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                               int x0, int count, float *out_rgba) {
-  if (s && out_rgba && count > 0 && aniso__texture_ok(t)) aniso__shade_span(c, t, s, y, x0, count, out_rgba, NULL, NULL, 0);
-}
-
-ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                                     int x0, int count, unsigned char *out_rgba8, int srgb) {
-  if (s && out_rgba8 && count > 0 && aniso__texture_ok(t))
-    aniso__shade_span(c, t, s, y, x0, count, NULL, out_rgba8, NULL, srgb ? ANISO_RGB565_SRGB : 0);
-}
-
-ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                                      int x0, int count, unsigned short *out_rgb565, int flags) {
-  if (s && out_rgb565 && count > 0 && aniso__texture_ok(t))
-    aniso__shade_span(c, t, s, y, x0, count, NULL, NULL, out_rgb565, flags);
-}
-
-ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
-                             const aniso_ellipse *e, float *out_rgba) {
+ANISO__PRIVATE void aniso__sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u,
+                                    const float *v, const aniso_ellipse *e, float *out_rgba) {
   aniso__coords src;
   aniso__params p;
   int k;
@@ -6272,7 +6620,53 @@ ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int
   }
 }
 
+#if !defined(ANISO__PASS)
+ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                               int x0, int count, float *out_rgba) {
+  if (s && out_rgba && count > 0 && aniso__texture_ok(t))
+    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, out_rgba, NULL, NULL, 0);
+}
+
+ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                     int x0, int count, unsigned char *out_rgba8, int srgb) {
+  if (s && out_rgba8 && count > 0 && aniso__texture_ok(t))
+    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, NULL, out_rgba8, NULL, srgb ? ANISO_RGB565_SRGB : 0);
+}
+
+ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                      int x0, int count, unsigned short *out_rgb565, int flags) {
+  if (s && out_rgb565 && count > 0 && aniso__texture_ok(t))
+    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, NULL, NULL, out_rgb565, flags);
+}
+
+ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
+                             const aniso_ellipse *e, float *out_rgba) {
+  ANISO__DISPATCHED(sample_n)(t, s, n, u, v, e, out_rgba);
+}
+#endif
+
+/* The end of a pass (RUNTIME DISPATCH): the baseline's compile options and macros again. */
+#if defined(ANISO__PASS) && defined(__clang__)
+#pragma clang attribute pop
+#elif defined(ANISO__PASS) && defined(__GNUC__)
+#pragma GCC pop_options
+#endif
+#if defined(ANISO__AVX512) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic pop
+#endif
+#if defined(ANISO__PASS) /* the names of the push list at the top of the "SIMD" section */
+#pragma pop_macro("ANISO__AVX512")
+#pragma pop_macro("ANISO__AVX2")
+#pragma pop_macro("ANISO__FMA")
+#pragma pop_macro("ANISO__ISA_SUFFIX")
+#pragma pop_macro("ANISO__VD")
+#pragma pop_macro("ANISO__VF")
+#pragma pop_macro("ANISO__EWA_WALK")
+#endif
+
 /* ==== end of filters implementation ==== */
+
+#if !defined(ANISO__PASS)
 
 /* ==== CHOOSING A METHOD: implementation (benchmarks section) ==== */
 
@@ -6447,6 +6841,130 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
 }
 
 /* ==== end of choosing implementation ==== */
+
+/* ==== RUNTIME DISPATCH ==== */
+
+/* A dispatched build (ANISO__DISPATCH: x86-64 without AVX2 in the compiler's flags) includes this file again,
+   once per pass: AVX2 with FMA, then AVX-512 (F, BW, DQ, VL; not under ANISO_NO_AVX512). Each compiles the lane
+   region for its instruction set under its own names (ANISO__ISA_NAME); the table aniso__isas holds each
+   pass's entries, the baseline (SSE2) first. The first call that reaches the lanes picks the best entry the
+   processor and the operating system run (cpuid; xgetbv for the saved register state), at most the one the
+   environment's ANISO_SIMD names; aniso_simd_cap changes it. ANISO_CACHE_HEADER_FILE: this file's name, as
+   the file that includes it would name it (a quoted include looks beside this file first). */
+#ifndef ANISO_CACHE_HEADER_FILE
+#define ANISO_CACHE_HEADER_FILE "aniso_cache.h"
+#endif
+#if defined(ANISO__DISPATCH)
+#define ANISO__PASS ANISO__PASS_AVX2
+#include ANISO_CACHE_HEADER_FILE
+#undef ANISO__PASS
+#if !defined(ANISO_NO_AVX512)
+#define ANISO__PASS ANISO__PASS_AVX512
+#include ANISO_CACHE_HEADER_FILE
+#undef ANISO__PASS
+#endif
+
+#if defined(_MSC_VER) && !defined(__clang__)
+#include <intrin.h>
+#else
+#include <cpuid.h>
+#endif
+#include <stdlib.h> /* getenv */
+
+static const aniso__isa aniso__isas[] = {
+  {aniso__isa_name, aniso__shade_span, aniso__sample, aniso__sample_n},
+  {aniso__isa_name_avx2, aniso__shade_span_avx2, aniso__sample_avx2, aniso__sample_n_avx2},
+#if !defined(ANISO_NO_AVX512)
+  {aniso__isa_name_avx512, aniso__shade_span_avx512, aniso__sample_avx512, aniso__sample_n_avx512},
+#endif
+};
+#define ANISO__ISAS ((int)(sizeof aniso__isas / sizeof aniso__isas[0]))
+
+/* The entry of the best pass this processor and its operating system run: AVX2 needs AVX2, FMA and the
+   YMM state saved (XCR0 bits 1 and 2), AVX-512 also F, BW, DQ, VL and the ZMM state (bits 5 to 7). */
+ANISO__PRIVATE int aniso__isa_best(void) {
+  unsigned r1[4] = {0, 0, 0, 0}, r7[4] = {0, 0, 0, 0};
+  unsigned long long xcr0;
+  int best = 0;
+#if defined(_MSC_VER) && !defined(__clang__)
+  int q[4];
+  __cpuid(q, 0);
+  if (q[0] < 7) return 0;
+  __cpuidex(q, 1, 0);
+  r1[2] = (unsigned)q[2];
+  __cpuidex(q, 7, 0);
+  r7[1] = (unsigned)q[1];
+  if (!((r1[2] >> 27) & 1u)) return 0; /* no OSXSAVE: no xgetbv */
+  xcr0 = (unsigned long long)_xgetbv(0);
+#else
+  unsigned lo, hi;
+  if (__get_cpuid_max(0, NULL) < 7 || !__get_cpuid_count(1, 0, &r1[0], &r1[1], &r1[2], &r1[3]) ||
+      !__get_cpuid_count(7, 0, &r7[0], &r7[1], &r7[2], &r7[3]) || !((r1[2] >> 27) & 1u))
+    return 0;
+  __asm__ __volatile__("xgetbv" : "=a"(lo), "=d"(hi) : "c"(0)); /* the OS's saved state, XCR0 */
+  xcr0 = ((unsigned long long)hi << 32) | lo;
+#endif
+  if ((xcr0 & 6u) == 6u && ((r1[2] >> 28) & 1u) && ((r1[2] >> 12) & 1u) && ((r7[1] >> 5) & 1u)) {
+    best = 1; /* AVX, FMA, AVX2, and the YMM state */
+    if (ANISO__ISAS > 2 && (xcr0 & 0xe0u) == 0xe0u && ((r7[1] >> 16) & 1u) && ((r7[1] >> 17) & 1u) &&
+        ((r7[1] >> 30) & 1u) && ((r7[1] >> 31) & 1u))
+      best = 2; /* AVX-512 F, DQ, BW, VL, and the ZMM state */
+  }
+  return best;
+}
+
+/* Which entry a name picks: -1 for a name none of the passes has. */
+ANISO__PRIVATE int aniso__isa_of(const char *name) {
+  int k;
+  for (k = 0; name && k < ANISO__ISAS; k++)
+    if (strcmp(name, aniso__isas[k].isa_name()) == 0) return k;
+  return -1;
+}
+
+/* The entry chosen (-1: not yet), read and written whole from any thread. */
+static long aniso__isa_current = -1;
+#if defined(_MSC_VER) && !defined(__clang__)
+#define ANISO__ISA_LOAD() _InterlockedCompareExchange(&aniso__isa_current, -1, -1)
+#define ANISO__ISA_FIRST(k) _InterlockedCompareExchange(&aniso__isa_current, (k), -1)
+#define ANISO__ISA_STORE(k) _InterlockedExchange(&aniso__isa_current, (k))
+#else
+#define ANISO__ISA_LOAD() __atomic_load_n(&aniso__isa_current, __ATOMIC_RELAXED)
+#define ANISO__ISA_FIRST(k) aniso__isa_first(k)
+#define ANISO__ISA_STORE(k) __atomic_store_n(&aniso__isa_current, (k), __ATOMIC_RELAXED)
+/* k where nothing was chosen yet, else what was: the value now chosen. */
+ANISO__PRIVATE long aniso__isa_first(long k) {
+  long none = -1;
+  return __atomic_compare_exchange_n(&aniso__isa_current, &none, k, 0, __ATOMIC_RELAXED, __ATOMIC_RELAXED) ? k : none;
+}
+#endif
+
+ANISO__PRIVATE const aniso__isa *aniso__isa_chosen(void) {
+  long k = ANISO__ISA_LOAD();
+  if (k < 0) {
+    const char *cap = getenv("ANISO_SIMD");
+    int best = aniso__isa_best(), named = aniso__isa_of(cap);
+    k = ANISO__ISA_FIRST(named >= 0 && named < best ? named : best);
+    if (k < 0) k = ANISO__ISA_LOAD(); /* MSVC's exchange returns the value before */
+  }
+  return &aniso__isas[k];
+}
+
+ANISODEF aniso_result aniso_simd_cap(const char *name) {
+  int k = aniso__isa_of(name);
+  if (!name) return ANISO_ERROR_NULL_POINTER;
+  if (k < 0) return ANISO_ERROR_BAD_ENUM;
+  if (k > aniso__isa_best()) return ANISO_ERROR_UNSUPPORTED;
+  ANISO__ISA_STORE(k);
+  return ANISO_OK;
+}
+#else
+ANISODEF aniso_result aniso_simd_cap(const char *name) { /* one path: its name or nothing */
+  if (!name) return ANISO_ERROR_NULL_POINTER;
+  return strcmp(name, aniso__isa_name()) == 0 ? ANISO_OK : ANISO_ERROR_BAD_ENUM;
+}
+#endif
+/* ==== end of runtime dispatch ==== */
+#endif /* !ANISO__PASS */
 
 #endif /* ANISO_CACHE_IMPLEMENTATION_DONE */
 #endif /* ANISO_CACHE_IMPLEMENTATION */

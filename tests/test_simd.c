@@ -34,21 +34,17 @@ const char *render_scalar(const simd_case *sc, float *out);
    in every SIMD build: a texel position's rounding at 256 texels). About 6x the most
    measured (TRILINEAR 4.5x). */
 #define FILTERS 6
-#if !defined(ANISO_FLOAT_ONLY_ACTIVE) && defined(__AVX512F__) && !defined(ANISO_NO_SIMD) && \
-    !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
+enum { TOL_AVX512, TOL_UNFUSED, TOL_FUSED, TOL_FLOAT_ONLY };
+static const double tolerances[4][FILTERS] = {
 /* AVX-512's EWA finds each texel's Q from its position, not stepped from the last (and
    sums in float): a texel whose Q lies within rounding of a weight bin's edge may take
    the next bin's weight, up to about 1/110 of the centre's, which moved a pixel by up to 9.7e-4
    of the range here (the bench scene: 3.1e-4, 125 dB). About 4x that allowed. */
-static const double tolerance[FILTERS] = {1e-5, 1e-5, 3e-5, 1e-5, 4e-3, 1e-5};
-#elif !defined(ANISO_FLOAT_ONLY_ACTIVE) && !defined(ANISO_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64)) && \
-    (!defined(__AVX2__) || defined(ANISO_NO_AVX2)) && (!defined(__FMA__) || defined(ANISO_NO_FMA))
+  {1e-5, 1e-5, 3e-5, 1e-5, 4e-3, 1e-5},
 /* SSE2 without fused multiply-adds (no FMA on the target, or ANISO_NO_FMA with the compiler's contraction off):
    NEAREST, BILINEAR and EWA take the scalar code's operations in the same order, so its values bit for bit. */
-static const double tolerance[FILTERS] = {0.0, 0.0, 3e-5, 1e-5, 0.0, 1e-5};
-#elif !defined(ANISO_FLOAT_ONLY_ACTIVE)
-static const double tolerance[FILTERS] = {1e-5, 1e-5, 3e-5, 1e-5, 1e-5, 1e-5};
-#else
+  {0.0, 0.0, 3e-5, 1e-5, 0.0, 1e-5},
+  {1e-5, 1e-5, 3e-5, 1e-5, 1e-5, 1e-5}, /* the other FMA builds */
 /* The float-only build (ANISO_FLOAT_ONLY) against the double scalar reference, at pixels
    at least 2 pixels in front of the horizon (nearer, a float coordinate keeps no fraction
    under clamp and border, and such pixels are only required to be drawn alike). Its
@@ -57,13 +53,38 @@ static const double tolerance[FILTERS] = {1e-5, 1e-5, 3e-5, 1e-5, 1e-5, 1e-5};
    for BILINEAR (checker edges near the horizon), 1.1e-3 for EWA (a weight bin of its
    table crossed), 1.3e-5 for the others; NEAREST read no other texel there. About 4x
    that allowed, and NEAREST another texel at 0.1 % of the pixels. */
-static const double tolerance[FILTERS] = {1.0, 5e-4, 5e-5, 5e-5, 4e-3, 5e-5};
+  {1.0, 5e-4, 5e-5, 5e-5, 4e-3, 5e-5}};
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
 #define NEAREST_FLIPS 1e-3
 #endif
+/* The tolerances of the path that runs (name: aniso_simd_name()); a dispatched build's paths are those of the
+   single-path builds (SSE2 unfused: its baseline build has no FMA, like the gcc configuration's). */
+static const double *tolerance_of(const char *name) {
+#if defined(ANISO__DISPATCH)
+  return tolerances[strcmp(name, "avx512") == 0 ? TOL_AVX512 : strcmp(name, "avx2") == 0 ? TOL_FUSED : TOL_UNFUSED];
+#else
+  (void)name;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  return tolerances[TOL_FLOAT_ONLY];
+#elif defined(__AVX512F__) && !defined(ANISO_NO_SIMD) && !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
+  return tolerances[TOL_AVX512];
+#elif !defined(ANISO_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64)) && \
+    (!defined(__AVX2__) || defined(ANISO_NO_AVX2)) && (!defined(__FMA__) || defined(ANISO_NO_FMA))
+  return tolerances[TOL_UNFUSED];
+#else
+  return tolerances[TOL_FUSED];
+#endif
+#endif
+}
 static const char *const filter_names[FILTERS] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa", "ewa-fast"};
 
+/* The path the build should run: its compiler's macros say which, or in a dispatched build the environment's
+   ANISO_SIMD (make test runs it with each path the processor has; unset, whatever runs is taken). */
 static const char *expected_build(void) {
-#if defined(ANISO_NO_SIMD) || defined(ANISO_FLOAT_ONLY_ACTIVE)
+#if defined(ANISO__DISPATCH)
+  const char *forced = getenv("ANISO_SIMD");
+  return forced ? forced : aniso_simd_name();
+#elif defined(ANISO_NO_SIMD) || defined(ANISO_FLOAT_ONLY_ACTIVE)
   return "scalar";
 #elif defined(__AVX512F__) && !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
   return "avx512";
@@ -331,6 +352,7 @@ int main(void) {
   double worst[FILTERS] = {0, 0, 0, 0, 0, 0}, maps[3][9];
   int quick = getenv("ANISO_TEST_QUICK") != NULL, m, tx, f, wr, cases = 0, drawn_total = 0;
   const char *name = aniso_simd_name();
+  const double *tolerance = tolerance_of(name);
   CHECK_MSG(strcmp(name, expected_build()) == 0, "aniso_simd_name() is %s, the compiler's macros say %s", name,
             expected_build());
 #if defined(ANISO__SIMD)
