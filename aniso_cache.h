@@ -215,7 +215,8 @@
    bit where a * b + c is not contracted (gcc's -std=c* modes, -ffp-contract=off); where the
    compiler contracts (gcc's GNU modes, clang's default), a pass's code contracts as that build's
    does but the code outside the lanes (the cache's ellipses, the textures) is compiled for SSE2,
-   so the last bits may differ (tests/test_dispatch.c). Between the paths images differ as the
+   so the last bits may differ (tests/test_dispatch.c, clang 14: EWA up to 8.5e-5 of the range, a
+   texel across a weight bin's edge; the other filters within 1e-5). Between the paths images differ as the
    single-path builds do: the tolerances below; where the compiler contracts, the AVX2 and AVX-512
    paths' scalar EWA walk fuses too, and a texel within rounding of a weight bin's edge may take the
    next bin's weight (up to 2.7e-4 of the range from the scalar build: clang 14, tests/test_simd.c).
