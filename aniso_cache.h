@@ -2054,7 +2054,8 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
    every file-scope name the region defines carries the pass's suffix (none in the baseline): the list in
    ANISO__ISA_NAMES below. */
 #if defined(ANISO__PASS) && defined(__clang__) && ANISO__PASS == ANISO__PASS_AVX512
-#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx2,fma"))), apply_to = function)
+#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx2,fma"))), \
+                             apply_to = function)
 #elif defined(ANISO__PASS) && defined(__clang__)
 #pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
 #elif defined(ANISO__PASS) && defined(__GNUC__)

@@ -86,7 +86,8 @@ static double rnd(void) {
 int main(void) {
   static unsigned char bytes[128 * 128 * 4];
   static float floats[64 * 64 * 4];
-  static const double tex[2][8] = {{0.1, 0.1, 2.3, 0.2, 3.1, 5.7, -0.4, 4.9}, {-1.3, -0.7, 2.7, -1.1, 1.9, 2.4, -0.9, 1.6}};
+  static const double tex[2][8] = {{0.1, 0.1, 2.3, 0.2, 3.1, 5.7, -0.4, 4.9},
+                                   {-1.3, -0.7, 2.7, -1.1, 1.9, 2.4, -0.9, 1.6}};
   static const double screen[8] = {-20, 30, W + 30, 5, W + 10, H + 20, -5, H - 5};
   /* For builds that contract a * b + c: test_simd's tolerances of the paths, but EWA's as AVX-512's (the
      cache's ellipses fused in one build and not in the other move a texel across a weight bin's edge: up
