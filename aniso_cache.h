@@ -2051,8 +2051,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #endif
 
 /* A pass's functions are compiled for its instruction set (MSVC compiles any intrinsic without flags), and
-   every file-scope name the region defines carries the pass's suffix (none in the baseline): the list in
-   ANISO__ISA_NAMES below. */
+   every file-scope name the region defines carries the pass's suffix (none in the baseline): the list below. */
 #if defined(ANISO__PASS) && defined(__clang__) && ANISO__PASS == ANISO__PASS_AVX512
 #pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx2,fma"))), \
                              apply_to = function)
@@ -2083,12 +2082,11 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #define ANISO__ISA_CAT(a, b) ANISO__ISA_CAT2(a, b)
 #define ANISO__ISA_CAT2(a, b) a##b
 #endif
-/* ANISO__ISA_NAMES: every function, table, struct tag and typedef this region defines at file scope, outside
-   the parts a pass skips (texture and pyramid, the public functions). Keep it sorted; a name missing is a
-   redefinition error in a dispatched build (make test's gcc and clang configurations), a name the region no
-   longer defines is harmless. */
+/* Every function, table, struct tag and typedef the lane region defines at file scope, outside the parts a
+   pass skips (texture and pyramid, the public functions), renamed per pass. Keep it sorted. A name missing is a
+   redefinition error in a dispatched build (make test's dispatch configurations) unless one pass alone
+   defines it (AVX-512's EWA listing); a name the region no longer defines is harmless. */
 #if defined(ANISO__DISPATCH) && !defined(ANISO__PASS)
-/*ANISO__ISA_NAMES_BEGIN*/
 #define aniso__bilinear ANISO__ISA_NAME(aniso__bilinear)
 #define aniso__bilinear4 ANISO__ISA_NAME(aniso__bilinear4)
 #define aniso__bilinear_at ANISO__ISA_NAME(aniso__bilinear_at)
@@ -2112,12 +2110,19 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #define aniso__ewa_frame_of ANISO__ISA_NAME(aniso__ewa_frame_of)
 #define aniso__ewa_level ANISO__ISA_NAME(aniso__ewa_level)
 #define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
+#define aniso__ewa_list ANISO__ISA_NAME(aniso__ewa_list)
+#define aniso__ewa_list_of ANISO__ISA_NAME(aniso__ewa_list_of)
 #define aniso__ewa_run ANISO__ISA_NAME(aniso__ewa_run)
 #define aniso__ewa_run_packed ANISO__ISA_NAME(aniso__ewa_run_packed)
 #define aniso__ewa_setup ANISO__ISA_NAME(aniso__ewa_setup)
 #define aniso__ewa_shape ANISO__ISA_NAME(aniso__ewa_shape)
 #define aniso__ewa_shape_at ANISO__ISA_NAME(aniso__ewa_shape_at)
+#define aniso__ewa_texels16 ANISO__ISA_NAME(aniso__ewa_texels16)
+#define aniso__ewa_texels32 ANISO__ISA_NAME(aniso__ewa_texels32)
 #define aniso__ewa_walk ANISO__ISA_NAME(aniso__ewa_walk)
+#define aniso__ewa_walk_simd ANISO__ISA_NAME(aniso__ewa_walk_simd)
+#define aniso__ewa_weights ANISO__ISA_NAME(aniso__ewa_weights)
+#define aniso__ewa_wrap ANISO__ISA_NAME(aniso__ewa_wrap)
 #define aniso__filter ANISO__ISA_NAME(aniso__filter)
 #define aniso__filter_anisotropic ANISO__ISA_NAME(aniso__filter_anisotropic)
 #define aniso__filter_chunk ANISO__ISA_NAME(aniso__filter_chunk)
@@ -2205,6 +2210,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #define aniso__row16 ANISO__ISA_NAME(aniso__row16)
 #define aniso__row16_load ANISO__ISA_NAME(aniso__row16_load)
 #define aniso__row16_pair ANISO__ISA_NAME(aniso__row16_pair)
+#define aniso__row16_texel ANISO__ISA_NAME(aniso__row16_texel)
 #define aniso__sample ANISO__ISA_NAME(aniso__sample)
 #define aniso__sample_d ANISO__ISA_NAME(aniso__sample_d)
 #define aniso__sample_n ANISO__ISA_NAME(aniso__sample_n)
@@ -2309,7 +2315,6 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #define aniso__wrap_index ANISO__ISA_NAME(aniso__wrap_index)
 #define aniso__wrap_ok ANISO__ISA_NAME(aniso__wrap_ok)
 #define aniso__wrap_run ANISO__ISA_NAME(aniso__wrap_run)
-/*ANISO__ISA_NAMES_END*/
 #endif
 
 /* The public calls that reach the lanes go through the chosen pass's entries (RUNTIME DISPATCH), else
