@@ -2065,10 +2065,16 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #pragma GCC target("avx2,fma")
 #endif
 #endif
-#if defined(ANISO__AVX512) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
-/* gcc bug 105593: g++'s own _mm512_undefined_pd, inlined, warns "may be used uninitialized" */
+#if defined(ANISO__AVX512) && defined(__GNUC__) && !defined(__clang__)
+/* gcc's own AVX-512 intrinsics warn: g++ 12's _mm512_undefined_pd, inlined, "may be used uninitialized" (gcc
+   bug 105593); at -O0, where some are macros, their casts' sign conversions */
 #pragma GCC diagnostic push
+#if __GNUC__ < 13
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#if !defined(__OPTIMIZE__)
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#endif
 #endif
 #if defined(ANISO__DISPATCH)
 #if !defined(ANISO__PASS)
@@ -6658,7 +6664,7 @@ ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int
 #elif defined(ANISO__PASS) && defined(__GNUC__)
 #pragma GCC pop_options
 #endif
-#if defined(ANISO__AVX512) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#if defined(ANISO__AVX512) && defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
 #if defined(ANISO__PASS) /* the names of the push list at the top of the "SIMD" section */
