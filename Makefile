@@ -313,7 +313,7 @@ BENCH_BINS     = $(addprefix $(BENCH_DIR)/coeffs-,$(BENCH_BUILDS)) $(BENCH_DIR)/
 # The pipeline in four builds in one process (bench_builds.c): one object per build.
 BENCH_UNITS    = scalar portable avx2 native
 UNIT_scalar    = -O2 -DANISO_NO_SIMD
-UNIT_portable  = -O2
+UNIT_portable  = -O2 -DANISO_NO_DISPATCH # SSE2 alone: a plain -O2 build dispatches (SIMD in the header)
 UNIT_avx2      = -O2 -mavx2 -mfma
 UNIT_native    = -O3 -march=native
 

@@ -1,5 +1,5 @@
 /* The filtering pipeline built four ways, side by side in one process: scalar
-   (-O2 -DANISO_NO_SIMD), portable (-O2: SSE2 on x86-64), AVX2 (-O2 -mavx2 -mfma) and
+   (-O2 -DANISO_NO_SIMD), portable (-O2 -DANISO_NO_DISPATCH: SSE2 on x86-64), AVX2 (-O2 -mavx2 -mfma) and
    native (-O3 -march=native), each unit a private copy of the library (bench_units.h).
    The bench scene (ground plane, horizon at 30 % of the height, the 1024 x 1024 RGBA8
    texture stored at 16 bits a channel, max anisotropy 8, float separable cache) at
