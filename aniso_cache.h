@@ -2221,11 +2221,67 @@ ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { vst1_s32(o, vmovn_
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { vst1_f32(o, vcvt_f32_f64(a)); }
 #endif
 
+/* The left-pack order of a mask of up to 8 lanes (aniso__vf_pack where there is no compress instruction):
+   entry m holds the numbers of m's set lanes, lowest first, 3 bits each from bit 0 (the rest 0), and their
+   count in bits 24-27. */
+#if defined(ANISO__SIMD)
+ANISO__PRIVATE const uint32_t aniso__pack_order[256] = {
+    0x0000000, 0x1000000, 0x1000001, 0x2000008, 0x1000002, 0x2000010, 0x2000011, 0x3000088, 0x1000003, 0x2000018,
+    0x2000019, 0x30000c8, 0x200001a, 0x30000d0, 0x30000d1, 0x4000688, 0x1000004, 0x2000020, 0x2000021, 0x3000108,
+    0x2000022, 0x3000110, 0x3000111, 0x4000888, 0x2000023, 0x3000118, 0x3000119, 0x40008c8, 0x300011a, 0x40008d0,
+    0x40008d1, 0x5004688, 0x1000005, 0x2000028, 0x2000029, 0x3000148, 0x200002a, 0x3000150, 0x3000151, 0x4000a88,
+    0x200002b, 0x3000158, 0x3000159, 0x4000ac8, 0x300015a, 0x4000ad0, 0x4000ad1, 0x5005688, 0x200002c, 0x3000160,
+    0x3000161, 0x4000b08, 0x3000162, 0x4000b10, 0x4000b11, 0x5005888, 0x3000163, 0x4000b18, 0x4000b19, 0x50058c8,
+    0x4000b1a, 0x50058d0, 0x50058d1, 0x602c688, 0x1000006, 0x2000030, 0x2000031, 0x3000188, 0x2000032, 0x3000190,
+    0x3000191, 0x4000c88, 0x2000033, 0x3000198, 0x3000199, 0x4000cc8, 0x300019a, 0x4000cd0, 0x4000cd1, 0x5006688,
+    0x2000034, 0x30001a0, 0x30001a1, 0x4000d08, 0x30001a2, 0x4000d10, 0x4000d11, 0x5006888, 0x30001a3, 0x4000d18,
+    0x4000d19, 0x50068c8, 0x4000d1a, 0x50068d0, 0x50068d1, 0x6034688, 0x2000035, 0x30001a8, 0x30001a9, 0x4000d48,
+    0x30001aa, 0x4000d50, 0x4000d51, 0x5006a88, 0x30001ab, 0x4000d58, 0x4000d59, 0x5006ac8, 0x4000d5a, 0x5006ad0,
+    0x5006ad1, 0x6035688, 0x30001ac, 0x4000d60, 0x4000d61, 0x5006b08, 0x4000d62, 0x5006b10, 0x5006b11, 0x6035888,
+    0x4000d63, 0x5006b18, 0x5006b19, 0x60358c8, 0x5006b1a, 0x60358d0, 0x60358d1, 0x71ac688, 0x1000007, 0x2000038,
+    0x2000039, 0x30001c8, 0x200003a, 0x30001d0, 0x30001d1, 0x4000e88, 0x200003b, 0x30001d8, 0x30001d9, 0x4000ec8,
+    0x30001da, 0x4000ed0, 0x4000ed1, 0x5007688, 0x200003c, 0x30001e0, 0x30001e1, 0x4000f08, 0x30001e2, 0x4000f10,
+    0x4000f11, 0x5007888, 0x30001e3, 0x4000f18, 0x4000f19, 0x50078c8, 0x4000f1a, 0x50078d0, 0x50078d1, 0x603c688,
+    0x200003d, 0x30001e8, 0x30001e9, 0x4000f48, 0x30001ea, 0x4000f50, 0x4000f51, 0x5007a88, 0x30001eb, 0x4000f58,
+    0x4000f59, 0x5007ac8, 0x4000f5a, 0x5007ad0, 0x5007ad1, 0x603d688, 0x30001ec, 0x4000f60, 0x4000f61, 0x5007b08,
+    0x4000f62, 0x5007b10, 0x5007b11, 0x603d888, 0x4000f63, 0x5007b18, 0x5007b19, 0x603d8c8, 0x5007b1a, 0x603d8d0,
+    0x603d8d1, 0x71ec688, 0x200003e, 0x30001f0, 0x30001f1, 0x4000f88, 0x30001f2, 0x4000f90, 0x4000f91, 0x5007c88,
+    0x30001f3, 0x4000f98, 0x4000f99, 0x5007cc8, 0x4000f9a, 0x5007cd0, 0x5007cd1, 0x603e688, 0x30001f4, 0x4000fa0,
+    0x4000fa1, 0x5007d08, 0x4000fa2, 0x5007d10, 0x5007d11, 0x603e888, 0x4000fa3, 0x5007d18, 0x5007d19, 0x603e8c8,
+    0x5007d1a, 0x603e8d0, 0x603e8d1, 0x71f4688, 0x30001f5, 0x4000fa8, 0x4000fa9, 0x5007d48, 0x4000faa, 0x5007d50,
+    0x5007d51, 0x603ea88, 0x4000fab, 0x5007d58, 0x5007d59, 0x603eac8, 0x5007d5a, 0x603ead0, 0x603ead1, 0x71f5688,
+    0x4000fac, 0x5007d60, 0x5007d61, 0x603eb08, 0x5007d62, 0x603eb10, 0x603eb11, 0x71f5888, 0x5007d63, 0x603eb18,
+    0x603eb19, 0x71f58c8, 0x603eb1a, 0x71f58d0, 0x71f58d1, 0x8fac688
+};
+#endif
+
+#if defined(ANISO__SSE2)
+/* 16-bit texels p[0..3] as two rows of 16 bytes, (p[0], p[1]) and (p[2], p[3]) (texels4_16's loads). */
+ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m128i *t01, __m128i *t23) {
+  if (pairs) {
+    *t01 = _mm_loadu_si128((const __m128i *)(const void *)p[0]);
+    *t23 = _mm_loadu_si128((const __m128i *)(const void *)p[2]);
+    return;
+  }
+  *t01 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)p[0]),
+                            _mm_loadl_epi64((const __m128i *)(const void *)p[1]));
+  *t23 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)p[2]),
+                            _mm_loadl_epi64((const __m128i *)(const void *)p[3]));
+}
+#endif
+
 /* aniso__vf: floats, ANISO__VF lanes (16 AVX-512, 8 AVX2, 4 SSE2 and NEON: twice
    aniso__vd's), for the phases that float's precision serves (TRILINEAR's kernel, the
-   probe filters' taps); aniso__mf: a mask of lanes. madd fuses where aniso__v4_madd
-   does; store4 interleaves four vectors, o[4 j + k] lane j of the k-th (a lane's four
-   values beside each other). */
+   probe filters' taps, EWA's listed walk); aniso__mf: a mask of lanes; aniso__vi: as many
+   ints. madd fuses where aniso__v4_madd does; store4 interleaves four vectors, o[4 j + k]
+   lane j of the k-th (a lane's four values beside each other). Texel-wise (a texel's four
+   channels in four lanes, plain loads, no gather): texels and texels16 (16 bits widened) read
+   the ANISO__VF / 4 texels x + at[j]; texels4_16 texels p[0..3] into 16 / ANISO__VF vectors,
+   o[j] holding texels j ANISO__VF / 4 on (pairs: p[1], p[3] lie right after p[0], p[2], each
+   pair one load); spread4 gives lane r ANISO__VF / 4 + j of a to lanes 4 j .. 4 j + 3 (the
+   weights of the r-th vector of texels; load_quad puts four floats in lanes 0-3); fold4 sums
+   the groups of four lanes, halves first. vi_most: the largest lane; pack: the lanes of m
+   left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes. */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VF 16
 typedef __m512 aniso__vf;
@@ -2302,6 +2358,53 @@ ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__v
 ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) {
   _mm256_storeu_si256((__m256i *)(void *)o, _mm512_cvtepi32_epi16(_mm512_cvttps_epi32(a)));
 }
+/* aniso__vi: ints, as many as aniso__vf's lanes (their masks are aniso__mf) */
+typedef __m512i aniso__vi;
+ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm512_set1_epi32(x); }
+ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15); }
+ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm512_add_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm512_sub_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return _mm512_mullo_epi32(a, b); }
+ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm512_cmpgt_epi32_mask(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) { return _mm512_mask_blend_epi32(m, b, a); }
+ANISO__INLINE int aniso__vi_most(aniso__vi a) { return _mm512_reduce_max_epi32(a); }
+ANISO__INLINE aniso__vi aniso__vf_int(aniso__vf a) { return _mm512_cvttps_epi32(a); }
+ANISO__INLINE aniso__vf aniso__vi_float(aniso__vi a) { return _mm512_cvtepi32_ps(a); }
+ANISO__INLINE int aniso__mf_count(aniso__mf m) { return (int)_mm_popcnt_u32(m); }
+ANISO__INLINE void aniso__vf_pack(float *o, aniso__mf m, aniso__vf a) { _mm512_storeu_ps(o, _mm512_maskz_compress_ps(m, a)); }
+ANISO__INLINE void aniso__vi_pack(int *o, aniso__mf m, aniso__vi a) {
+  _mm512_storeu_si512((void *)o, _mm512_maskz_compress_epi32(m, a));
+}
+ANISO__INLINE float aniso__vf_total(aniso__vf a) { return _mm512_reduce_add_ps(a); }
+ANISO__INLINE aniso__vf aniso__vf_load_quad(const float *p) { return _mm512_castps128_ps512(_mm_loadu_ps(p)); }
+ANISO__INLINE aniso__vf aniso__vf_spread4(aniso__vf a, int r) {
+  return _mm512_permutexvar_ps(_mm512_add_epi32(_mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3),
+                                                _mm512_set1_epi32(4 * r)), a);
+}
+ANISO__INLINE aniso__v4 aniso__vf_fold4(aniso__vf a) {
+  __m256 half = _mm256_add_ps(_mm512_castps512_ps256(a), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(a), 1)));
+  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
+}
+ANISO__INLINE aniso__vf aniso__vf_texels(const float *x, const int *at) {
+  __m256 t01 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(x + at[0])), _mm_loadu_ps(x + at[1]), 1);
+  __m256 t23 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(x + at[2])), _mm_loadu_ps(x + at[3]), 1);
+  return _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(t01)), _mm256_castps_pd(t23), 1));
+}
+ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pairs, aniso__vf *o) {
+  __m128i t01, t23;
+  aniso__rows16(p, pairs, &t01, &t23);
+  o[0] = _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(t01), t23, 1)));
+}
+ANISO__INLINE aniso__vf aniso__vf_texels16(const unsigned short *x, const int *at) {
+  const unsigned short *p[4];
+  aniso__vf o;
+  p[0] = x + at[0];
+  p[1] = x + at[1];
+  p[2] = x + at[2];
+  p[3] = x + at[3];
+  aniso__vf_texels4_16(p, 0, &o);
+  return o;
+}
 #elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
 #define ANISO__VF 8
 typedef __m256 aniso__vf;
@@ -2374,6 +2477,59 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in
   __m256i i = _mm256_cvttps_epi32(a), packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(i, i), 0x08);
   _mm_storeu_si128((__m128i *)(void *)o, _mm256_castsi256_si128(packed));
 }
+typedef __m256i aniso__vi;
+ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm256_set1_epi32(x); }
+ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
+ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm256_add_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm256_sub_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return _mm256_mullo_epi32(a, b); }
+ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm256_castsi256_ps(_mm256_cmpgt_epi32(a, b)); }
+ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) {
+  return _mm256_castps_si256(_mm256_blendv_ps(_mm256_castsi256_ps(b), _mm256_castsi256_ps(a), m));
+}
+ANISO__INLINE int aniso__vi_most(aniso__vi a) {
+  __m128i m = _mm_max_epi32(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1));
+  m = _mm_max_epi32(m, _mm_shuffle_epi32(m, 0x4e));
+  return _mm_cvtsi128_si32(_mm_max_epi32(m, _mm_shuffle_epi32(m, 0xb1)));
+}
+ANISO__INLINE aniso__vi aniso__vf_int(aniso__vf a) { return _mm256_cvttps_epi32(a); }
+ANISO__INLINE aniso__vf aniso__vi_float(aniso__vi a) { return _mm256_cvtepi32_ps(a); }
+ANISO__INLINE int aniso__mf_count(aniso__mf m) { return (int)(aniso__pack_order[_mm256_movemask_ps(m)] >> 24); }
+ANISO__INLINE __m256i aniso__pack_lanes(aniso__mf m) { /* permutevar8x32 reads an index's low 3 bits only */
+  return _mm256_srlv_epi32(_mm256_set1_epi32((int)aniso__pack_order[_mm256_movemask_ps(m)]),
+                           _mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21));
+}
+ANISO__INLINE void aniso__vf_pack(float *o, aniso__mf m, aniso__vf a) {
+  _mm256_storeu_ps(o, _mm256_permutevar8x32_ps(a, aniso__pack_lanes(m)));
+}
+ANISO__INLINE void aniso__vi_pack(int *o, aniso__mf m, aniso__vi a) {
+  _mm256_storeu_si256((__m256i *)(void *)o, _mm256_permutevar8x32_epi32(a, aniso__pack_lanes(m)));
+}
+ANISO__INLINE float aniso__vf_total(aniso__vf a) {
+  __m128 h = _mm_add_ps(_mm256_castps256_ps128(a), _mm256_extractf128_ps(a, 1));
+  h = _mm_add_ps(h, _mm_movehl_ps(h, h));
+  return _mm_cvtss_f32(_mm_add_ss(h, _mm_shuffle_ps(h, h, 0x55)));
+}
+ANISO__INLINE aniso__vf aniso__vf_load_quad(const float *p) { return _mm256_castps128_ps256(_mm_loadu_ps(p)); }
+ANISO__INLINE aniso__vf aniso__vf_spread4(aniso__vf a, int r) {
+  return _mm256_permutevar8x32_ps(a, _mm256_add_epi32(_mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1), _mm256_set1_epi32(2 * r)));
+}
+ANISO__INLINE aniso__v4 aniso__vf_fold4(aniso__vf a) {
+  return _mm_add_ps(_mm256_castps256_ps128(a), _mm256_extractf128_ps(a, 1));
+}
+ANISO__INLINE aniso__vf aniso__vf_texels(const float *x, const int *at) {
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(x + at[0])), _mm_loadu_ps(x + at[1]), 1);
+}
+ANISO__INLINE aniso__vf aniso__vf_texels16(const unsigned short *x, const int *at) {
+  return _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm_unpacklo_epi64(
+      _mm_loadl_epi64((const __m128i *)(const void *)(x + at[0])), _mm_loadl_epi64((const __m128i *)(const void *)(x + at[1])))));
+}
+ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pairs, aniso__vf *o) {
+  __m128i t01, t23;
+  aniso__rows16(p, pairs, &t01, &t23);
+  o[0] = _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(t01));
+  o[1] = _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(t23));
+}
 #elif defined(ANISO__SSE2)
 #define ANISO__VF 4
 typedef __m128 aniso__vf;
@@ -2440,6 +2596,73 @@ ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__v
 ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in [0, 65535]: signed packs, 2^15 off */
   __m128i i = _mm_sub_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(32768));
   _mm_storel_epi64((__m128i *)(void *)o, _mm_xor_si128(_mm_packs_epi32(i, i), _mm_set1_epi16(-32768)));
+}
+typedef __m128i aniso__vi;
+ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm_set1_epi32(x); }
+ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm_setr_epi32(0, 1, 2, 3); }
+ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm_add_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm_sub_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { /* the low 32 bits: lanes 0, 2 then 1, 3 */
+  __m128i even = _mm_mul_epu32(a, b), odd = _mm_mul_epu32(_mm_srli_epi64(a, 32), _mm_srli_epi64(b, 32));
+  return _mm_unpacklo_epi32(_mm_shuffle_epi32(even, 0x08), _mm_shuffle_epi32(odd, 0x08));
+}
+ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm_castsi128_ps(_mm_cmpgt_epi32(a, b)); }
+ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) {
+  return _mm_castps_si128(aniso__vf_select(m, _mm_castsi128_ps(a), _mm_castsi128_ps(b)));
+}
+ANISO__INLINE int aniso__vi_most(aniso__vi a) {
+  __m128i m = aniso__vi_select(aniso__vi_gt(a, _mm_shuffle_epi32(a, 0x4e)), a, _mm_shuffle_epi32(a, 0x4e));
+  return _mm_cvtsi128_si32(aniso__vi_select(aniso__vi_gt(m, _mm_shuffle_epi32(m, 0xb1)), m, _mm_shuffle_epi32(m, 0xb1)));
+}
+ANISO__INLINE aniso__vi aniso__vf_int(aniso__vf a) { return _mm_cvttps_epi32(a); }
+ANISO__INLINE aniso__vf aniso__vi_float(aniso__vi a) { return _mm_cvtepi32_ps(a); }
+ANISO__INLINE int aniso__mf_count(aniso__mf m) { return (int)(aniso__pack_order[_mm_movemask_ps(m)] >> 24); }
+ANISO__INLINE void aniso__vf_pack(float *o, aniso__mf m, aniso__vf a) { /* no variable shuffle: lane by lane */
+  float lane[4];
+  uint32_t order = aniso__pack_order[_mm_movemask_ps(m)];
+  _mm_storeu_ps(lane, a);
+  o[0] = lane[order & 3];
+  o[1] = lane[(order >> 3) & 3];
+  o[2] = lane[(order >> 6) & 3];
+  o[3] = lane[(order >> 9) & 3];
+}
+ANISO__INLINE void aniso__vi_pack(int *o, aniso__mf m, aniso__vi a) {
+  int lane[4];
+  uint32_t order = aniso__pack_order[_mm_movemask_ps(m)];
+  _mm_storeu_si128((__m128i *)(void *)lane, a);
+  o[0] = lane[order & 3];
+  o[1] = lane[(order >> 3) & 3];
+  o[2] = lane[(order >> 6) & 3];
+  o[3] = lane[(order >> 9) & 3];
+}
+ANISO__INLINE float aniso__vf_total(aniso__vf a) {
+  __m128 h = _mm_add_ps(a, _mm_movehl_ps(a, a));
+  return _mm_cvtss_f32(_mm_add_ss(h, _mm_shuffle_ps(h, h, 0x55)));
+}
+ANISO__INLINE aniso__vf aniso__vf_load_quad(const float *p) { return _mm_loadu_ps(p); }
+ANISO__INLINE aniso__vf aniso__vf_spread4(aniso__vf a, int r) { /* lane r everywhere (r a constant at each call) */
+  switch (r) {
+  case 0: return _mm_shuffle_ps(a, a, 0x00);
+  case 1: return _mm_shuffle_ps(a, a, 0x55);
+  case 2: return _mm_shuffle_ps(a, a, 0xaa);
+  default: return _mm_shuffle_ps(a, a, 0xff);
+  }
+}
+ANISO__INLINE aniso__v4 aniso__vf_fold4(aniso__vf a) { return a; }
+ANISO__INLINE aniso__vf aniso__vf_texels(const float *x, const int *at) { return _mm_loadu_ps(x + at[0]); }
+ANISO__INLINE aniso__vf aniso__vf_widen16(__m128i a, int high) { /* four of a's 16-bit lanes, to float */
+  return _mm_cvtepi32_ps(high ? _mm_unpackhi_epi16(a, _mm_setzero_si128()) : _mm_unpacklo_epi16(a, _mm_setzero_si128()));
+}
+ANISO__INLINE aniso__vf aniso__vf_texels16(const unsigned short *x, const int *at) {
+  return aniso__vf_widen16(_mm_loadl_epi64((const __m128i *)(const void *)(x + at[0])), 0);
+}
+ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pairs, aniso__vf *o) {
+  __m128i t01, t23;
+  aniso__rows16(p, pairs, &t01, &t23);
+  o[0] = aniso__vf_widen16(t01, 0);
+  o[1] = aniso__vf_widen16(t01, 1);
+  o[2] = aniso__vf_widen16(t23, 0);
+  o[3] = aniso__vf_widen16(t23, 1);
 }
 #elif defined(ANISO__NEON)
 #define ANISO__VF 4
@@ -2508,9 +2731,65 @@ ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__v
   vst1q_u8(o, vcombine_u8(px.val[0], px.val[1]));
 }
 ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { vst1_u16(o, vmovn_u32(vcvtq_u32_f32(a))); }
+typedef int32x4_t aniso__vi;
+ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return vdupq_n_s32(x); }
+ANISO__INLINE aniso__vi aniso__vi_iota(void) {
+  static const int32_t iota[4] = {0, 1, 2, 3};
+  return vld1q_s32(iota);
+}
+ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return vaddq_s32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return vsubq_s32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return vmulq_s32(a, b); }
+ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return vcgtq_s32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) { return vbslq_s32(m, a, b); }
+ANISO__INLINE int aniso__vi_most(aniso__vi a) { return vmaxvq_s32(a); }
+ANISO__INLINE aniso__vi aniso__vf_int(aniso__vf a) { return vcvtq_s32_f32(a); }
+ANISO__INLINE aniso__vf aniso__vi_float(aniso__vi a) { return vcvtq_f32_s32(a); }
+ANISO__INLINE int aniso__mf_count(aniso__mf m) { return (int)vaddvq_u32(vshrq_n_u32(m, 31)); }
+ANISO__INLINE uint8x16_t aniso__pack_bytes(aniso__mf m) { /* the packed lanes' bytes, for vqtbl1q_u8 */
+  static const int32_t shift[4] = {0, -3, -6, -9};
+  uint32x4_t lane = vandq_u32(vshlq_u32(vdupq_n_u32(aniso__pack_order[aniso__mf_bits(m)]), vld1q_s32(shift)),
+                              vdupq_n_u32(3u));
+  return vreinterpretq_u8_u32(vmlaq_n_u32(vdupq_n_u32(0x03020100u), lane, 0x04040404u));
+}
+ANISO__INLINE void aniso__vf_pack(float *o, aniso__mf m, aniso__vf a) {
+  vst1q_f32(o, vreinterpretq_f32_u8(vqtbl1q_u8(vreinterpretq_u8_f32(a), aniso__pack_bytes(m))));
+}
+ANISO__INLINE void aniso__vi_pack(int *o, aniso__mf m, aniso__vi a) {
+  vst1q_s32(o, vreinterpretq_s32_u8(vqtbl1q_u8(vreinterpretq_u8_s32(a), aniso__pack_bytes(m))));
+}
+ANISO__INLINE float aniso__vf_total(aniso__vf a) { return vaddvq_f32(a); }
+ANISO__INLINE aniso__vf aniso__vf_load_quad(const float *p) { return vld1q_f32(p); }
+ANISO__INLINE aniso__vf aniso__vf_spread4(aniso__vf a, int r) { /* lane r everywhere (r a constant at each call) */
+  switch (r) {
+  case 0: return vdupq_laneq_f32(a, 0);
+  case 1: return vdupq_laneq_f32(a, 1);
+  case 2: return vdupq_laneq_f32(a, 2);
+  default: return vdupq_laneq_f32(a, 3);
+  }
+}
+ANISO__INLINE aniso__v4 aniso__vf_fold4(aniso__vf a) { return a; }
+ANISO__INLINE aniso__vf aniso__vf_texels(const float *x, const int *at) { return vld1q_f32(x + at[0]); }
+ANISO__INLINE aniso__vf aniso__vf_texels16(const unsigned short *x, const int *at) {
+  return vcvtq_f32_u32(vmovl_u16(vld1_u16(x + at[0])));
+}
+ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pairs, aniso__vf *o) {
+  uint16x8_t t01, t23;
+  if (pairs) {
+    t01 = vld1q_u16(p[0]);
+    t23 = vld1q_u16(p[2]);
+  } else {
+    t01 = vcombine_u16(vld1_u16(p[0]), vld1_u16(p[1]));
+    t23 = vcombine_u16(vld1_u16(p[2]), vld1_u16(p[3]));
+  }
+  o[0] = vcvtq_f32_u32(vmovl_u16(vget_low_u16(t01)));
+  o[1] = vcvtq_f32_u32(vmovl_u16(vget_high_u16(t01)));
+  o[2] = vcvtq_f32_u32(vmovl_u16(vget_low_u16(t23)));
+  o[3] = vcvtq_f32_u32(vmovl_u16(vget_high_u16(t23)));
+}
 #endif
 
-/* The probes' 16-bit taps (aniso__probe_read): SIMD builds only. */
+/* The lane wrap and reduction: SIMD builds only. */
 #if defined(ANISO__SIMD)
 /* The lane wrap, one body for double lanes (aniso__vd_wrap2) and float lanes (aniso__vf_wrap2):
    integer-valued lanes x and x + 1 onto 0..n-1 as aniso__wrap_index puts them (exact while
@@ -2557,83 +2836,6 @@ ANISO__INLINE aniso__vd aniso__vd_period(aniso__vd x, aniso_wrap mode) {
     return aniso__vd_sub(x, aniso__vd_mul(aniso__vd_set1(2.0), aniso__vd_floor(aniso__vd_mul(aniso__vd_set1(0.5), x))));
   return mode == ANISO_WRAP_REPEAT ? aniso__vd_sub(x, aniso__vd_floor(x)) : x;
 }
-
-/* A probe's four taps of 16-bit texels times their weights (w: the four), summed over
-   probes: each row's two texels in one 16-byte row (aniso__row16: one load where they
-   lie beside each other, else two 8-byte loads); with AVX-512 the four taps fill one
-   register, with AVX2 two, else four aniso__v4. */
-#if defined(ANISO__SSE2)
-typedef __m128i aniso__row16;
-ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return _mm_loadu_si128((const __m128i *)(const void *)p); }
-ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
-  return _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)p), _mm_loadl_epi64((const __m128i *)(const void *)q));
-}
-#else
-typedef uint16x8_t aniso__row16;
-ANISO__INLINE aniso__row16 aniso__row16_load(const unsigned short *p) { return vld1q_u16(p); }
-ANISO__INLINE aniso__row16 aniso__row16_pair(const unsigned short *p, const unsigned short *q) {
-  return vcombine_u16(vld1_u16(p), vld1_u16(q));
-}
-#endif
-#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
-typedef __m512 aniso__taps4;
-ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) { return _mm512_setzero_ps(); }
-ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
-  __m512 x = _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(row0), row1, 1)));
-  __m512 each = _mm512_permutexvar_ps(_mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0),
-                                      _mm512_castps128_ps512(_mm_loadu_ps(w)));
-  return aniso__vf_madd(x, each, sum);
-}
-ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
-  __m256 half = _mm256_add_ps(_mm512_castps512_ps256(sum), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(sum), 1)));
-  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
-}
-#elif defined(ANISO__AVX2) && defined(ANISO__SSE2)
-typedef struct aniso__taps4 { __m256 top, bottom; } aniso__taps4;
-ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
-  aniso__taps4 z;
-  z.top = z.bottom = _mm256_setzero_ps();
-  return z;
-}
-ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
-  __m256 each = _mm256_castps128_ps256(_mm_loadu_ps(w));
-  sum.top = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row0)),
-                           _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1)), sum.top);
-  sum.bottom = aniso__vf_madd(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(row1)),
-                              _mm256_permutevar8x32_ps(each, _mm256_setr_epi32(2, 2, 2, 2, 3, 3, 3, 3)), sum.bottom);
-  return sum;
-}
-ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
-  __m256 half = _mm256_add_ps(sum.top, sum.bottom);
-  return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
-}
-#else
-typedef struct aniso__taps4 { aniso__v4 tap[4]; } aniso__taps4;
-ANISO__INLINE aniso__taps4 aniso__taps4_zero(void) {
-  aniso__taps4 z;
-  z.tap[0] = z.tap[1] = z.tap[2] = z.tap[3] = aniso__v4_set1(0.0f);
-  return z;
-}
-#if defined(ANISO__SSE2)
-ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
-  return _mm_cvtepi32_ps(second ? _mm_unpackhi_epi16(row, _mm_setzero_si128()) : _mm_unpacklo_epi16(row, _mm_setzero_si128()));
-}
-#else
-ANISO__INLINE aniso__v4 aniso__row16_texel(aniso__row16 row, int second) {
-  return vcvtq_f32_u32(vmovl_u16(second ? vget_high_u16(row) : vget_low_u16(row)));
-}
-#endif
-ANISO__INLINE aniso__taps4 aniso__taps4_add16(aniso__taps4 sum, aniso__row16 row0, aniso__row16 row1, const float *w) {
-  sum.tap[0] = aniso__v4_madd(aniso__row16_texel(row0, 0), aniso__v4_set1(w[0]), sum.tap[0]);
-  sum.tap[1] = aniso__v4_madd(aniso__row16_texel(row0, 1), aniso__v4_set1(w[1]), sum.tap[1]);
-  sum.tap[2] = aniso__v4_madd(aniso__row16_texel(row1, 0), aniso__v4_set1(w[2]), sum.tap[2]);
-  sum.tap[3] = aniso__v4_madd(aniso__row16_texel(row1, 1), aniso__v4_set1(w[3]), sum.tap[3]);
-  return sum;
-}
-ANISO__INLINE aniso__v4 aniso__taps4_sum(aniso__taps4 sum) {
-  return aniso__v4_add(aniso__v4_add(sum.tap[0], sum.tap[2]), aniso__v4_add(sum.tap[1], sum.tap[3]));
-}
-#endif
 
 #endif
 
@@ -4986,10 +5188,11 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
 }
 
 /* One probe's taps on level L (tap: its texel numbers, a lane's, ANISO__VF apart; w:
-   their weights): 16-bit storage into *quad (aniso__taps4), the others a texel at a
-   time into part, a sum a tap so that the multiply-adds do not wait on each other. */
+   their weights): 16-bit storage into quad (16 / ANISO__VF vectors of the four, texels4_16's), the
+   others a texel at a time into part, a sum a tap so that the multiply-adds do not wait on
+   each other. */
 ANISO__INLINE void aniso__probe_read(const aniso__level *L, int sixteen, int spread, const int *tap, const float *w,
-                                     aniso__taps4 *quad, aniso__v4 *part) {
+                                     aniso__vf *quad, aniso__v4 *part) {
   size_t k0 = 4 * (size_t)tap[0], k1 = k0 + 4, k2 = k0 + 4 * (size_t)L->w, k3 = k2 + 4;
   if (spread) {
     k1 = 4 * (size_t)tap[ANISO__VF];
@@ -4997,15 +5200,32 @@ ANISO__INLINE void aniso__probe_read(const aniso__level *L, int sixteen, int spr
     k3 = 4 * (size_t)tap[3 * ANISO__VF];
   }
   if (sixteen) {
-    const unsigned short *x = L->texels16;
-    *quad = spread ? aniso__taps4_add16(*quad, aniso__row16_pair(x + k0, x + k1), aniso__row16_pair(x + k2, x + k3), w)
-                   : aniso__taps4_add16(*quad, aniso__row16_load(x + k0), aniso__row16_load(x + k2), w);
+    const unsigned short *x = L->texels16, *at[4];
+    aniso__vf each = aniso__vf_load_quad(w), taps[4];
+    at[0] = x + k0;
+    at[1] = x + k1;
+    at[2] = x + k2;
+    at[3] = x + k3;
+    aniso__vf_texels4_16(at, !spread, taps);
+    quad[0] = aniso__vf_madd(taps[0], aniso__vf_spread4(each, 0), quad[0]);
+    if (ANISO__VF < 16) quad[1] = aniso__vf_madd(taps[1], aniso__vf_spread4(each, 1), quad[1]);
+    if (ANISO__VF < 8) {
+      quad[2] = aniso__vf_madd(taps[2], aniso__vf_spread4(each, 2), quad[2]);
+      quad[3] = aniso__vf_madd(taps[3], aniso__vf_spread4(each, 3), quad[3]);
+    }
     return;
   }
   part[0] = aniso__v4_madd(aniso__texel_at(L, k0), aniso__v4_set1(w[0]), part[0]);
   part[1] = aniso__v4_madd(aniso__texel_at(L, k1), aniso__v4_set1(w[1]), part[1]);
   part[2] = aniso__v4_madd(aniso__texel_at(L, k2), aniso__v4_set1(w[2]), part[2]);
   part[3] = aniso__v4_madd(aniso__texel_at(L, k3), aniso__v4_set1(w[3]), part[3]);
+}
+
+/* The four taps' sum of aniso__probe_read's quad: (tap 0 + tap 2) + (tap 1 + tap 3), the
+   vectors folded in halves, then their lanes (fold4). */
+ANISO__INLINE aniso__v4 aniso__probe_quad_sum(const aniso__vf *quad) {
+  if (ANISO__VF < 8) return aniso__vf_fold4(aniso__vf_add(aniso__vf_add(quad[0], quad[2]), aniso__vf_add(quad[1], quad[3])));
+  return aniso__vf_fold4(ANISO__VF < 16 ? aniso__vf_add(quad[0], quad[1]) : quad[0]);
 }
 
 /* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
@@ -5016,26 +5236,26 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int s
                                       int lane, int first, int end, int levels, int (*at)[4][ANISO__VF],
                                       float (*wt)[4 * ANISO__VF], aniso__v4 *sum) {
   const aniso__level *L0 = &t->level[G->level[0][lane]], *L1 = &t->level[G->level[1][lane]];
-  aniso__taps4 quad[2];
+  aniso__vf quad[2][4];
   aniso__v4 part[2][4];
   int i, k;
   for (k = 0; k < 2; k++) {
-    quad[k] = aniso__taps4_zero();
+    quad[k][0] = quad[k][1] = quad[k][2] = quad[k][3] = aniso__vf_set1(0.0f);
     part[k][0] = part[k][1] = part[k][2] = part[k][3] = aniso__v4_set1(0.0f);
   }
   if (L1 != L0) { /* two levels, so levels is 2 */
     for (i = first; i < end; i++) {
-      aniso__probe_read(L0, sixteen, spread, at[2 * (i - first)][0] + lane, wt[2 * (i - first)] + 4 * lane, &quad[0], part[0]);
-      aniso__probe_read(L1, sixteen, spread, at[2 * (i - first) + 1][0] + lane, wt[2 * (i - first) + 1] + 4 * lane, &quad[1],
+      aniso__probe_read(L0, sixteen, spread, at[2 * (i - first)][0] + lane, wt[2 * (i - first)] + 4 * lane, quad[0], part[0]);
+      aniso__probe_read(L1, sixteen, spread, at[2 * (i - first) + 1][0] + lane, wt[2 * (i - first) + 1] + 4 * lane, quad[1],
                         part[1]);
     }
   } else {
     for (i = first; i < end; i++)
-      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane, &quad[0],
+      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane, quad[0],
                         part[0]);
   }
   if (sixteen) {
-    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__taps4_sum(quad[0]), aniso__taps4_sum(quad[1])));
+    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__probe_quad_sum(quad[0]), aniso__probe_quad_sum(quad[1])));
     return;
   }
   for (k = 0; k < 2; k++)
@@ -5297,95 +5517,89 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   return aniso__v4_load(line_sum);
 }
 
-#if defined(ANISO__AVX512) && defined(ANISO__SSE2)
-/* The walk in AVX-512 builds, in two phases per level. First its texels are listed: the
-   lines 16 at a time in lanes (aniso__ewa_setup's operations, so the same extents),
-   every texel's position wrapped in lanes, texel t of every line appended at once (the
-   list's order is not the walk's). Then the list 16 texels at a time: Q from each
-   texel's position, A x^2 + d^2 / across (not stepped from the last texel), the
-   weights by a polynomial (aniso__ewa_weights), the texels read by their offsets,
-   four accumulators. The scalar walk's loop ends at every line (about 5 texels on the
-   bench scene) with a mispredicted exit and sums one texel after another; here no
-   branch depends on where a line lies, and every lane holds a texel. The sums differ
-   from the scalar walk's in rounding, and a texel whose Q lies within rounding of a
-   bin's edge may take the next bin's weight. A level that reads the border, is stored
-   packed, has 2^29 texels or more, or more texels than the list holds, is walked by the
-   scalar code. The other SIMD builds keep the scalar walk: the same listing with 8 or 4
-   float lanes and the list compacted by scalar stores was 1.05x (AVX2) and 1.2x (SSE2)
-   its time on the bench scene, without a compress instruction. */
+/* The walk in two phases per level where the lanes can left-pack (ANISO__EWA_LISTS). First
+   its texels are listed: the lines ANISO__VF at a time in lanes (aniso__ewa_setup's
+   operations, so the same extents), every texel's position wrapped in lanes by the lane
+   wrap, texel t of every line appended at once (the list's order is not the walk's). Then
+   the list ANISO__VF texels at a time: Q from each texel's position, A x^2 + d^2 / across
+   (not stepped from the last texel), the weights by a polynomial (aniso__ewa_weights), the
+   texels read by their offsets, four accumulators. The scalar walk's loop ends at every
+   line (about 5 texels on the bench scene) with a mispredicted exit and sums one texel
+   after another; here no branch depends on where a line lies, and every lane holds a
+   texel. The sums differ from the scalar walk's in rounding, and a texel whose Q lies
+   within rounding of a bin's edge may take the next bin's weight. A level that reads the
+   border, is stored packed, has 2^29 texels or more, a side of more than 2^22, or more
+   texels than the list holds, is walked by the scalar code. Where the lanes have no
+   compress instruction the list is packed by a table (aniso__pack_order); at 4 lanes the
+   scalar walk is faster. */
+#if defined(ANISO__SIMD) && ANISO__VF >= 16
+#define ANISO__EWA_LISTS 1
+#endif
+#if defined(ANISO__EWA_LISTS)
 #define ANISO__EWA_LISTED 512 /* texels: 4 KB of stack */
 typedef struct aniso__ewa_list {
   int count;
-  int at[ANISO__EWA_LISTED + 16];  /* the texel's element in the level */
-  float q[ANISO__EWA_LISTED + 16]; /* its Q */
+  int at[ANISO__EWA_LISTED + ANISO__VF];  /* the texel's element in the level */
+  float q[ANISO__EWA_LISTED + ANISO__VF]; /* its Q */
 } aniso__ewa_list;
 
-/* Texel positions p of an axis of n texels wrapped into 0..n - 1 by repeat, mirror or
-   clamp (aniso__wrap_run's), in lanes, for |p| < 2^22; border leaves them. */
-ANISO__INLINE __m512i aniso__ewa_wrap(__m512i p, int n, aniso_wrap mode) {
-  if (mode == ANISO_WRAP_CLAMP) return _mm512_min_epi32(_mm512_max_epi32(p, _mm512_setzero_si512()), _mm512_set1_epi32(n - 1));
-  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
-    int period = mode == ANISO_WRAP_MIRROR ? 2 * n : n;
-    const __m512i whole = _mm512_set1_epi32(period);
-    __m512 q = _mm512_roundscale_ps(_mm512_mul_ps(_mm512_cvtepi32_ps(p), _mm512_set1_ps(1.0f / (float)period)),
-                                    _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-    __m512i r = _mm512_sub_epi32(p, _mm512_mullo_epi32(_mm512_cvttps_epi32(q), whole)); /* off by a period at most */
-    r = _mm512_mask_add_epi32(r, _mm512_cmplt_epi32_mask(r, _mm512_setzero_si512()), r, whole);
-    r = _mm512_mask_sub_epi32(r, _mm512_cmpge_epi32_mask(r, whole), r, whole);
-    if (mode == ANISO_WRAP_MIRROR) /* the second half of the period runs back */
-      r = _mm512_mask_sub_epi32(r, _mm512_cmpge_epi32_mask(r, _mm512_set1_epi32(n)), _mm512_set1_epi32(2 * n - 1), r);
-    return r;
-  }
-  return p;
+/* Integer texel positions p of an axis of n texels (inv: 1 / n) wrapped by the lane wrap;
+   *off: the lanes beyond a border edge (none but under a border wrap). */
+ANISO__INLINE aniso__vi aniso__ewa_wrap(aniso__vi p, aniso__vf n, aniso__vf inv, aniso_wrap mode, aniso__mf *off) {
+  aniso__vf x, next;
+  aniso__mf off_next;
+  aniso__vf_wrap2(aniso__vi_float(p), n, inv, mode, 0, &x, &next, off, &off_next);
+  return aniso__vf_int(x);
 }
 
 /* The texels of a level's walk listed; 0 where the scalar walk must take the level (it
    reads the border, or the list is full). */
 ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ewa_frame *f, aniso__ewa_list *g) {
-  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15), one = _mm512_set1_epi32(1);
-  const __m512i none = _mm512_setzero_si512(), no = _mm512_set1_epi32(f->no);
-  const __m512i sn = _mm512_set1_epi32((int)f->sn), so = _mm512_set1_epi32((int)f->so);
-  const __m512 zero = _mm512_setzero_ps(), A = _mm512_set1_ps(e->A);
+  const aniso__vi iota = aniso__vi_iota(), one = aniso__vi_set1(1), none = aniso__vi_set1(0);
+  const aniso__vi sn = aniso__vi_set1((int)f->sn), so = aniso__vi_set1((int)f->so), last = aniso__vi_set1(f->nn - 1);
+  const aniso__vf zero = aniso__vf_set1(0.0f), A = aniso__vf_set1(e->A);
+  const aniso__vf no = aniso__vf_set1((float)f->no), nn = aniso__vf_set1((float)f->nn);
+  const aniso__vf inv_no = aniso__vf_set1(1.0f / (float)f->no), inv_nn = aniso__vf_set1(1.0f / (float)f->nn);
   const int far = 1 << 22;
-  int k, t, longest, count = 0, lines = f->k1 - f->k0 + 1;
-  if (f->io < -far || f->io > far || f->in < -far || f->in > far) return 0;
-  for (k = 0; k < lines; k += 16) {
-    __m512i kk = _mm512_add_epi32(_mm512_set1_epi32(f->k0 + k), iota);
-    __m512 d = _mm512_sub_ps(_mm512_cvtepi32_ps(kk), _mm512_set1_ps(f->of));
-    __m512 room = _mm512_sub_ps(_mm512_set1_ps(e->across), _mm512_mul_ps(d, d));
-    __m512 mid = _mm512_add_ps(_mm512_set1_ps(f->nf), _mm512_mul_ps(_mm512_set1_ps(e->slope), d));
-    __m512 half = _mm512_mul_ps(_mm512_set1_ps(e->width), _mm512_sqrt_ps(_mm512_max_ps(room, zero)));
-    __m512 lo = _mm512_sub_ps(zero, _mm512_roundscale_ps(_mm512_sub_ps(half, mid), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
-    __m512 hi = _mm512_roundscale_ps(_mm512_add_ps(mid, half), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-    __m512 x = _mm512_sub_ps(lo, mid), c = _mm512_mul_ps(_mm512_mul_ps(d, d), _mm512_set1_ps(e->inv_across)), q;
-    __m512i i = _mm512_add_epi32(_mm512_cvttps_epi32(lo), _mm512_set1_epi32(f->in));
-    __m512i i1 = _mm512_add_epi32(_mm512_cvttps_epi32(hi), _mm512_set1_epi32(f->in));
-    __m512i n = _mm512_add_epi32(_mm512_sub_epi32(i1, i), one);
-    __m512i line = aniso__ewa_wrap(_mm512_add_epi32(kk, _mm512_set1_epi32(f->io)), f->no, f->wo);
-    __mmask16 lanes = (__mmask16)(_mm512_cmplt_epi32_mask(kk, _mm512_set1_epi32(f->k1 + 1)) &
-                                  _mm512_cmp_ps_mask(room, zero, _CMP_GE_OQ) & _mm512_cmpgt_epi32_mask(n, none));
-    __mmask16 across = (__mmask16)(lanes & (_mm512_cmplt_epi32_mask(i, none) |
-                                            _mm512_cmpge_epi32_mask(i1, _mm512_set1_epi32(f->nn))));
-    if ((lanes & (_mm512_cmplt_epi32_mask(line, none) | _mm512_cmpge_epi32_mask(line, no))) ||
-        (across && f->wn == ANISO_WRAP_BORDER))
+  int k, t, m, longest, count = 0, lines = f->k1 - f->k0 + 1;
+  if (f->io < -far || f->io > far || f->in < -far || f->in > far || f->no > far || f->nn > far) return 0;
+  for (k = 0; k < lines; k += ANISO__VF) {
+    aniso__vi kk = aniso__vi_add(aniso__vi_set1(f->k0 + k), iota), line;
+    aniso__vf d = aniso__vf_sub(aniso__vi_float(kk), aniso__vf_set1(f->of));
+    aniso__vf room = aniso__vf_sub(aniso__vf_set1(e->across), aniso__vf_mul(d, d));
+    aniso__vf mid = aniso__vf_add(aniso__vf_set1(f->nf), aniso__vf_mul(aniso__vf_set1(e->slope), d));
+    aniso__vf half = aniso__vf_mul(aniso__vf_set1(e->width), aniso__vf_sqrt(aniso__vf_max(room, zero)));
+    aniso__vf lo = aniso__vf_sub(zero, aniso__vf_floor(aniso__vf_sub(half, mid)));
+    aniso__vf hi = aniso__vf_floor(aniso__vf_add(mid, half));
+    aniso__vf x = aniso__vf_sub(lo, mid), c = aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_set1(e->inv_across)), q;
+    aniso__vi i = aniso__vi_add(aniso__vf_int(lo), aniso__vi_set1(f->in));
+    aniso__vi i1 = aniso__vi_add(aniso__vf_int(hi), aniso__vi_set1(f->in));
+    aniso__vi n = aniso__vi_add(aniso__vi_sub(i1, i), one);
+    aniso__mf lanes, off;
+    int across;
+    line = aniso__ewa_wrap(aniso__vi_add(kk, aniso__vi_set1(f->io)), no, inv_no, f->wo, &off);
+    lanes = aniso__mf_and(aniso__mf_and(aniso__vi_gt(aniso__vi_set1(f->k1 + 1), kk), aniso__vf_ge(room, zero)),
+                          aniso__vi_gt(n, none));
+    across = aniso__mf_bits(aniso__mf_and(lanes, aniso__mf_or(aniso__vi_gt(none, i), aniso__vi_gt(i1, last))));
+    if (aniso__mf_bits(aniso__mf_and(lanes, off)) || (across && f->wn == ANISO_WRAP_BORDER))
       return 0; /* a line or a run beyond a border edge */
-    line = _mm512_mullo_epi32(line, so);
-    longest = _mm512_reduce_max_epi32(_mm512_maskz_mov_epi32(lanes, n));
-    if (count + 16 * longest > ANISO__EWA_LISTED) return 0;
-    q = aniso__vf_madd(_mm512_mul_ps(A, x), x, c);
+    line = aniso__vi_mul(line, so);
+    longest = aniso__vi_most(aniso__vi_select(lanes, n, none));
+    if (count + ANISO__VF * longest > ANISO__EWA_LISTED) return 0;
+    q = aniso__vf_madd(aniso__vf_mul(A, x), x, c);
     for (t = 0; t < longest; t++) { /* texel t of every line longer than t: no chain from one to the next */
-      __m512i tt = _mm512_set1_epi32(t), pos = _mm512_add_epi32(i, tt);
-      __m512 xt = _mm512_add_ps(x, _mm512_set1_ps((float)t));
-      __mmask16 mine = (__mmask16)(lanes & _mm512_cmpgt_epi32_mask(n, tt));
-      if (across) pos = aniso__ewa_wrap(pos, f->nn, f->wn);
-      if (t > 0) q = aniso__vf_madd(_mm512_mul_ps(A, xt), xt, c);
-      _mm512_storeu_si512((void *)(g->at + count), _mm512_maskz_compress_epi32(mine, _mm512_add_epi32(line, _mm512_mullo_epi32(pos, sn))));
-      _mm512_storeu_ps(g->q + count, _mm512_maskz_compress_ps(mine, q));
-      count += _mm_popcnt_u32(mine); /* stored whole, compressed in registers: to memory, slow on Zen 4 */
+      aniso__vi tt = aniso__vi_set1(t), pos = aniso__vi_add(i, tt);
+      aniso__vf xt = aniso__vf_add(x, aniso__vf_set1((float)t));
+      aniso__mf mine = aniso__mf_and(lanes, aniso__vi_gt(n, tt));
+      if (across) pos = aniso__ewa_wrap(pos, nn, inv_nn, f->wn, &off);
+      if (t > 0) q = aniso__vf_madd(aniso__vf_mul(A, xt), xt, c);
+      aniso__vi_pack(g->at + count, mine, aniso__vi_add(line, aniso__vi_mul(pos, sn)));
+      aniso__vf_pack(g->q + count, mine, q);
+      count += aniso__mf_count(mine);
     }
   }
-  _mm512_storeu_si512((void *)(g->at + count), none); /* the last step's spare lanes: texel 0, weight 0 */
-  _mm512_storeu_ps(g->q + count, _mm512_set1_ps(2.0f));
+  for (m = 0; m < ANISO__VF; m++) g->at[count + m] = 0; /* the last step's spare lanes: texel 0, weight 0 */
+  aniso__vf_store(g->q + count, aniso__vf_set1(2.0f));
   g->count = count;
   return 1;
 }
@@ -5411,61 +5625,47 @@ ANISO__INLINE aniso__vf aniso__ewa_weights(aniso__vf Q) {
   return aniso__vf_max(w, aniso__vf_set1(0.0f));
 }
 
-/* Listed texels k..k + 3 in 16 lanes (plain loads: gathers of them took longer). */
-ANISO__INLINE __m512 aniso__ewa_texels16(const unsigned short *texels, const int *at) {
-  __m128i t01 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(texels + at[0])),
-                                   _mm_loadl_epi64((const __m128i *)(const void *)(texels + at[1])));
-  __m128i t23 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(texels + at[2])),
-                                   _mm_loadl_epi64((const __m128i *)(const void *)(texels + at[3])));
-  return _mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(_mm256_inserti128_si256(_mm256_castsi128_si256(t01), t23, 1)));
-}
-ANISO__INLINE __m512 aniso__ewa_texels32(const float *texels, const int *at) {
-  __m256 t01 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + at[0])), _mm_loadu_ps(texels + at[1]), 1);
-  __m256 t23 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(texels + at[2])), _mm_loadu_ps(texels + at[3]), 1);
-  return _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(t01)), _mm256_castps_pd(t23), 1));
-}
-
-ANISO__PRIVATE aniso__v4 aniso__ewa_walk_simd(const aniso_texture *t, const aniso__params *p, int l,
-                                              const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
+ANISO__PRIVATE aniso__v4 aniso__ewa_walk_listed(const aniso_texture *t, const aniso__params *p, int l,
+                                                const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
   const aniso__level *L = &t->level[l];
-  const __m512i p0 = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3), four = _mm512_set1_epi32(4);
-  const __m512i p1 = _mm512_add_epi32(p0, four), p2 = _mm512_add_epi32(p1, four), p3 = _mm512_add_epi32(p2, four);
-  __m512 a0 = _mm512_setzero_ps(), a1 = a0, a2 = a0, a3 = a0, ws = a0;
+  aniso__vf a0 = aniso__vf_set1(0.0f), a1 = a0, a2 = a0, a3 = a0, ws = a0;
+  aniso__v4 group[ANISO__VF / 4];
   aniso__ewa_list g;
   aniso__ewa_frame f;
-  float sum[16], weights;
-  int k;
+  float sum[ANISO__VF], weights;
+  int k, n;
   if ((!L->texels && !L->texels16) || (double)L->w * L->h >= 536870912.0) return aniso__ewa_walk(t, p, l, e, u, v);
   aniso__ewa_frame_of(t, p, l, e, u, v, &f);
   if (!aniso__ewa_list_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, u, v);
-  for (k = 0; k < g.count; k += 16) {
-    __m512 w = aniso__ewa_weights(_mm512_loadu_ps(g.q + k));
-    __m512 t0, t1, t2, t3;
+  for (k = 0; k < g.count; k += ANISO__VF) { /* four vectors of ANISO__VF / 4 texels; plain loads: gathers took longer */
+    const int *at = g.at + k;
+    aniso__vf w = aniso__ewa_weights(aniso__vf_load(g.q + k)), t0, t1, t2, t3;
     if (L->texels16) {
-      t0 = aniso__ewa_texels16(L->texels16, g.at + k);
-      t1 = aniso__ewa_texels16(L->texels16, g.at + k + 4);
-      t2 = aniso__ewa_texels16(L->texels16, g.at + k + 8);
-      t3 = aniso__ewa_texels16(L->texels16, g.at + k + 12);
+      t0 = aniso__vf_texels16(L->texels16, at);
+      t1 = aniso__vf_texels16(L->texels16, at + ANISO__VF / 4);
+      t2 = aniso__vf_texels16(L->texels16, at + ANISO__VF / 2);
+      t3 = aniso__vf_texels16(L->texels16, at + 3 * ANISO__VF / 4);
     } else {
-      t0 = aniso__ewa_texels32(L->texels, g.at + k);
-      t1 = aniso__ewa_texels32(L->texels, g.at + k + 4);
-      t2 = aniso__ewa_texels32(L->texels, g.at + k + 8);
-      t3 = aniso__ewa_texels32(L->texels, g.at + k + 12);
+      t0 = aniso__vf_texels(L->texels, at);
+      t1 = aniso__vf_texels(L->texels, at + ANISO__VF / 4);
+      t2 = aniso__vf_texels(L->texels, at + ANISO__VF / 2);
+      t3 = aniso__vf_texels(L->texels, at + 3 * ANISO__VF / 4);
     }
-    a0 = aniso__vf_madd(t0, _mm512_permutexvar_ps(p0, w), a0);
-    a1 = aniso__vf_madd(t1, _mm512_permutexvar_ps(p1, w), a1);
-    a2 = aniso__vf_madd(t2, _mm512_permutexvar_ps(p2, w), a2);
-    a3 = aniso__vf_madd(t3, _mm512_permutexvar_ps(p3, w), a3);
-    ws = _mm512_add_ps(ws, w);
+    a0 = aniso__vf_madd(t0, aniso__vf_spread4(w, 0), a0);
+    a1 = aniso__vf_madd(t1, aniso__vf_spread4(w, 1), a1);
+    a2 = aniso__vf_madd(t2, aniso__vf_spread4(w, 2), a2);
+    a3 = aniso__vf_madd(t3, aniso__vf_spread4(w, 3), a3);
+    ws = aniso__vf_add(ws, w);
   }
-  weights = _mm512_reduce_add_ps(ws);
+  weights = aniso__vf_total(ws);
   if (!(weights > 0.0f)) return aniso__bilinear(L, p, u, v); /* as the scalar walk */
-  _mm512_storeu_ps(sum, _mm512_add_ps(_mm512_add_ps(a0, a1), _mm512_add_ps(a2, a3)));
-  return aniso__v4_mul(aniso__v4_add(aniso__v4_add(aniso__v4_load(sum), aniso__v4_load(sum + 4)),
-                                     aniso__v4_add(aniso__v4_load(sum + 8), aniso__v4_load(sum + 12))),
-                       aniso__v4_set1(1.0f / weights));
+  aniso__vf_store(sum, aniso__vf_add(aniso__vf_add(a0, a1), aniso__vf_add(a2, a3)));
+  for (k = 0; k < ANISO__VF / 4; k++) group[k] = aniso__v4_load(sum + 4 * k);
+  for (n = ANISO__VF / 4; n > 1; n /= 2) /* neighbours first */
+    for (k = 0; k < n / 2; k++) group[k] = aniso__v4_add(group[2 * k], group[2 * k + 1]);
+  return aniso__v4_mul(group[0], aniso__v4_set1(1.0f / weights));
 }
-#define ANISO__EWA_WALK aniso__ewa_walk_simd
+#define ANISO__EWA_WALK aniso__ewa_walk_listed
 #else
 #define ANISO__EWA_WALK aniso__ewa_walk
 #endif
