@@ -5529,10 +5529,10 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
    texel. The sums differ from the scalar walk's in rounding, and a texel whose Q lies
    within rounding of a bin's edge may take the next bin's weight. A level that reads the
    border, is stored packed, has 2^29 texels or more, a side of more than 2^22, or more
-   texels than the list holds, is walked by the scalar code. Where the lanes have no
-   compress instruction the list is packed by a table (aniso__pack_order); at 4 lanes the
-   scalar walk is faster. */
-#if defined(ANISO__SIMD) && ANISO__VF >= 16
+   texels than the list holds, is walked by the scalar code. AVX-512 packs the list by its
+   compress instruction, AVX2 by a permutation from a table (aniso__pack_order); at 4 lanes
+   (SSE2, NEON) the scalar walk is kept: SSE2 packs lane by lane, and took longer so. */
+#if defined(ANISO__SIMD) && ANISO__VF >= 8
 #define ANISO__EWA_LISTS 1
 #endif
 #if defined(ANISO__EWA_LISTS)

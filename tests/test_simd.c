@@ -34,12 +34,12 @@ const char *render_scalar(const simd_case *sc, float *out);
    in every SIMD build: a texel position's rounding at 256 texels). About 6x the most
    measured (TRILINEAR 4.5x). */
 #define FILTERS 6
-#if !defined(ANISO_FLOAT_ONLY_ACTIVE) && defined(__AVX512F__) && !defined(ANISO_NO_SIMD) && \
-    !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
-/* AVX-512's EWA finds each texel's Q from its position, not stepped from the last (and
-   sums in float): a texel whose Q lies within rounding of a weight bin's edge may take
-   the next bin's weight, up to about 1/110 of the centre's, which moved a pixel by up to 9.7e-4
-   of the range here (the bench scene: 3.1e-4, 125 dB). About 4x that allowed. */
+#if !defined(ANISO_FLOAT_ONLY_ACTIVE) && defined(__AVX2__) && !defined(ANISO_NO_SIMD) && !defined(ANISO_NO_AVX2)
+/* AVX-512's and AVX2's EWA (the listed walk) finds each texel's Q from its position, not
+   stepped from the last (and sums in float): a texel whose Q lies within rounding of a
+   weight bin's edge may take the next bin's weight, up to about 1/110 of the centre's,
+   which moved a pixel by up to 9.7e-4 of the range here (the bench scene: 3.1e-4, 125 dB).
+   About 4x that allowed. */
 static const double tolerance[FILTERS] = {1e-5, 1e-5, 3e-5, 1e-5, 4e-3, 1e-5};
 #elif !defined(ANISO_FLOAT_ONLY_ACTIVE) && !defined(ANISO_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64)) && \
     (!defined(__AVX2__) || defined(ANISO_NO_AVX2)) && (!defined(__FMA__) || defined(ANISO_NO_FMA))
