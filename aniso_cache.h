@@ -2327,6 +2327,11 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
   *e = _mm512_getexp_ps(a);
   return _mm512_getmant_ps(a, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
 }
+ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /* table[a's mantissa bits 22-19] */
+  __m256 lo = _mm512_cvtpd_ps(_mm512_loadu_pd(table)), hi = _mm512_cvtpd_ps(_mm512_loadu_pd(table + 8));
+  __m512 t = _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(lo)), _mm256_castps_pd(hi), 1));
+  return _mm512_permutexvar_ps(_mm512_srli_epi32(_mm512_castps_si512(a), 19), t);
+}
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(_mm512_cvttps_epi32(a), _mm512_set1_epi32(127)), 23));
 }
@@ -2446,6 +2451,15 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
   __m256i bits = _mm256_castps_si256(a);
   *e = _mm256_cvtepi32_ps(_mm256_sub_epi32(_mm256_srli_epi32(bits, 23), _mm256_set1_epi32(127)));
   return _mm256_castsi256_ps(_mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(0x3f800000)));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /* table[a's mantissa bits 22-19] */
+  __m256 lo = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(_mm256_loadu_pd(table))),
+                                   _mm256_cvtpd_ps(_mm256_loadu_pd(table + 4)), 1);
+  __m256 hi = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(_mm256_loadu_pd(table + 8))),
+                                   _mm256_cvtpd_ps(_mm256_loadu_pd(table + 12)), 1);
+  __m256i i = _mm256_srli_epi32(_mm256_castps_si256(a), 19); /* permutevar8x32 reads bits 2-0, blendv bit 3 */
+  return _mm256_blendv_ps(_mm256_permutevar8x32_ps(lo, i), _mm256_permutevar8x32_ps(hi, i),
+                          _mm256_castsi256_ps(_mm256_slli_epi32(i, 28)));
 }
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(a), _mm256_set1_epi32(127)), 23));
@@ -2569,6 +2583,11 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
   __m128i bits = _mm_castps_si128(a);
   *e = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127)));
   return _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x007fffff)), _mm_set1_epi32(0x3f800000)));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /* table[a's mantissa bits 22-19] */
+  uint32_t k[4];
+  _mm_storeu_si128((__m128i *)(void *)k, _mm_srli_epi32(_mm_castps_si128(a), 19));
+  return _mm_setr_ps((float)table[k[0] & 15], (float)table[k[1] & 15], (float)table[k[2] & 15], (float)table[k[3] & 15]);
 }
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(127)), 23));
@@ -2705,6 +2724,13 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
   uint32x4_t bits = vreinterpretq_u32_f32(a);
   *e = vcvtq_f32_s32(vsubq_s32(vreinterpretq_s32_u32(vshrq_n_u32(bits, 23)), vdupq_n_s32(127)));
   return vreinterpretq_f32_u32(vorrq_u32(vandq_u32(bits, vdupq_n_u32(0x007fffffu)), vdupq_n_u32(0x3f800000u)));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /* table[a's mantissa bits 22-19] */
+  uint32x4_t k = vandq_u32(vshrq_n_u32(vreinterpretq_u32_f32(a), 19), vdupq_n_u32(15u));
+  aniso__vf r = vdupq_n_f32((float)table[vgetq_lane_u32(k, 0)]);
+  r = vsetq_lane_f32((float)table[vgetq_lane_u32(k, 1)], r, 1);
+  r = vsetq_lane_f32((float)table[vgetq_lane_u32(k, 2)], r, 2);
+  return vsetq_lane_f32((float)table[vgetq_lane_u32(k, 3)], r, 3);
 }
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return vreinterpretq_f32_s32(vshlq_n_s32(vaddq_s32(vcvtq_s32_f32(a), vdupq_n_s32(127)), 23));
@@ -3988,25 +4014,29 @@ ANISO__INLINE aniso__real aniso__real_lookup16(const aniso__real *table, aniso__
   return table[(bits >> 48) & 15];
 }
 #endif
-/* One body: aniso__real_log2 (the scalar code) and, where the double lanes have the table
-   lookup (AVX2, AVX-512), aniso__vd_log2 (aniso__pick_levels); ln(1 + r) = r - r^2/2 +
+/* One body: aniso__real_log2 (the scalar code), where the double lanes have the table
+   lookup (AVX2, AVX-512) aniso__vd_log2 (aniso__pick_levels), and in float lanes
+   aniso__vf_log2 (TRILINEAR's levels; S: the lanes' scalar type); ln(1 + r) = r - r^2/2 +
    r^3/3 - r^4/4 + r^5/5, grouped so that the terms overlap. */
-#define ANISO__DEFINE_LOG2(P, V)                                                                                     \
+#define ANISO__DEFINE_LOG2(P, V, S)                                                                                  \
   ANISO__INLINE V aniso__##P##_log2(V x) {                                                                     \
     V e, m = aniso__##P##_split(x, &e), r, r2, ln;                                                             \
     r = aniso__##P##_sub(aniso__##P##_mul(m, aniso__##P##_lookup16(aniso__log2_inv, m)), aniso__##P##_set1(1));   \
     r2 = aniso__##P##_mul(r, r);                                                                               \
     ln = aniso__##P##_mul(aniso__##P##_mul(r2, r),                                                             \
-                          aniso__##P##_add(aniso__##P##_sub(aniso__##P##_set1(ANISO__R(1.0 / 3)),              \
-                                                            aniso__##P##_mul(aniso__##P##_set1(ANISO__R(0.25)), r)), \
-                                           aniso__##P##_mul(aniso__##P##_set1(ANISO__R(0.2)), r2)));           \
-    ln = aniso__##P##_add(aniso__##P##_sub(r, aniso__##P##_mul(aniso__##P##_set1(ANISO__R(0.5)), r2)), ln);    \
+                          aniso__##P##_add(aniso__##P##_sub(aniso__##P##_set1((S)(1.0 / 3)),                   \
+                                                            aniso__##P##_mul(aniso__##P##_set1((S)0.25), r)),  \
+                                           aniso__##P##_mul(aniso__##P##_set1((S)0.2), r2)));                  \
+    ln = aniso__##P##_add(aniso__##P##_sub(r, aniso__##P##_mul(aniso__##P##_set1((S)0.5), r2)), ln);           \
     return aniso__##P##_add(aniso__##P##_add(e, aniso__##P##_lookup16(aniso__log2_step, m)),                   \
-                            aniso__##P##_mul(aniso__##P##_set1(ANISO__R(1.4426950408889634)), ln));            \
+                            aniso__##P##_mul(aniso__##P##_set1((S)1.4426950408889634), ln));                   \
   }
-ANISO__DEFINE_LOG2(real, aniso__real)
+ANISO__DEFINE_LOG2(real, aniso__real, aniso__real)
 #if defined(ANISO__SIMD) && ANISO__VD > 2
-ANISO__DEFINE_LOG2(vd, aniso__vd)
+ANISO__DEFINE_LOG2(vd, aniso__vd, double)
+#endif
+#if defined(ANISO__SIMD)
+ANISO__DEFINE_LOG2(vf, aniso__vf, float)
 #endif
 
 /* The level choice (aniso__pick_levels makes it for many pixels): log2 of a radius in
@@ -4595,7 +4625,7 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
 
 /* TRILINEAR where aniso__trilinear_in_float: first in double, ANISO__VD pixels at a
    time, the coordinates reduced to their period (as aniso__texel_centre) and the major
-   radii; then in float lanes the levels (aniso__pick_level's rule, log2 by a series) and
+   radii; then in float lanes the levels (aniso__pick_level's rule, aniso__vf_log2) and
    where each level's bilinear reads (aniso__bilinear_taps' texels, wraps included), its
    four weights multiplied out with the level's share, a tap beyond a border edge giving
    its weight to the border colour; then the reads. A pixel with |u| or |v| of 2^30 or
@@ -4633,19 +4663,9 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
     aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
   }
   for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
-  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped; log2 m = 2 atanh(y) / ln 2 */
-    aniso__vf e, mant = aniso__vf_split(aniso__vf_load(lod + k), &e), y, y2, series, l;
-    aniso__mf high = aniso__vf_gt(mant, aniso__vf_set1(1.41421356f)), inside, last;
-    mant = aniso__vf_select(high, aniso__vf_mul(mant, half), mant); /* m in [0.71, 1.42): |y| < 0.172 */
-    e = aniso__vf_select(high, aniso__vf_add(e, one), e);
-    y = aniso__vf_div(aniso__vf_sub(mant, one), aniso__vf_add(mant, one));
-    y2 = aniso__vf_mul(y, y);
-    series = aniso__vf_madd(y2, aniso__vf_set1(1.0f / 9), aniso__vf_set1(1.0f / 7));
-    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 5));
-    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 3));
-    series = aniso__vf_madd(y2, series, one);
-    l = aniso__vf_madd(aniso__vf_mul(y, series), aniso__vf_set1(2.8853900817779268f), e); /* log2 of radius2 */
-    l = aniso__vf_madd(l, half, bias);
+  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped */
+    aniso__vf l = aniso__vf_madd(aniso__vf_log2(aniso__vf_load(lod + k)), half, bias); /* lod holds radius2 */
+    aniso__mf inside, last;
     l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
     inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
     last = aniso__vf_ge(l, top);
