@@ -2329,7 +2329,8 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
 }
 ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /* table[a's mantissa bits 22-19] */
   __m256 lo = _mm512_cvtpd_ps(_mm512_loadu_pd(table)), hi = _mm512_cvtpd_ps(_mm512_loadu_pd(table + 8));
-  __m512 t = _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(lo)), _mm256_castps_pd(hi), 1));
+  __m512 t =
+      _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(lo)), _mm256_castps_pd(hi), 1));
   return _mm512_permutexvar_ps(_mm512_srli_epi32(_mm512_castps_si512(a), 19), t);
 }
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
@@ -2366,17 +2367,23 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) {
 /* aniso__vi: ints, as many as aniso__vf's lanes (their masks are aniso__mf) */
 typedef __m512i aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm512_set1_epi32(x); }
-ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15); }
+ANISO__INLINE aniso__vi aniso__vi_iota(void) {
+  return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+}
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm512_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm512_sub_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return _mm512_mullo_epi32(a, b); }
 ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm512_cmpgt_epi32_mask(a, b); }
-ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) { return _mm512_mask_blend_epi32(m, b, a); }
+ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) {
+  return _mm512_mask_blend_epi32(m, b, a);
+}
 ANISO__INLINE int aniso__vi_most(aniso__vi a) { return _mm512_reduce_max_epi32(a); }
 ANISO__INLINE aniso__vi aniso__vf_int(aniso__vf a) { return _mm512_cvttps_epi32(a); }
 ANISO__INLINE aniso__vf aniso__vi_float(aniso__vi a) { return _mm512_cvtepi32_ps(a); }
 ANISO__INLINE int aniso__mf_count(aniso__mf m) { return (int)_mm_popcnt_u32(m); }
-ANISO__INLINE void aniso__vf_pack(float *o, aniso__mf m, aniso__vf a) { _mm512_storeu_ps(o, _mm512_maskz_compress_ps(m, a)); }
+ANISO__INLINE void aniso__vf_pack(float *o, aniso__mf m, aniso__vf a) {
+  _mm512_storeu_ps(o, _mm512_maskz_compress_ps(m, a));
+}
 ANISO__INLINE void aniso__vi_pack(int *o, aniso__mf m, aniso__vi a) {
   _mm512_storeu_si512((void *)o, _mm512_maskz_compress_epi32(m, a));
 }
@@ -2387,7 +2394,8 @@ ANISO__INLINE aniso__vf aniso__vf_spread4(aniso__vf a, int r) {
                                                 _mm512_set1_epi32(4 * r)), a);
 }
 ANISO__INLINE aniso__v4 aniso__vf_fold4(aniso__vf a) {
-  __m256 half = _mm256_add_ps(_mm512_castps512_ps256(a), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(a), 1)));
+  __m256 half = _mm256_add_ps(_mm512_castps512_ps256(a),
+                              _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(a), 1)));
   return _mm_add_ps(_mm256_castps256_ps128(half), _mm256_extractf128_ps(half, 1));
 }
 ANISO__INLINE aniso__vf aniso__vf_texels(const float *x, const int *at) {
@@ -2526,7 +2534,8 @@ ANISO__INLINE float aniso__vf_total(aniso__vf a) {
 }
 ANISO__INLINE aniso__vf aniso__vf_load_quad(const float *p) { return _mm256_castps128_ps256(_mm_loadu_ps(p)); }
 ANISO__INLINE aniso__vf aniso__vf_spread4(aniso__vf a, int r) {
-  return _mm256_permutevar8x32_ps(a, _mm256_add_epi32(_mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1), _mm256_set1_epi32(2 * r)));
+  const __m256i each = _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1);
+  return _mm256_permutevar8x32_ps(a, _mm256_add_epi32(each, _mm256_set1_epi32(2 * r)));
 }
 ANISO__INLINE aniso__v4 aniso__vf_fold4(aniso__vf a) {
   return _mm_add_ps(_mm256_castps256_ps128(a), _mm256_extractf128_ps(a, 1));
@@ -2535,8 +2544,9 @@ ANISO__INLINE aniso__vf aniso__vf_texels(const float *x, const int *at) {
   return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(x + at[0])), _mm_loadu_ps(x + at[1]), 1);
 }
 ANISO__INLINE aniso__vf aniso__vf_texels16(const unsigned short *x, const int *at) {
-  return _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm_unpacklo_epi64(
-      _mm_loadl_epi64((const __m128i *)(const void *)(x + at[0])), _mm_loadl_epi64((const __m128i *)(const void *)(x + at[1])))));
+  __m128i t01 = _mm_unpacklo_epi64(_mm_loadl_epi64((const __m128i *)(const void *)(x + at[0])),
+                                   _mm_loadl_epi64((const __m128i *)(const void *)(x + at[1])));
+  return _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(t01));
 }
 ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pairs, aniso__vf *o) {
   __m128i t01, t23;
@@ -2587,7 +2597,8 @@ ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 no
 ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /* table[a's mantissa bits 22-19] */
   uint32_t k[4];
   _mm_storeu_si128((__m128i *)(void *)k, _mm_srli_epi32(_mm_castps_si128(a), 19));
-  return _mm_setr_ps((float)table[k[0] & 15], (float)table[k[1] & 15], (float)table[k[2] & 15], (float)table[k[3] & 15]);
+  return _mm_setr_ps((float)table[k[0] & 15], (float)table[k[1] & 15], (float)table[k[2] & 15],
+                     (float)table[k[3] & 15]);
 }
 ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
   return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(127)), 23));
@@ -2630,8 +2641,9 @@ ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) 
   return _mm_castps_si128(aniso__vf_select(m, _mm_castsi128_ps(a), _mm_castsi128_ps(b)));
 }
 ANISO__INLINE int aniso__vi_most(aniso__vi a) {
-  __m128i m = aniso__vi_select(aniso__vi_gt(a, _mm_shuffle_epi32(a, 0x4e)), a, _mm_shuffle_epi32(a, 0x4e));
-  return _mm_cvtsi128_si32(aniso__vi_select(aniso__vi_gt(m, _mm_shuffle_epi32(m, 0xb1)), m, _mm_shuffle_epi32(m, 0xb1)));
+  __m128i b = _mm_shuffle_epi32(a, 0x4e), m = aniso__vi_select(aniso__vi_gt(a, b), a, b);
+  b = _mm_shuffle_epi32(m, 0xb1);
+  return _mm_cvtsi128_si32(aniso__vi_select(aniso__vi_gt(m, b), m, b));
 }
 ANISO__INLINE aniso__vi aniso__vf_int(aniso__vf a) { return _mm_cvttps_epi32(a); }
 ANISO__INLINE aniso__vf aniso__vi_float(aniso__vi a) { return _mm_cvtepi32_ps(a); }
@@ -2670,7 +2682,8 @@ ANISO__INLINE aniso__vf aniso__vf_spread4(aniso__vf a, int r) { /* lane r everyw
 ANISO__INLINE aniso__v4 aniso__vf_fold4(aniso__vf a) { return a; }
 ANISO__INLINE aniso__vf aniso__vf_texels(const float *x, const int *at) { return _mm_loadu_ps(x + at[0]); }
 ANISO__INLINE aniso__vf aniso__vf_widen16(__m128i a, int high) { /* four of a's 16-bit lanes, to float */
-  return _mm_cvtepi32_ps(high ? _mm_unpackhi_epi16(a, _mm_setzero_si128()) : _mm_unpacklo_epi16(a, _mm_setzero_si128()));
+  const __m128i zero = _mm_setzero_si128();
+  return _mm_cvtepi32_ps(high ? _mm_unpackhi_epi16(a, zero) : _mm_unpacklo_epi16(a, zero));
 }
 ANISO__INLINE aniso__vf aniso__vf_texels16(const unsigned short *x, const int *at) {
   return aniso__vf_widen16(_mm_loadl_epi64((const __m128i *)(const void *)(x + at[0])), 0);
@@ -5244,7 +5257,8 @@ ANISO__INLINE void aniso__probe_read(const aniso__level *L, int sixteen, int spr
 /* The four taps' sum of aniso__probe_read's quad: (tap 0 + tap 2) + (tap 1 + tap 3), the
    vectors folded in halves, then their lanes (fold4). */
 ANISO__INLINE aniso__v4 aniso__probe_quad_sum(const aniso__vf *quad) {
-  if (ANISO__VF < 8) return aniso__vf_fold4(aniso__vf_add(aniso__vf_add(quad[0], quad[2]), aniso__vf_add(quad[1], quad[3])));
+  if (ANISO__VF < 8)
+    return aniso__vf_fold4(aniso__vf_add(aniso__vf_add(quad[0], quad[2]), aniso__vf_add(quad[1], quad[3])));
   return aniso__vf_fold4(ANISO__VF < 16 ? aniso__vf_add(quad[0], quad[1]) : quad[0]);
 }
 
@@ -5265,14 +5279,14 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int s
   }
   if (L1 != L0) { /* two levels, so levels is 2 */
     for (i = first; i < end; i++) {
-      aniso__probe_read(L0, sixteen, spread, at[2 * (i - first)][0] + lane, wt[2 * (i - first)] + 4 * lane, quad[0], part[0]);
-      aniso__probe_read(L1, sixteen, spread, at[2 * (i - first) + 1][0] + lane, wt[2 * (i - first) + 1] + 4 * lane, quad[1],
-                        part[1]);
+      int q = 2 * (i - first);
+      aniso__probe_read(L0, sixteen, spread, at[q][0] + lane, wt[q] + 4 * lane, quad[0], part[0]);
+      aniso__probe_read(L1, sixteen, spread, at[q + 1][0] + lane, wt[q + 1] + 4 * lane, quad[1], part[1]);
     }
   } else {
     for (i = first; i < end; i++)
-      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane, quad[0],
-                        part[0]);
+      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane,
+                        quad[0], part[0]);
   }
   if (sixteen) {
     *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__probe_quad_sum(quad[0]), aniso__probe_quad_sum(quad[1])));
@@ -5657,7 +5671,7 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk_listed(const aniso_texture *t, const an
   if ((!L->texels && !L->texels16) || (double)L->w * L->h >= 536870912.0) return aniso__ewa_walk(t, p, l, e, u, v);
   aniso__ewa_frame_of(t, p, l, e, u, v, &f);
   if (!aniso__ewa_list_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, u, v);
-  for (k = 0; k < g.count; k += ANISO__VF) { /* four vectors of ANISO__VF / 4 texels; plain loads: gathers took longer */
+  for (k = 0; k < g.count; k += ANISO__VF) { /* four vectors of ANISO__VF / 4 texels; plain loads (gathers: slower) */
     const int *at = g.at + k;
     aniso__vf w = aniso__ewa_weights(aniso__vf_load(g.q + k)), t0, t1, t2, t3;
     if (L->texels16) {
