@@ -5577,12 +5577,12 @@ typedef struct aniso__ewa_list {
   float q[ANISO__EWA_LISTED + ANISO__VF]; /* its Q */
 } aniso__ewa_list;
 
-/* Integer texel positions p of an axis of n texels (inv: 1 / n) wrapped by the lane wrap;
-   *off: the lanes beyond a border edge (none but under a border wrap). */
-ANISO__INLINE aniso__vi aniso__ewa_wrap(aniso__vi p, aniso__vf n, aniso__vf inv, aniso_wrap mode, aniso__mf *off) {
+/* Integer texel positions p of an axis of n texels wrapped by the lane wrap (inv: 1 / n, read
+   by repeat and mirror only); *off: the lanes beyond a border edge (none but under a border wrap). */
+ANISO__INLINE aniso__vi aniso__ewa_wrap(aniso__vi p, int n, float inv, aniso_wrap mode, aniso__mf *off) {
   aniso__vf x, next;
   aniso__mf off_next;
-  aniso__vf_wrap2(aniso__vi_float(p), n, inv, mode, 0, &x, &next, off, &off_next);
+  aniso__vf_wrap2(aniso__vi_float(p), aniso__vf_set1((float)n), aniso__vf_set1(inv), mode, 0, &x, &next, off, &off_next);
   return aniso__vf_int(x);
 }
 
@@ -5592,11 +5592,12 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
   const aniso__vi iota = aniso__vi_iota(), one = aniso__vi_set1(1), none = aniso__vi_set1(0);
   const aniso__vi sn = aniso__vi_set1((int)f->sn), so = aniso__vi_set1((int)f->so), last = aniso__vi_set1(f->nn - 1);
   const aniso__vf zero = aniso__vf_set1(0.0f), A = aniso__vf_set1(e->A);
-  const aniso__vf no = aniso__vf_set1((float)f->no), nn = aniso__vf_set1((float)f->nn);
-  const aniso__vf inv_no = aniso__vf_set1(1.0f / (float)f->no), inv_nn = aniso__vf_set1(1.0f / (float)f->nn);
   const int far = 1 << 22;
   int k, t, m, longest, count = 0, lines = f->k1 - f->k0 + 1;
+  float inv_no = 0.0f, inv_nn = 0.0f;
   if (f->io < -far || f->io > far || f->in < -far || f->in > far || f->no > far || f->nn > far) return 0;
+  if (f->wo == ANISO_WRAP_REPEAT || f->wo == ANISO_WRAP_MIRROR) inv_no = 1.0f / (float)f->no;
+  if (f->wn == ANISO_WRAP_REPEAT || f->wn == ANISO_WRAP_MIRROR) inv_nn = 1.0f / (float)f->nn;
   for (k = 0; k < lines; k += ANISO__VF) {
     aniso__vi kk = aniso__vi_add(aniso__vi_set1(f->k0 + k), iota), line;
     aniso__vf d = aniso__vf_sub(aniso__vi_float(kk), aniso__vf_set1(f->of));
@@ -5611,7 +5612,7 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
     aniso__vi n = aniso__vi_add(aniso__vi_sub(i1, i), one);
     aniso__mf lanes, off;
     int across;
-    line = aniso__ewa_wrap(aniso__vi_add(kk, aniso__vi_set1(f->io)), no, inv_no, f->wo, &off);
+    line = aniso__ewa_wrap(aniso__vi_add(kk, aniso__vi_set1(f->io)), f->no, inv_no, f->wo, &off);
     lanes = aniso__mf_and(aniso__mf_and(aniso__vi_gt(aniso__vi_set1(f->k1 + 1), kk), aniso__vf_ge(room, zero)),
                           aniso__vi_gt(n, none));
     across = aniso__mf_bits(aniso__mf_and(lanes, aniso__mf_or(aniso__vi_gt(none, i), aniso__vi_gt(i1, last))));
@@ -5625,7 +5626,7 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
       aniso__vi tt = aniso__vi_set1(t), pos = aniso__vi_add(i, tt);
       aniso__vf xt = aniso__vf_add(x, aniso__vf_set1((float)t));
       aniso__mf mine = aniso__mf_and(lanes, aniso__vi_gt(n, tt));
-      if (across) pos = aniso__ewa_wrap(pos, nn, inv_nn, f->wn, &off);
+      if (across) pos = aniso__ewa_wrap(pos, f->nn, inv_nn, f->wn, &off);
       if (t > 0) q = aniso__vf_madd(aniso__vf_mul(A, xt), xt, c);
       aniso__vi_pack(g->at + count, mine, aniso__vi_add(line, aniso__vi_mul(pos, sn)));
       aniso__vf_pack(g->q + count, mine, q);
