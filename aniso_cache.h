@@ -208,13 +208,13 @@
      placed as its line's centre texel (exact) plus an offset of at most 256 texels, so
      within 2^-16 texel; up to 5.2e-7 (allowed 1e-5). Longer lines, levels of more than
      2^24 texels and taps across a border edge take the scalar code.
-   - EWA, AVX-512 only: a level's lines 16 at a time and every texel listed (its
-     position wrapped in lanes), then read 16 at a time with each texel's Q found from
+   - EWA, AVX-512 and AVX2: a level's lines 16 (8) at a time and every texel listed (its
+     position wrapped in lanes), then read 16 (8) at a time with each texel's Q found from
      its position (not stepped from the last) and its weight by a polynomial equal to
      the table's within 1.3e-6; a texel within rounding of a bin's edge may take the
      next bin's weight: up to 9.7e-4 (allowed 4e-3). The border, packed storages and
-     levels of 2^29 texels take the scalar walk, as every level does in the other SIMD
-     builds (where 4 and 8 lanes did not pay: docs/PERFORMANCE.md).
+     levels of 2^29 texels take the scalar walk, as every level does in the 4-lane
+     builds, SSE2 and NEON (where it did not pay: docs/PERFORMANCE.md).
    The texel arithmetic (four channels, one texel at a time) uses SSE2 or NEON vectors,
    four floats in the scalar build; where the helpers fuse a * b + c (-mfma, AVX-512,
    NEON; not under ANISO_NO_FMA) blends differ by up to 2.4e-7, 1.6e-6 for ANISOTROPIC's
