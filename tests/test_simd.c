@@ -34,12 +34,13 @@ const char *render_scalar(const simd_case *sc, float *out);
    in every SIMD build: a texel position's rounding at 256 texels). About 6x the most
    measured (TRILINEAR 4.5x). */
 #define FILTERS 6
-enum { TOL_AVX512, TOL_UNFUSED, TOL_FUSED, TOL_FLOAT_ONLY };
+enum { TOL_LISTED, TOL_UNFUSED, TOL_FUSED, TOL_FLOAT_ONLY };
 static const double tolerances[4][FILTERS] = {
-/* AVX-512's EWA finds each texel's Q from its position, not stepped from the last (and
-   sums in float): a texel whose Q lies within rounding of a weight bin's edge may take
-   the next bin's weight, up to about 1/110 of the centre's, which moved a pixel by up to 9.7e-4
-   of the range here (the bench scene: 3.1e-4, 125 dB). About 4x that allowed. */
+/* AVX-512's and AVX2's EWA (the listed walk) finds each texel's Q from its position, not
+   stepped from the last (and sums in float): a texel whose Q lies within rounding of a
+   weight bin's edge may take the next bin's weight, up to about 1/110 of the centre's, which
+   moved a pixel by up to 9.7e-4 of the range here (the bench scene: 3.1e-4, 125 dB). About
+   4x that allowed. */
   {1e-5, 1e-5, 3e-5, 1e-5, 4e-3, 1e-5},
 /* SSE2 without fused multiply-adds (no FMA on the target, or ANISO_NO_FMA with the compiler's contraction off):
    NEAREST, BILINEAR and EWA take the scalar code's operations in the same order, so its values bit for bit. */
@@ -61,13 +62,13 @@ static const double tolerances[4][FILTERS] = {
    single-path builds (SSE2 unfused: its baseline build has no FMA, like the gcc configuration's). */
 static const double *tolerance_of(const char *name) {
 #if defined(ANISO__DISPATCH)
-  return tolerances[strcmp(name, "avx512") == 0 ? TOL_AVX512 : strcmp(name, "avx2") == 0 ? TOL_FUSED : TOL_UNFUSED];
+  return tolerances[strcmp(name, "avx512") == 0 || strcmp(name, "avx2") == 0 ? TOL_LISTED : TOL_UNFUSED];
 #else
   (void)name;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   return tolerances[TOL_FLOAT_ONLY];
-#elif defined(__AVX512F__) && !defined(ANISO_NO_SIMD) && !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
-  return tolerances[TOL_AVX512];
+#elif defined(__AVX2__) && !defined(ANISO_NO_SIMD) && !defined(ANISO_NO_AVX2)
+  return tolerances[TOL_LISTED];
 #elif !defined(ANISO_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64)) && \
     (!defined(__AVX2__) || defined(ANISO_NO_AVX2)) && (!defined(__FMA__) || defined(ANISO_NO_FMA))
   return tolerances[TOL_UNFUSED];
