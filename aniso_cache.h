@@ -2107,6 +2107,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #define aniso__bound_probe_line ANISO__ISA_NAME(aniso__bound_probe_line)
 #define aniso__ceil ANISO__ISA_NAME(aniso__ceil)
 #define aniso__chunk ANISO__ISA_NAME(aniso__chunk)
+#define aniso__chunk_ellipses ANISO__ISA_NAME(aniso__chunk_ellipses)
 #define aniso__code565 ANISO__ISA_NAME(aniso__code565)
 #define aniso__coords ANISO__ISA_NAME(aniso__coords)
 #define aniso__copies_texels ANISO__ISA_NAME(aniso__copies_texels)
@@ -2319,6 +2320,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #define aniso__vf_max ANISO__ISA_NAME(aniso__vf_max)
 #define aniso__vf_min ANISO__ISA_NAME(aniso__vf_min)
 #define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
+#define aniso__vf_of_vd ANISO__ISA_NAME(aniso__vf_of_vd)
 #define aniso__vf_pack ANISO__ISA_NAME(aniso__vf_pack)
 #define aniso__vf_pow2 ANISO__ISA_NAME(aniso__vf_pow2)
 #define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
@@ -2687,6 +2689,10 @@ ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m1
 #define ANISO__VF 16
 typedef __m512 aniso__vf;
 typedef __mmask16 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_of_vd(aniso__vd lo, aniso__vd hi) { /* two double vectors rounded, lo first */
+  return _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(_mm512_cvtpd_ps(lo))),
+                                             _mm256_castps_pd(_mm512_cvtpd_ps(hi)), 1));
+}
 ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm512_set1_ps(x); }
 ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm512_loadu_ps(p); }
 ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm512_storeu_ps(o, a); }
@@ -2823,6 +2829,9 @@ ANISO__INLINE aniso__vf aniso__vf_texels16(const unsigned short *x, const int *a
 #define ANISO__VF 8
 typedef __m256 aniso__vf;
 typedef __m256 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_of_vd(aniso__vd lo, aniso__vd hi) { /* two double vectors rounded, lo first */
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(lo)), _mm256_cvtpd_ps(hi), 1);
+}
 ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm256_set1_ps(x); }
 ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm256_loadu_ps(p); }
 ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm256_storeu_ps(o, a); }
@@ -2959,6 +2968,9 @@ ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pair
 #define ANISO__VF 4
 typedef __m128 aniso__vf;
 typedef __m128 aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_of_vd(aniso__vd lo, aniso__vd hi) { /* two double vectors rounded, lo first */
+  return _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi));
+}
 ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return _mm_set1_ps(x); }
 ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return _mm_loadu_ps(p); }
 ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { _mm_storeu_ps(o, a); }
@@ -3101,6 +3113,9 @@ ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pair
 #define ANISO__VF 4
 typedef float32x4_t aniso__vf;
 typedef uint32x4_t aniso__mf;
+ANISO__INLINE aniso__vf aniso__vf_of_vd(aniso__vd lo, aniso__vd hi) { /* two double vectors rounded, lo first */
+  return vcombine_f32(vcvt_f32_f64(lo), vcvt_f32_f64(hi));
+}
 ANISO__INLINE aniso__vf aniso__vf_set1(float x) { return vdupq_n_f32(x); }
 ANISO__INLINE aniso__vf aniso__vf_load(const float *p) { return vld1q_f32(p); }
 ANISO__INLINE void aniso__vf_store(float *o, aniso__vf a) { vst1q_f32(o, a); }
@@ -4304,6 +4319,52 @@ ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const anis
   *inside = in;
   return mapped;
 }
+
+#if defined(ANISO__SIMD)
+/* A chunk's ellipses from its cache, as aniso_cache_ellipse_span gives them: a float separable
+   cache's in float lanes, aniso__span_separable_f's operations in its order (so its values), so that
+   neither the optimisation level nor the dispatched pass depends on the compiler vectorizing that
+   loop; the other methods and precisions, and the pixels past the last whole group, by the cache's
+   own kernels. The chunk lies inside the cache. */
+ANISO__PRIVATE void aniso__chunk_ellipses(const aniso_cache *c, int y, int x, int n, aniso_ellipse *out) {
+  double step[ANISO__VD];
+  int row = y - c->y0, col = x - c->x0, j = 0, g;
+  if (c->precision == ANISO_FLOAT && c->method == ANISO_CACHE_SEPARABLE) {
+    const float *rows = (const float *)c->memory, *cA = rows + 3 * c->h + col, *cB = cA + c->w, *cC = cB + c->w;
+    const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), most = aniso__vf_set1(FLT_MAX);
+    const aniso__vf rA = aniso__vf_set1(rows[row]), rB = aniso__vf_set1(rows[c->h + row]);
+    const aniso__vf rC = aniso__vf_set1(rows[2 * c->h + row]);
+    aniso__row_f r;
+    aniso__vf det;
+    aniso__row_of_f(c, row, 0, &r);
+    det = aniso__vf_set1(r.det);
+    for (g = 0; g < ANISO__VD; g++) step[g] = (double)g;
+    for (; j + ANISO__VF <= n; j += ANISO__VF) {
+      aniso__vd at0 = aniso__vd_add(aniso__vd_load(step), aniso__vd_set1((double)(col + j)));
+      aniso__vd at1 = aniso__vd_add(at0, aniso__vd_set1((double)ANISO__VD)); /* Dn along the row in double */
+      aniso__vf dn = aniso__vf_of_vd(aniso__vd_add(aniso__vd_set1(r.dn.at0), aniso__vd_mul(aniso__vd_set1(r.dn.step), at0)),
+                                     aniso__vd_add(aniso__vd_set1(r.dn.at0), aniso__vd_mul(aniso__vd_set1(r.dn.step), at1)));
+      aniso__vf t, t2, t4, q, A, B, C, F;
+      aniso__mf ok;
+      t = aniso__vf_div(one, dn);
+      t2 = aniso__vf_mul(t, t);
+      t4 = aniso__vf_mul(t2, t2);
+      q = aniso__vf_mul(aniso__vf_mul(det, t2), t);
+      A = aniso__vf_mul(aniso__vf_add(rA, aniso__vf_load(cA + j)), t4);
+      B = aniso__vf_mul(aniso__vf_add(rB, aniso__vf_load(cB + j)), t4);
+      C = aniso__vf_mul(aniso__vf_add(rC, aniso__vf_load(cC + j)), t4);
+      F = aniso__vf_mul(q, q);
+      ok = aniso__mf_and(aniso__mf_and(aniso__vf_gt(dn, zero), aniso__vf_gt(F, zero)),
+                         aniso__vf_gt(most, aniso__vf_add(aniso__vf_add(A, C), F)));
+      aniso__vf_store4((float *)(void *)(out + j), aniso__vf_select(ok, A, zero), aniso__vf_select(ok, B, zero),
+                       aniso__vf_select(ok, C, zero), aniso__vf_select(ok, F, zero));
+    }
+  }
+  if (j < n) aniso_cache_ellipse_span(c, y, x + j, n - j, out + j);
+}
+#else
+#define aniso__chunk_ellipses aniso_cache_ellipse_span
+#endif
 
 #if defined(ANISO__SIMD)
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
@@ -6676,7 +6737,7 @@ ANISO__INLINE aniso__pixels aniso__lean_coords(const aniso_texture *t, const ani
     aniso__footprint fp;
     if ((q && !(q->F > 0.0f)) || !((mapped >> k) & 1u)) continue;
     if (!q && !((inside >> k) & 1u)) {
-      if (!found) aniso_cache_ellipse_span(src->cache, src->y, src->x, n, own);
+      if (!found) aniso__chunk_ellipses(src->cache, src->y, src->x, n, own);
       found = own;
       q = own + k;
       if (!(q->F > 0.0f)) continue;
@@ -6767,7 +6828,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__isotropic_filter(const aniso_texture *t,
   aniso__block B;
   aniso_ellipse own[ANISO__CHUNK];
   if (!aniso__footprints_simd(src, t, n, e, p->filter, &B)) { /* lean, a pixel outside the valid range */
-    aniso_cache_ellipse_span(src->cache, src->y, src->x, n, own);
+    aniso__chunk_ellipses(src->cache, src->y, src->x, n, own);
     aniso__footprints_simd(src, t, n, own, p->filter, &B);
   }
   if (!B.done) return 0u;
@@ -6920,7 +6981,7 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const an
                                                 const aniso__coords *src, int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
   if (p->filter <= ANISO_FILTER_BILINEAR && p->mag < 0) return aniso__chunk(t, p, src, n, NULL, out); /* lean */
-  aniso_cache_ellipse_span(src->cache, src->y, src->x, n, e);
+  aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
   return aniso__chunk(t, p, src, n, e, out);
 }
 
