@@ -15,6 +15,8 @@ typedef struct simd_case {
   float max_anisotropy;
   float lod_bias, min_lod, max_lod, border[4]; /* as aniso_sampler's */
   int w, h;               /* the screen */
+  unsigned char *rgba8;    /* where not NULL, every row also into sRGB bytes (w * h * 4) */
+  unsigned short *rgb565;  /* and into sRGB RGB565 values (w * h) */
 } simd_case;
 #endif
 
@@ -58,6 +60,9 @@ const char *SIMD_RENDER(const simd_case *sc, float *out) {
   memcpy(s.border, sc->border, sizeof s.border);
   for (y = 0; y < sc->h; y++) {
     float *row = out + (size_t)y * (size_t)sc->w * 4;
+    if (sc->rgba8) aniso_shade_span_rgba8(&c, &t, &s, y, 0, sc->w, sc->rgba8 + (size_t)y * (size_t)sc->w * 4, 1);
+    if (sc->rgb565)
+      aniso_shade_span_rgb565(&c, &t, &s, y, 0, sc->w, sc->rgb565 + (size_t)y * (size_t)sc->w, ANISO_RGB565_SRGB);
     if (y % 2 == 0) {
       aniso_shade_span(&c, &t, &s, y, 0, sc->w, row);
       continue;

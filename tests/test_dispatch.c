@@ -1,7 +1,8 @@
 /* The run-time dispatch of a default x86-64 build (see SIMD in the header): it picks the best path the
    processor has (checked against the compiler's own __builtin_cpu_supports), aniso_simd_cap selects a path
-   or refuses with a clear result and changes nothing, and each forced path shades the same frames as the
-   single-path build it stands for (tests/dispatch_unit.c, built with that path's flags): bit for bit where
+   or refuses with a clear result and changes nothing, and each forced path shades the same frames (floats,
+   sRGB bytes, RGB565) as the single-path build it stands for (tests/dispatch_unit.c, built with that path's
+   flags): bit for bit where
    both are compiled without contraction of a * b + c (DISPATCH_EXACT: the Makefile builds them with
    -ffp-contract=off); otherwise within the tolerances of tests/test_simd.c, since the pass's code then
    contracts as the single-path build's does but the code outside the lane region (the cache's ellipses)
@@ -96,6 +97,8 @@ int main(void) {
                                              {1e-5, 1e-5, 3e-5, 1e-5, 4e-3, 1e-5}};
   const char *(*const unit[PATHS])(const simd_case *, float *) = {render_sse2, render_avx2, render_avx512};
   float *a = (float *)malloc(sizeof(float) * W * H * 4), *b = (float *)malloc(sizeof(float) * W * H * 4);
+  static unsigned char bytes_a[W * H * 4], bytes_b[W * H * 4];
+  static unsigned short rgb565_a[W * H], rgb565_b[W * H];
   int best = 0, k, f, m, wr, i;
   const char *forced = getenv("ANISO_SIMD");
   for (k = 1; k < PATHS; k++)
@@ -142,7 +145,15 @@ int main(void) {
           sc.w = W;
           sc.h = H;
           for (i = 0; i < W * H * 4; i++) a[i] = b[i] = -1.0f;
+          memset(bytes_a, 0, sizeof bytes_a);
+          memset(bytes_b, 0, sizeof bytes_b);
+          memset(rgb565_a, 0, sizeof rgb565_a);
+          memset(rgb565_b, 0, sizeof rgb565_b);
+          sc.rgba8 = bytes_a;
+          sc.rgb565 = rgb565_a;
           got_a = render_dispatched(&sc, a);
+          sc.rgba8 = bytes_b;
+          sc.rgb565 = rgb565_b;
           got_b = unit[k](&sc, b);
           CHECK_MSG(got_a && got_b && strcmp(got_a, paths[k]) == 0 && strcmp(got_b, paths[k]) == 0,
                     "forced %s ran %s, its single-path build %s", paths[k], got_a ? got_a : "(failed)",
@@ -153,6 +164,10 @@ int main(void) {
             if (d > diff) diff = d;
           }
           identical += memcmp(a, b, sizeof(float) * W * H * 4) == 0;
+#if defined(DISPATCH_EXACT) /* the encoders of every path give every float its exactly rounded byte */
+          CHECK_MSG(memcmp(bytes_a, bytes_b, sizeof bytes_a) == 0 && memcmp(rgb565_a, rgb565_b, sizeof rgb565_a) == 0,
+                    "%s, filter %d wrap %d texture %d: the sRGB bytes or RGB565 values differ", paths[k], f, wr, m);
+#endif
           CHECK_MSG(diff <= tolerance[k][f], "%s, filter %d wrap %d texture %d: %.3g from the single-path build",
                     paths[k], f, wr, m, diff);
           if (diff > worst) worst = diff;
