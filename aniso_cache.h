@@ -1994,7 +1994,10 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
      in the scalar build). All texel arithmetic of the filters goes through it.
    - aniso__vd: as many doubles as the widest register holds (8, 4 or 2), for the
      span's coordinate and footprint phase; SIMD builds only. */
-#if defined(ANISO__PASS) /* the macros that differ between passes: the baseline's kept, restored after the pass */
+/* The macros that differ between passes, or that one pass defines and another does not (a redefinition warns,
+   a macro left defined does not: gcc -dM -E of the -mavx2 -mfma and AVX-512 builds shows them): the baseline's
+   kept, restored after the pass (the pop list at the end of "spans"). */
+#if defined(ANISO__PASS)
 #pragma push_macro("ANISO__AVX512")
 #pragma push_macro("ANISO__AVX2")
 #pragma push_macro("ANISO__FMA")
@@ -2002,6 +2005,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #pragma push_macro("ANISO__VD")
 #pragma push_macro("ANISO__VF")
 #pragma push_macro("ANISO__EWA_WALK")
+#pragma push_macro("ANISO__EWA_LISTED")
 #undef ANISO__AVX512
 #undef ANISO__AVX2
 #undef ANISO__FMA
@@ -2009,6 +2013,7 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 #undef ANISO__VD
 #undef ANISO__VF
 #undef ANISO__EWA_WALK
+#undef ANISO__EWA_LISTED
 #endif
 #if !defined(ANISO_NO_SIMD) && !defined(ANISO_FLOAT_ONLY_ACTIVE) /* float-only: the scalar code */
 #if !defined(ANISO__PASS) && !defined(ANISO_NO_DISPATCH) && !defined(ANISO_NO_AVX2) && !defined(__AVX2__) && \
@@ -6675,6 +6680,7 @@ ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int
 #pragma pop_macro("ANISO__VD")
 #pragma pop_macro("ANISO__VF")
 #pragma pop_macro("ANISO__EWA_WALK")
+#pragma pop_macro("ANISO__EWA_LISTED")
 #endif
 
 /* ==== end of filters implementation ==== */

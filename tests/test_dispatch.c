@@ -45,6 +45,11 @@ int main(void) {
   return test_summary("test_dispatch");
 }
 #else
+/* After the passes the header's macros are the baseline's again (the push and pop lists of the passes): */
+#if ANISO__VD != 2 || ANISO__VF != 4 || defined(ANISO__AVX2) || defined(ANISO__AVX512) || \
+    (defined(ANISO__FMA) && !defined(__FMA__)) || defined(ANISO__EWA_LISTED) || defined(ANISO__PASS)
+#error "a dispatched build's passes left their macros defined"
+#endif
 /* Whether the processor and its operating system run path k, by the compiler's runtime (libgcc's or
    compiler-rt's cpu model), not the header's cpuid. */
 static int cpu_runs(int k) {
