@@ -51,8 +51,9 @@ CONFIGS += noavx2
 endif
 # The default build as a program ships it (no -m flags, x86-64): it dispatches at run time (see SIMD in the
 # header). dispatch (gcc), dispatchxx (g++, test_dispatch only) and clangdispatch run test_simd and test_filters
-# with each path the processor has forced (ANISO_SIMD), and test_dispatch; the other configurations test one
-# path each and are built with ANISO_NO_DISPATCH (a dispatched build compiles the lane code three times).
+# (dispatch also test_core) with each path the processor has forced (ANISO_SIMD), and test_dispatch; the other
+# configurations test one path each and are built with ANISO_NO_DISPATCH (a dispatched build compiles the lane
+# code three times).
 IS_X86_64 := $(filter x86_64 amd64,$(shell uname -m 2>/dev/null))
 DISPATCH_ISAS = sse2
 ifneq ($(filter avx2,$(CPU_FLAGS)),)
@@ -178,7 +179,7 @@ $(BUILD)/$(1)/test_dispatch: tests/test_dispatch.c tests/dispatch_unit.c tests/s
 $(foreach i,$(DISPATCH_UNITS),$(BUILD)/$(1)/run-%-$(i): $(BUILD)/$(1)/%
 	@printf '#!/bin/sh\nANISO_SIMD=$(i) exec %s\n' $$< >$$@ && chmod +x $$@
 )
-.SECONDARY: $(BUILD)/$(1)/test_simd $(BUILD)/$(1)/test_filters
+.SECONDARY: $(addprefix $(BUILD)/$(1)/,$(DISPATCH_FORCED))
 endef
 $(foreach c,$(DISPATCH_CONFIGS),$(eval $(call dispatch_rules,$(c))))
 
@@ -214,8 +215,11 @@ TESTS_floatonly = test_simd test_core test_filters test_sampler test_quality tes
                   test_storage test_fuzz_replay test_mesh test_mag test_lean
 TESTS_floatasan = test_extremes test_fuzz_replay test_sampler test_lean
 TESTS_static = test_core test_filters test_mesh
-TESTS_dispatch = test_dispatch $(foreach t,test_simd test_filters,$(foreach i,$(DISPATCH_ISAS),run-$(t)-$(i)))
-TESTS_clangdispatch = $(TESTS_dispatch)
+DISPATCH_FORCED = test_simd test_filters test_core # run with each path forced (test_core: the passes' ellipse
+                                                   # kernels, in dispatch only; its SSE2 is the gcc configuration's)
+TESTS_dispatch = test_dispatch $(foreach t,test_simd test_filters,$(foreach i,$(DISPATCH_ISAS),run-$(t)-$(i))) \
+                 $(foreach i,$(filter-out sse2,$(DISPATCH_ISAS)),run-test_core-$(i))
+TESTS_clangdispatch = test_dispatch $(foreach t,test_simd test_filters,$(foreach i,$(DISPATCH_ISAS),run-$(t)-$(i)))
 TESTS_dispatchxx = test_dispatch
 TESTS_gxx    = $(CXX_TESTS)
 TESTS_clangxx = $(CXX_TESTS)

@@ -199,10 +199,11 @@
    on every x86-64 build, NEON on AArch64 (8, 4, 2 and 2 doubles a vector; 16, 8, 4 and
    4 floats); ANISO_NO_AVX512 and ANISO_NO_AVX2 cap the choice at AVX2 and SSE2.
    Run-time dispatch: an x86-64 build whose flags have no AVX2 (gcc or clang with no -m flags;
-   MSVC without /arch:AVX2, not tested) holds three paths, the same kernels compiled for SSE2,
-   for AVX2 with FMA and for AVX-512 (F, BW, DQ, VL): the header includes itself once per extra
-   path (RUNTIME DISPATCH at the end), each pass renaming what it defines. The first span, or
-   aniso_sample or aniso_sample_n call, picks the best path the processor and the operating
+   MSVC without /arch:AVX2, not tested) holds three paths, the same code compiled for SSE2, for
+   AVX2 with FMA and for AVX-512 (F, BW, DQ, VL): the cache's ellipse kernels and the sections
+   "SIMD" to "spans". The header includes itself once per extra path (RUNTIME DISPATCH at the
+   end), each pass renaming what it defines. The first call that reaches them (a span, an ellipse
+   query, aniso_sample, aniso_sample_n) picks the best path the processor and the operating
    system run (cpuid, and xgetbv for the saved AVX and AVX-512 registers), once, from any thread;
    each later call costs one indirect call. Capping it: ANISO_NO_AVX512 (two paths) or
    ANISO_NO_AVX2 (SSE2 alone, no dispatch) at build time; the environment's ANISO_SIMD=sse2,
@@ -213,13 +214,12 @@
    compiler's flags alone, with no dispatch. Each path shades what the single-path build of its
    flags shades (SSE2: the default build with ANISO_NO_DISPATCH; -mavx2 -mfma; AVX-512), bit for
    bit where a * b + c is not contracted (gcc's -std=c* modes, -ffp-contract=off); where the
-   compiler contracts (gcc's GNU modes, clang's default), a pass's code contracts as that build's
-   does but the code outside the lanes (the cache's ellipses, the textures) is compiled for SSE2,
-   so the last bits may differ (tests/test_dispatch.c, clang 14: EWA up to 8.5e-5 of the range, a
-   texel across a weight bin's edge; the other filters within 1e-5). Between the paths images differ as the
-   single-path builds do: the tolerances below; where the compiler contracts, the AVX2 and AVX-512
-   paths' scalar EWA walk fuses too, and a texel within rounding of a weight bin's edge may take the
-   next bin's weight (up to 2.7e-4 of the range from the scalar build: clang 14, tests/test_simd.c).
+   compiler contracts (gcc's GNU modes, clang's default), the textures, built by the SSE2 code in
+   every path, may differ from that build's in the last bits (tests/test_dispatch.c: none with
+   clang 14). Between the paths images differ as the single-path builds do: the tolerances below;
+   where the compiler contracts, the AVX2 and AVX-512 paths' scalar EWA walk fuses too, and a
+   texel within rounding of a weight bin's edge may take the next bin's weight (up to 2.7e-4 of
+   the range from the scalar build: clang 14, tests/test_simd.c).
    ANISO_NO_SIMD keeps the portable scalar code, which stays complete: it is
    the reference every SIMD build is tested against (tests/test_simd.c, with a
    tolerance per filter), and what aniso_simd_name() reports as "scalar".
@@ -1414,6 +1414,403 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
   return values * size;
 }
 
+#endif /* !ANISO__PASS: the core up to here */
+
+/* ---- the instruction set (see SIMD at the top) ----------------------------------------------- */
+
+/* The gates are the compiler's own macros (gcc, clang and MSVC define them for the target they build for):
+   AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every x86-64 build, NEON on AArch64. The caller's
+   ANISO_NO_SIMD (the portable scalar code, the reference every SIMD build is tested against), ANISO_NO_AVX2
+   (at most SSE2) and ANISO_NO_AVX512 (at most AVX2) lower them; ANISO_NO_FMA keeps a * b + c in two roundings.
+   An x86-64 build whose flags have no AVX2 (a default build) dispatches (ANISO__DISPATCH, unless
+   ANISO_NO_DISPATCH): from here the ellipse kernels, then the sections "SIMD" to "spans", are compiled as
+   SSE2, then again in each pass (ANISO__PASS: RUNTIME DISPATCH at the end of the implementation), whose
+   instruction set stands in for the compiler's macros. */
+
+/* The macros that differ between passes, or that one pass defines and another does not (a redefinition warns,
+   a macro left defined does not: gcc -dM -E of the -mavx2 -mfma and AVX-512 builds shows them): the baseline's
+   kept, restored after the pass (the pop list at the end of "spans"). */
+#if defined(ANISO__PASS)
+#pragma push_macro("ANISO__AVX512")
+#pragma push_macro("ANISO__AVX2")
+#pragma push_macro("ANISO__FMA")
+#pragma push_macro("ANISO__ISA_SUFFIX")
+#pragma push_macro("ANISO__VD")
+#pragma push_macro("ANISO__VF")
+#pragma push_macro("ANISO__EWA_WALK")
+#pragma push_macro("ANISO__EWA_LISTED")
+#undef ANISO__AVX512
+#undef ANISO__AVX2
+#undef ANISO__FMA
+#undef ANISO__ISA_SUFFIX
+#undef ANISO__VD
+#undef ANISO__VF
+#undef ANISO__EWA_WALK
+#undef ANISO__EWA_LISTED
+#endif
+#if !defined(ANISO_NO_SIMD) && !defined(ANISO_FLOAT_ONLY_ACTIVE) /* float-only: the scalar code */
+#if !defined(ANISO__PASS) && !defined(ANISO_NO_DISPATCH) && !defined(ANISO_NO_AVX2) && !defined(__AVX2__) && \
+    (defined(__x86_64__) || defined(_M_X64)) && (defined(__GNUC__) || defined(__clang__) || defined(_MSC_VER))
+#define ANISO__DISPATCH 1
+#define ANISO__PASS_AVX2 2
+#define ANISO__PASS_AVX512 3
+#endif
+#if defined(ANISO__PASS) && ANISO__PASS == ANISO__PASS_AVX512
+#define ANISO__AVX512 1
+#elif defined(ANISO__PASS)
+#define ANISO__AVX2 1
+#elif defined(__AVX512F__) && !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
+#define ANISO__AVX512 1
+#elif defined(__AVX2__) && !defined(ANISO_NO_AVX2)
+#define ANISO__AVX2 1
+#endif
+#if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+#define ANISO__SSE2 1
+#include <emmintrin.h>
+#if defined(ANISO__AVX512) || defined(ANISO__AVX2) || defined(ANISO__DISPATCH)
+#include <immintrin.h>
+#endif
+#elif (defined(__ARM_NEON) || defined(_M_ARM64)) && (defined(__aarch64__) || defined(_M_ARM64))
+#define ANISO__NEON 1
+#include <arm_neon.h>
+#endif
+#endif
+#if defined(ANISO__SSE2) || defined(ANISO__NEON)
+#define ANISO__SIMD 1
+#endif
+/* The helpers' madd as one fused multiply-add where the target has it (AVX-512 and AArch64 always do; x86
+   otherwise with __FMA__), unless ANISO_NO_FMA. */
+#if !defined(ANISO_NO_FMA) && (defined(ANISO__AVX512) || defined(ANISO__NEON) || defined(ANISO__PASS) || \
+                               (defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))))
+#define ANISO__FMA 1
+#if defined(ANISO__SSE2) && !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
+#include <immintrin.h>
+#endif
+#endif
+
+/* A pass's functions are compiled for its instruction set (MSVC compiles any intrinsic without flags), and
+   every file-scope name the region defines carries the pass's suffix (none in the baseline): the list below. */
+#if defined(ANISO__PASS) && defined(__clang__) && ANISO__PASS == ANISO__PASS_AVX512
+#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx2,fma"))), \
+                             apply_to = function)
+#elif defined(ANISO__PASS) && defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
+#elif defined(ANISO__PASS) && defined(__GNUC__)
+#pragma GCC push_options
+#if ANISO__PASS == ANISO__PASS_AVX512
+#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl,avx2,fma")
+#else
+#pragma GCC target("avx2,fma")
+#endif
+#endif
+#if defined(ANISO__AVX512) && defined(__GNUC__) && !defined(__clang__)
+/* gcc's own AVX-512 intrinsics warn: g++ 12's _mm512_undefined_pd, inlined, "may be used uninitialized" (gcc
+   bug 105593); at -O0, where some are macros, their casts' sign conversions */
+#pragma GCC diagnostic push
+#if __GNUC__ < 13
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#if !defined(__OPTIMIZE__)
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#endif
+#endif
+#if defined(ANISO__DISPATCH)
+#if !defined(ANISO__PASS)
+#define ANISO__ISA_SUFFIX
+#elif ANISO__PASS == ANISO__PASS_AVX512
+#define ANISO__ISA_SUFFIX _avx512
+#else
+#define ANISO__ISA_SUFFIX _avx2
+#endif
+#define ANISO__ISA_NAME(name) ANISO__ISA_CAT(name, ANISO__ISA_SUFFIX)
+#define ANISO__ISA_CAT(a, b) ANISO__ISA_CAT2(a, b)
+#define ANISO__ISA_CAT2(a, b) a##b
+#endif
+/* Every function, table, struct tag and typedef the lane region defines at file scope, outside the parts a
+   pass skips (texture and pyramid, the public functions), renamed per pass. Keep it sorted. A name missing is a
+   redefinition error in a dispatched build (make test's dispatch configurations) unless one pass alone
+   defines it (AVX-512's EWA listing); a name the region no longer defines is harmless. */
+#if defined(ANISO__DISPATCH) && !defined(ANISO__PASS)
+#define aniso__bilinear ANISO__ISA_NAME(aniso__bilinear)
+#define aniso__bilinear4 ANISO__ISA_NAME(aniso__bilinear4)
+#define aniso__bilinear_at ANISO__ISA_NAME(aniso__bilinear_at)
+#define aniso__bilinear_inline ANISO__ISA_NAME(aniso__bilinear_inline)
+#define aniso__bilinear_numbered ANISO__ISA_NAME(aniso__bilinear_numbered)
+#define aniso__bilinear_taps ANISO__ISA_NAME(aniso__bilinear_taps)
+#define aniso__bilinear_uv ANISO__ISA_NAME(aniso__bilinear_uv)
+#define aniso__bilinear_value ANISO__ISA_NAME(aniso__bilinear_value)
+#define aniso__block ANISO__ISA_NAME(aniso__block)
+#define aniso__block_footprint ANISO__ISA_NAME(aniso__block_footprint)
+#define aniso__bound_probe_line ANISO__ISA_NAME(aniso__bound_probe_line)
+#define aniso__ceil ANISO__ISA_NAME(aniso__ceil)
+#define aniso__chunk ANISO__ISA_NAME(aniso__chunk)
+#define aniso__code565 ANISO__ISA_NAME(aniso__code565)
+#define aniso__coords ANISO__ISA_NAME(aniso__coords)
+#define aniso__encode_rgb565 ANISO__ISA_NAME(aniso__encode_rgb565)
+#define aniso__encode_rgba8 ANISO__ISA_NAME(aniso__encode_rgba8)
+#define aniso__ewa_axes ANISO__ISA_NAME(aniso__ewa_axes)
+#define aniso__ewa_fast_weights ANISO__ISA_NAME(aniso__ewa_fast_weights)
+#define aniso__ewa_frame ANISO__ISA_NAME(aniso__ewa_frame)
+#define aniso__ewa_frame_of ANISO__ISA_NAME(aniso__ewa_frame_of)
+#define aniso__ewa_level ANISO__ISA_NAME(aniso__ewa_level)
+#define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
+#define aniso__ewa_list ANISO__ISA_NAME(aniso__ewa_list)
+#define aniso__ewa_list_of ANISO__ISA_NAME(aniso__ewa_list_of)
+#define aniso__ewa_run ANISO__ISA_NAME(aniso__ewa_run)
+#define aniso__ewa_run_packed ANISO__ISA_NAME(aniso__ewa_run_packed)
+#define aniso__ewa_setup ANISO__ISA_NAME(aniso__ewa_setup)
+#define aniso__ewa_shape ANISO__ISA_NAME(aniso__ewa_shape)
+#define aniso__ewa_shape_at ANISO__ISA_NAME(aniso__ewa_shape_at)
+#define aniso__ewa_texels16 ANISO__ISA_NAME(aniso__ewa_texels16)
+#define aniso__ewa_texels32 ANISO__ISA_NAME(aniso__ewa_texels32)
+#define aniso__ewa_walk ANISO__ISA_NAME(aniso__ewa_walk)
+#define aniso__ewa_walk_simd ANISO__ISA_NAME(aniso__ewa_walk_simd)
+#define aniso__ewa_weights ANISO__ISA_NAME(aniso__ewa_weights)
+#define aniso__ewa_wrap ANISO__ISA_NAME(aniso__ewa_wrap)
+#define aniso__filter ANISO__ISA_NAME(aniso__filter)
+#define aniso__filter_anisotropic ANISO__ISA_NAME(aniso__filter_anisotropic)
+#define aniso__filter_chunk ANISO__ISA_NAME(aniso__filter_chunk)
+#define aniso__filter_ewa ANISO__ISA_NAME(aniso__filter_ewa)
+#define aniso__filter_ewa_fast ANISO__ISA_NAME(aniso__filter_ewa_fast)
+#define aniso__floor ANISO__ISA_NAME(aniso__floor)
+#define aniso__footprint ANISO__ISA_NAME(aniso__footprint)
+#define aniso__footprint_of ANISO__ISA_NAME(aniso__footprint_of)
+#define aniso__footprints_simd ANISO__ISA_NAME(aniso__footprints_simd)
+#define aniso__from_derivatives_d ANISO__ISA_NAME(aniso__from_derivatives_d)
+#define aniso__from_derivatives_f ANISO__ISA_NAME(aniso__from_derivatives_f)
+#define aniso__from_numerators_d ANISO__ISA_NAME(aniso__from_numerators_d)
+#define aniso__from_numerators_f ANISO__ISA_NAME(aniso__from_numerators_f)
+#define aniso__huge_border_linear ANISO__ISA_NAME(aniso__huge_border_linear)
+#define aniso__iceilf ANISO__ISA_NAME(aniso__iceilf)
+#define aniso__ifloor ANISO__ISA_NAME(aniso__ifloor)
+#define aniso__ifloorf ANISO__ISA_NAME(aniso__ifloorf)
+#define aniso__isa_name ANISO__ISA_NAME(aniso__isa_name)
+#define aniso__isotropic_chunk ANISO__ISA_NAME(aniso__isotropic_chunk)
+#define aniso__isotropic_filter ANISO__ISA_NAME(aniso__isotropic_filter)
+#define aniso__lean_bilinear ANISO__ISA_NAME(aniso__lean_bilinear)
+#define aniso__lean_chunk ANISO__ISA_NAME(aniso__lean_chunk)
+#define aniso__lean_filter ANISO__ISA_NAME(aniso__lean_filter)
+#define aniso__lean_level ANISO__ISA_NAME(aniso__lean_level)
+#define aniso__lean_mask ANISO__ISA_NAME(aniso__lean_mask)
+#define aniso__level565 ANISO__ISA_NAME(aniso__level565)
+#define aniso__level_sides ANISO__ISA_NAME(aniso__level_sides)
+#define aniso__level_sum ANISO__ISA_NAME(aniso__level_sum)
+#define aniso__line_at_d ANISO__ISA_NAME(aniso__line_at_d)
+#define aniso__line_d ANISO__ISA_NAME(aniso__line_d)
+#define aniso__line_f ANISO__ISA_NAME(aniso__line_f)
+#define aniso__linear_byte ANISO__ISA_NAME(aniso__linear_byte)
+#define aniso__linear_level5 ANISO__ISA_NAME(aniso__linear_level5)
+#define aniso__linear_level6 ANISO__ISA_NAME(aniso__linear_level6)
+#define aniso__log2_inv ANISO__ISA_NAME(aniso__log2_inv)
+#define aniso__log2_step ANISO__ISA_NAME(aniso__log2_step)
+#define aniso__mag_chunk ANISO__ISA_NAME(aniso__mag_chunk)
+#define aniso__magnified ANISO__ISA_NAME(aniso__magnified)
+#define aniso__major_direction ANISO__ISA_NAME(aniso__major_direction)
+#define aniso__md ANISO__ISA_NAME(aniso__md)
+#define aniso__md_and ANISO__ISA_NAME(aniso__md_and)
+#define aniso__md_bits ANISO__ISA_NAME(aniso__md_bits)
+#define aniso__md_or ANISO__ISA_NAME(aniso__md_or)
+#define aniso__mf ANISO__ISA_NAME(aniso__mf)
+#define aniso__mf_and ANISO__ISA_NAME(aniso__mf_and)
+#define aniso__mf_bits ANISO__ISA_NAME(aniso__mf_bits)
+#define aniso__mf_or ANISO__ISA_NAME(aniso__mf_or)
+#define aniso__mod ANISO__ISA_NAME(aniso__mod)
+#define aniso__nearest_at ANISO__ISA_NAME(aniso__nearest_at)
+#define aniso__nearest_out ANISO__ISA_NAME(aniso__nearest_out)
+#define aniso__next_filter ANISO__ISA_NAME(aniso__next_filter)
+#define aniso__ones ANISO__ISA_NAME(aniso__ones)
+#define aniso__or ANISO__ISA_NAME(aniso__or)
+#define aniso__params ANISO__ISA_NAME(aniso__params)
+#define aniso__params_from ANISO__ISA_NAME(aniso__params_from)
+#define aniso__pick_level ANISO__ISA_NAME(aniso__pick_level)
+#define aniso__pick_levels ANISO__ISA_NAME(aniso__pick_levels)
+#define aniso__pixels ANISO__ISA_NAME(aniso__pixels)
+#define aniso__plan ANISO__ISA_NAME(aniso__plan)
+#define aniso__plan_anisotropic ANISO__ISA_NAME(aniso__plan_anisotropic)
+#define aniso__plan_ewa ANISO__ISA_NAME(aniso__plan_ewa)
+#define aniso__plan_ewa_fast ANISO__ISA_NAME(aniso__plan_ewa_fast)
+#define aniso__plan_ewa_levels ANISO__ISA_NAME(aniso__plan_ewa_levels)
+#define aniso__plan_finish ANISO__ISA_NAME(aniso__plan_finish)
+#define aniso__plan_of ANISO__ISA_NAME(aniso__plan_of)
+#define aniso__plan_probes_simd ANISO__ISA_NAME(aniso__plan_probes_simd)
+#define aniso__plan_start ANISO__ISA_NAME(aniso__plan_start)
+#define aniso__plan_trilinear ANISO__ISA_NAME(aniso__plan_trilinear)
+#define aniso__planned_filter ANISO__ISA_NAME(aniso__planned_filter)
+#define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
+#define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
+#define aniso__probe_chunk ANISO__ISA_NAME(aniso__probe_chunk)
+#define aniso__probe_group ANISO__ISA_NAME(aniso__probe_group)
+#define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
+#define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
+#define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
+#define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
+#define aniso__probe_read ANISO__ISA_NAME(aniso__probe_read)
+#define aniso__probe_reads ANISO__ISA_NAME(aniso__probe_reads)
+#define aniso__probe_slots ANISO__ISA_NAME(aniso__probe_slots)
+#define aniso__probe_sum ANISO__ISA_NAME(aniso__probe_sum)
+#define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
+#define aniso__probes ANISO__ISA_NAME(aniso__probes)
+#define aniso__real_add ANISO__ISA_NAME(aniso__real_add)
+#define aniso__real_log2 ANISO__ISA_NAME(aniso__real_log2)
+#define aniso__real_lookup16 ANISO__ISA_NAME(aniso__real_lookup16)
+#define aniso__real_mul ANISO__ISA_NAME(aniso__real_mul)
+#define aniso__real_set1 ANISO__ISA_NAME(aniso__real_set1)
+#define aniso__real_split ANISO__ISA_NAME(aniso__real_split)
+#define aniso__real_sub ANISO__ISA_NAME(aniso__real_sub)
+#define aniso__rgb565 ANISO__ISA_NAME(aniso__rgb565)
+#define aniso__row16 ANISO__ISA_NAME(aniso__row16)
+#define aniso__row16_load ANISO__ISA_NAME(aniso__row16_load)
+#define aniso__row16_pair ANISO__ISA_NAME(aniso__row16_pair)
+#define aniso__row16_texel ANISO__ISA_NAME(aniso__row16_texel)
+#define aniso__row_d ANISO__ISA_NAME(aniso__row_d)
+#define aniso__row_f ANISO__ISA_NAME(aniso__row_f)
+#define aniso__row_line_d ANISO__ISA_NAME(aniso__row_line_d)
+#define aniso__row_line_f ANISO__ISA_NAME(aniso__row_line_f)
+#define aniso__row_of_d ANISO__ISA_NAME(aniso__row_of_d)
+#define aniso__row_of_f ANISO__ISA_NAME(aniso__row_of_f)
+#define aniso__sample ANISO__ISA_NAME(aniso__sample)
+#define aniso__sample_d ANISO__ISA_NAME(aniso__sample_d)
+#define aniso__sample_n ANISO__ISA_NAME(aniso__sample_n)
+#define aniso__shade_chunk ANISO__ISA_NAME(aniso__shade_chunk)
+#define aniso__shade_span ANISO__ISA_NAME(aniso__shade_span)
+#define aniso__span_accelerated_d ANISO__ISA_NAME(aniso__span_accelerated_d)
+#define aniso__span_accelerated_f ANISO__ISA_NAME(aniso__span_accelerated_f)
+#define aniso__span_classic_d ANISO__ISA_NAME(aniso__span_classic_d)
+#define aniso__span_classic_f ANISO__ISA_NAME(aniso__span_classic_f)
+#define aniso__span_d ANISO__ISA_NAME(aniso__span_d)
+#define aniso__span_ellipse_d ANISO__ISA_NAME(aniso__span_ellipse_d)
+#define aniso__span_ellipse_f ANISO__ISA_NAME(aniso__span_ellipse_f)
+#define aniso__span_f ANISO__ISA_NAME(aniso__span_f)
+#define aniso__span_numerators_d ANISO__ISA_NAME(aniso__span_numerators_d)
+#define aniso__span_numerators_f ANISO__ISA_NAME(aniso__span_numerators_f)
+#define aniso__span_separable_d ANISO__ISA_NAME(aniso__span_separable_d)
+#define aniso__span_separable_f ANISO__ISA_NAME(aniso__span_separable_f)
+#define aniso__srgb_bucket ANISO__ISA_NAME(aniso__srgb_bucket)
+#define aniso__srgb_bucket5 ANISO__ISA_NAME(aniso__srgb_bucket5)
+#define aniso__srgb_bucket6 ANISO__ISA_NAME(aniso__srgb_bucket6)
+#define aniso__srgb_byte_of ANISO__ISA_NAME(aniso__srgb_byte_of)
+#define aniso__srgb_code ANISO__ISA_NAME(aniso__srgb_code)
+#define aniso__srgb_level5 ANISO__ISA_NAME(aniso__srgb_level5)
+#define aniso__srgb_level6 ANISO__ISA_NAME(aniso__srgb_level6)
+#define aniso__srgb_poly ANISO__ISA_NAME(aniso__srgb_poly)
+#define aniso__store_d ANISO__ISA_NAME(aniso__store_d)
+#define aniso__store_f ANISO__ISA_NAME(aniso__store_f)
+#define aniso__store_linear ANISO__ISA_NAME(aniso__store_linear)
+#define aniso__tap ANISO__ISA_NAME(aniso__tap)
+#define aniso__taps ANISO__ISA_NAME(aniso__taps)
+#define aniso__taps4 ANISO__ISA_NAME(aniso__taps4)
+#define aniso__taps4_add16 ANISO__ISA_NAME(aniso__taps4_add16)
+#define aniso__taps4_sum ANISO__ISA_NAME(aniso__taps4_sum)
+#define aniso__taps4_zero ANISO__ISA_NAME(aniso__taps4_zero)
+#define aniso__taps_simd ANISO__ISA_NAME(aniso__taps_simd)
+#define aniso__texel ANISO__ISA_NAME(aniso__texel)
+#define aniso__texel_at ANISO__ISA_NAME(aniso__texel_at)
+#define aniso__texel_centre ANISO__ISA_NAME(aniso__texel_centre)
+#define aniso__texel_centre_inline ANISO__ISA_NAME(aniso__texel_centre_inline)
+#define aniso__texel_numbered ANISO__ISA_NAME(aniso__texel_numbered)
+#define aniso__to_double ANISO__ISA_NAME(aniso__to_double)
+#define aniso__to_float ANISO__ISA_NAME(aniso__to_float)
+#define aniso__trilinear ANISO__ISA_NAME(aniso__trilinear)
+#define aniso__trilinear_chunk ANISO__ISA_NAME(aniso__trilinear_chunk)
+#define aniso__trilinear_in_float ANISO__ISA_NAME(aniso__trilinear_in_float)
+#define aniso__trilinear_reads ANISO__ISA_NAME(aniso__trilinear_reads)
+#define aniso__trilinear_taps ANISO__ISA_NAME(aniso__trilinear_taps)
+#define aniso__uv_walk ANISO__ISA_NAME(aniso__uv_walk)
+#define aniso__uv_walk_at ANISO__ISA_NAME(aniso__uv_walk_at)
+#define aniso__uv_walk_start ANISO__ISA_NAME(aniso__uv_walk_start)
+#define aniso__v4 ANISO__ISA_NAME(aniso__v4)
+#define aniso__v4_add ANISO__ISA_NAME(aniso__v4_add)
+#define aniso__v4_fast_weight ANISO__ISA_NAME(aniso__v4_fast_weight)
+#define aniso__v4_lerp ANISO__ISA_NAME(aniso__v4_lerp)
+#define aniso__v4_load ANISO__ISA_NAME(aniso__v4_load)
+#define aniso__v4_load16 ANISO__ISA_NAME(aniso__v4_load16)
+#define aniso__v4_madd ANISO__ISA_NAME(aniso__v4_madd)
+#define aniso__v4_max ANISO__ISA_NAME(aniso__v4_max)
+#define aniso__v4_min ANISO__ISA_NAME(aniso__v4_min)
+#define aniso__v4_mul ANISO__ISA_NAME(aniso__v4_mul)
+#define aniso__v4_set1 ANISO__ISA_NAME(aniso__v4_set1)
+#define aniso__v4_store ANISO__ISA_NAME(aniso__v4_store)
+#define aniso__vd ANISO__ISA_NAME(aniso__vd)
+#define aniso__vd_add ANISO__ISA_NAME(aniso__vd_add)
+#define aniso__vd_div ANISO__ISA_NAME(aniso__vd_div)
+#define aniso__vd_floor ANISO__ISA_NAME(aniso__vd_floor)
+#define aniso__vd_ge ANISO__ISA_NAME(aniso__vd_ge)
+#define aniso__vd_gt ANISO__ISA_NAME(aniso__vd_gt)
+#define aniso__vd_load ANISO__ISA_NAME(aniso__vd_load)
+#define aniso__vd_load_float ANISO__ISA_NAME(aniso__vd_load_float)
+#define aniso__vd_log2 ANISO__ISA_NAME(aniso__vd_log2)
+#define aniso__vd_lookup16 ANISO__ISA_NAME(aniso__vd_lookup16)
+#define aniso__vd_max ANISO__ISA_NAME(aniso__vd_max)
+#define aniso__vd_min ANISO__ISA_NAME(aniso__vd_min)
+#define aniso__vd_mul ANISO__ISA_NAME(aniso__vd_mul)
+#define aniso__vd_period ANISO__ISA_NAME(aniso__vd_period)
+#define aniso__vd_select ANISO__ISA_NAME(aniso__vd_select)
+#define aniso__vd_set1 ANISO__ISA_NAME(aniso__vd_set1)
+#define aniso__vd_split ANISO__ISA_NAME(aniso__vd_split)
+#define aniso__vd_sqrt ANISO__ISA_NAME(aniso__vd_sqrt)
+#define aniso__vd_store ANISO__ISA_NAME(aniso__vd_store)
+#define aniso__vd_store_float ANISO__ISA_NAME(aniso__vd_store_float)
+#define aniso__vd_store_int ANISO__ISA_NAME(aniso__vd_store_int)
+#define aniso__vd_sub ANISO__ISA_NAME(aniso__vd_sub)
+#define aniso__vd_wrap2 ANISO__ISA_NAME(aniso__vd_wrap2)
+#define aniso__vf ANISO__ISA_NAME(aniso__vf)
+#define aniso__vf_add ANISO__ISA_NAME(aniso__vf_add)
+#define aniso__vf_code ANISO__ISA_NAME(aniso__vf_code)
+#define aniso__vf_code565 ANISO__ISA_NAME(aniso__vf_code565)
+#define aniso__vf_div ANISO__ISA_NAME(aniso__vf_div)
+#define aniso__vf_fast_weight ANISO__ISA_NAME(aniso__vf_fast_weight)
+#define aniso__vf_floor ANISO__ISA_NAME(aniso__vf_floor)
+#define aniso__vf_ge ANISO__ISA_NAME(aniso__vf_ge)
+#define aniso__vf_gt ANISO__ISA_NAME(aniso__vf_gt)
+#define aniso__vf_linear_byte ANISO__ISA_NAME(aniso__vf_linear_byte)
+#define aniso__vf_load ANISO__ISA_NAME(aniso__vf_load)
+#define aniso__vf_load4 ANISO__ISA_NAME(aniso__vf_load4)
+#define aniso__vf_lookup ANISO__ISA_NAME(aniso__vf_lookup)
+#define aniso__vf_madd ANISO__ISA_NAME(aniso__vf_madd)
+#define aniso__vf_max ANISO__ISA_NAME(aniso__vf_max)
+#define aniso__vf_min ANISO__ISA_NAME(aniso__vf_min)
+#define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
+#define aniso__vf_pow2 ANISO__ISA_NAME(aniso__vf_pow2)
+#define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
+#define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
+#define aniso__vf_split ANISO__ISA_NAME(aniso__vf_split)
+#define aniso__vf_sqrt ANISO__ISA_NAME(aniso__vf_sqrt)
+#define aniso__vf_srgb_byte ANISO__ISA_NAME(aniso__vf_srgb_byte)
+#define aniso__vf_srgb_guess ANISO__ISA_NAME(aniso__vf_srgb_guess)
+#define aniso__vf_store ANISO__ISA_NAME(aniso__vf_store)
+#define aniso__vf_store4 ANISO__ISA_NAME(aniso__vf_store4)
+#define aniso__vf_store_int ANISO__ISA_NAME(aniso__vf_store_int)
+#define aniso__vf_store_rgba8 ANISO__ISA_NAME(aniso__vf_store_rgba8)
+#define aniso__vf_store_u16 ANISO__ISA_NAME(aniso__vf_store_u16)
+#define aniso__vf_sub ANISO__ISA_NAME(aniso__vf_sub)
+#define aniso__vf_unit ANISO__ISA_NAME(aniso__vf_unit)
+#define aniso__vf_wrap2 ANISO__ISA_NAME(aniso__vf_wrap2)
+#define aniso__wrap_index ANISO__ISA_NAME(aniso__wrap_index)
+#define aniso__wrap_ok ANISO__ISA_NAME(aniso__wrap_ok)
+#define aniso__wrap_run ANISO__ISA_NAME(aniso__wrap_run)
+#endif
+
+/* The public calls that reach the lanes go through the chosen pass's entries (RUNTIME DISPATCH), else
+   straight to this build's. */
+#if defined(ANISO__DISPATCH) && !defined(ANISO__PASS)
+typedef struct aniso__isa {
+  const char *(*isa_name)(void);
+  void (*span_f)(const aniso_cache *c, int row, int col, int n, aniso_ellipse *out);
+  void (*span_d)(const aniso_cache *c, int row, int col, int n, aniso_ellipse_d *out);
+  void (*shade_span)(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y, int x0, int count,
+                     float *out_f, unsigned char *out_8, unsigned short *out_565, int flags);
+  void (*sample)(const aniso_texture *t, const aniso_sampler *s, float u, float v, const aniso_ellipse *e,
+                 float out[4]);
+  void (*sample_n)(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
+                   const aniso_ellipse *e, float *out_rgba);
+} aniso__isa;
+ANISO__PRIVATE const aniso__isa *aniso__isa_chosen(void);
+#define ANISO__DISPATCHED(entry) (aniso__isa_chosen()->entry)
+#elif !defined(ANISO__DISPATCH)
+#define ANISO__DISPATCHED(entry) aniso__##entry
+#endif
+
+
 /* ---- per-pixel kernels, written once for float and once for double --------------------------- */
 
 /* A function of the column j along one row: at0 + step j (the double kernels, and every
@@ -1605,6 +2002,7 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
 
 ANISO__DEFINE_KERNELS(float, aniso_ellipse, f, FLT_MAX)
 ANISO__DEFINE_KERNELS(double, aniso_ellipse_d, d, DBL_MAX)
+#if !defined(ANISO__PASS) /* the rest of the core: once */
 
 /* A double ellipse rounded to float, checked again: it may not be finite there. */
 ANISO__PRIVATE void aniso__narrow(aniso_ellipse *o, const aniso_ellipse_d *e) {
@@ -1942,13 +2340,13 @@ ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, 
   long long in0 = 0, in1 = 0, x;
   if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
   if (cache->precision == ANISO_FLOAT) {
-    aniso__span_f(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
+    ANISO__DISPATCHED(span_f)(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
   }
   for (x = in0; x < in1; x += ANISO__NARROWED) { /* a double cache, rounded to float and checked again */
     aniso_ellipse_d e[ANISO__NARROWED];
     int n = in1 - x < ANISO__NARROWED ? (int)(in1 - x) : ANISO__NARROWED, j;
-    aniso__span_d(cache, y - cache->y0, (int)(x - cache->x0), n, e);
+    ANISO__DISPATCHED(span_d)(cache, y - cache->y0, (int)(x - cache->x0), n, e);
     for (j = 0; j < n; j++) aniso__narrow(out + (x - x0) + j, &e[j]);
   }
 }
@@ -1957,13 +2355,13 @@ ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0
   long long in0 = 0, in1 = 0, x;
   if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
   if (cache->precision == ANISO_DOUBLE) {
-    aniso__span_d(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
+    ANISO__DISPATCHED(span_d)(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
   }
   for (x = in0; x < in1; x += 64) { /* a float cache: its values, widened exactly */
     aniso_ellipse e[64];
     int n = in1 - x < 64 ? (int)(in1 - x) : 64, j;
-    aniso__span_f(cache, y - cache->y0, (int)(x - cache->x0), n, e);
+    ANISO__DISPATCHED(span_f)(cache, y - cache->y0, (int)(x - cache->x0), n, e);
     for (j = 0; j < n; j++) {
       aniso_ellipse_d *o = out + (x - x0) + j;
       o->A = (double)e[j].A; o->B = (double)e[j].B; o->C = (double)e[j].C; o->F = (double)e[j].F;
@@ -1980,372 +2378,13 @@ ANISODEF void aniso_cache_ellipse(const aniso_cache *cache, int x, int y, aniso_
 
 /* ==== TEXTURE AND PYRAMID, FILTERS, SPANS: implementation (filters section) ==== */
 
-/* ---- SIMD: the instruction set, chosen at compile time, and the vector helpers --------------- */
+/* ---- SIMD: the vector helpers, on the instruction set chosen before the ellipse kernels ------ */
 
-/* The gates are the compiler's own macros (gcc, clang and MSVC define them for the target they build for):
-   AVX-512 where __AVX512F__, AVX2 where __AVX2__, SSE2 on every x86-64 build, NEON on AArch64. The caller's
-   ANISO_NO_SIMD (the portable scalar code, the reference every SIMD build is tested against), ANISO_NO_AVX2
-   (at most SSE2) and ANISO_NO_AVX512 (at most AVX2) lower them; ANISO_NO_FMA keeps a * b + c in two roundings.
-   An x86-64 build whose flags have no AVX2 (a default build) dispatches (ANISO__DISPATCH, unless
-   ANISO_NO_DISPATCH): this region is compiled as SSE2, then again in each pass (ANISO__PASS: RUNTIME
-   DISPATCH at the end of the implementation), whose instruction set stands in for the compiler's macros.
-   Two kinds of vector, each a thin set of helpers, so that the code using them is written once:
+/* Two kinds of vector, each a thin set of helpers, so that the code using them is written once:
    - aniso__v4: the four channels of one texel (SSE2 or NEON; four floats in a struct
      in the scalar build). All texel arithmetic of the filters goes through it.
    - aniso__vd: as many doubles as the widest register holds (8, 4 or 2), for the
      span's coordinate and footprint phase; SIMD builds only. */
-/* The macros that differ between passes, or that one pass defines and another does not (a redefinition warns,
-   a macro left defined does not: gcc -dM -E of the -mavx2 -mfma and AVX-512 builds shows them): the baseline's
-   kept, restored after the pass (the pop list at the end of "spans"). */
-#if defined(ANISO__PASS)
-#pragma push_macro("ANISO__AVX512")
-#pragma push_macro("ANISO__AVX2")
-#pragma push_macro("ANISO__FMA")
-#pragma push_macro("ANISO__ISA_SUFFIX")
-#pragma push_macro("ANISO__VD")
-#pragma push_macro("ANISO__VF")
-#pragma push_macro("ANISO__EWA_WALK")
-#pragma push_macro("ANISO__EWA_LISTED")
-#undef ANISO__AVX512
-#undef ANISO__AVX2
-#undef ANISO__FMA
-#undef ANISO__ISA_SUFFIX
-#undef ANISO__VD
-#undef ANISO__VF
-#undef ANISO__EWA_WALK
-#undef ANISO__EWA_LISTED
-#endif
-#if !defined(ANISO_NO_SIMD) && !defined(ANISO_FLOAT_ONLY_ACTIVE) /* float-only: the scalar code */
-#if !defined(ANISO__PASS) && !defined(ANISO_NO_DISPATCH) && !defined(ANISO_NO_AVX2) && !defined(__AVX2__) && \
-    (defined(__x86_64__) || defined(_M_X64)) && (defined(__GNUC__) || defined(__clang__) || defined(_MSC_VER))
-#define ANISO__DISPATCH 1
-#define ANISO__PASS_AVX2 2
-#define ANISO__PASS_AVX512 3
-#endif
-#if defined(ANISO__PASS) && ANISO__PASS == ANISO__PASS_AVX512
-#define ANISO__AVX512 1
-#elif defined(ANISO__PASS)
-#define ANISO__AVX2 1
-#elif defined(__AVX512F__) && !defined(ANISO_NO_AVX512) && !defined(ANISO_NO_AVX2)
-#define ANISO__AVX512 1
-#elif defined(__AVX2__) && !defined(ANISO_NO_AVX2)
-#define ANISO__AVX2 1
-#endif
-#if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
-#define ANISO__SSE2 1
-#include <emmintrin.h>
-#if defined(ANISO__AVX512) || defined(ANISO__AVX2) || defined(ANISO__DISPATCH)
-#include <immintrin.h>
-#endif
-#elif (defined(__ARM_NEON) || defined(_M_ARM64)) && (defined(__aarch64__) || defined(_M_ARM64))
-#define ANISO__NEON 1
-#include <arm_neon.h>
-#endif
-#endif
-#if defined(ANISO__SSE2) || defined(ANISO__NEON)
-#define ANISO__SIMD 1
-#endif
-/* The helpers' madd as one fused multiply-add where the target has it (AVX-512 and AArch64 always do; x86
-   otherwise with __FMA__), unless ANISO_NO_FMA. */
-#if !defined(ANISO_NO_FMA) && (defined(ANISO__AVX512) || defined(ANISO__NEON) || defined(ANISO__PASS) || \
-                               (defined(ANISO__SSE2) && (defined(__FMA__) || (defined(_MSC_VER) && defined(__AVX2__)))))
-#define ANISO__FMA 1
-#if defined(ANISO__SSE2) && !defined(ANISO__AVX512) && !defined(ANISO__AVX2)
-#include <immintrin.h>
-#endif
-#endif
-
-/* A pass's functions are compiled for its instruction set (MSVC compiles any intrinsic without flags), and
-   every file-scope name the region defines carries the pass's suffix (none in the baseline): the list below. */
-#if defined(ANISO__PASS) && defined(__clang__) && ANISO__PASS == ANISO__PASS_AVX512
-#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx2,fma"))), \
-                             apply_to = function)
-#elif defined(ANISO__PASS) && defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
-#elif defined(ANISO__PASS) && defined(__GNUC__)
-#pragma GCC push_options
-#if ANISO__PASS == ANISO__PASS_AVX512
-#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl,avx2,fma")
-#else
-#pragma GCC target("avx2,fma")
-#endif
-#endif
-#if defined(ANISO__AVX512) && defined(__GNUC__) && !defined(__clang__)
-/* gcc's own AVX-512 intrinsics warn: g++ 12's _mm512_undefined_pd, inlined, "may be used uninitialized" (gcc
-   bug 105593); at -O0, where some are macros, their casts' sign conversions */
-#pragma GCC diagnostic push
-#if __GNUC__ < 13
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#if !defined(__OPTIMIZE__)
-#pragma GCC diagnostic ignored "-Wsign-conversion"
-#endif
-#endif
-#if defined(ANISO__DISPATCH)
-#if !defined(ANISO__PASS)
-#define ANISO__ISA_SUFFIX
-#elif ANISO__PASS == ANISO__PASS_AVX512
-#define ANISO__ISA_SUFFIX _avx512
-#else
-#define ANISO__ISA_SUFFIX _avx2
-#endif
-#define ANISO__ISA_NAME(name) ANISO__ISA_CAT(name, ANISO__ISA_SUFFIX)
-#define ANISO__ISA_CAT(a, b) ANISO__ISA_CAT2(a, b)
-#define ANISO__ISA_CAT2(a, b) a##b
-#endif
-/* Every function, table, struct tag and typedef the lane region defines at file scope, outside the parts a
-   pass skips (texture and pyramid, the public functions), renamed per pass. Keep it sorted. A name missing is a
-   redefinition error in a dispatched build (make test's dispatch configurations) unless one pass alone
-   defines it (AVX-512's EWA listing); a name the region no longer defines is harmless. */
-#if defined(ANISO__DISPATCH) && !defined(ANISO__PASS)
-#define aniso__bilinear ANISO__ISA_NAME(aniso__bilinear)
-#define aniso__bilinear4 ANISO__ISA_NAME(aniso__bilinear4)
-#define aniso__bilinear_at ANISO__ISA_NAME(aniso__bilinear_at)
-#define aniso__bilinear_inline ANISO__ISA_NAME(aniso__bilinear_inline)
-#define aniso__bilinear_numbered ANISO__ISA_NAME(aniso__bilinear_numbered)
-#define aniso__bilinear_taps ANISO__ISA_NAME(aniso__bilinear_taps)
-#define aniso__bilinear_uv ANISO__ISA_NAME(aniso__bilinear_uv)
-#define aniso__bilinear_value ANISO__ISA_NAME(aniso__bilinear_value)
-#define aniso__block ANISO__ISA_NAME(aniso__block)
-#define aniso__block_footprint ANISO__ISA_NAME(aniso__block_footprint)
-#define aniso__bound_probe_line ANISO__ISA_NAME(aniso__bound_probe_line)
-#define aniso__ceil ANISO__ISA_NAME(aniso__ceil)
-#define aniso__chunk ANISO__ISA_NAME(aniso__chunk)
-#define aniso__code565 ANISO__ISA_NAME(aniso__code565)
-#define aniso__coords ANISO__ISA_NAME(aniso__coords)
-#define aniso__encode_rgb565 ANISO__ISA_NAME(aniso__encode_rgb565)
-#define aniso__encode_rgba8 ANISO__ISA_NAME(aniso__encode_rgba8)
-#define aniso__ewa_axes ANISO__ISA_NAME(aniso__ewa_axes)
-#define aniso__ewa_fast_weights ANISO__ISA_NAME(aniso__ewa_fast_weights)
-#define aniso__ewa_frame ANISO__ISA_NAME(aniso__ewa_frame)
-#define aniso__ewa_frame_of ANISO__ISA_NAME(aniso__ewa_frame_of)
-#define aniso__ewa_level ANISO__ISA_NAME(aniso__ewa_level)
-#define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
-#define aniso__ewa_list ANISO__ISA_NAME(aniso__ewa_list)
-#define aniso__ewa_list_of ANISO__ISA_NAME(aniso__ewa_list_of)
-#define aniso__ewa_run ANISO__ISA_NAME(aniso__ewa_run)
-#define aniso__ewa_run_packed ANISO__ISA_NAME(aniso__ewa_run_packed)
-#define aniso__ewa_setup ANISO__ISA_NAME(aniso__ewa_setup)
-#define aniso__ewa_shape ANISO__ISA_NAME(aniso__ewa_shape)
-#define aniso__ewa_shape_at ANISO__ISA_NAME(aniso__ewa_shape_at)
-#define aniso__ewa_texels16 ANISO__ISA_NAME(aniso__ewa_texels16)
-#define aniso__ewa_texels32 ANISO__ISA_NAME(aniso__ewa_texels32)
-#define aniso__ewa_walk ANISO__ISA_NAME(aniso__ewa_walk)
-#define aniso__ewa_walk_simd ANISO__ISA_NAME(aniso__ewa_walk_simd)
-#define aniso__ewa_weights ANISO__ISA_NAME(aniso__ewa_weights)
-#define aniso__ewa_wrap ANISO__ISA_NAME(aniso__ewa_wrap)
-#define aniso__filter ANISO__ISA_NAME(aniso__filter)
-#define aniso__filter_anisotropic ANISO__ISA_NAME(aniso__filter_anisotropic)
-#define aniso__filter_chunk ANISO__ISA_NAME(aniso__filter_chunk)
-#define aniso__filter_ewa ANISO__ISA_NAME(aniso__filter_ewa)
-#define aniso__filter_ewa_fast ANISO__ISA_NAME(aniso__filter_ewa_fast)
-#define aniso__floor ANISO__ISA_NAME(aniso__floor)
-#define aniso__footprint ANISO__ISA_NAME(aniso__footprint)
-#define aniso__footprint_of ANISO__ISA_NAME(aniso__footprint_of)
-#define aniso__footprints_simd ANISO__ISA_NAME(aniso__footprints_simd)
-#define aniso__huge_border_linear ANISO__ISA_NAME(aniso__huge_border_linear)
-#define aniso__iceilf ANISO__ISA_NAME(aniso__iceilf)
-#define aniso__ifloor ANISO__ISA_NAME(aniso__ifloor)
-#define aniso__ifloorf ANISO__ISA_NAME(aniso__ifloorf)
-#define aniso__isa_name ANISO__ISA_NAME(aniso__isa_name)
-#define aniso__isotropic_chunk ANISO__ISA_NAME(aniso__isotropic_chunk)
-#define aniso__isotropic_filter ANISO__ISA_NAME(aniso__isotropic_filter)
-#define aniso__lean_bilinear ANISO__ISA_NAME(aniso__lean_bilinear)
-#define aniso__lean_chunk ANISO__ISA_NAME(aniso__lean_chunk)
-#define aniso__lean_filter ANISO__ISA_NAME(aniso__lean_filter)
-#define aniso__lean_level ANISO__ISA_NAME(aniso__lean_level)
-#define aniso__lean_mask ANISO__ISA_NAME(aniso__lean_mask)
-#define aniso__level565 ANISO__ISA_NAME(aniso__level565)
-#define aniso__level_sides ANISO__ISA_NAME(aniso__level_sides)
-#define aniso__level_sum ANISO__ISA_NAME(aniso__level_sum)
-#define aniso__linear_byte ANISO__ISA_NAME(aniso__linear_byte)
-#define aniso__linear_level5 ANISO__ISA_NAME(aniso__linear_level5)
-#define aniso__linear_level6 ANISO__ISA_NAME(aniso__linear_level6)
-#define aniso__log2_inv ANISO__ISA_NAME(aniso__log2_inv)
-#define aniso__log2_step ANISO__ISA_NAME(aniso__log2_step)
-#define aniso__mag_chunk ANISO__ISA_NAME(aniso__mag_chunk)
-#define aniso__magnified ANISO__ISA_NAME(aniso__magnified)
-#define aniso__major_direction ANISO__ISA_NAME(aniso__major_direction)
-#define aniso__md ANISO__ISA_NAME(aniso__md)
-#define aniso__md_and ANISO__ISA_NAME(aniso__md_and)
-#define aniso__md_bits ANISO__ISA_NAME(aniso__md_bits)
-#define aniso__md_or ANISO__ISA_NAME(aniso__md_or)
-#define aniso__mf ANISO__ISA_NAME(aniso__mf)
-#define aniso__mf_and ANISO__ISA_NAME(aniso__mf_and)
-#define aniso__mf_bits ANISO__ISA_NAME(aniso__mf_bits)
-#define aniso__mf_or ANISO__ISA_NAME(aniso__mf_or)
-#define aniso__mod ANISO__ISA_NAME(aniso__mod)
-#define aniso__nearest_at ANISO__ISA_NAME(aniso__nearest_at)
-#define aniso__nearest_out ANISO__ISA_NAME(aniso__nearest_out)
-#define aniso__next_filter ANISO__ISA_NAME(aniso__next_filter)
-#define aniso__ones ANISO__ISA_NAME(aniso__ones)
-#define aniso__or ANISO__ISA_NAME(aniso__or)
-#define aniso__params ANISO__ISA_NAME(aniso__params)
-#define aniso__params_from ANISO__ISA_NAME(aniso__params_from)
-#define aniso__pick_level ANISO__ISA_NAME(aniso__pick_level)
-#define aniso__pick_levels ANISO__ISA_NAME(aniso__pick_levels)
-#define aniso__pixels ANISO__ISA_NAME(aniso__pixels)
-#define aniso__plan ANISO__ISA_NAME(aniso__plan)
-#define aniso__plan_anisotropic ANISO__ISA_NAME(aniso__plan_anisotropic)
-#define aniso__plan_ewa ANISO__ISA_NAME(aniso__plan_ewa)
-#define aniso__plan_ewa_fast ANISO__ISA_NAME(aniso__plan_ewa_fast)
-#define aniso__plan_ewa_levels ANISO__ISA_NAME(aniso__plan_ewa_levels)
-#define aniso__plan_finish ANISO__ISA_NAME(aniso__plan_finish)
-#define aniso__plan_of ANISO__ISA_NAME(aniso__plan_of)
-#define aniso__plan_probes_simd ANISO__ISA_NAME(aniso__plan_probes_simd)
-#define aniso__plan_start ANISO__ISA_NAME(aniso__plan_start)
-#define aniso__plan_trilinear ANISO__ISA_NAME(aniso__plan_trilinear)
-#define aniso__planned_filter ANISO__ISA_NAME(aniso__planned_filter)
-#define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
-#define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
-#define aniso__probe_chunk ANISO__ISA_NAME(aniso__probe_chunk)
-#define aniso__probe_group ANISO__ISA_NAME(aniso__probe_group)
-#define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
-#define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
-#define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
-#define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
-#define aniso__probe_read ANISO__ISA_NAME(aniso__probe_read)
-#define aniso__probe_reads ANISO__ISA_NAME(aniso__probe_reads)
-#define aniso__probe_slots ANISO__ISA_NAME(aniso__probe_slots)
-#define aniso__probe_sum ANISO__ISA_NAME(aniso__probe_sum)
-#define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
-#define aniso__probes ANISO__ISA_NAME(aniso__probes)
-#define aniso__real_add ANISO__ISA_NAME(aniso__real_add)
-#define aniso__real_log2 ANISO__ISA_NAME(aniso__real_log2)
-#define aniso__real_lookup16 ANISO__ISA_NAME(aniso__real_lookup16)
-#define aniso__real_mul ANISO__ISA_NAME(aniso__real_mul)
-#define aniso__real_set1 ANISO__ISA_NAME(aniso__real_set1)
-#define aniso__real_split ANISO__ISA_NAME(aniso__real_split)
-#define aniso__real_sub ANISO__ISA_NAME(aniso__real_sub)
-#define aniso__rgb565 ANISO__ISA_NAME(aniso__rgb565)
-#define aniso__row16 ANISO__ISA_NAME(aniso__row16)
-#define aniso__row16_load ANISO__ISA_NAME(aniso__row16_load)
-#define aniso__row16_pair ANISO__ISA_NAME(aniso__row16_pair)
-#define aniso__row16_texel ANISO__ISA_NAME(aniso__row16_texel)
-#define aniso__sample ANISO__ISA_NAME(aniso__sample)
-#define aniso__sample_d ANISO__ISA_NAME(aniso__sample_d)
-#define aniso__sample_n ANISO__ISA_NAME(aniso__sample_n)
-#define aniso__shade_chunk ANISO__ISA_NAME(aniso__shade_chunk)
-#define aniso__shade_span ANISO__ISA_NAME(aniso__shade_span)
-#define aniso__srgb_bucket ANISO__ISA_NAME(aniso__srgb_bucket)
-#define aniso__srgb_bucket5 ANISO__ISA_NAME(aniso__srgb_bucket5)
-#define aniso__srgb_bucket6 ANISO__ISA_NAME(aniso__srgb_bucket6)
-#define aniso__srgb_byte_of ANISO__ISA_NAME(aniso__srgb_byte_of)
-#define aniso__srgb_code ANISO__ISA_NAME(aniso__srgb_code)
-#define aniso__srgb_level5 ANISO__ISA_NAME(aniso__srgb_level5)
-#define aniso__srgb_level6 ANISO__ISA_NAME(aniso__srgb_level6)
-#define aniso__srgb_poly ANISO__ISA_NAME(aniso__srgb_poly)
-#define aniso__store_linear ANISO__ISA_NAME(aniso__store_linear)
-#define aniso__tap ANISO__ISA_NAME(aniso__tap)
-#define aniso__taps ANISO__ISA_NAME(aniso__taps)
-#define aniso__taps4 ANISO__ISA_NAME(aniso__taps4)
-#define aniso__taps4_add16 ANISO__ISA_NAME(aniso__taps4_add16)
-#define aniso__taps4_sum ANISO__ISA_NAME(aniso__taps4_sum)
-#define aniso__taps4_zero ANISO__ISA_NAME(aniso__taps4_zero)
-#define aniso__taps_simd ANISO__ISA_NAME(aniso__taps_simd)
-#define aniso__texel ANISO__ISA_NAME(aniso__texel)
-#define aniso__texel_at ANISO__ISA_NAME(aniso__texel_at)
-#define aniso__texel_centre ANISO__ISA_NAME(aniso__texel_centre)
-#define aniso__texel_centre_inline ANISO__ISA_NAME(aniso__texel_centre_inline)
-#define aniso__texel_numbered ANISO__ISA_NAME(aniso__texel_numbered)
-#define aniso__trilinear ANISO__ISA_NAME(aniso__trilinear)
-#define aniso__trilinear_chunk ANISO__ISA_NAME(aniso__trilinear_chunk)
-#define aniso__trilinear_in_float ANISO__ISA_NAME(aniso__trilinear_in_float)
-#define aniso__trilinear_reads ANISO__ISA_NAME(aniso__trilinear_reads)
-#define aniso__trilinear_taps ANISO__ISA_NAME(aniso__trilinear_taps)
-#define aniso__uv_walk ANISO__ISA_NAME(aniso__uv_walk)
-#define aniso__uv_walk_at ANISO__ISA_NAME(aniso__uv_walk_at)
-#define aniso__uv_walk_start ANISO__ISA_NAME(aniso__uv_walk_start)
-#define aniso__v4 ANISO__ISA_NAME(aniso__v4)
-#define aniso__v4_add ANISO__ISA_NAME(aniso__v4_add)
-#define aniso__v4_fast_weight ANISO__ISA_NAME(aniso__v4_fast_weight)
-#define aniso__v4_lerp ANISO__ISA_NAME(aniso__v4_lerp)
-#define aniso__v4_load ANISO__ISA_NAME(aniso__v4_load)
-#define aniso__v4_load16 ANISO__ISA_NAME(aniso__v4_load16)
-#define aniso__v4_madd ANISO__ISA_NAME(aniso__v4_madd)
-#define aniso__v4_max ANISO__ISA_NAME(aniso__v4_max)
-#define aniso__v4_min ANISO__ISA_NAME(aniso__v4_min)
-#define aniso__v4_mul ANISO__ISA_NAME(aniso__v4_mul)
-#define aniso__v4_set1 ANISO__ISA_NAME(aniso__v4_set1)
-#define aniso__v4_store ANISO__ISA_NAME(aniso__v4_store)
-#define aniso__vd ANISO__ISA_NAME(aniso__vd)
-#define aniso__vd_add ANISO__ISA_NAME(aniso__vd_add)
-#define aniso__vd_div ANISO__ISA_NAME(aniso__vd_div)
-#define aniso__vd_floor ANISO__ISA_NAME(aniso__vd_floor)
-#define aniso__vd_ge ANISO__ISA_NAME(aniso__vd_ge)
-#define aniso__vd_gt ANISO__ISA_NAME(aniso__vd_gt)
-#define aniso__vd_load ANISO__ISA_NAME(aniso__vd_load)
-#define aniso__vd_load_float ANISO__ISA_NAME(aniso__vd_load_float)
-#define aniso__vd_log2 ANISO__ISA_NAME(aniso__vd_log2)
-#define aniso__vd_lookup16 ANISO__ISA_NAME(aniso__vd_lookup16)
-#define aniso__vd_max ANISO__ISA_NAME(aniso__vd_max)
-#define aniso__vd_min ANISO__ISA_NAME(aniso__vd_min)
-#define aniso__vd_mul ANISO__ISA_NAME(aniso__vd_mul)
-#define aniso__vd_period ANISO__ISA_NAME(aniso__vd_period)
-#define aniso__vd_select ANISO__ISA_NAME(aniso__vd_select)
-#define aniso__vd_set1 ANISO__ISA_NAME(aniso__vd_set1)
-#define aniso__vd_split ANISO__ISA_NAME(aniso__vd_split)
-#define aniso__vd_sqrt ANISO__ISA_NAME(aniso__vd_sqrt)
-#define aniso__vd_store ANISO__ISA_NAME(aniso__vd_store)
-#define aniso__vd_store_float ANISO__ISA_NAME(aniso__vd_store_float)
-#define aniso__vd_store_int ANISO__ISA_NAME(aniso__vd_store_int)
-#define aniso__vd_sub ANISO__ISA_NAME(aniso__vd_sub)
-#define aniso__vd_wrap2 ANISO__ISA_NAME(aniso__vd_wrap2)
-#define aniso__vf ANISO__ISA_NAME(aniso__vf)
-#define aniso__vf_add ANISO__ISA_NAME(aniso__vf_add)
-#define aniso__vf_code ANISO__ISA_NAME(aniso__vf_code)
-#define aniso__vf_code565 ANISO__ISA_NAME(aniso__vf_code565)
-#define aniso__vf_div ANISO__ISA_NAME(aniso__vf_div)
-#define aniso__vf_fast_weight ANISO__ISA_NAME(aniso__vf_fast_weight)
-#define aniso__vf_floor ANISO__ISA_NAME(aniso__vf_floor)
-#define aniso__vf_ge ANISO__ISA_NAME(aniso__vf_ge)
-#define aniso__vf_gt ANISO__ISA_NAME(aniso__vf_gt)
-#define aniso__vf_linear_byte ANISO__ISA_NAME(aniso__vf_linear_byte)
-#define aniso__vf_load ANISO__ISA_NAME(aniso__vf_load)
-#define aniso__vf_load4 ANISO__ISA_NAME(aniso__vf_load4)
-#define aniso__vf_lookup ANISO__ISA_NAME(aniso__vf_lookup)
-#define aniso__vf_madd ANISO__ISA_NAME(aniso__vf_madd)
-#define aniso__vf_max ANISO__ISA_NAME(aniso__vf_max)
-#define aniso__vf_min ANISO__ISA_NAME(aniso__vf_min)
-#define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
-#define aniso__vf_pow2 ANISO__ISA_NAME(aniso__vf_pow2)
-#define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
-#define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
-#define aniso__vf_split ANISO__ISA_NAME(aniso__vf_split)
-#define aniso__vf_sqrt ANISO__ISA_NAME(aniso__vf_sqrt)
-#define aniso__vf_srgb_byte ANISO__ISA_NAME(aniso__vf_srgb_byte)
-#define aniso__vf_srgb_guess ANISO__ISA_NAME(aniso__vf_srgb_guess)
-#define aniso__vf_store ANISO__ISA_NAME(aniso__vf_store)
-#define aniso__vf_store4 ANISO__ISA_NAME(aniso__vf_store4)
-#define aniso__vf_store_int ANISO__ISA_NAME(aniso__vf_store_int)
-#define aniso__vf_store_rgba8 ANISO__ISA_NAME(aniso__vf_store_rgba8)
-#define aniso__vf_store_u16 ANISO__ISA_NAME(aniso__vf_store_u16)
-#define aniso__vf_sub ANISO__ISA_NAME(aniso__vf_sub)
-#define aniso__vf_unit ANISO__ISA_NAME(aniso__vf_unit)
-#define aniso__vf_wrap2 ANISO__ISA_NAME(aniso__vf_wrap2)
-#define aniso__wrap_index ANISO__ISA_NAME(aniso__wrap_index)
-#define aniso__wrap_ok ANISO__ISA_NAME(aniso__wrap_ok)
-#define aniso__wrap_run ANISO__ISA_NAME(aniso__wrap_run)
-#endif
-
-/* The public calls that reach the lanes go through the chosen pass's entries (RUNTIME DISPATCH), else
-   straight to this build's. */
-#if defined(ANISO__DISPATCH) && !defined(ANISO__PASS)
-typedef struct aniso__isa {
-  const char *(*isa_name)(void);
-  void (*shade_span)(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y, int x0, int count,
-                     float *out_f, unsigned char *out_8, unsigned short *out_565, int flags);
-  void (*sample)(const aniso_texture *t, const aniso_sampler *s, float u, float v, const aniso_ellipse *e,
-                 float out[4]);
-  void (*sample_n)(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
-                   const aniso_ellipse *e, float *out_rgba);
-} aniso__isa;
-ANISO__PRIVATE const aniso__isa *aniso__isa_chosen(void);
-#define ANISO__DISPATCHED(entry) (aniso__isa_chosen()->entry)
-#elif !defined(ANISO__DISPATCH)
-#define ANISO__DISPATCHED(entry) aniso__##entry
-#endif
-
 ANISO__PRIVATE const char *aniso__isa_name(void) {
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
   return "avx512";
@@ -6891,10 +6930,11 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
 #include <stdlib.h> /* getenv */
 
 static const aniso__isa aniso__isas[] = {
-  {aniso__isa_name, aniso__shade_span, aniso__sample, aniso__sample_n},
-  {aniso__isa_name_avx2, aniso__shade_span_avx2, aniso__sample_avx2, aniso__sample_n_avx2},
+  {aniso__isa_name, aniso__span_f, aniso__span_d, aniso__shade_span, aniso__sample, aniso__sample_n},
+  {aniso__isa_name_avx2, aniso__span_f_avx2, aniso__span_d_avx2, aniso__shade_span_avx2, aniso__sample_avx2, aniso__sample_n_avx2},
 #if !defined(ANISO_NO_AVX512)
-  {aniso__isa_name_avx512, aniso__shade_span_avx512, aniso__sample_avx512, aniso__sample_n_avx512},
+  {aniso__isa_name_avx512, aniso__span_f_avx512, aniso__span_d_avx512,
+   aniso__shade_span_avx512, aniso__sample_avx512, aniso__sample_n_avx512},
 #endif
 };
 #define ANISO__ISAS ((int)(sizeof aniso__isas / sizeof aniso__isas[0]))

@@ -4,9 +4,9 @@
    sRGB bytes, RGB565) as the single-path build it stands for (tests/dispatch_unit.c, built with that path's
    flags): bit for bit where
    both are compiled without contraction of a * b + c (DISPATCH_EXACT: the Makefile builds them with
-   -ffp-contract=off); otherwise within the tolerances of tests/test_simd.c, since the pass's code then
-   contracts as the single-path build's does but the code outside the lane region (the cache's ellipses)
-   is the baseline's. A path the processor lacks is skipped, and said so. */
+   -ffp-contract=off); otherwise within the tolerances of tests/test_simd.c, since the passes' code then
+   contracts as the single-path build's does but the code outside them (the textures' pyramids) is the
+   baseline's. A path the processor lacks is skipped, and said so. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -95,10 +95,9 @@ int main(void) {
   static const double tex[2][8] = {{0.1, 0.1, 2.3, 0.2, 3.1, 5.7, -0.4, 4.9},
                                    {-1.3, -0.7, 2.7, -1.1, 1.9, 2.4, -0.9, 1.6}};
   static const double screen[8] = {-20, 30, W + 30, 5, W + 10, H + 20, -5, H - 5};
-  /* For builds that contract a * b + c: test_simd's tolerances of the paths, but EWA's as AVX-512's (the
-     cache's ellipses fused in one build and not in the other move a texel across a weight bin's edge: up
-     to 8.5e-5 of the range measured with clang 14) */
-  static const double tolerance[PATHS][6] = {{0.0, 0.0, 3e-5, 1e-5, 0.0, 1e-5}, {1e-5, 1e-5, 3e-5, 1e-5, 4e-3, 1e-5},
+  /* For builds that contract a * b + c: test_simd's tolerances of the paths (the textures are built by the
+     baseline's code, which a contracting single-path build fuses; clang 14: every frame identical all the same) */
+  static const double tolerance[PATHS][6] = {{0.0, 0.0, 3e-5, 1e-5, 0.0, 1e-5}, {1e-5, 1e-5, 3e-5, 1e-5, 1e-5, 1e-5},
                                              {1e-5, 1e-5, 3e-5, 1e-5, 4e-3, 1e-5}};
   const char *(*const unit[PATHS])(const simd_case *, float *) = {render_sse2, render_avx2, render_avx512};
   float *a = (float *)malloc(sizeof(float) * W * H * 4), *b = (float *)malloc(sizeof(float) * W * H * 4);
