@@ -1526,8 +1526,9 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define ANISO__ISA_CAT(a, b) ANISO__ISA_CAT2(a, b)
 #define ANISO__ISA_CAT2(a, b) a##b
 #endif
-/* Every function, table, struct tag and typedef the lane region defines at file scope, outside the parts a
-   pass skips (texture and pyramid, the public functions), renamed per pass. Keep it sorted. A name missing is a
+/* Every function, table, struct tag and typedef the passes compile (the ellipse kernels, "SIMD" to "spans")
+   defines at file scope, but for the parts a pass skips (texture and pyramid, the public functions), renamed
+   per pass. Keep it sorted. A name missing is a
    redefinition error in a dispatched build (make test's dispatch configurations) unless one pass alone
    defines it (AVX-512's EWA listing); a name the region no longer defines is harmless. */
 #if defined(ANISO__DISPATCH) && !defined(ANISO__PASS)
@@ -6931,7 +6932,8 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
 
 static const aniso__isa aniso__isas[] = {
   {aniso__isa_name, aniso__span_f, aniso__span_d, aniso__shade_span, aniso__sample, aniso__sample_n},
-  {aniso__isa_name_avx2, aniso__span_f_avx2, aniso__span_d_avx2, aniso__shade_span_avx2, aniso__sample_avx2, aniso__sample_n_avx2},
+  {aniso__isa_name_avx2, aniso__span_f_avx2, aniso__span_d_avx2, aniso__shade_span_avx2, aniso__sample_avx2,
+   aniso__sample_n_avx2},
 #if !defined(ANISO_NO_AVX512)
   {aniso__isa_name_avx512, aniso__span_f_avx512, aniso__span_d_avx512,
    aniso__shade_span_avx512, aniso__sample_avx512, aniso__sample_n_avx512},
