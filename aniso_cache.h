@@ -260,15 +260,14 @@
    keeps its fraction: their error, in the texture's units, is at most 2^-22 (d + 64
    |du/dx| + 2) with d u's change since the block's first column (at most 16), plus
    2^-30 k (|u| + 1) where Dn cancels (tests/test_lean.c: at most 0.7 of this on random
-   planes; before issue 25 the first column alone was reduced, and a tilted horizon
-   could cost u its fraction: 2.1e-3 texel off at a pixel 0.002 texel from an edge).
+   planes).
    Measured against the double scalar build (tests/test_simd.c, pixels 2 or more in front
    of the horizon, of the texels' range): BILINEAR 6.6e-5, EWA 1.1e-3 (a weight bin of
    its table crossed), the other filters 1.3e-5 (its scenes repeat their textures a few
    times); NEAREST reads the same texels but at texel edges. Nearer the horizon, clamped
    and bordered coordinates lose their fraction (a float's 24 bits). Results still do
-   not depend on how a row is split. Spans keep a chunk of 16 pixels (at most 4 KB
-   of stack on a Cortex-M4F with gcc 12 -O2, painted: docs/EMBEDDED.md).
+   not depend on how a row is split. Spans keep a chunk of 16 pixels (their stack on a
+   Cortex-M4F: docs/EMBEDDED.md).
    Hostile input as in the double builds: non-finite coordinates and coefficients give
    no footprint, sampler fields act as the sampler says; finite ones beyond float's
    products are caught where they enter: an ellipse whose footprint would overflow or
@@ -973,9 +972,8 @@ typedef double aniso__real;
 #define ANISO__PRIVATE static
 #endif
 /* The few helpers of the hot loops (the per-pixel kernels, texel access) are forced
-   inline: measured, the compilers' own choice at -O2 left them as calls. At -Os the
-   choice is the compiler's: a Cortex-M4F's implementation took 33.6 KB of code instead
-   of 44.6 KB when measured, for 7 to 20 % more instructions a pixel (gcc 12). */
+   inline, where the compilers' own choice at -O2 leaves calls; at -Os (code size first)
+   the choice is the compiler's. */
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE_SIZE__) /* -Os: the compiler's choice, for size */
 #define ANISO__INLINE static __inline__ __attribute__((unused))
 #elif defined(__GNUC__) || defined(__clang__)
@@ -983,8 +981,8 @@ typedef double aniso__real;
 #else
 #define ANISO__INLINE ANISO__PRIVATE
 #endif
-/* Lane arrays aligned to the widest vector. Needed, not only faster: gcc 12 -O3 -march=native
-   (AVX-512) stored with aligned moves into TRILINEAR's unaligned level array and crashed. */
+/* Lane arrays aligned to the widest vector: a vectorizing compiler may store into them with
+   aligned moves. */
 #if defined(__GNUC__) || defined(__clang__)
 #define ANISO__ALIGNED __attribute__((aligned(64)))
 #elif defined(_MSC_VER)
@@ -3737,8 +3735,8 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
 
 /* ---- the level of detail --------------------------------------------------------------------- */
 
-/* log2 of a positive normal x, to about 1e-10, without libm (whose log2 took a tenth of
-   trilinear's time) and without a division: x = 2^e m with m in [1, 2), and
+/* log2 of a positive normal x, to about 1e-10, without libm's slower log2 and without a
+   division: x = 2^e m with m in [1, 2), and
    m = (1 + r) / inv with inv picked by m's top four bits (|r| < 1/32), so
    log2 x = e - log2(inv) + log2(1 + r), the last from five terms of its series. */
 static const aniso__real aniso__log2_inv[16] = { /* 1 / (1 + (i + 1/2) / 16) */
@@ -3848,7 +3846,7 @@ ANISO__PRIVATE int aniso__magnified(const aniso_texture *t, const aniso__params 
 /* aniso__pick_level for n pixels (a multiple of ANISO__VD), ANISO__VD at a time where
    there are 4 lanes or more: the same operations, aniso__real_log2's included, so the same
    levels and weights. The lanes the scalar code keeps from aniso__real_log2 (too large, too
-   small, NaN) take log2(1). At 2 lanes the scalar loop is faster (trilinear 0.93x). */
+   small, NaN) take log2(1). At 2 lanes (SSE2, NEON) the scalar loop, the faster there. */
 ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__params *p, const double *radius2, int n,
                                        int *level, float *frac) {
 #if ANISO__VD == 2
@@ -4007,7 +4005,7 @@ ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__para
 }
 
 /* Bilinear of four texels: the lerp along the row, then across (aniso__v4_lerp's
-   arithmetic), each weight broadcast once: the scalar build measured faster so. */
+   arithmetic), each weight broadcast once (the faster form in the scalar build). */
 ANISO__INLINE aniso__v4 aniso__bilinear4(aniso__v4 p00, aniso__v4 p10, aniso__v4 p01, aniso__v4 p11, float a, float b) {
   aniso__v4 fa = aniso__v4_set1(a), ga = aniso__v4_set1(1.0f - a);
   aniso__v4 top = aniso__v4_madd(p10, fa, aniso__v4_mul(p00, ga)), bottom = aniso__v4_madd(p11, fa, aniso__v4_mul(p01, ga));
@@ -4171,7 +4169,7 @@ ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__
   return aniso__lean_bilinear(L, p, aniso__lean_mask(L->w, p->wrap_u), aniso__lean_mask(L->h, p->wrap_v), u, v);
 }
 
-/* The lean path's filters (issue 25), out in linear units from the coordinates alone (no
+/* The lean path's filters (THE LEAN PATH at the top), out in linear units from the coordinates alone (no
    plan; for NEAREST and BILINEAR no footprint either): filter (a constant where inlined)
    NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
    NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
@@ -4261,9 +4259,8 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
   int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
-  /* level 0 under a minified footprint: neighbours read texels far apart, so the
-     reads are announced as soon as they are known (0.77x the time for NEAREST on the
-     bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
+  /* level 0 under a minified footprint: neighbours read texels far apart, so the reads are
+     announced as soon as they are known; not for trilinear, whose taps are neighbours */
   int sparse = !trilinear && numbered;
   double reach = nearest ? 0.0 : 1.0;
   if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0); those of pixels without a footprint are unused */
@@ -4666,12 +4663,10 @@ ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const
 /* EWA_FAST: trilinear probes one kept minor radius m apart along the major axis, at
    k m for |k m| < the major radius R, weighted by EWA's Gaussian of Q = (k m / R)^2,
    on the level of log2(1.22 m). A probe enters at the edge with weight 0, so the
-   filter is continuous as the ellipse turns or stretches. Measured on
-   tests/test_quality.c's scene against EWA (dB from the Gaussian truth; 2 m apart
-   takes about ANISOTROPIC's probe count): 2 m apart on log2(m) 34.9; 1.4 m on log2(1.22 m)
-   42.1; m apart on log2(m) 43.2, on log2(1.22 m) 43.9 (chosen), on log2(1.41 m) 43.5;
-   0.9 m apart 44.1; EWA itself 46.1. A single trilinear probe is no Gaussian: the
-   pixels of low anisotropy need the three probes that m apart gives them. */
+   filter is continuous as the ellipse turns or stretches. The spacing and the level are
+   the best of those tried on tests/test_quality.c's scene (docs/PERFORMANCE.md). A single
+   trilinear probe is no Gaussian: the pixels of low anisotropy need the three probes that
+   m apart gives them. */
 #define ANISO__FAST_LEVEL 1.5 /* the probes' radius^2 over m^2: 0.29 of a level coarser */
 ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const aniso__params *p,
                                            const aniso__footprint *fp, aniso__plan *pl) {
@@ -5567,10 +5562,9 @@ ANISO__PRIVATE aniso__real aniso__plan_start(const aniso_texture *t, const aniso
   return 0;
 }
 
-/* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). Only
-   TRILINEAR and the filters after it come here, but without the test gcc -O3 laid out
-   the SIMD spans so that NEAREST to TRILINEAR took 2-3 % longer (make bench-ab, also
-   with each frame in a fresh process: 1.02-1.03 in two runs of 9 and 11 rounds). */
+/* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). Only TRILINEAR
+   and the filters after it come here; the test keeps gcc -O3's layout of the SIMD spans
+   good for NEAREST to TRILINEAR. */
 ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__params *p, aniso__plan *pl, int level,
                                        float frac) {
   pl->level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : level;
@@ -5649,8 +5643,8 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 
 /* The sRGB byte of linear x, exactly rounded: how many thresholds lie at or below x.
    Scalar builds: aniso__srgb_byte_of takes the byte at the start of x's bucket from a
-   table, then two comparisons, in integers and for the colour only (a Cortex-M4F's
-   NEAREST frame with sRGB bytes: 527 instructions a pixel, 695 with the guess in float).
+   table, then two comparisons, in integers and for the colour only (cheaper than a guess
+   in float on a Cortex-M4F).
    SIMD builds encode in lanes (aniso__encode_rgba8 below): 255 s(x) from a polynomial in
    sqrt(x) to within 0.008 (s: the sRGB encoding) gives the byte, but within 0.008 of a
    half, where one comparison with the threshold of the byte or one less settles it.
@@ -5702,8 +5696,8 @@ static const float aniso__linear_level6[63] = {
    top 6 mantissa bits); its entry is the byte at its start. A bucket holds at most two
    thresholds (1.31 bytes wide at most, just above 0.5), so two comparisons settle the
    byte; below 2^-13 < threshold[0] it is 0. tests/test_simd.c rebuilds the table from
-   the thresholds and checks both. 7 bits would save a comparison (13 instructions a
-   NEAREST pixel on a Cortex-M4F) for 832 more bytes of flash. */
+   the thresholds and checks both. 7 bits would save a comparison for 832 more bytes of
+   flash. */
 static const unsigned char aniso__srgb_bucket[13 << 6] = {
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
     1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
@@ -6094,8 +6088,7 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   }
   /* the footprints of every pixel, then their levels, then the texel reads; float-only
      builds plan each footprint as it is found (a chunk's footprints are 512 bytes of a
-     4 KB stack there), the others in passes (x86 scalar: TRILINEAR and EWA 1.08x slower
-     fused: the divisions of a pass overlap) */
+     4 KB stack there), the others in passes (the divisions of a pass overlap) */
   for (k = 0; k < n; k++) {
     aniso__footprint *f = &fp[ANISO__FLOAT_ONLY_OR(0, k)];
     if (!((done >> k) & 1u)) continue;
@@ -6149,8 +6142,7 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
 }
 
 /* Every chunk of pixels: the filter, or with a mag filter aniso__mag_chunk; then the
-   channels of a huge border mapped back (a pass of their own, off the pixels' path:
-   tested per pixel, it cost NEAREST to TRILINEAR 3-4 %). */
+   channels of a huge border mapped back (a pass of their own, off the pixels' path). */
 ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src, int n,
                                           const aniso_ellipse *e, float *out) {
   aniso__pixels done = p->mag >= 0 ? aniso__mag_chunk(t, p, src, n, e, out) : aniso__filter_chunk(t, p, src, n, e, out);
