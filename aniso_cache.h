@@ -934,7 +934,7 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
    double, or float in float-only builds, where every double operation is a library call.
    ANISO__R(x) writes a constant in it (a cast the compiler folds). */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO_MAX_DIMENSION > 32768
-#error "float-only builds take ANISO_MAX_DIMENSION up to 32768 (their float pairs' steps have 9 bits beside a 15-bit column)"
+#error "float-only builds take ANISO_MAX_DIMENSION up to 32768 (float pairs' steps: 9 bits beside a 15-bit column)"
 #endif
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
 typedef float aniso__real;
@@ -1015,7 +1015,8 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BAD_ENUM: return "an enum argument is out of range";
     case ANISO_ERROR_NOT_INITIALIZED: return "the cache is not initialized (never built, or freed)";
     case ANISO_ERROR_BAD_STRIDE: return "bad stride (smaller than a row, or overflowing)";
-    case ANISO_ERROR_BEHIND_CAMERA: return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
+    case ANISO_ERROR_BEHIND_CAMERA:
+      return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
   }
   return "unknown aniso_result";
 }
@@ -1043,8 +1044,9 @@ ANISO__PRIVATE void aniso__free(const aniso_allocator *a, void *ptr) {
 /* ---- the projective map ---------------------------------------------------------------------- */
 
 /* A screen, viewport or texture size the library accepts. */
-ANISO__PRIVATE int aniso__size_ok(int w, int h) { return w >= 1 && h >= 1 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION; }
-
+ANISO__PRIVATE int aniso__size_ok(int w, int h) {
+  return w >= 1 && h >= 1 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION;
+}
 
 ANISO__PRIVATE int aniso__map_is_finite(const aniso_map *m) {
   const double *k = &m->a;
@@ -1068,8 +1070,8 @@ ANISO__PRIVATE double aniso__row_length(const double *r) {
   return b > 0.0 ? b * sqrt((r[0] / b) * (r[0] / b) + (r[1] / b) * (r[1] / b) + (r[2] / b) * (r[2] / b)) : 0.0;
 }
 ANISO__PRIVATE int aniso__singular9(const double *k) {
-  return !(fabs(aniso__det9(k)) >
-           ANISO__SINGULAR_C * DBL_EPSILON * aniso__row_length(k) * aniso__row_length(k + 3) * aniso__row_length(k + 6));
+  return !(fabs(aniso__det9(k)) > ANISO__SINGULAR_C * DBL_EPSILON * aniso__row_length(k) * aniso__row_length(k + 3) *
+                                      aniso__row_length(k + 6));
 }
 
 /* The nine coefficients k[0..8] scaled by a power of two (exact while none becomes a
@@ -1325,9 +1327,10 @@ ANISO__PRIVATE double aniso__max4(double p, double q, double r, double s) {
 }
 
 ANISO__PRIVATE double aniso__numerator_scale(const aniso__terms *k, double y0, double y1, double x0, double x1) {
-  return fmax(fmax(aniso__max4(k->n1_0 + k->n1_y * y0, k->n1_0 + k->n1_y * y1, k->n2_0 + k->n2_y * y0, k->n2_0 + k->n2_y * y1),
-                   aniso__max4(k->n3_0 + k->n3_x * x0, k->n3_0 + k->n3_x * x1, k->n4_0 + k->n4_x * x0, k->n4_0 + k->n4_x * x1)),
-              DBL_MIN);
+  return fmax(
+      fmax(aniso__max4(k->n1_0 + k->n1_y * y0, k->n1_0 + k->n1_y * y1, k->n2_0 + k->n2_y * y0, k->n2_0 + k->n2_y * y1),
+           aniso__max4(k->n3_0 + k->n3_x * x0, k->n3_0 + k->n3_x * x1, k->n4_0 + k->n4_x * x0, k->n4_0 + k->n4_x * x1)),
+      DBL_MIN);
 }
 
 /* Do two linear functions p0 + p1 t and q0 + q1 t agree at t = t0 and t = t1? */
@@ -1611,7 +1614,8 @@ ANISO__PRIVATE void aniso__build_columns(const aniso_cache *c, int from, int to)
    the double accelerated kernel) or Dn (method 3). */
 ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, int x0, int x1) {
   const aniso__terms *k = &c->terms;
-  size_t w = (size_t)c->w, at = ((size_t)aniso__kept[c->method][0] * (size_t)c->h + (size_t)aniso__kept[c->method][1] * w);
+  size_t w = (size_t)c->w,
+         at = ((size_t)aniso__kept[c->method][0] * (size_t)c->h + (size_t)aniso__kept[c->method][1] * w);
   int r, x, j;
   for (r = r0; r < r1; r++) {
     size_t base = at + (size_t)r * w * aniso__kept[c->method][2];
@@ -2792,8 +2796,9 @@ ANISO__PRIVATE void aniso__store_texel(const aniso_texture *n, const aniso__leve
   else {
     unsigned char *o = aniso__own(n, L);
     if (L->rgb565) {
-      unsigned short c = (unsigned short)(aniso__code(v[0], e->mid[0], e->n[0]) << 11 |
-                                          aniso__code(v[1], e->mid[1], e->n[1]) << 5 | aniso__code(v[2], e->mid[0], e->n[0]));
+      unsigned short c =
+          (unsigned short)(aniso__code(v[0], e->mid[0], e->n[0]) << 11 | aniso__code(v[1], e->mid[1], e->n[1]) << 5 |
+                           aniso__code(v[2], e->mid[0], e->n[0]));
       memcpy(o + 2 * i, &c, sizeof c);
     } else {
       for (k = 0; k < 3; k++) o[4 * i + (size_t)k] = (unsigned char)aniso__code(v[k], e->mid[0], e->n[0]);
@@ -2945,7 +2950,8 @@ ANISO__PRIVATE void aniso__scale_huge_texels(aniso_texture *n, int count) {
   int exponent = 0, l;
   if (!n->level[0].texels) return;
   for (l = 0; l < count; l++)
-    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++) big = fmaxf(big, fabsf(n->level[l].texels[k]));
+    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++)
+      big = fmaxf(big, fabsf(n->level[l].texels[k]));
   if (!((double)big > ANISO__LARGEST_STORED)) return;
   frexpf(big, &exponent);
   exponent -= 100;
@@ -3286,8 +3292,8 @@ typedef struct aniso__params {
   float border[4];                  /* finite, linear */
   float border_stored[4];           /* the same in the texture's stored units */
   float least[4], most[4];          /* the results' range, stored units: the texels', and the border's if read */
-  int huge_border;                  /* bit c: border_stored[c] clamped to +-ANISO__LARGEST_STORED (aniso__store_linear) */
-  int mag;                          /* the filter where magnified (ANISO_FILTER_NEAREST or _BILINEAR); -1: filter alone */
+  int huge_border;                  /* bit c: border_stored[c] clamped to +-ANISO__LARGEST_STORED */
+  int mag;                          /* the filter where magnified (NEAREST or BILINEAR); -1: the filter alone */
 } aniso__params;
 
 ANISODEF void aniso_sampler_default(aniso_sampler *s) {
@@ -3322,7 +3328,9 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
   p->min_lod = aniso__or(s->min_lod, 0);
   if (p->min_lod > p->max_lod) p->min_lod = p->max_lod;
   c = (int)s->mag_filter; /* a mag filter that is the filter itself changes nothing */
-  p->mag = c == (int)ANISO_MAG_NEAREST ? (int)ANISO_FILTER_NEAREST : c == (int)ANISO_MAG_LINEAR ? (int)ANISO_FILTER_BILINEAR : -1;
+  p->mag = c == (int)ANISO_MAG_NEAREST  ? (int)ANISO_FILTER_NEAREST
+           : c == (int)ANISO_MAG_LINEAR ? (int)ANISO_FILTER_BILINEAR
+                                        : -1;
   if (p->mag == p->filter) p->mag = -1;
   for (c = 0; c < 4; c++) {
     p->border[c] = isfinite(s->border[c]) ? s->border[c] : 0.0f;
@@ -3377,12 +3385,13 @@ ANISO__INLINE int aniso__not_normal(float x) {
 #else
 #define ANISO__RESCALE(out_of_range)
 #endif
-ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, aniso__real B, aniso__real C, aniso__real F,
-                                       int filter, aniso__footprint *fp) {
+ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, aniso__real B, aniso__real C,
+                                       aniso__real F, int filter, aniso__footprint *fp) {
   aniso__real iw = ANISO__INV_W(t), ih = ANISO__INV_H(t);
   aniso__real at = A * iw * iw, bt = B * iw * ih, ct = C * ih * ih;
   aniso__real det = (A * C - ANISO__R(0.25) * B * B) * (iw * iw) * (ih * ih);
-  aniso__real half = ANISO__R(0.5) * (at - ct), lmax = ANISO__R(0.5) * (at + ct) + ANISO__SQRT(half * half + ANISO__R(0.25) * bt * bt);
+  aniso__real half = ANISO__R(0.5) * (at - ct),
+              lmax = ANISO__R(0.5) * (at + ct) + ANISO__SQRT(half * half + ANISO__R(0.25) * bt * bt);
   if (!(F > 0) || !(A >= 0) || !(C >= 0) || !(lmax > 0) || !isfinite(lmax)) {
     ANISO__RESCALE(1);
     return 0;
@@ -3424,7 +3433,8 @@ ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A
 /* The unit vector along the major axis (level-0 texel space): of the two forms of the
    eigenvector of the smaller eigenvalue, the better conditioned. */
 ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, aniso__real *ds, aniso__real *dt) {
-  aniso__real vs = ANISO__R(0.5) * fp->bt, vt = fp->lmin - fp->at, ws = fp->lmin - fp->ct, wt = ANISO__R(0.5) * fp->bt, n;
+  aniso__real vs = ANISO__R(0.5) * fp->bt, vt = fp->lmin - fp->at;
+  aniso__real ws = fp->lmin - fp->ct, wt = ANISO__R(0.5) * fp->bt, n;
   if (ws * ws + wt * wt > vs * vs + vt * vt) {
     vs = ws;
     vt = wt;
@@ -3699,13 +3709,17 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
     aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax;
     aniso__md ok;
     det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
-    lmax = aniso__vd_add(aniso__vd_mul(half, aniso__vd_add(at, ct)),
-                         aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
+    lmax = aniso__vd_add(
+        aniso__vd_mul(half, aniso__vd_add(at, ct)),
+        aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
     /* finite: x - x is 0, not NaN */
     ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
+    ok = aniso__md_and(ok,
+                       aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+    ok = aniso__md_and(ok,
+                       aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
+    ok = aniso__md_and(ok,
+                       aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
     aniso__vd_store(B->u + k, uu);
@@ -3713,7 +3727,8 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
     B->done |= (unsigned long long)aniso__md_bits(ok) << k;
     if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
       aniso__md wide = aniso__vd_gt(det, zero);
-      aniso__vd major2 = aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
+      aniso__vd major2 =
+          aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
       aniso__md bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
       if (filter == ANISO_FILTER_TRILINEAR) {
         aniso__vd_store(B->radius2 + k, aniso__vd_select(bounded, major2, aniso__vd_set1(1e300)));
@@ -3814,7 +3829,9 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params
   int l;
   *frac = 0.0f;
   if (!(radius2 > 1) && p->lod_bias <= 0 && p->min_lod <= 0) return 0; /* magnified: level 0 */
-  lod = radius2 >= ANISO__HUGE ? ANISO__R(1e9) : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2) : ANISO__R(-1e9); /* NaN: -1e9 */
+  lod = radius2 >= ANISO__HUGE  ? ANISO__R(1e9)
+        : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2)
+                                : ANISO__R(-1e9); /* NaN: -1e9 */
   lod += p->lod_bias;
   lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
   if (!(lod > 0)) return 0;
@@ -3836,7 +3853,9 @@ ANISO__PRIVATE int aniso__magnified(const aniso_texture *t, const aniso__params 
       !aniso__footprint_of(t, A, B, C, F, ANISO_FILTER_TRILINEAR, &fp))
     return 0;
   radius2 = fp.unbounded ? ANISO__HUGE : fp.major2;
-  lod = radius2 >= ANISO__HUGE ? ANISO__R(1e9) : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2) : ANISO__R(-1e9);
+  lod = radius2 >= ANISO__HUGE  ? ANISO__R(1e9)
+        : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2)
+                                : ANISO__R(-1e9);
   lod += p->lod_bias;
   lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
   return !(lod > 0);
@@ -3866,7 +3885,8 @@ ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__para
       continue;
     }
     lod = aniso__vd_log2(aniso__vd_select(normal, aniso__vd_select(big, one, x), one)); /* normal lanes only */
-    lod = aniso__vd_select(big, aniso__vd_set1(1e9), aniso__vd_select(normal, aniso__vd_mul(half, lod), aniso__vd_set1(-1e9)));
+    lod = aniso__vd_select(big, aniso__vd_set1(1e9),
+                           aniso__vd_select(normal, aniso__vd_mul(half, lod), aniso__vd_set1(-1e9)));
     lod = aniso__vd_add(lod, aniso__vd_set1(p->lod_bias));
     lod = aniso__vd_select(aniso__vd_gt(least, lod), least, aniso__vd_select(aniso__vd_gt(lod, most), most, lod));
     inside = aniso__vd_gt(lod, zero); /* !(lod > 0): level 0 */
@@ -3991,7 +4011,8 @@ ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__para
     j1 = aniso__wrap_index(j1, L->h, p->wrap_v);
   }
   if ((i0 | i1 | j0 | j1) < 0) { /* a border edge: those taps read the border colour */
-    k->border = (unsigned)((i0 < 0 || j0 < 0) | (i1 < 0 || j0 < 0) << 1 | (i0 < 0 || j1 < 0) << 2 | (i1 < 0 || j1 < 0) << 3);
+    k->border =
+        (unsigned)((i0 < 0 || j0 < 0) | (i1 < 0 || j0 < 0) << 1 | (i0 < 0 || j1 < 0) << 2 | (i1 < 0 || j1 < 0) << 3);
     k->fill = p->border_stored;
     i0 = i0 < 0 ? 0 : i0;
     i1 = i1 < 0 ? 0 : i1;
@@ -4008,7 +4029,8 @@ ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__para
    arithmetic), each weight broadcast once (the faster form in the scalar build). */
 ANISO__INLINE aniso__v4 aniso__bilinear4(aniso__v4 p00, aniso__v4 p10, aniso__v4 p01, aniso__v4 p11, float a, float b) {
   aniso__v4 fa = aniso__v4_set1(a), ga = aniso__v4_set1(1.0f - a);
-  aniso__v4 top = aniso__v4_madd(p10, fa, aniso__v4_mul(p00, ga)), bottom = aniso__v4_madd(p11, fa, aniso__v4_mul(p01, ga));
+  aniso__v4 top = aniso__v4_madd(p10, fa, aniso__v4_mul(p00, ga)),
+            bottom = aniso__v4_madd(p11, fa, aniso__v4_mul(p01, ga));
   return aniso__v4_madd(bottom, aniso__v4_set1(b), aniso__v4_mul(top, aniso__v4_set1(1.0f - b)));
 }
 
@@ -4020,11 +4042,12 @@ ANISO__PRIVATE aniso__v4 aniso__tap(const aniso__level *L, const aniso__taps *k,
 /* The taps' value; the storage is tested once for the four texels. */
 ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__taps *k) {
   if (k->border)
-    return aniso__bilinear4(aniso__tap(L, k, 0), aniso__tap(L, k, 1), aniso__tap(L, k, 2), aniso__tap(L, k, 3), k->a, k->b);
+    return aniso__bilinear4(aniso__tap(L, k, 0), aniso__tap(L, k, 1), aniso__tap(L, k, 2), aniso__tap(L, k, 3), k->a,
+                            k->b);
   if (L->texels16) {
     const unsigned short *q = L->texels16;
-    return aniso__bilinear4(aniso__v4_load16(q + k->at[0]), aniso__v4_load16(q + k->at[1]), aniso__v4_load16(q + k->at[2]),
-                            aniso__v4_load16(q + k->at[3]), k->a, k->b);
+    return aniso__bilinear4(aniso__v4_load16(q + k->at[0]), aniso__v4_load16(q + k->at[1]),
+                            aniso__v4_load16(q + k->at[2]), aniso__v4_load16(q + k->at[3]), k->a, k->b);
   } else if (L->texels) {
     const float *q = L->texels;
     return aniso__bilinear4(aniso__v4_load(q + k->at[0]), aniso__v4_load(q + k->at[1]), aniso__v4_load(q + k->at[2]),
@@ -4112,14 +4135,16 @@ ANISO__INLINE aniso__v4 aniso__bilinear_numbered(const aniso__level *L, const in
 }
 #endif
 
-ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, aniso__real s, aniso__real r) {
+ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, aniso__real s,
+                                               aniso__real r) {
   aniso__taps k;
   aniso__bilinear_taps(L, p, s, r, &k);
   return aniso__bilinear_value(L, &k);
 }
 
 /* Bilinear at (u, v); inlined into trilinear, so that its two levels overlap. */
-ANISO__INLINE aniso__v4 aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, aniso__real u, aniso__real v) {
+ANISO__INLINE aniso__v4 aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, aniso__real u,
+                                           aniso__real v) {
   return aniso__bilinear_inline(L, p, aniso__texel_centre_inline(u, L->w, p->wrap_u, 1.0),
                                 aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0));
 }
@@ -4197,8 +4222,8 @@ ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__param
 }
 
 /* Bilinear on level l and, with weight frac, on level l + 1. */
-ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, aniso__real u,
-                                          aniso__real v) {
+ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac,
+                                          aniso__real u, aniso__real v) {
   aniso__v4 out = aniso__bilinear_uv(&t->level[l], p, u, v);
   if (frac > 0.0f) out = aniso__v4_lerp(out, aniso__bilinear_uv(&t->level[l + 1], p, u, v), frac);
   return out;
@@ -4504,7 +4529,8 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
    weights and scaled: the probe positions in the level's texels are found once and
    stepped, as they stay within a few hundred texels of the centre. */
 ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, aniso__real u,
-                                           aniso__real v, aniso__real mu, aniso__real mv, const float *weight, float scale) {
+                                           aniso__real v, aniso__real mu, aniso__real mv, const float *weight,
+                                           float scale) {
   const aniso__level *L = &t->level[l];
   aniso__real ms = mu * (aniso__real)L->w, mt = mv * (aniso__real)L->h;
   aniso__real s = aniso__texel_centre(u, L->w, p->wrap_u, ANISO__R(0.5) * ANISO__FABS(ms) + 1);
@@ -4639,8 +4665,8 @@ ANISO__PRIVATE aniso__real aniso__plan_anisotropic(const aniso_texture *t, const
 
 /* The probes of a plan on its two levels, with the given weights. Weights of 1 and a
    scale of 1 / n give the GPU rule's mean, exactly as a sum and a division would. */
-ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, aniso__real u,
-                                       aniso__real v, const float *weight, float scale) {
+ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
+                                       aniso__real u, aniso__real v, const float *weight, float scale) {
   int l = pl->level, n = pl->probes;
   aniso__v4 out;
   if (n == 0) return aniso__trilinear(t, p, l, pl->frac, u, v);
@@ -5609,8 +5635,8 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
 }
 
 /* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
-ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v, aniso__real A,
-                                   aniso__real B, aniso__real C, aniso__real F, float out[4]) {
+ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
+                                   aniso__real A, aniso__real B, aniso__real C, aniso__real F, float out[4]) {
   aniso__footprint fp;
   aniso__plan pl;
   aniso__params q;
@@ -5828,7 +5854,8 @@ ANISO__INLINE unsigned aniso__code565(float x, int srgb, int n) {
 /* One pixel's RGB565 value from linear r. */
 ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
   int srgb = flags & ANISO_RGB565_SRGB;
-  unsigned v = aniso__code565(r[0], srgb, 31) << 11 | aniso__code565(r[1], srgb, 63) << 5 | aniso__code565(r[2], srgb, 31);
+  unsigned v =
+      aniso__code565(r[0], srgb, 31) << 11 | aniso__code565(r[1], srgb, 63) << 5 | aniso__code565(r[2], srgb, 31);
   if (flags & ANISO_RGB565_SWAP) v = (v >> 8 | v << 8) & 0xffffu;
   return (unsigned short)v;
 }
@@ -6069,7 +6096,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
    square roots overlap, where one pixel's whole chain was too long for the processor
    to overlap two pixels. */
 ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
-                                                      const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
+                                                 const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
   int k;
 #if defined(ANISO__SIMD)
   for (k = 0; k < n && !(e[k].F > 0.0f); k++) {}
@@ -6143,8 +6170,8 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
 
 /* Every chunk of pixels: the filter, or with a mag filter aniso__mag_chunk; then the
    channels of a huge border mapped back (a pass of their own, off the pixels' path). */
-ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src, int n,
-                                          const aniso_ellipse *e, float *out) {
+ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                          int n, const aniso_ellipse *e, float *out) {
   aniso__pixels done = p->mag >= 0 ? aniso__mag_chunk(t, p, src, n, e, out) : aniso__filter_chunk(t, p, src, n, e, out);
   int k;
   if (p->huge_border)
@@ -6407,7 +6434,8 @@ ANISO__PRIVATE aniso_method aniso__choose_measure(const aniso_method *cand, int 
   /* Per pixel: the time measured on the hot strip, plus the memory traffic of a
      full-size per-pixel cache, which the strip cannot show. */
   for (k = 0; k < m && rounds > 0; k++)
-    spent[k] = spent[k] / ((double)rounds * sw * sh) + 1e-9 * (double)aniso__choose_traffic_ns(built[k], precision, w, h);
+    spent[k] =
+        spent[k] / ((double)rounds * sw * sh) + 1e-9 * (double)aniso__choose_traffic_ns(built[k], precision, w, h);
   for (k = 1; k < m; k++)
     if (spent[k] < spent[best]) best = k;
   for (k = 0; k < m; k++) aniso_cache_free(&caches[k]);
