@@ -3987,15 +3987,15 @@ ANISO__INLINE void aniso__nearest_out(const aniso_texture *t, const aniso__param
    (i, j)): four texels (offsets as aniso__texel_at's: i0 j0, i1 j0, i0 j1, i1 j1) and
    the weights of the second column and row; border: bit k set where tap k lies beyond
    a border edge and reads fill (the border colour in stored units) instead. */
-typedef struct aniso__taps {
+typedef struct aniso__texel_quad {
   size_t at[4];
   float a, b;
   unsigned border;
   const float *fill;
-} aniso__taps;
+} aniso__texel_quad;
 
 ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__params *p, aniso__real s, aniso__real r,
-                                        aniso__taps *k) {
+                                        aniso__texel_quad *k) {
   aniso__real fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1;
   size_t w = (size_t)L->w;
@@ -4035,12 +4035,12 @@ ANISO__INLINE aniso__v4 aniso__bilinear4(aniso__v4 p00, aniso__v4 p10, aniso__v4
 }
 
 /* Tap k's texel, or the border colour. */
-ANISO__PRIVATE aniso__v4 aniso__tap(const aniso__level *L, const aniso__taps *k, int n) {
+ANISO__PRIVATE aniso__v4 aniso__tap(const aniso__level *L, const aniso__texel_quad *k, int n) {
   return (k->border >> n) & 1u ? aniso__v4_load(k->fill) : aniso__texel_at(L, k->at[n]);
 }
 
 /* The taps' value; the storage is tested once for the four texels. */
-ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__taps *k) {
+ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__texel_quad *k) {
   if (k->border)
     return aniso__bilinear4(aniso__tap(L, k, 0), aniso__tap(L, k, 1), aniso__tap(L, k, 2), aniso__tap(L, k, 3), k->a,
                             k->b);
@@ -4063,7 +4063,7 @@ ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso
 
 /* The same where no wrap is needed: texel (i0, j0) at offset at, the others beside it. */
 ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, float a, float b) {
-  aniso__taps k;
+  aniso__texel_quad k;
   k.at[0] = at;
   k.at[1] = at + 4;
   k.at[2] = at + 4 * (size_t)L->w;
@@ -4083,9 +4083,9 @@ ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, flo
    only the first (the others are beside it: aniso__bilinear_at), and *spread is 0, else
    a bit per lane. Returns the lanes left to the scalar taps: a tap across a border
    edge, a position 2^30 texels out, all where texel numbers may pass an int. */
-ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r, aniso__vd w, aniso__vd h,
-                                   aniso__vd iw, aniso__vd ih, int numbered, int *at, int stride, float *a, float *b,
-                                   int *spread) {
+ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r, aniso__vd w,
+                                            aniso__vd h, aniso__vd iw, aniso__vd ih, int numbered, int *at, int stride,
+                                            float *a, float *b, int *spread) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
   const aniso__vd near = aniso__vd_set1(-1073741824.0);
   aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
@@ -4118,11 +4118,11 @@ ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__v
   return (numbered ? ~aniso__md_bits(ok) : ~0) & all;
 }
 
-/* Bilinear of the taps that aniso__taps_simd numbered (tap k at at[k * stride], or the
+/* Bilinear of the taps that aniso__bilinear_taps_simd numbered (tap k at at[k * stride], or the
    others beside the first where spread is 0). */
 ANISO__INLINE aniso__v4 aniso__bilinear_numbered(const aniso__level *L, const int *at, int stride, float a, float b,
                                                  int spread) {
-  aniso__taps k;
+  aniso__texel_quad k;
   if (!spread) return aniso__bilinear_at(L, 4 * (size_t)at[0], a, b);
   k.at[0] = 4 * (size_t)at[0];
   k.at[1] = 4 * (size_t)at[stride];
@@ -4137,7 +4137,7 @@ ANISO__INLINE aniso__v4 aniso__bilinear_numbered(const aniso__level *L, const in
 
 ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, aniso__real s,
                                                aniso__real r) {
-  aniso__taps k;
+  aniso__texel_quad k;
   aniso__bilinear_taps(L, p, s, r, &k);
   return aniso__bilinear_value(L, &k);
 }
@@ -4168,7 +4168,7 @@ ANISO__INLINE aniso__v4 aniso__lean_bilinear(const aniso__level *L, const aniso_
   const aniso__real far = ANISO__R(4194304.0);
   aniso__real s = u * (aniso__real)L->w - ANISO__R(0.5), r = v * (aniso__real)L->h - ANISO__R(0.5);
   size_t w = (size_t)L->w;
-  aniso__taps k;
+  aniso__texel_quad k;
   int i0, j0, i1, j1;
   if ((mask_w | mask_h) < 0 || !(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return aniso__bilinear(L, p, u, v);
   i0 = aniso__ifloor(s);
@@ -4269,12 +4269,12 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
    the major radius (aniso__plan_trilinear's, picked by aniso__pick_levels), the
    others read level 0; then where each pixel reads on them is found ANISO__VD
    pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
-   operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
+   operations, so the same values), wraps included (aniso__bilinear_taps_simd); a pixel whose
    reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
    Then the texels are read, pixel after pixel. */
 ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
                                                int n, float *out) {
-  aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
+  aniso__texel_quad taps[2][ANISO__CHUNK]; /* the pixels whose reads cross a border edge */
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
   unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
@@ -4318,8 +4318,8 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
         slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
       } else {
         int apart;
-        slow = aniso__taps_simd(p, s, r, w, h, iw, ih, numbered,
-                                at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k, &apart);
+        slow = aniso__bilinear_taps_simd(p, s, r, w, h, iw, ih, numbered, at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k,
+                                         &apart);
         spread[m] |= (unsigned long long)apart << k;
       }
       for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
@@ -4327,7 +4327,7 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
       wrapped[m] |= (unsigned long long)slow << k;
       for (j = 0; slow && j < ANISO__VD; j++) {
         const aniso__level *L = &t->level[level[m][k + j]];
-        aniso__taps *tp = &taps[m][k + j];
+        aniso__texel_quad *tp = &taps[m][k + j];
         if (!((slow >> j) & 1)) continue;
         if (nearest) {
           tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
@@ -4376,14 +4376,14 @@ ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, int kind, i
 /* What aniso__trilinear_chunk found for its pixels: the levels (the second the first where
    a pixel reads one), texel numbers and weights of the eight taps (four a level), the
    weight of the border colour, and the pixels left to the scalar code. */
-typedef struct aniso__trilinear_taps {
+typedef struct aniso__trilinear_texels {
   int level[2][ANISO__CHUNK_VF], at[8][ANISO__CHUNK_VF];
   float weight[8][ANISO__CHUNK_VF], border[ANISO__CHUNK_VF];
   unsigned long long scalar;
-} aniso__trilinear_taps;
+} aniso__trilinear_texels;
 
 /* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
-ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const aniso__trilinear_taps *T, int first, int k) {
+ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const aniso__trilinear_texels *T, int first, int k) {
   aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, kind, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
   int j;
   for (j = first + 1; j < first + 4; j++)
@@ -4394,7 +4394,7 @@ ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const 
 /* The reads: four a level, the second level's only where it has a weight (the
    magnified pixels and the last level's have none). */
 ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                          const aniso__trilinear_taps *T, int kind, int bordered, float *out) {
+                                          const aniso__trilinear_texels *T, int kind, int bordered, float *out) {
   int k;
   for (k = 0; k < n; k++) {
     const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
@@ -4422,7 +4422,7 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
    more takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
 ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
                                                float *out) {
-  aniso__trilinear_taps T;
+  aniso__trilinear_texels T;
   ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
   ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
   unsigned long long odd = 0u;
@@ -4551,7 +4551,7 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
 /* The same in SIMD builds, in two steps that a chunk can also take for all its pixels
    at once (aniso__probe_chunk). First the taps of the n probes of level l, ANISO__VD at a
    time (the operations above and aniso__bilinear_taps', so the same values): tap q of
-   probe i at at[q * stride + i] (as aniso__taps_simd says in *spread, a bit a probe);
+   probe i at at[q * stride + i] (as aniso__bilinear_taps_simd says in *spread, a bit a probe);
    returns the probes left to the scalar taps (those across a border edge), a bit each. */
 ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, const aniso__params *p, int l, int n,
                                                     double u, double v, double mu, double mv, int *at, int stride,
@@ -4572,7 +4572,7 @@ ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, cons
     aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
     aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
     int apart;
-    slow |= (unsigned long long)aniso__taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i, b + i, &apart) << i;
+    slow |= (unsigned long long)aniso__bilinear_taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i, b + i, &apart) << i;
     *spread |= (unsigned long long)apart << i;
   }
   return n < 64 ? slow & ((1ull << n) - 1u) : slow;
@@ -4606,7 +4606,7 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const an
     aniso__v4 value;
     if ((slow >> i) & 1u) {
       double o = (double)(i + 1) * (1.0 / (n + 1)) - 0.5, ms = mu * L->w, mt = mv * L->h;
-      aniso__taps taps;
+      aniso__texel_quad taps;
       aniso__bilinear_taps(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0) + o * ms,
                            aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0) + o * mt, &taps);
       value = aniso__bilinear_value(L, &taps);
