@@ -3485,22 +3485,21 @@ ANISO__INLINE float aniso__top_bits(float x, int bits) {
   return x;
 }
 
-/* Float-only coordinates over a block of 64 columns of a row (blocks counted from the
-   cache's first column, so a pixel's block does not depend on the span): Dn and the
-   numerators of u and v as float pairs at the block's first column, the numerators
-   less k Dn (and l Dn for v), k an even integer near u there where the wrap repeats or
-   mirrors (period 2 serves both): u - k reads the same texels, and its fraction keeps
-   float's precision however many times the texture repeats (up to 2^23 times; beyond,
-   u as it is). The numerators' steps, less k times Dn's, are kept as pairs too (the
-   high part 9 bits: its products with the column are exact). Where u - k still exceeds
-   16 at a column (a horizon tilted across the block: u runs far from the k of its first
-   column), that column's own pair is reduced again (aniso__block_uv), so that u keeps
-   its fraction there too. */
-typedef struct aniso__uv_block {
+/* Float-only coordinates over 64 columns of a row (counted from the cache's first column,
+   so a pixel's 64 do not depend on the span): Dn and the numerators of u and v as float
+   pairs at the first of them, the numerators less k Dn (and l Dn for v), k an even
+   integer near u there where the wrap repeats or mirrors (period 2 serves both): u - k
+   reads the same texels, and its fraction keeps float's precision however many times the
+   texture repeats (up to 2^23 times; beyond, u as it is). The numerators' steps, less k
+   times Dn's, are kept as pairs too (the high part 9 bits: its products with the column
+   are exact). Where u - k still exceeds 16 at a column (a horizon tilted across the 64:
+   u runs far from the k of their first column), that column's own pair is reduced again
+   (aniso__columns_uv), so that u keeps its fraction there too. */
+typedef struct aniso__uv_columns {
   float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
   float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
   int reduced;                    /* bit c: axis c repeats or mirrors (its numerator reduced) */
-} aniso__uv_block;
+} aniso__uv_columns;
 /* The numerator pair (hi, lo) less kk Dn, Dn the pair (dh, dl) > 0, for an even kk near
    (hi + lo) / Dn, in two passes (the second takes what the first left, up to the
    quotient's top bits' unit); kk has 12 significant bits, so that its products with
@@ -3521,7 +3520,7 @@ ANISO__INLINE void aniso__pair_reduce(float *hi, float *lo, float dh, float dl, 
     *stl -= kk * dxl;
   }
 }
-ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_block *b) {
+ANISO__PRIVATE void aniso__uv_columns_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_columns *b) {
   const aniso__line_f *num[2];
   float t = (float)j0;
   int c;
@@ -3547,18 +3546,18 @@ ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const anis
     b->sl[c] = (sth - b->sh[c]) + stl;
   }
 }
-/* Axis c's (u or v, less an even integer) at column t of the block, reduced at that column:
+/* Axis c's (u or v, less an even integer) at column t of the 64, reduced at that column:
    the numerator's and Dn's pairs there (the steps' high parts times t exact), then
    aniso__pair_reduce; inv: 1 / Dn. */
-ANISO__PRIVATE float aniso__block_reduced(const aniso__uv_block *b, int c, float ft, float inv) {
+ANISO__PRIVATE float aniso__columns_reduced(const aniso__uv_columns *b, int c, float ft, float inv) {
   float hi = b->nh[c], lo = b->nl[c] + b->sl[c] * ft, dh = b->dh, dl = b->dl + b->dxl * ft, sth = 0.0f, stl = 0.0f;
   aniso__pair_add(&hi, &lo, b->sh[c] * ft);
   aniso__pair_add(&dh, &dl, b->dxh * ft);
   if (dh > 0.0f) aniso__pair_reduce(&hi, &lo, dh, dl, &sth, &stl, 0.0f, 0.0f);
   return (hi + lo) * inv;
 }
-/* (u - k, v - l) at column j0 + t of the block, and its Dn; 0 where aniso__map_uv gives none. */
-ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v, float *dn) {
+/* (u - k, v - l) at column j0 + t of the 64, and its Dn; 0 where aniso__map_uv gives none. */
+ANISO__INLINE int aniso__columns_uv(const aniso__uv_columns *b, int t, float *u, float *v, float *dn) {
   float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), inv, uu, vv;
   *dn = dm;
   if (!(dm > 0.0f)) return 0; /* also rejects NaN */
@@ -3566,8 +3565,8 @@ ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, flo
   uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
   vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) * inv;
   if (!isfinite(uu) || !isfinite(vv)) return 0;
-  if ((b->reduced & 1) && !(fabsf(uu) <= 16.0f)) uu = aniso__block_reduced(b, 0, ft, inv);
-  if ((b->reduced & 2) && !(fabsf(vv) <= 16.0f)) vv = aniso__block_reduced(b, 1, ft, inv);
+  if ((b->reduced & 1) && !(fabsf(uu) <= 16.0f)) uu = aniso__columns_reduced(b, 0, ft, inv);
+  if ((b->reduced & 2) && !(fabsf(vv) <= 16.0f)) vv = aniso__columns_reduced(b, 1, ft, inv);
   *u = uu;
   *v = vv;
   return 1;
@@ -3575,12 +3574,12 @@ ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, flo
 #endif
 
 /* What a span keeps of its row's coordinates from chunk to chunk: in float-only builds
-   the row's float pairs and the block of 64 columns last used (aniso__uv_block). */
+   the row's float pairs and the 64 columns last used (aniso__uv_columns). */
 typedef struct aniso__uv_walk {
-  int block_at; /* the block's first column in the cache, -1 before the first */
+  int columns_at; /* the first of those 64 columns in the cache, -1 before the first */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   aniso__row_f row;
-  aniso__uv_block block;
+  aniso__uv_columns columns;
 #endif
 } aniso__uv_walk;
 
@@ -3597,9 +3596,9 @@ typedef struct aniso__coords {
 
 /* The walk of row y of cache c, before its first chunk. */
 ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c, int y) {
-  w->block_at = -1;
+  w->columns_at = -1;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  memset(&w->block, 0, sizeof w->block); /* set before its first use: gcc cannot see that */
+  memset(&w->columns, 0, sizeof w->columns); /* set before its first use: gcc cannot see that */
   aniso__row_of_f(c, y - c->y0, 1, &w->row);
 #else
   (void)c;
@@ -3620,8 +3619,8 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
   {
     aniso__uv_walk *w = src->walk;
     int j = src->x - src->cache->x0 + k;
-    if ((j & ~63) != w->block_at) aniso__uv_block_at(&w->row, w->block_at = j & ~63, p, &w->block);
-    return aniso__block_uv(&w->block, j - w->block_at, u, v, dn);
+    if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
+    return aniso__columns_uv(&w->columns, j - w->columns_at, u, v, dn);
   }
 #else
   {
@@ -3638,16 +3637,16 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
    kernels load and store): the coordinates, and the footprint as aniso__footprint. */
 #define ANISO__CHUNK_VF ((ANISO__CHUNK + ANISO__VF - 1) / ANISO__VF * ANISO__VF) /* whole groups of float lanes */
-typedef struct aniso__block {
+typedef struct aniso__chunk_arrays {
   double u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF]; /* (ANISOTROPIC and EWA_FAST load a group's lanes at once) */
   double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
   double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
   double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later filters' plans' */
   unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
-} aniso__block;
+} aniso__chunk_arrays;
 
-/* Pixel k's footprint, for the filters after TRILINEAR (the others' blocks lack it). */
-ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__footprint *f) {
+/* Pixel k's footprint, for the filters after TRILINEAR (the others' arrays lack it). */
+ANISO__PRIVATE void aniso__chunk_footprint(const aniso__chunk_arrays *B, int k, aniso__footprint *f) {
   f->at = B->at[k];
   f->bt = B->bt[k];
   f->ct = B->ct[k];
@@ -3666,7 +3665,7 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
    is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
    TRILINEAR radius2 too, the later filters all but radius2. */
 ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
-                                           const aniso_ellipse *e, int filter, aniso__block *B) {
+                                           const aniso_ellipse *e, int filter, aniso__chunk_arrays *B) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
   const aniso_map *m = src->map ? src->map : &none;
   int y = src->y, x = src->x;
@@ -4272,8 +4271,8 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
    operations, so the same values), wraps included (aniso__bilinear_taps_simd); a pixel whose
    reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
    Then the texels are read, pixel after pixel. */
-ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                               int n, float *out) {
+ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p,
+                                               const aniso__chunk_arrays *B, int n, float *out) {
   aniso__texel_quad taps[2][ANISO__CHUNK]; /* the pixels whose reads cross a border edge */
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
@@ -4393,8 +4392,8 @@ ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const 
 
 /* The reads: four a level, the second level's only where it has a weight (the
    magnified pixels and the last level's have none). */
-ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                          const aniso__trilinear_texels *T, int kind, int bordered, float *out) {
+ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__chunk_arrays *B,
+                                          int n, const aniso__trilinear_texels *T, int kind, int bordered, float *out) {
   int k;
   for (k = 0; k < n; k++) {
     const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
@@ -4420,8 +4419,8 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
    four weights multiplied out with the level's share, a tap beyond a border edge giving
    its weight to the border colour; then the reads. A pixel with |u| or |v| of 2^30 or
    more takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
-ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                               float *out) {
+ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p,
+                                               const aniso__chunk_arrays *B, int n, float *out) {
   aniso__trilinear_texels T;
   ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
   ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
@@ -4780,7 +4779,7 @@ typedef struct aniso__probe_lines {
 /* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
    a time (the same operations, so the same plans), with aniso__major_direction in
    lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
-ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
+ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__chunk_arrays *B,
                                             int pad, aniso__probe_lines *line, double *radius2) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
@@ -6030,13 +6029,13 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
 }
 
 #if defined(ANISO__SIMD)
-/* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own block, so
+/* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own arrays, so
    that the plans of the filters after TRILINEAR (10 KB of stack) are never under NEAREST
    to TRILINEAR's chunk code: NEAREST to TRILINEAR straight from the footprints, */
 ANISO__OUT_OF_LINE aniso__pixels aniso__isotropic_filter(const aniso_texture *t, const aniso__params *p,
                                                          const aniso__coords *src, int n, const aniso_ellipse *e,
                                                          float *out) {
-  aniso__block B;
+  aniso__chunk_arrays B;
   aniso__footprints_simd(src, t, n, e, p->filter, &B);
   if (!B.done) return 0u;
   if (p->filter == ANISO_FILTER_TRILINEAR && aniso__trilinear_in_float(t)) aniso__trilinear_chunk(t, p, &B, n, out);
@@ -6049,7 +6048,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__isotropic_filter(const aniso_texture *t,
 ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, const aniso__params *p,
                                                        const aniso__coords *src, int n, const aniso_ellipse *e,
                                                        float *out) {
-  aniso__block B;
+  aniso__chunk_arrays B;
   aniso__plan plan[ANISO__CHUNK];
   aniso__probe_lines line;
   double *radius2 = B.radius2;
@@ -6064,7 +6063,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     for (k = 0; k < pad; k++) {
       aniso__footprint fp;
       if (!((done >> k) & 1u)) continue;
-      aniso__block_footprint(&B, k, &fp);
+      aniso__chunk_footprint(&B, k, &fp);
       radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
     }
   } else {

@@ -360,13 +360,13 @@ static void test_coordinate_error(void) {
     aniso__params_from(&t, &s, &p);
     for (y = 0; y < SH; y++) {
       aniso__row_f row;
-      aniso__uv_block b;
+      aniso__uv_columns b;
       aniso__row_of_f(&cache, y, 1, &row);
       for (x = 0; x < SW; x++) {
         double u[2], u1[2], u0[2];
         float fu[2], dn;
-        if (x % 64 == 0) aniso__uv_block_at(&row, x, &p, &b);
-        if (!aniso__block_uv(&b, x % 64, &fu[0], &fu[1], &dn) || !map_uvs(&map, x, y, u, u1, u0)) continue;
+        if (x % 64 == 0) aniso__uv_columns_at(&row, x, &p, &b);
+        if (!aniso__columns_uv(&b, x % 64, &fu[0], &fu[1], &dn) || !map_uvs(&map, x, y, u, u1, u0)) continue;
         for (c = 0; c < 2; c++) {
           double d = (double)fu[c] - u[c], e = stated_error(&map, x, y, u[c], u0[c], u1[c] - u[c], 1);
           d -= 2 * floor(0.5 * d + 0.5);

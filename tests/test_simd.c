@@ -166,7 +166,7 @@ static void check_plan_kernels(void) {
   aniso_sampler_default(&smp);
   for (f = 0; f < 2; f++)
     for (round = 0; round < 100; round++) {
-      aniso__block B;
+      aniso__chunk_arrays B;
       aniso__probe_lines line;
       smp.filter = f ? ANISO_FILTER_EWA_FAST : ANISO_FILTER_ANISOTROPIC;
       smp.max_anisotropy = round % 3 == 0 ? 64.0f : round % 3 == 1 ? 8.0f : 2.5f;
@@ -205,7 +205,7 @@ static void check_plan_kernels(void) {
           if (radius2[k] != 0.0) bad++;
           continue;
         }
-        aniso__block_footprint(&B, k, &fp);
+        aniso__chunk_footprint(&B, k, &fp);
         want_r2 = aniso__plan_start(&t, &p, &fp, &want);
         if (memcmp(&want_r2, &radius2[k], sizeof want_r2) != 0 || (float)want.probes != line.probes[k] ||
             (want.probes > 0 && (memcmp(&want.mu, &line.mu[k], sizeof want.mu) != 0 ||
