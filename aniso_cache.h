@@ -3285,7 +3285,7 @@ static const unsigned char aniso__next_filter[6] = { /* by aniso_filter's values
 
 /* The sampler with every field made safe. */
 typedef struct aniso__params {
-  int filter;
+  aniso_filter filter;
   aniso_wrap wrap_u, wrap_v;
   aniso__real anisotropy;                /* 1 .. ANISO_MAX_ANISOTROPY */
   aniso__real lod_bias, min_lod, max_lod; /* not NaN; min_lod <= max_lod */
@@ -3293,7 +3293,7 @@ typedef struct aniso__params {
   float border_stored[4];           /* the same in the texture's stored units */
   float least[4], most[4];          /* the results' range, stored units: the texels', and the border's if read */
   int huge_border;                  /* bit c: border_stored[c] clamped to +-ANISO__LARGEST_STORED */
-  int mag;                          /* the filter where magnified (NEAREST or BILINEAR); -1: the filter alone */
+  aniso_filter mag;                 /* the filter where magnified (NEAREST or BILINEAR); filter itself: none */
 } aniso__params;
 
 ANISODEF void aniso_sampler_default(aniso_sampler *s) {
@@ -3318,8 +3318,8 @@ ANISO__PRIVATE aniso__real aniso__or(float x, aniso__real otherwise) { return x 
 ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampler *s, aniso__params *p) {
   int f = (int)s->filter, c;
   aniso__real a = (aniso__real)s->max_anisotropy;
-  p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA_FAST ? f : (int)ANISO_FILTER_EWA;
-  while (!ANISO__KEPT(p->filter)) p->filter = aniso__next_filter[p->filter]; /* a filter left out */
+  p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA_FAST ? (aniso_filter)f : ANISO_FILTER_EWA;
+  while (!ANISO__KEPT(p->filter)) p->filter = (aniso_filter)aniso__next_filter[p->filter]; /* a filter left out */
   p->wrap_u = aniso__wrap_ok((int)s->wrap_u);
   p->wrap_v = aniso__wrap_ok((int)s->wrap_v);
   p->anisotropy = !(a >= 1) ? 1 : a > ANISO_MAX_ANISOTROPY ? (aniso__real)ANISO_MAX_ANISOTROPY : a;
@@ -3328,10 +3328,9 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
   p->min_lod = aniso__or(s->min_lod, 0);
   if (p->min_lod > p->max_lod) p->min_lod = p->max_lod;
   c = (int)s->mag_filter; /* a mag filter that is the filter itself changes nothing */
-  p->mag = c == (int)ANISO_MAG_NEAREST  ? (int)ANISO_FILTER_NEAREST
-           : c == (int)ANISO_MAG_LINEAR ? (int)ANISO_FILTER_BILINEAR
-                                        : -1;
-  if (p->mag == p->filter) p->mag = -1;
+  p->mag = c == (int)ANISO_MAG_NEAREST  ? ANISO_FILTER_NEAREST
+           : c == (int)ANISO_MAG_LINEAR ? ANISO_FILTER_BILINEAR
+                                        : p->filter;
   for (c = 0; c < 4; c++) {
     p->border[c] = isfinite(s->border[c]) ? s->border[c] : 0.0f;
     p->border_stored[c] = p->border[c] / t->unit; /* +-inf for a huge border in the 16-bit unit: clamped, */
@@ -3368,8 +3367,8 @@ typedef struct aniso__footprint {
    again (aniso__footprint_rescaled), so that every value the filters read is finite. */
 #define ANISO__UNBOUNDED2 ANISO__R(ANISO__FLOAT_ONLY_OR(1e18, 1e30))
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F, int filter,
-                                                 aniso__footprint *fp);
+ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F,
+                                                 aniso_filter filter, aniso__footprint *fp);
 /* x is no positive normal float (0, a denormal, negative, infinite or NaN): one integer
    comparison of its bits, cheaper than two of floats on a Cortex-M4F */
 ANISO__INLINE int aniso__not_normal(float x) {
@@ -3386,7 +3385,7 @@ ANISO__INLINE int aniso__not_normal(float x) {
 #define ANISO__RESCALE(out_of_range)
 #endif
 ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, aniso__real B, aniso__real C,
-                                       aniso__real F, int filter, aniso__footprint *fp) {
+                                       aniso__real F, aniso_filter filter, aniso__footprint *fp) {
   aniso__real iw = ANISO__INV_W(t), ih = ANISO__INV_H(t);
   aniso__real at = A * iw * iw, bt = B * iw * ih, ct = C * ih * ih;
   aniso__real det = (A * C - ANISO__R(0.25) * B * B) * (iw * iw) * (ih * ih);
@@ -3418,8 +3417,8 @@ ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, an
    largest of A, |B|, C in [0.5, 1), F raised to FLT_MIN (a smaller one is a point at
    float's precision): its products then fit wherever the ellipse's shape allows. -1
    where that changes nothing (scaled already) or there is no ellipse to scale. */
-ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F, int filter,
-                                                 aniso__footprint *fp) {
+ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F,
+                                                 aniso_filter filter, aniso__footprint *fp) {
   float big = fmaxf(fmaxf(A, C), fabsf(B));
   int exponent;
   if (!(F > 0.0f && A >= 0.0f && C >= 0.0f && big > 0.0f) || (big >= 0.5f && big < 1.0f && F >= FLT_MIN)) return -1;
@@ -3665,7 +3664,7 @@ ANISO__PRIVATE void aniso__chunk_footprint(const aniso__chunk_arrays *B, int k, 
    is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
    TRILINEAR radius2 too, the later filters all but radius2. */
 ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
-                                           const aniso_ellipse *e, int filter, aniso__chunk_arrays *B) {
+                                           const aniso_ellipse *e, aniso_filter filter, aniso__chunk_arrays *B) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
   const aniso_map *m = src->map ? src->map : &none;
   int y = src->y, x = src->x;
@@ -4198,7 +4197,7 @@ ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__
    NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
    NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
    (its levels picked as aniso__plan_of picks them). */
-ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int filter, int mask_w,
+ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, aniso_filter filter, int mask_w,
                                       int mask_h, int l, float frac, aniso__real u, aniso__real v, float *out) {
   const aniso__level *L = &t->level[0];
   aniso__v4 r;
@@ -4366,10 +4365,14 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
 ANISO__PRIVATE int aniso__trilinear_in_float(const aniso_texture *t) { return (double)t->w * t->h <= 16777216.0; }
 
 
-/* Texel number at of level L; kind 1: 16-bit, 2: float, 0: any storage. */
-ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, int kind, int at) {
+/* The storage a read is compiled for (a constant at each call): 16-bit, float, or any. */
+typedef enum aniso__texels_as { ANISO__TEXELS_ANY, ANISO__TEXELS_16, ANISO__TEXELS_FLOAT } aniso__texels_as;
+
+/* Texel number at of level L, of storage as. */
+ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, aniso__texels_as as, int at) {
   size_t k = 4 * (size_t)at;
-  return kind == 1 ? aniso__v4_load16(L->texels16 + k) : kind == 2 ? aniso__v4_load(L->texels + k) : aniso__texel_at(L, k);
+  if (as == ANISO__TEXELS_16) return aniso__v4_load16(L->texels16 + k);
+  return as == ANISO__TEXELS_FLOAT ? aniso__v4_load(L->texels + k) : aniso__texel_at(L, k);
 }
 
 /* What aniso__trilinear_chunk found for its pixels: the levels (the second the first where
@@ -4382,18 +4385,20 @@ typedef struct aniso__trilinear_texels {
 } aniso__trilinear_texels;
 
 /* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
-ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const aniso__trilinear_texels *T, int first, int k) {
-  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, kind, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
+ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, aniso__texels_as as, const aniso__trilinear_texels *T,
+                                         int first, int k) {
+  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, as, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
   int j;
   for (j = first + 1; j < first + 4; j++)
-    r = aniso__v4_madd(aniso__texel_numbered(L, kind, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
+    r = aniso__v4_madd(aniso__texel_numbered(L, as, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
   return r;
 }
 
 /* The reads: four a level, the second level's only where it has a weight (the
    magnified pixels and the last level's have none). */
 ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__chunk_arrays *B,
-                                          int n, const aniso__trilinear_texels *T, int kind, int bordered, float *out) {
+                                          int n, const aniso__trilinear_texels *T, aniso__texels_as as, int bordered,
+                                          float *out) {
   int k;
   for (k = 0; k < n; k++) {
     const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
@@ -4405,8 +4410,8 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
       aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * k);
       continue;
     }
-    r = aniso__level_sum(L0, kind, T, 0, k);
-    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, kind, T, 4, k));
+    r = aniso__level_sum(L0, as, T, 0, k);
+    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, as, T, 4, k));
     if (bordered) r = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r);
     aniso__store_linear(t, p, r, out + 4 * k);
   }
@@ -4513,9 +4518,9 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
     }
     aniso__vf_store(T.border + k, to_border);
   }
-  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_reads(t, p, B, n, &T, 1, bordered, out);
-  else if (t->storage == ANISO_STORAGE_RGBA32F) aniso__trilinear_reads(t, p, B, n, &T, 2, bordered, out);
-  else aniso__trilinear_reads(t, p, B, n, &T, 0, bordered, out);
+  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_16, bordered, out);
+  else if (t->storage == ANISO_STORAGE_RGBA32F) aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_FLOAT, bordered, out);
+  else aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_ANY, bordered, out);
 }
 
 
@@ -5639,10 +5644,9 @@ ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *
   aniso__footprint fp;
   aniso__plan pl;
   aniso__params q;
-  if (p->mag >= 0 && aniso__magnified(t, p, A, B, C, F)) { /* the mag filter: NEAREST or BILINEAR */
+  if (p->mag != p->filter && aniso__magnified(t, p, A, B, C, F)) { /* the mag filter: NEAREST or BILINEAR */
     q = *p;
-    q.filter = q.mag;
-    q.mag = -1;
+    q.filter = q.mag; /* and no mag filter */
     p = &q;
   }
   if (!aniso__prepare(t, p, u, v, A, B, C, F, &fp)) return 0;
@@ -6152,7 +6156,7 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
   for (k = 0; k < n; k++)
     if (aniso__magnified(t, p, (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C, (aniso__real)e[k].F))
       mag |= (aniso__pixels)1 << k;
-  q.mag = -1;
+  q.mag = q.filter; /* none: each pass is one filter */
   if (mag == 0u) return aniso__filter_chunk(t, &q, src, n, e, out);
   for (k = 0; k < n; k++) {
     part[k] = e[k];
@@ -6163,7 +6167,7 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
     part[k] = e[k];
     if (!((mag >> k) & 1u)) part[k].F = 0.0f;
   }
-  q.filter = p->mag;
+  q.filter = q.mag = p->mag;
   return done | aniso__filter_chunk(t, &q, src, n, part, out);
 }
 
@@ -6171,7 +6175,7 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
    channels of a huge border mapped back (a pass of their own, off the pixels' path). */
 ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                           int n, const aniso_ellipse *e, float *out) {
-  aniso__pixels done = p->mag >= 0 ? aniso__mag_chunk(t, p, src, n, e, out) : aniso__filter_chunk(t, p, src, n, e, out);
+  aniso__pixels done = p->mag != p->filter ? aniso__mag_chunk(t, p, src, n, e, out) : aniso__filter_chunk(t, p, src, n, e, out);
   int k;
   if (p->huge_border)
     for (k = 0; k < n; k++)
@@ -6185,7 +6189,7 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const an
                                                 const aniso__coords *src, int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
 #if !defined(ANISO__SIMD)
-  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag < 0) return aniso__chunk(t, p, src, n, NULL, out); /* lean */
+  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag == p->filter) return aniso__chunk(t, p, src, n, NULL, out); /* lean */
 #endif
   aniso_cache_ellipse_span(src->cache, src->y, src->x, n, e);
   return aniso__chunk(t, p, src, n, e, out);
