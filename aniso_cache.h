@@ -1719,42 +1719,109 @@ ANISO__PRIVATE void aniso__valid_range(aniso_cache *c) {
   c->live.valid_dm[1] = aniso__to_float(hi * sc / st * (1.0 - ldexp(1.0, -20)));
 }
 
+/* Which groups of the terms *old (NULL: a new cache) was built from still serve the new
+   terms k over the rectangle of next (its new size w x h): the row terms, the column
+   terms, Dn. */
+typedef struct aniso__kept_groups {
+  int rows, columns, dn;
+} aniso__kept_groups;
+ANISO__PRIVATE aniso__kept_groups aniso__kept_groups_of(const aniso_cache *next, const aniso_cache *old,
+                                                        const aniso__terms *k) {
+  aniso__kept_groups keep = {0, 0, 0};
+  double ylo = next->y0 + 0.5, yhi = next->y0 + next->h - 0.5, xlo = next->x0 + 0.5, xhi = next->x0 + next->w - 0.5;
+  const aniso__terms *was;
+  double tol;
+  if (!old) return keep;
+  was = &old->terms;
+  tol = ANISO__SAME_TERMS_TOLERANCE * aniso__numerator_scale(k, ylo, yhi, xlo, xhi); /* the new map decides */
+  keep.rows = aniso__linear_same(was->n1_0, was->n1_y, k->n1_0, k->n1_y, ylo, yhi, tol) &&
+              aniso__linear_same(was->n2_0, was->n2_y, k->n2_0, k->n2_y, ylo, yhi, tol);
+  keep.columns = aniso__linear_same(was->n3_0, was->n3_x, k->n3_0, k->n3_x, xlo, xhi, tol) &&
+                 aniso__linear_same(was->n4_0, was->n4_x, k->n4_0, k->n4_x, xlo, xhi, tol);
+  keep.dn = was->g == k->g && was->h == k->h && was->i == k->i;
+  return keep;
+}
+
+/* The constants of k into *to: each group not kept takes k's (a kept group keeps those its
+   stored terms were built from); the live ones (the determinant, ANISO_CLASSIC's map)
+   always follow k. */
+ANISO__PRIVATE void aniso__adopt_terms(aniso__terms *to, const aniso__terms *k, aniso__kept_groups keep) {
+  if (!keep.rows) {
+    to->n1_0 = k->n1_0;
+    to->n1_y = k->n1_y;
+    to->n2_0 = k->n2_0;
+    to->n2_y = k->n2_y;
+  }
+  if (!keep.columns) {
+    to->n3_0 = k->n3_0;
+    to->n3_x = k->n3_x;
+    to->n4_0 = k->n4_0;
+    to->n4_x = k->n4_x;
+  }
+  if (!keep.dn) {
+    to->g = k->g;
+    to->h = k->h;
+    to->i = k->i;
+  }
+  to->det = k->det;
+  memcpy(to->classic, k->classic, sizeof(k->classic));
+  to->classic_det = k->classic_det;
+}
+
+/* The row terms [0, kh) and column terms [0, kw) of old's memory into next's, another
+   allocation for another size. */
+ANISO__PRIVATE void aniso__carry_lines(const aniso_cache *next, const aniso_cache *old, int kh, int kw) {
+  const unsigned char *kept = aniso__kept[next->method];
+  size_t vs = aniso__value_size(next), w = (size_t)next->w, h = (size_t)next->h;
+  size_t ow = (size_t)old->w, oh = (size_t)old->h;
+  int t;
+  for (t = 0; t < kept[0]; t++)
+    memcpy((char *)next->memory + vs * (size_t)t * h, (const char *)old->memory + vs * (size_t)t * oh,
+           vs * (size_t)kh);
+  for (t = 0; t < kept[1]; t++)
+    memcpy((char *)next->memory + vs * ((size_t)kept[0] * h + (size_t)t * w),
+           (const char *)old->memory + vs * ((size_t)kept[0] * oh + (size_t)t * ow), vs * (size_t)kw);
+}
+
+/* The per-pixel values (methods 1 and 3): those old holds for the new map where keep_pixels
+   (carried into next's memory where the size changed), the others built. */
+ANISO__PRIVATE void aniso__rebuild_pixels(aniso_cache *next, const aniso_cache *old, int keep_pixels, int same_size) {
+  const unsigned char *kept = aniso__kept[next->method];
+  int w = next->w, h = next->h, ph = 0, pw = 0, r;
+  size_t vs = aniso__value_size(next);
+  if (old && keep_pixels) {
+    ph = h < old->h ? h : old->h;
+    pw = w < old->w ? w : old->w;
+  }
+  if (!same_size && ph > 0) {
+    size_t nv = kept[2], from = (size_t)kept[0] * (size_t)old->h + (size_t)kept[1] * (size_t)old->w;
+    size_t to = (size_t)kept[0] * (size_t)h + (size_t)kept[1] * (size_t)w;
+    for (r = 0; r < ph; r++)
+      memcpy((char *)next->memory + vs * (to + nv * (size_t)r * (size_t)w),
+             (const char *)old->memory + vs * (from + nv * (size_t)r * (size_t)old->w), vs * nv * (size_t)pw);
+  }
+  aniso__build_pixels(next, 0, ph, pw, w); /* the strip right of what was kept */
+  aniso__build_pixels(next, ph, h, 0, w);  /* and every row below it */
+  next->rebuilt_pixels = (size_t)w * (size_t)h - (size_t)pw * (size_t)ph;
+}
+
 /* Makes *c describe map k over w x h, computing only what *old (NULL for a new
    cache) does not already hold for it. Nothing is changed unless it succeeds. */
 ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *old, const aniso__terms *k,
                                            const aniso_map *map, int w, int h) {
-  aniso_cache next;
-  const unsigned char *kept;
-  double ylo, yhi, xlo, xhi, tol;
-  int keep_rows = 0, keep_columns = 0, keep_dn = 0, keep_pixels, same_size, kh = 0, kw = 0, t;
-  size_t vs;
-  next = old ? *old : *c;
-  kept = aniso__kept[next.method];
-  next.w = w; next.h = h;
+  aniso_cache next = old ? *old : *c;
+  const unsigned char *kept = aniso__kept[next.method];
+  aniso__kept_groups keep;
+  int same_size = old && w == old->w && h == old->h, keep_pixels, kh = 0, kw = 0;
+  next.w = w;
+  next.h = h;
   aniso__normalize9(&map->a, &next.map.a); /* the same (u, v), and no overflow in the span's */
-  ylo = next.y0 + 0.5; yhi = next.y0 + h - 0.5; xlo = next.x0 + 0.5; xhi = next.x0 + w - 0.5;
-  if (old) {
-    const aniso__terms *p = &old->terms;
-    tol = ANISO__SAME_TERMS_TOLERANCE * aniso__numerator_scale(k, ylo, yhi, xlo, xhi); /* the new map decides */
-    keep_rows = aniso__linear_same(p->n1_0, p->n1_y, k->n1_0, k->n1_y, ylo, yhi, tol) &&
-                aniso__linear_same(p->n2_0, p->n2_y, k->n2_0, k->n2_y, ylo, yhi, tol);
-    keep_columns = aniso__linear_same(p->n3_0, p->n3_x, k->n3_0, k->n3_x, xlo, xhi, tol) &&
-                   aniso__linear_same(p->n4_0, p->n4_x, k->n4_0, k->n4_x, xlo, xhi, tol);
-    keep_dn = p->g == k->g && p->h == k->h && p->i == k->i;
-  }
-  keep_pixels = keep_dn && (next.method != ANISO_CACHE_ELLIPSE || (keep_rows && keep_columns));
-  same_size = old && w == old->w && h == old->h;
-  next.rebuilt = keep_rows && keep_columns && keep_dn ? 0u : ANISO_REBUILT_CONSTANTS;
+  keep = aniso__kept_groups_of(&next, old, k);
+  keep_pixels = keep.dn && (next.method != ANISO_CACHE_ELLIPSE || (keep.rows && keep.columns));
+  next.rebuilt = keep.rows && keep.columns && keep.dn ? 0u : ANISO_REBUILT_CONSTANTS;
   next.rebuilt_rows = next.rebuilt_columns = 0;
   next.rebuilt_pixels = 0;
-  /* Each group keeps the constants its stored terms were built from; the live ones
-     (the determinant, ANISO_CLASSIC's map) always follow the new map. */
-  if (!keep_rows) { next.terms.n1_0 = k->n1_0; next.terms.n1_y = k->n1_y; next.terms.n2_0 = k->n2_0; next.terms.n2_y = k->n2_y; }
-  if (!keep_columns) { next.terms.n3_0 = k->n3_0; next.terms.n3_x = k->n3_x; next.terms.n4_0 = k->n4_0; next.terms.n4_x = k->n4_x; }
-  if (!keep_dn) { next.terms.g = k->g; next.terms.h = k->h; next.terms.i = k->i; }
-  next.terms.det = k->det;
-  memcpy(next.terms.classic, k->classic, sizeof(k->classic));
-  next.terms.classic_det = k->classic_det;
+  aniso__adopt_terms(&next.terms, k, keep);
   if (!same_size) {
     next.bytes = aniso_cache_bytes(next.method, next.precision, w, h);
     next.memory = NULL;
@@ -1764,34 +1831,19 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
       next.rebuilt |= ANISO_REBUILT_RESIZED;
     }
   }
-  vs = aniso__value_size(&next);
   /* What the old memory still holds for the new map: rows [0, kh), columns [0, kw). */
-  if (old) { kh = h < old->h ? h : old->h; kw = w < old->w ? w : old->w; }
-  if (!keep_rows) kh = 0;
-  if (!keep_columns) kw = 0;
-  if (!same_size && old && old->memory) { /* carry what stays valid into the new block */
-    for (t = 0; t < kept[0]; t++)
-      memcpy((char *)next.memory + vs * (size_t)t * (size_t)h, (const char *)old->memory + vs * (size_t)t * (size_t)old->h, vs * (size_t)kh);
-    for (t = 0; t < kept[1]; t++)
-      memcpy((char *)next.memory + vs * ((size_t)kept[0] * (size_t)h + (size_t)t * (size_t)w),
-             (const char *)old->memory + vs * ((size_t)kept[0] * (size_t)old->h + (size_t)t * (size_t)old->w), vs * (size_t)kw);
+  if (old && keep.rows) kh = h < old->h ? h : old->h;
+  if (old && keep.columns) kw = w < old->w ? w : old->w;
+  if (!same_size && old && old->memory) aniso__carry_lines(&next, old, kh, kw);
+  if (kept[0] && kh < h) {
+    aniso__build_rows(&next, kh, h);
+    next.rebuilt_rows = h - kh;
   }
-  if (kept[0] && kh < h) { aniso__build_rows(&next, kh, h); next.rebuilt_rows = h - kh; }
-  if (kept[1] && kw < w) { aniso__build_columns(&next, kw, w); next.rebuilt_columns = w - kw; }
-  if (kept[2]) {
-    int ph = 0, pw = 0, r;
-    if (old && keep_pixels) { ph = h < old->h ? h : old->h; pw = w < old->w ? w : old->w; }
-    if (!same_size && ph > 0) {
-      size_t nv = kept[2], from = (size_t)kept[0] * (size_t)old->h + (size_t)kept[1] * (size_t)old->w;
-      size_t to = (size_t)kept[0] * (size_t)h + (size_t)kept[1] * (size_t)w;
-      for (r = 0; r < ph; r++)
-        memcpy((char *)next.memory + vs * (to + nv * (size_t)r * (size_t)w),
-               (const char *)old->memory + vs * (from + nv * (size_t)r * (size_t)old->w), vs * nv * (size_t)pw);
-    }
-    aniso__build_pixels(&next, 0, ph, pw, w);  /* the strip right of what was kept */
-    aniso__build_pixels(&next, ph, h, 0, w);   /* and every row below it */
-    next.rebuilt_pixels = (size_t)w * (size_t)h - (size_t)pw * (size_t)ph;
+  if (kept[1] && kw < w) {
+    aniso__build_columns(&next, kw, w);
+    next.rebuilt_columns = w - kw;
   }
+  if (kept[2]) aniso__rebuild_pixels(&next, old, keep_pixels, same_size);
   if (next.rebuilt_rows) next.rebuilt |= ANISO_REBUILT_ROWS;
   if (next.rebuilt_columns) next.rebuilt |= ANISO_REBUILT_COLUMNS;
   if (next.rebuilt_pixels) next.rebuilt |= ANISO_REBUILT_PIXELS;
