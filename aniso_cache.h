@@ -3693,7 +3693,7 @@ typedef struct aniso__chunk_arrays {
   double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
   double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
   double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later filters' plans' */
-  unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
+  aniso__pixels done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
 } aniso__chunk_arrays;
 
 /* Pixel k's footprint, for the filters after TRILINEAR (the others' arrays lack it). */
@@ -3774,7 +3774,7 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
     aniso__vd_store(B->u + k, uu);
     aniso__vd_store(B->v + k, vv);
-    B->done |= (unsigned long long)aniso__md_bits(ok) << k;
+    B->done |= (aniso__pixels)aniso__md_bits(ok) << k;
     if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
       aniso__md wide = aniso__vd_gt(det, zero);
       aniso__vd major2 =
@@ -3790,10 +3790,10 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
       aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
       aniso__vd_store(B->major2 + k, major2);
       aniso__vd_store(B->minor2 + k, aniso__vd_div(F, lmax));
-      B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
+      B->unbounded |= (aniso__pixels)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
     }
   }
-  if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
+  if (n < ANISO__CHUNK) B->done &= ((aniso__pixels)1 << n) - 1u; /* the tail's lanes */
 }
 
 #endif
@@ -4327,7 +4327,7 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
   aniso__texel_quad taps[2][ANISO__CHUNK]; /* the pixels whose reads cross a border edge */
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
-  unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
+  aniso__pixels wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
   const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
   const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
@@ -4342,7 +4342,7 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
     aniso__pick_levels(t, p, B->radius2, pad, level[0], frac);
     for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
     for (k = 0; k < pad; k += ANISO__VD)
-      blended |= (unsigned long long)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
+      blended |= (aniso__pixels)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
     blended &= B->done;
   } else {
     memset(level[0], 0, sizeof level[0]);
@@ -4370,11 +4370,11 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
         int apart;
         slow = aniso__bilinear_taps_simd(p, s, r, w, h, iw, ih, numbered, at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k,
                                          &apart);
-        spread[m] |= (unsigned long long)apart << k;
+        spread[m] |= (aniso__pixels)apart << k;
       }
       for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
       slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
-      wrapped[m] |= (unsigned long long)slow << k;
+      wrapped[m] |= (aniso__pixels)slow << k;
       for (j = 0; slow && j < ANISO__VD; j++) {
         const aniso__level *L = &t->level[level[m][k + j]];
         aniso__texel_quad *tp = &taps[m][k + j];
@@ -4433,7 +4433,7 @@ ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, aniso__texe
 typedef struct aniso__trilinear_texels {
   int level[2][ANISO__CHUNK_VF], at[8][ANISO__CHUNK_VF];
   float weight[8][ANISO__CHUNK_VF], border[ANISO__CHUNK_VF];
-  unsigned long long scalar;
+  aniso__pixels scalar;
 } aniso__trilinear_texels;
 
 /* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
@@ -4481,7 +4481,7 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
   aniso__trilinear_texels T;
   ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
   ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
-  unsigned long long odd = 0u;
+  aniso__pixels odd = 0u;
   const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0);
   const aniso__vd reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
   const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
@@ -4498,8 +4498,8 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
     aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
                                    aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
     aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
-    T.scalar |= (unsigned long long)(~aniso__md_bits(near) & all) << k;
-    odd |= (unsigned long long)(~aniso__md_bits(normal) & all) << k;
+    T.scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
+    odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
     s = aniso__vd_select(near, s, dzero);
     r = aniso__vd_select(near, r, dzero);
     s = aniso__vd_period(s, p->wrap_u);
@@ -4919,7 +4919,7 @@ typedef struct aniso__probe_group {
    lane; *levels: 2 where a lane blends two levels. */
 ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
                                          const int *level, const float *frac, const double *u, const double *v,
-                                         unsigned long long done, int first, int count, aniso__probe_group *G,
+                                         aniso__pixels done, int first, int count, aniso__probe_group *G,
                                          int *direct, int *most, int *levels) {
   double cs[ANISO__VD], cr[ANISO__VD];
   const double *gu = u + first, *gv = v + first, *mu = line->mu + first, *mv = line->mv + first;
@@ -4930,7 +4930,7 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
   const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(frac + first), n = aniso__vf_load(line->probes + first);
   int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
   int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int mine = (int)((done >> first) & ((1ull << count) - 1u)), lanes, longest = 0, blends = 0, j, m;
+  int mine = (int)((done >> first) & (((aniso__pixels)1 << count) - 1u)), lanes, longest = 0, blends = 0, j, m;
   lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
   for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
     int in = (lanes >> j) & 1, blend = in && frac[first + j] > 0.0f;
@@ -5121,11 +5121,11 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int s
 
 /* The chunk's pixels with probes, group by group; returns those left to aniso__filter,
    their plans made (the caller filters them, so that its frame is not under this one). */
-ANISO__OUT_OF_LINE unsigned long long aniso__probe_chunk(const aniso_texture *t, const aniso__params *p,
-                                                         const aniso__probe_lines *line, const int *level,
-                                                         const float *frac, const double *u, const double *v,
-                                                         unsigned long long done, int n, aniso__plan *plan, float *out) {
-  unsigned long long left = 0u;
+ANISO__OUT_OF_LINE aniso__pixels aniso__probe_chunk(const aniso_texture *t, const aniso__params *p,
+                                                    const aniso__probe_lines *line, const int *level, const float *frac,
+                                                    const double *u, const double *v, aniso__pixels done, int n,
+                                                    aniso__plan *plan, float *out) {
+  aniso__pixels left = 0u;
   int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
   float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
   aniso__probe_group G;
@@ -5165,7 +5165,7 @@ ANISO__OUT_OF_LINE unsigned long long aniso__probe_chunk(const aniso_texture *t,
         pl->mv = line->mv[k];
         pl->step2 = line->step2[k];
         aniso__plan_finish(t, p, pl, level[k], frac[k]);
-        left |= 1ull << k;
+        left |= (aniso__pixels)1 << k;
       }
     }
   }
@@ -6110,7 +6110,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
   double *radius2 = B.radius2;
   float frac[ANISO__CHUNK_VF];
   int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, k;
-  unsigned long long done;
+  aniso__pixels done;
   aniso__footprints_simd(src, t, n, e, p->filter, &B);
   done = B.done;
   if (!done) return 0u;
@@ -6131,10 +6131,10 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     B.u[k] = B.v[k] = 0.0;
   }
   if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST; the pixels it leaves after it, off its stack */
-    unsigned long long left = aniso__probe_chunk(t, p, &line, level, frac, B.u, B.v, done, n, plan, out);
+    aniso__pixels left = aniso__probe_chunk(t, p, &line, level, frac, B.u, B.v, done, n, plan, out);
     for (k = 0; k < n; k++)
       if ((left >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
-    return (aniso__pixels)done;
+    return done;
   }
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
