@@ -4469,36 +4469,24 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
   }
 }
 
-/* TRILINEAR where aniso__trilinear_in_float: first in double, ANISO__VD pixels at a
-   time, the coordinates reduced to their period (as aniso__texel_centre) and the major
-   radii; then in float lanes the levels (aniso__pick_level's rule, log2 by a series) and
-   where each level's bilinear reads (aniso__bilinear_taps' texels, wraps included), its
-   four weights multiplied out with the level's share, a tap beyond a border edge giving
-   its weight to the border colour; then the reads. A pixel with |u| or |v| of 2^30 or
-   more takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
-ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p,
-                                               const aniso__chunk_arrays *B, int n, float *out) {
-  aniso__trilinear_texels T;
-  ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
-  ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
-  aniso__pixels odd = 0u;
+/* TRILINEAR's first phase, in double, ANISO__VD pixels at a time: u and v reduced to their
+   period (as aniso__texel_centre) and radius2, into float (radius2 as 1 where float does
+   not hold it: those pixels are returned); T->scalar: the pixels with |u| or |v| of 2^30 or
+   more (the scalar code's). */
+ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, const aniso__chunk_arrays *B, int n,
+                                                    aniso__trilinear_texels *T, float *u, float *v, float *lod) {
   const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0);
   const aniso__vd reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
-  const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
-  const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
-  const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
-  int k, m, q, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
-  int all = (1 << ANISO__VD) - 1, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
-  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
-  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  T.scalar = 0u;
+  int k, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
+  int all = (1 << ANISO__VD) - 1;
+  aniso__pixels odd = 0u;
+  T->scalar = 0u;
   for (k = 0; k < pad; k += ANISO__VD) {
     aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), x = aniso__vd_load(B->radius2 + k);
     aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
                                    aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
     aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
-    T.scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
+    T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
     odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
     s = aniso__vd_select(near, s, dzero);
     r = aniso__vd_select(near, r, dzero);
@@ -4509,30 +4497,23 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
     aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
   }
   for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
-  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped; log2 m = 2 atanh(y) / ln 2 */
-    aniso__vf e, mant = aniso__vf_split(aniso__vf_load(lod + k), &e), y, y2, series, l;
-    aniso__mf high = aniso__vf_gt(mant, aniso__vf_set1(1.41421356f)), inside, last;
-    mant = aniso__vf_select(high, aniso__vf_mul(mant, half), mant); /* m in [0.71, 1.42): |y| < 0.172 */
-    e = aniso__vf_select(high, aniso__vf_add(e, one), e);
-    y = aniso__vf_div(aniso__vf_sub(mant, one), aniso__vf_add(mant, one));
-    y2 = aniso__vf_mul(y, y);
-    series = aniso__vf_madd(y2, aniso__vf_set1(1.0f / 9), aniso__vf_set1(1.0f / 7));
-    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 5));
-    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 3));
-    series = aniso__vf_madd(y2, series, one);
-    l = aniso__vf_madd(aniso__vf_mul(y, series), aniso__vf_set1(2.8853900817779268f), e); /* log2 of radius2 */
-    l = aniso__vf_madd(l, half, bias);
-    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
-    inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
-    last = aniso__vf_ge(l, top);
-    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
-    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
-  }
-  odd &= B->done; /* radius2 is not set where a pixel has no footprint */
-  for (k = 0; odd && k < n; k++)
-    if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
+  return odd;
+}
+
+/* Where each pixel's two levels read (aniso__bilinear_taps' texels, wraps included) and
+   their four weights each, multiplied out with the level's share, a tap beyond a border
+   edge giving its weight to the border colour: float lanes over padf pixels. */
+ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso__params *p, int padf, const float *lod,
+                                            const float *frac, const float *u, const float *v,
+                                            aniso__trilinear_texels *T) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
+  int k, m, q, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
+  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
   for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
-    aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k), uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
+    aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k);
+    aniso__vf uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
     aniso__vf to_border = zero;
     for (m = 0; m < 2; m++) {
       aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
@@ -4563,16 +4544,60 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
           to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
           wt[q] = aniso__vf_select(off, zero, wt[q]);
         }
-        aniso__vf_store_int(T.at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
-        aniso__vf_store(T.weight[4 * m + q] + k, wt[q]);
+        aniso__vf_store_int(T->at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
+        aniso__vf_store(T->weight[4 * m + q] + k, wt[q]);
       }
-      aniso__vf_store_int(T.level[m] + k, l);
+      aniso__vf_store_int(T->level[m] + k, l);
     }
-    aniso__vf_store(T.border + k, to_border);
+    aniso__vf_store(T->border + k, to_border);
   }
-  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_16, bordered, out);
-  else if (t->storage == ANISO_STORAGE_RGBA32F) aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_FLOAT, bordered, out);
-  else aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_ANY, bordered, out);
+}
+
+/* TRILINEAR where aniso__trilinear_in_float: the coordinates and radii (in double), then in
+   float lanes the levels (aniso__pick_level's rule, log2 by a series) and the taps, then the
+   reads. A pixel with |u| or |v| of 2^30 or more takes the scalar code, a radius beyond
+   float's range (1e30, 1e-30) the scalar level. */
+ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p,
+                                               const aniso__chunk_arrays *B, int n, float *out) {
+  aniso__trilinear_texels T;
+  ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
+  ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
+  aniso__pixels odd;
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
+  const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
+  int k, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
+  int bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
+  odd = aniso__trilinear_coords(p, B, n, &T, u, v, lod);
+  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped; log2 m = 2 atanh(y) / ln 2 */
+    aniso__vf e, mant = aniso__vf_split(aniso__vf_load(lod + k), &e), y, y2, series, l;
+    aniso__mf high = aniso__vf_gt(mant, aniso__vf_set1(1.41421356f)), inside, last;
+    mant = aniso__vf_select(high, aniso__vf_mul(mant, half), mant); /* m in [0.71, 1.42): |y| < 0.172 */
+    e = aniso__vf_select(high, aniso__vf_add(e, one), e);
+    y = aniso__vf_div(aniso__vf_sub(mant, one), aniso__vf_add(mant, one));
+    y2 = aniso__vf_mul(y, y);
+    series = aniso__vf_madd(y2, aniso__vf_set1(1.0f / 9), aniso__vf_set1(1.0f / 7));
+    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 5));
+    series = aniso__vf_madd(y2, series, aniso__vf_set1(1.0f / 3));
+    series = aniso__vf_madd(y2, series, one);
+    l = aniso__vf_madd(aniso__vf_mul(y, series), aniso__vf_set1(2.8853900817779268f), e); /* log2 of radius2 */
+    l = aniso__vf_madd(l, half, bias);
+    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
+    inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
+    last = aniso__vf_ge(l, top);
+    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
+    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
+  }
+  odd &= B->done; /* radius2 is not set where a pixel has no footprint */
+  for (k = 0; odd && k < n; k++)
+    if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
+  aniso__trilinear_taps_of(t, p, padf, lod, frac, u, v, &T);
+  if (t->storage == ANISO_STORAGE_RGBA16)
+    aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_16, bordered, out);
+  else if (t->storage == ANISO_STORAGE_RGBA32F)
+    aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_FLOAT, bordered, out);
+  else
+    aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_ANY, bordered, out);
 }
 
 
