@@ -4315,97 +4315,117 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
   *ih = aniso__vd_load(side[3]);
 }
 
-/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: TRILINEAR's levels are those of
-   the major radius (aniso__plan_trilinear's, picked by aniso__pick_levels), the
-   others read level 0; then where each pixel reads on them is found ANISO__VD
-   pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
-   operations, so the same values), wraps included (aniso__bilinear_taps_simd); a pixel whose
-   reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
-   Then the texels are read, pixel after pixel. */
-ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p,
-                                               const aniso__chunk_arrays *B, int n, float *out) {
-  aniso__texel_quad taps[2][ANISO__CHUNK]; /* the pixels whose reads cross a border edge */
+/* What aniso__isotropic_chunk finds for its pixels on their level (m = 0) and, for
+   TRILINEAR's blended pixels, the next one (m = 1): the levels and the second's weight
+   frac; where each pixel reads, ANISO__VD at a time (texel numbers at, bilinear's fractions
+   a and b; spread: the pixels whose four taps are not side by side); wrapped: the pixels
+   whose reads take the scalar code, and their taps. */
+typedef struct aniso__isotropic_reads {
+  aniso__texel_quad taps[2][ANISO__CHUNK];
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
-  aniso__pixels wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
+  aniso__pixels wrapped[2], spread[2], blended;
+} aniso__isotropic_reads;
+
+/* The levels: TRILINEAR's of the major radius (aniso__plan_trilinear's, picked by
+   aniso__pick_levels; those of pixels without a footprint are unused), level 0 for
+   NEAREST and BILINEAR. */
+ANISO__INLINE void aniso__isotropic_levels(const aniso_texture *t, const aniso__params *p,
+                                           const aniso__chunk_arrays *B, int pad, aniso__isotropic_reads *R) {
+  const aniso__vd zero = aniso__vd_set1(0.0);
+  int k;
+  R->wrapped[0] = R->wrapped[1] = R->spread[0] = R->spread[1] = R->blended = 0u;
+  if (p->filter != ANISO_FILTER_TRILINEAR) {
+    memset(R->level[0], 0, sizeof R->level[0]);
+    return;
+  }
+  aniso__pick_levels(t, p, B->radius2, pad, R->level[0], R->frac);
+  for (k = 0; k < pad; k++) R->level[1][k] = R->level[0][k] + (R->frac[k] > 0.0f);
+  for (k = 0; k < pad; k += ANISO__VD)
+    R->blended |= (aniso__pixels)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(R->frac + k), zero)) << k;
+  R->blended &= B->done;
+}
+
+/* Where the pixels of level m read, ANISO__VD at a time, as aniso__texel_centre and
+   aniso__bilinear_taps find it (the same operations, so the same values), wraps included
+   (aniso__bilinear_taps_simd); a pixel whose reads cross a border edge, or NEAREST's
+   across any edge, gets the scalar code's taps. */
+ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const aniso__params *p,
+                                              const aniso__chunk_arrays *B, int n, int m, aniso__isotropic_reads *R) {
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
   const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
   const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
-  int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
+  int nearest = p->filter == ANISO_FILTER_NEAREST, trilinear = p->filter == ANISO_FILTER_TRILINEAR, k, j;
   int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
   /* level 0 under a minified footprint: neighbours read texels far apart, so the reads are
      announced as soon as they are known; not for trilinear, whose taps are neighbours */
   int sparse = !trilinear && numbered;
   double reach = nearest ? 0.0 : 1.0;
-  if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0); those of pixels without a footprint are unused */
-    aniso__pick_levels(t, p, B->radius2, pad, level[0], frac);
-    for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
-    for (k = 0; k < pad; k += ANISO__VD)
-      blended |= (aniso__pixels)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
-    blended &= B->done;
-  } else {
-    memset(level[0], 0, sizeof level[0]);
-  }
-  for (m = 0; m < (blended ? 2 : 1); m++) {
-    for (k = 0; k < n; k += ANISO__VD) {
-      int slow;
-      aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
-      aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
-      if (trilinear) aniso__level_sides(t, level[m] + k, &w, &h, &iw, &ih);
-      /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
-         move nothing that lies inside, and the lanes far outside are the scalar code's) */
-      s = aniso__vd_period(s, p->wrap_u);
-      r = aniso__vd_period(r, p->wrap_v);
-      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
-      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
-      if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
-        aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
-        aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
-                                     aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(h, fr)));
-        /* texel (fs, fr) is number fr w + fs of its level (exact in double) */
-        aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
-        slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
+  for (k = 0; k < n; k += ANISO__VD) {
+    int slow, *at = R->at[m] + k;
+    aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
+    aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
+    if (trilinear) aniso__level_sides(t, R->level[m] + k, &w, &h, &iw, &ih);
+    /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
+       move nothing that lies inside, and the lanes far outside are the scalar code's) */
+    s = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(s, p->wrap_u), w), half);
+    r = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(r, p->wrap_v), h), half);
+    if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
+      aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
+      aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
+                                   aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(h, fr)));
+      /* texel (fs, fr) is number fr w + fs of its level (exact in double) */
+      aniso__vd_store_int(at, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
+      slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
+    } else {
+      int apart;
+      slow = aniso__bilinear_taps_simd(p, s, r, w, h, iw, ih, numbered, at, ANISO__CHUNK, R->a[m] + k, R->b[m] + k,
+                                       &apart);
+      R->spread[m] |= (aniso__pixels)apart << k;
+    }
+    for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[j]);
+    slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
+    R->wrapped[m] |= (aniso__pixels)slow << k;
+    for (j = 0; slow && j < ANISO__VD; j++) {
+      const aniso__level *L = &t->level[R->level[m][k + j]];
+      aniso__texel_quad *tp = &R->taps[m][k + j];
+      if (!((slow >> j) & 1)) continue;
+      if (nearest) {
+        tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
       } else {
-        int apart;
-        slow = aniso__bilinear_taps_simd(p, s, r, w, h, iw, ih, numbered, at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k,
-                                         &apart);
-        spread[m] |= (aniso__pixels)apart << k;
-      }
-      for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
-      slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
-      wrapped[m] |= (aniso__pixels)slow << k;
-      for (j = 0; slow && j < ANISO__VD; j++) {
-        const aniso__level *L = &t->level[level[m][k + j]];
-        aniso__texel_quad *tp = &taps[m][k + j];
-        if (!((slow >> j) & 1)) continue;
-        if (nearest) {
-          tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
-        } else {
-          aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
-                               aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
-        }
+        aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
+                             aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
       }
     }
   }
+}
+
+/* Pixel k's bilinear read on level m: its scalar taps where it wrapped, else its lanes'. */
+ANISO__INLINE aniso__v4 aniso__isotropic_bilinear(const aniso__level *L, const aniso__isotropic_reads *R, int m,
+                                                  int k) {
+  if ((R->wrapped[m] >> k) & 1u) return aniso__bilinear_value(L, &R->taps[m][k]);
+  return aniso__bilinear_numbered(L, R->at[m] + k, ANISO__CHUNK, R->a[m][k], R->b[m][k],
+                                  (int)((R->spread[m] >> k) & 1u));
+}
+
+/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: the levels, where each pixel reads on
+   them, then the texels, pixel after pixel. */
+ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p,
+                                               const aniso__chunk_arrays *B, int n, float *out) {
+  aniso__isotropic_reads R;
+  int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  aniso__isotropic_levels(t, p, B, pad, &R);
+  for (m = 0; m < (R.blended ? 2 : 1); m++) aniso__isotropic_positions(t, p, B, n, m, &R);
   for (k = 0; k < n; k++) {
     aniso__v4 value;
-    const aniso__level *L = &t->level[level[0][k]];
+    const aniso__level *L = &t->level[R.level[0][k]];
     if (!((B->done >> k) & 1u)) continue;
-    if (nearest && ((wrapped[0] >> k) & 1u)) {
-      aniso__nearest_out(t, p, taps[0][k].at[0], out + 4 * k);
+    if (nearest && ((R.wrapped[0] >> k) & 1u)) {
+      aniso__nearest_out(t, p, R.taps[0][k].at[0], out + 4 * k);
       continue;
     }
-    if ((wrapped[0] >> k) & 1u) value = aniso__bilinear_value(L, &taps[0][k]);
-    else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
-    else value = aniso__bilinear_numbered(L, at[0] + k, ANISO__CHUNK, a[0][k], b[0][k], (int)((spread[0] >> k) & 1u));
-    if ((blended >> k) & 1u) {
-      const aniso__level *L1 = L + 1;
-      aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
-                                               : aniso__bilinear_numbered(L1, at[1] + k, ANISO__CHUNK, a[1][k], b[1][k],
-                                                                          (int)((spread[1] >> k) & 1u));
-      value = aniso__v4_lerp(value, next, frac[k]);
-    }
+    value = nearest ? aniso__texel_at(L, 4 * (size_t)R.at[0][k]) : aniso__isotropic_bilinear(L, &R, 0, k);
+    if ((R.blended >> k) & 1u) value = aniso__v4_lerp(value, aniso__isotropic_bilinear(L + 1, &R, 1, k), R.frac[k]);
     aniso__store_linear(t, p, value, out + 4 * k);
   }
 }
