@@ -4956,43 +4956,92 @@ typedef struct aniso__probe_group {
   float s[2][ANISO__VF], r[2][ANISO__VF]; /* the centre's offset from that texel */
   float ms[2][ANISO__VF], mt[2][ANISO__VF]; /* the line, in the level's texels */
   int level[2][ANISO__VF];
+  int lanes;  /* the lanes that have probes (bit j for lane j) */
+  int direct; /* the group's pixels left to aniso__filter */
+  int most;   /* the most probes of a lane */
+  int levels; /* 2 where a lane blends two levels, else 1 */
 } aniso__probe_group;
 
-/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans:
-   line, level and frac; coordinates u, v): returns the lanes that have probes (bit j
-   for lane j); *direct: the pixels left to aniso__filter; *most: the most probes of a
-   lane; *levels: 2 where a lane blends two levels. */
-ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
-                                         const int *level, const float *frac, const double *u, const double *v,
-                                         aniso__pixels done, int first, int count, aniso__probe_group *G,
-                                         int *direct, int *most, int *levels) {
-  double cs[ANISO__VD], cr[ANISO__VD];
-  const double *gu = u + first, *gv = v + first, *mu = line->mu + first, *mv = line->mv + first;
-  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
-  const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
-  const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
-  const aniso__vd exact = aniso__vd_set1(16777216.0);
-  const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(frac + first), n = aniso__vf_load(line->probes + first);
-  int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
-  int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int mine = (int)((done >> first) & (((aniso__pixels)1 << count) - 1u)), lanes, longest = 0, blends = 0, j, m;
-  lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
+/* A chunk's probe plans, as aniso__probe_chunk takes them: each pixel's line, level and
+   frac, its coordinates u and v, and the pixels with a footprint. */
+typedef struct aniso__probe_plans {
+  const aniso__probe_lines *line;
+  const int *level;
+  const float *frac;
+  const double *u, *v;
+  aniso__pixels done;
+} aniso__probe_plans;
+
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes: which have probes,
+   their levels, probe counts and blend weights. */
+ANISO__INLINE void aniso__probe_group_lanes(const aniso__params *p, const aniso__probe_plans *P, int first, int count,
+                                            aniso__probe_group *G) {
+  const aniso__probe_lines *line = P->line;
+  const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(P->frac + first);
+  const aniso__vf n = aniso__vf_load(line->probes + first);
+  int mine = (int)((P->done >> first) & (((aniso__pixels)1 << count) - 1u)), longest = 0, blends = 0, j;
+  int lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
+  G->lanes = lanes;
+  G->direct = mine; /* less the lanes with probes, once they are known */
   for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
-    int in = (lanes >> j) & 1, blend = in && frac[first + j] > 0.0f;
-    G->level[0][j] = in ? level[first + j] : 0;
+    int in = (lanes >> j) & 1, blend = in && P->frac[first + j] > 0.0f;
+    G->level[0][j] = in ? P->level[first + j] : 0;
     G->level[1][j] = G->level[0][j] + blend;
     blends |= blend;
     longest = in && line->probes[first + j] > (float)longest ? (int)line->probes[first + j] : longest;
   }
-  *levels = 1 + blends;
+  G->levels = 1 + blends;
+  G->most = longest;
   aniso__vf_store(G->n, n);
   aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
-  aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n - 1) / 2 */
-  aniso__vf_store(G->step2, p->filter == ANISO_FILTER_EWA_FAST ? aniso__vf_load(line->step2 + first) : aniso__vf_set1(0.0f));
+  aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n-1)/2 */
+  aniso__vf_store(G->step2, p->filter == ANISO_FILTER_EWA_FAST ? aniso__vf_load(line->step2 + first)
+                                                                 : aniso__vf_set1(0.0f));
   aniso__vf_store(G->blend[0], aniso__vf_sub(unit, f));
   aniso__vf_store(G->blend[1], f);
-  for (m = 0; m < *levels; m++) {
-    int bounded = 0, outside, i;
+}
+
+/* The centres (s, r) of the lanes in outside (pixels k .. k + ANISO__VD - 1 of the chunk, on
+   levels level[]) from the scalar code, far outside, where clamp and border move them. */
+ANISO__INLINE void aniso__probe_centres_far(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
+                                            int k, const int *level, int outside, aniso__vd *s, aniso__vd *r) {
+  double cs[ANISO__VD], cr[ANISO__VD];
+  int i;
+  aniso__vd_store(cs, *s);
+  aniso__vd_store(cr, *r);
+  for (i = 0; i < ANISO__VD; i++) {
+    const aniso__level *L = &t->level[level[i]];
+    if (!((outside >> i) & 1)) continue;
+    cs[i] = aniso__texel_centre(P->u[k + i], L->w, p->wrap_u, 0.5 * fabs(P->line->mu[k + i] * L->w) + 1.0);
+    cr[i] = aniso__texel_centre(P->v[k + i], L->h, p->wrap_v, 0.5 * fabs(P->line->mv[k + i] * L->h) + 1.0);
+  }
+  *s = aniso__vd_load(cs);
+  *r = aniso__vd_load(cr);
+}
+
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans and
+   coordinates P; G's lanes, direct, most and levels say what it found), then on each
+   level the line in the level's texels, the texel of its centre and the centre's offset
+   from it (as aniso__texel_centre finds it); the lanes beyond the bounds (an offset past
+   float's reach, texel numbers not exact in float, the 1 x 1 level, NaN) lose their
+   probes, left to aniso__filter. */
+ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
+                                          int first, int count, aniso__probe_group *G) {
+  const double *gu = P->u + first, *gv = P->v + first, *mu = P->line->mu + first, *mv = P->line->mv + first;
+  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
+  const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
+  const aniso__vd exact = aniso__vd_set1(16777216.0);
+  int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  int mine, lanes, levels, most, j, m;
+  aniso__probe_group_lanes(p, P, first, count, G);
+  lanes = G->lanes; /* locals, stored again below: the lanes' stores may alias G */
+  mine = G->direct;
+  most = G->most;
+  levels = G->levels;
+  for (m = 0; m < levels; m++) {
+    int bounded = 0, outside;
     for (j = 0; j < ANISO__VF; j += ANISO__VD) {
       aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), w, h, iw, ih, ms, mt, area, fs, fr;
       aniso__md in, ok;
@@ -5014,18 +5063,7 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
       in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near), aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
                          aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near), aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
       outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
-      if (outside) { /* far outside: the scalar code */
-        aniso__vd_store(cs, s);
-        aniso__vd_store(cr, r);
-        for (i = 0; i < ANISO__VD; i++) {
-          const aniso__level *L = &t->level[G->level[m][j + i]];
-          if (!((outside >> i) & 1)) continue;
-          cs[i] = aniso__texel_centre(gu[j + i], L->w, p->wrap_u, 0.5 * fabs(mu[j + i] * L->w) + 1.0);
-          cr[i] = aniso__texel_centre(gv[j + i], L->h, p->wrap_v, 0.5 * fabs(mv[j + i] * L->h) + 1.0);
-        }
-        s = aniso__vd_load(cs);
-        r = aniso__vd_load(cr);
-      }
+      if (outside) aniso__probe_centres_far(t, p, P, first + j, G->level[m] + j, outside, &s, &r);
       fs = aniso__vd_floor(s); /* split into the texel and the offset */
       fr = aniso__vd_floor(r);
       aniso__vd_store_float(G->i[m] + j, fs);
@@ -5046,9 +5084,10 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
         lanes &= ~(1 << j);
       }
   }
-  *direct = mine & ~lanes;
-  *most = longest;
-  return lanes;
+  G->direct = mine & ~lanes;
+  G->lanes = lanes;
+  G->most = most;
+  G->levels = levels;
 }
 
 
@@ -5167,9 +5206,8 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int s
 /* The chunk's pixels with probes, group by group; returns those left to aniso__filter,
    their plans made (the caller filters them, so that its frame is not under this one). */
 ANISO__OUT_OF_LINE aniso__pixels aniso__probe_chunk(const aniso_texture *t, const aniso__params *p,
-                                                    const aniso__probe_lines *line, const int *level, const float *frac,
-                                                    const double *u, const double *v, aniso__pixels done, int n,
-                                                    aniso__plan *plan, float *out) {
+                                                    const aniso__probe_plans *P, int n, aniso__plan *plan, float *out) {
+  const aniso__probe_lines *line = P->line;
   aniso__pixels left = 0u;
   int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
   float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
@@ -5179,7 +5217,11 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__probe_chunk(const aniso_texture *t, cons
   for (group = 0; group < n; group += ANISO__VF) {
     int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
     aniso__vf gauss = aniso__vf_set1(0.0f);
-    lanes = aniso__probe_group_of(t, p, line, level, frac, u, v, done, group, count, &G, &direct, &most, &levels);
+    aniso__probe_group_of(t, p, P, group, count, &G);
+    lanes = G.lanes;
+    direct = G.direct;
+    most = G.most;
+    levels = G.levels;
     /* as many probes a batch whatever the group's levels: a pixel's sums, cut by batch,
        do not depend on its neighbours (test_determinism: rows shaded in pieces) */
     batch = ANISO__PROBE_SLOTS / 2;
@@ -5209,7 +5251,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__probe_chunk(const aniso_texture *t, cons
         pl->mu = line->mu[k];
         pl->mv = line->mv[k];
         pl->step2 = line->step2[k];
-        aniso__plan_finish(t, p, pl, level[k], frac[k]);
+        aniso__plan_finish(t, p, pl, P->level[k], P->frac[k]);
         left |= (aniso__pixels)1 << k;
       }
     }
@@ -6176,7 +6218,15 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     B.u[k] = B.v[k] = 0.0;
   }
   if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST; the pixels it leaves after it, off its stack */
-    aniso__pixels left = aniso__probe_chunk(t, p, &line, level, frac, B.u, B.v, done, n, plan, out);
+    aniso__probe_plans plans;
+    aniso__pixels left;
+    plans.line = &line;
+    plans.level = level;
+    plans.frac = frac;
+    plans.u = B.u;
+    plans.v = B.v;
+    plans.done = done;
+    left = aniso__probe_chunk(t, p, &plans, n, plan, out);
     for (k = 0; k < n; k++)
       if ((left >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
     return done;
