@@ -3707,6 +3707,44 @@ ANISO__PRIVATE void aniso__chunk_footprint(const aniso__chunk_arrays *B, int k, 
   f->unbounded = (int)((B->unbounded >> k) & 1u);
 }
 
+/* A chunk's ellipses in lanes, one array per coefficient, and the pixels' x centres; the
+   lanes past n take the invalid ellipse. With no map, the caller's coordinates into B. */
+typedef struct aniso__lane_ellipses {
+  float A[ANISO__CHUNK], B[ANISO__CHUNK], C[ANISO__CHUNK], F[ANISO__CHUNK];
+  double x[ANISO__CHUNK];
+} aniso__lane_ellipses;
+ANISO__INLINE void aniso__lane_ellipses_of(const aniso__coords *src, int n, const aniso_ellipse *e,
+                                           aniso__lane_ellipses *E, aniso__chunk_arrays *B) {
+  int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  for (k = 0; k < lanes; k++) {
+    int in = k < n;
+    E->A[k] = in ? e[k].A : 0.0f;
+    E->B[k] = in ? e[k].B : 0.0f;
+    E->C[k] = in ? e[k].C : 0.0f;
+    E->F[k] = in ? e[k].F : 0.0f;
+    E->x[k] = (double)src->x + k + 0.5;
+    if (!src->map) {
+      B->u[k] = in ? (double)src->u[k] : 0.0;
+      B->v[k] = in ? (double)src->v[k] : 0.0;
+    }
+  }
+}
+
+/* The lanes whose footprint is valid, as aniso__prepare tests it: Dn and F positive, A and C
+   not negative, lmax positive, and every value finite (x - x is 0, not NaN). */
+ANISO__INLINE aniso__md aniso__lanes_valid(aniso__vd dn, aniso__vd uu, aniso__vd vv, aniso__vd A, aniso__vd Bc,
+                                          aniso__vd C, aniso__vd F, aniso__vd lmax) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0);
+  aniso__md ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
+  ok = aniso__md_and(ok,
+                     aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+  ok = aniso__md_and(ok,
+                     aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
+  ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
+  ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
+  return aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
+}
+
 /* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
    the operations of aniso_map_uv and aniso__prepare in the same order, so the same
    values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
@@ -3719,32 +3757,20 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
                                            const aniso_ellipse *e, aniso_filter filter, aniso__chunk_arrays *B) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
   const aniso_map *m = src->map ? src->map : &none;
-  int y = src->y, x = src->x;
-  float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
-  double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  aniso__lane_ellipses E;
+  double iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
+  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
   const aniso__vd quarter = aniso__vd_set1(0.25), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
-  const aniso__vd yc = aniso__vd_set1(y + 0.5), huge = aniso__vd_set1(1e30);
+  const aniso__vd yc = aniso__vd_set1(src->y + 0.5), huge = aniso__vd_set1(1e30);
   const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
   const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
   const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   B->done = B->unbounded = 0u;
-  for (k = 0; k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
-    int in = k < n;
-    fA[k] = in ? e[k].A : 0.0f;
-    fB[k] = in ? e[k].B : 0.0f;
-    fC[k] = in ? e[k].C : 0.0f;
-    fF[k] = in ? e[k].F : 0.0f;
-    xs[k] = (double)x + k + 0.5;
-    if (!src->map) {
-      B->u[k] = in ? (double)src->u[k] : 0.0;
-      B->v[k] = in ? (double)src->v[k] : 0.0;
-    }
-  }
+  aniso__lane_ellipses_of(src, n, e, &E, B);
   for (k = 0; k < lanes; k += ANISO__VD) {
-    aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), Bc = aniso__vd_load_float(fB + k);
-    aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
+    aniso__vd X = aniso__vd_load(E.x + k), A = aniso__vd_load_float(E.A + k), Bc = aniso__vd_load_float(E.B + k);
+    aniso__vd C = aniso__vd_load_float(E.C + k), F = aniso__vd_load_float(E.F + k);
     aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi), uu, vv;
     if (src->map) {
       uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
@@ -3757,24 +3783,13 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
     aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
     aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
     aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax;
-    aniso__md ok;
     det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
     lmax = aniso__vd_add(
         aniso__vd_mul(half, aniso__vd_add(at, ct)),
         aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
-    /* finite: x - x is 0, not NaN */
-    ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
-    ok = aniso__md_and(ok,
-                       aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
-    ok = aniso__md_and(ok,
-                       aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
-    ok = aniso__md_and(ok,
-                       aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
     aniso__vd_store(B->u + k, uu);
     aniso__vd_store(B->v + k, vv);
-    B->done |= (aniso__pixels)aniso__md_bits(ok) << k;
+    B->done |= (aniso__pixels)aniso__md_bits(aniso__lanes_valid(dn, uu, vv, A, Bc, C, F, lmax)) << k;
     if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
       aniso__md wide = aniso__vd_gt(det, zero);
       aniso__vd major2 =
