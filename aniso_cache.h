@@ -6260,47 +6260,47 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
    pixel: each pass is a short loop of independent iterations whose divisions and
    square roots overlap, where one pixel's whole chain was too long for the processor
    to overlap two pixels. */
+#if defined(ANISO__SIMD)
 ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
                                                  const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
   int k;
-#if defined(ANISO__SIMD)
   for (k = 0; k < n && !(e[k].F > 0.0f); k++) {}
   if (k == n) return 0u; /* no ellipse (a chunk of sky): no footprint either */
   return p->filter <= ANISO_FILTER_TRILINEAR ? aniso__isotropic_filter(t, p, src, n, e, out)
                                              : aniso__planned_filter(t, p, src, n, e, out);
+}
 #else
+ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
+                                                 const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
+  const int plan_as_found = ANISO__FLOAT_ONLY_OR(1, 0); /* a chunk's footprints are 512 bytes of a 4 KB stack there */
   aniso__pixels done = 0u;
   aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], dn;
+  int k;
   if (p->filter <= ANISO_FILTER_TRILINEAR) return aniso__lean_chunk(t, p, src, n, e, out);
   for (k = 0; k < n; k++) {
     int mapped = (!src->map || e[k].F > 0.0f) && aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn);
     done |= (aniso__pixels)mapped << k;
   }
-  /* the footprints of every pixel, then their levels, then the texel reads; float-only
-     builds plan each footprint as it is found (a chunk's footprints are 512 bytes of a
-     4 KB stack there), the others in passes (the divisions of a pass overlap) */
+  /* the footprints of every pixel, then their plans (float-only builds: each footprint's
+     plan as it is found), then the texel reads: the divisions of a pass overlap */
   for (k = 0; k < n; k++) {
     aniso__footprint *f = &fp[ANISO__FLOAT_ONLY_OR(0, k)];
     if (!((done >> k) & 1u)) continue;
     if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C,
                         (aniso__real)e[k].F, f))
       done &= ~((aniso__pixels)1 << k);
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-    else
+    else if (plan_as_found)
       aniso__plan_of(t, p, f, &plan[k]);
-#endif
   }
-#if !defined(ANISO_FLOAT_ONLY_ACTIVE)
-  for (k = 0; k < n; k++)
+  for (k = 0; !plan_as_found && k < n; k++)
     if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
-#endif
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
   return done;
-#endif
 }
+#endif
 
 /* aniso__filter_chunk with the sampler's mag filter, which the callers take once a
    chunk where there is one (nothing per pixel without): the magnified pixels through
