@@ -3820,15 +3820,19 @@ ANISO__INLINE void aniso__footprints_simd(const aniso__coords *src, const aniso_
    m = (1 + r) / inv with inv picked by m's top four bits (|r| < 1/32), so
    log2 x = e - log2(inv) + log2(1 + r), the last from five terms of its series. */
 static const aniso__real aniso__log2_inv[16] = { /* 1 / (1 + (i + 1/2) / 16) */
-    ANISO__R(0.9696969696969697), ANISO__R(0.9142857142857143), ANISO__R(0.8648648648648649), ANISO__R(0.8205128205128205),
-    ANISO__R(0.7804878048780488), ANISO__R(0.7441860465116279), ANISO__R(0.7111111111111111), ANISO__R(0.6808510638297872),
-    ANISO__R(0.6530612244897959), ANISO__R(0.6274509803921569), ANISO__R(0.6037735849056604), ANISO__R(0.5818181818181818),
-    ANISO__R(0.5614035087719298), ANISO__R(0.5423728813559322), ANISO__R(0.5245901639344263), ANISO__R(0.5079365079365079)};
+    ANISO__R(0.9696969696969697), ANISO__R(0.9142857142857143), ANISO__R(0.8648648648648649),
+    ANISO__R(0.8205128205128205), ANISO__R(0.7804878048780488), ANISO__R(0.7441860465116279),
+    ANISO__R(0.7111111111111111), ANISO__R(0.6808510638297872), ANISO__R(0.6530612244897959),
+    ANISO__R(0.6274509803921569), ANISO__R(0.6037735849056604), ANISO__R(0.5818181818181818),
+    ANISO__R(0.5614035087719298), ANISO__R(0.5423728813559322), ANISO__R(0.5245901639344263),
+    ANISO__R(0.5079365079365079)};
 static const aniso__real aniso__log2_step[16] = { /* -log2 of the above */
-    ANISO__R(0.044394119358453395), ANISO__R(0.12928301694496649), ANISO__R(0.2094533656289497),  ANISO__R(0.28540221886224837),
-    ANISO__R(0.35755200461808362),  ANISO__R(0.42626475470209796), ANISO__R(0.49185309632967467), ANISO__R(0.55458885167763738),
-    ANISO__R(0.61470984411520835),  ANISO__R(0.67242534197149562), ANISO__R(0.7279204545631992),  ANISO__R(0.78135971352465972),
-    ANISO__R(0.83289001416474173),  ANISO__R(0.88264304936184124), ANISO__R(0.93073733756288624), ANISO__R(0.97727992349991655)};
+    ANISO__R(0.044394119358453395), ANISO__R(0.12928301694496649), ANISO__R(0.2094533656289497),
+    ANISO__R(0.28540221886224837), ANISO__R(0.35755200461808362), ANISO__R(0.42626475470209796),
+    ANISO__R(0.49185309632967467), ANISO__R(0.55458885167763738), ANISO__R(0.61470984411520835),
+    ANISO__R(0.67242534197149562), ANISO__R(0.7279204545631992), ANISO__R(0.78135971352465972),
+    ANISO__R(0.83289001416474173), ANISO__R(0.88264304936184124), ANISO__R(0.93073733756288624),
+    ANISO__R(0.97727992349991655)};
 /* The scalar lane: aniso__real under the vector helpers' names, so that a rule written once
    on the layer (the log2 below) is also the scalar code. */
 ANISO__INLINE aniso__real aniso__real_set1(aniso__real x) { return x; }
@@ -4167,8 +4171,10 @@ ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s,
     *spread = 0;
     return numbered ? 0 : all;
   }
-  if (p->wrap_u == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
-  if (p->wrap_v == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
+  if (p->wrap_u == ANISO_WRAP_BORDER)
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
+  if (p->wrap_v == ANISO_WRAP_BORDER)
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
   aniso__vd_wrap2(fs, w, iw, p->wrap_u, 0, &i0, &i1, &off0, &off1); /* ok holds the border's tests */
   aniso__vd_wrap2(fr, h, ih, p->wrap_v, 0, &j0, &j1, &off0, &off1);
   j0 = aniso__vd_select(ok, aniso__vd_mul(j0, w), zero); /* the scalar taps' lanes: texel 0, a real texel */
@@ -4678,17 +4684,20 @@ ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, cons
   double s0 = aniso__texel_centre_inline(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
   double r0 = aniso__texel_centre_inline(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
   const aniso__vd half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(1.0 / (n + 1));
-  const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms), vmt = aniso__vd_set1(mt);
+  const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms),
+                  vmt = aniso__vd_set1(mt);
   const aniso__vd wd = aniso__vd_set1(L->w), hd = aniso__vd_set1(L->h);
   const aniso__vd iw = aniso__vd_set1(L->inv_w), ih = aniso__vd_set1(L->inv_h);
   int numbered = (double)t->w * t->h < INT_MAX, i;
   unsigned long long slow = 0u;
   *spread = 0u;
   for (i = 0; i < n; i += ANISO__VD) {
-    aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
+    aniso__vd o =
+        aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
     aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
     int apart;
-    slow |= (unsigned long long)aniso__bilinear_taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i, b + i, &apart) << i;
+    slow |= (unsigned long long)aniso__bilinear_taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i,
+                                                          b + i, &apart) << i;
     *spread |= (unsigned long long)apart << i;
   }
   return n < 64 ? slow & ((1ull << n) - 1u) : slow;
@@ -4747,7 +4756,8 @@ ANISO__PRIVATE void aniso__bound_probe_line(const aniso_texture *t, aniso__plan 
   const aniso__level *L;
   aniso__real reach;
   while (pl->level < t->levels - 1 &&
-         ANISO__FABS(pl->mu) * (aniso__real)t->level[pl->level].w + ANISO__FABS(pl->mv) * (aniso__real)t->level[pl->level].h >
+         ANISO__FABS(pl->mu) * (aniso__real)t->level[pl->level].w +
+                 ANISO__FABS(pl->mv) * (aniso__real)t->level[pl->level].h >
              ANISO__R(ANISO__PROBE_REACH))
     pl->level++;
   if (pl->level < t->levels - 1) return;
@@ -4827,7 +4837,8 @@ ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const an
   pl->probes = 2 * half + 1;
   pl->step2 = (float)(1 / (reach * reach));
   aniso__major_direction(fp, &ds, &dt);
-  pl->mu = (aniso__real)(2 * half + 2) * spacing * ds * ANISO__INV_W(t); /* probe i of n at (i / (n + 1) - 1/2) of this */
+  /* probe i of n at (i / (n + 1) - 1/2) of this */
+  pl->mu = (aniso__real)(2 * half + 2) * spacing * ds * ANISO__INV_W(t);
   pl->mv = (aniso__real)(2 * half + 2) * spacing * dt * ANISO__INV_H(t);
   return minor2 * ANISO__R(ANISO__FAST_LEVEL);
 }
@@ -4896,8 +4907,9 @@ typedef struct aniso__probe_lines {
 /* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
    a time (the same operations, so the same plans), with aniso__major_direction in
    lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
-ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__chunk_arrays *B,
-                                            int pad, aniso__probe_lines *line, double *radius2) {
+ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p,
+                                            const aniso__chunk_arrays *B, int pad, aniso__probe_lines *line,
+                                            double *radius2) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
   const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
@@ -4925,7 +4937,8 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
       aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
       aniso__vd_store(radius2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
     } else {
-      aniso__vd kept = aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
+      aniso__vd kept =
+          aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
       aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
       aniso__md far = aniso__vd_gt(reach, cap);
       spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
@@ -5075,8 +5088,10 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
       s = aniso__vd_sub(aniso__vd_mul(s, w), half);
       r = aniso__vd_sub(aniso__vd_mul(r, h), half);
       /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
-      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near), aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
-                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near), aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
+      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near),
+                                       aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
+                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near),
+                                       aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
       outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
       if (outside) aniso__probe_centres_far(t, p, P, first + j, G->level[m] + j, outside, &s, &r);
       fs = aniso__vd_floor(s); /* split into the texel and the offset */
@@ -5123,12 +5138,14 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
     int live = aniso__mf_bits(active);
     if (fast) {
       aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half));
-      c = aniso__vf_select(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))), zero);
+      c = aniso__vf_select(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))),
+                           zero);
       *gauss = aniso__vf_add(*gauss, c);
     }
     for (m = 0; m < levels; m++) {
       int (*tap)[ANISO__VF] = at[q * levels + m];
-      aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]), cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
+      aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]),
+                cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
       aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
       aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
       aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
@@ -6337,7 +6354,8 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
    channels of a huge border mapped back (a pass of their own, off the pixels' path). */
 ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                           int n, const aniso_ellipse *e, float *out) {
-  aniso__pixels done = p->mag != p->filter ? aniso__mag_chunk(t, p, src, n, e, out) : aniso__filter_chunk(t, p, src, n, e, out);
+  aniso__pixels done =
+      p->mag != p->filter ? aniso__mag_chunk(t, p, src, n, e, out) : aniso__filter_chunk(t, p, src, n, e, out);
   int k;
   if (p->huge_border)
     for (k = 0; k < n; k++)
@@ -6351,7 +6369,8 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const an
                                                 const aniso__coords *src, int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
 #if !defined(ANISO__SIMD)
-  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag == p->filter) return aniso__chunk(t, p, src, n, NULL, out); /* lean */
+  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag == p->filter)
+    return aniso__chunk(t, p, src, n, NULL, out); /* lean */
 #endif
   aniso_cache_ellipse_span(src->cache, src->y, src->x, n, e);
   return aniso__chunk(t, p, src, n, e, out);
