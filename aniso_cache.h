@@ -4837,7 +4837,7 @@ ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const an
   pl->probes = 2 * half + 1;
   pl->step2 = (float)(1 / (reach * reach));
   aniso__major_direction(fp, &ds, &dt);
-  /* probe i of n at (i / (n + 1) - 1/2) of this */
+  /* (mu, mv): probe i of n at (i / (n + 1) - 1/2) of it */
   pl->mu = (aniso__real)(2 * half + 2) * spacing * ds * ANISO__INV_W(t);
   pl->mv = (aniso__real)(2 * half + 2) * spacing * dt * ANISO__INV_H(t);
   return minor2 * ANISO__R(ANISO__FAST_LEVEL);
