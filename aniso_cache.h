@@ -289,15 +289,14 @@
    keeps its fraction: their error, in the texture's units, is at most 2^-22 (d + 64
    |du/dx| + 2) with d u's change since the block's first column (at most 16), plus
    2^-30 k (|u| + 1) where Dn cancels (tests/test_lean.c: at most 0.7 of this on random
-   planes; before issue 25 the first column alone was reduced, and a tilted horizon
-   could cost u its fraction: 2.1e-3 texel off at a pixel 0.002 texel from an edge).
+   planes).
    Measured against the double scalar build (tests/test_simd.c, pixels 2 or more in front
    of the horizon, of the texels' range): BILINEAR 6.6e-5, EWA 1.1e-3 (a weight bin of
    its table crossed), the other filters 1.3e-5 (its scenes repeat their textures a few
    times); NEAREST reads the same texels but at texel edges. Nearer the horizon, clamped
    and bordered coordinates lose their fraction (a float's 24 bits). Results still do
-   not depend on how a row is split. Spans keep a chunk of 16 pixels (at most 4 KB
-   of stack on a Cortex-M4F with gcc 12 -O2, painted: docs/EMBEDDED.md).
+   not depend on how a row is split. Spans keep a chunk of 16 pixels (their stack on a
+   Cortex-M4F: docs/EMBEDDED.md).
    Hostile input as in the double builds: non-finite coordinates and coefficients give
    no footprint, sampler fields act as the sampler says; finite ones beyond float's
    products are caught where they enter: an ellipse whose footprint would overflow or
@@ -979,7 +978,7 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
    double, or float in float-only builds, where every double operation is a library call.
    ANISO__R(x) writes a constant in it (a cast the compiler folds). */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO_MAX_DIMENSION > 32768
-#error "float-only builds take ANISO_MAX_DIMENSION up to 32768 (their float pairs' steps have 9 bits beside a 15-bit column)"
+#error "float-only builds take ANISO_MAX_DIMENSION up to 32768 (float pairs' steps: 9 bits beside a 15-bit column)"
 #endif
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
 typedef float aniso__real;
@@ -1017,9 +1016,8 @@ typedef double aniso__real;
 #define ANISO__PRIVATE static
 #endif
 /* The few helpers of the hot loops (the per-pixel kernels, texel access) are forced
-   inline: measured, the compilers' own choice at -O2 left them as calls. At -Os the
-   choice is the compiler's: a Cortex-M4F's implementation took 33.6 KB of code instead
-   of 44.6 KB when measured, for 7 to 20 % more instructions a pixel (gcc 12). */
+   inline, where the compilers' own choice at -O2 leaves calls; at -Os (code size first)
+   the choice is the compiler's. */
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE_SIZE__) /* -Os: the compiler's choice, for size */
 #define ANISO__INLINE static __inline__ __attribute__((unused))
 #elif defined(__GNUC__) || defined(__clang__)
@@ -1027,8 +1025,8 @@ typedef double aniso__real;
 #else
 #define ANISO__INLINE ANISO__PRIVATE
 #endif
-/* Lane arrays aligned to the widest vector. Needed, not only faster: gcc 12 -O3 -march=native
-   (AVX-512) stored with aligned moves into TRILINEAR's unaligned level array and crashed. */
+/* Lane arrays aligned to the widest vector: a vectorizing compiler may store into them with
+   aligned moves. */
 #if defined(__GNUC__) || defined(__clang__)
 #define ANISO__ALIGNED __attribute__((aligned(64)))
 #elif defined(_MSC_VER)
@@ -1061,8 +1059,10 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BAD_ENUM: return "an enum argument is out of range";
     case ANISO_ERROR_NOT_INITIALIZED: return "the cache is not initialized (never built, or freed)";
     case ANISO_ERROR_BAD_STRIDE: return "bad stride (smaller than a row, or overflowing)";
-    case ANISO_ERROR_BEHIND_CAMERA: return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
-    case ANISO_ERROR_UNSUPPORTED: return "an instruction set this processor or operating system does not run";
+    case ANISO_ERROR_BEHIND_CAMERA:
+      return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
+    case ANISO_ERROR_UNSUPPORTED:
+      return "an instruction set this processor or operating system does not run";
   }
   return "unknown aniso_result";
 }
@@ -1090,8 +1090,9 @@ ANISO__PRIVATE void aniso__free(const aniso_allocator *a, void *ptr) {
 /* ---- the projective map ---------------------------------------------------------------------- */
 
 /* A screen, viewport or texture size the library accepts. */
-ANISO__PRIVATE int aniso__size_ok(int w, int h) { return w >= 1 && h >= 1 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION; }
-
+ANISO__PRIVATE int aniso__size_ok(int w, int h) {
+  return w >= 1 && h >= 1 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION;
+}
 
 ANISO__PRIVATE int aniso__map_is_finite(const aniso_map *m) {
   const double *k = &m->a;
@@ -1115,8 +1116,8 @@ ANISO__PRIVATE double aniso__row_length(const double *r) {
   return b > 0.0 ? b * sqrt((r[0] / b) * (r[0] / b) + (r[1] / b) * (r[1] / b) + (r[2] / b) * (r[2] / b)) : 0.0;
 }
 ANISO__PRIVATE int aniso__singular9(const double *k) {
-  return !(fabs(aniso__det9(k)) >
-           ANISO__SINGULAR_C * DBL_EPSILON * aniso__row_length(k) * aniso__row_length(k + 3) * aniso__row_length(k + 6));
+  return !(fabs(aniso__det9(k)) > ANISO__SINGULAR_C * DBL_EPSILON * aniso__row_length(k) * aniso__row_length(k + 3) *
+                                      aniso__row_length(k + 6));
 }
 
 /* The nine coefficients k[0..8] scaled by a power of two (exact while none becomes a
@@ -1372,9 +1373,10 @@ ANISO__PRIVATE double aniso__max4(double p, double q, double r, double s) {
 }
 
 ANISO__PRIVATE double aniso__numerator_scale(const aniso__terms *k, double y0, double y1, double x0, double x1) {
-  return fmax(fmax(aniso__max4(k->n1_0 + k->n1_y * y0, k->n1_0 + k->n1_y * y1, k->n2_0 + k->n2_y * y0, k->n2_0 + k->n2_y * y1),
-                   aniso__max4(k->n3_0 + k->n3_x * x0, k->n3_0 + k->n3_x * x1, k->n4_0 + k->n4_x * x0, k->n4_0 + k->n4_x * x1)),
-              DBL_MIN);
+  return fmax(
+      fmax(aniso__max4(k->n1_0 + k->n1_y * y0, k->n1_0 + k->n1_y * y1, k->n2_0 + k->n2_y * y0, k->n2_0 + k->n2_y * y1),
+           aniso__max4(k->n3_0 + k->n3_x * x0, k->n3_0 + k->n3_x * x1, k->n4_0 + k->n4_x * x0, k->n4_0 + k->n4_x * x1)),
+      DBL_MIN);
 }
 
 /* Do two linear functions p0 + p1 t and q0 + q1 t agree at t = t0 and t = t1? */
@@ -1541,6 +1543,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__bilinear_inline ANISO__ISA_NAME(aniso__bilinear_inline)
 #define aniso__bilinear_numbered ANISO__ISA_NAME(aniso__bilinear_numbered)
 #define aniso__bilinear_taps ANISO__ISA_NAME(aniso__bilinear_taps)
+#define aniso__bilinear_taps_simd ANISO__ISA_NAME(aniso__bilinear_taps_simd)
 #define aniso__bilinear_uv ANISO__ISA_NAME(aniso__bilinear_uv)
 #define aniso__bilinear_value ANISO__ISA_NAME(aniso__bilinear_value)
 #define aniso__block ANISO__ISA_NAME(aniso__block)
@@ -1548,7 +1551,9 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__bound_probe_line ANISO__ISA_NAME(aniso__bound_probe_line)
 #define aniso__ceil ANISO__ISA_NAME(aniso__ceil)
 #define aniso__chunk ANISO__ISA_NAME(aniso__chunk)
+#define aniso__chunk_arrays ANISO__ISA_NAME(aniso__chunk_arrays)
 #define aniso__chunk_ellipses ANISO__ISA_NAME(aniso__chunk_ellipses)
+#define aniso__chunk_footprint ANISO__ISA_NAME(aniso__chunk_footprint)
 #define aniso__code565 ANISO__ISA_NAME(aniso__code565)
 #define aniso__coords ANISO__ISA_NAME(aniso__coords)
 #define aniso__encode_rgb565 ANISO__ISA_NAME(aniso__encode_rgb565)
@@ -1591,8 +1596,15 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ifloor ANISO__ISA_NAME(aniso__ifloor)
 #define aniso__ifloorf ANISO__ISA_NAME(aniso__ifloorf)
 #define aniso__isa_name ANISO__ISA_NAME(aniso__isa_name)
+#define aniso__isotropic_bilinear ANISO__ISA_NAME(aniso__isotropic_bilinear)
 #define aniso__isotropic_chunk ANISO__ISA_NAME(aniso__isotropic_chunk)
 #define aniso__isotropic_filter ANISO__ISA_NAME(aniso__isotropic_filter)
+#define aniso__isotropic_levels ANISO__ISA_NAME(aniso__isotropic_levels)
+#define aniso__isotropic_positions ANISO__ISA_NAME(aniso__isotropic_positions)
+#define aniso__isotropic_reads ANISO__ISA_NAME(aniso__isotropic_reads)
+#define aniso__lane_ellipses ANISO__ISA_NAME(aniso__lane_ellipses)
+#define aniso__lane_ellipses_of ANISO__ISA_NAME(aniso__lane_ellipses_of)
+#define aniso__lanes_valid ANISO__ISA_NAME(aniso__lanes_valid)
 #define aniso__lean_bilinear ANISO__ISA_NAME(aniso__lean_bilinear)
 #define aniso__lean_chunk ANISO__ISA_NAME(aniso__lean_chunk)
 #define aniso__lean_coords ANISO__ISA_NAME(aniso__lean_coords)
@@ -1648,12 +1660,15 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__planned_filter ANISO__ISA_NAME(aniso__planned_filter)
 #define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
 #define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
+#define aniso__probe_centres_far ANISO__ISA_NAME(aniso__probe_centres_far)
 #define aniso__probe_chunk ANISO__ISA_NAME(aniso__probe_chunk)
 #define aniso__probe_group ANISO__ISA_NAME(aniso__probe_group)
+#define aniso__probe_group_lanes ANISO__ISA_NAME(aniso__probe_group_lanes)
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
+#define aniso__probe_plans ANISO__ISA_NAME(aniso__probe_plans)
 #define aniso__probe_quad_sum ANISO__ISA_NAME(aniso__probe_quad_sum)
 #define aniso__probe_read ANISO__ISA_NAME(aniso__probe_read)
 #define aniso__probe_reads ANISO__ISA_NAME(aniso__probe_reads)
@@ -1720,13 +1735,17 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__texel_centre ANISO__ISA_NAME(aniso__texel_centre)
 #define aniso__texel_centre_inline ANISO__ISA_NAME(aniso__texel_centre_inline)
 #define aniso__texel_numbered ANISO__ISA_NAME(aniso__texel_numbered)
+#define aniso__texel_quad ANISO__ISA_NAME(aniso__texel_quad)
 #define aniso__to_double ANISO__ISA_NAME(aniso__to_double)
 #define aniso__to_float ANISO__ISA_NAME(aniso__to_float)
 #define aniso__trilinear ANISO__ISA_NAME(aniso__trilinear)
 #define aniso__trilinear_chunk ANISO__ISA_NAME(aniso__trilinear_chunk)
+#define aniso__trilinear_coords ANISO__ISA_NAME(aniso__trilinear_coords)
 #define aniso__trilinear_in_float ANISO__ISA_NAME(aniso__trilinear_in_float)
 #define aniso__trilinear_reads ANISO__ISA_NAME(aniso__trilinear_reads)
 #define aniso__trilinear_taps ANISO__ISA_NAME(aniso__trilinear_taps)
+#define aniso__trilinear_taps_of ANISO__ISA_NAME(aniso__trilinear_taps_of)
+#define aniso__trilinear_texels ANISO__ISA_NAME(aniso__trilinear_texels)
 #define aniso__uv_chunk ANISO__ISA_NAME(aniso__uv_chunk)
 #define aniso__uv_walk ANISO__ISA_NAME(aniso__uv_walk)
 #define aniso__uv_walk_at ANISO__ISA_NAME(aniso__uv_walk_at)
@@ -2091,7 +2110,8 @@ ANISO__PRIVATE void aniso__build_columns(const aniso_cache *c, int from, int to)
    the double accelerated kernel) or Dn (method 3). */
 ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, int x0, int x1) {
   const aniso__terms *k = &c->terms;
-  size_t w = (size_t)c->w, at = ((size_t)aniso__kept[c->method][0] * (size_t)c->h + (size_t)aniso__kept[c->method][1] * w);
+  size_t w = (size_t)c->w,
+         at = ((size_t)aniso__kept[c->method][0] * (size_t)c->h + (size_t)aniso__kept[c->method][1] * w);
   int r, x, j;
   for (r = r0; r < r1; r++) {
     size_t base = at + (size_t)r * w * aniso__kept[c->method][2];
@@ -2195,42 +2215,109 @@ ANISO__PRIVATE void aniso__valid_range(aniso_cache *c) {
   c->live.valid_dm[1] = aniso__to_float(hi * sc / st * (1.0 - ldexp(1.0, -20)));
 }
 
+/* Which groups of the terms *old (NULL: a new cache) was built from still serve the new
+   terms k over the rectangle of next (its new size w x h): the row terms, the column
+   terms, Dn. */
+typedef struct aniso__kept_groups {
+  int rows, columns, dn;
+} aniso__kept_groups;
+ANISO__PRIVATE aniso__kept_groups aniso__kept_groups_of(const aniso_cache *next, const aniso_cache *old,
+                                                        const aniso__terms *k) {
+  aniso__kept_groups keep = {0, 0, 0};
+  double ylo = next->y0 + 0.5, yhi = next->y0 + next->h - 0.5, xlo = next->x0 + 0.5, xhi = next->x0 + next->w - 0.5;
+  const aniso__terms *was;
+  double tol;
+  if (!old) return keep;
+  was = &old->terms;
+  tol = ANISO__SAME_TERMS_TOLERANCE * aniso__numerator_scale(k, ylo, yhi, xlo, xhi); /* the new map decides */
+  keep.rows = aniso__linear_same(was->n1_0, was->n1_y, k->n1_0, k->n1_y, ylo, yhi, tol) &&
+              aniso__linear_same(was->n2_0, was->n2_y, k->n2_0, k->n2_y, ylo, yhi, tol);
+  keep.columns = aniso__linear_same(was->n3_0, was->n3_x, k->n3_0, k->n3_x, xlo, xhi, tol) &&
+                 aniso__linear_same(was->n4_0, was->n4_x, k->n4_0, k->n4_x, xlo, xhi, tol);
+  keep.dn = was->g == k->g && was->h == k->h && was->i == k->i;
+  return keep;
+}
+
+/* The constants of k into *to: each group not kept takes k's (a kept group keeps those its
+   stored terms were built from); the live ones (the determinant, ANISO_CLASSIC's map)
+   always follow k. */
+ANISO__PRIVATE void aniso__adopt_terms(aniso__terms *to, const aniso__terms *k, aniso__kept_groups keep) {
+  if (!keep.rows) {
+    to->n1_0 = k->n1_0;
+    to->n1_y = k->n1_y;
+    to->n2_0 = k->n2_0;
+    to->n2_y = k->n2_y;
+  }
+  if (!keep.columns) {
+    to->n3_0 = k->n3_0;
+    to->n3_x = k->n3_x;
+    to->n4_0 = k->n4_0;
+    to->n4_x = k->n4_x;
+  }
+  if (!keep.dn) {
+    to->g = k->g;
+    to->h = k->h;
+    to->i = k->i;
+  }
+  to->det = k->det;
+  memcpy(to->classic, k->classic, sizeof(k->classic));
+  to->classic_det = k->classic_det;
+}
+
+/* The row terms [0, kh) and column terms [0, kw) of old's memory into next's, another
+   allocation for another size. */
+ANISO__PRIVATE void aniso__carry_lines(const aniso_cache *next, const aniso_cache *old, int kh, int kw) {
+  const unsigned char *kept = aniso__kept[next->method];
+  size_t vs = aniso__value_size(next), w = (size_t)next->w, h = (size_t)next->h;
+  size_t ow = (size_t)old->w, oh = (size_t)old->h;
+  int t;
+  for (t = 0; t < kept[0]; t++)
+    memcpy((char *)next->memory + vs * (size_t)t * h, (const char *)old->memory + vs * (size_t)t * oh,
+           vs * (size_t)kh);
+  for (t = 0; t < kept[1]; t++)
+    memcpy((char *)next->memory + vs * ((size_t)kept[0] * h + (size_t)t * w),
+           (const char *)old->memory + vs * ((size_t)kept[0] * oh + (size_t)t * ow), vs * (size_t)kw);
+}
+
+/* The per-pixel values (methods 1 and 3): those old holds for the new map where keep_pixels
+   (carried into next's memory where the size changed), the others built. */
+ANISO__PRIVATE void aniso__rebuild_pixels(aniso_cache *next, const aniso_cache *old, int keep_pixels, int same_size) {
+  const unsigned char *kept = aniso__kept[next->method];
+  int w = next->w, h = next->h, ph = 0, pw = 0, r;
+  size_t vs = aniso__value_size(next);
+  if (old && keep_pixels) {
+    ph = h < old->h ? h : old->h;
+    pw = w < old->w ? w : old->w;
+  }
+  if (!same_size && ph > 0) {
+    size_t nv = kept[2], from = (size_t)kept[0] * (size_t)old->h + (size_t)kept[1] * (size_t)old->w;
+    size_t to = (size_t)kept[0] * (size_t)h + (size_t)kept[1] * (size_t)w;
+    for (r = 0; r < ph; r++)
+      memcpy((char *)next->memory + vs * (to + nv * (size_t)r * (size_t)w),
+             (const char *)old->memory + vs * (from + nv * (size_t)r * (size_t)old->w), vs * nv * (size_t)pw);
+  }
+  aniso__build_pixels(next, 0, ph, pw, w); /* the strip right of what was kept */
+  aniso__build_pixels(next, ph, h, 0, w);  /* and every row below it */
+  next->rebuilt_pixels = (size_t)w * (size_t)h - (size_t)pw * (size_t)ph;
+}
+
 /* Makes *c describe map k over w x h, computing only what *old (NULL for a new
    cache) does not already hold for it. Nothing is changed unless it succeeds. */
 ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *old, const aniso__terms *k,
                                            const aniso_map *map, int w, int h) {
-  aniso_cache next;
-  const unsigned char *kept;
-  double ylo, yhi, xlo, xhi, tol;
-  int keep_rows = 0, keep_columns = 0, keep_dn = 0, keep_pixels, same_size, kh = 0, kw = 0, t;
-  size_t vs;
-  next = old ? *old : *c;
-  kept = aniso__kept[next.method];
-  next.w = w; next.h = h;
+  aniso_cache next = old ? *old : *c;
+  const unsigned char *kept = aniso__kept[next.method];
+  aniso__kept_groups keep;
+  int same_size = old && w == old->w && h == old->h, keep_pixels, kh = 0, kw = 0;
+  next.w = w;
+  next.h = h;
   aniso__normalize9(&map->a, &next.map.a); /* the same (u, v), and no overflow in the span's */
-  ylo = next.y0 + 0.5; yhi = next.y0 + h - 0.5; xlo = next.x0 + 0.5; xhi = next.x0 + w - 0.5;
-  if (old) {
-    const aniso__terms *p = &old->terms;
-    tol = ANISO__SAME_TERMS_TOLERANCE * aniso__numerator_scale(k, ylo, yhi, xlo, xhi); /* the new map decides */
-    keep_rows = aniso__linear_same(p->n1_0, p->n1_y, k->n1_0, k->n1_y, ylo, yhi, tol) &&
-                aniso__linear_same(p->n2_0, p->n2_y, k->n2_0, k->n2_y, ylo, yhi, tol);
-    keep_columns = aniso__linear_same(p->n3_0, p->n3_x, k->n3_0, k->n3_x, xlo, xhi, tol) &&
-                   aniso__linear_same(p->n4_0, p->n4_x, k->n4_0, k->n4_x, xlo, xhi, tol);
-    keep_dn = p->g == k->g && p->h == k->h && p->i == k->i;
-  }
-  keep_pixels = keep_dn && (next.method != ANISO_CACHE_ELLIPSE || (keep_rows && keep_columns));
-  same_size = old && w == old->w && h == old->h;
-  next.rebuilt = keep_rows && keep_columns && keep_dn ? 0u : ANISO_REBUILT_CONSTANTS;
+  keep = aniso__kept_groups_of(&next, old, k);
+  keep_pixels = keep.dn && (next.method != ANISO_CACHE_ELLIPSE || (keep.rows && keep.columns));
+  next.rebuilt = keep.rows && keep.columns && keep.dn ? 0u : ANISO_REBUILT_CONSTANTS;
   next.rebuilt_rows = next.rebuilt_columns = 0;
   next.rebuilt_pixels = 0;
-  /* Each group keeps the constants its stored terms were built from; the live ones
-     (the determinant, ANISO_CLASSIC's map) always follow the new map. */
-  if (!keep_rows) { next.terms.n1_0 = k->n1_0; next.terms.n1_y = k->n1_y; next.terms.n2_0 = k->n2_0; next.terms.n2_y = k->n2_y; }
-  if (!keep_columns) { next.terms.n3_0 = k->n3_0; next.terms.n3_x = k->n3_x; next.terms.n4_0 = k->n4_0; next.terms.n4_x = k->n4_x; }
-  if (!keep_dn) { next.terms.g = k->g; next.terms.h = k->h; next.terms.i = k->i; }
-  next.terms.det = k->det;
-  memcpy(next.terms.classic, k->classic, sizeof(k->classic));
-  next.terms.classic_det = k->classic_det;
+  aniso__adopt_terms(&next.terms, k, keep);
   if (!same_size) {
     next.bytes = aniso_cache_bytes(next.method, next.precision, w, h);
     next.memory = NULL;
@@ -2240,34 +2327,19 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
       next.rebuilt |= ANISO_REBUILT_RESIZED;
     }
   }
-  vs = aniso__value_size(&next);
   /* What the old memory still holds for the new map: rows [0, kh), columns [0, kw). */
-  if (old) { kh = h < old->h ? h : old->h; kw = w < old->w ? w : old->w; }
-  if (!keep_rows) kh = 0;
-  if (!keep_columns) kw = 0;
-  if (!same_size && old && old->memory) { /* carry what stays valid into the new block */
-    for (t = 0; t < kept[0]; t++)
-      memcpy((char *)next.memory + vs * (size_t)t * (size_t)h, (const char *)old->memory + vs * (size_t)t * (size_t)old->h, vs * (size_t)kh);
-    for (t = 0; t < kept[1]; t++)
-      memcpy((char *)next.memory + vs * ((size_t)kept[0] * (size_t)h + (size_t)t * (size_t)w),
-             (const char *)old->memory + vs * ((size_t)kept[0] * (size_t)old->h + (size_t)t * (size_t)old->w), vs * (size_t)kw);
+  if (old && keep.rows) kh = h < old->h ? h : old->h;
+  if (old && keep.columns) kw = w < old->w ? w : old->w;
+  if (!same_size && old && old->memory) aniso__carry_lines(&next, old, kh, kw);
+  if (kept[0] && kh < h) {
+    aniso__build_rows(&next, kh, h);
+    next.rebuilt_rows = h - kh;
   }
-  if (kept[0] && kh < h) { aniso__build_rows(&next, kh, h); next.rebuilt_rows = h - kh; }
-  if (kept[1] && kw < w) { aniso__build_columns(&next, kw, w); next.rebuilt_columns = w - kw; }
-  if (kept[2]) {
-    int ph = 0, pw = 0, r;
-    if (old && keep_pixels) { ph = h < old->h ? h : old->h; pw = w < old->w ? w : old->w; }
-    if (!same_size && ph > 0) {
-      size_t nv = kept[2], from = (size_t)kept[0] * (size_t)old->h + (size_t)kept[1] * (size_t)old->w;
-      size_t to = (size_t)kept[0] * (size_t)h + (size_t)kept[1] * (size_t)w;
-      for (r = 0; r < ph; r++)
-        memcpy((char *)next.memory + vs * (to + nv * (size_t)r * (size_t)w),
-               (const char *)old->memory + vs * (from + nv * (size_t)r * (size_t)old->w), vs * nv * (size_t)pw);
-    }
-    aniso__build_pixels(&next, 0, ph, pw, w);  /* the strip right of what was kept */
-    aniso__build_pixels(&next, ph, h, 0, w);   /* and every row below it */
-    next.rebuilt_pixels = (size_t)w * (size_t)h - (size_t)pw * (size_t)ph;
+  if (kept[1] && kw < w) {
+    aniso__build_columns(&next, kw, w);
+    next.rebuilt_columns = w - kw;
   }
+  if (kept[2]) aniso__rebuild_pixels(&next, old, keep_pixels, same_size);
   if (next.rebuilt_rows) next.rebuilt |= ANISO_REBUILT_ROWS;
   if (next.rebuilt_columns) next.rebuilt |= ANISO_REBUILT_COLUMNS;
   if (next.rebuilt_pixels) next.rebuilt |= ANISO_REBUILT_PIXELS;
@@ -3497,8 +3569,9 @@ ANISO__PRIVATE void aniso__store_texel(const aniso_texture *n, const aniso__leve
   else {
     unsigned char *o = aniso__own(n, L);
     if (L->rgb565) {
-      unsigned short c = (unsigned short)(aniso__code(v[0], e->mid[0], e->n[0]) << 11 |
-                                          aniso__code(v[1], e->mid[1], e->n[1]) << 5 | aniso__code(v[2], e->mid[0], e->n[0]));
+      unsigned short c =
+          (unsigned short)(aniso__code(v[0], e->mid[0], e->n[0]) << 11 | aniso__code(v[1], e->mid[1], e->n[1]) << 5 |
+                           aniso__code(v[2], e->mid[0], e->n[0]));
       memcpy(o + 2 * i, &c, sizeof c);
     } else {
       for (k = 0; k < 3; k++) o[4 * i + (size_t)k] = (unsigned char)aniso__code(v[k], e->mid[0], e->n[0]);
@@ -3651,7 +3724,8 @@ ANISO__PRIVATE void aniso__scale_huge_texels(aniso_texture *n, int count) {
   int exponent = 0, l;
   if (!n->level[0].texels) return;
   for (l = 0; l < count; l++)
-    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++) big = fmaxf(big, fabsf(n->level[l].texels[k]));
+    for (k = 0; k < (size_t)n->level[l].w * (size_t)n->level[l].h * 4; k++)
+      big = fmaxf(big, fabsf(n->level[l].texels[k]));
   if (!((double)big > ANISO__LARGEST_STORED)) return;
   frexpf(big, &exponent);
   exponent -= 100;
@@ -3986,15 +4060,15 @@ static const unsigned char aniso__next_filter[6] = { /* by aniso_filter's values
 
 /* The sampler with every field made safe. */
 typedef struct aniso__params {
-  int filter;
+  aniso_filter filter;
   aniso_wrap wrap_u, wrap_v;
   aniso__real anisotropy;                /* 1 .. ANISO_MAX_ANISOTROPY */
   aniso__real lod_bias, min_lod, max_lod; /* not NaN; min_lod <= max_lod */
   float border[4];                  /* finite, linear */
   float border_stored[4];           /* the same in the texture's stored units */
   float least[4], most[4];          /* the results' range, stored units: the texels', and the border's if read */
-  int huge_border;                  /* bit c: border_stored[c] clamped to +-ANISO__LARGEST_STORED (aniso__store_linear) */
-  int mag;                          /* the filter where magnified (ANISO_FILTER_NEAREST or _BILINEAR); -1: filter alone */
+  int huge_border;                  /* bit c: border_stored[c] clamped to +-ANISO__LARGEST_STORED */
+  aniso_filter mag;                 /* the filter where magnified (NEAREST or BILINEAR); filter itself: none */
 } aniso__params;
 
 #if !defined(ANISO__PASS)
@@ -4021,8 +4095,8 @@ ANISO__PRIVATE aniso__real aniso__or(float x, aniso__real otherwise) { return x 
 ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampler *s, aniso__params *p) {
   int f = (int)s->filter, c;
   aniso__real a = (aniso__real)s->max_anisotropy;
-  p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA_FAST ? f : (int)ANISO_FILTER_EWA;
-  while (!ANISO__KEPT(p->filter)) p->filter = aniso__next_filter[p->filter]; /* a filter left out */
+  p->filter = f >= (int)ANISO_FILTER_NEAREST && f <= (int)ANISO_FILTER_EWA_FAST ? (aniso_filter)f : ANISO_FILTER_EWA;
+  while (!ANISO__KEPT(p->filter)) p->filter = (aniso_filter)aniso__next_filter[p->filter]; /* a filter left out */
   p->wrap_u = aniso__wrap_ok((int)s->wrap_u);
   p->wrap_v = aniso__wrap_ok((int)s->wrap_v);
   p->anisotropy = !(a >= 1) ? 1 : a > ANISO_MAX_ANISOTROPY ? (aniso__real)ANISO_MAX_ANISOTROPY : a;
@@ -4031,8 +4105,9 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
   p->min_lod = aniso__or(s->min_lod, 0);
   if (p->min_lod > p->max_lod) p->min_lod = p->max_lod;
   c = (int)s->mag_filter; /* a mag filter that is the filter itself changes nothing */
-  p->mag = c == (int)ANISO_MAG_NEAREST ? (int)ANISO_FILTER_NEAREST : c == (int)ANISO_MAG_LINEAR ? (int)ANISO_FILTER_BILINEAR : -1;
-  if (p->mag == p->filter) p->mag = -1;
+  p->mag = c == (int)ANISO_MAG_NEAREST  ? ANISO_FILTER_NEAREST
+           : c == (int)ANISO_MAG_LINEAR ? ANISO_FILTER_BILINEAR
+                                        : p->filter;
   for (c = 0; c < 4; c++) {
     p->border[c] = isfinite(s->border[c]) ? s->border[c] : 0.0f;
     p->border_stored[c] = p->border[c] / t->unit; /* +-inf for a huge border in the 16-bit unit: clamped, */
@@ -4069,8 +4144,8 @@ typedef struct aniso__footprint {
    again (aniso__footprint_rescaled), so that every value the filters read is finite. */
 #define ANISO__UNBOUNDED2 ANISO__R(ANISO__FLOAT_ONLY_OR(1e18, 1e30))
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F, int filter,
-                                                 aniso__footprint *fp);
+ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F,
+                                                 aniso_filter filter, aniso__footprint *fp);
 /* x is no positive normal float (0, a denormal, negative, infinite or NaN): one integer
    comparison of its bits, cheaper than two of floats on a Cortex-M4F */
 ANISO__INLINE int aniso__not_normal(float x) {
@@ -4086,12 +4161,13 @@ ANISO__INLINE int aniso__not_normal(float x) {
 #else
 #define ANISO__RESCALE(out_of_range)
 #endif
-ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, aniso__real B, aniso__real C, aniso__real F,
-                                       int filter, aniso__footprint *fp) {
+ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, aniso__real B, aniso__real C,
+                                       aniso__real F, aniso_filter filter, aniso__footprint *fp) {
   aniso__real iw = ANISO__INV_W(t), ih = ANISO__INV_H(t);
   aniso__real at = A * iw * iw, bt = B * iw * ih, ct = C * ih * ih;
   aniso__real det = (A * C - ANISO__R(0.25) * B * B) * (iw * iw) * (ih * ih);
-  aniso__real half = ANISO__R(0.5) * (at - ct), lmax = ANISO__R(0.5) * (at + ct) + ANISO__SQRT(half * half + ANISO__R(0.25) * bt * bt);
+  aniso__real half = ANISO__R(0.5) * (at - ct),
+              lmax = ANISO__R(0.5) * (at + ct) + ANISO__SQRT(half * half + ANISO__R(0.25) * bt * bt);
   if (!(F > 0) || !(A >= 0) || !(C >= 0) || !(lmax > 0) || !isfinite(lmax)) {
     ANISO__RESCALE(1);
     return 0;
@@ -4118,8 +4194,8 @@ ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, an
    largest of A, |B|, C in [0.5, 1), F raised to FLT_MIN (a smaller one is a point at
    float's precision): its products then fit wherever the ellipse's shape allows. -1
    where that changes nothing (scaled already) or there is no ellipse to scale. */
-ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F, int filter,
-                                                 aniso__footprint *fp) {
+ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A, float B, float C, float F,
+                                                 aniso_filter filter, aniso__footprint *fp) {
   float big = fmaxf(fmaxf(A, C), fabsf(B));
   int exponent;
   if (!(F > 0.0f && A >= 0.0f && C >= 0.0f && big > 0.0f) || (big >= 0.5f && big < 1.0f && F >= FLT_MIN)) return -1;
@@ -4133,7 +4209,8 @@ ANISO__OUT_OF_LINE int aniso__footprint_rescaled(const aniso_texture *t, float A
 /* The unit vector along the major axis (level-0 texel space): of the two forms of the
    eigenvector of the smaller eigenvalue, the better conditioned. */
 ANISO__PRIVATE void aniso__major_direction(const aniso__footprint *fp, aniso__real *ds, aniso__real *dt) {
-  aniso__real vs = ANISO__R(0.5) * fp->bt, vt = fp->lmin - fp->at, ws = fp->lmin - fp->ct, wt = ANISO__R(0.5) * fp->bt, n;
+  aniso__real vs = ANISO__R(0.5) * fp->bt, vt = fp->lmin - fp->at;
+  aniso__real ws = fp->lmin - fp->ct, wt = ANISO__R(0.5) * fp->bt, n;
   if (ws * ws + wt * wt > vs * vs + vt * vt) {
     vs = ws;
     vt = wt;
@@ -4184,22 +4261,21 @@ ANISO__INLINE float aniso__top_bits(float x, int bits) {
   return x;
 }
 
-/* Float-only coordinates over a block of 64 columns of a row (blocks counted from the
-   cache's first column, so a pixel's block does not depend on the span): Dn and the
-   numerators of u and v as float pairs at the block's first column, the numerators
-   less k Dn (and l Dn for v), k an even integer near u there where the wrap repeats or
-   mirrors (period 2 serves both): u - k reads the same texels, and its fraction keeps
-   float's precision however many times the texture repeats (up to 2^23 times; beyond,
-   u as it is). The numerators' steps, less k times Dn's, are kept as pairs too (the
-   high part 9 bits: its products with the column are exact). Where u - k still exceeds
-   16 at a column (a horizon tilted across the block: u runs far from the k of its first
-   column), that column's own pair is reduced again (aniso__block_uv), so that u keeps
-   its fraction there too. */
-typedef struct aniso__uv_block {
+/* Float-only coordinates over 64 columns of a row (counted from the cache's first column,
+   so a pixel's 64 do not depend on the span): Dn and the numerators of u and v as float
+   pairs at the first of them, the numerators less k Dn (and l Dn for v), k an even
+   integer near u there where the wrap repeats or mirrors (period 2 serves both): u - k
+   reads the same texels, and its fraction keeps float's precision however many times the
+   texture repeats (up to 2^23 times; beyond, u as it is). The numerators' steps, less k
+   times Dn's, are kept as pairs too (the high part 9 bits: its products with the column
+   are exact). Where u - k still exceeds 16 at a column (a horizon tilted across the 64:
+   u runs far from the k of their first column), that column's own pair is reduced again
+   (aniso__columns_uv), so that u keeps its fraction there too. */
+typedef struct aniso__uv_columns {
   float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
   float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
   int reduced;                    /* bit c: axis c repeats or mirrors (its numerator reduced) */
-} aniso__uv_block;
+} aniso__uv_columns;
 /* The numerator pair (hi, lo) less kk Dn, Dn the pair (dh, dl) > 0, for an even kk near
    (hi + lo) / Dn, in two passes (the second takes what the first left, up to the
    quotient's top bits' unit); kk has 12 significant bits, so that its products with
@@ -4220,7 +4296,7 @@ ANISO__INLINE void aniso__pair_reduce(float *hi, float *lo, float dh, float dl, 
     *stl -= kk * dxl;
   }
 }
-ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_block *b) {
+ANISO__PRIVATE void aniso__uv_columns_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_columns *b) {
   const aniso__line_f *num[2];
   float t = (float)j0;
   int c;
@@ -4246,18 +4322,18 @@ ANISO__PRIVATE void aniso__uv_block_at(const aniso__row_f *r, int j0, const anis
     b->sl[c] = (sth - b->sh[c]) + stl;
   }
 }
-/* Axis c's (u or v, less an even integer) at column t of the block, reduced at that column:
+/* Axis c's (u or v, less an even integer) at column t of the 64, reduced at that column:
    the numerator's and Dn's pairs there (the steps' high parts times t exact), then
-   aniso__pair_reduce; inv: 1 / Dn. The block by value: a caller's copy stays in registers. */
-ANISO__PRIVATE float aniso__block_reduced(aniso__uv_block b, int c, float ft, float inv) {
+   aniso__pair_reduce; inv: 1 / Dn. The columns by value: a caller's copy stays in registers. */
+ANISO__PRIVATE float aniso__columns_reduced(aniso__uv_columns b, int c, float ft, float inv) {
   float hi = b.nh[c], lo = b.nl[c] + b.sl[c] * ft, dh = b.dh, dl = b.dl + b.dxl * ft, sth = 0.0f, stl = 0.0f;
   aniso__pair_add(&hi, &lo, b.sh[c] * ft);
   aniso__pair_add(&dh, &dl, b.dxh * ft);
   if (dh > 0.0f) aniso__pair_reduce(&hi, &lo, dh, dl, &sth, &stl, 0.0f, 0.0f);
   return (hi + lo) * inv;
 }
-/* (u - k, v - l) at column j0 + t of the block, and its Dn; 0 where aniso__map_uv gives none. */
-ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, float *v, float *dn) {
+/* (u - k, v - l) at column j0 + t of the 64, and its Dn; 0 where aniso__map_uv gives none. */
+ANISO__INLINE int aniso__columns_uv(const aniso__uv_columns *b, int t, float *u, float *v, float *dn) {
   float ft = (float)t, dm = (b->dh + b->dxh * ft) + (b->dl + b->dxl * ft), inv, uu, vv;
   *dn = dm;
   if (!(dm > 0.0f)) return 0; /* also rejects NaN */
@@ -4265,8 +4341,8 @@ ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, flo
   uu = ((b->nh[0] + b->sh[0] * ft) + (b->nl[0] + b->sl[0] * ft)) * inv;
   vv = ((b->nh[1] + b->sh[1] * ft) + (b->nl[1] + b->sl[1] * ft)) * inv;
   if (!isfinite(uu) || !isfinite(vv)) return 0;
-  if ((b->reduced & 1) && !(fabsf(uu) <= 16.0f)) uu = aniso__block_reduced(*b, 0, ft, inv);
-  if ((b->reduced & 2) && !(fabsf(vv) <= 16.0f)) vv = aniso__block_reduced(*b, 1, ft, inv);
+  if ((b->reduced & 1) && !(fabsf(uu) <= 16.0f)) uu = aniso__columns_reduced(*b, 0, ft, inv);
+  if ((b->reduced & 2) && !(fabsf(vv) <= 16.0f)) vv = aniso__columns_reduced(*b, 1, ft, inv);
   *u = uu;
   *v = vv;
   return 1;
@@ -4274,12 +4350,12 @@ ANISO__INLINE int aniso__block_uv(const aniso__uv_block *b, int t, float *u, flo
 #endif
 
 /* What a span keeps of its row's coordinates from chunk to chunk: in float-only builds
-   the row's float pairs and the block of 64 columns last used (aniso__uv_block). */
+   the row's float pairs and the 64 columns last used (aniso__uv_columns). */
 typedef struct aniso__uv_walk {
-  int block_at; /* the block's first column in the cache, -1 before the first */
+  int columns_at; /* the first of those 64 columns in the cache, -1 before the first */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   aniso__row_f row;
-  aniso__uv_block block;
+  aniso__uv_columns columns;
 #endif
 } aniso__uv_walk;
 
@@ -4296,9 +4372,9 @@ typedef struct aniso__coords {
 
 /* The walk of row y of cache c, before its first chunk. */
 ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c, int y) {
-  w->block_at = -1;
+  w->columns_at = -1;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  memset(&w->block, 0, sizeof w->block); /* set before its first use: gcc cannot see that */
+  memset(&w->columns, 0, sizeof w->columns); /* set before its first use: gcc cannot see that */
   aniso__row_of_f(c, y - c->y0, 1, &w->row);
 #else
   (void)c;
@@ -4319,8 +4395,8 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
   {
     aniso__uv_walk *w = src->walk;
     int j = src->x - src->cache->x0 + k;
-    if ((j & ~63) != w->block_at) aniso__uv_block_at(&w->row, w->block_at = j & ~63, p, &w->block);
-    return aniso__block_uv(&w->block, j - w->block_at, u, v, dn);
+    if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
+    return aniso__columns_uv(&w->columns, j - w->columns_at, u, v, dn);
   }
 #else
   {
@@ -4334,9 +4410,9 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
 }
 
 /* aniso__uv_walk_at for pixels 0 to n - 1 of the chunk: which have coordinates, bit k for
-   pixel k, and in *inside which of those have lo < Dn < hi. Float-only builds walk each block
-   of 64 columns with a copy of it, which the compiler keeps in registers (the arrays written
-   could alias the walk's own). */
+   pixel k, and in *inside which of those have lo < Dn < hi. Float-only builds walk each run of
+   64 columns with a copy of its aniso__uv_columns, which the compiler keeps in registers (the
+   arrays written could alias the walk's own). */
 ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const aniso__params *p, int n, aniso__real lo,
                                            aniso__real hi, aniso__real *u, aniso__real *v, aniso__pixels *inside) {
   aniso__pixels mapped = 0u, in = 0u;
@@ -4346,11 +4422,11 @@ ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const anis
   while (src->map && k < n) {
     aniso__uv_walk *w = src->walk;
     int j = src->x - src->cache->x0 + k, run = 64 - (j & 63), end = k + (run < n - k ? run : n - k);
-    aniso__uv_block b;
-    if ((j & ~63) != w->block_at) aniso__uv_block_at(&w->row, w->block_at = j & ~63, p, &w->block);
-    b = w->block;
+    aniso__uv_columns b;
+    if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
+    b = w->columns;
     for (j &= 63; k < end; k++, j++)
-      if (aniso__block_uv(&b, j, &u[k], &v[k], &dn)) {
+      if (aniso__columns_uv(&b, j, &u[k], &v[k], &dn)) {
         mapped |= (aniso__pixels)1 << k;
         in |= (aniso__pixels)(dn > lo && dn < hi) << k;
       }
@@ -4415,16 +4491,16 @@ ANISO__PRIVATE void aniso__chunk_ellipses(const aniso_cache *c, int y, int x, in
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
    kernels load and store): the coordinates, and the footprint as aniso__footprint. */
 #define ANISO__CHUNK_VF ((ANISO__CHUNK + ANISO__VF - 1) / ANISO__VF * ANISO__VF) /* whole groups of float lanes */
-typedef struct aniso__block {
+typedef struct aniso__chunk_arrays {
   double u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF]; /* (ANISOTROPIC and EWA_FAST load a group's lanes at once) */
   double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
   double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
   double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later filters' plans' */
-  unsigned long long done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
-} aniso__block;
+  aniso__pixels done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
+} aniso__chunk_arrays;
 
-/* Pixel k's footprint, for the filters after TRILINEAR (the others' blocks lack it). */
-ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__footprint *f) {
+/* Pixel k's footprint, for the filters after TRILINEAR (the others' arrays lack it). */
+ANISO__PRIVATE void aniso__chunk_footprint(const aniso__chunk_arrays *B, int k, aniso__footprint *f) {
   f->at = B->at[k];
   f->bt = B->bt[k];
   f->ct = B->ct[k];
@@ -4432,6 +4508,45 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
   f->major2 = B->major2[k];
   f->minor2 = B->minor2[k];
   f->unbounded = (int)((B->unbounded >> k) & 1u);
+}
+
+/* A chunk's ellipses in lanes, one array per coefficient, and the pixels' x centres; the
+   lanes past n take the invalid ellipse. With no map, the caller's coordinates into B. With
+   e NULL (the lean path) the centres alone. */
+typedef struct aniso__lane_ellipses {
+  float A[ANISO__CHUNK], B[ANISO__CHUNK], C[ANISO__CHUNK], F[ANISO__CHUNK];
+  double x[ANISO__CHUNK];
+} aniso__lane_ellipses;
+ANISO__INLINE void aniso__lane_ellipses_of(const aniso__coords *src, int n, const aniso_ellipse *e,
+                                           aniso__lane_ellipses *E, aniso__chunk_arrays *B) {
+  int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  for (k = 0; k < lanes; k++) E->x[k] = (double)src->x + k + 0.5;
+  for (k = 0; e && k < lanes; k++) {
+    int in = k < n;
+    E->A[k] = in ? e[k].A : 0.0f;
+    E->B[k] = in ? e[k].B : 0.0f;
+    E->C[k] = in ? e[k].C : 0.0f;
+    E->F[k] = in ? e[k].F : 0.0f;
+    if (!src->map) {
+      B->u[k] = in ? (double)src->u[k] : 0.0;
+      B->v[k] = in ? (double)src->v[k] : 0.0;
+    }
+  }
+}
+
+/* The lanes whose footprint is valid, as aniso__prepare tests it: Dn and F positive, A and C
+   not negative, lmax positive, and every value finite (x - x is 0, not NaN). */
+ANISO__INLINE aniso__md aniso__lanes_valid(aniso__vd dn, aniso__vd uu, aniso__vd vv, aniso__vd A, aniso__vd Bc,
+                                          aniso__vd C, aniso__vd F, aniso__vd lmax) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0);
+  aniso__md ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
+  ok = aniso__md_and(ok,
+                     aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+  ok = aniso__md_and(ok,
+                     aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
+  ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
+  ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
+  return aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
 }
 
 /* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
@@ -4446,37 +4561,25 @@ ANISO__PRIVATE void aniso__block_footprint(const aniso__block *B, int k, aniso__
    the cache's valid range, and the coordinates are all that is computed; where a pixel of
    the chunk lies outside it, 0 is returned and the chunk needs its ellipses. Else 1. */
 ANISO__INLINE int aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
-                                          const aniso_ellipse *e, int filter, aniso__block *B) {
+                                          const aniso_ellipse *e, aniso_filter filter, aniso__chunk_arrays *B) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
   const aniso_map *m = src->map ? src->map : &none;
-  int y = src->y, x = src->x;
-  float fA[ANISO__CHUNK], fB[ANISO__CHUNK], fC[ANISO__CHUNK], fF[ANISO__CHUNK];
-  double xs[ANISO__CHUNK], iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  aniso__lane_ellipses E;
+  double iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
+  const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
   const aniso__vd quarter = aniso__vd_set1(0.25), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
-  const aniso__vd yc = aniso__vd_set1(y + 0.5), huge = aniso__vd_set1(1e30);
+  const aniso__vd yc = aniso__vd_set1(src->y + 0.5), huge = aniso__vd_set1(1e30);
   const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
   const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
   const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
-  const aniso__vd lo = aniso__vd_set1(e ? 0.0 : src->cache->live.valid_dn[0]);
+  const aniso__vd one = aniso__vd_set1(1.0), lo = aniso__vd_set1(e ? 0.0 : src->cache->live.valid_dn[0]);
   const aniso__vd hi = aniso__vd_set1(e ? 0.0 : src->cache->live.valid_dn[1]);
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   B->done = B->unbounded = 0u;
-  for (k = 0; k < lanes; k++) xs[k] = (double)x + k + 0.5;
-  for (k = 0; e && k < lanes; k++) { /* to one array per coefficient; the tail is the invalid ellipse */
-    int in = k < n;
-    fA[k] = in ? e[k].A : 0.0f;
-    fB[k] = in ? e[k].B : 0.0f;
-    fC[k] = in ? e[k].C : 0.0f;
-    fF[k] = in ? e[k].F : 0.0f;
-    if (!src->map) {
-      B->u[k] = in ? (double)src->u[k] : 0.0;
-      B->v[k] = in ? (double)src->v[k] : 0.0;
-    }
-  }
+  aniso__lane_ellipses_of(src, n, e, &E, B);
   for (k = 0; k < lanes; k += ANISO__VD) {
-    aniso__vd X = aniso__vd_load(xs + k), A = aniso__vd_load_float(fA + k), Bc = aniso__vd_load_float(fB + k);
-    aniso__vd C = aniso__vd_load_float(fC + k), F = aniso__vd_load_float(fF + k);
+    aniso__vd X = aniso__vd_load(E.x + k), A = aniso__vd_load_float(E.A + k), Bc = aniso__vd_load_float(E.B + k);
+    aniso__vd C = aniso__vd_load_float(E.C + k), F = aniso__vd_load_float(E.F + k);
     aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi), uu, vv;
     if (src->map) {
       uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
@@ -4493,30 +4596,24 @@ ANISO__INLINE int aniso__footprints_simd(const aniso__coords *src, const aniso_t
                                                    aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
       aniso__vd_store(B->u + k, uu);
       aniso__vd_store(B->v + k, vv);
-      B->done |= (unsigned long long)aniso__md_bits(inside) << k;
+      B->done |= (aniso__pixels)aniso__md_bits(inside) << k;
       continue;
     }
     aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
     aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
     aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
     aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax;
-    aniso__md ok;
     det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
-    lmax = aniso__vd_add(aniso__vd_mul(half, aniso__vd_add(at, ct)),
-                         aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
-    /* finite: x - x is 0, not NaN */
-    ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
-    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
+    lmax = aniso__vd_add(
+        aniso__vd_mul(half, aniso__vd_add(at, ct)),
+        aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
     aniso__vd_store(B->u + k, uu);
     aniso__vd_store(B->v + k, vv);
-    B->done |= (unsigned long long)aniso__md_bits(ok) << k;
+    B->done |= (aniso__pixels)aniso__md_bits(aniso__lanes_valid(dn, uu, vv, A, Bc, C, F, lmax)) << k;
     if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
       aniso__md wide = aniso__vd_gt(det, zero);
-      aniso__vd major2 = aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
+      aniso__vd major2 =
+          aniso__vd_div(aniso__vd_select(wide, aniso__vd_mul(F, lmax), F), aniso__vd_select(wide, det, lmax));
       aniso__md bounded = aniso__md_and(wide, aniso__vd_gt(huge, major2));
       if (filter == ANISO_FILTER_TRILINEAR) {
         aniso__vd_store(B->radius2 + k, aniso__vd_select(bounded, major2, aniso__vd_set1(1e300)));
@@ -4528,10 +4625,10 @@ ANISO__INLINE int aniso__footprints_simd(const aniso__coords *src, const aniso_t
       aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
       aniso__vd_store(B->major2 + k, major2);
       aniso__vd_store(B->minor2 + k, aniso__vd_div(F, lmax));
-      B->unbounded |= (unsigned long long)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
+      B->unbounded |= (aniso__pixels)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
     }
   }
-  if (n < 64) B->done &= (1ull << n) - 1u; /* the tail's lanes */
+  if (n < ANISO__CHUNK) B->done &= ((aniso__pixels)1 << n) - 1u; /* the tail's lanes */
   return 1;
 }
 
@@ -4539,20 +4636,24 @@ ANISO__INLINE int aniso__footprints_simd(const aniso__coords *src, const aniso_t
 
 /* ---- the level of detail --------------------------------------------------------------------- */
 
-/* log2 of a positive normal x, to about 1e-10, without libm (whose log2 took a tenth of
-   trilinear's time) and without a division: x = 2^e m with m in [1, 2), and
+/* log2 of a positive normal x, to about 1e-10, without libm's slower log2 and without a
+   division: x = 2^e m with m in [1, 2), and
    m = (1 + r) / inv with inv picked by m's top four bits (|r| < 1/32), so
    log2 x = e - log2(inv) + log2(1 + r), the last from five terms of its series. */
 static const aniso__real aniso__log2_inv[16] = { /* 1 / (1 + (i + 1/2) / 16) */
-    ANISO__R(0.9696969696969697), ANISO__R(0.9142857142857143), ANISO__R(0.8648648648648649), ANISO__R(0.8205128205128205),
-    ANISO__R(0.7804878048780488), ANISO__R(0.7441860465116279), ANISO__R(0.7111111111111111), ANISO__R(0.6808510638297872),
-    ANISO__R(0.6530612244897959), ANISO__R(0.6274509803921569), ANISO__R(0.6037735849056604), ANISO__R(0.5818181818181818),
-    ANISO__R(0.5614035087719298), ANISO__R(0.5423728813559322), ANISO__R(0.5245901639344263), ANISO__R(0.5079365079365079)};
+    ANISO__R(0.9696969696969697), ANISO__R(0.9142857142857143), ANISO__R(0.8648648648648649),
+    ANISO__R(0.8205128205128205), ANISO__R(0.7804878048780488), ANISO__R(0.7441860465116279),
+    ANISO__R(0.7111111111111111), ANISO__R(0.6808510638297872), ANISO__R(0.6530612244897959),
+    ANISO__R(0.6274509803921569), ANISO__R(0.6037735849056604), ANISO__R(0.5818181818181818),
+    ANISO__R(0.5614035087719298), ANISO__R(0.5423728813559322), ANISO__R(0.5245901639344263),
+    ANISO__R(0.5079365079365079)};
 static const aniso__real aniso__log2_step[16] = { /* -log2 of the above */
-    ANISO__R(0.044394119358453395), ANISO__R(0.12928301694496649), ANISO__R(0.2094533656289497),  ANISO__R(0.28540221886224837),
-    ANISO__R(0.35755200461808362),  ANISO__R(0.42626475470209796), ANISO__R(0.49185309632967467), ANISO__R(0.55458885167763738),
-    ANISO__R(0.61470984411520835),  ANISO__R(0.67242534197149562), ANISO__R(0.7279204545631992),  ANISO__R(0.78135971352465972),
-    ANISO__R(0.83289001416474173),  ANISO__R(0.88264304936184124), ANISO__R(0.93073733756288624), ANISO__R(0.97727992349991655)};
+    ANISO__R(0.044394119358453395), ANISO__R(0.12928301694496649), ANISO__R(0.2094533656289497),
+    ANISO__R(0.28540221886224837), ANISO__R(0.35755200461808362), ANISO__R(0.42626475470209796),
+    ANISO__R(0.49185309632967467), ANISO__R(0.55458885167763738), ANISO__R(0.61470984411520835),
+    ANISO__R(0.67242534197149562), ANISO__R(0.7279204545631992), ANISO__R(0.78135971352465972),
+    ANISO__R(0.83289001416474173), ANISO__R(0.88264304936184124), ANISO__R(0.93073733756288624),
+    ANISO__R(0.97727992349991655)};
 /* The scalar lane: aniso__real under the vector helpers' names, so that a rule written once
    on the layer (the log2 below) is also the scalar code. */
 ANISO__INLINE aniso__real aniso__real_set1(aniso__real x) { return x; }
@@ -4622,7 +4723,9 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params
   int l;
   *frac = 0.0f;
   if (!(radius2 > 1) && p->lod_bias <= 0 && p->min_lod <= 0) return 0; /* magnified: level 0 */
-  lod = radius2 >= ANISO__HUGE ? ANISO__R(1e9) : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2) : ANISO__R(-1e9); /* NaN: -1e9 */
+  lod = radius2 >= ANISO__HUGE  ? ANISO__R(1e9)
+        : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2)
+                                : ANISO__R(-1e9); /* NaN: -1e9 */
   lod += p->lod_bias;
   lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
   if (!(lod > 0)) return 0;
@@ -4644,7 +4747,9 @@ ANISO__PRIVATE int aniso__magnified(const aniso_texture *t, const aniso__params 
       !aniso__footprint_of(t, A, B, C, F, ANISO_FILTER_TRILINEAR, &fp))
     return 0;
   radius2 = fp.unbounded ? ANISO__HUGE : fp.major2;
-  lod = radius2 >= ANISO__HUGE ? ANISO__R(1e9) : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2) : ANISO__R(-1e9);
+  lod = radius2 >= ANISO__HUGE  ? ANISO__R(1e9)
+        : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2)
+                                : ANISO__R(-1e9);
   lod += p->lod_bias;
   lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
   return !(lod > 0);
@@ -4654,7 +4759,7 @@ ANISO__PRIVATE int aniso__magnified(const aniso_texture *t, const aniso__params 
 /* aniso__pick_level for n pixels (a multiple of ANISO__VD), ANISO__VD at a time where
    there are 4 lanes or more: the same operations, aniso__real_log2's included, so the same
    levels and weights. The lanes the scalar code keeps from aniso__real_log2 (too large, too
-   small, NaN) take log2(1). At 2 lanes the scalar loop is faster (trilinear 0.93x). */
+   small, NaN) take log2(1). At 2 lanes (SSE2, NEON) the scalar loop, the faster there. */
 ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__params *p, const double *radius2, int n,
                                        int *level, float *frac) {
 #if ANISO__VD == 2
@@ -4674,7 +4779,8 @@ ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__para
       continue;
     }
     lod = aniso__vd_log2(aniso__vd_select(normal, aniso__vd_select(big, one, x), one)); /* normal lanes only */
-    lod = aniso__vd_select(big, aniso__vd_set1(1e9), aniso__vd_select(normal, aniso__vd_mul(half, lod), aniso__vd_set1(-1e9)));
+    lod = aniso__vd_select(big, aniso__vd_set1(1e9),
+                           aniso__vd_select(normal, aniso__vd_mul(half, lod), aniso__vd_set1(-1e9)));
     lod = aniso__vd_add(lod, aniso__vd_set1(p->lod_bias));
     lod = aniso__vd_select(aniso__vd_gt(least, lod), least, aniso__vd_select(aniso__vd_gt(lod, most), most, lod));
     inside = aniso__vd_gt(lod, zero); /* !(lod > 0): level 0 */
@@ -4775,15 +4881,15 @@ ANISO__INLINE void aniso__nearest_out(const aniso_texture *t, const aniso__param
    (i, j)): four texels (offsets as aniso__texel_at's: i0 j0, i1 j0, i0 j1, i1 j1) and
    the weights of the second column and row; border: bit k set where tap k lies beyond
    a border edge and reads fill (the border colour in stored units) instead. */
-typedef struct aniso__taps {
+typedef struct aniso__texel_quad {
   size_t at[4];
   float a, b;
   unsigned border;
   const float *fill;
-} aniso__taps;
+} aniso__texel_quad;
 
 ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__params *p, aniso__real s, aniso__real r,
-                                        aniso__taps *k) {
+                                        aniso__texel_quad *k) {
   aniso__real fs = aniso__floor(s), fr = aniso__floor(r);
   int i0 = (int)fs, j0 = (int)fr, i1 = i0 + 1, j1 = j0 + 1;
   size_t w = (size_t)L->w;
@@ -4799,7 +4905,8 @@ ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__para
     j1 = aniso__wrap_index(j1, L->h, p->wrap_v);
   }
   if ((i0 | i1 | j0 | j1) < 0) { /* a border edge: those taps read the border colour */
-    k->border = (unsigned)((i0 < 0 || j0 < 0) | (i1 < 0 || j0 < 0) << 1 | (i0 < 0 || j1 < 0) << 2 | (i1 < 0 || j1 < 0) << 3);
+    k->border =
+        (unsigned)((i0 < 0 || j0 < 0) | (i1 < 0 || j0 < 0) << 1 | (i0 < 0 || j1 < 0) << 2 | (i1 < 0 || j1 < 0) << 3);
     k->fill = p->border_stored;
     i0 = i0 < 0 ? 0 : i0;
     i1 = i1 < 0 ? 0 : i1;
@@ -4813,26 +4920,28 @@ ANISO__INLINE void aniso__bilinear_taps(const aniso__level *L, const aniso__para
 }
 
 /* Bilinear of four texels: the lerp along the row, then across (aniso__v4_lerp's
-   arithmetic), each weight broadcast once: the scalar build measured faster so. */
+   arithmetic), each weight broadcast once (the faster form in the scalar build). */
 ANISO__INLINE aniso__v4 aniso__bilinear4(aniso__v4 p00, aniso__v4 p10, aniso__v4 p01, aniso__v4 p11, float a, float b) {
   aniso__v4 fa = aniso__v4_set1(a), ga = aniso__v4_set1(1.0f - a);
-  aniso__v4 top = aniso__v4_madd(p10, fa, aniso__v4_mul(p00, ga)), bottom = aniso__v4_madd(p11, fa, aniso__v4_mul(p01, ga));
+  aniso__v4 top = aniso__v4_madd(p10, fa, aniso__v4_mul(p00, ga)),
+            bottom = aniso__v4_madd(p11, fa, aniso__v4_mul(p01, ga));
   return aniso__v4_madd(bottom, aniso__v4_set1(b), aniso__v4_mul(top, aniso__v4_set1(1.0f - b)));
 }
 
 /* Tap k's texel, or the border colour. */
-ANISO__PRIVATE aniso__v4 aniso__tap(const aniso__level *L, const aniso__taps *k, int n) {
+ANISO__PRIVATE aniso__v4 aniso__tap(const aniso__level *L, const aniso__texel_quad *k, int n) {
   return (k->border >> n) & 1u ? aniso__v4_load(k->fill) : aniso__texel_at(L, k->at[n]);
 }
 
 /* The taps' value; the storage is tested once for the four texels. */
-ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__taps *k) {
+ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso__texel_quad *k) {
   if (k->border)
-    return aniso__bilinear4(aniso__tap(L, k, 0), aniso__tap(L, k, 1), aniso__tap(L, k, 2), aniso__tap(L, k, 3), k->a, k->b);
+    return aniso__bilinear4(aniso__tap(L, k, 0), aniso__tap(L, k, 1), aniso__tap(L, k, 2), aniso__tap(L, k, 3), k->a,
+                            k->b);
   if (L->texels16) {
     const unsigned short *q = L->texels16;
-    return aniso__bilinear4(aniso__v4_load16(q + k->at[0]), aniso__v4_load16(q + k->at[1]), aniso__v4_load16(q + k->at[2]),
-                            aniso__v4_load16(q + k->at[3]), k->a, k->b);
+    return aniso__bilinear4(aniso__v4_load16(q + k->at[0]), aniso__v4_load16(q + k->at[1]),
+                            aniso__v4_load16(q + k->at[2]), aniso__v4_load16(q + k->at[3]), k->a, k->b);
   } else if (L->texels) {
     const float *q = L->texels;
     return aniso__bilinear4(aniso__v4_load(q + k->at[0]), aniso__v4_load(q + k->at[1]), aniso__v4_load(q + k->at[2]),
@@ -4848,7 +4957,7 @@ ANISO__INLINE aniso__v4 aniso__bilinear_value(const aniso__level *L, const aniso
 
 /* The same where no wrap is needed: texel (i0, j0) at offset at, the others beside it. */
 ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, float a, float b) {
-  aniso__taps k;
+  aniso__texel_quad k;
   k.at[0] = at;
   k.at[1] = at + 4;
   k.at[2] = at + 4 * (size_t)L->w;
@@ -4868,9 +4977,9 @@ ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, flo
    only the first (the others are beside it: aniso__bilinear_at), and *spread is 0, else
    a bit per lane. Returns the lanes left to the scalar taps: a tap across a border
    edge, a position 2^30 texels out, all where texel numbers may pass an int. */
-ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r, aniso__vd w, aniso__vd h,
-                                   aniso__vd iw, aniso__vd ih, int numbered, int *at, int stride, float *a, float *b,
-                                   int *spread) {
+ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r, aniso__vd w,
+                                            aniso__vd h, aniso__vd iw, aniso__vd ih, int numbered, int *at, int stride,
+                                            float *a, float *b, int *spread) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
   const aniso__vd near = aniso__vd_set1(-1073741824.0);
   aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
@@ -4887,8 +4996,10 @@ ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__v
     *spread = 0;
     return numbered ? 0 : all;
   }
-  if (p->wrap_u == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
-  if (p->wrap_v == ANISO_WRAP_BORDER) ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
+  if (p->wrap_u == ANISO_WRAP_BORDER)
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
+  if (p->wrap_v == ANISO_WRAP_BORDER)
+    ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
   aniso__vd_wrap2(fs, w, iw, p->wrap_u, 0, &i0, &i1, &off0, &off1); /* ok holds the border's tests */
   aniso__vd_wrap2(fr, h, ih, p->wrap_v, 0, &j0, &j1, &off0, &off1);
   j0 = aniso__vd_select(ok, aniso__vd_mul(j0, w), zero); /* the scalar taps' lanes: texel 0, a real texel */
@@ -4903,11 +5014,11 @@ ANISO__INLINE int aniso__taps_simd(const aniso__params *p, aniso__vd s, aniso__v
   return (numbered ? ~aniso__md_bits(ok) : ~0) & all;
 }
 
-/* Bilinear of the taps that aniso__taps_simd numbered (tap k at at[k * stride], or the
+/* Bilinear of the taps that aniso__bilinear_taps_simd numbered (tap k at at[k * stride], or the
    others beside the first where spread is 0). */
 ANISO__INLINE aniso__v4 aniso__bilinear_numbered(const aniso__level *L, const int *at, int stride, float a, float b,
                                                  int spread) {
-  aniso__taps k;
+  aniso__texel_quad k;
   if (!spread) return aniso__bilinear_at(L, 4 * (size_t)at[0], a, b);
   k.at[0] = 4 * (size_t)at[0];
   k.at[1] = 4 * (size_t)at[stride];
@@ -4920,14 +5031,16 @@ ANISO__INLINE aniso__v4 aniso__bilinear_numbered(const aniso__level *L, const in
 }
 #endif
 
-ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, aniso__real s, aniso__real r) {
-  aniso__taps k;
+ANISO__INLINE aniso__v4 aniso__bilinear_inline(const aniso__level *L, const aniso__params *p, aniso__real s,
+                                               aniso__real r) {
+  aniso__texel_quad k;
   aniso__bilinear_taps(L, p, s, r, &k);
   return aniso__bilinear_value(L, &k);
 }
 
 /* Bilinear at (u, v); inlined into trilinear, so that its two levels overlap. */
-ANISO__INLINE aniso__v4 aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, aniso__real u, aniso__real v) {
+ANISO__INLINE aniso__v4 aniso__bilinear_uv(const aniso__level *L, const aniso__params *p, aniso__real u,
+                                           aniso__real v) {
   return aniso__bilinear_inline(L, p, aniso__texel_centre_inline(u, L->w, p->wrap_u, 1.0),
                                 aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0));
 }
@@ -4951,7 +5064,7 @@ ANISO__INLINE aniso__v4 aniso__lean_bilinear(const aniso__level *L, const aniso_
   const aniso__real far = ANISO__R(4194304.0);
   aniso__real s = u * (aniso__real)L->w - ANISO__R(0.5), r = v * (aniso__real)L->h - ANISO__R(0.5);
   size_t w = (size_t)L->w;
-  aniso__taps k;
+  aniso__texel_quad k;
   int i0, j0, i1, j1;
   if ((mask_w | mask_h) < 0 || !(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return aniso__bilinear(L, p, u, v);
   i0 = aniso__ifloor(s);
@@ -4977,7 +5090,7 @@ ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__
   return aniso__lean_bilinear(L, p, aniso__lean_mask(L->w, p->wrap_u), aniso__lean_mask(L->h, p->wrap_v), u, v);
 }
 
-/* The lean path's filters (issue 25), out in linear units from the coordinates alone (no
+/* The lean path's filters (THE LEAN PATH at the top), out in linear units from the coordinates alone (no
    plan; for NEAREST and BILINEAR no footprint either): filter (a constant where inlined)
    NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
    NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
@@ -4990,7 +5103,7 @@ ANISO__INLINE size_t aniso__lean_nearest_at(const aniso__level *L, const aniso__
              ? ((size_t)(aniso__ifloor(q) & mask_h) * (size_t)L->w + (size_t)(aniso__ifloor(s) & mask_w)) * 4
              : aniso__nearest_at(L, p, u, v);
 }
-ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, int filter, int mask_w,
+ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, aniso_filter filter, int mask_w,
                                       int mask_h, int l, float frac, aniso__real u, aniso__real v, float *out) {
   const aniso__level *L = &t->level[0];
   aniso__v4 r;
@@ -5008,8 +5121,8 @@ ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__param
 }
 
 /* Bilinear on level l and, with weight frac, on level l + 1. */
-ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac, aniso__real u,
-                                          aniso__real v) {
+ANISO__PRIVATE aniso__v4 aniso__trilinear(const aniso_texture *t, const aniso__params *p, int l, float frac,
+                                          aniso__real u, aniso__real v) {
   aniso__v4 out = aniso__bilinear_uv(&t->level[l], p, u, v);
   if (frac > 0.0f) out = aniso__v4_lerp(out, aniso__bilinear_uv(&t->level[l + 1], p, u, v), frac);
   return out;
@@ -5051,98 +5164,117 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
   *ih = aniso__vd_load(side[3]);
 }
 
-/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: TRILINEAR's levels are those of
-   the major radius (aniso__plan_trilinear's, picked by aniso__pick_levels), the
-   others read level 0; then where each pixel reads on them is found ANISO__VD
-   pixels at a time, as aniso__texel_centre and aniso__bilinear_taps find it (the same
-   operations, so the same values), wraps included (aniso__taps_simd); a pixel whose
-   reads cross a border edge, or NEAREST's across any edge, takes their scalar code.
-   Then the texels are read, pixel after pixel. */
-ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                               int n, float *out) {
-  aniso__taps taps[2][ANISO__CHUNK];           /* the pixels whose reads cross a border edge */
+/* What aniso__isotropic_chunk finds for its pixels on their level (m = 0) and, for
+   TRILINEAR's blended pixels, the next one (m = 1): the levels and the second's weight
+   frac; where each pixel reads, ANISO__VD at a time (texel numbers at, bilinear's fractions
+   a and b; spread: the pixels whose four taps are not side by side); wrapped: the pixels
+   whose reads take the scalar code, and their taps. */
+typedef struct aniso__isotropic_reads {
+  aniso__texel_quad taps[2][ANISO__CHUNK];
   int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
   float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
-  unsigned long long wrapped[2] = {0u, 0u}, spread[2] = {0u, 0u}, blended = 0u;
+  aniso__pixels wrapped[2], spread[2], blended;
+} aniso__isotropic_reads;
+
+/* The levels: TRILINEAR's of the major radius (aniso__plan_trilinear's, picked by
+   aniso__pick_levels; those of pixels without a footprint are unused), level 0 for
+   NEAREST and BILINEAR. */
+ANISO__INLINE void aniso__isotropic_levels(const aniso_texture *t, const aniso__params *p,
+                                           const aniso__chunk_arrays *B, int pad, aniso__isotropic_reads *R) {
+  const aniso__vd zero = aniso__vd_set1(0.0);
+  int k;
+  R->wrapped[0] = R->wrapped[1] = R->spread[0] = R->spread[1] = R->blended = 0u;
+  if (p->filter != ANISO_FILTER_TRILINEAR) {
+    memset(R->level[0], 0, sizeof R->level[0]);
+    return;
+  }
+  aniso__pick_levels(t, p, B->radius2, pad, R->level[0], R->frac);
+  for (k = 0; k < pad; k++) R->level[1][k] = R->level[0][k] + (R->frac[k] > 0.0f);
+  for (k = 0; k < pad; k += ANISO__VD)
+    R->blended |= (aniso__pixels)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(R->frac + k), zero)) << k;
+  R->blended &= B->done;
+}
+
+/* Where the pixels of level m read, ANISO__VD at a time, as aniso__texel_centre and
+   aniso__bilinear_taps find it (the same operations, so the same values), wraps included
+   (aniso__bilinear_taps_simd); a pixel whose reads cross a border edge, or NEAREST's
+   across any edge, gets the scalar code's taps. */
+ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const aniso__params *p,
+                                              const aniso__chunk_arrays *B, int n, int m, aniso__isotropic_reads *R) {
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
   const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
   const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
-  int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, j, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
+  int nearest = p->filter == ANISO_FILTER_NEAREST, trilinear = p->filter == ANISO_FILTER_TRILINEAR, k, j;
   int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
-  /* level 0 under a minified footprint: neighbours read texels far apart, so the
-     reads are announced as soon as they are known (0.77x the time for NEAREST on the
-     bench scene); trilinear reads neighbouring texels and is 1.1x slower with it */
+  /* level 0 under a minified footprint: neighbours read texels far apart, so the reads are
+     announced as soon as they are known; not for trilinear, whose taps are neighbours */
   int sparse = !trilinear && numbered;
   double reach = nearest ? 0.0 : 1.0;
-  if (trilinear) { /* the levels (NEAREST and BILINEAR: level 0); those of pixels without a footprint are unused */
-    aniso__pick_levels(t, p, B->radius2, pad, level[0], frac);
-    for (k = 0; k < pad; k++) level[1][k] = level[0][k] + (frac[k] > 0.0f);
-    for (k = 0; k < pad; k += ANISO__VD)
-      blended |= (unsigned long long)aniso__md_bits(aniso__vd_gt(aniso__vd_load_float(frac + k), zero)) << k;
-    blended &= B->done;
-  } else {
-    memset(level[0], 0, sizeof level[0]);
-  }
-  for (m = 0; m < (blended ? 2 : 1); m++) {
-    for (k = 0; k < n; k += ANISO__VD) {
-      int slow;
-      aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
-      aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
-      if (trilinear) aniso__level_sides(t, level[m] + k, &w, &h, &iw, &ih);
-      /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
-         move nothing that lies inside, and the lanes far outside are the scalar code's) */
-      s = aniso__vd_period(s, p->wrap_u);
-      r = aniso__vd_period(r, p->wrap_v);
-      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
-      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
-      if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
-        aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
-        aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
-                                     aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(h, fr)));
-        /* texel (fs, fr) is number fr w + fs of its level (exact in double) */
-        aniso__vd_store_int(at[m] + k, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
-        slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
+  for (k = 0; k < n; k += ANISO__VD) {
+    int slow, *at = R->at[m] + k;
+    aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
+    aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
+    if (trilinear) aniso__level_sides(t, R->level[m] + k, &w, &h, &iw, &ih);
+    /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
+       move nothing that lies inside, and the lanes far outside are the scalar code's) */
+    s = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(s, p->wrap_u), w), half);
+    r = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(r, p->wrap_v), h), half);
+    if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
+      aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
+      aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
+                                   aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(h, fr)));
+      /* texel (fs, fr) is number fr w + fs of its level (exact in double) */
+      aniso__vd_store_int(at, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
+      slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
+    } else {
+      int apart;
+      slow = aniso__bilinear_taps_simd(p, s, r, w, h, iw, ih, numbered, at, ANISO__CHUNK, R->a[m] + k, R->b[m] + k,
+                                       &apart);
+      R->spread[m] |= (aniso__pixels)apart << k;
+    }
+    for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[j]);
+    slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
+    R->wrapped[m] |= (aniso__pixels)slow << k;
+    for (j = 0; slow && j < ANISO__VD; j++) {
+      const aniso__level *L = &t->level[R->level[m][k + j]];
+      aniso__texel_quad *tp = &R->taps[m][k + j];
+      if (!((slow >> j) & 1)) continue;
+      if (nearest) {
+        tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
       } else {
-        int apart;
-        slow = aniso__taps_simd(p, s, r, w, h, iw, ih, numbered,
-                                at[m] + k, ANISO__CHUNK, a[m] + k, b[m] + k, &apart);
-        spread[m] |= (unsigned long long)apart << k;
-      }
-      for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[m][k + j]);
-      slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
-      wrapped[m] |= (unsigned long long)slow << k;
-      for (j = 0; slow && j < ANISO__VD; j++) {
-        const aniso__level *L = &t->level[level[m][k + j]];
-        aniso__taps *tp = &taps[m][k + j];
-        if (!((slow >> j) & 1)) continue;
-        if (nearest) {
-          tp->at[0] = aniso__nearest_at(L, p, B->u[k + j], B->v[k + j]);
-        } else {
-          aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
-                               aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
-        }
+        aniso__bilinear_taps(L, p, aniso__texel_centre(B->u[k + j], L->w, p->wrap_u, reach),
+                             aniso__texel_centre(B->v[k + j], L->h, p->wrap_v, reach), tp);
       }
     }
   }
+}
+
+/* Pixel k's bilinear read on level m: its scalar taps where it wrapped, else its lanes'. */
+ANISO__INLINE aniso__v4 aniso__isotropic_bilinear(const aniso__level *L, const aniso__isotropic_reads *R, int m,
+                                                  int k) {
+  if ((R->wrapped[m] >> k) & 1u) return aniso__bilinear_value(L, &R->taps[m][k]);
+  return aniso__bilinear_numbered(L, R->at[m] + k, ANISO__CHUNK, R->a[m][k], R->b[m][k],
+                                  (int)((R->spread[m] >> k) & 1u));
+}
+
+/* NEAREST, BILINEAR and TRILINEAR in SIMD builds: the levels, where each pixel reads on
+   them, then the texels, pixel after pixel. */
+ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p,
+                                               const aniso__chunk_arrays *B, int n, float *out) {
+  aniso__isotropic_reads R;
+  int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  aniso__isotropic_levels(t, p, B, pad, &R);
+  for (m = 0; m < (R.blended ? 2 : 1); m++) aniso__isotropic_positions(t, p, B, n, m, &R);
   for (k = 0; k < n; k++) {
     aniso__v4 value;
-    const aniso__level *L = &t->level[level[0][k]];
+    const aniso__level *L = &t->level[R.level[0][k]];
     if (!((B->done >> k) & 1u)) continue;
-    if (nearest && ((wrapped[0] >> k) & 1u)) {
-      aniso__nearest_out(t, p, taps[0][k].at[0], out + 4 * k);
+    if (nearest && ((R.wrapped[0] >> k) & 1u)) {
+      aniso__nearest_out(t, p, R.taps[0][k].at[0], out + 4 * k);
       continue;
     }
-    if ((wrapped[0] >> k) & 1u) value = aniso__bilinear_value(L, &taps[0][k]);
-    else if (nearest) value = aniso__texel_at(L, 4 * (size_t)at[0][k]);
-    else value = aniso__bilinear_numbered(L, at[0] + k, ANISO__CHUNK, a[0][k], b[0][k], (int)((spread[0] >> k) & 1u));
-    if ((blended >> k) & 1u) {
-      const aniso__level *L1 = L + 1;
-      aniso__v4 next = (wrapped[1] >> k) & 1u ? aniso__bilinear_value(L1, &taps[1][k])
-                                               : aniso__bilinear_numbered(L1, at[1] + k, ANISO__CHUNK, a[1][k], b[1][k],
-                                                                          (int)((spread[1] >> k) & 1u));
-      value = aniso__v4_lerp(value, next, frac[k]);
-    }
+    value = nearest ? aniso__texel_at(L, 4 * (size_t)R.at[0][k]) : aniso__isotropic_bilinear(L, &R, 0, k);
+    if ((R.blended >> k) & 1u) value = aniso__v4_lerp(value, aniso__isotropic_bilinear(L + 1, &R, 1, k), R.frac[k]);
     aniso__store_linear(t, p, value, out + 4 * k);
   }
 }
@@ -5153,35 +5285,43 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
    first, so that float keeps their fraction. */
 ANISO__PRIVATE int aniso__trilinear_in_float(const aniso_texture *t) { return (double)t->w * t->h <= 16777216.0; }
 
+/* The storage a read is compiled for (a constant at each call): 16-bit, float, or any (the
+   baseline's, which the passes share: enumerators cannot take a pass's name). */
+#if !defined(ANISO__PASS)
+typedef enum aniso__texels_as { ANISO__TEXELS_ANY, ANISO__TEXELS_16, ANISO__TEXELS_FLOAT } aniso__texels_as;
+#endif
 
-/* Texel number at of level L; kind 1: 16-bit, 2: float, 0: any storage. */
-ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, int kind, int at) {
+/* Texel number at of level L, of storage as. */
+ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, aniso__texels_as as, int at) {
   size_t k = 4 * (size_t)at;
-  return kind == 1 ? aniso__v4_load16(L->texels16 + k) : kind == 2 ? aniso__v4_load(L->texels + k) : aniso__texel_at(L, k);
+  if (as == ANISO__TEXELS_16) return aniso__v4_load16(L->texels16 + k);
+  return as == ANISO__TEXELS_FLOAT ? aniso__v4_load(L->texels + k) : aniso__texel_at(L, k);
 }
 
 /* What aniso__trilinear_chunk found for its pixels: the levels (the second the first where
    a pixel reads one), texel numbers and weights of the eight taps (four a level), the
    weight of the border colour, and the pixels left to the scalar code. */
-typedef struct aniso__trilinear_taps {
+typedef struct aniso__trilinear_texels {
   int level[2][ANISO__CHUNK_VF], at[8][ANISO__CHUNK_VF];
   float weight[8][ANISO__CHUNK_VF], border[ANISO__CHUNK_VF];
-  unsigned long long scalar;
-} aniso__trilinear_taps;
+  aniso__pixels scalar;
+} aniso__trilinear_texels;
 
 /* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
-ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, int kind, const aniso__trilinear_taps *T, int first, int k) {
-  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, kind, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
+ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, aniso__texels_as as, const aniso__trilinear_texels *T,
+                                         int first, int k) {
+  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, as, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
   int j;
   for (j = first + 1; j < first + 4; j++)
-    r = aniso__v4_madd(aniso__texel_numbered(L, kind, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
+    r = aniso__v4_madd(aniso__texel_numbered(L, as, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
   return r;
 }
 
 /* The reads: four a level, the second level's only where it has a weight (the
    magnified pixels and the last level's have none). */
-ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                          const aniso__trilinear_taps *T, int kind, int bordered, float *out) {
+ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__chunk_arrays *B,
+                                          int n, const aniso__trilinear_texels *T, aniso__texels_as as, int bordered,
+                                          float *out) {
   int k;
   for (k = 0; k < n; k++) {
     const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
@@ -5193,44 +5333,32 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
       aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * k);
       continue;
     }
-    r = aniso__level_sum(L0, kind, T, 0, k);
-    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, kind, T, 4, k));
+    r = aniso__level_sum(L0, as, T, 0, k);
+    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, as, T, 4, k));
     if (bordered) r = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r);
     aniso__store_linear(t, p, r, out + 4 * k);
   }
 }
 
-/* TRILINEAR where aniso__trilinear_in_float: first in double, ANISO__VD pixels at a
-   time, the coordinates reduced to their period (as aniso__texel_centre) and the major
-   radii; then in float lanes the levels (aniso__pick_level's rule, aniso__vf_log2) and
-   where each level's bilinear reads (aniso__bilinear_taps' texels, wraps included), its
-   four weights multiplied out with the level's share, a tap beyond a border edge giving
-   its weight to the border colour; then the reads. A pixel with |u| or |v| of 2^30 or
-   more takes the scalar code, a radius beyond float's range (1e30, 1e-30) the scalar level. */
-ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p, const aniso__block *B, int n,
-                                               float *out) {
-  aniso__trilinear_taps T;
-  ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
-  ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
-  unsigned long long odd = 0u;
+/* TRILINEAR's first phase, in double, ANISO__VD pixels at a time: u and v reduced to their
+   period (as aniso__texel_centre) and radius2, into float (radius2 as 1 where float does
+   not hold it: those pixels are returned); T->scalar: the pixels with |u| or |v| of 2^30 or
+   more (the scalar code's). */
+ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, const aniso__chunk_arrays *B, int n,
+                                                    aniso__trilinear_texels *T, float *u, float *v, float *lod) {
   const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0);
   const aniso__vd reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
-  const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
-  const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
-  const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
-  int k, m, q, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
-  int all = (1 << ANISO__VD) - 1, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
-  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
-  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  T.scalar = 0u;
+  int k, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
+  int all = (1 << ANISO__VD) - 1;
+  aniso__pixels odd = 0u;
+  T->scalar = 0u;
   for (k = 0; k < pad; k += ANISO__VD) {
     aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), x = aniso__vd_load(B->radius2 + k);
     aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
                                    aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
     aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
-    T.scalar |= (unsigned long long)(~aniso__md_bits(near) & all) << k;
-    odd |= (unsigned long long)(~aniso__md_bits(normal) & all) << k;
+    T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
+    odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
     s = aniso__vd_select(near, s, dzero);
     r = aniso__vd_select(near, r, dzero);
     s = aniso__vd_period(s, p->wrap_u);
@@ -5240,20 +5368,23 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
     aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
   }
   for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
-  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped */
-    aniso__vf l = aniso__vf_madd(aniso__vf_log2(aniso__vf_load(lod + k)), half, bias); /* lod holds radius2 */
-    aniso__mf inside, last;
-    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
-    inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
-    last = aniso__vf_ge(l, top);
-    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
-    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
-  }
-  odd &= B->done; /* radius2 is not set where a pixel has no footprint */
-  for (k = 0; odd && k < n; k++)
-    if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
+  return odd;
+}
+
+/* Where each pixel's two levels read (aniso__bilinear_taps' texels, wraps included) and
+   their four weights each, multiplied out with the level's share, a tap beyond a border
+   edge giving its weight to the border colour: float lanes over padf pixels. */
+ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso__params *p, int padf, const float *lod,
+                                            const float *frac, const float *u, const float *v,
+                                            aniso__trilinear_texels *T) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
+  int k, m, q, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
+  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
   for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
-    aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k), uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
+    aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k);
+    aniso__vf uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
     aniso__vf to_border = zero;
     for (m = 0; m < 2; m++) {
       aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
@@ -5284,16 +5415,50 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
           to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
           wt[q] = aniso__vf_select(off, zero, wt[q]);
         }
-        aniso__vf_store_int(T.at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
-        aniso__vf_store(T.weight[4 * m + q] + k, wt[q]);
+        aniso__vf_store_int(T->at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
+        aniso__vf_store(T->weight[4 * m + q] + k, wt[q]);
       }
-      aniso__vf_store_int(T.level[m] + k, l);
+      aniso__vf_store_int(T->level[m] + k, l);
     }
-    aniso__vf_store(T.border + k, to_border);
+    aniso__vf_store(T->border + k, to_border);
   }
-  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_reads(t, p, B, n, &T, 1, bordered, out);
-  else if (t->storage == ANISO_STORAGE_RGBA32F) aniso__trilinear_reads(t, p, B, n, &T, 2, bordered, out);
-  else aniso__trilinear_reads(t, p, B, n, &T, 0, bordered, out);
+}
+
+/* TRILINEAR where aniso__trilinear_in_float: the coordinates and radii (in double), then in
+   float lanes the levels (aniso__pick_level's rule, aniso__vf_log2) and the taps, then the
+   reads. A pixel with |u| or |v| of 2^30 or more takes the scalar code, a radius beyond
+   float's range (1e30, 1e-30) the scalar level. */
+ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const aniso__params *p,
+                                               const aniso__chunk_arrays *B, int n, float *out) {
+  aniso__trilinear_texels T;
+  ANISO__ALIGNED float u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF], frac[ANISO__CHUNK_VF];
+  ANISO__ALIGNED float lod[ANISO__CHUNK_VF]; /* radius2, then the level */
+  aniso__pixels odd;
+  const aniso__vf zero = aniso__vf_set1(0.0f), half = aniso__vf_set1(0.5f);
+  const aniso__vf top = aniso__vf_set1((float)(t->levels - 1)), bias = aniso__vf_set1((float)p->lod_bias);
+  const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
+  int k, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
+  int bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
+  odd = aniso__trilinear_coords(p, B, n, &T, u, v, lod);
+  for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped */
+    aniso__vf l = aniso__vf_madd(aniso__vf_log2(aniso__vf_load(lod + k)), half, bias); /* lod holds radius2 */
+    aniso__mf inside, last;
+    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
+    inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
+    last = aniso__vf_ge(l, top);
+    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
+    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
+  }
+  odd &= B->done; /* radius2 is not set where a pixel has no footprint */
+  for (k = 0; odd && k < n; k++)
+    if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
+  aniso__trilinear_taps_of(t, p, padf, lod, frac, u, v, &T);
+  if (t->storage == ANISO_STORAGE_RGBA16)
+    aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_16, bordered, out);
+  else if (t->storage == ANISO_STORAGE_RGBA32F)
+    aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_FLOAT, bordered, out);
+  else
+    aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_ANY, bordered, out);
 }
 
 
@@ -5306,7 +5471,8 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
    weights and scaled: the probe positions in the level's texels are found once and
    stepped, as they stay within a few hundred texels of the centre. */
 ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, aniso__real u,
-                                           aniso__real v, aniso__real mu, aniso__real mv, const float *weight, float scale) {
+                                           aniso__real v, aniso__real mu, aniso__real mv, const float *weight,
+                                           float scale) {
   const aniso__level *L = &t->level[l];
   aniso__real ms = mu * (aniso__real)L->w, mt = mv * (aniso__real)L->h;
   aniso__real s = aniso__texel_centre(u, L->w, p->wrap_u, ANISO__R(0.5) * ANISO__FABS(ms) + 1);
@@ -5327,7 +5493,7 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
 /* The same in SIMD builds, in two steps that a chunk can also take for all its pixels
    at once (aniso__probe_chunk). First the taps of the n probes of level l, ANISO__VD at a
    time (the operations above and aniso__bilinear_taps', so the same values): tap q of
-   probe i at at[q * stride + i] (as aniso__taps_simd says in *spread, a bit a probe);
+   probe i at at[q * stride + i] (as aniso__bilinear_taps_simd says in *spread, a bit a probe);
    returns the probes left to the scalar taps (those across a border edge), a bit each. */
 ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, const aniso__params *p, int l, int n,
                                                     double u, double v, double mu, double mv, int *at, int stride,
@@ -5338,17 +5504,20 @@ ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, cons
   double s0 = aniso__texel_centre_inline(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
   double r0 = aniso__texel_centre_inline(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
   const aniso__vd half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(1.0 / (n + 1));
-  const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms), vmt = aniso__vd_set1(mt);
+  const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms),
+                  vmt = aniso__vd_set1(mt);
   const aniso__vd wd = aniso__vd_set1(L->w), hd = aniso__vd_set1(L->h);
   const aniso__vd iw = aniso__vd_set1(L->inv_w), ih = aniso__vd_set1(L->inv_h);
   int numbered = (double)t->w * t->h < INT_MAX, i;
   unsigned long long slow = 0u;
   *spread = 0u;
   for (i = 0; i < n; i += ANISO__VD) {
-    aniso__vd o = aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
+    aniso__vd o =
+        aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
     aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
     int apart;
-    slow |= (unsigned long long)aniso__taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i, b + i, &apart) << i;
+    slow |= (unsigned long long)aniso__bilinear_taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i,
+                                                          b + i, &apart) << i;
     *spread |= (unsigned long long)apart << i;
   }
   return n < 64 ? slow & ((1ull << n) - 1u) : slow;
@@ -5382,7 +5551,7 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const an
     aniso__v4 value;
     if ((slow >> i) & 1u) {
       double o = (double)(i + 1) * (1.0 / (n + 1)) - 0.5, ms = mu * L->w, mt = mv * L->h;
-      aniso__taps taps;
+      aniso__texel_quad taps;
       aniso__bilinear_taps(L, p, aniso__texel_centre(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0) + o * ms,
                            aniso__texel_centre(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0) + o * mt, &taps);
       value = aniso__bilinear_value(L, &taps);
@@ -5407,7 +5576,8 @@ ANISO__PRIVATE void aniso__bound_probe_line(const aniso_texture *t, aniso__plan 
   const aniso__level *L;
   aniso__real reach;
   while (pl->level < t->levels - 1 &&
-         ANISO__FABS(pl->mu) * (aniso__real)t->level[pl->level].w + ANISO__FABS(pl->mv) * (aniso__real)t->level[pl->level].h >
+         ANISO__FABS(pl->mu) * (aniso__real)t->level[pl->level].w +
+                 ANISO__FABS(pl->mv) * (aniso__real)t->level[pl->level].h >
              ANISO__R(ANISO__PROBE_REACH))
     pl->level++;
   if (pl->level < t->levels - 1) return;
@@ -5441,8 +5611,8 @@ ANISO__PRIVATE aniso__real aniso__plan_anisotropic(const aniso_texture *t, const
 
 /* The probes of a plan on its two levels, with the given weights. Weights of 1 and a
    scale of 1 / n give the GPU rule's mean, exactly as a sum and a division would. */
-ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl, aniso__real u,
-                                       aniso__real v, const float *weight, float scale) {
+ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
+                                       aniso__real u, aniso__real v, const float *weight, float scale) {
   int l = pl->level, n = pl->probes;
   aniso__v4 out;
   if (n == 0) return aniso__trilinear(t, p, l, pl->frac, u, v);
@@ -5465,12 +5635,10 @@ ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const
 /* EWA_FAST: trilinear probes one kept minor radius m apart along the major axis, at
    k m for |k m| < the major radius R, weighted by EWA's Gaussian of Q = (k m / R)^2,
    on the level of log2(1.22 m). A probe enters at the edge with weight 0, so the
-   filter is continuous as the ellipse turns or stretches. Measured on
-   tests/test_quality.c's scene against EWA (dB from the Gaussian truth; 2 m apart
-   takes about ANISOTROPIC's probe count): 2 m apart on log2(m) 34.9; 1.4 m on log2(1.22 m)
-   42.1; m apart on log2(m) 43.2, on log2(1.22 m) 43.9 (chosen), on log2(1.41 m) 43.5;
-   0.9 m apart 44.1; EWA itself 46.1. A single trilinear probe is no Gaussian: the
-   pixels of low anisotropy need the three probes that m apart gives them. */
+   filter is continuous as the ellipse turns or stretches. The spacing and the level are
+   the best of those tried on tests/test_quality.c's scene (docs/PERFORMANCE.md). A single
+   trilinear probe is no Gaussian: the pixels of low anisotropy need the three probes that
+   m apart gives them. */
 #define ANISO__FAST_LEVEL 1.5 /* the probes' radius^2 over m^2: 0.29 of a level coarser */
 ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const aniso__params *p,
                                            const aniso__footprint *fp, aniso__plan *pl) {
@@ -5489,7 +5657,8 @@ ANISO__PRIVATE aniso__real aniso__plan_ewa_fast(const aniso_texture *t, const an
   pl->probes = 2 * half + 1;
   pl->step2 = (float)(1 / (reach * reach));
   aniso__major_direction(fp, &ds, &dt);
-  pl->mu = (aniso__real)(2 * half + 2) * spacing * ds * ANISO__INV_W(t); /* probe i of n at (i / (n + 1) - 1/2) of this */
+  /* (mu, mv): probe i of n at (i / (n + 1) - 1/2) of it */
+  pl->mu = (aniso__real)(2 * half + 2) * spacing * ds * ANISO__INV_W(t);
   pl->mv = (aniso__real)(2 * half + 2) * spacing * dt * ANISO__INV_H(t);
   return minor2 * ANISO__R(ANISO__FAST_LEVEL);
 }
@@ -5558,8 +5727,9 @@ typedef struct aniso__probe_lines {
 /* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
    a time (the same operations, so the same plans), with aniso__major_direction in
    lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
-ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p, const aniso__block *B,
-                                            int pad, aniso__probe_lines *line, double *radius2) {
+ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p,
+                                            const aniso__chunk_arrays *B, int pad, aniso__probe_lines *line,
+                                            double *radius2) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
   const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
@@ -5587,7 +5757,8 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
       aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
       aniso__vd_store(radius2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
     } else {
-      aniso__vd kept = aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
+      aniso__vd kept =
+          aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
       aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
       aniso__md far = aniso__vd_gt(reach, cap);
       spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
@@ -5633,43 +5804,92 @@ typedef struct aniso__probe_group {
   float s[2][ANISO__VF], r[2][ANISO__VF]; /* the centre's offset from that texel */
   float ms[2][ANISO__VF], mt[2][ANISO__VF]; /* the line, in the level's texels */
   int level[2][ANISO__VF];
+  int lanes;  /* the lanes that have probes (bit j for lane j) */
+  int direct; /* the group's pixels left to aniso__filter */
+  int most;   /* the most probes of a lane */
+  int levels; /* 2 where a lane blends two levels, else 1 */
 } aniso__probe_group;
 
-/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans:
-   line, level and frac; coordinates u, v): returns the lanes that have probes (bit j
-   for lane j); *direct: the pixels left to aniso__filter; *most: the most probes of a
-   lane; *levels: 2 where a lane blends two levels. */
-ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_lines *line,
-                                         const int *level, const float *frac, const double *u, const double *v,
-                                         unsigned long long done, int first, int count, aniso__probe_group *G,
-                                         int *direct, int *most, int *levels) {
-  double cs[ANISO__VD], cr[ANISO__VD];
-  const double *gu = u + first, *gv = v + first, *mu = line->mu + first, *mv = line->mv + first;
-  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
-  const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
-  const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
-  const aniso__vd exact = aniso__vd_set1(16777216.0);
-  const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(frac + first), n = aniso__vf_load(line->probes + first);
-  int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
-  int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int mine = (int)((done >> first) & ((1ull << count) - 1u)), lanes, longest = 0, blends = 0, j, m;
-  lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
+/* A chunk's probe plans, as aniso__probe_chunk takes them: each pixel's line, level and
+   frac, its coordinates u and v, and the pixels with a footprint. */
+typedef struct aniso__probe_plans {
+  const aniso__probe_lines *line;
+  const int *level;
+  const float *frac;
+  const double *u, *v;
+  aniso__pixels done;
+} aniso__probe_plans;
+
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes: which have probes,
+   their levels, probe counts and blend weights. */
+ANISO__INLINE void aniso__probe_group_lanes(const aniso__params *p, const aniso__probe_plans *P, int first, int count,
+                                            aniso__probe_group *G) {
+  const aniso__probe_lines *line = P->line;
+  const aniso__vf unit = aniso__vf_set1(1.0f), f = aniso__vf_load(P->frac + first);
+  const aniso__vf n = aniso__vf_load(line->probes + first);
+  int mine = (int)((P->done >> first) & (((aniso__pixels)1 << count) - 1u)), longest = 0, blends = 0, j;
+  int lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
+  G->lanes = lanes;
+  G->direct = mine; /* less the lanes with probes, once they are known */
   for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
-    int in = (lanes >> j) & 1, blend = in && frac[first + j] > 0.0f;
-    G->level[0][j] = in ? level[first + j] : 0;
+    int in = (lanes >> j) & 1, blend = in && P->frac[first + j] > 0.0f;
+    G->level[0][j] = in ? P->level[first + j] : 0;
     G->level[1][j] = G->level[0][j] + blend;
     blends |= blend;
     longest = in && line->probes[first + j] > (float)longest ? (int)line->probes[first + j] : longest;
   }
-  *levels = 1 + blends;
+  G->levels = 1 + blends;
+  G->most = longest;
   aniso__vf_store(G->n, n);
   aniso__vf_store(G->step, aniso__vf_div(unit, aniso__vf_add(n, unit)));
-  aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n - 1) / 2 */
-  aniso__vf_store(G->step2, p->filter == ANISO_FILTER_EWA_FAST ? aniso__vf_load(line->step2 + first) : aniso__vf_set1(0.0f));
+  aniso__vf_store(G->half, aniso__vf_floor(aniso__vf_mul(aniso__vf_sub(n, unit), aniso__vf_set1(0.5f)))); /* (n-1)/2 */
+  aniso__vf_store(G->step2, p->filter == ANISO_FILTER_EWA_FAST ? aniso__vf_load(line->step2 + first)
+                                                                 : aniso__vf_set1(0.0f));
   aniso__vf_store(G->blend[0], aniso__vf_sub(unit, f));
   aniso__vf_store(G->blend[1], f);
-  for (m = 0; m < *levels; m++) {
-    int bounded = 0, outside, i;
+}
+
+/* The centres (s, r) of the lanes in outside (pixels k .. k + ANISO__VD - 1 of the chunk, on
+   levels level[]) from the scalar code, far outside, where clamp and border move them. */
+ANISO__INLINE void aniso__probe_centres_far(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
+                                            int k, const int *level, int outside, aniso__vd *s, aniso__vd *r) {
+  double cs[ANISO__VD], cr[ANISO__VD];
+  int i;
+  aniso__vd_store(cs, *s);
+  aniso__vd_store(cr, *r);
+  for (i = 0; i < ANISO__VD; i++) {
+    const aniso__level *L = &t->level[level[i]];
+    if (!((outside >> i) & 1)) continue;
+    cs[i] = aniso__texel_centre(P->u[k + i], L->w, p->wrap_u, 0.5 * fabs(P->line->mu[k + i] * L->w) + 1.0);
+    cr[i] = aniso__texel_centre(P->v[k + i], L->h, p->wrap_v, 0.5 * fabs(P->line->mv[k + i] * L->h) + 1.0);
+  }
+  *s = aniso__vd_load(cs);
+  *r = aniso__vd_load(cr);
+}
+
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans and
+   coordinates P; G's lanes, direct, most and levels say what it found), then on each
+   level the line in the level's texels, the texel of its centre and the centre's offset
+   from it (as aniso__texel_centre finds it); the lanes beyond the bounds (an offset past
+   float's reach, texel numbers not exact in float, the 1 x 1 level, NaN) lose their
+   probes, left to aniso__filter. */
+ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
+                                          int first, int count, aniso__probe_group *G) {
+  const double *gu = P->u + first, *gv = P->v + first, *mu = P->line->mu + first, *mv = P->line->mv + first;
+  const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
+  const aniso__vd reach = aniso__vd_set1(2.0 * ANISO__PROBE_OFFSET), back = aniso__vd_set1(-2.0 * ANISO__PROBE_OFFSET);
+  const aniso__vd exact = aniso__vd_set1(16777216.0);
+  int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
+  int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  int mine, lanes, levels, most, j, m;
+  aniso__probe_group_lanes(p, P, first, count, G);
+  lanes = G->lanes; /* locals, stored again below: the lanes' stores may alias G */
+  mine = G->direct;
+  most = G->most;
+  levels = G->levels;
+  for (m = 0; m < levels; m++) {
+    int bounded = 0, outside;
     for (j = 0; j < ANISO__VF; j += ANISO__VD) {
       aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), w, h, iw, ih, ms, mt, area, fs, fr;
       aniso__md in, ok;
@@ -5688,21 +5908,12 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
       s = aniso__vd_sub(aniso__vd_mul(s, w), half);
       r = aniso__vd_sub(aniso__vd_mul(r, h), half);
       /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
-      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near), aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
-                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near), aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
+      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near),
+                                       aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
+                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near),
+                                       aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
       outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
-      if (outside) { /* far outside: the scalar code */
-        aniso__vd_store(cs, s);
-        aniso__vd_store(cr, r);
-        for (i = 0; i < ANISO__VD; i++) {
-          const aniso__level *L = &t->level[G->level[m][j + i]];
-          if (!((outside >> i) & 1)) continue;
-          cs[i] = aniso__texel_centre(gu[j + i], L->w, p->wrap_u, 0.5 * fabs(mu[j + i] * L->w) + 1.0);
-          cr[i] = aniso__texel_centre(gv[j + i], L->h, p->wrap_v, 0.5 * fabs(mv[j + i] * L->h) + 1.0);
-        }
-        s = aniso__vd_load(cs);
-        r = aniso__vd_load(cr);
-      }
+      if (outside) aniso__probe_centres_far(t, p, P, first + j, G->level[m] + j, outside, &s, &r);
       fs = aniso__vd_floor(s); /* split into the texel and the offset */
       fr = aniso__vd_floor(r);
       aniso__vd_store_float(G->i[m] + j, fs);
@@ -5723,9 +5934,10 @@ ANISO__PRIVATE int aniso__probe_group_of(const aniso_texture *t, const aniso__pa
         lanes &= ~(1 << j);
       }
   }
-  *direct = mine & ~lanes;
-  *most = longest;
-  return lanes;
+  G->direct = mine & ~lanes;
+  G->lanes = lanes;
+  G->most = most;
+  G->levels = levels;
 }
 
 
@@ -5746,12 +5958,14 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
     int live = aniso__mf_bits(active);
     if (fast) {
       aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half));
-      c = aniso__vf_select(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))), zero);
+      c = aniso__vf_select(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))),
+                           zero);
       *gauss = aniso__vf_add(*gauss, c);
     }
     for (m = 0; m < levels; m++) {
       int (*tap)[ANISO__VF] = at[q * levels + m];
-      aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]), cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
+      aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]),
+                cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
       aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
       aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
       aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
@@ -5862,11 +6076,10 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int s
 
 /* The chunk's pixels with probes, group by group; returns those left to aniso__filter,
    their plans made (the caller filters them, so that its frame is not under this one). */
-ANISO__OUT_OF_LINE unsigned long long aniso__probe_chunk(const aniso_texture *t, const aniso__params *p,
-                                                         const aniso__probe_lines *line, const int *level,
-                                                         const float *frac, const double *u, const double *v,
-                                                         unsigned long long done, int n, aniso__plan *plan, float *out) {
-  unsigned long long left = 0u;
+ANISO__OUT_OF_LINE aniso__pixels aniso__probe_chunk(const aniso_texture *t, const aniso__params *p,
+                                                    const aniso__probe_plans *P, int n, aniso__plan *plan, float *out) {
+  const aniso__probe_lines *line = P->line;
+  aniso__pixels left = 0u;
   int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
   float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
   aniso__probe_group G;
@@ -5875,7 +6088,11 @@ ANISO__OUT_OF_LINE unsigned long long aniso__probe_chunk(const aniso_texture *t,
   for (group = 0; group < n; group += ANISO__VF) {
     int count = n - group < ANISO__VF ? n - group : ANISO__VF, direct, most, levels, lanes, first, batch;
     aniso__vf gauss = aniso__vf_set1(0.0f);
-    lanes = aniso__probe_group_of(t, p, line, level, frac, u, v, done, group, count, &G, &direct, &most, &levels);
+    aniso__probe_group_of(t, p, P, group, count, &G);
+    lanes = G.lanes;
+    direct = G.direct;
+    most = G.most;
+    levels = G.levels;
     /* as many probes a batch whatever the group's levels: a pixel's sums, cut by batch,
        do not depend on its neighbours (test_determinism: rows shaded in pieces) */
     batch = ANISO__PROBE_SLOTS / 2;
@@ -5905,8 +6122,8 @@ ANISO__OUT_OF_LINE unsigned long long aniso__probe_chunk(const aniso_texture *t,
         pl->mu = line->mu[k];
         pl->mv = line->mv[k];
         pl->step2 = line->step2[k];
-        aniso__plan_finish(t, p, pl, level[k], frac[k]);
-        left |= 1ull << k;
+        aniso__plan_finish(t, p, pl, P->level[k], P->frac[k]);
+        left |= (aniso__pixels)1 << k;
       }
     }
   }
@@ -6366,10 +6583,9 @@ ANISO__PRIVATE aniso__real aniso__plan_start(const aniso_texture *t, const aniso
   return 0;
 }
 
-/* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). Only
-   TRILINEAR and the filters after it come here, but without the test gcc -O3 laid out
-   the SIMD spans so that NEAREST to TRILINEAR took 2-3 % longer (make bench-ab, also
-   with each frame in a fresh process: 1.02-1.03 in two runs of 9 and 11 rounds). */
+/* The rest of a plan on the levels picked (NEAREST and BILINEAR: level 0). Only TRILINEAR
+   and the filters after it come here; the test keeps gcc -O3's layout of the SIMD spans
+   good for NEAREST to TRILINEAR. */
 ANISO__PRIVATE void aniso__plan_finish(const aniso_texture *t, const aniso__params *p, aniso__plan *pl, int level,
                                        float frac) {
   pl->level = p->filter <= ANISO_FILTER_BILINEAR ? 0 : level;
@@ -6414,15 +6630,14 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
 }
 
 /* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
-ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v, aniso__real A,
-                                   aniso__real B, aniso__real C, aniso__real F, float out[4]) {
+ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
+                                   aniso__real A, aniso__real B, aniso__real C, aniso__real F, float out[4]) {
   aniso__footprint fp;
   aniso__plan pl;
   aniso__params q;
-  if (p->mag >= 0 && aniso__magnified(t, p, A, B, C, F)) { /* the mag filter: NEAREST or BILINEAR */
+  if (p->mag != p->filter && aniso__magnified(t, p, A, B, C, F)) { /* the mag filter: NEAREST or BILINEAR */
     q = *p;
-    q.filter = q.mag;
-    q.mag = -1;
+    q.filter = q.mag; /* and no mag filter */
     p = &q;
   }
   if (!aniso__prepare(t, p, u, v, A, B, C, F, &fp)) return 0;
@@ -6454,8 +6669,8 @@ ANISODEF void aniso_sample(const aniso_texture *t, const aniso_sampler *s, float
 
 /* The sRGB byte of linear x, exactly rounded: how many thresholds lie at or below x.
    Scalar builds: aniso__srgb_byte_of takes the byte at the start of x's bucket from a
-   table, then two comparisons, in integers and for the colour only (a Cortex-M4F's
-   NEAREST frame with sRGB bytes: 527 instructions a pixel, 695 with the guess in float).
+   table, then two comparisons, in integers and for the colour only (cheaper than a guess
+   in float on a Cortex-M4F).
    SIMD builds encode in lanes (aniso__encode_rgba8 below): 255 s(x) from a polynomial in
    sqrt(x) to within 0.008 (s: the sRGB encoding) gives the byte, but within 0.008 of a
    half, where one comparison with the threshold of the byte or one less settles it.
@@ -6507,8 +6722,8 @@ static const float aniso__linear_level6[63] = {
    top 6 mantissa bits); its entry is the byte at its start. A bucket holds at most two
    thresholds (1.31 bytes wide at most, just above 0.5), so two comparisons settle the
    byte; below 2^-13 < threshold[0] it is 0. tests/test_simd.c rebuilds the table from
-   the thresholds and checks both. 7 bits would save a comparison (13 instructions a
-   NEAREST pixel on a Cortex-M4F) for 832 more bytes of flash. */
+   the thresholds and checks both. 7 bits would save a comparison for 832 more bytes of
+   flash. */
 static const unsigned char aniso__srgb_bucket[13 << 6] = {
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
     1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
@@ -6639,7 +6854,8 @@ ANISO__INLINE unsigned aniso__code565(float x, int srgb, int n) {
 /* One pixel's RGB565 value from linear r. */
 ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
   int srgb = flags & ANISO_RGB565_SRGB;
-  unsigned v = aniso__code565(r[0], srgb, 31) << 11 | aniso__code565(r[1], srgb, 63) << 5 | aniso__code565(r[2], srgb, 31);
+  unsigned v =
+      aniso__code565(r[0], srgb, 31) << 11 | aniso__code565(r[1], srgb, 63) << 5 | aniso__code565(r[2], srgb, 31);
   if (flags & ANISO_RGB565_SWAP) v = (v >> 8 | v << 8) & 0xffffu;
   return (unsigned short)v;
 }
@@ -6864,13 +7080,13 @@ ANISO__PRIVATE void aniso__nearest_encoded(const aniso_texture *t, const aniso__
 #endif
 
 #if defined(ANISO__SIMD)
-/* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own block, so
+/* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own arrays, so
    that the plans of the filters after TRILINEAR (10 KB of stack) are never under NEAREST
    to TRILINEAR's chunk code: NEAREST to TRILINEAR straight from the footprints, */
 ANISO__OUT_OF_LINE aniso__pixels aniso__isotropic_filter(const aniso_texture *t, const aniso__params *p,
                                                          const aniso__coords *src, int n, const aniso_ellipse *e,
                                                          float *out) {
-  aniso__block B;
+  aniso__chunk_arrays B;
   aniso_ellipse own[ANISO__CHUNK];
   if (!aniso__footprints_simd(src, t, n, e, p->filter, &B)) { /* lean, a pixel outside the valid range */
     aniso__chunk_ellipses(src->cache, src->y, src->x, n, own);
@@ -6887,13 +7103,13 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__isotropic_filter(const aniso_texture *t,
 ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, const aniso__params *p,
                                                        const aniso__coords *src, int n, const aniso_ellipse *e,
                                                        float *out) {
-  aniso__block B;
+  aniso__chunk_arrays B;
   aniso__plan plan[ANISO__CHUNK];
   aniso__probe_lines line;
   double *radius2 = B.radius2;
   float frac[ANISO__CHUNK_VF];
   int level[ANISO__CHUNK], pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, k;
-  unsigned long long done;
+  aniso__pixels done;
   aniso__footprints_simd(src, t, n, e, p->filter, &B);
   done = B.done;
   if (!done) return 0u;
@@ -6902,7 +7118,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     for (k = 0; k < pad; k++) {
       aniso__footprint fp;
       if (!((done >> k) & 1u)) continue;
-      aniso__block_footprint(&B, k, &fp);
+      aniso__chunk_footprint(&B, k, &fp);
       radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
     }
   } else {
@@ -6914,10 +7130,18 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     B.u[k] = B.v[k] = 0.0;
   }
   if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST; the pixels it leaves after it, off its stack */
-    unsigned long long left = aniso__probe_chunk(t, p, &line, level, frac, B.u, B.v, done, n, plan, out);
+    aniso__probe_plans plans;
+    aniso__pixels left;
+    plans.line = &line;
+    plans.level = level;
+    plans.frac = frac;
+    plans.u = B.u;
+    plans.v = B.v;
+    plans.done = done;
+    left = aniso__probe_chunk(t, p, &plans, n, plan, out);
     for (k = 0; k < n; k++)
       if ((left >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
-    return (aniso__pixels)done;
+    return done;
   }
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
@@ -6933,48 +7157,47 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
    pixel: each pass is a short loop of independent iterations whose divisions and
    square roots overlap, where one pixel's whole chain was too long for the processor
    to overlap two pixels. */
-ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
-                                                      const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
-  int k;
 #if defined(ANISO__SIMD)
+ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
+                                                 const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
+  int k;
   for (k = 0; e && k < n && !(e[k].F > 0.0f); k++) {}
   if (k == n) return 0u; /* no ellipse (a chunk of sky): no footprint either */
   return p->filter <= ANISO_FILTER_TRILINEAR ? aniso__isotropic_filter(t, p, src, n, e, out)
                                              : aniso__planned_filter(t, p, src, n, e, out);
+}
 #else
+ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
+                                                 const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
+  const int plan_as_found = ANISO__FLOAT_ONLY_OR(1, 0); /* a chunk's footprints are 512 bytes of a 4 KB stack there */
   aniso__pixels done = 0u;
   aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], dn;
+  int k;
   if (p->filter <= ANISO_FILTER_TRILINEAR) return aniso__lean_chunk(t, p, src, n, e, out);
   for (k = 0; k < n; k++) {
     int mapped = (!src->map || e[k].F > 0.0f) && aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn);
     done |= (aniso__pixels)mapped << k;
   }
-  /* the footprints of every pixel, then their levels, then the texel reads; float-only
-     builds plan each footprint as it is found (a chunk's footprints are 512 bytes of a
-     4 KB stack there), the others in passes (x86 scalar: TRILINEAR and EWA 1.08x slower
-     fused: the divisions of a pass overlap) */
+  /* the footprints of every pixel, then their plans (float-only builds: each footprint's
+     plan as it is found), then the texel reads: the divisions of a pass overlap */
   for (k = 0; k < n; k++) {
     aniso__footprint *f = &fp[ANISO__FLOAT_ONLY_OR(0, k)];
     if (!((done >> k) & 1u)) continue;
     if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C,
                         (aniso__real)e[k].F, f))
       done &= ~((aniso__pixels)1 << k);
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-    else
+    else if (plan_as_found)
       aniso__plan_of(t, p, f, &plan[k]);
-#endif
   }
-#if !defined(ANISO_FLOAT_ONLY_ACTIVE)
-  for (k = 0; k < n; k++)
+  for (k = 0; !plan_as_found && k < n; k++)
     if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
-#endif
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
   return done;
-#endif
 }
+#endif
 
 /* aniso__filter_chunk with the sampler's mag filter, which the callers take once a
    chunk where there is one (nothing per pixel without): the magnified pixels through
@@ -6992,7 +7215,7 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
   for (k = 0; k < n; k++)
     if (aniso__magnified(t, p, (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C, (aniso__real)e[k].F))
       mag |= (aniso__pixels)1 << k;
-  q.mag = -1;
+  q.mag = q.filter; /* none: each pass is one filter */
   if (mag == 0u) return aniso__filter_chunk(t, &q, src, n, e, out);
   for (k = 0; k < n; k++) {
     part[k] = e[k];
@@ -7003,16 +7226,16 @@ ANISO__PRIVATE aniso__pixels aniso__mag_chunk(const aniso_texture *t, const anis
     part[k] = e[k];
     if (!((mag >> k) & 1u)) part[k].F = 0.0f;
   }
-  q.filter = p->mag;
+  q.filter = q.mag = p->mag;
   return done | aniso__filter_chunk(t, &q, src, n, part, out);
 }
 
 /* Every chunk of pixels: the filter, or with a mag filter aniso__mag_chunk; then the
-   channels of a huge border mapped back (a pass of their own, off the pixels' path:
-   tested per pixel, it cost NEAREST to TRILINEAR 3-4 %). */
-ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src, int n,
-                                          const aniso_ellipse *e, float *out) {
-  aniso__pixels done = p->mag >= 0 ? aniso__mag_chunk(t, p, src, n, e, out) : aniso__filter_chunk(t, p, src, n, e, out);
+   channels of a huge border mapped back (a pass of their own, off the pixels' path). */
+ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                          int n, const aniso_ellipse *e, float *out) {
+  aniso__pixels done =
+      p->mag != p->filter ? aniso__mag_chunk(t, p, src, n, e, out) : aniso__filter_chunk(t, p, src, n, e, out);
   int k;
   if (p->huge_border)
     for (k = 0; k < n; k++)
@@ -7025,7 +7248,8 @@ ANISO__PRIVATE aniso__pixels aniso__chunk(const aniso_texture *t, const aniso__p
 ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const aniso__params *p,
                                                 const aniso__coords *src, int n, float *out) {
   aniso_ellipse e[ANISO__CHUNK];
-  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag < 0) return aniso__chunk(t, p, src, n, NULL, out); /* lean */
+  if (p->filter <= ANISO_FILTER_BILINEAR && p->mag == p->filter)
+    return aniso__chunk(t, p, src, n, NULL, out); /* lean */
   aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
   return aniso__chunk(t, p, src, n, e, out);
 }
@@ -7068,7 +7292,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     aniso__pixels done;
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
-    if (!out_f && p.filter == ANISO_FILTER_NEAREST && p.mag < 0 && !p.huge_border) {
+    if (!out_f && p.filter == ANISO_FILTER_NEAREST && p.mag == p.filter && !p.huge_border) {
       aniso__nearest_encoded(t, &p, &src, n, threshold, flags, out_8 ? out_8 + 4 * (x - x0) : NULL,
                              out_565 ? out_565 + (x - x0) : NULL);
       continue;
@@ -7310,7 +7534,8 @@ ANISO__PRIVATE aniso_method aniso__choose_measure(const aniso_method *cand, int 
   /* Per pixel: the time measured on the hot strip, plus the memory traffic of a
      full-size per-pixel cache, which the strip cannot show. */
   for (k = 0; k < m && rounds > 0; k++)
-    spent[k] = spent[k] / ((double)rounds * sw * sh) + 1e-9 * (double)aniso__choose_traffic_ns(built[k], precision, w, h);
+    spent[k] =
+        spent[k] / ((double)rounds * sw * sh) + 1e-9 * (double)aniso__choose_traffic_ns(built[k], precision, w, h);
   for (k = 1; k < m; k++)
     if (spent[k] < spent[best]) best = k;
   for (k = 0; k < m; k++) aniso_cache_free(&caches[k]);
