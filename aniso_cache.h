@@ -2525,7 +2525,9 @@ ANISO__INLINE aniso__v4 aniso__v4_max(aniso__v4 a, aniso__v4 b) { return _mm_max
 #if defined(ANISO__FMA)
 ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return _mm_fmadd_ps(a, b, c); }
 #else
-ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { return _mm_add_ps(_mm_mul_ps(a, b), c); }
+ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) {
+  return _mm_add_ps(_mm_mul_ps(a, b), c);
+}
 #endif
 #elif defined(ANISO__NEON)
 typedef float32x4_t aniso__v4;
@@ -2544,10 +2546,9 @@ ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { 
 #endif
 #else
 /* Four floats; where the target has no vectors of four floats (Cortex-M: neither SSE
-   nor NEON), gcc unrolls the lanes first, else its structs stayed on the stack
-   (arm-none-eabi-gcc 12 -O2: 0.9 KB a bilinear call, every texel blend through memory);
-   elsewhere the loops are left to its vectorizer (x86 scalar builds: TRILINEAR 1.27x
-   slower unrolled). */
+   nor NEON), gcc unrolls the lanes first, else its structs stay on the stack (every
+   texel blend through memory); elsewhere the loops are left to its vectorizer, which
+   does better than the unrolled code (docs/PERFORMANCE.md). */
 #if !defined(__SSE__) && !defined(__ARM_NEON) && defined(__GNUC__) && !defined(__clang__)
 #define ANISO__UNROLL4 _Pragma("GCC unroll 4")
 #else
@@ -2626,10 +2627,16 @@ ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return (aniso_
 ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return (aniso__md)(a | b); }
 ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return _mm512_min_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm512_max_pd(a, b); }
-ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm512_mask_blend_pd(m, b, a); }
+ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
+  return _mm512_mask_blend_pd(m, b, a);
+}
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
-ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
-ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm256_storeu_si256((__m256i *)(void *)o, _mm512_cvttpd_epi32(a)); }
+ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) {
+  return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+}
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) {
+  _mm256_storeu_si256((__m256i *)(void *)o, _mm512_cvttpd_epi32(a));
+}
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm256_storeu_ps(o, _mm512_cvtpd_ps(a)); }
 ANISO__INLINE aniso__vd aniso__vd_split(aniso__vd a, aniso__vd *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
   *e = _mm512_getexp_pd(a);
@@ -2661,13 +2668,16 @@ ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm256_
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm256_blendv_pd(b, a, m); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm256_floor_pd(a); }
-ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm_storeu_si128((__m128i *)(void *)o, _mm256_cvttpd_epi32(a)); }
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) {
+  _mm_storeu_si128((__m128i *)(void *)o, _mm256_cvttpd_epi32(a));
+}
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm_storeu_ps(o, _mm256_cvtpd_ps(a)); }
 ANISO__INLINE aniso__vd aniso__vd_split(aniso__vd a, aniso__vd *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
   __m256i bits = _mm256_castpd_si256(a);
   /* the biased exponent as the low bits of 2^52's double, then 2^52 + 1023 off */
-  *e = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(0x4330000000000000))),
-                     _mm256_set1_pd(4503599627371519.0));
+  *e = _mm256_sub_pd(
+      _mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(0x4330000000000000))),
+      _mm256_set1_pd(4503599627371519.0));
   return _mm256_castsi256_pd(_mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi64x(0x000fffffffffffff)),
                                              _mm256_set1_epi64x(0x3ff0000000000000)));
 }
@@ -2711,7 +2721,9 @@ ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { /* exact where |a| < 2^31
   aniso__vd t = _mm_cvtepi32_pd(_mm_cvttpd_epi32(a));
   return _mm_sub_pd(t, _mm_and_pd(_mm_cmpgt_pd(t, a), _mm_set1_pd(1.0)));
 }
-ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { _mm_storel_epi64((__m128i *)(void *)o, _mm_cvttpd_epi32(a)); }
+ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) {
+  _mm_storel_epi64((__m128i *)(void *)o, _mm_cvttpd_epi32(a));
+}
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm_storel_pi((__m64 *)(void *)o, _mm_cvtpd_ps(a)); }
 #elif defined(ANISO__NEON)
 #define ANISO__VD 2
@@ -2826,11 +2838,15 @@ ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) {
 #endif
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm512_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
-ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) {
+  return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+}
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return (aniso__mf)(a & b); }
-ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm512_mask_blend_ps(m, b, a); }
+ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
+  return _mm512_mask_blend_ps(m, b, a);
+}
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return (int)m; }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm512_storeu_si512((void *)o, _mm512_cvttps_epi32(a)); }
 ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
@@ -2959,7 +2975,9 @@ ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm256_
 #if defined(ANISO__FMA)
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm256_fmadd_ps(a, b, c); }
 #else
-ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return _mm256_add_ps(_mm256_mul_ps(a, b), c); }
+ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) {
+  return _mm256_add_ps(_mm256_mul_ps(a, b), c);
+}
 #endif
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm256_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm256_max_ps(a, b); }
@@ -2969,7 +2987,9 @@ ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm256_c
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm256_and_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm256_blendv_ps(b, a, m); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm256_movemask_ps(m); }
-ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm256_storeu_si256((__m256i *)(void *)o, _mm256_cvttps_epi32(a)); }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) {
+  _mm256_storeu_si256((__m256i *)(void *)o, _mm256_cvttps_epi32(a));
+}
 ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
   __m256d ab0 = _mm256_castps_pd(_mm256_unpacklo_ps(a, b)), ab1 = _mm256_castps_pd(_mm256_unpackhi_ps(a, b));
   __m256d cd0 = _mm256_castps_pd(_mm256_unpacklo_ps(c, d)), cd1 = _mm256_castps_pd(_mm256_unpackhi_ps(c, d));
@@ -2985,7 +3005,8 @@ ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return _mm256_o
 ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
   __m256i bits = _mm256_castps_si256(a);
   *e = _mm256_cvtepi32_ps(_mm256_sub_epi32(_mm256_srli_epi32(bits, 23), _mm256_set1_epi32(127)));
-  return _mm256_castsi256_ps(_mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(0x3f800000)));
+  return _mm256_castsi256_ps(
+      _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(0x3f800000)));
 }
 ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /* table[a's mantissa bits 22-19] */
   __m256 lo = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(_mm256_loadu_pd(table))),
@@ -3110,7 +3131,9 @@ ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) 
   return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
 }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm_movemask_ps(m); }
-ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm_storeu_si128((__m128i *)(void *)o, _mm_cvttps_epi32(a)); }
+ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) {
+  _mm_storeu_si128((__m128i *)(void *)o, _mm_cvttps_epi32(a));
+}
 ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
   __m128d ab0 = _mm_castps_pd(_mm_unpacklo_ps(a, b)), ab1 = _mm_castps_pd(_mm_unpackhi_ps(a, b));
   __m128d cd0 = _mm_castps_pd(_mm_unpacklo_ps(c, d)), cd1 = _mm_castps_pd(_mm_unpackhi_ps(c, d));
@@ -4463,8 +4486,9 @@ ANISO__PRIVATE void aniso__chunk_ellipses(const aniso_cache *c, int y, int x, in
     for (; j + ANISO__VF <= n; j += ANISO__VF) {
       aniso__vd at0 = aniso__vd_add(aniso__vd_load(step), aniso__vd_set1((double)(col + j)));
       aniso__vd at1 = aniso__vd_add(at0, aniso__vd_set1((double)ANISO__VD)); /* Dn along the row in double */
-      aniso__vf dn = aniso__vf_of_vd(aniso__vd_add(aniso__vd_set1(r.dn.at0), aniso__vd_mul(aniso__vd_set1(r.dn.step), at0)),
-                                     aniso__vd_add(aniso__vd_set1(r.dn.at0), aniso__vd_mul(aniso__vd_set1(r.dn.step), at1)));
+      aniso__vf dn =
+          aniso__vf_of_vd(aniso__vd_add(aniso__vd_set1(r.dn.at0), aniso__vd_mul(aniso__vd_set1(r.dn.step), at0)),
+                          aniso__vd_add(aniso__vd_set1(r.dn.at0), aniso__vd_mul(aniso__vd_set1(r.dn.step), at1)));
       aniso__vf t, t2, t4, q, A, B, C, F;
       aniso__mf ok;
       t = aniso__vf_div(one, dn);
@@ -5090,19 +5114,21 @@ ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__
   return aniso__lean_bilinear(L, p, aniso__lean_mask(L->w, p->wrap_u), aniso__lean_mask(L->h, p->wrap_v), u, v);
 }
 
-/* The lean path's filters (THE LEAN PATH at the top), out in linear units from the coordinates alone (no
-   plan; for NEAREST and BILINEAR no footprint either): filter (a constant where inlined)
-   NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
-   NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
-   (its levels picked as aniso__plan_of picks them). */
+/* NEAREST's offset on the lean path, as aniso__nearest_at's: by the masks where both sides have one. */
 ANISO__INLINE size_t aniso__lean_nearest_at(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
-                                            aniso__real u, aniso__real v) { /* NEAREST's offset, as aniso__nearest_at's */
+                                            aniso__real u, aniso__real v) {
   const aniso__real far = ANISO__R(4194304.0);
   aniso__real s = u * (aniso__real)L->w, q = v * (aniso__real)L->h;
   return (mask_w | mask_h) >= 0 && ANISO__FABS(s) < far && ANISO__FABS(q) < far
              ? ((size_t)(aniso__ifloor(q) & mask_h) * (size_t)L->w + (size_t)(aniso__ifloor(s) & mask_w)) * 4
              : aniso__nearest_at(L, p, u, v);
 }
+
+/* The lean path's filters (THE LEAN PATH at the top), out in linear units from the coordinates alone (no
+   plan; for NEAREST and BILINEAR no footprint either): filter (a constant where inlined)
+   NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
+   NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
+   (its levels picked as aniso__plan_of picks them). */
 ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, aniso_filter filter, int mask_w,
                                       int mask_h, int l, float frac, aniso__real u, aniso__real v, float *out) {
   const aniso__level *L = &t->level[0];
@@ -5446,7 +5472,8 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
     l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
     inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
     last = aniso__vf_ge(l, top);
-    aniso__vf_store(frac + k, aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
+    aniso__vf_store(frac + k,
+                    aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
     aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
   }
   odd &= B->done; /* radius2 is not set where a pixel has no footprint */
@@ -6042,8 +6069,8 @@ ANISO__INLINE aniso__v4 aniso__probe_quad_sum(const aniso__vf *quad) {
 
 /* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
    to *sum; both levels of a probe in one loop (a loop's end is a branch mispredicted
-   about once a pixel: 0.91x the time for ANISOTROPIC, 0.87x for EWA_FAST, than a loop
-   a level). sixteen and spread are constants at each call. */
+   about once a pixel, so one loop rather than one a level). sixteen and spread are
+   constants at each call. */
 ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int spread, const aniso__probe_group *G,
                                       int lane, int first, int end, int levels, int (*at)[4][ANISO__VF],
                                       float (*wt)[4 * ANISO__VF], aniso__v4 *sum) {
@@ -6071,7 +6098,8 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int s
     return;
   }
   for (k = 0; k < 2; k++)
-    *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__v4_add(part[k][0], part[k][2]), aniso__v4_add(part[k][1], part[k][3])));
+    *sum = aniso__v4_add(*sum,
+                         aniso__v4_add(aniso__v4_add(part[k][0], part[k][2]), aniso__v4_add(part[k][1], part[k][3])));
 }
 
 /* The chunk's pixels with probes, group by group; returns those left to aniso__filter,
@@ -6168,8 +6196,7 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
    their weights, the weights into sum: Q stepped incrementally (Q += dQ, dQ += 2A:
    Heckbert 1989, as in Mesa's softpipe), each weight read from the table. Q stays
    within [0, 1] up to rounding; the index is clamped all the same. Inlined, so that the
-   sums stay in registers from one run to the next (EWA 0.93x the time of the called run
-   on the bench scene, native and SSE2 builds, 7 interleaved rounds). */
+   sums stay in registers from one run to the next. */
 #define ANISO__EWA_RUN(texels, load)                                                            \
   for (k = 0; k < n; k++) {                                                                     \
     int bin = (int)(Q * (float)ANISO__EWA_TABLE);                                               \
@@ -6181,8 +6208,8 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
   }
 #define ANISO__EWA_565(at) aniso__texel565(L, (size_t)(at)) /* the packed storages: offsets from 0 */
 #define ANISO__EWA_8(at) aniso__texel8(L, (size_t)(at))
-/* The packed storages' runs, called: inlined beside the others, they made the walk 1.10x
-   slower for the float and 16-bit storages (make bench-ab, native). */
+/* The packed storages' runs, called: inlined beside the others, they slowed the walk of
+   the float and 16-bit storages (their code grew around it). */
 ANISO__PRIVATE void aniso__ewa_run_packed(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n, float *q,
                                           float *dq, float ddq, const float *table, aniso__v4 *acc, float *sum) {
   float Q = *q, dQ = *dq, w = *sum;
@@ -6264,8 +6291,8 @@ typedef struct aniso__ewa_frame {
   int io, in, k0, k1;
   float of, nf;           /* the centre's offsets from texel (in, io) */
 } aniso__ewa_frame;
-ANISO__PRIVATE void aniso__ewa_frame_of(const aniso_texture *t, const aniso__params *p, int l, const aniso__ewa_shape *e,
-                                        aniso__real u, aniso__real v, aniso__ewa_frame *f) {
+ANISO__PRIVATE void aniso__ewa_frame_of(const aniso_texture *t, const aniso__params *p, int l,
+                                        const aniso__ewa_shape *e, aniso__real u, aniso__real v, aniso__ewa_frame *f) {
   const aniso__level *L = &t->level[l];
   aniso__real s = aniso__texel_centre_inline(u, L->w, p->wrap_u, e->rs);
   aniso__real r = aniso__texel_centre_inline(v, L->h, p->wrap_v, e->rt);
@@ -6363,7 +6390,8 @@ typedef struct aniso__ewa_list {
 ANISO__INLINE aniso__vi aniso__ewa_wrap(aniso__vi p, int n, float inv, aniso_wrap mode, aniso__mf *off) {
   aniso__vf x, next;
   aniso__mf off_next;
-  aniso__vf_wrap2(aniso__vi_float(p), aniso__vf_set1((float)n), aniso__vf_set1(inv), mode, 0, &x, &next, off, &off_next);
+  aniso__vf_wrap2(aniso__vi_float(p), aniso__vf_set1((float)n), aniso__vf_set1(inv), mode, 0, &x, &next, off,
+                  &off_next);
   return aniso__vf_int(x);
 }
 
@@ -6499,8 +6527,8 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__p
    texels, blended with level l + 1 only over the top quarter of that range. Heckbert's
    unit reconstruction term, added on whichever level is read, widens a one-texel minor
    axis to sqrt(2): the usual pair (minor 1 to 2 texels, then 0.5 to 1 on the coarser,
-   blended all the way) was 1.3 dB blurrier than EWA on level 0 on tests/test_quality.c's
-   scene; this pair is within 0.2 dB of it, as sharp as level l alone, for as many
+   blended all the way) is blurrier than EWA on level 0 (tests/test_quality.c's scene;
+   docs/PERFORMANCE.md); this pair is about as sharp as level l alone, for as many
    texels as before, and still continuous. Magnified footprints need nothing special:
    the unit term makes them a one-texel Gaussian, as sharp as bilinear, so no seam. */
 #define ANISO__EWA_FINER 0.70710678118654752 /* radius^2 times this: a quarter of a level finer */
@@ -6653,7 +6681,8 @@ ANISO__PRIVATE void aniso__sample(const aniso_texture *t, const aniso_sampler *s
   if (!out) return;
   if (s && e && aniso__texture_ok(t)) {
     aniso__params_from(t, s, &p);
-    if (aniso__sample_d(t, &p, (aniso__real)u, (aniso__real)v, (aniso__real)e->A, (aniso__real)e->B, (aniso__real)e->C, (aniso__real)e->F, out))
+    if (aniso__sample_d(t, &p, (aniso__real)u, (aniso__real)v, (aniso__real)e->A, (aniso__real)e->B, (aniso__real)e->C,
+                        (aniso__real)e->F, out))
       return;
   }
   out[0] = out[1] = out[2] = out[3] = 0.0f;
