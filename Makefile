@@ -322,6 +322,7 @@ UNIT_scalar    = -O2 -DANISO_NO_SIMD
 UNIT_portable  = -O2 -DANISO_NO_DISPATCH # SSE2 alone: a plain -O2 build dispatches (SIMD in the header)
 UNIT_avx2      = -O2 -mavx2 -mfma
 UNIT_native    = -O3 -march=native
+UNIT_dispatched = -O2
 
 $(BENCH_DIR)/coeffs-%: bench/bench_coeffs.c $(BENCH_DEPS)
 	@mkdir -p $(BENCH_DIR)
@@ -373,9 +374,10 @@ bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_un
 # through OSMesa (bench/bench_llvmpipe.c), one thread, rounds alternating; skipped where
 # OSMesa is missing (Debian: apt-get install libosmesa6-dev). Not part of make test.
 LLVMPIPE_ROUNDS ?= 11
-bench-llvmpipe: bench/bench_llvmpipe.c $(BENCH_DEPS) bench/bench_units.h $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(BENCH_UNITS)))
+LLVMPIPE_UNITS = $(BENCH_UNITS) dispatched
+bench-llvmpipe: bench/bench_llvmpipe.c $(BENCH_DEPS) bench/bench_units.h $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(LLVMPIPE_UNITS)))
 	@if ! pkg-config --exists osmesa 2>/dev/null; then echo "make bench-llvmpipe: skipped, OSMesa is missing"; else \
-	  $(BENCH_CC) $(BENCH_FLAGS) -O2 -o $(BENCH_DIR)/llvmpipe $< $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(BENCH_UNITS))) \
+	  $(BENCH_CC) $(BENCH_FLAGS) -O2 -o $(BENCH_DIR)/llvmpipe $< $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(LLVMPIPE_UNITS))) \
 	    $$(pkg-config --cflags --libs osmesa) -lm && \
 	  if command -v taskset >/dev/null; then taskset -c 1 $(BENCH_DIR)/llvmpipe $(LLVMPIPE_ROUNDS); \
 	  else $(BENCH_DIR)/llvmpipe $(LLVMPIPE_ROUNDS); fi; fi

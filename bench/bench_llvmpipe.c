@@ -3,7 +3,8 @@
    texture), llvmpipe on one thread (LP_NUM_THREADS=0), GL_LINEAR_MIPMAP_LINEAR over a
    pyramid from glGenerateMipmap, no anisotropy, repeat wrap. Its frame is a clear, one
    quad from the horizon down and a glFinish; ours is bench_units.h's frame of each build
-   (make bench's units: scalar, portable = the default build, avx2, native). The rounds
+   (make bench's units: scalar, portable = SSE2 alone, avx2, native; and the default build, dispatched at
+   run time: ANISO_SIMD=avx2 in the environment caps it, as a machine without AVX-512 would run). The rounds
    alternate between llvmpipe and each build; the medians and ranges are printed, and the
    mean difference of llvmpipe's frame from ours (linear bytes: OSMesa's framebuffer is
    not sRGB), which shows both drew the same scene.
@@ -80,12 +81,14 @@ static double our_frame_ms(const bench_unit *u, int output) {
 
 int main(int argc, char **argv) {
   const int w = 1280, h = 720;
-  const bench_unit *units[4] = {&bench_unit_scalar, &bench_unit_portable, &bench_unit_avx2, &bench_unit_native};
+  enum { UNITS = 5 };
+  const bench_unit *units[UNITS] = {&bench_unit_scalar, &bench_unit_portable, &bench_unit_avx2, &bench_unit_native,
+                                    &bench_unit_dispatched};
   const int outputs[2] = {BENCH_OUT_FLOAT, BENCH_OUT_SRGB8};
   int rounds = argc > 1 ? atoi(argv[1]) : 11, r, k, o, first_row = (int)ceil(0.3 * h);
   unsigned char *px = (unsigned char *)malloc((size_t)BENCH_TEX * BENCH_TEX * 4);
   unsigned char *frame = (unsigned char *)calloc((size_t)w * (size_t)h, 4);
-  static double ms[1 + 4 * 2][ROUNDS_MAX];
+  static double ms[1 + UNITS * 2][ROUNDS_MAX];
   double diff = 0.0;
   OSMesaContext ctx = NULL;
   aniso_map map;
@@ -99,20 +102,20 @@ int main(int argc, char **argv) {
     fprintf(stderr, "bench_llvmpipe: no OSMesa context\n");
     return 1;
   }
-  for (k = 0; k < 4; k++) units[k]->setup(px, BENCH_TEX, &map, w, h);
+  for (k = 0; k < UNITS; k++) units[k]->setup(px, BENCH_TEX, &map, w, h);
   gl_frame_ms(&map, w, h); /* warm-up: the texture's upload, the shader's compilation */
-  for (k = 0; k < 4; k++) our_frame_ms(units[k], BENCH_OUT_FLOAT);
+  for (k = 0; k < UNITS; k++) our_frame_ms(units[k], BENCH_OUT_FLOAT);
   for (r = 0; r < rounds; r++) {
     ms[0][r] = gl_frame_ms(&map, w, h);
-    for (k = 0; k < 4; k++)
-      for (o = 0; o < 2; o++) ms[1 + 2 * k + o][r] = our_frame_ms(units[(k + r) % 4], outputs[o]);
+    for (k = 0; k < UNITS; k++)
+      for (o = 0; o < 2; o++) ms[1 + 2 * k + o][r] = our_frame_ms(units[(k + r) % UNITS], outputs[o]);
   }
   /* the rounds rotate the builds' order: put each build's times back under its own row */
   for (r = 0; r < rounds; r++) {
-    double row[8];
-    for (k = 0; k < 4; k++)
-      for (o = 0; o < 2; o++) row[2 * ((k + r) % 4) + o] = ms[1 + 2 * k + o][r];
-    for (k = 0; k < 8; k++) ms[1 + k][r] = row[k];
+    double row[2 * UNITS];
+    for (k = 0; k < UNITS; k++)
+      for (o = 0; o < 2; o++) row[2 * ((k + r) % UNITS) + o] = ms[1 + 2 * k + o][r];
+    for (k = 0; k < 2 * UNITS; k++) ms[1 + k][r] = row[k];
   }
   units[3]->rows(2, 8.0f, 0, 1, BENCH_OUT_LINEAR8);
   for (k = first_row * w * 4; k < w * h * 4; k++) diff += fabs((double)frame[k] - (double)units[3]->frame_rgba8()[k]);
@@ -123,7 +126,7 @@ int main(int argc, char **argv) {
   printf("%-34s %8.2f [%6.2f-%6.2f]\n", "llvmpipe (Mesa, OSMesa)", s.median, ms[0][0], ms[0][rounds - 1]);
   {
     double gl = s.median;
-    for (k = 0; k < 4; k++)
+    for (k = 0; k < UNITS; k++)
       for (o = 0; o < 2; o++) {
         char name[64];
         snprintf(name, sizeof name, "%s (%s), %s out", units[k]->name, units[k]->simd(), bench_output_names[outputs[o]]);
@@ -135,7 +138,7 @@ int main(int argc, char **argv) {
   printf("llvmpipe's frame against ours (native, linear bytes), below the horizon: %.2f codes a channel on average\n",
          diff);
   OSMesaDestroyContext(ctx);
-  for (k = 0; k < 4; k++) units[k]->release();
+  for (k = 0; k < UNITS; k++) units[k]->release();
   free(px);
   free(frame);
   return 0;

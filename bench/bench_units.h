@@ -40,4 +40,5 @@ BENCH_UNIT_DECLARE(scalar)
 BENCH_UNIT_DECLARE(portable)
 BENCH_UNIT_DECLARE(avx2)
 BENCH_UNIT_DECLARE(native)
+BENCH_UNIT_DECLARE(dispatched) /* -O2 with no -m flags: the run-time dispatch (bench_llvmpipe.c) */
 #endif
