@@ -1658,6 +1658,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__plan_start ANISO__ISA_NAME(aniso__plan_start)
 #define aniso__plan_trilinear ANISO__ISA_NAME(aniso__plan_trilinear)
 #define aniso__planned_filter ANISO__ISA_NAME(aniso__planned_filter)
+#define aniso__prefetch ANISO__ISA_NAME(aniso__prefetch)
 #define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
 #define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
 #define aniso__probe_centres_far ANISO__ISA_NAME(aniso__probe_centres_far)
@@ -2605,6 +2606,16 @@ ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) {
 /* (1 - f) a + f b */
 ANISO__INLINE aniso__v4 aniso__v4_lerp(aniso__v4 a, aniso__v4 b, float f) {
   return aniso__v4_madd(b, aniso__v4_set1(f), aniso__v4_mul(a, aniso__v4_set1(1.0f - f)));
+}
+/* A hint to bring p's cache line in (nothing where the compiler offers none). */
+ANISO__INLINE void aniso__prefetch(const char *p) {
+#if defined(ANISO__SSE2)
+  _mm_prefetch(p, _MM_HINT_T0);
+#elif defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
 }
 
 /* aniso__vd: doubles, ANISO__VD lanes; aniso__md: a mask of lanes. */
@@ -4010,13 +4021,7 @@ ANISO__INLINE void aniso__prefetch_texel(const aniso__level *L, size_t k) {
   const char *at = L->texels ? (const char *)(const void *)(L->texels + k)
                    : L->texels16 ? (const char *)(const void *)(L->texels16 + k)
                    : (const char *)L->packed + (L->rgb565 ? (k >> 2) * 2 : k);
-#if defined(ANISO__SSE2)
-  _mm_prefetch(at, _MM_HINT_T0);
-#elif defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(at);
-#else
-  (void)at;
-#endif
+  aniso__prefetch(at);
 }
 ANISO__INLINE aniso__v4 aniso__texel(const aniso__level *L, int i, int j) {
   return aniso__texel_at(L, ((size_t)j * (size_t)L->w + (size_t)i) * 4);
