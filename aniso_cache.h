@@ -1604,6 +1604,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__isotropic_reads ANISO__ISA_NAME(aniso__isotropic_reads)
 #define aniso__lane_ellipses ANISO__ISA_NAME(aniso__lane_ellipses)
 #define aniso__lane_ellipses_of ANISO__ISA_NAME(aniso__lane_ellipses_of)
+#define aniso__lane_sides ANISO__ISA_NAME(aniso__lane_sides)
 #define aniso__lanes_valid ANISO__ISA_NAME(aniso__lanes_valid)
 #define aniso__lean_bilinear ANISO__ISA_NAME(aniso__lean_bilinear)
 #define aniso__lean_chunk ANISO__ISA_NAME(aniso__lean_chunk)
@@ -1724,6 +1725,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__store_f ANISO__ISA_NAME(aniso__store_f)
 #define aniso__store_linear ANISO__ISA_NAME(aniso__store_linear)
 #define aniso__tap ANISO__ISA_NAME(aniso__tap)
+#define aniso__tap_slots ANISO__ISA_NAME(aniso__tap_slots)
 #define aniso__taps ANISO__ISA_NAME(aniso__taps)
 #define aniso__taps4 ANISO__ISA_NAME(aniso__taps4)
 #define aniso__taps4_add16 ANISO__ISA_NAME(aniso__taps4_add16)
@@ -4994,16 +4996,31 @@ ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, flo
 
 #if defined(ANISO__SIMD)
 
-/* Where bilinear reads at (s, r) (ANISO__VD lanes, in texels of levels w x h; iw, ih:
-   1 / w, 1 / h) take their four taps, as aniso__bilinear_taps finds them: the texel
-   numbers of (i0, j0), (i1, j0), (i0, j1) and (i1, j1), wrapped, at at, at + stride,
-   at + 2 stride and at + 3 stride, and the fractions at a and b; where no lane wraps,
-   only the first (the others are beside it: aniso__bilinear_at), and *spread is 0, else
-   a bit per lane. Returns the lanes left to the scalar taps: a tap across a border
-   edge, a position 2^30 texels out, all where texel numbers may pass an int. */
-ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r, aniso__vd w,
-                                            aniso__vd h, aniso__vd iw, aniso__vd ih, int numbered, int *at, int stride,
-                                            float *a, float *b, int *spread) {
+/* The sides of the levels of ANISO__VD lanes, and their reciprocals. */
+typedef struct aniso__lane_sides {
+  aniso__vd w, h, iw, ih; /* each lane's level is w x h texels; iw = 1 / w, ih = 1 / h */
+} aniso__lane_sides;
+
+/* Where the taps of ANISO__VD lanes go: the texel numbers of tap k at at + k stride, the
+   fractions between the taps at a and b (a float a lane each). */
+typedef struct aniso__tap_slots {
+  int *at;
+  int stride;
+  float *a, *b;
+} aniso__tap_slots;
+
+/* Where bilinear reads at (s, r) (ANISO__VD lanes, in texels of the levels of sides)
+   take their four taps, as aniso__bilinear_taps finds them: the texel numbers of
+   (i0, j0), (i1, j0), (i0, j1) and (i1, j1), wrapped, as taps 0 to 3 of slots, and the
+   fractions; where no lane wraps, only tap 0 (the others are beside it:
+   aniso__bilinear_at), and *spread is 0, else a bit per lane. Returns the lanes left to
+   the scalar taps: a tap across a border edge, a position 2^30 texels out, all where
+   texel numbers may pass an int. */
+ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r,
+                                            const aniso__lane_sides *sides, int numbered,
+                                            const aniso__tap_slots *slots, int *spread) {
+  const aniso__vd w = sides->w, h = sides->h;
+  int *at = slots->at, stride = slots->stride;
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
   const aniso__vd near = aniso__vd_set1(-1073741824.0);
   aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
@@ -5013,8 +5030,8 @@ ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s,
   aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)),
                                aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
   int all = (1 << ANISO__VD) - 1;
-  aniso__vd_store_float(a, aniso__vd_sub(s, fs));
-  aniso__vd_store_float(b, aniso__vd_sub(r, fr));
+  aniso__vd_store_float(slots->a, aniso__vd_sub(s, fs));
+  aniso__vd_store_float(slots->b, aniso__vd_sub(r, fr));
   if (aniso__md_bits(in) == all) { /* no wrap, the usual case: one texel number a lane */
     aniso__vd_store_int(at, aniso__vd_add(aniso__vd_mul(fr, w), fs));
     *spread = 0;
@@ -5024,8 +5041,8 @@ ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s,
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
   if (p->wrap_v == ANISO_WRAP_BORDER)
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
-  aniso__vd_wrap2(fs, w, iw, p->wrap_u, 0, &i0, &i1, &off0, &off1); /* ok holds the border's tests */
-  aniso__vd_wrap2(fr, h, ih, p->wrap_v, 0, &j0, &j1, &off0, &off1);
+  aniso__vd_wrap2(fs, w, sides->iw, p->wrap_u, 0, &i0, &i1, &off0, &off1); /* ok holds the border's tests */
+  aniso__vd_wrap2(fr, h, sides->ih, p->wrap_v, 0, &j0, &j1, &off0, &off1);
   j0 = aniso__vd_select(ok, aniso__vd_mul(j0, w), zero); /* the scalar taps' lanes: texel 0, a real texel */
   j1 = aniso__vd_select(ok, aniso__vd_mul(j1, w), zero);
   i0 = aniso__vd_select(ok, i0, zero);
@@ -5162,19 +5179,18 @@ ANISO__PRIVATE aniso__real aniso__plan_trilinear(const aniso__footprint *fp, ani
 }
 
 #if defined(ANISO__SIMD)
-/* The sides of the levels of ANISO__VD pixels, and their reciprocals, in lanes.
-   Neighbouring pixels mostly share a level, and then they are one broadcast. */
-ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__vd *w, aniso__vd *h,
-                                      aniso__vd *iw, aniso__vd *ih) {
+/* The sides of the levels of ANISO__VD pixels (aniso__lane_sides). Neighbouring pixels
+   mostly share a level, and then they are one broadcast. */
+ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__lane_sides *sides) {
   double side[4][ANISO__VD];
   int j, same = 1;
   for (j = 1; j < ANISO__VD; j++) same &= level[j] == level[0];
   if (same) {
     const aniso__level *L = &t->level[level[0]];
-    *w = aniso__vd_set1(L->w);
-    *h = aniso__vd_set1(L->h);
-    *iw = aniso__vd_set1(L->inv_w);
-    *ih = aniso__vd_set1(L->inv_h);
+    sides->w = aniso__vd_set1(L->w);
+    sides->h = aniso__vd_set1(L->h);
+    sides->iw = aniso__vd_set1(L->inv_w);
+    sides->ih = aniso__vd_set1(L->inv_h);
     return;
   }
   for (j = 0; j < ANISO__VD; j++) {
@@ -5184,10 +5200,10 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
     side[2][j] = L->inv_w;
     side[3][j] = L->inv_h;
   }
-  *w = aniso__vd_load(side[0]);
-  *h = aniso__vd_load(side[1]);
-  *iw = aniso__vd_load(side[2]);
-  *ih = aniso__vd_load(side[3]);
+  sides->w = aniso__vd_load(side[0]);
+  sides->h = aniso__vd_load(side[1]);
+  sides->iw = aniso__vd_load(side[2]);
+  sides->ih = aniso__vd_load(side[3]);
 }
 
 /* What aniso__isotropic_chunk finds for its pixels on their level (m = 0) and, for
@@ -5228,19 +5244,25 @@ ANISO__INLINE void aniso__isotropic_levels(const aniso_texture *t, const aniso__
 ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const aniso__params *p,
                                               const aniso__chunk_arrays *B, int n, int m, aniso__isotropic_reads *R) {
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
-  const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
-  const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
+  aniso__lane_sides level0;
   int nearest = p->filter == ANISO_FILTER_NEAREST, trilinear = p->filter == ANISO_FILTER_TRILINEAR, k, j;
   int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
   /* level 0 under a minified footprint: neighbours read texels far apart, so the reads are
      announced as soon as they are known; not for trilinear, whose taps are neighbours */
   int sparse = !trilinear && numbered;
   double reach = nearest ? 0.0 : 1.0;
+  level0.w = aniso__vd_set1(t->level[0].w);
+  level0.h = aniso__vd_set1(t->level[0].h);
+  level0.iw = aniso__vd_set1(t->inv_w);
+  level0.ih = aniso__vd_set1(t->inv_h);
   for (k = 0; k < n; k += ANISO__VD) {
     int slow, *at = R->at[m] + k;
     aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
-    aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
-    if (trilinear) aniso__level_sides(t, R->level[m] + k, &w, &h, &iw, &ih);
+    aniso__lane_sides sides = level0;
+    aniso__vd w, h;
+    if (trilinear) aniso__level_sides(t, R->level[m] + k, &sides);
+    w = sides.w;
+    h = sides.h;
     /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
        move nothing that lies inside, and the lanes far outside are the scalar code's) */
     s = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(s, p->wrap_u), w), half);
@@ -5253,9 +5275,13 @@ ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const anis
       aniso__vd_store_int(at, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
       slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
     } else {
+      aniso__tap_slots slots;
       int apart;
-      slow = aniso__bilinear_taps_simd(p, s, r, w, h, iw, ih, numbered, at, ANISO__CHUNK, R->a[m] + k, R->b[m] + k,
-                                       &apart);
+      slots.at = at;
+      slots.stride = ANISO__CHUNK;
+      slots.a = R->a[m] + k;
+      slots.b = R->b[m] + k;
+      slow = aniso__bilinear_taps_simd(p, s, r, &sides, numbered, &slots, &apart);
       R->spread[m] |= (aniso__pixels)apart << k;
     }
     for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[j]);
@@ -5533,18 +5559,25 @@ ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, cons
   const aniso__vd half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(1.0 / (n + 1));
   const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms),
                   vmt = aniso__vd_set1(mt);
-  const aniso__vd wd = aniso__vd_set1(L->w), hd = aniso__vd_set1(L->h);
-  const aniso__vd iw = aniso__vd_set1(L->inv_w), ih = aniso__vd_set1(L->inv_h);
+  aniso__lane_sides sides;
+  aniso__tap_slots slots;
   int numbered = (double)t->w * t->h < INT_MAX, i;
   unsigned long long slow = 0u;
   *spread = 0u;
+  sides.w = aniso__vd_set1(L->w);
+  sides.h = aniso__vd_set1(L->h);
+  sides.iw = aniso__vd_set1(L->inv_w);
+  sides.ih = aniso__vd_set1(L->inv_h);
+  slots.stride = stride;
   for (i = 0; i < n; i += ANISO__VD) {
     aniso__vd o =
         aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
     aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
     int apart;
-    slow |= (unsigned long long)aniso__bilinear_taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i,
-                                                          b + i, &apart) << i;
+    slots.at = at + i;
+    slots.a = a + i;
+    slots.b = b + i;
+    slow |= (unsigned long long)aniso__bilinear_taps_simd(p, s, r, &sides, numbered, &slots, &apart) << i;
     *spread |= (unsigned long long)apart << i;
   }
   return n < 64 ? slow & ((1ull << n) - 1u) : slow;
@@ -5918,12 +5951,13 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
   for (m = 0; m < levels; m++) {
     int bounded = 0, outside;
     for (j = 0; j < ANISO__VF; j += ANISO__VD) {
-      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), w, h, iw, ih, ms, mt, area, fs, fr;
+      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), ms, mt, area, fs, fr;
+      aniso__lane_sides sd;
       aniso__md in, ok;
-      aniso__level_sides(t, G->level[m] + j, &w, &h, &iw, &ih);
-      ms = aniso__vd_mul(aniso__vd_load(mu + j), w);
-      mt = aniso__vd_mul(aniso__vd_load(mv + j), h);
-      area = aniso__vd_mul(w, h);
+      aniso__level_sides(t, G->level[m] + j, &sd);
+      ms = aniso__vd_mul(aniso__vd_load(mu + j), sd.w);
+      mt = aniso__vd_mul(aniso__vd_load(mv + j), sd.h);
+      area = aniso__vd_mul(sd.w, sd.h);
       /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
       ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
                          aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
@@ -5932,13 +5966,13 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
       /* the centre, as aniso__texel_centre finds it inside */
       s = aniso__vd_period(s, p->wrap_u);
       r = aniso__vd_period(r, p->wrap_v);
-      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
-      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
+      s = aniso__vd_sub(aniso__vd_mul(s, sd.w), half);
+      r = aniso__vd_sub(aniso__vd_mul(r, sd.h), half);
       /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
       in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near),
-                                       aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
+                                       aniso__vd_gt(clamp_u ? aniso__vd_add(sd.w, one) : far, s)),
                          aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near),
-                                       aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
+                                       aniso__vd_gt(clamp_v ? aniso__vd_add(sd.h, one) : far, r)));
       outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
       if (outside) aniso__probe_centres_far(t, p, P, first + j, G->level[m] + j, outside, &s, &r);
       fs = aniso__vd_floor(s); /* split into the texel and the offset */
@@ -5949,8 +5983,8 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
       aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
       aniso__vd_store_float(G->ms[m] + j, ms);
       aniso__vd_store_float(G->mt[m] + j, mt);
-      aniso__vd_store_float(G->w[m] + j, w);
-      aniso__vd_store_float(G->h[m] + j, h);
+      aniso__vd_store_float(G->w[m] + j, sd.w);
+      aniso__vd_store_float(G->h[m] + j, sd.h);
     }
     bounded = ~bounded & lanes;
     for (j = 0; bounded && j < ANISO__VF; j++) /* beyond: aniso__filter's, and no probes here */
