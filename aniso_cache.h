@@ -1667,6 +1667,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_group_lanes ANISO__ISA_NAME(aniso__probe_group_lanes)
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
+#define aniso__probe_line_of ANISO__ISA_NAME(aniso__probe_line_of)
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
 #define aniso__probe_plans ANISO__ISA_NAME(aniso__probe_plans)
@@ -5519,14 +5520,20 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
 
 /* ---- ANISOTROPIC and EWA_FAST: probes along the major axis ----------------------------------- */
 
-/* n bilinear probes on level l, spread evenly over the vector (mu, mv) (normalized
-   units) about (u, v), probe i at (i / (n + 1) - 1/2) (mu, mv), summed with the
-   weights and scaled: the probe positions in the level's texels are found once and
-   stepped, as they stay within a few hundred texels of the centre. */
-ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, aniso__real u,
-                                           aniso__real v, aniso__real mu, aniso__real mv, const float *weight,
-                                           float scale) {
-  const aniso__level *L = &t->level[l];
+/* A line of n bilinear probes on level l, spread evenly over the vector (mu, mv)
+   (normalized units) about (u, v): probe i at (i / (n + 1) - 1/2) (mu, mv). */
+typedef struct aniso__probe_line_of {
+  int l, n;
+  aniso__real u, v, mu, mv;
+} aniso__probe_line_of;
+
+/* A line's probes summed with the weights and scaled: the probe positions in the level's
+   texels are found once and stepped, as they stay within a few hundred texels of the centre. */
+ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p,
+                                           const aniso__probe_line_of *line, const float *weight, float scale) {
+  const aniso__level *L = &t->level[line->l];
+  aniso__real u = line->u, v = line->v, mu = line->mu, mv = line->mv;
+  int n = line->n;
   aniso__real ms = mu * (aniso__real)L->w, mt = mv * (aniso__real)L->h;
   aniso__real s = aniso__texel_centre(u, L->w, p->wrap_u, ANISO__R(0.5) * ANISO__FABS(ms) + 1);
   aniso__real r = aniso__texel_centre(v, L->h, p->wrap_v, ANISO__R(0.5) * ANISO__FABS(mt) + 1);
@@ -5548,14 +5555,15 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
    time (the operations above and aniso__bilinear_taps', so the same values): tap q of
    probe i at at[q * stride + i] (as aniso__bilinear_taps_simd says in *spread, a bit a probe);
    returns the probes left to the scalar taps (those across a border edge), a bit each. */
-ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, const aniso__params *p, int l, int n,
-                                                    double u, double v, double mu, double mv, int *at, int stride,
-                                                    float *a, float *b, unsigned long long *spread) {
+ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, const aniso__params *p,
+                                                    const aniso__probe_line_of *line, int *at, int stride, float *a,
+                                                    float *b, unsigned long long *spread) {
   static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
-  const aniso__level *L = &t->level[l];
-  double ms = mu * L->w, mt = mv * L->h;
-  double s0 = aniso__texel_centre_inline(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
-  double r0 = aniso__texel_centre_inline(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+  const aniso__level *L = &t->level[line->l];
+  const int n = line->n;
+  double ms = line->mu * L->w, mt = line->mv * L->h;
+  double s0 = aniso__texel_centre_inline(line->u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+  double r0 = aniso__texel_centre_inline(line->v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
   const aniso__vd half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(1.0 / (n + 1));
   const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms),
                   vmt = aniso__vd_set1(mt);
@@ -5594,17 +5602,18 @@ ANISO__INLINE aniso__v4 aniso__probe_sum(const aniso__level *L, int n, const int
   return sum;
 }
 
-ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const aniso__params *p, int l, int n,
-                                                double u, double v, double mu, double mv, const float *weight,
-                                                float scale) {
+ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const aniso__params *p,
+                                                const aniso__probe_line_of *line, const float *weight, float scale) {
   enum { most = ANISO_MAX_ANISOTROPY + ANISO__VD };
-  const aniso__level *L = &t->level[l];
+  const aniso__level *L = &t->level[line->l];
+  const double u = line->u, v = line->v, mu = line->mu, mv = line->mv;
+  const int n = line->n;
   int at[4 * most], i;
   float a[most], b[most];
   unsigned long long slow, spread;
   aniso__v4 sum;
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel */
-  slow = aniso__probe_taps(t, p, l, n, u, v, mu, mv, at, most, a, b, &spread);
+  slow = aniso__probe_taps(t, p, line, at, most, a, b, &spread);
   if (!slow) return aniso__v4_mul(aniso__probe_sum(L, n, at, most, a, b, spread, weight), aniso__v4_set1(scale));
   sum = aniso__v4_set1(0.0f);
   for (i = 0; i < n; i++) { /* some across a border edge */
@@ -5673,12 +5682,20 @@ ANISO__PRIVATE aniso__real aniso__plan_anisotropic(const aniso_texture *t, const
    scale of 1 / n give the GPU rule's mean, exactly as a sum and a division would. */
 ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
                                        aniso__real u, aniso__real v, const float *weight, float scale) {
-  int l = pl->level, n = pl->probes;
+  aniso__probe_line_of line;
   aniso__v4 out;
-  if (n == 0) return aniso__trilinear(t, p, l, pl->frac, u, v);
-  out = ANISO__PROBE_LINE(t, p, l, n, u, v, pl->mu, pl->mv, weight, scale);
-  if (pl->frac > 0.0f)
-    out = aniso__v4_lerp(out, ANISO__PROBE_LINE(t, p, l + 1, n, u, v, pl->mu, pl->mv, weight, scale), pl->frac);
+  if (pl->probes == 0) return aniso__trilinear(t, p, pl->level, pl->frac, u, v);
+  line.l = pl->level;
+  line.n = pl->probes;
+  line.u = u;
+  line.v = v;
+  line.mu = pl->mu;
+  line.mv = pl->mv;
+  out = ANISO__PROBE_LINE(t, p, &line, weight, scale);
+  if (pl->frac > 0.0f) {
+    line.l++;
+    out = aniso__v4_lerp(out, ANISO__PROBE_LINE(t, p, &line, weight, scale), pl->frac);
+  }
   return out;
 }
 
