@@ -1661,6 +1661,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__planned_filter ANISO__ISA_NAME(aniso__planned_filter)
 #define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
 #define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
+#define aniso__probe_batch ANISO__ISA_NAME(aniso__probe_batch)
 #define aniso__probe_centres_far ANISO__ISA_NAME(aniso__probe_centres_far)
 #define aniso__probe_chunk ANISO__ISA_NAME(aniso__probe_chunk)
 #define aniso__probe_group ANISO__ISA_NAME(aniso__probe_group)
@@ -6019,14 +6020,23 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
 }
 
 
-/* The taps of probes first .. first + count - 1 of a group's lanes, probe i's on level
-   m in slot (i - first) levels + m: texel numbers at[slot][tap][lane], weights
-   wt[slot][4 lane + tap] (taps i0 j0, i1 j0, i0 j1, i1 j1). *spread: set where a lane
-   wrapped (else taps 1-3 lie beside tap 0 for every lane); *gauss: EWA_FAST's weights
-   summed per lane. Returns the lanes whose taps cross a border edge. */
-ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, int first, int count,
-                                      int levels, int (*at)[4][ANISO__VF], float (*wt)[4 * ANISO__VF], int *spread,
-                                      aniso__vf *gauss) {
+/* A batch of a group's probes, from probe first, on its levels levels: probe i's taps on
+   level m in slot (i - first) levels + m, texel numbers at[slot][tap][lane], weights
+   wt[slot][4 lane + tap] (taps i0 j0, i1 j0, i0 j1, i1 j1). */
+typedef struct aniso__probe_batch {
+  int first, levels;
+  int (*at)[4][ANISO__VF];
+  float (*wt)[4 * ANISO__VF];
+} aniso__probe_batch;
+
+/* The taps of a batch's count probes. *spread: set where a lane wrapped (else taps 1-3 lie
+   beside tap 0 for every lane); *gauss: EWA_FAST's weights summed per lane. Returns the
+   lanes whose taps cross a border edge. */
+ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, const aniso__probe_batch *B,
+                                      int count, int *spread, aniso__vf *gauss) {
+  const int first = B->first, levels = B->levels;
+  int (*at)[4][ANISO__VF] = B->at;
+  float (*wt)[4 * ANISO__VF] = B->wt;
   const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
   int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
   for (q = 0; q < count; q++) {
@@ -6080,15 +6090,15 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
    their weights): 16-bit storage into quad (16 / ANISO__VF vectors of the four, texels4_16's), the
    others a texel at a time into part, a sum a tap so that the multiply-adds do not wait on
    each other. */
-ANISO__INLINE void aniso__probe_read(const aniso__level *L, int sixteen, int spread, const int *tap, const float *w,
-                                     aniso__vf *quad, aniso__v4 *part) {
+ANISO__INLINE void aniso__probe_read(const aniso__level *L, aniso__texels_as as, int spread, const int *tap,
+                                     const float *w, aniso__vf *quad, aniso__v4 *part) {
   size_t k0 = 4 * (size_t)tap[0], k1 = k0 + 4, k2 = k0 + 4 * (size_t)L->w, k3 = k2 + 4;
   if (spread) {
     k1 = 4 * (size_t)tap[ANISO__VF];
     k2 = 4 * (size_t)tap[2 * ANISO__VF];
     k3 = 4 * (size_t)tap[3 * ANISO__VF];
   }
-  if (sixteen) {
+  if (as == ANISO__TEXELS_16) {
     const unsigned short *x = L->texels16, *at[4];
     aniso__vf each = aniso__vf_load_quad(w), taps[4];
     at[0] = x + k0;
@@ -6118,13 +6128,15 @@ ANISO__INLINE aniso__v4 aniso__probe_quad_sum(const aniso__vf *quad) {
   return aniso__vf_fold4(ANISO__VF < 16 ? aniso__vf_add(quad[0], quad[1]) : quad[0]);
 }
 
-/* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
-   to *sum; both levels of a probe in one loop (a loop's end is a branch mispredicted
-   about once a pixel, so one loop rather than one a level). sixteen and spread are
-   constants at each call. */
-ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int spread, const aniso__probe_group *G,
-                                      int lane, int first, int end, int levels, int (*at)[4][ANISO__VF],
-                                      float (*wt)[4 * ANISO__VF], aniso__v4 *sum) {
+/* One lane's reads of a batch's probes up to end - 1, added to *sum; both levels of a
+   probe in one loop (a loop's end is a branch mispredicted about once a pixel, so one loop
+   rather than one a level). as and spread are constants at each call. */
+ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, aniso__texels_as as, int spread,
+                                      const aniso__probe_group *G, const aniso__probe_batch *B, int lane, int end,
+                                      aniso__v4 *sum) {
+  const int first = B->first, levels = B->levels;
+  int (*at)[4][ANISO__VF] = B->at;
+  float (*wt)[4 * ANISO__VF] = B->wt;
   const aniso__level *L0 = &t->level[G->level[0][lane]], *L1 = &t->level[G->level[1][lane]];
   aniso__vf quad[2][4];
   aniso__v4 part[2][4];
@@ -6136,15 +6148,15 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int s
   if (L1 != L0) { /* two levels, so levels is 2 */
     for (i = first; i < end; i++) {
       int q = 2 * (i - first);
-      aniso__probe_read(L0, sixteen, spread, at[q][0] + lane, wt[q] + 4 * lane, quad[0], part[0]);
-      aniso__probe_read(L1, sixteen, spread, at[q + 1][0] + lane, wt[q + 1] + 4 * lane, quad[1], part[1]);
+      aniso__probe_read(L0, as, spread, at[q][0] + lane, wt[q] + 4 * lane, quad[0], part[0]);
+      aniso__probe_read(L1, as, spread, at[q + 1][0] + lane, wt[q + 1] + 4 * lane, quad[1], part[1]);
     }
   } else {
     for (i = first; i < end; i++)
-      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane,
+      aniso__probe_read(L0, as, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane,
                         quad[0], part[0]);
   }
-  if (sixteen) {
+  if (as == ANISO__TEXELS_16) {
     *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__probe_quad_sum(quad[0]), aniso__probe_quad_sum(quad[1])));
     return;
   }
@@ -6162,6 +6174,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__probe_chunk(const aniso_texture *t, cons
   int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
   float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
   aniso__probe_group G;
+  aniso__probe_batch B;
   aniso__v4 sum[ANISO__VF];
   int sixteen = t->level[0].texels16 != NULL, group, j; /* every level has the same storage */
   for (group = 0; group < n; group += ANISO__VF) {
@@ -6176,17 +6189,21 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__probe_chunk(const aniso_texture *t, cons
        do not depend on its neighbours (test_determinism: rows shaded in pieces) */
     batch = ANISO__PROBE_SLOTS / 2;
     for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
+    B.levels = levels;
+    B.at = at;
+    B.wt = wt;
     for (first = 0; lanes && first < most; first += batch) {
       int end = most - first < batch ? most : first + batch, spread = 0, crossed;
-      crossed = aniso__probe_slots(p, &G, first, end - first, levels, at, wt, &spread, &gauss);
+      B.first = first;
+      crossed = aniso__probe_slots(p, &G, &B, end - first, &spread, &gauss);
       direct |= crossed;
       lanes &= ~crossed;
       for (j = 0; j < ANISO__VF; j++) {
         int last = (int)G.n[j] < end ? (int)G.n[j] : end;
         if (!((lanes >> j) & 1) || last <= first) continue;
-        if (sixteen && !spread) aniso__probe_reads(t, 1, 0, &G, j, first, last, levels, at, wt, &sum[j]);
-        else if (sixteen) aniso__probe_reads(t, 1, 1, &G, j, first, last, levels, at, wt, &sum[j]);
-        else aniso__probe_reads(t, 0, spread, &G, j, first, last, levels, at, wt, &sum[j]);
+        if (sixteen && !spread) aniso__probe_reads(t, ANISO__TEXELS_16, 0, &G, &B, j, last, &sum[j]);
+        else if (sixteen) aniso__probe_reads(t, ANISO__TEXELS_16, 1, &G, &B, j, last, &sum[j]);
+        else aniso__probe_reads(t, ANISO__TEXELS_ANY, spread, &G, &B, j, last, &sum[j]);
       }
     }
     if (p->filter == ANISO_FILTER_EWA_FAST) aniso__vf_store(scale, gauss);
