@@ -1563,6 +1563,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ewa_frame ANISO__ISA_NAME(aniso__ewa_frame)
 #define aniso__ewa_frame_of ANISO__ISA_NAME(aniso__ewa_frame_of)
 #define aniso__ewa_level ANISO__ISA_NAME(aniso__ewa_level)
+#define aniso__ewa_line_state ANISO__ISA_NAME(aniso__ewa_line_state)
 #define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
 #define aniso__ewa_list ANISO__ISA_NAME(aniso__ewa_list)
 #define aniso__ewa_list_of ANISO__ISA_NAME(aniso__ewa_list_of)
@@ -6260,11 +6261,20 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
   e->inv_across = (float)inv;
 }
 
-/* n texels of level L from element first, stride elements apart, added into acc with
-   their weights, the weights into sum: Q stepped incrementally (Q += dQ, dQ += 2A:
-   Heckbert 1989, as in Mesa's softpipe), each weight read from the table. Q stays
-   within [0, 1] up to rounding; the index is clamped all the same. Inlined, so that the
-   sums stay in registers from one run to the next. */
+/* A line's walk so far: Q and its steps dQ and ddQ (Q += dQ, dQ += ddQ = 2A: Heckbert
+   1989, as in Mesa's softpipe), the weights' table, the weighted texels' sum acc and the
+   weights' sum. */
+typedef struct aniso__ewa_line_state {
+  float q, dq, ddq;
+  const float *table;
+  aniso__v4 acc;
+  float weights;
+} aniso__ewa_line_state;
+
+/* n texels of level L from element first, stride elements apart, added to a line's
+   walk, each weight read from the table at Q. Q stays within [0, 1] up to rounding; the
+   index is clamped all the same. Inlined, so that the sums stay in registers from one
+   run to the next. */
 #define ANISO__EWA_RUN(texels, load)                                                            \
   for (k = 0; k < n; k++) {                                                                     \
     int bin = (int)(Q * (float)ANISO__EWA_TABLE);                                               \
@@ -6278,33 +6288,35 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
 #define ANISO__EWA_8(at) aniso__texel8(L, (size_t)(at))
 /* The packed storages' runs, called: inlined beside the others, they slowed the walk of
    the float and 16-bit storages (their code grew around it). */
-ANISO__PRIVATE void aniso__ewa_run_packed(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n, float *q,
-                                          float *dq, float ddq, const float *table, aniso__v4 *acc, float *sum) {
-  float Q = *q, dQ = *dq, w = *sum;
-  aniso__v4 a = *acc;
+ANISO__PRIVATE void aniso__ewa_run_packed(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n,
+                                          aniso__ewa_line_state *walk) {
+  float Q = walk->q, dQ = walk->dq, w = walk->weights;
+  const float ddq = walk->ddq, *table = walk->table;
+  aniso__v4 a = walk->acc;
   int k;
   if (L->rgb565) ANISO__EWA_RUN(0, ANISO__EWA_565)
   else ANISO__EWA_RUN(0, ANISO__EWA_8)
-  *q = Q;
-  *dq = dQ;
-  *acc = a;
-  *sum = w;
+  walk->q = Q;
+  walk->dq = dQ;
+  walk->acc = a;
+  walk->weights = w;
 }
-ANISO__INLINE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n, float *q,
-                                  float *dq, float ddq, const float *table, aniso__v4 *acc, float *sum) {
-  float Q = *q, dQ = *dq, w = *sum;
-  aniso__v4 a = *acc;
+ANISO__INLINE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n,
+                                  aniso__ewa_line_state *walk) {
+  float Q = walk->q, dQ = walk->dq, w = walk->weights;
+  const float ddq = walk->ddq, *table = walk->table;
+  aniso__v4 a = walk->acc;
   int k;
   if (L->texels) ANISO__EWA_RUN(L->texels, aniso__v4_load)
   else if (L->texels16) ANISO__EWA_RUN(L->texels16, aniso__v4_load16)
   else {
-    aniso__ewa_run_packed(L, first, stride, n, q, dq, ddq, table, acc, sum);
+    aniso__ewa_run_packed(L, first, stride, n, walk);
     return;
   }
-  *q = Q;
-  *dq = dQ;
-  *acc = a;
-  *sum = w;
+  walk->q = Q;
+  walk->dq = dQ;
+  walk->acc = a;
+  walk->weights = w;
 }
 #undef ANISO__EWA_RUN
 #undef ANISO__EWA_565
@@ -6399,23 +6411,28 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   for (k = f.k0; k <= f.k1; k += ANISO__EWA_BATCH) {
     aniso__ewa_setup(e, k, f.k1 - k < ANISO__EWA_BATCH ? f.k1 : k + ANISO__EWA_BATCH - 1, f.of, f.nf, f.io, f.in, &b);
     for (m = 0; m < b.count; m++) {
-      aniso__v4 acc = aniso__v4_set1(0.0f);
-      float Q = b.q[m], dQ = b.dq[m], weights = 0.0f;
+      aniso__ewa_line_state walk;
       int i = b.i[m], i1 = b.i1[m], j = b.j[m], at = j >= 0 && j < f.no ? j : aniso__wrap_index(j, f.no, f.wo);
       ptrdiff_t line = f.so * at;
+      walk.q = b.q[m];
+      walk.dq = b.dq[m];
+      walk.ddq = ddq;
+      walk.table = t->ewa_weight;
+      walk.acc = aniso__v4_set1(0.0f);
+      walk.weights = 0.0f;
       while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
         int first = i, step = 1, n = i1 - i + 1;
         if (i < 0 || i1 >= f.nn) n = aniso__wrap_run(i, i1, f.nn, f.wn, &first, &step);
-        if (at < 0 || first < 0) aniso__ewa_run(&border, 0, 0, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
-        else aniso__ewa_run(L, line + f.sn * first, f.sn * step, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
+        if (at < 0 || first < 0) aniso__ewa_run(&border, 0, 0, n, &walk);
+        else aniso__ewa_run(L, line + f.sn * first, f.sn * step, n, &walk);
         i += n;
       }
-      aniso__v4_store(line_sum, acc);
+      aniso__v4_store(line_sum, walk.acc);
       sr += (aniso__real)line_sum[0];
       sg += (aniso__real)line_sum[1];
       sb += (aniso__real)line_sum[2];
       sa += (aniso__real)line_sum[3];
-      sw += (aniso__real)weights;
+      sw += (aniso__real)walk.weights;
     }
   }
   if (!(sw > 0)) return aniso__bilinear(L, p, u, v); /* cannot happen: the unit term puts a texel centre inside */
