@@ -1614,6 +1614,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__lean_level ANISO__ISA_NAME(aniso__lean_level)
 #define aniso__lean_mask ANISO__ISA_NAME(aniso__lean_mask)
 #define aniso__lean_nearest_at ANISO__ISA_NAME(aniso__lean_nearest_at)
+#define aniso__lean_read ANISO__ISA_NAME(aniso__lean_read)
 #define aniso__level565 ANISO__ISA_NAME(aniso__level565)
 #define aniso__level_sides ANISO__ISA_NAME(aniso__level_sides)
 #define aniso__level_sum ANISO__ISA_NAME(aniso__level_sum)
@@ -5144,14 +5145,24 @@ ANISO__INLINE size_t aniso__lean_nearest_at(const aniso__level *L, const aniso__
              : aniso__nearest_at(L, p, u, v);
 }
 
-/* The lean path's filters (THE LEAN PATH at the top), out in linear units from the coordinates alone (no
-   plan; for NEAREST and BILINEAR no footprint either): filter (a constant where inlined)
-   NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
-   NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
-   (its levels picked as aniso__plan_of picks them). */
-ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, aniso_filter filter, int mask_w,
-                                      int mask_h, int l, float frac, aniso__real u, aniso__real v, float *out) {
+/* What a lean read reads: filter (a constant where inlined) NEAREST or BILINEAR on level 0,
+   whose masks are mask_w and mask_h (aniso__lean_mask; NEAREST's as lean_bilinear's), or
+   TRILINEAR on level l and with weight frac on l + 1 (its levels picked as aniso__plan_of
+   picks them). */
+typedef struct aniso__lean_read {
+  aniso_filter filter;
+  int mask_w, mask_h, l;
+  float frac;
+} aniso__lean_read;
+
+/* The lean path's filters (THE LEAN PATH at the top), out in linear units from the
+   coordinates alone (no plan; for NEAREST and BILINEAR no footprint either). */
+ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, const aniso__lean_read *read,
+                                      aniso__real u, aniso__real v, float *out) {
   const aniso__level *L = &t->level[0];
+  const aniso_filter filter = read->filter;
+  const int mask_w = read->mask_w, mask_h = read->mask_h, l = read->l;
+  const float frac = read->frac;
   aniso__v4 r;
   if (filter == ANISO_FILTER_NEAREST) {
     aniso__nearest_out(t, p, aniso__lean_nearest_at(L, p, mask_w, mask_h, u, v), out);
@@ -7138,18 +7149,28 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
   int mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v);
   int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
   aniso__pixels done = aniso__lean_coords(t, p, src, n, e, u, v, trilinear ? level : NULL, frac);
+  aniso__lean_read read;
+  read.mask_w = mask_w;
+  read.mask_h = mask_h;
+  read.l = 0;
+  read.frac = 0.0f;
   if (p->filter == ANISO_FILTER_NEAREST) { /* a loop each: the filter a constant in it */
+    read.filter = ANISO_FILTER_NEAREST;
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u)
-        aniso__lean_filter(t, p, ANISO_FILTER_NEAREST, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u) aniso__lean_filter(t, p, &read, u[k], v[k], out + 4 * k);
   } else if (p->filter == ANISO_FILTER_BILINEAR) {
+    read.filter = ANISO_FILTER_BILINEAR;
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u)
-        aniso__lean_filter(t, p, ANISO_FILTER_BILINEAR, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u) aniso__lean_filter(t, p, &read, u[k], v[k], out + 4 * k);
   } else {
+    read.filter = ANISO_FILTER_TRILINEAR;
+    read.mask_w = read.mask_h = -1;
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u)
-        aniso__lean_filter(t, p, ANISO_FILTER_TRILINEAR, -1, -1, level[k], frac[k], u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u) {
+        read.l = level[k];
+        read.frac = frac[k];
+        aniso__lean_filter(t, p, &read, u[k], v[k], out + 4 * k);
+      }
   }
   return done;
 }
