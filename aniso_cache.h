@@ -1851,6 +1851,17 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__wrap_run ANISO__ISA_NAME(aniso__wrap_run)
 #endif
 
+/* Where a span goes: floats (f), bytes (rgba8) or RGB565 values (rgb565), the one not NULL; flags:
+   ANISO_RGB565_SRGB (both encodings), ANISO_RGB565_SWAP. One type for every pass (their entries share it). */
+#if !defined(ANISO__PASS)
+typedef struct aniso__span_out {
+  float *f;
+  unsigned char *rgba8;
+  unsigned short *rgb565;
+  int flags;
+} aniso__span_out;
+#endif
+
 /* The public calls that reach the lanes go through the chosen pass's entries (RUNTIME DISPATCH), else
    straight to this build's. */
 #if defined(ANISO__DISPATCH) && !defined(ANISO__PASS)
@@ -1859,7 +1870,7 @@ typedef struct aniso__isa {
   void (*span_f)(const aniso_cache *c, int row, int col, int n, aniso_ellipse *out);
   void (*span_d)(const aniso_cache *c, int row, int col, int n, aniso_ellipse_d *out);
   void (*shade_span)(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y, int x0, int count,
-                     float *out_f, unsigned char *out_8, unsigned short *out_565, int flags);
+                     const aniso__span_out *out);
   void (*sample)(const aniso_texture *t, const aniso_sampler *s, float u, float v, const aniso_ellipse *e,
                  float out[4]);
   void (*sample_n)(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
@@ -7390,13 +7401,15 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const an
 }
 
 /* Every span function: the part of the row inside the cache, a chunk at a time, into
-   floats (straight into out_f), bytes or RGB565 values (through a float chunk on the
-   stack, encoded a group at a time); flags: ANISO_RGB565_SRGB (both encodings),
-   ANISO_RGB565_SWAP. Pixels without a footprint keep the caller's values. */
+   floats (straight into out->f), bytes or RGB565 values (through a float chunk on the
+   stack, encoded a group at a time). Pixels without a footprint keep the caller's values. */
 #define ANISO__ENCODE_CHUNK ((ANISO__CHUNK + ANISO__ENCODE_GROUP - 1) / ANISO__ENCODE_GROUP * ANISO__ENCODE_GROUP)
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                                      int x0, int count, float *out_f, unsigned char *out_8, unsigned short *out_565,
-                                      int flags) {
+                                      int x0, int count, const aniso__span_out *out) {
+  float *const out_f = out->f;
+  unsigned char *const out_8 = out->rgba8;
+  unsigned short *const out_565 = out->rgb565;
+  const int flags = out->flags;
 #if ANISO__ENCODE_GROUP > 1
   float rgba[ANISO__ENCODE_CHUNK * 4] = {0.0f}; /* all set: the lanes read whole groups */
 #else
@@ -7481,20 +7494,31 @@ ANISO__PRIVATE void aniso__sample_n(const aniso_texture *t, const aniso_sampler 
 #if !defined(ANISO__PASS)
 ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                int x0, int count, float *out_rgba) {
-  if (s && out_rgba && count > 0 && aniso__texture_ok(t))
-    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, out_rgba, NULL, NULL, 0);
+  if (s && out_rgba && count > 0 && aniso__texture_ok(t)) {
+    aniso__span_out out = {NULL, NULL, NULL, 0};
+    out.f = out_rgba;
+    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, &out);
+  }
 }
 
 ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                      int x0, int count, unsigned char *out_rgba8, int srgb) {
-  if (s && out_rgba8 && count > 0 && aniso__texture_ok(t))
-    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, NULL, out_rgba8, NULL, srgb ? ANISO_RGB565_SRGB : 0);
+  if (s && out_rgba8 && count > 0 && aniso__texture_ok(t)) {
+    aniso__span_out out = {NULL, NULL, NULL, 0};
+    out.rgba8 = out_rgba8;
+    out.flags = srgb ? ANISO_RGB565_SRGB : 0;
+    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, &out);
+  }
 }
 
 ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                       int x0, int count, unsigned short *out_rgb565, int flags) {
-  if (s && out_rgb565 && count > 0 && aniso__texture_ok(t))
-    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, NULL, NULL, out_rgb565, flags);
+  if (s && out_rgb565 && count > 0 && aniso__texture_ok(t)) {
+    aniso__span_out out = {NULL, NULL, NULL, 0};
+    out.rgb565 = out_rgb565;
+    out.flags = flags;
+    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, &out);
+  }
 }
 
 ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
