@@ -6693,9 +6693,11 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__
 
 /* ---- a pixel's plan and filter: every filter's entry ----------------------------------------- */
 
-/* The footprint of a pixel, or 0 for no footprint (non-finite input, no ellipse). */
+/* The footprint of a pixel at (u, v) with ellipse e, or 0 for no footprint (non-finite
+   input, no ellipse). */
 ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
-                                  aniso__real A, aniso__real B, aniso__real C, aniso__real F, aniso__footprint *fp) {
+                                  const aniso_ellipse *e, aniso__footprint *fp) {
+  aniso__real A = (aniso__real)e->A, B = (aniso__real)e->B, C = (aniso__real)e->C, F = (aniso__real)e->F;
   if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
   return aniso__footprint_of(t, A, B, C, F, p->filter, fp);
 }
@@ -6766,16 +6768,18 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
 
 /* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
 ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
-                                   aniso__real A, aniso__real B, aniso__real C, aniso__real F, float out[4]) {
+                                   const aniso_ellipse *e, float out[4]) {
   aniso__footprint fp;
   aniso__plan pl;
   aniso__params q;
-  if (p->mag != p->filter && aniso__magnified(t, p, A, B, C, F)) { /* the mag filter: NEAREST or BILINEAR */
+  /* the mag filter: NEAREST or BILINEAR */
+  if (p->mag != p->filter &&
+      aniso__magnified(t, p, (aniso__real)e->A, (aniso__real)e->B, (aniso__real)e->C, (aniso__real)e->F)) {
     q = *p;
     q.filter = q.mag; /* and no mag filter */
     p = &q;
   }
-  if (!aniso__prepare(t, p, u, v, A, B, C, F, &fp)) return 0;
+  if (!aniso__prepare(t, p, u, v, e, &fp)) return 0;
   aniso__plan_of(t, p, &fp, &pl);
   aniso__filter(t, p, &pl, u, v, out);
   if (p->huge_border) aniso__huge_border_linear(t, p, out);
@@ -6788,8 +6792,7 @@ ANISO__PRIVATE void aniso__sample(const aniso_texture *t, const aniso_sampler *s
   if (!out) return;
   if (s && e && aniso__texture_ok(t)) {
     aniso__params_from(t, s, &p);
-    if (aniso__sample_d(t, &p, (aniso__real)u, (aniso__real)v, (aniso__real)e->A, (aniso__real)e->B, (aniso__real)e->C,
-                        (aniso__real)e->F, out))
+    if (aniso__sample_d(t, &p, (aniso__real)u, (aniso__real)v, e, out))
       return;
   }
   out[0] = out[1] = out[2] = out[3] = 0.0f;
@@ -7140,9 +7143,7 @@ ANISO__INLINE aniso__pixels aniso__lean_coords(const aniso_texture *t, const ani
       if (!(q->F > 0.0f)) continue;
     }
     if (q) {
-      if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C,
-                          (aniso__real)q->F, &fp))
-        continue;
+      if (!aniso__prepare(t, p, u[k], v[k], q, &fp)) continue;
       if (level) level[k] = aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, &frac[k]);
     }
     done |= (aniso__pixels)1 << k;
@@ -7331,8 +7332,7 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   for (k = 0; k < n; k++) {
     aniso__footprint *f = &fp[ANISO__FLOAT_ONLY_OR(0, k)];
     if (!((done >> k) & 1u)) continue;
-    if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C,
-                        (aniso__real)e[k].F, f))
+    if (!aniso__prepare(t, p, u[k], v[k], e + k, f))
       done &= ~((aniso__pixels)1 << k);
     else if (plan_as_found)
       aniso__plan_of(t, p, f, &plan[k]);
