@@ -1667,6 +1667,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_centres_far ANISO__ISA_NAME(aniso__probe_centres_far)
 #define aniso__probe_chunk ANISO__ISA_NAME(aniso__probe_chunk)
 #define aniso__probe_group ANISO__ISA_NAME(aniso__probe_group)
+#define aniso__probe_group_drop ANISO__ISA_NAME(aniso__probe_group_drop)
 #define aniso__probe_group_lanes ANISO__ISA_NAME(aniso__probe_group_lanes)
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
@@ -5968,6 +5969,20 @@ ANISO__INLINE void aniso__probe_centres_far(const aniso_texture *t, const aniso_
   *r = aniso__vd_load(cr);
 }
 
+/* The lanes beyond the bounds, beyond (a bit each), lose their probes (aniso__filter's, and
+   none here); returns the lanes left of lanes. */
+ANISO__INLINE int aniso__probe_group_drop(aniso__probe_group *G, int beyond, int lanes) {
+  int j;
+  for (j = 0; beyond && j < ANISO__VF; j++)
+    if ((beyond >> j) & 1) {
+      G->n[j] = 0.0f;
+      G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
+      beyond &= ~(1 << j);
+      lanes &= ~(1 << j);
+    }
+  return lanes;
+}
+
 /* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans and
    coordinates P; G's lanes, direct, most and levels say what it found), then on each
    level the line in the level's texels, the texel of its centre and the centre's offset
@@ -6027,14 +6042,7 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
       aniso__vd_store_float(G->w[m] + j, sd.w);
       aniso__vd_store_float(G->h[m] + j, sd.h);
     }
-    bounded = ~bounded & lanes;
-    for (j = 0; bounded && j < ANISO__VF; j++) /* beyond: aniso__filter's, and no probes here */
-      if ((bounded >> j) & 1) {
-        G->n[j] = 0.0f;
-        G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
-        bounded &= ~(1 << j);
-        lanes &= ~(1 << j);
-      }
+    lanes = aniso__probe_group_drop(G, ~bounded & lanes, lanes);
   }
   G->direct = mine & ~lanes;
   G->lanes = lanes;
