@@ -1607,6 +1607,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__lane_ellipses_of ANISO__ISA_NAME(aniso__lane_ellipses_of)
 #define aniso__lane_sides ANISO__ISA_NAME(aniso__lane_sides)
 #define aniso__lanes_valid ANISO__ISA_NAME(aniso__lanes_valid)
+#define aniso__lean_at ANISO__ISA_NAME(aniso__lean_at)
 #define aniso__lean_bilinear ANISO__ISA_NAME(aniso__lean_bilinear)
 #define aniso__lean_chunk ANISO__ISA_NAME(aniso__lean_chunk)
 #define aniso__lean_coords ANISO__ISA_NAME(aniso__lean_coords)
@@ -7121,14 +7122,24 @@ ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned s
 
 /* ---- spans ----------------------------------------------------------------------------------- */
 
-/* The lean path's coordinates of a chunk's pixels (and TRILINEAR's levels, where level is
-   given), and which pixels have a footprint, as in aniso__filter_chunk: with e NULL (a span
-   of NEAREST or BILINEAR without a mag filter) every pixel whose Dn lies inside the cache's
-   valid range has one, and the others are judged as there, from their ellipses (the
-   chunk's, found once); with e given, every pixel from e. */
+/* Where the lean path's coordinates of a chunk's pixels go: u and v, and TRILINEAR's
+   levels and their weights where level is not NULL. */
+typedef struct aniso__lean_at {
+  aniso__real *u, *v;
+  int *level;
+  float *frac;
+} aniso__lean_at;
+
+/* The lean path's coordinates of a chunk's pixels (and TRILINEAR's levels), and which
+   pixels have a footprint, as in aniso__filter_chunk: with e NULL (a span of NEAREST or
+   BILINEAR without a mag filter) every pixel whose Dn lies inside the cache's valid range
+   has one, and the others are judged as there, from their ellipses (the chunk's, found
+   once); with e given, every pixel from e. */
 ANISO__INLINE aniso__pixels aniso__lean_coords(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                               int n, const aniso_ellipse *e, aniso__real *u, aniso__real *v,
-                                               int *level, float *frac) {
+                                               int n, const aniso_ellipse *e, const aniso__lean_at *to) {
+  aniso__real *const u = to->u, *const v = to->v;
+  int *const level = to->level;
+  float *const frac = to->frac;
   aniso_ellipse own[ANISO__CHUNK];
   const aniso_ellipse *found = NULL;
   aniso__real lo = 0, hi = 0;
@@ -7168,8 +7179,14 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
   int level[ANISO__CHUNK], mask_w = aniso__lean_mask(t->level[0].w, p->wrap_u), k;
   int mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v);
   int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
-  aniso__pixels done = aniso__lean_coords(t, p, src, n, e, u, v, trilinear ? level : NULL, frac);
+  aniso__lean_at to;
   aniso__lean_read read;
+  aniso__pixels done;
+  to.u = u;
+  to.v = v;
+  to.level = trilinear ? level : NULL;
+  to.frac = frac;
+  done = aniso__lean_coords(t, p, src, n, e, &to);
   read.mask_w = mask_w;
   read.mask_h = mask_h;
   read.l = 0;
@@ -7216,7 +7233,13 @@ ANISO__PRIVATE void aniso__nearest_encoded(const aniso_texture *t, const aniso__
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
   int copy = aniso__copies_texels(t, threshold, flags, out_565 != NULL);
-  aniso__pixels done = aniso__lean_coords(t, p, src, n, NULL, u, v, NULL, NULL);
+  aniso__lean_at to;
+  aniso__pixels done;
+  to.u = u;
+  to.v = v;
+  to.level = NULL;
+  to.frac = NULL;
+  done = aniso__lean_coords(t, p, src, n, NULL, &to);
   for (k = 0; k < n; k++) {
     size_t at;
     float c[4];
