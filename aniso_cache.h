@@ -5578,12 +5578,12 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
 #if defined(ANISO__SIMD)
 /* The same in SIMD builds, in two steps that a chunk can also take for all its pixels
    at once (aniso__probe_chunk). First the taps of the n probes of level l, ANISO__VD at a
-   time (the operations above and aniso__bilinear_taps', so the same values): tap q of
-   probe i at at[q * stride + i] (as aniso__bilinear_taps_simd says in *spread, a bit a probe);
-   returns the probes left to the scalar taps (those across a border edge), a bit each. */
+   time (the operations above and aniso__bilinear_taps', so the same values): probe i's in
+   lane i of to (as aniso__bilinear_taps_simd says in *spread, a bit a probe); returns the
+   probes left to the scalar taps (those across a border edge), a bit each. */
 ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, const aniso__params *p,
-                                                    const aniso__probe_line_of *line, int *at, int stride, float *a,
-                                                    float *b, unsigned long long *spread) {
+                                                    const aniso__probe_line_of *line, const aniso__tap_slots *to,
+                                                    unsigned long long *spread) {
   static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
   const aniso__level *L = &t->level[line->l];
   const int n = line->n;
@@ -5602,15 +5602,15 @@ ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, cons
   sides.h = aniso__vd_set1(L->h);
   sides.iw = aniso__vd_set1(L->inv_w);
   sides.ih = aniso__vd_set1(L->inv_h);
-  slots.stride = stride;
+  slots.stride = to->stride;
   for (i = 0; i < n; i += ANISO__VD) {
     aniso__vd o =
         aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
     aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
     int apart;
-    slots.at = at + i;
-    slots.a = a + i;
-    slots.b = b + i;
+    slots.at = to->at + i;
+    slots.a = to->a + i;
+    slots.b = to->b + i;
     slow |= (unsigned long long)aniso__bilinear_taps_simd(p, s, r, &sides, numbered, &slots, &apart) << i;
     *spread |= (unsigned long long)apart << i;
   }
@@ -5637,9 +5637,14 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const an
   int at[4 * most], i;
   float a[most], b[most];
   unsigned long long slow, spread;
+  aniso__tap_slots to;
   aniso__v4 sum;
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel */
-  slow = aniso__probe_taps(t, p, line, at, most, a, b, &spread);
+  to.at = at;
+  to.stride = most;
+  to.a = a;
+  to.b = b;
+  slow = aniso__probe_taps(t, p, line, &to, &spread);
   if (!slow) return aniso__v4_mul(aniso__probe_sum(L, n, at, most, a, b, spread, weight), aniso__v4_set1(scale));
   sum = aniso__v4_set1(0.0f);
   for (i = 0; i < n; i++) { /* some across a border edge */
