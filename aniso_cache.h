@@ -1563,6 +1563,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ewa_frame ANISO__ISA_NAME(aniso__ewa_frame)
 #define aniso__ewa_frame_of ANISO__ISA_NAME(aniso__ewa_frame_of)
 #define aniso__ewa_level ANISO__ISA_NAME(aniso__ewa_level)
+#define aniso__ewa_line_state ANISO__ISA_NAME(aniso__ewa_line_state)
 #define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
 #define aniso__ewa_list ANISO__ISA_NAME(aniso__ewa_list)
 #define aniso__ewa_list_of ANISO__ISA_NAME(aniso__ewa_list_of)
@@ -1604,7 +1605,9 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__isotropic_reads ANISO__ISA_NAME(aniso__isotropic_reads)
 #define aniso__lane_ellipses ANISO__ISA_NAME(aniso__lane_ellipses)
 #define aniso__lane_ellipses_of ANISO__ISA_NAME(aniso__lane_ellipses_of)
+#define aniso__lane_sides ANISO__ISA_NAME(aniso__lane_sides)
 #define aniso__lanes_valid ANISO__ISA_NAME(aniso__lanes_valid)
+#define aniso__lean_at ANISO__ISA_NAME(aniso__lean_at)
 #define aniso__lean_bilinear ANISO__ISA_NAME(aniso__lean_bilinear)
 #define aniso__lean_chunk ANISO__ISA_NAME(aniso__lean_chunk)
 #define aniso__lean_coords ANISO__ISA_NAME(aniso__lean_coords)
@@ -1612,6 +1615,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__lean_level ANISO__ISA_NAME(aniso__lean_level)
 #define aniso__lean_mask ANISO__ISA_NAME(aniso__lean_mask)
 #define aniso__lean_nearest_at ANISO__ISA_NAME(aniso__lean_nearest_at)
+#define aniso__lean_read ANISO__ISA_NAME(aniso__lean_read)
 #define aniso__level565 ANISO__ISA_NAME(aniso__level565)
 #define aniso__level_sides ANISO__ISA_NAME(aniso__level_sides)
 #define aniso__level_sum ANISO__ISA_NAME(aniso__level_sum)
@@ -1661,12 +1665,15 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__prefetch ANISO__ISA_NAME(aniso__prefetch)
 #define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
 #define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
+#define aniso__probe_batch ANISO__ISA_NAME(aniso__probe_batch)
 #define aniso__probe_centres_far ANISO__ISA_NAME(aniso__probe_centres_far)
 #define aniso__probe_chunk ANISO__ISA_NAME(aniso__probe_chunk)
 #define aniso__probe_group ANISO__ISA_NAME(aniso__probe_group)
+#define aniso__probe_group_drop ANISO__ISA_NAME(aniso__probe_group_drop)
 #define aniso__probe_group_lanes ANISO__ISA_NAME(aniso__probe_group_lanes)
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
+#define aniso__probe_line_of ANISO__ISA_NAME(aniso__probe_line_of)
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
 #define aniso__probe_plans ANISO__ISA_NAME(aniso__probe_plans)
@@ -1725,6 +1732,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__store_f ANISO__ISA_NAME(aniso__store_f)
 #define aniso__store_linear ANISO__ISA_NAME(aniso__store_linear)
 #define aniso__tap ANISO__ISA_NAME(aniso__tap)
+#define aniso__tap_slots ANISO__ISA_NAME(aniso__tap_slots)
 #define aniso__taps ANISO__ISA_NAME(aniso__taps)
 #define aniso__taps4 ANISO__ISA_NAME(aniso__taps4)
 #define aniso__taps4_add16 ANISO__ISA_NAME(aniso__taps4_add16)
@@ -1846,6 +1854,17 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__wrap_run ANISO__ISA_NAME(aniso__wrap_run)
 #endif
 
+/* Where a span goes: floats (f), bytes (rgba8) or RGB565 values (rgb565), the one not NULL; flags:
+   ANISO_RGB565_SRGB (both encodings), ANISO_RGB565_SWAP. One type for every pass (their entries share it). */
+#if !defined(ANISO__PASS)
+typedef struct aniso__span_out {
+  float *f;
+  unsigned char *rgba8;
+  unsigned short *rgb565;
+  int flags;
+} aniso__span_out;
+#endif
+
 /* The public calls that reach the lanes go through the chosen pass's entries (RUNTIME DISPATCH), else
    straight to this build's. */
 #if defined(ANISO__DISPATCH) && !defined(ANISO__PASS)
@@ -1854,7 +1873,7 @@ typedef struct aniso__isa {
   void (*span_f)(const aniso_cache *c, int row, int col, int n, aniso_ellipse *out);
   void (*span_d)(const aniso_cache *c, int row, int col, int n, aniso_ellipse_d *out);
   void (*shade_span)(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y, int x0, int count,
-                     float *out_f, unsigned char *out_8, unsigned short *out_565, int flags);
+                     const aniso__span_out *out);
   void (*sample)(const aniso_texture *t, const aniso_sampler *s, float u, float v, const aniso_ellipse *e,
                  float out[4]);
   void (*sample_n)(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
@@ -4999,16 +5018,31 @@ ANISO__INLINE aniso__v4 aniso__bilinear_at(const aniso__level *L, size_t at, flo
 
 #if defined(ANISO__SIMD)
 
-/* Where bilinear reads at (s, r) (ANISO__VD lanes, in texels of levels w x h; iw, ih:
-   1 / w, 1 / h) take their four taps, as aniso__bilinear_taps finds them: the texel
-   numbers of (i0, j0), (i1, j0), (i0, j1) and (i1, j1), wrapped, at at, at + stride,
-   at + 2 stride and at + 3 stride, and the fractions at a and b; where no lane wraps,
-   only the first (the others are beside it: aniso__bilinear_at), and *spread is 0, else
-   a bit per lane. Returns the lanes left to the scalar taps: a tap across a border
-   edge, a position 2^30 texels out, all where texel numbers may pass an int. */
-ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r, aniso__vd w,
-                                            aniso__vd h, aniso__vd iw, aniso__vd ih, int numbered, int *at, int stride,
-                                            float *a, float *b, int *spread) {
+/* The sides of the levels of ANISO__VD lanes, and their reciprocals. */
+typedef struct aniso__lane_sides {
+  aniso__vd w, h, iw, ih; /* each lane's level is w x h texels; iw = 1 / w, ih = 1 / h */
+} aniso__lane_sides;
+
+/* Where the taps of ANISO__VD lanes go: the texel numbers of tap k at at + k stride, the
+   fractions between the taps at a and b (a float a lane each). */
+typedef struct aniso__tap_slots {
+  int *at;
+  int stride;
+  float *a, *b;
+} aniso__tap_slots;
+
+/* Where bilinear reads at (s, r) (ANISO__VD lanes, in texels of the levels of sides)
+   take their four taps, as aniso__bilinear_taps finds them: the texel numbers of
+   (i0, j0), (i1, j0), (i0, j1) and (i1, j1), wrapped, as taps 0 to 3 of slots, and the
+   fractions; where no lane wraps, only tap 0 (the others are beside it:
+   aniso__bilinear_at), and *spread is 0, else a bit per lane. Returns the lanes left to
+   the scalar taps: a tap across a border edge, a position 2^30 texels out, all where
+   texel numbers may pass an int. */
+ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s, aniso__vd r,
+                                            const aniso__lane_sides *sides, int numbered,
+                                            const aniso__tap_slots *slots, int *spread) {
+  const aniso__vd w = sides->w, h = sides->h;
+  int *at = slots->at, stride = slots->stride;
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
   const aniso__vd near = aniso__vd_set1(-1073741824.0);
   aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
@@ -5018,8 +5052,8 @@ ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s,
   aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)),
                                aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
   int all = (1 << ANISO__VD) - 1;
-  aniso__vd_store_float(a, aniso__vd_sub(s, fs));
-  aniso__vd_store_float(b, aniso__vd_sub(r, fr));
+  aniso__vd_store_float(slots->a, aniso__vd_sub(s, fs));
+  aniso__vd_store_float(slots->b, aniso__vd_sub(r, fr));
   if (aniso__md_bits(in) == all) { /* no wrap, the usual case: one texel number a lane */
     aniso__vd_store_int(at, aniso__vd_add(aniso__vd_mul(fr, w), fs));
     *spread = 0;
@@ -5029,8 +5063,8 @@ ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s,
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
   if (p->wrap_v == ANISO_WRAP_BORDER)
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
-  aniso__vd_wrap2(fs, w, iw, p->wrap_u, 0, &i0, &i1, &off0, &off1); /* ok holds the border's tests */
-  aniso__vd_wrap2(fr, h, ih, p->wrap_v, 0, &j0, &j1, &off0, &off1);
+  aniso__vd_wrap2(fs, w, sides->iw, p->wrap_u, 0, &i0, &i1, &off0, &off1); /* ok holds the border's tests */
+  aniso__vd_wrap2(fr, h, sides->ih, p->wrap_v, 0, &j0, &j1, &off0, &off1);
   j0 = aniso__vd_select(ok, aniso__vd_mul(j0, w), zero); /* the scalar taps' lanes: texel 0, a real texel */
   j1 = aniso__vd_select(ok, aniso__vd_mul(j1, w), zero);
   i0 = aniso__vd_select(ok, i0, zero);
@@ -5129,14 +5163,24 @@ ANISO__INLINE size_t aniso__lean_nearest_at(const aniso__level *L, const aniso__
              : aniso__nearest_at(L, p, u, v);
 }
 
-/* The lean path's filters (THE LEAN PATH at the top), out in linear units from the coordinates alone (no
-   plan; for NEAREST and BILINEAR no footprint either): filter (a constant where inlined)
-   NEAREST or BILINEAR on level 0, whose masks are mask_w and mask_h (aniso__lean_mask;
-   NEAREST's as lean_bilinear's), or TRILINEAR on level l and with weight frac on l + 1
-   (its levels picked as aniso__plan_of picks them). */
-ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, aniso_filter filter, int mask_w,
-                                      int mask_h, int l, float frac, aniso__real u, aniso__real v, float *out) {
+/* What a lean read reads: filter (a constant where inlined) NEAREST or BILINEAR on level 0,
+   whose masks are mask_w and mask_h (aniso__lean_mask; NEAREST's as lean_bilinear's), or
+   TRILINEAR on level l and with weight frac on l + 1 (its levels picked as aniso__plan_of
+   picks them). */
+typedef struct aniso__lean_read {
+  aniso_filter filter;
+  int mask_w, mask_h, l;
+  float frac;
+} aniso__lean_read;
+
+/* The lean path's filters (THE LEAN PATH at the top), out in linear units from the
+   coordinates alone (no plan; for NEAREST and BILINEAR no footprint either). */
+ANISO__INLINE void aniso__lean_filter(const aniso_texture *t, const aniso__params *p, const aniso__lean_read *read,
+                                      aniso__real u, aniso__real v, float *out) {
   const aniso__level *L = &t->level[0];
+  const aniso_filter filter = read->filter;
+  const int mask_w = read->mask_w, mask_h = read->mask_h, l = read->l;
+  const float frac = read->frac;
   aniso__v4 r;
   if (filter == ANISO_FILTER_NEAREST) {
     aniso__nearest_out(t, p, aniso__lean_nearest_at(L, p, mask_w, mask_h, u, v), out);
@@ -5167,19 +5211,18 @@ ANISO__PRIVATE aniso__real aniso__plan_trilinear(const aniso__footprint *fp, ani
 }
 
 #if defined(ANISO__SIMD)
-/* The sides of the levels of ANISO__VD pixels, and their reciprocals, in lanes.
-   Neighbouring pixels mostly share a level, and then they are one broadcast. */
-ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__vd *w, aniso__vd *h,
-                                      aniso__vd *iw, aniso__vd *ih) {
+/* The sides of the levels of ANISO__VD pixels (aniso__lane_sides). Neighbouring pixels
+   mostly share a level, and then they are one broadcast. */
+ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__lane_sides *sides) {
   double side[4][ANISO__VD];
   int j, same = 1;
   for (j = 1; j < ANISO__VD; j++) same &= level[j] == level[0];
   if (same) {
     const aniso__level *L = &t->level[level[0]];
-    *w = aniso__vd_set1(L->w);
-    *h = aniso__vd_set1(L->h);
-    *iw = aniso__vd_set1(L->inv_w);
-    *ih = aniso__vd_set1(L->inv_h);
+    sides->w = aniso__vd_set1(L->w);
+    sides->h = aniso__vd_set1(L->h);
+    sides->iw = aniso__vd_set1(L->inv_w);
+    sides->ih = aniso__vd_set1(L->inv_h);
     return;
   }
   for (j = 0; j < ANISO__VD; j++) {
@@ -5189,10 +5232,10 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
     side[2][j] = L->inv_w;
     side[3][j] = L->inv_h;
   }
-  *w = aniso__vd_load(side[0]);
-  *h = aniso__vd_load(side[1]);
-  *iw = aniso__vd_load(side[2]);
-  *ih = aniso__vd_load(side[3]);
+  sides->w = aniso__vd_load(side[0]);
+  sides->h = aniso__vd_load(side[1]);
+  sides->iw = aniso__vd_load(side[2]);
+  sides->ih = aniso__vd_load(side[3]);
 }
 
 /* What aniso__isotropic_chunk finds for its pixels on their level (m = 0) and, for
@@ -5233,19 +5276,25 @@ ANISO__INLINE void aniso__isotropic_levels(const aniso_texture *t, const aniso__
 ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const aniso__params *p,
                                               const aniso__chunk_arrays *B, int n, int m, aniso__isotropic_reads *R) {
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
-  const aniso__vd w0 = aniso__vd_set1(t->level[0].w), h0 = aniso__vd_set1(t->level[0].h);
-  const aniso__vd iw0 = aniso__vd_set1(t->inv_w), ih0 = aniso__vd_set1(t->inv_h);
+  aniso__lane_sides level0;
   int nearest = p->filter == ANISO_FILTER_NEAREST, trilinear = p->filter == ANISO_FILTER_TRILINEAR, k, j;
   int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
   /* level 0 under a minified footprint: neighbours read texels far apart, so the reads are
      announced as soon as they are known; not for trilinear, whose taps are neighbours */
   int sparse = !trilinear && numbered;
   double reach = nearest ? 0.0 : 1.0;
+  level0.w = aniso__vd_set1(t->level[0].w);
+  level0.h = aniso__vd_set1(t->level[0].h);
+  level0.iw = aniso__vd_set1(t->inv_w);
+  level0.ih = aniso__vd_set1(t->inv_h);
   for (k = 0; k < n; k += ANISO__VD) {
     int slow, *at = R->at[m] + k;
     aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k);
-    aniso__vd w = w0, h = h0, iw = iw0, ih = ih0;
-    if (trilinear) aniso__level_sides(t, R->level[m] + k, &w, &h, &iw, &ih);
+    aniso__lane_sides sides = level0;
+    aniso__vd w, h;
+    if (trilinear) aniso__level_sides(t, R->level[m] + k, &sides);
+    w = sides.w;
+    h = sides.h;
     /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
        move nothing that lies inside, and the lanes far outside are the scalar code's) */
     s = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(s, p->wrap_u), w), half);
@@ -5258,9 +5307,13 @@ ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const anis
       aniso__vd_store_int(at, aniso__vd_select(in, aniso__vd_add(aniso__vd_mul(fr, w), fs), zero));
       slow = (numbered ? ~aniso__md_bits(in) : ~0) & ((1 << ANISO__VD) - 1);
     } else {
+      aniso__tap_slots slots;
       int apart;
-      slow = aniso__bilinear_taps_simd(p, s, r, w, h, iw, ih, numbered, at, ANISO__CHUNK, R->a[m] + k, R->b[m] + k,
-                                       &apart);
+      slots.at = at;
+      slots.stride = ANISO__CHUNK;
+      slots.a = R->a[m] + k;
+      slots.b = R->b[m] + k;
+      slow = aniso__bilinear_taps_simd(p, s, r, &sides, numbered, &slots, &apart);
       R->spread[m] |= (aniso__pixels)apart << k;
     }
     for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[j]);
@@ -5498,14 +5551,20 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
 
 /* ---- ANISOTROPIC and EWA_FAST: probes along the major axis ----------------------------------- */
 
-/* n bilinear probes on level l, spread evenly over the vector (mu, mv) (normalized
-   units) about (u, v), probe i at (i / (n + 1) - 1/2) (mu, mv), summed with the
-   weights and scaled: the probe positions in the level's texels are found once and
-   stepped, as they stay within a few hundred texels of the centre. */
-ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p, int l, int n, aniso__real u,
-                                           aniso__real v, aniso__real mu, aniso__real mv, const float *weight,
-                                           float scale) {
-  const aniso__level *L = &t->level[l];
+/* A line of n bilinear probes on level l, spread evenly over the vector (mu, mv)
+   (normalized units) about (u, v): probe i at (i / (n + 1) - 1/2) (mu, mv). */
+typedef struct aniso__probe_line_of {
+  int l, n;
+  aniso__real u, v, mu, mv;
+} aniso__probe_line_of;
+
+/* A line's probes summed with the weights and scaled: the probe positions in the level's
+   texels are found once and stepped, as they stay within a few hundred texels of the centre. */
+ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p,
+                                           const aniso__probe_line_of *line, const float *weight, float scale) {
+  const aniso__level *L = &t->level[line->l];
+  aniso__real u = line->u, v = line->v, mu = line->mu, mv = line->mv;
+  int n = line->n;
   aniso__real ms = mu * (aniso__real)L->w, mt = mv * (aniso__real)L->h;
   aniso__real s = aniso__texel_centre(u, L->w, p->wrap_u, ANISO__R(0.5) * ANISO__FABS(ms) + 1);
   aniso__real r = aniso__texel_centre(v, L->h, p->wrap_v, ANISO__R(0.5) * ANISO__FABS(mt) + 1);
@@ -5524,32 +5583,40 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
 #if defined(ANISO__SIMD)
 /* The same in SIMD builds, in two steps that a chunk can also take for all its pixels
    at once (aniso__probe_chunk). First the taps of the n probes of level l, ANISO__VD at a
-   time (the operations above and aniso__bilinear_taps', so the same values): tap q of
-   probe i at at[q * stride + i] (as aniso__bilinear_taps_simd says in *spread, a bit a probe);
-   returns the probes left to the scalar taps (those across a border edge), a bit each. */
-ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, const aniso__params *p, int l, int n,
-                                                    double u, double v, double mu, double mv, int *at, int stride,
-                                                    float *a, float *b, unsigned long long *spread) {
+   time (the operations above and aniso__bilinear_taps', so the same values): probe i's in
+   lane i of to (as aniso__bilinear_taps_simd says in *spread, a bit a probe); returns the
+   probes left to the scalar taps (those across a border edge), a bit each. */
+ANISO__PRIVATE unsigned long long aniso__probe_taps(const aniso_texture *t, const aniso__params *p,
+                                                    const aniso__probe_line_of *line, const aniso__tap_slots *to,
+                                                    unsigned long long *spread) {
   static const double lane[8] = {1, 2, 3, 4, 5, 6, 7, 8};
-  const aniso__level *L = &t->level[l];
-  double ms = mu * L->w, mt = mv * L->h;
-  double s0 = aniso__texel_centre_inline(u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
-  double r0 = aniso__texel_centre_inline(v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
+  const aniso__level *L = &t->level[line->l];
+  const int n = line->n;
+  double ms = line->mu * L->w, mt = line->mv * L->h;
+  double s0 = aniso__texel_centre_inline(line->u, L->w, p->wrap_u, 0.5 * fabs(ms) + 1.0);
+  double r0 = aniso__texel_centre_inline(line->v, L->h, p->wrap_v, 0.5 * fabs(mt) + 1.0);
   const aniso__vd half = aniso__vd_set1(0.5), vstep = aniso__vd_set1(1.0 / (n + 1));
   const aniso__vd vs0 = aniso__vd_set1(s0), vr0 = aniso__vd_set1(r0), vms = aniso__vd_set1(ms),
                   vmt = aniso__vd_set1(mt);
-  const aniso__vd wd = aniso__vd_set1(L->w), hd = aniso__vd_set1(L->h);
-  const aniso__vd iw = aniso__vd_set1(L->inv_w), ih = aniso__vd_set1(L->inv_h);
+  aniso__lane_sides sides;
+  aniso__tap_slots slots;
   int numbered = (double)t->w * t->h < INT_MAX, i;
   unsigned long long slow = 0u;
   *spread = 0u;
+  sides.w = aniso__vd_set1(L->w);
+  sides.h = aniso__vd_set1(L->h);
+  sides.iw = aniso__vd_set1(L->inv_w);
+  sides.ih = aniso__vd_set1(L->inv_h);
+  slots.stride = to->stride;
   for (i = 0; i < n; i += ANISO__VD) {
     aniso__vd o =
         aniso__vd_sub(aniso__vd_mul(aniso__vd_add(aniso__vd_set1((double)i), aniso__vd_load(lane)), vstep), half);
     aniso__vd s = aniso__vd_add(vs0, aniso__vd_mul(o, vms)), r = aniso__vd_add(vr0, aniso__vd_mul(o, vmt));
     int apart;
-    slow |= (unsigned long long)aniso__bilinear_taps_simd(p, s, r, wd, hd, iw, ih, numbered, at + i, stride, a + i,
-                                                          b + i, &apart) << i;
+    slots.at = to->at + i;
+    slots.a = to->a + i;
+    slots.b = to->b + i;
+    slow |= (unsigned long long)aniso__bilinear_taps_simd(p, s, r, &sides, numbered, &slots, &apart) << i;
     *spread |= (unsigned long long)apart << i;
   }
   return n < 64 ? slow & ((1ull << n) - 1u) : slow;
@@ -5566,17 +5633,23 @@ ANISO__INLINE aniso__v4 aniso__probe_sum(const aniso__level *L, int n, const int
   return sum;
 }
 
-ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const aniso__params *p, int l, int n,
-                                                double u, double v, double mu, double mv, const float *weight,
-                                                float scale) {
+ANISO__PRIVATE aniso__v4 aniso__probe_line_simd(const aniso_texture *t, const aniso__params *p,
+                                                const aniso__probe_line_of *line, const float *weight, float scale) {
   enum { most = ANISO_MAX_ANISOTROPY + ANISO__VD };
-  const aniso__level *L = &t->level[l];
+  const aniso__level *L = &t->level[line->l];
+  const double u = line->u, v = line->v, mu = line->mu, mv = line->mv;
+  const int n = line->n;
   int at[4 * most], i;
   float a[most], b[most];
   unsigned long long slow, spread;
+  aniso__tap_slots to;
   aniso__v4 sum;
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel */
-  slow = aniso__probe_taps(t, p, l, n, u, v, mu, mv, at, most, a, b, &spread);
+  to.at = at;
+  to.stride = most;
+  to.a = a;
+  to.b = b;
+  slow = aniso__probe_taps(t, p, line, &to, &spread);
   if (!slow) return aniso__v4_mul(aniso__probe_sum(L, n, at, most, a, b, spread, weight), aniso__v4_set1(scale));
   sum = aniso__v4_set1(0.0f);
   for (i = 0; i < n; i++) { /* some across a border edge */
@@ -5645,12 +5718,20 @@ ANISO__PRIVATE aniso__real aniso__plan_anisotropic(const aniso_texture *t, const
    scale of 1 / n give the GPU rule's mean, exactly as a sum and a division would. */
 ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
                                        aniso__real u, aniso__real v, const float *weight, float scale) {
-  int l = pl->level, n = pl->probes;
+  aniso__probe_line_of line;
   aniso__v4 out;
-  if (n == 0) return aniso__trilinear(t, p, l, pl->frac, u, v);
-  out = ANISO__PROBE_LINE(t, p, l, n, u, v, pl->mu, pl->mv, weight, scale);
-  if (pl->frac > 0.0f)
-    out = aniso__v4_lerp(out, ANISO__PROBE_LINE(t, p, l + 1, n, u, v, pl->mu, pl->mv, weight, scale), pl->frac);
+  if (pl->probes == 0) return aniso__trilinear(t, p, pl->level, pl->frac, u, v);
+  line.l = pl->level;
+  line.n = pl->probes;
+  line.u = u;
+  line.v = v;
+  line.mu = pl->mu;
+  line.mv = pl->mv;
+  out = ANISO__PROBE_LINE(t, p, &line, weight, scale);
+  if (pl->frac > 0.0f) {
+    line.l++;
+    out = aniso__v4_lerp(out, ANISO__PROBE_LINE(t, p, &line, weight, scale), pl->frac);
+  }
   return out;
 }
 
@@ -5899,6 +5980,20 @@ ANISO__INLINE void aniso__probe_centres_far(const aniso_texture *t, const aniso_
   *r = aniso__vd_load(cr);
 }
 
+/* The lanes beyond the bounds, beyond (a bit each), lose their probes (aniso__filter's, and
+   none here); returns the lanes left of lanes. */
+ANISO__INLINE int aniso__probe_group_drop(aniso__probe_group *G, int beyond, int lanes) {
+  int j;
+  for (j = 0; beyond && j < ANISO__VF; j++)
+    if ((beyond >> j) & 1) {
+      G->n[j] = 0.0f;
+      G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
+      beyond &= ~(1 << j);
+      lanes &= ~(1 << j);
+    }
+  return lanes;
+}
+
 /* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans and
    coordinates P; G's lanes, direct, most and levels say what it found), then on each
    level the line in the level's texels, the texel of its centre and the centre's offset
@@ -5923,12 +6018,13 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
   for (m = 0; m < levels; m++) {
     int bounded = 0, outside;
     for (j = 0; j < ANISO__VF; j += ANISO__VD) {
-      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), w, h, iw, ih, ms, mt, area, fs, fr;
+      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), ms, mt, area, fs, fr;
+      aniso__lane_sides sd;
       aniso__md in, ok;
-      aniso__level_sides(t, G->level[m] + j, &w, &h, &iw, &ih);
-      ms = aniso__vd_mul(aniso__vd_load(mu + j), w);
-      mt = aniso__vd_mul(aniso__vd_load(mv + j), h);
-      area = aniso__vd_mul(w, h);
+      aniso__level_sides(t, G->level[m] + j, &sd);
+      ms = aniso__vd_mul(aniso__vd_load(mu + j), sd.w);
+      mt = aniso__vd_mul(aniso__vd_load(mv + j), sd.h);
+      area = aniso__vd_mul(sd.w, sd.h);
       /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
       ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
                          aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
@@ -5937,13 +6033,13 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
       /* the centre, as aniso__texel_centre finds it inside */
       s = aniso__vd_period(s, p->wrap_u);
       r = aniso__vd_period(r, p->wrap_v);
-      s = aniso__vd_sub(aniso__vd_mul(s, w), half);
-      r = aniso__vd_sub(aniso__vd_mul(r, h), half);
+      s = aniso__vd_sub(aniso__vd_mul(s, sd.w), half);
+      r = aniso__vd_sub(aniso__vd_mul(r, sd.h), half);
       /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
       in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near),
-                                       aniso__vd_gt(clamp_u ? aniso__vd_add(w, one) : far, s)),
+                                       aniso__vd_gt(clamp_u ? aniso__vd_add(sd.w, one) : far, s)),
                          aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near),
-                                       aniso__vd_gt(clamp_v ? aniso__vd_add(h, one) : far, r)));
+                                       aniso__vd_gt(clamp_v ? aniso__vd_add(sd.h, one) : far, r)));
       outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
       if (outside) aniso__probe_centres_far(t, p, P, first + j, G->level[m] + j, outside, &s, &r);
       fs = aniso__vd_floor(s); /* split into the texel and the offset */
@@ -5954,17 +6050,10 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
       aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
       aniso__vd_store_float(G->ms[m] + j, ms);
       aniso__vd_store_float(G->mt[m] + j, mt);
-      aniso__vd_store_float(G->w[m] + j, w);
-      aniso__vd_store_float(G->h[m] + j, h);
+      aniso__vd_store_float(G->w[m] + j, sd.w);
+      aniso__vd_store_float(G->h[m] + j, sd.h);
     }
-    bounded = ~bounded & lanes;
-    for (j = 0; bounded && j < ANISO__VF; j++) /* beyond: aniso__filter's, and no probes here */
-      if ((bounded >> j) & 1) {
-        G->n[j] = 0.0f;
-        G->ms[0][j] = G->mt[0][j] = G->ms[1][j] = G->mt[1][j] = 0.0f;
-        bounded &= ~(1 << j);
-        lanes &= ~(1 << j);
-      }
+    lanes = aniso__probe_group_drop(G, ~bounded & lanes, lanes);
   }
   G->direct = mine & ~lanes;
   G->lanes = lanes;
@@ -5973,14 +6062,23 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
 }
 
 
-/* The taps of probes first .. first + count - 1 of a group's lanes, probe i's on level
-   m in slot (i - first) levels + m: texel numbers at[slot][tap][lane], weights
-   wt[slot][4 lane + tap] (taps i0 j0, i1 j0, i0 j1, i1 j1). *spread: set where a lane
-   wrapped (else taps 1-3 lie beside tap 0 for every lane); *gauss: EWA_FAST's weights
-   summed per lane. Returns the lanes whose taps cross a border edge. */
-ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, int first, int count,
-                                      int levels, int (*at)[4][ANISO__VF], float (*wt)[4 * ANISO__VF], int *spread,
-                                      aniso__vf *gauss) {
+/* A batch of a group's probes, from probe first, on its levels levels: probe i's taps on
+   level m in slot (i - first) levels + m, texel numbers at[slot][tap][lane], weights
+   wt[slot][4 lane + tap] (taps i0 j0, i1 j0, i0 j1, i1 j1). */
+typedef struct aniso__probe_batch {
+  int first, levels;
+  int (*at)[4][ANISO__VF];
+  float (*wt)[4 * ANISO__VF];
+} aniso__probe_batch;
+
+/* The taps of a batch's count probes. *spread: set where a lane wrapped (else taps 1-3 lie
+   beside tap 0 for every lane); *gauss: EWA_FAST's weights summed per lane. Returns the
+   lanes whose taps cross a border edge. */
+ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, const aniso__probe_batch *B,
+                                      int count, int *spread, aniso__vf *gauss) {
+  const int first = B->first, levels = B->levels;
+  int (*at)[4][ANISO__VF] = B->at;
+  float (*wt)[4 * ANISO__VF] = B->wt;
   const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
   int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
   for (q = 0; q < count; q++) {
@@ -6034,15 +6132,15 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
    their weights): 16-bit storage into quad (16 / ANISO__VF vectors of the four, texels4_16's), the
    others a texel at a time into part, a sum a tap so that the multiply-adds do not wait on
    each other. */
-ANISO__INLINE void aniso__probe_read(const aniso__level *L, int sixteen, int spread, const int *tap, const float *w,
-                                     aniso__vf *quad, aniso__v4 *part) {
+ANISO__INLINE void aniso__probe_read(const aniso__level *L, aniso__texels_as as, int spread, const int *tap,
+                                     const float *w, aniso__vf *quad, aniso__v4 *part) {
   size_t k0 = 4 * (size_t)tap[0], k1 = k0 + 4, k2 = k0 + 4 * (size_t)L->w, k3 = k2 + 4;
   if (spread) {
     k1 = 4 * (size_t)tap[ANISO__VF];
     k2 = 4 * (size_t)tap[2 * ANISO__VF];
     k3 = 4 * (size_t)tap[3 * ANISO__VF];
   }
-  if (sixteen) {
+  if (as == ANISO__TEXELS_16) {
     const unsigned short *x = L->texels16, *at[4];
     aniso__vf each = aniso__vf_load_quad(w), taps[4];
     at[0] = x + k0;
@@ -6072,13 +6170,15 @@ ANISO__INLINE aniso__v4 aniso__probe_quad_sum(const aniso__vf *quad) {
   return aniso__vf_fold4(ANISO__VF < 16 ? aniso__vf_add(quad[0], quad[1]) : quad[0]);
 }
 
-/* One lane's reads of its probes first .. end - 1 (slots as aniso__probe_slots'), added
-   to *sum; both levels of a probe in one loop (a loop's end is a branch mispredicted
-   about once a pixel, so one loop rather than one a level). sixteen and spread are
-   constants at each call. */
-ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int spread, const aniso__probe_group *G,
-                                      int lane, int first, int end, int levels, int (*at)[4][ANISO__VF],
-                                      float (*wt)[4 * ANISO__VF], aniso__v4 *sum) {
+/* One lane's reads of a batch's probes up to end - 1, added to *sum; both levels of a
+   probe in one loop (a loop's end is a branch mispredicted about once a pixel, so one loop
+   rather than one a level). as and spread are constants at each call. */
+ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, aniso__texels_as as, int spread,
+                                      const aniso__probe_group *G, const aniso__probe_batch *B, int lane, int end,
+                                      aniso__v4 *sum) {
+  const int first = B->first, levels = B->levels;
+  int (*at)[4][ANISO__VF] = B->at;
+  float (*wt)[4 * ANISO__VF] = B->wt;
   const aniso__level *L0 = &t->level[G->level[0][lane]], *L1 = &t->level[G->level[1][lane]];
   aniso__vf quad[2][4];
   aniso__v4 part[2][4];
@@ -6090,15 +6190,15 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, int sixteen, int s
   if (L1 != L0) { /* two levels, so levels is 2 */
     for (i = first; i < end; i++) {
       int q = 2 * (i - first);
-      aniso__probe_read(L0, sixteen, spread, at[q][0] + lane, wt[q] + 4 * lane, quad[0], part[0]);
-      aniso__probe_read(L1, sixteen, spread, at[q + 1][0] + lane, wt[q + 1] + 4 * lane, quad[1], part[1]);
+      aniso__probe_read(L0, as, spread, at[q][0] + lane, wt[q] + 4 * lane, quad[0], part[0]);
+      aniso__probe_read(L1, as, spread, at[q + 1][0] + lane, wt[q + 1] + 4 * lane, quad[1], part[1]);
     }
   } else {
     for (i = first; i < end; i++)
-      aniso__probe_read(L0, sixteen, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane,
+      aniso__probe_read(L0, as, spread, at[levels * (i - first)][0] + lane, wt[levels * (i - first)] + 4 * lane,
                         quad[0], part[0]);
   }
-  if (sixteen) {
+  if (as == ANISO__TEXELS_16) {
     *sum = aniso__v4_add(*sum, aniso__v4_add(aniso__probe_quad_sum(quad[0]), aniso__probe_quad_sum(quad[1])));
     return;
   }
@@ -6116,6 +6216,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__probe_chunk(const aniso_texture *t, cons
   int at[ANISO__PROBE_SLOTS][4][ANISO__VF];
   float wt[ANISO__PROBE_SLOTS][4 * ANISO__VF], scale[ANISO__VF];
   aniso__probe_group G;
+  aniso__probe_batch B;
   aniso__v4 sum[ANISO__VF];
   int sixteen = t->level[0].texels16 != NULL, group, j; /* every level has the same storage */
   for (group = 0; group < n; group += ANISO__VF) {
@@ -6130,17 +6231,21 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__probe_chunk(const aniso_texture *t, cons
        do not depend on its neighbours (test_determinism: rows shaded in pieces) */
     batch = ANISO__PROBE_SLOTS / 2;
     for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
+    B.levels = levels;
+    B.at = at;
+    B.wt = wt;
     for (first = 0; lanes && first < most; first += batch) {
       int end = most - first < batch ? most : first + batch, spread = 0, crossed;
-      crossed = aniso__probe_slots(p, &G, first, end - first, levels, at, wt, &spread, &gauss);
+      B.first = first;
+      crossed = aniso__probe_slots(p, &G, &B, end - first, &spread, &gauss);
       direct |= crossed;
       lanes &= ~crossed;
       for (j = 0; j < ANISO__VF; j++) {
         int last = (int)G.n[j] < end ? (int)G.n[j] : end;
         if (!((lanes >> j) & 1) || last <= first) continue;
-        if (sixteen && !spread) aniso__probe_reads(t, 1, 0, &G, j, first, last, levels, at, wt, &sum[j]);
-        else if (sixteen) aniso__probe_reads(t, 1, 1, &G, j, first, last, levels, at, wt, &sum[j]);
-        else aniso__probe_reads(t, 0, spread, &G, j, first, last, levels, at, wt, &sum[j]);
+        if (sixteen && !spread) aniso__probe_reads(t, ANISO__TEXELS_16, 0, &G, &B, j, last, &sum[j]);
+        else if (sixteen) aniso__probe_reads(t, ANISO__TEXELS_16, 1, &G, &B, j, last, &sum[j]);
+        else aniso__probe_reads(t, ANISO__TEXELS_ANY, spread, &G, &B, j, last, &sum[j]);
       }
     }
     if (p->filter == ANISO_FILTER_EWA_FAST) aniso__vf_store(scale, gauss);
@@ -6197,11 +6302,20 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
   e->inv_across = (float)inv;
 }
 
-/* n texels of level L from element first, stride elements apart, added into acc with
-   their weights, the weights into sum: Q stepped incrementally (Q += dQ, dQ += 2A:
-   Heckbert 1989, as in Mesa's softpipe), each weight read from the table. Q stays
-   within [0, 1] up to rounding; the index is clamped all the same. Inlined, so that the
-   sums stay in registers from one run to the next. */
+/* A line's walk so far: Q and its steps dQ and ddQ (Q += dQ, dQ += ddQ = 2A: Heckbert
+   1989, as in Mesa's softpipe), the weights' table, the weighted texels' sum acc and the
+   weights' sum. */
+typedef struct aniso__ewa_line_state {
+  float q, dq, ddq;
+  const float *table;
+  aniso__v4 acc;
+  float weights;
+} aniso__ewa_line_state;
+
+/* n texels of level L from element first, stride elements apart, added to a line's
+   walk, each weight read from the table at Q. Q stays within [0, 1] up to rounding; the
+   index is clamped all the same. Inlined, so that the sums stay in registers from one
+   run to the next. */
 #define ANISO__EWA_RUN(texels, load)                                                            \
   for (k = 0; k < n; k++) {                                                                     \
     int bin = (int)(Q * (float)ANISO__EWA_TABLE);                                               \
@@ -6215,33 +6329,35 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
 #define ANISO__EWA_8(at) aniso__texel8(L, (size_t)(at))
 /* The packed storages' runs, called: inlined beside the others, they slowed the walk of
    the float and 16-bit storages (their code grew around it). */
-ANISO__PRIVATE void aniso__ewa_run_packed(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n, float *q,
-                                          float *dq, float ddq, const float *table, aniso__v4 *acc, float *sum) {
-  float Q = *q, dQ = *dq, w = *sum;
-  aniso__v4 a = *acc;
+ANISO__PRIVATE void aniso__ewa_run_packed(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n,
+                                          aniso__ewa_line_state *walk) {
+  float Q = walk->q, dQ = walk->dq, w = walk->weights;
+  const float ddq = walk->ddq, *table = walk->table;
+  aniso__v4 a = walk->acc;
   int k;
   if (L->rgb565) ANISO__EWA_RUN(0, ANISO__EWA_565)
   else ANISO__EWA_RUN(0, ANISO__EWA_8)
-  *q = Q;
-  *dq = dQ;
-  *acc = a;
-  *sum = w;
+  walk->q = Q;
+  walk->dq = dQ;
+  walk->acc = a;
+  walk->weights = w;
 }
-ANISO__INLINE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n, float *q,
-                                  float *dq, float ddq, const float *table, aniso__v4 *acc, float *sum) {
-  float Q = *q, dQ = *dq, w = *sum;
-  aniso__v4 a = *acc;
+ANISO__INLINE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n,
+                                  aniso__ewa_line_state *walk) {
+  float Q = walk->q, dQ = walk->dq, w = walk->weights;
+  const float ddq = walk->ddq, *table = walk->table;
+  aniso__v4 a = walk->acc;
   int k;
   if (L->texels) ANISO__EWA_RUN(L->texels, aniso__v4_load)
   else if (L->texels16) ANISO__EWA_RUN(L->texels16, aniso__v4_load16)
   else {
-    aniso__ewa_run_packed(L, first, stride, n, q, dq, ddq, table, acc, sum);
+    aniso__ewa_run_packed(L, first, stride, n, walk);
     return;
   }
-  *q = Q;
-  *dq = dQ;
-  *acc = a;
-  *sum = w;
+  walk->q = Q;
+  walk->dq = dQ;
+  walk->acc = a;
+  walk->weights = w;
 }
 #undef ANISO__EWA_RUN
 #undef ANISO__EWA_565
@@ -6336,23 +6452,28 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   for (k = f.k0; k <= f.k1; k += ANISO__EWA_BATCH) {
     aniso__ewa_setup(e, k, f.k1 - k < ANISO__EWA_BATCH ? f.k1 : k + ANISO__EWA_BATCH - 1, f.of, f.nf, f.io, f.in, &b);
     for (m = 0; m < b.count; m++) {
-      aniso__v4 acc = aniso__v4_set1(0.0f);
-      float Q = b.q[m], dQ = b.dq[m], weights = 0.0f;
+      aniso__ewa_line_state walk;
       int i = b.i[m], i1 = b.i1[m], j = b.j[m], at = j >= 0 && j < f.no ? j : aniso__wrap_index(j, f.no, f.wo);
       ptrdiff_t line = f.so * at;
+      walk.q = b.q[m];
+      walk.dq = b.dq[m];
+      walk.ddq = ddq;
+      walk.table = t->ewa_weight;
+      walk.acc = aniso__v4_set1(0.0f);
+      walk.weights = 0.0f;
       while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
         int first = i, step = 1, n = i1 - i + 1;
         if (i < 0 || i1 >= f.nn) n = aniso__wrap_run(i, i1, f.nn, f.wn, &first, &step);
-        if (at < 0 || first < 0) aniso__ewa_run(&border, 0, 0, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
-        else aniso__ewa_run(L, line + f.sn * first, f.sn * step, n, &Q, &dQ, ddq, t->ewa_weight, &acc, &weights);
+        if (at < 0 || first < 0) aniso__ewa_run(&border, 0, 0, n, &walk);
+        else aniso__ewa_run(L, line + f.sn * first, f.sn * step, n, &walk);
         i += n;
       }
-      aniso__v4_store(line_sum, acc);
+      aniso__v4_store(line_sum, walk.acc);
       sr += (aniso__real)line_sum[0];
       sg += (aniso__real)line_sum[1];
       sb += (aniso__real)line_sum[2];
       sa += (aniso__real)line_sum[3];
-      sw += (aniso__real)weights;
+      sw += (aniso__real)walk.weights;
     }
   }
   if (!(sw > 0)) return aniso__bilinear(L, p, u, v); /* cannot happen: the unit term puts a texel centre inside */
@@ -6591,9 +6712,11 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__
 
 /* ---- a pixel's plan and filter: every filter's entry ----------------------------------------- */
 
-/* The footprint of a pixel, or 0 for no footprint (non-finite input, no ellipse). */
+/* The footprint of a pixel at (u, v) with ellipse e, or 0 for no footprint (non-finite
+   input, no ellipse). */
 ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
-                                  aniso__real A, aniso__real B, aniso__real C, aniso__real F, aniso__footprint *fp) {
+                                  const aniso_ellipse *e, aniso__footprint *fp) {
+  aniso__real A = (aniso__real)e->A, B = (aniso__real)e->B, C = (aniso__real)e->C, F = (aniso__real)e->F;
   if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
   return aniso__footprint_of(t, A, B, C, F, p->filter, fp);
 }
@@ -6664,16 +6787,18 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
 
 /* Every filter's entry: 1 and out written, or 0 and nothing written for no footprint. */
 ANISO__PRIVATE int aniso__sample_d(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
-                                   aniso__real A, aniso__real B, aniso__real C, aniso__real F, float out[4]) {
+                                   const aniso_ellipse *e, float out[4]) {
   aniso__footprint fp;
   aniso__plan pl;
   aniso__params q;
-  if (p->mag != p->filter && aniso__magnified(t, p, A, B, C, F)) { /* the mag filter: NEAREST or BILINEAR */
+  /* the mag filter: NEAREST or BILINEAR */
+  if (p->mag != p->filter &&
+      aniso__magnified(t, p, (aniso__real)e->A, (aniso__real)e->B, (aniso__real)e->C, (aniso__real)e->F)) {
     q = *p;
     q.filter = q.mag; /* and no mag filter */
     p = &q;
   }
-  if (!aniso__prepare(t, p, u, v, A, B, C, F, &fp)) return 0;
+  if (!aniso__prepare(t, p, u, v, e, &fp)) return 0;
   aniso__plan_of(t, p, &fp, &pl);
   aniso__filter(t, p, &pl, u, v, out);
   if (p->huge_border) aniso__huge_border_linear(t, p, out);
@@ -6686,8 +6811,7 @@ ANISO__PRIVATE void aniso__sample(const aniso_texture *t, const aniso_sampler *s
   if (!out) return;
   if (s && e && aniso__texture_ok(t)) {
     aniso__params_from(t, s, &p);
-    if (aniso__sample_d(t, &p, (aniso__real)u, (aniso__real)v, (aniso__real)e->A, (aniso__real)e->B, (aniso__real)e->C,
-                        (aniso__real)e->F, out))
+    if (aniso__sample_d(t, &p, (aniso__real)u, (aniso__real)v, e, out))
       return;
   }
   out[0] = out[1] = out[2] = out[3] = 0.0f;
@@ -7008,14 +7132,24 @@ ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned s
 
 /* ---- spans ----------------------------------------------------------------------------------- */
 
-/* The lean path's coordinates of a chunk's pixels (and TRILINEAR's levels, where level is
-   given), and which pixels have a footprint, as in aniso__filter_chunk: with e NULL (a span
-   of NEAREST or BILINEAR without a mag filter) every pixel whose Dn lies inside the cache's
-   valid range has one, and the others are judged as there, from their ellipses (the
-   chunk's, found once); with e given, every pixel from e. */
+/* Where the lean path's coordinates of a chunk's pixels go: u and v, and TRILINEAR's
+   levels and their weights where level is not NULL. */
+typedef struct aniso__lean_at {
+  aniso__real *u, *v;
+  int *level;
+  float *frac;
+} aniso__lean_at;
+
+/* The lean path's coordinates of a chunk's pixels (and TRILINEAR's levels), and which
+   pixels have a footprint, as in aniso__filter_chunk: with e NULL (a span of NEAREST or
+   BILINEAR without a mag filter) every pixel whose Dn lies inside the cache's valid range
+   has one, and the others are judged as there, from their ellipses (the chunk's, found
+   once); with e given, every pixel from e. */
 ANISO__INLINE aniso__pixels aniso__lean_coords(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                               int n, const aniso_ellipse *e, aniso__real *u, aniso__real *v,
-                                               int *level, float *frac) {
+                                               int n, const aniso_ellipse *e, const aniso__lean_at *to) {
+  aniso__real *const u = to->u, *const v = to->v;
+  int *const level = to->level;
+  float *const frac = to->frac;
   aniso_ellipse own[ANISO__CHUNK];
   const aniso_ellipse *found = NULL;
   aniso__real lo = 0, hi = 0;
@@ -7038,9 +7172,7 @@ ANISO__INLINE aniso__pixels aniso__lean_coords(const aniso_texture *t, const ani
       if (!(q->F > 0.0f)) continue;
     }
     if (q) {
-      if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)q->A, (aniso__real)q->B, (aniso__real)q->C,
-                          (aniso__real)q->F, &fp))
-        continue;
+      if (!aniso__prepare(t, p, u[k], v[k], q, &fp)) continue;
       if (level) level[k] = aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, &frac[k]);
     }
     done |= (aniso__pixels)1 << k;
@@ -7057,19 +7189,35 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
   int level[ANISO__CHUNK], mask_w = aniso__lean_mask(t->level[0].w, p->wrap_u), k;
   int mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v);
   int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
-  aniso__pixels done = aniso__lean_coords(t, p, src, n, e, u, v, trilinear ? level : NULL, frac);
+  aniso__lean_at to;
+  aniso__lean_read read;
+  aniso__pixels done;
+  to.u = u;
+  to.v = v;
+  to.level = trilinear ? level : NULL;
+  to.frac = frac;
+  done = aniso__lean_coords(t, p, src, n, e, &to);
+  read.mask_w = mask_w;
+  read.mask_h = mask_h;
+  read.l = 0;
+  read.frac = 0.0f;
   if (p->filter == ANISO_FILTER_NEAREST) { /* a loop each: the filter a constant in it */
+    read.filter = ANISO_FILTER_NEAREST;
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u)
-        aniso__lean_filter(t, p, ANISO_FILTER_NEAREST, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u) aniso__lean_filter(t, p, &read, u[k], v[k], out + 4 * k);
   } else if (p->filter == ANISO_FILTER_BILINEAR) {
+    read.filter = ANISO_FILTER_BILINEAR;
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u)
-        aniso__lean_filter(t, p, ANISO_FILTER_BILINEAR, mask_w, mask_h, 0, 0.0f, u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u) aniso__lean_filter(t, p, &read, u[k], v[k], out + 4 * k);
   } else {
+    read.filter = ANISO_FILTER_TRILINEAR;
+    read.mask_w = read.mask_h = -1;
     for (k = 0; k < n; k++)
-      if ((done >> k) & 1u)
-        aniso__lean_filter(t, p, ANISO_FILTER_TRILINEAR, -1, -1, level[k], frac[k], u[k], v[k], out + 4 * k);
+      if ((done >> k) & 1u) {
+        read.l = level[k];
+        read.frac = frac[k];
+        aniso__lean_filter(t, p, &read, u[k], v[k], out + 4 * k);
+      }
   }
   return done;
 }
@@ -7095,7 +7243,13 @@ ANISO__PRIVATE void aniso__nearest_encoded(const aniso_texture *t, const aniso__
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
   int copy = aniso__copies_texels(t, threshold, flags, out_565 != NULL);
-  aniso__pixels done = aniso__lean_coords(t, p, src, n, NULL, u, v, NULL, NULL);
+  aniso__lean_at to;
+  aniso__pixels done;
+  to.u = u;
+  to.v = v;
+  to.level = NULL;
+  to.frac = NULL;
+  done = aniso__lean_coords(t, p, src, n, NULL, &to);
   for (k = 0; k < n; k++) {
     size_t at;
     float c[4];
@@ -7219,8 +7373,7 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   for (k = 0; k < n; k++) {
     aniso__footprint *f = &fp[ANISO__FLOAT_ONLY_OR(0, k)];
     if (!((done >> k) & 1u)) continue;
-    if (!aniso__prepare(t, p, u[k], v[k], (aniso__real)e[k].A, (aniso__real)e[k].B, (aniso__real)e[k].C,
-                        (aniso__real)e[k].F, f))
+    if (!aniso__prepare(t, p, u[k], v[k], e + k, f))
       done &= ~((aniso__pixels)1 << k);
     else if (plan_as_found)
       aniso__plan_of(t, p, f, &plan[k]);
@@ -7289,13 +7442,15 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const an
 }
 
 /* Every span function: the part of the row inside the cache, a chunk at a time, into
-   floats (straight into out_f), bytes or RGB565 values (through a float chunk on the
-   stack, encoded a group at a time); flags: ANISO_RGB565_SRGB (both encodings),
-   ANISO_RGB565_SWAP. Pixels without a footprint keep the caller's values. */
+   floats (straight into out->f), bytes or RGB565 values (through a float chunk on the
+   stack, encoded a group at a time). Pixels without a footprint keep the caller's values. */
 #define ANISO__ENCODE_CHUNK ((ANISO__CHUNK + ANISO__ENCODE_GROUP - 1) / ANISO__ENCODE_GROUP * ANISO__ENCODE_GROUP)
 ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                                      int x0, int count, float *out_f, unsigned char *out_8, unsigned short *out_565,
-                                      int flags) {
+                                      int x0, int count, const aniso__span_out *out) {
+  float *const out_f = out->f;
+  unsigned char *const out_8 = out->rgba8;
+  unsigned short *const out_565 = out->rgb565;
+  const int flags = out->flags;
 #if ANISO__ENCODE_GROUP > 1
   float rgba[ANISO__ENCODE_CHUNK * 4] = {0.0f}; /* all set: the lanes read whole groups */
 #else
@@ -7380,20 +7535,31 @@ ANISO__PRIVATE void aniso__sample_n(const aniso_texture *t, const aniso_sampler 
 #if !defined(ANISO__PASS)
 ANISODEF void aniso_shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                int x0, int count, float *out_rgba) {
-  if (s && out_rgba && count > 0 && aniso__texture_ok(t))
-    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, out_rgba, NULL, NULL, 0);
+  if (s && out_rgba && count > 0 && aniso__texture_ok(t)) {
+    aniso__span_out out = {NULL, NULL, NULL, 0};
+    out.f = out_rgba;
+    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, &out);
+  }
 }
 
 ANISODEF void aniso_shade_span_rgba8(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                      int x0, int count, unsigned char *out_rgba8, int srgb) {
-  if (s && out_rgba8 && count > 0 && aniso__texture_ok(t))
-    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, NULL, out_rgba8, NULL, srgb ? ANISO_RGB565_SRGB : 0);
+  if (s && out_rgba8 && count > 0 && aniso__texture_ok(t)) {
+    aniso__span_out out = {NULL, NULL, NULL, 0};
+    out.rgba8 = out_rgba8;
+    out.flags = srgb ? ANISO_RGB565_SRGB : 0;
+    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, &out);
+  }
 }
 
 ANISODEF void aniso_shade_span_rgb565(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
                                       int x0, int count, unsigned short *out_rgb565, int flags) {
-  if (s && out_rgb565 && count > 0 && aniso__texture_ok(t))
-    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, NULL, NULL, out_rgb565, flags);
+  if (s && out_rgb565 && count > 0 && aniso__texture_ok(t)) {
+    aniso__span_out out = {NULL, NULL, NULL, 0};
+    out.rgb565 = out_rgb565;
+    out.flags = flags;
+    ANISO__DISPATCHED(shade_span)(c, t, s, y, x0, count, &out);
+  }
 }
 
 ANISODEF void aniso_sample_n(const aniso_texture *t, const aniso_sampler *s, int n, const float *u, const float *v,
