@@ -1605,13 +1605,17 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__isotropic_reads ANISO__ISA_NAME(aniso__isotropic_reads)
 #define aniso__lane_ellipses ANISO__ISA_NAME(aniso__lane_ellipses)
 #define aniso__lane_ellipses_of ANISO__ISA_NAME(aniso__lane_ellipses_of)
+#define aniso__lane_map ANISO__ISA_NAME(aniso__lane_map)
+#define aniso__lane_map_of ANISO__ISA_NAME(aniso__lane_map_of)
 #define aniso__lane_sides ANISO__ISA_NAME(aniso__lane_sides)
+#define aniso__lane_uv ANISO__ISA_NAME(aniso__lane_uv)
 #define aniso__lanes_valid ANISO__ISA_NAME(aniso__lanes_valid)
 #define aniso__lean_at ANISO__ISA_NAME(aniso__lean_at)
 #define aniso__lean_bilinear ANISO__ISA_NAME(aniso__lean_bilinear)
 #define aniso__lean_chunk ANISO__ISA_NAME(aniso__lean_chunk)
 #define aniso__lean_coords ANISO__ISA_NAME(aniso__lean_coords)
 #define aniso__lean_filter ANISO__ISA_NAME(aniso__lean_filter)
+#define aniso__lean_footprints_simd ANISO__ISA_NAME(aniso__lean_footprints_simd)
 #define aniso__lean_level ANISO__ISA_NAME(aniso__lean_level)
 #define aniso__lean_mask ANISO__ISA_NAME(aniso__lean_mask)
 #define aniso__lean_nearest_at ANISO__ISA_NAME(aniso__lean_nearest_at)
@@ -4597,6 +4601,68 @@ ANISO__INLINE aniso__md aniso__lanes_valid(aniso__vd dn, aniso__vd uu, aniso__vd
   return aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
 }
 
+/* The map's terms in lanes, and the centre y of the chunk's row. */
+typedef struct aniso__lane_map {
+  aniso__vd a, b, c, d, e, f, g, h, i, y;
+} aniso__lane_map;
+ANISO__INLINE void aniso__lane_map_of(const aniso__coords *src, aniso__lane_map *L) {
+  static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
+  const aniso_map *m = src->map ? src->map : &none;
+  L->a = aniso__vd_set1(m->a);
+  L->b = aniso__vd_set1(m->b);
+  L->c = aniso__vd_set1(m->c);
+  L->d = aniso__vd_set1(m->d);
+  L->e = aniso__vd_set1(m->e);
+  L->f = aniso__vd_set1(m->f);
+  L->g = aniso__vd_set1(m->g);
+  L->h = aniso__vd_set1(m->h);
+  L->i = aniso__vd_set1(m->i);
+  L->y = aniso__vd_set1(src->y + 0.5);
+}
+
+/* Dn at the centres X, and their u and v: from the map, as aniso_map_uv computes them, or
+   with no map the caller's, in B from lane k. */
+ANISO__INLINE aniso__vd aniso__lane_uv(const aniso__coords *src, const aniso__lane_map *L, aniso__vd X,
+                                       const aniso__chunk_arrays *B, int k, aniso__vd *uu, aniso__vd *vv) {
+  aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(L->g, X), aniso__vd_mul(L->h, L->y)), L->i);
+  if (src->map) {
+    *uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(L->a, X), aniso__vd_mul(L->b, L->y)), L->c), dn);
+    *vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(L->d, X), aniso__vd_mul(L->e, L->y)), L->f), dn);
+  } else {
+    *uu = aniso__vd_load(B->u + k);
+    *vv = aniso__vd_load(B->v + k);
+  }
+  return dn;
+}
+
+/* The lean path's coordinate phase (NEAREST and BILINEAR without ellipses): inside the
+   cache's valid range of Dn every ellipse is valid, so the pixels with a footprint are those
+   with finite coordinates. 0 where a pixel of the chunk lies outside that range: the chunk
+   then needs its ellipses. Else 1. */
+ANISO__INLINE int aniso__lean_footprints_simd(const aniso__coords *src, int n, aniso__chunk_arrays *B) {
+  aniso__lane_ellipses E;
+  aniso__lane_map L;
+  const aniso__vd one = aniso__vd_set1(1.0), lo = aniso__vd_set1(src->cache->live.valid_dn[0]);
+  const aniso__vd hi = aniso__vd_set1(src->cache->live.valid_dn[1]);
+  int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  B->done = B->unbounded = 0u;
+  aniso__lane_ellipses_of(src, n, NULL, &E, B);
+  aniso__lane_map_of(src, &L);
+  for (k = 0; k < lanes; k += ANISO__VD) {
+    aniso__vd uu, vv, dn = aniso__lane_uv(src, &L, aniso__vd_load(E.x + k), B, k, &uu, &vv);
+    aniso__md inside = aniso__md_and(aniso__vd_gt(dn, lo), aniso__vd_gt(hi, dn));
+    int tail = n - k < ANISO__VD ? n - k : ANISO__VD, wanted = (1 << tail) - 1;
+    if ((aniso__md_bits(inside) & wanted) != wanted) return 0;
+    inside = aniso__md_and(inside, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)),
+                                                 aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+    aniso__vd_store(B->u + k, uu);
+    aniso__vd_store(B->v + k, vv);
+    B->done |= (aniso__pixels)aniso__md_bits(inside) << k;
+  }
+  if (n < ANISO__CHUNK) B->done &= ((aniso__pixels)1 << n) - 1u; /* the tail's lanes */
+  return 1;
+}
+
 /* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
    the operations of aniso_map_uv and aniso__prepare in the same order, so the same
    values bit for bit (unless the compiler contracts a * b + c, as gcc does in GNU
@@ -4604,49 +4670,25 @@ ANISO__INLINE aniso__md aniso__lanes_valid(aniso__vd dn, aniso__vd uu, aniso__vd
    and are not used. The coordinates come from the map at the centres of row y from x,
    or with no map from the caller's arrays (aniso_sample_n). Only what the filter reads
    is stored (the divisions cost most): NEAREST and BILINEAR the coordinates and done,
-   TRILINEAR radius2 too, the later filters all but radius2. With e NULL (NEAREST or
-   BILINEAR on the lean path) the pixels with a footprint are those whose Dn lies inside
-   the cache's valid range, and the coordinates are all that is computed; where a pixel of
-   the chunk lies outside it, 0 is returned and the chunk needs its ellipses. Else 1. */
+   TRILINEAR radius2 too, the later filters all but radius2. With e NULL, the lean path's
+   aniso__lean_footprints_simd and its result; else 1. */
 ANISO__INLINE int aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
                                           const aniso_ellipse *e, aniso_filter filter, aniso__chunk_arrays *B) {
-  static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
-  const aniso_map *m = src->map ? src->map : &none;
   aniso__lane_ellipses E;
+  aniso__lane_map L;
   double iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
   const aniso__vd quarter = aniso__vd_set1(0.25), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
-  const aniso__vd yc = aniso__vd_set1(src->y + 0.5), huge = aniso__vd_set1(1e30);
-  const aniso__vd ga = aniso__vd_set1(m->a), gb = aniso__vd_set1(m->b), gc = aniso__vd_set1(m->c);
-  const aniso__vd gd = aniso__vd_set1(m->d), ge = aniso__vd_set1(m->e), gf = aniso__vd_set1(m->f);
-  const aniso__vd gg = aniso__vd_set1(m->g), gh = aniso__vd_set1(m->h), gi = aniso__vd_set1(m->i);
-  const aniso__vd one = aniso__vd_set1(1.0), lo = aniso__vd_set1(e ? 0.0 : src->cache->live.valid_dn[0]);
-  const aniso__vd hi = aniso__vd_set1(e ? 0.0 : src->cache->live.valid_dn[1]);
+  const aniso__vd huge = aniso__vd_set1(1e30);
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
+  if (!e) return aniso__lean_footprints_simd(src, n, B);
   B->done = B->unbounded = 0u;
   aniso__lane_ellipses_of(src, n, e, &E, B);
+  aniso__lane_map_of(src, &L);
   for (k = 0; k < lanes; k += ANISO__VD) {
-    aniso__vd X = aniso__vd_load(E.x + k), A = aniso__vd_load_float(E.A + k), Bc = aniso__vd_load_float(E.B + k);
-    aniso__vd C = aniso__vd_load_float(E.C + k), F = aniso__vd_load_float(E.F + k);
-    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(gg, X), aniso__vd_mul(gh, yc)), gi), uu, vv;
-    if (src->map) {
-      uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(ga, X), aniso__vd_mul(gb, yc)), gc), dn);
-      vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(gd, X), aniso__vd_mul(ge, yc)), gf), dn);
-    } else {
-      uu = aniso__vd_load(B->u + k);
-      vv = aniso__vd_load(B->v + k);
-    }
-    if (!e) { /* the lean path: inside the valid range every ellipse is valid */
-      aniso__md inside = aniso__md_and(aniso__vd_gt(dn, lo), aniso__vd_gt(hi, dn));
-      int tail = n - k < ANISO__VD ? n - k : ANISO__VD, wanted = (1 << tail) - 1;
-      if ((aniso__md_bits(inside) & wanted) != wanted) return 0;
-      inside = aniso__md_and(inside, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)),
-                                                   aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
-      aniso__vd_store(B->u + k, uu);
-      aniso__vd_store(B->v + k, vv);
-      B->done |= (aniso__pixels)aniso__md_bits(inside) << k;
-      continue;
-    }
+    aniso__vd A = aniso__vd_load_float(E.A + k), Bc = aniso__vd_load_float(E.B + k);
+    aniso__vd C = aniso__vd_load_float(E.C + k), F = aniso__vd_load_float(E.F + k), uu, vv;
+    aniso__vd dn = aniso__lane_uv(src, &L, aniso__vd_load(E.x + k), B, k, &uu, &vv);
     aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
     aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
     aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
@@ -7441,33 +7483,59 @@ ANISO__PRIVATE aniso__pixels aniso__shade_chunk(const aniso_texture *t, const an
   return aniso__chunk(t, p, src, n, e, out);
 }
 
-/* Every span function: the part of the row inside the cache, a chunk at a time, into
-   floats (straight into out->f), bytes or RGB565 values (through a float chunk on the
-   stack, encoded a group at a time). Pixels without a footprint keep the caller's values. */
+/* A chunk's floats out as bytes or RGB565 values from out[at], a group at a time: a group
+   straight out where all its pixels are done, else through part, then only the pixels done. */
 #define ANISO__ENCODE_CHUNK ((ANISO__CHUNK + ANISO__ENCODE_GROUP - 1) / ANISO__ENCODE_GROUP * ANISO__ENCODE_GROUP)
-ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
-                                      int x0, int count, const aniso__span_out *out) {
-  float *const out_f = out->f;
+ANISO__INLINE void aniso__encode_chunk(const float *rgba, aniso__pixels done, int n, const float *threshold,
+                                       const aniso__span_out *out, size_t at) {
   unsigned char *const out_8 = out->rgba8;
   unsigned short *const out_565 = out->rgb565;
-  const int flags = out->flags;
-#if ANISO__ENCODE_GROUP > 1
-  float rgba[ANISO__ENCODE_CHUNK * 4] = {0.0f}; /* all set: the lanes read whole groups */
-#else
-  float rgba[ANISO__ENCODE_CHUNK * 4]; /* read where written */
-#endif
-  const float *threshold = flags & ANISO_RGB565_SRGB ? t->srgb_threshold : NULL;
   const aniso__pixels group = ((aniso__pixels)2 << (ANISO__ENCODE_GROUP - 1)) - 1u; /* a group's bits */
 #if ANISO__ENCODE_GROUP > 1
   unsigned short part[2 * ANISO__ENCODE_GROUP];   /* a group's values where only some pixels are written */
   const size_t size = out_565 ? sizeof *out_565 : 4; /* bytes a pixel out */
   int i;
 #endif
+  int k;
+  done &= ((aniso__pixels)2 << (n - 1)) - 1u; /* pixels of the chunk only: a group's bits all set, it is whole */
+  for (k = 0; k < n; k += ANISO__ENCODE_GROUP, at += ANISO__ENCODE_GROUP) {
+    aniso__pixels mine = (done >> k) & group;
+    if (!mine) continue;
+#if ANISO__ENCODE_GROUP > 1
+    if (mine != group) {
+      if (out_565)
+        aniso__encode_rgb565(rgba + 4 * k, out->flags, part);
+      else
+        aniso__encode_rgba8(rgba + 4 * k, threshold, (unsigned char *)part);
+      for (i = 0; i < ANISO__ENCODE_GROUP; i++)
+        if ((mine >> i) & 1u)
+          memcpy(out_565 ? (unsigned char *)(out_565 + at + (size_t)i) : out_8 + 4 * (at + (size_t)i),
+                 (unsigned char *)part + size * (size_t)i, size);
+      continue;
+    }
+#endif
+    if (out_565)
+      aniso__encode_rgb565(rgba + 4 * k, out->flags, out_565 + at);
+    else
+      aniso__encode_rgba8(rgba + 4 * k, threshold, out_8 + 4 * at);
+  }
+}
+
+/* Every span function: the part of the row inside the cache, a chunk at a time, into
+   floats (straight into out->f), or bytes or RGB565 values through a float chunk on the
+   stack. Pixels without a footprint keep the caller's values. */
+ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture *t, const aniso_sampler *s, int y,
+                                      int x0, int count, const aniso__span_out *out) {
+#if ANISO__ENCODE_GROUP > 1
+  float rgba[ANISO__ENCODE_CHUNK * 4] = {0.0f}; /* all set: the lanes read whole groups */
+#else
+  float rgba[ANISO__ENCODE_CHUNK * 4]; /* read where written */
+#endif
+  const float *threshold = out->flags & ANISO_RGB565_SRGB ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
   aniso__params p;
   aniso__coords src;
   aniso__uv_walk walk;
-  int k;
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
   src.map = &c->map;
@@ -7478,39 +7546,18 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__uv_walk_start(&walk, c, y);
   for (x = in0; x < in1; x += ANISO__CHUNK) {
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
-    aniso__pixels done;
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
-    if (!out_f && p.filter == ANISO_FILTER_NEAREST && p.mag == p.filter && !p.huge_border) {
-      aniso__nearest_encoded(t, &p, &src, n, threshold, flags, out_8 ? out_8 + 4 * (x - x0) : NULL,
-                             out_565 ? out_565 + (x - x0) : NULL);
+    if (!out->f && p.filter == ANISO_FILTER_NEAREST && p.mag == p.filter && !p.huge_border) {
+      aniso__nearest_encoded(t, &p, &src, n, threshold, out->flags, out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL,
+                             out->rgb565 ? out->rgb565 + (x - x0) : NULL);
       continue;
     }
 #endif
-    done = aniso__shade_chunk(t, &p, &src, n, out_f ? out_f + (x - x0) * 4 : rgba);
-    done &= ((aniso__pixels)2 << (n - 1)) - 1u; /* pixels of the chunk only: a group's bits all set, it is whole */
-    for (k = 0; !out_f && k < n; k += ANISO__ENCODE_GROUP) { /* a group straight out where all its pixels are */
-      aniso__pixels mine = (done >> k) & group;
-      size_t at = (size_t)(x - x0 + k);
-      if (!mine) continue;
-#if ANISO__ENCODE_GROUP > 1
-      if (mine != group) { /* through part, then only the pixels written */
-        if (out_565)
-          aniso__encode_rgb565(rgba + 4 * k, flags, part);
-        else
-          aniso__encode_rgba8(rgba + 4 * k, threshold, (unsigned char *)part);
-        for (i = 0; i < ANISO__ENCODE_GROUP; i++)
-          if ((mine >> i) & 1u)
-            memcpy(out_565 ? (unsigned char *)(out_565 + at + (size_t)i) : out_8 + 4 * (at + (size_t)i),
-                   (unsigned char *)part + size * (size_t)i, size);
-        continue;
-      }
-#endif
-      if (out_565)
-        aniso__encode_rgb565(rgba + 4 * k, flags, out_565 + at);
-      else
-        aniso__encode_rgba8(rgba + 4 * k, threshold, out_8 + 4 * at);
-    }
+    if (out->f)
+      aniso__shade_chunk(t, &p, &src, n, out->f + (x - x0) * 4);
+    else
+      aniso__encode_chunk(rgba, aniso__shade_chunk(t, &p, &src, n, rgba), n, threshold, out, (size_t)(x - x0));
   }
 }
 
