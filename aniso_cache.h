@@ -1556,6 +1556,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__chunk_footprint ANISO__ISA_NAME(aniso__chunk_footprint)
 #define aniso__code565 ANISO__ISA_NAME(aniso__code565)
 #define aniso__coords ANISO__ISA_NAME(aniso__coords)
+#define aniso__encode_chunk ANISO__ISA_NAME(aniso__encode_chunk)
 #define aniso__encode_rgb565 ANISO__ISA_NAME(aniso__encode_rgb565)
 #define aniso__encode_rgba8 ANISO__ISA_NAME(aniso__encode_rgba8)
 #define aniso__ewa_axes ANISO__ISA_NAME(aniso__ewa_axes)
