@@ -1563,6 +1563,8 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ewa_fast_weights ANISO__ISA_NAME(aniso__ewa_fast_weights)
 #define aniso__ewa_frame ANISO__ISA_NAME(aniso__ewa_frame)
 #define aniso__ewa_frame_of ANISO__ISA_NAME(aniso__ewa_frame_of)
+#define aniso__ewa_lane_axes ANISO__ISA_NAME(aniso__ewa_lane_axes)
+#define aniso__ewa_lane_shapes ANISO__ISA_NAME(aniso__ewa_lane_shapes)
 #define aniso__ewa_level ANISO__ISA_NAME(aniso__ewa_level)
 #define aniso__ewa_line_state ANISO__ISA_NAME(aniso__ewa_line_state)
 #define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
@@ -1573,6 +1575,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ewa_setup ANISO__ISA_NAME(aniso__ewa_setup)
 #define aniso__ewa_shape ANISO__ISA_NAME(aniso__ewa_shape)
 #define aniso__ewa_shape_at ANISO__ISA_NAME(aniso__ewa_shape_at)
+#define aniso__ewa_shapes_at ANISO__ISA_NAME(aniso__ewa_shapes_at)
 #define aniso__ewa_texels16 ANISO__ISA_NAME(aniso__ewa_texels16)
 #define aniso__ewa_texels32 ANISO__ISA_NAME(aniso__ewa_texels32)
 #define aniso__ewa_walk ANISO__ISA_NAME(aniso__ewa_walk)
@@ -1659,8 +1662,11 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__plan ANISO__ISA_NAME(aniso__plan)
 #define aniso__plan_anisotropic ANISO__ISA_NAME(aniso__plan_anisotropic)
 #define aniso__plan_ewa ANISO__ISA_NAME(aniso__plan_ewa)
+#define aniso__plan_ewa_bound ANISO__ISA_NAME(aniso__plan_ewa_bound)
 #define aniso__plan_ewa_fast ANISO__ISA_NAME(aniso__plan_ewa_fast)
 #define aniso__plan_ewa_levels ANISO__ISA_NAME(aniso__plan_ewa_levels)
+#define aniso__plan_ewa_shapes_simd ANISO__ISA_NAME(aniso__plan_ewa_shapes_simd)
+#define aniso__plan_ewa_simd ANISO__ISA_NAME(aniso__plan_ewa_simd)
 #define aniso__plan_finish ANISO__ISA_NAME(aniso__plan_finish)
 #define aniso__plan_of ANISO__ISA_NAME(aniso__plan_of)
 #define aniso__plan_probes_simd ANISO__ISA_NAME(aniso__plan_probes_simd)
@@ -6721,12 +6727,19 @@ ANISO__PRIVATE aniso__real aniso__plan_ewa(const aniso__params *p, const aniso__
    levels coarser as its texel bound asks. On the coarsest level of a short chain (a
    view's) the kept ellipse shrinks instead, to what a full chain's pixel reads at most
    (about 32 max_anisotropy texels: a coarser level would have held it there). */
+ANISO__PRIVATE void aniso__plan_ewa_bound(const aniso_texture *t, const aniso__params *p, aniso__plan *pl, int l);
 ANISO__PRIVATE void aniso__plan_ewa_levels(const aniso_texture *t, const aniso__params *p, aniso__plan *pl) {
-  aniso__ewa_shape *e = &pl->shape;
   int l = pl->unbounded ? t->levels - 1 : pl->level;
+  aniso__ewa_shape_at(t, &pl->axes, l, &pl->shape);
+  aniso__plan_ewa_bound(t, p, pl, l);
+}
+
+/* The rest of EWA's plan, its shape on level l (its picked level, or the last where
+   unbounded) found. */
+ANISO__PRIVATE void aniso__plan_ewa_bound(const aniso_texture *t, const aniso__params *p, aniso__plan *pl, int l) {
+  aniso__ewa_shape *e = &pl->shape;
   aniso__real texels, most;
   pl->frac = pl->frac > 0.75f ? 4.0f * (pl->frac - 0.75f) : 0.0f; /* exact in float */
-  aniso__ewa_shape_at(t, &pl->axes, l, e);
   while (l < t->levels - 1 && ANISO__R(3.14159265) * e->root + 2 * e->rt > ANISO__R(ANISO__EWA_MAX_TEXELS))
     aniso__ewa_shape_at(t, &pl->axes, ++l, e);
   if (l == t->levels - 1) pl->frac = 0.0f;
@@ -6752,6 +6765,148 @@ ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__
   }
   return out;
 }
+
+#if defined(ANISO__SIMD)
+/* EWA's kept ellipses of ANISO__VD pixels (aniso__ewa_axes), an array per term. */
+typedef struct aniso__ewa_lane_axes {
+  double major2[ANISO__VD], minor2[ANISO__VD], cs[ANISO__VD], ct[ANISO__VD];
+} aniso__ewa_lane_axes;
+
+/* aniso__plan_ewa for the first n pixels of a chunk (n a multiple of ANISO__VD) in double
+   lanes, with aniso__major_direction's operations in its order: the same plans. Each
+   pixel's radius2 to pick its levels by (those without a footprint keep theirs). */
+ANISO__INLINE void aniso__plan_ewa_simd(const aniso__params *p, const aniso__chunk_arrays *B, int n,
+                                        aniso__plan *plan, double *radius2) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd most = aniso__vd_set1(p->anisotropy * p->anisotropy);
+  aniso__ewa_lane_axes X;
+  int k, j;
+  for (k = 0; k < n; k += ANISO__VD) {
+    aniso__vd big = aniso__vd_load(B->major2 + k), small = aniso__vd_load(B->minor2 + k);
+    aniso__vd lmin = aniso__vd_load(B->lmin + k), vs = aniso__vd_mul(half, aniso__vd_load(B->bt + k));
+    aniso__vd vt = aniso__vd_sub(lmin, aniso__vd_load(B->at + k)), ws = aniso__vd_sub(lmin, aniso__vd_load(B->ct + k));
+    aniso__vd wt = vs, length;
+    aniso__md other = aniso__vd_gt(aniso__vd_add(aniso__vd_mul(ws, ws), aniso__vd_mul(wt, wt)),
+                                   aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
+    aniso__md along;
+    small = aniso__vd_select(aniso__vd_gt(big, aniso__vd_mul(most, small)), aniso__vd_div(big, most), small);
+    vs = aniso__vd_select(other, ws, vs);
+    vt = aniso__vd_select(other, wt, vt);
+    length = aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
+    along = aniso__vd_gt(length, zero);
+    aniso__vd_store(X.major2, big);
+    aniso__vd_store(X.minor2, small);
+    aniso__vd_store(X.cs, aniso__vd_select(along, aniso__vd_div(vs, length), one));
+    aniso__vd_store(X.ct, aniso__vd_select(along, aniso__vd_div(vt, length), zero));
+    for (j = 0; j < ANISO__VD; j++) {
+      aniso__plan *pl = &plan[k + j];
+      aniso__ewa_axes *x = &pl->axes;
+      if (!((B->done >> (k + j)) & 1u)) continue;
+      pl->probes = 0;
+      pl->unbounded = (int)((B->unbounded >> (k + j)) & 1u);
+      if (pl->unbounded) { /* the last level (1 x 1): its texel */
+        x->major2 = x->minor2 = x->ct = 0;
+        x->cs = 1;
+        radius2[k + j] = ANISO__HUGE;
+        continue;
+      }
+      x->major2 = X.major2[j];
+      x->minor2 = X.minor2[j];
+      x->cs = X.cs[j];
+      x->ct = X.ct[j];
+      radius2[k + j] = x->minor2 * ANISO__R(ANISO__EWA_FINER);
+    }
+  }
+}
+
+/* The shapes of ANISO__VD pixels' kept ellipses on their levels (of sides), with
+   aniso__ewa_shape_at's operations in its order; an array per term. */
+typedef struct aniso__ewa_lane_shapes {
+  double a[ANISO__VD], b[ANISO__VD], c[ANISO__VD], det[ANISO__VD], rs[ANISO__VD], rt[ANISO__VD], root[ANISO__VD];
+  float across[ANISO__VD], A[ANISO__VD], slope[ANISO__VD], width[ANISO__VD], inv_across[ANISO__VD];
+  int by_column;
+} aniso__ewa_lane_shapes;
+ANISO__INLINE void aniso__ewa_shapes_at(const aniso_texture *t, const aniso__lane_sides *sides,
+                                        const aniso__ewa_lane_axes *X, aniso__ewa_lane_shapes *S) {
+  const aniso__vd one = aniso__vd_set1(1.0), big = aniso__vd_load(X->major2), small = aniso__vd_load(X->minor2);
+  const aniso__vd cs = aniso__vd_load(X->cs), ct = aniso__vd_load(X->ct);
+  const aniso__vd sx = aniso__vd_mul(sides->w, aniso__vd_set1(t->inv_w));
+  const aniso__vd sy = aniso__vd_mul(sides->h, aniso__vd_set1(t->inv_h));
+  aniso__vd a = aniso__vd_add(aniso__vd_mul(aniso__vd_mul(aniso__vd_add(aniso__vd_mul(aniso__vd_mul(big, cs), cs),
+                                                                        aniso__vd_mul(aniso__vd_mul(small, ct), ct)),
+                                                         sx),
+                                           sx),
+                              one);
+  aniso__vd b = aniso__vd_mul(aniso__vd_mul(aniso__vd_mul(aniso__vd_mul(aniso__vd_sub(big, small), cs), ct), sx), sy);
+  aniso__vd c = aniso__vd_add(aniso__vd_mul(aniso__vd_mul(aniso__vd_add(aniso__vd_mul(aniso__vd_mul(big, ct), ct),
+                                                                        aniso__vd_mul(aniso__vd_mul(small, cs), cs)),
+                                                         sy),
+                                           sy),
+                              one);
+  aniso__vd det = aniso__vd_sub(aniso__vd_mul(a, c), aniso__vd_mul(b, b)), root = aniso__vd_sqrt(det), across, inv;
+  aniso__md column = aniso__vd_gt(c, a);
+  across = aniso__vd_select(column, a, c);
+  inv = aniso__vd_div(one, across);
+  S->by_column = aniso__md_bits(column);
+  aniso__vd_store(S->a, a);
+  aniso__vd_store(S->b, b);
+  aniso__vd_store(S->c, c);
+  aniso__vd_store(S->det, det);
+  aniso__vd_store(S->rs, aniso__vd_sqrt(a));
+  aniso__vd_store(S->rt, aniso__vd_sqrt(c));
+  aniso__vd_store(S->root, root);
+  aniso__vd_store_float(S->across, across);
+  aniso__vd_store_float(S->A, aniso__vd_div(across, det));
+  aniso__vd_store_float(S->slope, aniso__vd_mul(b, inv));
+  aniso__vd_store_float(S->width, aniso__vd_mul(root, inv));
+  aniso__vd_store_float(S->inv_across, inv);
+}
+
+/* aniso__plan_finish for EWA on the first n pixels of a chunk (n a multiple of ANISO__VD),
+   their levels picked: the shapes on those levels in lanes, then aniso__plan_ewa_bound a
+   pixel each. */
+ANISO__INLINE void aniso__plan_ewa_shapes_simd(const aniso_texture *t, const aniso__params *p, const int *level,
+                                               const float *frac, int n, aniso__pixels done, aniso__plan *plan) {
+  aniso__ewa_lane_axes X;
+  int on[ANISO__VD], k, j;
+  for (k = 0; k < n; k += ANISO__VD) {
+    aniso__lane_sides sides;
+    aniso__ewa_lane_shapes S;
+    for (j = 0; j < ANISO__VD; j++) {
+      const aniso__ewa_axes *x = &plan[k + j].axes;
+      int mine = (done >> (k + j)) & 1u;
+      on[j] = mine && plan[k + j].unbounded ? t->levels - 1 : level[k + j];
+      X.major2[j] = mine ? x->major2 : 0.0; /* the others' plans are not set */
+      X.minor2[j] = mine ? x->minor2 : 0.0;
+      X.cs[j] = mine ? x->cs : 1.0;
+      X.ct[j] = mine ? x->ct : 0.0;
+    }
+    aniso__level_sides(t, on, &sides);
+    aniso__ewa_shapes_at(t, &sides, &X, &S);
+    for (j = 0; j < ANISO__VD; j++) {
+      aniso__plan *pl = &plan[k + j];
+      aniso__ewa_shape *e = &pl->shape;
+      if (!((done >> (k + j)) & 1u)) continue;
+      pl->level = level[k + j];
+      pl->frac = frac[k + j];
+      e->a = S.a[j];
+      e->b = S.b[j];
+      e->c = S.c[j];
+      e->det = S.det[j];
+      e->rs = S.rs[j];
+      e->rt = S.rt[j];
+      e->root = S.root[j];
+      e->by_column = (S.by_column >> j) & 1;
+      e->across = S.across[j];
+      e->A = S.A[j];
+      e->slope = S.slope[j];
+      e->width = S.width[j];
+      e->inv_across = S.inv_across[j];
+      aniso__plan_ewa_bound(t, p, pl, on[j]);
+    }
+  }
+}
+#endif
 
 /* ---- a pixel's plan and filter: every filter's entry ----------------------------------------- */
 
@@ -7346,12 +7501,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
   if (!done) return 0u;
   if (p->filter == ANISO_FILTER_EWA) {
     memset(radius2, 0, sizeof B.radius2); /* the pixels without a footprint pick level 0 */
-    for (k = 0; k < pad; k++) {
-      aniso__footprint fp;
-      if (!((done >> k) & 1u)) continue;
-      aniso__chunk_footprint(&B, k, &fp);
-      radius2[k] = aniso__plan_start(t, p, &fp, &plan[k]);
-    }
+    aniso__plan_ewa_simd(p, &B, pad, plan, radius2);
   } else {
     aniso__plan_probes_simd(t, p, &B, pad, &line, radius2);
   }
@@ -7374,8 +7524,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
       if ((left >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
     return done;
   }
-  for (k = 0; k < n; k++)
-    if ((done >> k) & 1u) aniso__plan_finish(t, p, &plan[k], level[k], frac[k]);
+  aniso__plan_ewa_shapes_simd(t, p, level, frac, pad, done, plan);
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
   return (aniso__pixels)done;
