@@ -118,9 +118,11 @@ help:
 	@echo "                          builds with \$$CXX): seconds"
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo, rgb565) into build/examples: 12 s"
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
-	@echo "make bench                the benchmarks: three builds of the coefficient bench, the pipeline in four"
-	@echo "                          builds and each output kind, the report, SVG charts, docs/BENCHMARKS.md:"
-	@echo "                          95 to 155 s measured before the output kinds' table (about 20 s more)"
+	@echo "make bench                the benchmarks: the coefficient bench and the pipeline in each build of"
+	@echo "                          BENCH_BUILDS (scalar, portable, avx2, dispatched, native; the dispatched one"
+	@echo "                          capped at each other path too), each output kind, the report, SVG charts,"
+	@echo "                          docs/BENCHMARKS.md (BENCH_ROUNDS, 5: fewer for a quick look): about 3 min"
+	@echo "                          (estimated: 95 to 155 s measured with four builds and no output kinds)"
 	@echo "make bench-ab REF=commit  this tree's filters against that commit's header, bench and rolled scenes,"
 	@echo "                          rounds alternating, each frame in a fresh process (AB_FLAGS, default"
 	@echo "                          -O3 -march=native; AB_ROUNDS, 7; AB_OUTPUT, float: srgb8, linear8,"
@@ -301,28 +303,29 @@ demo: $(EXAMPLE_BINS)
 # ---- end of examples and demo ----
 
 # ---- benchmarks (make bench) ----
-# The coefficient bench is built three ways (no vectorization, as on a small core;
-# the portable -O2; native -O3 -march=native) and each is run; the pipeline bench
-# runs native (one and two threads, then the rolled scene against the bench scene on
-# one thread it pins to core 1); the report compares the builds, judges the targets
-# and draws the SVG charts. Everything lands in build/bench/. A few minutes on two cores.
-BENCH_DIR      = $(BUILD)/bench
-BENCH_CC       = gcc
-BENCH_FLAGS    = -std=c99 -g $(WARN) -I.
-BENCH_BUILDS   = scalar portable native
-BENCH_scalar   = -O2 -fno-tree-vectorize -fno-tree-slp-vectorize -fno-tree-loop-distribute-patterns
-BENCH_portable = -O2
-BENCH_native   = -O3 -march=native
-BENCH_DEPS     = aniso_cache.h bench/bench.h
-BENCH_BINS     = $(addprefix $(BENCH_DIR)/coeffs-,$(BENCH_BUILDS)) $(BENCH_DIR)/pipeline $(BENCH_DIR)/report \
-                 $(BENCH_DIR)/builds
-# The pipeline in four builds in one process (bench_builds.c): one object per build.
-BENCH_UNITS    = scalar portable avx2 native
-UNIT_scalar    = -O2 -DANISO_NO_SIMD
-UNIT_portable  = -O2 -DANISO_NO_DISPATCH # SSE2 alone: a plain -O2 build dispatches (SIMD in the header)
-UNIT_avx2      = -O2 -mavx2 -mfma
-UNIT_native    = -O3 -march=native
-UNIT_dispatched = -O2
+# make bench's builds, one table: BENCH_BUILDS names them (scalar first, the reference of the images; native,
+# the reference of the times), BENCH_<name> gives each one's flags. Each is built as the coefficient bench
+# (coeffs-NAME, run each) and as a unit of the pipeline (unit-NAME.o from bench/bench_build_unit.c) that
+# bench_builds.c links with the others (units.o lists them), timing every filter in every build; a build that
+# dispatches at run time is timed once more at each other path it runs, capped there (bench_units.h). The
+# report and docs/BENCHMARKS.md take the names and flags from here. The pipeline bench runs native (one and
+# two threads, then the rolled scene against the bench scene on one thread it pins to core 1); the report
+# compares the builds, judges the targets and draws the SVG charts. Everything lands in build/bench/.
+# BENCH_ROUNDS: the rounds of bench_builds and the frames of bench_pipeline a config (fewer for a quick look).
+BENCH_DIR        = $(BUILD)/bench
+BENCH_CC         = gcc
+BENCH_FLAGS      = -std=c99 -g $(WARN) -I.
+BENCH_BUILDS     = scalar portable avx2 dispatched native
+BENCH_scalar     = -O2 -DANISO_NO_SIMD
+BENCH_portable   = -O2 -DANISO_NO_DISPATCH
+BENCH_avx2       = -O2 -mavx2 -mfma
+BENCH_dispatched = -O2
+BENCH_native     = -O3 -march=native
+BENCH_ROUNDS    ?= 5
+BENCH_DEPS       = aniso_cache.h bench/bench.h
+BENCH_UNIT_OBJS  = $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(BENCH_BUILDS))) $(BENCH_DIR)/units.o
+BENCH_BINS       = $(addprefix $(BENCH_DIR)/coeffs-,$(BENCH_BUILDS)) $(BENCH_DIR)/pipeline $(BENCH_DIR)/report \
+                   $(BENCH_DIR)/builds
 
 $(BENCH_DIR)/coeffs-%: bench/bench_coeffs.c $(BENCH_DEPS)
 	@mkdir -p $(BENCH_DIR)
@@ -332,9 +335,12 @@ $(BENCH_DIR)/pipeline: bench/bench_pipeline.c $(BENCH_DEPS)
 	$(BENCH_CC) $(BENCH_FLAGS) $(BENCH_native) -pthread -o $@ $< -lm
 $(BENCH_DIR)/unit-%.o: bench/bench_build_unit.c bench/bench_units.h aniso_cache.h
 	@mkdir -p $(BENCH_DIR)
-	$(BENCH_CC) $(BENCH_FLAGS) $(UNIT_$*) -DBUILD=$* -c -o $@ $<
-$(BENCH_DIR)/builds: bench/bench_builds.c $(BENCH_DEPS) bench/bench_units.h $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(BENCH_UNITS)))
-	$(BENCH_CC) $(BENCH_FLAGS) -O2 -pthread -o $@ $< $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(BENCH_UNITS))) -lm
+	$(BENCH_CC) $(BENCH_FLAGS) $(BENCH_$*) -DBUILD=$* -c -o $@ $<
+$(BENCH_DIR)/units.o: bench/bench_unit_list.c bench/bench_units.h Makefile
+	@mkdir -p $(BENCH_DIR)
+	$(BENCH_CC) $(BENCH_FLAGS) -O2 -D'BENCH_UNIT_LIST=$(foreach b,$(BENCH_BUILDS),BENCH_UNIT($(b)))' -c -o $@ $<
+$(BENCH_DIR)/builds: bench/bench_builds.c $(BENCH_DEPS) bench/bench_units.h $(BENCH_UNIT_OBJS)
+	$(BENCH_CC) $(BENCH_FLAGS) -O2 -pthread -o $@ $< $(BENCH_UNIT_OBJS) -lm
 $(BENCH_DIR)/report: bench/bench_report.c $(BENCH_DEPS)
 	@mkdir -p $(BENCH_DIR)
 	$(BENCH_CC) $(BENCH_FLAGS) -O2 -o $@ $< -lm
@@ -345,10 +351,11 @@ bench: $(BENCH_BINS)
 	 echo "cpu:      $$(grep -m 1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'), $$(nproc 2>/dev/null) cores"; \
 	 echo "load:     $$(cat /proc/loadavg 2>/dev/null)"
 	@for b in $(BENCH_BUILDS); do $(BENCH_DIR)/coeffs-$$b $$b $(BENCH_DIR) || exit 1; done
-	@$(BENCH_DIR)/pipeline $(BENCH_DIR)
-	@$(BENCH_DIR)/builds $(BENCH_DIR)
+	@$(BENCH_DIR)/pipeline $(BENCH_DIR) $(BENCH_ROUNDS)
+	@$(BENCH_DIR)/builds $(BENCH_DIR) $(BENCH_ROUNDS)
 	@$(BENCH_DIR)/report $(BENCH_DIR) $(BENCH_BUILDS)
-	@CC=$(BENCH_CC) sh bench/benchmarks_md.sh $(BENCH_DIR) > docs/BENCHMARKS.md && echo "bench: docs/BENCHMARKS.md written"
+	@CC=$(BENCH_CC) BENCH_TABLE='$(foreach b,$(BENCH_BUILDS),$(b):$(strip $(BENCH_$(b)));)' \
+	  sh bench/benchmarks_md.sh $(BENCH_DIR) > docs/BENCHMARKS.md && echo "bench: docs/BENCHMARKS.md written"
 
 # make bench-ab REF=<commit>: this tree's pipeline against that commit's header (0.2.0 or
 # later), both with AB_FLAGS, on the bench scene and the rolled one (public API only, so
@@ -370,14 +377,13 @@ bench-ab: bench/bench_ab.c bench/bench_build_unit.c $(BENCH_DEPS) bench/bench_un
 	 else $(BENCH_DIR)/ab $(AB_ROUNDS) $(AB_OUTPUT); fi
 .PHONY: bench-ab
 
-# make bench-llvmpipe: the trilinear frame of make bench's four builds beside Mesa's llvmpipe
+# make bench-llvmpipe: the trilinear frame of make bench's builds beside Mesa's llvmpipe
 # through OSMesa (bench/bench_llvmpipe.c), one thread, rounds alternating; skipped where
 # OSMesa is missing (Debian: apt-get install libosmesa6-dev). Not part of make test.
 LLVMPIPE_ROUNDS ?= 11
-LLVMPIPE_UNITS = $(BENCH_UNITS) dispatched
-bench-llvmpipe: bench/bench_llvmpipe.c $(BENCH_DEPS) bench/bench_units.h $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(LLVMPIPE_UNITS)))
+bench-llvmpipe: bench/bench_llvmpipe.c $(BENCH_DEPS) bench/bench_units.h $(BENCH_UNIT_OBJS)
 	@if ! pkg-config --exists osmesa 2>/dev/null; then echo "make bench-llvmpipe: skipped, OSMesa is missing"; else \
-	  $(BENCH_CC) $(BENCH_FLAGS) -O2 -o $(BENCH_DIR)/llvmpipe $< $(addprefix $(BENCH_DIR)/unit-,$(addsuffix .o,$(LLVMPIPE_UNITS))) \
+	  $(BENCH_CC) $(BENCH_FLAGS) -O2 -o $(BENCH_DIR)/llvmpipe $< $(BENCH_UNIT_OBJS) \
 	    $$(pkg-config --cflags --libs osmesa) -lm && \
 	  if command -v taskset >/dev/null; then taskset -c 1 $(BENCH_DIR)/llvmpipe $(LLVMPIPE_ROUNDS); \
 	  else $(BENCH_DIR)/llvmpipe $(LLVMPIPE_ROUNDS); fi; fi

@@ -5,6 +5,7 @@
 #define ANISO_BENCH_H
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, pthreads */
 #include <math.h>
+#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -249,6 +250,20 @@ static inline FILE *bench_open(const char *dir, const char *name, const char *mo
     exit(1);
   }
   return f;
+}
+
+/* A bench's targets: each verdict printed, written to out (where open) a line each, and counted. */
+typedef struct bench_targets { FILE *out; int met, missed; } bench_targets;
+static inline void bench_target(bench_targets *t, int met, const char *fmt, ...) {
+  char line[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(line, sizeof line, fmt, ap);
+  va_end(ap);
+  printf("  %-7s %s\n", met ? "MET" : "MISSED", line);
+  if (t->out) fprintf(t->out, "%s %s\n", met ? "MET" : "MISSED", line);
+  if (met) t->met++;
+  else t->missed++;
 }
 
 /* A fatal error in a bench: say what and stop. */

@@ -12,8 +12,8 @@
    compared in this process. POSIX (fork).
 
    AB_OUTPUT picks what the frames are shaded into (bench_units.h): float (the default),
-   srgb8, linear8, rgb565-srgb, or all (each filter into each in turn); a ref before
-   0.3.0 has no RGB565 output, shown as n/a.
+   srgb8, linear8, rgb565-srgb, or all (each filter into each in turn, with now's time over its float
+   frame of the same filter); a ref before 0.3.0 has no RGB565 output, shown as n/a.
 
    make bench-ab REF=<commit> [AB_FLAGS="-O2 -mavx2 -mfma"] [AB_ROUNDS=7] [AB_OUTPUT=all]
    (it runs under taskset -c 1 where taskset exists) */
@@ -86,6 +86,7 @@ static double frames_differ(int output, size_t pixels) {
 static int compare(const unsigned char *px, const aniso_map *map, int w, int h, int rounds, const char *scene,
                    int mode) {
   int f, r, o;
+  double now_float = 0.0; /* now's float frame of the filter, where the mode times it (first) */
   bench_unit_ref.setup(px, BENCH_TEX, map, w, h);
   bench_unit_now.setup(px, BENCH_TEX, map, w, h);
   for (f = 0; f < BENCH_FILTERS; f++)
@@ -111,9 +112,12 @@ static int compare(const unsigned char *px, const aniso_map *map, int w, int h, 
       worst = frames_differ(o, (size_t)w * (size_t)h);
       a = bench_summarize(ms[0], rounds);
       b = bench_summarize(ms[1], rounds);
-      printf("%-7s %-12s %-12s %8.1f [%6.1f-%6.1f] %8.1f [%6.1f-%6.1f] %8.3f %10.3g\n", scene, bench_filter_names[f],
+      if (o == BENCH_OUT_FLOAT) now_float = b.median;
+      printf("%-7s %-12s %-12s %8.1f [%6.1f-%6.1f] %8.1f [%6.1f-%6.1f] %8.3f %10.3g", scene, bench_filter_names[f],
              bench_output_names[o], a.median, ms[0][0], ms[0][rounds - 1], b.median, ms[1][0], ms[1][rounds - 1],
              b.median / a.median, worst);
+      if (now_float > 0.0) printf(" %9.2f", b.median / now_float);
+      printf("\n");
     }
   bench_unit_ref.release();
   bench_unit_now.release();
@@ -139,7 +143,8 @@ int main(int argc, char **argv) {
   bench_scene_map(&level, w, h, 0.0);
   bench_scene_map(&rolled, w, h, BENCH_ROLL);
   printf("%dx%d, %d rounds a side, alternating, a process a frame; ms: median [fastest-slowest]\n", w, h, rounds);
-  printf("%-7s %-12s %-12s %24s %24s %8s %10s\n", "scene", "filter", "output", "ref", "now", "now/ref", "max diff");
+  printf("%-7s %-12s %-12s %24s %24s %8s %10s%s\n", "scene", "filter", "output", "ref", "now", "now/ref", "max diff",
+         mode == BENCH_OUTPUTS ? " now/float" : "");
   failed = compare(px, &level, w, h, rounds, "bench", mode) || compare(px, &rolled, w, h, rounds, "rolled", mode);
   free(px);
   return failed;

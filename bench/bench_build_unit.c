@@ -1,4 +1,4 @@
-/* One build of the library for bench_builds.c (see bench_units.h). */
+/* One build of the library for bench_builds.c, bench_llvmpipe.c and bench_ab.c (see bench_units.h). */
 #include <stdlib.h>
 #include <string.h>
 #define ANISO_CACHE_STATIC
@@ -64,6 +64,14 @@ static const unsigned short *unit_frame_rgb565(void) { return unit_565; }
 static size_t unit_texture_bytes(void) { return unit_texture.bytes; }
 static const char *unit_simd(void) { return aniso_simd_name(); }
 
+static int unit_cap(const char *simd) {
+#if defined(ANISO__DISPATCH) /* a build that dispatches at run time (so a header with aniso_simd_cap) */
+  return aniso_simd_cap(simd) == ANISO_OK;
+#else
+  return strcmp(simd, aniso_simd_name()) == 0;
+#endif
+}
+
 static void unit_release(void) {
   aniso_texture_free(&unit_texture);
   aniso_cache_free(&unit_cache);
@@ -77,4 +85,4 @@ static void unit_release(void) {
 
 const bench_unit UNIT_CAT(bench_unit_, BUILD) = {
     UNIT_NAME(BUILD), unit_setup, unit_rows, unit_has_output, unit_frame, unit_frame_rgba8, unit_frame_rgb565,
-    unit_texture_bytes, unit_simd, unit_release};
+    unit_texture_bytes, unit_simd, unit_cap, unit_release};

@@ -1,14 +1,15 @@
 /* Reads what the bench programs wrote, compares the builds, says which targets are
    met, and draws the charts as SVG (no dependencies).
 
-   usage: bench_report OUT_DIR BUILD...      (the builds as named to bench_coeffs)
+   usage: bench_report OUT_DIR BUILD...      (the builds as named to bench_coeffs: the Makefile's BENCH_BUILDS,
+                                             the first the baseline, the last the one judged)
    reads OUT_DIR/coeffs-BUILD.csv and, if present, OUT_DIR/pipeline.csv and OUT_DIR/scenes.csv;
    writes OUT_DIR/fig3_memory.svg, coeffs_time_vs_paper.svg, coeffs_time_at_once.svg, coeffs_time_written.svg,
    pipeline_frame.svg and targets.txt */
 #include "bench.h"
-#include <stdarg.h>
+#include <stdarg.h> /* table_find */
 
-#define MAX_BUILDS 4
+#define MAX_BUILDS 8
 #define FILTERS 6
 static const char *const filter_names[FILTERS] = {"nearest", "bilinear", "trilinear", "anisotropic", "ewa", "ewa-fast"};
 static const char *const consumers[] = {"at_once", "written"}; /* as in the coefficient CSV */
@@ -227,21 +228,7 @@ static void fig3_memory(const char *dir) {
 
 /* ---- targets -------------------------------------------------------------------- */
 
-static FILE *targets_out;
-static int targets_met, targets_missed;
-
-/* Prints (and writes to targets.txt) one target's verdict. */
-static void target(int met, const char *fmt, ...) {
-  char line[512];
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(line, sizeof line, fmt, ap);
-  va_end(ap);
-  printf("  %-7s %s\n", met ? "MET" : "MISSED", line);
-  if (targets_out) fprintf(targets_out, "%s %s\n", met ? "MET" : "MISSED", line);
-  if (met) targets_met++;
-  else targets_missed++;
-}
+static bench_targets targets;
 
 /* ---- the README's tables, as Markdown ------------------------------------------------ */
 
@@ -477,14 +464,16 @@ static void coeff_targets(const table *t) {
       printf("  (info)  float 1920x1080 used at once, %-12s %.3f ms (reads its stored ellipses; computes nothing live)\n",
              bench_method_names[m], ms);
     else
-      target(ms <= 1.0, "float 1920x1080 coefficients used at once, %-12s <= 1.0 ms: %.3f ms (best run %.3f; %.2f of a core)",
-             bench_method_names[m], ms, table_num(t, row, "min_ms"), table_num(t, row, "cores"));
+      bench_target(&targets, ms <= 1.0,
+                   "float 1920x1080 coefficients used at once, %-12s <= 1.0 ms: %.3f ms (best run %.3f; %.2f of a core)",
+                   bench_method_names[m], ms, table_num(t, row, "min_ms"), table_num(t, row, "cores"));
   }
   for (m = 0; m < ANISO_METHOD_COUNT; m++) {
     int row = coeff_row(t, "float", 1920, m, "written");
     double ms = table_num(t, row, "median_ms"), limit = table_num(t, row, "limit_ms");
-    target(ms <= 1.5 * limit, "float 1920x1080 written to a frame array, %-12s <= 1.5 x memset (%.3f ms): %.3f ms = %.2fx",
-           bench_method_names[m], limit, ms, ms / limit);
+    bench_target(&targets, ms <= 1.5 * limit,
+                 "float 1920x1080 written to a frame array, %-12s <= 1.5 x memset (%.3f ms): %.3f ms = %.2fx",
+                 bench_method_names[m], limit, ms, ms / limit);
   }
   printf("          (the coefficient bench got %.2f of a core for this size)\n",
          coeff_ms(t, "float", 1920, 0, "written", "cores"));
@@ -502,10 +491,12 @@ static void pipeline_section(const char *dir, const table *pipe) {
     int r1 = pipe_row(pipe, "1280", filter_names[f], "1", method), r2 = pipe_row(pipe, "1280", filter_names[f], "2", method);
     double t1 = table_num(pipe, r1, "median_ms"), t2 = table_num(pipe, r2, "median_ms");
     if (budget_ms[f] > 0)
-      target(t1 <= budget_ms[f], "pipeline 1280x720 %-11s <= %.0f ms per frame: %.1f ms (processor time %.1f ms; %.2f of a core)",
-             filter_names[f], budget_ms[f], t1, table_num(pipe, r1, "cpu_ms"), table_num(pipe, r1, "cores_used"));
-    target(t1 / t2 >= 1.8, "pipeline 1280x720 %-11s two threads >= 1.8x one: %.2fx (%.1f -> %.1f ms; %.2f cores got)",
-           filter_names[f], t1 / t2, t1, t2, table_num(pipe, r2, "cores_used"));
+      bench_target(&targets, t1 <= budget_ms[f],
+                   "pipeline 1280x720 %-11s <= %.0f ms per frame: %.1f ms (processor time %.1f ms; %.2f of a core)",
+                   filter_names[f], budget_ms[f], t1, table_num(pipe, r1, "cpu_ms"), table_num(pipe, r1, "cores_used"));
+    bench_target(&targets, t1 / t2 >= 1.8,
+                 "pipeline 1280x720 %-11s two threads >= 1.8x one: %.2fx (%.1f -> %.1f ms; %.2f cores got)",
+                 filter_names[f], t1 / t2, t1, t2, table_num(pipe, r2, "cores_used"));
     for (s = 0; s < 4; s++)
       v[f * 4 + s] = table_num(pipe, pipe_row(pipe, s < 2 ? "1280" : "1920", filter_names[f], s % 2 ? "2" : "1", method),
                                "median_ms");
@@ -521,12 +512,13 @@ static void scenes_section(const table *scenes) {
   int f;
   for (f = 0; f < FILTERS; f++) {
     if (!judged[f]) continue;
-    target(rolled_over_bench(scenes, filter_names[f], "ns_per_texel") <= 1.15,
-           "rolled scene 1280x720 %-11s <= 1.15x the bench scene per texel read: %.2fx (per pixel drawn %.2fx; "
-           "%.1f -> %.1f ms)", filter_names[f], rolled_over_bench(scenes, filter_names[f], "ns_per_texel"),
-           rolled_over_bench(scenes, filter_names[f], "ns_per_pixel"),
-           table_num(scenes, scene_row(scenes, filter_names[f], "bench"), "median_ms"),
-           table_num(scenes, scene_row(scenes, filter_names[f], "rolled"), "median_ms"));
+    bench_target(&targets, rolled_over_bench(scenes, filter_names[f], "ns_per_texel") <= 1.15,
+                 "rolled scene 1280x720 %-11s <= 1.15x the bench scene per texel read: %.2fx (per pixel drawn %.2fx; "
+                 "%.1f -> %.1f ms)",
+                 filter_names[f], rolled_over_bench(scenes, filter_names[f], "ns_per_texel"),
+                 rolled_over_bench(scenes, filter_names[f], "ns_per_pixel"),
+                 table_num(scenes, scene_row(scenes, filter_names[f], "bench"), "median_ms"),
+                 table_num(scenes, scene_row(scenes, filter_names[f], "rolled"), "median_ms"));
   }
 }
 
@@ -535,11 +527,11 @@ static void scenes_section(const table *scenes) {
 int main(int argc, char **argv) {
   const char *dir = argc > 1 ? argv[1] : ".";
   const char *const *builds = (const char *const *)(argv + 2);
-  int nb = argc - 2 > MAX_BUILDS ? MAX_BUILDS : argc - 2, b, have_pipe, have_scenes;
+  int nb = argc - 2, b, have_pipe, have_scenes;
   table coeffs[MAX_BUILDS], pipe, scenes;
   char name[256];
-  if (nb < 1) {
-    fprintf(stderr, "usage: bench_report OUT_DIR BUILD...\n");
+  if (nb < 1 || nb > MAX_BUILDS) {
+    fprintf(stderr, "usage: bench_report OUT_DIR BUILD... (1 to %d builds)\n", MAX_BUILDS);
     return 2;
   }
   for (b = 0; b < nb; b++) {
@@ -551,7 +543,7 @@ int main(int argc, char **argv) {
   }
   have_pipe = table_load(&pipe, dir, "pipeline.csv") && pipe.nrows > 0;
   have_scenes = table_load(&scenes, dir, "scenes.csv") && scenes.nrows > 0;
-  targets_out = bench_open(dir, "targets.txt", "w");
+  targets.out = bench_open(dir, "targets.txt", "w");
   compare_builds(coeffs, builds, nb);
   coeff_charts(dir, coeffs, builds, nb);
   fig3_memory(dir);
@@ -563,9 +555,9 @@ int main(int argc, char **argv) {
     printf("  (pipeline.csv missing: the pipeline bench did not run, its targets are not judged)\n");
   if (have_scenes) scenes_section(&scenes);
   write_summary(dir, coeffs, builds, nb, &pipe, &scenes);
-  fclose(targets_out);
-  printf("\n%d targets met, %d missed (written to %s/targets.txt; tables for the README in summary.md)\n", targets_met,
-         targets_missed, dir);
+  fclose(targets.out);
+  printf("\n%d targets met, %d missed (written to %s/targets.txt; tables for the README in summary.md)\n", targets.met,
+         targets.missed, dir);
   printf("charts: %s/fig3_memory.svg coeffs_time_vs_paper.svg coeffs_time_at_once.svg coeffs_time_written.svg%s\n", dir,
          have_pipe ? " pipeline_frame.svg" : "");
   return 0;

@@ -24,19 +24,26 @@ Written by \`make bench\` ($(date -u '+%Y-%m-%d %H:%M UTC')); do not edit: run i
   footprint reads the 1 x 1 level. Per-texel figures are that model's: good for
   comparing the scenes, not a count.
 
-## The pipeline in four builds (bench/bench_builds.c: builds.md)
-
 HEAD
+if [ -n "$BENCH_TABLE" ]; then
+  printf -- '- builds (the Makefile'"'"'s BENCH_BUILDS, gcc; the coefficient bench and the pipeline in each):\n'
+  echo "$BENCH_TABLE" | tr ';' '\n' | sed -n 's/^ *\([^:]*\):\(.*\)$/  - `\1`: `\2`/p'
+  printf -- '  - `dispatched-PATH` (avx2, sse2 on an AVX-512 machine): the dispatched build capped at run time at\n'
+  printf '    that path (`aniso_simd_cap`), as a processor without AVX-512 (or without AVX2) runs it\n'
+fi
+printf '\n## The pipeline in each build (bench/bench_builds.c: builds.md)\n\n'
+printf 'ms: median frame; each column'"'"'s time over the native build'"'"'s beside.\n\n'
 cat "$dir/builds.md"
 printf '\n## Coefficients and pipeline (bench/bench_coeffs.c, bench/bench_pipeline.c, bench/bench_report.c: summary.md)\n\n'
 cat "$dir/summary.md"
-printf '\n## Targets (bench/bench_report.c: targets.txt)\n\n```\n'
+printf '\n## Targets (bench/bench_report.c: targets.txt; bench/bench_builds.c: builds_targets.txt)\n\n```\n'
 cat "$dir/targets.txt"
+[ -f "$dir/builds_targets.txt" ] && cat "$dir/builds_targets.txt"
 printf '```\n'
 if [ -f "$dir/outputs.md" ]; then
   printf '\n## Each output kind, 1280x720, one thread (bench/bench_builds.c: outputs.md)\n\n'
   printf 'Every filter into floats (`aniso_shade_span`), sRGB bytes and linear bytes (`aniso_shade_span_rgba8`)\n'
-  printf 'and RGB565 with sRGB (`aniso_shade_span_rgb565`); the last column is the native frame against\n'
-  printf 'its float one.\n\n'
+  printf 'and RGB565 with sRGB (`aniso_shade_span_rgb565`): ms, median, and in brackets over the float frame of\n'
+  printf 'the same filter and column.\n\n'
   cat "$dir/outputs.md"
 fi
