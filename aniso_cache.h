@@ -1550,6 +1550,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__block_footprint ANISO__ISA_NAME(aniso__block_footprint)
 #define aniso__bound_probe_line ANISO__ISA_NAME(aniso__bound_probe_line)
 #define aniso__ceil ANISO__ISA_NAME(aniso__ceil)
+#define aniso__centre_kept ANISO__ISA_NAME(aniso__centre_kept)
 #define aniso__chunk ANISO__ISA_NAME(aniso__chunk)
 #define aniso__chunk_arrays ANISO__ISA_NAME(aniso__chunk_arrays)
 #define aniso__chunk_ellipses ANISO__ISA_NAME(aniso__chunk_ellipses)
@@ -1562,7 +1563,9 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ewa_axes ANISO__ISA_NAME(aniso__ewa_axes)
 #define aniso__ewa_fast_weights ANISO__ISA_NAME(aniso__ewa_fast_weights)
 #define aniso__ewa_frame ANISO__ISA_NAME(aniso__ewa_frame)
+#define aniso__ewa_frame_from ANISO__ISA_NAME(aniso__ewa_frame_from)
 #define aniso__ewa_frame_of ANISO__ISA_NAME(aniso__ewa_frame_of)
+#define aniso__ewa_frames_simd ANISO__ISA_NAME(aniso__ewa_frames_simd)
 #define aniso__ewa_lane_axes ANISO__ISA_NAME(aniso__ewa_lane_axes)
 #define aniso__ewa_lane_shapes ANISO__ISA_NAME(aniso__ewa_lane_shapes)
 #define aniso__ewa_level ANISO__ISA_NAME(aniso__ewa_level)
@@ -4062,6 +4065,12 @@ ANISO__INLINE aniso__v4 aniso__texel(const aniso__level *L, int i, int j) {
    its fraction and every index fits an int. Clamp and border move a far centre by
    whole texels to just beyond the edge: the filter, reading up to reach texels away,
    then sees the same edge texels (or border) with the same weights. */
+/* Whether aniso__texel_centre leaves s = u n - 1/2 as it is: under repeat and mirror (u
+   reduced first), and under clamp and border within its reach of the edges. */
+ANISO__INLINE int aniso__centre_kept(aniso__real s, int n, aniso_wrap mode, aniso__real reach) {
+  if (mode != ANISO_WRAP_CLAMP && mode != ANISO_WRAP_BORDER) return 1;
+  return s >= -reach - 2 && s <= (aniso__real)n + reach + 1;
+}
 ANISO__INLINE aniso__real aniso__texel_centre_inline(aniso__real u, int n, aniso_wrap mode, aniso__real reach) {
   aniso__real s, lo, hi;
   if (mode == ANISO_WRAP_MIRROR) u -= 2 * aniso__floor(ANISO__R(0.5) * u);
@@ -6461,13 +6470,12 @@ typedef struct aniso__ewa_frame {
   int io, in, k0, k1;
   float of, nf;           /* the centre's offsets from texel (in, io) */
 } aniso__ewa_frame;
-ANISO__PRIVATE void aniso__ewa_frame_of(const aniso_texture *t, const aniso__params *p, int l,
-                                        const aniso__ewa_shape *e, aniso__real u, aniso__real v, aniso__ewa_frame *f) {
-  const aniso__level *L = &t->level[l];
-  aniso__real s = aniso__texel_centre_inline(u, L->w, p->wrap_u, e->rs);
-  aniso__real r = aniso__texel_centre_inline(v, L->h, p->wrap_v, e->rt);
+/* The frame from the centre's texel coordinates (s, r) on level L and their floors. */
+ANISO__INLINE void aniso__ewa_frame_from(const aniso__level *L, const aniso__params *p, const aniso__ewa_shape *e,
+                                         aniso__real s, aniso__real r, aniso__real fs, aniso__real fr,
+                                         aniso__ewa_frame *f) {
   int col = e->by_column;
-  aniso__real co = col ? s : r, cn = col ? r : s, fo = aniso__floor(co), fn = aniso__floor(cn);
+  aniso__real co = col ? s : r, cn = col ? r : s, fo = col ? fs : fr, fn = col ? fr : fs;
   float reach = (float)(col ? e->rs : e->rt);
   f->no = col ? L->w : L->h;
   f->nn = col ? L->h : L->w;
@@ -6482,12 +6490,20 @@ ANISO__PRIVATE void aniso__ewa_frame_of(const aniso_texture *t, const aniso__par
   f->k0 = aniso__iceilf(f->of - reach);
   f->k1 = aniso__ifloorf(f->of + reach);
 }
+ANISO__PRIVATE void aniso__ewa_frame_of(const aniso_texture *t, const aniso__params *p, int l,
+                                        const aniso__ewa_shape *e, aniso__real u, aniso__real v, aniso__ewa_frame *f) {
+  const aniso__level *L = &t->level[l];
+  aniso__real s = aniso__texel_centre_inline(u, L->w, p->wrap_u, e->rs);
+  aniso__real r = aniso__texel_centre_inline(v, L->h, p->wrap_v, e->rt);
+  aniso__ewa_frame_from(L, p, e, s, r, aniso__floor(s), aniso__floor(r), f);
+}
 
 /* One level (not 1 x 1), line by line over each line's exact extent. Positions are
    kept relative to the texel that holds the centre, so the per-line work is in small
    floats; lines are summed in float, the level in aniso__real (double but in float-only builds). */
 ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
-                                         const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
+                                         const aniso__ewa_shape *e, const aniso__ewa_frame *found, aniso__real u,
+                                         aniso__real v) {
   const aniso__level *L = &t->level[l];
   aniso__real sr = 0, sg = 0, sb = 0, sa = 0, sw = 0;
   aniso__ewa_frame f;
@@ -6497,7 +6513,8 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   aniso__ewa_lines b;
   memcpy(fill, p->border_stored, sizeof fill);
   border.texels = fill;
-  aniso__ewa_frame_of(t, p, l, e, u, v, &f);
+  if (found) f = *found;
+  else aniso__ewa_frame_of(t, p, l, e, u, v, &f);
   for (k = f.k0; k <= f.k1; k += ANISO__EWA_BATCH) {
     aniso__ewa_setup(e, k, f.k1 - k < ANISO__EWA_BATCH ? f.k1 : k + ANISO__EWA_BATCH - 1, f.of, f.nf, f.io, f.in, &b);
     for (m = 0; m < b.count; m++) {
@@ -6645,7 +6662,8 @@ ANISO__INLINE aniso__vf aniso__ewa_weights(aniso__vf Q) {
 }
 
 ANISO__PRIVATE aniso__v4 aniso__ewa_walk_listed(const aniso_texture *t, const aniso__params *p, int l,
-                                                const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
+                                                const aniso__ewa_shape *e, const aniso__ewa_frame *found,
+                                                aniso__real u, aniso__real v) {
   const aniso__level *L = &t->level[l];
   aniso__vf a0 = aniso__vf_set1(0.0f), a1 = a0, a2 = a0, a3 = a0, ws = a0;
   aniso__v4 group[ANISO__VF / 4];
@@ -6653,9 +6671,11 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk_listed(const aniso_texture *t, const an
   aniso__ewa_frame f;
   float sum[ANISO__VF], weights;
   int k, n;
-  if ((!L->texels && !L->texels16) || (double)L->w * L->h >= 536870912.0) return aniso__ewa_walk(t, p, l, e, u, v);
-  aniso__ewa_frame_of(t, p, l, e, u, v, &f);
-  if (!aniso__ewa_list_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, u, v);
+  if ((!L->texels && !L->texels16) || (double)L->w * L->h >= 536870912.0)
+    return aniso__ewa_walk(t, p, l, e, found, u, v);
+  if (found) f = *found;
+  else aniso__ewa_frame_of(t, p, l, e, u, v, &f);
+  if (!aniso__ewa_list_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, &f, u, v);
   for (k = 0; k < g.count; k += ANISO__VF) { /* four vectors of ANISO__VF / 4 texels; plain loads (gathers: slower) */
     const int *at = g.at + k;
     aniso__vf w = aniso__ewa_weights(aniso__vf_load(g.q + k)), t0, t1, t2, t3;
@@ -6692,9 +6712,10 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk_listed(const aniso_texture *t, const an
 /* The last level is the mean whatever the ellipse; the walk must not even start there,
    as the reach of a huge footprint (kept only by the level bound) overflows an int. */
 ANISO__PRIVATE aniso__v4 aniso__ewa_level(const aniso_texture *t, const aniso__params *p, int l,
-                                          const aniso__ewa_shape *e, aniso__real u, aniso__real v) {
+                                          const aniso__ewa_shape *e, const aniso__ewa_frame *f, aniso__real u,
+                                          aniso__real v) {
   if (t->level[l].w == 1 && t->level[l].h == 1) return aniso__texel(&t->level[l], 0, 0);
-  return ANISO__EWA_WALK(t, p, l, e, u, v);
+  return ANISO__EWA_WALK(t, p, l, e, f, u, v);
 }
 
 /* Heckbert's EWA with the eccentricity clamped on the true axes (the minor widened to
@@ -6753,15 +6774,17 @@ ANISO__PRIVATE void aniso__plan_ewa_bound(const aniso_texture *t, const aniso__p
   }
 }
 
+/* EWA by its plan; f, where not NULL, the walk's frame on the plan's level (found with the
+   chunk's: aniso__ewa_frames_simd). */
 ANISO__PRIVATE aniso__v4 aniso__filter_ewa(const aniso_texture *t, const aniso__params *p, const aniso__plan *pl,
-                                           aniso__real u, aniso__real v) {
+                                           const aniso__ewa_frame *f, aniso__real u, aniso__real v) {
   aniso__ewa_shape e;
   aniso__v4 out;
   int l = pl->level;
-  out = aniso__ewa_level(t, p, l, &pl->shape, u, v);
+  out = aniso__ewa_level(t, p, l, &pl->shape, f, u, v);
   if (pl->frac > 0.0f) {
     aniso__ewa_shape_at(t, &pl->axes, l + 1, &e);
-    out = aniso__v4_lerp(out, aniso__ewa_level(t, p, l + 1, &e, u, v), pl->frac);
+    out = aniso__v4_lerp(out, aniso__ewa_level(t, p, l + 1, &e, NULL, u, v), pl->frac);
   }
   return out;
 }
@@ -6906,6 +6929,37 @@ ANISO__INLINE void aniso__plan_ewa_shapes_simd(const aniso_texture *t, const ani
     }
   }
 }
+
+/* The walks' frames of ANISO__VD pixels (bits mine) on their plans' levels: the centres'
+   texel coordinates and their floors in double lanes (aniso__texel_centre's operations;
+   under clamp and border the coordinates that it would move are left to it), then
+   aniso__ewa_frame_from a pixel each. The bits of the pixels whose frame was found. */
+ANISO__INLINE int aniso__ewa_frames_simd(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
+                                         const double *u, const double *v, int mine, aniso__ewa_frame *frame) {
+  const aniso__vd half = aniso__vd_set1(0.5);
+  double s[ANISO__VD], r[ANISO__VD], fs[ANISO__VD], fr[ANISO__VD];
+  int level[ANISO__VD], found = 0, j;
+  aniso__lane_sides sides;
+  aniso__vd x, y;
+  for (j = 0; j < ANISO__VD; j++) level[j] = (mine >> j) & 1 ? plan[j].level : 0;
+  aniso__level_sides(t, level, &sides);
+  x = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(aniso__vd_load(u), p->wrap_u), sides.w), half);
+  y = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(aniso__vd_load(v), p->wrap_v), sides.h), half);
+  aniso__vd_store(s, x);
+  aniso__vd_store(r, y);
+  aniso__vd_store(fs, aniso__vd_floor(x));
+  aniso__vd_store(fr, aniso__vd_floor(y));
+  for (j = 0; j < ANISO__VD; j++) {
+    const aniso__level *L = &t->level[level[j]];
+    const aniso__ewa_shape *e = &plan[j].shape;
+    if (!((mine >> j) & 1)) continue;
+    if (!aniso__centre_kept(s[j], L->w, p->wrap_u, e->rs) || !aniso__centre_kept(r[j], L->h, p->wrap_v, e->rt))
+      continue;
+    aniso__ewa_frame_from(L, p, e, s[j], r[j], fs[j], fr[j], &frame[j]);
+    found |= 1 << j;
+  }
+  return found;
+}
 #endif
 
 /* ---- a pixel's plan and filter: every filter's entry ----------------------------------------- */
@@ -6978,7 +7032,7 @@ ANISO__PRIVATE void aniso__filter(const aniso_texture *t, const aniso__params *p
   case ANISO_FILTER_EWA_FAST:
     r = ANISO__KEPT(ANISO_FILTER_EWA_FAST) ? aniso__filter_ewa_fast(t, p, pl, u, v) : aniso__v4_set1(0.0f);
     break;
-  default: r = ANISO__KEPT(ANISO_FILTER_EWA) ? aniso__filter_ewa(t, p, pl, u, v) : aniso__v4_set1(0.0f); break;
+  default: r = ANISO__KEPT(ANISO_FILTER_EWA) ? aniso__filter_ewa(t, p, pl, NULL, u, v) : aniso__v4_set1(0.0f); break;
   } /* (a filter left out is never p->filter: aniso__params_from) */
   aniso__store_linear(t, p, r, out);
 }
@@ -7525,8 +7579,17 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     return done;
   }
   aniso__plan_ewa_shapes_simd(t, p, level, frac, pad, done, plan);
-  for (k = 0; k < n; k++)
-    if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
+  for (k = 0; k < n; k += ANISO__VD) { /* each group's frames, then its walks */
+    aniso__ewa_frame frame[ANISO__VD];
+    int mine = (int)((done >> k) & ((1u << ANISO__VD) - 1)), found, j;
+    found = aniso__ewa_frames_simd(t, p, plan + k, B.u + k, B.v + k, mine, frame);
+    for (j = 0; j < ANISO__VD; j++)
+      if ((mine >> j) & 1)
+        aniso__store_linear(t, p,
+                            aniso__filter_ewa(t, p, &plan[k + j], (found >> j) & 1 ? &frame[j] : NULL, B.u[k + j],
+                                              B.v[k + j]),
+                            out + 4 * (k + j));
+  }
   return (aniso__pixels)done;
 }
 #endif
