@@ -258,8 +258,12 @@
    THE LEAN PATH
    In the scalar and float-only builds the spans of NEAREST, BILINEAR and TRILINEAR read
    per pixel only what they use: the coordinates, the wrap (a mask where a side is a
-   power of two that repeats), the texels and the weights; TRILINEAR its levels from the
-   pixel's ellipse by the rule of the filters below, without a plan. NEAREST and BILINEAR
+   power of two that repeats), the texels and the weights. TRILINEAR takes its levels
+   from the pixel's ellipse by the rule of the filters below, without a plan or the rest
+   of the footprint: the major radius F lmax / det and one log2, so the same level of
+   detail, levels and weights as the footprint's, bit for bit (issue 25 allows 0.01 of a
+   level; tests/test_lean.c measures 0 on random ellipses), and the same pixels with a
+   footprint. NEAREST and BILINEAR
    compute no ellipse: the cache keeps the range of Dn inside which every method's
    ellipse is valid in float (A + C at most 2^60, F at least 2^-100, with margins), and
    only a chunk with a pixel outside it (near the horizon) or a mag filter takes the
@@ -1591,6 +1595,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__filter_chunk ANISO__ISA_NAME(aniso__filter_chunk)
 #define aniso__filter_ewa ANISO__ISA_NAME(aniso__filter_ewa)
 #define aniso__filter_ewa_fast ANISO__ISA_NAME(aniso__filter_ewa_fast)
+#define aniso__float_normal ANISO__ISA_NAME(aniso__float_normal)
 #define aniso__floor ANISO__ISA_NAME(aniso__floor)
 #define aniso__footprint ANISO__ISA_NAME(aniso__footprint)
 #define aniso__footprint_of ANISO__ISA_NAME(aniso__footprint_of)
@@ -1636,6 +1641,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__linear_byte ANISO__ISA_NAME(aniso__linear_byte)
 #define aniso__linear_level5 ANISO__ISA_NAME(aniso__linear_level5)
 #define aniso__linear_level6 ANISO__ISA_NAME(aniso__linear_level6)
+#define aniso__lod_of ANISO__ISA_NAME(aniso__lod_of)
 #define aniso__log2_inv ANISO__ISA_NAME(aniso__log2_inv)
 #define aniso__log2_step ANISO__ISA_NAME(aniso__log2_step)
 #define aniso__mag_chunk ANISO__ISA_NAME(aniso__mag_chunk)
@@ -1660,6 +1666,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__params ANISO__ISA_NAME(aniso__params)
 #define aniso__params_from ANISO__ISA_NAME(aniso__params_from)
 #define aniso__pick_level ANISO__ISA_NAME(aniso__pick_level)
+#define aniso__pick_level_inline ANISO__ISA_NAME(aniso__pick_level_inline)
 #define aniso__pick_levels ANISO__ISA_NAME(aniso__pick_levels)
 #define aniso__pixels ANISO__ISA_NAME(aniso__pixels)
 #define aniso__plan ANISO__ISA_NAME(aniso__plan)
@@ -1759,12 +1766,15 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__texel_centre_inline ANISO__ISA_NAME(aniso__texel_centre_inline)
 #define aniso__texel_numbered ANISO__ISA_NAME(aniso__texel_numbered)
 #define aniso__texel_quad ANISO__ISA_NAME(aniso__texel_quad)
+#define aniso__texel_terms ANISO__ISA_NAME(aniso__texel_terms)
+#define aniso__texel_terms_of ANISO__ISA_NAME(aniso__texel_terms_of)
 #define aniso__to_double ANISO__ISA_NAME(aniso__to_double)
 #define aniso__to_float ANISO__ISA_NAME(aniso__to_float)
 #define aniso__trilinear ANISO__ISA_NAME(aniso__trilinear)
 #define aniso__trilinear_chunk ANISO__ISA_NAME(aniso__trilinear_chunk)
 #define aniso__trilinear_coords ANISO__ISA_NAME(aniso__trilinear_coords)
 #define aniso__trilinear_in_float ANISO__ISA_NAME(aniso__trilinear_in_float)
+#define aniso__trilinear_level ANISO__ISA_NAME(aniso__trilinear_level)
 #define aniso__trilinear_reads ANISO__ISA_NAME(aniso__trilinear_reads)
 #define aniso__trilinear_taps ANISO__ISA_NAME(aniso__trilinear_taps)
 #define aniso__trilinear_taps_of ANISO__ISA_NAME(aniso__trilinear_taps_of)
@@ -4228,20 +4238,35 @@ ANISO__INLINE int aniso__not_normal(float x) {
 #else
 #define ANISO__RESCALE(out_of_range)
 #endif
+/* [A B/2; B/2 C] in level-0 texel units (at, bt, ct), its determinant det there and its
+   larger eigenvalue lmax: what every footprint starts from (TRILINEAR's lean level too). */
+typedef struct aniso__texel_terms {
+  aniso__real at, bt, ct, det, lmax;
+} aniso__texel_terms;
+ANISO__INLINE void aniso__texel_terms_of(const aniso_texture *t, aniso__real A, aniso__real B, aniso__real C,
+                                         aniso__texel_terms *m) {
+  aniso__real iw = ANISO__INV_W(t), ih = ANISO__INV_H(t), half;
+  m->at = A * iw * iw;
+  m->bt = B * iw * ih;
+  m->ct = C * ih * ih;
+  m->det = (A * C - ANISO__R(0.25) * B * B) * (iw * iw) * (ih * ih);
+  half = ANISO__R(0.5) * (m->at - m->ct);
+  m->lmax = ANISO__R(0.5) * (m->at + m->ct) + ANISO__SQRT(half * half + ANISO__R(0.25) * m->bt * m->bt);
+}
 ANISO__PRIVATE int aniso__footprint_of(const aniso_texture *t, aniso__real A, aniso__real B, aniso__real C,
                                        aniso__real F, aniso_filter filter, aniso__footprint *fp) {
-  aniso__real iw = ANISO__INV_W(t), ih = ANISO__INV_H(t);
-  aniso__real at = A * iw * iw, bt = B * iw * ih, ct = C * ih * ih;
-  aniso__real det = (A * C - ANISO__R(0.25) * B * B) * (iw * iw) * (ih * ih);
-  aniso__real half = ANISO__R(0.5) * (at - ct),
-              lmax = ANISO__R(0.5) * (at + ct) + ANISO__SQRT(half * half + ANISO__R(0.25) * bt * bt);
+  aniso__texel_terms m;
+  aniso__real det, lmax;
+  aniso__texel_terms_of(t, A, B, C, &m);
+  det = m.det;
+  lmax = m.lmax;
   if (!(F > 0) || !(A >= 0) || !(C >= 0) || !(lmax > 0) || !isfinite(lmax)) {
     ANISO__RESCALE(1);
     return 0;
   }
-  fp->at = at;
-  fp->bt = bt;
-  fp->ct = ct;
+  fp->at = m.at;
+  fp->bt = m.bt;
+  fp->ct = m.ct;
   fp->unbounded = 0;
   if (filter <= ANISO_FILTER_BILINEAR) return 1;
   fp->major2 = det > 0 ? F * lmax / det : F / lmax;
@@ -4820,25 +4845,35 @@ ANISO__DEFINE_LOG2(vd, aniso__vd, double)
 ANISO__DEFINE_LOG2(vf, aniso__vf, float)
 #endif
 
-/* The level choice (aniso__pick_levels makes it for many pixels): log2 of a radius in
-   level-0 texels (given squared) plus the sampler's bias, clamped to its bounds, then
-   to the pyramid; *frac is the weight of the next coarser level. A radius of 1e150 or more (infinity included)
-   has the largest level of detail. */
-ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params *p, aniso__real radius2, float *frac) {
+/* The level of detail of a radius in level-0 texels (given squared): its log2 plus the
+   sampler's bias, clamped to the sampler's bounds; a radius^2 of ANISO__HUGE or more
+   (infinity included) has the largest, one of ANISO__TINY or less (NaN included) the least. */
+ANISO__INLINE aniso__real aniso__lod_of(const aniso__params *p, aniso__real radius2) {
+  aniso__real lod = radius2 >= ANISO__HUGE  ? ANISO__R(1e9)
+                    : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2)
+                                            : ANISO__R(-1e9);
+  lod += p->lod_bias;
+  return lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
+}
+
+/* The level choice (aniso__pick_levels makes it for many pixels): the level of detail of a
+   radius given squared, clamped to the pyramid; *frac is the weight of the next coarser
+   level. Inline where a loop makes it per pixel (TRILINEAR's lean levels). */
+ANISO__INLINE int aniso__pick_level_inline(const aniso_texture *t, const aniso__params *p, aniso__real radius2,
+                                           float *frac) {
   aniso__real lod;
   int l;
   *frac = 0.0f;
   if (!(radius2 > 1) && p->lod_bias <= 0 && p->min_lod <= 0) return 0; /* magnified: level 0 */
-  lod = radius2 >= ANISO__HUGE  ? ANISO__R(1e9)
-        : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2)
-                                : ANISO__R(-1e9); /* NaN: -1e9 */
-  lod += p->lod_bias;
-  lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
+  lod = aniso__lod_of(p, radius2);
   if (!(lod > 0)) return 0;
   if (lod >= (aniso__real)(t->levels - 1)) return t->levels - 1;
   l = (int)lod;
   *frac = (float)(lod - (aniso__real)l);
   return l;
+}
+ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params *p, aniso__real radius2, float *frac) {
+  return aniso__pick_level_inline(t, p, radius2, frac);
 }
 
 /* The mag filter's test: 1 where ellipse (A, B, C, F) is magnified, GL's rule:
@@ -4848,17 +4883,10 @@ ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params
 ANISO__PRIVATE int aniso__magnified(const aniso_texture *t, const aniso__params *p, aniso__real A, aniso__real B,
                                     aniso__real C, aniso__real F) {
   aniso__footprint fp;
-  aniso__real radius2, lod;
   if (!isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F) ||
       !aniso__footprint_of(t, A, B, C, F, ANISO_FILTER_TRILINEAR, &fp))
     return 0;
-  radius2 = fp.unbounded ? ANISO__HUGE : fp.major2;
-  lod = radius2 >= ANISO__HUGE  ? ANISO__R(1e9)
-        : radius2 > ANISO__TINY ? ANISO__R(0.5) * aniso__real_log2(radius2)
-                                : ANISO__R(-1e9);
-  lod += p->lod_bias;
-  lod = lod < p->min_lod ? p->min_lod : lod > p->max_lod ? p->max_lod : lod;
-  return !(lod > 0);
+  return !(aniso__lod_of(p, fp.unbounded ? ANISO__HUGE : fp.major2) > 0);
 }
 
 #if defined(ANISO__SIMD)
@@ -7392,6 +7420,36 @@ typedef struct aniso__lean_at {
   float *frac;
 } aniso__lean_at;
 
+/* x is a positive normal float, finite (in double builds too: where the footprint of the
+   float-only build takes no rescaled route). */
+ANISO__INLINE int aniso__float_normal(aniso__real x) {
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  return !aniso__not_normal(x);
+#else
+  return x >= (aniso__real)FLT_MIN && x <= (aniso__real)FLT_MAX;
+#endif
+}
+
+/* TRILINEAR's level of a pixel at (u, v) with ellipse e (*frac: the next one's weight), or
+   -1 for no footprint: aniso__prepare's judgement and aniso__pick_level on the major radius
+   F lmax / det, the same level and weight, without the footprint's other terms, tests and
+   stores. Where a term leaves float's normal range (there the footprint rescales or
+   degenerates), a coefficient is -0 or not finite, or u + v is not, the footprint's way. */
+ANISO__OUT_OF_LINE int aniso__trilinear_level(const aniso_texture *t, const aniso__params *p, aniso__real u,
+                                              aniso__real v, const aniso_ellipse *e, float *frac) {
+  aniso__real F = (aniso__real)e->F, major2;
+  aniso__texel_terms m;
+  aniso__footprint fp;
+  aniso__texel_terms_of(t, (aniso__real)e->A, (aniso__real)e->B, (aniso__real)e->C, &m);
+  if (isfinite(u + v) && e->A >= 0.0f && e->C >= 0.0f && aniso__float_normal(F) && aniso__float_normal(m.lmax) &&
+      aniso__float_normal(m.det)) { /* A, B and C finite too, or lmax would not be */
+    major2 = F * m.lmax / m.det;
+    return aniso__pick_level_inline(t, p, major2 < ANISO__UNBOUNDED2 ? major2 : ANISO__HUGE, frac);
+  }
+  if (!aniso__prepare(t, p, u, v, e, &fp)) return -1;
+  return aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, frac);
+}
+
 /* The lean path's coordinates of a chunk's pixels (and TRILINEAR's levels), and which
    pixels have a footprint, as in aniso__filter_chunk: with e NULL (a span of NEAREST or
    BILINEAR without a mag filter) every pixel whose Dn lies inside the cache's valid range
@@ -7423,9 +7481,10 @@ ANISO__INLINE aniso__pixels aniso__lean_coords(const aniso_texture *t, const ani
       q = own + k;
       if (!(q->F > 0.0f)) continue;
     }
-    if (q) {
-      if (!aniso__prepare(t, p, u[k], v[k], q, &fp)) continue;
-      if (level) level[k] = aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, &frac[k]);
+    if (q && level) {
+      if ((level[k] = aniso__trilinear_level(t, p, u[k], v[k], q, &frac[k])) < 0) continue;
+    } else if (q && !aniso__prepare(t, p, u[k], v[k], q, &fp)) {
+      continue;
     }
     done |= (aniso__pixels)1 << k;
   }

@@ -11,7 +11,11 @@
       float output encoded exactly; texture sizes 1 to 256 (odd too), every storage, sRGB
       and linear, every wrap;
    3. issue 25's float-only case: a horizon tilted across a block of 64 columns, NEAREST
-      reads the texel the exact coordinate falls in. */
+      reads the texel the exact coordinate falls in;
+   4. TRILINEAR's lean levels (aniso__trilinear_level) against the footprint's
+      (aniso__prepare, aniso__pick_level): the same pixels with a footprint, the level of
+      detail within 0.01 (the header states the same levels and weights), and the values
+      of aniso_sample_n (the lean path) within TRILINEAR's tolerance of aniso_sample's. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -476,11 +480,113 @@ static void test_copied_texels(void) {
   aniso_cache_free(&cache);
 }
 
+/* ---- 4. TRILINEAR's lean levels ------------------------------------------------------- */
+
+/* A pixel's ellipse at random: A and C over 16 decades, B up to 1.2 times its largest valid
+   value (so det of either sign), F over 20; one in eight with a coefficient at an edge (0,
+   -0, negative, denormal, FLT_MIN, huge, infinite, NaN), one in sixteen with u or v not
+   finite. */
+static void random_ellipse(aniso_ellipse *e, float *u, float *v) {
+  const float edge[10] = {0.0f,   -0.0f, -1.0f,  FLT_MIN / 8, FLT_MIN, FLT_MAX,
+                          1e30f, 1e-30f, (float)HUGE_VAL, (float)NAN};
+  double a = pow(10.0, 16 * rnd() - 8), c = a * pow(10.0, 8 * rnd() - 4);
+  e->A = (float)a;
+  e->C = (float)c;
+  e->B = (float)((2.4 * rnd() - 1.2) * 2 * sqrt(a * c));
+  e->F = (float)pow(10.0, 20 * rnd() - 10);
+  if (rnd() < 0.125) {
+    float x = edge[(int)(rnd() * 10)];
+    switch ((int)(rnd() * 4)) {
+      case 0: e->A = x; break;
+      case 1: e->B = x; break;
+      case 2: e->C = x; break;
+      default: e->F = x; break;
+    }
+  }
+  *u = (float)(8 * rnd() - 4);
+  *v = (float)(8 * rnd() - 4);
+  if (rnd() < 0.0625) *(rnd() < 0.5 ? u : v) = rnd() < 0.5 ? (float)NAN : (float)HUGE_VAL;
+}
+
+static void test_trilinear_levels(void) {
+  static const int size[5][2] = {{1, 1}, {7, 5}, {64, 64}, {256, 32}, {3, 200}};
+  static const float lods[5][3] = {{0, 0, 1000}, {0.6f, 0.5f, 3.25f}, {-1.5f, 0, 1000}, {0, 2.5f, 2.5f}, {40, 0, 1000}};
+  static unsigned char bytes[256 * 200 * 4];
+  enum { N = 200 };
+  aniso_ellipse e[N];
+  float u[N], v[N], lean[4 * N], given[4 * N];
+  int z, s, k, c, plane, judged = 0, bad_judged = 0, bad_lod = 0, same = 0, bad_value = 0;
+  double worst_lod = 0, worst_value = 0;
+  for (k = 0; k < (int)sizeof bytes; k++) bytes[k] = (unsigned char)(rnd() * 256);
+  for (z = 0; z < 5; z++) {
+    aniso_texture t;
+    if (aniso_texture_init_rgba8(&t, bytes, size[z][0], size[z][1], 0, z & 1) != ANISO_OK) {
+      CHECK_MSG(0, "texture %d failed", z);
+      continue;
+    }
+    for (plane = 0; plane < 8; plane++) {
+      aniso_map map;
+      aniso_cache cache;
+      int from_plane = plane % 2 == 0 && random_plane(&map, 0.05 + 2 * rnd()) &&
+                       aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, SW, SH) == ANISO_OK;
+      for (k = 0; k < N; k++) { /* a row of the plane's ellipses (the horizon often in it), or random ones */
+        random_ellipse(&e[k], &u[k], &v[k]);
+        if (from_plane) aniso_cache_ellipse(&cache, k % SW, (int)(rnd() * SH), &e[k]);
+      }
+      if (from_plane) aniso_cache_free(&cache);
+      for (s = 0; s < 5; s++) {
+        aniso_sampler smp;
+        aniso__params p;
+        sampler_of(&smp, ANISO_FILTER_TRILINEAR, ANISO_WRAP_REPEAT, ANISO_WRAP_MIRROR);
+        smp.lod_bias = lods[s][0];
+        smp.min_lod = lods[s][1];
+        smp.max_lod = lods[s][2];
+        aniso__params_from(&t, &smp, &p);
+        for (k = 0; k < N; k++) {
+          aniso__footprint fp;
+          float frac, want_frac;
+          int got = aniso__trilinear_level(&t, &p, (aniso__real)u[k], (aniso__real)v[k], &e[k], &frac), want = -1;
+          if (aniso__prepare(&t, &p, (aniso__real)u[k], (aniso__real)v[k], &e[k], &fp))
+            want = aniso__pick_level(&t, &p, fp.unbounded ? ANISO__HUGE : fp.major2, &want_frac);
+          bad_judged += (got < 0) != (want < 0);
+          if (got >= 0 && want >= 0) {
+            double d = fabs((got + (double)frac) - (want + (double)want_frac)); /* the levels of detail read */
+            worst_lod = d > worst_lod ? d : worst_lod;
+            bad_lod += !(d < 0.01);
+            same += got == want && memcmp(&frac, &want_frac, sizeof frac) == 0;
+            judged++;
+          }
+        }
+        for (k = 0; k < 4 * N; k++) lean[k] = -7.0f;
+        aniso_sample_n(&t, &smp, N, u, v, e, lean); /* the lean path in the scalar and float-only builds */
+        for (k = 0; k < N; k++) {
+          aniso_sample(&t, &smp, u[k], v[k], &e[k], given + 4 * k); /* the footprint's */
+          for (c = 0; c < 4; c++) {
+            double d = lean[4 * k] == -7.0f ? (given[4 * k + c] == 0.0f ? 0.0 : 1.0) /* untouched: none */
+                                            : fabs((double)lean[4 * k + c] - (double)given[4 * k + c]);
+            worst_value = d > worst_value ? d : worst_value;
+            bad_value += !(d <= 3e-5);
+          }
+        }
+      }
+    }
+    aniso_texture_free(&t);
+  }
+  printf("TRILINEAR's lean levels: %d with a footprint, %d the same as the footprint's, largest difference in the "
+         "level of detail %.3g; values within %.3g of aniso_sample's\n",
+         judged, same, worst_lod, worst_value);
+  CHECK_MSG(bad_judged == 0, "%d pixels judged otherwise than by their footprint", bad_judged);
+  CHECK_MSG(bad_lod == 0, "%d levels of detail 0.01 or more from the footprint's", bad_lod);
+  CHECK_MSG(bad_value == 0, "%d channels beyond TRILINEAR's tolerance of aniso_sample's", bad_value);
+  CHECK_MSG(judged > 5 * 5 * 8 * N / 2, "too few pixels with a footprint: %d", judged);
+}
+
 int main(void) {
   test_against_ellipses();
   test_precision();
   test_tilted_block();
   test_copied_texels();
+  test_trilinear_levels();
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   test_coordinate_error();
 #endif
