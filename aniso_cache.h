@@ -7481,10 +7481,10 @@ ANISO__INLINE aniso__pixels aniso__lean_coords(const aniso_texture *t, const ani
       q = own + k;
       if (!(q->F > 0.0f)) continue;
     }
-    if (q && level) {
-      if ((level[k] = aniso__trilinear_level(t, p, u[k], v[k], q, &frac[k])) < 0) continue;
-    } else if (q && !aniso__prepare(t, p, u[k], v[k], q, &fp)) {
-      continue;
+    if (q) { /* TRILINEAR's judged with its levels */
+      if (level ? (level[k] = aniso__trilinear_level(t, p, u[k], v[k], q, &frac[k])) < 0
+                : !aniso__prepare(t, p, u[k], v[k], q, &fp))
+        continue;
     }
     done |= (aniso__pixels)1 << k;
   }

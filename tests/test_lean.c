@@ -531,7 +531,7 @@ static void test_trilinear_levels(void) {
                        aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, SW, SH) == ANISO_OK;
       for (k = 0; k < N; k++) { /* a row of the plane's ellipses (the horizon often in it), or random ones */
         random_ellipse(&e[k], &u[k], &v[k]);
-        if (from_plane) aniso_cache_ellipse(&cache, k % SW, (int)(rnd() * SH), &e[k]);
+        if (from_plane) aniso_cache_ellipse(&cache, k % SW, (int)(rnd() * (double)SH), &e[k]);
       }
       if (from_plane) aniso_cache_free(&cache);
       for (s = 0; s < 5; s++) {
