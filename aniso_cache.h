@@ -7420,8 +7420,8 @@ typedef struct aniso__lean_at {
   float *frac;
 } aniso__lean_at;
 
-/* x is a positive normal float, finite (in double builds too: where the footprint of the
-   float-only build takes no rescaled route). */
+/* x is a positive normal float (in double builds too: where the float-only build's
+   footprint takes no rescaled route). */
 ANISO__INLINE int aniso__float_normal(aniso__real x) {
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   return !aniso__not_normal(x);
@@ -7433,8 +7433,9 @@ ANISO__INLINE int aniso__float_normal(aniso__real x) {
 /* TRILINEAR's level of a pixel at (u, v) with ellipse e (*frac: the next one's weight), or
    -1 for no footprint: aniso__prepare's judgement and aniso__pick_level on the major radius
    F lmax / det, the same level and weight, without the footprint's other terms, tests and
-   stores. Where a term leaves float's normal range (there the footprint rescales or
-   degenerates), a coefficient is -0 or not finite, or u + v is not, the footprint's way. */
+   stores. Where lmax or det leaves float's normal range (there the footprint rescales or
+   degenerates), A or C is negative, F is not a normal float or u + v is not finite: the
+   footprint's way. */
 ANISO__OUT_OF_LINE int aniso__trilinear_level(const aniso_texture *t, const aniso__params *p, aniso__real u,
                                               aniso__real v, const aniso_ellipse *e, float *frac) {
   aniso__real F = (aniso__real)e->F, major2;
