@@ -1555,6 +1555,8 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__chunk_ellipses ANISO__ISA_NAME(aniso__chunk_ellipses)
 #define aniso__chunk_footprint ANISO__ISA_NAME(aniso__chunk_footprint)
 #define aniso__code565 ANISO__ISA_NAME(aniso__code565)
+#define aniso__columns_group_d ANISO__ISA_NAME(aniso__columns_group_d)
+#define aniso__columns_group_f ANISO__ISA_NAME(aniso__columns_group_f)
 #define aniso__coords ANISO__ISA_NAME(aniso__coords)
 #define aniso__encode_chunk ANISO__ISA_NAME(aniso__encode_chunk)
 #define aniso__encode_rgb565 ANISO__ISA_NAME(aniso__encode_rgb565)
@@ -1604,11 +1606,25 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__isotropic_levels ANISO__ISA_NAME(aniso__isotropic_levels)
 #define aniso__isotropic_positions ANISO__ISA_NAME(aniso__isotropic_positions)
 #define aniso__isotropic_reads ANISO__ISA_NAME(aniso__isotropic_reads)
+#define aniso__lane_accelerated_d ANISO__ISA_NAME(aniso__lane_accelerated_d)
+#define aniso__lane_accelerated_f ANISO__ISA_NAME(aniso__lane_accelerated_f)
+#define aniso__lane_classic_d ANISO__ISA_NAME(aniso__lane_classic_d)
+#define aniso__lane_classic_f ANISO__ISA_NAME(aniso__lane_classic_f)
 #define aniso__lane_ellipses ANISO__ISA_NAME(aniso__lane_ellipses)
 #define aniso__lane_ellipses_of ANISO__ISA_NAME(aniso__lane_ellipses_of)
+#define aniso__lane_from_derivatives_d ANISO__ISA_NAME(aniso__lane_from_derivatives_d)
+#define aniso__lane_from_derivatives_f ANISO__ISA_NAME(aniso__lane_from_derivatives_f)
+#define aniso__lane_from_numerators_d ANISO__ISA_NAME(aniso__lane_from_numerators_d)
+#define aniso__lane_from_numerators_f ANISO__ISA_NAME(aniso__lane_from_numerators_f)
 #define aniso__lane_map ANISO__ISA_NAME(aniso__lane_map)
 #define aniso__lane_map_of ANISO__ISA_NAME(aniso__lane_map_of)
+#define aniso__lane_numerators_d ANISO__ISA_NAME(aniso__lane_numerators_d)
+#define aniso__lane_numerators_f ANISO__ISA_NAME(aniso__lane_numerators_f)
+#define aniso__lane_separable_d ANISO__ISA_NAME(aniso__lane_separable_d)
+#define aniso__lane_separable_f ANISO__ISA_NAME(aniso__lane_separable_f)
 #define aniso__lane_sides ANISO__ISA_NAME(aniso__lane_sides)
+#define aniso__lane_store_d ANISO__ISA_NAME(aniso__lane_store_d)
+#define aniso__lane_store_f ANISO__ISA_NAME(aniso__lane_store_f)
 #define aniso__lane_uv ANISO__ISA_NAME(aniso__lane_uv)
 #define aniso__lanes_valid ANISO__ISA_NAME(aniso__lanes_valid)
 #define aniso__lean_at ANISO__ISA_NAME(aniso__lean_at)
@@ -1627,6 +1643,8 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__line_at_d ANISO__ISA_NAME(aniso__line_at_d)
 #define aniso__line_d ANISO__ISA_NAME(aniso__line_d)
 #define aniso__line_f ANISO__ISA_NAME(aniso__line_f)
+#define aniso__line_group_d ANISO__ISA_NAME(aniso__line_group_d)
+#define aniso__line_group_f ANISO__ISA_NAME(aniso__line_group_f)
 #define aniso__linear_byte ANISO__ISA_NAME(aniso__linear_byte)
 #define aniso__linear_level5 ANISO__ISA_NAME(aniso__linear_level5)
 #define aniso__linear_level6 ANISO__ISA_NAME(aniso__linear_level6)
@@ -1723,6 +1741,8 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__span_f ANISO__ISA_NAME(aniso__span_f)
 #define aniso__span_numerators_d ANISO__ISA_NAME(aniso__span_numerators_d)
 #define aniso__span_numerators_f ANISO__ISA_NAME(aniso__span_numerators_f)
+#define aniso__span_scalar_d ANISO__ISA_NAME(aniso__span_scalar_d)
+#define aniso__span_scalar_f ANISO__ISA_NAME(aniso__span_scalar_f)
 #define aniso__span_separable_d ANISO__ISA_NAME(aniso__span_separable_d)
 #define aniso__span_separable_f ANISO__ISA_NAME(aniso__span_separable_f)
 #define aniso__srgb_bucket ANISO__ISA_NAME(aniso__srgb_bucket)
@@ -1782,6 +1802,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vd_floor ANISO__ISA_NAME(aniso__vd_floor)
 #define aniso__vd_ge ANISO__ISA_NAME(aniso__vd_ge)
 #define aniso__vd_gt ANISO__ISA_NAME(aniso__vd_gt)
+#define aniso__vd_iota ANISO__ISA_NAME(aniso__vd_iota)
 #define aniso__vd_load ANISO__ISA_NAME(aniso__vd_load)
 #define aniso__vd_load_float ANISO__ISA_NAME(aniso__vd_load_float)
 #define aniso__vd_log2 ANISO__ISA_NAME(aniso__vd_log2)
@@ -1795,6 +1816,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vd_split ANISO__ISA_NAME(aniso__vd_split)
 #define aniso__vd_sqrt ANISO__ISA_NAME(aniso__vd_sqrt)
 #define aniso__vd_store ANISO__ISA_NAME(aniso__vd_store)
+#define aniso__vd_store4 ANISO__ISA_NAME(aniso__vd_store4)
 #define aniso__vd_store_float ANISO__ISA_NAME(aniso__vd_store_float)
 #define aniso__vd_store_int ANISO__ISA_NAME(aniso__vd_store_int)
 #define aniso__vd_sub ANISO__ISA_NAME(aniso__vd_sub)
@@ -2063,7 +2085,7 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
       aniso__store_##SUF(out + j, dn, (rA + cA[j]) * t4, (rB + cB[j]) * t4, (rC + cC[j]) * t4, q * q);  \
     }                                                                                                   \
   }                                                                                                     \
-  static void aniso__span_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {                \
+  static void aniso__span_scalar_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {         \
     aniso__row_##SUF r;                                                                                 \
     ANISO_ASSERT(row >= 0 && row < c->h && col >= 0 && n >= 0 && col <= c->w - n);                      \
     if (c->method == ANISO_CACHE_ELLIPSE) {                                                             \
@@ -2082,6 +2104,15 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
 
 ANISO__DEFINE_KERNELS(float, aniso_ellipse, f, FLT_MAX)
 ANISO__DEFINE_KERNELS(double, aniso_ellipse_d, d, DBL_MAX)
+/* A row segment's ellipses as this build gives them: SIMD builds in lanes (the kernels again on the vector
+   helpers, below), the others by the kernels above. */
+#if defined(ANISO__SIMD)
+static void aniso__span_f(const aniso_cache *c, int row, int col, int n, aniso_ellipse *out);
+static void aniso__span_d(const aniso_cache *c, int row, int col, int n, aniso_ellipse_d *out);
+#else
+#define aniso__span_f aniso__span_scalar_f
+#define aniso__span_d aniso__span_scalar_d
+#endif
 #if !defined(ANISO__PASS) /* the rest of the core: once */
 
 /* A double ellipse rounded to float, checked again: it may not be finite there. */
@@ -2642,12 +2673,14 @@ ANISO__INLINE void aniso__prefetch(const char *p) {
 #endif
 }
 
-/* aniso__vd: doubles, ANISO__VD lanes; aniso__md: a mask of lanes. */
+/* aniso__vd: doubles, ANISO__VD lanes; aniso__md: a mask of lanes; iota: the lane numbers 0, 1, ...; store4
+   interleaves four vectors, o[4 j + k] lane j of the k-th (as aniso__vf_store4). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VD 8
 typedef __m512d aniso__vd;
 typedef __mmask8 aniso__md;
 ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm512_set1_pd(x); }
+ANISO__INLINE aniso__vd aniso__vd_iota(void) { return _mm512_setr_pd(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0); }
 ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm512_loadu_pd(p); }
 ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return _mm512_cvtps_pd(_mm256_loadu_ps(p)); }
 ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm512_storeu_pd(o, a); }
@@ -2673,6 +2706,16 @@ ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) {
   _mm256_storeu_si256((__m256i *)(void *)o, _mm512_cvttpd_epi32(a));
 }
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm256_storeu_ps(o, _mm512_cvtpd_ps(a)); }
+ANISO__INLINE void aniso__vd_store4(double *o, aniso__vd a, aniso__vd b, aniso__vd c, aniso__vd d) {
+  __m512d ab0 = _mm512_unpacklo_pd(a, b), ab1 = _mm512_unpackhi_pd(a, b); /* block k: lane 2 k of a, b; 2 k + 1 */
+  __m512d cd0 = _mm512_unpacklo_pd(c, d), cd1 = _mm512_unpackhi_pd(c, d);
+  __m512d q0 = _mm512_shuffle_f64x2(ab0, cd0, 0x44), q1 = _mm512_shuffle_f64x2(ab1, cd1, 0x44);
+  __m512d q2 = _mm512_shuffle_f64x2(ab0, cd0, 0xee), q3 = _mm512_shuffle_f64x2(ab1, cd1, 0xee);
+  _mm512_storeu_pd(o, _mm512_shuffle_f64x2(q0, q1, 0x88));
+  _mm512_storeu_pd(o + 8, _mm512_shuffle_f64x2(q0, q1, 0xdd));
+  _mm512_storeu_pd(o + 16, _mm512_shuffle_f64x2(q2, q3, 0x88));
+  _mm512_storeu_pd(o + 24, _mm512_shuffle_f64x2(q2, q3, 0xdd));
+}
 ANISO__INLINE aniso__vd aniso__vd_split(aniso__vd a, aniso__vd *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
   *e = _mm512_getexp_pd(a);
   return _mm512_getmant_pd(a, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
@@ -2686,6 +2729,7 @@ ANISO__INLINE aniso__vd aniso__vd_lookup16(const double *table, aniso__vd a) { /
 typedef __m256d aniso__vd;
 typedef __m256d aniso__md;
 ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm256_set1_pd(x); }
+ANISO__INLINE aniso__vd aniso__vd_iota(void) { return _mm256_setr_pd(0.0, 1.0, 2.0, 3.0); }
 ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm256_loadu_pd(p); }
 ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return _mm256_cvtps_pd(_mm_loadu_ps(p)); }
 ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm256_storeu_pd(o, a); }
@@ -2707,6 +2751,14 @@ ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) {
   _mm_storeu_si128((__m128i *)(void *)o, _mm256_cvttpd_epi32(a));
 }
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm_storeu_ps(o, _mm256_cvtpd_ps(a)); }
+ANISO__INLINE void aniso__vd_store4(double *o, aniso__vd a, aniso__vd b, aniso__vd c, aniso__vd d) {
+  __m256d ab0 = _mm256_unpacklo_pd(a, b), ab1 = _mm256_unpackhi_pd(a, b); /* a0 b0 a2 b2, a1 b1 a3 b3 */
+  __m256d cd0 = _mm256_unpacklo_pd(c, d), cd1 = _mm256_unpackhi_pd(c, d);
+  _mm256_storeu_pd(o, _mm256_permute2f128_pd(ab0, cd0, 0x20));
+  _mm256_storeu_pd(o + 4, _mm256_permute2f128_pd(ab1, cd1, 0x20));
+  _mm256_storeu_pd(o + 8, _mm256_permute2f128_pd(ab0, cd0, 0x31));
+  _mm256_storeu_pd(o + 12, _mm256_permute2f128_pd(ab1, cd1, 0x31));
+}
 ANISO__INLINE aniso__vd aniso__vd_split(aniso__vd a, aniso__vd *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
   __m256i bits = _mm256_castpd_si256(a);
   /* the biased exponent as the low bits of 2^52's double, then 2^52 + 1023 off */
@@ -2732,6 +2784,7 @@ ANISO__INLINE aniso__vd aniso__vd_lookup16(const double *table, aniso__vd a) { /
 typedef __m128d aniso__vd;
 typedef __m128d aniso__md;
 ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm_set1_pd(x); }
+ANISO__INLINE aniso__vd aniso__vd_iota(void) { return _mm_setr_pd(0.0, 1.0); }
 ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm_loadu_pd(p); }
 ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) {
   return _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)(const void *)p)));
@@ -2760,11 +2813,21 @@ ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) {
   _mm_storel_epi64((__m128i *)(void *)o, _mm_cvttpd_epi32(a));
 }
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm_storel_pi((__m64 *)(void *)o, _mm_cvtpd_ps(a)); }
+ANISO__INLINE void aniso__vd_store4(double *o, aniso__vd a, aniso__vd b, aniso__vd c, aniso__vd d) {
+  _mm_storeu_pd(o, _mm_unpacklo_pd(a, b));
+  _mm_storeu_pd(o + 2, _mm_unpacklo_pd(c, d));
+  _mm_storeu_pd(o + 4, _mm_unpackhi_pd(a, b));
+  _mm_storeu_pd(o + 6, _mm_unpackhi_pd(c, d));
+}
 #elif defined(ANISO__NEON)
 #define ANISO__VD 2
 typedef float64x2_t aniso__vd;
 typedef uint64x2_t aniso__md;
 ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return vdupq_n_f64(x); }
+ANISO__INLINE aniso__vd aniso__vd_iota(void) {
+  static const double iota[2] = {0.0, 1.0};
+  return vld1q_f64(iota);
+}
 ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return vld1q_f64(p); }
 ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return vcvt_f64_f32(vld1_f32(p)); }
 ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { vst1q_f64(o, a); }
@@ -2786,6 +2849,10 @@ ANISO__INLINE int aniso__md_bits(aniso__md m) {
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return vrndmq_f64(a); }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) { vst1_s32(o, vmovn_s64(vcvtq_s64_f64(a))); }
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { vst1_f32(o, vcvt_f32_f64(a)); }
+ANISO__INLINE void aniso__vd_store4(double *o, aniso__vd a, aniso__vd b, aniso__vd c, aniso__vd d) {
+  const float64x2x4_t q = {{a, b, c, d}};
+  vst4q_f64(o, q);
+}
 #endif
 
 /* The left-pack order of a mask of up to 8 lanes (aniso__vf_pack where there is no compress instruction):
@@ -4494,47 +4561,142 @@ ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const anis
 }
 
 #if defined(ANISO__SIMD)
-/* A chunk's ellipses from its cache, as aniso_cache_ellipse_span gives them: a float separable
-   cache's in float lanes, aniso__span_separable_f's operations in its order (so its values), so that
-   neither the optimisation level nor the dispatched pass depends on the compiler vectorizing that
-   loop; the other methods and precisions, and the pixels past the last whole group, by the cache's
-   own kernels. The chunk lies inside the cache. */
-ANISO__PRIVATE void aniso__chunk_ellipses(const aniso_cache *c, int y, int x, int n, aniso_ellipse *out) {
-  double step[ANISO__VD];
-  int row = y - c->y0, col = x - c->x0, j = 0, g;
-  if (c->precision == ANISO_FLOAT && c->method == ANISO_CACHE_SEPARABLE) {
-    const float *rows = (const float *)c->memory, *cA = rows + 3 * c->h + col, *cB = cA + c->w, *cC = cB + c->w;
-    const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), most = aniso__vf_set1(FLT_MAX);
-    const aniso__vf rA = aniso__vf_set1(rows[row]), rB = aniso__vf_set1(rows[c->h + row]);
-    const aniso__vf rC = aniso__vf_set1(rows[2 * c->h + row]);
-    aniso__row_f r;
-    aniso__vf det;
-    aniso__row_of_f(c, row, 0, &r);
-    det = aniso__vf_set1(r.det);
-    for (g = 0; g < ANISO__VD; g++) step[g] = (double)g;
-    for (; j + ANISO__VF <= n; j += ANISO__VF) {
-      aniso__vd at0 = aniso__vd_add(aniso__vd_load(step), aniso__vd_set1((double)(col + j)));
-      aniso__vd at1 = aniso__vd_add(at0, aniso__vd_set1((double)ANISO__VD)); /* Dn along the row in double */
-      aniso__vf dn =
-          aniso__vf_of_vd(aniso__vd_add(aniso__vd_set1(r.dn.at0), aniso__vd_mul(aniso__vd_set1(r.dn.step), at0)),
-                          aniso__vd_add(aniso__vd_set1(r.dn.at0), aniso__vd_mul(aniso__vd_set1(r.dn.step), at1)));
-      aniso__vf t, t2, t4, q, A, B, C, F;
-      aniso__mf ok;
-      t = aniso__vf_div(one, dn);
-      t2 = aniso__vf_mul(t, t);
-      t4 = aniso__vf_mul(t2, t2);
-      q = aniso__vf_mul(aniso__vf_mul(det, t2), t);
-      A = aniso__vf_mul(aniso__vf_add(rA, aniso__vf_load(cA + j)), t4);
-      B = aniso__vf_mul(aniso__vf_add(rB, aniso__vf_load(cB + j)), t4);
-      C = aniso__vf_mul(aniso__vf_add(rC, aniso__vf_load(cC + j)), t4);
-      F = aniso__vf_mul(q, q);
-      ok = aniso__mf_and(aniso__mf_and(aniso__vf_gt(dn, zero), aniso__vf_gt(F, zero)),
-                         aniso__vf_gt(most, aniso__vf_add(aniso__vf_add(A, C), F)));
-      aniso__vf_store4((float *)(void *)(out + j), aniso__vf_select(ok, A, zero), aniso__vf_select(ok, B, zero),
-                       aniso__vf_select(ok, C, zero), aniso__vf_select(ok, F, zero));
-    }
+/* ---- the cache's kernels in lanes (SIMD builds' aniso__span_f and aniso__span_d) ---- */
+
+/* Line l at columns j, j + 1, ... of a group, and those columns, as the precision's lanes: in double (the
+   kernels' Dn), for the float kernels rounded as aniso__line_at_f's value is. */
+ANISO__INLINE aniso__vd aniso__line_group_d(const aniso__line_d *l, int j) {
+  aniso__vd at = aniso__vd_add(aniso__vd_iota(), aniso__vd_set1((double)j));
+  return aniso__vd_add(aniso__vd_set1(l->at0), aniso__vd_mul(aniso__vd_set1(l->step), at));
+}
+ANISO__INLINE aniso__vf aniso__line_group_f(const aniso__line_d *l, int j) {
+  return aniso__vf_of_vd(aniso__line_group_d(l, j), aniso__line_group_d(l, j + ANISO__VD));
+}
+ANISO__INLINE aniso__vd aniso__columns_group_d(int j) {
+  return aniso__vd_add(aniso__vd_iota(), aniso__vd_set1((double)j));
+}
+ANISO__INLINE aniso__vf aniso__columns_group_f(int j) {
+  return aniso__vi_float(aniso__vi_add(aniso__vi_iota(), aniso__vi_set1(j)));
+}
+
+/* ANISO__DEFINE_KERNELS's kernels for one precision T on its lanes V (vf or vd, masks M, LANES wide): the same
+   operations in the same order, so the same values bit for bit (unless the compiler contracts a * b + c), whole
+   groups at a time, so that no build depends on the compiler vectorizing the scalar loops (gcc's -O2 does not);
+   ANISO_CACHE_ELLIPSE's copy and the pixels past the last whole group by the scalar kernels. Each method's
+   kernel returns how many pixels it wrote. */
+#define ANISO__DEFINE_LANE_KERNELS(T, E, SUF, V, M, LANES, TMAX)                                                       \
+  ANISO__INLINE void aniso__lane_store_##SUF(E *o, aniso__##V dn, aniso__##V A, aniso__##V B, aniso__##V C,            \
+                                            aniso__##V F) {                                                            \
+    const aniso__##V zero = aniso__##V##_set1((T)0);                                                                   \
+    aniso__##M ok = aniso__##M##_and(aniso__##V##_gt(dn, zero), aniso__##V##_gt(F, zero));                             \
+    ok = aniso__##M##_and(ok, aniso__##V##_gt(aniso__##V##_set1(TMAX), aniso__##V##_add(aniso__##V##_add(A, C), F)));  \
+    aniso__##V##_store4((T *)(void *)o, aniso__##V##_select(ok, A, zero), aniso__##V##_select(ok, B, zero),            \
+                        aniso__##V##_select(ok, C, zero), aniso__##V##_select(ok, F, zero));                           \
+  }                                                                                                                    \
+  ANISO__INLINE void aniso__lane_from_derivatives_##SUF(E *o, aniso__##V dn, aniso__##V ux, aniso__##V vx,             \
+                                                       aniso__##V uy, aniso__##V vy, aniso__##V q) {                   \
+    aniso__##V A = aniso__##V##_add(aniso__##V##_mul(vx, vx), aniso__##V##_mul(vy, vy));                               \
+    aniso__##V B = aniso__##V##_add(aniso__##V##_mul(ux, vx), aniso__##V##_mul(uy, vy));                               \
+    aniso__##V C = aniso__##V##_add(aniso__##V##_mul(ux, ux), aniso__##V##_mul(uy, uy));                               \
+    aniso__lane_store_##SUF(o, dn, A, aniso__##V##_mul(aniso__##V##_set1((T)-2), B), C, aniso__##V##_mul(q, q));       \
+  }                                                                                                                    \
+  ANISO__INLINE void aniso__lane_from_numerators_##SUF(E *o, aniso__##V dn, aniso__##V n1, aniso__##V n2,              \
+                                                      aniso__##V n3, aniso__##V n4, aniso__##V det) {                  \
+    aniso__##V t = aniso__##V##_div(aniso__##V##_set1((T)1), dn), t2 = aniso__##V##_mul(t, t);                         \
+    aniso__lane_from_derivatives_##SUF(o, dn, aniso__##V##_mul(n1, t2), aniso__##V##_mul(n2, t2),                      \
+                                       aniso__##V##_mul(n3, t2), aniso__##V##_mul(n4, t2),                             \
+                                       aniso__##V##_mul(aniso__##V##_mul(det, t2), t));                                \
+  }                                                                                                                    \
+  static int aniso__lane_classic_##SUF(const aniso__row_##SUF *r, int col, int n, E *out) {                            \
+    const T *m = r->classic;                                                                                           \
+    const aniso__##V a = aniso__##V##_set1(m[0]), b = aniso__##V##_set1(m[1]), d = aniso__##V##_set1(m[3]);            \
+    const aniso__##V e = aniso__##V##_set1(m[4]), g = aniso__##V##_set1(m[6]), h = aniso__##V##_set1(m[7]);            \
+    const aniso__##V det = aniso__##V##_set1(r->classic_det);                                                          \
+    int j;                                                                                                             \
+    for (j = 0; j + LANES <= n; j += LANES) {                                                                          \
+      aniso__##V dn = aniso__line_group_##SUF(&r->dm, col + j);                                                        \
+      aniso__##V u = aniso__##V##_div(aniso__line_group_##SUF(&r->nu, col + j), dn);                                   \
+      aniso__##V v = aniso__##V##_div(aniso__line_group_##SUF(&r->nv, col + j), dn);                                   \
+      aniso__lane_from_derivatives_##SUF(                                                                              \
+          out + j, dn, aniso__##V##_div(aniso__##V##_sub(a, aniso__##V##_mul(g, u)), dn),                              \
+          aniso__##V##_div(aniso__##V##_sub(d, aniso__##V##_mul(g, v)), dn),                                           \
+          aniso__##V##_div(aniso__##V##_sub(b, aniso__##V##_mul(h, u)), dn),                                           \
+          aniso__##V##_div(aniso__##V##_sub(e, aniso__##V##_mul(h, v)), dn),                                           \
+          aniso__##V##_div(det, aniso__##V##_mul(aniso__##V##_mul(dn, dn), dn)));                                      \
+    }                                                                                                                  \
+    return j;                                                                                                          \
+  }                                                                                                                    \
+  static int aniso__lane_accelerated_##SUF(const aniso__row_##SUF *r, int col, int n, E *out) {                        \
+    const aniso__##V n1 = aniso__##V##_set1(r->n1), n2 = aniso__##V##_set1(r->n2), det = aniso__##V##_set1(r->det);    \
+    const aniso__##V n3_0 = aniso__##V##_set1(r->n3_0), n3_x = aniso__##V##_set1(r->n3_x);                             \
+    const aniso__##V n4_0 = aniso__##V##_set1(r->n4_0), n4_x = aniso__##V##_set1(r->n4_x);                             \
+    int j;                                                                                                             \
+    for (j = 0; j + LANES <= n; j += LANES) {                                                                          \
+      aniso__##V x = aniso__columns_group_##SUF(col + j);                                                              \
+      aniso__lane_from_numerators_##SUF(out + j, aniso__line_group_##SUF(&r->dn, col + j), n1, n2,                     \
+                                        aniso__##V##_add(n3_0, aniso__##V##_mul(n3_x, x)),                             \
+                                        aniso__##V##_add(n4_0, aniso__##V##_mul(n4_x, x)), det);                       \
+    }                                                                                                                  \
+    return j;                                                                                                          \
+  }                                                                                                                    \
+  static int aniso__lane_numerators_##SUF(const aniso_cache *c, const aniso__row_##SUF *r, int row, int col, int n,    \
+                                         E *out) {                                                                     \
+    const T *rows = (const T *)c->memory, *cols = rows + 2 * c->h;                                                     \
+    const T *n3 = cols + col, *n4 = cols + c->w + col;                                                                 \
+    const T *dn = aniso__kept[c->method][2] ? cols + 2 * c->w + (size_t)row * (size_t)c->w + col : NULL;               \
+    const aniso__##V n1 = aniso__##V##_set1(rows[row]), n2 = aniso__##V##_set1(rows[c->h + row]);                      \
+    const aniso__##V det = aniso__##V##_set1(r->det);                                                                  \
+    int j;                                                                                                             \
+    for (j = 0; j + LANES <= n; j += LANES) /* method 3 with Dn cached per pixel */                                    \
+      aniso__lane_from_numerators_##SUF(out + j,                                                                       \
+                                        dn ? aniso__##V##_load(dn + j) : aniso__line_group_##SUF(&r->dn, col + j),     \
+                                        n1, n2, aniso__##V##_load(n3 + j), aniso__##V##_load(n4 + j), det);            \
+    return j;                                                                                                          \
+  }                                                                                                                    \
+  static int aniso__lane_separable_##SUF(const aniso_cache *c, const aniso__row_##SUF *r, int row, int col, int n,     \
+                                        E *out) {                                                                      \
+    const T *rows = (const T *)c->memory, *cols = rows + 3 * c->h;                                                     \
+    const T *cA = cols + col, *cB = cols + c->w + col, *cC = cols + 2 * c->w + col;                                    \
+    const aniso__##V rA = aniso__##V##_set1(rows[row]), rB = aniso__##V##_set1(rows[c->h + row]);                      \
+    const aniso__##V rC = aniso__##V##_set1(rows[2 * c->h + row]), det = aniso__##V##_set1(r->det);                    \
+    const aniso__##V one = aniso__##V##_set1((T)1);                                                                    \
+    int j;                                                                                                             \
+    for (j = 0; j + LANES <= n; j += LANES) {                                                                          \
+      aniso__##V dn = aniso__line_group_##SUF(&r->dn, col + j), t = aniso__##V##_div(one, dn);                         \
+      aniso__##V t2 = aniso__##V##_mul(t, t), t4 = aniso__##V##_mul(t2, t2);                                           \
+      aniso__##V q = aniso__##V##_mul(aniso__##V##_mul(det, t2), t);                                                   \
+      aniso__lane_store_##SUF(out + j, dn, aniso__##V##_mul(aniso__##V##_add(rA, aniso__##V##_load(cA + j)), t4),      \
+                              aniso__##V##_mul(aniso__##V##_add(rB, aniso__##V##_load(cB + j)), t4),                   \
+                              aniso__##V##_mul(aniso__##V##_add(rC, aniso__##V##_load(cC + j)), t4),                   \
+                              aniso__##V##_mul(q, q));                                                                 \
+    }                                                                                                                  \
+    return j;                                                                                                          \
+  }                                                                                                                    \
+  static void aniso__span_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {                               \
+    aniso__row_##SUF r;                                                                                                \
+    int done = 0;                                                                                                      \
+    ANISO_ASSERT(row >= 0 && row < c->h && col >= 0 && n >= 0 && col <= c->w - n);                                     \
+    if (c->method != ANISO_CACHE_ELLIPSE) {                                                                            \
+      aniso__row_of_##SUF(c, row, c->method == ANISO_CLASSIC, &r);                                                     \
+      switch (c->method) {                                                                                             \
+        case ANISO_CLASSIC: done = aniso__lane_classic_##SUF(&r, col, n, out); break;                                  \
+        case ANISO_ACCELERATED: done = aniso__lane_accelerated_##SUF(&r, col, n, out); break;                          \
+        case ANISO_CACHE_NUMERATORS:                                                                                   \
+        case ANISO_CACHE_NUMERATORS_DENOMINATORS: done = aniso__lane_numerators_##SUF(c, &r, row, col, n, out); break; \
+        default: done = aniso__lane_separable_##SUF(c, &r, row, col, n, out); break;                                   \
+      }                                                                                                                \
+    }                                                                                                                  \
+    if (done < n) aniso__span_scalar_##SUF(c, row, col + done, n - done, out + done);                                  \
   }
-  if (j < n) aniso_cache_ellipse_span(c, y, x + j, n - j, out + j);
+
+ANISO__DEFINE_LANE_KERNELS(float, aniso_ellipse, f, vf, mf, ANISO__VF, FLT_MAX)
+ANISO__DEFINE_LANE_KERNELS(double, aniso_ellipse_d, d, vd, md, ANISO__VD, DBL_MAX)
+
+/* A chunk's ellipses from its cache, as aniso_cache_ellipse_span gives them: a float cache's straight from this
+   pass's kernels. The chunk lies inside the cache. */
+ANISO__PRIVATE void aniso__chunk_ellipses(const aniso_cache *c, int y, int x, int n, aniso_ellipse *out) {
+  if (c->precision == ANISO_FLOAT) aniso__span_f(c, y - c->y0, x - c->x0, n, out);
+  else aniso_cache_ellipse_span(c, y, x, n, out);
 }
 #else
 #define aniso__chunk_ellipses aniso_cache_ellipse_span
@@ -4565,25 +4727,37 @@ ANISO__PRIVATE void aniso__chunk_footprint(const aniso__chunk_arrays *B, int k, 
 
 /* A chunk's ellipses in lanes, one array per coefficient, and the pixels' x centres; the
    lanes past n take the invalid ellipse. With no map, the caller's coordinates into B. With
-   e NULL (the lean path) the centres alone. */
+   e NULL (the lean path) the centres alone. Written in lanes, whole groups at a time (the
+   kernels load them so: scalar stores would stall those loads where no vectorizer merges them). */
 typedef struct aniso__lane_ellipses {
   float A[ANISO__CHUNK], B[ANISO__CHUNK], C[ANISO__CHUNK], F[ANISO__CHUNK];
   double x[ANISO__CHUNK];
 } aniso__lane_ellipses;
 ANISO__INLINE void aniso__lane_ellipses_of(const aniso__coords *src, int n, const aniso_ellipse *e,
                                            aniso__lane_ellipses *E, aniso__chunk_arrays *B) {
+  const aniso__vd x = aniso__vd_add(aniso__vd_set1((double)src->x), aniso__vd_iota()), half = aniso__vd_set1(0.5);
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  for (k = 0; k < lanes; k++) E->x[k] = (double)src->x + k + 0.5;
-  for (k = 0; e && k < lanes; k++) {
+  for (k = 0; k < lanes; k += ANISO__VD) /* x + k + 0.5: the integers' sums are exact */
+    aniso__vd_store(E->x + k, aniso__vd_add(aniso__vd_add(x, aniso__vd_set1((double)k)), half));
+  for (k = 0; e && k + ANISO__VF <= n; k += ANISO__VF) {
+    aniso__vf A, Bc, C, F;
+    aniso__vf_load4((const float *)(const void *)(e + k), &A, &Bc, &C, &F);
+    aniso__vf_store(E->A + k, A);
+    aniso__vf_store(E->B + k, Bc);
+    aniso__vf_store(E->C + k, C);
+    aniso__vf_store(E->F + k, F);
+  }
+  for (; e && k < lanes; k++) {
     int in = k < n;
     E->A[k] = in ? e[k].A : 0.0f;
     E->B[k] = in ? e[k].B : 0.0f;
     E->C[k] = in ? e[k].C : 0.0f;
     E->F[k] = in ? e[k].F : 0.0f;
-    if (!src->map) {
-      B->u[k] = in ? (double)src->u[k] : 0.0;
-      B->v[k] = in ? (double)src->v[k] : 0.0;
-    }
+  }
+  for (k = 0; e && !src->map && k < lanes; k++) {
+    int in = k < n;
+    B->u[k] = in ? (double)src->u[k] : 0.0;
+    B->v[k] = in ? (double)src->v[k] : 0.0;
   }
 }
 

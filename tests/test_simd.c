@@ -253,6 +253,55 @@ static void check_plan_kernels(void) {
    the four channels of a pixel. (All 2^32 floats were checked once, sRGB and linear
    bytes and RGB565 with every flag, in the SSE2, AVX2 and AVX-512 builds: none
    differs; aniso__srgb_byte_of all 2^32 floats, none differs.) */
+#if defined(ANISO__SIMD)
+/* The cache's kernels in lanes (aniso__span_f and aniso__span_d, through the public span calls: in a dispatched build
+   the pass that runs) against the scalar kernels they stand for (aniso__span_scalar_f and _d), bit for bit: every
+   method in both precisions, on the scenes' maps and one with the horizon across the middle, spans of every start
+   and length mod 16 (whole groups and the tails after them). */
+static void check_cache_kernels(const double maps[][9], int count) {
+  static aniso_ellipse f[W], want_f[W];
+  static aniso_ellipse_d d[W], want_d[W];
+  int m, method, precision, y, x0, n, bad = 0, valid = 0, spans = 0;
+  for (m = 0; m <= count; m++)
+    for (method = 0; method < ANISO_METHOD_COUNT; method++)
+      for (precision = 0; precision < 2; precision++) {
+        aniso_map map;
+        aniso_cache c;
+        if (m < count) {
+          memcpy(&map, maps[m], sizeof map);
+        } else { /* the ground's, its horizon lowered to mid-height */
+          memcpy(&map, maps[0], sizeof map);
+          map.i -= 0.2 * H * map.h;
+        }
+        CHECK(aniso_cache_init(&c, (aniso_method)method, (aniso_precision)precision, &map, W, H) == ANISO_OK);
+        for (y = 0; y < H; y += 7)
+          for (x0 = 0; x0 < W; x0 += 13)
+            for (n = 1; x0 + n <= W; n += 5 + n / 2) {
+              int k;
+              if (precision == ANISO_FLOAT) {
+                aniso_cache_ellipse_span(&c, y, x0, n, f);
+                aniso__span_scalar_f(&c, y - c.y0, x0 - c.x0, n, want_f);
+              } else {
+                aniso_cache_ellipse_span_d(&c, y, x0, n, d);
+                aniso__span_scalar_d(&c, y - c.y0, x0 - c.x0, n, want_d);
+              }
+              spans++;
+              for (k = 0; k < n; k++) {
+                int same = precision == ANISO_FLOAT ? memcmp(&f[k], &want_f[k], sizeof f[k]) == 0
+                                                    : memcmp(&d[k], &want_d[k], sizeof d[k]) == 0;
+                valid += precision == ANISO_FLOAT ? want_f[k].F > 0.0f : want_d[k].F > 0.0;
+                if (!same && bad++ < 5)
+                  fprintf(stderr, "map %d method %d precision %d: pixel (%d, %d) of span %d+%d differs from the scalar "
+                          "kernels\n", m, method, precision, x0 + k, y, x0, n);
+              }
+            }
+        aniso_cache_free(&c);
+      }
+  CHECK_MSG(bad == 0, "the cache's lane kernels differ from the scalar kernels at %d pixels", bad);
+  CHECK_MSG(valid > spans * 10, "only %d valid ellipses in %d spans", valid, spans); /* the horizon's zeros too */
+}
+#endif
+
 static unsigned char srgb_by_search(float x, const float *threshold) {
   int k = 0, step;
   for (step = 128; step > 0; step >>= 1)
@@ -365,6 +414,9 @@ int main(void) {
   ground(maps[0]);
   from_quad(maps[1], magnified);
   from_quad(maps[2], across);
+#if defined(ANISO__SIMD)
+  check_cache_kernels((const double(*)[9])maps, 3);
+#endif
   for (m = 0; m < 3; m++)
     for (tx = 0; tx < 3; tx++)
       for (f = 0; f < FILTERS; f++)
