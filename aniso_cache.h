@@ -2707,14 +2707,17 @@ ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) {
 }
 ANISO__INLINE void aniso__vd_store_float(float *o, aniso__vd a) { _mm256_storeu_ps(o, _mm512_cvtpd_ps(a)); }
 ANISO__INLINE void aniso__vd_store4(double *o, aniso__vd a, aniso__vd b, aniso__vd c, aniso__vd d) {
-  __m512d ab0 = _mm512_unpacklo_pd(a, b), ab1 = _mm512_unpackhi_pd(a, b); /* block k: lane 2 k of a, b; 2 k + 1 */
-  __m512d cd0 = _mm512_unpacklo_pd(c, d), cd1 = _mm512_unpackhi_pd(c, d);
-  __m512d q0 = _mm512_shuffle_f64x2(ab0, cd0, 0x44), q1 = _mm512_shuffle_f64x2(ab1, cd1, 0x44);
-  __m512d q2 = _mm512_shuffle_f64x2(ab0, cd0, 0xee), q3 = _mm512_shuffle_f64x2(ab1, cd1, 0xee);
-  _mm512_storeu_pd(o, _mm512_shuffle_f64x2(q0, q1, 0x88));
-  _mm512_storeu_pd(o + 8, _mm512_shuffle_f64x2(q0, q1, 0xdd));
-  _mm512_storeu_pd(o + 16, _mm512_shuffle_f64x2(q2, q3, 0x88));
-  _mm512_storeu_pd(o + 24, _mm512_shuffle_f64x2(q2, q3, 0xdd));
+  /* lanes j of a and b side by side, j = 0-3 (first) and 4-7; then two such pairs a lane */
+  const __m512i first = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);
+  const __m512i second = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
+  const __m512i pairs0 = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11);
+  const __m512i pairs1 = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+  __m512d ab0 = _mm512_permutex2var_pd(a, first, b), ab1 = _mm512_permutex2var_pd(a, second, b);
+  __m512d cd0 = _mm512_permutex2var_pd(c, first, d), cd1 = _mm512_permutex2var_pd(c, second, d);
+  _mm512_storeu_pd(o, _mm512_permutex2var_pd(ab0, pairs0, cd0));
+  _mm512_storeu_pd(o + 8, _mm512_permutex2var_pd(ab0, pairs1, cd0));
+  _mm512_storeu_pd(o + 16, _mm512_permutex2var_pd(ab1, pairs0, cd1));
+  _mm512_storeu_pd(o + 24, _mm512_permutex2var_pd(ab1, pairs1, cd1));
 }
 ANISO__INLINE aniso__vd aniso__vd_split(aniso__vd a, aniso__vd *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
   *e = _mm512_getexp_pd(a);
@@ -2952,17 +2955,19 @@ ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) 
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return (int)m; }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm512_storeu_si512((void *)o, _mm512_cvttps_epi32(a)); }
 ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
-  __m512d ab0 = _mm512_castps_pd(_mm512_unpacklo_ps(a, b)), ab1 = _mm512_castps_pd(_mm512_unpackhi_ps(a, b));
-  __m512d cd0 = _mm512_castps_pd(_mm512_unpacklo_ps(c, d)), cd1 = _mm512_castps_pd(_mm512_unpackhi_ps(c, d));
-  /* q[r]'s block k: lane 4 k + r's four; then the blocks transposed */
-  __m512 q0 = _mm512_castpd_ps(_mm512_unpacklo_pd(ab0, cd0)), q1 = _mm512_castpd_ps(_mm512_unpackhi_pd(ab0, cd0));
-  __m512 q2 = _mm512_castpd_ps(_mm512_unpacklo_pd(ab1, cd1)), q3 = _mm512_castpd_ps(_mm512_unpackhi_pd(ab1, cd1));
-  __m512 t0 = _mm512_shuffle_f32x4(q0, q1, 0x44), t1 = _mm512_shuffle_f32x4(q2, q3, 0x44);
-  __m512 t2 = _mm512_shuffle_f32x4(q0, q1, 0xee), t3 = _mm512_shuffle_f32x4(q2, q3, 0xee);
-  _mm512_storeu_ps(o, _mm512_shuffle_f32x4(t0, t1, 0x88));
-  _mm512_storeu_ps(o + 16, _mm512_shuffle_f32x4(t0, t1, 0xdd));
-  _mm512_storeu_ps(o + 32, _mm512_shuffle_f32x4(t2, t3, 0x88));
-  _mm512_storeu_ps(o + 48, _mm512_shuffle_f32x4(t2, t3, 0xdd));
+  /* lanes j of a and b side by side (one double each), j = 0-7 (first) and 8-15; then two such pairs a lane */
+  const __m512i first = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+  const __m512i second = _mm512_setr_epi32(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
+  const __m512i pairs0 = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);
+  const __m512i pairs1 = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
+  __m512d ab0 = _mm512_castps_pd(_mm512_permutex2var_ps(a, first, b));
+  __m512d ab1 = _mm512_castps_pd(_mm512_permutex2var_ps(a, second, b));
+  __m512d cd0 = _mm512_castps_pd(_mm512_permutex2var_ps(c, first, d));
+  __m512d cd1 = _mm512_castps_pd(_mm512_permutex2var_ps(c, second, d));
+  _mm512_storeu_ps(o, _mm512_castpd_ps(_mm512_permutex2var_pd(ab0, pairs0, cd0)));
+  _mm512_storeu_ps(o + 16, _mm512_castpd_ps(_mm512_permutex2var_pd(ab0, pairs1, cd0)));
+  _mm512_storeu_ps(o + 32, _mm512_castpd_ps(_mm512_permutex2var_pd(ab1, pairs0, cd1)));
+  _mm512_storeu_ps(o + 48, _mm512_castpd_ps(_mm512_permutex2var_pd(ab1, pairs1, cd1)));
 }
 ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return (aniso__mf)(a | b); }
 ANISO__INLINE aniso__vf aniso__vf_split(aniso__vf a, aniso__vf *e) { /* a > 0 normal: a = 2^e m, m in [1, 2) */
