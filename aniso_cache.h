@@ -225,7 +225,8 @@
    tolerance per filter), and what aniso_simd_name() reports as "scalar".
    In double lanes, with the scalar code's operations in the same order (so its values
    bit for bit, unless the compiler contracts a * b + c into FMAs, as gcc does in GNU
-   modes and clang where the target has FMA, or computes in x87 registers): every
+   modes and clang where the target has FMA, or computes in x87 registers): the cache's
+   kernels (the ellipse queries' and the spans'; a float cache's in float lanes), every
    filter's coordinates and footprints, NEAREST's and BILINEAR's texel positions, the
    probe filters' plans, and with AVX2 and AVX-512 the levels of the filters after
    TRILINEAR. In float lanes, where float's precision serves:
