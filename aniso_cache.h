@@ -1030,6 +1030,16 @@ typedef double aniso__real;
 #else
 #define ANISO__INLINE ANISO__PRIVATE
 #endif
+/* A loop of at most n iterations unrolled (gcc, clang): -O2 leaves the hot loops' few fixed iterations rolled, and
+   arrays of vectors indexed by the counter in memory, where -O3 unrolls them. */
+#if defined(__GNUC__) || defined(__clang__)
+#define ANISO__PRAGMA(text) _Pragma(#text)
+#endif
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__OPTIMIZE_SIZE__)
+#define ANISO__UNROLL(n) ANISO__PRAGMA(GCC unroll n)
+#else
+#define ANISO__UNROLL(n)
+#endif
 /* Lane arrays aligned to the widest vector: a vectorizing compiler may store into them with
    aligned moves. */
 #if defined(__GNUC__) || defined(__clang__)
@@ -2626,7 +2636,7 @@ ANISO__INLINE aniso__v4 aniso__v4_madd(aniso__v4 a, aniso__v4 b, aniso__v4 c) { 
    texel blend through memory); elsewhere the loops are left to its vectorizer, which
    does better than the unrolled code (docs/PERFORMANCE.md). */
 #if !defined(__SSE__) && !defined(__ARM_NEON) && defined(__GNUC__) && !defined(__clang__)
-#define ANISO__UNROLL4 _Pragma("GCC unroll 4")
+#define ANISO__UNROLL4 ANISO__PRAGMA(GCC unroll 4)
 #else
 #define ANISO__UNROLL4
 #endif
@@ -5582,7 +5592,7 @@ ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const anis
       slow = aniso__bilinear_taps_simd(p, s, r, &sides, numbered, &slots, &apart);
       R->spread[m] |= (aniso__pixels)apart << k;
     }
-    for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[j]);
+    ANISO__UNROLL(8) for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[j]);
     slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
     R->wrapped[m] |= (aniso__pixels)slow << k;
     for (j = 0; slow && j < ANISO__VD; j++) {
@@ -5662,7 +5672,7 @@ ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, aniso__texels_as
                                          int first, int k) {
   aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, as, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
   int j;
-  for (j = first + 1; j < first + 4; j++)
+  ANISO__UNROLL(3) for (j = first + 1; j < first + 4; j++)
     r = aniso__v4_madd(aniso__texel_numbered(L, as, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
   return r;
 }
@@ -5759,7 +5769,7 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
       wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
       wt[2] = aniso__vf_sub(aniso__vf_mul(b, share), wt[3]);
-      for (q = 0; q < 4; q++) {
+      ANISO__UNROLL(4) for (q = 0; q < 4; q++) {
         if (bordered) { /* a tap off either axis: the border's weight */
           aniso__mf off = aniso__mf_or(bi[q & 1], bj[q >> 1]);
           to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
