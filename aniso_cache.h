@@ -5625,15 +5625,16 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   aniso__isotropic_levels(t, p, B, pad, &R);
   for (m = 0; m < (R.blended ? 2 : 1); m++) aniso__isotropic_positions(t, p, B, n, m, &R);
-  for (k = 0; k < n; k++) {
-    aniso__v4 value;
-    const aniso__level *L = &t->level[R.level[0][k]];
+  for (k = 0; nearest && k < n; k++) { /* a loop each: no test of the filter per pixel */
     if (!((B->done >> k) & 1u)) continue;
-    if (nearest && ((R.wrapped[0] >> k) & 1u)) {
-      aniso__nearest_out(t, p, R.taps[0][k].at[0], out + 4 * k);
-      continue;
-    }
-    value = nearest ? aniso__texel_at(L, 4 * (size_t)R.at[0][k]) : aniso__isotropic_bilinear(L, &R, 0, k);
+    if ((R.wrapped[0] >> k) & 1u) aniso__nearest_out(t, p, R.taps[0][k].at[0], out + 4 * k);
+    else aniso__store_linear(t, p, aniso__texel_at(t->level, 4 * (size_t)R.at[0][k]), out + 4 * k);
+  }
+  for (k = 0; !nearest && k < n; k++) {
+    const aniso__level *L = &t->level[R.level[0][k]];
+    aniso__v4 value;
+    if (!((B->done >> k) & 1u)) continue;
+    value = aniso__isotropic_bilinear(L, &R, 0, k);
     if ((R.blended >> k) & 1u) value = aniso__v4_lerp(value, aniso__isotropic_bilinear(L + 1, &R, 1, k), R.frac[k]);
     aniso__store_linear(t, p, value, out + 4 * k);
   }
