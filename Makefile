@@ -148,6 +148,8 @@ help:
 	@echo "make clean                removes build/: instant"
 	@echo "make help                 this text"
 
+# test_left_out's units: the library with every filter, and with only NEAREST and BILINEAR.
+LEFT_OUT_CHEAP = -DANISO_NO_TRILINEAR -DANISO_NO_ANISOTROPIC -DANISO_NO_EWA_FAST -DANISO_NO_EWA
 define config_rules
 $(BUILD)/$(1)/%: tests/%.c $(HEADERS)
 	@mkdir -p $(BUILD)/$(1)
@@ -162,6 +164,12 @@ $(BUILD)/$(1)/test_simd: tests/test_simd.c tests/simd_scalar.c tests/simd_render
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/simd_scalar.o tests/simd_scalar.c
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/test_simd.o tests/test_simd.c
 	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(BUILD)/$(1)/test_simd.o $(BUILD)/$(1)/simd_scalar.o $(LIBS)
+$(BUILD)/$(1)/test_left_out: tests/test_left_out.c tests/left_out_unit.c tests/left_out_unit.h $(HEADERS)
+	@mkdir -p $(BUILD)/$(1)
+	$(CMD_$(1)) -DUNIT_RENDER=render_all -I. -c -o $(BUILD)/$(1)/left_out_all.o tests/left_out_unit.c
+	$(CMD_$(1)) -DUNIT_RENDER=render_cheap $(LEFT_OUT_CHEAP) -I. -c -o $(BUILD)/$(1)/left_out_cheap.o tests/left_out_unit.c
+	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/test_left_out.o tests/test_left_out.c
+	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(addprefix $(BUILD)/$(1)/,test_left_out.o left_out_all.o left_out_cheap.o) $(LIBS)
 endef
 $(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 

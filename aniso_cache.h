@@ -45,7 +45,9 @@
        ANISO_NO_TRILINEAR, ANISO_NO_ANISOTROPIC, ANISO_NO_EWA_FAST, ANISO_NO_EWA
                                that filter left out of the code (NEAREST and BILINEAR
                                stay): a sampler that asks for it gets the next kept one
-                               in EWA, EWA_FAST, ANISOTROPIC, TRILINEAR, BILINEAR
+                               in EWA, EWA_FAST, ANISOTROPIC, TRILINEAR, BILINEAR; all
+                               four: the levels' choice and the plans go too (the
+                               magnification test and the texture builds stay)
 
    USAGE
        aniso_map map;                       // screen (x, y) -> texture (u, v)
@@ -4131,6 +4133,10 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
    ANISO__LEFT_OUT_BIT(ANISO_FILTER_EWA_FAST, ANISO__NO_EWA_FAST) |                                \
    ANISO__LEFT_OUT_BIT(ANISO_FILTER_EWA, ANISO__NO_EWA))
 #define ANISO__KEPT(f) (!((ANISO__LEFT_OUT >> (int)(f)) & 1))
+/* Whether a filter after f in aniso_filter's order is kept: without one, the code that only
+   those read (the levels past 0, the plans) compiles out. */
+#define ANISO__AFTER(f) (((1 << (ANISO_FILTER_EWA_FAST + 1)) - 1) & ~((2 << (int)(f)) - 1)) /* EWA_FAST: the last */
+#define ANISO__KEPT_AFTER(f) ((ANISO__LEFT_OUT & ANISO__AFTER(f)) != ANISO__AFTER(f))
 static const unsigned char aniso__next_filter[6] = { /* by aniso_filter's values */
     ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_BILINEAR, ANISO_FILTER_TRILINEAR,
     ANISO_FILTER_EWA_FAST, ANISO_FILTER_ANISOTROPIC};
@@ -7035,7 +7041,7 @@ ANISO__PRIVATE void aniso__plan_of(const aniso_texture *t, const aniso__params *
                                    aniso__plan *pl) {
   float frac;
   int level;
-  if (p->filter <= ANISO_FILTER_BILINEAR) { /* level 0, nothing to pick */
+  if (p->filter <= ANISO_FILTER_BILINEAR || !ANISO__KEPT_AFTER(ANISO_FILTER_BILINEAR)) { /* level 0, nothing to pick */
     pl->level = pl->probes = 0;
     pl->frac = 0.0f;
     return;
@@ -7483,8 +7489,9 @@ ANISO__INLINE aniso__pixels aniso__lean_coords(const aniso_texture *t, const ani
       if (!(q->F > 0.0f)) continue;
     }
     if (q) { /* TRILINEAR's judged with its levels */
-      if (level ? (level[k] = aniso__trilinear_level(t, p, u[k], v[k], q, &frac[k])) < 0
-                : !aniso__prepare(t, p, u[k], v[k], q, &fp))
+      if (level && ANISO__KEPT(ANISO_FILTER_TRILINEAR)
+              ? (level[k] = aniso__trilinear_level(t, p, u[k], v[k], q, &frac[k])) < 0
+              : !aniso__prepare(t, p, u[k], v[k], q, &fp))
         continue;
     }
     done |= (aniso__pixels)1 << k;
@@ -7500,7 +7507,7 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
   float frac[ANISO__CHUNK];
   int level[ANISO__CHUNK], mask_w = aniso__lean_mask(t->level[0].w, p->wrap_u), k;
   int mask_h = aniso__lean_mask(t->level[0].h, p->wrap_v);
-  int trilinear = p->filter == ANISO_FILTER_TRILINEAR;
+  int trilinear = p->filter == ANISO_FILTER_TRILINEAR && ANISO__KEPT(ANISO_FILTER_TRILINEAR);
   aniso__lean_at to;
   aniso__lean_read read;
   aniso__pixels done;
@@ -7521,7 +7528,7 @@ ANISO__PRIVATE aniso__pixels aniso__lean_chunk(const aniso_texture *t, const ani
     read.filter = ANISO_FILTER_BILINEAR;
     for (k = 0; k < n; k++)
       if ((done >> k) & 1u) aniso__lean_filter(t, p, &read, u[k], v[k], out + 4 * k);
-  } else {
+  } else if (ANISO__KEPT(ANISO_FILTER_TRILINEAR)) { /* a constant test: TRILINEAR's loop compiles out with it */
     read.filter = ANISO_FILTER_TRILINEAR;
     read.mask_w = read.mask_h = -1;
     for (k = 0; k < n; k++)
@@ -7593,7 +7600,8 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__isotropic_filter(const aniso_texture *t,
     aniso__footprints_simd(src, t, n, own, p->filter, &B);
   }
   if (!B.done) return 0u;
-  if (p->filter == ANISO_FILTER_TRILINEAR && aniso__trilinear_in_float(t)) aniso__trilinear_chunk(t, p, &B, n, out);
+  if (p->filter == ANISO_FILTER_TRILINEAR && ANISO__KEPT(ANISO_FILTER_TRILINEAR) && aniso__trilinear_in_float(t))
+    aniso__trilinear_chunk(t, p, &B, n, out);
   else aniso__isotropic_chunk(t, p, &B, n, out);
   return (aniso__pixels)B.done;
 }
@@ -7666,8 +7674,9 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   int k;
   for (k = 0; e && k < n && !(e[k].F > 0.0f); k++) {}
   if (k == n) return 0u; /* no ellipse (a chunk of sky): no footprint either */
-  return p->filter <= ANISO_FILTER_TRILINEAR ? aniso__isotropic_filter(t, p, src, n, e, out)
-                                             : aniso__planned_filter(t, p, src, n, e, out);
+  return p->filter <= ANISO_FILTER_TRILINEAR || !ANISO__KEPT_AFTER(ANISO_FILTER_TRILINEAR)
+             ? aniso__isotropic_filter(t, p, src, n, e, out)
+             : aniso__planned_filter(t, p, src, n, e, out);
 }
 #else
 ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
@@ -7678,7 +7687,8 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], dn;
   int k;
-  if (p->filter <= ANISO_FILTER_TRILINEAR) return aniso__lean_chunk(t, p, src, n, e, out);
+  if (p->filter <= ANISO_FILTER_TRILINEAR || !ANISO__KEPT_AFTER(ANISO_FILTER_TRILINEAR))
+    return aniso__lean_chunk(t, p, src, n, e, out);
   for (k = 0; k < n; k++) {
     int mapped = (!src->map || e[k].F > 0.0f) && aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn);
     done |= (aniso__pixels)mapped << k;

@@ -11,6 +11,7 @@
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
+#include "left_out_unit.h"
 #define TEST_RANDOM_SEED 0x1ef70u
 #include "test_random.h"
 
@@ -58,6 +59,44 @@ int main(void) {
   s.filter = ANISO_FILTER_EWA_FAST;
   aniso_sample(&t, &s, 0.3f, 0.7f, &e, two);
   CHECK(memcmp(one, two, sizeof one) == 0);
+  /* what a left-out build keeps gives the values of the build with every filter: this
+     file's NEAREST, BILINEAR and EWA_FAST, and a NEAREST and BILINEAR build's
+     (tests/left_out_unit.c) with each mag filter, through spans, bytes and aniso_sample */
+  {
+    static const int kept[3] = {ANISO_FILTER_NEAREST, ANISO_FILTER_BILINEAR, ANISO_FILTER_EWA_FAST};
+    static float all[W * H * 4], cheap[W * H * 4], all_at[W * 4], cheap_at[W * 4];
+    static unsigned char all_8[W * H * 4], cheap_8[W * H * 4];
+    left_out_how how;
+    how.mag = 0;
+    how.row = 20;
+    for (k = 0; k < 3; k++) {
+      how.filter = kept[k];
+      CHECK(render_all(px, 32, 32, screen, uv, W, H, &how, all, all_8, all_at));
+      shade(&cache, &t, kept[k], as);
+      CHECK_MSG(memcmp(as, all, sizeof as) == 0, "kept filter %d differs from the build with every filter", kept[k]);
+    }
+    for (k = 0; k < 2 * 3 * 2; k++) { /* filter, mag filter, uv: the test's, and one magnified (8 texels across) */
+      static const double near_uv[8] = {0, 0, 0.25, 0, 0.25, 0.375, 0, 0.375};
+      const double *to = k % 2 ? near_uv : uv;
+      how.filter = kept[k / 6];
+      how.mag = k / 2 % 3;
+      for (how.row = 10; how.row < H; how.row += 40) { /* a row far off, one near */
+        CHECK(render_all(px, 32, 32, screen, to, W, H, &how, all, all_8, all_at));
+        CHECK(render_cheap(px, 32, 32, screen, to, W, H, &how, cheap, cheap_8, cheap_at));
+        CHECK_MSG(memcmp(all, cheap, sizeof all) == 0 && memcmp(all_8, cheap_8, sizeof all_8) == 0 &&
+                      memcmp(all_at, cheap_at, sizeof all_at) == 0,
+                  "NEAREST and BILINEAR only: filter %d, mag %d, uv %d, row %d differ", how.filter, how.mag, k % 2,
+                  how.row);
+        CHECK(all_at[4 * (W / 2) + 3] > 0.0f); /* sampled (the random alpha is positive) */
+      }
+      if (k % 2 && how.mag == (how.filter == ANISO_FILTER_NEAREST ? 2 : 1)) { /* the mag filter used: other values */
+        memcpy(cheap, all, sizeof all);
+        how.mag = 0;
+        CHECK(render_all(px, 32, 32, screen, to, W, H, &how, all, all_8, all_at));
+        CHECK_MSG(memcmp(all, cheap, sizeof all) != 0, "filter %d: the mag filter changed nothing", how.filter);
+      }
+    }
+  }
   aniso_cache_free(&cache);
   aniso_texture_free(&t);
   free(px);
