@@ -148,7 +148,7 @@ help:
 	@echo "make clean                removes build/: instant"
 	@echo "make help                 this text"
 
-# test_left_out's units: the library with every filter, and with only NEAREST and BILINEAR.
+# Only NEAREST and BILINEAR kept: test_left_out's second unit (its first has every filter), make embedded's sizes.
 LEFT_OUT_CHEAP = -DANISO_NO_TRILINEAR -DANISO_NO_ANISOTROPIC -DANISO_NO_EWA_FAST -DANISO_NO_EWA
 define config_rules
 $(BUILD)/$(1)/%: tests/%.c $(HEADERS)
@@ -565,14 +565,13 @@ EMB_MIN = -Os -ffunction-sections -fdata-sections
 $(EMB_DIR)/m4/aniso_impl_Os.o: tests/embedded/aniso_impl.c aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
 	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) -I. -c -o $@ $<
-EMB_ONLY_CHEAP = -DANISO_NO_TRILINEAR -DANISO_NO_ANISOTROPIC -DANISO_NO_EWA_FAST -DANISO_NO_EWA
 $(EMB_DIR)/m4/aniso_impl_Os_cheap.o: tests/embedded/aniso_impl.c aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
-	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) $(EMB_ONLY_CHEAP) -I. -c -o $@ $<
+	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) $(LEFT_OUT_CHEAP) -I. -c -o $@ $<
 $(EMB_DIR)/m4/minimal_cheap.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h \
                                   tests/embedded/link.ld aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
-	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) $(EMB_ONLY_CHEAP) -I. -Itests/embedded -nostartfiles \
+	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) $(LEFT_OUT_CHEAP) -I. -Itests/embedded -nostartfiles \
 	  -T tests/embedded/link.ld --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -o $@ \
 	  tests/embedded/start.c tests/embedded/minimal.c -lm
 $(EMB_DIR)/m4/minimal.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h tests/embedded/link.ld aniso_cache.h
@@ -586,12 +585,13 @@ embedded: $(EMB_TESTS_ALL) $(EMB_DIR)/m4/aniso_impl_Os.o $(EMB_DIR)/m4/minimal.e
           $(EMB_DIR)/m4/minimal_cheap.elf
 	@fail=0; for t in $(EMB_TESTS_ALL); do echo; echo "== $$t"; $$t || fail=1; done; \
 	 sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal.elf || fail=1; \
+	 sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal_cheap.elf || fail=1; \
 	 text() { $(EMB_SIZE) $$1 | awk 'NR == 2 { print $$1 }'; }; echo; \
 	 echo "code size, Cortex-M4F (arm-none-eabi-size, text bytes):"; \
 	 echo "  the implementation (tests/embedded/aniso_impl.c), -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os.o)"; \
 	 echo "  the implementation, -O2:                             $$(text $(EMB_DIR)/m4/aniso_impl.o)"; \
 	 echo "  a minimal program (tests/embedded/minimal.c: start-up, newlib-nano, libm; -Os, --gc-sections): $$(text $(EMB_DIR)/m4/minimal.elf)"; \
-	 echo "  NEAREST and BILINEAR only ($(EMB_ONLY_CHEAP)):"; \
+	 echo "  NEAREST and BILINEAR only ($(LEFT_OUT_CHEAP)):"; \
 	 echo "    the implementation, -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os_cheap.o);" \
 	      "the minimal program: $$(text $(EMB_DIR)/m4/minimal_cheap.elf)"; \
 	 echo "stack, Cortex-M4F -O2: the largest frames (-fstack-usage, bytes; a span call's chain is painted above):"; \
