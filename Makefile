@@ -148,6 +148,8 @@ help:
 	@echo "make clean                removes build/: instant"
 	@echo "make help                 this text"
 
+# Only NEAREST and BILINEAR kept: test_left_out's second unit (its first has every filter), make embedded's sizes.
+LEFT_OUT_CHEAP = -DANISO_NO_TRILINEAR -DANISO_NO_ANISOTROPIC -DANISO_NO_EWA_FAST -DANISO_NO_EWA
 define config_rules
 $(BUILD)/$(1)/%: tests/%.c $(HEADERS)
 	@mkdir -p $(BUILD)/$(1)
@@ -162,6 +164,12 @@ $(BUILD)/$(1)/test_simd: tests/test_simd.c tests/simd_scalar.c tests/simd_render
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/simd_scalar.o tests/simd_scalar.c
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/test_simd.o tests/test_simd.c
 	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(BUILD)/$(1)/test_simd.o $(BUILD)/$(1)/simd_scalar.o $(LIBS)
+$(BUILD)/$(1)/test_left_out: tests/test_left_out.c tests/left_out_unit.c tests/left_out_unit.h $(HEADERS)
+	@mkdir -p $(BUILD)/$(1)
+	$(CMD_$(1)) -DUNIT_RENDER=render_all -I. -c -o $(BUILD)/$(1)/left_out_all.o tests/left_out_unit.c
+	$(CMD_$(1)) -DUNIT_RENDER=render_cheap $(LEFT_OUT_CHEAP) -I. -c -o $(BUILD)/$(1)/left_out_cheap.o tests/left_out_unit.c
+	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/test_left_out.o tests/test_left_out.c
+	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(addprefix $(BUILD)/$(1)/,test_left_out.o left_out_all.o left_out_cheap.o) $(LIBS)
 endef
 $(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 
@@ -557,14 +565,13 @@ EMB_MIN = -Os -ffunction-sections -fdata-sections
 $(EMB_DIR)/m4/aniso_impl_Os.o: tests/embedded/aniso_impl.c aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
 	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) -I. -c -o $@ $<
-EMB_ONLY_CHEAP = -DANISO_NO_TRILINEAR -DANISO_NO_ANISOTROPIC -DANISO_NO_EWA_FAST -DANISO_NO_EWA
 $(EMB_DIR)/m4/aniso_impl_Os_cheap.o: tests/embedded/aniso_impl.c aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
-	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) $(EMB_ONLY_CHEAP) -I. -c -o $@ $<
+	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) $(LEFT_OUT_CHEAP) -I. -c -o $@ $<
 $(EMB_DIR)/m4/minimal_cheap.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h \
                                   tests/embedded/link.ld aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
-	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) $(EMB_ONLY_CHEAP) -I. -Itests/embedded -nostartfiles \
+	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) $(LEFT_OUT_CHEAP) -I. -Itests/embedded -nostartfiles \
 	  -T tests/embedded/link.ld --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -o $@ \
 	  tests/embedded/start.c tests/embedded/minimal.c -lm
 $(EMB_DIR)/m4/minimal.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h tests/embedded/link.ld aniso_cache.h
@@ -578,12 +585,13 @@ embedded: $(EMB_TESTS_ALL) $(EMB_DIR)/m4/aniso_impl_Os.o $(EMB_DIR)/m4/minimal.e
           $(EMB_DIR)/m4/minimal_cheap.elf
 	@fail=0; for t in $(EMB_TESTS_ALL); do echo; echo "== $$t"; $$t || fail=1; done; \
 	 sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal.elf || fail=1; \
+	 sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal_cheap.elf || fail=1; \
 	 text() { $(EMB_SIZE) $$1 | awk 'NR == 2 { print $$1 }'; }; echo; \
 	 echo "code size, Cortex-M4F (arm-none-eabi-size, text bytes):"; \
 	 echo "  the implementation (tests/embedded/aniso_impl.c), -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os.o)"; \
 	 echo "  the implementation, -O2:                             $$(text $(EMB_DIR)/m4/aniso_impl.o)"; \
 	 echo "  a minimal program (tests/embedded/minimal.c: start-up, newlib-nano, libm; -Os, --gc-sections): $$(text $(EMB_DIR)/m4/minimal.elf)"; \
-	 echo "  NEAREST and BILINEAR only ($(EMB_ONLY_CHEAP)):"; \
+	 echo "  NEAREST and BILINEAR only ($(LEFT_OUT_CHEAP)):"; \
 	 echo "    the implementation, -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os_cheap.o);" \
 	      "the minimal program: $$(text $(EMB_DIR)/m4/minimal_cheap.elf)"; \
 	 echo "stack, Cortex-M4F -O2: the largest frames (-fstack-usage, bytes; a span call's chain is painted above):"; \
