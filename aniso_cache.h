@@ -230,8 +230,8 @@
    modes and clang where the target has FMA, or computes in x87 registers): the cache's
    kernels (the ellipse queries' and the spans'; a float cache's in float lanes), every
    filter's coordinates and footprints, NEAREST's and BILINEAR's texel positions, the
-   probe filters' plans, and with AVX2 and AVX-512 the levels of the filters after
-   TRILINEAR. In float lanes, where float's precision serves:
+   probe filters' plans, EWA's plans, shapes and walk frames, and with AVX2 and AVX-512
+   the levels of the filters after TRILINEAR. In float lanes, where float's precision serves:
    - TRILINEAR: levels, taps (every wrap) and weights, from coordinates reduced to their
      period in double; up to 6.6e-6 of the texels' range from the scalar build on the
      suite's 256-texel textures, 1.1e-5 at 1024 (the rounding grows with the width;
