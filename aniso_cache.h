@@ -7177,7 +7177,7 @@ ANISO__INLINE int aniso__ewa_frames_simd(const aniso_texture *t, const aniso__pa
   for (j = 0; j < ANISO__VD; j++) {
     const aniso__level *L = &t->level[level[j]];
     const aniso__ewa_shape *e = &plan[j].shape;
-    if (!((mine >> j) & 1)) continue;
+    if (!((mine >> j) & 1) || (L->w == 1 && L->h == 1)) continue; /* the last level: no walk (aniso__ewa_level) */
     if (!aniso__centre_kept(s[j], L->w, p->wrap_u, e->rs) || !aniso__centre_kept(r[j], L->h, p->wrap_v, e->rt))
       continue;
     aniso__ewa_frame_from(L, p, e, s[j], r[j], fs[j], fr[j], &frame[j]);
