@@ -267,6 +267,15 @@
    weights and the pixels written are those of the footprint path (tests/test_lean.c
    compares the two bit for bit for every cache method and precision). The SIMD builds
    keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
+   Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
+   NEAREST and BILINEAR write codes with no chunk of floats between: NEAREST encodes or
+   copies each texel; BILINEAR of linear RGBA8 or RGB565 texels into a linear output (bytes,
+   or RGB565 without ANISO_RGB565_SRGB) weighs the texels' codes in integers, its weights in
+   12 sub-texel bits, and rounds to the output's code. Such a code is within one code of
+   aniso_shade_span's float output encoded exactly, and differs from it only where that
+   value lies within n 2^-12 + 0.003 of a code's rounding edge (n the output's levels: 255,
+   63 or 31; tests/test_lean.c checks both). sRGB texels or output, and a pixel with a tap
+   beyond a border edge, keep the float blend.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -1620,6 +1629,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__lean_mask ANISO__ISA_NAME(aniso__lean_mask)
 #define aniso__lean_nearest_at ANISO__ISA_NAME(aniso__lean_nearest_at)
 #define aniso__lean_read ANISO__ISA_NAME(aniso__lean_read)
+#define aniso__lean_taps ANISO__ISA_NAME(aniso__lean_taps)
 #define aniso__level565 ANISO__ISA_NAME(aniso__level565)
 #define aniso__level_sides ANISO__ISA_NAME(aniso__level_sides)
 #define aniso__level_sum ANISO__ISA_NAME(aniso__level_sum)
@@ -1649,6 +1659,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__next_filter ANISO__ISA_NAME(aniso__next_filter)
 #define aniso__ones ANISO__ISA_NAME(aniso__ones)
 #define aniso__or ANISO__ISA_NAME(aniso__or)
+#define aniso__pack565 ANISO__ISA_NAME(aniso__pack565)
 #define aniso__pack_order ANISO__ISA_NAME(aniso__pack_order)
 #define aniso__params ANISO__ISA_NAME(aniso__params)
 #define aniso__params_from ANISO__ISA_NAME(aniso__params_from)
@@ -5160,31 +5171,38 @@ ANISO__INLINE int aniso__lean_mask(int n, aniso_wrap mode) {
   return mode == ANISO_WRAP_REPEAT && (n & (n - 1)) == 0 ? n - 1 : -1;
 }
 
-/* Bilinear of level L at (u, v) for the lean path: where both sides are masks (the same
-   texels and weights as the reduction to the period), the taps straight from the
-   coordinates; other sizes and wraps, and coordinates 2^22 texels out or more, through
-   aniso__bilinear (a call: the wraps' code once). */
-ANISO__INLINE aniso__v4 aniso__lean_bilinear(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
-                                            aniso__real u, aniso__real v) {
+/* The taps of bilinear on level L at (u, v) for the lean path where both sides are masks
+   (the same texels and weights as the reduction to the period), straight from the
+   coordinates; returns 0 where they are not, or the coordinates lie 2^22 texels out or more. */
+ANISO__INLINE int aniso__lean_taps(const aniso__level *L, int mask_w, int mask_h, aniso__real u, aniso__real v,
+                                   aniso__texel_quad *k) {
   const aniso__real far = ANISO__R(4194304.0);
   aniso__real s = u * (aniso__real)L->w - ANISO__R(0.5), r = v * (aniso__real)L->h - ANISO__R(0.5);
   size_t w = (size_t)L->w;
-  aniso__texel_quad k;
   int i0, j0, i1, j1;
-  if ((mask_w | mask_h) < 0 || !(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return aniso__bilinear(L, p, u, v);
+  if ((mask_w | mask_h) < 0 || !(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return 0;
   i0 = aniso__ifloor(s);
   j0 = aniso__ifloor(r);
-  k.a = (float)(s - (aniso__real)i0);
-  k.b = (float)(r - (aniso__real)j0);
+  k->a = (float)(s - (aniso__real)i0);
+  k->b = (float)(r - (aniso__real)j0);
   i1 = (i0 + 1) & mask_w;
   j1 = (j0 + 1) & mask_h;
   i0 &= mask_w;
   j0 &= mask_h;
-  k.border = 0u;
-  k.at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
-  k.at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
-  k.at[2] = ((size_t)j1 * w + (size_t)i0) * 4;
-  k.at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
+  k->border = 0u;
+  k->at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
+  k->at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
+  k->at[2] = ((size_t)j1 * w + (size_t)i0) * 4;
+  k->at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
+  return 1;
+}
+
+/* Bilinear of level L at (u, v) for the lean path: by aniso__lean_taps, else through
+   aniso__bilinear (a call: the wraps' code once). */
+ANISO__INLINE aniso__v4 aniso__lean_bilinear(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
+                                            aniso__real u, aniso__real v) {
+  aniso__texel_quad k;
+  if (!aniso__lean_taps(L, mask_w, mask_h, u, v, &k)) return aniso__bilinear(L, p, u, v);
   return aniso__bilinear_value(L, &k);
 }
 
@@ -7051,13 +7069,18 @@ ANISO__INLINE unsigned aniso__code565(float x, int srgb, int n) {
   k = x > 0.0f && x < 1.0f ? (int)(x * (float)n + 0.4f) : 0;
   return aniso__level565(x, k, n == 31 ? aniso__linear_level5 : aniso__linear_level6, n);
 }
+/* An RGB565 value of its codes, its bytes swapped where flags ask. */
+ANISO__INLINE unsigned short aniso__pack565(unsigned r, unsigned g, unsigned b, int flags) {
+  unsigned v = r << 11 | g << 5 | b;
+  if (flags & ANISO_RGB565_SWAP) v = (v >> 8 | v << 8) & 0xffffu;
+  return (unsigned short)v;
+}
+
 /* One pixel's RGB565 value from linear r. */
 ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
   int srgb = flags & ANISO_RGB565_SRGB;
-  unsigned v =
-      aniso__code565(r[0], srgb, 31) << 11 | aniso__code565(r[1], srgb, 63) << 5 | aniso__code565(r[2], srgb, 31);
-  if (flags & ANISO_RGB565_SWAP) v = (v >> 8 | v << 8) & 0xffffu;
-  return (unsigned short)v;
+  return aniso__pack565(aniso__code565(r[0], srgb, 31), aniso__code565(r[1], srgb, 63), aniso__code565(r[2], srgb, 31),
+                        flags);
 }
 
 /* The span's encoders, ANISO__ENCODE_GROUP pixels of linear floats at a time (rgba: four
@@ -7275,26 +7298,118 @@ ANISO__INLINE int aniso__copies_texels(const aniso_texture *t, const float *thre
   return t->storage == ANISO_STORAGE_RGBA8 && !threshold == !t->srgb;
 }
 
-/* NEAREST straight to bytes or RGB565 (the scalar and float-only builds' spans without a
-   mag filter or a huge border): each texel is encoded as it is read, or copied where
-   aniso__copies_texels, with no chunk of floats between; the same values as through them. */
-ANISO__PRIVATE void aniso__nearest_encoded(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                           int n, const float *threshold, int flags, unsigned char *out_8,
-                                           unsigned short *out_565) {
+/* Whether BILINEAR blends a packed texture's codes in integers (aniso__blend_codes): linear
+   RGBA8 or RGB565 texels into a linear output, bytes or RGB565. */
+ANISO__INLINE int aniso__blends_codes(const aniso_texture *t, const float *threshold) {
+  return (t->storage == ANISO_STORAGE_RGBA8 || t->storage == ANISO_STORAGE_RGB565) && !t->srgb && !threshold;
+}
+
+/* BILINEAR's weights in fixed point, ANISO__SUBTEXEL_BITS bits (9 to 12: see
+   aniso__code_of_sum; THE LEAN PATH at the top). */
+#define ANISO__SUBTEXEL_BITS 12
+#define ANISO__SUBTEXEL_ONE (1u << ANISO__SUBTEXEL_BITS)
+ANISO__INLINE unsigned aniso__subtexel(float f) { /* f in [0, 1], rounded; NaN to 0 */
+  return f > 0.0f ? f < 1.0f ? (unsigned)(f * (float)ANISO__SUBTEXEL_ONE + 0.5f) : ANISO__SUBTEXEL_ONE : 0u;
+}
+
+/* The code of n_out levels of sum, codes of n_in levels weighed in units of 2^-2B (B the
+   sub-texel bits; 255 2^2B + 2^(2B-1) fits 32 bits): round(n_out sum / (n_in 2^2B)); where
+   the levels differ, through sum in units of 2^-16 (n_out times it below 2^30). */
+ANISO__INLINE unsigned aniso__code_of_sum(unsigned sum, unsigned n_in, unsigned n_out) {
+  const int bits = 2 * ANISO__SUBTEXEL_BITS;
+  if (n_in == n_out) return (sum + (1u << (bits - 1))) >> bits;
+  sum = (sum + (1u << (bits - 17))) >> (bits - 16);
+  return ((n_out * sum + (n_in << 15)) >> 16) / n_in;
+}
+
+/* BILINEAR of a linear packed level's codes into a linear pixel (aniso__blends_codes), in
+   integers: the taps k (none beyond a border edge), each channel's codes weighed, then
+   its output code; pixel x of out_565 (an RGB565 value, flags' swap) where not NULL, else
+   of out_8 (bytes). */
+ANISO__INLINE void aniso__blend_codes(const aniso__level *L, const aniso__texel_quad *k, int flags,
+                                      unsigned char *out_8, unsigned short *out_565, int x) {
+  const unsigned one = ANISO__SUBTEXEL_ONE, a = aniso__subtexel(k->a), b = aniso__subtexel(k->b);
+  const unsigned w[4] = {(one - a) * (one - b), a * (one - b), (one - a) * b, a * b};
+  unsigned sum[4] = {0u, 0u, 0u, 0u};
+  int i, c;
+  if (L->rgb565) {
+    const unsigned short *q = (const unsigned short *)L->packed;
+    for (i = 0; i < 4; i++) {
+      unsigned v = q[k->at[i] >> 2];
+      sum[0] += w[i] * (v >> 11);
+      sum[1] += w[i] * (v >> 5 & 63u);
+      sum[2] += w[i] * (v & 31u);
+    }
+    if (out_565) {
+      out_565[x] = aniso__pack565(aniso__code_of_sum(sum[0], 31u, 31u), aniso__code_of_sum(sum[1], 63u, 63u),
+                                  aniso__code_of_sum(sum[2], 31u, 31u), flags);
+      return;
+    }
+    out_8 += 4 * x;
+    out_8[0] = (unsigned char)aniso__code_of_sum(sum[0], 31u, 255u);
+    out_8[1] = (unsigned char)aniso__code_of_sum(sum[1], 63u, 255u);
+    out_8[2] = (unsigned char)aniso__code_of_sum(sum[2], 31u, 255u);
+    out_8[3] = 255u; /* alpha 1 */
+    return;
+  }
+  {
+    const unsigned char *q = (const unsigned char *)L->packed;
+    for (i = 0; i < 4; i++)
+      for (c = 0; c < 4; c++) sum[c] += w[i] * q[k->at[i] + (size_t)c];
+  }
+  if (out_565) {
+    out_565[x] = aniso__pack565(aniso__code_of_sum(sum[0], 255u, 31u), aniso__code_of_sum(sum[1], 255u, 63u),
+                                aniso__code_of_sum(sum[2], 255u, 31u), flags);
+    return;
+  }
+  for (c = 0; c < 4; c++) out_8[4 * x + c] = (unsigned char)aniso__code_of_sum(sum[c], 255u, 255u);
+}
+
+/* The taps of bilinear at (u, v) on level L, every wrap (a call: the wraps' code once). */
+ANISO__PRIVATE void aniso__wrapped_taps(const aniso__level *L, const aniso__params *p, aniso__real u, aniso__real v,
+                                        aniso__texel_quad *k) {
+  aniso__bilinear_taps(L, p, aniso__texel_centre_inline(u, L->w, p->wrap_u, 1.0),
+                       aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0), k);
+}
+
+/* NEAREST and BILINEAR straight to bytes or RGB565 (the scalar and float-only builds' spans
+   without a mag filter or a huge border; BILINEAR where aniso__blends_codes), with no chunk
+   of floats between: NEAREST encodes each texel as it is read, or copies it where
+   aniso__copies_texels (the same values as through the floats); BILINEAR blends the codes
+   (aniso__blend_codes), or where a tap lies beyond a border edge, blends in floats and
+   encodes. */
+ANISO__PRIVATE void aniso__lean_encoded(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                        int n, const float *threshold, int flags, unsigned char *out_8,
+                                        unsigned short *out_565) {
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
   int copy = aniso__copies_texels(t, threshold, flags, out_565 != NULL);
   aniso__lean_at to;
   aniso__pixels done;
+  float c[4];
   to.u = u;
   to.v = v;
   to.level = NULL;
   to.frac = NULL;
   done = aniso__lean_coords(t, p, src, n, NULL, &to);
+  if (p->filter == ANISO_FILTER_BILINEAR) {
+    for (k = 0; k < n; k++) {
+      aniso__texel_quad q;
+      if (!((done >> k) & 1u)) continue;
+      if (!aniso__lean_taps(L, mask_w, mask_h, u[k], v[k], &q)) aniso__wrapped_taps(L, p, u[k], v[k], &q);
+      if (!q.border) {
+        aniso__blend_codes(L, &q, flags, out_8, out_565, k);
+        continue;
+      }
+      aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
+      if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
+      else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
+    }
+    return;
+  }
   for (k = 0; k < n; k++) {
     size_t at;
-    float c[4];
     if (!((done >> k) & 1u)) continue;
     at = aniso__lean_nearest_at(L, p, mask_w, mask_h, u[k], v[k]);
     if (copy && at != ANISO__BORDER) {
@@ -7548,9 +7663,11 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
-    if (!out->f && p.filter == ANISO_FILTER_NEAREST && p.mag == p.filter && !p.huge_border) {
-      aniso__nearest_encoded(t, &p, &src, n, threshold, out->flags, out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL,
-                             out->rgb565 ? out->rgb565 + (x - x0) : NULL);
+    if (!out->f && p.mag == p.filter && !p.huge_border &&
+        (p.filter == ANISO_FILTER_NEAREST ||
+         (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold)))) {
+      aniso__lean_encoded(t, &p, &src, n, threshold, out->flags, out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL,
+                          out->rgb565 ? out->rgb565 + (x - x0) : NULL);
       continue;
     }
 #endif

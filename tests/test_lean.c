@@ -255,7 +255,7 @@ static void test_precision(void) {
   static float row[SW * 4];
   static unsigned char row8[SW * 4], bytes[256 * 256 * 4];
   static unsigned short row565[SW], rgb565[256 * 256];
-  int plane, checked = 0, skipped = 0, worst = 0, worst8 = 0, bad = 0, bad8 = 0;
+  int plane, checked = 0, skipped = 0, worst = 0, worst8 = 0, bad = 0, bad8 = 0, codes8 = 0, differ8 = 0, far8 = 0;
   for (plane = 0; plane < 70; plane++) {
     aniso_map map;
     aniso_texture t;
@@ -291,6 +291,14 @@ static void test_precision(void) {
               d = abs(got - want);
               worst8 = d > worst8 ? d : worst8;
               bad8 += d > 1;
+              if (d) { /* only where the float output lies within the integer blends' bound of a rounding edge */
+                double e = (enc ? srgb_encode((double)row[4 * x + c]) : (double)row[4 * x + c]) * levels;
+                differ8++;
+                if (!(fabs(e - floor(e) - 0.5) < levels * ldexp(1, -12) + 0.003) && far8++ < 5)
+                  fprintf(stderr, "plane %d (%s %dx%d) filter %d output %d pixel (%d, %d) channel %d: %d, float %.4f\n",
+                          plane, kind_name[kind], w, h, f, i, x, y, c, got, e);
+              }
+              codes8++;
             }
           }
         }
@@ -332,10 +340,12 @@ static void test_precision(void) {
   }
   printf(
       "precision: %d channels within %d code(s) of the exact value (%d left out by the stated error), 8-bit outputs "
-      "within %d of the float output encoded\n",
-      checked, worst, skipped, worst8);
+      "within %d of the float output encoded (%d of %d codes differ, each where the float's value lies within the "
+      "bound of a rounding edge)\n",
+      checked, worst, skipped, worst8, differ8, codes8);
   CHECK_MSG(bad == 0, "%d channels more than one code from the exact value", bad);
   CHECK_MSG(bad8 == 0, "%d 8-bit channels more than one code from the float output encoded", bad8);
+  CHECK_MSG(far8 == 0, "%d 8-bit channels differ from the float output encoded away from a rounding edge", far8);
   CHECK_MSG(checked > skipped, "most channels should be checked: %d checked, %d left out", checked, skipped);
 }
 
