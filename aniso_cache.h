@@ -270,11 +270,13 @@
    Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
    NEAREST and BILINEAR write codes with no chunk of floats between: NEAREST encodes or
    copies each texel; BILINEAR of linear RGBA8 or RGB565 texels into a linear output (bytes,
-   or RGB565 without ANISO_RGB565_SRGB) weighs the texels' codes in integers, its weights in
-   12 sub-texel bits, and rounds to the output's code. Such a code is within one code of
+   or RGB565 without ANISO_RGB565_SRGB) weighs the texels' codes in integers, each weight
+   rounded to 12 sub-texel bits (where a power-of-two side repeats, from the coordinate in
+   fixed point), and rounds to the output's code. Such a code is within one code of
    aniso_shade_span's float output encoded exactly, and differs from it only where that
-   value lies within n 2^-12 + 0.003 of a code's rounding edge (n the output's levels: 255,
-   63 or 31; tests/test_lean.c checks both). sRGB texels or output, and a pixel with a tap
+   value lies within 2^-13 (d_u + d_v) + 0.003 of a code's rounding edge, d_u and d_v the
+   taps' largest change along each side in the output's codes (at most its levels n: 255, 63
+   or 31); tests/test_lean.c checks both. sRGB texels or output, and a pixel with a tap
    beyond a border edge, keep the float blend.
 
    FLOAT-ONLY
@@ -7322,47 +7324,96 @@ ANISO__INLINE unsigned aniso__code_of_sum(unsigned sum, unsigned n_in, unsigned 
   return ((n_out * sum + (n_in << 15)) >> 16) / n_in;
 }
 
+/* BILINEAR's taps for aniso__blend_codes where both sides of level 0 (w x h texels) are masks:
+   in fixed point, s and r rounded to ANISO__SUBTEXEL_BITS bits of a texel (exactly where |s|
+   and |r| are below 2^23 of them: else 0, for aniso__lean_taps), the texel numbers at
+   (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. The
+   texel numbers go through unsigned, 2^(32 - bits) more where negative: a multiple of the
+   period. */
+typedef struct aniso__fixed_level {
+  aniso__real w, h; /* the sides times ANISO__SUBTEXEL_ONE */
+  size_t row;       /* texels a row */
+  unsigned mask_w, mask_h;
+} aniso__fixed_level;
+ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, aniso__real v, size_t at[4],
+                                    unsigned *a, unsigned *b) {
+  const aniso__real half = (aniso__real)(ANISO__SUBTEXEL_ONE / 2), far = ANISO__R(8388608.0);
+  aniso__real s = u * F->w - half, r = v * F->h - half; /* (u w - 1/2) one, exactly */
+  unsigned S, R, i0, j0, i1, j1;
+  if (!(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return 0;
+  S = (unsigned)aniso__ifloor(s + ANISO__R(0.5));
+  R = (unsigned)aniso__ifloor(r + ANISO__R(0.5));
+  *a = S & (ANISO__SUBTEXEL_ONE - 1u);
+  *b = R & (ANISO__SUBTEXEL_ONE - 1u);
+  i0 = S >> ANISO__SUBTEXEL_BITS;
+  j0 = R >> ANISO__SUBTEXEL_BITS;
+  i1 = (i0 + 1u) & F->mask_w;
+  j1 = (j0 + 1u) & F->mask_h;
+  i0 &= F->mask_w;
+  j0 &= F->mask_h;
+  at[0] = (size_t)j0 * F->row + (size_t)i0;
+  at[1] = (size_t)j0 * F->row + (size_t)i1;
+  at[2] = (size_t)j1 * F->row + (size_t)i0;
+  at[3] = (size_t)j1 * F->row + (size_t)i1;
+  return 1;
+}
+
+/* Texel number at of an RGB565 or RGBA8 level weighed w into each channel's sum. */
+ANISO__INLINE void aniso__weigh565(const unsigned short *q, size_t at, unsigned w, unsigned sum[4]) {
+  unsigned v = q[at];
+  sum[0] += w * (v >> 11);
+  sum[1] += w * (v >> 5 & 63u);
+  sum[2] += w * (v & 31u);
+}
+ANISO__INLINE void aniso__weigh8(const unsigned char *q, size_t at, unsigned w, unsigned sum[4]) {
+  q += 4 * at;
+  sum[0] += w * q[0];
+  sum[1] += w * q[1];
+  sum[2] += w * q[2];
+  sum[3] += w * q[3];
+}
+
+/* The output codes of the channels' sums (aniso__code_of_sum; colour codes of n_rb, n_g and
+   n_rb levels, alpha's of 255, or none where alpha is 0: alpha 1), into pixel x of out_565 (an
+   RGB565 value, flags' swap) where not NULL, else of out_8. */
+ANISO__INLINE void aniso__sums_out(const unsigned sum[4], unsigned n_rb, unsigned n_g, int alpha, int flags,
+                                   unsigned char *out_8, unsigned short *out_565, int x) {
+  if (out_565) {
+    out_565[x] = aniso__pack565(aniso__code_of_sum(sum[0], n_rb, 31u), aniso__code_of_sum(sum[1], n_g, 63u),
+                                aniso__code_of_sum(sum[2], n_rb, 31u), flags);
+    return;
+  }
+  out_8 += 4 * x;
+  out_8[0] = (unsigned char)aniso__code_of_sum(sum[0], n_rb, 255u);
+  out_8[1] = (unsigned char)aniso__code_of_sum(sum[1], n_g, 255u);
+  out_8[2] = (unsigned char)aniso__code_of_sum(sum[2], n_rb, 255u);
+  out_8[3] = (unsigned char)(alpha ? aniso__code_of_sum(sum[3], 255u, 255u) : 255u);
+}
+
 /* BILINEAR of a linear packed level's codes into a linear pixel (aniso__blends_codes), in
-   integers: the taps k (none beyond a border edge), each channel's codes weighed, then
-   its output code; pixel x of out_565 (an RGB565 value, flags' swap) where not NULL, else
-   of out_8 (bytes). */
-ANISO__INLINE void aniso__blend_codes(const aniso__level *L, const aniso__texel_quad *k, int flags,
+   integers: the texel numbers at (none beyond a border edge) with weights a and b of the
+   second column and row in sub-texel units, each channel's codes weighed, then its output
+   code (aniso__sums_out). */
+ANISO__INLINE void aniso__blend_codes(const aniso__level *L, const size_t at[4], unsigned a, unsigned b, int flags,
                                       unsigned char *out_8, unsigned short *out_565, int x) {
-  const unsigned one = ANISO__SUBTEXEL_ONE, a = aniso__subtexel(k->a), b = aniso__subtexel(k->b);
-  const unsigned w[4] = {(one - a) * (one - b), a * (one - b), (one - a) * b, a * b};
+  const unsigned one = ANISO__SUBTEXEL_ONE, w0 = (one - a) * (one - b), w1 = a * (one - b), w2 = (one - a) * b;
+  const unsigned w3 = a * b;
   unsigned sum[4] = {0u, 0u, 0u, 0u};
-  int i, c;
   if (L->rgb565) {
     const unsigned short *q = (const unsigned short *)L->packed;
-    for (i = 0; i < 4; i++) {
-      unsigned v = q[k->at[i] >> 2];
-      sum[0] += w[i] * (v >> 11);
-      sum[1] += w[i] * (v >> 5 & 63u);
-      sum[2] += w[i] * (v & 31u);
-    }
-    if (out_565) {
-      out_565[x] = aniso__pack565(aniso__code_of_sum(sum[0], 31u, 31u), aniso__code_of_sum(sum[1], 63u, 63u),
-                                  aniso__code_of_sum(sum[2], 31u, 31u), flags);
-      return;
-    }
-    out_8 += 4 * x;
-    out_8[0] = (unsigned char)aniso__code_of_sum(sum[0], 31u, 255u);
-    out_8[1] = (unsigned char)aniso__code_of_sum(sum[1], 63u, 255u);
-    out_8[2] = (unsigned char)aniso__code_of_sum(sum[2], 31u, 255u);
-    out_8[3] = 255u; /* alpha 1 */
-    return;
-  }
-  {
+    aniso__weigh565(q, at[0], w0, sum);
+    aniso__weigh565(q, at[1], w1, sum);
+    aniso__weigh565(q, at[2], w2, sum);
+    aniso__weigh565(q, at[3], w3, sum);
+    aniso__sums_out(sum, 31u, 63u, 0, flags, out_8, out_565, x);
+  } else {
     const unsigned char *q = (const unsigned char *)L->packed;
-    for (i = 0; i < 4; i++)
-      for (c = 0; c < 4; c++) sum[c] += w[i] * q[k->at[i] + (size_t)c];
+    aniso__weigh8(q, at[0], w0, sum);
+    aniso__weigh8(q, at[1], w1, sum);
+    aniso__weigh8(q, at[2], w2, sum);
+    aniso__weigh8(q, at[3], w3, sum);
+    aniso__sums_out(sum, 255u, 255u, 1, flags, out_8, out_565, x);
   }
-  if (out_565) {
-    out_565[x] = aniso__pack565(aniso__code_of_sum(sum[0], 255u, 31u), aniso__code_of_sum(sum[1], 255u, 63u),
-                                aniso__code_of_sum(sum[2], 255u, 31u), flags);
-    return;
-  }
-  for (c = 0; c < 4; c++) out_8[4 * x + c] = (unsigned char)aniso__code_of_sum(sum[c], 255u, 255u);
 }
 
 /* The taps of bilinear at (u, v) on level L, every wrap (a call: the wraps' code once). */
@@ -7372,12 +7423,51 @@ ANISO__PRIVATE void aniso__wrapped_taps(const aniso__level *L, const aniso__para
                        aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0), k);
 }
 
+/* BILINEAR's part of aniso__lean_encoded, at the coordinates to of the pixels done: the
+   codes blended (aniso__blend_codes), the taps in fixed point where both sides are masks;
+   where a tap lies beyond a border edge, blended in floats and encoded. Out of line, so that
+   NEAREST's loop keeps the registers of its own. */
+ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const aniso__params *p,
+                                                const aniso__lean_at *to, aniso__pixels done, int n,
+                                                const float *threshold, int flags, unsigned char *out_8,
+                                                unsigned short *out_565) {
+  const aniso__real *const u = to->u, *const v = to->v;
+  const aniso__level *L = &t->level[0];
+  int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
+  aniso__fixed_level F;
+  F.w = (aniso__real)L->w * (aniso__real)ANISO__SUBTEXEL_ONE;
+  F.h = (aniso__real)L->h * (aniso__real)ANISO__SUBTEXEL_ONE;
+  F.row = (size_t)L->w;
+  F.mask_w = (unsigned)mask_w;
+  F.mask_h = (unsigned)mask_h;
+  for (k = 0; k < n; k++) {
+    aniso__texel_quad q;
+    size_t at[4];
+    unsigned a, b;
+    float c[4];
+    int i;
+    if (!((done >> k) & 1u)) continue;
+    if ((mask_w | mask_h) >= 0 && aniso__fixed_taps(&F, u[k], v[k], at, &a, &b)) {
+      aniso__blend_codes(L, at, a, b, flags, out_8, out_565, k);
+      continue;
+    }
+    if (!aniso__lean_taps(L, mask_w, mask_h, u[k], v[k], &q)) aniso__wrapped_taps(L, p, u[k], v[k], &q);
+    if (!q.border) {
+      for (i = 0; i < 4; i++) at[i] = q.at[i] / 4;
+      aniso__blend_codes(L, at, aniso__subtexel(q.a), aniso__subtexel(q.b), flags, out_8, out_565, k);
+      continue;
+    }
+    aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
+    if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
+    else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
+  }
+}
+
 /* NEAREST and BILINEAR straight to bytes or RGB565 (the scalar and float-only builds' spans
    without a mag filter or a huge border; BILINEAR where aniso__blends_codes), with no chunk
    of floats between: NEAREST encodes each texel as it is read, or copies it where
-   aniso__copies_texels (the same values as through the floats); BILINEAR blends the codes
-   (aniso__blend_codes), or where a tap lies beyond a border edge, blends in floats and
-   encodes. */
+   aniso__copies_texels (the same values as through the floats); BILINEAR through
+   aniso__bilinear_encoded. */
 ANISO__PRIVATE void aniso__lean_encoded(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                         int n, const float *threshold, int flags, unsigned char *out_8,
                                         unsigned short *out_565) {
@@ -7387,29 +7477,18 @@ ANISO__PRIVATE void aniso__lean_encoded(const aniso_texture *t, const aniso__par
   int copy = aniso__copies_texels(t, threshold, flags, out_565 != NULL);
   aniso__lean_at to;
   aniso__pixels done;
-  float c[4];
   to.u = u;
   to.v = v;
   to.level = NULL;
   to.frac = NULL;
   done = aniso__lean_coords(t, p, src, n, NULL, &to);
   if (p->filter == ANISO_FILTER_BILINEAR) {
-    for (k = 0; k < n; k++) {
-      aniso__texel_quad q;
-      if (!((done >> k) & 1u)) continue;
-      if (!aniso__lean_taps(L, mask_w, mask_h, u[k], v[k], &q)) aniso__wrapped_taps(L, p, u[k], v[k], &q);
-      if (!q.border) {
-        aniso__blend_codes(L, &q, flags, out_8, out_565, k);
-        continue;
-      }
-      aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
-      if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
-      else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
-    }
+    aniso__bilinear_encoded(t, p, &to, done, n, threshold, flags, out_8, out_565);
     return;
   }
   for (k = 0; k < n; k++) {
     size_t at;
+    float c[4];
     if (!((done >> k) & 1u)) continue;
     at = aniso__lean_nearest_at(L, p, mask_w, mask_h, u[k], v[k]);
     if (copy && at != ANISO__BORDER) {
@@ -7651,8 +7730,16 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__params p;
   aniso__coords src;
   aniso__uv_walk walk;
+#if ANISO__ENCODE_GROUP == 1
+  int encoded; /* the span goes straight to its codes: aniso__lean_encoded */
+#endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
+#if ANISO__ENCODE_GROUP == 1
+  encoded = !out->f && p.mag == p.filter && !p.huge_border &&
+            (p.filter == ANISO_FILTER_NEAREST ||
+             (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold)));
+#endif
   src.map = &c->map;
   src.cache = c;
   src.y = y;
@@ -7663,9 +7750,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
-    if (!out->f && p.mag == p.filter && !p.huge_border &&
-        (p.filter == ANISO_FILTER_NEAREST ||
-         (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold)))) {
+    if (encoded) {
       aniso__lean_encoded(t, &p, &src, n, threshold, out->flags, out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL,
                           out->rgb565 ? out->rgb565 + (x - x0) : NULL);
       continue;

@@ -11,7 +11,10 @@
       float output encoded exactly; texture sizes 1 to 256 (odd too), every storage, sRGB
       and linear, every wrap;
    3. issue 25's float-only case: a horizon tilted across a block of 64 columns, NEAREST
-      reads the texel the exact coordinate falls in. */
+      reads the texel the exact coordinate falls in;
+   4. BILINEAR's integer blends of linear RGBA8 and RGB565 texels into linear outputs: the
+      8-bit bounds of 2, one code and the rounding edges (THE LEAN PATH in the header), the
+      taps in fixed point and not. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -251,16 +254,76 @@ static int map_uvs(const aniso_map *m, int x, int y, double uv[2], double next[2
          aniso_map_uv(m, (x & ~63) + 0.5, y + 0.5, &first[0], &first[1]);
 }
 
+/* What compare_codes saw: codes compared, those that differ from the float output's, those
+   more than one code from it, those that differ away from a rounding edge, the largest difference. */
+typedef struct codes_seen {
+  int codes, differ, beyond, far, worst;
+} codes_seen;
+
+/* The 8-bit outputs of row y (RGBA8 linear and sRGB, RGB565 linear, sRGB, sRGB swapped, linear
+   swapped) against the span's float output row (-7 where not written) encoded exactly: within
+   one code, and different only where the float's value lies within the integer blends' bound
+   (THE LEAN PATH: 2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v at most the levels n) of
+   a rounding edge; sides: how many of d_u and d_v may be n (2; 1 where the texels change
+   along u alone). */
+static void compare_codes(const aniso_cache *cache, const aniso_texture *t, const aniso_sampler *s, int y,
+                          const float *row, int sides, const char *what, codes_seen *seen) {
+  static unsigned char row8[SW * 4];
+  static unsigned short row565[SW];
+  int i, x, c;
+  for (i = 0; i < 6; i++) {
+    int flags = i == 2   ? 0
+                : i == 3 ? ANISO_RGB565_SRGB
+                : i == 4 ? ANISO_RGB565_SRGB | ANISO_RGB565_SWAP
+                         : ANISO_RGB565_SWAP;
+    if (i < 2)
+      aniso_shade_span_rgba8(cache, t, s, y, 0, SW, row8, i);
+    else
+      aniso_shade_span_rgb565(cache, t, s, y, 0, SW, row565, flags);
+    for (x = 0; x < SW; x++) {
+      if (row[4 * x] == -7.0f) continue;
+      for (c = 0; c < (i < 2 ? 4 : 3); c++) {
+        int levels = i < 2 ? 255 : c == 1 ? 63 : 31, got, want, d, enc = (i == 1 || i == 3 || i == 4) && c < 3;
+        unsigned v565 = i >= 4 ? (unsigned)((row565[x] >> 8) | ((row565[x] & 0xFFu) << 8)) : row565[x];
+        got = i < 2 ? row8[4 * x + c] : (int)(c == 0 ? v565 >> 11 : c == 1 ? (v565 >> 5) & 63u : v565 & 31u);
+        want = code_of((double)row[4 * x + c], enc, levels);
+        d = abs(got - want);
+        seen->worst = d > seen->worst ? d : seen->worst;
+        seen->beyond += d > 1;
+        if (d) {
+          double e = (enc ? srgb_encode((double)row[4 * x + c]) : (double)row[4 * x + c]) * levels;
+          seen->differ++;
+          if (!(fabs(e - floor(e) - 0.5) < sides * levels * ldexp(1, -13) + 0.003) && seen->far++ < 5)
+            fprintf(stderr, "%s: filter %d output %d pixel (%d, %d) channel %d: %d, float %.4f\n", what,
+                    (int)s->filter, i, x, y, c, got, e);
+        }
+        seen->codes++;
+      }
+    }
+  }
+}
+static void check_codes(const char *what, const codes_seen *seen) {
+  printf("%s: 8-bit outputs within %d of the float output encoded (%d of %d codes differ, each where the float's "
+         "value lies within the bound of a rounding edge)\n",
+         what, seen->worst, seen->differ, seen->codes);
+  CHECK_MSG(seen->beyond == 0, "%s: %d 8-bit channels more than one code from the float output encoded", what,
+            seen->beyond);
+  CHECK_MSG(seen->far == 0, "%s: %d 8-bit channels differ from the float output encoded away from a rounding edge",
+            what, seen->far);
+  CHECK_MSG(seen->codes > 0, "%s: codes compared", what);
+}
+
 static void test_precision(void) {
   static float row[SW * 4];
-  static unsigned char row8[SW * 4], bytes[256 * 256 * 4];
-  static unsigned short row565[SW], rgb565[256 * 256];
-  int plane, checked = 0, skipped = 0, worst = 0, worst8 = 0, bad = 0, bad8 = 0, codes8 = 0, differ8 = 0, far8 = 0;
+  static unsigned char bytes[256 * 256 * 4];
+  static unsigned short rgb565[256 * 256];
+  int plane, checked = 0, skipped = 0, worst = 0, bad = 0;
+  codes_seen seen = {0, 0, 0, 0, 0};
   for (plane = 0; plane < 70; plane++) {
     aniso_map map;
     aniso_texture t;
     aniso_cache cache;
-    int sizes[4] = {1, 7, 64, 256}, kind = plane % KINDS, srgb = (plane / KINDS) & 1, f, y, x, c, i;
+    int sizes[4] = {1, 7, 64, 256}, kind = plane % KINDS, srgb = (plane / KINDS) & 1, f, y, x, c;
     int w = plane < 40 ? sizes[plane % 4] : 1 + (int)(rnd() * 256),
         h = plane < 40 ? sizes[(plane / 4) % 4] : 1 + (int)(rnd() * 256);
     if (kind == KIND_RGBA32F) srgb = 0;
@@ -275,33 +338,7 @@ static void test_precision(void) {
       for (y = 0; y < SH; y++) {
         for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
         aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
-        for (i = 0; i < 5; i++) { /* the 8-bit outputs against the float one */
-          int flags = i == 2 ? 0 : i == 3 ? ANISO_RGB565_SRGB : ANISO_RGB565_SRGB | ANISO_RGB565_SWAP;
-          if (i < 2)
-            aniso_shade_span_rgba8(&cache, &t, &s, y, 0, SW, row8, i);
-          else
-            aniso_shade_span_rgb565(&cache, &t, &s, y, 0, SW, row565, flags);
-          for (x = 0; x < SW; x++) {
-            if (row[4 * x] == -7.0f) continue;
-            for (c = 0; c < (i < 2 ? 4 : 3); c++) {
-              int levels = i < 2 ? 255 : c == 1 ? 63 : 31, got, want, d, enc = (i == 1 || i >= 3) && c < 3;
-              unsigned v565 = i == 4 ? (unsigned)((row565[x] >> 8) | ((row565[x] & 0xFFu) << 8)) : row565[x];
-              got = i < 2 ? row8[4 * x + c] : (int)(c == 0 ? v565 >> 11 : c == 1 ? (v565 >> 5) & 63u : v565 & 31u);
-              want = code_of((double)row[4 * x + c], enc, levels);
-              d = abs(got - want);
-              worst8 = d > worst8 ? d : worst8;
-              bad8 += d > 1;
-              if (d) { /* only where the float output lies within the integer blends' bound of a rounding edge */
-                double e = (enc ? srgb_encode((double)row[4 * x + c]) : (double)row[4 * x + c]) * levels;
-                differ8++;
-                if (!(fabs(e - floor(e) - 0.5) < levels * ldexp(1, -12) + 0.003) && far8++ < 5)
-                  fprintf(stderr, "plane %d (%s %dx%d) filter %d output %d pixel (%d, %d) channel %d: %d, float %.4f\n",
-                          plane, kind_name[kind], w, h, f, i, x, y, c, got, e);
-              }
-              codes8++;
-            }
-          }
-        }
+        compare_codes(&cache, &t, &s, y, row, 2, kind_name[kind], &seen);
         for (x = 0; x < SW; x++) { /* the float output against the exact value */
           double uv[2], next[2], first[2], u, v, exact[4], spread, eu, ev;
           if (row[4 * x] == -7.0f || !map_uvs(&map, x, y, uv, next, first)) continue;
@@ -338,15 +375,97 @@ static void test_precision(void) {
     aniso_cache_free(&cache);
     aniso_texture_free(&t);
   }
-  printf(
-      "precision: %d channels within %d code(s) of the exact value (%d left out by the stated error), 8-bit outputs "
-      "within %d of the float output encoded (%d of %d codes differ, each where the float's value lies within the "
-      "bound of a rounding edge)\n",
-      checked, worst, skipped, worst8, differ8, codes8);
+  printf("precision: %d channels within %d code(s) of the exact value (%d left out by the stated error)\n", checked,
+         worst, skipped);
   CHECK_MSG(bad == 0, "%d channels more than one code from the exact value", bad);
-  CHECK_MSG(bad8 == 0, "%d 8-bit channels more than one code from the float output encoded", bad8);
-  CHECK_MSG(far8 == 0, "%d 8-bit channels differ from the float output encoded away from a rounding edge", far8);
+  check_codes("precision's planes", &seen);
   CHECK_MSG(checked > skipped, "most channels should be checked: %d checked, %d left out", checked, skipped);
+}
+
+
+/* The integer blends where the texels change along u alone, by the whole range of each
+   channel (a 4 x 1 texture of black and white, repeated, seen through an affine map that
+   sweeps the weights, negative u too): each code within the one-side bound of the float's. */
+static void test_integer_ramp(void) {
+  static const double screen[8] = {0, 0, SW, 0, SW, SH, 0, SH};
+  static const double uv[8] = {-3.7, 0.1, -3.7 + SW * 0.00371, 0.1, -3.7 + SW * 0.00371 + SH * 0.0213, 0.9,
+                               -3.7 + SH * 0.0213, 0.9};
+  static float row[SW * 4];
+  unsigned char bytes[16];
+  unsigned short rgb565[4];
+  codes_seen seen = {0, 0, 0, 0, 0};
+  int kind, i, y, x;
+  for (i = 0; i < 4; i++) {
+    unsigned char on = (unsigned char)(i & 1 ? 255 : 0);
+    bytes[4 * i] = bytes[4 * i + 2] = on, bytes[4 * i + 1] = bytes[4 * i + 3] = (unsigned char)(255 - on);
+    rgb565[i] = (unsigned short)(i & 1 ? 0xF81Fu : 0x07E0u);
+  }
+  for (kind = 0; kind < 2; kind++) {
+    aniso_map map;
+    aniso_texture t;
+    aniso_cache cache;
+    aniso_sampler s;
+    aniso_mip_level level;
+    level.w = 4, level.h = 1, level.stride = 0, level.pixels = kind ? (const void *)rgb565 : (const void *)bytes;
+    if (aniso_map_from_quad(&map, screen, uv) != ANISO_OK ||
+        aniso_texture_init_mips_as_with(&t, kind ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level, 1, 0, NULL) !=
+            ANISO_OK) {
+      CHECK_MSG(0, "ramp %d: set-up failed", kind);
+      continue;
+    }
+    if (aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
+      CHECK_MSG(0, "ramp %d: set-up failed", kind);
+      aniso_texture_free(&t);
+      continue;
+    }
+    sampler_of(&s, ANISO_FILTER_BILINEAR, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT);
+    for (y = 0; y < SH; y++) {
+      for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
+      aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
+      compare_codes(&cache, &t, &s, y, row, 1, kind ? "RGB565 ramp" : "RGBA8 ramp", &seen);
+    }
+    aniso_cache_free(&cache);
+    aniso_texture_free(&t);
+  }
+  check_codes("the ramps", &seen);
+  CHECK_MSG(seen.codes == 2 * SW * SH * (2 * 4 + 4 * 3), "the ramps: every pixel written (%d codes)", seen.codes);
+}
+
+/* BILINEAR of linear RGBA8 and RGB565 texels (built and viewed) into linear outputs, the spans'
+   integer blends (THE LEAN PATH), on random planes: power-of-two sizes that repeat (the taps
+   in fixed point) and other sizes and wraps, border taps among them; compare_codes' bounds. */
+static void test_integer_blends(void) {
+  static const int packed[4] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565};
+  static float row[SW * 4];
+  static unsigned char bytes[256 * 256 * 4];
+  static unsigned short rgb565[256 * 256];
+  codes_seen seen = {0, 0, 0, 0, 0};
+  int plane;
+  for (plane = 0; plane < 32; plane++) {
+    aniso_map map;
+    aniso_texture t;
+    aniso_cache cache;
+    aniso_sampler s;
+    int kind = packed[plane % 4], repeats = plane % 3 != 2, y, x;
+    int w = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256),
+        h = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256);
+    if (!random_plane(&map, 0.1 + 3 * rnd()) || !make_texture(&t, kind, w, h, 0, bytes, rgb565) ||
+        aniso_cache_init(&cache, (aniso_method)(plane % ANISO_METHOD_COUNT), ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
+      CHECK_MSG(0, "plane %d: set-up failed", plane);
+      continue;
+    }
+    sampler_of(&s, ANISO_FILTER_BILINEAR, repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4),
+               repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4));
+    for (y = 0; y < SH; y++) {
+      for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
+      aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
+      compare_codes(&cache, &t, &s, y, row, 2, kind_name[kind], &seen);
+    }
+    aniso_cache_free(&cache);
+    aniso_texture_free(&t);
+  }
+  check_codes("integer blends", &seen);
+  test_integer_ramp();
 }
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
@@ -494,5 +613,6 @@ int main(void) {
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   test_coordinate_error();
 #endif
+  test_integer_blends();
   return test_summary("test_lean");
 }
