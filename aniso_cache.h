@@ -7303,7 +7303,7 @@ ANISO__INLINE int aniso__copies_texels(const aniso_texture *t, const float *thre
 /* Whether BILINEAR blends a packed texture's codes in integers (aniso__blend_codes): linear
    RGBA8 or RGB565 texels into a linear output, bytes or RGB565. */
 ANISO__INLINE int aniso__blends_codes(const aniso_texture *t, const float *threshold) {
-  return (t->storage == ANISO_STORAGE_RGBA8 || t->storage == ANISO_STORAGE_RGB565) && !t->srgb && !threshold;
+  return !threshold && !t->srgb && (t->storage == ANISO_STORAGE_RGBA8 || t->storage == ANISO_STORAGE_RGB565);
 }
 
 /* BILINEAR's weights in fixed point, ANISO__SUBTEXEL_BITS bits (9 to 12: see
@@ -7730,16 +7730,8 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__params p;
   aniso__coords src;
   aniso__uv_walk walk;
-#if ANISO__ENCODE_GROUP == 1
-  int encoded; /* the span goes straight to its codes: aniso__lean_encoded */
-#endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
-#if ANISO__ENCODE_GROUP == 1
-  encoded = !out->f && p.mag == p.filter && !p.huge_border &&
-            (p.filter == ANISO_FILTER_NEAREST ||
-             (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold)));
-#endif
   src.map = &c->map;
   src.cache = c;
   src.y = y;
@@ -7750,7 +7742,9 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
-    if (encoded) {
+    if ((p.filter == ANISO_FILTER_NEAREST ||
+         (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold))) &&
+        !out->f && p.mag == p.filter && !p.huge_border) { /* the filter first: the others' one test */
       aniso__lean_encoded(t, &p, &src, n, threshold, out->flags, out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL,
                           out->rgb565 ? out->rgb565 + (x - x0) : NULL);
       continue;
