@@ -274,6 +274,17 @@
    weights and the pixels written are those of the footprint path (tests/test_lean.c
    compares the two bit for bit for every cache method and precision). The SIMD builds
    keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
+   Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
+   NEAREST and BILINEAR write codes with no chunk of floats between: NEAREST encodes or
+   copies each texel; BILINEAR of linear RGBA8 or RGB565 texels into a linear output (bytes,
+   or RGB565 without ANISO_RGB565_SRGB) weighs the texels' codes in integers, each weight
+   rounded to 12 sub-texel bits (where a power-of-two side repeats, from the coordinate in
+   fixed point), and rounds to the output's code. Such a code is within one code of
+   aniso_shade_span's float output encoded exactly, and differs from it only where that
+   value lies within 2^-13 (d_u + d_v) + 0.003 of a code's rounding edge, d_u and d_v the
+   taps' largest change along each side in the output's codes (at most its levels n: 255, 63
+   or 31); tests/test_lean.c checks both. sRGB texels or output, and a pixel with a tap
+   beyond a border edge, keep the float blend.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -1661,6 +1672,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__lean_mask ANISO__ISA_NAME(aniso__lean_mask)
 #define aniso__lean_nearest_at ANISO__ISA_NAME(aniso__lean_nearest_at)
 #define aniso__lean_read ANISO__ISA_NAME(aniso__lean_read)
+#define aniso__lean_taps ANISO__ISA_NAME(aniso__lean_taps)
 #define aniso__level565 ANISO__ISA_NAME(aniso__level565)
 #define aniso__level_sides ANISO__ISA_NAME(aniso__level_sides)
 #define aniso__level_sum ANISO__ISA_NAME(aniso__level_sum)
@@ -1693,6 +1705,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__next_filter ANISO__ISA_NAME(aniso__next_filter)
 #define aniso__ones ANISO__ISA_NAME(aniso__ones)
 #define aniso__or ANISO__ISA_NAME(aniso__or)
+#define aniso__pack565 ANISO__ISA_NAME(aniso__pack565)
 #define aniso__pack_order ANISO__ISA_NAME(aniso__pack_order)
 #define aniso__params ANISO__ISA_NAME(aniso__params)
 #define aniso__params_from ANISO__ISA_NAME(aniso__params_from)
@@ -5400,31 +5413,38 @@ ANISO__INLINE int aniso__lean_mask(int n, aniso_wrap mode) {
   return mode == ANISO_WRAP_REPEAT && (n & (n - 1)) == 0 ? n - 1 : -1;
 }
 
-/* Bilinear of level L at (u, v) for the lean path: where both sides are masks (the same
-   texels and weights as the reduction to the period), the taps straight from the
-   coordinates; other sizes and wraps, and coordinates 2^22 texels out or more, through
-   aniso__bilinear (a call: the wraps' code once). */
-ANISO__INLINE aniso__v4 aniso__lean_bilinear(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
-                                            aniso__real u, aniso__real v) {
+/* The taps of bilinear on level L at (u, v) for the lean path where both sides are masks
+   (the same texels and weights as the reduction to the period), straight from the
+   coordinates; returns 0 where they are not, or the coordinates lie 2^22 texels out or more. */
+ANISO__INLINE int aniso__lean_taps(const aniso__level *L, int mask_w, int mask_h, aniso__real u, aniso__real v,
+                                   aniso__texel_quad *k) {
   const aniso__real far = ANISO__R(4194304.0);
   aniso__real s = u * (aniso__real)L->w - ANISO__R(0.5), r = v * (aniso__real)L->h - ANISO__R(0.5);
   size_t w = (size_t)L->w;
-  aniso__texel_quad k;
   int i0, j0, i1, j1;
-  if ((mask_w | mask_h) < 0 || !(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return aniso__bilinear(L, p, u, v);
+  if ((mask_w | mask_h) < 0 || !(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return 0;
   i0 = aniso__ifloor(s);
   j0 = aniso__ifloor(r);
-  k.a = (float)(s - (aniso__real)i0);
-  k.b = (float)(r - (aniso__real)j0);
+  k->a = (float)(s - (aniso__real)i0);
+  k->b = (float)(r - (aniso__real)j0);
   i1 = (i0 + 1) & mask_w;
   j1 = (j0 + 1) & mask_h;
   i0 &= mask_w;
   j0 &= mask_h;
-  k.border = 0u;
-  k.at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
-  k.at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
-  k.at[2] = ((size_t)j1 * w + (size_t)i0) * 4;
-  k.at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
+  k->border = 0u;
+  k->at[0] = ((size_t)j0 * w + (size_t)i0) * 4;
+  k->at[1] = ((size_t)j0 * w + (size_t)i1) * 4;
+  k->at[2] = ((size_t)j1 * w + (size_t)i0) * 4;
+  k->at[3] = ((size_t)j1 * w + (size_t)i1) * 4;
+  return 1;
+}
+
+/* Bilinear of level L at (u, v) for the lean path: by aniso__lean_taps, else through
+   aniso__bilinear (a call: the wraps' code once). */
+ANISO__INLINE aniso__v4 aniso__lean_bilinear(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
+                                            aniso__real u, aniso__real v) {
+  aniso__texel_quad k;
+  if (!aniso__lean_taps(L, mask_w, mask_h, u, v, &k)) return aniso__bilinear(L, p, u, v);
   return aniso__bilinear_value(L, &k);
 }
 
@@ -7486,13 +7506,18 @@ ANISO__INLINE unsigned aniso__code565(float x, int srgb, int n) {
   k = x > 0.0f && x < 1.0f ? (int)(x * (float)n + 0.4f) : 0;
   return aniso__level565(x, k, n == 31 ? aniso__linear_level5 : aniso__linear_level6, n);
 }
+/* An RGB565 value of its codes, its bytes swapped where flags ask. */
+ANISO__INLINE unsigned short aniso__pack565(unsigned r, unsigned g, unsigned b, int flags) {
+  unsigned v = r << 11 | g << 5 | b;
+  if (flags & ANISO_RGB565_SWAP) v = (v >> 8 | v << 8) & 0xffffu;
+  return (unsigned short)v;
+}
+
 /* One pixel's RGB565 value from linear r. */
 ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
   int srgb = flags & ANISO_RGB565_SRGB;
-  unsigned v =
-      aniso__code565(r[0], srgb, 31) << 11 | aniso__code565(r[1], srgb, 63) << 5 | aniso__code565(r[2], srgb, 31);
-  if (flags & ANISO_RGB565_SWAP) v = (v >> 8 | v << 8) & 0xffffu;
-  return (unsigned short)v;
+  return aniso__pack565(aniso__code565(r[0], srgb, 31), aniso__code565(r[1], srgb, 63), aniso__code565(r[2], srgb, 31),
+                        flags);
 }
 
 /* The span's encoders, ANISO__ENCODE_GROUP pixels of linear floats at a time (rgba: four
@@ -7743,12 +7768,177 @@ ANISO__INLINE int aniso__copies_texels(const aniso_texture *t, const float *thre
   return t->storage == ANISO_STORAGE_RGBA8 && !threshold == !t->srgb;
 }
 
-/* NEAREST straight to bytes or RGB565 (the scalar and float-only builds' spans without a
-   mag filter or a huge border): each texel is encoded as it is read, or copied where
-   aniso__copies_texels, with no chunk of floats between; the same values as through them. */
-ANISO__PRIVATE void aniso__nearest_encoded(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                           int n, const float *threshold, int flags, unsigned char *out_8,
-                                           unsigned short *out_565) {
+/* Whether BILINEAR blends a packed texture's codes in integers (aniso__blend_codes): linear
+   RGBA8 or RGB565 texels into a linear output, bytes or RGB565. */
+ANISO__INLINE int aniso__blends_codes(const aniso_texture *t, const float *threshold) {
+  return !threshold && !t->srgb && (t->storage == ANISO_STORAGE_RGBA8 || t->storage == ANISO_STORAGE_RGB565);
+}
+
+/* BILINEAR's weights in fixed point, ANISO__SUBTEXEL_BITS bits (9 to 12: see
+   aniso__code_of_sum; THE LEAN PATH at the top). */
+#define ANISO__SUBTEXEL_BITS 12
+#define ANISO__SUBTEXEL_ONE (1u << ANISO__SUBTEXEL_BITS)
+ANISO__INLINE unsigned aniso__subtexel(float f) { /* f in [0, 1], rounded; NaN to 0 */
+  return f > 0.0f ? f < 1.0f ? (unsigned)(f * (float)ANISO__SUBTEXEL_ONE + 0.5f) : ANISO__SUBTEXEL_ONE : 0u;
+}
+
+/* The code of n_out levels of sum, codes of n_in levels weighed in units of 2^-2B (B the
+   sub-texel bits; 255 2^2B + 2^(2B-1) fits 32 bits): round(n_out sum / (n_in 2^2B)); where
+   the levels differ, through sum in units of 2^-16 (n_out times it below 2^30). */
+ANISO__INLINE unsigned aniso__code_of_sum(unsigned sum, unsigned n_in, unsigned n_out) {
+  const int bits = 2 * ANISO__SUBTEXEL_BITS;
+  if (n_in == n_out) return (sum + (1u << (bits - 1))) >> bits;
+  sum = (sum + (1u << (bits - 17))) >> (bits - 16);
+  return ((n_out * sum + (n_in << 15)) >> 16) / n_in;
+}
+
+/* BILINEAR's taps for aniso__blend_codes where both sides of level 0 (w x h texels) are masks:
+   in fixed point, s and r rounded to ANISO__SUBTEXEL_BITS bits of a texel (exactly where |s|
+   and |r| are below 2^23 of them: else 0, for aniso__lean_taps), the texel numbers at
+   (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. The
+   texel numbers go through unsigned, 2^(32 - bits) more where negative: a multiple of the
+   period. */
+typedef struct aniso__fixed_level {
+  aniso__real w, h; /* the sides times ANISO__SUBTEXEL_ONE */
+  size_t row;       /* texels a row */
+  unsigned mask_w, mask_h;
+} aniso__fixed_level;
+ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, aniso__real v, size_t at[4],
+                                    unsigned *a, unsigned *b) {
+  const aniso__real half = (aniso__real)(ANISO__SUBTEXEL_ONE / 2), far = ANISO__R(8388608.0);
+  aniso__real s = u * F->w - half, r = v * F->h - half; /* (u w - 1/2) one, exactly */
+  unsigned S, R, i0, j0, i1, j1;
+  if (!(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return 0;
+  S = (unsigned)aniso__ifloor(s + ANISO__R(0.5));
+  R = (unsigned)aniso__ifloor(r + ANISO__R(0.5));
+  *a = S & (ANISO__SUBTEXEL_ONE - 1u);
+  *b = R & (ANISO__SUBTEXEL_ONE - 1u);
+  i0 = S >> ANISO__SUBTEXEL_BITS;
+  j0 = R >> ANISO__SUBTEXEL_BITS;
+  i1 = (i0 + 1u) & F->mask_w;
+  j1 = (j0 + 1u) & F->mask_h;
+  i0 &= F->mask_w;
+  j0 &= F->mask_h;
+  at[0] = (size_t)j0 * F->row + (size_t)i0;
+  at[1] = (size_t)j0 * F->row + (size_t)i1;
+  at[2] = (size_t)j1 * F->row + (size_t)i0;
+  at[3] = (size_t)j1 * F->row + (size_t)i1;
+  return 1;
+}
+
+/* Texel number at of an RGB565 or RGBA8 level weighed w into each channel's sum. */
+ANISO__INLINE void aniso__weigh565(const unsigned short *q, size_t at, unsigned w, unsigned sum[4]) {
+  unsigned v = q[at];
+  sum[0] += w * (v >> 11);
+  sum[1] += w * (v >> 5 & 63u);
+  sum[2] += w * (v & 31u);
+}
+ANISO__INLINE void aniso__weigh8(const unsigned char *q, size_t at, unsigned w, unsigned sum[4]) {
+  q += 4 * at;
+  sum[0] += w * q[0];
+  sum[1] += w * q[1];
+  sum[2] += w * q[2];
+  sum[3] += w * q[3];
+}
+
+/* The output codes of the channels' sums (aniso__code_of_sum; colour codes of n_rb, n_g and
+   n_rb levels, alpha's of 255, or none where alpha is 0: alpha 1), into pixel x of out_565 (an
+   RGB565 value, flags' swap) where not NULL, else of out_8. */
+ANISO__INLINE void aniso__sums_out(const unsigned sum[4], unsigned n_rb, unsigned n_g, int alpha, int flags,
+                                   unsigned char *out_8, unsigned short *out_565, int x) {
+  if (out_565) {
+    out_565[x] = aniso__pack565(aniso__code_of_sum(sum[0], n_rb, 31u), aniso__code_of_sum(sum[1], n_g, 63u),
+                                aniso__code_of_sum(sum[2], n_rb, 31u), flags);
+    return;
+  }
+  out_8 += 4 * x;
+  out_8[0] = (unsigned char)aniso__code_of_sum(sum[0], n_rb, 255u);
+  out_8[1] = (unsigned char)aniso__code_of_sum(sum[1], n_g, 255u);
+  out_8[2] = (unsigned char)aniso__code_of_sum(sum[2], n_rb, 255u);
+  out_8[3] = (unsigned char)(alpha ? aniso__code_of_sum(sum[3], 255u, 255u) : 255u);
+}
+
+/* BILINEAR of a linear packed level's codes into a linear pixel (aniso__blends_codes), in
+   integers: the texel numbers at (none beyond a border edge) with weights a and b of the
+   second column and row in sub-texel units, each channel's codes weighed, then its output
+   code (aniso__sums_out). */
+ANISO__INLINE void aniso__blend_codes(const aniso__level *L, const size_t at[4], unsigned a, unsigned b, int flags,
+                                      unsigned char *out_8, unsigned short *out_565, int x) {
+  const unsigned one = ANISO__SUBTEXEL_ONE, w0 = (one - a) * (one - b), w1 = a * (one - b), w2 = (one - a) * b;
+  const unsigned w3 = a * b;
+  unsigned sum[4] = {0u, 0u, 0u, 0u};
+  if (L->rgb565) {
+    const unsigned short *q = (const unsigned short *)L->packed;
+    aniso__weigh565(q, at[0], w0, sum);
+    aniso__weigh565(q, at[1], w1, sum);
+    aniso__weigh565(q, at[2], w2, sum);
+    aniso__weigh565(q, at[3], w3, sum);
+    aniso__sums_out(sum, 31u, 63u, 0, flags, out_8, out_565, x);
+  } else {
+    const unsigned char *q = (const unsigned char *)L->packed;
+    aniso__weigh8(q, at[0], w0, sum);
+    aniso__weigh8(q, at[1], w1, sum);
+    aniso__weigh8(q, at[2], w2, sum);
+    aniso__weigh8(q, at[3], w3, sum);
+    aniso__sums_out(sum, 255u, 255u, 1, flags, out_8, out_565, x);
+  }
+}
+
+/* The taps of bilinear at (u, v) on level L, every wrap (a call: the wraps' code once). */
+ANISO__PRIVATE void aniso__wrapped_taps(const aniso__level *L, const aniso__params *p, aniso__real u, aniso__real v,
+                                        aniso__texel_quad *k) {
+  aniso__bilinear_taps(L, p, aniso__texel_centre_inline(u, L->w, p->wrap_u, 1.0),
+                       aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0), k);
+}
+
+/* BILINEAR's part of aniso__lean_encoded, at the coordinates to of the pixels done: the
+   codes blended (aniso__blend_codes), the taps in fixed point where both sides are masks;
+   where a tap lies beyond a border edge, blended in floats and encoded. Out of line, so that
+   NEAREST's loop keeps the registers of its own. */
+ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const aniso__params *p,
+                                                const aniso__lean_at *to, aniso__pixels done, int n,
+                                                const float *threshold, int flags, unsigned char *out_8,
+                                                unsigned short *out_565) {
+  const aniso__real *const u = to->u, *const v = to->v;
+  const aniso__level *L = &t->level[0];
+  int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
+  aniso__fixed_level F;
+  F.w = (aniso__real)L->w * (aniso__real)ANISO__SUBTEXEL_ONE;
+  F.h = (aniso__real)L->h * (aniso__real)ANISO__SUBTEXEL_ONE;
+  F.row = (size_t)L->w;
+  F.mask_w = (unsigned)mask_w;
+  F.mask_h = (unsigned)mask_h;
+  for (k = 0; k < n; k++) {
+    aniso__texel_quad q;
+    size_t at[4];
+    unsigned a, b;
+    float c[4];
+    int i;
+    if (!((done >> k) & 1u)) continue;
+    if ((mask_w | mask_h) >= 0 && aniso__fixed_taps(&F, u[k], v[k], at, &a, &b)) {
+      aniso__blend_codes(L, at, a, b, flags, out_8, out_565, k);
+      continue;
+    }
+    if (!aniso__lean_taps(L, mask_w, mask_h, u[k], v[k], &q)) aniso__wrapped_taps(L, p, u[k], v[k], &q);
+    if (!q.border) {
+      for (i = 0; i < 4; i++) at[i] = q.at[i] / 4;
+      aniso__blend_codes(L, at, aniso__subtexel(q.a), aniso__subtexel(q.b), flags, out_8, out_565, k);
+      continue;
+    }
+    aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
+    if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
+    else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
+  }
+}
+
+/* NEAREST and BILINEAR straight to bytes or RGB565 (the scalar and float-only builds' spans
+   without a mag filter or a huge border; BILINEAR where aniso__blends_codes), with no chunk
+   of floats between: NEAREST encodes each texel as it is read, or copies it where
+   aniso__copies_texels (the same values as through the floats); BILINEAR through
+   aniso__bilinear_encoded. */
+ANISO__PRIVATE void aniso__lean_encoded(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                        int n, const float *threshold, int flags, unsigned char *out_8,
+                                        unsigned short *out_565) {
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
@@ -7760,6 +7950,10 @@ ANISO__PRIVATE void aniso__nearest_encoded(const aniso_texture *t, const aniso__
   to.level = NULL;
   to.frac = NULL;
   done = aniso__lean_coords(t, p, src, n, NULL, &to);
+  if (p->filter == ANISO_FILTER_BILINEAR) {
+    aniso__bilinear_encoded(t, p, &to, done, n, threshold, flags, out_8, out_565);
+    return;
+  }
   for (k = 0; k < n; k++) {
     size_t at;
     float c[4];
@@ -8022,9 +8216,11 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
-    if (!out->f && p.filter == ANISO_FILTER_NEAREST && p.mag == p.filter && !p.huge_border) {
-      aniso__nearest_encoded(t, &p, &src, n, threshold, out->flags, out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL,
-                             out->rgb565 ? out->rgb565 + (x - x0) : NULL);
+    if ((p.filter == ANISO_FILTER_NEAREST ||
+         (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold))) &&
+        !out->f && p.mag == p.filter && !p.huge_border) { /* the filter first: the others' one test */
+      aniso__lean_encoded(t, &p, &src, n, threshold, out->flags, out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL,
+                          out->rgb565 ? out->rgb565 + (x - x0) : NULL);
       continue;
     }
 #endif
