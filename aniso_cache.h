@@ -7936,9 +7936,14 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
    of floats between: NEAREST encodes each texel as it is read, or copies it where
    aniso__copies_texels (the same values as through the floats); BILINEAR through
    aniso__bilinear_encoded. */
-ANISO__PRIVATE void aniso__lean_encoded(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                        int n, const float *threshold, int flags, unsigned char *out_8,
-                                        unsigned short *out_565) {
+#if defined(ANISO_FLOAT_ONLY_ACTIVE) /* out of line there: its arrays off the other filters' 4 KB of stack */
+#define ANISO__LEAN_ENCODED ANISO__OUT_OF_LINE
+#else
+#define ANISO__LEAN_ENCODED ANISO__PRIVATE
+#endif
+ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                             int n, const float *threshold, int flags, unsigned char *out_8,
+                                             unsigned short *out_565) {
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;

@@ -340,6 +340,10 @@ static void measure_stack(const aniso_texture *tex) {
   }
   printf("stack: at most %lu bytes (aniso_shade_span_rgba8), %lu (aniso_shade_span)\n", (unsigned long)most8,
          (unsigned long)mostf);
+#if defined(ANISO_FLOAT_ONLY_ACTIVE) /* the header's FLOAT-ONLY bound */
+  CHECK_MSG(most8 <= 4096 && mostf <= 4096, "a float-only span call keeps %lu bytes of stack, the header says under 4 KB",
+            (unsigned long)(most8 > mostf ? most8 : mostf));
+#endif
   aniso_cache_free(&cache);
 }
 
