@@ -85,11 +85,14 @@
                          storage (_mips_as_with), texels read in place
                          (aniso_texture_view_mips_with), aniso_texture_free
      filters             aniso_sampler_default, aniso_sample. The implementation: the vector
-                         layer (aniso_simd_name), texels and wraps, the footprint, a
-                         chunk's coordinates and footprints, the level of detail, then
-                         a section per filter family (NEAREST to TRILINEAR, the probes,
-                         EWA), each its scalar code first, its lane kernels after it
+                         layer (aniso_simd_name), the cache's kernels in lanes, texels and
+                         wraps, the footprint, a chunk's coordinates and footprints, the
+                         level of detail, then a section per filter family (NEAREST to
+                         TRILINEAR, the probes, EWA), each its scalar code first, its lane
+                         kernels after it
      outputs             a chunk's linear floats to RGBA8 (sRGB or linear) and RGB565
+     the lean path       the scalar builds' NEAREST, BILINEAR and TRILINEAR from the
+                         coordinates alone, BILINEAR's integer blends straight to the codes
      spans               aniso_shade_span, _rgba8, _rgb565 (what a rasterizer
                          calls per scanline: coordinates, ellipses and filtering),
                          aniso_sample_n (the caller's coordinates and ellipses)
@@ -3586,6 +3589,139 @@ ANISO__INLINE aniso__vd aniso__vd_period(aniso__vd x, aniso_wrap mode) {
 
 #endif
 
+/* ---- the cache's kernels in lanes (SIMD builds' aniso__span_f and aniso__span_d) ------------- */
+#if defined(ANISO__SIMD)
+
+/* Line l at columns j, j + 1, ... of a group, and those columns, as the precision's lanes: in double (the
+   kernels' Dn), for the float kernels rounded as aniso__line_at_f's value is. */
+ANISO__INLINE aniso__vd aniso__line_group_d(const aniso__line_d *l, int j) {
+  aniso__vd at = aniso__vd_add(aniso__vd_iota(), aniso__vd_set1((double)j));
+  return aniso__vd_add(aniso__vd_set1(l->at0), aniso__vd_mul(aniso__vd_set1(l->step), at));
+}
+ANISO__INLINE aniso__vf aniso__line_group_f(const aniso__line_d *l, int j) {
+  return aniso__vf_of_vd(aniso__line_group_d(l, j), aniso__line_group_d(l, j + ANISO__VD));
+}
+ANISO__INLINE aniso__vd aniso__columns_group_d(int j) {
+  return aniso__vd_add(aniso__vd_iota(), aniso__vd_set1((double)j));
+}
+ANISO__INLINE aniso__vf aniso__columns_group_f(int j) {
+  return aniso__vi_float(aniso__vi_add(aniso__vi_iota(), aniso__vi_set1(j)));
+}
+
+/* ANISO__DEFINE_KERNELS's kernels for one precision T on its lanes V (vf or vd, masks M, LANES wide): the same
+   operations in the same order, so the same values bit for bit (unless the compiler contracts a * b + c), whole
+   groups at a time, so that no build depends on the compiler vectorizing the scalar loops (gcc's -O2 does not);
+   ANISO_CACHE_ELLIPSE's copy and the pixels past the last whole group by the scalar kernels. Each method's
+   kernel returns how many pixels it wrote. */
+#define ANISO__DEFINE_LANE_KERNELS(T, E, SUF, V, M, LANES, TMAX)                                                       \
+  ANISO__INLINE void aniso__lane_store_##SUF(E *o, aniso__##V dn, aniso__##V A, aniso__##V B, aniso__##V C,            \
+                                            aniso__##V F) {                                                            \
+    const aniso__##V zero = aniso__##V##_set1((T)0);                                                                   \
+    aniso__##M ok = aniso__##M##_and(aniso__##V##_gt(dn, zero), aniso__##V##_gt(F, zero));                             \
+    ok = aniso__##M##_and(ok, aniso__##V##_gt(aniso__##V##_set1(TMAX), aniso__##V##_add(aniso__##V##_add(A, C), F)));  \
+    aniso__##V##_store4((T *)(void *)o, aniso__##V##_select(ok, A, zero), aniso__##V##_select(ok, B, zero),            \
+                        aniso__##V##_select(ok, C, zero), aniso__##V##_select(ok, F, zero));                           \
+  }                                                                                                                    \
+  ANISO__INLINE void aniso__lane_from_derivatives_##SUF(E *o, aniso__##V dn, aniso__##V ux, aniso__##V vx,             \
+                                                       aniso__##V uy, aniso__##V vy, aniso__##V q) {                   \
+    aniso__##V A = aniso__##V##_add(aniso__##V##_mul(vx, vx), aniso__##V##_mul(vy, vy));                               \
+    aniso__##V B = aniso__##V##_add(aniso__##V##_mul(ux, vx), aniso__##V##_mul(uy, vy));                               \
+    aniso__##V C = aniso__##V##_add(aniso__##V##_mul(ux, ux), aniso__##V##_mul(uy, uy));                               \
+    aniso__lane_store_##SUF(o, dn, A, aniso__##V##_mul(aniso__##V##_set1((T)-2), B), C, aniso__##V##_mul(q, q));       \
+  }                                                                                                                    \
+  ANISO__INLINE void aniso__lane_from_numerators_##SUF(E *o, aniso__##V dn, aniso__##V n1, aniso__##V n2,              \
+                                                      aniso__##V n3, aniso__##V n4, aniso__##V det) {                  \
+    aniso__##V t = aniso__##V##_div(aniso__##V##_set1((T)1), dn), t2 = aniso__##V##_mul(t, t);                         \
+    aniso__lane_from_derivatives_##SUF(o, dn, aniso__##V##_mul(n1, t2), aniso__##V##_mul(n2, t2),                      \
+                                       aniso__##V##_mul(n3, t2), aniso__##V##_mul(n4, t2),                             \
+                                       aniso__##V##_mul(aniso__##V##_mul(det, t2), t));                                \
+  }                                                                                                                    \
+  static int aniso__lane_classic_##SUF(const aniso__row_##SUF *r, int col, int n, E *out) {                            \
+    const T *m = r->classic;                                                                                           \
+    const aniso__##V a = aniso__##V##_set1(m[0]), b = aniso__##V##_set1(m[1]), d = aniso__##V##_set1(m[3]);            \
+    const aniso__##V e = aniso__##V##_set1(m[4]), g = aniso__##V##_set1(m[6]), h = aniso__##V##_set1(m[7]);            \
+    const aniso__##V det = aniso__##V##_set1(r->classic_det);                                                          \
+    int j;                                                                                                             \
+    for (j = 0; j + LANES <= n; j += LANES) {                                                                          \
+      aniso__##V dn = aniso__line_group_##SUF(&r->dm, col + j);                                                        \
+      aniso__##V u = aniso__##V##_div(aniso__line_group_##SUF(&r->nu, col + j), dn);                                   \
+      aniso__##V v = aniso__##V##_div(aniso__line_group_##SUF(&r->nv, col + j), dn);                                   \
+      aniso__lane_from_derivatives_##SUF(                                                                              \
+          out + j, dn, aniso__##V##_div(aniso__##V##_sub(a, aniso__##V##_mul(g, u)), dn),                              \
+          aniso__##V##_div(aniso__##V##_sub(d, aniso__##V##_mul(g, v)), dn),                                           \
+          aniso__##V##_div(aniso__##V##_sub(b, aniso__##V##_mul(h, u)), dn),                                           \
+          aniso__##V##_div(aniso__##V##_sub(e, aniso__##V##_mul(h, v)), dn),                                           \
+          aniso__##V##_div(det, aniso__##V##_mul(aniso__##V##_mul(dn, dn), dn)));                                      \
+    }                                                                                                                  \
+    return j;                                                                                                          \
+  }                                                                                                                    \
+  static int aniso__lane_accelerated_##SUF(const aniso__row_##SUF *r, int col, int n, E *out) {                        \
+    const aniso__##V n1 = aniso__##V##_set1(r->n1), n2 = aniso__##V##_set1(r->n2), det = aniso__##V##_set1(r->det);    \
+    const aniso__##V n3_0 = aniso__##V##_set1(r->n3_0), n3_x = aniso__##V##_set1(r->n3_x);                             \
+    const aniso__##V n4_0 = aniso__##V##_set1(r->n4_0), n4_x = aniso__##V##_set1(r->n4_x);                             \
+    int j;                                                                                                             \
+    for (j = 0; j + LANES <= n; j += LANES) {                                                                          \
+      aniso__##V x = aniso__columns_group_##SUF(col + j);                                                              \
+      aniso__lane_from_numerators_##SUF(out + j, aniso__line_group_##SUF(&r->dn, col + j), n1, n2,                     \
+                                        aniso__##V##_add(n3_0, aniso__##V##_mul(n3_x, x)),                             \
+                                        aniso__##V##_add(n4_0, aniso__##V##_mul(n4_x, x)), det);                       \
+    }                                                                                                                  \
+    return j;                                                                                                          \
+  }                                                                                                                    \
+  static int aniso__lane_numerators_##SUF(const aniso_cache *c, const aniso__row_##SUF *r, int row, int col, int n,    \
+                                         E *out) {                                                                     \
+    const T *rows = (const T *)c->memory, *cols = rows + 2 * c->h;                                                     \
+    const T *n3 = cols + col, *n4 = cols + c->w + col;                                                                 \
+    const T *dn = aniso__kept[c->method][2] ? cols + 2 * c->w + (size_t)row * (size_t)c->w + col : NULL;               \
+    const aniso__##V n1 = aniso__##V##_set1(rows[row]), n2 = aniso__##V##_set1(rows[c->h + row]);                      \
+    const aniso__##V det = aniso__##V##_set1(r->det);                                                                  \
+    int j;                                                                                                             \
+    for (j = 0; j + LANES <= n; j += LANES) /* method 3 with Dn cached per pixel */                                    \
+      aniso__lane_from_numerators_##SUF(out + j,                                                                       \
+                                        dn ? aniso__##V##_load(dn + j) : aniso__line_group_##SUF(&r->dn, col + j),     \
+                                        n1, n2, aniso__##V##_load(n3 + j), aniso__##V##_load(n4 + j), det);            \
+    return j;                                                                                                          \
+  }                                                                                                                    \
+  static int aniso__lane_separable_##SUF(const aniso_cache *c, const aniso__row_##SUF *r, int row, int col, int n,     \
+                                        E *out) {                                                                      \
+    const T *rows = (const T *)c->memory, *cols = rows + 3 * c->h;                                                     \
+    const T *cA = cols + col, *cB = cols + c->w + col, *cC = cols + 2 * c->w + col;                                    \
+    const aniso__##V rA = aniso__##V##_set1(rows[row]), rB = aniso__##V##_set1(rows[c->h + row]);                      \
+    const aniso__##V rC = aniso__##V##_set1(rows[2 * c->h + row]), det = aniso__##V##_set1(r->det);                    \
+    const aniso__##V one = aniso__##V##_set1((T)1);                                                                    \
+    int j;                                                                                                             \
+    for (j = 0; j + LANES <= n; j += LANES) {                                                                          \
+      aniso__##V dn = aniso__line_group_##SUF(&r->dn, col + j), t = aniso__##V##_div(one, dn);                         \
+      aniso__##V t2 = aniso__##V##_mul(t, t), t4 = aniso__##V##_mul(t2, t2);                                           \
+      aniso__##V q = aniso__##V##_mul(aniso__##V##_mul(det, t2), t);                                                   \
+      aniso__lane_store_##SUF(out + j, dn, aniso__##V##_mul(aniso__##V##_add(rA, aniso__##V##_load(cA + j)), t4),      \
+                              aniso__##V##_mul(aniso__##V##_add(rB, aniso__##V##_load(cB + j)), t4),                   \
+                              aniso__##V##_mul(aniso__##V##_add(rC, aniso__##V##_load(cC + j)), t4),                   \
+                              aniso__##V##_mul(q, q));                                                                 \
+    }                                                                                                                  \
+    return j;                                                                                                          \
+  }                                                                                                                    \
+  static void aniso__span_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {                               \
+    aniso__row_##SUF r;                                                                                                \
+    int done = 0;                                                                                                      \
+    ANISO_ASSERT(row >= 0 && row < c->h && col >= 0 && n >= 0 && col <= c->w - n);                                     \
+    if (c->method != ANISO_CACHE_ELLIPSE) {                                                                            \
+      aniso__row_of_##SUF(c, row, c->method == ANISO_CLASSIC, &r);                                                     \
+      switch (c->method) {                                                                                             \
+        case ANISO_CLASSIC: done = aniso__lane_classic_##SUF(&r, col, n, out); break;                                  \
+        case ANISO_ACCELERATED: done = aniso__lane_accelerated_##SUF(&r, col, n, out); break;                          \
+        case ANISO_CACHE_NUMERATORS:                                                                                   \
+        case ANISO_CACHE_NUMERATORS_DENOMINATORS: done = aniso__lane_numerators_##SUF(c, &r, row, col, n, out); break; \
+        default: done = aniso__lane_separable_##SUF(c, &r, row, col, n, out); break;                                   \
+      }                                                                                                                \
+    }                                                                                                                  \
+    if (done < n) aniso__span_scalar_##SUF(c, row, col + done, n - done, out + done);                                  \
+  }
+
+ANISO__DEFINE_LANE_KERNELS(float, aniso_ellipse, f, vf, mf, ANISO__VF, FLT_MAX)
+ANISO__DEFINE_LANE_KERNELS(double, aniso_ellipse_d, d, vd, md, ANISO__VD, DBL_MAX)
+#endif
+
 /* ---- texture and pyramid --------------------------------------------------------------------- */
 #if !defined(ANISO__PASS) /* once: textures are the same for every instruction set */
 
@@ -4636,137 +4772,6 @@ ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const anis
 }
 
 #if defined(ANISO__SIMD)
-/* ---- the cache's kernels in lanes (SIMD builds' aniso__span_f and aniso__span_d) ---- */
-
-/* Line l at columns j, j + 1, ... of a group, and those columns, as the precision's lanes: in double (the
-   kernels' Dn), for the float kernels rounded as aniso__line_at_f's value is. */
-ANISO__INLINE aniso__vd aniso__line_group_d(const aniso__line_d *l, int j) {
-  aniso__vd at = aniso__vd_add(aniso__vd_iota(), aniso__vd_set1((double)j));
-  return aniso__vd_add(aniso__vd_set1(l->at0), aniso__vd_mul(aniso__vd_set1(l->step), at));
-}
-ANISO__INLINE aniso__vf aniso__line_group_f(const aniso__line_d *l, int j) {
-  return aniso__vf_of_vd(aniso__line_group_d(l, j), aniso__line_group_d(l, j + ANISO__VD));
-}
-ANISO__INLINE aniso__vd aniso__columns_group_d(int j) {
-  return aniso__vd_add(aniso__vd_iota(), aniso__vd_set1((double)j));
-}
-ANISO__INLINE aniso__vf aniso__columns_group_f(int j) {
-  return aniso__vi_float(aniso__vi_add(aniso__vi_iota(), aniso__vi_set1(j)));
-}
-
-/* ANISO__DEFINE_KERNELS's kernels for one precision T on its lanes V (vf or vd, masks M, LANES wide): the same
-   operations in the same order, so the same values bit for bit (unless the compiler contracts a * b + c), whole
-   groups at a time, so that no build depends on the compiler vectorizing the scalar loops (gcc's -O2 does not);
-   ANISO_CACHE_ELLIPSE's copy and the pixels past the last whole group by the scalar kernels. Each method's
-   kernel returns how many pixels it wrote. */
-#define ANISO__DEFINE_LANE_KERNELS(T, E, SUF, V, M, LANES, TMAX)                                                       \
-  ANISO__INLINE void aniso__lane_store_##SUF(E *o, aniso__##V dn, aniso__##V A, aniso__##V B, aniso__##V C,            \
-                                            aniso__##V F) {                                                            \
-    const aniso__##V zero = aniso__##V##_set1((T)0);                                                                   \
-    aniso__##M ok = aniso__##M##_and(aniso__##V##_gt(dn, zero), aniso__##V##_gt(F, zero));                             \
-    ok = aniso__##M##_and(ok, aniso__##V##_gt(aniso__##V##_set1(TMAX), aniso__##V##_add(aniso__##V##_add(A, C), F)));  \
-    aniso__##V##_store4((T *)(void *)o, aniso__##V##_select(ok, A, zero), aniso__##V##_select(ok, B, zero),            \
-                        aniso__##V##_select(ok, C, zero), aniso__##V##_select(ok, F, zero));                           \
-  }                                                                                                                    \
-  ANISO__INLINE void aniso__lane_from_derivatives_##SUF(E *o, aniso__##V dn, aniso__##V ux, aniso__##V vx,             \
-                                                       aniso__##V uy, aniso__##V vy, aniso__##V q) {                   \
-    aniso__##V A = aniso__##V##_add(aniso__##V##_mul(vx, vx), aniso__##V##_mul(vy, vy));                               \
-    aniso__##V B = aniso__##V##_add(aniso__##V##_mul(ux, vx), aniso__##V##_mul(uy, vy));                               \
-    aniso__##V C = aniso__##V##_add(aniso__##V##_mul(ux, ux), aniso__##V##_mul(uy, uy));                               \
-    aniso__lane_store_##SUF(o, dn, A, aniso__##V##_mul(aniso__##V##_set1((T)-2), B), C, aniso__##V##_mul(q, q));       \
-  }                                                                                                                    \
-  ANISO__INLINE void aniso__lane_from_numerators_##SUF(E *o, aniso__##V dn, aniso__##V n1, aniso__##V n2,              \
-                                                      aniso__##V n3, aniso__##V n4, aniso__##V det) {                  \
-    aniso__##V t = aniso__##V##_div(aniso__##V##_set1((T)1), dn), t2 = aniso__##V##_mul(t, t);                         \
-    aniso__lane_from_derivatives_##SUF(o, dn, aniso__##V##_mul(n1, t2), aniso__##V##_mul(n2, t2),                      \
-                                       aniso__##V##_mul(n3, t2), aniso__##V##_mul(n4, t2),                             \
-                                       aniso__##V##_mul(aniso__##V##_mul(det, t2), t));                                \
-  }                                                                                                                    \
-  static int aniso__lane_classic_##SUF(const aniso__row_##SUF *r, int col, int n, E *out) {                            \
-    const T *m = r->classic;                                                                                           \
-    const aniso__##V a = aniso__##V##_set1(m[0]), b = aniso__##V##_set1(m[1]), d = aniso__##V##_set1(m[3]);            \
-    const aniso__##V e = aniso__##V##_set1(m[4]), g = aniso__##V##_set1(m[6]), h = aniso__##V##_set1(m[7]);            \
-    const aniso__##V det = aniso__##V##_set1(r->classic_det);                                                          \
-    int j;                                                                                                             \
-    for (j = 0; j + LANES <= n; j += LANES) {                                                                          \
-      aniso__##V dn = aniso__line_group_##SUF(&r->dm, col + j);                                                        \
-      aniso__##V u = aniso__##V##_div(aniso__line_group_##SUF(&r->nu, col + j), dn);                                   \
-      aniso__##V v = aniso__##V##_div(aniso__line_group_##SUF(&r->nv, col + j), dn);                                   \
-      aniso__lane_from_derivatives_##SUF(                                                                              \
-          out + j, dn, aniso__##V##_div(aniso__##V##_sub(a, aniso__##V##_mul(g, u)), dn),                              \
-          aniso__##V##_div(aniso__##V##_sub(d, aniso__##V##_mul(g, v)), dn),                                           \
-          aniso__##V##_div(aniso__##V##_sub(b, aniso__##V##_mul(h, u)), dn),                                           \
-          aniso__##V##_div(aniso__##V##_sub(e, aniso__##V##_mul(h, v)), dn),                                           \
-          aniso__##V##_div(det, aniso__##V##_mul(aniso__##V##_mul(dn, dn), dn)));                                      \
-    }                                                                                                                  \
-    return j;                                                                                                          \
-  }                                                                                                                    \
-  static int aniso__lane_accelerated_##SUF(const aniso__row_##SUF *r, int col, int n, E *out) {                        \
-    const aniso__##V n1 = aniso__##V##_set1(r->n1), n2 = aniso__##V##_set1(r->n2), det = aniso__##V##_set1(r->det);    \
-    const aniso__##V n3_0 = aniso__##V##_set1(r->n3_0), n3_x = aniso__##V##_set1(r->n3_x);                             \
-    const aniso__##V n4_0 = aniso__##V##_set1(r->n4_0), n4_x = aniso__##V##_set1(r->n4_x);                             \
-    int j;                                                                                                             \
-    for (j = 0; j + LANES <= n; j += LANES) {                                                                          \
-      aniso__##V x = aniso__columns_group_##SUF(col + j);                                                              \
-      aniso__lane_from_numerators_##SUF(out + j, aniso__line_group_##SUF(&r->dn, col + j), n1, n2,                     \
-                                        aniso__##V##_add(n3_0, aniso__##V##_mul(n3_x, x)),                             \
-                                        aniso__##V##_add(n4_0, aniso__##V##_mul(n4_x, x)), det);                       \
-    }                                                                                                                  \
-    return j;                                                                                                          \
-  }                                                                                                                    \
-  static int aniso__lane_numerators_##SUF(const aniso_cache *c, const aniso__row_##SUF *r, int row, int col, int n,    \
-                                         E *out) {                                                                     \
-    const T *rows = (const T *)c->memory, *cols = rows + 2 * c->h;                                                     \
-    const T *n3 = cols + col, *n4 = cols + c->w + col;                                                                 \
-    const T *dn = aniso__kept[c->method][2] ? cols + 2 * c->w + (size_t)row * (size_t)c->w + col : NULL;               \
-    const aniso__##V n1 = aniso__##V##_set1(rows[row]), n2 = aniso__##V##_set1(rows[c->h + row]);                      \
-    const aniso__##V det = aniso__##V##_set1(r->det);                                                                  \
-    int j;                                                                                                             \
-    for (j = 0; j + LANES <= n; j += LANES) /* method 3 with Dn cached per pixel */                                    \
-      aniso__lane_from_numerators_##SUF(out + j,                                                                       \
-                                        dn ? aniso__##V##_load(dn + j) : aniso__line_group_##SUF(&r->dn, col + j),     \
-                                        n1, n2, aniso__##V##_load(n3 + j), aniso__##V##_load(n4 + j), det);            \
-    return j;                                                                                                          \
-  }                                                                                                                    \
-  static int aniso__lane_separable_##SUF(const aniso_cache *c, const aniso__row_##SUF *r, int row, int col, int n,     \
-                                        E *out) {                                                                      \
-    const T *rows = (const T *)c->memory, *cols = rows + 3 * c->h;                                                     \
-    const T *cA = cols + col, *cB = cols + c->w + col, *cC = cols + 2 * c->w + col;                                    \
-    const aniso__##V rA = aniso__##V##_set1(rows[row]), rB = aniso__##V##_set1(rows[c->h + row]);                      \
-    const aniso__##V rC = aniso__##V##_set1(rows[2 * c->h + row]), det = aniso__##V##_set1(r->det);                    \
-    const aniso__##V one = aniso__##V##_set1((T)1);                                                                    \
-    int j;                                                                                                             \
-    for (j = 0; j + LANES <= n; j += LANES) {                                                                          \
-      aniso__##V dn = aniso__line_group_##SUF(&r->dn, col + j), t = aniso__##V##_div(one, dn);                         \
-      aniso__##V t2 = aniso__##V##_mul(t, t), t4 = aniso__##V##_mul(t2, t2);                                           \
-      aniso__##V q = aniso__##V##_mul(aniso__##V##_mul(det, t2), t);                                                   \
-      aniso__lane_store_##SUF(out + j, dn, aniso__##V##_mul(aniso__##V##_add(rA, aniso__##V##_load(cA + j)), t4),      \
-                              aniso__##V##_mul(aniso__##V##_add(rB, aniso__##V##_load(cB + j)), t4),                   \
-                              aniso__##V##_mul(aniso__##V##_add(rC, aniso__##V##_load(cC + j)), t4),                   \
-                              aniso__##V##_mul(q, q));                                                                 \
-    }                                                                                                                  \
-    return j;                                                                                                          \
-  }                                                                                                                    \
-  static void aniso__span_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {                               \
-    aniso__row_##SUF r;                                                                                                \
-    int done = 0;                                                                                                      \
-    ANISO_ASSERT(row >= 0 && row < c->h && col >= 0 && n >= 0 && col <= c->w - n);                                     \
-    if (c->method != ANISO_CACHE_ELLIPSE) {                                                                            \
-      aniso__row_of_##SUF(c, row, c->method == ANISO_CLASSIC, &r);                                                     \
-      switch (c->method) {                                                                                             \
-        case ANISO_CLASSIC: done = aniso__lane_classic_##SUF(&r, col, n, out); break;                                  \
-        case ANISO_ACCELERATED: done = aniso__lane_accelerated_##SUF(&r, col, n, out); break;                          \
-        case ANISO_CACHE_NUMERATORS:                                                                                   \
-        case ANISO_CACHE_NUMERATORS_DENOMINATORS: done = aniso__lane_numerators_##SUF(c, &r, row, col, n, out); break; \
-        default: done = aniso__lane_separable_##SUF(c, &r, row, col, n, out); break;                                   \
-      }                                                                                                                \
-    }                                                                                                                  \
-    if (done < n) aniso__span_scalar_##SUF(c, row, col + done, n - done, out + done);                                  \
-  }
-
-ANISO__DEFINE_LANE_KERNELS(float, aniso_ellipse, f, vf, mf, ANISO__VF, FLT_MAX)
-ANISO__DEFINE_LANE_KERNELS(double, aniso_ellipse_d, d, vd, md, ANISO__VD, DBL_MAX)
-
 /* A chunk's ellipses from its cache, as aniso_cache_ellipse_span gives them: a float cache's straight from this
    pass's kernels. The chunk lies inside the cache. */
 ANISO__PRIVATE void aniso__chunk_ellipses(const aniso_cache *c, int y, int x, int n, aniso_ellipse *out) {
@@ -7632,7 +7637,7 @@ ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned s
 }
 #endif
 
-/* ---- spans ----------------------------------------------------------------------------------- */
+/* ---- the lean path: NEAREST, BILINEAR and TRILINEAR from the coordinates (scalar builds) ----- */
 
 /* Where the lean path's coordinates of a chunk's pixels go: u and v, and TRILINEAR's
    levels and their weights where level is not NULL. */
@@ -7975,6 +7980,8 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
   }
 }
 #endif
+
+/* ---- spans ----------------------------------------------------------------------------------- */
 
 #if defined(ANISO__SIMD)
 /* aniso__filter_chunk in SIMD builds, two ways, each out of line with its own arrays, so
