@@ -1587,6 +1587,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__chunk_ellipses ANISO__ISA_NAME(aniso__chunk_ellipses)
 #define aniso__chunk_footprint ANISO__ISA_NAME(aniso__chunk_footprint)
 #define aniso__code565 ANISO__ISA_NAME(aniso__code565)
+#define aniso__codes_out ANISO__ISA_NAME(aniso__codes_out)
 #define aniso__columns_group_d ANISO__ISA_NAME(aniso__columns_group_d)
 #define aniso__columns_group_f ANISO__ISA_NAME(aniso__columns_group_f)
 #define aniso__coords ANISO__ISA_NAME(aniso__coords)
@@ -7896,14 +7897,27 @@ ANISO__PRIVATE void aniso__wrapped_taps(const aniso__level *L, const aniso__para
                        aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0), k);
 }
 
+/* Where the lean path's codes of a chunk go: bytes (RGBA8) or RGB565 values from the chunk's
+   first pixel, with the span's flags and, for sRGB bytes, the texture's thresholds (NULL:
+   linear bytes). */
+typedef struct aniso__codes_out {
+  unsigned char *rgba8;
+  unsigned short *rgb565;
+  int flags;
+  const float *threshold;
+} aniso__codes_out;
+
 /* BILINEAR's part of aniso__lean_encoded, at the coordinates to of the pixels done: the
    codes blended (aniso__blend_codes), the taps in fixed point where both sides are masks;
    where a tap lies beyond a border edge, blended in floats and encoded. Out of line, so that
    NEAREST's loop keeps the registers of its own. */
 ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const aniso__params *p,
                                                 const aniso__lean_at *to, aniso__pixels done, int n,
-                                                const float *threshold, int flags, unsigned char *out_8,
-                                                unsigned short *out_565) {
+                                                const aniso__codes_out *out) {
+  unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
+  unsigned short *const out_565 = out->rgb565;
+  const float *const threshold = out->threshold;
+  const int flags = out->flags;
   const aniso__real *const u = to->u, *const v = to->v;
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
@@ -7947,8 +7961,11 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
 #define ANISO__LEAN_ENCODED ANISO__PRIVATE
 #endif
 ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                             int n, const float *threshold, int flags, unsigned char *out_8,
-                                             unsigned short *out_565) {
+                                             int n, const aniso__codes_out *out) {
+  unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
+  unsigned short *const out_565 = out->rgb565;
+  const float *const threshold = out->threshold;
+  const int flags = out->flags;
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
@@ -7961,7 +7978,7 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
   to.frac = NULL;
   done = aniso__lean_coords(t, p, src, n, NULL, &to);
   if (p->filter == ANISO_FILTER_BILINEAR) {
-    aniso__bilinear_encoded(t, p, &to, done, n, threshold, flags, out_8, out_565);
+    aniso__bilinear_encoded(t, p, &to, done, n, out);
     return;
   }
   for (k = 0; k < n; k++) {
@@ -8231,8 +8248,12 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     if ((p.filter == ANISO_FILTER_NEAREST ||
          (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold))) &&
         !out->f && p.mag == p.filter && !p.huge_border) { /* the filter first: the others' one test */
-      aniso__lean_encoded(t, &p, &src, n, threshold, out->flags, out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL,
-                          out->rgb565 ? out->rgb565 + (x - x0) : NULL);
+      aniso__codes_out codes;
+      codes.rgba8 = out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL;
+      codes.rgb565 = out->rgb565 ? out->rgb565 + (x - x0) : NULL;
+      codes.flags = out->flags;
+      codes.threshold = threshold;
+      aniso__lean_encoded(t, &p, &src, n, &codes);
       continue;
     }
 #endif

@@ -664,7 +664,7 @@ static void test_scaled_ellipses(void) {
    or not. The comments say what the float-only build made of each before issue 28's
    fix (its sanitizer build, floatasan, aborted on each but the probes' case). */
 static void test_float_range(void) {
-  typedef struct hostile {
+  typedef struct {
     const char *what;
     aniso_filter filter;
     int storage; /* 0 float, 1 16-bit */

@@ -392,8 +392,8 @@ static void test_precision(void) {
    sweeps the weights, negative u too): each code within the one-side bound of the float's. */
 static void test_integer_ramp(void) {
   static const double screen[8] = {0, 0, SW, 0, SW, SH, 0, SH};
-  static const double uv[8] = {-3.7, 0.1, -3.7 + SW * 0.00371, 0.1, -3.7 + SW * 0.00371 + SH * 0.0213, 0.9,
-                               -3.7 + SH * 0.0213, 0.9};
+  static const double uv[8] = {-3.7, 0.1, -3.7 + (double)SW * 0.00371, 0.1,
+                               -3.7 + (double)SW * 0.00371 + (double)SH * 0.0213, 0.9, -3.7 + (double)SH * 0.0213, 0.9};
   static float row[SW * 4];
   unsigned char bytes[16];
   unsigned short rgb565[4];
