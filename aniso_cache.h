@@ -1051,8 +1051,8 @@ typedef double aniso__real;
 #if defined(__GNUC__) || defined(__clang__)
 #define ANISO__PRAGMA(text) _Pragma(#text)
 #endif
-#if (defined(__GNUC__) || defined(__clang__)) && !defined(__OPTIMIZE_SIZE__)
-#define ANISO__UNROLL(n) ANISO__PRAGMA(GCC unroll n)
+#if ((defined(__GNUC__) && __GNUC__ >= 8) || defined(__clang__)) && defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__)
+#define ANISO__UNROLL(n) ANISO__PRAGMA(GCC unroll n) /* (gcc 8 on; -O0 would warn that it ignores it) */
 #else
 #define ANISO__UNROLL(n)
 #endif
@@ -1655,6 +1655,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__lane_from_derivatives_f ANISO__ISA_NAME(aniso__lane_from_derivatives_f)
 #define aniso__lane_from_numerators_d ANISO__ISA_NAME(aniso__lane_from_numerators_d)
 #define aniso__lane_from_numerators_f ANISO__ISA_NAME(aniso__lane_from_numerators_f)
+#define aniso__lane_major_direction ANISO__ISA_NAME(aniso__lane_major_direction)
 #define aniso__lane_map ANISO__ISA_NAME(aniso__lane_map)
 #define aniso__lane_map_of ANISO__ISA_NAME(aniso__lane_map_of)
 #define aniso__lane_numerators_d ANISO__ISA_NAME(aniso__lane_numerators_d)
@@ -4305,17 +4306,19 @@ ANISO__INLINE aniso__v4 aniso__texel(const aniso__level *L, int i, int j) {
   return aniso__texel_at(L, ((size_t)j * (size_t)L->w + (size_t)i) * 4);
 }
 
+/* Whether aniso__texel_centre leaves s = u n - 1/2 as it is: under repeat and mirror (u
+   reduced first), and under clamp and border within its bounds lo and hi (which it tests
+   itself, once, on its clamped path). */
+ANISO__INLINE int aniso__centre_kept(aniso__real s, int n, aniso_wrap mode, aniso__real reach) {
+  if (mode != ANISO_WRAP_CLAMP && mode != ANISO_WRAP_BORDER) return 1;
+  return s >= -reach - 2 && s <= (aniso__real)n + reach + 1;
+}
+
 /* Where u falls along an axis of n texels, in texels (texel k's centre at k). Repeat
    and mirror reduce u to its period first, in aniso__real, so that a huge coordinate keeps
    its fraction and every index fits an int. Clamp and border move a far centre by
    whole texels to just beyond the edge: the filter, reading up to reach texels away,
    then sees the same edge texels (or border) with the same weights. */
-/* Whether aniso__texel_centre leaves s = u n - 1/2 as it is: under repeat and mirror (u
-   reduced first), and under clamp and border within its reach of the edges. */
-ANISO__INLINE int aniso__centre_kept(aniso__real s, int n, aniso_wrap mode, aniso__real reach) {
-  if (mode != ANISO_WRAP_CLAMP && mode != ANISO_WRAP_BORDER) return 1;
-  return s >= -reach - 2 && s <= (aniso__real)n + reach + 1;
-}
 ANISO__INLINE aniso__real aniso__texel_centre_inline(aniso__real u, int n, aniso_wrap mode, aniso__real reach) {
   aniso__real s, lo, hi;
   if (mode == ANISO_WRAP_MIRROR) u -= 2 * aniso__floor(ANISO__R(0.5) * u);
@@ -5624,7 +5627,9 @@ ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const anis
       slow = aniso__bilinear_taps_simd(p, s, r, &sides, numbered, &slots, &apart);
       R->spread[m] |= (aniso__pixels)apart << k;
     }
-    ANISO__UNROLL(8) for (j = 0; sparse && j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[j]);
+    if (sparse) {
+      ANISO__UNROLL(8) for (j = 0; j < ANISO__VD; j++) aniso__prefetch_texel(t->level, 4 * (size_t)at[j]);
+    }
     slow &= (int)((B->done >> k) & ((1u << ANISO__VD) - 1));
     R->wrapped[m] |= (aniso__pixels)slow << k;
     for (j = 0; slow && j < ANISO__VD; j++) {
@@ -6146,29 +6151,36 @@ typedef struct aniso__probe_lines {
   float probes[ANISO__CHUNK_VF], step2[ANISO__CHUNK_VF];
 } aniso__probe_lines;
 
+/* aniso__major_direction of lanes k.. of a chunk's footprints, its operations in its order:
+   the unit vector (*ds, *dt) of the major axis. */
+ANISO__INLINE void aniso__lane_major_direction(const aniso__chunk_arrays *B, int k, aniso__vd *ds, aniso__vd *dt) {
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  aniso__vd lmin = aniso__vd_load(B->lmin + k), hb = aniso__vd_mul(half, aniso__vd_load(B->bt + k));
+  aniso__vd vt = aniso__vd_sub(lmin, aniso__vd_load(B->at + k)), ws = aniso__vd_sub(lmin, aniso__vd_load(B->ct + k));
+  aniso__vd vs, len;
+  aniso__md swap = aniso__vd_gt(aniso__vd_add(aniso__vd_mul(ws, ws), aniso__vd_mul(hb, hb)),
+                                aniso__vd_add(aniso__vd_mul(hb, hb), aniso__vd_mul(vt, vt)));
+  vs = aniso__vd_select(swap, ws, hb);
+  vt = aniso__vd_select(swap, hb, vt);
+  len = aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
+  *ds = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vs, len), one);
+  *dt = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vt, len), zero);
+}
+
 /* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
    a time (the same operations, so the same plans), with aniso__major_direction in
    lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
 ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso__params *p,
                                             const aniso__chunk_arrays *B, int pad, aniso__probe_lines *line,
                                             double *radius2) {
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
+  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0);
   const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
   const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
   const aniso__vd cap = aniso__vd_set1(ANISO_MAX_ANISOTROPY / 2);
   int fast = p->filter == ANISO_FILTER_EWA_FAST, k;
   for (k = 0; k < pad; k += ANISO__VD) {
-    aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k);
-    aniso__vd lmin = aniso__vd_load(B->lmin + k), hb = aniso__vd_mul(half, aniso__vd_load(B->bt + k));
-    aniso__vd vt = aniso__vd_sub(lmin, aniso__vd_load(B->at + k)), ws = aniso__vd_sub(lmin, aniso__vd_load(B->ct + k));
-    aniso__vd vs, len, ds, dt;
-    aniso__md swap = aniso__vd_gt(aniso__vd_add(aniso__vd_mul(ws, ws), aniso__vd_mul(hb, hb)),
-                                  aniso__vd_add(aniso__vd_mul(hb, hb), aniso__vd_mul(vt, vt)));
-    vs = aniso__vd_select(swap, ws, hb);
-    vt = aniso__vd_select(swap, hb, vt);
-    len = aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
-    ds = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vs, len), one);
-    dt = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vt, len), zero);
+    aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k), ds, dt;
+    aniso__lane_major_direction(B, k, &ds, &dt);
     if (!fast) {
       aniso__vd ratio = aniso__vd_sqrt(aniso__vd_div(major2, minor2)), major = aniso__vd_sqrt(major2), count;
       count = aniso__vd_sub(zero, aniso__vd_floor(aniso__vd_sub(zero, ratio))); /* ceil */
@@ -7051,27 +7063,17 @@ typedef struct aniso__ewa_lane_axes {
    pixel's radius2 to pick its levels by (those without a footprint keep theirs). */
 ANISO__INLINE void aniso__plan_ewa_simd(const aniso__params *p, const aniso__chunk_arrays *B, int n,
                                         aniso__plan *plan, double *radius2) {
-  const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd most = aniso__vd_set1(p->anisotropy * p->anisotropy);
   aniso__ewa_lane_axes X;
   int k, j;
   for (k = 0; k < n; k += ANISO__VD) {
-    aniso__vd big = aniso__vd_load(B->major2 + k), small = aniso__vd_load(B->minor2 + k);
-    aniso__vd lmin = aniso__vd_load(B->lmin + k), vs = aniso__vd_mul(half, aniso__vd_load(B->bt + k));
-    aniso__vd vt = aniso__vd_sub(lmin, aniso__vd_load(B->at + k)), ws = aniso__vd_sub(lmin, aniso__vd_load(B->ct + k));
-    aniso__vd wt = vs, length;
-    aniso__md other = aniso__vd_gt(aniso__vd_add(aniso__vd_mul(ws, ws), aniso__vd_mul(wt, wt)),
-                                   aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
-    aniso__md along;
+    aniso__vd big = aniso__vd_load(B->major2 + k), small = aniso__vd_load(B->minor2 + k), cs, ct;
     small = aniso__vd_select(aniso__vd_gt(big, aniso__vd_mul(most, small)), aniso__vd_div(big, most), small);
-    vs = aniso__vd_select(other, ws, vs);
-    vt = aniso__vd_select(other, wt, vt);
-    length = aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(vs, vs), aniso__vd_mul(vt, vt)));
-    along = aniso__vd_gt(length, zero);
+    aniso__lane_major_direction(B, k, &cs, &ct);
     aniso__vd_store(X.major2, big);
     aniso__vd_store(X.minor2, small);
-    aniso__vd_store(X.cs, aniso__vd_select(along, aniso__vd_div(vs, length), one));
-    aniso__vd_store(X.ct, aniso__vd_select(along, aniso__vd_div(vt, length), zero));
+    aniso__vd_store(X.cs, cs);
+    aniso__vd_store(X.ct, ct);
     for (j = 0; j < ANISO__VD; j++) {
       aniso__plan *pl = &plan[k + j];
       aniso__ewa_axes *x = &pl->axes;
@@ -7803,7 +7805,7 @@ ANISO__INLINE unsigned aniso__code_of_sum(unsigned sum, unsigned n_in, unsigned 
    and |r| are below 2^23 of them: else 0, for aniso__lean_taps), the texel numbers at
    (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. The
    texel numbers go through unsigned, 2^(32 - bits) more where negative: a multiple of the
-   period. */
+   period for sides up to 2^(32 - bits) (the caller's test). */
 typedef struct aniso__fixed_level {
   aniso__real w, h; /* the sides times ANISO__SUBTEXEL_ONE */
   size_t row;       /* texels a row */
@@ -7921,6 +7923,7 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
   const aniso__real *const u = to->u, *const v = to->v;
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
+  const int fixed = (mask_w | mask_h) >= 0 && (mask_w | mask_h) < 1 << (32 - ANISO__SUBTEXEL_BITS);
   aniso__fixed_level F;
   F.w = (aniso__real)L->w * (aniso__real)ANISO__SUBTEXEL_ONE;
   F.h = (aniso__real)L->h * (aniso__real)ANISO__SUBTEXEL_ONE;
@@ -7934,7 +7937,7 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
     float c[4];
     int i;
     if (!((done >> k) & 1u)) continue;
-    if ((mask_w | mask_h) >= 0 && aniso__fixed_taps(&F, u[k], v[k], at, &a, &b)) {
+    if (fixed && aniso__fixed_taps(&F, u[k], v[k], at, &a, &b)) {
       aniso__blend_codes(L, at, a, b, flags, out_8, out_565, k);
       continue;
     }
@@ -8035,7 +8038,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
   aniso__footprints_simd(src, t, n, e, p->filter, &B);
   done = B.done;
   if (!done) return 0u;
-  if (p->filter == ANISO_FILTER_EWA) {
+  if (p->filter == ANISO_FILTER_EWA && ANISO__KEPT(ANISO_FILTER_EWA)) {
     memset(radius2, 0, sizeof B.radius2); /* the pixels without a footprint pick level 0 */
     aniso__plan_ewa_simd(p, &B, pad, plan, radius2);
   } else {
@@ -8046,7 +8049,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     frac[k] = 0.0f;
     B.u[k] = B.v[k] = 0.0;
   }
-  if (p->filter != ANISO_FILTER_EWA) { /* ANISOTROPIC, EWA_FAST; the pixels it leaves after it, off its stack */
+  if (p->filter != ANISO_FILTER_EWA || !ANISO__KEPT(ANISO_FILTER_EWA)) { /* ANISOTROPIC, EWA_FAST (the rest after) */
     aniso__probe_plans plans;
     aniso__pixels left;
     plans.line = &line;

@@ -706,6 +706,8 @@ static void test_trilinear_levels(void) {
          judged, same, worst_lod, worst_value);
   CHECK_MSG(bad_judged == 0, "%d pixels judged otherwise than by their footprint", bad_judged);
   CHECK_MSG(bad_lod == 0, "%d levels of detail 0.01 or more from the footprint's", bad_lod);
+  CHECK_MSG(same == judged, "%d of %d levels or weights not the footprint's bit for bit (the header's claim)",
+            judged - same, judged);
   CHECK_MSG(bad_value == 0, "%d channels beyond TRILINEAR's tolerance of aniso_sample's", bad_value);
   CHECK_MSG(judged > 5 * 5 * 8 * N / 2, "too few pixels with a footprint: %d", judged);
 }
