@@ -433,6 +433,8 @@ static void test_integer_ramp(void) {
   }
   check_codes("the ramps", &seen);
   CHECK_MSG(seen.codes == 2 * SW * SH * (2 * 4 + 4 * 3), "the ramps: every pixel written (%d codes)", seen.codes);
+  if (strcmp(aniso_simd_name(), "scalar") == 0) /* the float path rounds the float output itself: 0 differ */
+    CHECK_MSG(seen.differ > 0, "the ramps: no code differs from the float output's (the integer blends ran?)");
 }
 
 /* BILINEAR of linear RGBA8 and RGB565 texels (built and viewed) into linear outputs, the spans'
