@@ -272,7 +272,7 @@ test: $(if $(TEST_ALONE),,test-binaries)
 	  $(DISPATCH_SKIPPED): this processor does not have it")
 	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images MAKE="$(TEST_MAKE)" \
 	  sh tests/run.sh $(TEST_BINS) $(EMB_TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh \
-	  tests/bench_warnings.sh
+	  tests/bench_warnings.sh tests/debug_builds.sh
 
 clean:
 	rm -rf $(BUILD)
