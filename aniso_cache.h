@@ -8049,7 +8049,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     frac[k] = 0.0f;
     B.u[k] = B.v[k] = 0.0;
   }
-  if (p->filter != ANISO_FILTER_EWA || !ANISO__KEPT(ANISO_FILTER_EWA)) { /* ANISOTROPIC, EWA_FAST (the rest after) */
+  if (p->filter != ANISO_FILTER_EWA || !ANISO__KEPT(ANISO_FILTER_EWA)) { /* ANISOTROPIC, EWA_FAST: EWA below */
     aniso__probe_plans plans;
     aniso__pixels left;
     plans.line = &line;
