@@ -1514,6 +1514,14 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #if defined(ANISO__SSE2) || defined(ANISO__NEON)
 #define ANISO__SIMD 1
 #endif
+/* A hint that the cache line at an address is read soon: no fault, no value changes. */
+#if !defined(ANISO__PREFETCH) && (defined(__GNUC__) || defined(__clang__))
+#define ANISO__PREFETCH(address) __builtin_prefetch(address)
+#elif !defined(ANISO__PREFETCH) && defined(ANISO__SSE2)
+#define ANISO__PREFETCH(address) _mm_prefetch((const char *)(address), _MM_HINT_T0)
+#elif !defined(ANISO__PREFETCH)
+#define ANISO__PREFETCH(address) ((void)(address))
+#endif
 /* The helpers' madd as one fused multiply-add where the target has it (AVX-512 and AArch64 always do; x86
    otherwise with __FMA__), unless ANISO_NO_FMA. */
 #if !defined(ANISO_NO_FMA) && (defined(ANISO__AVX512) || defined(ANISO__NEON) || defined(ANISO__PASS) || \
@@ -1607,6 +1615,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
 #define aniso__ewa_list ANISO__ISA_NAME(aniso__ewa_list)
 #define aniso__ewa_list_of ANISO__ISA_NAME(aniso__ewa_list_of)
+#define aniso__ewa_prefetch ANISO__ISA_NAME(aniso__ewa_prefetch)
 #define aniso__ewa_run ANISO__ISA_NAME(aniso__ewa_run)
 #define aniso__ewa_run_packed ANISO__ISA_NAME(aniso__ewa_run_packed)
 #define aniso__ewa_setup ANISO__ISA_NAME(aniso__ewa_setup)
@@ -7213,6 +7222,49 @@ ANISO__INLINE int aniso__ewa_frames_simd(const aniso_texture *t, const aniso__pa
   }
   return found;
 }
+
+/* Asks for the texels that the walks of a block of count pixels (those found: aniso__ewa_frames_simd)
+   read on the first one's level: each row of the box around their centres (half extents rs
+   and rt), before any walk. On a rolled camera the walks move across the level's rows, where
+   the processor's prefetchers (which follow addresses along a row) fall behind and each walk
+   waited on memory. A box of more than 64 texels a side is left alone. */
+#define ANISO__EWA_BLOCK 8 /* pixels: a multiple of every ANISO__VD */
+ANISO__INLINE void aniso__ewa_prefetch(const aniso_texture *t, const aniso__plan *plan, const aniso__ewa_frame *frame,
+                                       int found, int count) {
+  const aniso__level *L;
+  const char *texels;
+  float s0 = FLT_MAX, s1 = -FLT_MAX, t0 = FLT_MAX, t1 = -FLT_MAX;
+  size_t bytes, row_bytes, first, last;
+  int level = -1, j, r, r1;
+  for (j = 0; j < count; j++) {
+    const aniso__ewa_shape *e = &plan[j].shape;
+    const aniso__ewa_frame *f = &frame[j];
+    float o = (float)f->io + f->of, n = (float)f->in + f->nf, cs = e->by_column ? o : n, ct = e->by_column ? n : o;
+    if (!((found >> j) & 1) || (level >= 0 && plan[j].level != level)) continue;
+    level = plan[j].level;
+    s0 = cs - (float)e->rs < s0 ? cs - (float)e->rs : s0;
+    s1 = cs + (float)e->rs > s1 ? cs + (float)e->rs : s1;
+    t0 = ct - (float)e->rt < t0 ? ct - (float)e->rt : t0;
+    t1 = ct + (float)e->rt > t1 ? ct + (float)e->rt : t1;
+  }
+  if (level < 0) return;
+  L = &t->level[level];
+  s0 = s0 > 0.0f ? s0 : 0.0f;
+  t0 = t0 > 0.0f ? t0 : 0.0f;
+  s1 = s1 < (float)(L->w - 1) ? s1 : (float)(L->w - 1);
+  t1 = t1 < (float)(L->h - 1) ? t1 : (float)(L->h - 1);
+  if (!(s0 <= s1 && t0 <= t1 && s1 - s0 <= 64.0f && t1 - t0 <= 64.0f)) return;
+  bytes = L->texels ? 4 * sizeof(float) : L->texels16 ? 4 * sizeof(unsigned short) : L->rgb565 ? 2 : 4;
+  texels = L->texels ? (const char *)L->texels : L->texels16 ? (const char *)L->texels16 : (const char *)L->packed;
+  row_bytes = bytes * (size_t)L->w;
+  first = bytes * (size_t)s0;
+  last = bytes * (size_t)s1;
+  for (r = (int)t0, r1 = (int)t1; r <= r1; r++) {
+    const char *at = texels + row_bytes * (size_t)r, *end = at + last;
+    for (at += first; at < end; at += 64) ANISO__PREFETCH(at);
+    ANISO__PREFETCH(end);
+  }
+}
 #endif
 
 /* ---- a pixel's plan and filter: every filter's entry ----------------------------------------- */
@@ -8064,12 +8116,16 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     return done;
   }
   aniso__plan_ewa_shapes_simd(t, p, level, frac, pad, done, plan);
-  for (k = 0; k < n; k += ANISO__VD) { /* each group's frames, then its walks */
-    aniso__ewa_frame frame[ANISO__VD];
-    int mine = (int)((done >> k) & ((1u << ANISO__VD) - 1)), found, j;
-    found = aniso__ewa_frames_simd(t, p, plan + k, B.u + k, B.v + k, mine, frame);
-    for (j = 0; j < ANISO__VD; j++)
-      if ((mine >> j) & 1)
+  for (k = 0; k < n; k += ANISO__EWA_BLOCK) { /* a block's frames, its texels asked for, then its walks */
+    aniso__ewa_frame frame[ANISO__EWA_BLOCK];
+    int m = n - k < ANISO__EWA_BLOCK ? n - k : ANISO__EWA_BLOCK, found = 0, j;
+    for (j = 0; j < m; j += ANISO__VD)
+      found |= aniso__ewa_frames_simd(t, p, plan + k + j, B.u + k + j, B.v + k + j,
+                                      (int)((done >> (k + j)) & ((1u << ANISO__VD) - 1)), frame + j)
+               << j;
+    aniso__ewa_prefetch(t, plan + k, frame, found, m);
+    for (j = 0; j < m; j++)
+      if ((done >> (k + j)) & 1u)
         aniso__store_linear(t, p,
                             aniso__filter_ewa(t, p, &plan[k + j], (found >> j) & 1 ? &frame[j] : NULL, B.u[k + j],
                                               B.v[k + j]),
