@@ -1742,6 +1742,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__plan_trilinear ANISO__ISA_NAME(aniso__plan_trilinear)
 #define aniso__planned_filter ANISO__ISA_NAME(aniso__planned_filter)
 #define aniso__prefetch ANISO__ISA_NAME(aniso__prefetch)
+#define aniso__prefetch_box ANISO__ISA_NAME(aniso__prefetch_box)
 #define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
 #define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
 #define aniso__probe_batch ANISO__ISA_NAME(aniso__probe_batch)
@@ -1756,6 +1757,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
 #define aniso__probe_plans ANISO__ISA_NAME(aniso__probe_plans)
+#define aniso__probe_prefetch ANISO__ISA_NAME(aniso__probe_prefetch)
 #define aniso__probe_quad_sum ANISO__ISA_NAME(aniso__probe_quad_sum)
 #define aniso__probe_read ANISO__ISA_NAME(aniso__probe_read)
 #define aniso__probe_reads ANISO__ISA_NAME(aniso__probe_reads)
@@ -4345,6 +4347,32 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
   return aniso__texel_centre_inline(u, n, mode, reach);
 }
 
+/* Asks for the cache lines of level L's texels in the box s0..s1 across, t0..t1 down (texel
+   coordinates), row by row, before a filter reads them: where a camera is rolled, the
+   filters' reads move across the level's rows, and the processor's prefetchers, which follow
+   addresses along a row, fall behind. A box of more than 64 texels a side is left alone.
+   The filters ask for a block of ANISO__PREFETCH_BLOCK pixels' texels at a time. */
+#define ANISO__PREFETCH_BLOCK 8 /* pixels: a multiple of every ANISO__VD */
+ANISO__INLINE void aniso__prefetch_box(const aniso__level *L, float s0, float s1, float t0, float t1) {
+  const char *texels;
+  size_t bytes, row_bytes, first, last;
+  int r, r1;
+  s0 = s0 > 0.0f ? s0 : 0.0f;
+  t0 = t0 > 0.0f ? t0 : 0.0f;
+  s1 = s1 < (float)(L->w - 1) ? s1 : (float)(L->w - 1);
+  t1 = t1 < (float)(L->h - 1) ? t1 : (float)(L->h - 1);
+  if (!(s0 <= s1 && t0 <= t1 && s1 - s0 <= 64.0f && t1 - t0 <= 64.0f)) return;
+  bytes = L->texels ? 4 * sizeof(float) : L->texels16 ? 4 * sizeof(unsigned short) : L->rgb565 ? 2 : 4;
+  texels = L->texels ? (const char *)L->texels : L->texels16 ? (const char *)L->texels16 : (const char *)L->packed;
+  row_bytes = bytes * (size_t)L->w;
+  first = bytes * (size_t)s0;
+  last = bytes * (size_t)s1;
+  for (r = (int)t0, r1 = (int)t1; r <= r1; r++) {
+    const char *at = texels + row_bytes * (size_t)r, *end = at + last;
+    for (at += first; at < end; at += 64) ANISO__PREFETCH(at);
+    ANISO__PREFETCH(end);
+  }
+}
 
 /* ---- the sampler and the footprint ----------------------------------------------------------- */
 
@@ -6263,6 +6291,34 @@ typedef struct aniso__probe_plans {
   aniso__pixels done;
 } aniso__probe_plans;
 
+/* The box of the texels that the probes of pixels first .. first + count - 1 of a chunk read
+   on the first one's finer level (aniso__probe_line's reach: half the line and a texel),
+   asked for before any probe. Mirrored coordinates are taken as they are. */
+ANISO__INLINE void aniso__probe_prefetch(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
+                                         int first, int count) {
+  float s0 = FLT_MAX, s1 = -FLT_MAX, t0 = FLT_MAX, t1 = -FLT_MAX;
+  int level = -1, j;
+  for (j = first; j < first + count; j++) {
+    double u = P->u[j], v = P->v[j], w, h;
+    float s, r, hs, ht;
+    if (!((P->done >> j) & 1u) || (level >= 0 && P->level[j] != level)) continue;
+    level = P->level[j];
+    w = (double)t->level[level].w;
+    h = (double)t->level[level].h;
+    if (p->wrap_u == ANISO_WRAP_REPEAT) u -= floor(u);
+    if (p->wrap_v == ANISO_WRAP_REPEAT) v -= floor(v);
+    s = (float)(u * w - 0.5);
+    r = (float)(v * h - 0.5);
+    hs = (float)(0.5 * fabs(P->line->mu[j] * w)) + 1.0f;
+    ht = (float)(0.5 * fabs(P->line->mv[j] * h)) + 1.0f;
+    s0 = s - hs < s0 ? s - hs : s0;
+    s1 = s + hs > s1 ? s + hs : s1;
+    t0 = r - ht < t0 ? r - ht : t0;
+    t1 = r + ht > t1 ? r + ht : t1;
+  }
+  if (level >= 0) aniso__prefetch_box(&t->level[level], s0, s1, t0, t1);
+}
+
 /* Pixels first .. first + count - 1 of a chunk into a group's lanes: which have probes,
    their levels, probe counts and blend weights. */
 ANISO__INLINE void aniso__probe_group_lanes(const aniso__params *p, const aniso__probe_plans *P, int first, int count,
@@ -7223,19 +7279,13 @@ ANISO__INLINE int aniso__ewa_frames_simd(const aniso_texture *t, const aniso__pa
   return found;
 }
 
-/* Asks for the texels that the walks of a block of count pixels (those found: aniso__ewa_frames_simd)
-   read on the first one's level: each row of the box around their centres (half extents rs
-   and rt), before any walk. On a rolled camera the walks move across the level's rows, where
-   the processor's prefetchers (which follow addresses along a row) fall behind and each walk
-   waited on memory. A box of more than 64 texels a side is left alone. */
-#define ANISO__EWA_BLOCK 8 /* pixels: a multiple of every ANISO__VD */
+/* The box of the texels that the walks of a block of count pixels (those found:
+   aniso__ewa_frames_simd) read on the first one's level, around their centres (half extents
+   rs and rt), asked for before any walk. */
 ANISO__INLINE void aniso__ewa_prefetch(const aniso_texture *t, const aniso__plan *plan, const aniso__ewa_frame *frame,
                                        int found, int count) {
-  const aniso__level *L;
-  const char *texels;
   float s0 = FLT_MAX, s1 = -FLT_MAX, t0 = FLT_MAX, t1 = -FLT_MAX;
-  size_t bytes, row_bytes, first, last;
-  int level = -1, j, r, r1;
+  int level = -1, j;
   for (j = 0; j < count; j++) {
     const aniso__ewa_shape *e = &plan[j].shape;
     const aniso__ewa_frame *f = &frame[j];
@@ -7247,23 +7297,7 @@ ANISO__INLINE void aniso__ewa_prefetch(const aniso_texture *t, const aniso__plan
     t0 = ct - (float)e->rt < t0 ? ct - (float)e->rt : t0;
     t1 = ct + (float)e->rt > t1 ? ct + (float)e->rt : t1;
   }
-  if (level < 0) return;
-  L = &t->level[level];
-  s0 = s0 > 0.0f ? s0 : 0.0f;
-  t0 = t0 > 0.0f ? t0 : 0.0f;
-  s1 = s1 < (float)(L->w - 1) ? s1 : (float)(L->w - 1);
-  t1 = t1 < (float)(L->h - 1) ? t1 : (float)(L->h - 1);
-  if (!(s0 <= s1 && t0 <= t1 && s1 - s0 <= 64.0f && t1 - t0 <= 64.0f)) return;
-  bytes = L->texels ? 4 * sizeof(float) : L->texels16 ? 4 * sizeof(unsigned short) : L->rgb565 ? 2 : 4;
-  texels = L->texels ? (const char *)L->texels : L->texels16 ? (const char *)L->texels16 : (const char *)L->packed;
-  row_bytes = bytes * (size_t)L->w;
-  first = bytes * (size_t)s0;
-  last = bytes * (size_t)s1;
-  for (r = (int)t0, r1 = (int)t1; r <= r1; r++) {
-    const char *at = texels + row_bytes * (size_t)r, *end = at + last;
-    for (at += first; at < end; at += 64) ANISO__PREFETCH(at);
-    ANISO__PREFETCH(end);
-  }
+  if (level >= 0) aniso__prefetch_box(&t->level[level], s0, s1, t0, t1);
 }
 #endif
 
@@ -8110,15 +8144,17 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     plans.u = B.u;
     plans.v = B.v;
     plans.done = done;
+    for (k = 0; k < n; k += ANISO__PREFETCH_BLOCK)
+      aniso__probe_prefetch(t, p, &plans, k, n - k < ANISO__PREFETCH_BLOCK ? n - k : ANISO__PREFETCH_BLOCK);
     left = aniso__probe_chunk(t, p, &plans, n, plan, out);
     for (k = 0; k < n; k++)
       if ((left >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
     return done;
   }
   aniso__plan_ewa_shapes_simd(t, p, level, frac, pad, done, plan);
-  for (k = 0; k < n; k += ANISO__EWA_BLOCK) { /* a block's frames, its texels asked for, then its walks */
-    aniso__ewa_frame frame[ANISO__EWA_BLOCK];
-    int m = n - k < ANISO__EWA_BLOCK ? n - k : ANISO__EWA_BLOCK, found = 0, j;
+  for (k = 0; k < n; k += ANISO__PREFETCH_BLOCK) { /* a block's frames, its texels asked for, then its walks */
+    aniso__ewa_frame frame[ANISO__PREFETCH_BLOCK];
+    int m = n - k < ANISO__PREFETCH_BLOCK ? n - k : ANISO__PREFETCH_BLOCK, found = 0, j;
     for (j = 0; j < m; j += ANISO__VD)
       found |= aniso__ewa_frames_simd(t, p, plan + k + j, B.u + k + j, B.v + k + j,
                                       (int)((done >> (k + j)) & ((1u << ANISO__VD) - 1)), frame + j)
