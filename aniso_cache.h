@@ -1848,11 +1848,13 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__v4_store ANISO__ISA_NAME(aniso__v4_store)
 #define aniso__vd ANISO__ISA_NAME(aniso__vd)
 #define aniso__vd_add ANISO__ISA_NAME(aniso__vd_add)
+#define aniso__vd_clear ANISO__ISA_NAME(aniso__vd_clear)
 #define aniso__vd_div ANISO__ISA_NAME(aniso__vd_div)
 #define aniso__vd_floor ANISO__ISA_NAME(aniso__vd_floor)
 #define aniso__vd_ge ANISO__ISA_NAME(aniso__vd_ge)
 #define aniso__vd_gt ANISO__ISA_NAME(aniso__vd_gt)
 #define aniso__vd_iota ANISO__ISA_NAME(aniso__vd_iota)
+#define aniso__vd_keep ANISO__ISA_NAME(aniso__vd_keep)
 #define aniso__vd_load ANISO__ISA_NAME(aniso__vd_load)
 #define aniso__vd_load_float ANISO__ISA_NAME(aniso__vd_load_float)
 #define aniso__vd_log2 ANISO__ISA_NAME(aniso__vd_log2)
@@ -1873,6 +1875,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vd_wrap2 ANISO__ISA_NAME(aniso__vd_wrap2)
 #define aniso__vf ANISO__ISA_NAME(aniso__vf)
 #define aniso__vf_add ANISO__ISA_NAME(aniso__vf_add)
+#define aniso__vf_clear ANISO__ISA_NAME(aniso__vf_clear)
 #define aniso__vf_code ANISO__ISA_NAME(aniso__vf_code)
 #define aniso__vf_code565 ANISO__ISA_NAME(aniso__vf_code565)
 #define aniso__vf_div ANISO__ISA_NAME(aniso__vf_div)
@@ -1881,7 +1884,9 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_fold4 ANISO__ISA_NAME(aniso__vf_fold4)
 #define aniso__vf_ge ANISO__ISA_NAME(aniso__vf_ge)
 #define aniso__vf_gt ANISO__ISA_NAME(aniso__vf_gt)
+#define aniso__vf_halved ANISO__ISA_NAME(aniso__vf_halved)
 #define aniso__vf_int ANISO__ISA_NAME(aniso__vf_int)
+#define aniso__vf_keep ANISO__ISA_NAME(aniso__vf_keep)
 #define aniso__vf_linear_byte ANISO__ISA_NAME(aniso__vf_linear_byte)
 #define aniso__vf_load ANISO__ISA_NAME(aniso__vf_load)
 #define aniso__vf_load4 ANISO__ISA_NAME(aniso__vf_load4)
@@ -1895,7 +1900,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
 #define aniso__vf_of_vd ANISO__ISA_NAME(aniso__vf_of_vd)
 #define aniso__vf_pack ANISO__ISA_NAME(aniso__vf_pack)
-#define aniso__vf_pow2 ANISO__ISA_NAME(aniso__vf_pow2)
 #define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
 #define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
 #define aniso__vf_split ANISO__ISA_NAME(aniso__vf_split)
@@ -1913,6 +1917,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_texels16 ANISO__ISA_NAME(aniso__vf_texels16)
 #define aniso__vf_texels4_16 ANISO__ISA_NAME(aniso__vf_texels4_16)
 #define aniso__vf_total ANISO__ISA_NAME(aniso__vf_total)
+#define aniso__vf_trunc ANISO__ISA_NAME(aniso__vf_trunc)
 #define aniso__vf_unit ANISO__ISA_NAME(aniso__vf_unit)
 #define aniso__vf_wrap2 ANISO__ISA_NAME(aniso__vf_wrap2)
 #define aniso__vi ANISO__ISA_NAME(aniso__vi)
@@ -2724,7 +2729,8 @@ ANISO__INLINE void aniso__prefetch(const char *p) {
 }
 
 /* aniso__vd: doubles, ANISO__VD lanes; aniso__md: a mask of lanes; iota: the lane numbers 0, 1, ...; store4
-   interleaves four vectors, o[4 j + k] lane j of the k-th (as aniso__vf_store4). */
+   interleaves four vectors, o[4 j + k] lane j of the k-th (as aniso__vf_store4); keep(m, a): a where m, else 0,
+   clear(m, a): 0 where m, else a (one operation where select emulates a blend: a + keep(m, b) adds b where m). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VD 8
 typedef __m512d aniso__vd;
@@ -2748,6 +2754,8 @@ ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm512_
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
   return _mm512_mask_blend_pd(m, b, a);
 }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) { return _mm512_maskz_mov_pd(m, a); }
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) { return _mm512_maskz_mov_pd((aniso__md)~m, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) {
   return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
@@ -2798,6 +2806,8 @@ ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return _mm256_o
 ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return _mm256_min_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm256_max_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm256_blendv_pd(b, a, m); }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) { return _mm256_and_pd(m, a); }
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) { return _mm256_andnot_pd(m, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm256_floor_pd(a); }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) {
@@ -2857,6 +2867,8 @@ ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm_max
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
   return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
 }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) { return _mm_and_pd(m, a); }
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) { return _mm_andnot_pd(m, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { /* exact where |a| < 2^31, the only lanes used */
   aniso__vd t = _mm_cvtepi32_pd(_mm_cvttpd_epi32(a));
@@ -2896,6 +2908,12 @@ ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return vorrq_u6
 ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return vminq_f64(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return vmaxq_f64(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return vbslq_f64(m, a, b); }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) {
+  return vreinterpretq_f64_u64(vandq_u64(m, vreinterpretq_u64_f64(a)));
+}
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) {
+  return vreinterpretq_f64_u64(vbicq_u64(vreinterpretq_u64_f64(a), m));
+}
 ANISO__INLINE int aniso__md_bits(aniso__md m) {
   return (int)(vgetq_lane_u64(m, 0) & 1u) | (int)((vgetq_lane_u64(m, 1) & 1u) << 1);
 }
@@ -2968,7 +2986,8 @@ ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m1
    pair one load); spread4 gives lane r ANISO__VF / 4 + j of a to lanes 4 j .. 4 j + 3 (the
    weights of the r-th vector of texels; load_quad puts four floats in lanes 0-3); fold4 sums
    the groups of four lanes, halves first. vi_most: the largest lane; pack: the lanes of m
-   left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes. */
+   left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes; keep and clear
+   as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VF 16
 typedef __m512 aniso__vf;
@@ -2996,12 +3015,17 @@ ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) {
   return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
 }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) {
+  return _mm512_roundscale_ps(a, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+}
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return (aniso__mf)(a & b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
   return _mm512_mask_blend_ps(m, b, a);
 }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) { return _mm512_maskz_mov_ps(m, a); }
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) { return _mm512_maskz_mov_ps((aniso__mf)~m, a); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return (int)m; }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm512_storeu_si512((void *)o, _mm512_cvttps_epi32(a)); }
 ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
@@ -3030,8 +3054,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
       _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(lo)), _mm256_castps_pd(hi), 1));
   return _mm512_permutexvar_ps(_mm512_srli_epi32(_mm512_castps_si512(a), 19), t);
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(_mm512_cvttps_epi32(a), _mm512_set1_epi32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return _mm512_castsi512_ps(_mm512_sub_epi32(_mm512_castps_si512(a), _mm512_slli_epi32(_mm512_cvttps_epi32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm512_sqrt_ps(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3139,10 +3163,15 @@ ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) {
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm256_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm256_max_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm256_floor_ps(a); }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) {
+  return _mm256_round_ps(a, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+}
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm256_and_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm256_blendv_ps(b, a, m); }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) { return _mm256_and_ps(m, a); }
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) { return _mm256_andnot_ps(m, a); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm256_movemask_ps(m); }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) {
   _mm256_storeu_si256((__m256i *)(void *)o, _mm256_cvttps_epi32(a));
@@ -3174,8 +3203,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
   return _mm256_blendv_ps(_mm256_permutevar8x32_ps(lo, i), _mm256_permutevar8x32_ps(hi, i),
                           _mm256_castsi256_ps(_mm256_slli_epi32(i, 28)));
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(a), _mm256_set1_epi32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return _mm256_castsi256_ps(_mm256_sub_epi32(_mm256_castps_si256(a), _mm256_slli_epi32(_mm256_cvttps_epi32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm256_sqrt_ps(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3276,8 +3305,9 @@ ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm_div
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return aniso__v4_madd(a, b, c); }
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) { return _mm_cvtepi32_ps(_mm_cvttps_epi32(a)); } /* |a| < 2^31 */
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { /* exact where |a| < 2^31, the only lanes used */
-  aniso__vf t = _mm_cvtepi32_ps(_mm_cvttps_epi32(a));
+  aniso__vf t = aniso__vf_trunc(a);
   return _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, a), _mm_set1_ps(1.0f)));
 }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm_cmpgt_ps(a, b); }
@@ -3287,6 +3317,8 @@ ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return _mm_or_p
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
   return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
 }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) { return _mm_and_ps(m, a); }
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) { return _mm_andnot_ps(m, a); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm_movemask_ps(m); }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) {
   _mm_storeu_si128((__m128i *)(void *)o, _mm_cvttps_epi32(a));
@@ -3310,8 +3342,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
   return _mm_setr_ps((float)table[k[0] & 15], (float)table[k[1] & 15], (float)table[k[2] & 15],
                      (float)table[k[3] & 15]);
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return _mm_castsi128_ps(_mm_sub_epi32(_mm_castps_si128(a), _mm_slli_epi32(_mm_cvttps_epi32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm_sqrt_ps(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3428,10 +3460,17 @@ ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { 
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) { return vrndq_f32(a); }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return vcgtq_f32(a, b); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return vcgeq_f32(a, b); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return vandq_u32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return vbslq_f32(m, a, b); }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) {
+  return vreinterpretq_f32_u32(vandq_u32(m, vreinterpretq_u32_f32(a)));
+}
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) {
+  return vreinterpretq_f32_u32(vbicq_u32(vreinterpretq_u32_f32(a), m));
+}
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) {
   static const uint32_t bit[4] = {1u, 2u, 4u, 8u};
   return (int)vaddvq_u32(vandq_u32(m, vld1q_u32(bit)));
@@ -3458,8 +3497,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
   r = vsetq_lane_f32((float)table[vgetq_lane_u32(k, 2)], r, 2);
   return vsetq_lane_f32((float)table[vgetq_lane_u32(k, 3)], r, 3);
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return vreinterpretq_f32_s32(vshlq_n_s32(vaddq_s32(vcvtq_s32_f32(a), vdupq_n_s32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return vreinterpretq_f32_s32(vsubq_s32(vreinterpretq_s32_f32(a), vshlq_n_s32(vcvtq_s32_f32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return vsqrtq_f32(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3561,9 +3600,9 @@ ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pair
         V q = aniso__##P##_mul(x, mirror ? aniso__##P##_mul(inv, aniso__##P##_set1(0.5)) : inv);               \
         m = aniso__##P##_sub(x, aniso__##P##_mul(aniso__##P##_floor(q), period));                              \
       }                                                                                                        \
-      m = aniso__##P##_select(aniso__##P##_gt(zero, m), aniso__##P##_add(m, period), m); /* q's rounding */   \
-      m = aniso__##P##_select(aniso__##P##_ge(m, period), aniso__##P##_sub(m, period), m);                     \
-      m1 = aniso__##P##_select(aniso__##P##_ge(m, end), zero, aniso__##P##_add(m, one));                       \
+      m = aniso__##P##_add(m, aniso__##P##_keep(aniso__##P##_gt(zero, m), period)); /* q's rounding */        \
+      m = aniso__##P##_sub(m, aniso__##P##_keep(aniso__##P##_ge(m, period), period));                          \
+      m1 = aniso__##P##_clear(aniso__##P##_ge(m, end), aniso__##P##_add(m, one));                              \
       if (mirror) { /* the second half of the period runs back */                                              \
         m = aniso__##P##_select(aniso__##P##_ge(m, n), aniso__##P##_sub(end, m), m);                           \
         m1 = aniso__##P##_select(aniso__##P##_ge(m1, n), aniso__##P##_sub(end, m1), m1);                       \
@@ -5744,7 +5783,7 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
    more (the scalar code's). */
 ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, const aniso__chunk_arrays *B, int n,
                                                     aniso__trilinear_texels *T, float *u, float *v, float *lod) {
-  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0);
+  const aniso__vd dunit = aniso__vd_set1(1.0);
   const aniso__vd reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
   int k, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
   int all = (1 << ANISO__VD) - 1;
@@ -5757,8 +5796,8 @@ ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, cons
     aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
     T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
     odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
-    s = aniso__vd_select(near, s, dzero);
-    r = aniso__vd_select(near, r, dzero);
+    s = aniso__vd_keep(near, s);
+    r = aniso__vd_keep(near, r);
     s = aniso__vd_period(s, p->wrap_u);
     r = aniso__vd_period(r, p->wrap_v);
     aniso__vd_store_float(u + k, s);
@@ -5785,10 +5824,10 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
     aniso__vf uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
     aniso__vf to_border = zero;
     for (m = 0; m < 2; m++) {
-      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
-      aniso__vf size = aniso__vf_pow2(aniso__vf_sub(zero, l)), share = m ? f : aniso__vf_sub(one, f);
-      aniso__vf w = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(w0, size)), one); /* aniso__half's sides */
-      aniso__vf h = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(h0, size)), one);
+      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_keep(aniso__vf_gt(f, zero), one)) : l0;
+      aniso__vf share = m ? f : aniso__vf_sub(one, f);
+      aniso__vf w = aniso__vf_max(aniso__vf_trunc(aniso__vf_halved(w0, l)), one); /* aniso__half's sides */
+      aniso__vf h = aniso__vf_max(aniso__vf_trunc(aniso__vf_halved(h0, l)), one);
       aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
       aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
       aniso__mf bi[2], bj[2];
@@ -5810,8 +5849,8 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       ANISO__UNROLL(4) for (q = 0; q < 4; q++) {
         if (bordered) { /* a tap off either axis: the border's weight */
           aniso__mf off = aniso__mf_or(bi[q & 1], bj[q >> 1]);
-          to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
-          wt[q] = aniso__vf_select(off, zero, wt[q]);
+          to_border = aniso__vf_add(to_border, aniso__vf_keep(off, wt[q]));
+          wt[q] = aniso__vf_clear(off, wt[q]);
         }
         aniso__vf_store_int(T->at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
         aniso__vf_store(T->weight[4 * m + q] + k, wt[q]);
@@ -5841,12 +5880,11 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
   for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped */
     aniso__vf l = aniso__vf_madd(aniso__vf_log2(aniso__vf_load(lod + k)), half, bias); /* lod holds radius2 */
     aniso__mf inside, last;
-    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
+    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_min(l, most)); /* l is finite */
     inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
     last = aniso__vf_ge(l, top);
-    aniso__vf_store(frac + k,
-                    aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
-    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
+    aniso__vf_store(frac + k, aniso__vf_keep(inside, aniso__vf_clear(last, aniso__vf_sub(l, aniso__vf_floor(l)))));
+    aniso__vf_store(lod + k, aniso__vf_keep(inside, aniso__vf_select(last, top, aniso__vf_floor(l))));
   }
   odd &= B->done; /* radius2 is not set where a pixel has no footprint */
   for (k = 0; odd && k < n; k++)
