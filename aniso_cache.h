@@ -6233,8 +6233,10 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
           aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
       aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
       aniso__md far = aniso__vd_gt(reach, cap);
-      spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
-      reach = aniso__vd_select(far, cap, reach);
+      if (aniso__md_bits(far)) { /* rare: a division fewer for the others */
+        spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
+        reach = aniso__vd_select(far, cap, reach);
+      }
       h = aniso__vd_floor(reach);
       h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
       wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
@@ -6447,8 +6449,7 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
     int live = aniso__mf_bits(active);
     if (fast) {
       aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half));
-      c = aniso__vf_select(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))),
-                           zero);
+      c = aniso__vf_keep(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))));
       *gauss = aniso__vf_add(*gauss, c);
     }
     for (m = 0; m < levels; m++) {
