@@ -1930,6 +1930,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vi_pack ANISO__ISA_NAME(aniso__vi_pack)
 #define aniso__vi_select ANISO__ISA_NAME(aniso__vi_select)
 #define aniso__vi_set1 ANISO__ISA_NAME(aniso__vi_set1)
+#define aniso__vi_store ANISO__ISA_NAME(aniso__vi_store)
 #define aniso__vi_sub ANISO__ISA_NAME(aniso__vi_sub)
 #define aniso__wrap_index ANISO__ISA_NAME(aniso__wrap_index)
 #define aniso__wrap_ok ANISO__ISA_NAME(aniso__wrap_ok)
@@ -3088,6 +3089,7 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) {
 /* aniso__vi: ints, as many as aniso__vf's lanes (their masks are aniso__mf) */
 typedef __m512i aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm512_set1_epi32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm512_storeu_si512((void *)o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) {
   return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
 }
@@ -3235,6 +3237,7 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in
 }
 typedef __m256i aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm256_set1_epi32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm256_storeu_si256((__m256i *)(void *)o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm256_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm256_sub_epi32(a, b); }
@@ -3371,6 +3374,7 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in
 }
 typedef __m128i aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm_set1_epi32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm_storeu_si128((__m128i *)(void *)o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm_setr_epi32(0, 1, 2, 3); }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm_sub_epi32(a, b); }
@@ -3524,6 +3528,7 @@ ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__v
 ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { vst1_u16(o, vmovn_u32(vcvtq_u32_f32(a))); }
 typedef int32x4_t aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return vdupq_n_s32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { vst1q_s32(o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) {
   static const int32_t iota[4] = {0, 1, 2, 3};
   return vld1q_s32(iota);
@@ -5794,8 +5799,10 @@ ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, cons
     aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
                                    aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
     aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
-    T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
-    odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
+    if ((aniso__md_bits(near) & aniso__md_bits(normal)) != all) { /* rare: a lane far out or its radius odd */
+      T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
+      odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
+    }
     s = aniso__vd_keep(near, s);
     r = aniso__vd_keep(near, r);
     s = aniso__vd_period(s, p->wrap_u);
@@ -5830,6 +5837,7 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       aniso__vf h = aniso__vf_max(aniso__vf_trunc(aniso__vf_halved(h0, l)), one);
       aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
       aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
+      aniso__vi ti[2], tj[2];
       aniso__mf bi[2], bj[2];
       /* off the texture, clamp and border read the same texels 2 texels out as further */
       if (outside_u) s = aniso__vf_min(aniso__vf_max(s, aniso__vf_set1(-2.0f)), aniso__vf_add(w, one));
@@ -5840,8 +5848,11 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       b = aniso__vf_sub(r, fr);
       aniso__vf_wrap2(fs, w, w, p->wrap_u, 1, &i[0], &i[1], &bi[0], &bi[1]); /* reduced: inv unread */
       aniso__vf_wrap2(fr, h, h, p->wrap_v, 1, &j[0], &j[1], &bj[0], &bj[1]);
-      j[0] = aniso__vf_mul(j[0], w);
-      j[1] = aniso__vf_mul(j[1], w);
+      /* texel numbers as ints, summed as ints (exact below 2^24; shorter waits than float adds) */
+      ti[0] = aniso__vf_int(i[0]);
+      ti[1] = aniso__vf_int(i[1]);
+      tj[0] = aniso__vf_int(aniso__vf_mul(j[0], w));
+      tj[1] = aniso__vf_int(aniso__vf_mul(j[1], w));
       wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
       wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
       wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
@@ -5852,7 +5863,7 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
           to_border = aniso__vf_add(to_border, aniso__vf_keep(off, wt[q]));
           wt[q] = aniso__vf_clear(off, wt[q]);
         }
-        aniso__vf_store_int(T->at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
+        aniso__vi_store(T->at[4 * m + q] + k, aniso__vi_add(tj[q >> 1], ti[q & 1]));
         aniso__vf_store(T->weight[4 * m + q] + k, wt[q]);
       }
       aniso__vf_store_int(T->level[m] + k, l);
