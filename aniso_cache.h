@@ -1859,11 +1859,13 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__v4_store ANISO__ISA_NAME(aniso__v4_store)
 #define aniso__vd ANISO__ISA_NAME(aniso__vd)
 #define aniso__vd_add ANISO__ISA_NAME(aniso__vd_add)
+#define aniso__vd_clear ANISO__ISA_NAME(aniso__vd_clear)
 #define aniso__vd_div ANISO__ISA_NAME(aniso__vd_div)
 #define aniso__vd_floor ANISO__ISA_NAME(aniso__vd_floor)
 #define aniso__vd_ge ANISO__ISA_NAME(aniso__vd_ge)
 #define aniso__vd_gt ANISO__ISA_NAME(aniso__vd_gt)
 #define aniso__vd_iota ANISO__ISA_NAME(aniso__vd_iota)
+#define aniso__vd_keep ANISO__ISA_NAME(aniso__vd_keep)
 #define aniso__vd_load ANISO__ISA_NAME(aniso__vd_load)
 #define aniso__vd_load_float ANISO__ISA_NAME(aniso__vd_load_float)
 #define aniso__vd_log2 ANISO__ISA_NAME(aniso__vd_log2)
@@ -1884,6 +1886,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vd_wrap2 ANISO__ISA_NAME(aniso__vd_wrap2)
 #define aniso__vf ANISO__ISA_NAME(aniso__vf)
 #define aniso__vf_add ANISO__ISA_NAME(aniso__vf_add)
+#define aniso__vf_clear ANISO__ISA_NAME(aniso__vf_clear)
 #define aniso__vf_code ANISO__ISA_NAME(aniso__vf_code)
 #define aniso__vf_code565 ANISO__ISA_NAME(aniso__vf_code565)
 #define aniso__vf_div ANISO__ISA_NAME(aniso__vf_div)
@@ -1892,7 +1895,9 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_fold4 ANISO__ISA_NAME(aniso__vf_fold4)
 #define aniso__vf_ge ANISO__ISA_NAME(aniso__vf_ge)
 #define aniso__vf_gt ANISO__ISA_NAME(aniso__vf_gt)
+#define aniso__vf_halved ANISO__ISA_NAME(aniso__vf_halved)
 #define aniso__vf_int ANISO__ISA_NAME(aniso__vf_int)
+#define aniso__vf_keep ANISO__ISA_NAME(aniso__vf_keep)
 #define aniso__vf_linear_byte ANISO__ISA_NAME(aniso__vf_linear_byte)
 #define aniso__vf_load ANISO__ISA_NAME(aniso__vf_load)
 #define aniso__vf_load4 ANISO__ISA_NAME(aniso__vf_load4)
@@ -1906,7 +1911,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
 #define aniso__vf_of_vd ANISO__ISA_NAME(aniso__vf_of_vd)
 #define aniso__vf_pack ANISO__ISA_NAME(aniso__vf_pack)
-#define aniso__vf_pow2 ANISO__ISA_NAME(aniso__vf_pow2)
 #define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
 #define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
 #define aniso__vf_split ANISO__ISA_NAME(aniso__vf_split)
@@ -1924,6 +1928,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_texels16 ANISO__ISA_NAME(aniso__vf_texels16)
 #define aniso__vf_texels4_16 ANISO__ISA_NAME(aniso__vf_texels4_16)
 #define aniso__vf_total ANISO__ISA_NAME(aniso__vf_total)
+#define aniso__vf_trunc ANISO__ISA_NAME(aniso__vf_trunc)
 #define aniso__vf_unit ANISO__ISA_NAME(aniso__vf_unit)
 #define aniso__vf_wrap2 ANISO__ISA_NAME(aniso__vf_wrap2)
 #define aniso__vi ANISO__ISA_NAME(aniso__vi)
@@ -1936,6 +1941,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vi_pack ANISO__ISA_NAME(aniso__vi_pack)
 #define aniso__vi_select ANISO__ISA_NAME(aniso__vi_select)
 #define aniso__vi_set1 ANISO__ISA_NAME(aniso__vi_set1)
+#define aniso__vi_store ANISO__ISA_NAME(aniso__vi_store)
 #define aniso__vi_sub ANISO__ISA_NAME(aniso__vi_sub)
 #define aniso__wrap_index ANISO__ISA_NAME(aniso__wrap_index)
 #define aniso__wrap_ok ANISO__ISA_NAME(aniso__wrap_ok)
@@ -2735,7 +2741,8 @@ ANISO__INLINE void aniso__prefetch(const char *p) {
 }
 
 /* aniso__vd: doubles, ANISO__VD lanes; aniso__md: a mask of lanes; iota: the lane numbers 0, 1, ...; store4
-   interleaves four vectors, o[4 j + k] lane j of the k-th (as aniso__vf_store4). */
+   interleaves four vectors, o[4 j + k] lane j of the k-th (as aniso__vf_store4); keep(m, a): a where m, else 0,
+   clear(m, a): 0 where m, else a (one operation where select emulates a blend: a + keep(m, b) adds b where m). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VD 8
 typedef __m512d aniso__vd;
@@ -2759,6 +2766,8 @@ ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm512_
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
   return _mm512_mask_blend_pd(m, b, a);
 }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) { return _mm512_maskz_mov_pd(m, a); }
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) { return _mm512_maskz_mov_pd((aniso__md)~m, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) {
   return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
@@ -2809,6 +2818,8 @@ ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return _mm256_o
 ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return _mm256_min_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm256_max_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm256_blendv_pd(b, a, m); }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) { return _mm256_and_pd(m, a); }
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) { return _mm256_andnot_pd(m, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm256_floor_pd(a); }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) {
@@ -2868,6 +2879,8 @@ ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm_max
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
   return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
 }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) { return _mm_and_pd(m, a); }
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) { return _mm_andnot_pd(m, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { /* exact where |a| < 2^31, the only lanes used */
   aniso__vd t = _mm_cvtepi32_pd(_mm_cvttpd_epi32(a));
@@ -2907,6 +2920,12 @@ ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return vorrq_u6
 ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return vminq_f64(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return vmaxq_f64(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return vbslq_f64(m, a, b); }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) {
+  return vreinterpretq_f64_u64(vandq_u64(m, vreinterpretq_u64_f64(a)));
+}
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) {
+  return vreinterpretq_f64_u64(vbicq_u64(vreinterpretq_u64_f64(a), m));
+}
 ANISO__INLINE int aniso__md_bits(aniso__md m) {
   return (int)(vgetq_lane_u64(m, 0) & 1u) | (int)((vgetq_lane_u64(m, 1) & 1u) << 1);
 }
@@ -2979,7 +2998,8 @@ ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m1
    pair one load); spread4 gives lane r ANISO__VF / 4 + j of a to lanes 4 j .. 4 j + 3 (the
    weights of the r-th vector of texels; load_quad puts four floats in lanes 0-3); fold4 sums
    the groups of four lanes, halves first. vi_most: the largest lane; pack: the lanes of m
-   left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes. */
+   left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes; keep and clear
+   as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VF 16
 typedef __m512 aniso__vf;
@@ -3007,12 +3027,17 @@ ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) {
   return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
 }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) {
+  return _mm512_roundscale_ps(a, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+}
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return (aniso__mf)(a & b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
   return _mm512_mask_blend_ps(m, b, a);
 }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) { return _mm512_maskz_mov_ps(m, a); }
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) { return _mm512_maskz_mov_ps((aniso__mf)~m, a); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return (int)m; }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm512_storeu_si512((void *)o, _mm512_cvttps_epi32(a)); }
 ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
@@ -3041,8 +3066,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
       _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(lo)), _mm256_castps_pd(hi), 1));
   return _mm512_permutexvar_ps(_mm512_srli_epi32(_mm512_castps_si512(a), 19), t);
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(_mm512_cvttps_epi32(a), _mm512_set1_epi32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return _mm512_castsi512_ps(_mm512_sub_epi32(_mm512_castps_si512(a), _mm512_slli_epi32(_mm512_cvttps_epi32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm512_sqrt_ps(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3075,6 +3100,7 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) {
 /* aniso__vi: ints, as many as aniso__vf's lanes (their masks are aniso__mf) */
 typedef __m512i aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm512_set1_epi32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm512_storeu_si512((void *)o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) {
   return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
 }
@@ -3150,10 +3176,15 @@ ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) {
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm256_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm256_max_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm256_floor_ps(a); }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) {
+  return _mm256_round_ps(a, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+}
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm256_and_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm256_blendv_ps(b, a, m); }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) { return _mm256_and_ps(m, a); }
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) { return _mm256_andnot_ps(m, a); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm256_movemask_ps(m); }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) {
   _mm256_storeu_si256((__m256i *)(void *)o, _mm256_cvttps_epi32(a));
@@ -3185,8 +3216,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
   return _mm256_blendv_ps(_mm256_permutevar8x32_ps(lo, i), _mm256_permutevar8x32_ps(hi, i),
                           _mm256_castsi256_ps(_mm256_slli_epi32(i, 28)));
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(a), _mm256_set1_epi32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return _mm256_castsi256_ps(_mm256_sub_epi32(_mm256_castps_si256(a), _mm256_slli_epi32(_mm256_cvttps_epi32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm256_sqrt_ps(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3217,6 +3248,7 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in
 }
 typedef __m256i aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm256_set1_epi32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm256_storeu_si256((__m256i *)(void *)o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm256_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm256_sub_epi32(a, b); }
@@ -3287,8 +3319,9 @@ ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm_div
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return aniso__v4_madd(a, b, c); }
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) { return _mm_cvtepi32_ps(_mm_cvttps_epi32(a)); } /* |a| < 2^31 */
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { /* exact where |a| < 2^31, the only lanes used */
-  aniso__vf t = _mm_cvtepi32_ps(_mm_cvttps_epi32(a));
+  aniso__vf t = aniso__vf_trunc(a);
   return _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, a), _mm_set1_ps(1.0f)));
 }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm_cmpgt_ps(a, b); }
@@ -3298,6 +3331,8 @@ ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return _mm_or_p
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
   return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
 }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) { return _mm_and_ps(m, a); }
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) { return _mm_andnot_ps(m, a); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm_movemask_ps(m); }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) {
   _mm_storeu_si128((__m128i *)(void *)o, _mm_cvttps_epi32(a));
@@ -3321,8 +3356,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
   return _mm_setr_ps((float)table[k[0] & 15], (float)table[k[1] & 15], (float)table[k[2] & 15],
                      (float)table[k[3] & 15]);
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return _mm_castsi128_ps(_mm_sub_epi32(_mm_castps_si128(a), _mm_slli_epi32(_mm_cvttps_epi32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm_sqrt_ps(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3350,6 +3385,7 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in
 }
 typedef __m128i aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm_set1_epi32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm_storeu_si128((__m128i *)(void *)o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm_setr_epi32(0, 1, 2, 3); }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm_sub_epi32(a, b); }
@@ -3439,10 +3475,17 @@ ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { 
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) { return vrndq_f32(a); }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return vcgtq_f32(a, b); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return vcgeq_f32(a, b); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return vandq_u32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return vbslq_f32(m, a, b); }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) {
+  return vreinterpretq_f32_u32(vandq_u32(m, vreinterpretq_u32_f32(a)));
+}
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) {
+  return vreinterpretq_f32_u32(vbicq_u32(vreinterpretq_u32_f32(a), m));
+}
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) {
   static const uint32_t bit[4] = {1u, 2u, 4u, 8u};
   return (int)vaddvq_u32(vandq_u32(m, vld1q_u32(bit)));
@@ -3469,8 +3512,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
   r = vsetq_lane_f32((float)table[vgetq_lane_u32(k, 2)], r, 2);
   return vsetq_lane_f32((float)table[vgetq_lane_u32(k, 3)], r, 3);
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return vreinterpretq_f32_s32(vshlq_n_s32(vaddq_s32(vcvtq_s32_f32(a), vdupq_n_s32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return vreinterpretq_f32_s32(vsubq_s32(vreinterpretq_s32_f32(a), vshlq_n_s32(vcvtq_s32_f32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return vsqrtq_f32(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3496,6 +3539,7 @@ ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__v
 ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { vst1_u16(o, vmovn_u32(vcvtq_u32_f32(a))); }
 typedef int32x4_t aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return vdupq_n_s32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { vst1q_s32(o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) {
   static const int32_t iota[4] = {0, 1, 2, 3};
   return vld1q_s32(iota);
@@ -3572,9 +3616,9 @@ ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pair
         V q = aniso__##P##_mul(x, mirror ? aniso__##P##_mul(inv, aniso__##P##_set1(0.5)) : inv);               \
         m = aniso__##P##_sub(x, aniso__##P##_mul(aniso__##P##_floor(q), period));                              \
       }                                                                                                        \
-      m = aniso__##P##_select(aniso__##P##_gt(zero, m), aniso__##P##_add(m, period), m); /* q's rounding */   \
-      m = aniso__##P##_select(aniso__##P##_ge(m, period), aniso__##P##_sub(m, period), m);                     \
-      m1 = aniso__##P##_select(aniso__##P##_ge(m, end), zero, aniso__##P##_add(m, one));                       \
+      m = aniso__##P##_add(m, aniso__##P##_keep(aniso__##P##_gt(zero, m), period)); /* q's rounding */        \
+      m = aniso__##P##_sub(m, aniso__##P##_keep(aniso__##P##_ge(m, period), period));                          \
+      m1 = aniso__##P##_clear(aniso__##P##_ge(m, end), aniso__##P##_add(m, one));                              \
       if (mirror) { /* the second half of the period runs back */                                              \
         m = aniso__##P##_select(aniso__##P##_ge(m, n), aniso__##P##_sub(end, m), m);                           \
         m1 = aniso__##P##_select(aniso__##P##_ge(m1, n), aniso__##P##_sub(end, m1), m1);                       \
@@ -5781,7 +5825,7 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
    more (the scalar code's). */
 ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, const aniso__chunk_arrays *B, int n,
                                                     aniso__trilinear_texels *T, float *u, float *v, float *lod) {
-  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0);
+  const aniso__vd dunit = aniso__vd_set1(1.0);
   const aniso__vd reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
   int k, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
   int all = (1 << ANISO__VD) - 1;
@@ -5792,10 +5836,12 @@ ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, cons
     aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
                                    aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
     aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
-    T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
-    odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
-    s = aniso__vd_select(near, s, dzero);
-    r = aniso__vd_select(near, r, dzero);
+    if ((aniso__md_bits(near) & aniso__md_bits(normal)) != all) { /* rare: a lane far out or its radius odd */
+      T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
+      odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
+    }
+    s = aniso__vd_keep(near, s);
+    r = aniso__vd_keep(near, r);
     s = aniso__vd_period(s, p->wrap_u);
     r = aniso__vd_period(r, p->wrap_v);
     aniso__vd_store_float(u + k, s);
@@ -5822,12 +5868,13 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
     aniso__vf uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
     aniso__vf to_border = zero;
     for (m = 0; m < 2; m++) {
-      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
-      aniso__vf size = aniso__vf_pow2(aniso__vf_sub(zero, l)), share = m ? f : aniso__vf_sub(one, f);
-      aniso__vf w = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(w0, size)), one); /* aniso__half's sides */
-      aniso__vf h = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(h0, size)), one);
+      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_keep(aniso__vf_gt(f, zero), one)) : l0;
+      aniso__vf share = m ? f : aniso__vf_sub(one, f);
+      aniso__vf w = aniso__vf_max(aniso__vf_trunc(aniso__vf_halved(w0, l)), one); /* aniso__half's sides */
+      aniso__vf h = aniso__vf_max(aniso__vf_trunc(aniso__vf_halved(h0, l)), one);
       aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
       aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
+      aniso__vi ti[2], tj[2];
       aniso__mf bi[2], bj[2];
       /* off the texture, clamp and border read the same texels 2 texels out as further */
       if (outside_u) s = aniso__vf_min(aniso__vf_max(s, aniso__vf_set1(-2.0f)), aniso__vf_add(w, one));
@@ -5838,8 +5885,11 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       b = aniso__vf_sub(r, fr);
       aniso__vf_wrap2(fs, w, w, p->wrap_u, 1, &i[0], &i[1], &bi[0], &bi[1]); /* reduced: inv unread */
       aniso__vf_wrap2(fr, h, h, p->wrap_v, 1, &j[0], &j[1], &bj[0], &bj[1]);
-      j[0] = aniso__vf_mul(j[0], w);
-      j[1] = aniso__vf_mul(j[1], w);
+      /* texel numbers as ints, summed as ints (exact below 2^24; shorter waits than float adds) */
+      ti[0] = aniso__vf_int(i[0]);
+      ti[1] = aniso__vf_int(i[1]);
+      tj[0] = aniso__vf_int(aniso__vf_mul(j[0], w));
+      tj[1] = aniso__vf_int(aniso__vf_mul(j[1], w));
       wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
       wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
       wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
@@ -5847,10 +5897,10 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       ANISO__UNROLL(4) for (q = 0; q < 4; q++) {
         if (bordered) { /* a tap off either axis: the border's weight */
           aniso__mf off = aniso__mf_or(bi[q & 1], bj[q >> 1]);
-          to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
-          wt[q] = aniso__vf_select(off, zero, wt[q]);
+          to_border = aniso__vf_add(to_border, aniso__vf_keep(off, wt[q]));
+          wt[q] = aniso__vf_clear(off, wt[q]);
         }
-        aniso__vf_store_int(T->at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
+        aniso__vi_store(T->at[4 * m + q] + k, aniso__vi_add(tj[q >> 1], ti[q & 1]));
         aniso__vf_store(T->weight[4 * m + q] + k, wt[q]);
       }
       aniso__vf_store_int(T->level[m] + k, l);
@@ -5878,12 +5928,11 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
   for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped */
     aniso__vf l = aniso__vf_madd(aniso__vf_log2(aniso__vf_load(lod + k)), half, bias); /* lod holds radius2 */
     aniso__mf inside, last;
-    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
+    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_min(l, most)); /* l is finite */
     inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
     last = aniso__vf_ge(l, top);
-    aniso__vf_store(frac + k,
-                    aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
-    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
+    aniso__vf_store(frac + k, aniso__vf_keep(inside, aniso__vf_clear(last, aniso__vf_sub(l, aniso__vf_floor(l)))));
+    aniso__vf_store(lod + k, aniso__vf_keep(inside, aniso__vf_select(last, top, aniso__vf_floor(l))));
   }
   odd &= B->done; /* radius2 is not set where a pixel has no footprint */
   for (k = 0; odd && k < n; k++)
@@ -6232,8 +6281,10 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
           aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
       aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
       aniso__md far = aniso__vd_gt(reach, cap);
-      spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
-      reach = aniso__vd_select(far, cap, reach);
+      if (aniso__md_bits(far)) { /* rare: a division fewer for the others */
+        spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
+        reach = aniso__vd_select(far, cap, reach);
+      }
       h = aniso__vd_floor(reach);
       h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
       wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
@@ -6474,8 +6525,7 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
     int live = aniso__mf_bits(active);
     if (fast) {
       aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half));
-      c = aniso__vf_select(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))),
-                           zero);
+      c = aniso__vf_keep(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))));
       *gauss = aniso__vf_add(*gauss, c);
     }
     for (m = 0; m < levels; m++) {
