@@ -150,6 +150,9 @@ help:
 
 # Only NEAREST and BILINEAR kept: test_left_out's second unit (its first has every filter), make embedded's sizes.
 LEFT_OUT_CHEAP = -DANISO_NO_TRILINEAR -DANISO_NO_ANISOTROPIC -DANISO_NO_EWA_FAST -DANISO_NO_EWA
+# test_left_out's third unit: those two filters, ANISO_ACCELERATED in float alone, no pyramid builder.
+LEFT_OUT_LEAN = $(LEFT_OUT_CHEAP) -DANISO_NO_CLASSIC -DANISO_NO_CACHE_ELLIPSE -DANISO_NO_CACHE_NUMERATORS \
+                -DANISO_NO_CACHE_NUMERATORS_DENOMINATORS -DANISO_NO_CACHE_SEPARABLE -DANISO_NO_DOUBLE_CACHE -DANISO_NO_PYRAMID
 define config_rules
 $(BUILD)/$(1)/%: tests/%.c $(HEADERS)
 	@mkdir -p $(BUILD)/$(1)
@@ -166,10 +169,13 @@ $(BUILD)/$(1)/test_simd: tests/test_simd.c tests/simd_scalar.c tests/simd_render
 	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(BUILD)/$(1)/test_simd.o $(BUILD)/$(1)/simd_scalar.o $(LIBS)
 $(BUILD)/$(1)/test_left_out: tests/test_left_out.c tests/left_out_unit.c tests/left_out_unit.h $(HEADERS)
 	@mkdir -p $(BUILD)/$(1)
-	$(CMD_$(1)) -DUNIT_RENDER=render_all -I. -c -o $(BUILD)/$(1)/left_out_all.o tests/left_out_unit.c
+	$(CMD_$(1)) -DUNIT_RENDER=render_all -DUNIT_PROBE=probe_all -I. -c -o $(BUILD)/$(1)/left_out_all.o tests/left_out_unit.c
 	$(CMD_$(1)) -DUNIT_RENDER=render_cheap $(LEFT_OUT_CHEAP) -I. -c -o $(BUILD)/$(1)/left_out_cheap.o tests/left_out_unit.c
+	$(CMD_$(1)) -DUNIT_RENDER=render_lean -DUNIT_PROBE=probe_lean $(LEFT_OUT_LEAN) -I. -c \
+	  -o $(BUILD)/$(1)/left_out_lean.o tests/left_out_unit.c
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/test_left_out.o tests/test_left_out.c
-	$(subst -x c++,,$(CMD_$(1))) -o $$@ $(addprefix $(BUILD)/$(1)/,test_left_out.o left_out_all.o left_out_cheap.o) $(LIBS)
+	$(subst -x c++,,$(CMD_$(1))) -o $$@ \
+	  $(addprefix $(BUILD)/$(1)/,test_left_out.o left_out_all.o left_out_cheap.o left_out_lean.o) $(LIBS)
 endef
 $(foreach c,$(CONFIGS) cxx,$(eval $(call config_rules,$(c))))
 
@@ -524,6 +530,7 @@ valgrind: $(addprefix $(BUILD)/valgrind/,$(TESTS) link_two_units) $(BUILD)/valgr
 # -Os and -O2 and of a minimal program, and the largest stack frames (-fstack-usage).
 comma := ,
 EMB_SIZE   ?= arm-none-eabi-size
+EMB_NM     ?= arm-none-eabi-nm
 EMB_WARN    = -std=c99 -Wall -Wextra -Wpedantic -Wshadow -Werror
 EMB_FLAGS   = $(EMB_WARN) -O2
 EMB_CPU_m4  = -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
@@ -560,40 +567,46 @@ endef
 $(foreach b,m4 m7 m7f,$(eval $(call emb_rules,$(b))))
 
 # The size report's builds, Cortex-M4F: the implementation at -Os (-O2 is the suite's), and a
-# minimal program at -Os with unused sections dropped and newlib-nano, as a firmware links.
+# minimal program at -Os with unused sections dropped and newlib-nano, as a firmware links; each
+# with every part (all), NEAREST and BILINEAR alone (cheap), and those with the rest an embedded
+# user can leave out too (lean: one cache method in float, no pyramid builder, no clock).
 EMB_MIN = -Os -ffunction-sections -fdata-sections
-$(EMB_DIR)/m4/aniso_impl_Os.o: tests/embedded/aniso_impl.c aniso_cache.h
+EMB_LEAN = $(LEFT_OUT_CHEAP) -DANISO_NO_CLASSIC -DANISO_NO_ACCELERATED -DANISO_NO_CACHE_ELLIPSE \
+           -DANISO_NO_CACHE_NUMERATORS -DANISO_NO_CACHE_NUMERATORS_DENOMINATORS -DANISO_NO_DOUBLE_CACHE \
+           -DANISO_NO_PYRAMID -DANISO_NO_CLOCK
+EMB_LEFT_all =
+EMB_LEFT_cheap = $(LEFT_OUT_CHEAP)
+EMB_LEFT_lean = $(EMB_LEAN)
+EMB_SIZES = all cheap lean
+define emb_size_rules
+$(EMB_DIR)/m4/aniso_impl_Os_$(1).o: tests/embedded/aniso_impl.c aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
-	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) -I. -c -o $@ $<
-$(EMB_DIR)/m4/aniso_impl_Os_cheap.o: tests/embedded/aniso_impl.c aniso_cache.h
+	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) $(EMB_LEFT_$(1)) -I. -c -o $$@ $$<
+$(EMB_DIR)/m4/minimal_$(1).elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h \
+                                tests/embedded/link.ld aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
-	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) $(LEFT_OUT_CHEAP) -I. -c -o $@ $<
-$(EMB_DIR)/m4/minimal_cheap.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h \
-                                  tests/embedded/link.ld aniso_cache.h
-	@mkdir -p $(EMB_DIR)/m4
-	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) $(LEFT_OUT_CHEAP) -I. -Itests/embedded -nostartfiles \
-	  -T tests/embedded/link.ld --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -o $@ \
+	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) $(EMB_LEFT_$(1)) -I. -Itests/embedded -nostartfiles \
+	  -T tests/embedded/link.ld --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -o $$@ \
 	  tests/embedded/start.c tests/embedded/minimal.c -lm
-$(EMB_DIR)/m4/minimal.elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h tests/embedded/link.ld aniso_cache.h
-	@mkdir -p $(EMB_DIR)/m4
-	$(EMB_CC) $(EMB_WARN) $(EMB_MIN) $(EMB_CPU_m4) -I. -Itests/embedded -nostartfiles -T tests/embedded/link.ld \
-	  --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -o $@ tests/embedded/start.c tests/embedded/minimal.c -lm
+endef
+$(foreach b,$(EMB_SIZES),$(eval $(call emb_size_rules,$(b))))
 
 .PHONY: embedded
 ifeq ($(HAVE_EMB),yes)
-embedded: $(EMB_TESTS_ALL) $(EMB_DIR)/m4/aniso_impl_Os.o $(EMB_DIR)/m4/minimal.elf $(EMB_DIR)/m4/aniso_impl_Os_cheap.o \
-          $(EMB_DIR)/m4/minimal_cheap.elf
+embedded: $(EMB_TESTS_ALL) $(foreach b,$(EMB_SIZES),$(EMB_DIR)/m4/aniso_impl_Os_$(b).o $(EMB_DIR)/m4/minimal_$(b).elf)
 	@fail=0; for t in $(EMB_TESTS_ALL); do echo; echo "== $$t"; $$t || fail=1; done; \
-	 sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal.elf || fail=1; \
-	 sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal_cheap.elf || fail=1; \
-	 text() { $(EMB_SIZE) $$1 | awk 'NR == 2 { print $$1 }'; }; echo; \
+	 for b in $(EMB_SIZES); do sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal_$$b.elf || fail=1; done; \
+	 text() { $(EMB_SIZE) $$1 | awk 'NR == 2 { print $$1 }'; }; \
+	 pulled() { $(EMB_NM) -S -t d $$1 | awk '$$4 ~ /^aniso/ { s += $$2 } END { print s + 0 }'; }; echo; \
 	 echo "code size, Cortex-M4F (arm-none-eabi-size, text bytes):"; \
-	 echo "  the implementation (tests/embedded/aniso_impl.c), -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os.o)"; \
-	 echo "  the implementation, -O2:                             $$(text $(EMB_DIR)/m4/aniso_impl.o)"; \
-	 echo "  a minimal program (tests/embedded/minimal.c: start-up, newlib-nano, libm; -Os, --gc-sections): $$(text $(EMB_DIR)/m4/minimal.elf)"; \
-	 echo "  NEAREST and BILINEAR only ($(LEFT_OUT_CHEAP)):"; \
-	 echo "    the implementation, -Os: $$(text $(EMB_DIR)/m4/aniso_impl_Os_cheap.o);" \
-	      "the minimal program: $$(text $(EMB_DIR)/m4/minimal_cheap.elf)"; \
+	 echo "  the implementation (tests/embedded/aniso_impl.c), -O2: $$(text $(EMB_DIR)/m4/aniso_impl.o)"; \
+	 echo "  the implementation at -Os, and a minimal program (tests/embedded/minimal.c: start-up, newlib-nano," \
+	      "libm; -Os, --gc-sections) with the library's part of it (its aniso* symbols):"; \
+	 for b in $(EMB_SIZES); do \
+	   printf '    %-6s %6s; the minimal program %6s, the library %6s\n' $$b: \
+	     $$(text $(EMB_DIR)/m4/aniso_impl_Os_$$b.o) $$(text $(EMB_DIR)/m4/minimal_$$b.elf) \
+	     $$(pulled $(EMB_DIR)/m4/minimal_$$b.elf); done; \
+	 echo "    cheap: $(LEFT_OUT_CHEAP)"; echo "    lean: cheap and $(filter-out $(LEFT_OUT_CHEAP),$(EMB_LEAN))"; \
 	 echo "stack, Cortex-M4F -O2: the largest frames (-fstack-usage, bytes; a span call's chain is painted above):"; \
 	 sort -t '	' -k2 -n -r $(EMB_DIR)/m4/aniso_impl.su | head -n 6 | sed 's/^.*:\([a-z_0-9]*\)	\([0-9]*\).*/  \2 \1/'; \
 	 [ $$fail -eq 0 ] && echo "make embedded: passed" || { echo "make embedded: FAILED"; exit 1; }

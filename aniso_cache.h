@@ -48,6 +48,18 @@
                                in EWA, EWA_FAST, ANISOTROPIC, TRILINEAR, BILINEAR; all
                                four: the levels' choice and the plans go too (the
                                magnification test and the texture builds stay)
+       ANISO_NO_CLASSIC, ANISO_NO_ACCELERATED, ANISO_NO_CACHE_ELLIPSE, ANISO_NO_CACHE_NUMERATORS,
+       ANISO_NO_CACHE_NUMERATORS_DENOMINATORS, ANISO_NO_CACHE_SEPARABLE
+                               that method left out of the code: aniso_cache_init
+                               refuses it (ANISO_ERROR_UNSUPPORTED, the cache untouched),
+                               aniso_cache_bytes gives 0, aniso_choose_method picks among
+                               the others
+       ANISO_NO_DOUBLE_CACHE   no ANISO_DOUBLE caches (refused the same way); the double
+                               query, aniso_cache_ellipse_span_d, widens a float cache's
+       ANISO_NO_PYRAMID        no pyramid builder: a texture keeps the levels it is given
+                               (aniso_texture_init_rgba8 and _rgba32f: level 0 alone), as
+                               a short view does, and aniso_texture_storage_bytes counts
+                               level 0 (what NEAREST and BILINEAR read)
 
    USAGE
        aniso_map map;                       // screen (x, y) -> texture (u, v)
@@ -427,7 +439,8 @@ typedef enum aniso_result {
   ANISO_ERROR_NOT_INITIALIZED,  /* a cache that was never initialized, or was freed */
   ANISO_ERROR_BAD_STRIDE,       /* a stride other than 0 smaller than one row, or overflowing */
   ANISO_ERROR_BEHIND_CAMERA,    /* a triangle vertex with inv_w <= 0 (at or behind the eye): clip first */
-  ANISO_ERROR_UNSUPPORTED       /* an instruction set this processor or operating system does not run */
+  ANISO_ERROR_UNSUPPORTED       /* an instruction set this processor or operating system does not run; a
+                                   method or precision left out at compile time (ANISO_NO_* at the top) */
 } aniso_result;
 
 /* A short English description of r ("ok", "out of memory", ...); never NULL. */
@@ -958,7 +971,11 @@ typedef enum aniso_choose {
    be allocated. clock() counts the processor time of the whole process: call it
    while the program's other threads are idle (at start-up, say), or their work both
    shortens the bound and blurs the timing. Under ANISO_NO_CLOCK, MEASURE is ESTIMATE.
-   An invalid size or precision gives ANISO_ACCELERATED. Thread-safe; no global state. */
+   An invalid size or precision gives ANISO_ACCELERATED. Methods left out at compile time
+   (ANISO_NO_* at the top) are never chosen, and a precision left out is an invalid one; where
+   ANISO_ACCELERATED is left out too, or no kept method fits the budget, the result is
+   ANISO_METHOD_COUNT, which aniso_cache_init refuses (ANISO_ERROR_BAD_ENUM). Thread-safe; no
+   global state. */
 ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
                                           aniso_choose how);
 
@@ -1093,7 +1110,7 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BEHIND_CAMERA:
       return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
     case ANISO_ERROR_UNSUPPORTED:
-      return "an instruction set this processor or operating system does not run";
+      return "an instruction set this processor or operating system does not run, or a part left out (ANISO_NO_*)";
   }
   return "unknown aniso_result";
 }
@@ -1432,9 +1449,65 @@ static const unsigned char aniso__kept[ANISO_METHOD_COUNT][3] = {
 ANISO__PRIVATE int aniso__method_ok(aniso_method m) { return (unsigned)m < (unsigned)ANISO_METHOD_COUNT; }
 ANISO__PRIVATE int aniso__precision_ok(aniso_precision p) { return p == ANISO_FLOAT || p == ANISO_DOUBLE; }
 
+/* The methods and the double caches left out at compile time (ANISO_NO_* at the top): bit m for method m.
+   Constant tests, so that the compiler drops their code: ANISO__IS(m, M) is m == M where M is compiled in, 0
+   where it is left out; ANISO__IS_DOUBLE(p) likewise. */
+#if defined(ANISO_NO_CLASSIC)
+#define ANISO__NO_CLASSIC (1 << ANISO_CLASSIC)
+#else
+#define ANISO__NO_CLASSIC 0
+#endif
+#if defined(ANISO_NO_ACCELERATED)
+#define ANISO__NO_ACCELERATED (1 << ANISO_ACCELERATED)
+#else
+#define ANISO__NO_ACCELERATED 0
+#endif
+#if defined(ANISO_NO_CACHE_ELLIPSE)
+#define ANISO__NO_CACHE_ELLIPSE (1 << ANISO_CACHE_ELLIPSE)
+#else
+#define ANISO__NO_CACHE_ELLIPSE 0
+#endif
+#if defined(ANISO_NO_CACHE_NUMERATORS)
+#define ANISO__NO_CACHE_NUMERATORS (1 << ANISO_CACHE_NUMERATORS)
+#else
+#define ANISO__NO_CACHE_NUMERATORS 0
+#endif
+#if defined(ANISO_NO_CACHE_NUMERATORS_DENOMINATORS)
+#define ANISO__NO_CACHE_NUMERATORS_DENOMINATORS (1 << ANISO_CACHE_NUMERATORS_DENOMINATORS)
+#else
+#define ANISO__NO_CACHE_NUMERATORS_DENOMINATORS 0
+#endif
+#if defined(ANISO_NO_CACHE_SEPARABLE)
+#define ANISO__NO_CACHE_SEPARABLE (1 << ANISO_CACHE_SEPARABLE)
+#else
+#define ANISO__NO_CACHE_SEPARABLE 0
+#endif
+#if defined(ANISO_NO_DOUBLE_CACHE)
+#define ANISO__NO_DOUBLE_CACHE 1
+#else
+#define ANISO__NO_DOUBLE_CACHE 0
+#endif
+#define ANISO__METHODS_LEFT_OUT                                                                          \
+  (ANISO__NO_CLASSIC | ANISO__NO_ACCELERATED | ANISO__NO_CACHE_ELLIPSE | ANISO__NO_CACHE_NUMERATORS |      \
+   ANISO__NO_CACHE_NUMERATORS_DENOMINATORS | ANISO__NO_CACHE_SEPARABLE)
+#define ANISO__METHOD_IN(M) ((ANISO__METHODS_LEFT_OUT >> (M) & 1) == 0)
+#define ANISO__IS(m, M) (ANISO__METHOD_IN(M) && (m) == (M))
+#define ANISO__IS_DOUBLE(p) (!ANISO__NO_DOUBLE_CACHE && (p) == ANISO_DOUBLE)
+/* whether a method compiled in keeps row and column terms (methods 2, 3, ours), values per pixel (methods 1, 3) */
+#define ANISO__LINES_IN \
+  (ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS) || ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS_DENOMINATORS) || \
+   ANISO__METHOD_IN(ANISO_CACHE_SEPARABLE))
+#define ANISO__PIXELS_IN \
+  (ANISO__METHOD_IN(ANISO_CACHE_ELLIPSE) || ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS_DENOMINATORS))
+ANISO__PRIVATE int aniso__compiled_in(aniso_method m, aniso_precision p) {
+  return ANISO__METHOD_IN(m) && (!ANISO__NO_DOUBLE_CACHE || p != ANISO_DOUBLE);
+}
+
 ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h) {
   size_t sw, sh, per_pixel, per_row, per_column, values, size;
-  if (!aniso__method_ok(method) || !aniso__precision_ok(precision) || !aniso__size_ok(w, h)) return 0;
+  if (!aniso__method_ok(method) || !aniso__precision_ok(precision) || !aniso__compiled_in(method, precision) ||
+      !aniso__size_ok(w, h))
+    return 0;
   sw = (size_t)w; sh = (size_t)h;
   per_row = aniso__kept[method][0]; per_column = aniso__kept[method][1]; per_pixel = aniso__kept[method][2];
   size = precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
@@ -2114,7 +2187,7 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
     const T *n3 = cols + col, *n4 = cols + c->w + col;                                                  \
     T n1 = rows[row], n2 = rows[c->h + row], det = r->det;                                              \
     int j;                                                                                              \
-    if (aniso__kept[c->method][2]) { /* method 3: Dn cached per pixel */                                \
+    if (ANISO__IS(c->method, ANISO_CACHE_NUMERATORS_DENOMINATORS)) { /* Dn cached per pixel */          \
       const T *dn = cols + 2 * c->w + (size_t)row * (size_t)c->w + col;                                 \
       for (j = 0; j < n; j++) aniso__from_numerators_##SUF(out + j, dn[j], n1, n2, n3[j], n4[j], det);  \
     } else {                                                                                            \
@@ -2138,18 +2211,17 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
   static void aniso__span_scalar_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {         \
     aniso__row_##SUF r;                                                                                 \
     ANISO_ASSERT(row >= 0 && row < c->h && col >= 0 && n >= 0 && col <= c->w - n);                      \
-    if (c->method == ANISO_CACHE_ELLIPSE) {                                                             \
+    if (ANISO__IS(c->method, ANISO_CACHE_ELLIPSE)) {                                                    \
       aniso__span_ellipse_##SUF(c, row, col, n, out);                                                   \
       return;                                                                                           \
     }                                                                                                   \
-    aniso__row_of_##SUF(c, row, c->method == ANISO_CLASSIC, &r);                                        \
-    switch (c->method) {                                                                                \
-      case ANISO_CLASSIC: aniso__span_classic_##SUF(&r, col, n, out); break;                            \
-      case ANISO_ACCELERATED: aniso__span_accelerated_##SUF(&r, col, n, out); break;                    \
-      case ANISO_CACHE_NUMERATORS:                                                                      \
-      case ANISO_CACHE_NUMERATORS_DENOMINATORS: aniso__span_numerators_##SUF(c, &r, row, col, n, out); break; \
-      default: aniso__span_separable_##SUF(c, &r, row, col, n, out); break;                             \
-    }                                                                                                   \
+    aniso__row_of_##SUF(c, row, ANISO__IS(c->method, ANISO_CLASSIC), &r); /* (the kept methods only) */ \
+    if (ANISO__IS(c->method, ANISO_CLASSIC)) aniso__span_classic_##SUF(&r, col, n, out);                \
+    else if (ANISO__IS(c->method, ANISO_ACCELERATED)) aniso__span_accelerated_##SUF(&r, col, n, out);   \
+    else if (ANISO__IS(c->method, ANISO_CACHE_NUMERATORS) ||                                            \
+             ANISO__IS(c->method, ANISO_CACHE_NUMERATORS_DENOMINATORS))                                 \
+      aniso__span_numerators_##SUF(c, &r, row, col, n, out);                                            \
+    else if (ANISO__IS(c->method, ANISO_CACHE_SEPARABLE)) aniso__span_separable_##SUF(c, &r, row, col, n, out); \
   }
 
 ANISO__DEFINE_KERNELS(float, aniso_ellipse, f, FLT_MAX)
@@ -2182,8 +2254,8 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
 /* ---- building the cached terms (in double, stored in the cache's precision) ------------------ */
 
 ANISO__PRIVATE void aniso__put(const aniso_cache *c, size_t index, double v) {
-  if (c->precision == ANISO_FLOAT) ((float *)c->memory)[index] = aniso__to_float(v);
-  else ((double *)c->memory)[index] = v;
+  if (ANISO__IS_DOUBLE(c->precision)) ((double *)c->memory)[index] = v;
+  else ((float *)c->memory)[index] = aniso__to_float(v);
 }
 
 ANISO__PRIVATE void aniso__build_rows(const aniso_cache *c, int from, int to) {
@@ -2191,7 +2263,7 @@ ANISO__PRIVATE void aniso__build_rows(const aniso_cache *c, int from, int to) {
   size_t h = (size_t)c->h, r;
   for (r = (size_t)from; r < (size_t)to; r++) {
     double yc = c->y0 + (double)r + 0.5, n1 = k->n1_0 + k->n1_y * yc, n2 = k->n2_0 + k->n2_y * yc;
-    if (c->method == ANISO_CACHE_SEPARABLE) {
+    if (ANISO__IS(c->method, ANISO_CACHE_SEPARABLE)) {
       aniso__put(c, r, n2 * n2); aniso__put(c, h + r, -2.0 * n1 * n2); aniso__put(c, 2 * h + r, n1 * n1);
     } else {
       aniso__put(c, r, n1); aniso__put(c, h + r, n2);
@@ -2204,7 +2276,7 @@ ANISO__PRIVATE void aniso__build_columns(const aniso_cache *c, int from, int to)
   size_t w = (size_t)c->w, at = (size_t)aniso__kept[c->method][0] * (size_t)c->h, x;
   for (x = (size_t)from; x < (size_t)to; x++) {
     double xc = c->x0 + (double)x + 0.5, n3 = k->n3_0 + k->n3_x * xc, n4 = k->n4_0 + k->n4_x * xc;
-    if (c->method == ANISO_CACHE_SEPARABLE) {
+    if (ANISO__IS(c->method, ANISO_CACHE_SEPARABLE)) {
       aniso__put(c, at + x, n4 * n4); aniso__put(c, at + w + x, -2.0 * n3 * n4); aniso__put(c, at + 2 * w + x, n3 * n3);
     } else {
       aniso__put(c, at + x, n3); aniso__put(c, at + w + x, n4);
@@ -2222,17 +2294,17 @@ ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, in
   for (r = r0; r < r1; r++) {
     size_t base = at + (size_t)r * w * aniso__kept[c->method][2];
     aniso__row_d row;
-    if (c->method == ANISO_CACHE_NUMERATORS_DENOMINATORS) {
+    if (ANISO__IS(c->method, ANISO_CACHE_NUMERATORS_DENOMINATORS)) {
       double yc = c->y0 + r + 0.5;
       for (x = x0; x < x1; x++) aniso__put(c, base + (size_t)x, k->g * (c->x0 + x + 0.5) + k->h * yc + k->i);
       continue;
     }
-    for (x = x0; x < x1; x += 64) {
+    for (x = x0; ANISO__METHOD_IN(ANISO_CACHE_ELLIPSE) && x < x1; x += 64) { /* the ellipses (method 1) */
       aniso_ellipse_d e[64];
       int n = x1 - x < 64 ? x1 - x : 64;
       aniso__row_of_d(c, r, 0, &row);
       aniso__span_accelerated_d(&row, x, n, e);
-      if (c->precision == ANISO_DOUBLE) {
+      if (ANISO__IS_DOUBLE(c->precision)) {
         memcpy((double *)c->memory + base + 4 * (size_t)x, e, (size_t)n * sizeof(e[0]));
       } else {
         aniso_ellipse *o = (aniso_ellipse *)((float *)c->memory + base) + x;
@@ -2255,7 +2327,7 @@ ANISO__PRIVATE aniso_result aniso__check(const aniso_map *map, int x0, int y0, i
 }
 
 ANISO__PRIVATE size_t aniso__value_size(const aniso_cache *c) {
-  return c->precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
+  return ANISO__IS_DOUBLE(c->precision) ? sizeof(double) : sizeof(float);
 }
 
 /* v as hi + lo floats, hi rounded to `bits` significant bits (0: to float). */
@@ -2436,16 +2508,16 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   /* What the old memory still holds for the new map: rows [0, kh), columns [0, kw). */
   if (old && keep.rows) kh = h < old->h ? h : old->h;
   if (old && keep.columns) kw = w < old->w ? w : old->w;
-  if (!same_size && old && old->memory) aniso__carry_lines(&next, old, kh, kw);
-  if (kept[0] && kh < h) {
+  if (ANISO__LINES_IN && !same_size && old && old->memory) aniso__carry_lines(&next, old, kh, kw);
+  if (ANISO__LINES_IN && kept[0] && kh < h) {
     aniso__build_rows(&next, kh, h);
     next.rebuilt_rows = h - kh;
   }
-  if (kept[1] && kw < w) {
+  if (ANISO__LINES_IN && kept[1] && kw < w) {
     aniso__build_columns(&next, kw, w);
     next.rebuilt_columns = w - kw;
   }
-  if (kept[2]) aniso__rebuild_pixels(&next, old, keep_pixels, same_size);
+  if (ANISO__PIXELS_IN && kept[2]) aniso__rebuild_pixels(&next, old, keep_pixels, same_size);
   if (next.rebuilt_rows) next.rebuilt |= ANISO_REBUILT_ROWS;
   if (next.rebuilt_columns) next.rebuilt |= ANISO_REBUILT_COLUMNS;
   if (next.rebuilt_pixels) next.rebuilt |= ANISO_REBUILT_PIXELS;
@@ -2466,6 +2538,7 @@ ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_metho
   memset(&fresh, 0, sizeof(fresh));
   if (!cache || !map || !aniso__allocator_from(allocator, &fresh.allocator)) return ANISO_ERROR_NULL_POINTER;
   if (!aniso__method_ok(method) || !aniso__precision_ok(precision)) return ANISO_ERROR_BAD_ENUM;
+  if (!aniso__compiled_in(method, precision)) return ANISO_ERROR_UNSUPPORTED;
   r = aniso__check(map, x0, y0, w, h, &k);
   if (r != ANISO_OK) return r;
   fresh.method = method; fresh.precision = precision; fresh.x0 = x0; fresh.y0 = y0;
@@ -2553,7 +2626,7 @@ ANISO__PRIVATE int aniso__clear_outside(const aniso_cache *c, int y, int x0, int
 ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse *out) {
   long long in0 = 0, in1 = 0, x;
   if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
-  if (cache->precision == ANISO_FLOAT) {
+  if (!ANISO__IS_DOUBLE(cache->precision)) {
     ANISO__DISPATCHED(span_f)(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
   }
@@ -2568,7 +2641,7 @@ ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, 
 ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse_d *out) {
   long long in0 = 0, in1 = 0, x;
   if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
-  if (cache->precision == ANISO_DOUBLE) {
+  if (ANISO__IS_DOUBLE(cache->precision)) {
     ANISO__DISPATCHED(span_d)(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
   }
@@ -3735,13 +3808,20 @@ ANISO__DEFINE_LANE_KERNELS(double, aniso_ellipse_d, d, vd, md, ANISO__VD, DBL_MA
 /* Each side halves, rounded down, and stops at 1. */
 ANISO__PRIVATE int aniso__half(int n) { return n > 1 ? n / 2 : 1; }
 
-/* Texels over every level of a w x h pyramid; 0 when the size is out of range. */
-ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h) {
+/* The pyramid builder left out (ANISO_NO_PYRAMID at the top): a texture keeps the levels it is given. */
+#if defined(ANISO_NO_PYRAMID)
+#define ANISO__NO_PYRAMID 1
+#else
+#define ANISO__NO_PYRAMID 0
+#endif
+
+/* Texels over the first `levels` levels of a w x h pyramid; 0 when the size is out of range. */
+ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h, int levels) {
   size_t total = 0;
   if (!aniso__size_ok(w, h)) return 0;
   for (;;) {
     total += (size_t)w * (size_t)h;
-    if (w == 1 && h == 1) break;
+    if ((w == 1 && h == 1) || --levels == 0) break;
     w = aniso__half(w);
     h = aniso__half(h);
   }
@@ -3764,13 +3844,18 @@ ANISO__PRIVATE size_t aniso__table_bytes(aniso_storage storage) {
   return sizeof(float) * (ANISO__TABLE_FLOATS + aniso__decode_floats(storage));
 }
 
-ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h) {
-  size_t texels = aniso__pyramid_texels(w, h), tables, each;
+/* The bytes of a texture of the first `levels` levels of a w x h pyramid and the tables. */
+ANISO__PRIVATE size_t aniso__texture_bytes(aniso_storage storage, int w, int h, int levels) {
+  size_t texels = aniso__pyramid_texels(w, h, levels), tables, each;
   if (!aniso__storage_ok(storage)) return 0;
   tables = aniso__table_bytes(storage);
   each = aniso__texel_bytes(storage);
   if (texels == 0 || texels > (((size_t)-1) - tables) / each) return 0;
   return texels * each + tables;
+}
+
+ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h) {
+  return aniso__texture_bytes(storage, w, h, ANISO__NO_PYRAMID ? 1 : ANISO__MAX_LEVELS);
 }
 
 ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h) {
@@ -3947,10 +4032,12 @@ ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const v
 }
 
 /* One block: the tables (the decode tables of a packed storage last), then the levels one
-   after the other; a view's block is the tables alone (its levels are the caller's). */
-ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage, int srgb,
-                                                 int view, const aniso_allocator *allocator) {
-  size_t bytes = view ? aniso__table_bytes(storage) : aniso_texture_storage_bytes(storage, w, h), at = 0, k;
+   after the other (the first `given` alone without the pyramid builder); a view's block is the tables
+   alone (its levels are the caller's). */
+ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, int given, aniso_storage storage,
+                                                 int srgb, int view, const aniso_allocator *allocator) {
+  int levels = ANISO__NO_PYRAMID ? given : ANISO__MAX_LEVELS;
+  size_t bytes = view ? aniso__table_bytes(storage) : aniso__texture_bytes(storage, w, h, levels), at = 0, k;
   float *mem = (float *)aniso__alloc(allocator, bytes), *decode, *tex;
   int l = 0;
   if (!mem) return ANISO_ERROR_OUT_OF_MEMORY;
@@ -3992,7 +4079,7 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
     L->decode = decode;
     L->rgb565 = storage == ANISO_STORAGE_RGB565;
     at += (size_t)w * (size_t)h;
-    if (w == 1 && h == 1) break;
+    if ((w == 1 && h == 1) || l + 1 == levels) break;
     w = aniso__half(w);
     h = aniso__half(h);
   }
@@ -4019,6 +4106,7 @@ ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n, int count, int srgb) 
       }
     }
   memset(&e, 0, sizeof e); /* unread but for packed levels: gcc's static builds warn all the same */
+  if (ANISO__NO_PYRAMID) return; /* the levels given alone */
   if (count < n->levels && n->level[0].packed) aniso__encoding_of(n->storage, srgb, &e);
   for (l = count; l < n->levels; l++) aniso__downsample(n, &n->level[l - 1], &n->level[l], &e);
 }
@@ -4105,7 +4193,7 @@ ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mi
     if (view && row[l] != (size_t)L->w * per_texel) return ANISO_ERROR_BAD_STRIDE; /* read in place: packed rows */
   }
   if ((how & ANISO__WHOLE_CHAIN) && (levels[count - 1].w != 1 || levels[count - 1].h != 1)) return ANISO_ERROR_BAD_SIZE;
-  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, storage, srgb, view, &kept);
+  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, count, storage, srgb, view, &kept);
   if (r != ANISO_OK) return r;
   if (view) {
     for (l = 0; l < count; l++) n.level[l].packed = levels[l].pixels;
@@ -8507,10 +8595,12 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
   aniso_method cand[ANISO_METHOD_COUNT];
   int k, n = 0;
   int valid = w > 0 && h > 0 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION &&
-              (precision == ANISO_FLOAT || precision == ANISO_DOUBLE);
-  if (!valid) return ANISO_ACCELERATED; /* keeps no memory, and the faster of the two */
+              aniso__precision_ok(precision) && (!ANISO__NO_DOUBLE_CACHE || precision != ANISO_DOUBLE);
+  if (!valid) /* ANISO_ACCELERATED keeps no memory, and is the faster of the two */
+    return ANISO__METHOD_IN(ANISO_ACCELERATED) ? ANISO_ACCELERATED : (aniso_method)ANISO_METHOD_COUNT;
   for (k = 0; k < ANISO_METHOD_COUNT; k++)
-    if (aniso__choose_fits(all[k], precision, w, h, memory_budget)) cand[n++] = all[k];
+    if (ANISO__METHOD_IN(all[k]) && aniso__choose_fits(all[k], precision, w, h, memory_budget)) cand[n++] = all[k];
+  if (n == 0) return (aniso_method)ANISO_METHOD_COUNT; /* methods left out, and none of the others fits */
 #if !defined(ANISO_NO_CLOCK)
   if (how == ANISO_CHOOSE_MEASURE) return aniso__choose_measure(cand, n, precision, w, h);
 #else

@@ -1,6 +1,8 @@
 /* A unit for tests/test_left_out.c: the library private to this file (ANISO_CACHE_STATIC),
-   built with every filter (UNIT_RENDER render_all) or with only NEAREST and BILINEAR
-   (render_cheap: the Makefile adds the ANISO_NO_* macros), and one frame rendered with it. */
+   built with every filter (UNIT_RENDER render_all, UNIT_PROBE probe_all), with only NEAREST
+   and BILINEAR (render_cheap), or with only NEAREST, BILINEAR, ANISO_ACCELERATED in float and
+   no pyramid builder (render_lean, probe_lean): the Makefile adds the ANISO_NO_* macros. One
+   frame rendered with it, and what its calls to left-out parts give. */
 #include <string.h>
 #define ANISO_CACHE_STATIC
 #define ANISO_CACHE_IMPLEMENTATION
@@ -19,7 +21,7 @@ int UNIT_RENDER(const float *px, int tw, int th, const double screen[8], const d
   int x, y;
   if (aniso_texture_init_rgba32f(&t, px, tw, th, 0) != ANISO_OK) return 0;
   if (aniso_map_from_quad(&map, screen, uv) != ANISO_OK ||
-      aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, w, h) != ANISO_OK) {
+      aniso_cache_init(&cache, (aniso_method)how->method, ANISO_FLOAT, &map, w, h) != ANISO_OK) {
     aniso_texture_free(&t);
     return 0;
   }
@@ -42,3 +44,49 @@ int UNIT_RENDER(const float *px, int tw, int th, const double screen[8], const d
   aniso_texture_free(&t);
   return 1;
 }
+
+#if defined(UNIT_PROBE)
+void UNIT_PROBE(left_out_probe *p) {
+  static const double screen[8] = {2, 1, 18, 1, 20, 12, 0, 12}, uv[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+  static unsigned char px[LEFT_OUT_PROBE_W * LEFT_OUT_PROBE_H * 4];
+  aniso_mip_level chain[2];
+  aniso_map map;
+  aniso_cache cache, as_was;
+  aniso_texture t;
+  int m, k;
+  memset(p, 0, sizeof *p);
+  memset(&cache, 0x5a, sizeof cache);
+  as_was = cache;
+  p->untouched = aniso_map_from_quad(&map, screen, uv) == ANISO_OK;
+  for (m = 0; m < ANISO_METHOD_COUNT; m++)
+    for (k = 0; k < 2; k++) {
+      p->init[m][k] = (int)aniso_cache_init(&cache, (aniso_method)m, (aniso_precision)k, &map, LEFT_OUT_PROBE_W,
+                                            LEFT_OUT_PROBE_H);
+      if (p->init[m][k] == ANISO_OK) {
+        aniso_cache_free(&cache);
+        memset(&cache, 0x5a, sizeof cache);
+      } else if (memcmp(&cache, &as_was, sizeof cache) != 0) {
+        p->untouched = 0;
+      }
+      p->cache_bytes[m][k] = aniso_cache_bytes((aniso_method)m, (aniso_precision)k, LEFT_OUT_PROBE_W, LEFT_OUT_PROBE_H);
+    }
+  p->chosen[0] = (int)aniso_choose_method(640, 480, ANISO_FLOAT, 0, ANISO_CHOOSE_ESTIMATE);
+  p->chosen[1] = (int)aniso_choose_method(640, 480, ANISO_FLOAT, 1u << 20, ANISO_CHOOSE_ESTIMATE);
+  p->chosen[2] = (int)aniso_choose_method(640, 480, ANISO_DOUBLE, 1u << 20, ANISO_CHOOSE_ESTIMATE);
+  for (k = 0; k < (int)sizeof px; k++) px[k] = (unsigned char)(k * 7);
+  if (aniso_texture_init_rgba8(&t, px, LEFT_OUT_PROBE_W, LEFT_OUT_PROBE_H, 0, 1) == ANISO_OK) {
+    p->levels = t.levels;
+    p->texture_bytes = t.bytes;
+    aniso_texture_free(&t);
+  }
+  p->storage_bytes = aniso_texture_storage_bytes(ANISO_STORAGE_RGBA16, LEFT_OUT_PROBE_W, LEFT_OUT_PROBE_H);
+  chain[0].pixels = chain[1].pixels = px;
+  chain[0].w = LEFT_OUT_PROBE_W; chain[0].h = LEFT_OUT_PROBE_H;
+  chain[1].w = LEFT_OUT_PROBE_W / 2; chain[1].h = LEFT_OUT_PROBE_H / 2;
+  chain[0].stride = chain[1].stride = 0;
+  if (aniso_texture_init_mips_as_with(&t, ANISO_STORAGE_RGBA8, chain, 2, 1, NULL) == ANISO_OK) {
+    p->chain_levels = t.levels;
+    aniso_texture_free(&t);
+  }
+}
+#endif
