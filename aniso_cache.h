@@ -1219,19 +1219,26 @@ ANISO__PRIVATE void aniso__square_to_quad(const double *p, double M[9]) {
   M[6] = g;                      M[7] = h;                      M[8] = 1.0;
 }
 
+/* Twice the signed area of the triangle o, q, r (points of two coordinates), and whether it is
+   not clearly non-zero (within the rounding of its two edge vectors: equal or collinear points). */
+ANISO__PRIVATE double aniso__turn(const double *o, const double *q, const double *r, int *flat) {
+  double ux = q[0] - o[0], uy = q[1] - o[1], vx = r[0] - o[0], vy = r[1] - o[1];
+  double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
+  *flat = !(fabs(cross) > 64.0 * DBL_EPSILON * scale);
+  return cross;
+}
+
 /* Two equal points, three collinear ones (within rounding), a non-finite coordinate,
    or a quad that is not convex: the turns at its four corners (consecutive cross
    products) must all have one sign, whichever it is. No projective map sends a convex
    quad to a non-convex one, and Dn would not be positive at all four corners. */
 ANISO__PRIVATE int aniso__quad_is_degenerate(const double *p) {
-  int k, left = 0;
+  int k, left = 0, flat;
   for (k = 0; k < 8; k++)
     if (!isfinite(p[k])) return 1;
   for (k = 0; k < 4; k++) {
-    const double *o = p + 2 * k, *q = p + 2 * ((k + 1) % 4), *r = p + 2 * ((k + 2) % 4);
-    double ux = q[0] - o[0], uy = q[1] - o[1], vx = r[0] - o[0], vy = r[1] - o[1];
-    double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
-    if (!(fabs(cross) > 64.0 * DBL_EPSILON * scale)) return 1;
+    double cross = aniso__turn(p + 2 * k, p + 2 * ((k + 1) % 4), p + 2 * ((k + 2) % 4), &flat);
+    if (flat) return 1;
     left += cross > 0.0;
   }
   return left != 0 && left != 4;
@@ -1261,17 +1268,8 @@ ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy
   return ANISO_OK;
 }
 
-/* Twice the signed area of triangle p[0..5], and whether it is clearly non-zero (beyond the
-   rounding of its two edge vectors, as aniso__quad_is_degenerate judges three points). */
-ANISO__PRIVATE double aniso__triangle_cross(const double *p, int *flat) {
-  double ux = p[2] - p[0], uy = p[3] - p[1], vx = p[4] - p[0], vy = p[5] - p[1];
-  double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
-  *flat = !(fabs(cross) > 64.0 * DBL_EPSILON * scale);
-  return cross;
-}
-
 /* The affine function (coefficients of x, y, 1) through value[k] at screen vertex k,
-   relative to vertex 0 (better conditioned far from the origin); cross from above. */
+   relative to vertex 0 (better conditioned far from the origin); cross: aniso__turn of the three vertices. */
 ANISO__PRIVATE void aniso__affine_through(const double *p, double cross, const double value[3], double *k) {
   double d1 = value[1] - value[0], d2 = value[2] - value[0];
   k[0] = (d1 * (p[5] - p[1]) - d2 * (p[3] - p[1])) / cross;
@@ -1290,8 +1288,8 @@ ANISODEF aniso_result aniso_map_from_triangle(aniso_map *map, const double scree
     if (!isfinite(screen_xy[k]) || !isfinite(tex_uv[k]) || !isfinite(inv_w[k / 2])) return ANISO_ERROR_NOT_FINITE;
   for (k = 0; k < 3; k++)
     if (!(inv_w[k] > 0.0)) return ANISO_ERROR_BEHIND_CAMERA;
-  cross = aniso__triangle_cross(screen_xy, &flat_screen);
-  (void)aniso__triangle_cross(tex_uv, &flat_texture);
+  cross = aniso__turn(screen_xy, screen_xy + 2, screen_xy + 4, &flat_screen);
+  (void)aniso__turn(tex_uv, tex_uv + 2, tex_uv + 4, &flat_texture);
   if (flat_screen || flat_texture) return ANISO_ERROR_DEGENERATE_QUAD;
   for (k = 0; k < 3; k++) { uq[k] = tex_uv[2 * k] * inv_w[k]; vq[k] = tex_uv[2 * k + 1] * inv_w[k]; }
   aniso__affine_through(screen_xy, cross, uq, &m.a);
@@ -2215,13 +2213,23 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
       aniso__span_ellipse_##SUF(c, row, col, n, out);                                                   \
       return;                                                                                           \
     }                                                                                                   \
-    aniso__row_of_##SUF(c, row, ANISO__IS(c->method, ANISO_CLASSIC), &r); /* (the kept methods only) */ \
-    if (ANISO__IS(c->method, ANISO_CLASSIC)) aniso__span_classic_##SUF(&r, col, n, out);                \
-    else if (ANISO__IS(c->method, ANISO_ACCELERATED)) aniso__span_accelerated_##SUF(&r, col, n, out);   \
-    else if (ANISO__IS(c->method, ANISO_CACHE_NUMERATORS) ||                                            \
-             ANISO__IS(c->method, ANISO_CACHE_NUMERATORS_DENOMINATORS))                                 \
-      aniso__span_numerators_##SUF(c, &r, row, col, n, out);                                            \
-    else if (ANISO__IS(c->method, ANISO_CACHE_SEPARABLE)) aniso__span_separable_##SUF(c, &r, row, col, n, out); \
+    aniso__row_of_##SUF(c, row, ANISO__IS(c->method, ANISO_CLASSIC), &r);                                \
+    switch (c->method) { /* the methods compiled in (init refuses the others) */                         \
+      case ANISO_CLASSIC:                                                                               \
+        if (ANISO__METHOD_IN(ANISO_CLASSIC)) aniso__span_classic_##SUF(&r, col, n, out);                \
+        break;                                                                                          \
+      case ANISO_ACCELERATED:                                                                           \
+        if (ANISO__METHOD_IN(ANISO_ACCELERATED)) aniso__span_accelerated_##SUF(&r, col, n, out);        \
+        break;                                                                                          \
+      case ANISO_CACHE_NUMERATORS:                                                                      \
+      case ANISO_CACHE_NUMERATORS_DENOMINATORS:                                                         \
+        if (ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS) || ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS_DENOMINATORS)) \
+          aniso__span_numerators_##SUF(c, &r, row, col, n, out);                                        \
+        break;                                                                                          \
+      default:                                                                                          \
+        if (ANISO__METHOD_IN(ANISO_CACHE_SEPARABLE)) aniso__span_separable_##SUF(c, &r, row, col, n, out); \
+        break;                                                                                          \
+    }                                                                                                   \
   }
 
 ANISO__DEFINE_KERNELS(float, aniso_ellipse, f, FLT_MAX)
@@ -2258,28 +2266,21 @@ ANISO__PRIVATE void aniso__put(const aniso_cache *c, size_t index, double v) {
   else ((float *)c->memory)[index] = aniso__to_float(v);
 }
 
-ANISO__PRIVATE void aniso__build_rows(const aniso_cache *c, int from, int to) {
-  const aniso__terms *k = &c->terms;
-  size_t h = (size_t)c->h, r;
-  for (r = (size_t)from; r < (size_t)to; r++) {
-    double yc = c->y0 + (double)r + 0.5, n1 = k->n1_0 + k->n1_y * yc, n2 = k->n2_0 + k->n2_y * yc;
+/* The terms of rows (or columns) [from, to), the origin's y0 (x0) before them, count of them in each
+   array, the first at `at`: from n the row numerators n1_0, n1_y, n2_0, n2_y (the column ones n3_0, n3_x,
+   n4_0, n4_x), p = n[0] + n[1] (o + line + 0.5), q = n[2] + n[3] (o + line + 0.5); stored p, q, or for
+   ANISO_CACHE_SEPARABLE q^2, -2 p q, p^2. */
+ANISO__PRIVATE void aniso__build_lines(const aniso_cache *c, const double *n, int o, size_t at, size_t count,
+                                       int from, int to) {
+  size_t l;
+  for (l = (size_t)from; l < (size_t)to; l++) {
+    double lc = o + (double)l + 0.5, p = n[0] + n[1] * lc, q = n[2] + n[3] * lc;
     if (ANISO__IS(c->method, ANISO_CACHE_SEPARABLE)) {
-      aniso__put(c, r, n2 * n2); aniso__put(c, h + r, -2.0 * n1 * n2); aniso__put(c, 2 * h + r, n1 * n1);
+      aniso__put(c, at + l, q * q);
+      aniso__put(c, at + count + l, -2.0 * p * q);
+      aniso__put(c, at + 2 * count + l, p * p);
     } else {
-      aniso__put(c, r, n1); aniso__put(c, h + r, n2);
-    }
-  }
-}
-
-ANISO__PRIVATE void aniso__build_columns(const aniso_cache *c, int from, int to) {
-  const aniso__terms *k = &c->terms;
-  size_t w = (size_t)c->w, at = (size_t)aniso__kept[c->method][0] * (size_t)c->h, x;
-  for (x = (size_t)from; x < (size_t)to; x++) {
-    double xc = c->x0 + (double)x + 0.5, n3 = k->n3_0 + k->n3_x * xc, n4 = k->n4_0 + k->n4_x * xc;
-    if (ANISO__IS(c->method, ANISO_CACHE_SEPARABLE)) {
-      aniso__put(c, at + x, n4 * n4); aniso__put(c, at + w + x, -2.0 * n3 * n4); aniso__put(c, at + 2 * w + x, n3 * n3);
-    } else {
-      aniso__put(c, at + x, n3); aniso__put(c, at + w + x, n4);
+      aniso__put(c, at + l, p); aniso__put(c, at + count + l, q);
     }
   }
 }
@@ -2510,11 +2511,11 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   if (old && keep.columns) kw = w < old->w ? w : old->w;
   if (ANISO__LINES_IN && !same_size && old && old->memory) aniso__carry_lines(&next, old, kh, kw);
   if (ANISO__LINES_IN && kept[0] && kh < h) {
-    aniso__build_rows(&next, kh, h);
+    aniso__build_lines(&next, &next.terms.n1_0, next.y0, 0, (size_t)h, kh, h);
     next.rebuilt_rows = h - kh;
   }
   if (ANISO__LINES_IN && kept[1] && kw < w) {
-    aniso__build_columns(&next, kw, w);
+    aniso__build_lines(&next, &next.terms.n3_0, next.x0, (size_t)kept[0] * (size_t)h, (size_t)w, kw, w);
     next.rebuilt_columns = w - kw;
   }
   if (ANISO__PIXELS_IN && kept[2]) aniso__rebuild_pixels(&next, old, keep_pixels, same_size);
@@ -3878,12 +3879,16 @@ ANISO__PRIVATE unsigned short aniso__unorm16(int k, int n, int srgb) {
    edge (Q = 1) continuously, sampled at the middle of each bin of Q; and the linear
    values halfway between consecutive sRGB bytes, where rounding changes. */
 ANISO__PRIVATE void aniso__build_tables(float *ewa, float *srgb) {
-  double edge = exp(-ANISO__EWA_ALPHA);
   int k;
+#if !defined(ANISO_NO_EWA) /* EWA's table alone: zeros (and no exp) where it is left out */
+  double edge = exp(-ANISO__EWA_ALPHA);
   for (k = 0; k < ANISO__EWA_TABLE; k++) {
     double q = (k + 0.5) / ANISO__EWA_TABLE;
     ewa[k] = (float)((exp(-ANISO__EWA_ALPHA * q) - edge) / (1.0 - edge));
   }
+#else
+  memset(ewa, 0, sizeof(float) * ANISO__EWA_TABLE);
+#endif
   ewa[ANISO__EWA_TABLE] = 0.0f;
   for (k = 0; k < 255; k++) srgb[k] = (float)aniso__srgb_decode((k + 0.5) / 255.0);
   srgb[255] = FLT_MAX;
