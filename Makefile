@@ -143,6 +143,7 @@ help:
 	@echo "                          Cortex-M7 board: the checks, instructions per pixel per filter, software double"
 	@echo "                          calls per call, code size and stack of a span call (needs arm-none-eabi-gcc,"
 	@echo "                          libnewlib-arm-none-eabi, qemu-system-arm; part of make test where they exist): 25 s"
+	@echo "make embedded-sizes       the code of make embedded's -Os builds per section of the header and function: 5 s"
 	@echo "make neon                 the suite cross-built for AArch64 and run under qemu (needs"
 	@echo "                          gcc-aarch64-linux-gnu and qemu-user): a few minutes (not measured)"
 	@echo "make clean                removes build/: instant"
@@ -582,6 +583,9 @@ define emb_size_rules
 $(EMB_DIR)/m4/aniso_impl_Os_$(1).o: tests/embedded/aniso_impl.c aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
 	$(EMB_CC) $(EMB_WARN) -Os $(EMB_CPU_m4) $(EMB_LEFT_$(1)) -I. -c -o $$@ $$<
+$(EMB_DIR)/m4/aniso_impl_Os_$(1)_g.o: tests/embedded/aniso_impl.c aniso_cache.h
+	@mkdir -p $(EMB_DIR)/m4
+	$(EMB_CC) $(EMB_WARN) -Os -g $(EMB_CPU_m4) $(EMB_LEFT_$(1)) -I. -c -o $$@ $$<
 $(EMB_DIR)/m4/minimal_$(1).elf: tests/embedded/minimal.c tests/embedded/start.c tests/embedded/board.h \
                                 tests/embedded/link.ld aniso_cache.h
 	@mkdir -p $(EMB_DIR)/m4
@@ -591,8 +595,11 @@ $(EMB_DIR)/m4/minimal_$(1).elf: tests/embedded/minimal.c tests/embedded/start.c 
 endef
 $(foreach b,$(EMB_SIZES),$(eval $(call emb_size_rules,$(b))))
 
-.PHONY: embedded
+.PHONY: embedded embedded-sizes
 ifeq ($(HAVE_EMB),yes)
+embedded-sizes: $(foreach b,$(EMB_SIZES),$(EMB_DIR)/m4/aniso_impl_Os_$(b)_g.o)
+	@for b in $(EMB_SIZES); do echo "== $$b: the implementation at -Os, Cortex-M4F, per section and function (bytes)"; \
+	   sh tests/embedded/size_table.sh $(EMB_DIR)/m4/aniso_impl_Os_$${b}_g.o $(EMB_NM); done
 embedded: $(EMB_TESTS_ALL) $(foreach b,$(EMB_SIZES),$(EMB_DIR)/m4/aniso_impl_Os_$(b).o $(EMB_DIR)/m4/minimal_$(b).elf)
 	@fail=0; for t in $(EMB_TESTS_ALL); do echo; echo "== $$t"; $$t || fail=1; done; \
 	 for b in $(EMB_SIZES); do sh tests/embedded/qemu.sh $(EMB_BOARD_m4) $(EMB_DIR)/m4/minimal_$$b.elf || fail=1; done; \
@@ -611,7 +618,7 @@ embedded: $(EMB_TESTS_ALL) $(foreach b,$(EMB_SIZES),$(EMB_DIR)/m4/aniso_impl_Os_
 	 sort -t '	' -k2 -n -r $(EMB_DIR)/m4/aniso_impl.su | head -n 6 | sed 's/^.*:\([a-z_0-9]*\)	\([0-9]*\).*/  \2 \1/'; \
 	 [ $$fail -eq 0 ] && echo "make embedded: passed" || { echo "make embedded: FAILED"; exit 1; }
 else
-embedded:
+embedded embedded-sizes:
 	@echo "make embedded: needs $(EMB_CC) and $(EMB_QEMU) (Debian: apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm)"; exit 1
 endif
 # ---- end of the Cortex-M suite ----
