@@ -4,14 +4,15 @@
    values, TRILINEAR and ANISOTROPIC BILINEAR's, bit for bit, through the spans and
    aniso_sample alike (an unknown filter, EWA's stand-in, too); the kept filters still
    filter (EWA_FAST differs from BILINEAR where the floor is minified).
-   Methods, the double caches and the pyramid builder left out: this file leaves out
-   ANISO_ACCELERATED, tests/left_out_unit.c's lean build every other method, the double caches
-   and the pyramid builder. A left-out method or precision is refused (ANISO_ERROR_UNSUPPORTED,
+   Methods, the double caches and the pyramid builder left out: this file leaves out the two
+   methods without memory, tests/left_out_unit.c's lean build every method but ANISO_ACCELERATED,
+   the double caches and the pyramid builder. A left-out method or precision is refused (ANISO_ERROR_UNSUPPORTED,
    the cache untouched; aniso_cache_bytes 0; aniso_choose_method picks among the kept ones), a
    texture keeps the levels it is given, and what is kept gives the full build's values. */
 #define ANISO_NO_TRILINEAR
 #define ANISO_NO_ANISOTROPIC
 #define ANISO_NO_EWA
+#define ANISO_NO_CLASSIC
 #define ANISO_NO_ACCELERATED
 #include <string.h>
 #define ANISO_CACHE_IMPLEMENTATION
@@ -49,7 +50,13 @@ int main(void) {
   CHECK(aniso_texture_init_rgba32f(&t, px, 32, 32, 0) == ANISO_OK);
   CHECK(aniso_map_from_quad(&map, screen, uv) == ANISO_OK);
   CHECK(aniso_cache_init(&cache, ANISO_ACCELERATED, ANISO_FLOAT, &map, W, H) == ANISO_ERROR_UNSUPPORTED);
-  CHECK(aniso_choose_method(W, H, ANISO_FLOAT, 0, ANISO_CHOOSE_ESTIMATE) == ANISO_CLASSIC); /* the other memoryless */
+  CHECK(aniso_cache_init(&cache, ANISO_CLASSIC, ANISO_FLOAT, &map, W, H) == ANISO_ERROR_UNSUPPORTED);
+  /* no method without memory: none fits a budget of 0, and a bad size has no answer either */
+  CHECK(aniso_choose_method(W, H, ANISO_FLOAT, 0, ANISO_CHOOSE_ESTIMATE) == ANISO_METHOD_COUNT);
+  CHECK(aniso_choose_method(0, H, ANISO_FLOAT, 1u << 20, ANISO_CHOOSE_ESTIMATE) == ANISO_METHOD_COUNT);
+  CHECK(aniso_choose_method(W, H, ANISO_FLOAT, 1u << 20, ANISO_CHOOSE_MEASURE) >= ANISO_CACHE_ELLIPSE);
+  CHECK(aniso_cache_init(&cache, aniso_choose_method(W, H, ANISO_FLOAT, 0, ANISO_CHOOSE_ESTIMATE), ANISO_FLOAT, &map,
+                         W, H) == ANISO_ERROR_BAD_ENUM);
   CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, W, H) == ANISO_OK);
   for (k = 0; k < 3; k++) {
     shade(&cache, &t, left_out[k][0], as);
