@@ -524,8 +524,9 @@ typedef struct aniso_ellipse { float A, B, C, F; } aniso_ellipse;
 typedef struct aniso_ellipse_d { double A, B, C, F; } aniso_ellipse_d;
 
 /* Extra memory the method keeps for a w x h cache, in bytes (see THE METHODS above).
-   0 for ANISO_CLASSIC and ANISO_ACCELERATED, for a bad method or precision, for a
-   size out of range, and where the count would overflow size_t. */
+   0 for ANISO_CLASSIC and ANISO_ACCELERATED, for a bad method or precision (or one left
+   out: ANISO_NO_* at the top), for a size out of range, and where the count would overflow
+   size_t. */
 ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h);
 
 /* What the last init or update computed (aniso_cache_last_rebuild bits). */
@@ -577,7 +578,8 @@ typedef struct aniso_cache {
 } aniso_cache;
 
 /* Builds a cache for the screen rectangle [0, w) x [0, h). The cache struct must be
-   new or freed (init does not free what it held). Cost: the whole cache's terms. */
+   new or freed (init does not free what it held). Cost: the whole cache's terms. A method
+   or precision left out at compile time (ANISO_NO_* at the top): ANISO_ERROR_UNSUPPORTED. */
 ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                        const aniso_map *map, int w, int h);
 /* A cache that covers only [x0, x0+w) x [y0, y0+h), e.g. one polygon's bounding box
@@ -733,7 +735,8 @@ typedef struct aniso_texture {
    22,371,668 bytes as RGBA32F, 11,186,860 as RGBA16, 5,595,480 as RGBA8, 2,798,638 as
    RGB565 (256 x 256: 177,198). A view (aniso_texture_view_mips_with) allocates the tables
    alone: 3076 bytes (RGBA8) or 2436 (RGB565). 0 for a bad storage, a size out of range
-   or one that overflows. */
+   or one that overflows. Under ANISO_NO_PYRAMID level 0 alone (a chain given to a _mips init
+   keeps its levels). */
 ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h);
 /* The same for ANISO_STORAGE_RGBA32F (what aniso_texture_init_rgba32f allocates). */
 ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h);
@@ -756,7 +759,7 @@ ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h);
    ANISO_ERROR_BAD_SIZE (w or h out of range, or a byte count that overflows),
    ANISO_ERROR_BAD_STRIDE (negative, smaller than a row, or overflowing),
    ANISO_ERROR_OUT_OF_MEMORY. On failure *t is left as it was. The texture must be
-   new or freed. Cost: about 1.4 w h texel writes. */
+   new or freed. Cost: about 1.4 w h texel writes. Under ANISO_NO_PYRAMID level 0 alone. */
 ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
                                                int stride_bytes, int srgb);
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
