@@ -1332,7 +1332,7 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv) {
 ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
                                            const double origin[3], const double axis_u[3], const double axis_v[3]) {
   const double *M = clip_from_world;
-  double K[12], H[9], adj[9], det, sign;
+  double K[12], H[9], adj[9], det, *c;
   aniso_map m;
   int r, k;
   aniso_result res;
@@ -1361,10 +1361,7 @@ ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_fro
   aniso__adjugate(H, adj);
   det = aniso__det9(H);
   if (aniso__singular9(H)) return ANISO_ERROR_SINGULAR_MAP;
-  sign = det > 0.0 ? 1.0 : -1.0;
-  m.a = sign * adj[0]; m.b = sign * adj[1]; m.c = sign * adj[2];
-  m.d = sign * adj[3]; m.e = sign * adj[4]; m.f = sign * adj[5];
-  m.g = sign * adj[6]; m.h = sign * adj[7]; m.i = sign * adj[8];
+  for (c = &m.a, k = 0; k < 9; k++) c[k] = det > 0.0 ? adj[k] : -adj[k];
   res = aniso__map_check(&m);
   if (res != ANISO_OK) return ANISO_ERROR_SINGULAR_MAP;
   *map = m;
@@ -4145,10 +4142,11 @@ ANISO__PRIVATE void aniso__scale_huge_texels(aniso_texture *n, int count) {
 }
 
 /* Copies level L of texture t from the caller's pixels, rows row elements apart: 8-bit
-   sources of RGBA16 through the tables colour and alpha (byte -> 16-bit linear), floats
-   with non-finite values as 0, the packed storages as they are. */
+   sources of RGBA16 colour through the table colour (byte -> 16-bit linear) and alpha as
+   257 b (b / 255 is 257 b / 65535), floats with non-finite values as 0, the packed storages as
+   they are. */
 ANISO__PRIVATE void aniso__copy_level(const aniso_texture *t, const aniso__level *L, const void *pixels, size_t row,
-                                      const unsigned short *colour, const unsigned short *alpha) {
+                                      const unsigned short *colour) {
   size_t x, y, n = (size_t)L->w * 4;
   for (y = 0; y < (size_t)L->h; y++) {
     if (L->packed) {
@@ -4161,7 +4159,7 @@ ANISO__PRIVATE void aniso__copy_level(const aniso_texture *t, const aniso__level
         o[x] = colour[p[x]];
         o[x + 1] = colour[p[x + 1]];
         o[x + 2] = colour[p[x + 2]];
-        o[x + 3] = alpha[p[x + 3]];
+        o[x + 3] = (unsigned short)(257 * p[x + 3]);
       }
     } else {
       const float *p = (const float *)pixels + y * row;
@@ -4182,7 +4180,7 @@ ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mi
                                                 aniso_storage storage, int srgb, const aniso_allocator *allocator) {
   aniso_allocator kept;
   aniso_texture n;
-  unsigned short colour[256], alpha[256];
+  unsigned short colour[256];
   size_t row[ANISO__MAX_LEVELS], per_texel = storage == ANISO_STORAGE_RGB565 ? 1 : 4, element = 0;
   int k, l, view = (how & ANISO__VIEW) != 0;
   aniso_result r;
@@ -4207,11 +4205,8 @@ ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mi
     for (l = 0; l < count; l++) n.level[l].packed = levels[l].pixels;
     n.levels = count;
   } else {
-    for (k = 0; k < 256; k++) { /* byte k means k / 255, which is 257 k / 65535 */
-      alpha[k] = (unsigned short)(257 * k);
-      colour[k] = aniso__unorm16(k, 255, srgb);
-    }
-    for (l = 0; l < count; l++) aniso__copy_level(&n, &n.level[l], levels[l].pixels, row[l], colour, alpha);
+    for (k = 0; k < 256; k++) colour[k] = aniso__unorm16(k, 255, srgb);
+    for (l = 0; l < count; l++) aniso__copy_level(&n, &n.level[l], levels[l].pixels, row[l], colour);
     aniso__scale_huge_texels(&n, count);
   }
   aniso__build_pyramid(&n, count, srgb);
