@@ -48,6 +48,18 @@
                                in EWA, EWA_FAST, ANISOTROPIC, TRILINEAR, BILINEAR; all
                                four: the levels' choice and the plans go too (the
                                magnification test and the texture builds stay)
+       ANISO_NO_CLASSIC, ANISO_NO_ACCELERATED, ANISO_NO_CACHE_ELLIPSE, ANISO_NO_CACHE_NUMERATORS,
+       ANISO_NO_CACHE_NUMERATORS_DENOMINATORS, ANISO_NO_CACHE_SEPARABLE
+                               that method left out of the code: aniso_cache_init
+                               refuses it (ANISO_ERROR_UNSUPPORTED, the cache untouched),
+                               aniso_cache_bytes gives 0, aniso_choose_method picks among
+                               the others
+       ANISO_NO_DOUBLE_CACHE   no ANISO_DOUBLE caches (refused the same way); the double
+                               query, aniso_cache_ellipse_span_d, widens a float cache's
+       ANISO_NO_PYRAMID        no pyramid builder: a texture keeps the levels it is given
+                               (aniso_texture_init_rgba8 and _rgba32f: level 0 alone), as
+                               a short view does, and aniso_texture_storage_bytes counts
+                               level 0 (what NEAREST and BILINEAR read)
 
    USAGE
        aniso_map map;                       // screen (x, y) -> texture (u, v)
@@ -427,7 +439,8 @@ typedef enum aniso_result {
   ANISO_ERROR_NOT_INITIALIZED,  /* a cache that was never initialized, or was freed */
   ANISO_ERROR_BAD_STRIDE,       /* a stride other than 0 smaller than one row, or overflowing */
   ANISO_ERROR_BEHIND_CAMERA,    /* a triangle vertex with inv_w <= 0 (at or behind the eye): clip first */
-  ANISO_ERROR_UNSUPPORTED       /* an instruction set this processor or operating system does not run */
+  ANISO_ERROR_UNSUPPORTED       /* an instruction set this processor or operating system does not run; a
+                                   method or precision left out at compile time (ANISO_NO_* at the top) */
 } aniso_result;
 
 /* A short English description of r ("ok", "out of memory", ...); never NULL. */
@@ -511,8 +524,9 @@ typedef struct aniso_ellipse { float A, B, C, F; } aniso_ellipse;
 typedef struct aniso_ellipse_d { double A, B, C, F; } aniso_ellipse_d;
 
 /* Extra memory the method keeps for a w x h cache, in bytes (see THE METHODS above).
-   0 for ANISO_CLASSIC and ANISO_ACCELERATED, for a bad method or precision, for a
-   size out of range, and where the count would overflow size_t. */
+   0 for ANISO_CLASSIC and ANISO_ACCELERATED, for a bad method or precision (or one left
+   out: ANISO_NO_* at the top), for a size out of range, and where the count would overflow
+   size_t. */
 ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h);
 
 /* What the last init or update computed (aniso_cache_last_rebuild bits). */
@@ -564,7 +578,8 @@ typedef struct aniso_cache {
 } aniso_cache;
 
 /* Builds a cache for the screen rectangle [0, w) x [0, h). The cache struct must be
-   new or freed (init does not free what it held). Cost: the whole cache's terms. */
+   new or freed (init does not free what it held). Cost: the whole cache's terms. A method
+   or precision left out at compile time (ANISO_NO_* at the top): ANISO_ERROR_UNSUPPORTED. */
 ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                        const aniso_map *map, int w, int h);
 /* A cache that covers only [x0, x0+w) x [y0, y0+h), e.g. one polygon's bounding box
@@ -720,7 +735,8 @@ typedef struct aniso_texture {
    22,371,668 bytes as RGBA32F, 11,186,860 as RGBA16, 5,595,480 as RGBA8, 2,798,638 as
    RGB565 (256 x 256: 177,198). A view (aniso_texture_view_mips_with) allocates the tables
    alone: 3076 bytes (RGBA8) or 2436 (RGB565). 0 for a bad storage, a size out of range
-   or one that overflows. */
+   or one that overflows. Under ANISO_NO_PYRAMID level 0 alone (a chain given to a _mips init
+   keeps its levels). */
 ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h);
 /* The same for ANISO_STORAGE_RGBA32F (what aniso_texture_init_rgba32f allocates). */
 ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h);
@@ -743,7 +759,7 @@ ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h);
    ANISO_ERROR_BAD_SIZE (w or h out of range, or a byte count that overflows),
    ANISO_ERROR_BAD_STRIDE (negative, smaller than a row, or overflowing),
    ANISO_ERROR_OUT_OF_MEMORY. On failure *t is left as it was. The texture must be
-   new or freed. Cost: about 1.4 w h texel writes. */
+   new or freed. Cost: about 1.4 w h texel writes. Under ANISO_NO_PYRAMID level 0 alone. */
 ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
                                                int stride_bytes, int srgb);
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
@@ -958,7 +974,11 @@ typedef enum aniso_choose {
    be allocated. clock() counts the processor time of the whole process: call it
    while the program's other threads are idle (at start-up, say), or their work both
    shortens the bound and blurs the timing. Under ANISO_NO_CLOCK, MEASURE is ESTIMATE.
-   An invalid size or precision gives ANISO_ACCELERATED. Thread-safe; no global state. */
+   An invalid size or precision gives ANISO_ACCELERATED. Methods left out at compile time
+   (ANISO_NO_* at the top) are never chosen, and a precision left out is an invalid one; where
+   ANISO_ACCELERATED is left out too, or no kept method fits the budget, the result is
+   ANISO_METHOD_COUNT, which aniso_cache_init refuses (ANISO_ERROR_BAD_ENUM). Thread-safe; no
+   global state. */
 ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
                                           aniso_choose how);
 
@@ -1093,7 +1113,7 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BEHIND_CAMERA:
       return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
     case ANISO_ERROR_UNSUPPORTED:
-      return "an instruction set this processor or operating system does not run";
+      return "an instruction set this processor or operating system does not run, or a part left out (ANISO_NO_*)";
   }
   return "unknown aniso_result";
 }
@@ -1202,19 +1222,26 @@ ANISO__PRIVATE void aniso__square_to_quad(const double *p, double M[9]) {
   M[6] = g;                      M[7] = h;                      M[8] = 1.0;
 }
 
+/* Twice the signed area of the triangle o, q, r (points of two coordinates), and whether it is
+   not clearly non-zero (within the rounding of its two edge vectors: equal or collinear points). */
+ANISO__PRIVATE double aniso__turn(const double *o, const double *q, const double *r, int *flat) {
+  double ux = q[0] - o[0], uy = q[1] - o[1], vx = r[0] - o[0], vy = r[1] - o[1];
+  double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
+  *flat = !(fabs(cross) > 64.0 * DBL_EPSILON * scale);
+  return cross;
+}
+
 /* Two equal points, three collinear ones (within rounding), a non-finite coordinate,
    or a quad that is not convex: the turns at its four corners (consecutive cross
    products) must all have one sign, whichever it is. No projective map sends a convex
    quad to a non-convex one, and Dn would not be positive at all four corners. */
 ANISO__PRIVATE int aniso__quad_is_degenerate(const double *p) {
-  int k, left = 0;
+  int k, left = 0, flat;
   for (k = 0; k < 8; k++)
     if (!isfinite(p[k])) return 1;
   for (k = 0; k < 4; k++) {
-    const double *o = p + 2 * k, *q = p + 2 * ((k + 1) % 4), *r = p + 2 * ((k + 2) % 4);
-    double ux = q[0] - o[0], uy = q[1] - o[1], vx = r[0] - o[0], vy = r[1] - o[1];
-    double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
-    if (!(fabs(cross) > 64.0 * DBL_EPSILON * scale)) return 1;
+    double cross = aniso__turn(p + 2 * k, p + 2 * ((k + 1) % 4), p + 2 * ((k + 2) % 4), &flat);
+    if (flat) return 1;
     left += cross > 0.0;
   }
   return left != 0 && left != 4;
@@ -1244,17 +1271,8 @@ ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy
   return ANISO_OK;
 }
 
-/* Twice the signed area of triangle p[0..5], and whether it is clearly non-zero (beyond the
-   rounding of its two edge vectors, as aniso__quad_is_degenerate judges three points). */
-ANISO__PRIVATE double aniso__triangle_cross(const double *p, int *flat) {
-  double ux = p[2] - p[0], uy = p[3] - p[1], vx = p[4] - p[0], vy = p[5] - p[1];
-  double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
-  *flat = !(fabs(cross) > 64.0 * DBL_EPSILON * scale);
-  return cross;
-}
-
 /* The affine function (coefficients of x, y, 1) through value[k] at screen vertex k,
-   relative to vertex 0 (better conditioned far from the origin); cross from above. */
+   relative to vertex 0 (better conditioned far from the origin); cross: aniso__turn of the three vertices. */
 ANISO__PRIVATE void aniso__affine_through(const double *p, double cross, const double value[3], double *k) {
   double d1 = value[1] - value[0], d2 = value[2] - value[0];
   k[0] = (d1 * (p[5] - p[1]) - d2 * (p[3] - p[1])) / cross;
@@ -1273,8 +1291,8 @@ ANISODEF aniso_result aniso_map_from_triangle(aniso_map *map, const double scree
     if (!isfinite(screen_xy[k]) || !isfinite(tex_uv[k]) || !isfinite(inv_w[k / 2])) return ANISO_ERROR_NOT_FINITE;
   for (k = 0; k < 3; k++)
     if (!(inv_w[k] > 0.0)) return ANISO_ERROR_BEHIND_CAMERA;
-  cross = aniso__triangle_cross(screen_xy, &flat_screen);
-  (void)aniso__triangle_cross(tex_uv, &flat_texture);
+  cross = aniso__turn(screen_xy, screen_xy + 2, screen_xy + 4, &flat_screen);
+  (void)aniso__turn(tex_uv, tex_uv + 2, tex_uv + 4, &flat_texture);
   if (flat_screen || flat_texture) return ANISO_ERROR_DEGENERATE_QUAD;
   for (k = 0; k < 3; k++) { uq[k] = tex_uv[2 * k] * inv_w[k]; vq[k] = tex_uv[2 * k + 1] * inv_w[k]; }
   aniso__affine_through(screen_xy, cross, uq, &m.a);
@@ -1314,7 +1332,7 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv) {
 ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
                                            const double origin[3], const double axis_u[3], const double axis_v[3]) {
   const double *M = clip_from_world;
-  double K[12], H[9], adj[9], det, sign;
+  double K[12], H[9], adj[9], det, *c;
   aniso_map m;
   int r, k;
   aniso_result res;
@@ -1343,10 +1361,7 @@ ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_fro
   aniso__adjugate(H, adj);
   det = aniso__det9(H);
   if (aniso__singular9(H)) return ANISO_ERROR_SINGULAR_MAP;
-  sign = det > 0.0 ? 1.0 : -1.0;
-  m.a = sign * adj[0]; m.b = sign * adj[1]; m.c = sign * adj[2];
-  m.d = sign * adj[3]; m.e = sign * adj[4]; m.f = sign * adj[5];
-  m.g = sign * adj[6]; m.h = sign * adj[7]; m.i = sign * adj[8];
+  for (c = &m.a, k = 0; k < 9; k++) c[k] = det > 0.0 ? adj[k] : -adj[k];
   res = aniso__map_check(&m);
   if (res != ANISO_OK) return ANISO_ERROR_SINGULAR_MAP;
   *map = m;
@@ -1432,9 +1447,65 @@ static const unsigned char aniso__kept[ANISO_METHOD_COUNT][3] = {
 ANISO__PRIVATE int aniso__method_ok(aniso_method m) { return (unsigned)m < (unsigned)ANISO_METHOD_COUNT; }
 ANISO__PRIVATE int aniso__precision_ok(aniso_precision p) { return p == ANISO_FLOAT || p == ANISO_DOUBLE; }
 
+/* The methods and the double caches left out at compile time (ANISO_NO_* at the top): bit m for method m.
+   Constant tests, so that the compiler drops their code: ANISO__IS(m, M) is m == M where M is compiled in, 0
+   where it is left out; ANISO__IS_DOUBLE(p) likewise. */
+#if defined(ANISO_NO_CLASSIC)
+#define ANISO__NO_CLASSIC (1 << ANISO_CLASSIC)
+#else
+#define ANISO__NO_CLASSIC 0
+#endif
+#if defined(ANISO_NO_ACCELERATED)
+#define ANISO__NO_ACCELERATED (1 << ANISO_ACCELERATED)
+#else
+#define ANISO__NO_ACCELERATED 0
+#endif
+#if defined(ANISO_NO_CACHE_ELLIPSE)
+#define ANISO__NO_CACHE_ELLIPSE (1 << ANISO_CACHE_ELLIPSE)
+#else
+#define ANISO__NO_CACHE_ELLIPSE 0
+#endif
+#if defined(ANISO_NO_CACHE_NUMERATORS)
+#define ANISO__NO_CACHE_NUMERATORS (1 << ANISO_CACHE_NUMERATORS)
+#else
+#define ANISO__NO_CACHE_NUMERATORS 0
+#endif
+#if defined(ANISO_NO_CACHE_NUMERATORS_DENOMINATORS)
+#define ANISO__NO_CACHE_NUMERATORS_DENOMINATORS (1 << ANISO_CACHE_NUMERATORS_DENOMINATORS)
+#else
+#define ANISO__NO_CACHE_NUMERATORS_DENOMINATORS 0
+#endif
+#if defined(ANISO_NO_CACHE_SEPARABLE)
+#define ANISO__NO_CACHE_SEPARABLE (1 << ANISO_CACHE_SEPARABLE)
+#else
+#define ANISO__NO_CACHE_SEPARABLE 0
+#endif
+#if defined(ANISO_NO_DOUBLE_CACHE)
+#define ANISO__NO_DOUBLE_CACHE 1
+#else
+#define ANISO__NO_DOUBLE_CACHE 0
+#endif
+#define ANISO__METHODS_LEFT_OUT                                                                          \
+  (ANISO__NO_CLASSIC | ANISO__NO_ACCELERATED | ANISO__NO_CACHE_ELLIPSE | ANISO__NO_CACHE_NUMERATORS |      \
+   ANISO__NO_CACHE_NUMERATORS_DENOMINATORS | ANISO__NO_CACHE_SEPARABLE)
+#define ANISO__METHOD_IN(M) ((ANISO__METHODS_LEFT_OUT >> (M) & 1) == 0)
+#define ANISO__IS(m, M) (ANISO__METHOD_IN(M) && (m) == (M))
+#define ANISO__IS_DOUBLE(p) (!ANISO__NO_DOUBLE_CACHE && (p) == ANISO_DOUBLE)
+/* whether a method compiled in keeps row and column terms (methods 2, 3, ours), values per pixel (methods 1, 3) */
+#define ANISO__LINES_IN \
+  (ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS) || ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS_DENOMINATORS) || \
+   ANISO__METHOD_IN(ANISO_CACHE_SEPARABLE))
+#define ANISO__PIXELS_IN \
+  (ANISO__METHOD_IN(ANISO_CACHE_ELLIPSE) || ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS_DENOMINATORS))
+ANISO__PRIVATE int aniso__compiled_in(aniso_method m, aniso_precision p) {
+  return ANISO__METHOD_IN(m) && (!ANISO__NO_DOUBLE_CACHE || p != ANISO_DOUBLE);
+}
+
 ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h) {
   size_t sw, sh, per_pixel, per_row, per_column, values, size;
-  if (!aniso__method_ok(method) || !aniso__precision_ok(precision) || !aniso__size_ok(w, h)) return 0;
+  if (!aniso__method_ok(method) || !aniso__precision_ok(precision) || !aniso__compiled_in(method, precision) ||
+      !aniso__size_ok(w, h))
+    return 0;
   sw = (size_t)w; sh = (size_t)h;
   per_row = aniso__kept[method][0]; per_column = aniso__kept[method][1]; per_pixel = aniso__kept[method][2];
   size = precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
@@ -2131,7 +2202,7 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
     const T *n3 = cols + col, *n4 = cols + c->w + col;                                                  \
     T n1 = rows[row], n2 = rows[c->h + row], det = r->det;                                              \
     int j;                                                                                              \
-    if (aniso__kept[c->method][2]) { /* method 3: Dn cached per pixel */                                \
+    if (ANISO__IS(c->method, ANISO_CACHE_NUMERATORS_DENOMINATORS)) { /* Dn cached per pixel */          \
       const T *dn = cols + 2 * c->w + (size_t)row * (size_t)c->w + col;                                 \
       for (j = 0; j < n; j++) aniso__from_numerators_##SUF(out + j, dn[j], n1, n2, n3[j], n4[j], det);  \
     } else {                                                                                            \
@@ -2155,17 +2226,26 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
   static void aniso__span_scalar_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {         \
     aniso__row_##SUF r;                                                                                 \
     ANISO_ASSERT(row >= 0 && row < c->h && col >= 0 && n >= 0 && col <= c->w - n);                      \
-    if (c->method == ANISO_CACHE_ELLIPSE) {                                                             \
+    if (ANISO__IS(c->method, ANISO_CACHE_ELLIPSE)) {                                                    \
       aniso__span_ellipse_##SUF(c, row, col, n, out);                                                   \
       return;                                                                                           \
     }                                                                                                   \
-    aniso__row_of_##SUF(c, row, c->method == ANISO_CLASSIC, &r);                                        \
-    switch (c->method) {                                                                                \
-      case ANISO_CLASSIC: aniso__span_classic_##SUF(&r, col, n, out); break;                            \
-      case ANISO_ACCELERATED: aniso__span_accelerated_##SUF(&r, col, n, out); break;                    \
+    aniso__row_of_##SUF(c, row, ANISO__IS(c->method, ANISO_CLASSIC), &r);                                \
+    switch (c->method) { /* the methods compiled in (init refuses the others) */                         \
+      case ANISO_CLASSIC:                                                                               \
+        if (ANISO__METHOD_IN(ANISO_CLASSIC)) aniso__span_classic_##SUF(&r, col, n, out);                \
+        break;                                                                                          \
+      case ANISO_ACCELERATED:                                                                           \
+        if (ANISO__METHOD_IN(ANISO_ACCELERATED)) aniso__span_accelerated_##SUF(&r, col, n, out);        \
+        break;                                                                                          \
       case ANISO_CACHE_NUMERATORS:                                                                      \
-      case ANISO_CACHE_NUMERATORS_DENOMINATORS: aniso__span_numerators_##SUF(c, &r, row, col, n, out); break; \
-      default: aniso__span_separable_##SUF(c, &r, row, col, n, out); break;                             \
+      case ANISO_CACHE_NUMERATORS_DENOMINATORS:                                                         \
+        if (ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS) || ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS_DENOMINATORS)) \
+          aniso__span_numerators_##SUF(c, &r, row, col, n, out);                                        \
+        break;                                                                                          \
+      default:                                                                                          \
+        if (ANISO__METHOD_IN(ANISO_CACHE_SEPARABLE)) aniso__span_separable_##SUF(c, &r, row, col, n, out); \
+        break;                                                                                          \
     }                                                                                                   \
   }
 
@@ -2199,32 +2279,25 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
 /* ---- building the cached terms (in double, stored in the cache's precision) ------------------ */
 
 ANISO__PRIVATE void aniso__put(const aniso_cache *c, size_t index, double v) {
-  if (c->precision == ANISO_FLOAT) ((float *)c->memory)[index] = aniso__to_float(v);
-  else ((double *)c->memory)[index] = v;
+  if (ANISO__IS_DOUBLE(c->precision)) ((double *)c->memory)[index] = v;
+  else ((float *)c->memory)[index] = aniso__to_float(v);
 }
 
-ANISO__PRIVATE void aniso__build_rows(const aniso_cache *c, int from, int to) {
-  const aniso__terms *k = &c->terms;
-  size_t h = (size_t)c->h, r;
-  for (r = (size_t)from; r < (size_t)to; r++) {
-    double yc = c->y0 + (double)r + 0.5, n1 = k->n1_0 + k->n1_y * yc, n2 = k->n2_0 + k->n2_y * yc;
-    if (c->method == ANISO_CACHE_SEPARABLE) {
-      aniso__put(c, r, n2 * n2); aniso__put(c, h + r, -2.0 * n1 * n2); aniso__put(c, 2 * h + r, n1 * n1);
+/* The terms of rows (or columns) [from, to), the origin's y0 (x0) before them, count of them in each
+   array, the first at `at`: from n the row numerators n1_0, n1_y, n2_0, n2_y (the column ones n3_0, n3_x,
+   n4_0, n4_x), p = n[0] + n[1] (o + line + 0.5), q = n[2] + n[3] (o + line + 0.5); stored p, q, or for
+   ANISO_CACHE_SEPARABLE q^2, -2 p q, p^2. */
+ANISO__PRIVATE void aniso__build_lines(const aniso_cache *c, const double *n, int o, size_t at, size_t count,
+                                       int from, int to) {
+  size_t l;
+  for (l = (size_t)from; l < (size_t)to; l++) {
+    double lc = o + (double)l + 0.5, p = n[0] + n[1] * lc, q = n[2] + n[3] * lc;
+    if (ANISO__IS(c->method, ANISO_CACHE_SEPARABLE)) {
+      aniso__put(c, at + l, q * q);
+      aniso__put(c, at + count + l, -2.0 * p * q);
+      aniso__put(c, at + 2 * count + l, p * p);
     } else {
-      aniso__put(c, r, n1); aniso__put(c, h + r, n2);
-    }
-  }
-}
-
-ANISO__PRIVATE void aniso__build_columns(const aniso_cache *c, int from, int to) {
-  const aniso__terms *k = &c->terms;
-  size_t w = (size_t)c->w, at = (size_t)aniso__kept[c->method][0] * (size_t)c->h, x;
-  for (x = (size_t)from; x < (size_t)to; x++) {
-    double xc = c->x0 + (double)x + 0.5, n3 = k->n3_0 + k->n3_x * xc, n4 = k->n4_0 + k->n4_x * xc;
-    if (c->method == ANISO_CACHE_SEPARABLE) {
-      aniso__put(c, at + x, n4 * n4); aniso__put(c, at + w + x, -2.0 * n3 * n4); aniso__put(c, at + 2 * w + x, n3 * n3);
-    } else {
-      aniso__put(c, at + x, n3); aniso__put(c, at + w + x, n4);
+      aniso__put(c, at + l, p); aniso__put(c, at + count + l, q);
     }
   }
 }
@@ -2239,17 +2312,17 @@ ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, in
   for (r = r0; r < r1; r++) {
     size_t base = at + (size_t)r * w * aniso__kept[c->method][2];
     aniso__row_d row;
-    if (c->method == ANISO_CACHE_NUMERATORS_DENOMINATORS) {
+    if (ANISO__IS(c->method, ANISO_CACHE_NUMERATORS_DENOMINATORS)) {
       double yc = c->y0 + r + 0.5;
       for (x = x0; x < x1; x++) aniso__put(c, base + (size_t)x, k->g * (c->x0 + x + 0.5) + k->h * yc + k->i);
       continue;
     }
-    for (x = x0; x < x1; x += 64) {
+    for (x = x0; ANISO__METHOD_IN(ANISO_CACHE_ELLIPSE) && x < x1; x += 64) { /* the ellipses (method 1) */
       aniso_ellipse_d e[64];
       int n = x1 - x < 64 ? x1 - x : 64;
       aniso__row_of_d(c, r, 0, &row);
       aniso__span_accelerated_d(&row, x, n, e);
-      if (c->precision == ANISO_DOUBLE) {
+      if (ANISO__IS_DOUBLE(c->precision)) {
         memcpy((double *)c->memory + base + 4 * (size_t)x, e, (size_t)n * sizeof(e[0]));
       } else {
         aniso_ellipse *o = (aniso_ellipse *)((float *)c->memory + base) + x;
@@ -2272,7 +2345,7 @@ ANISO__PRIVATE aniso_result aniso__check(const aniso_map *map, int x0, int y0, i
 }
 
 ANISO__PRIVATE size_t aniso__value_size(const aniso_cache *c) {
-  return c->precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
+  return ANISO__IS_DOUBLE(c->precision) ? sizeof(double) : sizeof(float);
 }
 
 /* v as hi + lo floats, hi rounded to `bits` significant bits (0: to float). */
@@ -2453,16 +2526,16 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   /* What the old memory still holds for the new map: rows [0, kh), columns [0, kw). */
   if (old && keep.rows) kh = h < old->h ? h : old->h;
   if (old && keep.columns) kw = w < old->w ? w : old->w;
-  if (!same_size && old && old->memory) aniso__carry_lines(&next, old, kh, kw);
-  if (kept[0] && kh < h) {
-    aniso__build_rows(&next, kh, h);
+  if (ANISO__LINES_IN && !same_size && old && old->memory) aniso__carry_lines(&next, old, kh, kw);
+  if (ANISO__LINES_IN && kept[0] && kh < h) {
+    aniso__build_lines(&next, &next.terms.n1_0, next.y0, 0, (size_t)h, kh, h);
     next.rebuilt_rows = h - kh;
   }
-  if (kept[1] && kw < w) {
-    aniso__build_columns(&next, kw, w);
+  if (ANISO__LINES_IN && kept[1] && kw < w) {
+    aniso__build_lines(&next, &next.terms.n3_0, next.x0, (size_t)kept[0] * (size_t)h, (size_t)w, kw, w);
     next.rebuilt_columns = w - kw;
   }
-  if (kept[2]) aniso__rebuild_pixels(&next, old, keep_pixels, same_size);
+  if (ANISO__PIXELS_IN && kept[2]) aniso__rebuild_pixels(&next, old, keep_pixels, same_size);
   if (next.rebuilt_rows) next.rebuilt |= ANISO_REBUILT_ROWS;
   if (next.rebuilt_columns) next.rebuilt |= ANISO_REBUILT_COLUMNS;
   if (next.rebuilt_pixels) next.rebuilt |= ANISO_REBUILT_PIXELS;
@@ -2483,6 +2556,7 @@ ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_metho
   memset(&fresh, 0, sizeof(fresh));
   if (!cache || !map || !aniso__allocator_from(allocator, &fresh.allocator)) return ANISO_ERROR_NULL_POINTER;
   if (!aniso__method_ok(method) || !aniso__precision_ok(precision)) return ANISO_ERROR_BAD_ENUM;
+  if (!aniso__compiled_in(method, precision)) return ANISO_ERROR_UNSUPPORTED;
   r = aniso__check(map, x0, y0, w, h, &k);
   if (r != ANISO_OK) return r;
   fresh.method = method; fresh.precision = precision; fresh.x0 = x0; fresh.y0 = y0;
@@ -2570,7 +2644,7 @@ ANISO__PRIVATE int aniso__clear_outside(const aniso_cache *c, int y, int x0, int
 ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse *out) {
   long long in0 = 0, in1 = 0, x;
   if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
-  if (cache->precision == ANISO_FLOAT) {
+  if (!ANISO__IS_DOUBLE(cache->precision)) {
     ANISO__DISPATCHED(span_f)(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
   }
@@ -2585,7 +2659,7 @@ ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, 
 ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse_d *out) {
   long long in0 = 0, in1 = 0, x;
   if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
-  if (cache->precision == ANISO_DOUBLE) {
+  if (ANISO__IS_DOUBLE(cache->precision)) {
     ANISO__DISPATCHED(span_d)(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
   }
@@ -3790,13 +3864,20 @@ ANISO__DEFINE_LANE_KERNELS(double, aniso_ellipse_d, d, vd, md, ANISO__VD, DBL_MA
 /* Each side halves, rounded down, and stops at 1. */
 ANISO__PRIVATE int aniso__half(int n) { return n > 1 ? n / 2 : 1; }
 
-/* Texels over every level of a w x h pyramid; 0 when the size is out of range. */
-ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h) {
+/* The pyramid builder left out (ANISO_NO_PYRAMID at the top): a texture keeps the levels it is given. */
+#if defined(ANISO_NO_PYRAMID)
+#define ANISO__NO_PYRAMID 1
+#else
+#define ANISO__NO_PYRAMID 0
+#endif
+
+/* Texels over the first `levels` levels of a w x h pyramid; 0 when the size is out of range. */
+ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h, int levels) {
   size_t total = 0;
   if (!aniso__size_ok(w, h)) return 0;
   for (;;) {
     total += (size_t)w * (size_t)h;
-    if (w == 1 && h == 1) break;
+    if ((w == 1 && h == 1) || --levels == 0) break;
     w = aniso__half(w);
     h = aniso__half(h);
   }
@@ -3819,13 +3900,18 @@ ANISO__PRIVATE size_t aniso__table_bytes(aniso_storage storage) {
   return sizeof(float) * (ANISO__TABLE_FLOATS + aniso__decode_floats(storage));
 }
 
-ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h) {
-  size_t texels = aniso__pyramid_texels(w, h), tables, each;
+/* The bytes of a texture of the first `levels` levels of a w x h pyramid and the tables. */
+ANISO__PRIVATE size_t aniso__texture_bytes(aniso_storage storage, int w, int h, int levels) {
+  size_t texels = aniso__pyramid_texels(w, h, levels), tables, each;
   if (!aniso__storage_ok(storage)) return 0;
   tables = aniso__table_bytes(storage);
   each = aniso__texel_bytes(storage);
   if (texels == 0 || texels > (((size_t)-1) - tables) / each) return 0;
   return texels * each + tables;
+}
+
+ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h) {
+  return aniso__texture_bytes(storage, w, h, ANISO__NO_PYRAMID ? 1 : ANISO__MAX_LEVELS);
 }
 
 ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h) {
@@ -3848,12 +3934,16 @@ ANISO__PRIVATE unsigned short aniso__unorm16(int k, int n, int srgb) {
    edge (Q = 1) continuously, sampled at the middle of each bin of Q; and the linear
    values halfway between consecutive sRGB bytes, where rounding changes. */
 ANISO__PRIVATE void aniso__build_tables(float *ewa, float *srgb) {
-  double edge = exp(-ANISO__EWA_ALPHA);
   int k;
+#if !defined(ANISO_NO_EWA) /* EWA's table alone: zeros (and no exp) where it is left out */
+  double edge = exp(-ANISO__EWA_ALPHA);
   for (k = 0; k < ANISO__EWA_TABLE; k++) {
     double q = (k + 0.5) / ANISO__EWA_TABLE;
     ewa[k] = (float)((exp(-ANISO__EWA_ALPHA * q) - edge) / (1.0 - edge));
   }
+#else
+  memset(ewa, 0, sizeof(float) * ANISO__EWA_TABLE);
+#endif
   ewa[ANISO__EWA_TABLE] = 0.0f;
   for (k = 0; k < 255; k++) srgb[k] = (float)aniso__srgb_decode((k + 0.5) / 255.0);
   srgb[255] = FLT_MAX;
@@ -4002,10 +4092,12 @@ ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const v
 }
 
 /* One block: the tables (the decode tables of a packed storage last), then the levels one
-   after the other; a view's block is the tables alone (its levels are the caller's). */
-ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage, int srgb,
-                                                 int view, const aniso_allocator *allocator) {
-  size_t bytes = view ? aniso__table_bytes(storage) : aniso_texture_storage_bytes(storage, w, h), at = 0, k;
+   after the other (the first `given` alone without the pyramid builder); a view's block is the tables
+   alone (its levels are the caller's). */
+ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, int given, aniso_storage storage,
+                                                 int srgb, int view, const aniso_allocator *allocator) {
+  int levels = ANISO__NO_PYRAMID ? given : ANISO__MAX_LEVELS;
+  size_t bytes = view ? aniso__table_bytes(storage) : aniso__texture_bytes(storage, w, h, levels), at = 0, k;
   float *mem = (float *)aniso__alloc(allocator, bytes), *decode, *tex;
   int l = 0;
   if (!mem) return ANISO_ERROR_OUT_OF_MEMORY;
@@ -4047,7 +4139,7 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
     L->decode = decode;
     L->rgb565 = storage == ANISO_STORAGE_RGB565;
     at += (size_t)w * (size_t)h;
-    if (w == 1 && h == 1) break;
+    if ((w == 1 && h == 1) || l + 1 == levels) break;
     w = aniso__half(w);
     h = aniso__half(h);
   }
@@ -4074,6 +4166,7 @@ ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n, int count, int srgb) 
       }
     }
   memset(&e, 0, sizeof e); /* unread but for packed levels: gcc's static builds warn all the same */
+  if (ANISO__NO_PYRAMID) return; /* the levels given alone */
   if (count < n->levels && n->level[0].packed) aniso__encoding_of(n->storage, srgb, &e);
   for (l = count; l < n->levels; l++) aniso__downsample(n, &n->level[l - 1], &n->level[l], &e);
 }
@@ -4104,10 +4197,11 @@ ANISO__PRIVATE void aniso__scale_huge_texels(aniso_texture *n, int count) {
 }
 
 /* Copies level L of texture t from the caller's pixels, rows row elements apart: 8-bit
-   sources of RGBA16 through the tables colour and alpha (byte -> 16-bit linear), floats
-   with non-finite values as 0, the packed storages as they are. */
+   sources of RGBA16 colour through the table colour (byte -> 16-bit linear) and alpha as
+   257 b (b / 255 is 257 b / 65535), floats with non-finite values as 0, the packed storages as
+   they are. */
 ANISO__PRIVATE void aniso__copy_level(const aniso_texture *t, const aniso__level *L, const void *pixels, size_t row,
-                                      const unsigned short *colour, const unsigned short *alpha) {
+                                      const unsigned short *colour) {
   size_t x, y, n = (size_t)L->w * 4;
   for (y = 0; y < (size_t)L->h; y++) {
     if (L->packed) {
@@ -4120,7 +4214,7 @@ ANISO__PRIVATE void aniso__copy_level(const aniso_texture *t, const aniso__level
         o[x] = colour[p[x]];
         o[x + 1] = colour[p[x + 1]];
         o[x + 2] = colour[p[x + 2]];
-        o[x + 3] = alpha[p[x + 3]];
+        o[x + 3] = (unsigned short)(257 * p[x + 3]);
       }
     } else {
       const float *p = (const float *)pixels + y * row;
@@ -4141,7 +4235,7 @@ ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mi
                                                 aniso_storage storage, int srgb, const aniso_allocator *allocator) {
   aniso_allocator kept;
   aniso_texture n;
-  unsigned short colour[256], alpha[256];
+  unsigned short colour[256];
   size_t row[ANISO__MAX_LEVELS], per_texel = storage == ANISO_STORAGE_RGB565 ? 1 : 4, element = 0;
   int k, l, view = (how & ANISO__VIEW) != 0;
   aniso_result r;
@@ -4160,17 +4254,14 @@ ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mi
     if (view && row[l] != (size_t)L->w * per_texel) return ANISO_ERROR_BAD_STRIDE; /* read in place: packed rows */
   }
   if ((how & ANISO__WHOLE_CHAIN) && (levels[count - 1].w != 1 || levels[count - 1].h != 1)) return ANISO_ERROR_BAD_SIZE;
-  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, storage, srgb, view, &kept);
+  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, count, storage, srgb, view, &kept);
   if (r != ANISO_OK) return r;
   if (view) {
     for (l = 0; l < count; l++) n.level[l].packed = levels[l].pixels;
     n.levels = count;
   } else {
-    for (k = 0; k < 256; k++) { /* byte k means k / 255, which is 257 k / 65535 */
-      alpha[k] = (unsigned short)(257 * k);
-      colour[k] = aniso__unorm16(k, 255, srgb);
-    }
-    for (l = 0; l < count; l++) aniso__copy_level(&n, &n.level[l], levels[l].pixels, row[l], colour, alpha);
+    for (k = 0; k < 256; k++) colour[k] = aniso__unorm16(k, 255, srgb);
+    for (l = 0; l < count; l++) aniso__copy_level(&n, &n.level[l], levels[l].pixels, row[l], colour);
     aniso__scale_huge_texels(&n, count);
   }
   aniso__build_pyramid(&n, count, srgb);
@@ -8649,10 +8740,12 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
   aniso_method cand[ANISO_METHOD_COUNT];
   int k, n = 0;
   int valid = w > 0 && h > 0 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION &&
-              (precision == ANISO_FLOAT || precision == ANISO_DOUBLE);
-  if (!valid) return ANISO_ACCELERATED; /* keeps no memory, and the faster of the two */
+              aniso__precision_ok(precision) && (!ANISO__NO_DOUBLE_CACHE || precision != ANISO_DOUBLE);
+  if (!valid) /* ANISO_ACCELERATED keeps no memory, and is the faster of the two */
+    return ANISO__METHOD_IN(ANISO_ACCELERATED) ? ANISO_ACCELERATED : (aniso_method)ANISO_METHOD_COUNT;
   for (k = 0; k < ANISO_METHOD_COUNT; k++)
-    if (aniso__choose_fits(all[k], precision, w, h, memory_budget)) cand[n++] = all[k];
+    if (ANISO__METHOD_IN(all[k]) && aniso__choose_fits(all[k], precision, w, h, memory_budget)) cand[n++] = all[k];
+  if (n == 0) return (aniso_method)ANISO_METHOD_COUNT; /* methods left out, and none of the others fits */
 #if !defined(ANISO_NO_CLOCK)
   if (how == ANISO_CHOOSE_MEASURE) return aniso__choose_measure(cand, n, precision, w, h);
 #else
