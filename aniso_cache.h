@@ -310,7 +310,11 @@
    keeps its fraction: their error, in the texture's units, is at most 2^-22 (d + 64
    |du/dx| + 2) with d u's change since the block's first column (at most 16), plus
    2^-30 k (|u| + 1) where Dn cancels (tests/test_lean.c: at most 0.7 of this on random
-   planes).
+   planes). The spans step through groups of 32, 16 or 8 of those columns in single floats
+   from the pairs at the group's first column (reduced there), the largest group whose
+   error bound, found once for it, is within this (else each pixel from the pairs); a
+   clamped or bordered coordinate a texture's width or more outside it, where every read is
+   the edge's or the border, may err more.
    Measured against the double scalar build (tests/test_simd.c, pixels 2 or more in front
    of the horizon, of the texels' range): BILINEAR 6.6e-5, EWA 1.1e-3 (a weight bin of
    its table crossed), the other filters 1.3e-5 (its scenes repeat their textures a few
@@ -4609,25 +4613,33 @@ typedef struct aniso__uv_columns {
   float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
   float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
   int reduced;                    /* bit c: axis c repeats or mirrors (its numerator reduced) */
+  int clamped;                    /* bit c: axis c clamps or has a border */
 } aniso__uv_columns;
-/* The numerator pair (hi, lo) less kk Dn, Dn the pair (dh, dl) > 0, for an even kk near
-   (hi + lo) / Dn, in two passes (the second takes what the first left, up to the
-   quotient's top bits' unit); kk has 12 significant bits, so that its products with
-   Dn's high part, split into two 12-bit halves, and with a 9-bit step are exact. The
-   step pair (sth, stl) loses kk times Dn's step (dxh, dxl) alike. */
+/* The numerator pair (hi, lo) less kk Dn, Dn the pair (dh, dl) > 0, kk an even integer of
+   12 significant bits, so that its products with Dn's high part, split into two 12-bit
+   halves, and with a 9-bit step are exact; the step pair (sth, stl) loses kk times Dn's
+   step (dxh, dxl) alike. aniso__pair_reduce takes an even kk near (hi + lo) / Dn, in two
+   passes (the second takes what the first left, up to the quotient's top bits' unit). */
+ANISO__INLINE void aniso__pair_less(float *hi, float *lo, float kk, float dh, float dl, float *sth, float *stl,
+                                    float dxh, float dxl) {
+  float top = aniso__top_bits(dh, 12);
+  aniso__pair_add(hi, lo, -kk * top);
+  aniso__pair_add(hi, lo, -kk * (dh - top));
+  *lo -= kk * dl;
+  aniso__pair_add(sth, stl, -kk * dxh);
+  *stl -= kk * dxl;
+}
+/* The even integer nearest q, to its top 12 bits (kk of aniso__pair_less); |q| below 2^23. */
+ANISO__INLINE float aniso__even_near(float q) {
+  return aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
+}
 ANISO__INLINE void aniso__pair_reduce(float *hi, float *lo, float dh, float dl, float *sth, float *stl, float dxh,
                                       float dxl) {
-  float top = aniso__top_bits(dh, 12);
   int pass;
   for (pass = 0; pass < 2; pass++) {
-    float q = (*hi + *lo) / (dh + dl), kk;
+    float q = (*hi + *lo) / (dh + dl);
     if (!(fabsf(q) < 8388608.0f)) break;
-    kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
-    aniso__pair_add(hi, lo, -kk * top);
-    aniso__pair_add(hi, lo, -kk * (dh - top));
-    *lo -= kk * dl;
-    aniso__pair_add(sth, stl, -kk * dxh);
-    *stl -= kk * dxl;
+    aniso__pair_less(hi, lo, aniso__even_near(q), dh, dl, sth, stl, dxh, dxl);
   }
 }
 ANISO__PRIVATE void aniso__uv_columns_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_columns *b) {
@@ -4641,9 +4653,10 @@ ANISO__PRIVATE void aniso__uv_columns_at(const aniso__row_f *r, int j0, const an
   aniso__pair_add(&b->dh, &b->dl, r->dm.x_hi * t); /* x_hi t is exact */
   b->dxh = r->dm.x_hi;
   b->dxl = r->dm.x_lo;
-  b->reduced = 0;
+  b->reduced = b->clamped = 0;
   for (c = 0; c < 2; c++) {
     aniso_wrap wrap = c ? p->wrap_v : p->wrap_u;
+    b->clamped |= (wrap == ANISO_WRAP_CLAMP || wrap == ANISO_WRAP_BORDER) << c;
     float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, sth = num[c]->x_hi, stl = num[c]->x_lo;
     aniso__pair_add(&hi, &lo, num[c]->x_hi * t);
     if ((wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f) {
@@ -4681,15 +4694,79 @@ ANISO__INLINE int aniso__columns_uv(const aniso__uv_columns *b, int t, float *u,
   *v = vv;
   return 1;
 }
+
+/* The quick walk of a group of the 64 columns (32, 16 or 8 of them, from a multiple of that):
+   single floats, Dn + t dd and (n_c + t s_c) / Dn at column t of the group, the numerators
+   reduced at its first column (aniso__pair_less) where the wrap repeats or mirrors, so that
+   |u| starts below 1. It serves where its error, bounded below, stays within the stated one
+   (FLOAT-ONLY at the top) at each column of the group. A pixel takes the largest group that
+   serves (a function of its column alone), else aniso__columns_uv. */
+#define ANISO__UV_GROUP 32 /* the largest group: a power of two, at most 64 */
+typedef struct aniso__uv_group {
+  float d0, dd, n0[2], s[2];
+} aniso__uv_group;
+/* The group of columns t0 to t0 + T of the 64 of b (T = len - 1), and whether it serves. Its
+   error at column t, ulp 2^-24: Dn's sum, step and product roundings, relative to Dn at most
+   ed = ulp (d0 + 2 T |dd| + dmax) / dmin; a numerator's likewise ulp (|n0| + 2 T |s| + umax
+   dmax), umax the larger |u| of the group's ends (u is monotonic between); the reciprocal
+   and the product 2 ulp |u|. The stated error there is at least 2^-22 (2 + 64 |du/dx|),
+   |du/dx| = |det| / (Dn_t Dn_t+1) at least the ends' mean slope times (dmin / dmax)^2. A
+   clamped or bordered axis serves too where the whole group lies a texture's width or more
+   outside the texture (every read there the edge's texels or the border, whatever the error). */
+ANISO__PRIVATE int aniso__uv_group_at(const aniso__uv_columns *b, int t0, int len, aniso__uv_group *g) {
+  const float ulp = 5.9604645e-8f, stated = 2.3841858e-7f; /* 2^-24, 2^-22 */
+  const float last = (float)(len - 1);
+  float ft = (float)t0, dh = b->dh, dl = b->dl + b->dxl * ft, d_last, d_next, dmin, dmax, ed, r0, r_last;
+  int c;
+  aniso__pair_add(&dh, &dl, b->dxh * ft); /* exact products: 9-bit steps, t0 below 64 */
+  g->d0 = dh + dl;
+  g->dd = b->dxh + b->dxl;
+  d_last = g->d0 + g->dd * last; /* the last column's */
+  d_next = g->d0 + g->dd * (last + 1.0f); /* the next one's, for the slope */
+  if (!(g->d0 > 0.0f && d_last > 0.0f && d_next > 0.0f)) return 0; /* also rejects NaN */
+  dmin = g->d0 < d_last ? g->d0 : d_last;
+  dmax = g->d0 > d_next ? g->d0 : d_next;
+  ed = ulp * (g->d0 + 2.0f * last * fabsf(g->dd) + dmax) / dmin;
+  r0 = 1.0f / g->d0;
+  r_last = 1.0f / d_last;
+  for (c = 0; c < 2; c++) {
+    float hi = b->nh[c], lo = b->nl[c] + b->sl[c] * ft, sth = b->sh[c], stl = b->sl[c], u0, u_last, umax, err, slope;
+    aniso__pair_add(&hi, &lo, b->sh[c] * ft);
+    if ((b->reduced >> c) & 1) {
+      float q = (hi + lo) * r0;
+      if (!(fabsf(q) < 2048.0f)) return 0;
+      aniso__pair_less(&hi, &lo, aniso__even_near(q), dh, dl, &sth, &stl, b->dxh, b->dxl);
+    }
+    g->n0[c] = hi + lo;
+    g->s[c] = sth + stl;
+    u0 = g->n0[c] * r0;
+    u_last = (g->n0[c] + g->s[c] * last) * r_last;
+    umax = fabsf(u0) > fabsf(u_last) ? fabsf(u0) : fabsf(u_last);
+    if (!(umax < 1e6f)) return 0; /* also rejects NaN */
+    err = 1.001f * (ulp * (fabsf(g->n0[c]) + 2.0f * last * fabsf(g->s[c]) + umax * dmax) / dmin +
+                    umax * (ed + 2.0f * ulp));
+    slope = fabsf(u_last - u0) - 2.0f * err;
+    slope = slope > 0.0f ? slope / last * (dmin / dmax) * (dmin / dmax) * (1.0f - 8.0f * ed) : 0.0f;
+    if (!(err <= stated * (2.0f + 64.0f * slope)) &&
+        !(((b->clamped >> c) & 1) && ((u0 > 2.0f + 2.0f * err && u_last > 2.0f + 2.0f * err) ||
+                                      (u0 < -1.0f - 2.0f * err && u_last < -1.0f - 2.0f * err))))
+      return 0;
+  }
+  return 1;
+}
 #endif
 
 /* What a span keeps of its row's coordinates from chunk to chunk: in float-only builds
-   the row's float pairs and the 64 columns last used (aniso__uv_columns). */
+   the row's float pairs, the 64 columns last used (aniso__uv_columns) and the group of them
+   last used (aniso__uv_group, and whether it serves). */
 typedef struct aniso__uv_walk {
   int columns_at; /* the first of those 64 columns in the cache, -1 before the first */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  int group_at, group_len, quick; /* the group's first column in the cache (-1 before the first), its columns */
+  int failed_at[2];               /* the last group of 32 and of 16 columns that did not serve, or -1 */
   aniso__row_f row;
   aniso__uv_columns columns;
+  aniso__uv_group group;
 #endif
 } aniso__uv_walk;
 
@@ -4708,13 +4785,33 @@ typedef struct aniso__coords {
 ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c, int y) {
   w->columns_at = -1;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  w->group_at = w->failed_at[0] = w->failed_at[1] = -1;
+  w->group_len = w->quick = 0;
   memset(&w->columns, 0, sizeof w->columns); /* set before its first use: gcc cannot see that */
+  memset(&w->group, 0, sizeof w->group);
   aniso__row_of_f(c, y - c->y0, 1, &w->row);
 #else
   (void)c;
   (void)y;
 #endif
 }
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* The group of the quick walk that holds column j of the cache (w's columns already j's):
+   the largest of 32, 16 and 8 columns that serves, else the group of 8 that does not. */
+ANISO__PRIVATE void aniso__uv_group_find(aniso__uv_walk *w, int j) {
+  int level, len;
+  for (level = 0, len = ANISO__UV_GROUP; level < 3; level++, len >>= 1) {
+    int at = j & ~(len - 1);
+    if (level < 2 && w->failed_at[level] == at) continue; /* known not to serve */
+    w->quick = aniso__uv_group_at(&w->columns, at & 63, len, &w->group);
+    if (w->quick || level == 2) break;
+    w->failed_at[level] = at;
+  }
+  w->group_at = j & ~(len - 1);
+  w->group_len = len;
+}
+#endif
+
 /* Pixel k's (u, v) and, from the map, its Dn in the scale of the cache's valid range
    (aniso__valid_range; 0 for the caller's coordinates); 0 where it has none. */
 ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__params *p, int k, aniso__real *u,
@@ -4744,26 +4841,45 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
 }
 
 /* aniso__uv_walk_at for pixels 0 to n - 1 of the chunk: which have coordinates, bit k for
-   pixel k, and in *inside which of those have lo < Dn < hi. Float-only builds walk each run of
-   64 columns with a copy of its aniso__uv_columns, which the compiler keeps in registers (the
-   arrays written could alias the walk's own). */
+   pixel k, and in *inside which of those have lo < Dn < hi. Float-only builds walk each group
+   of the quick walk with a copy of its aniso__uv_group (else of its aniso__uv_columns), which
+   the compiler keeps in registers (the arrays written could alias the walk's own); Dn there
+   is monotonic, so a part inside the range at both ends (with a margin of 2^-16) is inside. */
 ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const aniso__params *p, int n, aniso__real lo,
                                            aniso__real hi, aniso__real *u, aniso__real *v, aniso__pixels *inside) {
   aniso__pixels mapped = 0u, in = 0u;
   aniso__real dn;
   int k = 0;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  const float lo_in = lo * (1.0f + 1.0f / 65536.0f), hi_in = hi * (1.0f - 1.0f / 65536.0f); /* the quick walk's */
   while (src->map && k < n) {
     aniso__uv_walk *w = src->walk;
-    int j = src->x - src->cache->x0 + k, run = 64 - (j & 63), end = k + (run < n - k ? run : n - k);
-    aniso__uv_columns b;
+    int j = src->x - src->cache->x0 + k, t, end;
     if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
-    b = w->columns;
-    for (j &= 63; k < end; k++, j++)
-      if (aniso__columns_uv(&b, j, &u[k], &v[k], &dn)) {
-        mapped |= (aniso__pixels)1 << k;
-        in |= (aniso__pixels)(dn > lo && dn < hi) << k;
+    if (j < w->group_at || j >= w->group_at + w->group_len) aniso__uv_group_find(w, j);
+    t = j - w->group_at;
+    end = k + w->group_len - t < n ? k + w->group_len - t : n;
+    if (w->quick) {
+      const aniso__uv_group g = w->group;
+      const aniso__pixels part = (((aniso__pixels)2 << (end - k - 1)) - 1u) << k;
+      float ft = (float)t, first = g.d0 + g.dd * ft, last = g.d0 + g.dd * (ft + (float)(end - k - 1));
+      int all_in = first > lo_in && first < hi_in && last > lo_in && last < hi_in;
+      mapped |= part;
+      in |= all_in ? part : 0u;
+      for (; k < end; k++, ft += 1.0f) {
+        float dm = g.d0 + g.dd * ft, inv = 1.0f / dm;
+        u[k] = (g.n0[0] + g.s[0] * ft) * inv;
+        v[k] = (g.n0[1] + g.s[1] * ft) * inv;
+        if (!all_in) in |= (aniso__pixels)(dm > lo_in && dm < hi_in) << k;
       }
+    } else {
+      aniso__uv_columns b = w->columns;
+      for (j &= 63; k < end; k++, j++)
+        if (aniso__columns_uv(&b, j, &u[k], &v[k], &dn)) {
+          mapped |= (aniso__pixels)1 << k;
+          in |= (aniso__pixels)(dn > lo && dn < hi) << k;
+        }
+    }
   }
 #endif
   for (; k < n; k++)

@@ -476,10 +476,12 @@ static void test_integer_blends(void) {
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
 /* The float-only coordinates themselves against the map in double (modulo 2, the period
-   that serves repeat and mirror), in units of the stated error, over random planes. */
+   that serves repeat and mirror), in units of the stated error, over random planes: both
+   ways, the spans' walk (aniso__uv_chunk: the quick walk of its groups where it serves) and
+   each pixel's own (aniso__columns_uv, the way of the other groups). */
 static void test_coordinate_error(void) {
-  int plane, y, x, c, measured = 0;
-  double worst = 0, worst_abs = 0;
+  int plane, y, x, c, measured = 0, quick = 0, way;
+  double worst[2] = {0, 0}, worst_abs = 0;
   for (plane = 0; plane < 60; plane++) {
     aniso_map map;
     aniso_cache cache;
@@ -494,20 +496,30 @@ static void test_coordinate_error(void) {
     sampler_of(&s, ANISO_FILTER_NEAREST, ANISO_WRAP_REPEAT, ANISO_WRAP_MIRROR);
     aniso__params_from(&t, &s, &p);
     for (y = 0; y < SH; y++) {
-      aniso__row_f row;
+      aniso__uv_walk walk;
+      aniso__coords src;
       aniso__uv_columns b;
-      aniso__row_of_f(&cache, y, 1, &row);
-      for (x = 0; x < SW; x++) {
+      src.map = &cache.map, src.cache = &cache, src.y = y, src.u = src.v = NULL, src.walk = &walk;
+      aniso__uv_walk_start(&walk, &cache, y);
+      for (x = 0; x < SW; x++) { /* a pixel a call: the walk then says whether it took a quick group */
+        float fu[2], one[2], dn;
         double u[2], u1[2], u0[2];
-        float fu[2], dn;
-        if (x % 64 == 0) aniso__uv_columns_at(&row, x, &p, &b);
-        if (!aniso__columns_uv(&b, x % 64, &fu[0], &fu[1], &dn) || !map_uvs(&map, x, y, u, u1, u0)) continue;
-        for (c = 0; c < 2; c++) {
-          double d = (double)fu[c] - u[c], e = stated_error(&map, x, y, u[c], u0[c], u1[c] - u[c], 1);
-          d -= 2 * floor(0.5 * d + 0.5);
-          measured++;
-          worst = fmax(worst, fabs(d) / e);
-          if (e < 1e-3) worst_abs = fmax(worst_abs, fabs(d));
+        aniso__pixels inside, mapped;
+        src.x = x;
+        mapped = aniso__uv_chunk(&src, &p, 1, 0.0f, 0.0f, &fu[0], &fu[1], &inside);
+        quick += walk.quick;
+        if (x % 64 == 0) aniso__uv_columns_at(&walk.row, x, &p, &b);
+        if (!map_uvs(&map, x, y, u, u1, u0)) continue;
+        for (way = 0; way < 2; way++) {
+          if (way ? !aniso__columns_uv(&b, x % 64, &one[0], &one[1], &dn) : !mapped) continue;
+          for (c = 0; c < 2; c++) {
+            double d = (double)(way ? one[c] : fu[c]) - u[c];
+            double e = stated_error(&map, x, y, u[c], u0[c], u1[c] - u[c], 1);
+            d -= 2 * floor(0.5 * d + 0.5);
+            measured++;
+            worst[way] = fmax(worst[way], fabs(d) / e);
+            if (e < 1e-3) worst_abs = fmax(worst_abs, fabs(d));
+          }
         }
       }
     }
@@ -515,10 +527,13 @@ static void test_coordinate_error(void) {
     aniso_texture_free(&t);
   }
   printf(
-      "float-only coordinates: %d measured, largest error %.3g of the stated one (%.3g of the texture where it "
-      "states less than 1e-3)\n",
-      measured, worst, worst_abs);
-  CHECK_MSG(measured > 100000 && worst <= 1.0, "the float-only coordinates err by %g of the stated error", worst);
+      "float-only coordinates: %d measured, largest error %.3g of the stated one in the spans' walk (%d pixels of "
+      "%d in its quick groups), %.3g each pixel's own way (%.3g of the texture where it states less than 1e-3)\n",
+      measured, worst[0], quick, 60 * SW * SH, worst[1], worst_abs);
+  CHECK_MSG(measured > 100000 && worst[0] <= 1.0 && worst[1] <= 1.0,
+            "the float-only coordinates err by %g (walk) and %g (each pixel's) of the stated error", worst[0],
+            worst[1]);
+  CHECK_MSG(quick > 60 * SW * SH * 3 / 4, "only %d pixels took the quick walk", quick);
 }
 #endif
 
