@@ -5580,13 +5580,23 @@ ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__
   return aniso__lean_bilinear(L, p, aniso__lean_mask(L->w, p->wrap_u), aniso__lean_mask(L->h, p->wrap_v), u, v);
 }
 
+/* NEAREST's texel number at (u, v) on a level of w x h texels whose sides are masks (mask_w
+   and mask_h, not negative), in *at; 0 where u w or v h lies 2^22 texels out or more. */
+ANISO__INLINE int aniso__masked_texel(aniso__real u, aniso__real v, aniso__real w, aniso__real h, int mask_w,
+                                      int mask_h, size_t *at) {
+  const aniso__real far = ANISO__R(4194304.0);
+  aniso__real s = u * w, q = v * h;
+  if (!(ANISO__FABS(s) < far && ANISO__FABS(q) < far)) return 0;
+  *at = (size_t)(aniso__ifloor(q) & mask_h) * (size_t)(mask_w + 1) + (size_t)(aniso__ifloor(s) & mask_w);
+  return 1;
+}
+
 /* NEAREST's offset on the lean path, as aniso__nearest_at's: by the masks where both sides have one. */
 ANISO__INLINE size_t aniso__lean_nearest_at(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
                                             aniso__real u, aniso__real v) {
-  const aniso__real far = ANISO__R(4194304.0);
-  aniso__real s = u * (aniso__real)L->w, q = v * (aniso__real)L->h;
-  return (mask_w | mask_h) >= 0 && ANISO__FABS(s) < far && ANISO__FABS(q) < far
-             ? ((size_t)(aniso__ifloor(q) & mask_h) * (size_t)L->w + (size_t)(aniso__ifloor(s) & mask_w)) * 4
+  size_t at;
+  return (mask_w | mask_h) >= 0 && aniso__masked_texel(u, v, (aniso__real)L->w, (aniso__real)L->h, mask_w, mask_h, &at)
+             ? at * 4
              : aniso__nearest_at(L, p, u, v);
 }
 
@@ -8088,7 +8098,8 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
-  int copy = aniso__copies_texels(t, threshold, flags, out_565 != NULL);
+  int copy = aniso__copies_texels(t, threshold, flags, out_565 != NULL), masks = (mask_w | mask_h) >= 0;
+  const aniso__real w = (aniso__real)L->w, h = (aniso__real)L->h;
   aniso__lean_at to;
   aniso__pixels done;
   to.u = u;
@@ -8100,11 +8111,23 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
     aniso__bilinear_encoded(t, p, &to, done, n, out);
     return;
   }
-  for (k = 0; k < n; k++) {
+  k = 0;
+  if (copy && masks) /* copies by the masks: no call in the loop */
+    for (; k < n; k++) {
+      size_t at;
+      if (!((done >> k) & 1u)) continue;
+      if (!aniso__masked_texel(u[k], v[k], w, h, mask_w, mask_h, &at)) break; /* far out: the loop below */
+      if (out_565) out_565[k] = ((const unsigned short *)L->packed)[at];
+      else memcpy(out_8 + 4 * k, (const unsigned char *)L->packed + 4 * at, 4);
+    }
+  for (; k < n; k++) {
     size_t at;
     float c[4];
     if (!((done >> k) & 1u)) continue;
-    at = aniso__lean_nearest_at(L, p, mask_w, mask_h, u[k], v[k]);
+    if (masks && aniso__masked_texel(u[k], v[k], w, h, mask_w, mask_h, &at)) /* aniso__lean_nearest_at, */
+      at *= 4;                                                                 /* the level's terms in registers */
+    else
+      at = aniso__nearest_at(L, p, u[k], v[k]);
     if (copy && at != ANISO__BORDER) {
       if (out_565) out_565[k] = ((const unsigned short *)L->packed)[at >> 2];
       else memcpy(out_8 + 4 * k, (const unsigned char *)L->packed + at, 4);
