@@ -4637,9 +4637,9 @@ ANISO__INLINE void aniso__pair_reduce(float *hi, float *lo, float dh, float dl, 
                                       float dxl) {
   int pass;
   for (pass = 0; pass < 2; pass++) {
-    float q = (*hi + *lo) / (dh + dl);
-    if (!(fabsf(q) < 8388608.0f)) break;
-    aniso__pair_less(hi, lo, aniso__even_near(q), dh, dl, sth, stl, dxh, dxl);
+    float q = (*hi + *lo) / (dh + dl), kk;
+    if (!(fabsf(q) < 8388608.0f) || (kk = aniso__even_near(q)) == 0.0f) break; /* kk 0: nothing to take */
+    aniso__pair_less(hi, lo, kk, dh, dl, sth, stl, dxh, dxl);
   }
 }
 ANISO__PRIVATE void aniso__uv_columns_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_columns *b) {
@@ -4733,9 +4733,9 @@ ANISO__PRIVATE int aniso__uv_group_at(const aniso__uv_columns *b, int t0, int le
     float hi = b->nh[c], lo = b->nl[c] + b->sl[c] * ft, sth = b->sh[c], stl = b->sl[c], u0, u_last, umax, err, slope;
     aniso__pair_add(&hi, &lo, b->sh[c] * ft);
     if ((b->reduced >> c) & 1) {
-      float q = (hi + lo) * r0;
+      float q = (hi + lo) * r0, kk;
       if (!(fabsf(q) < 2048.0f)) return 0;
-      aniso__pair_less(&hi, &lo, aniso__even_near(q), dh, dl, &sth, &stl, b->dxh, b->dxl);
+      if ((kk = aniso__even_near(q)) != 0.0f) aniso__pair_less(&hi, &lo, kk, dh, dl, &sth, &stl, b->dxh, b->dxl);
     }
     g->n0[c] = hi + lo;
     g->s[c] = sth + stl;
