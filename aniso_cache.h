@@ -4754,6 +4754,13 @@ ANISO__PRIVATE int aniso__uv_group_at(const aniso__uv_columns *b, int t0, int le
   }
   return 1;
 }
+/* (u, v) of the group g at its column ft, and Dn there. */
+ANISO__INLINE float aniso__group_uv(const aniso__uv_group *g, float ft, float *u, float *v) {
+  float dm = g->d0 + g->dd * ft, inv = 1.0f / dm;
+  *u = (g->n0[0] + g->s[0] * ft) * inv;
+  *v = (g->n0[1] + g->s[1] * ft) * inv;
+  return dm;
+}
 #endif
 
 /* What a span keeps of its row's coordinates from chunk to chunk: in float-only builds
@@ -4840,6 +4847,25 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
 #endif
 }
 
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* The part of a span's chunk from pixel k in one group of the quick walk: its end (at most n)
+   in *end, pixel k's column in the group in *t; whether the group serves (its terms: walk->group). */
+ANISO__INLINE int aniso__uv_part(const aniso__coords *src, const aniso__params *p, int k, int n, int *t, int *end) {
+  aniso__uv_walk *w = src->walk;
+  int j = src->x - src->cache->x0 + k;
+  if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
+  if (j < w->group_at || j >= w->group_at + w->group_len) aniso__uv_group_find(w, j);
+  *t = j - w->group_at;
+  *end = k + w->group_len - *t < n ? k + w->group_len - *t : n;
+  return w->quick;
+}
+/* The valid range of Dn (lo, hi) that the quick walk tests, 2^-16 inside. */
+ANISO__INLINE void aniso__quick_range(float lo, float hi, float *lo_in, float *hi_in) {
+  *lo_in = lo * (1.0f + 1.0f / 65536.0f);
+  *hi_in = hi * (1.0f - 1.0f / 65536.0f);
+}
+#endif
+
 /* aniso__uv_walk_at for pixels 0 to n - 1 of the chunk: which have coordinates, bit k for
    pixel k, and in *inside which of those have lo < Dn < hi. Float-only builds walk each group
    of the quick walk with a copy of its aniso__uv_group (else of its aniso__uv_columns), which
@@ -4851,15 +4877,12 @@ ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const anis
   aniso__real dn;
   int k = 0;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  const float lo_in = lo * (1.0f + 1.0f / 65536.0f), hi_in = hi * (1.0f - 1.0f / 65536.0f); /* the quick walk's */
+  float lo_in, hi_in;
+  aniso__quick_range(lo, hi, &lo_in, &hi_in);
   while (src->map && k < n) {
-    aniso__uv_walk *w = src->walk;
-    int j = src->x - src->cache->x0 + k, t, end;
-    if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
-    if (j < w->group_at || j >= w->group_at + w->group_len) aniso__uv_group_find(w, j);
-    t = j - w->group_at;
-    end = k + w->group_len - t < n ? k + w->group_len - t : n;
-    if (w->quick) {
+    const aniso__uv_walk *w = src->walk;
+    int t, end, j;
+    if (aniso__uv_part(src, p, k, n, &t, &end)) {
       const aniso__uv_group g = w->group;
       const aniso__pixels part = (((aniso__pixels)2 << (end - k - 1)) - 1u) << k;
       float ft = (float)t, first = g.d0 + g.dd * ft, last = g.d0 + g.dd * (ft + (float)(end - k - 1));
@@ -4867,14 +4890,12 @@ ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const anis
       mapped |= part;
       in |= all_in ? part : 0u;
       for (; k < end; k++, ft += 1.0f) {
-        float dm = g.d0 + g.dd * ft, inv = 1.0f / dm;
-        u[k] = (g.n0[0] + g.s[0] * ft) * inv;
-        v[k] = (g.n0[1] + g.s[1] * ft) * inv;
+        float dm = aniso__group_uv(&g, ft, &u[k], &v[k]);
         if (!all_in) in |= (aniso__pixels)(dm > lo_in && dm < hi_in) << k;
       }
     } else {
       aniso__uv_columns b = w->columns;
-      for (j &= 63; k < end; k++, j++)
+      for (j = (w->group_at & 63) + t; k < end; k++, j++)
         if (aniso__columns_uv(&b, j, &u[k], &v[k], &dn)) {
           mapped |= (aniso__pixels)1 << k;
           in |= (aniso__pixels)(dn > lo && dn < hi) << k;
@@ -5582,12 +5603,15 @@ ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__
 
 /* NEAREST's texel number at (u, v) on a level of w x h texels whose sides are masks (mask_w
    and mask_h, not negative), in *at; 0 where u w or v h lies 2^22 texels out or more. */
+ANISO__INLINE size_t aniso__masked_index(aniso__real s, aniso__real q, int mask_w, int mask_h) { /* s = u w, q = v h */
+  return (size_t)(aniso__ifloor(q) & mask_h) * (size_t)(mask_w + 1) + (size_t)(aniso__ifloor(s) & mask_w);
+}
 ANISO__INLINE int aniso__masked_texel(aniso__real u, aniso__real v, aniso__real w, aniso__real h, int mask_w,
                                       int mask_h, size_t *at) {
   const aniso__real far = ANISO__R(4194304.0);
   aniso__real s = u * w, q = v * h;
   if (!(ANISO__FABS(s) < far && ANISO__FABS(q) < far)) return 0;
-  *at = (size_t)(aniso__ifloor(q) & mask_h) * (size_t)(mask_w + 1) + (size_t)(aniso__ifloor(s) & mask_w);
+  *at = aniso__masked_index(s, q, mask_w, mask_h);
   return 1;
 }
 
@@ -8079,6 +8103,42 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
   }
 }
 
+/* Texel number at of a packed level L copied into pixel k of out_565 where not NULL, else of out_8. */
+ANISO__INLINE void aniso__copy_texel(const aniso__level *L, size_t at, unsigned char *out_8, unsigned short *out_565,
+                                     int k) {
+  if (out_565) out_565[k] = ((const unsigned short *)L->packed)[at];
+  else memcpy(out_8 + 4 * k, (const unsigned char *)L->packed + 4 * at, 4);
+}
+
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* NEAREST's copies by the masks (aniso__lean_encoded's) from the chunk's first pixel, a part
+   at a time while the part lies in a group of the quick walk, inside Dn's valid range and
+   under 2^21 texels out at its ends (so everywhere: u and Dn are monotonic there): the
+   coordinates, texel numbers and copies in one loop, with aniso__uv_chunk's and
+   aniso__masked_texel's values. Returns the pixels it wrote. */
+ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__params *p, const aniso__coords *src, int n,
+                                       int mask_w, int mask_h, unsigned char *out_8, unsigned short *out_565) {
+  const float w = (float)L->w, h = (float)L->h, near = 2097152.0f;
+  float lo_in, hi_in;
+  int k = 0, t, end;
+  aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
+  while (k < n && aniso__uv_part(src, p, k, n, &t, &end)) {
+    const aniso__uv_group g = src->walk->group;
+    float ft = (float)t, u0, v0, u1, v1, d0 = aniso__group_uv(&g, ft, &u0, &v0);
+    float d1 = aniso__group_uv(&g, ft + (float)(end - k - 1), &u1, &v1);
+    if (!(d0 > lo_in && d0 < hi_in && d1 > lo_in && d1 < hi_in && fabsf(u0 * w) < near && fabsf(u1 * w) < near &&
+          fabsf(v0 * h) < near && fabsf(v1 * h) < near))
+      break;
+    for (; k < end; k++, ft += 1.0f) {
+      float u, v;
+      aniso__group_uv(&g, ft, &u, &v);
+      aniso__copy_texel(L, aniso__masked_index(u * w, v * h, mask_w, mask_h), out_8, out_565, k);
+    }
+  }
+  return k;
+}
+#endif
+
 /* NEAREST and BILINEAR straight to bytes or RGB565 (the scalar and float-only builds' spans
    without a mag filter or a huge border; BILINEAR where aniso__blends_codes), with no chunk
    of floats between: NEAREST encodes each texel as it is read, or copies it where
@@ -8106,19 +8166,24 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
   to.v = v;
   to.level = NULL;
   to.frac = NULL;
+  k = 0;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  if (p->filter == ANISO_FILTER_NEAREST && copy && masks &&
+      (k = aniso__quick_copies(L, p, src, n, mask_w, mask_h, out_8, out_565)) == n)
+    return;
+#endif
   done = aniso__lean_coords(t, p, src, n, NULL, &to);
   if (p->filter == ANISO_FILTER_BILINEAR) {
     aniso__bilinear_encoded(t, p, &to, done, n, out);
     return;
   }
-  k = 0;
+  if (k > 0) done &= ~(((aniso__pixels)2 << (k - 1)) - 1u); /* written by aniso__quick_copies */
   if (copy && masks) /* copies by the masks: no call in the loop */
     for (; k < n; k++) {
       size_t at;
       if (!((done >> k) & 1u)) continue;
       if (!aniso__masked_texel(u[k], v[k], w, h, mask_w, mask_h, &at)) break; /* far out: the loop below */
-      if (out_565) out_565[k] = ((const unsigned short *)L->packed)[at];
-      else memcpy(out_8 + 4 * k, (const unsigned char *)L->packed + 4 * at, 4);
+      aniso__copy_texel(L, at, out_8, out_565, k);
     }
   for (; k < n; k++) {
     size_t at;
@@ -8129,8 +8194,7 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
     else
       at = aniso__nearest_at(L, p, u[k], v[k]);
     if (copy && at != ANISO__BORDER) {
-      if (out_565) out_565[k] = ((const unsigned short *)L->packed)[at >> 2];
-      else memcpy(out_8 + 4 * k, (const unsigned char *)L->packed + at, 4);
+      aniso__copy_texel(L, at >> 2, out_8, out_565, k);
       continue;
     }
     aniso__nearest_out(t, p, at, c);

@@ -259,9 +259,10 @@ static int map_uvs(const aniso_map *m, int x, int y, double uv[2], double next[2
 }
 
 /* What compare_codes saw: codes compared, those that differ from the float output's, those
-   more than one code from it, those that differ away from a rounding edge, the largest difference. */
+   more than one code from it, those that differ away from a rounding edge, the largest difference,
+   the pixels that differ where the row is shaded in two spans. */
 typedef struct codes_seen {
-  int codes, differ, beyond, far, worst;
+  int codes, differ, beyond, far, worst, split;
 } codes_seen;
 
 /* The 8-bit outputs of row y (RGBA8 linear and sRGB, RGB565 linear, sRGB, sRGB swapped, linear
@@ -269,21 +270,30 @@ typedef struct codes_seen {
    one code, and different only where the float's value lies within the integer blends' bound
    (THE LEAN PATH: 2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v at most the levels n) of
    a rounding edge; sides: how many of d_u and d_v may be n (2; 1 where the texels change
-   along u alone). */
+   along u alone). Each row is also shaded in two spans, cut anywhere: the same codes. */
 static void compare_codes(const aniso_cache *cache, const aniso_texture *t, const aniso_sampler *s, int y,
                           const float *row, int sides, const char *what, codes_seen *seen) {
-  static unsigned char row8[SW * 4];
-  static unsigned short row565[SW];
-  int i, x, c;
+  static unsigned char row8[SW * 4], cut8[SW * 4];
+  static unsigned short row565[SW], cut565[SW];
+  int i, x, c, cut = 1 + (y * 37 + 11) % (SW - 2); /* not rnd(): the later tests' planes stay */
   for (i = 0; i < 6; i++) {
     int flags = i == 2   ? 0
                 : i == 3 ? ANISO_RGB565_SRGB
                 : i == 4 ? ANISO_RGB565_SRGB | ANISO_RGB565_SWAP
                          : ANISO_RGB565_SWAP;
-    if (i < 2)
+    memset(row8, 7, sizeof row8), memset(cut8, 7, sizeof cut8), memset(row565, 7, sizeof row565);
+    memset(cut565, 7, sizeof cut565);
+    if (i < 2) {
       aniso_shade_span_rgba8(cache, t, s, y, 0, SW, row8, i);
-    else
+      aniso_shade_span_rgba8(cache, t, s, y, 0, cut, cut8, i);
+      aniso_shade_span_rgba8(cache, t, s, y, cut, SW - cut, cut8 + 4 * cut, i);
+    } else {
       aniso_shade_span_rgb565(cache, t, s, y, 0, SW, row565, flags);
+      aniso_shade_span_rgb565(cache, t, s, y, 0, cut, cut565, flags);
+      aniso_shade_span_rgb565(cache, t, s, y, cut, SW - cut, cut565 + cut, flags);
+    }
+    for (x = 0; x < SW; x++)
+      seen->split += i < 2 ? memcmp(row8 + 4 * x, cut8 + 4 * x, 4) != 0 : row565[x] != cut565[x];
     for (x = 0; x < SW; x++) {
       if (row[4 * x] == -7.0f) continue;
       for (c = 0; c < (i < 2 ? 4 : 3); c++) {
@@ -315,6 +325,7 @@ static void check_codes(const char *what, const codes_seen *seen) {
   CHECK_MSG(seen->far == 0, "%s: %d 8-bit channels differ from the float output encoded away from a rounding edge",
             what, seen->far);
   CHECK_MSG(seen->codes > 0, "%s: codes compared", what);
+  CHECK_MSG(seen->split == 0, "%s: %d pixels differ where their row is shaded in two spans", what, seen->split);
 }
 
 static void test_precision(void) {
@@ -322,7 +333,7 @@ static void test_precision(void) {
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
   int plane, checked = 0, skipped = 0, worst = 0, bad = 0;
-  codes_seen seen = {0, 0, 0, 0, 0};
+  codes_seen seen = {0, 0, 0, 0, 0, 0};
   for (plane = 0; plane < 70; plane++) {
     aniso_map map;
     aniso_texture t;
@@ -397,7 +408,7 @@ static void test_integer_ramp(void) {
   static float row[SW * 4];
   unsigned char bytes[16];
   unsigned short rgb565[4];
-  codes_seen seen = {0, 0, 0, 0, 0};
+  codes_seen seen = {0, 0, 0, 0, 0, 0};
   int kind, i, y, x;
   for (i = 0; i < 4; i++) {
     unsigned char on = (unsigned char)(i & 1 ? 255 : 0);
@@ -445,7 +456,7 @@ static void test_integer_blends(void) {
   static float row[SW * 4];
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
-  codes_seen seen = {0, 0, 0, 0, 0};
+  codes_seen seen = {0, 0, 0, 0, 0, 0};
   int plane;
   for (plane = 0; plane < 32; plane++) {
     aniso_map map;
@@ -571,59 +582,77 @@ static void test_tilted_block(void) {
    unswapped, each with the texture's encoding), NEAREST's spans copy it: every stored value,
    decoded and encoded again by the float path, must come back. A 256 x 256 texture holds
    every RGB565 value and every byte in each RGBA8 channel; the screen maps pixel centres to
-   texel centres. The other pairings are encoded: checked against the float output too. */
+   texel centres. The other pairings are encoded: checked against the float output too. Then
+   the same on a floor receding to a horizon (the copies of the quick walk, aniso__quick_copies),
+   and every row also in two spans cut anywhere. */
 static void test_copied_texels(void) {
-  static unsigned char bytes[256 * 256 * 4], row8[256 * 4];
-  static unsigned short rgb565[256 * 256], row565[256];
+  static unsigned char bytes[256 * 256 * 4], row8[256 * 4], cut8[256 * 4];
+  static unsigned short rgb565[256 * 256], row565[256], cut565[256];
   static float rowf[256 * 4];
-  const aniso_map map = {1.0 / 256, 0, 0, 0, 1.0 / 256, 0, 0, 0, 1};
-  aniso_cache cache;
+  static const double screen[8] = {96, 64, 160, 64, 256, 256, 0, 256}, quad[8] = {0, 0, 4, 0, 4, 4, 0, 4};
+  aniso_map map[2] = {{1.0 / 256, 0, 0, 0, 1.0 / 256, 0, 0, 0, 1}}; /* texel for pixel; a floor to a horizon */
   aniso_sampler s;
   aniso_mip_level level;
-  int k, y, srgb, out_srgb, x, c, wrong8 = 0, wrong565 = 0, copied8 = 0, copied565 = 0;
+  int k, y, srgb, out_srgb, x, c, m, wrong8 = 0, wrong565 = 0, copied8 = 0, copied565 = 0, split = 0;
   for (k = 0; k < 256 * 256; k++) {
     bytes[4 * k] = (unsigned char)k, bytes[4 * k + 1] = (unsigned char)(k >> 8);
     bytes[4 * k + 2] = (unsigned char)(k * 37 >> 3), bytes[4 * k + 3] = (unsigned char)(255 - (k & 255));
     rgb565[k] = (unsigned short)k;
   }
+  CHECK(aniso_map_from_quad(&map[1], screen, quad) == ANISO_OK);
   sampler_of(&s, ANISO_FILTER_NEAREST, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT);
-  CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, 256, 256) == ANISO_OK);
   level.w = level.h = 256, level.stride = 0;
-  for (srgb = 0; srgb < 2; srgb++)
-    for (k = 0; k < 2; k++) {
-      aniso_texture t;
-      level.pixels = k ? (const void *)rgb565 : (const void *)bytes;
-      CHECK(aniso_texture_init_mips_as_with(&t, k ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level, 1, srgb, NULL) ==
-            ANISO_OK);
-      for (out_srgb = 0; out_srgb < 2; out_srgb++)
-        for (y = 0; y < 256; y++) {
-          aniso_shade_span(&cache, &t, &s, y, 0, 256, rowf);
-          if (!k) {
-            aniso_shade_span_rgba8(&cache, &t, &s, y, 0, 256, row8, out_srgb);
-            for (x = 0; x < 256; x++)
-              for (c = 0; c < 4; c++) {
-                int want = code_of((double)rowf[4 * x + c], c < 3 && out_srgb, 255);
-                wrong8 += row8[4 * x + c] != want;
-                copied8 += srgb == out_srgb && row8[4 * x + c] == bytes[4 * (256 * y + x) + c];
-              }
-            continue;
+  for (m = 0; m < 2; m++) {
+    aniso_cache cache;
+    CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map[m], 256, 256) == ANISO_OK);
+    for (srgb = 0; srgb < 2; srgb++)
+      for (k = 0; k < 2; k++) {
+        aniso_texture t;
+        level.pixels = k ? (const void *)rgb565 : (const void *)bytes;
+        CHECK(aniso_texture_init_mips_as_with(&t, k ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level, 1, srgb,
+                                              NULL) == ANISO_OK);
+        for (out_srgb = 0; out_srgb < 2; out_srgb++)
+          for (y = 0; y < 256; y++) {
+            int cut = 1 + (y * 37 + 11) % 254; /* the row also in two spans, cut there: the same codes */
+            for (x = 0; x < 256 * 4; x++) rowf[x] = -7.0f;
+            aniso_shade_span(&cache, &t, &s, y, 0, 256, rowf);
+            memset(row8, 7, sizeof row8), memset(cut8, 7, sizeof cut8), memset(row565, 7, sizeof row565);
+            memset(cut565, 7, sizeof cut565);
+            if (!k) {
+              aniso_shade_span_rgba8(&cache, &t, &s, y, 0, 256, row8, out_srgb);
+              aniso_shade_span_rgba8(&cache, &t, &s, y, 0, cut, cut8, out_srgb);
+              aniso_shade_span_rgba8(&cache, &t, &s, y, cut, 256 - cut, cut8 + 4 * cut, out_srgb);
+              split += memcmp(row8, cut8, sizeof row8) != 0;
+              for (x = 0; x < 256; x++)
+                for (c = 0; c < 4 && rowf[4 * x] != -7.0f; c++) {
+                  int want = code_of((double)rowf[4 * x + c], c < 3 && out_srgb, 255);
+                  wrong8 += row8[4 * x + c] != want;
+                  copied8 += !m && srgb == out_srgb && row8[4 * x + c] == bytes[4 * (256 * y + x) + c];
+                }
+              continue;
+            }
+            aniso_shade_span_rgb565(&cache, &t, &s, y, 0, 256, row565, out_srgb ? ANISO_RGB565_SRGB : 0);
+            aniso_shade_span_rgb565(&cache, &t, &s, y, 0, cut, cut565, out_srgb ? ANISO_RGB565_SRGB : 0);
+            aniso_shade_span_rgb565(&cache, &t, &s, y, cut, 256 - cut, cut565 + cut, out_srgb ? ANISO_RGB565_SRGB : 0);
+            split += memcmp(row565, cut565, sizeof row565) != 0;
+            for (x = 0; x < 256; x++) {
+              int want = code_of((double)rowf[4 * x], out_srgb, 31) << 11 |
+                         code_of((double)rowf[4 * x + 1], out_srgb, 63) << 5 |
+                         code_of((double)rowf[4 * x + 2], out_srgb, 31);
+              if (rowf[4 * x] == -7.0f) continue;
+              wrong565 += row565[x] != want;
+              copied565 += !m && srgb == out_srgb && row565[x] == rgb565[256 * y + x];
+            }
           }
-          aniso_shade_span_rgb565(&cache, &t, &s, y, 0, 256, row565, out_srgb ? ANISO_RGB565_SRGB : 0);
-          for (x = 0; x < 256; x++) {
-            int want = code_of((double)rowf[4 * x], out_srgb, 31) << 11 | code_of((double)rowf[4 * x + 1], out_srgb, 63)
-                                                                             << 5 |
-                       code_of((double)rowf[4 * x + 2], out_srgb, 31);
-            wrong565 += row565[x] != want;
-            copied565 += srgb == out_srgb && row565[x] == rgb565[256 * y + x];
-          }
-        }
-      aniso_texture_free(&t);
-    }
+        aniso_texture_free(&t);
+      }
+    aniso_cache_free(&cache);
+  }
   CHECK_MSG(wrong8 == 0, "%d RGBA8 channels differ from the float output encoded", wrong8);
   CHECK_MSG(wrong565 == 0, "%d RGB565 values differ from the float output encoded", wrong565);
   CHECK_MSG(copied8 == 2 * 256 * 256 * 4, "%d of %d RGBA8 channels come back as stored", copied8, 2 * 256 * 256 * 4);
   CHECK_MSG(copied565 == 2 * 256 * 256, "%d of %d RGB565 values come back as stored", copied565, 2 * 256 * 256);
-  aniso_cache_free(&cache);
+  CHECK_MSG(split == 0, "%d rows differ where shaded in two spans", split);
 }
 
 /* ---- 4. TRILINEAR's lean levels ------------------------------------------------------- */
