@@ -8111,11 +8111,11 @@ ANISO__INLINE void aniso__copy_texel(const aniso__level *L, size_t at, unsigned 
 }
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-/* NEAREST's copies by the masks (aniso__lean_encoded's) from the chunk's first pixel, a part
-   at a time while the part lies in a group of the quick walk, inside Dn's valid range and
+/* NEAREST's copies by the masks (aniso__lean_encoded's) of n pixels of a span from src's, a
+   part at a time while the part lies in a group of the quick walk, inside Dn's valid range and
    under 2^21 texels out at its ends (so everywhere: u and Dn are monotonic there): the
    coordinates, texel numbers and copies in one loop, with aniso__uv_chunk's and
-   aniso__masked_texel's values. Returns the pixels it wrote. */
+   aniso__masked_texel's values, no chunk between. Returns the pixels it wrote. */
 ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__params *p, const aniso__coords *src, int n,
                                        int mask_w, int mask_h, unsigned char *out_8, unsigned short *out_565) {
   const float w = (float)L->w, h = (float)L->h, near = 2097152.0f;
@@ -8166,18 +8166,12 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
   to.v = v;
   to.level = NULL;
   to.frac = NULL;
-  k = 0;
-#if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  if (p->filter == ANISO_FILTER_NEAREST && copy && masks &&
-      (k = aniso__quick_copies(L, p, src, n, mask_w, mask_h, out_8, out_565)) == n)
-    return;
-#endif
   done = aniso__lean_coords(t, p, src, n, NULL, &to);
   if (p->filter == ANISO_FILTER_BILINEAR) {
     aniso__bilinear_encoded(t, p, &to, done, n, out);
     return;
   }
-  if (k > 0) done &= ~(((aniso__pixels)2 << (k - 1)) - 1u); /* written by aniso__quick_copies */
+  k = 0;
   if (copy && masks) /* copies by the masks: no call in the loop */
     for (; k < n; k++) {
       size_t at;
@@ -8436,19 +8430,29 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
 #endif
   const float *threshold = out->flags & ANISO_RGB565_SRGB ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
+  int n;
   aniso__params p;
   aniso__coords src;
   aniso__uv_walk walk;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
+  int mask_w, mask_h, quick; /* NEAREST's copies by the masks: aniso__quick_copies */
+#endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
+#if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
+  mask_w = aniso__lean_mask(t->level[0].w, p.wrap_u);
+  mask_h = aniso__lean_mask(t->level[0].h, p.wrap_v);
+  quick = p.filter == ANISO_FILTER_NEAREST && (mask_w | mask_h) >= 0 &&
+          aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL);
+#endif
   src.map = &c->map;
   src.cache = c;
   src.y = y;
   src.u = src.v = NULL;
   src.walk = &walk;
   aniso__uv_walk_start(&walk, c, y);
-  for (x = in0; x < in1; x += ANISO__CHUNK) {
-    int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
+  for (x = in0; x < in1; x += n) {
+    n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
     if ((p.filter == ANISO_FILTER_NEAREST ||
@@ -8459,6 +8463,12 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
       codes.rgb565 = out->rgb565 ? out->rgb565 + (x - x0) : NULL;
       codes.flags = out->flags;
       codes.threshold = threshold;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+      if (quick && (n = aniso__quick_copies(&t->level[0], &p, &src, (int)(in1 - x), mask_w, mask_h, codes.rgba8,
+                                            codes.rgb565)) > 0)
+        continue; /* the rest of the span while it serves */
+      n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
+#endif
       aniso__lean_encoded(t, &p, &src, n, &codes);
       continue;
     }
