@@ -8103,11 +8103,11 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
   }
 }
 
-/* Texel number at of a packed level L copied into pixel k of out_565 where not NULL, else of out_8. */
-ANISO__INLINE void aniso__copy_texel(const aniso__level *L, size_t at, unsigned char *out_8, unsigned short *out_565,
+/* Texel number at of a packed level's texels copied into pixel k of out_565 where not NULL, else of out_8. */
+ANISO__INLINE void aniso__copy_texel(const void *packed, size_t at, unsigned char *out_8, unsigned short *out_565,
                                      int k) {
-  if (out_565) out_565[k] = ((const unsigned short *)L->packed)[at];
-  else memcpy(out_8 + 4 * k, (const unsigned char *)L->packed + 4 * at, 4);
+  if (out_565) out_565[k] = ((const unsigned short *)packed)[at];
+  else memcpy(out_8 + 4 * k, (const unsigned char *)packed + 4 * at, 4);
 }
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
@@ -8119,6 +8119,7 @@ ANISO__INLINE void aniso__copy_texel(const aniso__level *L, size_t at, unsigned 
 ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__params *p, const aniso__coords *src, int n,
                                        int mask_w, int mask_h, unsigned char *out_8, unsigned short *out_565) {
   const float w = (float)L->w, h = (float)L->h, near = 2097152.0f;
+  const void *const packed = L->packed; /* (copied: the byte stores could alias L) */
   float lo_in, hi_in;
   int k = 0, t, end;
   aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
@@ -8132,7 +8133,7 @@ ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__param
     for (; k < end; k++, ft += 1.0f) {
       float u, v;
       aniso__group_uv(&g, ft, &u, &v);
-      aniso__copy_texel(L, aniso__masked_index(u * w, v * h, mask_w, mask_h), out_8, out_565, k);
+      aniso__copy_texel(packed, aniso__masked_index(u * w, v * h, mask_w, mask_h), out_8, out_565, k);
     }
   }
   return k;
@@ -8177,7 +8178,7 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
       size_t at;
       if (!((done >> k) & 1u)) continue;
       if (!aniso__masked_texel(u[k], v[k], w, h, mask_w, mask_h, &at)) break; /* far out: the loop below */
-      aniso__copy_texel(L, at, out_8, out_565, k);
+      aniso__copy_texel(L->packed, at, out_8, out_565, k);
     }
   for (; k < n; k++) {
     size_t at;
@@ -8188,7 +8189,7 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
     else
       at = aniso__nearest_at(L, p, u[k], v[k]);
     if (copy && at != ANISO__BORDER) {
-      aniso__copy_texel(L, at >> 2, out_8, out_565, k);
+      aniso__copy_texel(L->packed, at >> 2, out_8, out_565, k);
       continue;
     }
     aniso__nearest_out(t, p, at, c);
