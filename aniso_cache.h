@@ -5527,7 +5527,7 @@ ANISO__PRIVATE aniso__real aniso__plan_trilinear(const aniso__footprint *fp, ani
 ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, aniso__lane_sides *sides) {
   double side[4][ANISO__VD];
   int j, same = 1;
-  for (j = 1; j < ANISO__VD; j++) same &= level[j] == level[0];
+  ANISO__UNROLL(8) for (j = 1; j < ANISO__VD; j++) same &= level[j] == level[0];
   if (same) {
     const aniso__level *L = &t->level[level[0]];
     sides->w = aniso__vd_set1(L->w);
@@ -5536,7 +5536,7 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
     sides->ih = aniso__vd_set1(L->inv_h);
     return;
   }
-  for (j = 0; j < ANISO__VD; j++) {
+  ANISO__UNROLL(8) for (j = 0; j < ANISO__VD; j++) {
     const aniso__level *L = &t->level[level[j]];
     side[0][j] = L->w;
     side[1][j] = L->h;
@@ -6504,7 +6504,7 @@ ANISO__INLINE void aniso__probe_reads(const aniso_texture *t, aniso__texels_as a
   aniso__vf quad[2][4];
   aniso__v4 part[2][4];
   int i, k;
-  for (k = 0; k < 2; k++) {
+  ANISO__UNROLL(2) for (k = 0; k < 2; k++) {
     quad[k][0] = quad[k][1] = quad[k][2] = quad[k][3] = aniso__vf_set1(0.0f);
     part[k][0] = part[k][1] = part[k][2] = part[k][3] = aniso__v4_set1(0.0f);
   }
@@ -6551,7 +6551,7 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__probe_chunk(const aniso_texture *t, cons
     /* as many probes a batch whatever the group's levels: a pixel's sums, cut by batch,
        do not depend on its neighbours (test_determinism: rows shaded in pieces) */
     batch = ANISO__PROBE_SLOTS / 2;
-    for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
+    ANISO__UNROLL(16) for (j = 0; j < ANISO__VF; j++) sum[j] = aniso__v4_set1(0.0f);
     B.levels = levels;
     B.at = at;
     B.wt = wt;
@@ -7074,7 +7074,7 @@ ANISO__INLINE void aniso__plan_ewa_simd(const aniso__params *p, const aniso__chu
     aniso__vd_store(X.minor2, small);
     aniso__vd_store(X.cs, cs);
     aniso__vd_store(X.ct, ct);
-    for (j = 0; j < ANISO__VD; j++) {
+    ANISO__UNROLL(8) for (j = 0; j < ANISO__VD; j++) {
       aniso__plan *pl = &plan[k + j];
       aniso__ewa_axes *x = &pl->axes;
       if (!((B->done >> (k + j)) & 1u)) continue;
@@ -7148,7 +7148,7 @@ ANISO__INLINE void aniso__plan_ewa_shapes_simd(const aniso_texture *t, const ani
   for (k = 0; k < n; k += ANISO__VD) {
     aniso__lane_sides sides;
     aniso__ewa_lane_shapes S;
-    for (j = 0; j < ANISO__VD; j++) {
+    ANISO__UNROLL(8) for (j = 0; j < ANISO__VD; j++) {
       const aniso__ewa_axes *x = &plan[k + j].axes;
       int mine = (done >> (k + j)) & 1u;
       on[j] = mine && plan[k + j].unbounded ? t->levels - 1 : level[k + j];
@@ -7194,7 +7194,7 @@ ANISO__INLINE int aniso__ewa_frames_simd(const aniso_texture *t, const aniso__pa
   int level[ANISO__VD], found = 0, j;
   aniso__lane_sides sides;
   aniso__vd x, y;
-  for (j = 0; j < ANISO__VD; j++) level[j] = (mine >> j) & 1 ? plan[j].level : 0;
+  ANISO__UNROLL(8) for (j = 0; j < ANISO__VD; j++) level[j] = (mine >> j) & 1 ? plan[j].level : 0;
   aniso__level_sides(t, level, &sides);
   x = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(aniso__vd_load(u), p->wrap_u), sides.w), half);
   y = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(aniso__vd_load(v), p->wrap_v), sides.h), half);
