@@ -6265,7 +6265,7 @@ ANISO__INLINE void aniso__probe_group_lanes(const aniso__params *p, const aniso_
   int lanes = aniso__mf_bits(aniso__vf_gt(n, aniso__vf_set1(0.0f))) & mine;
   G->lanes = lanes;
   G->direct = mine; /* less the lanes with probes, once they are known */
-  for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
+  ANISO__UNROLL(16) for (j = 0; j < ANISO__VF; j++) { /* each lane's levels (the lanes of no probes: level 0) */
     int in = (lanes >> j) & 1, blend = in && P->frac[first + j] > 0.0f;
     G->level[0][j] = in ? P->level[first + j] : 0;
     G->level[1][j] = G->level[0][j] + blend;
