@@ -279,15 +279,21 @@
    keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
    Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
    NEAREST and BILINEAR write codes with no chunk of floats between: NEAREST encodes or
-   copies each texel; BILINEAR of linear RGBA8 or RGB565 texels into a linear output (bytes,
-   or RGB565 without ANISO_RGB565_SRGB) weighs the texels' codes in integers, each weight
-   rounded to 12 sub-texel bits (where a power-of-two side repeats, from the coordinate in
-   fixed point), and rounds to the output's code. Such a code is within one code of
-   aniso_shade_span's float output encoded exactly, and differs from it only where that
-   value lies within 2^-13 (d_u + d_v) + 0.003 of a code's rounding edge, d_u and d_v the
-   taps' largest change along each side in the output's codes (at most its levels n: 255, 63
-   or 31); tests/test_lean.c checks both. sRGB texels or output, and a pixel with a tap
-   beyond a border edge, keep the float blend.
+   copies each texel (RGBA16's 16-bit values into bytes or linear RGB565 in integers, by
+   tables: the codes of the float encoders, tests/test_lean.c checks every value). BILINEAR
+   blends in integers, each weight rounded to 12 sub-texel bits (where a power-of-two side
+   repeats, from the coordinate in fixed point): the codes of linear RGBA8 or RGB565 texels
+   into a linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the
+   output's code; RGBA16's 16-bit linear values into bytes (sRGB or linear) or linear RGB565,
+   rounded to 16 bits and encoded as NEAREST's (sRGB bytes: 2,562 bytes of tables). Such a
+   code is within one code of aniso_shade_span's float output encoded exactly, and differs
+   from it only where that value lies near a code's rounding edge: for the codes' blend
+   within 2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v the taps' largest change along
+   each side in the output's codes (at most its levels n: 255, 63 or 31); for the 16-bit
+   blend within 2^-13 (d_u + d_v) + 2^-16 in linear units (d_u and d_v in linear units, at
+   most 1), which sRGB's steepest slope (12.92 x 255 codes, near black) makes at most 0.86
+   of a code; tests/test_lean.c checks both. sRGB RGB565 out, sRGB packed texels, and a
+   pixel with a tap beyond a border edge keep the float blend.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -7638,6 +7644,122 @@ ANISO__INLINE void aniso__encode_rgba8(const float *rgba, const float *threshold
 ANISO__INLINE void aniso__encode_rgb565(const float *rgba, int flags, unsigned short *o) {
   *o = aniso__rgb565(rgba, flags);
 }
+
+/* The scalar builds' codes of 16-bit linear values x (0..65535, RGBA16's stored units), integers only, each the
+   code of x times the 16-bit unit by the encoders above (tests/test_lean.c checks every x): sRGB bytes from the byte
+   at the start of x's bucket of 32 values, then two comparisons with the last value of a byte (a bucket holds at
+   most two of the 255 edges: they lie 19 or more apart; 2048 + 514 bytes of tables); linear bytes and RGB565 codes
+   round(n x / 65535), never a tie. */
+static const unsigned char aniso__srgb16_bucket[2048] = {
+    0, 2, 3, 5, 6, 8, 10, 11, 13, 14, 15, 16, 18, 19, 20, 21, 22, 23, 23, 24, 25, 26, 27, 27, 28, 29, 30, 30, 31, 32,
+    32, 33, 34, 34, 35, 35, 36, 36, 37, 38, 38, 39, 39, 40, 40, 41, 41, 42, 42, 43, 43, 44, 44, 45, 45, 46, 46, 46, 47,
+    47, 48, 48, 49, 49, 49, 50, 50, 51, 51, 51, 52, 52, 53, 53, 53, 54, 54, 55, 55, 55, 56, 56, 56, 57, 57, 57, 58, 58,
+    58, 59, 59, 59, 60, 60, 60, 61, 61, 61, 62, 62, 62, 63, 63, 63, 64, 64, 64, 65, 65, 65, 66, 66, 66, 66, 67, 67, 67,
+    68, 68, 68, 68, 69, 69, 69, 70, 70, 70, 70, 71, 71, 71, 72, 72, 72, 72, 73, 73, 73, 73, 74, 74, 74, 74, 75, 75, 75,
+    75, 76, 76, 76, 77, 77, 77, 77, 78, 78, 78, 78, 78, 79, 79, 79, 79, 80, 80, 80, 80, 81, 81, 81, 81, 82, 82, 82, 82,
+    83, 83, 83, 83, 83, 84, 84, 84, 84, 85, 85, 85, 85, 85, 86, 86, 86, 86, 87, 87, 87, 87, 87, 88, 88, 88, 88, 88, 89,
+    89, 89, 89, 90, 90, 90, 90, 90, 91, 91, 91, 91, 91, 92, 92, 92, 92, 92, 93, 93, 93, 93, 93, 94, 94, 94, 94, 94, 95,
+    95, 95, 95, 95, 96, 96, 96, 96, 96, 96, 97, 97, 97, 97, 97, 98, 98, 98, 98, 98, 99, 99, 99, 99, 99, 99, 100, 100,
+    100, 100, 100, 101, 101, 101, 101, 101, 101, 102, 102, 102, 102, 102, 103, 103, 103, 103, 103, 103, 104, 104, 104,
+    104, 104, 104, 105, 105, 105, 105, 105, 105, 106, 106, 106, 106, 106, 106, 107, 107, 107, 107, 107, 107, 108, 108,
+    108, 108, 108, 108, 109, 109, 109, 109, 109, 109, 110, 110, 110, 110, 110, 110, 111, 111, 111, 111, 111, 111, 112,
+    112, 112, 112, 112, 112, 113, 113, 113, 113, 113, 113, 113, 114, 114, 114, 114, 114, 114, 115, 115, 115, 115, 115,
+    115, 115, 116, 116, 116, 116, 116, 116, 117, 117, 117, 117, 117, 117, 117, 118, 118, 118, 118, 118, 118, 118, 119,
+    119, 119, 119, 119, 119, 119, 120, 120, 120, 120, 120, 120, 120, 121, 121, 121, 121, 121, 121, 121, 122, 122, 122,
+    122, 122, 122, 122, 123, 123, 123, 123, 123, 123, 123, 124, 124, 124, 124, 124, 124, 124, 125, 125, 125, 125, 125,
+    125, 125, 126, 126, 126, 126, 126, 126, 126, 127, 127, 127, 127, 127, 127, 127, 127, 128, 128, 128, 128, 128, 128,
+    128, 129, 129, 129, 129, 129, 129, 129, 129, 130, 130, 130, 130, 130, 130, 130, 131, 131, 131, 131, 131, 131, 131,
+    131, 132, 132, 132, 132, 132, 132, 132, 132, 133, 133, 133, 133, 133, 133, 133, 133, 134, 134, 134, 134, 134, 134,
+    134, 134, 135, 135, 135, 135, 135, 135, 135, 135, 136, 136, 136, 136, 136, 136, 136, 136, 137, 137, 137, 137, 137,
+    137, 137, 137, 138, 138, 138, 138, 138, 138, 138, 138, 139, 139, 139, 139, 139, 139, 139, 139, 140, 140, 140, 140,
+    140, 140, 140, 140, 140, 141, 141, 141, 141, 141, 141, 141, 141, 142, 142, 142, 142, 142, 142, 142, 142, 142, 143,
+    143, 143, 143, 143, 143, 143, 143, 144, 144, 144, 144, 144, 144, 144, 144, 144, 145, 145, 145, 145, 145, 145, 145,
+    145, 145, 146, 146, 146, 146, 146, 146, 146, 146, 146, 147, 147, 147, 147, 147, 147, 147, 147, 148, 148, 148, 148,
+    148, 148, 148, 148, 148, 149, 149, 149, 149, 149, 149, 149, 149, 149, 149, 150, 150, 150, 150, 150, 150, 150, 150,
+    150, 151, 151, 151, 151, 151, 151, 151, 151, 151, 152, 152, 152, 152, 152, 152, 152, 152, 152, 153, 153, 153, 153,
+    153, 153, 153, 153, 153, 153, 154, 154, 154, 154, 154, 154, 154, 154, 154, 155, 155, 155, 155, 155, 155, 155, 155,
+    155, 155, 156, 156, 156, 156, 156, 156, 156, 156, 156, 157, 157, 157, 157, 157, 157, 157, 157, 157, 157, 158, 158,
+    158, 158, 158, 158, 158, 158, 158, 158, 159, 159, 159, 159, 159, 159, 159, 159, 159, 160, 160, 160, 160, 160, 160,
+    160, 160, 160, 160, 161, 161, 161, 161, 161, 161, 161, 161, 161, 161, 162, 162, 162, 162, 162, 162, 162, 162, 162,
+    162, 163, 163, 163, 163, 163, 163, 163, 163, 163, 163, 163, 164, 164, 164, 164, 164, 164, 164, 164, 164, 164, 165,
+    165, 165, 165, 165, 165, 165, 165, 165, 165, 166, 166, 166, 166, 166, 166, 166, 166, 166, 166, 166, 167, 167, 167,
+    167, 167, 167, 167, 167, 167, 167, 168, 168, 168, 168, 168, 168, 168, 168, 168, 168, 168, 169, 169, 169, 169, 169,
+    169, 169, 169, 169, 169, 170, 170, 170, 170, 170, 170, 170, 170, 170, 170, 170, 171, 171, 171, 171, 171, 171, 171,
+    171, 171, 171, 171, 172, 172, 172, 172, 172, 172, 172, 172, 172, 172, 172, 173, 173, 173, 173, 173, 173, 173, 173,
+    173, 173, 173, 174, 174, 174, 174, 174, 174, 174, 174, 174, 174, 174, 175, 175, 175, 175, 175, 175, 175, 175, 175,
+    175, 175, 176, 176, 176, 176, 176, 176, 176, 176, 176, 176, 176, 177, 177, 177, 177, 177, 177, 177, 177, 177, 177,
+    177, 177, 178, 178, 178, 178, 178, 178, 178, 178, 178, 178, 178, 179, 179, 179, 179, 179, 179, 179, 179, 179, 179,
+    179, 180, 180, 180, 180, 180, 180, 180, 180, 180, 180, 180, 180, 181, 181, 181, 181, 181, 181, 181, 181, 181, 181,
+    181, 181, 182, 182, 182, 182, 182, 182, 182, 182, 182, 182, 182, 183, 183, 183, 183, 183, 183, 183, 183, 183, 183,
+    183, 183, 184, 184, 184, 184, 184, 184, 184, 184, 184, 184, 184, 184, 185, 185, 185, 185, 185, 185, 185, 185, 185,
+    185, 185, 185, 186, 186, 186, 186, 186, 186, 186, 186, 186, 186, 186, 186, 187, 187, 187, 187, 187, 187, 187, 187,
+    187, 187, 187, 187, 188, 188, 188, 188, 188, 188, 188, 188, 188, 188, 188, 188, 188, 189, 189, 189, 189, 189, 189,
+    189, 189, 189, 189, 189, 189, 190, 190, 190, 190, 190, 190, 190, 190, 190, 190, 190, 190, 191, 191, 191, 191, 191,
+    191, 191, 191, 191, 191, 191, 191, 191, 192, 192, 192, 192, 192, 192, 192, 192, 192, 192, 192, 192, 193, 193, 193,
+    193, 193, 193, 193, 193, 193, 193, 193, 193, 193, 194, 194, 194, 194, 194, 194, 194, 194, 194, 194, 194, 194, 194,
+    195, 195, 195, 195, 195, 195, 195, 195, 195, 195, 195, 195, 195, 196, 196, 196, 196, 196, 196, 196, 196, 196, 196,
+    196, 196, 197, 197, 197, 197, 197, 197, 197, 197, 197, 197, 197, 197, 197, 198, 198, 198, 198, 198, 198, 198, 198,
+    198, 198, 198, 198, 198, 198, 199, 199, 199, 199, 199, 199, 199, 199, 199, 199, 199, 199, 199, 200, 200, 200, 200,
+    200, 200, 200, 200, 200, 200, 200, 200, 200, 201, 201, 201, 201, 201, 201, 201, 201, 201, 201, 201, 201, 201, 202,
+    202, 202, 202, 202, 202, 202, 202, 202, 202, 202, 202, 202, 202, 203, 203, 203, 203, 203, 203, 203, 203, 203, 203,
+    203, 203, 203, 204, 204, 204, 204, 204, 204, 204, 204, 204, 204, 204, 204, 204, 204, 205, 205, 205, 205, 205, 205,
+    205, 205, 205, 205, 205, 205, 205, 205, 206, 206, 206, 206, 206, 206, 206, 206, 206, 206, 206, 206, 206, 207, 207,
+    207, 207, 207, 207, 207, 207, 207, 207, 207, 207, 207, 207, 208, 208, 208, 208, 208, 208, 208, 208, 208, 208, 208,
+    208, 208, 208, 209, 209, 209, 209, 209, 209, 209, 209, 209, 209, 209, 209, 209, 209, 210, 210, 210, 210, 210, 210,
+    210, 210, 210, 210, 210, 210, 210, 210, 211, 211, 211, 211, 211, 211, 211, 211, 211, 211, 211, 211, 211, 211, 211,
+    212, 212, 212, 212, 212, 212, 212, 212, 212, 212, 212, 212, 212, 212, 213, 213, 213, 213, 213, 213, 213, 213, 213,
+    213, 213, 213, 213, 213, 214, 214, 214, 214, 214, 214, 214, 214, 214, 214, 214, 214, 214, 214, 214, 215, 215, 215,
+    215, 215, 215, 215, 215, 215, 215, 215, 215, 215, 215, 216, 216, 216, 216, 216, 216, 216, 216, 216, 216, 216, 216,
+    216, 216, 216, 217, 217, 217, 217, 217, 217, 217, 217, 217, 217, 217, 217, 217, 217, 217, 218, 218, 218, 218, 218,
+    218, 218, 218, 218, 218, 218, 218, 218, 218, 218, 219, 219, 219, 219, 219, 219, 219, 219, 219, 219, 219, 219, 219,
+    219, 219, 220, 220, 220, 220, 220, 220, 220, 220, 220, 220, 220, 220, 220, 220, 220, 221, 221, 221, 221, 221, 221,
+    221, 221, 221, 221, 221, 221, 221, 221, 221, 222, 222, 222, 222, 222, 222, 222, 222, 222, 222, 222, 222, 222, 222,
+    222, 223, 223, 223, 223, 223, 223, 223, 223, 223, 223, 223, 223, 223, 223, 223, 224, 224, 224, 224, 224, 224, 224,
+    224, 224, 224, 224, 224, 224, 224, 224, 224, 225, 225, 225, 225, 225, 225, 225, 225, 225, 225, 225, 225, 225, 225,
+    225, 226, 226, 226, 226, 226, 226, 226, 226, 226, 226, 226, 226, 226, 226, 226, 226, 227, 227, 227, 227, 227, 227,
+    227, 227, 227, 227, 227, 227, 227, 227, 227, 228, 228, 228, 228, 228, 228, 228, 228, 228, 228, 228, 228, 228, 228,
+    228, 228, 229, 229, 229, 229, 229, 229, 229, 229, 229, 229, 229, 229, 229, 229, 229, 229, 230, 230, 230, 230, 230,
+    230, 230, 230, 230, 230, 230, 230, 230, 230, 230, 230, 231, 231, 231, 231, 231, 231, 231, 231, 231, 231, 231, 231,
+    231, 231, 231, 231, 232, 232, 232, 232, 232, 232, 232, 232, 232, 232, 232, 232, 232, 232, 232, 232, 233, 233, 233,
+    233, 233, 233, 233, 233, 233, 233, 233, 233, 233, 233, 233, 233, 234, 234, 234, 234, 234, 234, 234, 234, 234, 234,
+    234, 234, 234, 234, 234, 234, 234, 235, 235, 235, 235, 235, 235, 235, 235, 235, 235, 235, 235, 235, 235, 235, 235,
+    236, 236, 236, 236, 236, 236, 236, 236, 236, 236, 236, 236, 236, 236, 236, 236, 236, 237, 237, 237, 237, 237, 237,
+    237, 237, 237, 237, 237, 237, 237, 237, 237, 237, 238, 238, 238, 238, 238, 238, 238, 238, 238, 238, 238, 238, 238,
+    238, 238, 238, 238, 239, 239, 239, 239, 239, 239, 239, 239, 239, 239, 239, 239, 239, 239, 239, 239, 239, 240, 240,
+    240, 240, 240, 240, 240, 240, 240, 240, 240, 240, 240, 240, 240, 240, 241, 241, 241, 241, 241, 241, 241, 241, 241,
+    241, 241, 241, 241, 241, 241, 241, 241, 242, 242, 242, 242, 242, 242, 242, 242, 242, 242, 242, 242, 242, 242, 242,
+    242, 242, 243, 243, 243, 243, 243, 243, 243, 243, 243, 243, 243, 243, 243, 243, 243, 243, 243, 243, 244, 244, 244,
+    244, 244, 244, 244, 244, 244, 244, 244, 244, 244, 244, 244, 244, 244, 245, 245, 245, 245, 245, 245, 245, 245, 245,
+    245, 245, 245, 245, 245, 245, 245, 245, 246, 246, 246, 246, 246, 246, 246, 246, 246, 246, 246, 246, 246, 246, 246,
+    246, 246, 246, 247, 247, 247, 247, 247, 247, 247, 247, 247, 247, 247, 247, 247, 247, 247, 247, 247, 248, 248, 248,
+    248, 248, 248, 248, 248, 248, 248, 248, 248, 248, 248, 248, 248, 248, 248, 249, 249, 249, 249, 249, 249, 249, 249,
+    249, 249, 249, 249, 249, 249, 249, 249, 249, 250, 250, 250, 250, 250, 250, 250, 250, 250, 250, 250, 250, 250, 250,
+    250, 250, 250, 250, 251, 251, 251, 251, 251, 251, 251, 251, 251, 251, 251, 251, 251, 251, 251, 251, 251, 251, 252,
+    252, 252, 252, 252, 252, 252, 252, 252, 252, 252, 252, 252, 252, 252, 252, 252, 252, 253, 253, 253, 253, 253, 253,
+    253, 253, 253, 253, 253, 253, 253, 253, 253, 253, 253, 253, 254, 254, 254, 254, 254, 254, 254, 254, 254, 254, 254,
+    254, 254, 254, 254, 254, 254, 254, 255, 255, 255, 255, 255, 255, 255, 255, 255};
+static const unsigned short aniso__srgb16_last[257] = { /* the last x of each byte; 256: a guard */
+    9, 29, 49, 69, 89, 109, 129, 149, 169, 188, 208, 229, 252, 275, 300, 326, 353, 381, 411, 442, 474, 508, 543, 579,
+    617, 656, 697, 739, 782, 827, 874, 922, 971, 1022, 1074, 1128, 1184, 1241, 1299, 1359, 1421, 1485, 1550, 1616, 1684,
+    1754, 1826, 1899, 1974, 2051, 2129, 2209, 2291, 2375, 2460, 2547, 2636, 2726, 2819, 2913, 3009, 3107, 3207, 3308,
+    3411, 3517, 3624, 3733, 3843, 3956, 4071, 4187, 4306, 4426, 4549, 4673, 4799, 4927, 5058, 5190, 5324, 5460, 5598,
+    5739, 5881, 6025, 6172, 6320, 6470, 6623, 6777, 6934, 7093, 7254, 7417, 7582, 7749, 7918, 8090, 8264, 8439, 8617,
+    8797, 8980, 9164, 9351, 9540, 9731, 9924, 10120, 10317, 10517, 10719, 10924, 11131, 11340, 11551, 11764, 11980,
+    12198, 12419, 12642, 12867, 13094, 13324, 13556, 13790, 14027, 14266, 14507, 14751, 14997, 15246, 15497, 15750,
+    16006, 16264, 16524, 16787, 17053, 17320, 17591, 17863, 18138, 18416, 18696, 18979, 19263, 19551, 19841, 20133,
+    20428, 20726, 21026, 21328, 21633, 21941, 22251, 22563, 22879, 23196, 23517, 23839, 24165, 24493, 24823, 25157,
+    25492, 25831, 26172, 26515, 26861, 27210, 27562, 27916, 28272, 28632, 28994, 29358, 29726, 30096, 30468, 30844,
+    31222, 31602, 31986, 32372, 32761, 33152, 33546, 33943, 34343, 34746, 35151, 35559, 35969, 36383, 36799, 37218,
+    37639, 38064, 38491, 38921, 39354, 39789, 40228, 40669, 41113, 41560, 42010, 42462, 42917, 43376, 43837, 44300,
+    44767, 45237, 45709, 46184, 46662, 47143, 47627, 48114, 48604, 49096, 49592, 50090, 50591, 51095, 51603, 52113,
+    52626, 53141, 53660, 54182, 54707, 55234, 55765, 56299, 56835, 57375, 57917, 58463, 59011, 59563, 60117, 60674,
+    61235, 61798, 62365, 62934, 63507, 64082, 64661, 65243, 65535, 65535};
+ANISO__INLINE unsigned aniso__srgb_byte16(unsigned x) { /* x > last: the sign of last - x (both below 2^16) */
+  unsigned b = aniso__srgb16_bucket[x >> 5];
+  const unsigned short *last = aniso__srgb16_last + b;
+  return b + (((unsigned)last[0] - x) >> 31) + (((unsigned)last[1] - x) >> 31);
+}
+ANISO__INLINE unsigned aniso__linear_code16(unsigned x, unsigned n) { return (n * x + 32767u) / 65535u; }
 #endif
 
 /* ---- the lean path: NEAREST, BILINEAR and TRILINEAR from the coordinates (scalar builds) ----- */
@@ -7776,10 +7898,17 @@ ANISO__INLINE int aniso__copies_texels(const aniso_texture *t, const float *thre
   return t->storage == ANISO_STORAGE_RGBA8 && !threshold == !t->srgb;
 }
 
-/* Whether BILINEAR blends a packed texture's codes in integers (aniso__blend_codes): linear
-   RGBA8 or RGB565 texels into a linear output, bytes or RGB565. */
-ANISO__INLINE int aniso__blends_codes(const aniso_texture *t, const float *threshold) {
-  return !threshold && !t->srgb && (t->storage == ANISO_STORAGE_RGBA8 || t->storage == ANISO_STORAGE_RGB565);
+/* Whether the lean path encodes a texture's 16-bit linear values in integers (aniso__codes16_out): RGBA16 texels
+   into bytes or linear RGB565 (sRGB RGB565 keeps the float encoders). */
+ANISO__INLINE int aniso__encodes16(const aniso_texture *t, const float *threshold, int to_565) {
+  return t->storage == ANISO_STORAGE_RGBA16 && !(threshold && to_565);
+}
+
+/* Whether BILINEAR blends in integers: a packed texture's codes (aniso__blend_codes), linear RGBA8 or RGB565 texels
+   into a linear output, bytes or RGB565; or 16-bit linear values (aniso__blend16) where aniso__encodes16. */
+ANISO__INLINE int aniso__blends_codes(const aniso_texture *t, const float *threshold, int to_565) {
+  return (!threshold && !t->srgb && (t->storage == ANISO_STORAGE_RGBA8 || t->storage == ANISO_STORAGE_RGB565)) ||
+         aniso__encodes16(t, threshold, to_565);
 }
 
 /* BILINEAR's weights in fixed point, ANISO__SUBTEXEL_BITS bits (9 to 12: see
@@ -7892,6 +8021,58 @@ ANISO__INLINE void aniso__blend_codes(const aniso__level *L, const size_t at[4],
   }
 }
 
+/* BILINEAR of one channel of 16-bit linear texels (RGBA16) in integers: its values at the taps (i0 j0, i1 j0, i0 j1,
+   i1 j1) with weights a and b of the second column and row in sub-texel units; along the rows to 2^-4 of a unit
+   (below 2^20 of them, so that the column's sum fits 32 bits), then down the column, rounded to a unit. */
+ANISO__INLINE unsigned aniso__blend16(unsigned x00, unsigned x10, unsigned x01, unsigned x11, unsigned a, unsigned b) {
+  const unsigned one = ANISO__SUBTEXEL_ONE, bits = ANISO__SUBTEXEL_BITS;
+  unsigned top = (x00 * (one - a) + x10 * a + (1u << (bits - 5))) >> (bits - 4);
+  unsigned bottom = (x01 * (one - a) + x11 * a + (1u << (bits - 5))) >> (bits - 4);
+  return (top * (one - b) + bottom * b + (1u << (bits + 3))) >> (bits + 4);
+}
+
+/* The output codes of a pixel's 16-bit linear values r, g, b and alpha (THE LEAN PATH's integer encoding; alpha
+   linear), into pixel k of out_565 (linear RGB565, flags' swap) where not NULL, else of out_8 (sRGB colour where
+   srgb). */
+ANISO__INLINE void aniso__codes16_out(unsigned r, unsigned g, unsigned b, unsigned alpha, int srgb, int flags,
+                                      unsigned char *out_8, unsigned short *out_565, int k) {
+  if (out_565) {
+    out_565[k] = aniso__pack565(aniso__linear_code16(r, 31u), aniso__linear_code16(g, 63u),
+                                aniso__linear_code16(b, 31u), flags);
+    return;
+  }
+  if (srgb) {
+    r = aniso__srgb_byte16(r);
+    g = aniso__srgb_byte16(g);
+    b = aniso__srgb_byte16(b);
+  } else {
+    r = aniso__linear_code16(r, 255u);
+    g = aniso__linear_code16(g, 255u);
+    b = aniso__linear_code16(b, 255u);
+  }
+  out_8 += 4 * k;
+  out_8[0] = (unsigned char)r;
+  out_8[1] = (unsigned char)g;
+  out_8[2] = (unsigned char)b;
+  out_8[3] = (unsigned char)aniso__linear_code16(alpha, 255u);
+}
+
+/* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes: each channel by aniso__blend16 where
+   wide (RGBA16), else aniso__blend_codes. */
+ANISO__INLINE void aniso__blend_out(const aniso__level *L, int wide, const size_t at[4], unsigned a, unsigned b,
+                                    int srgb, int flags, unsigned char *out_8, unsigned short *out_565, int k) {
+  const unsigned short *q0, *q1, *q2, *q3;
+  if (!wide) {
+    aniso__blend_codes(L, at, a, b, flags, out_8, out_565, k);
+    return;
+  }
+  q0 = L->texels16 + 4 * at[0], q1 = L->texels16 + 4 * at[1], q2 = L->texels16 + 4 * at[2];
+  q3 = L->texels16 + 4 * at[3];
+  aniso__codes16_out(aniso__blend16(q0[0], q1[0], q2[0], q3[0], a, b), aniso__blend16(q0[1], q1[1], q2[1], q3[1], a, b),
+                     aniso__blend16(q0[2], q1[2], q2[2], q3[2], a, b), aniso__blend16(q0[3], q1[3], q2[3], q3[3], a, b),
+                     srgb, flags, out_8, out_565, k);
+}
+
 /* The taps of bilinear at (u, v) on level L, every wrap (a call: the wraps' code once). */
 ANISO__PRIVATE void aniso__wrapped_taps(const aniso__level *L, const aniso__params *p, aniso__real u, aniso__real v,
                                         aniso__texel_quad *k) {
@@ -7924,6 +8105,7 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
   const int fixed = (mask_w | mask_h) >= 0 && (mask_w | mask_h) < 1 << (32 - ANISO__SUBTEXEL_BITS);
+  const int wide = aniso__encodes16(t, threshold, out_565 != NULL), srgb = threshold != NULL;
   aniso__fixed_level F;
   F.w = (aniso__real)L->w * (aniso__real)ANISO__SUBTEXEL_ONE;
   F.h = (aniso__real)L->h * (aniso__real)ANISO__SUBTEXEL_ONE;
@@ -7938,18 +8120,57 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
     int i;
     if (!((done >> k) & 1u)) continue;
     if (fixed && aniso__fixed_taps(&F, u[k], v[k], at, &a, &b)) {
-      aniso__blend_codes(L, at, a, b, flags, out_8, out_565, k);
+      aniso__blend_out(L, wide, at, a, b, srgb, flags, out_8, out_565, k);
       continue;
     }
     if (!aniso__lean_taps(L, mask_w, mask_h, u[k], v[k], &q)) aniso__wrapped_taps(L, p, u[k], v[k], &q);
     if (!q.border) {
       for (i = 0; i < 4; i++) at[i] = q.at[i] / 4;
-      aniso__blend_codes(L, at, aniso__subtexel(q.a), aniso__subtexel(q.b), flags, out_8, out_565, k);
+      aniso__blend_out(L, wide, at, aniso__subtexel(q.a), aniso__subtexel(q.b), srgb, flags, out_8, out_565, k);
       continue;
     }
     aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
     if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
     else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
+  }
+}
+
+/* NEAREST's part of aniso__lean_encoded where aniso__encodes16, at the coordinates to of the pixels done: each texel's
+   16-bit values encoded in integers (aniso__codes16_out), a loop for each output kind (the kind a constant in it);
+   the border colour in floats. Out of line, as aniso__bilinear_encoded. */
+ANISO__INLINE void aniso__nearest16_out(const aniso_texture *t, const aniso__params *p, size_t at, int srgb,
+                                        const aniso__codes_out *out, unsigned char *out_8, unsigned short *out_565,
+                                        int k) {
+  const unsigned short *q = t->level[0].texels16 + at;
+  float c[4];
+  if (at != ANISO__BORDER) {
+    aniso__codes16_out(q[0], q[1], q[2], q[3], srgb, out->flags, out_8, out_565, k);
+    return;
+  }
+  aniso__nearest_out(t, p, at, c);
+  if (out_565) aniso__encode_rgb565(c, out->flags, out_565 + k);
+  else aniso__encode_rgba8(c, out->threshold, out_8 + 4 * k);
+}
+ANISO__OUT_OF_LINE void aniso__nearest16_encoded(const aniso_texture *t, const aniso__params *p,
+                                                 const aniso__lean_at *to, aniso__pixels done, int n,
+                                                 const aniso__codes_out *out) {
+  unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
+  unsigned short *const out_565 = out->rgb565;
+  const aniso__real *const u = to->u, *const v = to->v;
+  const aniso__level *L = &t->level[0];
+  int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
+  if (out_565) {
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u)
+        aniso__nearest16_out(t, p, aniso__lean_nearest_at(L, p, mask_w, mask_h, u[k], v[k]), 0, out, NULL, out_565, k);
+  } else if (out->threshold) {
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u)
+        aniso__nearest16_out(t, p, aniso__lean_nearest_at(L, p, mask_w, mask_h, u[k], v[k]), 1, out, out_8, NULL, k);
+  } else {
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u)
+        aniso__nearest16_out(t, p, aniso__lean_nearest_at(L, p, mask_w, mask_h, u[k], v[k]), 0, out, out_8, NULL, k);
   }
 }
 
@@ -7982,6 +8203,10 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
   done = aniso__lean_coords(t, p, src, n, NULL, &to);
   if (p->filter == ANISO_FILTER_BILINEAR) {
     aniso__bilinear_encoded(t, p, &to, done, n, out);
+    return;
+  }
+  if (aniso__encodes16(t, threshold, out_565 != NULL)) {
+    aniso__nearest16_encoded(t, p, &to, done, n, out);
     return;
   }
   for (k = 0; k < n; k++) {
@@ -8249,7 +8474,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
     if ((p.filter == ANISO_FILTER_NEAREST ||
-         (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold))) &&
+         (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold, out->rgb565 != NULL))) &&
         !out->f && p.mag == p.filter && !p.huge_border) { /* the filter first: the others' one test */
       aniso__codes_out codes;
       codes.rgba8 = out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL;

@@ -16,9 +16,10 @@
       (aniso__prepare, aniso__pick_level): the same pixels with a footprint, the level of
       detail within 0.01 (the header states the same levels and weights), and the values
       of aniso_sample_n (the lean path) within TRILINEAR's tolerance of aniso_sample's.
-   5. BILINEAR's integer blends of linear RGBA8 and RGB565 texels into linear outputs: the
-      8-bit bounds of 2, one code and the rounding edges (THE LEAN PATH in the header), the
-      taps in fixed point and not. */
+   5. BILINEAR's integer blends of linear RGBA8 and RGB565 texels into linear outputs and of
+      RGBA16 texels into bytes and linear RGB565: the 8-bit bounds of 2, one code and the
+      rounding edges (THE LEAN PATH in the header), the taps in fixed point and not; the
+      integer encoders of 16-bit values against the float ones, every value. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -264,12 +265,19 @@ typedef struct codes_seen {
   int codes, differ, beyond, far, worst;
 } codes_seen;
 
+/* Whether linear x lies within the integer blends' bound of a rounding edge of its code (THE LEAN PATH): the codes'
+   blend's 2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v at most the levels n, or the 16-bit values' 2^-13 (d_u +
+   d_v) + 2^-16 in linear units, d_u and d_v at most 1; sides: how many of d_u and d_v may be their most. */
+static int near_edge(double x, int enc, int levels, int sides) {
+  double e = (enc ? srgb_encode(x) : x) * levels, d = sides * ldexp(1, -13) + ldexp(1, -16);
+  return fabs(e - floor(e) - 0.5) < sides * levels * ldexp(1, -13) + 0.003 ||
+         code_of(x - d, enc, levels) != code_of(x + d, enc, levels);
+}
+
 /* The 8-bit outputs of row y (RGBA8 linear and sRGB, RGB565 linear, sRGB, sRGB swapped, linear
    swapped) against the span's float output row (-7 where not written) encoded exactly: within
-   one code, and different only where the float's value lies within the integer blends' bound
-   (THE LEAN PATH: 2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v at most the levels n) of
-   a rounding edge; sides: how many of d_u and d_v may be n (2; 1 where the texels change
-   along u alone). */
+   one code, and different only near a rounding edge (near_edge; sides 2, or 1 where the texels
+   change along u alone). */
 static void compare_codes(const aniso_cache *cache, const aniso_texture *t, const aniso_sampler *s, int y,
                           const float *row, int sides, const char *what, codes_seen *seen) {
   static unsigned char row8[SW * 4];
@@ -297,7 +305,7 @@ static void compare_codes(const aniso_cache *cache, const aniso_texture *t, cons
         if (d) {
           double e = (enc ? srgb_encode((double)row[4 * x + c]) : (double)row[4 * x + c]) * levels;
           seen->differ++;
-          if (!(fabs(e - floor(e) - 0.5) < sides * levels * ldexp(1, -13) + 0.003) && seen->far++ < 5)
+          if (!near_edge((double)row[4 * x + c], enc, levels, sides) && seen->far++ < 5)
             fprintf(stderr, "%s: filter %d output %d pixel (%d, %d) channel %d: %d, float %.4f\n", what,
                     (int)s->filter, i, x, y, c, got, e);
         }
@@ -389,31 +397,34 @@ static void test_precision(void) {
 
 /* The integer blends where the texels change along u alone, by the whole range of each
    channel (a 4 x 1 texture of black and white, repeated, seen through an affine map that
-   sweeps the weights, negative u too): each code within the one-side bound of the float's. */
+   sweeps the weights, negative u too): each code within the one-side bound of the float's,
+   for RGBA8 and RGB565 texels (linear) and RGBA16 ones (linear and from sRGB bytes). */
 static void test_integer_ramp(void) {
   static const double screen[8] = {0, 0, SW, 0, SW, SH, 0, SH};
   static const double uv[8] = {-3.7, 0.1, -3.7 + (double)SW * 0.00371, 0.1,
                                -3.7 + (double)SW * 0.00371 + (double)SH * 0.0213, 0.9, -3.7 + (double)SH * 0.0213, 0.9};
+  static const char *const name[4] = {"RGBA8 ramp", "RGB565 ramp", "RGBA16 ramp", "RGBA16 ramp from sRGB"};
   static float row[SW * 4];
   unsigned char bytes[16];
   unsigned short rgb565[4];
-  codes_seen seen = {0, 0, 0, 0, 0};
   int kind, i, y, x;
   for (i = 0; i < 4; i++) {
     unsigned char on = (unsigned char)(i & 1 ? 255 : 0);
     bytes[4 * i] = bytes[4 * i + 2] = on, bytes[4 * i + 1] = bytes[4 * i + 3] = (unsigned char)(255 - on);
     rgb565[i] = (unsigned short)(i & 1 ? 0xF81Fu : 0x07E0u);
   }
-  for (kind = 0; kind < 2; kind++) {
+  for (kind = 0; kind < 4; kind++) {
     aniso_map map;
     aniso_texture t;
     aniso_cache cache;
     aniso_sampler s;
     aniso_mip_level level;
-    level.w = 4, level.h = 1, level.stride = 0, level.pixels = kind ? (const void *)rgb565 : (const void *)bytes;
+    codes_seen seen = {0, 0, 0, 0, 0};
+    level.w = 4, level.h = 1, level.stride = 0, level.pixels = kind == 1 ? (const void *)rgb565 : (const void *)bytes;
     if (aniso_map_from_quad(&map, screen, uv) != ANISO_OK ||
-        aniso_texture_init_mips_as_with(&t, kind ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level, 1, 0, NULL) !=
-            ANISO_OK) {
+        (kind < 2 ? aniso_texture_init_mips_as_with(&t, kind ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level, 1,
+                                                    0, NULL)
+                  : aniso_texture_init_rgba8(&t, bytes, 4, 1, 0, kind == 3)) != ANISO_OK) {
       CHECK_MSG(0, "ramp %d: set-up failed", kind);
       continue;
     }
@@ -426,36 +437,61 @@ static void test_integer_ramp(void) {
     for (y = 0; y < SH; y++) {
       for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
       aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
-      compare_codes(&cache, &t, &s, y, row, 1, kind ? "RGB565 ramp" : "RGBA8 ramp", &seen);
+      compare_codes(&cache, &t, &s, y, row, 1, name[kind], &seen);
     }
     aniso_cache_free(&cache);
     aniso_texture_free(&t);
+    check_codes(name[kind], &seen);
+    CHECK_MSG(seen.codes == SW * SH * (2 * 4 + 4 * 3), "%s: every pixel written (%d codes)", name[kind], seen.codes);
+    if (strcmp(aniso_simd_name(), "scalar") == 0) /* the float path rounds the float output itself: 0 differ */
+      CHECK_MSG(seen.differ > 0, "%s: no code differs from the float output's (the integer blends ran?)", name[kind]);
   }
-  check_codes("the ramps", &seen);
-  CHECK_MSG(seen.codes == 2 * SW * SH * (2 * 4 + 4 * 3), "the ramps: every pixel written (%d codes)", seen.codes);
-  if (strcmp(aniso_simd_name(), "scalar") == 0) /* the float path rounds the float output itself: 0 differ */
-    CHECK_MSG(seen.differ > 0, "the ramps: no code differs from the float output's (the integer blends ran?)");
 }
 
-/* BILINEAR of linear RGBA8 and RGB565 texels (built and viewed) into linear outputs, the spans'
-   integer blends (THE LEAN PATH), on random planes: power-of-two sizes that repeat (the taps
-   in fixed point) and other sizes and wraps, border taps among them; compare_codes' bounds. */
+#if ANISO__ENCODE_GROUP == 1
+/* The scalar builds' integer encoders of 16-bit linear values (THE LEAN PATH) against the float encoders of the
+   value times the 16-bit unit: every value, every code the same. */
+static void test_codes16(void) {
+  static const unsigned char one[4] = {0, 0, 0, 255};
+  aniso_texture t;
+  unsigned x, bad = 0;
+  if (aniso_texture_init_rgba8(&t, one, 1, 1, 0, 1) != ANISO_OK) {
+    CHECK_MSG(0, "codes16: set-up failed");
+    return;
+  }
+  for (x = 0; x < 65536; x++) {
+    float f = (float)x * t.unit;
+    bad += aniso__srgb_byte16(x) != aniso__srgb_byte_of(f, t.srgb_threshold);
+    bad += aniso__linear_code16(x, 255u) != aniso__linear_byte(f);
+    bad += aniso__linear_code16(x, 31u) != aniso__code565(f, 0, 31);
+    bad += aniso__linear_code16(x, 63u) != aniso__code565(f, 0, 63);
+  }
+  aniso_texture_free(&t);
+  printf("codes of 16-bit values: %u of 4 x 65536 differ from the float encoders'\n", bad);
+  CHECK_MSG(bad == 0, "%u codes of 16-bit values differ from the float encoders'", bad);
+}
+#endif
+
+/* BILINEAR of linear RGBA8 and RGB565 texels (built and viewed) into linear outputs and of RGBA16 texels (linear
+   and from sRGB bytes) into bytes and linear RGB565, the spans' integer blends (THE LEAN PATH), on random planes:
+   power-of-two sizes that repeat (the taps in fixed point) and other sizes and wraps, border taps among them;
+   compare_codes' bounds. */
 static void test_integer_blends(void) {
-  static const int packed[4] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565};
+  static const int packed[6] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565, KIND_RGBA16, KIND_RGBA16};
   static float row[SW * 4];
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
   codes_seen seen = {0, 0, 0, 0, 0};
   int plane;
-  for (plane = 0; plane < 32; plane++) {
+  for (plane = 0; plane < 36; plane++) {
     aniso_map map;
     aniso_texture t;
     aniso_cache cache;
     aniso_sampler s;
-    int kind = packed[plane % 4], repeats = plane % 3 != 2, y, x;
+    int kind = packed[plane % 6], repeats = plane % 3 != 2, y, x;
     int w = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256),
         h = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256);
-    if (!random_plane(&map, 0.1 + 3 * rnd()) || !make_texture(&t, kind, w, h, 0, bytes, rgb565) ||
+    if (!random_plane(&map, 0.1 + 3 * rnd()) || !make_texture(&t, kind, w, h, plane % 6 == 5, bytes, rgb565) ||
         aniso_cache_init(&cache, (aniso_method)(plane % ANISO_METHOD_COUNT), ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
       CHECK_MSG(0, "plane %d: set-up failed", plane);
       continue;
@@ -472,6 +508,9 @@ static void test_integer_blends(void) {
   }
   check_codes("integer blends", &seen);
   test_integer_ramp();
+#if ANISO__ENCODE_GROUP == 1
+  test_codes16();
+#endif
 }
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
