@@ -278,22 +278,23 @@
    compares the two bit for bit for every cache method and precision). The SIMD builds
    keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
    Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
-   NEAREST and BILINEAR write codes with no chunk of floats between: NEAREST encodes or
-   copies each texel (RGBA16's 16-bit values into bytes or linear RGB565 in integers, by
-   tables: the codes of the float encoders, tests/test_lean.c checks every value). BILINEAR
-   blends in integers, each weight rounded to 12 sub-texel bits (where a power-of-two side
-   repeats, from the coordinate in fixed point): the codes of linear RGBA8 or RGB565 texels
-   into a linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the
-   output's code; RGBA16's 16-bit linear values into bytes (sRGB or linear) or linear RGB565,
-   rounded to 16 bits and encoded as NEAREST's (sRGB bytes: 2,562 bytes of tables). Such a
+   NEAREST and BILINEAR write codes with no chunk of floats between: NEAREST copies each
+   texel or encodes it (its 16-bit linear values, a packed storage's through its tables, into
+   bytes or linear RGB565 in integers, by tables: the codes of the float encoders,
+   tests/test_lean.c checks every value). BILINEAR blends in integers, each weight rounded
+   to 12 sub-texel bits (where a power-of-two side repeats, from the coordinate in fixed
+   point): the codes of linear RGBA8 or RGB565 texels into a linear output (bytes, or
+   RGB565 without ANISO_RGB565_SRGB), rounded to the output's code; RGBA16's 16-bit linear
+   values into bytes (sRGB or linear) or linear RGB565, rounded to 16 bits and encoded as
+   NEAREST's (sRGB bytes: 2,562 bytes of tables). Such a
    code is within one code of aniso_shade_span's float output encoded exactly, and differs
    from it only where that value lies near a code's rounding edge: for the codes' blend
    within 2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v the taps' largest change along
    each side in the output's codes (at most its levels n: 255, 63 or 31); for the 16-bit
    blend within 2^-13 (d_u + d_v) + 2^-16 in linear units (d_u and d_v in linear units, at
    most 1), which sRGB's steepest slope (12.92 x 255 codes, near black) makes at most 0.86
-   of a code; tests/test_lean.c checks both. sRGB RGB565 out, sRGB packed texels, and a
-   pixel with a tap beyond a border edge keep the float blend.
+   of a code; tests/test_lean.c checks both. sRGB RGB565 out, packed texels but linear into
+   a linear output, and a pixel with a tap beyond a border edge keep the float blend.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -7898,17 +7899,24 @@ ANISO__INLINE int aniso__copies_texels(const aniso_texture *t, const float *thre
   return t->storage == ANISO_STORAGE_RGBA8 && !threshold == !t->srgb;
 }
 
-/* Whether the lean path encodes a texture's 16-bit linear values in integers (aniso__codes16_out): RGBA16 texels
-   into bytes or linear RGB565 (sRGB RGB565 keeps the float encoders). */
+/* Whether NEAREST encodes a texture's 16-bit linear values in integers (aniso__codes16_out) into bytes or linear
+   RGB565 (sRGB RGB565 keeps the float encoders): RGBA16 texels, and packed ones (through their tables) but linear
+   into a linear output (copied or, for BILINEAR, aniso__blend_codes' codes). */
 ANISO__INLINE int aniso__encodes16(const aniso_texture *t, const float *threshold, int to_565) {
-  return t->storage == ANISO_STORAGE_RGBA16 && !(threshold && to_565);
+  return !(threshold && to_565) &&
+         (t->storage == ANISO_STORAGE_RGBA16 ||
+          ((t->storage == ANISO_STORAGE_RGBA8 || t->storage == ANISO_STORAGE_RGB565) && (t->srgb || threshold)));
 }
 
 /* Whether BILINEAR blends in integers: a packed texture's codes (aniso__blend_codes), linear RGBA8 or RGB565 texels
-   into a linear output, bytes or RGB565; or 16-bit linear values (aniso__blend16) where aniso__encodes16. */
+   into a linear output, bytes or RGB565; or RGBA16's 16-bit values (aniso__blend16) where aniso__encodes16 (a packed
+   level's through its float tables would cost more than the float blend on a Cortex-M4F). */
+ANISO__INLINE int aniso__blends16(const aniso_texture *t, const float *threshold, int to_565) {
+  return t->storage == ANISO_STORAGE_RGBA16 && aniso__encodes16(t, threshold, to_565);
+}
 ANISO__INLINE int aniso__blends_codes(const aniso_texture *t, const float *threshold, int to_565) {
   return (!threshold && !t->srgb && (t->storage == ANISO_STORAGE_RGBA8 || t->storage == ANISO_STORAGE_RGB565)) ||
-         aniso__encodes16(t, threshold, to_565);
+         aniso__blends16(t, threshold, to_565);
 }
 
 /* BILINEAR's weights in fixed point, ANISO__SUBTEXEL_BITS bits (9 to 12: see
@@ -8057,8 +8065,22 @@ ANISO__INLINE void aniso__codes16_out(unsigned r, unsigned g, unsigned b, unsign
   out_8[3] = (unsigned char)aniso__linear_code16(alpha, 255u);
 }
 
-/* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes: each channel by aniso__blend16 where
-   wide (RGBA16), else aniso__blend_codes. */
+/* A packed level's texel k (aniso__texel_at's offsets) as 16-bit linear values, through its tables (whose values
+   are integers, as aniso__texel_packed's). */
+ANISO__INLINE void aniso__packed16(const aniso__level *L, size_t k, unsigned short x[4]) {
+  if (L->rgb565) {
+    unsigned v = ((const unsigned short *)L->packed)[k >> 2];
+    x[0] = (unsigned short)L->decode[v >> 11], x[1] = (unsigned short)L->decode[32 + ((v >> 5) & 63u)];
+    x[2] = (unsigned short)L->decode[v & 31u], x[3] = 65535u;
+  } else {
+    const unsigned char *q = (const unsigned char *)L->packed + k;
+    x[0] = (unsigned short)L->decode[q[0]], x[1] = (unsigned short)L->decode[q[1]];
+    x[2] = (unsigned short)L->decode[q[2]], x[3] = (unsigned short)(257u * q[3]);
+  }
+}
+
+/* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes: each channel's 16-bit values by
+   aniso__blend16 where wide (RGBA16), else aniso__blend_codes. */
 ANISO__INLINE void aniso__blend_out(const aniso__level *L, int wide, const size_t at[4], unsigned a, unsigned b,
                                     int srgb, int flags, unsigned char *out_8, unsigned short *out_565, int k) {
   const unsigned short *q0, *q1, *q2, *q3;
@@ -8105,7 +8127,7 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
   const int fixed = (mask_w | mask_h) >= 0 && (mask_w | mask_h) < 1 << (32 - ANISO__SUBTEXEL_BITS);
-  const int wide = aniso__encodes16(t, threshold, out_565 != NULL), srgb = threshold != NULL;
+  const int wide = aniso__blends16(t, threshold, out_565 != NULL), srgb = threshold != NULL;
   aniso__fixed_level F;
   F.w = (aniso__real)L->w * (aniso__real)ANISO__SUBTEXEL_ONE;
   F.h = (aniso__real)L->h * (aniso__real)ANISO__SUBTEXEL_ONE;
@@ -8141,10 +8163,17 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
 ANISO__INLINE void aniso__nearest16_out(const aniso_texture *t, const aniso__params *p, size_t at, int srgb,
                                         const aniso__codes_out *out, unsigned char *out_8, unsigned short *out_565,
                                         int k) {
-  const unsigned short *q = t->level[0].texels16 + at;
+  const unsigned short *q = t->level[0].texels16;
+  unsigned short x[4];
   float c[4];
-  if (at != ANISO__BORDER) {
+  if (at != ANISO__BORDER && q) {
+    q += at;
     aniso__codes16_out(q[0], q[1], q[2], q[3], srgb, out->flags, out_8, out_565, k);
+    return;
+  }
+  if (at != ANISO__BORDER) {
+    aniso__packed16(&t->level[0], at, x);
+    aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, out->flags, out_8, out_565, k);
     return;
   }
   aniso__nearest_out(t, p, at, c);
@@ -8205,7 +8234,7 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
     aniso__bilinear_encoded(t, p, &to, done, n, out);
     return;
   }
-  if (aniso__encodes16(t, threshold, out_565 != NULL)) {
+  if (!copy && aniso__encodes16(t, threshold, out_565 != NULL)) {
     aniso__nearest16_encoded(t, p, &to, done, n, out);
     return;
   }

@@ -420,11 +420,12 @@ static void test_integer_ramp(void) {
     aniso_sampler s;
     aniso_mip_level level;
     codes_seen seen = {0, 0, 0, 0, 0};
-    level.w = 4, level.h = 1, level.stride = 0, level.pixels = kind == 1 ? (const void *)rgb565 : (const void *)bytes;
+    int storage = kind < 3 ? kind : 2, srgb = kind == 3;
+    level.w = 4, level.h = 1, level.stride = 0, level.pixels = storage == 1 ? (const void *)rgb565 : (const void *)bytes;
     if (aniso_map_from_quad(&map, screen, uv) != ANISO_OK ||
-        (kind < 2 ? aniso_texture_init_mips_as_with(&t, kind ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level, 1,
-                                                    0, NULL)
-                  : aniso_texture_init_rgba8(&t, bytes, 4, 1, 0, kind == 3)) != ANISO_OK) {
+        (storage < 2 ? aniso_texture_init_mips_as_with(&t, storage ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level,
+                                                       1, srgb, NULL)
+                     : aniso_texture_init_rgba8(&t, bytes, 4, 1, 0, srgb)) != ANISO_OK) {
       CHECK_MSG(0, "ramp %d: set-up failed", kind);
       continue;
     }
@@ -472,12 +473,12 @@ static void test_codes16(void) {
 }
 #endif
 
-/* BILINEAR of linear RGBA8 and RGB565 texels (built and viewed) into linear outputs and of RGBA16 texels (linear
-   and from sRGB bytes) into bytes and linear RGB565, the spans' integer blends (THE LEAN PATH), on random planes:
+/* BILINEAR of RGBA8 and RGB565 texels (built and viewed) and of RGBA16 texels, linear and sRGB, into every output
+   (the spans' integer blends, THE LEAN PATH, where they serve), on random planes:
    power-of-two sizes that repeat (the taps in fixed point) and other sizes and wraps, border taps among them;
    compare_codes' bounds. */
 static void test_integer_blends(void) {
-  static const int packed[6] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565, KIND_RGBA16, KIND_RGBA16};
+  static const int packed[5] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565, KIND_RGBA16};
   static float row[SW * 4];
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
@@ -488,10 +489,10 @@ static void test_integer_blends(void) {
     aniso_texture t;
     aniso_cache cache;
     aniso_sampler s;
-    int kind = packed[plane % 6], repeats = plane % 3 != 2, y, x;
+    int kind = packed[plane % 5], repeats = plane % 3 != 2, y, x;
     int w = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256),
         h = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256);
-    if (!random_plane(&map, 0.1 + 3 * rnd()) || !make_texture(&t, kind, w, h, plane % 6 == 5, bytes, rgb565) ||
+    if (!random_plane(&map, 0.1 + 3 * rnd()) || !make_texture(&t, kind, w, h, (plane / 5) & 1, bytes, rgb565) ||
         aniso_cache_init(&cache, (aniso_method)(plane % ANISO_METHOD_COUNT), ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
       CHECK_MSG(0, "plane %d: set-up failed", plane);
       continue;
