@@ -92,7 +92,7 @@
                          kernels after it
      outputs             a chunk's linear floats to RGBA8 (sRGB or linear) and RGB565
      the lean path       the scalar builds' NEAREST, BILINEAR and TRILINEAR from the
-                         coordinates alone, BILINEAR's integer blends straight to the codes
+                         coordinates alone, their integer blends straight to the codes
      spans               aniso_shade_span, _rgba8, _rgb565 (what a rasterizer
                          calls per scanline: coordinates, ellipses and filtering),
                          aniso_sample_n (the caller's coordinates and ellipses)
@@ -278,23 +278,26 @@
    compares the two bit for bit for every cache method and precision). The SIMD builds
    keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
    Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
-   NEAREST and BILINEAR write codes with no chunk of floats between: NEAREST copies each
-   texel or encodes it (its 16-bit linear values, a packed storage's through its tables, into
-   bytes or linear RGB565 in integers, by tables: the codes of the float encoders,
-   tests/test_lean.c checks every value). BILINEAR blends in integers, each weight rounded
-   to 12 sub-texel bits (where a power-of-two side repeats, from the coordinate in fixed
-   point): the codes of linear RGBA8 or RGB565 texels into a linear output (bytes, or
-   RGB565 without ANISO_RGB565_SRGB), rounded to the output's code; RGBA16's 16-bit linear
-   values into bytes (sRGB or linear) or linear RGB565, rounded to 16 bits and encoded as
-   NEAREST's (sRGB bytes: 2,562 bytes of tables). Such a
-   code is within one code of aniso_shade_span's float output encoded exactly, and differs
-   from it only where that value lies near a code's rounding edge: for the codes' blend
-   within 2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v the taps' largest change along
-   each side in the output's codes (at most its levels n: 255, 63 or 31); for the 16-bit
-   blend within 2^-13 (d_u + d_v) + 2^-16 in linear units (d_u and d_v in linear units, at
-   most 1), which sRGB's steepest slope (12.92 x 255 codes, near black) makes at most 0.86
-   of a code; tests/test_lean.c checks both. sRGB RGB565 out, packed texels but linear into
-   a linear output, and a pixel with a tap beyond a border edge keep the float blend.
+   NEAREST, BILINEAR and TRILINEAR (RGBA16 there) write codes with no chunk of floats
+   between. NEAREST copies each texel or encodes it (its 16-bit linear values, a packed
+   storage's through its tables, into bytes or linear RGB565 in integers, by tables: the
+   codes of the float encoders, tests/test_lean.c checks every value). BILINEAR blends in
+   integers, each weight rounded to 12 sub-texel bits (where a power-of-two side repeats,
+   from the coordinate in fixed point): the codes of linear RGBA8 or RGB565 texels into a
+   linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the output's code;
+   RGBA16's 16-bit linear values into bytes (sRGB or linear) or linear RGB565, rounded to 16
+   bits and encoded as NEAREST's (sRGB bytes: 2,562 bytes of tables). TRILINEAR blends
+   RGBA16 so on each level, then the levels with the weight rounded to 16 bits. Such a code
+   is within one code of aniso_shade_span's float output encoded exactly, and differs from
+   it only where that value lies near a code's rounding edge: for the codes' blend within
+   2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v the taps' largest change along each side
+   in the output's codes (at most its levels n: 255, 63 or 31); for the 16-bit blend within
+   2^-13 (d_u + d_v) + 2^-16 in linear units (d_u and d_v in linear units, at most 1), which
+   sRGB's steepest slope (12.92 x 255 codes, near black) makes at most 0.86 of a code; for
+   TRILINEAR's within 2^-13 (d_u + d_v) + 2^-17 d_l + 2^-15 (d_u and d_v the larger of the
+   two levels', d_l the levels' difference), at most 0.93 of a code; tests/test_lean.c
+   checks them. sRGB RGB565 out, packed texels (but linear ones into a linear output, for
+   BILINEAR) and a pixel with a tap beyond a border edge keep the float blend.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -854,9 +857,10 @@ aniso_result aniso_texture_view_mips(aniso_texture *t, aniso_storage storage, co
    rule on the footprint's larger axis, the same test for every filter; a footprint
    that covers the texture is never magnified unless max_lod <= 0), ANISO_MAG_NEAREST
    reads level 0 as ANISO_FILTER_NEAREST does and ANISO_MAG_LINEAR as
-   ANISO_FILTER_BILINEAR does, bit for bit; elsewhere, and everywhere with
-   ANISO_MAG_DEFAULT (0: a zero-filled sampler's) or an unknown value, the filter acts
-   alone. */
+   ANISO_FILTER_BILINEAR does, bit for bit (the scalar builds' 8-bit outputs within one
+   code: THE LEAN PATH's integer blends serve spans without a mag filter); elsewhere, and
+   everywhere with ANISO_MAG_DEFAULT (0: a zero-filled sampler's) or an unknown value, the
+   filter acts alone. */
 typedef enum aniso_mag_filter { ANISO_MAG_DEFAULT = 0, ANISO_MAG_NEAREST, ANISO_MAG_LINEAR } aniso_mag_filter;
 typedef struct aniso_sampler {
   aniso_filter filter;
@@ -7944,9 +7948,9 @@ ANISO__INLINE unsigned aniso__code_of_sum(unsigned sum, unsigned n_in, unsigned 
    texel numbers go through unsigned, 2^(32 - bits) more where negative: a multiple of the
    period for sides up to 2^(32 - bits) (the caller's test). */
 typedef struct aniso__fixed_level {
-  aniso__real w, h; /* the sides times ANISO__SUBTEXEL_ONE */
-  size_t row;       /* texels a row */
-  unsigned mask_w, mask_h;
+  aniso__real w, h;   /* the sides times ANISO__SUBTEXEL_ONE */
+  size_t row;         /* texels a row */
+  int mask_w, mask_h; /* aniso__lean_mask's */
 } aniso__fixed_level;
 ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, aniso__real v, size_t at[4],
                                     unsigned *a, unsigned *b) {
@@ -7960,15 +7964,26 @@ ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, 
   *b = R & (ANISO__SUBTEXEL_ONE - 1u);
   i0 = S >> ANISO__SUBTEXEL_BITS;
   j0 = R >> ANISO__SUBTEXEL_BITS;
-  i1 = (i0 + 1u) & F->mask_w;
-  j1 = (j0 + 1u) & F->mask_h;
-  i0 &= F->mask_w;
-  j0 &= F->mask_h;
+  i1 = (i0 + 1u) & (unsigned)F->mask_w;
+  j1 = (j0 + 1u) & (unsigned)F->mask_h;
+  i0 &= (unsigned)F->mask_w;
+  j0 &= (unsigned)F->mask_h;
   at[0] = (size_t)j0 * F->row + (size_t)i0;
   at[1] = (size_t)j0 * F->row + (size_t)i1;
   at[2] = (size_t)j1 * F->row + (size_t)i0;
   at[3] = (size_t)j1 * F->row + (size_t)i1;
   return 1;
+}
+
+/* Level L's aniso__fixed_level for the sampler's wraps; returns whether its taps are found in fixed point (both
+   sides masks, within aniso__fixed_taps' sides). */
+ANISO__INLINE int aniso__fixed_level_of(const aniso__level *L, const aniso__params *p, aniso__fixed_level *F) {
+  F->mask_w = aniso__lean_mask(L->w, p->wrap_u);
+  F->mask_h = aniso__lean_mask(L->h, p->wrap_v);
+  F->w = (aniso__real)L->w * (aniso__real)ANISO__SUBTEXEL_ONE;
+  F->h = (aniso__real)L->h * (aniso__real)ANISO__SUBTEXEL_ONE;
+  F->row = (size_t)L->w;
+  return (F->mask_w | F->mask_h) >= 0 && (F->mask_w | F->mask_h) < 1 << (32 - ANISO__SUBTEXEL_BITS);
 }
 
 /* Texel number at of an RGB565 or RGBA8 level weighed w into each channel's sum. */
@@ -8102,6 +8117,23 @@ ANISO__PRIVATE void aniso__wrapped_taps(const aniso__level *L, const aniso__para
                        aniso__texel_centre_inline(v, L->h, p->wrap_v, 1.0), k);
 }
 
+/* The integer blends' taps of bilinear on level L at (u, v): the texel numbers at and the weights a and b of the
+   second column and row in sub-texel units, in fixed point where fixed (aniso__fixed_level_of, F), else from the
+   float taps q (aniso__lean_taps, or every wrap's); 0 where a tap lies beyond a border edge (q then holds the taps
+   for the float blend). */
+ANISO__INLINE int aniso__integer_taps(const aniso__level *L, const aniso__params *p, const aniso__fixed_level *F,
+                                      int fixed, aniso__real u, aniso__real v, size_t at[4], unsigned *a,
+                                      unsigned *b, aniso__texel_quad *q) {
+  int i;
+  if (fixed && aniso__fixed_taps(F, u, v, at, a, b)) return 1;
+  if (!aniso__lean_taps(L, F->mask_w, F->mask_h, u, v, q)) aniso__wrapped_taps(L, p, u, v, q);
+  if (q->border) return 0;
+  for (i = 0; i < 4; i++) at[i] = q->at[i] / 4;
+  *a = aniso__subtexel(q->a);
+  *b = aniso__subtexel(q->b);
+  return 1;
+}
+
 /* Where the lean path's codes of a chunk go: bytes (RGBA8) or RGB565 values from the chunk's
    first pixel, with the span's flags and, for sRGB bytes, the texture's thresholds (NULL:
    linear bytes). */
@@ -8116,6 +8148,23 @@ typedef struct aniso__codes_out {
    codes blended (aniso__blend_codes), the taps in fixed point where both sides are masks;
    where a tap lies beyond a border edge, blended in floats and encoded. Out of line, so that
    NEAREST's loop keeps the registers of its own. */
+ANISO__INLINE void aniso__bilinear_encoded_at(const aniso_texture *t, const aniso__params *p,
+                                              const aniso__fixed_level *F, int fixed, int wide, aniso__real u,
+                                              aniso__real v, const float *threshold, int flags, unsigned char *out_8,
+                                              unsigned short *out_565, int k) {
+  const aniso__level *L = &t->level[0];
+  aniso__texel_quad q;
+  size_t at[4];
+  unsigned a, b;
+  float c[4];
+  if (aniso__integer_taps(L, p, F, fixed, u, v, at, &a, &b, &q)) {
+    aniso__blend_out(L, wide, at, a, b, threshold != NULL, flags, out_8, out_565, k);
+    return;
+  }
+  aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
+  if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
+  else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
+}
 ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const aniso__params *p,
                                                 const aniso__lean_at *to, aniso__pixels done, int n,
                                                 const aniso__codes_out *out) {
@@ -8124,36 +8173,17 @@ ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const an
   const float *const threshold = out->threshold;
   const int flags = out->flags;
   const aniso__real *const u = to->u, *const v = to->v;
-  const aniso__level *L = &t->level[0];
-  int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
-  const int fixed = (mask_w | mask_h) >= 0 && (mask_w | mask_h) < 1 << (32 - ANISO__SUBTEXEL_BITS);
-  const int wide = aniso__blends16(t, threshold, out_565 != NULL), srgb = threshold != NULL;
   aniso__fixed_level F;
-  F.w = (aniso__real)L->w * (aniso__real)ANISO__SUBTEXEL_ONE;
-  F.h = (aniso__real)L->h * (aniso__real)ANISO__SUBTEXEL_ONE;
-  F.row = (size_t)L->w;
-  F.mask_w = (unsigned)mask_w;
-  F.mask_h = (unsigned)mask_h;
-  for (k = 0; k < n; k++) {
-    aniso__texel_quad q;
-    size_t at[4];
-    unsigned a, b;
-    float c[4];
-    int i;
-    if (!((done >> k) & 1u)) continue;
-    if (fixed && aniso__fixed_taps(&F, u[k], v[k], at, &a, &b)) {
-      aniso__blend_out(L, wide, at, a, b, srgb, flags, out_8, out_565, k);
-      continue;
-    }
-    if (!aniso__lean_taps(L, mask_w, mask_h, u[k], v[k], &q)) aniso__wrapped_taps(L, p, u[k], v[k], &q);
-    if (!q.border) {
-      for (i = 0; i < 4; i++) at[i] = q.at[i] / 4;
-      aniso__blend_out(L, wide, at, aniso__subtexel(q.a), aniso__subtexel(q.b), srgb, flags, out_8, out_565, k);
-      continue;
-    }
-    aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
-    if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
-    else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
+  const int fixed = aniso__fixed_level_of(&t->level[0], p, &F);
+  int k;
+  if (aniso__blends16(t, threshold, out_565 != NULL)) { /* a loop each: wide a constant in it */
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u)
+        aniso__bilinear_encoded_at(t, p, &F, fixed, 1, u[k], v[k], threshold, flags, out_8, out_565, k);
+  } else {
+    for (k = 0; k < n; k++)
+      if ((done >> k) & 1u)
+        aniso__bilinear_encoded_at(t, p, &F, fixed, 0, u[k], v[k], threshold, flags, out_8, out_565, k);
   }
 }
 
@@ -8200,6 +8230,80 @@ ANISO__OUT_OF_LINE void aniso__nearest16_encoded(const aniso_texture *t, const a
     for (k = 0; k < n; k++)
       if ((done >> k) & 1u)
         aniso__nearest16_out(t, p, aniso__lean_nearest_at(L, p, mask_w, mask_h, u[k], v[k]), 0, out, out_8, NULL, k);
+  }
+}
+
+/* RGBA16's 16-bit values of bilinear on level l at (u, v), in integers (aniso__integer_taps, aniso__blend16), into x;
+   0 where a tap lies beyond a border edge. */
+ANISO__INLINE int aniso__level16(const aniso_texture *t, const aniso__params *p, int l, aniso__real u, aniso__real v,
+                                 unsigned x[4]) {
+  const aniso__level *L = &t->level[l];
+  const unsigned short *q0, *q1, *q2, *q3;
+  aniso__fixed_level F;
+  aniso__texel_quad q;
+  size_t at[4];
+  unsigned a, b;
+  if (!aniso__integer_taps(L, p, &F, aniso__fixed_level_of(L, p, &F), u, v, at, &a, &b, &q)) return 0;
+  q0 = L->texels16 + 4 * at[0], q1 = L->texels16 + 4 * at[1], q2 = L->texels16 + 4 * at[2];
+  q3 = L->texels16 + 4 * at[3];
+  x[0] = aniso__blend16(q0[0], q1[0], q2[0], q3[0], a, b); /* written out: compilers at -O2 keep a loop */
+  x[1] = aniso__blend16(q0[1], q1[1], q2[1], q3[1], a, b);
+  x[2] = aniso__blend16(q0[2], q1[2], q2[2], q3[2], a, b);
+  x[3] = aniso__blend16(q0[3], q1[3], q2[3], q3[3], a, b);
+  return 1;
+}
+
+/* x (1 - w) + y w of 16-bit values, w in units of 2^-16 (at most 2^16: the sum below 2^32), rounded. */
+ANISO__INLINE unsigned aniso__lerp16(unsigned x, unsigned y, unsigned w) {
+  return (x * (65536u - w) + y * w + 32768u) >> 16;
+}
+
+/* TRILINEAR straight to bytes or RGB565 where aniso__blends16 (the scalar and float-only builds' spans without a
+   huge border or a mag filter): the chunk's ellipses, the lean coordinates and levels, then each pixel's two levels
+   in integers (aniso__level16), the second weighed by frac rounded to 16 bits, encoded as NEAREST's; where a tap lies
+   beyond a border edge, the float path's value (aniso__lean_filter) encoded. */
+ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const aniso__params *p,
+                                                 const aniso__coords *src, int n, const aniso__codes_out *out) {
+  unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
+  unsigned short *const out_565 = out->rgb565;
+  const int srgb = out->threshold != NULL, flags = out->flags;
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
+  float frac[ANISO__CHUNK];
+  int level[ANISO__CHUNK], k;
+  aniso_ellipse e[ANISO__CHUNK];
+  aniso__lean_at to;
+  aniso__lean_read read;
+  aniso__pixels done;
+  if (!ANISO__KEPT(ANISO_FILTER_TRILINEAR)) return; /* (its levels left unset: compiled out) */
+  to.u = u;
+  to.v = v;
+  to.level = level;
+  to.frac = frac;
+  aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
+  done = aniso__lean_coords(t, p, src, n, e, &to);
+  read.filter = ANISO_FILTER_TRILINEAR;
+  read.mask_w = read.mask_h = -1;
+  for (k = 0; k < n; k++) {
+    unsigned x[4], y[4], w;
+    float f[4];
+    if (!((done >> k) & 1u)) continue;
+    if (aniso__level16(t, p, level[k], u[k], v[k], x) &&
+        (!(frac[k] > 0.0f) || aniso__level16(t, p, level[k] + 1, u[k], v[k], y))) {
+      if (frac[k] > 0.0f) {
+        w = (unsigned)(frac[k] * 65536.0f + 0.5f);
+        x[0] = aniso__lerp16(x[0], y[0], w);
+        x[1] = aniso__lerp16(x[1], y[1], w);
+        x[2] = aniso__lerp16(x[2], y[2], w);
+        x[3] = aniso__lerp16(x[3], y[3], w);
+      }
+      aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
+      continue;
+    }
+    read.l = level[k];
+    read.frac = frac[k];
+    aniso__lean_filter(t, p, &read, u[k], v[k], f);
+    if (out_565) aniso__encode_rgb565(f, flags, out_565 + k);
+    else aniso__encode_rgba8(f, out->threshold, out_8 + 4 * k);
   }
 }
 
@@ -8503,14 +8607,17 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
     if ((p.filter == ANISO_FILTER_NEAREST ||
-         (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold, out->rgb565 != NULL))) &&
+         (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold, out->rgb565 != NULL)) ||
+         (p.filter == ANISO_FILTER_TRILINEAR && ANISO__KEPT(ANISO_FILTER_TRILINEAR) &&
+          aniso__blends16(t, threshold, out->rgb565 != NULL))) &&
         !out->f && p.mag == p.filter && !p.huge_border) { /* the filter first: the others' one test */
       aniso__codes_out codes;
       codes.rgba8 = out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL;
       codes.rgb565 = out->rgb565 ? out->rgb565 + (x - x0) : NULL;
       codes.flags = out->flags;
       codes.threshold = threshold;
-      aniso__lean_encoded(t, &p, &src, n, &codes);
+      if (p.filter == ANISO_FILTER_TRILINEAR) aniso__trilinear_encoded(t, &p, &src, n, &codes);
+      else aniso__lean_encoded(t, &p, &src, n, &codes);
       continue;
     }
 #endif

@@ -260,9 +260,11 @@ static int map_uvs(const aniso_map *m, int x, int y, double uv[2], double next[2
 }
 
 /* What compare_codes saw: codes compared, those that differ from the float output's, those
-   more than one code from it, those that differ away from a rounding edge, the largest difference. */
+   more than one code from it, those that differ away from a rounding edge, the largest difference;
+   in the scalar builds the pixels whose codes differ from the library's float encoders of the
+   float output (what the float path writes: none where the integer blends did not run). */
 typedef struct codes_seen {
-  int codes, differ, beyond, far, worst;
+  int codes, differ, beyond, far, worst, moved;
 } codes_seen;
 
 /* Whether linear x lies within the integer blends' bound of a rounding edge of its code (THE LEAN PATH): the codes'
@@ -294,6 +296,15 @@ static void compare_codes(const aniso_cache *cache, const aniso_texture *t, cons
       aniso_shade_span_rgb565(cache, t, s, y, 0, SW, row565, flags);
     for (x = 0; x < SW; x++) {
       if (row[4 * x] == -7.0f) continue;
+#if ANISO__ENCODE_GROUP == 1
+      {
+        unsigned char b[4];
+        unsigned short v;
+        if (i < 2) aniso__encode_rgba8(row + 4 * x, i ? t->srgb_threshold : NULL, b);
+        else aniso__encode_rgb565(row + 4 * x, flags, &v);
+        seen->moved += i < 2 ? memcmp(b, row8 + 4 * x, 4) != 0 : v != row565[x];
+      }
+#endif
       for (c = 0; c < (i < 2 ? 4 : 3); c++) {
         int levels = i < 2 ? 255 : c == 1 ? 63 : 31, got, want, d, enc = (i == 1 || i == 3 || i == 4) && c < 3;
         unsigned v565 = i >= 4 ? (unsigned)((row565[x] >> 8) | ((row565[x] & 0xFFu) << 8)) : row565[x];
@@ -330,7 +341,7 @@ static void test_precision(void) {
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
   int plane, checked = 0, skipped = 0, worst = 0, bad = 0;
-  codes_seen seen = {0, 0, 0, 0, 0};
+  codes_seen seen = {0, 0, 0, 0, 0, 0};
   for (plane = 0; plane < 70; plane++) {
     aniso_map map;
     aniso_texture t;
@@ -419,7 +430,7 @@ static void test_integer_ramp(void) {
     aniso_cache cache;
     aniso_sampler s;
     aniso_mip_level level;
-    codes_seen seen = {0, 0, 0, 0, 0};
+    codes_seen seen = {0, 0, 0, 0, 0, 0};
     int storage = kind < 3 ? kind : 2, srgb = kind == 3;
     level.w = 4, level.h = 1, level.stride = 0, level.pixels = storage == 1 ? (const void *)rgb565 : (const void *)bytes;
     if (aniso_map_from_quad(&map, screen, uv) != ANISO_OK ||
@@ -444,8 +455,9 @@ static void test_integer_ramp(void) {
     aniso_texture_free(&t);
     check_codes(name[kind], &seen);
     CHECK_MSG(seen.codes == SW * SH * (2 * 4 + 4 * 3), "%s: every pixel written (%d codes)", name[kind], seen.codes);
-    if (strcmp(aniso_simd_name(), "scalar") == 0) /* the float path rounds the float output itself: 0 differ */
-      CHECK_MSG(seen.differ > 0, "%s: no code differs from the float output's (the integer blends ran?)", name[kind]);
+#if ANISO__ENCODE_GROUP == 1
+    CHECK_MSG(seen.moved > 0, "%s: no code differs from the float path's (the integer blends ran?)", name[kind]);
+#endif
   }
 }
 
@@ -473,6 +485,44 @@ static void test_codes16(void) {
 }
 #endif
 
+/* TRILINEAR of RGBA16 texels (linear and from sRGB bytes) into every output on random planes (its integer blends
+   into bytes and linear RGB565, THE LEAN PATH): compare_codes' bounds with three sides (d_u, d_v and the levels'
+   difference), and in the scalar builds some codes off the float path's (the integer blends ran). */
+static void test_integer_trilinear(void) {
+  static float row[SW * 4];
+  static unsigned char bytes[256 * 256 * 4];
+  static unsigned short rgb565[256 * 256];
+  codes_seen seen = {0, 0, 0, 0, 0, 0};
+  int plane;
+  for (plane = 0; plane < 8; plane++) {
+    aniso_map map;
+    aniso_texture t;
+    aniso_cache cache;
+    aniso_sampler s;
+    int repeats = plane % 4 != 3, y, x;
+    int w = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256),
+        h = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256);
+    if (!random_plane(&map, 0.02 + 0.5 * rnd()) || !make_texture(&t, KIND_RGBA16, w, h, plane & 1, bytes, rgb565) ||
+        aniso_cache_init(&cache, (aniso_method)(plane % ANISO_METHOD_COUNT), ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
+      CHECK_MSG(0, "trilinear plane %d: set-up failed", plane);
+      continue;
+    }
+    sampler_of(&s, ANISO_FILTER_TRILINEAR, repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4),
+               repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4));
+    for (y = 0; y < SH; y++) {
+      for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
+      aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
+      compare_codes(&cache, &t, &s, y, row, 3, "RGBA16 trilinear", &seen);
+    }
+    aniso_cache_free(&cache);
+    aniso_texture_free(&t);
+  }
+  check_codes("integer trilinear", &seen);
+#if ANISO__ENCODE_GROUP == 1
+  CHECK_MSG(seen.moved > 0, "integer trilinear: no code differs from the float path's (the integer blends ran?)");
+#endif
+}
+
 /* BILINEAR of RGBA8 and RGB565 texels (built and viewed) and of RGBA16 texels, linear and sRGB, into every output
    (the spans' integer blends, THE LEAN PATH, where they serve), on random planes:
    power-of-two sizes that repeat (the taps in fixed point) and other sizes and wraps, border taps among them;
@@ -482,7 +532,7 @@ static void test_integer_blends(void) {
   static float row[SW * 4];
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
-  codes_seen seen = {0, 0, 0, 0, 0};
+  codes_seen seen = {0, 0, 0, 0, 0, 0};
   int plane;
   for (plane = 0; plane < 36; plane++) {
     aniso_map map;
@@ -508,6 +558,7 @@ static void test_integer_blends(void) {
     aniso_texture_free(&t);
   }
   check_codes("integer blends", &seen);
+  test_integer_trilinear();
   test_integer_ramp();
 #if ANISO__ENCODE_GROUP == 1
   test_codes16();

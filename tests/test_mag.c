@@ -2,7 +2,8 @@
    clamp(log2(major radius in level-0 texels) + lod_bias, min_lod, max_lod) <= 0,
    ANISO_MAG_NEAREST gives ANISO_FILTER_NEAREST's result bit for bit and
    ANISO_MAG_LINEAR ANISO_FILTER_BILINEAR's; elsewhere, and with ANISO_MAG_DEFAULT or an
-   unknown value, each filter's own. Through aniso_sample, aniso_sample_n and the spans. */
+   unknown value, each filter's own. Through aniso_sample, aniso_sample_n and the spans (their
+   sRGB bytes within one code: the scalar builds' integer blends serve spans without a mag filter). */
 #define ANISO_CACHE_IMPLEMENTATION
 #include "aniso_cache.h"
 #include "test.h"
@@ -18,6 +19,13 @@ static unsigned rng = 12345u;
 static float rnd(void) {
   rng = rng * 1664525u + 1013904223u;
   return (float)(rng >> 8) / 16777216.0f;
+}
+
+/* Whether the bytes of two pixels lie within one code of each other. */
+static int within_one(const unsigned char *a, const unsigned char *b) {
+  int c, ok = 1;
+  for (c = 0; c < 4; c++) ok &= abs(a[c] - b[c]) <= 1;
+  return ok;
 }
 
 /* A circle of radius r level-0 texels, stretched to major r along u and minor r / 3
@@ -206,7 +214,7 @@ static void test_spans(const aniso_texture *t) {
           is_mag = lod <= 0.0;
           counts[is_mag]++;
           ok &= same(out + 4 * x, is_mag ? mag_ref + 4 * x : own + 4 * x, 4);
-          ok8 &= memcmp(out8 + 4 * x, is_mag ? ref8 + 4 * x : own8 + 4 * x, 4) == 0;
+          ok8 &= within_one(out8 + 4 * x, is_mag ? ref8 + 4 * x : own8 + 4 * x);
           ok565 &= o565[x] == (is_mag ? r565[x] : w565[x]);
         }
       }
