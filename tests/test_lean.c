@@ -432,7 +432,8 @@ static void test_integer_ramp(void) {
     aniso_mip_level level;
     codes_seen seen = {0, 0, 0, 0, 0, 0};
     int storage = kind < 3 ? kind : 2, srgb = kind == 3;
-    level.w = 4, level.h = 1, level.stride = 0, level.pixels = storage == 1 ? (const void *)rgb565 : (const void *)bytes;
+    level.w = 4, level.h = 1, level.stride = 0;
+    level.pixels = storage == 1 ? (const void *)rgb565 : (const void *)bytes;
     if (aniso_map_from_quad(&map, screen, uv) != ANISO_OK ||
         (storage < 2 ? aniso_texture_init_mips_as_with(&t, storage ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level,
                                                        1, srgb, NULL)
@@ -485,80 +486,56 @@ static void test_codes16(void) {
 }
 #endif
 
-/* TRILINEAR of RGBA16 texels (linear and from sRGB bytes) into every output on random planes (its integer blends
-   into bytes and linear RGB565, THE LEAN PATH): compare_codes' bounds with three sides (d_u, d_v and the levels'
-   difference), and in the scalar builds some codes off the float path's (the integer blends ran). */
-static void test_integer_trilinear(void) {
+/* Filter f over random planes (the texture repeated every scale to scale + 4 scale world units) of textures of
+   the kinds given, linear and sRGB, into every output: power-of-two sizes that repeat (the taps in fixed point) and
+   other sizes and wraps, border taps among them; compare_codes' bounds with sides sides. */
+static void integer_planes(aniso_filter f, const int *kinds, int n, int planes, double scale, int sides,
+                           codes_seen *seen) {
   static float row[SW * 4];
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
-  codes_seen seen = {0, 0, 0, 0, 0, 0};
   int plane;
-  for (plane = 0; plane < 8; plane++) {
+  for (plane = 0; plane < planes; plane++) {
     aniso_map map;
     aniso_texture t;
     aniso_cache cache;
     aniso_sampler s;
-    int repeats = plane % 4 != 3, y, x;
+    int kind = kinds[plane % n], repeats = plane % 3 != 2, y, x;
     int w = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256),
         h = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256);
-    if (!random_plane(&map, 0.02 + 0.5 * rnd()) || !make_texture(&t, KIND_RGBA16, w, h, plane & 1, bytes, rgb565) ||
+    if (!random_plane(&map, scale * (1 + 4 * rnd())) ||
+        !make_texture(&t, kind, w, h, (plane / n) & 1, bytes, rgb565) ||
         aniso_cache_init(&cache, (aniso_method)(plane % ANISO_METHOD_COUNT), ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
-      CHECK_MSG(0, "trilinear plane %d: set-up failed", plane);
+      CHECK_MSG(0, "filter %d plane %d: set-up failed", (int)f, plane);
       continue;
     }
-    sampler_of(&s, ANISO_FILTER_TRILINEAR, repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4),
+    sampler_of(&s, f, repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4),
                repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4));
     for (y = 0; y < SH; y++) {
       for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
       aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
-      compare_codes(&cache, &t, &s, y, row, 3, "RGBA16 trilinear", &seen);
+      compare_codes(&cache, &t, &s, y, row, sides, kind_name[kind], seen);
     }
     aniso_cache_free(&cache);
     aniso_texture_free(&t);
   }
-  check_codes("integer trilinear", &seen);
-#if ANISO__ENCODE_GROUP == 1
-  CHECK_MSG(seen.moved > 0, "integer trilinear: no code differs from the float path's (the integer blends ran?)");
-#endif
 }
 
-/* BILINEAR of RGBA8 and RGB565 texels (built and viewed) and of RGBA16 texels, linear and sRGB, into every output
-   (the spans' integer blends, THE LEAN PATH, where they serve), on random planes:
-   power-of-two sizes that repeat (the taps in fixed point) and other sizes and wraps, border taps among them;
-   compare_codes' bounds. */
+/* The spans' integer blends (THE LEAN PATH) on random planes (integer_planes): BILINEAR of RGBA8 and RGB565 texels
+   (built and viewed) and of RGBA16 texels; TRILINEAR of RGBA16 texels, its bound with three sides (d_u, d_v and the
+   levels' difference), and in the scalar builds some codes off the float path's (the integer blends ran); then the
+   ramps and the 16-bit encoders. */
 static void test_integer_blends(void) {
   static const int packed[5] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565, KIND_RGBA16};
-  static float row[SW * 4];
-  static unsigned char bytes[256 * 256 * 4];
-  static unsigned short rgb565[256 * 256];
-  codes_seen seen = {0, 0, 0, 0, 0, 0};
-  int plane;
-  for (plane = 0; plane < 36; plane++) {
-    aniso_map map;
-    aniso_texture t;
-    aniso_cache cache;
-    aniso_sampler s;
-    int kind = packed[plane % 5], repeats = plane % 3 != 2, y, x;
-    int w = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256),
-        h = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256);
-    if (!random_plane(&map, 0.1 + 3 * rnd()) || !make_texture(&t, kind, w, h, (plane / 5) & 1, bytes, rgb565) ||
-        aniso_cache_init(&cache, (aniso_method)(plane % ANISO_METHOD_COUNT), ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
-      CHECK_MSG(0, "plane %d: set-up failed", plane);
-      continue;
-    }
-    sampler_of(&s, ANISO_FILTER_BILINEAR, repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4),
-               repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4));
-    for (y = 0; y < SH; y++) {
-      for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
-      aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
-      compare_codes(&cache, &t, &s, y, row, 2, kind_name[kind], &seen);
-    }
-    aniso_cache_free(&cache);
-    aniso_texture_free(&t);
-  }
+  static const int wide[1] = {KIND_RGBA16};
+  codes_seen seen = {0, 0, 0, 0, 0, 0}, tri = {0, 0, 0, 0, 0, 0};
+  integer_planes(ANISO_FILTER_BILINEAR, packed, 5, 36, 0.1, 2, &seen);
   check_codes("integer blends", &seen);
-  test_integer_trilinear();
+  integer_planes(ANISO_FILTER_TRILINEAR, wide, 1, 8, 0.02, 3, &tri);
+  check_codes("integer trilinear", &tri);
+#if ANISO__ENCODE_GROUP == 1
+  CHECK_MSG(tri.moved > 0, "integer trilinear: no code differs from the float path's (the integer blends ran?)");
+#endif
   test_integer_ramp();
 #if ANISO__ENCODE_GROUP == 1
   test_codes16();
