@@ -48,6 +48,18 @@
                                in EWA, EWA_FAST, ANISOTROPIC, TRILINEAR, BILINEAR; all
                                four: the levels' choice and the plans go too (the
                                magnification test and the texture builds stay)
+       ANISO_NO_CLASSIC, ANISO_NO_ACCELERATED, ANISO_NO_CACHE_ELLIPSE, ANISO_NO_CACHE_NUMERATORS,
+       ANISO_NO_CACHE_NUMERATORS_DENOMINATORS, ANISO_NO_CACHE_SEPARABLE
+                               that method left out of the code: aniso_cache_init
+                               refuses it (ANISO_ERROR_UNSUPPORTED, the cache untouched),
+                               aniso_cache_bytes gives 0, aniso_choose_method picks among
+                               the others
+       ANISO_NO_DOUBLE_CACHE   no ANISO_DOUBLE caches (refused the same way); the double
+                               query, aniso_cache_ellipse_span_d, widens a float cache's
+       ANISO_NO_PYRAMID        no pyramid builder: a texture keeps the levels it is given
+                               (aniso_texture_init_rgba8 and _rgba32f: level 0 alone), as
+                               a short view does, and aniso_texture_storage_bytes counts
+                               level 0 (what NEAREST and BILINEAR read)
 
    USAGE
        aniso_map map;                       // screen (x, y) -> texture (u, v)
@@ -320,7 +332,11 @@
    keeps its fraction: their error, in the texture's units, is at most 2^-22 (d + 64
    |du/dx| + 2) with d u's change since the block's first column (at most 16), plus
    2^-30 k (|u| + 1) where Dn cancels (tests/test_lean.c: at most 0.7 of this on random
-   planes).
+   planes). The spans step through groups of 32, 16 or 8 of those columns in single floats
+   from the pairs at the group's first column (reduced there), the largest group whose
+   error bound, found once for it, is within this (else each pixel from the pairs); a
+   clamped or bordered coordinate a texture's width or more outside it, where every read is
+   the edge's or the border, may err more.
    Measured against the double scalar build (tests/test_simd.c, pixels 2 or more in front
    of the horizon, of the texels' range): BILINEAR 6.6e-5, EWA 1.1e-3 (a weight bin of
    its table crossed), the other filters 1.3e-5 (its scenes repeat their textures a few
@@ -437,7 +453,8 @@ typedef enum aniso_result {
   ANISO_ERROR_NOT_INITIALIZED,  /* a cache that was never initialized, or was freed */
   ANISO_ERROR_BAD_STRIDE,       /* a stride other than 0 smaller than one row, or overflowing */
   ANISO_ERROR_BEHIND_CAMERA,    /* a triangle vertex with inv_w <= 0 (at or behind the eye): clip first */
-  ANISO_ERROR_UNSUPPORTED       /* an instruction set this processor or operating system does not run */
+  ANISO_ERROR_UNSUPPORTED       /* an instruction set this processor or operating system does not run; a
+                                   method or precision left out at compile time (ANISO_NO_* at the top) */
 } aniso_result;
 
 /* A short English description of r ("ok", "out of memory", ...); never NULL. */
@@ -521,8 +538,9 @@ typedef struct aniso_ellipse { float A, B, C, F; } aniso_ellipse;
 typedef struct aniso_ellipse_d { double A, B, C, F; } aniso_ellipse_d;
 
 /* Extra memory the method keeps for a w x h cache, in bytes (see THE METHODS above).
-   0 for ANISO_CLASSIC and ANISO_ACCELERATED, for a bad method or precision, for a
-   size out of range, and where the count would overflow size_t. */
+   0 for ANISO_CLASSIC and ANISO_ACCELERATED, for a bad method or precision (or one left
+   out: ANISO_NO_* at the top), for a size out of range, and where the count would overflow
+   size_t. */
 ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h);
 
 /* What the last init or update computed (aniso_cache_last_rebuild bits). */
@@ -574,7 +592,8 @@ typedef struct aniso_cache {
 } aniso_cache;
 
 /* Builds a cache for the screen rectangle [0, w) x [0, h). The cache struct must be
-   new or freed (init does not free what it held). Cost: the whole cache's terms. */
+   new or freed (init does not free what it held). Cost: the whole cache's terms. A method
+   or precision left out at compile time (ANISO_NO_* at the top): ANISO_ERROR_UNSUPPORTED. */
 ANISODEF aniso_result aniso_cache_init(aniso_cache *cache, aniso_method method, aniso_precision precision,
                                        const aniso_map *map, int w, int h);
 /* A cache that covers only [x0, x0+w) x [y0, y0+h), e.g. one polygon's bounding box
@@ -730,7 +749,8 @@ typedef struct aniso_texture {
    22,371,668 bytes as RGBA32F, 11,186,860 as RGBA16, 5,595,480 as RGBA8, 2,798,638 as
    RGB565 (256 x 256: 177,198). A view (aniso_texture_view_mips_with) allocates the tables
    alone: 3076 bytes (RGBA8) or 2436 (RGB565). 0 for a bad storage, a size out of range
-   or one that overflows. */
+   or one that overflows. Under ANISO_NO_PYRAMID level 0 alone (a chain given to a _mips init
+   keeps its levels). */
 ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h);
 /* The same for ANISO_STORAGE_RGBA32F (what aniso_texture_init_rgba32f allocates). */
 ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h);
@@ -753,7 +773,7 @@ ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h);
    ANISO_ERROR_BAD_SIZE (w or h out of range, or a byte count that overflows),
    ANISO_ERROR_BAD_STRIDE (negative, smaller than a row, or overflowing),
    ANISO_ERROR_OUT_OF_MEMORY. On failure *t is left as it was. The texture must be
-   new or freed. Cost: about 1.4 w h texel writes. */
+   new or freed. Cost: about 1.4 w h texel writes. Under ANISO_NO_PYRAMID level 0 alone. */
 ANISODEF aniso_result aniso_texture_init_rgba8(aniso_texture *t, const unsigned char *pixels, int w, int h,
                                                int stride_bytes, int srgb);
 ANISODEF aniso_result aniso_texture_init_rgba32f(aniso_texture *t, const float *pixels, int w, int h,
@@ -969,7 +989,11 @@ typedef enum aniso_choose {
    be allocated. clock() counts the processor time of the whole process: call it
    while the program's other threads are idle (at start-up, say), or their work both
    shortens the bound and blurs the timing. Under ANISO_NO_CLOCK, MEASURE is ESTIMATE.
-   An invalid size or precision gives ANISO_ACCELERATED. Thread-safe; no global state. */
+   An invalid size or precision gives ANISO_ACCELERATED. Methods left out at compile time
+   (ANISO_NO_* at the top) are never chosen, and a precision left out is an invalid one; where
+   ANISO_ACCELERATED is left out too, or no kept method fits the budget, the result is
+   ANISO_METHOD_COUNT, which aniso_cache_init refuses (ANISO_ERROR_BAD_ENUM). Thread-safe; no
+   global state. */
 ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precision, size_t memory_budget,
                                           aniso_choose how);
 
@@ -1104,7 +1128,7 @@ ANISODEF const char *aniso_result_string(aniso_result r) {
     case ANISO_ERROR_BEHIND_CAMERA:
       return "a vertex at or behind the eye (inv_w <= 0): clip against the near plane first";
     case ANISO_ERROR_UNSUPPORTED:
-      return "an instruction set this processor or operating system does not run";
+      return "an instruction set this processor or operating system does not run, or a part left out (ANISO_NO_*)";
   }
   return "unknown aniso_result";
 }
@@ -1213,19 +1237,26 @@ ANISO__PRIVATE void aniso__square_to_quad(const double *p, double M[9]) {
   M[6] = g;                      M[7] = h;                      M[8] = 1.0;
 }
 
+/* Twice the signed area of the triangle o, q, r (points of two coordinates), and whether it is
+   not clearly non-zero (within the rounding of its two edge vectors: equal or collinear points). */
+ANISO__PRIVATE double aniso__turn(const double *o, const double *q, const double *r, int *flat) {
+  double ux = q[0] - o[0], uy = q[1] - o[1], vx = r[0] - o[0], vy = r[1] - o[1];
+  double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
+  *flat = !(fabs(cross) > 64.0 * DBL_EPSILON * scale);
+  return cross;
+}
+
 /* Two equal points, three collinear ones (within rounding), a non-finite coordinate,
    or a quad that is not convex: the turns at its four corners (consecutive cross
    products) must all have one sign, whichever it is. No projective map sends a convex
    quad to a non-convex one, and Dn would not be positive at all four corners. */
 ANISO__PRIVATE int aniso__quad_is_degenerate(const double *p) {
-  int k, left = 0;
+  int k, left = 0, flat;
   for (k = 0; k < 8; k++)
     if (!isfinite(p[k])) return 1;
   for (k = 0; k < 4; k++) {
-    const double *o = p + 2 * k, *q = p + 2 * ((k + 1) % 4), *r = p + 2 * ((k + 2) % 4);
-    double ux = q[0] - o[0], uy = q[1] - o[1], vx = r[0] - o[0], vy = r[1] - o[1];
-    double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
-    if (!(fabs(cross) > 64.0 * DBL_EPSILON * scale)) return 1;
+    double cross = aniso__turn(p + 2 * k, p + 2 * ((k + 1) % 4), p + 2 * ((k + 2) % 4), &flat);
+    if (flat) return 1;
     left += cross > 0.0;
   }
   return left != 0 && left != 4;
@@ -1255,17 +1286,8 @@ ANISODEF aniso_result aniso_map_from_quad(aniso_map *map, const double screen_xy
   return ANISO_OK;
 }
 
-/* Twice the signed area of triangle p[0..5], and whether it is clearly non-zero (beyond the
-   rounding of its two edge vectors, as aniso__quad_is_degenerate judges three points). */
-ANISO__PRIVATE double aniso__triangle_cross(const double *p, int *flat) {
-  double ux = p[2] - p[0], uy = p[3] - p[1], vx = p[4] - p[0], vy = p[5] - p[1];
-  double cross = ux * vy - uy * vx, scale = sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
-  *flat = !(fabs(cross) > 64.0 * DBL_EPSILON * scale);
-  return cross;
-}
-
 /* The affine function (coefficients of x, y, 1) through value[k] at screen vertex k,
-   relative to vertex 0 (better conditioned far from the origin); cross from above. */
+   relative to vertex 0 (better conditioned far from the origin); cross: aniso__turn of the three vertices. */
 ANISO__PRIVATE void aniso__affine_through(const double *p, double cross, const double value[3], double *k) {
   double d1 = value[1] - value[0], d2 = value[2] - value[0];
   k[0] = (d1 * (p[5] - p[1]) - d2 * (p[3] - p[1])) / cross;
@@ -1284,8 +1306,8 @@ ANISODEF aniso_result aniso_map_from_triangle(aniso_map *map, const double scree
     if (!isfinite(screen_xy[k]) || !isfinite(tex_uv[k]) || !isfinite(inv_w[k / 2])) return ANISO_ERROR_NOT_FINITE;
   for (k = 0; k < 3; k++)
     if (!(inv_w[k] > 0.0)) return ANISO_ERROR_BEHIND_CAMERA;
-  cross = aniso__triangle_cross(screen_xy, &flat_screen);
-  (void)aniso__triangle_cross(tex_uv, &flat_texture);
+  cross = aniso__turn(screen_xy, screen_xy + 2, screen_xy + 4, &flat_screen);
+  (void)aniso__turn(tex_uv, tex_uv + 2, tex_uv + 4, &flat_texture);
   if (flat_screen || flat_texture) return ANISO_ERROR_DEGENERATE_QUAD;
   for (k = 0; k < 3; k++) { uq[k] = tex_uv[2 * k] * inv_w[k]; vq[k] = tex_uv[2 * k + 1] * inv_w[k]; }
   aniso__affine_through(screen_xy, cross, uq, &m.a);
@@ -1325,7 +1347,7 @@ ANISODEF void aniso_map_scroll(aniso_map *map, double du, double dv) {
 ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_from_world[16], int w, int h,
                                            const double origin[3], const double axis_u[3], const double axis_v[3]) {
   const double *M = clip_from_world;
-  double K[12], H[9], adj[9], det, sign;
+  double K[12], H[9], adj[9], det, *c;
   aniso_map m;
   int r, k;
   aniso_result res;
@@ -1354,10 +1376,7 @@ ANISODEF aniso_result aniso_map_from_plane(aniso_map *map, const double clip_fro
   aniso__adjugate(H, adj);
   det = aniso__det9(H);
   if (aniso__singular9(H)) return ANISO_ERROR_SINGULAR_MAP;
-  sign = det > 0.0 ? 1.0 : -1.0;
-  m.a = sign * adj[0]; m.b = sign * adj[1]; m.c = sign * adj[2];
-  m.d = sign * adj[3]; m.e = sign * adj[4]; m.f = sign * adj[5];
-  m.g = sign * adj[6]; m.h = sign * adj[7]; m.i = sign * adj[8];
+  for (c = &m.a, k = 0; k < 9; k++) c[k] = det > 0.0 ? adj[k] : -adj[k];
   res = aniso__map_check(&m);
   if (res != ANISO_OK) return ANISO_ERROR_SINGULAR_MAP;
   *map = m;
@@ -1443,9 +1462,65 @@ static const unsigned char aniso__kept[ANISO_METHOD_COUNT][3] = {
 ANISO__PRIVATE int aniso__method_ok(aniso_method m) { return (unsigned)m < (unsigned)ANISO_METHOD_COUNT; }
 ANISO__PRIVATE int aniso__precision_ok(aniso_precision p) { return p == ANISO_FLOAT || p == ANISO_DOUBLE; }
 
+/* The methods and the double caches left out at compile time (ANISO_NO_* at the top): bit m for method m.
+   Constant tests, so that the compiler drops their code: ANISO__IS(m, M) is m == M where M is compiled in, 0
+   where it is left out; ANISO__IS_DOUBLE(p) likewise. */
+#if defined(ANISO_NO_CLASSIC)
+#define ANISO__NO_CLASSIC (1 << ANISO_CLASSIC)
+#else
+#define ANISO__NO_CLASSIC 0
+#endif
+#if defined(ANISO_NO_ACCELERATED)
+#define ANISO__NO_ACCELERATED (1 << ANISO_ACCELERATED)
+#else
+#define ANISO__NO_ACCELERATED 0
+#endif
+#if defined(ANISO_NO_CACHE_ELLIPSE)
+#define ANISO__NO_CACHE_ELLIPSE (1 << ANISO_CACHE_ELLIPSE)
+#else
+#define ANISO__NO_CACHE_ELLIPSE 0
+#endif
+#if defined(ANISO_NO_CACHE_NUMERATORS)
+#define ANISO__NO_CACHE_NUMERATORS (1 << ANISO_CACHE_NUMERATORS)
+#else
+#define ANISO__NO_CACHE_NUMERATORS 0
+#endif
+#if defined(ANISO_NO_CACHE_NUMERATORS_DENOMINATORS)
+#define ANISO__NO_CACHE_NUMERATORS_DENOMINATORS (1 << ANISO_CACHE_NUMERATORS_DENOMINATORS)
+#else
+#define ANISO__NO_CACHE_NUMERATORS_DENOMINATORS 0
+#endif
+#if defined(ANISO_NO_CACHE_SEPARABLE)
+#define ANISO__NO_CACHE_SEPARABLE (1 << ANISO_CACHE_SEPARABLE)
+#else
+#define ANISO__NO_CACHE_SEPARABLE 0
+#endif
+#if defined(ANISO_NO_DOUBLE_CACHE)
+#define ANISO__NO_DOUBLE_CACHE 1
+#else
+#define ANISO__NO_DOUBLE_CACHE 0
+#endif
+#define ANISO__METHODS_LEFT_OUT                                                                          \
+  (ANISO__NO_CLASSIC | ANISO__NO_ACCELERATED | ANISO__NO_CACHE_ELLIPSE | ANISO__NO_CACHE_NUMERATORS |      \
+   ANISO__NO_CACHE_NUMERATORS_DENOMINATORS | ANISO__NO_CACHE_SEPARABLE)
+#define ANISO__METHOD_IN(M) ((ANISO__METHODS_LEFT_OUT >> (M) & 1) == 0)
+#define ANISO__IS(m, M) (ANISO__METHOD_IN(M) && (m) == (M))
+#define ANISO__IS_DOUBLE(p) (!ANISO__NO_DOUBLE_CACHE && (p) == ANISO_DOUBLE)
+/* whether a method compiled in keeps row and column terms (methods 2, 3, ours), values per pixel (methods 1, 3) */
+#define ANISO__LINES_IN \
+  (ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS) || ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS_DENOMINATORS) || \
+   ANISO__METHOD_IN(ANISO_CACHE_SEPARABLE))
+#define ANISO__PIXELS_IN \
+  (ANISO__METHOD_IN(ANISO_CACHE_ELLIPSE) || ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS_DENOMINATORS))
+ANISO__PRIVATE int aniso__compiled_in(aniso_method m, aniso_precision p) {
+  return ANISO__METHOD_IN(m) && (!ANISO__NO_DOUBLE_CACHE || p != ANISO_DOUBLE);
+}
+
 ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision, int w, int h) {
   size_t sw, sh, per_pixel, per_row, per_column, values, size;
-  if (!aniso__method_ok(method) || !aniso__precision_ok(precision) || !aniso__size_ok(w, h)) return 0;
+  if (!aniso__method_ok(method) || !aniso__precision_ok(precision) || !aniso__compiled_in(method, precision) ||
+      !aniso__size_ok(w, h))
+    return 0;
   sw = (size_t)w; sh = (size_t)h;
   per_row = aniso__kept[method][0]; per_column = aniso__kept[method][1]; per_pixel = aniso__kept[method][2];
   size = precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
@@ -1524,6 +1599,14 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #endif
 #if defined(ANISO__SSE2) || defined(ANISO__NEON)
 #define ANISO__SIMD 1
+#endif
+/* A hint that the cache line at an address is read soon: no fault, no value changes. */
+#if !defined(ANISO__PREFETCH) && (defined(__GNUC__) || defined(__clang__))
+#define ANISO__PREFETCH(address) __builtin_prefetch(address)
+#elif !defined(ANISO__PREFETCH) && defined(ANISO__SSE2)
+#define ANISO__PREFETCH(address) _mm_prefetch((const char *)(address), _MM_HINT_T0)
+#elif !defined(ANISO__PREFETCH)
+#define ANISO__PREFETCH(address) ((void)(address))
 #endif
 /* The helpers' madd as one fused multiply-add where the target has it (AVX-512 and AArch64 always do; x86
    otherwise with __FMA__), unless ANISO_NO_FMA. */
@@ -1618,6 +1701,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
 #define aniso__ewa_list ANISO__ISA_NAME(aniso__ewa_list)
 #define aniso__ewa_list_of ANISO__ISA_NAME(aniso__ewa_list_of)
+#define aniso__ewa_prefetch ANISO__ISA_NAME(aniso__ewa_prefetch)
 #define aniso__ewa_run ANISO__ISA_NAME(aniso__ewa_run)
 #define aniso__ewa_run_packed ANISO__ISA_NAME(aniso__ewa_run_packed)
 #define aniso__ewa_setup ANISO__ISA_NAME(aniso__ewa_setup)
@@ -1744,6 +1828,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__plan_trilinear ANISO__ISA_NAME(aniso__plan_trilinear)
 #define aniso__planned_filter ANISO__ISA_NAME(aniso__planned_filter)
 #define aniso__prefetch ANISO__ISA_NAME(aniso__prefetch)
+#define aniso__prefetch_box ANISO__ISA_NAME(aniso__prefetch_box)
 #define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
 #define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
 #define aniso__probe_batch ANISO__ISA_NAME(aniso__probe_batch)
@@ -1758,6 +1843,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
 #define aniso__probe_plans ANISO__ISA_NAME(aniso__probe_plans)
+#define aniso__probe_prefetch ANISO__ISA_NAME(aniso__probe_prefetch)
 #define aniso__probe_quad_sum ANISO__ISA_NAME(aniso__probe_quad_sum)
 #define aniso__probe_read ANISO__ISA_NAME(aniso__probe_read)
 #define aniso__probe_reads ANISO__ISA_NAME(aniso__probe_reads)
@@ -1859,11 +1945,13 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__v4_store ANISO__ISA_NAME(aniso__v4_store)
 #define aniso__vd ANISO__ISA_NAME(aniso__vd)
 #define aniso__vd_add ANISO__ISA_NAME(aniso__vd_add)
+#define aniso__vd_clear ANISO__ISA_NAME(aniso__vd_clear)
 #define aniso__vd_div ANISO__ISA_NAME(aniso__vd_div)
 #define aniso__vd_floor ANISO__ISA_NAME(aniso__vd_floor)
 #define aniso__vd_ge ANISO__ISA_NAME(aniso__vd_ge)
 #define aniso__vd_gt ANISO__ISA_NAME(aniso__vd_gt)
 #define aniso__vd_iota ANISO__ISA_NAME(aniso__vd_iota)
+#define aniso__vd_keep ANISO__ISA_NAME(aniso__vd_keep)
 #define aniso__vd_load ANISO__ISA_NAME(aniso__vd_load)
 #define aniso__vd_load_float ANISO__ISA_NAME(aniso__vd_load_float)
 #define aniso__vd_log2 ANISO__ISA_NAME(aniso__vd_log2)
@@ -1884,6 +1972,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vd_wrap2 ANISO__ISA_NAME(aniso__vd_wrap2)
 #define aniso__vf ANISO__ISA_NAME(aniso__vf)
 #define aniso__vf_add ANISO__ISA_NAME(aniso__vf_add)
+#define aniso__vf_clear ANISO__ISA_NAME(aniso__vf_clear)
 #define aniso__vf_code ANISO__ISA_NAME(aniso__vf_code)
 #define aniso__vf_code565 ANISO__ISA_NAME(aniso__vf_code565)
 #define aniso__vf_div ANISO__ISA_NAME(aniso__vf_div)
@@ -1892,7 +1981,9 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_fold4 ANISO__ISA_NAME(aniso__vf_fold4)
 #define aniso__vf_ge ANISO__ISA_NAME(aniso__vf_ge)
 #define aniso__vf_gt ANISO__ISA_NAME(aniso__vf_gt)
+#define aniso__vf_halved ANISO__ISA_NAME(aniso__vf_halved)
 #define aniso__vf_int ANISO__ISA_NAME(aniso__vf_int)
+#define aniso__vf_keep ANISO__ISA_NAME(aniso__vf_keep)
 #define aniso__vf_linear_byte ANISO__ISA_NAME(aniso__vf_linear_byte)
 #define aniso__vf_load ANISO__ISA_NAME(aniso__vf_load)
 #define aniso__vf_load4 ANISO__ISA_NAME(aniso__vf_load4)
@@ -1906,7 +1997,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
 #define aniso__vf_of_vd ANISO__ISA_NAME(aniso__vf_of_vd)
 #define aniso__vf_pack ANISO__ISA_NAME(aniso__vf_pack)
-#define aniso__vf_pow2 ANISO__ISA_NAME(aniso__vf_pow2)
 #define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
 #define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
 #define aniso__vf_split ANISO__ISA_NAME(aniso__vf_split)
@@ -1924,6 +2014,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_texels16 ANISO__ISA_NAME(aniso__vf_texels16)
 #define aniso__vf_texels4_16 ANISO__ISA_NAME(aniso__vf_texels4_16)
 #define aniso__vf_total ANISO__ISA_NAME(aniso__vf_total)
+#define aniso__vf_trunc ANISO__ISA_NAME(aniso__vf_trunc)
 #define aniso__vf_unit ANISO__ISA_NAME(aniso__vf_unit)
 #define aniso__vf_wrap2 ANISO__ISA_NAME(aniso__vf_wrap2)
 #define aniso__vi ANISO__ISA_NAME(aniso__vi)
@@ -1936,6 +2027,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vi_pack ANISO__ISA_NAME(aniso__vi_pack)
 #define aniso__vi_select ANISO__ISA_NAME(aniso__vi_select)
 #define aniso__vi_set1 ANISO__ISA_NAME(aniso__vi_set1)
+#define aniso__vi_store ANISO__ISA_NAME(aniso__vi_store)
 #define aniso__vi_sub ANISO__ISA_NAME(aniso__vi_sub)
 #define aniso__wrap_index ANISO__ISA_NAME(aniso__wrap_index)
 #define aniso__wrap_ok ANISO__ISA_NAME(aniso__wrap_ok)
@@ -2125,7 +2217,7 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
     const T *n3 = cols + col, *n4 = cols + c->w + col;                                                  \
     T n1 = rows[row], n2 = rows[c->h + row], det = r->det;                                              \
     int j;                                                                                              \
-    if (aniso__kept[c->method][2]) { /* method 3: Dn cached per pixel */                                \
+    if (ANISO__IS(c->method, ANISO_CACHE_NUMERATORS_DENOMINATORS)) { /* Dn cached per pixel */          \
       const T *dn = cols + 2 * c->w + (size_t)row * (size_t)c->w + col;                                 \
       for (j = 0; j < n; j++) aniso__from_numerators_##SUF(out + j, dn[j], n1, n2, n3[j], n4[j], det);  \
     } else {                                                                                            \
@@ -2149,17 +2241,26 @@ ANISO__DEFINE_ROW(float, f, aniso__to_float)
   static void aniso__span_scalar_##SUF(const aniso_cache *c, int row, int col, int n, E *out) {         \
     aniso__row_##SUF r;                                                                                 \
     ANISO_ASSERT(row >= 0 && row < c->h && col >= 0 && n >= 0 && col <= c->w - n);                      \
-    if (c->method == ANISO_CACHE_ELLIPSE) {                                                             \
+    if (ANISO__IS(c->method, ANISO_CACHE_ELLIPSE)) {                                                    \
       aniso__span_ellipse_##SUF(c, row, col, n, out);                                                   \
       return;                                                                                           \
     }                                                                                                   \
-    aniso__row_of_##SUF(c, row, c->method == ANISO_CLASSIC, &r);                                        \
-    switch (c->method) {                                                                                \
-      case ANISO_CLASSIC: aniso__span_classic_##SUF(&r, col, n, out); break;                            \
-      case ANISO_ACCELERATED: aniso__span_accelerated_##SUF(&r, col, n, out); break;                    \
+    aniso__row_of_##SUF(c, row, ANISO__IS(c->method, ANISO_CLASSIC), &r);                                \
+    switch (c->method) { /* the methods compiled in (init refuses the others) */                         \
+      case ANISO_CLASSIC:                                                                               \
+        if (ANISO__METHOD_IN(ANISO_CLASSIC)) aniso__span_classic_##SUF(&r, col, n, out);                \
+        break;                                                                                          \
+      case ANISO_ACCELERATED:                                                                           \
+        if (ANISO__METHOD_IN(ANISO_ACCELERATED)) aniso__span_accelerated_##SUF(&r, col, n, out);        \
+        break;                                                                                          \
       case ANISO_CACHE_NUMERATORS:                                                                      \
-      case ANISO_CACHE_NUMERATORS_DENOMINATORS: aniso__span_numerators_##SUF(c, &r, row, col, n, out); break; \
-      default: aniso__span_separable_##SUF(c, &r, row, col, n, out); break;                             \
+      case ANISO_CACHE_NUMERATORS_DENOMINATORS:                                                         \
+        if (ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS) || ANISO__METHOD_IN(ANISO_CACHE_NUMERATORS_DENOMINATORS)) \
+          aniso__span_numerators_##SUF(c, &r, row, col, n, out);                                        \
+        break;                                                                                          \
+      default:                                                                                          \
+        if (ANISO__METHOD_IN(ANISO_CACHE_SEPARABLE)) aniso__span_separable_##SUF(c, &r, row, col, n, out); \
+        break;                                                                                          \
     }                                                                                                   \
   }
 
@@ -2193,32 +2294,25 @@ ANISODEF void aniso_ellipse_from_derivatives(float dudx, float dvdx, float dudy,
 /* ---- building the cached terms (in double, stored in the cache's precision) ------------------ */
 
 ANISO__PRIVATE void aniso__put(const aniso_cache *c, size_t index, double v) {
-  if (c->precision == ANISO_FLOAT) ((float *)c->memory)[index] = aniso__to_float(v);
-  else ((double *)c->memory)[index] = v;
+  if (ANISO__IS_DOUBLE(c->precision)) ((double *)c->memory)[index] = v;
+  else ((float *)c->memory)[index] = aniso__to_float(v);
 }
 
-ANISO__PRIVATE void aniso__build_rows(const aniso_cache *c, int from, int to) {
-  const aniso__terms *k = &c->terms;
-  size_t h = (size_t)c->h, r;
-  for (r = (size_t)from; r < (size_t)to; r++) {
-    double yc = c->y0 + (double)r + 0.5, n1 = k->n1_0 + k->n1_y * yc, n2 = k->n2_0 + k->n2_y * yc;
-    if (c->method == ANISO_CACHE_SEPARABLE) {
-      aniso__put(c, r, n2 * n2); aniso__put(c, h + r, -2.0 * n1 * n2); aniso__put(c, 2 * h + r, n1 * n1);
+/* The terms of rows (or columns) [from, to), the origin's y0 (x0) before them, count of them in each
+   array, the first at `at`: from n the row numerators n1_0, n1_y, n2_0, n2_y (the column ones n3_0, n3_x,
+   n4_0, n4_x), p = n[0] + n[1] (o + line + 0.5), q = n[2] + n[3] (o + line + 0.5); stored p, q, or for
+   ANISO_CACHE_SEPARABLE q^2, -2 p q, p^2. */
+ANISO__PRIVATE void aniso__build_lines(const aniso_cache *c, const double *n, int o, size_t at, size_t count,
+                                       int from, int to) {
+  size_t l;
+  for (l = (size_t)from; l < (size_t)to; l++) {
+    double lc = o + (double)l + 0.5, p = n[0] + n[1] * lc, q = n[2] + n[3] * lc;
+    if (ANISO__IS(c->method, ANISO_CACHE_SEPARABLE)) {
+      aniso__put(c, at + l, q * q);
+      aniso__put(c, at + count + l, -2.0 * p * q);
+      aniso__put(c, at + 2 * count + l, p * p);
     } else {
-      aniso__put(c, r, n1); aniso__put(c, h + r, n2);
-    }
-  }
-}
-
-ANISO__PRIVATE void aniso__build_columns(const aniso_cache *c, int from, int to) {
-  const aniso__terms *k = &c->terms;
-  size_t w = (size_t)c->w, at = (size_t)aniso__kept[c->method][0] * (size_t)c->h, x;
-  for (x = (size_t)from; x < (size_t)to; x++) {
-    double xc = c->x0 + (double)x + 0.5, n3 = k->n3_0 + k->n3_x * xc, n4 = k->n4_0 + k->n4_x * xc;
-    if (c->method == ANISO_CACHE_SEPARABLE) {
-      aniso__put(c, at + x, n4 * n4); aniso__put(c, at + w + x, -2.0 * n3 * n4); aniso__put(c, at + 2 * w + x, n3 * n3);
-    } else {
-      aniso__put(c, at + x, n3); aniso__put(c, at + w + x, n4);
+      aniso__put(c, at + l, p); aniso__put(c, at + count + l, q);
     }
   }
 }
@@ -2233,17 +2327,17 @@ ANISO__PRIVATE void aniso__build_pixels(const aniso_cache *c, int r0, int r1, in
   for (r = r0; r < r1; r++) {
     size_t base = at + (size_t)r * w * aniso__kept[c->method][2];
     aniso__row_d row;
-    if (c->method == ANISO_CACHE_NUMERATORS_DENOMINATORS) {
+    if (ANISO__IS(c->method, ANISO_CACHE_NUMERATORS_DENOMINATORS)) {
       double yc = c->y0 + r + 0.5;
       for (x = x0; x < x1; x++) aniso__put(c, base + (size_t)x, k->g * (c->x0 + x + 0.5) + k->h * yc + k->i);
       continue;
     }
-    for (x = x0; x < x1; x += 64) {
+    for (x = x0; ANISO__METHOD_IN(ANISO_CACHE_ELLIPSE) && x < x1; x += 64) { /* the ellipses (method 1) */
       aniso_ellipse_d e[64];
       int n = x1 - x < 64 ? x1 - x : 64;
       aniso__row_of_d(c, r, 0, &row);
       aniso__span_accelerated_d(&row, x, n, e);
-      if (c->precision == ANISO_DOUBLE) {
+      if (ANISO__IS_DOUBLE(c->precision)) {
         memcpy((double *)c->memory + base + 4 * (size_t)x, e, (size_t)n * sizeof(e[0]));
       } else {
         aniso_ellipse *o = (aniso_ellipse *)((float *)c->memory + base) + x;
@@ -2266,7 +2360,7 @@ ANISO__PRIVATE aniso_result aniso__check(const aniso_map *map, int x0, int y0, i
 }
 
 ANISO__PRIVATE size_t aniso__value_size(const aniso_cache *c) {
-  return c->precision == ANISO_FLOAT ? sizeof(float) : sizeof(double);
+  return ANISO__IS_DOUBLE(c->precision) ? sizeof(double) : sizeof(float);
 }
 
 /* v as hi + lo floats, hi rounded to `bits` significant bits (0: to float). */
@@ -2447,16 +2541,16 @@ ANISO__PRIVATE aniso_result aniso__rebuild(aniso_cache *c, const aniso_cache *ol
   /* What the old memory still holds for the new map: rows [0, kh), columns [0, kw). */
   if (old && keep.rows) kh = h < old->h ? h : old->h;
   if (old && keep.columns) kw = w < old->w ? w : old->w;
-  if (!same_size && old && old->memory) aniso__carry_lines(&next, old, kh, kw);
-  if (kept[0] && kh < h) {
-    aniso__build_rows(&next, kh, h);
+  if (ANISO__LINES_IN && !same_size && old && old->memory) aniso__carry_lines(&next, old, kh, kw);
+  if (ANISO__LINES_IN && kept[0] && kh < h) {
+    aniso__build_lines(&next, &next.terms.n1_0, next.y0, 0, (size_t)h, kh, h);
     next.rebuilt_rows = h - kh;
   }
-  if (kept[1] && kw < w) {
-    aniso__build_columns(&next, kw, w);
+  if (ANISO__LINES_IN && kept[1] && kw < w) {
+    aniso__build_lines(&next, &next.terms.n3_0, next.x0, (size_t)kept[0] * (size_t)h, (size_t)w, kw, w);
     next.rebuilt_columns = w - kw;
   }
-  if (kept[2]) aniso__rebuild_pixels(&next, old, keep_pixels, same_size);
+  if (ANISO__PIXELS_IN && kept[2]) aniso__rebuild_pixels(&next, old, keep_pixels, same_size);
   if (next.rebuilt_rows) next.rebuilt |= ANISO_REBUILT_ROWS;
   if (next.rebuilt_columns) next.rebuilt |= ANISO_REBUILT_COLUMNS;
   if (next.rebuilt_pixels) next.rebuilt |= ANISO_REBUILT_PIXELS;
@@ -2477,6 +2571,7 @@ ANISODEF aniso_result aniso_cache_init_rect_with(aniso_cache *cache, aniso_metho
   memset(&fresh, 0, sizeof(fresh));
   if (!cache || !map || !aniso__allocator_from(allocator, &fresh.allocator)) return ANISO_ERROR_NULL_POINTER;
   if (!aniso__method_ok(method) || !aniso__precision_ok(precision)) return ANISO_ERROR_BAD_ENUM;
+  if (!aniso__compiled_in(method, precision)) return ANISO_ERROR_UNSUPPORTED;
   r = aniso__check(map, x0, y0, w, h, &k);
   if (r != ANISO_OK) return r;
   fresh.method = method; fresh.precision = precision; fresh.x0 = x0; fresh.y0 = y0;
@@ -2564,7 +2659,7 @@ ANISO__PRIVATE int aniso__clear_outside(const aniso_cache *c, int y, int x0, int
 ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse *out) {
   long long in0 = 0, in1 = 0, x;
   if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
-  if (cache->precision == ANISO_FLOAT) {
+  if (!ANISO__IS_DOUBLE(cache->precision)) {
     ANISO__DISPATCHED(span_f)(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
   }
@@ -2579,7 +2674,7 @@ ANISODEF void aniso_cache_ellipse_span(const aniso_cache *cache, int y, int x0, 
 ANISODEF void aniso_cache_ellipse_span_d(const aniso_cache *cache, int y, int x0, int count, aniso_ellipse_d *out) {
   long long in0 = 0, in1 = 0, x;
   if (!out || count <= 0 || !aniso__clear_outside(cache, y, x0, count, out, sizeof(*out), &in0, &in1)) return;
-  if (cache->precision == ANISO_DOUBLE) {
+  if (ANISO__IS_DOUBLE(cache->precision)) {
     ANISO__DISPATCHED(span_d)(cache, y - cache->y0, (int)(in0 - cache->x0), (int)(in1 - in0), out + (in0 - x0));
     return;
   }
@@ -2735,7 +2830,8 @@ ANISO__INLINE void aniso__prefetch(const char *p) {
 }
 
 /* aniso__vd: doubles, ANISO__VD lanes; aniso__md: a mask of lanes; iota: the lane numbers 0, 1, ...; store4
-   interleaves four vectors, o[4 j + k] lane j of the k-th (as aniso__vf_store4). */
+   interleaves four vectors, o[4 j + k] lane j of the k-th (as aniso__vf_store4); keep(m, a): a where m, else 0,
+   clear(m, a): 0 where m, else a (one operation where select emulates a blend: a + keep(m, b) adds b where m). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VD 8
 typedef __m512d aniso__vd;
@@ -2759,6 +2855,8 @@ ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm512_
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
   return _mm512_mask_blend_pd(m, b, a);
 }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) { return _mm512_maskz_mov_pd(m, a); }
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) { return _mm512_maskz_mov_pd((aniso__md)~m, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return (int)m; }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) {
   return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
@@ -2809,6 +2907,8 @@ ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return _mm256_o
 ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return _mm256_min_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm256_max_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return _mm256_blendv_pd(b, a, m); }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) { return _mm256_and_pd(m, a); }
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) { return _mm256_andnot_pd(m, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm256_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { return _mm256_floor_pd(a); }
 ANISO__INLINE void aniso__vd_store_int(int *o, aniso__vd a) {
@@ -2868,6 +2968,8 @@ ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return _mm_max
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) {
   return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
 }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) { return _mm_and_pd(m, a); }
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) { return _mm_andnot_pd(m, a); }
 ANISO__INLINE int aniso__md_bits(aniso__md m) { return _mm_movemask_pd(m); }
 ANISO__INLINE aniso__vd aniso__vd_floor(aniso__vd a) { /* exact where |a| < 2^31, the only lanes used */
   aniso__vd t = _mm_cvtepi32_pd(_mm_cvttpd_epi32(a));
@@ -2907,6 +3009,12 @@ ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return vorrq_u6
 ANISO__INLINE aniso__vd aniso__vd_min(aniso__vd a, aniso__vd b) { return vminq_f64(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_max(aniso__vd a, aniso__vd b) { return vmaxq_f64(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_select(aniso__md m, aniso__vd a, aniso__vd b) { return vbslq_f64(m, a, b); }
+ANISO__INLINE aniso__vd aniso__vd_keep(aniso__md m, aniso__vd a) {
+  return vreinterpretq_f64_u64(vandq_u64(m, vreinterpretq_u64_f64(a)));
+}
+ANISO__INLINE aniso__vd aniso__vd_clear(aniso__md m, aniso__vd a) {
+  return vreinterpretq_f64_u64(vbicq_u64(vreinterpretq_u64_f64(a), m));
+}
 ANISO__INLINE int aniso__md_bits(aniso__md m) {
   return (int)(vgetq_lane_u64(m, 0) & 1u) | (int)((vgetq_lane_u64(m, 1) & 1u) << 1);
 }
@@ -2979,7 +3087,8 @@ ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m1
    pair one load); spread4 gives lane r ANISO__VF / 4 + j of a to lanes 4 j .. 4 j + 3 (the
    weights of the r-th vector of texels; load_quad puts four floats in lanes 0-3); fold4 sums
    the groups of four lanes, halves first. vi_most: the largest lane; pack: the lanes of m
-   left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes. */
+   left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes; keep and clear
+   as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VF 16
 typedef __m512 aniso__vf;
@@ -3007,12 +3116,17 @@ ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm512_
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) {
   return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
 }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) {
+  return _mm512_roundscale_ps(a, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+}
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return (aniso__mf)(a & b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
   return _mm512_mask_blend_ps(m, b, a);
 }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) { return _mm512_maskz_mov_ps(m, a); }
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) { return _mm512_maskz_mov_ps((aniso__mf)~m, a); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return (int)m; }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) { _mm512_storeu_si512((void *)o, _mm512_cvttps_epi32(a)); }
 ANISO__INLINE void aniso__vf_store4(float *o, aniso__vf a, aniso__vf b, aniso__vf c, aniso__vf d) {
@@ -3041,8 +3155,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
       _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(lo)), _mm256_castps_pd(hi), 1));
   return _mm512_permutexvar_ps(_mm512_srli_epi32(_mm512_castps_si512(a), 19), t);
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(_mm512_cvttps_epi32(a), _mm512_set1_epi32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return _mm512_castsi512_ps(_mm512_sub_epi32(_mm512_castps_si512(a), _mm512_slli_epi32(_mm512_cvttps_epi32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm512_sqrt_ps(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3075,6 +3189,7 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) {
 /* aniso__vi: ints, as many as aniso__vf's lanes (their masks are aniso__mf) */
 typedef __m512i aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm512_set1_epi32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm512_storeu_si512((void *)o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) {
   return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
 }
@@ -3150,10 +3265,15 @@ ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) {
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm256_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm256_max_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm256_floor_ps(a); }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) {
+  return _mm256_round_ps(a, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+}
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm256_and_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return _mm256_blendv_ps(b, a, m); }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) { return _mm256_and_ps(m, a); }
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) { return _mm256_andnot_ps(m, a); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm256_movemask_ps(m); }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) {
   _mm256_storeu_si256((__m256i *)(void *)o, _mm256_cvttps_epi32(a));
@@ -3185,8 +3305,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
   return _mm256_blendv_ps(_mm256_permutevar8x32_ps(lo, i), _mm256_permutevar8x32_ps(hi, i),
                           _mm256_castsi256_ps(_mm256_slli_epi32(i, 28)));
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvttps_epi32(a), _mm256_set1_epi32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return _mm256_castsi256_ps(_mm256_sub_epi32(_mm256_castps_si256(a), _mm256_slli_epi32(_mm256_cvttps_epi32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm256_sqrt_ps(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3217,6 +3337,7 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in
 }
 typedef __m256i aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm256_set1_epi32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm256_storeu_si256((__m256i *)(void *)o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm256_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm256_sub_epi32(a, b); }
@@ -3287,8 +3408,9 @@ ANISO__INLINE aniso__vf aniso__vf_div(aniso__vf a, aniso__vf b) { return _mm_div
 ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { return aniso__v4_madd(a, b, c); }
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) { return _mm_cvtepi32_ps(_mm_cvttps_epi32(a)); } /* |a| < 2^31 */
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { /* exact where |a| < 2^31, the only lanes used */
-  aniso__vf t = _mm_cvtepi32_ps(_mm_cvttps_epi32(a));
+  aniso__vf t = aniso__vf_trunc(a);
   return _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, a), _mm_set1_ps(1.0f)));
 }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm_cmpgt_ps(a, b); }
@@ -3298,6 +3420,8 @@ ANISO__INLINE aniso__mf aniso__mf_or(aniso__mf a, aniso__mf b) { return _mm_or_p
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) {
   return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
 }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) { return _mm_and_ps(m, a); }
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) { return _mm_andnot_ps(m, a); }
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) { return _mm_movemask_ps(m); }
 ANISO__INLINE void aniso__vf_store_int(int *o, aniso__vf a) {
   _mm_storeu_si128((__m128i *)(void *)o, _mm_cvttps_epi32(a));
@@ -3321,8 +3445,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
   return _mm_setr_ps((float)table[k[0] & 15], (float)table[k[1] & 15], (float)table[k[2] & 15],
                      (float)table[k[3] & 15]);
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(_mm_cvttps_epi32(a), _mm_set1_epi32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return _mm_castsi128_ps(_mm_sub_epi32(_mm_castps_si128(a), _mm_slli_epi32(_mm_cvttps_epi32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return _mm_sqrt_ps(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3350,6 +3474,7 @@ ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { /* a in
 }
 typedef __m128i aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return _mm_set1_epi32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm_storeu_si128((__m128i *)(void *)o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm_setr_epi32(0, 1, 2, 3); }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm_sub_epi32(a, b); }
@@ -3439,10 +3564,17 @@ ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { 
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
+ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) { return vrndq_f32(a); }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return vcgtq_f32(a, b); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return vcgeq_f32(a, b); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return vandq_u32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_select(aniso__mf m, aniso__vf a, aniso__vf b) { return vbslq_f32(m, a, b); }
+ANISO__INLINE aniso__vf aniso__vf_keep(aniso__mf m, aniso__vf a) {
+  return vreinterpretq_f32_u32(vandq_u32(m, vreinterpretq_u32_f32(a)));
+}
+ANISO__INLINE aniso__vf aniso__vf_clear(aniso__mf m, aniso__vf a) {
+  return vreinterpretq_f32_u32(vbicq_u32(vreinterpretq_u32_f32(a), m));
+}
 ANISO__INLINE int aniso__mf_bits(aniso__mf m) {
   static const uint32_t bit[4] = {1u, 2u, 4u, 8u};
   return (int)vaddvq_u32(vandq_u32(m, vld1q_u32(bit)));
@@ -3469,8 +3601,8 @@ ANISO__INLINE aniso__vf aniso__vf_lookup16(const double *table, aniso__vf a) { /
   r = vsetq_lane_f32((float)table[vgetq_lane_u32(k, 2)], r, 2);
   return vsetq_lane_f32((float)table[vgetq_lane_u32(k, 3)], r, 3);
 }
-ANISO__INLINE aniso__vf aniso__vf_pow2(aniso__vf a) { /* 2^a, a integer-valued in [-126, 127] */
-  return vreinterpretq_f32_s32(vshlq_n_s32(vaddq_s32(vcvtq_s32_f32(a), vdupq_n_s32(127)), 23));
+ANISO__INLINE aniso__vf aniso__vf_halved(aniso__vf a, aniso__vf n) { /* a 2^-n (n integer-valued; normal) */
+  return vreinterpretq_f32_s32(vsubq_s32(vreinterpretq_s32_f32(a), vshlq_n_s32(vcvtq_s32_f32(n), 23)));
 }
 ANISO__INLINE aniso__vf aniso__vf_sqrt(aniso__vf a) { return vsqrtq_f32(a); }
 ANISO__INLINE void aniso__vf_load4(const float *p, aniso__vf *a, aniso__vf *b, aniso__vf *c, aniso__vf *d) {
@@ -3496,6 +3628,7 @@ ANISO__INLINE void aniso__vf_store_rgba8(unsigned char *o, aniso__vf r, aniso__v
 ANISO__INLINE void aniso__vf_store_u16(unsigned short *o, aniso__vf a) { vst1_u16(o, vmovn_u32(vcvtq_u32_f32(a))); }
 typedef int32x4_t aniso__vi;
 ANISO__INLINE aniso__vi aniso__vi_set1(int x) { return vdupq_n_s32(x); }
+ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { vst1q_s32(o, a); }
 ANISO__INLINE aniso__vi aniso__vi_iota(void) {
   static const int32_t iota[4] = {0, 1, 2, 3};
   return vld1q_s32(iota);
@@ -3572,9 +3705,9 @@ ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pair
         V q = aniso__##P##_mul(x, mirror ? aniso__##P##_mul(inv, aniso__##P##_set1(0.5)) : inv);               \
         m = aniso__##P##_sub(x, aniso__##P##_mul(aniso__##P##_floor(q), period));                              \
       }                                                                                                        \
-      m = aniso__##P##_select(aniso__##P##_gt(zero, m), aniso__##P##_add(m, period), m); /* q's rounding */   \
-      m = aniso__##P##_select(aniso__##P##_ge(m, period), aniso__##P##_sub(m, period), m);                     \
-      m1 = aniso__##P##_select(aniso__##P##_ge(m, end), zero, aniso__##P##_add(m, one));                       \
+      m = aniso__##P##_add(m, aniso__##P##_keep(aniso__##P##_gt(zero, m), period)); /* q's rounding */        \
+      m = aniso__##P##_sub(m, aniso__##P##_keep(aniso__##P##_ge(m, period), period));                          \
+      m1 = aniso__##P##_clear(aniso__##P##_ge(m, end), aniso__##P##_add(m, one));                              \
       if (mirror) { /* the second half of the period runs back */                                              \
         m = aniso__##P##_select(aniso__##P##_ge(m, n), aniso__##P##_sub(end, m), m);                           \
         m1 = aniso__##P##_select(aniso__##P##_ge(m1, n), aniso__##P##_sub(end, m1), m1);                       \
@@ -3746,13 +3879,20 @@ ANISO__DEFINE_LANE_KERNELS(double, aniso_ellipse_d, d, vd, md, ANISO__VD, DBL_MA
 /* Each side halves, rounded down, and stops at 1. */
 ANISO__PRIVATE int aniso__half(int n) { return n > 1 ? n / 2 : 1; }
 
-/* Texels over every level of a w x h pyramid; 0 when the size is out of range. */
-ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h) {
+/* The pyramid builder left out (ANISO_NO_PYRAMID at the top): a texture keeps the levels it is given. */
+#if defined(ANISO_NO_PYRAMID)
+#define ANISO__NO_PYRAMID 1
+#else
+#define ANISO__NO_PYRAMID 0
+#endif
+
+/* Texels over the first `levels` levels of a w x h pyramid; 0 when the size is out of range. */
+ANISO__PRIVATE size_t aniso__pyramid_texels(int w, int h, int levels) {
   size_t total = 0;
   if (!aniso__size_ok(w, h)) return 0;
   for (;;) {
     total += (size_t)w * (size_t)h;
-    if (w == 1 && h == 1) break;
+    if ((w == 1 && h == 1) || --levels == 0) break;
     w = aniso__half(w);
     h = aniso__half(h);
   }
@@ -3775,13 +3915,18 @@ ANISO__PRIVATE size_t aniso__table_bytes(aniso_storage storage) {
   return sizeof(float) * (ANISO__TABLE_FLOATS + aniso__decode_floats(storage));
 }
 
-ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h) {
-  size_t texels = aniso__pyramid_texels(w, h), tables, each;
+/* The bytes of a texture of the first `levels` levels of a w x h pyramid and the tables. */
+ANISO__PRIVATE size_t aniso__texture_bytes(aniso_storage storage, int w, int h, int levels) {
+  size_t texels = aniso__pyramid_texels(w, h, levels), tables, each;
   if (!aniso__storage_ok(storage)) return 0;
   tables = aniso__table_bytes(storage);
   each = aniso__texel_bytes(storage);
   if (texels == 0 || texels > (((size_t)-1) - tables) / each) return 0;
   return texels * each + tables;
+}
+
+ANISODEF size_t aniso_texture_storage_bytes(aniso_storage storage, int w, int h) {
+  return aniso__texture_bytes(storage, w, h, ANISO__NO_PYRAMID ? 1 : ANISO__MAX_LEVELS);
 }
 
 ANISODEF size_t aniso_texture_rgba32f_bytes(int w, int h) {
@@ -3804,12 +3949,16 @@ ANISO__PRIVATE unsigned short aniso__unorm16(int k, int n, int srgb) {
    edge (Q = 1) continuously, sampled at the middle of each bin of Q; and the linear
    values halfway between consecutive sRGB bytes, where rounding changes. */
 ANISO__PRIVATE void aniso__build_tables(float *ewa, float *srgb) {
-  double edge = exp(-ANISO__EWA_ALPHA);
   int k;
+#if !defined(ANISO_NO_EWA) /* EWA's table alone: zeros (and no exp) where it is left out */
+  double edge = exp(-ANISO__EWA_ALPHA);
   for (k = 0; k < ANISO__EWA_TABLE; k++) {
     double q = (k + 0.5) / ANISO__EWA_TABLE;
     ewa[k] = (float)((exp(-ANISO__EWA_ALPHA * q) - edge) / (1.0 - edge));
   }
+#else
+  memset(ewa, 0, sizeof(float) * ANISO__EWA_TABLE);
+#endif
   ewa[ANISO__EWA_TABLE] = 0.0f;
   for (k = 0; k < 255; k++) srgb[k] = (float)aniso__srgb_decode((k + 0.5) / 255.0);
   srgb[255] = FLT_MAX;
@@ -3958,10 +4107,12 @@ ANISO__PRIVATE aniso_result aniso__texture_check(const aniso_texture *t, const v
 }
 
 /* One block: the tables (the decode tables of a packed storage last), then the levels one
-   after the other; a view's block is the tables alone (its levels are the caller's). */
-ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, aniso_storage storage, int srgb,
-                                                 int view, const aniso_allocator *allocator) {
-  size_t bytes = view ? aniso__table_bytes(storage) : aniso_texture_storage_bytes(storage, w, h), at = 0, k;
+   after the other (the first `given` alone without the pyramid builder); a view's block is the tables
+   alone (its levels are the caller's). */
+ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h, int given, aniso_storage storage,
+                                                 int srgb, int view, const aniso_allocator *allocator) {
+  int levels = ANISO__NO_PYRAMID ? given : ANISO__MAX_LEVELS;
+  size_t bytes = view ? aniso__table_bytes(storage) : aniso__texture_bytes(storage, w, h, levels), at = 0, k;
   float *mem = (float *)aniso__alloc(allocator, bytes), *decode, *tex;
   int l = 0;
   if (!mem) return ANISO_ERROR_OUT_OF_MEMORY;
@@ -4003,7 +4154,7 @@ ANISO__PRIVATE aniso_result aniso__texture_alloc(aniso_texture *n, int w, int h,
     L->decode = decode;
     L->rgb565 = storage == ANISO_STORAGE_RGB565;
     at += (size_t)w * (size_t)h;
-    if (w == 1 && h == 1) break;
+    if ((w == 1 && h == 1) || l + 1 == levels) break;
     w = aniso__half(w);
     h = aniso__half(h);
   }
@@ -4030,6 +4181,7 @@ ANISO__PRIVATE void aniso__build_pyramid(aniso_texture *n, int count, int srgb) 
       }
     }
   memset(&e, 0, sizeof e); /* unread but for packed levels: gcc's static builds warn all the same */
+  if (ANISO__NO_PYRAMID) return; /* the levels given alone */
   if (count < n->levels && n->level[0].packed) aniso__encoding_of(n->storage, srgb, &e);
   for (l = count; l < n->levels; l++) aniso__downsample(n, &n->level[l - 1], &n->level[l], &e);
 }
@@ -4060,10 +4212,11 @@ ANISO__PRIVATE void aniso__scale_huge_texels(aniso_texture *n, int count) {
 }
 
 /* Copies level L of texture t from the caller's pixels, rows row elements apart: 8-bit
-   sources of RGBA16 through the tables colour and alpha (byte -> 16-bit linear), floats
-   with non-finite values as 0, the packed storages as they are. */
+   sources of RGBA16 colour through the table colour (byte -> 16-bit linear) and alpha as
+   257 b (b / 255 is 257 b / 65535), floats with non-finite values as 0, the packed storages as
+   they are. */
 ANISO__PRIVATE void aniso__copy_level(const aniso_texture *t, const aniso__level *L, const void *pixels, size_t row,
-                                      const unsigned short *colour, const unsigned short *alpha) {
+                                      const unsigned short *colour) {
   size_t x, y, n = (size_t)L->w * 4;
   for (y = 0; y < (size_t)L->h; y++) {
     if (L->packed) {
@@ -4076,7 +4229,7 @@ ANISO__PRIVATE void aniso__copy_level(const aniso_texture *t, const aniso__level
         o[x] = colour[p[x]];
         o[x + 1] = colour[p[x + 1]];
         o[x + 2] = colour[p[x + 2]];
-        o[x + 3] = alpha[p[x + 3]];
+        o[x + 3] = (unsigned short)(257 * p[x + 3]);
       }
     } else {
       const float *p = (const float *)pixels + y * row;
@@ -4097,7 +4250,7 @@ ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mi
                                                 aniso_storage storage, int srgb, const aniso_allocator *allocator) {
   aniso_allocator kept;
   aniso_texture n;
-  unsigned short colour[256], alpha[256];
+  unsigned short colour[256];
   size_t row[ANISO__MAX_LEVELS], per_texel = storage == ANISO_STORAGE_RGB565 ? 1 : 4, element = 0;
   int k, l, view = (how & ANISO__VIEW) != 0;
   aniso_result r;
@@ -4116,17 +4269,14 @@ ANISO__PRIVATE aniso_result aniso__texture_init(aniso_texture *t, const aniso_mi
     if (view && row[l] != (size_t)L->w * per_texel) return ANISO_ERROR_BAD_STRIDE; /* read in place: packed rows */
   }
   if ((how & ANISO__WHOLE_CHAIN) && (levels[count - 1].w != 1 || levels[count - 1].h != 1)) return ANISO_ERROR_BAD_SIZE;
-  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, storage, srgb, view, &kept);
+  r = aniso__texture_alloc(&n, levels[0].w, levels[0].h, count, storage, srgb, view, &kept);
   if (r != ANISO_OK) return r;
   if (view) {
     for (l = 0; l < count; l++) n.level[l].packed = levels[l].pixels;
     n.levels = count;
   } else {
-    for (k = 0; k < 256; k++) { /* byte k means k / 255, which is 257 k / 65535 */
-      alpha[k] = (unsigned short)(257 * k);
-      colour[k] = aniso__unorm16(k, 255, srgb);
-    }
-    for (l = 0; l < count; l++) aniso__copy_level(&n, &n.level[l], levels[l].pixels, row[l], colour, alpha);
+    for (k = 0; k < 256; k++) colour[k] = aniso__unorm16(k, 255, srgb);
+    for (l = 0; l < count; l++) aniso__copy_level(&n, &n.level[l], levels[l].pixels, row[l], colour);
     aniso__scale_huge_texels(&n, count);
   }
   aniso__build_pyramid(&n, count, srgb);
@@ -4347,6 +4497,32 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
   return aniso__texel_centre_inline(u, n, mode, reach);
 }
 
+/* Asks for the cache lines of level L's texels in the box s0..s1 across, t0..t1 down (texel
+   coordinates), row by row, before a filter reads them: where a camera is rolled, the
+   filters' reads move across the level's rows, and the processor's prefetchers, which follow
+   addresses along a row, fall behind. A box of more than 64 texels a side is left alone.
+   The filters ask for a block of ANISO__PREFETCH_BLOCK pixels' texels at a time. */
+#define ANISO__PREFETCH_BLOCK 8 /* pixels: a multiple of every ANISO__VD */
+ANISO__INLINE void aniso__prefetch_box(const aniso__level *L, float s0, float s1, float t0, float t1) {
+  const char *texels;
+  size_t bytes, row_bytes, first, last;
+  int r, r1;
+  s0 = s0 > 0.0f ? s0 : 0.0f;
+  t0 = t0 > 0.0f ? t0 : 0.0f;
+  s1 = s1 < (float)(L->w - 1) ? s1 : (float)(L->w - 1);
+  t1 = t1 < (float)(L->h - 1) ? t1 : (float)(L->h - 1);
+  if (!(s0 <= s1 && t0 <= t1 && s1 - s0 <= 64.0f && t1 - t0 <= 64.0f)) return;
+  bytes = L->texels ? 4 * sizeof(float) : L->texels16 ? 4 * sizeof(unsigned short) : L->rgb565 ? 2 : 4;
+  texels = L->texels ? (const char *)L->texels : L->texels16 ? (const char *)L->texels16 : (const char *)L->packed;
+  row_bytes = bytes * (size_t)L->w;
+  first = bytes * (size_t)s0;
+  last = bytes * (size_t)s1;
+  for (r = (int)t0, r1 = (int)t1; r <= r1; r++) {
+    const char *at = texels + row_bytes * (size_t)r, *end = at + last;
+    for (at += first; at < end; at += 64) ANISO__PREFETCH(at);
+    ANISO__PREFETCH(end);
+  }
+}
 
 /* ---- the sampler and the footprint ----------------------------------------------------------- */
 
@@ -4620,25 +4796,33 @@ typedef struct aniso__uv_columns {
   float dh, dl, dxh, dxl;         /* Dn: the pair at the first column, and its step (dxh t exact) */
   float nh[2], nl[2], sh[2], sl[2]; /* u's and v's numerators, less k Dn: pair, step in two parts */
   int reduced;                    /* bit c: axis c repeats or mirrors (its numerator reduced) */
+  int clamped;                    /* bit c: axis c clamps or has a border */
 } aniso__uv_columns;
-/* The numerator pair (hi, lo) less kk Dn, Dn the pair (dh, dl) > 0, for an even kk near
-   (hi + lo) / Dn, in two passes (the second takes what the first left, up to the
-   quotient's top bits' unit); kk has 12 significant bits, so that its products with
-   Dn's high part, split into two 12-bit halves, and with a 9-bit step are exact. The
-   step pair (sth, stl) loses kk times Dn's step (dxh, dxl) alike. */
+/* The numerator pair (hi, lo) less kk Dn, Dn the pair (dh, dl) > 0, kk an even integer of
+   12 significant bits, so that its products with Dn's high part, split into two 12-bit
+   halves, and with a 9-bit step are exact; the step pair (sth, stl) loses kk times Dn's
+   step (dxh, dxl) alike. aniso__pair_reduce takes an even kk near (hi + lo) / Dn, in two
+   passes (the second takes what the first left, up to the quotient's top bits' unit). */
+ANISO__INLINE void aniso__pair_less(float *hi, float *lo, float kk, float dh, float dl, float *sth, float *stl,
+                                    float dxh, float dxl) {
+  float top = aniso__top_bits(dh, 12);
+  aniso__pair_add(hi, lo, -kk * top);
+  aniso__pair_add(hi, lo, -kk * (dh - top));
+  *lo -= kk * dl;
+  aniso__pair_add(sth, stl, -kk * dxh);
+  *stl -= kk * dxl;
+}
+/* The even integer nearest q, to its top 12 bits (kk of aniso__pair_less); |q| below 2^23. */
+ANISO__INLINE float aniso__even_near(float q) {
+  return aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
+}
 ANISO__INLINE void aniso__pair_reduce(float *hi, float *lo, float dh, float dl, float *sth, float *stl, float dxh,
                                       float dxl) {
-  float top = aniso__top_bits(dh, 12);
   int pass;
   for (pass = 0; pass < 2; pass++) {
     float q = (*hi + *lo) / (dh + dl), kk;
-    if (!(fabsf(q) < 8388608.0f)) break;
-    kk = aniso__top_bits(2.0f * (float)aniso__ifloorf(0.5f * q + 0.5f), 12);
-    aniso__pair_add(hi, lo, -kk * top);
-    aniso__pair_add(hi, lo, -kk * (dh - top));
-    *lo -= kk * dl;
-    aniso__pair_add(sth, stl, -kk * dxh);
-    *stl -= kk * dxl;
+    if (!(fabsf(q) < 8388608.0f) || (kk = aniso__even_near(q)) == 0.0f) break; /* kk 0: nothing to take */
+    aniso__pair_less(hi, lo, kk, dh, dl, sth, stl, dxh, dxl);
   }
 }
 ANISO__PRIVATE void aniso__uv_columns_at(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_columns *b) {
@@ -4652,9 +4836,10 @@ ANISO__PRIVATE void aniso__uv_columns_at(const aniso__row_f *r, int j0, const an
   aniso__pair_add(&b->dh, &b->dl, r->dm.x_hi * t); /* x_hi t is exact */
   b->dxh = r->dm.x_hi;
   b->dxl = r->dm.x_lo;
-  b->reduced = 0;
+  b->reduced = b->clamped = 0;
   for (c = 0; c < 2; c++) {
     aniso_wrap wrap = c ? p->wrap_v : p->wrap_u;
+    b->clamped |= (wrap == ANISO_WRAP_CLAMP || wrap == ANISO_WRAP_BORDER) << c;
     float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, sth = num[c]->x_hi, stl = num[c]->x_lo;
     aniso__pair_add(&hi, &lo, num[c]->x_hi * t);
     if ((wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) && b->dh > 0.0f) {
@@ -4692,15 +4877,86 @@ ANISO__INLINE int aniso__columns_uv(const aniso__uv_columns *b, int t, float *u,
   *v = vv;
   return 1;
 }
+
+/* The quick walk of a group of the 64 columns (32, 16 or 8 of them, from a multiple of that):
+   single floats, Dn + t dd and (n_c + t s_c) / Dn at column t of the group, the numerators
+   reduced at its first column (aniso__pair_less) where the wrap repeats or mirrors, so that
+   |u| starts below 1. It serves where its error, bounded below, stays within the stated one
+   (FLOAT-ONLY at the top) at each column of the group. A pixel takes the largest group that
+   serves (a function of its column alone), else aniso__columns_uv. */
+#define ANISO__UV_GROUP 32 /* the largest group: a power of two, at most 64 */
+typedef struct aniso__uv_group {
+  float d0, dd, n0[2], s[2];
+} aniso__uv_group;
+/* The group of columns t0 to t0 + T of the 64 of b (T = len - 1), and whether it serves. Its
+   error at column t, ulp 2^-24: Dn's sum, step and product roundings, relative to Dn at most
+   ed = ulp (d0 + 2 T |dd| + dmax) / dmin; a numerator's likewise ulp (|n0| + 2 T |s| + umax
+   dmax), umax the larger |u| of the group's ends (u is monotonic between); the reciprocal
+   and the product 2 ulp |u|. The stated error there is at least 2^-22 (2 + 64 |du/dx|),
+   |du/dx| = |det| / (Dn_t Dn_t+1) at least the ends' mean slope times (dmin / dmax)^2. A
+   clamped or bordered axis serves too where the whole group lies a texture's width or more
+   outside the texture (every read there the edge's texels or the border, whatever the error). */
+ANISO__PRIVATE int aniso__uv_group_at(const aniso__uv_columns *b, int t0, int len, aniso__uv_group *g) {
+  const float ulp = 5.9604645e-8f, stated = 2.3841858e-7f; /* 2^-24, 2^-22 */
+  const float last = (float)(len - 1);
+  float ft = (float)t0, dh = b->dh, dl = b->dl + b->dxl * ft, d_last, d_next, dmin, dmax, ed, r0, r_last;
+  int c;
+  aniso__pair_add(&dh, &dl, b->dxh * ft); /* exact products: 9-bit steps, t0 below 64 */
+  g->d0 = dh + dl;
+  g->dd = b->dxh + b->dxl;
+  d_last = g->d0 + g->dd * last; /* the last column's */
+  d_next = g->d0 + g->dd * (last + 1.0f); /* the next one's, for the slope */
+  if (!(g->d0 > 0.0f && d_last > 0.0f && d_next > 0.0f)) return 0; /* also rejects NaN */
+  dmin = g->d0 < d_last ? g->d0 : d_last;
+  dmax = g->d0 > d_next ? g->d0 : d_next;
+  ed = ulp * (g->d0 + 2.0f * last * fabsf(g->dd) + dmax) / dmin;
+  r0 = 1.0f / g->d0;
+  r_last = 1.0f / d_last;
+  for (c = 0; c < 2; c++) {
+    float hi = b->nh[c], lo = b->nl[c] + b->sl[c] * ft, sth = b->sh[c], stl = b->sl[c], u0, u_last, umax, err, slope;
+    aniso__pair_add(&hi, &lo, b->sh[c] * ft);
+    if ((b->reduced >> c) & 1) {
+      float q = (hi + lo) * r0, kk;
+      if (!(fabsf(q) < 2048.0f)) return 0;
+      if ((kk = aniso__even_near(q)) != 0.0f) aniso__pair_less(&hi, &lo, kk, dh, dl, &sth, &stl, b->dxh, b->dxl);
+    }
+    g->n0[c] = hi + lo;
+    g->s[c] = sth + stl;
+    u0 = g->n0[c] * r0;
+    u_last = (g->n0[c] + g->s[c] * last) * r_last;
+    umax = fabsf(u0) > fabsf(u_last) ? fabsf(u0) : fabsf(u_last);
+    if (!(umax < 1e6f)) return 0; /* also rejects NaN */
+    err = 1.001f * (ulp * (fabsf(g->n0[c]) + 2.0f * last * fabsf(g->s[c]) + umax * dmax) / dmin +
+                    umax * (ed + 2.0f * ulp));
+    slope = fabsf(u_last - u0) - 2.0f * err;
+    slope = slope > 0.0f ? slope / last * (dmin / dmax) * (dmin / dmax) * (1.0f - 8.0f * ed) : 0.0f;
+    if (!(err <= stated * (2.0f + 64.0f * slope)) &&
+        !(((b->clamped >> c) & 1) && ((u0 > 2.0f + 2.0f * err && u_last > 2.0f + 2.0f * err) ||
+                                      (u0 < -1.0f - 2.0f * err && u_last < -1.0f - 2.0f * err))))
+      return 0;
+  }
+  return 1;
+}
+/* (u, v) of the group g at its column ft, and Dn there. */
+ANISO__INLINE float aniso__group_uv(const aniso__uv_group *g, float ft, float *u, float *v) {
+  float dm = g->d0 + g->dd * ft, inv = 1.0f / dm;
+  *u = (g->n0[0] + g->s[0] * ft) * inv;
+  *v = (g->n0[1] + g->s[1] * ft) * inv;
+  return dm;
+}
 #endif
 
 /* What a span keeps of its row's coordinates from chunk to chunk: in float-only builds
-   the row's float pairs and the 64 columns last used (aniso__uv_columns). */
+   the row's float pairs, the 64 columns last used (aniso__uv_columns) and the group of them
+   last used (aniso__uv_group, and whether it serves). */
 typedef struct aniso__uv_walk {
   int columns_at; /* the first of those 64 columns in the cache, -1 before the first */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  int group_at, group_len, quick; /* the group's first column in the cache (-1 before the first), its columns */
+  int failed_at[2];               /* the last group of 32 and of 16 columns that did not serve, or -1 */
   aniso__row_f row;
   aniso__uv_columns columns;
+  aniso__uv_group group;
 #endif
 } aniso__uv_walk;
 
@@ -4719,13 +4975,33 @@ typedef struct aniso__coords {
 ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c, int y) {
   w->columns_at = -1;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  w->group_at = w->failed_at[0] = w->failed_at[1] = -1;
+  w->group_len = w->quick = 0;
   memset(&w->columns, 0, sizeof w->columns); /* set before its first use: gcc cannot see that */
+  memset(&w->group, 0, sizeof w->group);
   aniso__row_of_f(c, y - c->y0, 1, &w->row);
 #else
   (void)c;
   (void)y;
 #endif
 }
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* The group of the quick walk that holds column j of the cache (w's columns already j's):
+   the largest of 32, 16 and 8 columns that serves, else the group of 8 that does not. */
+ANISO__PRIVATE void aniso__uv_group_find(aniso__uv_walk *w, int j) {
+  int level, len;
+  for (level = 0, len = ANISO__UV_GROUP; level < 3; level++, len >>= 1) {
+    int at = j & ~(len - 1);
+    if (level < 2 && w->failed_at[level] == at) continue; /* known not to serve */
+    w->quick = aniso__uv_group_at(&w->columns, at & 63, len, &w->group);
+    if (w->quick || level == 2) break;
+    w->failed_at[level] = at;
+  }
+  w->group_at = j & ~(len - 1);
+  w->group_len = len;
+}
+#endif
+
 /* Pixel k's (u, v) and, from the map, its Dn in the scale of the cache's valid range
    (aniso__valid_range; 0 for the caller's coordinates); 0 where it has none. */
 ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__params *p, int k, aniso__real *u,
@@ -4754,27 +5030,60 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
 #endif
 }
 
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* The part of a span's chunk from pixel k in one group of the quick walk: its end (at most n)
+   in *end, pixel k's column in the group in *t; whether the group serves (its terms: walk->group). */
+ANISO__INLINE int aniso__uv_part(const aniso__coords *src, const aniso__params *p, int k, int n, int *t, int *end) {
+  aniso__uv_walk *w = src->walk;
+  int j = src->x - src->cache->x0 + k;
+  if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
+  if (j < w->group_at || j >= w->group_at + w->group_len) aniso__uv_group_find(w, j);
+  *t = j - w->group_at;
+  *end = k + w->group_len - *t < n ? k + w->group_len - *t : n;
+  return w->quick;
+}
+/* The valid range of Dn (lo, hi) that the quick walk tests, 2^-16 inside. */
+ANISO__INLINE void aniso__quick_range(float lo, float hi, float *lo_in, float *hi_in) {
+  *lo_in = lo * (1.0f + 1.0f / 65536.0f);
+  *hi_in = hi * (1.0f - 1.0f / 65536.0f);
+}
+#endif
+
 /* aniso__uv_walk_at for pixels 0 to n - 1 of the chunk: which have coordinates, bit k for
-   pixel k, and in *inside which of those have lo < Dn < hi. Float-only builds walk each run of
-   64 columns with a copy of its aniso__uv_columns, which the compiler keeps in registers (the
-   arrays written could alias the walk's own). */
+   pixel k, and in *inside which of those have lo < Dn < hi. Float-only builds walk each group
+   of the quick walk with a copy of its aniso__uv_group (else of its aniso__uv_columns), which
+   the compiler keeps in registers (the arrays written could alias the walk's own); Dn there
+   is monotonic, so a part inside the range at both ends (with a margin of 2^-16) is inside. */
 ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const aniso__params *p, int n, aniso__real lo,
                                            aniso__real hi, aniso__real *u, aniso__real *v, aniso__pixels *inside) {
   aniso__pixels mapped = 0u, in = 0u;
   aniso__real dn;
   int k = 0;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  float lo_in, hi_in;
+  aniso__quick_range(lo, hi, &lo_in, &hi_in);
   while (src->map && k < n) {
-    aniso__uv_walk *w = src->walk;
-    int j = src->x - src->cache->x0 + k, run = 64 - (j & 63), end = k + (run < n - k ? run : n - k);
-    aniso__uv_columns b;
-    if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
-    b = w->columns;
-    for (j &= 63; k < end; k++, j++)
-      if (aniso__columns_uv(&b, j, &u[k], &v[k], &dn)) {
-        mapped |= (aniso__pixels)1 << k;
-        in |= (aniso__pixels)(dn > lo && dn < hi) << k;
+    const aniso__uv_walk *w = src->walk;
+    int t, end, j;
+    if (aniso__uv_part(src, p, k, n, &t, &end)) {
+      const aniso__uv_group g = w->group;
+      const aniso__pixels part = (((aniso__pixels)2 << (end - k - 1)) - 1u) << k;
+      float ft = (float)t, first = g.d0 + g.dd * ft, last = g.d0 + g.dd * (ft + (float)(end - k - 1));
+      int all_in = first > lo_in && first < hi_in && last > lo_in && last < hi_in;
+      mapped |= part;
+      in |= all_in ? part : 0u;
+      for (; k < end; k++, ft += 1.0f) {
+        float dm = aniso__group_uv(&g, ft, &u[k], &v[k]);
+        if (!all_in) in |= (aniso__pixels)(dm > lo_in && dm < hi_in) << k;
       }
+    } else {
+      aniso__uv_columns b = w->columns;
+      for (j = (w->group_at & 63) + t; k < end; k++, j++)
+        if (aniso__columns_uv(&b, j, &u[k], &v[k], &dn)) {
+          mapped |= (aniso__pixels)1 << k;
+          in |= (aniso__pixels)(dn > lo && dn < hi) << k;
+        }
+    }
   }
 #endif
   for (; k < n; k++)
@@ -5475,13 +5784,26 @@ ANISO__PRIVATE aniso__v4 aniso__lean_level(const aniso_texture *t, const aniso__
   return aniso__lean_bilinear(L, p, aniso__lean_mask(L->w, p->wrap_u), aniso__lean_mask(L->h, p->wrap_v), u, v);
 }
 
+/* NEAREST's texel number at (u, v) on a level of w x h texels whose sides are masks (mask_w
+   and mask_h, not negative), in *at; 0 where u w or v h lies 2^22 texels out or more. */
+ANISO__INLINE size_t aniso__masked_index(aniso__real s, aniso__real q, int mask_w, int mask_h) { /* s = u w, q = v h */
+  return (size_t)(aniso__ifloor(q) & mask_h) * (size_t)(mask_w + 1) + (size_t)(aniso__ifloor(s) & mask_w);
+}
+ANISO__INLINE int aniso__masked_texel(aniso__real u, aniso__real v, aniso__real w, aniso__real h, int mask_w,
+                                      int mask_h, size_t *at) {
+  const aniso__real far = ANISO__R(4194304.0);
+  aniso__real s = u * w, q = v * h;
+  if (!(ANISO__FABS(s) < far && ANISO__FABS(q) < far)) return 0;
+  *at = aniso__masked_index(s, q, mask_w, mask_h);
+  return 1;
+}
+
 /* NEAREST's offset on the lean path, as aniso__nearest_at's: by the masks where both sides have one. */
 ANISO__INLINE size_t aniso__lean_nearest_at(const aniso__level *L, const aniso__params *p, int mask_w, int mask_h,
                                             aniso__real u, aniso__real v) {
-  const aniso__real far = ANISO__R(4194304.0);
-  aniso__real s = u * (aniso__real)L->w, q = v * (aniso__real)L->h;
-  return (mask_w | mask_h) >= 0 && ANISO__FABS(s) < far && ANISO__FABS(q) < far
-             ? ((size_t)(aniso__ifloor(q) & mask_h) * (size_t)L->w + (size_t)(aniso__ifloor(s) & mask_w)) * 4
+  size_t at;
+  return (mask_w | mask_h) >= 0 && aniso__masked_texel(u, v, (aniso__real)L->w, (aniso__real)L->h, mask_w, mask_h, &at)
+             ? at * 4
              : aniso__nearest_at(L, p, u, v);
 }
 
@@ -5755,7 +6077,7 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
    more (the scalar code's). */
 ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, const aniso__chunk_arrays *B, int n,
                                                     aniso__trilinear_texels *T, float *u, float *v, float *lod) {
-  const aniso__vd dzero = aniso__vd_set1(0.0), dunit = aniso__vd_set1(1.0);
+  const aniso__vd dunit = aniso__vd_set1(1.0);
   const aniso__vd reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
   int k, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
   int all = (1 << ANISO__VD) - 1;
@@ -5766,10 +6088,12 @@ ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, cons
     aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
                                    aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
     aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
-    T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
-    odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
-    s = aniso__vd_select(near, s, dzero);
-    r = aniso__vd_select(near, r, dzero);
+    if ((aniso__md_bits(near) & aniso__md_bits(normal)) != all) { /* rare: a lane far out or its radius odd */
+      T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
+      odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
+    }
+    s = aniso__vd_keep(near, s);
+    r = aniso__vd_keep(near, r);
     s = aniso__vd_period(s, p->wrap_u);
     r = aniso__vd_period(r, p->wrap_v);
     aniso__vd_store_float(u + k, s);
@@ -5796,12 +6120,13 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
     aniso__vf uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
     aniso__vf to_border = zero;
     for (m = 0; m < 2; m++) {
-      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_select(aniso__vf_gt(f, zero), one, zero)) : l0;
-      aniso__vf size = aniso__vf_pow2(aniso__vf_sub(zero, l)), share = m ? f : aniso__vf_sub(one, f);
-      aniso__vf w = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(w0, size)), one); /* aniso__half's sides */
-      aniso__vf h = aniso__vf_max(aniso__vf_floor(aniso__vf_mul(h0, size)), one);
+      aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_keep(aniso__vf_gt(f, zero), one)) : l0;
+      aniso__vf share = m ? f : aniso__vf_sub(one, f);
+      aniso__vf w = aniso__vf_max(aniso__vf_trunc(aniso__vf_halved(w0, l)), one); /* aniso__half's sides */
+      aniso__vf h = aniso__vf_max(aniso__vf_trunc(aniso__vf_halved(h0, l)), one);
       aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
       aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
+      aniso__vi ti[2], tj[2];
       aniso__mf bi[2], bj[2];
       /* off the texture, clamp and border read the same texels 2 texels out as further */
       if (outside_u) s = aniso__vf_min(aniso__vf_max(s, aniso__vf_set1(-2.0f)), aniso__vf_add(w, one));
@@ -5812,8 +6137,11 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       b = aniso__vf_sub(r, fr);
       aniso__vf_wrap2(fs, w, w, p->wrap_u, 1, &i[0], &i[1], &bi[0], &bi[1]); /* reduced: inv unread */
       aniso__vf_wrap2(fr, h, h, p->wrap_v, 1, &j[0], &j[1], &bj[0], &bj[1]);
-      j[0] = aniso__vf_mul(j[0], w);
-      j[1] = aniso__vf_mul(j[1], w);
+      /* texel numbers as ints, summed as ints (exact below 2^24; shorter waits than float adds) */
+      ti[0] = aniso__vf_int(i[0]);
+      ti[1] = aniso__vf_int(i[1]);
+      tj[0] = aniso__vf_int(aniso__vf_mul(j[0], w));
+      tj[1] = aniso__vf_int(aniso__vf_mul(j[1], w));
       wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
       wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
       wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
@@ -5821,10 +6149,10 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       ANISO__UNROLL(4) for (q = 0; q < 4; q++) {
         if (bordered) { /* a tap off either axis: the border's weight */
           aniso__mf off = aniso__mf_or(bi[q & 1], bj[q >> 1]);
-          to_border = aniso__vf_add(to_border, aniso__vf_select(off, wt[q], zero));
-          wt[q] = aniso__vf_select(off, zero, wt[q]);
+          to_border = aniso__vf_add(to_border, aniso__vf_keep(off, wt[q]));
+          wt[q] = aniso__vf_clear(off, wt[q]);
         }
-        aniso__vf_store_int(T->at[4 * m + q] + k, aniso__vf_add(j[q >> 1], i[q & 1]));
+        aniso__vi_store(T->at[4 * m + q] + k, aniso__vi_add(tj[q >> 1], ti[q & 1]));
         aniso__vf_store(T->weight[4 * m + q] + k, wt[q]);
       }
       aniso__vf_store_int(T->level[m] + k, l);
@@ -5852,12 +6180,11 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
   for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped */
     aniso__vf l = aniso__vf_madd(aniso__vf_log2(aniso__vf_load(lod + k)), half, bias); /* lod holds radius2 */
     aniso__mf inside, last;
-    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_select(aniso__vf_gt(l, most), most, l));
+    l = aniso__vf_select(aniso__vf_gt(least, l), least, aniso__vf_min(l, most)); /* l is finite */
     inside = aniso__vf_gt(l, zero); /* !(lod > 0): level 0 */
     last = aniso__vf_ge(l, top);
-    aniso__vf_store(frac + k,
-                    aniso__vf_select(inside, aniso__vf_select(last, zero, aniso__vf_sub(l, aniso__vf_floor(l))), zero));
-    aniso__vf_store(lod + k, aniso__vf_select(inside, aniso__vf_select(last, top, aniso__vf_floor(l)), zero));
+    aniso__vf_store(frac + k, aniso__vf_keep(inside, aniso__vf_clear(last, aniso__vf_sub(l, aniso__vf_floor(l)))));
+    aniso__vf_store(lod + k, aniso__vf_keep(inside, aniso__vf_select(last, top, aniso__vf_floor(l))));
   }
   odd &= B->done; /* radius2 is not set where a pixel has no footprint */
   for (k = 0; odd && k < n; k++)
@@ -6206,8 +6533,10 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
           aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
       aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
       aniso__md far = aniso__vd_gt(reach, cap);
-      spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
-      reach = aniso__vd_select(far, cap, reach);
+      if (aniso__md_bits(far)) { /* rare: a division fewer for the others */
+        spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
+        reach = aniso__vd_select(far, cap, reach);
+      }
       h = aniso__vd_floor(reach);
       h = aniso__vd_select(aniso__md_and(aniso__vd_ge(h, reach), aniso__vd_gt(h, zero)), aniso__vd_sub(h, one), h);
       wide = aniso__vd_mul(aniso__vd_add(aniso__vd_mul(two, h), two), spacing);
@@ -6264,6 +6593,34 @@ typedef struct aniso__probe_plans {
   const double *u, *v;
   aniso__pixels done;
 } aniso__probe_plans;
+
+/* The box of the texels that the probes of pixels first .. first + count - 1 of a chunk read
+   on the first one's finer level (aniso__probe_line's reach: half the line and a texel),
+   asked for before any probe. Mirrored coordinates are taken as they are. */
+ANISO__INLINE void aniso__probe_prefetch(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
+                                         int first, int count) {
+  float s0 = FLT_MAX, s1 = -FLT_MAX, t0 = FLT_MAX, t1 = -FLT_MAX;
+  int level = -1, j;
+  for (j = first; j < first + count; j++) {
+    double u = P->u[j], v = P->v[j], w, h;
+    float s, r, hs, ht;
+    if (!((P->done >> j) & 1u) || (level >= 0 && P->level[j] != level)) continue;
+    level = P->level[j];
+    w = (double)t->level[level].w;
+    h = (double)t->level[level].h;
+    if (p->wrap_u == ANISO_WRAP_REPEAT) u -= floor(u);
+    if (p->wrap_v == ANISO_WRAP_REPEAT) v -= floor(v);
+    s = (float)(u * w - 0.5);
+    r = (float)(v * h - 0.5);
+    hs = (float)(0.5 * fabs(P->line->mu[j] * w)) + 1.0f;
+    ht = (float)(0.5 * fabs(P->line->mv[j] * h)) + 1.0f;
+    s0 = s - hs < s0 ? s - hs : s0;
+    s1 = s + hs > s1 ? s + hs : s1;
+    t0 = r - ht < t0 ? r - ht : t0;
+    t1 = r + ht > t1 ? r + ht : t1;
+  }
+  if (level >= 0) aniso__prefetch_box(&t->level[level], s0, s1, t0, t1);
+}
 
 /* Pixels first .. first + count - 1 of a chunk into a group's lanes: which have probes,
    their levels, probe counts and blend weights. */
@@ -6420,8 +6777,7 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
     int live = aniso__mf_bits(active);
     if (fast) {
       aniso__vf d = aniso__vf_sub(i, aniso__vf_load(G->half));
-      c = aniso__vf_select(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))),
-                           zero);
+      c = aniso__vf_keep(active, aniso__vf_fast_weight(aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_load(G->step2))));
       *gauss = aniso__vf_add(*gauss, c);
     }
     for (m = 0; m < levels; m++) {
@@ -7223,6 +7579,27 @@ ANISO__INLINE int aniso__ewa_frames_simd(const aniso_texture *t, const aniso__pa
     found |= 1 << j;
   }
   return found;
+}
+
+/* The box of the texels that the walks of a block of count pixels (those found:
+   aniso__ewa_frames_simd) read on the first one's level, around their centres (half extents
+   rs and rt), asked for before any walk. */
+ANISO__INLINE void aniso__ewa_prefetch(const aniso_texture *t, const aniso__plan *plan, const aniso__ewa_frame *frame,
+                                       int found, int count) {
+  float s0 = FLT_MAX, s1 = -FLT_MAX, t0 = FLT_MAX, t1 = -FLT_MAX;
+  int level = -1, j;
+  for (j = 0; j < count; j++) {
+    const aniso__ewa_shape *e = &plan[j].shape;
+    const aniso__ewa_frame *f = &frame[j];
+    float o = (float)f->io + f->of, n = (float)f->in + f->nf, cs = e->by_column ? o : n, ct = e->by_column ? n : o;
+    if (!((found >> j) & 1) || (level >= 0 && plan[j].level != level)) continue;
+    level = plan[j].level;
+    s0 = cs - (float)e->rs < s0 ? cs - (float)e->rs : s0;
+    s1 = cs + (float)e->rs > s1 ? cs + (float)e->rs : s1;
+    t0 = ct - (float)e->rt < t0 ? ct - (float)e->rt : t0;
+    t1 = ct + (float)e->rt > t1 ? ct + (float)e->rt : t1;
+  }
+  if (level >= 0) aniso__prefetch_box(&t->level[level], s0, s1, t0, t1);
 }
 #endif
 
@@ -8307,6 +8684,43 @@ ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const a
   }
 }
 
+/* Texel number at of a packed level's texels copied into pixel k of out_565 where not NULL, else of out_8. */
+ANISO__INLINE void aniso__copy_texel(const void *packed, size_t at, unsigned char *out_8, unsigned short *out_565,
+                                     int k) {
+  if (out_565) out_565[k] = ((const unsigned short *)packed)[at];
+  else memcpy(out_8 + 4 * k, (const unsigned char *)packed + 4 * at, 4);
+}
+
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* NEAREST's copies by the masks (aniso__lean_encoded's) of n pixels of a span from src's, a
+   part at a time while the part lies in a group of the quick walk, inside Dn's valid range and
+   under 2^21 texels out at its ends (so everywhere: u and Dn are monotonic there): the
+   coordinates, texel numbers and copies in one loop, with aniso__uv_chunk's and
+   aniso__masked_texel's values, no chunk between. Returns the pixels it wrote. */
+ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__params *p, const aniso__coords *src, int n,
+                                       int mask_w, int mask_h, unsigned char *out_8, unsigned short *out_565) {
+  const float w = (float)L->w, h = (float)L->h, near = 2097152.0f;
+  const void *const packed = L->packed; /* (copied: the byte stores could alias L) */
+  float lo_in, hi_in;
+  int k = 0, t, end;
+  aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
+  while (k < n && aniso__uv_part(src, p, k, n, &t, &end)) {
+    const aniso__uv_group g = src->walk->group;
+    float ft = (float)t, u0, v0, u1, v1, d0 = aniso__group_uv(&g, ft, &u0, &v0);
+    float d1 = aniso__group_uv(&g, ft + (float)(end - k - 1), &u1, &v1);
+    if (!(d0 > lo_in && d0 < hi_in && d1 > lo_in && d1 < hi_in && fabsf(u0 * w) < near && fabsf(u1 * w) < near &&
+          fabsf(v0 * h) < near && fabsf(v1 * h) < near))
+      break;
+    for (; k < end; k++, ft += 1.0f) {
+      float u, v;
+      aniso__group_uv(&g, ft, &u, &v);
+      aniso__copy_texel(packed, aniso__masked_index(u * w, v * h, mask_w, mask_h), out_8, out_565, k);
+    }
+  }
+  return k;
+}
+#endif
+
 /* NEAREST and BILINEAR straight to bytes or RGB565 (the scalar and float-only builds' spans
    without a mag filter or a huge border; BILINEAR where aniso__blends_codes), with no chunk
    of floats between: NEAREST encodes each texel as it is read, or copies it where
@@ -8326,7 +8740,8 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
   const aniso__level *L = &t->level[0];
   int mask_w = aniso__lean_mask(L->w, p->wrap_u), mask_h = aniso__lean_mask(L->h, p->wrap_v), k;
-  int copy = aniso__copies_texels(t, threshold, flags, out_565 != NULL);
+  int copy = aniso__copies_texels(t, threshold, flags, out_565 != NULL), masks = (mask_w | mask_h) >= 0;
+  const aniso__real w = (aniso__real)L->w, h = (aniso__real)L->h;
   aniso__lean_at to;
   aniso__pixels done;
   to.u = u;
@@ -8342,14 +8757,24 @@ ANISO__LEAN_ENCODED void aniso__lean_encoded(const aniso_texture *t, const aniso
     aniso__nearest16_encoded(t, p, &to, done, n, out);
     return;
   }
-  for (k = 0; k < n; k++) {
+  k = 0;
+  if (copy && masks) /* copies by the masks: no call in the loop */
+    for (; k < n; k++) {
+      size_t at;
+      if (!((done >> k) & 1u)) continue;
+      if (!aniso__masked_texel(u[k], v[k], w, h, mask_w, mask_h, &at)) break; /* far out: the loop below */
+      aniso__copy_texel(L->packed, at, out_8, out_565, k);
+    }
+  for (; k < n; k++) {
     size_t at;
     float c[4];
     if (!((done >> k) & 1u)) continue;
-    at = aniso__lean_nearest_at(L, p, mask_w, mask_h, u[k], v[k]);
+    if (masks && aniso__masked_texel(u[k], v[k], w, h, mask_w, mask_h, &at)) /* aniso__lean_nearest_at, */
+      at *= 4;                                                                 /* the level's terms in registers */
+    else
+      at = aniso__nearest_at(L, p, u[k], v[k]);
     if (copy && at != ANISO__BORDER) {
-      if (out_565) out_565[k] = ((const unsigned short *)L->packed)[at >> 2];
-      else memcpy(out_8 + 4 * k, (const unsigned char *)L->packed + at, 4);
+      aniso__copy_texel(L->packed, at >> 2, out_8, out_565, k);
       continue;
     }
     aniso__nearest_out(t, p, at, c);
@@ -8416,18 +8841,24 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     plans.u = B.u;
     plans.v = B.v;
     plans.done = done;
+    for (k = 0; k < n; k += ANISO__PREFETCH_BLOCK)
+      aniso__probe_prefetch(t, p, &plans, k, n - k < ANISO__PREFETCH_BLOCK ? n - k : ANISO__PREFETCH_BLOCK);
     left = aniso__probe_chunk(t, p, &plans, n, plan, out);
     for (k = 0; k < n; k++)
       if ((left >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
     return done;
   }
   aniso__plan_ewa_shapes_simd(t, p, level, frac, pad, done, plan);
-  for (k = 0; k < n; k += ANISO__VD) { /* each group's frames, then its walks */
-    aniso__ewa_frame frame[ANISO__VD];
-    int mine = (int)((done >> k) & ((1u << ANISO__VD) - 1)), found, j;
-    found = aniso__ewa_frames_simd(t, p, plan + k, B.u + k, B.v + k, mine, frame);
-    for (j = 0; j < ANISO__VD; j++)
-      if ((mine >> j) & 1)
+  for (k = 0; k < n; k += ANISO__PREFETCH_BLOCK) { /* a block's frames, its texels asked for, then its walks */
+    aniso__ewa_frame frame[ANISO__PREFETCH_BLOCK];
+    int m = n - k < ANISO__PREFETCH_BLOCK ? n - k : ANISO__PREFETCH_BLOCK, found = 0, j;
+    for (j = 0; j < m; j += ANISO__VD)
+      found |= aniso__ewa_frames_simd(t, p, plan + k + j, B.u + k + j, B.v + k + j,
+                                      (int)((done >> (k + j)) & ((1u << ANISO__VD) - 1)), frame + j)
+               << j;
+    aniso__ewa_prefetch(t, plan + k, frame, found, m);
+    for (j = 0; j < m; j++)
+      if ((done >> (k + j)) & 1u)
         aniso__store_linear(t, p,
                             aniso__filter_ewa(t, p, &plan[k + j], (found >> j) & 1 ? &frame[j] : NULL, B.u[k + j],
                                               B.v[k + j]),
@@ -8591,19 +9022,29 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
 #endif
   const float *threshold = out->flags & ANISO_RGB565_SRGB ? t->srgb_threshold : NULL;
   long long in0 = 0, in1 = 0, x;
+  int n;
   aniso__params p;
   aniso__coords src;
   aniso__uv_walk walk;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
+  int mask_w, mask_h, quick; /* NEAREST's copies by the masks: aniso__quick_copies */
+#endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
+#if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
+  mask_w = aniso__lean_mask(t->level[0].w, p.wrap_u);
+  mask_h = aniso__lean_mask(t->level[0].h, p.wrap_v);
+  quick = p.filter == ANISO_FILTER_NEAREST && (mask_w | mask_h) >= 0 &&
+          aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL);
+#endif
   src.map = &c->map;
   src.cache = c;
   src.y = y;
   src.u = src.v = NULL;
   src.walk = &walk;
   aniso__uv_walk_start(&walk, c, y);
-  for (x = in0; x < in1; x += ANISO__CHUNK) {
-    int n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
+  for (x = in0; x < in1; x += n) {
+    n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
     if ((p.filter == ANISO_FILTER_NEAREST ||
@@ -8616,6 +9057,12 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
       codes.rgb565 = out->rgb565 ? out->rgb565 + (x - x0) : NULL;
       codes.flags = out->flags;
       codes.threshold = threshold;
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+      if (quick && (n = aniso__quick_copies(&t->level[0], &p, &src, (int)(in1 - x), mask_w, mask_h, codes.rgba8,
+                                            codes.rgb565)) > 0)
+        continue; /* the rest of the span while it serves */
+      n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
+#endif
       if (p.filter == ANISO_FILTER_TRILINEAR) aniso__trilinear_encoded(t, &p, &src, n, &codes);
       else aniso__lean_encoded(t, &p, &src, n, &codes);
       continue;
@@ -8868,10 +9315,12 @@ ANISODEF aniso_method aniso_choose_method(int w, int h, aniso_precision precisio
   aniso_method cand[ANISO_METHOD_COUNT];
   int k, n = 0;
   int valid = w > 0 && h > 0 && w <= ANISO_MAX_DIMENSION && h <= ANISO_MAX_DIMENSION &&
-              (precision == ANISO_FLOAT || precision == ANISO_DOUBLE);
-  if (!valid) return ANISO_ACCELERATED; /* keeps no memory, and the faster of the two */
+              aniso__precision_ok(precision) && (!ANISO__NO_DOUBLE_CACHE || precision != ANISO_DOUBLE);
+  if (!valid) /* ANISO_ACCELERATED keeps no memory, and is the faster of the two */
+    return ANISO__METHOD_IN(ANISO_ACCELERATED) ? ANISO_ACCELERATED : (aniso_method)ANISO_METHOD_COUNT;
   for (k = 0; k < ANISO_METHOD_COUNT; k++)
-    if (aniso__choose_fits(all[k], precision, w, h, memory_budget)) cand[n++] = all[k];
+    if (ANISO__METHOD_IN(all[k]) && aniso__choose_fits(all[k], precision, w, h, memory_budget)) cand[n++] = all[k];
+  if (n == 0) return (aniso_method)ANISO_METHOD_COUNT; /* methods left out, and none of the others fits */
 #if !defined(ANISO_NO_CLOCK)
   if (how == ANISO_CHOOSE_MEASURE) return aniso__choose_measure(cand, n, precision, w, h);
 #else
