@@ -16,9 +16,10 @@
       (aniso__prepare, aniso__pick_level): the same pixels with a footprint, the level of
       detail within 0.01 (the header states the same levels and weights), and the values
       of aniso_sample_n (the lean path) within TRILINEAR's tolerance of aniso_sample's.
-   5. BILINEAR's integer blends of linear RGBA8 and RGB565 texels into linear outputs: the
-      8-bit bounds of 2, one code and the rounding edges (THE LEAN PATH in the header), the
-      taps in fixed point and not. */
+   5. BILINEAR's integer blends of linear RGBA8 and RGB565 texels into linear outputs and of
+      RGBA16 texels into bytes and linear RGB565: the 8-bit bounds of 2, one code and the
+      rounding edges (THE LEAN PATH in the header), the taps in fixed point and not; the
+      integer encoders of 16-bit values against the float ones, every value. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -260,17 +261,26 @@ static int map_uvs(const aniso_map *m, int x, int y, double uv[2], double next[2
 
 /* What compare_codes saw: codes compared, those that differ from the float output's, those
    more than one code from it, those that differ away from a rounding edge, the largest difference,
-   the pixels that differ where the row is shaded in two spans. */
+   the pixels that differ where the row is shaded in two spans; in the scalar builds the pixels
+   whose codes differ from the library's float encoders of the float output (what the float path
+   writes: none where the integer blends did not run). */
 typedef struct codes_seen {
-  int codes, differ, beyond, far, worst, split;
+  int codes, differ, beyond, far, worst, split, moved;
 } codes_seen;
+
+/* Whether linear x lies within the integer blends' bound of a rounding edge of its code (THE LEAN PATH): the codes'
+   blend's 2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v at most the levels n, or the 16-bit values' 2^-13 (d_u +
+   d_v) + 2^-16 in linear units, d_u and d_v at most 1; sides: how many of d_u and d_v may be their most. */
+static int near_edge(double x, int enc, int levels, int sides) {
+  double e = (enc ? srgb_encode(x) : x) * levels, d = sides * ldexp(1, -13) + ldexp(1, -16);
+  return fabs(e - floor(e) - 0.5) < sides * levels * ldexp(1, -13) + 0.003 ||
+         code_of(x - d, enc, levels) != code_of(x + d, enc, levels);
+}
 
 /* The 8-bit outputs of row y (RGBA8 linear and sRGB, RGB565 linear, sRGB, sRGB swapped, linear
    swapped) against the span's float output row (-7 where not written) encoded exactly: within
-   one code, and different only where the float's value lies within the integer blends' bound
-   (THE LEAN PATH: 2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v at most the levels n) of
-   a rounding edge; sides: how many of d_u and d_v may be n (2; 1 where the texels change
-   along u alone). Each row is also shaded in two spans, cut anywhere: the same codes. */
+   one code, and different only near a rounding edge (near_edge; sides 2, or 1 where the texels
+   change along u alone). Each row is also shaded in two spans, cut anywhere: the same codes. */
 static void compare_codes(const aniso_cache *cache, const aniso_texture *t, const aniso_sampler *s, int y,
                           const float *row, int sides, const char *what, codes_seen *seen) {
   static unsigned char row8[SW * 4], cut8[SW * 4];
@@ -296,6 +306,15 @@ static void compare_codes(const aniso_cache *cache, const aniso_texture *t, cons
       seen->split += i < 2 ? memcmp(row8 + 4 * x, cut8 + 4 * x, 4) != 0 : row565[x] != cut565[x];
     for (x = 0; x < SW; x++) {
       if (row[4 * x] == -7.0f) continue;
+#if ANISO__ENCODE_GROUP == 1
+      {
+        unsigned char b[4];
+        unsigned short v;
+        if (i < 2) aniso__encode_rgba8(row + 4 * x, i ? t->srgb_threshold : NULL, b);
+        else aniso__encode_rgb565(row + 4 * x, flags, &v);
+        seen->moved += i < 2 ? memcmp(b, row8 + 4 * x, 4) != 0 : v != row565[x];
+      }
+#endif
       for (c = 0; c < (i < 2 ? 4 : 3); c++) {
         int levels = i < 2 ? 255 : c == 1 ? 63 : 31, got, want, d, enc = (i == 1 || i == 3 || i == 4) && c < 3;
         unsigned v565 = i >= 4 ? (unsigned)((row565[x] >> 8) | ((row565[x] & 0xFFu) << 8)) : row565[x];
@@ -307,7 +326,7 @@ static void compare_codes(const aniso_cache *cache, const aniso_texture *t, cons
         if (d) {
           double e = (enc ? srgb_encode((double)row[4 * x + c]) : (double)row[4 * x + c]) * levels;
           seen->differ++;
-          if (!(fabs(e - floor(e) - 0.5) < sides * levels * ldexp(1, -13) + 0.003) && seen->far++ < 5)
+          if (!near_edge((double)row[4 * x + c], enc, levels, sides) && seen->far++ < 5)
             fprintf(stderr, "%s: filter %d output %d pixel (%d, %d) channel %d: %d, float %.4f\n", what,
                     (int)s->filter, i, x, y, c, got, e);
         }
@@ -333,7 +352,7 @@ static void test_precision(void) {
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
   int plane, checked = 0, skipped = 0, worst = 0, bad = 0;
-  codes_seen seen = {0, 0, 0, 0, 0, 0};
+  codes_seen seen = {0, 0, 0, 0, 0, 0, 0};
   for (plane = 0; plane < 70; plane++) {
     aniso_map map;
     aniso_texture t;
@@ -400,31 +419,36 @@ static void test_precision(void) {
 
 /* The integer blends where the texels change along u alone, by the whole range of each
    channel (a 4 x 1 texture of black and white, repeated, seen through an affine map that
-   sweeps the weights, negative u too): each code within the one-side bound of the float's. */
+   sweeps the weights, negative u too): each code within the one-side bound of the float's,
+   for RGBA8 and RGB565 texels (linear) and RGBA16 ones (linear and from sRGB bytes). */
 static void test_integer_ramp(void) {
   static const double screen[8] = {0, 0, SW, 0, SW, SH, 0, SH};
   static const double uv[8] = {-3.7, 0.1, -3.7 + (double)SW * 0.00371, 0.1,
                                -3.7 + (double)SW * 0.00371 + (double)SH * 0.0213, 0.9, -3.7 + (double)SH * 0.0213, 0.9};
+  static const char *const name[4] = {"RGBA8 ramp", "RGB565 ramp", "RGBA16 ramp", "RGBA16 ramp from sRGB"};
   static float row[SW * 4];
   unsigned char bytes[16];
   unsigned short rgb565[4];
-  codes_seen seen = {0, 0, 0, 0, 0, 0};
   int kind, i, y, x;
   for (i = 0; i < 4; i++) {
     unsigned char on = (unsigned char)(i & 1 ? 255 : 0);
     bytes[4 * i] = bytes[4 * i + 2] = on, bytes[4 * i + 1] = bytes[4 * i + 3] = (unsigned char)(255 - on);
     rgb565[i] = (unsigned short)(i & 1 ? 0xF81Fu : 0x07E0u);
   }
-  for (kind = 0; kind < 2; kind++) {
+  for (kind = 0; kind < 4; kind++) {
     aniso_map map;
     aniso_texture t;
     aniso_cache cache;
     aniso_sampler s;
     aniso_mip_level level;
-    level.w = 4, level.h = 1, level.stride = 0, level.pixels = kind ? (const void *)rgb565 : (const void *)bytes;
+    codes_seen seen = {0, 0, 0, 0, 0, 0, 0};
+    int storage = kind < 3 ? kind : 2, srgb = kind == 3;
+    level.w = 4, level.h = 1, level.stride = 0;
+    level.pixels = storage == 1 ? (const void *)rgb565 : (const void *)bytes;
     if (aniso_map_from_quad(&map, screen, uv) != ANISO_OK ||
-        aniso_texture_init_mips_as_with(&t, kind ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level, 1, 0, NULL) !=
-            ANISO_OK) {
+        (storage < 2 ? aniso_texture_init_mips_as_with(&t, storage ? ANISO_STORAGE_RGB565 : ANISO_STORAGE_RGBA8, &level,
+                                                       1, srgb, NULL)
+                     : aniso_texture_init_rgba8(&t, bytes, 4, 1, 0, srgb)) != ANISO_OK) {
       CHECK_MSG(0, "ramp %d: set-up failed", kind);
       continue;
     }
@@ -437,52 +461,96 @@ static void test_integer_ramp(void) {
     for (y = 0; y < SH; y++) {
       for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
       aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
-      compare_codes(&cache, &t, &s, y, row, 1, kind ? "RGB565 ramp" : "RGBA8 ramp", &seen);
+      compare_codes(&cache, &t, &s, y, row, 1, name[kind], &seen);
     }
     aniso_cache_free(&cache);
     aniso_texture_free(&t);
+    check_codes(name[kind], &seen);
+    CHECK_MSG(seen.codes == SW * SH * (2 * 4 + 4 * 3), "%s: every pixel written (%d codes)", name[kind], seen.codes);
+#if ANISO__ENCODE_GROUP == 1
+    CHECK_MSG(seen.moved > 0, "%s: no code differs from the float path's (the integer blends ran?)", name[kind]);
+#endif
   }
-  check_codes("the ramps", &seen);
-  CHECK_MSG(seen.codes == 2 * SW * SH * (2 * 4 + 4 * 3), "the ramps: every pixel written (%d codes)", seen.codes);
-  if (strcmp(aniso_simd_name(), "scalar") == 0) /* the float path rounds the float output itself: 0 differ */
-    CHECK_MSG(seen.differ > 0, "the ramps: no code differs from the float output's (the integer blends ran?)");
 }
 
-/* BILINEAR of linear RGBA8 and RGB565 texels (built and viewed) into linear outputs, the spans'
-   integer blends (THE LEAN PATH), on random planes: power-of-two sizes that repeat (the taps
-   in fixed point) and other sizes and wraps, border taps among them; compare_codes' bounds. */
-static void test_integer_blends(void) {
-  static const int packed[4] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565};
+#if ANISO__ENCODE_GROUP == 1
+/* The scalar builds' integer encoders of 16-bit linear values (THE LEAN PATH) against the float encoders of the
+   value times the 16-bit unit: every value, every code the same. */
+static void test_codes16(void) {
+  static const unsigned char one[4] = {0, 0, 0, 255};
+  aniso_texture t;
+  unsigned x, bad = 0;
+  if (aniso_texture_init_rgba8(&t, one, 1, 1, 0, 1) != ANISO_OK) {
+    CHECK_MSG(0, "codes16: set-up failed");
+    return;
+  }
+  for (x = 0; x < 65536; x++) {
+    float f = (float)x * t.unit;
+    bad += aniso__srgb_byte16(x) != aniso__srgb_byte_of(f, t.srgb_threshold);
+    bad += aniso__linear_code16(x, 255u) != aniso__linear_byte(f);
+    bad += aniso__linear_code16(x, 31u) != aniso__code565(f, 0, 31);
+    bad += aniso__linear_code16(x, 63u) != aniso__code565(f, 0, 63);
+  }
+  aniso_texture_free(&t);
+  printf("codes of 16-bit values: %u of 4 x 65536 differ from the float encoders'\n", bad);
+  CHECK_MSG(bad == 0, "%u codes of 16-bit values differ from the float encoders'", bad);
+}
+#endif
+
+/* Filter f over random planes (the texture repeated every scale to scale + 4 scale world units) of textures of
+   the kinds given, linear and sRGB, into every output: power-of-two sizes that repeat (the taps in fixed point) and
+   other sizes and wraps, border taps among them; compare_codes' bounds with sides sides. */
+static void integer_planes(aniso_filter f, const int *kinds, int n, int planes, double scale, int sides,
+                           codes_seen *seen) {
   static float row[SW * 4];
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
-  codes_seen seen = {0, 0, 0, 0, 0, 0};
   int plane;
-  for (plane = 0; plane < 32; plane++) {
+  for (plane = 0; plane < planes; plane++) {
     aniso_map map;
     aniso_texture t;
     aniso_cache cache;
     aniso_sampler s;
-    int kind = packed[plane % 4], repeats = plane % 3 != 2, y, x;
+    int kind = kinds[plane % n], repeats = plane % 3 != 2, y, x;
     int w = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256),
         h = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256);
-    if (!random_plane(&map, 0.1 + 3 * rnd()) || !make_texture(&t, kind, w, h, 0, bytes, rgb565) ||
+    if (!random_plane(&map, scale * (1 + 4 * rnd())) ||
+        !make_texture(&t, kind, w, h, (plane / n) & 1, bytes, rgb565) ||
         aniso_cache_init(&cache, (aniso_method)(plane % ANISO_METHOD_COUNT), ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
-      CHECK_MSG(0, "plane %d: set-up failed", plane);
+      CHECK_MSG(0, "filter %d plane %d: set-up failed", (int)f, plane);
       continue;
     }
-    sampler_of(&s, ANISO_FILTER_BILINEAR, repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4),
+    sampler_of(&s, f, repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4),
                repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4));
     for (y = 0; y < SH; y++) {
       for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
       aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
-      compare_codes(&cache, &t, &s, y, row, 2, kind_name[kind], &seen);
+      compare_codes(&cache, &t, &s, y, row, sides, kind_name[kind], seen);
     }
     aniso_cache_free(&cache);
     aniso_texture_free(&t);
   }
+}
+
+/* The spans' integer blends (THE LEAN PATH) on random planes (integer_planes): BILINEAR of RGBA8 and RGB565 texels
+   (built and viewed) and of RGBA16 texels; TRILINEAR of RGBA16 texels, its bound with three sides (d_u, d_v and the
+   levels' difference), and in the scalar builds some codes off the float path's (the integer blends ran); then the
+   ramps and the 16-bit encoders. */
+static void test_integer_blends(void) {
+  static const int packed[5] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565, KIND_RGBA16};
+  static const int wide[1] = {KIND_RGBA16};
+  codes_seen seen = {0, 0, 0, 0, 0, 0, 0}, tri = {0, 0, 0, 0, 0, 0, 0};
+  integer_planes(ANISO_FILTER_BILINEAR, packed, 5, 36, 0.1, 2, &seen);
   check_codes("integer blends", &seen);
+  integer_planes(ANISO_FILTER_TRILINEAR, wide, 1, 8, 0.02, 3, &tri);
+  check_codes("integer trilinear", &tri);
+#if ANISO__ENCODE_GROUP == 1
+  CHECK_MSG(tri.moved > 0, "integer trilinear: no code differs from the float path's (the integer blends ran?)");
+#endif
   test_integer_ramp();
+#if ANISO__ENCODE_GROUP == 1
+  test_codes16();
+#endif
 }
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
