@@ -1790,6 +1790,8 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__mag_chunk ANISO__ISA_NAME(aniso__mag_chunk)
 #define aniso__magnified ANISO__ISA_NAME(aniso__magnified)
 #define aniso__major_direction ANISO__ISA_NAME(aniso__major_direction)
+#define aniso__masked_index ANISO__ISA_NAME(aniso__masked_index)
+#define aniso__masked_texel ANISO__ISA_NAME(aniso__masked_texel)
 #define aniso__md ANISO__ISA_NAME(aniso__md)
 #define aniso__md_and ANISO__ISA_NAME(aniso__md_and)
 #define aniso__md_bits ANISO__ISA_NAME(aniso__md_bits)
