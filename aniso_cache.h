@@ -990,7 +990,8 @@ typedef enum aniso_choose {
    while the program's other threads are idle (at start-up, say), or their work both
    shortens the bound and blurs the timing. Under ANISO_NO_CLOCK, MEASURE is ESTIMATE.
    An invalid size or precision gives ANISO_ACCELERATED. Methods left out at compile time
-   (ANISO_NO_* at the top) are never chosen, and a precision left out is an invalid one; where
+   (ANISO_NO_* at the top) are never chosen, and a precision left out is an invalid one (its
+   ANISO_ACCELERATED still cannot be built in it: aniso_cache_init gives ANISO_ERROR_UNSUPPORTED); where
    ANISO_ACCELERATED is left out too, or no kept method fits the budget, the result is
    ANISO_METHOD_COUNT, which aniso_cache_init refuses (ANISO_ERROR_BAD_ENUM). Thread-safe; no
    global state. */
@@ -4520,9 +4521,10 @@ ANISO__INLINE void aniso__prefetch_box(const aniso__level *L, float s0, float s1
   first = bytes * (size_t)s0;
   last = bytes * (size_t)s1;
   for (r = (int)t0, r1 = (int)t1; r <= r1; r++) {
-    const char *at = texels + row_bytes * (size_t)r, *end = at + last;
-    for (at += first; at < end; at += 64) ANISO__PREFETCH(at);
-    ANISO__PREFETCH(end);
+    const char *row = texels + row_bytes * (size_t)r;
+    size_t at;
+    for (at = first; at < last; at += 64) ANISO__PREFETCH(row + at); /* no pointer past the row */
+    ANISO__PREFETCH(row + last);
   }
 }
 
@@ -6604,18 +6606,23 @@ ANISO__INLINE void aniso__probe_prefetch(const aniso_texture *t, const aniso__pa
   float s0 = FLT_MAX, s1 = -FLT_MAX, t0 = FLT_MAX, t1 = -FLT_MAX;
   int level = -1, j;
   for (j = first; j < first + count; j++) {
-    double u = P->u[j], v = P->v[j], w, h;
+    double u = P->u[j], v = P->v[j], w, h, cs, ct, rs, rt;
     float s, r, hs, ht;
-    if (!((P->done >> j) & 1u) || (level >= 0 && P->level[j] != level)) continue;
-    level = P->level[j];
-    w = (double)t->level[level].w;
-    h = (double)t->level[level].h;
+    if (!((P->done >> j) & 1u) || (level >= 0 && P->level[j] != level) || P->level[j] < 0) continue;
+    w = (double)t->level[P->level[j]].w;
+    h = (double)t->level[P->level[j]].h;
     if (p->wrap_u == ANISO_WRAP_REPEAT) u -= floor(u);
     if (p->wrap_v == ANISO_WRAP_REPEAT) v -= floor(v);
-    s = (float)(u * w - 0.5);
-    r = (float)(v * h - 0.5);
-    hs = (float)(0.5 * fabs(P->line->mu[j] * w)) + 1.0f;
-    ht = (float)(0.5 * fabs(P->line->mv[j] * h)) + 1.0f;
+    cs = u * w - 0.5;
+    ct = v * h - 0.5;
+    rs = 0.5 * fabs(P->line->mu[j] * w) + 1.0;
+    rt = 0.5 * fabs(P->line->mv[j] * h) + 1.0;
+    if (!(fabs(cs) < 16777216.0 && fabs(ct) < 16777216.0 && rs <= 64.0 && rt <= 64.0)) continue; /* small floats */
+    level = P->level[j];
+    s = (float)cs;
+    r = (float)ct;
+    hs = (float)rs;
+    ht = (float)rt;
     s0 = s - hs < s0 ? s - hs : s0;
     s1 = s + hs > s1 ? s + hs : s1;
     t0 = r - ht < t0 ? r - ht : t0;
@@ -7590,11 +7597,15 @@ ANISO__INLINE void aniso__ewa_prefetch(const aniso_texture *t, const aniso__plan
                                        int found, int count) {
   float s0 = FLT_MAX, s1 = -FLT_MAX, t0 = FLT_MAX, t1 = -FLT_MAX;
   int level = -1, j;
-  for (j = 0; j < count; j++) {
+  for (j = 0; j < count; j++) { /* a pixel not found has no frame, and no shape unless it has a footprint */
     const aniso__ewa_shape *e = &plan[j].shape;
     const aniso__ewa_frame *f = &frame[j];
-    float o = (float)f->io + f->of, n = (float)f->in + f->nf, cs = e->by_column ? o : n, ct = e->by_column ? n : o;
-    if (!((found >> j) & 1) || (level >= 0 && plan[j].level != level)) continue;
+    float o, n, cs, ct;
+    if (!((found >> j) & 1) || (level >= 0 && plan[j].level != level) || !(e->rs <= 64 && e->rt <= 64)) continue;
+    o = (float)f->io + f->of;
+    n = (float)f->in + f->nf;
+    cs = e->by_column ? o : n;
+    ct = e->by_column ? n : o;
     level = plan[j].level;
     s0 = cs - (float)e->rs < s0 ? cs - (float)e->rs : s0;
     s1 = cs + (float)e->rs > s1 ? cs + (float)e->rs : s1;
