@@ -111,9 +111,9 @@ help:
 	@echo "                          avx2/avx512/fma/noavx512/noavx2 where the CPU has them; dispatch, dispatchxx and"
 	@echo "                          clangdispatch: the default build's run-time dispatch, each path forced), plane's and"
 	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
-	@echo "                          It builds on every core unless -j is given: 5.5 min on 2 cores (sh .ci/run on a"
-	@echo "                          clean clone, measured; 9.3 min when it built one at a time)"
-	@echo "make test-binaries        make test's builds alone, without running them: 3.6 min on 2 cores"
+	@echo "                          It builds on every core unless -j is given, then runs the tests on every core:"
+	@echo "                          5.6 min on 2 cores (sh .ci/run on a clean clone, measured: 1.4 min of it the tests)"
+	@echo "make test-binaries        make test's builds alone, without running them: 4.2 min on 2 cores"
 	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core; build/cxx/TEST"
 	@echo "                          builds with \$$CXX): seconds"
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo, rgb565) into build/examples: 12 s"
@@ -138,7 +138,8 @@ help:
 	@echo "make fuzz-pending         replays tests/fuzz/pending (reported, unfixed bugs) with checks on: 5 s"
 	@echo "make determinism-builds   test_determinism in four builds (-O0, -O3 native gcc and clang, gnu99),"
 	@echo "                          each compared with the first: 9 s"
-	@echo "make valgrind             the gcc configuration's tests under memcheck (quick workloads): 8 min"
+	@echo "make valgrind             the gcc configuration's tests under memcheck (quick workloads), on every core"
+	@echo "                          (8 min when they ran one at a time)"
 	@echo "make embedded             the Cortex-M suite (tests/embedded) under qemu-system-arm on a Cortex-M4F and a"
 	@echo "                          Cortex-M7 board: the checks, instructions per pixel per filter, software double"
 	@echo "                          calls per call, code size and stack of a span call (needs arm-none-eabi-gcc,"
@@ -154,10 +155,25 @@ LEFT_OUT_CHEAP = -DANISO_NO_TRILINEAR -DANISO_NO_ANISOTROPIC -DANISO_NO_EWA_FAST
 # test_left_out's third unit: those two filters, ANISO_ACCELERATED in float alone, no pyramid builder.
 LEFT_OUT_LEAN = $(LEFT_OUT_CHEAP) -DANISO_NO_CLASSIC -DANISO_NO_CACHE_ELLIPSE -DANISO_NO_CACHE_NUMERATORS \
                 -DANISO_NO_CACHE_NUMERATORS_DENOMINATORS -DANISO_NO_CACHE_SEPARABLE -DANISO_NO_DOUBLE_CACHE -DANISO_NO_PYRAMID
+# The tests that use the header's declarations alone link one object of the implementation per configuration
+# (tests/aniso_impl.c), as a program would: the header's implementation compiles once per configuration, not once
+# per test (most of make test's time). The static configuration, whose functions no other file sees, compiles it
+# into each test instead.
+LINKED_TESTS = test_determinism test_extremes test_filters test_fuzz_replay test_mag test_mesh test_quality \
+               test_sampler test_scene
 define config_rules
 $(BUILD)/$(1)/%: tests/%.c $(HEADERS)
 	@mkdir -p $(BUILD)/$(1)
 	$(CMD_$(1)) -I. -o $$@ $$< $(LIBS)
+$(BUILD)/$(1)/aniso_impl.o: tests/aniso_impl.c aniso_cache.h
+	@mkdir -p $(BUILD)/$(1)
+	$(CMD_$(1)) -I. -c -o $$@ $$<
+$(addprefix $(BUILD)/$(1)/,$(LINKED_TESTS)): $(BUILD)/$(1)/%: tests/%.c $(HEADERS) \
+  $(if $(filter static,$(1)),,$(BUILD)/$(1)/aniso_impl.o)
+	@mkdir -p $(BUILD)/$(1)
+	$(if $(filter static,$(1)),$(CMD_$(1)) -DANISO_CACHE_IMPLEMENTATION -I. -o $$@ $$< $(LIBS),
+	$(CMD_$(1)) -I. -c -o $$@.o $$<
+	$(subst -x c++,,$(CMD_$(1))) -o $$@ $$@.o $(BUILD)/$(1)/aniso_impl.o $(LIBS))
 $(BUILD)/$(1)/link_two_units: tests/link_two_units_a.c tests/link_two_units_b.c aniso_cache.h
 	@mkdir -p $(BUILD)/$(1)
 	$(CMD_$(1)) -I. -c -o $(BUILD)/$(1)/link_a.o tests/link_two_units_a.c
@@ -254,7 +270,8 @@ TEST_BINS = $(foreach c,$(filter-out $(LIMITED_CONFIGS),$(CONFIGS)),$(addprefix 
 # Asked alone (make, make test), make test builds its binaries on every core (a serial
 # make test is mostly compiling the header) unless the caller chose with -j; with other
 # goals they are plain prerequisites, so that one make builds each file once. Then the
-# tests run one after another, undisturbed.
+# tests run, as many at once as there are cores (tests/run.sh: each in its own output folder),
+# the scripts that compile first, as they take longest.
 # The Cortex-M suite joins make test where its tools exist (the embedded section below).
 EMB_CC   ?= arm-none-eabi-gcc
 EMB_QEMU ?= qemu-system-arm
@@ -278,8 +295,8 @@ test: $(if $(TEST_ALONE),,test-binaries)
 	$(if $(and $(IS_X86_64),$(DISPATCH_SKIPPED)),@echo "make test: the dispatched builds skipped forcing \
 	  $(DISPATCH_SKIPPED): this processor does not have it")
 	@PLANE=$(BUILD)/examples/plane ANIMATE=$(BUILD)/examples/animate ANISO_TEST_OUT=$(BUILD)/test-images MAKE="$(TEST_MAKE)" \
-	  sh tests/run.sh $(TEST_BINS) $(EMB_TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh \
-	  tests/bench_warnings.sh tests/debug_builds.sh
+	  ANISO_TEST_JOBS=$(NPROC) sh tests/run.sh tests/debug_builds.sh tests/bench_warnings.sh $(TEST_BINS) \
+	  $(EMB_TEST_BINS) tests/plane_args.sh tests/readme_code.sh tests/make_help.sh
 
 clean:
 	rm -rf $(BUILD)
@@ -463,7 +480,8 @@ fuzz-merge: $(FUZZ_BINS)
 # with their checks on; fails until every fix has landed (see its README).
 fuzz-pending: tests/test_fuzz_replay.c tests/fuzz/fuzz_targets.h $(HEADERS)
 	@mkdir -p $(BUILD)/fuzz
-	$(CLANG) $(CSTD) -O1 -g $(WARN) $(SAN) -DFUZZ_PENDING=1 -I. -o $(BUILD)/fuzz/replay_pending tests/test_fuzz_replay.c $(LIBS)
+	$(CLANG) $(CSTD) -O1 -g $(WARN) $(SAN) -DFUZZ_PENDING=1 -I. -o $(BUILD)/fuzz/replay_pending tests/test_fuzz_replay.c \
+	  tests/aniso_impl.c $(LIBS)
 	ANISO_FUZZ_CORPUS=tests/fuzz/pending $(BUILD)/fuzz/replay_pending
 
 # make determinism-builds: tests/test_determinism.c built unoptimized, vectorized for
@@ -475,7 +493,7 @@ DETERMINISM_BUILDS = "gcc $(CSTD) -O0" "gcc $(CSTD) -O3 -march=native" "$(CLANG)
 determinism-builds:
 	@rm -rf $(BUILD)/determinism && mkdir -p $(BUILD)/determinism
 	@n=0; for cc in $(DETERMINISM_BUILDS); do n=$$((n + 1)); echo "== $$cc"; \
-	  $$cc -I. -o $(BUILD)/determinism/build$$n tests/test_determinism.c $(LIBS) -lpthread || exit 1; \
+	  $$cc -I. -o $(BUILD)/determinism/build$$n tests/test_determinism.c tests/aniso_impl.c $(LIBS) -lpthread || exit 1; \
 	  ANISO_TEST_OUT=$(BUILD)/determinism $(BUILD)/determinism/build$$n || exit 1; done
 
 # make neon: the suite built for AArch64 (NEON) and run under qemu, for correctness only
@@ -491,13 +509,16 @@ neon:
 	@command -v $(NEON_CC) >/dev/null && command -v $(NEON_RUN) >/dev/null || { \
 	  echo "make neon: needs $(NEON_CC) and $(NEON_RUN) (apt-get install gcc-aarch64-linux-gnu qemu-user)"; exit 1; }
 	@mkdir -p $(BUILD)/neon
+	@$(NEON_CMD) -I. -c -o $(BUILD)/neon/aniso_impl.o tests/aniso_impl.c
 	@for t in $(filter-out test_simd,$(TESTS)); do \
-	  $(NEON_CMD) $$(test $$t = test_storage && echo $(NEON_ICE)) -I. -o $(BUILD)/neon/$$t tests/$$t.c $(LIBS) || exit 1; done
+	  $(NEON_CMD) $$(test $$t = test_storage && echo $(NEON_ICE)) -I. -o $(BUILD)/neon/$$t tests/$$t.c \
+	    $$(case " $(LINKED_TESTS) " in *" $$t "*) echo $(BUILD)/neon/aniso_impl.o;; esac) $(LIBS) || exit 1; done
 	@$(NEON_CMD) -I. -c -o $(BUILD)/neon/simd_scalar.o tests/simd_scalar.c
 	@$(NEON_CMD) -I. -o $(BUILD)/neon/test_simd tests/test_simd.c $(BUILD)/neon/simd_scalar.o $(LIBS)
 	@for t in $(TESTS); do printf '#!/bin/sh\nexec $(NEON_RUN) %s "$$@"\n' $(BUILD)/neon/$$t >$(BUILD)/neon/run-$$t; \
 	  chmod +x $(BUILD)/neon/run-$$t; done
-	@ANISO_TEST_QUICK=1 ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $(addprefix $(BUILD)/neon/run-,$(TESTS))
+	@ANISO_TEST_QUICK=1 ANISO_TEST_OUT=$(BUILD)/test-images ANISO_TEST_JOBS=$(NPROC) \
+	  sh tests/run.sh $(addprefix $(BUILD)/neon/run-,$(TESTS))
 
 # make valgrind: the gcc configuration of the suite under memcheck, zero errors and
 # zero leaks, and the scalar build's test_filters (its spans take the scalar code,
@@ -514,7 +535,7 @@ $(BUILD)/valgrind/scalar-%: $(BUILD)/scalar/%
 
 valgrind: $(addprefix $(BUILD)/valgrind/,$(TESTS) link_two_units) $(BUILD)/valgrind/scalar-test_filters
 	@command -v valgrind >/dev/null || { echo "make valgrind: valgrind is not installed (apt-get install valgrind)"; exit 1; }
-	@ANISO_TEST_QUICK=1 ANISO_TEST_OUT=$(BUILD)/test-images sh tests/run.sh $^
+	@ANISO_TEST_QUICK=1 ANISO_TEST_OUT=$(BUILD)/test-images ANISO_TEST_JOBS=$(NPROC) sh tests/run.sh $^
 
 # ---- end of hardening ----
 

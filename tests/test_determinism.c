@@ -18,7 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
-#define ANISO_CACHE_IMPLEMENTATION
+/* the implementation: tests/aniso_impl.c, linked (one object per configuration) */
 #include "aniso_cache.h"
 #include "test.h"
 
@@ -299,25 +299,31 @@ static void record(const aniso_map *map, double *out) {
 }
 
 /* The first configuration to run writes its values (keyed by the header and this
-   file, so an edit starts afresh); the others compare with them: within the
-   documented accuracy (1e-4 of the ellipse's scale in float, 1e-9 in double, twice
-   over for two builds), and report how many values were bit-identical. */
+   file, so an edit starts afresh) into ANISO_TEST_SHARED (tests/run.sh; else
+   ANISO_TEST_OUT); the others compare with them: within the documented accuracy (1e-4
+   of the ellipse's scale in float, 1e-9 in double, twice over for two builds), and
+   report how many values were bit-identical. The record is written in this build's own
+   folder and renamed into place, so that a build running at the same time reads all of
+   it or none. */
 static void test_across_builds(const aniso_map *map) {
   static double mine[RECORD], theirs[RECORD];
-  const char *dir = getenv("ANISO_TEST_OUT");
-  char path[1024];
+  const char *own = getenv("ANISO_TEST_OUT"), *shared = getenv("ANISO_TEST_SHARED");
+  char path[1024], draft[1024];
   FILE *f;
   int k, identical = 0, ok = 1;
+  if (!own) own = "build";
+  if (!shared) shared = own;
   record(map, mine);
-  snprintf(path, sizeof(path), "%s/determinism-%016llx-%016llx.bin", dir ? dir : "build",
-           file_hash("aniso_cache.h"), file_hash("tests/test_determinism.c"));
+  snprintf(path, sizeof(path), "%s/determinism-%016llx-%016llx.bin", shared, file_hash("aniso_cache.h"),
+           file_hash("tests/test_determinism.c"));
   f = fopen(path, "rb");
   if (!f || fread(theirs, sizeof(double), RECORD, f) != RECORD) {
     if (f) fclose(f);
-    f = fopen(path, "wb");
+    snprintf(draft, sizeof(draft), "%s/determinism-draft.bin", own);
+    f = fopen(draft, "wb");
     if (f) {
-      fwrite(mine, sizeof(double), RECORD, f);
-      fclose(f);
+      int written = fwrite(mine, sizeof(double), RECORD, f) == RECORD;
+      if (fclose(f) == 0 && written) (void)rename(draft, path);
     }
     printf("determinism: values recorded in %s for the other builds\n", path);
     return;

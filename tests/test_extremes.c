@@ -8,10 +8,11 @@
    vector lanes of SIMD builds may raise them). */
 #include <fenv.h>
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#define ANISO_CACHE_IMPLEMENTATION
+/* the implementation: tests/aniso_impl.c, linked (one object per configuration) */
 #include "aniso_cache.h"
 #include "test.h"
 

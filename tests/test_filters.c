@@ -1,9 +1,10 @@
 /* The texture, its pyramid, the wrap modes, the five filters and the span functions,
    each checked against values computed another way. */
-#define ANISO_CACHE_IMPLEMENTATION
+/* the implementation: tests/aniso_impl.c, linked (one object per configuration) */
 #include "aniso_cache.h"
 #include "test.h"
 #include "mip_chain.h"
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 

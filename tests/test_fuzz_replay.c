@@ -13,7 +13,7 @@
 static int fuzz_failures;
 #define FUZZ_FAIL(text) (fprintf(stderr, "%s:%d: fuzz check failed: %s\n", __FILE__, __LINE__, text), fuzz_failures++)
 
-#define ANISO_CACHE_IMPLEMENTATION
+/* the implementation: tests/aniso_impl.c, linked (one object per configuration) */
 #include "aniso_cache.h"
 #include "test.h"
 #include "fuzz/fuzz_targets.h"

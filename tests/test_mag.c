@@ -4,7 +4,7 @@
    ANISO_MAG_LINEAR ANISO_FILTER_BILINEAR's; elsewhere, and with ANISO_MAG_DEFAULT or an
    unknown value, each filter's own. Through aniso_sample, aniso_sample_n and the spans (their
    sRGB bytes within one code: the scalar builds' integer blends serve spans without a mag filter). */
-#define ANISO_CACHE_IMPLEMENTATION
+/* the implementation: tests/aniso_impl.c, linked (one object per configuration) */
 #include "aniso_cache.h"
 #include "test.h"
 #include <math.h>

@@ -4,7 +4,7 @@
 #include <string.h>
 #include <math.h>
 
-#define ANISO_CACHE_IMPLEMENTATION
+/* the implementation: tests/aniso_impl.c, linked (one object per configuration) */
 #include "aniso_cache.h"
 #include "test.h"
 #include "../examples/raster.h"

@@ -3,9 +3,10 @@
    bilinearly from level 0 and integrated over each pixel with the pixel filter (the
    Gaussian EWA assumes, or a one-pixel box). Writes every image as PPM. */
 #define _POSIX_C_SOURCE 200809L
-#define ANISO_CACHE_IMPLEMENTATION
+/* the implementation: tests/aniso_impl.c, linked (one object per configuration) */
 #include "aniso_cache.h"
 #include "test.h"
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>

@@ -1,9 +1,10 @@
 /* The sampler's controls (lod_bias, min_lod, max_lod, ANISO_WRAP_BORDER) and the
    continuity of the filters that blend levels, each checked against a value computed
    another way. */
-#define ANISO_CACHE_IMPLEMENTATION
+/* the implementation: tests/aniso_impl.c, linked (one object per configuration) */
 #include "aniso_cache.h"
 #include "test.h"
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 

@@ -4,7 +4,7 @@
    near-plane clipping must give polygons that share an edge the same crossing point. */
 #include <math.h>
 #include <string.h>
-#define ANISO_CACHE_IMPLEMENTATION
+/* the implementation: tests/aniso_impl.c, linked (one object per configuration) */
 #include "aniso_cache.h"
 #include "tests/test.h"
 #include "examples/scene.h"
