@@ -277,9 +277,10 @@ EMB_CC   ?= arm-none-eabi-gcc
 EMB_QEMU ?= qemu-system-arm
 HAVE_EMB := $(shell command -v $(EMB_CC) >/dev/null 2>&1 && command -v $(EMB_QEMU) >/dev/null 2>&1 && echo yes)
 EMB_DIR   = $(BUILD)/embedded
-EMB_TESTS = $(foreach b,m4 m7,$(EMB_DIR)/run-test_embedded_$(b) $(EMB_DIR)/run-test_doubles_$(b))
-# make embedded adds the Cortex-M7 on the float-only path (m7f), which make test leaves out for time.
-EMB_TESTS_ALL = $(EMB_TESTS) $(EMB_DIR)/run-test_embedded_m7f $(EMB_DIR)/run-test_doubles_m7f
+# make test runs the Cortex-M4F and the Cortex-M7 on the double path (m7d); make embedded adds the Cortex-M7 as
+# it builds by default (m7: float-only, as the Cortex-M4F's but for the FPU's instructions).
+EMB_TESTS = $(foreach b,m4 m7d,$(EMB_DIR)/run-test_embedded_$(b) $(EMB_DIR)/run-test_doubles_$(b))
+EMB_TESTS_ALL = $(EMB_TESTS) $(EMB_DIR)/run-test_embedded_m7 $(EMB_DIR)/run-test_doubles_m7
 EMB_TEST_BINS = $(if $(HAVE_EMB),$(EMB_TESTS))
 
 # The scripts' make, named without $(MAKE): a line that names $(MAKE) runs even under make -n,
@@ -557,10 +558,10 @@ EMB_WARN    = -std=c99 -Wall -Wextra -Wpedantic -Wshadow -Werror
 EMB_FLAGS   = $(EMB_WARN) -O2
 EMB_CPU_m4  = -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 EMB_CPU_m7  = -mcpu=cortex-m7 -mthumb -mfloat-abi=hard -mfpu=fpv5-d16
-EMB_CPU_m7f = $(EMB_CPU_m7) -DANISO_FLOAT_ONLY # the Cortex-M7 on the float-only per-pixel path (issue 25, item 5)
+EMB_CPU_m7d = $(EMB_CPU_m7) -DANISO_NO_FLOAT_ONLY # the Cortex-M7 on the double per-pixel path
 EMB_BOARD_m4 = mps2-an386
 EMB_BOARD_m7 = mps2-an500
-EMB_BOARD_m7f = mps2-an500
+EMB_BOARD_m7d = mps2-an500
 EMB_LINK    = -nostartfiles -T tests/embedded/link.ld --specs=rdimon.specs
 EMB_WRAP    = $(addprefix -Wl$(comma)--wrap=,$(shell sed -n 's/^EMB_DOUBLE.\([A-Za-z0-9_]*\),.*/\1/p' tests/embedded/double_routines.h))
 EMB_HEADERS = aniso_cache.h tests/test.h $(wildcard tests/embedded/*.h)
@@ -586,7 +587,7 @@ $(EMB_DIR)/$(1)/test_doubles.elf: $(addprefix $(EMB_DIR)/$(1)/,start.o test_doub
 $(EMB_DIR)/run-%_$(1): $(EMB_DIR)/$(1)/%.elf tests/embedded/qemu.sh
 	@printf '#!/bin/sh\nexec sh tests/embedded/qemu.sh $(EMB_BOARD_$(1)) %s\n' $$< >$$@ && chmod +x $$@
 endef
-$(foreach b,m4 m7 m7f,$(eval $(call emb_rules,$(b))))
+$(foreach b,m4 m7 m7d,$(eval $(call emb_rules,$(b))))
 
 # The size report's builds, Cortex-M4F: the implementation at -Os (-O2 is the suite's), and a
 # minimal program at -Os with unused sections dropped and newlib-nano, as a firmware links; each

@@ -38,8 +38,9 @@
        ANISO_NO_CLOCK          no <time.h>: aniso_choose_method's MEASURE acts as
                                ESTIMATE (embedded builds without a clock)
        ANISO_FLOAT_ONLY        per-pixel work in float (see FLOAT-ONLY): automatic on
-                               Cortex-M without a double FPU; define it for other
-                               single-precision FPUs (ESP32-S3)
+                               Cortex-M (a double FPU's M7 too: the faster path there);
+                               define it for other single-precision FPUs (ESP32-S3)
+       ANISO_NO_FLOAT_ONLY     the double per-pixel path on Cortex-M, as on other targets
        ANISO_SPAN_CHUNK        pixels a span call works on at once (8 to 64, a multiple
                                of 8; 64, or 16 in float-only builds): its stack
        ANISO_NO_TRILINEAR, ANISO_NO_ANISOTROPIC, ANISO_NO_EWA_FAST, ANISO_NO_EWA
@@ -313,13 +314,15 @@
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
-   ESP32-S3; Cortex-M0+ and M3 have none), the per-pixel calls compute in float:
+   ESP32-S3; Cortex-M0+ and M3 have none), and on every Cortex-M (a Cortex-M7's double
+   FPU takes more instructions and cycles for the same pixel: docs/EMBEDDED.md), the
+   per-pixel calls compute in float:
    aniso_shade_span, aniso_shade_span_rgba8, aniso_sample, aniso_sample_n,
    aniso_cache_ellipse and aniso_cache_ellipse_span make no double operation for a
    float cache (tests/embedded checks it on a Cortex-M4F by wrapping the compiler's
    double routines). On when ANISO_FLOAT_ONLY_ACTIVE is defined (this header defines it
-   for M-profile ARM without double hardware, __ARM_FP without its 0x8 bit, or where
-   ANISO_FLOAT_ONLY is defined); it implies the scalar code. Set-up stays in double:
+   for M-profile ARM unless ANISO_NO_FLOAT_ONLY is defined, and where ANISO_FLOAT_ONLY is
+   defined); it implies the scalar code. Set-up stays in double:
    maps, cache builds and updates, textures (their cost on a Cortex-M4F: docs/EMBEDDED.md).
    A double cache still works there, at software double's speed. Precision: where a
    double build evaluates Dn in double, the cache keeps Dn, the map's numerators and the
@@ -407,11 +410,11 @@
 #define ANISO_MAX_DIMENSION 16384
 #endif
 
-/* Float-only mode (see FLOAT-ONLY at the top): on M-profile ARM without double-precision
-   hardware (Cortex-M0+, M3, M4F, M33: __ARM_FP undefined or without its 0x8 bit), or where
+/* Float-only mode (see FLOAT-ONLY at the top): on M-profile ARM (Cortex-M0+, M3, M4F, M33 without
+   double-precision hardware, M7 with it) unless ANISO_NO_FLOAT_ONLY is defined, or where
    ANISO_FLOAT_ONLY is defined. Defined here so that a program can test it. */
 #if defined(ANISO_FLOAT_ONLY) || \
-    (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M' && !(defined(__ARM_FP) && (__ARM_FP & 8)))
+    (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M' && !defined(ANISO_NO_FLOAT_ONLY))
 #define ANISO_FLOAT_ONLY_ACTIVE 1
 #endif
 
