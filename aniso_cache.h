@@ -1805,6 +1805,8 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__mod ANISO__ISA_NAME(aniso__mod)
 #define aniso__nearest_at ANISO__ISA_NAME(aniso__nearest_at)
 #define aniso__nearest_out ANISO__ISA_NAME(aniso__nearest_out)
+#define aniso__nearest_reads ANISO__ISA_NAME(aniso__nearest_reads)
+#define aniso__nearest_texel ANISO__ISA_NAME(aniso__nearest_texel)
 #define aniso__next_filter ANISO__ISA_NAME(aniso__next_filter)
 #define aniso__ones ANISO__ISA_NAME(aniso__ones)
 #define aniso__or ANISO__ISA_NAME(aniso__or)
@@ -5220,13 +5222,14 @@ ANISO__INLINE aniso__vd aniso__lane_uv(const aniso__coords *src, const aniso__la
 
 /* The lean path's coordinate phase (NEAREST and BILINEAR without ellipses): inside the
    cache's valid range of Dn every ellipse is valid, so the pixels with a footprint are those
-   with finite coordinates. 0 where a pixel of the chunk lies outside that range: the chunk
+   with finite coordinates; a pixel whose Dn is not positive (the sky) has none, ellipse or
+   not. 0 where a pixel of the chunk with a positive Dn lies outside that range: the chunk
    then needs its ellipses. Else 1. */
 ANISO__INLINE int aniso__lean_footprints_simd(const aniso__coords *src, int n, aniso__chunk_arrays *B) {
   aniso__lane_ellipses E;
   aniso__lane_map L;
-  const aniso__vd one = aniso__vd_set1(1.0), lo = aniso__vd_set1(src->cache->live.valid_dn[0]);
-  const aniso__vd hi = aniso__vd_set1(src->cache->live.valid_dn[1]);
+  const aniso__vd one = aniso__vd_set1(1.0), zero = aniso__vd_set1(0.0);
+  const aniso__vd lo = aniso__vd_set1(src->cache->live.valid_dn[0]), hi = aniso__vd_set1(src->cache->live.valid_dn[1]);
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   B->done = B->unbounded = 0u;
   aniso__lane_ellipses_of(src, n, NULL, &E, B);
@@ -5235,7 +5238,7 @@ ANISO__INLINE int aniso__lean_footprints_simd(const aniso__coords *src, int n, a
     aniso__vd uu, vv, dn = aniso__lane_uv(src, &L, aniso__vd_load(E.x + k), B, k, &uu, &vv);
     aniso__md inside = aniso__md_and(aniso__vd_gt(dn, lo), aniso__vd_gt(hi, dn));
     int tail = n - k < ANISO__VD ? n - k : ANISO__VD, wanted = (1 << tail) - 1;
-    if ((aniso__md_bits(inside) & wanted) != wanted) return 0;
+    if ((aniso__md_bits(aniso__vd_gt(dn, zero)) & ~aniso__md_bits(inside) & wanted) != 0) return 0;
     inside = aniso__md_and(inside, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)),
                                                  aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
     aniso__vd_store(B->u + k, uu);
@@ -5991,6 +5994,30 @@ ANISO__INLINE aniso__v4 aniso__isotropic_bilinear(const aniso__level *L, const a
                                   (int)((R->spread[m] >> k) & 1u));
 }
 
+/* Texel number at of level L: RGBA16 where sixteen (a constant where inlined), else any storage. */
+ANISO__INLINE aniso__v4 aniso__nearest_texel(const aniso__level *L, int sixteen, int at) {
+  return sixteen ? aniso__v4_load16(L->texels16 + 4 * (size_t)at) : aniso__texel_at(L, 4 * (size_t)at);
+}
+/* NEAREST's texels of a chunk in linear units: a texel lies within the texels' range, so no
+   clamp (as aniso__nearest_out). A chunk whose pixels all read inside the texture, the usual
+   one, has no test per pixel. */
+ANISO__INLINE void aniso__nearest_reads(const aniso_texture *t, const aniso__params *p, const aniso__chunk_arrays *B,
+                                        const aniso__isotropic_reads *R, int n, int sixteen, float *out) {
+  const aniso__v4 unit = aniso__v4_set1(t->unit);
+  const int *at = R->at[0];
+  int k;
+  if (!R->wrapped[0] && B->done == ((aniso__pixels)2 << (n - 1)) - 1u) {
+    for (k = 0; k < n; k++)
+      aniso__v4_store(out + 4 * k, aniso__v4_mul(aniso__nearest_texel(t->level, sixteen, at[k]), unit));
+    return;
+  }
+  for (k = 0; k < n; k++) {
+    if (!((B->done >> k) & 1u)) continue;
+    if ((R->wrapped[0] >> k) & 1u) aniso__nearest_out(t, p, R->taps[0][k].at[0], out + 4 * k);
+    else aniso__v4_store(out + 4 * k, aniso__v4_mul(aniso__nearest_texel(t->level, sixteen, at[k]), unit));
+  }
+}
+
 /* NEAREST, BILINEAR and TRILINEAR in SIMD builds: the levels, where each pixel reads on
    them, then the texels, pixel after pixel. */
 ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p,
@@ -5999,12 +6026,12 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   aniso__isotropic_levels(t, p, B, pad, &R);
   for (m = 0; m < (R.blended ? 2 : 1); m++) aniso__isotropic_positions(t, p, B, n, m, &R);
-  for (k = 0; nearest && k < n; k++) { /* a loop each: no test of the filter per pixel */
-    if (!((B->done >> k) & 1u)) continue;
-    if ((R.wrapped[0] >> k) & 1u) aniso__nearest_out(t, p, R.taps[0][k].at[0], out + 4 * k);
-    else aniso__store_linear(t, p, aniso__texel_at(t->level, 4 * (size_t)R.at[0][k]), out + 4 * k);
+  if (nearest) { /* a loop each: no test of the filter per pixel */
+    if (t->level[0].texels16) aniso__nearest_reads(t, p, B, &R, n, 1, out);
+    else aniso__nearest_reads(t, p, B, &R, n, 0, out);
+    return;
   }
-  for (k = 0; !nearest && k < n; k++) {
+  for (k = 0; k < n; k++) {
     const aniso__level *L = &t->level[R.level[0][k]];
     aniso__v4 value;
     if (!((B->done >> k) & 1u)) continue;
