@@ -1668,6 +1668,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__bilinear_at ANISO__ISA_NAME(aniso__bilinear_at)
 #define aniso__bilinear_inline ANISO__ISA_NAME(aniso__bilinear_inline)
 #define aniso__bilinear_numbered ANISO__ISA_NAME(aniso__bilinear_numbered)
+#define aniso__bilinear_reads ANISO__ISA_NAME(aniso__bilinear_reads)
 #define aniso__bilinear_taps ANISO__ISA_NAME(aniso__bilinear_taps)
 #define aniso__bilinear_taps_simd ANISO__ISA_NAME(aniso__bilinear_taps_simd)
 #define aniso__bilinear_uv ANISO__ISA_NAME(aniso__bilinear_uv)
@@ -6018,6 +6019,20 @@ ANISO__INLINE void aniso__nearest_reads(const aniso_texture *t, const aniso__par
   }
 }
 
+/* BILINEAR's reads on level 0 where each pixel's four taps are neighbours from texel number at[k], its
+   fractions a[k] and b[k]. */
+ANISO__INLINE void aniso__bilinear_reads(const aniso_texture *t, const aniso__params *p, const int *at, const float *a,
+                                         const float *b, int n, float *out) {
+  const aniso__level L = t->level[0]; /* a copy, which the stores to out cannot change */
+  int k;
+  if (L.texels16) /* RGBA16, the usual storage, in a loop of its own: its storage test leaves the loop */
+    for (k = 0; k < n; k++)
+      aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
+  else
+    for (k = 0; k < n; k++)
+      aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
+}
+
 /* NEAREST, BILINEAR and TRILINEAR in SIMD builds: the levels, where each pixel reads on
    them, then the texels, pixel after pixel. */
 ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p,
@@ -6029,6 +6044,11 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
   if (nearest) { /* a loop each: no test of the filter per pixel */
     if (t->level[0].texels16) aniso__nearest_reads(t, p, B, &R, n, 1, out);
     else aniso__nearest_reads(t, p, B, &R, n, 0, out);
+    return;
+  }
+  if (p->filter == ANISO_FILTER_BILINEAR && !R.wrapped[0] && !R.spread[0] &&
+      B->done == ((aniso__pixels)2 << (n - 1)) - 1u) { /* the usual chunk: four neighbours a pixel, no test */
+    aniso__bilinear_reads(t, p, R.at[0], R.a[0], R.b[0], n, out);
     return;
   }
   for (k = 0; k < n; k++) {
