@@ -5227,27 +5227,31 @@ ANISO__INLINE aniso__vd aniso__lane_uv(const aniso__coords *src, const aniso__la
    not. 0 where a pixel of the chunk with a positive Dn lies outside that range: the chunk
    then needs its ellipses. Else 1. */
 ANISO__INLINE int aniso__lean_footprints_simd(const aniso__coords *src, int n, aniso__chunk_arrays *B) {
-  aniso__lane_ellipses E;
-  aniso__lane_map L;
-  const aniso__vd one = aniso__vd_set1(1.0), zero = aniso__vd_set1(0.0);
+  const aniso_map *m = src->map; /* a span's: the lean path has no caller's coordinates */
+  const double y = src->y + 0.5;
+  const aniso__vd one = aniso__vd_set1(1.0), zero = aniso__vd_set1(0.0), step = aniso__vd_set1((double)ANISO__VD);
   const aniso__vd lo = aniso__vd_set1(src->cache->live.valid_dn[0]), hi = aniso__vd_set1(src->cache->live.valid_dn[1]);
+  const aniso__vd a = aniso__vd_set1(m->a), by = aniso__vd_set1(m->b * y), c = aniso__vd_set1(m->c);
+  const aniso__vd d = aniso__vd_set1(m->d), ey = aniso__vd_set1(m->e * y), f = aniso__vd_set1(m->f);
+  const aniso__vd g = aniso__vd_set1(m->g), hy = aniso__vd_set1(m->h * y), i = aniso__vd_set1(m->i);
+  aniso__vd X = aniso__vd_add(aniso__vd_add(aniso__vd_set1((double)src->x), aniso__vd_iota()), aniso__vd_set1(0.5));
+  aniso__pixels ahead = 0u, inside = 0u, finite = 0u, wanted = ((aniso__pixels)2 << (n - 1)) - 1u;
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  B->done = B->unbounded = 0u;
-  aniso__lane_ellipses_of(src, n, NULL, &E, B);
-  aniso__lane_map_of(src, &L);
-  for (k = 0; k < lanes; k += ANISO__VD) {
-    aniso__vd uu, vv, dn = aniso__lane_uv(src, &L, aniso__vd_load(E.x + k), B, k, &uu, &vv);
-    aniso__md inside = aniso__md_and(aniso__vd_gt(dn, lo), aniso__vd_gt(hi, dn));
-    int tail = n - k < ANISO__VD ? n - k : ANISO__VD, wanted = (1 << tail) - 1;
-    if ((aniso__md_bits(aniso__vd_gt(dn, zero)) & ~aniso__md_bits(inside) & wanted) != 0) return 0;
-    inside = aniso__md_and(inside, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)),
-                                                 aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+  for (k = 0; k < lanes; k += ANISO__VD, X = aniso__vd_add(X, step)) { /* aniso__lane_uv's operations */
+    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(g, X), hy), i);
+    aniso__vd uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(a, X), by), c), dn);
+    aniso__vd vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(d, X), ey), f), dn);
     aniso__vd_store(B->u + k, uu);
     aniso__vd_store(B->v + k, vv);
-    B->done |= (aniso__pixels)aniso__md_bits(inside) << k;
+    ahead |= (aniso__pixels)aniso__md_bits(aniso__vd_gt(dn, zero)) << k;
+    inside |= (aniso__pixels)aniso__md_bits(aniso__md_and(aniso__vd_gt(dn, lo), aniso__vd_gt(hi, dn))) << k;
+    finite |= (aniso__pixels)aniso__md_bits(aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)),
+                                                          aniso__vd_gt(one, aniso__vd_sub(vv, vv))))
+              << k;
   }
-  if (n < ANISO__CHUNK) B->done &= ((aniso__pixels)1 << n) - 1u; /* the tail's lanes */
-  return 1;
+  B->unbounded = 0u;
+  B->done = inside & finite & wanted;
+  return !(ahead & ~inside & wanted);
 }
 
 /* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
@@ -5678,9 +5682,7 @@ ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s,
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
   const aniso__vd near = aniso__vd_set1(-1073741824.0);
   aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
-  aniso__md off0, off1;
-  aniso__md ok = aniso__md_and(aniso__md_and(aniso__vd_gt(far, s), aniso__vd_gt(s, near)),
-                               aniso__md_and(aniso__vd_gt(far, r), aniso__vd_gt(r, near))); /* and not NaN */
+  aniso__md off0, off1, ok;
   aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)),
                                aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
   int all = (1 << ANISO__VD) - 1;
@@ -5691,6 +5693,8 @@ ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s,
     *spread = 0;
     return numbered ? 0 : all;
   }
+  ok = aniso__md_and(aniso__md_and(aniso__vd_gt(far, s), aniso__vd_gt(s, near)),
+                     aniso__md_and(aniso__vd_gt(far, r), aniso__vd_gt(r, near))); /* and not NaN */
   if (p->wrap_u == ANISO_WRAP_BORDER)
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
   if (p->wrap_v == ANISO_WRAP_BORDER)
