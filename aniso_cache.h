@@ -5930,10 +5930,12 @@ ANISO__INLINE void aniso__isotropic_levels(const aniso_texture *t, const aniso__
    (aniso__bilinear_taps_simd); a pixel whose reads cross a border edge, or NEAREST's
    across any edge, gets the scalar code's taps. */
 ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const aniso__params *p,
-                                              const aniso__chunk_arrays *B, int n, int m, aniso__isotropic_reads *R) {
+                                              const aniso__chunk_arrays *B, int n, int m, aniso_filter filter,
+                                              aniso__isotropic_reads *R) {
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
+  const aniso_wrap wrap_u = p->wrap_u, wrap_v = p->wrap_v; /* copies: the compiler sees the stores leave them */
   aniso__lane_sides level0;
-  int nearest = p->filter == ANISO_FILTER_NEAREST, trilinear = p->filter == ANISO_FILTER_TRILINEAR, k, j;
+  int nearest = filter == ANISO_FILTER_NEAREST, trilinear = filter == ANISO_FILTER_TRILINEAR, k, j;
   int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
   /* level 0 under a minified footprint: neighbours read texels far apart, so the reads are
      announced as soon as they are known; not for trilinear, whose taps are neighbours */
@@ -5953,8 +5955,8 @@ ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const anis
     h = sides.h;
     /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
        move nothing that lies inside, and the lanes far outside are the scalar code's) */
-    s = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(s, p->wrap_u), w), half);
-    r = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(r, p->wrap_v), h), half);
+    s = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(s, wrap_u), w), half);
+    r = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(r, wrap_v), h), half);
     if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
       aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
       aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
@@ -6044,7 +6046,10 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
   aniso__isotropic_reads R;
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   aniso__isotropic_levels(t, p, B, pad, &R);
-  for (m = 0; m < (R.blended ? 2 : 1); m++) aniso__isotropic_positions(t, p, B, n, m, &R);
+  for (m = 0; m < (R.blended ? 2 : 1); m++) /* each filter's positions compiled for it */
+    if (nearest) aniso__isotropic_positions(t, p, B, n, m, ANISO_FILTER_NEAREST, &R);
+    else if (p->filter == ANISO_FILTER_BILINEAR) aniso__isotropic_positions(t, p, B, n, m, ANISO_FILTER_BILINEAR, &R);
+    else aniso__isotropic_positions(t, p, B, n, m, ANISO_FILTER_TRILINEAR, &R);
   if (nearest) { /* a loop each: no test of the filter per pixel */
     if (t->level[0].texels16) aniso__nearest_reads(t, p, B, &R, n, 1, out);
     else aniso__nearest_reads(t, p, B, &R, n, 0, out);
