@@ -1902,6 +1902,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__srgb_code ANISO__ISA_NAME(aniso__srgb_code)
 #define aniso__srgb_level5 ANISO__ISA_NAME(aniso__srgb_level5)
 #define aniso__srgb_level6 ANISO__ISA_NAME(aniso__srgb_level6)
+#define aniso__srgb_pieces ANISO__ISA_NAME(aniso__srgb_pieces)
 #define aniso__srgb_poly ANISO__ISA_NAME(aniso__srgb_poly)
 #define aniso__store_d ANISO__ISA_NAME(aniso__store_d)
 #define aniso__store_f ANISO__ISA_NAME(aniso__store_f)
@@ -1997,12 +1998,14 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_log2 ANISO__ISA_NAME(aniso__vf_log2)
 #define aniso__vf_lookup ANISO__ISA_NAME(aniso__vf_lookup)
 #define aniso__vf_lookup16 ANISO__ISA_NAME(aniso__vf_lookup16)
+#define aniso__vf_lookup32 ANISO__ISA_NAME(aniso__vf_lookup32)
 #define aniso__vf_madd ANISO__ISA_NAME(aniso__vf_madd)
 #define aniso__vf_max ANISO__ISA_NAME(aniso__vf_max)
 #define aniso__vf_min ANISO__ISA_NAME(aniso__vf_min)
 #define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
 #define aniso__vf_of_vd ANISO__ISA_NAME(aniso__vf_of_vd)
 #define aniso__vf_pack ANISO__ISA_NAME(aniso__vf_pack)
+#define aniso__vf_quarter_octave ANISO__ISA_NAME(aniso__vf_quarter_octave)
 #define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
 #define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
 #define aniso__vf_split ANISO__ISA_NAME(aniso__vf_split)
@@ -3738,6 +3741,18 @@ ANISO__INLINE aniso__vd aniso__vd_period(aniso__vd x, aniso_wrap mode) {
     return aniso__vd_sub(x, aniso__vd_mul(aniso__vd_set1(2.0), aniso__vd_floor(aniso__vd_mul(aniso__vd_set1(0.5), x))));
   return mode == ANISO_WRAP_REPEAT ? aniso__vd_sub(x, aniso__vd_floor(x)) : x;
 }
+
+#if defined(ANISO__AVX512)
+/* AVX-512 only: the quarter octave of x > 0 from 2^-8 (its exponent and top two mantissa bits, less 2^-8's),
+   clamped to 0..31, and a 32-entry table's entry at it, held in two registers (no gather). */
+ANISO__INLINE aniso__vi aniso__vf_quarter_octave(aniso__vf x) {
+  __m512i q = _mm512_sub_epi32(_mm512_srli_epi32(_mm512_castps_si512(x), 21), _mm512_set1_epi32(119 << 2));
+  return _mm512_min_epi32(_mm512_max_epi32(q, _mm512_setzero_si512()), _mm512_set1_epi32(31));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup32(const float *table, aniso__vi i) {
+  return _mm512_permutex2var_ps(_mm512_loadu_ps(table), i, _mm512_loadu_ps(table + 16));
+}
+#endif
 
 #endif
 
@@ -7996,15 +8011,44 @@ ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
    round x * 255 + 0.5 down, as the scalar code. */
 #if defined(ANISO__SIMD)
 #define ANISO__ENCODE_GROUP ANISO__VF
+#if defined(ANISO__AVX512)
+/* 255 s(x) by quarter octaves of x from 2^-8 (the first from 0.0031308 to 2^-8 1.25, the last to 1 included):
+   a quadratic each, c0 + c1 x + c2 x^2, within 0.0048 of 255 s(x) with float's rounding (every float of [0.0031308,
+   1] checked), read from registers: two multiply-adds where the polynomial takes ten and a square root. */
+static const float aniso__srgb_pieces[3][32] = {
+    {-1.69916666f, 0.0246349573f, 1.04511476f, 1.97612739f, 3.20932388f, 4.72901249f, 6.09118986f, 7.33394241f,
+     8.98006248f, 11.0086031f, 12.8268919f, 14.4857683f, 16.683075f, 19.390852f, 21.817976f, 24.0323086f,
+     26.9653606f, 30.5798111f, 33.8196335f, 36.7754135f, 40.690567f, 45.5152779f, 49.83992f, 53.7854156f,
+     59.0115204f, 65.4517365f, 71.2244415f, 76.4910431f, 83.4670563f, 92.0637131f, 99.7693558f, 106.799423f},
+    {4491.50439f, 3750.69556f, 3400.59448f, 3127.1897f, 2816.82324f, 2503.28906f, 2269.62451f, 2087.14868f,
+     1880.00403f, 1670.745f, 1514.7926f, 1393.00464f, 1254.75208f, 1115.0885f, 1011.00275f, 929.719055f,
+     837.446594f, 744.232239f, 674.763428f, 620.513f, 558.928528f, 496.715454f, 450.350525f, 414.142761f,
+     373.040039f, 331.517792f, 300.572937f, 276.407135f, 248.97435f, 221.261581f, 200.608353f, 184.47963f},
+    {-208473.328f, -128845.633f, -98800.9375f, -78720.2734f, -59181.7656f, -42997.0742f, -32970.8594f, -26269.7402f,
+     -19749.5449f, -14348.5518f, -11002.7041f, -8766.47461f, -6590.62012f, -4788.25439f, -3671.71191f, -2925.45972f,
+     -2199.35571f, -1597.88831f, -1225.28687f, -976.255066f, -733.946899f, -533.231262f, -408.890411f, -325.786041f,
+     -244.925385f, -177.94458f, -136.450806f, -108.718048f, -81.7340393f, -59.3818779f, -45.534996f, -36.2802963f}};
+#undef ANISO__SRGB_GUESS_ERR
+#define ANISO__SRGB_GUESS_ERR 0.006f /* |aniso__vf_srgb_guess - 255 s(x)| at most */
+#else
 static const float aniso__srgb_poly[11] = { /* 255 s(x) in powers of sqrt(x) from 0.0031308, within 0.0056 */
     -11.7416641f, 436.518771f, -947.368665f, 4109.10518f,  -13490.9038f, 31034.1357f,
     -48951.9224f, 51683.4849f, -34833.8513f, 13529.5891f, -2302.04641f};
+#undef ANISO__SRGB_GUESS_ERR
 #define ANISO__SRGB_GUESS_ERR 0.008f /* |aniso__vf_srgb_guess - 255 s(x)| at most, float rounding too (0.0059) */
+#endif
 ANISO__INLINE aniso__vf aniso__vf_unit(aniso__vf x) { /* clamped to [0, 1], NaN to 0 */
   const aniso__vf zero = aniso__vf_set1(0.0f);
   return aniso__vf_min(aniso__vf_select(aniso__vf_gt(x, zero), x, zero), aniso__vf_set1(1.0f));
 }
 ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0, 1] */
+#if defined(ANISO__AVX512)
+  const aniso__vi piece = aniso__vf_quarter_octave(x);
+  const aniso__vf c0 = aniso__vf_lookup32(aniso__srgb_pieces[0], piece);
+  const aniso__vf c1 = aniso__vf_lookup32(aniso__srgb_pieces[1], piece);
+  aniso__vf g = aniso__vf_madd(aniso__vf_madd(aniso__vf_lookup32(aniso__srgb_pieces[2], piece), x, c1), x, c0);
+  aniso__vf line = aniso__vf_mul(x, aniso__vf_set1(12.92f * 255.0f)); /* below the knee */
+#else
   const float *c = aniso__srgb_poly; /* Horner's steps written out: constants, no loop, in every build */
   aniso__vf y = aniso__vf_sqrt(x), g = aniso__vf_madd(y, aniso__vf_set1(c[10]), aniso__vf_set1(c[9]));
   aniso__vf line = aniso__vf_mul(x, aniso__vf_set1(12.92f * 255.0f)); /* below the knee */
@@ -8017,6 +8061,7 @@ ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0
   g = aniso__vf_madd(y, g, aniso__vf_set1(c[2]));
   g = aniso__vf_madd(y, g, aniso__vf_set1(c[1]));
   g = aniso__vf_madd(y, g, aniso__vf_set1(c[0]));
+#endif
   return aniso__vf_select(aniso__vf_gt(aniso__vf_set1(0.0031308f), x), line, g);
 }
 /* The code of x in [0, 1], from g, n enc(x) + 1/2 to within err (< 1/4; n enc(x): the code
