@@ -252,7 +252,8 @@ static void check_plan_kernels(void) {
    every 4099th denormal, the ends and the specials. Each value passes through each of
    the four channels of a pixel. (All 2^32 floats were checked once, sRGB and linear
    bytes and RGB565 with every flag, in the SSE2, AVX2 and AVX-512 builds: none
-   differs; aniso__srgb_byte_of all 2^32 floats, none differs.) */
+   differs; aniso__srgb_byte_of all 2^32 floats, none differs; AVX-512's guess by quarter
+   octaves again, sRGB bytes and both RGB565 widths: none differs.) */
 #if defined(ANISO__SIMD)
 /* The cache's kernels in lanes (aniso__span_f and aniso__span_d, through the public span calls: in a dispatched build
    the pass that runs) against the scalar kernels they stand for (aniso__span_scalar_f and _d), bit for bit: every
