@@ -1671,6 +1671,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__bilinear_at ANISO__ISA_NAME(aniso__bilinear_at)
 #define aniso__bilinear_inline ANISO__ISA_NAME(aniso__bilinear_inline)
 #define aniso__bilinear_numbered ANISO__ISA_NAME(aniso__bilinear_numbered)
+#define aniso__bilinear_reads ANISO__ISA_NAME(aniso__bilinear_reads)
 #define aniso__bilinear_taps ANISO__ISA_NAME(aniso__bilinear_taps)
 #define aniso__bilinear_taps_simd ANISO__ISA_NAME(aniso__bilinear_taps_simd)
 #define aniso__bilinear_uv ANISO__ISA_NAME(aniso__bilinear_uv)
@@ -1808,6 +1809,8 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__mod ANISO__ISA_NAME(aniso__mod)
 #define aniso__nearest_at ANISO__ISA_NAME(aniso__nearest_at)
 #define aniso__nearest_out ANISO__ISA_NAME(aniso__nearest_out)
+#define aniso__nearest_reads ANISO__ISA_NAME(aniso__nearest_reads)
+#define aniso__nearest_texel ANISO__ISA_NAME(aniso__nearest_texel)
 #define aniso__next_filter ANISO__ISA_NAME(aniso__next_filter)
 #define aniso__ones ANISO__ISA_NAME(aniso__ones)
 #define aniso__or ANISO__ISA_NAME(aniso__or)
@@ -1902,6 +1905,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__srgb_code ANISO__ISA_NAME(aniso__srgb_code)
 #define aniso__srgb_level5 ANISO__ISA_NAME(aniso__srgb_level5)
 #define aniso__srgb_level6 ANISO__ISA_NAME(aniso__srgb_level6)
+#define aniso__srgb_pieces ANISO__ISA_NAME(aniso__srgb_pieces)
 #define aniso__srgb_poly ANISO__ISA_NAME(aniso__srgb_poly)
 #define aniso__store_d ANISO__ISA_NAME(aniso__store_d)
 #define aniso__store_f ANISO__ISA_NAME(aniso__store_f)
@@ -1997,12 +2001,14 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_log2 ANISO__ISA_NAME(aniso__vf_log2)
 #define aniso__vf_lookup ANISO__ISA_NAME(aniso__vf_lookup)
 #define aniso__vf_lookup16 ANISO__ISA_NAME(aniso__vf_lookup16)
+#define aniso__vf_lookup32 ANISO__ISA_NAME(aniso__vf_lookup32)
 #define aniso__vf_madd ANISO__ISA_NAME(aniso__vf_madd)
 #define aniso__vf_max ANISO__ISA_NAME(aniso__vf_max)
 #define aniso__vf_min ANISO__ISA_NAME(aniso__vf_min)
 #define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
 #define aniso__vf_of_vd ANISO__ISA_NAME(aniso__vf_of_vd)
 #define aniso__vf_pack ANISO__ISA_NAME(aniso__vf_pack)
+#define aniso__vf_quarter_octave ANISO__ISA_NAME(aniso__vf_quarter_octave)
 #define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
 #define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
 #define aniso__vf_split ANISO__ISA_NAME(aniso__vf_split)
@@ -3739,6 +3745,18 @@ ANISO__INLINE aniso__vd aniso__vd_period(aniso__vd x, aniso_wrap mode) {
   return mode == ANISO_WRAP_REPEAT ? aniso__vd_sub(x, aniso__vd_floor(x)) : x;
 }
 
+#if defined(ANISO__AVX512)
+/* AVX-512 only: the quarter octave of x > 0 from 2^-8 (its exponent and top two mantissa bits, less 2^-8's),
+   clamped to 0..31, and a 32-entry table's entry at it, held in two registers (no gather). */
+ANISO__INLINE aniso__vi aniso__vf_quarter_octave(aniso__vf x) {
+  __m512i q = _mm512_sub_epi32(_mm512_srli_epi32(_mm512_castps_si512(x), 21), _mm512_set1_epi32(119 << 2));
+  return _mm512_min_epi32(_mm512_max_epi32(q, _mm512_setzero_si512()), _mm512_set1_epi32(31));
+}
+ANISO__INLINE aniso__vf aniso__vf_lookup32(const float *table, aniso__vi i) {
+  return _mm512_permutex2var_ps(_mm512_loadu_ps(table), i, _mm512_loadu_ps(table + 16));
+}
+#endif
+
 #endif
 
 /* ---- the cache's kernels in lanes (SIMD builds' aniso__span_f and aniso__span_d) ------------- */
@@ -5223,30 +5241,35 @@ ANISO__INLINE aniso__vd aniso__lane_uv(const aniso__coords *src, const aniso__la
 
 /* The lean path's coordinate phase (NEAREST and BILINEAR without ellipses): inside the
    cache's valid range of Dn every ellipse is valid, so the pixels with a footprint are those
-   with finite coordinates. 0 where a pixel of the chunk lies outside that range: the chunk
+   with finite coordinates; a pixel whose Dn is not positive (the sky) has none, ellipse or
+   not. 0 where a pixel of the chunk with a positive Dn lies outside that range: the chunk
    then needs its ellipses. Else 1. */
 ANISO__INLINE int aniso__lean_footprints_simd(const aniso__coords *src, int n, aniso__chunk_arrays *B) {
-  aniso__lane_ellipses E;
-  aniso__lane_map L;
-  const aniso__vd one = aniso__vd_set1(1.0), lo = aniso__vd_set1(src->cache->live.valid_dn[0]);
-  const aniso__vd hi = aniso__vd_set1(src->cache->live.valid_dn[1]);
+  const aniso_map *m = src->map; /* a span's: the lean path has no caller's coordinates */
+  const double y = src->y + 0.5;
+  const aniso__vd one = aniso__vd_set1(1.0), zero = aniso__vd_set1(0.0), step = aniso__vd_set1((double)ANISO__VD);
+  const aniso__vd lo = aniso__vd_set1(src->cache->live.valid_dn[0]), hi = aniso__vd_set1(src->cache->live.valid_dn[1]);
+  const aniso__vd a = aniso__vd_set1(m->a), by = aniso__vd_set1(m->b * y), c = aniso__vd_set1(m->c);
+  const aniso__vd d = aniso__vd_set1(m->d), ey = aniso__vd_set1(m->e * y), f = aniso__vd_set1(m->f);
+  const aniso__vd g = aniso__vd_set1(m->g), hy = aniso__vd_set1(m->h * y), i = aniso__vd_set1(m->i);
+  aniso__vd X = aniso__vd_add(aniso__vd_add(aniso__vd_set1((double)src->x), aniso__vd_iota()), aniso__vd_set1(0.5));
+  aniso__pixels ahead = 0u, inside = 0u, finite = 0u, wanted = ((aniso__pixels)2 << (n - 1)) - 1u;
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  B->done = B->unbounded = 0u;
-  aniso__lane_ellipses_of(src, n, NULL, &E, B);
-  aniso__lane_map_of(src, &L);
-  for (k = 0; k < lanes; k += ANISO__VD) {
-    aniso__vd uu, vv, dn = aniso__lane_uv(src, &L, aniso__vd_load(E.x + k), B, k, &uu, &vv);
-    aniso__md inside = aniso__md_and(aniso__vd_gt(dn, lo), aniso__vd_gt(hi, dn));
-    int tail = n - k < ANISO__VD ? n - k : ANISO__VD, wanted = (1 << tail) - 1;
-    if ((aniso__md_bits(inside) & wanted) != wanted) return 0;
-    inside = aniso__md_and(inside, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)),
-                                                 aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
+  for (k = 0; k < lanes; k += ANISO__VD, X = aniso__vd_add(X, step)) { /* aniso__lane_uv's operations */
+    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(g, X), hy), i);
+    aniso__vd uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(a, X), by), c), dn);
+    aniso__vd vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(d, X), ey), f), dn);
     aniso__vd_store(B->u + k, uu);
     aniso__vd_store(B->v + k, vv);
-    B->done |= (aniso__pixels)aniso__md_bits(inside) << k;
+    ahead |= (aniso__pixels)aniso__md_bits(aniso__vd_gt(dn, zero)) << k;
+    inside |= (aniso__pixels)aniso__md_bits(aniso__md_and(aniso__vd_gt(dn, lo), aniso__vd_gt(hi, dn))) << k;
+    finite |= (aniso__pixels)aniso__md_bits(aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)),
+                                                          aniso__vd_gt(one, aniso__vd_sub(vv, vv))))
+              << k;
   }
-  if (n < ANISO__CHUNK) B->done &= ((aniso__pixels)1 << n) - 1u; /* the tail's lanes */
-  return 1;
+  B->unbounded = 0u;
+  B->done = inside & finite & wanted;
+  return !(ahead & ~inside & wanted);
 }
 
 /* The coordinate and footprint phase of a chunk in SIMD, ANISO__VD pixels at a time:
@@ -5677,9 +5700,7 @@ ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s,
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), far = aniso__vd_set1(1073741824.0);
   const aniso__vd near = aniso__vd_set1(-1073741824.0);
   aniso__vd fs = aniso__vd_floor(s), fr = aniso__vd_floor(r), i0, i1, j0, j1;
-  aniso__md off0, off1;
-  aniso__md ok = aniso__md_and(aniso__md_and(aniso__vd_gt(far, s), aniso__vd_gt(s, near)),
-                               aniso__md_and(aniso__vd_gt(far, r), aniso__vd_gt(r, near))); /* and not NaN */
+  aniso__md off0, off1, ok;
   aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)),
                                aniso__md_and(aniso__vd_ge(fr, zero), aniso__vd_gt(aniso__vd_sub(h, one), fr)));
   int all = (1 << ANISO__VD) - 1;
@@ -5690,6 +5711,8 @@ ANISO__INLINE int aniso__bilinear_taps_simd(const aniso__params *p, aniso__vd s,
     *spread = 0;
     return numbered ? 0 : all;
   }
+  ok = aniso__md_and(aniso__md_and(aniso__vd_gt(far, s), aniso__vd_gt(s, near)),
+                     aniso__md_and(aniso__vd_gt(far, r), aniso__vd_gt(r, near))); /* and not NaN */
   if (p->wrap_u == ANISO_WRAP_BORDER)
     ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(aniso__vd_sub(w, one), fs)));
   if (p->wrap_v == ANISO_WRAP_BORDER)
@@ -5925,10 +5948,12 @@ ANISO__INLINE void aniso__isotropic_levels(const aniso_texture *t, const aniso__
    (aniso__bilinear_taps_simd); a pixel whose reads cross a border edge, or NEAREST's
    across any edge, gets the scalar code's taps. */
 ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const aniso__params *p,
-                                              const aniso__chunk_arrays *B, int n, int m, aniso__isotropic_reads *R) {
+                                              const aniso__chunk_arrays *B, int n, int m, aniso_filter filter,
+                                              aniso__isotropic_reads *R) {
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
+  const aniso_wrap wrap_u = p->wrap_u, wrap_v = p->wrap_v; /* copies: the compiler sees the stores leave them */
   aniso__lane_sides level0;
-  int nearest = p->filter == ANISO_FILTER_NEAREST, trilinear = p->filter == ANISO_FILTER_TRILINEAR, k, j;
+  int nearest = filter == ANISO_FILTER_NEAREST, trilinear = filter == ANISO_FILTER_TRILINEAR, k, j;
   int numbered = (double)t->w * t->h < INT_MAX; /* level 0's texel numbers, the largest, fit an int */
   /* level 0 under a minified footprint: neighbours read texels far apart, so the reads are
      announced as soon as they are known; not for trilinear, whose taps are neighbours */
@@ -5948,8 +5973,8 @@ ANISO__INLINE void aniso__isotropic_positions(const aniso_texture *t, const anis
     h = sides.h;
     /* aniso__texel_centre: repeat and mirror reduce to the period (clamp and border
        move nothing that lies inside, and the lanes far outside are the scalar code's) */
-    s = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(s, p->wrap_u), w), half);
-    r = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(r, p->wrap_v), h), half);
+    s = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(s, wrap_u), w), half);
+    r = aniso__vd_sub(aniso__vd_mul(aniso__vd_period(r, wrap_v), h), half);
     if (nearest) { /* the texel floor(s + 1/2), where inside (an edge's wrap is the scalar code's) */
       aniso__vd fs = aniso__vd_floor(aniso__vd_add(s, half)), fr = aniso__vd_floor(aniso__vd_add(r, half));
       aniso__md in = aniso__md_and(aniso__md_and(aniso__vd_ge(fs, zero), aniso__vd_gt(w, fs)),
@@ -5994,6 +6019,44 @@ ANISO__INLINE aniso__v4 aniso__isotropic_bilinear(const aniso__level *L, const a
                                   (int)((R->spread[m] >> k) & 1u));
 }
 
+/* Texel number at of level L: RGBA16 where sixteen (a constant where inlined), else any storage. */
+ANISO__INLINE aniso__v4 aniso__nearest_texel(const aniso__level *L, int sixteen, int at) {
+  return sixteen ? aniso__v4_load16(L->texels16 + 4 * (size_t)at) : aniso__texel_at(L, 4 * (size_t)at);
+}
+/* NEAREST's texels of a chunk in linear units: a texel lies within the texels' range, so no
+   clamp (as aniso__nearest_out). A chunk whose pixels all read inside the texture, the usual
+   one, has no test per pixel. */
+ANISO__INLINE void aniso__nearest_reads(const aniso_texture *t, const aniso__params *p, const aniso__chunk_arrays *B,
+                                        const aniso__isotropic_reads *R, int n, int sixteen, float *out) {
+  const aniso__v4 unit = aniso__v4_set1(t->unit);
+  const int *at = R->at[0];
+  int k;
+  if (!R->wrapped[0] && B->done == ((aniso__pixels)2 << (n - 1)) - 1u) {
+    for (k = 0; k < n; k++)
+      aniso__v4_store(out + 4 * k, aniso__v4_mul(aniso__nearest_texel(t->level, sixteen, at[k]), unit));
+    return;
+  }
+  for (k = 0; k < n; k++) {
+    if (!((B->done >> k) & 1u)) continue;
+    if ((R->wrapped[0] >> k) & 1u) aniso__nearest_out(t, p, R->taps[0][k].at[0], out + 4 * k);
+    else aniso__v4_store(out + 4 * k, aniso__v4_mul(aniso__nearest_texel(t->level, sixteen, at[k]), unit));
+  }
+}
+
+/* BILINEAR's reads on level 0 where each pixel's four taps are neighbours from texel number at[k], its
+   fractions a[k] and b[k]. */
+ANISO__INLINE void aniso__bilinear_reads(const aniso_texture *t, const aniso__params *p, const int *at, const float *a,
+                                         const float *b, int n, float *out) {
+  const aniso__level L = t->level[0]; /* a copy, which the stores to out cannot change */
+  int k;
+  if (L.texels16) /* RGBA16, the usual storage, in a loop of its own: its storage test leaves the loop */
+    for (k = 0; k < n; k++)
+      aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
+  else
+    for (k = 0; k < n; k++)
+      aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
+}
+
 /* NEAREST, BILINEAR and TRILINEAR in SIMD builds: the levels, where each pixel reads on
    them, then the texels, pixel after pixel. */
 ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const aniso__params *p,
@@ -6001,13 +6064,21 @@ ANISO__OUT_OF_LINE void aniso__isotropic_chunk(const aniso_texture *t, const ani
   aniso__isotropic_reads R;
   int nearest = p->filter == ANISO_FILTER_NEAREST, k, m, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   aniso__isotropic_levels(t, p, B, pad, &R);
-  for (m = 0; m < (R.blended ? 2 : 1); m++) aniso__isotropic_positions(t, p, B, n, m, &R);
-  for (k = 0; nearest && k < n; k++) { /* a loop each: no test of the filter per pixel */
-    if (!((B->done >> k) & 1u)) continue;
-    if ((R.wrapped[0] >> k) & 1u) aniso__nearest_out(t, p, R.taps[0][k].at[0], out + 4 * k);
-    else aniso__store_linear(t, p, aniso__texel_at(t->level, 4 * (size_t)R.at[0][k]), out + 4 * k);
+  for (m = 0; m < (R.blended ? 2 : 1); m++) /* each filter's positions compiled for it */
+    if (nearest) aniso__isotropic_positions(t, p, B, n, m, ANISO_FILTER_NEAREST, &R);
+    else if (p->filter == ANISO_FILTER_BILINEAR) aniso__isotropic_positions(t, p, B, n, m, ANISO_FILTER_BILINEAR, &R);
+    else aniso__isotropic_positions(t, p, B, n, m, ANISO_FILTER_TRILINEAR, &R);
+  if (nearest) { /* a loop each: no test of the filter per pixel */
+    if (t->level[0].texels16) aniso__nearest_reads(t, p, B, &R, n, 1, out);
+    else aniso__nearest_reads(t, p, B, &R, n, 0, out);
+    return;
   }
-  for (k = 0; !nearest && k < n; k++) {
+  if (p->filter == ANISO_FILTER_BILINEAR && !R.wrapped[0] && !R.spread[0] &&
+      B->done == ((aniso__pixels)2 << (n - 1)) - 1u) { /* the usual chunk: four neighbours a pixel, no test */
+    aniso__bilinear_reads(t, p, R.at[0], R.a[0], R.b[0], n, out);
+    return;
+  }
+  for (k = 0; k < n; k++) {
     const aniso__level *L = &t->level[R.level[0][k]];
     aniso__v4 value;
     if (!((B->done >> k) & 1u)) continue;
@@ -7943,15 +8014,44 @@ ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
    round x * 255 + 0.5 down, as the scalar code. */
 #if defined(ANISO__SIMD)
 #define ANISO__ENCODE_GROUP ANISO__VF
+#if defined(ANISO__AVX512)
+/* 255 s(x) by quarter octaves of x from 2^-8 (the first from 0.0031308 to 2^-8 1.25, the last to 1 included):
+   a quadratic each, c0 + c1 x + c2 x^2, within 0.0048 of 255 s(x) with float's rounding (every float of [0.0031308,
+   1] checked), read from registers: two multiply-adds where the polynomial takes ten and a square root. */
+static const float aniso__srgb_pieces[3][32] = {
+    {-1.69916666f, 0.0246349573f, 1.04511476f, 1.97612739f, 3.20932388f, 4.72901249f, 6.09118986f, 7.33394241f,
+     8.98006248f, 11.0086031f, 12.8268919f, 14.4857683f, 16.683075f, 19.390852f, 21.817976f, 24.0323086f,
+     26.9653606f, 30.5798111f, 33.8196335f, 36.7754135f, 40.690567f, 45.5152779f, 49.83992f, 53.7854156f,
+     59.0115204f, 65.4517365f, 71.2244415f, 76.4910431f, 83.4670563f, 92.0637131f, 99.7693558f, 106.799423f},
+    {4491.50439f, 3750.69556f, 3400.59448f, 3127.1897f, 2816.82324f, 2503.28906f, 2269.62451f, 2087.14868f,
+     1880.00403f, 1670.745f, 1514.7926f, 1393.00464f, 1254.75208f, 1115.0885f, 1011.00275f, 929.719055f,
+     837.446594f, 744.232239f, 674.763428f, 620.513f, 558.928528f, 496.715454f, 450.350525f, 414.142761f,
+     373.040039f, 331.517792f, 300.572937f, 276.407135f, 248.97435f, 221.261581f, 200.608353f, 184.47963f},
+    {-208473.328f, -128845.633f, -98800.9375f, -78720.2734f, -59181.7656f, -42997.0742f, -32970.8594f, -26269.7402f,
+     -19749.5449f, -14348.5518f, -11002.7041f, -8766.47461f, -6590.62012f, -4788.25439f, -3671.71191f, -2925.45972f,
+     -2199.35571f, -1597.88831f, -1225.28687f, -976.255066f, -733.946899f, -533.231262f, -408.890411f, -325.786041f,
+     -244.925385f, -177.94458f, -136.450806f, -108.718048f, -81.7340393f, -59.3818779f, -45.534996f, -36.2802963f}};
+#undef ANISO__SRGB_GUESS_ERR
+#define ANISO__SRGB_GUESS_ERR 0.006f /* |aniso__vf_srgb_guess - 255 s(x)| at most */
+#else
 static const float aniso__srgb_poly[11] = { /* 255 s(x) in powers of sqrt(x) from 0.0031308, within 0.0056 */
     -11.7416641f, 436.518771f, -947.368665f, 4109.10518f,  -13490.9038f, 31034.1357f,
     -48951.9224f, 51683.4849f, -34833.8513f, 13529.5891f, -2302.04641f};
+#undef ANISO__SRGB_GUESS_ERR
 #define ANISO__SRGB_GUESS_ERR 0.008f /* |aniso__vf_srgb_guess - 255 s(x)| at most, float rounding too (0.0059) */
+#endif
 ANISO__INLINE aniso__vf aniso__vf_unit(aniso__vf x) { /* clamped to [0, 1], NaN to 0 */
   const aniso__vf zero = aniso__vf_set1(0.0f);
   return aniso__vf_min(aniso__vf_select(aniso__vf_gt(x, zero), x, zero), aniso__vf_set1(1.0f));
 }
 ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0, 1] */
+#if defined(ANISO__AVX512)
+  const aniso__vi piece = aniso__vf_quarter_octave(x);
+  const aniso__vf c0 = aniso__vf_lookup32(aniso__srgb_pieces[0], piece);
+  const aniso__vf c1 = aniso__vf_lookup32(aniso__srgb_pieces[1], piece);
+  aniso__vf g = aniso__vf_madd(aniso__vf_madd(aniso__vf_lookup32(aniso__srgb_pieces[2], piece), x, c1), x, c0);
+  aniso__vf line = aniso__vf_mul(x, aniso__vf_set1(12.92f * 255.0f)); /* below the knee */
+#else
   const float *c = aniso__srgb_poly; /* Horner's steps written out: constants, no loop, in every build */
   aniso__vf y = aniso__vf_sqrt(x), g = aniso__vf_madd(y, aniso__vf_set1(c[10]), aniso__vf_set1(c[9]));
   aniso__vf line = aniso__vf_mul(x, aniso__vf_set1(12.92f * 255.0f)); /* below the knee */
@@ -7964,6 +8064,7 @@ ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0
   g = aniso__vf_madd(y, g, aniso__vf_set1(c[2]));
   g = aniso__vf_madd(y, g, aniso__vf_set1(c[1]));
   g = aniso__vf_madd(y, g, aniso__vf_set1(c[0]));
+#endif
   return aniso__vf_select(aniso__vf_gt(aniso__vf_set1(0.0031308f), x), line, g);
 }
 /* The code of x in [0, 1], from g, n enc(x) + 1/2 to within err (< 1/4; n enc(x): the code
