@@ -1834,7 +1834,9 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__prefetch_box ANISO__ISA_NAME(aniso__prefetch_box)
 #define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
 #define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
+#define aniso__probe_axis ANISO__ISA_NAME(aniso__probe_axis)
 #define aniso__probe_batch ANISO__ISA_NAME(aniso__probe_batch)
+#define aniso__probe_centre_lanes ANISO__ISA_NAME(aniso__probe_centre_lanes)
 #define aniso__probe_centres_far ANISO__ISA_NAME(aniso__probe_centres_far)
 #define aniso__probe_chunk ANISO__ISA_NAME(aniso__probe_chunk)
 #define aniso__probe_group ANISO__ISA_NAME(aniso__probe_group)
@@ -1851,6 +1853,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_read ANISO__ISA_NAME(aniso__probe_read)
 #define aniso__probe_reads ANISO__ISA_NAME(aniso__probe_reads)
 #define aniso__probe_slots ANISO__ISA_NAME(aniso__probe_slots)
+#define aniso__probe_spread_taps ANISO__ISA_NAME(aniso__probe_spread_taps)
 #define aniso__probe_sum ANISO__ISA_NAME(aniso__probe_sum)
 #define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
 #define aniso__probes ANISO__ISA_NAME(aniso__probes)
@@ -6692,14 +6695,20 @@ ANISO__INLINE int aniso__probe_group_drop(aniso__probe_group *G, int beyond, int
   return lanes;
 }
 
-/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans and
-   coordinates P; G's lanes, direct, most and levels say what it found), then on each
-   level the line in the level's texels, the texel of its centre and the centre's offset
-   from it (as aniso__texel_centre finds it); the lanes beyond the bounds (an offset past
-   float's reach, texel numbers not exact in float, the 1 x 1 level, NaN) lose their
-   probes, left to aniso__filter. */
-ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
-                                          int first, int count, aniso__probe_group *G) {
+/* A probe at o along a line of ms texels on one axis of a level, from the centre's texel c and offset sc:
+   its texel (c plus the offset's floor), and in *f its fraction. */
+ANISO__INLINE aniso__vf aniso__probe_axis(aniso__vf o, aniso__vf ms, aniso__vf sc, aniso__vf c, aniso__vf *f) {
+  aniso__vf s = aniso__vf_madd(o, ms, sc), fs = aniso__vf_floor(s);
+  *f = aniso__vf_sub(s, fs);
+  return aniso__vf_add(fs, c);
+}
+
+/* Lanes k .. k + ANISO__VD - 1 of a group (pixels first + k ..) on their levels level[]: the line in the
+   level's texels, the texel of its centre and the centre's offset from it (as aniso__texel_centre finds it),
+   in o's doubles (i, j, s, r, ms, mt, w, h: aniso__probe_group's fields of a level); returns the lanes within
+   the bounds (an offset within float's reach, texel numbers exact in float, not the 1 x 1 level, not NaN). */
+ANISO__INLINE int aniso__probe_centre_lanes(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
+                                            int first, int k, const int *level, int lanes, aniso__vd *o) {
   const double *gu = P->u + first, *gv = P->v + first, *mu = P->line->mu + first, *mv = P->line->mv + first;
   const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
@@ -6707,50 +6716,70 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
   const aniso__vd exact = aniso__vd_set1(16777216.0);
   int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
   int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int mine, lanes, levels, most, j, m;
+  aniso__vd s = aniso__vd_load(gu + k), r = aniso__vd_load(gv + k), ms, mt, area, fs, fr;
+  aniso__lane_sides sd;
+  aniso__md in, ok;
+  int outside;
+  aniso__level_sides(t, level, &sd);
+  ms = aniso__vd_mul(aniso__vd_load(mu + k), sd.w);
+  mt = aniso__vd_mul(aniso__vd_load(mv + k), sd.h);
+  area = aniso__vd_mul(sd.w, sd.h);
+  /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
+  ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
+                     aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
+  ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
+  /* the centre, as aniso__texel_centre finds it inside */
+  s = aniso__vd_period(s, p->wrap_u);
+  r = aniso__vd_period(r, p->wrap_v);
+  s = aniso__vd_sub(aniso__vd_mul(s, sd.w), half);
+  r = aniso__vd_sub(aniso__vd_mul(r, sd.h), half);
+  /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
+  in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near),
+                                   aniso__vd_gt(clamp_u ? aniso__vd_add(sd.w, one) : far, s)),
+                     aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near),
+                                   aniso__vd_gt(clamp_v ? aniso__vd_add(sd.h, one) : far, r)));
+  outside = ~aniso__md_bits(in) & (lanes >> k) & ((1 << ANISO__VD) - 1);
+  if (outside) aniso__probe_centres_far(t, p, P, first + k, level, outside, &s, &r);
+  fs = aniso__vd_floor(s); /* split into the texel and the offset */
+  fr = aniso__vd_floor(r);
+  o[0] = fs;
+  o[1] = fr;
+  o[2] = aniso__vd_sub(s, fs);
+  o[3] = aniso__vd_sub(r, fr);
+  o[4] = ms;
+  o[5] = mt;
+  o[6] = sd.w;
+  o[7] = sd.h;
+  return aniso__md_bits(ok) << k;
+}
+
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans and
+   coordinates P; G's lanes, direct, most and levels say what it found), then on each
+   level their lines (aniso__probe_centre_lanes: two halves of double lanes, rounded into
+   float lanes and stored whole, as the taps load them); the lanes beyond the bounds lose
+   their probes, left to aniso__filter. */
+ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
+                                          int first, int count, aniso__probe_group *G) {
+  int mine, lanes, levels, most, m;
   aniso__probe_group_lanes(p, P, first, count, G);
   lanes = G->lanes; /* locals, stored again below: the lanes' stores may alias G */
   mine = G->direct;
   most = G->most;
   levels = G->levels;
   for (m = 0; m < levels; m++) {
-    int bounded = 0, outside;
-    for (j = 0; j < ANISO__VF; j += ANISO__VD) {
-      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), ms, mt, area, fs, fr;
-      aniso__lane_sides sd;
-      aniso__md in, ok;
-      aniso__level_sides(t, G->level[m] + j, &sd);
-      ms = aniso__vd_mul(aniso__vd_load(mu + j), sd.w);
-      mt = aniso__vd_mul(aniso__vd_load(mv + j), sd.h);
-      area = aniso__vd_mul(sd.w, sd.h);
-      /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
-      ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
-                         aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
-      ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
-      bounded |= aniso__md_bits(ok) << j;
-      /* the centre, as aniso__texel_centre finds it inside */
-      s = aniso__vd_period(s, p->wrap_u);
-      r = aniso__vd_period(r, p->wrap_v);
-      s = aniso__vd_sub(aniso__vd_mul(s, sd.w), half);
-      r = aniso__vd_sub(aniso__vd_mul(r, sd.h), half);
-      /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
-      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near),
-                                       aniso__vd_gt(clamp_u ? aniso__vd_add(sd.w, one) : far, s)),
-                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near),
-                                       aniso__vd_gt(clamp_v ? aniso__vd_add(sd.h, one) : far, r)));
-      outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
-      if (outside) aniso__probe_centres_far(t, p, P, first + j, G->level[m] + j, outside, &s, &r);
-      fs = aniso__vd_floor(s); /* split into the texel and the offset */
-      fr = aniso__vd_floor(r);
-      aniso__vd_store_float(G->i[m] + j, fs);
-      aniso__vd_store_float(G->j[m] + j, fr);
-      aniso__vd_store_float(G->s[m] + j, aniso__vd_sub(s, fs));
-      aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
-      aniso__vd_store_float(G->ms[m] + j, ms);
-      aniso__vd_store_float(G->mt[m] + j, mt);
-      aniso__vd_store_float(G->w[m] + j, sd.w);
-      aniso__vd_store_float(G->h[m] + j, sd.h);
-    }
+    aniso__vd lo[8], hi[8];
+    float *field[8];
+    int bounded = aniso__probe_centre_lanes(t, p, P, first, 0, G->level[m], lanes, lo) |
+                  aniso__probe_centre_lanes(t, p, P, first, ANISO__VD, G->level[m] + ANISO__VD, lanes, hi), f;
+    field[0] = G->i[m];
+    field[1] = G->j[m];
+    field[2] = G->s[m];
+    field[3] = G->r[m];
+    field[4] = G->ms[m];
+    field[5] = G->mt[m];
+    field[6] = G->w[m];
+    field[7] = G->h[m];
+    ANISO__UNROLL(8) for (f = 0; f < 8; f++) aniso__vf_store(field[f], aniso__vf_of_vd(lo[f], hi[f]));
     lanes = aniso__probe_group_drop(G, ~bounded & lanes, lanes);
   }
   G->direct = mine & ~lanes;
@@ -6758,7 +6787,6 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
   G->most = most;
   G->levels = levels;
 }
-
 
 /* A batch of a group's probes, from probe first, on its levels levels: probe i's taps on
    level m in slot (i - first) levels + m, texel numbers at[slot][tap][lane], weights
@@ -6769,19 +6797,34 @@ typedef struct aniso__probe_batch {
   float (*wt)[4 * ANISO__VF];
 } aniso__probe_batch;
 
+/* Taps 1 to 3 of a batch's slots before slot `upto` from their tap 0, where they stored it alone: none of
+   their lanes wrapped, so the texel beside it and the two below. */
+ANISO__INLINE void aniso__probe_spread_taps(const aniso__probe_group *G, const aniso__probe_batch *B, int upto) {
+  int slot, j;
+  for (slot = 0; slot < upto; slot++) {
+    int (*tap)[ANISO__VF] = B->at[slot];
+    const float *w = G->w[slot % B->levels];
+    for (j = 0; j < ANISO__VF; j++) {
+      tap[1][j] = tap[0][j] + 1;
+      tap[2][j] = tap[0][j] + (int)w[j];
+      tap[3][j] = tap[2][j] + 1;
+    }
+  }
+}
+
 /* The taps of a batch's count probes. *spread: set where a lane wrapped (else taps 1-3 lie
-   beside tap 0 for every lane); *gauss: EWA_FAST's weights summed per lane. Returns the
-   lanes whose taps cross a border edge. */
+   beside tap 0 for every lane, and only tap 0 is stored); *gauss: EWA_FAST's weights summed
+   per lane. Returns the lanes whose taps cross a border edge. */
 ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, const aniso__probe_batch *B,
                                       int count, int *spread, aniso__vf *gauss) {
   const int first = B->first, levels = B->levels;
   int (*at)[4][ANISO__VF] = B->at;
   float (*wt)[4 * ANISO__VF] = B->wt;
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f);
   int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
   for (q = 0; q < count; q++) {
     aniso__vf i = aniso__vf_set1((float)(first + q)), c = one;
-    aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), half);
+    aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), aniso__vf_set1(0.5f));
     aniso__mf active = aniso__vf_gt(aniso__vf_load(G->n), i);
     int live = aniso__mf_bits(active);
     if (fast) {
@@ -6792,29 +6835,37 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
     for (m = 0; m < levels; m++) {
       int (*tap)[ANISO__VF] = at[q * levels + m];
       aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]),
-                cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
-      aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
-      aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
-      aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
-      aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
+                cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c), a, b;
+      aniso__vf x = aniso__probe_axis(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]), aniso__vf_load(G->i[m]),
+                                      &a);
+      aniso__vf y = aniso__probe_axis(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]), aniso__vf_load(G->j[m]),
+                                      &b);
       aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
       aniso__mf off0, off1;
-      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
+      int wraps_u = ~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x)));
+      int wraps_v = ~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y)));
+      wraps_u &= live;
+      wraps_v &= live;
+      if ((wraps_u | wraps_v) && !*spread) {
+        aniso__probe_spread_taps(G, B, q * levels + m);
+        *spread = 1;
+      }
+      if (wraps_u) {
         aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, 0, &x, &x1, &off0, &off1);
         if (p->wrap_u == ANISO_WRAP_BORDER) crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
-        *spread = 1;
       }
-      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
+      if (wraps_v) {
         aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, 0, &y, &y1, &off0, &off1);
         if (p->wrap_v == ANISO_WRAP_BORDER) crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
-        *spread = 1;
       }
       row0 = aniso__vf_mul(y, w);
-      row1 = aniso__vf_mul(y1, w);
       aniso__vf_store_int(tap[0], aniso__vf_add(row0, x));
-      aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
-      aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
-      aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
+      if (*spread) {
+        row1 = aniso__vf_mul(y1, w);
+        aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
+        aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
+        aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
+      }
       ga = aniso__vf_sub(one, a);
       gb = aniso__vf_mul(aniso__vf_sub(one, b), cb);
       fb = aniso__vf_mul(b, cb);
