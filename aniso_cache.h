@@ -1929,6 +1929,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__trilinear_coords ANISO__ISA_NAME(aniso__trilinear_coords)
 #define aniso__trilinear_in_float ANISO__ISA_NAME(aniso__trilinear_in_float)
 #define aniso__trilinear_level ANISO__ISA_NAME(aniso__trilinear_level)
+#define aniso__trilinear_masked ANISO__ISA_NAME(aniso__trilinear_masked)
 #define aniso__trilinear_reads ANISO__ISA_NAME(aniso__trilinear_reads)
 #define aniso__trilinear_taps ANISO__ISA_NAME(aniso__trilinear_taps)
 #define aniso__trilinear_taps_of ANISO__ISA_NAME(aniso__trilinear_taps_of)
@@ -2025,6 +2026,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_wrap2 ANISO__ISA_NAME(aniso__vf_wrap2)
 #define aniso__vi ANISO__ISA_NAME(aniso__vi)
 #define aniso__vi_add ANISO__ISA_NAME(aniso__vi_add)
+#define aniso__vi_and ANISO__ISA_NAME(aniso__vi_and)
 #define aniso__vi_float ANISO__ISA_NAME(aniso__vi_float)
 #define aniso__vi_gt ANISO__ISA_NAME(aniso__vi_gt)
 #define aniso__vi_iota ANISO__ISA_NAME(aniso__vi_iota)
@@ -3092,7 +3094,7 @@ ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m1
    o[j] holding texels j ANISO__VF / 4 on (pairs: p[1], p[3] lie right after p[0], p[2], each
    pair one load); spread4 gives lane r ANISO__VF / 4 + j of a to lanes 4 j .. 4 j + 3 (the
    weights of the r-th vector of texels; load_quad puts four floats in lanes 0-3); fold4 sums
-   the groups of four lanes, halves first. vi_most: the largest lane; pack: the lanes of m
+   the groups of four lanes, halves first. vi_most: the largest lane; vi_and: the bits of both; pack: the lanes of m
    left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes; keep and clear
    as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
@@ -3201,6 +3203,7 @@ ANISO__INLINE aniso__vi aniso__vi_iota(void) {
 }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm512_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm512_sub_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_and(aniso__vi a, aniso__vi b) { return _mm512_and_si512(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return _mm512_mullo_epi32(a, b); }
 ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm512_cmpgt_epi32_mask(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) {
@@ -3347,6 +3350,7 @@ ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm256_storeu_si256((_
 ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm256_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm256_sub_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_and(aniso__vi a, aniso__vi b) { return _mm256_and_si256(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return _mm256_mullo_epi32(a, b); }
 ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm256_castsi256_ps(_mm256_cmpgt_epi32(a, b)); }
 ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) {
@@ -3484,6 +3488,7 @@ ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm_storeu_si128((__m1
 ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm_setr_epi32(0, 1, 2, 3); }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm_sub_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_and(aniso__vi a, aniso__vi b) { return _mm_and_si128(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { /* the low 32 bits: lanes 0, 2 then 1, 3 */
   __m128i even = _mm_mul_epu32(a, b), odd = _mm_mul_epu32(_mm_srli_epi64(a, 32), _mm_srli_epi64(b, 32));
   return _mm_unpacklo_epi32(_mm_shuffle_epi32(even, 0x08), _mm_shuffle_epi32(odd, 0x08));
@@ -3641,6 +3646,7 @@ ANISO__INLINE aniso__vi aniso__vi_iota(void) {
 }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return vaddq_s32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return vsubq_s32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_and(aniso__vi a, aniso__vi b) { return vandq_s32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return vmulq_s32(a, b); }
 ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return vcgtq_s32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) { return vbslq_s32(m, a, b); }
@@ -3771,8 +3777,8 @@ ANISO__INLINE aniso__vf aniso__columns_group_f(int j) {
     const aniso__##V zero = aniso__##V##_set1((T)0);                                                                   \
     aniso__##M ok = aniso__##M##_and(aniso__##V##_gt(dn, zero), aniso__##V##_gt(F, zero));                             \
     ok = aniso__##M##_and(ok, aniso__##V##_gt(aniso__##V##_set1(TMAX), aniso__##V##_add(aniso__##V##_add(A, C), F)));  \
-    aniso__##V##_store4((T *)(void *)o, aniso__##V##_select(ok, A, zero), aniso__##V##_select(ok, B, zero),            \
-                        aniso__##V##_select(ok, C, zero), aniso__##V##_select(ok, F, zero));                           \
+    aniso__##V##_store4((T *)(void *)o, aniso__##V##_keep(ok, A), aniso__##V##_keep(ok, B), aniso__##V##_keep(ok, C),  \
+                        aniso__##V##_keep(ok, F));                                                                     \
   }                                                                                                                    \
   ANISO__INLINE void aniso__lane_from_derivatives_##SUF(E *o, aniso__##V dn, aniso__##V ux, aniso__##V vx,             \
                                                        aniso__##V uy, aniso__##V vy, aniso__##V q) {                   \
@@ -5173,18 +5179,18 @@ ANISO__INLINE void aniso__lane_ellipses_of(const aniso__coords *src, int n, cons
 }
 
 /* The lanes whose footprint is valid, as aniso__prepare tests it: Dn and F positive, A and C
-   not negative, lmax positive, and every value finite (x - x is 0, not NaN). */
+   not negative, lmax positive, and every value finite (x - x is 0, not NaN: their sum is 0 where
+   all are finite, NaN where one is not, so one comparison tests them all). */
 ANISO__INLINE aniso__md aniso__lanes_valid(aniso__vd dn, aniso__vd uu, aniso__vd vv, aniso__vd A, aniso__vd Bc,
                                           aniso__vd C, aniso__vd F, aniso__vd lmax) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0);
+  aniso__vd nan = aniso__vd_add(aniso__vd_add(aniso__vd_sub(uu, uu), aniso__vd_sub(vv, vv)),
+                                aniso__vd_add(aniso__vd_sub(A, A), aniso__vd_sub(Bc, Bc)));
   aniso__md ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
-  ok = aniso__md_and(ok,
-                     aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
-  ok = aniso__md_and(ok,
-                     aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
-  ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
+  nan = aniso__vd_add(nan, aniso__vd_add(aniso__vd_add(aniso__vd_sub(C, C), aniso__vd_sub(F, F)),
+                                         aniso__vd_sub(lmax, lmax)));
   ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
-  return aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
+  return aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, nan)));
 }
 
 /* The map's terms in lanes, and the centre y of the chunk's row. */
@@ -6111,6 +6117,17 @@ ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, cons
   return odd;
 }
 
+/* Trilinear's texel numbers on an axis that repeats with a power-of-two side n (every level's side is then
+   one): the floored positions fs and fs + 1 wrapped, times the stride (1 along u, the row's w along v), as
+   aniso__vf_wrap2 finds them but with masks, (fs mod n) stride = (fs stride) & ((n - 1) stride) (exact: the
+   products are integers below 2^24). */
+ANISO__INLINE void aniso__trilinear_masked(aniso__vf fs, aniso__vf n, aniso__vf stride, aniso__vi *t0, aniso__vi *t1) {
+  aniso__vi first = aniso__vf_int(aniso__vf_mul(fs, stride));
+  aniso__vi mask = aniso__vf_int(aniso__vf_mul(aniso__vf_sub(n, aniso__vf_set1(1.0f)), stride));
+  *t0 = aniso__vi_and(first, mask);
+  *t1 = aniso__vi_and(aniso__vi_add(first, aniso__vf_int(stride)), mask);
+}
+
 /* Where each pixel's two levels read (aniso__bilinear_taps' texels, wraps included) and
    their four weights each, multiplied out with the level's share, a tap beyond a border
    edge giving its weight to the border colour: float lanes over padf pixels. */
@@ -6122,6 +6139,8 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
   int k, m, q, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
   int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
   int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  int masked_u = p->wrap_u == ANISO_WRAP_REPEAT && (t->w & (t->w - 1)) == 0;
+  int masked_v = p->wrap_v == ANISO_WRAP_REPEAT && (t->h & (t->h - 1)) == 0;
   for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
     aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k);
     aniso__vf uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
@@ -6142,13 +6161,22 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       fr = aniso__vf_floor(r);
       a = aniso__vf_sub(s, fs);
       b = aniso__vf_sub(r, fr);
-      aniso__vf_wrap2(fs, w, w, p->wrap_u, 1, &i[0], &i[1], &bi[0], &bi[1]); /* reduced: inv unread */
-      aniso__vf_wrap2(fr, h, h, p->wrap_v, 1, &j[0], &j[1], &bj[0], &bj[1]);
       /* texel numbers as ints, summed as ints (exact below 2^24; shorter waits than float adds) */
-      ti[0] = aniso__vf_int(i[0]);
-      ti[1] = aniso__vf_int(i[1]);
-      tj[0] = aniso__vf_int(aniso__vf_mul(j[0], w));
-      tj[1] = aniso__vf_int(aniso__vf_mul(j[1], w));
+      bi[0] = bi[1] = bj[0] = bj[1] = aniso__vf_gt(zero, zero); /* a wrap that repeats has no border */
+      if (masked_u) {
+        aniso__trilinear_masked(fs, w, one, &ti[0], &ti[1]);
+      } else {
+        aniso__vf_wrap2(fs, w, w, p->wrap_u, 1, &i[0], &i[1], &bi[0], &bi[1]); /* reduced: inv unread */
+        ti[0] = aniso__vf_int(i[0]);
+        ti[1] = aniso__vf_int(i[1]);
+      }
+      if (masked_v) {
+        aniso__trilinear_masked(fr, h, w, &tj[0], &tj[1]);
+      } else {
+        aniso__vf_wrap2(fr, h, h, p->wrap_v, 1, &j[0], &j[1], &bj[0], &bj[1]);
+        tj[0] = aniso__vf_int(aniso__vf_mul(j[0], w));
+        tj[1] = aniso__vf_int(aniso__vf_mul(j[1], w));
+      }
       wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
       wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
       wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
