@@ -6550,7 +6550,9 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
   const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
   const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
   const aniso__vd cap = aniso__vd_set1(ANISO_MAX_ANISOTROPY / 2);
-  int fast = p->filter == ANISO_FILTER_EWA_FAST, k;
+  /* x / a2 as x times 1 / a2 where that is exact (a2 a power of two: anisotropy 2, 4, 8, 16 ...) */
+  const double inv_a2 = 1.0 / (p->anisotropy * p->anisotropy);
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, power, exact = frexp(p->anisotropy * p->anisotropy, &power) == 0.5, k;
   for (k = 0; k < pad; k += ANISO__VD) {
     aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k), ds, dt;
     aniso__lane_major_direction(B, k, &ds, &dt);
@@ -6564,10 +6566,14 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
       aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
       aniso__vd_store(radius2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
     } else {
-      aniso__vd kept =
-          aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
-      aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
-      aniso__md far = aniso__vd_gt(reach, cap);
+      aniso__md beyond = aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), far;
+      aniso__vd kept = minor2, spacing, reach, h, wide;
+      if (aniso__md_bits(beyond)) /* the minor radius kept at the major's 1 / anisotropy */
+        kept = aniso__vd_select(
+            beyond, exact ? aniso__vd_mul(major2, aniso__vd_set1(inv_a2)) : aniso__vd_div(major2, a2), minor2);
+      spacing = aniso__vd_sqrt(kept);
+      reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing);
+      far = aniso__vd_gt(reach, cap);
       if (aniso__md_bits(far)) { /* rare: a division fewer for the others */
         spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
         reach = aniso__vd_select(far, cap, reach);
