@@ -1834,7 +1834,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__prefetch_box ANISO__ISA_NAME(aniso__prefetch_box)
 #define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
 #define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
-#define aniso__probe_axis ANISO__ISA_NAME(aniso__probe_axis)
 #define aniso__probe_batch ANISO__ISA_NAME(aniso__probe_batch)
 #define aniso__probe_centre_lanes ANISO__ISA_NAME(aniso__probe_centre_lanes)
 #define aniso__probe_centres_far ANISO__ISA_NAME(aniso__probe_centres_far)
@@ -1853,7 +1852,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_read ANISO__ISA_NAME(aniso__probe_read)
 #define aniso__probe_reads ANISO__ISA_NAME(aniso__probe_reads)
 #define aniso__probe_slots ANISO__ISA_NAME(aniso__probe_slots)
-#define aniso__probe_spread_taps ANISO__ISA_NAME(aniso__probe_spread_taps)
 #define aniso__probe_sum ANISO__ISA_NAME(aniso__probe_sum)
 #define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
 #define aniso__probes ANISO__ISA_NAME(aniso__probes)
@@ -6729,14 +6727,6 @@ ANISO__INLINE int aniso__probe_group_drop(aniso__probe_group *G, int beyond, int
   return lanes;
 }
 
-/* A probe at o along a line of ms texels on one axis of a level, from the centre's texel c and offset sc:
-   its texel (c plus the offset's floor), and in *f its fraction. */
-ANISO__INLINE aniso__vf aniso__probe_axis(aniso__vf o, aniso__vf ms, aniso__vf sc, aniso__vf c, aniso__vf *f) {
-  aniso__vf s = aniso__vf_madd(o, ms, sc), fs = aniso__vf_floor(s);
-  *f = aniso__vf_sub(s, fs);
-  return aniso__vf_add(fs, c);
-}
-
 /* Lanes k .. k + ANISO__VD - 1 of a group (pixels first + k ..) on their levels level[]: the line in the
    level's texels, the texel of its centre and the centre's offset from it (as aniso__texel_centre finds it),
    in o's doubles (i, j, s, r, ms, mt, w, h: aniso__probe_group's fields of a level); returns the lanes within
@@ -6831,34 +6821,19 @@ typedef struct aniso__probe_batch {
   float (*wt)[4 * ANISO__VF];
 } aniso__probe_batch;
 
-/* Taps 1 to 3 of a batch's slots before slot `upto` from their tap 0, where they stored it alone: none of
-   their lanes wrapped, so the texel beside it and the two below. */
-ANISO__INLINE void aniso__probe_spread_taps(const aniso__probe_group *G, const aniso__probe_batch *B, int upto) {
-  int slot, j;
-  for (slot = 0; slot < upto; slot++) {
-    int (*tap)[ANISO__VF] = B->at[slot];
-    const float *w = G->w[slot % B->levels];
-    for (j = 0; j < ANISO__VF; j++) {
-      tap[1][j] = tap[0][j] + 1;
-      tap[2][j] = tap[0][j] + (int)w[j];
-      tap[3][j] = tap[2][j] + 1;
-    }
-  }
-}
-
 /* The taps of a batch's count probes. *spread: set where a lane wrapped (else taps 1-3 lie
-   beside tap 0 for every lane, and only tap 0 is stored); *gauss: EWA_FAST's weights summed
-   per lane. Returns the lanes whose taps cross a border edge. */
+   beside tap 0 for every lane); *gauss: EWA_FAST's weights summed per lane. Returns the
+   lanes whose taps cross a border edge. */
 ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, const aniso__probe_batch *B,
                                       int count, int *spread, aniso__vf *gauss) {
   const int first = B->first, levels = B->levels;
   int (*at)[4][ANISO__VF] = B->at;
   float (*wt)[4 * ANISO__VF] = B->wt;
-  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f);
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
   int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
   for (q = 0; q < count; q++) {
     aniso__vf i = aniso__vf_set1((float)(first + q)), c = one;
-    aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), aniso__vf_set1(0.5f));
+    aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), half);
     aniso__mf active = aniso__vf_gt(aniso__vf_load(G->n), i);
     int live = aniso__mf_bits(active);
     if (fast) {
@@ -6869,37 +6844,29 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
     for (m = 0; m < levels; m++) {
       int (*tap)[ANISO__VF] = at[q * levels + m];
       aniso__vf w = aniso__vf_load(G->w[m]), h = aniso__vf_load(G->h[m]),
-                cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c), a, b;
-      aniso__vf x = aniso__probe_axis(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]), aniso__vf_load(G->i[m]),
-                                      &a);
-      aniso__vf y = aniso__probe_axis(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]), aniso__vf_load(G->j[m]),
-                                      &b);
+                cb = aniso__vf_mul(aniso__vf_load(G->blend[m]), c);
+      aniso__vf s = aniso__vf_madd(o, aniso__vf_load(G->ms[m]), aniso__vf_load(G->s[m]));
+      aniso__vf r = aniso__vf_madd(o, aniso__vf_load(G->mt[m]), aniso__vf_load(G->r[m]));
+      aniso__vf fs = aniso__vf_floor(s), fr = aniso__vf_floor(r), a = aniso__vf_sub(s, fs), b = aniso__vf_sub(r, fr);
+      aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
       aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
       aniso__mf off0, off1;
-      int wraps_u = ~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x)));
-      int wraps_v = ~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y)));
-      wraps_u &= live;
-      wraps_v &= live;
-      if ((wraps_u | wraps_v) && !*spread) {
-        aniso__probe_spread_taps(G, B, q * levels + m);
-        *spread = 1;
-      }
-      if (wraps_u) {
+      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
         aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, 0, &x, &x1, &off0, &off1);
         if (p->wrap_u == ANISO_WRAP_BORDER) crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
+        *spread = 1;
       }
-      if (wraps_v) {
+      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
         aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, 0, &y, &y1, &off0, &off1);
         if (p->wrap_v == ANISO_WRAP_BORDER) crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
+        *spread = 1;
       }
       row0 = aniso__vf_mul(y, w);
+      row1 = aniso__vf_mul(y1, w);
       aniso__vf_store_int(tap[0], aniso__vf_add(row0, x));
-      if (*spread) {
-        row1 = aniso__vf_mul(y1, w);
-        aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
-        aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
-        aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
-      }
+      aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
+      aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
+      aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
       ga = aniso__vf_sub(one, a);
       gb = aniso__vf_mul(aniso__vf_sub(one, b), cb);
       fb = aniso__vf_mul(b, cb);
