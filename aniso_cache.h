@@ -5447,7 +5447,7 @@ ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__para
                                        int *level, float *frac) {
 #if ANISO__VD == 2
   int k;
-  for (k = 0; k < n; k++) level[k] = aniso__pick_level(t, p, radius2[k], &frac[k]);
+  for (k = 0; k < n; k++) level[k] = aniso__pick_level_inline(t, p, radius2[k], &frac[k]);
 #else
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd huge = aniso__vd_set1(1e300), tiny = aniso__vd_set1(1e-300), top = aniso__vd_set1(t->levels - 1.0);
