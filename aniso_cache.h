@@ -1841,6 +1841,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__prefetch_texel ANISO__ISA_NAME(aniso__prefetch_texel)
 #define aniso__prepare ANISO__ISA_NAME(aniso__prepare)
 #define aniso__probe_batch ANISO__ISA_NAME(aniso__probe_batch)
+#define aniso__probe_centre_lanes ANISO__ISA_NAME(aniso__probe_centre_lanes)
 #define aniso__probe_centres_far ANISO__ISA_NAME(aniso__probe_centres_far)
 #define aniso__probe_chunk ANISO__ISA_NAME(aniso__probe_chunk)
 #define aniso__probe_group ANISO__ISA_NAME(aniso__probe_group)
@@ -1933,6 +1934,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__trilinear_coords ANISO__ISA_NAME(aniso__trilinear_coords)
 #define aniso__trilinear_in_float ANISO__ISA_NAME(aniso__trilinear_in_float)
 #define aniso__trilinear_level ANISO__ISA_NAME(aniso__trilinear_level)
+#define aniso__trilinear_masked ANISO__ISA_NAME(aniso__trilinear_masked)
 #define aniso__trilinear_reads ANISO__ISA_NAME(aniso__trilinear_reads)
 #define aniso__trilinear_taps ANISO__ISA_NAME(aniso__trilinear_taps)
 #define aniso__trilinear_taps_of ANISO__ISA_NAME(aniso__trilinear_taps_of)
@@ -2031,6 +2033,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_wrap2 ANISO__ISA_NAME(aniso__vf_wrap2)
 #define aniso__vi ANISO__ISA_NAME(aniso__vi)
 #define aniso__vi_add ANISO__ISA_NAME(aniso__vi_add)
+#define aniso__vi_and ANISO__ISA_NAME(aniso__vi_and)
 #define aniso__vi_float ANISO__ISA_NAME(aniso__vi_float)
 #define aniso__vi_gt ANISO__ISA_NAME(aniso__vi_gt)
 #define aniso__vi_iota ANISO__ISA_NAME(aniso__vi_iota)
@@ -3098,7 +3101,7 @@ ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m1
    o[j] holding texels j ANISO__VF / 4 on (pairs: p[1], p[3] lie right after p[0], p[2], each
    pair one load); spread4 gives lane r ANISO__VF / 4 + j of a to lanes 4 j .. 4 j + 3 (the
    weights of the r-th vector of texels; load_quad puts four floats in lanes 0-3); fold4 sums
-   the groups of four lanes, halves first. vi_most: the largest lane; pack: the lanes of m
+   the groups of four lanes, halves first. vi_most: the largest lane; vi_and: the bits of both; pack: the lanes of m
    left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes; keep and clear
    as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
@@ -3207,6 +3210,7 @@ ANISO__INLINE aniso__vi aniso__vi_iota(void) {
 }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm512_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm512_sub_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_and(aniso__vi a, aniso__vi b) { return _mm512_and_si512(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return _mm512_mullo_epi32(a, b); }
 ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm512_cmpgt_epi32_mask(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) {
@@ -3353,6 +3357,7 @@ ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm256_storeu_si256((_
 ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm256_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm256_sub_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_and(aniso__vi a, aniso__vi b) { return _mm256_and_si256(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return _mm256_mullo_epi32(a, b); }
 ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm256_castsi256_ps(_mm256_cmpgt_epi32(a, b)); }
 ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) {
@@ -3490,6 +3495,7 @@ ANISO__INLINE void aniso__vi_store(int *o, aniso__vi a) { _mm_storeu_si128((__m1
 ANISO__INLINE aniso__vi aniso__vi_iota(void) { return _mm_setr_epi32(0, 1, 2, 3); }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return _mm_add_epi32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return _mm_sub_epi32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_and(aniso__vi a, aniso__vi b) { return _mm_and_si128(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { /* the low 32 bits: lanes 0, 2 then 1, 3 */
   __m128i even = _mm_mul_epu32(a, b), odd = _mm_mul_epu32(_mm_srli_epi64(a, 32), _mm_srli_epi64(b, 32));
   return _mm_unpacklo_epi32(_mm_shuffle_epi32(even, 0x08), _mm_shuffle_epi32(odd, 0x08));
@@ -3647,6 +3653,7 @@ ANISO__INLINE aniso__vi aniso__vi_iota(void) {
 }
 ANISO__INLINE aniso__vi aniso__vi_add(aniso__vi a, aniso__vi b) { return vaddq_s32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_sub(aniso__vi a, aniso__vi b) { return vsubq_s32(a, b); }
+ANISO__INLINE aniso__vi aniso__vi_and(aniso__vi a, aniso__vi b) { return vandq_s32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return vmulq_s32(a, b); }
 ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return vcgtq_s32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) { return vbslq_s32(m, a, b); }
@@ -3789,8 +3796,8 @@ ANISO__INLINE aniso__vf aniso__columns_group_f(int j) {
     const aniso__##V zero = aniso__##V##_set1((T)0);                                                                   \
     aniso__##M ok = aniso__##M##_and(aniso__##V##_gt(dn, zero), aniso__##V##_gt(F, zero));                             \
     ok = aniso__##M##_and(ok, aniso__##V##_gt(aniso__##V##_set1(TMAX), aniso__##V##_add(aniso__##V##_add(A, C), F)));  \
-    aniso__##V##_store4((T *)(void *)o, aniso__##V##_select(ok, A, zero), aniso__##V##_select(ok, B, zero),            \
-                        aniso__##V##_select(ok, C, zero), aniso__##V##_select(ok, F, zero));                           \
+    aniso__##V##_store4((T *)(void *)o, aniso__##V##_keep(ok, A), aniso__##V##_keep(ok, B), aniso__##V##_keep(ok, C),  \
+                        aniso__##V##_keep(ok, F));                                                                     \
   }                                                                                                                    \
   ANISO__INLINE void aniso__lane_from_derivatives_##SUF(E *o, aniso__##V dn, aniso__##V ux, aniso__##V vx,             \
                                                        aniso__##V uy, aniso__##V vy, aniso__##V q) {                   \
@@ -5191,18 +5198,18 @@ ANISO__INLINE void aniso__lane_ellipses_of(const aniso__coords *src, int n, cons
 }
 
 /* The lanes whose footprint is valid, as aniso__prepare tests it: Dn and F positive, A and C
-   not negative, lmax positive, and every value finite (x - x is 0, not NaN). */
+   not negative, lmax positive, and every value finite (x - x is 0, not NaN: their sum is 0 where
+   all are finite, NaN where one is not, so one comparison tests them all). */
 ANISO__INLINE aniso__md aniso__lanes_valid(aniso__vd dn, aniso__vd uu, aniso__vd vv, aniso__vd A, aniso__vd Bc,
                                           aniso__vd C, aniso__vd F, aniso__vd lmax) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0);
+  aniso__vd nan = aniso__vd_add(aniso__vd_add(aniso__vd_sub(uu, uu), aniso__vd_sub(vv, vv)),
+                                aniso__vd_add(aniso__vd_sub(A, A), aniso__vd_sub(Bc, Bc)));
   aniso__md ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
-  ok = aniso__md_and(ok,
-                     aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(uu, uu)), aniso__vd_gt(one, aniso__vd_sub(vv, vv))));
-  ok = aniso__md_and(ok,
-                     aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(A, A)), aniso__vd_gt(one, aniso__vd_sub(Bc, Bc))));
-  ok = aniso__md_and(ok, aniso__md_and(aniso__vd_gt(one, aniso__vd_sub(C, C)), aniso__vd_gt(one, aniso__vd_sub(F, F))));
+  nan = aniso__vd_add(nan, aniso__vd_add(aniso__vd_add(aniso__vd_sub(C, C), aniso__vd_sub(F, F)),
+                                         aniso__vd_sub(lmax, lmax)));
   ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
-  return aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, aniso__vd_sub(lmax, lmax))));
+  return aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, nan)));
 }
 
 /* The map's terms in lanes, and the centre y of the chunk's row. */
@@ -5466,7 +5473,7 @@ ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__para
                                        int *level, float *frac) {
 #if ANISO__VD == 2
   int k;
-  for (k = 0; k < n; k++) level[k] = aniso__pick_level(t, p, radius2[k], &frac[k]);
+  for (k = 0; k < n; k++) level[k] = aniso__pick_level_inline(t, p, radius2[k], &frac[k]);
 #else
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd huge = aniso__vd_set1(1e300), tiny = aniso__vd_set1(1e-300), top = aniso__vd_set1(t->levels - 1.0);
@@ -6182,6 +6189,17 @@ ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, cons
   return odd;
 }
 
+/* Trilinear's texel numbers on an axis that repeats with a power-of-two side n (every level's side is then
+   one): the floored positions fs and fs + 1 wrapped, times the stride (1 along u, the row's w along v), as
+   aniso__vf_wrap2 finds them but with masks, (fs mod n) stride = (fs stride) & ((n - 1) stride) (exact: the
+   products are integers below 2^24). */
+ANISO__INLINE void aniso__trilinear_masked(aniso__vf fs, aniso__vf n, aniso__vf stride, aniso__vi *t0, aniso__vi *t1) {
+  aniso__vi first = aniso__vf_int(aniso__vf_mul(fs, stride));
+  aniso__vi mask = aniso__vf_int(aniso__vf_mul(aniso__vf_sub(n, aniso__vf_set1(1.0f)), stride));
+  *t0 = aniso__vi_and(first, mask);
+  *t1 = aniso__vi_and(aniso__vi_add(first, aniso__vf_int(stride)), mask);
+}
+
 /* Where each pixel's two levels read (aniso__bilinear_taps' texels, wraps included) and
    their four weights each, multiplied out with the level's share, a tap beyond a border
    edge giving its weight to the border colour: float lanes over padf pixels. */
@@ -6193,6 +6211,8 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
   int k, m, q, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
   int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
   int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
+  int masked_u = p->wrap_u == ANISO_WRAP_REPEAT && (t->w & (t->w - 1)) == 0;
+  int masked_v = p->wrap_v == ANISO_WRAP_REPEAT && (t->h & (t->h - 1)) == 0;
   for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
     aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k);
     aniso__vf uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
@@ -6213,13 +6233,22 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       fr = aniso__vf_floor(r);
       a = aniso__vf_sub(s, fs);
       b = aniso__vf_sub(r, fr);
-      aniso__vf_wrap2(fs, w, w, p->wrap_u, 1, &i[0], &i[1], &bi[0], &bi[1]); /* reduced: inv unread */
-      aniso__vf_wrap2(fr, h, h, p->wrap_v, 1, &j[0], &j[1], &bj[0], &bj[1]);
       /* texel numbers as ints, summed as ints (exact below 2^24; shorter waits than float adds) */
-      ti[0] = aniso__vf_int(i[0]);
-      ti[1] = aniso__vf_int(i[1]);
-      tj[0] = aniso__vf_int(aniso__vf_mul(j[0], w));
-      tj[1] = aniso__vf_int(aniso__vf_mul(j[1], w));
+      bi[0] = bi[1] = bj[0] = bj[1] = aniso__vf_gt(zero, zero); /* a wrap that repeats has no border */
+      if (masked_u) {
+        aniso__trilinear_masked(fs, w, one, &ti[0], &ti[1]);
+      } else {
+        aniso__vf_wrap2(fs, w, w, p->wrap_u, 1, &i[0], &i[1], &bi[0], &bi[1]); /* reduced: inv unread */
+        ti[0] = aniso__vf_int(i[0]);
+        ti[1] = aniso__vf_int(i[1]);
+      }
+      if (masked_v) {
+        aniso__trilinear_masked(fr, h, w, &tj[0], &tj[1]);
+      } else {
+        aniso__vf_wrap2(fr, h, h, p->wrap_v, 1, &j[0], &j[1], &bj[0], &bj[1]);
+        tj[0] = aniso__vf_int(aniso__vf_mul(j[0], w));
+        tj[1] = aniso__vf_int(aniso__vf_mul(j[1], w));
+      }
       wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
       wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
       wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
@@ -6593,7 +6622,9 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
   const aniso__vd two = aniso__vd_set1(2.0), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
   const aniso__vd most = aniso__vd_set1(floor(p->anisotropy)), a2 = aniso__vd_set1(p->anisotropy * p->anisotropy);
   const aniso__vd cap = aniso__vd_set1(ANISO_MAX_ANISOTROPY / 2);
-  int fast = p->filter == ANISO_FILTER_EWA_FAST, k;
+  /* x / a2 as x times 1 / a2 where that is exact (a2 a power of two: anisotropy 2, 4, 8, 16 ...) */
+  const double inv_a2 = 1.0 / (p->anisotropy * p->anisotropy);
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, power, exact = frexp(p->anisotropy * p->anisotropy, &power) == 0.5, k;
   for (k = 0; k < pad; k += ANISO__VD) {
     aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k), ds, dt;
     aniso__lane_major_direction(B, k, &ds, &dt);
@@ -6607,10 +6638,14 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
       aniso__vd_store(line->mv + k, aniso__vd_mul(aniso__vd_mul(major, dt), ih));
       aniso__vd_store(radius2 + k, aniso__vd_div(major2, aniso__vd_mul(count, count)));
     } else {
-      aniso__vd kept =
-          aniso__vd_select(aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), aniso__vd_div(major2, a2), minor2);
-      aniso__vd spacing = aniso__vd_sqrt(kept), reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing), h, wide;
-      aniso__md far = aniso__vd_gt(reach, cap);
+      aniso__md beyond = aniso__vd_gt(major2, aniso__vd_mul(a2, minor2)), far;
+      aniso__vd kept = minor2, spacing, reach, h, wide;
+      if (aniso__md_bits(beyond)) /* the minor radius kept at the major's 1 / anisotropy */
+        kept = aniso__vd_select(
+            beyond, exact ? aniso__vd_mul(major2, aniso__vd_set1(inv_a2)) : aniso__vd_div(major2, a2), minor2);
+      spacing = aniso__vd_sqrt(kept);
+      reach = aniso__vd_div(aniso__vd_sqrt(major2), spacing);
+      far = aniso__vd_gt(reach, cap);
       if (aniso__md_bits(far)) { /* rare: a division fewer for the others */
         spacing = aniso__vd_select(far, aniso__vd_mul(spacing, aniso__vd_div(reach, cap)), spacing);
         reach = aniso__vd_select(far, cap, reach);
@@ -6766,14 +6801,12 @@ ANISO__INLINE int aniso__probe_group_drop(aniso__probe_group *G, int beyond, int
   return lanes;
 }
 
-/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans and
-   coordinates P; G's lanes, direct, most and levels say what it found), then on each
-   level the line in the level's texels, the texel of its centre and the centre's offset
-   from it (as aniso__texel_centre finds it); the lanes beyond the bounds (an offset past
-   float's reach, texel numbers not exact in float, the 1 x 1 level, NaN) lose their
-   probes, left to aniso__filter. */
-ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
-                                          int first, int count, aniso__probe_group *G) {
+/* Lanes k .. k + ANISO__VD - 1 of a group (pixels first + k ..) on their levels level[]: the line in the
+   level's texels, the texel of its centre and the centre's offset from it (as aniso__texel_centre finds it),
+   in o's doubles (i, j, s, r, ms, mt, w, h: aniso__probe_group's fields of a level); returns the lanes within
+   the bounds (an offset within float's reach, texel numbers exact in float, not the 1 x 1 level, not NaN). */
+ANISO__INLINE int aniso__probe_centre_lanes(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
+                                            int first, int k, const int *level, int lanes, aniso__vd *o) {
   const double *gu = P->u + first, *gv = P->v + first, *mu = P->line->mu + first, *mv = P->line->mv + first;
   const aniso__vd one = aniso__vd_set1(1.0), half = aniso__vd_set1(0.5);
   const aniso__vd far = aniso__vd_set1(1073741824.0), near = aniso__vd_set1(-1073741824.0), edge = aniso__vd_set1(-2.0);
@@ -6781,50 +6814,70 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
   const aniso__vd exact = aniso__vd_set1(16777216.0);
   int clamp_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
   int clamp_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int mine, lanes, levels, most, j, m;
+  aniso__vd s = aniso__vd_load(gu + k), r = aniso__vd_load(gv + k), ms, mt, area, fs, fr;
+  aniso__lane_sides sd;
+  aniso__md in, ok;
+  int outside;
+  aniso__level_sides(t, level, &sd);
+  ms = aniso__vd_mul(aniso__vd_load(mu + k), sd.w);
+  mt = aniso__vd_mul(aniso__vd_load(mv + k), sd.h);
+  area = aniso__vd_mul(sd.w, sd.h);
+  /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
+  ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
+                     aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
+  ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
+  /* the centre, as aniso__texel_centre finds it inside */
+  s = aniso__vd_period(s, p->wrap_u);
+  r = aniso__vd_period(r, p->wrap_v);
+  s = aniso__vd_sub(aniso__vd_mul(s, sd.w), half);
+  r = aniso__vd_sub(aniso__vd_mul(r, sd.h), half);
+  /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
+  in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near),
+                                   aniso__vd_gt(clamp_u ? aniso__vd_add(sd.w, one) : far, s)),
+                     aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near),
+                                   aniso__vd_gt(clamp_v ? aniso__vd_add(sd.h, one) : far, r)));
+  outside = ~aniso__md_bits(in) & (lanes >> k) & ((1 << ANISO__VD) - 1);
+  if (outside) aniso__probe_centres_far(t, p, P, first + k, level, outside, &s, &r);
+  fs = aniso__vd_floor(s); /* split into the texel and the offset */
+  fr = aniso__vd_floor(r);
+  o[0] = fs;
+  o[1] = fr;
+  o[2] = aniso__vd_sub(s, fs);
+  o[3] = aniso__vd_sub(r, fr);
+  o[4] = ms;
+  o[5] = mt;
+  o[6] = sd.w;
+  o[7] = sd.h;
+  return aniso__md_bits(ok) << k;
+}
+
+/* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans and
+   coordinates P; G's lanes, direct, most and levels say what it found), then on each
+   level their lines (aniso__probe_centre_lanes: two halves of double lanes, rounded into
+   float lanes and stored whole, as the taps load them); the lanes beyond the bounds lose
+   their probes, left to aniso__filter. */
+ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
+                                          int first, int count, aniso__probe_group *G) {
+  int mine, lanes, levels, most, m;
   aniso__probe_group_lanes(p, P, first, count, G);
   lanes = G->lanes; /* locals, stored again below: the lanes' stores may alias G */
   mine = G->direct;
   most = G->most;
   levels = G->levels;
   for (m = 0; m < levels; m++) {
-    int bounded = 0, outside;
-    for (j = 0; j < ANISO__VF; j += ANISO__VD) {
-      aniso__vd s = aniso__vd_load(gu + j), r = aniso__vd_load(gv + j), ms, mt, area, fs, fr;
-      aniso__lane_sides sd;
-      aniso__md in, ok;
-      aniso__level_sides(t, G->level[m] + j, &sd);
-      ms = aniso__vd_mul(aniso__vd_load(mu + j), sd.w);
-      mt = aniso__vd_mul(aniso__vd_load(mv + j), sd.h);
-      area = aniso__vd_mul(sd.w, sd.h);
-      /* offsets within float's reach, texel numbers exact, not the 1 x 1 level (and not NaN) */
-      ok = aniso__md_and(aniso__md_and(aniso__vd_ge(reach, ms), aniso__vd_ge(ms, back)),
-                         aniso__md_and(aniso__vd_ge(reach, mt), aniso__vd_ge(mt, back)));
-      ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(exact, area), aniso__vd_gt(area, one)));
-      bounded |= aniso__md_bits(ok) << j;
-      /* the centre, as aniso__texel_centre finds it inside */
-      s = aniso__vd_period(s, p->wrap_u);
-      r = aniso__vd_period(r, p->wrap_v);
-      s = aniso__vd_sub(aniso__vd_mul(s, sd.w), half);
-      r = aniso__vd_sub(aniso__vd_mul(r, sd.h), half);
-      /* clamp and border move a centre only beyond reach (at least 1) + 2 outside */
-      in = aniso__md_and(aniso__md_and(aniso__vd_gt(s, clamp_u ? edge : near),
-                                       aniso__vd_gt(clamp_u ? aniso__vd_add(sd.w, one) : far, s)),
-                         aniso__md_and(aniso__vd_gt(r, clamp_v ? edge : near),
-                                       aniso__vd_gt(clamp_v ? aniso__vd_add(sd.h, one) : far, r)));
-      outside = ~aniso__md_bits(in) & (lanes >> j) & ((1 << ANISO__VD) - 1);
-      if (outside) aniso__probe_centres_far(t, p, P, first + j, G->level[m] + j, outside, &s, &r);
-      fs = aniso__vd_floor(s); /* split into the texel and the offset */
-      fr = aniso__vd_floor(r);
-      aniso__vd_store_float(G->i[m] + j, fs);
-      aniso__vd_store_float(G->j[m] + j, fr);
-      aniso__vd_store_float(G->s[m] + j, aniso__vd_sub(s, fs));
-      aniso__vd_store_float(G->r[m] + j, aniso__vd_sub(r, fr));
-      aniso__vd_store_float(G->ms[m] + j, ms);
-      aniso__vd_store_float(G->mt[m] + j, mt);
-      aniso__vd_store_float(G->w[m] + j, sd.w);
-      aniso__vd_store_float(G->h[m] + j, sd.h);
-    }
+    aniso__vd lo[8], hi[8];
+    float *field[8];
+    int bounded = aniso__probe_centre_lanes(t, p, P, first, 0, G->level[m], lanes, lo) |
+                  aniso__probe_centre_lanes(t, p, P, first, ANISO__VD, G->level[m] + ANISO__VD, lanes, hi), f;
+    field[0] = G->i[m];
+    field[1] = G->j[m];
+    field[2] = G->s[m];
+    field[3] = G->r[m];
+    field[4] = G->ms[m];
+    field[5] = G->mt[m];
+    field[6] = G->w[m];
+    field[7] = G->h[m];
+    ANISO__UNROLL(8) for (f = 0; f < 8; f++) aniso__vf_store(field[f], aniso__vf_of_vd(lo[f], hi[f]));
     lanes = aniso__probe_group_drop(G, ~bounded & lanes, lanes);
   }
   G->direct = mine & ~lanes;
@@ -6832,7 +6885,6 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
   G->most = most;
   G->levels = levels;
 }
-
 
 /* A batch of a group's probes, from probe first, on its levels levels: probe i's taps on
    level m in slot (i - first) levels + m, texel numbers at[slot][tap][lane], weights
