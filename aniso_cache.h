@@ -8406,9 +8406,9 @@ ANISO__INLINE int aniso__encodes16(const aniso_texture *t, const float *threshol
           ((t->storage == ANISO_STORAGE_RGBA8 || t->storage == ANISO_STORAGE_RGB565) && (t->srgb || threshold)));
 }
 
-/* Whether BILINEAR blends in integers: a packed texture's codes (aniso__blend_codes), linear RGBA8 or RGB565 texels
-   into a linear output, bytes or RGB565; or RGBA16's 16-bit values (aniso__blend16) where aniso__encodes16 (a packed
-   level's through its float tables would cost more than the float blend on a Cortex-M4F). */
+/* Whether BILINEAR and TRILINEAR blend in integers: a packed texture's codes (aniso__sum_codes), linear RGBA8 or
+   RGB565 texels into a linear output, bytes or RGB565; or RGBA16's 16-bit values (aniso__blend16) where
+   aniso__encodes16 (a packed level's through its float tables would cost more than the float blend on a Cortex-M4F). */
 ANISO__INLINE int aniso__blends16(const aniso_texture *t, const float *threshold, int to_565) {
   return t->storage == ANISO_STORAGE_RGBA16 && aniso__encodes16(t, threshold, to_565);
 }
@@ -8512,30 +8512,39 @@ ANISO__INLINE void aniso__sums_out(const unsigned sum[4], unsigned n_rb, unsigne
   out_8[3] = (unsigned char)(alpha ? aniso__code_of_sum(sum[3], 255u, 255u) : 255u);
 }
 
-/* BILINEAR of a linear packed level's codes into a linear pixel (aniso__blends_codes), in
-   integers: the texel numbers at (none beyond a border edge) with weights a and b of the
-   second column and row in sub-texel units, each channel's codes weighed, then its output
-   code (aniso__sums_out). */
-ANISO__INLINE void aniso__blend_codes(const aniso__level *L, const size_t at[4], unsigned a, unsigned b, int flags,
-                                      unsigned char *out_8, unsigned short *out_565, int x) {
+/* A linear packed level's codes at the texel numbers at (none beyond a border edge) weighed with weights a and b of
+   the second column and row in sub-texel units: each channel's sum, in units of 2^-2B of a code (alpha's 0 for
+   RGB565); aniso__sums_out's levels of them in *n_rb and *n_g, whether alpha is weighed in *alpha. */
+ANISO__INLINE void aniso__sum_codes(const aniso__level *L, const size_t at[4], unsigned a, unsigned b, unsigned sum[4],
+                                    unsigned *n_rb, unsigned *n_g, int *alpha) {
   const unsigned one = ANISO__SUBTEXEL_ONE, w0 = (one - a) * (one - b), w1 = a * (one - b), w2 = (one - a) * b;
   const unsigned w3 = a * b;
-  unsigned sum[4] = {0u, 0u, 0u, 0u};
+  sum[0] = sum[1] = sum[2] = sum[3] = 0u;
   if (L->rgb565) {
     const unsigned short *q = (const unsigned short *)L->packed;
     aniso__weigh565(q, at[0], w0, sum);
     aniso__weigh565(q, at[1], w1, sum);
     aniso__weigh565(q, at[2], w2, sum);
     aniso__weigh565(q, at[3], w3, sum);
-    aniso__sums_out(sum, 31u, 63u, 0, flags, out_8, out_565, x);
+    *n_rb = 31u, *n_g = 63u, *alpha = 0;
   } else {
     const unsigned char *q = (const unsigned char *)L->packed;
     aniso__weigh8(q, at[0], w0, sum);
     aniso__weigh8(q, at[1], w1, sum);
     aniso__weigh8(q, at[2], w2, sum);
     aniso__weigh8(q, at[3], w3, sum);
-    aniso__sums_out(sum, 255u, 255u, 1, flags, out_8, out_565, x);
+    *n_rb = *n_g = 255u, *alpha = 1;
   }
+}
+
+/* BILINEAR of a linear packed level's codes into a linear pixel (aniso__blends_codes), in
+   integers: aniso__sum_codes, then each channel's output code (aniso__sums_out) into pixel x. */
+ANISO__INLINE void aniso__blend_codes(const aniso__level *L, const size_t at[4], unsigned a, unsigned b, int flags,
+                                      unsigned char *out_8, unsigned short *out_565, int x) {
+  unsigned sum[4], n_rb, n_g;
+  int alpha;
+  aniso__sum_codes(L, at, a, b, sum, &n_rb, &n_g, &alpha);
+  aniso__sums_out(sum, n_rb, n_g, alpha, flags, out_8, out_565, x);
 }
 
 /* BILINEAR of one channel of 16-bit linear texels (RGBA16) in integers: its values at the taps (i0 j0, i1 j0, i0 j1,
@@ -8727,17 +8736,21 @@ ANISO__OUT_OF_LINE void aniso__nearest16_encoded(const aniso_texture *t, const a
   }
 }
 
-/* RGBA16's 16-bit values of bilinear on level l at (u, v), in integers (aniso__integer_taps, aniso__blend16), into x;
-   0 where a tap lies beyond a border edge. */
-ANISO__INLINE int aniso__level16(const aniso_texture *t, const aniso__params *p, int l, aniso__real u, aniso__real v,
-                                 unsigned x[4]) {
-  const aniso__level *L = &t->level[l];
+/* Bilinear on level L at (u, v) in integers (aniso__integer_taps; F and fixed: aniso__fixed_level_of's) into x:
+   RGBA16's 16-bit values (aniso__blend16) where wide, else a linear packed level's sums (aniso__sum_codes, its
+   levels in *n_rb and *n_g, alpha in *alpha); 0 where a tap lies beyond a border edge. */
+ANISO__INLINE int aniso__level_integer(const aniso__level *L, const aniso__params *p, const aniso__fixed_level *F,
+                                       int fixed, int wide, aniso__real u, aniso__real v, unsigned x[4],
+                                       unsigned *n_rb, unsigned *n_g, int *alpha) {
   const unsigned short *q0, *q1, *q2, *q3;
-  aniso__fixed_level F;
   aniso__texel_quad q;
   size_t at[4];
   unsigned a, b;
-  if (!aniso__integer_taps(L, p, &F, aniso__fixed_level_of(L, p, &F), u, v, at, &a, &b, &q)) return 0;
+  if (!aniso__integer_taps(L, p, F, fixed, u, v, at, &a, &b, &q)) return 0;
+  if (!wide) {
+    aniso__sum_codes(L, at, a, b, x, n_rb, n_g, alpha);
+    return 1;
+  }
   q0 = L->texels16 + 4 * at[0], q1 = L->texels16 + 4 * at[1], q2 = L->texels16 + 4 * at[2];
   q3 = L->texels16 + 4 * at[3];
   x[0] = aniso__blend16(q0[0], q1[0], q2[0], q3[0], a, b); /* written out: compilers at -O2 keep a loop */
@@ -8751,20 +8764,28 @@ ANISO__INLINE int aniso__level16(const aniso_texture *t, const aniso__params *p,
 ANISO__INLINE unsigned aniso__lerp16(unsigned x, unsigned y, unsigned w) {
   return (x * (65536u - w) + y * w + 32768u) >> 16;
 }
+/* The same of two levels' sums of codes (aniso__sum_codes, units of 2^-2B of a code, below 255 2^2B), w in units
+   of 2^-B: each rounded to 2^-B of a code first, so that the products fit 32 bits; the sum in units of 2^-2B. */
+ANISO__INLINE unsigned aniso__lerp_sums(unsigned x, unsigned y, unsigned w) {
+  const unsigned one = ANISO__SUBTEXEL_ONE, half = one / 2u;
+  return ((x + half) >> ANISO__SUBTEXEL_BITS) * (one - w) + ((y + half) >> ANISO__SUBTEXEL_BITS) * w;
+}
 
-/* TRILINEAR straight to bytes or RGB565 where aniso__blends16 (the scalar and float-only builds' spans without a
+/* TRILINEAR straight to bytes or RGB565 where aniso__blends_codes (the scalar and float-only builds' spans without a
    huge border or a mag filter): the chunk's ellipses, the lean coordinates and levels, then each pixel's two levels
-   in integers (aniso__level16), the second weighed by frac rounded to 16 bits, encoded as NEAREST's; where a tap lies
-   beyond a border edge, the float path's value (aniso__lean_filter) encoded. */
+   in integers (aniso__level_integer, the levels' aniso__fixed_level found where a pixel's level changes), the
+   second weighed by frac rounded to 16 bits (RGBA16's values, encoded as NEAREST's) or to the sub-texel bits (the
+   codes' sums); where a tap lies beyond a border edge, the float path's value (aniso__lean_filter) encoded. */
 ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const aniso__params *p,
                                                  const aniso__coords *src, int n, const aniso__codes_out *out) {
   unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
   unsigned short *const out_565 = out->rgb565;
-  const int srgb = out->threshold != NULL, flags = out->flags;
+  const int srgb = out->threshold != NULL, flags = out->flags, wide = t->storage == ANISO_STORAGE_RGBA16;
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
   float frac[ANISO__CHUNK];
-  int level[ANISO__CHUNK], k;
+  int level[ANISO__CHUNK], k, at_level = -1, fixed[2] = {0, 0};
   aniso_ellipse e[ANISO__CHUNK];
+  aniso__fixed_level F[2];
   aniso__lean_at to;
   aniso__lean_read read;
   aniso__pixels done;
@@ -8777,23 +8798,43 @@ ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const a
   done = aniso__lean_coords(t, p, src, n, e, &to);
   read.filter = ANISO_FILTER_TRILINEAR;
   read.mask_w = read.mask_h = -1;
+  memset(F, 0, sizeof F); /* set before their first use: gcc cannot see that */
   for (k = 0; k < n; k++) {
-    unsigned x[4], y[4], w;
+    const int l = level[k], next = frac[k] > 0.0f;
+    unsigned x[4], y[4], w, n_rb = 0u, n_g = 0u;
+    int alpha = 0;
     float f[4];
     if (!((done >> k) & 1u)) continue;
-    if (aniso__level16(t, p, level[k], u[k], v[k], x) &&
-        (!(frac[k] > 0.0f) || aniso__level16(t, p, level[k] + 1, u[k], v[k], y))) {
-      if (frac[k] > 0.0f) {
-        w = (unsigned)(frac[k] * 65536.0f + 0.5f);
-        x[0] = aniso__lerp16(x[0], y[0], w);
-        x[1] = aniso__lerp16(x[1], y[1], w);
-        x[2] = aniso__lerp16(x[2], y[2], w);
-        x[3] = aniso__lerp16(x[3], y[3], w);
+    if (l != at_level) {
+      at_level = l;
+      fixed[0] = aniso__fixed_level_of(&t->level[l], p, &F[0]);
+      fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &F[1]);
+    }
+    if (aniso__level_integer(&t->level[l], p, &F[0], fixed[0], wide, u[k], v[k], x, &n_rb, &n_g, &alpha) &&
+        (!next || aniso__level_integer(&t->level[l + 1], p, &F[1], fixed[1], wide, u[k], v[k], y, &n_rb, &n_g,
+                                       &alpha))) {
+      if (wide) {
+        if (next) {
+          w = (unsigned)(frac[k] * 65536.0f + 0.5f);
+          x[0] = aniso__lerp16(x[0], y[0], w);
+          x[1] = aniso__lerp16(x[1], y[1], w);
+          x[2] = aniso__lerp16(x[2], y[2], w);
+          x[3] = aniso__lerp16(x[3], y[3], w);
+        }
+        aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
+        continue;
       }
-      aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
+      if (next) {
+        w = aniso__subtexel(frac[k]);
+        x[0] = aniso__lerp_sums(x[0], y[0], w);
+        x[1] = aniso__lerp_sums(x[1], y[1], w);
+        x[2] = aniso__lerp_sums(x[2], y[2], w);
+        x[3] = aniso__lerp_sums(x[3], y[3], w);
+      }
+      aniso__sums_out(x, n_rb, n_g, alpha, flags, out_8, out_565, k);
       continue;
     }
-    read.l = level[k];
+    read.l = l;
     read.frac = frac[k];
     aniso__lean_filter(t, p, &read, u[k], v[k], f);
     if (out_565) aniso__encode_rgb565(f, flags, out_565 + k);
@@ -9165,9 +9206,9 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
     if ((p.filter == ANISO_FILTER_NEAREST ||
-         (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold, out->rgb565 != NULL)) ||
-         (p.filter == ANISO_FILTER_TRILINEAR && ANISO__KEPT(ANISO_FILTER_TRILINEAR) &&
-          aniso__blends16(t, threshold, out->rgb565 != NULL))) &&
+         ((p.filter == ANISO_FILTER_BILINEAR ||
+           (p.filter == ANISO_FILTER_TRILINEAR && ANISO__KEPT(ANISO_FILTER_TRILINEAR))) &&
+          aniso__blends_codes(t, threshold, out->rgb565 != NULL))) &&
         !out->f && p.mag == p.filter && !p.huge_border) { /* the filter first: the others' one test */
       aniso__codes_out codes;
       codes.rgba8 = out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL;
