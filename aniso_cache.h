@@ -8435,10 +8435,35 @@ ANISO__INLINE unsigned aniso__code_of_sum(unsigned sum, unsigned n_in, unsigned 
   return ((n_out * sum + (n_in << 15)) >> 16) / n_in;
 }
 
+/* round(x) (ties to even) in *r where |x| < 2^22 (unsigned: 2^32 more where negative); 0 elsewhere and for NaN. By
+   the sum's own rounding: x + 1.5 2^23 (a double's 1.5 2^52) holds round(x) in its low bits (volatile where the
+   compiler may keep the sum wider than its type, FLT_EVAL_METHOD). */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+#define ANISO__ROUNDER 12582912.0f
+#define ANISO__ROUNDER_BITS 0x4B400000u
+typedef uint32_t aniso__real_bits;
+#else
+#define ANISO__ROUNDER 6755399441055744.0
+#define ANISO__ROUNDER_BITS UINT64_C(0x4338000000000000)
+typedef uint64_t aniso__real_bits;
+#endif
+ANISO__INLINE int aniso__round_small(aniso__real x, unsigned *r) {
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
+  aniso__real y = x + ANISO__ROUNDER;
+#else
+  volatile aniso__real y = x + ANISO__ROUNDER;
+#endif
+  aniso__real_bits bits;
+  aniso__real sum = y;
+  memcpy(&bits, &sum, sizeof bits);
+  *r = (unsigned)(bits - ANISO__ROUNDER_BITS);
+  return bits - (ANISO__ROUNDER_BITS - 4194304u) < 8388608u;
+}
+
 /* BILINEAR's taps for aniso__blend_codes where both sides of level 0 (w x h texels) are masks:
-   in fixed point, s and r rounded to ANISO__SUBTEXEL_BITS bits of a texel (exactly where |s|
-   and |r| are below 2^23 of them: else 0, for aniso__lean_taps), the texel numbers at
-   (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. The
+   in fixed point, s and r rounded to ANISO__SUBTEXEL_BITS bits of a texel (where u w and v h
+   are within 2^22 of them, aniso__round_small: else 0, for aniso__lean_taps), the texel
+   numbers at (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. The
    texel numbers go through unsigned, 2^(32 - bits) more where negative: a multiple of the
    period for sides up to 2^(32 - bits) (the caller's test). */
 typedef struct aniso__fixed_level {
@@ -8448,12 +8473,11 @@ typedef struct aniso__fixed_level {
 } aniso__fixed_level;
 ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, aniso__real v, size_t at[4],
                                     unsigned *a, unsigned *b) {
-  const aniso__real half = (aniso__real)(ANISO__SUBTEXEL_ONE / 2), far = ANISO__R(8388608.0);
-  aniso__real s = u * F->w - half, r = v * F->h - half; /* (u w - 1/2) one, exactly */
+  const unsigned half = ANISO__SUBTEXEL_ONE / 2u;
   unsigned S, R, i0, j0, i1, j1;
-  if (!(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return 0;
-  S = (unsigned)aniso__ifloor(s + ANISO__R(0.5));
-  R = (unsigned)aniso__ifloor(r + ANISO__R(0.5));
+  if (!(aniso__round_small(u * F->w, &S) & aniso__round_small(v * F->h, &R))) return 0;
+  S -= half; /* round(u w one) - one / 2: (u w - 1/2) one rounded */
+  R -= half;
   *a = S & (ANISO__SUBTEXEL_ONE - 1u);
   *b = R & (ANISO__SUBTEXEL_ONE - 1u);
   i0 = S >> ANISO__SUBTEXEL_BITS;
