@@ -8471,12 +8471,11 @@ typedef struct aniso__fixed_level {
   size_t row;         /* texels a row */
   int mask_w, mask_h; /* aniso__lean_mask's */
 } aniso__fixed_level;
-ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, aniso__real v, size_t at[4],
-                                    unsigned *a, unsigned *b) {
+ANISO__INLINE void aniso__fixed_taps_of(const aniso__fixed_level *F, unsigned S, unsigned R, size_t at[4], unsigned *a,
+                                        unsigned *b) { /* S and R: round(u w one) and round(v h one) */
   const unsigned half = ANISO__SUBTEXEL_ONE / 2u;
-  unsigned S, R, i0, j0, i1, j1;
-  if (!(aniso__round_small(u * F->w, &S) & aniso__round_small(v * F->h, &R))) return 0;
-  S -= half; /* round(u w one) - one / 2: (u w - 1/2) one rounded */
+  unsigned i0, j0, i1, j1;
+  S -= half; /* (u w - 1/2) one rounded */
   R -= half;
   *a = S & (ANISO__SUBTEXEL_ONE - 1u);
   *b = R & (ANISO__SUBTEXEL_ONE - 1u);
@@ -8490,6 +8489,12 @@ ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, 
   at[1] = (size_t)j0 * F->row + (size_t)i1;
   at[2] = (size_t)j1 * F->row + (size_t)i0;
   at[3] = (size_t)j1 * F->row + (size_t)i1;
+}
+ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, aniso__real v, size_t at[4],
+                                    unsigned *a, unsigned *b) {
+  unsigned S, R;
+  if (!aniso__round_small(u * F->w, &S) || !aniso__round_small(v * F->h, &R)) return 0;
+  aniso__fixed_taps_of(F, S, R, at, a, b);
   return 1;
 }
 
@@ -8538,37 +8543,40 @@ ANISO__INLINE void aniso__sums_out(const unsigned sum[4], unsigned n_rb, unsigne
 
 /* A linear packed level's codes at the texel numbers at (none beyond a border edge) weighed with weights a and b of
    the second column and row in sub-texel units: each channel's sum, in units of 2^-2B of a code (alpha's 0 for
-   RGB565); aniso__sums_out's levels of them in *n_rb and *n_g, whether alpha is weighed in *alpha. */
-ANISO__INLINE void aniso__sum_codes(const aniso__level *L, const size_t at[4], unsigned a, unsigned b, unsigned sum[4],
-                                    unsigned *n_rb, unsigned *n_g, int *alpha) {
+   RGB565 texels, rgb565). */
+ANISO__INLINE void aniso__sum_codes(const aniso__level *L, int rgb565, const size_t at[4], unsigned a, unsigned b,
+                                    unsigned sum[4]) {
   const unsigned one = ANISO__SUBTEXEL_ONE, w0 = (one - a) * (one - b), w1 = a * (one - b), w2 = (one - a) * b;
   const unsigned w3 = a * b;
   sum[0] = sum[1] = sum[2] = sum[3] = 0u;
-  if (L->rgb565) {
+  if (rgb565) {
     const unsigned short *q = (const unsigned short *)L->packed;
     aniso__weigh565(q, at[0], w0, sum);
     aniso__weigh565(q, at[1], w1, sum);
     aniso__weigh565(q, at[2], w2, sum);
     aniso__weigh565(q, at[3], w3, sum);
-    *n_rb = 31u, *n_g = 63u, *alpha = 0;
   } else {
     const unsigned char *q = (const unsigned char *)L->packed;
     aniso__weigh8(q, at[0], w0, sum);
     aniso__weigh8(q, at[1], w1, sum);
     aniso__weigh8(q, at[2], w2, sum);
     aniso__weigh8(q, at[3], w3, sum);
-    *n_rb = *n_g = 255u, *alpha = 1;
   }
+}
+/* The output codes of aniso__sum_codes' sums of RGB565 texels (rgb565) or RGBA8 ones into pixel x (aniso__sums_out). */
+ANISO__INLINE void aniso__sum_codes_out(const unsigned sum[4], int rgb565, int flags, unsigned char *out_8,
+                                        unsigned short *out_565, int x) {
+  if (rgb565) aniso__sums_out(sum, 31u, 63u, 0, flags, out_8, out_565, x);
+  else aniso__sums_out(sum, 255u, 255u, 1, flags, out_8, out_565, x);
 }
 
 /* BILINEAR of a linear packed level's codes into a linear pixel (aniso__blends_codes), in
-   integers: aniso__sum_codes, then each channel's output code (aniso__sums_out) into pixel x. */
+   integers: aniso__sum_codes, then each channel's output code into pixel x. */
 ANISO__INLINE void aniso__blend_codes(const aniso__level *L, const size_t at[4], unsigned a, unsigned b, int flags,
                                       unsigned char *out_8, unsigned short *out_565, int x) {
-  unsigned sum[4], n_rb, n_g;
-  int alpha;
-  aniso__sum_codes(L, at, a, b, sum, &n_rb, &n_g, &alpha);
-  aniso__sums_out(sum, n_rb, n_g, alpha, flags, out_8, out_565, x);
+  unsigned sum[4];
+  aniso__sum_codes(L, L->rgb565, at, a, b, sum);
+  aniso__sum_codes_out(sum, L->rgb565, flags, out_8, out_565, x);
 }
 
 /* BILINEAR of one channel of 16-bit linear texels (RGBA16) in integers: its values at the taps (i0 j0, i1 j0, i0 j1,
@@ -8760,19 +8768,21 @@ ANISO__OUT_OF_LINE void aniso__nearest16_encoded(const aniso_texture *t, const a
   }
 }
 
-/* Bilinear on level L at (u, v) in integers (aniso__integer_taps; F and fixed: aniso__fixed_level_of's) into x:
-   RGBA16's 16-bit values (aniso__blend16) where wide, else a linear packed level's sums (aniso__sum_codes, its
-   levels in *n_rb and *n_g, alpha in *alpha); 0 where a tap lies beyond a border edge. */
+/* How TRILINEAR's integer blends take a texture's texels: RGBA16's 16-bit values, or a linear packed level's codes. */
+typedef enum aniso__blend_as { ANISO__BLEND_16, ANISO__BLEND_565, ANISO__BLEND_8 } aniso__blend_as;
+
+/* Bilinear on level L at (u, v) in integers (aniso__integer_taps; F and fixed: aniso__fixed_level_of's) into x, as
+   as says: RGBA16's 16-bit values (aniso__blend16), or the codes' sums (aniso__sum_codes); 0 where a tap lies beyond
+   a border edge. */
 ANISO__INLINE int aniso__level_integer(const aniso__level *L, const aniso__params *p, const aniso__fixed_level *F,
-                                       int fixed, int wide, aniso__real u, aniso__real v, unsigned x[4],
-                                       unsigned *n_rb, unsigned *n_g, int *alpha) {
+                                       int fixed, aniso__blend_as as, aniso__real u, aniso__real v, unsigned x[4]) {
   const unsigned short *q0, *q1, *q2, *q3;
   aniso__texel_quad q;
   size_t at[4];
   unsigned a, b;
   if (!aniso__integer_taps(L, p, F, fixed, u, v, at, &a, &b, &q)) return 0;
-  if (!wide) {
-    aniso__sum_codes(L, at, a, b, x, n_rb, n_g, alpha);
+  if (as != ANISO__BLEND_16) {
+    aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, x);
     return 1;
   }
   q0 = L->texels16 + 4 * at[0], q1 = L->texels16 + 4 * at[1], q2 = L->texels16 + 4 * at[2];
@@ -8795,38 +8805,23 @@ ANISO__INLINE unsigned aniso__lerp_sums(unsigned x, unsigned y, unsigned w) {
   return ((x + half) >> ANISO__SUBTEXEL_BITS) * (one - w) + ((y + half) >> ANISO__SUBTEXEL_BITS) * w;
 }
 
-/* TRILINEAR straight to bytes or RGB565 where aniso__blends_codes (the scalar and float-only builds' spans without a
-   huge border or a mag filter): the chunk's ellipses, the lean coordinates and levels, then each pixel's two levels
-   in integers (aniso__level_integer, the levels' aniso__fixed_level found where a pixel's level changes), the
-   second weighed by frac rounded to 16 bits (RGBA16's values, encoded as NEAREST's) or to the sub-texel bits (the
-   codes' sums); where a tap lies beyond a border edge, the float path's value (aniso__lean_filter) encoded. */
-ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const aniso__params *p,
-                                                 const aniso__coords *src, int n, const aniso__codes_out *out) {
+/* TRILINEAR's pixels done of a chunk at the coordinates and levels to, into out (aniso__trilinear_encoded), the
+   texels taken as as says (a constant where inlined). */
+ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__params *p, const aniso__lean_at *to,
+                                           aniso__pixels done, int n, const aniso__codes_out *out, aniso__blend_as as) {
   unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
   unsigned short *const out_565 = out->rgb565;
-  const int srgb = out->threshold != NULL, flags = out->flags, wide = t->storage == ANISO_STORAGE_RGBA16;
-  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
-  float frac[ANISO__CHUNK];
-  int level[ANISO__CHUNK], k, at_level = -1, fixed[2] = {0, 0};
-  aniso_ellipse e[ANISO__CHUNK];
+  const int srgb = out->threshold != NULL, flags = out->flags;
+  int k, at_level = -1, fixed[2] = {0, 0};
   aniso__fixed_level F[2];
-  aniso__lean_at to;
   aniso__lean_read read;
-  aniso__pixels done;
-  if (!ANISO__KEPT(ANISO_FILTER_TRILINEAR)) return; /* (its levels left unset: compiled out) */
-  to.u = u;
-  to.v = v;
-  to.level = level;
-  to.frac = frac;
-  aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
-  done = aniso__lean_coords(t, p, src, n, e, &to);
   read.filter = ANISO_FILTER_TRILINEAR;
   read.mask_w = read.mask_h = -1;
   memset(F, 0, sizeof F); /* set before their first use: gcc cannot see that */
   for (k = 0; k < n; k++) {
-    const int l = level[k], next = frac[k] > 0.0f;
-    unsigned x[4], y[4], w, n_rb = 0u, n_g = 0u;
-    int alpha = 0;
+    const int l = to->level[k], next = to->frac[k] > 0.0f;
+    const aniso__real u = to->u[k], v = to->v[k];
+    unsigned x[4], y[4], w;
     float f[4];
     if (!((done >> k) & 1u)) continue;
     if (l != at_level) {
@@ -8834,12 +8829,11 @@ ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const a
       fixed[0] = aniso__fixed_level_of(&t->level[l], p, &F[0]);
       fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &F[1]);
     }
-    if (aniso__level_integer(&t->level[l], p, &F[0], fixed[0], wide, u[k], v[k], x, &n_rb, &n_g, &alpha) &&
-        (!next || aniso__level_integer(&t->level[l + 1], p, &F[1], fixed[1], wide, u[k], v[k], y, &n_rb, &n_g,
-                                       &alpha))) {
-      if (wide) {
+    if (aniso__level_integer(&t->level[l], p, &F[0], fixed[0], as, u, v, x) &&
+        (!next || aniso__level_integer(&t->level[l + 1], p, &F[1], fixed[1], as, u, v, y))) {
+      if (as == ANISO__BLEND_16) {
         if (next) {
-          w = (unsigned)(frac[k] * 65536.0f + 0.5f);
+          w = (unsigned)(to->frac[k] * 65536.0f + 0.5f);
           x[0] = aniso__lerp16(x[0], y[0], w);
           x[1] = aniso__lerp16(x[1], y[1], w);
           x[2] = aniso__lerp16(x[2], y[2], w);
@@ -8849,21 +8843,47 @@ ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const a
         continue;
       }
       if (next) {
-        w = aniso__subtexel(frac[k]);
+        w = aniso__subtexel(to->frac[k]);
         x[0] = aniso__lerp_sums(x[0], y[0], w);
         x[1] = aniso__lerp_sums(x[1], y[1], w);
         x[2] = aniso__lerp_sums(x[2], y[2], w);
         x[3] = aniso__lerp_sums(x[3], y[3], w);
       }
-      aniso__sums_out(x, n_rb, n_g, alpha, flags, out_8, out_565, k);
+      aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
       continue;
     }
     read.l = l;
-    read.frac = frac[k];
-    aniso__lean_filter(t, p, &read, u[k], v[k], f);
+    read.frac = to->frac[k];
+    aniso__lean_filter(t, p, &read, u, v, f);
     if (out_565) aniso__encode_rgb565(f, flags, out_565 + k);
     else aniso__encode_rgba8(f, out->threshold, out_8 + 4 * k);
   }
+}
+
+/* TRILINEAR straight to bytes or RGB565 where aniso__blends_codes (the scalar and float-only builds' spans without a
+   huge border or a mag filter): the chunk's ellipses, the lean coordinates and levels, then each pixel's two levels
+   in integers (aniso__level_integer, the levels' aniso__fixed_level found where a pixel's level changes), the
+   second weighed by frac rounded to 16 bits (RGBA16's values, encoded as NEAREST's) or to the sub-texel bits (the
+   codes' sums); where a tap lies beyond a border edge, the float path's value (aniso__lean_filter) encoded. A loop
+   for each kind of texels. */
+ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const aniso__params *p,
+                                                 const aniso__coords *src, int n, const aniso__codes_out *out) {
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
+  float frac[ANISO__CHUNK];
+  int level[ANISO__CHUNK];
+  aniso_ellipse e[ANISO__CHUNK];
+  aniso__lean_at to;
+  aniso__pixels done;
+  if (!ANISO__KEPT(ANISO_FILTER_TRILINEAR)) return; /* (its levels left unset: compiled out) */
+  to.u = u;
+  to.v = v;
+  to.level = level;
+  to.frac = frac;
+  aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
+  done = aniso__lean_coords(t, p, src, n, e, &to);
+  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_16);
+  else if (t->storage == ANISO_STORAGE_RGB565) aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_565);
+  else aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_8);
 }
 
 /* Texel number at of a packed level's texels copied into pixel k of out_565 where not NULL, else of out_8. */
@@ -8879,6 +8899,15 @@ ANISO__INLINE void aniso__copy_texel(const void *packed, size_t at, unsigned cha
    under 2^21 texels out at its ends (so everywhere: u and Dn are monotonic there): the
    coordinates, texel numbers and copies in one loop, with aniso__uv_chunk's and
    aniso__masked_texel's values, no chunk between. Returns the pixels it wrote. */
+/* Whether a part of a group g of the quick walk, columns ft to ft + last, lies inside Dn's valid range (lo_in, hi_in:
+   aniso__quick_range's) and under near texels out along both sides of w x h texels at its ends (so everywhere: u
+   and Dn are monotonic there). */
+ANISO__INLINE int aniso__quick_part(const aniso__uv_group *g, float ft, float last, float lo_in, float hi_in, float w,
+                                    float h, float near) {
+  float u0, v0, u1, v1, d0 = aniso__group_uv(g, ft, &u0, &v0), d1 = aniso__group_uv(g, ft + last, &u1, &v1);
+  return d0 > lo_in && d0 < hi_in && d1 > lo_in && d1 < hi_in && fabsf(u0 * w) < near && fabsf(u1 * w) < near &&
+         fabsf(v0 * h) < near && fabsf(v1 * h) < near;
+}
 ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__params *p, const aniso__coords *src, int n,
                                        int mask_w, int mask_h, unsigned char *out_8, unsigned short *out_565) {
   const float w = (float)L->w, h = (float)L->h, near = 2097152.0f;
@@ -8900,6 +8929,55 @@ ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__param
     }
   }
   return k;
+}
+
+/* BILINEAR's integer blends (aniso__bilinear_encoded's) of n pixels of a span from src's where level 0's taps are
+   found in fixed point (F), as aniso__quick_copies goes (a part of a group at a time, its ends under 2^9 texels out:
+   aniso__round_small's range everywhere): the coordinates, taps, blend and codes in one loop, wide (RGBA16's
+   values, aniso__blend_out) a constant in it. Returns the pixels it wrote. */
+ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__params *p, const aniso__coords *src,
+                                           int n, const aniso__fixed_level *F, int wide, const aniso__codes_out *out) {
+  unsigned char *const out_8 = out->rgba8;
+  unsigned short *const out_565 = out->rgb565;
+  const int srgb = out->threshold != NULL, flags = out->flags;
+  const aniso__fixed_level f = *F; /* (copied: the stores could alias it) */
+  float lo_in, hi_in;
+  int k = 0, t, end;
+  aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
+  while (k < n && aniso__uv_part(src, p, k, n, &t, &end)) {
+    const aniso__uv_group g = src->walk->group;
+    float ft = (float)t;
+    if (!aniso__quick_part(&g, ft, (float)(end - k - 1), lo_in, hi_in, (float)L->w, (float)L->h, 512.0f)) break;
+    for (; k < end; k++, ft += 1.0f) {
+      size_t at[4];
+      unsigned S, R, a, b;
+      float u, v;
+      aniso__group_uv(&g, ft, &u, &v);
+      (void)aniso__round_small(u * f.w, &S); /* within its range: the part's test */
+      (void)aniso__round_small(v * f.h, &R);
+      aniso__fixed_taps_of(&f, S, R, at, &a, &b);
+      aniso__blend_out(L, wide, at, a, b, srgb, flags, out_8, out_565, k);
+    }
+  }
+  return k;
+}
+ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                             int n, const aniso__codes_out *out) {
+  aniso__fixed_level F;
+  if (!aniso__fixed_level_of(&t->level[0], p, &F)) return 0;
+  return aniso__blends16(t, out->threshold, out->rgb565 != NULL)
+             ? aniso__quick_bilinear_of(&t->level[0], p, src, n, &F, 1, out)
+             : aniso__quick_bilinear_of(&t->level[0], p, src, n, &F, 0, out);
+}
+
+/* The quick loops of a span's n pixels from src's, NEAREST's copies (aniso__quick_copies; both sides of level 0 masks,
+   mask_w and mask_h) or BILINEAR's blends (where aniso__blends_codes; out of line, its registers its own): the
+   pixels written. */
+ANISO__OUT_OF_LINE int aniso__quick_span(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                         int n, int mask_w, int mask_h, const aniso__codes_out *out) {
+  if (p->filter == ANISO_FILTER_NEAREST)
+    return aniso__quick_copies(&t->level[0], p, src, n, mask_w, mask_h, out->rgba8, out->rgb565);
+  return aniso__quick_bilinear(t, p, src, n, out);
 }
 #endif
 
@@ -9209,15 +9287,16 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__coords src;
   aniso__uv_walk walk;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
-  int mask_w, mask_h, quick; /* NEAREST's copies by the masks: aniso__quick_copies */
+  int mask_w, mask_h, quick; /* NEAREST's copies and BILINEAR's blends by the masks: aniso__quick_span */
 #endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
   mask_w = aniso__lean_mask(t->level[0].w, p.wrap_u);
   mask_h = aniso__lean_mask(t->level[0].h, p.wrap_v);
-  quick = p.filter == ANISO_FILTER_NEAREST && (mask_w | mask_h) >= 0 &&
-          aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL);
+  quick = (mask_w | mask_h) >= 0 && (p.filter == ANISO_FILTER_BILINEAR ||
+                                     (p.filter == ANISO_FILTER_NEAREST &&
+                                      aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL)));
 #endif
   src.map = &c->map;
   src.cache = c;
@@ -9240,8 +9319,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
       codes.flags = out->flags;
       codes.threshold = threshold;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-      if (quick && (n = aniso__quick_copies(&t->level[0], &p, &src, (int)(in1 - x), mask_w, mask_h, codes.rgba8,
-                                            codes.rgb565)) > 0)
+      if (quick && (n = aniso__quick_span(t, &p, &src, (int)(in1 - x), mask_w, mask_h, &codes)) > 0)
         continue; /* the rest of the span while it serves */
       n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
 #endif
