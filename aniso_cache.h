@@ -8399,7 +8399,7 @@ ANISO__INLINE int aniso__copies_texels(const aniso_texture *t, const float *thre
 
 /* Whether NEAREST encodes a texture's 16-bit linear values in integers (aniso__codes16_out) into bytes or linear
    RGB565 (sRGB RGB565 keeps the float encoders): RGBA16 texels, and packed ones (through their tables) but linear
-   into a linear output (copied or, for BILINEAR, aniso__blend_codes' codes). */
+   into a linear output (copied or, for BILINEAR and TRILINEAR, aniso__sum_codes' codes). */
 ANISO__INLINE int aniso__encodes16(const aniso_texture *t, const float *threshold, int to_565) {
   return !(threshold && to_565) &&
          (t->storage == ANISO_STORAGE_RGBA16 ||
@@ -8460,7 +8460,7 @@ ANISO__INLINE int aniso__round_small(aniso__real x, unsigned *r) {
   return bits - (ANISO__ROUNDER_BITS - 4194304u) < 8388608u;
 }
 
-/* BILINEAR's taps for aniso__blend_codes where both sides of level 0 (w x h texels) are masks:
+/* BILINEAR's taps for the integer blends where both sides of level 0 (w x h texels) are masks:
    in fixed point, s and r rounded to ANISO__SUBTEXEL_BITS bits of a texel (where u w and v h
    are within 2^22 of them, aniso__round_small: else 0, for aniso__lean_taps), the texel
    numbers at (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. The
@@ -8570,15 +8570,6 @@ ANISO__INLINE void aniso__sum_codes_out(const unsigned sum[4], int rgb565, int f
   else aniso__sums_out(sum, 255u, 255u, 1, flags, out_8, out_565, x);
 }
 
-/* BILINEAR of a linear packed level's codes into a linear pixel (aniso__blends_codes), in
-   integers: aniso__sum_codes, then each channel's output code into pixel x. */
-ANISO__INLINE void aniso__blend_codes(const aniso__level *L, const size_t at[4], unsigned a, unsigned b, int flags,
-                                      unsigned char *out_8, unsigned short *out_565, int x) {
-  unsigned sum[4];
-  aniso__sum_codes(L, L->rgb565, at, a, b, sum);
-  aniso__sum_codes_out(sum, L->rgb565, flags, out_8, out_565, x);
-}
-
 /* BILINEAR of one channel of 16-bit linear texels (RGBA16) in integers: its values at the taps (i0 j0, i1 j0, i0 j1,
    i1 j1) with weights a and b of the second column and row in sub-texel units; along the rows to 2^-4 of a unit
    (below 2^20 of them, so that the column's sum fits 32 bits), then down the column, rounded to a unit. */
@@ -8629,13 +8620,24 @@ ANISO__INLINE void aniso__packed16(const aniso__level *L, size_t k, unsigned sho
   }
 }
 
-/* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes: each channel's 16-bit values by
-   aniso__blend16 where wide (RGBA16), else aniso__blend_codes. */
-ANISO__INLINE void aniso__blend_out(const aniso__level *L, int wide, const size_t at[4], unsigned a, unsigned b,
-                                    int srgb, int flags, unsigned char *out_8, unsigned short *out_565, int k) {
+/* How the integer blends take a texture's texels: RGBA16's 16-bit values, or a linear packed level's codes. */
+typedef enum aniso__blend_as { ANISO__BLEND_16, ANISO__BLEND_565, ANISO__BLEND_8 } aniso__blend_as;
+ANISO__INLINE aniso__blend_as aniso__blend_as_of(const aniso_texture *t) {
+  return t->storage == ANISO_STORAGE_RGBA16 ? ANISO__BLEND_16
+         : t->storage == ANISO_STORAGE_RGB565 ? ANISO__BLEND_565
+                                              : ANISO__BLEND_8;
+}
+
+/* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes, the texels taken as as says: each
+   channel's 16-bit values by aniso__blend16 (RGBA16), else the codes' (aniso__sum_codes). */
+ANISO__INLINE void aniso__blend_out(const aniso__level *L, aniso__blend_as as, const size_t at[4], unsigned a,
+                                    unsigned b, int srgb, int flags, unsigned char *out_8, unsigned short *out_565,
+                                    int k) {
   const unsigned short *q0, *q1, *q2, *q3;
-  if (!wide) {
-    aniso__blend_codes(L, at, a, b, flags, out_8, out_565, k);
+  if (as != ANISO__BLEND_16) {
+    unsigned sum[4];
+    aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, sum);
+    aniso__sum_codes_out(sum, as == ANISO__BLEND_565, flags, out_8, out_565, k);
     return;
   }
   q0 = L->texels16 + 4 * at[0], q1 = L->texels16 + 4 * at[1], q2 = L->texels16 + 4 * at[2];
@@ -8680,46 +8682,43 @@ typedef struct aniso__codes_out {
 } aniso__codes_out;
 
 /* BILINEAR's part of aniso__lean_encoded, at the coordinates to of the pixels done: the
-   codes blended (aniso__blend_codes), the taps in fixed point where both sides are masks;
-   where a tap lies beyond a border edge, blended in floats and encoded. Out of line, so that
-   NEAREST's loop keeps the registers of its own. */
-ANISO__INLINE void aniso__bilinear_encoded_at(const aniso_texture *t, const aniso__params *p,
-                                              const aniso__fixed_level *F, int fixed, int wide, aniso__real u,
-                                              aniso__real v, const float *threshold, int flags, unsigned char *out_8,
-                                              unsigned short *out_565, int k) {
-  const aniso__level *L = &t->level[0];
-  aniso__texel_quad q;
-  size_t at[4];
-  unsigned a, b;
-  float c[4];
-  if (aniso__integer_taps(L, p, F, fixed, u, v, at, &a, &b, &q)) {
-    aniso__blend_out(L, wide, at, a, b, threshold != NULL, flags, out_8, out_565, k);
-    return;
-  }
-  aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
-  if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
-  else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
-}
-ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const aniso__params *p,
-                                                const aniso__lean_at *to, aniso__pixels done, int n,
-                                                const aniso__codes_out *out) {
+   integer blends (aniso__blend_out), the taps in fixed point where both sides are masks;
+   where a tap lies beyond a border edge, blended in floats and encoded. A loop for each kind
+   of texels (as, a constant in it). Out of line, so that NEAREST's loop keeps the registers
+   of its own. */
+ANISO__INLINE void aniso__bilinear_pixels(const aniso_texture *t, const aniso__params *p, const aniso__lean_at *to,
+                                          aniso__pixels done, int n, const aniso__codes_out *out,
+                                          aniso__blend_as as) {
   unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
   unsigned short *const out_565 = out->rgb565;
   const float *const threshold = out->threshold;
   const int flags = out->flags;
-  const aniso__real *const u = to->u, *const v = to->v;
+  const aniso__level *L = &t->level[0];
   aniso__fixed_level F;
-  const int fixed = aniso__fixed_level_of(&t->level[0], p, &F);
+  const int fixed = aniso__fixed_level_of(L, p, &F);
   int k;
-  if (aniso__blends16(t, threshold, out_565 != NULL)) { /* a loop each: wide a constant in it */
-    for (k = 0; k < n; k++)
-      if ((done >> k) & 1u)
-        aniso__bilinear_encoded_at(t, p, &F, fixed, 1, u[k], v[k], threshold, flags, out_8, out_565, k);
-  } else {
-    for (k = 0; k < n; k++)
-      if ((done >> k) & 1u)
-        aniso__bilinear_encoded_at(t, p, &F, fixed, 0, u[k], v[k], threshold, flags, out_8, out_565, k);
+  for (k = 0; k < n; k++) {
+    aniso__texel_quad q;
+    size_t at[4];
+    unsigned a, b;
+    float c[4];
+    if (!((done >> k) & 1u)) continue;
+    if (aniso__integer_taps(L, p, &F, fixed, to->u[k], to->v[k], at, &a, &b, &q)) {
+      aniso__blend_out(L, as, at, a, b, threshold != NULL, flags, out_8, out_565, k);
+      continue;
+    }
+    aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
+    if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
+    else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
   }
+}
+ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const aniso__params *p,
+                                                const aniso__lean_at *to, aniso__pixels done, int n,
+                                                const aniso__codes_out *out) {
+  const aniso__blend_as as = aniso__blend_as_of(t);
+  if (as == ANISO__BLEND_16) aniso__bilinear_pixels(t, p, to, done, n, out, ANISO__BLEND_16);
+  else if (as == ANISO__BLEND_565) aniso__bilinear_pixels(t, p, to, done, n, out, ANISO__BLEND_565);
+  else aniso__bilinear_pixels(t, p, to, done, n, out, ANISO__BLEND_8);
 }
 
 /* NEAREST's part of aniso__lean_encoded where aniso__encodes16, at the coordinates to of the pixels done: each texel's
@@ -8768,9 +8767,6 @@ ANISO__OUT_OF_LINE void aniso__nearest16_encoded(const aniso_texture *t, const a
   }
 }
 
-/* How TRILINEAR's integer blends take a texture's texels: RGBA16's 16-bit values, or a linear packed level's codes. */
-typedef enum aniso__blend_as { ANISO__BLEND_16, ANISO__BLEND_565, ANISO__BLEND_8 } aniso__blend_as;
-
 /* Bilinear on level L at (u, v) in integers (aniso__integer_taps; F and fixed: aniso__fixed_level_of's) into x, as
    as says: RGBA16's 16-bit values (aniso__blend16), or the codes' sums (aniso__sum_codes); 0 where a tap lies beyond
    a border edge. */
@@ -8812,6 +8808,9 @@ ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__
   unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
   unsigned short *const out_565 = out->rgb565;
   const int srgb = out->threshold != NULL, flags = out->flags;
+  const aniso__real *const u = to->u, *const v = to->v;
+  const int *const level = to->level;
+  const float *const frac = to->frac;
   int k, at_level = -1, fixed[2] = {0, 0};
   aniso__fixed_level F[2];
   aniso__lean_read read;
@@ -8819,8 +8818,7 @@ ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__
   read.mask_w = read.mask_h = -1;
   memset(F, 0, sizeof F); /* set before their first use: gcc cannot see that */
   for (k = 0; k < n; k++) {
-    const int l = to->level[k], next = to->frac[k] > 0.0f;
-    const aniso__real u = to->u[k], v = to->v[k];
+    const int l = level[k], next = frac[k] > 0.0f;
     unsigned x[4], y[4], w;
     float f[4];
     if (!((done >> k) & 1u)) continue;
@@ -8829,11 +8827,11 @@ ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__
       fixed[0] = aniso__fixed_level_of(&t->level[l], p, &F[0]);
       fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &F[1]);
     }
-    if (aniso__level_integer(&t->level[l], p, &F[0], fixed[0], as, u, v, x) &&
-        (!next || aniso__level_integer(&t->level[l + 1], p, &F[1], fixed[1], as, u, v, y))) {
+    if (aniso__level_integer(&t->level[l], p, &F[0], fixed[0], as, u[k], v[k], x) &&
+        (!next || aniso__level_integer(&t->level[l + 1], p, &F[1], fixed[1], as, u[k], v[k], y))) {
       if (as == ANISO__BLEND_16) {
         if (next) {
-          w = (unsigned)(to->frac[k] * 65536.0f + 0.5f);
+          w = (unsigned)(frac[k] * 65536.0f + 0.5f);
           x[0] = aniso__lerp16(x[0], y[0], w);
           x[1] = aniso__lerp16(x[1], y[1], w);
           x[2] = aniso__lerp16(x[2], y[2], w);
@@ -8843,7 +8841,7 @@ ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__
         continue;
       }
       if (next) {
-        w = aniso__subtexel(to->frac[k]);
+        w = aniso__subtexel(frac[k]);
         x[0] = aniso__lerp_sums(x[0], y[0], w);
         x[1] = aniso__lerp_sums(x[1], y[1], w);
         x[2] = aniso__lerp_sums(x[2], y[2], w);
@@ -8853,8 +8851,8 @@ ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__
       continue;
     }
     read.l = l;
-    read.frac = to->frac[k];
-    aniso__lean_filter(t, p, &read, u, v, f);
+    read.frac = frac[k];
+    aniso__lean_filter(t, p, &read, u[k], v[k], f);
     if (out_565) aniso__encode_rgb565(f, flags, out_565 + k);
     else aniso__encode_rgba8(f, out->threshold, out_8 + 4 * k);
   }
@@ -8874,6 +8872,7 @@ ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const a
   aniso_ellipse e[ANISO__CHUNK];
   aniso__lean_at to;
   aniso__pixels done;
+  aniso__blend_as as;
   if (!ANISO__KEPT(ANISO_FILTER_TRILINEAR)) return; /* (its levels left unset: compiled out) */
   to.u = u;
   to.v = v;
@@ -8881,8 +8880,9 @@ ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const a
   to.frac = frac;
   aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
   done = aniso__lean_coords(t, p, src, n, e, &to);
-  if (t->storage == ANISO_STORAGE_RGBA16) aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_16);
-  else if (t->storage == ANISO_STORAGE_RGB565) aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_565);
+  as = aniso__blend_as_of(t);
+  if (as == ANISO__BLEND_16) aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_16);
+  else if (as == ANISO__BLEND_565) aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_565);
   else aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_8);
 }
 
@@ -8933,41 +8933,51 @@ ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__param
 
 /* BILINEAR's integer blends (aniso__bilinear_encoded's) of n pixels of a span from src's where level 0's taps are
    found in fixed point (F), as aniso__quick_copies goes (a part of a group at a time, its ends under 2^9 texels out:
-   aniso__round_small's range everywhere): the coordinates, taps, blend and codes in one loop, wide (RGBA16's
-   values, aniso__blend_out) a constant in it. Returns the pixels it wrote. */
+   aniso__round_small's range everywhere): the coordinates, taps, blend and codes in one loop, the texels taken as as
+   says (a constant in it). The group's numerators scaled to the fixed point's units (by powers of two: u w one as
+   aniso__fixed_taps finds it), its sum with the rounder is the tap's rounded coordinate. Returns the pixels it
+   wrote. */
 ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__params *p, const aniso__coords *src,
-                                           int n, const aniso__fixed_level *F, int wide, const aniso__codes_out *out) {
+                                           int n, const aniso__fixed_level *F, aniso__blend_as as,
+                                           const aniso__codes_out *out) {
   unsigned char *const out_8 = out->rgba8;
   unsigned short *const out_565 = out->rgb565;
   const int srgb = out->threshold != NULL, flags = out->flags;
   const aniso__fixed_level f = *F; /* (copied: the stores could alias it) */
+  const float rounder = ANISO__ROUNDER - (float)(ANISO__SUBTEXEL_ONE / 2u), near = 512.0f * (float)ANISO__SUBTEXEL_ONE;
   float lo_in, hi_in;
   int k = 0, t, end;
   aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
   while (k < n && aniso__uv_part(src, p, k, n, &t, &end)) {
-    const aniso__uv_group g = src->walk->group;
+    aniso__uv_group g = src->walk->group;
     float ft = (float)t;
-    if (!aniso__quick_part(&g, ft, (float)(end - k - 1), lo_in, hi_in, (float)L->w, (float)L->h, 512.0f)) break;
+    g.n0[0] *= f.w, g.s[0] *= f.w, g.n0[1] *= f.h, g.s[1] *= f.h;
+    if (!aniso__quick_part(&g, ft, (float)(end - k - 1), lo_in, hi_in, 1.0f, 1.0f, near)) break;
     for (; k < end; k++, ft += 1.0f) {
       size_t at[4];
-      unsigned S, R, a, b;
-      float u, v;
-      aniso__group_uv(&g, ft, &u, &v);
-      (void)aniso__round_small(u * f.w, &S); /* within its range: the part's test */
-      (void)aniso__round_small(v * f.h, &R);
-      aniso__fixed_taps_of(&f, S, R, at, &a, &b);
-      aniso__blend_out(L, wide, at, a, b, srgb, flags, out_8, out_565, k);
+      unsigned a, b;
+      uint32_t S, R;
+      float s, r;
+      aniso__group_uv(&g, ft, &s, &r);
+      s += rounder; /* in [2^23, 2^24): round(u w one - one / 2) in the low bits */
+      r += rounder;
+      memcpy(&S, &s, sizeof S);
+      memcpy(&R, &r, sizeof R);
+      aniso__fixed_taps_of(&f, S - (ANISO__ROUNDER_BITS - ANISO__SUBTEXEL_ONE / 2u),
+                           R - (ANISO__ROUNDER_BITS - ANISO__SUBTEXEL_ONE / 2u), at, &a, &b);
+      aniso__blend_out(L, as, at, a, b, srgb, flags, out_8, out_565, k);
     }
   }
   return k;
 }
 ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                              int n, const aniso__codes_out *out) {
+  const aniso__blend_as as = aniso__blend_as_of(t);
   aniso__fixed_level F;
   if (!aniso__fixed_level_of(&t->level[0], p, &F)) return 0;
-  return aniso__blends16(t, out->threshold, out->rgb565 != NULL)
-             ? aniso__quick_bilinear_of(&t->level[0], p, src, n, &F, 1, out)
-             : aniso__quick_bilinear_of(&t->level[0], p, src, n, &F, 0, out);
+  if (as == ANISO__BLEND_16) return aniso__quick_bilinear_of(&t->level[0], p, src, n, &F, ANISO__BLEND_16, out);
+  if (as == ANISO__BLEND_565) return aniso__quick_bilinear_of(&t->level[0], p, src, n, &F, ANISO__BLEND_565, out);
+  return aniso__quick_bilinear_of(&t->level[0], p, src, n, &F, ANISO__BLEND_8, out);
 }
 
 /* The quick loops of a span's n pixels from src's, NEAREST's copies (aniso__quick_copies; both sides of level 0 masks,
