@@ -8935,18 +8935,21 @@ ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__param
    found in fixed point (F), as aniso__quick_copies goes (a part of a group at a time, its ends under 2^9 texels out:
    aniso__round_small's range everywhere): the coordinates, taps, blend and codes in one loop, the texels taken as as
    says (a constant in it). The group's numerators scaled to the fixed point's units (by powers of two: u w one as
-   aniso__fixed_taps finds it), its sum with the rounder is the tap's rounded coordinate. Returns the pixels it
+   aniso__fixed_taps finds it), the bits of its sum with the rounder are the tap's rounded coordinate plus
+   ANISO__ROUNDER_BITS, a multiple of 2^22, which sides up to 2^10 (their masks) do not see. Returns the pixels it
    wrote. */
 ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__params *p, const aniso__coords *src,
-                                           int n, const aniso__fixed_level *F, aniso__blend_as as,
+                                           int n, const aniso__fixed_level *F, aniso__blend_as as, int to_565,
                                            const aniso__codes_out *out) {
-  unsigned char *const out_8 = out->rgba8;
-  unsigned short *const out_565 = out->rgb565;
+  unsigned char *const out_8 = to_565 ? NULL : out->rgba8;
+  unsigned short *const out_565 = to_565 ? out->rgb565 : NULL;
   const int srgb = out->threshold != NULL, flags = out->flags;
-  const aniso__fixed_level f = *F; /* (copied: the stores could alias it) */
+  const aniso__fixed_level f = *F; /* (copied, and the level: the stores could alias them) */
+  const aniso__level level = *L;
   const float rounder = ANISO__ROUNDER - (float)(ANISO__SUBTEXEL_ONE / 2u), near = 512.0f * (float)ANISO__SUBTEXEL_ONE;
   float lo_in, hi_in;
   int k = 0, t, end;
+  if (!(to_565 ? (void *)out_565 : (void *)out_8)) return 0; /* (never: the compiler's proof that it is not NULL) */
   aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
   while (k < n && aniso__uv_part(src, p, k, n, &t, &end)) {
     aniso__uv_group g = src->walk->group;
@@ -8959,13 +8962,12 @@ ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__p
       uint32_t S, R;
       float s, r;
       aniso__group_uv(&g, ft, &s, &r);
-      s += rounder; /* in [2^23, 2^24): round(u w one - one / 2) in the low bits */
+      s += rounder; /* in [2^23, 2^24): ANISO__ROUNDER_BITS + round(u w one - one / 2) */
       r += rounder;
       memcpy(&S, &s, sizeof S);
       memcpy(&R, &r, sizeof R);
-      aniso__fixed_taps_of(&f, S - (ANISO__ROUNDER_BITS - ANISO__SUBTEXEL_ONE / 2u),
-                           R - (ANISO__ROUNDER_BITS - ANISO__SUBTEXEL_ONE / 2u), at, &a, &b);
-      aniso__blend_out(L, as, at, a, b, srgb, flags, out_8, out_565, k);
+      aniso__fixed_taps_of(&f, S + ANISO__SUBTEXEL_ONE / 2u, R + ANISO__SUBTEXEL_ONE / 2u, at, &a, &b);
+      aniso__blend_out(&level, as, at, a, b, srgb, flags, out_8, out_565, k);
     }
   }
   return k;
@@ -8973,11 +8975,16 @@ ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__p
 ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                              int n, const aniso__codes_out *out) {
   const aniso__blend_as as = aniso__blend_as_of(t);
+  const aniso__level *L = &t->level[0];
   aniso__fixed_level F;
-  if (!aniso__fixed_level_of(&t->level[0], p, &F)) return 0;
-  if (as == ANISO__BLEND_16) return aniso__quick_bilinear_of(&t->level[0], p, src, n, &F, ANISO__BLEND_16, out);
-  if (as == ANISO__BLEND_565) return aniso__quick_bilinear_of(&t->level[0], p, src, n, &F, ANISO__BLEND_565, out);
-  return aniso__quick_bilinear_of(&t->level[0], p, src, n, &F, ANISO__BLEND_8, out);
+  if (!aniso__fixed_level_of(L, p, &F) || (F.mask_w | F.mask_h) >= 1024) return 0;
+  if (out->rgb565) /* a loop for each kind of texels and output */
+    return as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_16, 1, out)
+           : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_565, 1, out)
+                                    : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, 1, out);
+  return as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_16, 0, out)
+         : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_565, 0, out)
+                                  : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, 0, out);
 }
 
 /* The quick loops of a span's n pixels from src's, NEAREST's copies (aniso__quick_copies; both sides of level 0 masks,
