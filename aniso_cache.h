@@ -8628,23 +8628,36 @@ ANISO__INLINE aniso__blend_as aniso__blend_as_of(const aniso_texture *t) {
                                               : ANISO__BLEND_8;
 }
 
+/* RGBA16's alpha where every texel has the same (0 to 65535: the blends of any level give it exactly), else -1. */
+ANISO__INLINE int aniso__alpha16_of(const aniso_texture *t) {
+  return t->storage == ANISO_STORAGE_RGBA16 && t->least[3] == t->most[3] ? (int)t->least[3] : -1;
+}
+
+/* RGBA16's 16-bit values of bilinear at the taps at (weights a and b) into x, alpha16 aniso__alpha16_of's. */
+ANISO__INLINE void aniso__blend16_at(const unsigned short *texels16, const size_t at[4], unsigned a, unsigned b,
+                                     int alpha16, unsigned x[4]) {
+  const unsigned short *q0 = texels16 + 4 * at[0], *q1 = texels16 + 4 * at[1], *q2 = texels16 + 4 * at[2];
+  const unsigned short *q3 = texels16 + 4 * at[3];
+  x[0] = aniso__blend16(q0[0], q1[0], q2[0], q3[0], a, b); /* written out: compilers at -O2 keep a loop */
+  x[1] = aniso__blend16(q0[1], q1[1], q2[1], q3[1], a, b);
+  x[2] = aniso__blend16(q0[2], q1[2], q2[2], q3[2], a, b);
+  x[3] = alpha16 >= 0 ? (unsigned)alpha16 : aniso__blend16(q0[3], q1[3], q2[3], q3[3], a, b);
+}
+
 /* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes, the texels taken as as says: each
-   channel's 16-bit values by aniso__blend16 (RGBA16), else the codes' (aniso__sum_codes). */
-ANISO__INLINE void aniso__blend_out(const aniso__level *L, aniso__blend_as as, const size_t at[4], unsigned a,
-                                    unsigned b, int srgb, int flags, unsigned char *out_8, unsigned short *out_565,
-                                    int k) {
-  const unsigned short *q0, *q1, *q2, *q3;
+   channel's 16-bit values by aniso__blend16 (RGBA16; alpha16: aniso__alpha16_of's), else the codes'
+   (aniso__sum_codes). */
+ANISO__INLINE void aniso__blend_out(const aniso__level *L, aniso__blend_as as, int alpha16, const size_t at[4],
+                                    unsigned a, unsigned b, int srgb, int flags, unsigned char *out_8,
+                                    unsigned short *out_565, int k) {
+  unsigned x[4];
   if (as != ANISO__BLEND_16) {
-    unsigned sum[4];
-    aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, sum);
-    aniso__sum_codes_out(sum, as == ANISO__BLEND_565, flags, out_8, out_565, k);
+    aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, x);
+    aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
     return;
   }
-  q0 = L->texels16 + 4 * at[0], q1 = L->texels16 + 4 * at[1], q2 = L->texels16 + 4 * at[2];
-  q3 = L->texels16 + 4 * at[3];
-  aniso__codes16_out(aniso__blend16(q0[0], q1[0], q2[0], q3[0], a, b), aniso__blend16(q0[1], q1[1], q2[1], q3[1], a, b),
-                     aniso__blend16(q0[2], q1[2], q2[2], q3[2], a, b), aniso__blend16(q0[3], q1[3], q2[3], q3[3], a, b),
-                     srgb, flags, out_8, out_565, k);
+  aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
+  aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
 }
 
 /* The taps of bilinear at (u, v) on level L, every wrap (a call: the wraps' code once). */
@@ -8695,7 +8708,7 @@ ANISO__INLINE void aniso__bilinear_pixels(const aniso_texture *t, const aniso__p
   const int flags = out->flags;
   const aniso__level *L = &t->level[0];
   aniso__fixed_level F;
-  const int fixed = aniso__fixed_level_of(L, p, &F);
+  const int fixed = aniso__fixed_level_of(L, p, &F), alpha16 = aniso__alpha16_of(t);
   int k;
   for (k = 0; k < n; k++) {
     aniso__texel_quad q;
@@ -8704,7 +8717,7 @@ ANISO__INLINE void aniso__bilinear_pixels(const aniso_texture *t, const aniso__p
     float c[4];
     if (!((done >> k) & 1u)) continue;
     if (aniso__integer_taps(L, p, &F, fixed, to->u[k], to->v[k], at, &a, &b, &q)) {
-      aniso__blend_out(L, as, at, a, b, threshold != NULL, flags, out_8, out_565, k);
+      aniso__blend_out(L, as, alpha16, at, a, b, threshold != NULL, flags, out_8, out_565, k);
       continue;
     }
     aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
@@ -8768,25 +8781,17 @@ ANISO__OUT_OF_LINE void aniso__nearest16_encoded(const aniso_texture *t, const a
 }
 
 /* Bilinear on level L at (u, v) in integers (aniso__integer_taps; F and fixed: aniso__fixed_level_of's) into x, as
-   as says: RGBA16's 16-bit values (aniso__blend16), or the codes' sums (aniso__sum_codes); 0 where a tap lies beyond
-   a border edge. */
+   as says: RGBA16's 16-bit values (aniso__blend16_at, alpha16 aniso__alpha16_of's), or the codes' sums
+   (aniso__sum_codes); 0 where a tap lies beyond a border edge. */
 ANISO__INLINE int aniso__level_integer(const aniso__level *L, const aniso__params *p, const aniso__fixed_level *F,
-                                       int fixed, aniso__blend_as as, aniso__real u, aniso__real v, unsigned x[4]) {
-  const unsigned short *q0, *q1, *q2, *q3;
+                                       int fixed, aniso__blend_as as, int alpha16, aniso__real u, aniso__real v,
+                                       unsigned x[4]) {
   aniso__texel_quad q;
   size_t at[4];
   unsigned a, b;
   if (!aniso__integer_taps(L, p, F, fixed, u, v, at, &a, &b, &q)) return 0;
-  if (as != ANISO__BLEND_16) {
-    aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, x);
-    return 1;
-  }
-  q0 = L->texels16 + 4 * at[0], q1 = L->texels16 + 4 * at[1], q2 = L->texels16 + 4 * at[2];
-  q3 = L->texels16 + 4 * at[3];
-  x[0] = aniso__blend16(q0[0], q1[0], q2[0], q3[0], a, b); /* written out: compilers at -O2 keep a loop */
-  x[1] = aniso__blend16(q0[1], q1[1], q2[1], q3[1], a, b);
-  x[2] = aniso__blend16(q0[2], q1[2], q2[2], q3[2], a, b);
-  x[3] = aniso__blend16(q0[3], q1[3], q2[3], q3[3], a, b);
+  if (as != ANISO__BLEND_16) aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, x);
+  else aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
   return 1;
 }
 
@@ -8811,7 +8816,7 @@ ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__
   const aniso__real *const u = to->u, *const v = to->v;
   const int *const level = to->level;
   const float *const frac = to->frac;
-  int k, at_level = -1, fixed[2] = {0, 0};
+  int k, at_level = -1, fixed[2] = {0, 0}, alpha16 = aniso__alpha16_of(t);
   aniso__fixed_level F[2];
   aniso__lean_read read;
   read.filter = ANISO_FILTER_TRILINEAR;
@@ -8827,15 +8832,15 @@ ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__
       fixed[0] = aniso__fixed_level_of(&t->level[l], p, &F[0]);
       fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &F[1]);
     }
-    if (aniso__level_integer(&t->level[l], p, &F[0], fixed[0], as, u[k], v[k], x) &&
-        (!next || aniso__level_integer(&t->level[l + 1], p, &F[1], fixed[1], as, u[k], v[k], y))) {
+    if (aniso__level_integer(&t->level[l], p, &F[0], fixed[0], as, alpha16, u[k], v[k], x) &&
+        (!next || aniso__level_integer(&t->level[l + 1], p, &F[1], fixed[1], as, alpha16, u[k], v[k], y))) {
       if (as == ANISO__BLEND_16) {
         if (next) {
           w = (unsigned)(frac[k] * 65536.0f + 0.5f);
           x[0] = aniso__lerp16(x[0], y[0], w);
           x[1] = aniso__lerp16(x[1], y[1], w);
           x[2] = aniso__lerp16(x[2], y[2], w);
-          x[3] = aniso__lerp16(x[3], y[3], w);
+          x[3] = alpha16 >= 0 ? x[3] : aniso__lerp16(x[3], y[3], w);
         }
         aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
         continue;
@@ -8939,8 +8944,8 @@ ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__param
    ANISO__ROUNDER_BITS, a multiple of 2^22, which sides up to 2^10 (their masks) do not see. Returns the pixels it
    wrote. */
 ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__params *p, const aniso__coords *src,
-                                           int n, const aniso__fixed_level *F, aniso__blend_as as, int to_565,
-                                           const aniso__codes_out *out) {
+                                           int n, const aniso__fixed_level *F, aniso__blend_as as, int alpha16,
+                                           int to_565, const aniso__codes_out *out) {
   unsigned char *const out_8 = to_565 ? NULL : out->rgba8;
   unsigned short *const out_565 = to_565 ? out->rgb565 : NULL;
   const int srgb = out->threshold != NULL, flags = out->flags;
@@ -8967,7 +8972,7 @@ ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__p
       memcpy(&S, &s, sizeof S);
       memcpy(&R, &r, sizeof R);
       aniso__fixed_taps_of(&f, S + ANISO__SUBTEXEL_ONE / 2u, R + ANISO__SUBTEXEL_ONE / 2u, at, &a, &b);
-      aniso__blend_out(&level, as, at, a, b, srgb, flags, out_8, out_565, k);
+      aniso__blend_out(&level, as, alpha16, at, a, b, srgb, flags, out_8, out_565, k);
     }
   }
   return k;
@@ -8975,16 +8980,17 @@ ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__p
 ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                              int n, const aniso__codes_out *out) {
   const aniso__blend_as as = aniso__blend_as_of(t);
+  const int alpha16 = aniso__alpha16_of(t);
   const aniso__level *L = &t->level[0];
   aniso__fixed_level F;
   if (!aniso__fixed_level_of(L, p, &F) || (F.mask_w | F.mask_h) >= 1024) return 0;
   if (out->rgb565) /* a loop for each kind of texels and output */
-    return as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_16, 1, out)
-           : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_565, 1, out)
-                                    : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, 1, out);
-  return as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_16, 0, out)
-         : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_565, 0, out)
-                                  : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, 0, out);
+    return as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_16, alpha16, 1, out)
+           : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_565, alpha16, 1, out)
+                                    : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, alpha16, 1, out);
+  return as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_16, alpha16, 0, out)
+         : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_565, alpha16, 0, out)
+                                  : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, alpha16, 0, out);
 }
 
 /* The quick loops of a span's n pixels from src's, NEAREST's copies (aniso__quick_copies; both sides of level 0 masks,
