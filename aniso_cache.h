@@ -8287,8 +8287,8 @@ ANISO__INLINE int aniso__float_normal(aniso__real x) {
    stores. Where lmax or det leaves float's normal range (there the footprint rescales or
    degenerates), A or C is negative, F is not a normal float or u + v is not finite: the
    footprint's way. */
-ANISO__OUT_OF_LINE int aniso__trilinear_level(const aniso_texture *t, const aniso__params *p, aniso__real u,
-                                              aniso__real v, const aniso_ellipse *e, float *frac) {
+ANISO__INLINE int aniso__trilinear_level(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
+                                         const aniso_ellipse *e, float *frac) {
   aniso__real F = (aniso__real)e->F, major2;
   aniso__texel_terms m;
   aniso__footprint fp;
