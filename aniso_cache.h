@@ -291,26 +291,30 @@
    compares the two bit for bit for every cache method and precision). The SIMD builds
    keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
    Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
-   NEAREST, BILINEAR and TRILINEAR (RGBA16 there) write codes with no chunk of floats
-   between. NEAREST copies each texel or encodes it (its 16-bit linear values, a packed
-   storage's through its tables, into bytes or linear RGB565 in integers, by tables: the
-   codes of the float encoders, tests/test_lean.c checks every value). BILINEAR blends in
-   integers, each weight rounded to 12 sub-texel bits (where a power-of-two side repeats,
-   from the coordinate in fixed point): the codes of linear RGBA8 or RGB565 texels into a
-   linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the output's code;
-   RGBA16's 16-bit linear values into bytes (sRGB or linear) or linear RGB565, rounded to 16
-   bits and encoded as NEAREST's (sRGB bytes: 2,562 bytes of tables). TRILINEAR blends
-   RGBA16 so on each level, then the levels with the weight rounded to 16 bits. Such a code
-   is within one code of aniso_shade_span's float output encoded exactly, and differs from
-   it only where that value lies near a code's rounding edge: for the codes' blend within
-   2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v the taps' largest change along each side
-   in the output's codes (at most its levels n: 255, 63 or 31); for the 16-bit blend within
-   2^-13 (d_u + d_v) + 2^-16 in linear units (d_u and d_v in linear units, at most 1), which
-   sRGB's steepest slope (12.92 x 255 codes, near black) makes at most 0.86 of a code; for
-   TRILINEAR's within 2^-13 (d_u + d_v) + 2^-17 d_l + 2^-15 (d_u and d_v the larger of the
-   two levels', d_l the levels' difference), at most 0.93 of a code; tests/test_lean.c
-   checks them. sRGB RGB565 out, packed texels (but linear ones into a linear output, for
-   BILINEAR) and a pixel with a tap beyond a border edge keep the float blend.
+   NEAREST, BILINEAR and TRILINEAR (where BILINEAR blends in integers) write codes with no
+   chunk of floats between; in the float-only builds NEAREST's copies and BILINEAR's blends
+   run over the rest of the span while a group of the quick walk serves (FLOAT-ONLY below).
+   NEAREST copies each texel or encodes it (its 16-bit linear values, a packed storage's
+   through its tables, into bytes or linear RGB565 in integers, by tables: the codes of the
+   float encoders, tests/test_lean.c checks every value). BILINEAR blends in integers, each
+   weight rounded to 12 sub-texel bits (where a power-of-two side repeats, from the
+   coordinate in fixed point, ties to even): the codes of linear RGBA8 or RGB565 texels into
+   a linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the output's
+   code; RGBA16's 16-bit linear values into bytes (sRGB or linear) or linear RGB565, rounded
+   to 16 bits and encoded as NEAREST's (sRGB bytes: 2,562 bytes of tables). TRILINEAR blends
+   so on each level, then the levels: RGBA16's values with the weight rounded to 16 bits, the
+   codes' sums with it rounded to the 12 sub-texel bits. Such a code is within one code of
+   aniso_shade_span's float output encoded exactly, and differs from it only where that value
+   lies near a code's rounding edge: for the codes' blend within 2^-13 (d_u + d_v) + 0.003 of
+   a code, d_u and d_v the taps' largest change along each side in the output's codes (at
+   most its levels n: 255, 63 or 31); for the 16-bit blend within 2^-13 (d_u + d_v) + 2^-16
+   in linear units (d_u and d_v in linear units, at most 1), which sRGB's steepest slope
+   (12.92 x 255 codes, near black) makes at most 0.86 of a code; for TRILINEAR's within 2^-13
+   (d_u + d_v) + 2^-17 d_l + 2^-15 (d_u and d_v the larger of the two levels', d_l the
+   levels' difference), at most 0.93 of a code, and for its codes' sums within 2^-13 (d_u +
+   d_v + d_l) + 0.003 of a code; tests/test_lean.c checks them. sRGB RGB565 out, packed
+   texels (but linear ones into a linear output, for BILINEAR and TRILINEAR) and a pixel with
+   a tap beyond a border edge keep the float blend.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
