@@ -8810,61 +8810,81 @@ ANISO__INLINE unsigned aniso__lerp_sums(unsigned x, unsigned y, unsigned w) {
   return ((x + half) >> ANISO__SUBTEXEL_BITS) * (one - w) + ((y + half) >> ANISO__SUBTEXEL_BITS) * w;
 }
 
+/* What TRILINEAR's integer blends keep from pixel to pixel: the aniso__fixed_level of the last pixel's two levels. */
+typedef struct aniso__level_pair {
+  int at_level, fixed[2];
+  aniso__fixed_level F[2];
+} aniso__level_pair;
+ANISO__INLINE void aniso__level_pair_start(aniso__level_pair *pair) {
+  memset(pair, 0, sizeof *pair); /* set before their first use: gcc cannot see that */
+  pair->at_level = -1;
+}
+
+/* TRILINEAR of level l and, with weight frac, l + 1 at (u, v) into pixel k's codes (out's), the texels taken as as
+   says (alpha16: aniso__alpha16_of's): in integers (aniso__level_integer), the second level weighed by frac rounded
+   to 16 bits (RGBA16's values, encoded as NEAREST's) or to the sub-texel bits (the codes' sums); where a tap lies
+   beyond a border edge, the float path's value (aniso__lean_filter) encoded. */
+ANISO__INLINE void aniso__trilinear_out(const aniso_texture *t, const aniso__params *p, aniso__level_pair *pair, int l,
+                                        float frac, aniso__real u, aniso__real v, aniso__blend_as as, int alpha16,
+                                        const aniso__codes_out *out, unsigned char *out_8, unsigned short *out_565,
+                                        int k) {
+  const int next = frac > 0.0f, srgb = out->threshold != NULL, flags = out->flags;
+  unsigned x[4], y[4], w;
+  float f[4];
+  aniso__lean_read read;
+  if (l != pair->at_level) {
+    pair->at_level = l;
+    pair->fixed[0] = aniso__fixed_level_of(&t->level[l], p, &pair->F[0]);
+    pair->fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &pair->F[1]);
+  }
+  if (aniso__level_integer(&t->level[l], p, &pair->F[0], pair->fixed[0], as, alpha16, u, v, x) &&
+      (!next || aniso__level_integer(&t->level[l + 1], p, &pair->F[1], pair->fixed[1], as, alpha16, u, v, y))) {
+    if (as == ANISO__BLEND_16) {
+      if (next) {
+        w = (unsigned)(frac * 65536.0f + 0.5f);
+        x[0] = aniso__lerp16(x[0], y[0], w);
+        x[1] = aniso__lerp16(x[1], y[1], w);
+        x[2] = aniso__lerp16(x[2], y[2], w);
+        x[3] = alpha16 >= 0 ? x[3] : aniso__lerp16(x[3], y[3], w);
+      }
+      aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
+      return;
+    }
+    if (next) {
+      w = aniso__subtexel(frac);
+      x[0] = aniso__lerp_sums(x[0], y[0], w);
+      x[1] = aniso__lerp_sums(x[1], y[1], w);
+      x[2] = aniso__lerp_sums(x[2], y[2], w);
+      x[3] = aniso__lerp_sums(x[3], y[3], w);
+    }
+    aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
+    return;
+  }
+  read.filter = ANISO_FILTER_TRILINEAR;
+  read.mask_w = read.mask_h = -1;
+  read.l = l;
+  read.frac = frac;
+  aniso__lean_filter(t, p, &read, u, v, f);
+  if (out_565) aniso__encode_rgb565(f, flags, out_565 + k);
+  else aniso__encode_rgba8(f, out->threshold, out_8 + 4 * k);
+}
+
 /* TRILINEAR's pixels done of a chunk at the coordinates and levels to, into out (aniso__trilinear_encoded), the
    texels taken as as says (a constant where inlined). */
 ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__params *p, const aniso__lean_at *to,
                                            aniso__pixels done, int n, const aniso__codes_out *out, aniso__blend_as as) {
   unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
   unsigned short *const out_565 = out->rgb565;
-  const int srgb = out->threshold != NULL, flags = out->flags;
   const aniso__real *const u = to->u, *const v = to->v;
   const int *const level = to->level;
   const float *const frac = to->frac;
-  int k, at_level = -1, fixed[2] = {0, 0}, alpha16 = aniso__alpha16_of(t);
-  aniso__fixed_level F[2];
-  aniso__lean_read read;
-  read.filter = ANISO_FILTER_TRILINEAR;
-  read.mask_w = read.mask_h = -1;
-  memset(F, 0, sizeof F); /* set before their first use: gcc cannot see that */
-  for (k = 0; k < n; k++) {
-    const int l = level[k], next = frac[k] > 0.0f;
-    unsigned x[4], y[4], w;
-    float f[4];
-    if (!((done >> k) & 1u)) continue;
-    if (l != at_level) {
-      at_level = l;
-      fixed[0] = aniso__fixed_level_of(&t->level[l], p, &F[0]);
-      fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &F[1]);
-    }
-    if (aniso__level_integer(&t->level[l], p, &F[0], fixed[0], as, alpha16, u[k], v[k], x) &&
-        (!next || aniso__level_integer(&t->level[l + 1], p, &F[1], fixed[1], as, alpha16, u[k], v[k], y))) {
-      if (as == ANISO__BLEND_16) {
-        if (next) {
-          w = (unsigned)(frac[k] * 65536.0f + 0.5f);
-          x[0] = aniso__lerp16(x[0], y[0], w);
-          x[1] = aniso__lerp16(x[1], y[1], w);
-          x[2] = aniso__lerp16(x[2], y[2], w);
-          x[3] = alpha16 >= 0 ? x[3] : aniso__lerp16(x[3], y[3], w);
-        }
-        aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
-        continue;
-      }
-      if (next) {
-        w = aniso__subtexel(frac[k]);
-        x[0] = aniso__lerp_sums(x[0], y[0], w);
-        x[1] = aniso__lerp_sums(x[1], y[1], w);
-        x[2] = aniso__lerp_sums(x[2], y[2], w);
-        x[3] = aniso__lerp_sums(x[3], y[3], w);
-      }
-      aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
-      continue;
-    }
-    read.l = l;
-    read.frac = frac[k];
-    aniso__lean_filter(t, p, &read, u[k], v[k], f);
-    if (out_565) aniso__encode_rgb565(f, flags, out_565 + k);
-    else aniso__encode_rgba8(f, out->threshold, out_8 + 4 * k);
-  }
+  const int alpha16 = aniso__alpha16_of(t);
+  int k;
+  aniso__level_pair pair;
+  aniso__level_pair_start(&pair);
+  for (k = 0; k < n; k++)
+    if ((done >> k) & 1u) aniso__trilinear_out(t, p, &pair, level[k], frac[k], u[k], v[k], as, alpha16, out, out_8,
+                                               out_565, k);
 }
 
 /* TRILINEAR straight to bytes or RGB565 where aniso__blends_codes (the scalar and float-only builds' spans without a
@@ -8997,13 +9017,52 @@ ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso
                                   : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, alpha16, 0, out);
 }
 
+/* TRILINEAR's integer blends (aniso__trilinear_encoded's) of n pixels of a span from src's, a part of a group of the
+   quick walk at a time while the group serves (every pixel there has coordinates; TRILINEAR judges each by its
+   ellipse, as aniso__lean_coords does): the part's ellipses, then each pixel's coordinates, level
+   (aniso__trilinear_level) and codes (aniso__trilinear_out) in one loop, the texels taken as as says (a constant in
+   it). Returns the pixels it went over. */
+ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                            int n, aniso__blend_as as, const aniso__codes_out *out) {
+  unsigned char *const out_8 = out->rgba8;
+  unsigned short *const out_565 = out->rgb565;
+  const int alpha16 = aniso__alpha16_of(t);
+  aniso_ellipse e[ANISO__UV_GROUP];
+  aniso__level_pair pair;
+  int k = 0, at, end;
+  aniso__level_pair_start(&pair);
+  while (k < n && aniso__uv_part(src, p, k, n, &at, &end)) {
+    const aniso__uv_group g = src->walk->group;
+    float ft = (float)at;
+    int i;
+    aniso__chunk_ellipses(src->cache, src->y, src->x + k, end - k, e);
+    for (i = 0; k < end; k++, i++, ft += 1.0f) {
+      float u, v, frac;
+      int l;
+      aniso__group_uv(&g, ft, &u, &v);
+      if (!(e[i].F > 0.0f) || (l = aniso__trilinear_level(t, p, u, v, &e[i], &frac)) < 0) continue;
+      aniso__trilinear_out(t, p, &pair, l, frac, u, v, as, alpha16, out, out_8, out_565, k);
+    }
+  }
+  return k;
+}
+ANISO__OUT_OF_LINE int aniso__quick_trilinear(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                              int n, const aniso__codes_out *out) {
+  const aniso__blend_as as = aniso__blend_as_of(t);
+  if (!ANISO__KEPT(ANISO_FILTER_TRILINEAR)) return 0;
+  return as == ANISO__BLEND_16    ? aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_16, out)
+         : as == ANISO__BLEND_565 ? aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_565, out)
+                                  : aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_8, out);
+}
+
 /* The quick loops of a span's n pixels from src's, NEAREST's copies (aniso__quick_copies; both sides of level 0 masks,
-   mask_w and mask_h) or BILINEAR's blends (where aniso__blends_codes; out of line, its registers its own): the
-   pixels written. */
+   mask_w and mask_h), BILINEAR's or TRILINEAR's blends (where aniso__blends_codes; out of line, its registers its
+   own): the pixels written or gone over. */
 ANISO__OUT_OF_LINE int aniso__quick_span(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                          int n, int mask_w, int mask_h, const aniso__codes_out *out) {
   if (p->filter == ANISO_FILTER_NEAREST)
     return aniso__quick_copies(&t->level[0], p, src, n, mask_w, mask_h, out->rgba8, out->rgb565);
+  if (p->filter == ANISO_FILTER_TRILINEAR) return aniso__quick_trilinear(t, p, src, n, out);
   return aniso__quick_bilinear(t, p, src, n, out);
 }
 #endif
@@ -9314,16 +9373,17 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__coords src;
   aniso__uv_walk walk;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
-  int mask_w, mask_h, quick; /* NEAREST's copies and BILINEAR's blends by the masks: aniso__quick_span */
+  int mask_w, mask_h, quick; /* NEAREST's copies, BILINEAR's blends by the masks, TRILINEAR's: aniso__quick_span */
 #endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
   mask_w = aniso__lean_mask(t->level[0].w, p.wrap_u);
   mask_h = aniso__lean_mask(t->level[0].h, p.wrap_v);
-  quick = (mask_w | mask_h) >= 0 && (p.filter == ANISO_FILTER_BILINEAR ||
-                                     (p.filter == ANISO_FILTER_NEAREST &&
-                                      aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL)));
+  quick = p.filter == ANISO_FILTER_TRILINEAR ||
+          ((mask_w | mask_h) >= 0 && (p.filter == ANISO_FILTER_BILINEAR ||
+                                      (p.filter == ANISO_FILTER_NEAREST &&
+                                       aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL))));
 #endif
   src.map = &c->map;
   src.cache = c;
