@@ -8820,6 +8820,22 @@ ANISO__INLINE void aniso__level_pair_start(aniso__level_pair *pair) {
   pair->at_level = -1;
 }
 
+/* The float path's TRILINEAR (aniso__lean_filter) of level l and, with weight frac, l + 1 at (u, v) encoded into
+   pixel k of out_8 or out_565 (out's): where a tap lies beyond a border edge (a call: its code once). */
+ANISO__OUT_OF_LINE void aniso__trilinear_float_out(const aniso_texture *t, const aniso__params *p, int l, float frac,
+                                                   aniso__real u, aniso__real v, const aniso__codes_out *out,
+                                                   unsigned char *out_8, unsigned short *out_565, int k) {
+  aniso__lean_read read;
+  float f[4];
+  read.filter = ANISO_FILTER_TRILINEAR;
+  read.mask_w = read.mask_h = -1;
+  read.l = l;
+  read.frac = frac;
+  aniso__lean_filter(t, p, &read, u, v, f);
+  if (out_565) aniso__encode_rgb565(f, out->flags, out_565 + k);
+  else aniso__encode_rgba8(f, out->threshold, out_8 + 4 * k);
+}
+
 /* TRILINEAR of level l and, with weight frac, l + 1 at (u, v) into pixel k's codes (out's), the texels taken as as
    says (alpha16: aniso__alpha16_of's): in integers (aniso__level_integer), the second level weighed by frac rounded
    to 16 bits (RGBA16's values, encoded as NEAREST's) or to the sub-texel bits (the codes' sums); where a tap lies
@@ -8830,8 +8846,6 @@ ANISO__INLINE void aniso__trilinear_out(const aniso_texture *t, const aniso__par
                                         int k) {
   const int next = frac > 0.0f, srgb = out->threshold != NULL, flags = out->flags;
   unsigned x[4], y[4], w;
-  float f[4];
-  aniso__lean_read read;
   if (l != pair->at_level) {
     pair->at_level = l;
     pair->fixed[0] = aniso__fixed_level_of(&t->level[l], p, &pair->F[0]);
@@ -8860,13 +8874,7 @@ ANISO__INLINE void aniso__trilinear_out(const aniso_texture *t, const aniso__par
     aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
     return;
   }
-  read.filter = ANISO_FILTER_TRILINEAR;
-  read.mask_w = read.mask_h = -1;
-  read.l = l;
-  read.frac = frac;
-  aniso__lean_filter(t, p, &read, u, v, f);
-  if (out_565) aniso__encode_rgb565(f, flags, out_565 + k);
-  else aniso__encode_rgba8(f, out->threshold, out_8 + 4 * k);
+  aniso__trilinear_float_out(t, p, l, frac, u, v, out, out_8, out_565, k);
 }
 
 /* TRILINEAR's pixels done of a chunk at the coordinates and levels to, into out (aniso__trilinear_encoded), the
