@@ -8502,6 +8502,21 @@ ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, 
   return 1;
 }
 
+/* aniso__fixed_taps from s = u w one and r = v h one (F's w and h times the coordinates) known within 2^21 and both
+   sides at most 2^10 texels (their masks): the bits of the sums with the rounder whole, no range test; a float's
+   carry ANISO__ROUNDER_BITS, a multiple of 2^22 that the masks and weights do not see (a double's low 32 bits
+   none of it). */
+ANISO__INLINE void aniso__near_taps(const aniso__fixed_level *F, aniso__real s, aniso__real r, size_t at[4],
+                                    unsigned *a, unsigned *b) {
+  const aniso__real rounder = ANISO__ROUNDER - (aniso__real)(ANISO__SUBTEXEL_ONE / 2u);
+  aniso__real_bits S, R;
+  s += rounder; /* round(s - one / 2) in the low bits */
+  r += rounder;
+  memcpy(&S, &s, sizeof S);
+  memcpy(&R, &r, sizeof R);
+  aniso__fixed_taps_of(F, (unsigned)S + ANISO__SUBTEXEL_ONE / 2u, (unsigned)R + ANISO__SUBTEXEL_ONE / 2u, at, a, b);
+}
+
 /* Level L's aniso__fixed_level for the sampler's wraps; returns whether its taps are found in fixed point (both
    sides masks, within aniso__fixed_taps' sides). */
 ANISO__INLINE int aniso__fixed_level_of(const aniso__level *L, const aniso__params *p, aniso__fixed_level *F) {
@@ -8972,9 +8987,7 @@ ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__param
    found in fixed point (F), as aniso__quick_copies goes (a part of a group at a time, its ends under 2^9 texels out:
    aniso__round_small's range everywhere): the coordinates, taps, blend and codes in one loop, the texels taken as as
    says (a constant in it). The group's numerators scaled to the fixed point's units (by powers of two: u w one as
-   aniso__fixed_taps finds it), the bits of its sum with the rounder are the tap's rounded coordinate plus
-   ANISO__ROUNDER_BITS, a multiple of 2^22, which sides up to 2^10 (their masks) do not see. Returns the pixels it
-   wrote. */
+   aniso__fixed_taps finds it), for aniso__near_taps. Returns the pixels it wrote. */
 ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__params *p, const aniso__coords *src,
                                            int n, const aniso__fixed_level *F, aniso__blend_as as, int alpha16,
                                            int to_565, const aniso__codes_out *out) {
@@ -8983,7 +8996,7 @@ ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__p
   const int srgb = out->threshold != NULL, flags = out->flags;
   const aniso__fixed_level f = *F; /* (copied, and the level: the stores could alias them) */
   const aniso__level level = *L;
-  const float rounder = ANISO__ROUNDER - (float)(ANISO__SUBTEXEL_ONE / 2u), near = 512.0f * (float)ANISO__SUBTEXEL_ONE;
+  const float near = 512.0f * (float)ANISO__SUBTEXEL_ONE;
   float lo_in, hi_in;
   int k = 0, t, end;
   if (!(to_565 ? (void *)out_565 : (void *)out_8)) return 0; /* (never: the compiler's proof that it is not NULL) */
@@ -8996,14 +9009,9 @@ ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__p
     for (; k < end; k++, ft += 1.0f) {
       size_t at[4];
       unsigned a, b;
-      uint32_t S, R;
       float s, r;
       aniso__group_uv(&g, ft, &s, &r);
-      s += rounder; /* in [2^23, 2^24): ANISO__ROUNDER_BITS + round(u w one - one / 2) */
-      r += rounder;
-      memcpy(&S, &s, sizeof S);
-      memcpy(&R, &r, sizeof R);
-      aniso__fixed_taps_of(&f, S + ANISO__SUBTEXEL_ONE / 2u, R + ANISO__SUBTEXEL_ONE / 2u, at, &a, &b);
+      aniso__near_taps(&f, s, r, at, &a, &b);
       aniso__blend_out(&level, as, alpha16, at, a, b, srgb, flags, out_8, out_565, k);
     }
   }
