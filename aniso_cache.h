@@ -292,8 +292,9 @@
    keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
    Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
    NEAREST, BILINEAR and TRILINEAR (where BILINEAR blends in integers) write codes with no
-   chunk of floats between; in the float-only builds NEAREST's copies and BILINEAR's blends
-   run over the rest of the span while a group of the quick walk serves (FLOAT-ONLY below).
+   chunk of floats between; in the float-only builds NEAREST's copies and BILINEAR's and
+   TRILINEAR's blends run over the rest of the span while a group of the quick walk serves
+   (FLOAT-ONLY below), with the same values.
    NEAREST copies each texel or encodes it (its 16-bit linear values, a packed storage's
    through its tables, into bytes or linear RGB565 in integers, by tables: the codes of the
    float encoders, tests/test_lean.c checks every value). BILINEAR blends in integers, each
