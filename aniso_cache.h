@@ -291,26 +291,31 @@
    compares the two bit for bit for every cache method and precision). The SIMD builds
    keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
    Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
-   NEAREST, BILINEAR and TRILINEAR (RGBA16 there) write codes with no chunk of floats
-   between. NEAREST copies each texel or encodes it (its 16-bit linear values, a packed
-   storage's through its tables, into bytes or linear RGB565 in integers, by tables: the
-   codes of the float encoders, tests/test_lean.c checks every value). BILINEAR blends in
-   integers, each weight rounded to 12 sub-texel bits (where a power-of-two side repeats,
-   from the coordinate in fixed point): the codes of linear RGBA8 or RGB565 texels into a
-   linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the output's code;
-   RGBA16's 16-bit linear values into bytes (sRGB or linear) or linear RGB565, rounded to 16
-   bits and encoded as NEAREST's (sRGB bytes: 2,562 bytes of tables). TRILINEAR blends
-   RGBA16 so on each level, then the levels with the weight rounded to 16 bits. Such a code
-   is within one code of aniso_shade_span's float output encoded exactly, and differs from
-   it only where that value lies near a code's rounding edge: for the codes' blend within
-   2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v the taps' largest change along each side
-   in the output's codes (at most its levels n: 255, 63 or 31); for the 16-bit blend within
-   2^-13 (d_u + d_v) + 2^-16 in linear units (d_u and d_v in linear units, at most 1), which
-   sRGB's steepest slope (12.92 x 255 codes, near black) makes at most 0.86 of a code; for
-   TRILINEAR's within 2^-13 (d_u + d_v) + 2^-17 d_l + 2^-15 (d_u and d_v the larger of the
-   two levels', d_l the levels' difference), at most 0.93 of a code; tests/test_lean.c
-   checks them. sRGB RGB565 out, packed texels (but linear ones into a linear output, for
-   BILINEAR) and a pixel with a tap beyond a border edge keep the float blend.
+   NEAREST, BILINEAR and TRILINEAR (where BILINEAR blends in integers) write codes with no
+   chunk of floats between; in the float-only builds NEAREST's copies and BILINEAR's and
+   TRILINEAR's blends run over the rest of the span while a group of the quick walk serves
+   (FLOAT-ONLY below), with the same values.
+   NEAREST copies each texel or encodes it (its 16-bit linear values, a packed storage's
+   through its tables, into bytes or linear RGB565 in integers, by tables: the codes of the
+   float encoders, tests/test_lean.c checks every value). BILINEAR blends in integers, each
+   weight rounded to 12 sub-texel bits (where a power-of-two side repeats, from the
+   coordinate in fixed point, ties to even): the codes of linear RGBA8 or RGB565 texels into
+   a linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the output's
+   code; RGBA16's 16-bit linear values into bytes (sRGB or linear) or linear RGB565, rounded
+   to 16 bits and encoded as NEAREST's (sRGB bytes: 2,562 bytes of tables). TRILINEAR blends
+   so on each level, then the levels: RGBA16's values with the weight rounded to 16 bits, the
+   codes' sums with it rounded to the 12 sub-texel bits. Such a code is within one code of
+   aniso_shade_span's float output encoded exactly, and differs from it only where that value
+   lies near a code's rounding edge: for the codes' blend within 2^-13 (d_u + d_v) + 0.003 of
+   a code, d_u and d_v the taps' largest change along each side in the output's codes (at
+   most its levels n: 255, 63 or 31); for the 16-bit blend within 2^-13 (d_u + d_v) + 2^-16
+   in linear units (d_u and d_v in linear units, at most 1), which sRGB's steepest slope
+   (12.92 x 255 codes, near black) makes at most 0.86 of a code; for TRILINEAR's within 2^-13
+   (d_u + d_v) + 2^-17 d_l + 2^-15 (d_u and d_v the larger of the two levels', d_l the
+   levels' difference), at most 0.93 of a code, and for its codes' sums within 2^-13 (d_u +
+   d_v + d_l) + 0.003 of a code; tests/test_lean.c checks them. sRGB RGB565 out, packed
+   texels (but linear ones into a linear output, for BILINEAR and TRILINEAR) and a pixel with
+   a tap beyond a border edge keep the float blend.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -8339,8 +8344,8 @@ ANISO__INLINE int aniso__float_normal(aniso__real x) {
    stores. Where lmax or det leaves float's normal range (there the footprint rescales or
    degenerates), A or C is negative, F is not a normal float or u + v is not finite: the
    footprint's way. */
-ANISO__OUT_OF_LINE int aniso__trilinear_level(const aniso_texture *t, const aniso__params *p, aniso__real u,
-                                              aniso__real v, const aniso_ellipse *e, float *frac) {
+ANISO__INLINE int aniso__trilinear_level(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
+                                         const aniso_ellipse *e, float *frac) {
   aniso__real F = (aniso__real)e->F, major2;
   aniso__texel_terms m;
   aniso__footprint fp;
@@ -8451,16 +8456,16 @@ ANISO__INLINE int aniso__copies_texels(const aniso_texture *t, const float *thre
 
 /* Whether NEAREST encodes a texture's 16-bit linear values in integers (aniso__codes16_out) into bytes or linear
    RGB565 (sRGB RGB565 keeps the float encoders): RGBA16 texels, and packed ones (through their tables) but linear
-   into a linear output (copied or, for BILINEAR, aniso__blend_codes' codes). */
+   into a linear output (copied or, for BILINEAR and TRILINEAR, aniso__sum_codes' codes). */
 ANISO__INLINE int aniso__encodes16(const aniso_texture *t, const float *threshold, int to_565) {
   return !(threshold && to_565) &&
          (t->storage == ANISO_STORAGE_RGBA16 ||
           ((t->storage == ANISO_STORAGE_RGBA8 || t->storage == ANISO_STORAGE_RGB565) && (t->srgb || threshold)));
 }
 
-/* Whether BILINEAR blends in integers: a packed texture's codes (aniso__blend_codes), linear RGBA8 or RGB565 texels
-   into a linear output, bytes or RGB565; or RGBA16's 16-bit values (aniso__blend16) where aniso__encodes16 (a packed
-   level's through its float tables would cost more than the float blend on a Cortex-M4F). */
+/* Whether BILINEAR and TRILINEAR blend in integers: a packed texture's codes (aniso__sum_codes), linear RGBA8 or
+   RGB565 texels into a linear output, bytes or RGB565; or RGBA16's 16-bit values (aniso__blend16) where
+   aniso__encodes16 (a packed level's through its float tables would cost more than the float blend on a Cortex-M4F). */
 ANISO__INLINE int aniso__blends16(const aniso_texture *t, const float *threshold, int to_565) {
   return t->storage == ANISO_STORAGE_RGBA16 && aniso__encodes16(t, threshold, to_565);
 }
@@ -8487,10 +8492,35 @@ ANISO__INLINE unsigned aniso__code_of_sum(unsigned sum, unsigned n_in, unsigned 
   return ((n_out * sum + (n_in << 15)) >> 16) / n_in;
 }
 
-/* BILINEAR's taps for aniso__blend_codes where both sides of level 0 (w x h texels) are masks:
-   in fixed point, s and r rounded to ANISO__SUBTEXEL_BITS bits of a texel (exactly where |s|
-   and |r| are below 2^23 of them: else 0, for aniso__lean_taps), the texel numbers at
-   (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. The
+/* round(x) (ties to even) in *r where |x| < 2^22 (unsigned: 2^32 more where negative); 0 elsewhere and for NaN. By
+   the sum's own rounding: x + 1.5 2^23 (a double's 1.5 2^52) holds round(x) in its low bits (volatile where the
+   compiler may keep the sum wider than its type, FLT_EVAL_METHOD). */
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+#define ANISO__ROUNDER 12582912.0f
+#define ANISO__ROUNDER_BITS 0x4B400000u
+typedef uint32_t aniso__real_bits;
+#else
+#define ANISO__ROUNDER 6755399441055744.0
+#define ANISO__ROUNDER_BITS UINT64_C(0x4338000000000000)
+typedef uint64_t aniso__real_bits;
+#endif
+ANISO__INLINE int aniso__round_small(aniso__real x, unsigned *r) {
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
+  aniso__real y = x + ANISO__ROUNDER;
+#else
+  volatile aniso__real y = x + ANISO__ROUNDER;
+#endif
+  aniso__real_bits bits;
+  aniso__real sum = y;
+  memcpy(&bits, &sum, sizeof bits);
+  *r = (unsigned)(bits - ANISO__ROUNDER_BITS);
+  return bits - (ANISO__ROUNDER_BITS - 4194304u) < 8388608u;
+}
+
+/* BILINEAR's taps for the integer blends where both sides of level 0 (w x h texels) are masks:
+   in fixed point, s and r rounded to ANISO__SUBTEXEL_BITS bits of a texel (where u w and v h
+   are within 2^22 of them, aniso__round_small: else 0, for aniso__lean_taps), the texel
+   numbers at (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. The
    texel numbers go through unsigned, 2^(32 - bits) more where negative: a multiple of the
    period for sides up to 2^(32 - bits) (the caller's test). */
 typedef struct aniso__fixed_level {
@@ -8498,14 +8528,12 @@ typedef struct aniso__fixed_level {
   size_t row;         /* texels a row */
   int mask_w, mask_h; /* aniso__lean_mask's */
 } aniso__fixed_level;
-ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, aniso__real v, size_t at[4],
-                                    unsigned *a, unsigned *b) {
-  const aniso__real half = (aniso__real)(ANISO__SUBTEXEL_ONE / 2), far = ANISO__R(8388608.0);
-  aniso__real s = u * F->w - half, r = v * F->h - half; /* (u w - 1/2) one, exactly */
-  unsigned S, R, i0, j0, i1, j1;
-  if (!(ANISO__FABS(s) < far && ANISO__FABS(r) < far)) return 0;
-  S = (unsigned)aniso__ifloor(s + ANISO__R(0.5));
-  R = (unsigned)aniso__ifloor(r + ANISO__R(0.5));
+ANISO__INLINE void aniso__fixed_taps_of(const aniso__fixed_level *F, unsigned S, unsigned R, size_t at[4], unsigned *a,
+                                        unsigned *b) { /* S and R: round(u w one) and round(v h one) */
+  const unsigned half = ANISO__SUBTEXEL_ONE / 2u;
+  unsigned i0, j0, i1, j1;
+  S -= half; /* (u w - 1/2) one rounded */
+  R -= half;
   *a = S & (ANISO__SUBTEXEL_ONE - 1u);
   *b = R & (ANISO__SUBTEXEL_ONE - 1u);
   i0 = S >> ANISO__SUBTEXEL_BITS;
@@ -8518,7 +8546,28 @@ ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, 
   at[1] = (size_t)j0 * F->row + (size_t)i1;
   at[2] = (size_t)j1 * F->row + (size_t)i0;
   at[3] = (size_t)j1 * F->row + (size_t)i1;
+}
+ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, aniso__real v, size_t at[4],
+                                    unsigned *a, unsigned *b) {
+  unsigned S, R;
+  if (!aniso__round_small(u * F->w, &S) || !aniso__round_small(v * F->h, &R)) return 0;
+  aniso__fixed_taps_of(F, S, R, at, a, b);
   return 1;
+}
+
+/* aniso__fixed_taps from s = u w one and r = v h one (F's w and h times the coordinates) known within 2^21 and both
+   sides at most 2^10 texels (their masks): the bits of the sums with the rounder whole, no range test; a float's
+   carry ANISO__ROUNDER_BITS, a multiple of 2^22 that the masks and weights do not see (a double's low 32 bits
+   none of it). */
+ANISO__INLINE void aniso__near_taps(const aniso__fixed_level *F, aniso__real s, aniso__real r, size_t at[4],
+                                    unsigned *a, unsigned *b) {
+  const aniso__real rounder = ANISO__ROUNDER - (aniso__real)(ANISO__SUBTEXEL_ONE / 2u);
+  aniso__real_bits S, R;
+  s += rounder; /* round(s - one / 2) in the low bits */
+  r += rounder;
+  memcpy(&S, &s, sizeof S);
+  memcpy(&R, &r, sizeof R);
+  aniso__fixed_taps_of(F, (unsigned)S + ANISO__SUBTEXEL_ONE / 2u, (unsigned)R + ANISO__SUBTEXEL_ONE / 2u, at, a, b);
 }
 
 /* Level L's aniso__fixed_level for the sampler's wraps; returns whether its taps are found in fixed point (both
@@ -8564,30 +8613,33 @@ ANISO__INLINE void aniso__sums_out(const unsigned sum[4], unsigned n_rb, unsigne
   out_8[3] = (unsigned char)(alpha ? aniso__code_of_sum(sum[3], 255u, 255u) : 255u);
 }
 
-/* BILINEAR of a linear packed level's codes into a linear pixel (aniso__blends_codes), in
-   integers: the texel numbers at (none beyond a border edge) with weights a and b of the
-   second column and row in sub-texel units, each channel's codes weighed, then its output
-   code (aniso__sums_out). */
-ANISO__INLINE void aniso__blend_codes(const aniso__level *L, const size_t at[4], unsigned a, unsigned b, int flags,
-                                      unsigned char *out_8, unsigned short *out_565, int x) {
+/* A linear packed level's codes at the texel numbers at (none beyond a border edge) weighed with weights a and b of
+   the second column and row in sub-texel units: each channel's sum, in units of 2^-2B of a code (alpha's 0 for
+   RGB565 texels, rgb565). */
+ANISO__INLINE void aniso__sum_codes(const aniso__level *L, int rgb565, const size_t at[4], unsigned a, unsigned b,
+                                    unsigned sum[4]) {
   const unsigned one = ANISO__SUBTEXEL_ONE, w0 = (one - a) * (one - b), w1 = a * (one - b), w2 = (one - a) * b;
   const unsigned w3 = a * b;
-  unsigned sum[4] = {0u, 0u, 0u, 0u};
-  if (L->rgb565) {
+  sum[0] = sum[1] = sum[2] = sum[3] = 0u;
+  if (rgb565) {
     const unsigned short *q = (const unsigned short *)L->packed;
     aniso__weigh565(q, at[0], w0, sum);
     aniso__weigh565(q, at[1], w1, sum);
     aniso__weigh565(q, at[2], w2, sum);
     aniso__weigh565(q, at[3], w3, sum);
-    aniso__sums_out(sum, 31u, 63u, 0, flags, out_8, out_565, x);
   } else {
     const unsigned char *q = (const unsigned char *)L->packed;
     aniso__weigh8(q, at[0], w0, sum);
     aniso__weigh8(q, at[1], w1, sum);
     aniso__weigh8(q, at[2], w2, sum);
     aniso__weigh8(q, at[3], w3, sum);
-    aniso__sums_out(sum, 255u, 255u, 1, flags, out_8, out_565, x);
   }
+}
+/* The output codes of aniso__sum_codes' sums of RGB565 texels (rgb565) or RGBA8 ones into pixel x (aniso__sums_out). */
+ANISO__INLINE void aniso__sum_codes_out(const unsigned sum[4], int rgb565, int flags, unsigned char *out_8,
+                                        unsigned short *out_565, int x) {
+  if (rgb565) aniso__sums_out(sum, 31u, 63u, 0, flags, out_8, out_565, x);
+  else aniso__sums_out(sum, 255u, 255u, 1, flags, out_8, out_565, x);
 }
 
 /* BILINEAR of one channel of 16-bit linear texels (RGBA16) in integers: its values at the taps (i0 j0, i1 j0, i0 j1,
@@ -8640,20 +8692,44 @@ ANISO__INLINE void aniso__packed16(const aniso__level *L, size_t k, unsigned sho
   }
 }
 
-/* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes: each channel's 16-bit values by
-   aniso__blend16 where wide (RGBA16), else aniso__blend_codes. */
-ANISO__INLINE void aniso__blend_out(const aniso__level *L, int wide, const size_t at[4], unsigned a, unsigned b,
-                                    int srgb, int flags, unsigned char *out_8, unsigned short *out_565, int k) {
-  const unsigned short *q0, *q1, *q2, *q3;
-  if (!wide) {
-    aniso__blend_codes(L, at, a, b, flags, out_8, out_565, k);
+/* How the integer blends take a texture's texels: RGBA16's 16-bit values, or a linear packed level's codes. */
+typedef enum aniso__blend_as { ANISO__BLEND_16, ANISO__BLEND_565, ANISO__BLEND_8 } aniso__blend_as;
+ANISO__INLINE aniso__blend_as aniso__blend_as_of(const aniso_texture *t) {
+  return t->storage == ANISO_STORAGE_RGBA16 ? ANISO__BLEND_16
+         : t->storage == ANISO_STORAGE_RGB565 ? ANISO__BLEND_565
+                                              : ANISO__BLEND_8;
+}
+
+/* RGBA16's alpha where every texel has the same (0 to 65535: the blends of any level give it exactly), else -1. */
+ANISO__INLINE int aniso__alpha16_of(const aniso_texture *t) {
+  return t->storage == ANISO_STORAGE_RGBA16 && t->least[3] == t->most[3] ? (int)t->least[3] : -1;
+}
+
+/* RGBA16's 16-bit values of bilinear at the taps at (weights a and b) into x, alpha16 aniso__alpha16_of's. */
+ANISO__INLINE void aniso__blend16_at(const unsigned short *texels16, const size_t at[4], unsigned a, unsigned b,
+                                     int alpha16, unsigned x[4]) {
+  const unsigned short *q0 = texels16 + 4 * at[0], *q1 = texels16 + 4 * at[1], *q2 = texels16 + 4 * at[2];
+  const unsigned short *q3 = texels16 + 4 * at[3];
+  x[0] = aniso__blend16(q0[0], q1[0], q2[0], q3[0], a, b); /* written out: compilers at -O2 keep a loop */
+  x[1] = aniso__blend16(q0[1], q1[1], q2[1], q3[1], a, b);
+  x[2] = aniso__blend16(q0[2], q1[2], q2[2], q3[2], a, b);
+  x[3] = alpha16 >= 0 ? (unsigned)alpha16 : aniso__blend16(q0[3], q1[3], q2[3], q3[3], a, b);
+}
+
+/* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes, the texels taken as as says: each
+   channel's 16-bit values by aniso__blend16 (RGBA16; alpha16: aniso__alpha16_of's), else the codes'
+   (aniso__sum_codes). */
+ANISO__INLINE void aniso__blend_out(const aniso__level *L, aniso__blend_as as, int alpha16, const size_t at[4],
+                                    unsigned a, unsigned b, int srgb, int flags, unsigned char *out_8,
+                                    unsigned short *out_565, int k) {
+  unsigned x[4];
+  if (as != ANISO__BLEND_16) {
+    aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, x);
+    aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
     return;
   }
-  q0 = L->texels16 + 4 * at[0], q1 = L->texels16 + 4 * at[1], q2 = L->texels16 + 4 * at[2];
-  q3 = L->texels16 + 4 * at[3];
-  aniso__codes16_out(aniso__blend16(q0[0], q1[0], q2[0], q3[0], a, b), aniso__blend16(q0[1], q1[1], q2[1], q3[1], a, b),
-                     aniso__blend16(q0[2], q1[2], q2[2], q3[2], a, b), aniso__blend16(q0[3], q1[3], q2[3], q3[3], a, b),
-                     srgb, flags, out_8, out_565, k);
+  aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
+  aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
 }
 
 /* The taps of bilinear at (u, v) on level L, every wrap (a call: the wraps' code once). */
@@ -8691,46 +8767,43 @@ typedef struct aniso__codes_out {
 } aniso__codes_out;
 
 /* BILINEAR's part of aniso__lean_encoded, at the coordinates to of the pixels done: the
-   codes blended (aniso__blend_codes), the taps in fixed point where both sides are masks;
-   where a tap lies beyond a border edge, blended in floats and encoded. Out of line, so that
-   NEAREST's loop keeps the registers of its own. */
-ANISO__INLINE void aniso__bilinear_encoded_at(const aniso_texture *t, const aniso__params *p,
-                                              const aniso__fixed_level *F, int fixed, int wide, aniso__real u,
-                                              aniso__real v, const float *threshold, int flags, unsigned char *out_8,
-                                              unsigned short *out_565, int k) {
-  const aniso__level *L = &t->level[0];
-  aniso__texel_quad q;
-  size_t at[4];
-  unsigned a, b;
-  float c[4];
-  if (aniso__integer_taps(L, p, F, fixed, u, v, at, &a, &b, &q)) {
-    aniso__blend_out(L, wide, at, a, b, threshold != NULL, flags, out_8, out_565, k);
-    return;
-  }
-  aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
-  if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
-  else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
-}
-ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const aniso__params *p,
-                                                const aniso__lean_at *to, aniso__pixels done, int n,
-                                                const aniso__codes_out *out) {
+   integer blends (aniso__blend_out), the taps in fixed point where both sides are masks;
+   where a tap lies beyond a border edge, blended in floats and encoded. A loop for each kind
+   of texels (as, a constant in it). Out of line, so that NEAREST's loop keeps the registers
+   of its own. */
+ANISO__INLINE void aniso__bilinear_pixels(const aniso_texture *t, const aniso__params *p, const aniso__lean_at *to,
+                                          aniso__pixels done, int n, const aniso__codes_out *out,
+                                          aniso__blend_as as) {
   unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
   unsigned short *const out_565 = out->rgb565;
   const float *const threshold = out->threshold;
   const int flags = out->flags;
-  const aniso__real *const u = to->u, *const v = to->v;
+  const aniso__level *L = &t->level[0];
   aniso__fixed_level F;
-  const int fixed = aniso__fixed_level_of(&t->level[0], p, &F);
+  const int fixed = aniso__fixed_level_of(L, p, &F), alpha16 = aniso__alpha16_of(t);
   int k;
-  if (aniso__blends16(t, threshold, out_565 != NULL)) { /* a loop each: wide a constant in it */
-    for (k = 0; k < n; k++)
-      if ((done >> k) & 1u)
-        aniso__bilinear_encoded_at(t, p, &F, fixed, 1, u[k], v[k], threshold, flags, out_8, out_565, k);
-  } else {
-    for (k = 0; k < n; k++)
-      if ((done >> k) & 1u)
-        aniso__bilinear_encoded_at(t, p, &F, fixed, 0, u[k], v[k], threshold, flags, out_8, out_565, k);
+  for (k = 0; k < n; k++) {
+    aniso__texel_quad q;
+    size_t at[4];
+    unsigned a, b;
+    float c[4];
+    if (!((done >> k) & 1u)) continue;
+    if (aniso__integer_taps(L, p, &F, fixed, to->u[k], to->v[k], at, &a, &b, &q)) {
+      aniso__blend_out(L, as, alpha16, at, a, b, threshold != NULL, flags, out_8, out_565, k);
+      continue;
+    }
+    aniso__store_linear(t, p, aniso__bilinear_value(L, &q), c);
+    if (out_565) aniso__encode_rgb565(c, flags, out_565 + k);
+    else aniso__encode_rgba8(c, threshold, out_8 + 4 * k);
   }
+}
+ANISO__OUT_OF_LINE void aniso__bilinear_encoded(const aniso_texture *t, const aniso__params *p,
+                                                const aniso__lean_at *to, aniso__pixels done, int n,
+                                                const aniso__codes_out *out) {
+  const aniso__blend_as as = aniso__blend_as_of(t);
+  if (as == ANISO__BLEND_16) aniso__bilinear_pixels(t, p, to, done, n, out, ANISO__BLEND_16);
+  else if (as == ANISO__BLEND_565) aniso__bilinear_pixels(t, p, to, done, n, out, ANISO__BLEND_565);
+  else aniso__bilinear_pixels(t, p, to, done, n, out, ANISO__BLEND_8);
 }
 
 /* NEAREST's part of aniso__lean_encoded where aniso__encodes16, at the coordinates to of the pixels done: each texel's
@@ -8779,23 +8852,18 @@ ANISO__OUT_OF_LINE void aniso__nearest16_encoded(const aniso_texture *t, const a
   }
 }
 
-/* RGBA16's 16-bit values of bilinear on level l at (u, v), in integers (aniso__integer_taps, aniso__blend16), into x;
-   0 where a tap lies beyond a border edge. */
-ANISO__INLINE int aniso__level16(const aniso_texture *t, const aniso__params *p, int l, aniso__real u, aniso__real v,
-                                 unsigned x[4]) {
-  const aniso__level *L = &t->level[l];
-  const unsigned short *q0, *q1, *q2, *q3;
-  aniso__fixed_level F;
+/* Bilinear on level L at (u, v) in integers (aniso__integer_taps; F and fixed: aniso__fixed_level_of's) into x, as
+   as says: RGBA16's 16-bit values (aniso__blend16_at, alpha16 aniso__alpha16_of's), or the codes' sums
+   (aniso__sum_codes); 0 where a tap lies beyond a border edge. */
+ANISO__INLINE int aniso__level_integer(const aniso__level *L, const aniso__params *p, const aniso__fixed_level *F,
+                                       int fixed, aniso__blend_as as, int alpha16, aniso__real u, aniso__real v,
+                                       unsigned x[4]) {
   aniso__texel_quad q;
   size_t at[4];
   unsigned a, b;
-  if (!aniso__integer_taps(L, p, &F, aniso__fixed_level_of(L, p, &F), u, v, at, &a, &b, &q)) return 0;
-  q0 = L->texels16 + 4 * at[0], q1 = L->texels16 + 4 * at[1], q2 = L->texels16 + 4 * at[2];
-  q3 = L->texels16 + 4 * at[3];
-  x[0] = aniso__blend16(q0[0], q1[0], q2[0], q3[0], a, b); /* written out: compilers at -O2 keep a loop */
-  x[1] = aniso__blend16(q0[1], q1[1], q2[1], q3[1], a, b);
-  x[2] = aniso__blend16(q0[2], q1[2], q2[2], q3[2], a, b);
-  x[3] = aniso__blend16(q0[3], q1[3], q2[3], q3[3], a, b);
+  if (!aniso__integer_taps(L, p, F, fixed, u, v, at, &a, &b, &q)) return 0;
+  if (as != ANISO__BLEND_16) aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, x);
+  else aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
   return 1;
 }
 
@@ -8803,23 +8871,113 @@ ANISO__INLINE int aniso__level16(const aniso_texture *t, const aniso__params *p,
 ANISO__INLINE unsigned aniso__lerp16(unsigned x, unsigned y, unsigned w) {
   return (x * (65536u - w) + y * w + 32768u) >> 16;
 }
+/* The same of two levels' sums of codes (aniso__sum_codes, units of 2^-2B of a code, below 255 2^2B), w in units
+   of 2^-B: each rounded to 2^-B of a code first, so that the products fit 32 bits; the sum in units of 2^-2B. */
+ANISO__INLINE unsigned aniso__lerp_sums(unsigned x, unsigned y, unsigned w) {
+  const unsigned one = ANISO__SUBTEXEL_ONE, half = one / 2u;
+  return ((x + half) >> ANISO__SUBTEXEL_BITS) * (one - w) + ((y + half) >> ANISO__SUBTEXEL_BITS) * w;
+}
 
-/* TRILINEAR straight to bytes or RGB565 where aniso__blends16 (the scalar and float-only builds' spans without a
-   huge border or a mag filter): the chunk's ellipses, the lean coordinates and levels, then each pixel's two levels
-   in integers (aniso__level16), the second weighed by frac rounded to 16 bits, encoded as NEAREST's; where a tap lies
+/* What TRILINEAR's integer blends keep from pixel to pixel: the aniso__fixed_level of the last pixel's two levels. */
+typedef struct aniso__level_pair {
+  int at_level, fixed[2];
+  aniso__fixed_level F[2];
+} aniso__level_pair;
+ANISO__INLINE void aniso__level_pair_start(aniso__level_pair *pair) {
+  memset(pair, 0, sizeof *pair); /* set before their first use: gcc cannot see that */
+  pair->at_level = -1;
+}
+
+/* The float path's TRILINEAR (aniso__lean_filter) of level l and, with weight frac, l + 1 at (u, v) encoded into
+   pixel k of out_8 or out_565 (out's): where a tap lies beyond a border edge (a call: its code once). */
+ANISO__OUT_OF_LINE void aniso__trilinear_float_out(const aniso_texture *t, const aniso__params *p, int l, float frac,
+                                                   aniso__real u, aniso__real v, const aniso__codes_out *out,
+                                                   unsigned char *out_8, unsigned short *out_565, int k) {
+  aniso__lean_read read;
+  float f[4];
+  read.filter = ANISO_FILTER_TRILINEAR;
+  read.mask_w = read.mask_h = -1;
+  read.l = l;
+  read.frac = frac;
+  aniso__lean_filter(t, p, &read, u, v, f);
+  if (out_565) aniso__encode_rgb565(f, out->flags, out_565 + k);
+  else aniso__encode_rgba8(f, out->threshold, out_8 + 4 * k);
+}
+
+/* TRILINEAR of level l and, with weight frac, l + 1 at (u, v) into pixel k's codes (out's), the texels taken as as
+   says (alpha16: aniso__alpha16_of's): in integers (aniso__level_integer), the second level weighed by frac rounded
+   to 16 bits (RGBA16's values, encoded as NEAREST's) or to the sub-texel bits (the codes' sums); where a tap lies
    beyond a border edge, the float path's value (aniso__lean_filter) encoded. */
-ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const aniso__params *p,
-                                                 const aniso__coords *src, int n, const aniso__codes_out *out) {
+ANISO__INLINE void aniso__trilinear_out(const aniso_texture *t, const aniso__params *p, aniso__level_pair *pair, int l,
+                                        float frac, aniso__real u, aniso__real v, aniso__blend_as as, int alpha16,
+                                        const aniso__codes_out *out, unsigned char *out_8, unsigned short *out_565,
+                                        int k) {
+  const int next = frac > 0.0f, srgb = out->threshold != NULL, flags = out->flags;
+  unsigned x[4], y[4], w;
+  if (l != pair->at_level) {
+    pair->at_level = l;
+    pair->fixed[0] = aniso__fixed_level_of(&t->level[l], p, &pair->F[0]);
+    pair->fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &pair->F[1]);
+  }
+  if (aniso__level_integer(&t->level[l], p, &pair->F[0], pair->fixed[0], as, alpha16, u, v, x) &&
+      (!next || aniso__level_integer(&t->level[l + 1], p, &pair->F[1], pair->fixed[1], as, alpha16, u, v, y))) {
+    if (as == ANISO__BLEND_16) {
+      if (next) {
+        w = (unsigned)(frac * 65536.0f + 0.5f);
+        x[0] = aniso__lerp16(x[0], y[0], w);
+        x[1] = aniso__lerp16(x[1], y[1], w);
+        x[2] = aniso__lerp16(x[2], y[2], w);
+        x[3] = alpha16 >= 0 ? x[3] : aniso__lerp16(x[3], y[3], w);
+      }
+      aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
+      return;
+    }
+    if (next) {
+      w = aniso__subtexel(frac);
+      x[0] = aniso__lerp_sums(x[0], y[0], w);
+      x[1] = aniso__lerp_sums(x[1], y[1], w);
+      x[2] = aniso__lerp_sums(x[2], y[2], w);
+      x[3] = aniso__lerp_sums(x[3], y[3], w);
+    }
+    aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
+    return;
+  }
+  aniso__trilinear_float_out(t, p, l, frac, u, v, out, out_8, out_565, k);
+}
+
+/* TRILINEAR's pixels done of a chunk at the coordinates and levels to, into out (aniso__trilinear_encoded), the
+   texels taken as as says (a constant where inlined). */
+ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__params *p, const aniso__lean_at *to,
+                                           aniso__pixels done, int n, const aniso__codes_out *out, aniso__blend_as as) {
   unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
   unsigned short *const out_565 = out->rgb565;
-  const int srgb = out->threshold != NULL, flags = out->flags;
+  const aniso__real *const u = to->u, *const v = to->v;
+  const int *const level = to->level;
+  const float *const frac = to->frac;
+  const int alpha16 = aniso__alpha16_of(t);
+  int k;
+  aniso__level_pair pair;
+  aniso__level_pair_start(&pair);
+  for (k = 0; k < n; k++)
+    if ((done >> k) & 1u) aniso__trilinear_out(t, p, &pair, level[k], frac[k], u[k], v[k], as, alpha16, out, out_8,
+                                               out_565, k);
+}
+
+/* TRILINEAR straight to bytes or RGB565 where aniso__blends_codes (the scalar and float-only builds' spans without a
+   huge border or a mag filter): the chunk's ellipses, the lean coordinates and levels, then each pixel's two levels
+   in integers (aniso__level_integer, the levels' aniso__fixed_level found where a pixel's level changes), the
+   second weighed by frac rounded to 16 bits (RGBA16's values, encoded as NEAREST's) or to the sub-texel bits (the
+   codes' sums); where a tap lies beyond a border edge, the float path's value (aniso__lean_filter) encoded. A loop
+   for each kind of texels. */
+ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const aniso__params *p,
+                                                 const aniso__coords *src, int n, const aniso__codes_out *out) {
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
   float frac[ANISO__CHUNK];
-  int level[ANISO__CHUNK], k;
+  int level[ANISO__CHUNK];
   aniso_ellipse e[ANISO__CHUNK];
   aniso__lean_at to;
-  aniso__lean_read read;
   aniso__pixels done;
+  aniso__blend_as as;
   if (!ANISO__KEPT(ANISO_FILTER_TRILINEAR)) return; /* (its levels left unset: compiled out) */
   to.u = u;
   to.v = v;
@@ -8827,30 +8985,10 @@ ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const a
   to.frac = frac;
   aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
   done = aniso__lean_coords(t, p, src, n, e, &to);
-  read.filter = ANISO_FILTER_TRILINEAR;
-  read.mask_w = read.mask_h = -1;
-  for (k = 0; k < n; k++) {
-    unsigned x[4], y[4], w;
-    float f[4];
-    if (!((done >> k) & 1u)) continue;
-    if (aniso__level16(t, p, level[k], u[k], v[k], x) &&
-        (!(frac[k] > 0.0f) || aniso__level16(t, p, level[k] + 1, u[k], v[k], y))) {
-      if (frac[k] > 0.0f) {
-        w = (unsigned)(frac[k] * 65536.0f + 0.5f);
-        x[0] = aniso__lerp16(x[0], y[0], w);
-        x[1] = aniso__lerp16(x[1], y[1], w);
-        x[2] = aniso__lerp16(x[2], y[2], w);
-        x[3] = aniso__lerp16(x[3], y[3], w);
-      }
-      aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
-      continue;
-    }
-    read.l = level[k];
-    read.frac = frac[k];
-    aniso__lean_filter(t, p, &read, u[k], v[k], f);
-    if (out_565) aniso__encode_rgb565(f, flags, out_565 + k);
-    else aniso__encode_rgba8(f, out->threshold, out_8 + 4 * k);
-  }
+  as = aniso__blend_as_of(t);
+  if (as == ANISO__BLEND_16) aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_16);
+  else if (as == ANISO__BLEND_565) aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_565);
+  else aniso__trilinear_pixels(t, p, &to, done, n, out, ANISO__BLEND_8);
 }
 
 /* Texel number at of a packed level's texels copied into pixel k of out_565 where not NULL, else of out_8. */
@@ -8866,6 +9004,15 @@ ANISO__INLINE void aniso__copy_texel(const void *packed, size_t at, unsigned cha
    under 2^21 texels out at its ends (so everywhere: u and Dn are monotonic there): the
    coordinates, texel numbers and copies in one loop, with aniso__uv_chunk's and
    aniso__masked_texel's values, no chunk between. Returns the pixels it wrote. */
+/* Whether a part of a group g of the quick walk, columns ft to ft + last, lies inside Dn's valid range (lo_in, hi_in:
+   aniso__quick_range's) and under near texels out along both sides of w x h texels at its ends (so everywhere: u
+   and Dn are monotonic there). */
+ANISO__INLINE int aniso__quick_part(const aniso__uv_group *g, float ft, float last, float lo_in, float hi_in, float w,
+                                    float h, float near) {
+  float u0, v0, u1, v1, d0 = aniso__group_uv(g, ft, &u0, &v0), d1 = aniso__group_uv(g, ft + last, &u1, &v1);
+  return d0 > lo_in && d0 < hi_in && d1 > lo_in && d1 < hi_in && fabsf(u0 * w) < near && fabsf(u1 * w) < near &&
+         fabsf(v0 * h) < near && fabsf(v1 * h) < near;
+}
 ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__params *p, const aniso__coords *src, int n,
                                        int mask_w, int mask_h, unsigned char *out_8, unsigned short *out_565) {
   const float w = (float)L->w, h = (float)L->h, near = 2097152.0f;
@@ -8887,6 +9034,105 @@ ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__param
     }
   }
   return k;
+}
+
+/* BILINEAR's integer blends (aniso__bilinear_encoded's) of n pixels of a span from src's where level 0's taps are
+   found in fixed point (F), as aniso__quick_copies goes (a part of a group at a time, its ends under 2^9 texels out:
+   aniso__round_small's range everywhere): the coordinates, taps, blend and codes in one loop, the texels taken as as
+   says (a constant in it). The group's numerators scaled to the fixed point's units (by powers of two: u w one as
+   aniso__fixed_taps finds it), for aniso__near_taps. Returns the pixels it wrote. */
+ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__params *p, const aniso__coords *src,
+                                           int n, const aniso__fixed_level *F, aniso__blend_as as, int alpha16,
+                                           int to_565, const aniso__codes_out *out) {
+  unsigned char *const out_8 = to_565 ? NULL : out->rgba8;
+  unsigned short *const out_565 = to_565 ? out->rgb565 : NULL;
+  const int srgb = out->threshold != NULL, flags = out->flags;
+  const aniso__fixed_level f = *F; /* (copied, and the level: the stores could alias them) */
+  const aniso__level level = *L;
+  const float near = 512.0f * (float)ANISO__SUBTEXEL_ONE;
+  float lo_in, hi_in;
+  int k = 0, t, end;
+  if (!(to_565 ? (void *)out_565 : (void *)out_8)) return 0; /* (never: the compiler's proof that it is not NULL) */
+  aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
+  while (k < n && aniso__uv_part(src, p, k, n, &t, &end)) {
+    aniso__uv_group g = src->walk->group;
+    float ft = (float)t;
+    g.n0[0] *= f.w, g.s[0] *= f.w, g.n0[1] *= f.h, g.s[1] *= f.h;
+    if (!aniso__quick_part(&g, ft, (float)(end - k - 1), lo_in, hi_in, 1.0f, 1.0f, near)) break;
+    for (; k < end; k++, ft += 1.0f) {
+      size_t at[4];
+      unsigned a, b;
+      float s, r;
+      aniso__group_uv(&g, ft, &s, &r);
+      aniso__near_taps(&f, s, r, at, &a, &b);
+      aniso__blend_out(&level, as, alpha16, at, a, b, srgb, flags, out_8, out_565, k);
+    }
+  }
+  return k;
+}
+ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                             int n, const aniso__codes_out *out) {
+  const aniso__blend_as as = aniso__blend_as_of(t);
+  const int alpha16 = aniso__alpha16_of(t);
+  const aniso__level *L = &t->level[0];
+  aniso__fixed_level F;
+  if (!aniso__fixed_level_of(L, p, &F) || (F.mask_w | F.mask_h) >= 1024) return 0;
+  if (out->rgb565) /* a loop for each kind of texels and output */
+    return as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_16, alpha16, 1, out)
+           : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_565, alpha16, 1, out)
+                                    : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, alpha16, 1, out);
+  return as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_16, alpha16, 0, out)
+         : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_565, alpha16, 0, out)
+                                  : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, alpha16, 0, out);
+}
+
+/* TRILINEAR's integer blends (aniso__trilinear_encoded's) of n pixels of a span from src's, a part of a group of the
+   quick walk at a time while the group serves (every pixel there has coordinates; TRILINEAR judges each by its
+   ellipse, as aniso__lean_coords does): the part's ellipses, then each pixel's coordinates, level
+   (aniso__trilinear_level) and codes (aniso__trilinear_out) in one loop, the texels taken as as says (a constant in
+   it). Returns the pixels it went over. */
+ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                            int n, aniso__blend_as as, const aniso__codes_out *out) {
+  unsigned char *const out_8 = out->rgba8;
+  unsigned short *const out_565 = out->rgb565;
+  const int alpha16 = aniso__alpha16_of(t);
+  aniso_ellipse e[ANISO__UV_GROUP];
+  aniso__level_pair pair;
+  int k = 0, at, end;
+  aniso__level_pair_start(&pair);
+  while (k < n && aniso__uv_part(src, p, k, n, &at, &end)) {
+    const aniso__uv_group g = src->walk->group;
+    float ft = (float)at;
+    int i;
+    aniso__chunk_ellipses(src->cache, src->y, src->x + k, end - k, e);
+    for (i = 0; k < end; k++, i++, ft += 1.0f) {
+      float u, v, frac;
+      int l;
+      aniso__group_uv(&g, ft, &u, &v);
+      if (!(e[i].F > 0.0f) || (l = aniso__trilinear_level(t, p, u, v, &e[i], &frac)) < 0) continue;
+      aniso__trilinear_out(t, p, &pair, l, frac, u, v, as, alpha16, out, out_8, out_565, k);
+    }
+  }
+  return k;
+}
+ANISO__OUT_OF_LINE int aniso__quick_trilinear(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                              int n, const aniso__codes_out *out) {
+  const aniso__blend_as as = aniso__blend_as_of(t);
+  if (!ANISO__KEPT(ANISO_FILTER_TRILINEAR)) return 0;
+  return as == ANISO__BLEND_16    ? aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_16, out)
+         : as == ANISO__BLEND_565 ? aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_565, out)
+                                  : aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_8, out);
+}
+
+/* The quick loops of a span's n pixels from src's, NEAREST's copies (aniso__quick_copies; both sides of level 0 masks,
+   mask_w and mask_h), BILINEAR's or TRILINEAR's blends (where aniso__blends_codes; out of line, its registers its
+   own): the pixels written or gone over. */
+ANISO__OUT_OF_LINE int aniso__quick_span(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                         int n, int mask_w, int mask_h, const aniso__codes_out *out) {
+  if (p->filter == ANISO_FILTER_NEAREST)
+    return aniso__quick_copies(&t->level[0], p, src, n, mask_w, mask_h, out->rgba8, out->rgb565);
+  if (p->filter == ANISO_FILTER_TRILINEAR) return aniso__quick_trilinear(t, p, src, n, out);
+  return aniso__quick_bilinear(t, p, src, n, out);
 }
 #endif
 
@@ -9196,15 +9442,17 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__coords src;
   aniso__uv_walk walk;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
-  int mask_w, mask_h, quick; /* NEAREST's copies by the masks: aniso__quick_copies */
+  int mask_w, mask_h, quick; /* NEAREST's copies, BILINEAR's blends by the masks, TRILINEAR's: aniso__quick_span */
 #endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
   mask_w = aniso__lean_mask(t->level[0].w, p.wrap_u);
   mask_h = aniso__lean_mask(t->level[0].h, p.wrap_v);
-  quick = p.filter == ANISO_FILTER_NEAREST && (mask_w | mask_h) >= 0 &&
-          aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL);
+  quick = p.filter == ANISO_FILTER_TRILINEAR ||
+          ((mask_w | mask_h) >= 0 && (p.filter == ANISO_FILTER_BILINEAR ||
+                                      (p.filter == ANISO_FILTER_NEAREST &&
+                                       aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL))));
 #endif
   src.map = &c->map;
   src.cache = c;
@@ -9217,9 +9465,9 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
     if ((p.filter == ANISO_FILTER_NEAREST ||
-         (p.filter == ANISO_FILTER_BILINEAR && aniso__blends_codes(t, threshold, out->rgb565 != NULL)) ||
-         (p.filter == ANISO_FILTER_TRILINEAR && ANISO__KEPT(ANISO_FILTER_TRILINEAR) &&
-          aniso__blends16(t, threshold, out->rgb565 != NULL))) &&
+         ((p.filter == ANISO_FILTER_BILINEAR ||
+           (p.filter == ANISO_FILTER_TRILINEAR && ANISO__KEPT(ANISO_FILTER_TRILINEAR))) &&
+          aniso__blends_codes(t, threshold, out->rgb565 != NULL))) &&
         !out->f && p.mag == p.filter && !p.huge_border) { /* the filter first: the others' one test */
       aniso__codes_out codes;
       codes.rgba8 = out->rgba8 ? out->rgba8 + 4 * (x - x0) : NULL;
@@ -9227,8 +9475,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
       codes.flags = out->flags;
       codes.threshold = threshold;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-      if (quick && (n = aniso__quick_copies(&t->level[0], &p, &src, (int)(in1 - x), mask_w, mask_h, codes.rgba8,
-                                            codes.rgb565)) > 0)
+      if (quick && (n = aniso__quick_span(t, &p, &src, (int)(in1 - x), mask_w, mask_h, &codes)) > 0)
         continue; /* the rest of the span while it serves */
       n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
 #endif
