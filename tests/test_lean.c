@@ -490,9 +490,11 @@ static void test_codes16(void) {
     bad += aniso__linear_code16(x, 255u) != aniso__linear_byte(f);
     bad += aniso__linear_code16(x, 31u) != aniso__code565(f, 0, 31);
     bad += aniso__linear_code16(x, 63u) != aniso__code565(f, 0, 63);
+    bad += aniso__srgb_code16(x, aniso__srgb_byte16(x), 31u) != aniso__code565(f, 1, 31);
+    bad += aniso__srgb_code16(x, aniso__srgb_byte16(x), 63u) != aniso__code565(f, 1, 63);
   }
   aniso_texture_free(&t);
-  printf("codes of 16-bit values: %u of 4 x 65536 differ from the float encoders'\n", bad);
+  printf("codes of 16-bit values: %u of 6 x 65536 differ from the float encoders'\n", bad);
   CHECK_MSG(bad == 0, "%u codes of 16-bit values differ from the float encoders'", bad);
 }
 #endif
