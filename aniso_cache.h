@@ -4446,7 +4446,8 @@ ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: called per line, un
 }
 ANISO__INLINE int aniso__ifloor(aniso__real x) { /* aniso__ifloorf in aniso__real; |x| < 2^31 */
   int i = (int)x;
-  return i - ((aniso__real)i > x);
+  if ((aniso__real)i > x) i--; /* a conditional subtraction (Thumb-2: it, sub) */
+  return i;
 }
 ANISO__PRIVATE int aniso__iceilf(float x) {
   int i = (int)x;
@@ -8860,15 +8861,23 @@ ANISO__INLINE void aniso__copy_texel(const void *packed, size_t at, unsigned cha
 }
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-/* NEAREST's copies by the masks (aniso__lean_encoded's) of n pixels of a span from src's, a
-   part at a time while the part lies in a group of the quick walk, inside Dn's valid range and
-   under 2^21 texels out at its ends (so everywhere: u and Dn are monotonic there): the
-   coordinates, texel numbers and copies in one loop, with aniso__uv_chunk's and
-   aniso__masked_texel's values, no chunk between. Returns the pixels it wrote. */
-ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__params *p, const aniso__coords *src, int n,
-                                       int mask_w, int mask_h, unsigned char *out_8, unsigned short *out_565) {
+/* How aniso__quick_nearest writes a texel: copied (aniso__copies_texels), or its 16-bit values encoded
+   (aniso__codes16_out) from RGBA16 (WIDE) or from a packed level through its tables (PACKED). */
+enum { ANISO__QUICK_COPY, ANISO__QUICK_WIDE, ANISO__QUICK_PACKED };
+
+/* NEAREST by the masks (aniso__lean_encoded's, with aniso__encodes16's codes) of n pixels of a span from src's, a
+   part at a time while the part lies in a group of the quick walk, inside Dn's valid range and under 2^21 texels out
+   at its ends (so everywhere: u and Dn are monotonic there): the coordinates, texel numbers and codes in one loop,
+   with aniso__uv_chunk's and aniso__masked_texel's values, no chunk between; how (a constant where inlined), srgb
+   and to_565 as out's. Returns the pixels it wrote. */
+ANISO__INLINE int aniso__quick_nearest_as(const aniso__level *L, const aniso__params *p, const aniso__coords *src,
+                                          int n, int mask_w, int mask_h, const aniso__codes_out *out, int how, int srgb,
+                                          int to_565) {
   const float w = (float)L->w, h = (float)L->h, near = 2097152.0f;
-  const void *const packed = L->packed; /* (copied: the byte stores could alias L) */
+  aniso__level level = *L; /* (copied, with out's pointers: the byte stores could alias them) */
+  unsigned char *const out_8 = to_565 ? NULL : out->rgba8;
+  unsigned short *const out_565 = to_565 ? out->rgb565 : NULL;
+  const int flags = out->flags;
   float lo_in, hi_in;
   int k = 0, t, end;
   aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
@@ -8881,11 +8890,35 @@ ANISO__PRIVATE int aniso__quick_copies(const aniso__level *L, const aniso__param
       break;
     for (; k < end; k++, ft += 1.0f) {
       float u, v;
+      size_t at;
+      unsigned short x[4];
+      const unsigned short *q = x;
       aniso__group_uv(&g, ft, &u, &v);
-      aniso__copy_texel(packed, aniso__masked_index(u * w, v * h, mask_w, mask_h), out_8, out_565, k);
+      at = aniso__masked_index(u * w, v * h, mask_w, mask_h);
+      if (how == ANISO__QUICK_COPY) {
+        aniso__copy_texel(level.packed, at, out_8, out_565, k);
+        continue;
+      }
+      if (how == ANISO__QUICK_WIDE) q = level.texels16 + 4 * at;
+      else aniso__packed16(&level, 4 * at, x);
+      aniso__codes16_out(q[0], q[1], q[2], q[3], srgb, flags, out_8, out_565, k);
     }
   }
   return k;
+}
+/* aniso__quick_nearest_as for the texture t and output out (a loop for each way: its terms constants in it). */
+ANISO__PRIVATE int aniso__quick_nearest(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                        int n, int mask_w, int mask_h, const aniso__codes_out *out) {
+  const aniso__level *L = &t->level[0];
+  const int srgb = out->threshold != NULL, to_565 = out->rgb565 != NULL;
+  if (aniso__copies_texels(t, out->threshold, out->flags, to_565))
+    return aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_COPY, 0, to_565);
+  if (!L->texels16) return aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_PACKED, srgb, to_565);
+  if (to_565)
+    return srgb ? aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_WIDE, 1, 1)
+                : aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_WIDE, 0, 1);
+  return srgb ? aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_WIDE, 1, 0)
+              : aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_WIDE, 0, 0);
 }
 #endif
 
@@ -9195,7 +9228,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__coords src;
   aniso__uv_walk walk;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
-  int mask_w, mask_h, quick; /* NEAREST's copies by the masks: aniso__quick_copies */
+  int mask_w, mask_h, quick; /* NEAREST by the masks: aniso__quick_nearest */
 #endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
@@ -9203,7 +9236,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   mask_w = aniso__lean_mask(t->level[0].w, p.wrap_u);
   mask_h = aniso__lean_mask(t->level[0].h, p.wrap_v);
   quick = p.filter == ANISO_FILTER_NEAREST && (mask_w | mask_h) >= 0 &&
-          aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL);
+          (aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL) || aniso__encodes16(t, threshold));
 #endif
   src.map = &c->map;
   src.cache = c;
@@ -9226,8 +9259,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
       codes.flags = out->flags;
       codes.threshold = threshold;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-      if (quick && (n = aniso__quick_copies(&t->level[0], &p, &src, (int)(in1 - x), mask_w, mask_h, codes.rgba8,
-                                            codes.rgb565)) > 0)
+      if (quick && (n = aniso__quick_nearest(t, &p, &src, (int)(in1 - x), mask_w, mask_h, &codes)) > 0)
         continue; /* the rest of the span while it serves */
       n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
 #endif
