@@ -1805,6 +1805,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__mod ANISO__ISA_NAME(aniso__mod)
 #define aniso__nearest_at ANISO__ISA_NAME(aniso__nearest_at)
 #define aniso__nearest_index ANISO__ISA_NAME(aniso__nearest_index)
+#define aniso__nearest_index_near ANISO__ISA_NAME(aniso__nearest_index_near)
 #define aniso__nearest_out ANISO__ISA_NAME(aniso__nearest_out)
 #define aniso__next_filter ANISO__ISA_NAME(aniso__next_filter)
 #define aniso__ones ANISO__ISA_NAME(aniso__ones)
@@ -4503,16 +4504,13 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
 }
 
 /* NEAREST's texel along an axis of n, wrapped by mode: floor(s + 1/2) of aniso__texel_centre's s (reach 0)
-   through aniso__wrap_index, -1 beyond a border edge. Where u (repeat, mirror) or s (clamp, border) is
-   small, the same rounding steps and the wrap of that one texel in a few integer steps (s moved by
-   aniso__texel_centre only where every texel it could round to wraps to the same); else that way. */
-ANISO__INLINE int aniso__nearest_index(aniso__real u, int n, aniso_wrap mode) {
-  const aniso__real small = ANISO__R(1073741824.0); /* 2^30: every floor below fits an int */
+   through aniso__wrap_index, -1 beyond a border edge. Where |u n| < 2^30 (aniso__nearest_index_near; the same
+   rounding steps, the wrap of that one texel in a few integer steps: s moved by aniso__texel_centre only where every
+   texel it could round to wraps to the same), else that way. */
+ANISO__INLINE int aniso__nearest_index_near(aniso__real u, int n, aniso_wrap mode) {
   aniso__real s;
   int i;
   if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
-    if (!(ANISO__FABS(u) < small)) return aniso__wrap_index((int)aniso__floor(aniso__texel_centre(u, n, mode, 0) +
-                                                                            ANISO__R(0.5)), n, mode);
     if (mode == ANISO_WRAP_REPEAT) u -= (aniso__real)aniso__ifloor(u);
     else u -= 2 * (aniso__real)aniso__ifloor(ANISO__R(0.5) * u);
     s = u * (aniso__real)n - ANISO__R(0.5);
@@ -4521,11 +4519,13 @@ ANISO__INLINE int aniso__nearest_index(aniso__real u, int n, aniso_wrap mode) {
     return mode == ANISO_WRAP_REPEAT || i >= 2 * n ? 0 : 2 * n - 1 - i;
   }
   s = u * (aniso__real)n - ANISO__R(0.5);
-  if (!(ANISO__FABS(s) < small)) return aniso__wrap_index((int)aniso__floor(aniso__texel_centre(u, n, mode, 0) +
-                                                                          ANISO__R(0.5)), n, mode);
   i = aniso__ifloor(s + ANISO__R(0.5));
   if (i >= 0 && i < n) return i;
   return mode == ANISO_WRAP_BORDER ? -1 : i < 0 ? 0 : n - 1;
+}
+ANISO__INLINE int aniso__nearest_index(aniso__real u, int n, aniso_wrap mode) {
+  if (ANISO__FABS(u * (aniso__real)n) < ANISO__R(1073741824.0)) return aniso__nearest_index_near(u, n, mode);
+  return aniso__wrap_index((int)aniso__floor(aniso__texel_centre(u, n, mode, 0) + ANISO__R(0.5)), n, mode);
 }
 
 /* Asks for the cache lines of level L's texels in the box s0..s1 across, t0..t1 down (texel
@@ -8865,14 +8865,15 @@ ANISO__INLINE void aniso__copy_texel(const void *packed, size_t at, unsigned cha
    (aniso__codes16_out) from RGBA16 (WIDE) or from a packed level through its tables (PACKED). */
 enum { ANISO__QUICK_COPY, ANISO__QUICK_WIDE, ANISO__QUICK_PACKED };
 
-/* NEAREST by the masks (aniso__lean_encoded's, with aniso__encodes16's codes) of n pixels of a span from src's, a
-   part at a time while the part lies in a group of the quick walk, inside Dn's valid range and under 2^21 texels out
-   at its ends (so everywhere: u and Dn are monotonic there): the coordinates, texel numbers and codes in one loop,
-   with aniso__uv_chunk's and aniso__masked_texel's values, no chunk between; how (a constant where inlined), srgb
-   and to_565 as out's. Returns the pixels it wrote. */
+/* NEAREST (aniso__lean_encoded's, with aniso__encodes16's codes) of n pixels of a span from src's, a part at a time
+   while the part lies in a group of the quick walk, inside Dn's valid range and under 2^21 texels out at its ends (so
+   everywhere: u and Dn are monotonic there): the coordinates, texel numbers and codes in one loop, with
+   aniso__uv_chunk's values and aniso__masked_texel's texels by the masks where masks, else
+   aniso__nearest_index_near's (no border: the caller's test), no chunk between; masks, how (constants where
+   inlined), srgb and to_565 as out's. Returns the pixels it wrote. */
 ANISO__INLINE int aniso__quick_nearest_as(const aniso__level *L, const aniso__params *p, const aniso__coords *src,
-                                          int n, int mask_w, int mask_h, const aniso__codes_out *out, int how, int srgb,
-                                          int to_565) {
+                                          int n, int masks, int mask_w, int mask_h, const aniso__codes_out *out,
+                                          int how, int srgb, int to_565) {
   const float w = (float)L->w, h = (float)L->h, near = 2097152.0f;
   aniso__level level = *L; /* (copied, with out's pointers: the byte stores could alias them) */
   unsigned char *const out_8 = to_565 ? NULL : out->rgba8;
@@ -8894,7 +8895,11 @@ ANISO__INLINE int aniso__quick_nearest_as(const aniso__level *L, const aniso__pa
       unsigned short x[4];
       const unsigned short *q = x;
       aniso__group_uv(&g, ft, &u, &v);
-      at = aniso__masked_index(u * w, v * h, mask_w, mask_h);
+      if (masks)
+        at = aniso__masked_index(u * w, v * h, mask_w, mask_h);
+      else
+        at = (size_t)aniso__nearest_index_near(v, level.h, p->wrap_v) * (size_t)level.w +
+             (size_t)aniso__nearest_index_near(u, level.w, p->wrap_u);
       if (how == ANISO__QUICK_COPY) {
         aniso__copy_texel(level.packed, at, out_8, out_565, k);
         continue;
@@ -8906,19 +8911,29 @@ ANISO__INLINE int aniso__quick_nearest_as(const aniso__level *L, const aniso__pa
   }
   return k;
 }
-/* aniso__quick_nearest_as for the texture t and output out (a loop for each way: its terms constants in it). */
+/* aniso__quick_nearest_as for the texture t and output out: a loop for each way of RGBA16 texels, and of the others by
+   the masks (their terms constants in it), one for the others' wraps. */
 ANISO__PRIVATE int aniso__quick_nearest(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                         int n, int mask_w, int mask_h, const aniso__codes_out *out) {
   const aniso__level *L = &t->level[0];
-  const int srgb = out->threshold != NULL, to_565 = out->rgb565 != NULL;
-  if (aniso__copies_texels(t, out->threshold, out->flags, to_565))
-    return aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_COPY, 0, to_565);
-  if (!L->texels16) return aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_PACKED, srgb, to_565);
-  if (to_565)
-    return srgb ? aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_WIDE, 1, 1)
-                : aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_WIDE, 0, 1);
-  return srgb ? aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_WIDE, 1, 0)
-              : aniso__quick_nearest_as(L, p, src, n, mask_w, mask_h, out, ANISO__QUICK_WIDE, 0, 0);
+  const int srgb = out->threshold != NULL, to_565 = out->rgb565 != NULL, masks = (mask_w | mask_h) >= 0;
+  const int how = aniso__copies_texels(t, out->threshold, out->flags, to_565) ? ANISO__QUICK_COPY
+                  : L->texels16                                                ? ANISO__QUICK_WIDE
+                                                                               : ANISO__QUICK_PACKED;
+  if (how == ANISO__QUICK_WIDE && masks)
+    return to_565 ? srgb ? aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_WIDE, 1, 1)
+                         : aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_WIDE, 0, 1)
+           : srgb ? aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_WIDE, 1, 0)
+                  : aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_WIDE, 0, 0);
+  if (how == ANISO__QUICK_WIDE)
+    return to_565 ? srgb ? aniso__quick_nearest_as(L, p, src, n, 0, -1, -1, out, ANISO__QUICK_WIDE, 1, 1)
+                         : aniso__quick_nearest_as(L, p, src, n, 0, -1, -1, out, ANISO__QUICK_WIDE, 0, 1)
+           : srgb ? aniso__quick_nearest_as(L, p, src, n, 0, -1, -1, out, ANISO__QUICK_WIDE, 1, 0)
+                  : aniso__quick_nearest_as(L, p, src, n, 0, -1, -1, out, ANISO__QUICK_WIDE, 0, 0);
+  if (!masks) return aniso__quick_nearest_as(L, p, src, n, 0, -1, -1, out, how, srgb, to_565);
+  if (how == ANISO__QUICK_COPY)
+    return aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_COPY, 0, to_565);
+  return aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_PACKED, srgb, to_565);
 }
 #endif
 
@@ -9228,14 +9243,14 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__coords src;
   aniso__uv_walk walk;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
-  int mask_w, mask_h, quick; /* NEAREST by the masks: aniso__quick_nearest */
+  int mask_w, mask_h, quick; /* NEAREST in the quick walk: aniso__quick_nearest */
 #endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
   mask_w = aniso__lean_mask(t->level[0].w, p.wrap_u);
   mask_h = aniso__lean_mask(t->level[0].h, p.wrap_v);
-  quick = p.filter == ANISO_FILTER_NEAREST && (mask_w | mask_h) >= 0 &&
+  quick = p.filter == ANISO_FILTER_NEAREST && p.wrap_u != ANISO_WRAP_BORDER && p.wrap_v != ANISO_WRAP_BORDER &&
           (aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL) || aniso__encodes16(t, threshold));
 #endif
   src.map = &c->map;
