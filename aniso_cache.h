@@ -4446,9 +4446,8 @@ ANISO__PRIVATE int aniso__ifloorf(float x) { /* branch free: called per line, un
   return i - ((float)i > x);
 }
 ANISO__INLINE int aniso__ifloor(aniso__real x) { /* aniso__ifloorf in aniso__real; |x| < 2^31 */
-  int i = (int)x;
-  if ((aniso__real)i > x) i--; /* a conditional subtraction (Thumb-2: it, sub) */
-  return i;
+  const int i = (int)x;
+  return (aniso__real)i > x ? i - 1 : i;
 }
 ANISO__PRIVATE int aniso__iceilf(float x) {
   int i = (int)x;
@@ -8865,75 +8864,91 @@ ANISO__INLINE void aniso__copy_texel(const void *packed, size_t at, unsigned cha
    (aniso__codes16_out) from RGBA16 (WIDE) or from a packed level through its tables (PACKED). */
 enum { ANISO__QUICK_COPY, ANISO__QUICK_WIDE, ANISO__QUICK_PACKED };
 
-/* NEAREST (aniso__lean_encoded's, with aniso__encodes16's codes) of n pixels of a span from src's, a part at a time
-   while the part lies in a group of the quick walk, inside Dn's valid range and under 2^21 texels out at its ends (so
-   everywhere: u and Dn are monotonic there): the coordinates, texel numbers and codes in one loop, with
-   aniso__uv_chunk's values and aniso__masked_texel's texels by the masks where masks, else
-   aniso__nearest_index_near's (no border: the caller's test), no chunk between; masks, how (constants where
-   inlined), srgb and to_565 as out's. Returns the pixels it wrote. */
-ANISO__INLINE int aniso__quick_nearest_as(const aniso__level *L, const aniso__params *p, const aniso__coords *src,
-                                          int n, int masks, int mask_w, int mask_h, const aniso__codes_out *out,
-                                          int how, int srgb, int to_565) {
-  const float w = (float)L->w, h = (float)L->h, near = 2097152.0f;
-  aniso__level level = *L; /* (copied, with out's pointers: the byte stores could alias them) */
-  unsigned char *const out_8 = to_565 ? NULL : out->rgba8;
-  unsigned short *const out_565 = to_565 ? out->rgb565 : NULL;
-  const int flags = out->flags;
-  float lo_in, hi_in;
-  int k = 0, t, end;
-  aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
-  while (k < n && aniso__uv_part(src, p, k, n, &t, &end)) {
-    const aniso__uv_group g = src->walk->group;
-    float ft = (float)t, u0, v0, u1, v1, d0 = aniso__group_uv(&g, ft, &u0, &v0);
-    float d1 = aniso__group_uv(&g, ft + (float)(end - k - 1), &u1, &v1);
-    if (!(d0 > lo_in && d0 < hi_in && d1 > lo_in && d1 < hi_in && fabsf(u0 * w) < near && fabsf(u1 * w) < near &&
-          fabsf(v0 * h) < near && fabsf(v1 * h) < near))
-      break;
-    for (; k < end; k++, ft += 1.0f) {
-      float u, v;
-      size_t at;
-      unsigned short x[4];
-      const unsigned short *q = x;
-      aniso__group_uv(&g, ft, &u, &v);
-      if (masks)
-        at = aniso__masked_index(u * w, v * h, mask_w, mask_h);
-      else
-        at = (size_t)aniso__nearest_index_near(v, level.h, p->wrap_v) * (size_t)level.w +
-             (size_t)aniso__nearest_index_near(u, level.w, p->wrap_u);
-      if (how == ANISO__QUICK_COPY) {
-        aniso__copy_texel(level.packed, at, out_8, out_565, k);
-        continue;
-      }
-      if (how == ANISO__QUICK_WIDE) q = level.texels16 + 4 * at;
-      else aniso__packed16(&level, 4 * at, x);
-      aniso__codes16_out(q[0], q[1], q[2], q[3], srgb, flags, out_8, out_565, k);
+/* What aniso__quick_nearest's loop writes: the texture's level 0 (copied, with the outputs, to the stack: the byte
+   stores could alias the caller's), its sides in float and its masks (aniso__lean_mask's), the output's flags and
+   pointers. */
+typedef struct aniso__quick_to {
+  aniso__level level;
+  float w, h;
+  int mask_w, mask_h, flags;
+  unsigned char *out_8;
+  unsigned short *out_565;
+} aniso__quick_to;
+
+/* NEAREST of pixels k to end - 1 of a span in a group g of the quick walk (ft: pixel k's column in it) into to's
+   codes: the coordinates, texel numbers and codes in one loop, with aniso__uv_chunk's values and aniso__masked_texel's
+   texels by the masks where masks, else aniso__nearest_index_near's (no border: the caller's test); masks, how,
+   srgb and to_565 (the output: RGB565 or bytes) constants where inlined. */
+ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__params *p, const aniso__uv_group *g,
+                                    float ft, int k, int end, int masks, int how, int srgb, int to_565) {
+  unsigned char *const out_8 = to_565 ? NULL : to->out_8;
+  unsigned short *const out_565 = to_565 ? to->out_565 : NULL;
+  if (to_565 ? !out_565 : !out_8) return; /* (never: the compiler then knows which output each store goes to) */
+  for (; k < end; k++, ft += 1.0f) {
+    float u, v;
+    size_t at;
+    unsigned short x[4];
+    const unsigned short *c = x;
+    aniso__group_uv(g, ft, &u, &v);
+    if (masks)
+      at = aniso__masked_index(u * to->w, v * to->h, to->mask_w, to->mask_h);
+    else
+      at = (size_t)aniso__nearest_index_near(v, to->level.h, p->wrap_v) * (size_t)to->level.w +
+           (size_t)aniso__nearest_index_near(u, to->level.w, p->wrap_u);
+    if (how == ANISO__QUICK_COPY) {
+      aniso__copy_texel(to->level.packed, at, out_8, out_565, k);
+      continue;
     }
+    if (how == ANISO__QUICK_WIDE) c = to->level.texels16 + 4 * at;
+    else aniso__packed16(&to->level, 4 * at, x);
+    aniso__codes16_out(c[0], c[1], c[2], c[3], srgb, to->flags, out_8, out_565, k);
   }
-  return k;
 }
-/* aniso__quick_nearest_as for the texture t and output out: a loop for each way of RGBA16 texels, and of the others by
-   the masks (their terms constants in it), one for the others' wraps. */
+
+/* NEAREST (aniso__lean_encoded's, with aniso__encodes16's codes) of n pixels of a span from src's into out, a part at
+   a time while the part lies in a group of the quick walk, inside Dn's valid range and under 2^21 texels out at its
+   ends (so everywhere: u and Dn are monotonic there), by aniso__quick_run, no chunk between: a loop of its own for
+   the commonest ways (their terms constants in it), one for the others. Returns the pixels it wrote. */
 ANISO__PRIVATE int aniso__quick_nearest(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                         int n, int mask_w, int mask_h, const aniso__codes_out *out) {
-  const aniso__level *L = &t->level[0];
+  const float near = 2097152.0f;
   const int srgb = out->threshold != NULL, to_565 = out->rgb565 != NULL, masks = (mask_w | mask_h) >= 0;
   const int how = aniso__copies_texels(t, out->threshold, out->flags, to_565) ? ANISO__QUICK_COPY
-                  : L->texels16                                                ? ANISO__QUICK_WIDE
+                  : t->level[0].texels16                                       ? ANISO__QUICK_WIDE
                                                                                : ANISO__QUICK_PACKED;
-  if (how == ANISO__QUICK_WIDE && masks)
-    return to_565 ? srgb ? aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_WIDE, 1, 1)
-                         : aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_WIDE, 0, 1)
-           : srgb ? aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_WIDE, 1, 0)
-                  : aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_WIDE, 0, 0);
-  if (how == ANISO__QUICK_WIDE)
-    return to_565 ? srgb ? aniso__quick_nearest_as(L, p, src, n, 0, -1, -1, out, ANISO__QUICK_WIDE, 1, 1)
-                         : aniso__quick_nearest_as(L, p, src, n, 0, -1, -1, out, ANISO__QUICK_WIDE, 0, 1)
-           : srgb ? aniso__quick_nearest_as(L, p, src, n, 0, -1, -1, out, ANISO__QUICK_WIDE, 1, 0)
-                  : aniso__quick_nearest_as(L, p, src, n, 0, -1, -1, out, ANISO__QUICK_WIDE, 0, 0);
-  if (!masks) return aniso__quick_nearest_as(L, p, src, n, 0, -1, -1, out, how, srgb, to_565);
-  if (how == ANISO__QUICK_COPY)
-    return aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_COPY, 0, to_565);
-  return aniso__quick_nearest_as(L, p, src, n, 1, mask_w, mask_h, out, ANISO__QUICK_PACKED, srgb, to_565);
+  const int wide_srgb = how == ANISO__QUICK_WIDE && srgb;
+  const int way = how == ANISO__QUICK_COPY && masks ? 1 + to_565 : wide_srgb ? 3 + masks + 2 * to_565 : 0;
+  aniso__quick_to to;
+  float lo_in, hi_in;
+  int k = 0, t0, end;
+  to.level = t->level[0];
+  to.w = (float)to.level.w;
+  to.h = (float)to.level.h;
+  to.mask_w = mask_w;
+  to.mask_h = mask_h;
+  to.flags = out->flags;
+  to.out_8 = out->rgba8;
+  to.out_565 = out->rgb565;
+  aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
+  while (k < n && aniso__uv_part(src, p, k, n, &t0, &end)) {
+    const aniso__uv_group g = src->walk->group;
+    float ft = (float)t0, u0, v0, u1, v1, d0 = aniso__group_uv(&g, ft, &u0, &v0);
+    float d1 = aniso__group_uv(&g, ft + (float)(end - k - 1), &u1, &v1);
+    if (!(d0 > lo_in && d0 < hi_in && d1 > lo_in && d1 < hi_in && fabsf(u0 * to.w) < near &&
+          fabsf(u1 * to.w) < near && fabsf(v0 * to.h) < near && fabsf(v1 * to.h) < near))
+      break;
+    switch (way) {
+    case 1: aniso__quick_run(&to, p, &g, ft, k, end, 1, ANISO__QUICK_COPY, 0, 0); break;
+    case 2: aniso__quick_run(&to, p, &g, ft, k, end, 1, ANISO__QUICK_COPY, 0, 1); break;
+    case 3: aniso__quick_run(&to, p, &g, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 0); break;
+    case 4: aniso__quick_run(&to, p, &g, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 0); break;
+    case 5: aniso__quick_run(&to, p, &g, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 1); break;
+    case 6: aniso__quick_run(&to, p, &g, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 1); break;
+    default: aniso__quick_run(&to, p, &g, ft, k, end, masks, how, srgb, to_565); break;
+    }
+    k = end;
+  }
+  return k;
 }
 #endif
 
