@@ -8592,28 +8592,20 @@ ANISO__INLINE unsigned aniso__blend16(unsigned x00, unsigned x10, unsigned x01, 
 
 /* The output codes of a pixel's 16-bit linear values r, g, b and alpha (THE LEAN PATH's integer encoding; alpha
    linear), into pixel k of out_565 (RGB565, flags' swap) where not NULL, else of out_8 (sRGB colour where srgb). */
+ANISO__INLINE unsigned aniso__code16(unsigned x, int srgb, unsigned n) { /* one colour channel's, n = 255, 63, 31 */
+  if (!srgb) return aniso__linear_code16(x, n);
+  return n == 255u ? aniso__srgb_byte16(x) : aniso__srgb_code16(x, aniso__srgb_byte16(x), n);
+}
 ANISO__INLINE void aniso__codes16_out(unsigned r, unsigned g, unsigned b, unsigned alpha, int srgb, int flags,
                                       unsigned char *out_8, unsigned short *out_565, int k) {
-  if (out_565 && srgb) {
-    out_565[k] = aniso__pack565(aniso__srgb_code16(r, aniso__srgb_byte16(r), 31u),
-                                aniso__srgb_code16(g, aniso__srgb_byte16(g), 63u),
-                                aniso__srgb_code16(b, aniso__srgb_byte16(b), 31u), flags);
-    return;
-  }
   if (out_565) {
-    out_565[k] = aniso__pack565(aniso__linear_code16(r, 31u), aniso__linear_code16(g, 63u),
-                                aniso__linear_code16(b, 31u), flags);
+    out_565[k] = aniso__pack565(aniso__code16(r, srgb, 31u), aniso__code16(g, srgb, 63u), aniso__code16(b, srgb, 31u),
+                                flags);
     return;
   }
-  if (srgb) {
-    r = aniso__srgb_byte16(r);
-    g = aniso__srgb_byte16(g);
-    b = aniso__srgb_byte16(b);
-  } else {
-    r = aniso__linear_code16(r, 255u);
-    g = aniso__linear_code16(g, 255u);
-    b = aniso__linear_code16(b, 255u);
-  }
+  r = aniso__code16(r, srgb, 255u);
+  g = aniso__code16(g, srgb, 255u);
+  b = aniso__code16(b, srgb, 255u);
   out_8 += 4 * k;
   out_8[0] = (unsigned char)r;
   out_8[1] = (unsigned char)g;
@@ -8861,14 +8853,16 @@ ANISO__INLINE void aniso__copy_texel(const void *packed, size_t at, unsigned cha
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
 /* How aniso__quick_nearest writes a texel: copied (aniso__copies_texels), or its 16-bit values encoded
-   (aniso__codes16_out) from RGBA16 (WIDE) or from a packed level through its tables (PACKED). */
-enum { ANISO__QUICK_COPY, ANISO__QUICK_WIDE, ANISO__QUICK_PACKED };
+   (aniso__codes16_out) from RGBA16 (WIDE) or from a packed level through its tables (PACKED), or an RGB565 level's
+   channels through a table of their output codes (CODES565: aniso__quick_to's). */
+enum { ANISO__QUICK_COPY, ANISO__QUICK_WIDE, ANISO__QUICK_PACKED, ANISO__QUICK_CODES565 };
 
 /* What aniso__quick_nearest's loop writes: the texture's level 0 (copied, with the outputs, to the stack: the byte
    stores could alias the caller's), its sides in float and its masks (aniso__lean_mask's), the output's flags and
    pointers. */
 typedef struct aniso__quick_to {
   aniso__level level;
+  unsigned char code[96]; /* CODES565: each red or blue code's output code, then each green code's */
   float w, h;
   int mask_w, mask_h, flags;
   unsigned char *out_8;
@@ -8899,6 +8893,19 @@ ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__para
       aniso__copy_texel(to->level.packed, at, out_8, out_565, k);
       continue;
     }
+    if (how == ANISO__QUICK_CODES565) {
+      const unsigned texel = ((const unsigned short *)to->level.packed)[at];
+      const unsigned r = to->code[texel >> 11], gr = to->code[32 + ((texel >> 5) & 63u)], b = to->code[texel & 31u];
+      if (to_565) {
+        out_565[k] = aniso__pack565(r, gr, b, to->flags);
+      } else {
+        out_8[4 * k] = (unsigned char)r;
+        out_8[4 * k + 1] = (unsigned char)gr;
+        out_8[4 * k + 2] = (unsigned char)b;
+        out_8[4 * k + 3] = 255u;
+      }
+      continue;
+    }
     if (how == ANISO__QUICK_WIDE) c = to->level.texels16 + 4 * at;
     else aniso__packed16(&to->level, 4 * at, x);
     aniso__codes16_out(c[0], c[1], c[2], c[3], srgb, to->flags, out_8, out_565, k);
@@ -8908,20 +8915,30 @@ ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__para
 /* NEAREST (aniso__lean_encoded's, with aniso__encodes16's codes) of n pixels of a span from src's into out, a part at
    a time while the part lies in a group of the quick walk, inside Dn's valid range and under 2^21 texels out at its
    ends (so everywhere: u and Dn are monotonic there), by aniso__quick_run, no chunk between: a loop of its own for
-   the commonest ways (their terms constants in it), one for the others. Returns the pixels it wrote. */
+   the commonest ways (their terms constants in it), one for the others; an RGB565 level's output codes in a table
+   first where 96 pixels or more are asked for. Returns the pixels it wrote. */
 ANISO__PRIVATE int aniso__quick_nearest(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                         int n, int mask_w, int mask_h, const aniso__codes_out *out) {
   const float near = 2097152.0f;
   const int srgb = out->threshold != NULL, to_565 = out->rgb565 != NULL, masks = (mask_w | mask_h) >= 0;
   const int how = aniso__copies_texels(t, out->threshold, out->flags, to_565) ? ANISO__QUICK_COPY
                   : t->level[0].texels16                                       ? ANISO__QUICK_WIDE
+                  : t->level[0].rgb565 && n >= 96                              ? ANISO__QUICK_CODES565
                                                                                : ANISO__QUICK_PACKED;
   const int wide_srgb = how == ANISO__QUICK_WIDE && srgb;
-  const int way = how == ANISO__QUICK_COPY && masks ? 1 + to_565 : wide_srgb ? 3 + masks + 2 * to_565 : 0;
+  const int way = how == ANISO__QUICK_COPY && masks ? 1 + to_565
+                  : wide_srgb                       ? 3 + masks + 2 * to_565
+                  : how == ANISO__QUICK_CODES565    ? 7 + to_565
+                                                    : 0;
   aniso__quick_to to;
   float lo_in, hi_in;
   int k = 0, t0, end;
   to.level = t->level[0];
+  if (how == ANISO__QUICK_CODES565) /* the codes of aniso__packed16's values, as aniso__codes16_out's */
+    for (k = 0; k < 96; k++)
+      to.code[k] = (unsigned char)aniso__code16((unsigned short)to.level.decode[k], srgb,
+                                                to_565 ? k < 32 ? 31u : 63u : 255u);
+  k = 0;
   to.w = (float)to.level.w;
   to.h = (float)to.level.h;
   to.mask_w = mask_w;
@@ -8944,6 +8961,8 @@ ANISO__PRIVATE int aniso__quick_nearest(const aniso_texture *t, const aniso__par
     case 4: aniso__quick_run(&to, p, &g, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 0); break;
     case 5: aniso__quick_run(&to, p, &g, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 1); break;
     case 6: aniso__quick_run(&to, p, &g, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 1); break;
+    case 7: aniso__quick_run(&to, p, &g, ft, k, end, masks, ANISO__QUICK_CODES565, srgb, 0); break;
+    case 8: aniso__quick_run(&to, p, &g, ft, k, end, masks, ANISO__QUICK_CODES565, srgb, 1); break;
     default: aniso__quick_run(&to, p, &g, ft, k, end, masks, how, srgb, to_565); break;
     }
     k = end;

@@ -653,7 +653,7 @@ static void test_tilted_block(void) {
    decoded and encoded again by the float path, must come back. A 256 x 256 texture holds
    every RGB565 value and every byte in each RGBA8 channel; the screen maps pixel centres to
    texel centres. The other pairings are encoded: checked against the float output too. Then
-   the same on a floor receding to a horizon (the copies of the quick walk, aniso__quick_copies),
+   the same on a floor receding to a horizon (the quick walk's NEAREST, aniso__quick_nearest),
    and every row also in two spans cut anywhere. */
 static void test_copied_texels(void) {
   static unsigned char bytes[256 * 256 * 4], row8[256 * 4], cut8[256 * 4];
