@@ -292,13 +292,15 @@
    Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
    NEAREST, BILINEAR and TRILINEAR (RGBA16 there) write codes with no chunk of floats
    between. NEAREST copies each texel or encodes it (its 16-bit linear values, a packed
-   storage's through its tables, into bytes or linear RGB565 in integers, by tables: the
-   codes of the float encoders, tests/test_lean.c checks every value). BILINEAR blends in
+   storage's through its tables, into bytes or RGB565 in integers, by tables: the codes of
+   the float encoders, tests/test_lean.c checks every value; float-only spans in the quick
+   walk's loop, every wrap but border, an RGB565 level's channels through a table of their
+   codes where the span asks for 96 pixels or more). BILINEAR blends in
    integers, each weight rounded to 12 sub-texel bits (where a power-of-two side repeats,
    from the coordinate in fixed point): the codes of linear RGBA8 or RGB565 texels into a
    linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the output's code;
    RGBA16's 16-bit linear values into bytes (sRGB or linear) or linear RGB565, rounded to 16
-   bits and encoded as NEAREST's (sRGB bytes: 2,562 bytes of tables). TRILINEAR blends
+   bits and encoded as NEAREST's (sRGB bytes: 4,608 bytes of tables). TRILINEAR blends
    RGBA16 so on each level, then the levels with the weight rounded to 16 bits. Such a code
    is within one code of aniso_shade_span's float output encoded exactly, and differs from
    it only where that value lies near a code's rounding edge: for the codes' blend within
@@ -8916,8 +8918,9 @@ ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__para
    a time while the part lies in a group of the quick walk, inside Dn's valid range and under 2^21 texels out at its
    ends (so everywhere: u and Dn are monotonic there), by aniso__quick_run, no chunk between: a loop of its own for
    the commonest ways (their terms constants in it), one for the others; an RGB565 level's output codes in a table
-   first where 96 pixels or more are asked for. Returns the pixels it wrote. */
-ANISO__PRIVATE int aniso__quick_nearest(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+   first where 96 pixels or more are asked for. Returns the pixels it wrote. Out of line: its terms and table off the
+   other filters' 4 KB of stack. */
+ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                         int n, int mask_w, int mask_h, const aniso__codes_out *out) {
   const float near = 2097152.0f;
   const int srgb = out->threshold != NULL, to_565 = out->rgb565 != NULL, masks = (mask_w | mask_h) >= 0;
