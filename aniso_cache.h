@@ -8860,13 +8860,14 @@ ANISO__INLINE void aniso__copy_texel(const void *packed, size_t at, unsigned cha
 enum { ANISO__QUICK_COPY, ANISO__QUICK_WIDE, ANISO__QUICK_PACKED, ANISO__QUICK_CODES565 };
 
 /* What aniso__quick_nearest's loop writes: the texture's level 0 (copied, with the outputs, to the stack: the byte
-   stores could alias the caller's), its sides in float and its masks (aniso__lean_mask's), the output's flags and
-   pointers. */
+   stores could alias the caller's), its sides in float and its masks (aniso__lean_mask's), the output's flags, the
+   wraps and the output's pointers. */
 typedef struct aniso__quick_to {
   aniso__level level;
   unsigned char code[96]; /* CODES565: each red or blue code's output code, then each green code's */
   float w, h;
   int mask_w, mask_h, flags;
+  aniso_wrap wrap_u, wrap_v;
   unsigned char *out_8;
   unsigned short *out_565;
 } aniso__quick_to;
@@ -8875,8 +8876,8 @@ typedef struct aniso__quick_to {
    codes: the coordinates, texel numbers and codes in one loop, with aniso__uv_chunk's values and aniso__masked_texel's
    texels by the masks where masks, else aniso__nearest_index_near's (no border: the caller's test); masks, how,
    srgb and to_565 (the output: RGB565 or bytes) constants where inlined. */
-ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__params *p, const aniso__uv_group *g,
-                                    float ft, int k, int end, int masks, int how, int srgb, int to_565) {
+ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_group *g, float ft, int k, int end,
+                                    int masks, int how, int srgb, int to_565) {
   unsigned char *const out_8 = to_565 ? NULL : to->out_8;
   unsigned short *const out_565 = to_565 ? to->out_565 : NULL;
   if (to_565 ? !out_565 : !out_8) return; /* (never: the compiler then knows which output each store goes to) */
@@ -8889,8 +8890,8 @@ ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__para
     if (masks)
       at = aniso__masked_index(u * to->w, v * to->h, to->mask_w, to->mask_h);
     else
-      at = (size_t)aniso__nearest_index_near(v, to->level.h, p->wrap_v) * (size_t)to->level.w +
-           (size_t)aniso__nearest_index_near(u, to->level.w, p->wrap_u);
+      at = (size_t)aniso__nearest_index_near(v, to->level.h, to->wrap_v) * (size_t)to->level.w +
+           (size_t)aniso__nearest_index_near(u, to->level.w, to->wrap_u);
     if (how == ANISO__QUICK_COPY) {
       aniso__copy_texel(to->level.packed, at, out_8, out_565, k);
       continue;
@@ -8947,6 +8948,8 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
   to.mask_w = mask_w;
   to.mask_h = mask_h;
   to.flags = out->flags;
+  to.wrap_u = p->wrap_u;
+  to.wrap_v = p->wrap_v;
   to.out_8 = out->rgba8;
   to.out_565 = out->rgb565;
   aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
@@ -8958,15 +8961,15 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
           fabsf(u1 * to.w) < near && fabsf(v0 * to.h) < near && fabsf(v1 * to.h) < near))
       break;
     switch (way) {
-    case 1: aniso__quick_run(&to, p, &g, ft, k, end, 1, ANISO__QUICK_COPY, 0, 0); break;
-    case 2: aniso__quick_run(&to, p, &g, ft, k, end, 1, ANISO__QUICK_COPY, 0, 1); break;
-    case 3: aniso__quick_run(&to, p, &g, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 0); break;
-    case 4: aniso__quick_run(&to, p, &g, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 0); break;
-    case 5: aniso__quick_run(&to, p, &g, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 1); break;
-    case 6: aniso__quick_run(&to, p, &g, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 1); break;
-    case 7: aniso__quick_run(&to, p, &g, ft, k, end, masks, ANISO__QUICK_CODES565, srgb, 0); break;
-    case 8: aniso__quick_run(&to, p, &g, ft, k, end, masks, ANISO__QUICK_CODES565, srgb, 1); break;
-    default: aniso__quick_run(&to, p, &g, ft, k, end, masks, how, srgb, to_565); break;
+    case 1: aniso__quick_run(&to, &g, ft, k, end, 1, ANISO__QUICK_COPY, 0, 0); break;
+    case 2: aniso__quick_run(&to, &g, ft, k, end, 1, ANISO__QUICK_COPY, 0, 1); break;
+    case 3: aniso__quick_run(&to, &g, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 0); break;
+    case 4: aniso__quick_run(&to, &g, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 0); break;
+    case 5: aniso__quick_run(&to, &g, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 1); break;
+    case 6: aniso__quick_run(&to, &g, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 1); break;
+    case 7: aniso__quick_run(&to, &g, ft, k, end, masks, ANISO__QUICK_CODES565, srgb, 0); break;
+    case 8: aniso__quick_run(&to, &g, ft, k, end, masks, ANISO__QUICK_CODES565, srgb, 1); break;
+    default: aniso__quick_run(&to, &g, ft, k, end, masks, how, srgb, to_565); break;
     }
     k = end;
   }
