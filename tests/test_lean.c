@@ -490,9 +490,11 @@ static void test_codes16(void) {
     bad += aniso__linear_code16(x, 255u) != aniso__linear_byte(f);
     bad += aniso__linear_code16(x, 31u) != aniso__code565(f, 0, 31);
     bad += aniso__linear_code16(x, 63u) != aniso__code565(f, 0, 63);
+    bad += aniso__srgb_code16(x, aniso__srgb_byte16(x), 31u) != aniso__code565(f, 1, 31);
+    bad += aniso__srgb_code16(x, aniso__srgb_byte16(x), 63u) != aniso__code565(f, 1, 63);
   }
   aniso_texture_free(&t);
-  printf("codes of 16-bit values: %u of 4 x 65536 differ from the float encoders'\n", bad);
+  printf("codes of 16-bit values: %u of 6 x 65536 differ from the float encoders'\n", bad);
   CHECK_MSG(bad == 0, "%u codes of 16-bit values differ from the float encoders'", bad);
 }
 #endif
@@ -651,7 +653,7 @@ static void test_tilted_block(void) {
    decoded and encoded again by the float path, must come back. A 256 x 256 texture holds
    every RGB565 value and every byte in each RGBA8 channel; the screen maps pixel centres to
    texel centres. The other pairings are encoded: checked against the float output too. Then
-   the same on a floor receding to a horizon (the copies of the quick walk, aniso__quick_copies),
+   the same on a floor receding to a horizon (the quick walk's NEAREST, aniso__quick_nearest),
    and every row also in two spans cut anywhere. */
 static void test_copied_texels(void) {
   static unsigned char bytes[256 * 256 * 4], row8[256 * 4], cut8[256 * 4];
