@@ -299,10 +299,10 @@
    through its tables, into bytes or RGB565 in integers, by tables: the codes of the float
    encoders, tests/test_lean.c checks every value; in the quick walk an RGB565 level's
    channels through a table of their codes where the span asks for 96 pixels or more).
-   BILINEAR blends in integers, each
-   weight rounded to 12 sub-texel bits (where a power-of-two side repeats, from the
-   coordinate in fixed point, ties to even): the codes of linear RGBA8 or RGB565 texels into
-   a linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the output's
+   BILINEAR blends in integers, each weight rounded to 12 sub-texel bits (where a power-of-two
+   side repeats and the coordinate lies within 1,024 texels of 0, from the coordinate in fixed
+   point, ties to even; else from the float taps, ties up): the codes of linear RGBA8 or
+   RGB565 texels into a linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the output's
    code; RGBA16's 16-bit linear values into bytes (sRGB or linear) or linear RGB565, rounded
    to 16 bits and encoded as NEAREST's (sRGB bytes: 4,608 bytes of tables). TRILINEAR blends
    so on each level, then the levels: RGBA16's values with the weight rounded to 16 bits, the
@@ -6221,9 +6221,9 @@ ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, cons
 }
 
 /* Trilinear's texel numbers on an axis that repeats with a power-of-two side n (every level's side is then
-   one): the floored positions fs and fs + 1 wrapped, times the stride (1 along u, the row's w along v), as
-   aniso__vf_wrap2 finds them but with masks, (fs mod n) stride = (fs stride) & ((n - 1) stride) (exact: the
-   products are integers below 2^24). */
+   one) and a power-of-two stride: the floored positions fs and fs + 1 wrapped, times the stride (1 along u,
+   the row's w along v), as aniso__vf_wrap2 finds them but with masks, (fs mod n) stride = (fs stride) &
+   ((n - 1) stride) (exact: the products are integers below 2^24). */
 ANISO__INLINE void aniso__trilinear_masked(aniso__vf fs, aniso__vf n, aniso__vf stride, aniso__vi *t0, aniso__vi *t1) {
   aniso__vi first = aniso__vf_int(aniso__vf_mul(fs, stride));
   aniso__vi mask = aniso__vf_int(aniso__vf_mul(aniso__vf_sub(n, aniso__vf_set1(1.0f)), stride));
@@ -6243,7 +6243,8 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
   int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
   int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
   int masked_u = p->wrap_u == ANISO_WRAP_REPEAT && (t->w & (t->w - 1)) == 0;
-  int masked_v = p->wrap_v == ANISO_WRAP_REPEAT && (t->h & (t->h - 1)) == 0;
+  /* along v the stride w must be a power of two too, for (fr w) & ((h - 1) w) to be (fr mod h) w */
+  int masked_v = p->wrap_v == ANISO_WRAP_REPEAT && (t->h & (t->h - 1)) == 0 && (t->w & (t->w - 1)) == 0;
   for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
     aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k);
     aniso__vf uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);

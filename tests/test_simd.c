@@ -392,7 +392,7 @@ static void check_srgb_bytes(void) {
 }
 
 int main(void) {
-  static unsigned char bytes[256 * 256 * 4], odd_bytes[97 * 61 * 4];
+  static unsigned char bytes[256 * 256 * 4], odd_bytes[97 * 64 * 4];
   static float floats[256 * 256 * 4];
   static const double magnified[8] = {0.1, 0.1, 0.3, 0.12, 0.32, 0.3, 0.08, 0.28}; /* texels larger than pixels */
   static const double across[8] = {-1.3, -0.7, 2.7, -1.1, 1.9, 2.4, -0.9, 1.6};   /* crosses every edge */
@@ -411,7 +411,7 @@ int main(void) {
 #endif
   check_srgb_bytes();
   pattern(256, 256, bytes, floats);
-  pattern(97, 61, odd_bytes, NULL);
+  pattern(97, 64, odd_bytes, NULL); /* its first 61 rows the 97 x 61 texture's */
   ground(maps[0]);
   from_quad(maps[1], magnified);
   from_quad(maps[2], across);
@@ -436,7 +436,8 @@ int main(void) {
                              : ANISO_CACHE_SEPARABLE;
           sc.precision = f % 2 ? ANISO_DOUBLE : ANISO_FLOAT;
           sc.tex_w = tx == 2 ? 97 : 256;
-          sc.tex_h = tx == 2 ? 61 : 256;
+          /* 97 x 64 where v repeats beside u's border: a power-of-two height under an odd width */
+          sc.tex_h = tx == 2 ? (wr == 3 ? 64 : 61) : 256;
           sc.bytes = tx == 0 ? bytes : tx == 2 ? odd_bytes : NULL;
           sc.floats = tx == 1 ? floats : NULL;
           sc.srgb = tx == 0;
