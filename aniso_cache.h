@@ -5196,9 +5196,9 @@ ANISO__PRIVATE void aniso__chunk_footprint(const aniso__chunk_arrays *B, int k, 
 }
 
 /* A chunk's ellipses in lanes, one array per coefficient, and the pixels' x centres; the
-   lanes past n take the invalid ellipse. With no map, the caller's coordinates into B. With
-   e NULL (the lean path) the centres alone. Written in lanes, whole groups at a time (the
-   kernels load them so: scalar stores would stall those loads where no vectorizer merges them). */
+   lanes past n take the invalid ellipse. With no map, the caller's coordinates into B. Written in
+   lanes, whole groups at a time (the kernels load them so: scalar stores would stall those loads
+   where no vectorizer merges them). */
 typedef struct aniso__lane_ellipses {
   float A[ANISO__CHUNK], B[ANISO__CHUNK], C[ANISO__CHUNK], F[ANISO__CHUNK];
   double x[ANISO__CHUNK];
@@ -5209,7 +5209,7 @@ ANISO__INLINE void aniso__lane_ellipses_of(const aniso__coords *src, int n, cons
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   for (k = 0; k < lanes; k += ANISO__VD) /* x + k + 0.5: the integers' sums are exact */
     aniso__vd_store(E->x + k, aniso__vd_add(aniso__vd_add(x, aniso__vd_set1((double)k)), half));
-  for (k = 0; e && k + ANISO__VF <= n; k += ANISO__VF) {
+  for (k = 0; k + ANISO__VF <= n; k += ANISO__VF) {
     aniso__vf A, Bc, C, F;
     aniso__vf_load4((const float *)(const void *)(e + k), &A, &Bc, &C, &F);
     aniso__vf_store(E->A + k, A);
@@ -5217,14 +5217,14 @@ ANISO__INLINE void aniso__lane_ellipses_of(const aniso__coords *src, int n, cons
     aniso__vf_store(E->C + k, C);
     aniso__vf_store(E->F + k, F);
   }
-  for (; e && k < lanes; k++) {
+  for (; k < lanes; k++) {
     int in = k < n;
     E->A[k] = in ? e[k].A : 0.0f;
     E->B[k] = in ? e[k].B : 0.0f;
     E->C[k] = in ? e[k].C : 0.0f;
     E->F[k] = in ? e[k].F : 0.0f;
   }
-  for (k = 0; e && !src->map && k < lanes; k++) {
+  for (k = 0; !src->map && k < lanes; k++) {
     int in = k < n;
     B->u[k] = in ? (double)src->u[k] : 0.0;
     B->v[k] = in ? (double)src->v[k] : 0.0;
