@@ -113,7 +113,7 @@ help:
 	@echo "                          animate's command lines, the README's code; one line 'N passed, M failed'."
 	@echo "                          It builds on every core unless -j is given, then runs the tests on every core:"
 	@echo "                          7.4 min on 2 cores (sh .ci/run on a clean clone, measured: 1.5 min of it the tests)"
-	@echo "make test-binaries        make test's builds alone, without running them: 5.9 min on 2 cores"
+	@echo "make test-binaries        make test's builds alone, without running them: about 5.9 min on 2 cores"
 	@echo "make build/CONFIG/TEST    one test of one configuration (e.g. build/asan/test_core; build/cxx/TEST"
 	@echo "                          builds with \$$CXX): seconds"
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo, rgb565) into build/examples: 12 s"
