@@ -119,9 +119,9 @@ help:
 	@echo "make examples             builds examples/ (minimal, plane, corridor, mesh, animate, demo, rgb565) into build/examples: 12 s"
 	@echo "make demo                 the examples, then every picture into build/demo: 13 s (1 s once built)"
 	@echo "make bench                the benchmarks: the coefficient bench and the pipeline in each build of"
-	@echo "                          BENCH_BUILDS (scalar, portable, avx2, dispatched, native; the dispatched one"
-	@echo "                          capped at each other path too), each output kind, the report, SVG charts,"
-	@echo "                          docs/BENCHMARKS.md (BENCH_ROUNDS, 5: fewer for a quick look): 3 to 4 min"
+	@echo "                          BENCH_BUILDS (scalar, portable, avx2, dispatched, native_o2, native; the"
+	@echo "                          dispatched one capped at each other path too), each output kind, the report,"
+	@echo "                          SVG charts, docs/BENCHMARKS.md (BENCH_ROUNDS, 5: fewer for a quick look): 3 to 4 min"
 	@echo "                          (estimated from 95 to 155 s measured with four builds and no output kinds)"
 	@echo "make bench-ab REF=commit  this tree's filters against that commit's header, bench and rolled scenes,"
 	@echo "                          rounds alternating, each frame in a fresh process (AB_FLAGS, default"
@@ -348,11 +348,12 @@ demo: $(EXAMPLE_BINS)
 BENCH_DIR        = $(BUILD)/bench
 BENCH_CC         = gcc
 BENCH_FLAGS      = -std=c99 -g $(WARN) -I.
-BENCH_BUILDS     = scalar portable avx2 dispatched native
+BENCH_BUILDS     = scalar portable avx2 dispatched native_o2 native
 BENCH_scalar     = -O2 -DANISO_NO_SIMD
 BENCH_portable   = -O2 -DANISO_NO_DISPATCH
 BENCH_avx2       = -O2 -mavx2 -mfma
 BENCH_dispatched = -O2
+BENCH_native_o2  = -O2 -march=native
 BENCH_native     = -O3 -march=native
 BENCH_ROUNDS    ?= 5
 BENCH_DEPS       = aniso_cache.h bench/bench.h

@@ -28,10 +28,11 @@ static const bench_column *native, *scalar; /* the reference of the times, and o
 typedef struct ms_target { const char *column; double ms[BENCH_FILTERS]; } ms_target;
 static const ms_target ms_targets[] = {
     {"portable", {0, 0, 15, 50, 150, 0}}, {"avx2", {10, 0, 12, 40, 130, 0}}, {"native", {6, 0, 7, 30, 90, 0}}};
-/* Issue 26's: the column's time over the native build's, at most, every filter (EWA's own bound). */
+/* Issue 26's: the column's time over the native build's, at most, every filter (EWA's own bound); native_o2 is
+   the native build at -O2, which should lose nothing to -O3. */
 typedef struct ratio_target { const char *column; double bound, ewa_bound; } ratio_target;
 static const ratio_target ratio_targets[] = {
-    {"dispatched", 1.10, 1.10}, {"dispatched-avx2", 1.30, 1.35}, {"dispatched-sse2", 2.0, 2.0}};
+    {"dispatched", 1.10, 1.10}, {"dispatched-avx2", 1.30, 1.35}, {"dispatched-sse2", 2.0, 2.0}, {"native_o2", 1.05, 1.05}};
 #define TARGET_TEXTURE_BYTES 11.6e6 /* 1024 x 1024 RGBA8 with its pyramid */
 /* Issue 25's: sRGB bytes out at most this over the float output of the same filter, in these columns. */
 #define OUTPUT_TARGET 1.15
