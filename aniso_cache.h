@@ -4553,6 +4553,10 @@ ANISO__INLINE int aniso__nearest_index_near(aniso__real u, int n, aniso_wrap mod
     return mode == ANISO_WRAP_REPEAT || i >= 2 * n ? 0 : 2 * n - 1 - i;
   }
   s = u * (aniso__real)n - ANISO__R(0.5);
+  if (mode == ANISO_WRAP_CLAMP) { /* truncated: what lies left of texel 0 clamps to it either way */
+    i = (int)(s + ANISO__R(0.5));
+    return i < 0 ? 0 : i < n ? i : n - 1;
+  }
   i = aniso__ifloor(s + ANISO__R(0.5));
   if (i >= 0 && i < n) return i;
   return mode == ANISO_WRAP_BORDER ? -1 : i < 0 ? 0 : n - 1;
