@@ -5112,6 +5112,20 @@ ANISO__INLINE int aniso__uv_part(const aniso__coords *src, const aniso__params *
   *end = k + w->group_len - *t < n ? k + w->group_len - *t : n;
   return w->quick;
 }
+/* Whether no pixel of a span's chunk from k to *end (the end of k's 64 columns, at most n; the walk's columns k's,
+   as after aniso__uv_part) has coordinates: aniso__columns_uv's Dn below 0 at each. Dn is linear in the column and
+   its float sum within 2^-22 of its terms' magnitude, so both ends below 2^-20 of it serve. */
+ANISO__INLINE int aniso__uv_unmapped(const aniso__coords *src, int k, int n, int *end) {
+  const aniso__uv_columns *b = &src->walk->columns;
+  const int t = src->x - src->cache->x0 + k - src->walk->columns_at;
+  const float margin = 9.5367432e-7f * (fabsf(b->dh) + 64.0f * fabsf(b->dxh) + fabsf(b->dl) + 64.0f * fabsf(b->dxl));
+  float f0 = (float)t, f1, d0, d1;
+  *end = k + 64 - t < n ? k + 64 - t : n;
+  f1 = f0 + (float)(*end - k - 1);
+  d0 = (b->dh + b->dxh * f0) + (b->dl + b->dxl * f0);
+  d1 = (b->dh + b->dxh * f1) + (b->dl + b->dxl * f1);
+  return d0 < -margin && d1 < -margin; /* not for NaN */
+}
 /* The valid range of Dn (lo, hi) that the quick walk tests, 2^-16 inside. */
 ANISO__INLINE void aniso__quick_range(float lo, float hi, float *lo_in, float *hi_in) {
   *lo_in = lo * (1.0f + 1.0f / 65536.0f);
@@ -9225,6 +9239,42 @@ ANISO__INLINE int aniso__quick_part(const aniso__uv_group *g, float ft, float la
          fabsf(v0 * h) < near && fabsf(v1 * h) < near;
 }
 
+/* floor(x) for x of one sign, in one rounding: trunc(x) where x >= 0 (m = 1, f = 0); where x < 0 (m = -c, f = -1,
+   c = 1 - 2^-24), ~trunc(-c x), as ceil(y) - 1 = trunc(y c) for y > 0 (y c rounds to the float below y), so the
+   floor -ceil(-x) (x not -0). aniso__quick_signs finds m and f. */
+typedef struct aniso__signed_floor {
+  float m[2];
+  int f[2];
+} aniso__signed_floor;
+ANISO__INLINE int aniso__floor_signed(float x, float m, int f) { return (int)(x * m) ^ f; }
+
+/* The pixels from column ft of a group g of the quick walk (at most len) over which both numerators (n0 + s ft, as
+   aniso__group_uv's: monotonic in the column) keep their sign, and its aniso__signed_floor terms in *q: the first
+   pixel of the other sign from where the line crosses 0, then a step or two to where the floats cross it. 0 where a
+   negative numerator could give -0 for u (tiny: 2^-100 of the largest Dn there). */
+ANISO__INLINE int aniso__quick_signs(const aniso__uv_group *g, float ft, int len, float tiny, aniso__signed_floor *q) {
+  int c, run = len;
+  for (c = 0; c < 2; c++) {
+    const float n0 = g->n0[c], s = g->s[c], first = n0 + s * ft;
+    const int negative = first < 0.0f;
+    float end = n0 + s * (ft + (float)(len - 1));
+    if ((end < 0.0f) != negative) {
+      const float e = -first / s;
+      int x = e >= 1.0f ? e <= (float)(len - 1) ? (int)e : len - 1 : 1; /* 1 to len - 1 (not NaN: s is not 0) */
+      if ((n0 + s * (ft + (float)x) < 0.0f) == negative)
+        while ((n0 + s * (ft + (float)++x) < 0.0f) == negative) {} /* (x < len - 1: the last is of the other sign) */
+      else
+        while (x > 1 && (n0 + s * (ft + (float)(x - 1)) < 0.0f) != negative) x--;
+      if (x < run) run = x;
+    }
+    end = n0 + s * (ft + (float)(run - 1));
+    if (negative && !(-first > tiny && -end > tiny)) return 0;
+    q->m[c] = negative ? -0.99999994f : 1.0f;
+    q->f[c] = negative ? -1 : 0;
+  }
+  return run;
+}
+
 /* How aniso__quick_nearest writes a texel: copied (aniso__copies_texels), or its 16-bit values encoded
    (aniso__codes16_out) from RGBA16 (WIDE) or from a packed level through its tables (PACKED), or an RGB565 level's
    channels through a table of their output codes (CODES565: aniso__quick_to's). */
@@ -9244,11 +9294,11 @@ typedef struct aniso__quick_to {
 } aniso__quick_to;
 
 /* NEAREST of pixels k to end - 1 of a span in a group g of the quick walk (ft: pixel k's column in it) into to's
-   codes: the coordinates, texel numbers and codes in one loop, with aniso__uv_chunk's values and aniso__masked_texel's
-   texels by the masks where masks, else aniso__nearest_index_near's (no border: the caller's test); masks, how,
-   srgb and to_565 (the output: RGB565 or bytes) constants where inlined. */
-ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_group *g, float ft, int k, int end,
-                                    int masks, int how, int srgb, int to_565) {
+   codes: the coordinates, texel numbers and codes in one loop, with aniso__uv_chunk's values; by the masks where masks
+   (g's numerators then times w and h, its signs q's), aniso__masked_texel's texels, else aniso__nearest_index_near's
+   (no border: the caller's test); masks, how, srgb and to_565 (the output: RGB565 or bytes) constants where inlined. */
+ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_group *g, const aniso__signed_floor *q,
+                                    float ft, int k, int end, int masks, int how, int srgb, int to_565) {
   unsigned char *const out_8 = to_565 ? NULL : to->out_8;
   unsigned short *const out_565 = to_565 ? to->out_565 : NULL;
   if (to_565 ? !out_565 : !out_8) return; /* (never: the compiler then knows which output each store goes to) */
@@ -9259,7 +9309,8 @@ ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_g
     const unsigned short *c = x;
     aniso__group_uv(g, ft, &u, &v);
     if (masks)
-      at = aniso__masked_index(u * to->w, v * to->h, to->mask_w, to->mask_h);
+      at = (size_t)(aniso__floor_signed(v, q->m[1], q->f[1]) & to->mask_h) * (size_t)(to->mask_w + 1) +
+           (size_t)(aniso__floor_signed(u, q->m[0], q->f[0]) & to->mask_w);
     else
       at = (size_t)aniso__nearest_index_near(v, to->level.h, to->wrap_v) * (size_t)to->level.w +
            (size_t)aniso__nearest_index_near(u, to->level.w, to->wrap_u);
@@ -9289,9 +9340,10 @@ ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_g
 /* NEAREST (aniso__lean_encoded's, with aniso__encodes16's codes) of n pixels of a span from src's into out, a part at
    a time while the part lies in a group of the quick walk, inside Dn's valid range and under 2^21 texels out at its
    ends (so everywhere: u and Dn are monotonic there), by aniso__quick_run, no chunk between: a loop of its own for
-   the commonest ways (their terms constants in it), one for the others; an RGB565 level's output codes in a table
-   first where 96 pixels or more are asked for. Returns the pixels it wrote. Out of line: its terms and table off the
-   other filters' 4 KB of stack. */
+   the commonest ways (their terms constants in it), one for the others; by the masks a run of the numerators' signs
+   at a time (aniso__quick_signs); an RGB565 level's output codes in a table first where 96 pixels or more are asked
+   for. Returns the pixels it wrote, or went over where they have no coordinates (aniso__uv_unmapped). Out of line:
+   its terms and table off the other filters' 4 KB of stack. */
 ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                         int n, int mask_w, int mask_h, const aniso__codes_out *out) {
   const float near = 2097152.0f;
@@ -9306,8 +9358,9 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
                   : how == ANISO__QUICK_CODES565    ? 7 + to_565
                                                     : 0;
   aniso__quick_to to;
+  aniso__signed_floor q = {{1.0f, 1.0f}, {0, 0}}; /* (set where used) */
   float lo_in, hi_in;
-  int k = 0, t0, end;
+  int k = 0, t0, end, run;
   to.level = t->level[0];
   if (how == ANISO__QUICK_CODES565) /* the codes of aniso__packed16's values, as aniso__codes16_out's */
     for (k = 0; k < 96; k++)
@@ -9324,20 +9377,41 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
   to.out_8 = out->rgba8;
   to.out_565 = out->rgb565;
   aniso__quick_range(src->cache->live.valid_dm[0], src->cache->live.valid_dm[1], &lo_in, &hi_in);
-  while (k < n && aniso__uv_part(src, p, k, n, &t0, &end)) {
-    const aniso__uv_group g = src->walk->group;
-    const float ft = (float)t0;
+  while (k < n) {
+    aniso__uv_group g;
+    float ft;
+    if (!aniso__uv_part(src, p, k, n, &t0, &end)) { /* pixels without coordinates (beyond the horizon) skipped */
+      if (!aniso__uv_unmapped(src, k, n, &end)) break;
+      k = end;
+      continue;
+    }
+    g = src->walk->group;
+    ft = (float)t0;
     if (!aniso__quick_part(&g, ft, (float)(end - k - 1), lo_in, hi_in, to.w, to.h, near)) break;
+    if (masks) { /* u w and v h straight from the group (by powers of two: the same values), a run of signs at a time */
+      const float d_first = g.d0 + g.dd * ft, d_last = g.d0 + g.dd * (ft + (float)(end - k - 1));
+      const float tiny = 7.8886091e-31f * (d_first > d_last ? d_first : d_last);
+      g.n0[0] *= to.w, g.s[0] *= to.w, g.n0[1] *= to.h, g.s[1] *= to.h;
+      for (; k < end; k += run, ft += (float)run) {
+        if (!(run = aniso__quick_signs(&g, ft, end - k, tiny, &q))) return k;
+        switch (way) {
+        case 1: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_COPY, 0, 0); break;
+        case 2: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_COPY, 0, 1); break;
+        case 4: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_WIDE, 1, 0); break;
+        case 6: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_WIDE, 1, 1); break;
+        case 7: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_CODES565, srgb, 0); break;
+        case 8: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_CODES565, srgb, 1); break;
+        default: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, how, srgb, to_565); break;
+        }
+      }
+      continue;
+    }
     switch (way) {
-    case 1: aniso__quick_run(&to, &g, ft, k, end, 1, ANISO__QUICK_COPY, 0, 0); break;
-    case 2: aniso__quick_run(&to, &g, ft, k, end, 1, ANISO__QUICK_COPY, 0, 1); break;
-    case 3: aniso__quick_run(&to, &g, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 0); break;
-    case 4: aniso__quick_run(&to, &g, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 0); break;
-    case 5: aniso__quick_run(&to, &g, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 1); break;
-    case 6: aniso__quick_run(&to, &g, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 1); break;
-    case 7: aniso__quick_run(&to, &g, ft, k, end, masks, ANISO__QUICK_CODES565, srgb, 0); break;
-    case 8: aniso__quick_run(&to, &g, ft, k, end, masks, ANISO__QUICK_CODES565, srgb, 1); break;
-    default: aniso__quick_run(&to, &g, ft, k, end, masks, how, srgb, to_565); break;
+    case 3: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 0); break;
+    case 5: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 1); break;
+    case 7: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_CODES565, srgb, 0); break;
+    case 8: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_CODES565, srgb, 1); break;
+    default: aniso__quick_run(&to, &g, &q, ft, k, end, 0, how, srgb, to_565); break;
     }
     k = end;
   }
