@@ -9248,29 +9248,38 @@ typedef struct aniso__signed_floor {
 } aniso__signed_floor;
 ANISO__INLINE int aniso__floor_signed(float x, float m, int f) { return (int)(x * m) ^ f; }
 
+/* The first pixel from column ft (of at most len, 1 to len - 1) where a numerator of a group of the quick walk,
+   n0 + s ft (monotonic in the column, negative at ft where negative, not at the last), changes sign: from where the
+   line crosses 0, a step or two to where the floats do. */
+ANISO__INLINE int aniso__sign_change(float n0, float s, float ft, int len, int negative) {
+  const float e = -(n0 + s * ft) / s; /* s is not 0: the numerator moves */
+  int x = e >= 1.0f ? e <= (float)(len - 1) ? (int)e : len - 1 : 1; /* 1 to len - 1, not NaN */
+  if ((n0 + s * (ft + (float)x) < 0.0f) == negative)
+    while ((n0 + s * (ft + (float)++x) < 0.0f) == negative) {} /* (x < len - 1: the last is of the other sign) */
+  else
+    while (x > 1 && (n0 + s * (ft + (float)(x - 1)) < 0.0f) != negative) x--;
+  return x;
+}
 /* The pixels from column ft of a group g of the quick walk (at most len) over which both numerators (n0 + s ft, as
-   aniso__group_uv's: monotonic in the column) keep their sign, and its aniso__signed_floor terms in *q: the first
-   pixel of the other sign from where the line crosses 0, then a step or two to where the floats cross it. 0 where a
-   negative numerator could give -0 for u (tiny: 2^-100 of the largest Dn there). */
-ANISO__INLINE int aniso__quick_signs(const aniso__uv_group *g, float ft, int len, float tiny, aniso__signed_floor *q) {
+   aniso__group_uv's: monotonic in the column; last: theirs at the len-th pixel) keep their sign, and its
+   aniso__signed_floor terms in *q; 0 where a negative numerator could give -0 for u (tiny: 2^-100 of the largest Dn
+   there). */
+ANISO__INLINE int aniso__quick_signs(const aniso__uv_group *g, float ft, int len, const float last[2], float tiny,
+                                     aniso__signed_floor *q) {
   int c, run = len;
   for (c = 0; c < 2; c++) {
-    const float n0 = g->n0[c], s = g->s[c], first = n0 + s * ft;
-    const int negative = first < 0.0f;
-    float end = n0 + s * (ft + (float)(len - 1));
-    if ((end < 0.0f) != negative) {
-      const float e = -first / s;
-      int x = e >= 1.0f ? e <= (float)(len - 1) ? (int)e : len - 1 : 1; /* 1 to len - 1 (not NaN: s is not 0) */
-      if ((n0 + s * (ft + (float)x) < 0.0f) == negative)
-        while ((n0 + s * (ft + (float)++x) < 0.0f) == negative) {} /* (x < len - 1: the last is of the other sign) */
-      else
-        while (x > 1 && (n0 + s * (ft + (float)(x - 1)) < 0.0f) != negative) x--;
-      if (x < run) run = x;
+    const float first = g->n0[c] + g->s[c] * ft;
+    const float at_last = run == len ? last[c] : g->n0[c] + g->s[c] * (ft + (float)(run - 1)); /* the run's last */
+    if (first < 0.0f) {
+      if (!(at_last < 0.0f)) run = aniso__sign_change(g->n0[c], g->s[c], ft, run, 1);
+      if (!(-first > tiny && -(g->n0[c] + g->s[c] * (ft + (float)(run - 1))) > tiny)) return 0;
+      q->m[c] = -0.99999994f;
+      q->f[c] = -1;
+    } else {
+      if (at_last < 0.0f) run = aniso__sign_change(g->n0[c], g->s[c], ft, run, 0);
+      q->m[c] = 1.0f;
+      q->f[c] = 0;
     }
-    end = n0 + s * (ft + (float)(run - 1));
-    if (negative && !(-first > tiny && -end > tiny)) return 0;
-    q->m[c] = negative ? -0.99999994f : 1.0f;
-    q->f[c] = negative ? -1 : 0;
   }
   return run;
 }
@@ -9391,9 +9400,13 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
     if (masks) { /* u w and v h straight from the group (by powers of two: the same values), a run of signs at a time */
       const float d_first = g.d0 + g.dd * ft, d_last = g.d0 + g.dd * (ft + (float)(end - k - 1));
       const float tiny = 7.8886091e-31f * (d_first > d_last ? d_first : d_last);
+      const float at_end = ft + (float)(end - k - 1);
+      float last[2];
       g.n0[0] *= to.w, g.s[0] *= to.w, g.n0[1] *= to.h, g.s[1] *= to.h;
+      last[0] = g.n0[0] + g.s[0] * at_end;
+      last[1] = g.n0[1] + g.s[1] * at_end;
       for (; k < end; k += run, ft += (float)run) {
-        if (!(run = aniso__quick_signs(&g, ft, end - k, tiny, &q))) return k;
+        if (!(run = aniso__quick_signs(&g, ft, end - k, last, tiny, &q))) return k;
         switch (way) {
         case 1: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_COPY, 0, 0); break;
         case 2: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_COPY, 0, 1); break;

@@ -556,6 +556,25 @@ static void test_integer_blends(void) {
 }
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* The quick NEAREST's floor of one sign (aniso__floor_signed, its terms as aniso__quick_signs sets them) against
+   floorf: integers and the floats either side of them, and random floats of every scale up to 2^21, both signs. */
+static void test_floor_signed(void) {
+  int k, e, bad = 0, tried = 0;
+  for (k = 0; k < 4000; k++) {
+    float x;
+    e = k % 52 - 30; /* 2^-30 to 2^21 */
+    x = k % 3 ? (float)ldexp(0.5 + 0.5 * fmod(k * 0.6180339887, 1.0), e) : (float)(k % 2000); /* (not rnd()) */
+    for (e = -1; e <= 1; e++) {
+      float y = e ? nextafterf(x, e < 0 ? -1e30f : 1e30f) : x, z = -y;
+      if (y > 0.0f) bad += aniso__floor_signed(y, 1.0f, 0) != (int)floorf(y), tried++;
+      if (z < 0.0f) bad += aniso__floor_signed(z, -0.99999994f, -1) != (int)floorf(z), tried++;
+    }
+  }
+  bad += aniso__floor_signed(0.0f, 1.0f, 0) != 0 || aniso__floor_signed(-0.0f, 1.0f, 0) != 0;
+  printf("floor of one sign: %d of %d floats differ from floorf\n", bad, tried + 2);
+  CHECK_MSG(bad == 0, "aniso__floor_signed: %d floats differ from floorf", bad);
+}
+
 /* The float-only coordinates themselves against the map in double (modulo 2, the period
    that serves repeat and mirror), in units of the stated error, over random planes: both
    ways, the spans' walk (aniso__uv_chunk: the quick walk of its groups where it serves) and
@@ -835,6 +854,7 @@ int main(void) {
   test_copied_texels();
   test_trilinear_levels();
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
+  test_floor_signed();
   test_coordinate_error();
 #endif
   test_integer_blends();
