@@ -318,6 +318,14 @@
    d_v + d_l) + 0.003 of a code; tests/test_lean.c checks them. sRGB RGB565 out, packed
    texels (but linear ones into a linear output, for BILINEAR and TRILINEAR) and a pixel with
    a tap beyond a border edge keep the float blend.
+   ANISOTROPIC's and EWA_FAST's spans into bytes or RGB565 (scalar and float-only builds) read
+   each probe in integers where its level's sides are masks and its line lies within 2^9 texels
+   of 0: the taps in fixed point as BILINEAR's, RGBA16's 16-bit values blended as BILINEAR's, a
+   linear packed level's codes summed with the weights (scaled to 16-bit units once a line); the
+   probes' weights, the levels' blend and the encoding stay in floats. A probe's value is then
+   within BILINEAR's bounds above of the float probe's (the tables' rounding adds 2^-17 for packed
+   texels), and so is the weighted mean: the same bound to a code as BILINEAR's, within one code
+   (tests/test_lean.c). RGBA32F and sRGB packed texels, other sizes and wraps keep the float reads.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -1858,6 +1866,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_group_lanes ANISO__ISA_NAME(aniso__probe_group_lanes)
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
+#define aniso__probe_line_fixed ANISO__ISA_NAME(aniso__probe_line_fixed)
 #define aniso__probe_line_of ANISO__ISA_NAME(aniso__probe_line_of)
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
@@ -1870,6 +1879,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_sum ANISO__ISA_NAME(aniso__probe_sum)
 #define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
 #define aniso__probes ANISO__ISA_NAME(aniso__probes)
+#define aniso__probes_fixed ANISO__ISA_NAME(aniso__probes_fixed)
 #define aniso__real_add ANISO__ISA_NAME(aniso__real_add)
 #define aniso__real_log2 ANISO__ISA_NAME(aniso__real_log2)
 #define aniso__real_lookup16 ANISO__ISA_NAME(aniso__real_lookup16)
@@ -4641,6 +4651,7 @@ typedef struct aniso__params {
   float least[4], most[4];          /* the results' range, stored units: the texels', and the border's if read */
   int huge_border;                  /* bit c: border_stored[c] clamped to +-ANISO__LARGEST_STORED */
   aniso_filter mag;                 /* the filter where magnified (NEAREST or BILINEAR); filter itself: none */
+  int integer_reads;                /* scalar builds' probes in integers (a span into bytes or RGB565) */
 } aniso__params;
 
 #if !defined(ANISO__PASS)
@@ -4676,6 +4687,7 @@ ANISO__PRIVATE void aniso__params_from(const aniso_texture *t, const aniso_sampl
   p->max_lod = aniso__or(s->max_lod, 1000);
   p->min_lod = aniso__or(s->min_lod, 0);
   if (p->min_lod > p->max_lod) p->min_lod = p->max_lod;
+  p->integer_reads = 0; /* the spans into bytes or RGB565 set it */
   c = (int)s->mag_filter; /* a mag filter that is the filter itself changes nothing */
   p->mag = c == (int)ANISO_MAG_NEAREST  ? ANISO_FILTER_NEAREST
            : c == (int)ANISO_MAG_LINEAR ? ANISO_FILTER_BILINEAR
@@ -6349,6 +6361,15 @@ typedef struct aniso__probe_line_of {
   aniso__real u, v, mu, mv;
 } aniso__probe_line_of;
 
+#if !defined(ANISO__SIMD)
+/* The weighted sum of a line's probes in integers where a span writes bytes or RGB565 (THE LEAN PATH's fixed-point
+   taps and 16-bit blends, defined with them), the line centred at (s, r) along (ms, mt) in the level's texels;
+   returns 0 where those do not serve (sum then untouched). */
+ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__params *p,
+                                           const aniso__probe_line_of *line, aniso__real s, aniso__real r,
+                                           aniso__real ms, aniso__real mt, const float *weight, aniso__v4 *sum);
+#endif
+
 /* A line's probes summed with the weights and scaled: the probe positions in the level's
    texels are found once and stepped, as they stay within a few hundred texels of the centre. */
 ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__params *p,
@@ -6363,6 +6384,10 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
   aniso__real step;
   int i;
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel, however long the line */
+#if !defined(ANISO__SIMD)
+  if (p->integer_reads && aniso__probe_line_fixed(t, p, line, s, r, ms, mt, weight, &sum))
+    return aniso__v4_mul(sum, aniso__v4_set1(scale));
+#endif
   step = 1 / (aniso__real)(n + 1); /* a multiply per probe, not a division */
   for (i = 1; i <= n; i++) {
     aniso__real o = (aniso__real)i * step - ANISO__R(0.5);
@@ -8863,6 +8888,59 @@ ANISO__INLINE void aniso__blend16_at(const unsigned short *texels16, const size_
   x[3] = alpha16 >= 0 ? (unsigned)alpha16 : aniso__blend16(q0[3], q1[3], q2[3], q3[3], a, b);
 }
 
+/* Whether a span into bytes or RGB565 reads the probe filters' probes in integers: RGBA16 or linear packed texels,
+   both sides of level 0 (and so of every level) masks. */
+ANISO__INLINE int aniso__probes_fixed(const aniso_texture *t, const aniso__params *p) {
+  return (t->storage == ANISO_STORAGE_RGBA16 || (!t->srgb && t->level[0].packed)) &&
+         (aniso__lean_mask(t->level[0].w, p->wrap_u) | aniso__lean_mask(t->level[0].h, p->wrap_v)) >= 0;
+}
+
+/* aniso__probe_line_fixed (declared with the probe filters): each probe's taps by aniso__near_taps where both sides
+   are masks and the line lies within 2^9 texels of 0 (u reduced to its period); RGBA16's 16-bit values by
+   aniso__blend16_at, a linear packed level's codes by aniso__sum_codes (their sums scaled to 16-bit units once, at the
+   end: the tables' values are the codes' in those units, rounded), into the float sum. */
+ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__params *p,
+                                           const aniso__probe_line_of *line, aniso__real s, aniso__real r,
+                                           aniso__real ms, aniso__real mt, const float *weight, aniso__v4 *sum) {
+  const aniso__level *L = &t->level[line->l];
+  const aniso__real one = (aniso__real)ANISO__SUBTEXEL_ONE, reach = ANISO__R(510.0);
+  const float square = (float)ANISO__SUBTEXEL_ONE * (float)ANISO__SUBTEXEL_ONE; /* a code's sum of weights */
+  const int alpha16 = aniso__alpha16_of(t), rgb565 = L->rgb565;
+  float unit[4], value[4];
+  aniso__fixed_level F;
+  aniso__real s0, r0, ds, dr;
+  aniso__v4 acc = aniso__v4_set1(0.0f);
+  int i, k;
+  if (!aniso__fixed_level_of(L, p, &F) ||
+      !(ANISO__FABS(s) + ANISO__FABS(ms) < reach && ANISO__FABS(r) + ANISO__FABS(mt) < reach))
+    return 0;
+  ds = ms * one / (aniso__real)(line->n + 1); /* probe i at (s + 1/2 + (i / (n + 1) - 1/2) ms) one: u w one */
+  dr = mt * one / (aniso__real)(line->n + 1);
+  s0 = (s + ANISO__R(0.5) - ANISO__R(0.5) * ms) * one;
+  r0 = (r + ANISO__R(0.5) - ANISO__R(0.5) * mt) * one;
+  for (i = 1; i <= line->n; i++) {
+    size_t at[4];
+    unsigned a, b, x[4];
+    aniso__near_taps(&F, s0 + (aniso__real)i * ds, r0 + (aniso__real)i * dr, at, &a, &b);
+    if (L->texels16) {
+      aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
+    } else {
+      aniso__sum_codes(L, rgb565, at, a, b, x);
+      if (rgb565) x[3] = ANISO__SUBTEXEL_ONE * ANISO__SUBTEXEL_ONE; /* opaque: a whole code of one level */
+    }
+    ANISO__UNROLL4 for (k = 0; k < 4; k++) value[k] = (float)x[k];
+    acc = aniso__v4_madd(aniso__v4_load(value), aniso__v4_set1(weight[i - 1]), acc);
+  }
+  if (!L->texels16) {
+    unit[0] = unit[2] = (float)ANISO__UNORM16 / ((rgb565 ? 31.0f : 255.0f) * square);
+    unit[1] = (float)ANISO__UNORM16 / ((rgb565 ? 63.0f : 255.0f) * square);
+    unit[3] = (float)ANISO__UNORM16 / ((rgb565 ? 1.0f : 255.0f) * square);
+    acc = aniso__v4_mul(acc, aniso__v4_load(unit));
+  }
+  *sum = acc;
+  return 1;
+}
+
 /* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes, the texels taken as as says: each
    channel's 16-bit values by aniso__blend16 (RGBA16; alpha16: aniso__alpha16_of's), else the codes'
    (aniso__sum_codes). */
@@ -9688,6 +9766,9 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
 #endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
+#if ANISO__ENCODE_GROUP == 1
+  p.integer_reads = !out->f && aniso__probes_fixed(t, &p);
+#endif
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
   mask_w = aniso__lean_mask(t->level[0].w, p.wrap_u);
   mask_h = aniso__lean_mask(t->level[0].h, p.wrap_v);

@@ -536,18 +536,26 @@ static void integer_planes(aniso_filter f, const int *kinds, int n, int planes, 
 
 /* The spans' integer blends (THE LEAN PATH) on random planes (integer_planes): BILINEAR of RGBA8 and RGB565 texels
    (built and viewed) and of RGBA16 texels; TRILINEAR of RGBA16, RGBA8 and RGB565 texels, its bound with three sides
-   (d_u, d_v and the levels' difference), and in the scalar builds some codes off the float path's (the integer blends ran); then the
-   ramps and the 16-bit encoders. */
+   (d_u, d_v and the levels' difference), and in the scalar builds some codes off the float path's (the integer blends ran);
+   ANISOTROPIC's and EWA_FAST's probes (scalar builds: in integers into bytes or RGB565, a probe's bound a mean's); then
+   the ramps and the 16-bit encoders. */
 static void test_integer_blends(void) {
   static const int packed[5] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565, KIND_RGBA16};
   static const int levels[3] = {KIND_RGBA16, KIND_RGBA8, KIND_RGB565};
-  codes_seen seen = {0, 0, 0, 0, 0, 0, 0}, tri = {0, 0, 0, 0, 0, 0, 0};
+  static const int probed[4] = {KIND_RGBA16, KIND_RGBA8, KIND_RGB565, KIND_VIEW565};
+  codes_seen seen = {0, 0, 0, 0, 0, 0, 0}, tri = {0, 0, 0, 0, 0, 0, 0}, probes = {0, 0, 0, 0, 0, 0, 0};
   integer_planes(ANISO_FILTER_BILINEAR, packed, 5, 36, 0.1, 2, &seen);
   check_codes("integer blends", &seen);
   integer_planes(ANISO_FILTER_TRILINEAR, levels, 3, 12, 0.02, 3, &tri);
   check_codes("integer trilinear", &tri);
 #if ANISO__ENCODE_GROUP == 1
   CHECK_MSG(tri.moved > 0, "integer trilinear: no code differs from the float path's (the integer blends ran?)");
+#endif
+  integer_planes(ANISO_FILTER_ANISOTROPIC, probed, 4, 8, 0.02, 2, &probes);
+  integer_planes(ANISO_FILTER_EWA_FAST, probed, 4, 8, 0.02, 2, &probes);
+  check_codes("integer probes", &probes);
+#if ANISO__ENCODE_GROUP == 1
+  CHECK_MSG(probes.moved > 0, "integer probes: no code differs from the float path's (the integer reads ran?)");
 #endif
   test_integer_ramp();
 #if ANISO__ENCODE_GROUP == 1
