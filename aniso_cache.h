@@ -1877,6 +1877,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_reads ANISO__ISA_NAME(aniso__probe_reads)
 #define aniso__probe_slots ANISO__ISA_NAME(aniso__probe_slots)
 #define aniso__probe_sum ANISO__ISA_NAME(aniso__probe_sum)
+#define aniso__probe_sum_fixed ANISO__ISA_NAME(aniso__probe_sum_fixed)
 #define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
 #define aniso__probes ANISO__ISA_NAME(aniso__probes)
 #define aniso__probes_fixed ANISO__ISA_NAME(aniso__probes_fixed)
@@ -6363,11 +6364,9 @@ typedef struct aniso__probe_line_of {
 
 #if !defined(ANISO__SIMD)
 /* The weighted sum of a line's probes in integers where a span writes bytes or RGB565 (THE LEAN PATH's fixed-point
-   taps and 16-bit blends, defined with them), the line centred at (s, r) along (ms, mt) in the level's texels;
-   returns 0 where those do not serve (sum then untouched). */
+   taps and blends, defined with them); returns 0 where those do not serve (sum then untouched). */
 ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__params *p,
-                                           const aniso__probe_line_of *line, aniso__real s, aniso__real r,
-                                           aniso__real ms, aniso__real mt, const float *weight, aniso__v4 *sum);
+                                           const aniso__probe_line_of *line, const float *weight, aniso__v4 *sum);
 #endif
 
 /* A line's probes summed with the weights and scaled: the probe positions in the level's
@@ -6377,17 +6376,16 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
   const aniso__level *L = &t->level[line->l];
   aniso__real u = line->u, v = line->v, mu = line->mu, mv = line->mv;
   int n = line->n;
-  aniso__real ms = mu * (aniso__real)L->w, mt = mv * (aniso__real)L->h;
-  aniso__real s = aniso__texel_centre(u, L->w, p->wrap_u, ANISO__R(0.5) * ANISO__FABS(ms) + 1);
-  aniso__real r = aniso__texel_centre(v, L->h, p->wrap_v, ANISO__R(0.5) * ANISO__FABS(mt) + 1);
+  aniso__real ms = mu * (aniso__real)L->w, mt = mv * (aniso__real)L->h, s, r, step;
   aniso__v4 sum = aniso__v4_set1(0.0f);
-  aniso__real step;
   int i;
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel, however long the line */
 #if !defined(ANISO__SIMD)
-  if (p->integer_reads && aniso__probe_line_fixed(t, p, line, s, r, ms, mt, weight, &sum))
+  if (p->integer_reads && aniso__probe_line_fixed(t, p, line, weight, &sum))
     return aniso__v4_mul(sum, aniso__v4_set1(scale));
 #endif
+  s = aniso__texel_centre(u, L->w, p->wrap_u, ANISO__R(0.5) * ANISO__FABS(ms) + 1);
+  r = aniso__texel_centre(v, L->h, p->wrap_v, ANISO__R(0.5) * ANISO__FABS(mt) + 1);
   step = 1 / (aniso__real)(n + 1); /* a multiply per probe, not a division */
   for (i = 1; i <= n; i++) {
     aniso__real o = (aniso__real)i * step - ANISO__R(0.5);
@@ -8895,49 +8893,62 @@ ANISO__INLINE int aniso__probes_fixed(const aniso_texture *t, const aniso__param
          (aniso__lean_mask(t->level[0].w, p->wrap_u) | aniso__lean_mask(t->level[0].h, p->wrap_v)) >= 0;
 }
 
-/* aniso__probe_line_fixed (declared with the probe filters): each probe's taps by aniso__near_taps where both sides
-   are masks and the line lies within 2^9 texels of 0 (u reduced to its period); RGBA16's 16-bit values by
-   aniso__blend16_at, a linear packed level's codes by aniso__sum_codes (their sums scaled to 16-bit units once, at the
-   end: the tables' values are the codes' in those units, rounded), into the float sum. */
-ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__params *p,
-                                           const aniso__probe_line_of *line, aniso__real s, aniso__real r,
-                                           aniso__real ms, aniso__real mt, const float *weight, aniso__v4 *sum) {
-  const aniso__level *L = &t->level[line->l];
-  const aniso__real one = (aniso__real)ANISO__SUBTEXEL_ONE, reach = ANISO__R(510.0);
-  const float square = (float)ANISO__SUBTEXEL_ONE * (float)ANISO__SUBTEXEL_ONE; /* a code's sum of weights */
-  const int alpha16 = aniso__alpha16_of(t), rgb565 = L->rgb565;
-  float unit[4], value[4];
-  aniso__fixed_level F;
-  aniso__real s0, r0, ds, dr;
+/* aniso__probe_line_fixed's probes i = 1..n at (at0[0], at0[1]) + i (at0[2], at0[3]) (u w one, v h one), each texel
+   kind a loop (as, a constant in it): their 16-bit values' (RGBA16), else their codes' weighted sum. */
+ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const aniso__fixed_level *F, aniso__blend_as as,
+                                               int alpha16, int n, const aniso__real at0[4], const float *weight) {
   aniso__v4 acc = aniso__v4_set1(0.0f);
+  float value[4];
   int i, k;
-  if (!aniso__fixed_level_of(L, p, &F) ||
-      !(ANISO__FABS(s) + ANISO__FABS(ms) < reach && ANISO__FABS(r) + ANISO__FABS(mt) < reach))
-    return 0;
-  ds = ms * one / (aniso__real)(line->n + 1); /* probe i at (s + 1/2 + (i / (n + 1) - 1/2) ms) one: u w one */
-  dr = mt * one / (aniso__real)(line->n + 1);
-  s0 = (s + ANISO__R(0.5) - ANISO__R(0.5) * ms) * one;
-  r0 = (r + ANISO__R(0.5) - ANISO__R(0.5) * mt) * one;
-  for (i = 1; i <= line->n; i++) {
+  for (i = 1; i <= n; i++) {
     size_t at[4];
     unsigned a, b, x[4];
-    aniso__near_taps(&F, s0 + (aniso__real)i * ds, r0 + (aniso__real)i * dr, at, &a, &b);
-    if (L->texels16) {
+    aniso__near_taps(F, at0[0] + (aniso__real)i * at0[2], at0[1] + (aniso__real)i * at0[3], at, &a, &b);
+    if (as == ANISO__BLEND_16) {
       aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
     } else {
-      aniso__sum_codes(L, rgb565, at, a, b, x);
-      if (rgb565) x[3] = ANISO__SUBTEXEL_ONE * ANISO__SUBTEXEL_ONE; /* opaque: a whole code of one level */
+      aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, x);
+      if (as == ANISO__BLEND_565) x[3] = ANISO__SUBTEXEL_ONE * ANISO__SUBTEXEL_ONE; /* opaque: a whole code */
     }
     ANISO__UNROLL4 for (k = 0; k < 4; k++) value[k] = (float)x[k];
     acc = aniso__v4_madd(aniso__v4_load(value), aniso__v4_set1(weight[i - 1]), acc);
   }
-  if (!L->texels16) {
-    unit[0] = unit[2] = (float)ANISO__UNORM16 / ((rgb565 ? 31.0f : 255.0f) * square);
-    unit[1] = (float)ANISO__UNORM16 / ((rgb565 ? 63.0f : 255.0f) * square);
-    unit[3] = (float)ANISO__UNORM16 / ((rgb565 ? 1.0f : 255.0f) * square);
-    acc = aniso__v4_mul(acc, aniso__v4_load(unit));
+  return acc;
+}
+
+/* aniso__probe_line_fixed (declared with the probe filters), where aniso__probes_fixed: each probe's taps by
+   aniso__near_taps where the line lies within 2^9 texels of 0 (u reduced to its period); RGBA16's 16-bit values by
+   aniso__blend16_at, a linear packed level's codes by aniso__sum_codes (their sums scaled to 16-bit units once, at
+   the end: the tables' values are the codes' in those units, rounded), into the float sum. */
+ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__params *p,
+                                           const aniso__probe_line_of *line, const float *weight, aniso__v4 *sum) {
+  const aniso__level *L = &t->level[line->l];
+  const aniso__real one = (aniso__real)ANISO__SUBTEXEL_ONE, reach = ANISO__R(510.0);
+  const aniso__real ms = line->mu * (aniso__real)L->w, mt = line->mv * (aniso__real)L->h;
+  const aniso__real fu = line->u - aniso__floor(line->u), fv = line->v - aniso__floor(line->v);
+  const float square = (float)ANISO__SUBTEXEL_ONE * (float)ANISO__SUBTEXEL_ONE; /* a code's sum of weights */
+  const aniso__blend_as as = aniso__blend_as_of(t);
+  aniso__real at0[4];
+  float unit[4];
+  aniso__fixed_level F;
+  if (!(ANISO__FABS(fu * (aniso__real)L->w) + ANISO__FABS(ms) < reach &&
+        ANISO__FABS(fv * (aniso__real)L->h) + ANISO__FABS(mt) < reach))
+    return 0; /* (and not NaN) */
+  aniso__fixed_level_of(L, p, &F);
+  at0[0] = (fu * (aniso__real)L->w - ANISO__R(0.5) * ms) * one; /* probe i at (u w + (i / (n + 1) - 1/2) ms) one */
+  at0[1] = (fv * (aniso__real)L->h - ANISO__R(0.5) * mt) * one;
+  at0[2] = ms * one / (aniso__real)(line->n + 1);
+  at0[3] = mt * one / (aniso__real)(line->n + 1);
+  if (as == ANISO__BLEND_16) {
+    *sum = aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, aniso__alpha16_of(t), line->n, at0, weight);
+    return 1;
   }
-  *sum = acc;
+  *sum = as == ANISO__BLEND_565 ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, line->n, at0, weight)
+                                : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, line->n, at0, weight);
+  unit[0] = unit[2] = (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 31.0f : 255.0f) * square);
+  unit[1] = (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 63.0f : 255.0f) * square);
+  unit[3] = (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 1.0f : 255.0f) * square);
+  *sum = aniso__v4_mul(*sum, aniso__v4_load(unit));
   return 1;
 }
 
