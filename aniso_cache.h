@@ -6514,12 +6514,12 @@ ANISO__PRIVATE void aniso__bound_probe_line(const aniso_texture *t, aniso__plan 
    Their mean is the blend of each level's mean. */
 ANISO__PRIVATE aniso__real aniso__plan_anisotropic(const aniso_texture *t, const aniso__params *p,
                                               const aniso__footprint *fp, aniso__plan *pl) {
-  aniso__real most = aniso__floor(p->anisotropy), ratio, major, ds, dt;
-  int n;
+  int most = aniso__ifloor(p->anisotropy), n; /* anisotropy in [1, 64] */
+  aniso__real ratio, major, ds, dt;
   if (fp->unbounded) return aniso__plan_trilinear(fp, pl);
   ratio = ANISO__SQRT(fp->major2 / fp->minor2);
   major = ANISO__SQRT(fp->major2);
-  n = ratio < most ? (int)aniso__ceil(ratio) : (int)most;
+  n = ratio < (aniso__real)most ? -aniso__ifloor(-ratio) : most; /* ceil: ratio in [1, most) */
   if (n < 1) n = 1;
   pl->probes = n;
   aniso__major_direction(fp, &ds, &dt);
@@ -9778,7 +9778,9 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
 #if ANISO__ENCODE_GROUP == 1
-  p.integer_reads = !out->f && aniso__probes_fixed(t, &p);
+  p.integer_reads = (ANISO__KEPT(ANISO_FILTER_ANISOTROPIC) || ANISO__KEPT(ANISO_FILTER_EWA_FAST)) && !out->f &&
+                    (p.filter == ANISO_FILTER_ANISOTROPIC || p.filter == ANISO_FILTER_EWA_FAST) &&
+                    aniso__probes_fixed(t, &p);
 #endif
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
   mask_w = aniso__lean_mask(t->level[0].w, p.wrap_u);
