@@ -292,19 +292,21 @@
    keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
    Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
    NEAREST, BILINEAR and TRILINEAR (where BILINEAR blends in integers) write codes with no
-   chunk of floats between; in the float-only builds NEAREST (every wrap but border) and
-   BILINEAR's and TRILINEAR's blends run over the rest of the span while a group of the quick
+   chunk of floats between; in the float-only builds NEAREST and BILINEAR (every wrap but
+   border) and TRILINEAR's blends run over the rest of the span while a group of the quick
    walk serves (FLOAT-ONLY below), with the same values.
    NEAREST copies each texel or encodes it (its 16-bit linear values, a packed storage's
    through its tables, into bytes or RGB565 in integers, by tables: the codes of the float
    encoders, tests/test_lean.c checks every value; in the quick walk an RGB565 level's
    channels through a table of their codes where the span asks for 96 pixels or more).
-   BILINEAR blends in integers, each weight rounded to 12 sub-texel bits (where a power-of-two
-   side repeats and the coordinate lies within 1,024 texels of 0, from the coordinate in fixed
-   point, ties to even; else from the float taps, ties up): the codes of linear RGBA8 or
-   RGB565 texels into a linear output (bytes, or RGB565 without ANISO_RGB565_SRGB), rounded to the output's
-   code; RGBA16's 16-bit linear values into bytes (sRGB or linear) or linear RGB565, rounded
-   to 16 bits and encoded as NEAREST's (sRGB bytes: 4,608 bytes of tables). TRILINEAR blends
+   BILINEAR blends in integers, each weight rounded to 12 sub-texel bits (under every wrap but
+   border where the coordinate lies within 1,024 texels of 0, from the coordinate in fixed
+   point, ties to even, the texels wrapped in integers; else from the float taps, ties up): the
+   codes of linear RGBA8 or RGB565 texels into a linear output (bytes, or RGB565 without
+   ANISO_RGB565_SRGB), rounded to the output's code; RGBA16's 16-bit linear values into bytes
+   (sRGB or linear) or linear RGB565, rounded to 16 bits and encoded as NEAREST's (sRGB bytes:
+   4,608 bytes of tables); the float-only builds' coordinate times the side, a float, is not
+   first reduced to its period as the float taps' is. TRILINEAR blends
    so on each level, then the levels: RGBA16's values with the weight rounded to 16 bits, the
    codes' sums with it rounded to the 12 sub-texel bits. Such a code is within one code of
    aniso_shade_span's float output encoded exactly, and differs from it only where that value
@@ -2054,6 +2056,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vi_store ANISO__ISA_NAME(aniso__vi_store)
 #define aniso__vi_sub ANISO__ISA_NAME(aniso__vi_sub)
 #define aniso__wrap_index ANISO__ISA_NAME(aniso__wrap_index)
+#define aniso__wrap_near ANISO__ISA_NAME(aniso__wrap_near)
 #define aniso__wrap_ok ANISO__ISA_NAME(aniso__wrap_ok)
 #define aniso__wrap_run ANISO__ISA_NAME(aniso__wrap_run)
 #endif
@@ -4537,25 +4540,31 @@ ANISO__PRIVATE aniso__real aniso__texel_centre(aniso__real u, int n, aniso_wrap 
   return aniso__texel_centre_inline(u, n, mode, reach);
 }
 
+/* Texel i along a side of n wrapped by mode (as aniso__wrap_index), where i lies in [0, n] under repeat and [0, 2n]
+   under mirror (a texel of a coordinate reduced to its period, or the next one), anywhere under clamp and border. */
+ANISO__INLINE int aniso__wrap_near(int i, int n, aniso_wrap mode) {
+  if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
+    if (i < n) return i;
+    return mode == ANISO_WRAP_REPEAT || i >= 2 * n ? 0 : 2 * n - 1 - i;
+  }
+  if (i >= 0 && i < n) return i;
+  return mode == ANISO_WRAP_BORDER ? -1 : i < 0 ? 0 : n - 1;
+}
+
 /* NEAREST's texel along an axis of n, wrapped by mode: floor(s + 1/2) of aniso__texel_centre's s (reach 0)
    through aniso__wrap_index, -1 beyond a border edge. Where |u n| < 2^30 (aniso__nearest_index_near; the same
    rounding steps, the wrap of that one texel in a few integer steps: s moved by aniso__texel_centre only where every
    texel it could round to wraps to the same), else that way. */
 ANISO__INLINE int aniso__nearest_index_near(aniso__real u, int n, aniso_wrap mode) {
   aniso__real s;
-  int i;
   if (mode == ANISO_WRAP_REPEAT || mode == ANISO_WRAP_MIRROR) {
     if (mode == ANISO_WRAP_REPEAT) u -= (aniso__real)aniso__ifloor(u);
     else u -= 2 * (aniso__real)aniso__ifloor(ANISO__R(0.5) * u);
     s = u * (aniso__real)n - ANISO__R(0.5);
-    i = (int)(s + ANISO__R(0.5)); /* s + 1/2 in [0, n] (repeat) or [0, 2n] (mirror): truncation is floor */
-    if (i < n) return i;
-    return mode == ANISO_WRAP_REPEAT || i >= 2 * n ? 0 : 2 * n - 1 - i;
+    return aniso__wrap_near((int)(s + ANISO__R(0.5)), n, mode); /* s + 1/2 in [0, n] or [0, 2n]: truncation floors */
   }
   s = u * (aniso__real)n - ANISO__R(0.5);
-  i = aniso__ifloor(s + ANISO__R(0.5));
-  if (i >= 0 && i < n) return i;
-  return mode == ANISO_WRAP_BORDER ? -1 : i < 0 ? 0 : n - 1;
+  return aniso__wrap_near(aniso__ifloor(s + ANISO__R(0.5)), n, mode);
 }
 ANISO__INLINE int aniso__nearest_index(aniso__real u, int n, aniso_wrap mode) {
   if (ANISO__FABS(u * (aniso__real)n) < ANISO__R(1073741824.0)) return aniso__nearest_index_near(u, n, mode);
@@ -8667,68 +8676,91 @@ ANISO__INLINE int aniso__round_small(aniso__real x, unsigned *r) {
   return bits - (ANISO__ROUNDER_BITS - 4194304u) < 8388608u;
 }
 
-/* BILINEAR's taps for the integer blends where both sides of level 0 (w x h texels) are masks:
-   in fixed point, s and r rounded to ANISO__SUBTEXEL_BITS bits of a texel (where u w and v h
-   are within 2^22 of them, aniso__round_small: else 0, for aniso__lean_taps), the texel
-   numbers at (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. The
-   texel numbers go through unsigned, 2^(32 - bits) more where negative: a multiple of the
-   period for sides up to 2^(32 - bits) (the caller's test). */
+/* The integer blends' taps of bilinear on a level in fixed point: s and r rounded to ANISO__SUBTEXEL_BITS bits of a
+   texel (where u w and v h are within 2^22 of them, aniso__round_small: else 0, for the float taps), the texel
+   numbers at (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. Each side's texels
+   wrapped in integers (aniso__fixed_pair): by its mask where a power of two repeats (the texel numbers through
+   unsigned, 2^(32 - bits) more where negative: a multiple of the period for sides up to 2^(32 - bits)), else lifted
+   by bias, a multiple of the wrap's period (n repeating, 2n mirrored; 0 where a mask) above the taps' reach of 1,025
+   texels, reduced to the period (a division) or less bias (clamp), and wrapped by aniso__wrap_near. */
+typedef struct aniso__fixed_side {
+  int n, mask;            /* texels; aniso__lean_mask's */
+  unsigned period, bias;  /* bias in sub-texel units */
+  aniso_wrap mode;
+} aniso__fixed_side;
 typedef struct aniso__fixed_level {
-  aniso__real w, h;   /* the sides times ANISO__SUBTEXEL_ONE */
-  size_t row;         /* texels a row */
-  int mask_w, mask_h; /* aniso__lean_mask's */
+  aniso__real w, h;          /* the sides times ANISO__SUBTEXEL_ONE */
+  size_t row;                /* texels a row */
+  aniso__fixed_side side[2]; /* across, down */
 } aniso__fixed_level;
-ANISO__INLINE void aniso__fixed_taps_of(const aniso__fixed_level *F, unsigned S, unsigned R, size_t at[4], unsigned *a,
-                                        unsigned *b) { /* S and R: round(u w one) and round(v h one) */
+/* The wrapped texels i0 and i1 (the next) of side d, T the first one's number plus bias / one; masks: both sides
+   have masks (a constant where inlined). */
+ANISO__INLINE void aniso__fixed_pair(const aniso__fixed_side *d, unsigned T, int masks, unsigned *i0, unsigned *i1) {
+  int i;
+  if (masks || d->mask >= 0) {
+    *i0 = T & (unsigned)d->mask;
+    *i1 = (T + 1u) & (unsigned)d->mask;
+    return;
+  }
+  i = d->mode == ANISO_WRAP_CLAMP ? (int)(T - (d->bias >> ANISO__SUBTEXEL_BITS)) : (int)(T % d->period);
+  *i0 = (unsigned)aniso__wrap_near(i, d->n, d->mode);
+  *i1 = (unsigned)aniso__wrap_near(i + 1, d->n, d->mode);
+}
+ANISO__INLINE void aniso__fixed_taps_of(const aniso__fixed_level *F, unsigned S, unsigned R, int masks, size_t at[4],
+                                        unsigned *a, unsigned *b) { /* S and R: round(u w one) and round(v h one) */
   const unsigned half = ANISO__SUBTEXEL_ONE / 2u;
   unsigned i0, j0, i1, j1;
   S -= half; /* (u w - 1/2) one rounded */
   R -= half;
   *a = S & (ANISO__SUBTEXEL_ONE - 1u);
   *b = R & (ANISO__SUBTEXEL_ONE - 1u);
-  i0 = S >> ANISO__SUBTEXEL_BITS;
-  j0 = R >> ANISO__SUBTEXEL_BITS;
-  i1 = (i0 + 1u) & (unsigned)F->mask_w;
-  j1 = (j0 + 1u) & (unsigned)F->mask_h;
-  i0 &= (unsigned)F->mask_w;
-  j0 &= (unsigned)F->mask_h;
+  aniso__fixed_pair(&F->side[0], (masks ? S : S + F->side[0].bias) >> ANISO__SUBTEXEL_BITS, masks, &i0, &i1);
+  aniso__fixed_pair(&F->side[1], (masks ? R : R + F->side[1].bias) >> ANISO__SUBTEXEL_BITS, masks, &j0, &j1);
   at[0] = (size_t)j0 * F->row + (size_t)i0;
   at[1] = (size_t)j0 * F->row + (size_t)i1;
   at[2] = (size_t)j1 * F->row + (size_t)i0;
   at[3] = (size_t)j1 * F->row + (size_t)i1;
 }
-ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, aniso__real v, size_t at[4],
-                                    unsigned *a, unsigned *b) {
+ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, aniso__real v, int masks,
+                                    size_t at[4], unsigned *a, unsigned *b) { /* masks: aniso__fixed_pair's */
   unsigned S, R;
   if (!aniso__round_small(u * F->w, &S) || !aniso__round_small(v * F->h, &R)) return 0;
-  aniso__fixed_taps_of(F, S, R, at, a, b);
+  aniso__fixed_taps_of(F, S, R, masks, at, a, b);
   return 1;
 }
 
-/* aniso__fixed_taps from s = u w one and r = v h one (F's w and h times the coordinates) known within 2^21 and both
-   sides at most 2^10 texels (their masks): the bits of the sums with the rounder whole, no range test; a float's
-   carry ANISO__ROUNDER_BITS, a multiple of 2^22 that the masks and weights do not see (a double's low 32 bits
-   none of it). */
-ANISO__INLINE void aniso__near_taps(const aniso__fixed_level *F, aniso__real s, aniso__real r, size_t at[4],
-                                    unsigned *a, unsigned *b) {
+/* aniso__fixed_taps from s = u w one and r = v h one (F's w and h times the coordinates) known within 2^21: the bits
+   of the sums with the rounder, no range test; masks as aniso__fixed_pair's. A float's carry ANISO__ROUNDER_BITS (a
+   double's low 32 bits none of it): a multiple of 2^22, which masks of at most 2^10 texels and the weights do not see
+   (the caller's test), taken out for the other wraps. */
+ANISO__INLINE void aniso__near_taps(const aniso__fixed_level *F, aniso__real s, aniso__real r, int masks,
+                                    size_t at[4], unsigned *a, unsigned *b) {
   const aniso__real rounder = ANISO__ROUNDER - (aniso__real)(ANISO__SUBTEXEL_ONE / 2u);
+  const unsigned half = ANISO__SUBTEXEL_ONE / 2u - (masks ? 0u : (unsigned)ANISO__ROUNDER_BITS);
   aniso__real_bits S, R;
   s += rounder; /* round(s - one / 2) in the low bits */
   r += rounder;
   memcpy(&S, &s, sizeof S);
   memcpy(&R, &r, sizeof R);
-  aniso__fixed_taps_of(F, (unsigned)S + ANISO__SUBTEXEL_ONE / 2u, (unsigned)R + ANISO__SUBTEXEL_ONE / 2u, at, a, b);
+  aniso__fixed_taps_of(F, (unsigned)S + half, (unsigned)R + half, masks, at, a, b);
 }
 
-/* Level L's aniso__fixed_level for the sampler's wraps; returns whether its taps are found in fixed point (both
-   sides masks, within aniso__fixed_taps' sides). */
+/* Side d of n texels wrapped by mode for aniso__fixed_pair; whether it serves (not a border, within its sides). */
+ANISO__INLINE int aniso__fixed_side_of(aniso__fixed_side *d, int n, aniso_wrap mode) {
+  d->n = n;
+  d->mode = mode;
+  d->mask = aniso__lean_mask(n, mode);
+  d->period = mode == ANISO_WRAP_MIRROR ? 2u * (unsigned)n : mode == ANISO_WRAP_REPEAT ? (unsigned)n : 1u;
+  d->bias = d->mask >= 0 ? 0u : (1025u / d->period + 1u) * d->period << ANISO__SUBTEXEL_BITS;
+  return d->mask >= 0 ? d->mask < 1 << (32 - ANISO__SUBTEXEL_BITS) : mode != ANISO_WRAP_BORDER && n <= 1 << 18;
+}
+/* Level L's aniso__fixed_level for the sampler's wraps; returns whether its taps are found in fixed point (every
+   wrap but border, within aniso__fixed_side_of's sides). */
 ANISO__INLINE int aniso__fixed_level_of(const aniso__level *L, const aniso__params *p, aniso__fixed_level *F) {
-  F->mask_w = aniso__lean_mask(L->w, p->wrap_u);
-  F->mask_h = aniso__lean_mask(L->h, p->wrap_v);
   F->w = (aniso__real)L->w * (aniso__real)ANISO__SUBTEXEL_ONE;
   F->h = (aniso__real)L->h * (aniso__real)ANISO__SUBTEXEL_ONE;
   F->row = (size_t)L->w;
-  return (F->mask_w | F->mask_h) >= 0 && (F->mask_w | F->mask_h) < 1 << (32 - ANISO__SUBTEXEL_BITS);
+  return aniso__fixed_side_of(&F->side[0], L->w, p->wrap_u) & aniso__fixed_side_of(&F->side[1], L->h, p->wrap_v);
 }
 
 /* Texel number at of an RGB565 or RGBA8 level weighed w into each channel's sum. */
@@ -8887,15 +8919,15 @@ ANISO__PRIVATE void aniso__wrapped_taps(const aniso__level *L, const aniso__para
 }
 
 /* The integer blends' taps of bilinear on level L at (u, v): the texel numbers at and the weights a and b of the
-   second column and row in sub-texel units, in fixed point where fixed (aniso__fixed_level_of, F), else from the
-   float taps q (aniso__lean_taps, or every wrap's); 0 where a tap lies beyond a border edge (q then holds the taps
-   for the float blend). */
+   second column and row in sub-texel units, in fixed point where fixed (aniso__fixed_level_of, F; masks:
+   aniso__fixed_pair's, a constant where inlined), else from the float taps q (aniso__lean_taps, or every wrap's); 0
+   where a tap lies beyond a border edge (q then holds the taps for the float blend). */
 ANISO__INLINE int aniso__integer_taps(const aniso__level *L, const aniso__params *p, const aniso__fixed_level *F,
-                                      int fixed, aniso__real u, aniso__real v, size_t at[4], unsigned *a,
+                                      int fixed, int masks, aniso__real u, aniso__real v, size_t at[4], unsigned *a,
                                       unsigned *b, aniso__texel_quad *q) {
   int i;
-  if (fixed && aniso__fixed_taps(F, u, v, at, a, b)) return 1;
-  if (!aniso__lean_taps(L, F->mask_w, F->mask_h, u, v, q)) aniso__wrapped_taps(L, p, u, v, q);
+  if (fixed && aniso__fixed_taps(F, u, v, masks, at, a, b)) return 1;
+  if (!aniso__lean_taps(L, F->side[0].mask, F->side[1].mask, u, v, q)) aniso__wrapped_taps(L, p, u, v, q);
   if (q->border) return 0;
   for (i = 0; i < 4; i++) at[i] = q->at[i] / 4;
   *a = aniso__subtexel(q->a);
@@ -8935,7 +8967,7 @@ ANISO__INLINE void aniso__bilinear_pixels(const aniso_texture *t, const aniso__p
     unsigned a, b;
     float c[4];
     if (!((done >> k) & 1u)) continue;
-    if (aniso__integer_taps(L, p, &F, fixed, to->u[k], to->v[k], at, &a, &b, &q)) {
+    if (aniso__integer_taps(L, p, &F, fixed, 0, to->u[k], to->v[k], at, &a, &b, &q)) {
       aniso__blend_out(L, as, alpha16, at, a, b, threshold != NULL, flags, out_8, out_565, k);
       continue;
     }
@@ -9003,16 +9035,16 @@ ANISO__OUT_OF_LINE void aniso__nearest16_encoded(const aniso_texture *t, const a
   }
 }
 
-/* Bilinear on level L at (u, v) in integers (aniso__integer_taps; F and fixed: aniso__fixed_level_of's) into x, as
-   as says: RGBA16's 16-bit values (aniso__blend16_at, alpha16 aniso__alpha16_of's), or the codes' sums
-   (aniso__sum_codes); 0 where a tap lies beyond a border edge. */
+/* Bilinear on level L at (u, v) in integers (aniso__integer_taps; F and fixed: aniso__fixed_level_of's, masks
+   aniso__fixed_pair's) into x, as as says: RGBA16's 16-bit values (aniso__blend16_at, alpha16 aniso__alpha16_of's),
+   or the codes' sums (aniso__sum_codes); 0 where a tap lies beyond a border edge. */
 ANISO__INLINE int aniso__level_integer(const aniso__level *L, const aniso__params *p, const aniso__fixed_level *F,
-                                       int fixed, aniso__blend_as as, int alpha16, aniso__real u, aniso__real v,
-                                       unsigned x[4]) {
+                                       int fixed, int masks, aniso__blend_as as, int alpha16, aniso__real u,
+                                       aniso__real v, unsigned x[4]) {
   aniso__texel_quad q;
   size_t at[4];
   unsigned a, b;
-  if (!aniso__integer_taps(L, p, F, fixed, u, v, at, &a, &b, &q)) return 0;
+  if (!aniso__integer_taps(L, p, F, fixed, masks, u, v, at, &a, &b, &q)) return 0;
   if (as != ANISO__BLEND_16) aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, x);
   else aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
   return 1;
@@ -9058,11 +9090,12 @@ ANISO__OUT_OF_LINE void aniso__trilinear_float_out(const aniso_texture *t, const
 /* TRILINEAR of level l and, with weight frac, l + 1 at (u, v) into pixel k's codes (out's), the texels taken as as
    says (alpha16: aniso__alpha16_of's): in integers (aniso__level_integer), the second level weighed by frac rounded
    to 16 bits (RGBA16's values, encoded as NEAREST's) or to the sub-texel bits (the codes' sums); where a tap lies
-   beyond a border edge, the float path's value (aniso__lean_filter) encoded. */
+   beyond a border edge, the float path's value (aniso__lean_filter) encoded. masks: every level's sides are masks
+   (aniso__fixed_pair's, a constant where inlined). */
 ANISO__INLINE void aniso__trilinear_out(const aniso_texture *t, const aniso__params *p, aniso__level_pair *pair, int l,
-                                        float frac, aniso__real u, aniso__real v, aniso__blend_as as, int alpha16,
-                                        const aniso__codes_out *out, unsigned char *out_8, unsigned short *out_565,
-                                        int k) {
+                                        float frac, aniso__real u, aniso__real v, aniso__blend_as as, int masks,
+                                        int alpha16, const aniso__codes_out *out, unsigned char *out_8,
+                                        unsigned short *out_565, int k) {
   const int next = frac > 0.0f, srgb = out->threshold != NULL, flags = out->flags;
   unsigned x[4], y[4], w;
   if (l != pair->at_level) {
@@ -9070,8 +9103,9 @@ ANISO__INLINE void aniso__trilinear_out(const aniso_texture *t, const aniso__par
     pair->fixed[0] = aniso__fixed_level_of(&t->level[l], p, &pair->F[0]);
     pair->fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &pair->F[1]);
   }
-  if (aniso__level_integer(&t->level[l], p, &pair->F[0], pair->fixed[0], as, alpha16, u, v, x) &&
-      (!next || aniso__level_integer(&t->level[l + 1], p, &pair->F[1], pair->fixed[1], as, alpha16, u, v, y))) {
+  if (aniso__level_integer(&t->level[l], p, &pair->F[0], pair->fixed[0], masks, as, alpha16, u, v, x) &&
+      (!next ||
+       aniso__level_integer(&t->level[l + 1], p, &pair->F[1], pair->fixed[1], masks, as, alpha16, u, v, y))) {
     if (as == ANISO__BLEND_16) {
       if (next) {
         w = (unsigned)(frac * 65536.0f + 0.5f);
@@ -9110,8 +9144,8 @@ ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__
   aniso__level_pair pair;
   aniso__level_pair_start(&pair);
   for (k = 0; k < n; k++)
-    if ((done >> k) & 1u) aniso__trilinear_out(t, p, &pair, level[k], frac[k], u[k], v[k], as, alpha16, out, out_8,
-                                               out_565, k);
+    if ((done >> k) & 1u) aniso__trilinear_out(t, p, &pair, level[k], frac[k], u[k], v[k], as, 0, alpha16, out,
+                                               out_8, out_565, k);
 }
 
 /* TRILINEAR straight to bytes or RGB565 where aniso__blends_codes (the scalar and float-only builds' spans without a
@@ -9282,17 +9316,18 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
 /* BILINEAR's integer blends (aniso__bilinear_encoded's) of n pixels of a span from src's where level 0's taps are
    found in fixed point (F), as aniso__quick_nearest goes (a part of a group at a time, its ends under 2^9 texels out:
    aniso__round_small's range everywhere): the coordinates, taps, blend and codes in one loop, the texels taken as as
-   says (a constant in it). The group's numerators scaled to the fixed point's units (by powers of two: u w one as
-   aniso__fixed_taps finds it), for aniso__near_taps. Returns the pixels it wrote. */
+   says and masks (both sides masks) a constant in it. Where masks, the group's numerators scaled to the fixed
+   point's units (by powers of two: u w one as aniso__fixed_taps finds it), else u and v times them, for
+   aniso__near_taps. Returns the pixels it wrote. */
 ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__params *p, const aniso__coords *src,
-                                           int n, const aniso__fixed_level *F, aniso__blend_as as, int alpha16,
-                                           int to_565, const aniso__codes_out *out) {
+                                           int n, const aniso__fixed_level *F, int masks, aniso__blend_as as,
+                                           int alpha16, int to_565, const aniso__codes_out *out) {
   unsigned char *const out_8 = to_565 ? NULL : out->rgba8;
   unsigned short *const out_565 = to_565 ? out->rgb565 : NULL;
   const int srgb = out->threshold != NULL, flags = out->flags;
   const aniso__fixed_level f = *F; /* (copied, and the level: the stores could alias them) */
   const aniso__level level = *L;
-  const float near = 512.0f * (float)ANISO__SUBTEXEL_ONE;
+  const float near = 512.0f * (float)ANISO__SUBTEXEL_ONE, w = masks ? 1.0f : f.w, h = masks ? 1.0f : f.h;
   float lo_in, hi_in;
   int k = 0, t, end;
   if (!(to_565 ? (void *)out_565 : (void *)out_8)) return 0; /* (never: the compiler's proof that it is not NULL) */
@@ -9300,34 +9335,47 @@ ANISO__INLINE int aniso__quick_bilinear_of(const aniso__level *L, const aniso__p
   while (k < n && aniso__uv_part(src, p, k, n, &t, &end)) {
     aniso__uv_group g = src->walk->group;
     float ft = (float)t;
-    g.n0[0] *= f.w, g.s[0] *= f.w, g.n0[1] *= f.h, g.s[1] *= f.h;
-    if (!aniso__quick_part(&g, ft, (float)(end - k - 1), lo_in, hi_in, 1.0f, 1.0f, near)) break;
+    if (masks) g.n0[0] *= f.w, g.s[0] *= f.w, g.n0[1] *= f.h, g.s[1] *= f.h;
+    if (!aniso__quick_part(&g, ft, (float)(end - k - 1), lo_in, hi_in, w, h, near)) break;
     for (; k < end; k++, ft += 1.0f) {
       size_t at[4];
       unsigned a, b;
       float s, r;
       aniso__group_uv(&g, ft, &s, &r);
-      aniso__near_taps(&f, s, r, at, &a, &b);
+      if (!masks) s *= w, r *= h;
+      aniso__near_taps(&f, s, r, masks, at, &a, &b);
       aniso__blend_out(&level, as, alpha16, at, a, b, srgb, flags, out_8, out_565, k);
     }
   }
   return k;
 }
+/* aniso__quick_bilinear's loops, a function for masks (1) and one for the other wraps (0), each with a loop for each
+   kind of texels and output (in one function the masks' loops took more instructions a pixel on a Cortex-M4F). */
+#define ANISO__QUICK_BILINEAR_OF(masks, to_565)                                                                     \
+  (as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, F, masks, ANISO__BLEND_16, alpha16, to_565, out)  \
+   : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, F, masks, ANISO__BLEND_565, alpha16, to_565, out) \
+                            : aniso__quick_bilinear_of(L, p, src, n, F, masks, ANISO__BLEND_8, alpha16, to_565, out))
+#define ANISO__QUICK_BILINEAR_FOR(name, masks)                                                                         \
+  ANISO__OUT_OF_LINE int name(const aniso__level *L, const aniso__params *p, const aniso__coords *src, int n,         \
+                              const aniso__fixed_level *F, aniso__blend_as as, int alpha16,                         \
+                              const aniso__codes_out *out) {                                                        \
+    return out->rgb565 ? ANISO__QUICK_BILINEAR_OF(masks, 1) : ANISO__QUICK_BILINEAR_OF(masks, 0);                     \
+  }
+ANISO__QUICK_BILINEAR_FOR(aniso__quick_bilinear_masked, 1)
+ANISO__QUICK_BILINEAR_FOR(aniso__quick_bilinear_wrapped, 0)
 ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                              int n, const aniso__codes_out *out) {
   const aniso__blend_as as = aniso__blend_as_of(t);
   const int alpha16 = aniso__alpha16_of(t);
   const aniso__level *L = &t->level[0];
   aniso__fixed_level F;
-  if (!aniso__fixed_level_of(L, p, &F) || (F.mask_w | F.mask_h) >= 1024) return 0;
-  if (out->rgb565) /* a loop for each kind of texels and output */
-    return as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_16, alpha16, 1, out)
-           : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_565, alpha16, 1, out)
-                                    : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, alpha16, 1, out);
-  return as == ANISO__BLEND_16    ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_16, alpha16, 0, out)
-         : as == ANISO__BLEND_565 ? aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_565, alpha16, 0, out)
-                                  : aniso__quick_bilinear_of(L, p, src, n, &F, ANISO__BLEND_8, alpha16, 0, out);
+  if (!aniso__fixed_level_of(L, p, &F)) return 0;
+  if ((F.side[0].mask | F.side[1].mask) < 0) return aniso__quick_bilinear_wrapped(L, p, src, n, &F, as, alpha16, out);
+  if ((F.side[0].mask | F.side[1].mask) >= 1024) return 0;
+  return aniso__quick_bilinear_masked(L, p, src, n, &F, as, alpha16, out);
 }
+#undef ANISO__QUICK_BILINEAR_FOR
+#undef ANISO__QUICK_BILINEAR_OF
 
 /* TRILINEAR's integer blends (aniso__trilinear_encoded's) of n pixels of a span from src's, a part of a group of the
    quick walk at a time while the group serves (every pixel there has coordinates; TRILINEAR judges each by its
@@ -9335,7 +9383,7 @@ ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso
    (aniso__trilinear_level) and codes (aniso__trilinear_out) in one loop, the texels taken as as says (a constant in
    it). Returns the pixels it went over. */
 ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
-                                            int n, aniso__blend_as as, const aniso__codes_out *out) {
+                                            int n, aniso__blend_as as, int masks, const aniso__codes_out *out) {
   unsigned char *const out_8 = out->rgba8;
   unsigned short *const out_565 = out->rgb565;
   const int alpha16 = aniso__alpha16_of(t);
@@ -9353,18 +9401,34 @@ ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso_
       int l;
       aniso__group_uv(&g, ft, &u, &v);
       if (!(e[i].F > 0.0f) || (l = aniso__trilinear_level(t, p, u, v, &e[i], &frac)) < 0) continue;
-      aniso__trilinear_out(t, p, &pair, l, frac, u, v, as, alpha16, out, out_8, out_565, k);
+      aniso__trilinear_out(t, p, &pair, l, frac, u, v, as, masks, alpha16, out, out_8, out_565, k);
     }
   }
   return k;
 }
+/* aniso__quick_trilinear's loops, a function where every level's sides are masks (masks 1) and one for the others,
+   each with a loop for each kind of texels. */
+#define ANISO__QUICK_TRILINEAR_FOR(name, masks)                                                                       \
+  ANISO__OUT_OF_LINE int name(const aniso_texture *t, const aniso__params *p, const aniso__coords *src, int n,       \
+                              aniso__blend_as as, const aniso__codes_out *out) {                                    \
+    return as == ANISO__BLEND_16    ? aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_16, masks, out)           \
+           : as == ANISO__BLEND_565 ? aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_565, masks, out)          \
+                                    : aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_8, masks, out);           \
+  }
+ANISO__QUICK_TRILINEAR_FOR(aniso__quick_trilinear_masked, 1)
+ANISO__QUICK_TRILINEAR_FOR(aniso__quick_trilinear_wrapped, 0)
+#undef ANISO__QUICK_TRILINEAR_FOR
 ANISO__OUT_OF_LINE int aniso__quick_trilinear(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                               int n, const aniso__codes_out *out) {
   const aniso__blend_as as = aniso__blend_as_of(t);
+  int l, masks = 1;
   if (!ANISO__KEPT(ANISO_FILTER_TRILINEAR)) return 0;
-  return as == ANISO__BLEND_16    ? aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_16, out)
-         : as == ANISO__BLEND_565 ? aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_565, out)
-                                  : aniso__quick_trilinear_of(t, p, src, n, ANISO__BLEND_8, out);
+  for (l = 0; l < t->levels; l++) { /* aniso__fixed_level_of's masks on every level */
+    const int mask_w = aniso__lean_mask(t->level[l].w, p->wrap_u), mask_h = aniso__lean_mask(t->level[l].h, p->wrap_v);
+    masks &= (mask_w | mask_h) >= 0 && (mask_w | mask_h) < 1 << (32 - ANISO__SUBTEXEL_BITS);
+  }
+  return masks ? aniso__quick_trilinear_masked(t, p, src, n, as, out)
+               : aniso__quick_trilinear_wrapped(t, p, src, n, as, out);
 }
 
 /* The quick loops of a span's n pixels from src's, NEAREST's (aniso__quick_nearest; mask_w and mask_h: level 0's
@@ -9684,16 +9748,18 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
   aniso__coords src;
   aniso__uv_walk walk;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
-  int mask_w, mask_h, quick; /* NEAREST, BILINEAR's blends by the masks, TRILINEAR's: aniso__quick_span */
+  int mask_w, mask_h, quick; /* NEAREST, BILINEAR (wraps but border), TRILINEAR: aniso__quick_span */
 #endif
   if (!aniso__clip_span(c, y, x0, count, &in0, &in1)) return;
   aniso__params_from(t, s, &p);
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) && ANISO__ENCODE_GROUP == 1
   mask_w = aniso__lean_mask(t->level[0].w, p.wrap_u);
   mask_h = aniso__lean_mask(t->level[0].h, p.wrap_v);
-  quick = p.filter == ANISO_FILTER_TRILINEAR || ((mask_w | mask_h) >= 0 && p.filter == ANISO_FILTER_BILINEAR) ||
-          (p.filter == ANISO_FILTER_NEAREST && p.wrap_u != ANISO_WRAP_BORDER && p.wrap_v != ANISO_WRAP_BORDER &&
-           (aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL) || aniso__encodes16(t, threshold)));
+  quick = p.filter == ANISO_FILTER_TRILINEAR ||
+          (p.wrap_u != ANISO_WRAP_BORDER && p.wrap_v != ANISO_WRAP_BORDER &&
+           (p.filter == ANISO_FILTER_BILINEAR ||
+            (p.filter == ANISO_FILTER_NEAREST &&
+             (aniso__copies_texels(t, threshold, out->flags, out->rgb565 != NULL) || aniso__encodes16(t, threshold)))));
 #endif
   src.map = &c->map;
   src.cache = c;

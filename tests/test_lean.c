@@ -499,12 +499,23 @@ static void test_codes16(void) {
 }
 #endif
 
+/* The 8-bit outputs of every row of a plane against its float output (compare_codes). */
+static void compare_plane(const aniso_cache *cache, const aniso_texture *t, const aniso_sampler *s, int sides,
+                          const char *what, codes_seen *seen) {
+  static float row[SW * 4];
+  int y, x;
+  for (y = 0; y < SH; y++) {
+    for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
+    aniso_shade_span(cache, t, s, y, 0, SW, row);
+    compare_codes(cache, t, s, y, row, sides, what, seen);
+  }
+}
+
 /* Filter f over random planes (the texture repeated every scale to scale + 4 scale world units) of textures of
    the kinds given, linear and sRGB, into every output: power-of-two sizes that repeat (the taps in fixed point) and
    other sizes and wraps, border taps among them; compare_codes' bounds with sides sides. */
 static void integer_planes(aniso_filter f, const int *kinds, int n, int planes, double scale, int sides,
                            codes_seen *seen) {
-  static float row[SW * 4];
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
   int plane;
@@ -513,7 +524,7 @@ static void integer_planes(aniso_filter f, const int *kinds, int n, int planes, 
     aniso_texture t;
     aniso_cache cache;
     aniso_sampler s;
-    int kind = kinds[plane % n], repeats = plane % 3 != 2, y, x;
+    int kind = kinds[plane % n], repeats = plane % 3 != 2;
     int w = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256),
         h = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256);
     if (!random_plane(&map, scale * (1 + 4 * rnd())) ||
@@ -524,14 +535,40 @@ static void integer_planes(aniso_filter f, const int *kinds, int n, int planes, 
     }
     sampler_of(&s, f, repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4),
                repeats ? ANISO_WRAP_REPEAT : (aniso_wrap)(rnd() * 4));
-    for (y = 0; y < SH; y++) {
-      for (x = 0; x < SW * 4; x++) row[x] = -7.0f;
-      aniso_shade_span(&cache, &t, &s, y, 0, SW, row);
-      compare_codes(&cache, &t, &s, y, row, sides, kind_name[kind], seen);
-    }
+    compare_plane(&cache, &t, &s, sides, kind_name[kind], seen);
     aniso_cache_free(&cache);
     aniso_texture_free(&t);
   }
+}
+
+/* BILINEAR and TRILINEAR (the float-only builds' quick loops, their taps wrapped in integers) on odd sizes, each
+   pair of the wraps that the quick loops serve (repeat, mirror, clamp) and border, RGBA16 from sRGB bytes and
+   linear RGB565 texels: compare_codes' bounds. */
+static void test_odd_wraps(void) {
+  static const int sizes[4][2] = {{7, 5}, {48, 40}, {3, 1}, {97, 2}};
+  static unsigned char bytes[97 * 40 * 4];
+  static unsigned short rgb565[97 * 40];
+  codes_seen seen = {0, 0, 0, 0, 0, 0, 0};
+  int wraps, f, plane = 0;
+  for (f = ANISO_FILTER_BILINEAR; f <= ANISO_FILTER_TRILINEAR; f++)
+    for (wraps = 0; wraps < 16; wraps++, plane++) {
+      aniso_map map;
+      aniso_texture t;
+      aniso_cache cache;
+      aniso_sampler s;
+      int kind = plane & 1 ? KIND_RGB565 : KIND_RGBA16, w = sizes[plane % 4][0], h = sizes[plane % 4][1];
+      if (!random_plane(&map, f == ANISO_FILTER_BILINEAR ? 0.2 : 0.05) ||
+          !make_texture(&t, kind, w, h, kind == KIND_RGBA16, bytes, rgb565) ||
+          aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
+        CHECK_MSG(0, "odd wraps, plane %d: set-up failed", plane);
+        continue;
+      }
+      sampler_of(&s, (aniso_filter)f, (aniso_wrap)(wraps % 4), (aniso_wrap)(wraps / 4));
+      compare_plane(&cache, &t, &s, f == ANISO_FILTER_BILINEAR ? 2 : 3, kind_name[kind], &seen);
+      aniso_cache_free(&cache);
+      aniso_texture_free(&t);
+    }
+  check_codes("odd sizes, every wrap", &seen);
 }
 
 /* The spans' integer blends (THE LEAN PATH) on random planes (integer_planes): BILINEAR of RGBA8 and RGB565 texels
@@ -838,5 +875,6 @@ int main(void) {
   test_coordinate_error();
 #endif
   test_integer_blends();
+  test_odd_wraps();
   return test_summary("test_lean");
 }
