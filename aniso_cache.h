@@ -1799,6 +1799,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__linear_level5 ANISO__ISA_NAME(aniso__linear_level5)
 #define aniso__linear_level6 ANISO__ISA_NAME(aniso__linear_level6)
 #define aniso__lod_of ANISO__ISA_NAME(aniso__lod_of)
+#define aniso__lod_plain ANISO__ISA_NAME(aniso__lod_plain)
 #define aniso__log2_inv ANISO__ISA_NAME(aniso__log2_inv)
 #define aniso__log2_step ANISO__ISA_NAME(aniso__log2_step)
 #define aniso__mag_chunk ANISO__ISA_NAME(aniso__mag_chunk)
@@ -1831,6 +1832,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__params_from ANISO__ISA_NAME(aniso__params_from)
 #define aniso__pick_level ANISO__ISA_NAME(aniso__pick_level)
 #define aniso__pick_level_inline ANISO__ISA_NAME(aniso__pick_level_inline)
+#define aniso__pick_level_of ANISO__ISA_NAME(aniso__pick_level_of)
 #define aniso__pick_levels ANISO__ISA_NAME(aniso__pick_levels)
 #define aniso__pixels ANISO__ISA_NAME(aniso__pixels)
 #define aniso__plan ANISO__ISA_NAME(aniso__plan)
@@ -5476,19 +5478,31 @@ ANISO__INLINE aniso__real aniso__lod_of(const aniso__params *p, aniso__real radi
 
 /* The level choice (aniso__pick_levels makes it for many pixels): the level of detail of a
    radius given squared, clamped to the pyramid; *frac is the weight of the next coarser
-   level. Inline where a loop makes it per pixel (TRILINEAR's lean levels). */
-ANISO__INLINE int aniso__pick_level_inline(const aniso_texture *t, const aniso__params *p, aniso__real radius2,
-                                           float *frac) {
+   level. Inline where a loop makes it per pixel (TRILINEAR's lean levels). plain: the
+   sampler leaves the log2 of a radius over 1 as it is within the pyramid (aniso__lod_plain),
+   so the same level without its terms. */
+ANISO__INLINE int aniso__pick_level_of(const aniso_texture *t, const aniso__params *p, aniso__real radius2, int plain,
+                                       float *frac) {
   aniso__real lod;
   int l;
   *frac = 0.0f;
-  if (!(radius2 > 1) && p->lod_bias <= 0 && p->min_lod <= 0) return 0; /* magnified: level 0 */
-  lod = aniso__lod_of(p, radius2);
+  if (!(radius2 > 1) && (plain || (p->lod_bias <= 0 && p->min_lod <= 0))) return 0; /* magnified: level 0 */
+  lod = !plain                     ? aniso__lod_of(p, radius2)
+        : radius2 >= ANISO__HUGE ? ANISO__R(1e9)
+                                   : ANISO__R(0.5) * aniso__real_log2(radius2);
   if (!(lod > 0)) return 0;
   if (lod >= (aniso__real)(t->levels - 1)) return t->levels - 1;
   l = (int)lod;
   *frac = (float)(lod - (aniso__real)l);
   return l;
+}
+ANISO__INLINE int aniso__pick_level_inline(const aniso_texture *t, const aniso__params *p, aniso__real radius2,
+                                           float *frac) {
+  return aniso__pick_level_of(t, p, radius2, 0, frac);
+}
+/* Whether the sampler leaves a level of detail over 0 as it is within t's pyramid: no bias, the bounds outside it. */
+ANISO__INLINE int aniso__lod_plain(const aniso_texture *t, const aniso__params *p) {
+  return p->lod_bias == 0 && p->min_lod <= 0 && p->max_lod >= (aniso__real)(t->levels - 1);
 }
 ANISO__PRIVATE int aniso__pick_level(const aniso_texture *t, const aniso__params *p, aniso__real radius2, float *frac) {
   return aniso__pick_level_inline(t, p, radius2, frac);
@@ -8502,9 +8516,9 @@ ANISO__INLINE int aniso__float_normal(aniso__real x) {
    F lmax / det, the same level and weight, without the footprint's other terms, tests and
    stores. Where lmax or det leaves float's normal range (there the footprint rescales or
    degenerates), A or C is negative, F is not a normal float or u + v is not finite: the
-   footprint's way. */
+   footprint's way. plain: aniso__lod_plain's, for aniso__pick_level_of. */
 ANISO__INLINE int aniso__trilinear_level(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
-                                         const aniso_ellipse *e, float *frac) {
+                                         const aniso_ellipse *e, int plain, float *frac) {
   aniso__real F = (aniso__real)e->F, major2;
   aniso__texel_terms m;
   aniso__footprint fp;
@@ -8512,7 +8526,7 @@ ANISO__INLINE int aniso__trilinear_level(const aniso_texture *t, const aniso__pa
   if (isfinite(u + v) && e->A >= 0.0f && e->C >= 0.0f && aniso__float_normal(F) && aniso__float_normal(m.lmax) &&
       aniso__float_normal(m.det)) { /* A, B and C finite too, or lmax would not be */
     major2 = F * m.lmax / m.det;
-    return aniso__pick_level_inline(t, p, major2 < ANISO__UNBOUNDED2 ? major2 : ANISO__HUGE, frac);
+    return aniso__pick_level_of(t, p, major2 < ANISO__UNBOUNDED2 ? major2 : ANISO__HUGE, plain, frac);
   }
   if (!aniso__prepare(t, p, u, v, e, &fp)) return -1;
   return aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, frac);
@@ -8551,7 +8565,7 @@ ANISO__INLINE aniso__pixels aniso__lean_coords(const aniso_texture *t, const ani
     }
     if (q) { /* TRILINEAR's judged with its levels */
       if (level && ANISO__KEPT(ANISO_FILTER_TRILINEAR)
-              ? (level[k] = aniso__trilinear_level(t, p, u[k], v[k], q, &frac[k])) < 0
+              ? (level[k] = aniso__trilinear_level(t, p, u[k], v[k], q, 0, &frac[k])) < 0
               : !aniso__prepare(t, p, u[k], v[k], q, &fp))
         continue;
     }
@@ -9386,7 +9400,7 @@ ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso_
                                             int n, aniso__blend_as as, int masks, const aniso__codes_out *out) {
   unsigned char *const out_8 = out->rgba8;
   unsigned short *const out_565 = out->rgb565;
-  const int alpha16 = aniso__alpha16_of(t);
+  const int alpha16 = aniso__alpha16_of(t), plain = aniso__lod_plain(t, p);
   aniso_ellipse e[ANISO__UV_GROUP];
   aniso__level_pair pair;
   int k = 0, at, end;
@@ -9400,7 +9414,7 @@ ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso_
       float u, v, frac;
       int l;
       aniso__group_uv(&g, ft, &u, &v);
-      if (!(e[i].F > 0.0f) || (l = aniso__trilinear_level(t, p, u, v, &e[i], &frac)) < 0) continue;
+      if (!(e[i].F > 0.0f) || (l = aniso__trilinear_level(t, p, u, v, &e[i], plain, &frac)) < 0) continue;
       aniso__trilinear_out(t, p, &pair, l, frac, u, v, as, masks, alpha16, out, out_8, out_565, k);
     }
   }

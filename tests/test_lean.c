@@ -797,7 +797,7 @@ static void test_trilinear_levels(void) {
   enum { N = 200 };
   aniso_ellipse e[N];
   float u[N], v[N], lean[4 * N], given[4 * N];
-  int z, s, k, c, plane, judged = 0, bad_judged = 0, bad_lod = 0, same = 0, bad_value = 0;
+  int z, s, k, c, plane, judged = 0, bad_judged = 0, bad_lod = 0, same = 0, bad_value = 0, plains = 0;
   double worst_lod = 0, worst_value = 0;
   for (k = 0; k < (int)sizeof bytes; k++) bytes[k] = (unsigned char)(rnd() * 256);
   for (z = 0; z < 5; z++) {
@@ -827,7 +827,9 @@ static void test_trilinear_levels(void) {
         for (k = 0; k < N; k++) {
           aniso__footprint fp;
           float frac, want_frac;
-          int got = aniso__trilinear_level(&t, &p, (aniso__real)u[k], (aniso__real)v[k], &e[k], &frac), want = -1;
+          int plain = aniso__lod_plain(&t, &p), want = -1; /* the quick loop's way where the sampler allows */
+          int got = aniso__trilinear_level(&t, &p, (aniso__real)u[k], (aniso__real)v[k], &e[k], plain, &frac);
+          plains += plain;
           if (aniso__prepare(&t, &p, (aniso__real)u[k], (aniso__real)v[k], &e[k], &fp))
             want = aniso__pick_level(&t, &p, fp.unbounded ? ANISO__HUGE : fp.major2, &want_frac);
           bad_judged += (got < 0) != (want < 0);
@@ -863,6 +865,7 @@ static void test_trilinear_levels(void) {
             judged - same, judged);
   CHECK_MSG(bad_value == 0, "%d channels beyond TRILINEAR's tolerance of aniso_sample's", bad_value);
   CHECK_MSG(judged > 5 * 5 * 8 * N / 2, "too few pixels with a footprint: %d", judged);
+  CHECK_MSG(plains > 0 && plains < 5 * 5 * 8 * N, "the samplers' levels of detail plain for %d pixels", plains);
 }
 
 int main(void) {
