@@ -8695,8 +8695,8 @@ ANISO__INLINE int aniso__round_small(aniso__real x, unsigned *r) {
    numbers at (i0 j0, i1 j0, i0 j1, i1 j1) and the weights of the second column and row, a and b. Each side's texels
    wrapped in integers (aniso__fixed_pair): by its mask where a power of two repeats (the texel numbers through
    unsigned, 2^(32 - bits) more where negative: a multiple of the period for sides up to 2^(32 - bits)), else lifted
-   by bias, a multiple of the wrap's period (n repeating, 2n mirrored; 0 where a mask) above the taps' reach of 1,025
-   texels, reduced to the period (a division) or less bias (clamp), and wrapped by aniso__wrap_near. */
+   by bias, a multiple of the wrap's period (n repeating, 2n mirrored) above the taps' reach of 1,025 texels,
+   reduced to the period (a division) or less bias (clamp), and wrapped by aniso__wrap_near. */
 typedef struct aniso__fixed_side {
   int n, mask;            /* texels; aniso__lean_mask's */
   unsigned period, bias;  /* bias in sub-texel units */
@@ -8707,15 +8707,18 @@ typedef struct aniso__fixed_level {
   size_t row;                /* texels a row */
   aniso__fixed_side side[2]; /* across, down */
 } aniso__fixed_level;
-/* The wrapped texels i0 and i1 (the next) of side d, T the first one's number plus bias / one; masks: both sides
+/* The wrapped texels i0 and i1 (the next) of side d, S the first one's place in sub-texel units; masks: both sides
    have masks (a constant where inlined). */
-ANISO__INLINE void aniso__fixed_pair(const aniso__fixed_side *d, unsigned T, int masks, unsigned *i0, unsigned *i1) {
+ANISO__INLINE void aniso__fixed_pair(const aniso__fixed_side *d, unsigned S, int masks, unsigned *i0, unsigned *i1) {
+  unsigned T;
   int i;
   if (masks || d->mask >= 0) {
+    T = S >> ANISO__SUBTEXEL_BITS;
     *i0 = T & (unsigned)d->mask;
     *i1 = (T + 1u) & (unsigned)d->mask;
     return;
   }
+  T = (S + d->bias) >> ANISO__SUBTEXEL_BITS;
   i = d->mode == ANISO_WRAP_CLAMP ? (int)(T - (d->bias >> ANISO__SUBTEXEL_BITS)) : (int)(T % d->period);
   *i0 = (unsigned)aniso__wrap_near(i, d->n, d->mode);
   *i1 = (unsigned)aniso__wrap_near(i + 1, d->n, d->mode);
@@ -8728,8 +8731,8 @@ ANISO__INLINE void aniso__fixed_taps_of(const aniso__fixed_level *F, unsigned S,
   R -= half;
   *a = S & (ANISO__SUBTEXEL_ONE - 1u);
   *b = R & (ANISO__SUBTEXEL_ONE - 1u);
-  aniso__fixed_pair(&F->side[0], (masks ? S : S + F->side[0].bias) >> ANISO__SUBTEXEL_BITS, masks, &i0, &i1);
-  aniso__fixed_pair(&F->side[1], (masks ? R : R + F->side[1].bias) >> ANISO__SUBTEXEL_BITS, masks, &j0, &j1);
+  aniso__fixed_pair(&F->side[0], S, masks, &i0, &i1);
+  aniso__fixed_pair(&F->side[1], R, masks, &j0, &j1);
   at[0] = (size_t)j0 * F->row + (size_t)i0;
   at[1] = (size_t)j0 * F->row + (size_t)i1;
   at[2] = (size_t)j1 * F->row + (size_t)i0;
