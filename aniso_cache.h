@@ -1992,6 +1992,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vd_sub ANISO__ISA_NAME(aniso__vd_sub)
 #define aniso__vd_wrap2 ANISO__ISA_NAME(aniso__vd_wrap2)
 #define aniso__vf ANISO__ISA_NAME(aniso__vf)
+#define aniso__vf_abs ANISO__ISA_NAME(aniso__vf_abs)
 #define aniso__vf_add ANISO__ISA_NAME(aniso__vf_add)
 #define aniso__vf_clear ANISO__ISA_NAME(aniso__vf_clear)
 #define aniso__vf_code ANISO__ISA_NAME(aniso__vf_code)
@@ -2001,6 +2002,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_floor ANISO__ISA_NAME(aniso__vf_floor)
 #define aniso__vf_fold4 ANISO__ISA_NAME(aniso__vf_fold4)
 #define aniso__vf_ge ANISO__ISA_NAME(aniso__vf_ge)
+#define aniso__vf_greater ANISO__ISA_NAME(aniso__vf_greater)
 #define aniso__vf_gt ANISO__ISA_NAME(aniso__vf_gt)
 #define aniso__vf_halved ANISO__ISA_NAME(aniso__vf_halved)
 #define aniso__vf_int ANISO__ISA_NAME(aniso__vf_int)
@@ -2020,6 +2022,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_of_vd ANISO__ISA_NAME(aniso__vf_of_vd)
 #define aniso__vf_pack ANISO__ISA_NAME(aniso__vf_pack)
 #define aniso__vf_quarter_octave ANISO__ISA_NAME(aniso__vf_quarter_octave)
+#define aniso__vf_round ANISO__ISA_NAME(aniso__vf_round)
 #define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
 #define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
 #define aniso__vf_split ANISO__ISA_NAME(aniso__vf_split)
@@ -3112,7 +3115,8 @@ ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m1
    weights of the r-th vector of texels; load_quad puts four floats in lanes 0-3); fold4 sums
    the groups of four lanes, halves first. vi_most: the largest lane; vi_and: the bits of both; pack: the lanes of m
    left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes; keep and clear
-   as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2). */
+   as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2); round: to the nearest
+   integer, ties to even (|a| < 2^31 in SSE2); greater: a where a > b, else b (b where either is NaN: x86's max). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VF 16
 typedef __m512 aniso__vf;
@@ -3143,6 +3147,11 @@ ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) {
 ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) {
   return _mm512_roundscale_ps(a, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
 }
+ANISO__INLINE aniso__vf aniso__vf_round(aniso__vf a) {
+  return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+}
+ANISO__INLINE aniso__vf aniso__vf_abs(aniso__vf a) { return _mm512_abs_ps(a); }
+ANISO__INLINE aniso__vf aniso__vf_greater(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return (aniso__mf)(a & b); }
@@ -3293,6 +3302,11 @@ ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm256_floor_ps(a)
 ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) {
   return _mm256_round_ps(a, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
 }
+ANISO__INLINE aniso__vf aniso__vf_round(aniso__vf a) {
+  return _mm256_round_ps(a, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+}
+ANISO__INLINE aniso__vf aniso__vf_abs(aniso__vf a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
+ANISO__INLINE aniso__vf aniso__vf_greater(aniso__vf a, aniso__vf b) { return _mm256_max_ps(a, b); }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm256_and_ps(a, b); }
@@ -3435,6 +3449,9 @@ ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { 
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) { return _mm_cvtepi32_ps(_mm_cvttps_epi32(a)); } /* |a| < 2^31 */
+ANISO__INLINE aniso__vf aniso__vf_round(aniso__vf a) { return _mm_cvtepi32_ps(_mm_cvtps_epi32(a)); } /* |a| < 2^31 */
+ANISO__INLINE aniso__vf aniso__vf_abs(aniso__vf a) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), a); }
+ANISO__INLINE aniso__vf aniso__vf_greater(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { /* exact where |a| < 2^31, the only lanes used */
   aniso__vf t = aniso__vf_trunc(a);
   return _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, a), _mm_set1_ps(1.0f)));
@@ -3592,6 +3609,9 @@ ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
 ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) { return vrndq_f32(a); }
+ANISO__INLINE aniso__vf aniso__vf_round(aniso__vf a) { return vrndnq_f32(a); }
+ANISO__INLINE aniso__vf aniso__vf_abs(aniso__vf a) { return vabsq_f32(a); }
+ANISO__INLINE aniso__vf aniso__vf_greater(aniso__vf a, aniso__vf b) { return vbslq_f32(vcgtq_f32(a, b), a, b); }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return vcgtq_f32(a, b); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return vcgeq_f32(a, b); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return vandq_u32(a, b); }
@@ -8125,8 +8145,7 @@ static const float aniso__srgb_poly[11] = { /* 255 s(x) in powers of sqrt(x) fro
 #define ANISO__SRGB_GUESS_ERR 0.008f /* |aniso__vf_srgb_guess - 255 s(x)| at most, float rounding too (0.0059) */
 #endif
 ANISO__INLINE aniso__vf aniso__vf_unit(aniso__vf x) { /* clamped to [0, 1], NaN to 0 */
-  const aniso__vf zero = aniso__vf_set1(0.0f);
-  return aniso__vf_min(aniso__vf_select(aniso__vf_gt(x, zero), x, zero), aniso__vf_set1(1.0f));
+  return aniso__vf_min(aniso__vf_greater(x, aniso__vf_set1(0.0f)), aniso__vf_set1(1.0f));
 }
 ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0, 1] */
 #if defined(ANISO__AVX512)
@@ -8151,33 +8170,32 @@ ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0
 #endif
   return aniso__vf_select(aniso__vf_gt(aniso__vf_set1(0.0031308f), x), line, g);
 }
-/* The code of x in [0, 1], from g, n enc(x) + 1/2 to within err (< 1/4; n enc(x): the code
-   before rounding): floor(g) where g - err and g + err have the same floor in every lane;
-   else in each lane k = floor(g - err), the code or one less (clamped to [0, top]), and
-   k + (threshold[k] <= x). */
-ANISO__INLINE aniso__vf aniso__vf_code(aniso__vf x, aniso__vf g, float err, const float *threshold, float top) {
-  aniso__vf k = aniso__vf_floor(aniso__vf_sub(g, aniso__vf_set1(err)));
-  if (!aniso__mf_bits(aniso__vf_gt(aniso__vf_floor(aniso__vf_add(g, aniso__vf_set1(err))), k))) return k;
+/* The code of x in [0, 1], from h, n enc(x) to within err (< 1/4; n enc(x): the code before
+   rounding): h rounded where it lies more than err from a half (h - round(h), exact, within
+   1/2 - err of 0) in every lane; else in each lane k = floor(h + 1/2 - err), the code or one
+   less (clamped to [0, top]), and k + (threshold[k] <= x). */
+ANISO__INLINE aniso__vf aniso__vf_code(aniso__vf x, aniso__vf h, float err, const float *threshold, float top) {
+  aniso__vf k = aniso__vf_round(h);
+  if (!aniso__mf_bits(aniso__vf_ge(aniso__vf_abs(aniso__vf_sub(h, k)), aniso__vf_set1(0.5f - err)))) return k;
+  k = aniso__vf_floor(aniso__vf_add(h, aniso__vf_set1(0.5f - err)));
   k = aniso__vf_min(aniso__vf_max(k, aniso__vf_set1(0.0f)), aniso__vf_set1(top));
   return aniso__vf_add(k, aniso__vf_select(aniso__vf_ge(x, aniso__vf_lookup(threshold, k)), aniso__vf_set1(1.0f),
                                            aniso__vf_set1(0.0f)));
 }
 ANISO__INLINE aniso__vf aniso__vf_srgb_byte(aniso__vf x, const float *threshold) {
   x = aniso__vf_unit(x);
-  aniso__vf g = aniso__vf_add(aniso__vf_srgb_guess(x), aniso__vf_set1(0.5f));
-  return aniso__vf_code(x, g, ANISO__SRGB_GUESS_ERR, threshold, 254.0f);
+  return aniso__vf_code(x, aniso__vf_srgb_guess(x), ANISO__SRGB_GUESS_ERR, threshold, 254.0f);
 }
 ANISO__INLINE aniso__vf aniso__vf_linear_byte(aniso__vf x) { /* truncated when stored */
   return aniso__vf_add(aniso__vf_mul(aniso__vf_unit(x), aniso__vf_set1(255.0f)), aniso__vf_set1(0.5f));
 }
 ANISO__INLINE aniso__vf aniso__vf_code565(aniso__vf x, int srgb, int n) { /* n = 31 or 63 */
-  const aniso__vf half = aniso__vf_set1(0.5f);
   x = aniso__vf_unit(x);
   if (srgb)
-    return aniso__vf_code(x, aniso__vf_madd(aniso__vf_srgb_guess(x), aniso__vf_set1((float)n / 255.0f), half),
+    return aniso__vf_code(x, aniso__vf_mul(aniso__vf_srgb_guess(x), aniso__vf_set1((float)n / 255.0f)),
                           ANISO__SRGB_GUESS_ERR * (float)n / 255.0f, n == 63 ? aniso__srgb_level6 : aniso__srgb_level5,
                           (float)(n - 1));
-  return aniso__vf_code(x, aniso__vf_madd(x, aniso__vf_set1((float)n), half), 1e-4f,
+  return aniso__vf_code(x, aniso__vf_mul(x, aniso__vf_set1((float)n)), 1e-4f,
                         n == 63 ? aniso__linear_level6 : aniso__linear_level5, (float)(n - 1));
 }
 ANISO__INLINE void aniso__encode_rgba8(const float *rgba, const float *threshold, unsigned char *o) {
