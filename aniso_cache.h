@@ -1677,6 +1677,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__bilinear4 ANISO__ISA_NAME(aniso__bilinear4)
 #define aniso__bilinear_at ANISO__ISA_NAME(aniso__bilinear_at)
 #define aniso__bilinear_inline ANISO__ISA_NAME(aniso__bilinear_inline)
+#define aniso__bilinear_lanes16 ANISO__ISA_NAME(aniso__bilinear_lanes16)
 #define aniso__bilinear_numbered ANISO__ISA_NAME(aniso__bilinear_numbered)
 #define aniso__bilinear_reads ANISO__ISA_NAME(aniso__bilinear_reads)
 #define aniso__bilinear_taps ANISO__ISA_NAME(aniso__bilinear_taps)
@@ -6101,18 +6102,51 @@ ANISO__INLINE void aniso__nearest_reads(const aniso_texture *t, const aniso__par
   }
 }
 
+/* BILINEAR's reads of RGBA16 level L as aniso__bilinear_reads', ANISO__VF / 4 pixels a vector (a pixel's four
+   channels in four lanes: aniso__bilinear4's and aniso__store_linear's operations lane by lane, so the same values)
+   while whole vectors remain; returns the pixels done. Its texels' offsets are ints: L has fewer than 2^29 texels. */
+ANISO__INLINE int aniso__bilinear_lanes16(const aniso_texture *t, const aniso__params *p, const aniso__level *L,
+                                          const int *at, const float *a, const float *b, int n, float *out) {
+  const unsigned short *row0 = L->texels16, *row1 = L->texels16 + 4 * (size_t)L->w;
+  const aniso__vf one = aniso__vf_set1(1.0f), unit = aniso__vf_set1(t->unit);
+  ANISO__ALIGNED float most[ANISO__VF], least[ANISO__VF];
+  int offset[ANISO__CHUNK], k;
+  aniso__vf high, low;
+  for (k = 0; k < ANISO__VF; k++) {
+    most[k] = p->most[k & 3];
+    least[k] = p->least[k & 3];
+  }
+  high = aniso__vf_load(most);
+  low = aniso__vf_load(least);
+  for (k = 0; k < n; k++) offset[k] = 4 * at[k];
+  for (k = 0; k + 4 <= n; k += ANISO__VF / 4) { /* a and b read a quad at a time */
+    aniso__vf fa = aniso__vf_spread4(aniso__vf_load_quad(a + k), 0);
+    aniso__vf fb = aniso__vf_spread4(aniso__vf_load_quad(b + k), 0);
+    aniso__vf ga = aniso__vf_sub(one, fa), gb = aniso__vf_sub(one, fb);
+    aniso__vf top = aniso__vf_madd(aniso__vf_texels16(row0 + 4, offset + k), fa,
+                                   aniso__vf_mul(aniso__vf_texels16(row0, offset + k), ga));
+    aniso__vf bottom = aniso__vf_madd(aniso__vf_texels16(row1 + 4, offset + k), fa,
+                                      aniso__vf_mul(aniso__vf_texels16(row1, offset + k), ga));
+    aniso__vf r = aniso__vf_madd(bottom, fb, aniso__vf_mul(top, gb));
+    aniso__vf_store(out + 4 * k, aniso__vf_mul(aniso__vf_max(aniso__vf_min(r, high), low), unit));
+  }
+  return k;
+}
+
 /* BILINEAR's reads on level 0 where each pixel's four taps are neighbours from texel number at[k], its
    fractions a[k] and b[k]. */
 ANISO__INLINE void aniso__bilinear_reads(const aniso_texture *t, const aniso__params *p, const int *at, const float *a,
                                          const float *b, int n, float *out) {
   const aniso__level L = t->level[0]; /* a copy, which the stores to out cannot change */
   int k;
-  if (L.texels16) /* RGBA16, the usual storage, in a loop of its own: its storage test leaves the loop */
+  if (L.texels16) { /* RGBA16, the usual storage, in a loop of its own: its storage test leaves the loop */
+    k = (double)L.w * L.h < 536870912.0 ? aniso__bilinear_lanes16(t, p, &L, at, a, b, n, out) : 0;
+    for (; k < n; k++)
+      aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
+  } else {
     for (k = 0; k < n; k++)
       aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
-  else
-    for (k = 0; k < n; k++)
-      aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
+  }
 }
 
 /* NEAREST, BILINEAR and TRILINEAR in SIMD builds: the levels, where each pixel reads on
