@@ -8145,11 +8145,11 @@ ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
    floats a pixel) into RGBA8 bytes (sRGB colour where threshold, else linear; alpha
    linear) or RGB565 values (flags as aniso_shade_span_rgb565's). Scalar builds: a
    pixel, by the functions above. SIMD builds: ANISO__VF pixels in lanes, each channel
-   clamped to [0, 1] (NaN to 0); its code n enc(x) + 1/2 rounded down, from a value
-   within err of it (sRGB: a polynomial in sqrt(x); linear RGB565: n x + 1/2 in float),
-   where that decides it in every lane; else one comparison a lane with the threshold
-   of the code or one less, looked up (the tables of the scalar code). Linear bytes
-   round x * 255 + 0.5 down, as the scalar code. */
+   clamped to [0, 1] (NaN to 0); its code n enc(x) rounded, from a value within err of it
+   (sRGB: a polynomial in sqrt(x), AVX-512 quadratics by quarter octaves; linear RGB565:
+   n x in float), where that decides it in every lane; else one comparison a lane with
+   the threshold of the code or one less, looked up (the tables of the scalar code).
+   Linear bytes round x * 255 + 0.5 down, as the scalar code. */
 #if defined(ANISO__SIMD)
 #define ANISO__ENCODE_GROUP ANISO__VF
 #if defined(ANISO__AVX512)
