@@ -1687,6 +1687,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__bilinear4 ANISO__ISA_NAME(aniso__bilinear4)
 #define aniso__bilinear_at ANISO__ISA_NAME(aniso__bilinear_at)
 #define aniso__bilinear_inline ANISO__ISA_NAME(aniso__bilinear_inline)
+#define aniso__bilinear_lanes16 ANISO__ISA_NAME(aniso__bilinear_lanes16)
 #define aniso__bilinear_numbered ANISO__ISA_NAME(aniso__bilinear_numbered)
 #define aniso__bilinear_reads ANISO__ISA_NAME(aniso__bilinear_reads)
 #define aniso__bilinear_taps ANISO__ISA_NAME(aniso__bilinear_taps)
@@ -2007,6 +2008,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vd_sub ANISO__ISA_NAME(aniso__vd_sub)
 #define aniso__vd_wrap2 ANISO__ISA_NAME(aniso__vd_wrap2)
 #define aniso__vf ANISO__ISA_NAME(aniso__vf)
+#define aniso__vf_abs ANISO__ISA_NAME(aniso__vf_abs)
 #define aniso__vf_add ANISO__ISA_NAME(aniso__vf_add)
 #define aniso__vf_clear ANISO__ISA_NAME(aniso__vf_clear)
 #define aniso__vf_code ANISO__ISA_NAME(aniso__vf_code)
@@ -2016,6 +2018,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_floor ANISO__ISA_NAME(aniso__vf_floor)
 #define aniso__vf_fold4 ANISO__ISA_NAME(aniso__vf_fold4)
 #define aniso__vf_ge ANISO__ISA_NAME(aniso__vf_ge)
+#define aniso__vf_greater ANISO__ISA_NAME(aniso__vf_greater)
 #define aniso__vf_gt ANISO__ISA_NAME(aniso__vf_gt)
 #define aniso__vf_halved ANISO__ISA_NAME(aniso__vf_halved)
 #define aniso__vf_int ANISO__ISA_NAME(aniso__vf_int)
@@ -2035,6 +2038,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_of_vd ANISO__ISA_NAME(aniso__vf_of_vd)
 #define aniso__vf_pack ANISO__ISA_NAME(aniso__vf_pack)
 #define aniso__vf_quarter_octave ANISO__ISA_NAME(aniso__vf_quarter_octave)
+#define aniso__vf_round ANISO__ISA_NAME(aniso__vf_round)
 #define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
 #define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
 #define aniso__vf_split ANISO__ISA_NAME(aniso__vf_split)
@@ -3128,7 +3132,8 @@ ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m1
    weights of the r-th vector of texels; load_quad puts four floats in lanes 0-3); fold4 sums
    the groups of four lanes, halves first. vi_most: the largest lane; vi_and: the bits of both; pack: the lanes of m
    left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes; keep and clear
-   as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2). */
+   as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2); round: to the nearest
+   integer, ties to even (|a| < 2^31 in SSE2); greater: a where a > b, else b (b where either is NaN: x86's max). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VF 16
 typedef __m512 aniso__vf;
@@ -3159,6 +3164,11 @@ ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) {
 ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) {
   return _mm512_roundscale_ps(a, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
 }
+ANISO__INLINE aniso__vf aniso__vf_round(aniso__vf a) {
+  return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+}
+ANISO__INLINE aniso__vf aniso__vf_abs(aniso__vf a) { return _mm512_abs_ps(a); }
+ANISO__INLINE aniso__vf aniso__vf_greater(aniso__vf a, aniso__vf b) { return _mm512_max_ps(a, b); }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return (aniso__mf)(a & b); }
@@ -3309,6 +3319,11 @@ ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return _mm256_floor_ps(a)
 ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) {
   return _mm256_round_ps(a, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
 }
+ANISO__INLINE aniso__vf aniso__vf_round(aniso__vf a) {
+  return _mm256_round_ps(a, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+}
+ANISO__INLINE aniso__vf aniso__vf_abs(aniso__vf a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
+ANISO__INLINE aniso__vf aniso__vf_greater(aniso__vf a, aniso__vf b) { return _mm256_max_ps(a, b); }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return _mm256_and_ps(a, b); }
@@ -3451,6 +3466,9 @@ ANISO__INLINE aniso__vf aniso__vf_madd(aniso__vf a, aniso__vf b, aniso__vf c) { 
 ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return _mm_min_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) { return _mm_cvtepi32_ps(_mm_cvttps_epi32(a)); } /* |a| < 2^31 */
+ANISO__INLINE aniso__vf aniso__vf_round(aniso__vf a) { return _mm_cvtepi32_ps(_mm_cvtps_epi32(a)); } /* |a| < 2^31 */
+ANISO__INLINE aniso__vf aniso__vf_abs(aniso__vf a) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), a); }
+ANISO__INLINE aniso__vf aniso__vf_greater(aniso__vf a, aniso__vf b) { return _mm_max_ps(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { /* exact where |a| < 2^31, the only lanes used */
   aniso__vf t = aniso__vf_trunc(a);
   return _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, a), _mm_set1_ps(1.0f)));
@@ -3608,6 +3626,9 @@ ANISO__INLINE aniso__vf aniso__vf_min(aniso__vf a, aniso__vf b) { return vminq_f
 ANISO__INLINE aniso__vf aniso__vf_max(aniso__vf a, aniso__vf b) { return vmaxq_f32(a, b); }
 ANISO__INLINE aniso__vf aniso__vf_floor(aniso__vf a) { return vrndmq_f32(a); }
 ANISO__INLINE aniso__vf aniso__vf_trunc(aniso__vf a) { return vrndq_f32(a); }
+ANISO__INLINE aniso__vf aniso__vf_round(aniso__vf a) { return vrndnq_f32(a); }
+ANISO__INLINE aniso__vf aniso__vf_abs(aniso__vf a) { return vabsq_f32(a); }
+ANISO__INLINE aniso__vf aniso__vf_greater(aniso__vf a, aniso__vf b) { return vbslq_f32(vcgtq_f32(a, b), a, b); }
 ANISO__INLINE aniso__mf aniso__vf_gt(aniso__vf a, aniso__vf b) { return vcgtq_f32(a, b); }
 ANISO__INLINE aniso__mf aniso__vf_ge(aniso__vf a, aniso__vf b) { return vcgeq_f32(a, b); }
 ANISO__INLINE aniso__mf aniso__mf_and(aniso__mf a, aniso__mf b) { return vandq_u32(a, b); }
@@ -6133,18 +6154,51 @@ ANISO__INLINE void aniso__nearest_reads(const aniso_texture *t, const aniso__par
   }
 }
 
+/* BILINEAR's reads of RGBA16 level L as aniso__bilinear_reads', ANISO__VF / 4 pixels a vector (a pixel's four
+   channels in four lanes: aniso__bilinear4's and aniso__store_linear's operations lane by lane, so the same values)
+   while whole vectors remain; returns the pixels done. Its texels' offsets are ints: L has fewer than 2^29 texels. */
+ANISO__INLINE int aniso__bilinear_lanes16(const aniso_texture *t, const aniso__params *p, const aniso__level *L,
+                                          const int *at, const float *a, const float *b, int n, float *out) {
+  const unsigned short *row0 = L->texels16, *row1 = L->texels16 + 4 * (size_t)L->w;
+  const aniso__vf one = aniso__vf_set1(1.0f), unit = aniso__vf_set1(t->unit);
+  ANISO__ALIGNED float most[ANISO__VF], least[ANISO__VF];
+  int offset[ANISO__CHUNK], k;
+  aniso__vf high, low;
+  for (k = 0; k < ANISO__VF; k++) {
+    most[k] = p->most[k & 3];
+    least[k] = p->least[k & 3];
+  }
+  high = aniso__vf_load(most);
+  low = aniso__vf_load(least);
+  for (k = 0; k < n; k++) offset[k] = 4 * at[k];
+  for (k = 0; k + 4 <= n; k += ANISO__VF / 4) { /* a and b read a quad at a time */
+    aniso__vf fa = aniso__vf_spread4(aniso__vf_load_quad(a + k), 0);
+    aniso__vf fb = aniso__vf_spread4(aniso__vf_load_quad(b + k), 0);
+    aniso__vf ga = aniso__vf_sub(one, fa), gb = aniso__vf_sub(one, fb);
+    aniso__vf top = aniso__vf_madd(aniso__vf_texels16(row0 + 4, offset + k), fa,
+                                   aniso__vf_mul(aniso__vf_texels16(row0, offset + k), ga));
+    aniso__vf bottom = aniso__vf_madd(aniso__vf_texels16(row1 + 4, offset + k), fa,
+                                      aniso__vf_mul(aniso__vf_texels16(row1, offset + k), ga));
+    aniso__vf r = aniso__vf_madd(bottom, fb, aniso__vf_mul(top, gb));
+    aniso__vf_store(out + 4 * k, aniso__vf_mul(aniso__vf_max(aniso__vf_min(r, high), low), unit));
+  }
+  return k;
+}
+
 /* BILINEAR's reads on level 0 where each pixel's four taps are neighbours from texel number at[k], its
    fractions a[k] and b[k]. */
 ANISO__INLINE void aniso__bilinear_reads(const aniso_texture *t, const aniso__params *p, const int *at, const float *a,
                                          const float *b, int n, float *out) {
   const aniso__level L = t->level[0]; /* a copy, which the stores to out cannot change */
   int k;
-  if (L.texels16) /* RGBA16, the usual storage, in a loop of its own: its storage test leaves the loop */
+  if (L.texels16) { /* RGBA16, the usual storage, in a loop of its own: its storage test leaves the loop */
+    k = (double)L.w * L.h < 536870912.0 ? aniso__bilinear_lanes16(t, p, &L, at, a, b, n, out) : 0;
+    for (; k < n; k++)
+      aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
+  } else {
     for (k = 0; k < n; k++)
       aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
-  else
-    for (k = 0; k < n; k++)
-      aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
+  }
 }
 
 /* NEAREST, BILINEAR and TRILINEAR in SIMD builds: the levels, where each pixel reads on
@@ -8153,11 +8207,11 @@ ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
    floats a pixel) into RGBA8 bytes (sRGB colour where threshold, else linear; alpha
    linear) or RGB565 values (flags as aniso_shade_span_rgb565's). Scalar builds: a
    pixel, by the functions above. SIMD builds: ANISO__VF pixels in lanes, each channel
-   clamped to [0, 1] (NaN to 0); its code n enc(x) + 1/2 rounded down, from a value
-   within err of it (sRGB: a polynomial in sqrt(x); linear RGB565: n x + 1/2 in float),
-   where that decides it in every lane; else one comparison a lane with the threshold
-   of the code or one less, looked up (the tables of the scalar code). Linear bytes
-   round x * 255 + 0.5 down, as the scalar code. */
+   clamped to [0, 1] (NaN to 0); its code n enc(x) rounded, from a value within err of it
+   (sRGB: a polynomial in sqrt(x), AVX-512 quadratics by quarter octaves; linear RGB565:
+   n x in float), where that decides it in every lane; else one comparison a lane with
+   the threshold of the code or one less, looked up (the tables of the scalar code).
+   Linear bytes round x * 255 + 0.5 down, as the scalar code. */
 #if defined(ANISO__SIMD)
 #define ANISO__ENCODE_GROUP ANISO__VF
 #if defined(ANISO__AVX512)
@@ -8187,8 +8241,7 @@ static const float aniso__srgb_poly[11] = { /* 255 s(x) in powers of sqrt(x) fro
 #define ANISO__SRGB_GUESS_ERR 0.008f /* |aniso__vf_srgb_guess - 255 s(x)| at most, float rounding too (0.0059) */
 #endif
 ANISO__INLINE aniso__vf aniso__vf_unit(aniso__vf x) { /* clamped to [0, 1], NaN to 0 */
-  const aniso__vf zero = aniso__vf_set1(0.0f);
-  return aniso__vf_min(aniso__vf_select(aniso__vf_gt(x, zero), x, zero), aniso__vf_set1(1.0f));
+  return aniso__vf_min(aniso__vf_greater(x, aniso__vf_set1(0.0f)), aniso__vf_set1(1.0f));
 }
 ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0, 1] */
 #if defined(ANISO__AVX512)
@@ -8213,33 +8266,32 @@ ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0
 #endif
   return aniso__vf_select(aniso__vf_gt(aniso__vf_set1(0.0031308f), x), line, g);
 }
-/* The code of x in [0, 1], from g, n enc(x) + 1/2 to within err (< 1/4; n enc(x): the code
-   before rounding): floor(g) where g - err and g + err have the same floor in every lane;
-   else in each lane k = floor(g - err), the code or one less (clamped to [0, top]), and
-   k + (threshold[k] <= x). */
-ANISO__INLINE aniso__vf aniso__vf_code(aniso__vf x, aniso__vf g, float err, const float *threshold, float top) {
-  aniso__vf k = aniso__vf_floor(aniso__vf_sub(g, aniso__vf_set1(err)));
-  if (!aniso__mf_bits(aniso__vf_gt(aniso__vf_floor(aniso__vf_add(g, aniso__vf_set1(err))), k))) return k;
+/* The code of x in [0, 1], from h, n enc(x) to within err (< 1/4; n enc(x): the code before
+   rounding): h rounded where it lies more than err from a half (h - round(h), exact, within
+   1/2 - err of 0) in every lane; else in each lane k = floor(h + 1/2 - err), the code or one
+   less (clamped to [0, top]), and k + (threshold[k] <= x). */
+ANISO__INLINE aniso__vf aniso__vf_code(aniso__vf x, aniso__vf h, float err, const float *threshold, float top) {
+  aniso__vf k = aniso__vf_round(h);
+  if (!aniso__mf_bits(aniso__vf_ge(aniso__vf_abs(aniso__vf_sub(h, k)), aniso__vf_set1(0.5f - err)))) return k;
+  k = aniso__vf_floor(aniso__vf_add(h, aniso__vf_set1(0.5f - err)));
   k = aniso__vf_min(aniso__vf_max(k, aniso__vf_set1(0.0f)), aniso__vf_set1(top));
   return aniso__vf_add(k, aniso__vf_select(aniso__vf_ge(x, aniso__vf_lookup(threshold, k)), aniso__vf_set1(1.0f),
                                            aniso__vf_set1(0.0f)));
 }
 ANISO__INLINE aniso__vf aniso__vf_srgb_byte(aniso__vf x, const float *threshold) {
   x = aniso__vf_unit(x);
-  aniso__vf g = aniso__vf_add(aniso__vf_srgb_guess(x), aniso__vf_set1(0.5f));
-  return aniso__vf_code(x, g, ANISO__SRGB_GUESS_ERR, threshold, 254.0f);
+  return aniso__vf_code(x, aniso__vf_srgb_guess(x), ANISO__SRGB_GUESS_ERR, threshold, 254.0f);
 }
 ANISO__INLINE aniso__vf aniso__vf_linear_byte(aniso__vf x) { /* truncated when stored */
   return aniso__vf_add(aniso__vf_mul(aniso__vf_unit(x), aniso__vf_set1(255.0f)), aniso__vf_set1(0.5f));
 }
 ANISO__INLINE aniso__vf aniso__vf_code565(aniso__vf x, int srgb, int n) { /* n = 31 or 63 */
-  const aniso__vf half = aniso__vf_set1(0.5f);
   x = aniso__vf_unit(x);
   if (srgb)
-    return aniso__vf_code(x, aniso__vf_madd(aniso__vf_srgb_guess(x), aniso__vf_set1((float)n / 255.0f), half),
+    return aniso__vf_code(x, aniso__vf_mul(aniso__vf_srgb_guess(x), aniso__vf_set1((float)n / 255.0f)),
                           ANISO__SRGB_GUESS_ERR * (float)n / 255.0f, n == 63 ? aniso__srgb_level6 : aniso__srgb_level5,
                           (float)(n - 1));
-  return aniso__vf_code(x, aniso__vf_madd(x, aniso__vf_set1((float)n), half), 1e-4f,
+  return aniso__vf_code(x, aniso__vf_mul(x, aniso__vf_set1((float)n)), 1e-4f,
                         n == 63 ? aniso__linear_level6 : aniso__linear_level5, (float)(n - 1));
 }
 ANISO__INLINE void aniso__encode_rgba8(const float *rgba, const float *threshold, unsigned char *o) {
