@@ -512,11 +512,19 @@ neon:
 	  echo "make neon: needs $(NEON_CC) and $(NEON_RUN) (apt-get install gcc-aarch64-linux-gnu qemu-user)"; exit 1; }
 	@mkdir -p $(BUILD)/neon
 	@$(NEON_CMD) -I. -c -o $(BUILD)/neon/aniso_impl.o tests/aniso_impl.c
-	@for t in $(filter-out test_simd,$(TESTS)); do \
+	@for t in $(filter-out test_simd test_left_out,$(TESTS)); do \
 	  $(NEON_CMD) $$(test $$t = test_storage && echo $(NEON_ICE)) -I. -o $(BUILD)/neon/$$t tests/$$t.c \
 	    $$(case " $(LINKED_TESTS) " in *" $$t "*) echo $(BUILD)/neon/aniso_impl.o;; esac) $(LIBS) || exit 1; done
 	@$(NEON_CMD) -I. -c -o $(BUILD)/neon/simd_scalar.o tests/simd_scalar.c
 	@$(NEON_CMD) -I. -o $(BUILD)/neon/test_simd tests/test_simd.c $(BUILD)/neon/simd_scalar.o $(LIBS)
+	@$(NEON_CMD) -DUNIT_RENDER=render_all -DUNIT_PROBE=probe_all -I. -c -o $(BUILD)/neon/left_out_all.o \
+	  tests/left_out_unit.c
+	@$(NEON_CMD) -DUNIT_RENDER=render_cheap $(LEFT_OUT_CHEAP) -I. -c -o $(BUILD)/neon/left_out_cheap.o \
+	  tests/left_out_unit.c
+	@$(NEON_CMD) -DUNIT_RENDER=render_lean -DUNIT_PROBE=probe_lean $(LEFT_OUT_LEAN) -I. -c \
+	  -o $(BUILD)/neon/left_out_lean.o tests/left_out_unit.c
+	@$(NEON_CMD) -I. -o $(BUILD)/neon/test_left_out tests/test_left_out.c \
+	  $(addprefix $(BUILD)/neon/,left_out_all.o left_out_cheap.o left_out_lean.o) $(LIBS)
 	@for t in $(TESTS); do printf '#!/bin/sh\nexec $(NEON_RUN) %s "$$@"\n' $(BUILD)/neon/$$t >$(BUILD)/neon/run-$$t; \
 	  chmod +x $(BUILD)/neon/run-$$t; done
 	@ANISO_TEST_QUICK=1 ANISO_TEST_OUT=$(BUILD)/test-images ANISO_TEST_JOBS=$(NPROC) \

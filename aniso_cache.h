@@ -9081,7 +9081,7 @@ ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const anis
   for (i = 1; i <= n; i++) {
     size_t at[4];
     unsigned a, b, x[4];
-    aniso__near_taps(F, at0[0] + (aniso__real)i * at0[2], at0[1] + (aniso__real)i * at0[3], at, &a, &b);
+    aniso__near_taps(F, at0[0] + (aniso__real)i * at0[2], at0[1] + (aniso__real)i * at0[3], 1, at, &a, &b);
     if (as == ANISO__BLEND_16) {
       aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
     } else {
