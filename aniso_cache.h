@@ -1756,7 +1756,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__lane_accelerated_f ANISO__ISA_NAME(aniso__lane_accelerated_f)
 #define aniso__lane_classic_d ANISO__ISA_NAME(aniso__lane_classic_d)
 #define aniso__lane_classic_f ANISO__ISA_NAME(aniso__lane_classic_f)
-#define aniso__lane_ellipses ANISO__ISA_NAME(aniso__lane_ellipses)
 #define aniso__lane_ellipses_of ANISO__ISA_NAME(aniso__lane_ellipses_of)
 #define aniso__lane_from_derivatives_d ANISO__ISA_NAME(aniso__lane_from_derivatives_d)
 #define aniso__lane_from_derivatives_f ANISO__ISA_NAME(aniso__lane_from_derivatives_f)
@@ -1765,6 +1764,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__lane_major_direction ANISO__ISA_NAME(aniso__lane_major_direction)
 #define aniso__lane_map ANISO__ISA_NAME(aniso__lane_map)
 #define aniso__lane_map_of ANISO__ISA_NAME(aniso__lane_map_of)
+#define aniso__lane_map_uv ANISO__ISA_NAME(aniso__lane_map_uv)
 #define aniso__lane_numerators_d ANISO__ISA_NAME(aniso__lane_numerators_d)
 #define aniso__lane_numerators_f ANISO__ISA_NAME(aniso__lane_numerators_f)
 #define aniso__lane_separable_d ANISO__ISA_NAME(aniso__lane_separable_d)
@@ -1974,6 +1974,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vd_iota ANISO__ISA_NAME(aniso__vd_iota)
 #define aniso__vd_keep ANISO__ISA_NAME(aniso__vd_keep)
 #define aniso__vd_load ANISO__ISA_NAME(aniso__vd_load)
+#define aniso__vd_load4_float ANISO__ISA_NAME(aniso__vd_load4_float)
 #define aniso__vd_load_float ANISO__ISA_NAME(aniso__vd_load_float)
 #define aniso__vd_log2 ANISO__ISA_NAME(aniso__vd_log2)
 #define aniso__vd_lookup16 ANISO__ISA_NAME(aniso__vd_lookup16)
@@ -2864,6 +2865,17 @@ ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm512_set1_pd(x); }
 ANISO__INLINE aniso__vd aniso__vd_iota(void) { return _mm512_setr_pd(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0); }
 ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm512_loadu_pd(p); }
 ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return _mm512_cvtps_pd(_mm256_loadu_ps(p)); }
+/* ANISO__VD records of four floats from p: their first fields in *a, ... their fourth in *d, in double lanes */
+ANISO__INLINE void aniso__vd_load4_float(const float *p, aniso__vd *a, aniso__vd *b, aniso__vd *c, aniso__vd *d) {
+  const __m512i first = _mm512_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29); /* a's, b's */
+  const __m512 lo = _mm512_loadu_ps(p), hi = _mm512_loadu_ps(p + 16);
+  const __m512 ab = _mm512_permutex2var_ps(lo, first, hi);
+  const __m512 cd = _mm512_permutex2var_ps(lo, _mm512_add_epi32(first, _mm512_set1_epi32(2)), hi);
+  *a = _mm512_cvtps_pd(_mm512_castps512_ps256(ab));
+  *b = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(ab), 1)));
+  *c = _mm512_cvtps_pd(_mm512_castps512_ps256(cd));
+  *d = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(cd), 1)));
+}
 ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm512_storeu_pd(o, a); }
 ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return _mm512_add_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return _mm512_sub_pd(a, b); }
@@ -2918,6 +2930,15 @@ ANISO__INLINE aniso__vd aniso__vd_set1(double x) { return _mm256_set1_pd(x); }
 ANISO__INLINE aniso__vd aniso__vd_iota(void) { return _mm256_setr_pd(0.0, 1.0, 2.0, 3.0); }
 ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm256_loadu_pd(p); }
 ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return _mm256_cvtps_pd(_mm_loadu_ps(p)); }
+ANISO__INLINE void aniso__vd_load4_float(const float *p, aniso__vd *a, aniso__vd *b, aniso__vd *c, aniso__vd *d) {
+  __m128 m0 = _mm_loadu_ps(p), m1 = _mm_loadu_ps(p + 4), m2 = _mm_loadu_ps(p + 8), m3 = _mm_loadu_ps(p + 12);
+  __m128 t0 = _mm_unpacklo_ps(m0, m1), t1 = _mm_unpacklo_ps(m2, m3); /* a0 a1 b0 b1, a2 a3 b2 b3 */
+  __m128 t2 = _mm_unpackhi_ps(m0, m1), t3 = _mm_unpackhi_ps(m2, m3);
+  *a = _mm256_cvtps_pd(_mm_movelh_ps(t0, t1));
+  *b = _mm256_cvtps_pd(_mm_movehl_ps(t1, t0));
+  *c = _mm256_cvtps_pd(_mm_movelh_ps(t2, t3));
+  *d = _mm256_cvtps_pd(_mm_movehl_ps(t3, t2));
+}
 ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm256_storeu_pd(o, a); }
 ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return _mm256_add_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return _mm256_sub_pd(a, b); }
@@ -2977,6 +2998,14 @@ ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return _mm_loadu_pd(p)
 ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) {
   return _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)(const void *)p)));
 }
+ANISO__INLINE void aniso__vd_load4_float(const float *p, aniso__vd *a, aniso__vd *b, aniso__vd *c, aniso__vd *d) {
+  __m128 ab = _mm_unpacklo_ps(_mm_loadu_ps(p), _mm_loadu_ps(p + 4)); /* a0 a1 b0 b1 */
+  __m128 cd = _mm_unpackhi_ps(_mm_loadu_ps(p), _mm_loadu_ps(p + 4));
+  *a = _mm_cvtps_pd(ab);
+  *b = _mm_cvtps_pd(_mm_movehl_ps(ab, ab));
+  *c = _mm_cvtps_pd(cd);
+  *d = _mm_cvtps_pd(_mm_movehl_ps(cd, cd));
+}
 ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { _mm_storeu_pd(o, a); }
 ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return _mm_add_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return _mm_sub_pd(a, b); }
@@ -3020,6 +3049,13 @@ ANISO__INLINE aniso__vd aniso__vd_iota(void) {
 }
 ANISO__INLINE aniso__vd aniso__vd_load(const double *p) { return vld1q_f64(p); }
 ANISO__INLINE aniso__vd aniso__vd_load_float(const float *p) { return vcvt_f64_f32(vld1_f32(p)); }
+ANISO__INLINE void aniso__vd_load4_float(const float *p, aniso__vd *a, aniso__vd *b, aniso__vd *c, aniso__vd *d) {
+  float32x2x4_t x = vld4_f32(p);
+  *a = vcvt_f64_f32(x.val[0]);
+  *b = vcvt_f64_f32(x.val[1]);
+  *c = vcvt_f64_f32(x.val[2]);
+  *d = vcvt_f64_f32(x.val[3]);
+}
 ANISO__INLINE void aniso__vd_store(double *o, aniso__vd a) { vst1q_f64(o, a); }
 ANISO__INLINE aniso__vd aniso__vd_add(aniso__vd a, aniso__vd b) { return vaddq_f64(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_sub(aniso__vd a, aniso__vd b) { return vsubq_f64(a, b); }
@@ -5195,89 +5231,74 @@ ANISO__PRIVATE void aniso__chunk_footprint(const aniso__chunk_arrays *B, int k, 
   f->unbounded = (int)((B->unbounded >> k) & 1u);
 }
 
-/* A chunk's ellipses in lanes, one array per coefficient, and the pixels' x centres; the
-   lanes past n take the invalid ellipse. With no map, the caller's coordinates into B. Written in
-   lanes, whole groups at a time (the kernels load them so: scalar stores would stall those loads
-   where no vectorizer merges them). */
-typedef struct aniso__lane_ellipses {
-  float A[ANISO__CHUNK], B[ANISO__CHUNK], C[ANISO__CHUNK], F[ANISO__CHUNK];
-  double x[ANISO__CHUNK];
-} aniso__lane_ellipses;
-ANISO__INLINE void aniso__lane_ellipses_of(const aniso__coords *src, int n, const aniso_ellipse *e,
-                                           aniso__lane_ellipses *E, aniso__chunk_arrays *B) {
-  const aniso__vd x = aniso__vd_add(aniso__vd_set1((double)src->x), aniso__vd_iota()), half = aniso__vd_set1(0.5);
+/* A chunk's ellipses as its lanes load them, ANISO__VD at a time (aniso__vd_load4_float): e itself where its
+   pixels fill whole groups of lanes, else a copy in own whose lanes past n take the invalid ellipse (zeros).
+   With no map, the caller's coordinates into B. */
+ANISO__INLINE const aniso_ellipse *aniso__lane_ellipses_of(const aniso__coords *src, int n, const aniso_ellipse *e,
+                                                           aniso_ellipse *own, aniso__chunk_arrays *B) {
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  for (k = 0; k < lanes; k += ANISO__VD) /* x + k + 0.5: the integers' sums are exact */
-    aniso__vd_store(E->x + k, aniso__vd_add(aniso__vd_add(x, aniso__vd_set1((double)k)), half));
-  for (k = 0; k + ANISO__VF <= n; k += ANISO__VF) {
-    aniso__vf A, Bc, C, F;
-    aniso__vf_load4((const float *)(const void *)(e + k), &A, &Bc, &C, &F);
-    aniso__vf_store(E->A + k, A);
-    aniso__vf_store(E->B + k, Bc);
-    aniso__vf_store(E->C + k, C);
-    aniso__vf_store(E->F + k, F);
-  }
-  for (; k < lanes; k++) {
-    int in = k < n;
-    E->A[k] = in ? e[k].A : 0.0f;
-    E->B[k] = in ? e[k].B : 0.0f;
-    E->C[k] = in ? e[k].C : 0.0f;
-    E->F[k] = in ? e[k].F : 0.0f;
-  }
   for (k = 0; !src->map && k < lanes; k++) {
     int in = k < n;
     B->u[k] = in ? (double)src->u[k] : 0.0;
     B->v[k] = in ? (double)src->v[k] : 0.0;
   }
+  if (n == lanes) return e;
+  memcpy(own, e, (size_t)n * sizeof *e);
+  memset(own + n, 0, (size_t)(lanes - n) * sizeof *e);
+  return own;
 }
 
 /* The lanes whose footprint is valid, as aniso__prepare tests it: Dn and F positive, A and C
    not negative, lmax positive, and every value finite (x - x is 0, not NaN: their sum is 0 where
-   all are finite, NaN where one is not, so one comparison tests them all). */
-ANISO__INLINE aniso__md aniso__lanes_valid(aniso__vd dn, aniso__vd uu, aniso__vd vv, aniso__vd A, aniso__vd Bc,
-                                          aniso__vd C, aniso__vd F, aniso__vd lmax) {
+   all are finite, NaN where one is not, so one comparison tests them all). A, B and C are finite
+   where lmax is: an infinite or NaN coefficient makes lmax infinite or NaN, and float ones cannot
+   overflow it in double (at, bt and ct are at most A, B and C, the inverse sides at most 1). */
+ANISO__INLINE aniso__md aniso__lanes_valid(aniso__vd dn, aniso__vd uu, aniso__vd vv, aniso__vd A, aniso__vd C,
+                                          aniso__vd F, aniso__vd lmax) {
   const aniso__vd zero = aniso__vd_set1(0.0), one = aniso__vd_set1(1.0);
   aniso__vd nan = aniso__vd_add(aniso__vd_add(aniso__vd_sub(uu, uu), aniso__vd_sub(vv, vv)),
-                                aniso__vd_add(aniso__vd_sub(A, A), aniso__vd_sub(Bc, Bc)));
+                                aniso__vd_add(aniso__vd_sub(F, F), aniso__vd_sub(lmax, lmax)));
   aniso__md ok = aniso__md_and(aniso__vd_gt(dn, zero), aniso__vd_gt(F, zero));
-  nan = aniso__vd_add(nan, aniso__vd_add(aniso__vd_add(aniso__vd_sub(C, C), aniso__vd_sub(F, F)),
-                                         aniso__vd_sub(lmax, lmax)));
   ok = aniso__md_and(ok, aniso__md_and(aniso__vd_ge(A, zero), aniso__vd_ge(C, zero)));
   return aniso__md_and(ok, aniso__md_and(aniso__vd_gt(lmax, zero), aniso__vd_gt(one, nan)));
 }
 
-/* The map's terms in lanes, and the centre y of the chunk's row. */
+/* The map's terms in lanes (zeros but i with no map), those of y times the centre y of the chunk's row
+   (aniso_map_uv's products), and the centres x of its first lanes. */
 typedef struct aniso__lane_map {
-  aniso__vd a, b, c, d, e, f, g, h, i, y;
+  aniso__vd a, by, c, d, ey, f, g, hy, i, x;
 } aniso__lane_map;
 ANISO__INLINE void aniso__lane_map_of(const aniso__coords *src, aniso__lane_map *L) {
   static const aniso_map none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
   const aniso_map *m = src->map ? src->map : &none;
+  const double y = src->y + 0.5;
   L->a = aniso__vd_set1(m->a);
-  L->b = aniso__vd_set1(m->b);
+  L->by = aniso__vd_set1(m->b * y);
   L->c = aniso__vd_set1(m->c);
   L->d = aniso__vd_set1(m->d);
-  L->e = aniso__vd_set1(m->e);
+  L->ey = aniso__vd_set1(m->e * y);
   L->f = aniso__vd_set1(m->f);
   L->g = aniso__vd_set1(m->g);
-  L->h = aniso__vd_set1(m->h);
+  L->hy = aniso__vd_set1(m->h * y);
   L->i = aniso__vd_set1(m->i);
-  L->y = aniso__vd_set1(src->y + 0.5);
+  /* x + k + 0.5, the lanes' centres, stepped by ANISO__VD: the integers' sums are exact */
+  L->x = aniso__vd_add(aniso__vd_add(aniso__vd_set1((double)src->x), aniso__vd_iota()), aniso__vd_set1(0.5));
 }
 
-/* Dn at the centres X, and their u and v: from the map, as aniso_map_uv computes them, or
-   with no map the caller's, in B from lane k. */
+/* Dn at the centres X, and their u and v, from the map as aniso_map_uv computes them. */
+ANISO__INLINE aniso__vd aniso__lane_map_uv(const aniso__lane_map *L, aniso__vd X, aniso__vd *uu, aniso__vd *vv) {
+  aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(L->g, X), L->hy), L->i);
+  *uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(L->a, X), L->by), L->c), dn);
+  *vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(L->d, X), L->ey), L->f), dn);
+  return dn;
+}
+/* The same, or with no map the caller's u and v, in B from lane k, and Dn 1. */
 ANISO__INLINE aniso__vd aniso__lane_uv(const aniso__coords *src, const aniso__lane_map *L, aniso__vd X,
                                        const aniso__chunk_arrays *B, int k, aniso__vd *uu, aniso__vd *vv) {
-  aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(L->g, X), aniso__vd_mul(L->h, L->y)), L->i);
-  if (src->map) {
-    *uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(L->a, X), aniso__vd_mul(L->b, L->y)), L->c), dn);
-    *vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(L->d, X), aniso__vd_mul(L->e, L->y)), L->f), dn);
-  } else {
-    *uu = aniso__vd_load(B->u + k);
-    *vv = aniso__vd_load(B->v + k);
-  }
-  return dn;
+  if (src->map) return aniso__lane_map_uv(L, X, uu, vv);
+  *uu = aniso__vd_load(B->u + k);
+  *vv = aniso__vd_load(B->v + k);
+  return aniso__vd_set1(1.0);
 }
 
 /* The lean path's coordinate phase (NEAREST and BILINEAR without ellipses): inside the
@@ -5286,20 +5307,15 @@ ANISO__INLINE aniso__vd aniso__lane_uv(const aniso__coords *src, const aniso__la
    not. 0 where a pixel of the chunk with a positive Dn lies outside that range: the chunk
    then needs its ellipses. Else 1. */
 ANISO__INLINE int aniso__lean_footprints_simd(const aniso__coords *src, int n, aniso__chunk_arrays *B) {
-  const aniso_map *m = src->map; /* a span's: the lean path has no caller's coordinates */
-  const double y = src->y + 0.5;
   const aniso__vd one = aniso__vd_set1(1.0), zero = aniso__vd_set1(0.0), step = aniso__vd_set1((double)ANISO__VD);
   const aniso__vd lo = aniso__vd_set1(src->cache->live.valid_dn[0]), hi = aniso__vd_set1(src->cache->live.valid_dn[1]);
-  const aniso__vd a = aniso__vd_set1(m->a), by = aniso__vd_set1(m->b * y), c = aniso__vd_set1(m->c);
-  const aniso__vd d = aniso__vd_set1(m->d), ey = aniso__vd_set1(m->e * y), f = aniso__vd_set1(m->f);
-  const aniso__vd g = aniso__vd_set1(m->g), hy = aniso__vd_set1(m->h * y), i = aniso__vd_set1(m->i);
-  aniso__vd X = aniso__vd_add(aniso__vd_add(aniso__vd_set1((double)src->x), aniso__vd_iota()), aniso__vd_set1(0.5));
+  aniso__lane_map L; /* a span's map: the lean path has no caller's coordinates */
+  aniso__vd X;
   aniso__pixels ahead = 0u, inside = 0u, finite = 0u, wanted = ((aniso__pixels)2 << (n - 1)) - 1u;
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
-  for (k = 0; k < lanes; k += ANISO__VD, X = aniso__vd_add(X, step)) { /* aniso__lane_uv's operations */
-    aniso__vd dn = aniso__vd_add(aniso__vd_add(aniso__vd_mul(g, X), hy), i);
-    aniso__vd uu = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(a, X), by), c), dn);
-    aniso__vd vv = aniso__vd_div(aniso__vd_add(aniso__vd_add(aniso__vd_mul(d, X), ey), f), dn);
+  aniso__lane_map_of(src, &L);
+  for (k = 0, X = L.x; k < lanes; k += ANISO__VD, X = aniso__vd_add(X, step)) {
+    aniso__vd uu, vv, dn = aniso__lane_map_uv(&L, X, &uu, &vv);
     aniso__vd_store(B->u + k, uu);
     aniso__vd_store(B->v + k, vv);
     ahead |= (aniso__pixels)aniso__md_bits(aniso__vd_gt(dn, zero)) << k;
@@ -5324,32 +5340,35 @@ ANISO__INLINE int aniso__lean_footprints_simd(const aniso__coords *src, int n, a
    aniso__lean_footprints_simd and its result; else 1. */
 ANISO__INLINE int aniso__footprints_simd(const aniso__coords *src, const aniso_texture *t, int n,
                                           const aniso_ellipse *e, aniso_filter filter, aniso__chunk_arrays *B) {
-  aniso__lane_ellipses E;
+  aniso_ellipse own[ANISO__CHUNK];
+  const aniso_ellipse *lane_e;
   aniso__lane_map L;
   double iw2 = t->inv_w * t->inv_w, ih2 = t->inv_h * t->inv_h;
   const aniso__vd zero = aniso__vd_set1(0.0), half = aniso__vd_set1(0.5);
   const aniso__vd quarter = aniso__vd_set1(0.25), iw = aniso__vd_set1(t->inv_w), ih = aniso__vd_set1(t->inv_h);
-  const aniso__vd huge = aniso__vd_set1(1e30);
+  const aniso__vd huge = aniso__vd_set1(1e30), step = aniso__vd_set1((double)ANISO__VD);
+  aniso__vd X;
+  aniso__pixels done = 0u, unbounded = 0u;
   int k, lanes = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD;
   if (!e) return aniso__lean_footprints_simd(src, n, B);
-  B->done = B->unbounded = 0u;
-  aniso__lane_ellipses_of(src, n, e, &E, B);
+  lane_e = aniso__lane_ellipses_of(src, n, e, own, B);
   aniso__lane_map_of(src, &L);
-  for (k = 0; k < lanes; k += ANISO__VD) {
-    aniso__vd A = aniso__vd_load_float(E.A + k), Bc = aniso__vd_load_float(E.B + k);
-    aniso__vd C = aniso__vd_load_float(E.C + k), F = aniso__vd_load_float(E.F + k), uu, vv;
-    aniso__vd dn = aniso__lane_uv(src, &L, aniso__vd_load(E.x + k), B, k, &uu, &vv);
-    aniso__vd at = aniso__vd_mul(aniso__vd_mul(A, iw), iw), bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
-    aniso__vd ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
-    aniso__vd det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
-    aniso__vd hd = aniso__vd_mul(half, aniso__vd_sub(at, ct)), lmax;
+  for (k = 0, X = L.x; k < lanes; k += ANISO__VD, X = aniso__vd_add(X, step)) {
+    aniso__vd A, Bc, C, F, uu, vv, dn, at, bt, ct, det, hd, lmax;
+    aniso__vd_load4_float((const float *)(const void *)(lane_e + k), &A, &Bc, &C, &F);
+    dn = aniso__lane_uv(src, &L, X, B, k, &uu, &vv);
+    at = aniso__vd_mul(aniso__vd_mul(A, iw), iw);
+    bt = aniso__vd_mul(aniso__vd_mul(Bc, iw), ih);
+    ct = aniso__vd_mul(aniso__vd_mul(C, ih), ih);
+    det = aniso__vd_sub(aniso__vd_mul(A, C), aniso__vd_mul(aniso__vd_mul(quarter, Bc), Bc));
     det = aniso__vd_mul(aniso__vd_mul(det, aniso__vd_set1(iw2)), aniso__vd_set1(ih2));
+    hd = aniso__vd_mul(half, aniso__vd_sub(at, ct));
     lmax = aniso__vd_add(
         aniso__vd_mul(half, aniso__vd_add(at, ct)),
         aniso__vd_sqrt(aniso__vd_add(aniso__vd_mul(hd, hd), aniso__vd_mul(aniso__vd_mul(quarter, bt), bt))));
     aniso__vd_store(B->u + k, uu);
     aniso__vd_store(B->v + k, vv);
-    B->done |= (aniso__pixels)aniso__md_bits(aniso__lanes_valid(dn, uu, vv, A, Bc, C, F, lmax)) << k;
+    done |= (aniso__pixels)aniso__md_bits(aniso__lanes_valid(dn, uu, vv, A, C, F, lmax)) << k;
     if (filter >= ANISO_FILTER_TRILINEAR) { /* major2: F lmax / det, or F / lmax where det is not positive */
       aniso__md wide = aniso__vd_gt(det, zero);
       aniso__vd major2 =
@@ -5365,10 +5384,11 @@ ANISO__INLINE int aniso__footprints_simd(const aniso__coords *src, const aniso_t
       aniso__vd_store(B->lmin + k, aniso__vd_div(det, lmax));
       aniso__vd_store(B->major2 + k, major2);
       aniso__vd_store(B->minor2 + k, aniso__vd_div(F, lmax));
-      B->unbounded |= (aniso__pixels)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
+      unbounded |= (aniso__pixels)(~aniso__md_bits(bounded) & ((1 << ANISO__VD) - 1)) << k;
     }
   }
-  if (n < ANISO__CHUNK) B->done &= ((aniso__pixels)1 << n) - 1u; /* the tail's lanes */
+  B->done = n < ANISO__CHUNK ? done & (((aniso__pixels)1 << n) - 1u) : done; /* less the tail's lanes */
+  B->unbounded = unbounded;
   return 1;
 }
 
