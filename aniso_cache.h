@@ -1858,6 +1858,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_group_lanes ANISO__ISA_NAME(aniso__probe_group_lanes)
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
+#define aniso__probe_line_clear ANISO__ISA_NAME(aniso__probe_line_clear)
 #define aniso__probe_line_of ANISO__ISA_NAME(aniso__probe_line_of)
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
@@ -6664,6 +6665,13 @@ ANISO__INLINE void aniso__lane_major_direction(const aniso__chunk_arrays *B, int
   *dt = aniso__vd_select(aniso__vd_gt(len, zero), aniso__vd_div(vt, len), zero);
 }
 
+/* Pixel k's line: none (no probes). */
+ANISO__INLINE void aniso__probe_line_clear(aniso__probe_lines *line, int k) {
+  line->probes[k] = 0.0f;
+  line->mu[k] = line->mv[k] = 0.0;
+  line->step2[k] = 0.0f;
+}
+
 /* aniso__plan_anisotropic or aniso__plan_ewa_fast for a chunk's pixels, ANISO__VD at
    a time (the same operations, so the same plans), with aniso__major_direction in
    lanes; radius2 as aniso__plan_start's, 0 where a pixel has no footprint. */
@@ -6677,6 +6685,7 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
   /* x / a2 as x times 1 / a2 where that is exact (a2 a power of two: anisotropy 2, 4, 8, 16 ...) */
   const double inv_a2 = 1.0 / (p->anisotropy * p->anisotropy);
   int fast = p->filter == ANISO_FILTER_EWA_FAST, power, exact = frexp(p->anisotropy * p->anisotropy, &power) == 0.5, k;
+  aniso__pixels clear;
   for (k = 0; k < pad; k += ANISO__VD) {
     aniso__vd major2 = aniso__vd_load(B->major2 + k), minor2 = aniso__vd_load(B->minor2 + k), ds, dt;
     aniso__lane_major_direction(B, k, &ds, &dt);
@@ -6712,13 +6721,13 @@ ANISO__PRIVATE void aniso__plan_probes_simd(const aniso_texture *t, const aniso_
       aniso__vd_store(radius2 + k, aniso__vd_mul(kept, aniso__vd_set1(ANISO__FAST_LEVEL)));
     }
   }
-  for (k = 0; k < ANISO__CHUNK_VF; k++) {
-    if (k < pad && ((B->done >> k) & 1u) && !((B->unbounded >> k) & 1u)) continue;
-    line->probes[k] = 0.0f; /* no footprint, or one trilinear probe, as the scalar plans */
-    line->mu[k] = line->mv[k] = 0.0;
-    line->step2[k] = 0.0f;
-    if (k < pad) radius2[k] = (B->done >> k) & 1u ? ANISO__HUGE : 0.0;
-  }
+  /* no footprint, or one trilinear probe, as the scalar plans: a loop to the last such pixel (none in most chunks) */
+  for (k = 0, clear = ~(B->done & ~B->unbounded) & (((aniso__pixels)2 << (pad - 1)) - 1u); clear; k++, clear >>= 1)
+    if (clear & 1u) {
+      aniso__probe_line_clear(line, k);
+      radius2[k] = (B->done >> k) & 1u ? ANISO__HUGE : 0.0;
+    }
+  for (k = pad; k < ANISO__CHUNK_VF; k++) aniso__probe_line_clear(line, k);
 }
 
 /* ANISOTROPIC and EWA_FAST in SIMD builds, ANISO__VF pixels at a time, a lane a pixel:
