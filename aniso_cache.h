@@ -8928,13 +8928,13 @@ ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, 
 }
 
 /* aniso__fixed_taps from s = u w one and r = v h one (F's w and h times the coordinates) known within 2^21: the bits
-   of the sums with the rounder, no range test; masks as aniso__fixed_pair's. A float's carry ANISO__ROUNDER_BITS (a
-   double's low 32 bits none of it): a multiple of 2^22, which masks of at most 2^10 texels and the weights do not see
-   (the caller's test), taken out for the other wraps. */
+   of the sums with the rounder, no range test; masks as aniso__fixed_pair's. A float's bits carry ANISO__ROUNDER_BITS
+   (a double's low 32 bits none of it), taken out with the half texel's offset: a multiple of 2^22 that a mask wider
+   than 2^10 texels would see. */
 ANISO__INLINE void aniso__near_taps(const aniso__fixed_level *F, aniso__real s, aniso__real r, int masks,
                                     size_t at[4], unsigned *a, unsigned *b) {
   const aniso__real rounder = ANISO__ROUNDER - (aniso__real)(ANISO__SUBTEXEL_ONE / 2u);
-  const unsigned half = ANISO__SUBTEXEL_ONE / 2u - (masks ? 0u : (unsigned)ANISO__ROUNDER_BITS);
+  const unsigned half = ANISO__SUBTEXEL_ONE / 2u - (unsigned)ANISO__ROUNDER_BITS;
   aniso__real_bits S, R;
   s += rounder; /* round(s - one / 2) in the low bits */
   r += rounder;
@@ -9473,8 +9473,9 @@ ANISO__INLINE int aniso__floor_signed(float x, float m, int f) { return (int)(x 
 ANISO__INLINE int aniso__sign_change(float n0, float s, float ft, int len, int negative) {
   const float e = -(n0 + s * ft) / s; /* s is not 0: the numerator moves */
   int x = e >= 1.0f ? e <= (float)(len - 1) ? (int)e : len - 1 : 1; /* 1 to len - 1, not NaN */
-  if ((n0 + s * (ft + (float)x) < 0.0f) == negative)
-    while ((n0 + s * (ft + (float)++x) < 0.0f) == negative) {} /* (x < len - 1: the last is of the other sign) */
+  if ((n0 + s * (ft + (float)x) < 0.0f) == negative) /* on to the first of the other sign, at most len - 1 (should
+                                                        a contracted product round otherwise than last's) */
+    while (x < len - 1 && (n0 + s * (ft + (float)++x) < 0.0f) == negative) {}
   else
     while (x > 1 && (n0 + s * (ft + (float)(x - 1)) < 0.0f) != negative) x--;
   return x;
@@ -9708,7 +9709,6 @@ ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso
   aniso__fixed_level F;
   if (!aniso__fixed_level_of(L, p, &F)) return 0;
   if ((F.side[0].mask | F.side[1].mask) < 0) return aniso__quick_bilinear_wrapped(L, p, src, n, &F, as, alpha16, out);
-  if ((F.side[0].mask | F.side[1].mask) >= 1024) return 0;
   return aniso__quick_bilinear_masked(L, p, src, n, &F, as, alpha16, out);
 }
 #undef ANISO__QUICK_BILINEAR_FOR

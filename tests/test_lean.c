@@ -514,7 +514,9 @@ static void compare_plane(const aniso_cache *cache, const aniso_texture *t, cons
 /* Filter f over random planes (the texture repeated every scale to scale + 4 scale world units) of textures of
    the kinds given, linear and sRGB, into every output: power-of-two sizes that repeat (the taps in fixed point) and
    other sizes and wraps, border taps among them; compare_codes' bounds with sides sides. */
-static void integer_planes(aniso_filter f, const int *kinds, int n, int planes, double scale, int sides,
+/* wide: power-of-two textures 2,048 or 4,096 texels across and at most 8 down, repeating (the fixed-point taps of
+   a mask wider than 2^10 texels), else any size up to 256 and every wrap. */
+static void integer_planes(aniso_filter f, const int *kinds, int n, int planes, double scale, int sides, int wide,
                            codes_seen *seen) {
   static unsigned char bytes[256 * 256 * 4];
   static unsigned short rgb565[256 * 256];
@@ -524,9 +526,9 @@ static void integer_planes(aniso_filter f, const int *kinds, int n, int planes, 
     aniso_texture t;
     aniso_cache cache;
     aniso_sampler s;
-    int kind = kinds[plane % n], repeats = plane % 3 != 2;
-    int w = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256),
-        h = repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256);
+    int kind = kinds[plane % n], repeats = wide || plane % 3 != 2;
+    int w = wide ? 2048 << (plane & 1) : repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256),
+        h = wide ? 1 << (int)(rnd() * 4) : repeats ? 1 << (int)(rnd() * 9) : 1 + (int)(rnd() * 256);
     if (!random_plane(&map, scale * (1 + 4 * rnd())) ||
         !make_texture(&t, kind, w, h, (plane / n) & 1, bytes, rgb565) ||
         aniso_cache_init(&cache, (aniso_method)(plane % ANISO_METHOD_COUNT), ANISO_FLOAT, &map, SW, SH) != ANISO_OK) {
@@ -581,16 +583,21 @@ static void test_integer_blends(void) {
   static const int levels[3] = {KIND_RGBA16, KIND_RGBA8, KIND_RGB565};
   static const int probed[4] = {KIND_RGBA16, KIND_RGBA8, KIND_RGB565, KIND_VIEW565};
   codes_seen seen = {0, 0, 0, 0, 0, 0, 0}, tri = {0, 0, 0, 0, 0, 0, 0}, probes = {0, 0, 0, 0, 0, 0, 0};
-  integer_planes(ANISO_FILTER_BILINEAR, packed, 5, 36, 0.1, 2, &seen);
+  codes_seen wide = {0, 0, 0, 0, 0, 0, 0};
+  integer_planes(ANISO_FILTER_BILINEAR, packed, 5, 36, 0.1, 2, 0, &seen);
   check_codes("integer blends", &seen);
-  integer_planes(ANISO_FILTER_TRILINEAR, levels, 3, 12, 0.02, 3, &tri);
+  integer_planes(ANISO_FILTER_TRILINEAR, levels, 3, 12, 0.02, 3, 0, &tri);
   check_codes("integer trilinear", &tri);
 #if ANISO__ENCODE_GROUP == 1
   CHECK_MSG(tri.moved > 0, "integer trilinear: no code differs from the float path's (the integer blends ran?)");
 #endif
-  integer_planes(ANISO_FILTER_ANISOTROPIC, probed, 4, 8, 0.02, 2, &probes);
-  integer_planes(ANISO_FILTER_EWA_FAST, probed, 4, 8, 0.02, 2, &probes);
+  integer_planes(ANISO_FILTER_ANISOTROPIC, probed, 4, 8, 0.02, 2, 0, &probes);
+  integer_planes(ANISO_FILTER_EWA_FAST, probed, 4, 8, 0.02, 2, 0, &probes);
   check_codes("integer probes", &probes);
+  integer_planes(ANISO_FILTER_BILINEAR, probed, 4, 4, 1.0, 2, 1, &wide);
+  integer_planes(ANISO_FILTER_ANISOTROPIC, probed, 4, 4, 1.0, 2, 1, &wide);
+  integer_planes(ANISO_FILTER_EWA_FAST, probed, 4, 4, 1.0, 2, 1, &wide);
+  check_codes("integer taps, levels 2,048 and 4,096 wide", &wide);
 #if ANISO__ENCODE_GROUP == 1
   CHECK_MSG(probes.moved > 0, "integer probes: no code differs from the float path's (the integer reads ran?)");
 #endif
