@@ -1962,6 +1962,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__trilinear_level ANISO__ISA_NAME(aniso__trilinear_level)
 #define aniso__trilinear_masked ANISO__ISA_NAME(aniso__trilinear_masked)
 #define aniso__trilinear_reads ANISO__ISA_NAME(aniso__trilinear_reads)
+#define aniso__trilinear_sum ANISO__ISA_NAME(aniso__trilinear_sum)
 #define aniso__trilinear_taps ANISO__ISA_NAME(aniso__trilinear_taps)
 #define aniso__trilinear_taps_of ANISO__ISA_NAME(aniso__trilinear_taps_of)
 #define aniso__trilinear_texels ANISO__ISA_NAME(aniso__trilinear_texels)
@@ -1975,6 +1976,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__v4_lerp ANISO__ISA_NAME(aniso__v4_lerp)
 #define aniso__v4_load ANISO__ISA_NAME(aniso__v4_load)
 #define aniso__v4_load16 ANISO__ISA_NAME(aniso__v4_load16)
+#define aniso__v4_load16_pair ANISO__ISA_NAME(aniso__v4_load16_pair)
 #define aniso__v4_madd ANISO__ISA_NAME(aniso__v4_madd)
 #define aniso__v4_max ANISO__ISA_NAME(aniso__v4_max)
 #define aniso__v4_min ANISO__ISA_NAME(aniso__v4_min)
@@ -2775,6 +2777,18 @@ ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) { return _mm_loadu_ps(p);
 ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { /* 4 x 16 bits, widened, to float */
   return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_loadl_epi64((const __m128i *)(const void *)p), _mm_setzero_si128()));
 }
+/* Two adjacent texels of 4 x 16 bits (8 shorts at p), widened, to float: one load */
+ANISO__INLINE void aniso__v4_load16_pair(const unsigned short *p, aniso__v4 *first, aniso__v4 *second) {
+#if defined(ANISO__AVX2)
+  __m256 both = _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm_loadu_si128((const __m128i *)(const void *)p)));
+  *first = _mm256_castps256_ps128(both);
+  *second = _mm256_extractf128_ps(both, 1);
+#else
+  __m128i both = _mm_loadu_si128((const __m128i *)(const void *)p), zero = _mm_setzero_si128();
+  *first = _mm_cvtepi32_ps(_mm_unpacklo_epi16(both, zero));
+  *second = _mm_cvtepi32_ps(_mm_unpackhi_epi16(both, zero));
+#endif
+}
 ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { _mm_storeu_ps(o, a); }
 ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return _mm_add_ps(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return _mm_mul_ps(a, b); }
@@ -2792,6 +2806,11 @@ typedef float32x4_t aniso__v4;
 ANISO__INLINE aniso__v4 aniso__v4_set1(float x) { return vdupq_n_f32(x); }
 ANISO__INLINE aniso__v4 aniso__v4_load(const float *p) { return vld1q_f32(p); }
 ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { return vcvtq_f32_u32(vmovl_u16(vld1_u16(p))); }
+ANISO__INLINE void aniso__v4_load16_pair(const unsigned short *p, aniso__v4 *first, aniso__v4 *second) {
+  uint16x8_t both = vld1q_u16(p);
+  *first = vcvtq_f32_u32(vmovl_u16(vget_low_u16(both)));
+  *second = vcvtq_f32_u32(vmovl_u16(vget_high_u16(both)));
+}
 ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { vst1q_f32(o, a); }
 ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return vaddq_f32(a, b); }
 ANISO__INLINE aniso__v4 aniso__v4_mul(aniso__v4 a, aniso__v4 b) { return vmulq_f32(a, b); }
@@ -6274,43 +6293,63 @@ ANISO__INLINE aniso__v4 aniso__texel_numbered(const aniso__level *L, aniso__texe
 
 /* What aniso__trilinear_chunk found for its pixels: the levels (the second the first where
    a pixel reads one), texel numbers and weights of the eight taps (four a level), the
-   weight of the border colour, and the pixels left to the scalar code. */
+   weight of the border colour, the pixels left to the scalar code, and the pixels whose
+   rows' two taps are neighbours in memory on both levels (no wrap between them). */
 typedef struct aniso__trilinear_texels {
   int level[2][ANISO__CHUNK_VF], at[8][ANISO__CHUNK_VF];
   float weight[8][ANISO__CHUNK_VF], border[ANISO__CHUNK_VF];
-  aniso__pixels scalar;
+  aniso__pixels scalar, paired;
 } aniso__trilinear_texels;
 
-/* Pixel k's taps first to first + 3 (one level's), weighted and summed. */
+/* Pixel k's taps first to first + 3 (one level's), weighted and summed; where paired (16-bit
+   texels, each row's two neighbours in memory), each row's two texels in one load. */
 ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, aniso__texels_as as, const aniso__trilinear_texels *T,
-                                         int first, int k) {
-  aniso__v4 r = aniso__v4_mul(aniso__texel_numbered(L, as, T->at[first][k]), aniso__v4_set1(T->weight[first][k]));
+                                         int first, int paired, int k) {
+  aniso__v4 texel[4], r;
   int j;
-  ANISO__UNROLL(3) for (j = first + 1; j < first + 4; j++)
-    r = aniso__v4_madd(aniso__texel_numbered(L, as, T->at[j][k]), aniso__v4_set1(T->weight[j][k]), r);
+  ANISO__UNROLL(2) for (j = 0; j < 4; j += 2)
+    if (paired) {
+      aniso__v4_load16_pair(L->texels16 + 4 * (size_t)T->at[first + j][k], &texel[j], &texel[j + 1]);
+    } else {
+      texel[j] = aniso__texel_numbered(L, as, T->at[first + j][k]);
+      texel[j + 1] = aniso__texel_numbered(L, as, T->at[first + j + 1][k]);
+    }
+  r = aniso__v4_mul(texel[0], aniso__v4_set1(T->weight[first][k]));
+  ANISO__UNROLL(3) for (j = 1; j < 4; j++) r = aniso__v4_madd(texel[j], aniso__v4_set1(T->weight[first + j][k]), r);
   return r;
 }
 
-/* The reads: four a level, the second level's only where it has a weight (the
-   magnified pixels and the last level's have none). */
+/* Pixel k's two levels summed, the second's only where it has a weight (the magnified
+   pixels and the last level's have none). */
+ANISO__INLINE aniso__v4 aniso__trilinear_sum(const aniso_texture *t, aniso__texels_as as,
+                                             const aniso__trilinear_texels *T, int paired, int k) {
+  const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
+  aniso__v4 r = aniso__level_sum(L0, as, T, 0, paired, k);
+  return L1 != L0 ? aniso__v4_add(r, aniso__level_sum(L1, as, T, 4, paired, k)) : r;
+}
+
+/* The reads, pixel after pixel: the usual pixel (16-bit texels, paired) on one test. */
 ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__params *p, const aniso__chunk_arrays *B,
                                           int n, const aniso__trilinear_texels *T, aniso__texels_as as, int bordered,
                                           float *out) {
+  aniso__pixels usual = as == ANISO__TEXELS_16 ? B->done & ~T->scalar & T->paired : 0u;
   int k;
   for (k = 0; k < n; k++) {
-    const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
     aniso__v4 r;
-    if (!((B->done >> k) & 1u)) continue;
-    if ((T->scalar >> k) & 1u) {
+    if ((usual >> k) & 1u) {
+      r = aniso__trilinear_sum(t, as, T, 1, k);
+    } else if (!((B->done >> k) & 1u)) {
+      continue;
+    } else if ((T->scalar >> k) & 1u) {
       float frac;
       int l = aniso__pick_level(t, p, B->radius2[k], &frac);
-      aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * k);
+      aniso__store_linear(t, p, aniso__trilinear(t, p, l, frac, B->u[k], B->v[k]), out + 4 * (size_t)k);
       continue;
+    } else {
+      r = aniso__trilinear_sum(t, as, T, 0, k);
     }
-    r = aniso__level_sum(L0, as, T, 0, k);
-    if (L1 != L0) r = aniso__v4_add(r, aniso__level_sum(L1, as, T, 4, k));
     if (bordered) r = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r);
-    aniso__store_linear(t, p, r, out + 4 * k);
+    aniso__store_linear(t, p, r, out + 4 * (size_t)k);
   }
 }
 
@@ -6372,10 +6411,12 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
   int masked_u = p->wrap_u == ANISO_WRAP_REPEAT && (t->w & (t->w - 1)) == 0;
   /* along v the stride w must be a power of two too, for (fr w) & ((h - 1) w) to be (fr mod h) w */
   int masked_v = p->wrap_v == ANISO_WRAP_REPEAT && (t->h & (t->h - 1)) == 0 && (t->w & (t->w - 1)) == 0;
+  T->paired = 0u;
   for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
     aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k);
     aniso__vf uu = aniso__vf_load(u + k), vv = aniso__vf_load(v + k);
     aniso__vf to_border = zero;
+    int paired = (1 << ANISO__VF) - 1;
     for (m = 0; m < 2; m++) {
       aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_keep(aniso__vf_gt(f, zero), one)) : l0;
       aniso__vf share = m ? f : aniso__vf_sub(one, f);
@@ -6408,6 +6449,8 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
         tj[0] = aniso__vf_int(aniso__vf_mul(j[0], w));
         tj[1] = aniso__vf_int(aniso__vf_mul(j[1], w));
       }
+      /* every wrap puts texel ti[1] right of ti[0] only as its neighbour, ti[0] + 1 */
+      paired &= aniso__mf_bits(aniso__vi_gt(ti[1], ti[0]));
       wt[1] = aniso__vf_mul(a, aniso__vf_mul(aniso__vf_sub(one, b), share));
       wt[0] = aniso__vf_sub(aniso__vf_mul(aniso__vf_sub(one, b), share), wt[1]);
       wt[3] = aniso__vf_mul(a, aniso__vf_mul(b, share));
@@ -6423,6 +6466,7 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
       }
       aniso__vf_store_int(T->level[m] + k, l);
     }
+    T->paired |= (aniso__pixels)paired << k;
     aniso__vf_store(T->border + k, to_border);
   }
 }
