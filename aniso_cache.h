@@ -6399,18 +6399,17 @@ ANISO__INLINE void aniso__trilinear_masked(aniso__vf fs, aniso__vf n, aniso__vf 
 
 /* Where each pixel's two levels read (aniso__bilinear_taps' texels, wraps included) and
    their four weights each, multiplied out with the level's share, a tap beyond a border
-   edge giving its weight to the border colour: float lanes over padf pixels. */
-ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso__params *p, int padf, const float *lod,
-                                            const float *frac, const float *u, const float *v,
-                                            aniso__trilinear_texels *T) {
+   edge giving its weight to the border colour: float lanes over padf pixels. masked_u, masked_v:
+   the axes that take aniso__trilinear_masked (they repeat: no border, nothing outside). */
+ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso__params *p, int masked_u, int masked_v,
+                                            int padf, const float *lod, const float *frac, const float *u,
+                                            const float *v, aniso__trilinear_texels *T) {
   const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
   const aniso__vf w0 = aniso__vf_set1((float)t->w), h0 = aniso__vf_set1((float)t->h);
-  int k, m, q, bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
-  int outside_u = p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER;
-  int outside_v = p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER;
-  int masked_u = p->wrap_u == ANISO_WRAP_REPEAT && (t->w & (t->w - 1)) == 0;
-  /* along v the stride w must be a power of two too, for (fr w) & ((h - 1) w) to be (fr mod h) w */
-  int masked_v = p->wrap_v == ANISO_WRAP_REPEAT && (t->h & (t->h - 1)) == 0 && (t->w & (t->w - 1)) == 0;
+  int k, m, q;
+  int bordered = (!masked_u && p->wrap_u == ANISO_WRAP_BORDER) || (!masked_v && p->wrap_v == ANISO_WRAP_BORDER);
+  int outside_u = !masked_u && (p->wrap_u == ANISO_WRAP_CLAMP || p->wrap_u == ANISO_WRAP_BORDER);
+  int outside_v = !masked_v && (p->wrap_v == ANISO_WRAP_CLAMP || p->wrap_v == ANISO_WRAP_BORDER);
   T->paired = 0u;
   for (k = 0; k < padf; k += ANISO__VF) { /* the taps */
     aniso__vf l0 = aniso__vf_load(lod + k), f = aniso__vf_load(frac + k);
@@ -6486,6 +6485,9 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
   const aniso__vf least = aniso__vf_set1((float)p->min_lod), most = aniso__vf_set1((float)p->max_lod);
   int k, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
   int bordered = p->wrap_u == ANISO_WRAP_BORDER || p->wrap_v == ANISO_WRAP_BORDER;
+  int masked_u = p->wrap_u == ANISO_WRAP_REPEAT && (t->w & (t->w - 1)) == 0;
+  /* along v the stride w must be a power of two too, for (fr w) & ((h - 1) w) to be (fr mod h) w */
+  int masked_v = p->wrap_v == ANISO_WRAP_REPEAT && (t->h & (t->h - 1)) == 0 && (t->w & (t->w - 1)) == 0;
   odd = aniso__trilinear_coords(p, B, n, &T, u, v, lod);
   for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped */
     aniso__vf l = aniso__vf_madd(aniso__vf_log2(aniso__vf_load(lod + k)), half, bias); /* lod holds radius2 */
@@ -6499,7 +6501,10 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
   odd &= B->done; /* radius2 is not set where a pixel has no footprint */
   for (k = 0; odd && k < n; k++)
     if ((odd >> k) & 1u) lod[k] = (float)aniso__pick_level(t, p, B->radius2[k], &frac[k]);
-  aniso__trilinear_taps_of(t, p, padf, lod, frac, u, v, &T);
+  if (masked_u && masked_v) /* the usual texture and wrap: taps compiled for them */
+    aniso__trilinear_taps_of(t, p, 1, 1, padf, lod, frac, u, v, &T);
+  else
+    aniso__trilinear_taps_of(t, p, masked_u, masked_v, padf, lod, frac, u, v, &T);
   if (t->storage == ANISO_STORAGE_RGBA16)
     aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_16, bordered, out);
   else if (t->storage == ANISO_STORAGE_RGBA32F)
