@@ -6505,8 +6505,10 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
     aniso__trilinear_taps_of(t, p, 1, 1, padf, lod, frac, u, v, &T);
   else
     aniso__trilinear_taps_of(t, p, masked_u, masked_v, padf, lod, frac, u, v, &T);
-  if (t->storage == ANISO_STORAGE_RGBA16)
-    aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_16, bordered, out);
+  if (t->storage == ANISO_STORAGE_RGBA16 && !bordered) /* the usual texture and wrap: reads compiled for them */
+    aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_16, 0, out);
+  else if (t->storage == ANISO_STORAGE_RGBA16)
+    aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_16, 1, out);
   else if (t->storage == ANISO_STORAGE_RGBA32F)
     aniso__trilinear_reads(t, p, B, n, &T, ANISO__TEXELS_FLOAT, bordered, out);
   else
