@@ -8237,31 +8237,40 @@ ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
    linear) or RGB565 values (flags as aniso_shade_span_rgb565's). Scalar builds: a
    pixel, by the functions above. SIMD builds: ANISO__VF pixels in lanes, each channel
    clamped to [0, 1] (NaN to 0); its code n enc(x) rounded, from a value within err of it
-   (sRGB: a polynomial in sqrt(x), AVX-512 quadratics by quarter octaves; linear RGB565:
+   (sRGB: a polynomial in sqrt(x), AVX-512 cubics by quarter octaves; linear RGB565:
    n x in float), where that decides it in every lane; else one comparison a lane with
    the threshold of the code or one less, looked up (the tables of the scalar code).
    Linear bytes round x * 255 + 0.5 down, as the scalar code. */
 #if defined(ANISO__SIMD)
 #define ANISO__ENCODE_GROUP ANISO__VF
 #if defined(ANISO__AVX512)
-/* 255 s(x) by quarter octaves of x from 2^-8 (the first from 0.0031308 to 2^-8 1.25, the last to 1 included):
-   a quadratic each, c0 + c1 x + c2 x^2, within 0.0048 of 255 s(x) with float's rounding (every float of [0.0031308,
-   1] checked), read from registers: two multiply-adds where the polynomial takes ten and a square root. */
-static const float aniso__srgb_pieces[3][32] = {
-    {-1.69916666f, 0.0246349573f, 1.04511476f, 1.97612739f, 3.20932388f, 4.72901249f, 6.09118986f, 7.33394241f,
-     8.98006248f, 11.0086031f, 12.8268919f, 14.4857683f, 16.683075f, 19.390852f, 21.817976f, 24.0323086f,
-     26.9653606f, 30.5798111f, 33.8196335f, 36.7754135f, 40.690567f, 45.5152779f, 49.83992f, 53.7854156f,
-     59.0115204f, 65.4517365f, 71.2244415f, 76.4910431f, 83.4670563f, 92.0637131f, 99.7693558f, 106.799423f},
-    {4491.50439f, 3750.69556f, 3400.59448f, 3127.1897f, 2816.82324f, 2503.28906f, 2269.62451f, 2087.14868f,
-     1880.00403f, 1670.745f, 1514.7926f, 1393.00464f, 1254.75208f, 1115.0885f, 1011.00275f, 929.719055f,
-     837.446594f, 744.232239f, 674.763428f, 620.513f, 558.928528f, 496.715454f, 450.350525f, 414.142761f,
-     373.040039f, 331.517792f, 300.572937f, 276.407135f, 248.97435f, 221.261581f, 200.608353f, 184.47963f},
-    {-208473.328f, -128845.633f, -98800.9375f, -78720.2734f, -59181.7656f, -42997.0742f, -32970.8594f, -26269.7402f,
-     -19749.5449f, -14348.5518f, -11002.7041f, -8766.47461f, -6590.62012f, -4788.25439f, -3671.71191f, -2925.45972f,
-     -2199.35571f, -1597.88831f, -1225.28687f, -976.255066f, -733.946899f, -533.231262f, -408.890411f, -325.786041f,
-     -244.925385f, -177.94458f, -136.450806f, -108.718048f, -81.7340393f, -59.3818779f, -45.534996f, -36.2802963f}};
+/* 255 s(x) by quarter octaves of x from 2^-8 (the first from 0.0031308 to 2^-8 1.25, the last to 1 included): a
+   cubic each in t = x - x0, the piece's start (exact: x within a factor 2 of x0), c0 + c1 t + c2 t^2 + c3 t^3, within
+   0.00038 of 255 s(x) with float's rounding, fused or not (every float of [0.0031308, 1] checked), read from
+   registers: three multiply-adds where the polynomial takes ten and a square root. Rows: x0, c0, c1, c2, c3. */
+static const float aniso__srgb_pieces[5][32] = {
+    {0.00390625f, 0.0048828125f, 0.005859375f, 0.0068359375f, 0.0078125f, 0.009765625f, 0.01171875f, 0.013671875f,
+     0.015625f, 0.01953125f, 0.0234375f, 0.02734375f, 0.03125f, 0.0390625f, 0.046875f, 0.0546875f, 0.0625f, 0.078125f,
+     0.09375f, 0.109375f, 0.125f, 0.15625f, 0.1875f, 0.21875f, 0.25f, 0.3125f, 0.375f, 0.4375f, 0.5f, 0.625f, 0.75f,
+     0.875f},
+    {12.6659498f, 15.2663012f, 17.5781784f, 19.6746368f, 21.6027889f, 25.0741959f, 28.160183f, 30.9586182f, 33.5323944f,
+     38.1661644f, 42.2854614f, 46.0209274f, 49.4565048f, 55.6418457f, 61.1404495f, 66.1266937f, 70.7126389f,
+     78.9690857f, 86.3088379f, 92.9646759f, 99.0861816f, 110.107208f, 119.904602f, 128.789093f, 136.960312f,
+     151.671616f, 164.749573f, 176.608932f, 187.516205f, 207.153458f, 224.610428f, 240.440781f},
+    {2847.63037f, 2499.14209f, 2247.12988f, 2053.9502f, 1899.61462f, 1667.97717f, 1499.77917f, 1370.84729f, 1267.84058f,
+     1113.24121f, 1000.98254f, 914.930786f, 846.182068f, 742.99939f, 668.075684f, 610.643005f, 564.758789f, 495.892578f,
+     445.887024f, 407.555328f, 376.931274f, 330.968597f, 297.593872f, 272.010529f, 251.571442f, 220.895035f,
+     198.620087f, 181.545258f, 167.903793f, 147.429749f, 132.563004f, 121.166924f},
+    {-215894.453f, -147305.969f, -110786.984f, -87001.0938f, -69535.2891f, -49157.4688f, -36970.7188f, -29033.1309f,
+     -23204.6191f, -16404.3379f, -12337.498f, -9688.64551f, -7743.61279f, -5474.29053f, -4117.146f, -3233.19751f,
+     -2584.12061f, -1826.82532f, -1373.93262f, -1078.9502f, -862.346802f, -609.629822f, -458.494995f, -360.056427f,
+     -287.773712f, -203.439545f, -153.004349f, -120.154419f, -96.032959f, -67.889801f, -51.0590744f, -40.0967255f},
+    {27506804.0f, 12664537.0f, 8216614.0f, 5673449.5f, 3555428.5f, 2113141.0f, 1370983.0f, 946643.25f, 593241.0f,
+     352588.125f, 228755.344f, 157952.141f, 98985.2109f, 58831.0859f, 38168.9688f, 26355.1016f, 16516.1758f,
+     9816.25977f, 6368.68262f, 4397.47998f, 2755.80615f, 1637.89185f, 1062.64648f, 733.741455f, 459.820007f,
+     273.290405f, 177.307846f, 122.428421f, 76.723259f, 45.599865f, 29.5846977f, 20.4277916f}};
 #undef ANISO__SRGB_GUESS_ERR
-#define ANISO__SRGB_GUESS_ERR 0.006f /* |aniso__vf_srgb_guess - 255 s(x)| at most */
+#define ANISO__SRGB_GUESS_ERR 0.0005f /* |aniso__vf_srgb_guess - 255 s(x)| at most */
 #else
 static const float aniso__srgb_poly[11] = { /* 255 s(x) in powers of sqrt(x) from 0.0031308, within 0.0056 */
     -11.7416641f, 436.518771f, -947.368665f, 4109.10518f,  -13490.9038f, 31034.1357f,
@@ -8275,9 +8284,11 @@ ANISO__INLINE aniso__vf aniso__vf_unit(aniso__vf x) { /* clamped to [0, 1], NaN 
 ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0, 1] */
 #if defined(ANISO__AVX512)
   const aniso__vi piece = aniso__vf_quarter_octave(x);
-  const aniso__vf c0 = aniso__vf_lookup32(aniso__srgb_pieces[0], piece);
-  const aniso__vf c1 = aniso__vf_lookup32(aniso__srgb_pieces[1], piece);
-  aniso__vf g = aniso__vf_madd(aniso__vf_madd(aniso__vf_lookup32(aniso__srgb_pieces[2], piece), x, c1), x, c0);
+  const aniso__vf t = aniso__vf_sub(x, aniso__vf_lookup32(aniso__srgb_pieces[0], piece));
+  aniso__vf g = aniso__vf_madd(aniso__vf_lookup32(aniso__srgb_pieces[4], piece), t,
+                               aniso__vf_lookup32(aniso__srgb_pieces[3], piece));
+  g = aniso__vf_madd(g, t, aniso__vf_lookup32(aniso__srgb_pieces[2], piece));
+  g = aniso__vf_madd(g, t, aniso__vf_lookup32(aniso__srgb_pieces[1], piece));
   aniso__vf line = aniso__vf_mul(x, aniso__vf_set1(12.92f * 255.0f)); /* below the knee */
 #else
   const float *c = aniso__srgb_poly; /* Horner's steps written out: constants, no loop, in every build */
