@@ -2032,14 +2032,13 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_log2 ANISO__ISA_NAME(aniso__vf_log2)
 #define aniso__vf_lookup ANISO__ISA_NAME(aniso__vf_lookup)
 #define aniso__vf_lookup16 ANISO__ISA_NAME(aniso__vf_lookup16)
-#define aniso__vf_lookup32 ANISO__ISA_NAME(aniso__vf_lookup32)
 #define aniso__vf_madd ANISO__ISA_NAME(aniso__vf_madd)
 #define aniso__vf_max ANISO__ISA_NAME(aniso__vf_max)
 #define aniso__vf_min ANISO__ISA_NAME(aniso__vf_min)
 #define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
 #define aniso__vf_of_vd ANISO__ISA_NAME(aniso__vf_of_vd)
 #define aniso__vf_pack ANISO__ISA_NAME(aniso__vf_pack)
-#define aniso__vf_quarter_octave ANISO__ISA_NAME(aniso__vf_quarter_octave)
+#define aniso__vf_piece_entry ANISO__ISA_NAME(aniso__vf_piece_entry)
 #define aniso__vf_round ANISO__ISA_NAME(aniso__vf_round)
 #define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
 #define aniso__vf_set1 ANISO__ISA_NAME(aniso__vf_set1)
@@ -2048,6 +2047,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_sqrt ANISO__ISA_NAME(aniso__vf_sqrt)
 #define aniso__vf_srgb_byte ANISO__ISA_NAME(aniso__vf_srgb_byte)
 #define aniso__vf_srgb_guess ANISO__ISA_NAME(aniso__vf_srgb_guess)
+#define aniso__vf_srgb_piece ANISO__ISA_NAME(aniso__vf_srgb_piece)
 #define aniso__vf_store ANISO__ISA_NAME(aniso__vf_store)
 #define aniso__vf_store4 ANISO__ISA_NAME(aniso__vf_store4)
 #define aniso__vf_store_int ANISO__ISA_NAME(aniso__vf_store_int)
@@ -3835,16 +3835,30 @@ ANISO__INLINE aniso__vd aniso__vd_period(aniso__vd x, aniso_wrap mode) {
   return mode == ANISO_WRAP_REPEAT ? aniso__vd_sub(x, aniso__vd_floor(x)) : x;
 }
 
+#if defined(ANISO__AVX512) || defined(ANISO__AVX2)
+/* AVX-512 and AVX2 only: the piece of the sRGB encoder's table (ANISO__SRGB_PIECES from 2^-8) that holds x > 0, clamped
+   to the first and last: a quarter octave on AVX-512 (the exponent and top two mantissa bits, less 2^-8's), an octave
+   on AVX2 (the exponent); and a table's entry at it, the table held in registers (no gather). */
+#undef ANISO__SRGB_PIECES
 #if defined(ANISO__AVX512)
-/* AVX-512 only: the quarter octave of x > 0 from 2^-8 (its exponent and top two mantissa bits, less 2^-8's),
-   clamped to 0..31, and a 32-entry table's entry at it, held in two registers (no gather). */
-ANISO__INLINE aniso__vi aniso__vf_quarter_octave(aniso__vf x) {
+#define ANISO__SRGB_PIECES 32
+ANISO__INLINE aniso__vi aniso__vf_srgb_piece(aniso__vf x) {
   __m512i q = _mm512_sub_epi32(_mm512_srli_epi32(_mm512_castps_si512(x), 21), _mm512_set1_epi32(119 << 2));
   return _mm512_min_epi32(_mm512_max_epi32(q, _mm512_setzero_si512()), _mm512_set1_epi32(31));
 }
-ANISO__INLINE aniso__vf aniso__vf_lookup32(const float *table, aniso__vi i) {
+ANISO__INLINE aniso__vf aniso__vf_piece_entry(const float *table, aniso__vi i) {
   return _mm512_permutex2var_ps(_mm512_loadu_ps(table), i, _mm512_loadu_ps(table + 16));
 }
+#else
+#define ANISO__SRGB_PIECES 8
+ANISO__INLINE aniso__vi aniso__vf_srgb_piece(aniso__vf x) {
+  __m256i q = _mm256_sub_epi32(_mm256_srli_epi32(_mm256_castps_si256(x), 23), _mm256_set1_epi32(119));
+  return _mm256_min_epi32(_mm256_max_epi32(q, _mm256_setzero_si256()), _mm256_set1_epi32(7));
+}
+ANISO__INLINE aniso__vf aniso__vf_piece_entry(const float *table, aniso__vi i) {
+  return _mm256_permutevar8x32_ps(_mm256_loadu_ps(table), i);
+}
+#endif
 #endif
 
 #endif
@@ -8237,18 +8251,22 @@ ANISO__INLINE unsigned short aniso__rgb565(const float *r, int flags) {
    linear) or RGB565 values (flags as aniso_shade_span_rgb565's). Scalar builds: a
    pixel, by the functions above. SIMD builds: ANISO__VF pixels in lanes, each channel
    clamped to [0, 1] (NaN to 0); its code n enc(x) rounded, from a value within err of it
-   (sRGB: a polynomial in sqrt(x), AVX-512 cubics by quarter octaves; linear RGB565:
-   n x in float), where that decides it in every lane; else one comparison a lane with
+   (sRGB: a polynomial in sqrt(x), on AVX-512 and AVX2 one a piece of the range; linear
+   RGB565: n x in float), where that decides it in every lane; else one comparison a lane with
    the threshold of the code or one less, looked up (the tables of the scalar code).
    Linear bytes round x * 255 + 0.5 down, as the scalar code. */
 #if defined(ANISO__SIMD)
 #define ANISO__ENCODE_GROUP ANISO__VF
+#if defined(ANISO__AVX512) || defined(ANISO__AVX2)
+/* 255 s(x) by pieces of x from 2^-8 (the first from 0.0031308, the last to 1 included): a polynomial each in
+   t = x - x0, the piece's start (exact: x within a factor 2 of x0), read from registers; AVX-512 a cubic each quarter
+   octave, AVX2 a quintic each octave, within 0.00038 of 255 s(x) with float's rounding, fused or not (every float of
+   [0.0031308, 1] checked), where the polynomial in sqrt(x) takes ten multiply-adds and a square root. Rows: x0, then
+   the coefficients of t^0, t^1, ... */
+#undef ANISO__SRGB_DEGREE
 #if defined(ANISO__AVX512)
-/* 255 s(x) by quarter octaves of x from 2^-8 (the first from 0.0031308 to 2^-8 1.25, the last to 1 included): a
-   cubic each in t = x - x0, the piece's start (exact: x within a factor 2 of x0), c0 + c1 t + c2 t^2 + c3 t^3, within
-   0.00038 of 255 s(x) with float's rounding, fused or not (every float of [0.0031308, 1] checked), read from
-   registers: three multiply-adds where the polynomial takes ten and a square root. Rows: x0, c0, c1, c2, c3. */
-static const float aniso__srgb_pieces[5][32] = {
+#define ANISO__SRGB_DEGREE 3
+static const float aniso__srgb_pieces[5][ANISO__SRGB_PIECES] = {
     {0.00390625f, 0.0048828125f, 0.005859375f, 0.0068359375f, 0.0078125f, 0.009765625f, 0.01171875f, 0.013671875f,
      0.015625f, 0.01953125f, 0.0234375f, 0.02734375f, 0.03125f, 0.0390625f, 0.046875f, 0.0546875f, 0.0625f, 0.078125f,
      0.09375f, 0.109375f, 0.125f, 0.15625f, 0.1875f, 0.21875f, 0.25f, 0.3125f, 0.375f, 0.4375f, 0.5f, 0.625f, 0.75f,
@@ -8269,6 +8287,18 @@ static const float aniso__srgb_pieces[5][32] = {
      352588.125f, 228755.344f, 157952.141f, 98985.2109f, 58831.0859f, 38168.9688f, 26355.1016f, 16516.1758f,
      9816.25977f, 6368.68262f, 4397.47998f, 2755.80615f, 1637.89185f, 1062.64648f, 733.741455f, 459.820007f,
      273.290405f, 177.307846f, 122.428421f, 76.723259f, 45.599865f, 29.5846977f, 20.4277916f}};
+#else
+#define ANISO__SRGB_DEGREE 5
+static const float aniso__srgb_pieces[7][ANISO__SRGB_PIECES] = {
+    {0.00390625f, 0.0078125f, 0.015625f, 0.03125f, 0.0625f, 0.125f, 0.25f, 0.5f},
+    {12.6657181f, 21.6028194f, 33.5324326f, 49.4565582f, 70.7127151f, 99.0862732f, 136.960434f, 187.516373f},
+    {2847.68091f, 1899.56067f, 1267.80469f, 846.158081f, 564.742798f, 376.920593f, 251.564316f, 167.899033f},
+    {-213277.719f, -70015.8516f, -23364.9863f, -7797.12891f, -2601.97949f, -868.306519f, -289.762543f, -96.6966476f},
+    {27824938.0f, 4230038.5f, 705803.0f, 117766.75f, 19649.9688f, 3278.69531f, 547.06665f, 91.2807922f},
+    {-3.40506726e+09f, -224845280.0f, -18758278.0f, -1564956.0f, -130560.352f, -10892.3232f, -908.719177f,
+     -75.8121567f},
+    {2.22173921e+11f, 6.29645466e+09f, 262648704.0f, 10956061.0f, 457018.344f, 19063.9473f, 795.228638f, 33.1719627f}};
+#endif
 #undef ANISO__SRGB_GUESS_ERR
 #define ANISO__SRGB_GUESS_ERR 0.0005f /* |aniso__vf_srgb_guess - 255 s(x)| at most */
 #else
@@ -8276,20 +8306,24 @@ static const float aniso__srgb_poly[11] = { /* 255 s(x) in powers of sqrt(x) fro
     -11.7416641f, 436.518771f, -947.368665f, 4109.10518f,  -13490.9038f, 31034.1357f,
     -48951.9224f, 51683.4849f, -34833.8513f, 13529.5891f, -2302.04641f};
 #undef ANISO__SRGB_GUESS_ERR
-#define ANISO__SRGB_GUESS_ERR 0.008f /* |aniso__vf_srgb_guess - 255 s(x)| at most, float rounding too (0.0059) */
+#define ANISO__SRGB_GUESS_ERR 0.006f /* |aniso__vf_srgb_guess - 255 s(x)| at most (0.0059, every float checked) */
 #endif
 ANISO__INLINE aniso__vf aniso__vf_unit(aniso__vf x) { /* clamped to [0, 1], NaN to 0 */
   return aniso__vf_min(aniso__vf_greater(x, aniso__vf_set1(0.0f)), aniso__vf_set1(1.0f));
 }
 ANISO__INLINE aniso__vf aniso__vf_srgb_guess(aniso__vf x) { /* 255 s(x), x in [0, 1] */
-#if defined(ANISO__AVX512)
-  const aniso__vi piece = aniso__vf_quarter_octave(x);
-  const aniso__vf t = aniso__vf_sub(x, aniso__vf_lookup32(aniso__srgb_pieces[0], piece));
-  aniso__vf g = aniso__vf_madd(aniso__vf_lookup32(aniso__srgb_pieces[4], piece), t,
-                               aniso__vf_lookup32(aniso__srgb_pieces[3], piece));
-  g = aniso__vf_madd(g, t, aniso__vf_lookup32(aniso__srgb_pieces[2], piece));
-  g = aniso__vf_madd(g, t, aniso__vf_lookup32(aniso__srgb_pieces[1], piece));
+#if defined(ANISO__AVX512) || defined(ANISO__AVX2)
+  const aniso__vi piece = aniso__vf_srgb_piece(x);
+  const aniso__vf t = aniso__vf_sub(x, aniso__vf_piece_entry(aniso__srgb_pieces[0], piece));
   aniso__vf line = aniso__vf_mul(x, aniso__vf_set1(12.92f * 255.0f)); /* below the knee */
+  aniso__vf g = aniso__vf_piece_entry(aniso__srgb_pieces[ANISO__SRGB_DEGREE + 1], piece); /* Horner's steps: */
+#if ANISO__SRGB_DEGREE == 5
+  g = aniso__vf_madd(g, t, aniso__vf_piece_entry(aniso__srgb_pieces[5], piece));
+  g = aniso__vf_madd(g, t, aniso__vf_piece_entry(aniso__srgb_pieces[4], piece));
+#endif
+  g = aniso__vf_madd(g, t, aniso__vf_piece_entry(aniso__srgb_pieces[3], piece));
+  g = aniso__vf_madd(g, t, aniso__vf_piece_entry(aniso__srgb_pieces[2], piece));
+  g = aniso__vf_madd(g, t, aniso__vf_piece_entry(aniso__srgb_pieces[1], piece));
 #else
   const float *c = aniso__srgb_poly; /* Horner's steps written out: constants, no loop, in every build */
   aniso__vf y = aniso__vf_sqrt(x), g = aniso__vf_madd(y, aniso__vf_set1(c[10]), aniso__vf_set1(c[9]));
