@@ -575,9 +575,10 @@ static void test_odd_wraps(void) {
 
 /* The spans' integer blends (THE LEAN PATH) on random planes (integer_planes): BILINEAR of RGBA8 and RGB565 texels
    (built and viewed) and of RGBA16 texels; TRILINEAR of RGBA16, RGBA8 and RGB565 texels, its bound with three sides
-   (d_u, d_v and the levels' difference), and in the scalar builds some codes off the float path's (the integer blends ran);
-   ANISOTROPIC's and EWA_FAST's probes (scalar builds: in integers into bytes or RGB565, a probe's bound a mean's); then
-   the ramps and the 16-bit encoders. */
+   (d_u, d_v and the levels' difference), and in the scalar builds some codes off the float path's (the integer
+   blends ran); ANISOTROPIC's and EWA_FAST's probes (scalar builds: in integers into bytes or RGB565, a probe's bound a
+   mean's); BILINEAR and the probes on levels 2,048 and 4,096 wide (the taps' bits of masks beyond 2^10); then the
+   ramps and the 16-bit encoders. */
 static void test_integer_blends(void) {
   static const int packed[5] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565, KIND_RGBA16};
   static const int levels[3] = {KIND_RGBA16, KIND_RGBA8, KIND_RGB565};
