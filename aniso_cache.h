@@ -1871,8 +1871,8 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_group_lanes ANISO__ISA_NAME(aniso__probe_group_lanes)
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
-#define aniso__probe_line_fixed ANISO__ISA_NAME(aniso__probe_line_fixed)
 #define aniso__probe_line_clear ANISO__ISA_NAME(aniso__probe_line_clear)
+#define aniso__probe_line_fixed ANISO__ISA_NAME(aniso__probe_line_fixed)
 #define aniso__probe_line_of ANISO__ISA_NAME(aniso__probe_line_of)
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
@@ -1984,6 +1984,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__v4_set1 ANISO__ISA_NAME(aniso__v4_set1)
 #define aniso__v4_store ANISO__ISA_NAME(aniso__v4_store)
 #define aniso__vd ANISO__ISA_NAME(aniso__vd)
+#define aniso__vd_abs ANISO__ISA_NAME(aniso__vd_abs)
 #define aniso__vd_add ANISO__ISA_NAME(aniso__vd_add)
 #define aniso__vd_clear ANISO__ISA_NAME(aniso__vd_clear)
 #define aniso__vd_div ANISO__ISA_NAME(aniso__vd_div)
@@ -2896,7 +2897,8 @@ ANISO__INLINE void aniso__prefetch(const char *p) {
 
 /* aniso__vd: doubles, ANISO__VD lanes; aniso__md: a mask of lanes; iota: the lane numbers 0, 1, ...; store4
    interleaves four vectors, o[4 j + k] lane j of the k-th (as aniso__vf_store4); keep(m, a): a where m, else 0,
-   clear(m, a): 0 where m, else a (one operation where select emulates a blend: a + keep(m, b) adds b where m). */
+   clear(m, a): 0 where m, else a (one operation where select emulates a blend: a + keep(m, b) adds b where m);
+   abs: |a| (NaN stays NaN). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VD 8
 typedef __m512d aniso__vd;
@@ -2923,6 +2925,7 @@ ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return _mm512_
 ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return _mm512_div_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm512_sqrt_pd(a); }
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__vd aniso__vd_abs(aniso__vd a) { return _mm512_abs_pd(a); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return (aniso__md)(a & b); }
 ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return (aniso__md)(a | b); }
@@ -2986,6 +2989,7 @@ ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return _mm256_
 ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return _mm256_div_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm256_sqrt_pd(a); }
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+ANISO__INLINE aniso__vd aniso__vd_abs(aniso__vd a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm256_and_pd(a, b); }
 ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return _mm256_or_pd(a, b); }
@@ -3053,6 +3057,7 @@ ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return _mm_mul
 ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return _mm_div_pd(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return _mm_sqrt_pd(a); }
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return _mm_cmpgt_pd(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_abs(aniso__vd a) { return _mm_andnot_pd(_mm_set1_pd(-0.0), a); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return _mm_cmpge_pd(a, b); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return _mm_and_pd(a, b); }
 ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return _mm_or_pd(a, b); }
@@ -3103,6 +3108,7 @@ ANISO__INLINE aniso__vd aniso__vd_mul(aniso__vd a, aniso__vd b) { return vmulq_f
 ANISO__INLINE aniso__vd aniso__vd_div(aniso__vd a, aniso__vd b) { return vdivq_f64(a, b); }
 ANISO__INLINE aniso__vd aniso__vd_sqrt(aniso__vd a) { return vsqrtq_f64(a); }
 ANISO__INLINE aniso__md aniso__vd_gt(aniso__vd a, aniso__vd b) { return vcgtq_f64(a, b); }
+ANISO__INLINE aniso__vd aniso__vd_abs(aniso__vd a) { return vabsq_f64(a); }
 ANISO__INLINE aniso__md aniso__vd_ge(aniso__vd a, aniso__vd b) { return vcgeq_f64(a, b); }
 ANISO__INLINE aniso__md aniso__md_and(aniso__md a, aniso__md b) { return vandq_u64(a, b); }
 ANISO__INLINE aniso__md aniso__md_or(aniso__md a, aniso__md b) { return vorrq_u64(a, b); }
@@ -6368,21 +6374,20 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
 }
 
 /* TRILINEAR's first phase, in double, ANISO__VD pixels at a time: u and v reduced to their
-   period (as aniso__texel_centre) and radius2, into float (radius2 as 1 where float does
-   not hold it: those pixels are returned); T->scalar: the pixels with |u| or |v| of 2^30 or
-   more (the scalar code's). */
-ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, const aniso__chunk_arrays *B, int n,
-                                                    aniso__trilinear_texels *T, float *u, float *v, float *lod) {
-  const aniso__vd dunit = aniso__vd_set1(1.0);
-  const aniso__vd reach = aniso__vd_set1(1073741824.0), nreach = aniso__vd_set1(-1073741824.0);
+   period (as aniso__texel_centre; wrap_u and wrap_v: p's, constants where inlined) and radius2,
+   into float (radius2 as 1 where float does not hold it: those pixels are returned); T->scalar:
+   the pixels with |u| or |v| of 2^30 or more, or NaN (the scalar code's). */
+ANISO__INLINE aniso__pixels aniso__trilinear_coords(aniso_wrap wrap_u, aniso_wrap wrap_v, const aniso__chunk_arrays *B,
+                                                    int n, aniso__trilinear_texels *T, float *u, float *v,
+                                                    float *lod) {
+  const aniso__vd dunit = aniso__vd_set1(1.0), reach = aniso__vd_set1(1073741824.0);
   int k, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
   int all = (1 << ANISO__VD) - 1;
   aniso__pixels odd = 0u;
   T->scalar = 0u;
   for (k = 0; k < pad; k += ANISO__VD) {
     aniso__vd s = aniso__vd_load(B->u + k), r = aniso__vd_load(B->v + k), x = aniso__vd_load(B->radius2 + k);
-    aniso__md near = aniso__md_and(aniso__md_and(aniso__vd_gt(reach, s), aniso__vd_gt(s, nreach)),
-                                   aniso__md_and(aniso__vd_gt(reach, r), aniso__vd_gt(r, nreach))); /* and not NaN */
+    aniso__md near = aniso__md_and(aniso__vd_gt(reach, aniso__vd_abs(s)), aniso__vd_gt(reach, aniso__vd_abs(r)));
     aniso__md normal = aniso__md_and(aniso__vd_gt(x, aniso__vd_set1(1e-30)), aniso__vd_gt(aniso__vd_set1(1e30), x));
     if ((aniso__md_bits(near) & aniso__md_bits(normal)) != all) { /* rare: a lane far out or its radius odd */
       T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
@@ -6390,8 +6395,8 @@ ANISO__INLINE aniso__pixels aniso__trilinear_coords(const aniso__params *p, cons
     }
     s = aniso__vd_keep(near, s);
     r = aniso__vd_keep(near, r);
-    s = aniso__vd_period(s, p->wrap_u);
-    r = aniso__vd_period(r, p->wrap_v);
+    s = aniso__vd_period(s, wrap_u);
+    r = aniso__vd_period(r, wrap_v);
     aniso__vd_store_float(u + k, s);
     aniso__vd_store_float(v + k, r);
     aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
@@ -6502,7 +6507,10 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
   int masked_u = p->wrap_u == ANISO_WRAP_REPEAT && (t->w & (t->w - 1)) == 0;
   /* along v the stride w must be a power of two too, for (fr w) & ((h - 1) w) to be (fr mod h) w */
   int masked_v = p->wrap_v == ANISO_WRAP_REPEAT && (t->h & (t->h - 1)) == 0 && (t->w & (t->w - 1)) == 0;
-  odd = aniso__trilinear_coords(p, B, n, &T, u, v, lod);
+  if (masked_u && masked_v) /* the usual wrap: the periods compiled for it */
+    odd = aniso__trilinear_coords(ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT, B, n, &T, u, v, lod);
+  else
+    odd = aniso__trilinear_coords(p->wrap_u, p->wrap_v, B, n, &T, u, v, lod);
   for (k = 0; k < padf; k += ANISO__VF) { /* the levels: lod = log2(radius) + bias, clamped */
     aniso__vf l = aniso__vf_madd(aniso__vf_log2(aniso__vf_load(lod + k)), half, bias); /* lod holds radius2 */
     aniso__mf inside, last;
