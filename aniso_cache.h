@@ -3641,11 +3641,12 @@ ANISO__INLINE float aniso__vf_total(aniso__vf a) {
 }
 ANISO__INLINE aniso__vf aniso__vf_load_quad(const float *p) { return _mm_loadu_ps(p); }
 ANISO__INLINE aniso__vf aniso__vf_spread4(aniso__vf a, int r) { /* lane r everywhere (r a constant at each call) */
+  __m128i bits = _mm_castps_si128(a); /* pshufd leaves a's register as it was (shufps overwrites it: a copy first) */
   switch (r) {
-  case 0: return _mm_shuffle_ps(a, a, 0x00);
-  case 1: return _mm_shuffle_ps(a, a, 0x55);
-  case 2: return _mm_shuffle_ps(a, a, 0xaa);
-  default: return _mm_shuffle_ps(a, a, 0xff);
+  case 0: return _mm_castsi128_ps(_mm_shuffle_epi32(bits, 0x00));
+  case 1: return _mm_castsi128_ps(_mm_shuffle_epi32(bits, 0x55));
+  case 2: return _mm_castsi128_ps(_mm_shuffle_epi32(bits, 0xaa));
+  default: return _mm_castsi128_ps(_mm_shuffle_epi32(bits, 0xff));
   }
 }
 ANISO__INLINE aniso__v4 aniso__vf_fold4(aniso__vf a) { return a; }
