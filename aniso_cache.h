@@ -6439,12 +6439,16 @@ ANISO__INLINE void aniso__trilinear_taps_of(const aniso_texture *t, const aniso_
     for (m = 0; m < 2; m++) {
       aniso__vf l = m ? aniso__vf_add(l0, aniso__vf_keep(aniso__vf_gt(f, zero), one)) : l0;
       aniso__vf share = m ? f : aniso__vf_sub(one, f);
-      aniso__vf w = aniso__vf_max(aniso__vf_trunc(aniso__vf_halved(w0, l)), one); /* aniso__half's sides */
-      aniso__vf h = aniso__vf_max(aniso__vf_trunc(aniso__vf_halved(h0, l)), one);
-      aniso__vf s = aniso__vf_sub(aniso__vf_mul(uu, w), half), r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
-      aniso__vf fs, fr, a, b, i[2], j[2], wt[4];
+      aniso__vf w = aniso__vf_halved(w0, l), h = aniso__vf_halved(h0, l), s, r, fs, fr, a, b, i[2], j[2], wt[4];
       aniso__vi ti[2], tj[2];
       aniso__mf bi[2], bj[2];
+      /* aniso__half's sides: truncated, but where masked (a power of two: an integer, or below 1) */
+      if (!masked_u && !masked_v) w = aniso__vf_trunc(w);
+      if (!masked_v) h = aniso__vf_trunc(h);
+      w = aniso__vf_max(w, one);
+      h = aniso__vf_max(h, one);
+      s = aniso__vf_sub(aniso__vf_mul(uu, w), half);
+      r = aniso__vf_sub(aniso__vf_mul(vv, h), half);
       /* off the texture, clamp and border read the same texels 2 texels out as further */
       if (outside_u) s = aniso__vf_min(aniso__vf_max(s, aniso__vf_set1(-2.0f)), aniso__vf_add(w, one));
       if (outside_v) r = aniso__vf_min(aniso__vf_max(r, aniso__vf_set1(-2.0f)), aniso__vf_add(h, one));
