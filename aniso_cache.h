@@ -249,9 +249,11 @@
    probe filters' plans, EWA's plans, shapes and walk frames, and with AVX2 and AVX-512
    the levels of the filters after TRILINEAR. In float lanes, where float's precision serves:
    - TRILINEAR: levels, taps (every wrap) and weights, from coordinates reduced to their
-     period in double; up to 6.6e-6 of the texels' range from the scalar build on the
-     suite's 256-texel textures, 1.1e-5 at 1024 (the rounding grows with the width;
-     allowed 3e-5). A texture of more than 2^24 texels keeps the double phases.
+     period in double, and its eight taps summed as two sums (each row's first and second
+     taps apart, in one vector with AVX2 and AVX-512), then added; up to 6.6e-6 of the
+     texels' range from the scalar build on the suite's 256-texel textures, 1.1e-5 at 1024
+     (the rounding grows with the width; allowed 3e-5). A texture of more than 2^24 texels
+     keeps the double phases.
    - ANISOTROPIC and EWA_FAST: every probe's taps for 16, 8 or 4 pixels at once, a probe
      placed as its line's centre texel (exact) plus an offset of at most 256 texels, so
      within 2^-16 texel; up to 5.2e-7 (allowed 1e-5). Longer lines, levels of more than
@@ -1983,6 +1985,13 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__v4_mul ANISO__ISA_NAME(aniso__v4_mul)
 #define aniso__v4_set1 ANISO__ISA_NAME(aniso__v4_set1)
 #define aniso__v4_store ANISO__ISA_NAME(aniso__v4_store)
+#define aniso__v8 ANISO__ISA_NAME(aniso__v8)
+#define aniso__v8_fold ANISO__ISA_NAME(aniso__v8_fold)
+#define aniso__v8_join ANISO__ISA_NAME(aniso__v8_join)
+#define aniso__v8_load16_pair ANISO__ISA_NAME(aniso__v8_load16_pair)
+#define aniso__v8_madd ANISO__ISA_NAME(aniso__v8_madd)
+#define aniso__v8_mul ANISO__ISA_NAME(aniso__v8_mul)
+#define aniso__v8_set2 ANISO__ISA_NAME(aniso__v8_set2)
 #define aniso__vd ANISO__ISA_NAME(aniso__vd)
 #define aniso__vd_abs ANISO__ISA_NAME(aniso__vd_abs)
 #define aniso__vd_add ANISO__ISA_NAME(aniso__vd_add)
@@ -2894,6 +2903,57 @@ ANISO__INLINE void aniso__prefetch(const char *p) {
   (void)p;
 #endif
 }
+
+/* aniso__v8: two texels' four channels side by side (the first's in lanes 0-3), a row's two taps in one vector: one
+   register with AVX2 and AVX-512, two aniso__v4 otherwise (SIMD builds). load16_pair: the two adjacent texels of
+   4 x 16 bits at p, widened; join: a, then b; set2: x in the first's lanes, y in the second's; fold: the first's
+   channels plus the second's. */
+#if defined(ANISO__SIMD) && (defined(ANISO__AVX2) || defined(ANISO__AVX512))
+typedef __m256 aniso__v8;
+ANISO__INLINE aniso__v8 aniso__v8_load16_pair(const unsigned short *p) {
+  return _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm_loadu_si128((const __m128i *)(const void *)p)));
+}
+ANISO__INLINE aniso__v8 aniso__v8_join(aniso__v4 a, aniso__v4 b) {
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(a), b, 1);
+}
+ANISO__INLINE aniso__v8 aniso__v8_set2(float x, float y) { return aniso__v8_join(_mm_set1_ps(x), _mm_set1_ps(y)); }
+ANISO__INLINE aniso__v8 aniso__v8_mul(aniso__v8 a, aniso__v8 b) { return _mm256_mul_ps(a, b); }
+#if defined(ANISO__FMA)
+ANISO__INLINE aniso__v8 aniso__v8_madd(aniso__v8 a, aniso__v8 b, aniso__v8 c) { return _mm256_fmadd_ps(a, b, c); }
+#else
+ANISO__INLINE aniso__v8 aniso__v8_madd(aniso__v8 a, aniso__v8 b, aniso__v8 c) {
+  return _mm256_add_ps(_mm256_mul_ps(a, b), c);
+}
+#endif
+ANISO__INLINE aniso__v4 aniso__v8_fold(aniso__v8 a) {
+  return _mm_add_ps(_mm256_castps256_ps128(a), _mm256_extractf128_ps(a, 1));
+}
+#elif defined(ANISO__SIMD)
+typedef struct aniso__v8 {
+  aniso__v4 lo, hi;
+} aniso__v8;
+ANISO__INLINE aniso__v8 aniso__v8_load16_pair(const unsigned short *p) {
+  aniso__v8 r;
+  aniso__v4_load16_pair(p, &r.lo, &r.hi);
+  return r;
+}
+ANISO__INLINE aniso__v8 aniso__v8_join(aniso__v4 a, aniso__v4 b) {
+  aniso__v8 r;
+  r.lo = a;
+  r.hi = b;
+  return r;
+}
+ANISO__INLINE aniso__v8 aniso__v8_set2(float x, float y) {
+  return aniso__v8_join(aniso__v4_set1(x), aniso__v4_set1(y));
+}
+ANISO__INLINE aniso__v8 aniso__v8_mul(aniso__v8 a, aniso__v8 b) {
+  return aniso__v8_join(aniso__v4_mul(a.lo, b.lo), aniso__v4_mul(a.hi, b.hi));
+}
+ANISO__INLINE aniso__v8 aniso__v8_madd(aniso__v8 a, aniso__v8 b, aniso__v8 c) {
+  return aniso__v8_join(aniso__v4_madd(a.lo, b.lo, c.lo), aniso__v4_madd(a.hi, b.hi, c.hi));
+}
+ANISO__INLINE aniso__v4 aniso__v8_fold(aniso__v8 a) { return aniso__v4_add(a.lo, a.hi); }
+#endif
 
 /* aniso__vd: doubles, ANISO__VD lanes; aniso__md: a mask of lanes; iota: the lane numbers 0, 1, ...; store4
    interleaves four vectors, o[4 j + k] lane j of the k-th (as aniso__vf_store4); keep(m, a): a where m, else 0,
@@ -6322,31 +6382,29 @@ typedef struct aniso__trilinear_texels {
   aniso__pixels scalar, paired;
 } aniso__trilinear_texels;
 
-/* Pixel k's taps first to first + 3 (one level's), weighted and summed; where paired (16-bit
-   texels, each row's two neighbours in memory), each row's two texels in one load. */
-ANISO__INLINE aniso__v4 aniso__level_sum(const aniso__level *L, aniso__texels_as as, const aniso__trilinear_texels *T,
-                                         int first, int paired, int k) {
-  aniso__v4 texel[4], r;
+/* Pixel k's taps first to first + 3 (one level's), weighted, into *sum (the first level's, first 0) or added to it:
+   a row's two taps side by side (aniso__v8), where paired (16-bit texels, the two neighbours in memory) one load. */
+ANISO__INLINE void aniso__level_sum(const aniso__level *L, aniso__texels_as as, const aniso__trilinear_texels *T,
+                                    int first, int paired, int k, aniso__v8 *sum) {
   int j;
-  ANISO__UNROLL(2) for (j = 0; j < 4; j += 2)
-    if (paired) {
-      aniso__v4_load16_pair(L->texels16 + 4 * (size_t)T->at[first + j][k], &texel[j], &texel[j + 1]);
-    } else {
-      texel[j] = aniso__texel_numbered(L, as, T->at[first + j][k]);
-      texel[j + 1] = aniso__texel_numbered(L, as, T->at[first + j + 1][k]);
-    }
-  r = aniso__v4_mul(texel[0], aniso__v4_set1(T->weight[first][k]));
-  ANISO__UNROLL(3) for (j = 1; j < 4; j++) r = aniso__v4_madd(texel[j], aniso__v4_set1(T->weight[first + j][k]), r);
-  return r;
+  ANISO__UNROLL(2) for (j = 0; j < 2; j++) {
+    const int at0 = T->at[first + 2 * j][k], at1 = T->at[first + 2 * j + 1][k];
+    aniso__v8 row = paired ? aniso__v8_load16_pair(L->texels16 + 4 * (size_t)at0)
+                           : aniso__v8_join(aniso__texel_numbered(L, as, at0), aniso__texel_numbered(L, as, at1));
+    aniso__v8 weight = aniso__v8_set2(T->weight[first + 2 * j][k], T->weight[first + 2 * j + 1][k]);
+    *sum = first || j ? aniso__v8_madd(row, weight, *sum) : aniso__v8_mul(row, weight);
+  }
 }
 
 /* Pixel k's two levels summed, the second's only where it has a weight (the magnified
-   pixels and the last level's have none). */
+   pixels and the last level's have none); the rows' first and second taps apart, then folded. */
 ANISO__INLINE aniso__v4 aniso__trilinear_sum(const aniso_texture *t, aniso__texels_as as,
                                              const aniso__trilinear_texels *T, int paired, int k) {
   const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
-  aniso__v4 r = aniso__level_sum(L0, as, T, 0, paired, k);
-  return L1 != L0 ? aniso__v4_add(r, aniso__level_sum(L1, as, T, 4, paired, k)) : r;
+  aniso__v8 sum;
+  aniso__level_sum(L0, as, T, 0, paired, k, &sum);
+  if (L1 != L0) aniso__level_sum(L1, as, T, 4, paired, k, &sum);
+  return aniso__v8_fold(sum);
 }
 
 /* The reads, pixel after pixel: the usual pixel (16-bit texels, paired) on one test. */
