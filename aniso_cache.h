@@ -2789,15 +2789,9 @@ ANISO__INLINE aniso__v4 aniso__v4_load16(const unsigned short *p) { /* 4 x 16 bi
 }
 /* Two adjacent texels of 4 x 16 bits (8 shorts at p), widened, to float: one load */
 ANISO__INLINE void aniso__v4_load16_pair(const unsigned short *p, aniso__v4 *first, aniso__v4 *second) {
-#if defined(ANISO__AVX2)
-  __m256 both = _mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm_loadu_si128((const __m128i *)(const void *)p)));
-  *first = _mm256_castps256_ps128(both);
-  *second = _mm256_extractf128_ps(both, 1);
-#else
   __m128i both = _mm_loadu_si128((const __m128i *)(const void *)p), zero = _mm_setzero_si128();
   *first = _mm_cvtepi32_ps(_mm_unpacklo_epi16(both, zero));
   *second = _mm_cvtepi32_ps(_mm_unpackhi_epi16(both, zero));
-#endif
 }
 ANISO__INLINE void aniso__v4_store(float *o, aniso__v4 a) { _mm_storeu_ps(o, a); }
 ANISO__INLINE aniso__v4 aniso__v4_add(aniso__v4 a, aniso__v4 b) { return _mm_add_ps(a, b); }
