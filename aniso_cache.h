@@ -6539,13 +6539,21 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
 typedef struct aniso__probe_line_of {
   int l, n;
   aniso__real u, v, mu, mv;
+  aniso__real fu, fv; /* scalar builds' integer reads: u - floor(u), v - floor(v), found once for both levels */
 } aniso__probe_line_of;
+
+/* The GPU rule's probe weights (all probes alike), which the scalar builds' integer reads sum
+   without a multiply. */
+static const float aniso__ones[ANISO_MAX_ANISOTROPY] = {
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
 
 #if !defined(ANISO__SIMD)
 /* The weighted sum of a line's probes in integers where a span writes bytes or RGB565 (THE LEAN PATH's fixed-point
-   taps and blends, defined with them); returns 0 where those do not serve (sum then untouched). */
-ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__params *p,
-                                           const aniso__probe_line_of *line, const float *weight, aniso__v4 *sum);
+   taps and blends, defined with them), weight NULL for weights of 1, times scale; returns 0 where those do not
+   serve (sum then untouched). */
+ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__probe_line_of *line,
+                                           const float *weight, float scale, aniso__v4 *sum);
 #endif
 
 /* A line's probes summed with the weights and scaled: the probe positions in the level's
@@ -6555,14 +6563,16 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
   const aniso__level *L = &t->level[line->l];
   aniso__real u = line->u, v = line->v, mu = line->mu, mv = line->mv;
   int n = line->n;
-  aniso__real ms = mu * (aniso__real)L->w, mt = mv * (aniso__real)L->h, s, r, step;
+  aniso__real ms, mt, s, r, step;
   aniso__v4 sum = aniso__v4_set1(0.0f);
   int i;
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel, however long the line */
 #if !defined(ANISO__SIMD)
-  if (p->integer_reads && aniso__probe_line_fixed(t, p, line, weight, &sum))
-    return aniso__v4_mul(sum, aniso__v4_set1(scale));
+  if (p->integer_reads && aniso__probe_line_fixed(t, line, weight == aniso__ones ? NULL : weight, scale, &sum))
+    return sum;
 #endif
+  ms = mu * (aniso__real)L->w;
+  mt = mv * (aniso__real)L->h;
   s = aniso__texel_centre(u, L->w, p->wrap_u, ANISO__R(0.5) * ANISO__FABS(ms) + 1);
   r = aniso__texel_centre(v, L->h, p->wrap_v, ANISO__R(0.5) * ANISO__FABS(mt) + 1);
   step = 1 / (aniso__real)(n + 1); /* a multiply per probe, not a division */
@@ -6720,6 +6730,13 @@ ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__para
   line.v = v;
   line.mu = pl->mu;
   line.mv = pl->mv;
+  line.fu = line.fv = 0;
+#if !defined(ANISO__SIMD)
+  if (p->integer_reads) {
+    line.fu = u - aniso__floor(u);
+    line.fv = v - aniso__floor(v);
+  }
+#endif
   out = ANISO__PROBE_LINE(t, p, &line, weight, scale);
   if (pl->frac > 0.0f) {
     line.l++;
@@ -6727,11 +6744,6 @@ ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__para
   }
   return out;
 }
-
-/* The GPU rule's probe weights (all probes alike). */
-static const float aniso__ones[ANISO_MAX_ANISOTROPY] = {
-    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
-    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
 
 ANISO__PRIVATE aniso__v4 aniso__filter_anisotropic(const aniso_texture *t, const aniso__params *p,
                                                    const aniso__plan *pl, aniso__real u, aniso__real v) {
@@ -9196,12 +9208,15 @@ ANISO__INLINE int aniso__probes_fixed(const aniso_texture *t, const aniso__param
          (aniso__lean_mask(t->level[0].w, p->wrap_u) | aniso__lean_mask(t->level[0].h, p->wrap_v)) >= 0;
 }
 
-/* aniso__probe_line_fixed's probes i = 1..n at (at0[0], at0[1]) + i (at0[2], at0[3]) (u w one, v h one), each texel
-   kind a loop (as, a constant in it): their 16-bit values' (RGBA16), else their codes' weighted sum. */
+/* aniso__probe_line_fixed's probes i = 1..n at (at0[0], at0[1]) + i (at0[2], at0[3]) (u w one, v h one) on level L
+   (F: its masks), each texel kind a loop (as, a constant in it): their 16-bit values' (RGBA16), else their codes'
+   sum, weighted (weight NULL: weights of 1, summed in integers, the codes' in units of 2^(8 - 2B), B the sub-texel
+   bits, so that 64 probes of 255 fit 32 bits: aniso__probe_line_fixed scales them). */
 ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const aniso__fixed_level *F, aniso__blend_as as,
                                                int alpha16, int n, const aniso__real at0[4], const float *weight) {
   aniso__v4 acc = aniso__v4_set1(0.0f);
   float value[4];
+  unsigned whole[4] = {0u, 0u, 0u, 0u};
   int i, k;
   for (i = 1; i <= n; i++) {
     size_t at[4];
@@ -9213,44 +9228,59 @@ ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const anis
       aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, x);
       if (as == ANISO__BLEND_565) x[3] = ANISO__SUBTEXEL_ONE * ANISO__SUBTEXEL_ONE; /* opaque: a whole code */
     }
+    if (!weight) {
+      ANISO__UNROLL4 for (k = 0; k < 4; k++) whole[k] += as == ANISO__BLEND_16 ? x[k] : x[k] >> 8;
+      continue;
+    }
     ANISO__UNROLL4 for (k = 0; k < 4; k++) value[k] = (float)x[k];
     acc = aniso__v4_madd(aniso__v4_load(value), aniso__v4_set1(weight[i - 1]), acc);
   }
-  return acc;
+  if (weight) return acc;
+  ANISO__UNROLL4 for (k = 0; k < 4; k++) value[k] = (float)whole[k];
+  return aniso__v4_load(value);
 }
 
 /* aniso__probe_line_fixed (declared with the probe filters), where aniso__probes_fixed: each probe's taps by
-   aniso__near_taps where the line lies within 2^9 texels of 0 (u reduced to its period); RGBA16's 16-bit values by
-   aniso__blend16_at, a linear packed level's codes by aniso__sum_codes (their sums scaled to 16-bit units once, at
-   the end: the tables' values are the codes' in those units, rounded), into the float sum. */
-ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__params *p,
-                                           const aniso__probe_line_of *line, const float *weight, aniso__v4 *sum) {
+   aniso__near_taps where the line lies within 2^9 texels of 0 (u reduced to its period: line's fu and fv), the
+   level's sides masks as level 0's; RGBA16's 16-bit values by aniso__blend16_at, a linear packed level's codes by
+   aniso__sum_codes (their sums scaled to 16-bit units once, at the end: the tables' values are the codes' in those
+   units, rounded), into the float sum, scaled once. */
+ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__probe_line_of *line,
+                                           const float *weight, float scale, aniso__v4 *sum) {
   const aniso__level *L = &t->level[line->l];
   const aniso__real one = (aniso__real)ANISO__SUBTEXEL_ONE, reach = ANISO__R(510.0);
   const aniso__real ms = line->mu * (aniso__real)L->w, mt = line->mv * (aniso__real)L->h;
-  const aniso__real fu = line->u - aniso__floor(line->u), fv = line->v - aniso__floor(line->v);
-  const float square = (float)ANISO__SUBTEXEL_ONE * (float)ANISO__SUBTEXEL_ONE; /* a code's sum of weights */
+  const aniso__real fs = line->fu * (aniso__real)L->w, fr = line->fv * (aniso__real)L->h;
+  /* a code's sum of weights (in units of 2^8 where summed in integers) */
+  const float square = (float)ANISO__SUBTEXEL_ONE * (float)ANISO__SUBTEXEL_ONE / (weight ? 1.0f : 256.0f);
   const aniso__blend_as as = aniso__blend_as_of(t);
   aniso__real at0[4];
   float unit[4];
   aniso__fixed_level F;
-  if (!(ANISO__FABS(fu * (aniso__real)L->w) + ANISO__FABS(ms) < reach &&
-        ANISO__FABS(fv * (aniso__real)L->h) + ANISO__FABS(mt) < reach))
+  if (!(ANISO__FABS(fs) + ANISO__FABS(ms) < reach && ANISO__FABS(fr) + ANISO__FABS(mt) < reach))
     return 0; /* (and not NaN) */
-  aniso__fixed_level_of(L, p, &F);
-  at0[0] = (fu * (aniso__real)L->w - ANISO__R(0.5) * ms) * one; /* probe i at (u w + (i / (n + 1) - 1/2) ms) one */
-  at0[1] = (fv * (aniso__real)L->h - ANISO__R(0.5) * mt) * one;
+  F.row = (size_t)L->w; /* what aniso__near_taps reads with masks */
+  F.side[0].mask = L->w - 1;
+  F.side[1].mask = L->h - 1;
+  at0[0] = (fs - ANISO__R(0.5) * ms) * one; /* probe i at (u w + (i / (n + 1) - 1/2) ms) one */
+  at0[1] = (fr - ANISO__R(0.5) * mt) * one;
   at0[2] = ms * one / (aniso__real)(line->n + 1);
   at0[3] = mt * one / (aniso__real)(line->n + 1);
   if (as == ANISO__BLEND_16) {
-    *sum = aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, aniso__alpha16_of(t), line->n, at0, weight);
+    *sum = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, aniso__alpha16_of(t), line->n, at0, weight)
+                  : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, aniso__alpha16_of(t), line->n, at0, NULL);
+    *sum = aniso__v4_mul(*sum, aniso__v4_set1(scale));
     return 1;
   }
-  *sum = as == ANISO__BLEND_565 ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, line->n, at0, weight)
-                                : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, line->n, at0, weight);
-  unit[0] = unit[2] = (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 31.0f : 255.0f) * square);
-  unit[1] = (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 63.0f : 255.0f) * square);
-  unit[3] = (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 1.0f : 255.0f) * square);
+  if (as == ANISO__BLEND_565)
+    *sum = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, line->n, at0, weight)
+                  : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, line->n, at0, NULL);
+  else
+    *sum = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, line->n, at0, weight)
+                  : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, line->n, at0, NULL);
+  unit[0] = unit[2] = scale * (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 31.0f : 255.0f) * square);
+  unit[1] = scale * (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 63.0f : 255.0f) * square);
+  unit[3] = scale * (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 1.0f : 255.0f) * square);
   *sum = aniso__v4_mul(*sum, aniso__v4_load(unit));
   return 1;
 }

@@ -577,13 +577,14 @@ static void test_odd_wraps(void) {
    (built and viewed) and of RGBA16 texels; TRILINEAR of RGBA16, RGBA8 and RGB565 texels, its bound with three sides
    (d_u, d_v and the levels' difference), and in the scalar builds some codes off the float path's (the integer
    blends ran); ANISOTROPIC's and EWA_FAST's probes (scalar builds: in integers into bytes or RGB565, a probe's bound a
-   mean's); BILINEAR and the probes on levels 2,048 and 4,096 wide (the taps' bits of masks beyond 2^10); then the
+   mean's; each filter's own check that its integer reads ran: ANISOTROPIC sums its probes in integers); BILINEAR and the probes on levels 2,048 and 4,096 wide (the taps' bits of masks beyond 2^10); then the
    ramps and the 16-bit encoders. */
 static void test_integer_blends(void) {
   static const int packed[5] = {KIND_RGBA8, KIND_RGB565, KIND_VIEW8, KIND_VIEW565, KIND_RGBA16};
   static const int levels[3] = {KIND_RGBA16, KIND_RGBA8, KIND_RGB565};
   static const int probed[4] = {KIND_RGBA16, KIND_RGBA8, KIND_RGB565, KIND_VIEW565};
   codes_seen seen = {0, 0, 0, 0, 0, 0, 0}, tri = {0, 0, 0, 0, 0, 0, 0}, probes = {0, 0, 0, 0, 0, 0, 0};
+  codes_seen fast = {0, 0, 0, 0, 0, 0, 0};
   codes_seen wide = {0, 0, 0, 0, 0, 0, 0};
   integer_planes(ANISO_FILTER_BILINEAR, packed, 5, 36, 0.1, 2, 0, &seen);
   check_codes("integer blends", &seen);
@@ -593,14 +594,16 @@ static void test_integer_blends(void) {
   CHECK_MSG(tri.moved > 0, "integer trilinear: no code differs from the float path's (the integer blends ran?)");
 #endif
   integer_planes(ANISO_FILTER_ANISOTROPIC, probed, 4, 8, 0.02, 2, 0, &probes);
-  integer_planes(ANISO_FILTER_EWA_FAST, probed, 4, 8, 0.02, 2, 0, &probes);
-  check_codes("integer probes", &probes);
+  check_codes("integer probes, ANISOTROPIC", &probes);
+  integer_planes(ANISO_FILTER_EWA_FAST, probed, 4, 8, 0.02, 2, 0, &fast);
+  check_codes("integer probes, EWA_FAST", &fast);
   integer_planes(ANISO_FILTER_BILINEAR, probed, 4, 4, 1.0, 2, 1, &wide);
   integer_planes(ANISO_FILTER_ANISOTROPIC, probed, 4, 4, 1.0, 2, 1, &wide);
   integer_planes(ANISO_FILTER_EWA_FAST, probed, 4, 4, 1.0, 2, 1, &wide);
   check_codes("integer taps, levels 2,048 and 4,096 wide", &wide);
 #if ANISO__ENCODE_GROUP == 1
-  CHECK_MSG(probes.moved > 0, "integer probes: no code differs from the float path's (the integer reads ran?)");
+  CHECK_MSG(probes.moved > 0, "ANISOTROPIC's integer probes: no code differs from the float path's (they ran?)");
+  CHECK_MSG(fast.moved > 0, "EWA_FAST's integer probes: no code differs from the float path's (they ran?)");
 #endif
   test_integer_ramp();
 #if ANISO__ENCODE_GROUP == 1
