@@ -1871,7 +1871,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_group_lanes ANISO__ISA_NAME(aniso__probe_group_lanes)
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
-#define aniso__probe_line_fixed ANISO__ISA_NAME(aniso__probe_line_fixed)
 #define aniso__probe_line_clear ANISO__ISA_NAME(aniso__probe_line_clear)
 #define aniso__probe_line_of ANISO__ISA_NAME(aniso__probe_line_of)
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
@@ -1885,8 +1884,10 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_sum ANISO__ISA_NAME(aniso__probe_sum)
 #define aniso__probe_sum_fixed ANISO__ISA_NAME(aniso__probe_sum_fixed)
 #define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
+#define aniso__probe_unit ANISO__ISA_NAME(aniso__probe_unit)
 #define aniso__probes ANISO__ISA_NAME(aniso__probes)
 #define aniso__probes_fixed ANISO__ISA_NAME(aniso__probes_fixed)
+#define aniso__probes_fixed_of ANISO__ISA_NAME(aniso__probes_fixed_of)
 #define aniso__real_add ANISO__ISA_NAME(aniso__real_add)
 #define aniso__real_log2 ANISO__ISA_NAME(aniso__real_log2)
 #define aniso__real_lookup16 ANISO__ISA_NAME(aniso__real_lookup16)
@@ -6539,7 +6540,6 @@ ANISO__OUT_OF_LINE void aniso__trilinear_chunk(const aniso_texture *t, const ani
 typedef struct aniso__probe_line_of {
   int l, n;
   aniso__real u, v, mu, mv;
-  aniso__real fu, fv; /* scalar builds' integer reads: u - floor(u), v - floor(v), found once for both levels */
 } aniso__probe_line_of;
 
 /* The GPU rule's probe weights (all probes alike), which the scalar builds' integer reads sum
@@ -6549,11 +6549,11 @@ static const float aniso__ones[ANISO_MAX_ANISOTROPY] = {
     1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
 
 #if !defined(ANISO__SIMD)
-/* The weighted sum of a line's probes in integers where a span writes bytes or RGB565 (THE LEAN PATH's fixed-point
-   taps and blends, defined with them), weight NULL for weights of 1, times scale; returns 0 where those do not
-   serve (sum then untouched). */
-ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__probe_line_of *line,
-                                           const float *weight, float scale, aniso__v4 *sum);
+/* A plan's probes at (u, v) on its levels in integers where a span writes bytes or RGB565 (THE LEAN PATH's
+   fixed-point taps and blends, defined with them), weighted (weight NULL: weights of 1) and scaled, the levels
+   blended, into *out; returns 0 where those do not serve (out then untouched). */
+ANISO__PRIVATE int aniso__probes_fixed_of(const aniso_texture *t, const aniso__plan *pl, aniso__real u, aniso__real v,
+                                          const float *weight, float scale, aniso__v4 *out);
 #endif
 
 /* A line's probes summed with the weights and scaled: the probe positions in the level's
@@ -6563,16 +6563,10 @@ ANISO__PRIVATE aniso__v4 aniso__probe_line(const aniso_texture *t, const aniso__
   const aniso__level *L = &t->level[line->l];
   aniso__real u = line->u, v = line->v, mu = line->mu, mv = line->mv;
   int n = line->n;
-  aniso__real ms, mt, s, r, step;
+  aniso__real ms = mu * (aniso__real)L->w, mt = mv * (aniso__real)L->h, s, r, step;
   aniso__v4 sum = aniso__v4_set1(0.0f);
   int i;
   if (L->w == 1 && L->h == 1) return aniso__texel(L, 0, 0); /* the last level: its one texel, however long the line */
-#if !defined(ANISO__SIMD)
-  if (p->integer_reads && aniso__probe_line_fixed(t, line, weight == aniso__ones ? NULL : weight, scale, &sum))
-    return sum;
-#endif
-  ms = mu * (aniso__real)L->w;
-  mt = mv * (aniso__real)L->h;
   s = aniso__texel_centre(u, L->w, p->wrap_u, ANISO__R(0.5) * ANISO__FABS(ms) + 1);
   r = aniso__texel_centre(v, L->h, p->wrap_v, ANISO__R(0.5) * ANISO__FABS(mt) + 1);
   step = 1 / (aniso__real)(n + 1); /* a multiply per probe, not a division */
@@ -6724,19 +6718,16 @@ ANISO__PRIVATE aniso__v4 aniso__probes(const aniso_texture *t, const aniso__para
   aniso__probe_line_of line;
   aniso__v4 out;
   if (pl->probes == 0) return aniso__trilinear(t, p, pl->level, pl->frac, u, v);
+#if !defined(ANISO__SIMD)
+  if (p->integer_reads && aniso__probes_fixed_of(t, pl, u, v, weight == aniso__ones ? NULL : weight, scale, &out))
+    return out;
+#endif
   line.l = pl->level;
   line.n = pl->probes;
   line.u = u;
   line.v = v;
   line.mu = pl->mu;
   line.mv = pl->mv;
-  line.fu = line.fv = 0;
-#if !defined(ANISO__SIMD)
-  if (p->integer_reads) {
-    line.fu = u - aniso__floor(u);
-    line.fv = v - aniso__floor(v);
-  }
-#endif
   out = ANISO__PROBE_LINE(t, p, &line, weight, scale);
   if (pl->frac > 0.0f) {
     line.l++;
@@ -9208,10 +9199,10 @@ ANISO__INLINE int aniso__probes_fixed(const aniso_texture *t, const aniso__param
          (aniso__lean_mask(t->level[0].w, p->wrap_u) | aniso__lean_mask(t->level[0].h, p->wrap_v)) >= 0;
 }
 
-/* aniso__probe_line_fixed's probes i = 1..n at (at0[0], at0[1]) + i (at0[2], at0[3]) (u w one, v h one) on level L
-   (F: its masks), each texel kind a loop (as, a constant in it): their 16-bit values' (RGBA16), else their codes'
-   sum, weighted (weight NULL: weights of 1, summed in integers, the codes' in units of 2^(8 - 2B), B the sub-texel
-   bits, so that 64 probes of 255 fit 32 bits: aniso__probe_line_fixed scales them). */
+/* A line's probes i = 1..n at (at0[0], at0[1]) + i (at0[2], at0[3]) (u w one, v h one) on level L (F: its masks),
+   each texel kind a loop (as, a constant in it): their 16-bit values' (RGBA16), else their codes' sum, weighted
+   (weight NULL: weights of 1, summed in integers, the codes' in units of 2^(8 - 2B), B the sub-texel bits, so that
+   64 probes of 255 fit 32 bits). */
 ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const aniso__fixed_level *F, aniso__blend_as as,
                                                int alpha16, int n, const aniso__real at0[4], const float *weight) {
   aniso__v4 acc = aniso__v4_set1(0.0f);
@@ -9240,48 +9231,64 @@ ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const anis
   return aniso__v4_load(value);
 }
 
-/* aniso__probe_line_fixed (declared with the probe filters), where aniso__probes_fixed: each probe's taps by
-   aniso__near_taps where the line lies within 2^9 texels of 0 (u reduced to its period: line's fu and fv), the
-   level's sides masks as level 0's; RGBA16's 16-bit values by aniso__blend16_at, a linear packed level's codes by
-   aniso__sum_codes (their sums scaled to 16-bit units once, at the end: the tables' values are the codes' in those
-   units, rounded), into the float sum, scaled once. */
-ANISO__PRIVATE int aniso__probe_line_fixed(const aniso_texture *t, const aniso__probe_line_of *line,
-                                           const float *weight, float scale, aniso__v4 *sum) {
-  const aniso__level *L = &t->level[line->l];
-  const aniso__real one = (aniso__real)ANISO__SUBTEXEL_ONE, reach = ANISO__R(510.0);
-  const aniso__real ms = line->mu * (aniso__real)L->w, mt = line->mv * (aniso__real)L->h;
-  const aniso__real fs = line->fu * (aniso__real)L->w, fr = line->fv * (aniso__real)L->h;
-  /* a code's sum of weights (in units of 2^8 where summed in integers) */
-  const float square = (float)ANISO__SUBTEXEL_ONE * (float)ANISO__SUBTEXEL_ONE / (weight ? 1.0f : 256.0f);
+/* What one stored unit is of aniso__probe_sum_fixed's sums, weighted (0) or of weights of 1 (1), by aniso__blend_as:
+   1 (16-bit values), or 65535 / (n 2^2B) of a code of n levels (the tables' values are the codes' in 16-bit units,
+   rounded), 2^8 times that where summed in integers. */
+#define ANISO__CODE_UNIT(n, shift) (float)(ANISO__UNORM16 / ((n) * (double)(1u << (2 * ANISO__SUBTEXEL_BITS - (shift)))))
+static const float aniso__probe_unit[2][3][4] = {
+    {{1.0f, 1.0f, 1.0f, 1.0f},
+     {ANISO__CODE_UNIT(31, 0), ANISO__CODE_UNIT(63, 0), ANISO__CODE_UNIT(31, 0), ANISO__CODE_UNIT(1, 0)},
+     {ANISO__CODE_UNIT(255, 0), ANISO__CODE_UNIT(255, 0), ANISO__CODE_UNIT(255, 0), ANISO__CODE_UNIT(255, 0)}},
+    {{1.0f, 1.0f, 1.0f, 1.0f},
+     {ANISO__CODE_UNIT(31, 8), ANISO__CODE_UNIT(63, 8), ANISO__CODE_UNIT(31, 8), ANISO__CODE_UNIT(1, 8)},
+     {ANISO__CODE_UNIT(255, 8), ANISO__CODE_UNIT(255, 8), ANISO__CODE_UNIT(255, 8), ANISO__CODE_UNIT(255, 8)}}};
+#undef ANISO__CODE_UNIT
+
+/* aniso__probes_fixed_of (declared with the probe filters), where aniso__probes_fixed: on each level each probe's
+   taps by aniso__near_taps where the line lies within 2^9 texels of 0 on the finer level (u reduced to its period;
+   the coarser lies within it), the levels' sides masks as level 0's; RGBA16's 16-bit values by aniso__blend16_at,
+   a linear packed level's codes by aniso__sum_codes, into the float sum, scaled once a level (the last level of a
+   full chain: its one texel). */
+ANISO__PRIVATE int aniso__probes_fixed_of(const aniso_texture *t, const aniso__plan *pl, aniso__real u, aniso__real v,
+                                          const float *weight, float scale, aniso__v4 *out) {
+  const aniso__level *L = &t->level[pl->level];
+  const aniso__real one = (aniso__real)ANISO__SUBTEXEL_ONE, reach = ANISO__R(510.0), fu = u - aniso__floor(u);
+  const aniso__real fv = v - aniso__floor(v), step = 1 / (aniso__real)(pl->probes + 1);
   const aniso__blend_as as = aniso__blend_as_of(t);
-  aniso__real at0[4];
-  float unit[4];
-  aniso__fixed_level F;
-  if (!(ANISO__FABS(fs) + ANISO__FABS(ms) < reach && ANISO__FABS(fr) + ANISO__FABS(mt) < reach))
+  const int alpha16 = aniso__alpha16_of(t), n = pl->probes;
+  const aniso__v4 unit = aniso__v4_mul(aniso__v4_load(aniso__probe_unit[!weight][as]), aniso__v4_set1(scale));
+  aniso__v4 level[2];
+  int m;
+  if (!(ANISO__FABS(fu * (aniso__real)L->w) + ANISO__FABS(pl->mu * (aniso__real)L->w) < reach &&
+        ANISO__FABS(fv * (aniso__real)L->h) + ANISO__FABS(pl->mv * (aniso__real)L->h) < reach))
     return 0; /* (and not NaN) */
-  F.row = (size_t)L->w; /* what aniso__near_taps reads with masks */
-  F.side[0].mask = L->w - 1;
-  F.side[1].mask = L->h - 1;
-  at0[0] = (fs - ANISO__R(0.5) * ms) * one; /* probe i at (u w + (i / (n + 1) - 1/2) ms) one */
-  at0[1] = (fr - ANISO__R(0.5) * mt) * one;
-  at0[2] = ms * one / (aniso__real)(line->n + 1);
-  at0[3] = mt * one / (aniso__real)(line->n + 1);
-  if (as == ANISO__BLEND_16) {
-    *sum = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, aniso__alpha16_of(t), line->n, at0, weight)
-                  : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, aniso__alpha16_of(t), line->n, at0, NULL);
-    *sum = aniso__v4_mul(*sum, aniso__v4_set1(scale));
-    return 1;
+  for (m = 0; m < 1 + (pl->frac > 0.0f); m++, L++) {
+    const aniso__real ms = pl->mu * (aniso__real)L->w, mt = pl->mv * (aniso__real)L->h;
+    aniso__real at0[4];
+    aniso__fixed_level F;
+    if (L->w == 1 && L->h == 1) { /* the last level: its one texel, however long the line */
+      level[m] = aniso__texel(L, 0, 0);
+      continue;
+    }
+    F.row = (size_t)L->w; /* what aniso__near_taps reads with masks */
+    F.side[0].mask = L->w - 1;
+    F.side[1].mask = L->h - 1;
+    at0[0] = (fu * (aniso__real)L->w - ANISO__R(0.5) * ms) * one; /* probe i at (u w + (i / (n + 1) - 1/2) ms) one */
+    at0[1] = (fv * (aniso__real)L->h - ANISO__R(0.5) * mt) * one;
+    at0[2] = ms * one * step;
+    at0[3] = mt * one * step;
+    if (as == ANISO__BLEND_16)
+      level[m] = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, alpha16, n, at0, weight)
+                        : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, alpha16, n, at0, NULL);
+    else if (as == ANISO__BLEND_565)
+      level[m] = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, n, at0, weight)
+                        : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, n, at0, NULL);
+    else
+      level[m] = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, n, at0, weight)
+                        : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, n, at0, NULL);
+    level[m] = aniso__v4_mul(level[m], unit);
   }
-  if (as == ANISO__BLEND_565)
-    *sum = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, line->n, at0, weight)
-                  : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, line->n, at0, NULL);
-  else
-    *sum = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, line->n, at0, weight)
-                  : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, line->n, at0, NULL);
-  unit[0] = unit[2] = scale * (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 31.0f : 255.0f) * square);
-  unit[1] = scale * (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 63.0f : 255.0f) * square);
-  unit[3] = scale * (float)ANISO__UNORM16 / ((as == ANISO__BLEND_565 ? 1.0f : 255.0f) * square);
-  *sum = aniso__v4_mul(*sum, aniso__v4_load(unit));
+  *out = pl->frac > 0.0f ? aniso__v4_lerp(level[0], level[1], pl->frac) : level[0];
   return 1;
 }
 
