@@ -7994,7 +7994,8 @@ ANISO__INLINE void aniso__ewa_prefetch(const aniso_texture *t, const aniso__plan
 ANISO__PRIVATE int aniso__prepare(const aniso_texture *t, const aniso__params *p, aniso__real u, aniso__real v,
                                   const aniso_ellipse *e, aniso__footprint *fp) {
   aniso__real A = (aniso__real)e->A, B = (aniso__real)e->B, C = (aniso__real)e->C, F = (aniso__real)e->F;
-  if (!isfinite(u) || !isfinite(v) || !isfinite(A) || !isfinite(B) || !isfinite(C) || !isfinite(F)) return 0;
+  /* all six finite: x - x is 0 for each finite x, NaN for an infinite one or NaN (one test, not six) */
+  if (!((u - u) + (v - v) + (A - A) + (B - B) + (C - C) + (F - F) == 0)) return 0;
   return aniso__footprint_of(t, A, B, C, F, p->filter, fp);
 }
 
