@@ -282,7 +282,11 @@
    of the footprint: the major radius F lmax / det and one log2, so the same level of
    detail, levels and weights as the footprint's, bit for bit (issue 25 allows 0.01 of a
    level; tests/test_lean.c measures 0 on random ellipses), and the same pixels with a
-   footprint. NEAREST and BILINEAR
+   footprint. Those quick loops of TRILINEAR (float-only builds) step the major radius
+   along the row from the row's numerators instead, no ellipse (aniso__row_major2: the
+   radius from lmax alone, F = det there): its level of detail within 1e-3 of the
+   footprint's (tests/test_lean.c measures about 1e-5), the same pixels written; an
+   ellipse thinner than about 1:2048 takes the footprint's rule. NEAREST and BILINEAR
    compute no ellipse: the cache keeps the range of Dn inside which every method's
    ellipse is valid in float (A + C at most 2^60, F at least 2^-100, with margins), and
    only a chunk with a pixel outside it (near the horizon) or a mag filter takes the
@@ -8809,6 +8813,80 @@ ANISO__INLINE int aniso__trilinear_level(const aniso_texture *t, const aniso__pa
   return aniso__pick_level(t, p, fp.unbounded ? ANISO__HUGE : fp.major2, frac);
 }
 
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* TRILINEAR's major radius along a row of the quick walk, stepped from the row's numerators (aniso__row_of_f: n1 and
+   n2 the row's, n3 and n4 linear in the column) and the walk's 1 / Dm (Dn = lambda Dm, lambda a power of two),
+   without the ellipse: A Dn^4 = n2^2 + n4^2, B Dn^4 = -2 (n1 n2 + n3 n4), C Dn^4 = n1^2 + n3^2, and F = det^2 / Dn^6
+   is the determinant of [A B/2; B/2 C] (both (Ux Vy - Uy Vx)^2), so the footprint's F lmax / det is lmax in
+   texel units times w^2 h^2: Dn^-4 / 2 (a h^2 + c w^2 + sqrt((a h^2 - c w^2)^2 + b^2 w^2 h^2)) of those a, b, c, no
+   determinant and none of its cancellation. Where the minor axis is under about 1 / (2 ANISO__QUICK_ROUND) of the
+   major, the footprint's determinant loses more than 2^-10 of itself: there aniso__trilinear_level, from the
+   cache's ellipse. Elsewhere the level of detail is within 1e-3 of aniso__trilinear_level's (tests/test_lean.c). */
+#define ANISO__QUICK_ROUND 1024.0f
+typedef struct aniso__row_lod {
+  float n11, n12, n22;          /* the row's n1^2 w^2, 2 n1 n2 w h and n2^2 h^2 */
+  float n3_0, n3_x, n4_0, n4_x; /* n3 w and n4 h at the cache's column 0 and their steps */
+  float n3, n4;                 /* n3 w and n4 h at a part's column 0 (aniso__row_lod_serves) */
+  float half_l4, inv_l, det, inv_wh2; /* lambda^-4 / 2, 1 / lambda, the map's determinant, 1 / (w h)^2 */
+} aniso__row_lod;
+/* r for row y of cache c; whether it serves (a cache whose lambda and constants are in range). */
+ANISO__INLINE int aniso__row_lod_start(const aniso_cache *c, int y, const aniso_texture *t, aniso__row_lod *r) {
+  const aniso__affine *dn = &c->live.at[ANISO__DN], *dm = &c->live.at[ANISO__DM];
+  const float w = (float)t->level[0].w, h = (float)t->level[0].h;
+  float n = dn->c_hi, m = dm->c_hi, l2;
+  aniso__row_f row;
+  uint32_t bits;
+  aniso__row_of_f(c, y - c->y0, 0, &row);
+  if (fabsf(dn->x_hi) > fabsf(n)) n = dn->x_hi, m = dm->x_hi; /* the largest of Dn's three: exact ratios */
+  if (fabsf(dn->y_hi) > fabsf(n)) n = dn->y_hi, m = dm->y_hi;
+  r->inv_l = m / n;
+  l2 = r->inv_l * r->inv_l;
+  r->half_l4 = 0.5f * l2 * l2;
+  r->n11 = row.n1 * w * (row.n1 * w);
+  r->n12 = 2.0f * (row.n1 * w) * (row.n2 * h);
+  r->n22 = row.n2 * h * (row.n2 * h);
+  r->n3_0 = row.n3_0 * w;
+  r->n3_x = row.n3_x * w;
+  r->n4_0 = row.n4_0 * h;
+  r->n4_x = row.n4_x * h;
+  r->n3 = r->n4 = 0.0f;
+  r->inv_wh2 = 1.0f / (w * h * (w * h));
+  r->det = row.det;
+  memcpy(&bits, &r->inv_l, sizeof bits);
+  return !(bits & 0x007fffffu) && !aniso__not_normal(r->inv_l) && !aniso__not_normal(r->half_l4) &&
+         !aniso__not_normal(r->inv_wh2) && isfinite(r->n11 + r->n22 + r->n12) && isfinite(r->n3_0 + r->n4_0) &&
+         isfinite(r->n3_x + r->n4_x); /* (lambda a power of two) */
+}
+/* Whether each pixel of a part of r's row, cache columns j0 - first to j0 - first + last (the walk's columns
+   first to first + last, Dm linear from d0 at the first to d1 at the last), has an ellipse of which
+   aniso__trilinear_level takes the quick way, every product there well inside float's range: F (monotonic in Dn)
+   and the determinant in texel units F / (w h)^2 within 2^-100 to 2^100 at the ends, A + C (its numerator a sum of
+   squares of linear terms, convex: A + C below the ends' larger one times the larger Dn^-4) under 2^60, F (A + C)
+   under 2^120. Sets r's n3 and n4 at the part's column 0 (the walk's). */
+ANISO__INLINE int aniso__row_lod_serves(aniso__row_lod *r, float j0, float first, float last, float d0, float d1) {
+  const float lo = 7.8886091e-31f, hi = 1.2676506e30f, sum_hi = 1.1529215e18f, product_hi = 1.3292280e36f;
+  const float t_lo = r->inv_l / (d0 > d1 ? d0 : d1), t_hi = r->inv_l / (d0 > d1 ? d1 : d0);
+  const float q_lo = r->det * t_lo * t_lo * t_lo, q_hi = r->det * t_hi * t_hi * t_hi, f_lo = q_lo * q_lo;
+  const float f_hi = q_hi * q_hi, n3_0 = r->n3_0 + r->n3_x * j0, n4_0 = r->n4_0 + r->n4_x * j0;
+  const float n3_1 = r->n3_0 + r->n3_x * (j0 + last), n4_1 = r->n4_0 + r->n4_x * (j0 + last);
+  const float t2 = t_hi * t_hi, s0 = n3_0 * n3_0 + n4_0 * n4_0, s1 = n3_1 * n3_1 + n4_1 * n4_1;
+  const float sum = ((s0 > s1 ? s0 : s1) + r->n11 + r->n22) * (t2 * t2); /* (A + C) w^2 h^2 at most */
+  r->n3 = r->n3_0 + r->n3_x * (j0 - first);
+  r->n4 = r->n4_0 + r->n4_x * (j0 - first);
+  return d0 > 0.0f && d1 > 0.0f && f_lo >= lo && f_hi <= hi && f_lo * r->inv_wh2 >= lo && f_hi * r->inv_wh2 <= hi &&
+         sum <= sum_hi && f_hi * sum <= product_hi;
+}
+/* The major radius^2 at the walk's column f of r's part (1 / Dm there: inv) in *major2, or 0 where the ellipse is
+   too thin. */
+ANISO__INLINE int aniso__row_major2(const aniso__row_lod *r, float f, float inv, float *major2) {
+  const float n3 = r->n3 + r->n3_x * f, n4 = r->n4 + r->n4_x * f, a = r->n22 + n4 * n4, c = r->n11 + n3 * n3;
+  const float b = r->n12 + (n3 + n3) * n4, d = a - c, s = a + c, root = sqrtf(d * d + b * b);
+  const float i2 = inv * inv;
+  *major2 = r->half_l4 * (i2 * i2) * (s + root);
+  return (s - root) * ANISO__QUICK_ROUND >= s;
+}
+#endif
+
 /* The lean path's coordinates of a chunk's pixels (and TRILINEAR's levels), and which
    pixels have a footprint, as in aniso__filter_chunk: with e NULL (a span of NEAREST or
    BILINEAR without a mag filter) every pixel whose Dn lies inside the cache's valid range
@@ -9811,10 +9889,11 @@ ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso
 #undef ANISO__QUICK_BILINEAR_OF
 
 /* TRILINEAR's integer blends (aniso__trilinear_encoded's) of n pixels of a span from src's, a part of a group of the
-   quick walk at a time while the group serves (every pixel there has coordinates; TRILINEAR judges each by its
-   ellipse, as aniso__lean_coords does): the part's ellipses, then each pixel's coordinates, level
-   (aniso__trilinear_level) and codes (aniso__trilinear_out) in one loop, the texels taken as as says (a constant in
-   it). Returns the pixels it went over. */
+   quick walk at a time while the group serves (every pixel there has coordinates): each pixel's coordinates, level
+   and codes (aniso__trilinear_out) in one loop, the texels taken as as says (a constant in it). The level stepped
+   along the row (aniso__row_major2) where the part serves (aniso__row_lod_serves: every pixel there has a
+   footprint), else, and for a thin ellipse, from the pixel's ellipse (aniso__trilinear_level, judged by it as
+   aniso__lean_coords does). Returns the pixels it went over. */
 ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                             int n, aniso__blend_as as, int masks, const aniso__codes_out *out) {
   unsigned char *const out_8 = out->rgba8;
@@ -9822,18 +9901,29 @@ ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso_
   const int alpha16 = aniso__alpha16_of(t), plain = aniso__lod_plain(t, p);
   aniso_ellipse e[ANISO__UV_GROUP];
   aniso__level_pair pair;
+  aniso__row_lod lod;
+  const int stepped = aniso__row_lod_start(src->cache, src->y, t, &lod);
   int k = 0, at, end;
   aniso__level_pair_start(&pair);
   while (k < n && aniso__uv_part(src, p, k, n, &at, &end)) {
     const aniso__uv_group g = src->walk->group;
+    const float last = (float)(end - k - 1);
     float ft = (float)at;
+    const int rows = stepped && aniso__row_lod_serves(&lod, (float)(src->x - src->cache->x0 + k), ft, last,
+                                                      g.d0 + g.dd * ft, g.d0 + g.dd * (ft + last));
     int i;
-    aniso__chunk_ellipses(src->cache, src->y, src->x + k, end - k, e);
+    if (!rows) aniso__chunk_ellipses(src->cache, src->y, src->x + k, end - k, e);
     for (i = 0; k < end; k++, i++, ft += 1.0f) {
-      float u, v, frac;
+      float u, v, frac, major2;
       int l;
-      aniso__group_uv(&g, ft, &u, &v);
-      if (!(e[i].F > 0.0f) || (l = aniso__trilinear_level(t, p, u, v, &e[i], plain, &frac)) < 0) continue;
+      const float inv = 1.0f / aniso__group_uv(&g, ft, &u, &v);
+      if (rows && aniso__row_major2(&lod, ft, inv, &major2)) {
+        major2 = major2 < ANISO__UNBOUNDED2 ? major2 : ANISO__HUGE;
+        l = plain ? aniso__pick_level_of(t, p, major2, 1, &frac) : aniso__pick_level_of(t, p, major2, 0, &frac);
+      } else {
+        if (rows) aniso__chunk_ellipses(src->cache, src->y, src->x + k, 1, &e[i]); /* a thin one's own */
+        if (!(e[i].F > 0.0f) || (l = aniso__trilinear_level(t, p, u, v, &e[i], plain, &frac)) < 0) continue;
+      }
       aniso__trilinear_out(t, p, &pair, l, frac, u, v, as, masks, alpha16, out, out_8, out_565, k);
     }
   }

@@ -15,7 +15,9 @@
    4. TRILINEAR's lean levels (aniso__trilinear_level) against the footprint's
       (aniso__prepare, aniso__pick_level): the same pixels with a footprint, the level of
       detail within 0.01 (the header states the same levels and weights), and the values
-      of aniso_sample_n (the lean path) within TRILINEAR's tolerance of aniso_sample's.
+      of aniso_sample_n (the lean path) within TRILINEAR's tolerance of aniso_sample's; in the
+      float-only builds the quick loops' levels stepped along a row (aniso__row_major2) within
+      1e-3 of those, the same pixels with a footprint, and thin ellipses their own way.
    5. BILINEAR's integer blends of linear RGBA8 and RGB565 texels into linear outputs and of
       RGBA16 texels into bytes and linear RGB565: the 8-bit bounds of 2, one code and the
       rounding edges (THE LEAN PATH in the header), the taps in fixed point and not; the
@@ -903,6 +905,103 @@ static void test_trilinear_levels(void) {
   CHECK_MSG(plains > 0 && plains < 5 * 5 * 8 * N, "the samplers' levels of detail plain for %d pixels", plains);
 }
 
+#if defined(ANISO_FLOAT_ONLY_ACTIVE)
+/* TRILINEAR's stepped levels (aniso__row_major2, the quick loops' on every cache method and precision): where a
+   part of the quick walk serves and a pixel's ellipse is not too thin, the pixel has a footprint, and its level of
+   detail is within 1e-3 of aniso__trilinear_level's from the cache's ellipse (the header's claim); most pixels of a
+   plane go that way. The last map stretches the texture 1,024 times more across than down: every ellipse too thin,
+   each pixel's level from its ellipse, its codes compare_codes' bounds from the float output. */
+static void test_stepped_levels(void) {
+  static unsigned char bytes[64 * 48 * 4];
+  static const int size[3][2] = {{64, 48}, {7, 5}, {1, 1}};
+  static const double screen[8] = {0, 0, SW, 0, SW, SH, 0, SH}, stretched[8] = {0, 0, 2048, 0, 2048, 0.1, 0, 0.1};
+  enum { PLANES = 25 };
+  codes_seen seen = {0, 0, 0, 0, 0, 0, 0};
+  int plane, z, method, y, k, stepped = 0, thin = 0, mapped = 0, bad_judged = 0, bad_lod = 0;
+  double worst = 0;
+  for (k = 0; k < (int)sizeof bytes; k++) bytes[k] = (unsigned char)(rnd() * 256);
+  for (plane = 0; plane < PLANES; plane++) {
+    aniso_map map;
+    if (plane == PLANES - 1 ? aniso_map_from_quad(&map, screen, stretched) != ANISO_OK
+                            : !random_plane(&map, 0.02 + 4 * rnd())) {
+      CHECK_MSG(0, "plane %d failed", plane);
+      continue;
+    }
+    for (z = 0; z < 3; z++) {
+      aniso_texture t;
+      aniso_sampler smp;
+      aniso__params p;
+      if (aniso_texture_init_rgba8(&t, bytes, size[z][0], size[z][1], 0, 1) != ANISO_OK) continue;
+      sampler_of(&smp, ANISO_FILTER_TRILINEAR, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT);
+      aniso__params_from(&t, &smp, &p);
+      for (method = 0; method < 6; method++) {
+        aniso_cache cache;
+        if (aniso_cache_init(&cache, (aniso_method)method, (plane + method) % 3 ? ANISO_FLOAT : ANISO_DOUBLE, &map, SW,
+                             SH) != ANISO_OK)
+          continue;
+        for (y = 0; y < SH; y++) {
+          aniso__coords src;
+          aniso__uv_walk walk;
+          aniso__row_lod lod;
+          int at, end;
+          src.map = &cache.map;
+          src.cache = &cache;
+          src.y = y;
+          src.x = 0;
+          src.u = src.v = NULL;
+          src.walk = &walk;
+          aniso__uv_walk_start(&walk, &cache, y);
+          if (!aniso__row_lod_start(&cache, y, &t, &lod)) continue;
+          for (k = 0; k < SW && aniso__uv_part(&src, &p, k, SW, &at, &end); ) {
+            const aniso__uv_group g = walk.group;
+            const float last = (float)(end - k - 1);
+            float ft = (float)at;
+            if (!aniso__row_lod_serves(&lod, (float)k, ft, last, g.d0 + g.dd * ft, g.d0 + g.dd * (ft + last))) {
+              k = end;
+              continue;
+            }
+            for (; k < end; k++, ft += 1.0f) {
+              aniso_ellipse e;
+              float u, v, major2, frac, want_frac;
+              const float inv = 1.0f / aniso__group_uv(&g, ft, &u, &v);
+              int got, want;
+              mapped++;
+              if (!aniso__row_major2(&lod, ft, inv, &major2)) {
+                thin++;
+                continue;
+              }
+              got = aniso__pick_level_of(&t, &p, major2 < ANISO__UNBOUNDED2 ? major2 : ANISO__HUGE, 1, &frac);
+              aniso_cache_ellipse(&cache, k, y, &e);
+              want = e.F > 0.0f ? aniso__trilinear_level(&t, &p, u, v, &e, 1, &want_frac) : -1;
+              stepped++;
+              if (want < 0) {
+                bad_judged++;
+                continue;
+              }
+              {
+                double d = fabs((got + (double)frac) - (want + (double)want_frac));
+                worst = d > worst ? d : worst;
+                bad_lod += !(d <= 1e-3);
+              }
+            }
+          }
+        }
+        if (plane == PLANES - 1) compare_plane(&cache, &t, &smp, 2, "TRILINEAR's thin ellipses", &seen);
+        aniso_cache_free(&cache);
+      }
+      aniso_texture_free(&t);
+    }
+  }
+  printf("TRILINEAR's stepped levels: %d of %d pixels of the quick walk (%d too thin), largest difference in the "
+         "level of detail %.3g\n", stepped, mapped, thin, worst);
+  CHECK_MSG(bad_judged == 0, "%d stepped pixels without a footprint", bad_judged);
+  CHECK_MSG(bad_lod == 0, "%d stepped levels of detail more than 1e-3 from aniso__trilinear_level's", bad_lod);
+  CHECK_MSG(stepped > mapped / 2, "too few pixels stepped: %d of %d", stepped, mapped);
+  CHECK_MSG(thin >= 6 * 3 * SW * SH / 2, "too few thin ellipses: %d", thin);
+  check_codes("TRILINEAR's thin ellipses", &seen);
+}
+#endif
+
 int main(void) {
   test_against_ellipses();
   test_precision();
@@ -912,6 +1011,7 @@ int main(void) {
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   test_floor_signed();
   test_coordinate_error();
+  test_stepped_levels();
 #endif
   test_integer_blends();
   test_odd_wraps();
