@@ -8826,7 +8826,7 @@ ANISO__INLINE int aniso__trilinear_level(const aniso_texture *t, const aniso__pa
 typedef struct aniso__row_lod {
   float n11, n12, n22;          /* the row's n1^2 w^2, 2 n1 n2 w h and n2^2 h^2 */
   float n3_0, n3_x, n4_0, n4_x; /* n3 w and n4 h at the cache's column 0 and their steps */
-  float n3, n4;                 /* n3 w and n4 h at a part's column 0 (aniso__row_lod_serves) */
+  float n3, n4;                 /* n3 w and n4 h at a group's column 0 (aniso__row_lod_serves) */
   float half_l4, inv_l, det, inv_wh2; /* lambda^-4 / 2, 1 / lambda, the map's determinant, 1 / (w h)^2 */
 } aniso__row_lod;
 /* r for row y of cache c; whether it serves (a cache whose lambda and constants are in range). */
@@ -8857,27 +8857,27 @@ ANISO__INLINE int aniso__row_lod_start(const aniso_cache *c, int y, const aniso_
          !aniso__not_normal(r->inv_wh2) && isfinite(r->n11 + r->n22 + r->n12) && isfinite(r->n3_0 + r->n4_0) &&
          isfinite(r->n3_x + r->n4_x); /* (lambda a power of two) */
 }
-/* Whether each pixel of a part of r's row, cache columns j0 - first to j0 - first + last (the walk's columns
-   first to first + last, Dm linear from d0 at the first to d1 at the last), has an ellipse of which
-   aniso__trilinear_level takes the quick way, every product there well inside float's range: F (monotonic in Dn)
-   and the determinant in texel units F / (w h)^2 within 2^-100 to 2^100 at the ends, A + C (its numerator a sum of
-   squares of linear terms, convex: A + C below the ends' larger one times the larger Dn^-4) under 2^60, F (A + C)
-   under 2^120. Sets r's n3 and n4 at the part's column 0 (the walk's). */
-ANISO__INLINE int aniso__row_lod_serves(aniso__row_lod *r, float j0, float first, float last, float d0, float d1) {
+/* Whether each pixel of a group of the quick walk on r's row, cache columns j0 to j0 + last (Dm linear from d0 at
+   the first to d1 at the last), has an ellipse of which aniso__trilinear_level takes the quick way, every product
+   there well inside float's range: F (monotonic in Dn) and the determinant in texel units F / (w h)^2 within 2^-100
+   to 2^100 at the ends, A + C (its numerator a sum of squares of linear terms, convex: A + C below the ends' larger
+   one times the larger Dn^-4) under 2^60, F (A + C) under 2^120. The whole group's, so that no pixel's way
+   depends on how its row is split into spans. Sets r's n3 and n4 at j0. */
+ANISO__INLINE int aniso__row_lod_serves(aniso__row_lod *r, float j0, float last, float d0, float d1) {
   const float lo = 7.8886091e-31f, hi = 1.2676506e30f, sum_hi = 1.1529215e18f, product_hi = 1.3292280e36f;
   const float t_lo = r->inv_l / (d0 > d1 ? d0 : d1), t_hi = r->inv_l / (d0 > d1 ? d1 : d0);
   const float q_lo = r->det * t_lo * t_lo * t_lo, q_hi = r->det * t_hi * t_hi * t_hi, f_lo = q_lo * q_lo;
-  const float f_hi = q_hi * q_hi, n3_0 = r->n3_0 + r->n3_x * j0, n4_0 = r->n4_0 + r->n4_x * j0;
-  const float n3_1 = r->n3_0 + r->n3_x * (j0 + last), n4_1 = r->n4_0 + r->n4_x * (j0 + last);
-  const float t2 = t_hi * t_hi, s0 = n3_0 * n3_0 + n4_0 * n4_0, s1 = n3_1 * n3_1 + n4_1 * n4_1;
-  const float sum = ((s0 > s1 ? s0 : s1) + r->n11 + r->n22) * (t2 * t2); /* (A + C) w^2 h^2 at most */
-  r->n3 = r->n3_0 + r->n3_x * (j0 - first);
-  r->n4 = r->n4_0 + r->n4_x * (j0 - first);
+  const float f_hi = q_hi * q_hi, n3_1 = r->n3_0 + r->n3_x * (j0 + last), n4_1 = r->n4_0 + r->n4_x * (j0 + last);
+  const float t2 = t_hi * t_hi, s1 = n3_1 * n3_1 + n4_1 * n4_1;
+  float s0, sum;
+  r->n3 = r->n3_0 + r->n3_x * j0;
+  r->n4 = r->n4_0 + r->n4_x * j0;
+  s0 = r->n3 * r->n3 + r->n4 * r->n4;
+  sum = ((s0 > s1 ? s0 : s1) + r->n11 + r->n22) * (t2 * t2); /* (A + C) w^2 h^2 at most */
   return d0 > 0.0f && d1 > 0.0f && f_lo >= lo && f_hi <= hi && f_lo * r->inv_wh2 >= lo && f_hi * r->inv_wh2 <= hi &&
          sum <= sum_hi && f_hi * sum <= product_hi;
 }
-/* The major radius^2 at the walk's column f of r's part (1 / Dm there: inv) in *major2, or 0 where the ellipse is
-   too thin. */
+/* The major radius^2 at column f of r's group (1 / Dm there: inv) in *major2, or 0 where the ellipse is too thin. */
 ANISO__INLINE int aniso__row_major2(const aniso__row_lod *r, float f, float inv, float *major2) {
   const float n3 = r->n3 + r->n3_x * f, n4 = r->n4 + r->n4_x * f, a = r->n22 + n4 * n4, c = r->n11 + n3 * n3;
   const float b = r->n12 + (n3 + n3) * n4, d = a - c, s = a + c, root = sqrtf(d * d + b * b);
@@ -9891,8 +9891,8 @@ ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso
 /* TRILINEAR's integer blends (aniso__trilinear_encoded's) of n pixels of a span from src's, a part of a group of the
    quick walk at a time while the group serves (every pixel there has coordinates): each pixel's coordinates, level
    and codes (aniso__trilinear_out) in one loop, the texels taken as as says (a constant in it). The level stepped
-   along the row (aniso__row_major2) where the part serves (aniso__row_lod_serves: every pixel there has a
-   footprint), else, and for a thin ellipse, from the pixel's ellipse (aniso__trilinear_level, judged by it as
+   along the row (aniso__row_major2) where the part's group serves (aniso__row_lod_serves: every pixel there has
+   a footprint), else, and for a thin ellipse, from the pixel's ellipse (aniso__trilinear_level, judged by it as
    aniso__lean_coords does). Returns the pixels it went over. */
 ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                             int n, aniso__blend_as as, int masks, const aniso__codes_out *out) {
@@ -9907,10 +9907,10 @@ ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso_
   aniso__level_pair_start(&pair);
   while (k < n && aniso__uv_part(src, p, k, n, &at, &end)) {
     const aniso__uv_group g = src->walk->group;
-    const float last = (float)(end - k - 1);
+    const float last = (float)(src->walk->group_len - 1);
     float ft = (float)at;
-    const int rows = stepped && aniso__row_lod_serves(&lod, (float)(src->x - src->cache->x0 + k), ft, last,
-                                                      g.d0 + g.dd * ft, g.d0 + g.dd * (ft + last));
+    const int rows =
+        stepped && aniso__row_lod_serves(&lod, (float)src->walk->group_at, last, g.d0, g.d0 + g.dd * last);
     int i;
     if (!rows) aniso__chunk_ellipses(src->cache, src->y, src->x + k, end - k, e);
     for (i = 0; k < end; k++, i++, ft += 1.0f) {

@@ -954,9 +954,9 @@ static void test_stepped_levels(void) {
           if (!aniso__row_lod_start(&cache, y, &t, &lod)) continue;
           for (k = 0; k < SW && aniso__uv_part(&src, &p, k, SW, &at, &end); ) {
             const aniso__uv_group g = walk.group;
-            const float last = (float)(end - k - 1);
+            const float last = (float)(walk.group_len - 1);
             float ft = (float)at;
-            if (!aniso__row_lod_serves(&lod, (float)k, ft, last, g.d0 + g.dd * ft, g.d0 + g.dd * (ft + last))) {
+            if (!aniso__row_lod_serves(&lod, (float)walk.group_at, last, g.d0, g.d0 + g.dd * last)) {
               k = end;
               continue;
             }
