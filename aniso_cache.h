@@ -8860,11 +8860,12 @@ ANISO__INLINE int aniso__row_lod_start(const aniso_cache *c, int y, const aniso_
 /* Whether each pixel of a group of the quick walk on r's row, cache columns j0 to j0 + last (Dm linear from d0 at
    the first to d1 at the last), has an ellipse of which aniso__trilinear_level takes the quick way, every product
    there well inside float's range: F (monotonic in Dn) and the determinant in texel units F / (w h)^2 within 2^-100
-   to 2^100 at the ends, A + C (its numerator a sum of squares of linear terms, convex: A + C below the ends' larger
-   one times the larger Dn^-4) under 2^60, F (A + C) under 2^120. The whole group's, so that no pixel's way
-   depends on how its row is split into spans. Sets r's n3 and n4 at j0. */
+   to 2^100 at the ends; A + C and the major radius^2 under 2^59 (below ANISO__UNBOUNDED2), F (A + C) under
+   2^120: both below the numerators' sum of squares, n3 and n4 scaled by w and h (convex in the column: the ends'
+   larger), times the larger Dn^-4. The whole group's, so that no pixel's way depends on how its row is split into
+   spans. Sets r's n3 and n4 at j0. */
 ANISO__INLINE int aniso__row_lod_serves(aniso__row_lod *r, float j0, float last, float d0, float d1) {
-  const float lo = 7.8886091e-31f, hi = 1.2676506e30f, sum_hi = 1.1529215e18f, product_hi = 1.3292280e36f;
+  const float lo = 7.8886091e-31f, hi = 1.2676506e30f, sum_hi = 5.7646075e17f, product_hi = 1.3292280e36f;
   const float t_lo = r->inv_l / (d0 > d1 ? d0 : d1), t_hi = r->inv_l / (d0 > d1 ? d1 : d0);
   const float q_lo = r->det * t_lo * t_lo * t_lo, q_hi = r->det * t_hi * t_hi * t_hi, f_lo = q_lo * q_lo;
   const float f_hi = q_hi * q_hi, n3_1 = r->n3_0 + r->n3_x * (j0 + last), n4_1 = r->n4_0 + r->n4_x * (j0 + last);
@@ -8873,7 +8874,7 @@ ANISO__INLINE int aniso__row_lod_serves(aniso__row_lod *r, float j0, float last,
   r->n3 = r->n3_0 + r->n3_x * j0;
   r->n4 = r->n4_0 + r->n4_x * j0;
   s0 = r->n3 * r->n3 + r->n4 * r->n4;
-  sum = ((s0 > s1 ? s0 : s1) + r->n11 + r->n22) * (t2 * t2); /* (A + C) w^2 h^2 at most */
+  sum = ((s0 > s1 ? s0 : s1) + r->n11 + r->n22) * (t2 * t2); /* (w, h >= 1) */
   return d0 > 0.0f && d1 > 0.0f && f_lo >= lo && f_hi <= hi && f_lo * r->inv_wh2 >= lo && f_hi * r->inv_wh2 <= hi &&
          sum <= sum_hi && f_hi * sum <= product_hi;
 }
@@ -9918,7 +9919,6 @@ ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso_
       int l;
       const float inv = 1.0f / aniso__group_uv(&g, ft, &u, &v);
       if (rows && aniso__row_major2(&lod, ft, inv, &major2)) {
-        major2 = major2 < ANISO__UNBOUNDED2 ? major2 : ANISO__HUGE;
         l = plain ? aniso__pick_level_of(t, p, major2, 1, &frac) : aniso__pick_level_of(t, p, major2, 0, &frac);
       } else {
         if (rows) aniso__chunk_ellipses(src->cache, src->y, src->x + k, 1, &e[i]); /* a thin one's own */

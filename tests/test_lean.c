@@ -970,7 +970,7 @@ static void test_stepped_levels(void) {
                 thin++;
                 continue;
               }
-              got = aniso__pick_level_of(&t, &p, major2 < ANISO__UNBOUNDED2 ? major2 : ANISO__HUGE, 1, &frac);
+              got = aniso__pick_level_of(&t, &p, major2, 1, &frac);
               aniso_cache_ellipse(&cache, k, y, &e);
               want = e.F > 0.0f ? aniso__trilinear_level(&t, &p, u, v, &e, 1, &want_frac) : -1;
               stepped++;
