@@ -5305,13 +5305,22 @@ ANISO__PRIVATE void aniso__chunk_ellipses(const aniso_cache *c, int y, int x, in
 
 #if defined(ANISO__SIMD)
 /* A chunk between the phases of a SIMD build, one array per quantity (what the vector
-   kernels load and store): the coordinates, and the footprint as aniso__footprint. */
+   kernels load and store): the coordinates, and the footprint as aniso__footprint. Each array starts on a
+   64-byte line, so that no vector of the widest lanes straddles two (-O3's vectorizer aligns such arrays, -O2
+   does not). */
 #define ANISO__CHUNK_VF ((ANISO__CHUNK + ANISO__VF - 1) / ANISO__VF * ANISO__VF) /* whole groups of float lanes */
 typedef struct aniso__chunk_arrays {
-  double u[ANISO__CHUNK_VF], v[ANISO__CHUNK_VF]; /* (ANISOTROPIC and EWA_FAST load a group's lanes at once) */
-  double at[ANISO__CHUNK], bt[ANISO__CHUNK], ct[ANISO__CHUNK], lmin[ANISO__CHUNK];
-  double major2[ANISO__CHUNK], minor2[ANISO__CHUNK];
-  double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later filters' plans' */
+  /* (ANISOTROPIC and EWA_FAST load a group's lanes at once) */
+  ANISO__ALIGNED double u[ANISO__CHUNK_VF];
+  ANISO__ALIGNED double v[ANISO__CHUNK_VF];
+  ANISO__ALIGNED double at[ANISO__CHUNK];
+  ANISO__ALIGNED double bt[ANISO__CHUNK];
+  ANISO__ALIGNED double ct[ANISO__CHUNK];
+  ANISO__ALIGNED double lmin[ANISO__CHUNK];
+  ANISO__ALIGNED double major2[ANISO__CHUNK];
+  ANISO__ALIGNED double minor2[ANISO__CHUNK];
+  ANISO__ALIGNED double radius2[ANISO__CHUNK]; /* the radius^2 that picks the levels: TRILINEAR's, then the later
+                                                  filters' plans' */
   aniso__pixels done, unbounded; /* bit k: pixel k has a footprint; an unbounded one */
 } aniso__chunk_arrays;
 
@@ -6081,11 +6090,15 @@ ANISO__INLINE void aniso__level_sides(const aniso_texture *t, const int *level, 
    TRILINEAR's blended pixels, the next one (m = 1): the levels and the second's weight
    frac; where each pixel reads, ANISO__VD at a time (texel numbers at, bilinear's fractions
    a and b; spread: the pixels whose four taps are not side by side); wrapped: the pixels
-   whose reads take the scalar code, and their taps. */
+   whose reads take the scalar code, and their taps. The lanes' arrays start on 64-byte lines (as
+   aniso__chunk_arrays'). */
 typedef struct aniso__isotropic_reads {
   aniso__texel_quad taps[2][ANISO__CHUNK];
-  int at[2][4 * ANISO__CHUNK], level[2][ANISO__CHUNK];
-  float a[2][ANISO__CHUNK], b[2][ANISO__CHUNK], frac[ANISO__CHUNK];
+  ANISO__ALIGNED int at[2][4 * ANISO__CHUNK];
+  ANISO__ALIGNED int level[2][ANISO__CHUNK];
+  ANISO__ALIGNED float a[2][ANISO__CHUNK];
+  ANISO__ALIGNED float b[2][ANISO__CHUNK];
+  ANISO__ALIGNED float frac[ANISO__CHUNK];
   aniso__pixels wrapped[2], spread[2], blended;
 } aniso__isotropic_reads;
 
