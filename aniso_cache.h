@@ -1829,6 +1829,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__nearest_at ANISO__ISA_NAME(aniso__nearest_at)
 #define aniso__nearest_index ANISO__ISA_NAME(aniso__nearest_index)
 #define aniso__nearest_index_near ANISO__ISA_NAME(aniso__nearest_index_near)
+#define aniso__nearest_lanes16 ANISO__ISA_NAME(aniso__nearest_lanes16)
 #define aniso__nearest_out ANISO__ISA_NAME(aniso__nearest_out)
 #define aniso__nearest_reads ANISO__ISA_NAME(aniso__nearest_reads)
 #define aniso__nearest_texel ANISO__ISA_NAME(aniso__nearest_texel)
@@ -6201,6 +6202,22 @@ ANISO__INLINE aniso__v4 aniso__isotropic_bilinear(const aniso__level *L, const a
 ANISO__INLINE aniso__v4 aniso__nearest_texel(const aniso__level *L, int sixteen, int at) {
   return sixteen ? aniso__v4_load16(L->texels16 + 4 * (size_t)at) : aniso__texel_at(L, 4 * (size_t)at);
 }
+/* NEAREST's RGBA16 texels numbered at[0] to at[n - 1] in linear units, four a step (aniso__vf_texels4_16: the
+   same values as aniso__v4_load16's); returns the pixels done. */
+ANISO__INLINE int aniso__nearest_lanes16(const aniso_texture *t, const int *at, int n, float *out) {
+  const unsigned short *texels = t->level[0].texels16; /* a copy, which the stores to out cannot change */
+  const aniso__vf unit = aniso__vf_set1(t->unit);
+  int k, j;
+  for (k = 0; k + 4 <= n; k += 4) {
+    const unsigned short *p[4];
+    aniso__vf texel[16 / ANISO__VF];
+    ANISO__UNROLL(4) for (j = 0; j < 4; j++) p[j] = texels + 4 * (size_t)at[k + j];
+    aniso__vf_texels4_16(p, 0, texel);
+    ANISO__UNROLL(4) for (j = 0; j < 16 / ANISO__VF; j++)
+      aniso__vf_store(out + 4 * k + ANISO__VF * j, aniso__vf_mul(texel[j], unit));
+  }
+  return k;
+}
 /* NEAREST's texels of a chunk in linear units: a texel lies within the texels' range, so no
    clamp (as aniso__nearest_out). A chunk whose pixels all read inside the texture, the usual
    one, has no test per pixel. */
@@ -6210,7 +6227,7 @@ ANISO__INLINE void aniso__nearest_reads(const aniso_texture *t, const aniso__par
   const int *at = R->at[0];
   int k;
   if (!R->wrapped[0] && B->done == ((aniso__pixels)2 << (n - 1)) - 1u) {
-    for (k = 0; k < n; k++)
+    for (k = sixteen ? aniso__nearest_lanes16(t, at, n, out) : 0; k < n; k++)
       aniso__v4_store(out + 4 * k, aniso__v4_mul(aniso__nearest_texel(t->level, sixteen, at[k]), unit));
     return;
   }
@@ -6221,15 +6238,15 @@ ANISO__INLINE void aniso__nearest_reads(const aniso_texture *t, const aniso__par
   }
 }
 
-/* BILINEAR's reads of RGBA16 level L as aniso__bilinear_reads', ANISO__VF / 4 pixels a vector (a pixel's four
-   channels in four lanes: aniso__bilinear4's and aniso__store_linear's operations lane by lane, so the same values)
-   while whole vectors remain; returns the pixels done. Its texels' offsets are ints: L has fewer than 2^29 texels. */
+/* BILINEAR's reads of RGBA16 level L as aniso__bilinear_reads', four pixels a step (aniso__vf_texels4_16: a
+   pixel's four channels in four lanes, aniso__bilinear4's and aniso__store_linear's operations lane by lane, so the
+   same values); returns the pixels done. */
 ANISO__INLINE int aniso__bilinear_lanes16(const aniso_texture *t, const aniso__params *p, const aniso__level *L,
                                           const int *at, const float *a, const float *b, int n, float *out) {
   const unsigned short *row0 = L->texels16, *row1 = L->texels16 + 4 * (size_t)L->w;
   const aniso__vf one = aniso__vf_set1(1.0f), unit = aniso__vf_set1(t->unit);
   ANISO__ALIGNED float most[ANISO__VF], least[ANISO__VF];
-  int offset[ANISO__CHUNK], k;
+  int k, j;
   aniso__vf high, low;
   for (k = 0; k < ANISO__VF; k++) {
     most[k] = p->most[k & 3];
@@ -6237,17 +6254,28 @@ ANISO__INLINE int aniso__bilinear_lanes16(const aniso_texture *t, const aniso__p
   }
   high = aniso__vf_load(most);
   low = aniso__vf_load(least);
-  for (k = 0; k < n; k++) offset[k] = 4 * at[k];
-  for (k = 0; k + 4 <= n; k += ANISO__VF / 4) { /* a and b read a quad at a time */
-    aniso__vf fa = aniso__vf_spread4(aniso__vf_load_quad(a + k), 0);
-    aniso__vf fb = aniso__vf_spread4(aniso__vf_load_quad(b + k), 0);
-    aniso__vf ga = aniso__vf_sub(one, fa), gb = aniso__vf_sub(one, fb);
-    aniso__vf top = aniso__vf_madd(aniso__vf_texels16(row0 + 4, offset + k), fa,
-                                   aniso__vf_mul(aniso__vf_texels16(row0, offset + k), ga));
-    aniso__vf bottom = aniso__vf_madd(aniso__vf_texels16(row1 + 4, offset + k), fa,
-                                      aniso__vf_mul(aniso__vf_texels16(row1, offset + k), ga));
-    aniso__vf r = aniso__vf_madd(bottom, fb, aniso__vf_mul(top, gb));
-    aniso__vf_store(out + 4 * k, aniso__vf_mul(aniso__vf_max(aniso__vf_min(r, high), low), unit));
+  for (k = 0; k + 4 <= n; k += 4) {
+    const unsigned short *p00[4], *p10[4], *p01[4], *p11[4]; /* the taps (i0, j0), (i1, j0), (i0, j1), (i1, j1) */
+    aniso__vf t00[16 / ANISO__VF], t10[16 / ANISO__VF], t01[16 / ANISO__VF], t11[16 / ANISO__VF];
+    aniso__vf qa = aniso__vf_load_quad(a + k), qb = aniso__vf_load_quad(b + k);
+    ANISO__UNROLL(4) for (j = 0; j < 4; j++) {
+      p00[j] = row0 + 4 * (size_t)at[k + j];
+      p10[j] = p00[j] + 4;
+      p01[j] = row1 + 4 * (size_t)at[k + j];
+      p11[j] = p01[j] + 4;
+    }
+    aniso__vf_texels4_16(p00, 0, t00);
+    aniso__vf_texels4_16(p10, 0, t10);
+    aniso__vf_texels4_16(p01, 0, t01);
+    aniso__vf_texels4_16(p11, 0, t11);
+    ANISO__UNROLL(4) for (j = 0; j < 16 / ANISO__VF; j++) { /* vector j: pixels k + j ANISO__VF / 4 on */
+      aniso__vf fa = aniso__vf_spread4(qa, j), fb = aniso__vf_spread4(qb, j);
+      aniso__vf ga = aniso__vf_sub(one, fa), gb = aniso__vf_sub(one, fb);
+      aniso__vf top = aniso__vf_madd(t10[j], fa, aniso__vf_mul(t00[j], ga));
+      aniso__vf bottom = aniso__vf_madd(t11[j], fa, aniso__vf_mul(t01[j], ga));
+      aniso__vf r = aniso__vf_madd(bottom, fb, aniso__vf_mul(top, gb));
+      aniso__vf_store(out + 4 * k + ANISO__VF * j, aniso__vf_mul(aniso__vf_max(aniso__vf_min(r, high), low), unit));
+    }
   }
   return k;
 }
@@ -6259,7 +6287,7 @@ ANISO__INLINE void aniso__bilinear_reads(const aniso_texture *t, const aniso__pa
   const aniso__level L = t->level[0]; /* a copy, which the stores to out cannot change */
   int k;
   if (L.texels16) { /* RGBA16, the usual storage, in a loop of its own: its storage test leaves the loop */
-    k = (double)L.w * L.h < 536870912.0 ? aniso__bilinear_lanes16(t, p, &L, at, a, b, n, out) : 0;
+    k = aniso__bilinear_lanes16(t, p, &L, at, a, b, n, out);
     for (; k < n; k++)
       aniso__store_linear(t, p, aniso__bilinear_at(&L, 4 * (size_t)at[k], a[k], b[k]), out + 4 * k);
   } else {
