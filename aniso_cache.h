@@ -3654,6 +3654,13 @@ ANISO__INLINE aniso__vf aniso__vf_texels16(const unsigned short *x, const int *a
 }
 ANISO__INLINE void aniso__vf_texels4_16(const unsigned short *const *p, int pairs, aniso__vf *o) {
   __m128i t01, t23;
+  if (!pairs) { /* a vector a texel: widened from its own load, not paired first */
+    o[0] = aniso__vf_widen16(_mm_loadl_epi64((const __m128i *)(const void *)p[0]), 0);
+    o[1] = aniso__vf_widen16(_mm_loadl_epi64((const __m128i *)(const void *)p[1]), 0);
+    o[2] = aniso__vf_widen16(_mm_loadl_epi64((const __m128i *)(const void *)p[2]), 0);
+    o[3] = aniso__vf_widen16(_mm_loadl_epi64((const __m128i *)(const void *)p[3]), 0);
+    return;
+  }
   aniso__rows16(p, pairs, &t01, &t23);
   o[0] = aniso__vf_widen16(t01, 0);
   o[1] = aniso__vf_widen16(t01, 1);
