@@ -9562,6 +9562,14 @@ typedef struct aniso__signed_floor {
   int f[2];
 } aniso__signed_floor;
 ANISO__INLINE int aniso__floor_signed(float x, float m, int f) { return (int)(x * m) ^ f; }
+/* The texel number of the floors of u and v (aniso__floor_signed's, m_u and m_v q's terms) under the masks, the level
+   mask_w + 1 texels wide: the xors after the masks, both in one (flip, aniso__signed_flip's: q's f under them). */
+ANISO__INLINE size_t aniso__signed_flip(const aniso__signed_floor *q, int mask_w, int mask_h) {
+  return (size_t)(q->f[1] & mask_h) * ((size_t)mask_w + 1u) + (size_t)(q->f[0] & mask_w);
+}
+ANISO__INLINE size_t aniso__signed_texel(float u, float v, float m_u, float m_v, int mask_w, int mask_h, size_t flip) {
+  return ((size_t)((int)(v * m_v) & mask_h) * ((size_t)mask_w + 1u) + (size_t)((int)(u * m_u) & mask_w)) ^ flip;
+}
 
 /* The first pixel from column ft (of at most len, 1 to len - 1) where a numerator of a group of the quick walk,
    n0 + s ft (monotonic in the column, negative at ft where negative, not at the last), changes sign: from where the
@@ -9601,18 +9609,19 @@ ANISO__INLINE int aniso__quick_signs(const aniso__uv_group *g, float ft, int len
 }
 
 /* How aniso__quick_nearest writes a texel: copied (aniso__copies_texels), or its 16-bit values encoded
-   (aniso__codes16_out) from RGBA16 (WIDE) or from a packed level through its tables (PACKED), or an RGB565 level's
-   channels through a table of their output codes (CODES565: aniso__quick_to's). */
-enum { ANISO__QUICK_COPY, ANISO__QUICK_WIDE, ANISO__QUICK_PACKED, ANISO__QUICK_CODES565 };
+   (aniso__codes16_out) from RGBA16 (WIDE; WIDE_RGB into bytes where every texel has one alpha, aniso__alpha16_of:
+   its code found once) or from a packed level through its tables (PACKED), or an RGB565 level's channels through a
+   table of their output codes (CODES565: aniso__quick_to's). */
+enum { ANISO__QUICK_COPY, ANISO__QUICK_WIDE, ANISO__QUICK_WIDE_RGB, ANISO__QUICK_PACKED, ANISO__QUICK_CODES565 };
 
 /* What aniso__quick_nearest's loop writes: the texture's level 0 (copied, with the outputs, to the stack: the byte
    stores could alias the caller's), its sides in float and its masks (aniso__lean_mask's), the output's flags, the
-   wraps and the output's pointers. */
+   texels' one alpha (WIDE_RGB), the wraps and the output's pointers. */
 typedef struct aniso__quick_to {
   aniso__level level;
   unsigned char code[96]; /* CODES565: each red or blue code's output code, then each green code's */
   float w, h;
-  int mask_w, mask_h, flags;
+  int mask_w, mask_h, flags, alpha16;
   aniso_wrap wrap_u, wrap_v;
   unsigned char *out_8;
   unsigned short *out_565;
@@ -9620,34 +9629,43 @@ typedef struct aniso__quick_to {
 
 /* NEAREST of pixels k to end - 1 of a span in a group g of the quick walk (ft: pixel k's column in it) into to's
    codes: the coordinates, texel numbers and codes in one loop, with aniso__uv_chunk's values; by the masks where masks
-   (g's numerators then times w and h, its signs q's), aniso__masked_texel's texels, else aniso__nearest_index_near's
-   (no border: the caller's test); masks, how, srgb and to_565 (the output: RGB565 or bytes) constants where inlined. */
-ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_group *g, const aniso__signed_floor *q,
-                                    float ft, int k, int end, int masks, int how, int srgb, int to_565) {
+   (g's numerators then times w and h, its signs q's: aniso__signed_texel), aniso__masked_texel's texels, else aniso__nearest_index_near's (no border: the caller's test); masks, how, srgb
+   and to_565 (the output: RGB565 or bytes) constants where inlined. The terms copied: the byte stores could alias
+   them. */
+ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_group *group,
+                                    const aniso__signed_floor *q, float ft, int k, int end, int masks, int how,
+                                    int srgb, int to_565) {
   unsigned char *const out_8 = to_565 ? NULL : to->out_8;
   unsigned short *const out_565 = to_565 ? to->out_565 : NULL;
+  const aniso__uv_group g = *group;
+  const aniso__level level = to->level;
+  const unsigned char *const code = to->code;
+  const int mask_w = to->mask_w, mask_h = to->mask_h, flags = to->flags;
+  const unsigned alpha16 = (unsigned)to->alpha16;
+  const float m_u = q->m[0], m_v = q->m[1];
+  const size_t flip = aniso__signed_flip(q, mask_w, mask_h);
+  const aniso_wrap wrap_u = to->wrap_u, wrap_v = to->wrap_v;
   if (to_565 ? !out_565 : !out_8) return; /* (never: the compiler then knows which output each store goes to) */
   for (; k < end; k++, ft += 1.0f) {
     float u, v;
     size_t at;
     unsigned short x[4];
     const unsigned short *c = x;
-    aniso__group_uv(g, ft, &u, &v);
+    aniso__group_uv(&g, ft, &u, &v);
     if (masks)
-      at = (size_t)(aniso__floor_signed(v, q->m[1], q->f[1]) & to->mask_h) * (size_t)(to->mask_w + 1) +
-           (size_t)(aniso__floor_signed(u, q->m[0], q->f[0]) & to->mask_w);
+      at = aniso__signed_texel(u, v, m_u, m_v, mask_w, mask_h, flip);
     else
-      at = (size_t)aniso__nearest_index_near(v, to->level.h, to->wrap_v) * (size_t)to->level.w +
-           (size_t)aniso__nearest_index_near(u, to->level.w, to->wrap_u);
+      at = (size_t)aniso__nearest_index_near(v, level.h, wrap_v) * (size_t)level.w +
+           (size_t)aniso__nearest_index_near(u, level.w, wrap_u);
     if (how == ANISO__QUICK_COPY) {
-      aniso__copy_texel(to->level.packed, at, out_8, out_565, k);
+      aniso__copy_texel(level.packed, at, out_8, out_565, k);
       continue;
     }
     if (how == ANISO__QUICK_CODES565) {
-      const unsigned texel = ((const unsigned short *)to->level.packed)[at];
-      const unsigned r = to->code[texel >> 11], gr = to->code[32 + ((texel >> 5) & 63u)], b = to->code[texel & 31u];
+      const unsigned texel = ((const unsigned short *)level.packed)[at];
+      const unsigned r = code[texel >> 11], gr = code[32 + ((texel >> 5) & 63u)], b = code[texel & 31u];
       if (to_565) {
-        out_565[k] = aniso__pack565(r, gr, b, to->flags);
+        out_565[k] = aniso__pack565(r, gr, b, flags);
       } else {
         out_8[4 * k] = (unsigned char)r;
         out_8[4 * k + 1] = (unsigned char)gr;
@@ -9656,9 +9674,33 @@ ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_g
       }
       continue;
     }
-    if (how == ANISO__QUICK_WIDE) c = to->level.texels16 + 4 * at;
-    else aniso__packed16(&to->level, 4 * at, x);
-    aniso__codes16_out(c[0], c[1], c[2], c[3], srgb, to->flags, out_8, out_565, k);
+    if (how == ANISO__QUICK_WIDE || how == ANISO__QUICK_WIDE_RGB) c = level.texels16 + 4 * at;
+    else aniso__packed16(&level, 4 * at, x);
+    aniso__codes16_out(c[0], c[1], c[2], how == ANISO__QUICK_WIDE_RGB ? alpha16 : c[3], srgb, flags, out_8, out_565, k);
+  }
+}
+/* aniso__quick_run's loops out of line (their registers their own): the commonest ways of aniso__quick_nearest (way,
+   its terms constants in each), one loop for the others. */
+ANISO__OUT_OF_LINE void aniso__quick_runs(const aniso__quick_to *to, const aniso__uv_group *g,
+                                          const aniso__signed_floor *q, float ft, int k, int end, int masks, int way,
+                                          int how, int srgb, int to_565) {
+  if (masks) switch (way) {
+    case 1: aniso__quick_run(to, g, q, ft, k, end, 1, ANISO__QUICK_COPY, 0, 0); return;
+    case 2: aniso__quick_run(to, g, q, ft, k, end, 1, ANISO__QUICK_COPY, 0, 1); return;
+    case 4: aniso__quick_run(to, g, q, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 0); return;
+    case 6: aniso__quick_run(to, g, q, ft, k, end, 1, ANISO__QUICK_WIDE, 1, 1); return;
+    case 10: aniso__quick_run(to, g, q, ft, k, end, 1, ANISO__QUICK_WIDE_RGB, 1, 0); return;
+    case 7: aniso__quick_run(to, g, q, ft, k, end, 1, ANISO__QUICK_CODES565, srgb, 0); return;
+    case 8: aniso__quick_run(to, g, q, ft, k, end, 1, ANISO__QUICK_CODES565, srgb, 1); return;
+    default: aniso__quick_run(to, g, q, ft, k, end, 1, how, srgb, to_565); return;
+    }
+  switch (way) {
+  case 3: aniso__quick_run(to, g, q, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 0); return;
+  case 5: aniso__quick_run(to, g, q, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 1); return;
+  case 9: aniso__quick_run(to, g, q, ft, k, end, 0, ANISO__QUICK_WIDE_RGB, 1, 0); return;
+  case 7: aniso__quick_run(to, g, q, ft, k, end, 0, ANISO__QUICK_CODES565, srgb, 0); return;
+  case 8: aniso__quick_run(to, g, q, ft, k, end, 0, ANISO__QUICK_CODES565, srgb, 1); return;
+  default: aniso__quick_run(to, g, q, ft, k, end, 0, how, srgb, to_565); return;
   }
 }
 
@@ -9673,13 +9715,15 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
                                         int n, int mask_w, int mask_h, const aniso__codes_out *out) {
   const float near = 2097152.0f;
   const int srgb = out->threshold != NULL, to_565 = out->rgb565 != NULL, masks = (mask_w | mask_h) >= 0;
+  const int alpha16 = aniso__alpha16_of(t);
   const int how = aniso__copies_texels(t, out->threshold, out->flags, to_565) ? ANISO__QUICK_COPY
+                  : t->level[0].texels16 && alpha16 >= 0 && !to_565            ? ANISO__QUICK_WIDE_RGB
                   : t->level[0].texels16                                       ? ANISO__QUICK_WIDE
                   : t->level[0].rgb565 && n >= 96                              ? ANISO__QUICK_CODES565
                                                                                : ANISO__QUICK_PACKED;
-  const int wide_srgb = how == ANISO__QUICK_WIDE && srgb;
+  const int wide_srgb = (how == ANISO__QUICK_WIDE || how == ANISO__QUICK_WIDE_RGB) && srgb;
   const int way = how == ANISO__QUICK_COPY && masks ? 1 + to_565
-                  : wide_srgb                       ? 3 + masks + 2 * to_565
+                  : wide_srgb                       ? 3 + masks + 2 * to_565 + 6 * (how == ANISO__QUICK_WIDE_RGB)
                   : how == ANISO__QUICK_CODES565    ? 7 + to_565
                                                     : 0;
   aniso__quick_to to;
@@ -9697,6 +9741,7 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
   to.mask_w = mask_w;
   to.mask_h = mask_h;
   to.flags = out->flags;
+  to.alpha16 = alpha16;
   to.wrap_u = p->wrap_u;
   to.wrap_v = p->wrap_v;
   to.out_8 = out->rgba8;
@@ -9723,25 +9768,11 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
       last[1] = g.n0[1] + g.s[1] * at_end;
       for (; k < end; k += run, ft += (float)run) {
         if (!(run = aniso__quick_signs(&g, ft, end - k, last, tiny, &q))) return k;
-        switch (way) {
-        case 1: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_COPY, 0, 0); break;
-        case 2: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_COPY, 0, 1); break;
-        case 4: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_WIDE, 1, 0); break;
-        case 6: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_WIDE, 1, 1); break;
-        case 7: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_CODES565, srgb, 0); break;
-        case 8: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_CODES565, srgb, 1); break;
-        default: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, how, srgb, to_565); break;
-        }
+        aniso__quick_runs(&to, &g, &q, ft, k, k + run, 1, way, how, srgb, to_565);
       }
       continue;
     }
-    switch (way) {
-    case 3: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 0); break;
-    case 5: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 1); break;
-    case 7: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_CODES565, srgb, 0); break;
-    case 8: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_CODES565, srgb, 1); break;
-    default: aniso__quick_run(&to, &g, &q, ft, k, end, 0, how, srgb, to_565); break;
-    }
+    aniso__quick_runs(&to, &g, &q, ft, k, end, 0, way, how, srgb, to_565);
     k = end;
   }
   return k;

@@ -626,6 +626,23 @@ static void test_floor_signed(void) {
   bad += aniso__floor_signed(0.0f, 1.0f, 0) != 0 || aniso__floor_signed(-0.0f, 1.0f, 0) != 0;
   printf("floor of one sign: %d of %d floats differ from floorf\n", bad, tried + 2);
   CHECK_MSG(bad == 0, "aniso__floor_signed: %d floats differ from floorf", bad);
+  /* the texel numbers of two such floors under masks (aniso__signed_texel), each sign of each, against floorf's */
+  for (k = bad = tried = 0; k < 4000; k++) {
+    const int mask_w = (1 << (k % 9)) - 1, mask_h = (1 << (k / 9 % 7)) - 1;
+    const float u = (float)ldexp(fmod(k * 0.6180339887, 1.0), k % 22), v = (float)ldexp(fmod(k * 0.41421356, 1.0), k % 19);
+    for (e = 0; e < 4; e++) {
+      aniso__signed_floor q;
+      const float su = e & 1 ? -u : u, sv = e & 2 ? -v : v;
+      size_t want = (size_t)((int)floorf(sv) & mask_h) * (size_t)(mask_w + 1) + (size_t)((int)floorf(su) & mask_w);
+      if (su == 0.0f || sv == 0.0f) continue;
+      q.m[0] = su < 0.0f ? -0.99999994f : 1.0f, q.f[0] = su < 0.0f ? -1 : 0;
+      q.m[1] = sv < 0.0f ? -0.99999994f : 1.0f, q.f[1] = sv < 0.0f ? -1 : 0;
+      bad += aniso__signed_texel(su, sv, q.m[0], q.m[1], mask_w, mask_h, aniso__signed_flip(&q, mask_w, mask_h)) != want;
+      tried++;
+    }
+  }
+  printf("texel numbers of two such floors under masks: %d of %d differ from floorf's\n", bad, tried);
+  CHECK_MSG(bad == 0 && tried > 15000, "aniso__signed_texel: %d of %d texel numbers differ from floorf's", bad, tried);
 }
 
 /* The float-only coordinates themselves against the map in double (modulo 2, the period
@@ -726,7 +743,7 @@ static void test_tilted_block(void) {
    every RGB565 value and every byte in each RGBA8 channel; the screen maps pixel centres to
    texel centres. The other pairings are encoded: checked against the float output too. Then
    the same on a floor receding to a horizon (the quick walk's NEAREST, aniso__quick_nearest),
-   and every row also in two spans cut anywhere. */
+   and every row also in two spans cut anywhere; and RGBA16 of one alpha on that floor. */
 static void test_copied_texels(void) {
   static unsigned char bytes[256 * 256 * 4], row8[256 * 4], cut8[256 * 4];
   static unsigned short rgb565[256 * 256], row565[256], cut565[256];
@@ -789,6 +806,25 @@ static void test_copied_texels(void) {
         aniso_texture_free(&t);
       }
     aniso_cache_free(&cache);
+  }
+  { /* RGBA16 of one alpha, not opaque, on the floor (the quick walk's alpha code found once): encoded as the float
+       output's */
+    aniso_cache cache;
+    aniso_texture t;
+    for (k = 0; k < 256 * 256; k++) bytes[4 * k + 3] = 200;
+    CHECK(aniso_texture_init_rgba8(&t, bytes, 256, 256, 0, 1) == ANISO_OK);
+    CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map[1], 256, 256) == ANISO_OK);
+    for (out_srgb = 0; out_srgb < 2; out_srgb++)
+      for (y = 0; y < 256; y++) {
+        for (x = 0; x < 256 * 4; x++) rowf[x] = -7.0f;
+        aniso_shade_span(&cache, &t, &s, y, 0, 256, rowf);
+        aniso_shade_span_rgba8(&cache, &t, &s, y, 0, 256, row8, out_srgb);
+        for (x = 0; x < 256; x++)
+          for (c = 0; c < 4 && rowf[4 * x] != -7.0f; c++)
+            wrong8 += row8[4 * x + c] != code_of((double)rowf[4 * x + c], c < 3 && out_srgb, 255);
+      }
+    aniso_cache_free(&cache);
+    aniso_texture_free(&t);
   }
   CHECK_MSG(wrong8 == 0, "%d RGBA8 channels differ from the float output encoded", wrong8);
   CHECK_MSG(wrong565 == 0, "%d RGB565 values differ from the float output encoded", wrong565);
