@@ -490,8 +490,8 @@ static void test_codes16(void) {
     bad += aniso__linear_code16(x, 255u) != aniso__linear_byte(f);
     bad += aniso__linear_code16(x, 31u) != aniso__code565(f, 0, 31);
     bad += aniso__linear_code16(x, 63u) != aniso__code565(f, 0, 63);
-    bad += aniso__srgb_code16(x, aniso__srgb_byte16(x), 31u) != aniso__code565(f, 1, 31);
-    bad += aniso__srgb_code16(x, aniso__srgb_byte16(x), 63u) != aniso__code565(f, 1, 63);
+    bad += aniso__srgb_code16(x, 31u) != aniso__code565(f, 1, 31);
+    bad += aniso__srgb_code16(x, 63u) != aniso__code565(f, 1, 63);
   }
   aniso_texture_free(&t);
   printf("codes of 16-bit values: %u of 6 x 65536 differ from the float encoders'\n", bad);
@@ -629,15 +629,18 @@ static void test_floor_signed(void) {
   /* the texel numbers of two such floors under masks (aniso__signed_texel), each sign of each, against floorf's */
   for (k = bad = tried = 0; k < 4000; k++) {
     const int mask_w = (1 << (k % 9)) - 1, mask_h = (1 << (k / 9 % 7)) - 1;
-    const float u = (float)ldexp(fmod(k * 0.6180339887, 1.0), k % 22), v = (float)ldexp(fmod(k * 0.41421356, 1.0), k % 19);
+    const float u = (float)ldexp(fmod(k * 0.6180339887, 1.0), k % 22);
+    const float v = (float)ldexp(fmod(k * 0.41421356, 1.0), k % 19);
     for (e = 0; e < 4; e++) {
       aniso__signed_floor q;
       const float su = e & 1 ? -u : u, sv = e & 2 ? -v : v;
       size_t want = (size_t)((int)floorf(sv) & mask_h) * (size_t)(mask_w + 1) + (size_t)((int)floorf(su) & mask_w);
+      size_t flip;
       if (su == 0.0f || sv == 0.0f) continue;
       q.m[0] = su < 0.0f ? -0.99999994f : 1.0f, q.f[0] = su < 0.0f ? -1 : 0;
       q.m[1] = sv < 0.0f ? -0.99999994f : 1.0f, q.f[1] = sv < 0.0f ? -1 : 0;
-      bad += aniso__signed_texel(su, sv, q.m[0], q.m[1], mask_w, mask_h, aniso__signed_flip(&q, mask_w, mask_h)) != want;
+      flip = aniso__signed_flip(&q, mask_w, mask_h);
+      bad += aniso__signed_texel(su, sv, q.m[0], q.m[1], mask_w, mask_h, flip) != want;
       tried++;
     }
   }
