@@ -8850,39 +8850,75 @@ static const unsigned short aniso__srgb16_step[4096] = {
     4400, 4384, 4372, 4368, 4352, 4336, 4320, 4304, 4288, 4272, 4256, 4240, 4224, 4208, 4192, 4176, 4160, 4144, 4128,
     4112, 4096};
 ANISO__INLINE unsigned aniso__srgb_byte16(unsigned x) { return ((x + aniso__srgb16_step[x >> 4]) >> 4) & 255u; }
-/* sRGB RGB565 codes (n = 31 or 63) of 16-bit values the same way from x's sRGB byte b: the code at the start of b's
-   values, then one comparison with the last value of that code (a byte's values hold at most one edge of either;
-   2 x 256 + 192 bytes of tables). */
-static const unsigned char aniso__srgb16_byte5[256] = {
-    0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5,
-    5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7, 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 8, 9, 9, 9, 9, 9, 9, 9,
-    9, 10, 10, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 11, 11, 11, 11, 12, 12, 12, 12, 12, 12, 12, 12, 13, 13, 13,
-    13, 13, 13, 13, 13, 14, 14, 14, 14, 14, 14, 14, 14, 15, 15, 15, 15, 15, 15, 15, 15, 16, 16, 16, 16, 16, 16, 16, 16,
-    16, 17, 17, 17, 17, 17, 17, 17, 17, 18, 18, 18, 18, 18, 18, 18, 18, 19, 19, 19, 19, 19, 19, 19, 19, 20, 20, 20, 20,
-    20, 20, 20, 20, 20, 21, 21, 21, 21, 21, 21, 21, 21, 22, 22, 22, 22, 22, 22, 22, 22, 23, 23, 23, 23, 23, 23, 23, 23,
-    24, 24, 24, 24, 24, 24, 24, 24, 24, 25, 25, 25, 25, 25, 25, 25, 25, 26, 26, 26, 26, 26, 26, 26, 26, 27, 27, 27, 27,
-    27, 27, 27, 27, 28, 28, 28, 28, 28, 28, 28, 28, 29, 29, 29, 29, 29, 29, 29, 29, 29, 30, 30, 30, 30, 30, 30, 30, 30,
-    31, 31, 31, 31};
+/* sRGB RGB565 codes (n = 31 or 63) of 16-bit values x: the code at the start of x's 128 values (x >> 7) for 5 bits,
+   of its 64 (x >> 6) for 6, then one comparison with the last value of that code (so many values hold at most one
+   edge; 512 + 1024 + 192 bytes of tables). */
+static const unsigned char aniso__srgb16_code5[512] = {
+    0, 1, 2, 2, 3, 3, 3, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 9, 9, 9, 9, 9, 9, 9,
+    9, 10, 10, 10, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 12, 12, 12, 12, 12, 12, 12, 12, 12,
+    12, 12, 13, 13, 13, 13, 13, 13, 13, 13, 13, 13, 13, 13, 14, 14, 14, 14, 14, 14, 14, 14, 14, 14, 14, 14, 14, 15, 15,
+    15, 15, 15, 15, 15, 15, 15, 15, 15, 15, 15, 15, 15, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16,
+    17, 17, 17, 17, 17, 17, 17, 17, 17, 17, 17, 17, 17, 17, 17, 17, 17, 18, 18, 18, 18, 18, 18, 18, 18, 18, 18, 18, 18,
+    18, 18, 18, 18, 18, 18, 18, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 19, 20, 20, 20,
+    20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 20, 21, 21, 21, 21, 21, 21, 21, 21, 21, 21,
+    21, 21, 21, 21, 21, 21, 21, 21, 21, 21, 21, 21, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22,
+    22, 22, 22, 22, 22, 22, 22, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23,
+    23, 23, 23, 23, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24,
+    24, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25,
+    25, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26,
+    26, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27,
+    27, 27, 27, 27, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28,
+    28, 28, 28, 28, 28, 28, 28, 28, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29,
+    29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30,
+    30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 31, 31, 31, 31, 31, 31, 31, 31, 31,
+    31, 31, 31, 31, 31, 31, 31, 31, 31};
 static const unsigned short aniso__srgb16_last5[32] = {
     81, 248, 476, 795, 1213, 1736, 2372, 3126, 4004, 5011, 6153, 7433, 8856, 10427, 12149, 14027, 16064, 18263, 20630,
     23166, 25875, 28760, 31825, 35072, 38505, 42126, 45939, 49945, 54148, 58551, 63156, 65535};
-static const unsigned char aniso__srgb16_byte6[256] = {
-    0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 7, 7, 7, 7, 8, 8, 8, 8, 9, 9, 9, 9,
-    10, 10, 10, 10, 11, 11, 11, 11, 11, 12, 12, 12, 12, 13, 13, 13, 13, 14, 14, 14, 14, 15, 15, 15, 15, 16, 16, 16, 16,
-    17, 17, 17, 17, 18, 18, 18, 18, 19, 19, 19, 19, 20, 20, 20, 20, 21, 21, 21, 21, 22, 22, 22, 22, 23, 23, 23, 23, 24,
-    24, 24, 24, 25, 25, 25, 25, 26, 26, 26, 26, 27, 27, 27, 27, 28, 28, 28, 28, 29, 29, 29, 29, 30, 30, 30, 30, 31, 31,
-    31, 31, 32, 32, 32, 32, 32, 33, 33, 33, 33, 34, 34, 34, 34, 35, 35, 35, 35, 36, 36, 36, 36, 37, 37, 37, 37, 38, 38,
-    38, 38, 39, 39, 39, 39, 40, 40, 40, 40, 41, 41, 41, 41, 42, 42, 42, 42, 43, 43, 43, 43, 44, 44, 44, 44, 45, 45, 45,
-    45, 46, 46, 46, 46, 47, 47, 47, 47, 48, 48, 48, 48, 49, 49, 49, 49, 50, 50, 50, 50, 51, 51, 51, 51, 52, 52, 52, 52,
-    53, 53, 53, 53, 53, 54, 54, 54, 54, 55, 55, 55, 55, 56, 56, 56, 56, 57, 57, 57, 57, 58, 58, 58, 58, 59, 59, 59, 59,
-    60, 60, 60, 60, 61, 61, 61, 61, 62, 62, 62, 62, 63, 63};
+static const unsigned char aniso__srgb16_code6[1024] = {
+    0, 1, 2, 2, 3, 4, 4, 5, 5, 6, 6, 7, 7, 7, 8, 8, 8, 9, 9, 9, 9, 10, 10, 10, 10, 11, 11, 11, 11, 12, 12, 12, 12, 12,
+    13, 13, 13, 13, 13, 14, 14, 14, 14, 14, 14, 15, 15, 15, 15, 15, 15, 16, 16, 16, 16, 16, 16, 16, 17, 17, 17, 17, 17,
+    17, 17, 18, 18, 18, 18, 18, 18, 18, 19, 19, 19, 19, 19, 19, 19, 19, 20, 20, 20, 20, 20, 20, 20, 20, 20, 21, 21, 21,
+    21, 21, 21, 21, 21, 21, 22, 22, 22, 22, 22, 22, 22, 22, 22, 22, 23, 23, 23, 23, 23, 23, 23, 23, 23, 23, 24, 24, 24,
+    24, 24, 24, 24, 24, 24, 24, 24, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 25, 26, 26, 26, 26, 26, 26, 26, 26, 26, 26,
+    26, 26, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 27, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 28, 29, 29,
+    29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 29, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 31, 31, 31,
+    31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 33, 33,
+    33, 33, 33, 33, 33, 33, 33, 33, 33, 33, 33, 33, 33, 33, 34, 34, 34, 34, 34, 34, 34, 34, 34, 34, 34, 34, 34, 34, 34,
+    34, 34, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 36, 36, 36, 36, 36, 36, 36, 36, 36, 36,
+    36, 36, 36, 36, 36, 36, 36, 36, 37, 37, 37, 37, 37, 37, 37, 37, 37, 37, 37, 37, 37, 37, 37, 37, 37, 37, 38, 38, 38,
+    38, 38, 38, 38, 38, 38, 38, 38, 38, 38, 38, 38, 38, 38, 38, 38, 39, 39, 39, 39, 39, 39, 39, 39, 39, 39, 39, 39, 39,
+    39, 39, 39, 39, 39, 39, 39, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 41, 41,
+    41, 41, 41, 41, 41, 41, 41, 41, 41, 41, 41, 41, 41, 41, 41, 41, 41, 41, 41, 42, 42, 42, 42, 42, 42, 42, 42, 42, 42,
+    42, 42, 42, 42, 42, 42, 42, 42, 42, 42, 42, 42, 43, 43, 43, 43, 43, 43, 43, 43, 43, 43, 43, 43, 43, 43, 43, 43, 43,
+    43, 43, 43, 43, 43, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44, 44,
+    45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 45, 46, 46, 46, 46, 46, 46,
+    46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 47, 47, 47, 47, 47, 47, 47, 47, 47, 47,
+    47, 47, 47, 47, 47, 47, 47, 47, 47, 47, 47, 47, 47, 47, 47, 48, 48, 48, 48, 48, 48, 48, 48, 48, 48, 48, 48, 48, 48,
+    48, 48, 48, 48, 48, 48, 48, 48, 48, 48, 48, 48, 49, 49, 49, 49, 49, 49, 49, 49, 49, 49, 49, 49, 49, 49, 49, 49, 49,
+    49, 49, 49, 49, 49, 49, 49, 49, 49, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50,
+    50, 50, 50, 50, 50, 50, 50, 50, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51, 51,
+    51, 51, 51, 51, 51, 51, 51, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52, 52,
+    52, 52, 52, 52, 52, 52, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53, 53,
+    53, 53, 53, 53, 53, 53, 53, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54, 54,
+    54, 54, 54, 54, 54, 54, 54, 54, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 55,
+    55, 55, 55, 55, 55, 55, 55, 55, 55, 55, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56,
+    56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 56, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57,
+    57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 57, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58,
+    58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 58, 59, 59, 59, 59, 59, 59, 59, 59, 59,
+    59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 59, 60, 60, 60, 60,
+    60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60, 60,
+    60, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61, 61,
+    61, 61, 61, 61, 61, 61, 61, 61, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62,
+    62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 62, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63,
+    63, 63, 63, 63};
 static const unsigned short aniso__srgb16_last6[64] = {
     40, 120, 201, 291, 402, 535, 689, 867, 1069, 1296, 1550, 1829, 2137, 2472, 2837, 3230, 3655, 4109, 4596, 5114, 5665,
     6249, 6867, 7519, 8205, 8927, 9685, 10479, 11310, 12178, 13083, 14027, 15009, 16030, 17091, 18191, 19332, 20513,
     21735, 22999, 24305, 25653, 27044, 28477, 29954, 31475, 33040, 34649, 36304, 38003, 39748, 41539, 43376, 45259,
     47189, 49167, 51192, 53265, 55386, 57555, 59773, 62041, 64358, 65535};
-ANISO__INLINE unsigned aniso__srgb_code16(unsigned x, unsigned b, unsigned n) {
-  unsigned k = (n == 31u ? aniso__srgb16_byte5 : aniso__srgb16_byte6)[b];
+ANISO__INLINE unsigned aniso__srgb_code16(unsigned x, unsigned n) {
+  unsigned k = n == 31u ? aniso__srgb16_code5[x >> 7] : aniso__srgb16_code6[x >> 6];
   return k + (((unsigned)(n == 31u ? aniso__srgb16_last5 : aniso__srgb16_last6)[k] - x) >> 31);
 }
 ANISO__INLINE unsigned aniso__linear_code16(unsigned x, unsigned n) {
@@ -9329,7 +9365,7 @@ ANISO__INLINE unsigned aniso__blend16(unsigned x00, unsigned x10, unsigned x01, 
    linear), into pixel k of out_565 (RGB565, flags' swap) where not NULL, else of out_8 (sRGB colour where srgb). */
 ANISO__INLINE unsigned aniso__code16(unsigned x, int srgb, unsigned n) { /* one colour channel's, n = 255, 63, 31 */
   if (!srgb) return aniso__linear_code16(x, n);
-  return n == 255u ? aniso__srgb_byte16(x) : aniso__srgb_code16(x, aniso__srgb_byte16(x), n);
+  return n == 255u ? aniso__srgb_byte16(x) : aniso__srgb_code16(x, n);
 }
 ANISO__INLINE void aniso__codes16_out(unsigned r, unsigned g, unsigned b, unsigned alpha, int srgb, int flags,
                                       unsigned char *out_8, unsigned short *out_565, int k) {
@@ -9793,6 +9829,14 @@ typedef struct aniso__signed_floor {
   int f[2];
 } aniso__signed_floor;
 ANISO__INLINE int aniso__floor_signed(float x, float m, int f) { return (int)(x * m) ^ f; }
+/* The texel number of the floors of u and v (aniso__floor_signed's, m_u and m_v q's terms) under the masks, the level
+   mask_w + 1 texels wide: the xors after the masks, both in one (flip, aniso__signed_flip's: q's f under them). */
+ANISO__INLINE size_t aniso__signed_flip(const aniso__signed_floor *q, int mask_w, int mask_h) {
+  return (size_t)(q->f[1] & mask_h) * ((size_t)mask_w + 1u) + (size_t)(q->f[0] & mask_w);
+}
+ANISO__INLINE size_t aniso__signed_texel(float u, float v, float m_u, float m_v, int mask_w, int mask_h, size_t flip) {
+  return ((size_t)((int)(v * m_v) & mask_h) * ((size_t)mask_w + 1u) + (size_t)((int)(u * m_u) & mask_w)) ^ flip;
+}
 
 /* The first pixel from column ft (of at most len, 1 to len - 1) where a numerator of a group of the quick walk,
    n0 + s ft (monotonic in the column, negative at ft where negative, not at the last), changes sign: from where the
@@ -9832,18 +9876,19 @@ ANISO__INLINE int aniso__quick_signs(const aniso__uv_group *g, float ft, int len
 }
 
 /* How aniso__quick_nearest writes a texel: copied (aniso__copies_texels), or its 16-bit values encoded
-   (aniso__codes16_out) from RGBA16 (WIDE) or from a packed level through its tables (PACKED), or an RGB565 level's
-   channels through a table of their output codes (CODES565: aniso__quick_to's). */
-enum { ANISO__QUICK_COPY, ANISO__QUICK_WIDE, ANISO__QUICK_PACKED, ANISO__QUICK_CODES565 };
+   (aniso__codes16_out) from RGBA16 (WIDE; WIDE_RGB into bytes where every texel has one alpha, aniso__alpha16_of:
+   its code found once) or from a packed level through its tables (PACKED), or an RGB565 level's channels through a
+   table of their output codes (CODES565: aniso__quick_to's). */
+enum { ANISO__QUICK_COPY, ANISO__QUICK_WIDE, ANISO__QUICK_WIDE_RGB, ANISO__QUICK_PACKED, ANISO__QUICK_CODES565 };
 
 /* What aniso__quick_nearest's loop writes: the texture's level 0 (copied, with the outputs, to the stack: the byte
    stores could alias the caller's), its sides in float and its masks (aniso__lean_mask's), the output's flags, the
-   wraps and the output's pointers. */
+   texels' one alpha (WIDE_RGB), the wraps and the output's pointers. */
 typedef struct aniso__quick_to {
   aniso__level level;
   unsigned char code[96]; /* CODES565: each red or blue code's output code, then each green code's */
   float w, h;
-  int mask_w, mask_h, flags;
+  int mask_w, mask_h, flags, alpha16;
   aniso_wrap wrap_u, wrap_v;
   unsigned char *out_8;
   unsigned short *out_565;
@@ -9851,34 +9896,44 @@ typedef struct aniso__quick_to {
 
 /* NEAREST of pixels k to end - 1 of a span in a group g of the quick walk (ft: pixel k's column in it) into to's
    codes: the coordinates, texel numbers and codes in one loop, with aniso__uv_chunk's values; by the masks where masks
-   (g's numerators then times w and h, its signs q's), aniso__masked_texel's texels, else aniso__nearest_index_near's
-   (no border: the caller's test); masks, how, srgb and to_565 (the output: RGB565 or bytes) constants where inlined. */
-ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_group *g, const aniso__signed_floor *q,
-                                    float ft, int k, int end, int masks, int how, int srgb, int to_565) {
+   (g's numerators then times w and h, its signs q's: aniso__signed_texel; masks 2: both floors of non-negative
+   values, q's terms then constants), aniso__masked_texel's texels, else
+   aniso__nearest_index_near's (no border: the caller's test); masks, how, srgb and to_565 (the output: RGB565 or
+   bytes) constants where inlined. The terms copied: the byte stores could alias them. */
+ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_group *group,
+                                    const aniso__signed_floor *q, float ft, int k, int end, int masks, int how,
+                                    int srgb, int to_565) {
   unsigned char *const out_8 = to_565 ? NULL : to->out_8;
   unsigned short *const out_565 = to_565 ? to->out_565 : NULL;
+  const aniso__uv_group g = *group;
+  const aniso__level level = to->level;
+  const unsigned char *const code = to->code;
+  const int mask_w = to->mask_w, mask_h = to->mask_h, flags = to->flags;
+  const unsigned alpha16 = (unsigned)to->alpha16;
+  const float m_u = masks == 2 ? 1.0f : q->m[0], m_v = masks == 2 ? 1.0f : q->m[1];
+  const size_t flip = masks == 2 ? 0u : aniso__signed_flip(q, mask_w, mask_h);
+  const aniso_wrap wrap_u = to->wrap_u, wrap_v = to->wrap_v;
   if (to_565 ? !out_565 : !out_8) return; /* (never: the compiler then knows which output each store goes to) */
   for (; k < end; k++, ft += 1.0f) {
     float u, v;
     size_t at;
     unsigned short x[4];
     const unsigned short *c = x;
-    aniso__group_uv(g, ft, &u, &v);
+    aniso__group_uv(&g, ft, &u, &v);
     if (masks)
-      at = (size_t)(aniso__floor_signed(v, q->m[1], q->f[1]) & to->mask_h) * (size_t)(to->mask_w + 1) +
-           (size_t)(aniso__floor_signed(u, q->m[0], q->f[0]) & to->mask_w);
+      at = aniso__signed_texel(u, v, m_u, m_v, mask_w, mask_h, flip);
     else
-      at = (size_t)aniso__nearest_index_near(v, to->level.h, to->wrap_v) * (size_t)to->level.w +
-           (size_t)aniso__nearest_index_near(u, to->level.w, to->wrap_u);
+      at = (size_t)aniso__nearest_index_near(v, level.h, wrap_v) * (size_t)level.w +
+           (size_t)aniso__nearest_index_near(u, level.w, wrap_u);
     if (how == ANISO__QUICK_COPY) {
-      aniso__copy_texel(to->level.packed, at, out_8, out_565, k);
+      aniso__copy_texel(level.packed, at, out_8, out_565, k);
       continue;
     }
     if (how == ANISO__QUICK_CODES565) {
-      const unsigned texel = ((const unsigned short *)to->level.packed)[at];
-      const unsigned r = to->code[texel >> 11], gr = to->code[32 + ((texel >> 5) & 63u)], b = to->code[texel & 31u];
+      const unsigned texel = ((const unsigned short *)level.packed)[at];
+      const unsigned r = code[texel >> 11], gr = code[32 + ((texel >> 5) & 63u)], b = code[texel & 31u];
       if (to_565) {
-        out_565[k] = aniso__pack565(r, gr, b, to->flags);
+        out_565[k] = aniso__pack565(r, gr, b, flags);
       } else {
         out_8[4 * k] = (unsigned char)r;
         out_8[4 * k + 1] = (unsigned char)gr;
@@ -9887,11 +9942,41 @@ ANISO__INLINE void aniso__quick_run(const aniso__quick_to *to, const aniso__uv_g
       }
       continue;
     }
-    if (how == ANISO__QUICK_WIDE) c = to->level.texels16 + 4 * at;
-    else aniso__packed16(&to->level, 4 * at, x);
-    aniso__codes16_out(c[0], c[1], c[2], c[3], srgb, to->flags, out_8, out_565, k);
+    if (how == ANISO__QUICK_WIDE || how == ANISO__QUICK_WIDE_RGB) c = level.texels16 + 4 * at;
+    else aniso__packed16(&level, 4 * at, x);
+    aniso__codes16_out(c[0], c[1], c[2], how == ANISO__QUICK_WIDE_RGB ? alpha16 : c[3], srgb, flags, out_8, out_565, k);
   }
 }
+/* aniso__quick_run's loops out of line (their registers their own): the commonest ways of aniso__quick_nearest (way,
+   its terms constants in each; by the masks, the runs of non-negative u and v apart), one loop for the others. */
+#define ANISO__QUICK_SIGNED(how, srgb, to_565)                                           \
+  if (positive) aniso__quick_run(to, g, q, ft, k, end, 2, how, srgb, to_565);           \
+  else aniso__quick_run(to, g, q, ft, k, end, 1, how, srgb, to_565);                    \
+  return
+ANISO__OUT_OF_LINE void aniso__quick_runs(const aniso__quick_to *to, const aniso__uv_group *g,
+                                          const aniso__signed_floor *q, float ft, int k, int end, int masks, int way,
+                                          int how, int srgb, int to_565) {
+  const int positive = !(q->f[0] | q->f[1]);
+  if (masks) switch (way) {
+    case 1: ANISO__QUICK_SIGNED(ANISO__QUICK_COPY, 0, 0);
+    case 2: ANISO__QUICK_SIGNED(ANISO__QUICK_COPY, 0, 1);
+    case 4: ANISO__QUICK_SIGNED(ANISO__QUICK_WIDE, 1, 0);
+    case 6: ANISO__QUICK_SIGNED(ANISO__QUICK_WIDE, 1, 1);
+    case 10: ANISO__QUICK_SIGNED(ANISO__QUICK_WIDE_RGB, 1, 0);
+    case 7: aniso__quick_run(to, g, q, ft, k, end, 1, ANISO__QUICK_CODES565, srgb, 0); return;
+    case 8: aniso__quick_run(to, g, q, ft, k, end, 1, ANISO__QUICK_CODES565, srgb, 1); return;
+    default: aniso__quick_run(to, g, q, ft, k, end, 1, how, srgb, to_565); return;
+    }
+  switch (way) {
+  case 3: aniso__quick_run(to, g, q, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 0); return;
+  case 5: aniso__quick_run(to, g, q, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 1); return;
+  case 9: aniso__quick_run(to, g, q, ft, k, end, 0, ANISO__QUICK_WIDE_RGB, 1, 0); return;
+  case 7: aniso__quick_run(to, g, q, ft, k, end, 0, ANISO__QUICK_CODES565, srgb, 0); return;
+  case 8: aniso__quick_run(to, g, q, ft, k, end, 0, ANISO__QUICK_CODES565, srgb, 1); return;
+  default: aniso__quick_run(to, g, q, ft, k, end, 0, how, srgb, to_565); return;
+  }
+}
+#undef ANISO__QUICK_SIGNED
 
 /* NEAREST (aniso__lean_encoded's, with aniso__encodes16's codes) of n pixels of a span from src's into out, a part at
    a time while the part lies in a group of the quick walk, inside Dn's valid range and under 2^21 texels out at its
@@ -9904,13 +9989,15 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
                                         int n, int mask_w, int mask_h, const aniso__codes_out *out) {
   const float near = 2097152.0f;
   const int srgb = out->threshold != NULL, to_565 = out->rgb565 != NULL, masks = (mask_w | mask_h) >= 0;
+  const int alpha16 = aniso__alpha16_of(t);
   const int how = aniso__copies_texels(t, out->threshold, out->flags, to_565) ? ANISO__QUICK_COPY
+                  : t->level[0].texels16 && alpha16 >= 0 && !to_565            ? ANISO__QUICK_WIDE_RGB
                   : t->level[0].texels16                                       ? ANISO__QUICK_WIDE
                   : t->level[0].rgb565 && n >= 96                              ? ANISO__QUICK_CODES565
                                                                                : ANISO__QUICK_PACKED;
-  const int wide_srgb = how == ANISO__QUICK_WIDE && srgb;
+  const int wide_srgb = (how == ANISO__QUICK_WIDE || how == ANISO__QUICK_WIDE_RGB) && srgb;
   const int way = how == ANISO__QUICK_COPY && masks ? 1 + to_565
-                  : wide_srgb                       ? 3 + masks + 2 * to_565
+                  : wide_srgb                       ? 3 + masks + 2 * to_565 + 6 * (how == ANISO__QUICK_WIDE_RGB)
                   : how == ANISO__QUICK_CODES565    ? 7 + to_565
                                                     : 0;
   aniso__quick_to to;
@@ -9928,6 +10015,7 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
   to.mask_w = mask_w;
   to.mask_h = mask_h;
   to.flags = out->flags;
+  to.alpha16 = alpha16;
   to.wrap_u = p->wrap_u;
   to.wrap_v = p->wrap_v;
   to.out_8 = out->rgba8;
@@ -9954,25 +10042,11 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
       last[1] = g.n0[1] + g.s[1] * at_end;
       for (; k < end; k += run, ft += (float)run) {
         if (!(run = aniso__quick_signs(&g, ft, end - k, last, tiny, &q))) return k;
-        switch (way) {
-        case 1: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_COPY, 0, 0); break;
-        case 2: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_COPY, 0, 1); break;
-        case 4: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_WIDE, 1, 0); break;
-        case 6: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_WIDE, 1, 1); break;
-        case 7: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_CODES565, srgb, 0); break;
-        case 8: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, ANISO__QUICK_CODES565, srgb, 1); break;
-        default: aniso__quick_run(&to, &g, &q, ft, k, k + run, 1, how, srgb, to_565); break;
-        }
+        aniso__quick_runs(&to, &g, &q, ft, k, k + run, 1, way, how, srgb, to_565);
       }
       continue;
     }
-    switch (way) {
-    case 3: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 0); break;
-    case 5: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_WIDE, 1, 1); break;
-    case 7: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_CODES565, srgb, 0); break;
-    case 8: aniso__quick_run(&to, &g, &q, ft, k, end, 0, ANISO__QUICK_CODES565, srgb, 1); break;
-    default: aniso__quick_run(&to, &g, &q, ft, k, end, 0, how, srgb, to_565); break;
-    }
+    aniso__quick_runs(&to, &g, &q, ft, k, end, 0, way, how, srgb, to_565);
     k = end;
   }
   return k;
