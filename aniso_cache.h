@@ -9723,38 +9723,39 @@ ANISO__INLINE void aniso__trilinear_out(const aniso_texture *t, const aniso__par
                                         float frac, aniso__real u, aniso__real v, aniso__blend_as as, int masks,
                                         int alpha16, const aniso__codes_out *out, unsigned char *out_8,
                                         unsigned short *out_565, int k) {
-  const int next = frac > 0.0f, srgb = out->threshold != NULL, flags = out->flags;
-  unsigned x[4], y[4], w;
+  const int srgb = out->threshold != NULL, flags = out->flags;
+  unsigned x[4];
   if (l != pair->at_level) {
     pair->at_level = l;
     pair->fixed[0] = aniso__fixed_level_of(&t->level[l], p, &pair->F[0]);
     pair->fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &pair->F[1]);
   }
-  if (aniso__level_integer(&t->level[l], p, &pair->F[0], pair->fixed[0], masks, as, alpha16, u, v, x) &&
-      (!next ||
-       aniso__level_integer(&t->level[l + 1], p, &pair->F[1], pair->fixed[1], masks, as, alpha16, u, v, y))) {
-    if (as == ANISO__BLEND_16) {
-      if (next) {
-        w = (unsigned)(frac * 65536.0f + 0.5f);
-        x[0] = aniso__lerp16(x[0], y[0], w);
-        x[1] = aniso__lerp16(x[1], y[1], w);
-        x[2] = aniso__lerp16(x[2], y[2], w);
-        x[3] = alpha16 >= 0 ? x[3] : aniso__lerp16(x[3], y[3], w);
-      }
-      aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
+  if (!aniso__level_integer(&t->level[l], p, &pair->F[0], pair->fixed[0], masks, as, alpha16, u, v, x)) {
+    aniso__trilinear_float_out(t, p, l, frac, u, v, out, out_8, out_565, k);
+    return;
+  }
+  if (frac > 0.0f) { /* the next level's sums, y in this block alone: no read of it otherwise */
+    unsigned y[4], w;
+    if (!aniso__level_integer(&t->level[l + 1], p, &pair->F[1], pair->fixed[1], masks, as, alpha16, u, v, y)) {
+      aniso__trilinear_float_out(t, p, l, frac, u, v, out, out_8, out_565, k);
       return;
     }
-    if (next) {
+    if (as == ANISO__BLEND_16) {
+      w = (unsigned)(frac * 65536.0f + 0.5f);
+      x[0] = aniso__lerp16(x[0], y[0], w);
+      x[1] = aniso__lerp16(x[1], y[1], w);
+      x[2] = aniso__lerp16(x[2], y[2], w);
+      x[3] = alpha16 >= 0 ? x[3] : aniso__lerp16(x[3], y[3], w);
+    } else {
       w = aniso__subtexel(frac);
       x[0] = aniso__lerp_sums(x[0], y[0], w);
       x[1] = aniso__lerp_sums(x[1], y[1], w);
       x[2] = aniso__lerp_sums(x[2], y[2], w);
       x[3] = aniso__lerp_sums(x[3], y[3], w);
     }
-    aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
-    return;
   }
-  aniso__trilinear_float_out(t, p, l, frac, u, v, out, out_8, out_565, k);
+  if (as == ANISO__BLEND_16) aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
+  else aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
 }
 
 /* TRILINEAR's pixels done of a chunk at the coordinates and levels to, into out (aniso__trilinear_encoded), the
