@@ -1871,8 +1871,8 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_group_lanes ANISO__ISA_NAME(aniso__probe_group_lanes)
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
-#define aniso__probe_line_fixed ANISO__ISA_NAME(aniso__probe_line_fixed)
 #define aniso__probe_line_clear ANISO__ISA_NAME(aniso__probe_line_clear)
+#define aniso__probe_line_fixed ANISO__ISA_NAME(aniso__probe_line_fixed)
 #define aniso__probe_line_of ANISO__ISA_NAME(aniso__probe_line_of)
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
@@ -7558,21 +7558,21 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   return aniso__v4_load(line_sum);
 }
 
-/* The walk in two phases per level where the lanes can left-pack (ANISO__EWA_LISTS). First
-   its texels are listed: the lines ANISO__VF at a time in lanes (aniso__ewa_setup's
-   operations, so the same extents), every texel's position wrapped in lanes by the lane
-   wrap, texel t of every line appended at once (the list's order is not the walk's). Then
-   the list ANISO__VF texels at a time: Q from each texel's position, A x^2 + d^2 / across
-   (not stepped from the last texel), the weights by a polynomial (aniso__ewa_weights), the
+/* The walk in two phases per level at 8 or 16 lanes (ANISO__EWA_LISTS). First its texels
+   are listed: the lines ANISO__VF at a time in lanes (aniso__ewa_setup's operations, so the
+   same extents), every texel's position wrapped in lanes by the lane wrap, then each line's
+   texels in the walk's order, ANISO__VF at a time from the list's end (the spare lanes of a
+   line's last vector are overwritten by the next line's: no mask to pack). Then the list
+   ANISO__VF texels at a time: Q from each texel's position, A x^2 + d^2 / across (not
+   stepped from the last texel), the weights by a polynomial (aniso__ewa_weights), the
    texels read by their offsets, four accumulators. The scalar walk's loop ends at every
    line (about 5 texels on the bench scene) with a mispredicted exit and sums one texel
-   after another; here no branch depends on where a line lies, and every lane holds a
-   texel. The sums differ from the scalar walk's in rounding, and a texel whose Q lies
-   within rounding of a bin's edge may take the next bin's weight. A level that reads the
-   border, is stored packed, has 2^29 texels or more, a side of more than 2^22, or more
-   texels than the list holds, is walked by the scalar code. AVX-512 packs the list by its
-   compress instruction, AVX2 by a permutation from a table (aniso__pack_order); at 4 lanes
-   (SSE2, NEON) the scalar walk is kept: SSE2 packs lane by lane, and took longer so. */
+   after another; here every lane of the sums holds a texel. The sums differ from the
+   scalar walk's in rounding, and a texel whose Q lies within rounding of a bin's edge may
+   take the next bin's weight. A level that reads the border, is stored packed, has 2^29
+   texels or more, a side of more than 2^22, or more texels than the list holds, is walked
+   by the scalar code. At 4 lanes (SSE2, NEON) the scalar walk is kept: a listed walk there
+   (SSE2 packing the list lane by lane) took longer. */
 #if defined(ANISO__SIMD) && ANISO__VF >= 8
 #define ANISO__EWA_LISTS 1
 #endif
@@ -7594,14 +7594,19 @@ ANISO__INLINE aniso__vi aniso__ewa_wrap(aniso__vi p, int n, float inv, aniso_wra
   return aniso__vf_int(x);
 }
 
-/* The texels of a level's walk listed; 0 where the scalar walk must take the level (it
-   reads the border, or the list is full). */
+/* The texels of a level's walk listed, line by line; 0 where the scalar walk must take the
+   level (it reads the border, or the list is full). Each line's extent and wrap come from
+   lanes, ANISO__VF lines at a time; then each line's texels fill whole vectors from the
+   list's end (a line's spare lanes are overwritten by the next), with no mask to pack. */
 ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ewa_frame *f, aniso__ewa_list *g) {
   const aniso__vi iota = aniso__vi_iota(), one = aniso__vi_set1(1), none = aniso__vi_set1(0);
   const aniso__vi sn = aniso__vi_set1((int)f->sn), so = aniso__vi_set1((int)f->so), last = aniso__vi_set1(f->nn - 1);
-  const aniso__vf zero = aniso__vf_set1(0.0f), A = aniso__vf_set1(e->A);
+  const aniso__vi steps = aniso__vi_mul(iota, sn), stride = aniso__vi_mul(aniso__vi_set1(ANISO__VF), sn);
+  const aniso__vf zero = aniso__vf_set1(0.0f), A = aniso__vf_set1(e->A), texel = aniso__vi_float(iota);
   const int far = 1 << 22;
-  int k, t, m, longest, count = 0, lines = f->k1 - f->k0 + 1;
+  int k, t, m, count = 0, lines = f->k1 - f->k0 + 1;
+  int first[ANISO__VF], texels[ANISO__VF], start[ANISO__VF], row[ANISO__VF];
+  float x0[ANISO__VF], q0[ANISO__VF];
   float inv_no = 0.0f, inv_nn = 0.0f;
   if (f->io < -far || f->io > far || f->in < -far || f->in > far || f->no > far || f->nn > far) return 0;
   if (f->wo == ANISO_WRAP_REPEAT || f->wo == ANISO_WRAP_MIRROR) inv_no = 1.0f / (float)f->no;
@@ -7614,7 +7619,6 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
     aniso__vf half = aniso__vf_mul(aniso__vf_set1(e->width), aniso__vf_sqrt(aniso__vf_max(room, zero)));
     aniso__vf lo = aniso__vf_sub(zero, aniso__vf_floor(aniso__vf_sub(half, mid)));
     aniso__vf hi = aniso__vf_floor(aniso__vf_add(mid, half));
-    aniso__vf x = aniso__vf_sub(lo, mid), c = aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_set1(e->inv_across)), q;
     aniso__vi i = aniso__vi_add(aniso__vf_int(lo), aniso__vi_set1(f->in));
     aniso__vi i1 = aniso__vi_add(aniso__vf_int(hi), aniso__vi_set1(f->in));
     aniso__vi n = aniso__vi_add(aniso__vi_sub(i1, i), one);
@@ -7627,21 +7631,33 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
     if (aniso__mf_bits(aniso__mf_and(lanes, off)) || (across && f->wn == ANISO_WRAP_BORDER))
       return 0; /* a line or a run beyond a border edge */
     line = aniso__vi_mul(line, so);
-    longest = aniso__vi_most(aniso__vi_select(lanes, n, none));
-    if (count + ANISO__VF * longest > ANISO__EWA_LISTED) return 0;
-    q = aniso__vf_madd(aniso__vf_mul(A, x), x, c);
-    for (t = 0; t < longest; t++) { /* texel t of every line longer than t: no chain from one to the next */
-      aniso__vi tt = aniso__vi_set1(t), pos = aniso__vi_add(i, tt);
-      aniso__vf xt = aniso__vf_add(x, aniso__vf_set1((float)t));
-      aniso__mf mine = aniso__mf_and(lanes, aniso__vi_gt(n, tt));
-      if (across) pos = aniso__ewa_wrap(pos, f->nn, inv_nn, f->wn, &off);
-      if (t > 0) q = aniso__vf_madd(aniso__vf_mul(A, xt), xt, c);
-      aniso__vi_pack(g->at + count, mine, aniso__vi_add(line, aniso__vi_mul(pos, sn)));
-      aniso__vf_pack(g->q + count, mine, q);
-      count += aniso__mf_count(mine);
+    aniso__vi_store(first, i);
+    aniso__vi_store(texels, aniso__vi_select(lanes, n, none));
+    aniso__vi_store(row, line);
+    aniso__vi_store(start, aniso__vi_add(line, aniso__vi_mul(i, sn)));
+    aniso__vf_store(x0, aniso__vf_sub(lo, mid));
+    aniso__vf_store(q0, aniso__vf_mul(aniso__vf_mul(d, d), aniso__vf_set1(e->inv_across)));
+    for (m = 0; m < ANISO__VF && m < lines - k; m++) { /* line m: its first ANISO__VF texels whatever its length */
+      const aniso__vf x = aniso__vf_set1(x0[m]), c = aniso__vf_set1(q0[m]);
+      aniso__vf xt = aniso__vf_add(x, texel);
+      aniso__vi at = aniso__vi_add(aniso__vi_set1(start[m]), steps);
+      aniso__vi pos = aniso__vi_add(aniso__vi_set1(first[m]), iota);
+      if (count + texels[m] > ANISO__EWA_LISTED) return 0;
+      for (t = 0;;) {
+        if (across)
+          at = aniso__vi_add(aniso__vi_set1(row[m]),
+                             aniso__vi_mul(aniso__ewa_wrap(pos, f->nn, inv_nn, f->wn, &off), sn));
+        aniso__vi_store(g->at + count + t, at);
+        aniso__vf_store(g->q + count + t, aniso__vf_madd(aniso__vf_mul(A, xt), xt, c));
+        if ((t += ANISO__VF) >= texels[m]) break; /* lines of more than ANISO__VF texels: few */
+        at = aniso__vi_add(at, stride);
+        pos = aniso__vi_add(pos, aniso__vi_set1(ANISO__VF));
+        xt = aniso__vf_add(x, aniso__vf_add(texel, aniso__vf_set1((float)t)));
+      }
+      count += texels[m];
     }
   }
-  for (m = 0; m < ANISO__VF; m++) g->at[count + m] = 0; /* the last step's spare lanes: texel 0, weight 0 */
+  for (m = 0; m < ANISO__VF; m++) g->at[count + m] = 0; /* the last vector's spare lanes: texel 0, weight 0 */
   aniso__vf_store(g->q + count, aniso__vf_set1(2.0f));
   g->count = count;
   return 1;
