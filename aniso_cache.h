@@ -7518,16 +7518,22 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   float ddq = 2.0f * e->A, line_sum[4], fill[4];
   aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL, NULL, NULL, 0}; /* a level of one texel, the border colour */
   aniso__ewa_lines b;
+  int mask_o, mask_n; /* each axis's texels less one where it repeats a power of two (a mask wraps it), else -1 */
   memcpy(fill, p->border_stored, sizeof fill);
   border.texels = fill;
   if (found) f = *found;
   else aniso__ewa_frame_of(t, p, l, e, u, v, &f);
+  mask_o = f.wo == ANISO_WRAP_REPEAT && (f.no & (f.no - 1)) == 0 ? f.no - 1 : -1;
+  mask_n = f.wn == ANISO_WRAP_REPEAT && (f.nn & (f.nn - 1)) == 0 ? f.nn - 1 : -1;
   for (k = f.k0; k <= f.k1; k += ANISO__EWA_BATCH) {
     aniso__ewa_setup(e, k, f.k1 - k < ANISO__EWA_BATCH ? f.k1 : k + ANISO__EWA_BATCH - 1, f.of, f.nf, f.io, f.in, &b);
     for (m = 0; m < b.count; m++) {
       aniso__ewa_line_state walk;
-      int i = b.i[m], i1 = b.i1[m], j = b.j[m], at = j >= 0 && j < f.no ? j : aniso__wrap_index(j, f.no, f.wo);
-      ptrdiff_t line = f.so * at;
+      int i = b.i[m], i1 = b.i1[m], j = b.j[m], at;
+      ptrdiff_t line;
+      if (j >= 0 && j < f.no) at = j;
+      else at = mask_o >= 0 ? (int)((unsigned)j & (unsigned)mask_o) : aniso__wrap_index(j, f.no, f.wo);
+      line = f.so * at;
       walk.q = b.q[m];
       walk.dq = b.dq[m];
       walk.ddq = ddq;
@@ -7536,7 +7542,11 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
       walk.weights = 0.0f;
       while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
         int first = i, step = 1, n = i1 - i + 1;
-        if (i < 0 || i1 >= f.nn) n = aniso__wrap_run(i, i1, f.nn, f.wn, &first, &step);
+        if ((i < 0 || i1 >= f.nn) && mask_n >= 0) { /* aniso__wrap_run's repeat, by the mask */
+          first = (int)((unsigned)i & (unsigned)mask_n);
+          n = n < f.nn - first ? n : f.nn - first;
+        } else if (i < 0 || i1 >= f.nn)
+          n = aniso__wrap_run(i, i1, f.nn, f.wn, &first, &step);
         if (at < 0 || first < 0) aniso__ewa_run(&border, 0, 0, n, &walk);
         else aniso__ewa_run(L, line + f.sn * first, f.sn * step, n, &walk);
         i += n;
