@@ -7518,13 +7518,13 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
   float ddq = 2.0f * e->A, line_sum[4], fill[4];
   aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL, NULL, NULL, 0}; /* a level of one texel, the border colour */
   aniso__ewa_lines b;
-  int mask_o, mask_n; /* each axis's texels less one where it repeats a power of two (a mask wraps it), else -1 */
+  int mask_o, mask_n; /* each axis's wrap by a mask where it repeats a power of two (aniso__lean_mask), else -1 */
   memcpy(fill, p->border_stored, sizeof fill);
   border.texels = fill;
   if (found) f = *found;
   else aniso__ewa_frame_of(t, p, l, e, u, v, &f);
-  mask_o = f.wo == ANISO_WRAP_REPEAT && (f.no & (f.no - 1)) == 0 ? f.no - 1 : -1;
-  mask_n = f.wn == ANISO_WRAP_REPEAT && (f.nn & (f.nn - 1)) == 0 ? f.nn - 1 : -1;
+  mask_o = aniso__lean_mask(f.no, f.wo);
+  mask_n = aniso__lean_mask(f.nn, f.wn);
   for (k = f.k0; k <= f.k1; k += ANISO__EWA_BATCH) {
     aniso__ewa_setup(e, k, f.k1 - k < ANISO__EWA_BATCH ? f.k1 : k + ANISO__EWA_BATCH - 1, f.of, f.nf, f.io, f.in, &b);
     for (m = 0; m < b.count; m++) {
