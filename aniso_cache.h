@@ -1829,7 +1829,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__mf ANISO__ISA_NAME(aniso__mf)
 #define aniso__mf_and ANISO__ISA_NAME(aniso__mf_and)
 #define aniso__mf_bits ANISO__ISA_NAME(aniso__mf_bits)
-#define aniso__mf_count ANISO__ISA_NAME(aniso__mf_count)
 #define aniso__mf_or ANISO__ISA_NAME(aniso__mf_or)
 #define aniso__mod ANISO__ISA_NAME(aniso__mod)
 #define aniso__nearest_at ANISO__ISA_NAME(aniso__nearest_at)
@@ -1843,7 +1842,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ones ANISO__ISA_NAME(aniso__ones)
 #define aniso__or ANISO__ISA_NAME(aniso__or)
 #define aniso__pack565 ANISO__ISA_NAME(aniso__pack565)
-#define aniso__pack_order ANISO__ISA_NAME(aniso__pack_order)
 #define aniso__params ANISO__ISA_NAME(aniso__params)
 #define aniso__params_from ANISO__ISA_NAME(aniso__params_from)
 #define aniso__pick_level ANISO__ISA_NAME(aniso__pick_level)
@@ -2056,7 +2054,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vf_min ANISO__ISA_NAME(aniso__vf_min)
 #define aniso__vf_mul ANISO__ISA_NAME(aniso__vf_mul)
 #define aniso__vf_of_vd ANISO__ISA_NAME(aniso__vf_of_vd)
-#define aniso__vf_pack ANISO__ISA_NAME(aniso__vf_pack)
 #define aniso__vf_piece_entry ANISO__ISA_NAME(aniso__vf_piece_entry)
 #define aniso__vf_round ANISO__ISA_NAME(aniso__vf_round)
 #define aniso__vf_select ANISO__ISA_NAME(aniso__vf_select)
@@ -2086,9 +2083,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__vi_float ANISO__ISA_NAME(aniso__vi_float)
 #define aniso__vi_gt ANISO__ISA_NAME(aniso__vi_gt)
 #define aniso__vi_iota ANISO__ISA_NAME(aniso__vi_iota)
-#define aniso__vi_most ANISO__ISA_NAME(aniso__vi_most)
 #define aniso__vi_mul ANISO__ISA_NAME(aniso__vi_mul)
-#define aniso__vi_pack ANISO__ISA_NAME(aniso__vi_pack)
 #define aniso__vi_select ANISO__ISA_NAME(aniso__vi_select)
 #define aniso__vi_set1 ANISO__ISA_NAME(aniso__vi_set1)
 #define aniso__vi_store ANISO__ISA_NAME(aniso__vi_store)
@@ -3194,40 +3189,6 @@ ANISO__INLINE void aniso__vd_store4(double *o, aniso__vd a, aniso__vd b, aniso__
 }
 #endif
 
-/* The left-pack order of a mask of up to 8 lanes (aniso__vf_pack where there is no compress instruction):
-   entry m holds the numbers of m's set lanes, lowest first, 3 bits each from bit 0 (the rest 0), and their
-   count in bits 24-27. */
-#if defined(ANISO__SIMD)
-ANISO__PRIVATE const uint32_t aniso__pack_order[256] = {
-    0x0000000, 0x1000000, 0x1000001, 0x2000008, 0x1000002, 0x2000010, 0x2000011, 0x3000088, 0x1000003, 0x2000018,
-    0x2000019, 0x30000c8, 0x200001a, 0x30000d0, 0x30000d1, 0x4000688, 0x1000004, 0x2000020, 0x2000021, 0x3000108,
-    0x2000022, 0x3000110, 0x3000111, 0x4000888, 0x2000023, 0x3000118, 0x3000119, 0x40008c8, 0x300011a, 0x40008d0,
-    0x40008d1, 0x5004688, 0x1000005, 0x2000028, 0x2000029, 0x3000148, 0x200002a, 0x3000150, 0x3000151, 0x4000a88,
-    0x200002b, 0x3000158, 0x3000159, 0x4000ac8, 0x300015a, 0x4000ad0, 0x4000ad1, 0x5005688, 0x200002c, 0x3000160,
-    0x3000161, 0x4000b08, 0x3000162, 0x4000b10, 0x4000b11, 0x5005888, 0x3000163, 0x4000b18, 0x4000b19, 0x50058c8,
-    0x4000b1a, 0x50058d0, 0x50058d1, 0x602c688, 0x1000006, 0x2000030, 0x2000031, 0x3000188, 0x2000032, 0x3000190,
-    0x3000191, 0x4000c88, 0x2000033, 0x3000198, 0x3000199, 0x4000cc8, 0x300019a, 0x4000cd0, 0x4000cd1, 0x5006688,
-    0x2000034, 0x30001a0, 0x30001a1, 0x4000d08, 0x30001a2, 0x4000d10, 0x4000d11, 0x5006888, 0x30001a3, 0x4000d18,
-    0x4000d19, 0x50068c8, 0x4000d1a, 0x50068d0, 0x50068d1, 0x6034688, 0x2000035, 0x30001a8, 0x30001a9, 0x4000d48,
-    0x30001aa, 0x4000d50, 0x4000d51, 0x5006a88, 0x30001ab, 0x4000d58, 0x4000d59, 0x5006ac8, 0x4000d5a, 0x5006ad0,
-    0x5006ad1, 0x6035688, 0x30001ac, 0x4000d60, 0x4000d61, 0x5006b08, 0x4000d62, 0x5006b10, 0x5006b11, 0x6035888,
-    0x4000d63, 0x5006b18, 0x5006b19, 0x60358c8, 0x5006b1a, 0x60358d0, 0x60358d1, 0x71ac688, 0x1000007, 0x2000038,
-    0x2000039, 0x30001c8, 0x200003a, 0x30001d0, 0x30001d1, 0x4000e88, 0x200003b, 0x30001d8, 0x30001d9, 0x4000ec8,
-    0x30001da, 0x4000ed0, 0x4000ed1, 0x5007688, 0x200003c, 0x30001e0, 0x30001e1, 0x4000f08, 0x30001e2, 0x4000f10,
-    0x4000f11, 0x5007888, 0x30001e3, 0x4000f18, 0x4000f19, 0x50078c8, 0x4000f1a, 0x50078d0, 0x50078d1, 0x603c688,
-    0x200003d, 0x30001e8, 0x30001e9, 0x4000f48, 0x30001ea, 0x4000f50, 0x4000f51, 0x5007a88, 0x30001eb, 0x4000f58,
-    0x4000f59, 0x5007ac8, 0x4000f5a, 0x5007ad0, 0x5007ad1, 0x603d688, 0x30001ec, 0x4000f60, 0x4000f61, 0x5007b08,
-    0x4000f62, 0x5007b10, 0x5007b11, 0x603d888, 0x4000f63, 0x5007b18, 0x5007b19, 0x603d8c8, 0x5007b1a, 0x603d8d0,
-    0x603d8d1, 0x71ec688, 0x200003e, 0x30001f0, 0x30001f1, 0x4000f88, 0x30001f2, 0x4000f90, 0x4000f91, 0x5007c88,
-    0x30001f3, 0x4000f98, 0x4000f99, 0x5007cc8, 0x4000f9a, 0x5007cd0, 0x5007cd1, 0x603e688, 0x30001f4, 0x4000fa0,
-    0x4000fa1, 0x5007d08, 0x4000fa2, 0x5007d10, 0x5007d11, 0x603e888, 0x4000fa3, 0x5007d18, 0x5007d19, 0x603e8c8,
-    0x5007d1a, 0x603e8d0, 0x603e8d1, 0x71f4688, 0x30001f5, 0x4000fa8, 0x4000fa9, 0x5007d48, 0x4000faa, 0x5007d50,
-    0x5007d51, 0x603ea88, 0x4000fab, 0x5007d58, 0x5007d59, 0x603eac8, 0x5007d5a, 0x603ead0, 0x603ead1, 0x71f5688,
-    0x4000fac, 0x5007d60, 0x5007d61, 0x603eb08, 0x5007d62, 0x603eb10, 0x603eb11, 0x71f5888, 0x5007d63, 0x603eb18,
-    0x603eb19, 0x71f58c8, 0x603eb1a, 0x71f58d0, 0x71f58d1, 0x8fac688
-};
-#endif
-
 #if defined(ANISO__SSE2)
 /* 16-bit texels p[0..3] as two rows of 16 bytes, (p[0], p[1]) and (p[2], p[3]) (texels4_16's loads). */
 ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m128i *t01, __m128i *t23) {
@@ -3253,9 +3214,7 @@ ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m1
    o[j] holding texels j ANISO__VF / 4 on (pairs: p[1], p[3] lie right after p[0], p[2], each
    pair one load); spread4 gives lane r ANISO__VF / 4 + j of a to lanes 4 j .. 4 j + 3 (the
    weights of the r-th vector of texels; load_quad puts four floats in lanes 0-3); fold4 sums
-   the groups of four lanes, halves first. vi_most: the largest lane; vi_and: the bits of both; pack: the lanes of m
-   left-packed into o[0 .. count - 1], all ANISO__VF written; mf_count: m's lanes; keep and clear
-   as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2); round: to the nearest
+   the groups of four lanes, halves first. vi_and: the bits of both; keep and clear as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2); round: to the nearest
    integer, ties to even (|a| < 2^31 in SSE2); greater: a where a > b, else b (b where either is NaN: x86's max). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VF 16
@@ -3374,16 +3333,8 @@ ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm512_c
 ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) {
   return _mm512_mask_blend_epi32(m, b, a);
 }
-ANISO__INLINE int aniso__vi_most(aniso__vi a) { return _mm512_reduce_max_epi32(a); }
 ANISO__INLINE aniso__vi aniso__vf_int(aniso__vf a) { return _mm512_cvttps_epi32(a); }
 ANISO__INLINE aniso__vf aniso__vi_float(aniso__vi a) { return _mm512_cvtepi32_ps(a); }
-ANISO__INLINE int aniso__mf_count(aniso__mf m) { return (int)_mm_popcnt_u32(m); }
-ANISO__INLINE void aniso__vf_pack(float *o, aniso__mf m, aniso__vf a) {
-  _mm512_storeu_ps(o, _mm512_maskz_compress_ps(m, a));
-}
-ANISO__INLINE void aniso__vi_pack(int *o, aniso__mf m, aniso__vi a) {
-  _mm512_storeu_si512((void *)o, _mm512_maskz_compress_epi32(m, a));
-}
 ANISO__INLINE float aniso__vf_total(aniso__vf a) { return _mm512_reduce_add_ps(a); }
 ANISO__INLINE aniso__vf aniso__vf_load_quad(const float *p) { return _mm512_castps128_ps512(_mm_loadu_ps(p)); }
 ANISO__INLINE aniso__vf aniso__vf_spread4(aniso__vf a, int r) {
@@ -3526,24 +3477,8 @@ ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm256_c
 ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) {
   return _mm256_castps_si256(_mm256_blendv_ps(_mm256_castsi256_ps(b), _mm256_castsi256_ps(a), m));
 }
-ANISO__INLINE int aniso__vi_most(aniso__vi a) {
-  __m128i m = _mm_max_epi32(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1));
-  m = _mm_max_epi32(m, _mm_shuffle_epi32(m, 0x4e));
-  return _mm_cvtsi128_si32(_mm_max_epi32(m, _mm_shuffle_epi32(m, 0xb1)));
-}
 ANISO__INLINE aniso__vi aniso__vf_int(aniso__vf a) { return _mm256_cvttps_epi32(a); }
 ANISO__INLINE aniso__vf aniso__vi_float(aniso__vi a) { return _mm256_cvtepi32_ps(a); }
-ANISO__INLINE int aniso__mf_count(aniso__mf m) { return (int)(aniso__pack_order[_mm256_movemask_ps(m)] >> 24); }
-ANISO__INLINE __m256i aniso__pack_lanes(aniso__mf m) { /* permutevar8x32 reads an index's low 3 bits only */
-  return _mm256_srlv_epi32(_mm256_set1_epi32((int)aniso__pack_order[_mm256_movemask_ps(m)]),
-                           _mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21));
-}
-ANISO__INLINE void aniso__vf_pack(float *o, aniso__mf m, aniso__vf a) {
-  _mm256_storeu_ps(o, _mm256_permutevar8x32_ps(a, aniso__pack_lanes(m)));
-}
-ANISO__INLINE void aniso__vi_pack(int *o, aniso__mf m, aniso__vi a) {
-  _mm256_storeu_si256((__m256i *)(void *)o, _mm256_permutevar8x32_epi32(a, aniso__pack_lanes(m)));
-}
 ANISO__INLINE float aniso__vf_total(aniso__vf a) {
   __m128 h = _mm_add_ps(_mm256_castps256_ps128(a), _mm256_extractf128_ps(a, 1));
   h = _mm_add_ps(h, _mm_movehl_ps(h, h));
@@ -3670,32 +3605,8 @@ ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return _mm_cast
 ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) {
   return _mm_castps_si128(aniso__vf_select(m, _mm_castsi128_ps(a), _mm_castsi128_ps(b)));
 }
-ANISO__INLINE int aniso__vi_most(aniso__vi a) {
-  __m128i b = _mm_shuffle_epi32(a, 0x4e), m = aniso__vi_select(aniso__vi_gt(a, b), a, b);
-  b = _mm_shuffle_epi32(m, 0xb1);
-  return _mm_cvtsi128_si32(aniso__vi_select(aniso__vi_gt(m, b), m, b));
-}
 ANISO__INLINE aniso__vi aniso__vf_int(aniso__vf a) { return _mm_cvttps_epi32(a); }
 ANISO__INLINE aniso__vf aniso__vi_float(aniso__vi a) { return _mm_cvtepi32_ps(a); }
-ANISO__INLINE int aniso__mf_count(aniso__mf m) { return (int)(aniso__pack_order[_mm_movemask_ps(m)] >> 24); }
-ANISO__INLINE void aniso__vf_pack(float *o, aniso__mf m, aniso__vf a) { /* no variable shuffle: lane by lane */
-  float lane[4];
-  uint32_t order = aniso__pack_order[_mm_movemask_ps(m)];
-  _mm_storeu_ps(lane, a);
-  o[0] = lane[order & 3];
-  o[1] = lane[(order >> 3) & 3];
-  o[2] = lane[(order >> 6) & 3];
-  o[3] = lane[(order >> 9) & 3];
-}
-ANISO__INLINE void aniso__vi_pack(int *o, aniso__mf m, aniso__vi a) {
-  int lane[4];
-  uint32_t order = aniso__pack_order[_mm_movemask_ps(m)];
-  _mm_storeu_si128((__m128i *)(void *)lane, a);
-  o[0] = lane[order & 3];
-  o[1] = lane[(order >> 3) & 3];
-  o[2] = lane[(order >> 6) & 3];
-  o[3] = lane[(order >> 9) & 3];
-}
 ANISO__INLINE float aniso__vf_total(aniso__vf a) {
   __m128 h = _mm_add_ps(a, _mm_movehl_ps(a, a));
   return _mm_cvtss_f32(_mm_add_ss(h, _mm_shuffle_ps(h, h, 0x55)));
@@ -3834,22 +3745,8 @@ ANISO__INLINE aniso__vi aniso__vi_and(aniso__vi a, aniso__vi b) { return vandq_s
 ANISO__INLINE aniso__vi aniso__vi_mul(aniso__vi a, aniso__vi b) { return vmulq_s32(a, b); }
 ANISO__INLINE aniso__mf aniso__vi_gt(aniso__vi a, aniso__vi b) { return vcgtq_s32(a, b); }
 ANISO__INLINE aniso__vi aniso__vi_select(aniso__mf m, aniso__vi a, aniso__vi b) { return vbslq_s32(m, a, b); }
-ANISO__INLINE int aniso__vi_most(aniso__vi a) { return vmaxvq_s32(a); }
 ANISO__INLINE aniso__vi aniso__vf_int(aniso__vf a) { return vcvtq_s32_f32(a); }
 ANISO__INLINE aniso__vf aniso__vi_float(aniso__vi a) { return vcvtq_f32_s32(a); }
-ANISO__INLINE int aniso__mf_count(aniso__mf m) { return (int)vaddvq_u32(vshrq_n_u32(m, 31)); }
-ANISO__INLINE uint8x16_t aniso__pack_bytes(aniso__mf m) { /* the packed lanes' bytes, for vqtbl1q_u8 */
-  static const int32_t shift[4] = {0, -3, -6, -9};
-  uint32x4_t lane = vandq_u32(vshlq_u32(vdupq_n_u32(aniso__pack_order[aniso__mf_bits(m)]), vld1q_s32(shift)),
-                              vdupq_n_u32(3u));
-  return vreinterpretq_u8_u32(vmlaq_n_u32(vdupq_n_u32(0x03020100u), lane, 0x04040404u));
-}
-ANISO__INLINE void aniso__vf_pack(float *o, aniso__mf m, aniso__vf a) {
-  vst1q_f32(o, vreinterpretq_f32_u8(vqtbl1q_u8(vreinterpretq_u8_f32(a), aniso__pack_bytes(m))));
-}
-ANISO__INLINE void aniso__vi_pack(int *o, aniso__mf m, aniso__vi a) {
-  vst1q_s32(o, vreinterpretq_s32_u8(vqtbl1q_u8(vreinterpretq_u8_s32(a), aniso__pack_bytes(m))));
-}
 ANISO__INLINE float aniso__vf_total(aniso__vf a) { return vaddvq_f32(a); }
 ANISO__INLINE aniso__vf aniso__vf_load_quad(const float *p) { return vld1q_f32(p); }
 ANISO__INLINE aniso__vf aniso__vf_spread4(aniso__vf a, int r) { /* lane r everywhere (r a constant at each call) */
