@@ -288,7 +288,8 @@
    along the row from the row's numerators instead, no ellipse (aniso__row_major2: the
    radius from lmax alone, F = det there): its level of detail within 1e-3 of the
    footprint's (tests/test_lean.c measures about 1e-5), the same pixels written; an
-   ellipse thinner than about 1:2048 takes the footprint's rule. NEAREST and BILINEAR
+   ellipse whose radii lie more than about 45 to 1 apart (their squares 2,047 to 1) takes
+   the footprint's rule. NEAREST and BILINEAR
    compute no ellipse: the cache keeps the range of Dn inside which every method's
    ellipse is valid in float (A + C at most 2^60, F at least 2^-100, with margins), and
    only a chunk with a pixel outside it (near the horizon) or a mag filter takes the
@@ -1877,7 +1878,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
 #define aniso__probe_line_clear ANISO__ISA_NAME(aniso__probe_line_clear)
-#define aniso__probe_line_fixed ANISO__ISA_NAME(aniso__probe_line_fixed)
 #define aniso__probe_line_of ANISO__ISA_NAME(aniso__probe_line_of)
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
@@ -3214,7 +3214,8 @@ ANISO__INLINE void aniso__rows16(const unsigned short *const *p, int pairs, __m1
    o[j] holding texels j ANISO__VF / 4 on (pairs: p[1], p[3] lie right after p[0], p[2], each
    pair one load); spread4 gives lane r ANISO__VF / 4 + j of a to lanes 4 j .. 4 j + 3 (the
    weights of the r-th vector of texels; load_quad puts four floats in lanes 0-3); fold4 sums
-   the groups of four lanes, halves first. vi_and: the bits of both; keep and clear as aniso__vd's; trunc: toward 0 (floor where a >= 0, one operation fewer in SSE2); round: to the nearest
+   the groups of four lanes, halves first. vi_and: the bits of both; keep and clear as aniso__vd's; trunc: toward
+   0 (floor where a >= 0, one operation fewer in SSE2); round: to the nearest
    integer, ties to even (|a| < 2^31 in SSE2); greater: a where a > b, else b (b where either is NaN: x86's max). */
 #if defined(ANISO__AVX512) && defined(ANISO__SSE2)
 #define ANISO__VF 16
@@ -8896,9 +8897,10 @@ ANISO__INLINE int aniso__trilinear_level(const aniso_texture *t, const aniso__pa
    without the ellipse: A Dn^4 = n2^2 + n4^2, B Dn^4 = -2 (n1 n2 + n3 n4), C Dn^4 = n1^2 + n3^2, and F = det^2 / Dn^6
    is the determinant of [A B/2; B/2 C] (both (Ux Vy - Uy Vx)^2), so the footprint's F lmax / det is lmax in
    texel units times w^2 h^2: Dn^-4 / 2 (a h^2 + c w^2 + sqrt((a h^2 - c w^2)^2 + b^2 w^2 h^2)) of those a, b, c, no
-   determinant and none of its cancellation. Where the minor axis is under about 1 / (2 ANISO__QUICK_ROUND) of the
-   major, the footprint's determinant loses more than 2^-10 of itself: there aniso__trilinear_level, from the
-   cache's ellipse. Elsewhere the level of detail is within 1e-3 of aniso__trilinear_level's (tests/test_lean.c). */
+   determinant and none of its cancellation. Where the minor radius^2 is under about 1 / (2 ANISO__QUICK_ROUND) of
+   the major's (the radii about 45 to 1 apart), the footprint's determinant loses more than 2^-10 of itself: there
+   aniso__trilinear_level, from the cache's ellipse. Elsewhere the level of detail is within 1e-3 of
+   aniso__trilinear_level's (tests/test_lean.c). */
 #define ANISO__QUICK_ROUND 1024.0f
 typedef struct aniso__row_lod {
   float n11, n12, n22;          /* the row's n1^2 w^2, 2 n1 n2 w h and n2^2 h^2 */
@@ -9346,10 +9348,11 @@ ANISO__INLINE void aniso__blend16_at(const unsigned short *texels16, const size_
 }
 
 /* Whether a span into bytes or RGB565 reads the probe filters' probes in integers: RGBA16 or linear packed texels,
-   both sides of level 0 (and so of every level) masks. */
+   both sides of level 0 (and so of every level) masks, within the fixed-point taps' reach (aniso__fixed_side_of's). */
 ANISO__INLINE int aniso__probes_fixed(const aniso_texture *t, const aniso__params *p) {
-  return (t->storage == ANISO_STORAGE_RGBA16 || (!t->srgb && t->level[0].packed)) &&
-         (aniso__lean_mask(t->level[0].w, p->wrap_u) | aniso__lean_mask(t->level[0].h, p->wrap_v)) >= 0;
+  const int masks = aniso__lean_mask(t->level[0].w, p->wrap_u) | aniso__lean_mask(t->level[0].h, p->wrap_v);
+  return (t->storage == ANISO_STORAGE_RGBA16 || (!t->srgb && t->level[0].packed)) && masks >= 0 &&
+         masks < 1 << (32 - ANISO__SUBTEXEL_BITS);
 }
 
 /* A line's probes i = 1..n at (at0[0], at0[1]) + i (at0[2], at0[3]) (u w one, v h one) on level L (F: its masks),
@@ -9387,7 +9390,8 @@ ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const anis
 /* What one stored unit is of aniso__probe_sum_fixed's sums, weighted (0) or of weights of 1 (1), by aniso__blend_as:
    1 (16-bit values), or 65535 / (n 2^2B) of a code of n levels (the tables' values are the codes' in 16-bit units,
    rounded), 2^8 times that where summed in integers. */
-#define ANISO__CODE_UNIT(n, shift) (float)(ANISO__UNORM16 / ((n) * (double)(1u << (2 * ANISO__SUBTEXEL_BITS - (shift)))))
+#define ANISO__CODE_UNIT(n, shift)                                                                                   \
+  (float)(ANISO__UNORM16 / ((n) * (double)(1u << (2 * ANISO__SUBTEXEL_BITS - (shift)))))
 static const float aniso__probe_unit[2][3][4] = {
     {{1.0f, 1.0f, 1.0f, 1.0f},
      {ANISO__CODE_UNIT(31, 0), ANISO__CODE_UNIT(63, 0), ANISO__CODE_UNIT(31, 0), ANISO__CODE_UNIT(1, 0)},
@@ -10062,7 +10066,7 @@ ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso_
     float ft = (float)at;
     const int rows =
         stepped && aniso__row_lod_serves(&lod, (float)src->walk->group_at, last, g.d0, g.d0 + g.dd * last);
-    int i;
+    int i, found = !rows; /* e[i] pixel k's ellipse from the pixel where found */
     if (!rows) aniso__chunk_ellipses(src->cache, src->y, src->x + k, end - k, e);
     for (i = 0; k < end; k++, i++, ft += 1.0f) {
       float u, v, frac, major2;
@@ -10071,7 +10075,10 @@ ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso_
       if (rows && aniso__row_major2(&lod, ft, inv, &major2)) {
         l = plain ? aniso__pick_level_of(t, p, major2, 1, &frac) : aniso__pick_level_of(t, p, major2, 0, &frac);
       } else {
-        if (rows) aniso__chunk_ellipses(src->cache, src->y, src->x + k, 1, &e[i]); /* a thin one's own */
+        if (!found) { /* the first thin one: the part's ellipses from it on, in one call */
+          aniso__chunk_ellipses(src->cache, src->y, src->x + k, end - k, e + i);
+          found = 1;
+        }
         if (!(e[i].F > 0.0f) || (l = aniso__trilinear_level(t, p, u, v, &e[i], plain, &frac)) < 0) continue;
       }
       aniso__trilinear_out(t, p, &pair, l, frac, u, v, as, masks, alpha16, out, out_8, out_565, k);

@@ -1020,8 +1020,12 @@ static void test_stepped_levels(void) {
                 bad_judged++;
                 continue;
               }
-              {
-                double d = fabs((got + (double)frac) - (want + (double)want_frac));
+              { /* the levels chosen, and the levels of detail before the clamp to the pyramid (each pixel) */
+                aniso__texel_terms m;
+                double d = fabs((got + (double)frac) - (want + (double)want_frac)), lod_d;
+                aniso__texel_terms_of(&t, e.A, e.B, e.C, &m);
+                lod_d = fabs(0.5 * log2((double)major2 / ((double)e.F * (double)m.lmax / (double)m.det)));
+                d = lod_d > d ? lod_d : d;
                 worst = d > worst ? d : worst;
                 bad_lod += !(d <= 1e-3);
               }
