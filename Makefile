@@ -646,7 +646,7 @@ embedded: $(EMB_TESTS_ALL) $(foreach b,$(EMB_SIZES),$(EMB_DIR)/m4/aniso_impl_Os_
 	     $$(pulled $(EMB_DIR)/m4/minimal_$$b.elf); done; \
 	 echo "    cheap: $(LEFT_OUT_CHEAP)"; echo "    lean: cheap and $(filter-out $(LEFT_OUT_CHEAP),$(EMB_LEAN))"; \
 	 echo "stack, Cortex-M4F -O2: the largest frames (-fstack-usage, bytes; a span call's chain is painted above):"; \
-	 sort -t '	' -k2 -n -r $(EMB_DIR)/m4/aniso_impl.su | head -n 6 | sed 's/^.*:\([a-z_0-9]*\)	\([0-9]*\).*/  \2 \1/'; \
+	 sort -t '	' -k2 -n -r $(EMB_DIR)/m4/aniso_impl.su | head -n 6 | sed 's/^.*:\([a-z_0-9.]*\)	\([0-9]*\).*/  \2 \1/'; \
 	 [ $$fail -eq 0 ] && echo "make embedded: passed" || { echo "make embedded: FAILED"; exit 1; }
 else
 embedded embedded-sizes:
