@@ -1882,7 +1882,6 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_line_simd ANISO__ISA_NAME(aniso__probe_line_simd)
 #define aniso__probe_lines ANISO__ISA_NAME(aniso__probe_lines)
 #define aniso__probe_plans ANISO__ISA_NAME(aniso__probe_plans)
-#define aniso__probe_prefetch ANISO__ISA_NAME(aniso__probe_prefetch)
 #define aniso__probe_quad_sum ANISO__ISA_NAME(aniso__probe_quad_sum)
 #define aniso__probe_read ANISO__ISA_NAME(aniso__probe_read)
 #define aniso__probe_reads ANISO__ISA_NAME(aniso__probe_reads)
@@ -4654,7 +4653,8 @@ ANISO__INLINE int aniso__nearest_index(aniso__real u, int n, aniso_wrap mode) {
    coordinates), row by row, before a filter reads them: where a camera is rolled, the
    filters' reads move across the level's rows, and the processor's prefetchers, which follow
    addresses along a row, fall behind. A box of more than 64 texels a side is left alone.
-   The filters ask for a block of ANISO__PREFETCH_BLOCK pixels' texels at a time. */
+   EWA asks for a block of ANISO__PREFETCH_BLOCK pixels' texels at a time; the probe filters ask for none (their
+   boxes cost more than they saved, the rolled scene too: docs/PERFORMANCE.md). */
 #define ANISO__PREFETCH_BLOCK 8 /* pixels: a multiple of every ANISO__VD */
 ANISO__INLINE void aniso__prefetch_box(const aniso__level *L, float s0, float s1, float t0, float t1) {
   const char *texels;
@@ -6967,39 +6967,6 @@ typedef struct aniso__probe_plans {
   const double *u, *v;
   aniso__pixels done;
 } aniso__probe_plans;
-
-/* The box of the texels that the probes of pixels first .. first + count - 1 of a chunk read
-   on the first one's finer level (aniso__probe_line's reach: half the line and a texel),
-   asked for before any probe. Mirrored coordinates are taken as they are. */
-ANISO__INLINE void aniso__probe_prefetch(const aniso_texture *t, const aniso__params *p, const aniso__probe_plans *P,
-                                         int first, int count) {
-  float s0 = FLT_MAX, s1 = -FLT_MAX, t0 = FLT_MAX, t1 = -FLT_MAX;
-  int level = -1, j;
-  for (j = first; j < first + count; j++) {
-    double u = P->u[j], v = P->v[j], w, h, cs, ct, rs, rt;
-    float s, r, hs, ht;
-    if (!((P->done >> j) & 1u) || (level >= 0 && P->level[j] != level) || P->level[j] < 0) continue;
-    w = (double)t->level[P->level[j]].w;
-    h = (double)t->level[P->level[j]].h;
-    if (p->wrap_u == ANISO_WRAP_REPEAT) u -= floor(u);
-    if (p->wrap_v == ANISO_WRAP_REPEAT) v -= floor(v);
-    cs = u * w - 0.5;
-    ct = v * h - 0.5;
-    rs = 0.5 * fabs(P->line->mu[j] * w) + 1.0;
-    rt = 0.5 * fabs(P->line->mv[j] * h) + 1.0;
-    if (!(fabs(cs) < 16777216.0 && fabs(ct) < 16777216.0 && rs <= 64.0 && rt <= 64.0)) continue; /* small floats */
-    level = P->level[j];
-    s = (float)cs;
-    r = (float)ct;
-    hs = (float)rs;
-    ht = (float)rt;
-    s0 = s - hs < s0 ? s - hs : s0;
-    s1 = s + hs > s1 ? s + hs : s1;
-    t0 = r - ht < t0 ? r - ht : t0;
-    t1 = r + ht > t1 ? r + ht : t1;
-  }
-  if (level >= 0) aniso__prefetch_box(&t->level[level], s0, s1, t0, t1);
-}
 
 /* Pixels first .. first + count - 1 of a chunk into a group's lanes: which have probes,
    their levels, probe counts and blend weights. */
@@ -10242,8 +10209,6 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
     plans.u = B.u;
     plans.v = B.v;
     plans.done = done;
-    for (k = 0; k < n; k += ANISO__PREFETCH_BLOCK)
-      aniso__probe_prefetch(t, p, &plans, k, n - k < ANISO__PREFETCH_BLOCK ? n - k : ANISO__PREFETCH_BLOCK);
     left = aniso__probe_chunk(t, p, &plans, n, plan, out);
     for (k = 0; k < n; k++)
       if ((left >> k) & 1u) aniso__filter(t, p, &plan[k], B.u[k], B.v[k], out + 4 * k);
