@@ -426,6 +426,8 @@ int main(void) {
           const char *got_a, *got_b;
           double lo = 0.0, range = tx == 1 ? 3.0 : 1.0, diff = 0.0;
           int k, drawn = 0, same_set = 1;
+          /* EWA on the ground at level 0 alone (REPEAT): footprints that fill the listed walk's list */
+          const int long_ewa = m == 0 && wr == 0 && f == ANISO_FILTER_EWA;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
           int flips = 0, flipped = -1;
 #endif
@@ -445,10 +447,10 @@ int main(void) {
           sc.wrap_u = wraps[wr][0];
           sc.wrap_v = wraps[wr][1];
           /* 64: probe lines long enough to fill the SIMD builds' probe batches in a few pixels */
-          sc.max_anisotropy = m == 0 ? 8.0f : wr == 2 ? 1.0f : wr == 1 ? 64.0f : 16.0f;
+          sc.max_anisotropy = long_ewa ? 64.0f : m == 0 ? 8.0f : wr == 2 ? 1.0f : wr == 1 ? 64.0f : 16.0f;
           sc.lod_bias = wr == 3 ? 0.6f : 0.0f;
           sc.min_lod = wr == 3 ? 0.5f : 0.0f;
-          sc.max_lod = wr == 3 ? 3.25f : 1000.0f;
+          sc.max_lod = wr == 3 ? 3.25f : long_ewa ? 0.0f : 1000.0f;
           for (k = 0; k < 4; k++) sc.border[k] = (float)((0.2 + 0.2 * k) * range); /* inside the texels' range */
           sc.w = W;
           sc.h = H;
