@@ -1874,6 +1874,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_chunk ANISO__ISA_NAME(aniso__probe_chunk)
 #define aniso__probe_group ANISO__ISA_NAME(aniso__probe_group)
 #define aniso__probe_group_drop ANISO__ISA_NAME(aniso__probe_group_drop)
+#define aniso__probe_group_inside ANISO__ISA_NAME(aniso__probe_group_inside)
 #define aniso__probe_group_lanes ANISO__ISA_NAME(aniso__probe_group_lanes)
 #define aniso__probe_group_of ANISO__ISA_NAME(aniso__probe_group_of)
 #define aniso__probe_line ANISO__ISA_NAME(aniso__probe_line)
@@ -6953,6 +6954,7 @@ typedef struct aniso__probe_group {
   float ms[2][ANISO__VF], mt[2][ANISO__VF]; /* the line, in the level's texels */
   int level[2][ANISO__VF];
   int lanes;  /* the lanes that have probes (bit j for lane j) */
+  int inside; /* every probe's four taps inside its level, on every lane with probes: no wrap */
   int direct; /* the group's pixels left to aniso__filter */
   int most;   /* the most probes of a lane */
   int levels; /* 2 where a lane blends two levels, else 1 */
@@ -7079,8 +7081,25 @@ ANISO__INLINE int aniso__probe_centre_lanes(const aniso_texture *t, const aniso_
   return aniso__md_bits(ok) << k;
 }
 
+/* Whether every probe of the lanes with probes (n > 0) has its four taps inside level m, so that aniso__probe_slots
+   finds no wrap: a probe's tap 0 lies within half the line (|offset| <= 1/2) plus 1 of its centre texel, so within
+   half the line plus 2 once rounded (texel numbers below 2^24). */
+ANISO__INLINE int aniso__probe_group_inside(const aniso__probe_group *G, int m) {
+  const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f),
+                  two = aniso__vf_set1(2.0f);
+  aniso__vf i = aniso__vf_load(G->i[m]), j = aniso__vf_load(G->j[m]);
+  aniso__vf hs = aniso__vf_madd(aniso__vf_abs(aniso__vf_load(G->ms[m])), half, two);
+  aniso__vf ht = aniso__vf_madd(aniso__vf_abs(aniso__vf_load(G->mt[m])), half, two);
+  aniso__mf in_s = aniso__mf_and(aniso__vf_ge(aniso__vf_sub(i, hs), zero),
+                                 aniso__vf_gt(aniso__vf_sub(aniso__vf_load(G->w[m]), one), aniso__vf_add(i, hs)));
+  aniso__mf in_t = aniso__mf_and(aniso__vf_ge(aniso__vf_sub(j, ht), zero),
+                                 aniso__vf_gt(aniso__vf_sub(aniso__vf_load(G->h[m]), one), aniso__vf_add(j, ht)));
+  int live = aniso__mf_bits(aniso__vf_gt(aniso__vf_load(G->n), zero));
+  return (aniso__mf_bits(aniso__mf_and(in_s, in_t)) & live) == live;
+}
+
 /* Pixels first .. first + count - 1 of a chunk into a group's lanes (their plans and
-   coordinates P; G's lanes, direct, most and levels say what it found), then on each
+   coordinates P; G's lanes, inside, direct, most and levels say what it found), then on each
    level their lines (aniso__probe_centre_lanes: two halves of double lanes, rounded into
    float lanes and stored whole, as the taps load them); the lanes beyond the bounds lose
    their probes, left to aniso__filter. */
@@ -7108,6 +7127,8 @@ ANISO__PRIVATE void aniso__probe_group_of(const aniso_texture *t, const aniso__p
     ANISO__UNROLL(8) for (f = 0; f < 8; f++) aniso__vf_store(field[f], aniso__vf_of_vd(lo[f], hi[f]));
     lanes = aniso__probe_group_drop(G, ~bounded & lanes, lanes);
   }
+  G->inside = 1;
+  for (m = 0; m < levels; m++) G->inside &= aniso__probe_group_inside(G, m);
   G->direct = mine & ~lanes;
   G->lanes = lanes;
   G->most = most;
@@ -7124,15 +7145,15 @@ typedef struct aniso__probe_batch {
 } aniso__probe_batch;
 
 /* The taps of a batch's count probes. *spread: set where a lane wrapped (else taps 1-3 lie
-   beside tap 0 for every lane); *gauss: EWA_FAST's weights summed per lane. Returns the
-   lanes whose taps cross a border edge. */
+   beside tap 0 for every lane, and in a group inside its levels only tap 0 is stored);
+   *gauss: EWA_FAST's weights summed per lane. Returns the lanes whose taps cross a border edge. */
 ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe_group *G, const aniso__probe_batch *B,
                                       int count, int *spread, aniso__vf *gauss) {
   const int first = B->first, levels = B->levels;
   int (*at)[4][ANISO__VF] = B->at;
   float (*wt)[4 * ANISO__VF] = B->wt;
   const aniso__vf zero = aniso__vf_set1(0.0f), one = aniso__vf_set1(1.0f), half = aniso__vf_set1(0.5f);
-  int fast = p->filter == ANISO_FILTER_EWA_FAST, crossed = 0, q, m;
+  int fast = p->filter == ANISO_FILTER_EWA_FAST, inside = G->inside, crossed = 0, q, m;
   for (q = 0; q < count; q++) {
     aniso__vf i = aniso__vf_set1((float)(first + q)), c = one;
     aniso__vf o = aniso__vf_sub(aniso__vf_mul(aniso__vf_add(i, one), aniso__vf_load(G->step)), half);
@@ -7153,22 +7174,26 @@ ANISO__PRIVATE int aniso__probe_slots(const aniso__params *p, const aniso__probe
       aniso__vf x = aniso__vf_add(fs, aniso__vf_load(G->i[m])), y = aniso__vf_add(fr, aniso__vf_load(G->j[m]));
       aniso__vf x1 = aniso__vf_add(x, one), y1 = aniso__vf_add(y, one), ga, gb, fb, row0, row1;
       aniso__mf off0, off1;
-      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
-        aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, 0, &x, &x1, &off0, &off1);
-        if (p->wrap_u == ANISO_WRAP_BORDER) crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
-        *spread = 1;
-      }
-      if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
-        aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, 0, &y, &y1, &off0, &off1);
-        if (p->wrap_v == ANISO_WRAP_BORDER) crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
-        *spread = 1;
+      if (!inside) { /* the lanes whose taps leave the level wrap */
+        if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(x, zero), aniso__vf_gt(aniso__vf_sub(w, one), x))) & live) {
+          aniso__vf_wrap2(x, w, aniso__vf_div(one, w), p->wrap_u, 0, &x, &x1, &off0, &off1);
+          if (p->wrap_u == ANISO_WRAP_BORDER) crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
+          *spread = 1;
+        }
+        if (~aniso__mf_bits(aniso__mf_and(aniso__vf_ge(y, zero), aniso__vf_gt(aniso__vf_sub(h, one), y))) & live) {
+          aniso__vf_wrap2(y, h, aniso__vf_div(one, h), p->wrap_v, 0, &y, &y1, &off0, &off1);
+          if (p->wrap_v == ANISO_WRAP_BORDER) crossed |= aniso__mf_bits(aniso__mf_or(off0, off1)) & live;
+          *spread = 1;
+        }
       }
       row0 = aniso__vf_mul(y, w);
-      row1 = aniso__vf_mul(y1, w);
       aniso__vf_store_int(tap[0], aniso__vf_add(row0, x));
-      aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
-      aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
-      aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
+      if (!inside) { /* taps 1-3, which aniso__probe_read takes only where a lane wrapped */
+        row1 = aniso__vf_mul(y1, w);
+        aniso__vf_store_int(tap[1], aniso__vf_add(row0, x1));
+        aniso__vf_store_int(tap[2], aniso__vf_add(row1, x));
+        aniso__vf_store_int(tap[3], aniso__vf_add(row1, x1));
+      }
       ga = aniso__vf_sub(one, a);
       gb = aniso__vf_mul(aniso__vf_sub(one, b), cb);
       fb = aniso__vf_mul(b, cb);
