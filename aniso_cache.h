@@ -1729,15 +1729,17 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ewa_level ANISO__ISA_NAME(aniso__ewa_level)
 #define aniso__ewa_line_state ANISO__ISA_NAME(aniso__ewa_line_state)
 #define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
+#define aniso__ewa_lines_of ANISO__ISA_NAME(aniso__ewa_lines_of)
 #define aniso__ewa_list ANISO__ISA_NAME(aniso__ewa_list)
 #define aniso__ewa_list_of ANISO__ISA_NAME(aniso__ewa_list_of)
 #define aniso__ewa_prefetch ANISO__ISA_NAME(aniso__ewa_prefetch)
 #define aniso__ewa_run ANISO__ISA_NAME(aniso__ewa_run)
-#define aniso__ewa_run_packed ANISO__ISA_NAME(aniso__ewa_run_packed)
 #define aniso__ewa_setup ANISO__ISA_NAME(aniso__ewa_setup)
 #define aniso__ewa_shape ANISO__ISA_NAME(aniso__ewa_shape)
 #define aniso__ewa_shape_at ANISO__ISA_NAME(aniso__ewa_shape_at)
 #define aniso__ewa_shapes_at ANISO__ISA_NAME(aniso__ewa_shapes_at)
+#define aniso__ewa_sums ANISO__ISA_NAME(aniso__ewa_sums)
+#define aniso__ewa_texel ANISO__ISA_NAME(aniso__ewa_texel)
 #define aniso__ewa_texels16 ANISO__ISA_NAME(aniso__ewa_texels16)
 #define aniso__ewa_texels32 ANISO__ISA_NAME(aniso__ewa_texels32)
 #define aniso__ewa_walk ANISO__ISA_NAME(aniso__ewa_walk)
@@ -7354,8 +7356,9 @@ ANISO__PRIVATE void aniso__ewa_shape_at(const aniso_texture *t, const aniso__ewa
 }
 
 /* A line's walk so far: Q and its steps dQ and ddQ (Q += dQ, dQ += ddQ = 2A: Heckbert
-   1989, as in Mesa's softpipe), the weights' table, the weighted texels' sum acc and the
-   weights' sum. */
+   1989, as in Mesa's softpipe), each times ANISO__EWA_TABLE (exact: a power of two), so
+   that Q's whole part is its bin of the weights' table; the weighted texels' sum acc and
+   the weights' sum. */
 typedef struct aniso__ewa_line_state {
   float q, dq, ddq;
   const float *table;
@@ -7363,89 +7366,74 @@ typedef struct aniso__ewa_line_state {
   float weights;
 } aniso__ewa_line_state;
 
-/* n texels of level L from element first, stride elements apart, added to a line's
-   walk, each weight read from the table at Q. Q stays within [0, 1] up to rounding; the
-   index is clamped all the same. Inlined, so that the sums stay in registers from one
-   run to the next. */
-#define ANISO__EWA_RUN(texels, load)                                                            \
-  for (k = 0; k < n; k++) {                                                                     \
-    int bin = (int)(Q * (float)ANISO__EWA_TABLE);                                               \
-    float wgt = table[(unsigned)bin > ANISO__EWA_TABLE ? ANISO__EWA_TABLE : bin];               \
-    a = aniso__v4_madd(load(texels + first + stride * k), aniso__v4_set1(wgt), a);              \
-    w += wgt;                                                                                   \
-    Q += dQ;                                                                                    \
-    dQ += ddq;                                                                                  \
-  }
-#define ANISO__EWA_565(at) aniso__texel565(L, (size_t)(at)) /* the packed storages: offsets from 0 */
-#define ANISO__EWA_8(at) aniso__texel8(L, (size_t)(at))
-/* The packed storages' runs, called: inlined beside the others, they slowed the walk of
-   the float and 16-bit storages (their code grew around it). */
-ANISO__PRIVATE void aniso__ewa_run_packed(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n,
-                                          aniso__ewa_line_state *walk) {
-  float Q = walk->q, dQ = walk->dq, w = walk->weights;
-  const float ddq = walk->ddq, *table = walk->table;
-  aniso__v4 a = walk->acc;
-  int k;
-  if (L->rgb565) ANISO__EWA_RUN(0, ANISO__EWA_565)
-  else ANISO__EWA_RUN(0, ANISO__EWA_8)
-  walk->q = Q;
-  walk->dq = dQ;
-  walk->acc = a;
-  walk->weights = w;
+/* The storage a walk is compiled for (a constant at each call: no run or texel tests it),
+   and its texel at element at (aniso__texel_at's offsets). */
+#if !defined(ANISO__PASS)
+typedef enum aniso__ewa_storage { ANISO__EWA_FLOAT, ANISO__EWA_16, ANISO__EWA_565, ANISO__EWA_8 } aniso__ewa_storage;
+#endif
+ANISO__INLINE aniso__v4 aniso__ewa_texel(const aniso__level *L, aniso__ewa_storage as, ptrdiff_t at) {
+  if (as == ANISO__EWA_FLOAT) return aniso__v4_load(L->texels + at);
+  if (as == ANISO__EWA_16) return aniso__v4_load16(L->texels16 + at);
+  return as == ANISO__EWA_565 ? aniso__texel565(L, (size_t)at) : aniso__texel8(L, (size_t)at);
 }
-ANISO__INLINE void aniso__ewa_run(const aniso__level *L, ptrdiff_t first, ptrdiff_t stride, int n,
-                                  aniso__ewa_line_state *walk) {
+
+/* n texels of level L added to a line's walk, texel k (from 0) at element first + stride ((i +
+   k) & mask): mask -1 (a constant at the calls that do not wrap: the element then steps by
+   stride) or a power-of-two repeat's. Each weight is read from the table at Q. Q stays within
+   [0, 1] up to rounding; the bin is clamped all the same. Inlined, so that the sums stay in
+   registers from one run to the next. */
+ANISO__INLINE void aniso__ewa_run(const aniso__level *L, aniso__ewa_storage as, ptrdiff_t first, ptrdiff_t stride,
+                                  int i, int mask, int n, aniso__ewa_line_state *walk) {
   float Q = walk->q, dQ = walk->dq, w = walk->weights;
   const float ddq = walk->ddq, *table = walk->table;
   aniso__v4 a = walk->acc;
   int k;
-  if (L->texels) ANISO__EWA_RUN(L->texels, aniso__v4_load)
-  else if (L->texels16) ANISO__EWA_RUN(L->texels16, aniso__v4_load16)
-  else {
-    aniso__ewa_run_packed(L, first, stride, n, walk);
-    return;
+  for (k = 0; k < n; k++) {
+    int bin = (int)Q;
+    float wgt = table[(unsigned)bin > ANISO__EWA_TABLE ? ANISO__EWA_TABLE : bin];
+    a = aniso__v4_madd(aniso__ewa_texel(L, as, first + stride * ((i + k) & mask)), aniso__v4_set1(wgt), a);
+    w += wgt;
+    Q += dQ;
+    dQ += ddq;
   }
   walk->q = Q;
   walk->dq = dQ;
   walk->acc = a;
   walk->weights = w;
 }
-#undef ANISO__EWA_RUN
-#undef ANISO__EWA_565
-#undef ANISO__EWA_8
 
 /* The lines of a walk, set up a batch at a time before any texel is read: the texel
    loop's exit mispredicts at the end of almost every line, and the next line's set-up
    (a square root, roundings) then waits in memory rather than starting from scratch. */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-#define ANISO__EWA_BATCH 16 /* 320 bytes of stack, not 640 */
+#define ANISO__EWA_BATCH 8 /* 160 bytes of stack, not 640 */
 #else
 #define ANISO__EWA_BATCH 32
 #endif
 typedef struct aniso__ewa_lines {
   int count;
   int j[ANISO__EWA_BATCH], i[ANISO__EWA_BATCH], i1[ANISO__EWA_BATCH]; /* the line, its first and last texel */
-  float q[ANISO__EWA_BATCH], dq[ANISO__EWA_BATCH];                     /* Q and its step at the first */
+  float q[ANISO__EWA_BATCH], dq[ANISO__EWA_BATCH];                     /* Q and its step at the first, in bins */
 } aniso__ewa_lines;
 
 /* Lines k0..k1 (k0 + ANISO__EWA_BATCH - 1 at most) of the walk: lines across axis o at
    offsets d = k - of from the centre, which lies at nf along them. */
 ANISO__PRIVATE void aniso__ewa_setup(const aniso__ewa_shape *e, int k0, int k1, float of, float nf, int io, int in,
                                      aniso__ewa_lines *b) {
-  float A = e->A;
+  float A = e->A * (float)ANISO__EWA_TABLE, inv_across = e->inv_across * (float)ANISO__EWA_TABLE; /* Q in bins */
   int k, m = 0;
   for (k = k0; k <= k1; k++) {
     float d = (float)k - of, room = e->across - d * d, mid, half, x;
     int i;
     if (room < 0.0f) continue;
     mid = nf + e->slope * d;
-    half = e->width * sqrtf(room);
+    half = e->width * sqrtf(fabsf(room)); /* room >= 0: the fabsf lets the compiler drop sqrtf's errno test */
     i = aniso__iceilf(mid - half);
     x = (float)i - mid;
     b->j[m] = io + k;
     b->i[m] = i + in;
     b->i1[m] = aniso__ifloorf(mid + half) + in;
-    b->q[m] = A * x * x + d * d * e->inv_across;
+    b->q[m] = A * x * x + d * d * inv_across;
     b->dq[m] = A * (2.0f * x + 1.0f);
     m++;
   }
@@ -7491,67 +7479,84 @@ ANISO__PRIVATE void aniso__ewa_frame_of(const aniso_texture *t, const aniso__par
   aniso__ewa_frame_from(L, p, e, s, r, aniso__floor(s), aniso__floor(r), f);
 }
 
-/* One level (not 1 x 1), line by line over each line's exact extent. Positions are
-   kept relative to the texel that holds the centre, so the per-line work is in small
-   floats; lines are summed in float, the level in aniso__real (double but in float-only builds). */
-ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
-                                         const aniso__ewa_shape *e, const aniso__ewa_frame *found, aniso__real u,
-                                         aniso__real v) {
-  const aniso__level *L = &t->level[l];
-  aniso__real sr = 0, sg = 0, sb = 0, sa = 0, sw = 0;
-  aniso__ewa_frame f;
+/* A walk's weighted texels' and weights' sums: lines are summed in float, the level in
+   aniso__real (double but in float-only builds). */
+typedef struct aniso__ewa_sums {
+  aniso__real r, g, b, a, w;
+} aniso__ewa_sums;
+
+/* The lines of frame f on level L, stored as as, added to *s. */
+ANISO__INLINE void aniso__ewa_lines_of(const aniso_texture *t, const aniso__params *p, const aniso__level *L,
+                                       aniso__ewa_storage as, const aniso__ewa_shape *e, const aniso__ewa_frame *f,
+                                       aniso__ewa_sums *s) {
   int k, m;
-  float ddq = 2.0f * e->A, line_sum[4], fill[4];
+  float ddq = 2.0f * e->A * (float)ANISO__EWA_TABLE, line_sum[4], fill[4]; /* in bins, as Q */
   aniso__level border = {1, 1, 1.0, 1.0, NULL, NULL, NULL, NULL, 0}; /* a level of one texel, the border colour */
   aniso__ewa_lines b;
-  int mask_o, mask_n; /* each axis's wrap by a mask where it repeats a power of two (aniso__lean_mask), else -1 */
+  /* each axis's wrap by a mask where it repeats a power of two (aniso__lean_mask), else -1 */
+  int mask_o = aniso__lean_mask(f->no, f->wo), mask_n = aniso__lean_mask(f->nn, f->wn);
   memcpy(fill, p->border_stored, sizeof fill);
   border.texels = fill;
-  if (found) f = *found;
-  else aniso__ewa_frame_of(t, p, l, e, u, v, &f);
-  mask_o = aniso__lean_mask(f.no, f.wo);
-  mask_n = aniso__lean_mask(f.nn, f.wn);
-  for (k = f.k0; k <= f.k1; k += ANISO__EWA_BATCH) {
-    aniso__ewa_setup(e, k, f.k1 - k < ANISO__EWA_BATCH ? f.k1 : k + ANISO__EWA_BATCH - 1, f.of, f.nf, f.io, f.in, &b);
+  for (k = f->k0; k <= f->k1; k += ANISO__EWA_BATCH) {
+    aniso__ewa_setup(e, k, f->k1 - k < ANISO__EWA_BATCH ? f->k1 : k + ANISO__EWA_BATCH - 1, f->of, f->nf, f->io,
+                     f->in, &b);
     for (m = 0; m < b.count; m++) {
       aniso__ewa_line_state walk;
       int i = b.i[m], i1 = b.i1[m], j = b.j[m], at;
       ptrdiff_t line;
-      if (j >= 0 && j < f.no) at = j;
-      else at = mask_o >= 0 ? (int)((unsigned)j & (unsigned)mask_o) : aniso__wrap_index(j, f.no, f.wo);
-      line = f.so * at;
+      if (j >= 0 && j < f->no) at = j;
+      else at = mask_o >= 0 ? (int)((unsigned)j & (unsigned)mask_o) : aniso__wrap_index(j, f->no, f->wo);
+      line = f->so * at;
       walk.q = b.q[m];
       walk.dq = b.dq[m];
       walk.ddq = ddq;
       walk.table = t->ewa_weight;
       walk.acc = aniso__v4_set1(0.0f);
       walk.weights = 0.0f;
-      while (i <= i1) { /* one run inside the texture, or one per edge the line crosses */
-        int first = i, step = 1, n = i1 - i + 1;
-        if ((i < 0 || i1 >= f.nn) && mask_n >= 0) { /* aniso__wrap_run's repeat, by the mask */
-          first = (int)((unsigned)i & (unsigned)mask_n);
-          n = n < f.nn - first ? n : f.nn - first;
-        } else if (i < 0 || i1 >= f.nn)
-          n = aniso__wrap_run(i, i1, f.nn, f.wn, &first, &step);
-        if (at < 0 || first < 0) aniso__ewa_run(&border, 0, 0, n, &walk);
-        else aniso__ewa_run(L, line + f.sn * first, f.sn * step, n, &walk);
-        i += n;
-      }
+      if (at < 0) aniso__ewa_run(&border, ANISO__EWA_FLOAT, 0, 0, 0, -1, i1 - i + 1, &walk);
+      else if (i >= 0 && i1 < f->nn) aniso__ewa_run(L, as, line, f->sn, i, -1, i1 - i + 1, &walk);
+      else if (mask_n >= 0) aniso__ewa_run(L, as, line, f->sn, i, mask_n, i1 - i + 1, &walk); /* wrap_run's repeat */
+      else
+        while (i <= i1) { /* one run per edge the line crosses */
+          int first, step, n = aniso__wrap_run(i, i1, f->nn, f->wn, &first, &step);
+          if (first < 0) aniso__ewa_run(&border, ANISO__EWA_FLOAT, 0, 0, 0, -1, n, &walk);
+          else aniso__ewa_run(L, as, line + f->sn * first, f->sn * step, 0, -1, n, &walk);
+          i += n;
+        }
       aniso__v4_store(line_sum, walk.acc);
-      sr += (aniso__real)line_sum[0];
-      sg += (aniso__real)line_sum[1];
-      sb += (aniso__real)line_sum[2];
-      sa += (aniso__real)line_sum[3];
-      sw += (aniso__real)walk.weights;
+      s->r += (aniso__real)line_sum[0];
+      s->g += (aniso__real)line_sum[1];
+      s->b += (aniso__real)line_sum[2];
+      s->a += (aniso__real)line_sum[3];
+      s->w += (aniso__real)walk.weights;
     }
   }
-  if (!(sw > 0)) return aniso__bilinear(L, p, u, v); /* cannot happen: the unit term puts a texel centre inside */
-  sw = 1 / sw;
-  line_sum[0] = (float)(sr * sw);
-  line_sum[1] = (float)(sg * sw);
-  line_sum[2] = (float)(sb * sw);
-  line_sum[3] = (float)(sa * sw);
-  return aniso__v4_load(line_sum);
+}
+
+/* One level (not 1 x 1), line by line over each line's exact extent. Positions are
+   kept relative to the texel that holds the centre, so the per-line work is in small
+   floats. */
+ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__params *p, int l,
+                                         const aniso__ewa_shape *e, const aniso__ewa_frame *found, aniso__real u,
+                                         aniso__real v) {
+  const aniso__level *L = &t->level[l];
+  aniso__ewa_sums s = {0, 0, 0, 0, 0};
+  aniso__ewa_frame f;
+  float out[4];
+  aniso__real inv;
+  if (found) f = *found;
+  else aniso__ewa_frame_of(t, p, l, e, u, v, &f);
+  if (L->texels) aniso__ewa_lines_of(t, p, L, ANISO__EWA_FLOAT, e, &f, &s);
+  else if (L->texels16) aniso__ewa_lines_of(t, p, L, ANISO__EWA_16, e, &f, &s);
+  else if (L->rgb565) aniso__ewa_lines_of(t, p, L, ANISO__EWA_565, e, &f, &s);
+  else aniso__ewa_lines_of(t, p, L, ANISO__EWA_8, e, &f, &s);
+  if (!(s.w > 0)) return aniso__bilinear(L, p, u, v); /* cannot happen: the unit term puts a texel centre inside */
+  inv = 1 / s.w;
+  out[0] = (float)(s.r * inv);
+  out[1] = (float)(s.g * inv);
+  out[2] = (float)(s.b * inv);
+  out[3] = (float)(s.a * inv);
+  return aniso__v4_load(out);
 }
 
 /* The walk in two phases per level at 8 or 16 lanes (ANISO__EWA_LISTS). First its texels
