@@ -286,17 +286,18 @@
    level; tests/test_lean.c measures 0 on random ellipses), and the same pixels with a
    footprint. Those quick loops of TRILINEAR (float-only builds) step the major radius
    along the row from the row's numerators instead, no ellipse (aniso__row_major2: the
-   radius from lmax alone, F = det there): its level of detail within 1e-3 of the
-   footprint's (tests/test_lean.c measures about 1e-5), the same pixels written; an
-   ellipse whose radii lie more than about 45 to 1 apart (their squares 2,047 to 1) takes
-   the footprint's rule. NEAREST and BILINEAR
-   compute no ellipse: the cache keeps the range of Dn inside which every method's
-   ellipse is valid in float (A + C at most 2^60, F at least 2^-100, with margins), and
-   only a chunk with a pixel outside it (near the horizon) or a mag filter takes the
-   ellipses, which then decide which pixels are written, as everywhere. The texels, the
-   weights and the pixels written are those of the footprint path (tests/test_lean.c
-   compares the two bit for bit for every cache method and precision). The SIMD builds
-   keep their phases in lanes, NEAREST and BILINEAR without the ellipses by the same rule.
+   radius from lmax alone, F = det there; for a plain sampler the level and weight from the
+   radius's exponent bits and two terms of the log2's series, aniso__quick_level): its level
+   of detail within 1e-3 of the footprint's (tests/test_lean.c measures 3.3e-5), the same
+   pixels written; an ellipse whose radii lie more than about 45 to 1 apart (their squares
+   2,047 to 1) takes the footprint's rule. NEAREST and BILINEAR compute no ellipse: the
+   cache keeps the range of Dn inside which every method's ellipse is valid in float (A +
+   C at most 2^60, F at least 2^-100, with margins), and only a chunk with a pixel outside
+   it (near the horizon) or a mag filter takes the ellipses, which then decide which
+   pixels are written, as everywhere. The texels, the weights and the pixels written are
+   those of the footprint path (tests/test_lean.c compares the two bit for bit for every
+   cache method and precision). The SIMD builds keep their phases in lanes, NEAREST and
+   BILINEAR without the ellipses by the same rule.
    Into bytes or RGB565 (no mag filter, no huge border) the scalar and float-only spans of
    NEAREST, BILINEAR and TRILINEAR (where BILINEAR blends in integers) write codes with no
    chunk of floats between; in the float-only builds NEAREST and BILINEAR (every wrap but
@@ -313,18 +314,21 @@
    ANISO_RGB565_SRGB), rounded to the output's code; RGBA16's 16-bit linear values into bytes
    (sRGB or linear) or linear RGB565, rounded to 16 bits and encoded as NEAREST's (sRGB bytes:
    an 8,192-byte table); the float-only builds' coordinate times the side, a float, is not
-   first reduced to its period as the float taps' is. TRILINEAR blends
-   so on each level, then the levels: RGBA16's values with the weight rounded to 16 bits, the
-   codes' sums with it rounded to the 12 sub-texel bits. Such a code is within one code of
+   first reduced to its period as the float taps' is. TRILINEAR takes
+   each level's taps so and blends the two levels exactly, the second's weight rounded to 16
+   bits (the quick loops' truncated): RGBA16's eight texels in 64-bit sums, rounded once to 16
+   bits; each level's codes' sums blended in 64 bits. Such a code is within one code of
    aniso_shade_span's float output encoded exactly, and differs from it only where that value
    lies near a code's rounding edge: for the codes' blend within 2^-13 (d_u + d_v) + 0.003 of
    a code, d_u and d_v the taps' largest change along each side in the output's codes (at
    most its levels n: 255, 63 or 31); for the 16-bit blend within 2^-13 (d_u + d_v) + 2^-16
    in linear units (d_u and d_v in linear units, at most 1), which sRGB's steepest slope
    (12.92 x 255 codes, near black) makes at most 0.86 of a code; for TRILINEAR's within 2^-13
-   (d_u + d_v) + 2^-17 d_l + 2^-15 (d_u and d_v the larger of the two levels', d_l the
-   levels' difference), at most 0.93 of a code, and for its codes' sums within 2^-13 (d_u +
-   d_v + d_l) + 0.003 of a code; tests/test_lean.c checks them. sRGB RGB565 out, packed
+   (d_u + d_v) + (2^-16 + L) d_l + 2^-17 (d_u and d_v the larger of the two levels', d_l the
+   levels' difference, L the level of detail's difference from the footprint's: 0 but in
+   the float-only quick loops, whose stepped levels tests/test_lean.c measures within 3.3e-5),
+   at most 0.88 of a code where L is 0, and for its codes' sums within 2^-13 (d_u + d_v) +
+   (2^-16 + L) d_l + 0.003 of a code; tests/test_lean.c checks them. sRGB RGB565 out, packed
    texels (but linear ones into a linear output, for BILINEAR and TRILINEAR) and a pixel with
    a tap beyond a border edge keep the float blend.
    ANISOTROPIC's and EWA_FAST's spans into bytes or RGB565 (scalar and float-only builds) read
@@ -8932,6 +8936,28 @@ ANISO__INLINE int aniso__row_major2(const aniso__row_lod *r, float f, float inv,
   *major2 = r->half_l4 * (i2 * i2) * (s + root);
   return (s - root) * ANISO__QUICK_ROUND >= s;
 }
+/* The level of a radius^2 r2 in level-0 texels for a sampler whose level of detail is plain (aniso__lod_plain), as
+   aniso__pick_level_of's without its float level: r2 = 2^e m (m in [1, 2)), so the level of detail (e + log2 m) / 2
+   has level e >> 1 and the next level's weight ((e & 1) + log2 m) / 2, in *w in units of 2^-16 (truncated, at most
+   2^16); log2 m from aniso__real_log2's table and two terms of its series, within 1.4e-5 (the level of detail within
+   7e-6 of aniso__pick_level_of's, the weight within 2^-16 more). last: the pyramid's last level; r2 not NaN. */
+ANISO__INLINE int aniso__quick_level(float r2, int last, unsigned *w) {
+  uint32_t x;
+  float m, r;
+  int e, i;
+  *w = 0u;
+  memcpy(&x, &r2, sizeof x);
+  if (x <= 0x3f800000u) return 0; /* r2 at most 1 (positive): magnified, level 0 */
+  e = (int)(x >> 23) - 127;       /* 0 to 128 (infinity) */
+  if (e >> 1 >= last) return last;
+  i = (int)(x >> 19) & 15;
+  x = (x & 0x007fffffu) | 0x3f800000u;
+  memcpy(&m, &x, sizeof m);
+  r = m * aniso__log2_inv[i] - 1.0f; /* |r| < 1/33: log2(1 + r) = (r - r^2 / 2) / ln 2 within r^3 / (3 ln 2) */
+  *w = (unsigned)(int)((aniso__log2_step[i] + r * (1.44269504f - 0.721347520f * r)) * 32768.0f) +
+       ((unsigned)(e & 1) << 15); /* (the int: above -0.5 where log2 m errs below 0) */
+  return e >> 1;
+}
 #endif
 
 /* The lean path's coordinates of a chunk's pixels (and TRILINEAR's levels), and which
@@ -9556,40 +9582,75 @@ ANISO__OUT_OF_LINE void aniso__nearest16_encoded(const aniso_texture *t, const a
   }
 }
 
-/* Bilinear on level L at (u, v) in integers (aniso__integer_taps; F and fixed: aniso__fixed_level_of's, masks
-   aniso__fixed_pair's) into x, as as says: RGBA16's 16-bit values (aniso__blend16_at, alpha16 aniso__alpha16_of's),
-   or the codes' sums (aniso__sum_codes); 0 where a tap lies beyond a border edge. */
-ANISO__INLINE int aniso__level_integer(const aniso__level *L, const aniso__params *p, const aniso__fixed_level *F,
-                                       int fixed, int masks, aniso__blend_as as, int alpha16, aniso__real u,
-                                       aniso__real v, unsigned x[4]) {
-  aniso__texel_quad q;
-  size_t at[4];
-  unsigned a, b;
-  if (!aniso__integer_taps(L, p, F, fixed, masks, u, v, at, &a, &b, &q)) return 0;
-  if (as != ANISO__BLEND_16) aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, x);
-  else aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
-  return 1;
+/* The weight of TRILINEAR's second level in its integer blends (aniso__trilinear_weigh): frac in units of 2^-16,
+   rounded. */
+ANISO__INLINE unsigned aniso__level_weight(float frac) { return (unsigned)(frac * 65536.0f + 0.5f); }
+
+/* Level L's RGBA16 values at the taps at (weights a and b of the second column and row in sub-texel units), weighed
+   lw (units of 2^-16, at most 2^16), added to the sums of their first channels (3, or 4), in units of 2^-(2B + 16)
+   of a value (B the sub-texel bits: below 2^56): exactly, each row's two taps in 2^-B (below 2^28), then times the
+   rows' weights with lw in them (below 2^28). */
+ANISO__INLINE void aniso__weigh16(const unsigned short *texels16, const size_t at[4], unsigned a, unsigned b,
+                                  unsigned lw, int channels, uint64_t sum[4]) {
+  const unsigned short *q0 = texels16 + 4 * at[0], *q1 = texels16 + 4 * at[1], *q2 = texels16 + 4 * at[2];
+  const unsigned short *q3 = texels16 + 4 * at[3];
+  const unsigned oa = ANISO__SUBTEXEL_ONE - a, b1 = b * lw, b0 = (lw << ANISO__SUBTEXEL_BITS) - b1;
+  sum[0] += (uint64_t)(q0[0] * oa + q1[0] * a) * b0 + (uint64_t)(q2[0] * oa + q3[0] * a) * b1; /* written out, as */
+  sum[1] += (uint64_t)(q0[1] * oa + q1[1] * a) * b0 + (uint64_t)(q2[1] * oa + q3[1] * a) * b1; /* aniso__blend16_at */
+  sum[2] += (uint64_t)(q0[2] * oa + q1[2] * a) * b0 + (uint64_t)(q2[2] * oa + q3[2] * a) * b1;
+  if (channels > 3) sum[3] += (uint64_t)(q0[3] * oa + q1[3] * a) * b0 + (uint64_t)(q2[3] * oa + q3[3] * a) * b1;
 }
 
-/* x (1 - w) + y w of 16-bit values, w in units of 2^-16 (at most 2^16: the sum below 2^32), rounded. */
-ANISO__INLINE unsigned aniso__lerp16(unsigned x, unsigned y, unsigned w) {
-  return (x * (65536u - w) + y * w + 32768u) >> 16;
-}
-/* The same of two levels' sums of codes (aniso__sum_codes, units of 2^-2B of a code, below 255 2^2B), w in units
-   of 2^-B: each rounded to 2^-B of a code first, so that the products fit 32 bits; the sum in units of 2^-2B. */
-ANISO__INLINE unsigned aniso__lerp_sums(unsigned x, unsigned y, unsigned w) {
-  const unsigned one = ANISO__SUBTEXEL_ONE, half = one / 2u;
-  return ((x + half) >> ANISO__SUBTEXEL_BITS) * (one - w) + ((y + half) >> ANISO__SUBTEXEL_BITS) * w;
-}
-
-/* What TRILINEAR's integer blends keep from pixel to pixel: the aniso__fixed_level of the last pixel's two levels. */
+/* What TRILINEAR's integer blends keep from pixel to pixel: the aniso__fixed_level of the last pixel's two levels,
+   and whether both find their taps in fixed point (the second where there is one). */
 typedef struct aniso__level_pair {
-  int at_level, fixed[2];
+  int at_level, fixed[2], both;
   aniso__fixed_level F[2];
 } aniso__level_pair;
 ANISO__INLINE void aniso__level_pair_start(aniso__level_pair *pair) {
   memset(pair, 0, sizeof *pair); /* set before their first use: gcc cannot see that */
   pair->at_level = -1;
+}
+/* pair at levels l and l + 1 of t. */
+ANISO__INLINE void aniso__level_pair_at(const aniso_texture *t, const aniso__params *p, aniso__level_pair *pair,
+                                        int l) {
+  if (l == pair->at_level) return;
+  pair->at_level = l;
+  pair->fixed[0] = aniso__fixed_level_of(&t->level[l], p, &pair->F[0]);
+  pair->fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &pair->F[1]);
+  pair->both = pair->fixed[0] && (l + 1 >= t->levels || pair->fixed[1]);
+}
+
+/* TRILINEAR's integer blend, exactly: level L's taps at (weights a and b of the second column and row in sub-texel
+   units) weighed lw (units of 2^-16), the texels taken as as says (channels: RGBA16's summed, 3 where alpha16, its
+   aniso__alpha16_of, gives alpha): RGBA16's values into the sums (aniso__weigh16), or the codes' sums
+   (aniso__sum_codes) of level l (first), or of level l + 1 blended with x, level l's, in 64 bits, the floor in the
+   sums' units (so the codes' rounding is the exact sum's, aniso__code_of_sum). */
+ANISO__INLINE void aniso__trilinear_weigh(const aniso__level *L, aniso__blend_as as, int alpha16, const size_t at[4],
+                                          unsigned a, unsigned b, unsigned lw, int first, unsigned x[4],
+                                          uint64_t sum[4]) {
+  unsigned y[4];
+  int c;
+  if (as == ANISO__BLEND_16) {
+    aniso__weigh16(L->texels16, at, a, b, lw, alpha16 >= 0 ? 3 : 4, sum);
+    return;
+  }
+  aniso__sum_codes(L, as == ANISO__BLEND_565, at, a, b, first ? x : y);
+  if (!first)
+    ANISO__UNROLL4 for (c = 0; c < 4; c++) /* (RGB565's alpha 0) */
+      x[c] = (unsigned)(((uint64_t)x[c] * (65536u - lw) + (uint64_t)y[c] * lw) >> 16);
+}
+/* The codes of TRILINEAR's blend (aniso__trilinear_weigh's x or sum) into pixel k: RGBA16's values rounded to 16
+   bits, encoded as NEAREST's; the codes' sums as BILINEAR's. */
+ANISO__INLINE void aniso__trilinear_codes(unsigned x[4], const uint64_t sum[4], aniso__blend_as as, int alpha16,
+                                          int srgb, int flags, unsigned char *out_8, unsigned short *out_565, int k) {
+  int c;
+  if (as != ANISO__BLEND_16) {
+    aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
+    return;
+  }
+  ANISO__UNROLL4 for (c = 0; c < 4; c++) x[c] = ((unsigned)(sum[c] >> 32) + 128u) >> 8; /* round(sum / 2^40) */
+  aniso__codes16_out(x[0], x[1], x[2], alpha16 >= 0 ? (unsigned)alpha16 : x[3], srgb, flags, out_8, out_565, k);
 }
 
 /* The float path's TRILINEAR (aniso__lean_filter) of level l and, with weight frac, l + 1 at (u, v) encoded into
@@ -9608,48 +9669,32 @@ ANISO__OUT_OF_LINE void aniso__trilinear_float_out(const aniso_texture *t, const
   else aniso__encode_rgba8(f, out->threshold, out_8 + 4 * k);
 }
 
-/* TRILINEAR of level l and, with weight frac, l + 1 at (u, v) into pixel k's codes (out's), the texels taken as as
-   says (alpha16: aniso__alpha16_of's): in integers (aniso__level_integer), the second level weighed by frac rounded
-   to 16 bits (RGBA16's values, encoded as NEAREST's) or to the sub-texel bits (the codes' sums); where a tap lies
-   beyond a border edge, the float path's value (aniso__lean_filter) encoded. masks: every level's sides are masks
-   (aniso__fixed_pair's, a constant where inlined). */
+/* TRILINEAR of level l and, with weight frac (w: aniso__level_weight's), l + 1 at (u, v) into pixel k's codes
+   (out's), the texels taken as as says: the taps in integers (aniso__integer_taps; masks: every level's sides are
+   masks, aniso__fixed_pair's, a constant where inlined), blended by aniso__trilinear_weigh; where a tap lies beyond
+   a border edge, the float path's value (aniso__lean_filter) encoded. */
 ANISO__INLINE void aniso__trilinear_out(const aniso_texture *t, const aniso__params *p, aniso__level_pair *pair, int l,
-                                        float frac, aniso__real u, aniso__real v, aniso__blend_as as, int masks,
-                                        int alpha16, const aniso__codes_out *out, unsigned char *out_8,
+                                        float frac, unsigned w, aniso__real u, aniso__real v, aniso__blend_as as,
+                                        int masks, int alpha16, const aniso__codes_out *out, unsigned char *out_8,
                                         unsigned short *out_565, int k) {
-  const int srgb = out->threshold != NULL, flags = out->flags;
-  unsigned x[4];
-  if (l != pair->at_level) {
-    pair->at_level = l;
-    pair->fixed[0] = aniso__fixed_level_of(&t->level[l], p, &pair->F[0]);
-    pair->fixed[1] = l + 1 < t->levels && aniso__fixed_level_of(&t->level[l + 1], p, &pair->F[1]);
-  }
-  if (!aniso__level_integer(&t->level[l], p, &pair->F[0], pair->fixed[0], masks, as, alpha16, u, v, x)) {
+  aniso__texel_quad q;
+  uint64_t sum[4] = {0u, 0u, 0u, 0u};
+  size_t at[4];
+  unsigned a, b, x[4] = {0u, 0u, 0u, 0u}; /* (set where read: gcc cannot see that where as is not a constant) */
+  aniso__level_pair_at(t, p, pair, l);
+  if (!aniso__integer_taps(&t->level[l], p, &pair->F[0], pair->fixed[0], masks, u, v, at, &a, &b, &q)) {
     aniso__trilinear_float_out(t, p, l, frac, u, v, out, out_8, out_565, k);
     return;
   }
-  if (frac > 0.0f) { /* the next level's sums, y in this block alone: no read of it otherwise */
-    unsigned y[4], w;
-    if (!aniso__level_integer(&t->level[l + 1], p, &pair->F[1], pair->fixed[1], masks, as, alpha16, u, v, y)) {
+  aniso__trilinear_weigh(&t->level[l], as, alpha16, at, a, b, 65536u - w, 1, x, sum);
+  if (frac > 0.0f) { /* the next level read where frac > 0 (w may round to 0) */
+    if (!aniso__integer_taps(&t->level[l + 1], p, &pair->F[1], pair->fixed[1], masks, u, v, at, &a, &b, &q)) {
       aniso__trilinear_float_out(t, p, l, frac, u, v, out, out_8, out_565, k);
       return;
     }
-    if (as == ANISO__BLEND_16) {
-      w = (unsigned)(frac * 65536.0f + 0.5f);
-      x[0] = aniso__lerp16(x[0], y[0], w);
-      x[1] = aniso__lerp16(x[1], y[1], w);
-      x[2] = aniso__lerp16(x[2], y[2], w);
-      x[3] = alpha16 >= 0 ? x[3] : aniso__lerp16(x[3], y[3], w);
-    } else {
-      w = aniso__subtexel(frac);
-      x[0] = aniso__lerp_sums(x[0], y[0], w);
-      x[1] = aniso__lerp_sums(x[1], y[1], w);
-      x[2] = aniso__lerp_sums(x[2], y[2], w);
-      x[3] = aniso__lerp_sums(x[3], y[3], w);
-    }
+    aniso__trilinear_weigh(&t->level[l + 1], as, alpha16, at, a, b, w, 0, x, sum);
   }
-  if (as == ANISO__BLEND_16) aniso__codes16_out(x[0], x[1], x[2], x[3], srgb, flags, out_8, out_565, k);
-  else aniso__sum_codes_out(x, as == ANISO__BLEND_565, flags, out_8, out_565, k);
+  aniso__trilinear_codes(x, sum, as, alpha16, out->threshold != NULL, out->flags, out_8, out_565, k);
 }
 
 /* TRILINEAR's pixels done of a chunk at the coordinates and levels to, into out (aniso__trilinear_encoded), the
@@ -9666,16 +9711,16 @@ ANISO__INLINE void aniso__trilinear_pixels(const aniso_texture *t, const aniso__
   aniso__level_pair pair;
   aniso__level_pair_start(&pair);
   for (k = 0; k < n; k++)
-    if ((done >> k) & 1u) aniso__trilinear_out(t, p, &pair, level[k], frac[k], u[k], v[k], as, 0, alpha16, out,
-                                               out_8, out_565, k);
+    if ((done >> k) & 1u)
+      aniso__trilinear_out(t, p, &pair, level[k], frac[k], aniso__level_weight(frac[k]), u[k], v[k], as, 0,
+                           alpha16, out, out_8, out_565, k);
 }
 
 /* TRILINEAR straight to bytes or RGB565 where aniso__blends_codes (the scalar and float-only builds' spans without a
    huge border or a mag filter): the chunk's ellipses, the lean coordinates and levels, then each pixel's two levels
-   in integers (aniso__level_integer, the levels' aniso__fixed_level found where a pixel's level changes), the
-   second weighed by frac rounded to 16 bits (RGBA16's values, encoded as NEAREST's) or to the sub-texel bits (the
-   codes' sums); where a tap lies beyond a border edge, the float path's value (aniso__lean_filter) encoded. A loop
-   for each kind of texels. */
+   in integers (aniso__trilinear_out, the levels' aniso__fixed_level found where a pixel's level changes); where a
+   tap lies beyond a border edge, the float path's value (aniso__lean_filter) encoded. A loop for each kind of
+   texels. */
 ANISO__OUT_OF_LINE void aniso__trilinear_encoded(const aniso_texture *t, const aniso__params *p,
                                                  const aniso__coords *src, int n, const aniso__codes_out *out) {
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
@@ -10010,17 +10055,45 @@ ANISO__OUT_OF_LINE int aniso__quick_bilinear(const aniso_texture *t, const aniso
 #undef ANISO__QUICK_BILINEAR_FOR
 #undef ANISO__QUICK_BILINEAR_OF
 
+/* The first level on which a part of a group g of the quick walk, columns ft to ft + last, lies under 2^9 texels
+   out along both sides (aniso__near_taps' range: at its ends, so everywhere where Dn keeps its sign), level 0 w x h
+   texels and the level l's sides at most 2^-l of them; levels where none (NaN too). */
+ANISO__INLINE int aniso__near_level(const aniso__uv_group *g, float ft, float last, float w, float h, int levels) {
+  float u0, v0, u1, v1, d0 = aniso__group_uv(g, ft, &u0, &v0), d1 = aniso__group_uv(g, ft + last, &u1, &v1), most;
+  int l;
+  u0 = fabsf(u0 * w), u1 = fabsf(u1 * w), v0 = fabsf(v0 * h), v1 = fabsf(v1 * h);
+  most = u0 > u1 ? u0 : u1;
+  most = most > v0 ? most : v0;
+  most = most > v1 ? most : v1;
+  for (l = 0; l < levels && !(most < 512.0f); l++) most *= 0.5f;
+  return d0 > 0.0f && d1 > 0.0f ? l : levels;
+}
+
+/* The quick loops' TRILINEAR of a pixel whose taps they do not find near (aniso__trilinear_out, out of line: its
+   code once), at level l and weight w (aniso__level_weight's units, so also the float path's frac). */
+ANISO__OUT_OF_LINE void aniso__trilinear_far(const aniso_texture *t, const aniso__params *p, aniso__level_pair *pair,
+                                             int l, unsigned w, float u, float v, aniso__blend_as as, int masks,
+                                             int alpha16, const aniso__codes_out *out, int k) {
+  const float frac = (float)w / 65536.0f;
+  aniso__trilinear_out(t, p, pair, l, frac, w, u, v, as, masks, alpha16, out, out->rgba8, out->rgb565, k);
+}
+
 /* TRILINEAR's integer blends (aniso__trilinear_encoded's) of n pixels of a span from src's, a part of a group of the
    quick walk at a time while the group serves (every pixel there has coordinates): each pixel's coordinates, level
-   and codes (aniso__trilinear_out) in one loop, the texels taken as as says (a constant in it). The level stepped
-   along the row (aniso__row_major2) where the part's group serves (aniso__row_lod_serves: every pixel there has
-   a footprint), else, and for a thin ellipse, from the pixel's ellipse (aniso__trilinear_level, judged by it as
-   aniso__lean_coords does). Returns the pixels it went over. */
+   and codes in one loop, the texels taken as as says (a constant in it). The level stepped along the row
+   (aniso__row_major2, aniso__quick_level where the sampler's level of detail is plain) where the part's group serves
+   (aniso__row_lod_serves: every pixel there has a footprint), else, and for a thin ellipse, from the pixel's
+   ellipse (aniso__trilinear_level, judged by it as aniso__lean_coords does). Where the part lies under 2^9 texels
+   out on the pixel's level (aniso__near_level) and both levels find their taps in fixed point, the taps by
+   aniso__near_taps and the blend (aniso__trilinear_weigh) here; else by aniso__trilinear_far, the same values.
+   Returns the pixels it went over. */
 ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
                                             int n, aniso__blend_as as, int masks, const aniso__codes_out *out) {
   unsigned char *const out_8 = out->rgba8;
   unsigned short *const out_565 = out->rgb565;
-  const int alpha16 = aniso__alpha16_of(t), plain = aniso__lod_plain(t, p);
+  const int alpha16 = aniso__alpha16_of(t), plain = aniso__lod_plain(t, p), last_level = t->levels - 1;
+  const int srgb = out->threshold != NULL, flags = out->flags;
+  const float w0 = (float)t->level[0].w, h0 = (float)t->level[0].h;
   aniso_ellipse e[ANISO__UV_GROUP];
   aniso__level_pair pair;
   aniso__row_lod lod;
@@ -10033,22 +10106,43 @@ ANISO__INLINE int aniso__quick_trilinear_of(const aniso_texture *t, const aniso_
     float ft = (float)at;
     const int rows =
         stepped && aniso__row_lod_serves(&lod, (float)src->walk->group_at, last, g.d0, g.d0 + g.dd * last);
+    const int near_level = aniso__near_level(&g, ft, (float)(end - k - 1), w0, h0, t->levels);
+    const int quick = rows && plain;
     int i, found = !rows; /* e[i] pixel k's ellipse from the pixel where found */
     if (!rows) aniso__chunk_ellipses(src->cache, src->y, src->x + k, end - k, e);
     for (i = 0; k < end; k++, i++, ft += 1.0f) {
       float u, v, frac, major2;
+      unsigned w;
       int l;
       const float inv = 1.0f / aniso__group_uv(&g, ft, &u, &v);
-      if (rows && aniso__row_major2(&lod, ft, inv, &major2)) {
-        l = plain ? aniso__pick_level_of(t, p, major2, 1, &frac) : aniso__pick_level_of(t, p, major2, 0, &frac);
+      if (quick && aniso__row_major2(&lod, ft, inv, &major2)) {
+        l = aniso__quick_level(major2, last_level, &w);
+      } else if (rows && !plain && aniso__row_major2(&lod, ft, inv, &major2)) {
+        l = aniso__pick_level_of(t, p, major2, 0, &frac);
+        w = aniso__level_weight(frac);
       } else {
         if (!found) { /* the first thin one: the part's ellipses from it on, in one call */
           aniso__chunk_ellipses(src->cache, src->y, src->x + k, end - k, e + i);
           found = 1;
         }
         if (!(e[i].F > 0.0f) || (l = aniso__trilinear_level(t, p, u, v, &e[i], plain, &frac)) < 0) continue;
+        w = aniso__level_weight(frac);
       }
-      aniso__trilinear_out(t, p, &pair, l, frac, u, v, as, masks, alpha16, out, out_8, out_565, k);
+      aniso__level_pair_at(t, p, &pair, l);
+      if (l >= near_level && (masks || pair.both)) { /* (masks: every level's taps in fixed point) */
+        uint64_t sum[4] = {0u, 0u, 0u, 0u};
+        size_t taps[4];
+        unsigned a, b, x[4];
+        aniso__near_taps(&pair.F[0], u * pair.F[0].w, v * pair.F[0].h, masks, taps, &a, &b);
+        aniso__trilinear_weigh(&t->level[l], as, alpha16, taps, a, b, 65536u - w, 1, x, sum);
+        if (w) {
+          aniso__near_taps(&pair.F[1], u * pair.F[1].w, v * pair.F[1].h, masks, taps, &a, &b);
+          aniso__trilinear_weigh(&t->level[l + 1], as, alpha16, taps, a, b, w, 0, x, sum);
+        }
+        aniso__trilinear_codes(x, sum, as, alpha16, srgb, flags, out_8, out_565, k);
+      } else {
+        aniso__trilinear_far(t, p, &pair, l, w, u, v, as, masks, alpha16, out, k);
+      }
     }
   }
   return k;

@@ -948,7 +948,43 @@ static void test_trilinear_levels(void) {
 }
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-/* TRILINEAR's stepped levels (aniso__row_major2, the quick loops' on every cache method and precision): where a
+/* The quick loops' level and weight of a radius^2 (aniso__quick_level) against aniso__pick_level_of's for a plain
+   sampler: the level of detail within 7e-6 plus the weight's truncation, 2^-16 (the header's claim), for radii^2
+   of every scale from 2^-4 to 2^40 (64 x 48 texels: 7 levels, so the last level's clamp too) and the powers of two
+   from 2^-4 to 2^83 with the floats either side of them. */
+static void test_quick_level(void) {
+  static unsigned char bytes[64 * 48 * 4];
+  aniso_texture t;
+  aniso_sampler smp;
+  aniso__params p;
+  unsigned seed = 1u;
+  int k, bad = 0;
+  double worst = 0;
+  if (aniso_texture_init_rgba8(&t, bytes, 64, 48, 0, 1) != ANISO_OK) {
+    CHECK_MSG(0, "quick level: set-up failed");
+    return;
+  }
+  sampler_of(&smp, ANISO_FILTER_TRILINEAR, ANISO_WRAP_REPEAT, ANISO_WRAP_REPEAT);
+  aniso__params_from(&t, &smp, &p);
+  CHECK_MSG(aniso__lod_plain(&t, &p) && t.levels == 7, "quick level: a plain sampler on 7 levels");
+  for (k = 0; k < 200000; k++) {
+    const float x = ldexpf(1.0f, k / 3 - 4);
+    float r2 = k < 88 * 3 ? k % 3 == 0 ? x : nextafterf(x, k % 3 == 1 ? 0.0f : 1e30f)
+                          : (float)ldexp(1 + (double)(seed >> 8) / 16777216.0, k % 44 - 4), frac;
+    unsigned w;
+    int got = aniso__quick_level(r2, t.levels - 1, &w), want = aniso__pick_level_of(&t, &p, r2, 1, &frac);
+    seed = seed * 1103515245u + 12345u; /* (not rnd(): the later tests' planes stay) */
+    double d = fabs((got + w / 65536.0) - (want + (double)frac));
+    worst = d > worst ? d : worst;
+    bad += !(d <= 7e-6 + ldexp(1, -16)) || w > 65536u;
+  }
+  printf("quick levels: largest difference in the level of detail from aniso__pick_level_of's %.3g\n", worst);
+  CHECK_MSG(bad == 0, "%d quick levels beyond 7e-6 + 2^-16 of aniso__pick_level_of's", bad);
+  aniso_texture_free(&t);
+}
+
+/* TRILINEAR's stepped levels (aniso__row_major2 and aniso__quick_level, the quick loops' on every cache method and
+   precision): where a
    part of the quick walk serves and a pixel's ellipse is not too thin, the pixel has a footprint, and its level of
    detail is within 1e-3 of aniso__trilinear_level's from the cache's ellipse (the header's claim); most pixels of a
    plane go that way. The last map stretches the texture 1,024 times more across than down: every ellipse too thin,
@@ -1006,13 +1042,15 @@ static void test_stepped_levels(void) {
               aniso_ellipse e;
               float u, v, major2, frac, want_frac;
               const float inv = 1.0f / aniso__group_uv(&g, ft, &u, &v);
+              unsigned w;
               int got, want;
               mapped++;
               if (!aniso__row_major2(&lod, ft, inv, &major2)) {
                 thin++;
                 continue;
               }
-              got = aniso__pick_level_of(&t, &p, major2, 1, &frac);
+              got = aniso__quick_level(major2, t.levels - 1, &w);
+              frac = (float)w / 65536.0f;
               aniso_cache_ellipse(&cache, k, y, &e);
               want = e.F > 0.0f ? aniso__trilinear_level(&t, &p, u, v, &e, 1, &want_frac) : -1;
               stepped++;
@@ -1058,6 +1096,7 @@ int main(void) {
   test_floor_signed();
   test_coordinate_error();
   test_stepped_levels();
+  test_quick_level();
 #endif
   test_integer_blends();
   test_odd_wraps();
