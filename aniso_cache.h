@@ -1943,6 +1943,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__store_d ANISO__ISA_NAME(aniso__store_d)
 #define aniso__store_f ANISO__ISA_NAME(aniso__store_f)
 #define aniso__store_linear ANISO__ISA_NAME(aniso__store_linear)
+#define aniso__store_linear_held ANISO__ISA_NAME(aniso__store_linear_held)
 #define aniso__tap ANISO__ISA_NAME(aniso__tap)
 #define aniso__tap_slots ANISO__ISA_NAME(aniso__tap_slots)
 #define aniso__taps ANISO__ISA_NAME(aniso__taps)
@@ -5651,10 +5652,13 @@ ANISO__PRIVATE void aniso__pick_levels(const aniso_texture *t, const aniso__para
 
 /* A filter's result in stored units to linear out: clamped to the texels' range and the border's (the
    rounding of a sum may cross it, and 2^k times a crossing FLT_MAX / 2^k overflows),
-   then times the texture's unit (the one multiply of the 16-bit storage). */
+   then times the texture's unit (the one multiply of the 16-bit storage). held: the range and the unit as a loop
+   holds them in registers (its stores to out would reload them from p and t: they could alias). */
+ANISO__INLINE void aniso__store_linear_held(aniso__v4 r, aniso__v4 most, aniso__v4 least, aniso__v4 unit, float *out) {
+  aniso__v4_store(out, aniso__v4_mul(aniso__v4_max(aniso__v4_min(r, most), least), unit));
+}
 ANISO__INLINE void aniso__store_linear(const aniso_texture *t, const aniso__params *p, aniso__v4 r, float *out) {
-  r = aniso__v4_max(aniso__v4_min(r, aniso__v4_load(p->most)), aniso__v4_load(p->least));
-  aniso__v4_store(out, aniso__v4_mul(r, aniso__v4_set1(t->unit)));
+  aniso__store_linear_held(r, aniso__v4_load(p->most), aniso__v4_load(p->least), aniso__v4_set1(t->unit), out);
 }
 /* A channel whose border was clamped to +-ANISO__LARGEST_STORED: r between the texels'
    edge on the border's side and the clamped border is the border's share a of the
@@ -6346,10 +6350,10 @@ ANISO__INLINE void aniso__level_sum(const aniso__level *L, aniso__texels_as as, 
    pixels and the last level's have none); the rows' first and second taps apart, then folded. */
 ANISO__INLINE aniso__v4 aniso__trilinear_sum(const aniso_texture *t, aniso__texels_as as,
                                              const aniso__trilinear_texels *T, int paired, int k) {
-  const aniso__level *L0 = &t->level[T->level[0][k]], *L1 = &t->level[T->level[1][k]];
+  const int l0 = T->level[0][k], l1 = T->level[1][k]; /* compared as numbers: no addresses found to compare */
   aniso__v8 sum;
-  aniso__level_sum(L0, as, T, 0, paired, k, &sum);
-  if (L1 != L0) aniso__level_sum(L1, as, T, 4, paired, k, &sum);
+  aniso__level_sum(&t->level[l0], as, T, 0, paired, k, &sum);
+  if (l1 != l0) aniso__level_sum(&t->level[l1], as, T, 4, paired, k, &sum);
   return aniso__v8_fold(sum);
 }
 
@@ -6358,6 +6362,7 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
                                           int n, const aniso__trilinear_texels *T, aniso__texels_as as, int bordered,
                                           float *out) {
   aniso__pixels usual = as == ANISO__TEXELS_16 ? B->done & ~T->scalar & T->paired : 0u;
+  const aniso__v4 most = aniso__v4_load(p->most), least = aniso__v4_load(p->least), unit = aniso__v4_set1(t->unit);
   int k;
   for (k = 0; k < n; k++) {
     aniso__v4 r;
@@ -6374,7 +6379,7 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
       r = aniso__trilinear_sum(t, as, T, 0, k);
     }
     if (bordered) r = aniso__v4_madd(aniso__v4_load(p->border_stored), aniso__v4_set1(T->border[k]), r);
-    aniso__store_linear(t, p, r, out + 4 * (size_t)k);
+    aniso__store_linear_held(r, most, least, unit, out + 4 * (size_t)k);
   }
 }
 
