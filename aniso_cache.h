@@ -6385,12 +6385,13 @@ ANISO__INLINE void aniso__trilinear_reads(const aniso_texture *t, const aniso__p
 
 /* TRILINEAR's first phase, in double, ANISO__VD pixels at a time: u and v reduced to their
    period (as aniso__texel_centre; wrap_u and wrap_v: p's, constants where inlined) and radius2,
-   into float (radius2 as 1 where float does not hold it: those pixels are returned); T->scalar:
-   the pixels with |u| or |v| of 2^30 or more, or NaN (the scalar code's). */
+   into float; the pixels whose radius2 float does not hold are returned, T->scalar: those with |u| or |v| of 2^30
+   or more, or NaN (the scalar code's). Their lanes go on as they are (any value: the later lane phases make
+   finite levels of anything, and their taps are not read): the scalar code redoes those levels and pixels. */
 ANISO__INLINE aniso__pixels aniso__trilinear_coords(aniso_wrap wrap_u, aniso_wrap wrap_v, const aniso__chunk_arrays *B,
                                                     int n, aniso__trilinear_texels *T, float *u, float *v,
                                                     float *lod) {
-  const aniso__vd dunit = aniso__vd_set1(1.0), reach = aniso__vd_set1(1073741824.0);
+  const aniso__vd reach = aniso__vd_set1(1073741824.0);
   int k, pad = (n + ANISO__VD - 1) / ANISO__VD * ANISO__VD, padf = (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
   int all = (1 << ANISO__VD) - 1;
   aniso__pixels odd = 0u;
@@ -6403,13 +6404,9 @@ ANISO__INLINE aniso__pixels aniso__trilinear_coords(aniso_wrap wrap_u, aniso_wra
       T->scalar |= (aniso__pixels)(~aniso__md_bits(near) & all) << k;
       odd |= (aniso__pixels)(~aniso__md_bits(normal) & all) << k;
     }
-    s = aniso__vd_keep(near, s);
-    r = aniso__vd_keep(near, r);
-    s = aniso__vd_period(s, wrap_u);
-    r = aniso__vd_period(r, wrap_v);
-    aniso__vd_store_float(u + k, s);
-    aniso__vd_store_float(v + k, r);
-    aniso__vd_store_float(lod + k, aniso__vd_select(normal, x, dunit));
+    aniso__vd_store_float(u + k, aniso__vd_period(s, wrap_u));
+    aniso__vd_store_float(v + k, aniso__vd_period(r, wrap_v));
+    aniso__vd_store_float(lod + k, x);
   }
   for (k = pad; k < padf; k++) u[k] = v[k] = 0.0f, lod[k] = 1.0f;
   return odd;
