@@ -331,10 +331,13 @@
    each probe in integers where its level's sides are masks and its line lies within 2^9 texels
    of 0: the taps in fixed point as BILINEAR's, RGBA16's 16-bit values blended as BILINEAR's, a
    linear packed level's codes summed with the weights (scaled to 16-bit units once a line); the
-   probes' weights, the levels' blend and the encoding stay in floats. A probe's value is then
-   within BILINEAR's bounds above of the float probe's (the tables' rounding adds 2^-17 for packed
-   texels), and so is the weighted mean: the same bound to a code as BILINEAR's, within one code
-   (tests/test_lean.c). RGBA32F and sRGB packed texels, other sizes and wraps keep the float reads.
+   probes' weights and the levels' blend stay in floats, and without a mag filter the mean is
+   rounded to 16 bits and encoded as NEAREST's, straight into the output (no chunk of floats). A
+   probe's value is then within BILINEAR's bounds above of the float probe's (the tables' rounding
+   adds 2^-17 for packed texels), and so is the weighted mean, which its rounding to 16 bits moves
+   by 2^-17 more in linear units (at sRGB's steepest slope 0.88 of a code in all, against
+   BILINEAR's 0.86): within one code (tests/test_lean.c). RGBA32F and sRGB packed texels, other
+   sizes and wraps keep the float reads.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -1852,6 +1855,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__pixels ANISO__ISA_NAME(aniso__pixels)
 #define aniso__plan ANISO__ISA_NAME(aniso__plan)
 #define aniso__plan_anisotropic ANISO__ISA_NAME(aniso__plan_anisotropic)
+#define aniso__plan_chunk ANISO__ISA_NAME(aniso__plan_chunk)
 #define aniso__plan_ewa ANISO__ISA_NAME(aniso__plan_ewa)
 #define aniso__plan_ewa_bound ANISO__ISA_NAME(aniso__plan_ewa_bound)
 #define aniso__plan_ewa_fast ANISO__ISA_NAME(aniso__plan_ewa_fast)
@@ -1891,6 +1895,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
 #define aniso__probe_unit ANISO__ISA_NAME(aniso__probe_unit)
 #define aniso__probes ANISO__ISA_NAME(aniso__probes)
+#define aniso__probes_encoded ANISO__ISA_NAME(aniso__probes_encoded)
 #define aniso__probes_fixed ANISO__ISA_NAME(aniso__probes_fixed)
 #define aniso__probes_fixed_of ANISO__ISA_NAME(aniso__probes_fixed_of)
 #define aniso__real_add ANISO__ISA_NAME(aniso__real_add)
@@ -1943,6 +1948,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__store_d ANISO__ISA_NAME(aniso__store_d)
 #define aniso__store_f ANISO__ISA_NAME(aniso__store_f)
 #define aniso__store_linear ANISO__ISA_NAME(aniso__store_linear)
+#define aniso__stored16_out ANISO__ISA_NAME(aniso__stored16_out)
 #define aniso__tap ANISO__ISA_NAME(aniso__tap)
 #define aniso__tap_slots ANISO__ISA_NAME(aniso__tap_slots)
 #define aniso__taps ANISO__ISA_NAME(aniso__taps)
@@ -9416,6 +9422,22 @@ ANISO__PRIVATE int aniso__probes_fixed_of(const aniso_texture *t, const aniso__p
   return 1;
 }
 
+/* The output codes of r, a filter's value in 16-bit units (within 0 to 65535 but for rounding), each channel rounded
+   to 16 bits and encoded as aniso__codes16_out's (srgb, flags), into pixel k of out_565 where not NULL, else of
+   out_8. */
+ANISO__INLINE void aniso__stored16_out(aniso__v4 r, int srgb, int flags, unsigned char *out_8,
+                                       unsigned short *out_565, int k) {
+  float x[4];
+  unsigned c[4];
+  int i;
+  aniso__v4_store(x, r);
+  ANISO__UNROLL4 for (i = 0; i < 4; i++) {
+    int whole = (int)(x[i] + 0.5f); /* x >= 0 (|x| < 2^31): rounded half up */
+    c[i] = whole < 0 ? 0u : whole > 65535 ? 65535u : (unsigned)whole;
+  }
+  aniso__codes16_out(c[0], c[1], c[2], c[3], srgb, flags, out_8, out_565, k);
+}
+
 /* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes, the texels taken as as says: each
    channel's 16-bit values by aniso__blend16 (RGBA16; alpha16: aniso__alpha16_of's), else the codes'
    (aniso__sum_codes). */
@@ -10251,16 +10273,16 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
              : aniso__planned_filter(t, p, src, n, e, out);
 }
 #else
-ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
-                                                 const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
+/* The scalar chunk's pixels after TRILINEAR up to their filter: their coordinates u and v and plans; returns the
+   pixels with a footprint, bit k for pixel k. */
+ANISO__INLINE aniso__pixels aniso__plan_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                              int n, const aniso_ellipse *e, aniso__real *u, aniso__real *v,
+                                              aniso__plan *plan) {
   const int plan_as_found = ANISO__FLOAT_ONLY_OR(1, 0); /* a chunk's footprints are 512 bytes of a 4 KB stack there */
   aniso__pixels done = 0u;
-  aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
-  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], dn;
+  aniso__real dn;
   int k;
-  if (p->filter <= ANISO_FILTER_TRILINEAR || !ANISO__KEPT_AFTER(ANISO_FILTER_TRILINEAR))
-    return aniso__lean_chunk(t, p, src, n, e, out);
   for (k = 0; k < n; k++) {
     int mapped = (!src->map || e[k].F > 0.0f) && aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn);
     done |= (aniso__pixels)mapped << k;
@@ -10277,9 +10299,54 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   }
   for (k = 0; !plan_as_found && k < n; k++)
     if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
+  return done;
+}
+
+ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
+                                                 const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
+  aniso__plan plan[ANISO__CHUNK];
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
+  aniso__pixels done;
+  int k;
+  if (p->filter <= ANISO_FILTER_TRILINEAR || !ANISO__KEPT_AFTER(ANISO_FILTER_TRILINEAR))
+    return aniso__lean_chunk(t, p, src, n, e, out);
+  done = aniso__plan_chunk(t, p, src, n, e, u, v, plan);
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
   return done;
+}
+
+/* ANISOTROPIC and EWA_FAST straight to bytes or RGB565 where p->integer_reads (the scalar and float-only builds'
+   spans without a huge border or a mag filter): the chunk's ellipses and plans, then each pixel's probes in
+   integers (aniso__probes_fixed_of) rounded to 16 bits and encoded as NEAREST's; the pixels those do not serve
+   (one trilinear probe, a line far from 0) through the float filter, encoded. */
+ANISO__OUT_OF_LINE void aniso__probes_encoded(const aniso_texture *t, const aniso__params *p,
+                                              const aniso__coords *src, int n, const aniso__codes_out *out) {
+  unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
+  unsigned short *const out_565 = out->rgb565;
+  const int srgb = out->threshold != NULL, fast = p->filter == ANISO_FILTER_EWA_FAST;
+  aniso_ellipse e[ANISO__CHUNK];
+  aniso__plan plan[ANISO__CHUNK];
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
+  aniso__pixels done;
+  int k;
+  aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
+  done = aniso__plan_chunk(t, p, src, n, e, u, v, plan);
+  for (k = 0; k < n; k++) {
+    const aniso__plan *pl = &plan[k];
+    float weight[ANISO_MAX_ANISOTROPY], c[4];
+    aniso__v4 r;
+    if (!((done >> k) & 1u)) continue;
+    if (pl->probes > 0 &&
+        aniso__probes_fixed_of(t, pl, u[k], v[k], fast ? weight : NULL,
+                               fast ? aniso__ewa_fast_weights(pl, weight) : 1.0f / (float)pl->probes, &r)) {
+      aniso__stored16_out(r, srgb, out->flags, out_8, out_565, k);
+      continue;
+    }
+    aniso__filter(t, p, pl, u[k], v[k], c);
+    if (out_565) aniso__encode_rgb565(c, out->flags, out_565 + k);
+    else aniso__encode_rgba8(c, out->threshold, out_8 + 4 * k);
+  }
 }
 #endif
 
@@ -10421,7 +10488,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
-    if ((p.filter == ANISO_FILTER_NEAREST ||
+    if ((p.filter == ANISO_FILTER_NEAREST || p.integer_reads ||
          ((p.filter == ANISO_FILTER_BILINEAR ||
            (p.filter == ANISO_FILTER_TRILINEAR && ANISO__KEPT(ANISO_FILTER_TRILINEAR))) &&
           aniso__blends_codes(t, threshold, out->rgb565 != NULL))) &&
@@ -10436,7 +10503,8 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
         continue; /* the rest of the span while it serves */
       n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
 #endif
-      if (p.filter == ANISO_FILTER_TRILINEAR) aniso__trilinear_encoded(t, &p, &src, n, &codes);
+      if (p.integer_reads) aniso__probes_encoded(t, &p, &src, n, &codes);
+      else if (p.filter == ANISO_FILTER_TRILINEAR) aniso__trilinear_encoded(t, &p, &src, n, &codes);
       else aniso__lean_encoded(t, &p, &src, n, &codes);
       continue;
     }
