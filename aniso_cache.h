@@ -9377,8 +9377,8 @@ static const float aniso__probe_unit[2][3][4] = {
 /* aniso__probes_fixed_of (declared with the probe filters), where aniso__probes_fixed: on each level each probe's
    taps by aniso__near_taps where the line lies within 2^9 texels of 0 on the finer level (u reduced to its period;
    the coarser lies within it), the levels' sides masks as level 0's; RGBA16's 16-bit values by aniso__blend16_at,
-   a linear packed level's codes by aniso__sum_codes, into the float sum, scaled once a level (the last level of a
-   full chain: its one texel). */
+   a linear packed level's codes by aniso__sum_codes, each level's sum scaled once, by the unit and its share of the
+   levels' blend, into one float sum (the last level of a full chain: its one texel). */
 ANISO__PRIVATE int aniso__probes_fixed_of(const aniso_texture *t, const aniso__plan *pl, aniso__real u, aniso__real v,
                                           const float *weight, float scale, aniso__v4 *out) {
   const aniso__level *L = &t->level[pl->level];
@@ -9387,17 +9387,19 @@ ANISO__PRIVATE int aniso__probes_fixed_of(const aniso_texture *t, const aniso__p
   const aniso__blend_as as = aniso__blend_as_of(t);
   const int alpha16 = aniso__alpha16_of(t), n = pl->probes;
   const aniso__v4 unit = aniso__v4_mul(aniso__v4_load(aniso__probe_unit[!weight][as]), aniso__v4_set1(scale));
-  aniso__v4 level[2];
+  aniso__v4 sum = aniso__v4_set1(0.0f);
   int m;
   if (!(ANISO__FABS(fu * (aniso__real)L->w) + ANISO__FABS(pl->mu * (aniso__real)L->w) < reach &&
         ANISO__FABS(fv * (aniso__real)L->h) + ANISO__FABS(pl->mv * (aniso__real)L->h) < reach))
     return 0; /* (and not NaN) */
   for (m = 0; m < 1 + (pl->frac > 0.0f); m++, L++) {
     const aniso__real ms = pl->mu * (aniso__real)L->w, mt = pl->mv * (aniso__real)L->h;
+    const float share = pl->frac > 0.0f ? (m ? pl->frac : 1.0f - pl->frac) : 1.0f; /* the level's in the blend */
     aniso__real at0[4];
     aniso__fixed_level F;
+    aniso__v4 level;
     if (L->w == 1 && L->h == 1) { /* the last level: its one texel, however long the line */
-      level[m] = aniso__texel(L, 0, 0);
+      sum = aniso__v4_madd(aniso__texel(L, 0, 0), aniso__v4_set1(share), sum);
       continue;
     }
     F.row = (size_t)L->w; /* what aniso__near_taps reads with masks */
@@ -9408,17 +9410,17 @@ ANISO__PRIVATE int aniso__probes_fixed_of(const aniso_texture *t, const aniso__p
     at0[2] = ms * one * step;
     at0[3] = mt * one * step;
     if (as == ANISO__BLEND_16)
-      level[m] = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, alpha16, n, at0, weight)
-                        : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, alpha16, n, at0, NULL);
+      level = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, alpha16, n, at0, weight)
+                     : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, alpha16, n, at0, NULL);
     else if (as == ANISO__BLEND_565)
-      level[m] = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, n, at0, weight)
-                        : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, n, at0, NULL);
+      level = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, n, at0, weight)
+                     : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, n, at0, NULL);
     else
-      level[m] = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, n, at0, weight)
-                        : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, n, at0, NULL);
-    level[m] = aniso__v4_mul(level[m], unit);
+      level = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, n, at0, weight)
+                     : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, n, at0, NULL);
+    sum = aniso__v4_madd(level, aniso__v4_mul(unit, aniso__v4_set1(share)), sum);
   }
-  *out = pl->frac > 0.0f ? aniso__v4_lerp(level[0], level[1], pl->frac) : level[0];
+  *out = sum;
   return 1;
 }
 
