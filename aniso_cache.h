@@ -9337,11 +9337,13 @@ ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const anis
   aniso__v4 acc = aniso__v4_set1(0.0f);
   float value[4];
   unsigned whole[4] = {0u, 0u, 0u, 0u};
+  aniso__real probe = 0; /* i, counted in floats: exact, and no conversion a probe */
   int i, k;
   for (i = 1; i <= n; i++) {
     size_t at[4];
     unsigned a, b, x[4];
-    aniso__near_taps(F, at0[0] + (aniso__real)i * at0[2], at0[1] + (aniso__real)i * at0[3], 1, at, &a, &b);
+    probe += 1;
+    aniso__near_taps(F, at0[0] + probe * at0[2], at0[1] + probe * at0[3], 1, at, &a, &b);
     if (as == ANISO__BLEND_16) {
       aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
     } else {
