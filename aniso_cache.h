@@ -1892,6 +1892,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_slots ANISO__ISA_NAME(aniso__probe_slots)
 #define aniso__probe_sum ANISO__ISA_NAME(aniso__probe_sum)
 #define aniso__probe_sum_fixed ANISO__ISA_NAME(aniso__probe_sum_fixed)
+#define aniso__probe_sums ANISO__ISA_NAME(aniso__probe_sums)
 #define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
 #define aniso__probe_unit ANISO__ISA_NAME(aniso__probe_unit)
 #define aniso__probes ANISO__ISA_NAME(aniso__probes)
@@ -9157,11 +9158,11 @@ ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, 
 /* aniso__fixed_taps from s = u w one and r = v h one (F's w and h times the coordinates) known within 2^21: the bits
    of the sums with the rounder, no range test; masks as aniso__fixed_pair's. A float's bits carry ANISO__ROUNDER_BITS
    (a double's low 32 bits none of it), taken out with the half texel's offset: a multiple of 2^22 that a mask wider
-   than 2^10 texels would see. */
+   than 2^10 texels would see (masks 2: both sides masks of at most 2^10 texels, which leave it in). */
 ANISO__INLINE void aniso__near_taps(const aniso__fixed_level *F, aniso__real s, aniso__real r, int masks,
                                     size_t at[4], unsigned *a, unsigned *b) {
   const aniso__real rounder = ANISO__ROUNDER - (aniso__real)(ANISO__SUBTEXEL_ONE / 2u);
-  const unsigned half = ANISO__SUBTEXEL_ONE / 2u - (unsigned)ANISO__ROUNDER_BITS;
+  const unsigned half = ANISO__SUBTEXEL_ONE / 2u - (masks == 2 ? 0u : (unsigned)ANISO__ROUNDER_BITS);
   aniso__real_bits S, R;
   s += rounder; /* round(s - one / 2) in the low bits */
   r += rounder;
@@ -9328,12 +9329,13 @@ ANISO__INLINE int aniso__probes_fixed(const aniso_texture *t, const aniso__param
          masks < 1 << (32 - ANISO__SUBTEXEL_BITS);
 }
 
-/* A line's probes i = 1..n at (at0[0], at0[1]) + i (at0[2], at0[3]) (u w one, v h one) on level L (F: its masks),
-   each texel kind a loop (as, a constant in it): their 16-bit values' (RGBA16), else their codes' sum, weighted
-   (weight NULL: weights of 1, summed in integers, the codes' in units of 2^(8 - 2B), B the sub-texel bits, so that
-   64 probes of 255 fit 32 bits). */
+/* A line's probes i = 1..n at (at0[0], at0[1]) + i (at0[2], at0[3]) (u w one, v h one) on level L (F: its masks;
+   masks: aniso__near_taps', 1 or 2), each texel kind a loop (as, a constant in it): their 16-bit values' (RGBA16),
+   else their codes' sum, weighted (weight NULL: weights of 1, summed in integers, the codes' in units of 2^(8 - 2B),
+   B the sub-texel bits, so that 64 probes of 255 fit 32 bits). */
 ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const aniso__fixed_level *F, aniso__blend_as as,
-                                               int alpha16, int n, const aniso__real at0[4], const float *weight) {
+                                               int alpha16, int n, const aniso__real at0[4], const float *weight,
+                                               int masks) {
   aniso__v4 acc = aniso__v4_set1(0.0f);
   float value[4];
   unsigned whole[4] = {0u, 0u, 0u, 0u};
@@ -9343,7 +9345,7 @@ ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const anis
     size_t at[4];
     unsigned a, b, x[4];
     probe += 1;
-    aniso__near_taps(F, at0[0] + probe * at0[2], at0[1] + probe * at0[3], 1, at, &a, &b);
+    aniso__near_taps(F, at0[0] + probe * at0[2], at0[1] + probe * at0[3], masks, at, &a, &b);
     if (as == ANISO__BLEND_16) {
       aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
     } else {
@@ -9360,6 +9362,21 @@ ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const anis
   if (weight) return acc;
   ANISO__UNROLL4 for (k = 0; k < 4; k++) value[k] = (float)whole[k];
   return aniso__v4_load(value);
+}
+
+/* aniso__probe_sum_fixed with each kind of texels and weights a loop of its own (as, weight NULL and masks constants
+   in it). */
+ANISO__INLINE aniso__v4 aniso__probe_sums(const aniso__level *L, const aniso__fixed_level *F, aniso__blend_as as,
+                                          int alpha16, int n, const aniso__real at0[4], const float *weight,
+                                          int masks) {
+  if (as == ANISO__BLEND_16)
+    return weight ? aniso__probe_sum_fixed(L, F, ANISO__BLEND_16, alpha16, n, at0, weight, masks)
+                  : aniso__probe_sum_fixed(L, F, ANISO__BLEND_16, alpha16, n, at0, NULL, masks);
+  if (as == ANISO__BLEND_565)
+    return weight ? aniso__probe_sum_fixed(L, F, ANISO__BLEND_565, -1, n, at0, weight, masks)
+                  : aniso__probe_sum_fixed(L, F, ANISO__BLEND_565, -1, n, at0, NULL, masks);
+  return weight ? aniso__probe_sum_fixed(L, F, ANISO__BLEND_8, -1, n, at0, weight, masks)
+                : aniso__probe_sum_fixed(L, F, ANISO__BLEND_8, -1, n, at0, NULL, masks);
 }
 
 /* What one stored unit is of aniso__probe_sum_fixed's sums, weighted (0) or of weights of 1 (1), by aniso__blend_as:
@@ -9411,15 +9428,8 @@ ANISO__PRIVATE int aniso__probes_fixed_of(const aniso_texture *t, const aniso__p
     at0[1] = (fv * (aniso__real)L->h - ANISO__R(0.5) * mt) * one;
     at0[2] = ms * one * step;
     at0[3] = mt * one * step;
-    if (as == ANISO__BLEND_16)
-      level = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, alpha16, n, at0, weight)
-                     : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, alpha16, n, at0, NULL);
-    else if (as == ANISO__BLEND_565)
-      level = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, n, at0, weight)
-                     : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, n, at0, NULL);
-    else
-      level = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, n, at0, weight)
-                     : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, n, at0, NULL);
+    level = L->w <= 1024 && L->h <= 1024 ? aniso__probe_sums(L, &F, as, alpha16, n, at0, weight, 2)
+                                         : aniso__probe_sums(L, &F, as, alpha16, n, at0, weight, 1);
     sum = aniso__v4_madd(level, aniso__v4_mul(unit, aniso__v4_set1(share)), sum);
   }
   *out = sum;
