@@ -10517,7 +10517,8 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
         continue; /* the rest of the span while it serves */
       n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
 #endif
-      if (p.integer_reads) aniso__probes_encoded(t, &p, &src, n, &codes);
+      if ((ANISO__KEPT(ANISO_FILTER_ANISOTROPIC) || ANISO__KEPT(ANISO_FILTER_EWA_FAST)) && p.integer_reads)
+        aniso__probes_encoded(t, &p, &src, n, &codes); /* (the test's constant leaves it out with them) */
       else if (p.filter == ANISO_FILTER_TRILINEAR) aniso__trilinear_encoded(t, &p, &src, n, &codes);
       else aniso__lean_encoded(t, &p, &src, n, &codes);
       continue;
