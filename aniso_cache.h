@@ -335,10 +335,13 @@
    each probe in integers where its level's sides are masks and its line lies within 2^9 texels
    of 0: the taps in fixed point as BILINEAR's, RGBA16's 16-bit values blended as BILINEAR's, a
    linear packed level's codes summed with the weights (scaled to 16-bit units once a line); the
-   probes' weights, the levels' blend and the encoding stay in floats. A probe's value is then
-   within BILINEAR's bounds above of the float probe's (the tables' rounding adds 2^-17 for packed
-   texels), and so is the weighted mean: the same bound to a code as BILINEAR's, within one code
-   (tests/test_lean.c). RGBA32F and sRGB packed texels, other sizes and wraps keep the float reads.
+   probes' weights and the levels' blend stay in floats, and without a mag filter the mean is
+   rounded to 16 bits and encoded as NEAREST's, straight into the output (no chunk of floats). A
+   probe's value is then within BILINEAR's bounds above of the float probe's (the tables' rounding
+   adds 2^-17 for packed texels), and so is the weighted mean, which its rounding to 16 bits moves
+   by 2^-17 more in linear units (at sRGB's steepest slope 0.88 of a code in all, against
+   BILINEAR's 0.86): within one code (tests/test_lean.c). RGBA32F and sRGB packed texels, other
+   sizes and wraps keep the float reads.
 
    FLOAT-ONLY
    Where doubles are library calls (single-precision FPUs: Cortex-M4F, M33, the
@@ -1858,6 +1861,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__pixels ANISO__ISA_NAME(aniso__pixels)
 #define aniso__plan ANISO__ISA_NAME(aniso__plan)
 #define aniso__plan_anisotropic ANISO__ISA_NAME(aniso__plan_anisotropic)
+#define aniso__plan_chunk ANISO__ISA_NAME(aniso__plan_chunk)
 #define aniso__plan_ewa ANISO__ISA_NAME(aniso__plan_ewa)
 #define aniso__plan_ewa_bound ANISO__ISA_NAME(aniso__plan_ewa_bound)
 #define aniso__plan_ewa_fast ANISO__ISA_NAME(aniso__plan_ewa_fast)
@@ -1895,9 +1899,11 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_slots ANISO__ISA_NAME(aniso__probe_slots)
 #define aniso__probe_sum ANISO__ISA_NAME(aniso__probe_sum)
 #define aniso__probe_sum_fixed ANISO__ISA_NAME(aniso__probe_sum_fixed)
+#define aniso__probe_sums ANISO__ISA_NAME(aniso__probe_sums)
 #define aniso__probe_taps ANISO__ISA_NAME(aniso__probe_taps)
 #define aniso__probe_unit ANISO__ISA_NAME(aniso__probe_unit)
 #define aniso__probes ANISO__ISA_NAME(aniso__probes)
+#define aniso__probes_encoded ANISO__ISA_NAME(aniso__probes_encoded)
 #define aniso__probes_fixed ANISO__ISA_NAME(aniso__probes_fixed)
 #define aniso__probes_fixed_of ANISO__ISA_NAME(aniso__probes_fixed_of)
 #define aniso__real_add ANISO__ISA_NAME(aniso__real_add)
@@ -1951,6 +1957,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__store_f ANISO__ISA_NAME(aniso__store_f)
 #define aniso__store_linear ANISO__ISA_NAME(aniso__store_linear)
 #define aniso__store_linear_held ANISO__ISA_NAME(aniso__store_linear_held)
+#define aniso__stored16_out ANISO__ISA_NAME(aniso__stored16_out)
 #define aniso__tap ANISO__ISA_NAME(aniso__tap)
 #define aniso__tap_slots ANISO__ISA_NAME(aniso__tap_slots)
 #define aniso__taps ANISO__ISA_NAME(aniso__taps)
@@ -9209,11 +9216,11 @@ ANISO__INLINE int aniso__fixed_taps(const aniso__fixed_level *F, aniso__real u, 
 /* aniso__fixed_taps from s = u w one and r = v h one (F's w and h times the coordinates) known within 2^21: the bits
    of the sums with the rounder, no range test; masks as aniso__fixed_pair's. A float's bits carry ANISO__ROUNDER_BITS
    (a double's low 32 bits none of it), taken out with the half texel's offset: a multiple of 2^22 that a mask wider
-   than 2^10 texels would see. */
+   than 2^10 texels would see (masks 2: both sides masks of at most 2^10 texels, which leave it in). */
 ANISO__INLINE void aniso__near_taps(const aniso__fixed_level *F, aniso__real s, aniso__real r, int masks,
                                     size_t at[4], unsigned *a, unsigned *b) {
   const aniso__real rounder = ANISO__ROUNDER - (aniso__real)(ANISO__SUBTEXEL_ONE / 2u);
-  const unsigned half = ANISO__SUBTEXEL_ONE / 2u - (unsigned)ANISO__ROUNDER_BITS;
+  const unsigned half = ANISO__SUBTEXEL_ONE / 2u - (masks == 2 ? 0u : (unsigned)ANISO__ROUNDER_BITS);
   aniso__real_bits S, R;
   s += rounder; /* round(s - one / 2) in the low bits */
   r += rounder;
@@ -9380,20 +9387,23 @@ ANISO__INLINE int aniso__probes_fixed(const aniso_texture *t, const aniso__param
          masks < 1 << (32 - ANISO__SUBTEXEL_BITS);
 }
 
-/* A line's probes i = 1..n at (at0[0], at0[1]) + i (at0[2], at0[3]) (u w one, v h one) on level L (F: its masks),
-   each texel kind a loop (as, a constant in it): their 16-bit values' (RGBA16), else their codes' sum, weighted
-   (weight NULL: weights of 1, summed in integers, the codes' in units of 2^(8 - 2B), B the sub-texel bits, so that
-   64 probes of 255 fit 32 bits). */
+/* A line's probes i = 1..n at (at0[0], at0[1]) + i (at0[2], at0[3]) (u w one, v h one) on level L (F: its masks;
+   masks: aniso__near_taps', 1 or 2), each texel kind a loop (as, a constant in it): their 16-bit values' (RGBA16),
+   else their codes' sum, weighted (weight NULL: weights of 1, summed in integers, the codes' in units of 2^(8 - 2B),
+   B the sub-texel bits, so that 64 probes of 255 fit 32 bits). */
 ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const aniso__fixed_level *F, aniso__blend_as as,
-                                               int alpha16, int n, const aniso__real at0[4], const float *weight) {
+                                               int alpha16, int n, const aniso__real at0[4], const float *weight,
+                                               int masks) {
   aniso__v4 acc = aniso__v4_set1(0.0f);
   float value[4];
   unsigned whole[4] = {0u, 0u, 0u, 0u};
+  aniso__real probe = 0; /* i, counted in floats: exact, and no conversion a probe */
   int i, k;
   for (i = 1; i <= n; i++) {
     size_t at[4];
     unsigned a, b, x[4];
-    aniso__near_taps(F, at0[0] + (aniso__real)i * at0[2], at0[1] + (aniso__real)i * at0[3], 1, at, &a, &b);
+    probe += 1;
+    aniso__near_taps(F, at0[0] + probe * at0[2], at0[1] + probe * at0[3], masks, at, &a, &b);
     if (as == ANISO__BLEND_16) {
       aniso__blend16_at(L->texels16, at, a, b, alpha16, x);
     } else {
@@ -9410,6 +9420,21 @@ ANISO__INLINE aniso__v4 aniso__probe_sum_fixed(const aniso__level *L, const anis
   if (weight) return acc;
   ANISO__UNROLL4 for (k = 0; k < 4; k++) value[k] = (float)whole[k];
   return aniso__v4_load(value);
+}
+
+/* aniso__probe_sum_fixed with each kind of texels and weights a loop of its own (as, weight NULL and masks constants
+   in it). */
+ANISO__INLINE aniso__v4 aniso__probe_sums(const aniso__level *L, const aniso__fixed_level *F, aniso__blend_as as,
+                                          int alpha16, int n, const aniso__real at0[4], const float *weight,
+                                          int masks) {
+  if (as == ANISO__BLEND_16)
+    return weight ? aniso__probe_sum_fixed(L, F, ANISO__BLEND_16, alpha16, n, at0, weight, masks)
+                  : aniso__probe_sum_fixed(L, F, ANISO__BLEND_16, alpha16, n, at0, NULL, masks);
+  if (as == ANISO__BLEND_565)
+    return weight ? aniso__probe_sum_fixed(L, F, ANISO__BLEND_565, -1, n, at0, weight, masks)
+                  : aniso__probe_sum_fixed(L, F, ANISO__BLEND_565, -1, n, at0, NULL, masks);
+  return weight ? aniso__probe_sum_fixed(L, F, ANISO__BLEND_8, -1, n, at0, weight, masks)
+                : aniso__probe_sum_fixed(L, F, ANISO__BLEND_8, -1, n, at0, NULL, masks);
 }
 
 /* What one stored unit is of aniso__probe_sum_fixed's sums, weighted (0) or of weights of 1 (1), by aniso__blend_as:
@@ -9429,8 +9454,8 @@ static const float aniso__probe_unit[2][3][4] = {
 /* aniso__probes_fixed_of (declared with the probe filters), where aniso__probes_fixed: on each level each probe's
    taps by aniso__near_taps where the line lies within 2^9 texels of 0 on the finer level (u reduced to its period;
    the coarser lies within it), the levels' sides masks as level 0's; RGBA16's 16-bit values by aniso__blend16_at,
-   a linear packed level's codes by aniso__sum_codes, into the float sum, scaled once a level (the last level of a
-   full chain: its one texel). */
+   a linear packed level's codes by aniso__sum_codes, each level's sum scaled once, by the unit and its share of the
+   levels' blend, into one float sum (the last level of a full chain: its one texel). */
 ANISO__PRIVATE int aniso__probes_fixed_of(const aniso_texture *t, const aniso__plan *pl, aniso__real u, aniso__real v,
                                           const float *weight, float scale, aniso__v4 *out) {
   const aniso__level *L = &t->level[pl->level];
@@ -9439,17 +9464,19 @@ ANISO__PRIVATE int aniso__probes_fixed_of(const aniso_texture *t, const aniso__p
   const aniso__blend_as as = aniso__blend_as_of(t);
   const int alpha16 = aniso__alpha16_of(t), n = pl->probes;
   const aniso__v4 unit = aniso__v4_mul(aniso__v4_load(aniso__probe_unit[!weight][as]), aniso__v4_set1(scale));
-  aniso__v4 level[2];
+  aniso__v4 sum = aniso__v4_set1(0.0f);
   int m;
   if (!(ANISO__FABS(fu * (aniso__real)L->w) + ANISO__FABS(pl->mu * (aniso__real)L->w) < reach &&
         ANISO__FABS(fv * (aniso__real)L->h) + ANISO__FABS(pl->mv * (aniso__real)L->h) < reach))
     return 0; /* (and not NaN) */
   for (m = 0; m < 1 + (pl->frac > 0.0f); m++, L++) {
     const aniso__real ms = pl->mu * (aniso__real)L->w, mt = pl->mv * (aniso__real)L->h;
+    const float share = pl->frac > 0.0f ? (m ? pl->frac : 1.0f - pl->frac) : 1.0f; /* the level's in the blend */
     aniso__real at0[4];
     aniso__fixed_level F;
+    aniso__v4 level;
     if (L->w == 1 && L->h == 1) { /* the last level: its one texel, however long the line */
-      level[m] = aniso__texel(L, 0, 0);
+      sum = aniso__v4_madd(aniso__texel(L, 0, 0), aniso__v4_set1(share), sum);
       continue;
     }
     F.row = (size_t)L->w; /* what aniso__near_taps reads with masks */
@@ -9459,19 +9486,28 @@ ANISO__PRIVATE int aniso__probes_fixed_of(const aniso_texture *t, const aniso__p
     at0[1] = (fv * (aniso__real)L->h - ANISO__R(0.5) * mt) * one;
     at0[2] = ms * one * step;
     at0[3] = mt * one * step;
-    if (as == ANISO__BLEND_16)
-      level[m] = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, alpha16, n, at0, weight)
-                        : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_16, alpha16, n, at0, NULL);
-    else if (as == ANISO__BLEND_565)
-      level[m] = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, n, at0, weight)
-                        : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_565, -1, n, at0, NULL);
-    else
-      level[m] = weight ? aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, n, at0, weight)
-                        : aniso__probe_sum_fixed(L, &F, ANISO__BLEND_8, -1, n, at0, NULL);
-    level[m] = aniso__v4_mul(level[m], unit);
+    level = L->w <= 1024 && L->h <= 1024 ? aniso__probe_sums(L, &F, as, alpha16, n, at0, weight, 2)
+                                         : aniso__probe_sums(L, &F, as, alpha16, n, at0, weight, 1);
+    sum = aniso__v4_madd(level, aniso__v4_mul(unit, aniso__v4_set1(share)), sum);
   }
-  *out = pl->frac > 0.0f ? aniso__v4_lerp(level[0], level[1], pl->frac) : level[0];
+  *out = sum;
   return 1;
+}
+
+/* The output codes of r, a filter's value in 16-bit units (within 0 to 65535 but for rounding), each channel rounded
+   to 16 bits and encoded as aniso__codes16_out's (srgb, flags), into pixel k of out_565 where not NULL, else of
+   out_8. */
+ANISO__INLINE void aniso__stored16_out(aniso__v4 r, int srgb, int flags, unsigned char *out_8,
+                                       unsigned short *out_565, int k) {
+  float x[4];
+  unsigned c[4];
+  int i;
+  aniso__v4_store(x, r);
+  ANISO__UNROLL4 for (i = 0; i < 4; i++) {
+    int whole = (int)(x[i] + 0.5f); /* x >= 0 (|x| < 2^31): rounded half up */
+    c[i] = whole < 0 ? 0u : whole > 65535 ? 65535u : (unsigned)whole;
+  }
+  aniso__codes16_out(c[0], c[1], c[2], c[3], srgb, flags, out_8, out_565, k);
 }
 
 /* BILINEAR's integer blend of the taps at (weights a and b) into pixel k's codes, the texels taken as as says: each
@@ -10377,16 +10413,16 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
              : aniso__planned_filter(t, p, src, n, e, out);
 }
 #else
-ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
-                                                 const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
+/* The scalar chunk's pixels after TRILINEAR up to their filter: their coordinates u and v and plans; returns the
+   pixels with a footprint, bit k for pixel k. */
+ANISO__INLINE aniso__pixels aniso__plan_chunk(const aniso_texture *t, const aniso__params *p, const aniso__coords *src,
+                                              int n, const aniso_ellipse *e, aniso__real *u, aniso__real *v,
+                                              aniso__plan *plan) {
   const int plan_as_found = ANISO__FLOAT_ONLY_OR(1, 0); /* a chunk's footprints are 512 bytes of a 4 KB stack there */
   aniso__pixels done = 0u;
-  aniso__plan plan[ANISO__CHUNK];
   aniso__footprint fp[ANISO__FLOAT_ONLY_OR(1, ANISO__CHUNK)];
-  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK], dn;
+  aniso__real dn;
   int k;
-  if (p->filter <= ANISO_FILTER_TRILINEAR || !ANISO__KEPT_AFTER(ANISO_FILTER_TRILINEAR))
-    return aniso__lean_chunk(t, p, src, n, e, out);
   for (k = 0; k < n; k++) {
     int mapped = (!src->map || e[k].F > 0.0f) && aniso__uv_walk_at(src, p, k, &u[k], &v[k], &dn);
     done |= (aniso__pixels)mapped << k;
@@ -10403,9 +10439,54 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
   }
   for (k = 0; !plan_as_found && k < n; k++)
     if ((done >> k) & 1u) aniso__plan_of(t, p, &fp[k], &plan[k]);
+  return done;
+}
+
+ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const aniso__params *p,
+                                                 const aniso__coords *src, int n, const aniso_ellipse *e, float *out) {
+  aniso__plan plan[ANISO__CHUNK];
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
+  aniso__pixels done;
+  int k;
+  if (p->filter <= ANISO_FILTER_TRILINEAR || !ANISO__KEPT_AFTER(ANISO_FILTER_TRILINEAR))
+    return aniso__lean_chunk(t, p, src, n, e, out);
+  done = aniso__plan_chunk(t, p, src, n, e, u, v, plan);
   for (k = 0; k < n; k++)
     if ((done >> k) & 1u) aniso__filter(t, p, &plan[k], u[k], v[k], out + 4 * k);
   return done;
+}
+
+/* ANISOTROPIC and EWA_FAST straight to bytes or RGB565 where p->integer_reads (the scalar and float-only builds'
+   spans without a huge border or a mag filter): the chunk's ellipses and plans, then each pixel's probes in
+   integers (aniso__probes_fixed_of) rounded to 16 bits and encoded as NEAREST's; the pixels those do not serve
+   (one trilinear probe, a line far from 0) through the float filter, encoded. */
+ANISO__OUT_OF_LINE void aniso__probes_encoded(const aniso_texture *t, const aniso__params *p,
+                                              const aniso__coords *src, int n, const aniso__codes_out *out) {
+  unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
+  unsigned short *const out_565 = out->rgb565;
+  const int srgb = out->threshold != NULL, fast = p->filter == ANISO_FILTER_EWA_FAST;
+  aniso_ellipse e[ANISO__CHUNK];
+  aniso__plan plan[ANISO__CHUNK];
+  aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
+  aniso__pixels done;
+  int k;
+  aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
+  done = aniso__plan_chunk(t, p, src, n, e, u, v, plan);
+  for (k = 0; k < n; k++) {
+    const aniso__plan *pl = &plan[k];
+    float weight[ANISO_MAX_ANISOTROPY], c[4];
+    aniso__v4 r;
+    if (!((done >> k) & 1u)) continue;
+    if (pl->probes > 0 &&
+        aniso__probes_fixed_of(t, pl, u[k], v[k], fast ? weight : NULL,
+                               fast ? aniso__ewa_fast_weights(pl, weight) : 1.0f / (float)pl->probes, &r)) {
+      aniso__stored16_out(r, srgb, out->flags, out_8, out_565, k);
+      continue;
+    }
+    aniso__filter(t, p, pl, u[k], v[k], c);
+    if (out_565) aniso__encode_rgb565(c, out->flags, out_565 + k);
+    else aniso__encode_rgba8(c, out->threshold, out_8 + 4 * k);
+  }
 }
 #endif
 
@@ -10547,7 +10628,7 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
     n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
     src.x = (int)x;
 #if ANISO__ENCODE_GROUP == 1
-    if ((p.filter == ANISO_FILTER_NEAREST ||
+    if ((p.filter == ANISO_FILTER_NEAREST || p.integer_reads ||
          ((p.filter == ANISO_FILTER_BILINEAR ||
            (p.filter == ANISO_FILTER_TRILINEAR && ANISO__KEPT(ANISO_FILTER_TRILINEAR))) &&
           aniso__blends_codes(t, threshold, out->rgb565 != NULL))) &&
@@ -10562,7 +10643,9 @@ ANISO__PRIVATE void aniso__shade_span(const aniso_cache *c, const aniso_texture 
         continue; /* the rest of the span while it serves */
       n = in1 - x < ANISO__CHUNK ? (int)(in1 - x) : ANISO__CHUNK;
 #endif
-      if (p.filter == ANISO_FILTER_TRILINEAR) aniso__trilinear_encoded(t, &p, &src, n, &codes);
+      if ((ANISO__KEPT(ANISO_FILTER_ANISOTROPIC) || ANISO__KEPT(ANISO_FILTER_EWA_FAST)) && p.integer_reads)
+        aniso__probes_encoded(t, &p, &src, n, &codes); /* (the test's constant leaves it out with them) */
+      else if (p.filter == ANISO_FILTER_TRILINEAR) aniso__trilinear_encoded(t, &p, &src, n, &codes);
       else aniso__lean_encoded(t, &p, &src, n, &codes);
       continue;
     }
