@@ -361,9 +361,10 @@
    2^-30 k (|u| + 1) where Dn cancels (tests/test_lean.c: at most 0.7 of this on random
    planes). The spans step through groups of 32, 16 or 8 of those columns in single floats
    from the pairs at the group's first column (reduced there), the largest group whose
-   error bound, found once for it, is within this (else each pixel from the pairs); a
-   clamped or bordered coordinate a texture's width or more outside it, where every read is
-   the edge's or the border, may err more.
+   error bound, found once for it, is within this (else each pixel from the pairs), and
+   NEAREST's first the whole 64 from the row's pairs, its bound counting d; a clamped or
+   bordered coordinate a texture's width or more outside it, where every read is the
+   edge's or the border, may err more.
    Measured against the double scalar build (tests/test_simd.c, pixels 2 or more in front
    of the horizon, of the texels' range): BILINEAR 6.6e-5, EWA 1.1e-3 (a weight bin of
    its table crossed), the other filters 1.3e-5 (its scenes repeat their textures a few
@@ -5039,8 +5040,9 @@ ANISO__INLINE int aniso__columns_uv(const aniso__uv_columns *b, int t, float *u,
    reduced at its first column (aniso__pair_less) where the wrap repeats or mirrors, so that
    |u| starts below 1. It serves where its error, bounded below, stays within the stated one
    (FLOAT-ONLY at the top) at each column of the group. A pixel takes the largest group that
-   serves (a function of its column alone), else aniso__columns_uv. */
-#define ANISO__UV_GROUP 32 /* the largest group: a power of two, at most 64 */
+   serves (a function of its column and the filter alone: NEAREST's may be all 64,
+   aniso__uv_group64_of), else aniso__columns_uv. */
+#define ANISO__UV_GROUP 32 /* the largest group of 32, 16 and 8 (NEAREST's: 64) */
 typedef struct aniso__uv_group {
   float d0, dd, n0[2], s[2];
 } aniso__uv_group;
@@ -5100,6 +5102,65 @@ ANISO__INLINE float aniso__group_uv(const aniso__uv_group *g, float ft, float *u
   *v = (g->n0[1] + g->s[1] * ft) * inv;
   return dm;
 }
+
+/* NEAREST's group of the whole 64 columns from j0 (a multiple of 64), straight from the row's pairs r (no
+   aniso__uv_columns): the numerators reduced once at its first column where the wrap repeats or mirrors (|u| there
+   under 2^11, else it does not serve), and whether it serves. Its error at column t (T = 63), as
+   aniso__uv_group_at's but each term at that column: A + B |u_t|, A = ulp (|n0| + 2 T |s|) / dmin and B = ulp (4 +
+   (d0 + 2 T |dd|) / dmin). The stated error there also grows with u's change since the first column, d_t = |u_t -
+   u_0| (counted up to 16); as |u_t| <= |u_0| + d_t, the bound less the stated error is convex in d_t, so it holds at
+   every column where it holds at d_t = 0 and at the last column's d_t. The clamped axes' rule is
+   aniso__uv_group_at's. */
+ANISO__PRIVATE int aniso__uv_group64_of(const aniso__row_f *r, int j0, const aniso__params *p, aniso__uv_group *g) {
+  const float ulp = 5.9604645e-8f, stated = 2.3841858e-7f; /* 2^-24, 2^-22 */
+  const float last = 63.0f, t = (float)j0;
+  const aniso__line_f *num[2];
+  float dh = r->dm.hi, dl = r->dm.lo + r->dm.x_lo * t, d_last, d_next, dmin, dmax, r0, r_last, B;
+  int c;
+  num[0] = &r->nu;
+  num[1] = &r->nv;
+  aniso__pair_add(&dh, &dl, r->dm.x_hi * t); /* x_hi t is exact */
+  g->d0 = dh + dl;
+  g->dd = r->dm.x_hi + r->dm.x_lo;
+  d_last = g->d0 + g->dd * last;
+  d_next = g->d0 + g->dd * (last + 1.0f); /* the next block's first column's, for the slope */
+  if (!(g->d0 > 0.0f && d_last > 0.0f && d_next > 0.0f)) return 0; /* also rejects NaN */
+  dmin = g->d0 < d_last ? g->d0 : d_last;
+  dmax = g->d0 > d_next ? g->d0 : d_next;
+  B = ulp * (4.0f + (g->d0 + 2.0f * last * fabsf(g->dd)) / dmin);
+  r0 = 1.0f / g->d0;
+  r_last = 1.0f / d_last;
+  for (c = 0; c < 2; c++) {
+    const aniso_wrap wrap = c ? p->wrap_v : p->wrap_u;
+    float hi = num[c]->hi, lo = num[c]->lo + num[c]->x_lo * t, sth = num[c]->x_hi, stl = num[c]->x_lo;
+    float u0, u_last, A, err, moved, least, stated0, e0;
+    aniso__pair_add(&hi, &lo, num[c]->x_hi * t);
+    if (wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) {
+      float q = (hi + lo) * r0, kk;
+      if (!(fabsf(q) < 2048.0f)) return 0;
+      if ((kk = aniso__even_near(q)) != 0.0f)
+        aniso__pair_less(&hi, &lo, kk, dh, dl, &sth, &stl, r->dm.x_hi, r->dm.x_lo);
+    }
+    g->n0[c] = hi + lo;
+    g->s[c] = sth + stl;
+    u0 = g->n0[c] * r0;
+    u_last = (g->n0[c] + g->s[c] * last) * r_last;
+    if (!(fabsf(u0) < 1e6f && fabsf(u_last) < 1e6f)) return 0; /* also rejects NaN */
+    A = ulp * (fabsf(g->n0[c]) + 2.0f * last * fabsf(g->s[c])) / dmin;
+    err = 1.001f * (A + B * (fabsf(u0) > fabsf(u_last) ? fabsf(u0) : fabsf(u_last))); /* at any column */
+    moved = fabsf(u_last - u0);
+    least = moved > 2.0f * err ? (moved - 2.0f * err) * (1.0f - 8.0f * B) : 0.0f; /* u's least change over the group */
+    stated0 = stated * (2.0f + 64.0f * least / last * (dmin / dmax) * (dmin / dmax)); /* its least slope's term */
+    e0 = 1.001f * (A + B * (fabsf(u0) + err)); /* at d_t = 0, then at the last column's */
+    if (!(e0 <= stated0 &&
+          e0 + 1.001f * B * (moved + 2.0f * err) <= stated0 + stated * (least < 16.0f ? least : 16.0f)) &&
+        !((wrap == ANISO_WRAP_CLAMP || wrap == ANISO_WRAP_BORDER) &&
+          ((u0 > 2.0f + 2.0f * err && u_last > 2.0f + 2.0f * err) ||
+           (u0 < -1.0f - 2.0f * err && u_last < -1.0f - 2.0f * err))))
+      return 0;
+  }
+  return 1;
+}
 #endif
 
 /* What a span keeps of its row's coordinates from chunk to chunk: in float-only builds
@@ -5109,7 +5170,7 @@ typedef struct aniso__uv_walk {
   int columns_at; /* the first of those 64 columns in the cache, -1 before the first */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   int group_at, group_len, quick; /* the group's first column in the cache (-1 before the first), its columns */
-  int failed_at[2];               /* the last group of 32 and of 16 columns that did not serve, or -1 */
+  int failed_at[3]; /* the last group of 64 (NEAREST's), of 32 and of 16 columns that did not serve, or -1 */
   aniso__row_f row;
   aniso__uv_columns columns;
   aniso__uv_group group;
@@ -5131,7 +5192,7 @@ typedef struct aniso__coords {
 ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c, int y) {
   w->columns_at = -1;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  w->group_at = w->failed_at[0] = w->failed_at[1] = -1;
+  w->group_at = w->failed_at[0] = w->failed_at[1] = w->failed_at[2] = -1;
   w->group_len = w->quick = 0;
   memset(&w->columns, 0, sizeof w->columns); /* set before its first use: gcc cannot see that */
   memset(&w->group, 0, sizeof w->group);
@@ -5142,15 +5203,25 @@ ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c,
 #endif
 }
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-/* The group of the quick walk that holds column j of the cache (w's columns already j's):
-   the largest of 32, 16 and 8 columns that serves, else the group of 8 that does not. */
-ANISO__PRIVATE void aniso__uv_group_find(aniso__uv_walk *w, int j) {
+/* The group of the quick walk that holds column j of the cache: for NEAREST its 64 columns where they serve
+   (aniso__uv_group64_of: no aniso__uv_columns), else the largest of 32, 16 and 8 columns that serves, else the group
+   of 8 that does not; w's columns then j's. */
+ANISO__PRIVATE void aniso__uv_group_find(aniso__uv_walk *w, const aniso__params *p, int j) {
   int level, len;
-  for (level = 0, len = ANISO__UV_GROUP; level < 3; level++, len >>= 1) {
+  if (p->filter == ANISO_FILTER_NEAREST && w->failed_at[0] != (j & ~63)) {
+    if ((w->quick = aniso__uv_group64_of(&w->row, j & ~63, p, &w->group)) != 0) {
+      w->group_at = j & ~63;
+      w->group_len = 64;
+      return;
+    }
+    w->failed_at[0] = j & ~63;
+  }
+  if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
+  for (level = 1, len = ANISO__UV_GROUP; level < 4; level++, len >>= 1) {
     int at = j & ~(len - 1);
-    if (level < 2 && w->failed_at[level] == at) continue; /* known not to serve */
+    if (level < 3 && w->failed_at[level] == at) continue; /* known not to serve */
     w->quick = aniso__uv_group_at(&w->columns, at & 63, len, &w->group);
-    if (w->quick || level == 2) break;
+    if (w->quick || level == 3) break;
     w->failed_at[level] = at;
   }
   w->group_at = j & ~(len - 1);
@@ -5188,12 +5259,14 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
 /* The part of a span's chunk from pixel k in one group of the quick walk: its end (at most n)
-   in *end, pixel k's column in the group in *t; whether the group serves (its terms: walk->group). */
+   in *end, pixel k's column in the group in *t; whether the group serves (its terms: walk->group;
+   where it does not, the walk's columns are k's). */
 ANISO__INLINE int aniso__uv_part(const aniso__coords *src, const aniso__params *p, int k, int n, int *t, int *end) {
   aniso__uv_walk *w = src->walk;
   int j = src->x - src->cache->x0 + k;
-  if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
-  if (j < w->group_at || j >= w->group_at + w->group_len) aniso__uv_group_find(w, j);
+  if (j < w->group_at || j >= w->group_at + w->group_len) aniso__uv_group_find(w, p, j);
+  else if (!w->quick && (j & ~63) != w->columns_at) /* (moved by aniso__uv_walk_at since) */
+    aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
   *t = j - w->group_at;
   *end = k + w->group_len - *t < n ? k + w->group_len - *t : n;
   return w->quick;

@@ -654,44 +654,54 @@ static void test_floor_signed(void) {
 }
 
 /* The float-only coordinates themselves against the map in double (modulo 2, the period
-   that serves repeat and mirror), in units of the stated error, over random planes: both
-   ways, the spans' walk (aniso__uv_chunk: the quick walk of its groups where it serves) and
-   each pixel's own (aniso__columns_uv, the way of the other groups). */
+   that serves repeat and mirror), in units of the stated error, over random planes: three
+   ways, the spans' walk (aniso__uv_chunk: the quick walk of its groups where it serves) of
+   BILINEAR (groups of 32, 16 and 8) and of NEAREST (first the whole 64 columns), and each
+   pixel's own (aniso__columns_uv, the way of the other groups). */
 static void test_coordinate_error(void) {
-  int plane, y, x, c, measured = 0, quick = 0, way;
-  double worst[2] = {0, 0}, worst_abs = 0;
+  static const char *const way_name[3] = {"BILINEAR's walk", "NEAREST's walk", "each pixel's own way"};
+  int plane, y, x, c, measured = 0, quick[2] = {0, 0}, whole = 0, way;
+  double worst[3] = {0, 0, 0}, worst_abs = 0;
   for (plane = 0; plane < 60; plane++) {
     aniso_map map;
     aniso_cache cache;
     aniso_sampler s;
     aniso_texture t;
-    aniso__params p;
+    aniso__params p[2];
     float px[4] = {0, 0, 0, 0};
     if (!random_plane(&map, 0.02 + 3 * rnd()) ||
         aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, SW, SH) != ANISO_OK)
       continue;
     CHECK(aniso_texture_init_rgba32f(&t, px, 1, 1, 0) == ANISO_OK);
-    sampler_of(&s, ANISO_FILTER_NEAREST, ANISO_WRAP_REPEAT, ANISO_WRAP_MIRROR);
-    aniso__params_from(&t, &s, &p);
+    for (way = 0; way < 2; way++) {
+      sampler_of(&s, way ? ANISO_FILTER_NEAREST : ANISO_FILTER_BILINEAR, ANISO_WRAP_REPEAT, ANISO_WRAP_MIRROR);
+      aniso__params_from(&t, &s, &p[way]);
+    }
     for (y = 0; y < SH; y++) {
-      aniso__uv_walk walk;
-      aniso__coords src;
+      aniso__uv_walk walk[2];
+      aniso__coords src[2];
       aniso__uv_columns b;
-      src.map = &cache.map, src.cache = &cache, src.y = y, src.u = src.v = NULL, src.walk = &walk;
-      aniso__uv_walk_start(&walk, &cache, y);
-      for (x = 0; x < SW; x++) { /* a pixel a call: the walk then says whether it took a quick group */
-        float fu[2], one[2], dn;
+      for (way = 0; way < 2; way++) {
+        src[way].map = &cache.map, src[way].cache = &cache, src[way].y = y, src[way].u = src[way].v = NULL;
+        src[way].walk = &walk[way];
+        aniso__uv_walk_start(&walk[way], &cache, y);
+      }
+      for (x = 0; x < SW; x++) { /* a pixel a call: each walk then says whether it took a quick group */
+        float fu[2][2], one[2], dn;
         double u[2], u1[2], u0[2];
-        aniso__pixels inside, mapped;
-        src.x = x;
-        mapped = aniso__uv_chunk(&src, &p, 1, 0.0f, 0.0f, &fu[0], &fu[1], &inside);
-        quick += walk.quick;
-        if (x % 64 == 0) aniso__uv_columns_at(&walk.row, x, &p, &b);
-        if (!map_uvs(&map, x, y, u, u1, u0)) continue;
+        aniso__pixels inside, mapped[2];
         for (way = 0; way < 2; way++) {
-          if (way ? !aniso__columns_uv(&b, x % 64, &one[0], &one[1], &dn) : !mapped) continue;
+          src[way].x = x;
+          mapped[way] = aniso__uv_chunk(&src[way], &p[way], 1, 0.0f, 0.0f, &fu[way][0], &fu[way][1], &inside);
+          quick[way] += walk[way].quick;
+        }
+        whole += walk[1].quick && walk[1].group_len == 64;
+        if (x % 64 == 0) aniso__uv_columns_at(&walk[0].row, x, &p[0], &b);
+        if (!map_uvs(&map, x, y, u, u1, u0)) continue;
+        for (way = 0; way < 3; way++) {
+          if (way == 2 ? !aniso__columns_uv(&b, x % 64, &one[0], &one[1], &dn) : !mapped[way]) continue;
           for (c = 0; c < 2; c++) {
-            double d = (double)(way ? one[c] : fu[c]) - u[c];
+            double d = (double)(way == 2 ? one[c] : fu[way][c]) - u[c];
             double e = stated_error(&map, x, y, u[c], u0[c], u1[c] - u[c], 1);
             d -= 2 * floor(0.5 * d + 0.5);
             measured++;
@@ -704,14 +714,17 @@ static void test_coordinate_error(void) {
     aniso_cache_free(&cache);
     aniso_texture_free(&t);
   }
-  printf(
-      "float-only coordinates: %d measured, largest error %.3g of the stated one in the spans' walk (%d pixels of "
-      "%d in its quick groups), %.3g each pixel's own way (%.3g of the texture where it states less than 1e-3)\n",
-      measured, worst[0], quick, 60 * SW * SH, worst[1], worst_abs);
-  CHECK_MSG(measured > 100000 && worst[0] <= 1.0 && worst[1] <= 1.0,
-            "the float-only coordinates err by %g (walk) and %g (each pixel's) of the stated error", worst[0],
-            worst[1]);
-  CHECK_MSG(quick > 60 * SW * SH * 3 / 4, "only %d pixels took the quick walk", quick);
+  printf("float-only coordinates: %d measured, largest error of the stated one %.3g in BILINEAR's walk (%d pixels of "
+         "%d in its quick groups), %.3g in NEAREST's (%d in its quick groups, %d of them in groups of 64), %.3g "
+         "each pixel's own way (%.3g of the texture where it states less than 1e-3)\n",
+         measured, worst[0], quick[0], 60 * SW * SH, worst[1], quick[1], whole, worst[2], worst_abs);
+  CHECK_MSG(measured > 100000, "only %d coordinates measured", measured);
+  for (way = 0; way < 3; way++)
+    CHECK_MSG(worst[way] <= 1.0, "the float-only coordinates err by %g of the stated error in %s", worst[way],
+              way_name[way]);
+  CHECK_MSG(quick[0] > 60 * SW * SH * 3 / 4 && quick[1] > 60 * SW * SH * 3 / 4,
+            "only %d and %d pixels took the quick walk", quick[0], quick[1]);
+  CHECK_MSG(whole > 60 * SW * SH / 4, "only %d pixels took NEAREST's groups of 64", whole);
 }
 #endif
 
