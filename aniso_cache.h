@@ -5115,7 +5115,7 @@ ANISO__PRIVATE int aniso__uv_group64_of(const aniso__row_f *r, int j0, const ani
   const float ulp = 5.9604645e-8f, stated = 2.3841858e-7f; /* 2^-24, 2^-22 */
   const float last = 63.0f, t = (float)j0;
   const aniso__line_f *num[2];
-  float dh = r->dm.hi, dl = r->dm.lo + r->dm.x_lo * t, d_last, d_next, dmin, dmax, r0, r_last, B;
+  float dh = r->dm.hi, dl = r->dm.lo + r->dm.x_lo * t, d_last, d_next, dmin, dmax, r0, r_last, B, inv_dmin, slope_of;
   int c;
   num[0] = &r->nu;
   num[1] = &r->nv;
@@ -5127,7 +5127,9 @@ ANISO__PRIVATE int aniso__uv_group64_of(const aniso__row_f *r, int j0, const ani
   if (!(g->d0 > 0.0f && d_last > 0.0f && d_next > 0.0f)) return 0; /* also rejects NaN */
   dmin = g->d0 < d_last ? g->d0 : d_last;
   dmax = g->d0 > d_next ? g->d0 : d_next;
-  B = ulp * (4.0f + (g->d0 + 2.0f * last * fabsf(g->dd)) / dmin);
+  inv_dmin = 1.0f / dmin;
+  slope_of = 64.0f / last * (dmin / dmax) * (dmin / dmax); /* 64 times the least slope over a change */
+  B = ulp * (4.0f + (g->d0 + 2.0f * last * fabsf(g->dd)) * inv_dmin);
   r0 = 1.0f / g->d0;
   r_last = 1.0f / d_last;
   for (c = 0; c < 2; c++) {
@@ -5138,19 +5140,19 @@ ANISO__PRIVATE int aniso__uv_group64_of(const aniso__row_f *r, int j0, const ani
     if (wrap == ANISO_WRAP_REPEAT || wrap == ANISO_WRAP_MIRROR) {
       float q = (hi + lo) * r0, kk;
       if (!(fabsf(q) < 2048.0f)) return 0;
-      if ((kk = aniso__even_near(q)) != 0.0f)
-        aniso__pair_less(&hi, &lo, kk, dh, dl, &sth, &stl, r->dm.x_hi, r->dm.x_lo);
+      kk = 2.0f * (float)(int)(0.5f * q + (q < 0.0f ? -0.5f : 0.5f)); /* an even integer nearest q: 12 bits */
+      if (kk != 0.0f) aniso__pair_less(&hi, &lo, kk, dh, dl, &sth, &stl, r->dm.x_hi, r->dm.x_lo);
     }
     g->n0[c] = hi + lo;
     g->s[c] = sth + stl;
     u0 = g->n0[c] * r0;
     u_last = (g->n0[c] + g->s[c] * last) * r_last;
     if (!(fabsf(u0) < 1e6f && fabsf(u_last) < 1e6f)) return 0; /* also rejects NaN */
-    A = ulp * (fabsf(g->n0[c]) + 2.0f * last * fabsf(g->s[c])) / dmin;
+    A = ulp * (fabsf(g->n0[c]) + 2.0f * last * fabsf(g->s[c])) * inv_dmin;
     err = 1.001f * (A + B * (fabsf(u0) > fabsf(u_last) ? fabsf(u0) : fabsf(u_last))); /* at any column */
     moved = fabsf(u_last - u0);
     least = moved > 2.0f * err ? (moved - 2.0f * err) * (1.0f - 8.0f * B) : 0.0f; /* u's least change over the group */
-    stated0 = stated * (2.0f + 64.0f * least / last * (dmin / dmax) * (dmin / dmax)); /* its least slope's term */
+    stated0 = stated * (2.0f + slope_of * least);
     e0 = 1.001f * (A + B * (fabsf(u0) + err)); /* at d_t = 0, then at the last column's */
     if (!(e0 <= stated0 &&
           e0 + 1.001f * B * (moved + 2.0f * err) <= stated0 + stated * (least < 16.0f ? least : 16.0f)) &&
@@ -5265,7 +5267,7 @@ ANISO__INLINE int aniso__uv_part(const aniso__coords *src, const aniso__params *
   aniso__uv_walk *w = src->walk;
   int j = src->x - src->cache->x0 + k;
   if (j < w->group_at || j >= w->group_at + w->group_len) aniso__uv_group_find(w, p, j);
-  else if (!w->quick && (j & ~63) != w->columns_at) /* (moved by aniso__uv_walk_at since) */
+  if (!w->quick && (j & ~63) != w->columns_at) /* (else moved by aniso__uv_walk_at since) */
     aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
   *t = j - w->group_at;
   *end = k + w->group_len - *t < n ? k + w->group_len - *t : n;
