@@ -5172,7 +5172,8 @@ typedef struct aniso__uv_walk {
   int columns_at; /* the first of those 64 columns in the cache, -1 before the first */
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
   int group_at, group_len, quick; /* the group's first column in the cache (-1 before the first), its columns */
-  int failed_at[3]; /* the last group of 64 (NEAREST's), of 32 and of 16 columns that did not serve, or -1 */
+  int failed_at[2];               /* the last group of 32 and of 16 columns that did not serve, or -1 */
+  int failed64_at;                /* the last of NEAREST's groups of 64 (aniso__uv_group64_of) that did not, or -1 */
   aniso__row_f row;
   aniso__uv_columns columns;
   aniso__uv_group group;
@@ -5194,7 +5195,7 @@ typedef struct aniso__coords {
 ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c, int y) {
   w->columns_at = -1;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-  w->group_at = w->failed_at[0] = w->failed_at[1] = w->failed_at[2] = -1;
+  w->group_at = w->failed_at[0] = w->failed_at[1] = w->failed64_at = -1;
   w->group_len = w->quick = 0;
   memset(&w->columns, 0, sizeof w->columns); /* set before its first use: gcc cannot see that */
   memset(&w->group, 0, sizeof w->group);
@@ -5205,29 +5206,32 @@ ANISO__INLINE void aniso__uv_walk_start(aniso__uv_walk *w, const aniso_cache *c,
 #endif
 }
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-/* The group of the quick walk that holds column j of the cache: for NEAREST its 64 columns where they serve
-   (aniso__uv_group64_of: no aniso__uv_columns), else the largest of 32, 16 and 8 columns that serves, else the group
-   of 8 that does not; w's columns then j's. */
-ANISO__PRIVATE void aniso__uv_group_find(aniso__uv_walk *w, const aniso__params *p, int j) {
+/* The group of the quick walk that holds column j of the cache (w's columns already j's):
+   the largest of 32, 16 and 8 columns that serves, else the group of 8 that does not. */
+ANISO__PRIVATE void aniso__uv_group_find(aniso__uv_walk *w, int j) {
   int level, len;
-  if (p->filter == ANISO_FILTER_NEAREST && w->failed_at[0] != (j & ~63)) {
-    if ((w->quick = aniso__uv_group64_of(&w->row, j & ~63, p, &w->group)) != 0) {
-      w->group_at = j & ~63;
-      w->group_len = 64;
-      return;
-    }
-    w->failed_at[0] = j & ~63;
-  }
-  if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
-  for (level = 1, len = ANISO__UV_GROUP; level < 4; level++, len >>= 1) {
+  for (level = 0, len = ANISO__UV_GROUP; level < 3; level++, len >>= 1) {
     int at = j & ~(len - 1);
-    if (level < 3 && w->failed_at[level] == at) continue; /* known not to serve */
+    if (level < 2 && w->failed_at[level] == at) continue; /* known not to serve */
     w->quick = aniso__uv_group_at(&w->columns, at & 63, len, &w->group);
-    if (w->quick || level == 3) break;
+    if (w->quick || level == 2) break;
     w->failed_at[level] = at;
   }
   w->group_at = j & ~(len - 1);
   w->group_len = len;
+}
+/* Whether NEAREST's group of the 64 columns that hold column j of the cache serves (aniso__uv_group64_of, tried once
+   a block): then it is the walk's group. */
+ANISO__PRIVATE int aniso__uv_group64_at(aniso__uv_walk *w, const aniso__params *p, int j) {
+  if (w->failed64_at == (j & ~63)) return 0;
+  if (!aniso__uv_group64_of(&w->row, j & ~63, p, &w->group)) {
+    w->failed64_at = j & ~63;
+    return 0;
+  }
+  w->quick = 1;
+  w->group_at = j & ~63;
+  w->group_len = 64;
+  return 1;
 }
 #endif
 
@@ -5260,18 +5264,30 @@ ANISO__INLINE int aniso__uv_walk_at(const aniso__coords *src, const aniso__param
 }
 
 #if defined(ANISO_FLOAT_ONLY_ACTIVE)
-/* The part of a span's chunk from pixel k in one group of the quick walk: its end (at most n)
-   in *end, pixel k's column in the group in *t; whether the group serves (its terms: walk->group;
-   where it does not, the walk's columns are k's). */
+/* The part of a span's chunk from pixel k in one group of 32, 16 or 8 of the quick walk: its end (at most n)
+   in *end, pixel k's column in the group in *t; whether the group serves (its terms: walk->group). */
 ANISO__INLINE int aniso__uv_part(const aniso__coords *src, const aniso__params *p, int k, int n, int *t, int *end) {
   aniso__uv_walk *w = src->walk;
   int j = src->x - src->cache->x0 + k;
-  if (j < w->group_at || j >= w->group_at + w->group_len) aniso__uv_group_find(w, p, j);
-  if (!w->quick && (j & ~63) != w->columns_at) /* (else moved by aniso__uv_walk_at since) */
-    aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
+  if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
+  if (j < w->group_at || j >= w->group_at + w->group_len) aniso__uv_group_find(w, j);
   *t = j - w->group_at;
   *end = k + w->group_len - *t < n ? k + w->group_len - *t : n;
   return w->quick;
+}
+/* aniso__uv_part in the walk of p's filter: NEAREST's first takes the whole 64 columns where they serve
+   (aniso__uv_group64_at: no aniso__uv_columns for them). */
+ANISO__INLINE int aniso__uv_part_of(const aniso__coords *src, const aniso__params *p, int k, int n, int *t, int *end) {
+  if (p->filter == ANISO_FILTER_NEAREST) {
+    aniso__uv_walk *w = src->walk;
+    const int j = src->x - src->cache->x0 + k;
+    if (((j & ~63) == w->group_at && w->group_len == 64) || aniso__uv_group64_at(w, p, j)) {
+      *t = j - w->group_at;
+      *end = k + 64 - *t < n ? k + 64 - *t : n;
+      return 1;
+    }
+  }
+  return aniso__uv_part(src, p, k, n, t, end);
 }
 /* Whether no pixel of a span's chunk from k to *end (the end of k's 64 columns, at most n; the walk's columns k's,
    as after aniso__uv_part) has coordinates: aniso__columns_uv's Dn below 0 at each. Dn is linear in the column and
@@ -5310,7 +5326,7 @@ ANISO__INLINE aniso__pixels aniso__uv_chunk(const aniso__coords *src, const anis
   while (src->map && k < n) {
     const aniso__uv_walk *w = src->walk;
     int t, end, j;
-    if (aniso__uv_part(src, p, k, n, &t, &end)) {
+    if (aniso__uv_part_of(src, p, k, n, &t, &end)) {
       const aniso__uv_group g = w->group;
       const aniso__pixels part = (((aniso__pixels)2 << (end - k - 1)) - 1u) << k;
       float ft = (float)t, first = g.d0 + g.dd * ft, last = g.d0 + g.dd * (ft + (float)(end - k - 1));
@@ -9994,7 +10010,7 @@ ANISO__OUT_OF_LINE int aniso__quick_nearest(const aniso_texture *t, const aniso_
   while (k < n) {
     aniso__uv_group g;
     float ft;
-    if (!aniso__uv_part(src, p, k, n, &t0, &end)) { /* pixels without coordinates (beyond the horizon) skipped */
+    if (!aniso__uv_part_of(src, p, k, n, &t0, &end)) { /* pixels without coordinates (beyond the horizon) skipped */
       if (!aniso__uv_unmapped(src, k, n, &end)) break;
       k = end;
       continue;
