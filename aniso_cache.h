@@ -1719,6 +1719,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__encode_rgb565 ANISO__ISA_NAME(aniso__encode_rgb565)
 #define aniso__encode_rgba8 ANISO__ISA_NAME(aniso__encode_rgba8)
 #define aniso__ewa_axes ANISO__ISA_NAME(aniso__ewa_axes)
+#define aniso__ewa_block ANISO__ISA_NAME(aniso__ewa_block)
 #define aniso__ewa_fast_weights ANISO__ISA_NAME(aniso__ewa_fast_weights)
 #define aniso__ewa_frame ANISO__ISA_NAME(aniso__ewa_frame)
 #define aniso__ewa_frame_from ANISO__ISA_NAME(aniso__ewa_frame_from)
@@ -1731,6 +1732,10 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ewa_lines ANISO__ISA_NAME(aniso__ewa_lines)
 #define aniso__ewa_list ANISO__ISA_NAME(aniso__ewa_list)
 #define aniso__ewa_list_of ANISO__ISA_NAME(aniso__ewa_list_of)
+#define aniso__ewa_list_walk ANISO__ISA_NAME(aniso__ewa_list_walk)
+#define aniso__ewa_listable ANISO__ISA_NAME(aniso__ewa_listable)
+#define aniso__ewa_listed_sum ANISO__ISA_NAME(aniso__ewa_listed_sum)
+#define aniso__ewa_listed_walk ANISO__ISA_NAME(aniso__ewa_listed_walk)
 #define aniso__ewa_prefetch ANISO__ISA_NAME(aniso__ewa_prefetch)
 #define aniso__ewa_run ANISO__ISA_NAME(aniso__ewa_run)
 #define aniso__ewa_run_packed ANISO__ISA_NAME(aniso__ewa_run_packed)
@@ -1738,11 +1743,13 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__ewa_shape ANISO__ISA_NAME(aniso__ewa_shape)
 #define aniso__ewa_shape_at ANISO__ISA_NAME(aniso__ewa_shape_at)
 #define aniso__ewa_shapes_at ANISO__ISA_NAME(aniso__ewa_shapes_at)
+#define aniso__ewa_sum_walks ANISO__ISA_NAME(aniso__ewa_sum_walks)
 #define aniso__ewa_texels16 ANISO__ISA_NAME(aniso__ewa_texels16)
 #define aniso__ewa_texels32 ANISO__ISA_NAME(aniso__ewa_texels32)
 #define aniso__ewa_walk ANISO__ISA_NAME(aniso__ewa_walk)
 #define aniso__ewa_walk_listed ANISO__ISA_NAME(aniso__ewa_walk_listed)
 #define aniso__ewa_walk_simd ANISO__ISA_NAME(aniso__ewa_walk_simd)
+#define aniso__ewa_walks ANISO__ISA_NAME(aniso__ewa_walks)
 #define aniso__ewa_weights ANISO__ISA_NAME(aniso__ewa_weights)
 #define aniso__ewa_wrap ANISO__ISA_NAME(aniso__ewa_wrap)
 #define aniso__filter ANISO__ISA_NAME(aniso__filter)
@@ -7573,9 +7580,8 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
 #define ANISO__EWA_LISTS 1
 #endif
 #if defined(ANISO__EWA_LISTS)
-#define ANISO__EWA_LISTED 512 /* texels: 4 KB of stack */
+#define ANISO__EWA_LISTED 512 /* texels a walk lists at most: 4 KB of stack */
 typedef struct aniso__ewa_list {
-  int count;
   int at[ANISO__EWA_LISTED + ANISO__VF];  /* the texel's element in the level */
   float q[ANISO__EWA_LISTED + ANISO__VF]; /* its Q */
 } aniso__ewa_list;
@@ -7590,11 +7596,14 @@ ANISO__INLINE aniso__vi aniso__ewa_wrap(aniso__vi p, int n, float inv, aniso_wra
   return aniso__vf_int(x);
 }
 
-/* The texels of a level's walk listed, line by line; 0 where the scalar walk must take the
-   level (it reads the border, or the list is full). Each line's extent and wrap come from
-   lanes, ANISO__VF lines at a time; then each line's texels fill whole vectors from the
-   list's end (a line's spare lanes are overwritten by the next), with no mask to pack. */
-ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ewa_frame *f, aniso__ewa_list *g) {
+/* The texels of a level's walk listed, line by line, into at and q (ANISO__EWA_LISTED +
+   ANISO__VF of each, the spare lanes of the last vector included); their count, or 0 where the
+   scalar walk must take the level (it reads the border, or the list is full). Each line's
+   extent and wrap come from lanes, ANISO__VF lines at a time; then each line's texels fill
+   whole vectors from the list's end (a line's spare lanes are overwritten by the next), with
+   no mask to pack. */
+ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ewa_frame *f, int *list_at,
+                                      float *list_q) {
   const aniso__vi iota = aniso__vi_iota(), one = aniso__vi_set1(1), none = aniso__vi_set1(0);
   const aniso__vi sn = aniso__vi_set1((int)f->sn), so = aniso__vi_set1((int)f->so), last = aniso__vi_set1(f->nn - 1);
   const aniso__vi steps = aniso__vi_mul(iota, sn), stride = aniso__vi_mul(aniso__vi_set1(ANISO__VF), sn);
@@ -7643,8 +7652,8 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
         if (across)
           at = aniso__vi_add(aniso__vi_set1(row[m]),
                              aniso__vi_mul(aniso__ewa_wrap(pos, f->nn, inv_nn, f->wn, &off), sn));
-        aniso__vi_store(g->at + count + t, at);
-        aniso__vf_store(g->q + count + t, aniso__vf_madd(aniso__vf_mul(A, xt), xt, c));
+        aniso__vi_store(list_at + count + t, at);
+        aniso__vf_store(list_q + count + t, aniso__vf_madd(aniso__vf_mul(A, xt), xt, c));
         if ((t += ANISO__VF) >= texels[m]) break; /* lines of more than ANISO__VF texels: few */
         at = aniso__vi_add(at, stride);
         pos = aniso__vi_add(pos, aniso__vi_set1(ANISO__VF));
@@ -7653,10 +7662,9 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
       count += texels[m];
     }
   }
-  for (m = 0; m < ANISO__VF; m++) g->at[count + m] = 0; /* the last vector's spare lanes: texel 0, weight 0 */
-  aniso__vf_store(g->q + count, aniso__vf_set1(2.0f));
-  g->count = count;
-  return 1;
+  aniso__vi_store(list_at + count, none); /* the last vector's spare lanes: texel 0, weight 0 */
+  aniso__vf_store(list_q + count, aniso__vf_set1(2.0f));
+  return count;
 }
 
 /* The table's weights (aniso__build_tables) at the middles of the bins of Q, from a
@@ -7680,24 +7688,17 @@ ANISO__INLINE aniso__vf aniso__ewa_weights(aniso__vf Q) {
   return aniso__vf_max(w, aniso__vf_set1(0.0f));
 }
 
-ANISO__PRIVATE aniso__v4 aniso__ewa_walk_listed(const aniso_texture *t, const aniso__params *p, int l,
-                                                const aniso__ewa_shape *e, const aniso__ewa_frame *found,
-                                                aniso__real u, aniso__real v) {
-  const aniso__level *L = &t->level[l];
+/* The sum of n listed texels (at, q: whole vectors, the spare lanes weighing 0) of level L,
+   their weights' total in *weights. */
+ANISO__INLINE aniso__v4 aniso__ewa_listed_sum(const aniso__level *L, const int *list_at, const float *list_q, int n,
+                                              float *weights) {
   aniso__vf a0 = aniso__vf_set1(0.0f), a1 = a0, a2 = a0, a3 = a0, ws = a0;
   aniso__v4 group[ANISO__VF / 4];
-  aniso__ewa_list g;
-  aniso__ewa_frame f;
-  float sum[ANISO__VF], weights;
-  int k, n;
-  if ((!L->texels && !L->texels16) || (double)L->w * L->h >= 536870912.0)
-    return aniso__ewa_walk(t, p, l, e, found, u, v);
-  if (found) f = *found;
-  else aniso__ewa_frame_of(t, p, l, e, u, v, &f);
-  if (!aniso__ewa_list_of(e, &f, &g)) return aniso__ewa_walk(t, p, l, e, &f, u, v);
-  for (k = 0; k < g.count; k += ANISO__VF) { /* four vectors of ANISO__VF / 4 texels; plain loads (gathers: slower) */
-    const int *at = g.at + k;
-    aniso__vf w = aniso__ewa_weights(aniso__vf_load(g.q + k)), t0, t1, t2, t3;
+  float sum[ANISO__VF];
+  int k, m;
+  for (k = 0; k < n; k += ANISO__VF) { /* four vectors of ANISO__VF / 4 texels; plain loads (gathers: slower) */
+    const int *at = list_at + k;
+    aniso__vf w = aniso__ewa_weights(aniso__vf_load(list_q + k)), t0, t1, t2, t3;
     if (L->texels16) {
       t0 = aniso__vf_texels16(L->texels16, at);
       t1 = aniso__vf_texels16(L->texels16, at + ANISO__VF / 4);
@@ -7715,13 +7716,35 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk_listed(const aniso_texture *t, const an
     a3 = aniso__vf_madd(t3, aniso__vf_spread4(w, 3), a3);
     ws = aniso__vf_add(ws, w);
   }
-  weights = aniso__vf_total(ws);
-  if (!(weights > 0.0f)) return aniso__bilinear(L, p, u, v); /* as the scalar walk */
+  *weights = aniso__vf_total(ws);
   aniso__vf_store(sum, aniso__vf_add(aniso__vf_add(a0, a1), aniso__vf_add(a2, a3)));
   for (k = 0; k < ANISO__VF / 4; k++) group[k] = aniso__v4_load(sum + 4 * k);
-  for (n = ANISO__VF / 4; n > 1; n /= 2) /* neighbours first */
-    for (k = 0; k < n / 2; k++) group[k] = aniso__v4_add(group[2 * k], group[2 * k + 1]);
-  return aniso__v4_mul(group[0], aniso__v4_set1(1.0f / weights));
+  for (m = ANISO__VF / 4; m > 1; m /= 2) /* neighbours first */
+    for (k = 0; k < m / 2; k++) group[k] = aniso__v4_add(group[2 * k], group[2 * k + 1]);
+  return group[0];
+}
+
+/* Whether level L's walk may be listed (by its storage and size). */
+ANISO__INLINE int aniso__ewa_listable(const aniso__level *L) {
+  return (L->texels || L->texels16) && (double)L->w * L->h < 536870912.0;
+}
+
+ANISO__PRIVATE aniso__v4 aniso__ewa_walk_listed(const aniso_texture *t, const aniso__params *p, int l,
+                                                const aniso__ewa_shape *e, const aniso__ewa_frame *found,
+                                                aniso__real u, aniso__real v) {
+  const aniso__level *L = &t->level[l];
+  aniso__ewa_list g;
+  aniso__ewa_frame f;
+  aniso__v4 sum;
+  float weights;
+  int n;
+  if (!aniso__ewa_listable(L)) return aniso__ewa_walk(t, p, l, e, found, u, v);
+  if (found) f = *found;
+  else aniso__ewa_frame_of(t, p, l, e, u, v, &f);
+  if (!(n = aniso__ewa_list_of(e, &f, g.at, g.q))) return aniso__ewa_walk(t, p, l, e, &f, u, v);
+  sum = aniso__ewa_listed_sum(L, g.at, g.q, n, &weights);
+  if (!(weights > 0.0f)) return aniso__bilinear(L, p, u, v); /* as the scalar walk */
+  return aniso__v4_mul(sum, aniso__v4_set1(1.0f / weights));
 }
 #define ANISO__EWA_WALK aniso__ewa_walk_listed
 #else
@@ -7994,6 +8017,104 @@ ANISO__INLINE void aniso__ewa_prefetch(const aniso_texture *t, const aniso__plan
   }
   if (level >= 0) aniso__prefetch_box(&t->level[level], s0, s1, t0, t1);
 }
+
+#if defined(ANISO__EWA_LISTS)
+/* The walks of a block of pixels (both levels of a blended one), listed one after another
+   (each list from a whole vector) before any is summed: the sums of a walk summed right
+   after its listing waited for the list's stores, which their loads span. */
+#define ANISO__EWA_POOL (2 * ANISO__EWA_LISTED + 2 * ANISO__VF) /* 8 KB of stack */
+typedef struct aniso__ewa_listed_walk {
+  int level, slot, first, count; /* slot: the walk's value in the block's */
+  aniso__real u, v;
+} aniso__ewa_listed_walk;
+typedef struct aniso__ewa_walks {
+  int count, used; /* the walks listed and not yet summed; the slots of the pool they take */
+  aniso__ewa_listed_walk walk[2 * ANISO__PREFETCH_BLOCK];
+  int at[ANISO__EWA_POOL];
+  float q[ANISO__EWA_POOL];
+} aniso__ewa_walks;
+
+/* The walks listed so far summed into their values. */
+ANISO__INLINE void aniso__ewa_sum_walks(const aniso_texture *t, const aniso__params *p, aniso__ewa_walks *w,
+                                        aniso__v4 *value) {
+  int k;
+  for (k = 0; k < w->count; k++) {
+    const aniso__ewa_listed_walk *x = &w->walk[k];
+    const aniso__level *L = &t->level[x->level];
+    float weights;
+    aniso__v4 sum = aniso__ewa_listed_sum(L, w->at + x->first, w->q + x->first, x->count, &weights);
+    value[x->slot] = weights > 0.0f ? aniso__v4_mul(sum, aniso__v4_set1(1.0f / weights))
+                                    : aniso__bilinear(L, p, x->u, x->v); /* as the scalar walk */
+  }
+  w->count = w->used = 0;
+}
+
+/* Level l's walk (shape e; frame f, or NULL) into the block's lists, its value (value[slot])
+   left to aniso__ewa_sum_walks; where it is not listed, its value at once. */
+ANISO__INLINE void aniso__ewa_list_walk(const aniso_texture *t, const aniso__params *p, int l,
+                                        const aniso__ewa_shape *e, const aniso__ewa_frame *f, aniso__real u,
+                                        aniso__real v, aniso__ewa_walks *w, int slot, aniso__v4 *value) {
+  const aniso__level *L = &t->level[l];
+  aniso__ewa_listed_walk *x;
+  aniso__ewa_frame own;
+  int n;
+  if (L->w == 1 && L->h == 1) { /* the last level (aniso__ewa_level) */
+    value[slot] = aniso__texel(L, 0, 0);
+    return;
+  }
+  if (!aniso__ewa_listable(L)) {
+    value[slot] = aniso__ewa_walk(t, p, l, e, f, u, v);
+    return;
+  }
+  if (!f) {
+    aniso__ewa_frame_of(t, p, l, e, u, v, &own);
+    f = &own;
+  }
+  if (w->used + ANISO__EWA_LISTED + ANISO__VF > ANISO__EWA_POOL) aniso__ewa_sum_walks(t, p, w, value);
+  if (!(n = aniso__ewa_list_of(e, f, w->at + w->used, w->q + w->used))) {
+    value[slot] = aniso__ewa_walk(t, p, l, e, f, u, v);
+    return;
+  }
+  x = &w->walk[w->count++];
+  x->level = l;
+  x->slot = slot;
+  x->first = w->used;
+  x->count = n;
+  x->u = u;
+  x->v = v;
+  w->used += (n + ANISO__VF - 1) / ANISO__VF * ANISO__VF;
+}
+
+/* aniso__filter_ewa for the pixels of a block (bits done; found: those whose frame is
+   found), every walk listed before any is summed; into out. Out of line: its lists are on
+   the stack under EWA alone. */
+ANISO__OUT_OF_LINE void aniso__ewa_block(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
+                                    const aniso__ewa_frame *frame, int done, int found, const double *u,
+                                    const double *v, int count, float *out) {
+  aniso__ewa_walks w;
+  aniso__v4 value[2 * ANISO__PREFETCH_BLOCK];
+  int j;
+  w.count = w.used = 0;
+  for (j = 0; j < count; j++) {
+    const aniso__plan *pl = &plan[j];
+    if (!((done >> j) & 1)) continue;
+    aniso__ewa_list_walk(t, p, pl->level, &pl->shape, (found >> j) & 1 ? &frame[j] : NULL, u[j], v[j], &w, j,
+                         value);
+    if (pl->frac > 0.0f) {
+      aniso__ewa_shape e;
+      aniso__ewa_shape_at(t, &pl->axes, pl->level + 1, &e);
+      aniso__ewa_list_walk(t, p, pl->level + 1, &e, NULL, u[j], v[j], &w, ANISO__PREFETCH_BLOCK + j, value);
+    }
+  }
+  aniso__ewa_sum_walks(t, p, &w, value);
+  for (j = 0; j < count; j++)
+    if ((done >> j) & 1)
+      aniso__store_linear(t, p,
+                          plan[j].frac > 0.0f ? aniso__v4_lerp(value[j], value[ANISO__PREFETCH_BLOCK + j], plan[j].frac)
+                                              : value[j],
+                          out + 4 * j);
+}
+#endif
 #endif
 
 /* ---- a pixel's plan and filter: every filter's entry ----------------------------------------- */
@@ -10223,12 +10344,17 @@ ANISO__OUT_OF_LINE aniso__pixels aniso__planned_filter(const aniso_texture *t, c
                                       (int)((done >> (k + j)) & ((1u << ANISO__VD) - 1)), frame + j)
                << j;
     aniso__ewa_prefetch(t, plan + k, frame, found, m);
+#if defined(ANISO__EWA_LISTS)
+    aniso__ewa_block(t, p, plan + k, frame, (int)((done >> k) & ((1u << m) - 1)), found, B.u + k, B.v + k, m,
+                     out + 4 * k);
+#else
     for (j = 0; j < m; j++)
       if ((done >> (k + j)) & 1u)
         aniso__store_linear(t, p,
                             aniso__filter_ewa(t, p, &plan[k + j], (found >> j) & 1 ? &frame[j] : NULL, B.u[k + j],
                                               B.v[k + j]),
                             out + 4 * (k + j));
+#endif
   }
   return (aniso__pixels)done;
 }
