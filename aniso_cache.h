@@ -7563,7 +7563,8 @@ ANISO__PRIVATE aniso__v4 aniso__ewa_walk(const aniso_texture *t, const aniso__pa
 
 /* The walk in two phases per level at 8 or 16 lanes (ANISO__EWA_LISTS). First its texels
    are listed: the lines ANISO__VF at a time in lanes (aniso__ewa_setup's operations, so the
-   same extents), every texel's position wrapped in lanes by the lane wrap, then each line's
+   same extents), every texel's position wrapped in lanes by the lane wrap (by a mask where a
+   power-of-two side repeats), then each line's
    texels in the walk's order, ANISO__VF at a time from the list's end (the spare lanes of a
    line's last vector are overwritten by the next line's: no mask to pack). Then the list
    ANISO__VF texels at a time: Q from each texel's position, A x^2 + d^2 / across (not
@@ -7608,7 +7609,7 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
   const aniso__vi sn = aniso__vi_set1((int)f->sn), so = aniso__vi_set1((int)f->so), last = aniso__vi_set1(f->nn - 1);
   const aniso__vi steps = aniso__vi_mul(iota, sn), stride = aniso__vi_mul(aniso__vi_set1(ANISO__VF), sn);
   const aniso__vf zero = aniso__vf_set1(0.0f), A = aniso__vf_set1(e->A), texel = aniso__vi_float(iota);
-  const int far = 1 << 22;
+  const int far = 1 << 22, mask_n = aniso__lean_mask(f->nn, f->wn); /* a repeat by a mask, or -1 */
   int k, t, m, count = 0, lines = f->k1 - f->k0 + 1;
   int first[ANISO__VF], texels[ANISO__VF], start[ANISO__VF], row[ANISO__VF];
   float x0[ANISO__VF], q0[ANISO__VF];
@@ -7651,7 +7652,9 @@ ANISO__PRIVATE int aniso__ewa_list_of(const aniso__ewa_shape *e, const aniso__ew
       for (t = 0;;) {
         if (across)
           at = aniso__vi_add(aniso__vi_set1(row[m]),
-                             aniso__vi_mul(aniso__ewa_wrap(pos, f->nn, inv_nn, f->wn, &off), sn));
+                             aniso__vi_mul(mask_n >= 0 ? aniso__vi_and(pos, aniso__vi_set1(mask_n))
+                                                       : aniso__ewa_wrap(pos, f->nn, inv_nn, f->wn, &off),
+                                           sn));
         aniso__vi_store(list_at + count + t, at);
         aniso__vf_store(list_q + count + t, aniso__vf_madd(aniso__vf_mul(A, xt), xt, c));
         if ((t += ANISO__VF) >= texels[m]) break; /* lines of more than ANISO__VF texels: few */
