@@ -5292,7 +5292,8 @@ ANISO__INLINE int aniso__uv_part(const aniso__coords *src, const aniso__params *
   aniso__uv_walk *w = src->walk;
   int j = src->x - src->cache->x0 + k;
   if ((j & ~63) != w->columns_at) aniso__uv_columns_at(&w->row, w->columns_at = j & ~63, p, &w->columns);
-  if (j < w->group_at || j >= w->group_at + w->group_len) aniso__uv_group_find(w, j);
+  /* a group of 64 is NEAREST's alone: the other filters' pixels keep their own groups' coordinates (a mag filter) */
+  if (j < w->group_at || j >= w->group_at + w->group_len || w->group_len == 64) aniso__uv_group_find(w, j);
   *t = j - w->group_at;
   *end = k + w->group_len - *t < n ? k + w->group_len - *t : n;
   return w->quick;
