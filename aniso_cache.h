@@ -1912,6 +1912,7 @@ ANISODEF size_t aniso_cache_bytes(aniso_method method, aniso_precision precision
 #define aniso__probe_unit ANISO__ISA_NAME(aniso__probe_unit)
 #define aniso__probes ANISO__ISA_NAME(aniso__probes)
 #define aniso__probes_encoded ANISO__ISA_NAME(aniso__probes_encoded)
+#define aniso__probes_encoded_of ANISO__ISA_NAME(aniso__probes_encoded_of)
 #define aniso__probes_fixed ANISO__ISA_NAME(aniso__probes_fixed)
 #define aniso__probes_fixed_of ANISO__ISA_NAME(aniso__probes_fixed_of)
 #define aniso__real_add ANISO__ISA_NAME(aniso__real_add)
@@ -10681,17 +10682,16 @@ ANISO__PRIVATE aniso__pixels aniso__filter_chunk(const aniso_texture *t, const a
    spans without a huge border or a mag filter): the chunk's ellipses and plans, then each pixel's probes in
    integers (aniso__probes_fixed_of) rounded to 16 bits and encoded as NEAREST's; the pixels those do not serve
    (one trilinear probe, a line far from 0) through the float filter, encoded. */
-ANISO__OUT_OF_LINE void aniso__probes_encoded(const aniso_texture *t, const aniso__params *p,
-                                              const aniso__coords *src, int n, const aniso__codes_out *out) {
+ANISO__OUT_OF_LINE void aniso__probes_encoded_of(const aniso_texture *t, const aniso__params *p,
+                                                 const aniso__coords *src, int n, const aniso_ellipse *e,
+                                                 const aniso__codes_out *out) {
   unsigned char *const out_8 = out->rgba8; /* (copied: the byte stores could alias out) */
   unsigned short *const out_565 = out->rgb565;
   const int srgb = out->threshold != NULL, fast = p->filter == ANISO_FILTER_EWA_FAST;
-  aniso_ellipse e[ANISO__CHUNK];
   aniso__plan plan[ANISO__CHUNK];
   aniso__real u[ANISO__CHUNK], v[ANISO__CHUNK];
   aniso__pixels done;
   int k;
-  aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
   done = aniso__plan_chunk(t, p, src, n, e, u, v, plan);
   for (k = 0; k < n; k++) {
     const aniso__plan *pl = &plan[k];
@@ -10708,6 +10708,13 @@ ANISO__OUT_OF_LINE void aniso__probes_encoded(const aniso_texture *t, const anis
     if (out_565) aniso__encode_rgb565(c, out->flags, out_565 + k);
     else aniso__encode_rgba8(c, out->threshold, out_8 + 4 * k);
   }
+}
+/* The chunk's ellipses beside, not under, the plans' frame (a double cache's span calls are deep). */
+ANISO__OUT_OF_LINE void aniso__probes_encoded(const aniso_texture *t, const aniso__params *p,
+                                              const aniso__coords *src, int n, const aniso__codes_out *out) {
+  aniso_ellipse e[ANISO__CHUNK];
+  aniso__chunk_ellipses(src->cache, src->y, src->x, n, e);
+  aniso__probes_encoded_of(t, p, src, n, e, out);
 }
 #endif
 

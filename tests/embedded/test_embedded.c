@@ -310,12 +310,13 @@ static void measure_stack(const aniso_texture *tex) {
   static unsigned char row[MEASURE_W * 4];
   static float frow[MEASURE_W * 4];
   aniso_map map;
-  aniso_cache cache;
+  aniso_cache cache, deep; /* deep: the double per-pixel method, the longest ellipse calls under a span */
   aniso_sampler s;
-  uint32_t sp, most8 = 0, mostf = 0;
+  uint32_t sp, most8 = 0, mostf = 0, most_deep = 0;
   int f;
   CHECK(aniso_map_from_quad(&map, measure_screen, scene_tex_uv) == ANISO_OK);
   CHECK(aniso_cache_init(&cache, ANISO_CACHE_SEPARABLE, ANISO_FLOAT, &map, MEASURE_W, MEASURE_H) == ANISO_OK);
+  CHECK(aniso_cache_init(&deep, ANISO_ACCELERATED, ANISO_DOUBLE, &map, MEASURE_W, MEASURE_H) == ANISO_OK);
   printf("\nstack of one span call (160 pixels of row 64, painted; interrupts off meanwhile), bytes:\n");
   printf("| filter      | aniso_shade_span_rgba8 | aniso_shade_span |\n");
   printf("|-------------|------------------------|------------------|\n");
@@ -333,17 +334,23 @@ static void measure_stack(const aniso_texture *tex) {
     __asm volatile("mov %0, sp" : "=r"(sp));
     aniso_shade_span(&cache, tex, &s, 64, 0, MEASURE_W, frow);
     usedf = stack_used(sp);
+    paint_stack();
+    __asm volatile("mov %0, sp" : "=r"(sp));
+    aniso_shade_span_rgba8(&deep, tex, &s, 64, 0, MEASURE_W, row, 1);
+    if (stack_used(sp) > most_deep) most_deep = stack_used(sp);
     __asm volatile("cpsie i" ::: "memory");
     printf("| %-11s | %22lu | %16lu |\n", scene_filter_name(c.filter), (unsigned long)used8, (unsigned long)usedf);
     if (used8 > most8) most8 = used8;
     if (usedf > mostf) mostf = usedf;
   }
-  printf("stack: at most %lu bytes (aniso_shade_span_rgba8), %lu (aniso_shade_span)\n", (unsigned long)most8,
-         (unsigned long)mostf);
+  printf("stack: at most %lu bytes (aniso_shade_span_rgba8), %lu (aniso_shade_span), %lu (rgba8, ANISO_ACCELERATED in "
+         "double)\n", (unsigned long)most8, (unsigned long)mostf, (unsigned long)most_deep);
+  if (most_deep > most8) most8 = most_deep;
 #if defined(ANISO_FLOAT_ONLY_ACTIVE) /* the header's FLOAT-ONLY bound */
   CHECK_MSG(most8 <= 4096 && mostf <= 4096, "a float-only span call keeps %lu bytes of stack, the header says under 4 KB",
             (unsigned long)(most8 > mostf ? most8 : mostf));
 #endif
+  aniso_cache_free(&deep);
   aniso_cache_free(&cache);
 }
 
