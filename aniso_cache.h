@@ -269,10 +269,11 @@
    four floats in the scalar build; where the helpers fuse a * b + c (-mfma, AVX-512,
    NEON; not under ANISO_NO_FMA) blends differ by up to 2.4e-7, 1.6e-6 for ANISOTROPIC's
    long sums on random textures. A double cache's span rounds its ellipses to float before the footprints,
-   in every build. The vector lanes of pixels with no footprint may raise
-   floating-point exception flags (invalid, division by zero) that the scalar code
-   would not: do not shade with floating-point traps enabled. A span call keeps its
-   chunk on the stack: at most about 31 KB in SIMD builds (gcc 12 -O2; per filter:
+   in every build. The vector lanes of pixels with no footprint, or with coordinates the
+   scalar code takes over (|u| or |v| of 2^30 or more), may raise floating-point
+   exception flags (invalid, overflow, division by zero) that the scalar code would not:
+   do not shade with floating-point traps enabled. A span call keeps its chunk on the
+   stack: at most about 32 KB in SIMD builds (gcc 12 -O2; per filter:
    docs/PERFORMANCE.md), 15 KB in the scalar one, under 4 KB in float-only builds
    (FLOAT-ONLY).
 
@@ -5246,11 +5247,13 @@ ANISO__PRIVATE void aniso__uv_group_find(aniso__uv_walk *w, int j) {
 /* Whether NEAREST's group of the 64 columns that hold column j of the cache serves (aniso__uv_group64_of, tried once
    a block): then it is the walk's group. */
 ANISO__PRIVATE int aniso__uv_group64_at(aniso__uv_walk *w, const aniso__params *p, int j) {
+  aniso__uv_group g; /* the walk's group stays whole where the 64 do not serve */
   if (w->failed64_at == (j & ~63)) return 0;
-  if (!aniso__uv_group64_of(&w->row, j & ~63, p, &w->group)) {
+  if (!aniso__uv_group64_of(&w->row, j & ~63, p, &g)) {
     w->failed64_at = j & ~63;
     return 0;
   }
+  w->group = g;
   w->quick = 1;
   w->group_at = j & ~63;
   w->group_len = 64;
@@ -8228,8 +8231,8 @@ ANISO__INLINE void aniso__ewa_list_walk(const aniso_texture *t, const aniso__par
    found), every walk listed before any is summed; into out. Out of line: its lists are on
    the stack under EWA alone. */
 ANISO__OUT_OF_LINE void aniso__ewa_block(const aniso_texture *t, const aniso__params *p, const aniso__plan *plan,
-                                    const aniso__ewa_frame *frame, int done, int found, const double *u,
-                                    const double *v, int count, float *out) {
+                                         const aniso__ewa_frame *frame, int done, int found, const double *u,
+                                         const double *v, int count, float *out) {
   aniso__ewa_walks w;
   aniso__v4 value[2 * ANISO__PREFETCH_BLOCK];
   int j;

@@ -272,9 +272,10 @@ typedef struct codes_seen {
 
 /* Whether linear x lies within the integer blends' bound of a rounding edge of its code (THE LEAN PATH): the codes'
    blend's 2^-13 (d_u + d_v) + 0.003 of a code, d_u and d_v at most the levels n, or the 16-bit values' 2^-13 (d_u +
-   d_v) + 2^-16 in linear units, d_u and d_v at most 1; sides: how many of d_u and d_v may be their most. */
-static int near_edge(double x, int enc, int levels, int sides) {
-  double e = (enc ? srgb_encode(x) : x) * levels, d = sides * ldexp(1, -13) + ldexp(1, -16);
+   d_v) + 2^-16 in linear units, d_u and d_v at most 1; sides: how many of d_u and d_v may be their most; the probe
+   filters (probes) add their mean's rounding to 16 bits, 2^-17. */
+static int near_edge(double x, int enc, int levels, int sides, int probes) {
+  double e = (enc ? srgb_encode(x) : x) * levels, d = sides * ldexp(1, -13) + ldexp(1, -16) + probes * ldexp(1, -17);
   return fabs(e - floor(e) - 0.5) < sides * levels * ldexp(1, -13) + 0.003 ||
          code_of(x - d, enc, levels) != code_of(x + d, enc, levels);
 }
@@ -328,7 +329,9 @@ static void compare_codes(const aniso_cache *cache, const aniso_texture *t, cons
         if (d) {
           double e = (enc ? srgb_encode((double)row[4 * x + c]) : (double)row[4 * x + c]) * levels;
           seen->differ++;
-          if (!near_edge((double)row[4 * x + c], enc, levels, sides) && seen->far++ < 5)
+          if (!near_edge((double)row[4 * x + c], enc, levels, sides,
+                         s->filter == ANISO_FILTER_ANISOTROPIC || s->filter == ANISO_FILTER_EWA_FAST) &&
+              seen->far++ < 5)
             fprintf(stderr, "%s: filter %d output %d pixel (%d, %d) channel %d: %d, float %.4f\n", what,
                     (int)s->filter, i, x, y, c, got, e);
         }
